@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(OpenDeco VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(DECO_BUILD_TESTS "Build the test suite" ON)
+option(DECO_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(JSC REQUIRED IMPORTED_TARGET javascriptcoregtk-4.1)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Debian's acorn is evaluated inside JavaScriptCore for the operator rewrite; it is embedded
+# into the binary at build time, never copied into the repository.
+set(DECO_ACORN_JS "/usr/share/nodejs/acorn/dist/acorn.js" CACHE FILEPATH "acorn.js (Debian node-acorn)")
+if(NOT EXISTS "${DECO_ACORN_JS}")
+  message(FATAL_ERROR "acorn not found at ${DECO_ACORN_JS}: install Debian's node-acorn (scripts/setup)")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(cmake/EmbedFiles.cmake)
+
+add_subdirectory(src)
+add_subdirectory(apps/deco)
+
+if(DECO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DECO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+add_executable(deco main.cpp)
+target_link_libraries(deco PRIVATE deco_script CLI11::CLI11)
+# build/deco, as the README shows it.
+set_target_properties(deco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

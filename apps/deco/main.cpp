@@ -1,0 +1,246 @@
+// deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
+// the simulation and writes SVG, PNG or PDF; `deco check` only parses, rewrites and loads it.
+// Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "engine/constants.h"
+#include "engine/engine.h"
+#include "render/cairo_target.h"
+#include "render/scene.h"
+#include "render/svg_target.h"
+#include "script/runtime.h"
+
+namespace {
+
+using namespace deco;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExitScriptal = 1;
+constexpr int kExitUsage = 2;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string scriptal;
+  std::string output;
+  std::optional<uint64_t> steps;
+  uint64_t maxSteps = 10000;
+  size_t maxModules = 10'000'000;
+  double stepTimeout = 20;
+  uint32_t seed = 1;
+  std::string size;
+  std::vector<std::string> sets;
+  std::string frames;
+  std::string background;
+  double margin = 0;
+  bool yDown = false;
+  bool quiet = false;
+};
+
+std::pair<int, int> parseSize(const std::string& text) {
+  std::smatch m;
+  static const std::regex form(R"((\d+)x(\d+))");
+  if (!std::regex_match(text, m, form)) throw UsageError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 800x600");
+  int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  if (w <= 0 || h <= 0) throw UsageError("--size " + text + ": width and height must be positive");
+  return {w, h};
+}
+
+std::optional<Color> parseBackground(const std::string& text) {
+  if (text.empty() || text == "none" || text == "transparent") return std::nullopt;
+  if (text == "white") return Color{1, 1, 1, 1};
+  if (text == "black") return Color{0, 0, 0, 1};
+  static const std::regex hex(R"(#?([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, hex))
+    throw UsageError("--background " + text + ": expected none, white, black or #rrggbb");
+  auto channel = [&](int i) { return std::stoi(m[i].str(), nullptr, 16) / 255.0; };
+  return Color{channel(1), channel(2), channel(3), 1};
+}
+
+enum class Format { Svg, Png, Pdf };
+
+Format formatOf(const std::string& path) {
+  auto ends = [&](const char* ext) {
+    std::string e(ext);
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends(".svg")) return Format::Svg;
+  if (ends(".png")) return Format::Png;
+  if (ends(".pdf")) return Format::Pdf;
+  throw UsageError(path + ": unknown output format (use .svg, .png or .pdf)");
+}
+
+void writeScene(const Scene& scene, const OutputOptions& out, const std::string& path) {
+  switch (formatOf(path)) {
+    case Format::Svg: writeSvg(scene, out, path); break;
+    case Format::Png: writePng(scene, out, path); break;
+    case Format::Pdf: writePdf(scene, out, path); break;
+  }
+}
+
+// "frames/f%04d.png" → "frames/f0007.png" for step 7.
+std::string framePath(const std::string& pattern, uint64_t step) {
+  std::vector<char> buffer(pattern.size() + 32);
+  std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), static_cast<unsigned long long>(step));
+  return buffer.data();
+}
+
+void checkFramePattern(const std::string& pattern) {
+  static const std::regex form(R"([^%]*%0?\d*(llu|d)[^%]*)");
+  if (!std::regex_match(pattern, form))
+    throw UsageError("--frames " + pattern + ": expected one %d (e.g. frames/f%04d.png)");
+  formatOf(pattern);
+}
+
+// The progress line on stderr, shown once a run takes longer than a second.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), start_(Clock::now()), last_(start_), tty_(isatty(2)) {}
+  void update(uint64_t step, size_t modules) {
+    if (quiet_) return;
+    auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(tty_ ? 200 : 1000)) return;
+    last_ = now;
+    shown_ = true;
+    double seconds = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stderr, "%sstep %llu, %zu modules, %.1f s%s", tty_ ? "\r" : "",
+                 static_cast<unsigned long long>(step), modules, seconds, tty_ ? "   " : "\n");
+  }
+  void finish() {
+    if (shown_ && tty_) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool quiet_;
+  Clock::time_point start_, last_;
+  bool tty_;
+  bool shown_ = false;
+};
+
+RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
+  RuntimeOptions options;
+  options.stepTimeLimitSeconds = stepTimeout;
+  options.log = [quiet](LogLevel level, const std::string& text) {
+    if (level == LogLevel::Message && quiet) return;
+    const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
+    std::cerr << prefix << text << "\n";
+  };
+  return options;
+}
+
+int run(const RunOptions& o) {
+  OutputOptions out;
+  if (!o.size.empty()) std::tie(out.width, out.height) = parseSize(o.size);
+  out.background = parseBackground(o.background);
+  out.margin = o.margin;
+  out.yUp = !o.yDown;
+  std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
+  formatOf(output);
+  if (!o.frames.empty()) checkFramePattern(o.frames);
+
+  Engine engine(EngineLimits{o.maxModules});
+  engine.prng().reseed(o.seed);
+  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
+  runtime.load(o.scriptal);
+  for (const auto& assignment : o.sets) {
+    auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
+    runtime.setVariable(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+
+  Scene scene;
+  SceneRecorder recorder(scene);
+  uint64_t steps = o.steps ? *o.steps : static_cast<uint64_t>(engine.getParameter(k::NumSimulationSteps));
+  bool untilIdle = !o.steps && steps == 0;
+  if (untilIdle) steps = o.maxSteps;
+  Progress progress(o.quiet);
+  uint64_t done = 0;
+  for (; done < steps && (!untilIdle || engine.active()); ++done) {
+    recorder.beginFrame();
+    engine.step(recorder);
+    progress.update(done + 1, engine.moduleCount());
+    if (!o.frames.empty()) {
+      scene.sceneBBox = engine.sceneBBox();
+      writeScene(scene, out, framePath(o.frames, done + 1));
+    }
+  }
+  progress.finish();
+  if (untilIdle && engine.active())
+    std::cerr << "warning: " << o.scriptal << ": still growing after " << o.maxSteps
+              << " steps; stopped (raise --max-steps, or give --steps)\n";
+  if (done == 0) {  // nothing was produced: still draw the initial state
+    recorder.beginFrame();
+    engine.renderPass(recorder);
+  }
+  scene.sceneBBox = engine.sceneBBox();
+  writeScene(scene, out, output);
+  return 0;
+}
+
+int check(const std::string& scriptal) {
+  Engine engine;
+  ScriptRuntime runtime(engine, runtimeOptions(20, false));
+  runtime.load(scriptal);
+  std::cout << scriptal << ": ok\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"OpenDeco: interactive procedural modeling with scriptals (the Deco framework)", "deco"};
+  app.set_version_flag("--version", "deco 0.1.0");
+  app.require_subcommand(1);
+
+  RunOptions o;
+  CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
+  runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
+  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png or .pdf (default: <scriptal>.svg)");
+  runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)");
+  runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str();
+  runCmd->add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str();
+  runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
+  runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str();
+  runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
+  runCmd->add_option("--set", o.sets, "Set a scriptal variable: NAME=VALUE (repeatable)");
+  runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
+  runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
+  runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
+  runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
+  runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+
+  std::string checked;
+  CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
+  checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  try {
+    if (*runCmd) return run(o);
+    return check(checked);
+  } catch (const ScriptError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitScriptal;
+  } catch (const EngineError& e) {
+    std::cerr << (*runCmd ? o.scriptal : checked) << ": " << e.what() << "\n";
+    return kExitScriptal;
+  } catch (const std::exception& e) {  // InputError, UsageError, output I/O
+    std::cerr << "deco: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}

@@ -1,0 +1,58 @@
+#include "engine/constants.h"
+
+#include <array>
+#include <cctype>
+#include <string>
+
+namespace deco {
+namespace {
+
+#define DECO_CONSTANT(name) NamedConstant{"k" #name, k::name}
+constexpr std::array kConstants{
+    DECO_CONSTANT(DontCallAgain),      DECO_CONSTANT(CallAgain),
+    DECO_CONSTANT(StrokeColor),        DECO_CONSTANT(FillColor),
+    DECO_CONSTANT(ApplyFrame),         DECO_CONSTANT(InsertModule),
+    DECO_CONSTANT(RandomEnvironment),  DECO_CONSTANT(IncrementalRender),
+    DECO_CONSTANT(RunSimulation),      DECO_CONSTANT(NumSimulationSteps),
+    DECO_CONSTANT(Cancelled),          DECO_CONSTANT(InsertAtEnd),
+    DECO_CONSTANT(KeepInPlace),        DECO_CONSTANT(Call),
+    DECO_CONSTANT(ModuleProcessed),    DECO_CONSTANT(ModuleApplyFrame),
+    DECO_CONSTANT(ModuleSaveRenderCalls), DECO_CONSTANT(ModuleDontUndo),
+    DECO_CONSTANT(Produce),            DECO_CONSTANT(Render),
+    DECO_CONSTANT(ModuleID),           DECO_CONSTANT(GeometryID),
+    DECO_CONSTANT(RenderID),           DECO_CONSTANT(RenderOrder),
+    DECO_CONSTANT(RenderOnTop),        DECO_CONSTANT(RenderOnBottom),
+    DECO_CONSTANT(RenderBelow),        DECO_CONSTANT(RenderAbove),
+    DECO_CONSTANT(UseSingleShape),     DECO_CONSTANT(MergePolygons),
+    DECO_CONSTANT(PickAllGeometry),    DECO_CONSTANT(DecoHandleFlag),
+    DECO_CONSTANT(DecoInactiveHandle), DECO_CONSTANT(RenderAPIname),
+    DECO_CONSTANT(UpdatedBoundingBox), DECO_CONSTANT(DeleteGroupShape),
+    DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
+    DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
+    DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
+};
+#undef DECO_CONSTANT
+
+std::string fold(std::string_view s) {
+  std::string out;
+  for (char c : s)
+    if (!std::isspace(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+std::span<const NamedConstant> namedConstants() { return kConstants; }
+
+std::optional<int> constantFromName(std::string_view spelling) {
+  std::string wanted = fold(spelling);
+  for (const auto& c : kConstants) {
+    std::string name = fold(c.name);  // "kmodulesaverendercalls"
+    std::string_view bare = std::string_view(name).substr(1);
+    if (wanted == name || wanted == bare) return c.value;
+    if (bare.starts_with("module") && wanted == bare.substr(6)) return c.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace deco

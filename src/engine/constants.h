@@ -1,0 +1,81 @@
+// The named constants of the scriptal API (paper Appendices A and D, API-NOTES): one table,
+// from which the script layer installs the JS globals and by which string spellings such as
+// "save render calls" or "apply frame" are resolved (API-NOTES, "Names and spellings").
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace deco {
+
+namespace k {
+// Return codes of produce / render / environment<Name>; undefined means kCallAgain.
+inline constexpr int DontCallAgain = 0;
+inline constexpr int CallAgain = 1;
+
+// Colour kinds (also the operand of the Color command in a CommandList).
+inline constexpr int StrokeColor = 0;
+inline constexpr int FillColor = 1;
+
+// Engine.setParameter / getParameter.
+inline constexpr int ApplyFrame = 101;
+inline constexpr int InsertModule = 102;
+inline constexpr int RandomEnvironment = 103;
+inline constexpr int IncrementalRender = 104;
+inline constexpr int RunSimulation = 105;
+inline constexpr int NumSimulationSteps = 106;
+inline constexpr int Cancelled = 107;
+// Values of InsertModule.
+inline constexpr int InsertAtEnd = 120;
+inline constexpr int KeepInPlace = 121;
+
+// Engine.setModuleParameter / getModuleParameter.
+inline constexpr int Call = 201;
+inline constexpr int ModuleProcessed = 202;
+inline constexpr int ModuleApplyFrame = 203;
+inline constexpr int ModuleSaveRenderCalls = 204;
+inline constexpr int ModuleDontUndo = 205;
+inline constexpr int Produce = 210;
+inline constexpr int Render = 211;
+
+// RenderAPI.setParameter / getParameter.
+inline constexpr int ModuleID = 301;
+inline constexpr int GeometryID = 302;
+inline constexpr int RenderID = 303;
+inline constexpr int RenderOrder = 304;
+inline constexpr int RenderOnTop = 305;
+inline constexpr int RenderOnBottom = 306;
+inline constexpr int RenderBelow = 307;
+inline constexpr int RenderAbove = 308;
+inline constexpr int UseSingleShape = 309;
+inline constexpr int MergePolygons = 310;
+inline constexpr int PickAllGeometry = 311;
+inline constexpr int DecoHandleFlag = 312;
+inline constexpr int DecoInactiveHandle = 313;
+inline constexpr int RenderAPIname = 314;
+inline constexpr int UpdatedBoundingBox = 315;
+inline constexpr int DeleteGroupShape = 316;
+inline constexpr int BBoxScale = 317;
+
+// RenderAPI.command.
+inline constexpr int CommandNewGroup = 401;
+inline constexpr int CommandNextFrame = 402;
+inline constexpr int EmptyFrame = 403;
+inline constexpr int psStartTask = 404;
+inline constexpr int psFinishTask = 405;
+}  // namespace k
+
+struct NamedConstant {
+  std::string_view name;  // as the scriptal spells it, e.g. "kApplyFrame"
+  int value;
+};
+
+std::span<const NamedConstant> namedConstants();
+
+// Resolves a constant given by name: "kApplyFrame", "apply frame", "ApplyFrame", "save render
+// calls" (= kModuleSaveRenderCalls) and "DeleteGroupShape" all work; case and spaces are
+// ignored, and the prefixes "k" and "kModule" are optional.
+std::optional<int> constantFromName(std::string_view spelling);
+
+}  // namespace deco

@@ -1,0 +1,123 @@
+// Engine: the procedural engine of paper Section 4.1 — the module list and the simulation
+// loop of produce and render passes, with the parameters of Appendix A. It knows nothing of
+// JavaScript: modules are Module objects, and the script layer's global hooks (StartEach,
+// StartEachRender, EndEachRender) arrive through EngineHooks.
+//
+// Pass semantics:
+// - produce: each module whose produce is enabled is called once, in list order; modules
+//   created during the pass are not produced in it (moduleProcessed is true for them) and go
+//   to the end of the list, or right after their creator under kInsertModule = kKeepInPlace;
+//   a removed module is never called again; stopPass ends the pass.
+// - render: each module is drawn in list order between beginModule/endModule. Its render is
+//   called when it asked to be called again, when its produce ran in this step, or when it
+//   has no saved calls; otherwise its saved calls (kModuleSaveRenderCalls, on by default)
+//   are replayed. Under kIncrementalRender a module's render is called once, and again only
+//   after setModuleParameter(m, kCall, kRender, 1). The frame is applied per kApplyFrame,
+//   overridden per module by kModuleApplyFrame.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/prng.h"
+#include "engine/module.h"
+#include "render/command_list.h"
+#include "render/scene.h"
+
+namespace deco {
+
+// Thrown for misuse that the scriptal can cause: an unknown module, a parameter out of range,
+// the module limit. Script errors (exceptions in JS) use their own type in the script layer.
+class EngineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class EngineHooks {
+ public:
+  virtual ~EngineHooks() = default;
+  virtual void startEach() {}
+  virtual void startEachRender(RenderAPI&) {}
+  virtual void endEachRender(RenderAPI&) {}
+};
+
+struct EngineLimits {
+  size_t maxModules = 10'000'000;
+};
+
+class Engine {
+ public:
+  explicit Engine(EngineLimits limits = {});
+  ~Engine();
+
+  void setHooks(EngineHooks* hooks) { hooks_ = hooks; }
+  void setLimits(EngineLimits limits) { limits_ = limits; }
+
+  // The module list.
+  ModuleId addModule(std::unique_ptr<Module> module);
+  void removeModule(ModuleId id);
+  void clearModules();
+  bool contains(ModuleId id) const;
+  Module& module(ModuleId id);
+  size_t moduleCount() const { return live_; }
+  // Live modules in list order.
+  std::vector<ModuleId> moduleIds() const;
+
+  // Appendix A.
+  void setParameter(int parameter, double value);
+  double getParameter(int parameter) const;
+  void setModuleParameter(ModuleId id, int parameter, double value);
+  void setModuleCall(ModuleId id, int method, bool enabled);  // kCall, kProduce|kRender, 0|1
+  double getModuleParameter(ModuleId id, int parameter) const;
+  bool getModuleCall(ModuleId id, int method) const;
+  bool moduleProcessed(ModuleId id) const;
+  void stopPass() { stopPass_ = true; }
+  void setSceneBBox(SceneBBox box) { sceneBBox_ = box; }
+  const std::optional<SceneBBox>& sceneBBox() const { return sceneBBox_; }
+
+  // The simulation loop: StartEach, produce pass, render pass into `target`.
+  void step(RenderAPI& target);
+  void producePass();
+  void renderPass(RenderAPI& target);
+  // True while some module still wants its produce called.
+  bool active() const;
+  uint64_t stepCount() const { return step_; }
+
+  Prng& prng() { return prng_; }
+
+ private:
+  struct Entry;
+  Entry* find(ModuleId id) const;
+  Entry& entry(ModuleId id) const;
+  void rebuildOrder();
+  void renderModule(Entry& e, RenderAPI& target);
+
+  EngineLimits limits_;
+  EngineHooks* hooks_ = nullptr;
+  Prng prng_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // indexed by ModuleId; null once removed
+  std::vector<Entry*> order_;                    // list order, may hold removed entries
+  size_t live_ = 0;
+  uint64_t step_ = 0;
+  bool inPass_ = false;     // a pass is iterating order_
+  bool inProduce_ = false;
+  bool stopPass_ = false;
+  Entry* producing_ = nullptr;  // module whose produce is running
+  std::vector<Entry*> appended_;  // created during the pass, for the end of the list
+  std::optional<SceneBBox> sceneBBox_;
+
+  // Engine parameters.
+  bool applyFrame_ = true;
+  bool keepInPlace_ = false;
+  bool randomEnvironment_ = false;
+  bool incrementalRender_ = false;
+  bool runSimulation_ = false;
+  double numSimulationSteps_ = 0;
+  bool cancelled_ = false;
+};
+
+}  // namespace deco

@@ -1,0 +1,56 @@
+// Module: one part of the modelled structure (paper Section 4.1). The engine calls produce in
+// the produce pass and render in the render pass; each returns whether it wants to be called
+// again. A scriptal's JS object is one implementation (src/script/script_module.h), a C++
+// class deriving from NativeModule is another; the engine sees only this interface.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/frame.h"
+#include "render/render_api.h"
+
+namespace deco {
+
+class Engine;
+
+enum class CallResult { CallAgain, DontCallAgain };
+
+struct RenderCall {
+  bool applyFrame = true;      // push and apply the module's frame around its drawing
+  bool byEnvironment = false;  // rendering into an environment: a bounding shape is enough
+};
+
+class Module {
+ public:
+  virtual ~Module() = default;
+
+  virtual bool hasProduce() const = 0;
+  virtual bool hasRender() const = 0;
+  virtual CallResult produce(Engine& engine) = 0;
+  // Draws into `api`. When call.applyFrame is set and the module has a frame, the drawing is
+  // wrapped in pushMatrix / multMatrix(frame) / popMatrix — and nothing else is pushed, so
+  // other RenderAPI state carries over to the next module (Listing 2's brackets rely on it).
+  virtual CallResult render(RenderAPI& api, const RenderCall& call) = 0;
+  // A name for messages, e.g. the constructor's name.
+  virtual std::string name() const = 0;
+};
+
+// Base for modules written in C++: holds the optional frame and applies it.
+class NativeModule : public Module {
+ public:
+  std::optional<Frame> frame;
+
+  bool hasProduce() const override { return true; }
+  bool hasRender() const override { return true; }
+  CallResult produce(Engine&) override { return CallResult::DontCallAgain; }
+  CallResult render(RenderAPI& api, const RenderCall& call) final;
+
+ protected:
+  virtual CallResult draw(RenderAPI& api, const RenderCall& call) {
+    (void)api, (void)call;
+    return CallResult::DontCallAgain;
+  }
+};
+
+}  // namespace deco

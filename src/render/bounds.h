@@ -1,0 +1,32 @@
+// Bounds: the axis-aligned box around a Scene's geometry in scene coordinates (x and y, the
+// plane every 2D target projects onto), used to fit the view when the scriptal set no
+// sceneBBox. Every primitive is measured under its current transform, instances by replaying
+// their definitions in place. Lines, points, polygons and Béziers are exact (a Bézier's box
+// comes from the roots of its derivative, not its control hull); circles are exact under a
+// similarity and arcs nearly so (their cubic approximation strays by under 0.03 % of the
+// radius). Line widths are output pixels and so are not included: leave a margin for them.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+#include "core/vector.h"
+#include "render/scene.h"
+
+namespace deco {
+
+struct Bounds2 {
+  Vector2 min{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vector2 max{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+
+  bool empty() const { return !(min.x <= max.x && min.y <= max.y); }
+  void add(Vector2 p) {
+    min = {std::min(min.x, p.x), std::min(min.y, p.y)};
+    max = {std::max(max.x, p.x), std::max(max.y, p.y)};
+  }
+};
+
+// Empty when the scene draws nothing. Throws CommandStreamError for a malformed scene.
+Bounds2 geometryBounds(const Scene& scene);
+
+}  // namespace deco

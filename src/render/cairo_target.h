@@ -1,0 +1,30 @@
+// Cairo targets: a Scene rendered with Cairo as PNG (raster, ARGB, transparent where nothing is
+// drawn unless a background is given) or PDF (vector, one page of width × height points),
+// fitted by View (view.h) and converted by PathCanvas (path_canvas.h) exactly as the SVG target
+// is: antialiased, round caps, miter joins with SVG's default miter limit of 4, instances drawn
+// in place. PDF output is byte-identical across runs: its creation date is fixed
+// (kPdfCreationDate) instead of the current time.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "render/scene.h"
+#include "render/view.h"
+
+namespace deco {
+
+constexpr int kMaxCairoSide = 16384;                  // pixels per side
+constexpr int64_t kMaxCairoPixels = 256'000'000;      // width × height
+constexpr const char* kPdfCreationDate = "2000-01-01T00:00:00Z";
+
+// Each throws std::invalid_argument for bad options (View) or a size over the limits above,
+// CommandStreamError for a malformed scene, and std::runtime_error when Cairo fails.
+std::string renderPng(const Scene& scene, const OutputOptions& options);
+std::string renderPdf(const Scene& scene, const OutputOptions& options);
+// Written to `path` atomically; also throw std::runtime_error naming the path.
+void writePng(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
+void writePdf(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
+
+}  // namespace deco

@@ -1,0 +1,260 @@
+#include "render/command_list.h"
+
+#include <cmath>
+#include <vector>
+
+namespace deco {
+
+void CommandList::append(const CommandList& other) {
+  if (other.strings.empty()) {
+    data.insert(data.end(), other.data.begin(), other.data.end());
+    return;
+  }
+  // Re-index string operands into this list's table.
+  size_t base = strings.size();
+  strings.insert(strings.end(), other.strings.begin(), other.strings.end());
+  size_t start = data.size();
+  data.insert(data.end(), other.data.begin(), other.data.end());
+  for (size_t i = start; i < data.size(); i += commandLength(data, i)) {
+    auto op = static_cast<Op>(static_cast<int>(data[i]));
+    if (op == Op::BeginInstance || op == Op::DrawInstance) data[i + 1] += static_cast<double>(base);
+  }
+}
+
+size_t commandLength(std::span<const double> data, size_t at) {
+  switch (static_cast<Op>(static_cast<int>(data[at]))) {
+    case Op::Line: return 7;
+    case Op::Circle: return 5;
+    case Op::Point:
+    case Op::Translate: return 4;
+    case Op::Polygon: return 2 + 3 * static_cast<size_t>(data[at + 1]);
+    case Op::Arc: return 3;
+    case Op::Bezier: return 15;
+    case Op::MultMatrix: return 13;
+    case Op::Color: return 6;
+    case Op::LineWidth: return 2;
+    case Op::SetParameter: return 3;
+    case Op::BeginInstance:
+    case Op::DrawInstance:
+    case Op::BeginModule: return 2;
+    default: return 1;
+  }
+}
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::span<const double> d) : d_(d) {}
+  bool done() const { return i_ >= d_.size(); }
+  double next() {
+    if (i_ >= d_.size()) throw CommandStreamError{"render command stream is truncated"};
+    return d_[i_++];
+  }
+  Vector3 vec() {
+    double x = next(), y = next();
+    return {x, y, next()};
+  }
+  size_t count(size_t limit) {
+    double n = next();
+    if (!(n >= 0) || n > static_cast<double>(limit) || n != std::floor(n))
+      throw CommandStreamError{"render command stream has a bad element count"};
+    return static_cast<size_t>(n);
+  }
+  size_t remaining() const { return d_.size() - i_; }
+
+ private:
+  std::span<const double> d_;
+  size_t i_ = 0;
+};
+
+}  // namespace
+
+void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api) {
+  Reader r(data);
+  std::vector<Vector3> points;
+  auto string = [&](double index) -> const std::string& {
+    if (!(index >= 0) || index >= static_cast<double>(strings.size()))
+      throw CommandStreamError{"render command stream names a missing string"};
+    return strings[static_cast<size_t>(index)];
+  };
+  while (!r.done()) {
+    double code = r.next();
+    switch (static_cast<Op>(static_cast<int>(code))) {
+      case Op::Line: {
+        Vector3 a = r.vec();
+        api.line(a, r.vec());
+        break;
+      }
+      case Op::Circle: {
+        Vector3 c = r.vec();
+        api.circle(c, r.next());
+        break;
+      }
+      case Op::Point: api.point(r.vec()); break;
+      case Op::Polygon: {
+        size_t n = r.count(r.remaining() / 3);
+        points.resize(n);
+        for (auto& p : points) p = r.vec();
+        api.polygon(points);
+        break;
+      }
+      case Op::Arc: {
+        double radius = r.next();
+        api.arc(radius, r.next());
+        break;
+      }
+      case Op::Bezier: {
+        Vector3 p0 = r.vec(), p1 = r.vec(), p2 = r.vec(), p3 = r.vec();
+        double mint = r.next();
+        api.bezier(p0, p1, p2, p3, mint, r.next());
+        break;
+      }
+      case Op::MultMatrix: {
+        Frame f;
+        f.right = r.vec();
+        f.heading = r.vec();
+        f.up = r.vec();
+        f.position = r.vec();
+        api.multMatrix(f);
+        break;
+      }
+      case Op::Translate: api.translate(r.vec()); break;
+      case Op::LoadIdentity: api.loadIdentity(); break;
+      case Op::PushMatrix: api.pushMatrix(); break;
+      case Op::PopMatrix: api.popMatrix(); break;
+      case Op::Color: {
+        int kind = static_cast<int>(r.next());
+        Color c;
+        c.r = r.next();
+        c.g = r.next();
+        c.b = r.next();
+        c.a = r.next();
+        api.color(kind == 0 ? ColorKind::Stroke : ColorKind::Fill, c);
+        break;
+      }
+      case Op::LineWidth: api.lineWidth(r.next()); break;
+      case Op::SetParameter: {
+        int key = static_cast<int>(r.next());
+        api.setParameter(key, r.next());
+        break;
+      }
+      case Op::BeginInstance: api.beginInstance(string(r.next())); break;
+      case Op::EndInstance: api.endInstance(); break;
+      case Op::DrawInstance: api.drawInstance(string(r.next())); break;
+      case Op::BeginModule: api.beginModule(static_cast<ModuleId>(r.next())); break;
+      case Op::EndModule: api.endModule(); break;
+      default: throw CommandStreamError{"render command stream has unknown opcode " + std::to_string(code)};
+    }
+  }
+}
+
+void Recorder::line(Vector3 a, Vector3 b) {
+  put(Op::Line);
+  put(a);
+  put(b);
+}
+
+void Recorder::circle(Vector3 center, double radius) {
+  put(Op::Circle);
+  put(center);
+  out_->data.push_back(radius);
+}
+
+void Recorder::point(Vector3 p) {
+  put(Op::Point);
+  put(p);
+}
+
+void Recorder::polygon(std::span<const Vector3> points) {
+  put(Op::Polygon);
+  out_->data.push_back(static_cast<double>(points.size()));
+  for (auto p : points) put(p);
+}
+
+void Recorder::arc(double radius, double degrees) {
+  put(Op::Arc);
+  out_->data.insert(out_->data.end(), {radius, degrees});
+}
+
+void Recorder::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) {
+  put(Op::Bezier);
+  put(p0);
+  put(p1);
+  put(p2);
+  put(p3);
+  out_->data.insert(out_->data.end(), {mint, maxt});
+}
+
+void Recorder::multMatrix(const Frame& f) {
+  put(Op::MultMatrix);
+  put(f.right);
+  put(f.heading);
+  put(f.up);
+  put(f.position);
+  state_.multMatrix(f);
+}
+
+void Recorder::translate(Vector3 v) {
+  put(Op::Translate);
+  put(v);
+  state_.translate(v);
+}
+
+void Recorder::loadIdentity() {
+  put(Op::LoadIdentity);
+  state_.loadIdentity();
+}
+
+void Recorder::pushMatrix() {
+  put(Op::PushMatrix);
+  state_.pushMatrix();
+}
+
+void Recorder::popMatrix() {
+  put(Op::PopMatrix);
+  state_.popMatrix();
+}
+
+void Recorder::color(ColorKind kind, Color c) {
+  put(Op::Color);
+  out_->data.insert(out_->data.end(), {static_cast<double>(kind), c.r, c.g, c.b, c.a});
+  state_.color(kind, c);
+}
+
+void Recorder::lineWidth(double width) {
+  put(Op::LineWidth);
+  out_->data.push_back(width);
+  state_.lineWidth(width);
+}
+
+void Recorder::setParameter(int key, double value) {
+  put(Op::SetParameter);
+  out_->data.insert(out_->data.end(), {static_cast<double>(key), value});
+}
+
+void Recorder::putString(const std::string& s) {
+  out_->data.push_back(static_cast<double>(out_->strings.size()));
+  out_->strings.push_back(s);
+}
+
+void Recorder::beginInstance(const std::string& id) {
+  put(Op::BeginInstance);
+  putString(id);
+}
+
+void Recorder::endInstance() { put(Op::EndInstance); }
+
+void Recorder::drawInstance(const std::string& id) {
+  put(Op::DrawInstance);
+  putString(id);
+}
+
+void Recorder::beginModule(ModuleId id) {
+  put(Op::BeginModule);
+  out_->data.push_back(static_cast<double>(id));
+}
+
+void Recorder::endModule() { put(Op::EndModule); }
+
+}  // namespace deco

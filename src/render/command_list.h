@@ -1,0 +1,105 @@
+// CommandList: RenderAPI calls recorded as a flat stream of doubles (an opcode, then its
+// operands), plus a string table for instance ids. It is the one encoding of render calls:
+// the JS prelude writes it into a Float64Array (src/script/js/render_api.js), the Recorder
+// writes it from C++, replay() reads it back into any RenderAPI. Modules' saved render calls
+// (kModuleSaveRenderCalls) and whole recorded frames are CommandLists.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/render_api.h"
+#include "render/render_state.h"
+
+namespace deco {
+
+// Operand counts are fixed except Polygon (count, then count × xyz). Keep in sync with
+// src/script/js/render_api.js (a test decodes a stream the prelude wrote).
+enum class Op : int {
+  Line = 1,           // ax ay az bx by bz
+  Circle = 2,         // cx cy cz r
+  Point = 3,          // x y z
+  Polygon = 4,        // n, n × (x y z)
+  Arc = 5,            // radius degrees
+  Bezier = 6,         // 4 × (x y z), mint, maxt
+  MultMatrix = 7,     // 12: right, heading, up, position
+  LoadIdentity = 8,   //
+  PushMatrix = 9,     //
+  PopMatrix = 10,     //
+  Color = 11,         // kind r g b a
+  LineWidth = 12,     // w
+  SetParameter = 13,  // key value
+  BeginInstance = 14, // string index
+  EndInstance = 15,   //
+  DrawInstance = 16,  // string index
+  BeginModule = 17,   // module id
+  EndModule = 18,     //
+  Translate = 19,     // x y z, along the parent's axes (RenderAPI::translate)
+};
+
+struct CommandList {
+  std::vector<double> data;
+  std::vector<std::string> strings;
+
+  bool empty() const { return data.empty(); }
+  void clear() {
+    data.clear();
+    strings.clear();
+  }
+  void append(const CommandList& other);
+};
+
+// Number of doubles the command starting at data[at] occupies (opcode included), for a
+// well-formed stream.
+size_t commandLength(std::span<const double> data, size_t at);
+
+// Error raised when a stream is malformed (an unknown opcode or a truncated operand list).
+struct CommandStreamError {
+  std::string message;
+};
+
+// Sends every call in `data` (strings from `strings`) to `api`. Throws CommandStreamError.
+void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api);
+inline void replay(const CommandList& list, RenderAPI& api) { replay(list.data, list.strings, api); }
+
+// A RenderAPI that appends every call to a CommandList and tracks the transform so that
+// currentFrame() answers.
+class Recorder : public RenderAPI {
+ public:
+  explicit Recorder(CommandList& out) : out_(&out) {}
+  void retarget(CommandList& out) { out_ = &out; }
+  RenderState& state() { return state_; }
+
+  void line(Vector3 a, Vector3 b) override;
+  void circle(Vector3 center, double radius) override;
+  void point(Vector3 p) override;
+  void polygon(std::span<const Vector3> points) override;
+  void arc(double radius, double degrees) override;
+  void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override;
+  void multMatrix(const Frame& f) override;
+  void translate(Vector3 v) override;
+  void loadIdentity() override;
+  void pushMatrix() override;
+  void popMatrix() override;
+  Frame currentFrame() const override { return state_.ctm(); }
+  void color(ColorKind kind, Color c) override;
+  void lineWidth(double width) override;
+  void setParameter(int key, double value) override;
+  void beginInstance(const std::string& id) override;
+  void endInstance() override;
+  void drawInstance(const std::string& id) override;
+  void beginModule(ModuleId id) override;
+  void endModule() override;
+
+ private:
+  void put(Op op) { out_->data.push_back(static_cast<double>(op)); }
+  void put(Vector3 v) { out_->data.insert(out_->data.end(), {v.x, v.y, v.z}); }
+  void putString(const std::string& s);
+
+  CommandList* out_;
+  RenderState state_;
+};
+
+}  // namespace deco

@@ -1,0 +1,143 @@
+#include "render/path_canvas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace deco {
+namespace {
+
+Vector2 project(const Frame& m, Vector3 p) { return m.applyToPoint(p).xy(); }
+
+Vector3 lerp(Vector3 a, Vector3 b, double t) { return a + (b - a) * t; }
+
+// The polar form (blossom) of a cubic: de Casteljau's algorithm with parameter u, v, w at its
+// three levels. The part [s, t] of the curve has control points f(s,s,s) f(s,s,t) f(s,t,t) f(t,t,t).
+Vector3 blossom(const std::array<Vector3, 4>& p, double u, double v, double w) {
+  Vector3 a = lerp(p[0], p[1], u), b = lerp(p[1], p[2], u), c = lerp(p[2], p[3], u);
+  return lerp(lerp(a, b, v), lerp(b, c, v), w);
+}
+
+// Control-point offset of a cubic approximating a quarter of the unit circle.
+constexpr double kCircleKappa = 0.5522847498307936;
+
+}  // namespace
+
+bool Path::isFinite() const {
+  return std::all_of(segments.begin(), segments.end(), [](const PathSegment& s) {
+    return std::all_of(s.points.begin(), s.points.end(),
+                       [](Vector2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+  });
+}
+
+void PathCanvas::emitIfFinite(const Path& path, PathKind kind) {
+  if (path.isFinite()) emitPath(path, state_.style(), kind);
+}
+
+void PathCanvas::line(Vector3 a, Vector3 b) {
+  Frame m = localToOutput();
+  Path path;
+  path.moveTo(project(m, a));
+  path.lineTo(project(m, b));
+  emitIfFinite(path, PathKind::Stroke);
+}
+
+void PathCanvas::point(Vector3 p) {
+  Vector2 q = project(localToOutput(), p);
+  Path path;
+  path.moveTo(q);
+  path.lineTo(q);
+  emitIfFinite(path, PathKind::Stroke);
+}
+
+void PathCanvas::polygon(std::span<const Vector3> points) {
+  if (points.empty()) return;
+  Frame m = localToOutput();
+  Path path;
+  path.moveTo(project(m, points[0]));
+  for (Vector3 p : points.subspan(1)) path.lineTo(project(m, p));
+  path.close();
+  emitIfFinite(path, PathKind::FillStroke);
+}
+
+void PathCanvas::circle(Vector3 center, double radius) {
+  radius = std::abs(radius);
+  if (!(radius > 0) || !std::isfinite(radius)) return;
+  Frame m = localToOutput();
+  // The circle's image is a circle when the local x and y axes map to orthogonal output vectors
+  // of equal length.
+  Vector2 x = m.right.xy(), y = m.heading.xy();
+  double xx = x.lengthSquared(), yy = y.lengthSquared(), tolerance = 1e-9 * (xx + yy);
+  if (std::abs(xx - yy) <= tolerance && std::abs(x.dot(y)) <= tolerance) {
+    Vector2 c = project(m, center);
+    double r = radius * std::sqrt(xx);
+    if (r > 0 && std::isfinite(r) && std::isfinite(c.x) && std::isfinite(c.y))
+      emitCircle(c, r, state_.style());
+    return;
+  }
+  auto at = [&](double u, double v) { return project(m, center + Vector3{u, v, 0} * radius); };
+  constexpr double k = kCircleKappa;
+  Path path;
+  path.moveTo(at(1, 0));
+  path.cubicTo(at(1, k), at(k, 1), at(0, 1));
+  path.cubicTo(at(-k, 1), at(-1, k), at(-1, 0));
+  path.cubicTo(at(-1, -k), at(-k, -1), at(0, -1));
+  path.cubicTo(at(k, -1), at(1, -k), at(1, 0));
+  path.close();
+  emitIfFinite(path, PathKind::FillStroke);
+}
+
+void PathCanvas::arc(double radius, double degrees) {
+  if (!std::isfinite(radius) || !std::isfinite(degrees)) return;
+  constexpr double kQuarter = std::numbers::pi / 2;
+  double sweep = std::clamp(degrees, -360.0, 360.0) * std::numbers::pi / 180;
+  int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / kQuarter - 1e-9)));
+  double step = sweep / pieces, k = 4.0 / 3.0 * std::tan(step / 4);
+  // The point at angle t and its derivative: the origin turned by -t about (radius, 0).
+  auto at = [&](double t) { return Vector3{radius * (1 - std::cos(t)), radius * std::sin(t), 0}; };
+  auto tangent = [&](double t) { return Vector3{radius * std::sin(t), radius * std::cos(t), 0}; };
+  Frame m = localToOutput();
+  Path path;
+  path.moveTo(project(m, {}));
+  for (int i = 0; i < pieces; ++i) {
+    double t0 = i * step, t1 = (i + 1) * step;
+    path.cubicTo(project(m, at(t0) + tangent(t0) * k), project(m, at(t1) - tangent(t1) * k),
+                 project(m, at(t1)));
+  }
+  emitIfFinite(path, PathKind::Stroke);
+}
+
+void PathCanvas::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) {
+  if (!std::isfinite(mint) || !std::isfinite(maxt)) return;
+  double s = std::clamp(mint, 0.0, 1.0), t = std::clamp(maxt, 0.0, 1.0);
+  std::array<Vector3, 4> p{p0, p1, p2, p3};
+  Frame m = localToOutput();
+  Path path;
+  path.moveTo(project(m, blossom(p, s, s, s)));
+  path.cubicTo(project(m, blossom(p, s, s, t)), project(m, blossom(p, s, t, t)),
+               project(m, blossom(p, t, t, t)));
+  emitIfFinite(path, PathKind::Stroke);
+}
+
+void PathCanvas::drawInstanceInPlace(const std::string& id) {
+  auto definition = instances_->find(id);
+  if (definition == instances_->end() || drawing_.count(id)) return;
+  // Restores the caller's transform and style however the replay ends.
+  struct Restore {
+    PathCanvas& canvas;
+    Frame toOutput;
+    RenderState state;
+    const std::string& id;
+    ~Restore() {
+      canvas.toOutput_ = toOutput;
+      canvas.state_ = state;
+      canvas.drawing_.erase(id);
+    }
+  } restore{*this, toOutput_, state_, id};
+  toOutput_ = localToOutput();
+  state_.reset();
+  drawing_.insert(id);
+  replay(definition->second, *this);
+}
+
+}  // namespace deco

@@ -1,0 +1,70 @@
+// RenderAPI: the interface through which modules stream geometry to a target (paper Section 7,
+// Appendix D). Coordinates are local to the current transform; every implementation (recorder,
+// SVG/Cairo targets, environments) receives the same calls. The scriptal-facing forms
+// (Line(frame), Circle(point, r), Bezier(frame1, frame2) …) are normalised to these in the JS
+// prelude, so targets see one form per primitive.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "core/frame.h"
+#include "core/vector.h"
+
+namespace deco {
+
+struct Color {
+  double r = 0, g = 0, b = 0, a = 1;
+  bool operator==(const Color&) const = default;
+};
+
+enum class ColorKind : int { Stroke = 0, Fill = 1 };
+
+// Identity of a module as the engine assigns it: creation order, starting at 1; stable for a
+// given scriptal, seed and input.
+using ModuleId = uint64_t;
+
+class RenderAPI {
+ public:
+  virtual ~RenderAPI() = default;
+
+  // Primitives (local coordinates).
+  virtual void line(Vector3 a, Vector3 b) = 0;
+  virtual void circle(Vector3 center, double radius) = 0;
+  virtual void point(Vector3 p) = 0;
+  virtual void polygon(std::span<const Vector3> points) = 0;
+  // Starts at the origin, centre at (radius, 0); positive angles turn counter-clockwise.
+  virtual void arc(double radius, double degrees) = 0;
+  // The part [mint, maxt] of the cubic Bézier p0 p1 p2 p3.
+  virtual void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) = 0;
+
+  // Transform state. setFrame in the paper multiplies, so it is multMatrix here.
+  virtual void multMatrix(const Frame& f) = 0;
+  // Moves the origin by `v` along the axes of the current frame's parent (unrotated,
+  // unscaled); the default expresses that as a local translation.
+  virtual void translate(Vector3 v) {
+    multMatrix(Frame::translation(currentFrame().inverse().applyToVector(v)));
+  }
+  virtual void loadIdentity() = 0;
+  virtual void pushMatrix() = 0;
+  virtual void popMatrix() = 0;
+  virtual Frame currentFrame() const = 0;
+
+  // Style.
+  virtual void color(ColorKind kind, Color c) = 0;
+  virtual void lineWidth(double width) = 0;
+  virtual void setParameter(int key, double value) { (void)key, (void)value; }
+
+  // Instances (paper Section 7.2): the calls between beginInstance and endInstance define the
+  // instance and also draw it once; drawInstance draws a defined one at the current transform.
+  virtual void beginInstance(const std::string& id) = 0;
+  virtual void endInstance() = 0;
+  virtual void drawInstance(const std::string& id) = 0;
+
+  // Grouping by module, sent by the engine around each module's render (paper Section 7.3).
+  virtual void beginModule(ModuleId id) { (void)id; }
+  virtual void endModule() {}
+};
+
+}  // namespace deco

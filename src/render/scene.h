@@ -1,0 +1,44 @@
+// Scene: one recorded frame of the model — the render calls of every module in list order,
+// grouped by BeginModule/EndModule — plus the library of instances (paper Section 7.2) that
+// frames refer to with DrawInstance. Output targets (SVG, PNG, PDF) are written from a Scene.
+// SceneRecorder is the RenderAPI that builds it: it moves each instance definition out of the
+// frame into the library, leaving a DrawInstance in its place. A definition starts with the
+// style current at beginInstance; drawing an instance must not change the caller's style.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "render/command_list.h"
+
+namespace deco {
+
+struct SceneBBox {
+  Vector3 min, max;
+};
+
+struct Scene {
+  CommandList frame;
+  std::map<std::string, CommandList> instances;
+  std::optional<SceneBBox> sceneBBox;  // Engine.setSceneBBox, if the scriptal gave one
+};
+
+class SceneRecorder : public Recorder {
+ public:
+  explicit SceneRecorder(Scene& scene) : Recorder(scene.frame), scene_(&scene) {}
+
+  // Starts a new frame; the instance library is kept.
+  void beginFrame();
+  bool instanceExists(const std::string& id) const { return scene_->instances.count(id) > 0; }
+
+  void beginInstance(const std::string& id) override;
+  void endInstance() override;
+
+ private:
+  Scene* scene_;
+  std::string defining_;  // id of the instance being defined, empty when none
+  RenderState saved_;     // state at beginInstance, restored at endInstance
+};
+
+}  // namespace deco

@@ -1,0 +1,38 @@
+// SVG target: writes a Scene as one SVG document, fitted by View (view.h), its geometry
+// converted by PathCanvas (path_canvas.h).
+//
+// Structure: <svg width height viewBox="0 0 width height" stroke-linecap="round"> (the cap is
+// inherited by every element), an optional background <rect>, <defs> with one
+// <symbol id="instance-N" overflow="visible"> for each instance the frame draws (numbered from 1
+// in order of first use; content in the instance's local coordinates, strokes with
+// vector-effect="non-scaling-stroke" so line widths stay output pixels, instances nested inside
+// drawn in place), then the frame in document order: <g id="module-ID"> for each
+// BeginModule/EndModule pair (the k-th repeat of an id in one frame is "module-ID-k"),
+// <path> for every primitive but exact circles (<circle>), and
+// <use href="#instance-N" transform="matrix(a b c d e f)"/> for a DrawInstance (view × current
+// transform). A DrawInstance whose transform maps z into the image plane, which a 2D matrix
+// cannot express, is drawn in place instead.
+//
+// Attributes: stroke (#rrggbb) and stroke-width when the stroke is visible, fill (#rrggbb, or
+// none when its alpha is 0 or the shape is open), stroke-opacity and fill-opacity when below 1.
+// Numbers: fixed-point without locale, trailing zeros trimmed, never "-0"; output pixels with
+// at most 3 decimals, and with at most 6 the quantities that are not pixels (the linear part
+// a b c d of a <use> matrix and the coordinates inside symbols), since their rounding error is
+// multiplied on the way out. The same Scene and options give byte-identical output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "render/scene.h"
+#include "render/view.h"
+
+namespace deco {
+
+// Throws std::invalid_argument for bad options (View) and CommandStreamError for a malformed
+// scene.
+std::string renderSvg(const Scene& scene, const OutputOptions& options);
+// renderSvg written to `path` atomically; also throws std::runtime_error naming the path.
+void writeSvg(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
+
+}  // namespace deco

@@ -1,0 +1,168 @@
+// Engine (also System; paper Appendix A, API-NOTES "Engine additions"): the scriptal's view of
+// the procedural engine, and the glue the C++ side calls. Modules are kept in a registry
+// indexed by slot, so C++ refers to a JS module by a number; each module carries its engine
+// id under a symbol (invisible to for-in, so copying a module's fields does not copy it).
+(function () {
+  "use strict";
+
+  var modules = [], free = [];
+  var ID = Symbol("decoModuleId");
+
+  // Resolves a constant given as a number, a boolean or a name ("apply frame", "kRender").
+  globalThis.__decoConstant = function (value, method) {
+    if (typeof value === "number") return value;
+    if (typeof value === "boolean") return value ? 1 : 0;
+    if (typeof value === "string") {
+      var v = __native.constant(value);
+      if (v === undefined) throw new TypeError(method + ": unknown constant \"" + value + "\"");
+      return v;
+    }
+    throw new TypeError(method + ": expected a constant, got " + describe(value));
+  };
+
+  function describe(v) {
+    if (typeof v === "string") return JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
+    if (typeof v === "function") return "a function";
+    if (Array.isArray(v)) return "an array";
+    if (isObjectLike(v)) return "an object";
+    return String(v);
+  }
+  function isObjectLike(v) { return (typeof v === "object" || typeof v === "function") && v !== null; }
+
+  function idOf(m, method) {
+    var id = isObjectLike(m) ? m[ID] : undefined;
+    if (id === undefined) throw new TypeError(method + ": the argument is not a module added with Engine.addModule");
+    return id;
+  }
+
+  function nameOf(m) {
+    var c = isObjectLike(m) ? m.constructor : undefined;
+    return c && c.name && c !== Object ? c.name : "module";
+  }
+
+  // A method's return value as the engine's call-again flag (undefined means call again).
+  function callAgain(r, m, method) {
+    if (r === undefined || r === 1 || r === true) return 1;
+    if (r === 0 || r === false) return 0;
+    throw __decoPlainError((globalThis.__decoMainFile ? __decoMainFile + ": " : "") + nameOf(m) + "." + method +
+                           " returned " + describe(r) + "; expected kCallAgain, kDontCallAgain or nothing");
+  }
+
+  function joined(args) {
+    var text = "";
+    for (var i = 0; i < args.length; i++) text += String(args[i]);
+    return text;
+  }
+
+  var Engine = {
+    addModule: function (m) {
+      if (!isObjectLike(m)) throw new TypeError("Engine.addModule: expected a module object, got " + describe(m));
+      if (m[ID] !== undefined && __native.containsModule(m[ID]))
+        throw new TypeError("Engine.addModule: this " + nameOf(m) + " is in the engine already");
+      var slot = free.length > 0 ? free.pop() : modules.length;
+      modules[slot] = m;
+      var flags = (typeof m.produce === "function" ? 1 : 0) | (typeof m.render === "function" ? 2 : 0);
+      try {
+        m[ID] = __native.addModule(slot, flags);
+      } catch (e) {
+        modules[slot] = undefined;
+        free.push(slot);
+        throw e;
+      }
+      return m;
+    },
+    removeModule: function (m) { __native.removeModule(idOf(m, "Engine.removeModule")); },
+    clearModules: function () { __native.clearModules(); },
+    moduleProcessed: function (m) { return __native.moduleProcessed(idOf(m, "Engine.moduleProcessed")); },
+    stopPass: function () { __native.stopPass(); },
+    setParameter: function (type, value) {
+      __native.setParameter(__decoConstant(type, "Engine.setParameter"), __decoConstant(value, "Engine.setParameter"));
+    },
+    getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
+    setModuleParameter: function (m, type, a, b) {
+      var id = idOf(m, "Engine.setModuleParameter"), key = __decoConstant(type, "Engine.setModuleParameter");
+      if (key === kCall)
+        __native.setModuleCall(id, __decoConstant(a, "Engine.setModuleParameter"), __decoConstant(b, "Engine.setModuleParameter"));
+      else
+        __native.setModuleParameter(id, key, __decoConstant(a, "Engine.setModuleParameter"));
+    },
+    getModuleParameter: function (m, type, a) {
+      var id = idOf(m, "Engine.getModuleParameter"), key = __decoConstant(type, "Engine.getModuleParameter");
+      if (key === kCall) return __native.getModuleCall(id, __decoConstant(a, "Engine.getModuleParameter")) ? 1 : 0;
+      return __native.getModuleParameter(id, key);
+    },
+    setSceneBBox: function (minx, maxx, miny, maxy, minz, maxz) {
+      if (arguments.length >= 6) __native.setSceneBBox(+minx, +maxx, +miny, +maxy, +minz, +maxz);
+      else __native.setSceneBBox(+minx, +maxx, +miny, +maxy);
+    },
+    produce: function () { __native.producePass(); },
+    render: function (api) {
+      if (api !== undefined && api !== RenderAPI)
+        throw new TypeError("Engine.render: this host renders into the engine's RenderAPI only");
+      __native.renderPass();
+    },
+    evalFile: function (name) {
+      var stem = __native.evalFile(String(name));
+      var init = globalThis[stem + "Initialize"];
+      if (typeof init === "function") return init.apply(undefined, Array.prototype.slice.call(arguments, 1));
+    },
+    message: function () { __native.log(0, joined(arguments)); },
+    warning: function () { __native.log(1, joined(arguments)); },
+    error: function () { throw __decoPlainError("error: " + joined(arguments)); },
+    rand: function (seed) {
+      if (seed !== undefined) __decoRandomReseed(__decoRng, seed >>> 0);
+      return __decoRandomNext(__decoRng);
+    },
+    __idOf: idOf,
+  };
+  Object.defineProperty(Engine, "__idOf", { enumerable: false });
+
+  // Math.random() draws from the engine's generator; Math.random(n) reseeds it first.
+  Math.random = function (seed) {
+    if (seed !== undefined) __decoRandomReseed(__decoRng, seed >>> 0);
+    return __decoRandomNext(__decoRng);
+  };
+
+  // Called by the C++ runtime.
+  globalThis.__decoProduce = function (slot) {
+    var m = modules[slot];
+    return callAgain(m.produce(Engine), m, "produce");
+  };
+  globalThis.__decoRender = function (slot, applyFrame, byEnvironment) {
+    var m = modules[slot], f = applyFrame ? m.frame : undefined, framed = __decoIsFrame(f);
+    if (framed) __decoApplyFrame(f);
+    var r = byEnvironment ? m.render(RenderAPI, 1) : m.render(RenderAPI);
+    if (framed) __decoPopFrame();
+    return callAgain(r, m, "render");
+  };
+  globalThis.__decoModuleName = function (slot) { return nameOf(modules[slot]); };
+  globalThis.__decoRelease = function (slots) {
+    for (var i = 0; i < slots.length; i++) {
+      modules[slots[i]] = undefined;
+      free.push(slots[i]);
+    }
+  };
+  globalThis.__decoStartEach = function () {
+    __decoArm();
+    if (typeof globalThis.StartEach === "function") globalThis.StartEach();
+  };
+  globalThis.__decoStartEachRender = function () {
+    if (typeof globalThis.StartEachRender === "function") globalThis.StartEachRender(RenderAPI);
+  };
+  globalThis.__decoEndEachRender = function () {
+    if (typeof globalThis.EndEachRender === "function") globalThis.EndEachRender(RenderAPI);
+  };
+  // --set NAME=VALUE: a global the scriptal declared, then variableUpdated(NAME) if defined.
+  globalThis.__decoSetVariable = function (name, text) {
+    if (!(name in globalThis) || name.indexOf("__deco") === 0 || typeof globalThis[name] === "function" ||
+        __native.constant(name) !== undefined)
+      throw __decoPlainError("--set " + name + ": the scriptal declares no variable of that name");
+    var value = text.trim() !== "" && isFinite(Number(text)) ? Number(text) :
+                text === "true" ? true : text === "false" ? false : text;
+    globalThis[name] = value;
+    if (typeof globalThis.variableUpdated === "function") globalThis.variableUpdated(name);
+  };
+
+  globalThis.Engine = Engine;
+  globalThis.System = Engine;
+})();

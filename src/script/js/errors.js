@@ -1,0 +1,77 @@
+// Error reporting for the host: compiles scriptals through the operator rewrite (keeping each
+// file's position map) and formats exceptions as `file:line:col: message` followed by the
+// scriptal's own stack frames, mapped back to the user's text; prelude frames are hidden.
+
+var __decoMaps = Object.create(null);
+var __decoBudget = 1000000;
+var __decoDeadline = Infinity;
+var __decoStepLimitMs = 20000;  // set by the host
+
+// Starts the time budget of a step (or of loading a file).
+function __decoArm() {
+  __decoDeadline = Date.now() + __decoStepLimitMs;
+  __decoBudget = 1000000;
+}
+
+// Called by rewritten code when a loop or function has used up its budget of iterations.
+function __decoRunaway(line) {
+  __decoBudget = 1000000;
+  if (Date.now() <= __decoDeadline) return;
+  __decoDeadline = Infinity;
+  throw __decoPlainError("runaway script: a step ran longer than " + __decoStepLimitMs / 1000 +
+                         " s (stopped in the loop or function at line " + line + ")");
+}
+
+function __decoCompile(source, name) {
+  if (globalThis.__decoMainFile === undefined) globalThis.__decoMainFile = name;
+  var result = decoRewrite(source, name);
+  __decoMaps[name] = result.map;
+  __decoArm();
+  return result.code;
+}
+
+// An Error whose message is shown without "Error:" in front.
+function __decoPlainError(message) {
+  var e = new Error(message);
+  e.decoPlain = true;
+  return e;
+}
+
+function __decoWhere(url, line, column) {
+  var map = __decoMaps[url];
+  if (map) {
+    var p = decoOriginalPosition(map, line, column);
+    line = p.line;
+    column = p.column;
+  }
+  return url + ":" + line + ":" + column;
+}
+
+// The stack frames of `stack` (JSC's "name@url:line:column" lines) in scriptal files.
+function __decoUserFrames(stack) {
+  var frames = [];
+  var lines = String(stack || "").split("\n");
+  for (var i = 0; i < lines.length; i++) {
+    var m = /^(?:(.*)@)?(.+):(\d+):(\d+)$/.exec(lines[i]);
+    if (!m || m[2].indexOf("deco:") === 0 || m[2] === "[native code]") continue;
+    frames.push({ name: m[1] || "", where: __decoWhere(m[2], +m[3], +m[4]) });
+  }
+  return frames;
+}
+
+function __decoFormatError(e) {
+  if (e === null || typeof e !== "object") return "uncaught exception: " + String(e);
+  if (e.decoFile !== undefined) return e.message;  // a syntax error, formatted by the rewrite
+  var frames = __decoUserFrames(e.stack);
+  var where = "";
+  if (typeof e.sourceURL === "string" && e.sourceURL.indexOf("deco:") !== 0 && e.line !== undefined)
+    where = __decoWhere(e.sourceURL, e.line, e.column);
+  else if (frames.length > 0)
+    where = frames[0].where;
+  var text = (where ? where + ": " : "") + (e.decoPlain ? e.message : String(e.name) + ": " + e.message);
+  for (var i = 0; i < frames.length; i++) {
+    var f = frames[i];
+    text += "\n    at " + (f.name && f.name !== "global code" ? f.name + " (" + f.where + ")" : f.where);
+  }
+  return text;
+}

@@ -1,0 +1,459 @@
+// Frame2 (also Frame2d) and Frame3: the scriptal frame objects (paper Appendix B), the twin of
+// C++ deco::Frame (src/core/frame.h, whose comments state the conventions). A frame is 12 own
+// numbers, the columns right (rx ry rz), heading (hx hy hz), up (ux uy uz) and position
+// (px py pz) of an affine 4x4 matrix. Both constructors share one prototype of methods and differ
+// only in the vector type they return (Vector2 or Vector3). Mutators return this; the hot
+// operations allocate nothing but their result. Needs vector.js evaluated first.
+(function () {
+  "use strict";
+
+  const Vector2 = globalThis.Vector2;
+  const Vector3 = globalThis.Vector3;
+  const radiansPerDegree = Math.PI / 180;
+
+  function num(v) {
+    return v === undefined ? 0 : +v;
+  }
+  function isObject(v) {
+    return typeof v === "object" && v !== null;
+  }
+
+  // Argument reading without allocation: (x, y[, z]) or a vector-like {x, y[, z]} is decoded into
+  // ax, ay, az (missing components are 0).
+  let ax = 0;
+  let ay = 0;
+  let az = 0;
+  function read(x, y, z) {
+    if (isObject(x)) {
+      ax = num(x.x);
+      ay = num(x.y);
+      az = num(x.z);
+    } else {
+      ax = num(x);
+      ay = num(y);
+      az = num(z);
+    }
+  }
+
+  function identity(f) {
+    f.rx = 1; f.ry = 0; f.rz = 0;
+    f.hx = 0; f.hy = 1; f.hz = 0;
+    f.ux = 0; f.uy = 0; f.uz = 1;
+    f.px = 0; f.py = 0; f.pz = 0;
+    return f;
+  }
+
+  function copyInto(f, o) {
+    f.rx = o.rx; f.ry = o.ry; f.rz = o.rz;
+    f.hx = o.hx; f.hy = o.hy; f.hz = o.hz;
+    f.ux = o.ux; f.uy = o.uy; f.uz = o.uz;
+    f.px = o.px; f.py = o.py; f.pz = o.pz;
+    return f;
+  }
+
+  // The prototype shared by Frame2 and Frame3 (filled in below).
+  const shared = Object.create(Object.prototype);
+  function isFrame(v) {
+    return isObject(v) && shared.isPrototypeOf(v);
+  }
+
+  // The constructors' shared body: identity, or a copy of another frame.
+  function initFrame(f, source) {
+    if (source === undefined || source === null) return identity(f);
+    if (!isFrame(source)) throw new TypeError(`new ${f.constructor.name}(frame): the argument is not a frame`);
+    return copyInto(f, source);
+  }
+
+  function Frame2(frame) {
+    initFrame(this, frame);
+  }
+  function Frame3(frame) {
+    initFrame(this, frame);
+  }
+
+  // out = a * b (apply b, then a), as Frame::operator*; out may be a or b.
+  function multiplyInto(out, a, b) {
+    const rx = a.rx * b.rx + a.hx * b.ry + a.ux * b.rz;
+    const ry = a.ry * b.rx + a.hy * b.ry + a.uy * b.rz;
+    const rz = a.rz * b.rx + a.hz * b.ry + a.uz * b.rz;
+    const hx = a.rx * b.hx + a.hx * b.hy + a.ux * b.hz;
+    const hy = a.ry * b.hx + a.hy * b.hy + a.uy * b.hz;
+    const hz = a.rz * b.hx + a.hz * b.hy + a.uz * b.hz;
+    const ux = a.rx * b.ux + a.hx * b.uy + a.ux * b.uz;
+    const uy = a.ry * b.ux + a.hy * b.uy + a.uy * b.uz;
+    const uz = a.rz * b.ux + a.hz * b.uy + a.uz * b.uz;
+    const px = a.rx * b.px + a.hx * b.py + a.ux * b.pz + a.px;
+    const py = a.ry * b.px + a.hy * b.py + a.uy * b.pz + a.py;
+    const pz = a.rz * b.px + a.hz * b.py + a.uz * b.pz + a.pz;
+    out.rx = rx; out.ry = ry; out.rz = rz;
+    out.hx = hx; out.hy = hy; out.hz = hz;
+    out.ux = ux; out.uy = uy; out.uz = uz;
+    out.px = px; out.py = py; out.pz = pz;
+    return out;
+  }
+
+  // f = Frame::translation(x, y, z).
+  function translationInto(f, x, y, z) {
+    identity(f);
+    f.px = x; f.py = y; f.pz = z;
+    return f;
+  }
+
+  // f = Frame::rotation(degrees, axis): Rodrigues' formula about the normalized axis.
+  function rotationInto(f, degrees, x, y, z) {
+    const l = Math.sqrt(x * x + y * y + z * z);
+    if (l > 0) {
+      x /= l;
+      y /= l;
+      z /= l;
+    }
+    const r = degrees * radiansPerDegree;
+    const c = Math.cos(r);
+    const s = Math.sin(r);
+    const t = 1 - c;
+    f.rx = t * x * x + c; f.ry = t * x * y + s * z; f.rz = t * x * z - s * y;
+    f.hx = t * x * y - s * z; f.hy = t * y * y + c; f.hz = t * y * z + s * x;
+    f.ux = t * x * z + s * y; f.uy = t * y * z - s * x; f.uz = t * z * z + c;
+    f.px = 0; f.py = 0; f.pz = 0;
+    return f;
+  }
+
+  // f = inverse of o, as Frame::inverse; a singular frame gives the all-zero frame.
+  function inverseInto(f, o) {
+    const c0x = o.hy * o.uz - o.hz * o.uy, c0y = o.hz * o.ux - o.hx * o.uz, c0z = o.hx * o.uy - o.hy * o.ux;
+    const det = o.rx * c0x + o.ry * c0y + o.rz * c0z;
+    if (det === 0 || !Number.isFinite(det)) {
+      f.rx = 0; f.ry = 0; f.rz = 0;
+      f.hx = 0; f.hy = 0; f.hz = 0;
+      f.ux = 0; f.uy = 0; f.uz = 0;
+      f.px = 0; f.py = 0; f.pz = 0;
+      return f;
+    }
+    const c1x = o.uy * o.rz - o.uz * o.ry, c1y = o.uz * o.rx - o.ux * o.rz, c1z = o.ux * o.ry - o.uy * o.rx;
+    const c2x = o.ry * o.hz - o.rz * o.hy, c2y = o.rz * o.hx - o.rx * o.hz, c2z = o.rx * o.hy - o.ry * o.hx;
+    const px = o.px, py = o.py, pz = o.pz;
+    f.rx = c0x / det; f.ry = c1x / det; f.rz = c2x / det;
+    f.hx = c0y / det; f.hy = c1y / det; f.hz = c2y / det;
+    f.ux = c0z / det; f.uy = c1z / det; f.uz = c2z / det;
+    f.px = -(f.rx * px + f.hx * py + f.ux * pz);
+    f.py = -(f.ry * px + f.hy * py + f.uy * pz);
+    f.pz = -(f.rz * px + f.hz * py + f.uz * pz);
+    return f;
+  }
+
+  // Orthonormal-basis completion shared by setHeading/setUp/setRight (Frame::setHeading etc.).
+  // Given the new unit axis a, the reference axis kept from the frame and the old third axis,
+  // computes the third axis b (from the cross product, or the old third axis made orthogonal to
+  // a when a is parallel to the reference) and the completing axis c into b*, c*.
+  let bx = 0, by = 0, bz = 0, cx = 0, cy = 0, cz = 0;
+  function completeBasis(aFirst, x, y, z, refX, refY, refZ, oldX, oldY, oldZ) {
+    // b = a x ref (aFirst) or ref x a.
+    let px = aFirst ? x : refX, py = aFirst ? y : refY, pz = aFirst ? z : refZ;
+    let qx = aFirst ? refX : x, qy = aFirst ? refY : y, qz = aFirst ? refZ : z;
+    bx = py * qz - pz * qy;
+    by = pz * qx - px * qz;
+    bz = px * qy - py * qx;
+    let l = Math.sqrt(bx * bx + by * by + bz * bz);
+    if (l > 0) {
+      bx /= l; by /= l; bz /= l;
+    }
+    if (bx * bx + by * by + bz * bz === 0) {
+      const d = oldX * x + oldY * y + oldZ * z;
+      bx = oldX - x * d; by = oldY - y * d; bz = oldZ - z * d;
+      l = Math.sqrt(bx * bx + by * by + bz * bz);
+      if (l > 0) {
+        bx /= l; by /= l; bz /= l;
+      }
+    }
+    // c = b x a (aFirst) or a x b.
+    px = aFirst ? bx : x; py = aFirst ? by : y; pz = aFirst ? bz : z;
+    qx = aFirst ? x : bx; qy = aFirst ? y : by; qz = aFirst ? z : bz;
+    cx = py * qz - pz * qy;
+    cy = pz * qx - px * qz;
+    cz = px * qy - py * qx;
+  }
+
+  // Reads a direction argument into ax, ay, az normalized; false when it is the zero vector.
+  function readDirection(x, y, z) {
+    read(x, y, z);
+    const l = Math.sqrt(ax * ax + ay * ay + az * az);
+    if (l > 0) {
+      ax /= l; ay /= l; az /= l;
+    }
+    return ax * ax + ay * ay + az * az !== 0;
+  }
+
+  // (x, y, z) * (length / |(x, y, z)|) into ax, ay, az, or the fallback when it is zero.
+  function withLength(x, y, z, length, fx, fy, fz) {
+    const l = Math.sqrt(x * x + y * y + z * z);
+    if (l > 0) {
+      const k = length / l;
+      ax = x * k; ay = y * k; az = z * k;
+    } else {
+      ax = fx; ay = fy; az = fz;
+    }
+  }
+
+  function columnLength(x, y, z) {
+    return Math.sqrt(x * x + y * y + z * z);
+  }
+
+  // A new vector of the frame's type (Vector2 drops z).
+  function vec(f, x, y, z) {
+    return new f.__Vector(x, y, z);
+  }
+  // The direction normalized in 3D (then Frame2 drops z); the zero vector stays zero.
+  function unit(f, x, y, z) {
+    const l = columnLength(x, y, z);
+    return l > 0 ? vec(f, x / l, y / l, z / l) : vec(f, x, y, z);
+  }
+
+  const frameMethods = {
+    reset() {
+      return identity(this);
+    },
+    copy() {
+      return copyInto(new this.constructor(), this);
+    },
+
+    translate(x, y, z) {
+      read(x, y, z);
+      const px = this.rx * ax + this.hx * ay + this.ux * az + this.px;
+      const py = this.ry * ax + this.hy * ay + this.uy * az + this.py;
+      const pz = this.rz * ax + this.hz * ay + this.uz * az + this.pz;
+      this.px = px; this.py = py; this.pz = pz;
+      return this;
+    },
+    advance(distance) {
+      this.px = this.px + this.hx * distance;
+      this.py = this.py + this.hy * distance;
+      this.pz = this.pz + this.hz * distance;
+      return this;
+    },
+    setPosition(x, y, z) {
+      read(x, y, z);
+      this.px = ax; this.py = ay; this.pz = az;
+      return this;
+    },
+    setHeading(x, y, z) {
+      if (!readDirection(x, y, z)) return this;
+      const sx = columnLength(this.rx, this.ry, this.rz);
+      const sy = columnLength(this.hx, this.hy, this.hz);
+      const sz = columnLength(this.ux, this.uy, this.uz);
+      completeBasis(true, ax, ay, az, this.ux, this.uy, this.uz, this.rx, this.ry, this.rz);
+      this.rx = bx * sx; this.ry = by * sx; this.rz = bz * sx;
+      this.hx = ax * sy; this.hy = ay * sy; this.hz = az * sy;
+      this.ux = cx * sz; this.uy = cy * sz; this.uz = cz * sz;
+      return this;
+    },
+    setUp(x, y, z) {
+      if (!readDirection(x, y, z)) return this;
+      const sx = columnLength(this.rx, this.ry, this.rz);
+      const sy = columnLength(this.hx, this.hy, this.hz);
+      const sz = columnLength(this.ux, this.uy, this.uz);
+      completeBasis(false, ax, ay, az, this.hx, this.hy, this.hz, this.rx, this.ry, this.rz);
+      this.rx = bx * sx; this.ry = by * sx; this.rz = bz * sx;
+      this.hx = cx * sy; this.hy = cy * sy; this.hz = cz * sy;
+      this.ux = ax * sz; this.uy = ay * sz; this.uz = az * sz;
+      return this;
+    },
+    setRight(x, y, z) {
+      if (!readDirection(x, y, z)) return this;
+      const sx = columnLength(this.rx, this.ry, this.rz);
+      const sy = columnLength(this.hx, this.hy, this.hz);
+      const sz = columnLength(this.ux, this.uy, this.uz);
+      completeBasis(false, ax, ay, az, this.ux, this.uy, this.uz, this.hx, this.hy, this.hz);
+      this.rx = ax * sx; this.ry = ay * sx; this.rz = az * sx;
+      this.hx = bx * sy; this.hy = by * sy; this.hz = bz * sy;
+      this.ux = cx * sz; this.uy = cy * sz; this.uz = cz * sz;
+      return this;
+    },
+    // setSize(s) sets all three sizes; setSize(sx, sy[, sz]) and setSize(vector) keep the current
+    // z size when z is not given (a 2D call must not flatten the frame).
+    setSize(x, y, z) {
+      let sx, sy, sz;
+      const keepZ = columnLength(this.ux, this.uy, this.uz);
+      if (isObject(x)) {
+        sx = num(x.x);
+        sy = num(x.y);
+        sz = x.z === undefined ? keepZ : +x.z;
+      } else if (y === undefined) {
+        sx = sy = sz = num(x);
+      } else {
+        sx = num(x);
+        sy = +y;
+        sz = z === undefined ? keepZ : +z;
+      }
+      withLength(this.rx, this.ry, this.rz, sx, sx, 0, 0);
+      this.rx = ax; this.ry = ay; this.rz = az;
+      withLength(this.hx, this.hy, this.hz, sy, 0, sy, 0);
+      this.hx = ax; this.hy = ay; this.hz = az;
+      withLength(this.ux, this.uy, this.uz, sz, 0, 0, sz);
+      this.ux = ax; this.uy = ay; this.uz = az;
+      return this;
+    },
+
+    position() {
+      return vec(this, this.px, this.py, this.pz);
+    },
+    // Unit directions of the axes; size() gives their lengths.
+    heading() {
+      return unit(this, this.hx, this.hy, this.hz);
+    },
+    up() {
+      return unit(this, this.ux, this.uy, this.uz);
+    },
+    right() {
+      return unit(this, this.rx, this.ry, this.rz);
+    },
+    size() {
+      return vec(
+        this,
+        columnLength(this.rx, this.ry, this.rz),
+        columnLength(this.hx, this.hy, this.hz),
+        columnLength(this.ux, this.uy, this.uz),
+      );
+    },
+
+    // rotateDeg(angle) turns about the local z axis; rotateDeg(angle, point[, axis]) rotates in
+    // parent coordinates about the line through point along axis (default (0, 0, 1)).
+    rotateDeg(degrees, point, axis) {
+      if (point === undefined) return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 0, 1));
+      read(point);
+      const x = ax, y = ay, z = az;
+      if (axis === undefined) {
+        ax = 0; ay = 0; az = 1;
+      } else {
+        read(axis);
+      }
+      translationInto(scratchA, x, y, z);
+      multiplyInto(scratchA, scratchA, rotationInto(scratchB, degrees, ax, ay, az));
+      multiplyInto(scratchA, scratchA, translationInto(scratchB, -x, -y, -z));
+      return multiplyInto(this, scratchA, this);
+    },
+    rotatePitch(degrees) {
+      return multiplyInto(this, this, rotationInto(scratchA, degrees, 1, 0, 0));
+    },
+    rotateYaw(degrees) {
+      return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 0, 1));
+    },
+    rotateRoll(degrees) {
+      return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 1, 0));
+    },
+    // Turns the heading towards point in the z = 0 plane by at most maxDegrees, rotating the frame
+    // about its position around the parent's z axis.
+    rotateTowards(point, maxDegrees) {
+      read(point);
+      const hx = this.hx, hy = this.hy, dx = ax - this.px, dy = ay - this.py;
+      if (hx * hx + hy * hy === 0 || dx * dx + dy * dy === 0) return this;
+      const angle = Math.atan2(hx * dy - hy * dx, hx * dx + hy * dy) / radiansPerDegree;
+      const limit = Math.abs(maxDegrees);
+      // std::clamp, including its behaviour for a NaN limit.
+      const clamped = angle < -limit ? -limit : limit < angle ? limit : angle;
+      const px = this.px, py = this.py, pz = this.pz;
+      multiplyInto(this, rotationInto(scratchA, clamped, 0, 0, 1), this);
+      this.px = px; this.py = py; this.pz = pz;
+      return this;
+    },
+    // heading += (x, y) in the xy plane keeping the heading's length; right follows, up stays.
+    addToHeading(x, y) {
+      read(x, y);
+      const nx = this.hx + ax, ny = this.hy + ay, nz = this.hz;
+      if (nx * nx + ny * ny + nz * nz === 0) return this;
+      const hl = columnLength(this.hx, this.hy, this.hz);
+      const rl = columnLength(this.rx, this.ry, this.rz);
+      withLength(nx, ny, nz, hl, this.hx, this.hy, this.hz);
+      this.hx = ax; this.hy = ay; this.hz = az;
+      withLength(
+        this.hy * this.uz - this.hz * this.uy,
+        this.hz * this.ux - this.hx * this.uz,
+        this.hx * this.uy - this.hy * this.ux,
+        rl,
+        this.rx,
+        this.ry,
+        this.rz,
+      );
+      this.rx = ax; this.ry = ay; this.rz = az;
+      return this;
+    },
+
+    applyToPoint(x, y, z) {
+      read(x, y, z);
+      return vec(
+        this,
+        this.rx * ax + this.hx * ay + this.ux * az + this.px,
+        this.ry * ax + this.hy * ay + this.uy * az + this.py,
+        this.rz * ax + this.hz * ay + this.uz * az + this.pz,
+      );
+    },
+    applyToVector(x, y, z) {
+      read(x, y, z);
+      return vec(
+        this,
+        this.rx * ax + this.hx * ay + this.ux * az,
+        this.ry * ax + this.hy * ay + this.uy * az,
+        this.rz * ax + this.hz * ay + this.uz * az,
+      );
+    },
+    // Parent coordinates to frame coordinates; a singular frame maps everything to the origin.
+    toLocalCoords(x, y, z) {
+      read(x, y, z);
+      const i = inverseInto(scratchA, this);
+      return vec(
+        this,
+        i.rx * ax + i.hx * ay + i.ux * az + i.px,
+        i.ry * ax + i.hy * ay + i.uy * az + i.py,
+        i.rz * ax + i.hz * ay + i.uz * az + i.pz,
+      );
+    },
+    inverse() {
+      return inverseInto(new this.constructor(), this);
+    },
+    // this * frame (apply frame, then this) as a new frame of this frame's type.
+    multiply(frame) {
+      if (!isFrame(frame)) throw new TypeError(`${this.constructor.name}.multiply: the argument is not a frame`);
+      return multiplyInto(new this.constructor(), this, frame);
+    },
+
+    // Operator protocol: frame * frame is the matrix product, frame * vector applies it to a point.
+    __mul(b) {
+      if (isFrame(b)) return multiplyInto(new this.constructor(), this, b);
+      if (isObject(b) && b.x !== undefined) return this.applyToPoint(b);
+      throw new TypeError(`${this.constructor.name} * ${isObject(b) ? "object" : typeof b} is not defined`);
+    },
+    // All 12 numbers === (Frame2 and Frame3 are one type, as in C++).
+    __eq(b) {
+      return (
+        isFrame(b) &&
+        this.rx === b.rx && this.ry === b.ry && this.rz === b.rz &&
+        this.hx === b.hx && this.hy === b.hy && this.hz === b.hz &&
+        this.ux === b.ux && this.uy === b.uy && this.uz === b.uz &&
+        this.px === b.px && this.py === b.py && this.pz === b.pz
+      );
+    },
+    toString() {
+      const v = (x, y, z) => `(${x}, ${y}, ${z})`;
+      return (
+        `${this.constructor.name}(right ${v(this.rx, this.ry, this.rz)}, heading ${v(this.hx, this.hy, this.hz)}, ` +
+        `up ${v(this.ux, this.uy, this.uz)}, position ${v(this.px, this.py, this.pz)})`
+      );
+    },
+  };
+
+  // Prototype members are non-enumerable so that for-in over a frame sees only its 12 numbers.
+  function hidden(value) {
+    return { value, writable: true, configurable: true };
+  }
+  for (const key of Object.keys(frameMethods)) Object.defineProperty(shared, key, hidden(frameMethods[key]));
+  for (const [Frame, Vector] of [[Frame2, Vector2], [Frame3, Vector3]]) {
+    Frame.prototype = Object.create(shared, { constructor: hidden(Frame), __Vector: { value: Vector } });
+  }
+
+  // Scratch frames for composite operations (Frame3 instances, so the hot code sees few shapes).
+  const scratchA = new Frame3();
+  const scratchB = new Frame3();
+
+  globalThis.Frame2 = Frame2;
+  globalThis.Frame2d = Frame2;
+  globalThis.Frame3 = Frame3;
+})();

@@ -1,0 +1,300 @@
+// RenderAPI (paper Appendix D, API-NOTES "RenderAPI additions"): the scriptal-facing render
+// calls. Each call is normalised to one form per primitive and appended to the shared command
+// buffer __decoCmd (the encoding of src/render/command_list.h; __decoCmdHead = [length, string
+// count]); C++ decodes it after each module's render, or when the buffer fills. Coordinates
+// are checked here, so a NaN is reported at the scriptal's own line.
+//
+// Conventions: a primitive without a frame or point sits at the origin of the current
+// transform; a frame given for a Line or Bézier contributes its origin and its (0,1,0) point
+// (a Bézier's second frame its origin and its (0,-1,0) point); Arc starts at the origin with
+// centre (radius, 0). translate moves along the axes of the frame's parent (unrotated),
+// translateRel along the current, rotated axes; rotate/scale/setFrame compose locally.
+(function () {
+  "use strict";
+
+  var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
+      OP_MULT = 7, OP_IDENTITY = 8, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12,
+      OP_PARAM = 13, OP_BEGIN_INSTANCE = 14, OP_END_INSTANCE = 15, OP_DRAW_INSTANCE = 16,
+      OP_TRANSLATE = 19;
+
+  var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
+  var degreesToRadians = Math.PI / 180;
+
+  function reserve(n) {
+    if (head[0] + n > capacity) __native.flush();
+    return head[0];
+  }
+
+  function isObject(v) { return typeof v === "object" && v !== null; }
+  function isFrame(v) { return isObject(v) && typeof v.rx === "number"; }
+  function isVector(v) { return isObject(v) && typeof v.x === "number"; }
+
+  function bad(method) {
+    throw new TypeError("RenderAPI." + method + ": a coordinate is NaN, infinite or missing");
+  }
+  function num(v) { return v === undefined ? 0 : +v; }
+
+  // Points given as vectors or as frames (a frame's origin).
+  function px(p) { return isFrame(p) ? p.px : num(p.x); }
+  function py(p) { return isFrame(p) ? p.py : num(p.y); }
+  function pz(p) { return isFrame(p) ? p.pz : num(p.z); }
+
+  function emitLine(ax, ay, az, bx, by, bz) {
+    if (!isFinite(ax + ay + az + bx + by + bz)) bad("Line");
+    var i = reserve(7);
+    cmd[i] = OP_LINE; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = az;
+    cmd[i + 4] = bx; cmd[i + 5] = by; cmd[i + 6] = bz;
+    head[0] = i + 7;
+  }
+
+  function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
+    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
+    var i = reserve(13);
+    cmd[i] = OP_MULT;
+    cmd[i + 1] = rx; cmd[i + 2] = ry; cmd[i + 3] = rz;
+    cmd[i + 4] = hx; cmd[i + 5] = hy; cmd[i + 6] = hz;
+    cmd[i + 7] = ux; cmd[i + 8] = uy; cmd[i + 9] = uz;
+    cmd[i + 10] = tx; cmd[i + 11] = ty; cmd[i + 12] = tz;
+    head[0] = i + 13;
+  }
+  function emitFrame(f, method) {
+    emitMatrix(f.rx, f.ry, f.rz, f.hx, f.hy, f.hz, f.ux, f.uy, f.uz, f.px, f.py, f.pz, method);
+  }
+  function emitSimple(op) {
+    var i = reserve(1);
+    cmd[i] = op;
+    head[0] = i + 1;
+  }
+  function emitString(op, s) {
+    var i = reserve(2), n = head[1];
+    strings[n] = String(s);
+    head[1] = n + 1;
+    cmd[i] = op; cmd[i + 1] = n;
+    head[0] = i + 2;
+  }
+
+  function RenderAPIObject() {
+    this.__instances = new Set();
+  }
+  var proto = RenderAPIObject.prototype;
+
+  proto.Line = function (a, b, c, d, e, f) {
+    var n = arguments.length;
+    if (n === 0) return emitLine(0, 0, 0, 0, 1, 0);
+    if (n === 1) {  // a frame: its origin to its (0,1,0)
+      if (!isFrame(a)) throw new TypeError("RenderAPI.Line(frame): the argument is not a frame");
+      return emitLine(a.px, a.py, a.pz, a.px + a.hx, a.py + a.hy, a.pz + a.hz);
+    }
+    if (n === 2) return emitLine(px(a), py(a), pz(a), px(b), py(b), pz(b));
+    if (n === 4) return emitLine(+a, +b, 0, +c, +d, 0);
+    if (n === 6) return emitLine(+a, +b, +c, +d, +e, +f);
+    throw new TypeError("RenderAPI.Line takes (), (frame), (frame1, frame2), (point1, point2), (x1, y1, x2, y2) or (x1, y1, z1, x2, y2, z2)");
+  };
+
+  proto.Circle = function (a, b) {
+    var n = arguments.length;
+    if (n === 2 && isFrame(a)) {
+      emitSimple(OP_PUSH);
+      emitFrame(a, "Circle");
+      this.Circle(0, 0, 0, +b);
+      emitSimple(OP_POP);
+      return;
+    }
+    var x = 0, y = 0, z = 0, r = 1;
+    if (n === 1) r = +a;
+    else if (n === 2) { x = px(a); y = py(a); z = pz(a); r = +b; }
+    else if (n === 4) { x = +a; y = +b; z = +arguments[2]; r = +arguments[3]; }
+    else if (n !== 0) throw new TypeError("RenderAPI.Circle takes (), (radius) or (frame|point, radius)");
+    if (!isFinite(x + y + z + r)) bad("Circle");
+    var i = reserve(5);
+    cmd[i] = OP_CIRCLE; cmd[i + 1] = x; cmd[i + 2] = y; cmd[i + 3] = z; cmd[i + 4] = r;
+    head[0] = i + 5;
+  };
+
+  proto.Point = function (a, b, c) {
+    var x, y, z;
+    if (isObject(a)) { x = px(a); y = py(a); z = pz(a); }
+    else { x = +a; y = +b; z = num(c); }
+    if (!isFinite(x + y + z)) bad("Point");
+    var i = reserve(4);
+    cmd[i] = OP_POINT; cmd[i + 1] = x; cmd[i + 2] = y; cmd[i + 3] = z;
+    head[0] = i + 4;
+  };
+
+  proto.Polygon = function (points, count) {
+    if (!points || typeof points.length !== "number")
+      throw new TypeError("RenderAPI.Polygon takes an array of points");
+    var n = count === undefined ? points.length : Math.min(count >>> 0, points.length);
+    if (2 + 3 * n > capacity) throw new RangeError("RenderAPI.Polygon: too many points (" + n + ")");
+    var i = reserve(2 + 3 * n);
+    cmd[i] = OP_POLYGON; cmd[i + 1] = n;
+    for (var k = 0; k < n; k++) {
+      var p = points[k], x = px(p), y = py(p), z = pz(p);
+      if (!isFinite(x + y + z)) bad("Polygon");
+      cmd[i + 2 + 3 * k] = x; cmd[i + 3 + 3 * k] = y; cmd[i + 4 + 3 * k] = z;
+    }
+    head[0] = i + 2 + 3 * n;
+  };
+
+  proto.Arc = function (radius, angle) {
+    var r = +radius, a = +angle;
+    if (!isFinite(r + a)) bad("Arc");
+    var i = reserve(3);
+    cmd[i] = OP_ARC; cmd[i + 1] = r; cmd[i + 2] = a;
+    head[0] = i + 3;
+  };
+
+  proto.Bezier = function (a, b, c, d, e, f) {
+    var p = [];
+    var mint = 0, maxt = 1;
+    if (isFrame(a) && isFrame(b)) {
+      p = [a.px, a.py, a.pz, a.px + a.hx, a.py + a.hy, a.pz + a.hz,
+           b.px - b.hx, b.py - b.hy, b.pz - b.hz, b.px, b.py, b.pz];
+      if (c !== undefined) mint = +c;
+      if (d !== undefined) maxt = +d;
+    } else if (isObject(a) && isObject(b) && isObject(c) && isObject(d)) {
+      p = [px(a), py(a), pz(a), px(b), py(b), pz(b), px(c), py(c), pz(c), px(d), py(d), pz(d)];
+      if (e !== undefined) mint = +e;
+      if (f !== undefined) maxt = +f;
+    } else {
+      throw new TypeError("RenderAPI.Bezier takes (frame1, frame2[, mint, maxt]) or (pt1, pt2, pt3, pt4[, mint, maxt])");
+    }
+    var sum = mint + maxt;
+    for (var k = 0; k < 12; k++) sum += p[k];
+    if (!isFinite(sum)) bad("Bezier");
+    var i = reserve(15);
+    cmd[i] = OP_BEZIER;
+    for (k = 0; k < 12; k++) cmd[i + 1 + k] = p[k];
+    cmd[i + 13] = mint; cmd[i + 14] = maxt;
+    head[0] = i + 15;
+  };
+
+  // Transforms.
+  function vec3(a, b, c, fill) {
+    if (isObject(a)) return [num(a.x), num(a.y), a.z === undefined ? fill : +a.z];
+    return [+a, b === undefined ? +a : +b, c === undefined ? fill : +c];
+  }
+
+  proto.translate = function (a, b, c) {
+    var v = isObject(a) ? [num(a.x), num(a.y), num(a.z)] : [+a, num(b), num(c)];
+    if (!isFinite(v[0] + v[1] + v[2])) bad("translate");
+    var i = reserve(4);
+    cmd[i] = OP_TRANSLATE; cmd[i + 1] = v[0]; cmd[i + 2] = v[1]; cmd[i + 3] = v[2];
+    head[0] = i + 4;
+  };
+  proto.translateRel = function (a, b, c) {
+    var v = isObject(a) ? [num(a.x), num(a.y), num(a.z)] : [+a, num(b), num(c)];
+    emitMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1, v[0], v[1], v[2], "translateRel");
+  };
+  proto.scale = function (a, b, c) {
+    var s = arguments.length === 1 && !isObject(a) ? [+a, +a, +a] : vec3(a, b, c, 1);
+    emitMatrix(s[0], 0, 0, 0, s[1], 0, 0, 0, s[2], 0, 0, 0, "scale");
+  };
+  proto.rotate = function (degrees, ax, ay, az) {
+    var x = 0, y = 0, z = 1;
+    if (arguments.length >= 4) { x = +ax; y = +ay; z = +az; }
+    var l = Math.sqrt(x * x + y * y + z * z);
+    if (!(l > 0)) throw new TypeError("RenderAPI.rotate: the axis is zero or not a number");
+    x /= l; y /= l; z /= l;
+    var r = +degrees * degreesToRadians, co = Math.cos(r), si = Math.sin(r), t = 1 - co;
+    emitMatrix(t * x * x + co, t * x * y + si * z, t * x * z - si * y,
+               t * x * y - si * z, t * y * y + co, t * y * z + si * x,
+               t * x * z + si * y, t * y * z - si * x, t * z * z + co, 0, 0, 0, "rotate");
+  };
+  proto.setFrame = function (frame) {
+    if (!isFrame(frame)) throw new TypeError("RenderAPI.setFrame takes a frame");
+    emitFrame(frame, "setFrame");
+  };
+  proto.getFrame = function () {
+    var m = __native.currentFrame(), f = new Frame2();
+    f.rx = m[0]; f.ry = m[1]; f.rz = m[2]; f.hx = m[3]; f.hy = m[4]; f.hz = m[5];
+    f.ux = m[6]; f.uy = m[7]; f.uz = m[8]; f.px = m[9]; f.py = m[10]; f.pz = m[11];
+    return f;
+  };
+  proto.loadIdentity = function () { emitSimple(OP_IDENTITY); };
+  proto.pushMatrix = function () { emitSimple(OP_PUSH); };
+  proto.popMatrix = function () { emitSimple(OP_POP); };
+
+  // Style: Color(kind, r, g, b[, a]), Color(kind, vector[, a]), Color(r, g, b), Color(vector).
+  proto.Color = function (a, b, c, d, e) {
+    var kind = 1, r, g, bl, al = 1;
+    if (isObject(a)) { r = a.x; g = a.y; bl = a.z; if (b !== undefined) al = +b; }
+    else if (isObject(b)) { kind = +a; r = b.x; g = b.y; bl = b.z; if (c !== undefined) al = +c; }
+    else if (arguments.length === 3) { r = a; g = b; bl = c; }
+    else { kind = +a; r = b; g = c; bl = d; if (e !== undefined) al = +e; }
+    r = +r; g = +g; bl = +bl;
+    if (!isFinite(r + g + bl + al)) bad("Color");
+    if (kind !== 0 && kind !== 1) throw new TypeError("RenderAPI.Color: the kind must be kStrokeColor or kFillColor");
+    var i = reserve(6);
+    cmd[i] = OP_COLOR; cmd[i + 1] = kind; cmd[i + 2] = r; cmd[i + 3] = g; cmd[i + 4] = bl; cmd[i + 5] = al;
+    head[0] = i + 6;
+  };
+  proto.lineWidth = function (w) {
+    w = +w;
+    if (!(w >= 0) || !isFinite(w)) throw new TypeError("RenderAPI.lineWidth takes a width ≥ 0");
+    var i = reserve(2);
+    cmd[i] = OP_WIDTH; cmd[i + 1] = w;
+    head[0] = i + 2;
+  };
+
+  proto.setParameter = function (type, value) {
+    var key = __decoConstant(type, "RenderAPI.setParameter");
+    var v = typeof value === "number" ? value : typeof value === "boolean" ? +value :
+            typeof value === "string" ? __decoConstant(value, "RenderAPI.setParameter") :
+            value === undefined ? 1 : Engine.__idOf(value, "RenderAPI.setParameter");
+    var i = reserve(3);
+    cmd[i] = OP_PARAM; cmd[i + 1] = key; cmd[i + 2] = v;
+    head[0] = i + 3;
+  };
+  proto.getParameter = function (type) {
+    var key = __decoConstant(type, "RenderAPI.getParameter");
+    if (key === kRenderAPIname) return "OpenDeco";
+    throw new TypeError("RenderAPI.getParameter: parameter " + String(type) + " is not available from this renderer");
+  };
+  // Commands mark host-level events (a new undo group, the next animation frame, progress);
+  // a headless run has no such events, so the command is accepted and has no effect there.
+  proto.command = function (which) {
+    __decoConstant(which, "RenderAPI.command");
+  };
+
+  // Instances (paper Section 7.2): instantiate returns 1 when the instance exists (and draws
+  // it), otherwise starts its definition and returns 0; the calls up to endInstantiate define it.
+  function instanceId(args) {
+    var parts = [];
+    for (var k = 0; k < args.length; k++) parts.push(String(args[k]));
+    return parts.join("|");
+  }
+  proto.instantiate = function () {
+    var id = instanceId(arguments);
+    if (this.__instances.has(id)) {
+      emitString(OP_DRAW_INSTANCE, id);
+      return 1;
+    }
+    this.__instances.add(id);
+    emitString(OP_BEGIN_INSTANCE, id);
+    return 0;
+  };
+  proto.Instantiate = proto.instantiate;
+  proto.endInstantiate = function () { emitSimple(OP_END_INSTANCE); };
+  proto.instanceExists = function (name) { return this.__instances.has(String(name)); };
+  proto.defineInstance = function (name) {
+    this.__instances.add(String(name));
+    emitString(OP_BEGIN_INSTANCE, name);
+  };
+  proto.endInstance = proto.endInstantiate;
+  proto.drawInstance = function (name) {
+    if (!this.__instances.has(String(name)))
+      throw new TypeError("RenderAPI.drawInstance: no instance named \"" + String(name) + "\"");
+    emitString(OP_DRAW_INSTANCE, name);
+  };
+  proto.deleteInstance = function (name) { this.__instances.delete(String(name)); };
+
+  globalThis.__decoRenderAPIPrototype = proto;
+  globalThis.__decoApplyFrame = function (frame) {
+    emitSimple(OP_PUSH);
+    emitFrame(frame, "frame");
+  };
+  globalThis.__decoPopFrame = function () { emitSimple(OP_POP); };
+  globalThis.__decoIsFrame = isFrame;
+  globalThis.RenderAPI = new RenderAPIObject();
+})();

@@ -1,0 +1,247 @@
+#include "script/natives.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "engine/constants.h"
+#include "script/runtime.h"
+#include "script/script_module.h"
+
+namespace deco {
+namespace {
+
+ScriptRuntime& runtimeOf(JSContextRef ctx) {
+  return *static_cast<ScriptRuntime*>(JSObjectGetPrivate(JSContextGetGlobalObject(ctx)));
+}
+
+using Args = const JSValueRef*;
+
+double number(JSContextRef ctx, size_t argc, Args argv, size_t i) {
+  return i < argc ? js::toNumber(ctx, argv[i]) : NAN;
+}
+
+ModuleId moduleId(JSContextRef ctx, size_t argc, Args argv, size_t i = 0) {
+  double id = number(ctx, argc, argv, i);
+  if (!(id >= 1)) throw EngineError("not a module of the engine");
+  return static_cast<ModuleId>(id);
+}
+
+// Every native function body runs inside this: C++ exceptions become JS exceptions, so none
+// unwinds through JavaScriptCore's frames.
+template <class F>
+JSValueRef guarded(JSContextRef ctx, JSValueRef* exception, F&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    *exception = js::makeError(ctx, e.what());
+  }
+  return JSValueMakeUndefined(ctx);
+}
+
+#define DECO_NATIVE(name)                                                                  \
+  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t argc, Args argv,      \
+                  JSValueRef* exception)
+
+DECO_NATIVE(addModule) {
+  return guarded(ctx, exception, [&] {
+    auto& rt = runtimeOf(ctx);
+    int slot = static_cast<int>(number(ctx, argc, argv, 0));
+    int flags = static_cast<int>(number(ctx, argc, argv, 1));
+    ModuleId id = rt.engine().addModule(std::make_unique<ScriptModule>(rt, slot, flags));
+    return JSValueMakeNumber(ctx, static_cast<double>(id));
+  });
+}
+
+DECO_NATIVE(removeModule) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().removeModule(moduleId(ctx, argc, argv));
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(clearModules) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().clearModules();
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(moduleProcessed) {
+  return guarded(ctx, exception, [&] {
+    return JSValueMakeBoolean(ctx, runtimeOf(ctx).engine().moduleProcessed(moduleId(ctx, argc, argv)));
+  });
+}
+
+DECO_NATIVE(containsModule) {
+  return guarded(ctx, exception, [&] {
+    double id = number(ctx, argc, argv, 0);
+    return JSValueMakeBoolean(ctx, id >= 1 && runtimeOf(ctx).engine().contains(static_cast<ModuleId>(id)));
+  });
+}
+
+DECO_NATIVE(stopPass) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().stopPass();
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(setParameter) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(getParameter) {
+  return guarded(ctx, exception, [&] {
+    return JSValueMakeNumber(ctx, runtimeOf(ctx).engine().getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
+  });
+}
+
+DECO_NATIVE(setModuleParameter) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+                                               number(ctx, argc, argv, 2));
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(setModuleCall) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+                                          number(ctx, argc, argv, 2) != 0);
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(getModuleParameter) {
+  return guarded(ctx, exception, [&] {
+    return JSValueMakeNumber(ctx, runtimeOf(ctx).engine().getModuleParameter(
+                                      moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
+  });
+}
+
+DECO_NATIVE(getModuleCall) {
+  return guarded(ctx, exception, [&] {
+    return JSValueMakeBoolean(ctx, runtimeOf(ctx).engine().getModuleCall(
+                                       moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
+  });
+}
+
+DECO_NATIVE(setSceneBBox) {
+  return guarded(ctx, exception, [&] {
+    SceneBBox box;
+    box.min = {number(ctx, argc, argv, 0), number(ctx, argc, argv, 2), argc > 4 ? number(ctx, argc, argv, 4) : 0};
+    box.max = {number(ctx, argc, argv, 1), number(ctx, argc, argv, 3), argc > 5 ? number(ctx, argc, argv, 5) : 0};
+    if (!isFinite(box.min) || !isFinite(box.max))
+      throw EngineError("Engine.setSceneBBox needs finite minx, maxx, miny, maxy[, minz, maxz]");
+    if (box.min.x >= box.max.x || box.min.y >= box.max.y)
+      throw EngineError("Engine.setSceneBBox: minx must be below maxx and miny below maxy");
+    runtimeOf(ctx).engine().setSceneBBox(box);
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(constant) {
+  return guarded(ctx, exception, [&] {
+    auto value = constantFromName(argc > 0 ? js::toString(ctx, argv[0]) : "");
+    return value ? JSValueMakeNumber(ctx, *value) : JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(log) {
+  return guarded(ctx, exception, [&] {
+    int level = static_cast<int>(number(ctx, argc, argv, 0));
+    runtimeOf(ctx).log(static_cast<LogLevel>(std::clamp(level, 0, 2)), argc > 1 ? js::toString(ctx, argv[1]) : "");
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(evalFile) {
+  return guarded(ctx, exception, [&] {
+    auto& rt = runtimeOf(ctx);
+    std::filesystem::path file = rt.resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
+    rt.evalFile(file);
+    return js::makeString(ctx, file.stem().string());
+  });
+}
+
+DECO_NATIVE(flush) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).flushCommands();
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(currentFrame) {
+  return guarded(ctx, exception, [&] {
+    auto& rt = runtimeOf(ctx);
+    rt.flushCommands();
+    Frame f = rt.sink().currentFrame();
+    const double values[12] = {f.right.x,   f.right.y,   f.right.z,   f.heading.x, f.heading.y, f.heading.z,
+                               f.up.x,      f.up.y,      f.up.z,      f.position.x, f.position.y, f.position.z};
+    JSValueRef items[12];
+    for (int i = 0; i < 12; ++i) items[i] = JSValueMakeNumber(ctx, values[i]);
+    return static_cast<JSValueRef>(JSObjectMakeArray(ctx, 12, items, nullptr));
+  });
+}
+
+DECO_NATIVE(producePass) {
+  return guarded(ctx, exception, [&] {
+    runtimeOf(ctx).engine().producePass();
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(renderPass) {
+  return guarded(ctx, exception, [&] {
+    auto& rt = runtimeOf(ctx);
+    rt.flushCommands();
+    rt.engine().renderPass(rt.sink());
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+#undef DECO_NATIVE
+
+}  // namespace
+
+void installNatives(JSContextRef ctx) {
+  struct Entry {
+    const char* name;
+    JSObjectCallAsFunctionCallback fn;
+  };
+  static constexpr Entry kNatives[] = {
+      {"addModule", addModule},
+      {"removeModule", removeModule},
+      {"clearModules", clearModules},
+      {"moduleProcessed", moduleProcessed},
+      {"containsModule", containsModule},
+      {"stopPass", stopPass},
+      {"setParameter", setParameter},
+      {"getParameter", getParameter},
+      {"setModuleParameter", setModuleParameter},
+      {"setModuleCall", setModuleCall},
+      {"getModuleParameter", getModuleParameter},
+      {"getModuleCall", getModuleCall},
+      {"setSceneBBox", setSceneBBox},
+      {"constant", constant},
+      {"log", log},
+      {"evalFile", evalFile},
+      {"flush", flush},
+      {"currentFrame", currentFrame},
+      {"producePass", producePass},
+      {"renderPass", renderPass},
+  };
+  JSObjectRef natives = JSObjectMake(ctx, nullptr, nullptr);
+  for (const auto& n : kNatives) {
+    js::String name(n.name);
+    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
+                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
+  }
+  js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
+}
+
+}  // namespace deco

@@ -1,0 +1,14 @@
+// The native functions behind the JS prelude's system objects, installed as the hidden global
+// `__native`. They take and return plain numbers and strings; the prelude (engine.js,
+// render_api.js) turns scriptal-facing calls into them.
+#pragma once
+
+#include <JavaScriptCore/JavaScript.h>
+
+namespace deco {
+
+class ScriptRuntime;
+
+void installNatives(JSContextRef ctx);
+
+}  // namespace deco

@@ -1,0 +1,246 @@
+#include "script/runtime.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "engine/constants.h"
+#include "script/natives.h"
+
+namespace deco {
+
+namespace embedded {
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine;
+}
+
+namespace {
+
+constexpr size_t kCommandBufferDoubles = 1 << 16;
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, size_t size) {
+  return JSObjectMakeTypedArrayWithBytesNoCopy(ctx, type, bytes, size, nullptr, nullptr, nullptr);
+}
+
+// Runs `f` at scope exit.
+template <class F>
+struct Finally {
+  F f;
+  ~Finally() { f(); }
+};
+template <class F>
+Finally(F) -> Finally<F>;
+
+}  // namespace
+
+ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
+    : engine_(engine), options_(std::move(options)), commands_(kCommandBufferDoubles) {
+  JSClassDefinition global = kJSClassDefinitionEmpty;
+  global.className = "DecoGlobal";
+  JSClassRef globalClass = JSClassCreate(&global);
+  ctx_ = JSGlobalContextCreate(globalClass);
+  JSClassRelease(globalClass);
+  JSObjectRef g = JSContextGetGlobalObject(ctx_);
+  JSObjectSetPrivate(g, this);
+  sink_ = &topLevelRecorder_;
+  engine_.setHooks(this);
+  boot();
+}
+
+ScriptRuntime::~ScriptRuntime() {
+  engine_.setHooks(nullptr);
+  engine_.clearModules();  // ScriptModules call back into this runtime as they go
+  releasedSlots_.clear();
+  produceFn_.reset(), renderFn_.reset(), nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
+  startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
+  setVariableFn_.reset(), commandStrings_.reset();
+  JSGlobalContextRelease(ctx_);
+}
+
+void ScriptRuntime::evaluatePrelude(std::string_view source, const char* name) {
+  js::String code(source), url(std::string("deco:") + name);
+  JSValueRef exception = nullptr;
+  JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
+  if (exception)
+    throw ScriptError(std::string("internal error in the prelude (") + name + "): " + js::toString(ctx_, exception));
+}
+
+js::Protected ScriptRuntime::preludeFunction(const char* name) {
+  JSValueRef v = js::property(ctx_, JSContextGetGlobalObject(ctx_), name);
+  if (!JSValueIsObject(ctx_, v)) throw ScriptError(std::string("internal error: the prelude lacks ") + name);
+  return js::Protected(ctx_, v);
+}
+
+void ScriptRuntime::boot() {
+  JSObjectRef g = JSContextGetGlobalObject(ctx_);
+  installNatives(ctx_);
+  for (const auto& c : namedConstants())
+    js::setProperty(ctx_, g, std::string(c.name).c_str(), JSValueMakeNumber(ctx_, c.value));
+  js::setProperty(ctx_, g, "__decoCmd",
+                  typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.data(), commands_.size() * sizeof(double)));
+  js::setProperty(ctx_, g, "__decoCmdHead",
+                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, commandHeader_, sizeof(commandHeader_)));
+  auto& rng = engine_.prng().state();
+  js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
+  JSObjectRef strings = JSObjectMakeArray(ctx_, 0, nullptr, nullptr);
+  js::setProperty(ctx_, g, "__decoCmdStrings", strings);
+  commandStrings_ = js::Protected(ctx_, strings);
+
+  evaluatePrelude(embedded::acorn, "acorn.js");
+  evaluatePrelude(embedded::rewrite, "rewrite.js");
+  evaluatePrelude(embedded::operators, "operators.js");
+  evaluatePrelude(embedded::vector, "vector.js");
+  evaluatePrelude(embedded::frame, "frame.js");
+  evaluatePrelude(embedded::random, "random.js");
+  evaluatePrelude(embedded::errors, "errors.js");
+  evaluatePrelude(embedded::render_api, "render_api.js");
+  evaluatePrelude(embedded::engine, "engine.js");
+
+  js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
+  produceFn_ = preludeFunction("__decoProduce");
+  renderFn_ = preludeFunction("__decoRender");
+  nameFn_ = preludeFunction("__decoModuleName");
+  releaseFn_ = preludeFunction("__decoRelease");
+  formatErrorFn_ = preludeFunction("__decoFormatError");
+  startEachFn_ = preludeFunction("__decoStartEach");
+  startEachRenderFn_ = preludeFunction("__decoStartEachRender");
+  endEachRenderFn_ = preludeFunction("__decoEndEachRender");
+  rewriteFn_ = preludeFunction("__decoCompile");
+  setVariableFn_ = preludeFunction("__decoSetVariable");
+}
+
+JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
+  JSValueRef exception = nullptr;
+  JSValueRef result = JSObjectCallAsFunction(ctx_, function.object(), nullptr, args.size(), args.begin(), &exception);
+  if (exception) fail(exception);
+  return result;
+}
+
+void ScriptRuntime::fail(JSValueRef exception) {
+  JSValueRef formatted = nullptr, inner = nullptr;
+  formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &exception, &inner);
+  throw ScriptError(js::toString(ctx_, inner ? exception : formatted));
+}
+
+void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
+  JSValueRef compiled = call(rewriteFn_, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
+  js::String code(js::toString(ctx_, compiled)), url(name);
+  JSValueRef exception = nullptr;
+  JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
+  if (exception) fail(exception);
+}
+
+void ScriptRuntime::evalFile(const std::filesystem::path& file) {
+  std::string source = readFile(file);
+  loading_.push_back(file);
+  Finally popped{[this] { loading_.pop_back(); }};
+  evaluate(source, file.string());
+}
+
+void ScriptRuntime::load(const std::filesystem::path& scriptal) { evalFile(scriptal); }
+
+std::filesystem::path ScriptRuntime::resolve(const std::string& name) const {
+  std::filesystem::path p(name);
+  if (p.is_absolute() || loading_.empty()) return p;
+  return loading_.back().parent_path() / p;
+}
+
+void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
+  call(setVariableFn_, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
+}
+
+void ScriptRuntime::log(LogLevel level, const std::string& text) {
+  if (options_.log) options_.log(level, text);
+}
+
+void ScriptRuntime::flushCommands() {
+  size_t n = static_cast<size_t>(commandHeader_[0]);
+  size_t stringCount = static_cast<size_t>(commandHeader_[1]);
+  commandHeader_[0] = commandHeader_[1] = 0;
+  if (n == 0) return;
+  std::vector<std::string> strings;
+  strings.reserve(stringCount);
+  for (size_t i = 0; i < stringCount; ++i)
+    strings.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, commandStrings_.object(), i, nullptr)));
+  try {
+    replay(std::span<const double>(commands_.data(), std::min(n, commands_.size())), strings, *sink_);
+  } catch (const CommandStreamError& e) {
+    throw ScriptError("internal error: " + e.message);
+  }
+}
+
+CallResult ScriptRuntime::toCallResult(JSValueRef v) {
+  return js::toNumber(ctx_, v) != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
+}
+
+CallResult ScriptRuntime::callProduce(int slot) {
+  return toCallResult(call(produceFn_, {JSValueMakeNumber(ctx_, slot)}));
+}
+
+CallResult ScriptRuntime::callRender(int slot, RenderAPI& api, const RenderCall& rc) {
+  flushCommands();
+  RenderAPI* previous = sink_;
+  sink_ = &api;
+  Finally restore{[&] {
+    commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
+    sink_ = previous;
+  }};
+  JSValueRef r = call(renderFn_, {JSValueMakeNumber(ctx_, slot), JSValueMakeBoolean(ctx_, rc.applyFrame),
+                                  JSValueMakeBoolean(ctx_, rc.byEnvironment)});
+  flushCommands();
+  return toCallResult(r);
+}
+
+std::string ScriptRuntime::moduleName(int slot) {
+  return js::toString(ctx_, call(nameFn_, {JSValueMakeNumber(ctx_, slot)}));
+}
+
+void ScriptRuntime::releaseSlot(int slot) { releasedSlots_.push_back(slot); }
+
+void ScriptRuntime::releasePendingSlots() {
+  if (releasedSlots_.empty()) return;
+  std::vector<JSValueRef> slots;
+  slots.reserve(releasedSlots_.size());
+  for (int s : releasedSlots_) slots.push_back(JSValueMakeNumber(ctx_, s));
+  releasedSlots_.clear();
+  JSObjectRef array = JSObjectMakeArray(ctx_, slots.size(), slots.data(), nullptr);
+  call(releaseFn_, {array});
+}
+
+void ScriptRuntime::startEach() {
+  releasePendingSlots();
+  call(startEachFn_, {});
+}
+
+void ScriptRuntime::startEachRender(RenderAPI& api) {
+  flushCommands();
+  if (!topLevel_.empty()) {
+    api.beginModule(0);
+    replay(topLevel_, api);
+    api.endModule();
+  }
+  RenderAPI* previous = sink_;
+  sink_ = &api;
+  Finally restore{[&] { sink_ = previous; }};
+  call(startEachRenderFn_, {});
+  flushCommands();
+}
+
+void ScriptRuntime::endEachRender(RenderAPI& api) {
+  RenderAPI* previous = sink_;
+  sink_ = &api;
+  Finally restore{[&] { sink_ = previous; }};
+  call(endEachRenderFn_, {});
+  flushCommands();
+  releasePendingSlots();
+}
+
+}  // namespace deco

@@ -1,0 +1,101 @@
+// ScriptRuntime: the JavaScriptCore context in which scriptals run (DESIGN.md layer 6). It
+// boots Debian's acorn, the operator rewrite and the JS prelude (all embedded in the binary),
+// installs the system objects (Engine/System, RenderAPI, Vector2/3/4, Frame2/Frame2d/Frame3,
+// the k* constants), loads scriptals through the rewrite, and implements the engine's hooks.
+//
+// Crossing between JS and C++ costs ~150–200 ns, so the hot paths avoid it: Vector and Frame
+// live in JS; RenderAPI calls fill a Float64Array over C++ memory that C++ decodes after each
+// module's render (src/render/command_list.h is the encoding); Math.random steps the engine's
+// Prng through a Uint32Array over its state.
+#pragma once
+
+#include <JavaScriptCore/JavaScript.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/engine.h"
+#include "script/js_handles.h"
+#include "script/script_error.h"
+
+namespace deco {
+
+enum class LogLevel { Message, Warning, Error };
+
+struct RuntimeOptions {
+  std::function<void(LogLevel, const std::string&)> log;
+  double stepTimeLimitSeconds = 20;  // a step running longer is stopped as a runaway
+};
+
+class ScriptRuntime : public EngineHooks {
+ public:
+  ScriptRuntime(Engine& engine, RuntimeOptions options = {});
+  ~ScriptRuntime() override;
+  ScriptRuntime(const ScriptRuntime&) = delete;
+  ScriptRuntime& operator=(const ScriptRuntime&) = delete;
+
+  // Reads, rewrites and runs a scriptal's top level. Throws ScriptError.
+  void load(const std::filesystem::path& scriptal);
+  // Runs JS source as if it were a file named `name` (tests, --eval). Throws ScriptError.
+  void evaluate(const std::string& source, const std::string& name);
+  // Assigns a global variable the scriptal declared (--set); throws ScriptError naming the
+  // variable if there is none. `value` is parsed as a number when it looks like one.
+  void setVariable(const std::string& name, const std::string& value);
+
+  // The sink that the global RenderAPI streams to outside a module's render: calls made by
+  // top-level code land here, and are drawn first in every frame.
+  const CommandList& topLevelCalls() const { return topLevel_; }
+
+  // EngineHooks.
+  void startEach() override;
+  void startEachRender(RenderAPI& api) override;
+  void endEachRender(RenderAPI& api) override;
+
+  // Called by ScriptModule.
+  CallResult callProduce(int slot);
+  CallResult callRender(int slot, RenderAPI& api, const RenderCall& call);
+  std::string moduleName(int slot);
+  void releaseSlot(int slot);
+
+  JSGlobalContextRef context() const { return ctx_; }
+  Engine& engine() { return engine_; }
+  const RuntimeOptions& options() const { return options_; }
+
+  // Used by the native functions (src/script/natives.cpp).
+  void flushCommands();
+  RenderAPI& sink() { return *sink_; }
+  std::filesystem::path resolve(const std::string& name) const;
+  void evalFile(const std::filesystem::path& file);
+  void log(LogLevel level, const std::string& text);
+
+ private:
+  void boot();
+  void evaluatePrelude(std::string_view source, const char* name);
+  JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
+  [[noreturn]] void fail(JSValueRef exception);
+  CallResult toCallResult(JSValueRef v);
+  void releasePendingSlots();
+  js::Protected preludeFunction(const char* name);
+
+  Engine& engine_;
+  RuntimeOptions options_;
+  JSGlobalContextRef ctx_ = nullptr;
+  std::vector<std::filesystem::path> loading_;  // files being evaluated, innermost last
+
+  // Command buffer shared with render_api.js: doubles, and a header of int32
+  // [length, string count].
+  std::vector<double> commands_;
+  int32_t commandHeader_[2] = {0, 0};
+  js::Protected commandStrings_;
+  RenderAPI* sink_ = nullptr;
+  CommandList topLevel_;
+  Recorder topLevelRecorder_{topLevel_};
+
+  std::vector<int> releasedSlots_;
+  js::Protected produceFn_, renderFn_, nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
+      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_;
+};
+
+}  // namespace deco

@@ -1,0 +1,29 @@
+// ScriptModule: a Module whose methods are a scriptal object's produce/render. The object
+// lives in the prelude's module registry at `slot`; calls go through the runtime.
+#pragma once
+
+#include "engine/module.h"
+
+namespace deco {
+
+class ScriptRuntime;
+
+class ScriptModule : public Module {
+ public:
+  // flags: bit 0 = has produce, bit 1 = has render (as the prelude found them at addModule).
+  ScriptModule(ScriptRuntime& runtime, int slot, int flags) : rt_(runtime), slot_(slot), flags_(flags) {}
+  ~ScriptModule() override;
+
+  bool hasProduce() const override { return flags_ & 1; }
+  bool hasRender() const override { return flags_ & 2; }
+  CallResult produce(Engine& engine) override;
+  CallResult render(RenderAPI& api, const RenderCall& call) override;
+  std::string name() const override;
+
+ private:
+  ScriptRuntime& rt_;
+  int slot_;
+  int flags_;
+};
+
+}  // namespace deco

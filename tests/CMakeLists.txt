@@ -1,0 +1,18 @@
+# The test suite: one GoogleTest binary for every tests/**/*_test.cpp, plus node's test runner
+# for the pure-JS parts (the operator rewrite and the prelude), and scriptal golden tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(deco_tests ${DECO_TEST_SOURCES})
+target_link_libraries(deco_tests PRIVATE deco_script GTest::gtest GTest::gtest_main)
+target_compile_definitions(deco_tests PRIVATE
+  DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DECO_BINARY="$<TARGET_FILE:deco>")
+gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+find_program(NODE node REQUIRED)
+foreach(dir rewrite script)
+  add_test(NAME node.${dir} COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
