@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <regex>
@@ -104,6 +105,14 @@ void checkFramePattern(const std::string& pattern) {
   formatOf(pattern);
 }
 
+// Fails before the run, not after it, when an output file's folder does not exist.
+void requireFolder(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    throw UsageError(path + ": cannot write: the folder " + folder.string() + " does not exist");
+}
+
 // The progress line on stderr, shown once a run takes longer than a second.
 class Progress {
  public:
@@ -148,7 +157,11 @@ int run(const RunOptions& o) {
   out.yUp = !o.yDown;
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
   formatOf(output);
-  if (!o.frames.empty()) checkFramePattern(o.frames);
+  requireFolder(output);
+  if (!o.frames.empty()) {
+    checkFramePattern(o.frames);
+    requireFolder(o.frames);
+  }
 
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
@@ -236,8 +249,8 @@ int main(int argc, char** argv) {
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";
     return kExitScriptal;
-  } catch (const EngineError& e) {
-    std::cerr << (*runCmd ? o.scriptal : checked) << ": " << e.what() << "\n";
+  } catch (const EngineError& e) {  // reaches here through the runtime, already file:line:col
+    std::cerr << e.what() << "\n";
     return kExitScriptal;
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
     std::cerr << "deco: " << e.what() << "\n";

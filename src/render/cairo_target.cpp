@@ -41,10 +41,10 @@ View cairoView(const Scene& scene, const OutputOptions& options) {
   View view = View::fit(scene, options);
   if (view.width() > kMaxCairoSide || view.height() > kMaxCairoSide ||
       int64_t{view.width()} * view.height() > kMaxCairoPixels)
-    throw std::invalid_argument("PNG and PDF output is limited to " + std::to_string(kMaxCairoSide) +
-                                " px per side and " + std::to_string(kMaxCairoPixels) +
-                                " px in total, not " + std::to_string(view.width()) + " × " +
-                                std::to_string(view.height()));
+    throw std::invalid_argument(
+        "PNG and PDF output is limited to " + std::to_string(kMaxCairoSide) + " px per side and " +
+        std::to_string(kMaxCairoPixels) + " px in total, not " + std::to_string(view.width()) +
+        " × " + std::to_string(view.height()));
   return view;
 }
 
@@ -127,7 +127,8 @@ std::string renderPng(const Scene& scene, const OutputOptions& options) {
 std::string renderPdf(const Scene& scene, const OutputOptions& options) {
   View view = cairoView(scene, options);
   std::string pdf;  // declared first: the surface writes into it until it is destroyed
-  Surface surface(cairo_pdf_surface_create_for_stream(appendToString, &pdf, view.width(), view.height()));
+  Surface surface(
+      cairo_pdf_surface_create_for_stream(appendToString, &pdf, view.width(), view.height()));
   check(cairo_surface_status(surface.get()), "creating a Cairo PDF");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kPdfCreationDate);
   drawScene(surface.get(), scene, view, options);

@@ -12,7 +12,8 @@ Vector2 project(const Frame& m, Vector3 p) { return m.applyToPoint(p).xy(); }
 Vector3 lerp(Vector3 a, Vector3 b, double t) { return a + (b - a) * t; }
 
 // The polar form (blossom) of a cubic: de Casteljau's algorithm with parameter u, v, w at its
-// three levels. The part [s, t] of the curve has control points f(s,s,s) f(s,s,t) f(s,t,t) f(t,t,t).
+// three levels. The part [s, t] of the curve has the control points f(s,s,s), f(s,s,t),
+// f(s,t,t), f(t,t,t).
 Vector3 blossom(const std::array<Vector3, 4>& p, double u, double v, double w) {
   Vector3 a = lerp(p[0], p[1], u), b = lerp(p[1], p[2], u), c = lerp(p[2], p[3], u);
   return lerp(lerp(a, b, v), lerp(b, c, v), w);

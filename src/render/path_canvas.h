@@ -8,10 +8,12 @@
 //   toOutput × ctm × p (an orthographic projection along z).
 // - line(a, b) runs from a to b; point(p) is a zero-length stroke, which round caps draw as a
 //   dot of diameter lineWidth in the stroke colour.
-// - arc(radius, angle) starts at the origin with its centre at (radius, 0) and leaves the
-//   origin along +y (the frame's heading), so for radius 1 and angle 90 it ends at (1, 1); that
-//   is clockwise about the centre in y-up scene space (counter-clockwise on a y-down screen).
-//   Sweeps beyond ±360° are drawn as ±360°. It becomes cubic Béziers of at most 90° each.
+// - arc(radius, angle) starts at the origin, has its centre at (radius, 0), and is the path of
+//   the origin turned by -angle about that centre: for radius 1 and angle 90 it leaves the
+//   origin along +y (the frame's heading) and ends at (1, 1). Positive angles are thus
+//   clockwise about the centre in y-up scene space (counter-clockwise on a y-down screen);
+//   radius × angle < 0 leaves along -y. Sweeps beyond ±360° are drawn as ±360°. It becomes
+//   cubic Béziers of at most 90° each.
 // - bezier(…, mint, maxt) is the part [mint, maxt] (each clamped to [0, 1]) of the cubic,
 //   split off by de Casteljau's algorithm; mint > maxt draws the same part backwards.
 // - circle(c, r) is the circle of radius |r| around c in the local xy plane. Under a
@@ -68,7 +70,9 @@ enum class PathKind { Stroke, FillStroke };
 inline bool strokes(const Style& s) {
   return s.stroke.a > 0 && s.lineWidth > 0 && std::isfinite(s.lineWidth);
 }
-inline bool fills(const Style& s, PathKind kind) { return kind == PathKind::FillStroke && s.fill.a > 0; }
+inline bool fills(const Style& s, PathKind kind) {
+  return kind == PathKind::FillStroke && s.fill.a > 0;
+}
 
 class PathCanvas : public RenderAPI {
  public:

@@ -34,7 +34,8 @@ class RenderAPI {
   virtual void circle(Vector3 center, double radius) = 0;
   virtual void point(Vector3 p) = 0;
   virtual void polygon(std::span<const Vector3> points) = 0;
-  // Starts at the origin, centre at (radius, 0); positive angles turn counter-clockwise.
+  // Starts at the origin heading along +y, centre at (radius, 0) (paper Appendix D), so a
+  // positive angle bends towards +x: clockwise about the centre when y points up.
   virtual void arc(double radius, double degrees) = 0;
   // The part [mint, maxt] of the cubic Bézier p0 p1 p2 p3.
   virtual void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) = 0;

@@ -1,6 +1,7 @@
 #include "render/render_state.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace deco {
 
@@ -12,7 +13,7 @@ bool RenderState::popMatrix() {
 }
 
 void RenderState::color(ColorKind kind, Color c) {
-  auto clamp01 = [](double v) { return std::clamp(v, 0.0, 1.0); };
+  auto clamp01 = [](double v) { return std::isnan(v) ? 0.0 : std::clamp(v, 0.0, 1.0); };
   Color clamped{clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
   (kind == ColorKind::Stroke ? style_.stroke : style_.fill) = clamped;
 }

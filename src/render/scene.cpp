@@ -10,15 +10,13 @@ void SceneRecorder::beginFrame() {
 }
 
 void SceneRecorder::beginInstance(const std::string& id) {
-  if (!defining_.empty()) return;  // nested definitions are drawn inline into the outer one
-  defining_ = id;
-  saved_ = state();
+  Style style = state().style();
+  defining_.push_back({id, state()});
   CommandList& definition = scene_->instances[id];
   definition.clear();
   retarget(definition);
   state().loadIdentity();
   // An instance carries the style it was defined with, so every target draws it the same.
-  Style style = saved_.style();
   color(ColorKind::Stroke, style.stroke);
   color(ColorKind::Fill, style.fill);
   lineWidth(style.lineWidth);
@@ -26,11 +24,11 @@ void SceneRecorder::beginInstance(const std::string& id) {
 
 void SceneRecorder::endInstance() {
   if (defining_.empty()) return;
-  std::string id = defining_;
-  defining_.clear();
-  state() = saved_;
-  retarget(scene_->frame);
-  drawInstance(id);
+  Definition done = std::move(defining_.back());
+  defining_.pop_back();
+  state() = done.saved;
+  retarget(defining_.empty() ? scene_->frame : scene_->instances[defining_.back().id]);
+  drawInstance(done.id);
 }
 
 }  // namespace deco

@@ -2,13 +2,15 @@
 // grouped by BeginModule/EndModule — plus the library of instances (paper Section 7.2) that
 // frames refer to with DrawInstance. Output targets (SVG, PNG, PDF) are written from a Scene.
 // SceneRecorder is the RenderAPI that builds it: it moves each instance definition out of the
-// frame into the library, leaving a DrawInstance in its place. A definition starts with the
+// frame into the library, leaving a DrawInstance in its place; a definition begun inside
+// another becomes its own library entry, drawn from the outer one. A definition starts with the
 // style current at beginInstance; drawing an instance must not change the caller's style.
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/command_list.h"
 
@@ -37,8 +39,11 @@ class SceneRecorder : public Recorder {
 
  private:
   Scene* scene_;
-  std::string defining_;  // id of the instance being defined, empty when none
-  RenderState saved_;     // state at beginInstance, restored at endInstance
+  struct Definition {
+    std::string id;
+    RenderState saved;  // state at beginInstance, restored at endInstance
+  };
+  std::vector<Definition> defining_;  // instances being defined, innermost last
 };
 
 }  // namespace deco

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <string_view>
 #include <vector>
@@ -18,7 +19,7 @@ constexpr int kUnitlessDecimals = 6;
 
 void appendNumber(std::string& out, double v, int decimals) {
   char buffer[400];  // the longest finite double in fixed notation with 6 decimals fits
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
+  auto result = std::to_chars(buffer, std::end(buffer), v, std::chars_format::fixed, decimals);
   std::string_view s(buffer, static_cast<size_t>(result.ptr - buffer));
   if (s.find('.') != std::string_view::npos) {
     s.remove_suffix(s.size() - 1 - s.find_last_not_of('0'));
@@ -164,7 +165,9 @@ void SvgCanvas::drawInstance(const std::string& id) {
     drawInstanceInPlace(id);
     return;
   }
-  out_ += "<use href=\"#instance-" + std::to_string(symbols_.numberOf(id)) + "\" transform=\"matrix(";
+  out_ += "<use href=\"#instance-";
+  out_ += std::to_string(symbols_.numberOf(id));
+  out_ += "\" transform=\"matrix(";
   for (double v : {m.right.x, m.right.y, m.heading.x, m.heading.y}) {
     appendNumber(out_, v, kUnitlessDecimals);
     out_ += ' ';
@@ -178,8 +181,12 @@ void SvgCanvas::drawInstance(const std::string& id) {
 void SvgCanvas::beginModule(ModuleId id) {
   if (part_ == SvgPart::Symbol) return;
   int repeat = ++moduleRepeats_[id];
-  out_ += "<g id=\"module-" + std::to_string(id);
-  if (repeat > 1) out_ += "-" + std::to_string(repeat);
+  out_ += "<g id=\"module-";
+  out_ += std::to_string(id);
+  if (repeat > 1) {
+    out_ += '-';
+    out_ += std::to_string(repeat);
+  }
   out_ += "\">\n";
   ++openGroups_;
 }

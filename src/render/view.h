@@ -31,7 +31,7 @@ namespace deco {
 struct OutputOptions {
   int width = 0, height = 0;               // pixels; 0 = derived, see above
   double margin = 0;                       // pixels on each side
-  std::optional<Color> background;         // none = transparent
+  std::optional<Color> background{};       // none = transparent
   bool yUp = true;                         // scene y points up (false: down)
 };
 

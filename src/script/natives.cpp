@@ -11,11 +11,14 @@
 namespace deco {
 namespace {
 
-ScriptRuntime& runtimeOf(JSContextRef ctx) {
-  return *static_cast<ScriptRuntime*>(JSObjectGetPrivate(JSContextGetGlobalObject(ctx)));
-}
-
 using Args = const JSValueRef*;
+
+// The runtime behind `__native`: natives are called as its methods, so `self` is __native.
+ScriptRuntime& runtimeOf(JSObjectRef self) {
+  void* runtime = self ? JSObjectGetPrivate(self) : nullptr;
+  if (!runtime) throw std::logic_error("internal function called without __native");
+  return *static_cast<ScriptRuntime*>(runtime);
+}
 
 double number(JSContextRef ctx, size_t argc, Args argv, size_t i) {
   return i < argc ? js::toNumber(ctx, argv[i]) : NAN;
@@ -33,6 +36,10 @@ template <class F>
 JSValueRef guarded(JSContextRef ctx, JSValueRef* exception, F&& body) {
   try {
     return body();
+  } catch (const EngineError& e) {
+    JSObjectRef error = js::makeError(ctx, e.what());
+    js::setProperty(ctx, error, "decoEngineError", JSValueMakeBoolean(ctx, true));  // see ScriptRuntime::fail
+    *exception = error;
   } catch (const std::exception& e) {
     *exception = js::makeError(ctx, e.what());
   }
@@ -40,12 +47,12 @@ JSValueRef guarded(JSContextRef ctx, JSValueRef* exception, F&& body) {
 }
 
 #define DECO_NATIVE(name)                                                                  \
-  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t argc, Args argv,      \
+  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, \
                   JSValueRef* exception)
 
 DECO_NATIVE(addModule) {
   return guarded(ctx, exception, [&] {
-    auto& rt = runtimeOf(ctx);
+    auto& rt = runtimeOf(self);
     int slot = static_cast<int>(number(ctx, argc, argv, 0));
     int flags = static_cast<int>(number(ctx, argc, argv, 1));
     ModuleId id = rt.engine().addModule(std::make_unique<ScriptModule>(rt, slot, flags));
@@ -55,54 +62,54 @@ DECO_NATIVE(addModule) {
 
 DECO_NATIVE(removeModule) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().removeModule(moduleId(ctx, argc, argv));
+    runtimeOf(self).engine().removeModule(moduleId(ctx, argc, argv));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(clearModules) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().clearModules();
+    runtimeOf(self).engine().clearModules();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(moduleProcessed) {
   return guarded(ctx, exception, [&] {
-    return JSValueMakeBoolean(ctx, runtimeOf(ctx).engine().moduleProcessed(moduleId(ctx, argc, argv)));
+    return JSValueMakeBoolean(ctx, runtimeOf(self).engine().moduleProcessed(moduleId(ctx, argc, argv)));
   });
 }
 
 DECO_NATIVE(containsModule) {
   return guarded(ctx, exception, [&] {
     double id = number(ctx, argc, argv, 0);
-    return JSValueMakeBoolean(ctx, id >= 1 && runtimeOf(ctx).engine().contains(static_cast<ModuleId>(id)));
+    return JSValueMakeBoolean(ctx, id >= 1 && runtimeOf(self).engine().contains(static_cast<ModuleId>(id)));
   });
 }
 
 DECO_NATIVE(stopPass) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().stopPass();
+    runtimeOf(self).engine().stopPass();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(setParameter) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
+    runtimeOf(self).engine().setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(getParameter) {
   return guarded(ctx, exception, [&] {
-    return JSValueMakeNumber(ctx, runtimeOf(ctx).engine().getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
+    return JSValueMakeNumber(ctx, runtimeOf(self).engine().getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
   });
 }
 
 DECO_NATIVE(setModuleParameter) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+    runtimeOf(self).engine().setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                                number(ctx, argc, argv, 2));
     return JSValueMakeUndefined(ctx);
   });
@@ -110,7 +117,7 @@ DECO_NATIVE(setModuleParameter) {
 
 DECO_NATIVE(setModuleCall) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+    runtimeOf(self).engine().setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                           number(ctx, argc, argv, 2) != 0);
     return JSValueMakeUndefined(ctx);
   });
@@ -118,14 +125,14 @@ DECO_NATIVE(setModuleCall) {
 
 DECO_NATIVE(getModuleParameter) {
   return guarded(ctx, exception, [&] {
-    return JSValueMakeNumber(ctx, runtimeOf(ctx).engine().getModuleParameter(
+    return JSValueMakeNumber(ctx, runtimeOf(self).engine().getModuleParameter(
                                       moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
 
 DECO_NATIVE(getModuleCall) {
   return guarded(ctx, exception, [&] {
-    return JSValueMakeBoolean(ctx, runtimeOf(ctx).engine().getModuleCall(
+    return JSValueMakeBoolean(ctx, runtimeOf(self).engine().getModuleCall(
                                        moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
@@ -139,7 +146,7 @@ DECO_NATIVE(setSceneBBox) {
       throw EngineError("Engine.setSceneBBox needs finite minx, maxx, miny, maxy[, minz, maxz]");
     if (box.min.x >= box.max.x || box.min.y >= box.max.y)
       throw EngineError("Engine.setSceneBBox: minx must be below maxx and miny below maxy");
-    runtimeOf(ctx).engine().setSceneBBox(box);
+    runtimeOf(self).engine().setSceneBBox(box);
     return JSValueMakeUndefined(ctx);
   });
 }
@@ -154,14 +161,14 @@ DECO_NATIVE(constant) {
 DECO_NATIVE(log) {
   return guarded(ctx, exception, [&] {
     int level = static_cast<int>(number(ctx, argc, argv, 0));
-    runtimeOf(ctx).log(static_cast<LogLevel>(std::clamp(level, 0, 2)), argc > 1 ? js::toString(ctx, argv[1]) : "");
+    runtimeOf(self).log(static_cast<LogLevel>(std::clamp(level, 0, 2)), argc > 1 ? js::toString(ctx, argv[1]) : "");
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(evalFile) {
   return guarded(ctx, exception, [&] {
-    auto& rt = runtimeOf(ctx);
+    auto& rt = runtimeOf(self);
     std::filesystem::path file = rt.resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
     rt.evalFile(file);
     return js::makeString(ctx, file.stem().string());
@@ -170,14 +177,14 @@ DECO_NATIVE(evalFile) {
 
 DECO_NATIVE(flush) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).flushCommands();
+    runtimeOf(self).flushCommands();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(currentFrame) {
   return guarded(ctx, exception, [&] {
-    auto& rt = runtimeOf(ctx);
+    auto& rt = runtimeOf(self);
     rt.flushCommands();
     Frame f = rt.sink().currentFrame();
     const double values[12] = {f.right.x,   f.right.y,   f.right.z,   f.heading.x, f.heading.y, f.heading.z,
@@ -190,14 +197,14 @@ DECO_NATIVE(currentFrame) {
 
 DECO_NATIVE(producePass) {
   return guarded(ctx, exception, [&] {
-    runtimeOf(ctx).engine().producePass();
+    runtimeOf(self).engine().producePass();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(renderPass) {
   return guarded(ctx, exception, [&] {
-    auto& rt = runtimeOf(ctx);
+    auto& rt = runtimeOf(self);
     rt.flushCommands();
     rt.engine().renderPass(rt.sink());
     return JSValueMakeUndefined(ctx);
@@ -208,7 +215,7 @@ DECO_NATIVE(renderPass) {
 
 }  // namespace
 
-void installNatives(JSContextRef ctx) {
+void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   struct Entry {
     const char* name;
     JSObjectCallAsFunctionCallback fn;
@@ -235,7 +242,11 @@ void installNatives(JSContextRef ctx) {
       {"producePass", producePass},
       {"renderPass", renderPass},
   };
-  JSObjectRef natives = JSObjectMake(ctx, nullptr, nullptr);
+  JSClassDefinition definition = kJSClassDefinitionEmpty;
+  definition.className = "DecoNatives";
+  JSClassRef nativesClass = JSClassCreate(&definition);
+  JSObjectRef natives = JSObjectMake(ctx, nativesClass, runtime);
+  JSClassRelease(nativesClass);
   for (const auto& n : kNatives) {
     js::String name(n.name);
     JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),

@@ -1,6 +1,7 @@
 // The native functions behind the JS prelude's system objects, installed as the hidden global
-// `__native`. They take and return plain numbers and strings; the prelude (engine.js,
-// render_api.js) turns scriptal-facing calls into them.
+// `__native`, an object whose private data is the ScriptRuntime (so they must be called as
+// `__native.name(…)`). They take and return plain numbers and strings; the prelude
+// (engine.js, render_api.js) turns scriptal-facing calls into them.
 #pragma once
 
 #include <JavaScriptCore/JavaScript.h>
@@ -9,6 +10,6 @@ namespace deco {
 
 class ScriptRuntime;
 
-void installNatives(JSContextRef ctx);
+void installNatives(JSContextRef ctx, ScriptRuntime* runtime);
 
 }  // namespace deco

@@ -43,13 +43,9 @@ Finally(F) -> Finally<F>;
 
 ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
     : engine_(engine), options_(std::move(options)), commands_(kCommandBufferDoubles) {
-  JSClassDefinition global = kJSClassDefinitionEmpty;
-  global.className = "DecoGlobal";
-  JSClassRef globalClass = JSClassCreate(&global);
-  ctx_ = JSGlobalContextCreate(globalClass);
-  JSClassRelease(globalClass);
-  JSObjectRef g = JSContextGetGlobalObject(ctx_);
-  JSObjectSetPrivate(g, this);
+  // A plain global object: one with a JSClass would send every global lookup in scriptal code
+  // through JSC's slow callback path. Natives find the runtime through `__native` instead.
+  ctx_ = JSGlobalContextCreate(nullptr);
   sink_ = &topLevelRecorder_;
   engine_.setHooks(this);
   boot();
@@ -61,7 +57,7 @@ ScriptRuntime::~ScriptRuntime() {
   releasedSlots_.clear();
   produceFn_.reset(), renderFn_.reset(), nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
-  setVariableFn_.reset(), commandStrings_.reset();
+  setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset();
   JSGlobalContextRelease(ctx_);
 }
 
@@ -81,13 +77,15 @@ js::Protected ScriptRuntime::preludeFunction(const char* name) {
 
 void ScriptRuntime::boot() {
   JSObjectRef g = JSContextGetGlobalObject(ctx_);
-  installNatives(ctx_);
+  installNatives(ctx_, this);
   for (const auto& c : namedConstants())
     js::setProperty(ctx_, g, std::string(c.name).c_str(), JSValueMakeNumber(ctx_, c.value));
   js::setProperty(ctx_, g, "__decoCmd",
                   typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.data(), commands_.size() * sizeof(double)));
   js::setProperty(ctx_, g, "__decoCmdHead",
                   typedArray(ctx_, kJSTypedArrayTypeInt32Array, commandHeader_, sizeof(commandHeader_)));
+  js::setProperty(ctx_, g, "__decoCallFrame",
+                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, callFrame_, sizeof(callFrame_)));
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
   JSObjectRef strings = JSObjectMakeArray(ctx_, 0, nullptr, nullptr);
@@ -115,6 +113,7 @@ void ScriptRuntime::boot() {
   endEachRenderFn_ = preludeFunction("__decoEndEachRender");
   rewriteFn_ = preludeFunction("__decoCompile");
   setVariableFn_ = preludeFunction("__decoSetVariable");
+  topLevelReturn_ = preludeFunction("__decoTopLevelReturn");
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
@@ -127,7 +126,13 @@ JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_l
 void ScriptRuntime::fail(JSValueRef exception) {
   JSValueRef formatted = nullptr, inner = nullptr;
   formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &exception, &inner);
-  throw ScriptError(js::toString(ctx_, inner ? exception : formatted));
+  std::string text = js::toString(ctx_, inner ? exception : formatted);
+  // An EngineError that crossed the JS frames (natives.cpp marks it) keeps its type, so the
+  // host can tell runaway growth (the module limit) from a bug in the scriptal.
+  if (JSValueIsObject(ctx_, exception) &&
+      JSValueToBoolean(ctx_, js::property(ctx_, JSValueToObject(ctx_, exception, nullptr), "decoEngineError")))
+    throw EngineError(text);
+  throw ScriptError(text);
 }
 
 void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
@@ -135,7 +140,8 @@ void ScriptRuntime::evaluate(const std::string& source, const std::string& name)
   js::String code(js::toString(ctx_, compiled)), url(name);
   JSValueRef exception = nullptr;
   JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
-  if (exception) fail(exception);
+  // A top-level `return` (rewritten to throw the sentinel) ends the file normally.
+  if (exception && !JSValueIsStrictEqual(ctx_, exception, topLevelReturn_.value())) fail(exception);
 }
 
 void ScriptRuntime::evalFile(const std::filesystem::path& file) {
@@ -145,12 +151,18 @@ void ScriptRuntime::evalFile(const std::filesystem::path& file) {
   evaluate(source, file.string());
 }
 
-void ScriptRuntime::load(const std::filesystem::path& scriptal) { evalFile(scriptal); }
+void ScriptRuntime::load(const std::filesystem::path& scriptal) {
+  if (mainFile_.empty()) mainFile_ = scriptal;
+  evalFile(scriptal);
+}
 
 std::filesystem::path ScriptRuntime::resolve(const std::string& name) const {
   std::filesystem::path p(name);
-  if (p.is_absolute() || loading_.empty()) return p;
-  return loading_.back().parent_path() / p;
+  if (p.is_absolute()) return p;
+  // While a file is being evaluated, relative to it; later (a produce calling Engine.evalFile
+  // or loadGeometry), relative to the scriptal that was loaded first.
+  const std::filesystem::path& base = loading_.empty() ? mainFile_ : loading_.back();
+  return base.parent_path() / p;
 }
 
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
@@ -177,12 +189,14 @@ void ScriptRuntime::flushCommands() {
   }
 }
 
-CallResult ScriptRuntime::toCallResult(JSValueRef v) {
-  return js::toNumber(ctx_, v) != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
+CallResult ScriptRuntime::callResult() const {
+  return callFrame_[kCallResult] != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
 }
 
 CallResult ScriptRuntime::callProduce(int slot) {
-  return toCallResult(call(produceFn_, {JSValueMakeNumber(ctx_, slot)}));
+  callFrame_[kCallSlot] = slot;
+  call(produceFn_, {});
+  return callResult();
 }
 
 CallResult ScriptRuntime::callRender(int slot, RenderAPI& api, const RenderCall& rc) {
@@ -193,10 +207,12 @@ CallResult ScriptRuntime::callRender(int slot, RenderAPI& api, const RenderCall&
     commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
     sink_ = previous;
   }};
-  JSValueRef r = call(renderFn_, {JSValueMakeNumber(ctx_, slot), JSValueMakeBoolean(ctx_, rc.applyFrame),
-                                  JSValueMakeBoolean(ctx_, rc.byEnvironment)});
+  callFrame_[kCallSlot] = slot;
+  callFrame_[kCallApplyFrame] = rc.applyFrame;
+  callFrame_[kCallByEnvironment] = rc.byEnvironment;
+  call(renderFn_, {});
   flushCommands();
-  return toCallResult(r);
+  return callResult();
 }
 
 std::string ScriptRuntime::moduleName(int slot) {

@@ -3,8 +3,8 @@
 // installs the system objects (Engine/System, RenderAPI, Vector2/3/4, Frame2/Frame2d/Frame3,
 // the k* constants), loads scriptals through the rewrite, and implements the engine's hooks.
 //
-// Crossing between JS and C++ costs ~150–200 ns, so the hot paths avoid it: Vector and Frame
-// live in JS; RenderAPI calls fill a Float64Array over C++ memory that C++ decodes after each
+// Crossing between JS and C++ costs ~150–200 ns, so the hot paths avoid it: a module call is
+// one API call with its arguments in shared memory; Vector and Frame live in JS; RenderAPI calls fill a Float64Array over C++ memory that C++ decodes after each
 // module's render (src/render/command_list.h is the encoding); Math.random steps the engine's
 // Prng through a Uint32Array over its state.
 #pragma once
@@ -36,7 +36,9 @@ class ScriptRuntime : public EngineHooks {
   ScriptRuntime(const ScriptRuntime&) = delete;
   ScriptRuntime& operator=(const ScriptRuntime&) = delete;
 
-  // Reads, rewrites and runs a scriptal's top level. Throws ScriptError.
+  // Reads, rewrites and runs a scriptal's top level (a top-level `return` ends it normally).
+  // Throws ScriptError, InputError when the file cannot be read, and EngineError when the
+  // scriptal hit an engine limit (EngineLimits::maxModules) or misused an engine call.
   void load(const std::filesystem::path& scriptal);
   // Runs JS source as if it were a file named `name` (tests, --eval). Throws ScriptError.
   void evaluate(const std::string& source, const std::string& name);
@@ -75,7 +77,7 @@ class ScriptRuntime : public EngineHooks {
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
-  CallResult toCallResult(JSValueRef v);
+  CallResult callResult() const;
   void releasePendingSlots();
   js::Protected preludeFunction(const char* name);
 
@@ -83,6 +85,7 @@ class ScriptRuntime : public EngineHooks {
   RuntimeOptions options_;
   JSGlobalContextRef ctx_ = nullptr;
   std::vector<std::filesystem::path> loading_;  // files being evaluated, innermost last
+  std::filesystem::path mainFile_;              // the first file load() was given
 
   // Command buffer shared with render_api.js: doubles, and a header of int32
   // [length, string count].
@@ -93,9 +96,14 @@ class ScriptRuntime : public EngineHooks {
   CommandList topLevel_;
   Recorder topLevelRecorder_{topLevel_};
 
+  // Arguments and result of a call into a module's method, shared with engine.js as
+  // __decoCallFrame so that each call is one API call (each C API entry takes JSC's lock).
+  enum { kCallSlot, kCallApplyFrame, kCallByEnvironment, kCallResult, kCallFrameSize };
+  int32_t callFrame_[kCallFrameSize] = {};
+
   std::vector<int> releasedSlots_;
   js::Protected produceFn_, renderFn_, nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
-      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_;
+      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_;
 };
 
 }  // namespace deco

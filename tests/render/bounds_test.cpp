@@ -7,7 +7,8 @@
 namespace deco {
 namespace {
 
-void expectBox(const Bounds2& b, double minx, double miny, double maxx, double maxy, double eps = 1e-9) {
+void expectBox(const Bounds2& b, double minx, double miny, double maxx, double maxy,
+               double eps = 1e-9) {
   ASSERT_FALSE(b.empty());
   EXPECT_NEAR(b.min.x, minx, eps);
   EXPECT_NEAR(b.min.y, miny, eps);

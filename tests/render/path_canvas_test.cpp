@@ -135,7 +135,8 @@ TEST(PathCanvas, CirclesStayCirclesOnlyUnderASimilarity) {
 }
 
 TEST(PathCanvas, SkipsPrimitivesWithNonFiniteCoordinates) {
-  double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  double inf = std::numeric_limits<double>::infinity();
+  double nan = std::numeric_limits<double>::quiet_NaN();
   Scene scene;
   SceneRecorder r(scene);
   r.line({0, 0, 0}, {nan, 0, 0});

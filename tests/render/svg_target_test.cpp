@@ -34,7 +34,8 @@ TEST(Svg, SingleLineHasPixelCoordinates) {
                      "viewBox=\"0 0 100 100\" stroke-linecap=\"round\">"),
             std::string::npos)
       << svg;
-  EXPECT_NE(svg.find("<path d=\"M10 90L90 10\" stroke=\"#000000\" stroke-width=\"1\" fill=\"none\"/>"),
+  EXPECT_NE(svg.find("<path d=\"M10 90L90 10\" stroke=\"#000000\" stroke-width=\"1\" "
+                     "fill=\"none\"/>"),
             std::string::npos)
       << svg;
   EXPECT_EQ(svg.find("<defs>"), std::string::npos);
@@ -221,7 +222,8 @@ TEST(Svg, SameSceneGivesTheSameBytes) {
 TEST(Svg, WritesAFile) {
   Scene scene = sceneWithWindow();
   SceneRecorder(scene).line({1, 1, 0}, {9, 9, 0});
-  auto path = std::filesystem::temp_directory_path() / ("deco-svg-test-" + std::to_string(::getpid()) + ".svg");
+  auto path = std::filesystem::temp_directory_path() /
+              ("deco-svg-test-" + std::to_string(::getpid()) + ".svg");
   writeSvg(scene, kSquare, path);
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;

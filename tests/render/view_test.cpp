@@ -9,7 +9,9 @@
 namespace deco {
 namespace {
 
-Bounds2 box(double minx, double miny, double maxx, double maxy) { return {{minx, miny}, {maxx, maxy}}; }
+Bounds2 box(double minx, double miny, double maxx, double maxy) {
+  return {{minx, miny}, {maxx, maxy}};
+}
 
 void expectPixel(const View& view, Vector3 scene, double x, double y) {
   Vector2 p = view.toPixel(scene);

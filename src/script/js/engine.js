@@ -124,16 +124,19 @@
   };
 
   // Called by the C++ runtime.
-  globalThis.__decoProduce = function (slot) {
-    var m = modules[slot];
-    return callAgain(m.produce(Engine), m, "produce");
+  // The module calls: arguments and result travel in __decoCallFrame, [slot, applyFrame,
+  // byEnvironment, result] (see ScriptRuntime).
+  var call = __decoCallFrame, api = RenderAPI, isFrame = __decoIsFrame;
+  globalThis.__decoProduce = function () {
+    var m = modules[call[0]];
+    call[3] = callAgain(m.produce(Engine), m, "produce");
   };
-  globalThis.__decoRender = function (slot, applyFrame, byEnvironment) {
-    var m = modules[slot], f = applyFrame ? m.frame : undefined, framed = __decoIsFrame(f);
+  globalThis.__decoRender = function () {
+    var m = modules[call[0]], f = call[1] ? m.frame : undefined, framed = isFrame(f);
     if (framed) __decoApplyFrame(f);
-    var r = byEnvironment ? m.render(RenderAPI, 1) : m.render(RenderAPI);
+    var r = call[2] ? m.render(api, 1) : m.render(api);
     if (framed) __decoPopFrame();
-    return callAgain(r, m, "render");
+    call[3] = callAgain(r, m, "render");
   };
   globalThis.__decoModuleName = function (slot) { return nameOf(modules[slot]); };
   globalThis.__decoRelease = function (slots) {

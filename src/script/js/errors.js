@@ -3,6 +3,11 @@
 // scriptal's own stack frames, mapped back to the user's text; prelude frames are hidden.
 
 var __decoMaps = Object.create(null);
+
+// Thrown by a `return` outside every function (rewrite.js); ScriptRuntime::evaluate treats it
+// as the normal end of the file. Read-only, so a scriptal cannot replace it.
+var __decoTopLevelReturn = Object.freeze({ toString: function () { return "top-level return"; } });
+Object.defineProperty(globalThis, "__decoTopLevelReturn", { writable: false });
 var __decoBudget = 1000000;
 var __decoDeadline = Infinity;
 var __decoStepLimitMs = 20000;  // set by the host
@@ -37,7 +42,11 @@ function __decoPlainError(message) {
   return e;
 }
 
+// JSC's positions are 1-based; its column is the "divot" of the failing expression (the `(` of
+// a call, the `.` of a member access, the end of an identifier). A SyntaxError that JSC itself
+// raises (acorn accepted the text) has a line but no column.
 function __decoWhere(url, line, column) {
+  if (typeof column !== "number") return url + ":" + line;
   var map = __decoMaps[url];
   if (map) {
     var p = decoOriginalPosition(map, line, column);
@@ -69,9 +78,19 @@ function __decoFormatError(e) {
   else if (frames.length > 0)
     where = frames[0].where;
   var text = (where ? where + ": " : "") + (e.decoPlain ? e.message : String(e.name) + ": " + e.message);
+  var previous = "", repeats = 0;
+  function flushRepeats() {
+    if (repeats > 0) text += "\n    ... the frame above " + (repeats === 1 ? "once more" : repeats + " more times");
+    repeats = 0;
+  }
   for (var i = 0; i < frames.length; i++) {
     var f = frames[i];
-    text += "\n    at " + (f.name && f.name !== "global code" ? f.name + " (" + f.where + ")" : f.where);
+    var line = "\n    at " + (f.name && f.name !== "global code" ? f.name + " (" + f.where + ")" : f.where);
+    if (line === previous) { repeats++; continue; }  // deep recursion: one line, not a hundred
+    flushRepeats();
+    text += line;
+    previous = line;
   }
+  flushRepeats();
   return text;
 }

@@ -19,19 +19,18 @@
   }
 
   // Argument reading without allocation: (x, y[, z]) or a vector-like {x, y[, z]} is decoded into
-  // ax, ay, az (missing components are 0).
-  let ax = 0;
-  let ay = 0;
-  let az = 0;
+  // arg (missing components are 0). Scratch numbers live in typed arrays, not closure variables,
+  // so that no engine boxes them.
+  const arg = new Float64Array(3);
   function read(x, y, z) {
     if (isObject(x)) {
-      ax = num(x.x);
-      ay = num(x.y);
-      az = num(x.z);
+      arg[0] = num(x.x);
+      arg[1] = num(x.y);
+      arg[2] = num(x.z);
     } else {
-      ax = num(x);
-      ay = num(y);
-      az = num(z);
+      arg[0] = num(x);
+      arg[1] = num(y);
+      arg[2] = num(z);
     }
   }
 
@@ -43,32 +42,12 @@
     return f;
   }
 
-  function copyInto(f, o) {
-    f.rx = o.rx; f.ry = o.ry; f.rz = o.rz;
-    f.hx = o.hx; f.hy = o.hy; f.hz = o.hz;
-    f.ux = o.ux; f.uy = o.uy; f.uz = o.uz;
-    f.px = o.px; f.py = o.py; f.pz = o.pz;
-    return f;
-  }
-
-  // The prototype shared by Frame2 and Frame3 (filled in below).
-  const shared = Object.create(Object.prototype);
+  // The prototype shared by Frame2 and Frame3 (filled in below) belongs to a constructor of its
+  // own so that isFrame is an instanceof test, which engines optimize.
+  function FrameBase() {}
+  const shared = FrameBase.prototype;
   function isFrame(v) {
-    return isObject(v) && shared.isPrototypeOf(v);
-  }
-
-  // The constructors' shared body: identity, or a copy of another frame.
-  function initFrame(f, source) {
-    if (source === undefined || source === null) return identity(f);
-    if (!isFrame(source)) throw new TypeError(`new ${f.constructor.name}(frame): the argument is not a frame`);
-    return copyInto(f, source);
-  }
-
-  function Frame2(frame) {
-    initFrame(this, frame);
-  }
-  function Frame3(frame) {
-    initFrame(this, frame);
+    return v instanceof FrameBase;
   }
 
   // out = a * b (apply b, then a), as Frame::operator*; out may be a or b.
@@ -144,15 +123,13 @@
   // Orthonormal-basis completion shared by setHeading/setUp/setRight (Frame::setHeading etc.).
   // Given the new unit axis a, the reference axis kept from the frame and the old third axis,
   // computes the third axis b (from the cross product, or the old third axis made orthogonal to
-  // a when a is parallel to the reference) and the completing axis c into b*, c*.
-  let bx = 0, by = 0, bz = 0, cx = 0, cy = 0, cz = 0;
+  // a when a is parallel to the reference) into basis[0..2] and the completing axis c into
+  // basis[3..5]. aFirst: b = a x ref and c = b x a; otherwise b = ref x a and c = a x b.
+  const basis = new Float64Array(6);
   function completeBasis(aFirst, x, y, z, refX, refY, refZ, oldX, oldY, oldZ) {
-    // b = a x ref (aFirst) or ref x a.
-    let px = aFirst ? x : refX, py = aFirst ? y : refY, pz = aFirst ? z : refZ;
-    let qx = aFirst ? refX : x, qy = aFirst ? refY : y, qz = aFirst ? refZ : z;
-    bx = py * qz - pz * qy;
-    by = pz * qx - px * qz;
-    bz = px * qy - py * qx;
+    let bx = aFirst ? y * refZ - z * refY : refY * z - refZ * y;
+    let by = aFirst ? z * refX - x * refZ : refZ * x - refX * z;
+    let bz = aFirst ? x * refY - y * refX : refX * y - refY * x;
     let l = Math.sqrt(bx * bx + by * by + bz * bz);
     if (l > 0) {
       bx /= l; by /= l; bz /= l;
@@ -165,37 +142,40 @@
         bx /= l; by /= l; bz /= l;
       }
     }
-    // c = b x a (aFirst) or a x b.
-    px = aFirst ? bx : x; py = aFirst ? by : y; pz = aFirst ? bz : z;
-    qx = aFirst ? x : bx; qy = aFirst ? y : by; qz = aFirst ? z : bz;
-    cx = py * qz - pz * qy;
-    cy = pz * qx - px * qz;
-    cz = px * qy - py * qx;
+    basis[0] = bx; basis[1] = by; basis[2] = bz;
+    basis[3] = aFirst ? by * z - bz * y : y * bz - z * by;
+    basis[4] = aFirst ? bz * x - bx * z : z * bx - x * bz;
+    basis[5] = aFirst ? bx * y - by * x : x * by - y * bx;
   }
 
-  // Reads a direction argument into ax, ay, az normalized; false when it is the zero vector.
+  // Reads a direction argument into arg, normalized; false when it is the zero vector.
   function readDirection(x, y, z) {
     read(x, y, z);
-    const l = Math.sqrt(ax * ax + ay * ay + az * az);
+    const l = Math.sqrt(arg[0] * arg[0] + arg[1] * arg[1] + arg[2] * arg[2]);
     if (l > 0) {
-      ax /= l; ay /= l; az /= l;
+      arg[0] /= l; arg[1] /= l; arg[2] /= l;
     }
-    return ax * ax + ay * ay + az * az !== 0;
+    return arg[0] * arg[0] + arg[1] * arg[1] + arg[2] * arg[2] !== 0;
   }
 
-  // (x, y, z) * (length / |(x, y, z)|) into ax, ay, az, or the fallback when it is zero.
+  // (x, y, z) * (length / |(x, y, z)|) into arg, or the fallback when (x, y, z) is zero.
   function withLength(x, y, z, length, fx, fy, fz) {
     const l = Math.sqrt(x * x + y * y + z * z);
     if (l > 0) {
       const k = length / l;
-      ax = x * k; ay = y * k; az = z * k;
+      arg[0] = x * k; arg[1] = y * k; arg[2] = z * k;
     } else {
-      ax = fx; ay = fy; az = fz;
+      arg[0] = fx; arg[1] = fy; arg[2] = fz;
     }
   }
 
   function columnLength(x, y, z) {
     return Math.sqrt(x * x + y * y + z * z);
+  }
+
+  // f = f * rotation(degrees, axis): a turn about a local axis.
+  function turnLocally(f, degrees, x, y, z) {
+    return multiplyInto(f, f, rotationInto(scratchA, degrees, x, y, z));
   }
 
   // A new vector of the frame's type (Vector2 drops z).
@@ -213,14 +193,14 @@
       return identity(this);
     },
     copy() {
-      return copyInto(new this.constructor(), this);
+      return new this.constructor(this);
     },
 
     translate(x, y, z) {
       read(x, y, z);
-      const px = this.rx * ax + this.hx * ay + this.ux * az + this.px;
-      const py = this.ry * ax + this.hy * ay + this.uy * az + this.py;
-      const pz = this.rz * ax + this.hz * ay + this.uz * az + this.pz;
+      const px = this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2] + this.px;
+      const py = this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2] + this.py;
+      const pz = this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2] + this.pz;
       this.px = px; this.py = py; this.pz = pz;
       return this;
     },
@@ -232,7 +212,7 @@
     },
     setPosition(x, y, z) {
       read(x, y, z);
-      this.px = ax; this.py = ay; this.pz = az;
+      this.px = arg[0]; this.py = arg[1]; this.pz = arg[2];
       return this;
     },
     setHeading(x, y, z) {
@@ -240,10 +220,10 @@
       const sx = columnLength(this.rx, this.ry, this.rz);
       const sy = columnLength(this.hx, this.hy, this.hz);
       const sz = columnLength(this.ux, this.uy, this.uz);
-      completeBasis(true, ax, ay, az, this.ux, this.uy, this.uz, this.rx, this.ry, this.rz);
-      this.rx = bx * sx; this.ry = by * sx; this.rz = bz * sx;
-      this.hx = ax * sy; this.hy = ay * sy; this.hz = az * sy;
-      this.ux = cx * sz; this.uy = cy * sz; this.uz = cz * sz;
+      completeBasis(true, arg[0], arg[1], arg[2], this.ux, this.uy, this.uz, this.rx, this.ry, this.rz);
+      this.rx = basis[0] * sx; this.ry = basis[1] * sx; this.rz = basis[2] * sx;
+      this.hx = arg[0] * sy; this.hy = arg[1] * sy; this.hz = arg[2] * sy;
+      this.ux = basis[3] * sz; this.uy = basis[4] * sz; this.uz = basis[5] * sz;
       return this;
     },
     setUp(x, y, z) {
@@ -251,10 +231,10 @@
       const sx = columnLength(this.rx, this.ry, this.rz);
       const sy = columnLength(this.hx, this.hy, this.hz);
       const sz = columnLength(this.ux, this.uy, this.uz);
-      completeBasis(false, ax, ay, az, this.hx, this.hy, this.hz, this.rx, this.ry, this.rz);
-      this.rx = bx * sx; this.ry = by * sx; this.rz = bz * sx;
-      this.hx = cx * sy; this.hy = cy * sy; this.hz = cz * sy;
-      this.ux = ax * sz; this.uy = ay * sz; this.uz = az * sz;
+      completeBasis(false, arg[0], arg[1], arg[2], this.hx, this.hy, this.hz, this.rx, this.ry, this.rz);
+      this.rx = basis[0] * sx; this.ry = basis[1] * sx; this.rz = basis[2] * sx;
+      this.hx = basis[3] * sy; this.hy = basis[4] * sy; this.hz = basis[5] * sy;
+      this.ux = arg[0] * sz; this.uy = arg[1] * sz; this.uz = arg[2] * sz;
       return this;
     },
     setRight(x, y, z) {
@@ -262,10 +242,10 @@
       const sx = columnLength(this.rx, this.ry, this.rz);
       const sy = columnLength(this.hx, this.hy, this.hz);
       const sz = columnLength(this.ux, this.uy, this.uz);
-      completeBasis(false, ax, ay, az, this.ux, this.uy, this.uz, this.hx, this.hy, this.hz);
-      this.rx = ax * sx; this.ry = ay * sx; this.rz = az * sx;
-      this.hx = bx * sy; this.hy = by * sy; this.hz = bz * sy;
-      this.ux = cx * sz; this.uy = cy * sz; this.uz = cz * sz;
+      completeBasis(false, arg[0], arg[1], arg[2], this.ux, this.uy, this.uz, this.hx, this.hy, this.hz);
+      this.rx = arg[0] * sx; this.ry = arg[1] * sx; this.rz = arg[2] * sx;
+      this.hx = basis[0] * sy; this.hy = basis[1] * sy; this.hz = basis[2] * sy;
+      this.ux = basis[3] * sz; this.uy = basis[4] * sz; this.uz = basis[5] * sz;
       return this;
     },
     // setSize(s) sets all three sizes; setSize(sx, sy[, sz]) and setSize(vector) keep the current
@@ -285,11 +265,11 @@
         sz = z === undefined ? keepZ : +z;
       }
       withLength(this.rx, this.ry, this.rz, sx, sx, 0, 0);
-      this.rx = ax; this.ry = ay; this.rz = az;
+      this.rx = arg[0]; this.ry = arg[1]; this.rz = arg[2];
       withLength(this.hx, this.hy, this.hz, sy, 0, sy, 0);
-      this.hx = ax; this.hy = ay; this.hz = az;
+      this.hx = arg[0]; this.hy = arg[1]; this.hz = arg[2];
       withLength(this.ux, this.uy, this.uz, sz, 0, 0, sz);
-      this.ux = ax; this.uy = ay; this.uz = az;
+      this.ux = arg[0]; this.uy = arg[1]; this.uz = arg[2];
       return this;
     },
 
@@ -318,33 +298,33 @@
     // rotateDeg(angle) turns about the local z axis; rotateDeg(angle, point[, axis]) rotates in
     // parent coordinates about the line through point along axis (default (0, 0, 1)).
     rotateDeg(degrees, point, axis) {
-      if (point === undefined) return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 0, 1));
+      if (point === undefined) return turnLocally(this, degrees, 0, 0, 1);
       read(point);
-      const x = ax, y = ay, z = az;
+      const x = arg[0], y = arg[1], z = arg[2];
       if (axis === undefined) {
-        ax = 0; ay = 0; az = 1;
+        arg[0] = 0; arg[1] = 0; arg[2] = 1;
       } else {
         read(axis);
       }
       translationInto(scratchA, x, y, z);
-      multiplyInto(scratchA, scratchA, rotationInto(scratchB, degrees, ax, ay, az));
+      multiplyInto(scratchA, scratchA, rotationInto(scratchB, degrees, arg[0], arg[1], arg[2]));
       multiplyInto(scratchA, scratchA, translationInto(scratchB, -x, -y, -z));
       return multiplyInto(this, scratchA, this);
     },
     rotatePitch(degrees) {
-      return multiplyInto(this, this, rotationInto(scratchA, degrees, 1, 0, 0));
+      return turnLocally(this, degrees, 1, 0, 0);
     },
     rotateYaw(degrees) {
-      return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 0, 1));
+      return turnLocally(this, degrees, 0, 0, 1);
     },
     rotateRoll(degrees) {
-      return multiplyInto(this, this, rotationInto(scratchA, degrees, 0, 1, 0));
+      return turnLocally(this, degrees, 0, 1, 0);
     },
     // Turns the heading towards point in the z = 0 plane by at most maxDegrees, rotating the frame
     // about its position around the parent's z axis.
     rotateTowards(point, maxDegrees) {
       read(point);
-      const hx = this.hx, hy = this.hy, dx = ax - this.px, dy = ay - this.py;
+      const hx = this.hx, hy = this.hy, dx = arg[0] - this.px, dy = arg[1] - this.py;
       if (hx * hx + hy * hy === 0 || dx * dx + dy * dy === 0) return this;
       const angle = Math.atan2(hx * dy - hy * dx, hx * dx + hy * dy) / radiansPerDegree;
       const limit = Math.abs(maxDegrees);
@@ -358,12 +338,12 @@
     // heading += (x, y) in the xy plane keeping the heading's length; right follows, up stays.
     addToHeading(x, y) {
       read(x, y);
-      const nx = this.hx + ax, ny = this.hy + ay, nz = this.hz;
+      const nx = this.hx + arg[0], ny = this.hy + arg[1], nz = this.hz;
       if (nx * nx + ny * ny + nz * nz === 0) return this;
       const hl = columnLength(this.hx, this.hy, this.hz);
       const rl = columnLength(this.rx, this.ry, this.rz);
       withLength(nx, ny, nz, hl, this.hx, this.hy, this.hz);
-      this.hx = ax; this.hy = ay; this.hz = az;
+      this.hx = arg[0]; this.hy = arg[1]; this.hz = arg[2];
       withLength(
         this.hy * this.uz - this.hz * this.uy,
         this.hz * this.ux - this.hx * this.uz,
@@ -373,7 +353,7 @@
         this.ry,
         this.rz,
       );
-      this.rx = ax; this.ry = ay; this.rz = az;
+      this.rx = arg[0]; this.ry = arg[1]; this.rz = arg[2];
       return this;
     },
 
@@ -381,18 +361,18 @@
       read(x, y, z);
       return vec(
         this,
-        this.rx * ax + this.hx * ay + this.ux * az + this.px,
-        this.ry * ax + this.hy * ay + this.uy * az + this.py,
-        this.rz * ax + this.hz * ay + this.uz * az + this.pz,
+        this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2] + this.px,
+        this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2] + this.py,
+        this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2] + this.pz,
       );
     },
     applyToVector(x, y, z) {
       read(x, y, z);
       return vec(
         this,
-        this.rx * ax + this.hx * ay + this.ux * az,
-        this.ry * ax + this.hy * ay + this.uy * az,
-        this.rz * ax + this.hz * ay + this.uz * az,
+        this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2],
+        this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2],
+        this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2],
       );
     },
     // Parent coordinates to frame coordinates; a singular frame maps everything to the origin.
@@ -401,9 +381,9 @@
       const i = inverseInto(scratchA, this);
       return vec(
         this,
-        i.rx * ax + i.hx * ay + i.ux * az + i.px,
-        i.ry * ax + i.hy * ay + i.uy * az + i.py,
-        i.rz * ax + i.hz * ay + i.uz * az + i.pz,
+        i.rx * arg[0] + i.hx * arg[1] + i.ux * arg[2] + i.px,
+        i.ry * arg[0] + i.hy * arg[1] + i.uy * arg[2] + i.py,
+        i.rz * arg[0] + i.hz * arg[1] + i.uz * arg[2] + i.pz,
       );
     },
     inverse() {
@@ -445,9 +425,26 @@
     return { value, writable: true, configurable: true };
   }
   for (const key of Object.keys(frameMethods)) Object.defineProperty(shared, key, hidden(frameMethods[key]));
-  for (const [Frame, Vector] of [[Frame2, Vector2], [Frame3, Vector3]]) {
+
+  const identityFrame = Object.freeze(identity({}));
+  // Frame2 and Frame3 are two closures over one constructor body: new F() is the identity,
+  // new F(frame) a copy. The 12 fields are assigned in the body itself, so the engine sizes the
+  // objects for them.
+  function frameType(name, Vector) {
+    const Frame = function (frame) {
+      const o = frame === undefined || frame === null ? identityFrame : frame;
+      if (o !== identityFrame && !isFrame(o)) throw new TypeError(`new ${name}(frame): the argument is not a frame`);
+      this.rx = o.rx; this.ry = o.ry; this.rz = o.rz;
+      this.hx = o.hx; this.hy = o.hy; this.hz = o.hz;
+      this.ux = o.ux; this.uy = o.uy; this.uz = o.uz;
+      this.px = o.px; this.py = o.py; this.pz = o.pz;
+    };
+    Object.defineProperty(Frame, "name", { value: name });
     Frame.prototype = Object.create(shared, { constructor: hidden(Frame), __Vector: { value: Vector } });
+    return Frame;
   }
+  const Frame2 = frameType("Frame2", Vector2);
+  const Frame3 = frameType("Frame3", Vector3);
 
   // Scratch frames for composite operations (Frame3 instances, so the hot code sees few shapes).
   const scratchA = new Frame3();

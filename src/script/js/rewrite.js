@@ -29,6 +29,14 @@
 //     body (after its directive prologue), static block, or program. Where no var scope exists
 //     (parameter default values, class field initializers) a compound assignment that needs
 //     temporaries is wrapped in an arrow IIFE `(() => {var __deco_t1; return (...); })()`.
+//     A `return` outside every function (shipped scriptals use it to stop evaluating the file)
+//       return;          ->  throw __decoTopLevelReturn;
+//       return expr;     ->  throw (expr, __decoTopLevelReturn);
+//     The host defines the sentinel (errors.js) and treats it as normal completion of the file,
+//     so the file's globals stay globals. A top-level `try` whose block holds such a return
+//     gets `if (e === __decoTopLevelReturn) throw e;` at the start of its catch block (a
+//     parameterless `catch {` gets the parameter `(__deco_e)`), so the catch does not swallow
+//     the return; a catch with a destructuring parameter is left alone.
 //     Every original token stays on its original line; nothing is inserted across lines and no
 //     line terminator is added or removed, so line numbers are unchanged (columns shift).
 //     On a syntax error throws SyntaxError("file:line:col: message") with decoFile, decoLine,
@@ -75,6 +83,9 @@ function decoRewrite(source, fileName) {
   var CMP = Object.create(null);
   CMP["+="] = "add"; CMP["-="] = "sub"; CMP["*="] = "mul"; CMP["/="] = "div";
   var TMP = "__deco_t";
+  var STOP = "__decoTopLevelReturn";
+  var fnDepth = 0;      // number of enclosing functions of the node being walked
+  var topReturns = 0;   // top-level returns rewritten so far
   var OTHER_WS = /[\s\uFEFF]/;
 
   // ---- output pieces (in source order) -------------------------------------------------------
@@ -247,6 +258,12 @@ function decoRewrite(source, fileName) {
         emitRange(node, node.start, node.value, noVarScope); return;
       case "StaticBlock":
         staticBlock(node); return;
+      case "ReturnStatement":
+        if (fnDepth === 0) { topLevelReturn(node); return; }
+        break;
+      case "TryStatement":
+        if (fnDepth === 0 && node.handler) { topLevelTry(node); return; }
+        break;
     }
     emitRange(node, node.start, null, null);
   }
@@ -369,6 +386,53 @@ function decoRewrite(source, fileName) {
     } else scope.n = save;
   }
 
+  // ---- top-level return -------------------------------------------------------------------
+  // `return` and its argument are on one line (a line break after `return` ends the statement),
+  // so `throw (` stays on the line of the `return` it replaces.
+  function topLevelReturn(node) {
+    var arg = node.argument;
+    topReturns++;
+    if (arg === null) {
+      ins("throw " + STOP, node.start);
+      copy(node.start + 6, node.end);
+      return;
+    }
+    ins("throw (", node.start);
+    copy(node.start + 6, arg.start);
+    walk(arg);
+    ins(", " + STOP + ")", node.start);
+    copy(arg.end, node.end);
+  }
+  function topLevelTry(node) {
+    var h = node.handler, before = topReturns;
+    copy(node.start, node.block.start);
+    walk(node.block);
+    copy(node.block.end, h.start);
+    if (topReturns > before && (h.param === null || h.param.type === "Identifier")) {
+      var name = h.param === null ? "__deco_e" : h.param.name;
+      if (h.param === null) {
+        copy(h.start, h.start + 5);   // "catch"
+        ins(" (" + name + ")", h.start);
+        copy(h.start + 5, h.body.start);
+      } else {
+        copy(h.start, h.body.start);
+      }
+      copy(h.body.start, h.body.start + 1);
+      ins("if (" + name + " === " + STOP + ") throw " + name + ";", h.start);
+      emitRange(h.body, h.body.start + 1, null, null);
+      copy(h.body.end, h.end);
+    } else {
+      walk(h);
+    }
+    if (node.finalizer) {
+      copy(h.end, node.finalizer.start);
+      walk(node.finalizer);
+      copy(node.finalizer.end, node.end);
+    } else {
+      copy(h.end, node.end);
+    }
+  }
+
   // ---- functions, loops, scopes --------------------------------------------------------------
   function noVarScope(k) {
     var outer = scope;
@@ -389,6 +453,11 @@ function decoRewrite(source, fileName) {
     }
   }
   function func(node) {
+    fnDepth++;
+    funcInner(node);
+    fnDepth--;
+  }
+  function funcInner(node) {
     var outer = scope;
     scope = null;   // parameters: default values have no var scope of their own
     var body = node.body;

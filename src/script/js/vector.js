@@ -106,7 +106,9 @@
       const d = this.__dim;
       return `(${this.x}, ${this.y}${d > 2 ? `, ${this.z}` : ""}${d > 3 ? `, ${this.w}` : ""})`;
     },
+    // vector + string concatenates, as plain JavaScript would.
     __add(b) {
+      if (typeof b === "string") return this.toString() + b;
       const d = dimOf(b);
       if (!d) throw operandError(this, "+", b);
       return make(Math.max(this.__dim, d), this.x + b.x, this.y + b.y, zOf(this) + zOf(b), wOf(this) + wOf(b));
