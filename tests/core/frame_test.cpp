@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -294,40 +296,49 @@ Vector3 vec(const json& a) {
 
 Frame build(const json& ops);
 
-void apply(Frame& f, const json& op) {
-  const std::string name = op.at(0);
-  auto arg = [&](size_t i) -> const json& { return op.at(i); };
-  if (name == "translate") f.translate(vec(arg(1)));
-  else if (name == "advance") f.advance(arg(1));
-  else if (name == "setPosition") f.setPosition(vec(arg(1)));
-  else if (name == "setHeading") f.setHeading(vec(arg(1)));
-  else if (name == "setUp") f.setUp(vec(arg(1)));
-  else if (name == "setRight") f.setRight(vec(arg(1)));
-  else if (name == "setSize") {
-    if (arg(1).is_number()) {
-      double s = arg(1);
-      f.setSize({s, s, s});
-    } else {
-      f.setSize(vec(arg(1)));
-    }
-  } else if (name == "rotateDeg") {
-    if (op.size() == 2) f.rotateDeg(arg(1));
-    else if (op.size() == 3) f.rotateDeg(arg(1), vec(arg(2)));
-    else f.rotateDeg(arg(1), vec(arg(2)), vec(arg(3)));
-  } else if (name == "rotatePitch") f.rotatePitch(arg(1));
-  else if (name == "rotateYaw") f.rotateYaw(arg(1));
-  else if (name == "rotateRoll") f.rotateRoll(arg(1));
-  else if (name == "rotateTowards") f.rotateTowards(vec(arg(1)), arg(2));
-  else if (name == "addToHeading") f.addToHeading(vec(arg(1)).xy());
-  else if (name == "reset") f = Frame::identity();
-  else if (name == "inverse") f = f.inverse();
-  else if (name == "multiply") f = f * build(arg(1));
-  else FAIL() << "unknown op " << name;
+// The fixture's ops: op = [name, args...].
+using Op = std::function<void(Frame&, const json&)>;
+const std::map<std::string, Op>& opTable() {
+  static const std::map<std::string, Op> table = {
+      {"translate", [](Frame& f, const json& op) { f.translate(vec(op.at(1))); }},
+      {"advance", [](Frame& f, const json& op) { f.advance(op.at(1)); }},
+      {"setPosition", [](Frame& f, const json& op) { f.setPosition(vec(op.at(1))); }},
+      {"setHeading", [](Frame& f, const json& op) { f.setHeading(vec(op.at(1))); }},
+      {"setUp", [](Frame& f, const json& op) { f.setUp(vec(op.at(1))); }},
+      {"setRight", [](Frame& f, const json& op) { f.setRight(vec(op.at(1))); }},
+      {"setSize",
+       [](Frame& f, const json& op) {
+         const json& s = op.at(1);
+         double k = s.is_number() ? s.get<double>() : 0;
+         f.setSize(s.is_number() ? Vector3{k, k, k} : vec(s));
+       }},
+      {"rotateDeg",
+       [](Frame& f, const json& op) {
+         if (op.size() == 2) return f.rotateDeg(op.at(1));
+         f.rotateDeg(op.at(1), vec(op.at(2)), op.size() > 3 ? vec(op.at(3)) : Vector3{0, 0, 1});
+       }},
+      {"rotatePitch", [](Frame& f, const json& op) { f.rotatePitch(op.at(1)); }},
+      {"rotateYaw", [](Frame& f, const json& op) { f.rotateYaw(op.at(1)); }},
+      {"rotateRoll", [](Frame& f, const json& op) { f.rotateRoll(op.at(1)); }},
+      {"rotateTowards", [](Frame& f, const json& op) { f.rotateTowards(vec(op.at(1)), op.at(2)); }},
+      {"addToHeading", [](Frame& f, const json& op) { f.addToHeading(vec(op.at(1)).xy()); }},
+      {"reset", [](Frame& f, const json&) { f = Frame::identity(); }},
+      {"inverse", [](Frame& f, const json&) { f = f.inverse(); }},
+      {"multiply", [](Frame& f, const json& op) { f = f * build(op.at(1)); }},
+  };
+  return table;
 }
 
 Frame build(const json& ops) {
   Frame f;
-  for (const json& op : ops) apply(f, op);
+  for (const json& op : ops) {
+    auto it = opTable().find(op.at(0).get<std::string>());
+    if (it == opTable().end()) {
+      ADD_FAILURE() << "unknown op " << op.at(0);
+      continue;
+    }
+    it->second(f, op);
+  }
   return f;
 }
 
@@ -366,10 +377,14 @@ TEST(FrameCases, TheSharedTableHolds) {
     for (const json& call : c.value("calls", json::array())) {
       const std::string method = call.at(0);
       Vector3 p = vec(call.at(1)), result;
-      if (method == "applyToPoint") result = f.applyToPoint(p);
-      else if (method == "applyToVector") result = f.applyToVector(p);
-      else if (method == "toLocalCoords") result = f.toLocalCoords(p);
-      else FAIL() << "unknown call " << method;
+      if (method == "applyToPoint")
+        result = f.applyToPoint(p);
+      else if (method == "applyToVector")
+        result = f.applyToVector(p);
+      else if (method == "toLocalCoords")
+        result = f.toLocalCoords(p);
+      else
+        FAIL() << "unknown call " << method;
       expectNear(result, call.at(2), tolerance, method);
     }
   }

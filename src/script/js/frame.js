@@ -42,12 +42,10 @@
     return f;
   }
 
-  // The prototype shared by Frame2 and Frame3 (filled in below) belongs to a constructor of its
-  // own so that isFrame is an instanceof test, which engines optimize.
-  function FrameBase() {}
-  const shared = FrameBase.prototype;
+  // Anything with the frame's numbers counts as a frame, as in render_api.js (a field test is far
+  // cheaper than instanceof).
   function isFrame(v) {
-    return v instanceof FrameBase;
+    return isObject(v) && typeof v.rx === "number";
   }
 
   // out = a * b (apply b, then a), as Frame::operator*; out may be a or b.
@@ -424,6 +422,7 @@
   function hidden(value) {
     return { value, writable: true, configurable: true };
   }
+  const shared = Object.create(Object.prototype);
   for (const key of Object.keys(frameMethods)) Object.defineProperty(shared, key, hidden(frameMethods[key]));
 
   const identityFrame = Object.freeze(identity({}));
@@ -433,7 +432,7 @@
   function frameType(name, Vector) {
     const Frame = function (frame) {
       const o = frame === undefined || frame === null ? identityFrame : frame;
-      if (o !== identityFrame && !isFrame(o)) throw new TypeError(`new ${name}(frame): the argument is not a frame`);
+      if (typeof o.rx !== "number") throw new TypeError(`new ${name}(frame): the argument is not a frame`);
       this.rx = o.rx; this.ry = o.ry; this.rz = o.rz;
       this.hx = o.hx; this.hy = o.hy; this.hz = o.hz;
       this.ux = o.ux; this.uy = o.uy; this.uz = o.uz;
