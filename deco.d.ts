@@ -1,0 +1,534 @@
+// deco.d.ts — TypeScript declarations of the scriptal API as OpenDeco implements it (paper
+// Appendices A–D, shared/spec/API-NOTES.md), for editors: completion and hover documentation in
+// scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
+// src/engine/constants.h; keep it in step with them.
+//
+// Not declared because not implemented yet: environments (Engine.addEnvironment and the
+// Environment<Name> objects), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
+// Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, Engine.loadUserObject,
+// RenderAPI.genCylinder, setLight, setMaterial.
+//
+// Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
+// frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
+// vector == vector, frame * frame, frame * point). TypeScript cannot express that, which is why
+// jsconfig.json leaves type checking (checkJs) off.
+
+// ---------------------------------------------------------------------------------------------
+// Constants (src/engine/constants.h). Wherever a constant is expected, its name as a string is
+// accepted too: "kApplyFrame", "ApplyFrame", "apply frame"; case and spaces do not matter, and
+// the prefixes "k" and "kModule" may be left out ("save render calls" = kModuleSaveRenderCalls).
+
+/** Return code of produce/render: do not call this method again (0). */
+declare const kDontCallAgain: number;
+/** Return code of produce/render: call this method again next time (1); returning nothing means the same. */
+declare const kCallAgain: number;
+
+/** RenderAPI.Color kind: the stroke (outline) colour (0). */
+declare const kStrokeColor: number;
+/** RenderAPI.Color kind: the fill colour (1); fills start transparent. */
+declare const kFillColor: number;
+
+/** Engine parameter (101): 1 (default) applies each module's `frame` before its render; 0 leaves it to the render. */
+declare const kApplyFrame: number;
+/** Engine parameter (102): where modules added during produce go: kInsertAtEnd (default) or kKeepInPlace. */
+declare const kInsertModule: number;
+/** Engine parameter (103): 1 calls the modules' environment methods in random order (no environments yet). */
+declare const kRandomEnvironment: number;
+/** Engine parameter (104): 1 calls a module's render once, and again only after setModuleParameter(m, kCall, kRender, 1). */
+declare const kIncrementalRender: number;
+/** Engine parameter (105): 1 asks the host to start the simulation by itself. */
+declare const kRunSimulation: number;
+/** Engine parameter (106): the number of steps a non-interactive run performs (`deco run` without --steps). */
+declare const kNumSimulationSteps: number;
+/** Engine parameter (107): set when the user cancelled the run. */
+declare const kCancelled: number;
+/** Value of kInsertModule (120): new modules go to the end of the module list. */
+declare const kInsertAtEnd: number;
+/** Value of kInsertModule (121): new modules go right after the module that created them, in order. */
+declare const kKeepInPlace: number;
+
+/** Module parameter (201): followed by kProduce or kRender and 1 or 0, switches that method on or off. */
+declare const kCall: number;
+/** Module parameter (202): 1 marks the module as processed in this step (its produce is not called). */
+declare const kModuleProcessed: number;
+/** Module parameter (203): 1 or 0, overrides kApplyFrame for this module. */
+declare const kModuleApplyFrame: number;
+/** Module parameter (204): 1 (default) saves the module's render calls, to replay them when its render is not called. */
+declare const kModuleSaveRenderCalls: number;
+/** Module parameter (205): 1 keeps the module out of the host's undo steps. */
+declare const kModuleDontUndo: number;
+/** With kCall (210): the module's produce method. */
+declare const kProduce: number;
+/** With kCall (211): the module's render method. */
+declare const kRender: number;
+
+/** RenderAPI parameter (301): the module being rendered (set by the engine). */
+declare const kModuleID: number;
+/** RenderAPI parameter (302): an id for the geometry that follows, within the module. */
+declare const kGeometryID: number;
+/** RenderAPI parameter (303): the group (layer) id of the geometry that follows. */
+declare const kRenderID: number;
+/** RenderAPI parameter (304): the drawing order of groups: kRenderOnTop, kRenderOnBottom, kRenderBelow or kRenderAbove. */
+declare const kRenderOrder: number;
+/** Value of kRenderOrder (305): on top of everything. */
+declare const kRenderOnTop: number;
+/** Value of kRenderOrder (306): below everything. */
+declare const kRenderOnBottom: number;
+/** Value of kRenderOrder (307): below a given group. */
+declare const kRenderBelow: number;
+/** Value of kRenderOrder (308): above a given group. */
+declare const kRenderAbove: number;
+/** RenderAPI parameter (309): merge the module's geometry into a single shape. */
+declare const kUseSingleShape: number;
+/** RenderAPI parameter (310): merge overlapping polygons. */
+declare const kMergePolygons: number;
+/** RenderAPI parameter (311): pick all geometry, not only the top shape. */
+declare const kPickAllGeometry: number;
+/** RenderAPI parameter (312): marks the geometry that follows as an interactive handle. */
+declare const kDecoHandleFlag: number;
+/** RenderAPI parameter (313): marks the geometry that follows as an inactive handle. */
+declare const kDecoInactiveHandle: number;
+/** RenderAPI getParameter (314): the renderer's name ("OpenDeco"). */
+declare const kRenderAPIname: number;
+/** RenderAPI getParameter (315): the updated bounding box, [min, max] (not available from this renderer yet). */
+declare const kUpdatedBoundingBox: number;
+/** RenderAPI parameter (316): "DeleteGroupShape". */
+declare const kDeleteGroupShape: number;
+/** RenderAPI getParameter (317): "BBoxScale" (not available from this renderer yet). */
+declare const kBBoxScale: number;
+
+/** RenderAPI.command (401): start a new group and undo step. */
+declare const kCommandNewGroup: number;
+/** RenderAPI.command (402): move to the next animation frame. */
+declare const kCommandNextFrame: number;
+/** With kCommandNextFrame (403): the next frame starts empty. */
+declare const kEmptyFrame: number;
+/** RenderAPI.command (404): start a progress task (Photoshop), with a fraction. */
+declare const kpsStartTask: number;
+/** RenderAPI.command (405): finish the progress task. */
+declare const kpsFinishTask: number;
+
+/** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
+type DecoConstant = number | string | boolean;
+
+/** What produce and render return: kCallAgain (or nothing, or true) or kDontCallAgain (or false). */
+type DecoCallResult = number | boolean | void;
+
+// ---------------------------------------------------------------------------------------------
+// Vectors (paper Appendix C). Fields are plain numbers; operators work after the rewrite (see the
+// top of this file). Mixing dimensions gives the larger one, a missing component counting as 0.
+
+/** Anything with x and y (and maybe z): a vector, or the numbers of one. */
+interface DecoPoint {
+  x: number;
+  y: number;
+  z?: number;
+}
+
+/** A 2D vector. `new Vector2(x, y)`, or `new Vector2(v)` to copy; missing components are 0. */
+declare class Vector2 {
+  /** A vector from components, 0 where missing. */
+  constructor(x?: number, y?: number);
+  /** A copy of another vector (its x and y). */
+  constructor(v: DecoPoint);
+  /** The x component. */
+  x: number;
+  /** The y component. */
+  y: number;
+  /** The Euclidean length. */
+  length(): number;
+  /** The squared length (no square root). */
+  lengthSquared(): number;
+  /** The dot product. */
+  dot(v: DecoPoint): number;
+  /** Scales this vector to length 1, in place, and returns it; the zero vector stays zero. */
+  normalize(): this;
+  /** The z component of the 3D cross product (x, y, 0) × (v.x, v.y, 0): a number. */
+  cross(v: DecoPoint): number;
+  /** "(x, y)". */
+  toString(): string;
+}
+
+/** A 3D vector. `new Vector3(x, y, z)`, or `new Vector3(v)` to copy; missing components are 0. */
+declare class Vector3 {
+  /** A vector from components, 0 where missing. */
+  constructor(x?: number, y?: number, z?: number);
+  /** A copy of another vector (z is 0 when it has none). */
+  constructor(v: DecoPoint);
+  /** The x component. */
+  x: number;
+  /** The y component. */
+  y: number;
+  /** The z component. */
+  z: number;
+  /** The Euclidean length. */
+  length(): number;
+  /** The squared length (no square root). */
+  lengthSquared(): number;
+  /** The dot product. */
+  dot(v: DecoPoint): number;
+  /** Scales this vector to length 1, in place, and returns it; the zero vector stays zero. */
+  normalize(): this;
+  /** The cross product this × v, a new Vector3. */
+  cross(v: DecoPoint): Vector3;
+  /** "(x, y, z)". */
+  toString(): string;
+}
+
+/** A 4D vector (e.g. an RGBA colour). `new Vector4(x, y, z, w)`, or `new Vector4(v)` to copy. */
+declare class Vector4 {
+  /** A vector from components, 0 where missing. */
+  constructor(x?: number, y?: number, z?: number, w?: number);
+  /** A copy of another vector (missing components are 0). */
+  constructor(v: DecoPoint & { w?: number });
+  /** The x component. */
+  x: number;
+  /** The y component. */
+  y: number;
+  /** The z component. */
+  z: number;
+  /** The w component. */
+  w: number;
+  /** The Euclidean length. */
+  length(): number;
+  /** The squared length (no square root). */
+  lengthSquared(): number;
+  /** The dot product. */
+  dot(v: DecoPoint & { w?: number }): number;
+  /** Scales this vector to length 1, in place, and returns it; the zero vector stays zero. */
+  normalize(): this;
+  /** "(x, y, z, w)". */
+  toString(): string;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Frames (paper Appendix B): a position and orientation, the columns right, heading, up and
+// position of an affine 4×4 matrix. The heading is the frame's (0, 1, 0), up its (0, 0, 1).
+// Frame2 (also Frame2d) and Frame3 are one type; they differ only in the vectors they return.
+// Mutating methods return the frame itself, so calls chain.
+
+/** The methods shared by Frame2 and Frame3; V is the vector type they return. */
+interface DecoFrame<V> {
+  /** Right (the frame's x axis), x component. */
+  rx: number;
+  /** Right, y component. */
+  ry: number;
+  /** Right, z component. */
+  rz: number;
+  /** Heading (the frame's y axis), x component. */
+  hx: number;
+  /** Heading, y component. */
+  hy: number;
+  /** Heading, z component. */
+  hz: number;
+  /** Up (the frame's z axis), x component. */
+  ux: number;
+  /** Up, y component. */
+  uy: number;
+  /** Up, z component. */
+  uz: number;
+  /** Position, x. */
+  px: number;
+  /** Position, y. */
+  py: number;
+  /** Position, z. */
+  pz: number;
+
+  /** Back to the identity frame. */
+  reset(): this;
+  /** A new frame of the same type, equal to this one. */
+  copy(): this;
+  /** Moves the position by (x, y, z) along the frame's own axes. */
+  translate(x: number, y?: number, z?: number): this;
+  /** Moves the position by a vector along the frame's own axes. */
+  translate(v: DecoPoint): this;
+  /** Moves the position `distance` along the heading (times its length). */
+  advance(distance: number): this;
+  /** Sets the position, in the parent's coordinates. */
+  setPosition(x: number, y?: number, z?: number): this;
+  /** Sets the position from a vector. */
+  setPosition(v: DecoPoint): this;
+  /** Turns the frame so that the heading points along (x, y, z), keeping up where possible and the axes' lengths. */
+  setHeading(x: number, y?: number, z?: number): this;
+  /** Turns the frame so that the heading points along a vector. */
+  setHeading(v: DecoPoint): this;
+  /** Turns the frame so that up points along (x, y, z), keeping the heading where possible. */
+  setUp(x: number, y?: number, z?: number): this;
+  /** Turns the frame so that up points along a vector. */
+  setUp(v: DecoPoint): this;
+  /** Turns the frame so that right points along (x, y, z), keeping up where possible. */
+  setRight(x: number, y?: number, z?: number): this;
+  /** Turns the frame so that right points along a vector. */
+  setRight(v: DecoPoint): this;
+  /** Sets the lengths of all three axes to s (negative mirrors). */
+  setSize(s: number): this;
+  /** Sets the lengths of right and heading (and up, if given; else up keeps its length). */
+  setSize(sx: number, sy: number, sz?: number): this;
+  /** Sets the axes' lengths from a vector (z kept when the vector has none). */
+  setSize(v: DecoPoint): this;
+
+  /** The position, a new vector. */
+  position(): V;
+  /** The heading's direction, a unit vector. */
+  heading(): V;
+  /** The up direction, a unit vector. */
+  up(): V;
+  /** The right direction, a unit vector. */
+  right(): V;
+  /** The lengths of right, heading and up. */
+  size(): V;
+
+  /** Turns the frame by `angle` degrees about its own z axis, around its own origin (positive: counter-clockwise with y up). */
+  rotateDeg(angle: number): this;
+  /** Turns the frame by `angle` degrees about the line through `point` (parent coordinates) along `axis` (default (0, 0, 1)). */
+  rotateDeg(angle: number, point: DecoPoint, axis?: DecoPoint): this;
+  /** Turns about the frame's own x axis (1, 0, 0), in degrees. */
+  rotatePitch(angle: number): this;
+  /** Turns about the frame's own z axis (0, 0, 1), in degrees. */
+  rotateYaw(angle: number): this;
+  /** Turns about the frame's own y axis (0, 1, 0), in degrees. */
+  rotateRoll(angle: number): this;
+  /** Turns the heading towards `point` (in the plane z = 0), by at most `maxAngle` degrees. */
+  rotateTowards(point: DecoPoint, maxAngle: number): this;
+  /** Adds (x, y) to the heading vector, keeping its length; right follows, up stays (0, 0, 1). */
+  addToHeading(x: number, y: number): this;
+  /** Adds a vector to the heading vector, keeping its length. */
+  addToHeading(v: DecoPoint): this;
+
+  /** Frame coordinates → parent coordinates of a point (the position is added). */
+  applyToPoint(x: number, y?: number, z?: number): V;
+  /** Frame coordinates → parent coordinates of a point given as a vector. */
+  applyToPoint(p: DecoPoint): V;
+  /** Frame coordinates → parent coordinates of a direction (the position is not added). */
+  applyToVector(x: number, y?: number, z?: number): V;
+  /** Frame coordinates → parent coordinates of a direction given as a vector. */
+  applyToVector(v: DecoPoint): V;
+  /** Parent coordinates → frame coordinates of a point (a singular frame maps everything to the origin). */
+  toLocalCoords(x: number, y?: number, z?: number): V;
+  /** Parent coordinates → frame coordinates of a point given as a vector. */
+  toLocalCoords(p: DecoPoint): V;
+  /** The inverse frame, a new frame. */
+  inverse(): this;
+  /** this * frame: the matrix product (apply `frame`, then this), a new frame; also written `this * frame`. */
+  multiply(frame: DecoFrame<any>): this;
+  /** "Frame2(right (…), heading (…), up (…), position (…))". */
+  toString(): string;
+}
+
+/** A frame in the plane; its methods return Vector2s. `new Frame2()` is the identity, `new Frame2(f)` a copy. */
+interface Frame2 extends DecoFrame<Vector2> {}
+/** The constructor of Frame2 (also available as Frame2d; `new Frame2d` without parentheses works too). */
+interface Frame2Constructor {
+  /** The identity frame, or a copy of `frame`. */
+  new (frame?: DecoFrame<any>): Frame2;
+  readonly prototype: Frame2;
+}
+/** A 2D frame: position and orientation in the plane (the paper's Frame2). */
+declare const Frame2: Frame2Constructor;
+/** Frame2d is another name for Frame2. */
+type Frame2d = Frame2;
+/** Frame2d is another name for Frame2. */
+declare const Frame2d: Frame2Constructor;
+
+/** A frame in space; its methods return Vector3s. `new Frame3()` is the identity, `new Frame3(f)` a copy. */
+interface Frame3 extends DecoFrame<Vector3> {}
+/** The constructor of Frame3. */
+interface Frame3Constructor {
+  /** The identity frame, or a copy of `frame`. */
+  new (frame?: DecoFrame<any>): Frame3;
+  readonly prototype: Frame3;
+}
+/** A 3D frame: position and orientation in space. */
+declare const Frame3: Frame3Constructor;
+
+/** Either kind of frame. */
+type DecoAnyFrame = Frame2 | Frame3;
+
+// ---------------------------------------------------------------------------------------------
+// RenderAPI (paper Appendix D, Section 7.2; API-NOTES "RenderAPI additions"). Coordinates are
+// local to the current transform; a primitive without a point or frame sits at its origin.
+
+/** The renderer a module's render receives (also the global `RenderAPI`). */
+interface DecoRenderAPI {
+  /** The line from (0, 0) to (0, 1). */
+  Line(): void;
+  /** The line from the frame's origin to its (0, 1) point. */
+  Line(frame: DecoAnyFrame): void;
+  /** The line between two points, or two frames' origins. */
+  Line(a: DecoPoint | DecoAnyFrame, b: DecoPoint | DecoAnyFrame): void;
+  /** The line from (x1, y1) to (x2, y2). */
+  Line(x1: number, y1: number, x2: number, y2: number): void;
+  /** The line from (x1, y1, z1) to (x2, y2, z2); z is projected away in 2D output. */
+  Line(x1: number, y1: number, z1: number, x2: number, y2: number, z2: number): void;
+
+  /** The circle of radius 1 around the origin. */
+  Circle(): void;
+  /** The circle of `radius` around the origin. */
+  Circle(radius: number): void;
+  /** The circle of `radius` around a point, or in a frame (a scaled frame gives an ellipse). */
+  Circle(at: DecoPoint | DecoAnyFrame, radius: number): void;
+  /** The circle of `radius` around (x, y, z). */
+  Circle(x: number, y: number, z: number, radius: number): void;
+
+  /** A dot (as wide as the line width, in the stroke colour) at a point or a frame's origin. */
+  Point(at: DecoPoint | DecoAnyFrame): void;
+  /** A dot at (x, y[, z]). */
+  Point(x: number, y: number, z?: number): void;
+
+  /** A closed polygon through the points (or the first `count` of them), stroked and filled. */
+  Polygon(points: ArrayLike<DecoPoint | DecoAnyFrame>, count?: number): void;
+
+  /** An arc from the origin with its centre at (radius, 0), through `angle` degrees; positive angles leave along +y (clockwise with y up). */
+  Arc(radius: number, angle: number): void;
+
+  /** The cubic from frame1's origin (leaving along its heading) to frame2's origin (arriving along its heading), the part [mint, maxt]. */
+  Bezier(frame1: DecoAnyFrame, frame2: DecoAnyFrame, mint?: number, maxt?: number): void;
+  /** The cubic Bézier with control points p1…p4, the part [mint, maxt] (default [0, 1]). */
+  Bezier(p1: DecoPoint, p2: DecoPoint, p3: DecoPoint, p4: DecoPoint, mint?: number, maxt?: number): void;
+
+  /** Moves the origin by (x, y, z) along the axes of the parent (unrotated, unscaled). */
+  translate(x: number, y?: number, z?: number): void;
+  /** Moves the origin by a vector along the axes of the parent. */
+  translate(v: DecoPoint): void;
+  /** Moves the origin by (x, y, z) along the current, rotated and scaled axes. */
+  translateRel(x: number, y?: number, z?: number): void;
+  /** Moves the origin by a vector along the current axes. */
+  translateRel(v: DecoPoint): void;
+  /** Scales everything drawn after it by s. */
+  scale(s: number): void;
+  /** Scales by sx, sy (and sz, default 1). */
+  scale(sx: number, sy: number, sz?: number): void;
+  /** Scales by a vector's components (z default 1). */
+  scale(v: DecoPoint): void;
+  /** Turns by `degrees` about the z axis (positive: counter-clockwise with y up). */
+  rotate(degrees: number): void;
+  /** Turns by `degrees` about the axis (ax, ay, az). */
+  rotate(degrees: number, ax: number, ay: number, az: number): void;
+  /** Multiplies the frame onto the current transform (it persists: use pushMatrix/popMatrix). */
+  setFrame(frame: DecoAnyFrame): void;
+  /** The current transform, as a new Frame2. */
+  getFrame(): Frame2;
+  /** Resets the current transform to scene coordinates. */
+  loadIdentity(): void;
+  /** Saves the current transform. */
+  pushMatrix(): void;
+  /** Restores the transform saved by the matching pushMatrix. */
+  popMatrix(): void;
+
+  /** Sets the stroke or fill colour, components in [0, 1], alpha default 1. */
+  Color(kind: DecoConstant, r: number, g: number, b: number, alpha?: number): void;
+  /** Sets the stroke or fill colour from a vector's x, y, z. */
+  Color(kind: DecoConstant, rgb: DecoPoint, alpha?: number): void;
+  /** Sets the fill colour (Color without a kind). */
+  Color(r: number, g: number, b: number): void;
+  /** Sets the fill colour from a vector's x, y, z. */
+  Color(rgb: DecoPoint, alpha?: number): void;
+  /** The stroke width in output pixels (not scaled by transforms). */
+  lineWidth(width: number): void;
+
+  /** Sets a renderer parameter (kRenderID, kRenderOrder, kGeometryID, …); accepted, most have no effect in the headless host. */
+  setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
+  /** Reads a renderer parameter; only kRenderAPIname ("OpenDeco") is available. */
+  getParameter(type: DecoConstant): string;
+  /** A host command (kCommandNewGroup, kCommandNextFrame, …); accepted, no effect in the headless host. */
+  command(which: DecoConstant, ...args: any[]): void;
+
+  /** Section 7.2: 1 if the instance with this identity exists (and has been drawn here), else 0 and the calls up to endInstantiate define it. */
+  instantiate(...id: (string | number)[]): number;
+  /** The paper's spelling of instantiate. */
+  Instantiate(...id: (string | number)[]): number;
+  /** Ends the definition that instantiate started. */
+  endInstantiate(): void;
+  /** True if an instance of this name has been defined. */
+  instanceExists(name: string): boolean;
+  /** Starts defining the named instance (the calls up to endInstance; it is also drawn this once). */
+  defineInstance(name: string): void;
+  /** Ends the definition that defineInstance started. */
+  endInstance(): void;
+  /** Draws the named instance at the current transform. */
+  drawInstance(name: string): void;
+  /** Forgets the named instance, so that it can be defined again. */
+  deleteInstance(name: string): void;
+}
+/** The engine's renderer; top-level code may draw through it too (replayed at every render pass). */
+declare const RenderAPI: DecoRenderAPI;
+
+// ---------------------------------------------------------------------------------------------
+// Modules (paper Sections 4.1, 7): any object added with Engine.addModule.
+
+/** A module: an object with any of these optional members, plus its own state. */
+interface DecoModule {
+  /** If present, applied before render (kApplyFrame / kModuleApplyFrame), so render draws in the frame. */
+  frame?: DecoAnyFrame;
+  /** Called once per simulation step; may change the module, add and remove modules. */
+  produce?(engine: DecoEngine): DecoCallResult;
+  /** Called in every render pass (see kIncrementalRender); draws the module through `api`. */
+  render?(api: DecoRenderAPI, byEnvironment?: number): DecoCallResult;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Engine (paper Appendix A; API-NOTES "Engine additions"), also called System.
+
+/** The procedural engine. */
+interface DecoEngine {
+  /** Adds a module at the end of the list (or after its creator under kKeepInPlace) and returns it. */
+  addModule<M extends object>(module: M): M;
+  /** Removes a module; removing one twice is harmless. */
+  removeModule(module: object): void;
+  /** Removes every module. */
+  clearModules(): void;
+  /** True if the module's produce has run in this step, or it was created in this step (and will not run). */
+  moduleProcessed(module: object): boolean;
+  /** Ends the current produce or render pass: the modules after this one are skipped. */
+  stopPass(): void;
+  /** Sets an engine parameter (kApplyFrame, kInsertModule, kIncrementalRender, kNumSimulationSteps, …). */
+  setParameter(type: DecoConstant, value: DecoConstant): void;
+  /** Reads an engine parameter. */
+  getParameter(type: DecoConstant): number;
+  /** Sets a module parameter (kModuleApplyFrame, kModuleSaveRenderCalls, kModuleProcessed, kModuleDontUndo). */
+  setModuleParameter(module: object, type: DecoConstant, value: DecoConstant): void;
+  /** setModuleParameter(m, kCall, kProduce | kRender, 1 | 0): switches the module's produce or render on or off. */
+  setModuleParameter(module: object, type: DecoConstant, method: DecoConstant, enabled: DecoConstant): void;
+  /** Reads a module parameter. */
+  getModuleParameter(module: object, type: DecoConstant): number;
+  /** getModuleParameter(m, kCall, kProduce | kRender): 1 if that method is switched on. */
+  getModuleParameter(module: object, type: DecoConstant, method: DecoConstant): number;
+  /** Declares the scene's window in scene units (what the output shows). */
+  setSceneBBox(minx: number, maxx: number, miny: number, maxy: number, minz?: number, maxz?: number): void;
+  /** Runs one produce pass (for a scriptal that steps itself). */
+  produce(): void;
+  /** Runs one render pass into the engine's RenderAPI. */
+  render(api?: DecoRenderAPI): void;
+  /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` if defined and returns its result. */
+  evalFile(name: string, ...initArgs: any[]): any;
+  /** Writes its arguments, joined, as one line to the log. */
+  message(...parts: any[]): void;
+  /** Writes its arguments, joined, as a warning. */
+  warning(...parts: any[]): void;
+  /** Stops the run with its arguments, joined, as the error message. */
+  error(...parts: any[]): never;
+  /** The next number in [0, 1) of the engine's generator (the one Math.random uses); with a seed, reseeds first. */
+  rand(seed?: number): number;
+}
+/** The procedural engine. */
+declare const Engine: DecoEngine;
+/** Another name for Engine. */
+declare const System: DecoEngine;
+
+/** Math.random draws from the engine's generator (seeded by `deco run --seed`); Math.random(seed) reseeds it first. */
+interface Math {
+  /** The next number in [0, 1) of the engine's generator; with a seed, reseeds it first. */
+  random(seed?: number): number;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Global functions the engine calls by name, if the scriptal defines them (API-NOTES).
+
+/** Optional: called before each simulation step. */
+declare var StartEach: (() => void) | undefined;
+/** Optional: called before each render pass, before the modules render. */
+declare var StartEachRender: ((api: DecoRenderAPI) => void) | undefined;
+/** Optional: called after each render pass, after the modules rendered. */
+declare var EndEachRender: ((api: DecoRenderAPI) => void) | undefined;
+/** Optional: called after `deco run --set NAME=VALUE` has set the global NAME. */
+declare var variableUpdated: ((name: string) => void) | undefined;
