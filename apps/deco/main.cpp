@@ -255,5 +255,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
     std::cerr << "deco: " << e.what() << "\n";
     return kExitUsage;
+  } catch (const CommandStreamError& e) {  // not a std::exception: would otherwise terminate
+    std::cerr << "deco: internal error: " << e.message << "\n";
+    return kExitScriptal;
   }
 }

@@ -13,7 +13,7 @@ struct Engine::Entry {
   bool removed = false;
   bool callProduce = true;
   bool callRender = true;
-  uint64_t bornStep = 0;
+  bool pending = false;  // created during a pass, waiting in insertedAfter / appended_
   uint64_t producedStep = std::numeric_limits<uint64_t>::max();
   int applyFrame = -1;  // -1: follow the engine's kApplyFrame
   bool saveRenderCalls = true;
@@ -62,7 +62,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   auto e = std::make_unique<Entry>();
   e->id = entries_.size();
   e->callProduce = module->hasProduce();
-  e->bornStep = step_;
+  e->pending = inPass_;
   e->module = std::move(module);
   Entry* raw = e.get();
   entries_.push_back(std::move(e));
@@ -77,7 +77,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
 }
 
 void Engine::removeModule(ModuleId id) {
-  if (id < entries_.size() && !find(id)) return;  // removed already: removing again is harmless
+  if (id != 0 && id < entries_.size() && !find(id)) return;  // removed already: harmless
   Entry& e = entry(id);
   e.removed = true;
   --live_;
@@ -85,7 +85,10 @@ void Engine::removeModule(ModuleId id) {
 }
 
 void Engine::clearModules() {
-  for (Entry* e : order_) e->removed = true;
+  for (Entry* e : order_) {
+    e->removed = true;
+    for (Entry* child : e->insertedAfter) child->removed = true;
+  }
   for (Entry* e : appended_) e->removed = true;
   live_ = 0;
   if (!inPass_) rebuildOrder();
@@ -103,7 +106,10 @@ void Engine::rebuildOrder() {
   std::vector<Entry*> order;
   order.reserve(live_);
   std::vector<ModuleId> dead;
-  auto keep = [&](Entry* e) { (e->removed ? dead.push_back(e->id) : order.push_back(e)); };
+  auto keep = [&](Entry* e) {
+    e->pending = false;
+    (e->removed ? dead.push_back(e->id) : order.push_back(e));
+  };
   for (Entry* e : order_) {
     keep(e);
     for (Entry* child : e->insertedAfter) keep(child);
@@ -197,7 +203,7 @@ bool Engine::getModuleCall(ModuleId id, int method) const {
 
 bool Engine::moduleProcessed(ModuleId id) const {
   const Entry& e = entry(id);
-  return e.producedStep == step_ || (inProduce_ && e.bornStep == step_);
+  return e.producedStep == step_ || (inProduce_ && e.pending);
 }
 
 bool Engine::active() const {
@@ -211,11 +217,17 @@ bool Engine::active() const {
 void Engine::step(RenderAPI& target) {
   ++step_;
   if (hooks_) hooks_->startEach();
-  producePass();
+  produceModules();
   renderPass(target);
 }
 
 void Engine::producePass() {
+  if (inPass_) throw EngineError("Engine.produce() cannot run inside a produce or render pass");
+  ++step_;  // a step of its own, without StartEach and render (a scriptal stepping itself)
+  produceModules();
+}
+
+void Engine::produceModules() {
   inPass_ = inProduce_ = true;
   stopPass_ = false;
   AtScopeExit done{[this] {
@@ -226,7 +238,7 @@ void Engine::producePass() {
   // order_ does not change during the pass: new modules wait in insertedAfter / appended_.
   for (Entry* e : order_) {
     if (stopPass_) break;
-    if (e->removed || !e->callProduce || e->bornStep == step_ || e->producedStep == step_) continue;
+    if (e->removed || !e->callProduce || e->producedStep == step_) continue;
     producing_ = e;
     e->producedStep = step_;
     CallResult r = e->module->produce(*this);
@@ -235,9 +247,13 @@ void Engine::producePass() {
 }
 
 void Engine::renderPass(RenderAPI& target) {
+  // Engine.render(api) may run inside another pass: the list then changes after that one.
+  bool outermost = !inPass_, outerStop = stopPass_;
   inPass_ = true;
   stopPass_ = false;
-  AtScopeExit done{[this] {
+  AtScopeExit done{[this, outermost, outerStop] {
+    stopPass_ = outerStop;
+    if (!outermost) return;
     inPass_ = false;
     rebuildOrder();
   }};

@@ -81,6 +81,8 @@ class Engine {
 
   // The simulation loop: StartEach, produce pass, render pass into `target`.
   void step(RenderAPI& target);
+  // A produce pass on its own (Engine.produce()) is a step of its own, without StartEach and
+  // render; it cannot run inside another pass. A render pass can (Engine.render(api)).
   void producePass();
   void renderPass(RenderAPI& target);
   // True while some module still wants its produce called.
@@ -94,6 +96,7 @@ class Engine {
   Entry* find(ModuleId id) const;
   Entry& entry(ModuleId id) const;
   void rebuildOrder();
+  void produceModules();  // the produce pass of the current step
   void renderModule(Entry& e, RenderAPI& target);
 
   EngineLimits limits_;

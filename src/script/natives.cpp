@@ -33,9 +33,14 @@ ModuleId moduleId(JSContextRef ctx, size_t argc, Args argv, size_t i = 0) {
 // Every native function body runs inside this: C++ exceptions become JS exceptions, so none
 // unwinds through JavaScriptCore's frames.
 template <class F>
-JSValueRef guarded(JSContextRef ctx, JSValueRef* exception, F&& body) {
+JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&& body) {
   try {
     return body();
+  } catch (const ThrownByScript& thrown) {
+    // Scriptal code called through this native threw: rethrow its own exception rather than
+    // wrap its formatted message in a new one at every level (see ScriptThrown).
+    JSValueRef original = self && JSObjectGetPrivate(self) ? runtimeOf(self).takeException(thrown.token) : nullptr;
+    *exception = original ? original : js::makeError(ctx, dynamic_cast<const std::exception&>(thrown).what());
   } catch (const EngineError& e) {
     JSObjectRef error = js::makeError(ctx, e.what());
     js::setProperty(ctx, error, "decoEngineError", JSValueMakeBoolean(ctx, true));  // see ScriptRuntime::fail
@@ -51,7 +56,7 @@ JSValueRef guarded(JSContextRef ctx, JSValueRef* exception, F&& body) {
                   JSValueRef* exception)
 
 DECO_NATIVE(addModule) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
     int slot = static_cast<int>(number(ctx, argc, argv, 0));
     int flags = static_cast<int>(number(ctx, argc, argv, 1));
@@ -61,54 +66,54 @@ DECO_NATIVE(addModule) {
 }
 
 DECO_NATIVE(removeModule) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().removeModule(moduleId(ctx, argc, argv));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(clearModules) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().clearModules();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(moduleProcessed) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     return JSValueMakeBoolean(ctx, runtimeOf(self).engine().moduleProcessed(moduleId(ctx, argc, argv)));
   });
 }
 
 DECO_NATIVE(containsModule) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     double id = number(ctx, argc, argv, 0);
     return JSValueMakeBoolean(ctx, id >= 1 && runtimeOf(self).engine().contains(static_cast<ModuleId>(id)));
   });
 }
 
 DECO_NATIVE(stopPass) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().stopPass();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(setParameter) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(getParameter) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     return JSValueMakeNumber(ctx, runtimeOf(self).engine().getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
   });
 }
 
 DECO_NATIVE(setModuleParameter) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                                number(ctx, argc, argv, 2));
     return JSValueMakeUndefined(ctx);
@@ -116,7 +121,7 @@ DECO_NATIVE(setModuleParameter) {
 }
 
 DECO_NATIVE(setModuleCall) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).engine().setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                           number(ctx, argc, argv, 2) != 0);
     return JSValueMakeUndefined(ctx);
@@ -124,21 +129,21 @@ DECO_NATIVE(setModuleCall) {
 }
 
 DECO_NATIVE(getModuleParameter) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     return JSValueMakeNumber(ctx, runtimeOf(self).engine().getModuleParameter(
                                       moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
 
 DECO_NATIVE(getModuleCall) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     return JSValueMakeBoolean(ctx, runtimeOf(self).engine().getModuleCall(
                                        moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
 
 DECO_NATIVE(setSceneBBox) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     SceneBBox box;
     box.min = {number(ctx, argc, argv, 0), number(ctx, argc, argv, 2), argc > 4 ? number(ctx, argc, argv, 4) : 0};
     box.max = {number(ctx, argc, argv, 1), number(ctx, argc, argv, 3), argc > 5 ? number(ctx, argc, argv, 5) : 0};
@@ -152,14 +157,14 @@ DECO_NATIVE(setSceneBBox) {
 }
 
 DECO_NATIVE(constant) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     auto value = constantFromName(argc > 0 ? js::toString(ctx, argv[0]) : "");
     return value ? JSValueMakeNumber(ctx, *value) : JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(log) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     int level = static_cast<int>(number(ctx, argc, argv, 0));
     runtimeOf(self).log(static_cast<LogLevel>(std::clamp(level, 0, 2)), argc > 1 ? js::toString(ctx, argv[1]) : "");
     return JSValueMakeUndefined(ctx);
@@ -167,7 +172,7 @@ DECO_NATIVE(log) {
 }
 
 DECO_NATIVE(evalFile) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
     std::filesystem::path file = rt.resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
     rt.evalFile(file);
@@ -176,14 +181,14 @@ DECO_NATIVE(evalFile) {
 }
 
 DECO_NATIVE(flush) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     runtimeOf(self).flushCommands();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(currentFrame) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
     rt.flushCommands();
     Frame f = rt.sink().currentFrame();
@@ -196,15 +201,18 @@ DECO_NATIVE(currentFrame) {
 }
 
 DECO_NATIVE(producePass) {
-  return guarded(ctx, exception, [&] {
-    runtimeOf(self).engine().producePass();
+  return guarded(ctx, self, exception, [&] {
+    auto& rt = runtimeOf(self);
+    if (rt.inPass()) throw std::logic_error("Engine.produce() cannot run inside a module's produce or render");
+    rt.engine().producePass();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(renderPass) {
-  return guarded(ctx, exception, [&] {
+  return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
+    if (rt.inPass()) throw std::logic_error("Engine.render() cannot run inside a module's produce or render");
     rt.flushCommands();
     rt.engine().renderPass(rt.sink());
     return JSValueMakeUndefined(ctx);

@@ -57,7 +57,7 @@ ScriptRuntime::~ScriptRuntime() {
   releasedSlots_.clear();
   produceFn_.reset(), renderFn_.reset(), nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
-  setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset();
+  setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
   JSGlobalContextRelease(ctx_);
 }
 
@@ -127,12 +127,22 @@ void ScriptRuntime::fail(JSValueRef exception) {
   JSValueRef formatted = nullptr, inner = nullptr;
   formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &exception, &inner);
   std::string text = js::toString(ctx_, inner ? exception : formatted);
+  pendingException_ = js::Protected(ctx_, exception);  // for a native on the way out (ScriptThrown)
+  pendingToken_ = ++lastToken_;
   // An EngineError that crossed the JS frames (natives.cpp marks it) keeps its type, so the
   // host can tell runaway growth (the module limit) from a bug in the scriptal.
   if (JSValueIsObject(ctx_, exception) &&
       JSValueToBoolean(ctx_, js::property(ctx_, JSValueToObject(ctx_, exception, nullptr), "decoEngineError")))
-    throw EngineError(text);
-  throw ScriptError(text);
+    throw ScriptThrown<EngineError>(text, pendingToken_);
+  throw ScriptThrown<ScriptError>(text, pendingToken_);
+}
+
+JSValueRef ScriptRuntime::takeException(uint64_t token) {
+  if (token == 0 || token != pendingToken_) return nullptr;
+  JSValueRef v = pendingException_.value();  // kept alive by the caller's stack from here on
+  pendingException_.reset();
+  pendingToken_ = 0;
+  return v;
 }
 
 void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
@@ -194,12 +204,16 @@ CallResult ScriptRuntime::callResult() const {
 }
 
 CallResult ScriptRuntime::callProduce(int slot) {
+  ++passDepth_;
+  Finally left{[this] { --passDepth_; }};
   callFrame_[kCallSlot] = slot;
   call(produceFn_, {});
   return callResult();
 }
 
 CallResult ScriptRuntime::callRender(int slot, RenderAPI& api, const RenderCall& rc) {
+  ++passDepth_;
+  Finally left{[this] { --passDepth_; }};
   flushCommands();
   RenderAPI* previous = sink_;
   sink_ = &api;
@@ -245,7 +259,8 @@ void ScriptRuntime::startEachRender(RenderAPI& api) {
   }
   RenderAPI* previous = sink_;
   sink_ = &api;
-  Finally restore{[&] { sink_ = previous; }};
+  ++passDepth_;
+  Finally restore{[&] { sink_ = previous, --passDepth_; }};
   call(startEachRenderFn_, {});
   flushCommands();
 }
@@ -253,7 +268,8 @@ void ScriptRuntime::startEachRender(RenderAPI& api) {
 void ScriptRuntime::endEachRender(RenderAPI& api) {
   RenderAPI* previous = sink_;
   sink_ = &api;
-  Finally restore{[&] { sink_ = previous; }};
+  ++passDepth_;
+  Finally restore{[&] { sink_ = previous, --passDepth_; }};
   call(endEachRenderFn_, {});
   flushCommands();
   releasePendingSlots();

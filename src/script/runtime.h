@@ -24,6 +24,21 @@ namespace deco {
 
 enum class LogLevel { Message, Warning, Error };
 
+// What ScriptRuntime throws for an exception of scriptal code: the host catches the ScriptError
+// or EngineError (the formatted message); a native function that it unwinds through on its way
+// to an outer JS frame (a nested Engine.evalFile, Engine.produce, Engine.render) gives that frame
+// the original JS exception back (ScriptRuntime::takeException), so it is reported once, at its
+// own position, with its whole stack.
+struct ThrownByScript {
+  explicit ThrownByScript(uint64_t t) : token(t) {}
+  virtual ~ThrownByScript() = default;
+  uint64_t token;
+};
+template <class Base>
+struct ScriptThrown : Base, ThrownByScript {
+  ScriptThrown(const std::string& message, uint64_t t) : Base(message), ThrownByScript(t) {}
+};
+
 struct RuntimeOptions {
   std::function<void(LogLevel, const std::string&)> log;
   double stepTimeLimitSeconds = 20;  // a step running longer is stopped as a runaway
@@ -40,7 +55,7 @@ class ScriptRuntime : public EngineHooks {
   // Throws ScriptError, InputError when the file cannot be read, and EngineError when the
   // scriptal hit an engine limit (EngineLimits::maxModules) or misused an engine call.
   void load(const std::filesystem::path& scriptal);
-  // Runs JS source as if it were a file named `name` (tests, --eval). Throws ScriptError.
+  // Runs JS source as if it were a file named `name` (tests, --eval). Throws as load() does.
   void evaluate(const std::string& source, const std::string& name);
   // Assigns a global variable the scriptal declared (--set); throws ScriptError naming the
   // variable if there is none. `value` is parsed as a number when it looks like one.
@@ -71,6 +86,11 @@ class ScriptRuntime : public EngineHooks {
   std::filesystem::path resolve(const std::string& name) const;
   void evalFile(const std::filesystem::path& file);
   void log(LogLevel level, const std::string& text);
+  // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
+  JSValueRef takeException(uint64_t token);
+  // True inside a module's produce or render or the render hooks: the engine's passes are not
+  // reentrant, so Engine.produce() / Engine.render() refuse to start one there.
+  bool inPass() const { return passDepth_ > 0; }
 
  private:
   void boot();
@@ -86,6 +106,9 @@ class ScriptRuntime : public EngineHooks {
   JSGlobalContextRef ctx_ = nullptr;
   std::vector<std::filesystem::path> loading_;  // files being evaluated, innermost last
   std::filesystem::path mainFile_;              // the first file load() was given
+  js::Protected pendingException_;              // the JS exception fail() threw last
+  uint64_t pendingToken_ = 0, lastToken_ = 0;
+  int passDepth_ = 0;
 
   // Command buffer shared with render_api.js: doubles, and a header of int32
   // [length, string count].

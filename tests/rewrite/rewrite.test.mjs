@@ -26,6 +26,7 @@ Vec.prototype.__div = function (s) { return new Vec(this.x / s, this.y / s); };
 Vec.prototype.__neg = function () { return new Vec(-this.x, -this.y); };
 Vec.prototype.__eq = function (b) { return b instanceof Vec && b.x === this.x && b.y === this.y; };
 Vec.prototype.toString = function () { return "(" + this.x + "," + this.y + ")"; };
+var __decoTopLevelReturn = Object.freeze({});  // as src/script/js/errors.js defines it
 `;
 
 function makeCtx() {
@@ -41,12 +42,27 @@ const ctx = makeCtx();
 function rewrite(src, file = "t.js") {
   return ctx.decoRewrite(src, file);
 }
-// Run rewritten code as a function body (top-level return allowed), keeping line numbers:
-// the wrapper only adds columns on line 1.
+// Run code as a function body, so that `return` gives the test its value: the source is
+// wrapped in a function before the rewrite (a return at the top level of a file is rewritten
+// to a throw, see "top-level return" below), keeping line numbers; the wrapper only adds
+// columns on line 1.
 const WRAP = "(function(){";
 function run(src, file = "t.js") {
-  const { code } = rewrite(src, file);
-  return vm.runInContext(WRAP + code + "\n})()", ctx, { filename: file });
+  const { code } = rewrite(WRAP + src + "\n})()", file);
+  return vm.runInContext(code, ctx, { filename: file });
+}
+// Run rewritten code as a whole file the way the host does (ScriptRuntime::evaluate): in a
+// fresh context, where the sentinel thrown by a top-level return ends the file normally.
+// Returns the context, so the test can look at the file's globals.
+function runFile(src, file = "top.js") {
+  const c = makeCtx();
+  const { code } = c.decoRewrite(src, file);
+  try {
+    vm.runInContext(code, c, { filename: file });
+  } catch (e) {
+    if (e !== c.__decoTopLevelReturn) throw e;
+  }
+  return c;
 }
 // Run the original (unrewritten) code the same way, to compare behaviour.
 function runPlain(src, file = "plain.js") {
@@ -358,7 +374,7 @@ test("runaway budget stops every loop kind and recursion", () => {
   vm.runInContext("__decoBudget = 1e9;", ctx);
   // budget is charged per iteration / call
   vm.runInContext("__decoBudget = 100;", ctx);
-  run("for (var i = 0; i < 50; i++) {} function f() {} f(); f();");
+  vm.runInContext(rewrite("for (var i = 0; i < 50; i++) {} function f() {} f(); f();").code, ctx);
   assert.equal(vm.runInContext("__decoBudget", ctx), 100 - 50 - 2);
   vm.runInContext("__decoBudget = 1e9;", ctx);
 });
@@ -392,6 +408,71 @@ test("top-level return and function declarations in blocks (sloppy)", () => {
   same("function a() { return arguments.length + arguments[0]; } return a(5, 6);");
   same("var x = 1; if (x == 1) return 'early'; return 'late';");
   same("var o = {}; with (o) { } return 1;");
+});
+
+test("top-level return ends the file; its globals stay globals", () => {
+  const c = runFile([
+    "var a = 1, v = new Vec(1, 2), w;",
+    "if (a == 1) return w = v + v;",
+    "a = 2;",
+    "function later() { return 'hoisted'; }",
+  ].join("\n"));
+  assert.equal(c.a, 1);
+  assert.equal(c.w.toString(), "(2,4)");   // the argument is evaluated, operators rewritten
+  assert.equal(c.later(), "hoisted");
+  // the rewrite keeps the statement on its line and leaves everything else alone
+  assert.equal(rewrite("return;").code, "throw __decoTopLevelReturn;");
+  assert.equal(rewrite("if (x) return f(1)\nvar y;").code, "if (x) throw (f(1), __decoTopLevelReturn)\nvar y;");
+  assert.equal(rewrite("if (x) {return}").code, "if (x) {throw __decoTopLevelReturn}");
+  assert.equal(rewrite("if (x) y(); else return;").code, "if (x) y(); else throw __decoTopLevelReturn;");
+  assert.equal(rewrite("return (\n  1)").code, "throw (\n  (1, __decoTopLevelReturn))");
+  assert.equal(rewrite("return(1)").code, "throw((1, __decoTopLevelReturn))");
+  // a line break after `return` ends the statement: the next line is not its argument
+  assert.equal(runFile("var n = 0;\nreturn\nn = 1;").n, 0);
+});
+
+test("top-level return: argument evaluated once, inside blocks, loops, switch, labels", () => {
+  assert.equal(runFile("var n = 0; function f() { n++; } return f();").n, 1);
+  assert.equal(runFile("for (var i = 0; i < 10; i++) { if (i == 3) return; }").i, 3);
+  assert.equal(runFile("var k = 0; while (true) return; k = 1;").k, 0);
+  assert.equal(runFile("var s = 0; switch (2) { case 2: s = 2; return; case 3: s = 3; } s = 4;").s, 2);
+  assert.equal(runFile("var l = 0; out: { do { l++; return; } while (l < 5); } l = 9;").l, 1);
+  assert.equal(runFile("var o = {a: 1}, seen = 0; with (o) { for (var p in o) { seen++; return; } }").seen, 1);
+});
+
+test("top-level return: returns inside functions are untouched", () => {
+  const src = [
+    "function f() { return 1 + 1; }",
+    "var g = () => { return 3; }, h = x => x, o = { m() { return 4; }, get p() { return 5; } };",
+    "class C { m() { return 6; } static s() { return 7; } }",
+    "var r = [f(), g(), h(8), o.m(), o.p, new C().m(), C.s()].join();",
+    "return;",
+    "r = 'not reached';",
+  ].join("\n");
+  assert.equal(runFile(src).r, "2,3,8,4,5,6,7");
+  assert.doesNotMatch(rewrite(src.split("\n").slice(0, 3).join("\n")).code, /__decoTopLevelReturn/);
+});
+
+test("top-level return inside try: catch does not swallow it, finally runs", () => {
+  const c = runFile([
+    "var log = [];",
+    "try { log.push('try'); return; } catch (e) { log.push('caught'); } finally { log.push('finally'); }",
+    "log.push('after');",
+  ].join("\n"));
+  assert.deepEqual([...c.log], ["try", "finally"]);
+  assert.deepEqual([...runFile("var log = []; try { return; } catch { log.push('c'); } log.push('a');").log], []);
+  assert.deepEqual([...runFile("var log = []; try { try { return; } finally { log.push('f'); } } catch (e) { log.push('c'); }").log], ["f"]);
+  // a catch whose block cannot return is left as it was, and still catches
+  const plain = "var caught = 0; try { null.x; } catch (e) { caught = 1; }";
+  assert.equal(rewrite(plain).code, plain);
+  assert.equal(runFile(plain).caught, 1);
+  assert.equal(rewrite("try { return; } catch (e) { }").code,
+    "try { throw __decoTopLevelReturn; } catch (e) {if (e === __decoTopLevelReturn) throw e; }");
+  assert.equal(rewrite("try { return } catch{}").code,
+    "try { throw __decoTopLevelReturn } catch (__deco_e){if (__deco_e === __decoTopLevelReturn) throw __deco_e;}");
+  // inside a function a try is a plain try
+  const inFn = "function f() { try { return 1; } catch (e) { return 2; } }";
+  assert.equal(rewrite(inFn).code.replace(/if \(--__decoBudget < 0\) __decoRunaway\(1\);/, ""), inFn);
 });
 
 test("hashbang, empty program, comments only", () => {

@@ -65,8 +65,10 @@
       try {
         m[ID] = __native.addModule(slot, flags);
       } catch (e) {
+        // The native made a ScriptModule for the slot before the engine refused it (the module
+        // limit); destroying it already hands the slot back through __decoRelease, so it must
+        // not go on the free list here too (two modules would then share it).
         modules[slot] = undefined;
-        free.push(slot);
         throw e;
       }
       return m;
@@ -163,6 +165,7 @@
     var value = text.trim() !== "" && isFinite(Number(text)) ? Number(text) :
                 text === "true" ? true : text === "false" ? false : text;
     globalThis[name] = value;
+    __decoArm();  // variableUpdated gets a fresh time budget, whenever the host calls this
     if (typeof globalThis.variableUpdated === "function") globalThis.variableUpdated(name);
   };
 

@@ -5,9 +5,9 @@
 var __decoMaps = Object.create(null);
 
 // Thrown by a `return` outside every function (rewrite.js); ScriptRuntime::evaluate treats it
-// as the normal end of the file. Read-only, so a scriptal cannot replace it.
+// as the normal end of the file. (Never make a global read-only with defineProperty: JSC then
+// sends every global variable access through a path ~50x slower.)
 var __decoTopLevelReturn = Object.freeze({ toString: function () { return "top-level return"; } });
-Object.defineProperty(globalThis, "__decoTopLevelReturn", { writable: false });
 var __decoBudget = 1000000;
 var __decoDeadline = Infinity;
 var __decoStepLimitMs = 20000;  // set by the host

@@ -397,8 +397,9 @@ function decoRewrite(source, fileName) {
       copy(node.start + 6, node.end);
       return;
     }
-    ins("throw (", node.start);
+    ins("throw", node.start);
     copy(node.start + 6, arg.start);
+    ins("(", node.start);
     walk(arg);
     ins(", " + STOP + ")", node.start);
     copy(arg.end, node.end);

@@ -1,0 +1,307 @@
+// The `deco` command line (apps/deco/main.cpp) as a user meets it: each test runs the built
+// binary (DECO_BINARY) in a fresh temporary folder and checks exit codes (0 ok, 1 scriptal
+// error, 2 usage or I/O error), the messages on stderr, the files written — and that a failed
+// run leaves no output file and no temporary file behind — plus determinism and the step
+// options (--steps, kNumSimulationSteps, --max-steps, --frames).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A chain of four modules, each drawing one line with a random end: stops growing by itself.
+constexpr const char* kChain = R"(function Seg(n) { this.n = n; }
+Seg.prototype.produce = function () {
+  if (this.n > 0) Engine.addModule(new Seg(this.n - 1));
+  return kDontCallAgain;
+};
+Seg.prototype.render = function (api) { api.Line(0, 0, Math.random(), 1); api.Circle(Math.random()); };
+Engine.addModule(new Seg(3));
+)";
+
+// Each step adds one module, forever.
+constexpr const char* kGrowForever = R"(function G() {}
+G.prototype.produce = function () { Engine.addModule(new G); return kDontCallAgain; };
+G.prototype.render = function (api) { api.Circle(1); };
+Engine.addModule(new G);
+)";
+
+constexpr const char* kSyntaxError = "var a = 1;\nvar b = ;\n";
+
+constexpr const char* kThrowInProduce = R"(function M() {}
+M.prototype.produce = function () { null.x; };
+M.prototype.render = function (api) { api.Circle(1); };
+Engine.addModule(new M);
+)";
+
+// Every module adds another in every step: the module count doubles.
+constexpr const char* kCells = R"(function Cell() {}
+Cell.prototype.produce = function () { Engine.addModule(new Cell); };
+Engine.addModule(new Cell);
+)";
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() / (std::string("deco-cli-") + info->name() + "-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(work());
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // The folder the command runs in; stdout and stderr are captured outside it.
+  fs::path work() const { return root_ / "work"; }
+
+  void write(const std::string& name, const std::string& text) {
+    fs::create_directories((work() / name).parent_path());
+    std::ofstream(work() / name, std::ios::binary) << text;
+  }
+  std::string read(const std::string& name) const {
+    std::ifstream in(work() / name, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  bool exists(const std::string& name) const { return fs::exists(work() / name); }
+
+  // Every file under the working folder, as relative paths, sorted.
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::recursive_directory_iterator(work()))
+      if (entry.is_regular_file()) names.push_back(entry.path().lexically_relative(work()).string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  // Runs `deco <args>` in work().
+  CliRun deco(const std::string& args) {
+    fs::path out = root_ / "stdout", err = root_ / "stderr";
+    std::string command = "cd '" + work().string() + "' && '" DECO_BINARY "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
+    int status = std::system(command.c_str());
+    CliRun r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    auto slurp = [](const fs::path& p) {
+      std::ifstream in(p, std::ios::binary);
+      std::stringstream text;
+      text << in.rdbuf();
+      return text.str();
+    };
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+  // The modules drawn in an SVG: one <g id="module-N"> per module.
+  static size_t groups(const std::string& svg) {
+    size_t n = 0;
+    for (size_t at = svg.find("<g id=\"module-"); at != std::string::npos; at = svg.find("<g id=\"module-", at + 1)) ++n;
+    return n;
+  }
+
+  fs::path root_;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// ---- usage -----------------------------------------------------------------------------------
+
+TEST_F(Cli, HelpExitsZero) {
+  CliRun r = deco("--help");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "run")) << r.out;
+  EXPECT_TRUE(contains(r.out, "check")) << r.out;
+}
+
+TEST_F(Cli, RunWithoutScriptalIsAUsageError) {
+  CliRun r = deco("run");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+}
+
+TEST_F(Cli, MissingScriptalIsAUsageErrorNamingIt) {
+  CliRun r = deco("run missing.js -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "missing.js")) << r.err;
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(Cli, UnwritableOutputFolderIsAUsageErrorBeforeTheRun) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js -o /nonexistent-dir/x.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "/nonexistent-dir/x.svg")) << r.err;
+  EXPECT_FALSE(fs::exists("/nonexistent-dir"));
+  EXPECT_EQ(files(), std::vector<std::string>{"chain.js"});
+  r = deco("run chain.js --frames nodir/f%03d.svg --steps 2");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "nodir")) << r.err;
+  EXPECT_EQ(files(), std::vector<std::string>{"chain.js"});
+}
+
+TEST_F(Cli, UnknownOutputExtensionIsAUsageError) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js -o out.txt");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "out.txt")) << r.err;
+  EXPECT_EQ(files(), std::vector<std::string>{"chain.js"});
+}
+
+TEST_F(Cli, ZeroSizeIsAUsageError) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js --size 0x10 -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "--size 0x10")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
+TEST_F(Cli, SettingAnUnknownVariableNamesIt) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js --set nosuch=1 -o out.svg");
+  EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << r.exitCode;
+  EXPECT_TRUE(contains(r.err, "nosuch")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
+TEST_F(Cli, SetChangesAVariableTheScriptalReads) {
+  write("count.js", R"(var count = 2;
+function Leaf() {}
+Leaf.prototype.render = function (api) { api.Circle(1); };
+function Starter() {}
+Starter.prototype.produce = function () {
+  for (var i = 0; i < count; i++) Engine.addModule(new Leaf);
+  return kDontCallAgain;
+};
+Engine.addModule(new Starter);
+)");
+  CliRun r = deco("run count.js --set count=5 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 5u);
+}
+
+// ---- scriptal errors leave nothing behind ----------------------------------------------------
+
+TEST_F(Cli, SyntaxErrorExitsOneWithThePositionAndWritesNothing) {
+  write("syn.js", kSyntaxError);
+  CliRun r = deco("run syn.js -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "syn.js:2:9: Unexpected token")) << r.err;
+  EXPECT_EQ(files(), std::vector<std::string>{"syn.js"}) << "no output and no *.tmp-* file";
+  r = deco("check syn.js");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "syn.js:2:9:")) << r.err;
+}
+
+TEST_F(Cli, ExceptionInProduceExitsOneAndWritesNothing) {
+  for (const char* output : {"out.svg", "out.png", "out.pdf"}) {
+    write("throw.js", kThrowInProduce);
+    CliRun r = deco(std::string("run throw.js -o ") + output);
+    EXPECT_EQ(r.exitCode, 1) << output;
+    EXPECT_TRUE(contains(r.err, "throw.js:2:41: TypeError: null is not an object")) << r.err;
+    EXPECT_EQ(files(), std::vector<std::string>{"throw.js"}) << output;
+  }
+}
+
+TEST_F(Cli, ModuleRunawayExitsOneMentioningMaxModules) {
+  write("cells.js", kCells);
+  CliRun r = deco("run cells.js --max-modules 1000 -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "cells.js:2:56: Error: module limit of 1000 reached")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--max-modules")) << r.err;
+  EXPECT_EQ(files(), std::vector<std::string>{"cells.js"});
+}
+
+TEST_F(Cli, CheckAcceptsAValidScriptal) {
+  write("chain.js", kChain);
+  CliRun r = deco("check chain.js");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "chain.js: ok\n");
+  EXPECT_EQ(files(), std::vector<std::string>{"chain.js"});
+}
+
+// ---- determinism -----------------------------------------------------------------------------
+
+TEST_F(Cli, SameScriptalAndSeedGiveByteIdenticalOutput) {
+  write("chain.js", kChain);
+  for (const char* format : {"svg", "png", "pdf"}) {
+    std::string a = std::string("a.") + format, b = std::string("b.") + format;
+    ASSERT_EQ(deco("run chain.js --seed 7 -o " + a).exitCode, 0) << format;
+    ASSERT_EQ(deco("run chain.js --seed 7 -o " + b).exitCode, 0) << format;
+    EXPECT_FALSE(read(a).empty()) << format;
+    EXPECT_EQ(read(a), read(b)) << format << " output differs between two identical runs";
+  }
+}
+
+TEST_F(Cli, AnotherSeedChangesMathRandom) {
+  write("chain.js", kChain);
+  ASSERT_EQ(deco("run chain.js --seed 1 -o a.svg").exitCode, 0);
+  ASSERT_EQ(deco("run chain.js --seed 2 -o b.svg").exitCode, 0);
+  EXPECT_NE(read("a.svg"), read("b.svg"));
+}
+
+// ---- steps -----------------------------------------------------------------------------------
+
+TEST_F(Cli, FramesWritesOneFilePerStep) {
+  write("grow.js", kGrowForever);
+  fs::create_directories(work() / "frames");
+  CliRun r = deco("run grow.js --frames frames/f%03d.svg --steps 3 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"frames/f001.svg", "frames/f002.svg", "frames/f003.svg", "grow.js",
+                                               "out.svg"}));
+  EXPECT_EQ(groups(read("frames/f001.svg")), 2u);
+  EXPECT_EQ(groups(read("frames/f003.svg")), 4u);
+  EXPECT_EQ(read("frames/f003.svg"), read("out.svg"));
+}
+
+TEST_F(Cli, StepsRunsExactlyThatManySteps) {
+  write("grow.js", kGrowForever);
+  for (int steps : {1, 2, 5}) {
+    CliRun r = deco("run grow.js --steps " + std::to_string(steps) + " -o out.svg");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(groups(read("out.svg")), static_cast<size_t>(steps) + 1) << "--steps " << steps;  // one module per step
+    EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  }
+}
+
+TEST_F(Cli, WithoutStepsAScriptalThatStopsGrowingEndsByItself) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 4u);
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(Cli, NumSimulationStepsSetsTheStepCount) {
+  write("steps.js", std::string("Engine.setParameter(kNumSimulationSteps, 4);\n") + kGrowForever);
+  CliRun r = deco("run steps.js -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 5u);
+  EXPECT_EQ(r.err, "");
+  r = deco("run steps.js --steps 2 -o out.svg");  // --steps wins
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 3u);
+}
+
+TEST_F(Cli, NeverStoppingScriptalEndsAtMaxStepsWithAWarning) {
+  write("grow.js", kGrowForever);
+  CliRun r = deco("run grow.js --max-steps 20 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 21u);
+  EXPECT_TRUE(contains(r.err, "warning: grow.js: still growing after 20 steps")) << r.err;
+}
+
+}  // namespace

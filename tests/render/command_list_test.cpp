@@ -1,0 +1,362 @@
+// Tests of the render-call encoding (src/render/command_list.h) and of SceneRecorder
+// (src/render/scene.h): the Recorder's layout of every opcode, replay round trips, commandLength,
+// CommandList::append re-indexing string operands, malformed streams raising CommandStreamError,
+// and SceneRecorder moving instance definitions (paper Section 7.2) into the scene's library.
+#include "render/command_list.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+
+namespace deco {
+namespace {
+
+Frame sampleFrame() {
+  Frame f;
+  f.right = {1, 2, 3};
+  f.heading = {4, 5, 6};
+  f.up = {7, 8, 9};
+  f.position = {10, 11, 12};
+  return f;
+}
+
+// One call of every RenderAPI method, all operands distinct, so that a swapped or dropped
+// operand shows.
+void drawEveryCall(RenderAPI& api) {
+  api.line({1, 2, 3}, {4, 5, 6});
+  api.circle({7, 8, 9}, 0.5);
+  api.point({-1, -2, -3});
+  const Vector3 triangle[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  api.polygon(triangle);
+  api.arc(2, 90);
+  api.bezier({1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {4, 4, 4}, 0.25, 0.75);
+  api.multMatrix(sampleFrame());
+  api.translate({0.1, 0.2, 0.3});
+  api.loadIdentity();
+  api.pushMatrix();
+  api.popMatrix();
+  api.color(ColorKind::Stroke, {0.1, 0.2, 0.3, 0.4});
+  api.color(ColorKind::Fill, {0.5, 0.6, 0.7, 0.8});
+  api.lineWidth(3);
+  api.setParameter(303, 42);
+  api.beginInstance("leaf");
+  api.endInstance();
+  api.drawInstance("stem");
+  api.beginModule(7);
+  api.endModule();
+}
+
+// What drawEveryCall records, as documented beside Op.
+const std::vector<double> kEveryCall = {
+    1,  1, 2, 3, 4, 5, 6,                                      // Line
+    2,  7, 8, 9, 0.5,                                          // Circle
+    3,  -1, -2, -3,                                            // Point
+    4,  3, 0, 0, 0, 1, 0, 0, 0, 1, 0,                          // Polygon
+    5,  2, 90,                                                 // Arc
+    6,  1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4, 0.25, 0.75,        // Bezier
+    7,  1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,                 // MultMatrix
+    19, 0.1, 0.2, 0.3,                                         // Translate
+    8,                                                         // LoadIdentity
+    9,                                                         // PushMatrix
+    10,                                                        // PopMatrix
+    11, 0, 0.1, 0.2, 0.3, 0.4,                                 // Color stroke
+    11, 1, 0.5, 0.6, 0.7, 0.8,                                 // Color fill
+    12, 3,                                                     // LineWidth
+    13, 303, 42,                                               // SetParameter
+    14, 0,                                                     // BeginInstance "leaf"
+    15,                                                        // EndInstance
+    16, 1,                                                     // DrawInstance "stem"
+    17, 7,                                                     // BeginModule
+    18,                                                        // EndModule
+};
+constexpr size_t kEveryCallCommands = 20;  // the calls of drawEveryCall
+
+CommandList recordEveryCall() {
+  CommandList list;
+  Recorder recorder(list);
+  drawEveryCall(recorder);
+  return list;
+}
+
+// The instance ids a stream names, in order (BeginInstance and DrawInstance alike).
+class InstanceNames : public Recorder {
+ public:
+  InstanceNames() : Recorder(sink_) {}
+  std::vector<std::string> names;
+  void beginInstance(const std::string& id) override { names.push_back("begin " + id); }
+  void drawInstance(const std::string& id) override { names.push_back("draw " + id); }
+
+ private:
+  CommandList sink_;
+};
+
+std::vector<std::string> instanceNames(const CommandList& list) {
+  InstanceNames api;
+  replay(list, api);
+  return api.names;
+}
+
+void expectMalformed(std::vector<double> data, std::vector<std::string> strings = {}) {
+  CommandList sink;
+  Recorder api(sink);
+  EXPECT_THROW(replay(data, strings, api), CommandStreamError) << "stream of " << data.size() << " values";
+}
+
+TEST(CommandList, RecorderWritesTheDocumentedLayoutForEveryOpcode) {
+  CommandList list = recordEveryCall();
+  EXPECT_EQ(list.data, kEveryCall);
+  EXPECT_EQ(list.strings, (std::vector<std::string>{"leaf", "stem"}));
+}
+
+TEST(CommandList, ReplayRoundTripsEveryOpcode) {
+  CommandList original = recordEveryCall();
+  CommandList copy;
+  Recorder recorder(copy);
+  replay(original, recorder);
+  EXPECT_EQ(copy.data, original.data);
+  EXPECT_EQ(copy.strings, original.strings);
+}
+
+TEST(CommandList, ReplayedTransformsReachTheSameState) {
+  CommandList list;
+  Recorder first(list);
+  first.multMatrix(Frame::rotation(30, {0, 0, 1}));
+  first.translate({1, 2, 0});
+  first.pushMatrix();
+  first.multMatrix(Frame::scaling({2, 2, 2}));
+  CommandList ignored;
+  Recorder second(ignored);
+  replay(list, second);
+  EXPECT_EQ(second.currentFrame(), first.currentFrame());
+  second.popMatrix();
+  first.popMatrix();
+  EXPECT_EQ(second.currentFrame(), first.currentFrame());
+}
+
+TEST(CommandList, CommandLengthStepsThroughEveryOpcode) {
+  size_t commands = 0, at = 0;
+  for (; at < kEveryCall.size(); at += commandLength(kEveryCall, at)) ++commands;
+  EXPECT_EQ(at, kEveryCall.size());
+  EXPECT_EQ(commands, kEveryCallCommands);
+}
+
+TEST(CommandList, AppendReindexesTheStringsOfTheAppendedList) {
+  CommandList a, b;
+  Recorder ra(a), rb(b);
+  ra.beginInstance("a1");
+  ra.endInstance();
+  ra.drawInstance("a2");
+  // A polygon whose operands look like string opcodes (14, 16) must be skipped whole.
+  const Vector3 tricky[] = {{14, 0, 16}, {16, 1, 14}};
+  rb.polygon(tricky);
+  rb.drawInstance("b1");
+  rb.beginInstance("b2");
+  rb.endInstance();
+  CommandList polygonPart;
+  Recorder(polygonPart).polygon(tricky);
+
+  a.append(b);
+  EXPECT_EQ(a.strings, (std::vector<std::string>{"a1", "a2", "b1", "b2"}));
+  EXPECT_EQ(instanceNames(a), (std::vector<std::string>{"begin a1", "draw a2", "draw b1", "begin b2"}));
+  // The polygon's operands are untouched.
+  size_t polygonAt = 2 + 1 + 2;  // BeginInstance, EndInstance, DrawInstance
+  EXPECT_EQ(std::vector<double>(a.data.begin() + polygonAt, a.data.begin() + polygonAt + polygonPart.data.size()),
+            polygonPart.data);
+}
+
+TEST(CommandList, AppendWithoutStringsCopiesTheCalls) {
+  CommandList a, b;
+  Recorder(a).drawInstance("x");
+  Recorder(b).line({1, 2, 3}, {4, 5, 6});
+  std::vector<double> expected = a.data;
+  expected.insert(expected.end(), b.data.begin(), b.data.end());
+  a.append(b);
+  EXPECT_EQ(a.data, expected);
+  EXPECT_EQ(a.strings, (std::vector<std::string>{"x"}));
+}
+
+TEST(CommandList, AppendToAnEmptyListEqualsTheAppendedList) {
+  CommandList empty, every = recordEveryCall();
+  empty.append(every);
+  EXPECT_EQ(empty.data, every.data);
+  EXPECT_EQ(empty.strings, every.strings);
+}
+
+TEST(CommandList, ReplayRejectsUnknownOpcodes) {
+  for (double op : {0.0, -1.0, 20.0, 99.0}) expectMalformed({op});
+  expectMalformed({9, 42});  // a valid command, then garbage
+}
+
+TEST(CommandList, ReplayRejectsEveryTruncatedCommand) {
+  CommandList every = recordEveryCall();
+  for (size_t at = 0; at < every.data.size(); at += commandLength(every.data, at)) {
+    size_t length = commandLength(every.data, at);
+    if (length == 1) continue;  // no operands to cut
+    SCOPED_TRACE("opcode " + std::to_string(every.data[at]));
+    std::vector<double> cut(every.data.begin(), every.data.begin() + static_cast<long>(at + length - 1));
+    expectMalformed(cut, every.strings);
+  }
+}
+
+TEST(CommandList, ReplayRejectsABadPolygonCount) {
+  expectMalformed({4, -1});
+  expectMalformed({4, 1.5, 0, 0, 0, 0, 0, 0});
+  expectMalformed({4, 2, 0, 0, 0});  // more points than values
+  expectMalformed({4, std::nan("")});
+  expectMalformed({4, 1e300, 0, 0, 0});
+}
+
+TEST(CommandList, ReplayRejectsAMissingString) {
+  expectMalformed({16, 0});
+  expectMalformed({14, 1}, {"only"});
+  expectMalformed({16, -1}, {"only"});
+}
+
+TEST(CommandList, ReplayOfAnEmptyStreamDoesNothing) {
+  CommandList sink;
+  Recorder api(sink);
+  replay(CommandList{}, api);
+  EXPECT_TRUE(sink.empty());
+}
+
+// --- SceneRecorder ---
+
+// The opcodes of a stream, in order.
+std::vector<int> opcodes(const CommandList& list) {
+  std::vector<int> ops;
+  for (size_t at = 0; at < list.data.size(); at += commandLength(list.data, at))
+    ops.push_back(static_cast<int>(list.data[at]));
+  return ops;
+}
+
+constexpr int kLine = 1, kCircle = 2, kPoint = 3, kColor = 11, kLineWidth = 12, kDrawInstance = 16,
+              kMult = 7;
+
+// The style prelude of every definition: stroke colour, fill colour, line width.
+const std::vector<int> kStylePrelude{kColor, kColor, kLineWidth};
+
+std::vector<int> withStylePrelude(std::vector<int> ops) {
+  ops.insert(ops.begin(), kStylePrelude.begin(), kStylePrelude.end());
+  return ops;
+}
+
+class SceneRecorderTest : public ::testing::Test {
+ protected:
+  // Draws a point, defines "leaf" as a line and a circle, then draws another point.
+  void drawWithLeaf() {
+    recorder.point({0, 0, 0});
+    recorder.beginInstance("leaf");
+    recorder.line({0, 0, 0}, {0, 1, 0});
+    recorder.circle({0, 1, 0}, 0.5);
+    recorder.endInstance();
+    recorder.point({1, 0, 0});
+  }
+
+  Scene scene;
+  SceneRecorder recorder{scene};
+};
+
+TEST_F(SceneRecorderTest, MovesTheDefinitionIntoTheLibraryAndLeavesDrawInstance) {
+  drawWithLeaf();
+  EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kPoint, kDrawInstance, kPoint}));
+  EXPECT_EQ(instanceNames(scene.frame), (std::vector<std::string>{"draw leaf"}));
+  ASSERT_EQ(scene.instances.count("leaf"), 1u);
+  EXPECT_EQ(opcodes(scene.instances["leaf"]), withStylePrelude({kLine, kCircle}));
+  EXPECT_TRUE(recorder.instanceExists("leaf"));
+  EXPECT_FALSE(recorder.instanceExists("stem"));
+}
+
+TEST_F(SceneRecorderTest, DefinitionStartsWithTheCurrentStyle) {
+  recorder.color(ColorKind::Stroke, {1, 0, 0, 1});
+  recorder.color(ColorKind::Fill, {0, 0.5, 0, 0.25});
+  recorder.lineWidth(4);
+  drawWithLeaf();
+  const std::vector<double> expected{kColor, 0, 1, 0, 0,   1,     // stroke
+                                     kColor, 1, 0, 0.5, 0, 0.25,  // fill
+                                     kLineWidth, 4};
+  const CommandList& leaf = scene.instances["leaf"];
+  ASSERT_GE(leaf.data.size(), expected.size());
+  EXPECT_EQ(std::vector<double>(leaf.data.begin(), leaf.data.begin() + static_cast<long>(expected.size())), expected);
+}
+
+TEST_F(SceneRecorderTest, DefinitionWithTheDefaultStyleStartsWithTheDefaults) {
+  drawWithLeaf();
+  Style defaults;
+  const std::vector<double> expected{kColor, 0, defaults.stroke.r, defaults.stroke.g, defaults.stroke.b, defaults.stroke.a,
+                                     kColor, 1, defaults.fill.r,   defaults.fill.g,   defaults.fill.b,   defaults.fill.a,
+                                     kLineWidth, defaults.lineWidth};
+  const CommandList& leaf = scene.instances["leaf"];
+  EXPECT_EQ(std::vector<double>(leaf.data.begin(), leaf.data.begin() + static_cast<long>(expected.size())), expected);
+}
+
+TEST_F(SceneRecorderTest, DefinitionIsLocalAndLeavesTheCallersStateAlone) {
+  Frame placed = Frame::translation({5, 0, 0});
+  recorder.multMatrix(placed);
+  recorder.lineWidth(2);
+  Style before = recorder.state().style();
+  recorder.beginInstance("leaf");
+  EXPECT_EQ(recorder.currentFrame(), Frame::identity());  // defined in its own coordinates
+  recorder.multMatrix(Frame::rotation(90, {0, 0, 1}));
+  recorder.color(ColorKind::Stroke, {0, 0, 1, 1});
+  recorder.lineWidth(9);
+  recorder.endInstance();
+  EXPECT_EQ(recorder.currentFrame(), placed);
+  EXPECT_EQ(recorder.state().style(), before);
+  EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kMult, kLineWidth, kDrawInstance}));
+}
+
+TEST_F(SceneRecorderTest, BeginFrameClearsTheFrameAndKeepsTheLibrary) {
+  drawWithLeaf();
+  CommandList leaf = scene.instances["leaf"];
+  recorder.beginFrame();
+  EXPECT_TRUE(scene.frame.empty());
+  EXPECT_TRUE(recorder.instanceExists("leaf"));
+  EXPECT_EQ(scene.instances["leaf"].data, leaf.data);
+  recorder.drawInstance("leaf");
+  EXPECT_EQ(instanceNames(scene.frame), (std::vector<std::string>{"draw leaf"}));
+}
+
+TEST_F(SceneRecorderTest, RedefiningAnInstanceReplacesItsDefinition) {
+  drawWithLeaf();
+  recorder.beginInstance("leaf");
+  recorder.point({0, 0, 0});
+  recorder.endInstance();
+  EXPECT_EQ(opcodes(scene.instances["leaf"]), withStylePrelude({kPoint}));
+}
+
+TEST_F(SceneRecorderTest, NestedDefinitionBecomesItsOwnEntryDrawnFromTheOuter) {
+  recorder.beginInstance("flower");
+  recorder.circle({0, 0, 0}, 1);
+  recorder.beginInstance("petal");
+  recorder.line({0, 0, 0}, {0, 1, 0});
+  recorder.endInstance();
+  recorder.point({0, 0, 0});
+  recorder.endInstance();
+  EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
+  EXPECT_EQ(instanceNames(scene.frame), (std::vector<std::string>{"draw flower"}));
+  EXPECT_EQ(opcodes(scene.instances["flower"]), withStylePrelude({kCircle, kDrawInstance, kPoint}));
+  EXPECT_EQ(instanceNames(scene.instances["flower"]), (std::vector<std::string>{"draw petal"}));
+  EXPECT_EQ(opcodes(scene.instances["petal"]), withStylePrelude({kLine}));
+}
+
+TEST_F(SceneRecorderTest, ReplayingARecordedDefinitionRebuildsTheSameScene) {
+  CommandList calls;
+  Recorder plain(calls);
+  plain.beginInstance("leaf");
+  plain.line({0, 0, 0}, {0, 1, 0});
+  plain.endInstance();
+  replay(calls, recorder);
+  Scene first = scene;
+  recorder.beginFrame();
+  replay(calls, recorder);
+  EXPECT_EQ(scene.frame.data, first.frame.data);
+  EXPECT_EQ(scene.frame.strings, first.frame.strings);
+  EXPECT_EQ(scene.instances["leaf"].data, first.instances["leaf"].data);
+}
+
+}  // namespace
+}  // namespace deco
