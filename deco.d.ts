@@ -499,7 +499,7 @@ interface DecoEngine {
   produce(): void;
   /** Runs one render pass into the engine's RenderAPI. */
   render(api?: DecoRenderAPI): void;
-  /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` if defined and returns its result. */
+  /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` (a name like `my-lib` may be spelled `myLibInitialize`) if defined and returns its result. */
   evalFile(name: string, ...initArgs: any[]): any;
   /** Writes its arguments, joined, as one line to the log. */
   message(...parts: any[]): void;

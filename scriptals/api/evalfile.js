@@ -4,7 +4,8 @@
 //   - Engine.evalFile("lib/spiral-helpers.js", 48) evaluates the file (the name is relative to
 //     this scriptal) in the same global scope, so its functions and variables become globals;
 //   - after evaluating, it calls the file's initialisation function, named after the file:
-//     spiral-helpersInitialize(48) — the arguments after the file name are passed on. Here it
+//     spiralHelpersInitialize(48) (or spiral-helpersInitialize, the name spelled as the file)
+//     — the arguments after the file name are passed on. Here it
 //     sets the resolution of the curves, 48 segments a turn.
 // Open lib/spiral-helpers.js to see the other side.
 //

@@ -12,7 +12,8 @@ struct Engine::Entry {
   ModuleId id = 0;
   bool removed = false;
   bool callProduce = true;
-  bool callRender = true;
+  bool callRender = true;     // its last render asked to be called again
+  bool renderEnabled = true;  // setModuleParameter(m, kCall, kRender, 0|1)
   bool pending = false;  // created during a pass, waiting in insertedAfter / appended_
   uint64_t producedStep = std::numeric_limits<uint64_t>::max();
   int applyFrame = -1;  // -1: follow the engine's kApplyFrame
@@ -178,7 +179,7 @@ void Engine::setModuleCall(ModuleId id, int method, bool enabled) {
   if (method == k::Produce)
     e.callProduce = enabled && e.module->hasProduce();
   else if (method == k::Render)
-    e.callRender = enabled;
+    e.renderEnabled = e.callRender = enabled;
   else
     throw EngineError("kCall takes kProduce or kRender");
 }
@@ -197,7 +198,7 @@ double Engine::getModuleParameter(ModuleId id, int parameter) const {
 bool Engine::getModuleCall(ModuleId id, int method) const {
   const Entry& e = entry(id);
   if (method == k::Produce) return e.callProduce;
-  if (method == k::Render) return e.callRender;
+  if (method == k::Render) return e.renderEnabled && e.callRender;
   throw EngineError("kCall takes kProduce or kRender");
 }
 
@@ -242,7 +243,8 @@ void Engine::produceModules() {
     producing_ = e;
     e->producedStep = step_;
     CallResult r = e->module->produce(*this);
-    if (!e->removed) e->callProduce = r == CallResult::CallAgain;
+    // A module that switched its own produce off during the call stays off, whatever it returns.
+    if (!e->removed && e->callProduce) e->callProduce = r == CallResult::CallAgain;
   }
 }
 
@@ -266,14 +268,17 @@ void Engine::renderPass(RenderAPI& target) {
 }
 
 void Engine::renderModule(Entry& e, RenderAPI& target) {
-  bool call = incrementalRender_ ? e.callRender
-                                 : e.callRender || e.producedStep == step_ || !e.hasSaved;
+  bool call = e.renderEnabled && (incrementalRender_ ? e.callRender
+                                                     : e.callRender || e.producedStep == step_ || !e.hasSaved);
+  // Incremental rendering draws a module once, so its calls are kept for the later frames of
+  // a target that is redrawn every frame, whatever kModuleSaveRenderCalls says.
+  bool save = e.saveRenderCalls || incrementalRender_;
   target.beginModule(e.id);
   if (call) {
     RenderCall rc{e.applyFrame < 0 ? applyFrame_ : e.applyFrame != 0, false};
     CallResult r;
     e.hasSaved = false;
-    if (e.saveRenderCalls) {
+    if (save) {
       e.saved.clear();
       Recorder recorder(e.saved);
       Tee tee(target, recorder);

@@ -11,9 +11,13 @@
 // - render: each module is drawn in list order between beginModule/endModule. Its render is
 //   called when it asked to be called again, when its produce ran in this step, or when it
 //   has no saved calls; otherwise its saved calls (kModuleSaveRenderCalls, on by default)
-//   are replayed. Under kIncrementalRender a module's render is called once, and again only
-//   after setModuleParameter(m, kCall, kRender, 1). The frame is applied per kApplyFrame,
-//   overridden per module by kModuleApplyFrame.
+//   are replayed. Under kIncrementalRender a module's render is called once (its calls are
+//   then always saved), and again only after setModuleParameter(m, kCall, kRender, 1).
+//   setModuleParameter(m, kCall, kRender, 0) stops the calls until it is set to 1 again; the
+//   saved calls are still drawn. The frame is applied per kApplyFrame, overridden per module
+//   by kModuleApplyFrame.
+// - A module that sets kCall, kProduce to 0 on itself inside its produce stays off, whatever
+//   the produce returns.
 #pragma once
 
 #include <cstdint>

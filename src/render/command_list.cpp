@@ -80,6 +80,8 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   };
   while (!r.done()) {
     double code = r.next();
+    if (!(code >= 1 && code <= static_cast<double>(Op::Translate)))  // also rejects NaN
+      throw CommandStreamError{"render command stream has unknown opcode " + std::to_string(code)};
     switch (static_cast<Op>(static_cast<int>(code))) {
       case Op::Line: {
         Vector3 a = r.vec();

@@ -164,6 +164,30 @@ TEST_F(EngineRender, RenderCallEnabledCallsADontCallAgainRenderOnceMore) {
   expectStepRepeats(second);
 }
 
+TEST_F(EngineRender, RenderCallDisabledStaysOffAlsoWhenItsProduceRuns) {
+  // Paper Appendix A: with kCall, kRender, 0 the render "will not be called unless it is set to
+  // 1 again" — a module whose produce runs every step included.
+  ModuleId m = add("m", countingLine(kAgain, /*hasProduce=*/true));
+  expectStepDraws(m, 1);
+  CommandList first = frame;
+  engine.setModuleCall(m, k::Render, false);
+  EXPECT_FALSE(engine.getModuleCall(m, k::Render));
+  expectStepRepeats(first);
+  EXPECT_EQ(probe(m).renderCalls, 1);
+  EXPECT_EQ(probe(m).produceCalls, 2);
+}
+
+TEST_F(EngineRender, IncrementalRenderKeepsModulesWhoseCallsAreNotSaved) {
+  // The frame is redrawn every step, so a module drawn once must still be in later frames.
+  engine.setParameter(k::IncrementalRender, 1);
+  ModuleId m = add("m", countingLine(kAgain));
+  engine.setModuleParameter(m, k::ModuleSaveRenderCalls, 0);
+  expectStepDraws(m, 1);
+  CommandList first = frame;
+  expectStepRepeats(first);
+  EXPECT_EQ(probe(m).renderCalls, 1);
+}
+
 TEST_F(EngineRender, IncrementalRenderCallsRenderOnceUntilReenabled) {
   engine.setParameter(k::IncrementalRender, 1);
   // Even asking to be called again, with its produce running every step.

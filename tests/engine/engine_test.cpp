@@ -247,6 +247,18 @@ TEST_F(EngineProduce, ProduceCallDisabledSkipsTheModuleUntilEnabled) {
   EXPECT_EQ(producedInStep(), (Labels{"a", "b"}));
 }
 
+TEST_F(EngineProduce, ModuleSwitchingItsOwnProduceOffStaysOffWhateverItReturns) {
+  // Shipped scripts set kCall, kProduce, 0 on themselves and then fall off the end of produce
+  // (which alone would mean "call again").
+  add("self-stopping", {.produce = [](Engine& engine, ProbeModule& self) {
+                          engine.setModuleCall(self.id, k::Produce, false);
+                          return kAgain;
+                        }});
+  EXPECT_EQ(producedInStep(), (Labels{"self-stopping"}));
+  EXPECT_EQ(producedInStep(), (Labels{}));
+  EXPECT_FALSE(engine.active());
+}
+
 TEST_F(EngineProduce, ProduceCallEnabledRevivesAModuleThatSaidDontCallAgain) {
   ModuleId once = add("once", {.produceResult = kDont});
   step();

@@ -168,6 +168,17 @@ TEST_F(ScriptRandom, EngineRandSharesTheStreamAndReseeds) {
   EXPECT_EQ(number("Engine.rand()"), expected.nextDouble());
 }
 
+TEST_F(ScriptSystemObjects, ApplyFrameSpelledAsTextMeansTheModuleParameterOnAModule) {
+  load("main.js",
+       "function M() {}\n"
+       "var m = new M();\n"
+       "Engine.addModule(m);\n"
+       "Engine.setModuleParameter(m, \"apply frame\", 0);\n"
+       "var applied = Engine.getModuleParameter(m, kApplyFrame);\n");
+  EXPECT_EQ(number("applied"), 0);
+  EXPECT_EQ(engine().getParameter(k::ApplyFrame), 1);  // the engine's own setting is untouched
+}
+
 // ---- Engine.evalFile -------------------------------------------------------------------------
 
 TEST_F(ScriptEvalFile, IncludeResolvesRelativeToTheIncludingFileAndCallsInitialize) {
@@ -181,6 +192,12 @@ TEST_F(ScriptEvalFile, IncludeResolvesRelativeToTheIncludingFileAndCallsInitiali
   EXPECT_EQ(number("deeperLoaded"), 1);
   EXPECT_EQ(eval("initArgs"), "3,x,2");
   EXPECT_EQ(eval("result"), "init result");
+}
+
+TEST_F(ScriptEvalFile, InitializeOfAFileNameThatIsNoIdentifierMayBeCamelCase) {
+  write("lib/spiral-helpers.js", "function spiralHelpersInitialize(n) { initArg = n; }\n");
+  load("main.js", "var initArg = 0;\nEngine.evalFile(\"lib/spiral-helpers.js\", 48);\n");
+  EXPECT_EQ(number("initArg"), 48);
 }
 
 TEST_F(ScriptEvalFile, IncludeDuringARunResolvesAgainstTheScriptal) {

@@ -5,12 +5,12 @@
 // Engine.evalFile evaluates this file in the same global scope as the scriptal, then calls its
 // initialisation function, if it defines one, with the remaining arguments of evalFile. The
 // function's name is the file's name without directory and extension, followed by
-// "Initialize" (paper Appendix A). This file is spiral-helpers.js, and a hyphen cannot appear in
-// a function declaration's name, so the function is assigned by its name as a string.
+// "Initialize" (paper Appendix A). This file is spiral-helpers.js; a hyphen cannot appear in
+// a function's name, so OpenDeco also accepts the camel-case spelling spiralHelpersInitialize.
 
 var spiralSegmentsPerTurn = 36  // the resolution, set by the initialisation
 
-globalThis["spiral-helpersInitialize"] = function (segmentsPerTurn) {
+function spiralHelpersInitialize(segmentsPerTurn) {
   if (segmentsPerTurn !== undefined) spiralSegmentsPerTurn = segmentsPerTurn
 }
 

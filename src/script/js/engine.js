@@ -48,6 +48,12 @@
                            " returned " + describe(r) + "; expected kCallAgain, kDontCallAgain or nothing");
   }
 
+  // A module parameter: "apply frame" (kApplyFrame) means kModuleApplyFrame here.
+  function moduleKey(type, method) {
+    var key = __decoConstant(type, method);
+    return key === kApplyFrame ? kModuleApplyFrame : key;
+  }
+
   function joined(args) {
     var text = "";
     for (var i = 0; i < args.length; i++) text += String(args[i]);
@@ -82,14 +88,14 @@
     },
     getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
     setModuleParameter: function (m, type, a, b) {
-      var id = idOf(m, "Engine.setModuleParameter"), key = __decoConstant(type, "Engine.setModuleParameter");
+      var id = idOf(m, "Engine.setModuleParameter"), key = moduleKey(type, "Engine.setModuleParameter");
       if (key === kCall)
         __native.setModuleCall(id, __decoConstant(a, "Engine.setModuleParameter"), __decoConstant(b, "Engine.setModuleParameter"));
       else
         __native.setModuleParameter(id, key, __decoConstant(a, "Engine.setModuleParameter"));
     },
     getModuleParameter: function (m, type, a) {
-      var id = idOf(m, "Engine.getModuleParameter"), key = __decoConstant(type, "Engine.getModuleParameter");
+      var id = idOf(m, "Engine.getModuleParameter"), key = moduleKey(type, "Engine.getModuleParameter");
       if (key === kCall) return __native.getModuleCall(id, __decoConstant(a, "Engine.getModuleParameter")) ? 1 : 0;
       return __native.getModuleParameter(id, key);
     },
@@ -104,8 +110,12 @@
       __native.renderPass();
     },
     evalFile: function (name) {
+      // <name>Initialize, where a name that is no identifier ("spiral-helpers") may also be
+      // spelled in camel case (spiralHelpersInitialize).
       var stem = __native.evalFile(String(name));
       var init = globalThis[stem + "Initialize"];
+      if (init === undefined)
+        init = globalThis[stem.replace(/[^A-Za-z0-9_$]+(.)?/g, function (_, c) { return c ? c.toUpperCase() : ""; }) + "Initialize"];
       if (typeof init === "function") return init.apply(undefined, Array.prototype.slice.call(arguments, 1));
     },
     message: function () { __native.log(0, joined(arguments)); },
