@@ -1,6 +1,7 @@
 #include "engine/engine.h"
 
 #include <limits>
+#include <utility>
 
 #include "engine/constants.h"
 #include "render/tee.h"
@@ -68,12 +69,12 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   Entry* raw = e.get();
   entries_.push_back(std::move(e));
   ++live_;
-  if (inProduce_ && keepInPlace_ && producing_)
-    producing_->insertedAfter.push_back(raw);
-  else if (inPass_)
-    appended_.push_back(raw);
-  else
+  if (!inPass_) {
     order_.push_back(raw);
+  } else {
+    (inProduce_ && keepInPlace_ && producing_ ? producing_->insertedAfter : appended_).push_back(raw);
+    listChanged_ = true;
+  }
   return raw->id;
 }
 
@@ -82,7 +83,7 @@ void Engine::removeModule(ModuleId id) {
   Entry& e = entry(id);
   e.removed = true;
   --live_;
-  if (!inPass_) rebuildOrder();
+  listChanged_ = true;  // the list drops it before the next pass: passes pass over it till then
 }
 
 void Engine::clearModules() {
@@ -92,7 +93,8 @@ void Engine::clearModules() {
   }
   for (Entry* e : appended_) e->removed = true;
   live_ = 0;
-  if (!inPass_) rebuildOrder();
+  listChanged_ = true;
+  if (!inPass_) rebuildOrder();  // the modules go now, as their owners may be going too
 }
 
 std::vector<ModuleId> Engine::moduleIds() const {
@@ -104,6 +106,8 @@ std::vector<ModuleId> Engine::moduleIds() const {
 }
 
 void Engine::rebuildOrder() {
+  if (!listChanged_) return;
+  listChanged_ = false;
   std::vector<Entry*> order;
   order.reserve(live_);
   std::vector<ModuleId> dead;
@@ -228,7 +232,17 @@ void Engine::producePass() {
   produceModules();
 }
 
+bool Engine::wantsProduce(const Entry& e) const {
+  return !e.removed && e.callProduce && e.producedStep != step_;
+}
+
+void Engine::finishProduce(Entry& e, CallResult r) {
+  // A module that switched its own produce off during the call stays off, whatever it returns.
+  if (!e.removed && e.callProduce) e.callProduce = r == CallResult::CallAgain;
+}
+
 void Engine::produceModules() {
+  rebuildOrder();
   inPass_ = inProduce_ = true;
   stopPass_ = false;
   AtScopeExit done{[this] {
@@ -237,20 +251,111 @@ void Engine::produceModules() {
     rebuildOrder();
   }};
   // order_ does not change during the pass: new modules wait in insertedAfter / appended_.
-  for (Entry* e : order_) {
-    if (stopPass_) break;
-    if (e->removed || !e->callProduce || e->producedStep == step_) continue;
-    producing_ = e;
-    e->producedStep = step_;
-    CallResult r = e->module->produce(*this);
-    // A module that switched its own produce off during the call stays off, whatever it returns.
-    if (!e->removed && e->callProduce) e->callProduce = r == CallResult::CallAgain;
+  for (size_t i = 0; i < order_.size() && !stopPass_;) {
+    Entry* e = order_[i];
+    if (!wantsProduce(*e)) {
+      ++i;
+    } else if (ModuleBatcher* batcher = e->module->batcher()) {
+      i = produceRun(i, *batcher);
+    } else {
+      producing_ = e;
+      e->producedStep = step_;
+      finishProduce(*e, e->module->produce(*this));
+      ++i;
+    }
   }
 }
+
+struct Engine::Run {
+  std::vector<Entry*> entries;
+  std::vector<Module*> modules;
+  std::vector<size_t> at;  // position in order_ of each entry
+  size_t end = 0;          // position in order_ after the run
+  std::vector<CallResult> results;
+  size_t entered = 0;      // produce: entries whose produce has begun
+  size_t called = 0;       // entries whose call completed
+
+  // Where the pass goes on after the batcher returned.
+  size_t next() const { return called < at.size() ? at[called] : end; }
+};
+
+template <class Skip, class Fits>
+void Engine::collectRun(Run& run, size_t i, ModuleBatcher& batcher, Skip skip, Fits fits) {
+  size_t j = i;
+  for (; j < order_.size() && run.entries.size() < kMaxBatch; ++j) {
+    Entry* e = order_[j];
+    if (skip(*e)) continue;
+    if (e->module->batcher() != &batcher || !fits(*e)) break;
+    run.entries.push_back(e);
+    run.modules.push_back(e->module.get());
+    run.at.push_back(j);
+  }
+  run.end = j;
+  run.results.assign(run.entries.size(), CallResult::CallAgain);
+}
+
+void Engine::enterBatchItem(size_t k) {
+  Run* run = producingRun_;
+  if (!run || k >= run->entries.size()) return;
+  for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = step_;
+  producing_ = run->entries[k];
+}
+
+size_t Engine::produceRun(size_t i, ModuleBatcher& batcher) {
+  Run run;
+  collectRun(
+      run, i, batcher, [this](const Entry& e) { return !wantsProduce(e); }, [](const Entry&) { return true; });
+  Run* outer = std::exchange(producingRun_, &run);
+  AtScopeExit finish{[&] {
+    if (run.called > 0) enterBatchItem(run.called - 1);
+    for (size_t k = 0; k < run.called; ++k) finishProduce(*run.entries[k], run.results[k]);
+    producingRun_ = outer;
+  }};
+  batcher.produceBatch(*this, run.modules, run.results, run.called);
+  return run.next();
+}
+
+// Opens and closes a module's drawing in the render pass: beginModule/endModule around it,
+// its calls saved through a tee when they are kept, and the call-again flag from its result.
+class Engine::RenderSession : public RenderBatchSink {
+ public:
+  RenderSession(Engine& engine, std::span<Entry* const> entries, RenderAPI& target)
+      : engine_(engine), entries_(entries), target_(target) {}
+
+  RenderAPI& beginItem(size_t k) override {
+    Entry& e = *entries_[k];
+    target_.beginModule(e.id);
+    e.hasSaved = false;
+    if (!saves(e)) return target_;
+    if (e.saved.data.capacity() == 0) e.saved.data.reserve(32);  // one allocation for most modules
+    e.saved.clear();
+    recorder_.retarget(e.saved);
+    return tee_;
+  }
+  void endItem(size_t k, CallResult r) override {
+    Entry& e = *entries_[k];
+    e.hasSaved = saves(e);
+    e.callRender = !engine_.incrementalRender_ && r == CallResult::CallAgain;
+    target_.endModule();
+  }
+
+ private:
+  // Incremental rendering draws a module once, so its calls are kept for the later frames of
+  // a target that is redrawn every frame, whatever kModuleSaveRenderCalls says.
+  bool saves(const Entry& e) const { return e.saveRenderCalls || engine_.incrementalRender_; }
+
+  Engine& engine_;
+  std::span<Entry* const> entries_;
+  RenderAPI& target_;
+  CommandList unused_;
+  Recorder recorder_{unused_, Recorder::Tracking::Off};
+  Tee tee_{target_, recorder_};
+};
 
 void Engine::renderPass(RenderAPI& target) {
   // Engine.render(api) may run inside another pass: the list then changes after that one.
   bool outermost = !inPass_, outerStop = stopPass_;
+  if (outermost) rebuildOrder();
   inPass_ = true;
   stopPass_ = false;
   AtScopeExit done{[this, outermost, outerStop] {
@@ -260,38 +365,54 @@ void Engine::renderPass(RenderAPI& target) {
     rebuildOrder();
   }};
   if (hooks_) hooks_->startEachRender(target);
-  for (Entry* e : order_) {
-    if (stopPass_) break;
-    if (!e->removed && e->module->hasRender()) renderModule(*e, target);
+  for (size_t i = 0; i < order_.size() && !stopPass_;) {
+    Entry* e = order_[i];
+    ModuleBatcher* batcher = e->removed || !e->module->hasRender() ? nullptr : e->module->batcher();
+    if (batcher && wantsRenderCall(*e)) {
+      i = renderRun(i, *batcher, target);
+    } else {
+      if (!e->removed && e->module->hasRender()) renderModule(*e, target);
+      ++i;
+    }
   }
   if (hooks_) hooks_->endEachRender(target);
 }
 
+bool Engine::wantsRenderCall(const Entry& e) const {
+  return e.renderEnabled && (incrementalRender_ ? e.callRender
+                                                : e.callRender || e.producedStep == step_ || !e.hasSaved);
+}
+
+RenderCall Engine::renderCallOf(const Entry& e) const {
+  return RenderCall{e.applyFrame < 0 ? applyFrame_ : e.applyFrame != 0, false};
+}
+
+size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target) {
+  Run run;
+  // Modules that draw nothing either way are passed over; one that replays its saved calls
+  // ends the run, as its drawing comes between the others'.
+  collectRun(
+      run, i, batcher, [](const Entry& e) { return e.removed || !e.module->hasRender(); },
+      [this](const Entry& e) { return wantsRenderCall(e); });
+  std::vector<RenderCall> calls;
+  calls.reserve(run.entries.size());
+  for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
+  RenderSession session(*this, run.entries, target);
+  batcher.renderBatch(run.modules, calls, session, run.results, run.called);
+  return run.next();
+}
+
 void Engine::renderModule(Entry& e, RenderAPI& target) {
-  bool call = e.renderEnabled && (incrementalRender_ ? e.callRender
-                                                     : e.callRender || e.producedStep == step_ || !e.hasSaved);
-  // Incremental rendering draws a module once, so its calls are kept for the later frames of
-  // a target that is redrawn every frame, whatever kModuleSaveRenderCalls says.
-  bool save = e.saveRenderCalls || incrementalRender_;
-  target.beginModule(e.id);
-  if (call) {
-    RenderCall rc{e.applyFrame < 0 ? applyFrame_ : e.applyFrame != 0, false};
-    CallResult r;
-    e.hasSaved = false;
-    if (save) {
-      e.saved.clear();
-      Recorder recorder(e.saved);
-      Tee tee(target, recorder);
-      r = e.module->render(tee, rc);
-      e.hasSaved = true;
-    } else {
-      r = e.module->render(target, rc);
-    }
-    e.callRender = !incrementalRender_ && r == CallResult::CallAgain;
-  } else if (e.hasSaved) {
-    replay(e.saved, target);
+  if (!wantsRenderCall(e)) {
+    target.beginModule(e.id);
+    if (e.hasSaved) replay(e.saved, target);
+    target.endModule();
+    return;
   }
-  target.endModule();
+  Entry* one[] = {&e};
+  RenderSession session(*this, one, target);
+  RenderAPI& api = session.beginItem(0);
+  session.endItem(0, e.module->render(api, renderCallOf(e)));
 }
 
 }  // namespace deco

@@ -18,6 +18,8 @@
 //   by kModuleApplyFrame.
 // - A module that sets kCall, kProduce to 0 on itself inside its produce stays off, whatever
 //   the produce returns.
+// - Consecutive modules with the same ModuleBatcher are called through it, in runs of up to
+//   kMaxBatch, with the same semantics as one by one.
 #pragma once
 
 #include <cstdint>
@@ -55,6 +57,8 @@ struct EngineLimits {
 
 class Engine {
  public:
+  static constexpr size_t kMaxBatch = 4096;
+
   explicit Engine(EngineLimits limits = {});
   ~Engine();
 
@@ -80,6 +84,10 @@ class Engine {
   bool getModuleCall(ModuleId id, int method) const;
   bool moduleProcessed(ModuleId id) const;
   void stopPass() { stopPass_ = true; }
+
+  // For a ModuleBatcher, during its produceBatch: module k of the batch is being produced
+  // (those before it are done). The engine needs it before it answers anything.
+  void enterBatchItem(size_t k);
   void setSceneBBox(SceneBBox box) { sceneBBox_ = box; }
   const std::optional<SceneBBox>& sceneBBox() const { return sceneBBox_; }
 
@@ -97,10 +105,23 @@ class Engine {
 
  private:
   struct Entry;
+  struct Run;  // a run of modules handed to a ModuleBatcher
   Entry* find(ModuleId id) const;
   Entry& entry(ModuleId id) const;
+  class RenderSession;
   void rebuildOrder();
   void produceModules();  // the produce pass of the current step
+  bool wantsProduce(const Entry& e) const;
+  void finishProduce(Entry& e, CallResult r);
+  // Produces the batchable run starting at order_[i]; returns the index to continue at.
+  size_t produceRun(size_t i, ModuleBatcher& batcher);
+  // Collects the run from order_[i] on: modules that share `batcher` and fit, passing over
+  // those to skip, ending at any other.
+  template <class Skip, class Fits>
+  void collectRun(Run& run, size_t i, ModuleBatcher& batcher, Skip skip, Fits fits);
+  bool wantsRenderCall(const Entry& e) const;
+  RenderCall renderCallOf(const Entry& e) const;
+  size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target);
   void renderModule(Entry& e, RenderAPI& target);
 
   EngineLimits limits_;
@@ -111,10 +132,12 @@ class Engine {
   size_t live_ = 0;
   uint64_t step_ = 0;
   bool inPass_ = false;     // a pass is iterating order_
+  bool listChanged_ = false;  // modules were removed, or wait to join order_
   bool inProduce_ = false;
   bool stopPass_ = false;
   Entry* producing_ = nullptr;  // module whose produce is running
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
+  Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;
 
   // Engine parameters.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "core/frame.h"
@@ -13,6 +14,7 @@
 namespace deco {
 
 class Engine;
+class ModuleBatcher;
 
 enum class CallResult { CallAgain, DontCallAgain };
 
@@ -34,6 +36,33 @@ class Module {
   virtual CallResult render(RenderAPI& api, const RenderCall& call) = 0;
   // A name for messages, e.g. the constructor's name.
   virtual std::string name() const = 0;
+  // Modules that can be called many at a time return their batcher (see below).
+  virtual ModuleBatcher* batcher() { return nullptr; }
+};
+
+// Where a batch of renders draws: the engine opens item k (beginModule, the saved-calls tee)
+// and closes it with the result of its render.
+class RenderBatchSink {
+ public:
+  virtual ~RenderBatchSink() = default;
+  virtual RenderAPI& beginItem(size_t k) = 0;
+  virtual void endItem(size_t k, CallResult result) = 0;
+};
+
+// ModuleBatcher: calls one method of many modules in one go — for a scriptal's modules, one
+// call into JavaScript per batch instead of one per module (each crossing costs ~1 µs). The
+// engine hands it a run of consecutive modules that share the batcher. It calls them in
+// order and stops after the module during whose call the engine's pending work may have
+// changed (Engine::breakBatch: a module removed, a parameter set, stopPass). Both methods
+// write results[k] for each module called and return how many were called; if a call throws,
+// results before it are valid and `called` says how many.
+class ModuleBatcher {
+ public:
+  virtual ~ModuleBatcher() = default;
+  virtual void produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
+                            size_t& called) = 0;
+  virtual void renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls,
+                           RenderBatchSink& sink, std::span<CallResult> results, size_t& called) = 0;
 };
 
 // Base for modules written in C++: holds the optional frame and applies it.

@@ -194,40 +194,40 @@ void Recorder::multMatrix(const Frame& f) {
   put(f.heading);
   put(f.up);
   put(f.position);
-  state_.multMatrix(f);
+  if (tracking_) state_.multMatrix(f);
 }
 
 void Recorder::translate(Vector3 v) {
   put(Op::Translate);
   put(v);
-  state_.translate(v);
+  if (tracking_) state_.translate(v);
 }
 
 void Recorder::loadIdentity() {
   put(Op::LoadIdentity);
-  state_.loadIdentity();
+  if (tracking_) state_.loadIdentity();
 }
 
 void Recorder::pushMatrix() {
   put(Op::PushMatrix);
-  state_.pushMatrix();
+  if (tracking_) state_.pushMatrix();
 }
 
 void Recorder::popMatrix() {
   put(Op::PopMatrix);
-  state_.popMatrix();
+  if (tracking_) state_.popMatrix();
 }
 
 void Recorder::color(ColorKind kind, Color c) {
   put(Op::Color);
   out_->data.insert(out_->data.end(), {static_cast<double>(kind), c.r, c.g, c.b, c.a});
-  state_.color(kind, c);
+  if (tracking_) state_.color(kind, c);
 }
 
 void Recorder::lineWidth(double width) {
   put(Op::LineWidth);
   out_->data.push_back(width);
-  state_.lineWidth(width);
+  if (tracking_) state_.lineWidth(width);
 }
 
 void Recorder::setParameter(int key, double value) {

@@ -64,11 +64,14 @@ struct CommandStreamError {
 void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api);
 inline void replay(const CommandList& list, RenderAPI& api) { replay(list.data, list.strings, api); }
 
-// A RenderAPI that appends every call to a CommandList and tracks the transform so that
-// currentFrame() answers.
+// A RenderAPI that appends every call to a CommandList. It tracks the transform so that
+// currentFrame() answers, unless made with Tracking::Off — for a recorder that only copies
+// calls behind a Tee, whose currentFrame() comes from the other side.
 class Recorder : public RenderAPI {
  public:
-  explicit Recorder(CommandList& out) : out_(&out) {}
+  enum class Tracking { On, Off };
+  explicit Recorder(CommandList& out, Tracking tracking = Tracking::On)
+      : out_(&out), tracking_(tracking == Tracking::On) {}
   void retarget(CommandList& out) { out_ = &out; }
   RenderState& state() { return state_; }
 
@@ -99,6 +102,7 @@ class Recorder : public RenderAPI {
   void putString(const std::string& s);
 
   CommandList* out_;
+  bool tracking_;
   RenderState state_;
 };
 

@@ -20,6 +20,14 @@ ScriptRuntime& runtimeOf(JSObjectRef self) {
   return *static_cast<ScriptRuntime*>(runtime);
 }
 
+// The engine, for natives that use it: inside a batch of module calls, the engine first learns
+// which module is running (ScriptRuntime::syncBatch).
+Engine& engineOf(JSObjectRef self) {
+  ScriptRuntime& rt = runtimeOf(self);
+  rt.syncBatch();
+  return rt.engine();
+}
+
 double number(JSContextRef ctx, size_t argc, Args argv, size_t i) {
   return i < argc ? js::toNumber(ctx, argv[i]) : NAN;
 }
@@ -55,66 +63,69 @@ JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&
   JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, \
                   JSValueRef* exception)
 
+// The hottest native: its arguments (slot, flags) and result (the id) travel in shared memory,
+// since every JSC API call inside a native takes the VM lock again.
 DECO_NATIVE(addModule) {
-  return guarded(ctx, self, exception, [&] {
+  (void)argc, (void)argv;
+  return guarded(ctx, self, exception, [&]() -> JSValueRef {
     auto& rt = runtimeOf(self);
-    int slot = static_cast<int>(number(ctx, argc, argv, 0));
-    int flags = static_cast<int>(number(ctx, argc, argv, 1));
-    ModuleId id = rt.engine().addModule(std::make_unique<ScriptModule>(rt, slot, flags));
-    return JSValueMakeNumber(ctx, static_cast<double>(id));
+    rt.syncBatch();
+    ModuleId id = rt.engine().addModule(std::make_unique<ScriptModule>(rt, rt.callArgument(0), rt.callArgument(1)));
+    rt.setCallOutput(static_cast<int32_t>(id));
+    return nullptr;  // undefined
   });
 }
 
 DECO_NATIVE(removeModule) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().removeModule(moduleId(ctx, argc, argv));
+    engineOf(self).removeModule(moduleId(ctx, argc, argv));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(clearModules) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().clearModules();
+    engineOf(self).clearModules();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(moduleProcessed) {
   return guarded(ctx, self, exception, [&] {
-    return JSValueMakeBoolean(ctx, runtimeOf(self).engine().moduleProcessed(moduleId(ctx, argc, argv)));
+    return JSValueMakeBoolean(ctx, engineOf(self).moduleProcessed(moduleId(ctx, argc, argv)));
   });
 }
 
 DECO_NATIVE(containsModule) {
   return guarded(ctx, self, exception, [&] {
     double id = number(ctx, argc, argv, 0);
-    return JSValueMakeBoolean(ctx, id >= 1 && runtimeOf(self).engine().contains(static_cast<ModuleId>(id)));
+    return JSValueMakeBoolean(ctx, id >= 1 && engineOf(self).contains(static_cast<ModuleId>(id)));
   });
 }
 
 DECO_NATIVE(stopPass) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().stopPass();
+    engineOf(self).stopPass();
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(setParameter) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
+    engineOf(self).setParameter(static_cast<int>(number(ctx, argc, argv, 0)), number(ctx, argc, argv, 1));
     return JSValueMakeUndefined(ctx);
   });
 }
 
 DECO_NATIVE(getParameter) {
   return guarded(ctx, self, exception, [&] {
-    return JSValueMakeNumber(ctx, runtimeOf(self).engine().getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
+    return JSValueMakeNumber(ctx, engineOf(self).getParameter(static_cast<int>(number(ctx, argc, argv, 0))));
   });
 }
 
 DECO_NATIVE(setModuleParameter) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+    engineOf(self).setModuleParameter(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                                number(ctx, argc, argv, 2));
     return JSValueMakeUndefined(ctx);
   });
@@ -122,7 +133,7 @@ DECO_NATIVE(setModuleParameter) {
 
 DECO_NATIVE(setModuleCall) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).engine().setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
+    engineOf(self).setModuleCall(moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1)),
                                           number(ctx, argc, argv, 2) != 0);
     return JSValueMakeUndefined(ctx);
   });
@@ -130,14 +141,14 @@ DECO_NATIVE(setModuleCall) {
 
 DECO_NATIVE(getModuleParameter) {
   return guarded(ctx, self, exception, [&] {
-    return JSValueMakeNumber(ctx, runtimeOf(self).engine().getModuleParameter(
+    return JSValueMakeNumber(ctx, engineOf(self).getModuleParameter(
                                       moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
 
 DECO_NATIVE(getModuleCall) {
   return guarded(ctx, self, exception, [&] {
-    return JSValueMakeBoolean(ctx, runtimeOf(self).engine().getModuleCall(
+    return JSValueMakeBoolean(ctx, engineOf(self).getModuleCall(
                                        moduleId(ctx, argc, argv), static_cast<int>(number(ctx, argc, argv, 1))));
   });
 }
@@ -151,7 +162,7 @@ DECO_NATIVE(setSceneBBox) {
       throw EngineError("Engine.setSceneBBox needs finite minx, maxx, miny, maxy[, minz, maxz]");
     if (box.min.x >= box.max.x || box.min.y >= box.max.y)
       throw EngineError("Engine.setSceneBBox: minx must be below maxx and miny below maxy");
-    runtimeOf(self).engine().setSceneBBox(box);
+    engineOf(self).setSceneBBox(box);
     return JSValueMakeUndefined(ctx);
   });
 }

@@ -4,9 +4,11 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "engine/constants.h"
 #include "script/natives.h"
+#include "script/script_module.h"
 
 namespace deco {
 
@@ -42,7 +44,11 @@ Finally(F) -> Finally<F>;
 }  // namespace
 
 ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
-    : engine_(engine), options_(std::move(options)), commands_(kCommandBufferDoubles) {
+    : engine_(engine),
+      options_(std::move(options)),
+      commands_(kCommandBufferDoubles),
+      batch_(2 * Engine::kMaxBatch),
+      batchResults_(Engine::kMaxBatch) {
   // A plain global object: one with a JSClass would send every global lookup in scriptal code
   // through JSC's slow callback path. Natives find the runtime through `__native` instead.
   ctx_ = JSGlobalContextCreate(nullptr);
@@ -58,6 +64,7 @@ ScriptRuntime::~ScriptRuntime() {
   produceFn_.reset(), renderFn_.reset(), nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
   setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
+  produceBatchFn_.reset(), renderBatchFn_.reset();
   JSGlobalContextRelease(ctx_);
 }
 
@@ -86,6 +93,11 @@ void ScriptRuntime::boot() {
                   typedArray(ctx_, kJSTypedArrayTypeInt32Array, commandHeader_, sizeof(commandHeader_)));
   js::setProperty(ctx_, g, "__decoCallFrame",
                   typedArray(ctx_, kJSTypedArrayTypeInt32Array, callFrame_, sizeof(callFrame_)));
+  js::setProperty(ctx_, g, "__decoBatch",
+                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, batch_.data(), batch_.size() * sizeof(int32_t)));
+  js::setProperty(ctx_, g, "__decoBatchResults",
+                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, batchResults_.data(),
+                             batchResults_.size() * sizeof(int32_t)));
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
   JSObjectRef strings = JSObjectMakeArray(ctx_, 0, nullptr, nullptr);
@@ -113,6 +125,8 @@ void ScriptRuntime::boot() {
   endEachRenderFn_ = preludeFunction("__decoEndEachRender");
   rewriteFn_ = preludeFunction("__decoCompile");
   setVariableFn_ = preludeFunction("__decoSetVariable");
+  produceBatchFn_ = preludeFunction("__decoProduceBatch");
+  renderBatchFn_ = preludeFunction("__decoRenderBatch");
   topLevelReturn_ = preludeFunction("__decoTopLevelReturn");
 }
 
@@ -192,8 +206,12 @@ void ScriptRuntime::flushCommands() {
   strings.reserve(stringCount);
   for (size_t i = 0; i < stringCount; ++i)
     strings.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, commandStrings_.object(), i, nullptr)));
+  std::span<const double> data(commands_.data(), std::min(n, commands_.size()));
   try {
-    replay(std::span<const double>(commands_.data(), std::min(n, commands_.size())), strings, *sink_);
+    if (renderBatch_)
+      replayRenderBatch(data, strings);
+    else
+      replay(data, strings, *sink_);
   } catch (const CommandStreamError& e) {
     throw ScriptError("internal error: " + e.message);
   }
@@ -234,6 +252,81 @@ std::string ScriptRuntime::moduleName(int slot) {
 }
 
 void ScriptRuntime::releaseSlot(int slot) { releasedSlots_.push_back(slot); }
+
+size_t ScriptRuntime::describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls) {
+  size_t n = std::min(modules.size(), Engine::kMaxBatch);
+  for (size_t k = 0; k < n; ++k) {
+    batch_[2 * k] = static_cast<ScriptModule*>(modules[k])->slot();  // batcher() is ours only
+    batch_[2 * k + 1] = calls.empty() ? 0 : (calls[k].applyFrame ? 1 : 0) | (calls[k].byEnvironment ? 2 : 0);
+  }
+  callFrame_[kCallCount] = static_cast<int32_t>(n);
+  callFrame_[kCallDone] = callFrame_[kCallBreak] = callFrame_[kCallCurrent] = 0;
+  return n;
+}
+
+void ScriptRuntime::collectBatchResults(std::span<CallResult> results, size_t& called) const {
+  called = static_cast<size_t>(callFrame_[kCallDone]);
+  for (size_t k = 0; k < called; ++k)
+    results[k] = batchResults_[k] != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
+}
+
+void ScriptRuntime::produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
+                                 size_t& called) {
+  (void)engine;
+  describeBatch(modules, {});
+  ++passDepth_;
+  inProduceBatch_ = true;
+  Finally left{[&] {
+    --passDepth_;
+    inProduceBatch_ = false;
+    collectBatchResults(results, called);
+  }};
+  call(produceBatchFn_, {});
+}
+
+void ScriptRuntime::syncBatch() {
+  if (inProduceBatch_) engine_.enterBatchItem(static_cast<size_t>(callFrame_[kCallCurrent]));
+}
+
+void ScriptRuntime::renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls,
+                                RenderBatchSink& sink, std::span<CallResult> results, size_t& called) {
+  flushCommands();
+  describeBatch(modules, calls);
+  ++passDepth_;
+  RenderAPI* previous = sink_;
+  RenderBatchSink* outer = std::exchange(renderBatch_, &sink);
+  size_t outerItem = renderItem_;
+  Finally restore{[&] {
+    commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
+    renderBatch_ = outer;
+    renderItem_ = outerItem;
+    sink_ = previous;
+    --passDepth_;
+    collectBatchResults(results, called);
+  }};
+  call(renderBatchFn_, {});
+  flushCommands();
+}
+
+// Splits a render batch's stream at its BeginModule(k)/EndModule markers, sending each
+// module's calls where the engine's sink says.
+void ScriptRuntime::replayRenderBatch(std::span<const double> data, std::span<const std::string> strings) {
+  size_t from = 0;
+  for (size_t i = 0; i < data.size(); i += commandLength(data, i)) {
+    auto op = static_cast<Op>(static_cast<int>(data[i]));
+    if (op != Op::BeginModule && op != Op::EndModule) continue;
+    replay(data.subspan(from, i - from), strings, *sink_);
+    if (op == Op::BeginModule) {
+      renderItem_ = static_cast<size_t>(data[i + 1]);
+      sink_ = &renderBatch_->beginItem(renderItem_);
+    } else {
+      renderBatch_->endItem(renderItem_, batchResults_[renderItem_] != 0 ? CallResult::CallAgain
+                                                                          : CallResult::DontCallAgain);
+    }
+    from = i + commandLength(data, i);
+  }
+  replay(data.subspan(from), strings, *sink_);
+}
 
 void ScriptRuntime::releasePendingSlots() {
   if (releasedSlots_.empty()) return;

@@ -44,7 +44,7 @@ struct RuntimeOptions {
   double stepTimeLimitSeconds = 20;  // a step running longer is stopped as a runaway
 };
 
-class ScriptRuntime : public EngineHooks {
+class ScriptRuntime : public EngineHooks, public ModuleBatcher {
  public:
   ScriptRuntime(Engine& engine, RuntimeOptions options = {});
   ~ScriptRuntime() override;
@@ -69,6 +69,19 @@ class ScriptRuntime : public EngineHooks {
   void startEach() override;
   void startEachRender(RenderAPI& api) override;
   void endEachRender(RenderAPI& api) override;
+
+  // ModuleBatcher: a run of modules in one call into JS (engine.js loops over them). The
+  // command stream of a render batch carries BeginModule(k)/EndModule around item k.
+  void produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
+                    size_t& called) override;
+  void renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls, RenderBatchSink& sink,
+                   std::span<CallResult> results, size_t& called) override;
+  // Natives call this before touching the engine: inside a produce batch it tells the engine
+  // which module is running.
+  void syncBatch();
+  // Arguments of natives that pass them in shared memory (see kCallArg0 below).
+  int32_t callArgument(int i) const { return callFrame_[kCallArg0 + i]; }
+  void setCallOutput(int32_t v) { callFrame_[kCallOutput] = v; }
 
   // Called by ScriptModule.
   CallResult callProduce(int slot);
@@ -98,6 +111,10 @@ class ScriptRuntime : public EngineHooks {
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
   CallResult callResult() const;
+  // Fills the shared batch description; returns the number of modules.
+  size_t describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
+  void collectBatchResults(std::span<CallResult> results, size_t& called) const;
+  void replayRenderBatch(std::span<const double> data, std::span<const std::string> strings);
   void releasePendingSlots();
   js::Protected preludeFunction(const char* name);
 
@@ -119,14 +136,27 @@ class ScriptRuntime : public EngineHooks {
   CommandList topLevel_;
   Recorder topLevelRecorder_{topLevel_};
 
-  // Arguments and result of a call into a module's method, shared with engine.js as
-  // __decoCallFrame so that each call is one API call (each C API entry takes JSC's lock).
-  enum { kCallSlot, kCallApplyFrame, kCallByEnvironment, kCallResult, kCallFrameSize };
+  // Arguments and results of calls between C++ and JS, shared with engine.js as
+  // __decoCallFrame so that each call is one API call (each C API entry takes JSC's lock):
+  // one module's call (slot, flags, result); a batch (count, done, break, current); the
+  // arguments and output of natives that take them here.
+  enum {
+    kCallSlot, kCallApplyFrame, kCallByEnvironment, kCallResult,
+    kCallCount, kCallDone, kCallBreak, kCallCurrent,
+    kCallArg0, kCallArg1, kCallOutput,
+    kCallFrameSize
+  };
   int32_t callFrame_[kCallFrameSize] = {};
+  // A batch: [slot, flags] per module (__decoBatch) and the results (__decoBatchResults).
+  std::vector<int32_t> batch_, batchResults_;
+  bool inProduceBatch_ = false;
+  RenderBatchSink* renderBatch_ = nullptr;  // the render batch being decoded
+  size_t renderItem_ = 0;                   // its item whose calls are being decoded
 
   std::vector<int> releasedSlots_;
   js::Protected produceFn_, renderFn_, nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
-      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_;
+      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_,
+      produceBatchFn_, renderBatchFn_;
 };
 
 }  // namespace deco

@@ -12,4 +12,6 @@ CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) { return
 
 std::string ScriptModule::name() const { return rt_.moduleName(slot_); }
 
+ModuleBatcher* ScriptModule::batcher() { return &rt_; }
+
 }  // namespace deco

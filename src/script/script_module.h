@@ -19,6 +19,8 @@ class ScriptModule : public Module {
   CallResult produce(Engine& engine) override;
   CallResult render(RenderAPI& api, const RenderCall& call) override;
   std::string name() const override;
+  ModuleBatcher* batcher() override;
+  int slot() const { return slot_; }
 
  private:
   ScriptRuntime& rt_;

@@ -8,6 +8,18 @@
   var modules = [], free = [];
   var ID = Symbol("decoModuleId");
 
+  // Shared with ScriptRuntime (runtime.h, kCall…): [slot, applyFrame, byEnvironment, result,
+  // count, done, break, current, arg0, arg1, output] — one module's call, a batch of calls,
+  // and the arguments of natives that take them here. __decoBatch holds [slot, flags] per
+  // module of a batch, __decoBatchResults the call-again flags.
+  var call = __decoCallFrame, batch = __decoBatch, results = __decoBatchResults;
+  var SLOT = 0, APPLY_FRAME = 1, BY_ENVIRONMENT = 2, RESULT = 3, COUNT = 4, DONE = 5, BREAK = 6,
+      CURRENT = 7, ARG0 = 8, ARG1 = 9, OUTPUT = 10;
+  var current = null;  // the module whose method a batch is calling
+
+  // The engine's pending work may change: a batch stops after the current module.
+  function breakBatch() { call[BREAK] = 1; }
+
   // Resolves a constant given as a number, a boolean or a name ("apply frame", "kRender").
   globalThis.__decoConstant = function (value, method) {
     if (typeof value === "number") return value;
@@ -68,8 +80,11 @@
       var slot = free.length > 0 ? free.pop() : modules.length;
       modules[slot] = m;
       var flags = (typeof m.produce === "function" ? 1 : 0) | (typeof m.render === "function" ? 2 : 0);
+      call[ARG0] = slot;
+      call[ARG1] = flags;
       try {
-        m[ID] = __native.addModule(slot, flags);
+        __native.addModule();
+        m[ID] = call[OUTPUT];
       } catch (e) {
         // The native made a ScriptModule for the slot before the engine refused it (the module
         // limit); destroying it already hands the slot back through __decoRelease, so it must
@@ -79,16 +94,28 @@
       }
       return m;
     },
-    removeModule: function (m) { __native.removeModule(idOf(m, "Engine.removeModule")); },
-    clearModules: function () { __native.clearModules(); },
+    removeModule: function (m) {
+      var id = idOf(m, "Engine.removeModule");
+      if (m !== current) breakBatch();  // removing itself changes nothing for the others
+      __native.removeModule(id);
+    },
+    clearModules: function () {
+      breakBatch();
+      __native.clearModules();
+    },
     moduleProcessed: function (m) { return __native.moduleProcessed(idOf(m, "Engine.moduleProcessed")); },
-    stopPass: function () { __native.stopPass(); },
+    stopPass: function () {
+      breakBatch();
+      __native.stopPass();
+    },
     setParameter: function (type, value) {
+      breakBatch();
       __native.setParameter(__decoConstant(type, "Engine.setParameter"), __decoConstant(value, "Engine.setParameter"));
     },
     getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
     setModuleParameter: function (m, type, a, b) {
       var id = idOf(m, "Engine.setModuleParameter"), key = moduleKey(type, "Engine.setModuleParameter");
+      breakBatch();
       if (key === kCall)
         __native.setModuleCall(id, __decoConstant(a, "Engine.setModuleParameter"), __decoConstant(b, "Engine.setModuleParameter"));
       else
@@ -135,20 +162,48 @@
     return __decoRandomNext(__decoRng);
   };
 
-  // Called by the C++ runtime.
-  // The module calls: arguments and result travel in __decoCallFrame, [slot, applyFrame,
-  // byEnvironment, result] (see ScriptRuntime).
-  var call = __decoCallFrame, api = RenderAPI, isFrame = __decoIsFrame;
+  // Called by the C++ runtime: one module's produce or render, or a batch of them.
+  var api = RenderAPI, isFrame = __decoIsFrame;
+  function render(m, applyFrame, byEnvironment) {
+    var f = applyFrame ? m.frame : undefined, framed = isFrame(f);
+    if (framed) __decoApplyFrame(f);
+    var r = byEnvironment ? m.render(api, 1) : m.render(api);
+    if (framed) __decoPopFrame();
+    return callAgain(r, m, "render");
+  }
   globalThis.__decoProduce = function () {
-    var m = modules[call[0]];
-    call[3] = callAgain(m.produce(Engine), m, "produce");
+    var m = modules[call[SLOT]];
+    call[RESULT] = callAgain(m.produce(Engine), m, "produce");
   };
   globalThis.__decoRender = function () {
-    var m = modules[call[0]], f = call[1] ? m.frame : undefined, framed = isFrame(f);
-    if (framed) __decoApplyFrame(f);
-    var r = call[2] ? m.render(api, 1) : m.render(api);
-    if (framed) __decoPopFrame();
-    call[3] = callAgain(r, m, "render");
+    call[RESULT] = render(modules[call[SLOT]], call[APPLY_FRAME], call[BY_ENVIRONMENT]);
+  };
+  globalThis.__decoProduceBatch = function () {
+    try {
+      for (var k = 0, n = call[COUNT]; k < n; k++) {
+        call[CURRENT] = k;
+        var m = current = modules[batch[2 * k]];
+        results[k] = callAgain(m.produce(Engine), m, "produce");
+        call[DONE] = k + 1;
+        if (call[BREAK]) break;
+      }
+    } finally {
+      current = null;
+    }
+  };
+  globalThis.__decoRenderBatch = function () {
+    try {
+      for (var k = 0, n = call[COUNT]; k < n; k++) {
+        var m = current = modules[batch[2 * k]], flags = batch[2 * k + 1];
+        __decoBeginBatchItem(k);
+        results[k] = render(m, flags & 1, flags & 2);
+        __decoEndBatchItem();
+        call[DONE] = k + 1;
+        if (call[BREAK]) break;
+      }
+    } finally {
+      current = null;
+    }
   };
   globalThis.__decoModuleName = function (slot) { return nameOf(modules[slot]); };
   globalThis.__decoRelease = function (slots) {

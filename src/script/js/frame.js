@@ -171,9 +171,63 @@
     return Math.sqrt(x * x + y * y + z * z);
   }
 
-  // f = f * rotation(degrees, axis): a turn about a local axis.
-  function turnLocally(f, degrees, x, y, z) {
-    return multiplyInto(f, f, rotationInto(scratchA, degrees, x, y, z));
+  // Turns about the local z, x and y axes: f = f * rotationInto(degrees, axis), that is
+  // multiplyInto(f, f, rotation) with Rodrigues' entries for a unit axis evaluated by hand and
+  // no scratch frame, giving the same numbers bit for bit. With t = 1 - c (>= 0), an entry such
+  // as t*x*y + s*z whose axis components are 0 or 1 reduces exactly: t*0*q is +0, so 0 + s is
+  // s + 0 (turning -0 into +0), 0 - s stays 0 - s, t*1*1 + c is t + c (not always 1), and an
+  // entry with no s or c term is +0 for a finite angle. Its product with a frame entry q is then
+  // q*0, the same product the zero translation of the rotation contributes to the position; for
+  // an angle that is not finite every entry is NaN and so is every sum containing c, s or t, so
+  // using q*0 there changes nothing. The products by 0 stay: they decide signed zeros and NaNs.
+  // turnZ/X/Y are tiny so that JSC inlines them (and folds sin and cos of a constant angle).
+  function turnZ(f, degrees) {
+    const r = degrees * radiansPerDegree;
+    return composeZ(f, Math.cos(r), Math.sin(r));
+  }
+  function turnX(f, degrees) {
+    const r = degrees * radiansPerDegree;
+    return composeX(f, Math.cos(r), Math.sin(r));
+  }
+  function turnY(f, degrees) {
+    const r = degrees * radiansPerDegree;
+    return composeY(f, Math.cos(r), Math.sin(r));
+  }
+  // Rotation columns (c, s+0, 0), (0-s, c, 0), (0, 0, t+c).
+  function composeZ(f, c, s) {
+    const sp = s + 0, sn = 0 - s, tc = 1 - c + c;
+    const rx = f.rx, hx = f.hx, ux = f.ux, rx0 = rx * 0, hx0 = hx * 0, ux0 = ux * 0, x0 = rx0 + hx0;
+    const ry = f.ry, hy = f.hy, uy = f.uy, ry0 = ry * 0, hy0 = hy * 0, uy0 = uy * 0, y0 = ry0 + hy0;
+    const rz = f.rz, hz = f.hz, uz = f.uz, rz0 = rz * 0, hz0 = hz * 0, uz0 = uz * 0, z0 = rz0 + hz0;
+    f.rx = rx * c + hx * sp + ux0; f.ry = ry * c + hy * sp + uy0; f.rz = rz * c + hz * sp + uz0;
+    f.hx = rx * sn + hx * c + ux0; f.hy = ry * sn + hy * c + uy0; f.hz = rz * sn + hz * c + uz0;
+    f.ux = x0 + ux * tc; f.uy = y0 + uy * tc; f.uz = z0 + uz * tc;
+    f.px = x0 + ux0 + f.px; f.py = y0 + uy0 + f.py; f.pz = z0 + uz0 + f.pz;
+    return f;
+  }
+  // Rotation columns (t+c, 0, 0), (0, c, s+0), (0, 0-s, c).
+  function composeX(f, c, s) {
+    const sp = s + 0, sn = 0 - s, tc = 1 - c + c;
+    const rx = f.rx, hx = f.hx, ux = f.ux, rx0 = rx * 0, hx0 = hx * 0, ux0 = ux * 0;
+    const ry = f.ry, hy = f.hy, uy = f.uy, ry0 = ry * 0, hy0 = hy * 0, uy0 = uy * 0;
+    const rz = f.rz, hz = f.hz, uz = f.uz, rz0 = rz * 0, hz0 = hz * 0, uz0 = uz * 0;
+    f.rx = rx * tc + hx0 + ux0; f.ry = ry * tc + hy0 + uy0; f.rz = rz * tc + hz0 + uz0;
+    f.hx = rx0 + hx * c + ux * sp; f.hy = ry0 + hy * c + uy * sp; f.hz = rz0 + hz * c + uz * sp;
+    f.ux = rx0 + hx * sn + ux * c; f.uy = ry0 + hy * sn + uy * c; f.uz = rz0 + hz * sn + uz * c;
+    f.px = rx0 + hx0 + ux0 + f.px; f.py = ry0 + hy0 + uy0 + f.py; f.pz = rz0 + hz0 + uz0 + f.pz;
+    return f;
+  }
+  // Rotation columns (c, 0, 0-s), (0, t+c, 0), (s+0, 0, c).
+  function composeY(f, c, s) {
+    const sp = s + 0, sn = 0 - s, tc = 1 - c + c;
+    const rx = f.rx, hx = f.hx, ux = f.ux, rx0 = rx * 0, hx0 = hx * 0, ux0 = ux * 0;
+    const ry = f.ry, hy = f.hy, uy = f.uy, ry0 = ry * 0, hy0 = hy * 0, uy0 = uy * 0;
+    const rz = f.rz, hz = f.hz, uz = f.uz, rz0 = rz * 0, hz0 = hz * 0, uz0 = uz * 0;
+    f.rx = rx * c + hx0 + ux * sn; f.ry = ry * c + hy0 + uy * sn; f.rz = rz * c + hz0 + uz * sn;
+    f.hx = rx0 + hx * tc + ux0; f.hy = ry0 + hy * tc + uy0; f.hz = rz0 + hz * tc + uz0;
+    f.ux = rx * sp + hx0 + ux * c; f.uy = ry * sp + hy0 + uy * c; f.uz = rz * sp + hz0 + uz * c;
+    f.px = rx0 + hx0 + ux0 + f.px; f.py = ry0 + hy0 + uy0 + f.py; f.pz = rz0 + hz0 + uz0 + f.pz;
+    return f;
   }
 
   // A new vector of the frame's type (Vector2 drops z).
@@ -184,6 +238,21 @@
   function unit(f, x, y, z) {
     const l = columnLength(x, y, z);
     return l > 0 ? vec(f, x / l, y / l, z / l) : vec(f, x, y, z);
+  }
+
+  // rotateDeg(degrees, point[, axis]): f = T(point) * R(degrees, axis) * T(-point) * f.
+  function rotateAbout(f, degrees, point, axis) {
+    read(point);
+    const x = arg[0], y = arg[1], z = arg[2];
+    if (axis === undefined) {
+      arg[0] = 0; arg[1] = 0; arg[2] = 1;
+    } else {
+      read(axis);
+    }
+    translationInto(scratchA, x, y, z);
+    multiplyInto(scratchA, scratchA, rotationInto(scratchB, degrees, arg[0], arg[1], arg[2]));
+    multiplyInto(scratchA, scratchA, translationInto(scratchB, -x, -y, -z));
+    return multiplyInto(f, scratchA, f);
   }
 
   const frameMethods = {
@@ -296,27 +365,17 @@
     // rotateDeg(angle) turns about the local z axis; rotateDeg(angle, point[, axis]) rotates in
     // parent coordinates about the line through point along axis (default (0, 0, 1)).
     rotateDeg(degrees, point, axis) {
-      if (point === undefined) return turnLocally(this, degrees, 0, 0, 1);
-      read(point);
-      const x = arg[0], y = arg[1], z = arg[2];
-      if (axis === undefined) {
-        arg[0] = 0; arg[1] = 0; arg[2] = 1;
-      } else {
-        read(axis);
-      }
-      translationInto(scratchA, x, y, z);
-      multiplyInto(scratchA, scratchA, rotationInto(scratchB, degrees, arg[0], arg[1], arg[2]));
-      multiplyInto(scratchA, scratchA, translationInto(scratchB, -x, -y, -z));
-      return multiplyInto(this, scratchA, this);
+      if (point === undefined) return turnZ(this, degrees);
+      return rotateAbout(this, degrees, point, axis);
     },
     rotatePitch(degrees) {
-      return turnLocally(this, degrees, 1, 0, 0);
+      return turnX(this, degrees);
     },
     rotateYaw(degrees) {
-      return turnLocally(this, degrees, 0, 0, 1);
+      return turnZ(this, degrees);
     },
     rotateRoll(degrees) {
-      return turnLocally(this, degrees, 0, 1, 0);
+      return turnY(this, degrees);
     },
     // Turns the heading towards point in the z = 0 plane by at most maxDegrees, rotating the frame
     // about its position around the parent's z axis.
@@ -425,25 +484,43 @@
   const shared = Object.create(Object.prototype);
   for (const key of Object.keys(frameMethods)) Object.defineProperty(shared, key, hidden(frameMethods[key]));
 
-  const identityFrame = Object.freeze(identity({}));
-  // Frame2 and Frame3 are two closures over one constructor body: new F() is the identity,
-  // new F(frame) a copy. The 12 fields are assigned in the body itself, so the engine sizes the
-  // objects for them.
-  function frameType(name, Vector) {
-    const Frame = function (frame) {
-      const o = frame === undefined || frame === null ? identityFrame : frame;
-      if (typeof o.rx !== "number") throw new TypeError(`new ${name}(frame): the argument is not a frame`);
-      this.rx = o.rx; this.ry = o.ry; this.rz = o.rz;
-      this.hx = o.hx; this.hy = o.hy; this.hz = o.hz;
-      this.ux = o.ux; this.uy = o.uy; this.uz = o.uz;
-      this.px = o.px; this.py = o.py; this.pz = o.pz;
-    };
-    Object.defineProperty(Frame, "name", { value: name });
-    Frame.prototype = Object.create(shared, { constructor: hidden(Frame), __Vector: { value: Vector } });
-    return Frame;
+  // new F() is the identity, new F(frame) a copy. Frame2 and Frame3 are two constructors with
+  // the same body written out twice, not two closures of one function: JSC keeps the allocation
+  // profile per function body, and a body that constructs two types allocates through its slow
+  // path. The 12 fields are assigned in the body itself, so the engine sizes the objects for them.
+  function notAFrame(name) {
+    return new TypeError(`new ${name}(frame): the argument is not a frame`);
   }
-  const Frame2 = frameType("Frame2", Vector2);
-  const Frame3 = frameType("Frame3", Vector3);
+  function Frame2(frame) {
+    let rx = 1, ry = 0, rz = 0, hx = 0, hy = 1, hz = 0, ux = 0, uy = 0, uz = 1, px = 0, py = 0, pz = 0;
+    if (frame !== undefined && frame !== null) {
+      if (typeof frame.rx !== "number") throw notAFrame("Frame2");
+      rx = frame.rx; ry = frame.ry; rz = frame.rz;
+      hx = frame.hx; hy = frame.hy; hz = frame.hz;
+      ux = frame.ux; uy = frame.uy; uz = frame.uz;
+      px = frame.px; py = frame.py; pz = frame.pz;
+    }
+    this.rx = rx; this.ry = ry; this.rz = rz;
+    this.hx = hx; this.hy = hy; this.hz = hz;
+    this.ux = ux; this.uy = uy; this.uz = uz;
+    this.px = px; this.py = py; this.pz = pz;
+  }
+  function Frame3(frame) {
+    let rx = 1, ry = 0, rz = 0, hx = 0, hy = 1, hz = 0, ux = 0, uy = 0, uz = 1, px = 0, py = 0, pz = 0;
+    if (frame !== undefined && frame !== null) {
+      if (typeof frame.rx !== "number") throw notAFrame("Frame3");
+      rx = frame.rx; ry = frame.ry; rz = frame.rz;
+      hx = frame.hx; hy = frame.hy; hz = frame.hz;
+      ux = frame.ux; uy = frame.uy; uz = frame.uz;
+      px = frame.px; py = frame.py; pz = frame.pz;
+    }
+    this.rx = rx; this.ry = ry; this.rz = rz;
+    this.hx = hx; this.hy = hy; this.hz = hz;
+    this.ux = ux; this.uy = uy; this.uz = uz;
+    this.px = px; this.py = py; this.pz = pz;
+  }
+  Frame2.prototype = Object.create(shared, { constructor: hidden(Frame2), __Vector: { value: Vector2 } });
+  Frame3.prototype = Object.create(shared, { constructor: hidden(Frame3), __Vector: { value: Vector3 } });
 
   // Scratch frames for composite operations (Frame3 instances, so the hot code sees few shapes).
   const scratchA = new Frame3();

@@ -15,7 +15,7 @@
   var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
       OP_MULT = 7, OP_IDENTITY = 8, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12,
       OP_PARAM = 13, OP_BEGIN_INSTANCE = 14, OP_END_INSTANCE = 15, OP_DRAW_INSTANCE = 16,
-      OP_TRANSLATE = 19;
+      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19;
 
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
@@ -295,6 +295,13 @@
     emitFrame(frame, "frame");
   };
   globalThis.__decoPopFrame = function () { emitSimple(OP_POP); };
+  // The markers around module k's calls in a render batch (ScriptRuntime::renderBatch).
+  globalThis.__decoBeginBatchItem = function (k) {
+    var i = reserve(2);
+    cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = k;
+    head[0] = i + 2;
+  };
+  globalThis.__decoEndBatchItem = function () { emitSimple(OP_END_MODULE); };
   globalThis.__decoIsFrame = isFrame;
   globalThis.RenderAPI = new RenderAPIObject();
 })();
