@@ -329,8 +329,13 @@ class Engine::RenderSession : public RenderBatchSink {
     if (!saves(e)) return target_;
     if (e.saved.data.capacity() == 0) e.saved.data.reserve(32);  // one allocation for most modules
     e.saved.clear();
-    recorder_.retarget(e.saved);
-    return tee_;
+    recorder_.emplace(e.saved);
+    return tee_.emplace(target_, *recorder_);
+  }
+  void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) override {
+    Entry& e = *entries_[k];
+    if (!target_.appendCalls(calls, table)) replay(calls, table, target_);
+    if (saves(e)) e.saved.appendCalls(calls, table);
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];
@@ -347,9 +352,8 @@ class Engine::RenderSession : public RenderBatchSink {
   Engine& engine_;
   std::span<Entry* const> entries_;
   RenderAPI& target_;
-  CommandList unused_;
-  Recorder recorder_{unused_, Recorder::Tracking::Off};
-  Tee tee_{target_, recorder_};
+  std::optional<Recorder> recorder_;  // into the saved calls of the module being drawn
+  std::optional<Tee> tee_;
 };
 
 void Engine::renderPass(RenderAPI& target) {

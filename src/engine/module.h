@@ -41,11 +41,14 @@ class Module {
 };
 
 // Where a batch of renders draws: the engine opens item k (beginModule, the saved-calls tee)
-// and closes it with the result of its render.
+// and closes it with the result of its render. A batcher whose modules' calls arrive already
+// recorded (CommandList encoding) hands them over with itemCalls instead of drawing into the
+// RenderAPI that beginItem returns — copied, not replayed.
 class RenderBatchSink {
  public:
   virtual ~RenderBatchSink() = default;
   virtual RenderAPI& beginItem(size_t k) = 0;
+  virtual void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) = 0;
   virtual void endItem(size_t k, CallResult result) = 0;
 };
 

@@ -5,20 +5,27 @@
 
 namespace deco {
 
-void CommandList::append(const CommandList& other) {
-  if (other.strings.empty()) {
-    data.insert(data.end(), other.data.begin(), other.data.end());
-    return;
-  }
-  // Re-index string operands into this list's table.
-  size_t base = strings.size();
-  strings.insert(strings.end(), other.strings.begin(), other.strings.end());
+void CommandList::append(const CommandList& other) { appendCalls(other.data, other.strings); }
+
+void CommandList::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
   size_t start = data.size();
-  data.insert(data.end(), other.data.begin(), other.data.end());
+  data.insert(data.end(), calls.begin(), calls.end());
+  if (table.empty()) return;
+  // Re-index string operands into this list's table, taking only the strings they name.
   for (size_t i = start; i < data.size(); i += commandLength(data, i)) {
     auto op = static_cast<Op>(static_cast<int>(data[i]));
-    if (op == Op::BeginInstance || op == Op::DrawInstance) data[i + 1] += static_cast<double>(base);
+    if (op != Op::BeginInstance && op != Op::DrawInstance) continue;
+    double index = data[i + 1];
+    if (!(index >= 0 && index < static_cast<double>(table.size())))
+      throw CommandStreamError{"render command stream names a missing string"};
+    strings.push_back(table[static_cast<size_t>(index)]);
+    data[i + 1] = static_cast<double>(strings.size() - 1);
   }
+}
+
+bool Recorder::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
+  out_->appendCalls(calls, table);
+  return true;
 }
 
 size_t commandLength(std::span<const double> data, size_t at) {
@@ -151,10 +158,49 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   }
 }
 
+namespace {
+
+// Applies the transform and style calls of a stream to a RenderState, ignoring the rest.
+class StateTracker : public RenderAPI {
+ public:
+  explicit StateTracker(RenderState& state) : s_(state) {}
+  void line(Vector3, Vector3) override {}
+  void circle(Vector3, double) override {}
+  void point(Vector3) override {}
+  void polygon(std::span<const Vector3>) override {}
+  void arc(double, double) override {}
+  void bezier(Vector3, Vector3, Vector3, Vector3, double, double) override {}
+  void multMatrix(const Frame& f) override { s_.multMatrix(f); }
+  void translate(Vector3 v) override { s_.translate(v); }
+  void loadIdentity() override { s_.loadIdentity(); }
+  void pushMatrix() override { s_.pushMatrix(); }
+  void popMatrix() override { s_.popMatrix(); }
+  Frame currentFrame() const override { return s_.ctm(); }
+  void color(ColorKind kind, Color c) override { s_.color(kind, c); }
+  void lineWidth(double w) override { s_.lineWidth(w); }
+  void beginInstance(const std::string&) override {}
+  void endInstance() override {}
+  void drawInstance(const std::string&) override {}
+
+ private:
+  RenderState& s_;
+};
+
+}  // namespace
+
+void Recorder::catchUp() const {
+  const auto& d = out_->data;
+  if (synced_ < d.size()) {
+    StateTracker tracker(state_);
+    replay(std::span<const double>(d).subspan(synced_), out_->strings, tracker);
+  }
+  synced_ = d.size();  // also when the list was cleared behind the recorder's back
+}
+
 void Recorder::line(Vector3 a, Vector3 b) {
-  put(Op::Line);
-  put(a);
-  put(b);
+  double* d = grow(7);
+  d[0] = static_cast<double>(Op::Line);
+  d[1] = a.x, d[2] = a.y, d[3] = a.z, d[4] = b.x, d[5] = b.y, d[6] = b.z;
 }
 
 void Recorder::circle(Vector3 center, double radius) {
@@ -189,45 +235,37 @@ void Recorder::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double min
 }
 
 void Recorder::multMatrix(const Frame& f) {
-  put(Op::MultMatrix);
-  put(f.right);
-  put(f.heading);
-  put(f.up);
-  put(f.position);
-  if (tracking_) state_.multMatrix(f);
+  double* d = grow(13);
+  d[0] = static_cast<double>(Op::MultMatrix);
+  int i = 1;
+  for (Vector3 v : {f.right, f.heading, f.up, f.position}) d[i++] = v.x, d[i++] = v.y, d[i++] = v.z;
 }
 
 void Recorder::translate(Vector3 v) {
   put(Op::Translate);
   put(v);
-  if (tracking_) state_.translate(v);
 }
 
 void Recorder::loadIdentity() {
   put(Op::LoadIdentity);
-  if (tracking_) state_.loadIdentity();
 }
 
 void Recorder::pushMatrix() {
   put(Op::PushMatrix);
-  if (tracking_) state_.pushMatrix();
 }
 
 void Recorder::popMatrix() {
   put(Op::PopMatrix);
-  if (tracking_) state_.popMatrix();
 }
 
 void Recorder::color(ColorKind kind, Color c) {
   put(Op::Color);
   out_->data.insert(out_->data.end(), {static_cast<double>(kind), c.r, c.g, c.b, c.a});
-  if (tracking_) state_.color(kind, c);
 }
 
 void Recorder::lineWidth(double width) {
   put(Op::LineWidth);
   out_->data.push_back(width);
-  if (tracking_) state_.lineWidth(width);
 }
 
 void Recorder::setParameter(int key, double value) {

@@ -49,6 +49,8 @@ struct CommandList {
     strings.clear();
   }
   void append(const CommandList& other);
+  // Appends recorded calls whose string operands index `table`.
+  void appendCalls(std::span<const double> calls, std::span<const std::string> table);
 };
 
 // Number of doubles the command starting at data[at] occupies (opcode included), for a
@@ -64,16 +66,23 @@ struct CommandStreamError {
 void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api);
 inline void replay(const CommandList& list, RenderAPI& api) { replay(list.data, list.strings, api); }
 
-// A RenderAPI that appends every call to a CommandList. It tracks the transform so that
-// currentFrame() answers, unless made with Tracking::Off — for a recorder that only copies
-// calls behind a Tee, whose currentFrame() comes from the other side.
+// A RenderAPI that appends every call to a CommandList. Its transform and style (state(),
+// currentFrame()) are worked out from the recorded calls only when asked for, so recording
+// costs no matrix arithmetic.
 class Recorder : public RenderAPI {
  public:
-  enum class Tracking { On, Off };
-  explicit Recorder(CommandList& out, Tracking tracking = Tracking::On)
-      : out_(&out), tracking_(tracking == Tracking::On) {}
-  void retarget(CommandList& out) { out_ = &out; }
-  RenderState& state() { return state_; }
+  explicit Recorder(CommandList& out) : out_(&out), synced_(out.data.size()) {}
+  // Records into `out` from now on; the state carries over.
+  void retarget(CommandList& out) {
+    catchUp();
+    out_ = &out;
+    synced_ = out.data.size();
+  }
+  // The state after the calls recorded so far; changing it changes the state from here on.
+  RenderState& state() {
+    catchUp();
+    return state_;
+  }
 
   void line(Vector3 a, Vector3 b) override;
   void circle(Vector3 center, double radius) override;
@@ -86,7 +95,10 @@ class Recorder : public RenderAPI {
   void loadIdentity() override;
   void pushMatrix() override;
   void popMatrix() override;
-  Frame currentFrame() const override { return state_.ctm(); }
+  Frame currentFrame() const override {
+    catchUp();
+    return state_.ctm();
+  }
   void color(ColorKind kind, Color c) override;
   void lineWidth(double width) override;
   void setParameter(int key, double value) override;
@@ -96,14 +108,23 @@ class Recorder : public RenderAPI {
   void beginModule(ModuleId id) override;
   void endModule() override;
 
+  bool appendCalls(std::span<const double> calls, std::span<const std::string> table) override;
+
  private:
+  double* grow(size_t n) {
+    auto& d = out_->data;
+    d.resize(d.size() + n);
+    return d.data() + d.size() - n;
+  }
   void put(Op op) { out_->data.push_back(static_cast<double>(op)); }
   void put(Vector3 v) { out_->data.insert(out_->data.end(), {v.x, v.y, v.z}); }
   void putString(const std::string& s);
 
+  void catchUp() const;  // applies the calls recorded since synced_ to state_
+
   CommandList* out_;
-  bool tracking_;
-  RenderState state_;
+  mutable RenderState state_;
+  mutable size_t synced_;  // state_ reflects out_->data up to here
 };
 
 }  // namespace deco

@@ -63,6 +63,13 @@ class RenderAPI {
   virtual void endInstance() = 0;
   virtual void drawInstance(const std::string& id) = 0;
 
+  // A target that stores calls may take recorded ones (CommandList encoding; string operands
+  // index `table`) as they are; false means it did not, and the caller replays them instead.
+  virtual bool appendCalls(std::span<const double> calls, std::span<const std::string> table) {
+    (void)calls, (void)table;
+    return false;
+  }
+
   // Grouping by module, sent by the engine around each module's render (paper Section 7.3).
   virtual void beginModule(ModuleId id) { (void)id; }
   virtual void endModule() {}

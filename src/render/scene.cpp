@@ -9,6 +9,13 @@ void SceneRecorder::beginFrame() {
   retarget(scene_->frame);
 }
 
+bool SceneRecorder::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
+  if (!defining_.empty()) return false;
+  for (size_t i = 0; i < calls.size(); i += commandLength(calls, i))
+    if (static_cast<Op>(static_cast<int>(calls[i])) == Op::BeginInstance) return false;
+  return Recorder::appendCalls(calls, table);
+}
+
 void SceneRecorder::beginInstance(const std::string& id) {
   Style style = state().style();
   defining_.push_back({id, state()});

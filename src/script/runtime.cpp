@@ -296,10 +296,12 @@ void ScriptRuntime::renderBatch(std::span<Module* const> modules, std::span<cons
   RenderAPI* previous = sink_;
   RenderBatchSink* outer = std::exchange(renderBatch_, &sink);
   size_t outerItem = renderItem_;
+  bool outerInItem = std::exchange(inRenderItem_, false);
   Finally restore{[&] {
     commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
     renderBatch_ = outer;
     renderItem_ = outerItem;
+    inRenderItem_ = outerInItem;
     sink_ = previous;
     --passDepth_;
     collectBatchResults(results, called);
@@ -315,17 +317,27 @@ void ScriptRuntime::replayRenderBatch(std::span<const double> data, std::span<co
   for (size_t i = 0; i < data.size(); i += commandLength(data, i)) {
     auto op = static_cast<Op>(static_cast<int>(data[i]));
     if (op != Op::BeginModule && op != Op::EndModule) continue;
-    replay(data.subspan(from, i - from), strings, *sink_);
+    flushBatchSegment(data.subspan(from, i - from), strings);
     if (op == Op::BeginModule) {
       renderItem_ = static_cast<size_t>(data[i + 1]);
       sink_ = &renderBatch_->beginItem(renderItem_);
+      inRenderItem_ = true;
     } else {
+      inRenderItem_ = false;
       renderBatch_->endItem(renderItem_, batchResults_[renderItem_] != 0 ? CallResult::CallAgain
                                                                           : CallResult::DontCallAgain);
     }
     from = i + commandLength(data, i);
   }
-  replay(data.subspan(from), strings, *sink_);
+  flushBatchSegment(data.subspan(from), strings);
+}
+
+void ScriptRuntime::flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings) {
+  if (calls.empty()) return;
+  if (inRenderItem_)
+    renderBatch_->itemCalls(renderItem_, calls, strings);
+  else
+    replay(calls, strings, *sink_);
 }
 
 void ScriptRuntime::releasePendingSlots() {

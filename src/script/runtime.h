@@ -115,6 +115,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   size_t describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
   void collectBatchResults(std::span<CallResult> results, size_t& called) const;
   void replayRenderBatch(std::span<const double> data, std::span<const std::string> strings);
+  void flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings);
   void releasePendingSlots();
   js::Protected preludeFunction(const char* name);
 
@@ -152,6 +153,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   bool inProduceBatch_ = false;
   RenderBatchSink* renderBatch_ = nullptr;  // the render batch being decoded
   size_t renderItem_ = 0;                   // its item whose calls are being decoded
+  bool inRenderItem_ = false;               // between that item's BeginModule and EndModule
 
   std::vector<int> releasedSlots_;
   js::Protected produceFn_, renderFn_, nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
