@@ -186,6 +186,34 @@ TEST(CommandList, AppendToAnEmptyListEqualsTheAppendedList) {
   EXPECT_EQ(empty.strings, every.strings);
 }
 
+TEST(CommandList, AppendCallsTakesOnlyTheStringsItsCallsName) {
+  CommandList source, target;
+  Recorder r(source);
+  r.drawInstance("unused");  // in the table, but not among the appended calls
+  size_t from = source.data.size();
+  r.point({1, 2, 3});
+  r.drawInstance("used");
+  target.appendCalls(std::span<const double>(source.data).subspan(from), source.strings);
+  EXPECT_EQ(target.strings, (std::vector<std::string>{"used"}));
+  EXPECT_EQ(instanceNames(target), (std::vector<std::string>{"draw used"}));
+}
+
+TEST(CommandList, AppendCallsRejectsAMissingString) {
+  CommandList target;
+  const double drawSixth[] = {static_cast<double>(Op::DrawInstance), 5};
+  const std::string table[] = {"only"};
+  EXPECT_THROW(target.appendCalls(drawSixth, table), CommandStreamError);
+}
+
+TEST(CommandList, RecorderWorksOutItsTransformFromAppendedCalls) {
+  CommandList source, target;
+  Recorder(source).multMatrix(Frame::translation({3, 4, 0}));
+  Recorder recorder(target);
+  EXPECT_TRUE(recorder.appendCalls(source.data, source.strings));
+  EXPECT_EQ(recorder.currentFrame().position, (Vector3{3, 4, 0}));
+  EXPECT_EQ(target.data, source.data);
+}
+
 TEST(CommandList, ReplayRejectsUnknownOpcodes) {
   for (double op : {0.0, -1.0, 20.0, 99.0}) expectMalformed({op});
   expectMalformed({9, 42});  // a valid command, then garbage
@@ -356,6 +384,25 @@ TEST_F(SceneRecorderTest, ReplayingARecordedDefinitionRebuildsTheSameScene) {
   EXPECT_EQ(scene.frame.data, first.frame.data);
   EXPECT_EQ(scene.frame.strings, first.frame.strings);
   EXPECT_EQ(scene.instances["leaf"].data, first.instances["leaf"].data);
+}
+
+TEST_F(SceneRecorderTest, TakesRecordedCallsAsTheyAre) {
+  CommandList calls;
+  Recorder(calls).line({0, 0, 0}, {0, 1, 0});
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
+  EXPECT_EQ(scene.frame.data, calls.data);
+}
+
+TEST_F(SceneRecorderTest, ReplaysRecordedCallsThatDefineAnInstance) {
+  CommandList calls;
+  Recorder r(calls);
+  r.beginInstance("leaf");
+  r.line({0, 0, 0}, {0, 1, 0});
+  r.endInstance();
+  EXPECT_FALSE(recorder.appendCalls(calls.data, calls.strings));  // the caller replays them
+  replay(calls, recorder);
+  EXPECT_EQ(scene.instances.count("leaf"), 1u);
+  EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
 }
 
 }  // namespace
