@@ -7,8 +7,6 @@
 namespace deco {
 namespace {
 
-Vector2 project(const Frame& m, Vector3 p) { return m.applyToPoint(p).xy(); }
-
 Vector3 lerp(Vector3 a, Vector3 b, double t) { return a + (b - a) * t; }
 
 // The polar form (blossom) of a cubic: de Casteljau's algorithm with parameter u, v, w at its
@@ -25,38 +23,62 @@ constexpr double kCircleKappa = 0.5522847498307936;
 }  // namespace
 
 bool Path::isFinite() const {
-  return std::all_of(segments.begin(), segments.end(), [](const PathSegment& s) {
-    return std::all_of(s.points.begin(), s.points.end(),
-                       [](Vector2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
-  });
+  // x - x is 0 for a finite x and NaN for an infinite or NaN one, and NaN survives the sum:
+  // branch-free, as paths are almost always finite.
+  double sum = 0;
+  for (const PathSegment& s : segments)
+    for (Vector2 p : s.points) sum += (p.x - p.x) + (p.y - p.y);
+  return sum == 0;
+}
+
+PathCanvas::Projection PathCanvas::projection() const {
+  const Frame& t = toOutput_;
+  const Frame& c = state_.ctm();
+  auto vector = [&](Vector3 v) {
+    return t.right.xy() * v.x + t.heading.xy() * v.y + t.up.xy() * v.z;
+  };
+  return {vector(c.right), vector(c.heading), vector(c.up),
+          t.right.xy() * c.position.x + t.heading.xy() * c.position.y +
+              t.up.xy() * c.position.z + t.position.xy()};
 }
 
 void PathCanvas::emitIfFinite(const Path& path, PathKind kind) {
   if (path.isFinite()) emitPath(path, state_.style(), kind);
 }
 
+void PathCanvas::emitLine(Vector2 a, Vector2 b, const Style& style) {
+  Path& path = newPath();
+  path.moveTo(a);
+  path.lineTo(b);
+  emitPath(path, style, PathKind::Stroke);
+}
+
+namespace {
+
+// x - x is 0 for a finite x and NaN for an infinite or NaN one.
+bool bothFinite(Vector2 a, Vector2 b) {
+  return (a.x - a.x) + (a.y - a.y) + (b.x - b.x) + (b.y - b.y) == 0;
+}
+
+}  // namespace
+
 void PathCanvas::line(Vector3 a, Vector3 b) {
-  Frame m = localToOutput();
-  Path path;
-  path.moveTo(project(m, a));
-  path.lineTo(project(m, b));
-  emitIfFinite(path, PathKind::Stroke);
+  Projection m = projection();
+  Vector2 p = m(a), q = m(b);
+  if (bothFinite(p, q)) emitLine(p, q, state_.style());
 }
 
 void PathCanvas::point(Vector3 p) {
-  Vector2 q = project(localToOutput(), p);
-  Path path;
-  path.moveTo(q);
-  path.lineTo(q);
-  emitIfFinite(path, PathKind::Stroke);
+  Vector2 q = projection()(p);
+  if (bothFinite(q, q)) emitLine(q, q, state_.style());
 }
 
 void PathCanvas::polygon(std::span<const Vector3> points) {
   if (points.empty()) return;
-  Frame m = localToOutput();
-  Path path;
-  path.moveTo(project(m, points[0]));
-  for (Vector3 p : points.subspan(1)) path.lineTo(project(m, p));
+  Projection m = projection();
+  Path& path = newPath();
+  path.moveTo(m(points[0]));
+  for (Vector3 p : points.subspan(1)) path.lineTo(m(p));
   path.close();
   emitIfFinite(path, PathKind::FillStroke);
 }
@@ -64,21 +86,21 @@ void PathCanvas::polygon(std::span<const Vector3> points) {
 void PathCanvas::circle(Vector3 center, double radius) {
   radius = std::abs(radius);
   if (!(radius > 0) || !std::isfinite(radius)) return;
-  Frame m = localToOutput();
+  Projection m = projection();
   // The circle's image is a circle when the local x and y axes map to orthogonal output vectors
   // of equal length.
-  Vector2 x = m.right.xy(), y = m.heading.xy();
+  Vector2 x = m.right, y = m.heading;
   double xx = x.lengthSquared(), yy = y.lengthSquared(), tolerance = 1e-9 * (xx + yy);
   if (std::abs(xx - yy) <= tolerance && std::abs(x.dot(y)) <= tolerance) {
-    Vector2 c = project(m, center);
+    Vector2 c = m(center);
     double r = radius * std::sqrt(xx);
     if (r > 0 && std::isfinite(r) && std::isfinite(c.x) && std::isfinite(c.y))
       emitCircle(c, r, state_.style());
     return;
   }
-  auto at = [&](double u, double v) { return project(m, center + Vector3{u, v, 0} * radius); };
+  auto at = [&](double u, double v) { return m(center + Vector3{u, v, 0} * radius); };
   constexpr double k = kCircleKappa;
-  Path path;
+  Path& path = newPath();
   path.moveTo(at(1, 0));
   path.cubicTo(at(1, k), at(k, 1), at(0, 1));
   path.cubicTo(at(-k, 1), at(-1, k), at(-1, 0));
@@ -97,13 +119,13 @@ void PathCanvas::arc(double radius, double degrees) {
   // The point at angle t and its derivative: the origin turned by -t about (radius, 0).
   auto at = [&](double t) { return Vector3{radius * (1 - std::cos(t)), radius * std::sin(t), 0}; };
   auto tangent = [&](double t) { return Vector3{radius * std::sin(t), radius * std::cos(t), 0}; };
-  Frame m = localToOutput();
-  Path path;
-  path.moveTo(project(m, {}));
+  Projection m = projection();
+  Path& path = newPath();
+  path.moveTo(m({}));
   for (int i = 0; i < pieces; ++i) {
     double t0 = i * step, t1 = (i + 1) * step;
-    path.cubicTo(project(m, at(t0) + tangent(t0) * k), project(m, at(t1) - tangent(t1) * k),
-                 project(m, at(t1)));
+    path.cubicTo(m(at(t0) + tangent(t0) * k), m(at(t1) - tangent(t1) * k),
+                 m(at(t1)));
   }
   emitIfFinite(path, PathKind::Stroke);
 }
@@ -112,11 +134,11 @@ void PathCanvas::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double m
   if (!std::isfinite(mint) || !std::isfinite(maxt)) return;
   double s = std::clamp(mint, 0.0, 1.0), t = std::clamp(maxt, 0.0, 1.0);
   std::array<Vector3, 4> p{p0, p1, p2, p3};
-  Frame m = localToOutput();
-  Path path;
-  path.moveTo(project(m, blossom(p, s, s, s)));
-  path.cubicTo(project(m, blossom(p, s, s, t)), project(m, blossom(p, s, t, t)),
-               project(m, blossom(p, t, t, t)));
+  Projection m = projection();
+  Path& path = newPath();
+  path.moveTo(m(blossom(p, s, s, s)));
+  path.cubicTo(m(blossom(p, s, s, t)), m(blossom(p, s, t, t)),
+               m(blossom(p, t, t, t)));
   emitIfFinite(path, PathKind::Stroke);
 }
 
@@ -132,11 +154,13 @@ void PathCanvas::drawInstanceInPlace(const std::string& id) {
     ~Restore() {
       canvas.toOutput_ = toOutput;
       canvas.state_ = state;
+      ++canvas.styleVersion_;
       canvas.drawing_.erase(id);
     }
   } restore{*this, toOutput_, state_, id};
   toOutput_ = localToOutput();
   state_.reset();
+  ++styleVersion_;
   drawing_.insert(id);
   replay(definition->second, *this);
 }

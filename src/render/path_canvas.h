@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <span>
@@ -94,8 +95,14 @@ class PathCanvas : public RenderAPI {
   void popMatrix() override { state_.popMatrix(); }
   Frame currentFrame() const override { return state_.ctm(); }
 
-  void color(ColorKind kind, Color c) override { state_.color(kind, c); }
-  void lineWidth(double width) override { state_.lineWidth(width); }
+  void color(ColorKind kind, Color c) override {
+    state_.color(kind, c);
+    ++styleVersion_;
+  }
+  void lineWidth(double width) override {
+    state_.lineWidth(width);
+    ++styleVersion_;
+  }
 
   void beginInstance(const std::string&) override {}
   void endInstance() override {}
@@ -109,19 +116,46 @@ class PathCanvas : public RenderAPI {
   // Local coordinates → output coordinates for the primitive being drawn.
   Frame localToOutput() const { return toOutput_ * state_.ctm(); }
   const std::map<std::string, CommandList>& instances() const { return *instances_; }
+  // The current style (the one emitPath and the others are given), and a number that changes
+  // whenever it may have changed, so that a target can tell cheaply that it has not.
+  const Style& currentStyle() const { return state_.style(); }
+  uint64_t styleVersion() const { return styleVersion_; }
 
   // `path` is non-empty, finite and starts with a Move.
   virtual void emitPath(const Path& path, const Style& style, PathKind kind) = 0;
+  // The Stroke path Move a, Line b (line and point draw it); a and b are finite. By default it
+  // goes to emitPath; a target may draw it more directly.
+  virtual void emitLine(Vector2 a, Vector2 b, const Style& style);
   // A FillStroke circle; `radius` > 0.
   virtual void emitCircle(Vector2 center, double radius, const Style& style) = 0;
 
  private:
+  // The x and y rows of localToOutput(), all a primitive needs: the same values, computed as
+  // Frame::operator* computes them (column by column, with applyToVector and applyToPoint), but
+  // leaving out the z row.
+  struct Projection {
+    Vector2 right, heading, up, position;
+    // The x and y of Frame::applyToPoint, in its order of operations.
+    Vector2 operator()(Vector3 p) const {
+      return right * p.x + heading * p.y + up * p.z + position;
+    }
+  };
+  Projection projection() const;
+
   void emitIfFinite(const Path& path, PathKind kind);
+  // The path buffer every primitive is built in, emptied; reused so that drawing allocates
+  // only while paths grow longer than any before.
+  Path& newPath() {
+    path_.segments.clear();
+    return path_;
+  }
 
   const std::map<std::string, CommandList>* instances_;
   Frame toOutput_;
   RenderState state_;
   std::set<std::string> drawing_;  // instances being replayed, to stop recursion
+  Path path_;
+  uint64_t styleVersion_ = 0;
 };
 
 }  // namespace deco

@@ -1,8 +1,11 @@
 #include "render/svg_target.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <map>
 #include <string_view>
@@ -17,7 +20,12 @@ namespace {
 constexpr int kPixelDecimals = 3;
 constexpr int kUnitlessDecimals = 6;
 
-void appendNumber(std::string& out, double v, int decimals) {
+// --- Numbers -------------------------------------------------------------------------------
+// The format is std::to_chars's fixed notation with `decimals` digits (exact: it rounds the
+// binary value, exact ties to even), trailing zeros and a bare point trimmed, "-0" written "0".
+// That is also the reference the fast path below is tested against.
+
+void appendNumberByToChars(std::string& out, double v, int decimals) {
   char buffer[400];  // the longest finite double in fixed notation with 6 decimals fits
   auto result = std::to_chars(buffer, std::end(buffer), v, std::chars_format::fixed, decimals);
   std::string_view s(buffer, static_cast<size_t>(result.ptr - buffer));
@@ -26,6 +34,132 @@ void appendNumber(std::string& out, double v, int decimals) {
     if (s.back() == '.') s.remove_suffix(1);
   }
   out += s == "-0" ? "0" : s;
+}
+
+// The fast path works on integers: digits are copied from tables in groups of three.
+//
+// kGroups: for each group 000 to 999 its three digits at 4 × group (and a fourth byte, so that
+// every 4-byte copy stays inside the table).
+constexpr auto kGroups = [] {
+  std::array<char, 4 * 1000 + 4> t{};
+  for (int i = 0; i < 1000; ++i) {
+    t[4 * i] = static_cast<char>('0' + i / 100);
+    t[4 * i + 1] = static_cast<char>('0' + i / 10 % 10);
+    t[4 * i + 2] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+// For each group of three decimals 000 to 999: ".ddd" and the length of that text without
+// trailing zeros (2 for ".5" from 500; 0 for 000, which writes no point).
+struct Decimals3 {
+  char text[4];
+  uint8_t trimmed;
+};
+constexpr auto kDecimals3 = [] {
+  std::array<Decimals3, 1000> t{};
+  for (int i = 0; i < 1000; ++i) {
+    t[i].text[0] = '.';
+    t[i].text[1] = static_cast<char>('0' + i / 100);
+    t[i].text[2] = static_cast<char>('0' + i / 10 % 10);
+    t[i].text[3] = static_cast<char>('0' + i % 10);
+    int length = 4;
+    while (length > 1 && t[i].text[length - 1] == '0') --length;
+    t[i].trimmed = static_cast<uint8_t>(length == 1 ? 0 : length);
+  }
+  return t;
+}();
+
+// The write* functions below write at p, may write up to 4 chars past the end they return,
+// and return that end.
+
+// x < 1000 without leading zeros.
+inline char* writeLeadingGroup(char* p, uint32_t x) {
+  uint32_t length = 1 + (x >= 10) + (x >= 100);
+  std::memcpy(p, &kGroups[4 * x + 3 - length], 4);
+  return p + length;
+}
+
+// x < 1000 as three digits.
+inline char* writeFullGroup(char* p, uint32_t x) {
+  std::memcpy(p, &kGroups[4 * x], 4);
+  return p + 3;
+}
+
+// At most 10 digits (14 chars touched).
+inline char* writeUnsigned(char* p, uint32_t x) {
+  if (x < 1000) return writeLeadingGroup(p, x);
+  if (x < 1000000) {
+    uint32_t high = x / 1000;
+    return writeFullGroup(writeLeadingGroup(p, high), x - high * 1000);
+  }
+  uint32_t high = x / 1000000, rest = x - high * 1000000, middle = rest / 1000;
+  p = high < 1000 ? writeLeadingGroup(p, high)
+                  : writeFullGroup(writeLeadingGroup(p, high / 1000), high % 1000);
+  return writeFullGroup(writeFullGroup(p, middle), rest - middle * 1000);
+}
+
+// The most chars writeFixed touches: sign, 9 integer digits (|v| × 10^Decimals < 1e12), point,
+// 6 decimals, and slack.
+constexpr size_t kMaxFixedLength = 24;
+
+// Writes v as appendNumberByToChars(v, Decimals) would, or returns nullptr (having written
+// nothing that counts) when only std::to_chars can tell. |v| × 10^Decimals is rounded to an
+// integer n, printed with its last Decimals digits as the fraction, trailing zeros trimmed.
+// The product is rounded to a double first, but below 1e12 every k + 0.5 is a double too, and
+// rounding is monotonic: the rounded product lies on the same side of each tie as the exact
+// one, or on the tie itself. Only then (and for larger or non-finite values) std::to_chars
+// decides, from the exact binary value. A value that rounds to 0 prints "0" whatever its sign,
+// as the trimmed "-0" did.
+template <int Decimals>
+inline char* writeFixed(char* p, double v) {
+  static_assert(Decimals == 3 || Decimals == 6);
+  constexpr double kScale = Decimals == 3 ? 1e3 : 1e6;
+  constexpr uint64_t kUnit = Decimals == 3 ? 1000 : 1000000;
+  double scaled = std::abs(v) * kScale;
+  if (!(scaled < 1e12)) return nullptr;  // also NaN
+  auto n = static_cast<uint64_t>(static_cast<int64_t>(scaled));  // floor, as scaled >= 0
+  double fraction = scaled - static_cast<double>(n);                // exact
+  if (fraction > 0.5) ++n;
+  else if (fraction == 0.5) return nullptr;
+  if (n == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  if (std::signbit(v)) *p++ = '-';
+  uint32_t integer, decimals;
+  if (n < 1000 * kUnit) {  // the usual case: 32-bit arithmetic, one group of integer digits
+    auto m = static_cast<uint32_t>(n);
+    integer = m / static_cast<uint32_t>(kUnit);
+    decimals = m - integer * static_cast<uint32_t>(kUnit);
+    p = writeLeadingGroup(p, integer);
+  } else {
+    integer = static_cast<uint32_t>(n / kUnit);  // < 1e9
+    decimals = static_cast<uint32_t>(n - integer * kUnit);
+    p = writeUnsigned(p, integer);
+  }
+  if constexpr (Decimals == 3) {
+    const Decimals3& d = kDecimals3[decimals];
+    std::memcpy(p, d.text, 4);
+    return p + d.trimmed;
+  } else {
+    uint32_t highGroup = decimals / 1000;
+    const Decimals3& high = kDecimals3[highGroup];
+    const Decimals3& low = kDecimals3[decimals - highGroup * 1000];
+    std::memcpy(p, high.text, 4);
+    if (low.trimmed == 0) return p + high.trimmed;
+    std::memcpy(p + 4, low.text + 1, 3);
+    return p + 3 + low.trimmed;
+  }
+}
+
+void appendNumber(std::string& out, double v, int decimals) {
+  char buffer[kMaxFixedLength];
+  char* end = nullptr;
+  if (decimals == kPixelDecimals) end = writeFixed<kPixelDecimals>(buffer, v);
+  else if (decimals == kUnitlessDecimals) end = writeFixed<kUnitlessDecimals>(buffer, v);
+  if (end) out.append(buffer, static_cast<size_t>(end - buffer));
+  else appendNumberByToChars(out, v, decimals);
 }
 
 void appendAttribute(std::string& out, std::string_view name, double v, int decimals) {
@@ -47,6 +181,84 @@ void appendColor(std::string& out, const Color& c) {
   }
 }
 
+// --- Output --------------------------------------------------------------------------------
+
+// Appends to a string through a raw pointer into a staging buffer, to keep the cost per
+// character low:
+//   char* p = writer.reserve(n);   // n <= kMaxReserve chars writable at p
+//   ... write at p, advancing it, at most n chars ...
+//   writer.commit(p);
+// A number written with number<D>() counts kMaxFixedLength. The buffer goes to the string when
+// full and at finish(); until finish() nothing else may write to the string.
+class TailWriter {
+ public:
+  static constexpr size_t kMaxReserve = 1024;
+
+  explicit TailWriter(std::string& s) : s_(s) {}
+  TailWriter(const TailWriter&) = delete;
+  TailWriter& operator=(const TailWriter&) = delete;
+
+  char* reserve(size_t n) {
+    if (static_cast<size_t>(std::end(buffer_) - at_) < n) flush();
+    return at_;
+  }
+  void commit(char* p) { at_ = p; }
+
+  // Fixed-size text (a string literal) at p.
+  template <size_t N>
+  static char* put(char* p, const char (&literal)[N]) {
+    std::memcpy(p, literal, N - 1);
+    return p + N - 1;
+  }
+  // v at p, in the reserved room; the rare long number keeps at least kMaxReserve chars of room
+  // after it (and flushes, so p moves).
+  template <int Decimals>
+  char* number(char* p, double v) {
+    if (char* end = writeFixed<Decimals>(p, v)) return end;
+    return putLong(p, v, Decimals);
+  }
+  static char* number(char* p, uint64_t n) {
+    if (n <= UINT32_MAX) return writeUnsigned(p, static_cast<uint32_t>(n));
+    return std::to_chars(p, p + 20, n).ptr;
+  }
+  // Text of any length.
+  void putText(std::string_view text) {
+    if (text.size() > kMaxReserve) {
+      flush();
+      s_ += text;
+      return;
+    }
+    char* p = reserve(text.size());
+    std::memcpy(p, text.data(), text.size());
+    commit(p + text.size());
+  }
+
+  void finish() { flush(); }
+
+ private:
+  // The buffer stays below the size from which glibc copies with the string instruction, which
+  // callgrind counts byte by byte (the vector loop is as fast).
+  static constexpr size_t kBufferSize = 4000;
+  static_assert(kBufferSize >= 400 + kMaxReserve);  // a long number and a reservation after it
+
+  [[gnu::noinline]] void flush() {
+    s_.append(buffer_, static_cast<size_t>(at_ - buffer_));
+    at_ = buffer_;
+  }
+  [[gnu::noinline]] char* putLong(char* p, double v, int decimals) {
+    std::string text;
+    appendNumberByToChars(text, v, decimals);  // at most 400 chars
+    commit(p);
+    flush();
+    std::memcpy(at_, text.data(), text.size());
+    return at_ + text.size();
+  }
+
+  std::string& s_;
+  char buffer_[kBufferSize];
+  char* at_ = buffer_;
+};
+
 // The instances the frame draws with <use>, numbered from 1 in order of first use.
 struct SymbolTable {
   std::vector<std::string> ids;
@@ -57,6 +269,26 @@ struct SymbolTable {
     if (added) ids.push_back(id);
     return it->second;
   }
+};
+
+// How many times each module id has begun a group so far. Ids mostly arrive in increasing order
+// (the frame lists modules in creation order), so those are kept in a sorted vector, appended
+// to; only ids that arrive out of order, and repeats, need the map.
+class ModuleRepeats {
+ public:
+  // Counts one more group for `id`; returns the count, this one included.
+  uint64_t count(ModuleId id) {
+    if (ascending_.empty() || id > ascending_.back()) {
+      ascending_.push_back(id);
+      return 1;
+    }
+    bool inAscending = std::binary_search(ascending_.begin(), ascending_.end(), id);
+    return ++others_[id] + (inAscending ? 1 : 0);
+  }
+
+ private:
+  std::vector<ModuleId> ascending_;      // ids first seen above every id before them
+  std::map<ModuleId, uint64_t> others_;  // their repeats; every sighting of the other ids
 };
 
 // Document: the frame, in output pixels, with module groups and <use> for instances.
@@ -72,52 +304,109 @@ class SvgCanvas final : public PathCanvas {
   void drawInstance(const std::string& id) override;
   void beginModule(ModuleId id) override;
   void endModule() override;
-  // Closes the groups a frame left open.
-  void closeGroups() {
+  // Closes the groups a frame left open and completes the text in `out`; call it before
+  // anything else writes there.
+  void finish() {
     while (openGroups_ > 0) endModule();
+    out_.finish();
   }
 
  protected:
   void emitPath(const Path& path, const Style& style, PathKind kind) override;
+  void emitLine(Vector2 a, Vector2 b, const Style& style) override;
   void emitCircle(Vector2 center, double radius, const Style& style) override;
 
  private:
-  int coordinateDecimals() const {
-    return part_ == SvgPart::Document ? kPixelDecimals : kUnitlessDecimals;
-  }
-  void appendCoordinate(double v) { appendNumber(out_, v, coordinateDecimals()); }
-  void appendPaint(const Style& style, PathKind kind);
+  template <int Decimals>
+  void putPathData(const Path& path);
+  template <int Decimals>
+  void putLineData(Vector2 a, Vector2 b);
+  template <int Decimals>
+  void putCircle(Vector2 center, double radius);
+  // Closes the d (or r) attribute's quote, then writes the paint attributes and "/>\n".
+  void putPaintAndEnd(const Style& style, PathKind kind);
+  void formatPaint(std::string& text, const Style& style, PathKind kind) const;
+  struct PaintCache;
+  [[gnu::noinline]] void refreshPaint(PaintCache& cache, const Style& style, PathKind kind);
+
+  // The closing text putPaintAndEnd last wrote for each PathKind, reused while the style stays
+  // the same (most primitives of a frame share one).
+  static constexpr size_t kShortPaint = 64;
+  struct PaintCache {
+    bool valid = false;
+    Style style;
+    uint64_t styleVersion = ~uint64_t{0};  // of the current style when `text` was checked
+    std::string text;
+    std::array<char, kShortPaint> head{};  // its first kShortPaint chars
+  };
 
   SvgPart part_;
-  std::string& out_;
+  TailWriter out_;
   SymbolTable& symbols_;
-  std::map<ModuleId, int> moduleRepeats_;
+  ModuleRepeats moduleRepeats_;
+  PaintCache paint_[2];
   int openGroups_ = 0;
 };
 
-void SvgCanvas::appendPaint(const Style& style, PathKind kind) {
+void SvgCanvas::formatPaint(std::string& text, const Style& style, PathKind kind) const {
+  text = '"';
   if (strokes(style)) {
-    out_ += " stroke=\"";
-    appendColor(out_, style.stroke);
-    out_ += '"';
-    appendAttribute(out_, "stroke-width", style.lineWidth, kPixelDecimals);
-    if (style.stroke.a < 1) appendAttribute(out_, "stroke-opacity", style.stroke.a, kPixelDecimals);
-    if (part_ == SvgPart::Symbol) out_ += " vector-effect=\"non-scaling-stroke\"";
+    text += " stroke=\"";
+    appendColor(text, style.stroke);
+    text += '"';
+    appendAttribute(text, "stroke-width", style.lineWidth, kPixelDecimals);
+    if (style.stroke.a < 1) appendAttribute(text, "stroke-opacity", style.stroke.a, kPixelDecimals);
+    if (part_ == SvgPart::Symbol) text += " vector-effect=\"non-scaling-stroke\"";
   }
   if (!fills(style, kind)) {
-    out_ += " fill=\"none\"";
-    return;
+    text += " fill=\"none\"";
+  } else {
+    text += " fill=\"";
+    appendColor(text, style.fill);
+    text += '"';
+    if (style.fill.a < 1) appendAttribute(text, "fill-opacity", style.fill.a, kPixelDecimals);
   }
-  out_ += " fill=\"";
-  appendColor(out_, style.fill);
-  out_ += '"';
-  if (style.fill.a < 1) appendAttribute(out_, "fill-opacity", style.fill.a, kPixelDecimals);
+  text += "/>\n";
 }
 
-void SvgCanvas::emitPath(const Path& path, const Style& style, PathKind kind) {
-  out_ += "<path d=\"";
+void SvgCanvas::refreshPaint(PaintCache& cache, const Style& style, PathKind kind) {
+  // A style equal to the cached one (a NaN component never is) keeps the text.
+  if (!cache.valid || !(cache.style == style)) {
+    formatPaint(cache.text, style, kind);
+    std::memcpy(cache.head.data(), cache.text.data(), std::min(cache.text.size(), kShortPaint));
+    cache.style = style;
+    cache.valid = true;
+  }
+  // Only a version of the current style vouches for the text.
+  cache.styleVersion = &style == &currentStyle() ? styleVersion() : ~uint64_t{0};
+}
+
+void SvgCanvas::putPaintAndEnd(const Style& style, PathKind kind) {
+  PaintCache& cache = paint_[kind == PathKind::Stroke ? 0 : 1];
+  // The text is still right when the current style has not changed since.
+  if (!cache.valid || &style != &currentStyle() || cache.styleVersion != styleVersion())
+    refreshPaint(cache, style, kind);
+  size_t length = cache.text.size();
+  if (length > kShortPaint) [[unlikely]] {
+    out_.putText(cache.text);
+    return;
+  }
+  // The usual short text is copied as a block of fixed size, which needs no call.
+  char* p = out_.reserve(kShortPaint);
+  std::memcpy(p, cache.head.data(), kShortPaint);
+  out_.commit(p + length);
+}
+
+template <int Decimals>
+void SvgCanvas::putPathData(const Path& path) {
+  // Per segment: a letter and up to 3 pairs, each number followed by a space or the quote.
+  constexpr size_t kSegmentRoom = 1 + 6 * (kMaxFixedLength + 1);
+  char* p = out_.reserve(16);
+  p = TailWriter::put(p, "<path d=\"");
   char previous = 0;
   for (const PathSegment& s : path.segments) {
+    out_.commit(p);
+    p = out_.reserve(kSegmentRoom);
     int count = 0;
     char command = 'Z';
     switch (s.type) {
@@ -127,31 +416,61 @@ void SvgCanvas::emitPath(const Path& path, const Style& style, PathKind kind) {
       case PathSegment::Type::Close: break;
     }
     // A repeated L or C may leave out its letter; after M, bare pairs would mean L.
-    if (command != previous || command == 'M' || command == 'Z') out_ += command;
-    else out_ += ' ';
+    *p++ = command != previous || command == 'M' || command == 'Z' ? command : ' ';
     previous = command;
     for (int i = 0; i < count; ++i) {
-      if (i > 0) out_ += ' ';
-      appendCoordinate(s.points[i].x);
-      out_ += ' ';
-      appendCoordinate(s.points[i].y);
+      if (i > 0) *p++ = ' ';
+      p = out_.number<Decimals>(p, s.points[i].x);
+      *p++ = ' ';
+      p = out_.number<Decimals>(p, s.points[i].y);
     }
   }
-  out_ += '"';
-  appendPaint(style, kind);
-  out_ += "/>\n";
+  out_.commit(p);
+}
+
+void SvgCanvas::emitPath(const Path& path, const Style& style, PathKind kind) {
+  if (part_ == SvgPart::Document) putPathData<kPixelDecimals>(path);
+  else putPathData<kUnitlessDecimals>(path);
+  putPaintAndEnd(style, kind);
+}
+
+// The d attribute emitPath writes for Move a, Line b.
+template <int Decimals>
+void SvgCanvas::putLineData(Vector2 a, Vector2 b) {
+  char* p = out_.reserve(16 + 4 * (kMaxFixedLength + 1));
+  p = TailWriter::put(p, "<path d=\"M");
+  p = out_.number<Decimals>(p, a.x);
+  *p++ = ' ';
+  p = out_.number<Decimals>(p, a.y);
+  *p++ = 'L';
+  p = out_.number<Decimals>(p, b.x);
+  *p++ = ' ';
+  p = out_.number<Decimals>(p, b.y);
+  out_.commit(p);
+}
+
+void SvgCanvas::emitLine(Vector2 a, Vector2 b, const Style& style) {
+  if (part_ == SvgPart::Document) putLineData<kPixelDecimals>(a, b);
+  else putLineData<kUnitlessDecimals>(a, b);
+  putPaintAndEnd(style, PathKind::Stroke);
+}
+
+template <int Decimals>
+void SvgCanvas::putCircle(Vector2 center, double radius) {
+  char* p = out_.reserve(16 + 3 * (kMaxFixedLength + 8));
+  p = TailWriter::put(p, "<circle cx=\"");
+  p = out_.number<Decimals>(p, center.x);
+  p = TailWriter::put(p, "\" cy=\"");
+  p = out_.number<Decimals>(p, center.y);
+  p = TailWriter::put(p, "\" r=\"");
+  p = out_.number<Decimals>(p, radius);
+  out_.commit(p);
 }
 
 void SvgCanvas::emitCircle(Vector2 center, double radius, const Style& style) {
-  out_ += "<circle cx=\"";
-  appendCoordinate(center.x);
-  out_ += "\" cy=\"";
-  appendCoordinate(center.y);
-  out_ += "\" r=\"";
-  appendCoordinate(radius);
-  out_ += '"';
-  appendPaint(style, PathKind::FillStroke);
-  out_ += "/>\n";
+  if (part_ == SvgPart::Document) putCircle<kPixelDecimals>(center, radius);
+  else putCircle<kUnitlessDecimals>(center, radius);
+  putPaintAndEnd(style, PathKind::FillStroke);
 }
 
 void SvgCanvas::drawInstance(const std::string& id) {
@@ -165,35 +484,40 @@ void SvgCanvas::drawInstance(const std::string& id) {
     drawInstanceInPlace(id);
     return;
   }
-  out_ += "<use href=\"#instance-";
-  out_ += std::to_string(symbols_.numberOf(id));
-  out_ += "\" transform=\"matrix(";
+  size_t number = symbols_.numberOf(id);
+  char* p = out_.reserve(64 + 7 * kMaxFixedLength);
+  p = TailWriter::put(p, "<use href=\"#instance-");
+  p = TailWriter::number(p, static_cast<uint64_t>(number));
+  p = TailWriter::put(p, "\" transform=\"matrix(");
   for (double v : {m.right.x, m.right.y, m.heading.x, m.heading.y}) {
-    appendNumber(out_, v, kUnitlessDecimals);
-    out_ += ' ';
+    p = out_.number<kUnitlessDecimals>(p, v);
+    *p++ = ' ';
   }
-  appendNumber(out_, m.position.x, kPixelDecimals);
-  out_ += ' ';
-  appendNumber(out_, m.position.y, kPixelDecimals);
-  out_ += ")\"/>\n";
+  p = out_.number<kPixelDecimals>(p, m.position.x);
+  *p++ = ' ';
+  p = out_.number<kPixelDecimals>(p, m.position.y);
+  p = TailWriter::put(p, ")\"/>\n");
+  out_.commit(p);
 }
 
 void SvgCanvas::beginModule(ModuleId id) {
   if (part_ == SvgPart::Symbol) return;
-  int repeat = ++moduleRepeats_[id];
-  out_ += "<g id=\"module-";
-  out_ += std::to_string(id);
+  uint64_t repeat = moduleRepeats_.count(id);
+  char* p = out_.reserve(32 + 2 * kMaxFixedLength);
+  p = TailWriter::put(p, "<g id=\"module-");
+  p = TailWriter::number(p, id);
   if (repeat > 1) {
-    out_ += '-';
-    out_ += std::to_string(repeat);
+    *p++ = '-';
+    p = TailWriter::number(p, repeat);
   }
-  out_ += "\">\n";
+  p = TailWriter::put(p, "\">\n");
+  out_.commit(p);
   ++openGroups_;
 }
 
 void SvgCanvas::endModule() {
   if (openGroups_ == 0) return;
-  out_ += "</g>\n";
+  out_.commit(TailWriter::put(out_.reserve(8), "</g>\n"));
   --openGroups_;
 }
 
@@ -201,13 +525,10 @@ void SvgCanvas::endModule() {
 
 std::string renderSvg(const Scene& scene, const OutputOptions& options) {
   View view = View::fit(scene, options);
-  SymbolTable symbols;
-  std::string body;
-  SvgCanvas document(scene, view.toOutput(), SvgPart::Document, body, symbols);
-  replay(scene.frame, document);
-  document.closeGroups();
-
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  // Roughly 5 bytes of SVG per command stream double for typical frames (a module group with
+  // a transform and a line: 25 doubles, 120 bytes); reserving saves regrowing a large string.
+  svg.reserve(scene.frame.data.size() * 5 + 4096);
   std::string width = std::to_string(view.width()), height = std::to_string(view.height());
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + width + "\" height=\"" + height +
          "\" viewBox=\"0 0 " + width + " " + height + "\" stroke-linecap=\"round\">\n";
@@ -219,23 +540,37 @@ std::string renderSvg(const Scene& scene, const OutputOptions& options) {
       appendAttribute(svg, "fill-opacity", options.background->a, kPixelDecimals);
     svg += "/>\n";
   }
-  if (!symbols.ids.empty()) {
-    svg += "<defs>\n";
-    for (size_t i = 0; i < symbols.ids.size(); ++i) {
-      svg += "<symbol id=\"instance-" + std::to_string(i + 1) + "\" overflow=\"visible\">\n";
-      SvgCanvas symbol(scene, Frame::identity(), SvgPart::Symbol, svg, symbols);
-      symbol.drawInstanceInPlace(symbols.ids[i]);
-      svg += "</symbol>\n";
-    }
-    svg += "</defs>\n";
-  }
-  svg += body;
+  // The frame is written in place; the symbols it uses, known only afterwards, go before it.
+  size_t bodyStart = svg.size();
+  SymbolTable symbols;
+  SvgCanvas document(scene, view.toOutput(), SvgPart::Document, svg, symbols);
+  replay(scene.frame, document);
+  document.finish();
   svg += "</svg>\n";
+
+  if (!symbols.ids.empty()) {
+    std::string defs = "<defs>\n";
+    for (size_t i = 0; i < symbols.ids.size(); ++i) {
+      defs += "<symbol id=\"instance-" + std::to_string(i + 1) + "\" overflow=\"visible\">\n";
+      SvgCanvas symbol(scene, Frame::identity(), SvgPart::Symbol, defs, symbols);
+      symbol.drawInstanceInPlace(symbols.ids[i]);
+      symbol.finish();
+      defs += "</symbol>\n";
+    }
+    defs += "</defs>\n";
+    svg.insert(bodyStart, defs);
+  }
   return svg;
 }
 
 void writeSvg(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path) {
   writeFileAtomically(path, renderSvg(scene, options));
+}
+
+std::string formatSvgNumber(double v, int decimals) {
+  std::string text;
+  appendNumber(text, v, decimals);
+  return text;
 }
 
 }  // namespace deco

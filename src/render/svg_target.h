@@ -35,4 +35,8 @@ std::string renderSvg(const Scene& scene, const OutputOptions& options);
 // renderSvg written to `path` atomically; also throws std::runtime_error naming the path.
 void writeSvg(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
 
+// A number as the SVG writer formats it (see Numbers above): fixed-point with at most
+// `decimals` decimals, rounded as std::to_chars does, trailing zeros trimmed, never "-0".
+std::string formatSvgNumber(double v, int decimals);
+
 }  // namespace deco

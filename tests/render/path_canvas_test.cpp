@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "render/scene.h"
@@ -191,6 +192,52 @@ TEST(PathCanvas, PointIsAZeroLengthStroke) {
   ASSERT_EQ(out[0].path.segments.size(), 2u);
   expectNear(out[0].path.segments[0].points[0], 2, 3);
   expectNear(out[0].path.segments[1].points[0], 2, 3);
+}
+
+// The canvas computes only the x and y rows of toOutput × ctm; the points must be exactly those
+// of the full product, bit for bit (output bytes depend on them).
+TEST(PathCanvas, PointsAreExactlyThoseOfTheFullTransform) {
+  std::mt19937_64 random(7);
+  auto uniform = [&](double range) {
+    return std::uniform_real_distribution<double>(-range, range)(random);
+  };
+  auto vector = [&](double range) {
+    return Vector3{uniform(range), uniform(range), uniform(range)};
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    Frame toOutput = Frame::translation(vector(500)) * Frame::rotation(uniform(180), vector(1)) *
+                     Frame::scaling({uniform(50), -uniform(50), uniform(2)});
+    Frame f1 = Frame::rotation(uniform(180), vector(1)) * Frame::translation(vector(10));
+    Frame f2 = Frame::scaling(vector(3)) * Frame::rotation(uniform(180), {0, 0, 1});
+    Vector3 a = vector(5), b = vector(5), c = vector(5);
+    Scene scene;
+    SceneRecorder r(scene);
+    r.multMatrix(f1);
+    r.multMatrix(f2);
+    r.line(a, b);
+    r.point(c);
+    std::vector<Vector3> triangle{a, b, c};
+    r.polygon(triangle);
+    CapturingCanvas canvas(scene, toOutput);
+    replay(scene.frame, canvas);
+
+    RenderState state;
+    state.multMatrix(f1);
+    state.multMatrix(f2);
+    Frame m = toOutput * state.ctm();
+    auto expectExactly = [&](Vector2 got, Vector3 p) {
+      Vector2 want = m.applyToPoint(p).xy();
+      EXPECT_EQ(got.x, want.x);
+      EXPECT_EQ(got.y, want.y);
+    };
+    ASSERT_EQ(canvas.emitted.size(), 3u);
+    expectExactly(canvas.emitted[0].path.segments[0].points[0], a);
+    expectExactly(canvas.emitted[0].path.segments[1].points[0], b);
+    expectExactly(canvas.emitted[1].path.segments[0].points[0], c);
+    expectExactly(canvas.emitted[1].path.segments[1].points[0], c);
+    for (int i = 0; i < 3; ++i)
+      expectExactly(canvas.emitted[2].path.segments[i].points[0], triangle[i]);
+  }
 }
 
 }  // namespace

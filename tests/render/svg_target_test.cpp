@@ -2,12 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unistd.h>
+#include <vector>
 
 namespace deco {
 namespace {
@@ -217,6 +225,154 @@ TEST(Svg, SameSceneGivesTheSameBytes) {
   std::string first = renderSvg(scene, {});
   EXPECT_EQ(first, renderSvg(scene, {}));
   EXPECT_EQ(first, renderSvg(richScene(), {}));
+}
+
+// The number format as first written: std::to_chars in fixed notation, trailing zeros and a
+// bare point trimmed, "-0" as "0". The writer's integer fast path must match it exactly.
+std::string referenceNumber(double v, int decimals) {
+  char buffer[400];
+  auto result = std::to_chars(buffer, std::end(buffer), v, std::chars_format::fixed, decimals);
+  std::string_view s(buffer, static_cast<size_t>(result.ptr - buffer));
+  if (s.find('.') != std::string_view::npos) {
+    s.remove_suffix(s.size() - 1 - s.find_last_not_of('0'));
+    if (s.back() == '.') s.remove_suffix(1);
+  }
+  return std::string(s == "-0" ? "0" : s);
+}
+
+std::vector<double> numbersToFormat() {
+  std::vector<double> values{0.0, -0.0, 1, -1, 0.5, 0.0005, -0.0005, 0.0004999, 0.0625, 0.1875,
+                             2.5e-7, 5e-7, -5e-7, 999.9995, 999.9994999, 999999.9995, 1e6, 1e9,
+                             999999999.9995, 1e9 - 0.0005, 4294967.295, 4294967295, 1e12, 1e-300,
+                             5e-324, 1e300, std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 random(12345);
+  auto uniform = [&](double range) {
+    return std::uniform_real_distribution<double>(-range, range)(random);
+  };
+  for (double range : {1e-6, 1e-3, 1.0, 1e3, 1e6, 1e9, 1e12})
+    for (int i = 0; i < 40000; ++i) values.push_back(uniform(range));
+  for (int i = 0; i < 40000; ++i) values.push_back(std::bit_cast<double>(random()));  // any
+  // Around the rounding ties of both precisions, and exactly on binary ones.
+  for (int i = 0; i < 40000; ++i) {
+    double base = std::round(uniform(1e6)) / 1000 + 0.0005;
+    double fine = std::round(uniform(1e3)) / 1e6 + 5e-7;
+    for (double v : {base, fine}) {
+      values.push_back(v);
+      values.push_back(std::nextafter(v, 0.0));
+      values.push_back(std::nextafter(v, 1e300));
+    }
+    values.push_back(std::ldexp(std::round(uniform(1 << 20)), -(4 + i % 20)));
+  }
+  return values;
+}
+
+TEST(SvgNumber, MatchesTheToCharsReference) {
+  for (double v : numbersToFormat()) {
+    for (int decimals : {3, 6}) {
+      ASSERT_EQ(formatSvgNumber(v, decimals), referenceNumber(v, decimals))
+          << "v = " << std::hexfloat << v << ", decimals " << decimals;
+    }
+  }
+}
+
+TEST(SvgNumber, Examples) {
+  EXPECT_EQ(formatSvgNumber(433.80901699437495, 3), "433.809");
+  EXPECT_EQ(formatSvgNumber(-0.0004, 3), "0");
+  EXPECT_EQ(formatSvgNumber(-0.0006, 3), "-0.001");
+  EXPECT_EQ(formatSvgNumber(0.0625, 3), "0.062");  // an exact tie: to even
+  EXPECT_EQ(formatSvgNumber(0.1875, 3), "0.188");
+  EXPECT_EQ(formatSvgNumber(12.5, 3), "12.5");
+  EXPECT_EQ(formatSvgNumber(1e21, 3), "1000000000000000000000");
+  EXPECT_EQ(formatSvgNumber(0.7071067811865476, 6), "0.707107");
+  EXPECT_EQ(formatSvgNumber(-3.000001, 6), "-3.000001");
+  EXPECT_EQ(formatSvgNumber(2.10000000001, 6), "2.1");
+}
+
+TEST(Svg, ModuleIdsOutOfOrderAndRepeatedAreCounted) {
+  Scene scene = sceneWithWindow();
+  SceneRecorder r(scene);
+  for (ModuleId id : std::vector<ModuleId>{5, 2, 5, 9, 2, 2, 1, 9, 4294967296}) {
+    r.beginModule(id);
+    r.endModule();
+  }
+  std::string svg = renderSvg(scene, kSquare);
+  std::string expected;
+  for (const char* id : {"5", "2", "5-2", "9", "2-2", "2-3", "1", "9-2", "4294967296"})
+    expected += std::string("<g id=\"module-") + id + "\">\n</g>\n";
+  EXPECT_NE(svg.find(expected), std::string::npos) << svg;
+}
+
+TEST(Svg, EveryStyleChangeReachesThePaint) {
+  Scene scene = sceneWithWindow();
+  SceneRecorder r(scene);
+  r.beginInstance("red");  // drawn in place when seen edge-on, with its own style
+  r.color(ColorKind::Stroke, {1, 0, 0, 1});
+  r.line({0, 0, 0}, {0, 0, 1});
+  r.endInstance();
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.color(ColorKind::Stroke, {0, 0, 1, 1});
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.color(ColorKind::Stroke, {0, 0, 1, 1});  // the same again
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.lineWidth(3);
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.pushMatrix();
+  r.multMatrix(Frame::rotation(90, {1, 0, 0}));
+  r.drawInstance("red");  // in place: red inside, the caller's style after it
+  r.popMatrix();
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.color(ColorKind::Fill, {0, 1, 0, 1});
+  r.line({0, 0, 0}, {1, 0, 0});  // open: the fill does not show
+  r.circle({5, 5, 0}, 1);
+  std::string svg = renderSvg(scene, kSquare);
+  const std::string line = "<path d=\"M0 100L10 100\"";
+  const std::string edge = "<path d=\"M0 100L0 110\"";
+  std::string expected =
+      line + " stroke=\"#000000\" stroke-width=\"1\" fill=\"none\"/>\n" +
+      line + " stroke=\"#0000ff\" stroke-width=\"1\" fill=\"none\"/>\n" +
+      line + " stroke=\"#0000ff\" stroke-width=\"1\" fill=\"none\"/>\n" +
+      line + " stroke=\"#0000ff\" stroke-width=\"3\" fill=\"none\"/>\n" +
+      edge + " stroke=\"#ff0000\" stroke-width=\"1\" fill=\"none\"/>\n" +
+      line + " stroke=\"#0000ff\" stroke-width=\"3\" fill=\"none\"/>\n" +
+      line + " stroke=\"#0000ff\" stroke-width=\"3\" fill=\"none\"/>\n" +
+      "<circle cx=\"50\" cy=\"50\" r=\"10\" stroke=\"#0000ff\" stroke-width=\"3\" "
+      "fill=\"#00ff00\"/>\n";
+  EXPECT_NE(svg.find(expected), std::string::npos) << svg;
+}
+
+// Many elements of varying length, with numbers only std::to_chars can write (a huge
+// coordinate, a huge line width) among them: the text is assembled in pieces, which must join
+// seamlessly.
+TEST(Svg, LongDocumentsAndLongNumbersJoinUp) {
+  Scene scene = sceneWithWindow();
+  SceneRecorder r(scene);
+  std::string expected;
+  auto px = [](double v) { return formatSvgNumber(v, 3); };
+  for (int i = 0; i < 3000; ++i) {
+    // Multiples of 1/64: their images (10 x, 100 - 10 y) are exact.
+    double x0 = (i % 640) / 64.0, y0 = (i * 7 % 640) / 64.0, x1 = (i * 13 % 640) / 64.0;
+    double y1 = i % 97 == 0 ? 1e20 : (i * 3 % 640) / 64.0;
+    std::string stroke = " stroke=\"#000000\" stroke-width=\"1\"";
+    if (i % 500 == 250) {
+      r.lineWidth(1e300);
+      stroke = " stroke=\"#000000\" stroke-width=\"" + referenceNumber(1e300, 3) + "\"";
+    }
+    r.beginModule(static_cast<ModuleId>(i + 1));
+    r.line({x0, y0, 0}, {x1, y1, 0});
+    r.endModule();
+    if (i % 500 == 250) r.lineWidth(1);
+    expected += "<g id=\"module-" + std::to_string(i + 1) + "\">\n<path d=\"M" + px(10 * x0) +
+                " " + px(100 - 10 * y0) + "L" + px(10 * x1) + " " + px(100 - 10 * y1) + "\"" +
+                stroke + " fill=\"none\"/>\n</g>\n";
+  }
+  std::string svg = renderSvg(scene, kSquare);
+  size_t body = svg.find("<g ");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_EQ(svg.substr(body), expected + "</svg>\n");
+  EXPECT_NE(expected.find("L0 -1000000000000000000000\""), std::string::npos);  // 100 - 1e21
 }
 
 TEST(Svg, WritesAFile) {
