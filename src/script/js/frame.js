@@ -3,7 +3,8 @@
 // numbers, the columns right (rx ry rz), heading (hx hy hz), up (ux uy uz) and position
 // (px py pz) of an affine 4x4 matrix. Both constructors share one prototype of methods and differ
 // only in the vector type they return (Vector2 or Vector3). Mutators return this; the hot
-// operations allocate nothing but their result. Needs vector.js evaluated first.
+// operations allocate nothing but their result. Needs vector.js evaluated first. The hot paths
+// are shaped for JSC's inliner (bench/prelude/README.md, bench/prelude/run).
 (function () {
   "use strict";
 
@@ -32,6 +33,21 @@
       arg[1] = num(y);
       arg[2] = num(z);
     }
+  }
+
+  // The same decoding, one call per component, for the hot methods: no stores into a typed
+  // array, and no calls inside (JSC inlines only four calls deep, the caller's own included).
+  function argX(x) {
+    const v = typeof x === "object" && x !== null ? x.x : x;
+    return v === undefined ? 0 : +v;
+  }
+  function argY(x, y) {
+    const v = typeof x === "object" && x !== null ? x.y : y;
+    return v === undefined ? 0 : +v;
+  }
+  function argZ(x, z) {
+    const v = typeof x === "object" && x !== null ? x.z : z;
+    return v === undefined ? 0 : +v;
   }
 
   function identity(f) {
@@ -167,6 +183,33 @@
     }
   }
 
+  // The three withLength calls of setSize, written out: each column scaled to its size, or the
+  // size along its own axis when the column is zero.
+  function resize(f, sx, sy, sz) {
+    const rx = f.rx, ry = f.ry, rz = f.rz, rl = Math.sqrt(rx * rx + ry * ry + rz * rz);
+    if (rl > 0) {
+      const k = sx / rl;
+      f.rx = rx * k; f.ry = ry * k; f.rz = rz * k;
+    } else {
+      f.rx = sx; f.ry = 0; f.rz = 0;
+    }
+    const hx = f.hx, hy = f.hy, hz = f.hz, hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
+    if (hl > 0) {
+      const k = sy / hl;
+      f.hx = hx * k; f.hy = hy * k; f.hz = hz * k;
+    } else {
+      f.hx = 0; f.hy = sy; f.hz = 0;
+    }
+    const ux = f.ux, uy = f.uy, uz = f.uz, ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
+    if (ul > 0) {
+      const k = sz / ul;
+      f.ux = ux * k; f.uy = uy * k; f.uz = uz * k;
+    } else {
+      f.ux = 0; f.uy = 0; f.uz = sz;
+    }
+    return f;
+  }
+
   function columnLength(x, y, z) {
     return Math.sqrt(x * x + y * y + z * z);
   }
@@ -230,14 +273,23 @@
     return f;
   }
 
+  // f.translate of decoded numbers.
+  function translateBy(f, x, y, z) {
+    const px = f.rx * x + f.hx * y + f.ux * z + f.px;
+    const py = f.ry * x + f.hy * y + f.uy * z + f.py;
+    const pz = f.rz * x + f.hz * y + f.uz * z + f.pz;
+    f.px = px; f.py = py; f.pz = pz;
+    return f;
+  }
+
   // A new vector of the frame's type (Vector2 drops z).
   function vec(f, x, y, z) {
     return new f.__Vector(x, y, z);
   }
   // The direction normalized in 3D (then Frame2 drops z); the zero vector stays zero.
   function unit(f, x, y, z) {
-    const l = columnLength(x, y, z);
-    return l > 0 ? vec(f, x / l, y / l, z / l) : vec(f, x, y, z);
+    const l = Math.sqrt(x * x + y * y + z * z);
+    return l > 0 ? new f.__Vector(x / l, y / l, z / l) : new f.__Vector(x, y, z);
   }
 
   // rotateDeg(degrees, point[, axis]): f = T(point) * R(degrees, axis) * T(-point) * f.
@@ -264,12 +316,7 @@
     },
 
     translate(x, y, z) {
-      read(x, y, z);
-      const px = this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2] + this.px;
-      const py = this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2] + this.py;
-      const pz = this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2] + this.pz;
-      this.px = px; this.py = py; this.pz = pz;
-      return this;
+      return translateBy(this, argX(x), argY(x, y), argZ(x, z));
     },
     advance(distance) {
       this.px = this.px + this.hx * distance;
@@ -278,8 +325,8 @@
       return this;
     },
     setPosition(x, y, z) {
-      read(x, y, z);
-      this.px = arg[0]; this.py = arg[1]; this.pz = arg[2];
+      const px = argX(x), py = argY(x, y), pz = argZ(x, z);
+      this.px = px; this.py = py; this.pz = pz;
       return this;
     },
     setHeading(x, y, z) {
@@ -331,17 +378,11 @@
         sy = +y;
         sz = z === undefined ? keepZ : +z;
       }
-      withLength(this.rx, this.ry, this.rz, sx, sx, 0, 0);
-      this.rx = arg[0]; this.ry = arg[1]; this.rz = arg[2];
-      withLength(this.hx, this.hy, this.hz, sy, 0, sy, 0);
-      this.hx = arg[0]; this.hy = arg[1]; this.hz = arg[2];
-      withLength(this.ux, this.uy, this.uz, sz, 0, 0, sz);
-      this.ux = arg[0]; this.uy = arg[1]; this.uz = arg[2];
-      return this;
+      return resize(this, sx, sy, sz);
     },
 
     position() {
-      return vec(this, this.px, this.py, this.pz);
+      return new this.__Vector(this.px, this.py, this.pz);
     },
     // Unit directions of the axes; size() gives their lengths.
     heading() {
@@ -415,21 +456,19 @@
     },
 
     applyToPoint(x, y, z) {
-      read(x, y, z);
-      return vec(
-        this,
-        this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2] + this.px,
-        this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2] + this.py,
-        this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2] + this.pz,
+      const ax = argX(x), ay = argY(x, y), az = argZ(x, z);
+      return new this.__Vector(
+        this.rx * ax + this.hx * ay + this.ux * az + this.px,
+        this.ry * ax + this.hy * ay + this.uy * az + this.py,
+        this.rz * ax + this.hz * ay + this.uz * az + this.pz,
       );
     },
     applyToVector(x, y, z) {
-      read(x, y, z);
-      return vec(
-        this,
-        this.rx * arg[0] + this.hx * arg[1] + this.ux * arg[2],
-        this.ry * arg[0] + this.hy * arg[1] + this.uy * arg[2],
-        this.rz * arg[0] + this.hz * arg[1] + this.uz * arg[2],
+      const ax = argX(x), ay = argY(x, y), az = argZ(x, z);
+      return new this.__Vector(
+        this.rx * ax + this.hx * ay + this.ux * az,
+        this.ry * ax + this.hy * ay + this.uy * az,
+        this.rz * ax + this.hz * ay + this.uz * az,
       );
     },
     // Parent coordinates to frame coordinates; a singular frame maps everything to the origin.
@@ -454,8 +493,10 @@
 
     // Operator protocol: frame * frame is the matrix product, frame * vector applies it to a point.
     __mul(b) {
-      if (isFrame(b)) return multiplyInto(new this.constructor(), this, b);
-      if (isObject(b) && b.x !== undefined) return this.applyToPoint(b);
+      if (typeof b === "object" && b !== null) {
+        if (typeof b.rx === "number") return multiplyInto(new this.constructor(), this, b);
+        if (b.x !== undefined) return this.applyToPoint(b);
+      }
       throw new TypeError(`${this.constructor.name} * ${isObject(b) ? "object" : typeof b} is not defined`);
     },
     // All 12 numbers === (Frame2 and Frame3 are one type, as in C++).

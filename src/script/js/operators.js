@@ -36,8 +36,12 @@ var __op = (function () {
     if (typeof b === "object" && b !== null && typeof b.__eq === "function") return b.__eq(a);
     return a == b;
   }
+  // !eq(a, b), written out: JSC inlines only a few calls deep, so the call would cost a level.
   function ne(a, b) {
-    return !eq(a, b);
+    if (typeof a === "number" && typeof b === "number") return a != b;
+    if (typeof a === "object" && a !== null && typeof a.__eq === "function") return !a.__eq(b);
+    if (typeof b === "object" && b !== null && typeof b.__eq === "function") return !b.__eq(a);
+    return a != b;
   }
   return Object.freeze({ add: add, sub: sub, mul: mul, div: div, neg: neg, eq: eq, ne: ne });
 })();

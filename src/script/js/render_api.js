@@ -26,8 +26,8 @@
   }
 
   function isObject(v) { return typeof v === "object" && v !== null; }
-  function isFrame(v) { return isObject(v) && typeof v.rx === "number"; }
-  function isVector(v) { return isObject(v) && typeof v.x === "number"; }
+  function isFrame(v) { return typeof v === "object" && v !== null && typeof v.rx === "number"; }
+  function isVector(v) { return typeof v === "object" && v !== null && typeof v.x === "number"; }
 
   function bad(method) {
     throw new TypeError("RenderAPI." + method + ": a coordinate is NaN, infinite or missing");
@@ -39,11 +39,16 @@
   function py(p) { return isFrame(p) ? p.py : num(p.y); }
   function pz(p) { return isFrame(p) ? p.pz : num(p.z); }
 
+  // Performance: the hot emitters and the dispatch of the overloaded calls are kept small and
+  // shallow (JSC inlines only four calls deep, counting the scriptal's own) so that they inline
+  // into the scriptal's call site: the hot emitters do reserve()'s test themselves, and
+  // `c = cmd` resolves the closure variable once instead of at every store.
   function emitLine(ax, ay, az, bx, by, bz) {
     if (!isFinite(ax + ay + az + bx + by + bz)) bad("Line");
-    var i = reserve(7);
-    cmd[i] = OP_LINE; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = az;
-    cmd[i + 4] = bx; cmd[i + 5] = by; cmd[i + 6] = bz;
+    var i = head[0], c = cmd;
+    if (i + 7 > capacity) { __native.flush(); i = head[0]; }
+    c[i] = OP_LINE; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = az;
+    c[i + 4] = bx; c[i + 5] = by; c[i + 6] = bz;
     head[0] = i + 7;
   }
 
@@ -57,11 +62,23 @@
     cmd[i + 10] = tx; cmd[i + 11] = ty; cmd[i + 12] = tz;
     head[0] = i + 13;
   }
+  // emitMatrix of the frame's 12 numbers, written out (no 13-argument call).
   function emitFrame(f, method) {
-    emitMatrix(f.rx, f.ry, f.rz, f.hx, f.hy, f.hz, f.ux, f.uy, f.uz, f.px, f.py, f.pz, method);
+    var rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
+    var ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
+    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
+    var i = head[0], c = cmd;
+    if (i + 13 > capacity) { __native.flush(); i = head[0]; }
+    c[i] = OP_MULT;
+    c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = rz;
+    c[i + 4] = hx; c[i + 5] = hy; c[i + 6] = hz;
+    c[i + 7] = ux; c[i + 8] = uy; c[i + 9] = uz;
+    c[i + 10] = tx; c[i + 11] = ty; c[i + 12] = tz;
+    head[0] = i + 13;
   }
   function emitSimple(op) {
-    var i = reserve(1);
+    var i = head[0];
+    if (i + 1 > capacity) { __native.flush(); i = head[0]; }
     cmd[i] = op;
     head[0] = i + 1;
   }
@@ -81,39 +98,59 @@
   proto.Line = function (a, b, c, d, e, f) {
     var n = arguments.length;
     if (n === 0) return emitLine(0, 0, 0, 0, 1, 0);
-    if (n === 1) {  // a frame: its origin to its (0,1,0)
-      if (!isFrame(a)) throw new TypeError("RenderAPI.Line(frame): the argument is not a frame");
-      return emitLine(a.px, a.py, a.pz, a.px + a.hx, a.py + a.hy, a.pz + a.hz);
-    }
-    if (n === 2) return emitLine(px(a), py(a), pz(a), px(b), py(b), pz(b));
+    if (n === 1) return lineFromFrame(a);
+    if (n === 2) return lineBetween(a, b);
     if (n === 4) return emitLine(+a, +b, 0, +c, +d, 0);
     if (n === 6) return emitLine(+a, +b, +c, +d, +e, +f);
     throw new TypeError("RenderAPI.Line takes (), (frame), (frame1, frame2), (point1, point2), (x1, y1, x2, y2) or (x1, y1, z1, x2, y2, z2)");
   };
+  // A frame: its origin to its (0,1,0).
+  function lineFromFrame(a) {
+    if (!isFrame(a)) throw new TypeError("RenderAPI.Line(frame): the argument is not a frame");
+    return emitLine(a.px, a.py, a.pz, a.px + a.hx, a.py + a.hy, a.pz + a.hz);
+  }
+  function lineBetween(a, b) {
+    // Points that are not objects take the generic path (which also words their TypeErrors).
+    if (typeof a !== "object" || a === null || typeof b !== "object" || b === null)
+      return emitLine(px(a), py(a), pz(a), px(b), py(b), pz(b));
+    var ax, ay, az, bx, by, bz;
+    if (isFrame(a)) { ax = a.px; ay = a.py; az = a.pz; } else { ax = num(a.x); ay = num(a.y); az = num(a.z); }
+    if (isFrame(b)) { bx = b.px; by = b.py; bz = b.pz; } else { bx = num(b.x); by = num(b.y); bz = num(b.z); }
+    return emitLine(ax, ay, az, bx, by, bz);
+  }
 
   proto.Circle = function (a, b) {
     var n = arguments.length;
-    if (n === 2 && isFrame(a)) {
-      emitSimple(OP_PUSH);
-      emitFrame(a, "Circle");
-      this.Circle(0, 0, 0, +b);
-      emitSimple(OP_POP);
-      return;
-    }
-    var x = 0, y = 0, z = 0, r = 1;
-    if (n === 1) r = +a;
-    else if (n === 2) { x = px(a); y = py(a); z = pz(a); r = +b; }
-    else if (n === 4) { x = +a; y = +b; z = +arguments[2]; r = +arguments[3]; }
-    else if (n !== 0) throw new TypeError("RenderAPI.Circle takes (), (radius) or (frame|point, radius)");
-    if (!isFinite(x + y + z + r)) bad("Circle");
-    var i = reserve(5);
-    cmd[i] = OP_CIRCLE; cmd[i + 1] = x; cmd[i + 2] = y; cmd[i + 3] = z; cmd[i + 4] = r;
-    head[0] = i + 5;
+    if (n === 2 && isFrame(a)) return circleInFrame(this, a, b);
+    if (n === 0) return emitCircle(0, 0, 0, 1);
+    if (n === 1) return emitCircle(0, 0, 0, +a);
+    if (n === 2) return circleAt(a, b);
+    if (n === 4) return emitCircle(+a, +b, +arguments[2], +arguments[3]);
+    throw new TypeError("RenderAPI.Circle takes (), (radius) or (frame|point, radius)");
   };
+  function circleInFrame(api, frame, r) {
+    emitSimple(OP_PUSH);
+    emitFrame(frame, "Circle");
+    api.Circle(0, 0, 0, +r);
+    emitSimple(OP_POP);
+  }
+  function circleAt(p, r) {
+    var x, y, z;
+    if (isFrame(p)) { x = p.px; y = p.py; z = p.pz; } else { x = num(p.x); y = num(p.y); z = num(p.z); }
+    return emitCircle(x, y, z, +r);
+  }
+  function emitCircle(x, y, z, r) {
+    if (!isFinite(x + y + z + r)) bad("Circle");
+    var i = head[0], c = cmd;
+    if (i + 5 > capacity) { __native.flush(); i = head[0]; }
+    c[i] = OP_CIRCLE; c[i + 1] = x; c[i + 2] = y; c[i + 3] = z; c[i + 4] = r;
+    head[0] = i + 5;
+  }
 
   proto.Point = function (a, b, c) {
     var x, y, z;
-    if (isObject(a)) { x = px(a); y = py(a); z = pz(a); }
+    if (isFrame(a)) { x = a.px; y = a.py; z = a.pz; }
+    else if (isObject(a)) { x = num(a.x); y = num(a.y); z = num(a.z); }
     else { x = +a; y = +b; z = num(c); }
     if (!isFinite(x + y + z)) bad("Point");
     var i = reserve(4);

@@ -3,13 +3,10 @@
 // __add __sub __mul __rmul __div __neg __eq are the operator protocol that the rewritten
 // scriptal code dispatches to. Operators return new vectors; mixing dimensions gives the larger
 // dimension, a missing component counting as 0. Evaluated as a plain script in the JS context.
+// The hot paths are shaped for JSC's inliner (bench/prelude/README.md, bench/prelude/run).
 (function () {
   "use strict";
 
-  // A missing argument or component is 0; anything else is converted to a number.
-  function num(v) {
-    return v === undefined ? 0 : +v;
-  }
   function zOf(v) {
     return v.z === undefined ? 0 : v.z;
   }
@@ -21,35 +18,40 @@
   }
 
   // new VectorN(x, y, ...) or new VectorN(otherVector) to copy; missing components are 0.
+  // +(v ?? 0) is num(v) (null gives 0 either way), written inline so that the constructors stay
+  // under JSC's size limit for inlining a `new` (Vector2 and Vector3 are; Vector4 is not).
   function Vector2(x, y) {
-    if (isObject(x)) {
+    if (typeof x === "object" && x !== null) {
       y = x.y;
       x = x.x;
     }
-    this.x = num(x);
-    this.y = num(y);
+    x = +(x ?? 0); y = +(y ?? 0);
+    this.x = x;
+    this.y = y;
   }
   function Vector3(x, y, z) {
-    if (isObject(x)) {
+    if (typeof x === "object" && x !== null) {
       z = x.z;
       y = x.y;
       x = x.x;
     }
-    this.x = num(x);
-    this.y = num(y);
-    this.z = num(z);
+    x = +(x ?? 0); y = +(y ?? 0); z = +(z ?? 0);
+    this.x = x;
+    this.y = y;
+    this.z = z;
   }
   function Vector4(x, y, z, w) {
-    if (isObject(x)) {
+    if (typeof x === "object" && x !== null) {
       w = x.w;
       z = x.z;
       y = x.y;
       x = x.x;
     }
-    this.x = num(x);
-    this.y = num(y);
-    this.z = num(z);
-    this.w = num(w);
+    x = +(x ?? 0); y = +(y ?? 0); z = +(z ?? 0); w = +(w ?? 0);
+    this.x = x;
+    this.y = y;
+    this.z = z;
+    this.w = w;
   }
 
   function make(dim, x, y, z, w) {
@@ -123,8 +125,24 @@
     },
   };
 
-  // Per-type members. The three tables are the same operations written once per dimension; the
-  // generic formulas (zOf, wOf of either operand) are kept so that every result is the same.
+  // Straight-line arithmetic for Vector4 (Vector2 and Vector3 have it in their methods): the
+  // generic formulas (zOf, wOf of either operand) for operands of that dimension, so that every
+  // result is the one the generic path gives.
+  function add4(a, b) { return new Vector4(a.x + b.x, a.y + b.y, zOf(a) + zOf(b), wOf(a) + wOf(b)); }
+  function sub4(a, b) { return new Vector4(a.x - b.x, a.y - b.y, zOf(a) - zOf(b), wOf(a) - wOf(b)); }
+  function scale4(a, s) { return new Vector4(a.x * s, a.y * s, zOf(a) * s, wOf(a) * s); }
+  function divide4(a, s) { return new Vector4(a.x / s, a.y / s, zOf(a) / s, wOf(a) / s); }
+  // The components after the dimension check of __eq.
+  function same(a, b) {
+    if (a.x !== b.x || a.y !== b.y) return false;
+    const az = a.z, bz = b.z, aw = a.w, bw = b.w;
+    return (az === undefined ? 0 : az) === (bz === undefined ? 0 : bz) && (aw === undefined ? 0 : aw) === (bw === undefined ? 0 : bw);
+  }
+
+  // Per-type members: the same operations written once per dimension. The fast paths of Vector2
+  // and Vector3 are written out in the method (zOf inlined as `z === undefined ? 0 : z`): JSC
+  // inlines at most four calls deep counting from the function it compiles, the scriptal's own
+  // calls included, and __op.add -> __add -> new Vector3 already takes three.
   const methods2 = {
     lengthSquared() {
       return this.dot(this);
@@ -137,11 +155,11 @@
     },
     // vector + string concatenates, as plain JavaScript would.
     __add(b) {
-      if (isObject(b) && b.__dim === 2) return new Vector2(this.x + b.x, this.y + b.y);
+      if (typeof b === "object" && b !== null && b.__dim === 2) return new Vector2(this.x + b.x, this.y + b.y);
       return addSlow(this, b);
     },
     __sub(b) {
-      if (isObject(b) && b.__dim === 2) return new Vector2(this.x - b.x, this.y - b.y);
+      if (typeof b === "object" && b !== null && b.__dim === 2) return new Vector2(this.x - b.x, this.y - b.y);
       return subSlow(this, b);
     },
     __mul(b) {
@@ -162,10 +180,7 @@
     },
     // Same dimension and every component ===; false for anything that is not a vector.
     __eq(b) {
-      return (
-        isObject(b) && b.__dim === 2 &&
-        this.x === b.x && this.y === b.y && zOf(this) === zOf(b) && wOf(this) === wOf(b)
-      );
+      return typeof b === "object" && b !== null && b.__dim === 2 && same(this, b);
     },
     // The z component of the 3D cross product of (x, y, 0) and (v.x, v.y, 0).
     cross(v) {
@@ -183,33 +198,46 @@
       return this.x * v.x + this.y * v.y + zOf(this) * zOf(v) + wOf(this) * wOf(v);
     },
     __add(b) {
-      if (isObject(b) && b.__dim === 3) return new Vector3(this.x + b.x, this.y + b.y, zOf(this) + zOf(b));
+      if (typeof b === "object" && b !== null && b.__dim === 3) {
+        const az = this.z, bz = b.z;
+        return new Vector3(this.x + b.x, this.y + b.y, (az === undefined ? 0 : az) + (bz === undefined ? 0 : bz));
+      }
       return addSlow(this, b);
     },
     __sub(b) {
-      if (isObject(b) && b.__dim === 3) return new Vector3(this.x - b.x, this.y - b.y, zOf(this) - zOf(b));
+      if (typeof b === "object" && b !== null && b.__dim === 3) {
+        const az = this.z, bz = b.z;
+        return new Vector3(this.x - b.x, this.y - b.y, (az === undefined ? 0 : az) - (bz === undefined ? 0 : bz));
+      }
       return subSlow(this, b);
     },
     __mul(b) {
-      if (typeof b === "number") return new Vector3(this.x * b, this.y * b, zOf(this) * b);
+      if (typeof b === "number") {
+        const az = this.z;
+        return new Vector3(this.x * b, this.y * b, (az === undefined ? 0 : az) * b);
+      }
       return mulSlow(this, b);
     },
     __rmul(a) {
-      if (typeof a === "number") return new Vector3(this.x * a, this.y * a, zOf(this) * a);
+      if (typeof a === "number") {
+        const az = this.z;
+        return new Vector3(this.x * a, this.y * a, (az === undefined ? 0 : az) * a);
+      }
       return mulSlow(this, a);
     },
     __div(b) {
-      if (typeof b === "number") return new Vector3(this.x / b, this.y / b, zOf(this) / b);
+      if (typeof b === "number") {
+        const az = this.z;
+        return new Vector3(this.x / b, this.y / b, (az === undefined ? 0 : az) / b);
+      }
       return divSlow(this, b);
     },
     __neg() {
-      return new Vector3(-this.x, -this.y, -zOf(this));
+      const az = this.z;
+      return new Vector3(-this.x, -this.y, -(az === undefined ? 0 : az));
     },
     __eq(b) {
-      return (
-        isObject(b) && b.__dim === 3 &&
-        this.x === b.x && this.y === b.y && zOf(this) === zOf(b) && wOf(this) === wOf(b)
-      );
+      return typeof b === "object" && b !== null && b.__dim === 3 && same(this, b);
     },
     cross(v) {
       const vz = zOf(v);
@@ -227,35 +255,30 @@
       return this.x * v.x + this.y * v.y + zOf(this) * zOf(v) + wOf(this) * wOf(v);
     },
     __add(b) {
-      if (isObject(b) && b.__dim === 4)
-        return new Vector4(this.x + b.x, this.y + b.y, zOf(this) + zOf(b), wOf(this) + wOf(b));
+      if (typeof b === "object" && b !== null && b.__dim === 4) return add4(this, b);
       return addSlow(this, b);
     },
     __sub(b) {
-      if (isObject(b) && b.__dim === 4)
-        return new Vector4(this.x - b.x, this.y - b.y, zOf(this) - zOf(b), wOf(this) - wOf(b));
+      if (typeof b === "object" && b !== null && b.__dim === 4) return sub4(this, b);
       return subSlow(this, b);
     },
     __mul(b) {
-      if (typeof b === "number") return new Vector4(this.x * b, this.y * b, zOf(this) * b, wOf(this) * b);
+      if (typeof b === "number") return scale4(this, b);
       return mulSlow(this, b);
     },
     __rmul(a) {
-      if (typeof a === "number") return new Vector4(this.x * a, this.y * a, zOf(this) * a, wOf(this) * a);
+      if (typeof a === "number") return scale4(this, a);
       return mulSlow(this, a);
     },
     __div(b) {
-      if (typeof b === "number") return new Vector4(this.x / b, this.y / b, zOf(this) / b, wOf(this) / b);
+      if (typeof b === "number") return divide4(this, b);
       return divSlow(this, b);
     },
     __neg() {
       return new Vector4(-this.x, -this.y, -zOf(this), -wOf(this));
     },
     __eq(b) {
-      return (
-        isObject(b) && b.__dim === 4 &&
-        this.x === b.x && this.y === b.y && zOf(this) === zOf(b) && wOf(this) === wOf(b)
-      );
+      return typeof b === "object" && b !== null && b.__dim === 4 && same(this, b);
     },
   };
 
