@@ -195,6 +195,8 @@ declare class Vector4 {
   lengthSquared(): number;
   /** The dot product. */
   dot(v: DecoPoint & { w?: number }): number;
+  /** The cross product of the xyz parts, w = 0 (a direction). */
+  cross(v: DecoPoint): Vector4;
   /** Scales this vector to length 1, in place, and returns it; the zero vector stays zero. */
   normalize(): this;
   /** "(x, y, z, w)". */
@@ -425,6 +427,8 @@ interface DecoRenderAPI {
   Color(rgb: DecoPoint, alpha?: number): void;
   /** The stroke width in output pixels (not scaled by transforms). */
   lineWidth(width: number): void;
+  /** The scene window, as Engine.setSceneBBox (paper Appendix D lists it on the RenderAPI too). */
+  setSceneBBox(minx: number, maxx: number, miny: number, maxy: number, minz?: number, maxz?: number): void;
 
   /** Sets a renderer parameter (kRenderID, kRenderOrder, kGeometryID, …); accepted, most have no effect in the headless host. */
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;

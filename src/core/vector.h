@@ -59,6 +59,10 @@ struct Vector4 {
   constexpr Vector4 operator/(double s) const { return {x / s, y / s, z / s, w / s}; }
   constexpr bool operator==(const Vector4&) const = default;
   constexpr double dot(Vector4 o) const { return x * o.x + y * o.y + z * o.z + w * o.w; }
+  // The cross product of the xyz parts, w = 0 (a direction).
+  constexpr Vector4 cross(Vector4 o) const {
+    return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x, 0};
+  }
   constexpr double lengthSquared() const { return dot(*this); }
   double length() const { return std::sqrt(lengthSquared()); }
   Vector4 normalized() const {

@@ -57,6 +57,8 @@ TEST(Vector, Cross) {
   EXPECT_EQ((Vector2{1, 0}).cross({0, 1}), 1);
   EXPECT_EQ((Vector2{0, 1}).cross({1, 0}), -1);
   EXPECT_EQ((Vector2{2, 3}).cross({4, 5}), 2 * 5 - 3 * 4);
+  // Vector4: the cross product of the xyz parts, w = 0.
+  EXPECT_EQ((Vector4{1, 2, 3, 9}).cross({4, 5, 6, 9}), (Vector4{-3, 6, -3, 0}));
 }
 
 TEST(Vector, Normalized) {

@@ -79,6 +79,9 @@ test("cross: Vector3 gives a Vector3, Vector2 the z of the 3D product", () => {
   assert.deepEqual(parts(new Vector3(1, 2, 3).cross(new Vector3(4, 5, 6))), [-3, 6, -3]);
   assert.equal(new Vector2(1, 0).cross(new Vector2(0, 1)), 1);
   assert.equal(new Vector2(2, 3).cross(new Vector2(4, 5)), -2);
+  const d = new Vector4(1, 2, 3, 9).cross(new Vector4(4, 5, 6, 9));
+  assert.ok(d instanceof Vector4);
+  assert.deepEqual(parts(d), [-3, 6, -3, 0]);  // of the xyz parts, w = 0
 });
 
 test("toString", () => {

@@ -179,6 +179,13 @@ TEST_F(ScriptSystemObjects, ApplyFrameSpelledAsTextMeansTheModuleParameterOnAMod
   EXPECT_EQ(engine().getParameter(k::ApplyFrame), 1);  // the engine's own setting is untouched
 }
 
+TEST_F(ScriptSystemObjects, RenderApiSetSceneBBoxSetsTheEnginesWindow) {
+  load("main.js", "RenderAPI.setSceneBBox(-2, 8, 1, 6);\n");
+  ASSERT_TRUE(engine().sceneBBox());
+  EXPECT_EQ(engine().sceneBBox()->min, (Vector3{-2, 1, 0}));
+  EXPECT_EQ(engine().sceneBBox()->max, (Vector3{8, 6, 0}));
+}
+
 // ---- Engine.evalFile -------------------------------------------------------------------------
 
 TEST_F(ScriptEvalFile, IncludeResolvesRelativeToTheIncludingFileAndCallsInitialize) {

@@ -290,6 +290,8 @@
   };
   // Commands mark host-level events (a new undo group, the next animation frame, progress);
   // a headless run has no such events, so the command is accepted and has no effect there.
+  // Appendix D lists setSceneBBox on the RenderAPI too: it is the engine's window.
+  proto.setSceneBBox = function () { Engine.setSceneBBox.apply(Engine, arguments); };
   proto.command = function (which) {
     __decoConstant(which, "RenderAPI.command");
   };

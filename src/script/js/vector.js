@@ -280,6 +280,11 @@
     __eq(b) {
       return typeof b === "object" && b !== null && b.__dim === 4 && same(this, b);
     },
+    // The cross product of the xyz parts, w = 0 (a direction).
+    cross(v) {
+      const z = zOf(this), vz = zOf(v);
+      return new Vector4(this.y * vz - z * v.y, z * v.x - this.x * vz, this.x * v.y - this.y * v.x, 0);
+    },
   };
 
   const memberOrder = ["lengthSquared", "length", "dot", "normalize", "toString", "__add", "__sub", "__mul",
