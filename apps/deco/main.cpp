@@ -149,7 +149,9 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   return options;
 }
 
-int run(const RunOptions& o) {
+// Runs the scriptal and writes its output; errors are thrown. On success it ends the process
+// with exit code 0.
+[[noreturn]] void run(const RunOptions& o) {
   OutputOptions out;
   if (!o.size.empty()) std::tie(out.width, out.height) = parseSize(o.size);
   out.background = parseBackground(o.background);
@@ -199,7 +201,10 @@ int run(const RunOptions& o) {
   }
   scene.sceneBBox = engine.sceneBBox();
   writeScene(scene, out, output);
-  return 0;
+  // The output is committed: the process ends here rather than take apart every module, the
+  // JS heap and the scene one by one (a tenth of a 100k-module run).
+  std::fflush(nullptr);
+  std::_Exit(0);
 }
 
 int check(const std::string& scriptal) {
@@ -244,7 +249,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   try {
-    if (*runCmd) return run(o);
+    if (*runCmd) run(o);
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";
