@@ -1,12 +1,8 @@
 #!/usr/bin/env node
-// The baseline of bench/growth: the binary tree of the paper's Listing 1 (bench/scriptals/tree.js)
+// The baseline of bench/growth: the binary tree of the paper's Listing 1 (scriptals/paper/tree.js)
 // written in plain JavaScript and run under node, with the same work on the JS side as OpenDeco
 // does it:
-// - Frame2 as in src/script/js/frame.js (as of commit 8b6d81c; keep it in step): 12 own numbers
-//   (right, heading, up, position columns of an affine 4x4 matrix) assigned in the constructor
-//   body, the copy constructor with its field check, advance, and rotateDeg as
-//   multiplyInto(this, this, rotationInto(scratch, degrees, 0, 0, 1)) (Rodrigues, cos/sin each
-//   call).
+// - Frame2 is OpenDeco's own src/script/js/frame.js, loaded into a node:vm context.
 // - The module list as src/engine/engine.cpp keeps it: entries in list order; modules added
 //   during a pass wait in `appended` and join the end of the list when the pass ends; a produce
 //   pass calls each module whose produce is enabled and that was not born in this step; its
@@ -28,6 +24,9 @@
 
 "use strict";
 
+import fs from "node:fs";
+import vm from "node:vm";
+
 const generations = Number(process.argv[2] ?? 16);
 if (!Number.isInteger(generations) || generations < 0) {
   console.error("usage: node tree.mjs GENERATIONS");
@@ -37,105 +36,21 @@ if (!Number.isInteger(generations) || generations < 0) {
 const kCallAgain = 1;
 const kDontCallAgain = 0;
 
-// ---- Frame2 (src/script/js/frame.js) ----
-const radiansPerDegree = Math.PI / 180;
+// ---- Frame2: OpenDeco's own src/script/js/frame.js, loaded into node ----
+// The same source deco runs, so both sides do the same frame arithmetic.
+const prelude = vm.createContext({});
+for (const file of ["vector.js", "frame.js"])
+  vm.runInContext(fs.readFileSync(new URL(`../../src/script/js/${file}`, import.meta.url), "utf8"), prelude);
+const { Frame2 } = prelude;
 
 function isObject(v) {
   return typeof v === "object" && v !== null;
 }
 
-function identity(f) {
-  f.rx = 1; f.ry = 0; f.rz = 0;
-  f.hx = 0; f.hy = 1; f.hz = 0;
-  f.ux = 0; f.uy = 0; f.uz = 1;
-  f.px = 0; f.py = 0; f.pz = 0;
-  return f;
-}
-
-// A field test, as frame.js and render_api.js do it.
+// A field test, as render_api.js does it.
 function isFrame(v) {
   return isObject(v) && typeof v.rx === "number";
 }
-
-function multiplyInto(out, a, b) {
-  const rx = a.rx * b.rx + a.hx * b.ry + a.ux * b.rz;
-  const ry = a.ry * b.rx + a.hy * b.ry + a.uy * b.rz;
-  const rz = a.rz * b.rx + a.hz * b.ry + a.uz * b.rz;
-  const hx = a.rx * b.hx + a.hx * b.hy + a.ux * b.hz;
-  const hy = a.ry * b.hx + a.hy * b.hy + a.uy * b.hz;
-  const hz = a.rz * b.hx + a.hz * b.hy + a.uz * b.hz;
-  const ux = a.rx * b.ux + a.hx * b.uy + a.ux * b.uz;
-  const uy = a.ry * b.ux + a.hy * b.uy + a.uy * b.uz;
-  const uz = a.rz * b.ux + a.hz * b.uy + a.uz * b.uz;
-  const px = a.rx * b.px + a.hx * b.py + a.ux * b.pz + a.px;
-  const py = a.ry * b.px + a.hy * b.py + a.uy * b.pz + a.py;
-  const pz = a.rz * b.px + a.hz * b.py + a.uz * b.pz + a.pz;
-  out.rx = rx; out.ry = ry; out.rz = rz;
-  out.hx = hx; out.hy = hy; out.hz = hz;
-  out.ux = ux; out.uy = uy; out.uz = uz;
-  out.px = px; out.py = py; out.pz = pz;
-  return out;
-}
-
-function rotationInto(f, degrees, x, y, z) {
-  const l = Math.sqrt(x * x + y * y + z * z);
-  if (l > 0) {
-    x /= l;
-    y /= l;
-    z /= l;
-  }
-  const r = degrees * radiansPerDegree;
-  const c = Math.cos(r);
-  const s = Math.sin(r);
-  const t = 1 - c;
-  f.rx = t * x * x + c; f.ry = t * x * y + s * z; f.rz = t * x * z - s * y;
-  f.hx = t * x * y - s * z; f.hy = t * y * y + c; f.hz = t * y * z + s * x;
-  f.ux = t * x * z + s * y; f.uy = t * y * z - s * x; f.uz = t * z * z + c;
-  f.px = 0; f.py = 0; f.pz = 0;
-  return f;
-}
-
-function turnLocally(f, degrees, x, y, z) {
-  return multiplyInto(f, f, rotationInto(scratchA, degrees, x, y, z));
-}
-
-const frameMethods = {
-  advance(distance) {
-    this.px = this.px + this.hx * distance;
-    this.py = this.py + this.hy * distance;
-    this.pz = this.pz + this.hz * distance;
-    return this;
-  },
-  rotateDeg(degrees, point, axis) {
-    if (point === undefined) return turnLocally(this, degrees, 0, 0, 1);
-    throw new TypeError("baseline: rotateDeg about a point is not used by the tree");
-  },
-};
-function hidden(value) {
-  return { value, writable: true, configurable: true };
-}
-const shared = Object.create(Object.prototype);
-for (const key of Object.keys(frameMethods)) Object.defineProperty(shared, key, hidden(frameMethods[key]));
-
-// Frame2 and Frame3: one constructor body (new F() the identity, new F(frame) a copy) with the
-// 12 fields assigned in the body, as frameType() in frame.js builds them.
-const identityFrame = Object.freeze(identity({}));
-function frameType(name) {
-  const Frame = function (frame) {
-    const o = frame === undefined || frame === null ? identityFrame : frame;
-    if (typeof o.rx !== "number") throw new TypeError(`new ${name}(frame): the argument is not a frame`);
-    this.rx = o.rx; this.ry = o.ry; this.rz = o.rz;
-    this.hx = o.hx; this.hy = o.hy; this.hz = o.hz;
-    this.ux = o.ux; this.uy = o.uy; this.uz = o.uz;
-    this.px = o.px; this.py = o.py; this.pz = o.pz;
-  };
-  Object.defineProperty(Frame, "name", { value: name });
-  Frame.prototype = Object.create(shared, { constructor: hidden(Frame) });
-  return Frame;
-}
-const Frame2 = frameType("Frame2");
-const Frame3 = frameType("Frame3");
-const scratchA = new Frame3();
 
 // ---- RenderAPI command buffer (src/script/js/render_api.js) ----
 const OP_LINE = 1, OP_MULT = 7, OP_PUSH = 9, OP_POP = 10;
