@@ -61,7 +61,7 @@ ScriptRuntime::~ScriptRuntime() {
   engine_.setHooks(nullptr);
   engine_.clearModules();  // ScriptModules call back into this runtime as they go
   releasedSlots_.clear();
-  produceFn_.reset(), renderFn_.reset(), nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
+  nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
   setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
   produceBatchFn_.reset(), renderBatchFn_.reset();
@@ -115,8 +115,6 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::engine, "engine.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
-  produceFn_ = preludeFunction("__decoProduce");
-  renderFn_ = preludeFunction("__decoRender");
   nameFn_ = preludeFunction("__decoModuleName");
   releaseFn_ = preludeFunction("__decoRelease");
   formatErrorFn_ = preludeFunction("__decoFormatError");
@@ -215,36 +213,6 @@ void ScriptRuntime::flushCommands() {
   } catch (const CommandStreamError& e) {
     throw ScriptError("internal error: " + e.message);
   }
-}
-
-CallResult ScriptRuntime::callResult() const {
-  return callFrame_[kCallResult] != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
-}
-
-CallResult ScriptRuntime::callProduce(int slot) {
-  ++passDepth_;
-  Finally left{[this] { --passDepth_; }};
-  callFrame_[kCallSlot] = slot;
-  call(produceFn_, {});
-  return callResult();
-}
-
-CallResult ScriptRuntime::callRender(int slot, RenderAPI& api, const RenderCall& rc) {
-  ++passDepth_;
-  Finally left{[this] { --passDepth_; }};
-  flushCommands();
-  RenderAPI* previous = sink_;
-  sink_ = &api;
-  Finally restore{[&] {
-    commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
-    sink_ = previous;
-  }};
-  callFrame_[kCallSlot] = slot;
-  callFrame_[kCallApplyFrame] = rc.applyFrame;
-  callFrame_[kCallByEnvironment] = rc.byEnvironment;
-  call(renderFn_, {});
-  flushCommands();
-  return callResult();
 }
 
 std::string ScriptRuntime::moduleName(int slot) {

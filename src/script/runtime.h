@@ -84,8 +84,6 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void setCallOutput(int32_t v) { callFrame_[kCallOutput] = v; }
 
   // Called by ScriptModule.
-  CallResult callProduce(int slot);
-  CallResult callRender(int slot, RenderAPI& api, const RenderCall& call);
   std::string moduleName(int slot);
   void releaseSlot(int slot);
 
@@ -110,7 +108,6 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
-  CallResult callResult() const;
   // Fills the shared batch description; returns the number of modules.
   size_t describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
   void collectBatchResults(std::span<CallResult> results, size_t& called) const;
@@ -139,10 +136,9 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
 
   // Arguments and results of calls between C++ and JS, shared with engine.js as
   // __decoCallFrame so that each call is one API call (each C API entry takes JSC's lock):
-  // one module's call (slot, flags, result); a batch (count, done, break, current); the
-  // arguments and output of natives that take them here.
+  // a batch of module calls (count, done, break, current); the arguments and output of
+  // natives that take them here.
   enum {
-    kCallSlot, kCallApplyFrame, kCallByEnvironment, kCallResult,
     kCallCount, kCallDone, kCallBreak, kCallCurrent,
     kCallArg0, kCallArg1, kCallOutput,
     kCallFrameSize
@@ -156,7 +152,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   bool inRenderItem_ = false;               // between that item's BeginModule and EndModule
 
   std::vector<int> releasedSlots_;
-  js::Protected produceFn_, renderFn_, nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
+  js::Protected nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
       startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_,
       produceBatchFn_, renderBatchFn_;
 };

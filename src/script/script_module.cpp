@@ -1,14 +1,47 @@
 #include "script/script_module.h"
 
+#include "render/command_list.h"
 #include "script/runtime.h"
 
 namespace deco {
 
 ScriptModule::~ScriptModule() { rt_.releaseSlot(slot_); }
 
-CallResult ScriptModule::produce(Engine&) { return rt_.callProduce(slot_); }
+// A module called on its own is a batch of one.
+CallResult ScriptModule::produce(Engine& engine) {
+  Module* self = this;
+  CallResult result = CallResult::CallAgain;
+  size_t called = 0;
+  rt_.produceBatch(engine, {&self, 1}, {&result, 1}, called);
+  return result;
+}
 
-CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) { return rt_.callRender(slot_, api, call); }
+namespace {
+
+// Sends the one module's recorded calls straight to the RenderAPI it was given.
+class DirectSink : public RenderBatchSink {
+ public:
+  explicit DirectSink(RenderAPI& api) : api_(api) {}
+  RenderAPI& beginItem(size_t) override { return api_; }
+  void itemCalls(size_t, std::span<const double> calls, std::span<const std::string> table) override {
+    if (!api_.appendCalls(calls, table)) replay(calls, table, api_);
+  }
+  void endItem(size_t, CallResult) override {}
+
+ private:
+  RenderAPI& api_;
+};
+
+}  // namespace
+
+CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) {
+  Module* self = this;
+  CallResult result = CallResult::CallAgain;
+  size_t called = 0;
+  DirectSink sink(api);
+  rt_.renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
+  return result;
+}
 
 std::string ScriptModule::name() const { return rt_.moduleName(slot_); }
 

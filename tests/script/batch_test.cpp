@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/engine.h"
+#include "render/command_list.h"
 #include "script_test_support.h"
 
 namespace deco::test {
@@ -74,6 +75,32 @@ TEST_F(ScriptBatch, RunsLongerThanOneBatchAreAllCalledInOrder) {
   EXPECT_EQ(number("order.every(function (v, i) { return v === i; }) ? 1 : 0"), 1);
   EXPECT_EQ(count(Op::Point), n);
   EXPECT_EQ(count(Op::BeginModule), n);
+}
+
+TEST_F(ScriptBatch, AModuleCalledOnItsOwnIsABatchOfOne) {
+  // As an environment will call a module's render (paper Section 7.1) outside the passes.
+  load("main.js",
+       "function M() { this.frame = new Frame2(); this.frame.setPosition(3, 4); Engine.addModule(this); }\n"
+       "M.prototype.produce = function (engine) { produced = engine === Engine; return kDontCallAgain; };\n"
+       "M.prototype.render = function (api, byEnvironment) { api.Point(0, byEnvironment ? 1 : 0); };\n"
+       "var produced = false;\nvar m = new M();\n");
+  Module& m = engine().module(1);
+  EXPECT_EQ(m.produce(engine()), CallResult::DontCallAgain);
+  EXPECT_EQ(eval("produced"), "true");
+  CommandList calls;
+  Recorder recorder(calls);
+  EXPECT_EQ(m.render(recorder, RenderCall{.applyFrame = true, .byEnvironment = true}), CallResult::CallAgain);
+  // The frame was applied around the point, and the second argument said "by environment".
+  EXPECT_EQ(recorder.currentFrame().position, (Vector3{0, 0, 0}));
+  CommandList expected;
+  Recorder want(expected);
+  want.pushMatrix();
+  Frame at;
+  at.position = {3, 4, 0};
+  want.multMatrix(at);
+  want.point({0, 1, 0});
+  want.popMatrix();
+  EXPECT_EQ(calls.data, expected.data);
 }
 
 }  // namespace

@@ -8,13 +8,11 @@
   var modules = [], free = [];
   var ID = Symbol("decoModuleId");
 
-  // Shared with ScriptRuntime (runtime.h, kCall…): [slot, applyFrame, byEnvironment, result,
-  // count, done, break, current, arg0, arg1, output] — one module's call, a batch of calls,
-  // and the arguments of natives that take them here. __decoBatch holds [slot, flags] per
+  // Shared with ScriptRuntime (runtime.h, kCall…): [count, done, break, current, arg0, arg1,
+  // output] — a batch of module calls, and the arguments of natives that take them here. __decoBatch holds [slot, flags] per
   // module of a batch, __decoBatchResults the call-again flags.
   var call = __decoCallFrame, batch = __decoBatch, results = __decoBatchResults;
-  var SLOT = 0, APPLY_FRAME = 1, BY_ENVIRONMENT = 2, RESULT = 3, COUNT = 4, DONE = 5, BREAK = 6,
-      CURRENT = 7, ARG0 = 8, ARG1 = 9, OUTPUT = 10;
+  var COUNT = 0, DONE = 1, BREAK = 2, CURRENT = 3, ARG0 = 4, ARG1 = 5, OUTPUT = 6;
   var current = null;  // the module whose method a batch is calling
 
   // The engine's pending work may change: a batch stops after the current module.
@@ -162,7 +160,7 @@
     return __decoRandomNext(__decoRng);
   };
 
-  // Called by the C++ runtime: one module's produce or render, or a batch of them.
+  // Called by the C++ runtime: a batch of produce or render calls (one module is a batch of one).
   var api = RenderAPI, isFrame = __decoIsFrame;
   function render(m, applyFrame, byEnvironment) {
     var f = applyFrame ? m.frame : undefined, framed = isFrame(f);
@@ -171,13 +169,6 @@
     if (framed) __decoPopFrame();
     return callAgain(r, m, "render");
   }
-  globalThis.__decoProduce = function () {
-    var m = modules[call[SLOT]];
-    call[RESULT] = callAgain(m.produce(Engine), m, "produce");
-  };
-  globalThis.__decoRender = function () {
-    call[RESULT] = render(modules[call[SLOT]], call[APPLY_FRAME], call[BY_ENVIRONMENT]);
-  };
   globalThis.__decoProduceBatch = function () {
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
