@@ -3,10 +3,12 @@
 // installs the system objects (Engine/System, RenderAPI, Vector2/3/4, Frame2/Frame2d/Frame3,
 // the k* constants), loads scriptals through the rewrite, and implements the engine's hooks.
 //
-// Crossing between JS and C++ costs ~150–200 ns, so the hot paths avoid it: a module call is
-// one API call with its arguments in shared memory; Vector and Frame live in JS; RenderAPI calls fill a Float64Array over C++ memory that C++ decodes after each
-// module's render (src/render/command_list.h is the encoding); Math.random steps the engine's
-// Prng through a Uint32Array over its state.
+// Crossing between JS and C++ costs ~0.2–1 µs (each C API entry takes JSC's lock), so the hot
+// paths avoid it: the engine calls a run of modules in one call into JS (ModuleBatcher), with
+// the batch described in shared typed arrays; Vector and Frame live in JS; RenderAPI calls fill
+// a Float64Array over C++ memory whose calls go to the target and the saved lists by copy
+// (src/render/command_list.h is the encoding); Math.random steps the engine's Prng through a
+// Uint32Array over its state.
 #pragma once
 
 #include <JavaScriptCore/JavaScript.h>
