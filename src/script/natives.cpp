@@ -60,13 +60,13 @@ JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&
 }
 
 #define DECO_NATIVE(name)                                                                  \
-  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, \
+  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef self, [[maybe_unused]] size_t argc,     \
+                  [[maybe_unused]] Args argv, \
                   JSValueRef* exception)
 
 // The hottest native: its arguments (slot, flags) and result (the id) travel in shared memory,
 // since every JSC API call inside a native takes the VM lock again.
 DECO_NATIVE(addModule) {
-  (void)argc, (void)argv;
   return guarded(ctx, self, exception, [&]() -> JSValueRef {
     auto& rt = runtimeOf(self);
     rt.syncBatch();
