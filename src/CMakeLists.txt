@@ -13,7 +13,11 @@ add_library(deco_render STATIC
   render/cairo_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
-add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp)
+add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp)
+target_link_libraries(deco_env PUBLIC deco_render)
+
+add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
+  engine/topology.cpp)
 target_link_libraries(deco_engine PUBLIC deco_render)
 
 add_library(deco_script STATIC
