@@ -1,0 +1,128 @@
+// CollisionIndex: the stored geometry of the Collision environment and the queries against it,
+// in 2D world coordinates (shapes and predicates: env/collision_shape.h).
+//
+// Each stored shape has an owner (a module id; obstacles use any owner no module has, such as
+// 0) and an optional string id ("obstacle", "boundary" …). query(shape, ignoreOwner) answers
+// whether `shape` intersects a stored shape of another owner or leaves the boundary region;
+// query(shape, onlyIds) tests against the stored shapes with one of those ids only (the
+// boundary region counts when kBoundaryId is listed).
+//
+// Touching counts as a collision: shapes collide when their distance is at most
+// epsilon(query) = kRelativeEpsilon × the scene's magnitude, the largest |coordinate| of
+// anything stored since the last clear() or of the query (rounding errors scale with it).
+//
+// The boundary: setBoundary(polygon, inside = true) confines shapes to the polygon's inside
+// (even-odd): a shape within epsilon of its edges or reaching outside collides. With inside =
+// false the polygon is a forbidden region instead. Its edges are indexed; the inside/outside
+// test of the query's first point scans the ring, O(ring size) per query.
+//
+// Index: a uniform grid over the stored shapes' bounding box with a cell size equal to the
+// mean bounding-box extent of the stored shapes (the typical segment length), capped so the
+// grid has at most about 4 cells per shape over the scene. Each shape is listed in every cell
+// its box overlaps (a linked list per cell through one node array, each node carrying the
+// segment, owner and id, so a miss never touches the entry) and is tested only in the first
+// cell of the query's range that it shares, so no per-query scratch state is needed. Shapes
+// covering more than kLargeShapeCells cells are kept in a list that every query scans. The
+// grid is rebuilt (and removed shapes compacted away) when a shape falls outside it — padding
+// the scene by half its extent on each side, so growth is amortised — when the number of
+// shapes has doubled since the last rebuild, or when removed shapes outnumber live ones (and
+// 64). Why a grid and not an R-tree: collision scenes are many short segments of similar
+// length, where a grid query reads a handful of cells with no tree descent and inserting is a
+// push per cell; the measurement on this machine (a grid ≥ 3 M insert-and-query/s,
+// Boost's R-tree about 1 M/s) chose it, and it needs no new dependency. bench/collision
+// measures it against brute force.
+//
+// Shapes with a non-finite coordinate, a negative radius or no points are rejected with
+// std::invalid_argument by insert, query and setBoundary.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "env/collision_shape.h"
+
+namespace deco {
+
+class CollisionIndex {
+ public:
+  static constexpr double kRelativeEpsilon = 1e-9;
+  static constexpr std::string_view kBoundaryId = "boundary";
+  static constexpr size_t kLargeShapeCells = 1024;
+
+  void insert(const Shape& shape, uint64_t owner, std::string_view id = {});
+  bool query(const Shape& shape, uint64_t ignoreOwner) const;
+  bool query(const Shape& shape, std::span<const std::string> onlyIds) const;
+  void removeOwner(uint64_t owner);
+  // Removes every stored shape and the boundary.
+  void clear();
+  // Replaces the boundary region.
+  void setBoundary(const Polygon& boundary, bool inside = true);
+
+  double epsilon(const Shape& query) const;
+  // The number of stored shapes, not counting the boundary.
+  size_t size() const { return live_ - boundaryEdges_; }
+
+ private:
+  static constexpr int kBoundaryEntry = -2;  // Entry::id of the boundary's edges
+  static constexpr uint32_t kNone = UINT32_MAX;
+  struct Entry {
+    Shape shape;
+    Box box;
+    uint64_t owner;
+    uint32_t previousOfOwner;  // the owner's previous entry, kNone for its first
+    int id;  // index into ids_, -1 for none, kBoundaryEntry for the boundary's edges
+    bool alive;
+  };
+  // A cell's entries form a linked list through nodes_. Each node copies what the search
+  // needs so that it touches the entry only on a hit: the owner and id, and the segment
+  // itself (segment = true) or, for other shapes, the box (a = min, b = max).
+  struct Node {
+    Vector2 a, b;
+    uint64_t owner;
+    int id;
+    uint32_t entry, next;
+    bool segment;
+    Box box() const;
+  };
+  struct Boundary {
+    Polygon polygon;
+    bool inside;
+  };
+  struct CellRange {
+    int x0, y0, x1, y1;
+    size_t count() const { return size_t(x1 - x0 + 1) * size_t(y1 - y0 + 1); }
+  };
+
+  void add(Entry entry);
+  void rebuild();
+  void place(uint32_t index);
+  int cellX(double x) const;
+  int cellY(double y) const;
+  CellRange cellRange(const Box& box) const;
+  template <class Match>
+  bool search(const Shape& shape, Match&& match) const;
+  bool outsideBoundary(const Shape& shape) const;
+
+  std::vector<Entry> entries_;
+  std::unordered_map<uint64_t, uint32_t> owners_;  // owner → its last entry
+  std::vector<std::string> ids_;
+  std::optional<Boundary> boundary_;
+  size_t live_ = 0, dead_ = 0, rebuiltAt_ = 0;  // entries, the boundary's edges included
+  size_t boundaryEdges_ = 0;
+  double extentSum_ = 0;  // of the live entries' boxes, max(width, height) each
+  double magnitude_ = 0;
+
+  Box grid_;  // empty until the first shape
+  double cell_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<uint32_t> cells_;  // per cell, its first node
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> large_;
+};
+
+}  // namespace deco
