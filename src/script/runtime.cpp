@@ -221,7 +221,7 @@ std::string ScriptRuntime::moduleName(int slot) {
 
 void ScriptRuntime::releaseSlot(int slot) { releasedSlots_.push_back(slot); }
 
-size_t ScriptRuntime::describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls) {
+void ScriptRuntime::describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls) {
   size_t n = std::min(modules.size(), Engine::kMaxBatch);
   for (size_t k = 0; k < n; ++k) {
     batch_[2 * k] = static_cast<ScriptModule*>(modules[k])->slot();  // batcher() is ours only
@@ -229,7 +229,6 @@ size_t ScriptRuntime::describeBatch(std::span<Module* const> modules, std::span<
   }
   callFrame_[kCallCount] = static_cast<int32_t>(n);
   callFrame_[kCallDone] = callFrame_[kCallBreak] = callFrame_[kCallCurrent] = 0;
-  return n;
 }
 
 void ScriptRuntime::collectBatchResults(std::span<CallResult> results, size_t& called) const {

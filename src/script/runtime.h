@@ -110,8 +110,9 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
-  // Fills the shared batch description; returns the number of modules.
-  size_t describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
+  // Fills the shared batch description (at most Engine::kMaxBatch modules; the engine goes on
+  // with the rest when fewer were called).
+  void describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
   void collectBatchResults(std::span<CallResult> results, size_t& called) const;
   void replayRenderBatch(std::span<const double> data, std::span<const std::string> strings);
   void flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings);
