@@ -18,13 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "core/log_level.h"
 #include "engine/engine.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
 
 namespace deco {
-
-enum class LogLevel { Message, Warning, Error };
 
 // What ScriptRuntime throws for an exception of scriptal code: the host catches the ScriptError
 // or EngineError (the formatted message); a native function that it unwinds through on its way

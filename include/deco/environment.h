@@ -1,0 +1,250 @@
+// The environment SDK (paper Section 6, Appendix I, Listing 7): what an environmental library
+// implements, and what the procedural engine offers it. An environment is a RenderAPI: modules
+// render their (bounding) shapes into it (render(api, 1)), and it answers the scriptal's
+// query / send / delayedQuery calls and any methods it registers, which become methods of the
+// scriptal's `Environment<Name>` object.
+//
+// A library built against this header exports one C function, DECO_ENVIRONMENT_ENTRY (see the
+// macro at the end), that returns its EnvironmentEntry; the loader refuses a library whose
+// abiVersion differs from kEnvironmentAbiVersion. Built-in environments use the same entry.
+//
+// Conventions:
+// - The transform stack is kept by this base class: primitives arrive in the coordinates of the
+//   current frame (currentFrame() maps them to scene coordinates), as for every RenderAPI.
+// - beginModule(id) / endModule() bracket the calls of one module's render into the
+//   environment; currentModule() says whose geometry is arriving (0 outside a module).
+// - Values cross the boundary as Variants; a query's result is a list of Variants in which a
+//   string followed by a value names that value (Section 6.1): the scriptal receives an object
+//   {name: value, …}, or the value itself when the list holds a single unnamed value.
+// - Errors: throw EnvironmentError (or any std::exception); the scriptal gets a JS exception
+//   naming the environment and the method.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/log_level.h"
+#include "core/vector.h"
+#include "render/render_api.h"
+#include "render/render_state.h"
+
+namespace deco {
+
+class CommandList;
+
+inline constexpr int kEnvironmentAbiVersion = 1;
+
+class EnvironmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A module of the engine, by id.
+struct ModuleRef {
+  ModuleId id = 0;
+  bool operator==(const ModuleRef&) const = default;
+};
+
+// A scriptal object the environment may call back (delayedQuery's `object`); opaque here.
+struct ObjectRef {
+  uint64_t handle = 0;
+  bool operator==(const ObjectRef&) const = default;
+};
+
+// A Geometry object's primitives, as recorded render calls; render() replays them into any
+// RenderAPI (an environment renders a boundary into itself, say).
+struct GeometryRef {
+  std::shared_ptr<const CommandList> calls;
+  void render(RenderAPI& api) const;
+  bool operator==(const GeometryRef& o) const { return calls == o.calls; }
+};
+
+// A vector of 2, 3 or 4 components (Vector2/3/4 in the scriptal).
+struct VectorValue {
+  Vector4 v;
+  int size = 3;
+  Vector3 xyz() const { return {v.x, v.y, v.z}; }
+  bool operator==(const VectorValue&) const = default;
+};
+
+struct Variant;
+using Args = std::vector<Variant>;
+
+// Listing 7's Variant: undefined/null, a number (integers included), a string, a vector, a
+// frame, a module, a scriptal object, a geometry, or an array of these.
+struct Variant {
+  using Value = std::variant<std::monostate, double, bool, std::string, VectorValue, Frame, ModuleRef, ObjectRef,
+                             GeometryRef, Args>;
+  Value value;
+
+  Variant() = default;
+  template <class T>
+    requires std::constructible_from<Value, T&&>
+  Variant(T&& v) : value(std::forward<T>(v)) {}
+  Variant(int v) : value(static_cast<double>(v)) {}
+  Variant(const char* v) : value(std::string(v)) {}
+
+  bool isNull() const { return std::holds_alternative<std::monostate>(value); }
+  template <class T>
+  bool is() const { return std::holds_alternative<T>(value); }
+  template <class T>
+  const T* get() const { return std::get_if<T>(&value); }
+  bool operator==(const Variant&) const = default;
+};
+
+// Argument helpers for query implementations: each throws EnvironmentError naming `method`
+// and the argument's position when the argument is missing or of another kind.
+double numberArg(const Args& args, size_t i, const char* method);
+const std::string& stringArg(const Args& args, size_t i, const char* method);
+Vector3 vectorArg(const Args& args, size_t i, const char* method);
+ModuleId moduleArg(const Args& args, size_t i, const char* method);
+
+// A pending delayedQuery: call `method` of `object` with `params` — or with the arguments the
+// environment chooses (Listing 3's create(module, goalC, goalRadius)) — once the environment
+// has its answer.
+struct Callback {
+  ObjectRef object;
+  std::string method;
+  Args params;
+};
+
+// One item of an environment's menu (Section 8.1): the same model as Engine.makeMenu.
+struct MenuItem {
+  enum class Type { Integer, Float, Vector, Boolean, String, Divider } type = Type::Float;
+  std::string name, label, unit;
+  Variant value, minimum, maximum, step;
+};
+
+// An input event from the host application (pointer in scene units).
+struct GuiEvent {
+  enum class Type { PointerDown, PointerMove, PointerUp, KeyDown, KeyUp } type = Type::PointerMove;
+  Vector3 position;
+  double pressure = 1, tiltX = 0, tiltY = 0;
+  int button = 0, key = 0;
+  bool shift = false, control = false, alt = false, meta = false;
+};
+
+// What the engine offers an environment.
+class EnvironmentHost {
+ public:
+  virtual ~EnvironmentHost() = default;
+  // Calls callback.method on callback.object with `args` and returns its result.
+  virtual Variant call(const Callback& callback, const Args& args) = 0;
+  virtual void removeModule(ModuleId id) = 0;
+  virtual bool containsModule(ModuleId id) const = 0;
+  // The engine's seeded generator, in [0, 1): environments that randomise stay deterministic.
+  virtual double random() = 0;
+  // The scene window (Engine.setSceneBBox), if the scriptal declared one.
+  virtual std::optional<std::pair<Vector3, Vector3>> sceneBounds() const = 0;
+  virtual void log(LogLevel level, const std::string& text) = 0;
+  // A file name as the scriptal gave it, resolved against the scriptal's folder.
+  virtual std::string resolve(const std::string& name) const = 0;
+};
+
+class Environment : public RenderAPI {
+ public:
+  using Method = std::function<Args(const Args&)>;
+
+  Environment(std::string objectName, EnvironmentHost& host) : objectName_(std::move(objectName)), host_(host) {}
+
+  const std::string& objectName() const { return objectName_; }
+  EnvironmentHost& host() const { return host_; }
+
+  // Queries (Section 6.1). send() is a query whose answer is dropped.
+  virtual Args query(const Args& input) = 0;
+  virtual void send(const Args& input) { query(input); }
+  // Section 6.2: keep `callback` and answer when all queries of the pass are in (by
+  // host().call(...) from endEnvironmentPass, or later). The default answers at once.
+  virtual void delayedQuery(const Args& input, const Callback& callback) {
+    Args answer = query(input);
+    host().call(callback, callback.params.empty() ? answer : callback.params);
+  }
+
+  // The environment pass (after each produce pass): begin, the modules' environment<Name>
+  // calls, end — where delayed queries are usually answered.
+  virtual void beginEnvironmentPass() {}
+  virtual void endEnvironmentPass() {}
+
+  // User input; false when the environment wants no events.
+  virtual bool sendEvent(const GuiEvent& event) { (void)event; return false; }
+
+  // Menus (Section 8.1).
+  virtual std::vector<MenuItem> menu() const { return {}; }
+  virtual bool setParamValue(const std::string& name, const Variant& value) { (void)name, (void)value; return false; }
+
+  // The engine removed a module: drop what the environment keeps of it.
+  virtual void removeModule(ModuleId id) { (void)id; }
+
+  // The environment's own drawing into the scene, each frame; false: nothing to draw.
+  virtual bool render(RenderAPI& api) { (void)api; return false; }
+
+  // Extra methods of Environment<Name>, registered by the constructor.
+  const std::vector<std::pair<std::string, Method>>& methods() const { return methods_; }
+
+  // RenderAPI: the transform stack is kept here; primitives do nothing unless overridden.
+  void line(Vector3, Vector3) override {}
+  void circle(Vector3, double) override {}
+  void point(Vector3) override {}
+  void polygon(std::span<const Vector3>) override {}
+  void arc(double, double) override {}
+  void bezier(Vector3, Vector3, Vector3, Vector3, double, double) override {}
+  void multMatrix(const Frame& f) override { state_.multMatrix(f); }
+  void loadIdentity() override { state_.loadIdentity(); }
+  void pushMatrix() override { state_.pushMatrix(); }
+  void popMatrix() override { state_.popMatrix(); }
+  Frame currentFrame() const override { return state_.ctm(); }
+  void color(ColorKind kind, Color c) override { state_.color(kind, c); }
+  void lineWidth(double width) override { state_.lineWidth(width); }
+  void beginInstance(const std::string&) override {}
+  void endInstance() override {}
+  void drawInstance(const std::string&) override {}
+  void beginModule(ModuleId id) override {
+    module_ = id;
+    state_.reset();
+  }
+  void endModule() override {
+    module_ = 0;
+    state_.reset();
+  }
+  ModuleId currentModule() const { return module_; }
+
+ protected:
+  void registerMethod(std::string name, Method method) { methods_.emplace_back(std::move(name), std::move(method)); }
+
+ private:
+  std::string objectName_;
+  EnvironmentHost& host_;
+  RenderState state_;
+  ModuleId module_ = 0;
+  std::vector<std::pair<std::string, Method>> methods_;
+};
+
+// What a library (or a built-in) provides: its name, and a factory.
+struct EnvironmentEntry {
+  int abiVersion;
+  const char* name;
+  std::unique_ptr<Environment> (*create)(const std::string& objectName, EnvironmentHost& host);
+};
+
+}  // namespace deco
+
+// Defines the exported entry point of an environmental library:
+//   DECO_ENVIRONMENT_ENTRY(MyEnvironment, "My")   // loaded by Engine.addEnvironment("My")
+#define DECO_ENVIRONMENT_ENTRY(Class, Name)                                                          \
+  extern "C" __attribute__((visibility("default"))) const deco::EnvironmentEntry* deco_environment_entry() { \
+    static const deco::EnvironmentEntry entry{                                                       \
+        deco::kEnvironmentAbiVersion, Name,                                                          \
+        [](const std::string& objectName, deco::EnvironmentHost& host) -> std::unique_ptr<deco::Environment> { \
+          return std::make_unique<Class>(objectName, host);                                          \
+        }};                                                                                          \
+    return &entry;                                                                                   \
+  }
