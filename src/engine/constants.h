@@ -26,6 +26,8 @@ inline constexpr int IncrementalRender = 104;
 inline constexpr int RunSimulation = 105;
 inline constexpr int NumSimulationSteps = 106;
 inline constexpr int Cancelled = 107;
+// Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel) (handled in JS).
+inline constexpr int UpdateTopology = 108;
 // Values of InsertModule.
 inline constexpr int InsertAtEnd = 120;
 inline constexpr int KeepInPlace = 121;
@@ -38,6 +40,10 @@ inline constexpr int ModuleSaveRenderCalls = 204;
 inline constexpr int ModuleDontUndo = 205;
 inline constexpr int Produce = 210;
 inline constexpr int Render = 211;
+
+// Topology.setParameter / getParameter, and the label of SymmetryTopology's connections.
+inline constexpr int DelayedUpdates = 501;
+inline constexpr int SymmetryLabel = 502;
 
 // RenderAPI.setParameter / getParameter.
 inline constexpr int ModuleID = 301;

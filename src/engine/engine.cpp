@@ -84,6 +84,7 @@ void Engine::removeModule(ModuleId id) {
   e.removed = true;
   --live_;
   listChanged_ = true;  // the list drops it before the next pass: passes pass over it till then
+  if (hooks_) hooks_->moduleRemoved(id);
 }
 
 void Engine::clearModules() {
@@ -95,6 +96,7 @@ void Engine::clearModules() {
   live_ = 0;
   listChanged_ = true;
   if (!inPass_) rebuildOrder();  // the modules go now, as their owners may be going too
+  if (hooks_) hooks_->modulesCleared(idEnd());
 }
 
 std::vector<ModuleId> Engine::moduleIds() const {
@@ -250,6 +252,7 @@ void Engine::produceModules() {
     inPass_ = inProduce_ = false;
     rebuildOrder();
   }};
+  if (hooks_) hooks_->beginProducePass();
   // order_ does not change during the pass: new modules wait in insertedAfter / appended_.
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
@@ -264,6 +267,8 @@ void Engine::produceModules() {
       ++i;
     }
   }
+  producing_ = nullptr;
+  if (hooks_) hooks_->endProducePass();
 }
 
 struct Engine::Run {

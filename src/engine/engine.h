@@ -49,6 +49,13 @@ class EngineHooks {
   virtual void startEach() {}
   virtual void startEachRender(RenderAPI&) {}
   virtual void endEachRender(RenderAPI&) {}
+  // Around every produce pass (a step's, or producePass()): begin before the first module is
+  // produced, end after the last, still inside the pass (not when a produce threw).
+  virtual void beginProducePass() {}
+  virtual void endProducePass() {}
+  // A module left the engine (removeModule), or all did (clearModules: every id below `end`).
+  virtual void moduleRemoved(ModuleId) {}
+  virtual void modulesCleared(ModuleId end) { (void)end; }
 };
 
 struct EngineLimits {
@@ -74,6 +81,8 @@ class Engine {
   size_t moduleCount() const { return live_; }
   // Live modules in list order.
   std::vector<ModuleId> moduleIds() const;
+  // Every id given out so far is below this one (ids are never reused).
+  ModuleId idEnd() const { return entries_.size(); }
 
   // Appendix A.
   void setParameter(int parameter, double value);

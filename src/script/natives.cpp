@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/constants.h"
 #include "script/runtime.h"
@@ -78,8 +79,39 @@ DECO_NATIVE(addModule) {
 
 DECO_NATIVE(removeModule) {
   return guarded(ctx, self, exception, [&] {
-    engineOf(self).removeModule(moduleId(ctx, argc, argv));
+    auto& rt = runtimeOf(self);
+    rt.syncBatch();
+    ModuleId id = moduleId(ctx, argc, argv);
+    rt.removeModules({&id, 1});
     return JSValueMakeUndefined(ctx);
+  });
+}
+
+// The removals kDelayedUpdates held back (topology.js), as an Int32Array of ids.
+DECO_NATIVE(removeModules) {
+  return guarded(ctx, self, exception, [&] {
+    auto& rt = runtimeOf(self);
+    JSObjectRef array = argc > 0 && JSValueIsObject(ctx, argv[0]) ? JSValueToObject(ctx, argv[0], nullptr) : nullptr;
+    if (!array || JSValueGetTypedArrayType(ctx, array, nullptr) != kJSTypedArrayTypeInt32Array)
+      throw std::logic_error("internal error: removeModules takes an Int32Array");
+    auto* data = static_cast<const int32_t*>(JSObjectGetTypedArrayBytesPtr(ctx, array, nullptr));
+    size_t n = JSObjectGetTypedArrayLength(ctx, array, nullptr);
+    std::vector<ModuleId> ids(data, data + n);
+    rt.removeModules(ids);
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+// The first use of a Topology: from now on the runtime reports produce passes and removals to
+// topology.js, which learns here the ids of the modules removed before.
+DECO_NATIVE(topologyActivate) {
+  return guarded(ctx, self, exception, [&] {
+    auto& rt = runtimeOf(self);
+    rt.activateTopology();
+    std::vector<JSValueRef> dead;
+    for (ModuleId id = 1; id < rt.engine().idEnd(); ++id)
+      if (!rt.engine().contains(id)) dead.push_back(JSValueMakeNumber(ctx, static_cast<double>(id)));
+    return static_cast<JSValueRef>(JSObjectMakeArray(ctx, dead.size(), dead.data(), nullptr));
   });
 }
 
@@ -242,6 +274,8 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   static constexpr Entry kNatives[] = {
       {"addModule", addModule},
       {"removeModule", removeModule},
+      {"removeModules", removeModules},
+      {"topologyActivate", topologyActivate},
       {"clearModules", clearModules},
       {"moduleProcessed", moduleProcessed},
       {"containsModule", containsModule},

@@ -13,7 +13,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine;
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology;
 }
 
 namespace {
@@ -65,6 +65,7 @@ ScriptRuntime::~ScriptRuntime() {
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
   setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
   produceBatchFn_.reset(), renderBatchFn_.reset();
+  topologyBeginFn_.reset(), topologyEndFn_.reset(), topologyRemovedFn_.reset(), topologyClearedFn_.reset();
   JSGlobalContextRelease(ctx_);
 }
 
@@ -113,6 +114,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::errors, "errors.js");
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::engine, "engine.js");
+  evaluatePrelude(embedded::topology, "topology.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
@@ -126,6 +128,10 @@ void ScriptRuntime::boot() {
   produceBatchFn_ = preludeFunction("__decoProduceBatch");
   renderBatchFn_ = preludeFunction("__decoRenderBatch");
   topLevelReturn_ = preludeFunction("__decoTopLevelReturn");
+  topologyBeginFn_ = preludeFunction("__decoTopologyBeginPass");
+  topologyEndFn_ = preludeFunction("__decoTopologyEndPass");
+  topologyRemovedFn_ = preludeFunction("__decoTopologyRemoved");
+  topologyClearedFn_ = preludeFunction("__decoTopologyCleared");
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
@@ -335,6 +341,28 @@ void ScriptRuntime::startEachRender(RenderAPI& api) {
   Finally restore{[&] { sink_ = previous, --passDepth_; }};
   call(startEachRenderFn_, {});
   flushCommands();
+}
+
+void ScriptRuntime::beginProducePass() {
+  if (topologyActive_) call(topologyBeginFn_, {});
+}
+
+void ScriptRuntime::endProducePass() {
+  if (topologyActive_) call(topologyEndFn_, {});
+}
+
+void ScriptRuntime::moduleRemoved(ModuleId id) {
+  if (topologyActive_ && !removingFromScript_) call(topologyRemovedFn_, {JSValueMakeNumber(ctx_, static_cast<double>(id))});
+}
+
+void ScriptRuntime::modulesCleared(ModuleId end) {
+  if (topologyActive_) call(topologyClearedFn_, {JSValueMakeNumber(ctx_, static_cast<double>(end))});
+}
+
+void ScriptRuntime::removeModules(std::span<const ModuleId> ids) {
+  bool outer = std::exchange(removingFromScript_, true);
+  Finally restore{[&] { removingFromScript_ = outer; }};
+  for (ModuleId id : ids) engine_.removeModule(id);
 }
 
 void ScriptRuntime::endEachRender(RenderAPI& api) {

@@ -71,6 +71,16 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void startEach() override;
   void startEachRender(RenderAPI& api) override;
   void endEachRender(RenderAPI& api) override;
+  // The Topology hooks (topology.js) call into JS only once a Topology was used.
+  void beginProducePass() override;
+  void endProducePass() override;
+  void moduleRemoved(ModuleId id) override;
+  void modulesCleared(ModuleId end) override;
+
+  // Called by the natives: a Topology was first used; modules removed from JS (topology.js
+  // removes their connections itself, so moduleRemoved does not report them back).
+  void activateTopology() { topologyActive_ = true; }
+  void removeModules(std::span<const ModuleId> ids);
 
   // ModuleBatcher: a run of modules in one call into JS (engine.js loops over them). The
   // command stream of a render batch carries BeginModule(k)/EndModule around item k.
@@ -127,6 +137,8 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   js::Protected pendingException_;              // the JS exception fail() threw last
   uint64_t pendingToken_ = 0, lastToken_ = 0;
   int passDepth_ = 0;
+  bool topologyActive_ = false;
+  bool removingFromScript_ = false;
 
   // Command buffer shared with render_api.js: doubles, and a header of int32
   // [length, string count].
@@ -157,7 +169,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   std::vector<int> releasedSlots_;
   js::Protected nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
       startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_,
-      produceBatchFn_, renderBatchFn_;
+      produceBatchFn_, renderBatchFn_, topologyBeginFn_, topologyEndFn_, topologyRemovedFn_, topologyClearedFn_;
 };
 
 }  // namespace deco

@@ -14,6 +14,10 @@
   var call = __decoCallFrame, batch = __decoBatch, results = __decoBatchResults;
   var COUNT = 0, DONE = 1, BREAK = 2, CURRENT = 3, ARG0 = 4, ARG1 = 5, OUTPUT = 6;
   var current = null;  // the module whose method a batch is calling
+  var producing = null;  // the module whose produce a batch is calling
+  // Set by topology.js once a Topology is used (see there): told of added and removed modules,
+  // it connects children (kUpdateTopology) and may hold removals back (kDelayedUpdates).
+  var topology = null;
 
   // The engine's pending work may change: a batch stops after the current module.
   function breakBatch() { call[BREAK] = 1; }
@@ -90,12 +94,15 @@
         modules[slot] = undefined;
         throw e;
       }
+      if (topology !== null) topology.added(m, producing);
       return m;
     },
     removeModule: function (m) {
       var id = idOf(m, "Engine.removeModule");
+      if (topology !== null && topology.deferRemoval(id)) return;
       if (m !== current) breakBatch();  // removing itself changes nothing for the others
       __native.removeModule(id);
+      if (topology !== null) topology.removed(id);
     },
     clearModules: function () {
       breakBatch();
@@ -107,8 +114,10 @@
       __native.stopPass();
     },
     setParameter: function (type, value) {
+      var key = __decoConstant(type, "Engine.setParameter");
+      if (key === kUpdateTopology) return __decoUpdateTopology(arguments.length, value, arguments[2], arguments[3]);
       breakBatch();
-      __native.setParameter(__decoConstant(type, "Engine.setParameter"), __decoConstant(value, "Engine.setParameter"));
+      __native.setParameter(key, __decoConstant(value, "Engine.setParameter"));
     },
     getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
     setModuleParameter: function (m, type, a, b) {
@@ -151,8 +160,12 @@
       return __decoRandomNext(__decoRng);
     },
     __idOf: idOf,
+    __idSymbol: ID,
+    __useTopology: function (hooks) { topology = hooks; },
   };
-  Object.defineProperty(Engine, "__idOf", { enumerable: false });
+  ["__idOf", "__idSymbol", "__useTopology"].forEach(function (name) {
+    Object.defineProperty(Engine, name, { enumerable: false });
+  });
 
   // Math.random() draws from the engine's generator; Math.random(n) reseeds it first.
   Math.random = function (seed) {
@@ -173,13 +186,13 @@
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
         call[CURRENT] = k;
-        var m = current = modules[batch[2 * k]];
+        var m = current = producing = modules[batch[2 * k]];
         results[k] = callAgain(m.produce(Engine), m, "produce");
         call[DONE] = k + 1;
         if (call[BREAK]) break;
       }
     } finally {
-      current = null;
+      current = producing = null;
     }
   };
   globalThis.__decoRenderBatch = function () {
