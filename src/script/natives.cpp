@@ -103,7 +103,8 @@ DECO_NATIVE(removeModules) {
 }
 
 // The first use of a Topology: from now on the runtime reports produce passes and removals to
-// topology.js, which learns here the ids of the modules removed before.
+// topology.js, which learns here { dead: the ids of the modules removed before, inPass: whether
+// a produce pass is running }.
 DECO_NATIVE(topologyActivate) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
@@ -111,7 +112,10 @@ DECO_NATIVE(topologyActivate) {
     std::vector<JSValueRef> dead;
     for (ModuleId id = 1; id < rt.engine().idEnd(); ++id)
       if (!rt.engine().contains(id)) dead.push_back(JSValueMakeNumber(ctx, static_cast<double>(id)));
-    return static_cast<JSValueRef>(JSObjectMakeArray(ctx, dead.size(), dead.data(), nullptr));
+    JSObjectRef result = JSObjectMake(ctx, nullptr, nullptr);
+    js::setProperty(ctx, result, "dead", JSObjectMakeArray(ctx, dead.size(), dead.data(), nullptr));
+    js::setProperty(ctx, result, "inPass", JSValueMakeBoolean(ctx, rt.engine().inProducePass()));
+    return static_cast<JSValueRef>(result);
   });
 }
 

@@ -61,8 +61,9 @@
 
   function activate() {
     active = true;
-    var dead = __native.topologyActivate();
+    var engine = __native.topologyActivate(), dead = engine.dead;
     for (var i = 0; i < dead.length; i++) markGone(dead[i]);
+    inPass = engine.inPass;
     Engine.__useTopology(engineHooks);
   }
 
@@ -239,7 +240,7 @@
   State.prototype.notANeighbour = function (method, m1, label, m2) {
     throw new Error("Topology." + method + ": " + describeModule(m2) + " is not a neighbour of " + describeModule(m1) +
                     " under the label " + describeLabel(label) +
-                    (this.applying ? " (applying the delayed updates at the end of the produce pass)" : ""));
+                    (this.applying ? " (applying the delayed updates)" : ""));
   };
 
   State.prototype.beginStep = function () {
