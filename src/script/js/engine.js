@@ -99,7 +99,7 @@
     },
     removeModule: function (m) {
       var id = idOf(m, "Engine.removeModule");
-      if (topology !== null && topology.deferRemoval(id)) return;
+      if (topology !== null && topology.deferRemoval(id, m === producing)) return;
       if (m !== current) breakBatch();  // removing itself changes nothing for the others
       __native.removeModule(id);
       if (topology !== null) topology.removed(id);

@@ -15,6 +15,10 @@
 //   the produce pass (or when it is set back to 0); while any Topology has it on,
 //   Engine.removeModule calls made during a produce pass take effect after those changes.
 //   A recorded change that no longer applies (addBefore a neighbour that is gone) throws then.
+// - Once a Topology is used, a module that removes itself in its produce (Listing 6's
+//   engine.removeModule(this)) leaves the engine at the end of the pass, also without delayed
+//   updates: until then the modules after it can still name it (…Old queries, moduleProcessed),
+//   as Listing 6 needs. It keeps its connections till then unless it moved them away.
 //
 // Modules are stored by their engine id (Engine.__idSymbol); a module's record is a flat array
 // [module, label0, neighbours0, label1, neighbours1, …] whose neighbour arrays hold the
@@ -550,18 +554,18 @@
         }
       }
     },
-    // Engine.removeModule(m): true when kDelayedUpdates holds it back till the end of the pass.
-    deferRemoval: function (id) {
+    // Engine.removeModule(m) during a produce pass: true when it is held back till the pass
+    // ends, as a module removing itself always is (`self`) and any module under kDelayedUpdates.
+    deferRemoval: function (id, self) {
       if (!inPass) return false;
-      for (var i = 0; i < topologies.length; i++) {
-        if (!topologies[i].delayed) continue;
-        if (!deferredSet.has(id)) {
-          deferredSet.add(id);
-          deferred.push(id);
-        }
-        return true;
+      var hold = self;
+      for (var i = 0; i < topologies.length && !hold; i++) hold = topologies[i].delayed;
+      if (!hold) return false;
+      if (!deferredSet.has(id)) {
+        deferredSet.add(id);
+        deferred.push(id);
       }
-      return false;
+      return true;
     },
     removed: function (id) { removed(id, false); },
   };
