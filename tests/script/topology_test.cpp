@@ -165,6 +165,32 @@ TEST_F(ScriptTopology, DelayedUpdatesAndRemovalsApplyAtTheEndOfThePass) {
   EXPECT_EQ(eval("Topology.getAll(a, 'y').length"), "0") << "recorded before the removal, applied before it";
 }
 
+// Listing 6's engine.removeModule(this): once Topology is used, the module stays until the end
+// of the pass (without kDelayedUpdates too), so the modules after it can still name it.
+TEST_F(ScriptTopology, AModuleRemovingItselfLeavesAtTheEndOfThePass) {
+  run(kModules);
+  run("var seen = [];"
+      "function Leaver(name) { this.name = name; }"
+      "Leaver.prototype.produce = function () { Topology.move(c, this); Engine.removeModule(this); };"
+      "function Asker() {}"
+      "Asker.prototype.produce = function () {"
+      "  seen.push(Engine.moduleProcessed(leaver) + ' ' + names(Topology.getAllOld(leaver, 'x')) + ' ' +"
+      "            names(Topology.getAll(c, 'x')) + ' ' + names(Topology.getAll(a, 'x')));"
+      "  Engine.removeModule(b);"  // another module: at once
+      "  seen.push(Engine.getModuleParameter(a, kModuleProcessed));"
+      "};"
+      "var leaver = Engine.addModule(new Leaver('l'));"
+      "Topology.add(leaver, 'x', a); Topology.add(a, 'x', leaver); Topology.add(a, 'x', b);"
+      "Engine.addModule(new Asker);");
+  size_t before = engine().moduleCount();
+  step();
+  EXPECT_EQ(eval("seen.join(', ')"), "true a a cb, 0");
+  EXPECT_EQ(eval("names(Topology.getAll(a, 'x'))"), "c");
+  EXPECT_EQ(engine().moduleCount(), before - 2);
+  EXPECT_NE(failure<ScriptError>([&] { run("Topology.getAllOld(leaver, 'x');"); }).find("is no longer in the engine"),
+            std::string::npos);
+}
+
 TEST_F(ScriptTopology, ADelayedChangeThatNoLongerAppliesFailsTheStepNamingTheMethod) {
   run(kModules);
   run("function Editor() {}"
