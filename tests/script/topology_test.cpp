@@ -277,3 +277,30 @@ TEST_F(ScriptTopology, ObserversSeeEveryConnectionChangeOfTheirLabel) {
 
 }  // namespace
 }  // namespace deco::test
+
+namespace deco::test {
+namespace {
+
+// scriptals/paper/lsystem-context.js: the flowering signal climbs one segment a day, so the
+// segment at depth k above the base flowers on day flowerDay + k, and on that day exactly the
+// 2^k segments of that depth flower (the trunk is depth 0); the tips open flowers.
+TEST_F(ScriptTopology, TheLSystemSignalReachesDepthKOnDayFlowerDayPlusK) {
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/scriptals/paper/lsystem-context.js");
+  int flowerDay = static_cast<int>(number("flowerDay")), maxDepth = static_cast<int>(number("maxDepth"));
+  for (int day = 1; day <= flowerDay + maxDepth + 1; ++day) {
+    step();
+    SCOPED_TRACE("day " + std::to_string(day));
+    int depth = day - flowerDay;
+    std::string today = eval("flowered.filter(function (f) { return f[1] === " + std::to_string(day) +
+                             "; }).map(function (f) { return f[0]; }).join(',')");
+    std::string expected;
+    if (depth >= 0 && depth <= maxDepth)
+      for (int i = 0; i < (1 << depth); ++i) expected += (expected.empty() ? "" : ",") + std::to_string(depth);
+    EXPECT_EQ(today, expected);
+  }
+  EXPECT_EQ(number("flowered.length"), (1 << (maxDepth + 1)) - 1) << "every segment flowered once";
+  EXPECT_EQ(count(Op::Circle), static_cast<size_t>(1 << maxDepth)) << "a flower on every tip";
+}
+
+}  // namespace
+}  // namespace deco::test
