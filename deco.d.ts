@@ -4,7 +4,7 @@
 // src/engine/constants.h; keep it in step with them.
 //
 // Not declared because not implemented yet: environments (Engine.addEnvironment and the
-// Environment<Name> objects), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
+// Environment<Name> objects), Symmetry, Geometry, Image, menus (Engine.makeMenu),
 // Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, Engine.loadUserObject,
 // RenderAPI.genCylinder, setLight, setMaterial.
 //
@@ -42,6 +42,8 @@ declare const kRunSimulation: number;
 declare const kNumSimulationSteps: number;
 /** Engine parameter (107): set when the user cancelled the run. */
 declare const kCancelled: number;
+/** Engine parameter (108): `Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel)`: a module N added from the produce of M, where M is connected to P under parentLabel, gets N → P under parentLabel and P → N under childLabel. */
+declare const kUpdateTopology: number;
 /** Value of kInsertModule (120): new modules go to the end of the module list. */
 declare const kInsertAtEnd: number;
 /** Value of kInsertModule (121): new modules go right after the module that created them, in order. */
@@ -107,6 +109,11 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+
+/** Topology parameter (501): 1 records connection changes and applies them, in order, at the end of the produce pass; Engine.removeModule calls made in the pass then wait for its end too. */
+declare const kDelayedUpdates: number;
+/** The label (502) of SymmetryTopology's connections, both ways between a Symmetry and the modules it affects. */
+declare const kSymmetryLabel: number;
 
 /** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
 type DecoConstant = number | string | boolean;
@@ -477,7 +484,7 @@ interface DecoModule {
 interface DecoEngine {
   /** Adds a module at the end of the list (or after its creator under kKeepInPlace) and returns it. */
   addModule<M extends object>(module: M): M;
-  /** Removes a module; removing one twice is harmless. */
+  /** Removes a module and its connections in every Topology; removing one twice is harmless. During a produce pass, a module removing itself (once a Topology is used), or any module while a Topology has kDelayedUpdates on, leaves at the end of the pass. */
   removeModule(module: object): void;
   /** Removes every module. */
   clearModules(): void;
@@ -487,6 +494,8 @@ interface DecoEngine {
   stopPass(): void;
   /** Sets an engine parameter (kApplyFrame, kInsertModule, kIncrementalRender, kNumSimulationSteps, …). */
   setParameter(type: DecoConstant, value: DecoConstant): void;
+  /** Registers a topology and a pair of labels for kUpdateTopology (registering the same triple twice counts once). */
+  setParameter(type: DecoConstant, topology: DecoTopology, parentLabel: DecoLabel, childLabel: DecoLabel): void;
   /** Reads an engine parameter. */
   getParameter(type: DecoConstant): number;
   /** Sets a module parameter (kModuleApplyFrame, kModuleSaveRenderCalls, kModuleProcessed, kModuleDontUndo). */
@@ -518,6 +527,61 @@ interface DecoEngine {
 declare const Engine: DecoEngine;
 /** Another name for Engine. */
 declare const System: DecoEngine;
+
+// ---------------------------------------------------------------------------------------------
+// Topology (paper Section 5.1): labelled one-way connections m1 → m2; per module and label a
+// cyclic ordered array of neighbours. Modules must be in the engine (a TypeError otherwise).
+
+/** A connection label: an integer or a string (1 and "1" are different labels). */
+type DecoLabel = number | string;
+
+/** A topology: the global `Topology`, or one made with `new Topology`. */
+interface DecoTopology {
+  /** Appends m2 to m1's array under label (= addLast). */
+  add(m1: object, label: DecoLabel, m2: object): void;
+  /** Puts m2 first in m1's array. */
+  addFirst(m1: object, label: DecoLabel, m2: object): void;
+  /** Appends m2 to m1's array. */
+  addLast(m1: object, label: DecoLabel, m2: object): void;
+  /** Puts m2 just before m1's neighbour `existing` (an error if it is not there). */
+  addBefore(m1: object, label: DecoLabel, existing: object, m2: object): void;
+  /** Puts m2 just after m1's neighbour `existing` (an error if it is not there). */
+  addAfter(m1: object, label: DecoLabel, existing: object, m2: object): void;
+  /** Replaces m1's whole array: setAll(m1, label, m2, m3, …) or setAll(m1, label, [m2, m3, …]); none removes it. */
+  setAll(m1: object, label: DecoLabel, ...neighbours: object[]): void;
+  setAll(m1: object, label: DecoLabel, neighbours: object[]): void;
+  /** Removes m1's outgoing connections: all of them, those under label, or the first to m2. */
+  remove(m1: object, label?: DecoLabel, m2?: object): void;
+  /** Puts newModule in oldModule's place in m1's array (an error if oldModule is not there). */
+  replace(m1: object, label: DecoLabel, oldModule: object, newModule: object): void;
+  /** moduleTo takes moduleFrom's place in every array, and gets moduleFrom's arrays appended to its own; moduleFrom is left with none. */
+  move(moduleTo: object, moduleFrom: object): void;
+  /** The first neighbour (= getFirst), or undefined. */
+  get(m1: object, label: DecoLabel): any;
+  getFirst(m1: object, label: DecoLabel): any;
+  getLast(m1: object, label: DecoLabel): any;
+  /** The neighbour before m2 in m1's cyclic array (m2 must be there). */
+  getPrevious(m1: object, label: DecoLabel, m2: object): any;
+  /** The neighbour after m2 in m1's cyclic array (m2 must be there). */
+  getNext(m1: object, label: DecoLabel, m2: object): any;
+  /** A fresh array of m1's neighbours under label (empty if none). */
+  getAll(m1: object, label: DecoLabel): any[];
+  isConnected(m1: object, label: DecoLabel, m2: object): boolean;
+  /** The same queries of the topology as it was at the start of the produce pass. */
+  getOld(m1: object, label: DecoLabel): any;
+  getFirstOld(m1: object, label: DecoLabel): any;
+  getLastOld(m1: object, label: DecoLabel): any;
+  getPreviousOld(m1: object, label: DecoLabel, m2: object): any;
+  getNextOld(m1: object, label: DecoLabel, m2: object): any;
+  getAllOld(m1: object, label: DecoLabel): any[];
+  isConnectedOld(m1: object, label: DecoLabel, m2: object): boolean;
+  /** setParameter(kDelayedUpdates, 1 | 0); turning it off applies the recorded changes. */
+  setParameter(type: DecoConstant, value: DecoConstant): void;
+  /** getParameter(kDelayedUpdates): 1 or 0. */
+  getParameter(type: DecoConstant): number;
+}
+/** The global topology of the paper, and the constructor of others (`new Topology`). */
+declare const Topology: DecoTopology & { new (): DecoTopology; prototype: DecoTopology };
 
 /** Math.random draws from the engine's generator (seeded by `deco run --seed`); Math.random(seed) reseeds it first. */
 interface Math {
