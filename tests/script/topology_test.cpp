@@ -258,6 +258,9 @@ TEST_F(ScriptTopology, UpdateTopologyConnectsChildrenLikeTheirParent) {
       << message;
   message = failure<ScriptError>([&] { run("Engine.setParameter(kUpdateTopology, Topology, 1, 0.5);"); });
   EXPECT_NE(message.find("a label is an integer or a string, not 0.5"), std::string::npos) << message;
+  message = failure<ScriptError>([&] { run("Engine.getParameter(kUpdateTopology);"); });
+  EXPECT_NE(message.find("TypeError: Engine.getParameter: kUpdateTopology is set only, not read"), std::string::npos)
+      << message;
 }
 
 TEST_F(ScriptTopology, ObserversSeeEveryConnectionChangeOfTheirLabel) {

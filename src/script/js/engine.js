@@ -119,7 +119,11 @@
       breakBatch();
       __native.setParameter(key, __decoConstant(value, "Engine.setParameter"));
     },
-    getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
+    getParameter: function (type) {
+      var key = __decoConstant(type, "Engine.getParameter");
+      if (key === kUpdateTopology) throw new TypeError("Engine.getParameter: kUpdateTopology is set only, not read");
+      return __native.getParameter(key);
+    },
     setModuleParameter: function (m, type, a, b) {
       var id = idOf(m, "Engine.setModuleParameter"), key = moduleKey(type, "Engine.setModuleParameter");
       breakBatch();

@@ -6,7 +6,11 @@
 // - A label is an integer or a string; 1 and "1" are different labels.
 // - A neighbour may appear twice in an array; calls naming a neighbour act on its first one.
 // - remove(m1[, label[, m2]]) removes outgoing connections; removing a module from the engine
-//   removes its connections in both directions, in every Topology.
+//   (from JS or C++) removes its connections in both directions, in every Topology; a Topology
+//   under kDelayedUpdates records that as one more change. Engine.clearModules empties every
+//   Topology, recorded changes included.
+// - Every Topology made stays known to the engine hooks for the rest of the run (each produce
+//   pass starts and ends it): make a few, not one per module.
 // - move(to, from): `to` takes `from`'s place in every array, and `from`'s arrays are appended
 //   to `to`'s; `from` is left with no connections.
 // - The …Old queries see the topology as it was at the start of the produce pass (each step,
@@ -30,7 +34,6 @@
 //   call (or the applied delayed change, or the module removal) that made it is complete; the
 //   observer may change the topology (its own changes are then reported after it returns).
 //   Nothing is recorded for a Topology without observers.
-// - Topology.__isTopology(value) tells whether `value` is a Topology (the global one included).
 //
 // The engine side: engine.js asks __decoTopologyHooks (set once a Topology is first used) about
 // added and removed modules; the runtime calls __decoTopologyBeginPass / __decoTopologyEndPass
@@ -522,9 +525,6 @@
   Object.defineProperty(Topology.prototype, "__observe", { enumerable: false });
   Object.defineProperty(Topology, "__observe", { enumerable: false });
   install(Topology);
-  Object.defineProperty(Topology, "__isTopology", {
-    value: function (t) { return (typeof t === "object" || typeof t === "function") && t !== null && t[STATE] !== undefined; },
-  });
 
   // ---- The engine's side -------------------------------------------------------------------
   // Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel) (engine.js).
