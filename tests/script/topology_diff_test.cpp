@@ -4,9 +4,11 @@
 // deferred by kDelayedUpdates, calls that must fail) run on both, the JS one inside a module's
 // produce through real engine passes, and every answer is compared. After each step the whole
 // topology (current and Old) is compared too, and an __observe mirror of the JS one must hold
-// exactly its connections.
+// exactly its connections. The last seeds point most connections at one module, so that its
+// sources outgrow the small array topology.js keeps for a few.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <sstream>
@@ -19,7 +21,6 @@
 namespace deco::test {
 namespace {
 
-constexpr int kModules = 7;       // ids 2 … kModules + 1 (id 1 is the driver module)
 constexpr int kSteps = 10;
 constexpr int kOpsPerStep = 30;
 const std::vector<Label> kLabels = {int64_t{1}, std::string("1"), std::string("vertex"), int64_t{-7}};
@@ -41,14 +42,16 @@ std::string text(bool b) { return b ? "true" : "false"; }
 // Builds the scriptal and the answers the C++ Topology gives, operation by operation.
 class Sequence {
  public:
-  explicit Sequence(unsigned seed) : rng_(seed) {
-    for (ModuleId m = 2; m <= kModules + 1; ++m) live_.push_back(m);
+  // `modules` modules, ids 2 … modules + 1 (id 1 is the driver module); with a hub, three in
+  // four connections made go to module 2, so that it gets many sources, and it stays.
+  Sequence(unsigned seed, int modules, bool hub) : rng_(seed), modules_(modules), hub_(hub) {
+    for (ModuleId m = 2; m <= static_cast<ModuleId>(modules) + 1; ++m) live_.push_back(m);
   }
 
   std::string scriptal() {
     std::ostringstream s;
     s << "var out = [], T = new Topology, M = [null, Engine.addModule({ produce: function () { steps[step](); } })];\n"
-         "for (var k = 2; k <= " << kModules + 1 << "; k++) M[k] = Engine.addModule({ n: k });\n"
+         "for (var k = 2; k <= " << modules_ + 1 << "; k++) M[k] = Engine.addModule({ n: k });\n"
          "if (Engine.__idOf(M[2]) !== 2) throw new Error('unexpected ids');\n"
          "function ids(a) { return a.map(function (m) { return m.n; }).join(','); }\n"
          "function id(m) { return m === undefined ? 'none' : String(m.n); }\n"
@@ -68,6 +71,12 @@ class Sequence {
          "    if (want.sort().join(',') !== mirror[key].slice().sort().join(',')) out.push('observer mirror differs at ' + key);\n"
          "  });\n"
          "}\n"
+         "function dump(live) {\n"
+         "  live.forEach(function (k) {\n"
+         "    [" << labelList() << "].forEach(function (L) { out.push(ids(T.getAll(M[k], L)) + ' / ' + ids(T.getAllOld(M[k], L))); });\n"
+         "  });\n"
+         "  checkMirror(live);\n"
+         "}\n"
          "var steps = [], step = 0;\n";
     for (int k = 0; k < kSteps; ++k) {
       s << "steps.push(function () {\n" << stepBody() << "});\n";
@@ -84,6 +93,11 @@ class Sequence {
   T pick(const std::vector<T>& from) { return from[std::uniform_int_distribution<size_t>(0, from.size() - 1)(rng_)]; }
   int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   ModuleId module() { return pick(live_); }
+  // A module to connect to: often the hub, when there is one and it is still there.
+  ModuleId target() {
+    bool hub = hub_ && below(4) != 0 && std::find(live_.begin(), live_.end(), ModuleId{2}) != live_.end();
+    return hub ? ModuleId{2} : module();
+  }
   std::string labelList() const {
     std::string s;
     for (const Label& l : kLabels) s += (s.empty() ? "" : ", ") + js(l);
@@ -114,7 +128,7 @@ class Sequence {
   }
 
   void randomOp(std::ostringstream& s) {
-    ModuleId m1 = module(), m2 = module();
+    ModuleId m1 = module(), m2 = target();
     Label label = pick(kLabels);
     std::string a = js(m1) + ", " + js(label);
     auto done = [] { return std::string("ok"); };
@@ -142,7 +156,7 @@ class Sequence {
         Topology::Neighbours list;
         std::string args;
         for (int n = below(4); n > 0; --n) {
-          list.push_back(module());
+          list.push_back(target());
           args += (args.empty() ? "" : ", ") + js(list.back());
         }
         bool asArray = below(2) == 0;
@@ -165,6 +179,7 @@ class Sequence {
         break;
       }
       case 10:
+        if (hub_ && m2 == 2) break;  // the hub keeps its place
         op(s, "T.move(" + js(m1) + ", " + js(m2) + "), 'ok'", [&] { t_.move(m1, m2); return done(); });
         break;
       case 11: {
@@ -174,7 +189,7 @@ class Sequence {
         break;
       }
       case 12:
-        if (live_.size() <= 3 || below(3) != 0) break;  // keep enough modules to connect
+        if (live_.size() <= 3 || below(3) != 0 || (hub_ && m1 == 2)) break;  // keep enough to connect
         removeModule(s, m1);
         break;
       default:
@@ -228,18 +243,15 @@ class Sequence {
     } catch (const EngineError&) {
       expected_.push_back("E");  // the pass failed; its removals wait for the next one
     }
-    for (ModuleId m : live_) {
-      for (const Label& label : kLabels) {
-        std::string a = js(m) + ", " + js(label);
-        op(s, "ids(T.getAll(" + a + ")) + ' / ' + ids(T.getAllOld(" + a + "))",
-           [&] { return text(t_.getAll(m, label)) + " / " + text(t_.getAllOld(m, label)); });
-      }
-    }
-    s << "checkMirror([" << text(live_) << "]);\n";
+    for (ModuleId m : live_)
+      for (const Label& label : kLabels) expected_.push_back(text(t_.getAll(m, label)) + " / " + text(t_.getAllOld(m, label)));
+    s << "dump([" << text(live_) << "]);\n";
     return s.str();
   }
 
   std::mt19937 rng_;
+  int modules_;
+  bool hub_;
   Topology t_;
   std::vector<ModuleId> live_;
   std::vector<std::string> expected_;
@@ -248,10 +260,11 @@ class Sequence {
 using TopologyDifferential = ScriptTest;
 
 TEST_F(TopologyDifferential, RandomSequencesAnswerAsTheCppTopology) {
-  for (unsigned seed = 1; seed <= 30; ++seed) {
+  for (unsigned seed = 1; seed <= 26; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     start();
-    Sequence sequence(seed);
+    bool hub = seed > 20;  // the last seeds: 16 modules, many pointing at one
+    Sequence sequence(seed, hub ? 16 : 7, hub);
     std::string source = sequence.scriptal();
     run(source);
     std::vector<std::string> got;

@@ -102,6 +102,25 @@ TEST_F(ScriptTopology, WrongArgumentCountsAreTypeErrors) {
   }
 }
 
+// A module that many modules point at (a Symmetry's members): its sources outgrow the small
+// array topology.js keeps for a few; move and removal still find every one of them.
+TEST_F(ScriptTopology, ManyModulesPointingAtOne) {
+  run(kModules);
+  run("var beads = [], hub2 = Engine.addModule(new Node('hub2'));"
+      "for (var i = 0; i < 100; i++) beads.push(Engine.addModule(new Node('bead')));"
+      "beads.forEach(function (m, i) { Topology.add(m, 's', a); if (i % 2 === 0) Topology.add(m, 's', a); });"
+      "for (var i = 0; i < 30; i++) Topology.remove(beads[i], 's', a);"
+      "function total(to) { var n = 0; beads.forEach(function (m) {"
+      "  n += Topology.getAll(m, 's').filter(function (x) { return x === to; }).length; }); return n; }");
+  EXPECT_EQ(number("total(a)"), 150 - 30);
+  run("Topology.move(hub2, a);");
+  EXPECT_EQ(number("total(a)"), 0);
+  EXPECT_EQ(number("total(hub2)"), 120);
+  run("Engine.removeModule(hub2);");
+  EXPECT_EQ(number("total(hub2)"), 0);
+  EXPECT_EQ(eval("beads.every(function (m, i) { return Topology.getAll(m, 's').length === 0; })"), "true");
+}
+
 TEST_F(ScriptTopology, PreviousAndNextOfANonNeighbourNameMethodModulesAndLabel) {
   run(kModules);
   run("Topology.add(a, 'x', b);");

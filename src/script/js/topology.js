@@ -120,7 +120,7 @@
     this.cur = [];       // by id: the module's record, or undefined
     this.saved = [];     // by id: its record at the start of the pass, if changed since (NONE: none)
     this.savedIds = [];  // the ids in saved
-    this.inc = [];       // by id: Map(source id → how often the source's arrays hold it)
+    this.inc = [];       // by id: the ids of the modules whose arrays hold it (see link)
     this.delayed = false;
     this.pending = [];   // delayed changes: [op, a, b, c, d, e] each
     this.applying = false;
@@ -182,23 +182,41 @@
     if (k === 1) this.cur[id] = undefined;
   };
 
+  // The sources of a module, once per occurrence: an array of ids while few (a mesh vertex has
+  // about six), a Map(id → occurrences) beyond kFewSources (a Symmetry's thousands of members),
+  // so that unlinking stays cheap either way. Emptied ones are kept for reuse.
+  var kFewSources = 32;
+
   State.prototype.link = function (from, fromId, label, to) {
     var toId = to[ID], inc = this.inc;
     if (toId >= inc.length) grow(inc, toId);
     var sources = inc[toId];
-    if (sources === undefined) sources = inc[toId] = new Map();
-    var n = sources.get(fromId);
-    sources.set(fromId, n === undefined ? 1 : n + 1);
+    if (sources === undefined) {
+      inc[toId] = [fromId];
+    } else if (Array.isArray(sources)) {
+      if (sources.length < kFewSources) {
+        sources.push(fromId);
+      } else {
+        var many = new Map();
+        for (var i = 0; i < sources.length; i++) many.set(sources[i], (many.get(sources[i]) || 0) + 1);
+        many.set(fromId, (many.get(fromId) || 0) + 1);
+        inc[toId] = many;
+      }
+    } else {
+      sources.set(fromId, (sources.get(fromId) || 0) + 1);
+    }
     if (this.events !== null) this.events.push(from, label, to, true);
   };
 
   State.prototype.unlink = function (from, fromId, label, to) {
-    var toId = to[ID], sources = this.inc[toId], n = sources.get(fromId);
-    if (n === 1) {
-      sources.delete(fromId);
-      if (sources.size === 0) this.inc[toId] = undefined;
+    var sources = this.inc[to[ID]];
+    if (Array.isArray(sources)) {
+      var i = sources.indexOf(fromId), last = sources.pop();
+      if (i < sources.length) sources[i] = last;
     } else {
-      sources.set(fromId, n - 1);
+      var n = sources.get(fromId);
+      if (n === 1) sources.delete(fromId);
+      else sources.set(fromId, n - 1);
     }
     if (this.events !== null) this.events.push(from, label, to, false);
   };
@@ -320,10 +338,15 @@
     s.link(m1, id1, label, newModule);
   }
 
-  // The ids of the modules whose arrays hold module `id`.
+  // The ids of the modules whose arrays hold module `id`, each once.
   function sourcesOf(s, id) {
     var sources = s.inc[id];
-    return sources === undefined ? NONE : Array.from(sources.keys());
+    if (sources === undefined) return NONE;
+    if (!Array.isArray(sources)) return Array.from(sources.keys());
+    var once = [];
+    for (var i = 0; i < sources.length; i++)
+      if (once.indexOf(sources[i]) < 0) once.push(sources[i]);
+    return once;
   }
 
   function opMove(s, moduleTo, moduleFrom) {
@@ -372,6 +395,7 @@
       }
       s.dropEmpty(sid);
     }
+    if (id < s.inc.length) s.inc[id] = undefined;
   }
 
   // ---- The methods -------------------------------------------------------------------------
