@@ -302,7 +302,7 @@
     for (i = 0; i < old.length; i++) s.unlink(m1, id1, label, old[i]);
     c[k] = neighbours;
     for (i = 0; i < neighbours.length; i++) s.link(m1, id1, label, neighbours[i]);
-    s.dropEmpty(id1);
+    if (neighbours.length === 0) s.dropEmpty(id1);
   }
 
   function opEraseLabel(s, m1, label) {
