@@ -108,6 +108,7 @@ class Engine {
   void renderPass(RenderAPI& target);
   // True while some module still wants its produce called.
   bool active() const;
+  // True from the start of a produce pass to its end (its endProducePass hook included).
   bool inProducePass() const { return inProduce_; }
   uint64_t stepCount() const { return step_; }
 
