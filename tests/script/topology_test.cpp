@@ -1,9 +1,12 @@
 // The scriptal-facing Topology (src/script/js/topology.js) in a real runtime: the global
 // Topology and `new Topology`, labels, the bad-input errors, the …Old snapshot and delayed
 // updates through engine steps (with Engine.removeModule held back), removals made by C++ and
-// by clearModules, kUpdateTopology, and the __observe hook. Its answers against the C++ twin
-// are checked by topology_diff_test.cpp.
+// by clearModules, kUpdateTopology, and the __observe hook; the signal of
+// scriptals/paper/lsystem-context.js and Listing 6's Loop subdivision (bench/topology) through
+// real steps. Its answers against the C++ twin are checked by topology_diff_test.cpp.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "engine/constants.h"
 #include "script_test_support.h"
@@ -322,6 +325,39 @@ TEST_F(ScriptTopology, TheLSystemSignalReachesDepthKOnDayFlowerDayPlusK) {
   }
   EXPECT_EQ(number("flowered.length"), (1 << (maxDepth + 1)) - 1) << "every segment flowered once";
   EXPECT_EQ(count(Op::Circle), static_cast<size_t>(1 << maxDepth)) << "a flower on every tip";
+}
+
+}  // namespace
+}  // namespace deco::test
+
+namespace deco::test {
+namespace {
+
+// bench/topology/loop-torus.js, the paper's Listing 6 on the scriptal Topology, on a small
+// torus: each pass multiplies the triangles by 4, adds a vertex per edge, and keeps the Euler
+// characteristic of a torus (V − E + F = 0, with E = 3F/2 on a closed triangle mesh).
+TEST_F(ScriptTopology, ListingSixLoopSubdivisionKeepsTheTorusATorus) {
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/bench/topology/loop-torus.js");
+  runtime().setVariable("cells", "6");
+  for (int i = 0; i < 3; ++i) step();
+  std::vector<std::pair<long, long>> counts;  // vertices, triangles after the build and each pass
+  for (const auto& [level, text] : logs_) {
+    long v = 0, f = 0;
+    size_t at = text.find("vertices=");
+    if (text.rfind("bench-topology", 0) != 0 || at == std::string::npos) continue;
+    ASSERT_EQ(std::sscanf(text.c_str() + at, "vertices=%ld triangles=%ld", &v, &f), 2) << text;
+    counts.emplace_back(v, f);
+  }
+  ASSERT_EQ(counts.size(), 3u);
+  EXPECT_EQ(counts[0], std::make_pair(36L, 72L));
+  for (size_t k = 1; k < counts.size(); ++k) {
+    auto [v0, f0] = counts[k - 1];
+    auto [v, f] = counts[k];
+    EXPECT_EQ(f, 4 * f0);
+    EXPECT_EQ(v, v0 + 3 * f0 / 2) << "a new vertex on every edge";
+    EXPECT_EQ(v - 3 * f / 2 + f, 0) << "Euler characteristic of the torus";
+  }
+  EXPECT_EQ(engine().moduleCount(), static_cast<size_t>(counts.back().first)) << "the old vertices left";
 }
 
 }  // namespace
