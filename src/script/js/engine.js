@@ -164,12 +164,12 @@
       return __decoRandomNext(__decoRng);
     },
     __idOf: idOf,
-    __idKey: ID,
+    __idSymbol: ID,
     __useTopology: function (hooks) { topology = hooks; },
   };
-  Object.defineProperty(Engine, "__idOf", { enumerable: false });
-  Object.defineProperty(Engine, "__idKey", { enumerable: false });
-  Object.defineProperty(Engine, "__useTopology", { enumerable: false });
+  ["__idOf", "__idSymbol", "__useTopology"].forEach(function (name) {
+    Object.defineProperty(Engine, name, { enumerable: false });
+  });
 
   // Math.random() draws from the engine's generator; Math.random(n) reseeds it first.
   Math.random = function (seed) {

@@ -24,7 +24,7 @@
 //   updates: until then the modules after it can still name it (…Old queries, moduleProcessed),
 //   as Listing 6 needs. It keeps its connections till then unless it moved them away.
 //
-// Modules are stored by their engine id (under the key Engine.__idKey); a module's record is a flat array
+// Modules are stored by their engine id (Engine.__idSymbol); a module's record is a flat array
 // [module, label0, neighbours0, label1, neighbours1, …] whose neighbour arrays hold the
 // modules themselves, so queries return them without a lookup.
 //
@@ -42,7 +42,7 @@
 (function () {
   "use strict";
 
-  var ID = Engine.__idKey, STATE = Symbol("decoTopology");
+  var ID = Engine.__idSymbol, STATE = Symbol("decoTopology");
   var NONE = Object.freeze([]);  // a saved record: the module had no connections
   var END = -1;                  // an insert position: append
 
