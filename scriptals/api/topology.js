@@ -27,6 +27,12 @@
 //      so plain get reads the start of the step.
 //   7. Neither: get on the live topology sees the beads before it already changed: not squares.
 //
+// Also good to know: Topology calls take modules that are in the engine (anything else is a
+// TypeError naming the method and the argument); getPrevious / getNext / addBefore / addAfter /
+// replace of a neighbour that is not there is an error; a module that removes itself in its
+// produce (engine.removeModule(this)) stays in the engine, and in the topology, until the end
+// of the produce pass, so that the modules after it can still ask about it (Listing 6 does).
+//
 // Run: deco run scriptals/api/topology.js --steps 3 -o topology.png
 
 Engine.setSceneBBox(0, 40, 0, 20);
