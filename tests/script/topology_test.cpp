@@ -213,6 +213,27 @@ TEST_F(ScriptTopology, AModuleRemovingItselfLeavesAtTheEndOfThePass) {
             std::string::npos);
 }
 
+// Until a Topology is used nothing of it runs: a module removing itself leaves at once, as it
+// always did.
+TEST_F(ScriptTopology, WithoutATopologyCallRemovalsAreImmediate) {
+  const std::string scriptal =
+      "var seen = [];"
+      "function Leaver() {}"
+      "Leaver.prototype.produce = function () { Engine.removeModule(this); };"
+      "function Asker() {}"
+      "Asker.prototype.produce = function () {"
+      "  try { seen.push(Engine.moduleProcessed(leaver)); } catch (e) { seen.push('gone'); }"
+      "};"
+      "var leaver = Engine.addModule(new Leaver), asker = Engine.addModule(new Asker);";
+  run(scriptal);
+  step();
+  EXPECT_EQ(eval("seen.join()"), "gone");
+  start();
+  run(scriptal + "Topology.getAll(asker, 'x');");
+  step();
+  EXPECT_EQ(eval("seen.join()"), "true");
+}
+
 TEST_F(ScriptTopology, ADelayedChangeThatNoLongerAppliesFailsTheStepNamingTheMethod) {
   run(kModules);
   run("function Editor() {}"
