@@ -2,6 +2,11 @@
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2.
+find_package(LibXml2 REQUIRED)
+add_library(deco_geometry STATIC geometry/svg_import.cpp)
+target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2)
+
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
@@ -13,8 +18,10 @@ add_library(deco_render STATIC
   render/cairo_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
-add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp)
-target_link_libraries(deco_env PUBLIC deco_render)
+find_package(tinyobjloader CONFIG REQUIRED)
+add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
+  env/geometry_outline.cpp env/geometry_file.cpp)
+target_link_libraries(deco_env PUBLIC deco_engine deco_geometry PRIVATE tinyobjloader::tinyobjloader)
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
   engine/topology.cpp)
@@ -23,9 +30,11 @@ target_link_libraries(deco_engine PUBLIC deco_render)
 add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
+  script/geometry_natives.cpp
+  script/exposed_geometry.cpp
   script/runtime.cpp
   script/script_module.cpp)
-target_link_libraries(deco_script PUBLIC deco_engine PkgConfig::JSC nlohmann_json::nlohmann_json)
+target_link_libraries(deco_script PUBLIC deco_engine deco_env PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
@@ -36,4 +45,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/random.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/geometry.js)

@@ -18,6 +18,7 @@
 #include "render/cairo_target.h"
 #include "render/scene.h"
 #include "render/svg_target.h"
+#include "script/exposed_geometry.h"
 #include "script/runtime.h"
 
 namespace {
@@ -44,6 +45,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string frames;
   std::string background;
+  std::string boundary;
   double margin = 0;
   bool yDown = false;
   bool quiet = false;
@@ -174,6 +176,12 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
     if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
     runtime.setVariable(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
+  // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
+  if (!o.boundary.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(o.boundary, ec)) throw UsageError("--boundary " + o.boundary + ": no such file");
+    handExposedGeometry(runtime, 0, o.boundary, "--boundary");
+  }
 
   Scene scene;
   SceneRecorder recorder(scene);
@@ -236,6 +244,8 @@ int main(int argc, char** argv) {
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
+  runCmd->add_option("--boundary", o.boundary,
+                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill");
   runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
 

@@ -30,6 +30,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
     DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
+    DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
+    DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
+    DECO_CONSTANT(GetNormalAlongGeometry),
 };
 #undef DECO_CONSTANT
 

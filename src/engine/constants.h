@@ -64,6 +64,14 @@ inline constexpr int CommandNextFrame = 402;
 inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
+
+// Geometry (paper Appendix E): render's bounding-shape flag (1, so that the `1` a module's
+// render receives from an environment may be passed on as it is) and getValue's queries.
+inline constexpr int RenderGeometryBBox = 1;
+inline constexpr int GetBoundingBox = 501;
+inline constexpr int GetGeometryLength = 502;
+inline constexpr int GetPointAlongGeometry = 503;
+inline constexpr int GetNormalAlongGeometry = 504;
 }  // namespace k
 
 struct NamedConstant {

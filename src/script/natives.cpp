@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/constants.h"
+#include "script/geometry_natives.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -271,6 +272,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
     JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
                         kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
   }
+  installGeometryNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

@@ -1,0 +1,90 @@
+#include "script/geometry_natives.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "env/geometry_file.h"
+#include "env/geometry_outline.h"
+#include "script/runtime.h"
+
+namespace deco {
+
+namespace {
+
+using Args = const JSValueRef*;
+
+// These natives call no scriptal code: any C++ exception becomes a JS Error with its message.
+template <class F>
+JSValueRef guardedGeometry(JSContextRef ctx, JSValueRef* exception, F&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    *exception = js::makeError(ctx, e.what());
+  } catch (const CommandStreamError& e) {
+    *exception = js::makeError(ctx, "Geometry: " + e.message);
+  }
+  return JSValueMakeUndefined(ctx);
+}
+
+JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
+  JSValueRef exception = nullptr;
+  JSObjectRef array = JSObjectMakeTypedArray(ctx, kJSTypedArrayTypeFloat64Array, values.size(), &exception);
+  if (exception || !array) throw std::runtime_error("Geometry: cannot allocate an array of " + std::to_string(values.size()));
+  if (!values.empty()) std::memcpy(JSObjectGetTypedArrayBytesPtr(ctx, array, nullptr), values.data(), values.size() * sizeof(double));
+  return array;
+}
+
+std::span<const double> float64Span(JSContextRef ctx, JSValueRef v, const char* what) {
+  if (JSValueGetTypedArrayType(ctx, v, nullptr) != kJSTypedArrayTypeFloat64Array)
+    throw std::invalid_argument(std::string(what) + ": expected a Float64Array");
+  JSObjectRef object = JSValueToObject(ctx, v, nullptr);
+  auto* bytes = static_cast<const char*>(JSObjectGetTypedArrayBytesPtr(ctx, object, nullptr));
+  size_t offset = JSObjectGetTypedArrayByteOffset(ctx, object, nullptr);
+  size_t length = JSObjectGetTypedArrayLength(ctx, object, nullptr);
+  return {reinterpret_cast<const double*>(bytes + offset), length};
+}
+
+JSValueRef loadGeometry(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, JSValueRef* exception) {
+  return guardedGeometry(ctx, exception, [&] {
+    auto* runtime = static_cast<ScriptRuntime*>(self ? JSObjectGetPrivate(self) : nullptr);
+    if (!runtime) throw std::logic_error("internal function called without __native");
+    std::string name = argc > 0 ? js::toString(ctx, argv[0]) : "";
+    return float64Array(ctx, loadGeometryFile(runtime->resolve(name)).data);
+  });
+}
+
+JSValueRef geometryOutline(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t argc, Args argv, JSValueRef* exception) {
+  return guardedGeometry(ctx, exception, [&] {
+    if (argc < 1) throw std::invalid_argument("geometryOutline: expected the calls");
+    std::span<const double> calls = float64Span(ctx, argv[0], "geometryOutline");
+    double tolerance = argc > 1 && !JSValueIsUndefined(ctx, argv[1]) ? js::toNumber(ctx, argv[1]) : measuringTolerance(calls);
+    std::vector<OutlinePiece> pieces = outlineOf(calls, tolerance);
+    std::vector<double> out{static_cast<double>(pieces.size())};
+    for (const auto& p : pieces) {
+      out.insert(out.end(), {p.kind == OutlinePiece::Kind::Closed ? 1.0 : 0.0, static_cast<double>(p.geometryId),
+                             p.isCircle ? 1.0 : 0.0, p.center.x, p.center.y, p.radius,
+                             static_cast<double>(p.points.size())});
+      for (Vector2 q : p.points) out.insert(out.end(), {q.x, q.y});
+    }
+    return float64Array(ctx, out);
+  });
+}
+
+}  // namespace
+
+void installGeometryNatives(JSContextRef ctx, JSObjectRef natives) {
+  struct Entry {
+    const char* name;
+    JSObjectCallAsFunctionCallback fn;
+  };
+  static constexpr Entry kNatives[] = {{"loadGeometry", loadGeometry}, {"geometryOutline", geometryOutline}};
+  for (const auto& n : kNatives) {
+    js::String name(n.name);
+    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
+                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
+  }
+}
+
+}  // namespace deco

@@ -1,0 +1,17 @@
+// The natives behind the Geometry object (src/script/js/geometry.js), installed on `__native`
+// by installNatives:
+// - loadGeometry(name): the file (resolved against the scriptal, ScriptRuntime::resolve) as
+//   recorded calls, a Float64Array in the CommandList encoding (env/geometry_file.h);
+// - geometryOutline(calls[, tolerance]): the calls (a Float64Array) flattened
+//   (env/geometry_outline.h; without a tolerance, measuringTolerance), as a Float64Array
+//   [piece count, then per piece: closed (0 or 1), kGeometryID, exact circle (0 or 1), its
+//   centre x, y and radius (0 unless a circle), point count n, n × (x, y)].
+#pragma once
+
+#include <JavaScriptCore/JavaScript.h>
+
+namespace deco {
+
+void installGeometryNatives(JSContextRef ctx, JSObjectRef natives);
+
+}  // namespace deco
