@@ -4,8 +4,8 @@
 // src/engine/constants.h; keep it in step with them.
 //
 // Not declared because not implemented yet: environments (Engine.addEnvironment and the
-// Environment<Name> objects), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
-// Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, Engine.loadUserObject,
+// Environment<Name> objects), Topology, Symmetry, Image, menus (Engine.makeMenu),
+// Engine.setInitialObject, Engine.loadUserObject,
 // RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
@@ -107,6 +107,17 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+
+/** Geometry.render flag (1): render only the bounding box, as one polygon (also what a module's render receives from an environment). */
+declare const kRenderGeometryBBox: number;
+/** Geometry.getValue (501): the bounding box, [min, max] as Vector2s; null when empty. */
+declare const kGetBoundingBox: number;
+/** Geometry.getValue (502): the length of the flattened outline, pieces in the order added (rings include their closing edge). */
+declare const kGetGeometryLength: number;
+/** Geometry.getValue (503), distance: the point at that distance along the geometry (clamped to [0, length]). */
+declare const kGetPointAlongGeometry: number;
+/** Geometry.getValue (504), distance: the unit normal there — the tangent turned 90° counter-clockwise. */
+declare const kGetNormalAlongGeometry: number;
 
 /** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
 type DecoConstant = number | string | boolean;
@@ -513,11 +524,75 @@ interface DecoEngine {
   error(...parts: any[]): never;
   /** The next number in [0, 1) of the engine's generator (the one Math.random uses); with a seed, reseeds first. */
   rand(seed?: number): number;
+  /** Loads an .svg or .obj file (relative to the scriptal) into a new Geometry. */
+  loadGeometry(filename: string): Geometry;
+  /**
+   * Exposes a geometry the host may supply or replace (paper Section 8.2). `target` is a Geometry
+   * (the host replaces its content) or a callback — a function or the name of a global function —
+   * that the host calls with the Geometry; the first exposed geometry is the obstacle, the shape
+   * the user clicked into (`deco run --boundary FILE`). The third argument is a default Geometry
+   * or the name of an enable callback (an optional symbol).
+   */
+  exposeGeometry(label: string, target: Geometry | string | ((geometry: Geometry) => void), extra?: Geometry | string): void;
 }
 /** The procedural engine. */
 declare const Engine: DecoEngine;
 /** Another name for Engine. */
 declare const System: DecoEngine;
+
+// ---------------------------------------------------------------------------------------------
+// Geometry (paper Appendix E): a container of primitives, rendered into any RenderAPI.
+
+declare class Geometry {
+  /** An empty geometry, or a deep copy of `other`. */
+  constructor(other?: Geometry);
+  /** Loads an .svg (user units, y down; closed subpaths become polygons) or .obj file, relative to the scriptal; returns this. */
+  load(filename: string): this;
+  /** A line from the frame's origin to its (0, 1). */
+  addLineStrip(frame: Frame2 | Frame3): void;
+  /** A line between two points. */
+  addLineStrip(p1: DecoPoint | Frame2 | Frame3, p2: DecoPoint | Frame2 | Frame3): void;
+  /** A polyline through the points (at least two). */
+  addLineStrip(points: Array<DecoPoint | Frame2 | Frame3>): void;
+  /** A cubic Bézier between two frames (their origins, leaving along the first heading, arriving along the second). */
+  addBezier(frame1: Frame2 | Frame3, frame2: Frame2 | Frame3, mint?: number, maxt?: number): void;
+  /** A cubic Bézier by its four control points. */
+  addBezier(p1: DecoPoint, p2: DecoPoint, p3: DecoPoint, p4: DecoPoint, mint?: number, maxt?: number): void;
+  /** An arc from the origin, centre (radius, 0), as RenderAPI.Arc. */
+  addArc(radius: number, angle: number): void;
+  /** A circle: radius 1 at the origin, of `radius` at the origin, or at a point / in a frame. */
+  addCircle(): void;
+  addCircle(radius: number): void;
+  addCircle(at: DecoPoint | Frame2 | Frame3, radius: number): void;
+  /** A polygon of the points (the first `count` of them when given). */
+  addPolygon(points: Array<DecoPoint | Frame2 | Frame3>, count?: number): void;
+  /** A point at the origin, or at `v`. */
+  addPoint(v?: DecoPoint | Frame2 | Frame3): void;
+  /** Records a colour change: (kind, r, g, b[, a]), (kind, vector[, a]) or (vector) for the fill; components 0…1. */
+  setColor(kind: DecoConstant, r: number, g: number, b: number, a?: number): void;
+  setColor(kind: DecoConstant, rgb: DecoPoint, a?: number): void;
+  setColor(rgb: DecoPoint, a?: number): void;
+  /** The frame of the primitives added after this call. */
+  setFrame(frame: Frame2 | Frame3): void;
+  /** Multiplies the frame of later primitives by `frame` (on the right). */
+  multFrame(frame: Frame2 | Frame3): void;
+  /** Saves the frame of later primitives. */
+  pushFrame(): void;
+  /** Restores the frame saved by pushFrame. */
+  popFrame(): void;
+  /** Transforms everything added so far by `frame`. */
+  applyFrame(frame: Frame2 | Frame3): void;
+  /** Sends the primitives to `api`; with a truthy flag (kRenderGeometryBBox) only the bounding box, as a polygon. */
+  render(api: DecoRenderAPI, flag?: number | boolean): void;
+  /** Makes the primitives an instance of `api` (drawing it); render(api) then draws the instance. */
+  instantiate(api: DecoRenderAPI): void;
+  /** kGetBoundingBox: [min, max] (null when empty). */
+  getValue(what: DecoConstant): any;
+  /** kGetGeometryLength: the length; kGetPointAlongGeometry / kGetNormalAlongGeometry, distance: a Vector2 (null when empty). */
+  getValue(what: DecoConstant, distance: number): any;
+}
+/** Another name for Geometry. */
+declare const DecoGeometry: typeof Geometry;
 
 /** Math.random draws from the engine's generator (seeded by `deco run --seed`); Math.random(seed) reseeds it first. */
 interface Math {

@@ -304,4 +304,41 @@ TEST_F(Cli, NeverStoppingScriptalEndsAtMaxStepsWithAWarning) {
   EXPECT_TRUE(contains(r.err, "warning: grow.js: still growing after 20 steps")) << r.err;
 }
 
+// ---- --boundary (exposed geometry) ----------------------------------------------------------
+
+constexpr const char* kSquareSvg =
+    "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect x=\"1\" y=\"2\" width=\"4\" height=\"3\"/></svg>";
+
+TEST_F(Cli, BoundaryHandsTheShapeToTheFirstExposedGeometry) {
+  write("shapes/square.svg", kSquareSvg);
+  write("fill.js",
+        "var shape = null;\n"
+        "Engine.exposeGeometry('Shape', function (g) { shape = g; });\n"
+        "function Show() {}\n"
+        "Show.prototype.render = function (api) { shape.render(api); };\n"
+        "var added = false;\n"
+        "function StartEach() { if (!added) { added = true; Engine.message('length ', shape.getValue(kGetGeometryLength)); Engine.addModule(new Show); } }\n");
+  CliRun r = deco("run fill.js --boundary shapes/square.svg --steps 1 -o out.svg");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "length 14")) << r.err;
+  EXPECT_TRUE(contains(read("out.svg"), "<path")) << read("out.svg");
+}
+
+TEST_F(Cli, BoundaryErrors) {
+  write("plain.js", kChain);
+  write("square.svg", kSquareSvg);
+  CliRun r = deco("run plain.js --boundary square.svg -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "--boundary: the scriptal exposes no geometry")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+  r = deco("run plain.js --boundary nosuch.svg -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "--boundary nosuch.svg: no such file")) << r.err;
+  write("notsvg.svg", "hello");
+  write("exposes.js", "Engine.exposeGeometry('Shape', function (g) {});\n");
+  r = deco("run exposes.js --boundary notsvg.svg -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "notsvg.svg:1: not an SVG file")) << r.err;
+}
+
 }  // namespace

@@ -257,7 +257,7 @@
 
   proto.__outline = function () {
     var d = this.__derived();
-    if (d.outline === null) d.outline = decodeOutline(__native.geometryOutline(new Float64Array(this.__stream())));
+    if (d.outline === null) d.outline = decodeOutline(__native.geometryOutline(__decoGeometryCalls(this, "Geometry")));
     return d.outline;
   };
   // The encoding of __native.geometryOutline (script/geometry_natives.h) → pieces with their
@@ -426,6 +426,14 @@
     var entry = exposed[index], shape = Engine.loadGeometry(file);
     if (entry.geometry) entry.geometry.__replaceCalls(shape.__stream());
     else callbackOf(entry).call(globalThis, shape);
+  };
+
+  // For environment bindings (a C++ environment given a Geometry, e.g. Collision.addObstacle):
+  // the geometry's primitives as a Float64Array in the CommandList encoding, to be passed to a
+  // native, which flattens them with outlineOf (env/geometry_outline.h).
+  globalThis.__decoGeometryCalls = function (geometry, method) {
+    if (!(geometry instanceof Geometry)) throw new TypeError(method + ": expected a Geometry");
+    return new Float64Array(geometry.__stream());
   };
 
   globalThis.Geometry = Geometry;
