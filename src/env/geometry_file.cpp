@@ -97,7 +97,10 @@ CommandList objGeometryCalls(const std::filesystem::path& file) {
   auto vertex = [&](int index) -> Vector3 {
     size_t i = static_cast<size_t>(index);
     if (index < 0 || 3 * i + 2 >= v.size()) throw GeometryFileError(file.string() + ": a face names a missing vertex");
-    return {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    Vector3 p{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    if (!std::isfinite(p.x + p.y + p.z))
+      throw GeometryFileError(file.string() + ": vertex " + std::to_string(index + 1) + " is not finite");
+    return p;
   };
   for (const auto& shape : reader.GetShapes()) {
     size_t at = 0;

@@ -4,10 +4,12 @@
 //
 // Input is a stream of RenderAPI calls in the CommandList encoding (render/command_list.h) —
 // what the scriptal's Geometry object records (src/script/js/geometry.js) and what
-// Geometry.load produces (env/geometry_file.h). The JS side hands it over as a Float64Array:
-// `__native.geometryOutline(calls, tolerance)` (script/geometry_natives.cpp); C++ code that
-// holds a Geometry's calls calls outlineOf directly. A C++ environment that is given a
-// Geometry (addObstacle(geometry)) receives these calls.
+// Geometry.load produces (env/geometry_file.h). On the JS side `__decoGeometryCalls(geometry,
+// "Method.name")` gives them as a Float64Array (a TypeError naming the method for anything
+// that is not a Geometry): an environment binding that is handed a Geometry (Collision's
+// addObstacle(geometry), a boundary) passes that array to its native, which reads it as a
+// span of doubles (see float64Span in script/geometry_natives.cpp) and calls outlineOf; the
+// Geometry's own measures go through `__native.geometryOutline(calls[, tolerance])`.
 //
 // Conventions:
 // - Each primitive is one piece, in call order, under the transform in force (pushMatrix,

@@ -9,7 +9,6 @@
 
 #include <boost/exception/all.hpp>
 #include <boost/mpl/insert.hpp>
-#include <boost/mpl/pair.hpp>
 #include <boost/mpl/set.hpp>
 #include <algorithm>
 #include <cerrno>

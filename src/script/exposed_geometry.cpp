@@ -5,13 +5,13 @@
 namespace deco {
 
 std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime) {
-  runtime.evaluate("__decoExposedJson = JSON.stringify(__decoExposedGeometry());", "exposed geometry");
   JSContextRef ctx = runtime.context();
-  JSObjectRef global = JSContextGetGlobalObject(ctx);
-  std::string text = js::toString(ctx, js::property(ctx, global, "__decoExposedJson"));
-  JSObjectDeleteProperty(ctx, global, js::String("__decoExposedJson"), nullptr);
+  JSValueRef list = js::property(ctx, JSContextGetGlobalObject(ctx), "__decoExposedGeometry");
+  JSValueRef exception = nullptr;
+  JSValueRef json = JSObjectCallAsFunction(ctx, JSValueToObject(ctx, list, nullptr), nullptr, 0, nullptr, &exception);
+  if (exception) throw ScriptError("internal error: exposed geometry: " + js::toString(ctx, exception));
   std::vector<ExposedGeometryEntry> out;
-  for (const auto& e : nlohmann::json::parse(text))
+  for (const auto& e : nlohmann::json::parse(js::toString(ctx, json)))
     out.push_back({e.at("label").get<std::string>(), e.at("kind") == "callback", e.at("optional").get<bool>()});
   return out;
 }

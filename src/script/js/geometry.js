@@ -409,11 +409,12 @@
       throw __decoPlainError("Engine.exposeGeometry(\"" + entry.label + "\"): no function named " + entry.callback);
     return f;
   }
-  // For hosts: the exposed entries, as [{label, kind: "geometry" | "callback", optional}].
+  // For hosts: the exposed entries, as the JSON of [{label, kind: "geometry" | "callback",
+  // optional}].
   globalThis.__decoExposedGeometry = function () {
-    return exposed.map(function (e) {
+    return JSON.stringify(exposed.map(function (e) {
       return { label: e.label, kind: e.geometry ? "geometry" : "callback", optional: e.enable !== null };
-    });
+    }));
   };
   // A host hands the shape in `file` to exposed entry `index` (the first is the obstacle, the
   // shape the user clicked into): a callback is called with a new Geometry, an exposed
