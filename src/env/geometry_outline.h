@@ -8,7 +8,7 @@
 // "Method.name")` gives them as a Float64Array (a TypeError naming the method for anything
 // that is not a Geometry): an environment binding that is handed a Geometry (Collision's
 // addObstacle(geometry), a boundary) passes that array to its native, which reads it as a
-// span of doubles (see float64Span in script/geometry_natives.cpp) and calls outlineOf; the
+// span of doubles (geometryCallsArgument, script/geometry_natives.h) and calls outlineOf; the
 // Geometry's own measures go through `__native.geometryOutline(calls[, tolerance])`.
 //
 // Conventions:

@@ -36,16 +36,6 @@ JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
   return array;
 }
 
-std::span<const double> float64Span(JSContextRef ctx, JSValueRef v, const char* what) {
-  if (JSValueGetTypedArrayType(ctx, v, nullptr) != kJSTypedArrayTypeFloat64Array)
-    throw std::invalid_argument(std::string(what) + ": expected a Float64Array");
-  JSObjectRef object = JSValueToObject(ctx, v, nullptr);
-  auto* bytes = static_cast<const char*>(JSObjectGetTypedArrayBytesPtr(ctx, object, nullptr));
-  size_t offset = JSObjectGetTypedArrayByteOffset(ctx, object, nullptr);
-  size_t length = JSObjectGetTypedArrayLength(ctx, object, nullptr);
-  return {reinterpret_cast<const double*>(bytes + offset), length};
-}
-
 JSValueRef loadGeometry(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, JSValueRef* exception) {
   return guardedGeometry(ctx, exception, [&] {
     auto* runtime = static_cast<ScriptRuntime*>(self ? JSObjectGetPrivate(self) : nullptr);
@@ -58,7 +48,7 @@ JSValueRef loadGeometry(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t 
 JSValueRef geometryOutline(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t argc, Args argv, JSValueRef* exception) {
   return guardedGeometry(ctx, exception, [&] {
     if (argc < 1) throw std::invalid_argument("geometryOutline: expected the calls");
-    std::span<const double> calls = float64Span(ctx, argv[0], "geometryOutline");
+    std::span<const double> calls = geometryCallsArgument(ctx, argv[0], "geometryOutline");
     double tolerance = argc > 1 && !JSValueIsUndefined(ctx, argv[1]) ? js::toNumber(ctx, argv[1]) : measuringTolerance(calls);
     std::vector<OutlinePiece> pieces = outlineOf(calls, tolerance);
     std::vector<double> out{static_cast<double>(pieces.size())};
@@ -73,6 +63,16 @@ JSValueRef geometryOutline(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t ar
 }
 
 }  // namespace
+
+std::span<const double> geometryCallsArgument(JSContextRef ctx, JSValueRef v, const char* what) {
+  if (JSValueGetTypedArrayType(ctx, v, nullptr) != kJSTypedArrayTypeFloat64Array)
+    throw std::invalid_argument(std::string(what) + ": expected a Float64Array");
+  JSObjectRef object = JSValueToObject(ctx, v, nullptr);
+  auto* bytes = static_cast<const char*>(JSObjectGetTypedArrayBytesPtr(ctx, object, nullptr));
+  size_t offset = JSObjectGetTypedArrayByteOffset(ctx, object, nullptr);
+  size_t length = JSObjectGetTypedArrayLength(ctx, object, nullptr);
+  return {reinterpret_cast<const double*>(bytes + offset), length};
+}
 
 void installGeometryNatives(JSContextRef ctx, JSObjectRef natives) {
   struct Entry {

@@ -10,8 +10,15 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
+#include <span>
+
 namespace deco {
 
 void installGeometryNatives(JSContextRef ctx, JSObjectRef natives);
+
+// For other natives given a Geometry's calls (the Float64Array of __decoGeometryCalls, see
+// env/geometry_outline.h): the array's doubles, valid while the array lives (the native's
+// call). Throws std::invalid_argument naming `what` for anything that is not a Float64Array.
+std::span<const double> geometryCallsArgument(JSContextRef ctx, JSValueRef value, const char* what);
 
 }  // namespace deco
