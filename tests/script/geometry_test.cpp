@@ -65,6 +65,29 @@ TEST_F(Geometry, EachAddMethodRecordsItsPrimitive) {
   EXPECT_EQ(count(Op::PushMatrix), count(Op::PopMatrix));
 }
 
+// An environment is a RenderAPI of its own: the geometry is sent through the API's methods, in
+// their public forms.
+TEST_F(Geometry, RendersIntoAnyObjectWithTheRenderAPIMethods) {
+  run("var log = [];\n"
+      "var api = {};\n"
+      "['Line', 'Circle', 'Point', 'Polygon', 'Arc', 'Bezier', 'setFrame', 'pushMatrix', 'popMatrix', 'Color',\n"
+      " 'setParameter'].forEach(function (name) {\n"
+      "  api[name] = function () { log.push(name + '(' + Array.prototype.map.call(arguments, String).join(' ') + ')'); };\n"
+      "});\n"
+      "var g = new Geometry;\n"
+      "g.setColor(kStrokeColor, 1, 0, 0);\n"
+      "g.addLineStrip(new Vector2(0, 0), new Vector2(1, 2));\n"
+      "var f = new Frame2(); f.setPosition(5, 0); g.setFrame(f);\n"
+      "g.addCircle(new Vector2(1, 1), 2);\n"
+      "g.addPolygon([new Vector2(0, 0), new Vector2(1, 0), new Vector2(0, 1)]);\n"
+      "g.render(api); g.instantiate(api);\n");
+  EXPECT_EQ(eval("log.join('; ')"),
+            "Color(0 1 0 0 1); Line(0 0 0 1 2 0); pushMatrix(); setFrame(Frame3(right (1, 0, 0), heading (0, 1, 0), up (0, 0, 1), position (5, 0, 0))); "
+            "Circle((1, 1, 0) 2); Polygon((0, 0, 0),(1, 0, 0),(0, 1, 0)); popMatrix(); "
+            "Color(0 1 0 0 1); Line(0 0 0 1 2 0); pushMatrix(); setFrame(Frame3(right (1, 0, 0), heading (0, 1, 0), up (0, 0, 1), position (5, 0, 0))); "
+            "Circle((1, 1, 0) 2); Polygon((0, 0, 0),(1, 0, 0),(0, 1, 0)); popMatrix()");
+}
+
 TEST_F(Geometry, BadArgumentsNameTheMethod) {
   run("var g = new Geometry;");
   auto message = [&](const std::string& call) { return failure<ScriptError>([&] { run(call); }); };
