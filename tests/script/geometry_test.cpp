@@ -130,6 +130,14 @@ TEST_F(Geometry, PointAndNormalAlong) {
   EXPECT_NEAR(number("c.getValue(kGetPointAlongGeometry, Math.PI).y"), 2, 1e-6);
   EXPECT_NEAR(number("c.getValue(kGetNormalAlongGeometry, Math.PI).y"), -1, 1e-6);
   EXPECT_EQ(eval("String(new Geometry().getValue(kGetPointAlongGeometry, 1))"), "null");
+  // A point has no extent: it answers itself; zero-length segments are passed over.
+  run("var p = new Geometry; p.addPoint(new Vector2(3, 4));\n"
+      "var z = new Geometry; z.addLineStrip([new Vector2(0, 0), new Vector2(1, 0), new Vector2(1, 0), new Vector2(1, 1)]);");
+  EXPECT_EQ(eval("String(p.getValue(kGetPointAlongGeometry, 2))"), "(3, 4)");
+  EXPECT_EQ(eval("String(p.getValue(kGetNormalAlongGeometry, 2))"), "(0, 0)");
+  EXPECT_EQ(eval("String(z.getValue(kGetNormalAlongGeometry, 1))"), "(0, 1)");
+  EXPECT_EQ(eval("String(z.getValue(kGetNormalAlongGeometry, 1.5))"), "(-1, 0)");
+  EXPECT_EQ(number("z.getValue(kGetGeometryLength)"), 2);
 }
 
 TEST_F(Geometry, BoundingBoxAndItsRendering) {

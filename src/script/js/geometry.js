@@ -63,7 +63,7 @@
     this.__dirty = false;    // __frame changed since that group was opened
     this.__id = ++serial;
     this.__version = 0;
-    this.__cache = null;     // what is derived from the calls: see derived()
+    this.__cache = null;     // what is derived from the calls: see __derived()
     this.__instancedFor = null;
     if (other !== undefined) {
       if (!(other instanceof Geometry)) throw new TypeError("new Geometry(other): other is not a Geometry");
@@ -260,10 +260,11 @@
     if (d.outline === null) d.outline = decodeOutline(__native.geometryOutline(__decoGeometryCalls(this, "Geometry")));
     return d.outline;
   };
-  // The encoding of __native.geometryOutline (script/geometry_natives.h) → pieces with their
-  // lengths, and the bounding box (exact for circles).
+  // The encoding of __native.geometryOutline (script/geometry_natives.h) → the segments of
+  // positive length in order, with the distance along the geometry at each one's end, and the
+  // bounding box (exact for circles).
   function decodeOutline(data) {
-    var pieces = [], total = 0;
+    var segments = [], ends = [], total = 0, first = null;
     var minx = Infinity, miny = Infinity, maxx = -Infinity, maxy = -Infinity;
     for (var i = 1, p = 0; p < data[0]; p++) {
       var closed = data[i] === 1, circle = data[i + 2] === 1, n = data[i + 6], pts = data.subarray(i + 7, i + 7 + 2 * n);
@@ -273,44 +274,38 @@
         miny = Math.min(miny, cy - r); maxy = Math.max(maxy, cy + r);
       }
       i += 7 + 2 * n;
-      var lengths = [0];  // cumulative, at each vertex (and back at the first for a ring)
-      var m = closed && n > 1 ? n + 1 : n;
-      for (var k = 1; k < m; k++) {
-        var a = (k - 1) % n, b = k % n;
-        lengths.push(lengths[k - 1] + Math.hypot(pts[2 * b] - pts[2 * a], pts[2 * b + 1] - pts[2 * a + 1]));
-      }
-      for (k = 0; k < n && !circle; k++) {
+      if (first === null && n > 0) first = [pts[0], pts[1]];
+      for (var k = 0; k < n && !circle; k++) {
         minx = Math.min(minx, pts[2 * k]); maxx = Math.max(maxx, pts[2 * k]);
         miny = Math.min(miny, pts[2 * k + 1]); maxy = Math.max(maxy, pts[2 * k + 1]);
       }
-      pieces.push({ points: pts, count: n, lengths: lengths, start: total });
-      total += lengths[lengths.length - 1];
-    }
-    return { pieces: pieces, length: total, empty: pieces.length === 0, min: [minx, miny], max: [maxx, maxy] };
-  }
-
-  // The segment of the outline at distance d: [x0, y0, x1, y1, t].
-  function segmentAt(o, d) {
-    d = Math.min(Math.max(+d, 0), o.length);
-    var best = null;
-    for (var p = 0; p < o.pieces.length; p++) {
-      var piece = o.pieces[p], L = piece.lengths, n = piece.count;
-      for (var k = 1; k < L.length; k++) {
-        var seg = L[k] - L[k - 1];
-        if (!(seg > 0)) continue;
-        var a = (k - 1) % n, b = k % n, pts = piece.points;
-        best = [pts[2 * a], pts[2 * a + 1], pts[2 * b], pts[2 * b + 1], 1];
-        if (piece.start + L[k] >= d) {
-          best[4] = (d - piece.start - L[k - 1]) / seg;
-          return best;
-        }
+      var edges = closed && n > 1 ? n : n - 1;  // a ring's last edge returns to its first point
+      for (k = 0; k < edges; k++) {
+        var a = k, b = (k + 1) % n;
+        var x0 = pts[2 * a], y0 = pts[2 * a + 1], x1 = pts[2 * b], y1 = pts[2 * b + 1], l = Math.hypot(x1 - x0, y1 - y0);
+        if (!(l > 0)) continue;
+        total += l;
+        segments.push(x0, y0, x1, y1);
+        ends.push(total);
       }
     }
-    if (best === null && !o.empty) {  // no extent: a point
-      var q = o.pieces[0].points;
-      return [q[0], q[1], q[0], q[1], 0];
+    return { segments: segments, ends: ends, length: total, first: first, empty: first === null,
+             min: [minx, miny], max: [maxx, maxy] };
+  }
+
+  // The segment of the outline at distance d (clamped): [x0, y0, x1, y1, t]; a geometry without
+  // extent answers its first point; an empty one, null.
+  function segmentAt(o, d) {
+    if (o.empty) return null;
+    if (o.ends.length === 0) return [o.first[0], o.first[1], o.first[0], o.first[1], 0];
+    d = Math.min(Math.max(d, 0), o.length);
+    var lo = 0, hi = o.ends.length - 1;  // the first segment ending at or after d
+    while (lo < hi) {
+      var mid = (lo + hi) >> 1;
+      if (o.ends[mid] >= d) hi = mid; else lo = mid + 1;
     }
-    return best;
+    var s = o.segments, j = 4 * lo, start = lo > 0 ? o.ends[lo - 1] : 0;
+    return [s[j], s[j + 1], s[j + 2], s[j + 3], (d - start) / (o.ends[lo] - start)];
   }
 
   proto.getValue = function (what, distance) {
