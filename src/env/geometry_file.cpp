@@ -53,7 +53,6 @@ void polygonOf(const SvgSubpath& sub, double tolerance, Recorder& out) {
 
 void openPathOf(const SvgSubpath& sub, Recorder& out) {
   Vector2 at = sub.start;
-  if (sub.segments.empty()) out.point(lift(at));  // a lone moveto
   for (const auto& seg : sub.segments) {
     switch (seg.type) {
       case SvgSegment::Type::Line: out.line(lift(at), lift(seg.points[0])); break;

@@ -217,6 +217,8 @@ class Context {
   void finishShape() {
     const std::string& name = elements_.back();
     if (name == "svg" || name == "g") return;
+    // A lone moveto draws nothing.
+    std::erase_if(shape_.subpaths, [](const SvgSubpath& sub) { return sub.segments.empty(); });
     if (!circle_ && shape_.subpaths.empty()) return;  // e.g. a path without d, a rect of width 0
     if (circle_ && !(shape_.radius > 0)) return;      // r = 0 disables rendering
     const Affine& m = matrices_.back();

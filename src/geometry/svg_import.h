@@ -20,6 +20,7 @@
 // elliptical arc segments (an arc is kept exact, as the image of a unit-circle arc). An ellipse
 // and a circle under a non-similar transform are one closed subpath of a full arc. A subpath is
 // closed when its path closed it (Z) or the element is a closed shape (rect, polygon, ellipse).
+// A subpath has at least one segment (a lone moveto draws nothing and is left out).
 //
 // Errors: an unreadable file, one that is not XML, or whose root is not <svg> in the SVG
 // namespace throws SvgError naming the file; a malformed attribute names the file, the line and the element.

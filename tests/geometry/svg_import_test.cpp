@@ -56,6 +56,15 @@ TEST(SvgImport, LinesAbsoluteRelativeImplicitRepeatsAndClose) {
   EXPECT_FALSE(b.closed);
 }
 
+TEST(SvgImport, ALoneMovetoDrawsNothingAndARelativeCommandAfterZStartsAtTheSubpathStart) {
+  auto doc = parse(R"svg(<path d="M 10 10 l 5 0 z l 5 5 M 40 40"/><path d="M 1 1"/>)svg");
+  ASSERT_EQ(doc.shapes.size(), 1u);
+  const auto& subs = doc.shapes[0].subpaths;
+  ASSERT_EQ(subs.size(), 2u);
+  expectNear(subs[1].start, {10, 10});
+  expectNear(subs[1].segments.at(0).end(), {15, 15});
+}
+
 TEST(SvgImport, CubicShorthandReflectsTheControlPoint) {
   auto doc = parse(R"svg(<path d="M0 0 C 0 10 10 10 10 0 s 10 -10 10 0"/>)svg");
   const auto& segs = doc.shapes.at(0).subpaths.at(0).segments;
