@@ -32,6 +32,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
     DECO_CONSTANT(UpdateTopology),     DECO_CONSTANT(DelayedUpdates),
     DECO_CONSTANT(SymmetryLabel),
+    DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
+    DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
+    DECO_CONSTANT(GetNormalAlongGeometry),
 };
 #undef DECO_CONSTANT
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/constants.h"
+#include "script/geometry_natives.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -309,6 +310,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
     JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
                         kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
   }
+  installGeometryNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 
