@@ -31,6 +31,15 @@ include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps/deco)
+add_subdirectory(examples/environments)
+
+# Installed: the deco binary, and the environment SDK — include/deco/environment.h with the
+# headers it includes, under <prefix>/include/deco/ (an environment adds -I<prefix>/include
+# and -I<prefix>/include/deco; examples/environments/CMakeLists.txt shows how).
+install(TARGETS deco RUNTIME DESTINATION bin)
+install(FILES include/deco/environment.h DESTINATION include/deco)
+install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h DESTINATION include/deco/core)
+install(FILES src/render/render_api.h src/render/render_state.h DESTINATION include/deco/render)
 
 if(DECO_BUILD_TESTS)
   enable_testing()

@@ -13,20 +13,36 @@ add_library(deco_render STATIC
   render/cairo_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
-add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp)
+add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
+  env/environment_loader.cpp env/builtin_environments.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(deco_env PUBLIC deco_render)
+target_link_libraries(deco_env PUBLIC deco_render ${CMAKE_DL_LIBS})
+# Where an environmental library built in this tree finds the SDK headers.
+set(DECO_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
+
+# An executable that loads environments exports the SDK's symbols to them: Frame, RenderState,
+# the SDK helpers — every object of these libraries, used by the executable or not.
+function(deco_exports_sdk target)
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  target_link_libraries(${target} PRIVATE -Wl,--whole-archive deco_core deco_render deco_env
+                        -Wl,--no-whole-archive)
+endfunction()
+set_source_files_properties(env/environment_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  DECO_ENV_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/deco/environments")
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
   engine/topology.cpp)
-target_link_libraries(deco_engine PUBLIC deco_render)
+# The engine owns the environments through the SDK interface (include/deco/environment.h).
+target_link_libraries(deco_engine PUBLIC deco_render deco_env)
 
 add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
   script/runtime.cpp
-  script/script_module.cpp)
+  script/script_module.cpp
+  script/environment_host.cpp
+  script/environment_natives.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
@@ -38,4 +54,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/random.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js)

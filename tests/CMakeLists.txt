@@ -5,11 +5,13 @@ include(GoogleTest)
 
 file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(deco_tests ${DECO_TEST_SOURCES})
+deco_exports_sdk(deco_tests)  # the tests load examples/environments' library (first: see deco_exports_sdk)
 target_link_libraries(deco_tests PRIVATE deco_script deco_env GTest::gtest GTest::gtest_main)
-add_dependencies(deco_tests deco)  # the golden and command-line tests run the binary
+add_dependencies(deco_tests deco deco-env-Density)  # the golden and command-line tests run the binary
 target_compile_definitions(deco_tests PRIVATE
   DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DECO_BINARY="$<TARGET_FILE:deco>")
+  DECO_BINARY="$<TARGET_FILE:deco>"
+  DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>")
 gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 find_program(NODE node REQUIRED)

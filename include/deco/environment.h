@@ -54,10 +54,13 @@ struct ModuleRef {
   bool operator==(const ModuleRef&) const = default;
 };
 
-// A scriptal object the environment may call back (delayedQuery's `object`); opaque here.
+// A scriptal object the environment may call back (delayedQuery's `object`); opaque here. The
+// scriptal object stays alive while any copy of its ObjectRef does (`keep` is the host's token;
+// environments just copy ObjectRefs around).
 struct ObjectRef {
   uint64_t handle = 0;
-  bool operator==(const ObjectRef&) const = default;
+  std::shared_ptr<const void> keep;
+  bool operator==(const ObjectRef& o) const { return handle == o.handle; }
 };
 
 // A Geometry object's primitives, as recorded render calls; render() replays them into any
@@ -235,16 +238,23 @@ struct EnvironmentEntry {
   std::unique_ptr<Environment> (*create)(const std::string& objectName, EnvironmentHost& host);
 };
 
+// The factory of an Environment class constructed as Class(objectName, host): a built-in's row
+// in src/env/builtin_environments.cpp is {kEnvironmentAbiVersion, "Name", &makeEnvironment<Class>}.
+template <class Class>
+std::unique_ptr<Environment> makeEnvironment(const std::string& objectName, EnvironmentHost& host) {
+  return std::make_unique<Class>(objectName, host);
+}
+
+// The name of the C function a library exports (DECO_ENVIRONMENT_ENTRY).
+inline constexpr const char* kEnvironmentEntrySymbol = "deco_environment_entry";
+
 }  // namespace deco
 
 // Defines the exported entry point of an environmental library:
 //   DECO_ENVIRONMENT_ENTRY(MyEnvironment, "My")   // loaded by Engine.addEnvironment("My")
 #define DECO_ENVIRONMENT_ENTRY(Class, Name)                                                          \
   extern "C" __attribute__((visibility("default"))) const deco::EnvironmentEntry* deco_environment_entry() { \
-    static const deco::EnvironmentEntry entry{                                                       \
-        deco::kEnvironmentAbiVersion, Name,                                                          \
-        [](const std::string& objectName, deco::EnvironmentHost& host) -> std::unique_ptr<deco::Environment> { \
-          return std::make_unique<Class>(objectName, host);                                          \
-        }};                                                                                          \
+    static const deco::EnvironmentEntry entry{deco::kEnvironmentAbiVersion, Name,                    \
+                                              &deco::makeEnvironment<Class>};                        \
     return &entry;                                                                                   \
   }

@@ -30,6 +30,7 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
     DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
+    DECO_CONSTANT(EnvDontProcessEvents),
 };
 #undef DECO_CONSTANT
 

@@ -64,6 +64,9 @@ inline constexpr int CommandNextFrame = 402;
 inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
+
+// Engine.addEnvironment's flag: the environment gets no input events.
+inline constexpr int EnvDontProcessEvents = 501;
 }  // namespace k
 
 struct NamedConstant {

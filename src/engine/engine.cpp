@@ -23,6 +23,7 @@ struct Engine::Entry {
   bool hasSaved = false;
   CommandList saved;
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
+  std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
 };
 
 namespace {
@@ -84,14 +85,20 @@ void Engine::removeModule(ModuleId id) {
   e.removed = true;
   --live_;
   listChanged_ = true;  // the list drops it before the next pass: passes pass over it till then
+  for (auto& slot : environments_) slot.environment->removeModule(id);
 }
 
 void Engine::clearModules() {
-  for (Entry* e : order_) {
+  auto drop = [this](Entry* e) {
+    if (e->removed) return;
     e->removed = true;
-    for (Entry* child : e->insertedAfter) child->removed = true;
+    for (auto& slot : environments_) slot.environment->removeModule(e->id);
+  };
+  for (Entry* e : order_) {
+    drop(e);
+    for (Entry* child : e->insertedAfter) drop(child);
   }
-  for (Entry* e : appended_) e->removed = true;
+  for (Entry* e : appended_) drop(e);
   live_ = 0;
   listChanged_ = true;
   if (!inPass_) rebuildOrder();  // the modules go now, as their owners may be going too
@@ -223,6 +230,7 @@ void Engine::step(RenderAPI& target) {
   ++step_;
   if (hooks_) hooks_->startEach();
   produceModules();
+  environmentPass();
   renderPass(target);
 }
 
@@ -230,6 +238,7 @@ void Engine::producePass() {
   if (inPass_) throw EngineError("Engine.produce() cannot run inside a produce or render pass");
   ++step_;  // a step of its own, without StartEach and render (a scriptal stepping itself)
   produceModules();
+  environmentPass();
 }
 
 bool Engine::wantsProduce(const Entry& e) const {
@@ -280,10 +289,11 @@ struct Engine::Run {
 };
 
 template <class Skip, class Fits>
-void Engine::collectRun(Run& run, size_t i, ModuleBatcher& batcher, Skip skip, Fits fits) {
+void Engine::collectRun(Run& run, std::span<Entry* const> sequence, size_t i, ModuleBatcher& batcher, Skip skip,
+                        Fits fits) {
   size_t j = i;
-  for (; j < order_.size() && run.entries.size() < kMaxBatch; ++j) {
-    Entry* e = order_[j];
+  for (; j < sequence.size() && run.entries.size() < kMaxBatch; ++j) {
+    Entry* e = sequence[j];
     if (skip(*e)) continue;
     if (e->module->batcher() != &batcher || !fits(*e)) break;
     run.entries.push_back(e);
@@ -304,7 +314,7 @@ void Engine::enterBatchItem(size_t k) {
 size_t Engine::produceRun(size_t i, ModuleBatcher& batcher) {
   Run run;
   collectRun(
-      run, i, batcher, [this](const Entry& e) { return !wantsProduce(e); }, [](const Entry&) { return true; });
+      run, order_, i, batcher, [this](const Entry& e) { return !wantsProduce(e); }, [](const Entry&) { return true; });
   Run* outer = std::exchange(producingRun_, &run);
   AtScopeExit finish{[&] {
     if (run.called > 0) enterBatchItem(run.called - 1);
@@ -379,6 +389,7 @@ void Engine::renderPass(RenderAPI& target) {
       ++i;
     }
   }
+  for (auto& slot : environments_) slot.environment->render(target);
   if (hooks_) hooks_->endEachRender(target);
 }
 
@@ -396,7 +407,7 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target) {
   // Modules that draw nothing either way are passed over; one that replays its saved calls
   // ends the run, as its drawing comes between the others'.
   collectRun(
-      run, i, batcher, [](const Entry& e) { return e.removed || !e.module->hasRender(); },
+      run, order_, i, batcher, [](const Entry& e) { return e.removed || !e.module->hasRender(); },
       [this](const Entry& e) { return wantsRenderCall(e); });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
@@ -417,6 +428,99 @@ void Engine::renderModule(Entry& e, RenderAPI& target) {
   RenderSession session(*this, one, target);
   RenderAPI& api = session.beginItem(0);
   session.endItem(0, e.module->render(api, renderCallOf(e)));
+}
+
+size_t Engine::addEnvironment(std::unique_ptr<Environment> environment, std::shared_ptr<void> library,
+                              bool processEvents) {
+  if (!environment) throw EngineError("Engine.addEnvironment: no environment");
+  if (findEnvironment(environment->objectName()))
+    throw EngineError("Engine.addEnvironment: there is an environment named " + environment->objectName() +
+                      " already (give another object name)");
+  environments_.push_back({std::move(library), std::move(environment), processEvents});
+  return environments_.size() - 1;
+}
+
+Environment& Engine::environment(size_t index) {
+  if (index >= environments_.size()) throw EngineError("no environment number " + std::to_string(index));
+  return *environments_[index].environment;
+}
+
+std::optional<size_t> Engine::findEnvironment(const std::string& objectName) const {
+  for (size_t i = 0; i < environments_.size(); ++i)
+    if (environments_[i].environment->objectName() == objectName) return i;
+  return std::nullopt;
+}
+
+void Engine::clearEnvironments() {
+  if (inPass_) throw EngineError("environments cannot be removed during a pass");
+  environments_.clear();
+}
+
+bool Engine::sendEvent(const GuiEvent& event) {
+  bool used = false;
+  for (auto& slot : environments_)
+    if (slot.processEvents) used = slot.environment->sendEvent(event) || used;
+  return used;
+}
+
+void Engine::environmentPass() {
+  if (environments_.empty()) return;
+  rebuildOrder();
+  inPass_ = true;
+  stopPass_ = false;
+  AtScopeExit done{[this] {
+    inPass_ = false;
+    rebuildOrder();
+  }};
+  for (size_t i = 0; i < environments_.size() && !stopPass_; ++i) environmentPassOf(i);
+}
+
+bool Engine::wantsEnvironment(const Entry& e, size_t index) const {
+  return !e.removed && (index >= e.environmentOff.size() || !e.environmentOff[index]);
+}
+
+void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
+  if (e.removed || r == CallResult::CallAgain) return;
+  if (e.environmentOff.size() <= index) e.environmentOff.resize(environments_.size());
+  e.environmentOff[index] = 1;
+}
+
+void Engine::environmentPassOf(size_t index) {
+  Environment& env = *environments_[index].environment;
+  env.beginEnvironmentPass();
+  std::vector<Entry*> sequence;
+  sequence.reserve(order_.size());
+  for (Entry* e : order_)
+    if (wantsEnvironment(*e, index)) sequence.push_back(e);
+  if (randomEnvironment_)  // Fisher–Yates with the engine's generator: the same seed, the same order
+    for (size_t k = sequence.size(); k > 1; --k) std::swap(sequence[k - 1], sequence[prng_.below(static_cast<uint32_t>(k))]);
+  for (size_t i = 0; i < sequence.size() && !stopPass_;) {
+    Entry* e = sequence[i];
+    if (!wantsEnvironment(*e, index)) {
+      ++i;
+    } else if (ModuleBatcher* batcher = e->module->batcher()) {
+      i = environmentRun(sequence, i, *batcher, index);
+    } else {
+      finishEnvironment(*e, index, e->module->environment(*this, index));
+      ++i;
+    }
+  }
+  env.endEnvironmentPass();
+}
+
+size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, ModuleBatcher& batcher, size_t index) {
+  Run run;
+  collectRun(
+      run, sequence, i, batcher, [this, index](const Entry& e) { return !wantsEnvironment(e, index); },
+      [](const Entry&) { return true; });
+  std::vector<RenderCall> calls;
+  calls.reserve(run.entries.size());
+  for (Entry* e : run.entries) calls.push_back({renderCallOf(*e).applyFrame, true});
+  AtScopeExit finish{[&] {
+    for (size_t k = 0; k < run.called; ++k) finishEnvironment(*run.entries[k], index, run.results[k]);
+  }};
+  batcher.environmentBatch(*this, index, run.modules, calls, run.results, run.called);
+  return run.next();
 }
 
 }  // namespace deco

@@ -18,6 +18,15 @@
 //   by kModuleApplyFrame.
 // - A module that sets kCall, kProduce to 0 on itself inside its produce stays off, whatever
 //   the produce returns.
+// - environment (paper Section 6, after each produce pass, also Engine.produce()'s): for each
+//   environment in the order they were added: beginEnvironmentPass; each module's
+//   environment(engine, index) — in list order, or under kRandomEnvironment in an order drawn
+//   from the engine's Prng — until it returns DontCallAgain for that environment; then
+//   endEnvironmentPass (where delayed queries are answered). Modules created in the pass wait
+//   for the next one. stopPass ends the module calls of the pass: the current environment
+//   still ends its pass, the later ones skip this one.
+// - Removing a module tells every environment (Environment::removeModule) at once; each
+//   environment's render(target) draws after the modules in every render pass.
 // - Consecutive modules with the same ModuleBatcher are called through it, in runs of up to
 //   kMaxBatch, with the same semantics as one by one.
 #pragma once
@@ -30,6 +39,7 @@
 #include <vector>
 
 #include "core/prng.h"
+#include "deco/environment.h"
 #include "engine/module.h"
 #include "render/command_list.h"
 #include "render/scene.h"
@@ -103,7 +113,26 @@ class Engine {
 
   Prng& prng() { return prng_; }
 
+  // Environments, numbered in the order they were added. `library` (a dlopen handle, say) is
+  // kept until the environment is destroyed. Object names are unique.
+  size_t addEnvironment(std::unique_ptr<Environment> environment, std::shared_ptr<void> library = nullptr,
+                        bool processEvents = true);
+  size_t environmentCount() const { return environments_.size(); }
+  Environment& environment(size_t index);
+  std::optional<size_t> findEnvironment(const std::string& objectName) const;
+  // Destroys the environments (before their host goes).
+  void clearEnvironments();
+  // The environment pass on its own; step() and producePass() run it after their produce.
+  void environmentPass();
+  // Hands a user-input event to each environment that takes events; true if one used it.
+  bool sendEvent(const GuiEvent& event);
+
  private:
+  struct EnvironmentSlot {
+    std::shared_ptr<void> library;  // declared first: it goes after the environment
+    std::unique_ptr<Environment> environment;
+    bool processEvents = true;
+  };
   struct Entry;
   struct Run;  // a run of modules handed to a ModuleBatcher
   Entry* find(ModuleId id) const;
@@ -118,7 +147,12 @@ class Engine {
   // Collects the run from order_[i] on: modules that share `batcher` and fit, passing over
   // those to skip, ending at any other.
   template <class Skip, class Fits>
-  void collectRun(Run& run, size_t i, ModuleBatcher& batcher, Skip skip, Fits fits);
+  void collectRun(Run& run, std::span<Entry* const> sequence, size_t i, ModuleBatcher& batcher, Skip skip,
+                  Fits fits);
+  void environmentPassOf(size_t index);
+  bool wantsEnvironment(const Entry& e, size_t index) const;
+  void finishEnvironment(Entry& e, size_t index, CallResult r);
+  size_t environmentRun(std::span<Entry* const> sequence, size_t i, ModuleBatcher& batcher, size_t index);
   bool wantsRenderCall(const Entry& e) const;
   RenderCall renderCallOf(const Entry& e) const;
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target);
@@ -139,6 +173,7 @@ class Engine {
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
   Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;
+  std::vector<EnvironmentSlot> environments_;
 
   // Engine parameters.
   bool applyFrame_ = true;

@@ -34,6 +34,13 @@ class Module {
   // wrapped in pushMatrix / multMatrix(frame) / popMatrix — and nothing else is pushed, so
   // other RenderAPI state carries over to the next module (Listing 2's brackets rely on it).
   virtual CallResult render(RenderAPI& api, const RenderCall& call) = 0;
+  // The environment pass: environment<Name>(engine, environment) for the engine's environment
+  // number `environment` (Engine::environment). DontCallAgain (the default, for modules that
+  // have no such method) stops the calls for that environment.
+  virtual CallResult environment(Engine& engine, size_t environment) {
+    (void)engine, (void)environment;
+    return CallResult::DontCallAgain;
+  }
   // A name for messages, e.g. the constructor's name.
   virtual std::string name() const = 0;
   // Modules that can be called many at a time return their batcher (see below).
@@ -66,6 +73,17 @@ class ModuleBatcher {
                             size_t& called) = 0;
   virtual void renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls,
                            RenderBatchSink& sink, std::span<CallResult> results, size_t& called) = 0;
+  // The environment pass for environment number `environment`; calls[k].applyFrame says whether
+  // module k's frame is applied to the environment's transform around its call. The default
+  // calls the first module only (the engine goes on with the others).
+  virtual void environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
+                                std::span<const RenderCall> calls, std::span<CallResult> results, size_t& called) {
+    (void)calls;
+    called = 0;
+    if (modules.empty()) return;
+    results[0] = modules[0]->environment(engine, environment);
+    called = 1;
+  }
 };
 
 // Base for modules written in C++: holds the optional frame and applies it.

@@ -43,7 +43,8 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::SetParameter: return 3;
     case Op::BeginInstance:
     case Op::DrawInstance:
-    case Op::BeginModule: return 2;
+    case Op::BeginModule:
+    case Op::Sink: return 2;
     default: return 1;
   }
 }

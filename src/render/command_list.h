@@ -37,6 +37,8 @@ enum class Op : int {
   BeginModule = 17,   // module id
   EndModule = 18,     //
   Translate = 19,     // x y z, along the parent's axes (RenderAPI::translate)
+  Sink = 20,          // s: the script runtime's routing marker (0: the RenderAPI's own sink,
+                      // k: environment k - 1); split off before replay, never recorded
 };
 
 struct CommandList {

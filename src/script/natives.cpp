@@ -5,6 +5,8 @@
 #include <string>
 
 #include "engine/constants.h"
+#include "script/environment_natives.h"
+#include "script/native_function.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -12,21 +14,6 @@ namespace deco {
 namespace {
 
 using Args = const JSValueRef*;
-
-// The runtime behind `__native`: natives are called as its methods, so `self` is __native.
-ScriptRuntime& runtimeOf(JSObjectRef self) {
-  void* runtime = self ? JSObjectGetPrivate(self) : nullptr;
-  if (!runtime) throw std::logic_error("internal function called without __native");
-  return *static_cast<ScriptRuntime*>(runtime);
-}
-
-// The engine, for natives that use it: inside a batch of module calls, the engine first learns
-// which module is running (ScriptRuntime::syncBatch).
-Engine& engineOf(JSObjectRef self) {
-  ScriptRuntime& rt = runtimeOf(self);
-  rt.syncBatch();
-  return rt.engine();
-}
 
 double number(JSContextRef ctx, size_t argc, Args argv, size_t i) {
   return i < argc ? js::toNumber(ctx, argv[i]) : NAN;
@@ -37,32 +24,6 @@ ModuleId moduleId(JSContextRef ctx, size_t argc, Args argv, size_t i = 0) {
   if (!(id >= 1)) throw EngineError("not a module of the engine");
   return static_cast<ModuleId>(id);
 }
-
-// Every native function body runs inside this: C++ exceptions become JS exceptions, so none
-// unwinds through JavaScriptCore's frames.
-template <class F>
-JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&& body) {
-  try {
-    return body();
-  } catch (const ThrownByScript& thrown) {
-    // Scriptal code called through this native threw: rethrow its own exception rather than
-    // wrap its formatted message in a new one at every level (see ScriptThrown).
-    JSValueRef original = self && JSObjectGetPrivate(self) ? runtimeOf(self).takeException(thrown.token) : nullptr;
-    *exception = original ? original : js::makeError(ctx, dynamic_cast<const std::exception&>(thrown).what());
-  } catch (const EngineError& e) {
-    JSObjectRef error = js::makeError(ctx, e.what());
-    js::setProperty(ctx, error, "decoEngineError", JSValueMakeBoolean(ctx, true));  // see ScriptRuntime::fail
-    *exception = error;
-  } catch (const std::exception& e) {
-    *exception = js::makeError(ctx, e.what());
-  }
-  return JSValueMakeUndefined(ctx);
-}
-
-#define DECO_NATIVE(name)                                                                  \
-  JSValueRef name(JSContextRef ctx, JSObjectRef, JSObjectRef self, [[maybe_unused]] size_t argc,     \
-                  [[maybe_unused]] Args argv, \
-                  JSValueRef* exception)
 
 // The hottest native: its arguments (slot, flags) and result (the id) travel in shared memory,
 // since every JSC API call inside a native takes the VM lock again.
@@ -202,7 +163,7 @@ DECO_NATIVE(currentFrame) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
     rt.flushCommands();
-    Frame f = rt.sink().currentFrame();
+    Frame f = rt.sinkAt(argc > 0 ? static_cast<int>(number(ctx, argc, argv, 0)) : 0).currentFrame();
     const double values[12] = {f.right.x,   f.right.y,   f.right.z,   f.heading.x, f.heading.y, f.heading.z,
                                f.up.x,      f.up.y,      f.up.z,      f.position.x, f.position.y, f.position.z};
     JSValueRef items[12];
@@ -229,8 +190,6 @@ DECO_NATIVE(renderPass) {
     return JSValueMakeUndefined(ctx);
   });
 }
-
-#undef DECO_NATIVE
 
 }  // namespace
 
@@ -271,6 +230,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
     JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
                         kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
   }
+  installEnvironmentNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

@@ -13,7 +13,8 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine;
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine,
+    environment;
 }
 
 namespace {
@@ -59,12 +60,14 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
 
 ScriptRuntime::~ScriptRuntime() {
   engine_.setHooks(nullptr);
+  engine_.clearEnvironments();  // their host is this runtime
   engine_.clearModules();  // ScriptModules call back into this runtime as they go
+  environmentHost_.reset();
   releasedSlots_.clear();
   nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
   startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
   setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
-  produceBatchFn_.reset(), renderBatchFn_.reset();
+  produceBatchFn_.reset(), renderBatchFn_.reset(), environmentBatchFn_.reset();
   JSGlobalContextRelease(ctx_);
 }
 
@@ -113,6 +116,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::errors, "errors.js");
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::engine, "engine.js");
+  evaluatePrelude(embedded::environment, "environment.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
@@ -125,12 +129,21 @@ void ScriptRuntime::boot() {
   setVariableFn_ = preludeFunction("__decoSetVariable");
   produceBatchFn_ = preludeFunction("__decoProduceBatch");
   renderBatchFn_ = preludeFunction("__decoRenderBatch");
+  environmentBatchFn_ = preludeFunction("__decoEnvironmentBatch");
+  environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);
   topLevelReturn_ = preludeFunction("__decoTopLevelReturn");
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
   JSValueRef exception = nullptr;
   JSValueRef result = JSObjectCallAsFunction(ctx_, function.object(), nullptr, args.size(), args.begin(), &exception);
+  if (exception) fail(exception);
+  return result;
+}
+
+JSValueRef ScriptRuntime::callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args) {
+  JSValueRef exception = nullptr;
+  JSValueRef result = JSObjectCallAsFunction(ctx_, function, self, args.size(), args.data(), &exception);
   if (exception) fail(exception);
   return result;
 }
@@ -198,7 +211,8 @@ void ScriptRuntime::log(LogLevel level, const std::string& text) {
 void ScriptRuntime::flushCommands() {
   size_t n = static_cast<size_t>(commandHeader_[0]);
   size_t stringCount = static_cast<size_t>(commandHeader_[1]);
-  commandHeader_[0] = commandHeader_[1] = 0;
+  bool routed = bufferSink_ != 0 || commandHeader_[3] != 0;
+  commandHeader_[0] = commandHeader_[1] = commandHeader_[3] = 0;
   if (n == 0) return;
   std::vector<std::string> strings;
   strings.reserve(stringCount);
@@ -206,13 +220,51 @@ void ScriptRuntime::flushCommands() {
     strings.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, commandStrings_.object(), i, nullptr)));
   std::span<const double> data(commands_.data(), std::min(n, commands_.size()));
   try {
-    if (renderBatch_)
-      replayRenderBatch(data, strings);
+    if (routed)
+      routeBySink(data, strings);
     else
-      replay(data, strings, *sink_);
+      deliver(data, strings);
   } catch (const CommandStreamError& e) {
     throw ScriptError("internal error: " + e.message);
   }
+}
+
+void ScriptRuntime::deliver(std::span<const double> calls, std::span<const std::string> strings) {
+  if (calls.empty()) return;
+  if (renderBatch_)
+    replayRenderBatch(calls, strings);
+  else
+    replay(calls, strings, *sink_);
+}
+
+RenderAPI& ScriptRuntime::sinkAt(int sink) {
+  if (sink == 0) return *sink_;
+  if (sink < 0 || static_cast<size_t>(sink) > engine_.environmentCount())
+    throw ScriptError("internal error: the command stream names sink " + std::to_string(sink));
+  return engine_.environment(static_cast<size_t>(sink - 1));
+}
+
+void ScriptRuntime::routeBySink(std::span<const double> data, std::span<const std::string> strings) {
+  size_t from = 0;
+  auto flushPart = [&](size_t to) {
+    auto part = data.subspan(from, to - from);
+    if (bufferSink_ == 0)
+      deliver(part, strings);
+    else if (!part.empty())
+      replay(part, strings, sinkAt(bufferSink_));
+  };
+  for (size_t i = 0; i < data.size(); i += commandLength(data, i)) {
+    if (static_cast<Op>(static_cast<int>(data[i])) != Op::Sink) continue;
+    flushPart(i);
+    bufferSink_ = static_cast<int>(data[i + 1]);
+    from = i + 2;
+  }
+  flushPart(data.size());
+}
+
+void ScriptRuntime::dropCommands() {
+  commandHeader_[0] = commandHeader_[1] = commandHeader_[2] = commandHeader_[3] = 0;
+  bufferSink_ = 0;
 }
 
 std::string ScriptRuntime::moduleName(int slot) {
@@ -251,6 +303,21 @@ void ScriptRuntime::produceBatch(Engine& engine, std::span<Module* const> module
   call(produceBatchFn_, {});
 }
 
+void ScriptRuntime::environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
+                                     std::span<const RenderCall> calls, std::span<CallResult> results,
+                                     size_t& called) {
+  (void)engine;
+  flushCommands();
+  describeBatch(modules, calls);
+  ++passDepth_;
+  Finally left{[&] {
+    --passDepth_;
+    collectBatchResults(results, called);
+  }};
+  call(environmentBatchFn_, {JSValueMakeNumber(ctx_, static_cast<double>(environment))});
+  flushCommands();
+}
+
 void ScriptRuntime::syncBatch() {
   if (inProduceBatch_) engine_.enterBatchItem(static_cast<size_t>(callFrame_[kCallCurrent]));
 }
@@ -265,7 +332,7 @@ void ScriptRuntime::renderBatch(std::span<Module* const> modules, std::span<cons
   size_t outerItem = renderItem_;
   bool outerInItem = std::exchange(inRenderItem_, false);
   Finally restore{[&] {
-    commandHeader_[0] = commandHeader_[1] = 0;  // drop what a failed render left behind
+    dropCommands();  // drop what a failed render left behind
     renderBatch_ = outer;
     renderItem_ = outerItem;
     inRenderItem_ = outerInItem;

@@ -20,6 +20,7 @@
 
 #include "core/log_level.h"
 #include "engine/engine.h"
+#include "script/environment_host.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
 
@@ -77,6 +78,12 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
                     size_t& called) override;
   void renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls, RenderBatchSink& sink,
                    std::span<CallResult> results, size_t& called) override;
+  // The environment pass: each module's environment<Name> (or the environment's commonQuery),
+  // with the module's frame applied to the environment's transform when calls[k].applyFrame.
+  void environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
+                        std::span<const RenderCall> calls, std::span<CallResult> results, size_t& called) override;
+  // The batch in progress stops after the current module (the engine's pending work changed).
+  void breakBatch() { callFrame_[kCallBreak] = 1; }
   // Natives call this before touching the engine: inside a produce batch it tells the engine
   // which module is running.
   void syncBatch();
@@ -95,6 +102,11 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // Used by the native functions (src/script/natives.cpp).
   void flushCommands();
   RenderAPI& sink() { return *sink_; }
+  // A sink of the command stream: 0 is sink(), k ≥ 1 the engine's environment k - 1.
+  RenderAPI& sinkAt(int sink);
+  ScriptEnvironmentHost& environmentHost() { return *environmentHost_; }
+  // Calls a JS function with `self` as this; a JS exception is thrown as ScriptThrown.
+  JSValueRef callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args);
   std::filesystem::path resolve(const std::string& name) const;
   void evalFile(const std::filesystem::path& file);
   void log(LogLevel level, const std::string& text);
@@ -115,6 +127,11 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void collectBatchResults(std::span<CallResult> results, size_t& called) const;
   void replayRenderBatch(std::span<const double> data, std::span<const std::string> strings);
   void flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings);
+  // Sends calls that go to the RenderAPI's own sink (the render batch's, outside environments).
+  void deliver(std::span<const double> calls, std::span<const std::string> strings);
+  // Splits the stream at its Sink markers (Op::Sink), each part to its sink.
+  void routeBySink(std::span<const double> calls, std::span<const std::string> strings);
+  void dropCommands();
   void releasePendingSlots();
   js::Protected preludeFunction(const char* name);
 
@@ -128,9 +145,10 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   int passDepth_ = 0;
 
   // Command buffer shared with render_api.js: doubles, and a header of int32
-  // [length, string count].
+  // [length, string count, sink at the end of the buffer, Sink markers in it].
   std::vector<double> commands_;
-  int32_t commandHeader_[2] = {0, 0};
+  int32_t commandHeader_[4] = {0, 0, 0, 0};
+  int bufferSink_ = 0;  // the sink the buffer's first calls go to
   js::Protected commandStrings_;
   RenderAPI* sink_ = nullptr;
   CommandList topLevel_;
@@ -156,7 +174,8 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   std::vector<int> releasedSlots_;
   js::Protected nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
       startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_,
-      produceBatchFn_, renderBatchFn_;
+      produceBatchFn_, renderBatchFn_, environmentBatchFn_;
+  std::unique_ptr<ScriptEnvironmentHost> environmentHost_;
 };
 
 }  // namespace deco

@@ -1,5 +1,6 @@
 #include "script/script_module.h"
 
+#include "engine/constants.h"
 #include "render/command_list.h"
 #include "script/runtime.h"
 
@@ -40,6 +41,15 @@ CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) {
   size_t called = 0;
   DirectSink sink(api);
   rt_.renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
+  return result;
+}
+
+CallResult ScriptModule::environment(Engine& engine, size_t environment) {
+  Module* self = this;
+  CallResult result = CallResult::CallAgain;
+  size_t called = 0;
+  RenderCall call{engine.getParameter(k::ApplyFrame) != 0, true};  // the engine's batches know the module's own
+  rt_.environmentBatch(engine, environment, {&self, 1}, {&call, 1}, {&result, 1}, called);
   return result;
 }
 

@@ -18,6 +18,7 @@ class ScriptModule : public Module {
   bool hasRender() const override { return flags_ & 2; }
   CallResult produce(Engine& engine) override;
   CallResult render(RenderAPI& api, const RenderCall& call) override;
+  CallResult environment(Engine& engine, size_t environment) override;
   std::string name() const override;
   ModuleBatcher* batcher() override;
   int slot() const { return slot_; }

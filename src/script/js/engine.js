@@ -151,8 +151,10 @@
       return __decoRandomNext(__decoRng);
     },
     __idOf: idOf,
+    __idKey: ID,
   };
   Object.defineProperty(Engine, "__idOf", { enumerable: false });
+  Object.defineProperty(Engine, "__idKey", { enumerable: false });
 
   // Math.random() draws from the engine's generator; Math.random(n) reseeds it first.
   Math.random = function (seed) {
@@ -196,6 +198,33 @@
       current = null;
     }
   };
+  // The environment pass for environment `index` (ScriptRuntime::environmentBatch): a module's
+  // environment<Name>(engine, environment), else the environment's commonQuery(module, engine),
+  // else nothing more for this module (kDontCallAgain).
+  globalThis.__decoEnvironmentBatch = function (index) {
+    var env = __decoEnvironments[index], method = env.__method, sink = env.__sink;
+    try {
+      for (var k = 0, n = call[COUNT]; k < n; k++) {
+        call[CURRENT] = k;
+        var m = current = modules[batch[2 * k]], own = m[method], r = 0;
+        if (typeof own === "function" || typeof env.commonQuery === "function") {
+          __decoBeginEnvironmentModule(sink, m[ID], batch[2 * k + 1] & 1 ? m.frame : undefined);
+          try {
+            r = typeof own === "function" ? callAgain(own.call(m, Engine, env), m, method)
+                                          : callAgain(env.commonQuery(m, Engine), env, "commonQuery");
+          } finally {
+            __decoEndEnvironmentModule(sink);
+          }
+        }
+        results[k] = r;
+        call[DONE] = k + 1;
+        if (call[BREAK]) break;
+      }
+    } finally {
+      current = null;
+    }
+  };
+  globalThis.__decoModuleAt = function (slot) { return modules[slot]; };
   globalThis.__decoModuleName = function (slot) { return nameOf(modules[slot]); };
   globalThis.__decoRelease = function (slots) {
     for (var i = 0; i < slots.length; i++) {

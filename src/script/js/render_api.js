@@ -15,10 +15,22 @@
   var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
       OP_MULT = 7, OP_IDENTITY = 8, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12,
       OP_PARAM = 13, OP_BEGIN_INSTANCE = 14, OP_END_INSTANCE = 15, OP_DRAW_INSTANCE = 16,
-      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19;
+      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19, OP_SINK = 20;
 
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
+
+  // The sink the calls go to: 0 the engine's RenderAPI target, k environment k - 1 (each
+  // environment object is a RenderAPIObject of its own sink). head[2] is the sink the buffer's
+  // last calls go to; a change is marked in the stream (OP_SINK) and counted in head[3].
+  function select(sink) {
+    var i = head[0];
+    if (i + 2 > capacity) { __native.flush(); i = head[0]; }
+    cmd[i] = OP_SINK; cmd[i + 1] = sink;
+    head[0] = i + 2;
+    head[2] = sink;
+    head[3] = head[3] + 1;
+  }
 
   function reserve(n) {
     if (head[0] + n > capacity) __native.flush();
@@ -90,12 +102,14 @@
     head[0] = i + 2;
   }
 
-  function RenderAPIObject() {
+  function RenderAPIObject(sink) {
     this.__instances = new Set();
+    this.__sink = sink | 0;
   }
   var proto = RenderAPIObject.prototype;
 
   proto.Line = function (a, b, c, d, e, f) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var n = arguments.length;
     if (n === 0) return emitLine(0, 0, 0, 0, 1, 0);
     if (n === 1) return lineFromFrame(a);
@@ -120,6 +134,7 @@
   }
 
   proto.Circle = function (a, b) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var n = arguments.length;
     if (n === 2 && isFrame(a)) return circleInFrame(this, a, b);
     if (n === 0) return emitCircle(0, 0, 0, 1);
@@ -148,6 +163,7 @@
   }
 
   proto.Point = function (a, b, c) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var x, y, z;
     if (isFrame(a)) { x = a.px; y = a.py; z = a.pz; }
     else if (isObject(a)) { x = num(a.x); y = num(a.y); z = num(a.z); }
@@ -159,6 +175,7 @@
   };
 
   proto.Polygon = function (points, count) {
+    if (this.__sink !== head[2]) select(this.__sink);
     if (!points || typeof points.length !== "number")
       throw new TypeError("RenderAPI.Polygon takes an array of points");
     var n = count === undefined ? points.length : Math.min(count >>> 0, points.length);
@@ -174,6 +191,7 @@
   };
 
   proto.Arc = function (radius, angle) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var r = +radius, a = +angle;
     if (!isFinite(r + a)) bad("Arc");
     var i = reserve(3);
@@ -182,6 +200,7 @@
   };
 
   proto.Bezier = function (a, b, c, d, e, f) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var p = [];
     var mint = 0, maxt = 1;
     if (isFrame(a) && isFrame(b)) {
@@ -213,6 +232,7 @@
   }
 
   proto.translate = function (a, b, c) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var v = isObject(a) ? [num(a.x), num(a.y), num(a.z)] : [+a, num(b), num(c)];
     if (!isFinite(v[0] + v[1] + v[2])) bad("translate");
     var i = reserve(4);
@@ -220,14 +240,17 @@
     head[0] = i + 4;
   };
   proto.translateRel = function (a, b, c) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var v = isObject(a) ? [num(a.x), num(a.y), num(a.z)] : [+a, num(b), num(c)];
     emitMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1, v[0], v[1], v[2], "translateRel");
   };
   proto.scale = function (a, b, c) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var s = arguments.length === 1 && !isObject(a) ? [+a, +a, +a] : vec3(a, b, c, 1);
     emitMatrix(s[0], 0, 0, 0, s[1], 0, 0, 0, s[2], 0, 0, 0, "scale");
   };
   proto.rotate = function (degrees, ax, ay, az) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var x = 0, y = 0, z = 1;
     if (arguments.length >= 4) { x = +ax; y = +ay; z = +az; }
     var l = Math.sqrt(x * x + y * y + z * z);
@@ -239,21 +262,32 @@
                t * x * z + si * y, t * y * z - si * x, t * z * z + co, 0, 0, 0, "rotate");
   };
   proto.setFrame = function (frame) {
+    if (this.__sink !== head[2]) select(this.__sink);
     if (!isFrame(frame)) throw new TypeError("RenderAPI.setFrame takes a frame");
     emitFrame(frame, "setFrame");
   };
   proto.getFrame = function () {
-    var m = __native.currentFrame(), f = new Frame2();
+    var m = __native.currentFrame(this.__sink), f = new Frame2();
     f.rx = m[0]; f.ry = m[1]; f.rz = m[2]; f.hx = m[3]; f.hy = m[4]; f.hz = m[5];
     f.ux = m[6]; f.uy = m[7]; f.uz = m[8]; f.px = m[9]; f.py = m[10]; f.pz = m[11];
     return f;
   };
-  proto.loadIdentity = function () { emitSimple(OP_IDENTITY); };
-  proto.pushMatrix = function () { emitSimple(OP_PUSH); };
-  proto.popMatrix = function () { emitSimple(OP_POP); };
+  proto.loadIdentity = function () {
+    if (this.__sink !== head[2]) select(this.__sink);
+    emitSimple(OP_IDENTITY);
+  };
+  proto.pushMatrix = function () {
+    if (this.__sink !== head[2]) select(this.__sink);
+    emitSimple(OP_PUSH);
+  };
+  proto.popMatrix = function () {
+    if (this.__sink !== head[2]) select(this.__sink);
+    emitSimple(OP_POP);
+  };
 
   // Style: Color(kind, r, g, b[, a]), Color(kind, vector[, a]), Color(r, g, b), Color(vector).
   proto.Color = function (a, b, c, d, e) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var kind = 1, r, g, bl, al = 1;
     if (isObject(a)) { r = a.x; g = a.y; bl = a.z; if (b !== undefined) al = +b; }
     else if (isObject(b)) { kind = +a; r = b.x; g = b.y; bl = b.z; if (c !== undefined) al = +c; }
@@ -267,6 +301,7 @@
     head[0] = i + 6;
   };
   proto.lineWidth = function (w) {
+    if (this.__sink !== head[2]) select(this.__sink);
     w = +w;
     if (!(w >= 0) || !isFinite(w)) throw new TypeError("RenderAPI.lineWidth takes a width ≥ 0");
     var i = reserve(2);
@@ -275,6 +310,7 @@
   };
 
   proto.setParameter = function (type, value) {
+    if (this.__sink !== head[2]) select(this.__sink);
     var key = __decoConstant(type, "RenderAPI.setParameter");
     var v = typeof value === "number" ? value : typeof value === "boolean" ? +value :
             typeof value === "string" ? __decoConstant(value, "RenderAPI.setParameter") :
@@ -304,6 +340,7 @@
     return parts.join("|");
   }
   proto.instantiate = function () {
+    if (this.__sink !== head[2]) select(this.__sink);
     var id = instanceId(arguments);
     if (this.__instances.has(id)) {
       emitString(OP_DRAW_INSTANCE, id);
@@ -314,14 +351,19 @@
     return 0;
   };
   proto.Instantiate = proto.instantiate;
-  proto.endInstantiate = function () { emitSimple(OP_END_INSTANCE); };
+  proto.endInstantiate = function () {
+    if (this.__sink !== head[2]) select(this.__sink);
+    emitSimple(OP_END_INSTANCE);
+  };
   proto.instanceExists = function (name) { return this.__instances.has(String(name)); };
   proto.defineInstance = function (name) {
+    if (this.__sink !== head[2]) select(this.__sink);
     this.__instances.add(String(name));
     emitString(OP_BEGIN_INSTANCE, name);
   };
   proto.endInstance = proto.endInstantiate;
   proto.drawInstance = function (name) {
+    if (this.__sink !== head[2]) select(this.__sink);
     if (!this.__instances.has(String(name)))
       throw new TypeError("RenderAPI.drawInstance: no instance named \"" + String(name) + "\"");
     emitString(OP_DRAW_INSTANCE, name);
@@ -330,17 +372,39 @@
 
   globalThis.__decoRenderAPIPrototype = proto;
   globalThis.__decoApplyFrame = function (frame) {
+    if (head[2] !== 0) select(0);
     emitSimple(OP_PUSH);
     emitFrame(frame, "frame");
   };
-  globalThis.__decoPopFrame = function () { emitSimple(OP_POP); };
+  globalThis.__decoPopFrame = function () {
+    if (head[2] !== 0) select(0);
+    emitSimple(OP_POP);
+  };
   // The markers around module k's calls in a render batch (ScriptRuntime::renderBatch).
   globalThis.__decoBeginBatchItem = function (k) {
+    if (head[2] !== 0) select(0);
     var i = reserve(2);
     cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = k;
     head[0] = i + 2;
   };
-  globalThis.__decoEndBatchItem = function () { emitSimple(OP_END_MODULE); };
+  globalThis.__decoEndBatchItem = function () {
+    if (head[2] !== 0) select(0);
+    emitSimple(OP_END_MODULE);
+  };
+  // Around a module's environment<Name> call: the environment learns whose geometry arrives
+  // (beginModule resets its transform) and gets the module's frame applied, if it has one.
+  globalThis.__decoBeginEnvironmentModule = function (sink, id, frame) {
+    if (head[2] !== sink) select(sink);
+    var i = reserve(2);
+    cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = id;
+    head[0] = i + 2;
+    if (isFrame(frame)) emitFrame(frame, "frame");
+  };
+  globalThis.__decoEndEnvironmentModule = function (sink) {
+    if (head[2] !== sink) select(sink);
+    emitSimple(OP_END_MODULE);
+  };
+  globalThis.__decoRenderAPIObject = RenderAPIObject;
   globalThis.__decoIsFrame = isFrame;
-  globalThis.RenderAPI = new RenderAPIObject();
+  globalThis.RenderAPI = new RenderAPIObject(0);
 })();

@@ -1,0 +1,105 @@
+#include "env/environment_loader.h"
+
+#include <dlfcn.h>
+
+#include <cctype>
+#include <string_view>
+#include <system_error>
+
+#ifndef DECO_ENV_INSTALL_DIR
+#error "DECO_ENV_INSTALL_DIR must name <prefix>/lib/deco/environments (set by src/CMakeLists.txt)"
+#endif
+
+namespace deco {
+namespace {
+
+bool isEnvironmentName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+std::unique_ptr<Environment> create(const EnvironmentEntry& entry, const std::string& name,
+                                    const std::string& objectName, EnvironmentHost& host, const std::string& origin) {
+  std::unique_ptr<Environment> environment;
+  try {
+    environment = entry.create(objectName, host);
+  } catch (const std::exception& e) {
+    throw EnvironmentError("environment " + name + " (" + origin + "): creating " + objectName +
+                           " failed: " + e.what());
+  } catch (...) {
+    throw EnvironmentError("environment " + name + " (" + origin + "): creating " + objectName +
+                           " failed with an unknown exception");
+  }
+  if (!environment)
+    throw EnvironmentError("environment " + name + " (" + origin + "): its factory returned no environment");
+  return environment;
+}
+
+}  // namespace
+
+std::string environmentLibraryName(const std::string& name) { return "libdeco-env-" + name + ".so"; }
+
+std::filesystem::path environmentInstallFolder() { return DECO_ENV_INSTALL_DIR; }
+
+std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
+                                                         const char* envPath) {
+  std::vector<std::filesystem::path> path;
+  if (!scriptalFolder.empty()) path.push_back(scriptalFolder);
+  if (envPath) {
+    std::string_view rest(envPath);
+    while (!rest.empty()) {
+      size_t colon = rest.find(':');
+      std::string_view folder = rest.substr(0, colon);
+      if (!folder.empty()) path.emplace_back(folder);
+      rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+    }
+  }
+  path.push_back(environmentInstallFolder());
+  return path;
+}
+
+LoadedEnvironment loadEnvironment(const std::string& name, const std::string& objectName, EnvironmentHost& host,
+                                  std::span<const std::filesystem::path> searchPath,
+                                  std::span<const EnvironmentEntry> builtins) {
+  if (!isEnvironmentName(name))
+    throw EnvironmentError("\"" + name + "\" is not an environment name (letters, digits and _ only)");
+  for (const EnvironmentEntry& entry : builtins)
+    if (name == entry.name) return {nullptr, create(entry, name, objectName, host, "built-in"), "built-in"};
+
+  std::string file = environmentLibraryName(name), tried;
+  for (const auto& folder : searchPath) {
+    std::filesystem::path candidate = folder / file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(candidate, ec)) {
+      tried += "\n  " + candidate.string();
+      continue;
+    }
+    std::string origin = candidate.string();
+    void* handle = dlopen(origin.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw EnvironmentError("environment " + name + ": cannot load " + origin + ": " + dlerror());
+    std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
+    using EntryFunction = const EnvironmentEntry* (*)();
+    auto function = reinterpret_cast<EntryFunction>(dlsym(handle, kEnvironmentEntrySymbol));
+    if (!function)
+      throw EnvironmentError("environment " + name + ": " + origin + " has no " + kEnvironmentEntrySymbol +
+                             " function (define it with DECO_ENVIRONMENT_ENTRY)");
+    const EnvironmentEntry* entry = function();
+    if (!entry) throw EnvironmentError("environment " + name + ": " + origin + " returned no entry");
+    if (entry->abiVersion != kEnvironmentAbiVersion)
+      throw EnvironmentError("environment " + name + ": " + origin + " was built for environment ABI " +
+                             std::to_string(entry->abiVersion) + ", this deco has ABI " +
+                             std::to_string(kEnvironmentAbiVersion) + ": rebuild it against this deco's SDK");
+    if (!entry->name || name != entry->name)
+      throw EnvironmentError("environment " + name + ": " + origin + " provides the environment " +
+                             (entry->name ? entry->name : "(unnamed)") + ", not " + name);
+    if (!entry->create) throw EnvironmentError("environment " + name + ": " + origin + " has no factory");
+    auto environment = create(*entry, name, objectName, host, origin);
+    return {std::move(library), std::move(environment), origin};
+  }
+  throw EnvironmentError("unknown environment " + name + ": it is not built in, and no " + file +
+                         " is in the search path (the scriptal's folder, DECO_ENV_PATH, the install folder):" + tried);
+}
+
+}  // namespace deco

@@ -1,0 +1,47 @@
+// Finding and creating environments by name (paper Section 6: Engine.addEnvironment("Name")).
+//
+// A name is first looked up among the built-ins, then as the shared library
+// `libdeco-env-<Name>.so` in each folder of the search path, in order:
+//   1. the scriptal's folder,
+//   2. each folder of the colon-separated DECO_ENV_PATH (empty entries are skipped),
+//   3. the install folder, <prefix>/lib/deco/environments.
+// A library exports DECO_ENVIRONMENT_ENTRY; its entry must carry kEnvironmentAbiVersion and
+// the name that was asked for. Every failure throws EnvironmentError naming the environment,
+// the library and (when nothing was found) every path tried.
+//
+// Loading one library twice (two object names) calls its factory twice: two independent
+// environments sharing the library's code, which stays loaded while either lives.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "deco/environment.h"
+
+namespace deco {
+
+struct LoadedEnvironment {
+  std::shared_ptr<void> library;  // the dlopen handle (null for a built-in); outlives `environment`
+  std::unique_ptr<Environment> environment;
+  std::string origin;             // "built-in" or the library's path, for messages
+};
+
+// The library file name for an environment name: libdeco-env-<Name>.so.
+std::string environmentLibraryName(const std::string& name);
+
+// The search path above for a scriptal in `scriptalFolder` (empty: none); `envPath` is the
+// value of DECO_ENV_PATH (null: unset).
+std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
+                                                         const char* envPath);
+
+// The install folder compiled in (<prefix>/lib/deco/environments).
+std::filesystem::path environmentInstallFolder();
+
+LoadedEnvironment loadEnvironment(const std::string& name, const std::string& objectName, EnvironmentHost& host,
+                                  std::span<const std::filesystem::path> searchPath,
+                                  std::span<const EnvironmentEntry> builtins);
+
+}  // namespace deco
