@@ -12,6 +12,17 @@ target_compile_definitions(deco_tests PRIVATE
   DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DECO_BINARY="$<TARGET_FILE:deco>"
   DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>")
+# Environmental libraries the loader and binding tests load (tests/fixtures/environments).
+foreach(fixture Echo WrongAbi NoEntry Throws WrongName)
+  add_library(deco-env-${fixture} MODULE fixtures/environments/fixture_environment.cpp)
+  target_compile_definitions(deco-env-${fixture} PRIVATE DECO_FIXTURE_${fixture})
+  target_include_directories(deco-env-${fixture} PRIVATE ${DECO_SDK_INCLUDE_DIRS})
+  set_target_properties(deco-env-${fixture} PROPERTIES PREFIX "lib" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/environments)
+  add_dependencies(deco_tests deco-env-${fixture})
+endforeach()
+target_compile_definitions(deco_tests PRIVATE DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
+
 gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 find_program(NODE node REQUIRED)
