@@ -2,6 +2,7 @@
 // libdeco-env-<Name>.so along the search path; each failure names the environment, the library
 // and, when nothing was found, every path tried.
 #include "env/environment_loader.h"
+#include "null_host.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,16 +14,7 @@
 namespace deco {
 namespace {
 
-class NullHost : public EnvironmentHost {
- public:
-  Variant call(const Callback&, const Args&) override { return {}; }
-  void removeModule(ModuleId) override {}
-  bool containsModule(ModuleId) const override { return false; }
-  double random() override { return 0; }
-  std::optional<std::pair<Vector3, Vector3>> sceneBounds() const override { return std::nullopt; }
-  void log(LogLevel, const std::string&) override {}
-  std::string resolve(const std::string& name) const override { return name; }
-};
+using test::NullHost;
 
 class Constant : public Environment {
  public:
