@@ -53,7 +53,7 @@
     if (objectName === undefined) objectName = "Environment" + name;
     if (!/^[A-Za-z_$][A-Za-z0-9_$]*$/.test(objectName))
       throw new TypeError("Engine.addEnvironment: \"" + objectName + "\" is not a valid object name");
-    if (objectName in globalThis && !(globalThis[objectName] && globalThis[objectName].__environment))
+    if (objectName in globalThis)
       throw new TypeError("Engine.addEnvironment: the global " + objectName + " exists already");
     var events = flag === undefined ? true : flag === kEnvDontProcessEvents ? false : !!flag;
     var made = __native.addEnvironment(name, objectName, events), index = made[0];
@@ -72,7 +72,6 @@
     __decoRenderAPIObject.call(env, index + 1);
     hidden(env, "__index", index);
     hidden(env, "__objectName", objectName);
-    hidden(env, "__environment", true);
     hidden(env, "__method", "environment" + (objectName.indexOf("Environment") === 0 ? objectName.slice(11) : objectName));
     hidden(env, "prototype", prototype);
     environments[index] = env;
