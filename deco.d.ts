@@ -107,6 +107,8 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+/** Engine.addEnvironment's flag (501): the environment receives no input events. */
+declare const kEnvDontProcessEvents: number;
 
 /** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
 type DecoConstant = number | string | boolean;
@@ -458,6 +460,47 @@ interface DecoRenderAPI {
 declare const RenderAPI: DecoRenderAPI;
 
 // ---------------------------------------------------------------------------------------------
+// Environments (paper Section 6): Environment<Name> objects made by Engine.addEnvironment.
+
+/** An item of an environment's menu (getMenu). */
+interface DecoEnvironmentMenuItem {
+  type: "integer" | "float" | "vector" | "boolean" | "string" | "divider";
+  name: string;
+  label: string;
+  unit: string;
+  value: any;
+  min: any;
+  max: any;
+  step: any;
+}
+
+/**
+ * An environment: a RenderAPI whose primitives go to the environment (a module's
+ * `render(environment, 1)` sends its shape), plus queries. Values cross as numbers, booleans,
+ * strings, vectors, frames, modules (the same objects come back), arrays and any other object.
+ * The environment's own methods (e.g. EnvironmentCollision.collides) are added by name.
+ */
+interface DecoEnvironment extends DecoRenderAPI {
+  /** Section 6.1: name/value pairs come back as an object, a single value as itself. */
+  query(...params: any[]): any;
+  /** A query whose answer is dropped. */
+  send(...params: any[]): void;
+  /**
+   * Section 6.2: the environment answers once it has all the queries of the pass (or when it
+   * decides) by calling object[methodName](...methodParams or its own arguments).
+   */
+  delayedQuery(envParams: any, object: object, methodName: string, ...methodParams: any[]): void;
+  /** Section 8.1: the environment's parameters. */
+  getMenu(): DecoEnvironmentMenuItem[];
+  setParamValue(name: string, value: any): boolean;
+  /** Serves the environment pass for modules without their own environment<Name> method. */
+  commonQuery?(module: DecoModule, engine: DecoEngine): DecoCallResult;
+  /** This environment's own prototype (the paper assigns commonQuery through it). */
+  prototype: any;
+  [method: string]: any;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Modules (paper Sections 4.1, 7): any object added with Engine.addModule.
 
 /** A module: an object with any of these optional members, plus its own state. */
@@ -468,6 +511,12 @@ interface DecoModule {
   produce?(engine: DecoEngine): DecoCallResult;
   /** Called in every render pass (see kIncrementalRender); draws the module through `api`. */
   render?(api: DecoRenderAPI, byEnvironment?: number): DecoCallResult;
+  /**
+   * environment<Name>(engine, environment): called after each produce pass for each environment
+   * (Name = its object name without "Environment"), with the module's frame applied to the
+   * environment; kDontCallAgain stops the calls for that environment.
+   */
+  [environmentMethod: `environment${string}`]: ((engine: DecoEngine, environment: DecoEnvironment) => DecoCallResult);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -503,6 +552,14 @@ interface DecoEngine {
   produce(): void;
   /** Runs one render pass into the engine's RenderAPI. */
   render(api?: DecoRenderAPI): void;
+  /**
+   * Loads the environment `name` (paper Section 6): a built-in, else libdeco-env-<name>.so from
+   * the scriptal's folder, DECO_ENV_PATH or <prefix>/lib/deco/environments. Defines the global
+   * `objectName` (default "Environment" + name) and returns it. `flag`: kEnvDontProcessEvents,
+   * or the paper's sendMouseEvents (a boolean); it may also be the second argument.
+   */
+  addEnvironment(name: string, objectName?: string, flag?: number | boolean): DecoEnvironment;
+  addEnvironment(name: string, flag: number | boolean): DecoEnvironment;
   /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` (a name like `my-lib` may be spelled `myLibInitialize`) if defined and returns its result. */
   evalFile(name: string, ...initArgs: any[]): any;
   /** Writes its arguments, joined, as one line to the log. */

@@ -95,6 +95,8 @@ class DensityEnvironment : public deco::Environment {
 
   bool render(deco::RenderAPI& api) override {
     if (!show_ || cells_.empty()) return false;
+    api.color(deco::ColorKind::Stroke, {0.6, 0.6, 0.8, 1});
+    api.color(deco::ColorKind::Fill, {0, 0, 0, 0});
     for (const auto& [c, count] : cells_) {
       (void)count;
       Vector3 a{c.first * cell_, c.second * cell_, 0};

@@ -87,8 +87,9 @@ struct RunResult {
 RunResult runDeco(const std::string& scriptal, const std::vector<std::string>& options, const fs::path& output) {
   fs::path errors = output;
   errors += ".stderr";
-  std::string command = "cd " + shellQuote(kSource.string()) + " && " + shellQuote(DECO_BINARY) + " run " +
-                        shellQuote(scriptal);
+  // Environment scriptals find the example library (examples/environments) through DECO_ENV_PATH.
+  std::string command = "cd " + shellQuote(kSource.string()) + " && DECO_ENV_PATH=" +
+                        shellQuote(DECO_EXAMPLE_ENV_DIR) + " " + shellQuote(DECO_BINARY) + " run " + shellQuote(scriptal);
   for (const auto& o : options) command += " " + shellQuote(o);
   command += " --quiet -o " + shellQuote(output.string()) + " 2>" + shellQuote(errors.string());
   int status = std::system(command.c_str());
