@@ -125,6 +125,13 @@ B("RenderAPI.Line(x1, y1, x2, y2)", 5e6, "var r = RenderAPI;", "r.Line(i, 1, 2, 
   { setup: "", body: "plainLine(i, 1, 0, 2, 3, 0);", result: "plainHead[0]" });
 B("RenderAPI.Circle(p, r)", 5e6, "var r = RenderAPI, p = new Vector2(1, 2);", "r.Circle(p, 3);", "__decoCmdHead[0]");
 B("RenderAPI.Color(r, g, b)", 5e6, "var r = RenderAPI;", "r.Color(0.5, 0.25, 1);", "__decoCmdHead[0]");
+// An environment object (environment.js makes them so) is a RenderAPI of another sink: a
+// change of sink costs a marker in the stream.
+B("environment: e.Line()", 5e6, "var e = new __decoRenderAPIObject(1);", "e.Line();", "__decoCmdHead[0]",
+  { setup: "", body: "plainLine(0, 0, 0, 0, 1, 0);", result: "plainHead[0]" });
+B("RenderAPI and environment alternating: r.Line(); e.Line()", 2e6,
+  "var r = RenderAPI, e = new __decoRenderAPIObject(1);", "r.Line(); e.Line();", "__decoCmdHead[0]",
+  { setup: "", body: "plainLine(0, 0, 0, 0, 1, 0); plainLine(0, 0, 0, 0, 1, 0);", result: "plainHead[0]" });
 
 // The same operations a few calls down, as in a scriptal: the engine's batch loops (engine.js)
 // call m.produce(Engine) directly and m.render(api) through a helper, and a scriptal's methods

@@ -100,8 +100,8 @@ JSGlobalContextRef makeContext(const std::vector<std::pair<std::string, std::str
   setFunction(ctx, "__now", now);
   setFunction(ctx, "print", print);
   eval(ctx,
-       "var __decoCmd = new Float64Array(65536), __decoCmdHead = new Int32Array(2), __decoCmdStrings = [];\n"
-       "var __native = { flush() { __decoCmdHead[0] = 0; __decoCmdHead[1] = 0; } };\n"
+       "var __decoCmd = new Float64Array(65536), __decoCmdHead = new Int32Array(4), __decoCmdStrings = [];\n"
+       "var __native = { flush() { __decoCmdHead[0] = 0; __decoCmdHead[1] = 0; __decoCmdHead[3] = 0; } };\n"
        "var kRenderAPIname = 4;\n"
        "var __decoBudget = 1000000;\n"
        "function __decoRunaway(line) { __decoBudget = 1000000; }\n",
