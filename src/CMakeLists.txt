@@ -28,8 +28,7 @@ function(deco_exports_sdk target)
   target_link_libraries(${target} PRIVATE -Wl,--whole-archive deco_core deco_render deco_env
                         -Wl,--no-whole-archive)
 endfunction()
-set_source_files_properties(env/environment_loader.cpp PROPERTIES COMPILE_DEFINITIONS
-  DECO_ENV_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/deco/environments")
+
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
   engine/topology.cpp)

@@ -25,6 +25,11 @@ target_compile_definitions(deco_tests PRIVATE DECO_FIXTURE_ENV_DIR="${CMAKE_CURR
 
 gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+# The SDK from outside the tree: install, build examples/environments against the installed
+# headers, load it from the install folder (scripts/check-sdk-install; about 8 s).
+add_test(NAME sdk.install COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sdk-install ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 find_program(NODE node REQUIRED)
 foreach(dir rewrite script)
   add_test(NAME node.${dir} COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/

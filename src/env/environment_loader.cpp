@@ -6,10 +6,6 @@
 #include <string_view>
 #include <system_error>
 
-#ifndef DECO_ENV_INSTALL_DIR
-#error "DECO_ENV_INSTALL_DIR must name <prefix>/lib/deco/environments (set by src/CMakeLists.txt)"
-#endif
-
 namespace deco {
 namespace {
 
@@ -41,7 +37,13 @@ std::unique_ptr<Environment> create(const EnvironmentEntry& entry, const std::st
 
 std::string environmentLibraryName(const std::string& name) { return "libdeco-env-" + name + ".so"; }
 
-std::filesystem::path environmentInstallFolder() { return DECO_ENV_INSTALL_DIR; }
+std::filesystem::path environmentInstallFolder() {
+  // The running executable is <prefix>/bin/deco: relocatable, whatever --prefix installed it.
+  std::error_code ec;
+  std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
+  std::filesystem::path prefix = ec ? std::filesystem::path("/usr/local") : exe.parent_path().parent_path();
+  return prefix / "lib" / "deco" / "environments";
+}
 
 std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
                                                          const char* envPath) {

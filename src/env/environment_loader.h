@@ -4,7 +4,8 @@
 // `libdeco-env-<Name>.so` in each folder of the search path, in order:
 //   1. the scriptal's folder,
 //   2. each folder of the colon-separated DECO_ENV_PATH (empty entries are skipped),
-//   3. the install folder, <prefix>/lib/deco/environments.
+//   3. the install folder, <prefix>/lib/deco/environments, where <prefix> is the folder above
+//      the running executable's (<prefix>/bin/deco), so an installed tree can be moved.
 // A library exports DECO_ENVIRONMENT_ENTRY; its entry must carry kEnvironmentAbiVersion and
 // the name that was asked for. Every failure throws EnvironmentError naming the environment,
 // the library and (when nothing was found) every path tried.
@@ -37,7 +38,7 @@ std::string environmentLibraryName(const std::string& name);
 std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
                                                          const char* envPath);
 
-// The install folder compiled in (<prefix>/lib/deco/environments).
+// The install folder (<prefix>/lib/deco/environments, from the running executable's path).
 std::filesystem::path environmentInstallFolder();
 
 LoadedEnvironment loadEnvironment(const std::string& name, const std::string& objectName, EnvironmentHost& host,
