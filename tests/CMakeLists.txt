@@ -5,12 +5,30 @@ include(GoogleTest)
 
 file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(deco_tests ${DECO_TEST_SOURCES})
+deco_exports_sdk(deco_tests)  # the tests load examples/environments' library (first: see deco_exports_sdk)
 target_link_libraries(deco_tests PRIVATE deco_script deco_env GTest::gtest GTest::gtest_main)
-add_dependencies(deco_tests deco)  # the golden and command-line tests run the binary
+add_dependencies(deco_tests deco deco-env-Density)  # the golden and command-line tests run the binary
 target_compile_definitions(deco_tests PRIVATE
   DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DECO_BINARY="$<TARGET_FILE:deco>")
+  DECO_BINARY="$<TARGET_FILE:deco>"
+  DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>")
+# Environmental libraries the loader and binding tests load (tests/fixtures/environments).
+foreach(fixture Echo WrongAbi NoEntry Throws WrongName)
+  add_library(deco-env-${fixture} MODULE fixtures/environments/fixture_environment.cpp)
+  target_compile_definitions(deco-env-${fixture} PRIVATE DECO_FIXTURE_${fixture})
+  target_include_directories(deco-env-${fixture} PRIVATE ${DECO_SDK_INCLUDE_DIRS})
+  set_target_properties(deco-env-${fixture} PROPERTIES PREFIX "lib" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/environments)
+  add_dependencies(deco_tests deco-env-${fixture})
+endforeach()
+target_compile_definitions(deco_tests PRIVATE DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
+
 gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The SDK from outside the tree: install, build examples/environments against the installed
+# headers, load it from the install folder (scripts/check-sdk-install; about 8 s).
+add_test(NAME sdk.install COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sdk-install ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 find_program(NODE node REQUIRED)
 foreach(dir rewrite script)

@@ -34,7 +34,7 @@ constexpr std::array kConstants{
     DECO_CONSTANT(SymmetryLabel),
     DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
     DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
-    DECO_CONSTANT(GetNormalAlongGeometry),
+    DECO_CONSTANT(GetNormalAlongGeometry), DECO_CONSTANT(EnvDontProcessEvents),
 };
 #undef DECO_CONSTANT
 

@@ -74,10 +74,13 @@ inline constexpr int psFinishTask = 405;
 // Geometry (paper Appendix E): render's bounding-shape flag (1, so that the `1` a module's
 // render receives from an environment may be passed on as it is) and getValue's queries.
 inline constexpr int RenderGeometryBBox = 1;
-inline constexpr int GetBoundingBox = 501;
-inline constexpr int GetGeometryLength = 502;
-inline constexpr int GetPointAlongGeometry = 503;
-inline constexpr int GetNormalAlongGeometry = 504;
+inline constexpr int GetBoundingBox = 901;
+inline constexpr int GetGeometryLength = 902;
+inline constexpr int GetPointAlongGeometry = 903;
+inline constexpr int GetNormalAlongGeometry = 904;
+
+// Engine.addEnvironment's flag: the environment gets no input events.
+inline constexpr int EnvDontProcessEvents = 800;
 }  // namespace k
 
 struct NamedConstant {
