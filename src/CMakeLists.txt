@@ -13,10 +13,11 @@ add_library(deco_render STATIC
   render/cairo_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
-add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp)
+add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
+  env/collision_environment.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(deco_env PUBLIC deco_render)
+target_link_libraries(deco_env PUBLIC deco_engine)
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
   engine/topology.cpp)

@@ -30,6 +30,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
     DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
+    DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
+    DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
+    DECO_CONSTANT(RenderGeometryBBox),
 };
 #undef DECO_CONSTANT
 

@@ -92,6 +92,14 @@ void CollisionIndex::removeOwner(uint64_t owner) {
   if (dead_ > std::max<size_t>(live_, 64)) rebuild();
 }
 
+size_t CollisionIndex::countOf(uint64_t owner) const {
+  auto it = owners_.find(owner);
+  size_t n = 0;
+  if (it != owners_.end())
+    for (uint32_t i = it->second; i != kNone; i = entries_[i].previousOfOwner) n += entries_[i].alive;
+  return n;
+}
+
 void CollisionIndex::clear() { *this = CollisionIndex(); }
 
 void CollisionIndex::rebuild() {
@@ -172,14 +180,20 @@ void CollisionIndex::place(uint32_t index) {
 }
 
 template <class Match>
-bool CollisionIndex::search(const Shape& shape, Match&& match) const {
+bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) const {
   double eps = epsilon(shape);
+  const Segment* querySegment = joints ? std::get_if<Segment>(&shape) : nullptr;
+  auto atJoint = [&](const Segment& s, int id) {
+    return querySegment && id == -1 && segmentsMeetAtJoint(*querySegment, s, eps);
+  };
   // The box filter is widened beyond eps so that it never rejects what the predicate accepts.
   Box box = bounds(shape).expanded(2 * eps);
   for (uint32_t i : large_) {
     const Entry& e = entries_[i];
-    if (e.alive && match(e.owner, e.id) && e.box.overlaps(box) && intersects(shape, e.shape, eps))
-      return true;
+    if (e.alive && match(e.owner, e.id) && e.box.overlaps(box) && intersects(shape, e.shape, eps)) {
+      const Segment* s = std::get_if<Segment>(&e.shape);
+      if (!s || !atJoint(*s, e.id)) return true;
+    }
   }
   if (grid_.empty() || !grid_.overlaps(box)) return false;
   auto hitsSegment = [&](const Segment& s) {
@@ -198,7 +212,8 @@ bool CollisionIndex::search(const Shape& shape, Match&& match) const {
         if (x != std::max(cellX(nodeBox.min.x), r.x0) || y != std::max(cellY(nodeBox.min.y), r.y0))
           continue;
         const Entry& e = entries_[node.entry];
-        bool hit = node.segment ? hitsSegment({node.a, node.b}) : intersects(shape, e.shape, eps);
+        bool hit = node.segment ? hitsSegment({node.a, node.b}) && !atJoint({node.a, node.b}, node.id)
+                                : intersects(shape, e.shape, eps);
         if (hit && e.alive) return true;
       }
   return false;
@@ -213,10 +228,12 @@ bool CollisionIndex::outsideBoundary(const Shape& shape) const {
   return boundary_->inside ? !firstInside || enclosesRing : firstInside || enclosesRing;
 }
 
-bool CollisionIndex::query(const Shape& shape, uint64_t ignoreOwner) const {
+bool CollisionIndex::query(const Shape& shape, const Exclusion& x) const {
   validate(shape);
-  if (search(shape, [&](uint64_t owner, int id) { return id == kBoundaryEntry || owner != ignoreOwner; }))
-    return true;
+  auto match = [&](uint64_t owner, int id) {
+    return id == kBoundaryEntry || (owner != x.owners[0] && owner != x.owners[1] && owner != x.owners[2]);
+  };
+  if (search(shape, x.joints, match)) return true;
   return boundary_ && outsideBoundary(shape);
 }
 
@@ -236,7 +253,7 @@ bool CollisionIndex::query(const Shape& shape, std::span<const std::string> only
   auto match = [&](uint64_t, int id) {
     return std::find(wanted.begin(), wanted.end(), id) != wanted.end();
   };
-  if (search(shape, match)) return true;
+  if (search(shape, false, match)) return true;
   return boundary && boundary_ && outsideBoundary(shape);
 }
 

@@ -7,6 +7,10 @@
 // query(shape, onlyIds) tests against the stored shapes with one of those ids only (the
 // boundary region counts when kBoundaryId is listed).
 //
+// query(shape, Exclusion) is the general module query: it leaves out up to three owners (the
+// querying module, a parent the shape grows from, a stand-in owner), and with joints = true a segment without an id (a module's)
+// that meets the query segment only at a joint (segmentsMeetAtJoint) does not collide.
+//
 // Touching counts as a collision: shapes collide when their distance is at most
 // epsilon(query) = kRelativeEpsilon × the scene's magnitude, the largest |coordinate| of
 // anything stored since the last clear() or of the query (rounding errors scale with it).
@@ -36,6 +40,7 @@
 // std::invalid_argument by insert, query and setBoundary.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -54,8 +59,16 @@ class CollisionIndex {
   static constexpr std::string_view kBoundaryId = "boundary";
   static constexpr size_t kLargeShapeCells = 1024;
 
+  struct Exclusion {
+    std::array<uint64_t, 3> owners;  // repeat one to leave out fewer
+    bool joints = false;
+  };
+
   void insert(const Shape& shape, uint64_t owner, std::string_view id = {});
-  bool query(const Shape& shape, uint64_t ignoreOwner) const;
+  bool query(const Shape& shape, uint64_t ignoreOwner) const {
+    return query(shape, Exclusion{{ignoreOwner, ignoreOwner, ignoreOwner}});
+  }
+  bool query(const Shape& shape, const Exclusion& exclusion) const;
   bool query(const Shape& shape, std::span<const std::string> onlyIds) const;
   void removeOwner(uint64_t owner);
   // Removes every stored shape and the boundary.
@@ -66,6 +79,9 @@ class CollisionIndex {
   double epsilon(const Shape& query) const;
   // The number of stored shapes, not counting the boundary.
   size_t size() const { return live_ - boundaryEdges_; }
+  // The number of owners with stored shapes, and the number of shapes of one owner.
+  size_t ownerCount() const { return owners_.size(); }
+  size_t countOf(uint64_t owner) const;
 
  private:
   static constexpr int kBoundaryEntry = -2;  // Entry::id of the boundary's edges
@@ -105,7 +121,7 @@ class CollisionIndex {
   int cellY(double y) const;
   CellRange cellRange(const Box& box) const;
   template <class Match>
-  bool search(const Shape& shape, Match&& match) const;
+  bool search(const Shape& shape, bool joints, Match&& match) const;
   bool outsideBoundary(const Shape& shape) const;
 
   std::vector<Entry> entries_;

@@ -109,6 +109,18 @@ bool segmentsIntersect(const Segment& s, const Segment& t, double eps) {
          pointSegmentDistanceSquared(s.a, t) <= e2 || pointSegmentDistanceSquared(s.b, t) <= e2;
 }
 
+bool segmentsMeetAtJoint(const Segment& s, const Segment& t, double eps) {
+  double e2 = eps * eps;
+  auto near = [&](Vector2 p, Vector2 q) { return (p - q).lengthSquared() <= e2; };
+  Vector2 sFar, tFar;
+  if (near(s.a, t.a)) sFar = s.b, tFar = t.b;
+  else if (near(s.a, t.b)) sFar = s.b, tFar = t.a;
+  else if (near(s.b, t.a)) sFar = s.a, tFar = t.b;
+  else if (near(s.b, t.b)) sFar = s.a, tFar = t.a;
+  else return false;
+  return pointSegmentDistanceSquared(sFar, t) > e2 && pointSegmentDistanceSquared(tFar, s) > e2;
+}
+
 bool segmentIntersectsCircle(const Segment& s, const Circle& c, double eps) {
   double r = c.radius + eps;
   return pointSegmentDistanceSquared(c.center, s) <= r * r;

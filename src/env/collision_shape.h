@@ -67,6 +67,11 @@ double pointSegmentDistanceSquared(Vector2 p, const Segment& s);
 bool pointInPolygon(Vector2 p, const Polygon& poly);
 
 bool segmentsIntersect(const Segment& s, const Segment& t, double eps);
+// Whether two segments touch only at a joint: an endpoint of each within eps of the other's,
+// with each one's far endpoint farther than eps from the other segment (two straight segments
+// from a common point meet again only when one contains the other, so this is exact). A tree's
+// branches meet their parent and siblings so; a crossing or a T-junction is no joint.
+bool segmentsMeetAtJoint(const Segment& s, const Segment& t, double eps);
 bool segmentIntersectsCircle(const Segment& s, const Circle& c, double eps);
 bool circlesIntersect(const Circle& c, const Circle& d, double eps);
 bool segmentIntersectsPolygon(const Segment& s, const Polygon& poly, double eps);

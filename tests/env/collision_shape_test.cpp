@@ -149,5 +149,18 @@ TEST(CollisionShape, ValidateRejectsNonFiniteAndDegenerate) {
   EXPECT_NO_THROW(validate(Polygon{{{0, 0}}}));
 }
 
+
+TEST(CollisionShape, SegmentsMeetAtAJointOnlyAtACommonEndpoint) {
+  Segment parent{{0, 0}, {0, 1}};
+  EXPECT_TRUE(segmentsMeetAtJoint(parent, {{0, 1}, {1, 2}}, 1e-12));
+  EXPECT_TRUE(segmentsMeetAtJoint({{1, 2}, {0, 1}}, parent, 1e-12));     // either end
+  EXPECT_TRUE(segmentsMeetAtJoint(parent, {{0, 0}, {0, -1}}, 1e-12));    // collinear, away
+  EXPECT_FALSE(segmentsMeetAtJoint(parent, {{0, 1}, {0, 0.5}}, 1e-12));  // back along it
+  EXPECT_FALSE(segmentsMeetAtJoint(parent, {{-1, 0.5}, {0, 0.5}}, 1e-12));  // T-junction
+  EXPECT_FALSE(segmentsMeetAtJoint(parent, {{-1, 0.5}, {1, 0.5}}, 1e-12));  // crossing
+  EXPECT_FALSE(segmentsMeetAtJoint(parent, {{0, 1}, {0, 1}}, 1e-12));      // a point at the end
+  EXPECT_TRUE(segmentsMeetAtJoint(parent, {{1e-13, 1}, {1, 1}}, 1e-12));   // within eps
+}
+
 }  // namespace
 }  // namespace deco
