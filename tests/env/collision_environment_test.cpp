@@ -372,3 +372,60 @@ TEST_F(CollisionEnv, RegistersItsMethods) {
 
 }  // namespace
 }  // namespace deco
+
+namespace deco {
+namespace {
+
+// Listing 1 played in C++: each line makes two children at its end (turned −25° and +35°);
+// each new line is drawn into the environment and removed when it collides. The tree stops
+// growing where branches would cross and at the scene box (Figure 4), and what is stored
+// crosses nowhere but at joints.
+TEST_F(CollisionEnv, ListingOneTreeStopsGrowing) {
+  host.scene = {{-5, 0, 0}, {5, 10, 0}};
+  struct Line {
+    ModuleId id;
+    Frame frame;
+  };
+  std::vector<Line> alive, fresh{{1, Frame::identity()}};
+  ModuleId next = 2;
+  int steps = 0;
+  while (!fresh.empty()) {
+    ASSERT_LT(++steps, 100) << "the tree does not stop";
+    std::vector<Line> kept;
+    for (const Line& l : fresh) {
+      env.beginModule(l.id);
+      env.multMatrix(l.frame);
+      env.line({0, 0, 0}, {0, 1, 0});
+      if (env.collides({})) env.removeModule(l.id);
+      else kept.push_back(l);
+      env.endModule();
+    }
+    fresh.clear();
+    for (const Line& l : kept) {
+      alive.push_back(l);
+      for (double turn : {-25.0, 35.0}) {
+        Frame f = l.frame;
+        f.advance(1);
+        f.rotateDeg(turn);
+        fresh.push_back({next++, f});
+      }
+    }
+  }
+  EXPECT_GT(alive.size(), 40u);
+  EXPECT_EQ(env.index().size(), alive.size());
+  std::vector<Segment> world;
+  for (const Line& l : alive) {
+    Vector3 a = l.frame.applyToPoint({0, 0, 0}), b = l.frame.applyToPoint({0, 1, 0});
+    world.push_back({{a.x, a.y}, {b.x, b.y}});
+    EXPECT_GE(std::min(a.y, b.y), -1e-9);
+    EXPECT_LE(std::max(std::abs(a.x), std::abs(b.x)), 5 + 1e-9);
+  }
+  double eps = 1e-8;
+  for (size_t i = 0; i < world.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (segmentsIntersect(world[i], world[j], eps))
+        EXPECT_TRUE(segmentsMeetAtJoint(world[i], world[j], eps)) << i << " crosses " << j;
+}
+
+}  // namespace
+}  // namespace deco

@@ -149,7 +149,6 @@ TEST(CollisionShape, ValidateRejectsNonFiniteAndDegenerate) {
   EXPECT_NO_THROW(validate(Polygon{{{0, 0}}}));
 }
 
-
 TEST(CollisionShape, SegmentsMeetAtAJointOnlyAtACommonEndpoint) {
   Segment parent{{0, 0}, {0, 1}};
   EXPECT_TRUE(segmentsMeetAtJoint(parent, {{0, 1}, {1, 2}}, 1e-12));
