@@ -103,19 +103,21 @@ size_t CollisionIndex::countOf(uint64_t owner) const {
 void CollisionIndex::clear() { *this = CollisionIndex(); }
 
 void CollisionIndex::rebuild() {
-  // Compact away removed entries; the owner chains are rebuilt with the new indices.
-  std::erase_if(entries_, [](const Entry& e) { return !e.alive; });
-  dead_ = 0;
-  owners_.clear();
-  Box scene;
-  for (uint32_t i = 0; i < entries_.size(); ++i) {
-    Entry& e = entries_[i];
-    scene.add(e.box);
-    if (e.id == kBoundaryEntry) continue;
-    auto [it, fresh] = owners_.try_emplace(e.owner, kNone);
-    e.previousOfOwner = it->second;
-    it->second = i;
+  // Compacting away removed entries renumbers them, so the owner chains are rebuilt then.
+  if (dead_ > 0) {
+    std::erase_if(entries_, [](const Entry& e) { return !e.alive; });
+    dead_ = 0;
+    owners_.clear();
+    for (uint32_t i = 0; i < entries_.size(); ++i) {
+      Entry& e = entries_[i];
+      if (e.id == kBoundaryEntry) continue;
+      auto [it, fresh] = owners_.try_emplace(e.owner, kNone);
+      e.previousOfOwner = it->second;
+      it->second = i;
+    }
   }
+  Box scene;
+  for (const Entry& e : entries_) scene.add(e.box);
   cells_.clear();
   nodes_.clear();
   large_.clear();
@@ -133,6 +135,7 @@ void CollisionIndex::rebuild() {
   double maxCells = 4.0 * static_cast<double>(entries_.size()) + 64;
   double typical = extentSum_ / static_cast<double>(std::max<size_t>(live_, 1));
   cell_ = std::max(typical, (size > 0 ? size : extent(grid_)) / std::sqrt(maxCells));
+  inverseCell_ = 1 / cell_;
   nx_ = std::max(1, static_cast<int>(std::ceil((grid_.max.x - grid_.min.x) / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((grid_.max.y - grid_.min.y) / cell_)));
   cells_.assign(size_t(nx_) * size_t(ny_), kNone);
@@ -145,18 +148,6 @@ Box CollisionIndex::Node::box() const {
   return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
 }
 
-int CollisionIndex::cellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - grid_.min.x) / cell_)), 0, nx_ - 1);
-}
-
-int CollisionIndex::cellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - grid_.min.y) / cell_)), 0, ny_ - 1);
-}
-
-CollisionIndex::CellRange CollisionIndex::cellRange(const Box& box) const {
-  return {cellX(box.min.x), cellY(box.min.y), cellX(box.max.x), cellY(box.max.y)};
-}
-
 void CollisionIndex::place(uint32_t index) {
   const Entry& e = entries_[index];
   CellRange r = cellRange(e.box);
@@ -164,7 +155,7 @@ void CollisionIndex::place(uint32_t index) {
     large_.push_back(index);
     return;
   }
-  Node node{e.box.min, e.box.max, e.owner, e.id, index, kNone, false};
+  Node node{e.box.min, e.box.max, e.owner, e.id, index, kNone, r.x0, r.y0, false};
   if (auto* s = std::get_if<Segment>(&e.shape)) {
     node.a = s->a;
     node.b = s->b;

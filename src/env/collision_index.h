@@ -102,6 +102,7 @@ class CollisionIndex {
     uint64_t owner;
     int id;
     uint32_t entry, next;
+    int x0, y0;  // the first cell of the shape's range
     bool segment;
     Box box() const;
   };
@@ -117,9 +118,18 @@ class CollisionIndex {
   void add(Entry entry);
   void rebuild();
   void place(uint32_t index);
-  int cellX(double x) const;
-  int cellY(double y) const;
-  CellRange cellRange(const Box& box) const;
+  // Truncation is floor once clamped at 0 (a value in (-1, 0) lands in cell 0 either way).
+  int cellX(double x) const {
+    double c = (x - grid_.min.x) * inverseCell_;
+    return c <= 0 ? 0 : c >= nx_ - 1 ? nx_ - 1 : static_cast<int>(c);
+  }
+  int cellY(double y) const {
+    double c = (y - grid_.min.y) * inverseCell_;
+    return c <= 0 ? 0 : c >= ny_ - 1 ? ny_ - 1 : static_cast<int>(c);
+  }
+  CellRange cellRange(const Box& box) const {
+    return {cellX(box.min.x), cellY(box.min.y), cellX(box.max.x), cellY(box.max.y)};
+  }
   template <class Match>
   bool search(const Shape& shape, bool joints, Match&& match) const;
   bool outsideBoundary(const Shape& shape) const;
@@ -134,7 +144,7 @@ class CollisionIndex {
   double magnitude_ = 0;
 
   Box grid_;  // empty until the first shape
-  double cell_ = 1;
+  double cell_ = 1, inverseCell_ = 1;
   int nx_ = 0, ny_ = 0;
   std::vector<uint32_t> cells_;  // per cell, its first node
   std::vector<Node> nodes_;
