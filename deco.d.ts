@@ -4,7 +4,7 @@
 // src/engine/constants.h; keep it in step with them.
 //
 // Not declared because not implemented yet: environments (Engine.addEnvironment and the
-// Environment<Name> objects), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
+// Environment<Name> objects; the Collision environment's methods are, as DecoCollisionMethods), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
 // Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, Engine.loadUserObject,
 // RenderAPI.genCylinder, setLight, setMaterial.
 //
@@ -107,6 +107,15 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+
+/** EnvironmentCollision.collides (701): test without storing what was drawn. */
+declare const kDontAddGeometry: number;
+/** EnvironmentCollision.addObstacle (702): the obstacle is not drawn into the scene. */
+declare const kDontRenderGeometry: number;
+/** EnvironmentCollision.setParameter (703): 1 lets geometry grow beyond the scene box; 0 (default) makes the box a wall. */
+declare const kGrowGrid: number;
+/** EnvironmentCollision.setBoundary (704): the boundary's inside is forbidden instead of required. */
+declare const kBoundaryOutside: number;
 
 /** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
 type DecoConstant = number | string | boolean;
@@ -456,6 +465,30 @@ interface DecoRenderAPI {
 }
 /** The engine's renderer; top-level code may draw through it too (replayed at every render pass). */
 declare const RenderAPI: DecoRenderAPI;
+
+/**
+ * The Collision environment's own methods (Engine.addEnvironment("Collision"), paper Section
+ * 4.4; src/env/collision_environment.h). The object is also a RenderAPI: a module draws its
+ * shape into it (this.render(environment[, 1])), then asks. Touching another module's shape
+ * counts as a collision, except where two lines meet end to end (a branch and its parent).
+ */
+interface DecoCollisionMethods {
+  /**
+   * Whether what the module just drew collides with other modules' shapes, obstacles, the
+   * boundary or (kGrowGrid 0) the scene box; the shapes are stored unless kDontAddGeometry.
+   * `module` defaults to the module being called; `ignore` leaves out another module's shapes
+   * (the parent), a list of ids tests against those obstacles only ("boundary": the boundary).
+   */
+  collides(module?: DecoModule, ignore?: DecoModule | string[] | null, flag?: DecoConstant): boolean;
+  /** Stores a Geometry's shapes as an obstacle (id "obstacle"); id "boundary" sets the boundary region. */
+  addObstacle(geometry: object, flagOrId?: DecoConstant, id?: string): void;
+  /** The region shapes must stay inside (even-odd), from one closed outline; kBoundaryOutside: must stay outside. */
+  setBoundary(geometry: object, flag?: DecoConstant): void;
+  /** Forgets every stored shape, obstacle, the boundary and pending delayed queries. */
+  reset(): void;
+  /** What is stored: {shapes, modules, obstacles}. */
+  query(): { shapes: number; modules: number; obstacles: number };
+}
 
 // ---------------------------------------------------------------------------------------------
 // Modules (paper Sections 4.1, 7): any object added with Engine.addModule.

@@ -32,7 +32,6 @@ constexpr std::array kConstants{
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
     DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
     DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
-    DECO_CONSTANT(RenderGeometryBBox),
 };
 #undef DECO_CONSTANT
 

@@ -65,12 +65,11 @@ inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
 
-// The Collision environment (env/collision_environment.h) and Geometry.render.
+// The Collision environment (env/collision_environment.h).
 inline constexpr int DontAddGeometry = 701;
 inline constexpr int DontRenderGeometry = 702;
 inline constexpr int GrowGrid = 703;
 inline constexpr int BoundaryOutside = 704;
-inline constexpr int RenderGeometryBBox = 705;
 }  // namespace k
 
 struct NamedConstant {

@@ -286,42 +286,46 @@ std::vector<Shape> CollisionEnvironment::drawn(const GeometryRef& geometry, cons
   return shapes;
 }
 
-Polygon CollisionEnvironment::outline(const GeometryRef& geometry, const char* method) {
+std::vector<Polygon> CollisionEnvironment::outline(const GeometryRef& geometry, const char* method) {
   std::vector<Shape> shapes = drawn(geometry, method);
-  if (shapes.size() == 1) {
-    if (auto* p = std::get_if<Polygon>(&shapes[0])) {
-      if (p->points.size() < 3) fail(method, "the boundary polygon needs at least 3 points");
-      return *p;
-    }
-    if (auto* c = std::get_if<Circle>(&shapes[0])) {
-      if (!(c->radius > 0)) fail(method, "the boundary circle has radius 0");
-      Frame start = Frame::translation({c->center.x - c->radius, c->center.y, 0});
-      std::vector<Vector2> ring = flattenArc(c->radius, 360, kFlattenTolerance * 2 * c->radius, start);
-      ring.pop_back();
-      return {std::move(ring)};
-    }
-  }
-  // Lines (and flattened curves) joined end to end, within kJoinTolerance × the outline's size.
-  const std::string why = "a boundary is one closed outline (a polygon, a circle, or lines joined end to end)";
+  const std::string why = "a boundary is made of closed outlines (polygons, circles, or lines joined end to end)";
   Box box;
-  for (const Shape& s : shapes) {
-    if (!std::holds_alternative<Segment>(s))
-      fail(method, why + "; this geometry has " + std::to_string(shapes.size()) + " shapes");
-    box.add(bounds(s));
-  }
+  for (const Shape& s : shapes) box.add(bounds(s));
   double join = kJoinTolerance * std::max(box.magnitude(), 1e-300);
-  Polygon ring;
+  std::vector<Polygon> rings;
+  Polygon chain;  // lines joined end to end, until they return to where they started
+  auto closeChain = [&] {
+    if (chain.points.empty()) return;
+    if ((chain.points.front() - chain.points.back()).length() > join)
+      fail(method, why + "; its lines do not close (they end away from where they start)");
+    chain.points.pop_back();
+    if (chain.points.size() < 3) fail(method, "a closed outline of the boundary needs at least 3 points");
+    rings.push_back(std::move(chain));
+    chain = {};
+  };
   for (const Shape& s : shapes) {
-    const Segment& seg = std::get<Segment>(s);
-    if (ring.points.empty()) ring.points.push_back(seg.a);
-    if ((ring.points.back() - seg.a).length() > join) fail(method, why + "; its lines are not joined end to end");
-    ring.points.push_back(seg.b);
+    if (auto* seg = std::get_if<Segment>(&s)) {
+      if (!chain.points.empty() && (chain.points.back() - seg->a).length() > join) closeChain();
+      if (chain.points.empty()) chain.points.push_back(seg->a);
+      chain.points.push_back(seg->b);
+      if (chain.points.size() > 3 && (chain.points.front() - chain.points.back()).length() <= join) closeChain();
+      continue;
+    }
+    closeChain();
+    if (auto* p = std::get_if<Polygon>(&s)) {
+      if (p->points.size() < 3) fail(method, "a boundary polygon needs at least 3 points");
+      rings.push_back(*p);
+    } else {
+      const Circle& c = std::get<Circle>(s);
+      if (!(c.radius > 0)) fail(method, "a boundary circle has radius 0");
+      Frame start = Frame::translation({c.center.x - c.radius, c.center.y, 0});
+      std::vector<Vector2> ring = flattenArc(c.radius, 360, kFlattenTolerance * 2 * c.radius, start);
+      ring.pop_back();
+      rings.push_back({std::move(ring)});
+    }
   }
-  if ((ring.points.front() - ring.points.back()).length() > join)
-    fail(method, why + "; its lines do not close (the last one ends away from where the first starts)");
-  ring.points.pop_back();
-  if (ring.points.size() < 3) fail(method, "the boundary outline needs at least 3 points");
-  return ring;
+  closeChain();
+  return rings;
 }
 
 void CollisionEnvironment::addObstacle(const Args& args) {

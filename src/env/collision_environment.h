@@ -19,12 +19,14 @@
 //   left out too; with a list of ids only the obstacles of those ids count ("boundary": the
 //   boundary region).
 // - addObstacle(geometry[, kDontRenderGeometry][, id]) stores the geometry's shapes as an
-//   obstacle with that id ("obstacle" by default); the id "boundary" makes the geometry's one
-//   closed outline the boundary region instead (shapes must stay inside it; even-odd, so a
-//   self-intersecting outline is allowed). Obstacles are drawn into the scene by render()
+//   obstacle with that id ("obstacle" by default); the id "boundary" makes the geometry's
+//   closed outlines the boundary region instead: shapes must stay inside it, even-odd over all
+//   outlines (a hole is a second outline; a self-intersecting outline is allowed). Lines
+//   joined end to end (within kJoinTolerance × the geometry's size) form one outline; lines
+//   that do not close are rejected. Obstacles are drawn into the scene by render()
 //   unless kDontRenderGeometry is given.
-// - setBoundary(geometry[, kBoundaryOutside]): the boundary region from the geometry's one
-//   closed outline; with kBoundaryOutside the region is forbidden instead.
+// - setBoundary(geometry[, kBoundaryOutside]): the boundary region from the geometry's
+//   closed outlines, as above; with kBoundaryOutside the region is forbidden instead.
 // - reset() forgets all stored shapes, obstacles, the boundary and pending delayed queries.
 // - setParameter(kGrowGrid, 0 | 1) (a RenderAPI parameter): 1 lets geometry grow beyond the
 //   scene box, 0 (the default) makes the scene box a wall.
@@ -51,7 +53,7 @@ namespace deco {
 class CollisionEnvironment : public Environment {
  public:
   static constexpr double kFlattenTolerance = 1e-3;
-  static constexpr double kJoinTolerance = 1e-9;  // relative: lines of one boundary outline meet
+  static constexpr double kJoinTolerance = 1e-9;  // relative: where lines of an outline meet
   static constexpr const char* kObstacleId = "obstacle";
 
   CollisionEnvironment(std::string objectName, EnvironmentHost& host);
@@ -106,7 +108,7 @@ class CollisionEnvironment : public Environment {
   void store(const std::vector<Shape>& shapes, const Request& r);
   void add(Shape shape, const char* primitive);
   std::vector<Shape> drawn(const GeometryRef& geometry, const char* method);
-  Polygon outline(const GeometryRef& geometry, const char* method);
+  std::vector<Polygon> outline(const GeometryRef& geometry, const char* method);
 
   CollisionIndex index_;
   std::vector<Shape> pending_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace deco {
 
@@ -60,7 +61,12 @@ void CollisionIndex::add(Entry entry) {
 }
 
 void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
-  validate(boundary);
+  setBoundary(std::vector<Polygon>{boundary}, inside);
+}
+
+void CollisionIndex::setBoundary(const std::vector<Polygon>& rings, bool inside) {
+  if (rings.empty()) throw std::invalid_argument("a boundary needs at least one ring");
+  for (const Polygon& ring : rings) validate(ring);
   for (Entry& e : entries_) {
     if (e.alive && e.id == kBoundaryEntry) {
       e.alive = false;
@@ -69,13 +75,16 @@ void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
       ++dead_;
     }
   }
-  boundary_ = Boundary{boundary, inside};
-  const auto& p = boundary.points;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    Shape edge = Segment{p[j], p[i]};
-    add({edge, bounds(edge), 0, kNone, kBoundaryEntry, true});
+  boundary_ = Boundary{rings, inside};
+  boundaryEdges_ = 0;
+  for (const Polygon& ring : rings) {
+    const auto& p = ring.points;
+    for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+      Shape edge = Segment{p[j], p[i]};
+      add({edge, bounds(edge), 0, kNone, kBoundaryEntry, true});
+    }
+    boundaryEdges_ += p.size();
   }
-  boundaryEdges_ = p.size();
 }
 
 void CollisionIndex::removeOwner(uint64_t owner) {
@@ -213,9 +222,12 @@ bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) cons
 bool CollisionIndex::outsideBoundary(const Shape& shape) const {
   // The edges were tested through the grid; here the shape is clear of them, so it lies in one
   // face of the ring (its first point tells which) unless it encloses the whole ring.
-  const Polygon& ring = boundary_->polygon;
-  bool firstInside = pointInPolygon(firstPoint(shape), ring);
-  bool enclosesRing = areaContains(shape, ring.points[0]);
+  // With several rings, even-odd over all of them.
+  bool firstInside = false, enclosesRing = false;
+  for (const Polygon& ring : boundary_->rings) {
+    firstInside ^= pointInPolygon(firstPoint(shape), ring);
+    enclosesRing = enclosesRing || areaContains(shape, ring.points[0]);
+  }
   return boundary_->inside ? !firstInside || enclosesRing : firstInside || enclosesRing;
 }
 

@@ -75,6 +75,8 @@ class CollisionIndex {
   void clear();
   // Replaces the boundary region.
   void setBoundary(const Polygon& boundary, bool inside = true);
+  // A boundary of several rings (an outline with holes): even-odd over all of them.
+  void setBoundary(const std::vector<Polygon>& rings, bool inside = true);
 
   double epsilon(const Shape& query) const;
   // The number of stored shapes, not counting the boundary.
@@ -107,7 +109,7 @@ class CollisionIndex {
     Box box() const;
   };
   struct Boundary {
-    Polygon polygon;
+    std::vector<Polygon> rings;
     bool inside;
   };
   struct CellRange {

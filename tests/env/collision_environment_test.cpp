@@ -236,6 +236,19 @@ TEST_F(CollisionEnv, BoundaryInsideOutsideAndSelfIntersecting) {
   EXPECT_FALSE(lineCollides(2, {9, 4, 0}, {9, 6, 0}));
   EXPECT_TRUE(lineCollides(3, {5, 1, 0}, {5, 2, 0}));  // below the crossing: outside
   EXPECT_TRUE(lineCollides(4, {4, 5, 0}, {6, 5, 0}));  // through the crossing
+
+  // A ring with a hole (two outlines, even-odd), the hole drawn as a circle.
+  GeometryRef ringWithHole = geometry([](RenderAPI& api) {
+    std::vector<Vector3> p{{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}};
+    api.polygon(p);
+    api.circle({5, 5, 0}, 2);
+  });
+  env.reset();
+  env.addObstacle({ringWithHole, k::DontRenderGeometry, "boundary"});
+  EXPECT_FALSE(lineCollides(1, {1, 1, 0}, {2, 1, 0}));
+  EXPECT_TRUE(lineCollides(2, {5, 5, 0}, {5.5, 5, 0}));    // in the hole
+  EXPECT_TRUE(lineCollides(3, {5, 1, 0}, {5, 4, 0}));      // into the hole
+  EXPECT_TRUE(lineCollides(4, {-1, -1, 0}, {-2, -2, 0}));  // outside
 }
 
 TEST_F(CollisionEnv, SceneBoxIsAWallUnlessTheGridGrows) {
@@ -347,12 +360,12 @@ TEST_F(CollisionEnv, ErrorsNameTheMethod) {
     api.line({0, 0, 0}, {1, 0, 0});
     api.line({1, 0, 0}, {1, 1, 0});
   });
-  EXPECT_TRUE(has(errorOf([&] { env.setBoundary({open}); }), "setBoundary: a boundary is one closed outline"));
-  GeometryRef two = geometry([](RenderAPI& api) {
+  EXPECT_TRUE(has(errorOf([&] { env.setBoundary({open}); }), "setBoundary: a boundary is made of closed outlines"));
+  GeometryRef openAfterRing = geometry([](RenderAPI& api) {
     api.circle({0, 0, 0}, 1);
-    api.circle({5, 0, 0}, 1);
+    api.line({5, 0, 0}, {6, 0, 0});
   });
-  EXPECT_TRUE(has(errorOf([&] { env.addObstacle({two, "boundary"}); }), "addObstacle: a boundary is one closed"));
+  EXPECT_TRUE(has(errorOf([&] { env.addObstacle({openAfterRing, "boundary"}); }), "addObstacle: a boundary is made of"));
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({square(0, 0, 1, 1), 9.0}); }), "setBoundary: argument 2"));
   EXPECT_TRUE(has(errorOf([&] { env.query({1.0}); }), "query: takes no arguments"));
   EXPECT_TRUE(has(errorOf([&] { env.delayedQuery({"x"}, {}); }), "delayedQuery: argument 1 must be a number"));
