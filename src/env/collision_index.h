@@ -84,6 +84,13 @@ class CollisionIndex {
   // The number of owners with stored shapes, and the number of shapes of one owner.
   size_t ownerCount() const { return owners_.size(); }
   size_t countOf(uint64_t owner) const;
+  // Calls f(shape, owner, id) for each stored shape (not the boundary's edges), in insertion
+  // order; id is empty for none.
+  template <class F>
+  void forEach(F&& f) const {
+    for (const Entry& e : entries_)
+      if (e.alive && e.id != kBoundaryEntry) f(e.shape, e.owner, e.id >= 0 ? std::string_view(ids_[e.id]) : std::string_view());
+  }
 
  private:
   static constexpr int kBoundaryEntry = -2;  // Entry::id of the boundary's edges

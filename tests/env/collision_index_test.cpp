@@ -280,5 +280,17 @@ TEST(CollisionIndex, ZeroLengthAndCoincidentShapes) {
   EXPECT_FALSE(index.query(seg(3, 3.5, 3, 4), uint64_t(1)));
 }
 
+TEST(CollisionIndex, ForEachListsTheStoredShapesInOrder) {
+  CollisionIndex index;
+  index.insert(Segment{{0, 0}, {1, 0}}, 1);
+  index.insert(Circle{{5, 5}, 1}, 0, "rock");
+  index.insert(Segment{{2, 0}, {3, 0}}, 2);
+  index.setBoundary(Polygon{{{-10, -10}, {10, -10}, {10, 10}}});
+  index.removeOwner(1);
+  std::vector<std::pair<uint64_t, std::string>> seen;
+  index.forEach([&](const Shape&, uint64_t owner, std::string_view id) { seen.emplace_back(owner, id); });
+  EXPECT_EQ(seen, (std::vector<std::pair<uint64_t, std::string>>{{0, "rock"}, {2, ""}}));
+}
+
 }  // namespace
 }  // namespace deco
