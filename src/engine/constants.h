@@ -65,6 +65,9 @@ inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
 
+// Engine.addEnvironment's flag: the environment gets no input events.
+inline constexpr int EnvDontProcessEvents = 501;
+
 // The Collision environment (env/collision_environment.h).
 inline constexpr int DontAddGeometry = 701;
 inline constexpr int DontRenderGeometry = 702;
