@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The baseline of bench/growth: the binary tree of the paper's Listing 1 (scriptals/paper/tree.js)
+// The baseline of bench/growth: the binary tree of the paper's Listing 1 (scriptals/paper/tree-unpruned.js)
 // written in plain JavaScript and run under node, with the same work on the JS side as OpenDeco
 // does it:
 // - Frame2 is OpenDeco's own src/script/js/frame.js, loaded into a node:vm context.

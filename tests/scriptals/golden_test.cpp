@@ -4,8 +4,9 @@
 // goldens with scripts/update-goldens and review the diff.
 //
 // Also the property the paper claims in Section 9.1.1: the L-system scriptal (Listing 2,
-// scriptals/paper/lsystem.js) draws the same tree as Listing 1 (scriptals/paper/tree.js) — at
-// the same number of steps, the two SVGs contain the same line segments.
+// scriptals/paper/lsystem.js) draws the same tree as Listing 1 without its collision test
+// (scriptals/paper/tree-unpruned.js) — at the same number of steps, the two SVGs contain the
+// same line segments.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -277,7 +279,7 @@ TEST_P(LsystemEqualsTree, SameLineSegments) {
   int steps = GetParam();
   fs::path dir = makeTempDir();
   std::vector<std::string> options = {"--steps", std::to_string(steps)};
-  RunResult tree = runDeco("scriptals/paper/tree.js", options, dir / "tree.svg");
+  RunResult tree = runDeco("scriptals/paper/tree-unpruned.js", options, dir / "tree.svg");
   ASSERT_EQ(tree.exitCode, 0) << tree.stderrText;
   RunResult lsystem = runDeco("scriptals/paper/lsystem.js", options, dir / "lsystem.svg");
   ASSERT_EQ(lsystem.exitCode, 0) << lsystem.stderrText;
@@ -311,5 +313,51 @@ TEST_P(LsystemEqualsTree, SameLineSegments) {
 
 INSTANTIATE_TEST_SUITE_P(PaperListings, LsystemEqualsTree, ::testing::Values(0, 1, 2, 5, 8),
                          [](const ::testing::TestParamInfo<int>& info) { return "steps" + std::to_string(info.param); });
+
+// --- Section 6.2: delayed queries resolve colliding siblings fairly ----------------------------
+
+// How many of an SVG's segments have no mirror image about the vertical centre line.
+int unmirrored(const std::vector<Segment>& segments, double width) {
+  int missing = 0;
+  for (const Segment& s : segments) {
+    Segment m{width - s.x0, s.y0, width - s.x1, s.y1};
+    if (std::none_of(segments.begin(), segments.end(), [&](const Segment& t) { return near(m, t, 0.01); })) ++missing;
+  }
+  return missing;
+}
+
+// scriptals/env/delayed-collision.js grows two mirror-image trees that ask by delayedQuery:
+// every line is judged on the same state, so the picture stays a mirror image. The same
+// scriptal asking with collides() one module after another favours the tree asked first.
+TEST(DelayedCollision, DelayedQueriesAreFairPlainQueriesFavourTheFirst) {
+  fs::path dir = makeTempDir();
+  RunResult delayed = runDeco("scriptals/env/delayed-collision.js", {}, dir / "delayed.svg");
+  ASSERT_EQ(delayed.exitCode, 0) << delayed.stderrText;
+  std::ofstream(dir / "plain.js") << "Engine.evalFile(" << std::quoted((kSource / "scriptals/env/delayed-collision.js").string()) << ")\n"
+      "ModuleLine.prototype.environmentCollision = function (engine, environment) {\n"
+      "  this.render(environment)\n"
+      "  if (environment.collides()) engine.removeModule(this)\n"
+      "  return kDontCallAgain\n"
+      "}\n"
+      "EnvironmentCollision.commonQuery = function (module, engine) {\n"
+      "  module.render(this, 1)\n"
+      "  if (this.collides(module)) engine.removeModule(module)\n"
+      "  return kDontCallAgain\n"
+      "}\n"
+      "Engine.clearModules()\n"
+      "Engine.addModule(new ModuleLine(left, [-25, 35]))\n"
+      "Engine.addModule(new MirrorLine(right, [25, -35]))\n";
+  RunResult plain = runDeco((dir / "plain.js").string(), {}, dir / "plain.svg");
+  ASSERT_EQ(plain.exitCode, 0) << plain.stderrText;
+  std::string error;
+  auto fair = lineSegments(readFile(dir / "delayed.svg"), error);
+  ASSERT_EQ(error, "");
+  auto first = lineSegments(readFile(dir / "plain.svg"), error);
+  ASSERT_EQ(error, "");
+  ASSERT_GT(fair.size(), 100u);
+  EXPECT_EQ(unmirrored(fair, 800), 0);
+  EXPECT_GT(unmirrored(first, 800), 10);
+  if (!HasFailure()) fs::remove_all(dir);
+}
 
 }  // namespace
