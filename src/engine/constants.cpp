@@ -35,6 +35,8 @@ constexpr std::array kConstants{
     DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
     DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
     DECO_CONSTANT(GetNormalAlongGeometry), DECO_CONSTANT(EnvDontProcessEvents),
+    DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
+    DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
 };
 #undef DECO_CONSTANT
 

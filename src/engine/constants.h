@@ -81,6 +81,12 @@ inline constexpr int GetNormalAlongGeometry = 904;
 
 // Engine.addEnvironment's flag: the environment gets no input events.
 inline constexpr int EnvDontProcessEvents = 800;
+
+// The Collision environment (env/collision_environment.h).
+inline constexpr int DontAddGeometry = 701;
+inline constexpr int DontRenderGeometry = 702;
+inline constexpr int GrowGrid = 703;
+inline constexpr int BoundaryOutside = 704;
 }  // namespace k
 
 struct NamedConstant {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace deco {
 
@@ -60,7 +61,12 @@ void CollisionIndex::add(Entry entry) {
 }
 
 void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
-  validate(boundary);
+  setBoundary(std::vector<Polygon>{boundary}, inside);
+}
+
+void CollisionIndex::setBoundary(const std::vector<Polygon>& rings, bool inside) {
+  if (rings.empty()) throw std::invalid_argument("a boundary needs at least one ring");
+  for (const Polygon& ring : rings) validate(ring);
   for (Entry& e : entries_) {
     if (e.alive && e.id == kBoundaryEntry) {
       e.alive = false;
@@ -69,13 +75,16 @@ void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
       ++dead_;
     }
   }
-  boundary_ = Boundary{boundary, inside};
-  const auto& p = boundary.points;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    Shape edge = Segment{p[j], p[i]};
-    add({edge, bounds(edge), 0, kNone, kBoundaryEntry, true});
+  boundary_ = Boundary{rings, inside};
+  boundaryEdges_ = 0;
+  for (const Polygon& ring : rings) {
+    const auto& p = ring.points;
+    for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+      Shape edge = Segment{p[j], p[i]};
+      add({edge, bounds(edge), 0, kNone, kBoundaryEntry, true});
+    }
+    boundaryEdges_ += p.size();
   }
-  boundaryEdges_ = p.size();
 }
 
 void CollisionIndex::removeOwner(uint64_t owner) {
@@ -92,22 +101,32 @@ void CollisionIndex::removeOwner(uint64_t owner) {
   if (dead_ > std::max<size_t>(live_, 64)) rebuild();
 }
 
+size_t CollisionIndex::countOf(uint64_t owner) const {
+  auto it = owners_.find(owner);
+  size_t n = 0;
+  if (it != owners_.end())
+    for (uint32_t i = it->second; i != kNone; i = entries_[i].previousOfOwner) n += entries_[i].alive;
+  return n;
+}
+
 void CollisionIndex::clear() { *this = CollisionIndex(); }
 
 void CollisionIndex::rebuild() {
-  // Compact away removed entries; the owner chains are rebuilt with the new indices.
-  std::erase_if(entries_, [](const Entry& e) { return !e.alive; });
-  dead_ = 0;
-  owners_.clear();
-  Box scene;
-  for (uint32_t i = 0; i < entries_.size(); ++i) {
-    Entry& e = entries_[i];
-    scene.add(e.box);
-    if (e.id == kBoundaryEntry) continue;
-    auto [it, fresh] = owners_.try_emplace(e.owner, kNone);
-    e.previousOfOwner = it->second;
-    it->second = i;
+  // Compacting away removed entries renumbers them, so the owner chains are rebuilt then.
+  if (dead_ > 0) {
+    std::erase_if(entries_, [](const Entry& e) { return !e.alive; });
+    dead_ = 0;
+    owners_.clear();
+    for (uint32_t i = 0; i < entries_.size(); ++i) {
+      Entry& e = entries_[i];
+      if (e.id == kBoundaryEntry) continue;
+      auto [it, fresh] = owners_.try_emplace(e.owner, kNone);
+      e.previousOfOwner = it->second;
+      it->second = i;
+    }
   }
+  Box scene;
+  for (const Entry& e : entries_) scene.add(e.box);
   cells_.clear();
   nodes_.clear();
   large_.clear();
@@ -125,6 +144,7 @@ void CollisionIndex::rebuild() {
   double maxCells = 4.0 * static_cast<double>(entries_.size()) + 64;
   double typical = extentSum_ / static_cast<double>(std::max<size_t>(live_, 1));
   cell_ = std::max(typical, (size > 0 ? size : extent(grid_)) / std::sqrt(maxCells));
+  inverseCell_ = 1 / cell_;
   nx_ = std::max(1, static_cast<int>(std::ceil((grid_.max.x - grid_.min.x) / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((grid_.max.y - grid_.min.y) / cell_)));
   cells_.assign(size_t(nx_) * size_t(ny_), kNone);
@@ -137,18 +157,6 @@ Box CollisionIndex::Node::box() const {
   return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
 }
 
-int CollisionIndex::cellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - grid_.min.x) / cell_)), 0, nx_ - 1);
-}
-
-int CollisionIndex::cellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - grid_.min.y) / cell_)), 0, ny_ - 1);
-}
-
-CollisionIndex::CellRange CollisionIndex::cellRange(const Box& box) const {
-  return {cellX(box.min.x), cellY(box.min.y), cellX(box.max.x), cellY(box.max.y)};
-}
-
 void CollisionIndex::place(uint32_t index) {
   const Entry& e = entries_[index];
   CellRange r = cellRange(e.box);
@@ -156,7 +164,7 @@ void CollisionIndex::place(uint32_t index) {
     large_.push_back(index);
     return;
   }
-  Node node{e.box.min, e.box.max, e.owner, e.id, index, kNone, false};
+  Node node{e.box.min, e.box.max, e.owner, e.id, index, kNone, r.x0, r.y0, false};
   if (auto* s = std::get_if<Segment>(&e.shape)) {
     node.a = s->a;
     node.b = s->b;
@@ -172,14 +180,20 @@ void CollisionIndex::place(uint32_t index) {
 }
 
 template <class Match>
-bool CollisionIndex::search(const Shape& shape, Match&& match) const {
+bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) const {
   double eps = epsilon(shape);
+  const Segment* querySegment = joints ? std::get_if<Segment>(&shape) : nullptr;
+  auto atJoint = [&](const Segment& s, int id) {
+    return querySegment && id == -1 && segmentsMeetAtJoint(*querySegment, s, eps);
+  };
   // The box filter is widened beyond eps so that it never rejects what the predicate accepts.
   Box box = bounds(shape).expanded(2 * eps);
   for (uint32_t i : large_) {
     const Entry& e = entries_[i];
-    if (e.alive && match(e.owner, e.id) && e.box.overlaps(box) && intersects(shape, e.shape, eps))
-      return true;
+    if (e.alive && match(e.owner, e.id) && e.box.overlaps(box) && intersects(shape, e.shape, eps)) {
+      const Segment* s = std::get_if<Segment>(&e.shape);
+      if (!s || !atJoint(*s, e.id)) return true;
+    }
   }
   if (grid_.empty() || !grid_.overlaps(box)) return false;
   auto hitsSegment = [&](const Segment& s) {
@@ -198,7 +212,8 @@ bool CollisionIndex::search(const Shape& shape, Match&& match) const {
         if (x != std::max(cellX(nodeBox.min.x), r.x0) || y != std::max(cellY(nodeBox.min.y), r.y0))
           continue;
         const Entry& e = entries_[node.entry];
-        bool hit = node.segment ? hitsSegment({node.a, node.b}) : intersects(shape, e.shape, eps);
+        bool hit = node.segment ? hitsSegment({node.a, node.b}) && !atJoint({node.a, node.b}, node.id)
+                                : intersects(shape, e.shape, eps);
         if (hit && e.alive) return true;
       }
   return false;
@@ -207,16 +222,21 @@ bool CollisionIndex::search(const Shape& shape, Match&& match) const {
 bool CollisionIndex::outsideBoundary(const Shape& shape) const {
   // The edges were tested through the grid; here the shape is clear of them, so it lies in one
   // face of the ring (its first point tells which) unless it encloses the whole ring.
-  const Polygon& ring = boundary_->polygon;
-  bool firstInside = pointInPolygon(firstPoint(shape), ring);
-  bool enclosesRing = areaContains(shape, ring.points[0]);
+  // With several rings, even-odd over all of them.
+  bool firstInside = false, enclosesRing = false;
+  for (const Polygon& ring : boundary_->rings) {
+    firstInside ^= pointInPolygon(firstPoint(shape), ring);
+    enclosesRing = enclosesRing || areaContains(shape, ring.points[0]);
+  }
   return boundary_->inside ? !firstInside || enclosesRing : firstInside || enclosesRing;
 }
 
-bool CollisionIndex::query(const Shape& shape, uint64_t ignoreOwner) const {
+bool CollisionIndex::query(const Shape& shape, const Exclusion& x) const {
   validate(shape);
-  if (search(shape, [&](uint64_t owner, int id) { return id == kBoundaryEntry || owner != ignoreOwner; }))
-    return true;
+  auto match = [&](uint64_t owner, int id) {
+    return id == kBoundaryEntry || (owner != x.owners[0] && owner != x.owners[1] && owner != x.owners[2]);
+  };
+  if (search(shape, x.joints, match)) return true;
   return boundary_ && outsideBoundary(shape);
 }
 
@@ -236,7 +256,7 @@ bool CollisionIndex::query(const Shape& shape, std::span<const std::string> only
   auto match = [&](uint64_t, int id) {
     return std::find(wanted.begin(), wanted.end(), id) != wanted.end();
   };
-  if (search(shape, match)) return true;
+  if (search(shape, false, match)) return true;
   return boundary && boundary_ && outsideBoundary(shape);
 }
 

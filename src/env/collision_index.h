@@ -7,6 +7,10 @@
 // query(shape, onlyIds) tests against the stored shapes with one of those ids only (the
 // boundary region counts when kBoundaryId is listed).
 //
+// query(shape, Exclusion) is the general module query: it leaves out up to three owners (the
+// querying module, a parent the shape grows from, a stand-in owner), and with joints = true a segment without an id (a module's)
+// that meets the query segment only at a joint (segmentsMeetAtJoint) does not collide.
+//
 // Touching counts as a collision: shapes collide when their distance is at most
 // epsilon(query) = kRelativeEpsilon × the scene's magnitude, the largest |coordinate| of
 // anything stored since the last clear() or of the query (rounding errors scale with it).
@@ -36,6 +40,7 @@
 // std::invalid_argument by insert, query and setBoundary.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -54,18 +59,38 @@ class CollisionIndex {
   static constexpr std::string_view kBoundaryId = "boundary";
   static constexpr size_t kLargeShapeCells = 1024;
 
+  struct Exclusion {
+    std::array<uint64_t, 3> owners;  // repeat one to leave out fewer
+    bool joints = false;
+  };
+
   void insert(const Shape& shape, uint64_t owner, std::string_view id = {});
-  bool query(const Shape& shape, uint64_t ignoreOwner) const;
+  bool query(const Shape& shape, uint64_t ignoreOwner) const {
+    return query(shape, Exclusion{{ignoreOwner, ignoreOwner, ignoreOwner}});
+  }
+  bool query(const Shape& shape, const Exclusion& exclusion) const;
   bool query(const Shape& shape, std::span<const std::string> onlyIds) const;
   void removeOwner(uint64_t owner);
   // Removes every stored shape and the boundary.
   void clear();
   // Replaces the boundary region.
   void setBoundary(const Polygon& boundary, bool inside = true);
+  // A boundary of several rings (an outline with holes): even-odd over all of them.
+  void setBoundary(const std::vector<Polygon>& rings, bool inside = true);
 
   double epsilon(const Shape& query) const;
   // The number of stored shapes, not counting the boundary.
   size_t size() const { return live_ - boundaryEdges_; }
+  // The number of owners with stored shapes, and the number of shapes of one owner.
+  size_t ownerCount() const { return owners_.size(); }
+  size_t countOf(uint64_t owner) const;
+  // Calls f(shape, owner, id) for each stored shape (not the boundary's edges), in insertion
+  // order; id is empty for none.
+  template <class F>
+  void forEach(F&& f) const {
+    for (const Entry& e : entries_)
+      if (e.alive && e.id != kBoundaryEntry) f(e.shape, e.owner, e.id >= 0 ? std::string_view(ids_[e.id]) : std::string_view());
+  }
 
  private:
   static constexpr int kBoundaryEntry = -2;  // Entry::id of the boundary's edges
@@ -86,11 +111,12 @@ class CollisionIndex {
     uint64_t owner;
     int id;
     uint32_t entry, next;
+    int x0, y0;  // the first cell of the shape's range
     bool segment;
     Box box() const;
   };
   struct Boundary {
-    Polygon polygon;
+    std::vector<Polygon> rings;
     bool inside;
   };
   struct CellRange {
@@ -101,11 +127,20 @@ class CollisionIndex {
   void add(Entry entry);
   void rebuild();
   void place(uint32_t index);
-  int cellX(double x) const;
-  int cellY(double y) const;
-  CellRange cellRange(const Box& box) const;
+  // Truncation is floor once clamped at 0 (a value in (-1, 0) lands in cell 0 either way).
+  int cellX(double x) const {
+    double c = (x - grid_.min.x) * inverseCell_;
+    return c <= 0 ? 0 : c >= nx_ - 1 ? nx_ - 1 : static_cast<int>(c);
+  }
+  int cellY(double y) const {
+    double c = (y - grid_.min.y) * inverseCell_;
+    return c <= 0 ? 0 : c >= ny_ - 1 ? ny_ - 1 : static_cast<int>(c);
+  }
+  CellRange cellRange(const Box& box) const {
+    return {cellX(box.min.x), cellY(box.min.y), cellX(box.max.x), cellY(box.max.y)};
+  }
   template <class Match>
-  bool search(const Shape& shape, Match&& match) const;
+  bool search(const Shape& shape, bool joints, Match&& match) const;
   bool outsideBoundary(const Shape& shape) const;
 
   std::vector<Entry> entries_;
@@ -118,7 +153,7 @@ class CollisionIndex {
   double magnitude_ = 0;
 
   Box grid_;  // empty until the first shape
-  double cell_ = 1;
+  double cell_ = 1, inverseCell_ = 1;
   int nx_ = 0, ny_ = 0;
   std::vector<uint32_t> cells_;  // per cell, its first node
   std::vector<Node> nodes_;
