@@ -14,7 +14,7 @@ add_library(deco_render STATIC
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
-  env/biggest_circle.cpp)
+  env/biggest_circle.cpp env/biggest_circle_environment.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(deco_env PUBLIC deco_render)

@@ -30,6 +30,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
     DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
+    DECO_CONSTANT(BigCircleSetCreateMethod), DECO_CONSTANT(BigCircleFindCircle),
+    DECO_CONSTANT(BigCircleGetCircle), DECO_CONSTANT(BigCircleSetMinRadius),
+    DECO_CONSTANT(BigCircleSetBoundary),
 };
 #undef DECO_CONSTANT
 

@@ -64,6 +64,13 @@ inline constexpr int CommandNextFrame = 402;
 inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
+
+// The BiggestCircle environment's queries (paper Section 9.1.3, Listing 3).
+inline constexpr int BigCircleSetCreateMethod = 701;
+inline constexpr int BigCircleFindCircle = 702;
+inline constexpr int BigCircleGetCircle = 703;
+inline constexpr int BigCircleSetMinRadius = 704;
+inline constexpr int BigCircleSetBoundary = 705;
 }  // namespace k
 
 struct NamedConstant {
