@@ -1,0 +1,75 @@
+// Query time of the largest empty circle (src/env/biggest_circle.h) at N obstacle segments (see
+// README.md): random short segments, which cross each other now and then, and disjoint disc
+// outlines such as an ornament's elements; the search is run from scratch each time, as the
+// BiggestCircle environment does whenever its geometry has changed.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "env/biggest_circle.h"
+
+using namespace deco;
+
+namespace {
+
+std::vector<Segment> randomSegments(int count, double size, double length, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0, size), angle(0, 2 * std::numbers::pi), len(0, length);
+  std::vector<Segment> out;
+  for (int i = 0; i < count; ++i) {
+    Vector2 a{pos(rng), pos(rng)};
+    double t = angle(rng), l = len(rng);
+    out.push_back({a, a + Vector2{std::cos(t), std::sin(t)} * l});
+  }
+  return out;
+}
+
+// Outlines of 16-gons on a jittered grid, no two touching: count segments in all.
+std::vector<Segment> discOutlines(int count, double size, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  int discs = std::max(1, count / 16), side = static_cast<int>(std::ceil(std::sqrt(discs)));
+  double cell = size / side;
+  std::vector<Segment> out;
+  for (int d = 0; d < discs; ++d) {
+    Vector2 c{(d % side + 0.5 + jitter(rng)) * cell, (d / side + 0.5 + jitter(rng)) * cell};
+    double r = 0.25 * cell;
+    for (int i = 0; i < 16; ++i) {
+      double a = 2 * std::numbers::pi * i / 16, b = 2 * std::numbers::pi * (i + 1) / 16;
+      out.push_back({c + Vector2{std::cos(a), std::sin(a)} * r, c + Vector2{std::cos(b), std::sin(b)} * r});
+    }
+  }
+  return out;
+}
+
+double bestSeconds(const std::vector<Segment>& obstacles, const Polygon& box, int reps, double& radius) {
+  double best = 1e30;
+  for (int r = 0; r < reps; ++r) {
+    auto start = std::chrono::steady_clock::now();
+    auto circle = largestEmptyCircle(obstacles, box);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    radius = circle ? circle->radius : 0;
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int largest = argc > 1 ? std::atoi(argv[1]) : 100000;
+  const double size = 1000;
+  Polygon box{{{0, 0}, {size, 0}, {size, size}, {0, size}}};
+  for (int n = 100; n <= largest; n *= 10) {
+    int reps = n >= 100000 ? 3 : 5;
+    double r1, r2;
+    double random = bestSeconds(randomSegments(n, size, 4, 1), box, reps, r1);
+    double discs = bestSeconds(discOutlines(n, size, 2), box, reps, r2);
+    std::printf("%7d segments: random short %8.2f ms (r = %.3f), disc outlines %8.2f ms (r = %.3f)\n", n,
+                random * 1e3, r1, discs * 1e3, r2);
+  }
+}
