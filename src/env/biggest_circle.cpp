@@ -190,6 +190,51 @@ void requireFinite(Vector2 p, const char* what) {
     throw std::invalid_argument(std::string("largestEmptyCircle: ") + what + " has a non-finite coordinate");
 }
 
+// The empty circles at the vertices of the Voronoi diagram of the obstacles and the boundary's
+// edges, clipped to `window`, whose own edges are sites too (harmless: they are farther from a
+// point of the window than anything beyond them); radii as measured on the grid.
+std::vector<EmptyCircle> voronoiCircles(std::span<const Segment> obstacles, const Polygon& boundary, const Box& window) {
+  double extent = std::max(window.max.x - window.min.x, window.max.y - window.min.y);
+  Grid grid{window.min, kGridUnits / extent};
+  Sites sites;
+  const auto& ring = boundary.points;
+  auto addClipped = [&](const Segment& s) {
+    if (auto c = clip(s, window)) sites.segments.emplace_back(grid.snap(c->a), grid.snap(c->b));
+  };
+  for (size_t i = 0; i < ring.size(); ++i) addClipped({ring[i], ring[(i + 1) % ring.size()]});
+  for (const Segment& s : obstacles) addClipped(s);
+  Vector2 corners[4] = {window.min, {window.max.x, window.min.y}, window.max, {window.min.x, window.max.y}};
+  for (int i = 0; i < 4; ++i) sites.segments.emplace_back(grid.snap(corners[i]), grid.snap(corners[(i + 1) % 4]));
+  canonicalize(sites);
+  int rounds = 0;
+  while (splitRound(sites))
+    if (++rounds > kMaxSplitRounds)
+      throw std::invalid_argument("largestEmptyCircle: crossing obstacles did not settle after " +
+                                  std::to_string(kMaxSplitRounds) + " rounds of splitting");
+
+  boost::polygon::voronoi_diagram<double> diagram;
+  boost::polygon::construct_voronoi(sites.points.begin(), sites.points.end(), sites.segments.begin(),
+                                    sites.segments.end(), &diagram);
+  std::vector<EmptyCircle> circles;
+  for (const auto& v : diagram.vertices()) {
+    double r = std::numeric_limits<double>::infinity();
+    const auto* e = v.incident_edge();
+    do {
+      r = std::min(r, distanceToSite(v.x(), v.y(), *e->cell(), sites));
+      e = e->rot_next();
+    } while (e != v.incident_edge());
+    if (r > 0) circles.push_back({grid.world(v.x(), v.y()), r / grid.scale});
+  }
+  return circles;
+}
+
+Box segmentBox(const Segment& s) {
+  Box b;
+  b.add(s.a);
+  b.add(s.b);
+  return b;
+}
+
 }  // namespace
 
 double clearance(Vector2 p, std::span<const Segment> obstacles, const Polygon& boundary) {
@@ -201,62 +246,96 @@ double clearance(Vector2 p, std::span<const Segment> obstacles, const Polygon& b
   return std::sqrt(best);
 }
 
-std::optional<EmptyCircle> largestEmptyCircle(std::span<const Segment> obstacles, const Polygon& boundary,
-                                              const std::function<bool(Vector2)>& excluded) {
-  const auto& ring = boundary.points;
+EmptyCircleSearch::EmptyCircleSearch(Polygon boundary) : boundary_(std::move(boundary)) {
+  const auto& ring = boundary_.points;
   if (ring.size() < 3) throw std::invalid_argument("largestEmptyCircle: the boundary needs at least 3 points");
-  Box box;
   double area = 0;
   for (size_t i = 0; i < ring.size(); ++i) {
     requireFinite(ring[i], "the boundary");
-    box.add(ring[i]);
+    box_.add(ring[i]);
     area += ring[i].cross(ring[(i + 1) % ring.size()]);
   }
-  for (const Segment& s : obstacles) requireFinite(s.a, "an obstacle"), requireFinite(s.b, "an obstacle");
-  double extent = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+  double extent = std::max(box_.max.x - box_.min.x, box_.max.y - box_.min.y);
   if (area == 0 || !(extent > 0)) throw std::invalid_argument("largestEmptyCircle: the boundary encloses no area");
+  epsilon_ = kRelativeEpsilon * extent;
+}
 
-  Grid grid{box.min, kGridUnits / extent};
-  Sites sites;
-  for (size_t i = 0; i < ring.size(); ++i)
-    sites.segments.emplace_back(grid.snap(ring[i]), grid.snap(ring[(i + 1) % ring.size()]));
-  for (const Segment& s : obstacles)
-    if (auto c = clip(s, box)) sites.segments.emplace_back(grid.snap(c->a), grid.snap(c->b));
-  canonicalize(sites);
-  int rounds = 0;
-  while (splitRound(sites))
-    if (++rounds > kMaxSplitRounds)
-      throw std::invalid_argument("largestEmptyCircle: crossing obstacles did not settle after " +
-                                  std::to_string(kMaxSplitRounds) + " rounds of splitting");
+void EmptyCircleSearch::add(const Segment& s) {
+  requireFinite(s.a, "an obstacle");
+  requireFinite(s.b, "an obstacle");
+  obstacles_.push_back(s);
+}
 
-  boost::polygon::voronoi_diagram<double> diagram;
-  boost::polygon::construct_voronoi(sites.points.begin(), sites.points.end(), sites.segments.begin(),
-                                    sites.segments.end(), &diagram);
-  struct Candidate {
-    double radius, x, y;
+void EmptyCircleSearch::update() {
+  if (!started_) {
+    for (const EmptyCircle& c : voronoiCircles(obstacles_, boundary_, box_))
+      if (pointInPolygon(c.center, boundary_)) candidates_.push_back(c);
+    started_ = true;
+    solved_ = obstacles_.size();
+    return;
+  }
+  if (solved_ == obstacles_.size()) return;
+  std::span<const Segment> added(obstacles_.begin() + solved_, obstacles_.end());
+  solved_ = obstacles_.size();
+  if (!bound_) return;  // no centre had room before; none has now
+  Box addedBox;
+  for (const Segment& s : added) addedBox.add(segmentBox(s));
+  auto distanceToAdded = [&](Vector2 p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Segment& s : added) best = std::min(best, pointSegmentDistanceSquared(p, s));
+    return std::sqrt(best);
   };
-  std::vector<Candidate> candidates;
-  for (const auto& v : diagram.vertices()) {
-    double r = std::numeric_limits<double>::infinity();
-    const auto* e = v.incident_edge();
-    do {
-      r = std::min(r, distanceToSite(v.x(), v.y(), *e->cell(), sites));
-      e = e->rot_next();
-    } while (e != v.incident_edge());
-    if (r > 0) candidates.push_back({r, v.x(), v.y()});
-  }
-  // Largest first; ties by position, so the answer does not depend on the diagram's order.
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.radius != b.radius) return a.radius > b.radius;
-    return a.x != b.x ? a.x < b.x : a.y < b.y;
+  // Circles the new obstacles cut are no longer empty.
+  std::erase_if(candidates_, [&](const EmptyCircle& c) {
+    return addedBox.overlaps(Box{c.center, c.center}.expanded(c.radius)) && distanceToAdded(c.center) < c.radius - epsilon_;
   });
-  for (const Candidate& c : candidates) {
-    Vector2 center = grid.world(c.x, c.y);
-    if (!pointInPolygon(center, boundary) || (excluded && excluded(center))) continue;
-    double radius = clearance(center, obstacles, boundary);
-    if (radius > 0) return EmptyCircle{center, radius};
+  // Every new vertex touches a new obstacle, and its radius is at most the last answer's (the
+  // bound), so it lies within `bound` of them: solve the window around them, wide enough that
+  // whatever lies beyond it is farther than `bound` from any such vertex.
+  double bound = *bound_;
+  Box window = addedBox.expanded(2 * bound);
+  window.min.x = std::max(window.min.x, box_.min.x), window.min.y = std::max(window.min.y, box_.min.y);
+  window.max.x = std::min(window.max.x, box_.max.x), window.max.y = std::min(window.max.y, box_.max.y);
+  if (window.empty() || window.max.x == window.min.x || window.max.y == window.min.y) return;
+  std::vector<Segment> local;
+  for (const Segment& s : obstacles_)
+    if (segmentBox(s).overlaps(window)) local.push_back(s);
+  for (const EmptyCircle& c : voronoiCircles(local, boundary_, window))
+    if (c.radius <= bound + epsilon_ && std::abs(distanceToAdded(c.center) - c.radius) <= 1e3 * epsilon_ &&
+        pointInPolygon(c.center, boundary_))
+      candidates_.push_back(c);
+}
+
+std::optional<EmptyCircle> EmptyCircleSearch::find(const std::function<bool(Vector2)>& excluded) {
+  update();
+  // Largest first; ties by position, so the answer does not depend on the diagrams' order.
+  auto better = [](const EmptyCircle& a, const EmptyCircle& b) {
+    if (a.radius != b.radius) return a.radius > b.radius;
+    return a.center.x != b.center.x ? a.center.x < b.center.x : a.center.y < b.center.y;
+  };
+  while (!candidates_.empty()) {
+    auto best = std::min_element(candidates_.begin(), candidates_.end(), better);
+    if (excluded && excluded(best->center)) {  // filled regions only grow: drop it for good
+      candidates_.erase(best);
+      continue;
+    }
+    double radius = clearance(best->center, obstacles_, boundary_);
+    if (!(radius > 0)) {
+      candidates_.erase(best);
+      continue;
+    }
+    bound_ = best->radius;
+    return EmptyCircle{best->center, radius};
   }
+  bound_.reset();
   return std::nullopt;
+}
+
+std::optional<EmptyCircle> largestEmptyCircle(std::span<const Segment> obstacles, const Polygon& boundary,
+                                              const std::function<bool(Vector2)>& excluded) {
+  EmptyCircleSearch search(boundary);
+  for (const Segment& s : obstacles) search.add(s);
+  return search.find(excluded);
 }
 
 }  // namespace deco

@@ -19,6 +19,12 @@
 //   distance (in doubles) to the nearest original obstacle segment or boundary edge, so the
 //   circle is empty by construction and its radius is within about 1e-8 of the box's size of
 //   the true optimum.
+// Incremental use (EmptyCircleSearch): obstacles are added between searches, as an ornament
+// grows. Adding obstacles only shrinks empty circles, so the search keeps the empty circles of
+// the diagram's vertices, drops those the new obstacles cut, and solves the Voronoi diagram only
+// in a window around the new obstacles: every new vertex touches one of them, with a radius at
+// most the last answer's R, so the window is their bounding box grown by 2R (beyond it,
+// everything is farther than R from such a vertex). The first search solves the whole boundary.
 // Deterministic: same input, same answer. Non-finite coordinates, a boundary with fewer than 3
 // points or no area, and splitting that does not settle throw std::invalid_argument.
 #pragma once
@@ -26,6 +32,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "env/collision_shape.h"
 
@@ -38,9 +45,34 @@ struct EmptyCircle {
 
 inline constexpr int kGridUnits = 1 << 28;
 inline constexpr int kMaxSplitRounds = 16;
+// Touching, relative to the boundary's size: a circle an obstacle comes within this of is cut.
+inline constexpr double kRelativeEpsilon = 1e-9;
 
-// `excluded(p)`, when given, rejects candidate centres (inside a filled obstacle, say).
-// No answer when no Voronoi vertex lies inside the boundary with a radius above zero.
+// The search over one boundary, with obstacles added over time. `excluded(p)`, when given,
+// rejects candidate centres (inside a filled obstacle, say); it may only grow between searches
+// (a rejected centre is dropped for good). No answer when no vertex inside the boundary and not
+// excluded has a radius above zero.
+class EmptyCircleSearch {
+ public:
+  explicit EmptyCircleSearch(Polygon boundary);
+  void add(const Segment& obstacle);
+  std::optional<EmptyCircle> find(const std::function<bool(Vector2)>& excluded = {});
+  const Polygon& boundary() const { return boundary_; }
+
+ private:
+  void update();
+
+  Polygon boundary_;
+  Box box_;
+  double epsilon_ = 0;
+  std::vector<Segment> obstacles_;
+  size_t solved_ = 0;  // obstacles_[0, solved_) are reflected in candidates_
+  bool started_ = false;
+  std::vector<EmptyCircle> candidates_;  // the empty circles at the diagram's vertices
+  std::optional<double> bound_;          // the last answer's radius: no circle is larger now
+};
+
+// One search from scratch.
 std::optional<EmptyCircle> largestEmptyCircle(std::span<const Segment> obstacles, const Polygon& boundary,
                                               const std::function<bool(Vector2)>& excluded = {});
 

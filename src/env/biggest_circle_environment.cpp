@@ -37,6 +37,7 @@ void BiggestCircleEnvironment::addSegment(Vector2 a, Vector2 b) {
   if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
     throw EnvironmentError(std::string(kName) + ": a primitive has a non-finite coordinate");
   obstacles_[currentModule()].outline.push_back({a, b});
+  if (search_) search_->add({a, b});
   dirty_ = true;
 }
 
@@ -99,7 +100,10 @@ void BiggestCircleEnvironment::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector
 }
 
 void BiggestCircleEnvironment::removeModule(ModuleId id) {
-  if (obstacles_.erase(id)) dirty_ = true;
+  if (obstacles_.erase(id)) {
+    search_.reset();  // the search only ever adds obstacles: start again
+    dirty_ = true;
+  }
 }
 
 Polygon BiggestCircleEnvironment::boundary() const {
@@ -114,29 +118,25 @@ Polygon BiggestCircleEnvironment::boundary() const {
 
 std::optional<EmptyCircle> BiggestCircleEnvironment::findCircle() {
   Polygon ring = boundary();  // the scene window may change between searches
-  if (!dirty_ && ring.points == cachedBoundary_.points) return cached_;
-  std::vector<Segment> outline;
-  std::vector<std::pair<Box, const Polygon*>> regions;
-  for (const auto& [id, o] : obstacles_) {
-    outline.insert(outline.end(), o.outline.begin(), o.outline.end());
-    for (const Polygon& r : o.regions) {
-      Box b;
-      for (Vector2 p : r.points) b.add(p);
-      regions.emplace_back(b, &r);
-    }
-  }
-  auto insideRegion = [&](Vector2 p) {
-    for (const auto& [box, region] : regions)
-      if (box.overlaps({p, p}) && pointInPolygon(p, *region)) return true;
-    return false;
-  };
+  if (search_ && ring.points != search_->boundary().points) search_.reset();
+  if (!dirty_ && search_) return cached_;
   try {
-    cached_ = largestEmptyCircle(outline, ring, insideRegion);
+    if (!search_) {
+      search_.emplace(std::move(ring));
+      for (const auto& [id, o] : obstacles_)
+        for (const Segment& s : o.outline) search_->add(s);
+    }
+    cached_ = search_->find([&](Vector2 p) {
+      for (const auto& [id, o] : obstacles_)
+        for (const Polygon& r : o.regions)
+          if (pointInPolygon(p, r)) return true;
+      return false;
+    });
   } catch (const std::invalid_argument& e) {
+    search_.reset();
     throw EnvironmentError(std::string(kName) + ": " + e.what());
   }
   dirty_ = false;
-  cachedBoundary_ = std::move(ring);
   return cached_;
 }
 
@@ -187,7 +187,11 @@ void BiggestCircleEnvironment::fillCircle() {
     disc.points.push_back(found->center + Vector2{std::cos(a), std::sin(a)} * found->radius);
   }
   Obstacles& declined = obstacles_[0];
-  for (int i = 0; i < sides; ++i) declined.outline.push_back({disc.points[i], disc.points[(i + 1) % sides]});
+  for (int i = 0; i < sides; ++i) {
+    Segment edge{disc.points[i], disc.points[(i + 1) % sides]};
+    declined.outline.push_back(edge);
+    if (search_) search_->add(edge);
+  }
   declined.regions.push_back(std::move(disc));
   dirty_ = true;
 }
@@ -215,7 +219,6 @@ Args BiggestCircleEnvironment::query(const Args& input) {
       if (!(lo.x < hi.x && lo.y < hi.y))
         throw EnvironmentError(std::string(method) + ": kBigCircleSetBoundary needs min < max in x and y");
       boundary_ = Polygon{{lo.xy(), {hi.x, lo.y}, hi.xy(), {lo.x, hi.y}}};
-      dirty_ = true;
       done_ = false;
       return {};
     }

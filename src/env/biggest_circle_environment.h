@@ -33,7 +33,8 @@
 // Parameters (menu, setParamValue): minRadius (default 0: never stop), nearDistance (default
 // 0.5), tolerance (default 0.1).
 //
-// The search is cached: it reruns only when the geometry or the boundary changed.
+// The search is incremental (EmptyCircleSearch) and cached: it reruns only when the geometry or
+// the boundary changed.
 #pragma once
 
 #include <map>
@@ -88,10 +89,11 @@ class BiggestCircleEnvironment : public Environment {
   bool searchRequested_ = false, done_ = false;
   int filled_ = 0;
   std::optional<EmptyCircle> last_;
-  // The cache of findCircle.
+  // The incremental search (rebuilt when a module is removed or the boundary changes) and the
+  // cache of findCircle.
+  std::optional<EmptyCircleSearch> search_;
   bool dirty_ = true;
   std::optional<EmptyCircle> cached_;
-  Polygon cachedBoundary_;
 };
 
 }  // namespace deco

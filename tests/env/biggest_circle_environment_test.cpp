@@ -179,7 +179,7 @@ TEST_F(BiggestCircleEnvironmentTest, FillingCirclesGivesDisjointShrinkingDiscs) 
   for (int step = 0; step < 400 && answerNumber(env.query({k::BigCircleGetCircle}), "done") == 0; ++step)
     findCircle();
   ASSERT_GT(placed.size(), 20u);
-  for (size_t i = 1; i < placed.size(); ++i) EXPECT_LE(placed[i].r, placed[i - 1].r + 1e-9);
+  for (size_t i = 1; i < placed.size(); ++i) EXPECT_LE(placed[i].r - placed[i - 1].r, 1e-6) << i;  // ties, to the grid's precision
   for (size_t i = 0; i < placed.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       EXPECT_GE((placed[i].c - placed[j].c).length(), placed[i].r + placed[j].r - 1e-6) << i << " " << j;

@@ -161,6 +161,46 @@ TEST(BiggestCircle, RandomSegmentsMatchTheReference) {
   }
 }
 
+// The incremental search answers as a search from scratch over the same obstacles: discs
+// placed into the circles found (an ornament's growth), and batches of random segments.
+TEST(BiggestCircle, IncrementalSearchMatchesASearchFromScratch) {
+  Polygon box = rectangle(0, 0, 100, 60);
+  EmptyCircleSearch search(box);
+  std::vector<Segment> all;
+  std::vector<std::pair<Vector2, double>> discs;
+  auto excluded = [&](Vector2 p) {
+    for (const auto& [c, r] : discs)
+      if ((p - c).length() < r) return true;
+    return false;
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int step = 0; step < 150; ++step) {
+    auto incremental = search.find(excluded);
+    auto scratch = largestEmptyCircle(all, box, excluded);
+    ASSERT_EQ(incremental.has_value(), scratch.has_value());
+    if (!incremental) break;
+    ASSERT_NEAR(incremental->radius, scratch->radius, 1e-7 * 100) << "step " << step;
+    if (step % 10 == 9) {  // now and then a few random segments instead of a disc
+      for (int i = 0; i < 3; ++i) {
+        Vector2 a{u(rng) * 100, u(rng) * 60};
+        Segment s{a, a + Vector2{u(rng) - 0.5, u(rng) - 0.5} * 20};
+        search.add(s), all.push_back(s);
+      }
+      continue;
+    }
+    double r = 0.9 * incremental->radius;
+    const int n = 16;
+    for (int i = 0; i < n; ++i) {
+      double a = 2 * M_PI * i / n, b = 2 * M_PI * (i + 1) / n;
+      Segment s{incremental->center + Vector2{std::cos(a), std::sin(a)} * r,
+                incremental->center + Vector2{std::cos(b), std::sin(b)} * r};
+      search.add(s), all.push_back(s);
+    }
+    discs.emplace_back(incremental->center, r);
+  }
+}
+
 TEST(BiggestCircle, DeterministicAnswers) {
   std::vector<Segment> obstacles{seg(1, 1, 7, 3), seg(2, 8, 9, 6), seg(5, 0, 5, 10)};
   auto a = largestEmptyCircle(obstacles, rectangle(0, 0, 10, 10));
