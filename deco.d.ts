@@ -108,6 +108,31 @@ declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
 
+/** BiggestCircle (701): `delayedQuery(kBigCircleSetCreateMethod, object, "create")` registers the
+ * method the environment calls as `create(module, goalC, goalRadius)` (module: one touching the
+ * circle, or null); a non-null return means the circle was filled (paper Listing 3). */
+declare const kBigCircleSetCreateMethod: number;
+/** BiggestCircle (702): `send(kBigCircleFindCircle)`: at the end of this environment pass, find the
+ * largest empty circle and call the create method for it. */
+declare const kBigCircleFindCircle: number;
+/** BiggestCircle (703): `query(kBigCircleGetCircle)` returns a DecoBigCircleAnswer. */
+declare const kBigCircleGetCircle: number;
+/** BiggestCircle (704): `query(kBigCircleSetMinRadius, r)`: stop (done) once the circle is smaller. */
+declare const kBigCircleSetMinRadius: number;
+/** BiggestCircle (705): `query(kBigCircleSetBoundary, min, max)`: the boundary rectangle (default:
+ * the scene window of Engine.setSceneBBox). */
+declare const kBigCircleSetBoundary: number;
+
+/** What EnvironmentBiggestCircle.query(kBigCircleGetCircle) returns: the last circle found (found is
+ * false before the first search), whether the search has stopped, and how many circles were filled. */
+interface DecoBigCircleAnswer {
+  center: Vector3;
+  radius: number;
+  found: boolean;
+  done: boolean;
+  count: number;
+}
+
 /** A constant (one of the k* numbers) or its name as a string, e.g. "apply frame". */
 type DecoConstant = number | string | boolean;
 
