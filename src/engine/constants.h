@@ -65,6 +65,9 @@ inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
 
+// Engine.addEnvironment's flag: the environment gets no input events.
+inline constexpr int EnvDontProcessEvents = 501;
+
 // The BiggestCircle environment's queries (paper Section 9.1.3, Listing 3).
 inline constexpr int BigCircleSetCreateMethod = 701;
 inline constexpr int BigCircleFindCircle = 702;
