@@ -61,15 +61,18 @@ void BiggestCircleEnvironment::circle(Vector3 center, double radius) {
   Frame f = currentFrame();
   Vector3 size = f.size();
   double worldRadius = radius * std::max(size.x, size.y);
-  // Sides so that the chords stay within tolerance of the circle.
+  // A circumscribed polygon, so that the obstacle covers the whole disc, with sides so that its
+  // corners stay within tolerance of the circle: r / cos(π / n) - r <= tolerance.
   int sides = 8;
   if (worldRadius > tolerance_)
-    sides = std::clamp(static_cast<int>(std::ceil(std::numbers::pi / std::acos(1 - tolerance_ / worldRadius))), 8,
-                       kMaxFlattenSegments);
+    sides = std::clamp(
+        static_cast<int>(std::ceil(std::numbers::pi / std::acos(worldRadius / (worldRadius + tolerance_)))), 8,
+        kMaxFlattenSegments);
+  double corner = radius / std::cos(std::numbers::pi / sides);
   Polygon region;
   for (int i = 0; i < sides; ++i) {
     double a = 2 * std::numbers::pi * i / sides;
-    region.points.push_back(toScene(f, center + Vector3{std::cos(a) * radius, std::sin(a) * radius, 0}));
+    region.points.push_back(toScene(f, center + Vector3{std::cos(a) * corner, std::sin(a) * corner, 0}));
   }
   addRegion(std::move(region));
 }

@@ -4,7 +4,8 @@
 //
 // Geometry: lines, points, Béziers and arcs (flattened within `tolerance` scene units) become
 // obstacle segments; circles and polygons are filled regions — their outlines are obstacles
-// and no circle is centred inside them. Each primitive belongs to currentModule() (0 for
+// and no circle is centred inside them. A circle becomes a circumscribed polygon whose corners
+// stay within `tolerance`, so nothing found ever reaches into the disc. Each primitive belongs to currentModule() (0 for
 // geometry rendered outside a module); removeModule drops a module's geometry.
 //
 // The boundary: the rectangle given by query(kBigCircleSetBoundary, min, max), else the scene

@@ -39,7 +39,7 @@ struct BiggestCircleEnvironmentTest : ::testing::Test {
   FakeHost host;
   BiggestCircleEnvironment env{"EnvironmentBiggestCircle", host};
 
-  void registerCreate() { env.delayedQuery({k::BigCircleSetCreateMethod}, Callback{ObjectRef{7}, "create", {}}); }
+  void registerCreate() { env.delayedQuery({k::BigCircleSetCreateMethod}, Callback{ObjectRef{7, {}}, "create", {}}); }
   void findCircle() {
     env.beginEnvironmentPass();
     env.send({k::BigCircleFindCircle});
@@ -206,7 +206,7 @@ TEST_F(BiggestCircleEnvironmentTest, BadInputGetsAMessage) {
   EXPECT_EQ(message([&] { env.setParamValue("tolerance", 0.0); }), "BiggestCircle: tolerance must be a number > 0");
   EXPECT_EQ(message([&] { env.line({NAN, 0, 0}, {1, 1, 0}); }),
             "BiggestCircle: a primitive has a non-finite coordinate");
-  EXPECT_EQ(message([&] { env.delayedQuery({k::BigCircleFindCircle}, Callback{ObjectRef{1}, "create", {}}); }),
+  EXPECT_EQ(message([&] { env.delayedQuery({k::BigCircleFindCircle}, Callback{ObjectRef{1, {}}, "create", {}}); }),
             "BiggestCircle.delayedQuery: the only delayed query is kBigCircleSetCreateMethod");
   host.bounds.reset();
   EXPECT_EQ(message([&] { env.findCircle(); }),
