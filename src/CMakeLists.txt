@@ -21,7 +21,7 @@ target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 find_package(tinyobjloader CONFIG REQUIRED)
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
-  env/builtin_environments.cpp)
+  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(deco_env PUBLIC deco_engine deco_geometry ${CMAKE_DL_LIBS} PRIVATE tinyobjloader::tinyobjloader)

@@ -37,6 +37,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(GetNormalAlongGeometry), DECO_CONSTANT(EnvDontProcessEvents),
     DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
     DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
+    DECO_CONSTANT(BigCircleSetCreateMethod), DECO_CONSTANT(BigCircleFindCircle),
+    DECO_CONSTANT(BigCircleGetCircle), DECO_CONSTANT(BigCircleSetMinRadius),
+    DECO_CONSTANT(BigCircleSetBoundary),
 };
 #undef DECO_CONSTANT
 

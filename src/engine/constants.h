@@ -87,6 +87,13 @@ inline constexpr int DontAddGeometry = 701;
 inline constexpr int DontRenderGeometry = 702;
 inline constexpr int GrowGrid = 703;
 inline constexpr int BoundaryOutside = 704;
+
+// The BiggestCircle environment's queries (paper Section 9.1.3, Listing 3).
+inline constexpr int BigCircleSetCreateMethod = 751;
+inline constexpr int BigCircleFindCircle = 752;
+inline constexpr int BigCircleGetCircle = 753;
+inline constexpr int BigCircleSetMinRadius = 754;
+inline constexpr int BigCircleSetBoundary = 755;
 }  // namespace k
 
 struct NamedConstant {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "env/collision_environment.h"
+#include "env/biggest_circle_environment.h"
 
 namespace deco {
 
@@ -10,6 +11,7 @@ std::span<const EnvironmentEntry> builtinEnvironments() {
   // One row per built-in: {kEnvironmentAbiVersion, "Name", &makeEnvironment<Class>}.
   static const std::vector<EnvironmentEntry> entries = {
       {kEnvironmentAbiVersion, "Collision", &makeEnvironment<CollisionEnvironment>},
+      {kEnvironmentAbiVersion, "BiggestCircle", &makeEnvironment<BiggestCircleEnvironment>},
   };
   return entries;
 }
