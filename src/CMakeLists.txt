@@ -2,6 +2,11 @@
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2.
+find_package(LibXml2 REQUIRED)
+add_library(deco_geometry STATIC geometry/svg_import.cpp)
+target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2)
+
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
@@ -13,11 +18,13 @@ add_library(deco_render STATIC
   render/cairo_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
+find_package(tinyobjloader CONFIG REQUIRED)
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
-  env/collision_environment.cpp env/environment_loader.cpp env/builtin_environments.cpp)
+  env/collision_environment.cpp env/environment_loader.cpp env/builtin_environments.cpp
+  env/geometry_outline.cpp env/geometry_file.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(deco_env PUBLIC deco_render ${CMAKE_DL_LIBS})
+target_link_libraries(deco_env PUBLIC deco_render deco_geometry ${CMAKE_DL_LIBS} PRIVATE tinyobjloader::tinyobjloader)
 # Where an environmental library built in this tree finds the SDK headers.
 set(DECO_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
 
@@ -39,11 +46,13 @@ target_link_libraries(deco_engine PUBLIC deco_render deco_env)
 add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
+  script/geometry_natives.cpp
+  script/exposed_geometry.cpp
   script/runtime.cpp
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp)
-target_link_libraries(deco_script PUBLIC deco_engine PkgConfig::JSC nlohmann_json::nlohmann_json)
+target_link_libraries(deco_script PUBLIC deco_engine deco_env PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
@@ -55,4 +64,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/geometry.js)

@@ -9,8 +9,8 @@
 //   - Sticks dropped at random: each one that touches an earlier stick is removed; the earlier
 //     one stays (it was stored first). collides() stores what it tested unless kDontAddGeometry.
 //   - Pebbles: a probe tests a place with kDontAddGeometry and puts a pebble only where one
-//     fits, clear of everything stored — and inside the boundary, the region every shape must
-//     stay in (here the frame of the page).
+//     fits, clear of everything stored (the sticks) — and inside the boundary, the region
+//     every shape must stay in (here the frame of the page).
 //   - Fish: collides(module, ["pond"], kDontAddGeometry) tests against the obstacles with that
 //     id only, so fish go only where they overlap the pond (kDontRenderGeometry: the pond is
 //     drawn by a module, under the fish, not by the environment).
@@ -76,8 +76,13 @@ Pebble.prototype.render = function (api) {
   api.Circle(this.at, this.radius)
 }
 
-function Probe() {}
+// The probe works in the second step, once the sticks of the first are judged and stored.
+function Probe() { this.waiting = true }
 Probe.prototype.produce = function (engine) {
+  if (this.waiting) {
+    this.waiting = false
+    return kCallAgain
+  }
   for (var k = 0; k < 300; k++) {
     var at = new Vector2(11 + 8 * Math.random(), 0.5 + 11 * Math.random()), r = 0.15 + 0.3 * Math.random()
     EnvironmentCollision.Circle(at, r)

@@ -22,12 +22,12 @@
 //   kStemHalf short of both ends; a leaf's lens starts 3 × kStemHalf + kGap out along its
 //   axis, clear of the stem; a flower's disc starts kGap beyond the stem's tip. Only the
 //   drawing joins them up.
-// - A Flower tries its radius, then smaller ones, testing with kDontAddGeometry, and keeps the
-//   first that fits.
+// - A Flower tries its radius straight on and turned to either side, then smaller radii,
+//   testing with kDontAddGeometry, and keeps the first disc that fits.
 
 var kStemStep = 14, kStemHalf = 2, kGap = 1
 var kLeafLength = 24, kLeafHalfWidth = 6.5
-var kFlowerRadius = 20, kFlowerMinRadius = 6
+var kFlowerRadius = 20, kFlowerMinRadius = 5, kFlowerTurns = [0, 40, -40, 80, -80]
 var kSeedsPerStep = 12, kSeedTries = 420, kSeedRadius = 18
 var kPalettes = [[0.93, 0.36, 0.45], [0.98, 0.72, 0.25], [0.62, 0.45, 0.86], [0.96, 0.55, 0.70], [0.98, 0.95, 0.92]]
 
@@ -154,11 +154,18 @@ function Flower(frame, plant) {
   this.frame = frame
   this.plant = plant
   this.radius = kFlowerRadius
+  this.turn = 0
   this.petals = 5 + Math.floor(between(0, 4))
 }
 
+// The disc's centre: kGap + radius from the stem's tip, turned by this.turn degrees.
+Flower.prototype.centre = function () {
+  var a = this.turn * Math.PI / 180, d = kGap + this.radius
+  return new Vector2(-d * Math.sin(a), d * Math.cos(a))
+}
+
 Flower.prototype.render = function (api, byEnvironment) {
-  var centre = new Vector2(0, kGap + this.radius)
+  var centre = this.centre()
   if (byEnvironment) {
     api.Circle(centre, this.radius)
     return
@@ -166,7 +173,7 @@ Flower.prototype.render = function (api, byEnvironment) {
   var c = kPalettes[this.plant.palette], r = this.radius
   api.Color(kStrokeColor, 0.22, 0.45, 0.2)
   api.lineWidth(2.5)
-  api.Line(0, 0, 0, kGap + 0.3 * r)
+  api.Line(new Vector2(0, 0), centre * (1 - 0.7 * r / (kGap + r)))
   api.Color(kStrokeColor, c[0] * 0.6, c[1] * 0.6, c[2] * 0.6)
   api.Color(kFillColor, c[0], c[1], c[2])
   api.lineWidth(0.8)
@@ -180,13 +187,16 @@ Flower.prototype.render = function (api, byEnvironment) {
 }
 
 Flower.prototype.environmentCollision = function (engine, environment) {
-  // Shrink until the disc fits; keep the first that does.
+  // Straight on, then turned to either side, then smaller: keep the first disc that fits.
   for (; this.radius >= kFlowerMinRadius; this.radius *= 0.75) {
-    this.render(environment, 1)
-    if (!environment.collides(this, null, kDontAddGeometry)) {
+    for (var i = 0; i < kFlowerTurns.length; i++) {
+      this.turn = kFlowerTurns[i]
       this.render(environment, 1)
-      environment.collides()
-      return kDontCallAgain
+      if (!environment.collides(this, null, kDontAddGeometry)) {
+        this.render(environment, 1)
+        environment.collides()
+        return kDontCallAgain
+      }
     }
   }
   engine.removeModule(this)

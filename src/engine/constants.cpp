@@ -33,6 +33,9 @@ constexpr std::array kConstants{
     DECO_CONSTANT(EnvDontProcessEvents),
     DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
     DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
+    DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
+    DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
+    DECO_CONSTANT(GetNormalAlongGeometry),
 };
 #undef DECO_CONSTANT
 

@@ -73,6 +73,14 @@ inline constexpr int DontAddGeometry = 701;
 inline constexpr int DontRenderGeometry = 702;
 inline constexpr int GrowGrid = 703;
 inline constexpr int BoundaryOutside = 704;
+
+// Geometry (paper Appendix E): render's bounding-shape flag (1, so that the `1` a module's
+// render receives from an environment may be passed on as it is) and getValue's queries.
+inline constexpr int RenderGeometryBBox = 1;
+inline constexpr int GetBoundingBox = 501;
+inline constexpr int GetGeometryLength = 502;
+inline constexpr int GetPointAlongGeometry = 503;
+inline constexpr int GetNormalAlongGeometry = 504;
 }  // namespace k
 
 struct NamedConstant {

@@ -7,6 +7,7 @@
 #include "engine/constants.h"
 #include "script/environment_natives.h"
 #include "script/native_function.h"
+#include "script/geometry_natives.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -231,6 +232,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
                         kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
   }
   installEnvironmentNatives(ctx, natives);
+  installGeometryNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 
