@@ -489,11 +489,11 @@ interface DecoCollisionMethods {
    * `module` defaults to the module being called; `ignore` leaves out another module's shapes
    * (the parent), a list of ids tests against those obstacles only ("boundary": the boundary).
    */
-  collides(module?: DecoModule, ignore?: DecoModule | string[] | null, flag?: DecoConstant): boolean;
+  collides(module?: DecoModule | null, ignore?: DecoModule | string[] | null, flag?: DecoConstant): boolean;
   /** Stores a Geometry's shapes as an obstacle (id "obstacle"); id "boundary" sets the boundary region. */
-  addObstacle(geometry: object, flagOrId?: DecoConstant, id?: string): void;
-  /** The region shapes must stay inside (even-odd), from one closed outline; kBoundaryOutside: must stay outside. */
-  setBoundary(geometry: object, flag?: DecoConstant): void;
+  addObstacle(geometry: Geometry, flagOrId?: DecoConstant, id?: string): void;
+  /** The region shapes must stay inside (even-odd over its closed outlines), from a Geometry or a shape file; kBoundaryOutside: must stay outside. */
+  setBoundary(geometry: Geometry | string, flag?: DecoConstant): void;
   /** Forgets every stored shape, obstacle, the boundary and pending delayed queries. */
   reset(): void;
   /** What is stored: {shapes, modules, obstacles}. */

@@ -6,6 +6,8 @@
 
 #include "engine/constants.h"
 #include "env/flatten.h"
+#include "env/geometry_file.h"
+#include "render/command_list.h"
 
 namespace deco {
 
@@ -59,11 +61,13 @@ CollisionEnvironment::CollisionEnvironment(std::string objectName, EnvironmentHo
 
 // --- RenderAPI: pending shapes in scene coordinates ---
 
+std::string CollisionEnvironment::where(const char* method) const { return objectName() + "." + method; }
+
 void CollisionEnvironment::add(Shape shape, const char* primitive) {
   try {
     validate(shape);
   } catch (const std::invalid_argument& e) {
-    fail(primitive, e.what());
+    fail(where(primitive), e.what());
   }
   pending_.push_back(std::move(shape));
 }
@@ -79,8 +83,8 @@ void CollisionEnvironment::point(Vector3 p) {
 }
 
 void CollisionEnvironment::circle(Vector3 center, double radius) {
-  if (!finite(center) || !std::isfinite(radius)) fail("Circle", "the centre and radius must be finite");
-  if (radius < 0) fail("Circle", "the radius must be ≥ 0");
+  if (!finite(center) || !std::isfinite(radius)) fail(where("Circle"), "the centre and radius must be finite");
+  if (radius < 0) fail(where("Circle"), "the radius must be ≥ 0");
   Frame f = currentFrame();
   double scale;
   if (similarity(f, scale)) {
@@ -101,7 +105,7 @@ void CollisionEnvironment::circle(Vector3 center, double radius) {
 }
 
 void CollisionEnvironment::polygon(std::span<const Vector3> points) {
-  if (points.empty()) fail("Polygon", "needs at least one point");
+  if (points.empty()) fail(where("Polygon"), "needs at least one point");
   Frame f = currentFrame();
   Polygon p;
   for (Vector3 v : points) p.points.push_back(xy(f.applyToPoint(v)));
@@ -109,7 +113,7 @@ void CollisionEnvironment::polygon(std::span<const Vector3> points) {
 }
 
 void CollisionEnvironment::arc(double radius, double degrees) {
-  if (!std::isfinite(radius) || !std::isfinite(degrees)) fail("Arc", "the radius and angle must be finite");
+  if (!std::isfinite(radius) || !std::isfinite(degrees)) fail(where("Arc"), "the radius and angle must be finite");
   Frame f = currentFrame();
   Vector3 size = f.size();
   double tolerance = kFlattenTolerance * 2 * std::abs(radius) * std::max(size.x, size.y);
@@ -124,7 +128,7 @@ void CollisionEnvironment::arc(double radius, double degrees) {
 
 void CollisionEnvironment::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) {
   if (!finite(p0) || !finite(p1) || !finite(p2) || !finite(p3) || !std::isfinite(mint) || !std::isfinite(maxt))
-    fail("Bezier", "the control points and parameters must be finite");
+    fail(where("Bezier"), "the control points and parameters must be finite");
   Frame f = currentFrame();
   Box box;
   for (Vector3 p : {p0, p1, p2, p3}) box.add(xy(f.applyToPoint(p)));
@@ -140,7 +144,7 @@ void CollisionEnvironment::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3
 
 void CollisionEnvironment::setParameter(int key, double value) {
   if (key != k::GrowGrid) return;  // the modules' rendering parameters mean nothing here
-  if (value != 0 && value != 1) fail("setParameter(kGrowGrid)", "the value must be 0 or 1");
+  if (value != 0 && value != 1) fail(where("setParameter(kGrowGrid)"), "the value must be 0 or 1");
   growGrid_ = value == 1;
 }
 
@@ -159,7 +163,9 @@ void CollisionEnvironment::endModule() {
 CollisionEnvironment::Request CollisionEnvironment::parseRequest(const Args& args, const char* method) const {
   Request r;
   size_t i = 0;
+  // The module (null: the one drawing), then ignoreModule or the ids (null: neither), then the flag.
   if (i < args.size() && args[i].is<ModuleRef>()) r.owner = args[i++].get<ModuleRef>()->id;
+  else if (i < args.size() && args[i].isNull()) ++i;
   if (i < args.size() && args[i].is<ModuleRef>()) {
     r.ignore = args[i++].get<ModuleRef>()->id;
   } else if (i < args.size() && args[i].is<Args>()) {
@@ -354,15 +360,26 @@ void CollisionEnvironment::addObstacle(const Args& args) {
 
 void CollisionEnvironment::setBoundary(const Args& args) {
   const char* method = "setBoundary";
-  if (args.empty() || !args[0].is<GeometryRef>()) fail(method, "argument 1 must be a Geometry");
+  GeometryRef geometry;
+  if (!args.empty() && args[0].is<std::string>()) {
+    try {
+      geometry.calls = std::make_shared<CommandList>(loadGeometryFile(host().resolve(*args[0].get<std::string>())));
+    } catch (const std::exception& e) {
+      fail(method, e.what());
+    }
+  } else if (!args.empty() && args[0].is<GeometryRef>()) {
+    geometry = *args[0].get<GeometryRef>();
+  } else {
+    fail(method, "argument 1 must be a Geometry or the name of a shape file (.svg)");
+  }
   bool inside = true;
   if (args.size() > 1) {
     double flag = numberArg(args, 1, method);
     if (flag == k::BoundaryOutside) inside = false;
     else if (flag != 0) fail(method, "argument 2 must be kBoundaryOutside or 0");
   }
-  if (args.size() > 2) fail(method, "takes a Geometry and an optional kBoundaryOutside");
-  index_.setBoundary(outline(*args[0].get<GeometryRef>(), method), inside);
+  if (args.size() > 2) fail(method, "takes a Geometry (or a file name) and an optional kBoundaryOutside");
+  index_.setBoundary(outline(geometry, method), inside);
 }
 
 void CollisionEnvironment::reset() {

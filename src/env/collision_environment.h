@@ -25,8 +25,9 @@
 //   joined end to end (within kJoinTolerance × the geometry's size) form one outline; lines
 //   that do not close are rejected. Obstacles are drawn into the scene by render()
 //   unless kDontRenderGeometry is given.
-// - setBoundary(geometry[, kBoundaryOutside]): the boundary region from the geometry's
-//   closed outlines, as above; with kBoundaryOutside the region is forbidden instead.
+// - setBoundary(geometry | "shape.svg"[, kBoundaryOutside]): the boundary region from the
+//   geometry's closed outlines, as above, or from a shape file (env/geometry_file.h; the name
+//   resolved against the scriptal's folder); with kBoundaryOutside the region is forbidden instead.
 // - reset() forgets all stored shapes, obstacles, the boundary and pending delayed queries.
 // - setParameter(kGrowGrid, 0 | 1) (a RenderAPI parameter): 1 lets geometry grow beyond the
 //   scene box, 0 (the default) makes the scene box a wall.
@@ -106,6 +107,8 @@ class CollisionEnvironment : public Environment {
   bool test(const std::vector<Shape>& shapes, const Request& r, uint64_t standIn) const;
   bool outsideScene(const Shape& shape) const;
   void store(const std::vector<Shape>& shapes, const Request& r);
+  // "EnvironmentCollision.method": RenderAPI calls are not named by the binding, as methods are.
+  std::string where(const char* method) const;
   void add(Shape shape, const char* primitive);
   std::vector<Shape> drawn(const GeometryRef& geometry, const char* method);
   std::vector<Polygon> outline(const GeometryRef& geometry, const char* method);

@@ -251,6 +251,14 @@ TEST_F(CollisionEnv, BoundaryInsideOutsideAndSelfIntersecting) {
   EXPECT_TRUE(lineCollides(4, {-1, -1, 0}, {-2, -2, 0}));  // outside
 }
 
+// The blob of scriptals/shapes (1920 × 1080, y down, centred at (960, 540)) from its file.
+TEST_F(CollisionEnv, BoundaryFromAnSvgFile) {
+  env.setBoundary({std::string(DECO_SOURCE_DIR) + "/scriptals/shapes/blob.svg"});
+  EXPECT_FALSE(lineCollides(1, {950, 530, 0}, {970, 550, 0}));
+  EXPECT_TRUE(lineCollides(2, {10, 10, 0}, {20, 20, 0}));        // a corner of the page: outside
+  EXPECT_TRUE(lineCollides(3, {960, 540, 0}, {1910, 540, 0}));   // out through the outline
+}
+
 TEST_F(CollisionEnv, SceneBoxIsAWallUnlessTheGridGrows) {
   host.scene = {{-5, 0, 0}, {5, 10, 0}};
   EXPECT_FALSE(lineCollides(1, {0, 0, 0}, {0, 1, 0}));  // touching the floor from inside
@@ -367,6 +375,9 @@ TEST_F(CollisionEnv, ErrorsNameTheMethod) {
   });
   EXPECT_TRUE(has(errorOf([&] { env.addObstacle({openAfterRing, "boundary"}); }), "addObstacle: a boundary is made of"));
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({square(0, 0, 1, 1), 9.0}); }), "setBoundary: argument 2"));
+  EXPECT_TRUE(has(errorOf([&] { env.setBoundary({"no-such-shape.svg"}); }), "setBoundary: "));
+  EXPECT_TRUE(has(errorOf([&] { env.setBoundary({1.0}); }), "setBoundary: argument 1 must be a Geometry or"));
+  EXPECT_TRUE(has(errorOf([&] { env.circle({0, 0, 0}, -1); }), "EnvironmentCollision.Circle:"));
   EXPECT_TRUE(has(errorOf([&] { env.query({1.0}); }), "query: takes no arguments"));
   EXPECT_TRUE(has(errorOf([&] { env.delayedQuery({"x"}, {}); }), "delayedQuery: argument 1 must be a number"));
   // The environment still works after the errors.
