@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "render/command_list.h"
+#include "script/geometry_natives.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -82,6 +84,14 @@ Variant ScriptEnvironmentHost::fromJS(JSValueRef v, int depth) {
     f.up = {m[6], m[7], m[8]};
     f.position = {m[9], m[10], m[11]};
     return f;
+  }
+  if (isInstance(v, "Geometry")) {  // its primitives, as recorded calls (geometry.js)
+    JSValueRef args[2] = {v, js::makeString(ctx, "Environment")};
+    JSValueRef calls = JSObjectCallAsFunction(ctx, global("__decoGeometryCalls"), nullptr, 2, args, nullptr);
+    std::span<const double> data = geometryCallsArgument(ctx, calls, "a Geometry");
+    auto list = std::make_shared<CommandList>();
+    list->data.assign(data.begin(), data.end());
+    return GeometryRef{std::move(list)};
   }
   for (int size : {2, 3, 4}) {
     std::string name = "Vector" + std::to_string(size);
