@@ -6,7 +6,8 @@
 // (and nested svg, treated as a group: their viewport is not applied), the transform attribute
 // with all its functions, fill / stroke (colours by name, #rgb, #rrggbb, rgb(); none),
 // opacity, fill-opacity, stroke-opacity and stroke-width, as attributes or in style="…",
-// inherited from the enclosing groups as SVG says. Ignored: defs and what they hold, use,
+// inherited from the enclosing groups as SVG says (currentColor counts as black: the color
+// property is not read; group opacity is multiplied into the shapes' alphas). Ignored: defs and what they hold, use,
 // text, image, gradients and patterns (a paint that is not a colour counts as none), markers,
 // clipping, and attributes of other namespaces (Inkscape's, Sodipodi's).
 //

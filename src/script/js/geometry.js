@@ -16,7 +16,7 @@
 //   render receives from an environment) it renders only the bounding box, as one polygon.
 // - Measures use the flattened outline (env/geometry_outline.h, tolerance 1e-7 of the
 //   geometry's extent), in the geometry's own coordinates: kGetBoundingBox gives
-//   [Vector2 min, Vector2 max]; kGetGeometryLength the summed length of the pieces in the
+//   [Vector2 min, Vector2 max] (exact for circles under similarities, else of the outline); kGetGeometryLength the summed length of the pieces in the
 //   order added (a polygon's or circle's includes its closing edge); kGetPointAlongGeometry, d
 //   the point at distance d along that (d clamped to [0, length]); kGetNormalAlongGeometry, d
 //   the unit normal there: the tangent turned 90° counter-clockwise (to the left of the
