@@ -11,8 +11,10 @@
 // Conventions:
 // - The transform stack is kept by this base class: primitives arrive in the coordinates of the
 //   current frame (currentFrame() maps them to scene coordinates), as for every RenderAPI.
-// - beginModule(id) / endModule() bracket the calls of one module's render into the
-//   environment; currentModule() says whose geometry is arriving (0 outside a module).
+// - beginModule(id) / endModule() bracket what one module draws into the environment — in its
+//   environment<Name> call (with the module's frame applied, under kApplyFrame), its produce or
+//   its render; currentModule() says whose geometry is arriving (0: top-level code). beginModule
+//   resets the transform, so one module's transform never leaks into the next's.
 // - Values cross the boundary as Variants; a query's result is a list of Variants in which a
 //   string followed by a value names that value (Section 6.1): the scriptal receives an object
 //   {name: value, …}, or the value itself when the list holds a single unnamed value.

@@ -51,6 +51,25 @@ TEST_F(EnvironmentScript, TheModulesFrameIsAppliedAndTheEnvironmentKnowsTheModul
   EXPECT_EQ(eval("m.by"), "undefined") << "the engine's render pass calls render(api) alone";
 }
 
+TEST_F(EnvironmentScript, DrawingInProduceOrRenderIsAttributedToTheModule) {
+  run("Engine.addEnvironment('Echo');\n"
+      "var seen = [];\n"
+      "function M(name) { this.name = name; }\n"
+      "M.prototype.produce = function () {\n"
+      "  EnvironmentEcho.pushMatrix(); EnvironmentEcho.translate(2, 0);\n"
+      "  RenderAPI.Line();\n"  // back and forth: the environment keeps its transform
+      "  EnvironmentEcho.Line();\n"
+      "  seen.push(EnvironmentEcho.lines().module === this, EnvironmentEcho.lines().a.x);\n"
+      "  return kDontCallAgain;\n"
+      "};\n"
+      "M.prototype.render = function (api) { EnvironmentEcho.Line(); seen.push(EnvironmentEcho.lines().module === this); };\n"
+      "var a = Engine.addModule(new M('a')), b = Engine.addModule(new M('b'));\n");
+  step();
+  EXPECT_EQ(eval("seen.join()"), "true,2,true,2,true,true");
+  run("EnvironmentEcho.Line(); seen.push(EnvironmentEcho.lines().module);");
+  EXPECT_EQ(eval("seen[6]"), "null") << "top-level drawing belongs to no module";
+}
+
 TEST_F(EnvironmentScript, ValuesCrossBothWays) {
   run("Engine.addEnvironment('Echo');\n"
       "function M() {}\n"
@@ -159,7 +178,8 @@ TEST_F(EnvironmentScript, DrawingIntoAnEnvironmentKeepsTheRenderAPIsStateAndSave
   step();  // the saved calls are replayed
   EXPECT_EQ(count(Op::Line), 1u);
   EXPECT_EQ(eval("[EnvironmentEcho.lines().count, EnvironmentEcho.lines().a]"), "1,(5, 5, 0)");
-  EXPECT_EQ(number("(EnvironmentEcho.translate(1, 2), EnvironmentEcho.getFrame().px)"), 6);
+  EXPECT_EQ(number("(EnvironmentEcho.translate(1, 2), EnvironmentEcho.getFrame().px)"), 1)
+      << "the module's transform in the environment ended with the module";
   EXPECT_EQ(number("RenderAPI.getFrame().px"), 0);
 }
 

@@ -163,7 +163,7 @@
   };
 
   // Called by the C++ runtime: a batch of produce or render calls (one module is a batch of one).
-  var api = RenderAPI, isFrame = __decoIsFrame;
+  var api = RenderAPI, isFrame = __decoIsFrame, setCurrentModule = __decoSetCurrentModule;
   function render(m, applyFrame, byEnvironment) {
     var f = applyFrame ? m.frame : undefined, framed = isFrame(f);
     if (framed) __decoApplyFrame(f);
@@ -176,18 +176,21 @@
       for (var k = 0, n = call[COUNT]; k < n; k++) {
         call[CURRENT] = k;
         var m = current = modules[batch[2 * k]];
+        setCurrentModule(m[ID]);
         results[k] = callAgain(m.produce(Engine), m, "produce");
         call[DONE] = k + 1;
         if (call[BREAK]) break;
       }
     } finally {
       current = null;
+      setCurrentModule(0);
     }
   };
   globalThis.__decoRenderBatch = function () {
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
         var m = current = modules[batch[2 * k]], flags = batch[2 * k + 1];
+        setCurrentModule(m[ID]);
         __decoBeginBatchItem(k);
         results[k] = render(m, flags & 1, flags & 2);
         __decoEndBatchItem();
@@ -196,6 +199,7 @@
       }
     } finally {
       current = null;
+      setCurrentModule(0);
     }
   };
   // The environment pass for environment `index` (ScriptRuntime::environmentBatch): a module's
@@ -213,7 +217,7 @@
             r = typeof own === "function" ? callAgain(own.call(m, Engine, env), m, method)
                                           : callAgain(env.commonQuery(m, Engine), env, "commonQuery");
           } finally {
-            __decoEndEnvironmentModule(sink);
+            setCurrentModule(0);
           }
         }
         results[k] = r;

@@ -23,6 +23,12 @@
   // The sink the calls go to: 0 the engine's RenderAPI target, k environment k - 1 (each
   // environment object is a RenderAPIObject of its own sink). head[2] is the sink the buffer's
   // last calls go to; a change is marked in the stream (OP_SINK) and counted in head[3].
+  //
+  // An environment learns whose geometry arrives (beginModule(id) … endModule) when a module
+  // draws into it during its produce, render or environment<Name> call: the engine.js loops
+  // name the module (__decoSetCurrentModule), and its first call into each environment opens
+  // it there; the next module (or none) closes what was opened.
+  var moduleId = 0, begun = [], anyBegun = false;
   function select(sink) {
     var i = head[0];
     if (i + 2 > capacity) { __native.flush(); i = head[0]; }
@@ -30,6 +36,29 @@
     head[0] = i + 2;
     head[2] = sink;
     head[3] = head[3] + 1;
+    if (sink !== 0 && moduleId !== 0 && begun[sink] !== moduleId) beginModuleIn(sink, moduleId);
+  }
+  // Opens module `id` in the selected environment `sink`.
+  function beginModuleIn(sink, id) {
+    var i = reserve(2);
+    cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = id;
+    head[0] = i + 2;
+    begun[sink] = id;
+    anyBegun = true;
+  }
+  function setCurrentModule(id) {
+    if (anyBegun) {
+      moduleId = 0;
+      for (var s = 1; s < begun.length; s++) {
+        if (!begun[s]) continue;
+        if (head[2] !== s) select(s);
+        emitSimple(OP_END_MODULE);
+        begun[s] = 0;
+      }
+      anyBegun = false;
+      select(0);
+    }
+    moduleId = id;
   }
 
   function reserve(n) {
@@ -391,19 +420,16 @@
     if (head[2] !== 0) select(0);
     emitSimple(OP_END_MODULE);
   };
-  // Around a module's environment<Name> call: the environment learns whose geometry arrives
-  // (beginModule resets its transform) and gets the module's frame applied, if it has one.
+  // Before a module's environment<Name> call: the environment learns whose geometry arrives
+  // (beginModule resets its transform) and gets the module's frame applied, if it has one;
+  // __decoSetCurrentModule(0) after the call closes it.
   globalThis.__decoBeginEnvironmentModule = function (sink, id, frame) {
+    setCurrentModule(id);
     if (head[2] !== sink) select(sink);
-    var i = reserve(2);
-    cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = id;
-    head[0] = i + 2;
+    if (begun[sink] !== id) beginModuleIn(sink, id);
     if (isFrame(frame)) emitFrame(frame, "frame");
   };
-  globalThis.__decoEndEnvironmentModule = function (sink) {
-    if (head[2] !== sink) select(sink);
-    emitSimple(OP_END_MODULE);
-  };
+  globalThis.__decoSetCurrentModule = setCurrentModule;
   globalThis.__decoRenderAPIObject = RenderAPIObject;
   globalThis.__decoIsFrame = isFrame;
   globalThis.RenderAPI = new RenderAPIObject(0);
