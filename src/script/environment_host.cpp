@@ -1,5 +1,6 @@
 #include "script/environment_host.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -24,7 +25,14 @@ bool isPlanar(const Frame& f) {
 
 ScriptEnvironmentHost::ScriptEnvironmentHost(ScriptRuntime& runtime)
     : rt_(runtime), objects_(std::make_shared<Objects>()) {
-  moduleIdKey_ = js::Protected(rt_.context(), js::property(rt_.context(), global("Engine"), "__idKey"));
+  JSContextRef ctx = rt_.context();
+  moduleIdKey_ = js::Protected(ctx, js::property(ctx, global("Engine"), "__idKey"));
+  frame2_ = js::Protected(ctx, global("Frame2"));
+  frame3_ = js::Protected(ctx, global("Frame3"));
+  vectors_[0] = js::Protected(ctx, global("Vector2"));
+  vectors_[1] = js::Protected(ctx, global("Vector3"));
+  vectors_[2] = js::Protected(ctx, global("Vector4"));
+  moduleAt_ = js::Protected(ctx, global("__decoModuleAt"));
 }
 
 ScriptEnvironmentHost::~ScriptEnvironmentHost() = default;
@@ -36,8 +44,8 @@ JSObjectRef ScriptEnvironmentHost::global(const char* name) {
   return JSValueToObject(ctx, v, nullptr);
 }
 
-bool ScriptEnvironmentHost::isInstance(JSValueRef value, const char* constructor) {
-  return JSValueIsInstanceOfConstructor(rt_.context(), value, global(constructor), nullptr);
+bool ScriptEnvironmentHost::isInstance(JSValueRef value, const js::Protected& constructor) {
+  return JSValueIsInstanceOfConstructor(rt_.context(), value, constructor.object(), nullptr);
 }
 
 ObjectRef ScriptEnvironmentHost::objectRef(JSValueRef value) {
@@ -73,7 +81,7 @@ Variant ScriptEnvironmentHost::fromJS(JSValueRef v, int depth) {
   }
   JSValueRef id = JSObjectGetPropertyForKey(ctx, o, moduleIdKey_.value(), nullptr);
   if (JSValueIsNumber(ctx, id)) return ModuleRef{static_cast<ModuleId>(JSValueToNumber(ctx, id, nullptr))};
-  if (isInstance(v, "Frame2")) {  // Frame3 shares Frame2's prototype
+  if (isInstance(v, frame2_)) {  // Frame3 shares Frame2's prototype
     double m[12];
     for (int i = 0; i < 12; ++i) m[i] = numberProperty(ctx, o, kFrameFields[i]);
     Frame f;
@@ -84,8 +92,7 @@ Variant ScriptEnvironmentHost::fromJS(JSValueRef v, int depth) {
     return f;
   }
   for (int size : {2, 3, 4}) {
-    std::string name = "Vector" + std::to_string(size);
-    if (!isInstance(v, name.c_str())) continue;
+    if (!isInstance(v, vectors_[size - 2])) continue;
     VectorValue vec;
     vec.size = size;
     vec.v = {numberProperty(ctx, o, "x"), numberProperty(ctx, o, "y"), size > 2 ? numberProperty(ctx, o, "z") : 0,
@@ -106,11 +113,10 @@ JSValueRef ScriptEnvironmentHost::toJS(const Variant& value) {
     int size = std::clamp(vec->size, 2, 4);
     JSValueRef parts[4] = {JSValueMakeNumber(ctx, vec->v.x), JSValueMakeNumber(ctx, vec->v.y),
                            JSValueMakeNumber(ctx, vec->v.z), JSValueMakeNumber(ctx, vec->v.w)};
-    std::string name = "Vector" + std::to_string(size);
-    return JSObjectCallAsConstructor(ctx, global(name.c_str()), static_cast<size_t>(size), parts, nullptr);
+    return JSObjectCallAsConstructor(ctx, vectors_[size - 2].object(), static_cast<size_t>(size), parts, nullptr);
   }
   if (auto* f = std::get_if<Frame>(&v)) {
-    JSObjectRef frame = JSObjectCallAsConstructor(ctx, global(isPlanar(*f) ? "Frame2" : "Frame3"), 0, nullptr, nullptr);
+    JSObjectRef frame = JSObjectCallAsConstructor(ctx, (isPlanar(*f) ? frame2_ : frame3_).object(), 0, nullptr, nullptr);
     const double m[12] = {f->right.x, f->right.y, f->right.z, f->heading.x, f->heading.y, f->heading.z,
                           f->up.x,    f->up.y,    f->up.z,    f->position.x, f->position.y, f->position.z};
     for (int i = 0; i < 12; ++i) js::setProperty(ctx, frame, kFrameFields[i], JSValueMakeNumber(ctx, m[i]));
@@ -121,7 +127,7 @@ JSValueRef ScriptEnvironmentHost::toJS(const Variant& value) {
     auto* module = engine.contains(m->id) ? dynamic_cast<ScriptModule*>(&engine.module(m->id)) : nullptr;
     if (!module) return JSValueMakeNull(ctx);
     JSValueRef slot = JSValueMakeNumber(ctx, module->slot());
-    return JSObjectCallAsFunction(ctx, global("__decoModuleAt"), nullptr, 1, &slot, nullptr);
+    return JSObjectCallAsFunction(ctx, moduleAt_.object(), nullptr, 1, &slot, nullptr);
   }
   if (auto* o = std::get_if<ObjectRef>(&v)) {
     auto it = objects_->table.find(o->handle);

@@ -50,11 +50,12 @@ class ScriptEnvironmentHost : public EnvironmentHost {
     uint64_t last = 0;
   };
   JSObjectRef global(const char* name);
-  bool isInstance(JSValueRef value, const char* constructor);
+  bool isInstance(JSValueRef value, const js::Protected& constructor);
 
   ScriptRuntime& rt_;
   std::shared_ptr<Objects> objects_;
-  js::Protected moduleIdKey_;
+  // Looked up once: the module-id symbol, the prelude's constructors, __decoModuleAt.
+  js::Protected moduleIdKey_, frame2_, frame3_, vectors_[3], moduleAt_;
 };
 
 }  // namespace deco

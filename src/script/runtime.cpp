@@ -200,6 +200,12 @@ std::filesystem::path ScriptRuntime::resolve(const std::string& name) const {
   return base.parent_path() / p;
 }
 
+std::filesystem::path ScriptRuntime::scriptalFolder() const {
+  const std::filesystem::path& base = loading_.empty() ? mainFile_ : loading_.back();
+  if (base.empty()) return {};
+  return base.has_parent_path() ? base.parent_path() : std::filesystem::path(".");
+}
+
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
   call(setVariableFn_, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
 }

@@ -108,6 +108,9 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // Calls a JS function with `self` as this; a JS exception is thrown as ScriptThrown.
   JSValueRef callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args);
   std::filesystem::path resolve(const std::string& name) const;
+  // The folder relative names resolve against (resolve): the file being evaluated's, else the
+  // first loaded scriptal's; empty when no file was loaded.
+  std::filesystem::path scriptalFolder() const;
   void evalFile(const std::filesystem::path& file);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
