@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "script_test_support.h"
@@ -49,6 +52,40 @@ TEST_F(EnvironmentScript, TheModulesFrameIsAppliedAndTheEnvironmentKnowsTheModul
             "1,(3, 4, 0),(3, 5, 0)");
   EXPECT_EQ(eval("EnvironmentEcho.lines().module === m"), "true");
   EXPECT_EQ(eval("m.by"), "undefined") << "the engine's render pass calls render(api) alone";
+}
+
+TEST_F(EnvironmentScript, DrawingInProduceOrRenderIsAttributedToTheModule) {
+  run("Engine.addEnvironment('Echo');\n"
+      "var seen = [];\n"
+      "function M(name) { this.name = name; }\n"
+      "M.prototype.produce = function () {\n"
+      "  EnvironmentEcho.pushMatrix(); EnvironmentEcho.translate(2, 0);\n"
+      "  RenderAPI.Line();\n"  // back and forth: the environment keeps its transform
+      "  EnvironmentEcho.Line();\n"
+      "  seen.push(EnvironmentEcho.lines().module === this, EnvironmentEcho.lines().a.x);\n"
+      "  return kDontCallAgain;\n"
+      "};\n"
+      "M.prototype.render = function (api) { EnvironmentEcho.Line(); seen.push(EnvironmentEcho.lines().module === this); };\n"
+      "var a = Engine.addModule(new M('a')), b = Engine.addModule(new M('b'));\n");
+  step();
+  EXPECT_EQ(eval("seen.join()"), "true,2,true,2,true,true");
+  run("EnvironmentEcho.Line(); seen.push(EnvironmentEcho.lines().module);");
+  EXPECT_EQ(eval("seen[6]"), "null") << "top-level drawing belongs to no module";
+}
+
+TEST_F(EnvironmentScript, TheScriptalsFolderIsSearchedFirst) {
+  std::string scriptal = write("folder/t.js", "Engine.addEnvironment('Density'); Engine.message(EnvironmentDensity.query().cells);\n");
+  std::filesystem::path folder = std::filesystem::path(scriptal).parent_path();
+  std::filesystem::copy_file(std::filesystem::path(DECO_EXAMPLE_ENV_DIR) / "libdeco-env-Density.so",
+                             folder / "libdeco-env-Density.so");
+  // Run as `deco run t.js` from that folder, without DECO_ENV_PATH: the folder is ".".
+  std::string out = (folder / "out.txt").string();
+  std::string command = "cd '" + folder.string() + "' && env -u DECO_ENV_PATH '" + DECO_BINARY +
+                        "' run t.js --steps 1 -o out.svg > '" + out + "' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("0"), std::string::npos) << text;
 }
 
 TEST_F(EnvironmentScript, ValuesCrossBothWays) {
@@ -159,7 +196,8 @@ TEST_F(EnvironmentScript, DrawingIntoAnEnvironmentKeepsTheRenderAPIsStateAndSave
   step();  // the saved calls are replayed
   EXPECT_EQ(count(Op::Line), 1u);
   EXPECT_EQ(eval("[EnvironmentEcho.lines().count, EnvironmentEcho.lines().a]"), "1,(5, 5, 0)");
-  EXPECT_EQ(number("(EnvironmentEcho.translate(1, 2), EnvironmentEcho.getFrame().px)"), 6);
+  EXPECT_EQ(number("(EnvironmentEcho.translate(1, 2), EnvironmentEcho.getFrame().px)"), 1)
+      << "the module's transform in the environment ended with the module";
   EXPECT_EQ(number("RenderAPI.getFrame().px"), 0);
 }
 
