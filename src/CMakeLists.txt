@@ -2,6 +2,11 @@
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# OBJ meshes as vertex-vertex structures (MeshLoader).
+find_package(tinyobjloader REQUIRED)
+add_library(deco_geometry STATIC geometry/obj_mesh.cpp geometry/vv_mesh.cpp)
+target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE tinyobjloader::tinyobjloader_double)
+
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
@@ -25,7 +30,7 @@ add_library(deco_script STATIC
   script/natives.cpp
   script/runtime.cpp
   script/script_module.cpp)
-target_link_libraries(deco_script PUBLIC deco_engine PkgConfig::JSC nlohmann_json::nlohmann_json)
+target_link_libraries(deco_script PUBLIC deco_engine deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
