@@ -15,7 +15,8 @@ add_library(deco_render STATIC
   render/bounds.cpp
   render/path_canvas.cpp
   render/svg_target.cpp
-  render/cairo_target.cpp)
+  render/cairo_target.cpp
+  render/obj_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp)

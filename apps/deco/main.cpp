@@ -1,5 +1,5 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG or PDF; `deco check` only parses, rewrites and loads it.
+// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it.
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include "engine/constants.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
+#include "render/obj_target.h"
 #include "render/scene.h"
 #include "render/svg_target.h"
 #include "script/runtime.h"
@@ -47,6 +48,7 @@ struct RunOptions {
   double margin = 0;
   bool yDown = false;
   bool quiet = false;
+  bool normals = false;
 };
 
 std::pair<int, int> parseSize(const std::string& text) {
@@ -70,7 +72,7 @@ std::optional<Color> parseBackground(const std::string& text) {
   return Color{channel(1), channel(2), channel(3), 1};
 }
 
-enum class Format { Svg, Png, Pdf };
+enum class Format { Svg, Png, Pdf, Obj };
 
 Format formatOf(const std::string& path) {
   auto ends = [&](const char* ext) {
@@ -80,14 +82,16 @@ Format formatOf(const std::string& path) {
   if (ends(".svg")) return Format::Svg;
   if (ends(".png")) return Format::Png;
   if (ends(".pdf")) return Format::Pdf;
-  throw UsageError(path + ": unknown output format (use .svg, .png or .pdf)");
+  if (ends(".obj")) return Format::Obj;
+  throw UsageError(path + ": unknown output format (use .svg, .png, .pdf or .obj)");
 }
 
-void writeScene(const Scene& scene, const OutputOptions& out, const std::string& path) {
+void writeScene(const Scene& scene, const OutputOptions& out, const ObjOptions& obj, const std::string& path) {
   switch (formatOf(path)) {
     case Format::Svg: writeSvg(scene, out, path); break;
     case Format::Png: writePng(scene, out, path); break;
     case Format::Pdf: writePdf(scene, out, path); break;
+    case Format::Obj: writeObj(scene, obj, path); break;
   }
 }
 
@@ -157,6 +161,8 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   out.background = parseBackground(o.background);
   out.margin = o.margin;
   out.yUp = !o.yDown;
+  ObjOptions obj;
+  obj.normals = o.normals;
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
   formatOf(output);
   requireFolder(output);
@@ -188,7 +194,7 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
     progress.update(done + 1, engine.moduleCount());
     if (!o.frames.empty()) {
       scene.sceneBBox = engine.sceneBBox();
-      writeScene(scene, out, framePath(o.frames, done + 1));
+      writeScene(scene, out, obj, framePath(o.frames, done + 1));
     }
   }
   progress.finish();
@@ -200,7 +206,7 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
     engine.renderPass(recorder);
   }
   scene.sceneBBox = engine.sceneBBox();
-  writeScene(scene, out, output);
+  writeScene(scene, out, obj, output);
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
   std::fflush(nullptr);
@@ -225,7 +231,7 @@ int main(int argc, char** argv) {
   RunOptions o;
   CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
   runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
-  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png or .pdf (default: <scriptal>.svg)");
+  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png, .pdf or .obj (default: <scriptal>.svg)");
   runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)");
   runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str();
   runCmd->add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str();
@@ -237,6 +243,7 @@ int main(int argc, char** argv) {
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
   runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
+  runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
 
   std::string checked;

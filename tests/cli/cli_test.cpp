@@ -207,7 +207,7 @@ TEST_F(Cli, SyntaxErrorExitsOneWithThePositionAndWritesNothing) {
 }
 
 TEST_F(Cli, ExceptionInProduceExitsOneAndWritesNothing) {
-  for (const char* output : {"out.svg", "out.png", "out.pdf"}) {
+  for (const char* output : {"out.svg", "out.png", "out.pdf", "out.obj"}) {
     write("throw.js", kThrowInProduce);
     CliRun r = deco(std::string("run throw.js -o ") + output);
     EXPECT_EQ(r.exitCode, 1) << output;
