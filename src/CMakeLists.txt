@@ -29,6 +29,7 @@ target_link_libraries(deco_engine PUBLIC deco_render)
 add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
+  script/mesh_loader.cpp
   script/runtime.cpp
   script/script_module.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
@@ -43,4 +44,6 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js)

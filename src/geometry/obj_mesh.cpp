@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -26,10 +27,11 @@ std::vector<std::string_view> tokens(std::string_view line) {
   return out;
 }
 
+// A finite number (OBJ coordinates; "nan" and "inf" are not).
 bool isNumber(std::string_view s) {
   double v;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc() && end == s.data() + s.size();
+  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(v);
 }
 
 // The vertex index of an `f` token "i", "i/j", "i//k" or "i/j/k": a nonzero integer.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/constants.h"
+#include "script/mesh_loader.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -223,6 +224,18 @@ DECO_NATIVE(evalFile) {
   });
 }
 
+// MeshLoader.load: the OBJ file (relative to the scriptal) as a vertex-vertex mesh, parsed from
+// the JSON text of script/mesh_loader.h in one crossing.
+DECO_NATIVE(loadMesh) {
+  return guarded(ctx, self, exception, [&] {
+    std::filesystem::path file = runtimeOf(self).resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
+    js::String json(meshLoaderJson(file, number(ctx, argc, argv, 1)));
+    JSValueRef mesh = JSValueMakeFromJSONString(ctx, json);
+    if (!mesh) throw std::logic_error("MeshLoader: the mesh description is not valid JSON");
+    return mesh;
+  });
+}
+
 DECO_NATIVE(flush) {
   return guarded(ctx, self, exception, [&] {
     runtimeOf(self).flushCommands();
@@ -290,6 +303,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"constant", constant},
       {"log", log},
       {"evalFile", evalFile},
+      {"loadMesh", loadMesh},
       {"flush", flush},
       {"currentFrame", currentFrame},
       {"producePass", producePass},

@@ -13,7 +13,8 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology;
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
+    user_objects, mesh_loader;
 }
 
 namespace {
@@ -115,6 +116,8 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::engine, "engine.js");
   evaluatePrelude(embedded::topology, "topology.js");
+  evaluatePrelude(embedded::user_objects, "user_objects.js");
+  evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");

@@ -153,6 +153,7 @@ TEST(ObjMesh, ReadsPolygonsSmoothingGroupsAndRelativeIndices) {
 
 TEST(ObjMesh, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0\n"), "mesh.obj:2: parse error: a vertex (v) needs three numbers x y z");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 nan 0\n"), "mesh.obj:2: parse error: a vertex (v) needs three numbers x y z");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 zero\n"), "mesh.obj:2: parse error: a vertex (v) needs three numbers x y z");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), "mesh.obj:4: degenerate face: fewer than three vertices");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 0 3\n"),
