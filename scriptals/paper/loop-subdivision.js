@@ -1,0 +1,169 @@
+// Loop subdivision as a vertex-vertex system (paper Section 9.1.2, Appendix H, Listing 6 and
+// Figure 9): the open cube obj/cubeNoTop.obj, loaded by the MeshLoader user object into one
+// Vertex module per mesh vertex, connected to its neighbours in Topology under "vertex" (the
+// ring, counter-clockwise seen from outside), "boundary" and "crease". Each step every vertex
+// makes its new position and the new vertices on its edges, rebuilding the rings with
+// Topology.move / replace / setAll while reading the mesh as it was with the …Old queries.
+//
+//   build/deco run scriptals/paper/loop-subdivision.js --set steps=3 -o cube.obj
+//   build/deco run scriptals/paper/loop-subdivision.js --set mesh=obj/icosahedron.obj -o ico.obj
+//
+// The menu variables (also `--set NAME=VALUE`):
+// - steps: how many times to subdivide; growth stops after that many steps.
+// - mesh: the OBJ file, relative to this scriptal (obj/cube.obj: a closed cube whose faces are
+//   separate smoothing groups, so all its edges are creases; obj/icosahedron.obj: smooth).
+// - creaseAngle: edges whose faces' normals differ by more than this many degrees are creases
+//   (180: only edges between different smoothing groups). At 60 the open cube keeps its edges.
+//
+// The rules (Loop 1987, with boundaries and creases as in Hoppe et al. 1994). An edge is sharp
+// if it is a boundary or a crease edge. A vertex with
+// - fewer than two sharp edges moves to (1 - n w) p + w Σ q over its n neighbours q, where
+//   w = (5/8 - (3/8 + cos(2π/n)/4)²) / n;
+// - exactly two (a boundary vertex, or a vertex on a crease line) moves to 3/4 p + 1/8 (a + b),
+//   a and b the neighbours across its sharp edges;
+// - more than two (a corner) stays where it is.
+// A new vertex on a smooth edge p–q is at 3/8 (p + q) + 1/8 (r + s), r and s the vertices
+// opposite the edge; on a sharp edge at 1/2 (p + q). Sharp edges stay sharp in their halves.
+//
+// Corrections to Listing 6 as printed:
+// - cos and PI are Math.cos and Math.PI; the stray "+ +" between the 1/8 terms is one "+";
+//   newNeighbors and midEgdeNeighbors are one array, and the setAll of the mid-edge vertex
+//   connects midEdge (printed as x).
+// - Listing 6 asks Engine.moduleProcessed(q) and Topology.getPreviousOld(this, label, q) of a
+//   neighbour q that may already be removed from the engine (a vertex removes itself at the end
+//   of its produce, and a removed module is no longer a module); here each old vertex notes its
+//   successor when processed (q.successor) and the opposite vertices r, s are read from this
+//   vertex's own old ring. The new vertices' generation tells a mid-edge vertex's far end that
+//   already exists.
+// - The boundary and crease rules, the boundary and crease connections of the new vertices,
+//   and the open fan of a mid-edge vertex on a boundary edge are ours (the paper mentions
+//   them in Section 9.1.2 without a listing).
+// Each triangle is rendered once, as a 3D polygon, by its vertex with the smallest index.
+
+var steps = 3;
+var mesh = "obj/cubeNoTop.obj";
+var creaseAngle = 180;
+
+var label = "vertex";
+var vertexCount = 0;  // numbers the vertices in order of creation
+
+function Vertex(pos, generation) {
+  this.pos = pos;
+  this.generation = generation === undefined ? 0 : generation;  // subdivisions behind it
+  this.index = vertexCount++;
+  this.successor = undefined;  // its vertex in the next generation, once processed
+}
+
+// Loop's weight of each of the n neighbours on a smooth vertex's new position.
+function loopWeight(n) {
+  var c = 3/8 + 0.25 * Math.cos(2 * Math.PI / n);
+  return (5/8 - c * c) / n;
+}
+
+// Inserts the new vertex v between p and q (Listing 6): v's ring is p, q and it replaces q in
+// p's ring and p in q's, under `name`.
+function insert(v, p, q, name) {
+  Topology.setAll(v, name, p, q);
+  Topology.replace(q, name, p, v);
+  Topology.replace(p, name, q, v);
+}
+
+Vertex.prototype.produce = function (engine) {
+  if (this.generation >= steps) return kDontCallAgain;
+  // The mesh as it was before any change in this step.
+  var neighbors = Topology.getAllOld(this, label);
+  var boundary = Topology.getAllOld(this, "boundary");
+  var crease = Topology.getAllOld(this, "crease");
+  var sharp = boundary.concat(crease);
+  var n = neighbors.length, i;
+
+  var pos;
+  if (sharp.length == 2) {
+    pos = 3/4 * this.pos + 1/8 * (sharp[0].pos + sharp[1].pos);
+  } else if (sharp.length > 2) {
+    pos = this.pos;
+  } else {
+    var w = loopWeight(n), sum = new Vector3(0, 0, 0);
+    for (i = 0; i < n; i++) sum += neighbors[i].pos;
+    pos = (1 - n * w) * this.pos + w * sum;
+  }
+
+  var newVertex = new Vertex(pos, this.generation + 1);
+  engine.addModule(newVertex);
+  // newVertex takes this vertex's place in every ring, and its rings.
+  Topology.move(newVertex, this);
+  this.successor = newVertex;
+
+  for (i = 0; i < n; i++) {
+    var q = neighbors[i];
+    if (q.successor !== undefined) continue;  // q made this edge's vertex already
+    var onBoundary = boundary.indexOf(q) >= 0, onCrease = crease.indexOf(q) >= 0;
+    var vpos;
+    if (onBoundary || onCrease) {
+      vpos = 1/2 * (this.pos + q.pos);
+    } else {
+      var r = neighbors[(i + n - 1) % n], s = neighbors[(i + 1) % n];
+      vpos = 3/8 * this.pos + 3/8 * q.pos + 1/8 * r.pos + 1/8 * s.pos;
+    }
+    var edgeVertex = new Vertex(vpos, this.generation + 1);
+    engine.addModule(edgeVertex);
+    insert(edgeVertex, newVertex, q, label);
+    if (onBoundary) insert(edgeVertex, newVertex, q, "boundary");
+    if (onCrease) insert(edgeVertex, newVertex, q, "crease");
+  }
+
+  // Complete the rings of the mid-edge vertices whose both ends now exist.
+  var midEdgeNeighbors = Topology.getAll(newVertex, label);
+  for (i = 0; i < midEdgeNeighbors.length; i++) {
+    var midEdge = midEdgeNeighbors[i];
+    // The vertex at the other end of the old edge.
+    var edgeNeighbor = Topology.getPrevious(midEdge, label, newVertex);
+    if (edgeNeighbor.generation == this.generation) continue;  // not created yet
+    if (Topology.isConnected(midEdge, "boundary", newVertex)) {
+      // An open fan over the one face of the edge, from boundary neighbour to boundary neighbour.
+      if (Topology.getFirst(newVertex, label) === midEdge) {
+        Topology.setAll(midEdge, label, edgeNeighbor, Topology.getPrevious(edgeNeighbor, label, midEdge),
+                        Topology.getNext(newVertex, label, midEdge), newVertex);
+        Topology.setAll(midEdge, "boundary", edgeNeighbor, newVertex);
+      } else {
+        Topology.setAll(midEdge, label, newVertex, Topology.getPrevious(newVertex, label, midEdge),
+                        Topology.getNext(edgeNeighbor, label, midEdge), edgeNeighbor);
+        Topology.setAll(midEdge, "boundary", newVertex, edgeNeighbor);
+      }
+    } else {
+      Topology.setAll(midEdge, label, newVertex,
+                      Topology.getPrevious(newVertex, label, midEdge),
+                      Topology.getNext(edgeNeighbor, label, midEdge),
+                      edgeNeighbor,
+                      Topology.getPrevious(edgeNeighbor, label, midEdge),
+                      Topology.getNext(newVertex, label, midEdge));
+    }
+  }
+  engine.removeModule(this);
+};
+
+// The triangles (this, q, r) of consecutive neighbours, each drawn by its smallest vertex; a
+// boundary vertex's fan has no triangle between its last and first neighbour.
+Vertex.prototype.render = function (api) {
+  var ring = Topology.getAll(this, label), n = ring.length;
+  var faces = Topology.getAll(this, "boundary").length > 0 ? n - 1 : n;
+  for (var i = 0; i < faces; i++) {
+    var q = ring[i], r = ring[(i + 1) % n];
+    if (this.index < q.index && this.index < r.index) api.Polygon([this.pos, q.pos, r.pos]);
+  }
+};
+
+function load() {
+  Engine.clearModules();
+  vertexCount = 0;
+  MeshLoader.load(mesh, "Vertex", Engine, Topology, { creaseAngle: creaseAngle });
+}
+
+// --set mesh=… or creaseAngle=… loads the mesh again; steps is read as the vertices grow.
+function variableUpdated(name) {
+  if (name == "mesh" || name == "creaseAngle") load();
+}
+
+Engine.loadUserObject("MeshLoader");
+load();
+Engine.setSceneBBox(-1.5, 1.5, -1.5, 1.5);

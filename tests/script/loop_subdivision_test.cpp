@@ -1,0 +1,442 @@
+// scriptals/paper/loop-subdivision.js (Listing 6 with boundary and crease rules) run through the
+// runtime and exported through the OBJ target, against an independent half-edge Loop
+// subdivision written here (it shares nothing with src/ but the idea of an OBJ file); and
+// MeshLoader as scriptals see it: counter-clockwise rings, boundary and crease connections,
+// errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "render/obj_target.h"
+#include "script_test_support.h"
+
+namespace deco::test {
+namespace {
+
+const std::string kScriptal = std::string(DECO_SOURCE_DIR) + "/scriptals/paper/loop-subdivision.js";
+const std::string kObjFolder = std::string(DECO_SOURCE_DIR) + "/scriptals/paper/obj/";
+
+using Vec = std::array<double, 3>;
+using Tri = std::array<int, 3>;
+
+Vec add(Vec a, Vec b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec sub(Vec a, Vec b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec scale(double s, Vec a) { return {s * a[0], s * a[1], s * a[2]}; }
+Vec cross(Vec a, Vec b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double dot(Vec a, Vec b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(Vec a) { return std::sqrt(dot(a, a)); }
+double distance(Vec a, Vec b) {
+  return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+std::pair<int, int> undirected(int a, int b) { return std::minmax(a, b); }
+
+// A triangle mesh with its crease edges.
+struct TriMesh {
+  std::vector<Vec> points;
+  std::vector<Tri> faces;
+  std::set<std::pair<int, int>> creases;
+};
+
+// The OBJ subset our test meshes and the OBJ target use: v, f (vertex index before any '/'),
+// s; polygons as fans from their first corner.
+struct ObjFile {
+  TriMesh mesh;
+  std::vector<unsigned> group;  // per triangle
+};
+
+ObjFile parseObjText(const std::string& text) {
+  ObjFile obj;
+  std::istringstream in(text);
+  std::string line;
+  unsigned group = 0;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "v") {
+      Vec p;
+      words >> p[0] >> p[1] >> p[2];
+      obj.mesh.points.push_back(p);
+    } else if (tag == "s") {
+      std::string g;
+      words >> g;
+      group = g == "off" ? 0 : static_cast<unsigned>(std::stoul(g));
+    } else if (tag == "f") {
+      std::vector<int> corners;
+      std::string corner;
+      while (words >> corner) corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
+      for (size_t i = 1; i + 1 < corners.size(); ++i) {
+        obj.mesh.faces.push_back({corners[0], corners[i], corners[i + 1]});
+        obj.group.push_back(group);
+      }
+    }
+  }
+  return obj;
+}
+
+std::string readText(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---- The reference: Loop subdivision on half-edges ------------------------------------------
+
+struct HalfEdges {
+  // Half-edge h runs from origin[h] to origin[next(h)] in face h / 3; twin[h] = -1 on a boundary.
+  std::vector<int> origin, twin;
+  static int next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }
+  static int prev(int h) { return h % 3 == 0 ? h + 2 : h - 1; }
+  int target(int h) const { return origin[next(h)]; }
+
+  explicit HalfEdges(const TriMesh& m) {
+    std::map<std::pair<int, int>, int> byEnds;
+    for (const Tri& f : m.faces) {
+      for (int i = 0; i < 3; ++i) {
+        byEnds[{f[i], f[(i + 1) % 3]}] = static_cast<int>(origin.size());
+        origin.push_back(f[i]);
+      }
+    }
+    twin.assign(origin.size(), -1);
+    for (size_t h = 0; h < origin.size(); ++h) {
+      auto it = byEnds.find({target(static_cast<int>(h)), origin[h]});
+      if (it != byEnds.end()) twin[h] = it->second;
+    }
+  }
+};
+
+bool isSharp(const TriMesh& m, const HalfEdges& he, int h) {
+  return he.twin[h] < 0 || m.creases.contains(undirected(he.origin[h], he.target(h)));
+}
+
+TriMesh subdivide(const TriMesh& m) {
+  HalfEdges he(m);
+  size_t nv = m.points.size();
+  std::vector<std::set<int>> neighbours(nv), sharp(nv);
+  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h) {
+    int a = he.origin[h], b = he.target(h);
+    neighbours[a].insert(b);
+    neighbours[b].insert(a);
+    if (isSharp(m, he, h)) {
+      sharp[a].insert(b);
+      sharp[b].insert(a);
+    }
+  }
+  TriMesh out;
+  for (size_t v = 0; v < nv; ++v) {
+    Vec p = m.points[v];
+    if (sharp[v].size() == 2) {
+      Vec s = {0, 0, 0};
+      for (int q : sharp[v]) s = add(s, m.points[q]);
+      out.points.push_back(add(scale(0.75, p), scale(0.125, s)));
+    } else if (sharp[v].size() > 2) {
+      out.points.push_back(p);
+    } else {
+      double n = static_cast<double>(neighbours[v].size());
+      double c = 0.375 + 0.25 * std::cos(2 * std::numbers::pi / n);
+      double w = (0.625 - c * c) / n;
+      Vec s = {0, 0, 0};
+      for (int q : neighbours[v]) s = add(s, m.points[q]);
+      out.points.push_back(add(scale(1 - n * w, p), scale(w, s)));
+    }
+  }
+  std::map<std::pair<int, int>, int> edgePoint;
+  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h) {
+    if (he.twin[h] >= 0 && he.twin[h] < h) continue;  // the edge of its twin
+    int a = he.origin[h], b = he.target(h);
+    Vec p = add(m.points[a], m.points[b]);
+    if (isSharp(m, he, h)) {
+      p = scale(0.5, p);
+    } else {
+      Vec opposite = add(m.points[he.origin[HalfEdges::prev(h)]], m.points[he.origin[HalfEdges::prev(he.twin[h])]]);
+      p = add(scale(0.375, p), scale(0.125, opposite));
+    }
+    edgePoint[undirected(a, b)] = static_cast<int>(out.points.size());
+    out.points.push_back(p);
+  }
+  for (const Tri& f : m.faces) {
+    int ab = edgePoint.at(undirected(f[0], f[1])), bc = edgePoint.at(undirected(f[1], f[2]));
+    int ca = edgePoint.at(undirected(f[2], f[0]));
+    out.faces.push_back({f[0], ab, ca});
+    out.faces.push_back({f[1], bc, ab});
+    out.faces.push_back({f[2], ca, bc});
+    out.faces.push_back({ab, bc, ca});
+  }
+  for (auto [a, b] : m.creases) {
+    int mid = edgePoint.at({a, b});
+    out.creases.insert(undirected(a, mid));
+    out.creases.insert(undirected(mid, b));
+  }
+  return out;
+}
+
+// The input mesh with its creases: interior edges between different smoothing groups or whose
+// face normals differ by more than `creaseAngle` degrees.
+TriMesh referenceInput(const std::string& objFile, double creaseAngle) {
+  ObjFile obj = parseObjText(readText(objFile));
+  TriMesh m = obj.mesh;
+  HalfEdges he(m);
+  auto normal = [&](int face) {
+    const Tri& f = m.faces[face];
+    return cross(sub(m.points[f[1]], m.points[f[0]]), sub(m.points[f[2]], m.points[f[0]]));
+  };
+  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h) {
+    int t = he.twin[h];
+    if (t < 0) continue;
+    Vec n0 = normal(h / 3), n1 = normal(t / 3);
+    double angle = std::atan2(norm(cross(n0, n1)), dot(n0, n1)) * 180 / std::numbers::pi;
+    if (obj.group[h / 3] != obj.group[t / 3] || angle > creaseAngle + 1e-7)
+      m.creases.insert(undirected(he.origin[h], he.target(h)));
+  }
+  return m;
+}
+
+// ---- Comparing ------------------------------------------------------------------------------
+
+long eulerCharacteristic(const TriMesh& m) {
+  std::set<std::pair<int, int>> edges;
+  for (const Tri& f : m.faces)
+    for (int i = 0; i < 3; ++i) edges.insert(undirected(f[i], f[(i + 1) % 3]));
+  return static_cast<long>(m.points.size()) - static_cast<long>(edges.size()) + static_cast<long>(m.faces.size());
+}
+
+Tri canonical(Tri f) {
+  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
+  return f;
+}
+
+// The vertex of `m` within 1e-12 of p (-1: none); fails when two are that close.
+int find(const TriMesh& m, Vec p) {
+  int found = -1;
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    if (distance(m.points[i], p) <= 1e-12) {
+      EXPECT_EQ(found, -1) << "two vertices at one position";
+      found = static_cast<int>(i);
+    }
+  }
+  return found;
+}
+
+// The scriptal's mesh equals the reference: every vertex at a reference position (to 1e-12,
+// one to one), and the same faces with the same winding.
+void expectSameMesh(const TriMesh& got, const TriMesh& reference) {
+  ASSERT_EQ(got.points.size(), reference.points.size());
+  ASSERT_EQ(got.faces.size(), reference.faces.size());
+  std::vector<int> toReference(got.points.size());
+  std::set<int> used;
+  for (size_t i = 0; i < got.points.size(); ++i) {
+    toReference[i] = find(reference, got.points[i]);
+    ASSERT_GE(toReference[i], 0) << "vertex " << i + 1 << " of the export is at no reference position";
+    EXPECT_TRUE(used.insert(toReference[i]).second);
+  }
+  std::multiset<Tri> gotFaces, referenceFaces;
+  for (const Tri& f : got.faces) gotFaces.insert(canonical({toReference[f[0]], toReference[f[1]], toReference[f[2]]}));
+  for (const Tri& f : reference.faces) referenceFaces.insert(canonical(f));
+  EXPECT_TRUE(gotFaces == referenceFaces) << "the faces differ";
+}
+
+// Boundary edges of a mesh, as (a, b) with the face on the left.
+std::vector<std::pair<int, int>> boundaryEdges(const TriMesh& m) {
+  HalfEdges he(m);
+  std::vector<std::pair<int, int>> out;
+  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h)
+    if (he.twin[h] < 0) out.push_back({he.origin[h], he.target(h)});
+  return out;
+}
+
+class LoopSubdivision : public ScriptTest {
+ protected:
+  // The scriptal with `mesh`, `creaseAngle` and `steps` set, run `steps` steps; the OBJ export
+  // of each step.
+  std::vector<TriMesh> runScriptal(const std::string& mesh, double creaseAngle, int steps) {
+    runtime().load(kScriptal);
+    runtime().setVariable("mesh", "obj/" + mesh);
+    runtime().setVariable("creaseAngle", std::to_string(creaseAngle));
+    runtime().setVariable("steps", std::to_string(steps));
+    std::vector<TriMesh> meshes;
+    for (int k = 1; k <= steps; ++k) {
+      step();
+      lastObj_ = renderObj(scene_);
+      meshes.push_back(parseObjText(lastObj_).mesh);
+    }
+    return meshes;
+  }
+
+  void expectMatchesReference(const std::string& mesh, double creaseAngle, int steps) {
+    TriMesh reference = referenceInput(kObjFolder + mesh, creaseAngle);
+    long euler = eulerCharacteristic(reference);
+    size_t faces = reference.faces.size();
+    std::vector<TriMesh> got = runScriptal(mesh, creaseAngle, steps);
+    for (int k = 1; k <= steps; ++k) {
+      SCOPED_TRACE(mesh + ", step " + std::to_string(k));
+      reference = subdivide(reference);
+      faces *= 4;
+      const TriMesh& m = got[k - 1];
+      EXPECT_EQ(m.faces.size(), faces);
+      EXPECT_EQ(eulerCharacteristic(m), euler);
+      expectSameMesh(m, reference);
+    }
+  }
+
+  std::string lastObj_;
+};
+
+TEST_F(LoopSubdivision, OpenCubeMatchesTheHalfEdgeReference) { expectMatchesReference("cubeNoTop.obj", 180, 3); }
+TEST_F(LoopSubdivision, OpenCubeWithCreasesMatchesTheHalfEdgeReference) {
+  expectMatchesReference("cubeNoTop.obj", 60, 3);
+}
+TEST_F(LoopSubdivision, IcosahedronMatchesTheHalfEdgeReference) { expectMatchesReference("icosahedron.obj", 60, 3); }
+TEST_F(LoopSubdivision, CreasedCubeMatchesTheHalfEdgeReference) { expectMatchesReference("cube.obj", 180, 2); }
+
+// The boundary rules, checked on the scriptal's own output step by step: each boundary edge
+// a–b of step k-1 has its new vertex at (a + b) / 2 on the boundary of step k, and each
+// boundary vertex v (between boundary neighbours a, b) moves to 3/4 v + 1/8 (a + b).
+TEST_F(LoopSubdivision, BoundaryVerticesFollowTheBoundaryRules) {
+  TriMesh previous = parseObjText(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  std::vector<TriMesh> got = runScriptal("cubeNoTop.obj", 180, 3);
+  for (const TriMesh& m : got) {
+    std::set<int> boundaryNow;
+    for (auto [a, b] : boundaryEdges(m)) boundaryNow.insert(a), boundaryNow.insert(b);
+    std::map<int, std::vector<int>> around;  // boundary neighbours in the previous step
+    auto edges = boundaryEdges(previous);
+    EXPECT_EQ(boundaryEdges(m).size(), 2 * edges.size());
+    for (auto [a, b] : edges) {
+      around[a].push_back(b);
+      around[b].push_back(a);
+      int mid = find(m, scale(0.5, add(previous.points[a], previous.points[b])));
+      EXPECT_GE(mid, 0) << "no vertex at the middle of boundary edge " << a << "-" << b;
+      EXPECT_TRUE(boundaryNow.contains(mid));
+    }
+    for (const auto& [v, ab] : around) {
+      ASSERT_EQ(ab.size(), 2u);
+      Vec expected = add(scale(0.75, previous.points[v]),
+                         scale(0.125, add(previous.points[ab[0]], previous.points[ab[1]])));
+      int moved = find(m, expected);
+      EXPECT_GE(moved, 0) << "boundary vertex " << v << " did not follow the 1/8-3/4-1/8 rule";
+      EXPECT_TRUE(boundaryNow.contains(moved));
+      EXPECT_EQ(m.points[std::max(moved, 0)][2], 1.0) << "the rim stays in the plane z = 1";
+    }
+    previous = m;
+  }
+}
+
+// With the cube's edges as creases, the rim corners (two boundary edges and a crease) are
+// corners and stay where they are; the bottom corners (three creases) too.
+TEST_F(LoopSubdivision, CornersStayFixed) {
+  std::vector<TriMesh> got = runScriptal("cubeNoTop.obj", 60, 3);
+  for (double x : {-1.0, 1.0})
+    for (double y : {-1.0, 1.0})
+      for (double z : {-1.0, 1.0}) EXPECT_GE(find(got.back(), {x, y, z}), 0) << x << " " << y << " " << z;
+}
+
+TEST_F(LoopSubdivision, TheExportIsDeterministic) {
+  runScriptal("icosahedron.obj", 60, 2);
+  std::string first = lastObj_;
+  start();
+  scene_ = Scene();
+  runScriptal("icosahedron.obj", 60, 2);
+  EXPECT_EQ(lastObj_, first);
+}
+
+// ---- MeshLoader from a scriptal ----------------------------------------------------------------
+
+class MeshLoaderScript : public ScriptTest {
+ protected:
+  void loadMesh(const std::string& file, const std::string& options = "") {
+    std::filesystem::copy_file(kObjFolder + file, path(file));
+    load("mesh.js",
+         "function Vertex(pos) { this.pos = pos }\n"
+         "Engine.loadUserObject('MeshLoader');\n"
+         "var vs = MeshLoader.load('" + file + "', 'Vertex', Engine, Topology" + options + ");\n"
+         "function ids(list) { return list.map(function (v) { return vs.indexOf(v) }).join(' ') }\n");
+  }
+};
+
+// Around every vertex of the (convex) open cube, consecutive ring neighbours q, r make a
+// triangle (v, q, r) whose normal points out of the cube: the rings run counter-clockwise seen
+// from outside. A boundary vertex's fan starts and ends at its boundary neighbours.
+TEST_F(MeshLoaderScript, RingsRunCounterClockwiseSeenFromOutside) {
+  loadMesh("cubeNoTop.obj");
+  ASSERT_EQ(number("vs.length"), 8);
+  TriMesh cube = parseObjText(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  for (int v = 0; v < 8; ++v) {
+    SCOPED_TRACE("vertex " + std::to_string(v + 1));
+    std::istringstream ring(eval("ids(Topology.getAll(vs[" + std::to_string(v) + "], 'vertex'))"));
+    std::vector<int> r;
+    for (int q; ring >> q;) r.push_back(q);
+    std::istringstream boundary(eval("ids(Topology.getAll(vs[" + std::to_string(v) + "], 'boundary'))"));
+    std::vector<int> b;
+    for (int q; boundary >> q;) b.push_back(q);
+    bool rim = cube.points[v][2] == 1;
+    ASSERT_GE(r.size(), 3u);
+    if (rim) EXPECT_EQ(b, (std::vector<int>{r.front(), r.back()}));
+    else EXPECT_TRUE(b.empty());
+    size_t pairs = rim ? r.size() - 1 : r.size();
+    for (size_t i = 0; i < pairs; ++i) {
+      Vec p = cube.points[v], q = cube.points[r[i]], s = cube.points[r[(i + 1) % r.size()]];
+      EXPECT_GT(dot(cross(sub(q, p), sub(s, p)), p), 0) << "neighbours " << r[i] + 1 << ", " << r[(i + 1) % r.size()] + 1;
+    }
+    // Positions are the file's.
+    EXPECT_EQ(eval("vs[" + std::to_string(v) + "].pos.x + ' ' + vs[" + std::to_string(v) + "].pos.z"),
+              std::to_string(static_cast<int>(cube.points[v][0])) + " " + std::to_string(static_cast<int>(cube.points[v][2])));
+  }
+  // Crease neighbours at 60°: the cube edges of vertex 1 (bottom corner) in ring order.
+  EXPECT_EQ(eval("ids(Topology.getAll(vs[0], 'crease'))"), "1 4 3");
+  EXPECT_EQ(eval("Topology.isConnected(vs[4], 'crease', vs[0])"), "true");
+  EXPECT_EQ(eval("Topology.isConnected(vs[4], 'crease', vs[5])"), "false");  // a boundary edge
+}
+
+TEST_F(MeshLoaderScript, OptionsAndObjectNames) {
+  loadMesh("cubeNoTop.obj", ", { creaseAngle: 180 }");
+  EXPECT_EQ(eval("ids(Topology.getAll(vs[0], 'crease'))"), "");
+  run("var other = Engine.loadUserObject('MeshLoader', 'Meshes');");
+  EXPECT_EQ(eval("other === Meshes && other !== MeshLoader && typeof Meshes.load"), "function");
+}
+
+TEST_F(MeshLoaderScript, ErrorsNameTheFileTheLineOrTheVertex) {
+  // Loaded as a scriptal, so that file names resolve relative to it.
+  auto error = [&](const std::string& call) {
+    return failure<ScriptError>([&] {
+      load("call.js", "function Vertex(pos) { this.pos = pos }\nEngine.loadUserObject('MeshLoader');\n" + call);
+    });
+  };
+  EXPECT_NE(error("MeshLoader.load('missing.obj', 'Vertex', Engine, Topology)")
+                .find(path("missing.obj") + ": cannot read the file (it does not exist or is not readable)"),
+            std::string::npos);
+  write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1\n");
+  EXPECT_NE(error("MeshLoader.load('bad.obj', 'Vertex', Engine, Topology)")
+                .find(path("bad.obj") + ":3: parse error: a vertex (v) needs three numbers x y z"),
+            std::string::npos);
+  write("bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 1 0\nv 2 2 0\nf 1 2 3\nf 3 4 5\n");
+  EXPECT_NE(error("MeshLoader.load('bowtie.obj', 'Vertex', Engine, Topology)").find("vertex 3 is non-manifold"),
+            std::string::npos);
+  write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  EXPECT_NE(error("MeshLoader.load('flat.obj', 'Vertex', Engine, Topology)").find(path("flat.obj") + ":4: degenerate face"),
+            std::string::npos);
+  EXPECT_NE(error("MeshLoader.load('flat.obj', 'Vertx', Engine, Topology)")
+                .find("MeshLoader.load: there is no global constructor named \"Vertx\""),
+            std::string::npos);
+  EXPECT_NE(error("MeshLoader.load('flat.obj', 'Vertex', Engine)").find("expected (file, constructorName, engine, topology[, options])"),
+            std::string::npos);
+  EXPECT_NE(error("MeshLoader.load('flat.obj', 'Vertex', Engine, Topology, { angle: 3 })")
+                .find("unknown option \"angle\""),
+            std::string::npos);
+  EXPECT_NE(error("MeshLoader.load('flat.obj', 'Vertex', Engine, Topology, { creaseAngle: -1 })")
+                .find("creaseAngle must be a number of degrees between 0 and 180"),
+            std::string::npos);
+  EXPECT_NE(error("Engine.loadUserObject('Stroker')").find("unknown user object \"Stroker\" (this host has: MeshLoader)"),
+            std::string::npos);
+  EXPECT_EQ(engine().moduleCount(), 0u) << "a failed load adds no modules";
+}
+
+}  // namespace
+}  // namespace deco::test
