@@ -5,8 +5,8 @@
 //
 // Not declared because not implemented yet: environments (Engine.addEnvironment and the
 // Environment<Name> objects), Topology, Symmetry, Geometry, Image, menus (Engine.makeMenu),
-// Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, Engine.loadUserObject,
-// RenderAPI.genCylinder, setLight, setMaterial.
+// Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, the user objects Stroke and
+// RenderToImage, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -513,6 +513,9 @@ interface DecoEngine {
   error(...parts: any[]): never;
   /** The next number in [0, 1) of the engine's generator (the one Math.random uses); with a seed, reseeds first. */
   rand(seed?: number): number;
+  /** Defines the global `objectName` (default: `name`) as a new user object of that kind and returns it; this host has "MeshLoader". */
+  loadUserObject(name: "MeshLoader", objectName?: string): DecoMeshLoader;
+  loadUserObject(name: string, objectName?: string): object;
 }
 /** The procedural engine. */
 declare const Engine: DecoEngine;
@@ -536,3 +539,27 @@ declare var StartEachRender: ((api: DecoRenderAPI) => void) | undefined;
 declare var EndEachRender: ((api: DecoRenderAPI) => void) | undefined;
 /** Optional: called after `deco run --set NAME=VALUE` has set the global NAME. */
 declare var variableUpdated: ((name: string) => void) | undefined;
+
+// ---------------------------------------------------------------------------------------------
+// MeshLoader (paper Section 9.1.2, Appendix H; src/script/js/mesh_loader.js): a user object,
+// made a global by Engine.loadUserObject("MeshLoader").
+
+interface DecoMeshLoaderOptions {
+  /** Interior edges whose faces' normals differ by more than this many degrees are creases (default 60; 180: only edges between different OBJ smoothing groups). */
+  creaseAngle?: number;
+}
+interface DecoMeshLoader {
+  /**
+   * Loads an OBJ file (relative to the scriptal), triangulated, as one module `new <constructorName>(position: Vector3)`
+   * per vertex on a face (in file order), added to `engine`, and connects them in `topology`:
+   * "vertex" — the ring of neighbours, counter-clockwise seen from outside (for a face (v, a, b), b follows a);
+   * a boundary vertex's ring is an open fan from one boundary neighbour to the other;
+   * "boundary" — a boundary vertex's two boundary neighbours, [first, last] of its ring;
+   * "crease" — the neighbours across crease edges, in ring order.
+   * Returns the modules. Throws for a missing file, a parse error or degenerate face (file:line), a non-manifold vertex or edge (its OBJ vertex numbers).
+   */
+  load(file: string, constructorName: string | (new (position: Vector3) => object), engine: DecoEngine,
+       topology: { setAll(m1: object, label: string | number, neighbours: object[]): void }, options?: DecoMeshLoaderOptions): object[];
+}
+/** Defined by Engine.loadUserObject("MeshLoader"). */
+declare var MeshLoader: DecoMeshLoader;

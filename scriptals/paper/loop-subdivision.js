@@ -7,6 +7,7 @@
 //
 //   build/deco run scriptals/paper/loop-subdivision.js --set steps=3 -o cube.obj
 //   build/deco run scriptals/paper/loop-subdivision.js --set mesh=obj/icosahedron.obj -o ico.obj
+//   build/deco run scriptals/paper/loop-subdivision.js --set tilt=-60 --background white -o cube.png
 //
 // The menu variables (also `--set NAME=VALUE`):
 // - steps: how many times to subdivide; growth stops after that many steps.
@@ -14,6 +15,8 @@
 //   separate smoothing groups, so all its edges are creases; obj/icosahedron.obj: smooth).
 // - creaseAngle: edges whose faces' normals differ by more than this many degrees are creases
 //   (180: only edges between different smoothing groups). At 60 the open cube keeps its edges.
+// - tilt: for pictures (SVG, PNG), degrees the mesh is turned about the x axis before it is
+//   projected along z; 0 (seen from above) keeps the OBJ export in the mesh's coordinates.
 //
 // The rules (Loop 1987, with boundaries and creases as in Hoppe et al. 1994). An edge is sharp
 // if it is a boundary or a crease edge. A vertex with
@@ -43,6 +46,7 @@
 var steps = 3;
 var mesh = "obj/cubeNoTop.obj";
 var creaseAngle = 180;
+var tilt = 0;
 
 var label = "vertex";
 var vertexCount = 0;  // numbers the vertices in order of creation
@@ -147,10 +151,15 @@ Vertex.prototype.produce = function (engine) {
 Vertex.prototype.render = function (api) {
   var ring = Topology.getAll(this, label), n = ring.length;
   var faces = Topology.getAll(this, "boundary").length > 0 ? n - 1 : n;
+  if (tilt != 0) {
+    api.pushMatrix();
+    api.rotate(tilt, 1, 0, 0);
+  }
   for (var i = 0; i < faces; i++) {
     var q = ring[i], r = ring[(i + 1) % n];
     if (this.index < q.index && this.index < r.index) api.Polygon([this.pos, q.pos, r.pos]);
   }
+  if (tilt != 0) api.popMatrix();
 };
 
 function load() {
@@ -166,4 +175,4 @@ function variableUpdated(name) {
 
 Engine.loadUserObject("MeshLoader");
 load();
-Engine.setSceneBBox(-1.5, 1.5, -1.5, 1.5);
+Engine.setSceneBBox(-1.8, 1.8, -1.8, 1.8);
