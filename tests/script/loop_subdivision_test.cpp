@@ -1,6 +1,6 @@
 // scriptals/paper/loop-subdivision.js (Listing 6 with boundary and crease rules) run through the
-// runtime and exported through the OBJ target, against an independent half-edge Loop
-// subdivision written here (it shares nothing with src/ but the idea of an OBJ file); and
+// runtime and exported through the OBJ target, against the independent half-edge Loop
+// subdivision of tests/reference/half_edge_loop.h (it shares nothing with src/); and
 // MeshLoader as scriptals see it: counter-clockwise rings, boundary and crease connections,
 // errors.
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "../reference/half_edge_loop.h"
 #include "render/obj_target.h"
 #include "script_test_support.h"
 
@@ -23,12 +24,12 @@ namespace {
 const std::string kScriptal = std::string(DECO_SOURCE_DIR) + "/scriptals/paper/loop-subdivision.js";
 const std::string kObjFolder = std::string(DECO_SOURCE_DIR) + "/scriptals/paper/obj/";
 
-using Vec = std::array<double, 3>;
-using Tri = std::array<int, 3>;
+using loopref::add;
+using loopref::scale;
+using loopref::Tri;
+using loopref::Vec;
 
-Vec add(Vec a, Vec b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Vec sub(Vec a, Vec b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec scale(double s, Vec a) { return {s * a[0], s * a[1], s * a[2]}; }
 Vec cross(Vec a, Vec b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 double dot(Vec a, Vec b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(Vec a) { return std::sqrt(dot(a, a)); }
@@ -38,12 +39,9 @@ double distance(Vec a, Vec b) {
 
 std::pair<int, int> undirected(int a, int b) { return std::minmax(a, b); }
 
-// A triangle mesh with its crease edges.
-struct TriMesh {
-  std::vector<Vec> points;
-  std::vector<Tri> faces;
-  std::set<std::pair<int, int>> creases;
-};
+using loopref::HalfEdges;
+using loopref::subdivide;
+using TriMesh = loopref::Mesh;
 
 // The OBJ subset our test meshes and the OBJ target use: v, f (vertex index before any '/'),
 // s; polygons as fans from their first corner.
@@ -89,96 +87,6 @@ std::string readText(const std::string& file) {
   return s.str();
 }
 
-// ---- The reference: Loop subdivision on half-edges ------------------------------------------
-
-struct HalfEdges {
-  // Half-edge h runs from origin[h] to origin[next(h)] in face h / 3; twin[h] = -1 on a boundary.
-  std::vector<int> origin, twin;
-  static int next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }
-  static int prev(int h) { return h % 3 == 0 ? h + 2 : h - 1; }
-  int target(int h) const { return origin[next(h)]; }
-
-  explicit HalfEdges(const TriMesh& m) {
-    std::map<std::pair<int, int>, int> byEnds;
-    for (const Tri& f : m.faces) {
-      for (int i = 0; i < 3; ++i) {
-        byEnds[{f[i], f[(i + 1) % 3]}] = static_cast<int>(origin.size());
-        origin.push_back(f[i]);
-      }
-    }
-    twin.assign(origin.size(), -1);
-    for (size_t h = 0; h < origin.size(); ++h) {
-      auto it = byEnds.find({target(static_cast<int>(h)), origin[h]});
-      if (it != byEnds.end()) twin[h] = it->second;
-    }
-  }
-};
-
-bool isSharp(const TriMesh& m, const HalfEdges& he, int h) {
-  return he.twin[h] < 0 || m.creases.contains(undirected(he.origin[h], he.target(h)));
-}
-
-TriMesh subdivide(const TriMesh& m) {
-  HalfEdges he(m);
-  size_t nv = m.points.size();
-  std::vector<std::set<int>> neighbours(nv), sharp(nv);
-  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h) {
-    int a = he.origin[h], b = he.target(h);
-    neighbours[a].insert(b);
-    neighbours[b].insert(a);
-    if (isSharp(m, he, h)) {
-      sharp[a].insert(b);
-      sharp[b].insert(a);
-    }
-  }
-  TriMesh out;
-  for (size_t v = 0; v < nv; ++v) {
-    Vec p = m.points[v];
-    if (sharp[v].size() == 2) {
-      Vec s = {0, 0, 0};
-      for (int q : sharp[v]) s = add(s, m.points[q]);
-      out.points.push_back(add(scale(0.75, p), scale(0.125, s)));
-    } else if (sharp[v].size() > 2) {
-      out.points.push_back(p);
-    } else {
-      double n = static_cast<double>(neighbours[v].size());
-      double c = 0.375 + 0.25 * std::cos(2 * std::numbers::pi / n);
-      double w = (0.625 - c * c) / n;
-      Vec s = {0, 0, 0};
-      for (int q : neighbours[v]) s = add(s, m.points[q]);
-      out.points.push_back(add(scale(1 - n * w, p), scale(w, s)));
-    }
-  }
-  std::map<std::pair<int, int>, int> edgePoint;
-  for (int h = 0; h < static_cast<int>(he.origin.size()); ++h) {
-    if (he.twin[h] >= 0 && he.twin[h] < h) continue;  // the edge of its twin
-    int a = he.origin[h], b = he.target(h);
-    Vec p = add(m.points[a], m.points[b]);
-    if (isSharp(m, he, h)) {
-      p = scale(0.5, p);
-    } else {
-      Vec opposite = add(m.points[he.origin[HalfEdges::prev(h)]], m.points[he.origin[HalfEdges::prev(he.twin[h])]]);
-      p = add(scale(0.375, p), scale(0.125, opposite));
-    }
-    edgePoint[undirected(a, b)] = static_cast<int>(out.points.size());
-    out.points.push_back(p);
-  }
-  for (const Tri& f : m.faces) {
-    int ab = edgePoint.at(undirected(f[0], f[1])), bc = edgePoint.at(undirected(f[1], f[2]));
-    int ca = edgePoint.at(undirected(f[2], f[0]));
-    out.faces.push_back({f[0], ab, ca});
-    out.faces.push_back({f[1], bc, ab});
-    out.faces.push_back({f[2], ca, bc});
-    out.faces.push_back({ab, bc, ca});
-  }
-  for (auto [a, b] : m.creases) {
-    int mid = edgePoint.at({a, b});
-    out.creases.insert(undirected(a, mid));
-    out.creases.insert(undirected(mid, b));
-  }
-  return out;
-}
-
 // The input mesh with its creases: interior edges between different smoothing groups or whose
 // face normals differ by more than `creaseAngle` degrees.
 TriMesh referenceInput(const std::string& objFile, double creaseAngle) {
@@ -195,7 +103,7 @@ TriMesh referenceInput(const std::string& objFile, double creaseAngle) {
     Vec n0 = normal(h / 3), n1 = normal(t / 3);
     double angle = std::atan2(norm(cross(n0, n1)), dot(n0, n1)) * 180 / std::numbers::pi;
     if (obj.group[h / 3] != obj.group[t / 3] || angle > creaseAngle + 1e-7)
-      m.creases.insert(undirected(he.origin[h], he.target(h)));
+      if (h < t) m.creases.push_back({he.origin[h], he.target(h)});
   }
   return m;
 }
