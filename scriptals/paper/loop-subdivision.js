@@ -123,7 +123,7 @@ Vertex.prototype.produce = function (engine) {
     // The vertex at the other end of the old edge.
     var edgeNeighbor = Topology.getPrevious(midEdge, label, newVertex);
     if (edgeNeighbor.generation == this.generation) continue;  // not created yet
-    if (Topology.isConnected(midEdge, "boundary", newVertex)) {
+    if (boundary.length > 0 && Topology.isConnected(midEdge, "boundary", newVertex)) {
       // An open fan over the one face of the edge, from boundary neighbour to boundary neighbour.
       if (Topology.getFirst(newVertex, label) === midEdge) {
         Topology.setAll(midEdge, label, edgeNeighbor, Topology.getPrevious(edgeNeighbor, label, midEdge),

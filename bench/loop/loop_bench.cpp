@@ -1,0 +1,184 @@
+// Loop subdivision benchmark (see README.md): a torus of 10,240 triangles subdivided twice, to
+// 163,840, by scriptals/paper/loop-subdivision.js under deco (the vv-system of Listing 6, its
+// rules in the scriptal, Topology in the JS prelude) and by the native half-edge reference of
+// tests/reference/half_edge_loop.h, in the same run; time per step and their ratio.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "reference/half_edge_loop.h"
+
+namespace {
+
+// A torus around z: `around` × `tube` quads, each split in two, wound outwards.
+loopref::Mesh torus(int around, int tube, double major, double minor) {
+  loopref::Mesh m;
+  for (int i = 0; i < around; ++i) {
+    double u = 2 * std::numbers::pi * i / around;
+    for (int j = 0; j < tube; ++j) {
+      double v = 2 * std::numbers::pi * j / tube;
+      double r = major + minor * std::cos(v);
+      m.points.push_back({r * std::cos(u), r * std::sin(u), minor * std::sin(v)});
+    }
+  }
+  auto at = [&](int i, int j) { return (i % around) * tube + (j % tube); };
+  for (int i = 0; i < around; ++i) {
+    for (int j = 0; j < tube; ++j) {
+      int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      m.faces.push_back({a, b, c});
+      m.faces.push_back({a, c, d});
+    }
+  }
+  return m;
+}
+
+void writeObj(const loopref::Mesh& m, const std::string& path) {
+  std::ofstream out(path);
+  char line[128];
+  for (const auto& p : m.points) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    out << line;
+  }
+  for (const auto& f : m.faces) out << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct DecoRun {
+  std::map<int, double> produce, render;  // ms per step, wall clock (Date.now in the scriptal)
+  double wall = 0;                        // s, the whole process
+  double cpu = 0;                         // ms, user + system time of the process (all threads)
+  bool ok = false;
+};
+
+double childrenCpuMs() {
+  rusage u;
+  getrusage(RUSAGE_CHILDREN, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
+double processCpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+DecoRun runDeco(const std::string& deco, const std::string& timed, const std::string& mesh, int steps,
+                const std::string& output) {
+  std::string command = "'" + deco + "' run '" + timed + "' --set mesh='" + mesh + "' --set steps=" +
+                        std::to_string(steps) + " -o '" + output + "' 2>&1";
+  DecoRun run;
+  double cpuBefore = childrenCpuMs();
+  auto start = std::chrono::steady_clock::now();
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  static const std::regex pass(R"(bench-pass step=(\d+) produce_ms=(\d+) render_ms=(\d+))");
+  char buffer[4096];
+  std::string all;
+  while (std::fgets(buffer, sizeof buffer, pipe)) {
+    std::string line = buffer;
+    all += line;
+    std::smatch m;
+    if (std::regex_search(line, m, pass)) {
+      run.produce[std::stoi(m[1])] = std::stod(m[2]);
+      run.render[std::stoi(m[1])] = std::stod(m[3]);
+    }
+  }
+  int status = pclose(pipe);
+  run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.cpu = childrenCpuMs() - cpuBefore;
+  run.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!run.ok) std::fprintf(stderr, "deco failed:\n%s", all.c_str());
+  return run;
+}
+
+// The face count of an OBJ file.
+size_t facesIn(const std::string& path) {
+  std::ifstream in(path);
+  size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("f ", 0) == 0;
+  return n;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: loop_bench DECO TIMED_JS WORK_DIR [REPS]\n");
+    return 2;
+  }
+  std::string deco = argv[1], timed = argv[2], work = argv[3];
+  int reps = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
+  const int steps = 2;
+
+  loopref::Mesh input = torus(80, 64, 2.0, 0.7);
+  std::string meshFile = work + "/torus.obj";
+  writeObj(input, meshFile);
+  std::printf("input: torus, %zu vertices, %zu triangles; %d steps to %zu triangles; median of %d runs\n",
+              input.points.size(), input.faces.size(), steps, input.faces.size() << (2 * steps), reps);
+
+  // Native and scriptal runs take turns, so that a change of the machine's load affects both.
+  std::vector<std::vector<double>> native(steps), nativeCpu(steps), produce(steps), render(steps);
+  std::vector<std::vector<double>> cpuUpTo(steps + 1);  // deco process CPU, run with `steps` = k
+  std::vector<double> wall;
+  std::string output = work + "/torus-subdivided.obj";
+  for (int r = 0; r < reps; ++r) {
+    loopref::Mesh m = input;
+    for (int s = 0; s < steps; ++s) {
+      auto start = std::chrono::steady_clock::now();
+      double cpu = processCpuMs();
+      m = loopref::subdivide(m);
+      nativeCpu[s].push_back(processCpuMs() - cpu);
+      native[s].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    for (int k = 0; k < steps; ++k) {
+      DecoRun partial = runDeco(deco, timed, meshFile, k, work + "/partial.obj");
+      if (!partial.ok) return 2;
+      cpuUpTo[k].push_back(partial.cpu);
+    }
+    DecoRun run = runDeco(deco, timed, meshFile, steps, output);
+    if (!run.ok || static_cast<int>(run.produce.size()) < steps) return 2;
+    for (int s = 0; s < steps; ++s) {
+      produce[s].push_back(run.produce.at(s + 1));
+      render[s].push_back(run.render.at(s + 1));
+    }
+    cpuUpTo[steps].push_back(run.cpu);
+    wall.push_back(run.wall);
+  }
+  size_t faces = facesIn(output);
+  if (faces != input.faces.size() << (2 * steps)) {
+    std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
+    return 2;
+  }
+
+  size_t trianglesBefore = input.faces.size();
+  for (int s = 0; s < steps; ++s) {
+    double n = median(native[s]), p = median(produce[s]);
+    double nc = median(nativeCpu[s]), pc = median(cpuUpTo[s + 1]) - median(cpuUpTo[s]);
+    std::printf("step %d (%zu -> %zu triangles):\n", s + 1, trianglesBefore, trianglesBefore * 4);
+    std::printf("  wall: scriptal produce pass %.0f ms (its render pass %.0f ms), native %.1f ms: ratio %.1fx %s\n", p,
+                median(render[s]), n, p / n, p / n <= 5 ? "(goal <= 5x: ok)" : "(goal <= 5x: MISS)");
+    std::printf("  cpu:  scriptal step (produce + render + the larger export, all threads) %.0f ms, native %.1f ms: "
+                "ratio %.1fx\n", pc, nc, pc / nc);
+    trianglesBefore *= 4;
+  }
+  std::printf("deco run, whole process (load, %d steps, OBJ export of %zu faces): %.2f s\n", steps, faces,
+              median(wall));
+  return 0;
+}
