@@ -10,7 +10,8 @@
 //   build/deco run scriptals/paper/loop-subdivision.js --set tilt=-60 --background white -o cube.png
 //
 // The menu variables (also `--set NAME=VALUE`):
-// - steps: how many times to subdivide; growth stops after that many steps.
+// - steps: how many times to subdivide. The vertices stop asking to be produced after that
+//   many steps, so `deco run` without --steps ends there; --steps N stops after N steps anyway.
 // - mesh: the OBJ file, relative to this scriptal (obj/cube.obj: a closed cube whose faces are
 //   separate smoothing groups, so all its edges are creases; obj/icosahedron.obj: smooth).
 // - creaseAngle: edges whose faces' normals differ by more than this many degrees are creases

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -253,6 +254,21 @@ TEST_F(LoopSubdivision, TheExportIsDeterministic) {
   scene_ = Scene();
   runScriptal("icosahedron.obj", 60, 2);
   EXPECT_EQ(lastObj_, first);
+}
+
+// The command line: `deco run scriptals/paper/loop-subdivision.js --set steps=3 -o
+// cube.obj` writes the subdivided open cube, the same bytes on every run and as the runtime's
+// own export of the same steps.
+TEST_F(LoopSubdivision, TheCommandLineWritesTheSubdividedMesh) {
+  std::vector<TriMesh> steps = runScriptal("cubeNoTop.obj", 180, 3);
+  for (const char* name : {"cube1.obj", "cube2.obj"}) {
+    std::string command = "'" DECO_BINARY "' run '" + kScriptal + "' --set steps=3 -q -o '" + path(name) + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  std::string written = readText(path("cube1.obj"));
+  EXPECT_EQ(written, readText(path("cube2.obj")));
+  EXPECT_EQ(written, lastObj_);
+  EXPECT_EQ(parseObjText(written).mesh.faces.size(), 640u);
 }
 
 // ---- MeshLoader from a scriptal ----------------------------------------------------------------
