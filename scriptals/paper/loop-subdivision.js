@@ -29,16 +29,16 @@
 // A new vertex on a smooth edge p–q is at 3/8 (p + q) + 1/8 (r + s), r and s the vertices
 // opposite the edge; on a sharp edge at 1/2 (p + q). Sharp edges stay sharp in their halves.
 //
-// Corrections to Listing 6 as printed:
+// Listing 6 as printed, corrected and extended:
 // - cos and PI are Math.cos and Math.PI; the stray "+ +" between the 1/8 terms is one "+";
 //   newNeighbors and midEgdeNeighbors are one array, and the setAll of the mid-edge vertex
 //   connects midEdge (printed as x).
-// - Listing 6 asks Engine.moduleProcessed(q) and Topology.getPreviousOld(this, label, q) of a
-//   neighbour q that may already be removed from the engine (a vertex removes itself at the end
-//   of its produce, and a removed module is no longer a module); here each old vertex notes its
-//   successor when processed (q.successor) and the opposite vertices r, s are read from this
-//   vertex's own old ring. The new vertices' generation tells a mid-edge vertex's far end that
-//   already exists.
+// - Where Listing 6 asks Engine.moduleProcessed(q) (a call into the engine for each neighbour)
+//   and Topology.getPreviousOld / getNextOld(this, label, q), this version reads the same
+//   answers from the vertices themselves: each old vertex notes its successor when it is
+//   processed (q.successor), the vertices opposite an edge are its neighbours before and after
+//   q in this vertex's old ring, and a new vertex's generation tells whether the far end of a
+//   mid-edge vertex exists yet.
 // - The boundary and crease rules, the boundary and crease connections of the new vertices,
 //   and the open fan of a mid-edge vertex on a boundary edge are ours (the paper mentions
 //   them in Section 9.1.2 without a listing).
