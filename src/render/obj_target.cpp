@@ -1,6 +1,5 @@
 #include "render/obj_target.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/shortest_number.h"
 #include "render/render_state.h"
 
 namespace deco {
@@ -138,18 +138,12 @@ class ObjCollector final : public RenderAPI {
   std::vector<Face> faces_;
 };
 
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v + 0.0);
-  out.append(buffer, end);
-}
-
 void appendPoints(std::string& out, const char* tag, const std::vector<Vector3>& points) {
   for (const Vector3& p : points) {
     out += tag;
     for (double c : {p.x, p.y, p.z}) {
       out += ' ';
-      appendNumber(out, c);
+      appendShortest(out, c);
     }
     out += '\n';
   }

@@ -10,7 +10,7 @@
 // - Faces are the polygons in the order drawn (instances drawn with DrawInstance included, from
 //   the caller's transform), each as `f i j k …` with the polygon's own winding. Corners that
 //   repeat the previous one (after merging) are dropped; a polygon left with fewer than three
-//   corners is no face.
+//   corners is no face, and so is a polygon with a corner that is not finite.
 // - With normals on, each face also gets the unit normal of its polygon (Newell's method, right
 //   hand on the winding) as a `vn` shared by equal normals, written `f i//n j//n …`; a face
 //   without a defined normal (no area) gets none.

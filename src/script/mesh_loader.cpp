@@ -1,17 +1,11 @@
 #include "script/mesh_loader.h"
 
-#include <charconv>
 
+#include "core/shortest_number.h"
 #include "geometry/vv_mesh.h"
 
 namespace deco {
 namespace {
-
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v + 0.0);
-  out.append(buffer, end);
-}
 
 void appendLists(std::string& out, const char* name, const std::vector<std::vector<uint32_t>>& lists) {
   out += ",\"";
@@ -36,11 +30,11 @@ std::string meshLoaderJson(const std::filesystem::path& file, double creaseAngle
   for (size_t i = 0; i < vv.positions.size(); ++i) {
     const Vector3& p = vv.positions[i];
     if (i) out += ',';
-    appendNumber(out, p.x);
+    appendShortest(out, p.x);
     out += ',';
-    appendNumber(out, p.y);
+    appendShortest(out, p.y);
     out += ',';
-    appendNumber(out, p.z);
+    appendShortest(out, p.z);
   }
   out += "],\"objIndex\":[";
   for (size_t i = 0; i < vv.objIndex.size(); ++i) {

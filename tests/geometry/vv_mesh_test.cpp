@@ -40,14 +40,11 @@ void expectRingsFollowFaces(const VvMesh& vv) {
   }
 }
 
+// Every edge, interior or boundary, is in the rings of both its ends.
 size_t edgeCount(const VvMesh& vv) {
   size_t directed = 0;
   for (const auto& ring : vv.vertex) directed += ring.size();
-  size_t boundaryEdges = 0;
-  for (const auto& b : vv.boundary) boundaryEdges += b.size();
-  // Interior edges appear in both rings, boundary edges too: each edge twice.
   EXPECT_EQ(directed % 2, 0u);
-  (void)boundaryEdges;
   return directed / 2;
 }
 
