@@ -124,7 +124,7 @@ Tri canonical(Tri f) {
 }
 
 // The vertex of `m` within 1e-12 of p (-1: none); fails when two are that close.
-int find(const TriMesh& m, Vec p) {
+int vertexAt(const TriMesh& m, Vec p) {
   int found = -1;
   for (size_t i = 0; i < m.points.size(); ++i) {
     if (distance(m.points[i], p) <= 1e-12) {
@@ -143,7 +143,7 @@ void expectSameMesh(const TriMesh& got, const TriMesh& reference) {
   std::vector<int> toReference(got.points.size());
   std::set<int> used;
   for (size_t i = 0; i < got.points.size(); ++i) {
-    toReference[i] = find(reference, got.points[i]);
+    toReference[i] = vertexAt(reference, got.points[i]);
     ASSERT_GE(toReference[i], 0) << "vertex " << i + 1 << " of the export is at no reference position";
     EXPECT_TRUE(used.insert(toReference[i]).second);
   }
@@ -221,7 +221,7 @@ TEST_F(LoopSubdivision, BoundaryVerticesFollowTheBoundaryRules) {
     for (auto [a, b] : edges) {
       around[a].push_back(b);
       around[b].push_back(a);
-      int mid = find(m, scale(0.5, add(previous.points[a], previous.points[b])));
+      int mid = vertexAt(m, scale(0.5, add(previous.points[a], previous.points[b])));
       EXPECT_GE(mid, 0) << "no vertex at the middle of boundary edge " << a << "-" << b;
       EXPECT_TRUE(boundaryNow.contains(mid));
     }
@@ -229,7 +229,7 @@ TEST_F(LoopSubdivision, BoundaryVerticesFollowTheBoundaryRules) {
       ASSERT_EQ(ab.size(), 2u);
       Vec expected = add(scale(0.75, previous.points[v]),
                          scale(0.125, add(previous.points[ab[0]], previous.points[ab[1]])));
-      int moved = find(m, expected);
+      int moved = vertexAt(m, expected);
       EXPECT_GE(moved, 0) << "boundary vertex " << v << " did not follow the 1/8-3/4-1/8 rule";
       EXPECT_TRUE(boundaryNow.contains(moved));
       EXPECT_EQ(m.points[std::max(moved, 0)][2], 1.0) << "the rim stays in the plane z = 1";
@@ -244,7 +244,7 @@ TEST_F(LoopSubdivision, CornersStayFixed) {
   std::vector<TriMesh> got = runScriptal("cubeNoTop.obj", 60, 3);
   for (double x : {-1.0, 1.0})
     for (double y : {-1.0, 1.0})
-      for (double z : {-1.0, 1.0}) EXPECT_GE(find(got.back(), {x, y, z}), 0) << x << " " << y << " " << z;
+      for (double z : {-1.0, 1.0}) EXPECT_GE(vertexAt(got.back(), {x, y, z}), 0) << x << " " << y << " " << z;
 }
 
 TEST_F(LoopSubdivision, TheExportIsDeterministic) {
