@@ -2,10 +2,13 @@
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2.
+# SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2; OBJ meshes as
+# vertex-vertex structures (MeshLoader) with tinyobjloader, in double precision everywhere (its
+# float and double builds share symbol names, so only one may be linked).
 find_package(LibXml2 REQUIRED)
-add_library(deco_geometry STATIC geometry/svg_import.cpp)
-target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2)
+find_package(tinyobjloader CONFIG REQUIRED)
+add_library(deco_geometry STATIC geometry/svg_import.cpp geometry/obj_mesh.cpp geometry/vv_mesh.cpp)
+target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 tinyobjloader::tinyobjloader_double)
 
 add_library(deco_render STATIC
   render/render_state.cpp
@@ -15,16 +18,16 @@ add_library(deco_render STATIC
   render/bounds.cpp
   render/path_canvas.cpp
   render/svg_target.cpp
-  render/cairo_target.cpp)
+  render/cairo_target.cpp
+  render/obj_target.cpp)
 target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
-find_package(tinyobjloader CONFIG REQUIRED)
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
   env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(deco_env PUBLIC deco_engine deco_geometry ${CMAKE_DL_LIBS} PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(deco_env PUBLIC deco_engine deco_geometry ${CMAKE_DL_LIBS})
 # Where an environmental library built in this tree finds the SDK headers.
 set(DECO_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
 
@@ -46,11 +49,12 @@ add_library(deco_script STATIC
   script/natives.cpp
   script/geometry_natives.cpp
   script/exposed_geometry.cpp
+  script/mesh_loader.cpp
   script/runtime.cpp
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp)
-target_link_libraries(deco_script PUBLIC deco_engine deco_env PkgConfig::JSC nlohmann_json::nlohmann_json)
+target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
@@ -64,4 +68,6 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/geometry.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js)

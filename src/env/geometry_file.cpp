@@ -1,7 +1,5 @@
 #include "env/geometry_file.h"
 
-#include <tiny_obj_loader.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -9,6 +7,7 @@
 
 #include "engine/constants.h"
 #include "env/flatten.h"
+#include "geometry/obj_mesh.h"
 
 namespace deco {
 
@@ -79,43 +78,22 @@ std::string lowerExtension(const std::filesystem::path& file) {
 }
 
 CommandList objGeometryCalls(const std::filesystem::path& file) {
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;
-  config.mtl_search_path = "";
-  tinyobj::ObjReader reader;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw GeometryFileError(file.string() + ": cannot read: no such file");
-  if (!reader.ParseFromFile(file.string(), config)) {
-    std::string why = reader.Error();
-    while (!why.empty() && why.back() == '\n') why.pop_back();
-    throw GeometryFileError(file.string() + ": not a readable OBJ file: " + (why.empty() ? "parse error" : why));
+  ObjMesh mesh;
+  try {
+    mesh = readObj(file);
+  } catch (const MeshError& e) {
+    throw GeometryFileError(e.what());
   }
-  const auto& v = reader.GetAttrib().vertices;
   CommandList calls;
   Recorder out(calls);
-  auto vertex = [&](int index) -> Vector3 {
-    size_t i = static_cast<size_t>(index);
-    if (index < 0 || 3 * i + 2 >= v.size()) throw GeometryFileError(file.string() + ": a face names a missing vertex");
-    Vector3 p{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    if (!std::isfinite(p.x + p.y + p.z))
-      throw GeometryFileError(file.string() + ": vertex " + std::to_string(index + 1) + " is not finite");
-    return p;
-  };
-  for (const auto& shape : reader.GetShapes()) {
-    size_t at = 0;
-    for (unsigned char n : shape.mesh.num_face_vertices) {
-      std::vector<Vector3> face;
-      for (size_t k = 0; k < n; ++k) face.push_back(vertex(shape.mesh.indices[at + k].vertex_index));
-      at += n;
-      out.polygon(face);
-    }
-    at = 0;
-    for (int n : shape.lines.num_line_vertices) {
-      for (int k = 1; k < n; ++k)
-        out.line(vertex(shape.lines.indices[at + k - 1].vertex_index), vertex(shape.lines.indices[at + k].vertex_index));
-      at += static_cast<size_t>(n);
-    }
+  std::vector<Vector3> face;
+  for (const ObjFace& f : mesh.faces) {
+    face.clear();
+    for (uint32_t v : f.vertices) face.push_back(mesh.positions[v]);
+    out.polygon(face);
   }
+  for (const auto& polyline : mesh.polylines)
+    for (size_t k = 1; k < polyline.size(); ++k) out.line(mesh.positions[polyline[k - 1]], mesh.positions[polyline[k]]);
   return calls;
 }
 

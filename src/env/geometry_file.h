@@ -12,7 +12,7 @@
 //   is Arc(1, angle) under a pushMatrix / multMatrix(frame) / popMatrix that maps the unit
 //   circle to the ellipse).
 // Stroke widths are not carried over: RenderAPI line widths are output pixels.
-// OBJ (via tinyobjloader): each face is a Polygon of its 3D vertices and each line element
+// OBJ (geometry/obj_mesh.h, with its checks): each face is a Polygon of its 3D vertices and each line element
 // ("l") a run of Line calls, in file order; materials are not read.
 //
 // Errors: GeometryFileError naming the file (and for SVG the line and element); an extension

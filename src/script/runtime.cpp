@@ -14,7 +14,7 @@ namespace deco {
 
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
-    geometry, environment;
+    geometry, environment, user_objects, mesh_loader;
 }
 
 namespace {
@@ -120,6 +120,8 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::topology, "topology.js");
   evaluatePrelude(embedded::geometry, "geometry.js");
   evaluatePrelude(embedded::environment, "environment.js");
+  evaluatePrelude(embedded::user_objects, "user_objects.js");
+  evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
