@@ -231,9 +231,9 @@ TEST_F(GeometryFiles, ErrorsNameTheFile) {
   EXPECT_NE(errorOf(write("notes.txt", "x")).find("notes.txt: cannot load geometry from a .txt file"), std::string::npos);
   EXPECT_NE(errorOf(write("bad.svg", "<svg")).find("bad.svg:1: not an SVG file"), std::string::npos);
   std::string face = errorOf(write("bad.obj", "v 0 0 0\nf 1 2 3\n"));
-  EXPECT_NE(face.find("bad.obj"), std::string::npos) << face;
+  EXPECT_NE(face.find("bad.obj:2: "), std::string::npos) << face;
   std::string huge = errorOf(write("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n"));
-  EXPECT_NE(huge.find("huge.obj: vertex 3 is not finite"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("huge.obj:3: "), std::string::npos) << huge;  // 1e999 is no finite number
 }
 
 }  // namespace
