@@ -17,7 +17,7 @@ add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collisio
 target_link_libraries(deco_env PUBLIC deco_render)
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
-  engine/topology.cpp)
+  engine/topology.cpp engine/symmetry.cpp)
 target_link_libraries(deco_engine PUBLIC deco_render)
 
 add_library(deco_script STATIC

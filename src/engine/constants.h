@@ -64,6 +64,48 @@ inline constexpr int CommandNextFrame = 402;
 inline constexpr int EmptyFrame = 403;
 inline constexpr int psStartTask = 404;
 inline constexpr int psFinishTask = 405;
+// Symmetry.set / setSymmetry types (paper Section 5.2, API-NOTES "Symmetry"; see
+// engine/symmetry.h), the `local` placements, and the SymmetryTopology label.
+inline constexpr int SymmetryNone = 500;
+inline constexpr int SymmetryLineReflection = 501;
+inline constexpr int SymmetryPointReflection = 502;
+inline constexpr int SymmetryRotation = 503;
+inline constexpr int SymmetryDihedral = 504;
+inline constexpr int SymmetryTranslation = 505;
+inline constexpr int SymmetryGlideReflection = 506;
+inline constexpr int SymmetryDilatation = 507;
+inline constexpr int SymmetryDilativeRotation = 508;
+inline constexpr int SymmetryInfiniteDilativeRotation = 509;
+inline constexpr int SymmetryFriezeTranslation = 510;
+inline constexpr int SymmetryFriezeTranslationLineReflection = 511;
+inline constexpr int SymmetryFriezeTranslationMirrorReflection = 512;
+inline constexpr int SymmetryFriezeTranslationPointReflection = 513;
+inline constexpr int SymmetryFriezeTranslationDoubleReflection = 514;
+inline constexpr int SymmetryFriezeGlideReflection = 515;
+inline constexpr int SymmetryFriezeGlideReflectionRotation = 516;
+inline constexpr int SymmetryWallpaperP1 = 520;
+inline constexpr int SymmetryWallpaperP2 = 521;
+inline constexpr int SymmetryWallpaperPM = 522;
+inline constexpr int SymmetryWallpaperPG = 523;
+inline constexpr int SymmetryWallpaperCM = 524;
+inline constexpr int SymmetryWallpaperPMM = 525;
+inline constexpr int SymmetryWallpaperPMG = 526;
+inline constexpr int SymmetryWallpaperPGG = 527;
+inline constexpr int SymmetryWallpaperCMM = 528;
+inline constexpr int SymmetryWallpaperP4 = 529;
+inline constexpr int SymmetryWallpaperP4M = 530;
+inline constexpr int SymmetryWallpaperP4G = 531;
+inline constexpr int SymmetryWallpaperP3 = 532;
+inline constexpr int SymmetryWallpaperP3M1 = 533;
+inline constexpr int SymmetryWallpaperP31M = 534;
+inline constexpr int SymmetryWallpaperP6 = 535;
+inline constexpr int SymmetryWallpaperP6M = 536;
+inline constexpr int TransformToLocal = 550;
+inline constexpr int FirstMatrixIsIdentity = 551;
+inline constexpr int SymmetryLabel = 560;
+// The golden angle 180° (3 - √5), a non-integer constant: not in namedConstants(); the prelude
+// (symmetry.js) defines the JS global with the same value.
+inline constexpr double FibonacciAngleInDegrees = 137.50776405003785;
 }  // namespace k
 
 struct NamedConstant {
