@@ -1,9 +1,11 @@
 #include "engine/engine.h"
 
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 #include "engine/constants.h"
+#include "render/bounds.h"
 #include "render/tee.h"
 
 namespace deco {
@@ -23,6 +25,19 @@ struct Engine::Entry {
   bool hasSaved = false;
   CommandList saved;
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
+  ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
+  std::unique_ptr<Symmetry> group;     // set when it is a symmetry
+};
+
+// What a render pass knows of its symmetries: their members in list order, and the copies of
+// each, worked out once.
+struct Engine::SymmetryCopies {
+  std::vector<Frame> matrices;
+  Bounds2 bounds;  // of all the copies
+};
+struct Engine::SymmetryPass {
+  std::unordered_map<ModuleId, std::vector<Entry*>> members;
+  std::unordered_map<ModuleId, SymmetryCopies> copies;
 };
 
 namespace {
@@ -67,6 +82,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   e->pending = inPass_;
   e->module = std::move(module);
   Entry* raw = e.get();
+  if (inProduce_ && producing_ && symmetryOf(*producing_)) raw->symmetry = producing_->symmetry;
   entries_.push_back(std::move(e));
   ++live_;
   if (!inPass_) {
@@ -347,7 +363,10 @@ class Engine::RenderSession : public RenderBatchSink {
  private:
   // Incremental rendering draws a module once, so its calls are kept for the later frames of
   // a target that is redrawn every frame, whatever kModuleSaveRenderCalls says.
-  bool saves(const Entry& e) const { return e.saveRenderCalls || engine_.incrementalRender_; }
+  // A symmetry's members are drawn from their saved calls.
+  bool saves(const Entry& e) const {
+    return e.saveRenderCalls || engine_.incrementalRender_ || engine_.symmetryOf(e);
+  }
 
   Engine& engine_;
   std::span<Entry* const> entries_;
@@ -369,8 +388,19 @@ void Engine::renderPass(RenderAPI& target) {
     rebuildOrder();
   }};
   if (hooks_) hooks_->startEachRender(target);
+  SymmetryPass symmetries;
+  if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
+    if (!e->removed && (e->group || symmetryOf(*e))) {
+      if (e->group && !symmetryOf(*e)) {
+        target.beginModule(e->id);
+        drawSymmetry(*e, symmetries, target);
+        target.endModule();
+      }
+      ++i;
+      continue;
+    }
     ModuleBatcher* batcher = e->removed || !e->module->hasRender() ? nullptr : e->module->batcher();
     if (batcher && wantsRenderCall(*e)) {
       i = renderRun(i, *batcher, target);
@@ -391,13 +421,17 @@ RenderCall Engine::renderCallOf(const Entry& e) const {
   return RenderCall{e.applyFrame < 0 ? applyFrame_ : e.applyFrame != 0, false};
 }
 
-size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target) {
+size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members) {
   Run run;
   // Modules that draw nothing either way are passed over; one that replays its saved calls
-  // ends the run, as its drawing comes between the others'.
+  // ends the run, as its drawing comes between the others', and so does a symmetry.
   collectRun(
-      run, i, batcher, [](const Entry& e) { return e.removed || !e.module->hasRender(); },
-      [this](const Entry& e) { return wantsRenderCall(e); });
+      run, i, batcher,
+      [this, members](const Entry& e) {
+        if (e.removed || (symmetryOf(e) != nullptr) != members) return true;
+        return !e.module->hasRender() && !(e.group && !members);
+      },
+      [this](const Entry& e) { return wantsRenderCall(e) && !e.group; });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -417,6 +451,110 @@ void Engine::renderModule(Entry& e, RenderAPI& target) {
   RenderSession session(*this, one, target);
   RenderAPI& api = session.beginItem(0);
   session.endItem(0, e.module->render(api, renderCallOf(e)));
+}
+
+// Symmetry.
+
+void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
+  Entry& e = entry(id);
+  e.group = std::make_unique<Symmetry>(group);
+  hasSymmetries_ = true;
+}
+
+Engine::Entry* Engine::symmetryOf(const Entry& e) const {
+  if (e.symmetry == 0) return nullptr;
+  Entry* s = find(e.symmetry);
+  return s && s->group ? s : nullptr;
+}
+
+void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
+  Entry& m = entry(member);
+  if (symmetry == 0) {
+    m.symmetry = 0;
+    return;
+  }
+  Entry& s = entry(symmetry);
+  if (!s.group) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
+  for (const Entry* up = &s; up; up = symmetryOf(*up))
+    if (up == &m)
+      throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +
+                        ": the symmetry would contain itself");
+  m.symmetry = symmetry;
+}
+
+ModuleId Engine::moduleSymmetry(ModuleId member) const {
+  const Entry* s = symmetryOf(entry(member));
+  return s ? s->id : 0;
+}
+
+void Engine::renderSymmetryMembers(SymmetryPass& pass) {
+  CommandList discarded;
+  Recorder nowhere(discarded);  // members draw into their saved calls only
+  for (size_t i = 0; i < order_.size() && !stopPass_;) {
+    Entry* e = order_[i];
+    if (e->removed || !symmetryOf(*e) || !e->module->hasRender() || !wantsRenderCall(*e)) {
+      ++i;
+    } else if (ModuleBatcher* batcher = e->module->batcher()) {
+      i = renderRun(i, *batcher, nowhere, true);
+    } else {
+      renderModule(*e, nowhere);
+      ++i;
+    }
+    discarded.clear();
+  }
+  for (Entry* e : order_)
+    if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
+}
+
+const Engine::SymmetryCopies& Engine::symmetryCopies(const Entry& s, SymmetryPass& pass) {
+  if (auto it = pass.copies.find(s.id); it != pass.copies.end()) return it->second;
+  Bounds2 motif;
+  auto add = [&motif](const Bounds2& b) {
+    if (!b.empty()) motif.add(b.min), motif.add(b.max);
+  };
+  for (Entry* m : pass.members[s.id]) {
+    if (m->group) add(symmetryCopies(*m, pass).bounds);
+    else if (m->hasSaved) add(geometryBounds(m->saved));
+  }
+  SymmetryCopies copies;
+  if (s.group->isTiling()) {
+    if (!sceneBBox_)
+      throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
+                        ") clips its copies to the scene's window: call Engine.setSceneBBox first");
+    Bounds2 window;
+    window.add(sceneBBox_->min.xy());
+    window.add(sceneBBox_->max.xy());
+    copies.matrices = s.group->matrices(motif, window);
+  } else {
+    copies.matrices = s.group->matrices();
+  }
+  if (!motif.empty())
+    for (const Frame& m : copies.matrices)
+      for (Vector2 c : {motif.min, motif.max, Vector2{motif.min.x, motif.max.y}, Vector2{motif.max.x, motif.min.y}})
+        copies.bounds.add(m.applyToPoint({c.x, c.y, 0}).xy());
+  return pass.copies[s.id] = std::move(copies);
+}
+
+void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
+  const std::vector<Entry*>& members = pass.members[s.id];
+  if (members.empty()) return;
+  const std::vector<Frame>& matrices = symmetryCopies(s, pass).matrices;
+  std::string id = "deco-symmetry-" + std::to_string(s.id);
+  for (size_t k = 0; k < matrices.size(); ++k) {
+    api.pushMatrix();
+    api.multMatrix(matrices[k]);
+    if (k > 0) {
+      api.drawInstance(id);
+    } else {
+      api.beginInstance(id);
+      for (Entry* m : members) {
+        if (m->group) drawSymmetry(*m, pass, api);
+        else if (m->hasSaved) replay(m->saved, api);
+      }
+      api.endInstance();
+    }
+    api.popMatrix();
+  }
 }
 
 }  // namespace deco

@@ -18,6 +18,17 @@
 //   by kModuleApplyFrame.
 // - A module that sets kCall, kProduce to 0 on itself inside its produce stays off, whatever
 //   the produce returns.
+// - Symmetry (paper Section 5.2, engine/symmetry.h): setSymmetry makes a module a symmetry;
+//   setModuleSymmetry makes modules (or other symmetries) its members. Members render first in
+//   the render pass, into their saved calls only (always kept for them). Then, at its own place
+//   in the list and between its beginModule/endModule, a symmetry draws its members' calls in
+//   list order as one instance "deco-symmetry-ID": defined under its first matrix and drawn
+//   under each other one, each wrapped in pushMatrix / multMatrix / popMatrix (in SVG, one
+//   <use> per copy). A member symmetry adds its own copies inside (outer × inner). A member
+//   removed in its render thus loses every copy. Tilings keep the copies of the members'
+//   bounds (measured from their saved calls, in scene coordinates) that can touch the
+//   sceneBBox, which they require. A module added during a member's produce joins its
+//   parent's symmetry (kUpdateTopology with SymmetryTopology and kSymmetryLabel).
 // - Consecutive modules with the same ModuleBatcher are called through it, in runs of up to
 //   kMaxBatch, with the same semantics as one by one.
 #pragma once
@@ -31,6 +42,7 @@
 
 #include "core/prng.h"
 #include "engine/module.h"
+#include "engine/symmetry.h"
 #include "render/command_list.h"
 #include "render/scene.h"
 
@@ -85,6 +97,14 @@ class Engine {
   bool moduleProcessed(ModuleId id) const;
   void stopPass() { stopPass_ = true; }
 
+  // Symmetry (see the top): makes module `id` a symmetry with `group`, or changes its group.
+  void setSymmetry(ModuleId id, const Symmetry& group);
+  // `symmetry` 0 takes the member out of its symmetry. Throws EngineError for a module that is
+  // not a symmetry, and for membership that would make a symmetry contain itself.
+  void setModuleSymmetry(ModuleId member, ModuleId symmetry);
+  // The symmetry the module belongs to, 0 if none.
+  ModuleId moduleSymmetry(ModuleId member) const;
+
   // For a ModuleBatcher, during its produceBatch: module k of the batch is being produced
   // (those before it are done). The engine needs it before it answers anything.
   void enterBatchItem(size_t k);
@@ -121,8 +141,15 @@ class Engine {
   void collectRun(Run& run, size_t i, ModuleBatcher& batcher, Skip skip, Fits fits);
   bool wantsRenderCall(const Entry& e) const;
   RenderCall renderCallOf(const Entry& e) const;
-  size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target);
+  // A run of members (of a symmetry) or of non-members, as `members` says.
+  size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
+  struct SymmetryPass;
+  struct SymmetryCopies;
+  Entry* symmetryOf(const Entry& e) const;
+  void renderSymmetryMembers(SymmetryPass& pass);
+  const SymmetryCopies& symmetryCopies(const Entry& s, SymmetryPass& pass);
+  void drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api);
 
   EngineLimits limits_;
   EngineHooks* hooks_ = nullptr;
@@ -139,6 +166,7 @@ class Engine {
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
   Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;
+  bool hasSymmetries_ = false;  // setSymmetry was called: the render pass looks for members
 
   // Engine parameters.
   bool applyFrame_ = true;

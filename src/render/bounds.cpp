@@ -35,7 +35,7 @@ void addCubicExtrema(Bounds2& box, const std::array<Vector2, 4>& p) {
 
 class BoundsCanvas final : public PathCanvas {
  public:
-  explicit BoundsCanvas(const Scene& scene) : PathCanvas(scene.instances, Frame::identity()) {}
+  explicit BoundsCanvas(const std::map<std::string, CommandList>& instances) : PathCanvas(instances, Frame::identity()) {}
   const Bounds2& bounds() const { return bounds_; }
 
  protected:
@@ -69,8 +69,15 @@ class BoundsCanvas final : public PathCanvas {
 }  // namespace
 
 Bounds2 geometryBounds(const Scene& scene) {
-  BoundsCanvas canvas(scene);
+  BoundsCanvas canvas(scene.instances);
   replay(scene.frame, canvas);
+  return canvas.bounds();
+}
+
+Bounds2 geometryBounds(const CommandList& calls) {
+  static const std::map<std::string, CommandList> none;
+  BoundsCanvas canvas(none);
+  replay(calls, canvas);
   return canvas.bounds();
 }
 

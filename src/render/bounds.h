@@ -28,5 +28,8 @@ struct Bounds2 {
 
 // Empty when the scene draws nothing. Throws CommandStreamError for a malformed scene.
 Bounds2 geometryBounds(const Scene& scene);
+// The same for recorded calls on their own: instances they define are measured in place, ones
+// they only draw (defined elsewhere) are not.
+Bounds2 geometryBounds(const CommandList& calls);
 
 }  // namespace deco
