@@ -66,7 +66,6 @@ constexpr std::array kConstants{
     DECO_CONSTANT(SymmetryWallpaperP6M),
     DECO_CONSTANT(TransformToLocal),
     DECO_CONSTANT(FirstMatrixIsIdentity),
-    DECO_CONSTANT(SymmetryLabel),
 };
 #undef DECO_CONSTANT
 
