@@ -61,6 +61,13 @@ class EngineHooks {
   virtual void startEach() {}
   virtual void startEachRender(RenderAPI&) {}
   virtual void endEachRender(RenderAPI&) {}
+  // Around every produce pass (a step's, or producePass()): begin before the first module is
+  // produced, end after the last, still inside the pass (not when a produce threw).
+  virtual void beginProducePass() {}
+  virtual void endProducePass() {}
+  // A module left the engine (removeModule), or all did (clearModules: every id below `end`).
+  virtual void moduleRemoved(ModuleId) {}
+  virtual void modulesCleared(ModuleId end) { (void)end; }
 };
 
 struct EngineLimits {
@@ -86,6 +93,8 @@ class Engine {
   size_t moduleCount() const { return live_; }
   // Live modules in list order.
   std::vector<ModuleId> moduleIds() const;
+  // Every id given out so far is below this one (ids are never reused).
+  ModuleId idEnd() const { return entries_.size(); }
 
   // Appendix A.
   void setParameter(int parameter, double value);
@@ -119,6 +128,7 @@ class Engine {
   void renderPass(RenderAPI& target);
   // True while some module still wants its produce called.
   bool active() const;
+  bool inProducePass() const { return inProduce_; }
   uint64_t stepCount() const { return step_; }
 
   Prng& prng() { return prng_; }
