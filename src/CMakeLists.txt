@@ -37,4 +37,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)

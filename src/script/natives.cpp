@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 #include <vector>
 
 #include "engine/constants.h"
@@ -136,6 +138,39 @@ DECO_NATIVE(containsModule) {
   return guarded(ctx, self, exception, [&] {
     double id = number(ctx, argc, argv, 0);
     return JSValueMakeBoolean(ctx, id >= 1 && engineOf(self).contains(static_cast<ModuleId>(id)));
+  });
+}
+
+// setSymmetry(id, type, local, 12 frame numbers, parameters…): makes module `id` a symmetry
+// (id 0: only checks the arguments). local: 0 for "", else kTransformToLocal or
+// kFirstMatrixIsIdentity. Errors name the type (SymmetryError).
+DECO_NATIVE(setSymmetry) {
+  return guarded(ctx, self, exception, [&] {
+    double v[15];
+    for (size_t i = 0; i < 15; ++i) v[i] = number(ctx, argc, argv, i);
+    std::vector<double> numbers;
+    for (size_t i = 15; i < argc; ++i) numbers.push_back(number(ctx, argc, argv, i));
+    Frame f{{v[3], v[4], v[5]}, {v[6], v[7], v[8]}, {v[9], v[10], v[11]}, {v[12], v[13], v[14]}};
+    std::optional<SymmetryPlacement> placement;
+    if (v[2] == k::TransformToLocal) placement = SymmetryPlacement::TransformToLocal;
+    else if (v[2] == k::FirstMatrixIsIdentity) placement = SymmetryPlacement::FirstMatrixIsIdentity;
+    Symmetry group(static_cast<int>(v[1]) == v[1] ? static_cast<int>(v[1]) : -1, std::move(numbers), f, placement);
+    if (v[0] != 0) engineOf(self).setSymmetry(moduleId(ctx, argc, argv), group);
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(setModuleSymmetry) {
+  return guarded(ctx, self, exception, [&] {
+    double symmetry = number(ctx, argc, argv, 1);
+    engineOf(self).setModuleSymmetry(moduleId(ctx, argc, argv), symmetry >= 1 ? static_cast<ModuleId>(symmetry) : 0);
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
+DECO_NATIVE(moduleSymmetry) {
+  return guarded(ctx, self, exception, [&] {
+    return JSValueMakeNumber(ctx, static_cast<double>(engineOf(self).moduleSymmetry(moduleId(ctx, argc, argv))));
   });
 }
 
@@ -284,6 +319,9 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"moduleProcessed", moduleProcessed},
       {"containsModule", containsModule},
       {"stopPass", stopPass},
+      {"setSymmetry", setSymmetry},
+      {"setModuleSymmetry", setModuleSymmetry},
+      {"moduleSymmetry", moduleSymmetry},
       {"setParameter", setParameter},
       {"getParameter", getParameter},
       {"setModuleParameter", setModuleParameter},

@@ -13,7 +13,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology;
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology, symmetry;
 }
 
 namespace {
@@ -115,6 +115,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::engine, "engine.js");
   evaluatePrelude(embedded::topology, "topology.js");
+  evaluatePrelude(embedded::symmetry, "symmetry.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
