@@ -526,6 +526,121 @@ interface Math {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Symmetry (paper Section 5.2, API-NOTES "Symmetry"; src/engine/symmetry.h has the conventions).
+
+/** Symmetry type (600): no symmetry: the identity alone. */
+declare const kSymmetryNone: number;
+/** Symmetry type (601): (frame, local): the mirror x → -x across the frame's heading axis. */
+declare const kSymmetryLineReflection: number;
+/** Symmetry type (602): (frame, local): the half turn about the frame's origin. */
+declare const kSymmetryPointReflection: number;
+/** Symmetry type (603): (n, frame): n rotations by 360°/n about the frame's origin. */
+declare const kSymmetryRotation: number;
+/** Symmetry type (604): (n, frame): the n rotations, then the n mirrors between them (2n copies). */
+declare const kSymmetryDihedral: number;
+/** Symmetry type (605): (n, distance, frame, local): n copies, k·distance along the frame's right axis. */
+declare const kSymmetryTranslation: number;
+/** Symmetry type (606): (n, distance, frame, local): as kSymmetryTranslation, every odd copy mirrored y → -y. */
+declare const kSymmetryGlideReflection: number;
+/** Symmetry type (607): (n, scale0, ratio, frame, local): copies scaled by scale0·ratio^k about the frame's origin. */
+declare const kSymmetryDilatation: number;
+/** Symmetry type (608): (n, angle0, angleStep, scale0, ratio, frame, local): turned by angle0 + k·angleStep and scaled by scale0·ratio^k. */
+declare const kSymmetryDilativeRotation: number;
+/** Symmetry type (609): ([n,] angle0, angleStep, scale0, ratio, frame, local): as kSymmetryDilativeRotation while the copies can be seen in the window (at most n). */
+declare const kSymmetryInfiniteDilativeRotation: number;
+/** Symmetry type (610): frieze p1 (hop) (step, frame, local): translations by step along x, clipped to the window. */
+declare const kSymmetryFriezeTranslation: number;
+/** Symmetry type (611): frieze p11m (jump) (step, frame, local): plus the mirror in the frieze's axis, y → -y. */
+declare const kSymmetryFriezeTranslationLineReflection: number;
+/** Symmetry type (612): frieze p1m1 (sidle) (step, frame, local): plus mirrors across the frieze, x → -x. */
+declare const kSymmetryFriezeTranslationMirrorReflection: number;
+/** Symmetry type (613): frieze p2 (spinning hop) (step, frame, local): plus half turns. */
+declare const kSymmetryFriezeTranslationPointReflection: number;
+/** Symmetry type (614): frieze p2mm (spinning jump) (step, frame, local): both mirrors. */
+declare const kSymmetryFriezeTranslationDoubleReflection: number;
+/** Symmetry type (615): frieze p11g (step) (step, frame, local): a glide by step/2. */
+declare const kSymmetryFriezeGlideReflection: number;
+/** Symmetry type (616): frieze p2mg (spinning sidle) (step, frame, local): mirrors across, glides and half turns. */
+declare const kSymmetryFriezeGlideReflectionRotation: number;
+/** Symmetry type (620): wallpaper group p1 (uStep[, vStep], frame, local), any lattice (skew the frame for an oblique one) lattice; clipped to the window. */
+declare const kSymmetryWallpaperP1: number;
+/** Symmetry type (621): wallpaper group p2 (uStep[, vStep], frame, local), any lattice (skew the frame for an oblique one) lattice; clipped to the window. */
+declare const kSymmetryWallpaperP2: number;
+/** Symmetry type (622): wallpaper group pm (uStep[, vStep], frame, local), rectangular lattice; clipped to the window. */
+declare const kSymmetryWallpaperPM: number;
+/** Symmetry type (623): wallpaper group pg (uStep[, vStep], frame, local), rectangular lattice; clipped to the window. */
+declare const kSymmetryWallpaperPG: number;
+/** Symmetry type (624): wallpaper group cm (uStep[, vStep], frame, local), rhombic (a centred uStep × vStep rectangle) lattice; clipped to the window. */
+declare const kSymmetryWallpaperCM: number;
+/** Symmetry type (625): wallpaper group pmm (uStep[, vStep], frame, local), rectangular lattice; clipped to the window. */
+declare const kSymmetryWallpaperPMM: number;
+/** Symmetry type (626): wallpaper group pmg (uStep[, vStep], frame, local), rectangular lattice; clipped to the window. */
+declare const kSymmetryWallpaperPMG: number;
+/** Symmetry type (627): wallpaper group pgg (uStep[, vStep], frame, local), rectangular lattice; clipped to the window. */
+declare const kSymmetryWallpaperPGG: number;
+/** Symmetry type (628): wallpaper group cmm (uStep[, vStep], frame, local), rhombic (a centred uStep × vStep rectangle) lattice; clipped to the window. */
+declare const kSymmetryWallpaperCMM: number;
+/** Symmetry type (629): wallpaper group p4 (uStep[, vStep], frame, local), square: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP4: number;
+/** Symmetry type (630): wallpaper group p4m (uStep[, vStep], frame, local), square: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP4M: number;
+/** Symmetry type (631): wallpaper group p4g (uStep[, vStep], frame, local), square: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP4G: number;
+/** Symmetry type (632): wallpaper group p3 (uStep[, vStep], frame, local), hexagonal: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP3: number;
+/** Symmetry type (633): wallpaper group p3m1 (uStep[, vStep], frame, local), hexagonal: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP3M1: number;
+/** Symmetry type (634): wallpaper group p31m (uStep[, vStep], frame, local), hexagonal: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP31M: number;
+/** Symmetry type (635): wallpaper group p6 (uStep[, vStep], frame, local), hexagonal: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP6: number;
+/** Symmetry type (636): wallpaper group p6m (uStep[, vStep], frame, local), hexagonal: vStep = uStep lattice; clipped to the window. */
+declare const kSymmetryWallpaperP6M: number;
+/** (650) `local` of Symmetry.set: the members' drawing is the motif in the frame's local coordinates; every copy moves with the frame (M = F·G). */
+declare const kTransformToLocal: number;
+/** (651) `local` of Symmetry.set: the group placed at the frame, with the first copy the drawing itself (M = F·G·G0⁻¹·F⁻¹). */
+declare const kFirstMatrixIsIdentity: number;
+/** The golden angle 180°·(3 − √5) = 137.507764…°, an angleStep for kSymmetryDilativeRotation. */
+declare const kFibonacciAngleInDegrees: number;
+
+/**
+ * A symmetry module: add it with Engine.addModule before its members, then symmetry.addModule(m).
+ * Its members are rendered once and drawn under each of its matrices (in SVG, one <use> each);
+ * modules they add join it. Without `frame` the group is placed at the origin; `local` is "",
+ * kTransformToLocal or kFirstMatrixIsIdentity (default "": M = F·G·F⁻¹, the group placed at the
+ * frame acting on the drawing where it is). Tilings need Engine.setSceneBBox.
+ */
+interface Symmetry {
+  /** Chooses the group: a kSymmetry… type and its parameters (see each constant), then optionally a frame and `local`. Bad parameters throw, naming the type. Returns this. */
+  set(type: DecoConstant, ...parameters: Array<number | DecoFrame<any> | string>): Symmetry;
+  /** The same as set (the paper's name). */
+  setSymmetry(type: DecoConstant, ...parameters: Array<number | DecoFrame<any> | string>): Symmetry;
+  /** Makes a module, or another symmetry (nesting: outer × inner), a member. Returns the member. */
+  addModule<T extends object>(moduleOrSymmetry: T): T;
+}
+interface SymmetryConstructor {
+  new (): Symmetry;
+  /** Symmetry() without new also makes one. */
+  (): Symmetry;
+}
+declare const Symmetry: SymmetryConstructor;
+
+/** A Topology connection label (502) of SymmetryTopology: member → symmetry and symmetry → member. */
+declare const kSymmetryLabel: number;
+
+/**
+ * The Topology of symmetry membership: a member is connected to its symmetry under kSymmetryLabel
+ * and back. Connecting either way (or symmetry.addModule) adds both; removing either removes both.
+ */
+declare const SymmetryTopology: {
+  add(m1: object, label: number | string, m2: object): void;
+  remove(m1: object, label?: number | string, m2?: object): void;
+  get(m1: object, label: number | string): object | undefined;
+  getAll(m1: object, label: number | string): object[];
+  isConnected(m1: object, label: number | string, m2: object): boolean;
+};
+
+// ---------------------------------------------------------------------------------------------
 // Global functions the engine calls by name, if the scriptal defines them (API-NOTES).
 
 /** Optional: called before each simulation step. */
