@@ -28,7 +28,8 @@
 //   removed in its render thus loses every copy. Tilings keep the copies of the members'
 //   bounds (measured from their saved calls, in scene coordinates) that can touch the
 //   sceneBBox, which they require. A module added during a member's produce joins its
-//   parent's symmetry (kUpdateTopology with SymmetryTopology and kSymmetryLabel).
+//   parent's symmetry (the engine does it; the prelude's SymmetryTopology mirrors it with
+//   kUpdateTopology and kSymmetryLabel).
 // - Consecutive modules with the same ModuleBatcher are called through it, in runs of up to
 //   kMaxBatch, with the same semantics as one by one.
 #pragma once

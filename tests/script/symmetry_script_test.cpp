@@ -93,5 +93,20 @@ TEST_F(ScriptSymmetry, SymmetriesNestAndCannotContainThemselves) {
   EXPECT_EQ(engine().moduleSymmetry(1), 0u);
 }
 
+TEST_F(ScriptSymmetry, RemovingModulesEndsTheirMembership) {
+  run(kDot);
+  run("var s = new Symmetry; s.set(kSymmetryRotation, 2); Engine.addModule(s);"
+      "var a = new Dot(1), b = new Dot(2); s.addModule(a); s.addModule(b); Engine.removeModule(a);");
+  EXPECT_EQ(eval("SymmetryTopology.getAll(s, kSymmetryLabel).length"), "1");
+  step();
+  EXPECT_EQ(count(Op::DrawInstance), 2u);
+  run("Engine.removeModule(s);");
+  EXPECT_EQ(eval("SymmetryTopology.getAll(b, kSymmetryLabel).length"), "0");
+  EXPECT_EQ(engine().moduleSymmetry(3), 0u);
+  step();
+  EXPECT_EQ(count(Op::DrawInstance), 0u);
+  EXPECT_EQ(count(Op::Point), 1u);  // b, drawn plainly
+}
+
 }  // namespace
 }  // namespace deco::test

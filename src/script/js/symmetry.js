@@ -152,11 +152,15 @@
     if (added) {
       if (isSymmetry(m2) && !back) join(m1, m2);
       if (isSymmetry(m2) || isSymmetry(m1)) link(m2, m1);
-    } else if (isSymmetry(m2) && !back && symmetryOf(m1) === liveId(m2)) {
-      __native.setModuleSymmetry(liveId(m1), 0);
+      return;
+    }
+    var id1 = liveId(m1), id2 = liveId(m2);
+    if (id1 === 0 || id2 === 0) return;  // a module left the engine: so did its membership
+    if (isSymmetry(m2) && !back && __native.moduleSymmetry(id1) === id2) {
+      __native.setModuleSymmetry(id1, 0);
       unlink(m2, m1);
-    } else if (isSymmetry(m1) && symmetryOf(m2) === liveId(m1)) {
-      __native.setModuleSymmetry(liveId(m2), 0);
+    } else if (isSymmetry(m1) && __native.moduleSymmetry(id2) === id1) {
+      __native.setModuleSymmetry(id2, 0);
       unlink(m2, m1);
     }
   }
