@@ -32,8 +32,8 @@ struct Engine::Entry {
 // What a render pass knows of its symmetries: their members in list order, and the copies of
 // each, worked out once.
 struct Engine::SymmetryCopies {
-  std::vector<Frame> matrices;
-  Bounds2 bounds;  // of all the copies
+  std::optional<std::vector<Frame>> matrices;
+  std::optional<Bounds2> motif;  // around the members' drawing, in the symmetry's parent's coordinates
 };
 struct Engine::SymmetryPass {
   std::unordered_map<ModuleId, std::vector<Entry*>> members;
@@ -511,39 +511,44 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
     if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
 }
 
-const Engine::SymmetryCopies& Engine::symmetryCopies(const Entry& s, SymmetryPass& pass) {
-  if (auto it = pass.copies.find(s.id); it != pass.copies.end()) return it->second;
+// The copies' matrices, and the box around the members' drawing (needed by tilings only, so
+// it is measured only for them and for the symmetries inside them).
+const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
+  SymmetryCopies& copies = pass.copies[s.id];
+  if (copies.matrices) return *copies.matrices;
+  if (!s.group->isTiling()) return copies.matrices.emplace(s.group->matrices());
+  if (!sceneBBox_)
+    throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
+                      ") clips its copies to the scene's window: call Engine.setSceneBBox first");
+  Bounds2 window;
+  window.add(sceneBBox_->min.xy());
+  window.add(sceneBBox_->max.xy());
+  Bounds2 motif = symmetryMotif(s, pass);
+  return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
+}
+
+Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
+  if (const auto& known = pass.copies[s.id].motif) return *known;
   Bounds2 motif;
   auto add = [&motif](const Bounds2& b) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
-    if (m->group) add(symmetryCopies(*m, pass).bounds);
-    else if (m->hasSaved) add(geometryBounds(m->saved));
+    if (m->hasSaved && !m->group) add(geometryBounds(m->saved));
+    if (!m->group) continue;
+    Bounds2 inner = symmetryMotif(*m, pass);
+    if (inner.empty()) continue;
+    for (const Frame& f : symmetryMatrices(*m, pass))
+      for (Vector2 c : {inner.min, inner.max, Vector2{inner.min.x, inner.max.y}, Vector2{inner.max.x, inner.min.y}})
+        motif.add(f.applyToPoint({c.x, c.y, 0}).xy());
   }
-  SymmetryCopies copies;
-  if (s.group->isTiling()) {
-    if (!sceneBBox_)
-      throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
-                        ") clips its copies to the scene's window: call Engine.setSceneBBox first");
-    Bounds2 window;
-    window.add(sceneBBox_->min.xy());
-    window.add(sceneBBox_->max.xy());
-    copies.matrices = s.group->matrices(motif, window);
-  } else {
-    copies.matrices = s.group->matrices();
-  }
-  if (!motif.empty())
-    for (const Frame& m : copies.matrices)
-      for (Vector2 c : {motif.min, motif.max, Vector2{motif.min.x, motif.max.y}, Vector2{motif.max.x, motif.min.y}})
-        copies.bounds.add(m.applyToPoint({c.x, c.y, 0}).xy());
-  return pass.copies[s.id] = std::move(copies);
+  return *(pass.copies[s.id].motif = motif);
 }
 
 void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
   const std::vector<Entry*>& members = pass.members[s.id];
   if (members.empty()) return;
-  const std::vector<Frame>& matrices = symmetryCopies(s, pass).matrices;
+  const std::vector<Frame>& matrices = symmetryMatrices(s, pass);
   std::string id = "deco-symmetry-" + std::to_string(s.id);
   for (size_t k = 0; k < matrices.size(); ++k) {
     api.pushMatrix();

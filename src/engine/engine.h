@@ -159,7 +159,8 @@ class Engine {
   struct SymmetryCopies;
   Entry* symmetryOf(const Entry& e) const;
   void renderSymmetryMembers(SymmetryPass& pass);
-  const SymmetryCopies& symmetryCopies(const Entry& s, SymmetryPass& pass);
+  const std::vector<Frame>& symmetryMatrices(const Entry& s, SymmetryPass& pass);
+  Bounds2 symmetryMotif(const Entry& s, SymmetryPass& pass);
   void drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api);
 
   EngineLimits limits_;

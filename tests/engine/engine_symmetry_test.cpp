@@ -154,6 +154,18 @@ TEST_F(EngineSymmetry, TilingsAreClippedToTheSceneWindow) {
   EXPECT_EQ(stepPoints(), (Labels{"(0.5,0.5)", "(0.5,1.5)", "(1.5,0.5)", "(1.5,1.5)", "(2.5,0.5)", "(2.5,1.5)"}));
 }
 
+// The motif a tiling clips by includes the copies of the symmetries inside it: here the point
+// and its half-turn image at x = -1, without which the copy at x = 8 would be left out.
+TEST_F(EngineSymmetry, ATilingMeasuresTheCopiesInsideIt) {
+  ModuleId tiling = addSymmetry(k::SymmetryWallpaperP1, {4});
+  ModuleId inner = addSymmetry(k::SymmetryPointReflection, {});
+  ModuleId m = add("m", drawsPoint(1, 0.5));
+  engine.setModuleSymmetry(inner, tiling);
+  engine.setModuleSymmetry(m, inner);
+  engine.setSceneBBox({{0, 0, 0}, {8, 1, 0}});
+  EXPECT_EQ(stepPoints(), (Labels{"(-1,-0.5)", "(1,0.5)", "(3,-0.5)", "(5,0.5)", "(7,-0.5)", "(9,0.5)"}));
+}
+
 TEST_F(EngineSymmetry, OnlySymmetriesTakeMembers) {
   ModuleId plain = add("plain", drawsPoint(0, 0));
   ModuleId m = add("m", drawsPoint(1, 0));
