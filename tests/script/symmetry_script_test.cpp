@@ -61,6 +61,12 @@ TEST_F(ScriptSymmetry, MembershipIsBidirectional) {
   run("SymmetryTopology.remove(s, kSymmetryLabel, b);");
   EXPECT_EQ(eval("SymmetryTopology.isConnected(b, kSymmetryLabel, s)"), "false");
   EXPECT_EQ(engine().moduleSymmetry(3), 0u);
+  // Joining another symmetry leaves the first.
+  run("var t = new Symmetry; Engine.addModule(t); s.addModule(c); t.addModule(c);");
+  EXPECT_EQ(engine().moduleSymmetry(4), 5u);
+  EXPECT_EQ(eval("SymmetryTopology.getAll(s, kSymmetryLabel).length + ' ' + SymmetryTopology.getAll(c, kSymmetryLabel).length + ' ' +"
+                 "SymmetryTopology.isConnected(t, kSymmetryLabel, c)"),
+            "0 1 true");
 }
 
 TEST_F(ScriptSymmetry, ChildrenJoinTheirParentsSymmetry) {
@@ -74,6 +80,8 @@ TEST_F(ScriptSymmetry, ChildrenJoinTheirParentsSymmetry) {
                  "SymmetryTopology.isConnected(s, kSymmetryLabel, seed.child)"),
             "true");
   EXPECT_EQ(engine().moduleSymmetry(3), 1u);
+  EXPECT_EQ(eval("SymmetryTopology.getAll(s, kSymmetryLabel).length + ' ' + SymmetryTopology.getAll(seed.child, kSymmetryLabel).length"),
+            "2 1");  // each connection once
 }
 
 TEST_F(ScriptSymmetry, SymmetriesNestAndCannotContainThemselves) {

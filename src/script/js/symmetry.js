@@ -90,7 +90,9 @@
 
   // Hands the group to the engine once the symmetry is in it (again after each set).
   function send(s) {
-    var st = s[STATE], id = liveId(s);
+    var st = s[STATE];
+    if (st.sentTo !== 0 && st.sentTo === s[ID]) return st.sentTo;  // ids are never reused
+    var id = liveId(s);
     if (id === 0 || st.sentTo === id) return id;
     __native.setSymmetry.apply(__native, [id].concat(st.args));
     st.sentTo = id;
@@ -101,13 +103,13 @@
   Symmetry.prototype.setSymmetry = function () { return setGroup(this, "Symmetry.setSymmetry", arguments); };
   Symmetry.prototype.addModule = function (m) {
     stateOf(this, "Symmetry.addModule");
-    var sid = send(this);
+    var sid = liveId(this) && send(this);
     if (sid === 0) throw new TypeError("Symmetry.addModule: this Symmetry is not in the engine: Engine.addModule(symmetry) first");
     var mid = Engine.__idOf(m, "Symmetry.addModule");
     if (isSymmetry(m)) send(m);
-    __native.setModuleSymmetry(mid, sid);  // refuses a symmetry that would contain itself
     watch();
-    link(m, this);
+    join(m, mid, sid);  // refuses a symmetry that would contain itself, before any connection
+    if (!SymmetryTopology.isConnected(m, kSymmetryLabel, this)) SymmetryTopology.add(m, kSymmetryLabel, this);
     return m;
   };
 
@@ -120,48 +122,78 @@
     Engine.setParameter(kUpdateTopology, SymmetryTopology, kSymmetryLabel, kSymmetryLabel);
   }
 
-  function link(a, b) {
-    if (liveId(a) && liveId(b) && !SymmetryTopology.isConnected(a, kSymmetryLabel, b)) SymmetryTopology.add(a, kSymmetryLabel, b);
+  // Mirrors that spare a native call or a linear search per connection (a symmetry's array
+  // holds every member): the membership this file gave the engine, and how often each module
+  // is connected from each symmetry.
+  var memberOf = new Map();   // member id → symmetry id
+  var linksFrom = new Map();  // symmetry id → Map(module id → connections)
+  function countLink(sid, id, delta) {
+    var links = linksFrom.get(sid);
+    if (links === undefined) linksFrom.set(sid, links = new Map());
+    var n = (links.get(id) || 0) + delta;
+    if (n > 0) links.set(id, n);
+    else links.delete(id);
   }
-  function unlink(a, b) {
-    if (liveId(a) && liveId(b) && SymmetryTopology.isConnected(a, kSymmetryLabel, b)) SymmetryTopology.remove(a, kSymmetryLabel, b);
-  }
-  function symmetryOf(m) {
-    var id = liveId(m);
-    return id === 0 ? 0 : __native.moduleSymmetry(id);
-  }
-  function join(m, s) {
-    var mid = liveId(m), sid = send(s);
-    if (mid === 0 || sid === 0) return;
-    var before = __native.moduleSymmetry(mid);
-    if (before === sid) return;
-    __native.setModuleSymmetry(mid, sid);
-    if (before !== 0) {  // it leaves its old symmetry
-      var list = SymmetryTopology.getAll(m, kSymmetryLabel);
-      for (var i = 0; i < list.length; i++)
-        if (list[i] !== s && liveId(list[i]) === before) {
-          unlink(m, list[i]);
-          unlink(list[i], m);
-        }
-    }
+  function hasLink(sid, id) {
+    var links = linksFrom.get(sid);
+    return links !== undefined && links.has(id);
   }
 
-  // A connection m1 → m2 under kSymmetryLabel was added or removed.
+  // Member `m` (id mid) joins symmetry sid, leaving the one it was in. Returns false for a module
+  // the engine made join already (added in a member's produce): kUpdateTopology connects it.
+  function join(m, mid, sid) {
+    var before = memberOf.get(mid);
+    if (before === sid) return true;
+    if (before === undefined && __native.moduleSymmetry(mid) === sid) {
+      memberOf.set(mid, sid);
+      return false;
+    }
+    __native.setModuleSymmetry(mid, sid);
+    memberOf.set(mid, sid);
+    if (before === undefined) return true;
+    var list = SymmetryTopology.getAll(m, kSymmetryLabel);
+    for (var i = 0; i < list.length; i++) {
+      var old = list[i];
+      if (old[ID] !== before) continue;
+      SymmetryTopology.remove(m, kSymmetryLabel, old);
+      if (hasLink(before, mid)) SymmetryTopology.remove(old, kSymmetryLabel, m);
+    }
+    return true;
+  }
+  function leave(mid) {
+    __native.setModuleSymmetry(mid, 0);
+    memberOf.delete(mid);
+  }
+
+  // A connection m1 → m2 under kSymmetryLabel was added or removed. Between two symmetries,
+  // m1 → m2 is the link back from a symmetry to its member when m2 is m1's member.
   function observe(m1, m2, added) {
-    var back = isSymmetry(m1) && isSymmetry(m2) && symmetryOf(m2) === liveId(m1);  // m2 is m1's member
+    var id1 = m1[ID], id2 = m2[ID], s1 = isSymmetry(m1), s2 = isSymmetry(m2);
+    if (s1) countLink(id1, id2, added ? 1 : -1);
+    var back = s1 && s2 && memberOf.get(id2) === id1;
     if (added) {
-      if (isSymmetry(m2) && !back) join(m1, m2);
-      if (isSymmetry(m2) || isSymmetry(m1)) link(m2, m1);
+      if (s2 && !back) {
+        send(m2);
+        if (join(m1, id1, id2) && !hasLink(id2, id1)) SymmetryTopology.add(m2, kSymmetryLabel, m1);
+      } else if (s1 && !SymmetryTopology.isConnected(m2, kSymmetryLabel, m1)) {
+        SymmetryTopology.add(m2, kSymmetryLabel, m1);  // the member's own link makes it join
+      }
       return;
     }
-    var id1 = liveId(m1), id2 = liveId(m2);
-    if (id1 === 0 || id2 === 0) return;  // a module left the engine: so did its membership
-    if (isSymmetry(m2) && !back && __native.moduleSymmetry(id1) === id2) {
-      __native.setModuleSymmetry(id1, 0);
-      unlink(m2, m1);
-    } else if (isSymmetry(m1) && __native.moduleSymmetry(id2) === id1) {
-      __native.setModuleSymmetry(id2, 0);
-      unlink(m2, m1);
+    var live1 = __native.containsModule(id1), live2 = __native.containsModule(id2);
+    if (!live1 || !live2) {  // a module left the engine, and with it its membership
+      if (!live1) memberOf.delete(id1), linksFrom.delete(id1);
+      if (!live2) memberOf.delete(id2), linksFrom.delete(id2);
+      return;
+    }
+    if (s2 && !back && memberOf.get(id1) === id2) {
+      if (SymmetryTopology.isConnected(m1, kSymmetryLabel, m2)) return;  // another connection stays
+      leave(id1);
+      if (hasLink(id2, id1)) SymmetryTopology.remove(m2, kSymmetryLabel, m1);
+    } else if (s1 && memberOf.get(id2) === id1) {
+      if (hasLink(id1, id2)) return;
+      leave(id2);
+      if (SymmetryTopology.isConnected(m2, kSymmetryLabel, m1)) SymmetryTopology.remove(m2, kSymmetryLabel, m1);
     }
   }
 
