@@ -68,10 +68,11 @@ function chooseGroup() {
   var type = groups[String(group).toLowerCase()]
   if (type === undefined) Engine.error("group must be one of " + Object.keys(groups).join(" ") + "; got " + group)
   var frame = new Frame2
-  if (type == kSymmetryWallpaperP1 || type == kSymmetryWallpaperP2) {
+  var name = String(group).toLowerCase()
+  if (name == "p1" || name == "p2") {
     frame.setHeading(0.35, 1)  // an oblique lattice: the v axis leans
     symmetry.set(type, 3, 2.6, frame)
-  } else if (type >= kSymmetryWallpaperP4) {
+  } else if (name.charAt(1) == "3" || name.charAt(1) == "4" || name.charAt(1) == "6") {
     symmetry.set(type, 3, frame)  // square and hexagonal lattices: uStep only
   } else {
     symmetry.set(type, 3, 2.4, frame)
