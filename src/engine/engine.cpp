@@ -524,7 +524,11 @@ const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass&
   window.add(sceneBBox_->min.xy());
   window.add(sceneBBox_->max.xy());
   Bounds2 motif = symmetryMotif(s, pass);
-  return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
+  try {
+    return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
+  } catch (const SymmetryError& e) {
+    throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
+  }
 }
 
 Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {

@@ -152,6 +152,15 @@ TEST_F(EngineSymmetry, TilingsAreClippedToTheSceneWindow) {
   }
   engine.setSceneBBox({{0, 0, 0}, {3, 2, 0}});
   EXPECT_EQ(stepPoints(), (Labels{"(0.5,0.5)", "(0.5,1.5)", "(1.5,0.5)", "(1.5,1.5)", "(2.5,0.5)", "(2.5,1.5)"}));
+  engine.setSymmetry(s, Symmetry(k::SymmetryWallpaperP1, {1e-4}));
+  try {
+    step();
+    ADD_FAILURE() << "a window with 9·10^8 copies must be refused";
+  } catch (const EngineError& e) {
+    EXPECT_NE(std::string(e.what()).find("kSymmetryWallpaperP1: the window holds too many copies of the motif"),
+              std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(module 1)"), std::string::npos);
+  }
 }
 
 // The motif a tiling clips by includes the copies of the symmetries inside it: here the point
