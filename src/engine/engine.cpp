@@ -505,7 +505,11 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
       renderModule(*e, nowhere);
       ++i;
     }
-    discarded.clear();
+    if (discarded.data.size() > (1u << 16)) {  // keep the recorder's state, drop the calls
+      nowhere.state();
+      discarded.clear();
+      nowhere.retarget(discarded);
+    }
   }
   for (Entry* e : order_)
     if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);

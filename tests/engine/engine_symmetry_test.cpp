@@ -82,6 +82,18 @@ TEST_F(EngineSymmetry, MembersRenderBeforeTheRestAndTheSymmetryDrawsInItsPlace) 
   EXPECT_EQ(modules, (Labels{"1", "2", "4"}));
 }
 
+// As without a symmetry, the transform one member leaves carries over to the next (paper
+// Listing 2's turtle): the members are replayed in list order inside each copy.
+TEST_F(EngineSymmetry, MembersStateCarriesOverInsideEachCopy) {
+  ModuleId s = addSymmetry(k::SymmetryRotation, {2});
+  ModuleId move = add("move", {.draw = [](RenderAPI& api) { return api.multMatrix(Frame::translation({1, 0, 0})), kAgain; },
+                               .hasProduce = false});
+  ModuleId dot = add("dot", drawsPoint(0, 0.5));
+  engine.setModuleSymmetry(move, s);
+  engine.setModuleSymmetry(dot, s);
+  EXPECT_EQ(stepPoints(), (Labels{"(-1,-0.5)", "(1,0.5)"}));
+}
+
 TEST_F(EngineSymmetry, NestedSymmetriesMultiplyTheirCopies) {
   ModuleId outer = addSymmetry(k::SymmetryTranslation, {2, 10});
   ModuleId inner = addSymmetry(k::SymmetryRotation, {3});
