@@ -175,7 +175,7 @@
       if (s2 && !back) {
         send(m2);
         if (join(m1, id1, id2) && !hasLink(id2, id1)) SymmetryTopology.add(m2, kSymmetryLabel, m1);
-      } else if (s1 && !SymmetryTopology.isConnected(m2, kSymmetryLabel, m1)) {
+      } else if (s1 && memberOf.get(id2) !== id1) {  // memberOf holds exactly the member → symmetry links
         SymmetryTopology.add(m2, kSymmetryLabel, m1);  // the member's own link makes it join
       }
       return;

@@ -1,0 +1,8 @@
+// Listing 1's tree (scriptals/paper/tree.js) with the pass timers of timing.js, under a
+// rotational symmetry of order 6 (bench/symmetry): every module joins it (kUpdateTopology).
+Engine.evalFile("timing.js")
+Engine.evalFile("../../scriptals/paper/tree.js")
+var benchSymmetry = new Symmetry
+benchSymmetry.set(kSymmetryRotation, 6)
+Engine.addModule(benchSymmetry)
+benchSymmetry.addModule(initialModule1)
