@@ -567,7 +567,7 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
       api.beginInstance(id);
       for (Entry* m : members) {
         if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved) replay(m->saved, api);
+        else if (m->hasSaved && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
       }
       api.endInstance();
     }

@@ -10,10 +10,11 @@ void SceneRecorder::beginFrame() {
 }
 
 bool SceneRecorder::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
-  if (!defining_.empty()) return false;
-  for (size_t i = 0; i < calls.size(); i += commandLength(calls, i))
-    if (static_cast<Op>(static_cast<int>(calls[i])) == Op::BeginInstance) return false;
-  return Recorder::appendCalls(calls, table);
+  for (size_t i = 0; i < calls.size(); i += commandLength(calls, i)) {
+    auto op = static_cast<Op>(static_cast<int>(calls[i]));
+    if (op == Op::BeginInstance || (op == Op::EndInstance && !defining_.empty())) return false;
+  }
+  return Recorder::appendCalls(calls, table);  // into the frame, or the definition being made
 }
 
 void SceneRecorder::beginInstance(const std::string& id) {

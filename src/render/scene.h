@@ -36,8 +36,9 @@ class SceneRecorder : public Recorder {
 
   void beginInstance(const std::string& id) override;
   void endInstance() override;
-  // Takes recorded calls as they are, unless they define an instance (then they are replayed,
-  // so that the definition moves into the library).
+  // Takes recorded calls as they are (also into a definition being made), unless they define
+  // an instance or end the one being defined (then they are replayed, so that the definition
+  // moves into the library).
   bool appendCalls(std::span<const double> calls, std::span<const std::string> table) override;
 
  private:

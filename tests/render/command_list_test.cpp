@@ -393,6 +393,24 @@ TEST_F(SceneRecorderTest, TakesRecordedCallsAsTheyAre) {
   EXPECT_EQ(scene.frame.data, calls.data);
 }
 
+TEST_F(SceneRecorderTest, TakesRecordedCallsIntoTheDefinitionBeingMade) {
+  CommandList calls, ending;
+  Recorder(calls).line({0, 0, 0}, {0, 1, 0});
+  Recorder(ending).endInstance();
+  recorder.beginInstance("leaf");
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
+  EXPECT_FALSE(recorder.appendCalls(ending.data, ending.strings));  // it closes the definition: replayed
+  recorder.endInstance();
+  EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
+  CommandList expected;
+  Recorder e(expected);
+  e.color(ColorKind::Stroke, Style{}.stroke);
+  e.color(ColorKind::Fill, Style{}.fill);
+  e.lineWidth(Style{}.lineWidth);
+  e.line({0, 0, 0}, {0, 1, 0});
+  EXPECT_EQ(scene.instances["leaf"].data, expected.data);
+}
+
 TEST_F(SceneRecorderTest, ReplaysRecordedCallsThatDefineAnInstance) {
   CommandList calls;
   Recorder r(calls);
