@@ -22,7 +22,8 @@ TEST_F(ScriptSymmetry, ConstructionAndSet) {
   EXPECT_EQ(eval("a.set(kSymmetryRotation, 4) === a && a.setSymmetry(kSymmetryWallpaperP4M, 2) === a"), "true");
   run("a.set(kSymmetryTranslation, 3, 2, new Frame2, kTransformToLocal);"
       "a.set(kSymmetryDilativeRotation, 5, 0, kFibonacciAngleInDegrees, 1, 0.9, new Frame2d, '');"
-      "a.set('SymmetryFriezeGlideReflection', 1.5);");
+      "a.set('SymmetryFriezeGlideReflection', 1.5);"
+      "a.set(kSymmetryTranslation, 3, 2, 'transform to local'); a.set(kSymmetryTranslation, 3, 2, kFirstMatrixIsIdentity);");
   EXPECT_EQ(eval("kFibonacciAngleInDegrees"), "137.50776405003785");
 }
 
@@ -33,8 +34,9 @@ TEST_F(ScriptSymmetry, BadParametersNameTheMethodAndTheType) {
             path("inline.js") + ":1:6: TypeError: Symmetry.set: kSymmetryWallpaperP4: a square lattice has vStep = uStep, got uStep 1 and vStep 2");
   EXPECT_EQ(message("s.setSymmetry(999);"),
             path("inline.js") + ":1:14: TypeError: Symmetry.setSymmetry: unknown symmetry type 999 (expected a kSymmetry… constant)");
-  EXPECT_NE(message("s.set(kSymmetryRotation, 'four');").find("Symmetry.set: parameter 2 is \"four\"; expected a number or a frame"),
+  EXPECT_NE(message("s.set(kSymmetryTranslation, 'four', 2);").find("Symmetry.set: parameter 2 is \"four\"; expected a number or a frame"),
             std::string::npos);
+  EXPECT_NE(message("s.set(kSymmetryRotation, 4, 'four');").find("Symmetry.set: unknown constant \"four\""), std::string::npos);
   EXPECT_NE(message("s.set(kSymmetryRotation, 3, new Frame2, kRender);").find("local must be"), std::string::npos);
   EXPECT_NE(message("s.set(kSymmetryRotation);").find("kSymmetryRotation: expected 1 numeric parameter, got 0"),
             std::string::npos);

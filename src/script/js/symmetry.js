@@ -5,8 +5,8 @@
 // - `new Symmetry` (with or without parentheses) is a module with neither produce nor render;
 //   set(type, …) and setSymmetry(type, …) choose its group, checked at once (errors name the
 //   type). Parameters: the numbers of API-NOTES in order, then optionally a frame and `local`
-//   ("", kTransformToLocal or kFirstMatrixIsIdentity; also accepted as the last number when no
-//   frame is given). The group reaches the engine once the symmetry is in it.
+//   ("", kTransformToLocal or kFirstMatrixIsIdentity, or their names; without a frame, a name or
+//   the last number). The group reaches the engine once the symmetry is in it.
 // - Membership is the connection member → symmetry under kSymmetryLabel in the global
 //   SymmetryTopology (a Topology), and it is kept bidirectional: connecting either way adds the
 //   other direction, removing either removes both, and the engine learns each change
@@ -36,7 +36,7 @@
   function Symmetry() {
     if (!(this instanceof Symmetry)) return new Symmetry();
     Object.defineProperty(this, STATE, {
-      value: { args: [kSymmetryNone, 0].concat(IDENTITY), numbers: [], sentTo: 0 },
+      value: { args: [kSymmetryNone, 0].concat(IDENTITY), sentTo: 0 },  // args: those of __native.setSymmetry after the id
     });
   }
 
@@ -63,7 +63,7 @@
       if (isFrame(v) && !afterFrame) {
         frame = [v.rx, v.ry, v.rz, v.hx, v.hy, v.hz, v.ux, v.uy, v.uz, v.px, v.py, v.pz];
         afterFrame = true;
-      } else if (afterFrame && i === args.length - 1 && (typeof v === "string" || typeof v === "number")) {
+      } else if (i === args.length - 1 && (typeof v === "string" || (afterFrame && typeof v === "number"))) {
         local = v === "" || v === 0 ? 0 : __decoConstant(v, method);
         if (local !== 0 && local !== kTransformToLocal && local !== kFirstMatrixIsIdentity)
           throw new TypeError(method + ": local must be \"\", kTransformToLocal or kFirstMatrixIsIdentity, got " + describe(v));
