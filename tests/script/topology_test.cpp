@@ -1,9 +1,12 @@
 // The scriptal-facing Topology (src/script/js/topology.js) in a real runtime: the global
 // Topology and `new Topology`, labels, the bad-input errors, the …Old snapshot and delayed
 // updates through engine steps (with Engine.removeModule held back), removals made by C++ and
-// by clearModules, kUpdateTopology, and the __observe hook. Its answers against the C++ twin
-// are checked by topology_diff_test.cpp.
+// by clearModules, kUpdateTopology, and the __observe hook; the signal of
+// scriptals/paper/lsystem-context.js and Listing 6's Loop subdivision (bench/topology) through
+// real steps. Its answers against the C++ twin are checked by topology_diff_test.cpp.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "engine/constants.h"
 #include "script_test_support.h"
@@ -102,6 +105,25 @@ TEST_F(ScriptTopology, WrongArgumentCountsAreTypeErrors) {
   }
 }
 
+// A module that many modules point at (a Symmetry's members): its sources outgrow the small
+// array topology.js keeps for a few; move and removal still find every one of them.
+TEST_F(ScriptTopology, ManyModulesPointingAtOne) {
+  run(kModules);
+  run("var beads = [], hub2 = Engine.addModule(new Node('hub2'));"
+      "for (var i = 0; i < 100; i++) beads.push(Engine.addModule(new Node('bead')));"
+      "beads.forEach(function (m, i) { Topology.add(m, 's', a); if (i % 2 === 0) Topology.add(m, 's', a); });"
+      "for (var i = 0; i < 30; i++) Topology.remove(beads[i], 's', a);"
+      "function total(to) { var n = 0; beads.forEach(function (m) {"
+      "  n += Topology.getAll(m, 's').filter(function (x) { return x === to; }).length; }); return n; }");
+  EXPECT_EQ(number("total(a)"), 150 - 30);
+  run("Topology.move(hub2, a);");
+  EXPECT_EQ(number("total(a)"), 0);
+  EXPECT_EQ(number("total(hub2)"), 120);
+  run("Engine.removeModule(hub2);");
+  EXPECT_EQ(number("total(hub2)"), 0);
+  EXPECT_EQ(eval("beads.every(function (m, i) { return Topology.getAll(m, 's').length === 0; })"), "true");
+}
+
 TEST_F(ScriptTopology, PreviousAndNextOfANonNeighbourNameMethodModulesAndLabel) {
   run(kModules);
   run("Topology.add(a, 'x', b);");
@@ -163,6 +185,53 @@ TEST_F(ScriptTopology, DelayedUpdatesAndRemovalsApplyAtTheEndOfThePass) {
   EXPECT_EQ(engine().moduleCount(), 2u);
   run("Topology.setParameter(kDelayedUpdates, 0);");
   EXPECT_EQ(eval("Topology.getAll(a, 'y').length"), "0") << "recorded before the removal, applied before it";
+}
+
+// Listing 6's engine.removeModule(this): once Topology is used, the module stays until the end
+// of the pass (without kDelayedUpdates too), so the modules after it can still name it.
+TEST_F(ScriptTopology, AModuleRemovingItselfLeavesAtTheEndOfThePass) {
+  run(kModules);
+  run("var seen = [];"
+      "function Leaver(name) { this.name = name; }"
+      "Leaver.prototype.produce = function () { Topology.move(c, this); Engine.removeModule(this); };"
+      "function Asker() {}"
+      "Asker.prototype.produce = function () {"
+      "  seen.push(Engine.moduleProcessed(leaver) + ' ' + names(Topology.getAllOld(leaver, 'x')) + ' ' +"
+      "            names(Topology.getAll(c, 'x')) + ' ' + names(Topology.getAll(a, 'x')));"
+      "  Engine.removeModule(b);"  // another module: at once
+      "  seen.push(Engine.getModuleParameter(a, kModuleProcessed));"
+      "};"
+      "var leaver = Engine.addModule(new Leaver('l'));"
+      "Topology.add(leaver, 'x', a); Topology.add(a, 'x', leaver); Topology.add(a, 'x', b);"
+      "Engine.addModule(new Asker);");
+  size_t before = engine().moduleCount();
+  step();
+  EXPECT_EQ(eval("seen.join(', ')"), "true a a cb, 0");
+  EXPECT_EQ(eval("names(Topology.getAll(a, 'x'))"), "c");
+  EXPECT_EQ(engine().moduleCount(), before - 2);
+  EXPECT_NE(failure<ScriptError>([&] { run("Topology.getAllOld(leaver, 'x');"); }).find("is no longer in the engine"),
+            std::string::npos);
+}
+
+// Until a Topology is used nothing of it runs: a module removing itself leaves at once, as it
+// always did.
+TEST_F(ScriptTopology, WithoutATopologyCallRemovalsAreImmediate) {
+  const std::string scriptal =
+      "var seen = [];"
+      "function Leaver() {}"
+      "Leaver.prototype.produce = function () { Engine.removeModule(this); };"
+      "function Asker() {}"
+      "Asker.prototype.produce = function () {"
+      "  try { seen.push(Engine.moduleProcessed(leaver)); } catch (e) { seen.push('gone'); }"
+      "};"
+      "var leaver = Engine.addModule(new Leaver), asker = Engine.addModule(new Asker);";
+  run(scriptal);
+  step();
+  EXPECT_EQ(eval("seen.join()"), "gone");
+  start();
+  run(scriptal + "Topology.getAll(asker, 'x');");
+  step();
+  EXPECT_EQ(eval("seen.join()"), "true");
 }
 
 TEST_F(ScriptTopology, ADelayedChangeThatNoLongerAppliesFailsTheStepNamingTheMethod) {
@@ -232,6 +301,9 @@ TEST_F(ScriptTopology, UpdateTopologyConnectsChildrenLikeTheirParent) {
       << message;
   message = failure<ScriptError>([&] { run("Engine.setParameter(kUpdateTopology, Topology, 1, 0.5);"); });
   EXPECT_NE(message.find("a label is an integer or a string, not 0.5"), std::string::npos) << message;
+  message = failure<ScriptError>([&] { run("Engine.getParameter(kUpdateTopology);"); });
+  EXPECT_NE(message.find("TypeError: Engine.getParameter: kUpdateTopology is set only, not read"), std::string::npos)
+      << message;
 }
 
 TEST_F(ScriptTopology, ObserversSeeEveryConnectionChangeOfTheirLabel) {
@@ -247,6 +319,66 @@ TEST_F(ScriptTopology, ObserversSeeEveryConnectionChangeOfTheirLabel) {
   EXPECT_EQ(eval("seen.join(' ')"), "-cb -cc -ca -bc");
   EXPECT_EQ(eval("Object.keys(t).indexOf('__observe') < 0 && Object.keys(Topology.prototype).indexOf('__observe') < 0"),
             "true");
+}
+
+}  // namespace
+}  // namespace deco::test
+
+namespace deco::test {
+namespace {
+
+// scriptals/paper/lsystem-context.js: the flowering signal climbs one segment a day, so the
+// segment at depth k above the base flowers on day flowerDay + k, and on that day exactly the
+// 2^k segments of that depth flower (the trunk is depth 0); the tips open flowers.
+TEST_F(ScriptTopology, TheLSystemSignalReachesDepthKOnDayFlowerDayPlusK) {
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/scriptals/paper/lsystem-context.js");
+  int flowerDay = static_cast<int>(number("flowerDay")), maxDepth = static_cast<int>(number("maxDepth"));
+  for (int day = 1; day <= flowerDay + maxDepth + 1; ++day) {
+    step();
+    SCOPED_TRACE("day " + std::to_string(day));
+    int depth = day - flowerDay;
+    std::string today = eval("flowered.filter(function (f) { return f[1] === " + std::to_string(day) +
+                             "; }).map(function (f) { return f[0]; }).join(',')");
+    std::string expected;
+    if (depth >= 0 && depth <= maxDepth)
+      for (int i = 0; i < (1 << depth); ++i) expected += (expected.empty() ? "" : ",") + std::to_string(depth);
+    EXPECT_EQ(today, expected);
+  }
+  EXPECT_EQ(number("flowered.length"), (1 << (maxDepth + 1)) - 1) << "every segment flowered once";
+  EXPECT_EQ(count(Op::Circle), static_cast<size_t>(1 << maxDepth)) << "a flower on every tip";
+}
+
+}  // namespace
+}  // namespace deco::test
+
+namespace deco::test {
+namespace {
+
+// bench/topology/loop-torus.js, the paper's Listing 6 on the scriptal Topology, on a small
+// torus: each pass multiplies the triangles by 4, adds a vertex per edge, and keeps the Euler
+// characteristic of a torus (V − E + F = 0, with E = 3F/2 on a closed triangle mesh).
+TEST_F(ScriptTopology, ListingSixLoopSubdivisionKeepsTheTorusATorus) {
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/bench/topology/loop-torus.js");
+  runtime().setVariable("cells", "6");
+  for (int i = 0; i < 3; ++i) step();
+  std::vector<std::pair<long, long>> counts;  // vertices, triangles after the build and each pass
+  for (const auto& [level, text] : logs_) {
+    long v = 0, f = 0;
+    size_t at = text.find("vertices=");
+    if (text.rfind("bench-topology", 0) != 0 || at == std::string::npos) continue;
+    ASSERT_EQ(std::sscanf(text.c_str() + at, "vertices=%ld triangles=%ld", &v, &f), 2) << text;
+    counts.emplace_back(v, f);
+  }
+  ASSERT_EQ(counts.size(), 3u);
+  EXPECT_EQ(counts[0], std::make_pair(36L, 72L));
+  for (size_t k = 1; k < counts.size(); ++k) {
+    auto [v0, f0] = counts[k - 1];
+    auto [v, f] = counts[k];
+    EXPECT_EQ(f, 4 * f0);
+    EXPECT_EQ(v, v0 + 3 * f0 / 2) << "a new vertex on every edge";
+    EXPECT_EQ(v - 3 * f / 2 + f, 0) << "Euler characteristic of the torus";
+  }
+  EXPECT_EQ(engine().moduleCount(), static_cast<size_t>(counts.back().first)) << "the old vertices left";
 }
 
 }  // namespace

@@ -99,7 +99,7 @@
     },
     removeModule: function (m) {
       var id = idOf(m, "Engine.removeModule");
-      if (topology !== null && topology.deferRemoval(id)) return;
+      if (topology !== null && topology.deferRemoval(id, m === producing)) return;
       if (m !== current) breakBatch();  // removing itself changes nothing for the others
       __native.removeModule(id);
       if (topology !== null) topology.removed(id);
@@ -119,7 +119,11 @@
       breakBatch();
       __native.setParameter(key, __decoConstant(value, "Engine.setParameter"));
     },
-    getParameter: function (type) { return __native.getParameter(__decoConstant(type, "Engine.getParameter")); },
+    getParameter: function (type) {
+      var key = __decoConstant(type, "Engine.getParameter");
+      if (key === kUpdateTopology) throw new TypeError("Engine.getParameter: kUpdateTopology is set only, not read");
+      return __native.getParameter(key);
+    },
     setModuleParameter: function (m, type, a, b) {
       var id = idOf(m, "Engine.setModuleParameter"), key = moduleKey(type, "Engine.setModuleParameter");
       breakBatch();

@@ -6,7 +6,11 @@
 // - A label is an integer or a string; 1 and "1" are different labels.
 // - A neighbour may appear twice in an array; calls naming a neighbour act on its first one.
 // - remove(m1[, label[, m2]]) removes outgoing connections; removing a module from the engine
-//   removes its connections in both directions, in every Topology.
+//   (from JS or C++) removes its connections in both directions, in every Topology; a Topology
+//   under kDelayedUpdates records that as one more change. Engine.clearModules empties every
+//   Topology, recorded changes included.
+// - Every Topology made stays known to the engine hooks for the rest of the run (each produce
+//   pass starts and ends it): make a few, not one per module.
 // - move(to, from): `to` takes `from`'s place in every array, and `from`'s arrays are appended
 //   to `to`'s; `from` is left with no connections.
 // - The …Old queries see the topology as it was at the start of the produce pass (each step,
@@ -15,6 +19,10 @@
 //   the produce pass (or when it is set back to 0); while any Topology has it on,
 //   Engine.removeModule calls made during a produce pass take effect after those changes.
 //   A recorded change that no longer applies (addBefore a neighbour that is gone) throws then.
+// - Once a Topology is used, a module that removes itself in its produce (Listing 6's
+//   engine.removeModule(this)) leaves the engine at the end of the pass, also without delayed
+//   updates: until then the modules after it can still name it (…Old queries, moduleProcessed),
+//   as Listing 6 needs. It keeps its connections till then unless it moved them away.
 //
 // Modules are stored by their engine id (Engine.__idSymbol); a module's record is a flat array
 // [module, label0, neighbours0, label1, neighbours1, …] whose neighbour arrays hold the
@@ -26,7 +34,6 @@
 //   call (or the applied delayed change, or the module removal) that made it is complete; the
 //   observer may change the topology (its own changes are then reported after it returns).
 //   Nothing is recorded for a Topology without observers.
-// - Topology.__isTopology(value) tells whether `value` is a Topology (the global one included).
 //
 // The engine side: engine.js asks __decoTopologyHooks (set once a Topology is first used) about
 // added and removed modules; the runtime calls __decoTopologyBeginPass / __decoTopologyEndPass
@@ -113,7 +120,7 @@
     this.cur = [];       // by id: the module's record, or undefined
     this.saved = [];     // by id: its record at the start of the pass, if changed since (NONE: none)
     this.savedIds = [];  // the ids in saved
-    this.inc = [];       // by id: Map(source id → how often the source's arrays hold it)
+    this.inc = [];       // by id: the ids of the modules whose arrays hold it (see link)
     this.delayed = false;
     this.pending = [];   // delayed changes: [op, a, b, c, d, e] each
     this.applying = false;
@@ -175,23 +182,41 @@
     if (k === 1) this.cur[id] = undefined;
   };
 
+  // The sources of a module, once per occurrence: an array of ids while few (a mesh vertex has
+  // about six), a Map(id → occurrences) beyond kFewSources (a Symmetry's thousands of members),
+  // so that unlinking stays cheap either way. Emptied ones are kept for reuse.
+  var kFewSources = 32;
+
   State.prototype.link = function (from, fromId, label, to) {
     var toId = to[ID], inc = this.inc;
     if (toId >= inc.length) grow(inc, toId);
     var sources = inc[toId];
-    if (sources === undefined) sources = inc[toId] = new Map();
-    var n = sources.get(fromId);
-    sources.set(fromId, n === undefined ? 1 : n + 1);
+    if (sources === undefined) {
+      inc[toId] = [fromId];
+    } else if (Array.isArray(sources)) {
+      if (sources.length < kFewSources) {
+        sources.push(fromId);
+      } else {
+        var many = new Map();
+        for (var i = 0; i < sources.length; i++) many.set(sources[i], (many.get(sources[i]) || 0) + 1);
+        many.set(fromId, (many.get(fromId) || 0) + 1);
+        inc[toId] = many;
+      }
+    } else {
+      sources.set(fromId, (sources.get(fromId) || 0) + 1);
+    }
     if (this.events !== null) this.events.push(from, label, to, true);
   };
 
   State.prototype.unlink = function (from, fromId, label, to) {
-    var toId = to[ID], sources = this.inc[toId], n = sources.get(fromId);
-    if (n === 1) {
-      sources.delete(fromId);
-      if (sources.size === 0) this.inc[toId] = undefined;
+    var sources = this.inc[to[ID]];
+    if (Array.isArray(sources)) {
+      var i = sources.indexOf(fromId), last = sources.pop();
+      if (i < sources.length) sources[i] = last;
     } else {
-      sources.set(fromId, n - 1);
+      var n = sources.get(fromId);
+      if (n === 1) sources.delete(fromId);
+      else sources.set(fromId, n - 1);
     }
     if (this.events !== null) this.events.push(from, label, to, false);
   };
@@ -277,7 +302,7 @@
     for (i = 0; i < old.length; i++) s.unlink(m1, id1, label, old[i]);
     c[k] = neighbours;
     for (i = 0; i < neighbours.length; i++) s.link(m1, id1, label, neighbours[i]);
-    s.dropEmpty(id1);
+    if (neighbours.length === 0) s.dropEmpty(id1);
   }
 
   function opEraseLabel(s, m1, label) {
@@ -313,10 +338,15 @@
     s.link(m1, id1, label, newModule);
   }
 
-  // The ids of the modules whose arrays hold module `id`.
+  // The ids of the modules whose arrays hold module `id`, each once.
   function sourcesOf(s, id) {
     var sources = s.inc[id];
-    return sources === undefined ? NONE : Array.from(sources.keys());
+    if (sources === undefined) return NONE;
+    if (!Array.isArray(sources)) return Array.from(sources.keys());
+    var once = [];
+    for (var i = 0; i < sources.length; i++)
+      if (once.indexOf(sources[i]) < 0) once.push(sources[i]);
+    return once;
   }
 
   function opMove(s, moduleTo, moduleFrom) {
@@ -365,6 +395,7 @@
       }
       s.dropEmpty(sid);
     }
+    if (id < s.inc.length) s.inc[id] = undefined;
   }
 
   // ---- The methods -------------------------------------------------------------------------
@@ -518,9 +549,6 @@
   Object.defineProperty(Topology.prototype, "__observe", { enumerable: false });
   Object.defineProperty(Topology, "__observe", { enumerable: false });
   install(Topology);
-  Object.defineProperty(Topology, "__isTopology", {
-    value: function (t) { return (typeof t === "object" || typeof t === "function") && t !== null && t[STATE] !== undefined; },
-  });
 
   // ---- The engine's side -------------------------------------------------------------------
   // Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel) (engine.js).
@@ -550,18 +578,18 @@
         }
       }
     },
-    // Engine.removeModule(m): true when kDelayedUpdates holds it back till the end of the pass.
-    deferRemoval: function (id) {
+    // Engine.removeModule(m) during a produce pass: true when it is held back till the pass
+    // ends, as a module removing itself always is (`self`) and any module under kDelayedUpdates.
+    deferRemoval: function (id, self) {
       if (!inPass) return false;
-      for (var i = 0; i < topologies.length; i++) {
-        if (!topologies[i].delayed) continue;
-        if (!deferredSet.has(id)) {
-          deferredSet.add(id);
-          deferred.push(id);
-        }
-        return true;
+      var hold = self;
+      for (var i = 0; i < topologies.length && !hold; i++) hold = topologies[i].delayed;
+      if (!hold) return false;
+      if (!deferredSet.has(id)) {
+        deferredSet.add(id);
+        deferred.push(id);
       }
-      return false;
+      return true;
     },
     removed: function (id) { removed(id, false); },
   };
