@@ -40,7 +40,7 @@ function(deco_exports_sdk target)
 endfunction()
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
-  engine/topology.cpp)
+  engine/topology.cpp engine/symmetry.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
 target_link_libraries(deco_engine PUBLIC deco_render deco_env)
 
@@ -70,4 +70,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/geometry.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)

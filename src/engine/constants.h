@@ -94,6 +94,47 @@ inline constexpr int BigCircleFindCircle = 752;
 inline constexpr int BigCircleGetCircle = 753;
 inline constexpr int BigCircleSetMinRadius = 754;
 inline constexpr int BigCircleSetBoundary = 755;
+// Symmetry.set / setSymmetry types (paper Section 5.2, API-NOTES "Symmetry"; see
+// engine/symmetry.h) and the `local` placements.
+inline constexpr int SymmetryNone = 600;
+inline constexpr int SymmetryLineReflection = 601;
+inline constexpr int SymmetryPointReflection = 602;
+inline constexpr int SymmetryRotation = 603;
+inline constexpr int SymmetryDihedral = 604;
+inline constexpr int SymmetryTranslation = 605;
+inline constexpr int SymmetryGlideReflection = 606;
+inline constexpr int SymmetryDilatation = 607;
+inline constexpr int SymmetryDilativeRotation = 608;
+inline constexpr int SymmetryInfiniteDilativeRotation = 609;
+inline constexpr int SymmetryFriezeTranslation = 610;
+inline constexpr int SymmetryFriezeTranslationLineReflection = 611;
+inline constexpr int SymmetryFriezeTranslationMirrorReflection = 612;
+inline constexpr int SymmetryFriezeTranslationPointReflection = 613;
+inline constexpr int SymmetryFriezeTranslationDoubleReflection = 614;
+inline constexpr int SymmetryFriezeGlideReflection = 615;
+inline constexpr int SymmetryFriezeGlideReflectionRotation = 616;
+inline constexpr int SymmetryWallpaperP1 = 620;
+inline constexpr int SymmetryWallpaperP2 = 621;
+inline constexpr int SymmetryWallpaperPM = 622;
+inline constexpr int SymmetryWallpaperPG = 623;
+inline constexpr int SymmetryWallpaperCM = 624;
+inline constexpr int SymmetryWallpaperPMM = 625;
+inline constexpr int SymmetryWallpaperPMG = 626;
+inline constexpr int SymmetryWallpaperPGG = 627;
+inline constexpr int SymmetryWallpaperCMM = 628;
+inline constexpr int SymmetryWallpaperP4 = 629;
+inline constexpr int SymmetryWallpaperP4M = 630;
+inline constexpr int SymmetryWallpaperP4G = 631;
+inline constexpr int SymmetryWallpaperP3 = 632;
+inline constexpr int SymmetryWallpaperP3M1 = 633;
+inline constexpr int SymmetryWallpaperP31M = 634;
+inline constexpr int SymmetryWallpaperP6 = 635;
+inline constexpr int SymmetryWallpaperP6M = 636;
+inline constexpr int TransformToLocal = 650;
+inline constexpr int FirstMatrixIsIdentity = 651;
+// The golden angle 180° (3 - √5), a non-integer constant: not in namedConstants(); the prelude
+// (symmetry.js) defines the JS global with the same value.
+inline constexpr double FibonacciAngleInDegrees = 137.50776405003785;
 }  // namespace k
 
 struct NamedConstant {

@@ -1,9 +1,11 @@
 #include "engine/engine.h"
 
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 #include "engine/constants.h"
+#include "render/bounds.h"
 #include "render/tee.h"
 
 namespace deco {
@@ -24,6 +26,19 @@ struct Engine::Entry {
   CommandList saved;
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
   std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
+  ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
+  std::unique_ptr<Symmetry> group;     // set when it is a symmetry
+};
+
+// What a render pass knows of its symmetries: their members in list order, and the copies of
+// each, worked out once.
+struct Engine::SymmetryCopies {
+  std::optional<std::vector<Frame>> matrices;
+  std::optional<Bounds2> motif;  // around the members' drawing, in the symmetry's parent's coordinates
+};
+struct Engine::SymmetryPass {
+  std::unordered_map<ModuleId, std::vector<Entry*>> members;
+  std::unordered_map<ModuleId, SymmetryCopies> copies;
 };
 
 namespace {
@@ -68,6 +83,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   e->pending = inPass_;
   e->module = std::move(module);
   Entry* raw = e.get();
+  if (inProduce_ && producing_ && symmetryOf(*producing_)) raw->symmetry = producing_->symmetry;
   entries_.push_back(std::move(e));
   ++live_;
   if (!inPass_) {
@@ -362,7 +378,10 @@ class Engine::RenderSession : public RenderBatchSink {
  private:
   // Incremental rendering draws a module once, so its calls are kept for the later frames of
   // a target that is redrawn every frame, whatever kModuleSaveRenderCalls says.
-  bool saves(const Entry& e) const { return e.saveRenderCalls || engine_.incrementalRender_; }
+  // A symmetry's members are drawn from their saved calls.
+  bool saves(const Entry& e) const {
+    return e.saveRenderCalls || engine_.incrementalRender_ || engine_.symmetryOf(e);
+  }
 
   Engine& engine_;
   std::span<Entry* const> entries_;
@@ -384,8 +403,19 @@ void Engine::renderPass(RenderAPI& target) {
     rebuildOrder();
   }};
   if (hooks_) hooks_->startEachRender(target);
+  SymmetryPass symmetries;
+  if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
+    if (!e->removed && (e->group || symmetryOf(*e))) {
+      if (e->group && !symmetryOf(*e)) {
+        target.beginModule(e->id);
+        drawSymmetry(*e, symmetries, target);
+        target.endModule();
+      }
+      ++i;
+      continue;
+    }
     ModuleBatcher* batcher = e->removed || !e->module->hasRender() ? nullptr : e->module->batcher();
     if (batcher && wantsRenderCall(*e)) {
       i = renderRun(i, *batcher, target);
@@ -407,13 +437,17 @@ RenderCall Engine::renderCallOf(const Entry& e) const {
   return RenderCall{e.applyFrame < 0 ? applyFrame_ : e.applyFrame != 0, false};
 }
 
-size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target) {
+size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members) {
   Run run;
   // Modules that draw nothing either way are passed over; one that replays its saved calls
-  // ends the run, as its drawing comes between the others'.
+  // ends the run, as its drawing comes between the others', and so does a symmetry.
   collectRun(
-      run, order_, i, batcher, [](const Entry& e) { return e.removed || !e.module->hasRender(); },
-      [this](const Entry& e) { return wantsRenderCall(e); });
+      run, order_, i, batcher,
+      [this, members](const Entry& e) {
+        if (e.removed || (symmetryOf(e) != nullptr) != members) return true;
+        return !e.module->hasRender() && !(e.group && !members);
+      },
+      [this](const Entry& e) { return wantsRenderCall(e) && !e.group; });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -526,6 +560,123 @@ size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, Module
   }};
   batcher.environmentBatch(*this, index, run.modules, calls, run.results, run.called);
   return run.next();
+}
+
+// Symmetry.
+
+void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
+  Entry& e = entry(id);
+  e.group = std::make_unique<Symmetry>(group);
+  hasSymmetries_ = true;
+}
+
+Engine::Entry* Engine::symmetryOf(const Entry& e) const {
+  if (e.symmetry == 0) return nullptr;
+  Entry* s = find(e.symmetry);
+  return s && s->group ? s : nullptr;
+}
+
+void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
+  Entry& m = entry(member);
+  if (symmetry == 0) {
+    m.symmetry = 0;
+    return;
+  }
+  Entry& s = entry(symmetry);
+  if (!s.group) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
+  for (const Entry* up = &s; up; up = symmetryOf(*up))
+    if (up == &m)
+      throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +
+                        ": the symmetry would contain itself");
+  m.symmetry = symmetry;
+}
+
+ModuleId Engine::moduleSymmetry(ModuleId member) const {
+  const Entry* s = symmetryOf(entry(member));
+  return s ? s->id : 0;
+}
+
+void Engine::renderSymmetryMembers(SymmetryPass& pass) {
+  CommandList discarded;
+  Recorder nowhere(discarded);  // members draw into their saved calls only
+  for (size_t i = 0; i < order_.size() && !stopPass_;) {
+    Entry* e = order_[i];
+    if (e->removed || !symmetryOf(*e) || !e->module->hasRender() || !wantsRenderCall(*e)) {
+      ++i;
+    } else if (ModuleBatcher* batcher = e->module->batcher()) {
+      i = renderRun(i, *batcher, nowhere, true);
+    } else {
+      renderModule(*e, nowhere);
+      ++i;
+    }
+    if (discarded.data.size() > (1u << 16)) {  // keep the recorder's state, drop the calls
+      nowhere.state();
+      discarded.clear();
+      nowhere.retarget(discarded);
+    }
+  }
+  for (Entry* e : order_)
+    if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
+}
+
+// The copies' matrices, and the box around the members' drawing (needed by tilings only, so
+// it is measured only for them and for the symmetries inside them).
+const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
+  SymmetryCopies& copies = pass.copies[s.id];
+  if (copies.matrices) return *copies.matrices;
+  if (!s.group->isTiling()) return copies.matrices.emplace(s.group->matrices());
+  if (!sceneBBox_)
+    throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
+                      ") clips its copies to the scene's window: call Engine.setSceneBBox first");
+  Bounds2 window;
+  window.add(sceneBBox_->min.xy());
+  window.add(sceneBBox_->max.xy());
+  Bounds2 motif = symmetryMotif(s, pass);
+  try {
+    return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
+  } catch (const SymmetryError& e) {
+    throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
+  }
+}
+
+Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
+  if (const auto& known = pass.copies[s.id].motif) return *known;
+  Bounds2 motif;
+  auto add = [&motif](const Bounds2& b) {
+    if (!b.empty()) motif.add(b.min), motif.add(b.max);
+  };
+  for (Entry* m : pass.members[s.id]) {
+    if (m->hasSaved && !m->group) add(geometryBounds(m->saved));
+    if (!m->group) continue;
+    Bounds2 inner = symmetryMotif(*m, pass);
+    if (inner.empty()) continue;
+    for (const Frame& f : symmetryMatrices(*m, pass))
+      for (Vector2 c : {inner.min, inner.max, Vector2{inner.min.x, inner.max.y}, Vector2{inner.max.x, inner.min.y}})
+        motif.add(f.applyToPoint({c.x, c.y, 0}).xy());
+  }
+  return *(pass.copies[s.id].motif = motif);
+}
+
+void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
+  const std::vector<Entry*>& members = pass.members[s.id];
+  if (members.empty()) return;
+  const std::vector<Frame>& matrices = symmetryMatrices(s, pass);
+  std::string id = "deco-symmetry-" + std::to_string(s.id);
+  for (size_t k = 0; k < matrices.size(); ++k) {
+    api.pushMatrix();
+    api.multMatrix(matrices[k]);
+    if (k > 0) {
+      api.drawInstance(id);
+    } else {
+      api.beginInstance(id);
+      for (Entry* m : members) {
+        if (m->group) drawSymmetry(*m, pass, api);
+        else if (m->hasSaved && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
+      }
+      api.endInstance();
+    }
+    api.popMatrix();
+  }
 }
 
 }  // namespace deco
