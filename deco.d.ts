@@ -3,10 +3,9 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: environments (Engine.addEnvironment and the
-// Environment<Name> objects), Symmetry, Geometry, Image, menus (Engine.makeMenu),
-// Engine.exposeGeometry, Engine.setInitialObject, Engine.loadGeometry, the user objects Stroke and
-// RenderToImage, RenderAPI.genCylinder, setLight, setMaterial.
+// Not declared because not implemented yet: Image, menus (Engine.makeMenu),
+// Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
+// environments, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -109,7 +108,7 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
-/** Engine.addEnvironment's flag (501): the environment receives no input events. */
+/** Engine.addEnvironment's flag (800): the environment receives no input events. */
 declare const kEnvDontProcessEvents: number;
 
 /** Topology parameter (501): 1 records connection changes and applies them, in order, at the end of the produce pass; Engine.removeModule calls made in the pass then wait for its end too. */
@@ -118,13 +117,13 @@ declare const kDelayedUpdates: number;
 declare const kSymmetryLabel: number;
 /** Geometry.render flag (1): render only the bounding box, as one polygon (also what a module's render receives from an environment). */
 declare const kRenderGeometryBBox: number;
-/** Geometry.getValue (501): the bounding box, [min, max] as Vector2s; null when empty. */
+/** Geometry.getValue (901): the bounding box, [min, max] as Vector2s; null when empty. */
 declare const kGetBoundingBox: number;
-/** Geometry.getValue (502): the length of the flattened outline, pieces in the order added (rings include their closing edge). */
+/** Geometry.getValue (902): the length of the flattened outline, pieces in the order added (rings include their closing edge). */
 declare const kGetGeometryLength: number;
-/** Geometry.getValue (503), distance: the point at that distance along the geometry (clamped to [0, length]). */
+/** Geometry.getValue (903), distance: the point at that distance along the geometry (clamped to [0, length]). */
 declare const kGetPointAlongGeometry: number;
-/** Geometry.getValue (504), distance: the unit normal there — the tangent turned 90° counter-clockwise. */
+/** Geometry.getValue (904), distance: the unit normal there — the tangent turned 90° counter-clockwise. */
 declare const kGetNormalAlongGeometry: number;
 
 /** EnvironmentCollision.collides (701): test without storing what was drawn. */
@@ -136,18 +135,18 @@ declare const kGrowGrid: number;
 /** EnvironmentCollision.setBoundary (704): the boundary's inside is forbidden instead of required. */
 declare const kBoundaryOutside: number;
 
-/** BiggestCircle (701): `delayedQuery(kBigCircleSetCreateMethod, object, "create")` registers the
+/** BiggestCircle (751): `delayedQuery(kBigCircleSetCreateMethod, object, "create")` registers the
  * method the environment calls as `create(module, goalC, goalRadius)` (module: one touching the
  * circle, or null); a non-null return means the circle was filled (paper Listing 3). */
 declare const kBigCircleSetCreateMethod: number;
-/** BiggestCircle (702): `send(kBigCircleFindCircle)`: at the end of this environment pass, find the
+/** BiggestCircle (752): `send(kBigCircleFindCircle)`: at the end of this environment pass, find the
  * largest empty circle and call the create method for it. */
 declare const kBigCircleFindCircle: number;
-/** BiggestCircle (703): `query(kBigCircleGetCircle)` returns a DecoBigCircleAnswer. */
+/** BiggestCircle (753): `query(kBigCircleGetCircle)` returns a DecoBigCircleAnswer. */
 declare const kBigCircleGetCircle: number;
-/** BiggestCircle (704): `query(kBigCircleSetMinRadius, r)`: stop (done) once the circle is smaller. */
+/** BiggestCircle (754): `query(kBigCircleSetMinRadius, r)`: stop (done) once the circle is smaller. */
 declare const kBigCircleSetMinRadius: number;
-/** BiggestCircle (705): `query(kBigCircleSetBoundary, min, max)`: the boundary rectangle (default:
+/** BiggestCircle (755): `query(kBigCircleSetBoundary, min, max)`: the boundary rectangle (default:
  * the scene window of Engine.setSceneBBox). */
 declare const kBigCircleSetBoundary: number;
 
