@@ -39,7 +39,8 @@ add_subdirectory(examples/environments)
 install(TARGETS deco RUNTIME DESTINATION bin)
 install(FILES include/deco/environment.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h DESTINATION include/deco/core)
-install(FILES src/render/render_api.h src/render/render_state.h DESTINATION include/deco/render)
+install(FILES src/render/render_api.h src/render/render_state.h src/render/state_tracking_api.h
+        DESTINATION include/deco/render)
 
 if(DECO_BUILD_TESTS)
   enable_testing()

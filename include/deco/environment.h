@@ -37,7 +37,7 @@
 #include "core/log_level.h"
 #include "core/vector.h"
 #include "render/render_api.h"
-#include "render/render_state.h"
+#include "render/state_tracking_api.h"
 
 namespace deco {
 
@@ -155,7 +155,7 @@ class EnvironmentHost {
   virtual std::string resolve(const std::string& name) const = 0;
 };
 
-class Environment : public RenderAPI {
+class Environment : public StateTrackingAPI {
  public:
   using Method = std::function<Args(const Args&)>;
 
@@ -195,23 +195,8 @@ class Environment : public RenderAPI {
   // Extra methods of Environment<Name>, registered by the constructor.
   const std::vector<std::pair<std::string, Method>>& methods() const { return methods_; }
 
-  // RenderAPI: the transform stack is kept here; primitives do nothing unless overridden.
-  void line(Vector3, Vector3) override {}
-  void circle(Vector3, double) override {}
-  void point(Vector3) override {}
-  void polygon(std::span<const Vector3>) override {}
-  void arc(double, double) override {}
-  void bezier(Vector3, Vector3, Vector3, Vector3, double, double) override {}
-  void multMatrix(const Frame& f) override { state_.multMatrix(f); }
-  void loadIdentity() override { state_.loadIdentity(); }
-  void pushMatrix() override { state_.pushMatrix(); }
-  void popMatrix() override { state_.popMatrix(); }
-  Frame currentFrame() const override { return state_.ctm(); }
-  void color(ColorKind kind, Color c) override { state_.color(kind, c); }
-  void lineWidth(double width) override { state_.lineWidth(width); }
-  void beginInstance(const std::string&) override {}
-  void endInstance() override {}
-  void drawInstance(const std::string&) override {}
+  // RenderAPI (StateTrackingAPI): the transform stack is kept; primitives do nothing unless
+  // overridden.
   void beginModule(ModuleId id) override {
     module_ = id;
     state_.reset();
@@ -228,7 +213,6 @@ class Environment : public RenderAPI {
  private:
   std::string objectName_;
   EnvironmentHost& host_;
-  RenderState state_;
   ModuleId module_ = 0;
   std::vector<std::pair<std::string, Method>> methods_;
 };

@@ -6,14 +6,14 @@
 
 #include "engine/constants.h"
 #include "env/flatten.h"
-#include "render/render_state.h"
+#include "render/state_tracking_api.h"
 
 namespace deco {
 
 namespace {
 
-// A RenderAPI that turns each primitive into an OutlinePiece.
-class Outliner : public RenderAPI {
+// A RenderAPI that turns each primitive into an OutlinePiece (instances are ignored).
+class Outliner : public StateTrackingAPI {
  public:
   Outliner(std::vector<OutlinePiece>& out, double tolerance, const Frame& toWorld)
       : out_(out), tolerance_(tolerance), toWorld_(toWorld) {}
@@ -52,20 +52,9 @@ class Outliner : public RenderAPI {
     out_.push_back(std::move(piece));
   }
 
-  void multMatrix(const Frame& f) override { state_.multMatrix(f); }
-  void translate(Vector3 v) override { state_.translate(v); }
-  void loadIdentity() override { state_.loadIdentity(); }
-  void pushMatrix() override { state_.pushMatrix(); }
-  void popMatrix() override { state_.popMatrix(); }
-  Frame currentFrame() const override { return state_.ctm(); }
-  void color(ColorKind, Color) override {}
-  void lineWidth(double) override {}
   void setParameter(int key, double value) override {
     if (key == k::GeometryID) geometryId_ = static_cast<int>(value);
   }
-  void beginInstance(const std::string&) override {}
-  void endInstance() override {}
-  void drawInstance(const std::string&) override {}
 
  private:
   Frame ctm() const { return toWorld_ * state_.ctm(); }
@@ -89,7 +78,6 @@ class Outliner : public RenderAPI {
   std::vector<OutlinePiece>& out_;
   double tolerance_;
   Frame toWorld_;
-  RenderState state_;
   int geometryId_ = 0;
 };
 

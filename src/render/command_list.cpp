@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "render/state_tracking_api.h"
+
 namespace deco {
 
 void CommandList::append(const CommandList& other) { appendCalls(other.data, other.strings); }
@@ -159,40 +161,10 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   }
 }
 
-namespace {
-
-// Applies the transform and style calls of a stream to a RenderState, ignoring the rest.
-class StateTracker : public RenderAPI {
- public:
-  explicit StateTracker(RenderState& state) : s_(state) {}
-  void line(Vector3, Vector3) override {}
-  void circle(Vector3, double) override {}
-  void point(Vector3) override {}
-  void polygon(std::span<const Vector3>) override {}
-  void arc(double, double) override {}
-  void bezier(Vector3, Vector3, Vector3, Vector3, double, double) override {}
-  void multMatrix(const Frame& f) override { s_.multMatrix(f); }
-  void translate(Vector3 v) override { s_.translate(v); }
-  void loadIdentity() override { s_.loadIdentity(); }
-  void pushMatrix() override { s_.pushMatrix(); }
-  void popMatrix() override { s_.popMatrix(); }
-  Frame currentFrame() const override { return s_.ctm(); }
-  void color(ColorKind kind, Color c) override { s_.color(kind, c); }
-  void lineWidth(double w) override { s_.lineWidth(w); }
-  void beginInstance(const std::string&) override {}
-  void endInstance() override {}
-  void drawInstance(const std::string&) override {}
-
- private:
-  RenderState& s_;
-};
-
-}  // namespace
-
 void Recorder::catchUp() const {
   const auto& d = out_->data;
   if (synced_ < d.size()) {
-    StateTracker tracker(state_);
+    StateTrackingAPI tracker(state_);  // the transform and style calls of the stream
     replay(std::span<const double>(d).subspan(synced_), out_->strings, tracker);
   }
   synced_ = d.size();  // also when the list was cleared behind the recorder's back

@@ -8,7 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/shortest_number.h"
-#include "render/render_state.h"
+#include "render/state_tracking_api.h"
 
 namespace deco {
 namespace {
@@ -54,8 +54,9 @@ struct Face {
   uint32_t normal = 0;  // 0: none
 };
 
-// The RenderAPI that collects the faces: it tracks the transform and draws instances in place.
-class ObjCollector final : public RenderAPI {
+// The RenderAPI that collects the faces (the rest is ignored): it tracks the transform and draws
+// instances in place.
+class ObjCollector final : public StateTrackingAPI {
  public:
   ObjCollector(const std::map<std::string, CommandList>& instances, bool normals)
       : instances_(instances), normals_(normals) {}
@@ -87,23 +88,7 @@ class ObjCollector final : public RenderAPI {
     }
     faces_.push_back(std::move(face));
   }
-  void line(Vector3, Vector3) override {}
-  void circle(Vector3, double) override {}
-  void point(Vector3) override {}
-  void arc(double, double) override {}
-  void bezier(Vector3, Vector3, Vector3, Vector3, double, double) override {}
 
-  void multMatrix(const Frame& f) override { state_.multMatrix(f); }
-  void translate(Vector3 v) override { state_.translate(v); }
-  void loadIdentity() override { state_.loadIdentity(); }
-  void pushMatrix() override { state_.pushMatrix(); }
-  void popMatrix() override { state_.popMatrix(); }
-  Frame currentFrame() const override { return state_.ctm(); }
-  void color(ColorKind, Color) override {}
-  void lineWidth(double) override {}
-
-  void beginInstance(const std::string&) override {}
-  void endInstance() override {}
   // As the 2D targets: the definition from the caller's transform; the caller's state is kept;
   // an instance drawn from inside itself, or one not in the library, draws nothing.
   void drawInstance(const std::string& id) override {
@@ -132,7 +117,6 @@ class ObjCollector final : public RenderAPI {
  private:
   const std::map<std::string, CommandList>& instances_;
   bool normals_;
-  RenderState state_;
   std::set<std::string> drawing_;
   PointTable vertices_, normalTable_;
   std::vector<Face> faces_;
