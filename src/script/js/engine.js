@@ -34,13 +34,7 @@
     throw new TypeError(method + ": expected a constant, got " + describe(value));
   };
 
-  function describe(v) {
-    if (typeof v === "string") return JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
-    if (typeof v === "function") return "a function";
-    if (Array.isArray(v)) return "an array";
-    if (isObjectLike(v)) return "an object";
-    return String(v);
-  }
+  var describe = __decoDescribe;
   function isObjectLike(v) { return (typeof v === "object" || typeof v === "function") && v !== null; }
 
   function idOf(m, method) {

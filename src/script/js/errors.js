@@ -12,6 +12,16 @@ var __decoBudget = 1000000;
 var __decoDeadline = Infinity;
 var __decoStepLimitMs = 20000;  // set by the host
 
+// A value as error messages name it: "abc" (cut at 40 characters), a function, an array, an
+// object, or the value itself (1, null, undefined).
+function __decoDescribe(v) {
+  if (typeof v === "string") return JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
+  if (typeof v === "function") return "a function";
+  if (Array.isArray(v)) return "an array";
+  if (typeof v === "object" && v !== null) return "an object";
+  return String(v);
+}
+
 // Starts the time budget of a step (or of loading a file).
 function __decoArm() {
   __decoDeadline = Date.now() + __decoStepLimitMs;

@@ -25,13 +25,7 @@
 
   globalThis.kFibonacciAngleInDegrees = 180 * (3 - Math.sqrt(5));  // 137.507764…°, the golden angle
 
-  function describe(v) {
-    if (typeof v === "string") return JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
-    if (typeof v === "function") return "a function";
-    if (Array.isArray(v)) return "an array";
-    if (typeof v === "object" && v !== null) return "an object";
-    return String(v);
-  }
+  var describe = __decoDescribe;
 
   function Symmetry() {
     if (!(this instanceof Symmetry)) return new Symmetry();

@@ -75,13 +75,7 @@
   }
 
   // ---- Arguments ---------------------------------------------------------------------------
-  function describe(v) {
-    if (typeof v === "string") return JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
-    if (typeof v === "function") return "a function";
-    if (Array.isArray(v)) return "an array";
-    if (typeof v === "object" && v !== null) return "an object";
-    return String(v);
-  }
+  var describe = __decoDescribe;
   function describeModule(m) {
     var c = m.constructor, name = c && c.name && c !== Object ? c.name : "module";
     return (/^[AEIOU]/i.test(name) ? "an " : "a ") + name + " (id " + m[ID] + ")";
