@@ -18,13 +18,14 @@
 // starts on the side of the parent) and berries. Colours come from Math.random, which is the
 // engine's seeded generator, so a given --seed always gives the same ornament.
 //
-// Each placement is logged as `wong element KIND x y radius` (Engine.message, on stderr): the
-// test tests/scriptals/wong_test.cpp checks from these lines that no two elements overlap and
-// that the radii never grow.
+// With --set logElements=true each placement is logged as `wong element KIND x y radius`
+// (Engine.message, on stderr): the test tests/scriptals/wong_test.cpp checks from these lines
+// that no two elements overlap and that the radii never grow.
 //
 // Run: deco run scriptals/paper/wong.js -o wong.svg
 
 var kWidth = 800, kHeight = 600, kMinRadius = 6
+var logElements = false
 Engine.setSceneBBox(0, kWidth, 0, kHeight)
 Engine.addEnvironment("BiggestCircle")
 EnvironmentBiggestCircle.setParamValue("tolerance", 0.5)   // bounding circles as polygons within 0.5 units
@@ -79,8 +80,9 @@ function addElement(goalC, goalRadius, parentCenter) {
   var kind = goalRadius > 70 ? "flower" : goalRadius > 30 ? "leaf" : goalRadius > 14 ? "tendril" : "berry"
   var e = new Element(kind, goalC, goalRadius, parentCenter)
   Engine.addModule(e)
-  Engine.message("wong element " + kind + " " + e.center.x.toFixed(6) + " " + e.center.y.toFixed(6) + " " +
-                 e.radius.toFixed(6))
+  if (logElements)
+    Engine.message("wong element " + kind + " " + e.center.x.toFixed(6) + " " + e.center.y.toFixed(6) + " " +
+                   e.radius.toFixed(6))
   return e
 }
 

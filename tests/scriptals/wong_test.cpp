@@ -28,7 +28,7 @@ TEST(WongOrnament, ElementsAreDisjointAndShrink) {
   fs::path dir = fs::temp_directory_path() / ("deco-wong-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   fs::path err = dir / "stderr", svg = dir / "wong.svg";
-  std::string command = "'" DECO_BINARY "' run '" DECO_SOURCE_DIR "/scriptals/paper/wong.js' -o '" + svg.string() +
+  std::string command = "'" DECO_BINARY "' run '" DECO_SOURCE_DIR "/scriptals/paper/wong.js' --set logElements=true -o '" + svg.string() +
                         "' 2>'" + err.string() + "' </dev/null";
   int status = std::system(command.c_str());
   std::ifstream in(err);
