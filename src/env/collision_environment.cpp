@@ -84,7 +84,7 @@ void CollisionEnvironment::point(Vector3 p) {
 
 void CollisionEnvironment::circle(Vector3 center, double radius) {
   if (!finite(center) || !std::isfinite(radius)) fail(where("Circle"), "the centre and radius must be finite");
-  if (radius < 0) fail(where("Circle"), "the radius must be ≥ 0");
+  radius = std::abs(radius);  // as every target draws it (a negative radius is its magnitude)
   Frame f = currentFrame();
   double scale;
   if (similarity(f, scale)) {

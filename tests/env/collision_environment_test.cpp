@@ -142,6 +142,10 @@ TEST_F(CollisionEnv, CirclesPolygonsCurvesAndPoints) {
   env.beginModule(2);
   env.point({0.5, 0.5, 0});  // inside the disc
   EXPECT_TRUE(env.collides({}));
+  env.beginModule(11);
+  env.circle({30, 0, 0}, -1);  // a negative radius is its magnitude, as on every target
+  EXPECT_FALSE(env.collides({}));
+  EXPECT_TRUE(lineCollides(12, {30.5, -2, 0}, {30.5, 2, 0}));
   env.beginModule(3);
   std::vector<Vector3> tri{{5, 0, 0}, {7, 0, 0}, {6, 2, 0}};
   env.polygon(tri);
@@ -356,7 +360,7 @@ TEST_F(CollisionEnv, ErrorsNameTheMethod) {
   EXPECT_TRUE(has(errorOf([&] { env.collides({ModuleRef{1}, ModuleRef{2}, 0.0, 1.0}); }), "argument 4 is unexpected"));
   EXPECT_TRUE(has(errorOf([&] { env.collides({"x"}); }), "collides: argument 1 must be a number"));
   EXPECT_TRUE(has(errorOf([&] { env.line({nan, 0, 0}, {1, 1, 0}); }), "Line:"));
-  EXPECT_TRUE(has(errorOf([&] { env.circle({0, 0, 0}, -1); }), "Circle: the radius must be"));
+  EXPECT_TRUE(has(errorOf([&] { env.circle({nan, 0, 0}, 1); }), "Circle: the centre and radius must be finite"));
   EXPECT_TRUE(has(errorOf([&] { env.polygon({}); }), "Polygon: needs"));
   EXPECT_TRUE(has(errorOf([&] { env.arc(nan, 10); }), "Arc:"));
   EXPECT_TRUE(has(errorOf([&] { env.bezier({}, {}, {}, {0, nan, 0}, 0, 1); }), "Bezier:"));
@@ -377,7 +381,7 @@ TEST_F(CollisionEnv, ErrorsNameTheMethod) {
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({square(0, 0, 1, 1), 9.0}); }), "setBoundary: argument 2"));
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({"no-such-shape.svg"}); }), "setBoundary: "));
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({1.0}); }), "setBoundary: argument 1 must be a Geometry or"));
-  EXPECT_TRUE(has(errorOf([&] { env.circle({0, 0, 0}, -1); }), "EnvironmentCollision.Circle:"));
+  EXPECT_TRUE(has(errorOf([&] { env.circle({0, 0, nan}, 1); }), "EnvironmentCollision.Circle:"));
   EXPECT_TRUE(has(errorOf([&] { env.query({1.0}); }), "query: takes no arguments"));
   EXPECT_TRUE(has(errorOf([&] { env.delayedQuery({"x"}, {}); }), "delayedQuery: argument 1 must be a number"));
   // The environment still works after the errors.
