@@ -54,6 +54,17 @@ AtScopeExit(F) -> AtScopeExit<F>;
 
 bool flag(double v) { return v != 0; }
 
+// A call the engine makes into an environment on its own (no scriptal call is running, so the
+// error has no file:line): the environment's error becomes an EngineError naming it and the call.
+template <class F>
+void callEnvironment(const Environment& env, const char* call, F&& f) {
+  try {
+    f();
+  } catch (const EnvironmentError& e) {
+    throw EngineError(env.objectName() + " (" + call + "): " + e.what());
+  }
+}
+
 }  // namespace
 
 Engine::Engine(EngineLimits limits) : limits_(limits) { entries_.emplace_back(); }
@@ -424,7 +435,8 @@ void Engine::renderPass(RenderAPI& target) {
       ++i;
     }
   }
-  for (auto& slot : environments_) slot.environment->render(target);
+  for (auto& slot : environments_)
+    callEnvironment(*slot.environment, "render", [&] { slot.environment->render(target); });
   if (hooks_) hooks_->endEachRender(target);
 }
 
@@ -526,7 +538,7 @@ void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
 
 void Engine::environmentPassOf(size_t index) {
   Environment& env = *environments_[index].environment;
-  env.beginEnvironmentPass();
+  callEnvironment(env, "start of the environment pass", [&] { env.beginEnvironmentPass(); });
   std::vector<Entry*> sequence;
   sequence.reserve(order_.size());
   for (Entry* e : order_)
@@ -544,7 +556,7 @@ void Engine::environmentPassOf(size_t index) {
       ++i;
     }
   }
-  env.endEnvironmentPass();
+  callEnvironment(env, "end of the environment pass", [&] { env.endEnvironmentPass(); });
 }
 
 size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, ModuleBatcher& batcher, size_t index) {

@@ -57,7 +57,8 @@ void BiggestCircleEnvironment::point(Vector3 p) {
 }
 
 void BiggestCircleEnvironment::circle(Vector3 center, double radius) {
-  if (!std::isfinite(radius) || radius < 0) throw EnvironmentError(std::string(kName) + ": Circle: bad radius");
+  if (!std::isfinite(radius)) throw EnvironmentError(std::string(kName) + ": Circle: the radius is not finite");
+  radius = std::abs(radius);  // as every target draws it
   Frame f = currentFrame();
   Vector3 size = f.size();
   double worldRadius = radius * std::max(size.x, size.y);

@@ -36,6 +36,14 @@ class Recording : public Environment {
   Log& log_;
 };
 
+// Fails at the end of every environment pass, as an environment whose own work goes wrong.
+class FailingAtEnd : public Environment {
+ public:
+  FailingAtEnd(std::string name, test::NullHost& host) : Environment(std::move(name), host) {}
+  Args query(const Args&) override { return {}; }
+  void endEnvironmentPass() override { throw EnvironmentError("Failing: no boundary"); }
+};
+
 // Logs "<label>@<environment index>"; returns CallAgain `again` times, then DontCallAgain.
 class Visitor : public NativeModule {
  public:
@@ -186,6 +194,17 @@ TEST_F(EnvironmentPass, EventsGoToEnvironmentsThatTakeThem) {
   EXPECT_TRUE(engine.sendEvent(GuiEvent{}));
   EXPECT_EQ(pa->events, 1);
   EXPECT_EQ(pb->events, 0);
+}
+
+TEST_F(EnvironmentPass, AnEnvironmentsOwnErrorIsAnEngineErrorNamingItAndTheCall) {
+  engine.addEnvironment(std::make_unique<FailingAtEnd>("EnvironmentFailing", host));
+  add("m1");
+  try {
+    step();
+    ADD_FAILURE() << "no error";
+  } catch (const EngineError& e) {
+    EXPECT_STREQ(e.what(), "EnvironmentFailing (end of the environment pass): Failing: no boundary");
+  }
 }
 
 }  // namespace
