@@ -1,7 +1,7 @@
-// Listing 1's tree (scriptals/paper/tree.js) with the pass timers of timing.js, under a
+// Listing 1's tree without collisions (scriptals/paper/tree-unpruned.js) with the pass timers of timing.js, under a
 // rotational symmetry of order 6 (bench/symmetry): every module joins it (kUpdateTopology).
 Engine.evalFile("timing.js")
-Engine.evalFile("../../scriptals/paper/tree.js")
+Engine.evalFile("../../scriptals/paper/tree-unpruned.js")
 var benchSymmetry = new Symmetry
 benchSymmetry.set(kSymmetryRotation, 6)
 Engine.addModule(benchSymmetry)

@@ -11,4 +11,5 @@ Engine.evalFile("tree.js")
 // The engine notes a module's methods when it is added: start again with the method gone.
 delete ModuleLine.prototype.environmentCollision
 Engine.clearModules()
-Engine.addModule(new ModuleLine(new Frame2()))
+initialModule1 = new ModuleLine(new Frame2())  // tree.js's global names the new first module
+Engine.addModule(initialModule1)
