@@ -221,13 +221,17 @@
     if (this.events !== null) this.events.push(from, label, to, false);
   };
 
-  // Applies a change now, or records it under kDelayedUpdates.
+  // Applies a change now, or records it under kDelayedUpdates. The methods write this out,
+  // `if (s.delayed) s.record(op, …); else op(s, …), s.changed();`, so that each calls its own op
+  // from a call site of its own: through the one call site here, polymorphic over every op,
+  // JSC's optimizing tiers inline every op into every method (several times the code to
+  // compile, which a run of a few seconds does not earn back).
   State.prototype.change = function (op, a, b, c, d, e) {
-    if (this.delayed) {
-      this.pending.push([op, a, b, c, d, e]);
-      return;
-    }
-    op(this, a, b, c, d, e);
+    if (this.delayed) this.record(op, a, b, c, d, e);
+    else op(this, a, b, c, d, e), this.changed();
+  };
+  State.prototype.record = function (op, a, b, c, d, e) { this.pending.push([op, a, b, c, d, e]); };
+  State.prototype.changed = function () {
     if (this.events !== null && this.events.length > 0) this.report();
   };
 
@@ -404,19 +408,22 @@
       var s = state(this, "add");
       arity(arguments.length, 3, 3, "add", "(m1, label, m2)");
       moduleId(m1, "add", "m1"), checkLabel(label, "add"), moduleId(m2, "add", "m2");
-      s.change(opInsert, m1, label, END, m2);
+      if (s.delayed) s.record(opInsert, m1, label, END, m2);
+      else opInsert(s, m1, label, END, m2), s.changed();
     },
     addLast: function (m1, label, m2) {
       var s = state(this, "addLast");
       arity(arguments.length, 3, 3, "addLast", "(m1, label, m2)");
       moduleId(m1, "addLast", "m1"), checkLabel(label, "addLast"), moduleId(m2, "addLast", "m2");
-      s.change(opInsert, m1, label, END, m2);
+      if (s.delayed) s.record(opInsert, m1, label, END, m2);
+      else opInsert(s, m1, label, END, m2), s.changed();
     },
     addFirst: function (m1, label, m2) {
       var s = state(this, "addFirst");
       arity(arguments.length, 3, 3, "addFirst", "(m1, label, m2)");
       moduleId(m1, "addFirst", "m1"), checkLabel(label, "addFirst"), moduleId(m2, "addFirst", "m2");
-      s.change(opInsert, m1, label, 0, m2);
+      if (s.delayed) s.record(opInsert, m1, label, 0, m2);
+      else opInsert(s, m1, label, 0, m2), s.changed();
     },
     addBefore: function (m1, label, existing, m2) { nextTo(this, "addBefore", arguments.length, m1, label, existing, m2); },
     addAfter: function (m1, label, existing, m2) { nextTo(this, "addAfter", arguments.length, m1, label, existing, m2); },
@@ -432,7 +439,8 @@
       } else {
         for (i = 2; i < n; i++) moduleId(arguments[i], "setAll", "neighbour " + (i - 2)), neighbours.push(arguments[i]);
       }
-      s.change(opAssign, m1, label, neighbours);
+      if (s.delayed) s.record(opAssign, m1, label, neighbours);
+      else opAssign(s, m1, label, neighbours), s.changed();
     },
     // remove(m1), remove(m1, label) or remove(m1, label, m2): outgoing connections.
     remove: function (m1, label, m2) {
@@ -441,22 +449,31 @@
       moduleId(m1, "remove", "m1");
       if (n >= 2) checkLabel(label, "remove");
       if (n === 3) moduleId(m2, "remove", "m2");
-      if (n === 1) s.change(opErase, m1);
-      else if (n === 2) s.change(opEraseLabel, m1, label);
-      else s.change(opRemoveOne, m1, label, m2);
+      if (n === 1) {
+        if (s.delayed) s.record(opErase, m1);
+        else opErase(s, m1), s.changed();
+      } else if (n === 2) {
+        if (s.delayed) s.record(opEraseLabel, m1, label);
+        else opEraseLabel(s, m1, label), s.changed();
+      } else {
+        if (s.delayed) s.record(opRemoveOne, m1, label, m2);
+        else opRemoveOne(s, m1, label, m2), s.changed();
+      }
     },
     replace: function (m1, label, oldModule, newModule) {
       var s = state(this, "replace");
       arity(arguments.length, 4, 4, "replace", "(m1, label, oldModule, newModule)");
       moduleId(m1, "replace", "m1"), checkLabel(label, "replace");
       moduleId(oldModule, "replace", "oldModule"), moduleId(newModule, "replace", "newModule");
-      s.change(opReplace, m1, label, oldModule, newModule);
+      if (s.delayed) s.record(opReplace, m1, label, oldModule, newModule);
+      else opReplace(s, m1, label, oldModule, newModule), s.changed();
     },
     move: function (moduleTo, moduleFrom) {
       var s = state(this, "move");
       arity(arguments.length, 2, 2, "move", "(moduleTo, moduleFrom)");
       moduleId(moduleTo, "move", "moduleTo"), moduleId(moduleFrom, "move", "moduleFrom");
-      s.change(opMove, moduleTo, moduleFrom);
+      if (s.delayed) s.record(opMove, moduleTo, moduleFrom);
+      else opMove(s, moduleTo, moduleFrom), s.changed();
     },
     setParameter: function (type, value) {
       var s = state(this, "setParameter");
@@ -492,7 +509,8 @@
     arity(n, 4, 4, method, "(m1, label, existing, m2)");
     moduleId(m1, method, "m1"), checkLabel(label, method);
     moduleId(existing, method, "existing"), moduleId(m2, method, "m2");
-    s.change(opInsertNextTo, m1, label, existing, m2, method);
+    if (s.delayed) s.record(opInsertNextTo, m1, label, existing, m2, method);
+    else opInsertNextTo(s, m1, label, existing, m2, method), s.changed();
   }
 
   // The queries, each also as …Old.
