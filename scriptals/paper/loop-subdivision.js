@@ -108,7 +108,7 @@ Vertex.prototype.produce = function (engine) {
       vpos = 1/2 * (this.pos + q.pos);
     } else {
       var r = neighbors[(i + n - 1) % n], s = neighbors[(i + 1) % n];
-      vpos = 3/8 * this.pos + 3/8 * q.pos + 1/8 * r.pos + 1/8 * s.pos;
+      vpos = 3/8 * (this.pos + q.pos) + 1/8 * (r.pos + s.pos);
     }
     var edgeVertex = new Vertex(vpos, this.generation + 1);
     engine.addModule(edgeVertex);
@@ -117,31 +117,33 @@ Vertex.prototype.produce = function (engine) {
     if (onCrease) insert(edgeVertex, newVertex, q, "crease");
   }
 
-  // Complete the rings of the mid-edge vertices whose both ends now exist.
-  var midEdgeNeighbors = Topology.getAll(newVertex, label);
-  for (i = 0; i < midEdgeNeighbors.length; i++) {
-    var midEdge = midEdgeNeighbors[i];
+  // Complete the rings of the mid-edge vertices whose both ends now exist. newVertex's ring is
+  // all mid-edge vertices now, and stays as it is in this loop: the neighbours before and after
+  // midEdge in it (Topology.getPrevious / getNext(newVertex, label, midEdge)) are ring[i - 1]
+  // and ring[i + 1], cyclically.
+  var ring = Topology.getAll(newVertex, label), m = ring.length;
+  for (i = 0; i < m; i++) {
+    var midEdge = ring[i], before = ring[(i + m - 1) % m], after = ring[(i + 1) % m];
     // The vertex at the other end of the old edge.
     var edgeNeighbor = Topology.getPrevious(midEdge, label, newVertex);
     if (edgeNeighbor.generation == this.generation) continue;  // not created yet
     if (boundary.length > 0 && Topology.isConnected(midEdge, "boundary", newVertex)) {
       // An open fan over the one face of the edge, from boundary neighbour to boundary neighbour.
-      if (Topology.getFirst(newVertex, label) === midEdge) {
+      if (i == 0) {
         Topology.setAll(midEdge, label, edgeNeighbor, Topology.getPrevious(edgeNeighbor, label, midEdge),
-                        Topology.getNext(newVertex, label, midEdge), newVertex);
+                        after, newVertex);
         Topology.setAll(midEdge, "boundary", edgeNeighbor, newVertex);
       } else {
-        Topology.setAll(midEdge, label, newVertex, Topology.getPrevious(newVertex, label, midEdge),
+        Topology.setAll(midEdge, label, newVertex, before,
                         Topology.getNext(edgeNeighbor, label, midEdge), edgeNeighbor);
         Topology.setAll(midEdge, "boundary", newVertex, edgeNeighbor);
       }
     } else {
-      Topology.setAll(midEdge, label, newVertex,
-                      Topology.getPrevious(newVertex, label, midEdge),
+      Topology.setAll(midEdge, label, newVertex, before,
                       Topology.getNext(edgeNeighbor, label, midEdge),
                       edgeNeighbor,
                       Topology.getPrevious(edgeNeighbor, label, midEdge),
-                      Topology.getNext(newVertex, label, midEdge));
+                      after);
     }
   }
   engine.removeModule(this);
