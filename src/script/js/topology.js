@@ -14,7 +14,9 @@
 // - move(to, from): `to` takes `from`'s place in every array, and `from`'s arrays are appended
 //   to `to`'s; `from` is left with no connections.
 // - The …Old queries see the topology as it was at the start of the produce pass (each step,
-//   and Engine.produce()); copy on write per module.
+//   and Engine.produce()); copy on write per module: a module's first change in a pass saves a
+//   shallow copy of its record (sharing its neighbour arrays), and an array is copied only
+//   when it is first edited in place (own); one replaced whole (setAll) is not copied at all.
 // - setParameter(kDelayedUpdates, 1): changes are recorded and applied, in order, at the end of
 //   the produce pass (or when it is set back to 0); while any Topology has it on,
 //   Engine.removeModule calls made during a produce pass take effect after those changes.
@@ -135,22 +137,38 @@
     return undefined;
   };
 
-  // Module m's record, to be changed: the first change in a pass saves the Old one.
+  // Module m's record, to be changed: the first change in a pass saves the Old one, a copy of
+  // the record that shares its neighbour arrays (see own).
   State.prototype.edit = function (m, id) {
     var cur = this.cur, saved = this.saved;
     if (id >= saved.length) { grow(cur, id); grow(saved, id); }
     var c = cur[id];
     if (saved[id] === undefined) {
-      if (c === undefined) {
-        saved[id] = NONE;
-      } else {
-        var copy = c.slice();
-        for (var i = 2; i < copy.length; i += 2) copy[i] = copy[i].slice();
-        saved[id] = copy;
-      }
+      saved[id] = c === undefined ? NONE : c.slice();
       this.savedIds.push(id);
     }
     if (c === undefined) c = cur[id] = [m];
+    return c;
+  };
+
+  // The neighbour array c[k] of the edited record c of module `id`, to be changed in place:
+  // copied first if the Old record still shares it.
+  State.prototype.own = function (id, c, k) {
+    var list = c[k], old = this.saved[id];
+    for (var i = 2; i < old.length; i += 2)
+      if (old[i] === list) return (c[k] = list.slice());
+    return list;
+  };
+
+  // Module id's record, which leaves it (it is not changed after): saved as it is if it is the
+  // first change in the pass.
+  State.prototype.take = function (id) {
+    var c = this.cur[id], saved = this.saved;
+    if (saved[id] === undefined) {
+      saved[id] = c;
+      this.savedIds.push(id);
+    }
+    this.cur[id] = undefined;
     return c;
   };
 
@@ -283,7 +301,7 @@
 
   // ---- The changes: op(state, …) -----------------------------------------------------------
   function opInsert(s, m1, label, position, m2) {
-    var id1 = m1[ID], c = s.edit(m1, id1), list = c[labelIndex(c, label)];
+    var id1 = m1[ID], c = s.edit(m1, id1), list = s.own(id1, c, labelIndex(c, label));
     if (position === END || position >= list.length) list.push(m2);
     else list.splice(position, 0, m2);
     s.link(m1, id1, label, m2);
@@ -310,8 +328,7 @@
   function opErase(s, m1) {
     var id1 = m1[ID];
     if (s.cur[id1] === undefined) return;
-    var c = s.edit(m1, id1);
-    s.cur[id1] = undefined;
+    var c = s.take(id1);
     for (var i = 1; i < c.length; i += 2) {
       var list = c[i + 1];
       for (var j = 0; j < list.length; j++) s.unlink(m1, id1, c[i], list[j]);
@@ -322,7 +339,7 @@
     var id1 = m1[ID], list = s.find(id1, label, false), i = list === undefined ? -1 : list.indexOf(m2);
     if (i < 0) return;
     var c = s.edit(m1, id1);
-    c[labelIndex(c, label)].splice(i, 1);
+    s.own(id1, c, labelIndex(c, label)).splice(i, 1);
     s.unlink(m1, id1, label, m2);
     s.dropEmpty(id1);
   }
@@ -331,7 +348,7 @@
     var id1 = m1[ID], list = s.find(id1, label, false), i = list === undefined ? -1 : list.indexOf(oldModule);
     if (i < 0) s.notANeighbour("replace", m1, label, oldModule);
     var c = s.edit(m1, id1);
-    c[labelIndex(c, label)][i] = newModule;
+    s.own(id1, c, labelIndex(c, label))[i] = newModule;
     s.unlink(m1, id1, label, oldModule);
     s.link(m1, id1, label, newModule);
   }
@@ -354,7 +371,9 @@
       var sid = sources[i], c = s.edit(s.cur[sid][0], sid), source = c[0];
       for (var k = 1; k < c.length; k += 2) {
         var list = c[k + 1];
-        for (j = 0; j < list.length; j++) {
+        j = list.indexOf(moduleFrom);
+        if (j < 0) continue;
+        for (list = s.own(sid, c, k + 1); j < list.length; j++) {
           if (list[j] !== moduleFrom) continue;
           list[j] = moduleTo;
           s.unlink(source, sid, c[k], moduleFrom);
@@ -363,17 +382,22 @@
       }
     }
     if (s.cur[fromId] === undefined) return;
-    var taken = s.edit(moduleFrom, fromId);
-    s.cur[fromId] = undefined;
+    var taken = s.take(fromId);
     for (i = 1; i < taken.length; i += 2) {
       var label = taken[i], neighbours = taken[i + 1], target = s.edit(moduleTo, toId);
-      target = target[labelIndex(target, label)];
+      target = s.own(toId, target, labelIndex(target, label));
       for (j = 0; j < neighbours.length; j++) {
         s.unlink(moduleFrom, fromId, label, neighbours[j]);
         target.push(neighbours[j]);
         s.link(moduleTo, toId, label, neighbours[j]);
       }
     }
+  }
+
+  function holds(list, id) {
+    for (var j = 0; j < list.length; j++)
+      if (list[j][ID] === id) return true;
+    return false;
   }
 
   // Module `id` left the engine: its connections go, and those pointing at it.
@@ -385,6 +409,8 @@
       var sid = sources[i], record = s.edit(s.cur[sid][0], sid), source = record[0];
       for (var k = 1; k < record.length; k += 2) {
         var list = record[k + 1], kept = 0;
+        if (!holds(list, id)) continue;
+        list = s.own(sid, record, k + 1);
         for (var j = 0; j < list.length; j++) {
           if (list[j][ID] === id) s.unlink(source, sid, record[k], list[j]);
           else list[kept++] = list[j];
