@@ -423,28 +423,20 @@
   }
 
   // ---- The methods -------------------------------------------------------------------------
+  // add and addLast append m2 to m1's array, addFirst puts it first.
+  function insertMethod(name, position) {
+    return function (m1, label, m2) {
+      var s = state(this, name);
+      arity(arguments.length, 3, 3, name, "(m1, label, m2)");
+      moduleId(m1, name, "m1"), checkLabel(label, name), moduleId(m2, name, "m2");
+      if (s.delayed) s.record(opInsert, m1, label, position, m2);
+      else opInsert(s, m1, label, position, m2), s.changed();
+    };
+  }
   var methods = {
-    add: function (m1, label, m2) {
-      var s = state(this, "add");
-      arity(arguments.length, 3, 3, "add", "(m1, label, m2)");
-      moduleId(m1, "add", "m1"), checkLabel(label, "add"), moduleId(m2, "add", "m2");
-      if (s.delayed) s.record(opInsert, m1, label, END, m2);
-      else opInsert(s, m1, label, END, m2), s.changed();
-    },
-    addLast: function (m1, label, m2) {
-      var s = state(this, "addLast");
-      arity(arguments.length, 3, 3, "addLast", "(m1, label, m2)");
-      moduleId(m1, "addLast", "m1"), checkLabel(label, "addLast"), moduleId(m2, "addLast", "m2");
-      if (s.delayed) s.record(opInsert, m1, label, END, m2);
-      else opInsert(s, m1, label, END, m2), s.changed();
-    },
-    addFirst: function (m1, label, m2) {
-      var s = state(this, "addFirst");
-      arity(arguments.length, 3, 3, "addFirst", "(m1, label, m2)");
-      moduleId(m1, "addFirst", "m1"), checkLabel(label, "addFirst"), moduleId(m2, "addFirst", "m2");
-      if (s.delayed) s.record(opInsert, m1, label, 0, m2);
-      else opInsert(s, m1, label, 0, m2), s.changed();
-    },
+    add: insertMethod("add", END),
+    addLast: insertMethod("addLast", END),
+    addFirst: insertMethod("addFirst", 0),
     addBefore: function (m1, label, existing, m2) { nextTo(this, "addBefore", arguments.length, m1, label, existing, m2); },
     addAfter: function (m1, label, existing, m2) { nextTo(this, "addAfter", arguments.length, m1, label, existing, m2); },
     // setAll(m1, label, m2, m3, …) or setAll(m1, label, [m2, m3, …]); no neighbours: removes.
