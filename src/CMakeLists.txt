@@ -2,6 +2,10 @@
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
+add_library(deco_image STATIC image/image.cpp image/blend.cpp)
+target_link_libraries(deco_image PUBLIC deco_core)
+
 # SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2; OBJ meshes as
 # vertex-vertex structures (MeshLoader) with tinyobjloader, in double precision everywhere (its
 # float and double builds share symbol names, so only one may be linked).

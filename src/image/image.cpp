@@ -1,0 +1,124 @@
+#include "image/image.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include "core/atomic_file.h"
+
+// The one translation unit that holds stb's implementations (Debian libstb-dev).
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_TGA
+#define STBI_NO_STDIO
+#define STBI_FAILURE_USERMSG
+#include <stb/stb_image.h>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#include <stb/stb_image_write.h>
+
+namespace deco {
+namespace {
+
+std::string readWholeFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read image: read error");
+  return bytes;
+}
+
+// Straight-alpha channels scaled to [0, 1] → premultiplied pixels.
+template <typename Channel>
+void fillPremultiplied(Image& image, const Channel* straight, float scale) {
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const Channel* p = straight + 4 * (static_cast<size_t>(y) * image.width() + x);
+      float a = p[3] * scale;
+      image.at(x, y) = {p[0] * scale * a, p[1] * scale * a, p[2] * scale * a, a};
+    }
+}
+
+uint8_t toByte(float v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+void appendBytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
+}
+
+std::string lowercaseExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+void Image::checkSize(int64_t width, int64_t height, const char* what) {
+  auto size = [&] { return std::string(what) + " size " + std::to_string(width) + "x" + std::to_string(height); };
+  if (width < 1 || height < 1) throw std::invalid_argument(size() + " is empty (each side must be at least 1)");
+  if (width > kMaxSide || height > kMaxSide || width * height > kMaxPixels)
+    throw std::invalid_argument(size() + " is too large (at most " + std::to_string(kMaxSide) + " per side and " +
+                                std::to_string(kMaxPixels) + " pixels)");
+}
+
+Image::Image(int width, int height) : width_(width), height_(height) {
+  checkSize(width, height, "image");
+  pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+}
+
+Image Image::load(const std::filesystem::path& path) {
+  std::string bytes = readWholeFile(path);
+  if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error(path.string() + ": image file too large");
+  auto data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  int length = static_cast<int>(bytes.size());
+  auto fail = [&](const char* reason) {
+    return std::runtime_error(path.string() + ": cannot load image: " + (reason ? reason : "unknown error"));
+  };
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info_from_memory(data, length, &width, &height, &channels)) throw fail(stbi_failure_reason());
+  try {
+    checkSize(width, height, "image");
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path.string() + ": cannot load image: " + e.what());
+  }
+  Image image(width, height);
+  if (stbi_is_16_bit_from_memory(data, length)) {
+    stbi_us* pixels = stbi_load_16_from_memory(data, length, &width, &height, &channels, 4);
+    if (!pixels) throw fail(stbi_failure_reason());
+    fillPremultiplied(image, pixels, 1.0f / 65535.0f);
+    stbi_image_free(pixels);
+  } else {
+    stbi_uc* pixels = stbi_load_from_memory(data, length, &width, &height, &channels, 4);
+    if (!pixels) throw fail(stbi_failure_reason());
+    fillPremultiplied(image, pixels, 1.0f / 255.0f);
+    stbi_image_free(pixels);
+  }
+  return image;
+}
+
+void Image::save(const std::filesystem::path& path) const {
+  std::string ext = lowercaseExtension(path);
+  if (ext != ".png" && ext != ".tga")
+    throw std::runtime_error(path.string() + ": cannot save image: unknown format '" + ext + "' (use .png or .tga)");
+  std::vector<uint8_t> straight(pixels_.size() * 4);
+  for (size_t i = 0; i < pixels_.size(); ++i) {
+    const Rgba& p = pixels_[i];
+    float inverse = p.a > 0 ? 1.0f / p.a : 0.0f;
+    straight[4 * i + 0] = toByte(p.r * inverse);
+    straight[4 * i + 1] = toByte(p.g * inverse);
+    straight[4 * i + 2] = toByte(p.b * inverse);
+    straight[4 * i + 3] = toByte(p.a);
+  }
+  std::string encoded;
+  int ok = ext == ".png" ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
+                         : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());
+  if (!ok) throw std::runtime_error(path.string() + ": cannot save image: encoding failed");
+  writeFileAtomically(path, encoded);
+}
+
+}  // namespace deco

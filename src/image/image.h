@@ -1,0 +1,59 @@
+// Image: the pixel container behind the paper's Image object (Appendix F) and the pattern-fill
+// layer. Pixels are RGBA floats, colour PREMULTIPLIED by alpha, nominally in [0, 1] (a valid
+// pixel has 0 <= r, g, b <= a <= 1). Layout: row-major, top row first, no padding; pixel (x, y)
+// is the four floats r, g, b, a at data()[4 * (y * width + x)]. Files are stored unpremultiplied
+// (straight alpha), as PNG and TGA are; load converts 8- and 16-bit PNG and 8-bit TGA to this
+// layout, save writes 8-bit PNG or TGA through AtomicFile so a failed save leaves no file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace deco {
+
+// One premultiplied pixel.
+struct Rgba {
+  float r = 0, g = 0, b = 0, a = 0;
+  friend bool operator==(const Rgba&, const Rgba&) = default;
+};
+
+class Image {
+ public:
+  // Size limits: every side at least 1 and at most kMaxSide, at most kMaxPixels pixels in all
+  // (8192 x 8192, 1 GiB of floats).
+  static constexpr int kMaxSide = 65536;
+  static constexpr int64_t kMaxPixels = int64_t{1} << 26;
+
+  // A transparent image; throws std::invalid_argument naming the size if it is out of limits.
+  Image(int width, int height);
+
+  // Reads a PNG (8 or 16 bits per channel, any colour type) or TGA file; throws
+  // std::runtime_error naming the file and the reason (missing, unreadable, corrupt, too large).
+  static Image load(const std::filesystem::path& path);
+  // Writes 8-bit RGBA, PNG or TGA by the extension (.png / .tga, any case); colour is
+  // unpremultiplied and rounded to nearest. Throws std::runtime_error naming the file.
+  void save(const std::filesystem::path& path) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // Unchecked access; 0 <= x < width, 0 <= y < height.
+  Rgba& at(int x, int y) { return pixels_[index(x, y)]; }
+  const Rgba& at(int x, int y) const { return pixels_[index(x, y)]; }
+  float* data() { return &pixels_.data()->r; }
+  const float* data() const { return &pixels_.data()->r; }
+
+  // Throws std::invalid_argument naming `what` and the size if width x height is out of limits.
+  static void checkSize(int64_t width, int64_t height, const char* what);
+
+ private:
+  size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x); }
+
+  int width_, height_;
+  std::vector<Rgba> pixels_;
+};
+
+static_assert(sizeof(Rgba) == 4 * sizeof(float), "Rgba must alias four floats of Image::data()");
+
+}  // namespace deco
