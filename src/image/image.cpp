@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -26,11 +26,14 @@ namespace deco {
 namespace {
 
 std::string readWholeFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path.string() + ": cannot read image: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
   if (in.bad()) throw std::runtime_error(path.string() + ": cannot read image: read error");
-  return bytes;
+  return std::move(bytes).str();
 }
 
 // Straight-alpha channels scaled to [0, 1] → premultiplied pixels.

@@ -1,0 +1,240 @@
+// Tests of deco::Image (src/image/image.h): size limits, PNG and TGA round trips through 8-bit
+// files, 16-bit PNG input (written here by a minimal encoder: stored deflate blocks), and every
+// load/save error path naming the file, with no file left behind by a failed save.
+#include "image/image.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace deco {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("deco-image-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                        "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path file(const std::string& name) const { return dir_ / name; }
+  void write(const fs::path& path, const std::string& bytes) const {
+    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    return names;
+  }
+  fs::path dir_;
+};
+
+// Expects `f` to throw std::exception whose message contains every one of `parts`.
+template <typename F>
+void expectError(F f, std::initializer_list<std::string> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::exception& e) {
+    for (const auto& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+// --- A minimal PNG encoder (any bit depth, RGBA), for inputs stb_image_write cannot produce. ---
+
+uint32_t crc32(const std::string& bytes) {
+  uint32_t crc = 0xffffffffu;
+  for (unsigned char byte : bytes) {
+    crc ^= byte;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+void appendBigEndian(std::string& out, uint32_t value, int bytes) {
+  for (int i = bytes - 1; i >= 0; --i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+}
+
+void appendChunk(std::string& png, const std::string& type, const std::string& data) {
+  appendBigEndian(png, static_cast<uint32_t>(data.size()), 4);
+  png += type + data;
+  appendBigEndian(png, crc32(type + data), 4);
+}
+
+// The signature and IHDR of a 16-bit RGBA PNG.
+std::string pngHeader16(uint32_t width, uint32_t height) {
+  std::string header;
+  appendBigEndian(header, width, 4);
+  appendBigEndian(header, height, 4);
+  header += std::string("\x10\x06\x00\x00\x00", 5);  // 16 bits, RGBA, deflate, no filter method, no interlace
+  std::string png = "\x89PNG\r\n\x1a\n";
+  appendChunk(png, "IHDR", header);
+  return png;
+}
+
+// `samples` row-major RGBA (width * height * 4), each 16 bits, big-endian in the file.
+std::string encodePng16(uint32_t width, uint32_t height, const std::vector<uint16_t>& samples) {
+  std::string raw;
+  for (uint32_t y = 0; y < height; ++y) {
+    raw.push_back(0);  // filter: none
+    for (uint32_t i = 0; i < width * 4; ++i) appendBigEndian(raw, samples[y * width * 4 + i], 2);
+  }
+  std::string zlib = "\x78\x01";
+  zlib.push_back(1);  // one final stored block (raw stays below 64 KiB here)
+  zlib.push_back(static_cast<char>(raw.size() & 0xff));
+  zlib.push_back(static_cast<char>(raw.size() >> 8));
+  zlib.push_back(static_cast<char>(~raw.size() & 0xff));
+  zlib.push_back(static_cast<char>((~raw.size() >> 8) & 0xff));
+  zlib += raw;
+  uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
+  appendBigEndian(zlib, (b << 16) | a, 4);
+  std::string png = pngHeader16(width, height);
+  appendChunk(png, "IDAT", zlib);
+  appendChunk(png, "IEND", "");
+  return png;
+}
+
+TEST(Image, StartsTransparentWithTheDocumentedLayout) {
+  Image image(3, 2);
+  EXPECT_EQ(image.width(), 3);
+  EXPECT_EQ(image.height(), 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x) EXPECT_EQ(image.at(x, y), (Rgba{0, 0, 0, 0}));
+  image.at(2, 1) = {.1f, .2f, .3f, .4f};
+  const float* p = image.data() + 4 * (1 * 3 + 2);
+  EXPECT_EQ(p[0], .1f);
+  EXPECT_EQ(p[1], .2f);
+  EXPECT_EQ(p[2], .3f);
+  EXPECT_EQ(p[3], .4f);
+}
+
+TEST(Image, ZeroAndEnormousSizesAreRefused) {
+  expectError([] { Image(0, 5); }, {"image size 0x5", "empty"});
+  expectError([] { Image(5, -1); }, {"image size 5x-1", "empty"});
+  expectError([] { Image(Image::kMaxSide + 1, 1); }, {"too large", "65536 per side"});
+  expectError([] { Image(10000, 10000); }, {"image size 10000x10000", "too large"});
+  Image::checkSize(8192, 8192, "fill");
+  expectError([] { Image::checkSize(8193, 8192, "--size"); }, {"--size size 8193x8192 is too large"});
+}
+
+// Straight 8-bit values, premultiplied the way load does it, so save → load is exact.
+Image gradient() {
+  Image image(5, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) {
+      float a = static_cast<float>(y == 0 ? 255 : 40 + 50 * x) * (1.0f / 255.0f);
+      auto channel = [&](int v) { return static_cast<float>(v) * (1.0f / 255.0f) * a; };
+      image.at(x, y) = {channel(50 * x), channel(255 - 60 * y), channel(17 * x + 3 * y), a};
+    }
+  image.at(4, 2) = {0, 0, 0, 0};
+  return image;
+}
+
+void expectSamePixels(const Image& actual, const Image& expected) {
+  ASSERT_EQ(actual.width(), expected.width());
+  ASSERT_EQ(actual.height(), expected.height());
+  for (int y = 0; y < expected.height(); ++y)
+    for (int x = 0; x < expected.width(); ++x) {
+      Rgba p = actual.at(x, y), q = expected.at(x, y);
+      EXPECT_NEAR(p.r, q.r, 1e-6f) << x << "," << y;
+      EXPECT_NEAR(p.g, q.g, 1e-6f) << x << "," << y;
+      EXPECT_NEAR(p.b, q.b, 1e-6f) << x << "," << y;
+      EXPECT_NEAR(p.a, q.a, 1e-6f) << x << "," << y;
+    }
+}
+
+TEST_F(ImageFiles, PngAndTgaRoundTripEightBitPixels) {
+  Image image = gradient();
+  for (const char* name : {"out.png", "out.tga", "upper.PNG"}) {
+    image.save(file(name));
+    expectSamePixels(Image::load(file(name)), image);
+  }
+  // Straight alpha in the file: an opaque row's bytes are the colour itself.
+  std::ifstream in(file("out.png"), std::ios::binary);
+  std::string head(8, '\0');
+  in.read(head.data(), 8);
+  EXPECT_EQ(head, "\x89PNG\r\n\x1a\n");
+  EXPECT_EQ(entries().size(), 3u) << "no temporary files left";
+}
+
+TEST_F(ImageFiles, SaveRoundsColourToNearestAndWritesIdenticalBytes) {
+  Image image(1, 1);
+  image.at(0, 0) = {0.5f * 0.5f, 1.002f * 0.5f, -0.1f, 0.5f};  // straight .5, over-range, negative
+  image.save(file("a.png"));
+  image.save(file("b.png"));
+  Rgba p = Image::load(file("a.png")).at(0, 0);
+  EXPECT_NEAR(p.a, 128.0f / 255, 1e-6f);
+  EXPECT_NEAR(p.r, 128.0f / 255 * p.a, 1e-6f);
+  EXPECT_NEAR(p.g, 1.0f * p.a, 1e-6f);
+  EXPECT_EQ(p.b, 0.0f);
+  auto bytes = [&](const char* name) {
+    std::ifstream in(file(name), std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes("a.png"), bytes("b.png"));
+}
+
+TEST_F(ImageFiles, SixteenBitPngKeepsItsPrecision) {
+  std::vector<uint16_t> samples = {1000, 0x1234, 65535, 65535,  // opaque, values between 8-bit steps
+                                   65535, 0, 32768, 0x8001,     // about half alpha
+                                   12345, 54321, 7, 0};         // transparent
+  write(file("deep.png"), encodePng16(3, 1, samples));
+  Image image = Image::load(file("deep.png"));
+  ASSERT_EQ(image.width(), 3);
+  ASSERT_EQ(image.height(), 1);
+  for (int x = 0; x < 3; ++x) {
+    float a = samples[4 * x + 3] / 65535.0f;
+    Rgba p = image.at(x, 0);
+    EXPECT_NEAR(p.r, samples[4 * x] / 65535.0f * a, 1e-7f) << x;
+    EXPECT_NEAR(p.g, samples[4 * x + 1] / 65535.0f * a, 1e-7f) << x;
+    EXPECT_NEAR(p.b, samples[4 * x + 2] / 65535.0f * a, 1e-7f) << x;
+    EXPECT_NEAR(p.a, a, 1e-7f) << x;
+  }
+  EXPECT_EQ(image.at(2, 0), (Rgba{0, 0, 0, 0}));
+  // Saved back as 8 bits: 1000/65535 rounds to 4/255.
+  image.save(file("shallow.png"));
+  EXPECT_NEAR(Image::load(file("shallow.png")).at(0, 0).r, 4.0f / 255, 1e-6f);
+}
+
+TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
+  expectError([&] { Image::load(file("absent.png")); }, {file("absent.png").string(), "cannot read image", "No such file"});
+  write(file("garbage.png"), "this is not an image at all, not even a TGA header.......");
+  expectError([&] { Image::load(file("garbage.png")); }, {file("garbage.png").string(), "cannot load image:"});
+  write(file("empty.png"), "");
+  expectError([&] { Image::load(file("empty.png")); }, {file("empty.png").string(), "cannot load image:"});
+  std::string png = encodePng16(4, 4, std::vector<uint16_t>(64, 500));
+  write(file("truncated.png"), png.substr(0, png.size() - 40));
+  expectError([&] { Image::load(file("truncated.png")); }, {file("truncated.png").string(), "cannot load image:"});
+  std::string badCrc = png;
+  badCrc[40] ^= 0x55;  // inside IDAT's compressed data
+  write(file("damaged.png"), badCrc);
+  expectError([&] { Image::load(file("damaged.png")); }, {file("damaged.png").string(), "cannot load image:"});
+  expectError([&] { Image::load(dir_); }, {dir_.string(), "cannot read image: is a directory"});
+}
+
+TEST_F(ImageFiles, EnormousImagesAreRefusedBeforeDecoding) {
+  // The header claims 9000 x 9000 (below stb's own limit); only IHDR is read before the size check.
+  write(file("huge.png"), pngHeader16(9000, 9000));
+  expectError([&] { Image::load(file("huge.png")); }, {file("huge.png").string(), "9000x9000", "too large"});
+}
+
+TEST_F(ImageFiles, FailedSavesNameTheFileAndLeaveNothing) {
+  Image image = gradient();
+  expectError([&] { image.save(file("out.jpg")); }, {file("out.jpg").string(), "unknown format '.jpg'"});
+  expectError([&] { image.save(file("noextension")); }, {file("noextension").string(), "unknown format"});
+  expectError([&] { image.save(file("missing-dir") / "out.png"); }, {(file("missing-dir") / "out.png").string(), "cannot write"});
+  EXPECT_TRUE(entries().empty());
+}
+
+}  // namespace
+}  // namespace deco
