@@ -179,6 +179,10 @@ Rgba blendPixel(BlendMode mode, Rgba backdrop, Rgba source, double dissolveDraw)
   }
   float as = source.a, ab = backdrop.a;
   if (as <= 0) return backdrop;
+  if (mode == BlendMode::kNormal) {  // the general formula with B = Cs: co = cs + (1 - as) cb
+    float keep = 1 - as;
+    return {source.r + keep * backdrop.r, source.g + keep * backdrop.g, source.b + keep * backdrop.b, as + keep * ab};
+  }
   float toStraightS = 1.0f / as, toStraightB = ab > 0 ? 1.0f / ab : 0.0f;
   Rgb cs{source.r * toStraightS, source.g * toStraightS, source.b * toStraightS};
   Rgb cb{backdrop.r * toStraightB, backdrop.g * toStraightB, backdrop.b * toStraightB};

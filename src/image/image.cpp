@@ -76,6 +76,7 @@ Image::Image(int width, int height) : width_(width), height_(height) {
 
 Image Image::load(const std::filesystem::path& path) {
   std::string bytes = readWholeFile(path);
+  if (bytes.empty()) throw std::runtime_error(path.string() + ": cannot load image: the file is empty");
   if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error(path.string() + ": image file too large");
   auto data = reinterpret_cast<const stbi_uc*>(bytes.data());
   int length = static_cast<int>(bytes.size());

@@ -211,7 +211,7 @@ TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
   write(file("garbage.png"), "this is not an image at all, not even a TGA header.......");
   expectError([&] { Image::load(file("garbage.png")); }, {file("garbage.png").string(), "cannot load image:"});
   write(file("empty.png"), "");
-  expectError([&] { Image::load(file("empty.png")); }, {file("empty.png").string(), "cannot load image:"});
+  expectError([&] { Image::load(file("empty.png")); }, {file("empty.png").string(), "cannot load image: the file is empty"});
   std::string png = encodePng16(4, 4, std::vector<uint16_t>(64, 500));
   write(file("truncated.png"), png.substr(0, png.size() - 40));
   expectError([&] { Image::load(file("truncated.png")); }, {file("truncated.png").string(), "cannot load image:"});
