@@ -1,5 +1,5 @@
 // Tests of deco::Image (src/image/image.h): size limits, PNG and TGA round trips through 8-bit
-// files, 16-bit PNG input (written here by a minimal encoder: stored deflate blocks), and every
+// files, 16-bit and grey PNG input (written here by a minimal encoder: stored deflate blocks), and every
 // load/save error path naming the file, with no file left behind by a failed save.
 #include "image/image.h"
 
@@ -70,23 +70,32 @@ void appendChunk(std::string& png, const std::string& type, const std::string& d
   appendBigEndian(png, crc32(type + data), 4);
 }
 
-// The signature and IHDR of a 16-bit RGBA PNG.
-std::string pngHeader16(uint32_t width, uint32_t height) {
+// PNG colour types used here, with their channel counts.
+struct PngFormat {
+  int bitDepth, colourType, channels;
+};
+constexpr PngFormat kRgba16{16, 6, 4}, kGrey8{8, 0, 1}, kGreyAlpha16{16, 4, 2};
+
+// The signature and IHDR of a PNG.
+std::string pngHeader(uint32_t width, uint32_t height, PngFormat format) {
   std::string header;
   appendBigEndian(header, width, 4);
   appendBigEndian(header, height, 4);
-  header += std::string("\x10\x06\x00\x00\x00", 5);  // 16 bits, RGBA, deflate, no filter method, no interlace
+  header.push_back(static_cast<char>(format.bitDepth));
+  header.push_back(static_cast<char>(format.colourType));
+  header += std::string(3, '\0');  // deflate, filter method 0, no interlace
   std::string png = "\x89PNG\r\n\x1a\n";
   appendChunk(png, "IHDR", header);
   return png;
 }
 
-// `samples` row-major RGBA (width * height * 4), each 16 bits, big-endian in the file.
-std::string encodePng16(uint32_t width, uint32_t height, const std::vector<uint16_t>& samples) {
+// `samples` row-major, width * height * channels of them, big-endian in the file.
+std::string encodePng(uint32_t width, uint32_t height, PngFormat format, const std::vector<uint16_t>& samples) {
   std::string raw;
+  uint32_t perRow = width * static_cast<uint32_t>(format.channels);
   for (uint32_t y = 0; y < height; ++y) {
     raw.push_back(0);  // filter: none
-    for (uint32_t i = 0; i < width * 4; ++i) appendBigEndian(raw, samples[y * width * 4 + i], 2);
+    for (uint32_t i = 0; i < perRow; ++i) appendBigEndian(raw, samples[y * perRow + i], format.bitDepth / 8);
   }
   std::string zlib = "\x78\x01";
   zlib.push_back(1);  // one final stored block (raw stays below 64 KiB here)
@@ -98,7 +107,7 @@ std::string encodePng16(uint32_t width, uint32_t height, const std::vector<uint1
   uint32_t a = 1, b = 0;
   for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
   appendBigEndian(zlib, (b << 16) | a, 4);
-  std::string png = pngHeader16(width, height);
+  std::string png = pngHeader(width, height, format);
   appendChunk(png, "IDAT", zlib);
   appendChunk(png, "IEND", "");
   return png;
@@ -188,7 +197,7 @@ TEST_F(ImageFiles, SixteenBitPngKeepsItsPrecision) {
   std::vector<uint16_t> samples = {1000, 0x1234, 65535, 65535,  // opaque, values between 8-bit steps
                                    65535, 0, 32768, 0x8001,     // about half alpha
                                    12345, 54321, 7, 0};         // transparent
-  write(file("deep.png"), encodePng16(3, 1, samples));
+  write(file("deep.png"), encodePng(3, 1, kRgba16, samples));
   Image image = Image::load(file("deep.png"));
   ASSERT_EQ(image.width(), 3);
   ASSERT_EQ(image.height(), 1);
@@ -206,13 +215,31 @@ TEST_F(ImageFiles, SixteenBitPngKeepsItsPrecision) {
   EXPECT_NEAR(Image::load(file("shallow.png")).at(0, 0).r, 4.0f / 255, 1e-6f);
 }
 
+TEST_F(ImageFiles, GreyPngsBecomeOpaqueOrTranslucentGrey) {
+  write(file("grey8.png"), encodePng(2, 1, kGrey8, {0, 200}));
+  Image grey = Image::load(file("grey8.png"));
+  EXPECT_EQ(grey.at(0, 0), (Rgba{0, 0, 0, 1}));
+  float v = 200.0f / 255;
+  expectSamePixels(grey, [&] {
+    Image expected(2, 1);
+    expected.at(0, 0) = {0, 0, 0, 1};
+    expected.at(1, 0) = {v, v, v, 1};
+    return expected;
+  }());
+  write(file("greyalpha16.png"), encodePng(1, 1, kGreyAlpha16, {40000, 20000}));
+  Rgba p = Image::load(file("greyalpha16.png")).at(0, 0);
+  float a = 20000.0f / 65535;
+  EXPECT_NEAR(p.a, a, 1e-7f);
+  for (float c : {p.r, p.g, p.b}) EXPECT_NEAR(c, 40000.0f / 65535 * a, 1e-7f);
+}
+
 TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
   expectError([&] { Image::load(file("absent.png")); }, {file("absent.png").string(), "cannot read image", "No such file"});
   write(file("garbage.png"), "this is not an image at all, not even a TGA header.......");
   expectError([&] { Image::load(file("garbage.png")); }, {file("garbage.png").string(), "cannot load image:"});
   write(file("empty.png"), "");
   expectError([&] { Image::load(file("empty.png")); }, {file("empty.png").string(), "cannot load image: the file is empty"});
-  std::string png = encodePng16(4, 4, std::vector<uint16_t>(64, 500));
+  std::string png = encodePng(4, 4, kRgba16, std::vector<uint16_t>(64, 500));
   write(file("truncated.png"), png.substr(0, png.size() - 40));
   expectError([&] { Image::load(file("truncated.png")); }, {file("truncated.png").string(), "cannot load image:"});
   std::string badCrc = png;
@@ -224,7 +251,7 @@ TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
 
 TEST_F(ImageFiles, EnormousImagesAreRefusedBeforeDecoding) {
   // The header claims 9000 x 9000 (below stb's own limit); only IHDR is read before the size check.
-  write(file("huge.png"), pngHeader16(9000, 9000));
+  write(file("huge.png"), pngHeader(9000, 9000, kRgba16));
   expectError([&] { Image::load(file("huge.png")); }, {file("huge.png").string(), "9000x9000", "too large"});
 }
 
