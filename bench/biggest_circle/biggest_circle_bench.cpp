@@ -12,22 +12,12 @@
 #include <vector>
 
 #include "env/biggest_circle.h"
+#include "../common/random_segments.h"
 
 using namespace deco;
+using deco::bench::randomSegments;
 
 namespace {
-
-std::vector<Segment> randomSegments(int count, double size, double length, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> pos(0, size), angle(0, 2 * std::numbers::pi), len(0, length);
-  std::vector<Segment> out;
-  for (int i = 0; i < count; ++i) {
-    Vector2 a{pos(rng), pos(rng)};
-    double t = angle(rng), l = len(rng);
-    out.push_back({a, a + Vector2{std::cos(t), std::sin(t)} * l});
-  }
-  return out;
-}
 
 // Outlines of 16-gons on a jittered grid, no two touching: count segments in all.
 std::vector<Segment> discOutlines(int count, double size, uint32_t seed) {

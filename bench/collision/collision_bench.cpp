@@ -11,23 +11,12 @@
 #include <vector>
 
 #include "env/collision_index.h"
+#include "../common/random_segments.h"
 
 using namespace deco;
+using deco::bench::randomSegments;
 
 namespace {
-
-std::vector<Segment> randomSegments(int count, double size, double length, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> pos(0, size), angle(0, 2 * std::numbers::pi),
-      len(0, length);
-  std::vector<Segment> out;
-  for (int i = 0; i < count; ++i) {
-    Vector2 a{pos(rng), pos(rng)};
-    double t = angle(rng), l = len(rng);
-    out.push_back({a, a + Vector2{std::cos(t), std::sin(t)} * l});
-  }
-  return out;
-}
 
 // Spatially coherent input, closer to a growing tree: random walks of 100 segments from random
 // starting points, each segment starting where the previous one ended.

@@ -173,11 +173,7 @@ DECO_NATIVE(environmentSetParamValue) {
 }  // namespace
 
 void installEnvironmentNatives(JSContextRef ctx, JSObjectRef natives) {
-  struct Entry {
-    const char* name;
-    JSObjectCallAsFunctionCallback fn;
-  };
-  static constexpr Entry kNatives[] = {
+  static constexpr NativeEntry kNatives[] = {
       {"addEnvironment", addEnvironment},
       {"environmentQuery", environmentQuery},
       {"environmentSend", environmentSend},
@@ -186,11 +182,7 @@ void installEnvironmentNatives(JSContextRef ctx, JSObjectRef natives) {
       {"environmentMenu", environmentMenu},
       {"environmentSetParamValue", environmentSetParamValue},
   };
-  for (const auto& n : kNatives) {
-    js::String name(n.name);
-    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
-                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
-  }
+  addNatives(ctx, natives, kNatives);
 }
 
 }  // namespace deco

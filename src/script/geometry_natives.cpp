@@ -7,26 +7,12 @@
 
 #include "env/geometry_file.h"
 #include "env/geometry_outline.h"
+#include "script/native_function.h"
 #include "script/runtime.h"
 
 namespace deco {
 
 namespace {
-
-using Args = const JSValueRef*;
-
-// These natives call no scriptal code: any C++ exception becomes a JS Error with its message.
-template <class F>
-JSValueRef guardedGeometry(JSContextRef ctx, JSValueRef* exception, F&& body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    *exception = js::makeError(ctx, e.what());
-  } catch (const CommandStreamError& e) {
-    *exception = js::makeError(ctx, "Geometry: " + e.message);
-  }
-  return JSValueMakeUndefined(ctx);
-}
 
 JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
   JSValueRef exception = nullptr;
@@ -36,17 +22,15 @@ JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
   return array;
 }
 
-JSValueRef loadGeometry(JSContextRef ctx, JSObjectRef, JSObjectRef self, size_t argc, Args argv, JSValueRef* exception) {
-  return guardedGeometry(ctx, exception, [&] {
-    auto* runtime = static_cast<ScriptRuntime*>(self ? JSObjectGetPrivate(self) : nullptr);
-    if (!runtime) throw std::logic_error("internal function called without __native");
+DECO_NATIVE(loadGeometry) {
+  return guarded(ctx, self, exception, [&] {
     std::string name = argc > 0 ? js::toString(ctx, argv[0]) : "";
-    return float64Array(ctx, loadGeometryFile(runtime->resolve(name)).data);
+    return float64Array(ctx, loadGeometryFile(runtimeOf(self).resolve(name)).data);
   });
 }
 
-JSValueRef geometryOutline(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t argc, Args argv, JSValueRef* exception) {
-  return guardedGeometry(ctx, exception, [&] {
+DECO_NATIVE(geometryOutline) {
+  return guarded(ctx, self, exception, [&] {
     if (argc < 1) throw std::invalid_argument("geometryOutline: expected the calls");
     std::span<const double> calls = geometryCallsArgument(ctx, argv[0], "geometryOutline");
     double tolerance = argc > 1 && !JSValueIsUndefined(ctx, argv[1]) ? js::toNumber(ctx, argv[1]) : measuringTolerance(calls);
@@ -75,16 +59,8 @@ std::span<const double> geometryCallsArgument(JSContextRef ctx, JSValueRef v, co
 }
 
 void installGeometryNatives(JSContextRef ctx, JSObjectRef natives) {
-  struct Entry {
-    const char* name;
-    JSObjectCallAsFunctionCallback fn;
-  };
-  static constexpr Entry kNatives[] = {{"loadGeometry", loadGeometry}, {"geometryOutline", geometryOutline}};
-  for (const auto& n : kNatives) {
-    js::String name(n.name);
-    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
-                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
-  }
+  static constexpr NativeEntry kNatives[] = {{"loadGeometry", loadGeometry}, {"geometryOutline", geometryOutline}};
+  addNatives(ctx, natives, kNatives);
 }
 
 }  // namespace deco

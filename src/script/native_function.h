@@ -5,9 +5,11 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
+#include <span>
 #include <stdexcept>
 
 #include "engine/engine.h"
+#include "render/command_list.h"
 #include "script/js_handles.h"
 #include "script/runtime.h"
 
@@ -44,8 +46,23 @@ JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&
     *exception = error;
   } catch (const std::exception& e) {
     *exception = js::makeError(ctx, e.what());
+  } catch (const CommandStreamError& e) {  // a malformed call stream: not a std::exception
+    *exception = js::makeError(ctx, "internal error: " + e.message);
   }
   return JSValueMakeUndefined(ctx);
+}
+
+// A native function as `__native` lists it, and adding a table of them (read-only, undeletable).
+struct NativeEntry {
+  const char* name;
+  JSObjectCallAsFunctionCallback fn;
+};
+inline void addNatives(JSContextRef ctx, JSObjectRef natives, std::span<const NativeEntry> entries) {
+  for (const NativeEntry& n : entries) {
+    js::String name(n.name);
+    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
+                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
+  }
 }
 
 #define DECO_NATIVE(name)                                                                           \

@@ -279,11 +279,7 @@ DECO_NATIVE(renderPass) {
 }  // namespace
 
 void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
-  struct Entry {
-    const char* name;
-    JSObjectCallAsFunctionCallback fn;
-  };
-  static constexpr Entry kNatives[] = {
+  static constexpr NativeEntry kNatives[] = {
       {"addModule", addModule},
       {"removeModule", removeModule},
       {"removeModules", removeModules},
@@ -316,11 +312,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   JSClassRef nativesClass = JSClassCreate(&definition);
   JSObjectRef natives = JSObjectMake(ctx, nativesClass, runtime);
   JSClassRelease(nativesClass);
-  for (const auto& n : kNatives) {
-    js::String name(n.name);
-    JSObjectSetProperty(ctx, natives, name, JSObjectMakeFunctionWithCallback(ctx, name, n.fn),
-                        kJSPropertyAttributeReadOnly | kJSPropertyAttributeDontDelete, nullptr);
-  }
+  addNatives(ctx, natives, kNatives);
   installGeometryNatives(ctx, natives);
   installEnvironmentNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
