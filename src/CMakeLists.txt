@@ -44,7 +44,7 @@ function(deco_exports_sdk target)
 endfunction()
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
-  engine/topology.cpp engine/symmetry.cpp)
+  engine/topology.cpp engine/symmetry.cpp engine/menu.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
 target_link_libraries(deco_engine PUBLIC deco_render deco_env)
 
@@ -57,7 +57,8 @@ add_library(deco_script STATIC
   script/runtime.cpp
   script/script_module.cpp
   script/environment_host.cpp
-  script/environment_natives.cpp)
+  script/environment_natives.cpp
+  script/script_menus.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
@@ -75,4 +76,5 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/menu.js)

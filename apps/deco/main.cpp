@@ -176,12 +176,18 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
   ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
-  runtime.load(o.scriptal);
+  // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
+  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
+  // after the top level ran, each followed by variableUpdated(NAME).
+  std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& assignment : o.sets) {
     auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
-    runtime.setVariable(assignment.substr(0, eq), assignment.substr(eq + 1));
+    sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
+  runtime.presetMenuValues(std::move(sets));
+  runtime.load(o.scriptal);
+  for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;
@@ -246,7 +252,8 @@ int main(int argc, char** argv) {
   runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
   runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str();
   runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
-  runCmd->add_option("--set", o.sets, "Set a scriptal variable: NAME=VALUE (repeatable)");
+  runCmd->add_option("--set", o.sets,
+                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)");
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();

@@ -73,8 +73,12 @@ class DensityEnvironment : public deco::Environment {
   }
 
   std::vector<deco::MenuItem> menu() const override {
-    deco::MenuItem cell{deco::MenuItem::Type::Float, "cell", "Cell size", "", cell_, 0.001, 1000.0, 0.1};
-    deco::MenuItem show{deco::MenuItem::Type::Boolean, "show", "Show cells", "", show_, {}, {}, {}};
+    deco::MenuItem cell, show;
+    cell.type = deco::MenuItem::Type::Float;
+    cell.name = "cell", cell.label = "Cell size", cell.value = cell_;
+    cell.minimum = 0.001, cell.maximum = 1000.0, cell.step = 0.1, cell.precision = 3;
+    show.type = deco::MenuItem::Type::Boolean;
+    show.name = "show", show.label = "Show cells", show.value = show_;
     return {cell, show};
   }
 

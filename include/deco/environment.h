@@ -43,7 +43,7 @@ namespace deco {
 
 class CommandList;
 
-inline constexpr int kEnvironmentAbiVersion = 1;
+inline constexpr int kEnvironmentAbiVersion = 2;  // 2: MenuItem gained Choice, choices and precision
 
 class EnvironmentError : public std::runtime_error {
  public:
@@ -122,11 +122,21 @@ struct Callback {
   Args params;
 };
 
-// One item of an environment's menu (Section 8.1): the same model as Engine.makeMenu.
+// One item of a menu (Section 8.1): an environment's menu() and the scriptal's Engine.makeMenu /
+// decoMenu panels share this model (src/engine/menu.h has the panels and the value checks).
+// - value: Integer and Float a number, Boolean a bool, String a string, Vector a VectorValue
+//   (a colour, components in [minimum, maximum], usually [0, 1]), Choice the 1-based number of
+//   the chosen entry of `choices` (a drop-down), Divider nothing (a separator line).
+// - minimum/maximum: numbers bounding Integer, Float and Vector values when minimum < maximum
+//   (a [0, 0] range, or none, leaves the value unbounded).
+// - step: the slider's increment, a number, or null when the host chooses.
+// - precision: the digits shown after the decimal point, -1 when unspecified.
 struct MenuItem {
-  enum class Type { Integer, Float, Vector, Boolean, String, Divider } type = Type::Float;
+  enum class Type { Integer, Float, Vector, Boolean, String, Divider, Choice } type = Type::Float;
   std::string name, label, unit;
   Variant value, minimum, maximum, step;
+  std::vector<std::string> choices;
+  int precision = -1;
 };
 
 // An input event from the host application (pointer in scene units).

@@ -253,7 +253,10 @@ void BiggestCircleEnvironment::endEnvironmentPass() {
 
 std::vector<MenuItem> BiggestCircleEnvironment::menu() const {
   auto item = [](const char* name, const char* label, double value) {
-    return MenuItem{MenuItem::Type::Float, name, label, "", value, 0.0, Variant{}, Variant{}};
+    MenuItem m;
+    m.type = MenuItem::Type::Float;
+    m.name = name, m.label = label, m.value = value, m.minimum = 0.0;
+    return m;
   };
   return {item("minRadius", "Stop below radius", minRadius_), item("nearDistance", "Near distance", nearDistance_),
           item("tolerance", "Curve tolerance", tolerance_)};

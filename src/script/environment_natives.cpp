@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "engine/menu.h"
 #include "env/builtin_environments.h"
 #include "env/environment_loader.h"
 #include "script/environment_host.h"
@@ -123,19 +124,7 @@ DECO_NATIVE(environmentMethod) {
   });
 }
 
-const char* typeName(MenuItem::Type type) {
-  switch (type) {
-    case MenuItem::Type::Integer: return "integer";
-    case MenuItem::Type::Float: return "float";
-    case MenuItem::Type::Vector: return "vector";
-    case MenuItem::Type::Boolean: return "boolean";
-    case MenuItem::Type::String: return "string";
-    case MenuItem::Type::Divider: return "divider";
-  }
-  return "float";
-}
-
-// getMenu(index) → [{type, name, label, unit, value, min, max, step}…]
+// getMenu(index) → [{type, name, label, unit, value, min, max, step, choices, precision}…]
 DECO_NATIVE(environmentMenu) {
   return guarded(ctx, self, exception, [&] {
     Call c = begin(ctx, self, argc, argv);
@@ -143,7 +132,7 @@ DECO_NATIVE(environmentMenu) {
       std::vector<JSValueRef> items;
       for (const MenuItem& item : c.env.menu()) {
         JSObjectRef o = JSObjectMake(ctx, nullptr, nullptr);
-        js::setProperty(ctx, o, "type", js::makeString(ctx, typeName(item.type)));
+        js::setProperty(ctx, o, "type", js::makeString(ctx, menuItemTypeName(item.type)));
         js::setProperty(ctx, o, "name", js::makeString(ctx, item.name));
         js::setProperty(ctx, o, "label", js::makeString(ctx, item.label));
         js::setProperty(ctx, o, "unit", js::makeString(ctx, item.unit));
@@ -151,6 +140,10 @@ DECO_NATIVE(environmentMenu) {
         js::setProperty(ctx, o, "min", c.host.toJS(item.minimum));
         js::setProperty(ctx, o, "max", c.host.toJS(item.maximum));
         js::setProperty(ctx, o, "step", c.host.toJS(item.step));
+        std::vector<JSValueRef> choices;
+        for (const std::string& choice : item.choices) choices.push_back(js::makeString(ctx, choice));
+        js::setProperty(ctx, o, "choices", JSObjectMakeArray(ctx, choices.size(), choices.data(), nullptr));
+        js::setProperty(ctx, o, "precision", JSValueMakeNumber(ctx, item.precision));
         items.push_back(o);
       }
       return static_cast<JSValueRef>(JSObjectMakeArray(ctx, items.size(), items.data(), nullptr));

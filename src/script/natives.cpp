@@ -12,6 +12,7 @@
 #include "script/geometry_natives.h"
 #include "script/native_function.h"
 #include "script/mesh_loader.h"
+#include "script/script_menus.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -315,6 +316,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   addNatives(ctx, natives, kNatives);
   installGeometryNatives(ctx, natives);
   installEnvironmentNatives(ctx, natives);
+  installMenuNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

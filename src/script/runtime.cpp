@@ -8,13 +8,14 @@
 
 #include "engine/constants.h"
 #include "script/natives.h"
+#include "script/script_menus.h"
 #include "script/script_module.h"
 
 namespace deco {
 
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
-    geometry, environment, user_objects, mesh_loader, symmetry;
+    geometry, environment, user_objects, mesh_loader, symmetry, menu;
 }
 
 namespace {
@@ -62,6 +63,7 @@ ScriptRuntime::~ScriptRuntime() {
   engine_.setHooks(nullptr);
   engine_.clearEnvironments();  // their host is this runtime
   engine_.clearModules();  // ScriptModules call back into this runtime as they go
+  menus_.reset();
   environmentHost_.reset();
   releasedSlots_.clear();
   nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
@@ -123,6 +125,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::user_objects, "user_objects.js");
   evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
   evaluatePrelude(embedded::symmetry, "symmetry.js");
+  evaluatePrelude(embedded::menu, "menu.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
@@ -142,6 +145,7 @@ void ScriptRuntime::boot() {
   topologyEndFn_ = preludeFunction("__decoTopologyEndPass");
   topologyRemovedFn_ = preludeFunction("__decoTopologyRemoved");
   topologyClearedFn_ = preludeFunction("__decoTopologyCleared");
+  menus_ = std::make_unique<ScriptMenus>(*this);
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
@@ -219,6 +223,18 @@ std::filesystem::path ScriptRuntime::scriptalFolder() const {
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
   call(setVariableFn_, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
 }
+
+std::vector<MenuPanel> ScriptRuntime::menus() { return menus_->panels(); }
+
+void ScriptRuntime::setMenuValue(const std::string& owner, const std::string& name, const Variant& value) {
+  menus_->setValue(owner, name, value);
+}
+
+void ScriptRuntime::presetMenuValues(std::vector<std::pair<std::string, std::string>> values) {
+  menus_->preset(std::move(values));
+}
+
+std::vector<std::pair<std::string, std::string>> ScriptRuntime::takeUnusedPresets() { return menus_->takeUnused(); }
 
 void ScriptRuntime::log(LogLevel level, const std::string& text) {
   if (options_.log) options_.log(level, text);

@@ -20,11 +20,14 @@
 
 #include "core/log_level.h"
 #include "engine/engine.h"
+#include "engine/menu.h"
 #include "script/environment_host.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
 
 namespace deco {
+
+class ScriptMenus;
 
 // What ScriptRuntime throws for an exception of scriptal code: the host catches the ScriptError
 // or EngineError (the formatted message); a native function that it unwinds through on its way
@@ -62,6 +65,22 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // Assigns a global variable the scriptal declared (--set); throws ScriptError naming the
   // variable if there is none. `value` is parsed as a number when it looks like one.
   void setVariable(const std::string& name, const std::string& value);
+
+  // Menus (Section 8.1; engine/menu.h, script/script_menus.h): the scriptal's panels
+  // (Engine.makeMenu's, then decoMenu's), then one per environment with a menu(), with the
+  // variables' current values.
+  std::vector<MenuPanel> menus();
+  // Checks `value` against the item (checkMenuValue), assigns the variable and calls the
+  // owner's variableUpdated(name) — or an environment's setParamValue. Throws MenuError (no such
+  // item, a value it does not take, an environment refusing it), ScriptError (variableUpdated
+  // threw).
+  void setMenuValue(const std::string& owner, const std::string& name, const Variant& value);
+  // Before load: values ("name" or "owner.name", text read by parseMenuValue) that a menu takes
+  // instead of its initial values when it declares those names, so top-level code after the
+  // makeMenu call sees them. takeUnusedPresets() returns those no menu took, in order.
+  void presetMenuValues(std::vector<std::pair<std::string, std::string>> values);
+  std::vector<std::pair<std::string, std::string>> takeUnusedPresets();
+  ScriptMenus& menuModel() { return *menus_; }
 
   // The sink that the global RenderAPI streams to outside a module's render: calls made by
   // top-level code land here, and are drawn first in every frame.
@@ -192,6 +211,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
       produceBatchFn_, renderBatchFn_, environmentBatchFn_, topologyBeginFn_, topologyEndFn_, topologyRemovedFn_,
       topologyClearedFn_;
   std::unique_ptr<ScriptEnvironmentHost> environmentHost_;
+  std::unique_ptr<ScriptMenus> menus_;
 };
 
 }  // namespace deco
