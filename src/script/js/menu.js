@@ -183,19 +183,25 @@
     return record(item, target, form, size);
   }
 
-  // The owner's panel key: a class name as given; an object by its constructor's name, "#2",
-  // "#3" … for further objects under a name already taken in this menu.
-  function ownerKey(owner, target, taken) {
-    for (var i = 0; i < taken.length; i++) if (taken[i].target === target) return taken[i].key;
-    var key = owner;
-    if (typeof owner !== "string") {
-      var c = owner.constructor;
-      key = typeof c === "function" && c !== Object && c.name ? c.name : "object";
-      var base = key;
-      for (var n = 2; taken.some(function (t) { return t.key === key; }); n++) key = base + "#" + n;
+  // The panel keys of makeMenu's owners: a class name as given; an object by its constructor's
+  // name, with "#2", "#3" … when the name is already another owner's in this menu.
+  function ownerKeys(owners, targets) {
+    var taken = [];
+    function keyOf(target) {
+      for (var i = 0; i < taken.length; i++) if (taken[i].target === target) return taken[i].key;
     }
-    taken.push({ target: target, key: key });
-    return key;
+    owners.forEach(function (owner, k) {
+      if (typeof owner === "string" && keyOf(targets[k]) === undefined) taken.push({ target: targets[k], key: owner });
+    });
+    return owners.map(function (owner, k) {
+      var key = keyOf(targets[k]);
+      if (key !== undefined) return key;
+      var c = owner.constructor, base = typeof c === "function" && c !== Object && c.name ? c.name : "object";
+      key = base;
+      for (var n = 2; taken.some(function (t) { return t.key === key; }); n++) key = base + "#" + n;
+      taken.push({ target: targets[k], key: key });
+      return key;
+    });
   }
 
   var flashPanels = [], decoPanels = [];
@@ -218,7 +224,7 @@
     if (n === 0 || n % 2 !== 0)
       throw new TypeError("Engine.makeMenu: expected (owner, items) pairs — a class name or object, then " +
                           "[title, item, …] — got " + n + " argument" + (n === 1 ? "" : "s"));
-    var panels = [], taken = [];
+    var owners = [], targets = [], menus = [];
     for (var a = 0; a < n; a += 2) {
       var owner = arguments[a], items = arguments[a + 1], target = owner;
       if (typeof owner === "string") {
@@ -234,12 +240,17 @@
         throw new TypeError("Engine.makeMenu: argument " + (a + 2) + ": expected the menu [title, item, …], got " +
                             (Array.isArray(items) ? "an array whose first element (the title) is " + describe(items[0])
                                                   : describe(items)));
-      var key = ownerKey(owner, target, taken);
-      var panel = { title: localize(items[0]), owner: key, kind: "scriptal", target: target, records: [] };
-      var where = "Engine.makeMenu: argument " + (a + 2) + " (the menu of " + key + "), element ";
-      for (var i = 1; i < items.length; i++) panel.records.push(flashItem(items[i], where + i, target));
-      panels.push(panel);
+      owners.push(owner);
+      targets.push(target);
+      menus.push(items);
     }
+    var keys = ownerKeys(owners, targets);
+    var panels = menus.map(function (items, k) {
+      var panel = { title: localize(items[0]), owner: keys[k], kind: "scriptal", target: targets[k], records: [] };
+      var where = "Engine.makeMenu: argument " + (2 * k + 2) + " (the menu of " + keys[k] + "), element ";
+      for (var i = 1; i < items.length; i++) panel.records.push(flashItem(items[i], where + i, targets[k]));
+      return panel;
+    });
     assignInitialValues(panels);
     flashPanels = panels;
   };
