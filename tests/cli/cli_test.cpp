@@ -193,6 +193,86 @@ Engine.addModule(new Starter);
   EXPECT_EQ(groups(read("out.svg")), 5u);
 }
 
+// --set NAME=VALUE through the menus (engine/menu.h): a menu variable takes the value when
+// makeMenu declares it, so the top level builds the model with it; the rest stay globals.
+constexpr const char* kMenuScriptal = R"(function Initial() {}
+Engine.makeMenu("Initial", ["Dots",
+  ["icount", 2, "Count:", [1, 9]],
+  ["iShape", 1, "Shape:", ["small", "large"]],
+  ["vcolor", new Vector3(0, 0, 0), "Colour:", [0, 1]],
+  ["iFilled", 0, "Filled", [0, 1]]])
+var gap = 1
+function Dot(i) { this.i = i }
+Dot.prototype.render = function (api) {
+  var c = Initial.vcolor
+  if (Initial.iFilled) api.Color(kFillColor, c.x, c.y, c.z)
+  api.Color(kStrokeColor, c.x, c.y, c.z)
+  api.Circle(new Vector3(this.i * 3 * gap, 0, 0), Initial.iShape)
+}
+var updated = []
+function variableUpdated(name) { Engine.message("updated " + name + " = " + globalThis[name]) }
+for (var i = 0; i < Initial.icount; i++) Engine.addModule(new Dot(i))
+)";
+
+TEST_F(Cli, SetOfAMenuVariableIsSeenByTheTopLevel) {
+  write("dots.js", kMenuScriptal);
+  CliRun r = deco("run dots.js --set icount=5 --set iShape=large --set 'vcolor=#ff8000' --set Initial.iFilled=true "
+                  "--set gap=2 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string svg = read("out.svg");
+  EXPECT_EQ(groups(svg), 5u) << "the top-level loop ran with the preset count";
+  EXPECT_TRUE(contains(svg, "fill=\"#ff8000\"")) << svg;
+  EXPECT_TRUE(contains(r.err, "updated gap = 2")) << "a --set no menu declares is a global, then variableUpdated: "
+                                                  << r.err;
+  EXPECT_FALSE(contains(r.err, "updated icount")) << r.err;
+  CliRun byIndex = deco("run dots.js --set iShape=2 --set vcolor=1,0.5,0 --set icount=5 --set Initial.iFilled=1 "
+                        "--set gap=2 -o index.svg");
+  ASSERT_EQ(byIndex.exitCode, 0) << byIndex.err;
+  EXPECT_EQ(read("index.svg"), svg) << "a drop-down's number and its label, r,g,b and #rrggbb: the same scene";
+}
+
+TEST_F(Cli, SetOfAMenuVariableIsCheckedAgainstTheItem) {
+  write("dots.js", kMenuScriptal);
+  CliRun range = deco("run dots.js --set icount=50 -o out.svg");
+  EXPECT_EQ(range.exitCode, 1);
+  EXPECT_TRUE(contains(range.err, "preset icount=50: Initial.icount (\"Count:\"): takes an integer in [1, 9], got 50"))
+      << range.err;
+  CliRun label = deco("run dots.js --set iShape=huge -o out.svg");
+  EXPECT_EQ(label.exitCode, 1);
+  EXPECT_TRUE(contains(label.err, "takes one of \"small\" or \"large\" (or its number, 1 to 2), got \"huge\""))
+      << label.err;
+  CliRun colour = deco("run dots.js --set vcolor=orange -o out.svg");
+  EXPECT_EQ(colour.exitCode, 1);
+  EXPECT_TRUE(contains(colour.err, "takes a colour as #rrggbb or r,g,b")) << colour.err;
+  CliRun owner = deco("run dots.js --set Other.icount=3 -o out.svg");
+  EXPECT_EQ(owner.exitCode, 1);
+  EXPECT_TRUE(contains(owner.err, "--set Other.icount: the scriptal declares no variable of that name")) << owner.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
+TEST_F(Cli, SetReachesPhotoshopStyleModelParameters) {
+  write("fill.jsx", R"(modelParameters = { rows : 1, style : 0 }
+function run(api, parameters, scale) {
+  for (var i = 0; i < parameters.rows; i++) api.Circle(new Vector3(0, i, 0), 0.25 * (parameters.style + 1))
+}
+var decoMenu = { menuTitle : "Rows", panels : [ { panelName : "", panelMenu : [
+  { itemName : "Rows:", itemType : 'slider', itemValue : modelParameters.rows, itemMin : 1, itemMax : 10, itemStep : 1,
+    varName : 'rows' },
+  { itemName : "Style:", itemType : 'dropdownlist', itemList : ["thin", "thick"], itemValue : 0, varName : 'style' } ] } ] }
+Engine.evalFile("_Deco Menu.jsx")
+if (typeof skipRun == 'undefined' || !skipRun) run(RenderAPI, modelParameters, 1)
+)");
+  CliRun r = deco("run fill.jsx --set rows=4 --set style=thick -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string svg = read("out.svg");
+  size_t circles = 0;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  EXPECT_EQ(circles, 4u) << svg;
+  CliRun thin = deco("run fill.jsx --set rows=4 --set style=1 -o thin.svg");
+  ASSERT_EQ(thin.exitCode, 0) << thin.err;
+  EXPECT_NE(read("thin.svg"), svg) << "style 1 is the first entry (thin), 2 the second";
+}
+
 // ---- scriptal errors leave nothing behind ----------------------------------------------------
 
 TEST_F(Cli, SyntaxErrorExitsOneWithThePositionAndWritesNothing) {
