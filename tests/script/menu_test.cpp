@@ -555,6 +555,46 @@ TEST_F(Menus, PhotoshopStyleErrorsNameThePanelTheItemAndTheField) {
             "decoMenu.panels[0].panelMenu: expected an array of items, got undefined");
 }
 
+// ---- the example scriptals (scriptals/api/menus.js, photoshop-menu.js) ---------------------
+
+TEST_F(Menus, TheFlashStyleExampleRespondsToMenuChanges) {
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/scriptals/api/menus.js");
+  auto grow = [&] {
+    for (int i = 0; i < 40 && engine().active(); ++i) step();
+    return engine().moduleCount();
+  };
+  size_t one = grow();
+  EXPECT_EQ(one, 16u) << "one module per letter of sPath";
+  runtime().setMenuValue("ModuleLine", "bMirror", true);
+  EXPECT_EQ(grow(), 2 * one) << "variableUpdated grew the vine again, mirrored";
+  runtime().setMenuValue("Initial", "sPath", "LLRS");
+  EXPECT_EQ(grow(), 8u);
+  std::string e = failure<ScriptError>([&] { runtime().setMenuValue("Initial", "sPath", "LRX"); });
+  EXPECT_NE(e.find("sPath: 'X' is not L, R or S (at position 3)"), std::string::npos) << e;
+  std::vector<MenuItem::Type> types;
+  for (const MenuPanel& p : runtime().menus())
+    for (const MenuItem& i : p.items) types.push_back(i.type);
+  using T = MenuItem::Type;
+  EXPECT_EQ(types, (std::vector<T>{T::Vector, T::Integer, T::Divider, T::Float, T::Choice, T::String, T::Float,
+                                   T::Boolean, T::Boolean, T::Integer}));
+}
+
+TEST_F(Menus, ThePhotoshopStyleExampleDeclaresEveryItemType) {
+  runtime().presetMenuValues({{"bond", "Stack"}, {"rows", "3"}});
+  runtime().load(std::string(DECO_SOURCE_DIR) + "/scriptals/api/photoshop-menu.js");
+  std::vector<MenuItem::Type> types;
+  auto panels = runtime().menus();
+  for (const MenuPanel& p : panels)
+    for (const MenuItem& i : p.items) types.push_back(i.type);
+  using T = MenuItem::Type;
+  EXPECT_EQ(types, (std::vector<T>{T::Float, T::Float, T::Choice, T::Float, T::String, T::Float, T::Vector,
+                                   T::Boolean, T::Float, T::Vector}));
+  EXPECT_EQ(itemOf(panels, "modelParameters", "bond").value, Variant(2.0));
+  EXPECT_EQ(eval("[modelParameters.bond, modelParameters.rows]"), "1,3");
+  step();
+  EXPECT_EQ(count(Op::Polygon), 1u + 3 * 10) << "the mortar, then three stack-bond rows of ten bricks";
+}
+
 TEST_F(Menus, BothStylesTogetherListFlashPanelsFirst) {
   load("both.js", std::string(kDecoMenu) + kFlashMenu);
   auto panels = runtime().menus();
