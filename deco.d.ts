@@ -3,8 +3,7 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image, menus (Engine.makeMenu),
-// Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
+// Not declared because not implemented yet: Image, Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
 // environments, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
@@ -538,14 +537,20 @@ interface DecoCollisionMethods {
 
 /** An item of an environment's menu (getMenu). */
 interface DecoEnvironmentMenuItem {
-  type: "integer" | "float" | "vector" | "boolean" | "string" | "divider";
+  type: "integer" | "float" | "vector" | "boolean" | "string" | "divider" | "choice";
   name: string;
   label: string;
   unit: string;
+  /** A "choice" (drop-down) holds the 1-based number of its entry in `choices`. */
   value: any;
+  /** Numbers bounding the value when min < max. */
   min: any;
   max: any;
   step: any;
+  /** A drop-down's entries. */
+  choices: string[];
+  /** Digits shown after the decimal point; -1 when unspecified. */
+  precision: number;
 }
 
 /**
@@ -636,8 +641,24 @@ interface DecoEngine {
    */
   addEnvironment(name: string, objectName?: string, flag?: number | boolean): DecoEnvironment;
   addEnvironment(name: string, flag: number | boolean): DecoEnvironment;
+  /**
+   * `Engine.evalFile("_Deco Menu.jsx")` (any folder) is answered by OpenDeco itself, no file read:
+   * it reads the global `decoMenu` into menu panels bound to the fields of `modelParameters`,
+   * gives those fields the host's preset values (`deco run --set NAME=VALUE`), and sets
+   * `previewParameters`, `restart` and `skipRun` as Photoshop's dialog did (see decoMenu).
+   */
+  evalFile(name: "_Deco Menu.jsx"): void;
   /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` (a name like `my-lib` may be spelled `myLibInitialize`) if defined and returns its result. */
   evalFile(name: string, ...initArgs: any[]): any;
+  /**
+   * Defines the scriptal's menu (paper Section 8.1), replacing the one made before: pairs of an
+   * owner — a class name (its static variables: `"Initial"` for `Initial.iangle`) or an object
+   * (its fields) — and a menu `[title, item, …]`. The same owner may come twice (two panels).
+   * Each variable gets its item's initial value, or the host's preset for it. After a change in
+   * the host, the owner's `variableUpdated(name)` is called (a static function of the class, or
+   * the object's method) with `this` the owner.
+   */
+  makeMenu(...ownersAndMenus: (string | object | DecoMenu)[]): void;
   /** Writes its arguments, joined, as one line to the log. */
   message(...parts: any[]): void;
   /** Writes its arguments, joined, as a warning. */
@@ -893,8 +914,74 @@ declare var StartEach: (() => void) | undefined;
 declare var StartEachRender: ((api: DecoRenderAPI) => void) | undefined;
 /** Optional: called after each render pass, after the modules rendered. */
 declare var EndEachRender: ((api: DecoRenderAPI) => void) | undefined;
-/** Optional: called after `deco run --set NAME=VALUE` has set the global NAME. */
+/** Optional: called after `deco run --set NAME=VALUE` has set the global NAME (one no menu declares). */
 declare var variableUpdated: ((name: string) => void) | undefined;
+
+// ---------------------------------------------------------------------------------------------
+// Menus (paper Section 8.1, API-NOTES "Menus"; src/script/js/menu.js, src/engine/menu.h).
+
+/**
+ * A Flash-style menu item: `[varName, initial, label, range?, precisionOrUnit?, unit?]`. The
+ * name's first letter gives the type: `i` integer (range [0, 1]: a checkbox, held as 1/0), `f`
+ * float, `v` colour (a Vector3/Vector4 or an array of 3 or 4 numbers, range [0, 1]), `s`
+ * string, `b` boolean (a checkbox held as true/false). A range that is an array of labels
+ * makes a drop-down (i or f) whose value is 1-based. `precisionOrUnit`: digits after the point
+ * (a number) or the unit (a string). `["sdiv", "divider", " ", [0, 0]]` is a separator.
+ * Labels, titles and units `"$$$/Key=Text"` show their Text.
+ */
+type DecoMenuItem = [varName: string, initial: any, label?: string, range?: [number, number] | string[],
+                     precisionOrUnit?: number | string, unit?: string];
+/** A Flash-style menu: its title, then its items. */
+type DecoMenu = [title: string, ...items: DecoMenuItem[]];
+
+/** `"$$$/Key=Text"` → `"Text"`, with `%1`, `%2` … replaced by the arguments; other text unchanged. */
+declare function localize(text: string, ...args: any[]): string;
+
+/** A Photoshop-CC-style menu item, bound to `modelParameters[varName]`. */
+interface DecoPhotoshopMenuItem {
+  itemName?: string;
+  itemUnit?: string;
+  /**
+   * slider — a number in [itemMin, itemMax] in steps of itemStep; checkbox — true/false (or 1/0);
+   * dropdownlist — the 0-based index of an entry of itemList (the host's menu numbers them from
+   * 1); edittext — a number (bounded when itemMin < itemMax) or a string; colorpicker — [r, g, b]
+   * in [0, 1].
+   */
+  itemType: "slider" | "checkbox" | "dropdownlist" | "edittext" | "colorpicker";
+  /** The default; the bound field's own value is used when it has one. */
+  itemValue?: any;
+  itemMin?: number;
+  itemMax?: number;
+  itemStep?: number;
+  itemList?: (string | { item: string; image?: string })[];
+  varName: string;
+  /** Photoshop's dialog details (greyed items, images, widths): accepted, not modelled. */
+  disableItems?: any[];
+  [detail: string]: any;
+}
+interface DecoPhotoshopMenuPanel {
+  /** The panel's title; empty: the menu's title. */
+  panelName?: string;
+  panelMenu: DecoPhotoshopMenuItem[];
+  [detail: string]: any;
+}
+/**
+ * Photoshop CC style: the dialog of a scripted pattern, read by `Engine.evalFile("_Deco Menu.jsx")`.
+ * The script defines `modelParameters`, `run(api, parameters, scale)` (drawing with `api` and
+ * `parameters` only) and this object, includes the menu, then calls
+ * `run(RenderAPI, modelParameters, 1)` itself unless `skipRun`.
+ */
+declare var decoMenu: { menuTitle?: string; panels: DecoPhotoshopMenuPanel[]; [detail: string]: any } | undefined;
+/** The parameters decoMenu's items are bound to (the script defines it). */
+declare var modelParameters: { [name: string]: any } | undefined;
+/** Set by the menu include: a copy of modelParameters; `parameters == previewParameters` tells a preview run (never, in OpenDeco). */
+declare var previewParameters: { [name: string]: any } | undefined;
+/** Set by the menu include to false; a host that interrupts a run sets it, and `run` returns early (OpenDeco never does). */
+declare var restart: boolean | undefined;
+/** Set by the menu include to false unless the host set it: true means "do not run the model". */
+declare var skipRun: boolean | undefined;
+/** Photoshop's live-preview switch, set by scripts; not used. */
+declare var livePreview: number | undefined;
 
 // ---------------------------------------------------------------------------------------------
 // MeshLoader (paper Section 9.1.2, Appendix H; src/script/js/mesh_loader.js): a user object,

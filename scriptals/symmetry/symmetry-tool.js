@@ -7,8 +7,8 @@
 // What it shows: the paper's own example of adding a symmetry to an existing model — create
 // the Symmetry, set it, Engine.addModule(symmetry), then Engine.addModule(first) and
 // symmetry.addModule(first): every module the vine produces afterwards joins the symmetry by
-// itself. Menus (Engine.makeMenu) are a separate issue; until then `order` is a plain global
-// that --set assigns, followed by variableUpdated("order").
+// itself. `order` is a plain global rather than a menu item (scriptals/api/menus.js shows
+// Engine.makeMenu): --set assigns it after the scriptal loaded, followed by variableUpdated("order").
 //
 // Run: deco run scriptals/symmetry/symmetry-tool.js --set order=7 -o tool.svg
 
