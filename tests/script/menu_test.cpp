@@ -350,6 +350,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], \"px\", \"cm\"]])",
                 "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"), field 5 (unit): the unit "
                 "was given already by field 4"},
+        BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], 2, \"px\", 0]])",
+                "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"): an item has at most 6 "
+                "fields (variable name, initial value, label, range, precision or unit, unit), this one has 7"},
         BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], 2, 3]])",
                 "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"), field 5 (unit): expected a "
                 "string, got 3"}));

@@ -106,7 +106,9 @@
                           " (" + FIELDS[field] + "): " + text);
     }
     if (typeof name !== "string" || name === "") bad(0, "expected the variable's name, a string, got " + describe(name));
-    if (array.length > 6) bad(5, "an item has at most 6 fields, this one has " + array.length);
+    if (array.length > 6)
+      throw new TypeError(where + " (\"" + name + "\"): an item has at most 6 fields (" + FIELDS.join(", ") +
+                          "), this one has " + array.length);
     if (array[2] !== undefined && typeof array[2] !== "string") bad(2, "expected a string, got " + describe(array[2]));
     var item = newItem(LETTER_TYPES[name[0]], name, localize(array[2] === undefined ? "" : array[2]));
     if (name === "sdiv") {
