@@ -3,7 +3,8 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image, Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
+// Not declared because not implemented yet: Image,
+// Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
 // environments, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
