@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -177,8 +178,9 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   engine.prng().reseed(o.seed);
   ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
-  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
-  // after the top level ran, each followed by variableUpdated(NAME).
+  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); after the top level ran,
+  // ENVIRONMENT.NAME goes to that environment's menu (setParamValue) and the rest become
+  // globals, each followed by variableUpdated(NAME).
   std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& assignment : o.sets) {
     auto eq = assignment.find('=');
@@ -187,7 +189,17 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   }
   runtime.presetMenuValues(std::move(sets));
   runtime.load(o.scriptal);
-  for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
+  std::vector<MenuPanel> panels = runtime.menus();
+  for (const auto& [name, value] : runtime.takeUnusedPresets()) {
+    std::string owner = name.substr(0, name.rfind('.') == std::string::npos ? 0 : name.rfind('.'));
+    bool environment = std::any_of(panels.begin(), panels.end(), [&](const MenuPanel& p) {
+      return p.kind == MenuPanel::Kind::Environment && !owner.empty() && p.owner == owner;
+    });
+    if (environment)
+      runtime.setMenuValueText(owner, name.substr(owner.size() + 1), value);
+    else
+      runtime.setVariable(name, value);
+  }
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;

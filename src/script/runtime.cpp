@@ -230,6 +230,10 @@ void ScriptRuntime::setMenuValue(const std::string& owner, const std::string& na
   menus_->setValue(owner, name, value);
 }
 
+void ScriptRuntime::setMenuValueText(const std::string& owner, const std::string& name, const std::string& text) {
+  menus_->setText(owner, name, text);
+}
+
 void ScriptRuntime::presetMenuValues(std::vector<std::pair<std::string, std::string>> values) {
   menus_->preset(std::move(values));
 }

@@ -75,6 +75,8 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // item, a value it does not take, an environment refusing it), ScriptError (variableUpdated
   // threw).
   void setMenuValue(const std::string& owner, const std::string& name, const Variant& value);
+  // The same with the value as text (parseMenuValue: --set, a saved preset).
+  void setMenuValueText(const std::string& owner, const std::string& name, const std::string& text);
   // Before load: values ("name" or "owner.name", text read by parseMenuValue) that a menu takes
   // instead of its initial values when it declares those names, so top-level code after the
   // makeMenu call sees them. takeUnusedPresets() returns those no menu took, in order.

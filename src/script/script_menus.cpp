@@ -82,40 +82,47 @@ std::vector<MenuPanel> ScriptMenus::panels() {
   return panels;
 }
 
-void ScriptMenus::setValue(const std::string& owner, const std::string& name, const Variant& value) {
-  std::vector<MenuPanel> all = panels();
-  for (const MenuPanel& panel : all) {
-    if (panel.owner != owner) continue;
-    for (const MenuItem& item : panel.items) {
-      if (item.name != name || item.type == MenuItem::Type::Divider) continue;
-      Variant checked = checkMenuValue(item, value, owner);
-      if (panel.kind == MenuPanel::Kind::Environment) {
-        Engine& engine = rt_.engine();
-        for (size_t e = 0; e < engine.environmentCount(); ++e) {
-          Environment& env = engine.environment(e);
-          if (env.objectName() != owner) continue;
-          bool taken = false;
-          try {
-            taken = env.setParamValue(name, checked);
-          } catch (const std::exception& error) {
-            throw MenuError(owner + "." + name + ": " + error.what());
-          }
-          if (!taken) throw MenuError(owner + "." + name + ": the environment's setParamValue refused the value");
-          return;
-        }
-      }
-      JSContextRef ctx = rt_.context();
-      JSValueRef args[3] = {js::makeString(ctx, owner), js::makeString(ctx, name), rt_.environmentHost().toJS(checked)};
-      rt_.callMethod(assignFn_.object(), nullptr, args);
-      return;
-    }
-  }
+std::pair<const MenuPanel*, const MenuItem*> ScriptMenus::find(const std::vector<MenuPanel>& panels,
+                                                               const std::string& owner,
+                                                               const std::string& name) const {
+  for (const MenuPanel& panel : panels)
+    for (const MenuItem& item : panel.items)
+      if (panel.owner == owner && item.name == name && item.type != MenuItem::Type::Divider) return {&panel, &item};
   std::string known;
-  for (const MenuPanel& panel : all)
+  for (const MenuPanel& panel : panels)
     for (const MenuItem& item : panel.items)
       if (item.type != MenuItem::Type::Divider) known += (known.empty() ? "" : ", ") + panel.owner + "." + item.name;
   throw MenuError("setMenuValue: no menu item " + owner + "." + name +
                   (known.empty() ? " (the scriptal has no menu)" : " (the menus have " + known + ")"));
+}
+
+void ScriptMenus::setValue(const std::string& owner, const std::string& name, const Variant& value) {
+  std::vector<MenuPanel> all = panels();
+  auto [panel, item] = find(all, owner, name);
+  Variant checked = checkMenuValue(*item, value, owner);
+  if (panel->kind == MenuPanel::Kind::Environment) {
+    Engine& engine = rt_.engine();
+    for (size_t e = 0; e < engine.environmentCount(); ++e) {
+      Environment& env = engine.environment(e);
+      if (env.objectName() != owner) continue;
+      bool taken = false;
+      try {
+        taken = env.setParamValue(name, checked);
+      } catch (const std::exception& error) {
+        throw MenuError(owner + "." + name + ": " + error.what());
+      }
+      if (!taken) throw MenuError(owner + "." + name + ": the environment's setParamValue refused the value");
+      return;
+    }
+  }
+  JSContextRef ctx = rt_.context();
+  JSValueRef args[3] = {js::makeString(ctx, owner), js::makeString(ctx, name), rt_.environmentHost().toJS(checked)};
+  rt_.callMethod(assignFn_.object(), nullptr, args);
+}
+
+void ScriptMenus::setText(const std::string& owner, const std::string& name, const std::string& text) {
+  std::vector<MenuPanel> all = panels();
+  setValue(owner, name, parseMenuValue(*find(all, owner, name).second, text, owner));
 }
 
 void ScriptMenus::preset(std::vector<std::pair<std::string, std::string>> values) {

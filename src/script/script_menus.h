@@ -32,6 +32,7 @@ class ScriptMenus {
 
   std::vector<MenuPanel> panels();
   void setValue(const std::string& owner, const std::string& name, const Variant& value);
+  void setText(const std::string& owner, const std::string& name, const std::string& text);
   void preset(std::vector<std::pair<std::string, std::string>> values);
   std::vector<std::pair<std::string, std::string>> takeUnused();
 
@@ -46,6 +47,10 @@ class ScriptMenus {
     bool taken = false, usedUp = false;
   };
   MenuItem itemFromJS(JSObjectRef descriptor);
+  // The panel and the (non-divider) item owner.name of `panels`; throws MenuError listing the
+  // items there are when there is none.
+  std::pair<const MenuPanel*, const MenuItem*> find(const std::vector<MenuPanel>& panels, const std::string& owner,
+                                                    const std::string& name) const;
 
   ScriptRuntime& rt_;
   std::vector<Preset> presets_;

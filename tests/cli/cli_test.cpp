@@ -250,6 +250,29 @@ TEST_F(Cli, SetOfAMenuVariableIsCheckedAgainstTheItem) {
   EXPECT_FALSE(exists("out.svg"));
 }
 
+TEST_F(Cli, SetOfEnvironmentNameReachesThatEnvironmentsMenu) {
+  write("env.js", R"(Engine.addEnvironment("BiggestCircle")
+function StartEach() {
+  var menu = EnvironmentBiggestCircle.getMenu()
+  Engine.message(menu[1].name + " " + menu[1].value + ", " + menu[2].name + " " + menu[2].value)
+}
+)");
+  CliRun r = deco("run env.js --steps 1 --set EnvironmentBiggestCircle.nearDistance=2 "
+                  "--set EnvironmentBiggestCircle.tolerance=0.25 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "nearDistance 2, tolerance 0.25")) << r.err;
+  CliRun refused = deco("run env.js --steps 1 --set EnvironmentBiggestCircle.tolerance=0 -o bad.svg");
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_TRUE(contains(refused.err, "EnvironmentBiggestCircle.tolerance: BiggestCircle: tolerance must be a number > 0"))
+      << refused.err;
+  CliRun text = deco("run env.js --steps 1 --set EnvironmentBiggestCircle.minRadius=small -o bad.svg");
+  EXPECT_EQ(text.exitCode, 2);
+  EXPECT_TRUE(contains(text.err, "EnvironmentBiggestCircle.minRadius (\"Stop below radius\"): takes a number, got "
+                                 "\"small\""))
+      << text.err;
+  EXPECT_FALSE(exists("bad.svg"));
+}
+
 TEST_F(Cli, SetReachesPhotoshopStyleModelParameters) {
   write("fill.jsx", R"(modelParameters = { rows : 1, style : 0 }
 function run(api, parameters, scale) {

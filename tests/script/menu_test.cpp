@@ -412,6 +412,20 @@ TEST_F(EnvironmentMenus, SetMenuValueReachesSetParamValueAfterTheChecks) {
   EXPECT_EQ(runtime().menus()[0].items[0].value, Variant(2.5));
 }
 
+TEST_F(EnvironmentMenus, ValuesAsTextAreReadByTheItem) {
+  load("env.js", std::string(kFlashMenu) + "Engine.addEnvironment('Echo')\n");
+  runtime().setMenuValueText("EnvironmentEcho", "tint", "#00ff00");
+  runtime().setMenuValueText("EnvironmentEcho", "mode", "second");
+  runtime().setMenuValueText("Initial", "iShape", "Round");
+  runtime().setMenuValueText("ModuleLine", "bVisible", "off");
+  EXPECT_EQ(eval("[EnvironmentEcho.params().tint, EnvironmentEcho.params().mode, Initial.iShape, ModuleLine.bVisible]"),
+            "(0, 1, 0),2,1,false");
+  EXPECT_EQ(eval("updates.join()"), "Initial.iShape,ModuleLine.bVisible");
+  EXPECT_NE(failure<MenuError>([&] { runtime().setMenuValueText("Initial", "iangle", "left"); })
+                .find("Initial.iangle (\"Branch angle:\"): takes an integer in [-180, 180], got \"left\""),
+            std::string::npos);
+}
+
 // ---- Photoshop CC style -------------------------------------------------------------------
 
 constexpr const char* kDecoMenu = R"(modelParameters = {
