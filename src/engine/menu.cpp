@@ -174,9 +174,10 @@ Variant checkMenuValue(const MenuItem& item, const Variant& value, std::string_v
     }
     case MenuItem::Type::Vector: {
       Args components;
-      if (auto* vec = value.get<VectorValue>(); vec && vec->size >= 3)
-        components = {vec->v.x, vec->v.y, vec->v.z, vec->v.w};
-      if (auto* vec = value.get<VectorValue>(); vec && vec->size == 3) components.pop_back();
+      if (auto* vec = value.get<VectorValue>(); vec && (vec->size == 3 || vec->size == 4)) {
+        components = {vec->v.x, vec->v.y, vec->v.z};
+        if (vec->size == 4) components.push_back(vec->v.w);
+      }
       if (auto* list = value.get<Args>()) components = *list;
       if (components.size() != 3 && components.size() != 4) reject(item, owner, describe(value));
       double c[4] = {0, 0, 0, 0};
