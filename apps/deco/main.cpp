@@ -178,9 +178,8 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   engine.prng().reseed(o.seed);
   ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
-  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); after the top level ran,
-  // ENVIRONMENT.NAME goes to that environment's menu (setParamValue) and the rest become
-  // globals, each followed by variableUpdated(NAME).
+  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
+  // after the top level ran, each followed by variableUpdated(NAME).
   std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& assignment : o.sets) {
     auto eq = assignment.find('=');
@@ -189,6 +188,7 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   }
   runtime.presetMenuValues(std::move(sets));
   runtime.load(o.scriptal);
+  // ENVIRONMENT.NAME of a loaded environment goes to its menu (setParamValue) instead.
   std::vector<MenuPanel> panels = runtime.menus();
   for (const auto& [name, value] : runtime.takeUnusedPresets()) {
     std::string owner = name.substr(0, name.rfind('.') == std::string::npos ? 0 : name.rfind('.'));
