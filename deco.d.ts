@@ -108,6 +108,83 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+
+/** Pattern fill, RenderAPI.getParameter (1001): the fill area's size in pixels (a Vector). */
+declare const kpsSize: number;
+/** Pattern fill, RenderAPI.getParameter (1002): the fill area's top-left corner in the document (a Vector). */
+declare const kpsOrigin: number;
+/** Pattern fill, RenderAPI.getParameter (1003): the pattern, an Image. */
+declare const kpsPattern: number;
+/** Pattern fill, RenderAPI.getParameter (1004): the selected paths, an array of Geometry. */
+declare const kpsSelectedPaths: number;
+/** Pattern fill, RenderAPI.getParameter (1005): the size of the visible part of the document (a Vector). */
+declare const kpsVisibleSize: number;
+/** Pattern fill, RenderAPI.getParameter (1006): the top-left corner of the visible part of the document (a Vector). */
+declare const kpsVisibleOrigin: number;
+/** Pattern fill, RenderAPI.getParameter (1007): the foreground colour (.r .g .b). */
+declare const kpsForegroundColor: number;
+/** Pattern fill, RenderAPI.setParameter (1008): the script's estimate of the pixel coverage. */
+declare const kpsPixelCoverage: number;
+/** Pattern fill, RenderAPI.getParameter (1009): whether the host renders with OpenGL. */
+declare const kpsUseOpenGL: number;
+/** Image / RenderAPI parameter (1010): how the fill colour tints the image's pixels, a kpsBlend constant (default kpsBlendMultiply: a white fill colour leaves the image unchanged; the fill colour's alpha is the tint's strength). */
+declare const kpsColorBlendMode: number;
+/** Image / RenderAPI parameter (1011): how the placed image composites onto what is below, a kpsBlend constant (default kpsBlendNormal). */
+declare const kpsPatternBlendMode: number;
+/** Blend mode (1050) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendNormal: number;
+/** Blend mode (1051) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDarken: number;
+/** Blend mode (1052) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLighten: number;
+/** Blend mode (1053) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHue: number;
+/** Blend mode (1054) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSaturation: number;
+/** Blend mode (1055) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColor: number;
+/** Blend mode (1056) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLuminosity: number;
+/** Blend mode (1057) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendMultiply: number;
+/** Blend mode (1058) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendScreen: number;
+/** Blend mode (1059) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDissolve: number;
+/** Blend mode (1060) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendOverlay: number;
+/** Blend mode (1061) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHardLight: number;
+/** Blend mode (1062) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSoftLight: number;
+/** Blend mode (1063) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDifference: number;
+/** Blend mode (1064) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendExclusion: number;
+/** Blend mode (1065) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColorDodge: number;
+/** Blend mode (1066) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColorBurn: number;
+/** Blend mode (1067) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearDodge: number;
+/** Blend mode (1068) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearBurn: number;
+/** Blend mode (1069) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearLight: number;
+/** Blend mode (1070) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendVividLight: number;
+/** Blend mode (1071) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendPinLight: number;
+/** Blend mode (1072) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHardMix: number;
+/** Blend mode (1073) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLighterColor: number;
+/** Blend mode (1074) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDarkerColor: number;
+/** Blend mode (1075) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSubtraction: number;
+/** Blend mode (1076) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDivide: number;
 /** Engine.addEnvironment's flag (800): the environment receives no input events. */
 declare const kEnvDontProcessEvents: number;
 

@@ -17,6 +17,8 @@ target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 ti
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
+  render/image_library.cpp
+  render/image_blending.cpp
   render/scene.cpp
   render/view.cpp
   render/bounds.cpp
@@ -24,7 +26,7 @@ add_library(deco_render STATIC
   render/svg_target.cpp
   render/cairo_target.cpp
   render/obj_target.cpp)
-target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
+target_link_libraries(deco_render PUBLIC deco_core deco_image PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp

@@ -7,6 +7,8 @@
 #include <span>
 #include <string_view>
 
+#include "render/image_blending.h"
+
 namespace deco {
 
 namespace k {
@@ -132,6 +134,75 @@ inline constexpr int SymmetryWallpaperP6 = 635;
 inline constexpr int SymmetryWallpaperP6M = 636;
 inline constexpr int TransformToLocal = 650;
 inline constexpr int FirstMatrixIsIdentity = 651;
+// Photoshop pattern-fill mode (API-NOTES): RenderAPI.getParameter keys of the fill (1001–1009),
+// the Image / pattern blend parameters and the kpsBlend<Mode> values, which the render layer
+// reads (render/image_blending.h; the static_asserts keep the two in step).
+inline constexpr int psSize = 1001;
+inline constexpr int psOrigin = 1002;
+inline constexpr int psPattern = 1003;
+inline constexpr int psSelectedPaths = 1004;
+inline constexpr int psVisibleSize = 1005;
+inline constexpr int psVisibleOrigin = 1006;
+inline constexpr int psForegroundColor = 1007;
+inline constexpr int psPixelCoverage = 1008;
+inline constexpr int psUseOpenGL = 1009;
+inline constexpr int psColorBlendMode = 1010;
+inline constexpr int psPatternBlendMode = 1011;
+inline constexpr int psBlendNormal = 1050;
+inline constexpr int psBlendDarken = 1051;
+inline constexpr int psBlendLighten = 1052;
+inline constexpr int psBlendHue = 1053;
+inline constexpr int psBlendSaturation = 1054;
+inline constexpr int psBlendColor = 1055;
+inline constexpr int psBlendLuminosity = 1056;
+inline constexpr int psBlendMultiply = 1057;
+inline constexpr int psBlendScreen = 1058;
+inline constexpr int psBlendDissolve = 1059;
+inline constexpr int psBlendOverlay = 1060;
+inline constexpr int psBlendHardLight = 1061;
+inline constexpr int psBlendSoftLight = 1062;
+inline constexpr int psBlendDifference = 1063;
+inline constexpr int psBlendExclusion = 1064;
+inline constexpr int psBlendColorDodge = 1065;
+inline constexpr int psBlendColorBurn = 1066;
+inline constexpr int psBlendLinearDodge = 1067;
+inline constexpr int psBlendLinearBurn = 1068;
+inline constexpr int psBlendLinearLight = 1069;
+inline constexpr int psBlendVividLight = 1070;
+inline constexpr int psBlendPinLight = 1071;
+inline constexpr int psBlendHardMix = 1072;
+inline constexpr int psBlendLighterColor = 1073;
+inline constexpr int psBlendDarkerColor = 1074;
+inline constexpr int psBlendSubtraction = 1075;
+inline constexpr int psBlendDivide = 1076;
+static_assert(psColorBlendMode == kColorBlendModeParameter && psPatternBlendMode == kPatternBlendModeParameter);
+static_assert(psBlendNormal == blendModeConstant(BlendMode::kNormal));
+static_assert(psBlendDarken == blendModeConstant(BlendMode::kDarken));
+static_assert(psBlendLighten == blendModeConstant(BlendMode::kLighten));
+static_assert(psBlendHue == blendModeConstant(BlendMode::kHue));
+static_assert(psBlendSaturation == blendModeConstant(BlendMode::kSaturation));
+static_assert(psBlendColor == blendModeConstant(BlendMode::kColor));
+static_assert(psBlendLuminosity == blendModeConstant(BlendMode::kLuminosity));
+static_assert(psBlendMultiply == blendModeConstant(BlendMode::kMultiply));
+static_assert(psBlendScreen == blendModeConstant(BlendMode::kScreen));
+static_assert(psBlendDissolve == blendModeConstant(BlendMode::kDissolve));
+static_assert(psBlendOverlay == blendModeConstant(BlendMode::kOverlay));
+static_assert(psBlendHardLight == blendModeConstant(BlendMode::kHardLight));
+static_assert(psBlendSoftLight == blendModeConstant(BlendMode::kSoftLight));
+static_assert(psBlendDifference == blendModeConstant(BlendMode::kDifference));
+static_assert(psBlendExclusion == blendModeConstant(BlendMode::kExclusion));
+static_assert(psBlendColorDodge == blendModeConstant(BlendMode::kColorDodge));
+static_assert(psBlendColorBurn == blendModeConstant(BlendMode::kColorBurn));
+static_assert(psBlendLinearDodge == blendModeConstant(BlendMode::kLinearDodge));
+static_assert(psBlendLinearBurn == blendModeConstant(BlendMode::kLinearBurn));
+static_assert(psBlendLinearLight == blendModeConstant(BlendMode::kLinearLight));
+static_assert(psBlendVividLight == blendModeConstant(BlendMode::kVividLight));
+static_assert(psBlendPinLight == blendModeConstant(BlendMode::kPinLight));
+static_assert(psBlendHardMix == blendModeConstant(BlendMode::kHardMix));
+static_assert(psBlendLighterColor == blendModeConstant(BlendMode::kLighterColor));
+static_assert(psBlendDarkerColor == blendModeConstant(BlendMode::kDarkerColor));
+static_assert(psBlendSubtraction == blendModeConstant(BlendMode::kSubtraction));
+static_assert(psBlendDivide == blendModeConstant(BlendMode::kDivide));
 // The golden angle 180° (3 - √5), a non-integer constant: not in namedConstants(); the prelude
 // (symmetry.js) defines the JS global with the same value.
 inline constexpr double FibonacciAngleInDegrees = 137.50776405003785;

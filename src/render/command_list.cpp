@@ -46,6 +46,7 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::BeginInstance:
     case Op::DrawInstance:
     case Op::BeginModule:
+    case Op::Image:
     case Op::Sink: return 2;
     default: return 1;
   }
@@ -90,7 +91,8 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   };
   while (!r.done()) {
     double code = r.next();
-    if (!(code >= 1 && code <= static_cast<double>(Op::Translate)))  // also rejects NaN
+    // Also rejects NaN; Sink markers are split off before replay.
+    if (!(code >= 1 && code <= static_cast<double>(Op::Image)) || code == static_cast<double>(Op::Sink))
       throw CommandStreamError{"render command stream has unknown opcode " + std::to_string(code)};
     switch (static_cast<Op>(static_cast<int>(code))) {
       case Op::Line: {
@@ -104,6 +106,13 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
         break;
       }
       case Op::Point: api.point(r.vec()); break;
+      case Op::Image: {
+        double id = r.next();
+        if (!(id >= 0 && id <= static_cast<double>(UINT32_MAX)) || id != std::floor(id))
+          throw CommandStreamError{"render command stream has a bad image id"};
+        api.image(static_cast<uint32_t>(id));
+        break;
+      }
       case Op::Polygon: {
         size_t n = r.count(r.remaining() / 3);
         points.resize(n);
@@ -185,6 +194,11 @@ void Recorder::circle(Vector3 center, double radius) {
 void Recorder::point(Vector3 p) {
   put(Op::Point);
   put(p);
+}
+
+void Recorder::image(uint32_t id) {
+  put(Op::Image);
+  out_->data.push_back(static_cast<double>(id));
 }
 
 void Recorder::polygon(std::span<const Vector3> points) {

@@ -39,6 +39,7 @@ enum class Op : int {
   Translate = 19,     // x y z, along the parent's axes (RenderAPI::translate)
   Sink = 20,          // s: the script runtime's routing marker (0: the RenderAPI's own sink,
                       // k: environment k - 1); split off before replay, never recorded
+  Image = 21,         // id: RenderAPI::image, an ImageLibrary id
 };
 
 struct CommandList {
@@ -89,6 +90,7 @@ class Recorder : public RenderAPI {
   void line(Vector3 a, Vector3 b) override;
   void circle(Vector3 center, double radius) override;
   void point(Vector3 p) override;
+  void image(uint32_t id) override;
   void polygon(std::span<const Vector3> points) override;
   void arc(double radius, double degrees) override;
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override;

@@ -40,6 +40,13 @@ class RenderAPI {
   // The part [mint, maxt] of the cubic Bézier p0 p1 p2 p3.
   virtual void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) = 0;
 
+  // Draws image `id` of the run's ImageLibrary (render/image_library.h) with its top-left pixel
+  // corner at the local origin, one pixel per local unit, pixel columns along local +x and rows
+  // along local +y (upright in a y-down scene). The fill colour tints it and it composites onto
+  // what is below as render/image_blending.h says (kpsColorBlendMode, kpsPatternBlendMode).
+  // A target that cannot draw images draws nothing.
+  virtual void image(uint32_t id) { (void)id; }
+
   // Transform state. setFrame in the paper multiplies, so it is multMatrix here.
   virtual void multMatrix(const Frame& f) = 0;
   // Moves the origin by `v` along the axes of the current frame's parent (unrotated,

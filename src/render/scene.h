@@ -8,11 +8,13 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "render/command_list.h"
+#include "render/image_library.h"
 
 namespace deco {
 
@@ -24,6 +26,7 @@ struct Scene {
   CommandList frame;
   std::map<std::string, CommandList> instances;
   std::optional<SceneBBox> sceneBBox;  // Engine.setSceneBBox, if the scriptal gave one
+  std::shared_ptr<ImageLibrary> images;  // the images Op::Image names; null if none are drawn
 };
 
 class SceneRecorder : public Recorder {

@@ -30,6 +30,7 @@ class Tee : public RenderAPI {
   void beginInstance(const std::string& id) override { a_.beginInstance(id), b_.beginInstance(id); }
   void endInstance() override { a_.endInstance(), b_.endInstance(); }
   void drawInstance(const std::string& id) override { a_.drawInstance(id), b_.drawInstance(id); }
+  void image(uint32_t id) override { a_.image(id), b_.image(id); }
   void beginModule(ModuleId id) override { a_.beginModule(id), b_.beginModule(id); }
   void endModule() override { a_.endModule(), b_.endModule(); }
 

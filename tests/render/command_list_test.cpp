@@ -48,6 +48,7 @@ void drawEveryCall(RenderAPI& api) {
   api.drawInstance("stem");
   api.beginModule(7);
   api.endModule();
+  api.image(5);
 }
 
 // What drawEveryCall records, as documented beside Op.
@@ -72,8 +73,9 @@ const std::vector<double> kEveryCall = {
     16, 1,                                                     // DrawInstance "stem"
     17, 7,                                                     // BeginModule
     18,                                                        // EndModule
+    21, 5,                                                     // Image
 };
-constexpr size_t kEveryCallCommands = 20;  // the calls of drawEveryCall
+constexpr size_t kEveryCallCommands = 21;  // the calls of drawEveryCall
 
 CommandList recordEveryCall() {
   CommandList list;
@@ -242,6 +244,14 @@ TEST(CommandList, ReplayRejectsAMissingString) {
   expectMalformed({16, 0});
   expectMalformed({14, 1}, {"only"});
   expectMalformed({16, -1}, {"only"});
+}
+
+TEST(CommandList, ReplayRejectsABadImageId) {
+  for (double id : {-1.0, 0.5, std::nan(""), 4294967296.0}) expectMalformed({21, id});
+  CommandList sink;
+  Recorder api(sink);
+  replay(std::vector<double>{21, 4294967295.0}, {}, api);  // the largest id is well-formed
+  EXPECT_EQ(sink.data, (std::vector<double>{21, 4294967295.0}));
 }
 
 TEST(CommandList, ReplayOfAnEmptyStreamDoesNothing) {
@@ -421,6 +431,20 @@ TEST_F(SceneRecorderTest, ReplaysRecordedCallsThatDefineAnInstance) {
   replay(calls, recorder);
   EXPECT_EQ(scene.instances.count("leaf"), 1u);
   EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
+}
+
+TEST_F(SceneRecorderTest, KeepsImageCallsInTheFrameAndInDefinitions) {
+  recorder.image(3);
+  recorder.beginInstance("tile");
+  recorder.image(4);
+  recorder.endInstance();
+  CommandList calls;
+  Recorder(calls).image(5);
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
+  EXPECT_EQ(scene.frame.data, (std::vector<double>{21, 3, 16, 0, 21, 5}));
+  const std::vector<double>& tile = scene.instances["tile"].data;
+  ASSERT_GE(tile.size(), 2u);
+  EXPECT_EQ(std::vector<double>(tile.end() - 2, tile.end()), (std::vector<double>{21, 4}));
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+// ImageBlending: how RenderAPI::image(id) combines a placed image with the fill colour and with
+// what is below (paper Appendix F, API-NOTES "Photoshop pattern-fill mode"). Two RenderAPI
+// parameters, set with setParameter(key, kpsBlend<Mode>):
+// - kpsColorBlendMode: how the current fill colour T tints the image's pixels. The image pixel is
+//   the backdrop and T the source: C' = (1 - aT) * Ci + aT * B(Ci, T), the pixel's alpha kept
+//   (B of image/blend.h on unpremultiplied colour; aT is the fill colour's alpha, so the default
+//   fill colour, alpha 0, leaves the image as it is). Default Multiply: a white fill colour
+//   changes nothing and a brick fill's jittered colour multiplies the pattern's pixels.
+//   Dissolve replaces Ci by T where a per-pixel draw u in [0, 1) is below aT.
+// - kpsPatternBlendMode: the mode the tinted, transformed image is composited onto the layer
+//   with (blendPixel). Default Normal (source-over).
+// The kpsBlend<Mode> value of a mode is kBlendConstantBase + its position in BlendMode, in the
+// order Appendix F lists them. The numbers live here, in the render layer that reads them; the
+// scriptal constants (engine/constants.h) take their values from here.
+#pragma once
+
+#include <optional>
+
+#include "image/blend.h"
+
+namespace deco {
+
+inline constexpr int kColorBlendModeParameter = 1010;    // kpsColorBlendMode
+inline constexpr int kPatternBlendModeParameter = 1011;  // kpsPatternBlendMode
+inline constexpr int kBlendConstantBase = 1050;          // kpsBlendNormal; … + 26: kpsBlendDivide
+
+constexpr int blendModeConstant(BlendMode mode) { return kBlendConstantBase + static_cast<int>(mode); }
+// The mode a kpsBlend<Mode> value names; nullopt for any other value.
+std::optional<BlendMode> blendModeFromConstant(double value);
+
+struct ImageBlending {
+  BlendMode color = BlendMode::kMultiply;
+  BlendMode pattern = BlendMode::kNormal;
+
+  // Takes kpsColorBlendMode / kpsPatternBlendMode and returns true; false for any other key.
+  // Throws std::invalid_argument naming the parameter when the value is not a kpsBlend constant.
+  bool setParameter(int key, double value);
+};
+
+}  // namespace deco
