@@ -59,7 +59,9 @@ add_library(deco_script STATIC
   script/runtime.cpp
   script/script_module.cpp
   script/environment_host.cpp
-  script/environment_natives.cpp)
+  script/environment_natives.cpp
+  script/image_natives.cpp
+  script/pattern_fill.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
@@ -77,4 +79,6 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/image.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/pattern_fill.js)

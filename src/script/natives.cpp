@@ -10,6 +10,7 @@
 #include "engine/constants.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
+#include "script/image_natives.h"
 #include "script/native_function.h"
 #include "script/mesh_loader.h"
 #include "script/runtime.h"
@@ -315,6 +316,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   addNatives(ctx, natives, kNatives);
   installGeometryNatives(ctx, natives);
   installEnvironmentNatives(ctx, natives);
+  installImageNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

@@ -15,11 +15,13 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/log_level.h"
 #include "engine/engine.h"
+#include "render/image_library.h"
 #include "script/environment_host.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
@@ -115,6 +117,10 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // A sink of the command stream: 0 is sink(), k ≥ 1 the engine's environment k - 1.
   RenderAPI& sinkAt(int sink);
   ScriptEnvironmentHost& environmentHost() { return *environmentHost_; }
+  // The images of this run (the Image object, a pattern fill's pattern): a host hands the same
+  // library to the Scene it records (Scene::images) so that targets resolve Op::Image ids.
+  ImageLibrary& images() { return *images_; }
+  const std::shared_ptr<ImageLibrary>& imageLibrary() const { return images_; }
   // Calls a JS function with `self` as this; a JS exception is thrown as ScriptThrown.
   JSValueRef callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args);
   std::filesystem::path resolve(const std::string& name) const;
@@ -192,6 +198,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
       produceBatchFn_, renderBatchFn_, environmentBatchFn_, topologyBeginFn_, topologyEndFn_, topologyRemovedFn_,
       topologyClearedFn_;
   std::unique_ptr<ScriptEnvironmentHost> environmentHost_;
+  std::shared_ptr<ImageLibrary> images_ = std::make_shared<ImageLibrary>();
 };
 
 }  // namespace deco

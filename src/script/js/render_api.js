@@ -15,7 +15,7 @@
   var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
       OP_MULT = 7, OP_IDENTITY = 8, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12,
       OP_PARAM = 13, OP_BEGIN_INSTANCE = 14, OP_END_INSTANCE = 15, OP_DRAW_INSTANCE = 16,
-      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19, OP_SINK = 20;
+      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19, OP_SINK = 20, OP_IMAGE = 21;
 
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
@@ -348,9 +348,12 @@
     cmd[i] = OP_PARAM; cmd[i + 1] = key; cmd[i + 2] = v;
     head[0] = i + 3;
   };
+  // What a host mode adds to the engine's RenderAPI (pattern_fill.js): key → function.
+  var answers = {};
   proto.getParameter = function (type) {
     var key = __decoConstant(type, "RenderAPI.getParameter");
     if (key === kRenderAPIname) return "OpenDeco";
+    if (this.__sink === 0 && answers[key] !== undefined) return answers[key]();
     throw new TypeError("RenderAPI.getParameter: parameter " + String(type) + " is not available from this renderer");
   };
   // Commands mark host-level events (a new undo group, the next animation frame, progress);
@@ -399,6 +402,14 @@
   };
   proto.deleteInstance = function (name) { this.__instances.delete(String(name)); };
 
+  // Image.render (image.js): draws image `id` of the runtime's ImageLibrary.
+  globalThis.__decoEmitImage = function (api, id) {
+    if (api.__sink !== head[2]) select(api.__sink);
+    var i = reserve(2);
+    cmd[i] = OP_IMAGE; cmd[i + 1] = id;
+    head[0] = i + 2;
+  };
+  globalThis.__decoRenderAPIAnswers = answers;
   globalThis.__decoRenderAPIPrototype = proto;
   globalThis.__decoApplyFrame = function (frame) {
     if (head[2] !== 0) select(0);
