@@ -13,6 +13,7 @@
 #include "script/image_natives.h"
 #include "script/native_function.h"
 #include "script/mesh_loader.h"
+#include "script/script_menus.h"
 #include "script/runtime.h"
 #include "script/script_module.h"
 
@@ -316,6 +317,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   addNatives(ctx, natives, kNatives);
   installGeometryNatives(ctx, natives);
   installEnvironmentNatives(ctx, natives);
+  installMenuNatives(ctx, natives);
   installImageNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
