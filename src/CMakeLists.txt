@@ -3,7 +3,8 @@ add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
-add_library(deco_image STATIC image/image.cpp image/blend.cpp)
+add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
+  image/affine2.cpp image/layer_compositor.cpp)
 target_link_libraries(deco_image PUBLIC deco_core)
 
 # SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2; OBJ meshes as
@@ -19,13 +20,16 @@ add_library(deco_render STATIC
   render/command_list.cpp
   render/image_library.cpp
   render/image_blending.cpp
+  render/tinted_images.cpp
   render/scene.cpp
   render/view.cpp
   render/bounds.cpp
   render/path_canvas.cpp
   render/svg_target.cpp
+  render/cairo_paths.cpp
   render/cairo_target.cpp
-  render/obj_target.cpp)
+  render/obj_target.cpp
+  render/pattern_canvas.cpp)
 target_link_libraries(deco_render PUBLIC deco_core deco_image PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp

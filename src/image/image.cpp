@@ -105,10 +105,7 @@ Image Image::load(const std::filesystem::path& path) {
   return image;
 }
 
-void Image::save(const std::filesystem::path& path) const {
-  std::string ext = lowercaseExtension(path);
-  if (ext != ".png" && ext != ".tga")
-    throw std::runtime_error(path.string() + ": cannot save image: unknown format '" + ext + "' (use .png or .tga)");
+std::string Image::encode(ImageFileFormat format) const {
   std::vector<uint8_t> straight(pixels_.size() * 4);
   for (size_t i = 0; i < pixels_.size(); ++i) {
     const Rgba& p = pixels_[i];
@@ -119,9 +116,23 @@ void Image::save(const std::filesystem::path& path) const {
     straight[4 * i + 3] = toByte(p.a);
   }
   std::string encoded;
-  int ok = ext == ".png" ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
-                         : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());
-  if (!ok) throw std::runtime_error(path.string() + ": cannot save image: encoding failed");
+  int ok = format == ImageFileFormat::kPng
+               ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
+               : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());
+  if (!ok) throw std::runtime_error("image encoding failed");
+  return encoded;
+}
+
+void Image::save(const std::filesystem::path& path) const {
+  std::string ext = lowercaseExtension(path);
+  if (ext != ".png" && ext != ".tga")
+    throw std::runtime_error(path.string() + ": cannot save image: unknown format '" + ext + "' (use .png or .tga)");
+  std::string encoded;
+  try {
+    encoded = encode(ext == ".png" ? ImageFileFormat::kPng : ImageFileFormat::kTga);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error(path.string() + ": cannot save image: encoding failed");
+  }
   writeFileAtomically(path, encoded);
 }
 

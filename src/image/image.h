@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace deco {
@@ -17,6 +18,8 @@ struct Rgba {
   float r = 0, g = 0, b = 0, a = 0;
   friend bool operator==(const Rgba&, const Rgba&) = default;
 };
+
+enum class ImageFileFormat { kPng, kTga };
 
 class Image {
  public:
@@ -34,6 +37,9 @@ class Image {
   // Writes 8-bit RGBA, PNG or TGA by the extension (.png / .tga, any case); colour is
   // unpremultiplied and rounded to nearest. Throws std::runtime_error naming the file.
   void save(const std::filesystem::path& path) const;
+  // The bytes save writes (deterministic: the same pixels give the same bytes); throws
+  // std::runtime_error if encoding fails.
+  std::string encode(ImageFileFormat format) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -35,7 +35,8 @@ void addCubicExtrema(Bounds2& box, const std::array<Vector2, 4>& p) {
 
 class BoundsCanvas final : public PathCanvas {
  public:
-  explicit BoundsCanvas(const std::map<std::string, CommandList>& instances) : PathCanvas(instances, Frame::identity()) {}
+  BoundsCanvas(const std::map<std::string, CommandList>& instances, const ImageLibrary* images)
+      : PathCanvas(instances, Frame::identity(), images) {}
   const Bounds2& bounds() const { return bounds_; }
 
  protected:
@@ -61,6 +62,10 @@ class BoundsCanvas final : public PathCanvas {
     bounds_.add(center - Vector2{radius, radius});
     bounds_.add(center + Vector2{radius, radius});
   }
+  void emitImage(uint32_t, const Image& image, const Affine2& m, const Style&, const ImageBlending&) override {
+    for (double x : {0, image.width()})
+      for (double y : {0, image.height()}) bounds_.add({m.xx * x + m.xy * y + m.x0, m.yx * x + m.yy * y + m.y0});
+  }
 
  private:
   Bounds2 bounds_;
@@ -69,14 +74,14 @@ class BoundsCanvas final : public PathCanvas {
 }  // namespace
 
 Bounds2 geometryBounds(const Scene& scene) {
-  BoundsCanvas canvas(scene.instances);
+  BoundsCanvas canvas(scene.instances, scene.images.get());
   replay(scene.frame, canvas);
   return canvas.bounds();
 }
 
 Bounds2 geometryBounds(const CommandList& calls) {
   static const std::map<std::string, CommandList> none;
-  BoundsCanvas canvas(none);
+  BoundsCanvas canvas(none, nullptr);
   replay(calls, canvas);
   return canvas.bounds();
 }

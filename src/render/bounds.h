@@ -4,7 +4,9 @@
 // their definitions in place. Lines, points, polygons and Béziers are exact (a Bézier's box
 // comes from the roots of its derivative, not its control hull); circles are exact under a
 // similarity and arcs nearly so (their cubic approximation strays by under 0.03 % of the
-// radius). Line widths are output pixels and so are not included: leave a margin for them.
+// radius). Line widths are output pixels and so are not included: leave a margin for them. An
+// image counts as its transformed rectangle (from the scene's ImageLibrary; recorded calls on
+// their own have none, so an image there throws std::out_of_range).
 #pragma once
 
 #include <algorithm>

@@ -3,12 +3,16 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
-#include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "core/atomic_file.h"
-#include "render/path_canvas.h"
+#include "render/cairo_paths.h"
+#include "render/tinted_images.h"
 
 namespace deco {
 namespace {
@@ -50,50 +54,81 @@ View cairoView(const Scene& scene, const OutputOptions& options) {
 
 void setSource(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
+// An Image as a Cairo ARGB32 surface (premultiplied, rounded to 8 bits).
+Surface imageSurface(const Image& image) {
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width(), image.height()));
+  check(cairo_surface_status(surface.get()), "creating a Cairo image");
+  cairo_surface_flush(surface.get());
+  unsigned char* bytes = cairo_image_surface_get_data(surface.get());
+  int stride = cairo_image_surface_get_stride(surface.get());
+  auto byte = [](float v, float limit) { return static_cast<uint32_t>(std::lround(std::clamp(v, 0.0f, limit) * 255)); };
+  for (int y = 0; y < image.height(); ++y) {
+    auto* row = reinterpret_cast<uint32_t*>(bytes + static_cast<ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width(); ++x) {
+      const Rgba& p = image.at(x, y);
+      float a = std::clamp(p.a, 0.0f, 1.0f);
+      row[x] = byte(a, 1) << 24 | byte(p.r, a) << 16 | byte(p.g, a) << 8 | byte(p.b, a);
+    }
+  }
+  cairo_surface_mark_dirty(surface.get());
+  return surface;
+}
+
+// The Cairo operator of a pattern blend mode: Cairo has the W3C modes; the others (and
+// Dissolve) are drawn as Normal.
+cairo_operator_t cairoOperator(BlendMode mode) {
+  switch (mode) {
+    case BlendMode::kMultiply: return CAIRO_OPERATOR_MULTIPLY;
+    case BlendMode::kScreen: return CAIRO_OPERATOR_SCREEN;
+    case BlendMode::kOverlay: return CAIRO_OPERATOR_OVERLAY;
+    case BlendMode::kDarken: return CAIRO_OPERATOR_DARKEN;
+    case BlendMode::kLighten: return CAIRO_OPERATOR_LIGHTEN;
+    case BlendMode::kColorDodge: return CAIRO_OPERATOR_COLOR_DODGE;
+    case BlendMode::kColorBurn: return CAIRO_OPERATOR_COLOR_BURN;
+    case BlendMode::kHardLight: return CAIRO_OPERATOR_HARD_LIGHT;
+    case BlendMode::kSoftLight: return CAIRO_OPERATOR_SOFT_LIGHT;
+    case BlendMode::kDifference: return CAIRO_OPERATOR_DIFFERENCE;
+    case BlendMode::kExclusion: return CAIRO_OPERATOR_EXCLUSION;
+    case BlendMode::kHue: return CAIRO_OPERATOR_HSL_HUE;
+    case BlendMode::kSaturation: return CAIRO_OPERATOR_HSL_SATURATION;
+    case BlendMode::kColor: return CAIRO_OPERATOR_HSL_COLOR;
+    case BlendMode::kLuminosity: return CAIRO_OPERATOR_HSL_LUMINOSITY;
+    default: return CAIRO_OPERATOR_OVER;
+  }
+}
+
 class CairoCanvas final : public PathCanvas {
  public:
   CairoCanvas(const Scene& scene, const Frame& toOutput, cairo_t* cr)
-      : PathCanvas(scene.instances, toOutput), cr_(cr) {}
+      : PathCanvas(scene.instances, toOutput, scene.images.get()), cr_(cr) {}
 
  protected:
   void emitPath(const Path& path, const Style& style, PathKind kind) override {
-    cairo_new_path(cr_);
-    for (const PathSegment& s : path.segments) {
-      const auto& p = s.points;
-      switch (s.type) {
-        case PathSegment::Type::Move: cairo_move_to(cr_, p[0].x, p[0].y); break;
-        case PathSegment::Type::Line: cairo_line_to(cr_, p[0].x, p[0].y); break;
-        case PathSegment::Type::Cubic:
-          cairo_curve_to(cr_, p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y);
-          break;
-        case PathSegment::Type::Close: cairo_close_path(cr_); break;
-      }
-    }
-    paint(style, kind);
+    drawCairoPath(cr_, path, style, kind);
   }
   void emitCircle(Vector2 center, double radius, const Style& style) override {
-    cairo_new_path(cr_);
-    cairo_arc(cr_, center.x, center.y, radius, 0, 2 * std::numbers::pi);
-    cairo_close_path(cr_);
-    paint(style, PathKind::FillStroke);
+    drawCairoCircle(cr_, center, radius, style);
+  }
+  // A surface pattern under the image's matrix, filtered bilinearly, transparent beyond its edge.
+  void emitImage(uint32_t id, const Image& image, const Affine2& m, const Style& style,
+                 const ImageBlending& blending) override {
+    if (!m.inverse()) return;  // Cairo refuses a singular matrix; nothing would show anyway
+    TintedImages::Entry entry = tinted_.get(id, image, tintOf(style, blending));
+    if (entry.isNew) surfaces_.push_back(imageSurface(*entry.image));
+    cairo_matrix_t matrix{m.xx, m.yx, m.xy, m.yy, m.x0, m.y0};
+    cairo_save(cr_);
+    cairo_transform(cr_, &matrix);
+    cairo_set_source_surface(cr_, surfaces_[entry.index].get(), 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_BILINEAR);
+    cairo_set_operator(cr_, cairoOperator(blending.pattern));
+    cairo_paint(cr_);
+    cairo_restore(cr_);
   }
 
  private:
-  // Fills, then strokes, the current path, and clears it.
-  void paint(const Style& style, PathKind kind) {
-    if (fills(style, kind)) {
-      setSource(cr_, style.fill);
-      cairo_fill_preserve(cr_);
-    }
-    if (strokes(style)) {
-      setSource(cr_, style.stroke);
-      cairo_set_line_width(cr_, style.lineWidth);
-      cairo_stroke_preserve(cr_);
-    }
-    cairo_new_path(cr_);
-  }
-
   cairo_t* cr_;
+  TintedImages tinted_;
+  std::vector<Surface> surfaces_;  // by TintedImages index
 };
 
 void drawScene(cairo_surface_t* surface, const Scene& scene, const View& view,
@@ -104,9 +139,7 @@ void drawScene(cairo_surface_t* surface, const Scene& scene, const View& view,
     setSource(cr.get(), *options.background);
     cairo_paint(cr.get());
   }
-  cairo_set_antialias(cr.get(), CAIRO_ANTIALIAS_GRAY);
-  cairo_set_line_cap(cr.get(), CAIRO_LINE_CAP_ROUND);
-  cairo_set_miter_limit(cr.get(), 4);
+  setCairoDrawingConventions(cr.get());
   CairoCanvas canvas(scene, view.toOutput(), cr.get());
   replay(scene.frame, canvas);
   check(cairo_status(cr.get()), "Cairo drawing");

@@ -3,7 +3,11 @@
 // fitted by View (view.h) and converted by PathCanvas (path_canvas.h) exactly as the SVG target
 // is: antialiased, round caps, miter joins with SVG's default miter limit of 4, instances drawn
 // in place. PDF output is byte-identical across runs: its creation date is fixed
-// (kPdfCreationDate) instead of the current time.
+// (kPdfCreationDate) instead of the current time. An image (RenderAPI::image) is a surface
+// pattern of its tinted pixels (render/tinted_images.h) under the current matrix, filtered
+// bilinearly, composited with the Cairo operator of kpsPatternBlendMode where Cairo has one
+// (the W3C modes), else source-over; an image the scene's ImageLibrary lacks throws
+// std::out_of_range.
 #pragma once
 
 #include <cstdint>

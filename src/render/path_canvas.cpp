@@ -62,6 +62,15 @@ bool bothFinite(Vector2 a, Vector2 b) {
 
 }  // namespace
 
+void PathCanvas::image(uint32_t id) {
+  static const ImageLibrary none;
+  const Image& picture = (images_ ? *images_ : none).get(id);
+  Projection m = projection();
+  Affine2 map{m.right.x, m.right.y, m.heading.x, m.heading.y, m.position.x, m.position.y};
+  if (bothFinite(m.right, m.heading) && bothFinite(m.position, m.position))
+    emitImage(id, picture, map, state_.style(), blending_);
+}
+
 void PathCanvas::line(Vector3 a, Vector3 b) {
   Projection m = projection();
   Vector2 p = m(a), q = m(b);

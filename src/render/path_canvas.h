@@ -25,6 +25,10 @@
 //   instance's identity) and the default style (the definition sets its own); the caller's
 //   transform and style are untouched afterwards. An instance drawn from inside itself, or one
 //   not in the library, draws nothing. beginInstance/endInstance draw their content in place.
+// - image(id) hands the image, its pixel space → output map (local x, y; its plane is local
+//   z = 0), the style and the blend parameters (setParameter, render/image_blending.h) to
+//   emitImage; a map that is not finite draws nothing. An id the library lacks (or any id when
+//   no library was given) throws std::out_of_range.
 #pragma once
 
 #include <array>
@@ -38,7 +42,10 @@
 
 #include "core/frame.h"
 #include "core/vector.h"
+#include "image/affine2.h"
 #include "render/command_list.h"
+#include "render/image_blending.h"
+#include "render/image_library.h"
 #include "render/render_state.h"
 
 namespace deco {
@@ -77,10 +84,11 @@ inline bool fills(const Style& s, PathKind kind) {
 
 class PathCanvas : public RenderAPI {
  public:
-  // `instances` is the library drawInstance draws from (it must outlive the canvas);
-  // `toOutput` maps scene coordinates to output coordinates.
-  PathCanvas(const std::map<std::string, CommandList>& instances, const Frame& toOutput)
-      : instances_(&instances), toOutput_(toOutput) {}
+  // `instances` is the library drawInstance draws from and `images` the one image draws from
+  // (both must outlive the canvas); `toOutput` maps scene coordinates to output coordinates.
+  PathCanvas(const std::map<std::string, CommandList>& instances, const Frame& toOutput,
+             const ImageLibrary* images = nullptr)
+      : instances_(&instances), images_(images), toOutput_(toOutput) {}
 
   void line(Vector3 a, Vector3 b) override;
   void circle(Vector3 center, double radius) override;
@@ -88,6 +96,7 @@ class PathCanvas : public RenderAPI {
   void polygon(std::span<const Vector3> points) override;
   void arc(double radius, double degrees) override;
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override;
+  void image(uint32_t id) override;
 
   void multMatrix(const Frame& f) override { state_.multMatrix(f); }
   void loadIdentity() override { state_.loadIdentity(); }
@@ -103,6 +112,7 @@ class PathCanvas : public RenderAPI {
     state_.lineWidth(width);
     ++styleVersion_;
   }
+  void setParameter(int key, double value) override { blending_.setParameter(key, value); }
 
   void beginInstance(const std::string&) override {}
   void endInstance() override {}
@@ -128,6 +138,10 @@ class PathCanvas : public RenderAPI {
   virtual void emitLine(Vector2 a, Vector2 b, const Style& style);
   // A FillStroke circle; `radius` > 0.
   virtual void emitCircle(Vector2 center, double radius, const Style& style) = 0;
+  // Image `id` (`image`) drawn under `imageToOutput` (finite); the fill colour tints it by
+  // blending.color and it composites by blending.pattern.
+  virtual void emitImage(uint32_t id, const Image& image, const Affine2& imageToOutput, const Style& style,
+                         const ImageBlending& blending) = 0;
 
  private:
   // The x and y rows of localToOutput(), all a primitive needs: the same values, computed as
@@ -151,6 +165,8 @@ class PathCanvas : public RenderAPI {
   }
 
   const std::map<std::string, CommandList>* instances_;
+  const ImageLibrary* images_;
+  ImageBlending blending_;
   Frame toOutput_;
   RenderState state_;
   std::set<std::string> drawing_;  // instances being replayed, to stop recursion

@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "render/path_canvas.h"
+#include "render/tinted_images.h"
 
 namespace deco {
 namespace {
@@ -271,6 +272,29 @@ struct SymbolTable {
   }
 };
 
+// The images drawn so far: each distinct tinted image once, as the text of its <image> in <defs>
+// ("image-N", numbered from 1 in order of first use).
+struct ImageTable {
+  TintedImages tinted;
+  std::vector<std::string> definitions;
+};
+
+void appendBase64(std::string& out, std::string_view bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
+    for (int shift : {18, 12, 6, 0}) out += kDigits[(v >> shift) & 63];
+  }
+  if (i < bytes.size()) {
+    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | (i + 1 < bytes.size() ? uint32_t(uint8_t(bytes[i + 1])) << 8 : 0);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+}
+
 // How many times each module id has begun a group so far. Ids mostly arrive in increasing order
 // (the frame lists modules in creation order), so those are kept in a sorted vector, appended
 // to; only ids that arrive out of order, and repeats, need the map.
@@ -298,8 +322,9 @@ enum class SvgPart { Document, Symbol };
 class SvgCanvas final : public PathCanvas {
  public:
   SvgCanvas(const Scene& scene, const Frame& toOutput, SvgPart part, std::string& out,
-            SymbolTable& symbols)
-      : PathCanvas(scene.instances, toOutput), part_(part), out_(out), symbols_(symbols) {}
+            SymbolTable& symbols, ImageTable& images)
+      : PathCanvas(scene.instances, toOutput, scene.images.get()), part_(part), out_(out), symbols_(symbols),
+        images_(images) {}
 
   void drawInstance(const std::string& id) override;
   void beginModule(ModuleId id) override;
@@ -315,6 +340,8 @@ class SvgCanvas final : public PathCanvas {
   void emitPath(const Path& path, const Style& style, PathKind kind) override;
   void emitLine(Vector2 a, Vector2 b, const Style& style) override;
   void emitCircle(Vector2 center, double radius, const Style& style) override;
+  void emitImage(uint32_t id, const Image& image, const Affine2& m, const Style& style,
+                 const ImageBlending& blending) override;
 
  private:
   template <int Decimals>
@@ -343,6 +370,7 @@ class SvgCanvas final : public PathCanvas {
   SvgPart part_;
   TailWriter out_;
   SymbolTable& symbols_;
+  ImageTable& images_;
   ModuleRepeats moduleRepeats_;
   PaintCache paint_[2];
   int openGroups_ = 0;
@@ -473,6 +501,36 @@ void SvgCanvas::emitCircle(Vector2 center, double radius, const Style& style) {
   putPaintAndEnd(style, PathKind::FillStroke);
 }
 
+void SvgCanvas::emitImage(uint32_t id, const Image& image, const Affine2& m, const Style& style,
+                          const ImageBlending& blending) {
+  TintedImages::Entry entry = images_.tinted.get(id, image, tintOf(style, blending));
+  if (entry.isNew) {
+    std::string text = "<image id=\"image-" + std::to_string(entry.index + 1) + "\" width=\"" +
+                       std::to_string(entry.image->width()) + "\" height=\"" + std::to_string(entry.image->height()) +
+                       "\" href=\"data:image/png;base64,";
+    appendBase64(text, entry.image->encode(ImageFileFormat::kPng));
+    text += "\"/>\n";
+    images_.definitions.push_back(std::move(text));
+  }
+  std::string text = "<use href=\"#image-" + std::to_string(entry.index + 1) + "\" transform=\"matrix(";
+  for (double v : {m.xx, m.yx, m.xy, m.yy}) {
+    appendNumber(text, v, kUnitlessDecimals);
+    text += ' ';
+  }
+  int decimals = part_ == SvgPart::Document ? kPixelDecimals : kUnitlessDecimals;
+  appendNumber(text, m.x0, decimals);
+  text += ' ';
+  appendNumber(text, m.y0, decimals);
+  text += ")\"";
+  // CSS has the W3C modes; the others (and Dissolve) are drawn as Normal.
+  BlendMode mode = blending.pattern;
+  bool css = mode != BlendMode::kNormal && mode != BlendMode::kDissolve &&
+             static_cast<int>(mode) <= static_cast<int>(BlendMode::kColorBurn);  // Appendix F's order
+  if (css) text += " style=\"mix-blend-mode:" + std::string(blendModeName(mode)) + "\"";
+  text += "/>\n";
+  out_.putText(text);
+}
+
 void SvgCanvas::drawInstance(const std::string& id) {
   Frame m = localToOutput();
   // A 2D matrix places the symbol exactly when local z contributes nothing to x and y.
@@ -543,20 +601,22 @@ std::string renderSvg(const Scene& scene, const OutputOptions& options) {
   // The frame is written in place; the symbols it uses, known only afterwards, go before it.
   size_t bodyStart = svg.size();
   SymbolTable symbols;
-  SvgCanvas document(scene, view.toOutput(), SvgPart::Document, svg, symbols);
+  ImageTable images;
+  SvgCanvas document(scene, view.toOutput(), SvgPart::Document, svg, symbols, images);
   replay(scene.frame, document);
   document.finish();
   svg += "</svg>\n";
 
-  if (!symbols.ids.empty()) {
+  if (!symbols.ids.empty() || !images.definitions.empty()) {
     std::string defs = "<defs>\n";
     for (size_t i = 0; i < symbols.ids.size(); ++i) {
       defs += "<symbol id=\"instance-" + std::to_string(i + 1) + "\" overflow=\"visible\">\n";
-      SvgCanvas symbol(scene, Frame::identity(), SvgPart::Symbol, defs, symbols);
+      SvgCanvas symbol(scene, Frame::identity(), SvgPart::Symbol, defs, symbols, images);
       symbol.drawInstanceInPlace(symbols.ids[i]);
       symbol.finish();
       defs += "</symbol>\n";
     }
+    for (const std::string& definition : images.definitions) defs += definition;
     defs += "</defs>\n";
     svg.insert(bodyStart, defs);
   }

@@ -11,7 +11,11 @@
 // <path> for every primitive but exact circles (<circle>), and
 // <use href="#instance-N" transform="matrix(a b c d e f)"/> for a DrawInstance (view × current
 // transform). A DrawInstance whose transform maps z into the image plane, which a 2D matrix
-// cannot express, is drawn in place instead.
+// cannot express, is drawn in place instead. An image (RenderAPI::image) is
+// <use href="#image-N" transform="matrix(…)"/>, with style="mix-blend-mode:…" for a
+// kpsPatternBlendMode CSS has (the W3C modes; the others are drawn as Normal), referring to
+// <image id="image-N" width height href="data:image/png;base64,…"/> in <defs> (after the
+// symbols): each distinct tinted image once (render/tinted_images.h), as 8-bit PNG.
 //
 // Attributes: stroke (#rrggbb) and stroke-width when the stroke is visible, fill (#rrggbb, or
 // none when its alpha is 0 or the shape is open), stroke-opacity and fill-opacity when below 1.

@@ -35,6 +35,7 @@ class CapturingCanvas final : public PathCanvas {
   void emitCircle(Vector2 center, double radius, const Style& style) override {
     emitted.push_back({{}, center, radius, style, PathKind::FillStroke});
   }
+  void emitImage(uint32_t, const Image&, const Affine2&, const Style&, const ImageBlending&) override {}
 };
 
 Vector2 endPoint(const Path& path) {
