@@ -3,7 +3,7 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image, menus (Engine.makeMenu),
+// Not declared because not implemented yet: menus (Engine.makeMenu),
 // Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
 // environments, RenderAPI.genCylinder, setLight, setMaterial.
 //
@@ -91,7 +91,7 @@ declare const kDecoHandleFlag: number;
 declare const kDecoInactiveHandle: number;
 /** RenderAPI getParameter (314): the renderer's name ("OpenDeco"). */
 declare const kRenderAPIname: number;
-/** RenderAPI getParameter (315): the updated bounding box, [min, max] (not available from this renderer yet). */
+/** RenderAPI getParameter (315): the updated bounding box, [min, max] (answered in a pattern fill: the fill area; not available from deco run's renderer yet). */
 declare const kUpdatedBoundingBox: number;
 /** RenderAPI parameter (316): "DeleteGroupShape". */
 declare const kDeleteGroupShape: number;
@@ -561,8 +561,8 @@ interface DecoRenderAPI {
 
   /** Sets a renderer parameter (kRenderID, kRenderOrder, kGeometryID, …); accepted, most have no effect in the headless host. */
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
-  /** Reads a renderer parameter; only kRenderAPIname ("OpenDeco") is available. */
-  getParameter(type: DecoConstant): string;
+  /** Reads a renderer parameter: kRenderAPIname ("OpenDeco") always; in a pattern fill (deco fill) also the fill's, see DecoFillParameters. */
+  getParameter(type: DecoConstant): any;
   /** A host command (kCommandNewGroup, kCommandNextFrame, …); accepted, no effect in the headless host. */
   command(which: DecoConstant, ...args: any[]): void;
 
@@ -583,8 +583,47 @@ interface DecoRenderAPI {
   /** Forgets the named instance, so that it can be defined again. */
   deleteInstance(name: string): void;
 }
-/** The engine's renderer; top-level code may draw through it too (replayed at every render pass). */
+/**
+ * The engine's renderer; top-level code may draw through it too (replayed at every render pass).
+ * In a pattern fill (deco fill; src/script/js/pattern_fill.js) the scene is the fill area in pixels,
+ * y down, origin at its top-left corner (0…kpsSize), and getParameter answers (fresh copies):
+ * kpsSize / kpsVisibleSize, kpsOrigin / kpsVisibleOrigin (Vector2), kpsPattern (the pattern, an Image,
+ * the same object each time), kpsSelectedPaths (Geometry[], from --path), kpsForegroundColor ({r, g, b}),
+ * kpsUseOpenGL (0), kUpdatedBoundingBox ([min, max] of the area).
+ */
 declare const RenderAPI: DecoRenderAPI;
+
+/**
+ * Image (paper Appendix F; src/script/js/image.js): a PNG (8- or 16-bit) or TGA image, and the pattern of a fill.
+ * render(api) draws it CENTRED on the api's origin, one pixel per unit, rows along local +y, after sending its
+ * kpsColorBlendMode (default kpsBlendMultiply: the fill colour multiplies its pixels; white or no Color leaves
+ * them) and kpsPatternBlendMode (default kpsBlendNormal: how it composites onto the layer).
+ */
+declare class Image {
+  /** An empty image, or the file loaded (relative to the scriptal). */
+  constructor(file?: string);
+  /** Loads a PNG or TGA file (relative to the scriptal); returns this image. Throws naming the file. */
+  load(file: string): this;
+  /** Writes 8-bit PNG or TGA by the extension (relative to the scriptal), atomically. */
+  save(file: string): void;
+  /** The size in pixels, a new Vector2. */
+  getSize(): Vector2;
+  /** kpsSize: the size (a new Vector2); kpsColorBlendMode / kpsPatternBlendMode: the kpsBlend constant. */
+  getParameter(type: DecoConstant): Vector2 | number;
+  /** kpsColorBlendMode or kpsPatternBlendMode to one of the 27 kpsBlend constants (or its name); anything else throws. */
+  setParameter(type: DecoConstant, mode: DecoConstant): void;
+  /** Draws the image centred on the api's current origin (see above). */
+  render(api: DecoRenderAPI): void;
+}
+
+/** Pattern fills of the run(api, parameters, scale) style: false (a headless fill never restarts a running script). */
+declare var restart: boolean;
+/** Pattern fills: the parameters of a preview run; null (deco fill never previews): `parameters == previewParameters` is false. */
+declare var previewParameters: object | null;
+/** Set by a host that wants the script not to call run() itself; undefined in deco fill. */
+declare var skipRun: boolean | undefined;
+/** Photoshop's localisation: the text after the first "=" of a "$$$/Key=Text" string, else the string. */
+declare function localize(text: string): string;
 
 /**
  * The Collision environment's own methods (Engine.addEnvironment("Collision"), paper Section

@@ -1,4 +1,4 @@
-add_executable(deco main.cpp)
+add_executable(deco main.cpp fill_command.cpp)
 target_link_libraries(deco PRIVATE deco_script CLI11::CLI11)
 deco_exports_sdk(deco)
 # build/deco, as the README shows it.

@@ -1,5 +1,6 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it.
+// the simulation and writes SVG, PNG, PDF or OBJ; `deco fill` fills an area with a pattern image
+// placed by a scriptal (fill_command.h); `deco check` only parses, rewrites and loads it.
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "engine/constants.h"
+#include "fill_command.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
@@ -196,6 +198,7 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   }
 
   Scene scene;
+  scene.images = runtime.imageLibrary();  // what Image.render drew
   SceneRecorder recorder(scene);
   uint64_t steps = o.steps ? *o.steps : static_cast<uint64_t>(engine.getParameter(k::NumSimulationSteps));
   bool untilIdle = !o.steps && steps == 0;
@@ -263,6 +266,9 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
 
+  FillOptions fillOptions;
+  CLI::App* fillCmd = addFillCommand(app, fillOptions);
+
   std::string checked;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
@@ -274,6 +280,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*runCmd) run(o);
+    if (*fillCmd) {
+      runFill(fillOptions);
+      return 0;
+    }
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";

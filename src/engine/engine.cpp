@@ -658,7 +658,7 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
-    if (m->hasSaved && !m->group) add(geometryBounds(m->saved));
+    if (m->hasSaved && !m->group) add(geometryBounds(m->saved, images_.get()));
     if (!m->group) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;

@@ -130,6 +130,9 @@ class Engine {
   void enterBatchItem(size_t k);
   void setSceneBBox(SceneBBox box) { sceneBBox_ = box; }
   const std::optional<SceneBBox>& sceneBBox() const { return sceneBBox_; }
+  // The images the modules draw (RenderAPI::image ids), for measuring a symmetry's motif; the
+  // script runtime hands its library over. Without one a motif that draws an image is an error.
+  void setImages(std::shared_ptr<const ImageLibrary> images) { images_ = std::move(images); }
 
   // The simulation loop: StartEach, produce pass, render pass into `target`.
   void step(RenderAPI& target);
@@ -213,6 +216,7 @@ class Engine {
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
   Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;
+  std::shared_ptr<const ImageLibrary> images_;
   std::vector<EnvironmentSlot> environments_;
   bool hasSymmetries_ = false;  // setSymmetry was called: the render pass looks for members
 

@@ -79,9 +79,9 @@ Bounds2 geometryBounds(const Scene& scene) {
   return canvas.bounds();
 }
 
-Bounds2 geometryBounds(const CommandList& calls) {
+Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images) {
   static const std::map<std::string, CommandList> none;
-  BoundsCanvas canvas(none, nullptr);
+  BoundsCanvas canvas(none, images);
   replay(calls, canvas);
   return canvas.bounds();
 }

@@ -5,8 +5,8 @@
 // comes from the roots of its derivative, not its control hull); circles are exact under a
 // similarity and arcs nearly so (their cubic approximation strays by under 0.03 % of the
 // radius). Line widths are output pixels and so are not included: leave a margin for them. An
-// image counts as its transformed rectangle (from the scene's ImageLibrary; recorded calls on
-// their own have none, so an image there throws std::out_of_range).
+// image counts as its transformed rectangle (from the scene's ImageLibrary, or the one given
+// with recorded calls; without one an image throws std::out_of_range).
 #pragma once
 
 #include <algorithm>
@@ -31,7 +31,7 @@ struct Bounds2 {
 // Empty when the scene draws nothing. Throws CommandStreamError for a malformed scene.
 Bounds2 geometryBounds(const Scene& scene);
 // The same for recorded calls on their own: instances they define are measured in place, ones
-// they only draw (defined elsewhere) are not.
-Bounds2 geometryBounds(const CommandList& calls);
+// they only draw (defined elsewhere) are not; images are measured from `images`.
+Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images = nullptr);
 
 }  // namespace deco

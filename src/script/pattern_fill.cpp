@@ -34,8 +34,11 @@ Scene recordPatternFill(const PatternFillRun& run) {
   options.stepTimeLimitSeconds = run.stepTimeoutSeconds;
   ScriptRuntime runtime(engine, options);
   enterPatternFill(runtime, run.area, run.pattern);
+  // As deco run: a menu takes its values when it is made (before the top level draws), the
+  // rest become globals afterwards.
+  runtime.presetMenuValues(run.sets);
   runtime.load(run.scriptal);
-  for (const auto& [name, value] : run.sets) runtime.setVariable(name, value);
+  for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
 
   Scene scene;
   scene.images = runtime.imageLibrary();

@@ -39,7 +39,9 @@ struct PatternFillRun {
   std::filesystem::path scriptal;
   PatternFillArea area;
   std::shared_ptr<const Image> pattern;
-  std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
+  // --set NAME=VALUE in order: menu values preset before load (ScriptRuntime::presetMenuValues),
+  // the ones no menu declares assigned as globals after it.
+  std::vector<std::pair<std::string, std::string>> sets;
   uint32_t seed = 1;
   uint64_t maxSteps = 10000;     // modules that keep growing are stopped here, with a warning
   size_t maxModules = 10'000'000;

@@ -56,6 +56,7 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
   ctx_ = JSGlobalContextCreate(nullptr);
   sink_ = &topLevelRecorder_;
   engine_.setHooks(this);
+  engine_.setImages(images_);
   boot();
 }
 

@@ -157,8 +157,6 @@ TEST_F(PatternFillMode, GetParameterAnswersTheFill) {
   EXPECT_EQ(eval("restart"), "false");
   EXPECT_EQ(eval("previewParameters"), "null");
   EXPECT_EQ(eval("typeof skipRun"), "undefined");
-  EXPECT_EQ(eval("localize('$$$/A/B=Brick Fill:') + '|' + localize('plain')"), "Brick Fill:|plain");
-  // An environment's RenderAPI is not the fill's.
   EXPECT_EQ(runtime().images().size(), 1u);
 }
 

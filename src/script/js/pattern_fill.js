@@ -13,10 +13,10 @@
 //   {r, g, b} in [0, 1]; kpsUseOpenGL 0; kUpdatedBoundingBox [Vector2 min, Vector2 max] of the
 //   area being filled. setParameter(kpsPixelCoverage, estimate) (for a progress bar) is
 //   accepted and has no effect.
-// - The globals that the run(api, parameters, scale) style reads exist: restart (false: a
-//   headless fill never asks a running script to start over), previewParameters (null: a fill is
-//   never a preview) and skipRun stays undefined, so the script calls run itself; localize(text)
-//   gives the text after the first "=" of a "$$$/Key=Text" string, or the text itself.
+// - The globals that the run(api, parameters, scale) style reads exist even in a script that
+//   does not include "_Deco Menu.jsx" (menu.js sets them for those that do): restart (false: a
+//   headless fill never asks a running script to start over) and previewParameters (null: a
+//   fill is never a preview); skipRun stays undefined, so the script calls run itself.
 (function () {
   "use strict";
 
@@ -39,11 +39,5 @@
 
     if (globalThis.restart === undefined) globalThis.restart = false;
     if (globalThis.previewParameters === undefined) globalThis.previewParameters = null;
-    if (typeof globalThis.localize !== "function") {
-      globalThis.localize = function (text) {
-        var s = String(text), eq = s.indexOf("=");
-        return s.lastIndexOf("$$$/", 0) === 0 && eq >= 0 ? s.slice(eq + 1) : s;
-      };
-    }
   };
 })();

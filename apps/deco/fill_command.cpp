@@ -1,0 +1,157 @@
+#include "fill_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <stdexcept>
+
+#include "image/blend.h"
+#include "image/image.h"
+#include "render/pattern_canvas.h"
+#include "script/pattern_fill.h"
+
+namespace deco {
+namespace {
+
+// "--size 2048x1536" within Image's limits.
+std::pair<int, int> parseFillSize(const std::string& text) {
+  static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw std::invalid_argument("--size " + text + ": expected WIDTHxHEIGHT, e.g. 2048x1536");
+  int64_t w = std::stoll(m[1]), h = std::stoll(m[2]);
+  Image::checkSize(w, h, "--size: the fill");
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+// "--origin X,Y": the fill area's top-left corner in the document.
+std::pair<double, double> parseOrigin(const std::string& text) {
+  static const std::regex form(R"(\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*)");
+  std::smatch m;
+  if (!std::regex_match(text, m, form)) throw std::invalid_argument("--origin " + text + ": expected X,Y, e.g. 120,80");
+  return {std::stod(m[1]), std::stod(m[2])};
+}
+
+Color parseForeground(const std::string& text) {
+  static const std::regex hex(R"(#?([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, hex)) throw std::invalid_argument("--foreground " + text + ": expected #rrggbb");
+  auto channel = [&](int i) { return std::stoi(m[i].str(), nullptr, 16) / 255.0; };
+  return Color{channel(1), channel(2), channel(3), 1};
+}
+
+Image loadInput(const std::string& option, const std::string& file) {
+  try {
+    return Image::load(file);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(option + " " + e.what());
+  }
+}
+
+void requireSize(const Image& image, const std::string& option, const std::string& file, int width, int height) {
+  if (image.width() != width || image.height() != height)
+    throw std::invalid_argument(option + " " + file + " is " + std::to_string(image.width()) + "x" +
+                                std::to_string(image.height()) + ", the fill is " + std::to_string(width) + "x" +
+                                std::to_string(height) + ": it must have the fill's size");
+}
+
+std::string outputFormatCheck(const std::string& output) {
+  std::string ext = std::filesystem::path(output).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png" && ext != ".tga")
+    throw std::invalid_argument("-o " + output + ": unknown output format (use .png or .tga)");
+  std::filesystem::path folder = std::filesystem::path(output).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    throw std::invalid_argument("-o " + output + ": cannot write: the folder " + folder.string() + " does not exist");
+  return ext;
+}
+
+}  // namespace
+
+CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
+  CLI::App* cmd = app.add_subcommand("fill", "Fill an area with a pattern image placed by a scriptal (Photoshop's scripted patterns)");
+  cmd->add_option("scriptal", o.scriptal, "The pattern scriptal (.js)")->required();
+  cmd->add_option("--pattern", o.pattern, "The pattern image: PNG (8 or 16 bits) or TGA")->required();
+  cmd->add_option("--size", o.size, "The fill area WIDTHxHEIGHT in pixels")->required();
+  cmd->add_option("-o,--output", o.output, "Output image: .png or .tga")->required();
+  cmd->add_option("--mask", o.mask, "A selection of the fill's size: white fills, black does not, grey in part");
+  cmd->add_option("--into", o.into, "An image of the fill's size to blend the fill into (default: transparent)");
+  cmd->add_option("--mode", o.mode, "Blend mode of the fill onto --into (normal, multiply, … or kpsBlend…)")->capture_default_str();
+  cmd->add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str();
+  cmd->add_option("--origin", o.origin, "The area's top-left corner in the document, X,Y (kpsOrigin; default 0,0)");
+  cmd->add_option("--foreground", o.foreground, "The foreground colour #rrggbb (kpsForegroundColor; default black)");
+  cmd->add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)");
+  cmd->add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)");
+  cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str();
+  cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str();
+  cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
+  cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
+  return cmd;
+}
+
+void runFill(const FillOptions& o) {
+  // Every argument is checked before the scriptal runs.
+  PatternFillRun run;
+  run.scriptal = o.scriptal;
+  std::tie(run.area.width, run.area.height) = parseFillSize(o.size);
+  if (!o.origin.empty()) std::tie(run.area.originX, run.area.originY) = parseOrigin(o.origin);
+  if (!o.foreground.empty()) run.area.foreground = parseForeground(o.foreground);
+  BlendMode mode = [&] {
+    try {
+      return parseBlendMode(o.mode);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--mode: ") + e.what());
+    }
+  }();
+  if (!(o.opacity >= 0 && o.opacity <= 100)) throw std::invalid_argument("--opacity must be between 0 and 100");
+  outputFormatCheck(o.output);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(o.scriptal, ec)) throw std::invalid_argument(o.scriptal + ": no such scriptal");
+  for (const auto& p : o.paths) {
+    if (!std::filesystem::is_regular_file(p, ec)) throw std::invalid_argument("--path " + p + ": no such file");
+    run.area.selectedPaths.push_back(p);
+  }
+  for (const auto& assignment : o.sets) {
+    auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set " + assignment + ": expected NAME=VALUE");
+    run.sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  run.pattern = std::make_shared<const Image>(loadInput("--pattern", o.pattern));
+  std::optional<Image> mask, into;
+  if (!o.mask.empty()) {
+    mask = loadInput("--mask", o.mask);
+    requireSize(*mask, "--mask", o.mask, run.area.width, run.area.height);
+  }
+  if (!o.into.empty()) {
+    into = loadInput("--into", o.into);
+    requireSize(*into, "--into", o.into, run.area.width, run.area.height);
+  }
+  run.seed = o.seed;
+  run.maxSteps = o.maxSteps;
+  run.stepTimeoutSeconds = o.stepTimeout;
+  bool quiet = o.quiet;
+  run.log = [quiet](LogLevel level, const std::string& text) {
+    if (level == LogLevel::Message && quiet) return;
+    const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
+    std::cerr << prefix << text << "\n";
+  };
+
+  Scene scene = recordPatternFill(run);
+  // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the
+  // document's layer — here --into or transparency — with the fill's mode and opacity, through
+  // the selection.
+  std::optional<std::vector<float>> coverage;
+  if (mask) coverage = selectionCoverage(*mask);
+  Image fill(run.area.width, run.area.height);
+  renderPatternFill(scene, fill, coverage ? &*coverage : nullptr, o.seed);
+  Image result = into ? std::move(*into) : Image(run.area.width, run.area.height);
+  blendImage(result, fill, 0, 0, mode, static_cast<float>(o.opacity / 100), o.seed);
+  result.save(o.output);
+}
+
+}  // namespace deco
