@@ -149,6 +149,11 @@ void runFill(const FillOptions& o) {
   if (mask) coverage = selectionCoverage(*mask);
   Image fill(run.area.width, run.area.height);
   renderPatternFill(scene, fill, coverage ? &*coverage : nullptr, o.seed);
+  // Onto transparency every mode but Dissolve (which dithers partial alpha) leaves the fill as is.
+  if (!into && o.opacity == 100 && mode != BlendMode::kDissolve) {
+    fill.save(o.output);
+    return;
+  }
   Image result = into ? std::move(*into) : Image(run.area.width, run.area.height);
   blendImage(result, fill, 0, 0, mode, static_cast<float>(o.opacity / 100), o.seed);
   result.save(o.output);
