@@ -169,6 +169,8 @@ TEST_F(PatternFillMode, SelectedPathsAreGeometryInTheAreasPixels) {
   EXPECT_EQ(eval("RenderAPI.getParameter(kpsSelectedPaths)[0] instanceof Geometry"), "true");
   EXPECT_NEAR(number("RenderAPI.getParameter(kpsSelectedPaths)[0].getValue(kGetGeometryLength)"), 50, 1e-9);
   EXPECT_NEAR(number("RenderAPI.getParameter(kpsSelectedPaths)[0].getValue(kGetPointAlongGeometry, 10).x"), 20, 1e-9);
+  // SVG's own y-down coordinates, the fill scene's.
+  EXPECT_NEAR(number("RenderAPI.getParameter(kpsSelectedPaths)[0].getValue(kGetPointAlongGeometry, 10).y"), 20, 1e-9);
 }
 
 // Our scriptal in the shipped scripts' style (sloppy ES3, decoMenu, the "_Deco Menu.jsx" include,
