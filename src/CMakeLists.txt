@@ -5,7 +5,8 @@ target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
 add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
   image/affine2.cpp image/layer_compositor.cpp)
-target_link_libraries(deco_image PUBLIC deco_core)
+find_package(ZLIB REQUIRED)
+target_link_libraries(deco_image PUBLIC deco_core PRIVATE ZLIB::ZLIB)
 
 # SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2; OBJ meshes as
 # vertex-vertex structures (MeshLoader) with tinyobjloader, in double precision everywhere (its

@@ -3,13 +3,31 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include <zlib.h>
+
 #include "core/atomic_file.h"
+
+namespace {
+// PNG's deflate stream by zlib at its fastest level instead of stb's own compressor (several
+// times slower on a fill-sized layer: 4096 × 4096 took seconds); malloc'ed, as stb frees it.
+unsigned char* deflateFast(unsigned char* data, int length, int* outLength, int /*quality*/) {
+  uLongf size = compressBound(static_cast<uLong>(length));
+  auto* out = static_cast<unsigned char*>(std::malloc(size));
+  if (out && compress2(out, &size, data, static_cast<uLong>(length), Z_BEST_SPEED) == Z_OK) {
+    *outLength = static_cast<int>(size);
+    return out;
+  }
+  std::free(out);
+  return nullptr;
+}
+}  // namespace
 
 // The one translation unit that holds stb's implementations (Debian libstb-dev).
 #define STB_IMAGE_IMPLEMENTATION
@@ -20,6 +38,7 @@
 #include <stb/stb_image.h>
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO
+#define STBIW_ZLIB_COMPRESS deflateFast
 #include <stb/stb_image_write.h>
 
 namespace deco {
@@ -47,7 +66,9 @@ void fillPremultiplied(Image& image, const Channel* straight, float scale) {
     }
 }
 
-uint8_t toByte(float v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+// Rounded to nearest, halves up (std::lround's result for these non-negative values, without
+// its libm call per channel).
+uint8_t toByte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 void appendBytes(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
@@ -116,6 +137,9 @@ std::string Image::encode(ImageFileFormat format) const {
     straight[4 * i + 3] = toByte(p.a);
   }
   std::string encoded;
+  // One row filter for every row (Up: on filled layers about as small as stb's per-row choice
+  // among all five, at a fraction of the time).
+  stbi_write_force_png_filter = 2;
   int ok = format == ImageFileFormat::kPng
                ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
                : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());

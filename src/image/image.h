@@ -37,8 +37,8 @@ class Image {
   // Writes 8-bit RGBA, PNG or TGA by the extension (.png / .tga, any case); colour is
   // unpremultiplied and rounded to nearest. Throws std::runtime_error naming the file.
   void save(const std::filesystem::path& path) const;
-  // The bytes save writes (deterministic: the same pixels give the same bytes); throws
-  // std::runtime_error if encoding fails.
+  // The bytes save writes (deterministic: the same pixels give the same bytes; PNG with the Up
+  // filter and zlib's fastest level); throws std::runtime_error if encoding fails.
   std::string encode(ImageFileFormat format) const;
 
   int width() const { return width_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -9,29 +10,39 @@ namespace deco {
 
 namespace {
 
-// Bilinear sample of `image` at (u, v) in its pixel units; transparent beyond the edge.
-inline Rgba bilinear(const Image& image, double u, double v) {
-  double fx = u - 0.5, fy = v - 0.5;
-  double flx = std::floor(fx), fly = std::floor(fy);
-  int ix = static_cast<int>(flx), iy = static_cast<int>(fly);
-  float tx = static_cast<float>(fx - flx), ty = static_cast<float>(fy - fly);
+// Four floats in one SIMD register (GCC/Clang vector extension): a pixel's r, g, b, a.
+using Pixel4 = float __attribute__((vector_size(16)));
+
+inline Pixel4 load(const Rgba& p) {
+  Pixel4 v;
+  std::memcpy(&v, &p, sizeof v);
+  return v;
+}
+inline void store(Rgba& p, Pixel4 v) { std::memcpy(static_cast<void*>(&p), &v, sizeof v); }
+
+// floor for x > -16 (sample coordinates never go below -1.5), without a libm call.
+inline int floorAbove16(float x) { return static_cast<int>(x + 16.0f) - 16; }
+
+// Bilinear sample of `image` at (u, v) in its pixel units (texel centres at i + 0.5);
+// transparent beyond the edge. u, v > -15.
+inline Pixel4 bilinear(const Image& image, float u, float v) {
+  float fx = u - 0.5f, fy = v - 0.5f;
+  int ix = floorAbove16(fx), iy = floorAbove16(fy);
+  float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
   int w = image.width(), h = image.height();
-  float w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty), w01 = (1 - tx) * ty, w11 = tx * ty;
-  Rgba out;
-  auto add = [&out](const Rgba& p, float weight) {
-    out.r += p.r * weight, out.g += p.g * weight, out.b += p.b * weight, out.a += p.a * weight;
-  };
-  if (ix >= 0 && iy >= 0 && ix + 1 < w && iy + 1 < h) {
-    const Rgba* row0 = &image.at(ix, iy);
-    const Rgba* row1 = row0 + w;
-    add(row0[0], w00), add(row0[1], w10), add(row1[0], w01), add(row1[1], w11);
-    return out;
+  const Rgba* pixels = reinterpret_cast<const Rgba*>(image.data());
+  Pixel4 p00, p10, p01, p11;
+  if (static_cast<unsigned>(ix) < static_cast<unsigned>(w - 1) && static_cast<unsigned>(iy) < static_cast<unsigned>(h - 1)) {
+    const Rgba* row = pixels + static_cast<ptrdiff_t>(iy) * w + ix;
+    p00 = load(row[0]), p10 = load(row[1]), p01 = load(row[w]), p11 = load(row[w + 1]);
+  } else {
+    auto tap = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < w && y < h ? load(pixels[static_cast<ptrdiff_t>(y) * w + x]) : Pixel4{};
+    };
+    p00 = tap(ix, iy), p10 = tap(ix + 1, iy), p01 = tap(ix, iy + 1), p11 = tap(ix + 1, iy + 1);
   }
-  auto tap = [&](int x, int y, float weight) {
-    if (x >= 0 && y >= 0 && x < w && y < h) add(image.at(x, y), weight);
-  };
-  tap(ix, iy, w00), tap(ix + 1, iy, w10), tap(ix, iy + 1, w01), tap(ix + 1, iy + 1, w11);
-  return out;
+  Pixel4 top = p00 + (p10 - p00) * tx, bottom = p01 + (p11 - p01) * tx;
+  return top + (bottom - top) * ty;
 }
 
 // The open interval of t where lo < a + b t < hi, intersected into [first, last].
@@ -58,20 +69,22 @@ LayerCompositor::LayerCompositor(Image& layer, const std::vector<float>* coverag
 void LayerCompositor::compositeSpan(int x, int y, std::span<const Rgba> source, BlendMode mode) {
   Rgba* d = &layer_->at(x, y);
   const float* c = coverage_ ? coverage_->data() + static_cast<size_t>(y) * static_cast<size_t>(layer_->width()) + x : nullptr;
+  size_t n = source.size();
+  if (mode == BlendMode::kNormal) {  // source-over: d = s + (1 - as) d
+    for (size_t i = 0; i < n; ++i) {
+      Pixel4 s = load(source[i]);
+      if (c) s *= c[i];
+      if (!(s[3] > 0)) continue;
+      store(d[i], s + load(d[i]) * (1 - s[3]));
+    }
+    return;
+  }
   bool dissolve = mode == BlendMode::kDissolve;
-  for (size_t i = 0; i < source.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     Rgba s = source[i];
-    if (c) {
-      float k = c[i];
-      s = {s.r * k, s.g * k, s.b * k, s.a * k};
-    }
+    if (c) s = {s.r * c[i], s.g * c[i], s.b * c[i], s.a * c[i]};
     if (!(s.a > 0)) continue;
-    if (mode == BlendMode::kNormal) {
-      float keep = 1 - s.a;
-      d[i] = {s.r + keep * d[i].r, s.g + keep * d[i].g, s.b + keep * d[i].b, s.a + keep * d[i].a};
-    } else {
-      d[i] = blendPixel(mode, d[i], s, dissolve ? prng_.nextDouble() : 0.0);
-    }
+    d[i] = blendPixel(mode, d[i], s, dissolve ? prng_.nextDouble() : 0.0);
   }
 }
 
@@ -126,17 +139,18 @@ void LayerCompositor::placeImage(MipPyramid& image, const Placement& placement) 
     int from = std::max(x0, static_cast<int>(std::floor(first))), to = std::min(x1 - 1, static_cast<int>(std::ceil(last)));
     if (from > to) continue;
     size_t n = static_cast<size_t>(to - from + 1);
+    // The span's start in each sampled level's pixels, and the step per layer pixel.
+    double us = u0 + inv->xx * from, vs = v0 + inv->yx * from;
+    float fu = static_cast<float>(us * fineInv), fv = static_cast<float>(vs * fineInv);
+    float fdu = static_cast<float>(inv->xx * fineInv), fdv = static_cast<float>(inv->yx * fineInv);
+    float cu = static_cast<float>(us * coarseInv), cv = static_cast<float>(vs * coarseInv);
+    float cdu = static_cast<float>(inv->xx * coarseInv), cdv = static_cast<float>(inv->yx * coarseInv);
     for (size_t i = 0; i < n; ++i) {
-      int x = from + static_cast<int>(i);
-      double u = u0 + inv->xx * x, v = v0 + inv->yx * x;
-      Rgba s = bilinear(fine, u * fineInv, v * fineInv);
-      if (mix > 0) {
-        Rgba c = bilinear(coarse, u * coarseInv, v * coarseInv);
-        float keep = 1 - mix;
-        s = {keep * s.r + mix * c.r, keep * s.g + mix * c.g, keep * s.b + mix * c.b, keep * s.a + mix * c.a};
-      }
-      if (tinted && s.a > 0) s = tintPixel(tint, s, dissolveTint ? prng_.nextDouble() : 0.0);
-      scratch_[i] = s;
+      float t = static_cast<float>(i);
+      Pixel4 s = bilinear(fine, fu + fdu * t, fv + fdv * t);
+      if (mix > 0) s += (bilinear(coarse, cu + cdu * t, cv + cdv * t) - s) * mix;
+      store(scratch_[i], s);
+      if (tinted && s[3] > 0) scratch_[i] = tintPixel(tint, scratch_[i], dissolveTint ? prng_.nextDouble() : 0.0);
     }
     compositeSpan(from, y, std::span<const Rgba>(scratch_.data(), n), placement.mode);
   }
