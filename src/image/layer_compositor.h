@@ -12,7 +12,10 @@
 // - scaled down by more than 2× (ρ, the longer of the layer-pixel steps in image pixels, > 2),
 //   it samples the MipPyramid trilinearly: level L = log2(ρ / 2), so each level serves down to 2×
 //   minification, mixing levels floor(L) and floor(L) + 1 — chosen over the nearest level
-//   because it has no visible seam when a placement's scale crosses a power of two;
+//   because it has no visible seam when a placement's scale crosses a power of two; an image
+//   so small that even the last (1 × 1) level is finer than that is drawn as that level's texel
+//   grown about its centre to one layer pixel, its alpha scaled down by the area it grew by (a
+//   soft dot carrying exactly the image's coverage, rather than an aliased hit or miss);
 // - each sample is tinted (image/tint.h), written to the scratch row, and the row is then
 //   composited onto the layer with the placement's blend mode (image/blend.h blendPixel), its
 //   alpha first multiplied by the selection's coverage at that pixel.

@@ -131,6 +131,22 @@ TEST(LayerCompositor, SingularOrNonFiniteMapsDrawNothing) {
   EXPECT_TRUE(touched(layer).empty());
 }
 
+TEST(LayerCompositor, ExtremeScalesStayFiniteAndInside) {
+  Image image = opaque(64, 64, {0.2f, 0.4f, 0.6f, 1});
+  Image tiny(16, 16);
+  place(tiny, image, {1e-3, 0, 0, 1e-3, 5.5, 5.5});  // the whole image a 0.064-pixel square
+  // Beyond the pyramid: a soft dot whose alpha adds up to the image's area in layer pixels.
+  EXPECT_NEAR(alphaSum(tiny), 0.064 * 0.064, 1e-6);
+  EXPECT_LE(touched(tiny).size(), 4u);
+  Image vanishing(16, 16);
+  place(vanishing, image, {1e-9, 0, 0, 1e-9, 5.5, 5.5});
+  EXPECT_LT(alphaSum(vanishing), 1e-12);
+  Image huge(16, 16);
+  place(huge, image, {1e6, 0, 0, 1e6, -3e7, -3e7});  // one texel covers the layer
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) expectPixel(huge.at(x, y), 0.2f, 0.4f, 0.6f, 1, 1e-5f);
+}
+
 TEST(LayerCompositor, ColourTintFollowsEveryModesFormula) {
   const Rgba pixel{0.5f, 0.25f, 1.0f, 1};
   const Rgb t{0.2f, 0.6f, 0.4f};
