@@ -1,5 +1,6 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it.
+// the simulation and writes SVG, PNG, PDF or OBJ; `deco fill` fills an area with a pattern image
+// placed by a scriptal (fill_command.h); `deco check` only parses, rewrites and loads it.
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "engine/constants.h"
+#include "fill_command.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
@@ -176,12 +178,18 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
   ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
-  runtime.load(o.scriptal);
+  // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
+  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
+  // after the top level ran, each followed by variableUpdated(NAME).
+  std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& assignment : o.sets) {
     auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
-    runtime.setVariable(assignment.substr(0, eq), assignment.substr(eq + 1));
+    sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
+  runtime.presetMenuValues(std::move(sets));
+  runtime.load(o.scriptal);
+  for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;
@@ -190,6 +198,7 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   }
 
   Scene scene;
+  scene.images = runtime.imageLibrary();  // what Image.render drew
   SceneRecorder recorder(scene);
   uint64_t steps = o.steps ? *o.steps : static_cast<uint64_t>(engine.getParameter(k::NumSimulationSteps));
   bool untilIdle = !o.steps && steps == 0;
@@ -246,7 +255,8 @@ int main(int argc, char** argv) {
   runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
   runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str();
   runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
-  runCmd->add_option("--set", o.sets, "Set a scriptal variable: NAME=VALUE (repeatable)");
+  runCmd->add_option("--set", o.sets,
+                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)");
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
@@ -255,6 +265,9 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+
+  FillOptions fillOptions;
+  CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
   std::string checked;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
@@ -267,6 +280,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*runCmd) run(o);
+    if (*fillCmd) {
+      runFill(fillOptions);
+      return 0;
+    }
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";
