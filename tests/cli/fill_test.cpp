@@ -3,8 +3,8 @@
 // or --into image of another size, an unknown blend mode, a bad option — is a clear error naming
 // the option and the file, exit code 2 (1 for a scriptal error), and leaves no output file. Then
 // what a fill draws, read back from its PNG: a 1-pixel marker placed where translate, rotate and
-// scale put it, the fill colour's tint, the mask, --into and --mode, --origin, 16-bit pattern
-// input, and determinism (same scriptal and seed: the same bytes; another seed: other bytes).
+// scale put it, the fill colour's tint, the mask, --into and --mode, --origin, 16-bit PNG and
+// TGA pattern input, TGA output, and determinism (same scriptal and seed: the same bytes; another seed: other bytes).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -234,13 +234,19 @@ TEST_F(Fill, OriginAndForegroundReachTheScriptal) {
   EXPECT_NEAR(out.at(3, 7).g, 128 / 255.0, 1.0 / 255);
 }
 
-TEST_F(Fill, SixteenBitPatternsLoad) {
+TEST_F(Fill, SixteenBitPngAndTgaPatternsLoad) {
   fs::copy_file(kSource / "tests" / "fixtures" / "patterns" / "tile16.png", work() / "tile16.png");
   fs::copy_file(kSource / "scriptals" / "patterns" / "tile.png", work() / "tile8.png");
+  Image::load(work() / "tile8.png").save(work() / "tile.tga");
   write("one.js", placeAt("RenderAPI.translate(16, 16)"));
   ASSERT_EQ(deco("fill one.js --pattern tile16.png --size 32x32 -o a.png").exitCode, 0);
   ASSERT_EQ(deco("fill one.js --pattern tile8.png --size 32x32 -o b.png").exitCode, 0);
+  ASSERT_EQ(deco("fill one.js --pattern tile.tga --size 32x32 -o c.png").exitCode, 0);
   EXPECT_EQ(bytes("a.png"), bytes("b.png")) << "the 16-bit and 8-bit tiles are the same picture";
+  EXPECT_EQ(bytes("c.png"), bytes("b.png")) << "the TGA and PNG tiles are the same picture";
+  // TGA output too.
+  ASSERT_EQ(deco("fill one.js --pattern tile8.png --size 32x32 -o d.tga").exitCode, 0);
+  EXPECT_EQ(read("d.tga").at(5, 5), read("b.png").at(5, 5));
 }
 
 TEST_F(Fill, SameSeedSameBytesOtherSeedOtherBytes) {
