@@ -141,7 +141,7 @@ void runFill(const FillOptions& o) {
     std::cerr << prefix << text << "\n";
   };
 
-  Scene scene = recordPatternFill(run);
+  Scene scene = std::move(recordPatternFill(run).scene);
   // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the
   // document's layer — here --into or transparency — with the fill's mode and opacity, through
   // the selection.

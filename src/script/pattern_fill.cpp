@@ -26,7 +26,7 @@ void enterPatternFill(ScriptRuntime& runtime, const PatternFillArea& area, std::
   runtime.callMethod(JSValueToObject(ctx, enter, nullptr), nullptr, args);
 }
 
-Scene recordPatternFill(const PatternFillRun& run) {
+PatternFillResult recordPatternFill(const PatternFillRun& run) {
   Engine engine(EngineLimits{run.maxModules});
   engine.prng().reseed(run.seed);
   RuntimeOptions options;
@@ -40,7 +40,8 @@ Scene recordPatternFill(const PatternFillRun& run) {
   runtime.load(run.scriptal);
   for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
 
-  Scene scene;
+  PatternFillResult result;
+  Scene& scene = result.scene;
   scene.images = runtime.imageLibrary();
   SceneRecorder recorder(scene);
   uint64_t steps = static_cast<uint64_t>(engine.getParameter(k::NumSimulationSteps));
@@ -58,7 +59,8 @@ Scene recordPatternFill(const PatternFillRun& run) {
     recorder.beginFrame();
     engine.renderPass(recorder);
   }
-  return scene;
+  result.menus = runtime.menus();
+  return result;
 }
 
 }  // namespace deco

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/log_level.h"
+#include "engine/menu.h"
 #include "image/image.h"
 #include "render/render_api.h"
 #include "render/scene.h"
@@ -49,10 +50,20 @@ struct PatternFillRun {
   std::function<void(LogLevel, const std::string&)> log;
 };
 
+struct PatternFillResult {
+  // The final frame: the top-level calls then the modules' calls, in the y-down scene of the
+  // area, with the run's images (Scene::images) and no scene box; render/pattern_canvas.h's
+  // renderPatternFill turns it into pixels.
+  Scene scene;
+  // The scriptal's menus with the values the run used (ScriptRuntime::menus): what a host with a
+  // dialog (the studio's fill mode) shows; a change is shown by running again with the values
+  // in `sets`.
+  std::vector<MenuPanel> menus;
+};
+
 // Runs the scriptal in pattern-fill mode — its top level, then simulation steps while a module
-// asks to be called again (or the kNumSimulationSteps it sets) — and returns the final frame:
-// the top-level calls then the modules' calls, in the y-down scene of the area, with the run's
-// images (Scene::images) and no scene box. Throws as ScriptRuntime::load does.
-Scene recordPatternFill(const PatternFillRun& run);
+// asks to be called again (or the kNumSimulationSteps it sets). Throws as ScriptRuntime::load
+// does, and MenuError for a --set value a menu item does not take.
+PatternFillResult recordPatternFill(const PatternFillRun& run);
 
 }  // namespace deco

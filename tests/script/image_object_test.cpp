@@ -188,7 +188,8 @@ TEST(ShippedStylePattern, RunsUnchanged) {
   run.sets = {{"spacing", "8"}};
   std::vector<std::string> messages;
   run.log = [&](LogLevel, const std::string& text) { messages.push_back(text); };
-  Scene scene = recordPatternFill(run);
+  PatternFillResult result = recordPatternFill(run);
+  const Scene& scene = result.scene;
   ASSERT_EQ(messages.size(), 1u);
   EXPECT_EQ(messages[0], "shipped-style: OpenDeco 200x150 at 13,7 visible 200x150 at 13,7 gl 0 fg 0,0,0 paths 0 "
                          "box 200x150 preview false");
@@ -199,6 +200,14 @@ TEST(ShippedStylePattern, RunsUnchanged) {
   EXPECT_EQ(images, 6u * 5u);
   ASSERT_TRUE(scene.images);
   EXPECT_EQ(scene.images->size(), 1u);
+  // The decoMenu panel, with the value --set gave.
+  ASSERT_EQ(result.menus.size(), 1u);
+  EXPECT_EQ(result.menus[0].title, "Shipped Style");
+  ASSERT_EQ(result.menus[0].items.size(), 3u);
+  EXPECT_EQ(result.menus[0].items[0].name, "spacing");
+  const double* spacing = std::get_if<double>(&result.menus[0].items[0].value.value);
+  ASSERT_TRUE(spacing);
+  EXPECT_EQ(*spacing, 8);
 }
 
 TEST_F(PatternFillMode, AMissingSelectedPathIsAnErrorNamingIt) {
