@@ -3,7 +3,7 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image,
+// Not declared because not implemented yet:
 // Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
 // environments, RenderAPI.genCylinder, setLight, setMaterial.
 //
@@ -91,7 +91,7 @@ declare const kDecoHandleFlag: number;
 declare const kDecoInactiveHandle: number;
 /** RenderAPI getParameter (314): the renderer's name ("OpenDeco"). */
 declare const kRenderAPIname: number;
-/** RenderAPI getParameter (315): the updated bounding box, [min, max] (not available from this renderer yet). */
+/** RenderAPI getParameter (315): the updated bounding box, [min, max] (answered in a pattern fill: the fill area; not available from deco run's renderer yet). */
 declare const kUpdatedBoundingBox: number;
 /** RenderAPI parameter (316): "DeleteGroupShape". */
 declare const kDeleteGroupShape: number;
@@ -108,6 +108,83 @@ declare const kEmptyFrame: number;
 declare const kpsStartTask: number;
 /** RenderAPI.command (405): finish the progress task. */
 declare const kpsFinishTask: number;
+
+/** Pattern fill, RenderAPI.getParameter (1001): the fill area's size in pixels (a Vector). */
+declare const kpsSize: number;
+/** Pattern fill, RenderAPI.getParameter (1002): the fill area's top-left corner in the document (a Vector). */
+declare const kpsOrigin: number;
+/** Pattern fill, RenderAPI.getParameter (1003): the pattern, an Image. */
+declare const kpsPattern: number;
+/** Pattern fill, RenderAPI.getParameter (1004): the selected paths, an array of Geometry. */
+declare const kpsSelectedPaths: number;
+/** Pattern fill, RenderAPI.getParameter (1005): the size of the visible part of the document (a Vector). */
+declare const kpsVisibleSize: number;
+/** Pattern fill, RenderAPI.getParameter (1006): the top-left corner of the visible part of the document (a Vector). */
+declare const kpsVisibleOrigin: number;
+/** Pattern fill, RenderAPI.getParameter (1007): the foreground colour (.r .g .b). */
+declare const kpsForegroundColor: number;
+/** Pattern fill, RenderAPI.setParameter (1008): the script's estimate of the pixel coverage. */
+declare const kpsPixelCoverage: number;
+/** Pattern fill, RenderAPI.getParameter (1009): whether the host renders with OpenGL. */
+declare const kpsUseOpenGL: number;
+/** Image / RenderAPI parameter (1010): how the fill colour tints the image's pixels, a kpsBlend constant (default kpsBlendMultiply: a white fill colour leaves the image unchanged; the fill colour's alpha is the tint's strength). */
+declare const kpsColorBlendMode: number;
+/** Image / RenderAPI parameter (1011): how the placed image composites onto what is below, a kpsBlend constant (default kpsBlendNormal). */
+declare const kpsPatternBlendMode: number;
+/** Blend mode (1050) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendNormal: number;
+/** Blend mode (1051) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDarken: number;
+/** Blend mode (1052) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLighten: number;
+/** Blend mode (1053) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHue: number;
+/** Blend mode (1054) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSaturation: number;
+/** Blend mode (1055) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColor: number;
+/** Blend mode (1056) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLuminosity: number;
+/** Blend mode (1057) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendMultiply: number;
+/** Blend mode (1058) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendScreen: number;
+/** Blend mode (1059) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDissolve: number;
+/** Blend mode (1060) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendOverlay: number;
+/** Blend mode (1061) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHardLight: number;
+/** Blend mode (1062) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSoftLight: number;
+/** Blend mode (1063) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDifference: number;
+/** Blend mode (1064) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendExclusion: number;
+/** Blend mode (1065) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColorDodge: number;
+/** Blend mode (1066) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendColorBurn: number;
+/** Blend mode (1067) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearDodge: number;
+/** Blend mode (1068) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearBurn: number;
+/** Blend mode (1069) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLinearLight: number;
+/** Blend mode (1070) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendVividLight: number;
+/** Blend mode (1071) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendPinLight: number;
+/** Blend mode (1072) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendHardMix: number;
+/** Blend mode (1073) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendLighterColor: number;
+/** Blend mode (1074) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDarkerColor: number;
+/** Blend mode (1075) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendSubtraction: number;
+/** Blend mode (1076) for kpsColorBlendMode / kpsPatternBlendMode. */
+declare const kpsBlendDivide: number;
 /** Engine.addEnvironment's flag (800): the environment receives no input events. */
 declare const kEnvDontProcessEvents: number;
 
@@ -484,8 +561,8 @@ interface DecoRenderAPI {
 
   /** Sets a renderer parameter (kRenderID, kRenderOrder, kGeometryID, …); accepted, most have no effect in the headless host. */
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
-  /** Reads a renderer parameter; only kRenderAPIname ("OpenDeco") is available. */
-  getParameter(type: DecoConstant): string;
+  /** Reads a renderer parameter: kRenderAPIname ("OpenDeco") always; in a pattern fill (deco fill) also the fill's, see DecoFillParameters. */
+  getParameter(type: DecoConstant): any;
   /** A host command (kCommandNewGroup, kCommandNextFrame, …); accepted, no effect in the headless host. */
   command(which: DecoConstant, ...args: any[]): void;
 
@@ -506,8 +583,39 @@ interface DecoRenderAPI {
   /** Forgets the named instance, so that it can be defined again. */
   deleteInstance(name: string): void;
 }
-/** The engine's renderer; top-level code may draw through it too (replayed at every render pass). */
+/**
+ * The engine's renderer; top-level code may draw through it too (replayed at every render pass).
+ * In a pattern fill (deco fill; src/script/js/pattern_fill.js) the scene is the fill area in pixels,
+ * y down, origin at its top-left corner (0…kpsSize), and getParameter answers (fresh copies):
+ * kpsSize / kpsVisibleSize, kpsOrigin / kpsVisibleOrigin (Vector2), kpsPattern (the pattern, an Image,
+ * the same object each time), kpsSelectedPaths (Geometry[], from --path), kpsForegroundColor ({r, g, b}),
+ * kpsUseOpenGL (0), kUpdatedBoundingBox ([min, max] of the area).
+ */
 declare const RenderAPI: DecoRenderAPI;
+
+/**
+ * Image (paper Appendix F; src/script/js/image.js): a PNG (8- or 16-bit) or TGA image, and the pattern of a fill.
+ * render(api) draws it CENTRED on the api's origin, one pixel per unit, rows along local +y, after sending its
+ * kpsColorBlendMode (default kpsBlendMultiply: the fill colour multiplies its pixels; white or no Color leaves
+ * them) and kpsPatternBlendMode (default kpsBlendNormal: how it composites onto the layer).
+ */
+declare class Image {
+  /** An empty image, or the file loaded (relative to the scriptal). */
+  constructor(file?: string);
+  /** Loads a PNG or TGA file (relative to the scriptal); returns this image. Throws naming the file. */
+  load(file: string): this;
+  /** Writes 8-bit PNG or TGA by the extension (relative to the scriptal), atomically. */
+  save(file: string): void;
+  /** The size in pixels, a new Vector2. */
+  getSize(): Vector2;
+  /** kpsSize: the size (a new Vector2); kpsColorBlendMode / kpsPatternBlendMode: the kpsBlend constant. */
+  getParameter(type: DecoConstant): Vector2 | number;
+  /** kpsColorBlendMode or kpsPatternBlendMode to one of the 27 kpsBlend constants (or its name); anything else throws. */
+  setParameter(type: DecoConstant, mode: DecoConstant): void;
+  /** Draws the image centred on the api's current origin (see above). */
+  render(api: DecoRenderAPI): void;
+}
+
 
 /**
  * The Collision environment's own methods (Engine.addEnvironment("Collision"), paper Section
@@ -975,9 +1083,9 @@ interface DecoPhotoshopMenuPanel {
 declare var decoMenu: { menuTitle?: string; panels: DecoPhotoshopMenuPanel[]; [detail: string]: any } | undefined;
 /** The parameters decoMenu's items are bound to (the script defines it). */
 declare var modelParameters: { [name: string]: any } | undefined;
-/** Set by the menu include: a copy of modelParameters; `parameters == previewParameters` tells a preview run (never, in OpenDeco). */
-declare var previewParameters: { [name: string]: any } | undefined;
-/** Set by the menu include to false; a host that interrupts a run sets it, and `run` returns early (OpenDeco never does). */
+/** Set by the menu include: a copy of modelParameters; `parameters == previewParameters` tells a preview run (never, in OpenDeco). deco fill sets it to null before the script runs. */
+declare var previewParameters: { [name: string]: any } | null | undefined;
+/** Set by the menu include to false (and by deco fill before the script runs); a host that interrupts a run sets it, and `run` returns early (OpenDeco never does). */
 declare var restart: boolean | undefined;
 /** Set by the menu include to false unless the host set it: true means "do not run the model". */
 declare var skipRun: boolean | undefined;

@@ -3,8 +3,10 @@ add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
-add_library(deco_image STATIC image/image.cpp image/blend.cpp)
-target_link_libraries(deco_image PUBLIC deco_core)
+add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
+  image/affine2.cpp image/layer_compositor.cpp)
+find_package(ZLIB REQUIRED)
+target_link_libraries(deco_image PUBLIC deco_core PRIVATE ZLIB::ZLIB)
 
 # SVG import: svg++ (header-only, Debian libsvgpp-dev) over libxml2; OBJ meshes as
 # vertex-vertex structures (MeshLoader) with tinyobjloader, in double precision everywhere (its
@@ -17,14 +19,19 @@ target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 ti
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
+  render/image_library.cpp
+  render/image_blending.cpp
+  render/tinted_images.cpp
   render/scene.cpp
   render/view.cpp
   render/bounds.cpp
   render/path_canvas.cpp
   render/svg_target.cpp
+  render/cairo_paths.cpp
   render/cairo_target.cpp
-  render/obj_target.cpp)
-target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
+  render/obj_target.cpp
+  render/pattern_canvas.cpp)
+target_link_libraries(deco_render PUBLIC deco_core deco_image PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
@@ -58,7 +65,9 @@ add_library(deco_script STATIC
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp
-  script/script_menus.cpp)
+  script/script_menus.cpp
+  script/image_natives.cpp
+  script/pattern_fill.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
@@ -77,4 +86,6 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/menu.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/menu.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/image.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/pattern_fill.js)

@@ -10,6 +10,7 @@
 #include "engine/constants.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
+#include "script/image_natives.h"
 #include "script/native_function.h"
 #include "script/mesh_loader.h"
 #include "script/script_menus.h"
@@ -317,6 +318,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   installGeometryNatives(ctx, natives);
   installEnvironmentNatives(ctx, natives);
   installMenuNatives(ctx, natives);
+  installImageNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

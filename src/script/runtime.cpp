@@ -15,7 +15,7 @@ namespace deco {
 
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
-    geometry, environment, user_objects, mesh_loader, symmetry, menu;
+    geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill;
 }
 
 namespace {
@@ -56,6 +56,7 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
   ctx_ = JSGlobalContextCreate(nullptr);
   sink_ = &topLevelRecorder_;
   engine_.setHooks(this);
+  engine_.setImages(images_);
   boot();
 }
 
@@ -126,6 +127,8 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
   evaluatePrelude(embedded::symmetry, "symmetry.js");
   evaluatePrelude(embedded::menu, "menu.js");
+  evaluatePrelude(embedded::image, "image.js");
+  evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");

@@ -15,12 +15,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/log_level.h"
 #include "engine/engine.h"
 #include "engine/menu.h"
+#include "render/image_library.h"
 #include "script/environment_host.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
@@ -136,6 +138,10 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // A sink of the command stream: 0 is sink(), k ≥ 1 the engine's environment k - 1.
   RenderAPI& sinkAt(int sink);
   ScriptEnvironmentHost& environmentHost() { return *environmentHost_; }
+  // The images of this run (the Image object, a pattern fill's pattern): a host hands the same
+  // library to the Scene it records (Scene::images) so that targets resolve Op::Image ids.
+  ImageLibrary& images() { return *images_; }
+  const std::shared_ptr<ImageLibrary>& imageLibrary() const { return images_; }
   // Calls a JS function with `self` as this; a JS exception is thrown as ScriptThrown.
   JSValueRef callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args);
   std::filesystem::path resolve(const std::string& name) const;
@@ -214,6 +220,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
       topologyClearedFn_;
   std::unique_ptr<ScriptEnvironmentHost> environmentHost_;
   std::unique_ptr<ScriptMenus> menus_;
+  std::shared_ptr<ImageLibrary> images_ = std::make_shared<ImageLibrary>();
 };
 
 }  // namespace deco
