@@ -28,7 +28,7 @@ target_link_libraries(deco_render PUBLIC deco_core PkgConfig::CAIRO)
 
 add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
-  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp)
+  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp env/brush_environment.cpp)
 # include/deco/environment.h is the public SDK header (installed with the headers it includes).
 target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(deco_env PUBLIC deco_engine deco_geometry ${CMAKE_DL_LIBS})
@@ -75,4 +75,11 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/environment.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/host.js)
+
+# The plug-in layer (paper Sections 4.3, 8, 10): a Session — one model being edited, with its
+# input, undo journal and events file — shared by `deco run --events` and the studio.
+add_library(deco_host STATIC host/session.cpp host/undo_journal.cpp host/handle_picker.cpp host/shape_picker.cpp
+  host/event_file.cpp)
+target_link_libraries(deco_host PUBLIC deco_script nlohmann_json::nlohmann_json)

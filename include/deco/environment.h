@@ -43,7 +43,7 @@ namespace deco {
 
 class CommandList;
 
-inline constexpr int kEnvironmentAbiVersion = 1;
+inline constexpr int kEnvironmentAbiVersion = 2;
 
 class EnvironmentError : public std::runtime_error {
  public:
@@ -188,6 +188,12 @@ class Environment : public StateTrackingAPI {
 
   // The engine removed a module: drop what the environment keeps of it.
   virtual void removeModule(ModuleId id) { (void)id; }
+  // Undo and redo (paper Section 10): undo suspends the modules of an undo step — the
+  // environment sets aside what it keeps of them (the default drops it, as removeModule) —
+  // and redo resumes them: what was set aside is back as it was. A suspended module that is
+  // never resumed (a new interaction dropped the redo branch) gets removeModule.
+  virtual void suspendModule(ModuleId id) { removeModule(id); }
+  virtual void resumeModule(ModuleId id) { (void)id; }
 
   // The environment's own drawing into the scene, each frame; false: nothing to draw.
   virtual bool render(RenderAPI& api) { (void)api; return false; }

@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,6 +82,24 @@ class EngineHooks {
   virtual void modulesCleared(ModuleId end) { (void)end; }
 };
 
+// Modules taken out of the engine by Engine::detachModules (undo, paper Section 10), with
+// their state and saved render calls, until reattachModules puts them back or
+// discardModules lets them go. Move-only; destroying it without either destroys the modules.
+class DetachedModules {
+ public:
+  DetachedModules();
+  ~DetachedModules();
+  DetachedModules(DetachedModules&&) noexcept;
+  DetachedModules& operator=(DetachedModules&&) noexcept;
+  bool empty() const { return size() == 0; }
+  size_t size() const;
+
+ private:
+  friend class Engine;
+  struct Item;
+  std::vector<Item> items_;
+};
+
 struct EngineLimits {
   size_t maxModules = 10'000'000;
 };
@@ -102,6 +121,16 @@ class Engine {
   bool contains(ModuleId id) const;
   Module& module(ModuleId id);
   size_t moduleCount() const { return live_; }
+  // Undo (paper Section 10; the journal is src/host/undo_journal.h). detachModules takes the
+  // live modules among `ids` out of the list as removeModule would (the hooks' moduleRemoved,
+  // each environment's suspendModule), but keeps them; reattachModules puts them back with
+  // their ids, state and saved calls, each right after the module that preceded it in the list
+  // when it was detached (at the front when none did, at the end when that one is gone), and
+  // tells each environment (resumeModule); discardModules destroys them for good and tells
+  // each environment (removeModule). Not during a pass (EngineError).
+  DetachedModules detachModules(std::span<const ModuleId> ids);
+  void reattachModules(DetachedModules&& detached);
+  void discardModules(DetachedModules&& detached);
   // Live modules in list order.
   std::vector<ModuleId> moduleIds() const;
   // Every id given out so far is below this one (ids are never reused).
@@ -165,6 +194,7 @@ class Engine {
     std::unique_ptr<Environment> environment;
     bool processEvents = true;
   };
+  friend class DetachedModules;
   struct Entry;
   struct Run;  // a run of modules handed to a ModuleBatcher
   Entry* find(ModuleId id) const;

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "env/brush_environment.h"
 #include "env/collision_environment.h"
 #include "env/biggest_circle_environment.h"
 
@@ -12,6 +13,7 @@ std::span<const EnvironmentEntry> builtinEnvironments() {
   static const std::vector<EnvironmentEntry> entries = {
       {kEnvironmentAbiVersion, "Collision", &makeEnvironment<CollisionEnvironment>},
       {kEnvironmentAbiVersion, "BiggestCircle", &makeEnvironment<BiggestCircleEnvironment>},
+      {kEnvironmentAbiVersion, "Brush", &makeEnvironment<BrushEnvironment>},
   };
   return entries;
 }

@@ -265,8 +265,25 @@ void CollisionEnvironment::endEnvironmentPass() {
 }
 
 void CollisionEnvironment::removeModule(ModuleId id) {
+  suspended_.erase(id);
   index_.removeOwner(id);
   std::erase_if(delayed_, [&](const Delayed& d) { return d.request.owner == id; });
+}
+
+void CollisionEnvironment::suspendModule(ModuleId id) {
+  std::vector<std::pair<Shape, std::string>> shapes;
+  index_.forEach([&](const Shape& shape, uint64_t owner, std::string_view shapeId) {
+    if (owner == id) shapes.emplace_back(shape, std::string(shapeId));
+  });
+  removeModule(id);
+  if (!shapes.empty()) suspended_[id] = std::move(shapes);
+}
+
+void CollisionEnvironment::resumeModule(ModuleId id) {
+  auto it = suspended_.find(id);
+  if (it == suspended_.end()) return;
+  for (const auto& [shape, shapeId] : it->second) index_.insert(shape, id, shapeId);
+  suspended_.erase(it);
 }
 
 // --- obstacles and the boundary ---

@@ -38,12 +38,15 @@
 //   the answer does not depend on the order the modules were called in (Section 6.2); then the
 //   shapes are stored (unless kDontAddGeometry) and the callbacks of those that collide are
 //   called, in the order of the queries.
-// A removed module's shapes and delayed queries are dropped (removeModule).
+// A removed module's shapes and delayed queries are dropped (removeModule). Undo sets a
+// module's shapes aside (suspendModule; its delayed queries are dropped) and redo stores them
+// again (resumeModule).
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "deco/environment.h"
@@ -63,6 +66,8 @@ class CollisionEnvironment : public Environment {
   void delayedQuery(const Args& input, const Callback& callback) override;
   void endEnvironmentPass() override;
   void removeModule(ModuleId id) override;
+  void suspendModule(ModuleId id) override;
+  void resumeModule(ModuleId id) override;
   bool render(RenderAPI& api) override;
 
   void line(Vector3 a, Vector3 b) override;
@@ -114,6 +119,8 @@ class CollisionEnvironment : public Environment {
   std::vector<Polygon> outline(const GeometryRef& geometry, const char* method);
 
   CollisionIndex index_;
+  // Shapes of suspended modules (undo), with their ids, until resumed or removed.
+  std::unordered_map<ModuleId, std::vector<std::pair<Shape, std::string>>> suspended_;
   std::vector<Shape> pending_;
   std::vector<Delayed> delayed_;
   std::vector<Obstacle> obstacles_;

@@ -116,7 +116,7 @@ Variant ScriptEnvironmentHost::fromJS(JSValueRef v, int depth) {
 JSValueRef ScriptEnvironmentHost::toJS(const Variant& value) {
   JSContextRef ctx = rt_.context();
   const auto& v = value.value;
-  if (v.valueless_by_exception() || std::holds_alternative<std::monostate>(v)) return JSValueMakeUndefined(ctx);
+  if (v.valueless_by_exception() || std::holds_alternative<std::monostate>(v)) return JSValueMakeNull(ctx);
   if (auto* d = std::get_if<double>(&v)) return JSValueMakeNumber(ctx, *d);
   if (auto* b = std::get_if<bool>(&v)) return JSValueMakeBoolean(ctx, *b);
   if (auto* s = std::get_if<std::string>(&v)) return js::makeString(ctx, *s);

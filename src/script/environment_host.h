@@ -5,7 +5,7 @@
 // VectorValue of that size; Frame2/Frame3 → Frame; a module added with Engine.addModule →
 // ModuleRef (its engine id); arrays → Args; any other object → ObjectRef, which keeps the JS
 // object alive while a copy of it lives (a pending Callback, say).
-// Variant → JS: the inverse; a ModuleRef of a module that is gone (or not a scriptal's) is
+// Variant → JS: the inverse (a null Variant is null); a ModuleRef of a module that is gone (or not a scriptal's) is
 // null. A query's answer (Section 6.1): nothing → undefined; one value → that value; a list in
 // which strings name the values after them → an object {name: value} (an unnamed value under
 // its position); a list without names → an array.

@@ -276,6 +276,19 @@ DECO_NATIVE(renderPass) {
   });
 }
 
+// RenderAPI.command(which): to the host (RuntimeOptions::command).
+DECO_NATIVE(hostCommand) {
+  return guarded(ctx, self, exception, [&] {
+    auto& rt = runtimeOf(self);
+    int which = static_cast<int>(number(ctx, argc, argv, 0));
+    if (rt.options().command) {
+      rt.syncBatch();
+      rt.options().command(which);
+    }
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
 }  // namespace
 
 void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
@@ -306,6 +319,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"currentFrame", currentFrame},
       {"producePass", producePass},
       {"renderPass", renderPass},
+      {"hostCommand", hostCommand},
   };
   JSClassDefinition definition = kJSClassDefinitionEmpty;
   definition.className = "DecoNatives";

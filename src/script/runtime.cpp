@@ -14,7 +14,7 @@ namespace deco {
 
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
-    geometry, environment, user_objects, mesh_loader, symmetry;
+    geometry, environment, user_objects, mesh_loader, symmetry, host;
 }
 
 namespace {
@@ -123,6 +123,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::user_objects, "user_objects.js");
   evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
   evaluatePrelude(embedded::symmetry, "symmetry.js");
+  evaluatePrelude(embedded::host, "host.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");

@@ -44,6 +44,9 @@ struct ScriptThrown : Base, ThrownByScript {
 struct RuntimeOptions {
   std::function<void(LogLevel, const std::string&)> log;
   double stepTimeLimitSeconds = 20;  // a step running longer is stopped as a runaway
+  // RenderAPI.command(which) of the scriptal (kCommandNewGroup, kCommandNextFrame, …): the
+  // host's to act on; none ignores them.
+  std::function<void(int command)> command;
 };
 
 class ScriptRuntime : public EngineHooks, public ModuleBatcher {

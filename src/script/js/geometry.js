@@ -411,17 +411,58 @@
       return { label: e.label, kind: e.geometry ? "geometry" : "callback", optional: e.enable !== null };
     }));
   };
-  // A host hands the shape in `file` to exposed entry `index` (the first is the obstacle, the
-  // shape the user clicked into): a callback is called with a new Geometry, an exposed
-  // Geometry gets the shape as its content. `what` names the host's option in errors.
-  globalThis.__decoHandExposedGeometry = function (index, file, what) {
+  function entryAt(index, what) {
     if (exposed.length === 0)
       throw __decoPlainError(what + ": the scriptal exposes no geometry (it would call Engine.exposeGeometry(label, callback))");
     if (index >= exposed.length)
       throw __decoPlainError(what + ": the scriptal exposes " + exposed.length + " geometries, not " + (index + 1));
-    var entry = exposed[index], shape = Engine.loadGeometry(file);
-    if (entry.geometry) entry.geometry.__replaceCalls(shape.__stream());
+    return exposed[index];
+  }
+  function shapeOf(calls) {
+    if (calls === null) return null;
+    var g = new Geometry();
+    g.__replaceCalls(calls);
+    return g;
+  }
+  // A host hands a shape to exposed entry `index` (the first is the obstacle, the shape the
+  // user clicked into): a callback is called with it (null: the click hit no shape), an
+  // exposed Geometry gets the shape as its content. The shape is the file `file`
+  // (__decoHandExposedGeometry) or recorded calls in the CommandList encoding
+  // (__decoHandExposedShape). `what` names the host's option in errors.
+  function hand(entry, shape) {
+    if (entry.geometry) { if (shape) entry.geometry.__replaceCalls(shape.__stream()); }
     else callbackOf(entry).call(globalThis, shape);
+  }
+  globalThis.__decoHandExposedGeometry = function (index, file, what) {
+    var entry = entryAt(index, what);
+    hand(entry, Engine.loadGeometry(file));
+  };
+  globalThis.__decoHandExposedShape = function (index, calls, what) {
+    hand(entryAt(index, what), shapeOf(calls));
+  };
+  // The user replaced exposed symbol `index` by `calls` (null: back to the default,
+  // recoloured with `color`, [r, g, b]): a callback entry gets callbackName(newGeometry,
+  // changeType, newColor) with changeType 1 (replaced) or 0 (default) and newColor a Vector3;
+  // a Geometry entry gets the new content (null: the content it had before the first
+  // replacement).
+  globalThis.__decoReplaceExposedSymbol = function (index, calls, color, what) {
+    var entry = entryAt(index, what), shape = shapeOf(calls);
+    if (entry.geometry) {
+      if (entry.original === undefined) entry.original = entry.geometry.__stream().slice();
+      entry.geometry.__replaceCalls(shape ? shape.__stream() : entry.original);
+    } else {
+      callbackOf(entry).call(globalThis, shape, shape ? 1 : 0, new Vector3(color[0], color[1], color[2]));
+    }
+  };
+  // The checkbox beside optional symbol `index`: enableCallbackName(enabled).
+  globalThis.__decoEnableExposedSymbol = function (index, enabled, what) {
+    var entry = entryAt(index, what);
+    if (entry.enable === null)
+      throw __decoPlainError(what + ": exposed geometry \"" + entry.label + "\" has no enable callback");
+    var f = globalThis[entry.enable];
+    if (typeof f !== "function")
+      throw __decoPlainError("Engine.exposeGeometry(\"" + entry.label + "\"): no function named " + entry.enable);
+    f.call(globalThis, !!enabled);
   };
 
   // For environment bindings (a C++ environment given a Geometry, e.g. Collision.addObstacle):

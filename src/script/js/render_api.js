@@ -353,12 +353,13 @@
     if (key === kRenderAPIname) return "OpenDeco";
     throw new TypeError("RenderAPI.getParameter: parameter " + String(type) + " is not available from this renderer");
   };
-  // Commands mark host-level events (a new undo group, the next animation frame, progress);
-  // a headless run has no such events, so the command is accepted and has no effect there.
+  // Commands mark host-level events (a new undo group, the next animation frame, progress):
+  // each goes to the host (RuntimeOptions::command; src/host/session.h takes
+  // kCommandNewGroup as an undo point), which may ignore it.
   // Appendix D lists setSceneBBox on the RenderAPI too: it is the engine's window.
   proto.setSceneBBox = function () { Engine.setSceneBBox.apply(Engine, arguments); };
   proto.command = function (which) {
-    __decoConstant(which, "RenderAPI.command");
+    __native.hostCommand(__decoConstant(which, "RenderAPI.command"));
   };
 
   // Instances (paper Section 7.2): instantiate returns 1 when the instance exists (and draws

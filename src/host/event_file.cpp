@@ -1,0 +1,274 @@
+#include "host/event_file.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace deco {
+
+namespace {
+
+using json = nlohmann::json;
+using Type = InputEvent::Type;
+
+struct TypeInfo {
+  Type type;
+  const char* name;
+  std::set<std::string> fields;  // besides type, t and steps
+};
+
+const std::vector<TypeInfo>& types() {
+  static const std::set<std::string> pointer = {"x", "y", "pressure", "tiltX", "tiltY", "shift", "ctrl", "alt", "meta"};
+  static const std::vector<TypeInfo> table = {
+      {Type::PointerDown, "pointerdown", pointer},
+      {Type::PointerMove, "pointermove", pointer},
+      {Type::PointerUp, "pointerup", pointer},
+      {Type::Click, "click", {"x", "y"}},
+      {Type::Menu, "menu", {"owner", "name", "value"}},
+      {Type::Undo, "undo", {}},
+      {Type::Redo, "redo", {}},
+      {Type::Key, "key", {"key", "shift", "ctrl", "alt", "meta"}},
+      {Type::Symbol, "symbol", {"index", "file", "color"}},
+      {Type::Enable, "enable", {"index", "enabled"}},
+      {Type::Step, "step", {}},
+  };
+  return table;
+}
+
+const TypeInfo& infoOf(Type type) {
+  for (const auto& info : types())
+    if (info.type == type) return info;
+  throw std::logic_error("event type without a name");
+}
+
+// Reads the fields of one event, each error naming the file, the event and the field.
+class EventReader {
+ public:
+  EventReader(const std::string& file, size_t index, const json& object) : file_(file), index_(index), object_(object) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+    throw EventFileError(file_ + ": event " + std::to_string(index_) + (field.empty() ? "" : ": field \"" + field + "\"") +
+                         ": " + message);
+  }
+  bool has(const char* field) const { return object_.contains(field); }
+  const json& get(const char* field) const {
+    if (!has(field)) fail(field, "missing");
+    return object_.at(field);
+  }
+  double number(const char* field, double fallback, bool required = false) const {
+    if (!has(field) && !required) return fallback;
+    const json& v = get(field);
+    if (!v.is_number()) fail(field, "expected a number, got " + v.dump());
+    return v.get<double>();
+  }
+  bool boolean(const char* field, bool fallback, bool required = false) const {
+    if (!has(field) && !required) return fallback;
+    const json& v = get(field);
+    if (!v.is_boolean()) fail(field, "expected true or false, got " + v.dump());
+    return v.get<bool>();
+  }
+  std::string string(const char* field) const {
+    const json& v = get(field);
+    if (!v.is_string()) fail(field, "expected a string, got " + v.dump());
+    return v.get<std::string>();
+  }
+  uint64_t count(const char* field, uint64_t fallback) const {
+    if (!has(field)) return fallback;
+    const json& v = get(field);
+    if (!v.is_number_integer() || v.get<int64_t>() < 0) fail(field, "expected a whole number ≥ 0, got " + v.dump());
+    return v.get<uint64_t>();
+  }
+
+ private:
+  const std::string& file_;
+  size_t index_;
+  const json& object_;
+};
+
+Variant menuValue(const EventReader& r, const json& v) {
+  if (v.is_boolean()) return v.get<bool>();
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_array() && (v.size() == 3 || v.size() == 4)) {
+    VectorValue vector;
+    vector.size = static_cast<int>(v.size());
+    double* c[] = {&vector.v.x, &vector.v.y, &vector.v.z, &vector.v.w};
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_number()) r.fail("value", "expected numbers in the vector, got " + v[i].dump());
+      *c[i] = v[i].get<double>();
+    }
+    return vector;
+  }
+  r.fail("value", "expected a number, a boolean, a string or a vector [x, y, z], got " + v.dump());
+}
+
+json menuValueJson(const Variant& v) {
+  if (auto b = v.get<bool>()) return *b;
+  if (auto d = v.get<double>()) return *d;
+  if (auto s = v.get<std::string>()) return *s;
+  if (auto vec = v.get<VectorValue>()) {
+    json a = json::array({vec->v.x, vec->v.y, vec->v.z});
+    if (vec->size == 4) a.push_back(vec->v.w);
+    return a;
+  }
+  return nullptr;
+}
+
+InputEvent readEvent(const std::string& file, size_t index, const json& object) {
+  EventReader r(file, index, object);
+  if (!object.is_object()) r.fail("", "expected an object {\"type\": …}, got " + object.dump());
+  std::string typeName = r.string("type");
+  const TypeInfo* info = nullptr;
+  for (const auto& t : types())
+    if (typeName == t.name) info = &t;
+  if (!info) r.fail("type", "unknown event type \"" + typeName + "\"");
+  for (const auto& [key, value] : object.items())
+    if (key != "type" && key != "t" && key != "steps" && !info->fields.count(key))
+      r.fail(key, "not a field of a " + typeName + " event");
+
+  InputEvent e;
+  e.type = info->type;
+  e.t = r.number("t", 0);
+  e.steps = r.count("steps", e.isPointer() ? 1 : 0);
+  switch (e.type) {
+    case Type::PointerDown:
+    case Type::PointerMove:
+    case Type::PointerUp:
+      e.pressure = r.number("pressure", 1);
+      e.tiltX = r.number("tiltX", 0);
+      e.tiltY = r.number("tiltY", 0);
+      [[fallthrough]];
+    case Type::Click:
+      e.position = {r.number("x", 0, true), r.number("y", 0, true), 0};
+      break;
+    case Type::Menu:
+      e.owner = r.string("owner");
+      e.name = r.string("name");
+      e.value = menuValue(r, r.get("value"));
+      break;
+    case Type::Key:
+      e.key = r.string("key");
+      if (e.key.empty()) r.fail("key", "expected one character");
+      break;
+    case Type::Symbol: {
+      e.index = r.count("index", 0);
+      r.get("index");
+      if (r.has("file") && !r.get("file").is_null()) e.file = r.string("file");
+      if (r.has("color")) {
+        const json& c = r.get("color");
+        if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
+          r.fail("color", "expected [r, g, b], got " + c.dump());
+        e.color = {c[0].get<double>(), c[1].get<double>(), c[2].get<double>(), 1};
+      }
+      break;
+    }
+    case Type::Enable:
+      e.index = r.count("index", 0);
+      r.get("index");
+      e.enabled = r.boolean("enabled", true, true);
+      break;
+    case Type::Undo:
+    case Type::Redo:
+    case Type::Step: break;
+  }
+  if (e.isPointer() || e.type == Type::Key) {
+    e.shift = r.boolean("shift", false);
+    e.ctrl = r.boolean("ctrl", false);
+    e.alt = r.boolean("alt", false);
+    e.meta = r.boolean("meta", false);
+  }
+  return e;
+}
+
+}  // namespace
+
+const char* eventTypeName(InputEvent::Type type) { return infoOf(type).name; }
+
+EventLog parseEvents(const std::string& text, const std::string& name) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw EventFileError(name + ": not valid JSON: " + e.what());
+  }
+  auto fail = [&](const std::string& message) -> void { throw EventFileError(name + ": " + message); };
+  if (!doc.is_object()) fail("expected an object {\"deco-events\": 1, \"events\": […]}");
+  for (const auto& [key, value] : doc.items())
+    if (key != "deco-events" && key != "seed" && key != "events") fail("unknown field \"" + key + "\"");
+  if (!doc.contains("deco-events") || doc["deco-events"] != 1) fail("field \"deco-events\": expected 1 (the format's version)");
+  EventLog log;
+  if (doc.contains("seed")) {
+    const json& s = doc["seed"];
+    if (!s.is_number_unsigned() || s.get<uint64_t>() > UINT32_MAX) fail("field \"seed\": expected a whole number in [0, 4294967295]");
+    log.seed = s.get<uint32_t>();
+  }
+  if (!doc.contains("events") || !doc["events"].is_array()) fail("field \"events\": expected an array of events");
+  const json& events = doc["events"];
+  for (size_t i = 0; i < events.size(); ++i) log.events.push_back(readEvent(name, i, events[i]));
+  return log;
+}
+
+std::string formatEvents(const EventLog& log) {
+  // One event per line, fields in a fixed order: the same log gives the same bytes.
+  std::ostringstream out;
+  out << "{\"deco-events\": 1, \"seed\": " << log.seed << ",\n \"events\": [";
+  for (size_t i = 0; i < log.events.size(); ++i) {
+    const InputEvent& e = log.events[i];
+    json o = json::object();
+    o["type"] = eventTypeName(e.type);
+    switch (e.type) {
+      case Type::PointerDown:
+      case Type::PointerMove:
+      case Type::PointerUp:
+        o["pressure"] = e.pressure;
+        o["tiltX"] = e.tiltX;
+        o["tiltY"] = e.tiltY;
+        [[fallthrough]];
+      case Type::Click:
+        o["x"] = e.position.x;
+        o["y"] = e.position.y;
+        break;
+      case Type::Menu:
+        o["owner"] = e.owner;
+        o["name"] = e.name;
+        o["value"] = menuValueJson(e.value);
+        break;
+      case Type::Key: o["key"] = e.key; break;
+      case Type::Symbol:
+        o["index"] = e.index;
+        o["file"] = e.file ? json(*e.file) : json(nullptr);
+        o["color"] = json::array({e.color.r, e.color.g, e.color.b});
+        break;
+      case Type::Enable:
+        o["index"] = e.index;
+        o["enabled"] = e.enabled;
+        break;
+      case Type::Undo:
+      case Type::Redo:
+      case Type::Step: break;
+    }
+    if (e.isPointer() || e.type == Type::Key) {
+      o["shift"] = e.shift;
+      o["ctrl"] = e.ctrl;
+      o["alt"] = e.alt;
+      o["meta"] = e.meta;
+    }
+    o["t"] = e.t;
+    o["steps"] = e.steps;
+    out << (i ? ",\n  " : "\n  ") << o.dump();
+  }
+  out << "\n]}\n";
+  return out.str();
+}
+
+EventLog readEventFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(file, ec)) throw EventFileError(file.string() + ": cannot read the events file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseEvents(text.str(), file.string());
+}
+
+}  // namespace deco

@@ -1,0 +1,76 @@
+// The events file (README "Events files"): a session's input as JSON — what the studio records
+// and `deco run SCRIPTAL --events FILE` replays headless to the same scene, byte for byte.
+//
+//   { "deco-events": 1, "seed": 1, "events": [ {"type": "pointerdown", "x": 1, "y": 2, …}, … ] }
+//
+// Each event has a "type" and the fields of that type (all optional unless marked *):
+//   pointerdown, pointermove, pointerup: x*, y* (scene units), pressure (1), tiltX, tiltY (0,
+//                degrees), shift, ctrl, alt, meta (false)
+//   click:       x*, y* — a click into a shape of the boundary file (deco run --boundary)
+//   menu:        owner*, name*, value* (number, boolean, string, or [x, y, z(, w)])
+//   undo, redo
+//   key:         key* (one character), shift, ctrl, alt, meta
+//   symbol:      index*, file (an SVG file relative to the events file; null or absent: back to
+//                the default), color ([r, g, b] in [0, 1], default [0, 0, 0])
+//   enable:      index*, enabled*
+//   step:        — (only its steps)
+// and, for every type: "t" (ms since the session began; informational) and "steps", the
+// simulation steps that run after the event before the next one: default 1 for pointer events,
+// 0 for the others. "seed" (default 1) seeds the engine's generator.
+// Errors (EventFileError) name the file, the event's index (from 0) and the field: an unknown
+// type or field, a missing field, a value of the wrong kind; the JSON parser's own message
+// (with its line and column) for text that is not JSON.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "deco/environment.h"
+
+namespace deco {
+
+class EventFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct InputEvent {
+  enum class Type { PointerDown, PointerMove, PointerUp, Click, Menu, Undo, Redo, Key, Symbol, Enable, Step };
+  Type type = Type::Step;
+  double t = 0;
+  uint64_t steps = 0;
+  // Pointer events and clicks: position and pen; pointer events and keys: modifiers.
+  Vector3 position;
+  double pressure = 1, tiltX = 0, tiltY = 0;
+  bool shift = false, ctrl = false, alt = false, meta = false;
+  std::string key;
+  // Menu.
+  std::string owner, name;
+  Variant value;
+  // Symbol and enable.
+  size_t index = 0;
+  std::optional<std::string> file;
+  Color color{0, 0, 0, 1};
+  bool enabled = true;
+
+  bool isPointer() const { return type == Type::PointerDown || type == Type::PointerMove || type == Type::PointerUp; }
+};
+
+struct EventLog {
+  uint32_t seed = 1;
+  std::vector<InputEvent> events;
+};
+
+const char* eventTypeName(InputEvent::Type type);
+
+// `name` is the file's name in error messages.
+EventLog parseEvents(const std::string& json, const std::string& name);
+std::string formatEvents(const EventLog& log);
+// Reads a file (EventFileError naming it when it cannot be read).
+EventLog readEventFile(const std::filesystem::path& file);
+
+}  // namespace deco

@@ -1,0 +1,332 @@
+#include "host/session.h"
+
+#include <JavaScriptCore/JavaScript.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/constants.h"
+#include "env/brush_environment.h"
+#include "env/geometry_file.h"
+#include "host/handle_picker.h"
+#include "host/undo_journal.h"
+
+namespace deco {
+
+// Destroyed in reverse: the journal (detached modules, undo data) before the runtime, the
+// runtime before the engine.
+struct Session::Model {
+  std::filesystem::path scriptal;
+  Engine engine;
+  std::unique_ptr<ScriptRuntime> runtime;
+  std::unique_ptr<UndoJournal> journal;
+
+  explicit Model(EngineLimits limits) : engine(limits) {}
+  JSContextRef ctx() const { return runtime->context(); }
+  // Calls a prelude function (host.js, geometry.js) and delivers the render calls it made.
+  JSValueRef call(const char* function, std::initializer_list<JSValueRef> args) {
+    JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), function), nullptr);
+    JSValueRef result = runtime->callMethod(f, nullptr, {args.begin(), args.size()});
+    runtime->flushCommands();
+    return result;
+  }
+  // The scriptal's global function `name`, if it defines one (nullopt otherwise).
+  std::optional<JSValueRef> hook(const char* name, std::initializer_list<JSValueRef> args = {}) {
+    std::vector<JSValueRef> all{js::makeString(ctx(), name)};
+    all.insert(all.end(), args.begin(), args.end());
+    JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostHook"), nullptr);
+    JSValueRef result = runtime->callMethod(f, nullptr, all);
+    runtime->flushCommands();
+    JSValueRef absent = js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostAbsent");
+    if (JSValueIsStrictEqual(ctx(), result, absent)) return std::nullopt;
+    return result;
+  }
+  JSValueRef json(const nlohmann::json& value) {
+    js::String text(value.dump());
+    return JSValueMakeFromJSONString(ctx(), text);
+  }
+  BrushEnvironment* brush() {
+    for (size_t i = 0; i < engine.environmentCount(); ++i)
+      if (auto* b = dynamic_cast<BrushEnvironment*>(&engine.environment(i))) return b;
+    return nullptr;
+  }
+};
+
+Session::Session(SessionOptions options) : options_(std::move(options)) {}
+Session::~Session() = default;
+
+Session::Model& Session::model() const {
+  if (!model_) throw InputError("no scriptal is loaded");
+  return *model_;
+}
+
+const std::filesystem::path& Session::scriptal() const { return model().scriptal; }
+
+std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal) {
+  auto m = std::make_unique<Model>(EngineLimits{options_.maxModules});
+  m->scriptal = scriptal;
+  m->engine.prng().reseed(options_.seed);
+  RuntimeOptions ro;
+  ro.log = options_.log;
+  ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
+  Model* raw = m.get();
+  ro.command = [raw](int command) {
+    if (command == k::CommandNewGroup && raw->journal) raw->journal->point();
+  };
+  m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
+  m->runtime->load(scriptal);
+  // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
+  UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
+    std::optional<JSValueRef> data = raw->hook("GetUndoData");
+    if (!data) return nullptr;
+    return std::make_shared<js::Protected>(raw->ctx(), *data);
+  };
+  UndoJournal::Restore restore = [raw](const std::shared_ptr<const void>& data) {
+    raw->hook("SetUndoData", {static_cast<const js::Protected*>(data.get())->value()});
+  };
+  m->journal = std::make_unique<UndoJournal>(m->engine, std::move(capture), std::move(restore));
+  return m;
+}
+
+void Session::load(const std::filesystem::path& scriptal) {
+  std::unique_ptr<Model> next = makeModel(scriptal);  // throws: the current model stays
+  if (model_) deactivate();
+  model_ = std::move(next);
+  stroke_ = false;
+  running_ = model_->engine.getParameter(k::RunSimulation) != 0;
+  front_ = back_ = Scene{};
+  recording_ = EventLog{options_.seed, {}};
+  render();
+}
+
+void Session::reload() { load(model().scriptal); }
+void Session::reset() { reload(); }
+
+void Session::deactivate() {
+  if (!model_) return;
+  std::optional<JSValueRef> result = model_->hook("Deactivate");
+  if (result && JSValueIsNumber(model_->ctx(), *result) && JSValueToNumber(model_->ctx(), *result, nullptr) == 1) render();
+}
+
+template <class Draw>
+void Session::frame(Draw draw) {
+  // Drawn into the back scene (with the instance library so far) and swapped in only when
+  // the pass succeeded: a failed step keeps the last good scene.
+  Model& m = model();
+  back_.instances = front_.instances;
+  SceneRecorder recorder(back_);
+  recorder.beginFrame();
+  draw(m.engine, recorder);
+  back_.sceneBBox = m.engine.sceneBBox();
+  std::swap(front_, back_);
+  ++frame_;
+}
+
+void Session::render() {
+  frame([](Engine& engine, SceneRecorder& recorder) { engine.renderPass(recorder); });
+}
+
+void Session::runStep() {
+  try {
+    frame([](Engine& engine, SceneRecorder& recorder) { engine.step(recorder); });
+  } catch (...) {
+    running_ = false;
+    throw;
+  }
+  if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
+  ++recording_.events.back().steps;
+}
+
+bool Session::tick() {
+  if (!model_ || !(running_ || stroke_) || !model_->engine.active()) return false;
+  runStep();
+  return true;
+}
+
+void Session::step() { runStep(); }
+
+void Session::record(InputEvent event) {
+  event.steps = 0;  // counted as they run
+  recording_.events.push_back(std::move(event));
+}
+
+void Session::interaction() {
+  Model& m = model();
+  m.call("__decoHostInteraction", {});
+  if (m.engine.getParameter(k::RunSimulation) != 0) running_ = true;
+}
+
+double Session::pickRadius() const {
+  if (options_.handlePickRadius > 0) return options_.handlePickRadius;
+  auto box = sceneBBox();
+  if (!box) return 0.05;
+  return 0.01 * std::max(box->max.x - box->min.x, box->max.y - box->min.y);
+}
+
+void Session::pointer(const GuiEvent& event, double t) {
+  using Type = GuiEvent::Type;
+  if (event.type != Type::PointerDown && event.type != Type::PointerMove && event.type != Type::PointerUp)
+    throw std::invalid_argument("Session::pointer: not a pointer event");
+  Model& m = model();
+  InputEvent e;
+  e.type = event.type == Type::PointerDown ? InputEvent::Type::PointerDown
+           : event.type == Type::PointerMove ? InputEvent::Type::PointerMove
+                                             : InputEvent::Type::PointerUp;
+  e.t = t;
+  e.position = event.position;
+  e.pressure = event.pressure, e.tiltX = event.tiltX, e.tiltY = event.tiltY;
+  e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
+  record(e);
+  if (event.type == Type::PointerDown) {
+    m.journal->point();
+    stroke_ = true;
+    if (BrushEnvironment* brush = m.brush()) {
+      auto picked = pickHandle(front_, {event.position.x, event.position.y}, pickRadius());
+      brush->setHandle(picked ? std::optional<double>(picked->id()) : std::nullopt);
+    }
+    m.engine.sendEvent(event);
+    interaction();
+  } else {
+    m.engine.sendEvent(event);
+    if (event.type == Type::PointerUp) stroke_ = false;
+  }
+}
+
+void Session::key(const GuiEvent& event, double t) {
+  Model& m = model();
+  if (event.type != GuiEvent::Type::KeyDown && event.type != GuiEvent::Type::KeyUp)
+    throw std::invalid_argument("Session::key: not a key event");
+  if (event.type == GuiEvent::Type::KeyDown) {
+    InputEvent e;
+    e.type = InputEvent::Type::Key;
+    e.t = t;
+    e.key = std::string(1, static_cast<char>(event.key));
+    e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
+    record(e);
+  }
+  m.engine.sendEvent(event);
+}
+
+void Session::loadShapes(const std::filesystem::path& svg) { shapes_ = ShapeSet::load(svg); }
+
+void Session::clickInto(Vector3 p, double t) {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Click;
+  e.t = t;
+  e.position = p;
+  record(e);
+  m.journal->point();
+  std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
+  m.call("__decoHandExposedShape", {JSValueMakeNumber(m.ctx(), 0), shape ? m.json(shape->data) : JSValueMakeNull(m.ctx()),
+                                    js::makeString(m.ctx(), "click")});
+  interaction();
+}
+
+void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t) {
+  Model& m = model();
+  std::optional<CommandList> calls;
+  if (svg) calls = loadGeometryFile(*svg);
+  InputEvent e;
+  e.type = InputEvent::Type::Symbol;
+  e.t = t;
+  e.index = index;
+  if (svg) e.file = svg->string();
+  e.color = color;
+  record(e);
+  m.journal->point();
+  m.call("__decoReplaceExposedSymbol",
+         {JSValueMakeNumber(m.ctx(), static_cast<double>(index)), calls ? m.json(calls->data) : JSValueMakeNull(m.ctx()),
+          m.json({color.r, color.g, color.b}), js::makeString(m.ctx(), "symbol")});
+  render();
+}
+
+void Session::enableSymbol(size_t index, bool enabled, double t) {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Enable;
+  e.t = t;
+  e.index = index;
+  e.enabled = enabled;
+  record(e);
+  m.journal->point();
+  m.call("__decoEnableExposedSymbol", {JSValueMakeNumber(m.ctx(), static_cast<double>(index)),
+                                       JSValueMakeBoolean(m.ctx(), enabled), js::makeString(m.ctx(), "enable")});
+  render();
+}
+
+bool Session::undo() {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Undo;
+  record(e);
+  if (!m.journal->undo()) return false;
+  render();
+  return true;
+}
+
+bool Session::redo() {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Redo;
+  record(e);
+  if (!m.journal->redo()) return false;
+  render();
+  return true;
+}
+
+bool Session::canUndo() const { return model_ && model_->journal->canUndo(); }
+bool Session::canRedo() const { return model_ && model_->journal->canRedo(); }
+
+uint64_t Session::stepCount() const { return model_ ? model_->engine.stepCount() : 0; }
+size_t Session::moduleCount() const { return model_ ? model_->engine.moduleCount() : 0; }
+std::optional<SceneBBox> Session::sceneBBox() const {
+  return model_ ? model_->engine.sceneBBox() : std::nullopt;
+}
+
+ScriptRuntime& Session::runtime() const { return *model().runtime; }
+Engine& Session::engine() const { return model().engine; }
+
+std::vector<ExposedGeometryEntry> Session::exposed() const { return exposedGeometry(*model().runtime); }
+
+void Session::apply(const InputEvent& event, const std::filesystem::path& folder) {
+  using T = InputEvent::Type;
+  auto gui = [&](GuiEvent::Type type) {
+    GuiEvent g;
+    g.type = type;
+    g.position = event.position;
+    g.pressure = event.pressure, g.tiltX = event.tiltX, g.tiltY = event.tiltY;
+    g.shift = event.shift, g.control = event.ctrl, g.alt = event.alt, g.meta = event.meta;
+    return g;
+  };
+  switch (event.type) {
+    case T::PointerDown: pointer(gui(GuiEvent::Type::PointerDown), event.t); break;
+    case T::PointerMove: pointer(gui(GuiEvent::Type::PointerMove), event.t); break;
+    case T::PointerUp: pointer(gui(GuiEvent::Type::PointerUp), event.t); break;
+    case T::Click: clickInto(event.position, event.t); break;
+    case T::Undo: undo(); break;
+    case T::Redo: redo(); break;
+    case T::Key: {
+      GuiEvent g = gui(GuiEvent::Type::KeyDown);
+      g.key = static_cast<unsigned char>(event.key[0]);
+      key(g, event.t);
+      g.type = GuiEvent::Type::KeyUp;
+      key(g, event.t);
+      break;
+    }
+    case T::Symbol:
+      replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
+      break;
+    case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
+    case T::Menu: throw InputError("menu events need the menu model (not in this build)");
+    case T::Step:
+      record(event);
+      break;
+  }
+  for (uint64_t i = 0; i < event.steps; ++i) step();
+}
+
+void Session::replay(const EventLog& log, const std::filesystem::path& folder) {
+  for (const InputEvent& event : log.events) apply(event, folder);
+}
+
+}  // namespace deco

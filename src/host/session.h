@@ -1,0 +1,144 @@
+// Session: one model being edited — the plug-in layer of paper Sections 4.3 and 8, shared by
+// `deco run --events` and the studio. It owns an Engine, its ScriptRuntime (its own
+// JavaScriptCore context), the undo journal (host/undo_journal.h) and the recording of its
+// input (host/event_file.h). One thread at a time uses a Session.
+//
+// The interaction model of the shipped tools (API-NOTES):
+// - Input is in scene units. PointerDown starts an interaction: an undo point, the pick of a
+//   handle under the pointer (host/handle_picker.h: the Brush reports it as `handle` until
+//   PointerUp), the event to every environment that takes events (the built-in Brush among
+//   them), then the initial object's produce (Engine.setInitialObject). PointerMove and
+//   PointerUp go to the environments; PointerUp ends the stroke. Keys go to the environments.
+// - A click into a shape (clickInto, shapes from loadShapes) is an interaction: an undo point,
+//   the shape containing the point (null when none) to exposed geometry 0's callback, then the
+//   initial object's produce.
+// - kRunSimulation auto-starts: after the load and after each interaction, a scriptal that set
+//   it is running. tick() runs one simulation step while running or while a stroke is in
+//   progress, when some module still wants its produce; step() runs one regardless.
+// - RenderAPI.command(kCommandNewGroup) is an undo point where it is sent; kModuleDontUndo
+//   modules are never undone. GetUndoData() is stored at each undo point and handed back to
+//   SetUndoData(data) on undo and redo (the value is kept as it is, not copied: GetUndoData
+//   should return a fresh value). Deactivate() is called on the model being replaced by load()
+//   and by deactivate(); its return of 1 asks for a redraw (a render pass).
+// - Failure is contained: load() throws and keeps the previous model, scene and undo history;
+//   a step that throws (a runaway stopped by the time budget, a scriptal error) pauses the
+//   session and throws, keeping the last good scene and the undo history; the scriptal's
+//   state is what the failed step left.
+// - reset() and reload() run the scriptal from scratch (re-read from disk); undo history and
+//   recording start anew (reset is not an undo point).
+// - The recording holds every input with the steps that ran after it; replay() of a recording
+//   on a freshly loaded scriptal with the same seed gives the same scene, byte for byte.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/log_level.h"
+#include "deco/environment.h"
+#include "host/event_file.h"
+#include "host/shape_picker.h"
+#include "render/scene.h"
+#include "script/exposed_geometry.h"
+#include "script/runtime.h"
+
+namespace deco {
+
+struct SessionOptions {
+  uint32_t seed = 1;
+  // The y direction of the host mode, for output: the paper's scriptals and the ones here are
+  // y up (the default); a document-style host (Flash stage, pattern fill) is y down.
+  bool yDown = false;
+  double stepTimeLimitSeconds = 2;  // runaway budget per step
+  size_t maxModules = 10'000'000;
+  // The pick radius of handles, in scene units; 0: 1% of the scene window's larger side (0.05
+  // without a window).
+  double handlePickRadius = 0;
+  std::function<void(LogLevel, const std::string&)> log;
+};
+
+class Session {
+ public:
+  explicit Session(SessionOptions options = {});
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Loads a scriptal (throws ScriptError / EngineError / InputError and keeps the previous
+  // model when it fails). reload() re-reads the same file.
+  void load(const std::filesystem::path& scriptal);
+  void reload();
+  bool loaded() const { return model_ != nullptr; }
+  const std::filesystem::path& scriptal() const;
+
+  // Input (see the top). `t` is the time in ms, kept in the recording.
+  void pointer(const GuiEvent& event, double t = 0);
+  void key(const GuiEvent& event, double t = 0);
+  void loadShapes(const std::filesystem::path& svg);
+  void clickInto(Vector3 p, double t = 0);
+  // Exposed symbol `index` replaced by an SVG file's geometry (nullopt: back to the default,
+  // recoloured with `color`): callbackName(newGeometry, changeType, newColor); and the enable
+  // callback of an optional one. Each is an undo point.
+  void replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t = 0);
+  void enableSymbol(size_t index, bool enabled, double t = 0);
+  // Calls the scriptal's Deactivate() (the tool is switched off).
+  void deactivate();
+
+  // Run control.
+  void play() { running_ = true; }
+  void pause() { running_ = false; }
+  bool running() const { return running_; }
+  bool strokeInProgress() const { return stroke_; }
+  bool tick();
+  void step();
+  void reset();
+  bool undo();
+  bool redo();
+  bool canUndo() const;
+  bool canRedo() const;
+
+  // Applies one recorded event (its steps included); `folder` resolves symbol files.
+  void apply(const InputEvent& event, const std::filesystem::path& folder);
+  // Replays a recording on the loaded model (the seed is the session's: load with the log's).
+  void replay(const EventLog& log, const std::filesystem::path& folder);
+
+  // Output: the last rendered frame and a counter that increases with each render.
+  const Scene& scene() const { return front_; }
+  uint64_t frameNumber() const { return frame_; }
+  uint64_t stepCount() const;
+  size_t moduleCount() const;
+  std::optional<SceneBBox> sceneBBox() const;
+  const SessionOptions& options() const { return options_; }
+  std::vector<ExposedGeometryEntry> exposed() const;
+  const EventLog& recording() const { return recording_; }
+  // The loaded model's runtime and engine (for hosts that evaluate code in it, and tests).
+  ScriptRuntime& runtime() const;
+  Engine& engine() const;
+
+ private:
+  struct Model;
+  Model& model() const;
+  std::unique_ptr<Model> makeModel(const std::filesystem::path& scriptal);
+  void restart();
+  void record(InputEvent event);
+  void interaction();  // the initial object's produce, then the kRunSimulation auto-start
+  void runStep();
+  void render();  // a render pass without a step (after undo, redo, a redraw)
+  template <class Draw>
+  void frame(Draw draw);
+  double pickRadius() const;
+
+  SessionOptions options_;
+  std::unique_ptr<Model> model_;
+  Scene front_, back_;
+  uint64_t frame_ = 0;
+  bool running_ = false, stroke_ = false;
+  ShapeSet shapes_;
+  EventLog recording_;
+};
+
+}  // namespace deco

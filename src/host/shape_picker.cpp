@@ -1,0 +1,53 @@
+#include "host/shape_picker.h"
+
+#include "engine/constants.h"
+#include "env/geometry_file.h"
+#include "env/geometry_outline.h"
+
+namespace deco {
+
+namespace {
+
+bool evenOddInside(Vector2 p, const std::vector<std::vector<Vector2>>& rings) {
+  bool inside = false;
+  for (const auto& ring : rings)
+    for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Vector2 &a = ring[i], &b = ring[j];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+    }
+  return inside;
+}
+
+}  // namespace
+
+ShapeSet ShapeSet::load(const std::filesystem::path& file) {
+  CommandList all = loadGeometryFile(file);
+  // Split the stream at each setParameter(kGeometryID, n): one shape per element.
+  ShapeSet set;
+  const std::vector<double>& d = all.data;
+  for (size_t at = 0; at < d.size();) {
+    size_t n = commandLength(d, at);
+    bool starts = static_cast<Op>(static_cast<int>(d[at])) == Op::SetParameter && d[at + 1] == k::GeometryID;
+    if (starts) {
+      set.shapes_.emplace_back();
+    } else if (set.shapes_.empty()) {
+      set.shapes_.emplace_back();  // calls before the first id (an OBJ file): one shape
+    }
+    set.shapes_.back().calls.data.insert(set.shapes_.back().calls.data.end(), d.begin() + at, d.begin() + at + n);
+    at += n;
+  }
+  for (Shape& shape : set.shapes_) {
+    double tolerance = measuringTolerance(shape.calls.data);
+    for (auto& piece : outlineOf(shape.calls.data, tolerance))
+      if (piece.kind == OutlinePiece::Kind::Closed && piece.points.size() >= 3) shape.rings.push_back(std::move(piece.points));
+  }
+  return set;
+}
+
+std::optional<CommandList> ShapeSet::shapeAt(Vector2 p) const {
+  for (size_t i = shapes_.size(); i-- > 0;)
+    if (evenOddInside(p, shapes_[i].rings)) return shapes_[i].calls;
+  return std::nullopt;
+}
+
+}  // namespace deco
