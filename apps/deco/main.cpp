@@ -1,5 +1,6 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it.
+// the simulation (or replays recorded input, --events) and writes SVG, PNG, PDF or OBJ; `deco
+// check` only parses, rewrites and loads it.
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include "render/obj_target.h"
 #include "render/scene.h"
 #include "render/svg_target.h"
+#include "host/session.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
 
@@ -47,6 +49,8 @@ struct RunOptions {
   std::string frames;
   std::string background;
   std::string boundary;
+  std::string events;
+  bool seedGiven = false;
   double margin = 0;
   bool yDown = false;
   bool quiet = false;
@@ -155,6 +159,29 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   return options;
 }
 
+// --events: replays an events file through a Session (src/host/session.h) and writes the final
+// scene; --boundary holds the shapes its click events click into.
+void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOptions& obj, const std::string& output) {
+  if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
+  EventLog log = readEventFile(o.events);
+  SessionOptions options;
+  options.seed = o.seedGiven ? o.seed : log.seed;
+  options.yDown = o.yDown;
+  options.stepTimeLimitSeconds = o.stepTimeout;
+  options.maxModules = o.maxModules;
+  options.log = runtimeOptions(o.stepTimeout, o.quiet).log;
+  Session session(options);
+  session.load(o.scriptal);
+  for (const auto& assignment : o.sets) {
+    auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
+    session.runtime().setVariable(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  if (!o.boundary.empty()) session.loadShapes(o.boundary);
+  session.replay(log, std::filesystem::path(o.events).parent_path());
+  writeScene(session.scene(), out, obj, output);
+}
+
 // Runs the scriptal and writes its output; errors are thrown. On success it ends the process
 // with exit code 0.
 [[noreturn]] void run(const RunOptions& o) {
@@ -171,6 +198,12 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   if (!o.frames.empty()) {
     checkFramePattern(o.frames);
     requireFolder(o.frames);
+  }
+
+  if (!o.events.empty()) {
+    replayEvents(o, out, obj, output);
+    std::fflush(nullptr);
+    std::_Exit(0);
   }
 
   Engine engine(EngineLimits{o.maxModules});
@@ -251,7 +284,10 @@ int main(int argc, char** argv) {
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
   runCmd->add_option("--boundary", o.boundary,
-                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill");
+                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill "
+                     "(with --events: the shapes its click events click into)");
+  runCmd->add_option("--events", o.events,
+                     "Replay an events file (recorded input: strokes, clicks, undo…; see the README) and write the final scene");
   runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
@@ -266,6 +302,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   try {
+    o.seedGiven = runCmd->count("--seed") > 0;
     if (*runCmd) run(o);
     return check(checked);
   } catch (const ScriptError& e) {
