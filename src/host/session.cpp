@@ -119,6 +119,11 @@ void Session::frame(Draw draw) {
   back_.sceneBBox = m.engine.sceneBBox();
   std::swap(front_, back_);
   ++frame_;
+  dirty_ = false;
+}
+
+void Session::refresh() {
+  if (dirty_) render();
 }
 
 void Session::render() {
@@ -145,6 +150,7 @@ bool Session::tick() {
 void Session::step() { runStep(); }
 
 void Session::record(InputEvent event) {
+  dirty_ = true;
   event.steps = 0;  // counted as they run
   recording_.events.push_back(std::move(event));
 }
@@ -327,6 +333,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
 
 void Session::replay(const EventLog& log, const std::filesystem::path& folder) {
   for (const InputEvent& event : log.events) apply(event, folder);
+  refresh();
 }
 
 }  // namespace deco

@@ -106,6 +106,10 @@ class Session {
   // Replays a recording on the loaded model (the seed is the session's: load with the log's).
   void replay(const EventLog& log, const std::filesystem::path& folder);
 
+  // Input changes the model without drawing it; the next step draws it, and refresh() draws
+  // it now if anything changed since the last frame (replay() ends with it; a host calls it
+  // before exporting the scene, so that an export and a replay give the same bytes).
+  void refresh();
   // Output: the last rendered frame and a counter that increases with each render.
   const Scene& scene() const { return front_; }
   uint64_t frameNumber() const { return frame_; }
@@ -137,6 +141,7 @@ class Session {
   Scene front_, back_;
   uint64_t frame_ = 0;
   bool running_ = false, stroke_ = false;
+  bool dirty_ = false;  // input since the last frame
   ShapeSet shapes_;
   EventLog recording_;
 };

@@ -341,4 +341,77 @@ TEST_F(Cli, BoundaryErrors) {
   EXPECT_TRUE(contains(r.err, "notsvg.svg:1: not an SVG file")) << r.err;
 }
 
+// --- deco run --events (src/host/session.h, src/host/event_file.h) ---
+
+constexpr const char* kEventsBrush = R"(Engine.addEnvironment("Brush");
+Engine.setSceneBBox(0, 10, 0, 10);
+function Dot(p) { this.p = p; }
+Dot.prototype.render = function (api) { api.Circle(this.p, 0.2 + 0.1 * Math.random()); };
+function Tracer() {}
+Tracer.prototype.produce = function () {
+  var info = EnvironmentBrush.query(kBrushGetMouseInfo);
+  if (!info.buttondown) return kDontCallAgain;
+  Engine.addModule(new Dot(info.mousepos));
+};
+Engine.setInitialObject({ produce: function () { Engine.addModule(new Tracer); } });
+)";
+
+TEST_F(Cli, EventsReplayAStrokeDeterministically) {
+  write("brush.js", kEventsBrush);
+  write("events/stroke.json", R"({"deco-events": 1, "seed": 4, "events": [
+    {"type": "pointerdown", "x": 1, "y": 1}, {"type": "pointermove", "x": 3, "y": 1},
+    {"type": "pointermove", "x": 5, "y": 1}, {"type": "pointerup", "x": 5, "y": 1, "steps": 2}]})");
+  CliRun r = deco("run brush.js --events events/stroke.json -o a.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("a.svg")), 3u);  // a Dot per step with the button down (the Tracer draws nothing)
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json -o b.svg").exitCode, 0);
+  EXPECT_EQ(read("a.svg"), read("b.svg"));
+  // The file's seed is used unless --seed is given.
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json --seed 4 -o c.svg").exitCode, 0);
+  EXPECT_EQ(read("c.svg"), read("a.svg"));
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json --seed 5 -o d.svg").exitCode, 0);
+  EXPECT_NE(read("d.svg"), read("a.svg"));
+}
+
+TEST_F(Cli, EventsClickIntoTheShapesOfBoundary) {
+  write("fill.js", R"(var hits = [];
+function hit(g) { hits.push(g); }
+Engine.exposeGeometry("Shape", "hit");
+function Mark(g) { this.g = g; }
+Mark.prototype.render = function (api) { this.g.render(api); };
+Engine.setInitialObject({ produce: function () { var g = hits[hits.length - 1]; if (g) Engine.addModule(new Mark(g)); } });
+)");
+  write("shapes.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+<rect x="0" y="0" width="10" height="10"/><rect x="50" y="50" width="10" height="10"/></svg>)");
+  write("clicks.json", R"({"deco-events": 1, "events": [{"type": "click", "x": 55, "y": 55}, {"type": "click", "x": 30, "y": 30}]})");
+  CliRun r = deco("run fill.js --y-down --boundary shapes.svg --events clicks.json -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 1u);  // the second click hit nothing
+}
+
+TEST_F(Cli, EventsErrorsNameTheEventAndTheField) {
+  write("brush.js", kEventsBrush);
+  write("bad.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1}]})");
+  CliRun r = deco("run brush.js --events bad.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "bad.json: event 0: field \"y\": missing")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+  write("ok.json", R"({"deco-events": 1, "events": []})");
+  r = deco("run brush.js --events ok.json --steps 3 -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "--events cannot be combined with --steps or --frames")) << r.err;
+  r = deco("run brush.js --events missing.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "missing.json: cannot read the events file")) << r.err;
+}
+
+TEST_F(Cli, EventsAScriptalErrorInAnInteractionIsReportedWithItsPosition) {
+  write("throws.js", "Engine.addEnvironment(\"Brush\");\nEngine.setInitialObject({ produce: function () { null.x; } });\n");
+  write("tap.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1, "y": 1}]})");
+  CliRun r = deco("run throws.js --events tap.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "throws.js:2:")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
 }  // namespace
