@@ -61,7 +61,7 @@ Session::Model& Session::model() const {
 
 const std::filesystem::path& Session::scriptal() const { return model().scriptal; }
 
-std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal) {
+std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal, Presets presets) {
   auto m = std::make_unique<Model>(EngineLimits{options_.maxModules});
   m->scriptal = scriptal;
   m->engine.prng().reseed(options_.seed);
@@ -73,7 +73,9 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
     if (command == k::CommandNewGroup && raw->journal) raw->journal->point();
   };
   m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
+  m->runtime->presetMenuValues(std::move(presets));
   m->runtime->load(scriptal);
+  for (const auto& [name, value] : m->runtime->takeUnusedPresets()) m->runtime->setVariable(name, value);
   // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
   UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
     std::optional<JSValueRef> data = raw->hook("GetUndoData");
@@ -87,18 +89,21 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   return m;
 }
 
-void Session::load(const std::filesystem::path& scriptal) {
-  std::unique_ptr<Model> next = makeModel(scriptal);  // throws: the current model stays
+void Session::load(const std::filesystem::path& scriptal, Presets presets) {
+  install(makeModel(scriptal, std::move(presets)), false);  // throws: the current model stays
+}
+
+void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   if (model_) deactivate();
   model_ = std::move(next);
   stroke_ = false;
   running_ = model_->engine.getParameter(k::RunSimulation) != 0;
   front_ = back_ = Scene{};
-  recording_ = EventLog{options_.seed, {}};
+  if (!keepRecording) recording_ = EventLog{options_.seed, {}};
   render();
 }
 
-void Session::reload() { load(model().scriptal); }
+void Session::reload() { load(model().scriptal, menuPresets(menus())); }
 void Session::reset() { reload(); }
 
 void Session::deactivate() {
@@ -260,6 +265,24 @@ void Session::enableSymbol(size_t index, bool enabled, double t) {
   render();
 }
 
+std::vector<MenuPanel> Session::menus() const { return model().runtime->menus(); }
+
+void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t) {
+  Model& m = model();
+  std::vector<MenuPanel> panels = m.runtime->menus();
+  bool rerun = false;
+  for (const MenuPanel& panel : panels)
+    if (panel.owner == owner && panel.kind == MenuPanel::Kind::ModelParameters) rerun = true;
+  m.journal->point();
+  m.runtime->setMenuValue(owner, name, value);  // throws MenuError before any change
+  InputEvent e;
+  e.type = InputEvent::Type::Menu;
+  e.t = t;
+  e.owner = owner, e.name = name, e.value = value;
+  record(e);
+  if (rerun) install(makeModel(m.scriptal, menuPresets(m.runtime->menus())), true);
+}
+
 bool Session::undo() {
   Model& m = model();
   InputEvent e;
@@ -323,7 +346,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
       replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
       break;
     case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
-    case T::Menu: throw InputError("menu events need the menu model (not in this build)");
+    case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;
     case T::Step:
       record(event);
       break;
@@ -332,7 +355,16 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
 }
 
 void Session::replay(const EventLog& log, const std::filesystem::path& folder) {
-  for (const InputEvent& event : log.events) apply(event, folder);
+  for (size_t i = 0; i < log.events.size(); ++i) {
+    // Errors of the host's own checks name the event; a scriptal's keep its file:line:col.
+    try {
+      apply(log.events[i], folder);
+    } catch (const MenuError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (menu): " + e.what());
+    } catch (const GeometryFileError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (" + eventTypeName(log.events[i].type) + "): " + e.what());
+    }
+  }
   refresh();
 }
 
