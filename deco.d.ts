@@ -3,8 +3,8 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image, Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
-// environments, RenderAPI.genCylinder, setLight, setMaterial.
+// Not declared because not implemented yet: Image, the user objects Stroke and RenderToImage, the PointGrid
+// environment, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -133,6 +133,25 @@ declare const kDontRenderGeometry: number;
 declare const kGrowGrid: number;
 /** EnvironmentCollision.setBoundary (704): the boundary's inside is forbidden instead of required. */
 declare const kBoundaryOutside: number;
+
+/** Brush (850): `EnvironmentBrush.query(kBrushGetMouseInfo)` returns a DecoBrushMouseInfo. */
+declare const kBrushGetMouseInfo: number;
+
+/** What the Brush environment reports (src/env/brush_environment.h): the pointer in scene units. */
+interface DecoBrushMouseInfo {
+  /** The last pointer position, in scene units ((0, 0, 0) before any event). */
+  mousepos: Vector3;
+  /** 1 from a pointer down to its pointer up, else 0. */
+  buttondown: number;
+  /** The unit direction of the stroke's last move; null before the stroke has moved. */
+  mousedir: Vector3 | null;
+  /** Pen pressure in [0, 1]; 1 for a mouse. */
+  pressure: number;
+  /** Pen bearing in degrees counter-clockwise from +x (0 for an upright pen or a mouse). */
+  bearing: number;
+  /** The handle being dragged (kDecoHandleFlag geometry picked at pointer down): its kGeometryID, else its module's id; null for none. */
+  handle: number | null;
+}
 
 /** BiggestCircle (751): `delayedQuery(kBigCircleSetCreateMethod, object, "create")` registers the
  * method the environment calls as `create(module, goalC, goalRadius)` (module: one touching the
@@ -485,7 +504,7 @@ interface DecoRenderAPI {
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
   /** Reads a renderer parameter; only kRenderAPIname ("OpenDeco") is available. */
   getParameter(type: DecoConstant): string;
-  /** A host command (kCommandNewGroup, kCommandNextFrame, …); accepted, no effect in the headless host. */
+  /** A host command (kCommandNewGroup, kCommandNextFrame, …), passed to the host: kCommandNewGroup is an undo point there (a new undo step starts); the others have no effect in OpenDeco's hosts. */
   command(which: DecoConstant, ...args: any[]): void;
 
   /** Section 7.2: 1 if the instance with this identity exists (and has been drawn here), else 0 and the calls up to endInstantiate define it. */
@@ -677,6 +696,12 @@ interface DecoEngine {
    * or the name of an enable callback (an optional symbol).
    */
   exposeGeometry(label: string, target: Geometry | string | ((geometry: Geometry) => void), extra?: Geometry | string): void;
+  /**
+   * The initial object (API-NOTES "Engine additions"): not a module; the host runs its
+   * `produce(engine)` at the start of every interaction — each stroke (pointer down) and each
+   * click into a shape — where it typically adds the interaction's first module. null removes it.
+   */
+  setInitialObject(obj: { produce(engine: DecoEngine): any } | null): void;
   /** Defines the global `objectName` (default: `name`) as a new user object of that kind and returns it; this host has "MeshLoader". */
   loadUserObject(name: "MeshLoader", objectName?: string): DecoMeshLoader;
   loadUserObject(name: string, objectName?: string): object;
@@ -916,6 +941,12 @@ declare var StartEachRender: ((api: DecoRenderAPI) => void) | undefined;
 declare var EndEachRender: ((api: DecoRenderAPI) => void) | undefined;
 /** Optional: called after `deco run --set NAME=VALUE` has set the global NAME (one no menu declares). */
 declare var variableUpdated: ((name: string) => void) | undefined;
+/** Optional: called when the tool is switched off (the host loads another scriptal); return 1 to ask for a redraw. */
+declare var Deactivate: (() => number | void) | undefined;
+/** Optional: the scriptal's own state, stored by the host with each undo step (return a fresh value: it is kept as it is). */
+declare var GetUndoData: (() => any) | undefined;
+/** Optional: given back the GetUndoData value of the undo step being undone (its start) or redone (its end). */
+declare var SetUndoData: ((data: any) => void) | undefined;
 
 // ---------------------------------------------------------------------------------------------
 // Menus (paper Section 8.1, API-NOTES "Menus"; src/script/js/menu.js, src/engine/menu.h).

@@ -114,15 +114,22 @@ void Session::deactivate() {
 
 template <class Draw>
 void Session::frame(Draw draw) {
-  // Drawn into the back scene (with the instance library so far) and swapped in only when
-  // the pass succeeded: a failed step keeps the last good scene.
+  // Drawn into the back scene, which borrows the instance library, and swapped in only when
+  // the pass succeeded: a failed step keeps the last good scene (and gets the library back,
+  // with any definitions the failed pass added — they are only ever added).
   Model& m = model();
-  back_.instances = front_.instances;
-  SceneRecorder recorder(back_);
-  recorder.beginFrame();
-  draw(m.engine, recorder);
+  back_.instances = std::move(front_.instances);
+  try {
+    SceneRecorder recorder(back_);
+    recorder.beginFrame();
+    draw(m.engine, recorder);
+  } catch (...) {
+    front_.instances = std::move(back_.instances);
+    throw;
+  }
   back_.sceneBBox = m.engine.sceneBBox();
   std::swap(front_, back_);
+  back_.instances.clear();
   ++frame_;
   dirty_ = false;
 }
