@@ -146,7 +146,7 @@ void Session::runStep() {
   try {
     frame([](Engine& engine, SceneRecorder& recorder) { engine.step(recorder); });
   } catch (...) {
-    running_ = false;
+    running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
   }
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event

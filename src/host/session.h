@@ -22,8 +22,9 @@
 //   and by deactivate(); its return of 1 asks for a redraw (a render pass).
 // - Failure is contained: load() throws and keeps the previous model, scene and undo history;
 //   a step that throws (a runaway stopped by the time budget, a scriptal error) pauses the
-//   session and throws, keeping the last good scene and the undo history; the scriptal's
-//   state is what the failed step left.
+//   session (and ends the stroke) and throws, keeping the last good scene and the undo
+//   history; the scriptal's state is what the failed step left, and the recording does not
+//   count the failed step.
 // - reset() and reload() run the scriptal from scratch (re-read from disk) with the menus'
 //   values kept; undo history and recording start anew (reset is not an undo point).
 // - The recording holds every input with the steps that ran after it; replay() of a recording

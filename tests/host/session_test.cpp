@@ -211,14 +211,30 @@ TEST_F(SessionCore, ARunawayStepIsStoppedAndTheSceneAndUndoHistoryAreKept) {
   std::string before = svg();
   uint64_t frame = session().frameNumber();
   session().runtime().evaluate("hang = true", "test");
-  EXPECT_THROW(session().step(), ScriptError);
+  session().pointer(event(Type::PointerDown, 5, 5));
+  EXPECT_THROW(session().tick(), ScriptError);
   EXPECT_FALSE(session().running());
+  EXPECT_FALSE(session().strokeInProgress());
+  EXPECT_FALSE(session().tick());  // it does not run into the runaway again on its own
   EXPECT_EQ(svg(), before);
   EXPECT_EQ(session().frameNumber(), frame);
   session().runtime().evaluate("hang = false", "test");
   EXPECT_TRUE(session().canUndo());
-  ASSERT_TRUE(session().undo());
+  ASSERT_TRUE(session().undo());  // the stroke that started the runaway
+  ASSERT_TRUE(session().undo());  // the first stroke
   EXPECT_EQ(session().moduleCount(), 1u);  // only Hang, from the load
+}
+
+TEST_F(SessionCore, ResetRunsTheScriptalAgainFromScratch) {
+  open(kDotBrush);
+  std::string initial = svg();
+  stroke(1, 1, 3, 3);
+  session().reset();
+  EXPECT_EQ(session().moduleCount(), 0u);
+  EXPECT_EQ(js("strokes"), "0");
+  EXPECT_EQ(svg(), initial);
+  EXPECT_FALSE(session().canUndo());
+  EXPECT_TRUE(session().recording().events.empty());
 }
 
 TEST_F(SessionCore, AFailedLoadKeepsThePreviousModel) {
