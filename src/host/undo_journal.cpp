@@ -54,7 +54,6 @@ void UndoJournal::dropRedo() {
 
 void UndoJournal::point() {
   close();
-  dropRedo();
   open();
 }
 

@@ -11,8 +11,11 @@
 //   place in the list) and restores the snapshot of its end. So undo after a step gives the
 //   scene from before it, and redo the scene from before the undo.
 // - A step that created no module is not kept (an undo point with nothing after it).
-// - An undo point, or a kept step after an undo, drops the redo branch
-//   (Engine::discardModules).
+// - A new step after an undo — one that created modules — drops the redo branch
+//   (Engine::discardModules): canRedo() is false from the first module created. An undo point
+//   alone does not (a scriptal may send kCommandNewGroup in every render).
+// - Topology connections (engine/topology.h) of undone modules are dropped as for removed
+//   ones and are not restored by redo.
 // - Only module creation is tracked: a module from before the step that changes itself in the
 //   step (it is still growing), or that the scriptal removes, is not restored by undo.
 // Environments learn of undone and redone modules through Environment::suspendModule and
@@ -46,8 +49,8 @@ class UndoJournal {
   UndoJournal(const UndoJournal&) = delete;
   UndoJournal& operator=(const UndoJournal&) = delete;
 
-  // An undo point: the open step closes (kept if it created modules), the redo branch goes,
-  // and a new step opens.
+  // An undo point: the open step closes (kept if it created modules, which drops the redo
+  // branch) and a new step opens.
   void point();
   // False when there is nothing to undo / redo.
   bool undo();

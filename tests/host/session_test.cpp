@@ -189,6 +189,19 @@ TEST_F(SessionCore, KModuleDontUndoModulesStayAndKCommandNewGroupIsAnUndoPoint) 
   EXPECT_EQ(session().moduleCount(), 1u);
 }
 
+TEST_F(SessionCore, KCommandNewGroupInEveryRenderKeepsTheRedoBranch) {
+  open(std::string(kDotBrush) + R"JS(
+    Dot.prototype.render = function (api) { api.Circle(this.p, this.r); RenderAPI.command(kCommandNewGroup) }
+  )JS");
+  stroke(1, 1, 1, 8);
+  stroke(2, 1, 2, 8);
+  std::string two = svg();
+  ASSERT_TRUE(session().undo());  // renders, sending kCommandNewGroup: no new module, no new step
+  EXPECT_TRUE(session().canRedo());
+  ASSERT_TRUE(session().redo());
+  EXPECT_EQ(svg(), two);
+}
+
 TEST_F(SessionCore, DeactivateIsCalledOnTheModelBeingReplaced) {
   open(R"JS(
     function Deactivate() { Engine.message("deactivated") }
