@@ -2,8 +2,6 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/constants.h"
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
@@ -39,10 +37,6 @@ struct Session::Model {
     JSValueRef absent = js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostAbsent");
     if (JSValueIsStrictEqual(ctx(), result, absent)) return std::nullopt;
     return result;
-  }
-  JSValueRef json(const nlohmann::json& value) {
-    js::String text(value.dump());
-    return JSValueMakeFromJSONString(ctx(), text);
   }
   BrushEnvironment* brush() {
     for (size_t i = 0; i < engine.environmentCount(); ++i)
@@ -235,8 +229,7 @@ void Session::clickInto(Vector3 p, double t) {
   record(e);
   m.journal->point();
   std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
-  m.call("__decoHandExposedShape", {JSValueMakeNumber(m.ctx(), 0), shape ? m.json(shape->data) : JSValueMakeNull(m.ctx()),
-                                    js::makeString(m.ctx(), "click")});
+  handExposedShape(*m.runtime, 0, shape ? &*shape : nullptr, "click");
   interaction();
 }
 
@@ -252,9 +245,7 @@ void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::p
   e.color = color;
   record(e);
   m.journal->point();
-  m.call("__decoReplaceExposedSymbol",
-         {JSValueMakeNumber(m.ctx(), static_cast<double>(index)), calls ? m.json(calls->data) : JSValueMakeNull(m.ctx()),
-          m.json({color.r, color.g, color.b}), js::makeString(m.ctx(), "symbol")});
+  replaceExposedSymbol(*m.runtime, index, calls ? &*calls : nullptr, color, "symbol");
   render();
 }
 
@@ -267,8 +258,7 @@ void Session::enableSymbol(size_t index, bool enabled, double t) {
   e.enabled = enabled;
   record(e);
   m.journal->point();
-  m.call("__decoEnableExposedSymbol", {JSValueMakeNumber(m.ctx(), static_cast<double>(index)),
-                                       JSValueMakeBoolean(m.ctx(), enabled), js::makeString(m.ctx(), "enable")});
+  enableExposedSymbol(*m.runtime, index, enabled, "enable");
   render();
 }
 

@@ -24,4 +24,46 @@ void handExposedGeometry(ScriptRuntime& runtime, size_t index, const std::filesy
                    option);
 }
 
+namespace {
+
+// Calls the prelude's host function `name` (geometry.js) and delivers what it drew.
+void callPrelude(ScriptRuntime& runtime, const char* name, std::initializer_list<JSValueRef> args) {
+  JSContextRef ctx = runtime.context();
+  JSObjectRef f = JSValueToObject(ctx, js::property(ctx, JSContextGetGlobalObject(ctx), name), nullptr);
+  runtime.callMethod(f, nullptr, {args.begin(), args.size()});
+  runtime.flushCommands();
+}
+
+JSValueRef jsonValue(JSContextRef ctx, const nlohmann::json& value) {
+  js::String text(value.dump());
+  return JSValueMakeFromJSONString(ctx, text);
+}
+
+JSValueRef shapeValue(JSContextRef ctx, const CommandList* shape) {
+  return shape ? jsonValue(ctx, shape->data) : JSValueMakeNull(ctx);
+}
+
+}  // namespace
+
+void handExposedShape(ScriptRuntime& runtime, size_t index, const CommandList* shape, const std::string& option) {
+  JSContextRef ctx = runtime.context();
+  callPrelude(runtime, "__decoHandExposedShape",
+              {JSValueMakeNumber(ctx, static_cast<double>(index)), shapeValue(ctx, shape), js::makeString(ctx, option)});
+}
+
+void replaceExposedSymbol(ScriptRuntime& runtime, size_t index, const CommandList* shape, Color color,
+                          const std::string& option) {
+  JSContextRef ctx = runtime.context();
+  callPrelude(runtime, "__decoReplaceExposedSymbol",
+              {JSValueMakeNumber(ctx, static_cast<double>(index)), shapeValue(ctx, shape),
+               jsonValue(ctx, {color.r, color.g, color.b}), js::makeString(ctx, option)});
+}
+
+void enableExposedSymbol(ScriptRuntime& runtime, size_t index, bool enabled, const std::string& option) {
+  JSContextRef ctx = runtime.context();
+  callPrelude(runtime, "__decoEnableExposedSymbol",
+              {JSValueMakeNumber(ctx, static_cast<double>(index)), JSValueMakeBoolean(ctx, enabled),
+               js::makeString(ctx, option)});
+}
+
 }  // namespace deco

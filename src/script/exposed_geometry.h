@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "render/command_list.h"
 #include "script/runtime.h"
 
 namespace deco {
@@ -29,5 +30,17 @@ std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime);
 
 void handExposedGeometry(ScriptRuntime& runtime, size_t index, const std::filesystem::path& file,
                          const std::string& option);
+// The same with a shape already loaded (one shape of a file the user clicks into:
+// host/shape_picker.h); null hands the callback null — the click hit no shape.
+void handExposedShape(ScriptRuntime& runtime, size_t index, const CommandList* shape, const std::string& option);
+// The user replaced symbol `index` (API-NOTES): a callback entry gets callbackName(newGeometry,
+// changeType, newColor) — changeType 1 and the new shape, or 0 and null when `shape` is null
+// (back to the default, recoloured with `color`, a Vector3); a Geometry entry gets the shape as
+// its content (null: the content it had before the first replacement).
+void replaceExposedSymbol(ScriptRuntime& runtime, size_t index, const CommandList* shape, Color color,
+                          const std::string& option);
+// The checkbox beside an optional symbol: its enable callback, enableCallbackName(enabled); an
+// entry without one is a ScriptError naming `option`.
+void enableExposedSymbol(ScriptRuntime& runtime, size_t index, bool enabled, const std::string& option);
 
 }  // namespace deco
