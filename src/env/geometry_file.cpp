@@ -128,6 +128,14 @@ CommandList svgGeometryCalls(const SvgDocument& doc) {
   return calls;
 }
 
+CommandList svgTextGeometry(std::string_view text, const std::string& name) {
+  try {
+    return svgGeometryCalls(importSvgText(text, name));
+  } catch (const SvgError& e) {
+    throw GeometryFileError(e.what());
+  }
+}
+
 CommandList loadGeometryFile(const std::filesystem::path& file) {
   std::string ext = lowerExtension(file);
   if (ext == ".svg") {

@@ -32,6 +32,8 @@ struct GeometryFileError : std::runtime_error {
 };
 
 CommandList loadGeometryFile(const std::filesystem::path& file);
+// SVG text (a shape the studio's user dropped); `name` stands for the file in errors.
+CommandList svgTextGeometry(std::string_view text, const std::string& name);
 
 // The calls of an imported SVG document, as described above.
 CommandList svgGeometryCalls(const SvgDocument& doc);

@@ -29,8 +29,9 @@ const std::vector<TypeInfo>& types() {
       {Type::Undo, "undo", {}},
       {Type::Redo, "redo", {}},
       {Type::Key, "key", {"key", "shift", "ctrl", "alt", "meta"}},
-      {Type::Symbol, "symbol", {"index", "file", "color"}},
+      {Type::Symbol, "symbol", {"index", "file", "svg", "color"}},
       {Type::Enable, "enable", {"index", "enabled"}},
+      {Type::Shapes, "shapes", {"file", "svg"}},
       {Type::Step, "step", {}},
   };
   return table;
@@ -115,6 +116,15 @@ json menuValueJson(const Variant& v) {
   return nullptr;
 }
 
+// "file" or "svg" (not both); `required`: one of them must be there.
+void readSvgSource(const EventReader& r, InputEvent& e, bool required) {
+  bool file = r.has("file") && !r.get("file").is_null(), svg = r.has("svg") && !r.get("svg").is_null();
+  if (file && svg) r.fail("svg", "give either \"file\" or \"svg\", not both");
+  if (required && !file && !svg) r.fail("file", "missing (or \"svg\")");
+  if (file) e.file = r.string("file");
+  if (svg) e.svg = r.string("svg");
+}
+
 InputEvent readEvent(const std::string& file, size_t index, const json& object) {
   EventReader r(file, index, object);
   if (!object.is_object()) r.fail("", "expected an object {\"type\": …}, got " + object.dump());
@@ -154,7 +164,7 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
     case Type::Symbol: {
       e.index = r.count("index", 0);
       r.get("index");
-      if (r.has("file") && !r.get("file").is_null()) e.file = r.string("file");
+      readSvgSource(r, e, false);
       if (r.has("color")) {
         const json& c = r.get("color");
         if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
@@ -168,6 +178,7 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
       r.get("index");
       e.enabled = r.boolean("enabled", true, true);
       break;
+    case Type::Shapes: readSvgSource(r, e, true); break;
     case Type::Undo:
     case Type::Redo:
     case Type::Step: break;
@@ -237,8 +248,11 @@ std::string formatEvents(const EventLog& log) {
       case Type::Key: o["key"] = e.key; break;
       case Type::Symbol:
         o["index"] = e.index;
-        o["file"] = e.file ? json(*e.file) : json(nullptr);
         o["color"] = json::array({e.color.r, e.color.g, e.color.b});
+        [[fallthrough]];
+      case Type::Shapes:
+        if (e.file) o["file"] = *e.file;
+        if (e.svg) o["svg"] = *e.svg;
         break;
       case Type::Enable:
         o["index"] = e.index;

@@ -10,8 +10,11 @@
 //   menu:        owner*, name*, value* (number, boolean, string, or [x, y, z(, w)])
 //   undo, redo
 //   key:         key* (one character), shift, ctrl, alt, meta
-//   symbol:      index*, file (an SVG file relative to the events file; null or absent: back to
-//                the default), color ([r, g, b] in [0, 1], default [0, 0, 0])
+//   symbol:      index*, file (an SVG file relative to the events file) or svg (SVG text) —
+//                neither, or null: back to the default —, color ([r, g, b] in [0, 1], default
+//                [0, 0, 0])
+//   shapes:      file or svg* — the shapes later clicks click into (deco run --boundary gives
+//                the first ones)
 //   enable:      index*, enabled*
 //   step:        — (only its steps)
 // and, for every type: "t" (ms since the session began; informational) and "steps", the
@@ -39,7 +42,7 @@ class EventFileError : public std::runtime_error {
 };
 
 struct InputEvent {
-  enum class Type { PointerDown, PointerMove, PointerUp, Click, Menu, Undo, Redo, Key, Symbol, Enable, Step };
+  enum class Type { PointerDown, PointerMove, PointerUp, Click, Menu, Undo, Redo, Key, Symbol, Enable, Shapes, Step };
   Type type = Type::Step;
   double t = 0;
   uint64_t steps = 0;
@@ -51,9 +54,9 @@ struct InputEvent {
   // Menu.
   std::string owner, name;
   Variant value;
-  // Symbol and enable.
+  // Symbol, enable and shapes: an SVG as a file name or as text.
   size_t index = 0;
-  std::optional<std::string> file;
+  std::optional<std::string> file, svg;
   Color color{0, 0, 0, 1};
   bool enabled = true;
 

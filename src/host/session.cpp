@@ -218,7 +218,26 @@ void Session::key(const GuiEvent& event, double t) {
   m.engine.sendEvent(event);
 }
 
-void Session::loadShapes(const std::filesystem::path& svg) { shapes_ = ShapeSet::load(svg); }
+void Session::setShapes(ShapeSet shapes, InputEvent event) {
+  model();
+  shapes_ = std::move(shapes);
+  event.type = InputEvent::Type::Shapes;
+  record(std::move(event));
+}
+
+void Session::loadShapes(const std::filesystem::path& svg, double t) {
+  InputEvent e;
+  e.t = t;
+  e.file = svg.string();
+  setShapes(ShapeSet::load(svg), std::move(e));
+}
+
+void Session::loadShapesSvg(const std::string& svgText, double t) {
+  InputEvent e;
+  e.t = t;
+  e.svg = svgText;
+  setShapes(ShapeSet::fromCalls(svgTextGeometry(svgText, "shapes")), std::move(e));
+}
 
 void Session::clickInto(Vector3 p, double t) {
   Model& m = model();
@@ -233,20 +252,29 @@ void Session::clickInto(Vector3 p, double t) {
   interaction();
 }
 
-void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t) {
+void Session::symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event) {
   Model& m = model();
-  std::optional<CommandList> calls;
-  if (svg) calls = loadGeometryFile(*svg);
-  InputEvent e;
-  e.type = InputEvent::Type::Symbol;
-  e.t = t;
-  e.index = index;
-  if (svg) e.file = svg->string();
-  e.color = color;
-  record(e);
+  event.type = InputEvent::Type::Symbol;
+  event.index = index;
+  event.color = color;
+  record(std::move(event));
   m.journal->point();
-  replaceExposedSymbol(*m.runtime, index, calls ? &*calls : nullptr, color, "symbol");
+  replaceExposedSymbol(*m.runtime, index, shape ? &*shape : nullptr, color, "symbol");
   render();
+}
+
+void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t) {
+  InputEvent e;
+  e.t = t;
+  if (svg) e.file = svg->string();
+  symbol(index, svg ? std::optional(loadGeometryFile(*svg)) : std::nullopt, color, std::move(e));
+}
+
+void Session::replaceSymbolSvg(size_t index, const std::string& svgText, Color color, double t) {
+  InputEvent e;
+  e.t = t;
+  e.svg = svgText;
+  symbol(index, svgTextGeometry(svgText, "symbol"), color, std::move(e));
 }
 
 void Session::enableSymbol(size_t index, bool enabled, double t) {
@@ -340,7 +368,12 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
       break;
     }
     case T::Symbol:
-      replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
+      if (event.svg) replaceSymbolSvg(event.index, *event.svg, event.color, event.t);
+      else replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
+      break;
+    case T::Shapes:
+      if (event.svg) loadShapesSvg(*event.svg, event.t);
+      else loadShapes(folder / *event.file, event.t);
       break;
     case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
     case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;

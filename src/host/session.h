@@ -85,12 +85,16 @@ class Session {
   // Input (see the top). `t` is the time in ms, kept in the recording.
   void pointer(const GuiEvent& event, double t = 0);
   void key(const GuiEvent& event, double t = 0);
-  void loadShapes(const std::filesystem::path& svg);
+  // The shapes later clicks click into (host/shape_picker.h), from a file or SVG text; each is
+  // recorded (a "shapes" event).
+  void loadShapes(const std::filesystem::path& svg, double t = 0);
+  void loadShapesSvg(const std::string& svgText, double t = 0);
   void clickInto(Vector3 p, double t = 0);
   // Exposed symbol `index` replaced by an SVG file's geometry (nullopt: back to the default,
   // recoloured with `color`): callbackName(newGeometry, changeType, newColor); and the enable
   // callback of an optional one. Each is an undo point.
   void replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t = 0);
+  void replaceSymbolSvg(size_t index, const std::string& svgText, Color color, double t = 0);
   void enableSymbol(size_t index, bool enabled, double t = 0);
   // Menus (engine/menu.h): the panels, and one value change — an undo point; the value is
   // checked (MenuError) and the owner's variableUpdated(name) runs (ScriptRuntime::
@@ -146,6 +150,8 @@ class Session {
   void install(std::unique_ptr<Model> next, bool keepRecording);
   void record(InputEvent event);
   void interaction();  // the initial object's produce, then the kRunSimulation auto-start
+  void setShapes(ShapeSet shapes, InputEvent event);
+  void symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event);
   void runStep();
   void render();  // a render pass without a step (after undo, redo, a redraw)
   template <class Draw>

@@ -20,8 +20,9 @@ bool evenOddInside(Vector2 p, const std::vector<std::vector<Vector2>>& rings) {
 
 }  // namespace
 
-ShapeSet ShapeSet::load(const std::filesystem::path& file) {
-  CommandList all = loadGeometryFile(file);
+ShapeSet ShapeSet::load(const std::filesystem::path& file) { return fromCalls(loadGeometryFile(file)); }
+
+ShapeSet ShapeSet::fromCalls(const CommandList& all) {
   // Split the stream at each setParameter(kGeometryID, n): one shape per element.
   ShapeSet set;
   const std::vector<double>& d = all.data;

@@ -20,6 +20,8 @@ class ShapeSet {
   ShapeSet() = default;
   // Throws GeometryFileError naming the file.
   static ShapeSet load(const std::filesystem::path& file);
+  // From the calls of a loaded file (env/geometry_file.h).
+  static ShapeSet fromCalls(const CommandList& calls);
 
   size_t size() const { return shapes_.size(); }
   std::optional<CommandList> shapeAt(Vector2 p) const;

@@ -31,10 +31,16 @@ TEST(EventFile, ReadsEveryTypeWithItsDefaults) {
     {"type": "symbol", "index": 1, "file": "leaf.svg", "color": [0, 0.5, 1]},
     {"type": "symbol", "index": 0, "file": null},
     {"type": "enable", "index": 1, "enabled": false},
-    {"type": "step", "steps": 3}
+    {"type": "step", "steps": 3},
+    {"type": "shapes", "file": "shapes.svg"},
+    {"type": "symbol", "index": 0, "svg": "<svg/>"}
   ]})", "e.json");
   EXPECT_EQ(log.seed, 9u);
-  ASSERT_EQ(log.events.size(), 13u);
+  ASSERT_EQ(log.events.size(), 15u);
+  EXPECT_EQ(log.events[13].type, Type::Shapes);
+  EXPECT_EQ(log.events[13].file, std::optional<std::string>("shapes.svg"));
+  EXPECT_EQ(log.events[14].svg, std::optional<std::string>("<svg/>"));
+  EXPECT_FALSE(log.events[14].file.has_value());
   const auto& down = log.events[0];
   EXPECT_EQ(down.type, Type::PointerDown);
   EXPECT_EQ(down.position.x, 1);
@@ -69,7 +75,8 @@ TEST(EventFile, FormatThenParseGivesTheSameLogAndTheSameBytes) {
   EventLog log = parseEvents(R"({"deco-events": 1, "events": [
     {"type": "pointerdown", "x": 0.1, "y": 1e-7, "pressure": 0.3}, {"type": "pointerup", "x": 2, "y": 3, "steps": 7},
     {"type": "menu", "owner": "o", "name": "sName", "value": "text"}, {"type": "key", "key": "z"},
-    {"type": "symbol", "index": 2}, {"type": "enable", "index": 0, "enabled": true}, {"type": "undo", "steps": 2}
+    {"type": "symbol", "index": 2}, {"type": "enable", "index": 0, "enabled": true}, {"type": "undo", "steps": 2},
+    {"type": "shapes", "svg": "<svg xmlns=\"http://www.w3.org/2000/svg\"/>"}
   ]})", "e.json");
   std::string text = formatEvents(log);
   EventLog again = parseEvents(text, "formatted");
@@ -80,6 +87,7 @@ TEST(EventFile, FormatThenParseGivesTheSameLogAndTheSameBytes) {
   EXPECT_EQ(again.events[1].steps, 7u);
   EXPECT_EQ(again.events[2].value, Variant(std::string("text")));
   EXPECT_EQ(again.events[6].steps, 2u);
+  EXPECT_EQ(again.events[7].svg, log.events[7].svg);
 }
 
 TEST(EventFile, ErrorsNameTheEventAndTheField) {
@@ -100,6 +108,9 @@ TEST(EventFile, ErrorsNameTheEventAndTheField) {
   EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "color": [1, 2]})")),
             "e.json: event 0: field \"color\": expected [r, g, b], got [1,2]");
   EXPECT_EQ(errorOf(events(R"({"type": "key", "key": ""})")), "e.json: event 0: field \"key\": expected one character");
+  EXPECT_EQ(errorOf(events(R"({"type": "shapes"})")), "e.json: event 0: field \"file\": missing (or \"svg\")");
+  EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "file": "a.svg", "svg": "<svg/>"})")),
+            "e.json: event 0: field \"svg\": give either \"file\" or \"svg\", not both");
   EXPECT_EQ(errorOf(events(R"(3)")), "e.json: event 0: expected an object {\"type\": …}, got 3");
   EXPECT_EQ(errorOf(events(R"({"x": 1})")), "e.json: event 0: field \"type\": missing");
 }

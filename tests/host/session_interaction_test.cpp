@@ -3,6 +3,7 @@
 // the Collision environment across undo and redo.
 #include <gtest/gtest.h>
 
+#include "env/geometry_file.h"
 #include "session_test_support.h"
 
 namespace deco::test {
@@ -42,6 +43,19 @@ TEST_F(SessionInteraction, AClickHandsTheShapeContainingThePointOrNull) {
   session().clickInto({95, 5, 0});   // nothing
   EXPECT_EQ(js("clicks"), "[[[0,0],[30,30]],null,[[40,40],[80,80]],[[60,40],[90,80]],null]");
   EXPECT_EQ(js("started"), "5");  // the initial object runs at every click
+}
+
+TEST_F(SessionInteraction, ShapesAndSymbolsGivenAsSvgTextAreRecordedAndReplayed) {
+  open(kClickProbe);
+  session().loadShapesSvg(R"(<svg xmlns="http://www.w3.org/2000/svg"><rect x="0" y="0" width="4" height="2"/></svg>)");
+  session().clickInto({1, 1, 0});
+  session().replaceSymbolSvg(0, R"(<svg xmlns="http://www.w3.org/2000/svg"><circle cx="5" cy="5" r="1"/></svg>)", {});
+  EXPECT_EQ(js("clicks"), "[[[0,0],[4,2]],[[4,4],[6,6]]]");  // the symbol callback is `clicked` too
+  std::string text = formatEvents(session().recording());
+  open(kClickProbe);
+  session().replay(parseEvents(text, "recording"), dir_);
+  EXPECT_EQ(js("clicks"), "[[[0,0],[4,2]],[[4,4],[6,6]]]");
+  EXPECT_THROW(session().loadShapesSvg("not svg"), GeometryFileError);
 }
 
 TEST_F(SessionInteraction, ReplacedAndEnabledSymbolsReachTheirCallbacks) {
