@@ -93,7 +93,10 @@ void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   stroke_ = false;
   running_ = model_->engine.getParameter(k::RunSimulation) != 0;
   front_ = back_ = Scene{};
-  if (!keepRecording) recording_ = EventLog{options_.seed, {}};
+  if (!keepRecording) {
+    recording_ = EventLog{options_.seed, {}};
+    if (shapesEvent_) recording_.events.push_back(*shapesEvent_);
+  }
   render();
 }
 
@@ -222,6 +225,8 @@ void Session::setShapes(ShapeSet shapes, InputEvent event) {
   model();
   shapes_ = std::move(shapes);
   event.type = InputEvent::Type::Shapes;
+  event.steps = 0;
+  shapesEvent_ = event;
   record(std::move(event));
 }
 

@@ -26,7 +26,8 @@
 //   history; the scriptal's state is what the failed step left, and the recording does not
 //   count the failed step.
 // - reset() and reload() run the scriptal from scratch (re-read from disk) with the menus'
-//   values kept; undo history and recording start anew (reset is not an undo point).
+//   values kept; undo history and recording start anew (reset is not an undo point). The
+//   shapes to click into stay, across load() too (a new recording starts with them).
 // - The recording holds every input with the steps that ran after it; replay() of a recording
 //   on a freshly loaded scriptal with the same seed gives the same scene, byte for byte.
 #pragma once
@@ -165,6 +166,7 @@ class Session {
   bool running_ = false, stroke_ = false;
   bool dirty_ = false;  // input since the last frame
   ShapeSet shapes_;
+  std::optional<InputEvent> shapesEvent_;  // how shapes_ came: a new recording starts with it
   EventLog recording_;
 };
 

@@ -56,6 +56,11 @@ TEST_F(SessionInteraction, ShapesAndSymbolsGivenAsSvgTextAreRecordedAndReplayed)
   session().replay(parseEvents(text, "recording"), dir_);
   EXPECT_EQ(js("clicks"), "[[[0,0],[4,2]],[[4,4],[6,6]]]");
   EXPECT_THROW(session().loadShapesSvg("not svg"), GeometryFileError);
+  session().reload();  // the shapes stay, and the new recording starts with them
+  session().clickInto({1, 1, 0});
+  EXPECT_EQ(js("clicks"), "[[[0,0],[4,2]]]");
+  ASSERT_EQ(session().recording().events.size(), 2u);
+  EXPECT_EQ(session().recording().events[0].type, InputEvent::Type::Shapes);
 }
 
 TEST_F(SessionInteraction, ReplacedAndEnabledSymbolsReachTheirCallbacks) {
