@@ -20,6 +20,7 @@
 #include "render/obj_target.h"
 #include "render/scene.h"
 #include "render/svg_target.h"
+#include "host/presets.h"
 #include "host/session.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
@@ -220,7 +221,7 @@ void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOption
   // after the top level ran, each followed by variableUpdated(NAME).
   runtime.presetMenuValues(parseSets(o.sets));
   runtime.load(o.scriptal);
-  for (const auto& [name, value] : runtime.takeUnusedPresets()) runtime.setVariable(name, value);
+  applyUnusedPresets(runtime);  // ENVIRONMENT.NAME to that menu, the rest as globals
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;

@@ -6,6 +6,7 @@
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
 #include "host/handle_picker.h"
+#include "host/presets.h"
 #include "host/undo_journal.h"
 
 namespace deco {
@@ -69,7 +70,7 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
   m->runtime->presetMenuValues(std::move(presets));
   m->runtime->load(scriptal);
-  for (const auto& [name, value] : m->runtime->takeUnusedPresets()) m->runtime->setVariable(name, value);
+  applyUnusedPresets(*m->runtime);
   // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
   UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
     std::optional<JSValueRef> data = raw->hook("GetUndoData");

@@ -350,6 +350,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], \"px\", \"cm\"]])",
                 "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"), field 5 (unit): the unit "
                 "was given already by field 4"},
+        BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], 2, \"px\", 0]])",
+                "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"): an item has at most 6 "
+                "fields (variable name, initial value, label, range, precision or unit, unit), this one has 7"},
         BadMenu{"Engine.makeMenu(\"Initial\", [\"T\", [\"fA\", 1, \"A\", [0, 9], 2, 3]])",
                 "Engine.makeMenu: argument 2 (the menu of Initial), element 1 (\"fA\"), field 5 (unit): expected a "
                 "string, got 3"}));
@@ -407,6 +410,20 @@ TEST_F(EnvironmentMenus, SetMenuValueReachesSetParamValueAfterTheChecks) {
   EXPECT_NE(setError("EnvironmentEcho", "mode", 3).find("takes one of \"first\" or \"second\""), std::string::npos);
   EXPECT_NE(setError("EnvironmentEcho", "volume", 1).find("no menu item EnvironmentEcho.volume"), std::string::npos);
   EXPECT_EQ(runtime().menus()[0].items[0].value, Variant(2.5));
+}
+
+TEST_F(EnvironmentMenus, ValuesAsTextAreReadByTheItem) {
+  load("env.js", std::string(kFlashMenu) + "Engine.addEnvironment('Echo')\n");
+  runtime().setMenuValueText("EnvironmentEcho", "tint", "#00ff00");
+  runtime().setMenuValueText("EnvironmentEcho", "mode", "second");
+  runtime().setMenuValueText("Initial", "iShape", "Round");
+  runtime().setMenuValueText("ModuleLine", "bVisible", "off");
+  EXPECT_EQ(eval("[EnvironmentEcho.params().tint, EnvironmentEcho.params().mode, Initial.iShape, ModuleLine.bVisible]"),
+            "(0, 1, 0),2,1,false");
+  EXPECT_EQ(eval("updates.join()"), "Initial.iShape,ModuleLine.bVisible");
+  EXPECT_NE(failure<MenuError>([&] { runtime().setMenuValueText("Initial", "iangle", "left"); })
+                .find("Initial.iangle (\"Branch angle:\"): takes an integer in [-180, 180], got \"left\""),
+            std::string::npos);
 }
 
 // ---- Photoshop CC style -------------------------------------------------------------------
