@@ -2,6 +2,8 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
+#include <span>
+
 #include "engine/constants.h"
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
@@ -21,10 +23,10 @@ struct Session::Model {
 
   explicit Model(EngineLimits limits) : engine(limits) {}
   JSContextRef ctx() const { return runtime->context(); }
-  // Calls a prelude function (host.js, geometry.js) and delivers the render calls it made.
-  JSValueRef call(const char* function, std::initializer_list<JSValueRef> args) {
+  // Calls a prelude function (host.js) and delivers the render calls it made.
+  JSValueRef call(const char* function, std::span<const JSValueRef> args = {}) {
     JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), function), nullptr);
-    JSValueRef result = runtime->callMethod(f, nullptr, {args.begin(), args.size()});
+    JSValueRef result = runtime->callMethod(f, nullptr, args);
     runtime->flushCommands();
     return result;
   }
@@ -32,9 +34,7 @@ struct Session::Model {
   std::optional<JSValueRef> hook(const char* name, std::initializer_list<JSValueRef> args = {}) {
     std::vector<JSValueRef> all{js::makeString(ctx(), name)};
     all.insert(all.end(), args.begin(), args.end());
-    JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostHook"), nullptr);
-    JSValueRef result = runtime->callMethod(f, nullptr, all);
-    runtime->flushCommands();
+    JSValueRef result = call("__decoHostHook", all);
     JSValueRef absent = js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostAbsent");
     if (JSValueIsStrictEqual(ctx(), result, absent)) return std::nullopt;
     return result;
@@ -167,7 +167,7 @@ void Session::record(InputEvent event) {
 
 void Session::interaction() {
   Model& m = model();
-  m.call("__decoHostInteraction", {});
+  m.call("__decoHostInteraction");
   if (m.engine.getParameter(k::RunSimulation) != 0) running_ = true;
 }
 
