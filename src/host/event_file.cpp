@@ -159,7 +159,7 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
       break;
     case Type::Key:
       e.key = r.string("key");
-      if (e.key.empty()) r.fail("key", "expected one character");
+      if (!singleCharacter(e.key)) r.fail("key", "expected one character, got " + json(e.key).dump());
       break;
     case Type::Symbol: {
       e.index = r.count("index", 0);
@@ -195,6 +195,39 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
 }  // namespace
 
 const char* eventTypeName(InputEvent::Type type) { return infoOf(type).name; }
+
+std::optional<uint32_t> singleCharacter(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
+  size_t length = byte(0) < 0x80 ? 1 : (byte(0) >> 5) == 0x6 ? 2 : (byte(0) >> 4) == 0xE ? 3 : (byte(0) >> 3) == 0x1E ? 4 : 0;
+  if (length == 0 || text.size() != length) return std::nullopt;
+  uint32_t c = length == 1 ? byte(0) : byte(0) & (0xFF >> (length + 1));
+  for (size_t i = 1; i < length; ++i) {
+    if ((byte(i) >> 6) != 0x2) return std::nullopt;
+    c = (c << 6) | (byte(i) & 0x3F);
+  }
+  return c;
+}
+
+std::string utf8(uint32_t c) {
+  std::string out;
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+  return out;
+}
 
 EventLog parseEvents(const std::string& text, const std::string& name) {
   json doc;

@@ -30,6 +30,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "deco/environment.h"
@@ -69,6 +70,11 @@ struct EventLog {
 };
 
 const char* eventTypeName(InputEvent::Type type);
+
+// A key event's character: the code point of text that is exactly one UTF-8 character
+// (nullopt otherwise), and back (GuiEvent::key holds the code point).
+std::optional<uint32_t> singleCharacter(std::string_view text);
+std::string utf8(uint32_t codePoint);
 
 // `name` is the file's name in error messages.
 EventLog parseEvents(const std::string& json, const std::string& name);

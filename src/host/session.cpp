@@ -215,7 +215,7 @@ void Session::key(const GuiEvent& event, double t) {
     InputEvent e;
     e.type = InputEvent::Type::Key;
     e.t = t;
-    e.key = std::string(1, static_cast<char>(event.key));
+    e.key = utf8(static_cast<uint32_t>(event.key));
     e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
     record(e);
   }
@@ -367,7 +367,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
     case T::Redo: redo(); break;
     case T::Key: {
       GuiEvent g = gui(GuiEvent::Type::KeyDown);
-      g.key = static_cast<unsigned char>(event.key[0]);
+      g.key = static_cast<int>(*singleCharacter(event.key));
       key(g, event.t);
       g.type = GuiEvent::Type::KeyUp;
       key(g, event.t);

@@ -107,7 +107,8 @@ TEST(EventFile, ErrorsNameTheEventAndTheField) {
   EXPECT_EQ(errorOf(events(R"({"type": "symbol"})")), "e.json: event 0: field \"index\": missing");
   EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "color": [1, 2]})")),
             "e.json: event 0: field \"color\": expected [r, g, b], got [1,2]");
-  EXPECT_EQ(errorOf(events(R"({"type": "key", "key": ""})")), "e.json: event 0: field \"key\": expected one character");
+  EXPECT_EQ(errorOf(events(R"({"type": "key", "key": ""})")), "e.json: event 0: field \"key\": expected one character, got \"\"");
+  EXPECT_EQ(errorOf(events(R"({"type": "key", "key": "ab"})")), "e.json: event 0: field \"key\": expected one character, got \"ab\"");
   EXPECT_EQ(errorOf(events(R"({"type": "shapes"})")), "e.json: event 0: field \"file\": missing (or \"svg\")");
   EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "file": "a.svg", "svg": "<svg/>"})")),
             "e.json: event 0: field \"svg\": give either \"file\" or \"svg\", not both");
@@ -126,6 +127,16 @@ TEST(EventFile, ErrorsOfTheDocument) {
   std::string notJson = errorOf("{\"deco-events\": 1,\n \"events\": [,]}");
   EXPECT_EQ(notJson.rfind("e.json: not valid JSON: ", 0), 0u) << notJson;
   EXPECT_NE(notJson.find("line 2"), std::string::npos) << notJson;
+}
+
+TEST(EventFile, KeysAreOneUtf8Character) {
+  EXPECT_EQ(singleCharacter("a"), std::optional<uint32_t>('a'));
+  EXPECT_EQ(singleCharacter("é"), std::optional<uint32_t>(0xE9));
+  EXPECT_EQ(singleCharacter("€"), std::optional<uint32_t>(0x20AC));
+  EXPECT_EQ(singleCharacter("😀"), std::optional<uint32_t>(0x1F600));
+  EXPECT_FALSE(singleCharacter("ab"));
+  EXPECT_FALSE(singleCharacter("\xC3"));  // cut short
+  for (uint32_t c : {0x41u, 0xE9u, 0x20ACu, 0x1F600u}) EXPECT_EQ(singleCharacter(utf8(c)), std::optional<uint32_t>(c));
 }
 
 TEST(EventFile, AMissingFileIsNamed) {

@@ -238,6 +238,22 @@ TEST_F(SessionCore, ARunawayStepIsStoppedAndTheSceneAndUndoHistoryAreKept) {
   EXPECT_EQ(session().moduleCount(), 1u);  // only Hang, from the load
 }
 
+TEST_F(SessionCore, KeyPressesAreRecordedAsTheirCharacter) {
+  open(kDotBrush);
+  GuiEvent key;
+  key.type = Type::KeyDown;
+  key.key = 0xE9;  // é
+  session().key(key, 40);
+  key.type = Type::KeyUp;
+  session().key(key, 41);  // a release is not recorded: the replay presses and releases
+  ASSERT_EQ(session().recording().events.size(), 1u);
+  EXPECT_EQ(session().recording().events[0].key, "é");
+  EXPECT_EQ(session().recording().events[0].t, 40);
+  GuiEvent move = event(Type::PointerMove, 0, 0);
+  EXPECT_THROW(session().key(move), std::invalid_argument);
+  EXPECT_THROW(session().pointer(key), std::invalid_argument);
+}
+
 TEST_F(SessionCore, ResetRunsTheScriptalAgainFromScratch) {
   open(kDotBrush);
   std::string initial = svg();
