@@ -1,11 +1,11 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG, PDF or OBJ; `deco fill` fills an area with a pattern image
-// placed by a scriptal (fill_command.h); `deco check` only parses, rewrites and loads it.
+// the simulation (or replays recorded input, --events) and writes SVG, PNG, PDF or OBJ; `deco
+// fill` fills an area with a pattern image placed by a scriptal (fill_command.h); `deco check`
+// only parses, rewrites and loads it.
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +22,8 @@
 #include "render/obj_target.h"
 #include "render/scene.h"
 #include "render/svg_target.h"
+#include "host/presets.h"
+#include "host/session.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
 
@@ -50,6 +52,8 @@ struct RunOptions {
   std::string frames;
   std::string background;
   std::string boundary;
+  std::string events;
+  bool seedGiven = false;
   double margin = 0;
   bool yDown = false;
   bool quiet = false;
@@ -158,6 +162,35 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   return options;
 }
 
+// --set NAME=VALUE (or OWNER.NAME=VALUE) as (name, value) pairs, in order.
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments) {
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (const auto& assignment : assignments) {
+    auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
+    sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  return sets;
+}
+
+// --events: replays an events file through a Session (src/host/session.h) and writes the final
+// scene; --boundary holds the shapes its click events click into.
+void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOptions& obj, const std::string& output) {
+  if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
+  EventLog log = readEventFile(o.events);
+  SessionOptions options;
+  options.seed = o.seedGiven ? o.seed : log.seed;
+  options.yDown = o.yDown;
+  options.stepTimeLimitSeconds = o.stepTimeout;
+  options.maxModules = o.maxModules;
+  options.log = runtimeOptions(o.stepTimeout, o.quiet).log;
+  Session session(options);
+  session.load(o.scriptal, parseSets(o.sets));
+  if (!o.boundary.empty()) session.loadShapes(o.boundary);
+  session.replay(log, std::filesystem::path(o.events).parent_path());
+  writeScene(session.scene(), out, obj, output);
+}
+
 // Runs the scriptal and writes its output; errors are thrown. On success it ends the process
 // with exit code 0.
 [[noreturn]] void run(const RunOptions& o) {
@@ -176,32 +209,21 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
     requireFolder(o.frames);
   }
 
+  if (!o.events.empty()) {
+    replayEvents(o, out, obj, output);
+    std::fflush(nullptr);
+    std::_Exit(0);
+  }
+
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
   ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
   // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
   // after the top level ran, each followed by variableUpdated(NAME).
-  std::vector<std::pair<std::string, std::string>> sets;
-  for (const auto& assignment : o.sets) {
-    auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
-    sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
-  runtime.presetMenuValues(std::move(sets));
+  runtime.presetMenuValues(parseSets(o.sets));
   runtime.load(o.scriptal);
-  // ENVIRONMENT.NAME of a loaded environment goes to its menu (setParamValue) instead.
-  std::vector<MenuPanel> panels = runtime.menus();
-  for (const auto& [name, value] : runtime.takeUnusedPresets()) {
-    std::string owner = name.substr(0, name.rfind('.') == std::string::npos ? 0 : name.rfind('.'));
-    bool environment = std::any_of(panels.begin(), panels.end(), [&](const MenuPanel& p) {
-      return p.kind == MenuPanel::Kind::Environment && !owner.empty() && p.owner == owner;
-    });
-    if (environment)
-      runtime.setMenuValueText(owner, name.substr(owner.size() + 1), value);
-    else
-      runtime.setVariable(name, value);
-  }
+  applyUnusedPresets(runtime);  // ENVIRONMENT.NAME to that menu, the rest as globals
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;
@@ -273,7 +295,10 @@ int main(int argc, char** argv) {
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
   runCmd->add_option("--boundary", o.boundary,
-                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill");
+                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill "
+                     "(with --events: the shapes its click events click into)");
+  runCmd->add_option("--events", o.events,
+                     "Replay an events file (recorded input: strokes, clicks, undo…; see the README) and write the final scene");
   runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
@@ -291,6 +316,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   try {
+    o.seedGiven = runCmd->count("--seed") > 0;
     if (*runCmd) run(o);
     if (*fillCmd) {
       runFill(fillOptions);

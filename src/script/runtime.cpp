@@ -15,7 +15,8 @@ namespace deco {
 
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
-    geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill;
+    geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
+    host;
 }
 
 namespace {
@@ -129,6 +130,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::menu, "menu.js");
   evaluatePrelude(embedded::image, "image.js");
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
+  evaluatePrelude(embedded::host, "host.js");
 
   js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");

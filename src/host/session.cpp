@@ -1,0 +1,407 @@
+#include "host/session.h"
+
+#include <JavaScriptCore/JavaScript.h>
+
+#include <span>
+
+#include "engine/constants.h"
+#include "env/brush_environment.h"
+#include "env/geometry_file.h"
+#include "host/handle_picker.h"
+#include "host/presets.h"
+#include "host/undo_journal.h"
+
+namespace deco {
+
+// Destroyed in reverse: the journal (detached modules, undo data) before the runtime, the
+// runtime before the engine.
+struct Session::Model {
+  std::filesystem::path scriptal;
+  Engine engine;
+  std::unique_ptr<ScriptRuntime> runtime;
+  std::unique_ptr<UndoJournal> journal;
+
+  explicit Model(EngineLimits limits) : engine(limits) {}
+  JSContextRef ctx() const { return runtime->context(); }
+  // Calls a prelude function (host.js) and delivers the render calls it made.
+  JSValueRef call(const char* function, std::span<const JSValueRef> args = {}) {
+    JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), function), nullptr);
+    JSValueRef result = runtime->callMethod(f, nullptr, args);
+    runtime->flushCommands();
+    return result;
+  }
+  // The scriptal's global function `name`, if it defines one (nullopt otherwise).
+  std::optional<JSValueRef> hook(const char* name, std::initializer_list<JSValueRef> args = {}) {
+    std::vector<JSValueRef> all{js::makeString(ctx(), name)};
+    all.insert(all.end(), args.begin(), args.end());
+    JSValueRef result = call("__decoHostHook", all);
+    JSValueRef absent = js::property(ctx(), JSContextGetGlobalObject(ctx()), "__decoHostAbsent");
+    if (JSValueIsStrictEqual(ctx(), result, absent)) return std::nullopt;
+    return result;
+  }
+  BrushEnvironment* brush() {
+    for (size_t i = 0; i < engine.environmentCount(); ++i)
+      if (auto* b = dynamic_cast<BrushEnvironment*>(&engine.environment(i))) return b;
+    return nullptr;
+  }
+};
+
+Session::Session(SessionOptions options) : options_(std::move(options)) {}
+Session::~Session() = default;
+
+Session::Model& Session::model() const {
+  if (!model_) throw InputError("no scriptal is loaded");
+  return *model_;
+}
+
+const std::filesystem::path& Session::scriptal() const { return model().scriptal; }
+
+std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal, Presets presets) {
+  auto m = std::make_unique<Model>(EngineLimits{options_.maxModules});
+  m->scriptal = scriptal;
+  m->engine.prng().reseed(options_.seed);
+  RuntimeOptions ro;
+  ro.log = options_.log;
+  ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
+  Model* raw = m.get();
+  ro.command = [raw](int command) {
+    if (command == k::CommandNewGroup && raw->journal) raw->journal->point();
+  };
+  m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
+  m->runtime->presetMenuValues(std::move(presets));
+  m->runtime->load(scriptal);
+  applyUnusedPresets(*m->runtime);
+  // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
+  UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
+    std::optional<JSValueRef> data = raw->hook("GetUndoData");
+    if (!data) return nullptr;
+    return std::make_shared<js::Protected>(raw->ctx(), *data);
+  };
+  UndoJournal::Restore restore = [raw](const std::shared_ptr<const void>& data) {
+    raw->hook("SetUndoData", {static_cast<const js::Protected*>(data.get())->value()});
+  };
+  m->journal = std::make_unique<UndoJournal>(m->engine, std::move(capture), std::move(restore));
+  return m;
+}
+
+void Session::load(const std::filesystem::path& scriptal, Presets presets) {
+  install(makeModel(scriptal, std::move(presets)), false);  // throws: the current model stays
+}
+
+void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
+  if (model_) deactivate();
+  model_ = std::move(next);
+  stroke_ = false;
+  running_ = model_->engine.getParameter(k::RunSimulation) != 0;
+  front_ = back_ = Scene{};
+  if (!keepRecording) {
+    recording_ = EventLog{options_.seed, {}};
+    if (shapesEvent_) recording_.events.push_back(*shapesEvent_);
+  }
+  render();
+}
+
+void Session::reload() { load(model().scriptal, menuPresets(menus())); }
+void Session::reset() { reload(); }
+
+void Session::deactivate() {
+  if (!model_) return;
+  std::optional<JSValueRef> result = model_->hook("Deactivate");
+  if (result && JSValueIsNumber(model_->ctx(), *result) && JSValueToNumber(model_->ctx(), *result, nullptr) == 1) render();
+}
+
+template <class Draw>
+void Session::frame(Draw draw) {
+  // Drawn into the back scene, which borrows the instance library, and swapped in only when
+  // the pass succeeded: a failed step keeps the last good scene (and gets the library back,
+  // with any definitions the failed pass added — they are only ever added).
+  Model& m = model();
+  back_.instances = std::move(front_.instances);
+  try {
+    SceneRecorder recorder(back_);
+    recorder.beginFrame();
+    draw(m.engine, recorder);
+  } catch (...) {
+    front_.instances = std::move(back_.instances);
+    throw;
+  }
+  back_.sceneBBox = m.engine.sceneBBox();
+  std::swap(front_, back_);
+  back_.instances.clear();
+  ++frame_;
+  dirty_ = false;
+}
+
+void Session::refresh() {
+  if (dirty_) render();
+}
+
+void Session::render() {
+  frame([](Engine& engine, SceneRecorder& recorder) { engine.renderPass(recorder); });
+}
+
+void Session::runStep() {
+  try {
+    frame([](Engine& engine, SceneRecorder& recorder) { engine.step(recorder); });
+  } catch (...) {
+    running_ = stroke_ = false;  // no step runs on its own until the user acts again
+    throw;
+  }
+  if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
+  ++recording_.events.back().steps;
+}
+
+bool Session::tick() {
+  if (!model_ || !(running_ || stroke_) || !model_->engine.active()) return false;
+  runStep();
+  return true;
+}
+
+void Session::step() { runStep(); }
+
+void Session::record(InputEvent event) {
+  dirty_ = true;
+  event.steps = 0;  // counted as they run
+  recording_.events.push_back(std::move(event));
+}
+
+void Session::interaction() {
+  Model& m = model();
+  m.call("__decoHostInteraction");
+  if (m.engine.getParameter(k::RunSimulation) != 0) running_ = true;
+}
+
+double Session::pickRadius() const {
+  if (options_.handlePickRadius > 0) return options_.handlePickRadius;
+  auto box = sceneBBox();
+  if (!box) return 0.05;
+  return 0.01 * std::max(box->max.x - box->min.x, box->max.y - box->min.y);
+}
+
+void Session::pointer(const GuiEvent& event, double t) {
+  using Type = GuiEvent::Type;
+  if (event.type != Type::PointerDown && event.type != Type::PointerMove && event.type != Type::PointerUp)
+    throw std::invalid_argument("Session::pointer: not a pointer event");
+  Model& m = model();
+  InputEvent e;
+  e.type = event.type == Type::PointerDown ? InputEvent::Type::PointerDown
+           : event.type == Type::PointerMove ? InputEvent::Type::PointerMove
+                                             : InputEvent::Type::PointerUp;
+  e.t = t;
+  e.position = event.position;
+  e.pressure = event.pressure, e.tiltX = event.tiltX, e.tiltY = event.tiltY;
+  e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
+  record(e);
+  if (event.type == Type::PointerDown) {
+    m.journal->point();
+    stroke_ = true;
+    if (BrushEnvironment* brush = m.brush()) {
+      auto picked = pickHandle(front_, {event.position.x, event.position.y}, pickRadius());
+      brush->setHandle(picked ? std::optional<double>(picked->id()) : std::nullopt);
+    }
+    m.engine.sendEvent(event);
+    interaction();
+  } else {
+    m.engine.sendEvent(event);
+    if (event.type == Type::PointerUp) stroke_ = false;
+  }
+}
+
+void Session::key(const GuiEvent& event, double t) {
+  Model& m = model();
+  if (event.type != GuiEvent::Type::KeyDown && event.type != GuiEvent::Type::KeyUp)
+    throw std::invalid_argument("Session::key: not a key event");
+  if (event.type == GuiEvent::Type::KeyDown) {
+    InputEvent e;
+    e.type = InputEvent::Type::Key;
+    e.t = t;
+    e.key = utf8(static_cast<uint32_t>(event.key));
+    e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
+    record(e);
+  }
+  m.engine.sendEvent(event);
+}
+
+void Session::setShapes(ShapeSet shapes, InputEvent event) {
+  model();
+  shapes_ = std::move(shapes);
+  event.type = InputEvent::Type::Shapes;
+  event.steps = 0;
+  shapesEvent_ = event;
+  record(std::move(event));
+}
+
+void Session::loadShapes(const std::filesystem::path& svg, double t) {
+  InputEvent e;
+  e.t = t;
+  e.file = svg.string();
+  setShapes(ShapeSet::load(svg), std::move(e));
+}
+
+void Session::loadShapesSvg(const std::string& svgText, double t) {
+  InputEvent e;
+  e.t = t;
+  e.svg = svgText;
+  setShapes(ShapeSet::fromCalls(svgTextGeometry(svgText, "shapes")), std::move(e));
+}
+
+void Session::clickInto(Vector3 p, double t) {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Click;
+  e.t = t;
+  e.position = p;
+  record(e);
+  m.journal->point();
+  std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
+  handExposedShape(*m.runtime, 0, shape ? &*shape : nullptr, "click");
+  interaction();
+}
+
+void Session::symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event) {
+  Model& m = model();
+  event.type = InputEvent::Type::Symbol;
+  event.index = index;
+  event.color = color;
+  record(std::move(event));
+  m.journal->point();
+  replaceExposedSymbol(*m.runtime, index, shape ? &*shape : nullptr, color, "symbol");
+  render();
+}
+
+void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t) {
+  InputEvent e;
+  e.t = t;
+  if (svg) e.file = svg->string();
+  symbol(index, svg ? std::optional(loadGeometryFile(*svg)) : std::nullopt, color, std::move(e));
+}
+
+void Session::replaceSymbolSvg(size_t index, const std::string& svgText, Color color, double t) {
+  InputEvent e;
+  e.t = t;
+  e.svg = svgText;
+  symbol(index, svgTextGeometry(svgText, "symbol"), color, std::move(e));
+}
+
+void Session::enableSymbol(size_t index, bool enabled, double t) {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Enable;
+  e.t = t;
+  e.index = index;
+  e.enabled = enabled;
+  record(e);
+  m.journal->point();
+  enableExposedSymbol(*m.runtime, index, enabled, "enable");
+  render();
+}
+
+std::vector<MenuPanel> Session::menus() const { return model().runtime->menus(); }
+
+void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t) {
+  Model& m = model();
+  std::vector<MenuPanel> panels = m.runtime->menus();
+  bool rerun = false;
+  for (const MenuPanel& panel : panels)
+    if (panel.owner == owner && panel.kind == MenuPanel::Kind::ModelParameters) rerun = true;
+  m.journal->point();
+  m.runtime->setMenuValue(owner, name, value);  // throws MenuError before any change
+  InputEvent e;
+  e.type = InputEvent::Type::Menu;
+  e.t = t;
+  e.owner = owner, e.name = name, e.value = value;
+  record(e);
+  if (rerun) install(makeModel(m.scriptal, menuPresets(m.runtime->menus())), true);
+}
+
+bool Session::undo() {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Undo;
+  record(e);
+  if (!m.journal->undo()) return false;
+  render();
+  return true;
+}
+
+bool Session::redo() {
+  Model& m = model();
+  InputEvent e;
+  e.type = InputEvent::Type::Redo;
+  record(e);
+  if (!m.journal->redo()) return false;
+  render();
+  return true;
+}
+
+bool Session::canUndo() const { return model_ && model_->journal->canUndo(); }
+bool Session::canRedo() const { return model_ && model_->journal->canRedo(); }
+
+uint64_t Session::stepCount() const { return model_ ? model_->engine.stepCount() : 0; }
+size_t Session::moduleCount() const { return model_ ? model_->engine.moduleCount() : 0; }
+std::optional<SceneBBox> Session::sceneBBox() const {
+  return model_ ? model_->engine.sceneBBox() : std::nullopt;
+}
+
+ScriptRuntime& Session::runtime() const { return *model().runtime; }
+Engine& Session::engine() const { return model().engine; }
+
+std::vector<ExposedGeometryEntry> Session::exposed() const { return exposedGeometry(*model().runtime); }
+
+void Session::apply(const InputEvent& event, const std::filesystem::path& folder) {
+  using T = InputEvent::Type;
+  auto gui = [&](GuiEvent::Type type) {
+    GuiEvent g;
+    g.type = type;
+    g.position = event.position;
+    g.pressure = event.pressure, g.tiltX = event.tiltX, g.tiltY = event.tiltY;
+    g.shift = event.shift, g.control = event.ctrl, g.alt = event.alt, g.meta = event.meta;
+    return g;
+  };
+  switch (event.type) {
+    case T::PointerDown: pointer(gui(GuiEvent::Type::PointerDown), event.t); break;
+    case T::PointerMove: pointer(gui(GuiEvent::Type::PointerMove), event.t); break;
+    case T::PointerUp: pointer(gui(GuiEvent::Type::PointerUp), event.t); break;
+    case T::Click: clickInto(event.position, event.t); break;
+    case T::Undo: undo(); break;
+    case T::Redo: redo(); break;
+    case T::Key: {
+      GuiEvent g = gui(GuiEvent::Type::KeyDown);
+      g.key = static_cast<int>(*singleCharacter(event.key));
+      key(g, event.t);
+      g.type = GuiEvent::Type::KeyUp;
+      key(g, event.t);
+      break;
+    }
+    case T::Symbol:
+      if (event.svg) replaceSymbolSvg(event.index, *event.svg, event.color, event.t);
+      else replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
+      break;
+    case T::Shapes:
+      if (event.svg) loadShapesSvg(*event.svg, event.t);
+      else loadShapes(folder / *event.file, event.t);
+      break;
+    case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
+    case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;
+    case T::Step:
+      record(event);
+      break;
+  }
+  for (uint64_t i = 0; i < event.steps; ++i) step();
+}
+
+void Session::replay(const EventLog& log, const std::filesystem::path& folder) {
+  for (size_t i = 0; i < log.events.size(); ++i) {
+    // Errors of the host's own checks name the event; a scriptal's keep its file:line:col.
+    try {
+      apply(log.events[i], folder);
+    } catch (const MenuError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (menu): " + e.what());
+    } catch (const GeometryFileError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (" + eventTypeName(log.events[i].type) + "): " + e.what());
+    }
+  }
+  refresh();
+}
+
+}  // namespace deco

@@ -1,0 +1,173 @@
+// Session: one model being edited — the plug-in layer of paper Sections 4.3 and 8, shared by
+// `deco run --events` and the studio. It owns an Engine, its ScriptRuntime (its own
+// JavaScriptCore context), the undo journal (host/undo_journal.h) and the recording of its
+// input (host/event_file.h). One thread at a time uses a Session.
+//
+// The interaction model of the shipped tools (API-NOTES):
+// - Input is in scene units. PointerDown starts an interaction: an undo point, the pick of a
+//   handle under the pointer (host/handle_picker.h: the Brush reports it as `handle` until
+//   PointerUp), the event to every environment that takes events (the built-in Brush among
+//   them), then the initial object's produce (Engine.setInitialObject). PointerMove and
+//   PointerUp go to the environments; PointerUp ends the stroke. Keys go to the environments.
+// - A click into a shape (clickInto, shapes from loadShapes) is an interaction: an undo point,
+//   the shape containing the point (null when none) to exposed geometry 0's callback, then the
+//   initial object's produce.
+// - kRunSimulation auto-starts: after the load and after each interaction, a scriptal that set
+//   it is running. tick() runs one simulation step while running or while a stroke is in
+//   progress, when some module still wants its produce; step() runs one regardless.
+// - RenderAPI.command(kCommandNewGroup) is an undo point where it is sent; kModuleDontUndo
+//   modules are never undone. GetUndoData() is stored at each undo point and handed back to
+//   SetUndoData(data) on undo and redo (the value is kept as it is, not copied: GetUndoData
+//   should return a fresh value). Deactivate() is called on the model being replaced by load()
+//   and by deactivate(); its return of 1 asks for a redraw (a render pass).
+// - Failure is contained: load() throws and keeps the previous model, scene and undo history;
+//   a step that throws (a runaway stopped by the time budget, a scriptal error) pauses the
+//   session (and ends the stroke) and throws, keeping the last good scene and the undo
+//   history; the scriptal's state is what the failed step left, and the recording does not
+//   count the failed step.
+// - reset() and reload() run the scriptal from scratch (re-read from disk) with the menus'
+//   values kept; undo history and recording start anew (reset is not an undo point). The
+//   shapes to click into stay, across load() too (a new recording starts with them).
+// - The recording holds every input with the steps that ran after it; replay() of a recording
+//   on a freshly loaded scriptal with the same seed gives the same scene, byte for byte.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/log_level.h"
+#include "deco/environment.h"
+#include "engine/menu.h"
+#include "host/event_file.h"
+#include "host/shape_picker.h"
+#include "render/scene.h"
+#include "script/exposed_geometry.h"
+#include "script/runtime.h"
+
+namespace deco {
+
+struct SessionOptions {
+  uint32_t seed = 1;
+  // The y direction of the host mode, for output: the paper's scriptals and the ones here are
+  // y up (the default); a document-style host (Flash stage, pattern fill) is y down.
+  bool yDown = false;
+  double stepTimeLimitSeconds = 2;  // runaway budget per step
+  size_t maxModules = 10'000'000;
+  // The pick radius of handles, in scene units; 0: 1% of the scene window's larger side (0.05
+  // without a window).
+  double handlePickRadius = 0;
+  std::function<void(LogLevel, const std::string&)> log;
+};
+
+class Session {
+ public:
+  explicit Session(SessionOptions options = {});
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Loads a scriptal (throws ScriptError / EngineError / InputError / MenuError and keeps the
+  // previous model when it fails). `presets` ("name" or "owner.name" = text, as --set) are
+  // taken by the menus that declare them (ScriptRuntime::presetMenuValues); the rest are
+  // assigned as globals after the top level ran (ScriptRuntime::setVariable). reload()
+  // re-reads the same file with the menus' current values as presets.
+  using Presets = std::vector<std::pair<std::string, std::string>>;
+  void load(const std::filesystem::path& scriptal, Presets presets = {});
+  void reload();
+  bool loaded() const { return model_ != nullptr; }
+  const std::filesystem::path& scriptal() const;
+
+  // Input (see the top). `t` is the time in ms, kept in the recording.
+  void pointer(const GuiEvent& event, double t = 0);
+  void key(const GuiEvent& event, double t = 0);
+  // The shapes later clicks click into (host/shape_picker.h), from a file or SVG text; each is
+  // recorded (a "shapes" event).
+  void loadShapes(const std::filesystem::path& svg, double t = 0);
+  void loadShapesSvg(const std::string& svgText, double t = 0);
+  void clickInto(Vector3 p, double t = 0);
+  // Exposed symbol `index` replaced by an SVG file's geometry (nullopt: back to the default,
+  // recoloured with `color`): callbackName(newGeometry, changeType, newColor); and the enable
+  // callback of an optional one. Each is an undo point.
+  void replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t = 0);
+  void replaceSymbolSvg(size_t index, const std::string& svgText, Color color, double t = 0);
+  void enableSymbol(size_t index, bool enabled, double t = 0);
+  // Menus (engine/menu.h): the panels, and one value change — an undo point; the value is
+  // checked (MenuError) and the owner's variableUpdated(name) runs (ScriptRuntime::
+  // setMenuValue). A decoMenu panel (MenuPanel::Kind::ModelParameters) is read once by the
+  // scriptal's run(): its change runs the scriptal again from scratch with every panel's
+  // values preset, keeping the recording (the undo history starts anew). Undo of a change takes
+  // away the modules it created and restores the undo data; the item keeps its new value.
+  std::vector<MenuPanel> menus() const;
+  void setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t = 0);
+  // Calls the scriptal's Deactivate() (the tool is switched off).
+  void deactivate();
+
+  // Run control.
+  void play() { running_ = true; }
+  void pause() { running_ = false; }
+  bool running() const { return running_; }
+  bool strokeInProgress() const { return stroke_; }
+  bool tick();
+  void step();
+  void reset();
+  bool undo();
+  bool redo();
+  bool canUndo() const;
+  bool canRedo() const;
+
+  // Applies one recorded event (its steps included); `folder` resolves symbol files.
+  void apply(const InputEvent& event, const std::filesystem::path& folder);
+  // Replays a recording on the loaded model (the seed is the session's: load with the log's).
+  void replay(const EventLog& log, const std::filesystem::path& folder);
+
+  // Input changes the model without drawing it; the next step draws it, and refresh() draws
+  // it now if anything changed since the last frame (replay() ends with it; a host calls it
+  // before exporting the scene, so that an export and a replay give the same bytes).
+  void refresh();
+  // Output: the last rendered frame and a counter that increases with each render.
+  const Scene& scene() const { return front_; }
+  uint64_t frameNumber() const { return frame_; }
+  uint64_t stepCount() const;
+  size_t moduleCount() const;
+  std::optional<SceneBBox> sceneBBox() const;
+  const SessionOptions& options() const { return options_; }
+  std::vector<ExposedGeometryEntry> exposed() const;
+  const EventLog& recording() const { return recording_; }
+  // The loaded model's runtime and engine (for hosts that evaluate code in it, and tests).
+  ScriptRuntime& runtime() const;
+  Engine& engine() const;
+
+ private:
+  struct Model;
+  Model& model() const;
+  std::unique_ptr<Model> makeModel(const std::filesystem::path& scriptal, Presets presets);
+  // The new model in place of the old one (Deactivate()d); the recording starts anew unless kept.
+  void install(std::unique_ptr<Model> next, bool keepRecording);
+  void record(InputEvent event);
+  void interaction();  // the initial object's produce, then the kRunSimulation auto-start
+  void setShapes(ShapeSet shapes, InputEvent event);
+  void symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event);
+  void runStep();
+  void render();  // a render pass without a step (after undo, redo, a redraw)
+  template <class Draw>
+  void frame(Draw draw);
+  double pickRadius() const;
+
+  SessionOptions options_;
+  std::unique_ptr<Model> model_;
+  Scene front_, back_;
+  uint64_t frame_ = 0;
+  bool running_ = false, stroke_ = false;
+  bool dirty_ = false;  // input since the last frame
+  ShapeSet shapes_;
+  std::optional<InputEvent> shapesEvent_;  // how shapes_ came: a new recording starts with it
+  EventLog recording_;
+};
+
+}  // namespace deco
