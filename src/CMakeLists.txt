@@ -76,3 +76,6 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/user_objects.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/mesh_loader.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/symmetry.js)
+
+# The studio server (deco studio), above the script layer.
+add_subdirectory(studio)

@@ -1,5 +1,6 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
-// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it.
+// the simulation and writes SVG, PNG, PDF or OBJ; `deco check` only parses, rewrites and loads it;
+// `deco studio` serves the interactive page (src/studio/, docs/studio-protocol.md).
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -21,6 +22,7 @@
 #include "render/svg_target.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
+#include "studio/studio_command.h"
 
 namespace {
 
@@ -260,6 +262,10 @@ int main(int argc, char** argv) {
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
 
+  StudioCommand studio;
+  CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
+  addStudioOptions(*studioCmd, studio);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -267,6 +273,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*runCmd) run(o);
+    if (*studioCmd) return runStudio(studio);
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";

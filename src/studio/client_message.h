@@ -1,0 +1,53 @@
+// Client messages of the studio's WebSocket (docs/studio-protocol.md, "Client → server"): JSON
+// text parsed and validated into one typed value per message type. Anything malformed — not
+// JSON, over the size limit, an unknown type, a missing or wrongly typed field, a value out of
+// range — throws MessageError naming the field, for the `error` reply.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "deco/environment.h"
+
+namespace deco {
+
+inline constexpr size_t kMaxClientMessageBytes = 1 << 20;
+
+struct MessageError {
+  std::string message;
+  std::string field;    // empty: the text as a whole
+  std::string request;  // the message type, when known
+};
+
+namespace msg {
+struct OpenLibrary { std::string path; size_t root; };
+struct OpenSource { std::string source, name; };
+struct Pointer { GuiEvent event; double t = 0; };  // PointerDown/Move/Up, scene units
+struct Key { GuiEvent event; std::string key; };
+struct Click { double x, y; };
+struct Shapes { std::string svg; };
+struct Symbol { size_t index; std::optional<std::string> svg; Color color; };
+struct EnableSymbol { size_t index; bool enabled; };
+struct Menu { std::string owner, name; Variant value; };
+enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
+struct Control { ControlKind kind; };
+struct Export { std::string format; };  // svg, png or pdf
+struct Recording {};
+}  // namespace msg
+
+using ClientMessage = std::variant<msg::OpenLibrary, msg::OpenSource, msg::Pointer, msg::Key, msg::Click, msg::Shapes,
+                                   msg::Symbol, msg::EnableSymbol, msg::Menu, msg::Control, msg::Export,
+                                   msg::Recording>;
+
+ClientMessage parseClientMessage(std::string_view text);
+
+// The `error` reply for a MessageError.
+nlohmann::json errorReply(const MessageError& error);
+
+}  // namespace deco

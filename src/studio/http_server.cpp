@@ -1,0 +1,414 @@
+#include "studio/http_server.h"
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <iterator>
+#include <list>
+#include <mutex>
+#include <sstream>
+
+#include "studio/library_roots.h"
+#include "studio/studio_session.h"
+#include "studio/web_assets.h"
+
+namespace deco {
+
+namespace fs = std::filesystem;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+fs::path findScriptalLibrary() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  fs::path bin = exe.parent_path();
+  for (fs::path candidate : {bin / "scriptals", bin / ".." / "scriptals", bin / ".." / "share" / "deco" / "scriptals"})
+    if (fs::is_directory(candidate, ec)) return fs::canonical(candidate, ec);
+  return {};
+}
+
+std::string contentType(const std::string& name) {
+  static const std::pair<const char*, const char*> types[] = {
+      {".html", "text/html; charset=utf-8"},  {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
+      {".json", "application/json"},          {".svg", "image/svg+xml"},
+      {".png", "image/png"},                  {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},                {".pdf", "application/pdf"},
+      {".obj", "text/plain; charset=utf-8"},  {".txt", "text/plain; charset=utf-8"},
+      {".md", "text/plain; charset=utf-8"},   {".ico", "image/x-icon"}};
+  std::string ext = fs::path(name).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (auto& [e, type] : types)
+    if (ext == e) return type;
+  return "application/octet-stream";
+}
+
+namespace {
+
+using Request = http::request<http::string_body>;
+using Response = http::response<http::string_body>;
+
+constexpr size_t kMaxRequestBody = 64 * 1024;
+constexpr auto kHttpTimeout = std::chrono::seconds(30);
+
+Response answer(const Request& req, http::status status, std::string body, const std::string& type) {
+  Response res{status, req.version()};
+  res.set(http::field::server, "deco-studio");
+  res.set(http::field::content_type, type);
+  res.set(http::field::cache_control, "no-store");
+  res.set("X-Content-Type-Options", "nosniff");
+  res.keep_alive(req.keep_alive());
+  res.body() = std::move(body);
+  res.prepare_payload();
+  if (req.method() == http::verb::head) res.body().clear();  // Content-Length stays the full size
+  return res;
+}
+
+Response failure(const Request& req, http::status status, const std::string& why) {
+  return answer(req, status, why + "\n", "text/plain; charset=utf-8");
+}
+
+}  // namespace
+
+class WebSocketConnection;
+
+class StudioServer::Impl {
+ public:
+  explicit Impl(StudioServerOptions options)
+      : options_(std::move(options)), roots_(options_.roots), acceptor_(ioc_), signals_(ioc_) {
+    beast::error_code ec;
+    auto address = net::ip::make_address(options_.host, ec);
+    if (ec) throw std::runtime_error("--host " + options_.host + ": not an IP address (" + ec.message() + ")");
+    tcp::endpoint endpoint(address, options_.port);
+    acceptor_.open(endpoint.protocol(), ec);
+    if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
+    if (!ec) acceptor_.bind(endpoint, ec);
+    if (!ec) acceptor_.listen(net::socket_base::max_listen_connections, ec);
+    if (ec)
+      throw std::runtime_error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) + ": " +
+                               ec.message());
+    port_ = acceptor_.local_endpoint().port();
+    if (options_.handleSignals) {
+      signals_.add(SIGINT);
+      signals_.add(SIGTERM);
+      signals_.async_wait([this](beast::error_code e, int) {
+        if (!e) shutdown();
+      });
+    }
+    accept();
+  }
+
+  uint16_t port() const { return port_; }
+  const StudioServerOptions& options() const { return options_; }
+  const LibraryRoots& roots() const { return roots_; }
+  net::io_context& ioc() { return ioc_; }
+
+  void run() {
+    ioc_.run();
+    std::unique_lock lock(mutex_);
+    sessionsDone_.wait(lock, [this] { return liveSessions_ == 0; });
+  }
+
+  void stop() {
+    net::post(ioc_, [this] { shutdown(); });
+  }
+
+  // Sessions: counted so that run() waits for their threads; connections are closed on stop.
+  uint64_t sessionStarted() {
+    std::lock_guard lock(mutex_);
+    ++liveSessions_;
+    return ++sessionIds_;
+  }
+  void sessionFinished() {
+    std::lock_guard lock(mutex_);
+    --liveSessions_;
+    sessionsDone_.notify_all();
+  }
+  void track(const std::shared_ptr<WebSocketConnection>& c);
+  bool stopping() const { return stopping_; }
+
+  Response route(const Request& req) const;
+
+ private:
+  void accept();
+  void shutdown();
+
+  StudioServerOptions options_;
+  LibraryRoots roots_;
+  net::io_context ioc_{1};
+  tcp::acceptor acceptor_;
+  net::signal_set signals_;
+  uint16_t port_ = 0;
+  bool stopping_ = false;
+  std::list<std::weak_ptr<WebSocketConnection>> sockets_;
+
+  std::mutex mutex_;
+  std::condition_variable sessionsDone_;
+  size_t liveSessions_ = 0;
+  uint64_t sessionIds_ = 0;
+};
+
+Response StudioServer::Impl::route(const Request& req) const {
+  if (req.method() != http::verb::get && req.method() != http::verb::head) {
+    Response res = failure(req, http::status::method_not_allowed, "method not allowed: use GET");
+    res.set(http::field::allow, "GET, HEAD");
+    return res;
+  }
+  std::string target(req.target());
+  target = target.substr(0, target.find_first_of("?#"));
+  auto asset = [&](std::string_view path) -> std::optional<Response> {
+    for (const WebAsset& a : webAssets())
+      if (a.path == path) return answer(req, http::status::ok, std::string(a.content), contentType(std::string(path)));
+    return std::nullopt;
+  };
+  if (target == "/") {
+    if (auto r = asset("index.html")) return *r;
+    return failure(req, http::status::not_found, "the page (apps/studio/web/index.html) was not built into this binary");
+  }
+  if (target.starts_with("/static/")) {
+    std::string path;
+    if (percentDecode(target.substr(8), path))
+      if (auto r = asset(path)) return *r;
+    return failure(req, http::status::not_found, "no such file: " + target);
+  }
+  if (target == "/api/library") return answer(req, http::status::ok, roots_.library().dump(), "application/json");
+  if (target == "/ws") return failure(req, http::status::upgrade_required, "/ws takes WebSocket connections only");
+  if (target.starts_with("/files/")) {
+    std::string rest = target.substr(7);
+    size_t slash = rest.find('/');
+    std::string rootText = rest.substr(0, slash);
+    if (slash == std::string::npos || rootText.empty() || rootText.size() > 6 ||
+        rootText.find_first_not_of("0123456789") != std::string::npos)
+      return failure(req, http::status::not_found, "expected /files/<root>/<path>");
+    std::string path;
+    if (!percentDecode(rest.substr(slash + 1), path))
+      return failure(req, http::status::forbidden, "refused: malformed percent escape");
+    LookupResult found = roots_.resolve(std::stoul(rootText), path);
+    if (found.status == Lookup::Refused) return failure(req, http::status::forbidden, "refused: " + target);
+    if (found.status == Lookup::NotFound) return failure(req, http::status::not_found, "no such file: " + target);
+    std::ifstream in(found.file, std::ios::binary);
+    std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) return failure(req, http::status::not_found, "cannot read " + target);
+    return answer(req, http::status::ok, std::move(body), contentType(found.file.filename().string()));
+  }
+  return failure(req, http::status::not_found, "no such path: " + target);
+}
+
+// One WebSocket: reads client messages (each at most kMaxClientMessageBytes; larger ones are
+// read through and dropped with an error reply), hands them to its session, and writes the
+// session's messages in order.
+class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnection> {
+ public:
+  WebSocketConnection(StudioServer::Impl& server, tcp::socket socket) : server_(server), ws_(std::move(socket)) {}
+
+  void start(Request req) {
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.read_message_max(256u << 20);  // what is over the protocol's limit is dropped while reading
+    ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
+      if (!ec) self->opened();
+    });
+  }
+
+  // On the network thread, at shutdown: the session is told too, as no read will fail now.
+  void close() {
+    if (session_) session_->stop();
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ec);
+    beast::get_lowest_layer(ws_).close();
+  }
+
+ private:
+  void opened() {
+    StudioSessionConfig config;
+    config.id = server_.sessionStarted();
+    config.roots = &server_.roots();
+    config.initial = server_.options().open;
+    config.stepTimeLimitSeconds = server_.options().stepTimeLimitSeconds;
+    std::weak_ptr<WebSocketConnection> weak = shared_from_this();
+    auto pending = pending_;
+    Outbox outbox{[weak, pending, &ioc = server_.ioc()](bool binary, std::string data) {
+                    *pending += data.size();
+                    net::post(ioc, [weak, pending, binary, data = std::move(data)]() mutable {
+                      if (auto self = weak.lock()) self->write(binary, std::move(data));
+                      else *pending -= data.size();
+                    });
+                  },
+                  [pending] { return pending->load(); }};
+    session_ = std::make_shared<StudioSession>(config, std::move(outbox));
+    session_->start([&server = server_] { server.sessionFinished(); });
+    read();
+  }
+
+  void read() {
+    ws_.async_read_some(buffer_.prepare(64 * 1024), [self = shared_from_this()](beast::error_code ec, size_t n) {
+      self->received(ec, n);
+    });
+  }
+
+  void received(beast::error_code ec, size_t n) {
+    if (ec) {
+      session_->stop();
+      return;
+    }
+    buffer_.commit(n);
+    if (message_.size() + buffer_.size() <= kMaxClientMessageBytes)
+      message_.append(static_cast<const char*>(buffer_.data().data()), buffer_.size());
+    else
+      tooLarge_ = true;
+    total_ += buffer_.size();
+    buffer_.consume(buffer_.size());
+    if (ws_.is_message_done()) {
+      if (ws_.got_binary())
+        session_->postError({"binary messages are not accepted: send JSON text", "", ""});
+      else if (tooLarge_)
+        session_->postError({"message of " + std::to_string(total_) + " bytes is over the limit of " +
+                                 std::to_string(kMaxClientMessageBytes), "", ""});
+      else
+        session_->post(std::move(message_));
+      message_.clear();
+      tooLarge_ = false;
+      total_ = 0;
+    }
+    read();
+  }
+
+  void write(bool binary, std::string data) {
+    queue_.emplace_back(binary, std::move(data));
+    if (queue_.size() == 1) writeNext();
+  }
+  void writeNext() {
+    auto& [binary, data] = queue_.front();
+    ws_.binary(binary);
+    ws_.async_write(net::buffer(data), [self = shared_from_this()](beast::error_code ec, size_t) {
+      *self->pending_ -= self->queue_.front().second.size();
+      self->queue_.pop_front();
+      if (ec) {
+        for (auto& q : self->queue_) *self->pending_ -= q.second.size();
+        self->queue_.clear();
+        return;
+      }
+      if (!self->queue_.empty()) self->writeNext();
+    });
+  }
+
+  StudioServer::Impl& server_;
+  websocket::stream<beast::tcp_stream> ws_;
+  beast::flat_buffer buffer_;
+  std::string message_;
+  size_t total_ = 0;
+  bool tooLarge_ = false;
+  std::shared_ptr<StudioSession> session_;
+  std::deque<std::pair<bool, std::string>> queue_;
+  std::shared_ptr<std::atomic<size_t>> pending_ = std::make_shared<std::atomic<size_t>>(0);
+};
+
+void StudioServer::Impl::track(const std::shared_ptr<WebSocketConnection>& c) {
+  sockets_.remove_if([](const auto& w) { return w.expired(); });
+  sockets_.push_back(c);
+}
+
+// One HTTP connection: requests answered in turn until it closes or is upgraded.
+class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
+ public:
+  HttpConnection(StudioServer::Impl& server, tcp::socket socket) : server_(server), stream_(std::move(socket)) {}
+
+  void read() {
+    parser_.emplace();
+    parser_->body_limit(kMaxRequestBody);
+    stream_.expires_after(kHttpTimeout);
+    http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, size_t) {
+      self->received(ec);
+    });
+  }
+
+ private:
+  void received(beast::error_code ec) {
+    if (ec == http::error::end_of_stream) return close();
+    if (ec) {
+      if (ec == http::error::body_limit || ec == http::error::header_limit) {
+        Request req;
+        req.version(11);
+        req.keep_alive(false);
+        send(failure(req, http::status::payload_too_large, "request too large"));
+      }
+      return;
+    }
+    Request req = parser_->release();
+    if (websocket::is_upgrade(req)) {
+      std::string target(req.target());
+      if (target.substr(0, target.find('?')) != "/ws") return send(failure(req, http::status::not_found, "no WebSocket here: use /ws"));
+      auto origin = req.find(http::field::origin);
+      if (origin != req.end() && origin->value() != "http://" + std::string(req[http::field::host]))
+        return send(failure(req, http::status::forbidden, "WebSocket refused: Origin " + std::string(origin->value()) +
+                                                             " is not this server"));
+      stream_.expires_never();
+      auto ws = std::make_shared<WebSocketConnection>(server_, stream_.release_socket());
+      server_.track(ws);
+      ws->start(std::move(req));
+      return;
+    }
+    send(server_.route(req));
+  }
+
+  void send(Response res) {
+    auto shared = std::make_shared<Response>(std::move(res));
+    http::async_write(stream_, *shared, [self = shared_from_this(), shared](beast::error_code ec, size_t) {
+      if (ec) return;
+      if (shared->need_eof()) return self->close();
+      self->read();
+    });
+  }
+
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+  }
+
+  StudioServer::Impl& server_;
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+};
+
+void StudioServer::Impl::accept() {
+  acceptor_.async_accept(net::make_strand(ioc_), [this](beast::error_code ec, tcp::socket socket) {
+    if (stopping_) return;
+    if (!ec) std::make_shared<HttpConnection>(*this, std::move(socket))->read();
+    accept();
+  });
+}
+
+void StudioServer::Impl::shutdown() {
+  if (stopping_) return;
+  stopping_ = true;
+  beast::error_code ec;
+  acceptor_.close(ec);
+  signals_.cancel(ec);
+  for (auto& w : sockets_)
+    if (auto c = w.lock()) c->close();
+  sockets_.clear();
+  ioc_.stop();
+}
+
+StudioServer::StudioServer(StudioServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+StudioServer::~StudioServer() = default;
+uint16_t StudioServer::port() const { return impl_->port(); }
+std::string StudioServer::url() const {
+  const std::string& host = impl_->options().host;
+  bool v6 = host.find(':') != std::string::npos;
+  return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port()) + "/";
+}
+void StudioServer::run() { impl_->run(); }
+void StudioServer::stop() { impl_->stop(); }
+
+}  // namespace deco

@@ -1,0 +1,58 @@
+// StudioServer: the HTTP and WebSocket server of `deco studio` (docs/studio-protocol.md) on
+// Boost.Beast/Asio. One thread runs the network (run()); each WebSocket gets a StudioSession
+// with a thread of its own. It serves the embedded page (web_assets.h), /api/library and
+// /files/<root>/<path> of its LibraryRoots, and nothing else.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace deco {
+
+struct StudioServerOptions {
+  std::string host = "127.0.0.1";
+  uint16_t port = 8080;  // 0: any free port (port() tells which)
+  // Root 0 (the scriptal library), then the FOLDERs of the command line.
+  std::vector<std::filesystem::path> roots;
+  // Opened by every new session: (root, path inside it).
+  std::optional<std::pair<size_t, std::string>> open;
+  double stepTimeLimitSeconds = 2;
+  bool handleSignals = false;  // SIGINT / SIGTERM stop the server
+};
+
+class StudioServer {
+ public:
+  // Binds and listens; throws std::runtime_error (address in use, bad host) or
+  // std::invalid_argument (a root that is not a folder).
+  explicit StudioServer(StudioServerOptions options);
+  ~StudioServer();
+  StudioServer(const StudioServer&) = delete;
+  StudioServer& operator=(const StudioServer&) = delete;
+
+  uint16_t port() const;
+  std::string url() const;  // http://host:port/
+  // Serves until stop(); returns once every session's thread has ended.
+  void run();
+  // Thread-safe.
+  void stop();
+
+  class Impl;  // in http_server.cpp, with the connections that use it
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// The scriptal library next to the binary: <bin>/scriptals, <bin>/../scriptals or
+// <bin>/../share/deco/scriptals, the first that exists; empty when none does.
+std::filesystem::path findScriptalLibrary();
+
+// The Content-Type for a file name (by extension).
+std::string contentType(const std::string& name);
+
+}  // namespace deco

@@ -1,0 +1,128 @@
+#include "studio/library_roots.h"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+namespace deco {
+
+namespace fs = std::filesystem;
+
+LibraryRoots::LibraryRoots(std::vector<fs::path> folders) {
+  for (auto& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+      throw std::invalid_argument(folder.string() + ": not a folder");
+    roots_.push_back(fs::canonical(folder));
+  }
+}
+
+namespace {
+
+bool safeRelative(std::string_view relative) {
+  if (relative.empty() || relative.front() == '/') return false;
+  if (relative.find('\0') != std::string_view::npos || relative.find('\\') != std::string_view::npos) return false;
+  size_t start = 0;
+  while (start <= relative.size()) {
+    size_t end = relative.find('/', start);
+    if (end == std::string_view::npos) end = relative.size();
+    std::string_view segment = relative.substr(start, end - start);
+    if (segment.empty() || segment == "." || segment == "..") return false;
+    start = end + 1;
+  }
+  return true;
+}
+
+// True when `file` (canonical) is `root` (canonical) or inside it.
+bool inside(const fs::path& root, const fs::path& file) {
+  auto r = root.begin(), f = file.begin();
+  for (; r != root.end(); ++r, ++f)
+    if (f == file.end() || *r != *f) return false;
+  return true;
+}
+
+}  // namespace
+
+LookupResult LibraryRoots::resolve(size_t root, std::string_view relative) const {
+  if (root >= roots_.size()) return {Lookup::NotFound, {}};
+  if (!safeRelative(relative)) return {Lookup::Refused, {}};
+  std::error_code ec;
+  fs::path joined = roots_[root] / fs::path(std::string(relative));
+  if (!fs::exists(joined, ec)) {
+    // A dangling link, or a link into a folder outside: refused rather than "not found" when
+    // what is there already points out.
+    if (fs::is_symlink(fs::symlink_status(joined, ec))) return {Lookup::Refused, {}};
+    return {Lookup::NotFound, {}};
+  }
+  fs::path file = fs::canonical(joined, ec);
+  if (ec) return {Lookup::NotFound, {}};
+  if (!inside(roots_[root], file)) return {Lookup::Refused, {}};
+  if (!fs::is_regular_file(file, ec)) return {Lookup::NotFound, {}};
+  return {Lookup::Found, file};
+}
+
+std::string scriptalTitle(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 0; n < 20 && std::getline(in, line); ++n) {
+    size_t at = line.find_first_not_of(" \t");
+    if (at == std::string::npos) continue;
+    if (line.compare(at, 2, "//") != 0) break;
+    std::string text = line.substr(at + 2);
+    text.erase(0, text.find_first_not_of(" \t"));
+    text.erase(text.find_last_not_of(" \t\r") + 1);
+    if (!text.empty()) return text;
+  }
+  return file.filename().string();
+}
+
+nlohmann::json LibraryRoots::library() const {
+  nlohmann::json roots = nlohmann::json::array(), scriptals = nlohmann::json::array();
+  for (size_t i = 0; i < roots_.size(); ++i) {
+    roots.push_back({{"index", i}, {"name", roots_[i].filename().string()}});
+    std::vector<std::pair<std::string, fs::path>> found;
+    std::error_code ec;
+    fs::recursive_directory_iterator it(roots_[i], fs::directory_options::skip_permission_denied, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      bool hidden = !name.empty() && (name.front() == '.' || name.front() == '_');
+      if (it->is_directory(ec)) {
+        if (hidden || it.depth() >= 10) it.disable_recursion_pending();
+        continue;
+      }
+      if (hidden || it->path().extension() != ".js" || !it->is_regular_file(ec)) continue;
+      // Only what resolve() would serve: no links out of the root.
+      std::string rel = it->path().lexically_relative(roots_[i]).generic_string();
+      if (resolve(i, rel).status != Lookup::Found) continue;
+      found.emplace_back(rel, it->path());
+    }
+    std::sort(found.begin(), found.end());
+    for (auto& [rel, path] : found)
+      scriptals.push_back({{"path", rel}, {"root", i}, {"title", scriptalTitle(path)}});
+  }
+  return {{"roots", roots}, {"scriptals", scriptals}};
+}
+
+bool percentDecode(std::string_view in, std::string& out) {
+  out.clear();
+  auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (in[i] != '%') {
+      out.push_back(in[i]);
+      continue;
+    }
+    if (i + 2 >= in.size()) return false;
+    int hi = hex(in[i + 1]), lo = hex(in[i + 2]);
+    if (hi < 0 || lo < 0) return false;
+    out.push_back(static_cast<char>(hi * 16 + lo));
+    i += 2;
+  }
+  return true;
+}
+
+}  // namespace deco

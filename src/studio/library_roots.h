@@ -1,0 +1,50 @@
+// LibraryRoots: the folders the studio serves files from (docs/studio-protocol.md, "Files and
+// path traversal") — root 0 the scriptal library, then the folders of the command line — and
+// the only way a request path becomes a file path. A path is refused when it is empty,
+// absolute, holds a NUL byte, a backslash, an empty, "." or ".." segment, or names a file that,
+// with every symbolic link resolved, lies outside its root.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace deco {
+
+enum class Lookup { Found, Refused, NotFound };
+
+struct LookupResult {
+  Lookup status = Lookup::NotFound;
+  std::filesystem::path file;  // canonical, when Found
+};
+
+class LibraryRoots {
+ public:
+  // Each folder is made canonical; throws std::invalid_argument naming one that is not a folder.
+  explicit LibraryRoots(std::vector<std::filesystem::path> folders);
+
+  size_t size() const { return roots_.size(); }
+  const std::filesystem::path& root(size_t index) const { return roots_.at(index); }
+
+  // `relative` is already percent-decoded. A directory is NotFound.
+  LookupResult resolve(size_t root, std::string_view relative) const;
+
+  // {"roots": [{index, name}], "scriptals": [{path, root, title}]}: every *.js under each root
+  // (not those whose name starts with . or _), sorted by root then path.
+  nlohmann::json library() const;
+
+ private:
+  std::vector<std::filesystem::path> roots_;
+};
+
+// The first `//` comment line of a scriptal, trimmed, else its file name.
+std::string scriptalTitle(const std::filesystem::path& file);
+
+// Decodes %XX escapes once; false for a malformed escape.
+bool percentDecode(std::string_view in, std::string& out);
+
+}  // namespace deco

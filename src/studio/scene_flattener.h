@@ -1,0 +1,47 @@
+// Scene flattening for the studio's wire format (docs/studio-protocol.md, "Ops"): a Scene's frame
+// becomes one op list per module, in scene coordinates — every transform applied, instances and
+// symmetry copies drawn out, arcs and Béziers as cubic Béziers — with the module's kRenderID
+// group, kRenderOrder placement and handle flags. It draws exactly what the SVG export draws
+// (both go through PathCanvas), in the frame's order.
+//
+// Modules are the frame's BeginModule/EndModule groups; the calls outside every group come
+// before the first group (top-level calls: id kTopLevelId) or after one (the environments'
+// drawing: id kAfterModulesId). A group that repeats an id appends to that id's first entry.
+// setParameter(kModuleID, n) inside a group gives the group's drawing the id n.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "render/scene.h"
+
+namespace deco {
+
+inline constexpr uint32_t kTopLevelId = 0;
+inline constexpr uint32_t kAfterModulesId = 0xffffffffu;
+
+// Opcodes of the op lists (the protocol's table).
+enum class WireOp : int { Style = 1, Polyline = 2, Polygon = 3, Circle = 4, Bezier = 5, Point = 6, Path = 7 };
+// Path segments inside a Path op.
+enum class WireSegment : int { Move = 0, Line = 1, Cubic = 2, Close = 3 };
+
+// Module flags on the wire.
+inline constexpr uint32_t kWireHandle = 1;          // kDecoHandleFlag
+inline constexpr uint32_t kWireInactiveHandle = 2;  // kDecoInactiveHandle
+
+struct ModuleOps {
+  uint32_t id = 0;
+  uint32_t renderId = 0;  // kRenderID, 0 none
+  uint32_t flags = 0;
+  int placement = 0;  // kRenderOrder: -1 kRenderOnBottom, +1 kRenderOnTop, 0 in frame order
+  std::vector<float> ops;
+};
+
+// Throws CommandStreamError for a malformed scene.
+std::vector<ModuleOps> flattenScene(const Scene& scene);
+
+// The draw order: the ids of `modules` with the placement applied (bottom, then the rest, then
+// top, each part in frame order).
+std::vector<uint32_t> drawOrder(const std::vector<ModuleOps>& modules);
+
+}  // namespace deco

@@ -1,0 +1,26 @@
+// `deco studio [--host H] [--port P] [--open SCRIPTAL] [FOLDER…]`: the command line of the studio
+// server (docs/studio-protocol.md). Root 0 is the scriptal library found next to the binary, then
+// each FOLDER; --open names a scriptal that every new session opens (its folder becomes a root when
+// it is in none of them). The URL is printed as the first line on stdout.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace deco {
+
+struct StudioCommand {
+  std::string host = "127.0.0.1";
+  uint16_t port = 8080;
+  std::string open;
+  std::vector<std::string> folders;
+  double stepTimeout = 2;
+};
+
+void addStudioOptions(CLI::App& command, StudioCommand& options);
+// Serves until SIGINT/SIGTERM; returns the exit code (2 for a usage or listening error).
+int runStudio(const StudioCommand& options);
+
+}  // namespace deco

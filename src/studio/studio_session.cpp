@@ -1,0 +1,301 @@
+#include "studio/studio_session.h"
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "engine/engine.h"
+#include "render/cairo_target.h"
+#include "render/svg_target.h"
+#include "script/script_error.h"
+
+namespace deco {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+std::string base64(std::string_view data) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((data.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 3 <= data.size(); i += 3) {
+    uint32_t v = uint32_t(uint8_t(data[i])) << 16 | uint32_t(uint8_t(data[i + 1])) << 8 | uint8_t(data[i + 2]);
+    for (int s : {18, 12, 6, 0}) out.push_back(table[(v >> s) & 63]);
+  }
+  if (size_t rest = data.size() - i) {
+    uint32_t v = uint32_t(uint8_t(data[i])) << 16 | (rest == 2 ? uint32_t(uint8_t(data[i + 1])) << 8 : 0);
+    out.push_back(table[(v >> 18) & 63]);
+    out.push_back(table[(v >> 12) & 63]);
+    out.push_back(rest == 2 ? table[(v >> 6) & 63] : '=');
+    out.push_back('=');
+  }
+  return out;
+}
+
+json logMessage(LogLevel level, const std::string& text) {
+  static const char* names[] = {"message", "warning", "error"};
+  json m = {{"type", "log"}, {"level", names[static_cast<int>(level)]}, {"text", text}};
+  static const std::regex position(R"(^(.+?):(\d+):(\d+): )");
+  std::smatch match;
+  std::string first = text.substr(0, text.find('\n'));
+  if (std::regex_search(first, match, position)) {
+    m["file"] = match[1].str();
+    m["line"] = std::stoi(match[2].str());
+    m["col"] = std::stoi(match[3].str());
+  }
+  return m;
+}
+
+StudioSession::StudioSession(StudioSessionConfig config, Outbox outbox)
+    : config_(std::move(config)), outbox_(std::move(outbox)) {}
+
+StudioSession::~StudioSession() {
+  std::error_code ec;
+  if (!sourceDir_.empty()) fs::remove_all(sourceDir_, ec);
+}
+
+void StudioSession::start(std::function<void()> finished) {
+  std::thread([self = shared_from_this(), finished = std::move(finished)]() mutable {
+    self->run();
+    self.reset();  // the session goes before the server hears it is finished
+    finished();
+  }).detach();
+}
+
+void StudioSession::post(std::string text) {
+  {
+    std::lock_guard lock(mutex_);
+    inbox_.emplace_back(std::move(text));
+  }
+  wake_.notify_one();
+}
+
+void StudioSession::postError(MessageError error) {
+  {
+    std::lock_guard lock(mutex_);
+    inbox_.emplace_back(std::move(error));
+  }
+  wake_.notify_one();
+}
+
+void StudioSession::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_one();
+}
+
+bool StudioSession::flowing() const { return outbox_.pendingBytes() <= kMaxPendingBytes; }
+
+void StudioSession::run() {
+  SessionOptions options;
+  options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
+  options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
+  model_ = std::make_unique<StudioModel>(options);
+  sendJson({{"type", "hello"}, {"version", 1}, {"session", config_.id}});
+  if (config_.initial) handle(json{{"type", "open"}, {"root", config_.initial->first}, {"path", config_.initial->second}}.dump());
+  sendState();
+
+  auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.tickSeconds));
+  auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.reloadPollSeconds));
+  Clock::time_point nextTick = Clock::now(), nextPoll = Clock::now() + poll;
+  for (;;) {
+    std::deque<std::variant<std::string, MessageError>> batch;
+    {
+      std::unique_lock lock(mutex_);
+      bool ticking = model_->running() || model_->strokeActive();
+      Clock::time_point until = ticking ? std::min(nextTick, nextPoll) : nextPoll;
+      wake_.wait_until(lock, until, [&] { return stopping_ || !inbox_.empty(); });
+      if (stopping_) break;
+      batch.swap(inbox_);
+    }
+    for (auto& item : batch) {
+      if (auto* text = std::get_if<std::string>(&item)) handle(*text);
+      else sendJson(errorReply(std::get<MessageError>(item)));
+    }
+    Clock::time_point now = Clock::now();
+    if ((model_->running() || model_->strokeActive()) && now >= nextTick && flowing()) {
+      nextTick = now + tick;
+      try {
+        model_->tick();
+      } catch (const std::exception& e) {
+        logFailure(e.what());
+      } catch (const CommandStreamError& e) {
+        logFailure(e.message);
+      }
+    }
+    sendFrame(false);
+    if (now >= nextPoll) {
+      nextPoll = now + poll;
+      pollReload();
+    }
+  }
+  model_.reset();  // its JavaScriptCore context goes on this thread
+}
+
+void StudioSession::handle(const std::string& text) {
+  try {
+    apply(parseClientMessage(text));
+  } catch (const MessageError& e) {
+    sendJson(errorReply(e));
+  } catch (const std::exception& e) {  // ScriptError, EngineError, InputError, render errors
+    logFailure(e.what());
+  } catch (const CommandStreamError& e) {
+    logFailure(e.message);
+  }
+  sendFrame(false);
+  sendState();
+}
+
+void StudioSession::logFailure(const std::string& what) {
+  log(LogLevel::Error, what);
+  sendState();
+}
+
+void StudioSession::log(LogLevel level, const std::string& text) { sendJson(logMessage(level, text)); }
+
+void StudioSession::apply(const ClientMessage& message) {
+  using namespace msg;
+  if (auto* m = std::get_if<OpenLibrary>(&message)) {
+    if (m->root >= config_.roots->size())
+      throw MessageError{"open: there is no library root " + std::to_string(m->root), "root", "open"};
+    LookupResult found = config_.roots->resolve(m->root, m->path);
+    if (found.status == Lookup::Refused)
+      throw MessageError{"open: path \"" + m->path + "\" is refused (outside its root)", "path", "open"};
+    if (found.status == Lookup::NotFound)
+      throw MessageError{"open: no file \"" + m->path + "\" in root " + std::to_string(m->root), "path", "open"};
+    openFile(found.file, m->root, m->path);
+  } else if (auto* m = std::get_if<OpenSource>(&message)) {
+    std::string name = fs::path(m->name).filename().string();
+    if (name.empty() || name == "." || name == "..") name = "dropped.js";
+    if (sourceDir_.empty()) {
+      sourceDir_ = fs::temp_directory_path() /
+                   ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));
+      fs::create_directories(sourceDir_);
+    }
+    fs::path file = sourceDir_ / name;
+    std::ofstream(file, std::ios::binary) << m->source;
+    openFile(file, std::nullopt, name);
+  } else if (auto* m = std::get_if<Pointer>(&message)) {
+    model_->pointer(m->event);
+  } else if (auto* m = std::get_if<Key>(&message)) {
+    model_->key(m->event);
+  } else if (auto* m = std::get_if<Control>(&message)) {
+    switch (m->kind) {
+      case ControlKind::Play: model_->play(); break;
+      case ControlKind::Pause: model_->pause(); break;
+      case ControlKind::Step: model_->step(); break;
+      case ControlKind::Reset:
+        model_->reset();
+        diff_.forgetAll();
+        break;
+      case ControlKind::Undo:
+      case ControlKind::Redo:
+        throw MessageError{"undo and redo are not available in this build of the studio", "type",
+                           m->kind == ControlKind::Undo ? "undo" : "redo"};
+    }
+  } else if (auto* m = std::get_if<Export>(&message)) {
+    exportScene(m->format);
+  } else {
+    static const char* names[] = {"", "", "", "", "click", "shapes", "symbol", "enableSymbol", "menu", "", "", "recording"};
+    std::string type = names[message.index()];
+    throw MessageError{type + " is not available in this build of the studio", "type", type};
+  }
+}
+
+void StudioSession::openFile(const fs::path& file, std::optional<size_t> root, const std::string& shownPath) {
+  model_->load(file);  // throws, keeping the previous model
+  openRoot_ = root;
+  openPath_ = shownPath;
+  std::error_code ec;
+  watchedTime_ = root ? std::optional(fs::last_write_time(file, ec)) : std::nullopt;
+  watchedSize_ = root ? fs::file_size(file, ec) : 0;
+  diff_.forgetAll();
+  sendOpened();
+}
+
+void StudioSession::sendOpened() {
+  const auto& box = model_->scene().sceneBBox;
+  json opened = {{"type", "opened"},
+                 {"path", openPath_},
+                 {"root", openRoot_ ? json(*openRoot_) : json(nullptr)},
+                 {"name", model_->scriptal().filename().string()},
+                 {"sceneBBox", box ? json::array({box->min.x, box->min.y, box->max.x, box->max.y}) : json(nullptr)},
+                 {"yDown", model_->yDown()},
+                 {"exposed", json::array()}};
+  size_t i = 0;
+  for (const auto& e : model_->exposed())
+    opened["exposed"].push_back({{"index", i++}, {"name", e.label}, {"kind", e.isCallback ? "callback" : "geometry"},
+                                 {"optional", e.optional}});
+  sendJson(opened);
+  sendJson({{"type", "menus"}, {"panels", json::array()}});
+}
+
+void StudioSession::sendFrame(bool force) {
+  if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
+  sentFrame_ = model_->frameNumber();
+  const Scene& scene = model_->scene();
+  std::string update = diff_.encode(flattenScene(scene), static_cast<uint32_t>(sentFrame_), scene.sceneBBox,
+                                    model_->yDown());
+  if (!update.empty()) outbox_.send(true, std::move(update));
+}
+
+void StudioSession::sendState() {
+  json state = {{"type", "state"},
+                {"running", model_->running()},
+                {"step", model_->stepCount()},
+                {"modules", model_->moduleCount()},
+                {"canUndo", false},
+                {"canRedo", false},
+                {"frame", model_->frameNumber()}};
+  if (state == lastState_) return;
+  lastState_ = state;
+  sendJson(state);
+}
+
+void StudioSession::sendJson(const json& message) { outbox_.send(false, message.dump()); }
+
+void StudioSession::pollReload() {
+  if (!model_->loaded() || !watchedTime_) return;
+  std::error_code ec;
+  auto time = fs::last_write_time(model_->scriptal(), ec);
+  if (ec) return;  // being replaced: look again next time
+  uintmax_t size = fs::file_size(model_->scriptal(), ec);
+  if (ec || (time == *watchedTime_ && size == watchedSize_)) return;
+  watchedTime_ = time;
+  watchedSize_ = size;
+  try {
+    model_->reload();
+    diff_.forgetAll();
+    sendOpened();
+    sendFrame(true);
+  } catch (const std::exception& e) {
+    logFailure(e.what());
+  } catch (const CommandStreamError& e) {
+    logFailure(e.message);
+  }
+  sendState();
+}
+
+void StudioSession::exportScene(const std::string& format) {
+  if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
+  OutputOptions out;
+  out.yUp = !model_->yDown();
+  const Scene& scene = model_->scene();
+  std::string data = format == "svg" ? renderSvg(scene, out) : format == "png" ? renderPng(scene, out) : renderPdf(scene, out);
+  static const std::map<std::string, std::string> mime = {
+      {"svg", "image/svg+xml"}, {"png", "image/png"}, {"pdf", "application/pdf"}};
+  sendJson({{"type", "file"},
+            {"format", format},
+            {"name", model_->scriptal().stem().string() + "." + format},
+            {"mime", mime.at(format)},
+            {"base64", base64(data)}});
+}
+
+}  // namespace deco
