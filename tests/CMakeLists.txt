@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(deco_tests ${DECO_TEST_SOURCES})
 deco_exports_sdk(deco_tests)  # the tests load examples/environments' library (first: see deco_exports_sdk)
-target_link_libraries(deco_tests PRIVATE deco_script deco_env deco_image GTest::gtest GTest::gtest_main)
+target_link_libraries(deco_tests PRIVATE deco_script deco_env deco_image deco_studio GTest::gtest GTest::gtest_main)
 add_dependencies(deco_tests deco deco-env-Density)  # the golden and command-line tests run the binary
 target_compile_definitions(deco_tests PRIVATE
   DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

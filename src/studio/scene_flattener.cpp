@@ -17,18 +17,23 @@ class Flattener : public PathCanvas {
   void beginModule(ModuleId id) override {
     inGroup_ = true;
     seenGroup_ = true;
-    select(static_cast<uint32_t>(id));
+    groupId_ = static_cast<uint32_t>(id);
+    current_ = kNone;
   }
   void endModule() override {
     inGroup_ = false;
     current_ = kNone;
   }
   void setParameter(int key, double value) override {
+    if (key == k::ModuleID) {
+      if (inGroup_) {
+        groupId_ = static_cast<uint32_t>(value);
+        current_ = kNone;
+      }
+      return;
+    }
     ModuleOps& m = module();
     switch (key) {
-      case k::ModuleID:
-        if (inGroup_) select(static_cast<uint32_t>(value));
-        break;
       case k::RenderID: m.renderId = static_cast<uint32_t>(value); break;
       case k::RenderOrder:
         if (value == k::RenderOnTop) m.placement = 1;
@@ -121,7 +126,7 @@ class Flattener : public PathCanvas {
     stateKnown_ = false;
   }
   ModuleOps& module() {
-    if (current_ == kNone) select(seenGroup_ ? kAfterModulesId : kTopLevelId);
+    if (current_ == kNone) select(inGroup_ ? groupId_ : seenGroup_ ? kAfterModulesId : kTopLevelId);
     return modules_[current_];
   }
   // The module's op list, with a style op first when the style changed since its last shape.
@@ -146,6 +151,7 @@ class Flattener : public PathCanvas {
   static constexpr size_t kNone = ~size_t{0};
   size_t current_ = kNone;  // index into modules_
   bool inGroup_ = false, seenGroup_ = false;
+  uint32_t groupId_ = 0;  // the id of the group being drawn (kModuleID may change it)
   uint64_t styleVersion_ = 0;
   bool stateKnown_ = false;
   Style lastStyle_;

@@ -1,0 +1,292 @@
+// The studio's scene flattening and per-module diffs (src/studio/scene_flattener.h,
+// scene_diff.h): the binary update decoded back and checked against the protocol.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "engine/constants.h"
+#include "render/scene.h"
+#include "studio/scene_diff.h"
+#include "studio/scene_flattener.h"
+
+namespace deco {
+namespace {
+
+// A scene update, decoded as docs/studio-protocol.md describes it.
+struct Update {
+  uint32_t frame = 0, flags = 0, yDown = 0;
+  float box[4]{};
+  std::vector<uint32_t> removed, order;
+  struct Module {
+    uint32_t id, renderId, flags;
+    std::vector<float> ops;
+  };
+  std::vector<Module> changed;
+  std::vector<uint32_t> changedIds() const {
+    std::vector<uint32_t> ids;
+    for (auto& m : changed) ids.push_back(m.id);
+    return ids;
+  }
+};
+
+Update decode(const std::string& bytes) {
+  size_t at = 0;
+  auto u32 = [&] {
+    EXPECT_LE(at + 4, bytes.size());
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    at += 4;
+    return v;
+  };
+  auto f32 = [&] {
+    uint32_t v = u32();
+    float f;
+    std::memcpy(&f, &v, 4);
+    return f;
+  };
+  Update u;
+  EXPECT_EQ(u32(), kSceneUpdateMagic);
+  u.frame = u32();
+  u.flags = u32();
+  uint32_t changed = u32(), removed = u32(), order = u32();
+  for (float& b : u.box) b = f32();
+  u.yDown = u32();
+  for (uint32_t i = 0; i < removed; ++i) u.removed.push_back(u32());
+  for (uint32_t i = 0; i < order; ++i) u.order.push_back(u32());
+  for (uint32_t i = 0; i < changed; ++i) {
+    Update::Module m{u32(), u32(), u32(), {}};
+    uint32_t n = u32();
+    for (uint32_t k = 0; k < n; ++k) m.ops.push_back(f32());
+    u.changed.push_back(std::move(m));
+  }
+  EXPECT_EQ(at, bytes.size());
+  return u;
+}
+
+// A frame of modules, each drawing one line from (id, 0) to (id, 1).
+Scene lines(const std::vector<ModuleId>& ids) {
+  Scene scene;
+  SceneRecorder r(scene);
+  for (ModuleId id : ids) {
+    r.beginModule(id);
+    r.line({double(id), 0, 0}, {double(id), 1, 0});
+    r.endModule();
+  }
+  return scene;
+}
+
+std::string encode(SceneDiff& diff, const Scene& scene, uint32_t frame = 1) {
+  return diff.encode(flattenScene(scene), frame, scene.sceneBBox, false);
+}
+
+TEST(SceneDiff, FirstUpdateIsFullInDrawOrder) {
+  SceneDiff diff;
+  Update u = decode(encode(diff, lines({3, 1, 2}), 7));
+  EXPECT_EQ(u.frame, 7u);
+  EXPECT_EQ(u.flags, kSceneUpdateFull);
+  EXPECT_EQ(u.changedIds(), (std::vector<uint32_t>{3, 1, 2}));
+  EXPECT_TRUE(u.removed.empty());
+  EXPECT_TRUE(u.order.empty());
+  EXPECT_TRUE(std::isnan(u.box[0]));
+}
+
+TEST(SceneDiff, UnchangedFrameSendsNothing) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2, 3}));
+  EXPECT_EQ(encode(diff, lines({1, 2, 3}), 2), "");
+}
+
+TEST(SceneDiff, AddedModulesAloneAreSent) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2}));
+  Update u = decode(encode(diff, lines({1, 2, 3, 4}), 2));
+  EXPECT_EQ(u.flags, 0u);
+  EXPECT_EQ(u.changedIds(), (std::vector<uint32_t>{3, 4}));
+  EXPECT_TRUE(u.order.empty()) << "appended modules need no order";
+}
+
+TEST(SceneDiff, ChangedModuleAloneIsSent) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2, 3}));
+  // Module 2 draws a longer line now.
+  Scene changed;
+  SceneRecorder r(changed);
+  for (ModuleId id : {1, 2, 3}) {
+    r.beginModule(id);
+    r.line({double(id), 0, 0}, {double(id), id == 2 ? 9.0 : 1.0, 0});
+    r.endModule();
+  }
+  Update u = decode(encode(diff, changed, 2));
+  ASSERT_EQ(u.changedIds(), (std::vector<uint32_t>{2}));
+  EXPECT_FLOAT_EQ(u.changed[0].ops.back(), 9.0f);
+}
+
+TEST(SceneDiff, RemovalSendsTheIdOnly) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2, 3}));
+  Update u = decode(encode(diff, lines({1, 3}), 2));
+  EXPECT_TRUE(u.changed.empty());
+  EXPECT_EQ(u.removed, (std::vector<uint32_t>{2}));
+  EXPECT_TRUE(u.order.empty());
+}
+
+TEST(SceneDiff, OrderChangeSendsTheOrder) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2, 3}));
+  Update u = decode(encode(diff, lines({3, 1, 2}), 2));
+  EXPECT_TRUE(u.changed.empty());
+  EXPECT_EQ(u.order, (std::vector<uint32_t>{3, 1, 2}));
+  // A module inserted in the middle: the page could not guess where it goes.
+  Update v = decode(encode(diff, lines({3, 4, 1, 2}), 3));
+  EXPECT_EQ(v.changedIds(), (std::vector<uint32_t>{4}));
+  EXPECT_EQ(v.order, (std::vector<uint32_t>{3, 4, 1, 2}));
+}
+
+TEST(SceneDiff, ForgetAllMakesTheNextUpdateFull) {
+  SceneDiff diff;
+  encode(diff, lines({1, 2}));
+  diff.forgetAll();
+  Update u = decode(encode(diff, lines({1, 2}), 2));
+  EXPECT_EQ(u.flags, kSceneUpdateFull);
+  EXPECT_EQ(u.changedIds(), (std::vector<uint32_t>{1, 2}));
+}
+
+TEST(SceneDiff, SceneBoxChangeAloneSendsTheHeader) {
+  SceneDiff diff;
+  Scene scene = lines({1});
+  encode(diff, scene);
+  scene.sceneBBox = SceneBBox{{-1, -2, 0}, {3, 4, 0}};
+  std::string bytes = encode(diff, scene, 2);
+  EXPECT_EQ(bytes.size(), kSceneUpdateHeaderBytes);
+  Update u = decode(bytes);
+  EXPECT_EQ(std::vector<float>(u.box, u.box + 4), (std::vector<float>{-1, -2, 3, 4}));
+}
+
+TEST(SceneFlattener, TransformsAreApplied) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.multMatrix(Frame::translation({10, 20, 0}));
+  r.line({0, 0, 0}, {1, 0, 0});
+  r.endModule();
+  auto modules = flattenScene(scene);
+  ASSERT_EQ(modules.size(), 1u);
+  // style (10 floats), then polyline 2 points.
+  std::vector<float> expected{2, 2, 10, 20, 11, 20};
+  std::vector<float> tail(modules[0].ops.end() - 6, modules[0].ops.end());
+  EXPECT_EQ(modules[0].ops[0], 1.0f);
+  EXPECT_EQ(modules[0].ops.size(), 16u);
+  EXPECT_EQ(tail, expected);
+}
+
+TEST(SceneFlattener, InstancesAreDrawnOut) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.beginInstance("dot");
+  r.point({0, 0, 0});
+  r.endInstance();
+  r.multMatrix(Frame::translation({5, 0, 0}));
+  r.drawInstance("dot");
+  r.endModule();
+  auto modules = flattenScene(scene);
+  ASSERT_EQ(modules.size(), 1u);
+  std::vector<std::pair<float, float>> points;
+  const auto& ops = modules[0].ops;
+  for (size_t i = 0; i < ops.size();) {
+    if (ops[i] == 1) i += 10;
+    else if (ops[i] == 6) points.emplace_back(ops[i + 1], ops[i + 2]), i += 3;
+    else FAIL() << "unexpected op " << ops[i];
+  }
+  EXPECT_EQ(points, (std::vector<std::pair<float, float>>{{0, 0}, {5, 0}}));
+}
+
+TEST(SceneFlattener, ArcsBecomeBeziersAndShapesTheirOps) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.arc(1, 90);
+  Vector3 square[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  r.polygon(square);
+  r.circle({2, 2, 0}, 0.5);
+  r.endModule();
+  auto modules = flattenScene(scene);
+  const auto& ops = modules[0].ops;
+  std::vector<float> opcodes;
+  for (size_t i = 0; i < ops.size();) {
+    opcodes.push_back(ops[i]);
+    switch (static_cast<int>(ops[i])) {
+      case 1: i += 10; break;
+      case 3: i += 2 + 2 * static_cast<size_t>(ops[i + 1]); break;
+      case 4: i += 4; break;
+      case 5: i += 9; break;
+      default: FAIL() << "unexpected op " << ops[i];
+    }
+  }
+  EXPECT_EQ(opcodes, (std::vector<float>{1, 5, 3, 4}));
+  // The arc of radius 1, 90°: from the origin to (1, 1).
+  EXPECT_FLOAT_EQ(ops[10 + 7], 1.0f);
+  EXPECT_FLOAT_EQ(ops[10 + 8], 1.0f);
+}
+
+TEST(SceneFlattener, StyleOpOnlyWhenTheStyleChanges) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.color(ColorKind::Stroke, {1, 0, 0, 1});
+  r.lineWidth(3);
+  r.point({0, 0, 0});
+  r.point({1, 0, 0});
+  r.color(ColorKind::Stroke, {1, 0, 0, 1});  // the same again
+  r.point({2, 0, 0});
+  r.color(ColorKind::Fill, {0, 0, 1, 0.5});
+  r.point({3, 0, 0});
+  r.endModule();
+  auto modules = flattenScene(scene);
+  const auto& ops = modules[0].ops;
+  std::vector<float> expected{1, 1, 0, 0, 1, 0, 0, 0, 0, 3, 6, 0, 0, 6, 1, 0, 6, 2, 0,
+                              1, 1, 0, 0, 1, 0, 0, 1, 0.5, 3, 6, 3, 0};
+  EXPECT_EQ(ops, expected);
+}
+
+TEST(SceneFlattener, IdentityRenderIdHandlesAndPlacement) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.point({9, 9, 0});  // top-level
+  r.beginModule(1);
+  r.setParameter(k::RenderOrder, k::RenderOnTop);
+  r.point({0, 0, 0});
+  r.endModule();
+  r.beginModule(2);
+  r.setParameter(k::RenderID, 4);
+  r.setParameter(k::DecoHandleFlag, 1);
+  r.point({1, 0, 0});
+  r.endModule();
+  r.beginModule(3);
+  r.setParameter(k::ModuleID, 77);
+  r.point({2, 0, 0});
+  r.endModule();
+  r.beginModule(2);  // a repeat of module 2 adds to it
+  r.point({1, 1, 0});
+  r.endModule();
+  r.point({8, 8, 0});  // after the modules: the environments' drawing
+  auto modules = flattenScene(scene);
+  std::vector<uint32_t> ids;
+  for (auto& m : modules) ids.push_back(m.id);
+  EXPECT_EQ(ids, (std::vector<uint32_t>{kTopLevelId, 1, 2, 77, kAfterModulesId}));
+  EXPECT_EQ(modules[2].renderId, 4u);
+  EXPECT_EQ(modules[2].flags, kWireHandle);
+  EXPECT_EQ(modules[2].ops.size(), 10u + 3 + 10 + 3);
+  EXPECT_EQ(drawOrder(modules), (std::vector<uint32_t>{kTopLevelId, 2, 77, kAfterModulesId, 1}));
+  // The full update lists them in draw order.
+  SceneDiff diff;
+  Update u = decode(diff.encode(modules, 1, std::nullopt, true));
+  EXPECT_EQ(u.changedIds(), (std::vector<uint32_t>{kTopLevelId, 2, 77, kAfterModulesId, 1}));
+  EXPECT_EQ(u.yDown, 1u);
+  EXPECT_EQ(u.changed[1].flags, kWireHandle);
+  EXPECT_EQ(u.changed[1].renderId, 4u);
+}
+
+}  // namespace
+}  // namespace deco
