@@ -24,7 +24,7 @@
 #include "studio/client_message.h"
 #include "studio/library_roots.h"
 #include "studio/scene_diff.h"
-#include "studio/studio_model.h"
+#include "host/session.h"
 
 namespace deco {
 
@@ -75,16 +75,18 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void pollReload();
   void exportScene(const std::string& format);
   bool flowing() const;
+  // Writes `text` as `name` into the session's own folder; returns its path.
+  std::filesystem::path writeWorkFile(const std::string& name, const std::string& text);
 
   StudioSessionConfig config_;
   Outbox outbox_;
-  std::unique_ptr<StudioModel> model_;
+  std::unique_ptr<Session> model_;
   SceneDiff diff_;
   uint64_t sentFrame_ = ~uint64_t{0};
   nlohmann::json lastState_;
   std::optional<size_t> openRoot_;
   std::string openPath_;
-  std::filesystem::path sourceDir_;  // dropped sources are written here
+  std::filesystem::path workDir_;  // dropped sources, shapes and symbols are written here
   std::optional<std::filesystem::file_time_type> watchedTime_;
   uintmax_t watchedSize_ = 0;
 
