@@ -212,6 +212,9 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
   WebSocketConnection(StudioServer::Impl& server, tcp::socket socket) : server_(server), ws_(std::move(socket)) {}
 
   void start(Request req) {
+    // Small updates go out at once (Nagle's algorithm would hold them for the peer's delayed ACK).
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().set_option(tcp::no_delay(true), ec);
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.read_message_max(256u << 20);  // what is over the protocol's limit is dropped while reading
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {

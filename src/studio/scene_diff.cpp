@@ -31,7 +31,7 @@ uint64_t hashModule(const ModuleOps& m) {
     mix(v);
   }
   mix(n);
-  return h;
+  return h ? h : 1;
 }
 
 namespace {
@@ -66,7 +66,7 @@ std::string SceneDiff::encode(const std::vector<ModuleOps>& modules, uint32_t fr
   now.reserve(modules.size());
   std::vector<const ModuleOps*> changed;
   for (const ModuleOps& m : modules) {
-    Known k{hashModule(m), m.renderId, m.flags};
+    Known k{m.hash ? m.hash : hashModule(m), m.renderId, m.flags};
     now.emplace(m.id, k);
     auto it = known_.find(m.id);
     if (full || it == known_.end() || it->second.hash != k.hash) changed.push_back(&m);

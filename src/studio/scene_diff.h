@@ -46,7 +46,7 @@ class SceneDiff {
   SceneUpdateStats stats_;
 };
 
-// A module's content hash (ops, renderId, flags).
+// A module's content hash (ops, renderId, flags); never 0.
 uint64_t hashModule(const ModuleOps& m);
 
 }  // namespace deco

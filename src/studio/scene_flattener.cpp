@@ -1,18 +1,72 @@
 #include "studio/scene_flattener.h"
 
+#include <cstring>
 #include <unordered_map>
 
 #include "engine/constants.h"
 #include "render/path_canvas.h"
+#include "studio/scene_diff.h"
 
 namespace deco {
 namespace {
 
 class Flattener : public PathCanvas {
  public:
-  explicit Flattener(const Scene& scene) : PathCanvas(scene.instances, Frame::identity()) {}
+  Flattener(const Scene& scene, std::vector<ModuleOps>& out) : PathCanvas(scene.instances, Frame::identity()), modules_(out) {
+    modules_.clear();
+  }
 
-  std::vector<ModuleOps> take() { return std::move(modules_); }
+  // While skipping, primitives draw nothing: the calls only move the transform and style on.
+  bool skipping = false;
+  // The module entry of `id`, made if there is none; true if it was new.
+  bool adopt(uint32_t id, ModuleOps&& ops) {
+    auto [it, added] = index_.try_emplace(id, modules_.size());
+    if (!added) return false;
+    modules_.push_back(std::move(ops));
+    modules_.back().id = id;
+    return true;
+  }
+  bool has(uint32_t id) const { return index_.count(id) > 0; }
+  // A hash of what a module's drawing depends on besides its own calls: the transform and the
+  // style it starts with.
+  uint64_t entryKey() const {
+    Frame f = currentFrame();
+    const Style& s = currentStyle();
+    double values[] = {f.right.x,    f.right.y,    f.right.z,    f.heading.x,  f.heading.y,  f.heading.z,
+                       f.up.x,       f.up.y,       f.up.z,       f.position.x, f.position.y, f.position.z,
+                       s.stroke.r,   s.stroke.g,   s.stroke.b,   s.stroke.a,   s.fill.r,     s.fill.g,
+                       s.fill.b,     s.fill.a,     s.lineWidth};
+    return hashDoubles(values, 0x51ed270b27a1f3c9ull);
+  }
+  static uint64_t hashDoubles(std::span<const double> values, uint64_t h) {
+    for (double v : values) {
+      uint64_t bits;
+      std::memcpy(&bits, &v, 8);
+      h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      h *= 0xff51afd7ed558ccdull;
+      h ^= h >> 33;
+    }
+    return h;
+  }
+
+  void line(Vector3 a, Vector3 b) override {
+    if (!skipping) PathCanvas::line(a, b);
+  }
+  void circle(Vector3 c, double r) override {
+    if (!skipping) PathCanvas::circle(c, r);
+  }
+  void point(Vector3 p) override {
+    if (!skipping) PathCanvas::point(p);
+  }
+  void polygon(std::span<const Vector3> points) override {
+    if (!skipping) PathCanvas::polygon(points);
+  }
+  void arc(double radius, double degrees) override {
+    if (!skipping) PathCanvas::arc(radius, degrees);
+  }
+  void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override {
+    if (!skipping) PathCanvas::bezier(p0, p1, p2, p3, mint, maxt);
+  }
 
   void beginModule(ModuleId id) override {
     inGroup_ = true;
@@ -25,6 +79,7 @@ class Flattener : public PathCanvas {
     current_ = kNone;
   }
   void setParameter(int key, double value) override {
+    if (skipping) return;  // the adopted entry has what these set
     if (key == k::ModuleID) {
       if (inGroup_) {
         groupId_ = static_cast<uint32_t>(value);
@@ -146,7 +201,7 @@ class Flattener : public PathCanvas {
     return m.ops;
   }
 
-  std::vector<ModuleOps> modules_;
+  std::vector<ModuleOps>& modules_;
   std::unordered_map<uint32_t, size_t> index_;
   static constexpr size_t kNone = ~size_t{0};
   size_t current_ = kNone;  // index into modules_
@@ -159,10 +214,101 @@ class Flattener : public PathCanvas {
 
 }  // namespace
 
+namespace {
+
+// Where the BeginModule group starting at data[begin] ends (just past its EndModule), and whether
+// its drawing can be taken from the previous frame when its calls are the same: no instances, no
+// nested group, no kModuleID, and the matrix stack balanced (never popped below where it started). npos when it never ends.
+struct Group {
+  size_t end = std::string::npos;
+  bool cacheable = true;
+};
+
+Group scanGroup(std::span<const double> data, size_t begin) {
+  Group g;
+  int depth = 0;
+  size_t at = begin + commandLength(data, begin);
+  while (at < data.size()) {
+    auto op = static_cast<Op>(static_cast<int>(data[at]));
+    size_t length = commandLength(data, at);
+    if (at + length > data.size()) break;  // replay reports the truncation
+    switch (op) {
+      case Op::EndModule: g.end = at + length; g.cacheable = g.cacheable && depth == 0; return g;
+      case Op::BeginModule: g.cacheable = false; break;
+      case Op::BeginInstance: case Op::EndInstance: case Op::DrawInstance: g.cacheable = false; break;
+      case Op::PushMatrix: ++depth; break;
+      case Op::PopMatrix:
+        if (--depth < 0) g.cacheable = false;
+        break;
+      case Op::SetParameter:
+        if (static_cast<int>(data[at + 1]) == k::ModuleID) g.cacheable = false;
+        break;
+      default: break;
+    }
+    at += length;
+  }
+  return g;
+}
+
+}  // namespace
+
+SceneFlattener::SceneFlattener() = default;
+SceneFlattener::~SceneFlattener() = default;
+
+const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
+  std::swap(current_, previous_);
+  std::swap(cache_, nextCache_);  // cache_ now describes previous_
+  nextCache_.clear();
+  reused_ = 0;
+  try {
+    Flattener f(scene, current_);
+    std::span<const double> data = scene.frame.data;
+    std::span<const std::string> strings = scene.frame.strings;
+    size_t at = 0;
+    while (at < data.size()) {
+      size_t length = commandLength(data, at);
+      if (static_cast<Op>(static_cast<int>(data[at])) != Op::BeginModule || at + length > data.size()) {
+        replay(data.subspan(at, std::min(length, data.size() - at)), strings, f);
+        at += length;
+        continue;
+      }
+      Group g = scanGroup(data, at);
+      if (g.end == std::string::npos) {
+        replay(data.subspan(at), strings, f);
+        break;
+      }
+      auto id = static_cast<uint32_t>(data[at + 1]);
+      std::span<const double> group = data.subspan(at, g.end - at);
+      bool cacheable = g.cacheable && !f.has(id);
+      uint64_t key = cacheable ? Flattener::hashDoubles(group, f.entryKey()) : 0;
+      auto hit = cacheable ? cache_.find(id) : cache_.end();
+      if (hit != cache_.end() && hit->second.key == key) {
+        f.skipping = true;
+        replay(group, strings, f);
+        f.skipping = false;
+        f.adopt(id, std::move(previous_[hit->second.index]));
+        ++reused_;
+      } else {
+        replay(group, strings, f);
+      }
+      if (cacheable && f.has(id)) nextCache_[id] = {key, current_.size() - 1};
+      at = g.end;
+    }
+    for (ModuleOps& m : current_)
+      if (m.hash == 0) m.hash = hashModule(m);
+  } catch (...) {
+    current_.clear();
+    previous_.clear();
+    cache_.clear();
+    nextCache_.clear();
+    throw;
+  }
+  return current_;
+}
+
 std::vector<ModuleOps> flattenScene(const Scene& scene) {
-  Flattener flattener(scene);
-  replay(scene.frame, flattener);
-  return flattener.take();
+  SceneFlattener flattener;
+  return flattener.flatten(scene);
 }
 
 std::vector<uint32_t> drawOrder(const std::vector<ModuleOps>& modules) {

@@ -8,9 +8,16 @@
 // before the first group (top-level calls: id kTopLevelId) or after one (the environments'
 // drawing: id kAfterModulesId). A group that repeats an id appends to that id's first entry.
 // setParameter(kModuleID, n) inside a group gives the group's drawing the id n.
+//
+// SceneFlattener keeps the previous frame's op lists: a module whose recorded calls, transform and
+// style at its start are the same as in the previous frame (and that draws no instances and
+// leaves the matrix stack as it found it) gets its previous ops back without being flattened
+// again; its calls are still followed for the transform and style they leave behind.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "render/scene.h"
@@ -35,9 +42,30 @@ struct ModuleOps {
   uint32_t flags = 0;
   int placement = 0;  // kRenderOrder: -1 kRenderOnBottom, +1 kRenderOnTop, 0 in frame order
   std::vector<float> ops;
+  uint64_t hash = 0;  // hashModule (scene_diff.h) once SceneFlattener computed it; 0: not yet
 };
 
-// Throws CommandStreamError for a malformed scene.
+class SceneFlattener {
+ public:
+  SceneFlattener();
+  ~SceneFlattener();
+  // The op lists of `scene`, valid until the next call. Throws CommandStreamError for a
+  // malformed scene (and then forgets the previous frame).
+  const std::vector<ModuleOps>& flatten(const Scene& scene);
+  // How many modules the last flatten() took from the previous frame as they were.
+  size_t reused() const { return reused_; }
+
+ private:
+  struct Cached {
+    uint64_t key;
+    size_t index;  // into previous_
+  };
+  std::vector<ModuleOps> current_, previous_;
+  std::unordered_map<uint32_t, Cached> cache_, nextCache_;
+  size_t reused_ = 0;
+};
+
+// One scene on its own (no previous frame). Throws CommandStreamError for a malformed scene.
 std::vector<ModuleOps> flattenScene(const Scene& scene);
 
 // The draw order: the ids of `modules` with the placement applied (bottom, then the rest, then

@@ -255,7 +255,7 @@ void StudioSession::sendFrame(bool force) {
   if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
   sentFrame_ = model_->frameNumber();
   const Scene& scene = model_->scene();
-  std::string update = diff_.encode(flattenScene(scene), static_cast<uint32_t>(sentFrame_), scene.sceneBBox,
+  std::string update = diff_.encode(flattener_.flatten(scene), static_cast<uint32_t>(sentFrame_), scene.sceneBBox,
                                     model_->options().yDown);
   if (!update.empty()) outbox_.send(true, std::move(update));
 }

@@ -81,6 +81,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   StudioSessionConfig config_;
   Outbox outbox_;
   std::unique_ptr<Session> model_;
+  SceneFlattener flattener_;
   SceneDiff diff_;
   uint64_t sentFrame_ = ~uint64_t{0};
   nlohmann::json lastState_;

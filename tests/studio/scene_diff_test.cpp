@@ -288,5 +288,58 @@ TEST(SceneFlattener, IdentityRenderIdHandlesAndPlacement) {
   EXPECT_EQ(u.changed[1].renderId, 4u);
 }
 
+bool sameOps(const std::vector<ModuleOps>& a, const std::vector<ModuleOps>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].id != b[i].id || a[i].ops != b[i].ops || a[i].renderId != b[i].renderId || a[i].flags != b[i].flags ||
+        a[i].placement != b[i].placement)
+      return false;
+  return true;
+}
+
+// Frame `f` of a scene whose module 2 moves with f (a translation before it, outside its group,
+// shifts module 3 too), module 4 draws an instance, module 5 sets its renderId.
+Scene movingScene(int f) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.pushMatrix();
+  r.multMatrix(Frame::translation({1, 0, 0}));
+  r.circle({0, 0, 0}, 1);
+  r.popMatrix();
+  r.endModule();
+  r.beginModule(2);
+  r.line({double(f), 0, 0}, {double(f), 1, 0});
+  r.endModule();
+  if (f >= 2) r.translate({0, 1, 0});  // from frame 2 on, what follows moves
+  r.beginModule(3);
+  r.point({3, 3, 0});
+  r.endModule();
+  r.beginModule(4);
+  r.beginInstance("i");
+  r.point({0, 0, 0});
+  r.endInstance();
+  r.endModule();
+  r.beginModule(5);
+  r.setParameter(k::RenderID, 9);
+  r.color(ColorKind::Stroke, {0, 1, 0, 1});
+  r.point({5, 5, 0});
+  r.endModule();
+  return scene;
+}
+
+TEST(SceneFlattener, ReusesUnchangedModulesAndGivesWhatAFreshFlattenGives) {
+  SceneFlattener cached;
+  for (int f = 0; f < 4; ++f) {
+    Scene scene = movingScene(f);
+    const auto& ops = cached.flatten(scene);
+    EXPECT_TRUE(sameOps(ops, flattenScene(scene))) << "frame " << f;
+    // Frame 0: nothing to reuse. Frame 1: 1, 3 and 5 (2 moved, 4 has an instance). Frame 2:
+    // 1 only (3 and 5 start under a new transform). Frame 3: 1, 3, 5.
+    size_t expected[] = {0, 3, 1, 3};
+    EXPECT_EQ(cached.reused(), expected[f]) << "frame " << f;
+  }
+}
+
 }  // namespace
 }  // namespace deco

@@ -53,6 +53,7 @@ class WsClient {
  public:
   explicit WsClient(uint16_t port, const std::string& origin = "") : ws_(ioc_) {
     ws_.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
+    ws_.next_layer().set_option(tcp::no_delay(true));
     ws_.read_message_max(64u << 20);
     std::string host = "127.0.0.1:" + std::to_string(port);
     ws_.set_option(beast::websocket::stream_base::decorator([origin](beast::websocket::request_type& req) {
