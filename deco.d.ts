@@ -3,9 +3,8 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: Image, menus (Engine.makeMenu),
-// Engine.setInitialObject, the user objects Stroke and RenderToImage, the Brush and PointGrid
-// environments, RenderAPI.genCylinder, setLight, setMaterial.
+// Not declared because not implemented yet: Image, the user objects Stroke and RenderToImage, the PointGrid
+// environment, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -134,6 +133,25 @@ declare const kDontRenderGeometry: number;
 declare const kGrowGrid: number;
 /** EnvironmentCollision.setBoundary (704): the boundary's inside is forbidden instead of required. */
 declare const kBoundaryOutside: number;
+
+/** Brush (850): `EnvironmentBrush.query(kBrushGetMouseInfo)` returns a DecoBrushMouseInfo. */
+declare const kBrushGetMouseInfo: number;
+
+/** What the Brush environment reports (src/env/brush_environment.h): the pointer in scene units. */
+interface DecoBrushMouseInfo {
+  /** The last pointer position, in scene units ((0, 0, 0) before any event). */
+  mousepos: Vector3;
+  /** 1 from a pointer down to its pointer up, else 0. */
+  buttondown: number;
+  /** The unit direction of the stroke's last move; null before the stroke has moved. */
+  mousedir: Vector3 | null;
+  /** Pen pressure in [0, 1]; 1 for a mouse. */
+  pressure: number;
+  /** Pen bearing in degrees counter-clockwise from +x (0 for an upright pen or a mouse). */
+  bearing: number;
+  /** The handle being dragged (kDecoHandleFlag geometry picked at pointer down): its kGeometryID, else its module's id; null for none. */
+  handle: number | null;
+}
 
 /** BiggestCircle (751): `delayedQuery(kBigCircleSetCreateMethod, object, "create")` registers the
  * method the environment calls as `create(module, goalC, goalRadius)` (module: one touching the
@@ -486,7 +504,7 @@ interface DecoRenderAPI {
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
   /** Reads a renderer parameter; only kRenderAPIname ("OpenDeco") is available. */
   getParameter(type: DecoConstant): string;
-  /** A host command (kCommandNewGroup, kCommandNextFrame, …); accepted, no effect in the headless host. */
+  /** A host command (kCommandNewGroup, kCommandNextFrame, …), passed to the host: kCommandNewGroup is an undo point there (a new undo step starts); the others have no effect in OpenDeco's hosts. */
   command(which: DecoConstant, ...args: any[]): void;
 
   /** Section 7.2: 1 if the instance with this identity exists (and has been drawn here), else 0 and the calls up to endInstantiate define it. */
@@ -538,14 +556,20 @@ interface DecoCollisionMethods {
 
 /** An item of an environment's menu (getMenu). */
 interface DecoEnvironmentMenuItem {
-  type: "integer" | "float" | "vector" | "boolean" | "string" | "divider";
+  type: "integer" | "float" | "vector" | "boolean" | "string" | "divider" | "choice";
   name: string;
   label: string;
   unit: string;
+  /** A "choice" (drop-down) holds the 1-based number of its entry in `choices`. */
   value: any;
+  /** Numbers bounding the value when min < max. */
   min: any;
   max: any;
   step: any;
+  /** A drop-down's entries. */
+  choices: string[];
+  /** Digits shown after the decimal point; -1 when unspecified. */
+  precision: number;
 }
 
 /**
@@ -636,8 +660,24 @@ interface DecoEngine {
    */
   addEnvironment(name: string, objectName?: string, flag?: number | boolean): DecoEnvironment;
   addEnvironment(name: string, flag: number | boolean): DecoEnvironment;
+  /**
+   * `Engine.evalFile("_Deco Menu.jsx")` (any folder) is answered by OpenDeco itself, no file read:
+   * it reads the global `decoMenu` into menu panels bound to the fields of `modelParameters`,
+   * gives those fields the host's preset values (`deco run --set NAME=VALUE`), and sets
+   * `previewParameters`, `restart` and `skipRun` as Photoshop's dialog did (see decoMenu).
+   */
+  evalFile(name: "_Deco Menu.jsx"): void;
   /** Evaluates another script (relative to this one) in the same global scope, then calls its `<name>Initialize(...args)` (a name like `my-lib` may be spelled `myLibInitialize`) if defined and returns its result. */
   evalFile(name: string, ...initArgs: any[]): any;
+  /**
+   * Defines the scriptal's menu (paper Section 8.1), replacing the one made before: pairs of an
+   * owner — a class name (its static variables: `"Initial"` for `Initial.iangle`) or an object
+   * (its fields) — and a menu `[title, item, …]`. The same owner may come twice (two panels).
+   * Each variable gets its item's initial value, or the host's preset for it. After a change in
+   * the host, the owner's `variableUpdated(name)` is called (a static function of the class, or
+   * the object's method) with `this` the owner.
+   */
+  makeMenu(...ownersAndMenus: (string | object | DecoMenu)[]): void;
   /** Writes its arguments, joined, as one line to the log. */
   message(...parts: any[]): void;
   /** Writes its arguments, joined, as a warning. */
@@ -656,6 +696,12 @@ interface DecoEngine {
    * or the name of an enable callback (an optional symbol).
    */
   exposeGeometry(label: string, target: Geometry | string | ((geometry: Geometry) => void), extra?: Geometry | string): void;
+  /**
+   * The initial object (API-NOTES "Engine additions"): not a module; the host runs its
+   * `produce(engine)` at the start of every interaction — each stroke (pointer down) and each
+   * click into a shape — where it typically adds the interaction's first module. null removes it.
+   */
+  setInitialObject(obj: { produce(engine: DecoEngine): any } | null): void;
   /** Defines the global `objectName` (default: `name`) as a new user object of that kind and returns it; this host has "MeshLoader". */
   loadUserObject(name: "MeshLoader", objectName?: string): DecoMeshLoader;
   loadUserObject(name: string, objectName?: string): object;
@@ -893,8 +939,80 @@ declare var StartEach: (() => void) | undefined;
 declare var StartEachRender: ((api: DecoRenderAPI) => void) | undefined;
 /** Optional: called after each render pass, after the modules rendered. */
 declare var EndEachRender: ((api: DecoRenderAPI) => void) | undefined;
-/** Optional: called after `deco run --set NAME=VALUE` has set the global NAME. */
+/** Optional: called after `deco run --set NAME=VALUE` has set the global NAME (one no menu declares). */
 declare var variableUpdated: ((name: string) => void) | undefined;
+/** Optional: called when the tool is switched off (the host loads another scriptal); return 1 to ask for a redraw. */
+declare var Deactivate: (() => number | void) | undefined;
+/** Optional: the scriptal's own state, stored by the host with each undo step (return a fresh value: it is kept as it is). */
+declare var GetUndoData: (() => any) | undefined;
+/** Optional: given back the GetUndoData value of the undo step being undone (its start) or redone (its end). */
+declare var SetUndoData: ((data: any) => void) | undefined;
+
+// ---------------------------------------------------------------------------------------------
+// Menus (paper Section 8.1, API-NOTES "Menus"; src/script/js/menu.js, src/engine/menu.h).
+
+/**
+ * A Flash-style menu item: `[varName, initial, label, range?, precisionOrUnit?, unit?]`. The
+ * name's first letter gives the type: `i` integer (range [0, 1]: a checkbox, held as 1/0), `f`
+ * float, `v` colour (a Vector3/Vector4 or an array of 3 or 4 numbers, range [0, 1]), `s`
+ * string, `b` boolean (a checkbox held as true/false). A range that is an array of labels
+ * makes a drop-down (i or f) whose value is 1-based. `precisionOrUnit`: digits after the point
+ * (a number) or the unit (a string). `["sdiv", "divider", " ", [0, 0]]` is a separator.
+ * Labels, titles and units `"$$$/Key=Text"` show their Text.
+ */
+type DecoMenuItem = [varName: string, initial: any, label?: string, range?: [number, number] | string[],
+                     precisionOrUnit?: number | string, unit?: string];
+/** A Flash-style menu: its title, then its items. */
+type DecoMenu = [title: string, ...items: DecoMenuItem[]];
+
+/** `"$$$/Key=Text"` → `"Text"`, with `%1`, `%2` … replaced by the arguments; other text unchanged. */
+declare function localize(text: string, ...args: any[]): string;
+
+/** A Photoshop-CC-style menu item, bound to `modelParameters[varName]`. */
+interface DecoPhotoshopMenuItem {
+  itemName?: string;
+  itemUnit?: string;
+  /**
+   * slider — a number in [itemMin, itemMax] in steps of itemStep; checkbox — true/false (or 1/0);
+   * dropdownlist — the 0-based index of an entry of itemList (the host's menu numbers them from
+   * 1); edittext — a number (bounded when itemMin < itemMax) or a string; colorpicker — [r, g, b]
+   * in [0, 1].
+   */
+  itemType: "slider" | "checkbox" | "dropdownlist" | "edittext" | "colorpicker";
+  /** The default; the bound field's own value is used when it has one. */
+  itemValue?: any;
+  itemMin?: number;
+  itemMax?: number;
+  itemStep?: number;
+  itemList?: (string | { item: string; image?: string })[];
+  varName: string;
+  /** Photoshop's dialog details (greyed items, images, widths): accepted, not modelled. */
+  disableItems?: any[];
+  [detail: string]: any;
+}
+interface DecoPhotoshopMenuPanel {
+  /** The panel's title; empty: the menu's title. */
+  panelName?: string;
+  panelMenu: DecoPhotoshopMenuItem[];
+  [detail: string]: any;
+}
+/**
+ * Photoshop CC style: the dialog of a scripted pattern, read by `Engine.evalFile("_Deco Menu.jsx")`.
+ * The script defines `modelParameters`, `run(api, parameters, scale)` (drawing with `api` and
+ * `parameters` only) and this object, includes the menu, then calls
+ * `run(RenderAPI, modelParameters, 1)` itself unless `skipRun`.
+ */
+declare var decoMenu: { menuTitle?: string; panels: DecoPhotoshopMenuPanel[]; [detail: string]: any } | undefined;
+/** The parameters decoMenu's items are bound to (the script defines it). */
+declare var modelParameters: { [name: string]: any } | undefined;
+/** Set by the menu include: a copy of modelParameters; `parameters == previewParameters` tells a preview run (never, in OpenDeco). */
+declare var previewParameters: { [name: string]: any } | undefined;
+/** Set by the menu include to false; a host that interrupts a run sets it, and `run` returns early (OpenDeco never does). */
+declare var restart: boolean | undefined;
+/** Set by the menu include to false unless the host set it: true means "do not run the model". */
+declare var skipRun: boolean | undefined;
+/** Photoshop's live-preview switch, set by scripts; not used. */
+declare var livePreview: number | undefined;
 
 // ---------------------------------------------------------------------------------------------
 // MeshLoader (paper Section 9.1.2, Appendix H; src/script/js/mesh_loader.js): a user object,

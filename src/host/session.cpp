@@ -2,8 +2,6 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/constants.h"
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
@@ -40,10 +38,6 @@ struct Session::Model {
     if (JSValueIsStrictEqual(ctx(), result, absent)) return std::nullopt;
     return result;
   }
-  JSValueRef json(const nlohmann::json& value) {
-    js::String text(value.dump());
-    return JSValueMakeFromJSONString(ctx(), text);
-  }
   BrushEnvironment* brush() {
     for (size_t i = 0; i < engine.environmentCount(); ++i)
       if (auto* b = dynamic_cast<BrushEnvironment*>(&engine.environment(i))) return b;
@@ -61,7 +55,7 @@ Session::Model& Session::model() const {
 
 const std::filesystem::path& Session::scriptal() const { return model().scriptal; }
 
-std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal) {
+std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal, Presets presets) {
   auto m = std::make_unique<Model>(EngineLimits{options_.maxModules});
   m->scriptal = scriptal;
   m->engine.prng().reseed(options_.seed);
@@ -73,7 +67,9 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
     if (command == k::CommandNewGroup && raw->journal) raw->journal->point();
   };
   m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
+  m->runtime->presetMenuValues(std::move(presets));
   m->runtime->load(scriptal);
+  for (const auto& [name, value] : m->runtime->takeUnusedPresets()) m->runtime->setVariable(name, value);
   // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
   UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
     std::optional<JSValueRef> data = raw->hook("GetUndoData");
@@ -87,18 +83,21 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   return m;
 }
 
-void Session::load(const std::filesystem::path& scriptal) {
-  std::unique_ptr<Model> next = makeModel(scriptal);  // throws: the current model stays
+void Session::load(const std::filesystem::path& scriptal, Presets presets) {
+  install(makeModel(scriptal, std::move(presets)), false);  // throws: the current model stays
+}
+
+void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   if (model_) deactivate();
   model_ = std::move(next);
   stroke_ = false;
   running_ = model_->engine.getParameter(k::RunSimulation) != 0;
   front_ = back_ = Scene{};
-  recording_ = EventLog{options_.seed, {}};
+  if (!keepRecording) recording_ = EventLog{options_.seed, {}};
   render();
 }
 
-void Session::reload() { load(model().scriptal); }
+void Session::reload() { load(model().scriptal, menuPresets(menus())); }
 void Session::reset() { reload(); }
 
 void Session::deactivate() {
@@ -109,16 +108,28 @@ void Session::deactivate() {
 
 template <class Draw>
 void Session::frame(Draw draw) {
-  // Drawn into the back scene (with the instance library so far) and swapped in only when
-  // the pass succeeded: a failed step keeps the last good scene.
+  // Drawn into the back scene, which borrows the instance library, and swapped in only when
+  // the pass succeeded: a failed step keeps the last good scene (and gets the library back,
+  // with any definitions the failed pass added — they are only ever added).
   Model& m = model();
-  back_.instances = front_.instances;
-  SceneRecorder recorder(back_);
-  recorder.beginFrame();
-  draw(m.engine, recorder);
+  back_.instances = std::move(front_.instances);
+  try {
+    SceneRecorder recorder(back_);
+    recorder.beginFrame();
+    draw(m.engine, recorder);
+  } catch (...) {
+    front_.instances = std::move(back_.instances);
+    throw;
+  }
   back_.sceneBBox = m.engine.sceneBBox();
   std::swap(front_, back_);
+  back_.instances.clear();
   ++frame_;
+  dirty_ = false;
+}
+
+void Session::refresh() {
+  if (dirty_) render();
 }
 
 void Session::render() {
@@ -129,7 +140,7 @@ void Session::runStep() {
   try {
     frame([](Engine& engine, SceneRecorder& recorder) { engine.step(recorder); });
   } catch (...) {
-    running_ = false;
+    running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
   }
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
@@ -145,6 +156,7 @@ bool Session::tick() {
 void Session::step() { runStep(); }
 
 void Session::record(InputEvent event) {
+  dirty_ = true;
   event.steps = 0;  // counted as they run
   recording_.events.push_back(std::move(event));
 }
@@ -217,8 +229,7 @@ void Session::clickInto(Vector3 p, double t) {
   record(e);
   m.journal->point();
   std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
-  m.call("__decoHandExposedShape", {JSValueMakeNumber(m.ctx(), 0), shape ? m.json(shape->data) : JSValueMakeNull(m.ctx()),
-                                    js::makeString(m.ctx(), "click")});
+  handExposedShape(*m.runtime, 0, shape ? &*shape : nullptr, "click");
   interaction();
 }
 
@@ -234,9 +245,7 @@ void Session::replaceSymbol(size_t index, const std::optional<std::filesystem::p
   e.color = color;
   record(e);
   m.journal->point();
-  m.call("__decoReplaceExposedSymbol",
-         {JSValueMakeNumber(m.ctx(), static_cast<double>(index)), calls ? m.json(calls->data) : JSValueMakeNull(m.ctx()),
-          m.json({color.r, color.g, color.b}), js::makeString(m.ctx(), "symbol")});
+  replaceExposedSymbol(*m.runtime, index, calls ? &*calls : nullptr, color, "symbol");
   render();
 }
 
@@ -249,9 +258,26 @@ void Session::enableSymbol(size_t index, bool enabled, double t) {
   e.enabled = enabled;
   record(e);
   m.journal->point();
-  m.call("__decoEnableExposedSymbol", {JSValueMakeNumber(m.ctx(), static_cast<double>(index)),
-                                       JSValueMakeBoolean(m.ctx(), enabled), js::makeString(m.ctx(), "enable")});
+  enableExposedSymbol(*m.runtime, index, enabled, "enable");
   render();
+}
+
+std::vector<MenuPanel> Session::menus() const { return model().runtime->menus(); }
+
+void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t) {
+  Model& m = model();
+  std::vector<MenuPanel> panels = m.runtime->menus();
+  bool rerun = false;
+  for (const MenuPanel& panel : panels)
+    if (panel.owner == owner && panel.kind == MenuPanel::Kind::ModelParameters) rerun = true;
+  m.journal->point();
+  m.runtime->setMenuValue(owner, name, value);  // throws MenuError before any change
+  InputEvent e;
+  e.type = InputEvent::Type::Menu;
+  e.t = t;
+  e.owner = owner, e.name = name, e.value = value;
+  record(e);
+  if (rerun) install(makeModel(m.scriptal, menuPresets(m.runtime->menus())), true);
 }
 
 bool Session::undo() {
@@ -317,7 +343,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
       replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
       break;
     case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
-    case T::Menu: throw InputError("menu events need the menu model (not in this build)");
+    case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;
     case T::Step:
       record(event);
       break;
@@ -326,7 +352,17 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
 }
 
 void Session::replay(const EventLog& log, const std::filesystem::path& folder) {
-  for (const InputEvent& event : log.events) apply(event, folder);
+  for (size_t i = 0; i < log.events.size(); ++i) {
+    // Errors of the host's own checks name the event; a scriptal's keep its file:line:col.
+    try {
+      apply(log.events[i], folder);
+    } catch (const MenuError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (menu): " + e.what());
+    } catch (const GeometryFileError& e) {
+      throw EventFileError("event " + std::to_string(i) + " (" + eventTypeName(log.events[i].type) + "): " + e.what());
+    }
+  }
+  refresh();
 }
 
 }  // namespace deco
