@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "engine/engine.h"
+#include "engine/menu.h"
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
 #include "script/script_error.h"
@@ -49,6 +50,47 @@ json logMessage(LogLevel level, const std::string& text) {
     m["col"] = std::stoi(match[3].str());
   }
   return m;
+}
+
+json menuValueJson(const Variant& v) {
+  if (auto* d = std::get_if<double>(&v.value)) return *d;
+  if (auto* b = std::get_if<bool>(&v.value)) return *b;
+  if (auto* s = std::get_if<std::string>(&v.value)) return *s;
+  if (auto* vec = std::get_if<VectorValue>(&v.value)) {
+    json a = json::array({vec->v.x, vec->v.y, vec->v.z});
+    if (vec->size == 4) a.push_back(vec->v.w);
+    return a;
+  }
+  if (auto* list = std::get_if<Args>(&v.value)) {
+    json a = json::array();
+    for (const Variant& x : *list) a.push_back(menuValueJson(x));
+    return a;
+  }
+  return nullptr;
+}
+
+json menusJson(const std::vector<MenuPanel>& panels) {
+  static const char* kinds[] = {"scriptal", "modelParameters", "environment"};
+  json out = json::array();
+  for (const MenuPanel& p : panels) {
+    json items = json::array();
+    for (const MenuItem& item : p.items) {
+      json j = {{"type", menuItemTypeName(item.type)}, {"name", item.name}, {"label", item.label}};
+      if (item.type == MenuItem::Type::Divider) {
+        items.push_back(j);
+        continue;
+      }
+      j["value"] = menuValueJson(item.value);
+      for (auto [key, value] : {std::pair{"min", &item.minimum}, {"max", &item.maximum}, {"step", &item.step}})
+        if (!std::holds_alternative<std::monostate>(value->value)) j[key] = menuValueJson(*value);
+      if (!item.unit.empty()) j["unit"] = item.unit;
+      if (!item.choices.empty()) j["choices"] = item.choices;
+      if (item.precision >= 0) j["precision"] = item.precision;
+      items.push_back(j);
+    }
+    out.push_back({{"title", p.title}, {"owner", p.owner}, {"kind", kinds[static_cast<int>(p.kind)]}, {"items", items}});
+  }
+  return out;
 }
 
 StudioSession::StudioSession(StudioSessionConfig config, Outbox outbox)
@@ -205,9 +247,21 @@ void StudioSession::apply(const ClientMessage& message) {
     exportScene(m->format);
   } else if (std::holds_alternative<Recording>(message)) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
-  } else {
-    throw MessageError{"menu: this build of the studio has no menu model yet", "type", "menu"};
+  } else if (auto* m = std::get_if<Menu>(&message)) {
+    try {
+      model_->setMenuValue(m->owner, m->name, m->value);
+    } catch (const MenuError& e) {
+      throw MessageError{std::string("menu: ") + e.what(), "value", "menu"};
+    }
+    sendMenus();
   }
+}
+
+void StudioSession::sendMenus() {
+  json panels = menusJson(model_->menus());
+  if (panels == lastMenus_) return;
+  lastMenus_ = panels;
+  sendJson({{"type", "menus"}, {"panels", panels}});
 }
 
 fs::path StudioSession::writeWorkFile(const std::string& name, const std::string& text) {
@@ -248,7 +302,8 @@ void StudioSession::sendOpened() {
     opened["exposed"].push_back({{"index", i++}, {"name", e.label}, {"kind", e.isCallback ? "callback" : "geometry"},
                                  {"optional", e.optional}});
   sendJson(opened);
-  sendJson({{"type", "menus"}, {"panels", json::array()}});
+  lastMenus_ = nullptr;
+  sendMenus();
 }
 
 void StudioSession::sendFrame(bool force) {

@@ -69,6 +69,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void sendOpened();
   void sendFrame(bool force);
   void sendState();
+  void sendMenus();  // when the panels differ from the last ones sent
   void sendJson(const nlohmann::json& message);
   void logFailure(const std::string& what);
   void log(LogLevel level, const std::string& text);
@@ -84,7 +85,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   SceneFlattener flattener_;
   SceneDiff diff_;
   uint64_t sentFrame_ = ~uint64_t{0};
-  nlohmann::json lastState_;
+  nlohmann::json lastState_, lastMenus_;
   std::optional<size_t> openRoot_;
   std::string openPath_;
   std::filesystem::path workDir_;  // dropped sources, shapes and symbols are written here

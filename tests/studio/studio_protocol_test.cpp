@@ -319,6 +319,40 @@ TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
   EXPECT_TRUE(log->contains("line"));
 }
 
+TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
+  WsClient ws(port());
+  ws.send({{"type", "open"}, {"root", 0}, {"path", "api/menus.js"}});
+  ASSERT_TRUE(ws.until("opened"));
+  auto menus = ws.until("menus");
+  ASSERT_TRUE(menus);
+  ASSERT_GE((*menus)["panels"].size(), 2u);
+  json first = (*menus)["panels"][0];
+  EXPECT_EQ(first["owner"], "Initial");
+  EXPECT_EQ(first["kind"], "scriptal");
+  json angle;
+  for (auto& item : first["items"])
+    if (item["name"] == "iangle") angle = item;
+  EXPECT_EQ(angle["type"], "integer");
+  EXPECT_EQ(angle["value"], 25);
+  EXPECT_EQ(angle["min"], -180);
+  EXPECT_EQ(angle["max"], 180);
+  EXPECT_EQ(angle["unit"], "°");
+  ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
+  auto changed = ws.until("menus");
+  ASSERT_TRUE(changed);
+  for (auto& item : (*changed)["panels"][0]["items"])
+    if (item["name"] == "iangle") EXPECT_EQ(item["value"], 40);
+  json state;
+  while (auto s = ws.until("state", 2)) state = *s;
+  EXPECT_EQ(state["canUndo"], true);
+  ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", "wide"}});
+  auto error = ws.until("error");
+  ASSERT_TRUE(error);
+  EXPECT_EQ((*error)["field"], "value");
+  ws.send({{"type", "menu"}, {"owner", "Nobody"}, {"name", "iangle"}, {"value", 1}});
+  EXPECT_TRUE(ws.until("error"));
+}
+
 // `deco studio --port 0` prints its URL and serves the library.
 TEST(StudioCommand, PrintsItsUrlAndServes) {
   int out[2];
