@@ -152,7 +152,9 @@ void StudioSession::run() {
     {
       std::unique_lock lock(mutex_);
       bool ticking = model_->running() || model_->strokeInProgress();
-      Clock::time_point until = ticking ? std::min(nextTick, nextPoll) : nextPoll;
+      // Held back by a slow reader: look again shortly rather than spin.
+      Clock::time_point next = flowing() ? nextTick : Clock::now() + std::chrono::milliseconds(5);
+      Clock::time_point until = ticking ? std::min(next, nextPoll) : nextPoll;
       wake_.wait_until(lock, until, [&] { return stopping_ || !inbox_.empty(); });
       if (stopping_) break;
       batch.swap(inbox_);
