@@ -319,6 +319,36 @@ TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
   EXPECT_TRUE(log->contains("line"));
 }
 
+TEST_F(StudioServerTest, UndoRedoAndTheRecording) {
+  WsClient ws(port());
+  open(ws, "grow.js");
+  ASSERT_TRUE(ws.update());  // the full scene
+  ws.send({{"type", "pointer"}, {"phase", "down"}, {"x", 1}, {"y", 0.5}, {"t", 0}});
+  ASSERT_TRUE(ws.update());  // a step of the stroke
+  ws.send({{"type", "pointer"}, {"phase", "up"}, {"x", 2}, {"y", 0.5}, {"t", 40}});
+  json state;
+  while (auto s = ws.until("state", 1)) state = *s;
+  EXPECT_EQ(state["canUndo"], true);
+  EXPECT_EQ(state["canRedo"], false);
+  size_t modules = state["modules"];
+  ws.send({{"type", "undo"}});
+  while (auto s = ws.until("state", 1)) state = *s;
+  EXPECT_EQ(state["canRedo"], true);
+  EXPECT_LT(state["modules"].get<size_t>(), modules);
+  ws.send({{"type", "redo"}});
+  while (auto s = ws.until("state", 1)) state = *s;
+  EXPECT_EQ(state["modules"], modules);
+  ws.send({{"type", "recording"}});
+  auto recording = ws.until("recording");
+  ASSERT_TRUE(recording);
+  const json& events = (*recording)["events"]["events"];
+  ASSERT_GE(events.size(), 4u);
+  EXPECT_EQ(events[0]["type"], "pointerdown");
+  EXPECT_EQ(events[1]["type"], "pointerup");
+  EXPECT_EQ(events[2]["type"], "undo");
+  EXPECT_EQ(events[3]["type"], "redo");
+}
+
 TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
   WsClient ws(port());
   ws.send({{"type", "open"}, {"root", 0}, {"path", "api/menus.js"}});
