@@ -383,6 +383,27 @@ TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
   EXPECT_TRUE(ws.until("error"));
 }
 
+TEST_F(StudioServerTest, AReloadKeepsTheMenuValues) {
+  fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals" / "api" / "menus.js", root_ / "menus.js");
+  WsClient ws(port());
+  open(ws, "menus.js");
+  ASSERT_TRUE(ws.until("menus"));
+  ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
+  ASSERT_TRUE(ws.until("menus"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::ofstream(root_ / "menus.js", std::ios::app) << "\n// edited\n";
+  ASSERT_TRUE(ws.until("opened", 5));
+  auto menus = ws.until("menus");
+  ASSERT_TRUE(menus);
+  bool found = false;
+  for (auto& item : (*menus)["panels"][0]["items"])
+    if (item["name"] == "iangle") {
+      found = true;
+      EXPECT_EQ(item["value"], 40);
+    }
+  EXPECT_TRUE(found);
+}
+
 // `deco studio --port 0` prints its URL and serves the library.
 TEST(StudioCommand, PrintsItsUrlAndServes) {
   int out[2];
