@@ -96,3 +96,6 @@ deco_embed_files(deco_script
 add_library(deco_host STATIC host/session.cpp host/undo_journal.cpp host/handle_picker.cpp host/shape_picker.cpp
   host/event_file.cpp host/presets.cpp)
 target_link_libraries(deco_host PUBLIC deco_script nlohmann_json::nlohmann_json)
+
+# The studio server (deco studio), above the host layer.
+add_subdirectory(studio)

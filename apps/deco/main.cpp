@@ -1,7 +1,8 @@
 // deco: the command-line host (the headless plug-in layer). `deco run` loads a scriptal, runs
 // the simulation (or replays recorded input, --events) and writes SVG, PNG, PDF or OBJ; `deco
 // fill` fills an area with a pattern image placed by a scriptal (fill_command.h); `deco check`
-// only parses, rewrites and loads it.
+// only parses, rewrites and loads it; `deco studio` serves the interactive page (src/studio/,
+// docs/studio-protocol.md).
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
 #include <unistd.h>
 
@@ -26,6 +27,7 @@
 #include "host/session.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
+#include "studio/studio_command.h"
 
 namespace {
 
@@ -310,6 +312,10 @@ int main(int argc, char** argv) {
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
 
+  StudioCommand studio;
+  CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
+  addStudioOptions(*studioCmd, studio);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -322,6 +328,7 @@ int main(int argc, char** argv) {
       runFill(fillOptions);
       return 0;
     }
+    if (*studioCmd) return runStudio(studio);
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";
