@@ -35,3 +35,6 @@ foreach(dir rewrite script)
   add_test(NAME node.${dir} COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# Deco Studio's page: its pure modules (apps/studio/web) under node.
+add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/studio/unit/
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,116 @@
+// DSF1: the binary scene update the studio server sends once per rendered frame (see
+// docs/studio-protocol.md). decodeFrame(ArrayBuffer) → {frame, full, sceneBBox, yDown, removed,
+// order, changed: [{id, renderId, handle, inactiveHandle, ops: Float32Array}]}; encodeFrame is its
+// inverse (tests and the page benchmark build frames with it). Little-endian throughout; ops are
+// opcode-prefixed float runs in scene coordinates (OP below). A malformed buffer throws an Error
+// naming the byte offset and the field at fault.
+
+export const MAGIC = 0x31465344;  // "DSF1" read as a little-endian u32
+export const HEADER_BYTES = 44;
+export const FLAG_FULL = 1;
+export const MODULE_HANDLE = 1;
+export const MODULE_INACTIVE_HANDLE = 2;
+
+export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6 });
+
+// Floats an op occupies including its opcode; polylines and polygons: 2 + 2n (opcode, n, points).
+export function opLength(ops, at) {
+  switch (ops[at]) {
+    case OP.style: return 10;
+    case OP.polyline: case OP.polygon: {
+      const n = ops[at + 1];
+      if (!(n >= 0) || !Number.isInteger(n)) throw new Error(`op at float ${at}: point count ${n} is not a count`);
+      return 2 + 2 * n;
+    }
+    case OP.circle: return 4;
+    case OP.bezier: return 9;
+    case OP.point: return 3;
+    default: throw new Error(`op at float ${at}: unknown opcode ${ops[at]}`);
+  }
+}
+
+// Checks that `ops` is a sequence of whole ops; returns the number of primitives (non-style ops).
+export function countPrimitives(ops) {
+  let primitives = 0;
+  for (let at = 0; at < ops.length;) {
+    const length = opLength(ops, at);
+    if (at + length > ops.length) throw new Error(`op at float ${at}: needs ${length} floats, ${ops.length - at} left`);
+    if (ops[at] !== OP.style) primitives++;
+    at += length;
+  }
+  return primitives;
+}
+
+export function decodeFrame(buffer) {
+  const bytes = buffer instanceof ArrayBuffer ? buffer : buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength);
+  const view = new DataView(bytes);
+  let at = 0;
+  const need = (count, what) => {
+    if (at + count > view.byteLength) throw new Error(`DSF1: ${what} at byte ${at} needs ${count} bytes, the frame has ${view.byteLength - at} left`);
+  };
+  const u32 = (what) => { need(4, what); const v = view.getUint32(at, true); at += 4; return v; };
+  const f32 = (what) => { need(4, what); const v = view.getFloat32(at, true); at += 4; return v; };
+
+  const magic = u32('magic');
+  if (magic !== MAGIC) throw new Error(`DSF1: bad magic 0x${magic.toString(16)} at byte 0 (expected 0x${MAGIC.toString(16)})`);
+  const frame = u32('frame');
+  const flags = u32('flags');
+  const changedCount = u32('changedCount');
+  const removedCount = u32('removedCount');
+  const orderCount = u32('orderCount');
+  const box = [f32('sceneBBox'), f32('sceneBBox'), f32('sceneBBox'), f32('sceneBBox')];
+  const yDown = u32('yDown') !== 0;
+  const ids = (count, what) => {
+    need(4 * count, what);
+    const out = new Array(count);
+    for (let i = 0; i < count; i++) { out[i] = view.getUint32(at, true); at += 4; }
+    return out;
+  };
+  const removed = ids(removedCount, 'removed');
+  const order = ids(orderCount, 'order');
+  const changed = [];
+  for (let i = 0; i < changedCount; i++) {
+    const id = u32(`module ${i} id`);
+    const renderId = u32(`module ${id} renderId`);
+    const moduleFlags = u32(`module ${id} flags`);
+    const floatCount = u32(`module ${id} floatCount`);
+    need(4 * floatCount, `module ${id} ops`);
+    // Copy: the ops outlive the message buffer and must be 4-byte aligned.
+    const ops = new Float32Array(floatCount);
+    for (let k = 0; k < floatCount; k++) ops[k] = view.getFloat32(at + 4 * k, true);
+    try {
+      countPrimitives(ops);
+    } catch (e) {
+      throw new Error(`DSF1: module ${id} (ops at byte ${at}): ${e.message}`);
+    }
+    at += 4 * floatCount;
+    changed.push({ id, renderId, handle: (moduleFlags & MODULE_HANDLE) !== 0,
+                   inactiveHandle: (moduleFlags & MODULE_INACTIVE_HANDLE) !== 0, ops });
+  }
+  if (at !== view.byteLength) throw new Error(`DSF1: ${view.byteLength - at} bytes after the last module (byte ${at})`);
+  const sceneBBox = box.some(Number.isNaN) ? null : { minX: box[0], minY: box[1], maxX: box[2], maxY: box[3] };
+  return { frame, full: (flags & FLAG_FULL) !== 0, sceneBBox, yDown, removed, order, changed };
+}
+
+// The inverse of decodeFrame: {frame, full, sceneBBox|null, yDown, removed, order, changed}.
+export function encodeFrame({ frame = 0, full = false, sceneBBox = null, yDown = false, removed = [], order = [], changed = [] }) {
+  let size = HEADER_BYTES + 4 * (removed.length + order.length);
+  for (const m of changed) size += 16 + 4 * m.ops.length;
+  const view = new DataView(new ArrayBuffer(size));
+  let at = 0;
+  const u32 = (v) => { view.setUint32(at, v, true); at += 4; };
+  const f32 = (v) => { view.setFloat32(at, v, true); at += 4; };
+  u32(MAGIC); u32(frame); u32(full ? FLAG_FULL : 0); u32(changed.length); u32(removed.length); u32(order.length);
+  const box = sceneBBox ? [sceneBBox.minX, sceneBBox.minY, sceneBBox.maxX, sceneBBox.maxY] : [NaN, NaN, NaN, NaN];
+  box.forEach(f32);
+  u32(yDown ? 1 : 0);
+  removed.forEach(u32);
+  order.forEach(u32);
+  for (const m of changed) {
+    u32(m.id); u32(m.renderId ?? 0);
+    u32((m.handle ? MODULE_HANDLE : 0) | (m.inactiveHandle ? MODULE_INACTIVE_HANDLE : 0));
+    u32(m.ops.length);
+    for (const v of m.ops) f32(v);
+  }
+  return view.buffer;
+}

@@ -1,0 +1,118 @@
+// The page's copy of the session's scene: module id → {renderId, handle, inactiveHandle, ops,
+// bounds}, the draw order and the scene window, kept current by applying decoded DSF1 updates
+// (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
+// axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
+
+import { OP, opLength } from './dsf1.js';
+
+export class SceneStore {
+  constructor() {
+    this.modules = new Map();
+    this.order = [];       // module ids in draw order, as last sent (plus ids that arrived since)
+    this.sceneBBox = null;
+    this.yDown = false;
+    this.frame = -1;
+    this.version = 0;      // increases with every applied update: the view redraws when it moved
+  }
+
+  clear() {
+    this.modules.clear();
+    this.order = [];
+    this.version++;
+  }
+
+  // Applies one decoded frame; returns the ids whose drawing changed or went away.
+  apply(update) {
+    if (update.full) { this.modules.clear(); this.order = []; }
+    const touched = [];
+    for (const id of update.removed) {
+      if (this.modules.delete(id)) touched.push(id);
+    }
+    for (const m of update.changed) {
+      const isNew = !this.modules.has(m.id);
+      this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
+                               ops: m.ops, bounds: opsBounds(m.ops) });
+      if (isNew && update.order.length === 0) this.order.push(m.id);
+      touched.push(m.id);
+    }
+    if (update.order.length > 0) this.order = update.order.slice();
+    else if (update.removed.length > 0) this.order = this.order.filter((id) => this.modules.has(id));
+    this.sceneBBox = update.sceneBBox;
+    this.yDown = update.yDown;
+    this.frame = update.frame;
+    this.version++;
+    return touched;
+  }
+
+  // Modules in draw order: the sent order first, then any module the order does not name (by id).
+  *drawOrder() {
+    const seen = new Set();
+    for (const id of this.order) {
+      const m = this.modules.get(id);
+      if (m && !seen.has(id)) { seen.add(id); yield m; }
+    }
+    if (seen.size === this.modules.size) return;
+    const rest = [...this.modules.keys()].filter((id) => !seen.has(id)).sort((a, b) => a - b);
+    for (const id of rest) yield this.modules.get(id);
+  }
+
+  primitiveCount() {
+    let n = 0;
+    for (const m of this.modules.values()) {
+      for (let at = 0; at < m.ops.length; at += opLength(m.ops, at)) if (m.ops[at] !== OP.style) n++;
+    }
+    return n;
+  }
+
+  // The union of every module's bounds (null for an empty scene).
+  contentBounds() {
+    let box = null;
+    for (const m of this.modules.values()) box = unionBounds(box, m.bounds);
+    return box;
+  }
+
+  // The topmost active handle module whose bounds, grown by `tolerance` scene units, hold (x, y).
+  handleAt(x, y, tolerance) {
+    let hit = null;
+    for (const m of this.drawOrder()) {
+      if (!m.handle || m.inactiveHandle || !m.bounds) continue;
+      const b = m.bounds;
+      if (x >= b.minX - tolerance && x <= b.maxX + tolerance && y >= b.minY - tolerance && y <= b.maxY + tolerance) hit = m;
+    }
+    return hit;
+  }
+}
+
+export function unionBounds(a, b) {
+  if (!a) return b ? { ...b } : null;
+  if (!b) return a;
+  return { minX: Math.min(a.minX, b.minX), minY: Math.min(a.minY, b.minY),
+           maxX: Math.max(a.maxX, b.maxX), maxY: Math.max(a.maxY, b.maxY) };
+}
+
+// The box around every point an op list draws (bezier control points included: a safe bound).
+export function opsBounds(ops) {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  const add = (x, y) => {
+    if (x < minX) minX = x; if (x > maxX) maxX = x;
+    if (y < minY) minY = y; if (y > maxY) maxY = y;
+  };
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) {
+    switch (ops[at]) {
+      case OP.polyline: case OP.polygon:
+        for (let i = 0, n = ops[at + 1]; i < n; i++) add(ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+        break;
+      case OP.circle: {
+        const r = Math.abs(ops[at + 3]);
+        add(ops[at + 1] - r, ops[at + 2] - r); add(ops[at + 1] + r, ops[at + 2] + r);
+        break;
+      }
+      case OP.bezier:
+        for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
+        break;
+      case OP.point: add(ops[at + 1], ops[at + 2]); break;
+      default: break;
+    }
+  }
+  return minX <= maxX ? { minX, minY, maxX, maxY } : null;
+}

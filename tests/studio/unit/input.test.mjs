@@ -1,0 +1,59 @@
+// Keyboard shortcuts, pointer messages and log entries (shortcuts.js, pointer-input.js,
+// log-entry.js of apps/studio/web).
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { matchShortcut, SHORTCUTS, describeKeys } from '../../../apps/studio/web/shortcuts.js';
+import { pointerMessage } from '../../../apps/studio/web/pointer-input.js';
+import { logEntry, formatLocation } from '../../../apps/studio/web/log-entry.js';
+import { ViewTransform } from '../../../apps/studio/web/view-transform.js';
+
+const key = (k, mods = {}) => ({ key: k, ctrlKey: false, metaKey: false, shiftKey: false, altKey: false, ...mods });
+
+test('undo/redo with Ctrl (or ⌘ on a Mac), help, step, reset, fit', () => {
+  assert.equal(matchShortcut(key('z', { ctrlKey: true })), 'undo');
+  assert.equal(matchShortcut(key('Z', { ctrlKey: true, shiftKey: true })), 'redo');
+  assert.equal(matchShortcut(key('y', { ctrlKey: true })), 'redo');
+  assert.equal(matchShortcut(key('z', { metaKey: true }), true), 'undo');
+  assert.equal(matchShortcut(key('z', { metaKey: true })), null);    // ⌘ is not Mod off a Mac
+  assert.equal(matchShortcut(key('?', { shiftKey: true })), 'help');
+  assert.equal(matchShortcut(key('.')), 'step');
+  assert.equal(matchShortcut(key('R', { shiftKey: true })), 'reset');
+  assert.equal(matchShortcut(key('r')), null);
+  assert.equal(matchShortcut(key('f')), 'fit');
+  assert.equal(matchShortcut(key(' ')), null);
+  assert.equal(matchShortcut(key('z', { ctrlKey: true, altKey: true })), null);
+  assert.equal(describeKeys('Mod+Shift+Z', true), '⌘+Shift+Z');
+});
+
+test('every action in the shortcut table is reachable by its listed keys', () => {
+  for (const s of SHORTCUTS) {
+    if (s.keys === 'Space') continue;
+    const parts = s.keys.split('+');
+    const k = parts.at(-1);
+    const event = key(k.length === 1 ? k.toLowerCase() : k, { ctrlKey: parts.includes('Mod'), shiftKey: parts.includes('Shift') || k === '?' });
+    assert.equal(matchShortcut(event), s.action, s.keys);
+  }
+});
+
+test('pointer messages are in scene units, with mouse pressure 1 and pen pressure as reported', () => {
+  const t = new ViewTransform();
+  t.scale = 10; t.tx = 100; t.ty = 100;    // y up
+  const mouse = pointerMessage('down', { pointerType: 'mouse', pressure: 0.5, buttons: 1, shiftKey: true, timeStamp: 1050 }, 120, 80, t, 1000);
+  assert.deepEqual(mouse, { type: 'pointer', phase: 'down', x: 2, y: 2, pressure: 1, tiltX: 0, tiltY: 0, buttons: 1,
+                            shift: true, ctrl: false, alt: false, meta: false, t: 50 });
+  const pen = pointerMessage('move', { pointerType: 'pen', pressure: 0.3, tiltX: 20, tiltY: -10, buttons: 1, timeStamp: 5 }, 100, 100, t, 0);
+  assert.deepEqual([pen.x, pen.y, pen.pressure, pen.tiltX, pen.tiltY], [0, 0, 0.3, 20, -10]);
+  assert.equal(pointerMessage('up', { pointerType: 'mouse', buttons: 0 }, 0, 0, t, 0).pressure, 0);
+});
+
+test('log entries: location from the fields, else from the text', () => {
+  const a = logEntry({ level: 'error', text: 'ReferenceError: x is not defined', file: 'brush.js', line: 12, col: 5 });
+  assert.deepEqual(a, { level: 'error', text: 'ReferenceError: x is not defined', location: { file: 'brush.js', line: 12, col: 5 } });
+  assert.equal(formatLocation(a.location), 'brush.js:12:5');
+  const b = logEntry({ level: 'warn', text: 'scriptals/paper/tree.js:3:14: SyntaxError: Unexpected token' });
+  assert.equal(b.level, 'warning');
+  assert.deepEqual(b.location, { file: 'scriptals/paper/tree.js', line: 3, col: 14 });
+  assert.equal(formatLocation({ file: 'a.js', line: 2, col: 0 }), 'a.js:2');
+  const c = logEntry({ level: 'shout', text: 'loaded' });
+  assert.deepEqual([c.level, c.location], ['info', null]);
+});

@@ -1,0 +1,70 @@
+// The page's scene store (apps/studio/web/scene-store.js): full and incremental updates, removal,
+// draw order (sent, kept, and completed), bounds and handle hit-testing.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { decodeFrame, encodeFrame, OP } from '../../../apps/studio/web/dsf1.js';
+import { SceneStore, opsBounds } from '../../../apps/studio/web/scene-store.js';
+
+const line = (x0, y0, x1, y1) => new Float32Array([OP.polyline, 2, x0, y0, x1, y1]);
+const apply = (store, frame) => store.apply(decodeFrame(encodeFrame(frame)));
+
+test('a full frame replaces everything; incremental frames change, add and remove modules', () => {
+  const store = new SceneStore();
+  apply(store, { frame: 1, full: true, changed: [{ id: 1, ops: line(0, 0, 1, 1) }, { id: 2, ops: line(1, 1, 2, 0) }] });
+  assert.deepEqual([...store.drawOrder()].map((m) => m.id), [1, 2]);
+  const v = store.version;
+  const touched = apply(store, { frame: 2, removed: [1], changed: [{ id: 3, ops: line(5, 5, 6, 6) }] });
+  assert.deepEqual(touched.sort(), [1, 3]);
+  assert.ok(store.version > v);
+  assert.deepEqual([...store.drawOrder()].map((m) => m.id), [2, 3]);
+  apply(store, { frame: 3, changed: [{ id: 2, ops: line(9, 9, 10, 10) }] });
+  assert.deepEqual(store.modules.get(2).bounds, { minX: 9, minY: 9, maxX: 10, maxY: 10 });
+  assert.equal(store.frame, 3);
+  apply(store, { frame: 4, full: true, changed: [{ id: 7, ops: line(0, 0, 0, 1) }] });
+  assert.deepEqual([...store.modules.keys()], [7]);
+  assert.equal(store.primitiveCount(), 1);
+});
+
+test('a sent order is the draw order; modules it does not name follow by id', () => {
+  const store = new SceneStore();
+  apply(store, { full: true, order: [3, 1], changed: [1, 2, 3, 4].map((id) => ({ id, ops: line(id, 0, id, 1) })) });
+  assert.deepEqual([...store.drawOrder()].map((m) => m.id), [3, 1, 2, 4]);
+  apply(store, { order: [4, 3, 2, 1] });
+  assert.deepEqual([...store.drawOrder()].map((m) => m.id), [4, 3, 2, 1]);
+  apply(store, { changed: [{ id: 2, ops: line(0, 0, 1, 1) }] });   // order unchanged
+  assert.deepEqual([...store.drawOrder()].map((m) => m.id), [4, 3, 2, 1]);
+});
+
+test('scene window and y direction follow the latest frame', () => {
+  const store = new SceneStore();
+  apply(store, { sceneBBox: { minX: 0, minY: 0, maxX: 550, maxY: 400 }, yDown: true });
+  assert.deepEqual(store.sceneBBox, { minX: 0, minY: 0, maxX: 550, maxY: 400 });
+  assert.equal(store.yDown, true);
+  apply(store, {});
+  assert.equal(store.sceneBBox, null);
+});
+
+test('bounds of every op kind, and of the whole content', () => {
+  assert.deepEqual(opsBounds(new Float32Array([OP.circle, 1, 2, 3])), { minX: -2, minY: -1, maxX: 4, maxY: 5 });
+  assert.deepEqual(opsBounds(new Float32Array([OP.bezier, 0, 0, 4, -1, 5, 5, 1, 2])), { minX: 0, minY: -1, maxX: 5, maxY: 5 });
+  assert.deepEqual(opsBounds(new Float32Array([OP.point, 3, 4, OP.polygon, 3, 0, 0, 1, 0, 0, 1])), { minX: 0, minY: 0, maxX: 3, maxY: 4 });
+  assert.equal(opsBounds(new Float32Array([OP.style, 0, 0, 0, 1, 0, 0, 0, 0, 1])), null);
+  const store = new SceneStore();
+  assert.equal(store.contentBounds(), null);
+  apply(store, { changed: [{ id: 1, ops: line(-1, 0, 1, 1) }, { id: 2, ops: new Float32Array([]) }, { id: 3, ops: line(0, 5, 2, 6) }] });
+  assert.deepEqual(store.contentBounds(), { minX: -1, minY: 0, maxX: 2, maxY: 6 });
+});
+
+test('handleAt finds the topmost active handle within the tolerance', () => {
+  const store = new SceneStore();
+  apply(store, { changed: [
+    { id: 1, handle: true, ops: new Float32Array([OP.circle, 0, 0, 1]) },
+    { id: 2, handle: true, ops: new Float32Array([OP.circle, 0.5, 0, 1]) },
+    { id: 3, handle: true, inactiveHandle: true, ops: new Float32Array([OP.circle, 0, 0, 5]) },
+    { id: 4, ops: new Float32Array([OP.circle, 0, 0, 9]) },
+  ] });
+  assert.equal(store.handleAt(0, 0, 0).id, 2);
+  assert.equal(store.handleAt(-1.2, 0, 0.25).id, 1);
+  assert.equal(store.handleAt(-1.2, 0, 0), null);
+  assert.equal(store.handleAt(4, 4, 0), null);    // only the inactive handle and a plain module there
+});
