@@ -11,9 +11,14 @@ export const FLAG_FULL = 1;
 export const MODULE_HANDLE = 1;
 export const MODULE_INACTIVE_HANDLE = 2;
 
-export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6 });
+export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6, path: 7 });
 
-// Floats an op occupies including its opcode; polylines and polygons: 2 + 2n (opcode, n, points).
+// Segment codes inside a path op (7): move x y, line x y, cubic x1 y1 x2 y2 x y, close.
+export const SEG = Object.freeze({ move: 0, line: 1, cubic: 2, close: 3 });
+const SEG_FLOATS = [3, 3, 7, 1];
+
+// Floats an op occupies including its opcode; polylines and polygons: 2 + 2n (opcode, n, points),
+// paths 3 + m (opcode, closed, m, segment floats).
 export function opLength(ops, at) {
   switch (ops[at]) {
     case OP.style: return 10;
@@ -25,20 +30,41 @@ export function opLength(ops, at) {
     case OP.circle: return 4;
     case OP.bezier: return 9;
     case OP.point: return 3;
+    case OP.path: {
+      const m = ops[at + 2];
+      if (!(m >= 0) || !Number.isInteger(m)) throw new Error(`op at float ${at}: path length ${m} is not a count`);
+      return 3 + m;
+    }
     default: throw new Error(`op at float ${at}: unknown opcode ${ops[at]}`);
   }
 }
 
-// Checks that `ops` is a sequence of whole ops; returns the number of primitives (non-style ops).
+// Checks that `ops` is a sequence of whole ops (and each path a sequence of whole segments);
+// returns the number of primitives (non-style ops).
 export function countPrimitives(ops) {
   let primitives = 0;
   for (let at = 0; at < ops.length;) {
     const length = opLength(ops, at);
     if (at + length > ops.length) throw new Error(`op at float ${at}: needs ${length} floats, ${ops.length - at} left`);
+    if (ops[at] === OP.path) checkSegments(ops, at + 3, at + length);
     if (ops[at] !== OP.style) primitives++;
     at += length;
   }
   return primitives;
+}
+
+function checkSegments(ops, begin, end) {
+  for (let at = begin; at < end;) {
+    const floats = SEG_FLOATS[ops[at]];
+    if (floats === undefined) throw new Error(`path segment at float ${at}: unknown segment code ${ops[at]}`);
+    if (at + floats > end) throw new Error(`path segment at float ${at}: needs ${floats} floats, ${end - at} left in the path`);
+    at += floats;
+  }
+}
+
+// Calls visit(code, at) for each segment of the path op at `at` (at: the segment code's index).
+export function forEachSegment(ops, at, visit) {
+  for (let s = at + 3, end = at + 3 + ops[at + 2]; s < end; s += SEG_FLOATS[ops[s]]) visit(ops[s], s);
 }
 
 export function decodeFrame(buffer) {

@@ -1,6 +1,6 @@
-// A log panel entry from a `log` message ({level, text, file, line, col}): its level and its
-// source location. Pure (no DOM). When the message carries no file fields, a "file:line:col" in
-// the text is the location (script errors are formatted that way by the engine).
+// A log panel entry from a `log` message ({level, text, file, line, col}): its level (the
+// server's "message" is shown as info) and its source location. Pure (no DOM). When the message
+// carries no file fields, a "file:line:col" in the text is the location.
 
 const LEVELS = new Set(['debug', 'info', 'warning', 'error']);
 const LOCATION = /([^\s:()]+\.(?:js|jsx|svg|json)):(\d+)(?::(\d+))?/;
@@ -8,6 +8,7 @@ const LOCATION = /([^\s:()]+\.(?:js|jsx|svg|json)):(\d+)(?::(\d+))?/;
 export function logEntry(message) {
   let level = String(message.level ?? 'info').toLowerCase();
   if (level === 'warn') level = 'warning';
+  if (level === 'message') level = 'info';
   if (!LEVELS.has(level)) level = 'info';
   const text = String(message.text ?? message.message ?? '');
   let location = null;

@@ -3,7 +3,7 @@
 // (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
 // axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
 
-import { OP, opLength } from './dsf1.js';
+import { OP, SEG, opLength, forEachSegment } from './dsf1.js';
 
 export class SceneStore {
   constructor() {
@@ -111,6 +111,12 @@ export function opsBounds(ops) {
         for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
         break;
       case OP.point: add(ops[at + 1], ops[at + 2]); break;
+      case OP.path:
+        forEachSegment(ops, at, (code, s) => {
+          if (code === SEG.move || code === SEG.line) add(ops[s + 1], ops[s + 2]);
+          else if (code === SEG.cubic) for (let i = 0; i < 3; i++) add(ops[s + 1 + 2 * i], ops[s + 2 + 2 * i]);
+        });
+        break;
       default: break;
     }
   }

@@ -1,0 +1,202 @@
+// Deco Studio's page: wires the protocol client, the scene store and view, the panels and the
+// keyboard together (one concept per module; this file only connects them). window.decoStudio
+// exposes the live objects for the browser tests and for debugging from the console.
+
+import { StudioClient } from './protocol.js';
+import { SceneStore } from './scene-store.js';
+import { SceneView } from './view.js';
+import { pointerMessage } from './pointer-input.js';
+import { MenuPanel } from './menu-panel.js';
+import { Toolbar } from './toolbar.js';
+import { LogPanel } from './log-panel.js';
+import { LibraryPicker } from './library-picker.js';
+import { FileDrop, readText } from './file-drop.js';
+import { ShapesOverlay, parseShapes } from './shapes-overlay.js';
+import { SymbolsPanel } from './symbols-panel.js';
+import { HelpOverlay } from './help-overlay.js';
+import { SourcePeek } from './source-peek.js';
+import { matchShortcut } from './shortcuts.js';
+import { saveFileMessage, saveText } from './save-file.js';
+
+const $ = (selector) => document.querySelector(selector);
+const mac = /Mac|iPhone|iPad/.test(navigator.platform);
+
+const store = new SceneStore();
+const view = new SceneView($('#view'), store);
+const shapes = new ShapesOverlay();
+view.addOverlay((ctx, unit, pointer) => shapes.paint(ctx, unit, pointer));
+const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+const send = (type, fields) => client.send(type, fields);
+
+// What the session shows: the open scriptal, its run state, and what to re-open after a reconnect.
+const state = { connected: false, opened: null, running: false, canUndo: false, canRedo: false,
+                step: 0, modules: 0, frame: 0, lastOpen: null, lastShapes: null, session: null };
+
+const log = new LogPanel($('#log-list'), (location) => peek.show(location, state.opened));
+const peek = new SourcePeek($('#peek-dialog'));
+const pageError = (error) => log.add({ level: 'error', text: error.message ?? String(error) });
+const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => send('menu', { owner, name, value }), pageError);
+const symbols = new SymbolsPanel($('#symbols'), send, readText);
+const help = new HelpOverlay($('#help-dialog'), mac);
+const library = new LibraryPicker($('#library-list'), $('#library-filter'), (entry) => open({ path: entry.path, root: entry.root }));
+
+function open(request) {
+  state.lastOpen = request;
+  if (request.source !== undefined) peek.remember(request.name, request.source);
+  if (!send('open', request)) pageError(new Error('not connected to the studio server'));
+}
+
+function loadShapes(name, svg) {
+  try { shapes.set(parseShapes(svg, name)); } catch (error) { pageError(error); return; }
+  state.lastShapes = svg;
+  send('shapes', { svg });
+  $('#tool-mode').hidden = false;
+  $('#tool-click').checked = true;
+  view.invalidate();
+  log.add({ level: 'info', text: `${name}: ${shapes.paths.length} shape(s) to click into` });
+}
+
+const files = new FileDrop(document.body, $('#svg-dialog'), {
+  scriptal: (name, source) => open({ source, name }),
+  shapes: loadShapes,
+  symbol: (index, name, svg) => symbols.replace(index, svg),
+  exposed: () => symbols.exposed,
+  error: pageError,
+});
+
+const actions = {
+  playPause: () => send(state.running ? 'pause' : 'play'),
+  step: () => send('step'),
+  reset: () => send('reset'),
+  undo: () => send('undo'),
+  redo: () => send('redo'),
+  exportSvg: () => send('export', { format: 'svg' }),
+  exportPng: () => send('export', { format: 'png' }),
+  exportPdf: () => send('export', { format: 'pdf' }),
+  saveEvents: () => send('recording'),
+  open: () => files.choose(),
+  fit: () => view.fit(),
+  help: () => help.toggle(),
+  close: () => { for (const d of document.querySelectorAll('dialog[open]')) d.close(); },
+};
+const toolbar = new Toolbar($('#toolbar'), actions, mac);
+
+function refreshChrome() {
+  toolbar.setState({ ...state, opened: state.opened !== null });
+  const status = $('#status');
+  status.textContent = !state.connected ? 'Disconnected — reconnecting…'
+    : !state.opened ? 'Connected — pick a scriptal'
+    : `${state.running ? 'Running' : 'Paused'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
+  $('#connection').dataset.state = state.connected ? 'open' : 'closed';
+  $('#connection').textContent = state.connected ? `session ${state.session ?? '…'}` : 'offline';
+}
+
+client.addEventListener('status', ({ detail }) => {
+  state.connected = detail === 'open';
+  if (detail === 'open') {
+    // A new connection is a new session: bring back what was open.
+    if (state.lastOpen) send('open', state.lastOpen);
+    if (state.lastShapes) send('shapes', { svg: state.lastShapes });
+  } else if (detail === 'closed') {
+    state.running = false;
+  }
+  refreshChrome();
+});
+
+client.addEventListener('message', ({ detail: m }) => {
+  switch (m.type) {
+    case 'hello':
+      state.session = m.session;
+      if (m.version !== 1) log.add({ level: 'warning', text: `the server speaks protocol version ${m.version}; this page, version 1` });
+      break;
+    case 'opened': {
+      const same = state.opened && state.opened.path === m.path && state.opened.root === m.root && state.opened.name === m.name;
+      state.opened = m;
+      if (!same) { view.fitted = false; log.add({ level: 'info', text: `opened ${m.name ?? m.path}` }); }
+      symbols.show(m.exposed);
+      library.markCurrent(m.root === null ? null : m.path, m.root);
+      document.title = `${m.name ?? m.path} — Deco Studio`;
+      $('#scriptal-name').textContent = m.name ?? m.path;
+      break;
+    }
+    case 'menus': menus.show(m.panels ?? []); break;
+    case 'state':
+      Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame });
+      break;
+    case 'log': log.add(m); break;
+    case 'file': saveFileMessage(m); log.add({ level: 'info', text: `exported ${m.name}` }); break;
+    case 'recording': {
+      const base = (state.opened?.name ?? 'session').replace(/\.[^.]*$/, '');
+      saveText(`${base}.events.json`, JSON.stringify(m.events, null, 2) + '\n');
+      break;
+    }
+    case 'error':
+      log.add({ level: 'error', text: `server: ${m.message}${m.request ? ` (${m.request})` : ''}` });
+      break;
+    default:
+      log.add({ level: 'warning', text: `unknown message type "${m.type}" from the server` });
+  }
+  refreshChrome();
+});
+
+client.addEventListener('scene', ({ detail }) => {
+  store.apply(detail);
+  view.sceneChanged();
+  refreshChrome();
+});
+client.addEventListener('protocol-error', ({ detail }) => pageError(detail));
+
+// Pointer input: strokes to the session, or clicks into shapes in the click tool.
+let stroke = null;
+view.onPointer = (phase, event, x, y) => {
+  if (!state.opened) return;
+  if (shapes.loaded && $('#tool-click').checked) {
+    if (phase === 'down') stroke = { x, y };
+    if (phase === 'up' && stroke && Math.hypot(x - stroke.x, y - stroke.y) < 5) {
+      const p = view.transform.screenToScene(x, y);
+      send('click', { x: p.x + 0, y: p.y + 0 });
+    }
+    if (phase === 'up') stroke = null;
+    return;
+  }
+  if (phase === 'down') stroke = { start: event.timeStamp };
+  if (!stroke) return;
+  send('pointer', pointerMessage(phase, event, x, y, view.transform, stroke.start));
+  if (phase === 'up') stroke = null;
+};
+
+// Keyboard: shortcuts anywhere but in text fields; other keys on the canvas go to the model.
+const typing = (e) => e.target.closest?.('input:not([type=range]):not([type=checkbox]):not([type=color]), select, textarea');
+const keyMessage = (e, phase) => ({ key: e.key, phase, shift: e.shiftKey, ctrl: e.ctrlKey, alt: e.altKey, meta: e.metaKey });
+document.addEventListener('keydown', (e) => {
+  if (typing(e) && e.key !== 'Escape') return;
+  if (e.key === ' ' && !e.ctrlKey && !e.metaKey && !e.altKey) {
+    if (!e.repeat) view.setSpaceHeld(true);
+    e.preventDefault();
+    return;
+  }
+  const action = matchShortcut(e, mac);
+  if (action) {
+    if (action === 'close' && !document.querySelector('dialog[open]')) return;
+    e.preventDefault();
+    actions[action]();
+    return;
+  }
+  if (e.target === view.canvas && state.opened) send('key', keyMessage(e, 'down'));
+});
+document.addEventListener('keyup', (e) => {
+  if (e.key === ' ') {
+    if (view.spaceHeld && !view.setSpaceHeld(false) && !typing(e) && state.opened) actions.playPause();
+    return;
+  }
+  if (e.target === view.canvas && state.opened && !typing(e)) send('key', keyMessage(e, 'up'));
+});
+window.addEventListener('blur', () => view.setSpaceHeld(false));
+
+for (const radio of document.querySelectorAll('#tool-mode input')) radio.addEventListener('change', () => view.canvas.focus());
+
+library.load().catch(pageError);
+client.connect();
+refreshChrome();
+
+window.decoStudio = { store, view, client, state, shapes, actions };

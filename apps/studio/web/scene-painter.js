@@ -1,0 +1,151 @@
+// Draws a SceneStore's modules onto a 2D canvas context whose transform maps scene units to
+// device pixels (view-transform.js canvasMatrix). Each module's ops are compiled once into Path2D
+// runs (cached per ops array) and replayed every frame. Line widths are output pixels whatever the
+// zoom (non-scaling): the width is divided by the current px-per-unit scale; round caps, miter
+// joins with limit 4, as the SVG export (docs/studio-protocol.md, "Ops"). Runs merge only where
+// merging cannot change the picture: consecutive strokes of one opaque style, and consecutive
+// fills of one opaque style without a stroke. Handles get a distinct overlay (handleStyle).
+
+import { OP, SEG, opLength, forEachSegment } from './dsf1.js';
+
+const DEFAULT_STYLE = Object.freeze({ stroke: 'rgba(0,0,0,1)', fill: null, width: 1, strokeOpaque: true, fillOpaque: false, key: 'default' });
+
+function rgba(r, g, b, a) {
+  const c = (v) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+  return `rgba(${c(r)},${c(g)},${c(b)},${Math.min(1, Math.max(0, a))})`;
+}
+
+function styleFrom(ops, at) {
+  const strokeA = ops[at + 4], fillA = ops[at + 8], width = ops[at + 9];
+  const stroke = strokeA > 0 && width > 0 ? rgba(ops[at + 1], ops[at + 2], ops[at + 3], strokeA) : null;
+  const fill = fillA > 0 ? rgba(ops[at + 5], ops[at + 6], ops[at + 7], fillA) : null;
+  return { stroke, fill, width, strokeOpaque: strokeA >= 1, fillOpaque: fillA >= 1, key: `${stroke}|${fill}|${width}` };
+}
+
+// ops → [{path: Path2D, style, mode: 'stroke' | 'shape' (fill, then stroke) | 'points', points}]
+export function compileOps(ops) {
+  const runs = [];
+  let style = DEFAULT_STYLE;
+  let run = null;
+  const open = (mode, mergeable) => {
+    if (run && mergeable && run.mode === mode && run.style === style && run.mergeable) return run;
+    run = { path: new Path2D(), style, mode, mergeable, points: null };
+    runs.push(run);
+    return run;
+  };
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) {
+    switch (ops[at]) {
+      case OP.style: style = styleFrom(ops, at); run = null; break;
+      case OP.polyline: {
+        if (!style.stroke) break;
+        const p = open('stroke', style.strokeOpaque).path;
+        const n = ops[at + 1];
+        for (let i = 0; i < n; i++) (i ? p.lineTo : p.moveTo).call(p, ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+        break;
+      }
+      case OP.bezier: {
+        if (!style.stroke) break;
+        const p = open('stroke', style.strokeOpaque).path;
+        p.moveTo(ops[at + 1], ops[at + 2]);
+        p.bezierCurveTo(ops[at + 3], ops[at + 4], ops[at + 5], ops[at + 6], ops[at + 7], ops[at + 8]);
+        break;
+      }
+      case OP.polygon: case OP.circle: {
+        if (!style.stroke && !style.fill) break;
+        const p = open('shape', !style.stroke && style.fillOpaque).path;
+        if (ops[at] === OP.circle) {
+          p.moveTo(ops[at + 1] + Math.abs(ops[at + 3]), ops[at + 2]);
+          p.arc(ops[at + 1], ops[at + 2], Math.abs(ops[at + 3]), 0, 2 * Math.PI);
+        } else {
+          const n = ops[at + 1];
+          for (let i = 0; i < n; i++) (i ? p.lineTo : p.moveTo).call(p, ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+          p.closePath();
+        }
+        break;
+      }
+      case OP.path: {
+        const closed = ops[at + 1] !== 0;
+        if (!style.stroke && !(closed && style.fill)) break;
+        const p = open(closed ? 'shape' : 'stroke', closed ? !style.stroke && style.fillOpaque : style.strokeOpaque).path;
+        forEachSegment(ops, at, (code, q) => {
+          if (code === SEG.move) p.moveTo(ops[q + 1], ops[q + 2]);
+          else if (code === SEG.line) p.lineTo(ops[q + 1], ops[q + 2]);
+          else if (code === SEG.cubic) p.bezierCurveTo(ops[q + 1], ops[q + 2], ops[q + 3], ops[q + 4], ops[q + 5], ops[q + 6]);
+          else p.closePath();
+        });
+        break;
+      }
+      case OP.point: {
+        // A dot of the line width's diameter in the stroke colour (a zero-length round-capped
+        // stroke); its radius depends on the zoom, so it is built at paint time.
+        if (!style.stroke) break;
+        const r = open('points', style.strokeOpaque);
+        (r.points ??= []).push(ops[at + 1], ops[at + 2]);
+        break;
+      }
+      default: break;
+    }
+  }
+  return runs;
+}
+
+const compiled = new WeakMap();
+export function runsOf(module) {
+  let runs = compiled.get(module.ops);
+  if (!runs) { runs = compileOps(module.ops); compiled.set(module.ops, runs); }
+  return runs;
+}
+
+export const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)', width: 2 };
+
+// Draws one module's runs; `unit` is the size of one CSS pixel in scene units.
+function paintRuns(ctx, runs, unit) {
+  for (const r of runs) {
+    const s = r.style;
+    if (r.mode === 'points') {
+      ctx.fillStyle = s.stroke;
+      const radius = s.width * unit / 2;
+      ctx.beginPath();
+      for (let i = 0; i < r.points.length; i += 2) {
+        ctx.moveTo(r.points[i] + radius, r.points[i + 1]);
+        ctx.arc(r.points[i], r.points[i + 1], radius, 0, 2 * Math.PI);
+      }
+      ctx.fill();
+      continue;
+    }
+    if (r.mode === 'shape' && s.fill) { ctx.fillStyle = s.fill; ctx.fill(r.path); }
+    if (s.stroke) { ctx.strokeStyle = s.stroke; ctx.lineWidth = s.width * unit; ctx.stroke(r.path); }
+  }
+}
+
+// A handle: its own drawing, then a blue (grey when inactive) halo of its geometry and a ring.
+function paintHandle(ctx, module, runs, unit, hovered) {
+  paintRuns(ctx, runs, unit);
+  const colour = module.inactiveHandle ? handleStyle.inactive : handleStyle.stroke;
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = (hovered ? 3 : 2) * unit;
+  ctx.setLineDash(module.inactiveHandle ? [4 * unit, 3 * unit] : []);
+  for (const r of runs) if (r.mode !== 'points') ctx.stroke(r.path);
+  ctx.setLineDash([]);
+  const b = module.bounds;
+  if (!b) return;
+  const cx = (b.minX + b.maxX) / 2, cy = (b.minY + b.maxY) / 2;
+  ctx.beginPath();
+  ctx.arc(cx, cy, (hovered ? 7 : 5) * unit, 0, 2 * Math.PI);
+  ctx.fillStyle = module.inactiveHandle ? 'rgba(255,255,255,0.8)' : handleStyle.fill;
+  ctx.fill();
+  ctx.stroke();
+}
+
+// Paints every module in draw order; handles after the others so they stay on top.
+export function paintScene(ctx, store, unit, hoveredHandleId = null) {
+  ctx.lineJoin = 'miter';
+  ctx.miterLimit = 4;
+  ctx.lineCap = 'round';
+  const handles = [];
+  for (const m of store.drawOrder()) {
+    if (m.handle) handles.push(m);
+    else paintRuns(ctx, runsOf(m), unit);
+  }
+  for (const m of handles) paintHandle(ctx, m, runsOf(m), unit, m.id === hoveredHandleId);
+}

@@ -1,0 +1,70 @@
+// Runs in the page: decodes the benchmark scene into the studio's SceneStore, then times full
+// redraws by the studio's SceneView (pan by one pixel per frame: every frame repaints everything)
+// against a baseline that draws the same ops as one plain canvas path with one stroke. Each
+// timing ends with a 1-pixel getImageData so the rasterisation is inside it. window.runBench(
+// modules, frames) → {primitives, decodeMs, firstPaintMs, pageMs[], baselineMs[]}.
+import { decodeFrame, opLength, OP } from '/static/dsf1.js';
+import { SceneStore } from '/static/scene-store.js';
+import { SceneView } from '/static/view.js';
+import { benchScene } from '/bench/scene.js';
+
+const canvas = document.getElementById('view');
+const flush = (ctx) => ctx.getImageData(0, 0, 1, 1);
+
+function baselinePaint(ctx, store, view) {
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.fillStyle = '#e9ecef';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.setTransform(...view.transform.canvasMatrix(view.dpr));
+  ctx.lineWidth = 1 / view.transform.scale;
+  ctx.strokeStyle = '#264d26';
+  ctx.beginPath();
+  for (const m of store.modules.values()) {
+    const ops = m.ops;
+    for (let at = 0; at < ops.length; at += opLength(ops, at)) {
+      const op = ops[at];
+      if (op === OP.polyline || op === OP.polygon) {
+        for (let i = 0, n = ops[at + 1]; i < n; i++) (i ? ctx.lineTo : ctx.moveTo).call(ctx, ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+      } else if (op === OP.circle) {
+        ctx.moveTo(ops[at + 1] + ops[at + 3], ops[at + 2]);
+        ctx.arc(ops[at + 1], ops[at + 2], ops[at + 3], 0, 2 * Math.PI);
+      }
+    }
+  }
+  ctx.stroke();
+}
+
+const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+
+window.runBench = async (modules, frames) => {
+  const buffer = benchScene(modules);
+  const store = new SceneStore();
+  const view = new SceneView(canvas, store);
+  let t = performance.now();
+  store.apply(decodeFrame(buffer));
+  const decodeMs = performance.now() - t;
+  view.fit();
+  await nextFrame();
+  const ctx = canvas.getContext('2d');
+  t = performance.now();
+  view.draw();            // compiles every module's Path2D runs, then paints
+  flush(ctx);
+  const firstPaintMs = performance.now() - t;
+  const pageMs = [], baselineMs = [];
+  for (let i = 0; i < frames; i++) {
+    view.transform.panBy(i % 2 ? -1 : 1, 0);
+    await nextFrame();
+    t = performance.now();
+    view.draw();
+    flush(ctx);
+    pageMs.push(performance.now() - t);
+    await nextFrame();
+    t = performance.now();
+    baselinePaint(ctx, store, view);
+    flush(ctx);
+    baselineMs.push(performance.now() - t);
+  }
+  return { primitives: store.primitiveCount(), bytes: buffer.byteLength, decodeMs, firstPaintMs, pageMs, baselineMs,
+           canvas: [canvas.width, canvas.height], dpr: devicePixelRatio };
+};
+window.benchReady = true;
