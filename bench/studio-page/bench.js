@@ -1,8 +1,11 @@
-// Runs in the page: decodes the benchmark scene into the studio's SceneStore, then times full
-// redraws by the studio's SceneView (pan by one pixel per frame: every frame repaints everything)
-// against a baseline that draws the same ops as one plain canvas path with one stroke. Each
-// timing ends with a 1-pixel getImageData so the rasterisation is inside it. window.runBench(
-// modules, frames) → {primitives, decodeMs, firstPaintMs, pageMs[], baselineMs[]}.
+// Runs in the page: decodes the benchmark scene into the studio's SceneStore, then times, per
+// frame, (a) a full repaint by the studio's SceneView (what a scene update costs: every module
+// drawn), (b) a frame while panning (the view draws its cached bitmap moved), and (c) the baseline:
+// the same ops drawn as one plain canvas path with one stroke. Each timing ends with a 1-pixel
+// getImageData so the rasterisation is inside it. Then (d) a stroke's frame: an update appending
+// 10 modules (100 primitives) onto the scene, decoded, applied and drawn.
+// window.runBench(modules, frames) → {appendMs[], primitives, bytes, decodeMs, firstPaintMs,
+// pageMs[], panMs[], baselineMs[], canvas, dpr}.
 import { decodeFrame, opLength, OP } from '/static/dsf1.js';
 import { SceneStore } from '/static/scene-store.js';
 import { SceneView } from '/static/view.js';
@@ -43,17 +46,25 @@ window.runBench = async (modules, frames) => {
   let t = performance.now();
   store.apply(decodeFrame(buffer));
   const decodeMs = performance.now() - t;
-  view.fit();
   await nextFrame();
+  view.transform.fit(store.sceneBBox, view.cssWidth, view.cssHeight, 24);
+  view.fitted = true;
+  view.cacheView = null;
   const ctx = canvas.getContext('2d');
   t = performance.now();
   view.draw();            // compiles every module's Path2D runs, then paints
   flush(ctx);
   const firstPaintMs = performance.now() - t;
-  const pageMs = [], baselineMs = [];
+  const pageMs = [], panMs = [], baselineMs = [];
   for (let i = 0; i < frames; i++) {
     view.transform.panBy(i % 2 ? -1 : 1, 0);
     await nextFrame();
+    t = performance.now();
+    view.draw();
+    flush(ctx);
+    panMs.push(performance.now() - t);
+    await nextFrame();
+    view.cacheView = null;   // as after a scene update
     t = performance.now();
     view.draw();
     flush(ctx);
@@ -64,7 +75,18 @@ window.runBench = async (modules, frames) => {
     flush(ctx);
     baselineMs.push(performance.now() - t);
   }
-  return { primitives: store.primitiveCount(), bytes: buffer.byteLength, decodeMs, firstPaintMs, pageMs, baselineMs,
+  const appendMs = [];
+  for (let i = 0; i < frames; i++) {
+    const update = benchScene(10, { seed: 100 + i, firstId: modules + 1 + 10 * i, full: false, frame: 2 + i });
+    await nextFrame();
+    t = performance.now();
+    store.apply(decodeFrame(update));
+    view.sceneChanged();
+    view.draw();
+    flush(ctx);
+    appendMs.push(performance.now() - t);
+  }
+  return { appendMs, primitives: store.primitiveCount(), bytes: buffer.byteLength, decodeMs, firstPaintMs, pageMs, panMs, baselineMs,
            canvas: [canvas.width, canvas.height], dpr: devicePixelRatio };
 };
 window.benchReady = true;

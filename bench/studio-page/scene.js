@@ -1,6 +1,7 @@
 // The page benchmark's scene: `modules` modules of 10 primitives each (a style, 4 three-point
 // stems, a style, 5 five-point leaves and a flower circle), scattered over a 1000 × 1000 scene
-// by a seeded generator, as one full DSF1 frame (dsf1.js encodeFrame). Deterministic per seed.
+// by a seeded generator, as one DSF1 frame (dsf1.js encodeFrame): a full one by default, or an
+// update appending modules firstId… (a brush stroke adding to the scene). Deterministic per seed.
 import { encodeFrame, OP } from '/static/dsf1.js';
 
 function generator(seed) {
@@ -8,10 +9,10 @@ function generator(seed) {
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
 }
 
-export function benchScene(modules, seed = 1) {
+export function benchScene(modules, { seed = 1, firstId = 1, full = true, frame = 1 } = {}) {
   const random = generator(seed);
   const changed = [];
-  for (let id = 1; id <= modules; id++) {
+  for (let id = firstId; id < firstId + modules; id++) {
     const ops = [];
     const x = random() * 1000, y = random() * 1000;
     ops.push(OP.style, 0.25, 0.4, 0.15, 1, 0, 0, 0, 0, 1);
@@ -28,5 +29,5 @@ export function benchScene(modules, seed = 1) {
     ops.push(OP.circle, x, y, 1.2);
     changed.push({ id, renderId: 0, ops: new Float32Array(ops) });
   }
-  return encodeFrame({ frame: 1, full: true, sceneBBox: { minX: 0, minY: 0, maxX: 1000, maxY: 1000 }, yDown: true, changed });
+  return encodeFrame({ frame, full, sceneBBox: { minX: 0, minY: 0, maxX: 1000, maxY: 1000 }, yDown: true, changed });
 }

@@ -98,13 +98,25 @@ export function runsOf(module) {
 
 export const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)', width: 2 };
 
-// Draws one module's runs; `unit` is the size of one CSS pixel in scene units.
-function paintRuns(ctx, runs, unit) {
+// The context's current colours and width: setting a colour parses a CSS string, so runs set only
+// what differs from the previous run (one Pen per paint pass).
+class Pen {
+  constructor(ctx, unit) { this.ctx = ctx; this.unit = unit; this.fill = null; this.stroke = null; this.width = -1; }
+  setFill(colour) { if (colour !== this.fill) { this.ctx.fillStyle = colour; this.fill = colour; } }
+  setStroke(colour, width) {
+    if (colour !== this.stroke) { this.ctx.strokeStyle = colour; this.stroke = colour; }
+    if (width !== this.width) { this.ctx.lineWidth = width * this.unit; this.width = width; }
+  }
+}
+
+// Draws one module's runs; `pen.unit` is the size of one CSS pixel in scene units.
+function paintRuns(pen, runs) {
+  const ctx = pen.ctx;
   for (const r of runs) {
     const s = r.style;
     if (r.mode === 'points') {
-      ctx.fillStyle = s.stroke;
-      const radius = s.width * unit / 2;
+      pen.setFill(s.stroke);
+      const radius = s.width * pen.unit / 2;
       ctx.beginPath();
       for (let i = 0; i < r.points.length; i += 2) {
         ctx.moveTo(r.points[i] + radius, r.points[i + 1]);
@@ -113,14 +125,14 @@ function paintRuns(ctx, runs, unit) {
       ctx.fill();
       continue;
     }
-    if (r.mode === 'shape' && s.fill) { ctx.fillStyle = s.fill; ctx.fill(r.path); }
-    if (s.stroke) { ctx.strokeStyle = s.stroke; ctx.lineWidth = s.width * unit; ctx.stroke(r.path); }
+    if (r.mode === 'shape' && s.fill) { pen.setFill(s.fill); ctx.fill(r.path); }
+    if (s.stroke) { pen.setStroke(s.stroke, s.width); ctx.stroke(r.path); }
   }
 }
 
 // A handle: its own drawing, then a blue (grey when inactive) halo of its geometry and a ring.
 function paintHandle(ctx, module, runs, unit, hovered) {
-  paintRuns(ctx, runs, unit);
+  paintRuns(new Pen(ctx, unit), runs);
   const colour = module.inactiveHandle ? handleStyle.inactive : handleStyle.stroke;
   ctx.strokeStyle = colour;
   ctx.lineWidth = (hovered ? 3 : 2) * unit;
@@ -137,15 +149,27 @@ function paintHandle(ctx, module, runs, unit, hovered) {
   ctx.stroke();
 }
 
-// Paints every module in draw order; handles after the others so they stay on top.
-export function paintScene(ctx, store, unit, hoveredHandleId = null) {
+function setLineStyle(ctx) {
   ctx.lineJoin = 'miter';
   ctx.miterLimit = 4;
   ctx.lineCap = 'round';
-  const handles = [];
-  for (const m of store.drawOrder()) {
-    if (m.handle) handles.push(m);
-    else paintRuns(ctx, runsOf(m), unit);
-  }
-  for (const m of handles) paintHandle(ctx, m, runsOf(m), unit, m.id === hoveredHandleId);
+}
+
+// Paints every module but the handles, in draw order.
+export function paintScene(ctx, store, unit) {
+  paintModules(ctx, store.drawOrder(), unit);
+}
+
+// Paints the given modules (an iterable, in order), leaving out handles.
+export function paintModules(ctx, modules, unit) {
+  setLineStyle(ctx);
+  const pen = new Pen(ctx, unit);
+  for (const m of modules) if (!m.handle) paintRuns(pen, runsOf(m));
+}
+
+// Paints the handles, in draw order, over the rest (the view keeps them out of its cache: they
+// change look under the pointer).
+export function paintHandles(ctx, store, unit, hoveredHandleId = null) {
+  setLineStyle(ctx);
+  for (const m of store.drawOrder()) if (m.handle) paintHandle(ctx, m, runsOf(m), unit, m.id === hoveredHandleId);
 }

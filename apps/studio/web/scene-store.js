@@ -13,16 +13,21 @@ export class SceneStore {
     this.yDown = false;
     this.frame = -1;
     this.version = 0;      // increases with every applied update: the view redraws when it moved
+    this.appended = null;  // after apply: the ids the update appended when it only appended new
+                           // modules at the end of the draw order, same window (the view paints just those), else null
   }
 
   clear() {
     this.modules.clear();
     this.order = [];
+    this.appended = null;
     this.version++;
   }
 
   // Applies one decoded frame; returns the ids whose drawing changed or went away.
   apply(update) {
+    let appendOnly = !update.full && update.removed.length === 0 && update.order.length === 0 &&
+      update.yDown === this.yDown && sameBox(update.sceneBBox, this.sceneBBox);
     if (update.full) { this.modules.clear(); this.order = []; }
     const touched = [];
     for (const id of update.removed) {
@@ -30,6 +35,7 @@ export class SceneStore {
     }
     for (const m of update.changed) {
       const isNew = !this.modules.has(m.id);
+      if (!isNew) appendOnly = false;
       this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
                                ops: m.ops, bounds: opsBounds(m.ops) });
       if (isNew && update.order.length === 0) this.order.push(m.id);
@@ -40,6 +46,7 @@ export class SceneStore {
     this.sceneBBox = update.sceneBBox;
     this.yDown = update.yDown;
     this.frame = update.frame;
+    this.appended = appendOnly ? update.changed.map((m) => m.id) : null;
     this.version++;
     return touched;
   }
@@ -81,6 +88,10 @@ export class SceneStore {
     }
     return hit;
   }
+}
+
+function sameBox(a, b) {
+  return a === b || (a !== null && b !== null && a.minX === b.minX && a.minY === b.minY && a.maxX === b.maxX && a.maxY === b.maxY);
 }
 
 export function unionBounds(a, b) {

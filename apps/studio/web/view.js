@@ -4,9 +4,15 @@
 // Ctrl+wheel/pinch), fit. Pointer input that is not a pan goes to onPointer(phase, event, x, y)
 // with canvas-relative CSS coordinates; the hovered handle is highlighted and gets a grab cursor.
 // Overlays (e.g. shapes to click into) register with addOverlay(paint(ctx, unit, hoverScene)).
+// The scene (all but handles and overlays) is painted into a cache bitmap; while the view only
+// pans or zooms the cache is drawn moved and scaled, and repainted sharp 150 ms after the last
+// move. A scene update repaints it at once, or, when it only appended modules, paints just those
+// onto the cache.
 
 import { ViewTransform } from './view-transform.js';
-import { paintScene } from './scene-painter.js';
+import { paintScene, paintModules, paintHandles } from './scene-painter.js';
+
+const SETTLE_MS = 150;
 
 export class SceneView {
   constructor(canvas, store) {
@@ -25,6 +31,10 @@ export class SceneView {
     this.brushing = null;       // pointerId during a stroke
     this.fitted = false;
     this.dirty = false;
+    this.cache = document.createElement('canvas');
+    this.cacheCtx = this.cache.getContext('2d');
+    this.cacheView = null;       // {scale, tx, ty} the cache was painted at; null: repaint it
+    this.settleTimer = null;
     this.cssWidth = 0;
     this.cssHeight = 0;
     this.dpr = 1;
@@ -40,7 +50,11 @@ export class SceneView {
     this.cssWidth = Math.max(1, rect.width);
     this.cssHeight = Math.max(1, rect.height);
     const w = Math.round(this.cssWidth * this.dpr), h = Math.round(this.cssHeight * this.dpr);
-    if (this.canvas.width !== w || this.canvas.height !== h) { this.canvas.width = w; this.canvas.height = h; }
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w; this.canvas.height = h;
+      this.cache.width = w; this.cache.height = h;
+      this.cacheView = null;
+    }
     if (!this.fitted) this.fit(); else this.invalidate();
   }
 
@@ -61,18 +75,26 @@ export class SceneView {
   // Called after each scene update: the first frame with a window fits the view.
   sceneChanged() {
     if (this.transform.yDown !== this.store.yDown) { this.transform.yDown = this.store.yDown; this.fitted = false; }
+    if (this.store.appended && this.cacheView) this.appendToCache(this.store.appended);
+    else this.cacheView = null;
     if (!this.fitted) this.fit(); else this.invalidate();
   }
 
-  draw() {
-    this.dirty = false;
-    const start = performance.now();
-    const ctx = this.ctx;
+  // Paints newly appended modules onto the cache at the transform it was painted with.
+  appendToCache(ids) {
+    const c = this.cacheView;
+    const ctx = this.cacheCtx;
+    ctx.setTransform(this.dpr * c.scale, 0, 0, this.dpr * this.transform.ySign * c.scale, this.dpr * c.tx, this.dpr * c.ty);
+    paintModules(ctx, ids.map((id) => this.store.modules.get(id)), 1 / c.scale);
+  }
+
+  // Paints the scene (background, scene window, every module but handles) into the cache.
+  repaintCache() {
+    const ctx = this.cacheCtx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = '#e9ecef';
-    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.fillRect(0, 0, this.cache.width, this.cache.height);
     ctx.setTransform(...this.transform.canvasMatrix(this.dpr));
-    const unit = 1 / this.transform.scale;
     const box = this.store.sceneBBox;
     if (box) {
       ctx.shadowColor = 'rgba(0,0,0,0.18)';
@@ -82,10 +104,34 @@ export class SceneView {
       ctx.shadowColor = 'transparent';
       ctx.shadowBlur = 0;
     }
-    paintScene(ctx, this.store, unit, this.hoverHandle?.id ?? null);
+    paintScene(ctx, this.store, 1 / this.transform.scale);
+    const { scale, tx, ty } = this.transform;
+    this.cacheView = { scale, tx, ty };
+  }
+
+  draw() {
+    this.dirty = false;
+    const start = performance.now();
+    const t = this.transform, c = this.cacheView;
+    const moved = c && (c.scale !== t.scale || c.tx !== t.tx || c.ty !== t.ty);
+    if (!c) this.repaintCache();
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (moved) {
+      // The cache, moved and scaled to the current view, until the view settles.
+      ctx.fillStyle = '#e9ecef';
+      ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+      const k = t.scale / c.scale;
+      ctx.setTransform(k, 0, 0, k, this.dpr * (t.tx - k * c.tx), this.dpr * (t.ty - k * c.ty));
+      clearTimeout(this.settleTimer);
+      this.settleTimer = setTimeout(() => { this.cacheView = null; this.invalidate(); }, SETTLE_MS);
+    }
+    ctx.drawImage(this.cache, 0, 0);
+    ctx.setTransform(...t.canvasMatrix(this.dpr));
+    const unit = 1 / t.scale;
+    paintHandles(ctx, this.store, unit, this.hoverHandle?.id ?? null);
     for (const paint of this.overlays) paint(ctx, unit, this.hoverScene);
-    const ms = performance.now() - start;
-    this.onFrameDrawn?.(ms);
+    this.onFrameDrawn?.(performance.now() - start);
   }
 
   addOverlay(paint) { this.overlays.push(paint); this.invalidate(); }

@@ -67,6 +67,16 @@ test('countPrimitives counts every op kind but style', () => {
   assert.equal(countPrimitives(ops), 3);
 });
 
+test('path ops (7): whole segments are counted, broken ones refused', () => {
+  const square = [OP.path, 1, 13, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 3];
+  assert.equal(countPrimitives(new Float32Array([...square, OP.path, 0, 10, 0, 0, 0, 2, 1, 1, 2, 2, 3, 3])), 2);
+  assert.throws(() => countPrimitives(new Float32Array([OP.path, 0, 2, 0, 0])), /path segment at float 3: needs 3 floats, 2 left in the path/);
+  assert.throws(() => countPrimitives(new Float32Array([OP.path, 0, 1, 9])), /unknown segment code 9/);
+  assert.throws(() => countPrimitives(new Float32Array([OP.path, 0, 0.5])), /path length 0.5 is not a count/);
+  const d = decodeFrame(encodeFrame({ changed: [{ id: 1, ops: new Float32Array(square) }] }));
+  assert.deepEqual([...d.changed[0].ops], square);
+});
+
 test('malformed frames are refused with the place at fault', () => {
   assert.throws(() => decodeFrame(new ArrayBuffer(8)), /bad magic|needs/);
   const wrongMagic = new DataView(encodeFrame({}));

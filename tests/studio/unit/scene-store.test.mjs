@@ -25,6 +25,28 @@ test('a full frame replaces everything; incremental frames change, add and remov
   assert.equal(store.primitiveCount(), 1);
 });
 
+test('appended lists the new ids of an update that only appends, else null', () => {
+  const store = new SceneStore();
+  apply(store, { full: true, changed: [{ id: 1, ops: line(0, 0, 1, 1) }] });
+  assert.equal(store.appended, null);                         // a full frame
+  apply(store, { changed: [{ id: 2, ops: line(0, 0, 1, 1) }, { id: 3, ops: line(0, 0, 1, 1) }] });
+  assert.deepEqual(store.appended, [2, 3]);
+  apply(store, { changed: [{ id: 4, ops: line(0, 0, 1, 1) }, { id: 2, ops: line(0, 0, 2, 2) }] });
+  assert.equal(store.appended, null);                         // 2 changed
+  apply(store, { removed: [4] });
+  assert.equal(store.appended, null);
+  apply(store, { order: [3, 2, 1], changed: [{ id: 9, ops: line(0, 0, 1, 1) }] });
+  assert.equal(store.appended, null);                         // a new order
+  apply(store, {});
+  assert.deepEqual(store.appended, []);
+  apply(store, { yDown: true, changed: [{ id: 10, ops: line(0, 0, 1, 1) }] });
+  assert.equal(store.appended, null);                         // the y direction changed
+  apply(store, { yDown: true, sceneBBox: { minX: 0, minY: 0, maxX: 1, maxY: 1 } });
+  assert.equal(store.appended, null);                         // the window changed
+  apply(store, { yDown: true, sceneBBox: { minX: 0, minY: 0, maxX: 1, maxY: 1 }, changed: [{ id: 11, ops: line(0, 0, 1, 1) }] });
+  assert.deepEqual(store.appended, [11]);
+});
+
 test('a sent order is the draw order; modules it does not name follow by id', () => {
   const store = new SceneStore();
   apply(store, { full: true, order: [3, 1], changed: [1, 2, 3, 4].map((id) => ({ id, ops: line(id, 0, id, 1) })) });
@@ -48,6 +70,7 @@ test('bounds of every op kind, and of the whole content', () => {
   assert.deepEqual(opsBounds(new Float32Array([OP.circle, 1, 2, 3])), { minX: -2, minY: -1, maxX: 4, maxY: 5 });
   assert.deepEqual(opsBounds(new Float32Array([OP.bezier, 0, 0, 4, -1, 5, 5, 1, 2])), { minX: 0, minY: -1, maxX: 5, maxY: 5 });
   assert.deepEqual(opsBounds(new Float32Array([OP.point, 3, 4, OP.polygon, 3, 0, 0, 1, 0, 0, 1])), { minX: 0, minY: 0, maxX: 3, maxY: 4 });
+  assert.deepEqual(opsBounds(new Float32Array([OP.path, 0, 11, 0, 1, 1, 2, 0, -3, 4, 5, 2, 2, 3])), { minX: 0, minY: -3, maxX: 4, maxY: 5 });
   assert.equal(opsBounds(new Float32Array([OP.style, 0, 0, 0, 1, 0, 0, 0, 0, 1])), null);
   const store = new SceneStore();
   assert.equal(store.contentBounds(), null);
