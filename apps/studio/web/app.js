@@ -29,8 +29,9 @@ const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'
 const send = (type, fields) => client.send(type, fields);
 
 // What the session shows: the open scriptal, its run state, and what to re-open after a reconnect.
+// lastOpen becomes the request of the last `open` that succeeded (its `opened` came back).
 const state = { connected: false, opened: null, running: false, canUndo: false, canRedo: false,
-                step: 0, modules: 0, frame: 0, lastOpen: null, lastShapes: null, session: null };
+                step: 0, modules: 0, frame: 0, pendingOpen: null, lastOpen: null, lastShapes: null, session: null };
 
 const log = new LogPanel($('#log-list'), (location) => peek.show(location, state.opened));
 const peek = new SourcePeek($('#peek-dialog'));
@@ -41,7 +42,7 @@ const help = new HelpOverlay($('#help-dialog'), mac);
 const library = new LibraryPicker($('#library-list'), $('#library-filter'), (entry) => open({ path: entry.path, root: entry.root }));
 
 function open(request) {
-  state.lastOpen = request;
+  state.pendingOpen = request;
   if (request.source !== undefined) peek.remember(request.name, request.source);
   if (!send('open', request)) pageError(new Error('not connected to the studio server'));
 }
@@ -112,6 +113,11 @@ client.addEventListener('message', ({ detail: m }) => {
     case 'opened': {
       const same = state.opened && state.opened.path === m.path && state.opened.root === m.root && state.opened.name === m.name;
       state.opened = m;
+      const p = state.pendingOpen;
+      if (p && (p.source !== undefined ? m.root === null && m.name === p.name : m.path === p.path && m.root === p.root)) {
+        state.lastOpen = p;
+        state.pendingOpen = null;
+      }
       if (!same) { view.fitted = false; log.add({ level: 'info', text: `opened ${m.name ?? m.path}` }); }
       symbols.show(m.exposed);
       library.markCurrent(m.root === null ? null : m.path, m.root);

@@ -1,0 +1,47 @@
+// End to end (issue 5): a dropped scriptal with an error shows file:line:col in the log panel
+// (a button that shows the line), and the last good scene stays on screen.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { withStudio, openScriptal, toPage, drag, settle, scenePoints, strokePath } from './harness.mjs';
+
+const FLOWER_BRUSH = /flower[-_ ]?brush/i;
+
+async function dropFile(page, name, text) {
+  await page.evaluate(([n, t]) => {
+    const data = new DataTransfer();
+    data.items.add(new File([t], n, { type: 'text/javascript' }));
+    for (const type of ['dragenter', 'dragover', 'drop']) document.body.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, [name, text]);
+}
+
+const logLocations = (page) => page.$$eval('#log-list .log-error .log-location', (bs) => bs.map((b) => b.textContent));
+
+test('a syntax error and a runtime error in dropped scriptals: file:line:col in the log, the scene stays', () => withStudio('error', async ({ page, screenshot }) => {
+  await openScriptal(page, FLOWER_BRUSH);
+  await settle(page);
+  await drag(page, await toPage(page, await strokePath(page)));
+  await settle(page);
+  const good = await scenePoints(page);
+  const opened = await page.evaluate(() => window.decoStudio.state.opened.path);
+  assert.ok(good.length > 0);
+
+  await dropFile(page, 'broken-syntax.js', '// a scriptal with a syntax error on line 3\nvar a = 1;\nvar b = (a + ;\n');
+  await page.waitForFunction(() => [...document.querySelectorAll('#log-list .log-error .log-location')].some((b) => /broken-syntax\.js:3(:\d+)?$/.test(b.textContent)), null, { timeout: 15_000 });
+  await screenshot('error-0-syntax');
+
+  await dropFile(page, 'broken-runtime.js', '// a scriptal that fails when it runs\nvar n = 2;\n\nn = undefinedFunction(n);\n');
+  await page.waitForFunction(() => [...document.querySelectorAll('#log-list .log-error .log-location')].some((b) => /broken-runtime\.js:4:\d+$/.test(b.textContent)), null, { timeout: 15_000 });
+  const locations = await logLocations(page);
+  assert.ok(locations.some((l) => /broken-runtime\.js:4:\d+$/.test(l)), `the log shows ${locations.join(', ')}`);
+
+  await settle(page);
+  assert.equal((await scenePoints(page)).length, good.length, 'the last good scene stays');
+  assert.equal(await page.evaluate(() => window.decoStudio.state.opened.path), opened, 'the open scriptal is still the last good one');
+
+  // The location button shows the failing line of the dropped source.
+  await page.click('#log-list .log-error .log-location >> text=/broken-runtime\\.js:4/');
+  await page.waitForSelector('#peek-dialog[open] .peek-hit');
+  assert.match(await page.textContent('#peek-dialog .peek-hit'), /undefinedFunction\(n\)/);
+  await screenshot('error-1-peek');
+  await page.keyboard.press('Escape');
+}));
