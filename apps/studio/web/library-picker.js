@@ -58,10 +58,12 @@ export class LibraryPicker {
       b.dataset.path = e.path;
       const title = document.createElement('span');
       title.className = 'title';
-      title.textContent = e.title || e.path;
+      // Titles often repeat the file name ("tree.js — the paper's …"): shown once, below.
+      const fileName = e.path.slice(slash + 1);
+      title.textContent = (e.title || e.path).replace(new RegExp(`^${fileName.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\s*[—–:-]\\s*`), '') || fileName;
       const file = document.createElement('span');
       file.className = 'file';
-      file.textContent = e.path.slice(slash + 1);
+      file.textContent = fileName;
       b.append(title, file);
       b.title = `${rootName}/${e.path}`;
       if (b.dataset.key === this.current) b.setAttribute('aria-current', 'true');

@@ -1,7 +1,6 @@
 // Shows the lines around a log entry's location (file:line:col) in a <dialog>, the line itself
-// marked and a caret under the column. The source is the open scriptal's (a dropped file's text,
-// or /files/<root>/<path> of a library scriptal) or, for another file of the same root, fetched
-// next to it.
+// marked and a caret under the column. The source is a dropped file's text (found by its name), or
+// a library file fetched from /files/<root>/<path> (the open scriptal, or a file next to it).
 
 export class SourcePeek {
   constructor(dialog) {
@@ -13,10 +12,12 @@ export class SourcePeek {
 
   async source(file, opened) {
     if (this.sources.has(file)) return this.sources.get(file);
+    // The server runs a dropped file from a temporary folder: its errors name that path.
+    const base = file.split('/').pop();
+    if (this.sources.has(base)) return this.sources.get(base);
     if (opened?.root === null || opened?.root === undefined) throw new Error(`${file}: no source is known for it`);
-    const base = opened.path.includes('/') ? opened.path.slice(0, opened.path.lastIndexOf('/') + 1) : '';
-    const name = file.split('/').pop();
-    const candidates = [file, opened.path.endsWith(file) ? opened.path : null, base + name].filter(Boolean);
+    const folder = opened.path.includes('/') ? opened.path.slice(0, opened.path.lastIndexOf('/') + 1) : '';
+    const candidates = [file, opened.path.endsWith(file) ? opened.path : null, folder + base].filter(Boolean);
     for (const path of candidates) {
       const r = await fetch(`/files/${opened.root}/${path.split('/').map(encodeURIComponent).join('/')}`);
       if (r.ok) return r.text();
@@ -35,12 +36,12 @@ export class SourcePeek {
       for (let n = from; n <= to; n++) {
         const line = document.createElement('span');
         line.className = n === location.line ? 'peek-line peek-hit' : 'peek-line';
-        line.textContent = `${String(n).padStart(width)} │ ${lines[n - 1]}\n`;
+        line.textContent = `${String(n).padStart(width)} │ ${lines[n - 1]}`;
         pre.append(line);
         if (n === location.line && location.col > 0) {
           const caret = document.createElement('span');
           caret.className = 'peek-caret';
-          caret.textContent = `${' '.repeat(width)} │ ${' '.repeat(location.col - 1)}^\n`;
+          caret.textContent = `${' '.repeat(width)} │ ${' '.repeat(location.col - 1)}^`;
           pre.append(caret);
         }
       }

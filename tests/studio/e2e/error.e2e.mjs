@@ -1,10 +1,11 @@
 // End to end (issue 5): a dropped scriptal with an error shows file:line:col in the log panel
-// (a button that shows the line), and the last good scene stays on screen.
+// (a button that shows the line), and the last good scene stays on screen. The good scene is the
+// paper's tree (scriptals/paper/tree.js) after a few steps.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { withStudio, openScriptal, toPage, drag, settle, scenePoints, strokePath } from './harness.mjs';
+import { withStudio, openScriptal, settle, scenePoints } from './harness.mjs';
 
-const FLOWER_BRUSH = /flower[-_ ]?brush/i;
+const TREE = /^paper\/tree\.js$/;
 
 async function dropFile(page, name, text) {
   await page.evaluate(([n, t]) => {
@@ -17,13 +18,12 @@ async function dropFile(page, name, text) {
 const logLocations = (page) => page.$$eval('#log-list .log-error .log-location', (bs) => bs.map((b) => b.textContent));
 
 test('a syntax error and a runtime error in dropped scriptals: file:line:col in the log, the scene stays', () => withStudio('error', async ({ page, screenshot }) => {
-  await openScriptal(page, FLOWER_BRUSH);
-  await settle(page);
-  await drag(page, await toPage(page, await strokePath(page)));
+  await openScriptal(page, TREE);
+  for (let i = 0; i < 6; i++) await page.click('button[data-action="step"]');
   await settle(page);
   const good = await scenePoints(page);
   const opened = await page.evaluate(() => window.decoStudio.state.opened.path);
-  assert.ok(good.length > 0);
+  assert.ok(good.length > 6, `the tree drew ${good.length} points after 6 steps`);
 
   await dropFile(page, 'broken-syntax.js', '// a scriptal with a syntax error on line 3\nvar a = 1;\nvar b = (a + ;\n');
   await page.waitForFunction(() => [...document.querySelectorAll('#log-list .log-error .log-location')].some((b) => /broken-syntax\.js:3(:\d+)?$/.test(b.textContent)), null, { timeout: 15_000 });
