@@ -171,7 +171,10 @@ view.onPointer = (phase, event, x, y) => {
   if (phase === 'up') stroke = null;
 };
 
-// Keyboard: shortcuts anywhere but in text fields; other keys on the canvas go to the model.
+// Keyboard: shortcuts anywhere but in text fields; other keys on the canvas go to the model
+// (down, and then up; modifier keys only as the modifier fields of other keys).
+const MODIFIERS = new Set(['Control', 'Shift', 'Alt', 'Meta', 'AltGraph', 'CapsLock']);
+const keysToModel = new Set();
 const typing = (e) => e.target.closest?.('input:not([type=range]):not([type=checkbox]):not([type=color]), select, textarea');
 const keyMessage = (e, phase) => ({ key: e.key, phase, shift: e.shiftKey, ctrl: e.ctrlKey, alt: e.altKey, meta: e.metaKey });
 document.addEventListener('keydown', (e) => {
@@ -188,14 +191,17 @@ document.addEventListener('keydown', (e) => {
     actions[action]();
     return;
   }
-  if (e.target === view.canvas && state.opened) send('key', keyMessage(e, 'down'));
+  if (e.target === view.canvas && state.opened && !MODIFIERS.has(e.key)) {
+    keysToModel.add(e.key);
+    send('key', keyMessage(e, 'down'));
+  }
 });
 document.addEventListener('keyup', (e) => {
   if (e.key === ' ') {
     if (view.spaceHeld && !view.setSpaceHeld(false) && !typing(e) && state.opened) actions.playPause();
     return;
   }
-  if (e.target === view.canvas && state.opened && !typing(e)) send('key', keyMessage(e, 'up'));
+  if (keysToModel.delete(e.key) && state.opened) send('key', keyMessage(e, 'up'));
 });
 window.addEventListener('blur', () => view.setSpaceHeld(false));
 

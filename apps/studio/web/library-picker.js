@@ -60,7 +60,7 @@ export class LibraryPicker {
       title.className = 'title';
       // Titles often repeat the file name ("tree.js — the paper's …"): shown once, below.
       const fileName = e.path.slice(slash + 1);
-      title.textContent = (e.title || e.path).replace(new RegExp(`^${fileName.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\s*[—–:-]\\s*`), '') || fileName;
+      title.textContent = (e.title || e.path).replace(new RegExp(`^\\S*${fileName.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\s*[—–:-]\\s*`), '') || fileName;
       const file = document.createElement('span');
       file.className = 'file';
       file.textContent = fileName;
