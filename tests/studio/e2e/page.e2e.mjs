@@ -3,7 +3,9 @@
 // every item type of both menu styles and sends 1-based drop-downs, 0/1 checkboxes, colour
 // vectors; a repeated menus message keeps the controls; shortcuts send undo/redo/play and Space
 // held while dragging pans instead; handles are drawn and picked; the help overlay lists every
-// shortcut; the view is retina-sharp (the backing store is devicePixelRatio × its CSS size).
+// shortcut; the view is retina-sharp (the backing store is devicePixelRatio × its CSS size); a
+// dropped SVG becomes shapes to click into (a click inside one sends its scene point) or, asked
+// in a dialog, a replacement symbol; the symbols panel enables and resets exposed geometry.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { withStudio } from './harness.mjs';
@@ -31,7 +33,11 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
     state.opened = { path: 'synthetic.js', root: 0 };
   });
   const receive = (m) => page.evaluate((msg) => window.decoStudio.client.receive(JSON.stringify(msg)), m);
-  const sent = () => page.evaluate(() => window.sent.splice(0));
+  // What the page sent since the last call; with `count`, waits until that many are there first.
+  const sent = async (count = 0) => {
+    if (count) await page.waitForFunction((n) => window.sent.length >= n, count);
+    return page.evaluate(() => window.sent.splice(0));
+  };
 
   await receive(MENUS);
   const rows = await page.$$eval('#menu-panels .menu-row', (rs) => rs.map((r) => `${r.dataset.owner}.${r.dataset.name}:${r.className.split(' ')[1]}`));
@@ -56,7 +62,7 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   await page.click('[name=leaves]');
   await page.focus('[name=iLeaves]');
   await page.keyboard.press('ArrowRight');
-  await page.waitForTimeout(100);
+  await page.waitForFunction(() => window.sent.some((m) => m.name === 'iLeaves'));
   const menuMessages = (await sent()).filter((m) => m.type === 'menu').map(({ owner, name, value }) => [owner, name, value]);
   const last = new Map(menuMessages.map(([o, n, v]) => [`${o}.${n}`, v]));
   assert.deepEqual(Object.fromEntries(last), { 'Flower.fLength': 1.25, 'Flower.iBloom': 0, 'Flower.iShape': 3, 'Flower.vColor': [0, 1, 0],
@@ -79,7 +85,7 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   await page.keyboard.press('Space');
   await page.keyboard.press('.');
   await page.keyboard.press('Shift+R');
-  assert.deepEqual((await sent()).map((m) => m.type), ['undo', 'redo', 'play', 'step', 'reset']);
+  assert.deepEqual((await sent(5)).map((m) => m.type), ['undo', 'redo', 'play', 'step', 'reset']);
 
   // A scene with a handle; Space held while dragging pans (no pointer message, no play).
   const frame = await page.evaluate(async () => {
@@ -104,6 +110,7 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   await page.waitForTimeout(50);
   await screenshot('page-1-handle');
   await page.mouse.down(); await page.mouse.move(hx + 20, hy + 10, { steps: 4 }); await page.mouse.up();
+  await page.waitForFunction(() => window.sent.some((m) => m.phase === 'up'));
   const stroke = (await sent()).filter((m) => m.type === 'pointer');
   assert.deepEqual([stroke[0].phase, stroke.at(-1).phase], ['down', 'up']);
   assert.ok(Math.abs(stroke[0].x - 50) < 0.5 && Math.abs(stroke[0].y - 50) < 0.5, `the handle drag starts at (50, 50) in scene units: ${stroke[0].x}, ${stroke[0].y}`);
@@ -125,12 +132,60 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   const after = await at(mx, my);
   assert.ok(Math.abs(after.x - under.x) < 1e-6 && Math.abs(after.y - under.y) < 1e-6, `the wheel zooms about the pointer: ${JSON.stringify([under, after])}`);
 
+  // A dropped SVG with no symbols to replace: shapes to click into; a click inside sends `click`.
+  const drop = (name, text) => page.evaluate(([n, t]) => {
+    const data = new DataTransfer();
+    data.items.add(new File([t], n, { type: 'image/svg+xml' }));
+    document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, [name, text]);
+  const square = '<svg xmlns="http://www.w3.org/2000/svg"><g transform="translate(20 20)"><rect width="30" height="30"/></g></svg>';
+  await page.evaluate(() => window.decoStudio.view.fit());
+  await drop('square.svg', square);
+  await page.waitForFunction(() => window.decoStudio.shapes.loaded);
+  assert.deepEqual(await sent(1), [{ type: 'shapes', svg: square }]);
+  assert.equal(await page.isVisible('#tool-mode'), true);
+  const inside = await page.evaluate(() => {
+    const { view } = window.decoStudio, r = view.canvas.getBoundingClientRect();
+    const p = view.transform.sceneToScreen(35, 35);
+    return [Math.round(r.left + p.x), Math.round(r.top + p.y)];
+  });
+  await page.mouse.click(inside[0], inside[1]);
+  const clicks = await sent(1);
+  assert.equal(clicks.length, 1);
+  assert.equal(clicks[0].type, 'click');
+  assert.ok(Math.abs(clicks[0].x - 35) < 1 && Math.abs(clicks[0].y - 35) < 1, `click at ${clicks[0].x}, ${clicks[0].y}`);
+  assert.equal(await page.evaluate(() => window.decoStudio.shapes.shapeAt({ x: 35, y: 35 })), 0, 'the group transform moved the rect');
+  assert.equal(await page.evaluate(() => window.decoStudio.shapes.shapeAt({ x: 10, y: 10 })), -1);
+  await screenshot('page-2-shapes');
+  await page.check('#tool-brush');
+  await page.mouse.click(inside[0], inside[1]);
+  assert.deepEqual((await sent(2)).map((m) => `${m.type}:${m.phase}`), ['pointer:down', 'pointer:up'], 'the Brush tool strokes again');
+
+  // With exposed symbols, a dropped SVG asks; "Replace" sends `symbol` with the panel's colour.
+  await receive({ type: 'opened', path: 'synthetic.js', root: 0, name: 'synthetic.js', sceneBBox: [0, 0, 100, 100], yDown: true,
+                  exposed: [{ index: 0, name: 'boundary', kind: 'callback' }, { index: 1, name: 'leaf', kind: 'geometry' }] });
+  assert.deepEqual(await page.$$eval('#symbols .symbol-row label', (ls) => ls.map((l) => l.textContent)), ['boundary', 'leaf']);
+  await page.$eval('#symbols input[type=color][data-index="1"]', (e) => { e.value = '#ff0000'; });
+  await drop('leaf.svg', square);
+  await page.waitForSelector('#svg-dialog[open]');
+  await page.selectOption('#svg-use', '1');
+  await page.click('#svg-dialog button[value=ok]');
+  assert.deepEqual(await sent(1), [{ type: 'symbol', index: 1, svg: square, color: [1, 0, 0] }]);
+  await page.uncheck('#symbol-enable-1');
+  await page.click('#symbols .symbol-row:nth-child(2) button:has-text("Default")');
+  assert.deepEqual(await sent(2), [{ type: 'enableSymbol', index: 1, enabled: false }, { type: 'symbol', index: 1, svg: null, color: [1, 0, 0] }]);
+  await drop('not-svg.svg', 'this is not svg');
+  await page.waitForFunction(() => document.querySelector('#svg-dialog').open);
+  await page.click('#svg-dialog button[value=ok]');
+  await page.waitForFunction(() => /not-svg\.svg: not an SVG file/.test(document.querySelector('#log-list').textContent));
+  assert.deepEqual(await sent(), [], 'a file that is not SVG is not sent');
+
   // '?' opens the help with every shortcut; Escape closes it.
   await page.keyboard.press('?');
   await page.waitForSelector('#help-dialog[open]');
   assert.equal(await page.$$eval('#help-dialog tbody tr', (r) => r.length) >= SHORTCUTS.length, true);
   for (const s of SHORTCUTS) assert.ok((await page.textContent('#help-dialog')).includes(s.description), s.description);
-  await screenshot('page-2-help');
+  await screenshot('page-3-help');
   await page.keyboard.press('Escape');
   assert.equal(await page.$('#help-dialog[open]'), null);
 }));
