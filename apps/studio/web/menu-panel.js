@@ -80,14 +80,18 @@ export class MenuPanel {
           number.setAttribute('aria-label', `${control.label} value`);
           number.addEventListener('change', () => { input.value = number.value; commit(number.value); });
         }
-        let pending = false;
+        // While dragging: one commit per animation frame; the release (change) commits at once
+        // and cancels a commit still waiting for its frame.
+        let frame = 0;
         input.addEventListener('input', () => {
           if (number) number.value = formatNumber(control, input.value);
-          if (pending) return;
-          pending = true;
-          requestAnimationFrame(() => { pending = false; commit(input.value); });
+          if (frame) return;
+          frame = requestAnimationFrame(() => { frame = 0; commit(input.value); });
         });
-        input.addEventListener('change', () => commit(input.value));
+        input.addEventListener('change', () => {
+          if (frame) { cancelAnimationFrame(frame); frame = 0; }
+          commit(input.value);
+        });
         update = (v) => {
           if (document.activeElement === input && input.matches(':active')) return;
           input.value = String(v);

@@ -63,7 +63,9 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   await page.focus('[name=iLeaves]');
   await page.keyboard.press('ArrowRight');
   await page.waitForFunction(() => window.sent.some((m) => m.name === 'iLeaves'));
+  await page.waitForTimeout(100);   // (a duplicate commit of the slider would come within a frame)
   const menuMessages = (await sent()).filter((m) => m.type === 'menu').map(({ owner, name, value }) => [owner, name, value]);
+  assert.equal(menuMessages.filter(([, n]) => n === 'iLeaves').length, 1, 'one keyboard step of a slider is one menu change');
   const last = new Map(menuMessages.map(([o, n, v]) => [`${o}.${n}`, v]));
   assert.deepEqual(Object.fromEntries(last), { 'Flower.fLength': 1.25, 'Flower.iBloom': 0, 'Flower.iShape': 3, 'Flower.vColor': [0, 1, 0],
                                                'Flower.sName': 'tulip', 'modelParameters.leaves': true, 'Flower.iLeaves': 4 });
