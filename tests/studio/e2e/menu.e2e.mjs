@@ -1,53 +1,50 @@
-// End to end (issue 5): the flower brush's menu panel is built from its Engine.makeMenu; moving a
-// slider is a menu change the model responds to (the same stroke then grows differently), and
-// undo takes back the stroke, then the slider change (the slider shows its old value again).
+// End to end (issue 5): the menu panel of scriptals/api/menus.js (Engine.makeMenu, Flash style,
+// two panels with every item type) is shown with labels and units; moving the branch-angle
+// slider calls variableUpdated and the vine grows again at the new angle; undo restores the
+// slider's value and the scene before the change, redo the change.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { withStudio, openScriptal, toPage, drag, settle, scenePoints, strokePath } from './harness.mjs';
+import { withStudio, openScriptal, settle, scenePoints } from './harness.mjs';
 
-const FLOWER_BRUSH = /flower[-_ ]?brush/i;
+const MENUS = /^api\/menus\.js$/;
 const signature = (points) => points.map(([x, y]) => `${x.toFixed(3)},${y.toFixed(3)}`).join(' ');
 
-test('a slider change makes the model respond; undo restores it', () => withStudio('menu', async ({ page, screenshot }) => {
-  await openScriptal(page, FLOWER_BRUSH);
+async function grow(page) {
+  if (!(await page.evaluate(() => window.decoStudio.state.running))) await page.click('button[data-action="playPause"]');
   await settle(page);
-  const sliders = await page.$$eval('#menu-panels .kind-slider input[type=range]', (inputs) =>
-    inputs.map((i) => ({ id: i.id, name: i.name, min: Number(i.min), max: Number(i.max), value: Number(i.value), label: i.labels[0]?.textContent })));
-  assert.ok(sliders.length > 0, 'the flower brush has sliders in its menu');
-  for (const s of sliders) assert.ok(s.label, `slider ${s.name} has a label`);
-  const base = await page.evaluate(() => window.decoStudio.store.primitiveCount());
+  return signature(await scenePoints(page));
+}
 
-  const path = await strokePath(page);
-  await drag(page, await toPage(page, path));
-  await settle(page);
-  const first = signature(await scenePoints(page));
+test('a slider change makes the model respond; undo and redo', () => withStudio('menu', async ({ page, screenshot }) => {
+  await openScriptal(page, MENUS);
+  await page.waitForSelector('#menu-panels .menu-row');
+  const panels = await page.$$eval('#menu-panels section.menu h3', (hs) => hs.map((h) => h.textContent));
+  assert.deepEqual(panels, ['Initial parameters', 'Module Line parameters']);
+  const kinds = await page.$$eval('#menu-panels .menu-row', (rs) => Object.fromEntries(rs.map((r) => [r.dataset.name, r.className.split(' ')[1]])));
+  assert.deepEqual(kinds, { vcolor: 'kind-color', iangle: 'kind-slider', fsceneScale: 'kind-slider', iLeaf: 'kind-dropdown', sPath: 'kind-text',
+                            flength: 'kind-slider', iShowJoints: 'kind-checkbox', bMirror: 'kind-checkbox', iLeafEvery: 'kind-slider' });
+  assert.equal(await page.$$eval('#menu-panels hr', (h) => h.length), 1, 'the divider');
+  assert.equal(await page.textContent('.menu-row[data-name=iangle] .unit'), '°');
+  assert.equal(await page.textContent('.menu-row[data-name=fsceneScale] label'), 'Pattern scale:', 'a $$$/Key=Text label shows its text');
+
+  const before = await grow(page);
+  const angle = Number(await page.inputValue('[name=iangle]'));
+  await screenshot('menu-0-grown');
+
+  await page.$eval('[name=iangle]', (input) => {
+    input.value = String(Number(input.value) + 40);
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    input.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  const after = await grow(page);
+  await screenshot('menu-1-angle-changed');
+  assert.notEqual(after, before, 'the vine grows again at the new angle');
+  assert.equal(Number(await page.inputValue('[name=iangle]')), angle + 40);
+
   await page.keyboard.press('Control+z');
-  await page.waitForFunction((n) => window.decoStudio.store.primitiveCount() === n, base);
-  await settle(page);
-
-  // Every slider to 80 % of its range (away from its default): then the same stroke again.
-  for (const s of sliders) {
-    const target = s.min + 0.8 * (s.max - s.min);
-    const value = Math.abs(target - s.value) > 1e-9 ? target : s.min + 0.3 * (s.max - s.min);
-    await page.$eval(`#${s.id}`, (input, v) => {
-      input.value = String(v);
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-      input.dispatchEvent(new Event('change', { bubbles: true }));
-    }, value);
-    s.set = value;
-  }
-  await settle(page);
-  await screenshot('menu-0-sliders-moved');
-  await drag(page, await toPage(page, path));
-  await settle(page);
-  await screenshot('menu-1-stroke-after-sliders');
-  const second = signature(await scenePoints(page));
-  assert.notEqual(second, first, 'the same stroke grows differently after the sliders moved');
-
-  // Undo: the stroke, then the slider changes one by one (each menu change is an undo point).
-  await page.keyboard.press('Control+z');
-  await settle(page);
-  for (let i = 0; i < sliders.length; i++) { await page.keyboard.press('Control+z'); await settle(page, 300); }
-  const restored = await page.$$eval('#menu-panels .kind-slider input[type=range]', (inputs) => inputs.map((i) => Number(i.value)));
-  sliders.forEach((s, i) => assert.ok(Math.abs(restored[i] - s.value) <= (s.max - s.min) * 1e-6, `slider ${s.name}: ${restored[i]} after undo, ${s.value} before`));
+  await page.waitForFunction((a) => Number(document.querySelector('[name=iangle]').value) === a, angle);
+  assert.equal(await grow(page), before, 'undo brings the scene before the change back');
+  await page.keyboard.press('Control+Shift+Z');
+  await page.waitForFunction((a) => Number(document.querySelector('[name=iangle]').value) === a, angle + 40);
+  assert.equal(await grow(page), after, 'redo the change');
 }));
