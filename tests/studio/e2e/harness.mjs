@@ -23,9 +23,10 @@ export function parseArgs() {
   return { deco, artifacts: path.join(artifacts, 'studio') };
 }
 
-// Starts the studio server; resolves with {url, stop()} once it printed its URL (first line).
-export function startStudio(deco, folders = []) {
-  const child = spawn(deco, ['studio', '--port', '0', ...folders], { stdio: ['ignore', 'pipe', 'pipe'] });
+// Starts the studio server (on `port`, 0: any free one); resolves with {url, stderr(), stop()}
+// once it printed its URL (its first line).
+export function startStudio(deco, folders = [], port = 0) {
+  const child = spawn(deco, ['studio', '--port', String(port), ...folders], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
   return new Promise((resolve, reject) => {
