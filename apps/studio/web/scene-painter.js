@@ -96,7 +96,7 @@ export function runsOf(module) {
   return runs;
 }
 
-export const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)', width: 2 };
+const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)', width: 2 };
 
 // The context's current colours and width: setting a colour parses a CSS string, so runs set only
 // what differs from the previous run (one Pen per paint pass).

@@ -1,9 +1,9 @@
 // The page's copy of the session's scene: module id → {renderId, handle, inactiveHandle, ops,
-// bounds}, the draw order and the scene window, kept current by applying decoded DSF1 updates
+// bounds, primitives}, the draw order and the scene window, kept current by applying decoded DSF1 updates
 // (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
 // axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
 
-import { OP, SEG, opLength, forEachSegment } from './dsf1.js';
+import { OP, SEG, opLength, forEachSegment, countPrimitives } from './dsf1.js';
 
 export class SceneStore {
   constructor() {
@@ -12,6 +12,7 @@ export class SceneStore {
     this.sceneBBox = null;
     this.yDown = false;
     this.frame = -1;
+    this.primitives = 0;   // non-style ops of every module, kept as modules come and go
     this.version = 0;      // increases with every applied update: the view redraws when it moved
     this.appended = null;  // after apply: the ids the update appended when it only appended new
                            // modules at the end of the draw order, same window (the view paints just those), else null
@@ -19,6 +20,7 @@ export class SceneStore {
 
   clear() {
     this.modules.clear();
+    this.primitives = 0;
     this.order = [];
     this.appended = null;
     this.version++;
@@ -28,16 +30,23 @@ export class SceneStore {
   apply(update) {
     let appendOnly = !update.full && update.removed.length === 0 && update.order.length === 0 &&
       update.yDown === this.yDown && sameBox(update.sceneBBox, this.sceneBBox);
-    if (update.full) { this.modules.clear(); this.order = []; }
+    if (update.full) { this.modules.clear(); this.order = []; this.primitives = 0; }
     const touched = [];
     for (const id of update.removed) {
-      if (this.modules.delete(id)) touched.push(id);
+      const gone = this.modules.get(id);
+      if (!gone) continue;
+      this.primitives -= gone.primitives;
+      this.modules.delete(id);
+      touched.push(id);
     }
     for (const m of update.changed) {
-      const isNew = !this.modules.has(m.id);
-      if (!isNew) appendOnly = false;
+      const old = this.modules.get(m.id);
+      if (old) { appendOnly = false; this.primitives -= old.primitives; }
+      const isNew = !old;
+      const primitives = countPrimitives(m.ops);
+      this.primitives += primitives;
       this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
-                               ops: m.ops, bounds: opsBounds(m.ops) });
+                               ops: m.ops, bounds: opsBounds(m.ops), primitives });
       if (isNew && update.order.length === 0) this.order.push(m.id);
       touched.push(m.id);
     }
@@ -63,13 +72,7 @@ export class SceneStore {
     for (const id of rest) yield this.modules.get(id);
   }
 
-  primitiveCount() {
-    let n = 0;
-    for (const m of this.modules.values()) {
-      for (let at = 0; at < m.ops.length; at += opLength(m.ops, at)) if (m.ops[at] !== OP.style) n++;
-    }
-    return n;
-  }
+  primitiveCount() { return this.primitives; }
 
   // The union of every module's bounds (null for an empty scene).
   contentBounds() {

@@ -22,7 +22,6 @@ export class SceneView {
     this.transform = new ViewTransform();
     this.overlays = [];
     this.onPointer = () => {};
-    this.onFrameDrawn = null;   // (milliseconds) after each paint: the page benchmark listens
     this.hoverHandle = null;
     this.hoverScene = null;
     this.spaceHeld = false;
@@ -40,8 +39,17 @@ export class SceneView {
     this.dpr = 1;
     this.resize();
     new ResizeObserver(() => this.resize()).observe(canvas);
-    matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener?.('change', () => this.resize());
+    this.watchPixelRatio();
     this.listen();
+  }
+
+  // A window moved to a screen of another density: a new backing store (the query is made anew
+  // for each ratio).
+  watchPixelRatio() {
+    matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
+      this.resize();
+      this.watchPixelRatio();
+    }, { once: true });
   }
 
   resize() {
@@ -111,7 +119,6 @@ export class SceneView {
 
   draw() {
     this.dirty = false;
-    const start = performance.now();
     const t = this.transform, c = this.cacheView;
     const moved = c && (c.scale !== t.scale || c.tx !== t.tx || c.ty !== t.ty);
     if (!c) this.repaintCache();
@@ -131,7 +138,6 @@ export class SceneView {
     const unit = 1 / t.scale;
     paintHandles(ctx, this.store, unit, this.hoverHandle?.id ?? null);
     for (const paint of this.overlays) paint(ctx, unit, this.hoverScene);
-    this.onFrameDrawn?.(performance.now() - start);
   }
 
   addOverlay(paint) { this.overlays.push(paint); this.invalidate(); }

@@ -20,7 +20,12 @@ test('a full frame replaces everything; incremental frames change, add and remov
   apply(store, { frame: 3, changed: [{ id: 2, ops: line(9, 9, 10, 10) }] });
   assert.deepEqual(store.modules.get(2).bounds, { minX: 9, minY: 9, maxX: 10, maxY: 10 });
   assert.equal(store.frame, 3);
-  apply(store, { frame: 4, full: true, changed: [{ id: 7, ops: line(0, 0, 0, 1) }] });
+  assert.equal(store.primitiveCount(), 2);
+  apply(store, { frame: 4, changed: [{ id: 2, ops: new Float32Array([...line(0, 0, 1, 1), ...line(1, 1, 2, 2), OP.point, 0, 0]) }] });
+  assert.equal(store.primitiveCount(), 4);                    // 3 for module 2, 1 for module 3
+  apply(store, { frame: 5, removed: [3, 42] });
+  assert.equal(store.primitiveCount(), 3);
+  apply(store, { frame: 6, full: true, changed: [{ id: 7, ops: line(0, 0, 0, 1) }] });
   assert.deepEqual([...store.modules.keys()], [7]);
   assert.equal(store.primitiveCount(), 1);
 });
