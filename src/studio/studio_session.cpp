@@ -56,7 +56,7 @@ StudioSession::StudioSession(StudioSessionConfig config, Outbox outbox)
 
 StudioSession::~StudioSession() {
   std::error_code ec;
-  if (!sourceDir_.empty()) fs::remove_all(sourceDir_, ec);
+  if (!workDir_.empty()) fs::remove_all(workDir_, ec);
 }
 
 void StudioSession::start(std::function<void()> finished) {
@@ -97,7 +97,7 @@ void StudioSession::run() {
   SessionOptions options;
   options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
   options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
-  model_ = std::make_unique<StudioModel>(options);
+  model_ = std::make_unique<Session>(options);
   sendJson({{"type", "hello"}, {"version", 1}, {"session", config_.id}});
   if (config_.initial) handle(json{{"type", "open"}, {"root", config_.initial->first}, {"path", config_.initial->second}}.dump());
   sendState();
@@ -109,7 +109,7 @@ void StudioSession::run() {
     std::deque<std::variant<std::string, MessageError>> batch;
     {
       std::unique_lock lock(mutex_);
-      bool ticking = model_->running() || model_->strokeActive();
+      bool ticking = model_->running() || model_->strokeInProgress();
       Clock::time_point until = ticking ? std::min(nextTick, nextPoll) : nextPoll;
       wake_.wait_until(lock, until, [&] { return stopping_ || !inbox_.empty(); });
       if (stopping_) break;
@@ -120,7 +120,7 @@ void StudioSession::run() {
       else sendJson(errorReply(std::get<MessageError>(item)));
     }
     Clock::time_point now = Clock::now();
-    if ((model_->running() || model_->strokeActive()) && now >= nextTick && flowing()) {
+    if ((model_->running() || model_->strokeInProgress()) && now >= nextTick && flowing()) {
       nextTick = now + tick;
       try {
         model_->tick();
@@ -174,18 +174,21 @@ void StudioSession::apply(const ClientMessage& message) {
   } else if (auto* m = std::get_if<OpenSource>(&message)) {
     std::string name = fs::path(m->name).filename().string();
     if (name.empty() || name == "." || name == "..") name = "dropped.js";
-    if (sourceDir_.empty()) {
-      sourceDir_ = fs::temp_directory_path() /
-                   ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));
-      fs::create_directories(sourceDir_);
-    }
-    fs::path file = sourceDir_ / name;
-    std::ofstream(file, std::ios::binary) << m->source;
-    openFile(file, std::nullopt, name);
+    openFile(writeWorkFile(name, m->source), std::nullopt, name);
   } else if (auto* m = std::get_if<Pointer>(&message)) {
-    model_->pointer(m->event);
+    model_->pointer(m->event, m->t);
   } else if (auto* m = std::get_if<Key>(&message)) {
     model_->key(m->event);
+  } else if (auto* m = std::get_if<Click>(&message)) {
+    model_->clickInto({m->x, m->y, 0});
+  } else if (auto* m = std::get_if<Shapes>(&message)) {
+    model_->loadShapes(writeWorkFile("shapes.svg", m->svg));
+  } else if (auto* m = std::get_if<Symbol>(&message)) {
+    std::optional<fs::path> file;
+    if (m->svg) file = writeWorkFile("symbol-" + std::to_string(m->index) + ".svg", *m->svg);
+    model_->replaceSymbol(m->index, file, m->color);
+  } else if (auto* m = std::get_if<EnableSymbol>(&message)) {
+    model_->enableSymbol(m->index, m->enabled);
   } else if (auto* m = std::get_if<Control>(&message)) {
     switch (m->kind) {
       case ControlKind::Play: model_->play(); break;
@@ -195,18 +198,29 @@ void StudioSession::apply(const ClientMessage& message) {
         model_->reset();
         diff_.forgetAll();
         break;
-      case ControlKind::Undo:
-      case ControlKind::Redo:
-        throw MessageError{"undo and redo are not available in this build of the studio", "type",
-                           m->kind == ControlKind::Undo ? "undo" : "redo"};
+      case ControlKind::Undo: model_->undo(); break;
+      case ControlKind::Redo: model_->redo(); break;
     }
   } else if (auto* m = std::get_if<Export>(&message)) {
     exportScene(m->format);
+  } else if (std::holds_alternative<Recording>(message)) {
+    sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
   } else {
-    static const char* names[] = {"", "", "", "", "click", "shapes", "symbol", "enableSymbol", "menu", "", "", "recording"};
-    std::string type = names[message.index()];
-    throw MessageError{type + " is not available in this build of the studio", "type", type};
+    throw MessageError{"menu: this build of the studio has no menu model yet", "type", "menu"};
   }
+}
+
+fs::path StudioSession::writeWorkFile(const std::string& name, const std::string& text) {
+  if (workDir_.empty()) {
+    workDir_ = fs::temp_directory_path() /
+               ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));
+    fs::create_directories(workDir_);
+  }
+  fs::path file = workDir_ / name;
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write " + file.string());
+  return file;
 }
 
 void StudioSession::openFile(const fs::path& file, std::optional<size_t> root, const std::string& shownPath) {
@@ -227,7 +241,7 @@ void StudioSession::sendOpened() {
                  {"root", openRoot_ ? json(*openRoot_) : json(nullptr)},
                  {"name", model_->scriptal().filename().string()},
                  {"sceneBBox", box ? json::array({box->min.x, box->min.y, box->max.x, box->max.y}) : json(nullptr)},
-                 {"yDown", model_->yDown()},
+                 {"yDown", model_->options().yDown},
                  {"exposed", json::array()}};
   size_t i = 0;
   for (const auto& e : model_->exposed())
@@ -242,7 +256,7 @@ void StudioSession::sendFrame(bool force) {
   sentFrame_ = model_->frameNumber();
   const Scene& scene = model_->scene();
   std::string update = diff_.encode(flattenScene(scene), static_cast<uint32_t>(sentFrame_), scene.sceneBBox,
-                                    model_->yDown());
+                                    model_->options().yDown);
   if (!update.empty()) outbox_.send(true, std::move(update));
 }
 
@@ -251,8 +265,8 @@ void StudioSession::sendState() {
                 {"running", model_->running()},
                 {"step", model_->stepCount()},
                 {"modules", model_->moduleCount()},
-                {"canUndo", false},
-                {"canRedo", false},
+                {"canUndo", model_->canUndo()},
+                {"canRedo", model_->canRedo()},
                 {"frame", model_->frameNumber()}};
   if (state == lastState_) return;
   lastState_ = state;
@@ -286,7 +300,7 @@ void StudioSession::pollReload() {
 void StudioSession::exportScene(const std::string& format) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
   OutputOptions out;
-  out.yUp = !model_->yDown();
+  out.yUp = !model_->options().yDown;
   const Scene& scene = model_->scene();
   std::string data = format == "svg" ? renderSvg(scene, out) : format == "png" ? renderPng(scene, out) : renderPdf(scene, out);
   static const std::map<std::string, std::string> mime = {
