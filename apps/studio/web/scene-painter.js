@@ -96,7 +96,7 @@ export function runsOf(module) {
   return runs;
 }
 
-const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)', width: 2 };
+const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)', inactive: 'rgba(120,130,140,0.8)' };
 
 // The context's current colours and width: setting a colour parses a CSS string, so runs set only
 // what differs from the previous run (one Pen per paint pass).
@@ -130,22 +130,25 @@ function paintRuns(pen, runs) {
   }
 }
 
-// A handle: its own drawing, then a blue (grey when inactive) halo of its geometry and a ring.
-function paintHandle(ctx, module, runs, unit, hovered) {
+// A handle module: its own drawing, then a halo of its geometry — blue, or dashed grey for inactive
+// handles only (scene-store.js: the wire's flags are per module) — and, under the pointer, a ring
+// around the hovered primitive.
+function paintHandle(ctx, module, runs, unit, hoveredPart) {
   paintRuns(new Pen(ctx, unit), runs);
-  const colour = module.inactiveHandle ? handleStyle.inactive : handleStyle.stroke;
-  ctx.strokeStyle = colour;
-  ctx.lineWidth = (hovered ? 3 : 2) * unit;
-  ctx.setLineDash(module.inactiveHandle ? [4 * unit, 3 * unit] : []);
+  const inactive = !module.handle;
+  ctx.strokeStyle = inactive ? handleStyle.inactive : handleStyle.stroke;
+  ctx.lineWidth = 2 * unit;
+  ctx.setLineDash(inactive ? [4 * unit, 3 * unit] : []);
   for (const r of runs) if (r.mode !== 'points') ctx.stroke(r.path);
   ctx.setLineDash([]);
-  const b = module.bounds;
+  const b = hoveredPart === null ? null : module.parts?.[hoveredPart];
   if (!b) return;
   const cx = (b.minX + b.maxX) / 2, cy = (b.minY + b.maxY) / 2;
   ctx.beginPath();
-  ctx.arc(cx, cy, (hovered ? 7 : 5) * unit, 0, 2 * Math.PI);
-  ctx.fillStyle = module.inactiveHandle ? 'rgba(255,255,255,0.8)' : handleStyle.fill;
+  ctx.arc(cx, cy, Math.hypot(b.maxX - b.minX, b.maxY - b.minY) / 2 + 4 * unit, 0, 2 * Math.PI);
+  ctx.fillStyle = handleStyle.fill;
   ctx.fill();
+  ctx.lineWidth = 2.5 * unit;
   ctx.stroke();
 }
 
@@ -164,12 +167,16 @@ export function paintScene(ctx, store, unit) {
 export function paintModules(ctx, modules, unit) {
   setLineStyle(ctx);
   const pen = new Pen(ctx, unit);
-  for (const m of modules) if (!m.handle) paintRuns(pen, runsOf(m));
+  for (const m of modules) if (!isHandleModule(m)) paintRuns(pen, runsOf(m));
 }
 
-// Paints the handles, in draw order, over the rest (the view keeps them out of its cache: they
-// change look under the pointer).
-export function paintHandles(ctx, store, unit, hoveredHandleId = null) {
+const isHandleModule = (m) => m.handle || m.inactiveHandle;
+
+// Paints the handle modules, in draw order, over the rest (the view keeps them out of its cache:
+// they change look under the pointer). `hovered`: store.handleAt's answer, or null.
+export function paintHandles(ctx, store, unit, hovered = null) {
   setLineStyle(ctx);
-  for (const m of store.drawOrder()) if (m.handle) paintHandle(ctx, m, runsOf(m), unit, m.id === hoveredHandleId);
+  for (const m of store.drawOrder()) {
+    if (isHandleModule(m)) paintHandle(ctx, m, runsOf(m), unit, hovered?.module.id === m.id ? hovered.part : null);
+  }
 }

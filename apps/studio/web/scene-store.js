@@ -1,7 +1,11 @@
 // The page's copy of the session's scene: module id → {renderId, handle, inactiveHandle, ops,
-// bounds, primitives}, the draw order and the scene window, kept current by applying decoded DSF1 updates
+// bounds, primitives, parts}, the draw order and the scene window, kept current by applying decoded DSF1 updates
 // (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
 // axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
+// Handles: the wire flags a whole module (bit0 handle, bit1 inactive handle), so a module that
+// draws both an active handle and inactive handle geometry carries both bits. The page takes bit0
+// as "has handles the user can pick" (picking is per primitive: `parts`, the boxes of a handle
+// module's primitives) and bit1 alone as "inactive handles only" (drawn as such, never picked).
 
 import { OP, SEG, opLength, forEachSegment, countPrimitives } from './dsf1.js';
 
@@ -45,8 +49,9 @@ export class SceneStore {
       const isNew = !old;
       const primitives = countPrimitives(m.ops);
       this.primitives += primitives;
+      const parts = m.handle ? primitiveBounds(m.ops) : null;
       this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
-                               ops: m.ops, bounds: opsBounds(m.ops), primitives });
+                               ops: m.ops, bounds: parts ? parts.reduce(unionBounds, null) : opsBounds(m.ops), primitives, parts });
       if (isNew && update.order.length === 0) this.order.push(m.id);
       touched.push(m.id);
     }
@@ -81,13 +86,18 @@ export class SceneStore {
     return box;
   }
 
-  // The topmost active handle module whose bounds, grown by `tolerance` scene units, hold (x, y).
+  // The handle under (x, y): among the primitives of pickable handle modules whose boxes, grown by
+  // `tolerance` scene units, hold the point, the smallest by its longer side (a knob wins over the
+  // line it sits on; on a tie the topmost). {module, part (its index in module.parts), bounds} or null.
   handleAt(x, y, tolerance) {
-    let hit = null;
+    let hit = null, hitSize = Infinity;
     for (const m of this.drawOrder()) {
-      if (!m.handle || m.inactiveHandle || !m.bounds) continue;
-      const b = m.bounds;
-      if (x >= b.minX - tolerance && x <= b.maxX + tolerance && y >= b.minY - tolerance && y <= b.maxY + tolerance) hit = m;
+      if (!m.handle) continue;
+      m.parts.forEach((b, part) => {
+        if (!b || x < b.minX - tolerance || x > b.maxX + tolerance || y < b.minY - tolerance || y > b.maxY + tolerance) return;
+        const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
+        if (size <= hitSize) { hit = { module: m, part, bounds: b }; hitSize = size; }
+      });
     }
     return hit;
   }
@@ -104,35 +114,48 @@ export function unionBounds(a, b) {
            maxX: Math.max(a.maxX, b.maxX), maxY: Math.max(a.maxY, b.maxY) };
 }
 
-// The box around every point an op list draws (bezier control points included: a safe bound).
-export function opsBounds(ops) {
+// The box around every point the op at `at` draws (bezier control points included: a safe
+// bound); null for a style op.
+export function opBounds(ops, at) {
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   const add = (x, y) => {
     if (x < minX) minX = x; if (x > maxX) maxX = x;
     if (y < minY) minY = y; if (y > maxY) maxY = y;
   };
-  for (let at = 0; at < ops.length; at += opLength(ops, at)) {
-    switch (ops[at]) {
-      case OP.polyline: case OP.polygon:
-        for (let i = 0, n = ops[at + 1]; i < n; i++) add(ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
-        break;
-      case OP.circle: {
-        const r = Math.abs(ops[at + 3]);
-        add(ops[at + 1] - r, ops[at + 2] - r); add(ops[at + 1] + r, ops[at + 2] + r);
-        break;
-      }
-      case OP.bezier:
-        for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
-        break;
-      case OP.point: add(ops[at + 1], ops[at + 2]); break;
-      case OP.path:
-        forEachSegment(ops, at, (code, s) => {
-          if (code === SEG.move || code === SEG.line) add(ops[s + 1], ops[s + 2]);
-          else if (code === SEG.cubic) for (let i = 0; i < 3; i++) add(ops[s + 1 + 2 * i], ops[s + 2 + 2 * i]);
-        });
-        break;
-      default: break;
+  switch (ops[at]) {
+    case OP.polyline: case OP.polygon:
+      for (let i = 0, n = ops[at + 1]; i < n; i++) add(ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+      break;
+    case OP.circle: {
+      const r = Math.abs(ops[at + 3]);
+      add(ops[at + 1] - r, ops[at + 2] - r); add(ops[at + 1] + r, ops[at + 2] + r);
+      break;
     }
+    case OP.bezier:
+      for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
+      break;
+    case OP.point: add(ops[at + 1], ops[at + 2]); break;
+    case OP.path:
+      forEachSegment(ops, at, (code, s) => {
+        if (code === SEG.move || code === SEG.line) add(ops[s + 1], ops[s + 2]);
+        else if (code === SEG.cubic) for (let i = 0; i < 3; i++) add(ops[s + 1 + 2 * i], ops[s + 2 + 2 * i]);
+      });
+      break;
+    default: break;
   }
   return minX <= maxX ? { minX, minY, maxX, maxY } : null;
+}
+
+// The boxes of each primitive (non-style op) of an op list, in order.
+export function primitiveBounds(ops) {
+  const boxes = [];
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style) boxes.push(opBounds(ops, at));
+  return boxes;
+}
+
+// The box around everything an op list draws (null when it draws nothing).
+export function opsBounds(ops) {
+  let box = null;
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) box = unionBounds(box, opBounds(ops, at));
+  return box;
 }

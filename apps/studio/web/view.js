@@ -136,7 +136,7 @@ export class SceneView {
     ctx.drawImage(this.cache, 0, 0);
     ctx.setTransform(...t.canvasMatrix(this.dpr));
     const unit = 1 / t.scale;
-    paintHandles(ctx, this.store, unit, this.hoverHandle?.id ?? null);
+    paintHandles(ctx, this.store, unit, this.hoverHandle);
     for (const paint of this.overlays) paint(ctx, unit, this.hoverScene);
   }
 
@@ -187,7 +187,9 @@ export class SceneView {
         return;
       }
       const hit = this.store.handleAt(s.x, s.y, 6 / this.transform.scale);
-      if ((hit?.id ?? null) !== (this.hoverHandle?.id ?? null)) { this.hoverHandle = hit; this.invalidate(); }
+      const key = (h) => (h ? `${h.module.id}:${h.part}` : '');
+      if (key(hit) !== key(this.hoverHandle)) this.invalidate();
+      this.hoverHandle = hit;
       c.style.cursor = this.spaceHeld ? 'grab' : hit ? 'grab' : 'crosshair';
       if (this.overlays.length) this.invalidate();
     });

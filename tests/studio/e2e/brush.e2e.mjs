@@ -43,8 +43,9 @@ test('the flower brush grows geometry along a dragged path; undo and redo', () =
 
   const stateAfter = await page.evaluate(() => window.decoStudio.state);
   assert.equal(stateAfter.canUndo, true, 'a stroke is an undo point');
+  const drawn = await page.evaluate(() => window.decoStudio.store.primitiveCount());
   await page.keyboard.press('Control+z');
-  await page.waitForFunction((n) => window.decoStudio.state.canRedo && window.decoStudio.store.primitiveCount() < n, await page.evaluate(() => window.decoStudio.store.primitiveCount()));
+  await page.waitForFunction((n) => window.decoStudio.state.canRedo && window.decoStudio.store.primitiveCount() < n, drawn);
   await settle(page);
   assert.equal((await scenePoints(page)).length, before, 'undo takes the stroke back');
   await screenshot('brush-2-undone');

@@ -107,7 +107,7 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
   assert.deepEqual(frame.backing, frame.css.map((v) => Math.round(v * 2)), 'the backing store is 2× the CSS size');
   const hx = frame.rect.left + frame.handle.x, hy = frame.rect.top + frame.handle.y;
   await page.mouse.move(hx, hy);
-  assert.equal(await page.evaluate(() => window.decoStudio.view.hoverHandle?.id), 2, 'the handle is picked under the pointer');
+  assert.equal(await page.evaluate(() => window.decoStudio.view.hoverHandle?.module.id), 2, 'the handle is picked under the pointer');
   assert.equal(await page.$eval('#view', (c) => c.style.cursor), 'grab');
   await page.waitForTimeout(50);
   await screenshot('page-1-handle');

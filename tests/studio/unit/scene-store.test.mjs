@@ -83,16 +83,23 @@ test('bounds of every op kind, and of the whole content', () => {
   assert.deepEqual(store.contentBounds(), { minX: -1, minY: 0, maxX: 2, maxY: 6 });
 });
 
-test('handleAt finds the topmost active handle within the tolerance', () => {
+test('handleAt picks the smallest primitive of a pickable handle module within the tolerance', () => {
   const store = new SceneStore();
   apply(store, { changed: [
     { id: 1, handle: true, ops: new Float32Array([OP.circle, 0, 0, 1]) },
-    { id: 2, handle: true, ops: new Float32Array([OP.circle, 0.5, 0, 1]) },
-    { id: 3, handle: true, inactiveHandle: true, ops: new Float32Array([OP.circle, 0, 0, 5]) },
+    // Both bits: a knob and the (inactive) line it sits on, in one module.
+    { id: 2, handle: true, inactiveHandle: true, ops: new Float32Array([OP.polyline, 2, -5, 0, 5, 0, OP.circle, 3, 0, 0.5]) },
+    { id: 3, inactiveHandle: true, ops: new Float32Array([OP.circle, 0, 0, 5]) },   // inactive only
     { id: 4, ops: new Float32Array([OP.circle, 0, 0, 9]) },
   ] });
-  assert.equal(store.handleAt(0, 0, 0).id, 2);
-  assert.equal(store.handleAt(-1.2, 0, 0.25).id, 1);
-  assert.equal(store.handleAt(-1.2, 0, 0), null);
-  assert.equal(store.handleAt(4, 4, 0), null);    // only the inactive handle and a plain module there
+  const at = (x, y, t = 0) => { const h = store.handleAt(x, y, t); return h && [h.module.id, h.part]; };
+  assert.deepEqual(at(0, 0), [1, 0]);          // disc 1 (2 wide) is smaller than the line (10 long)
+  assert.deepEqual(at(-4, 0), [2, 0]);         // only the line
+  assert.deepEqual(at(0, 0.5), [1, 0]);        // off the line: the disc
+  assert.deepEqual(at(3, 0.2), [2, 1]);        // the knob, not the line under it
+  assert.deepEqual(at(-1.2, 0.5, 0.25), [1, 0]);
+  assert.equal(at(-1.2, 0.5), null);
+  assert.equal(at(4, 4), null);                // only the inactive-only module and a plain one there
+  assert.deepEqual(store.modules.get(2).parts, [{ minX: -5, minY: 0, maxX: 5, maxY: 0 }, { minX: 2.5, minY: -0.5, maxX: 3.5, maxY: 0.5 }]);
+  assert.equal(store.modules.get(4).parts, null);
 });
