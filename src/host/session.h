@@ -22,10 +22,11 @@
 //   and by deactivate(); its return of 1 asks for a redraw (a render pass).
 // - Failure is contained: load() throws and keeps the previous model, scene and undo history;
 //   a step that throws (a runaway stopped by the time budget, a scriptal error) pauses the
-//   session and throws, keeping the last good scene and the undo history; the scriptal's
-//   state is what the failed step left.
-// - reset() and reload() run the scriptal from scratch (re-read from disk); undo history and
-//   recording start anew (reset is not an undo point).
+//   session (and ends the stroke) and throws, keeping the last good scene and the undo
+//   history; the scriptal's state is what the failed step left, and the recording does not
+//   count the failed step.
+// - reset() and reload() run the scriptal from scratch (re-read from disk) with the menus'
+//   values kept; undo history and recording start anew (reset is not an undo point).
 // - The recording holds every input with the steps that ran after it; replay() of a recording
 //   on a freshly loaded scriptal with the same seed gives the same scene, byte for byte.
 #pragma once
@@ -36,10 +37,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/log_level.h"
 #include "deco/environment.h"
+#include "engine/menu.h"
 #include "host/event_file.h"
 #include "host/shape_picker.h"
 #include "render/scene.h"
@@ -68,9 +71,13 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // Loads a scriptal (throws ScriptError / EngineError / InputError and keeps the previous
-  // model when it fails). reload() re-reads the same file.
-  void load(const std::filesystem::path& scriptal);
+  // Loads a scriptal (throws ScriptError / EngineError / InputError / MenuError and keeps the
+  // previous model when it fails). `presets` ("name" or "owner.name" = text, as --set) are
+  // taken by the menus that declare them (ScriptRuntime::presetMenuValues); the rest are
+  // assigned as globals after the top level ran (ScriptRuntime::setVariable). reload()
+  // re-reads the same file with the menus' current values as presets.
+  using Presets = std::vector<std::pair<std::string, std::string>>;
+  void load(const std::filesystem::path& scriptal, Presets presets = {});
   void reload();
   bool loaded() const { return model_ != nullptr; }
   const std::filesystem::path& scriptal() const;
@@ -85,6 +92,14 @@ class Session {
   // callback of an optional one. Each is an undo point.
   void replaceSymbol(size_t index, const std::optional<std::filesystem::path>& svg, Color color, double t = 0);
   void enableSymbol(size_t index, bool enabled, double t = 0);
+  // Menus (engine/menu.h): the panels, and one value change — an undo point; the value is
+  // checked (MenuError) and the owner's variableUpdated(name) runs (ScriptRuntime::
+  // setMenuValue). A decoMenu panel (MenuPanel::Kind::ModelParameters) is read once by the
+  // scriptal's run(): its change runs the scriptal again from scratch with every panel's
+  // values preset, keeping the recording (the undo history starts anew). Undo of a change takes
+  // away the modules it created and restores the undo data; the item keeps its new value.
+  std::vector<MenuPanel> menus() const;
+  void setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t = 0);
   // Calls the scriptal's Deactivate() (the tool is switched off).
   void deactivate();
 
@@ -106,6 +121,10 @@ class Session {
   // Replays a recording on the loaded model (the seed is the session's: load with the log's).
   void replay(const EventLog& log, const std::filesystem::path& folder);
 
+  // Input changes the model without drawing it; the next step draws it, and refresh() draws
+  // it now if anything changed since the last frame (replay() ends with it; a host calls it
+  // before exporting the scene, so that an export and a replay give the same bytes).
+  void refresh();
   // Output: the last rendered frame and a counter that increases with each render.
   const Scene& scene() const { return front_; }
   uint64_t frameNumber() const { return frame_; }
@@ -122,8 +141,9 @@ class Session {
  private:
   struct Model;
   Model& model() const;
-  std::unique_ptr<Model> makeModel(const std::filesystem::path& scriptal);
-  void restart();
+  std::unique_ptr<Model> makeModel(const std::filesystem::path& scriptal, Presets presets);
+  // The new model in place of the old one (Deactivate()d); the recording starts anew unless kept.
+  void install(std::unique_ptr<Model> next, bool keepRecording);
   void record(InputEvent event);
   void interaction();  // the initial object's produce, then the kRunSimulation auto-start
   void runStep();
@@ -137,6 +157,7 @@ class Session {
   Scene front_, back_;
   uint64_t frame_ = 0;
   bool running_ = false, stroke_ = false;
+  bool dirty_ = false;  // input since the last frame
   ShapeSet shapes_;
   EventLog recording_;
 };

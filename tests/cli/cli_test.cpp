@@ -193,6 +193,86 @@ Engine.addModule(new Starter);
   EXPECT_EQ(groups(read("out.svg")), 5u);
 }
 
+// --set NAME=VALUE through the menus (engine/menu.h): a menu variable takes the value when
+// makeMenu declares it, so the top level builds the model with it; the rest stay globals.
+constexpr const char* kMenuScriptal = R"(function Initial() {}
+Engine.makeMenu("Initial", ["Dots",
+  ["icount", 2, "Count:", [1, 9]],
+  ["iShape", 1, "Shape:", ["small", "large"]],
+  ["vcolor", new Vector3(0, 0, 0), "Colour:", [0, 1]],
+  ["iFilled", 0, "Filled", [0, 1]]])
+var gap = 1
+function Dot(i) { this.i = i }
+Dot.prototype.render = function (api) {
+  var c = Initial.vcolor
+  if (Initial.iFilled) api.Color(kFillColor, c.x, c.y, c.z)
+  api.Color(kStrokeColor, c.x, c.y, c.z)
+  api.Circle(new Vector3(this.i * 3 * gap, 0, 0), Initial.iShape)
+}
+var updated = []
+function variableUpdated(name) { Engine.message("updated " + name + " = " + globalThis[name]) }
+for (var i = 0; i < Initial.icount; i++) Engine.addModule(new Dot(i))
+)";
+
+TEST_F(Cli, SetOfAMenuVariableIsSeenByTheTopLevel) {
+  write("dots.js", kMenuScriptal);
+  CliRun r = deco("run dots.js --set icount=5 --set iShape=large --set 'vcolor=#ff8000' --set Initial.iFilled=true "
+                  "--set gap=2 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string svg = read("out.svg");
+  EXPECT_EQ(groups(svg), 5u) << "the top-level loop ran with the preset count";
+  EXPECT_TRUE(contains(svg, "fill=\"#ff8000\"")) << svg;
+  EXPECT_TRUE(contains(r.err, "updated gap = 2")) << "a --set no menu declares is a global, then variableUpdated: "
+                                                  << r.err;
+  EXPECT_FALSE(contains(r.err, "updated icount")) << r.err;
+  CliRun byIndex = deco("run dots.js --set iShape=2 --set vcolor=1,0.5,0 --set icount=5 --set Initial.iFilled=1 "
+                        "--set gap=2 -o index.svg");
+  ASSERT_EQ(byIndex.exitCode, 0) << byIndex.err;
+  EXPECT_EQ(read("index.svg"), svg) << "a drop-down's number and its label, r,g,b and #rrggbb: the same scene";
+}
+
+TEST_F(Cli, SetOfAMenuVariableIsCheckedAgainstTheItem) {
+  write("dots.js", kMenuScriptal);
+  CliRun range = deco("run dots.js --set icount=50 -o out.svg");
+  EXPECT_EQ(range.exitCode, 1);
+  EXPECT_TRUE(contains(range.err, "preset icount=50: Initial.icount (\"Count:\"): takes an integer in [1, 9], got 50"))
+      << range.err;
+  CliRun label = deco("run dots.js --set iShape=huge -o out.svg");
+  EXPECT_EQ(label.exitCode, 1);
+  EXPECT_TRUE(contains(label.err, "takes one of \"small\" or \"large\" (or its number, 1 to 2), got \"huge\""))
+      << label.err;
+  CliRun colour = deco("run dots.js --set vcolor=orange -o out.svg");
+  EXPECT_EQ(colour.exitCode, 1);
+  EXPECT_TRUE(contains(colour.err, "takes a colour as #rrggbb or r,g,b")) << colour.err;
+  CliRun owner = deco("run dots.js --set Other.icount=3 -o out.svg");
+  EXPECT_EQ(owner.exitCode, 1);
+  EXPECT_TRUE(contains(owner.err, "--set Other.icount: the scriptal declares no variable of that name")) << owner.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
+TEST_F(Cli, SetReachesPhotoshopStyleModelParameters) {
+  write("fill.jsx", R"(modelParameters = { rows : 1, style : 0 }
+function run(api, parameters, scale) {
+  for (var i = 0; i < parameters.rows; i++) api.Circle(new Vector3(0, i, 0), 0.25 * (parameters.style + 1))
+}
+var decoMenu = { menuTitle : "Rows", panels : [ { panelName : "", panelMenu : [
+  { itemName : "Rows:", itemType : 'slider', itemValue : modelParameters.rows, itemMin : 1, itemMax : 10, itemStep : 1,
+    varName : 'rows' },
+  { itemName : "Style:", itemType : 'dropdownlist', itemList : ["thin", "thick"], itemValue : 0, varName : 'style' } ] } ] }
+Engine.evalFile("_Deco Menu.jsx")
+if (typeof skipRun == 'undefined' || !skipRun) run(RenderAPI, modelParameters, 1)
+)");
+  CliRun r = deco("run fill.jsx --set rows=4 --set style=thick -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string svg = read("out.svg");
+  size_t circles = 0;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  EXPECT_EQ(circles, 4u) << svg;
+  CliRun thin = deco("run fill.jsx --set rows=4 --set style=1 -o thin.svg");
+  ASSERT_EQ(thin.exitCode, 0) << thin.err;
+  EXPECT_NE(read("thin.svg"), svg) << "style 1 is the first entry (thin), 2 the second";
+}
+
 // ---- scriptal errors leave nothing behind ----------------------------------------------------
 
 TEST_F(Cli, SyntaxErrorExitsOneWithThePositionAndWritesNothing) {
@@ -339,6 +419,79 @@ TEST_F(Cli, BoundaryErrors) {
   r = deco("run exposes.js --boundary notsvg.svg -o out.svg");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, "notsvg.svg:1: not an SVG file")) << r.err;
+}
+
+// --- deco run --events (src/host/session.h, src/host/event_file.h) ---
+
+constexpr const char* kEventsBrush = R"(Engine.addEnvironment("Brush");
+Engine.setSceneBBox(0, 10, 0, 10);
+function Dot(p) { this.p = p; }
+Dot.prototype.render = function (api) { api.Circle(this.p, 0.2 + 0.1 * Math.random()); };
+function Tracer() {}
+Tracer.prototype.produce = function () {
+  var info = EnvironmentBrush.query(kBrushGetMouseInfo);
+  if (!info.buttondown) return kDontCallAgain;
+  Engine.addModule(new Dot(info.mousepos));
+};
+Engine.setInitialObject({ produce: function () { Engine.addModule(new Tracer); } });
+)";
+
+TEST_F(Cli, EventsReplayAStrokeDeterministically) {
+  write("brush.js", kEventsBrush);
+  write("events/stroke.json", R"({"deco-events": 1, "seed": 4, "events": [
+    {"type": "pointerdown", "x": 1, "y": 1}, {"type": "pointermove", "x": 3, "y": 1},
+    {"type": "pointermove", "x": 5, "y": 1}, {"type": "pointerup", "x": 5, "y": 1, "steps": 2}]})");
+  CliRun r = deco("run brush.js --events events/stroke.json -o a.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("a.svg")), 3u);  // a Dot per step with the button down (the Tracer draws nothing)
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json -o b.svg").exitCode, 0);
+  EXPECT_EQ(read("a.svg"), read("b.svg"));
+  // The file's seed is used unless --seed is given.
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json --seed 4 -o c.svg").exitCode, 0);
+  EXPECT_EQ(read("c.svg"), read("a.svg"));
+  ASSERT_EQ(deco("run brush.js --events events/stroke.json --seed 5 -o d.svg").exitCode, 0);
+  EXPECT_NE(read("d.svg"), read("a.svg"));
+}
+
+TEST_F(Cli, EventsClickIntoTheShapesOfBoundary) {
+  write("fill.js", R"(var hits = [];
+function hit(g) { hits.push(g); }
+Engine.exposeGeometry("Shape", "hit");
+function Mark(g) { this.g = g; }
+Mark.prototype.render = function (api) { this.g.render(api); };
+Engine.setInitialObject({ produce: function () { var g = hits[hits.length - 1]; if (g) Engine.addModule(new Mark(g)); } });
+)");
+  write("shapes.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+<rect x="0" y="0" width="10" height="10"/><rect x="50" y="50" width="10" height="10"/></svg>)");
+  write("clicks.json", R"({"deco-events": 1, "events": [{"type": "click", "x": 55, "y": 55}, {"type": "click", "x": 30, "y": 30}]})");
+  CliRun r = deco("run fill.js --y-down --boundary shapes.svg --events clicks.json -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 1u);  // the second click hit nothing
+}
+
+TEST_F(Cli, EventsErrorsNameTheEventAndTheField) {
+  write("brush.js", kEventsBrush);
+  write("bad.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1}]})");
+  CliRun r = deco("run brush.js --events bad.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "bad.json: event 0: field \"y\": missing")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+  write("ok.json", R"({"deco-events": 1, "events": []})");
+  r = deco("run brush.js --events ok.json --steps 3 -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "--events cannot be combined with --steps or --frames")) << r.err;
+  r = deco("run brush.js --events missing.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "missing.json: cannot read the events file")) << r.err;
+}
+
+TEST_F(Cli, EventsAScriptalErrorInAnInteractionIsReportedWithItsPosition) {
+  write("throws.js", "Engine.addEnvironment(\"Brush\");\nEngine.setInitialObject({ produce: function () { null.x; } });\n");
+  write("tap.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1, "y": 1}]})");
+  CliRun r = deco("run throws.js --events tap.json -o out.svg");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "throws.js:2:")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
 }
 
 }  // namespace
