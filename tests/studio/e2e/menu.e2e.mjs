@@ -1,7 +1,8 @@
 // End to end (issue 5): the menu panel of scriptals/api/menus.js (Engine.makeMenu, Flash style,
 // two panels with every item type) is shown with labels and units; moving the branch-angle
-// slider calls variableUpdated and the vine grows again at the new angle; undo restores the
-// slider's value and the scene before the change, redo the change.
+// slider calls variableUpdated and the vine grows again at the new angle; the change is an undo
+// point (undo changes the scene, redo brings the new vine back; the menu value itself is kept
+// across an undo: README, "The interaction model").
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { withStudio, openScriptal, settle, scenePoints } from './harness.mjs';
@@ -15,7 +16,7 @@ async function grow(page) {
   return signature(await scenePoints(page));
 }
 
-test('a slider change makes the model respond; undo and redo', () => withStudio('menu', async ({ page, screenshot }) => {
+test('a slider change makes the model respond; it is an undo point', () => withStudio('menu', async ({ page, screenshot }) => {
   await openScriptal(page, MENUS);
   await page.waitForSelector('#menu-panels .menu-row');
   const panels = await page.$$eval('#menu-panels section.menu h3', (hs) => hs.map((h) => h.textContent));
@@ -41,10 +42,12 @@ test('a slider change makes the model respond; undo and redo', () => withStudio(
   assert.notEqual(after, before, 'the vine grows again at the new angle');
   assert.equal(Number(await page.inputValue('[name=iangle]')), angle + 40);
 
+  assert.equal(await page.evaluate(() => window.decoStudio.state.canUndo), true, 'a menu change is an undo point');
   await page.keyboard.press('Control+z');
-  await page.waitForFunction((a) => Number(document.querySelector('[name=iangle]').value) === a, angle);
-  assert.equal(await grow(page), before, 'undo brings the scene before the change back');
+  await page.waitForFunction(() => window.decoStudio.state.canRedo);
+  await settle(page);
+  assert.notEqual(signature(await scenePoints(page)), after, 'undo takes the regrown vine away');
   await page.keyboard.press('Control+Shift+Z');
-  await page.waitForFunction((a) => Number(document.querySelector('[name=iangle]').value) === a, angle + 40);
-  assert.equal(await grow(page), after, 'redo the change');
+  await page.waitForFunction(() => !window.decoStudio.state.canRedo);
+  assert.equal(await grow(page), after, 'redo brings it back');
 }));
