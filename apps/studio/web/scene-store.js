@@ -1,0 +1,161 @@
+// The page's copy of the session's scene: module id → {renderId, handle, inactiveHandle, ops,
+// bounds, primitives, parts}, the draw order and the scene window, kept current by applying decoded DSF1 updates
+// (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
+// axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
+// Handles: the wire flags a whole module (bit0 handle, bit1 inactive handle), so a module that
+// draws both an active handle and inactive handle geometry carries both bits. The page takes bit0
+// as "has handles the user can pick" (picking is per primitive: `parts`, the boxes of a handle
+// module's primitives) and bit1 alone as "inactive handles only" (drawn as such, never picked).
+
+import { OP, SEG, opLength, forEachSegment, countPrimitives } from './dsf1.js';
+
+export class SceneStore {
+  constructor() {
+    this.modules = new Map();
+    this.order = [];       // module ids in draw order, as last sent (plus ids that arrived since)
+    this.sceneBBox = null;
+    this.yDown = false;
+    this.frame = -1;
+    this.primitives = 0;   // non-style ops of every module, kept as modules come and go
+    this.version = 0;      // increases with every applied update: the view redraws when it moved
+    this.appended = null;  // after apply: the ids the update appended when it only appended new
+                           // modules at the end of the draw order, same window (the view paints just those), else null
+  }
+
+  clear() {
+    this.modules.clear();
+    this.primitives = 0;
+    this.order = [];
+    this.appended = null;
+    this.version++;
+  }
+
+  // Applies one decoded frame; returns the ids whose drawing changed or went away.
+  apply(update) {
+    let appendOnly = !update.full && update.removed.length === 0 && update.order.length === 0 &&
+      update.yDown === this.yDown && sameBox(update.sceneBBox, this.sceneBBox);
+    if (update.full) { this.modules.clear(); this.order = []; this.primitives = 0; }
+    const touched = [];
+    for (const id of update.removed) {
+      const gone = this.modules.get(id);
+      if (!gone) continue;
+      this.primitives -= gone.primitives;
+      this.modules.delete(id);
+      touched.push(id);
+    }
+    for (const m of update.changed) {
+      const old = this.modules.get(m.id);
+      if (old) { appendOnly = false; this.primitives -= old.primitives; }
+      const isNew = !old;
+      const primitives = countPrimitives(m.ops);
+      this.primitives += primitives;
+      const parts = m.handle ? primitiveBounds(m.ops) : null;
+      this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
+                               ops: m.ops, bounds: parts ? parts.reduce(unionBounds, null) : opsBounds(m.ops), primitives, parts });
+      if (isNew && update.order.length === 0) this.order.push(m.id);
+      touched.push(m.id);
+    }
+    if (update.order.length > 0) this.order = update.order.slice();
+    else if (update.removed.length > 0) this.order = this.order.filter((id) => this.modules.has(id));
+    this.sceneBBox = update.sceneBBox;
+    this.yDown = update.yDown;
+    this.frame = update.frame;
+    this.appended = appendOnly ? update.changed.map((m) => m.id) : null;
+    this.version++;
+    return touched;
+  }
+
+  // Modules in draw order: the sent order first, then any module the order does not name (by id).
+  *drawOrder() {
+    const seen = new Set();
+    for (const id of this.order) {
+      const m = this.modules.get(id);
+      if (m && !seen.has(id)) { seen.add(id); yield m; }
+    }
+    if (seen.size === this.modules.size) return;
+    const rest = [...this.modules.keys()].filter((id) => !seen.has(id)).sort((a, b) => a - b);
+    for (const id of rest) yield this.modules.get(id);
+  }
+
+  primitiveCount() { return this.primitives; }
+
+  // The union of every module's bounds (null for an empty scene).
+  contentBounds() {
+    let box = null;
+    for (const m of this.modules.values()) box = unionBounds(box, m.bounds);
+    return box;
+  }
+
+  // The handle under (x, y): among the primitives of pickable handle modules whose boxes, grown by
+  // `tolerance` scene units, hold the point, the smallest by its longer side (a knob wins over the
+  // line it sits on; on a tie the topmost). {module, part (its index in module.parts), bounds} or null.
+  handleAt(x, y, tolerance) {
+    let hit = null, hitSize = Infinity;
+    for (const m of this.drawOrder()) {
+      if (!m.handle) continue;
+      m.parts.forEach((b, part) => {
+        if (!b || x < b.minX - tolerance || x > b.maxX + tolerance || y < b.minY - tolerance || y > b.maxY + tolerance) return;
+        const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
+        if (size <= hitSize) { hit = { module: m, part, bounds: b }; hitSize = size; }
+      });
+    }
+    return hit;
+  }
+}
+
+function sameBox(a, b) {
+  return a === b || (a !== null && b !== null && a.minX === b.minX && a.minY === b.minY && a.maxX === b.maxX && a.maxY === b.maxY);
+}
+
+export function unionBounds(a, b) {
+  if (!a) return b ? { ...b } : null;
+  if (!b) return a;
+  return { minX: Math.min(a.minX, b.minX), minY: Math.min(a.minY, b.minY),
+           maxX: Math.max(a.maxX, b.maxX), maxY: Math.max(a.maxY, b.maxY) };
+}
+
+// The box around every point the op at `at` draws (bezier control points included: a safe
+// bound); null for a style op.
+export function opBounds(ops, at) {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  const add = (x, y) => {
+    if (x < minX) minX = x; if (x > maxX) maxX = x;
+    if (y < minY) minY = y; if (y > maxY) maxY = y;
+  };
+  switch (ops[at]) {
+    case OP.polyline: case OP.polygon:
+      for (let i = 0, n = ops[at + 1]; i < n; i++) add(ops[at + 2 + 2 * i], ops[at + 3 + 2 * i]);
+      break;
+    case OP.circle: {
+      const r = Math.abs(ops[at + 3]);
+      add(ops[at + 1] - r, ops[at + 2] - r); add(ops[at + 1] + r, ops[at + 2] + r);
+      break;
+    }
+    case OP.bezier:
+      for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
+      break;
+    case OP.point: add(ops[at + 1], ops[at + 2]); break;
+    case OP.path:
+      forEachSegment(ops, at, (code, s) => {
+        if (code === SEG.move || code === SEG.line) add(ops[s + 1], ops[s + 2]);
+        else if (code === SEG.cubic) for (let i = 0; i < 3; i++) add(ops[s + 1 + 2 * i], ops[s + 2 + 2 * i]);
+      });
+      break;
+    default: break;
+  }
+  return minX <= maxX ? { minX, minY, maxX, maxY } : null;
+}
+
+// The boxes of each primitive (non-style op) of an op list, in order.
+export function primitiveBounds(ops) {
+  const boxes = [];
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style) boxes.push(opBounds(ops, at));
+  return boxes;
+}
+
+// The box around everything an op list draws (null when it draws nothing).
+export function opsBounds(ops) {
+  let box = null;
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) box = unionBounds(box, opBounds(ops, at));
+  return box;
+}
