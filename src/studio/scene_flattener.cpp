@@ -12,7 +12,12 @@ namespace {
 
 class Flattener : public PathCanvas {
  public:
-  Flattener(const Scene& scene, std::vector<ModuleOps>& out) : PathCanvas(scene.instances, Frame::identity()), modules_(out) {
+  Flattener(const Scene& scene, std::vector<ModuleOps>& out, TintedImages& tinted,
+            std::vector<std::pair<uint32_t, const Image*>>& newImages)
+      : PathCanvas(scene.instances, Frame::identity(), scene.images.get()),
+        modules_(out),
+        tinted_(tinted),
+        newImages_(newImages) {
     modules_.clear();
   }
 
@@ -154,6 +159,15 @@ class Flattener : public PathCanvas {
     put(ops, WireOp::Circle), put(ops, center);
     ops.push_back(static_cast<float>(radius));
   }
+  void emitImage(uint32_t id, const Image& image, const Affine2& m, const Style& style,
+                 const ImageBlending& blending) override {
+    if (skipping) return;
+    TintedImages::Entry entry = tinted_.get(id, image, tintOf(style, blending));
+    if (entry.isNew) newImages_.emplace_back(static_cast<uint32_t>(entry.index), entry.image);
+    std::vector<float>& ops = module().ops;
+    put(ops, WireOp::Image, static_cast<float>(entry.index));
+    for (double v : {m.xx, m.yx, m.xy, m.yy, m.x0, m.y0}) ops.push_back(static_cast<float>(v));
+  }
 
  private:
   template <class E>
@@ -202,6 +216,8 @@ class Flattener : public PathCanvas {
   }
 
   std::vector<ModuleOps>& modules_;
+  TintedImages& tinted_;
+  std::vector<std::pair<uint32_t, const Image*>>& newImages_;
   std::unordered_map<uint32_t, size_t> index_;
   static constexpr size_t kNone = ~size_t{0};
   size_t current_ = kNone;  // index into modules_
@@ -261,7 +277,7 @@ const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
   nextCache_.clear();
   reused_ = 0;
   try {
-    Flattener f(scene, current_);
+    Flattener f(scene, current_, tinted_, newImages_);
     std::span<const double> data = scene.frame.data;
     std::span<const std::string> strings = scene.frame.strings;
     size_t at = 0;

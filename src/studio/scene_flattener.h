@@ -18,9 +18,11 @@
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "render/scene.h"
+#include "render/tinted_images.h"
 
 namespace deco {
 
@@ -28,7 +30,8 @@ inline constexpr uint32_t kTopLevelId = 0;
 inline constexpr uint32_t kAfterModulesId = 0xffffffffu;
 
 // Opcodes of the op lists (the protocol's table).
-enum class WireOp : int { Style = 1, Polyline = 2, Polygon = 3, Circle = 4, Bezier = 5, Point = 6, Path = 7 };
+// Image: key, then the map from the image's pixels to scene coordinates (xx yx xy yy x0 y0).
+enum class WireOp : int { Style = 1, Polyline = 2, Polygon = 3, Circle = 4, Bezier = 5, Point = 6, Path = 7, Image = 8 };
 // Path segments inside a Path op.
 enum class WireSegment : int { Move = 0, Line = 1, Cubic = 2, Close = 3 };
 
@@ -54,6 +57,9 @@ class SceneFlattener {
   const std::vector<ModuleOps>& flatten(const Scene& scene);
   // How many modules the last flatten() took from the previous frame as they were.
   size_t reused() const { return reused_; }
+  // The images (RenderAPI::image, tinted as drawn) that Image ops refer to for the first time since
+  // this flattener was made, by key: a host sends each once, before the ops that use it.
+  std::vector<std::pair<uint32_t, const Image*>> takeNewImages() { return std::exchange(newImages_, {}); }
 
  private:
   struct Cached {
@@ -63,6 +69,8 @@ class SceneFlattener {
   std::vector<ModuleOps> current_, previous_;
   std::unordered_map<uint32_t, Cached> cache_, nextCache_;
   size_t reused_ = 0;
+  TintedImages tinted_;  // keys of Image ops: stable for the flattener's life
+  std::vector<std::pair<uint32_t, const Image*>> newImages_;
 };
 
 // One scene on its own (no previous frame). Throws CommandStreamError for a malformed scene.

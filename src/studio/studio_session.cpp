@@ -9,6 +9,7 @@
 
 #include "engine/engine.h"
 #include "engine/menu.h"
+#include "image/image.h"
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
 #include "script/script_error.h"
@@ -312,8 +313,14 @@ void StudioSession::sendFrame(bool force) {
   if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
   sentFrame_ = model_->frameNumber();
   const Scene& scene = model_->scene();
-  std::string update = diff_.encode(flattener_.flatten(scene), static_cast<uint32_t>(sentFrame_), scene.sceneBBox,
-                                    model_->options().yDown);
+  const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
+  for (auto [key, image] : flattener_.takeNewImages())
+    sendJson({{"type", "image"},
+              {"key", key},
+              {"width", image->width()},
+              {"height", image->height()},
+              {"png", base64(image->encode(ImageFileFormat::kPng))}});
+  std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->options().yDown);
   if (!update.empty()) outbox_.send(true, std::move(update));
 }
 
