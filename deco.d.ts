@@ -42,6 +42,8 @@ declare const kNumSimulationSteps: number;
 declare const kCancelled: number;
 /** Engine parameter (108): `Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel)`: a module N added from the produce of M, where M is connected to P under parentLabel, gets N → P under parentLabel and P → N under childLabel. */
 declare const kUpdateTopology: number;
+/** Engine parameter (109): the scene's y direction, `Engine.setParameter(kSceneYDown, 1)` for y down (a document: the Flash stage, a Photoshop fill), 0 for y up (the paper's figures). Hosts draw the scene that way unless told otherwise (`deco run --y-down` / `--y-up`); undeclared, `deco run` and the studio draw y up. */
+declare const kSceneYDown: number;
 /** Value of kInsertModule (120): new modules go to the end of the module list. */
 declare const kInsertAtEnd: number;
 /** Value of kInsertModule (121): new modules go right after the module that created them, in order. */

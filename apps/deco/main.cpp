@@ -57,7 +57,7 @@ struct RunOptions {
   std::string events;
   bool seedGiven = false;
   double margin = 0;
-  bool yDown = false;
+  bool yDown = false, yUp = false;
   bool quiet = false;
   bool normals = false;
 };
@@ -164,6 +164,14 @@ RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   return options;
 }
 
+// The output's y direction: --y-down or --y-up when given, else the scriptal's kSceneYDown, else
+// up (the paper's figures).
+bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
+  if (o.yDown) return false;
+  if (o.yUp) return true;
+  return !declaredYDown.value_or(false);
+}
+
 // --set NAME=VALUE (or OWNER.NAME=VALUE) as (name, value) pairs, in order.
 std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments) {
   std::vector<std::pair<std::string, std::string>> sets;
@@ -177,7 +185,7 @@ std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std
 
 // --events: replays an events file through a Session (src/host/session.h) and writes the final
 // scene; --boundary holds the shapes its click events click into.
-void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOptions& obj, const std::string& output) {
+void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
   EventLog log = readEventFile(o.events);
   SessionOptions options;
@@ -190,6 +198,7 @@ void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOption
   session.load(o.scriptal, parseSets(o.sets));
   if (!o.boundary.empty()) session.loadShapes(o.boundary);
   session.replay(log, std::filesystem::path(o.events).parent_path());
+  out.yUp = outputYUp(o, session.engine().sceneYDown());
   writeScene(session.scene(), out, obj, output);
 }
 
@@ -200,7 +209,7 @@ void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOption
   if (!o.size.empty()) std::tie(out.width, out.height) = parseSize(o.size);
   out.background = parseBackground(o.background);
   out.margin = o.margin;
-  out.yUp = !o.yDown;
+  if (o.yDown && o.yUp) throw UsageError("--y-down and --y-up contradict each other");
   ObjOptions obj;
   obj.normals = o.normals;
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
@@ -247,6 +256,7 @@ void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOption
     progress.update(done + 1, engine.moduleCount());
     if (!o.frames.empty()) {
       scene.sceneBBox = engine.sceneBBox();
+      out.yUp = outputYUp(o, engine.sceneYDown());
       writeScene(scene, out, obj, framePath(o.frames, done + 1));
     }
   }
@@ -259,6 +269,7 @@ void replayEvents(const RunOptions& o, const OutputOptions& out, const ObjOption
     engine.renderPass(recorder);
   }
   scene.sceneBBox = engine.sceneBBox();
+  out.yUp = outputYUp(o, engine.sceneYDown());
   writeScene(scene, out, obj, output);
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
@@ -301,7 +312,9 @@ int main(int argc, char** argv) {
                      "(with --events: the shapes its click events click into)");
   runCmd->add_option("--events", o.events,
                      "Replay an events file (recorded input: strokes, clicks, undo…; see the README) and write the final scene");
-  runCmd->add_flag("--y-down", o.yDown, "Scene y points down (documents); the default is y up, as in the paper");
+  runCmd->add_flag("--y-down", o.yDown,
+                   "Scene y points down (documents); the default is the scriptal's kSceneYDown, else y up, as in the paper");
+  runCmd->add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
 

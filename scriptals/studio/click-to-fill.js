@@ -15,8 +15,9 @@
 //   stores its circle in the environment under the Disc.
 // Random choices come from the engine's generator: the same clicks give the same picture.
 //
-// The scene is the SVG page of the shapes (user units, y down): run it with --y-down.
-//   deco run scriptals/studio/click-to-fill.js --y-down --boundary scriptals/studio/shapes.svg \
+// The scene is the SVG page of the shapes (user units, y down), declared with kSceneYDown, so
+// deco run and the studio draw it the way the shapes were drawn:
+//   deco run scriptals/studio/click-to-fill.js --boundary scriptals/studio/shapes.svg \
 //     --events scriptals/studio/events/click-to-fill.json -o filled.svg
 // In the studio: load shapes.svg as the shapes to click into, then click inside them.
 
@@ -25,6 +26,7 @@ var kPalettes = [[[0.93, 0.36, 0.45], [0.98, 0.72, 0.25]], [[0.25, 0.5, 0.85], [
                  [[0.55, 0.35, 0.75], [0.95, 0.55, 0.7]]]
 
 Engine.setSceneBBox(0, 600, 0, 400)
+Engine.setParameter(kSceneYDown, 1)
 Engine.addEnvironment("Collision")
 Engine.setParameter(kRunSimulation, 1)
 

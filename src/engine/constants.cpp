@@ -30,7 +30,7 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BBoxScale),          DECO_CONSTANT(CommandNewGroup),
     DECO_CONSTANT(CommandNextFrame),   DECO_CONSTANT(EmptyFrame),
     DECO_CONSTANT(psStartTask),        DECO_CONSTANT(psFinishTask),
-    DECO_CONSTANT(UpdateTopology),     DECO_CONSTANT(DelayedUpdates),
+    DECO_CONSTANT(UpdateTopology),     DECO_CONSTANT(SceneYDown),     DECO_CONSTANT(DelayedUpdates),
     DECO_CONSTANT(SymmetryLabel),
     DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
     DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),

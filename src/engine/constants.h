@@ -30,6 +30,9 @@ inline constexpr int NumSimulationSteps = 106;
 inline constexpr int Cancelled = 107;
 // Engine.setParameter(kUpdateTopology, topology, parentLabel, childLabel) (handled in JS).
 inline constexpr int UpdateTopology = 108;
+// The scene's y direction as the scriptal declares it: 1 down (a document: Flash stage, Photoshop),
+// 0 up (the paper's figures). Hosts use it unless told otherwise (deco run --y-down / --y-up).
+inline constexpr int SceneYDown = 109;
 // Values of InsertModule.
 inline constexpr int InsertAtEnd = 120;
 inline constexpr int KeepInPlace = 121;

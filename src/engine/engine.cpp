@@ -178,6 +178,7 @@ void Engine::setParameter(int parameter, double value) {
       numSimulationSteps_ = value;
       break;
     case k::Cancelled: cancelled_ = flag(value); break;
+    case k::SceneYDown: sceneYDown_ = flag(value); break;
     default: throw EngineError("unknown engine parameter " + std::to_string(parameter));
   }
 }
@@ -191,6 +192,7 @@ double Engine::getParameter(int parameter) const {
     case k::RunSimulation: return runSimulation_;
     case k::NumSimulationSteps: return numSimulationSteps_;
     case k::Cancelled: return cancelled_;
+    case k::SceneYDown: return sceneYDown_.value_or(false);
     default: throw EngineError("unknown engine parameter " + std::to_string(parameter));
   }
 }

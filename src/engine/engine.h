@@ -171,6 +171,8 @@ class Engine {
   void renderPass(RenderAPI& target);
   // True while some module still wants its produce called.
   bool active() const;
+  // kSceneYDown as the scriptal declared it; nullopt when it did not (the host decides).
+  std::optional<bool> sceneYDown() const { return sceneYDown_; }
   // True from the start of a produce pass to its end (its endProducePass hook included).
   bool inProducePass() const { return inProduce_; }
   uint64_t stepCount() const { return step_; }
@@ -258,6 +260,7 @@ class Engine {
   bool runSimulation_ = false;
   double numSimulationSteps_ = 0;
   bool cancelled_ = false;
+  std::optional<bool> sceneYDown_;  // kSceneYDown, unset until the scriptal declares it
 };
 
 }  // namespace deco

@@ -343,6 +343,11 @@ std::optional<SceneBBox> Session::sceneBBox() const {
   return model_ ? model_->engine.sceneBBox() : std::nullopt;
 }
 
+bool Session::yDown() const {
+  std::optional<bool> declared = model_ ? model_->engine.sceneYDown() : std::nullopt;
+  return declared.value_or(options_.yDown);
+}
+
 ScriptRuntime& Session::runtime() const { return *model().runtime; }
 Engine& Session::engine() const { return model().engine; }
 

@@ -54,8 +54,9 @@ namespace deco {
 
 struct SessionOptions {
   uint32_t seed = 1;
-  // The y direction of the host mode, for output: the paper's scriptals and the ones here are
-  // y up (the default); a document-style host (Flash stage, pattern fill) is y down.
+  // The y direction of the host mode, for output, when the scriptal does not declare one
+  // (kSceneYDown): the paper's scriptals are y up (the default); a document-style host (Flash
+  // stage, pattern fill) is y down.
   bool yDown = false;
   double stepTimeLimitSeconds = 2;  // runaway budget per step
   size_t maxModules = 10'000'000;
@@ -136,6 +137,8 @@ class Session {
   uint64_t stepCount() const;
   size_t moduleCount() const;
   std::optional<SceneBBox> sceneBBox() const;
+  // The scene's y direction: the scriptal's kSceneYDown when it declared one, else options().yDown.
+  bool yDown() const;
   const SessionOptions& options() const { return options_; }
   std::vector<ExposedGeometryEntry> exposed() const;
   const EventLog& recording() const { return recording_; }

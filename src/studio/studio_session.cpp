@@ -298,7 +298,7 @@ void StudioSession::sendOpened() {
                  {"root", openRoot_ ? json(*openRoot_) : json(nullptr)},
                  {"name", model_->scriptal().filename().string()},
                  {"sceneBBox", box ? json::array({box->min.x, box->min.y, box->max.x, box->max.y}) : json(nullptr)},
-                 {"yDown", model_->options().yDown},
+                 {"yDown", model_->yDown()},
                  {"exposed", json::array()}};
   size_t i = 0;
   for (const auto& e : model_->exposed())
@@ -320,7 +320,7 @@ void StudioSession::sendFrame(bool force) {
               {"width", image->width()},
               {"height", image->height()},
               {"png", base64(image->encode(ImageFileFormat::kPng))}});
-  std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->options().yDown);
+  std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->yDown());
   if (!update.empty()) outbox_.send(true, std::move(update));
 }
 
@@ -364,7 +364,7 @@ void StudioSession::pollReload() {
 void StudioSession::exportScene(const std::string& format) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
   OutputOptions out;
-  out.yUp = !model_->options().yDown;
+  out.yUp = !model_->yDown();
   const Scene& scene = model_->scene();
   std::string data = format == "svg" ? renderSvg(scene, out) : format == "png" ? renderPng(scene, out) : renderPdf(scene, out);
   static const std::map<std::string, std::string> mime = {

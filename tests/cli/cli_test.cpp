@@ -518,3 +518,24 @@ TEST_F(Cli, EventsAScriptalErrorInAnInteractionIsReportedWithItsPosition) {
 }
 
 }  // namespace
+
+// ---- the scene's y direction --------------------------------------------------------------
+
+// kSceneYDown declares the direction: the same picture as --y-down without it; --y-up overrides
+// the declaration; both flags at once are a usage error.
+TEST_F(Cli, TheScriptalDeclaresItsYDirection) {
+  const std::string body = "Engine.setSceneBBox(0, 10, 0, 10)\nRenderAPI.Line(1, 1, 4, 8)\n";
+  write("plain.js", body);
+  write("declared.js", "Engine.setParameter(kSceneYDown, 1)\n" + body);
+  ASSERT_EQ(deco("run plain.js -q -o up.svg").exitCode, 0);
+  ASSERT_EQ(deco("run plain.js -q --y-down -o down.svg").exitCode, 0);
+  ASSERT_EQ(deco("run declared.js -q -o declared.svg").exitCode, 0);
+  ASSERT_EQ(deco("run declared.js -q --y-up -o forced-up.svg").exitCode, 0);
+  EXPECT_NE(read("up.svg"), read("down.svg"));
+  EXPECT_EQ(read("declared.svg"), read("down.svg"));
+  EXPECT_EQ(read("forced-up.svg"), read("up.svg"));
+  CliRun both = deco("run plain.js -q --y-down --y-up -o both.svg");
+  EXPECT_EQ(both.exitCode, 2);
+  EXPECT_TRUE(contains(both.err, "--y-down and --y-up")) << both.err;
+  EXPECT_FALSE(exists("both.svg"));
+}
