@@ -2,10 +2,14 @@
 // scene_diff.h): the binary update decoded back and checked against the protocol.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <cstring>
 
 #include "engine/constants.h"
+#include "image/image.h"
+#include "render/image_library.h"
 #include "render/scene.h"
 #include "studio/scene_diff.h"
 #include "studio/scene_flattener.h"
@@ -339,6 +343,52 @@ TEST(SceneFlattener, ReusesUnchangedModulesAndGivesWhatAFreshFlattenGives) {
     size_t expected[] = {0, 3, 1, 3};
     EXPECT_EQ(cached.reused(), expected[f]) << "frame " << f;
   }
+}
+
+}  // namespace
+}  // namespace deco
+
+namespace deco {
+namespace {
+
+// A module drawing an Image (RenderAPI::image) gives one op 8 — its key and the pixel-to-scene
+// map — and one new image for the host to send; the next frame drawing it again gives none.
+TEST(SceneFlattener, ImageOpAndItsImageOnce) {
+  auto picture = std::make_shared<Image>(3, 2);
+  picture->at(1, 1) = Rgba{1, 0, 0, 1};
+  auto frame = [&] {
+    Scene scene;
+    scene.images = std::make_shared<ImageLibrary>();
+    uint32_t id = scene.images->add(picture);
+    SceneRecorder r(scene);
+    r.beginModule(4);
+    r.translate({10, 20, 0});
+    r.image(id);
+    r.endModule();
+    return scene;
+  };
+  SceneFlattener flattener;
+  Scene first = frame();
+  const std::vector<ModuleOps>& modules = flattener.flatten(first);
+  ASSERT_EQ(modules.size(), 1u);
+  const std::vector<float> ops = modules[0].ops;  // a copy: the next flatten() replaces the lists
+  auto image = std::find(ops.begin(), ops.end(), float(WireOp::Image));
+  ASSERT_NE(image, ops.end());
+  ASSERT_EQ(ops.end() - image, 8);  // the module's last op: opcode, key, 6 map floats
+  auto news = flattener.takeNewImages();
+  ASSERT_EQ(news.size(), 1u);
+  EXPECT_EQ(float(news[0].first), image[1]);
+  EXPECT_EQ(news[0].second->width(), 3);
+  EXPECT_EQ(news[0].second->height(), 2);
+  EXPECT_EQ(news[0].second->at(1, 1), (Rgba{1, 0, 0, 1}));
+  // Pixel (u, v) lands at (u + 10, v + 20): the translation, no scale.
+  EXPECT_EQ(std::vector<float>(image + 2, image + 8), (std::vector<float>{1, 0, 0, 1, 10, 20}));
+
+  Scene second = frame();
+  const std::vector<ModuleOps>& again = flattener.flatten(second);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].ops, ops);
+  EXPECT_TRUE(flattener.takeNewImages().empty());
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ const mac = /Mac|iPhone|iPad/.test(navigator.platform);
 
 const store = new SceneStore();
 const view = new SceneView($('#view'), store);
+store.images.onReady = () => view.imagesChanged();
 const shapes = new ShapesOverlay();
 view.addOverlay((ctx, unit, pointer) => shapes.paint(ctx, unit, pointer));
 const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
@@ -36,6 +37,7 @@ const state = { connected: false, opened: null, running: false, canUndo: false, 
 const log = new LogPanel($('#log-list'), (location) => peek.show(location, state.opened));
 const peek = new SourcePeek($('#peek-dialog'));
 const pageError = (error) => log.add({ level: 'error', text: error.message ?? String(error) });
+store.images.onError = pageError;
 const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => send('menu', { owner, name, value }), pageError);
 const symbols = new SymbolsPanel($('#symbols'), send, readText);
 const help = new HelpOverlay($('#help-dialog'), mac);
@@ -95,6 +97,7 @@ function refreshChrome() {
 client.addEventListener('status', ({ detail }) => {
   state.connected = detail === 'open';
   if (detail === 'open') {
+    store.images.clear();
     // A new connection is a new session: bring back what was open.
     if (state.lastOpen) send('open', state.lastOpen);
     if (state.lastShapes) send('shapes', { svg: state.lastShapes });
@@ -130,6 +133,7 @@ client.addEventListener('message', ({ detail: m }) => {
       Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame });
       break;
     case 'log': log.add(m); break;
+    case 'image': try { store.images.add(m); } catch (error) { pageError(error); } break;
     case 'file': saveFileMessage(m); log.add({ level: 'info', text: `exported ${m.name}` }); break;
     case 'recording': {
       const base = (state.opened?.name ?? 'session').replace(/\.[^.]*$/, '');

@@ -11,7 +11,7 @@ export const FLAG_FULL = 1;
 export const MODULE_HANDLE = 1;
 export const MODULE_INACTIVE_HANDLE = 2;
 
-export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6, path: 7 });
+export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6, path: 7, image: 8 });
 
 // Segment codes inside a path op (7): move x y, line x y, cubic x1 y1 x2 y2 x y, close.
 export const SEG = Object.freeze({ move: 0, line: 1, cubic: 2, close: 3 });
@@ -30,6 +30,7 @@ export function opLength(ops, at) {
     case OP.circle: return 4;
     case OP.bezier: return 9;
     case OP.point: return 3;
+    case OP.image: return 8;  // key, xx yx xy yy x0 y0
     case OP.path: {
       const m = ops[at + 2];
       if (!(m >= 0) || !Number.isInteger(m)) throw new Error(`op at float ${at}: path length ${m} is not a count`);

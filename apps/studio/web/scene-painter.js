@@ -4,7 +4,10 @@
 // zoom (non-scaling): the width is divided by the current px-per-unit scale; round caps, miter
 // joins with limit 4, as the SVG export (docs/studio-protocol.md, "Ops"). Runs merge only where
 // merging cannot change the picture: consecutive strokes of one opaque style, and consecutive
-// fills of one opaque style without a stroke. Handles get a distinct overlay (handleStyle).
+// fills of one opaque style without a stroke. Handles get a distinct overlay (handleStyle). An
+// image op (8) draws its picture (image-store.js, by key) with the op's pixel-to-scene map composed
+// with the context's transform; a picture whose bitmap is not decoded yet is skipped (the page
+// repaints when it arrives).
 
 import { OP, SEG, opLength, forEachSegment } from './dsf1.js';
 
@@ -75,6 +78,10 @@ export function compileOps(ops) {
         });
         break;
       }
+      case OP.image:
+        runs.push({ mode: 'image', style, key: ops[at + 1], matrix: Array.from(ops.subarray(at + 2, at + 8)) });
+        run = null;
+        break;
       case OP.point: {
         // A dot of the line width's diameter in the stroke colour (a zero-length round-capped
         // stroke); its radius depends on the zoom, so it is built at paint time.
@@ -101,7 +108,9 @@ const handleStyle = { stroke: 'rgba(21,101,192,1)', fill: 'rgba(21,101,192,0.18)
 // The context's current colours and width: setting a colour parses a CSS string, so runs set only
 // what differs from the previous run (one Pen per paint pass).
 class Pen {
-  constructor(ctx, unit) { this.ctx = ctx; this.unit = unit; this.fill = null; this.stroke = null; this.width = -1; }
+  constructor(ctx, unit, images = null) {
+    this.ctx = ctx; this.unit = unit; this.images = images; this.fill = null; this.stroke = null; this.width = -1;
+  }
   setFill(colour) { if (colour !== this.fill) { this.ctx.fillStyle = colour; this.fill = colour; } }
   setStroke(colour, width) {
     if (colour !== this.stroke) { this.ctx.strokeStyle = colour; this.stroke = colour; }
@@ -114,6 +123,16 @@ function paintRuns(pen, runs) {
   const ctx = pen.ctx;
   for (const r of runs) {
     const s = r.style;
+    if (r.mode === 'image') {
+      const bitmap = pen.images?.bitmap(r.key);
+      if (!bitmap) continue;
+      ctx.save();  // restores the pen's colours and width as they were
+      ctx.transform(...r.matrix);
+      ctx.imageSmoothingEnabled = true;
+      ctx.drawImage(bitmap, 0, 0);
+      ctx.restore();
+      continue;
+    }
     if (r.mode === 'points') {
       pen.setFill(s.stroke);
       const radius = s.width * pen.unit / 2;
@@ -133,13 +152,13 @@ function paintRuns(pen, runs) {
 // A handle module: its own drawing, then a halo of its geometry — blue, or dashed grey for inactive
 // handles only (scene-store.js: the wire's flags are per module) — and, under the pointer, a ring
 // around the hovered primitive.
-function paintHandle(ctx, module, runs, unit, hoveredPart) {
-  paintRuns(new Pen(ctx, unit), runs);
+function paintHandle(ctx, module, runs, unit, hoveredPart, images) {
+  paintRuns(new Pen(ctx, unit, images), runs);
   const inactive = !module.handle;
   ctx.strokeStyle = inactive ? handleStyle.inactive : handleStyle.stroke;
   ctx.lineWidth = 2 * unit;
   ctx.setLineDash(inactive ? [4 * unit, 3 * unit] : []);
-  for (const r of runs) if (r.mode !== 'points') ctx.stroke(r.path);
+  for (const r of runs) if (r.path) ctx.stroke(r.path);
   ctx.setLineDash([]);
   const b = hoveredPart === null ? null : module.parts?.[hoveredPart];
   if (!b) return;
@@ -160,13 +179,14 @@ function setLineStyle(ctx) {
 
 // Paints every module but the handles, in draw order.
 export function paintScene(ctx, store, unit) {
-  paintModules(ctx, store.drawOrder(), unit);
+  paintModules(ctx, store.drawOrder(), unit, store.images);
 }
 
-// Paints the given modules (an iterable, in order), leaving out handles.
-export function paintModules(ctx, modules, unit) {
+// Paints the given modules (an iterable, in order), leaving out handles; `images`: the
+// ImageStore image ops draw from.
+export function paintModules(ctx, modules, unit, images = null) {
   setLineStyle(ctx);
-  const pen = new Pen(ctx, unit);
+  const pen = new Pen(ctx, unit, images);
   for (const m of modules) if (!isHandleModule(m)) paintRuns(pen, runsOf(m));
 }
 
@@ -177,6 +197,6 @@ const isHandleModule = (m) => m.handle || m.inactiveHandle;
 export function paintHandles(ctx, store, unit, hovered = null) {
   setLineStyle(ctx);
   for (const m of store.drawOrder()) {
-    if (isHandleModule(m)) paintHandle(ctx, m, runsOf(m), unit, hovered?.module.id === m.id ? hovered.part : null);
+    if (isHandleModule(m)) paintHandle(ctx, m, runsOf(m), unit, hovered?.module.id === m.id ? hovered.part : null, store.images);
   }
 }

@@ -1,6 +1,7 @@
 // The page's copy of the session's scene: module id → {renderId, handle, inactiveHandle, ops,
 // bounds, primitives, parts}, the draw order and the scene window, kept current by applying decoded DSF1 updates
-// (dsf1.js) in frame order. Pure (no DOM): the view draws from it, the tests read it. Bounds are
+// (dsf1.js) in frame order, and the `image` messages' pictures (image-store.js: an image op's
+// bounds need its picture's size, which arrives before the update that uses it). Pure (no DOM): the view draws from it, the tests read it. Bounds are
 // axis-aligned boxes in scene units ({minX, minY, maxX, maxY}, null when a module draws nothing).
 // Handles: the wire flags a whole module (bit0 handle, bit1 inactive handle), so a module that
 // draws both an active handle and inactive handle geometry carries both bits. The page takes bit0
@@ -8,9 +9,11 @@
 // module's primitives) and bit1 alone as "inactive handles only" (drawn as such, never picked).
 
 import { OP, SEG, opLength, forEachSegment, countPrimitives } from './dsf1.js';
+import { ImageStore } from './image-store.js';
 
 export class SceneStore {
-  constructor() {
+  constructor(images = new ImageStore()) {
+    this.images = images;  // key → picture of the image ops (op 8)
     this.modules = new Map();
     this.order = [];       // module ids in draw order, as last sent (plus ids that arrived since)
     this.sceneBBox = null;
@@ -49,9 +52,10 @@ export class SceneStore {
       const isNew = !old;
       const primitives = countPrimitives(m.ops);
       this.primitives += primitives;
-      const parts = m.handle ? primitiveBounds(m.ops) : null;
+      const sizeOf = (key) => this.images.size(key);
+      const parts = m.handle ? primitiveBounds(m.ops, sizeOf) : null;
       this.modules.set(m.id, { id: m.id, renderId: m.renderId, handle: m.handle, inactiveHandle: m.inactiveHandle,
-                               ops: m.ops, bounds: parts ? parts.reduce(unionBounds, null) : opsBounds(m.ops), primitives, parts });
+                               ops: m.ops, bounds: parts ? parts.reduce(unionBounds, null) : opsBounds(m.ops, sizeOf), primitives, parts });
       if (isNew && update.order.length === 0) this.order.push(m.id);
       touched.push(m.id);
     }
@@ -115,8 +119,9 @@ export function unionBounds(a, b) {
 }
 
 // The box around every point the op at `at` draws (bezier control points included: a safe
-// bound); null for a style op.
-export function opBounds(ops, at) {
+// bound); null for a style op. An image op's box is that of its picture's four corners mapped to
+// the scene; sizeOf(key) → {width, height} (null when unknown: then only its origin).
+export function opBounds(ops, at, sizeOf = () => null) {
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   const add = (x, y) => {
     if (x < minX) minX = x; if (x > maxX) maxX = x;
@@ -135,6 +140,13 @@ export function opBounds(ops, at) {
       for (let i = 0; i < 4; i++) add(ops[at + 1 + 2 * i], ops[at + 2 + 2 * i]);
       break;
     case OP.point: add(ops[at + 1], ops[at + 2]); break;
+    case OP.image: {
+      const [xx, yx, xy, yy, x0, y0] = ops.subarray(at + 2, at + 8);
+      const size = sizeOf(ops[at + 1]);
+      const w = size ? size.width : 0, h = size ? size.height : 0;
+      for (const [u, v] of [[0, 0], [w, 0], [0, h], [w, h]]) add(xx * u + xy * v + x0, yx * u + yy * v + y0);
+      break;
+    }
     case OP.path:
       forEachSegment(ops, at, (code, s) => {
         if (code === SEG.move || code === SEG.line) add(ops[s + 1], ops[s + 2]);
@@ -147,15 +159,15 @@ export function opBounds(ops, at) {
 }
 
 // The boxes of each primitive (non-style op) of an op list, in order.
-export function primitiveBounds(ops) {
+export function primitiveBounds(ops, sizeOf) {
   const boxes = [];
-  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style) boxes.push(opBounds(ops, at));
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style) boxes.push(opBounds(ops, at, sizeOf));
   return boxes;
 }
 
 // The box around everything an op list draws (null when it draws nothing).
-export function opsBounds(ops) {
+export function opsBounds(ops, sizeOf) {
   let box = null;
-  for (let at = 0; at < ops.length; at += opLength(ops, at)) box = unionBounds(box, opBounds(ops, at));
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) box = unionBounds(box, opBounds(ops, at, sizeOf));
   return box;
 }

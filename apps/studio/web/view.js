@@ -80,6 +80,12 @@ export class SceneView {
     this.invalidate();
   }
 
+  // A picture of an image op arrived (decoded): the cache is painted anew.
+  imagesChanged() {
+    this.cacheView = null;
+    this.invalidate();
+  }
+
   // Called after each scene update: the first frame with a window fits the view.
   sceneChanged() {
     if (this.transform.yDown !== this.store.yDown) { this.transform.yDown = this.store.yDown; this.fitted = false; }
@@ -93,7 +99,7 @@ export class SceneView {
     const c = this.cacheView;
     const ctx = this.cacheCtx;
     ctx.setTransform(this.dpr * c.scale, 0, 0, this.dpr * this.transform.ySign * c.scale, this.dpr * c.tx, this.dpr * c.ty);
-    paintModules(ctx, ids.map((id) => this.store.modules.get(id)), 1 / c.scale);
+    paintModules(ctx, ids.map((id) => this.store.modules.get(id)), 1 / c.scale, this.store.images);
   }
 
   // Paints the scene (background, scene window, every module but handles) into the cache.
