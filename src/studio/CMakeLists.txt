@@ -7,6 +7,7 @@ add_library(deco_studio STATIC
   scene_diff.cpp
   library_roots.cpp
   client_message.cpp
+  studio_fill.cpp
   studio_session.cpp
   http_server.cpp
   studio_command.cpp)

@@ -161,6 +161,33 @@ ClientMessage parseClientMessage(std::string_view text) {
     if (type == name) return Control{kind};
   if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf"})};
   if (type == "recording") return Recording{};
+  if (type == "fill") {
+    Fill fill{f.string("path"), f.index("root"), f.string("pattern"), 0, 0, {}, 1};
+    for (auto [name, side] : {std::pair{"width", &fill.width}, {"height", &fill.height}}) {
+      const json& v = f.require(name);
+      if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > kMaxFillSide)
+        f.fail(name, "must be an integer from 1 to " + std::to_string(kMaxFillSide));
+      *side = v.get<int>();
+    }
+    double seed = f.number("seed", 1, 0, 4294967295.0);
+    if (seed != std::floor(seed)) f.fail("seed", "must be an integer");
+    fill.seed = static_cast<uint32_t>(seed);
+    if (const json* values = f.find("values")) {
+      if (!values->is_array()) f.fail("values", "must be an array of {owner, name, value}");
+      for (size_t i = 0; i < values->size(); ++i) {
+        const json& item = (*values)[i];
+        if (!item.is_object()) f.fail("values", "must be an array of {owner, name, value}");
+        try {
+          Fields v(item, "fill");
+          fill.values.push_back(Menu{v.string("owner"), v.string("name"), menuValue(v)});
+        } catch (const MessageError& e) {
+          throw MessageError{"fill: values[" + std::to_string(i) + "]: " + e.message.substr(e.message.find(' ') + 1),
+                             "values", "fill"};
+        }
+      }
+    }
+    return fill;
+  }
   throw MessageError{"unknown message type \"" + type + "\"", "type", type};
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,7 @@
 namespace deco {
 
 inline constexpr size_t kMaxClientMessageBytes = 1 << 20;
+inline constexpr int kMaxFillSide = 8192;  // a `fill` area's width and height
 
 struct MessageError {
   std::string message;
@@ -39,11 +41,20 @@ enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
 struct Control { ControlKind kind; };
 struct Export { std::string format; };  // svg, png or pdf
 struct Recording {};
+// The pattern-fill mode: `pattern` a path in `root`, or a "data:image/png;base64," URL.
+struct Fill {
+  std::string path;
+  size_t root;
+  std::string pattern;
+  int width, height;
+  std::vector<Menu> values;
+  uint32_t seed;
+};
 }  // namespace msg
 
 using ClientMessage = std::variant<msg::OpenLibrary, msg::OpenSource, msg::Pointer, msg::Key, msg::Click, msg::Shapes,
                                    msg::Symbol, msg::EnableSymbol, msg::Menu, msg::Control, msg::Export,
-                                   msg::Recording>;
+                                   msg::Recording, msg::Fill>;
 
 ClientMessage parseClientMessage(std::string_view text);
 

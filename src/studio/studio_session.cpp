@@ -13,6 +13,7 @@
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
 #include "script/script_error.h"
+#include "studio/studio_fill.h"
 
 namespace deco {
 
@@ -248,6 +249,8 @@ void StudioSession::apply(const ClientMessage& message) {
     }
   } else if (auto* m = std::get_if<Export>(&message)) {
     exportScene(m->format);
+  } else if (auto* m = std::get_if<Fill>(&message)) {
+    fillPattern(*m);
   } else if (std::holds_alternative<Recording>(message)) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
   } else if (auto* m = std::get_if<Menu>(&message)) {
@@ -258,6 +261,20 @@ void StudioSession::apply(const ClientMessage& message) {
     }
     sendMenus();
   }
+}
+
+void StudioSession::fillPattern(const msg::Fill& request) {
+  StudioFillContext context{config_.roots, config_.stepTimeLimitSeconds,
+                            [this](LogLevel level, const std::string& text) { log(level, text); },
+                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); }};
+  StudioFillResult fill = runStudioFill(request, context);
+  sendJson({{"type", "fill"},
+            {"path", request.path},
+            {"root", request.root},
+            {"width", fill.width},
+            {"height", fill.height},
+            {"png", base64(fill.png)},
+            {"panels", menusJson(fill.menus)}});
 }
 
 void StudioSession::sendMenus() {

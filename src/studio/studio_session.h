@@ -24,6 +24,7 @@
 #include "studio/client_message.h"
 #include "studio/library_roots.h"
 #include "studio/scene_diff.h"
+#include "engine/menu.h"
 #include "host/session.h"
 
 namespace deco {
@@ -75,6 +76,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void log(LogLevel level, const std::string& text);
   void pollReload();
   void exportScene(const std::string& format);
+  void fillPattern(const msg::Fill& request);  // replies with a `fill` message
   bool flowing() const;
   // Writes `text` as `name` into the session's own folder; returns its path.
   std::filesystem::path writeWorkFile(const std::string& name, const std::string& text);
@@ -103,5 +105,8 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
 nlohmann::json logMessage(LogLevel level, const std::string& text);
 
 std::string base64(std::string_view data);
+
+// The `menus` message's panels (docs/studio-protocol.md).
+nlohmann::json menusJson(const std::vector<MenuPanel>& panels);
 
 }  // namespace deco

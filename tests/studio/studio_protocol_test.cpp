@@ -14,6 +14,8 @@
 #include "studio/http_server.h"
 #include "studio/client_message.h"
 #include "studio/scene_diff.h"
+#include "studio/studio_fill.h"
+#include "studio/studio_session.h"
 #include "studio_client.h"
 
 namespace deco {
@@ -402,6 +404,128 @@ TEST_F(StudioServerTest, AReloadKeepsTheMenuValues) {
       EXPECT_EQ(item["value"], 40);
     }
   EXPECT_TRUE(found);
+}
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// What `deco fill` writes for the same scriptal, pattern, size, values and seed.
+std::string decoFill(const std::string& scriptal, const std::string& pattern, const std::string& size,
+                     const std::vector<std::string>& sets, const fs::path& output) {
+  std::string command = std::string(DECO_BINARY) + " fill -q " + scriptal + " --pattern " + pattern + " --size " + size +
+                        " --seed 3 -o " + output.string();
+  for (const std::string& set : sets) command += " --set " + set;
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return readFile(output);
+}
+
+// The studio's pattern-fill mode: the PNG is the one deco fill writes; a menu change (the values)
+// runs it again; the panels come with it; bad requests are error replies naming the field.
+TEST_F(StudioServerTest, PatternFillIsDecoFillAndAMenuChangeRerunsIt) {
+  WsClient ws(port());
+  const fs::path scriptals = fs::path(DECO_SOURCE_DIR) / "scriptals";
+  json request = {{"type", "fill"}, {"root", 0}, {"path", "patterns/brick-fill.js"}, {"pattern", "patterns/brick.png"},
+                  {"width", 160}, {"height", 100}, {"seed", 3}};
+  ws.send(request);
+  auto fill = ws.until("fill", 30);
+  ASSERT_TRUE(fill);
+  EXPECT_EQ((*fill)["width"], 160);
+  EXPECT_EQ((*fill)["height"], 100);
+  EXPECT_EQ((*fill)["path"], "patterns/brick-fill.js");
+  std::string png = base64Decode((*fill)["png"].get<std::string>());
+  std::string expected = decoFill((scriptals / "patterns/brick-fill.js").string(), (scriptals / "patterns/brick.png").string(),
+                                  "160x100", {}, root_ / "expected.png");
+  EXPECT_EQ(png, expected) << "the fill's PNG is deco fill's, byte for byte";
+  json offset;
+  for (auto& panel : (*fill)["panels"])
+    for (auto& item : panel["items"])
+      if (item["name"] == "offset") offset = item, offset["owner"] = panel["owner"];
+  ASSERT_FALSE(offset.is_null()) << (*fill)["panels"].dump();
+  EXPECT_EQ(offset["owner"], "modelParameters");
+  EXPECT_EQ(offset["value"], 50);
+
+  // A menu change: the same request with the value, a different picture — deco fill's with --set.
+  request["values"] = json::array({{{"owner", "modelParameters"}, {"name", "offset"}, {"value", 20}}});
+  ws.send(request);
+  auto changed = ws.until("fill", 30);
+  ASSERT_TRUE(changed);
+  std::string moved = base64Decode((*changed)["png"].get<std::string>());
+  EXPECT_NE(moved, png);
+  EXPECT_EQ(moved, decoFill((scriptals / "patterns/brick-fill.js").string(), (scriptals / "patterns/brick.png").string(),
+                            "160x100", {"modelParameters.offset=20"}, root_ / "moved.png"));
+  for (auto& item : (*changed)["panels"][0]["items"]) {
+    if (item["name"] == "offset") {
+      EXPECT_EQ(item["value"], 20);
+    }
+  }
+
+  // A dropped PNG (a data URL) fills as the library file does.
+  json dropped = request;
+  dropped["pattern"] = "data:image/png;base64," + base64(readFile(scriptals / "patterns/brick.png"));
+  ws.send(dropped);
+  auto fromDrop = ws.until("fill", 30);
+  ASSERT_TRUE(fromDrop);
+  EXPECT_EQ(base64Decode((*fromDrop)["png"].get<std::string>()), moved);
+
+  struct Case {
+    json change;
+    std::string field;
+  };
+  for (const Case& c : std::vector<Case>{
+           {{{"pattern", "patterns/nothing.png"}}, "pattern"},
+           {{{"pattern", "../patterns/brick.png"}}, "pattern"},
+           {{{"pattern", "patterns/brick-fill.js"}}, "pattern"},  // not an image
+           {{{"pattern", "data:image/png;base64,@@@@"}}, "pattern"},
+           {{{"path", "patterns/none.js"}}, "path"},
+           {{{"root", 7}}, "root"},
+           {{{"width", 0}}, "width"},
+           {{{"height", 9000}}, "height"},
+           {{{"values", 3}}, "values"},
+       }) {
+    json bad = request;
+    bad.update(c.change);
+    ws.send(bad);
+    auto error = ws.until("error", 30);
+    ASSERT_TRUE(error) << c.change.dump();
+    EXPECT_EQ((*error)["field"], c.field) << c.change.dump() << ": " << (*error)["message"];
+    EXPECT_EQ((*error)["request"], "fill");
+  }
+  // A value its item does not take is refused where the menu takes it (a log error naming the
+  // item, at the scriptal's position); a name no variable has, when the run ends (a log error).
+  json far = request;
+  far["values"] = json::array({{{"owner", "modelParameters"}, {"name", "offset"}, {"value", "far"}}});
+  ws.send(far);
+  auto log = ws.until("log", 30);
+  ASSERT_TRUE(log);
+  EXPECT_EQ((*log)["level"], "error");
+  EXPECT_NE((*log)["text"].get<std::string>().find("modelParameters.offset"), std::string::npos) << (*log)["text"];
+  EXPECT_TRUE(log->contains("line"));
+  EXPECT_NE((*log)["file"].get<std::string>().find("brick-fill.js"), std::string::npos);
+  json unknown = request;
+  unknown["values"] = json::array({{{"owner", "modelParameters"}, {"name", "nothing"}, {"value", 1}}});
+  ws.send(unknown);
+  log = ws.until("log", 30);
+  ASSERT_TRUE(log);
+  EXPECT_EQ((*log)["level"], "error");
+  EXPECT_NE((*log)["text"].get<std::string>().find("modelParameters.nothing"), std::string::npos) << (*log)["text"];
+  for (const json& m : ws.seen) EXPECT_NE(m["type"], "fill") << "no fill for a failed request";
+}
+
+// A pattern scriptal that throws: a log error with its position, no fill.
+TEST_F(StudioServerTest, PatternFillScriptErrorsAreLogged) {
+  write("broken-fill.js", "// broken\nvar p = RenderAPI.getParameter(kpsPattern)\nnoSuchFunction()\n");
+  fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals/patterns/brick.png", root_ / "brick.png");
+  WsClient ws(port());
+  ws.send({{"type", "fill"}, {"root", 1}, {"path", "broken-fill.js"}, {"pattern", "brick.png"}, {"width", 50}, {"height", 40}});
+  auto log = ws.until("log", 30);
+  ASSERT_TRUE(log);
+  EXPECT_EQ((*log)["level"], "error");
+  EXPECT_EQ((*log)["line"], 3);
+  EXPECT_TRUE(log->contains("col"));
+  EXPECT_NE((*log)["file"].get<std::string>().find("broken-fill.js"), std::string::npos);
+  for (const json& m : ws.seen) EXPECT_NE(m["type"], "fill");
 }
 
 // `deco studio --port 0` prints its URL and serves the library.

@@ -1,0 +1,138 @@
+#include "studio/studio_fill.h"
+
+#include <charconv>
+#include <memory>
+#include <stdexcept>
+
+#include "image/image.h"
+#include "render/pattern_canvas.h"
+#include "script/pattern_fill.h"
+
+namespace deco {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kPngDataUrl = "data:image/png;base64,";
+
+std::string numberText(double v) {
+  char buffer[32];
+  auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;  // shortest round-trip form
+  return std::string(buffer, end);
+}
+
+std::string valueText(const Variant& v) {
+  if (auto* d = std::get_if<double>(&v.value)) return numberText(*d);
+  if (auto* b = std::get_if<bool>(&v.value)) return *b ? "true" : "false";
+  if (auto* s = std::get_if<std::string>(&v.value)) return *s;
+  std::string text;
+  for (const Variant& x : std::get<Args>(v.value)) {
+    if (!text.empty()) text += ',';
+    text += numberText(std::get<double>(x.value));
+  }
+  return text;
+}
+
+std::shared_ptr<const Image> loadPattern(const msg::Fill& request, const StudioFillContext& context) {
+  auto refuse = [](const std::string& why) { throw MessageError{"fill: pattern " + why, "pattern", "fill"}; };
+  const bool dropped = request.pattern.starts_with(kPngDataUrl);
+  const std::string shown = dropped ? std::string("(a dropped PNG)") : "\"" + request.pattern + "\"";
+  fs::path file;
+  if (dropped) {
+    std::string bytes;
+    try {
+      bytes = base64Decode(std::string_view(request.pattern).substr(kPngDataUrl.size()));
+    } catch (const std::invalid_argument& e) {
+      refuse(shown + ": " + e.what());
+    }
+    file = context.writeFile("pattern.png", bytes);
+  } else {
+    LookupResult found = context.roots->resolve(request.root, request.pattern);
+    if (found.status == Lookup::Refused) refuse(shown + " is refused (outside its root)");
+    if (found.status == Lookup::NotFound) refuse(shown + ": no such file in root " + std::to_string(request.root));
+    file = found.file;
+  }
+  try {
+    return std::make_shared<const Image>(Image::load(file));
+  } catch (const std::exception& e) {
+    refuse(shown + ": " + e.what());
+  }
+  return nullptr;  // not reached
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> fillPresets(const std::vector<msg::Menu>& values) {
+  std::vector<std::pair<std::string, std::string>> presets;
+  for (const msg::Menu& v : values) presets.emplace_back(v.owner + "." + v.name, valueText(v.value));
+  return presets;
+}
+
+StudioFillResult runStudioFill(const msg::Fill& request, const StudioFillContext& context) {
+  if (request.root >= context.roots->size())
+    throw MessageError{"fill: there is no library root " + std::to_string(request.root), "root", "fill"};
+  LookupResult scriptal = context.roots->resolve(request.root, request.path);
+  if (scriptal.status == Lookup::Refused)
+    throw MessageError{"fill: path \"" + request.path + "\" is refused (outside its root)", "path", "fill"};
+  if (scriptal.status == Lookup::NotFound)
+    throw MessageError{"fill: no file \"" + request.path + "\" in root " + std::to_string(request.root), "path", "fill"};
+  try {
+    Image::checkSize(request.width, request.height, "fill: the area");
+  } catch (const std::invalid_argument& e) {
+    throw MessageError{e.what(), "width", "fill"};
+  }
+
+  PatternFillRun run;
+  run.scriptal = scriptal.file;
+  run.area.width = request.width;
+  run.area.height = request.height;
+  run.pattern = loadPattern(request, context);
+  run.sets = fillPresets(request.values);
+  run.seed = request.seed;
+  run.stepTimeoutSeconds = context.stepTimeoutSeconds;
+  run.log = context.log;
+  PatternFillResult recorded;
+  try {
+    recorded = recordPatternFill(run);
+  } catch (const MenuError& e) {
+    throw MessageError{std::string("fill: values: ") + e.what(), "values", "fill"};
+  }
+  Image fill(request.width, request.height);
+  renderPatternFill(recorded.scene, fill, nullptr, request.seed);
+  return {request.width, request.height, fill.encode(ImageFileFormat::kPng), std::move(recorded.menus)};
+}
+
+std::string base64Decode(std::string_view text) {
+  auto sextet = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  while (!text.empty() && text.back() == '=') text.remove_suffix(1);
+  if (text.size() % 4 == 1) throw std::invalid_argument("base64 text of a bad length");
+  std::string out;
+  out.reserve(text.size() * 3 / 4);
+  uint32_t bits = 0;
+  int count = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    int v = sextet(text[i]);
+    if (v < 0) throw std::invalid_argument("not base64: character " + std::to_string(i + 1));
+    bits = bits << 6 | uint32_t(v);
+    if (++count == 4) {
+      for (int s : {16, 8, 0}) out.push_back(static_cast<char>((bits >> s) & 0xff));
+      bits = 0;
+      count = 0;
+    }
+  }
+  if (count == 2) out.push_back(static_cast<char>((bits >> 4) & 0xff));
+  if (count == 3) {
+    out.push_back(static_cast<char>((bits >> 10) & 0xff));
+    out.push_back(static_cast<char>((bits >> 2) & 0xff));
+  }
+  return out;
+}
+
+}  // namespace deco
