@@ -77,10 +77,11 @@ std::string scriptalTitle(const fs::path& file) {
 }
 
 nlohmann::json LibraryRoots::library() const {
-  nlohmann::json roots = nlohmann::json::array(), scriptals = nlohmann::json::array();
+  nlohmann::json roots = nlohmann::json::array(), scriptals = nlohmann::json::array(), images = nlohmann::json::array();
   for (size_t i = 0; i < roots_.size(); ++i) {
     roots.push_back({{"index", i}, {"name", roots_[i].filename().string()}});
     std::vector<std::pair<std::string, fs::path>> found;
+    std::vector<std::string> pngs;
     std::error_code ec;
     fs::recursive_directory_iterator it(roots_[i], fs::directory_options::skip_permission_denied, ec), end;
     for (; !ec && it != end; it.increment(ec)) {
@@ -90,17 +91,21 @@ nlohmann::json LibraryRoots::library() const {
         if (hidden || it.depth() >= 10) it.disable_recursion_pending();
         continue;
       }
-      if (hidden || it->path().extension() != ".js" || !it->is_regular_file(ec)) continue;
+      std::string ext = it->path().extension().string();
+      if (hidden || (ext != ".js" && ext != ".png") || !it->is_regular_file(ec)) continue;
       // Only what resolve() would serve: no links out of the root.
       std::string rel = it->path().lexically_relative(roots_[i]).generic_string();
       if (resolve(i, rel).status != Lookup::Found) continue;
-      found.emplace_back(rel, it->path());
+      if (ext == ".png") pngs.push_back(rel);
+      else found.emplace_back(rel, it->path());
     }
     std::sort(found.begin(), found.end());
     for (auto& [rel, path] : found)
       scriptals.push_back({{"path", rel}, {"root", i}, {"title", scriptalTitle(path)}});
+    std::sort(pngs.begin(), pngs.end());
+    for (const std::string& rel : pngs) images.push_back({{"path", rel}, {"root", i}});
   }
-  return {{"roots", roots}, {"scriptals", scriptals}};
+  return {{"roots", roots}, {"scriptals", scriptals}, {"images", images}};
 }
 
 bool percentDecode(std::string_view in, std::string& out) {

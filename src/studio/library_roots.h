@@ -33,8 +33,9 @@ class LibraryRoots {
   // `relative` is already percent-decoded. A directory is NotFound.
   LookupResult resolve(size_t root, std::string_view relative) const;
 
-  // {"roots": [{index, name}], "scriptals": [{path, root, title}]}: every *.js under each root
-  // (not those whose name starts with . or _), sorted by root then path.
+  // {"roots": [{index, name}], "scriptals": [{path, root, title}], "images": [{path, root}]}: every
+  // *.js (and every *.png: pattern images) under each root (not those whose name starts with . or
+  // _), sorted by root then path.
   nlohmann::json library() const;
 
  private:

@@ -41,6 +41,8 @@ class LibraryRootsTest : public ::testing::Test {
     std::ofstream(root_ / "two.js") << "\n  //   Two  \nvar y\n";
     std::ofstream(root_ / "three.js") << "var z // not a title\n";
     std::ofstream(root_ / "notes.txt") << "text\n";
+    std::ofstream(root_ / "a" / "tile.png") << "not checked here";
+    std::ofstream(root_ / "a" / "_private" / "hidden.png") << "";
     fs::create_symlink("/etc", root_ / "etc-link");
   }
   void TearDown() override { fs::remove_all(root_); }
@@ -55,6 +57,7 @@ TEST_F(LibraryRootsTest, ListsScriptalsWithTheirTitles) {
   for (auto& s : library["scriptals"]) listed.emplace_back(s["path"], s["title"]);
   EXPECT_EQ(listed, (std::vector<std::pair<std::string, std::string>>{
                         {"a/one.js", "One: the first"}, {"three.js", "three.js"}, {"two.js", "Two"}}));
+  EXPECT_EQ(library["images"], nlohmann::json::parse(R"([{"path": "a/tile.png", "root": 0}])"));
 }
 
 TEST_F(LibraryRootsTest, ResolvesInsideAndRefusesTheRest) {

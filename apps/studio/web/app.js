@@ -17,6 +17,7 @@ import { HelpOverlay } from './help-overlay.js';
 import { SourcePeek } from './source-peek.js';
 import { matchShortcut } from './shortcuts.js';
 import { saveFileMessage, saveText } from './save-file.js';
+import { PatternFillMode } from './fill-mode.js';
 
 const $ = (selector) => document.querySelector(selector);
 const mac = /Mac|iPhone|iPad/.test(navigator.platform);
@@ -38,10 +39,29 @@ const log = new LogPanel($('#log-list'), (location) => peek.show(location, state
 const peek = new SourcePeek($('#peek-dialog'));
 const pageError = (error) => log.add({ level: 'error', text: error.message ?? String(error) });
 store.images.onError = pageError;
-const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => send('menu', { owner, name, value }), pageError);
+const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => {
+  if (fill.active) fill.change(owner, name, value); else send('menu', { owner, name, value });
+}, pageError);
+// The pattern-fill mode shows its own scene and panels; the model's come back when it ends.
+let modelPanels = [];
+const fill = new PatternFillMode($('#fill-form'), send, {
+  enter: () => { view.store = fill.store; view.cacheView = null; view.fitted = false; view.sceneChanged(); refreshChrome(); },
+  leave: () => { view.store = store; view.cacheView = null; view.fitted = false; view.sceneChanged(); menus.show(modelPanels); refreshChrome(); },
+  shown: () => {
+    const size = `${fill.result.width}x${fill.result.height}`;
+    if (size !== fill.shownSize) { fill.shownSize = size; view.fitted = false; }
+    view.sceneChanged();
+    refreshChrome();
+  },
+  panels: (panels) => menus.show(panels),
+  error: pageError,
+});
 const symbols = new SymbolsPanel($('#symbols'), send, readText);
 const help = new HelpOverlay($('#help-dialog'), mac);
-const library = new LibraryPicker($('#library-list'), $('#library-filter'), (entry) => open({ path: entry.path, root: entry.root }));
+const library = new LibraryPicker($('#library-list'), $('#library-filter'), (entry) => {
+  if (fill.active) fill.toggle();
+  open({ path: entry.path, root: entry.root });
+});
 
 function open(request) {
   state.pendingOpen = request;
@@ -63,6 +83,7 @@ const files = new FileDrop(document.body, $('#svg-dialog'), {
   scriptal: (name, source) => open({ source, name }),
   shapes: loadShapes,
   symbol: (index, name, svg) => symbols.replace(index, svg),
+  png: (file) => fill.usePng(file),
   exposed: () => symbols.exposed,
   error: pageError,
 });
@@ -74,7 +95,12 @@ const actions = {
   undo: () => send('undo'),
   redo: () => send('redo'),
   exportSvg: () => send('export', { format: 'svg' }),
-  exportPng: () => send('export', { format: 'png' }),
+  exportPng: () => {
+    if (!fill.active) { send('export', { format: 'png' }); return; }
+    const file = fill.exportFile();
+    if (file) { saveFileMessage(file); log.add({ level: 'info', text: `exported ${file.name}` }); }
+  },
+  patternFill: () => fill.toggle(),
   exportPdf: () => send('export', { format: 'pdf' }),
   saveEvents: () => send('recording'),
   open: () => files.choose(),
@@ -85,9 +111,10 @@ const actions = {
 const toolbar = new Toolbar($('#toolbar'), actions, mac);
 
 function refreshChrome() {
-  toolbar.setState({ ...state, opened: state.opened !== null });
+  toolbar.setState({ ...state, opened: state.opened !== null, filling: fill.active, fillReady: fill.result !== null });
   const status = $('#status');
   status.textContent = !state.connected ? 'Disconnected — reconnecting…'
+    : fill.active ? (fill.result ? `Pattern fill · ${fill.result.path} · ${fill.result.width} × ${fill.result.height} px` : 'Pattern fill — choose a scriptal and a pattern')
     : !state.opened ? 'Connected — pick a scriptal'
     : `${state.running ? 'Running' : 'Paused'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
   $('#connection').dataset.state = state.connected ? 'open' : 'closed';
@@ -101,6 +128,7 @@ client.addEventListener('status', ({ detail }) => {
     // A new connection is a new session: bring back what was open.
     if (state.lastOpen) send('open', state.lastOpen);
     if (state.lastShapes) send('shapes', { svg: state.lastShapes });
+    fill.request();
   } else if (detail === 'closed') {
     state.running = false;
   }
@@ -128,7 +156,8 @@ client.addEventListener('message', ({ detail: m }) => {
       $('#scriptal-name').textContent = m.name ?? m.path;
       break;
     }
-    case 'menus': menus.show(m.panels ?? []); break;
+    case 'menus': modelPanels = m.panels ?? []; if (!fill.active) menus.show(modelPanels); break;
+    case 'fill': fill.take(m); break;
     case 'state':
       Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame });
       break;
@@ -159,7 +188,7 @@ client.addEventListener('protocol-error', ({ detail }) => pageError(detail));
 // Pointer input: strokes to the session, or clicks into shapes in the click tool.
 let stroke = null;
 view.onPointer = (phase, event, x, y) => {
-  if (!state.opened) return;
+  if (!state.opened || fill.active) return;
   if (shapes.loaded && $('#tool-click').checked) {
     if (phase === 'down') stroke = { x, y };
     if (phase === 'up' && stroke && Math.hypot(x - stroke.x, y - stroke.y) < 5) {
@@ -195,7 +224,7 @@ document.addEventListener('keydown', (e) => {
     actions[action]();
     return;
   }
-  if (e.target === view.canvas && state.opened && !MODIFIERS.has(e.key)) {
+  if (e.target === view.canvas && state.opened && !fill.active && !MODIFIERS.has(e.key)) {
     keysToModel.add(e.key);
     send('key', keyMessage(e, 'down'));
   }
@@ -211,8 +240,8 @@ window.addEventListener('blur', () => view.setSpaceHeld(false));
 
 for (const radio of document.querySelectorAll('#tool-mode input')) radio.addEventListener('change', () => view.canvas.focus());
 
-library.load().catch(pageError);
+library.load().then(() => fill.setLibrary(library.library)).catch(pageError);
 client.connect();
 refreshChrome();
 
-window.decoStudio = { store, view, client, state, shapes, actions };
+window.decoStudio = { store, view, client, state, shapes, actions, fill };

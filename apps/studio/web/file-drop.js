@@ -1,7 +1,8 @@
 // Files from the user's disk, dropped on the page or chosen with Open (Ctrl+O): a .js file opens
 // as a scriptal (open {source, name}); an .svg file asks (a <dialog>) whether its shapes are for
-// clicking into (shapes {svg}) or replace one of the exposed symbols (symbols-panel.js). Files
-// over 1 MiB are refused here (the server's message limit).
+// clicking into (shapes {svg}) or replace one of the exposed symbols (symbols-panel.js); a .png
+// file is a pattern for the pattern-fill mode (handlers.png(file)). Files over 1 MiB are refused
+// here (the server's message limit).
 
 const LIMIT = 1 << 20;
 
@@ -17,7 +18,7 @@ export class FileDrop {
     this.handlers = handlers;
     this.picker = document.createElement('input');
     this.picker.type = 'file';
-    this.picker.accept = '.js,.jsx,.svg,text/javascript,image/svg+xml';
+    this.picker.accept = '.js,.jsx,.svg,.png,text/javascript,image/svg+xml,image/png';
     this.picker.hidden = true;
     document.body.append(this.picker);
     this.picker.addEventListener('change', () => { if (this.picker.files[0]) this.take(this.picker.files[0]); this.picker.value = ''; });
@@ -39,11 +40,12 @@ export class FileDrop {
 
   async take(file) {
     try {
-      const text = await readText(file);
       const lower = file.name.toLowerCase();
+      if (lower.endsWith('.png')) { await this.handlers.png(file); return; }
+      const text = await readText(file);
       if (lower.endsWith('.js') || lower.endsWith('.jsx')) this.handlers.scriptal(file.name, text);
       else if (lower.endsWith('.svg')) await this.svg(file.name, text);
-      else throw new Error(`${file.name}: not a scriptal (.js) or an SVG file (.svg)`);
+      else throw new Error(`${file.name}: not a scriptal (.js), an SVG file (.svg) or a PNG pattern (.png)`);
     } catch (error) {
       this.handlers.error(error);
     }

@@ -17,6 +17,7 @@ export class LibraryPicker {
     const response = await fetch('/api/library');
     if (!response.ok) throw new Error(`GET /api/library: HTTP ${response.status}`);
     const library = await response.json();
+    this.library = library;
     this.roots = library.roots ?? [];
     this.entries = library.scriptals ?? [];
     this.render();

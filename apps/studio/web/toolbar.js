@@ -1,5 +1,6 @@
 // The toolbar: run control (play/pause, step, reset), history (undo, redo), export (SVG, PNG,
-// PDF), the events file (save the recording), opening a file, fitting the view and help. Buttons
+// PDF), the events file (save the recording), the pattern-fill mode (a toggle: fill-mode.js),
+// opening a file, fitting the view and help. Buttons
 // carry aria-labels and their shortcut in the tooltip; setState disables what cannot be done.
 // Each button calls actions[action]() (the same names as shortcuts.js).
 
@@ -33,6 +34,8 @@ const BUTTONS = [
     { action: 'exportPdf', label: 'Export PDF', text: 'PDF' } ] },
   { group: 'Events', items: [
     { action: 'saveEvents', label: 'Save the recorded events file', text: 'Events', icon: 'record' } ] },
+  { group: 'Mode', items: [
+    { action: 'patternFill', label: 'Pattern fill mode', text: 'Pattern fill' } ] },
   { group: 'View', items: [
     { action: 'open', label: 'Open a scriptal or SVG file', icon: 'open' },
     { action: 'fit', label: 'Fit the scene in the view', icon: 'fit' },
@@ -81,7 +84,9 @@ export class Toolbar {
     this.setState({ connected: false, opened: false, running: false, canUndo: false, canRedo: false });
   }
 
-  setState({ connected, opened, running, canUndo, canRedo }) {
+  // filling: the pattern-fill mode is on (the model's controls are off; Export PNG saves the fill
+  // once there is one: fillReady).
+  setState({ connected, opened, running, canUndo, canRedo, filling = false, fillReady = false }) {
     const play = this.buttons.get('playPause');
     setIcon(play.querySelector('.icon'), running ? 'pause' : 'play');
     play.setAttribute('aria-label', running ? 'Pause' : 'Play');
@@ -91,5 +96,12 @@ export class Toolbar {
     this.buttons.get('undo').disabled = !live || !canUndo;
     this.buttons.get('redo').disabled = !live || !canRedo;
     this.buttons.get('open').disabled = !connected;
+    const fill = this.buttons.get('patternFill');
+    fill.setAttribute('aria-pressed', String(filling));
+    fill.disabled = !connected;
+    if (filling) {
+      for (const a of ['playPause', 'step', 'reset', 'undo', 'redo', 'exportSvg', 'exportPdf', 'saveEvents']) this.buttons.get(a).disabled = true;
+      this.buttons.get('exportPng').disabled = !fillReady;
+    }
   }
 }
