@@ -88,21 +88,24 @@ const files = new FileDrop(document.body, $('#svg-dialog'), {
   error: pageError,
 });
 
+// What acts on the model does nothing while the pattern-fill mode is on (its buttons are off too;
+// this covers the shortcuts).
+const onModel = (act) => () => { if (!fill.active) act(); };
 const actions = {
-  playPause: () => send(state.running ? 'pause' : 'play'),
-  step: () => send('step'),
-  reset: () => send('reset'),
-  undo: () => send('undo'),
-  redo: () => send('redo'),
-  exportSvg: () => send('export', { format: 'svg' }),
+  playPause: onModel(() => send(state.running ? 'pause' : 'play')),
+  step: onModel(() => send('step')),
+  reset: onModel(() => send('reset')),
+  undo: onModel(() => send('undo')),
+  redo: onModel(() => send('redo')),
+  exportSvg: onModel(() => send('export', { format: 'svg' })),
   exportPng: () => {
     if (!fill.active) { send('export', { format: 'png' }); return; }
     const file = fill.exportFile();
     if (file) { saveFileMessage(file); log.add({ level: 'info', text: `exported ${file.name}` }); }
   },
   patternFill: () => fill.toggle(),
-  exportPdf: () => send('export', { format: 'pdf' }),
-  saveEvents: () => send('recording'),
+  exportPdf: onModel(() => send('export', { format: 'pdf' })),
+  saveEvents: onModel(() => send('recording')),
   open: () => files.choose(),
   fit: () => view.fit(),
   help: () => help.toggle(),

@@ -26,6 +26,7 @@ export class PatternFillMode {
     this.store = new SceneStore();
     this.values = new Map();   // "owner\u0000name" → {owner, name, value}
     this.result = null;        // the last `fill` reply shown
+    this.pending = null;       // the last `fill` reply received (shown once its PNG is decoded)
     this.dropped = null;       // {name, dataUrl}
     this.key = 0;
     this.timer = null;
@@ -107,7 +108,7 @@ export class PatternFillMode {
     if (key !== this.key || !this.pending) return;
     const m = this.pending;
     this.result = m;
-    for (const old of [...this.store.images.sizes.keys()]) if (old !== key) { this.store.images.sizes.delete(old); this.store.images.bitmaps.delete(old); }
+    this.store.images.keepOnly(key);
     const box = { minX: 0, minY: 0, maxX: m.width, maxY: m.height };
     const ops = new Float32Array([OP.style, 0, 0, 0, 0, 0, 0, 0, 0, 0, OP.image, key, 1, 0, 0, 1, 0, 0]);
     this.store.apply({ frame: this.store.frame + 1, full: true, sceneBBox: box, yDown: true, removed: [], order: [],

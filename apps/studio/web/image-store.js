@@ -32,6 +32,10 @@ export class ImageStore {
 
   // A new connection's keys start anew.
   clear() { this.sizes.clear(); this.bitmaps.clear(); }
+  // Forgets every picture but `key`'s.
+  keepOnly(key) {
+    for (const k of [...this.sizes.keys()]) if (k !== key) { this.sizes.delete(k); this.bitmaps.delete(k); }
+  }
 
   size(key) { return this.sizes.get(key) ?? null; }
   bitmap(key) { return this.bitmaps.get(key) ?? null; }

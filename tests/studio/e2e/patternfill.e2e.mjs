@@ -17,27 +17,28 @@ function fillPixels(page) {
     const x0 = Math.ceil(Math.min(a.x, b.x) * dpr) + 4, y0 = Math.ceil(Math.min(a.y, b.y) * dpr) + 4;
     const x1 = Math.floor(Math.max(a.x, b.x) * dpr) - 4, y1 = Math.floor(Math.max(a.y, b.y) * dpr) - 4;
     const data = view.canvas.getContext('2d').getImageData(x0, y0, x1 - x0, y1 - y0).data;
-    let painted = 0, hash = 0;
+    let painted = 0, blue = 0, hash = 0;
     for (let i = 0; i < data.length; i += 4) {
       const [r8, g8, b8] = [data[i], data[i + 1], data[i + 2]];
       const background = Math.abs(r8 - 233) + Math.abs(g8 - 236) + Math.abs(b8 - 239) < 6;
       const white = r8 > 250 && g8 > 250 && b8 > 250;
       if (!background && !white) painted++;
+      if (b8 > r8 + 40) blue++;
       hash = (hash * 31 + r8 * 7 + g8 * 3 + b8) >>> 0;
     }
-    return { painted: painted / (data.length / 4), hash };
+    return { painted: painted / (data.length / 4), blue: blue / (data.length / 4), hash };
   });
 }
 
-// Waits until the fill shown is the 320 × 200 one whose panels give `offset` the value wanted,
-// and it is painted.
-async function waitForFill(page, offset) {
-  await page.waitForFunction((wanted) => {
+// Waits until the fill shown is a 320 × 200 one whose panels give `offset` the value wanted, newer
+// than the fill of key `since`, and it is painted.
+async function waitForFill(page, offset, since = 0) {
+  await page.waitForFunction(([wanted, since]) => {
     const f = window.decoStudio.fill;
     const item = f.result?.panels.flatMap((p) => p.items).find((i) => i.name === 'offset');
     return item?.value === wanted && f.result.width === 320 && f.result.height === 200 && f.result === f.pending &&
-      f.store.images.bitmap(f.key) && !window.decoStudio.view.dirty;
-  }, offset, { timeout: 30_000 });
+      f.key > since && f.store.images.bitmap(f.key) && !window.decoStudio.view.dirty;
+  }, [offset, since], { timeout: 30_000 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
@@ -78,6 +79,20 @@ test('pattern fill mode: Brick Fill with brick.png on the canvas; a slider fills
   await page.waitForFunction(() => [...document.querySelectorAll('#log-list li')].some((li) => /"width"/.test(li.textContent)));
   await waitForFill(page, 0);
   assert.equal((await fillPixels(page)).hash, after.hash, 'the last good fill stays');
+
+  // A PNG from the disk (the Open picker, as a drop) becomes the pattern: tiles instead of bricks.
+  await page.fill('[name=fill-width]', '320');
+  await page.dispatchEvent('[name=fill-width]', 'change');
+  await waitForFill(page, 0);
+  const bricks = await page.evaluate(() => window.decoStudio.fill.result.png);
+  assert.ok(after.blue < 0.05, 'bricks are red');
+  await page.setInputFiles('input[type=file]', 'scriptals/patterns/tile.png');
+  await page.waitForFunction(() => document.querySelector('[name=fill-pattern]').value === 'dropped');
+  await page.waitForFunction((old) => window.decoStudio.fill.result.png !== old, bricks, { timeout: 30_000 });
+  await waitForFill(page, 0);
+  await screenshot('patternfill-2-dropped-tile');
+  const dropped = await fillPixels(page);
+  assert.ok(dropped.blue > 0.5, `the dropped tile.png (blue) is filled: ${(100 * dropped.blue).toFixed(1)}% blue`);
 
   await page.click('button[data-action="patternFill"]');
   assert.equal(await page.evaluate(() => window.decoStudio.view.store === window.decoStudio.store), true, 'the model\'s scene is back');

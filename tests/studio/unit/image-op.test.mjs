@@ -96,3 +96,15 @@ test('a picture that fails to decode is reported, not thrown', async () => {
   assert.deepEqual(errors, ['image 2: cannot decode its PNG: bad PNG']);
   assert.equal(images.bitmap(2), null);
 });
+
+test('keepOnly forgets every other picture; clear forgets all', async () => {
+  const images = new ImageStore((png) => Promise.resolve({ png }));
+  for (const key of [1, 2, 3]) images.add({ key, width: key, height: 1, png: `p${key}` });
+  await new Promise((r) => setTimeout(r, 0));
+  images.keepOnly(2);
+  assert.deepEqual([...images.sizes.keys()], [2]);
+  assert.deepEqual(images.bitmap(2), { png: 'p2' });
+  assert.equal(images.bitmap(1), null);
+  images.clear();
+  assert.equal(images.size(2), null);
+});
