@@ -513,6 +513,29 @@ TEST_F(StudioServerTest, PatternFillIsDecoFillAndAMenuChangeRerunsIt) {
   for (const json& m : ws.seen) EXPECT_NE(m["type"], "fill") << "no fill for a failed request";
 }
 
+// A Flash-style menu (Engine.makeMenu) in the fill mode: its panel, and a change given back as
+// owner.name is what deco fill --set does with it.
+TEST_F(StudioServerTest, PatternFillWithAMakeMenuPanel) {
+  WsClient ws(port());
+  const fs::path scriptals = fs::path(DECO_SOURCE_DIR) / "scriptals";
+  json request = {{"type", "fill"}, {"root", 0}, {"path", "patterns/spiral.js"}, {"pattern", "patterns/leaf.png"},
+                  {"width", 120}, {"height", 120}, {"seed", 3}};
+  ws.send(request);
+  auto fill = ws.until("fill", 30);
+  ASSERT_TRUE(fill);
+  json panel = (*fill)["panels"][0];
+  EXPECT_EQ(panel["kind"], "scriptal");
+  std::string owner = panel["owner"];
+  request["values"] = json::array({{{"owner", owner}, {"name", "iArms"}, {"value", 5}}});
+  ws.send(request);
+  auto changed = ws.until("fill", 30);
+  ASSERT_TRUE(changed);
+  EXPECT_NE((*changed)["png"], (*fill)["png"]);
+  EXPECT_EQ(base64Decode((*changed)["png"].get<std::string>()),
+            decoFill((scriptals / "patterns/spiral.js").string(), (scriptals / "patterns/leaf.png").string(), "120x120",
+                     {owner + ".iArms=5"}, root_ / "spiral.png"));
+}
+
 // A pattern scriptal that throws: a log error with its position, no fill.
 TEST_F(StudioServerTest, PatternFillScriptErrorsAreLogged) {
   write("broken-fill.js", "// broken\nvar p = RenderAPI.getParameter(kpsPattern)\nnoSuchFunction()\n");
@@ -526,6 +549,17 @@ TEST_F(StudioServerTest, PatternFillScriptErrorsAreLogged) {
   EXPECT_TRUE(log->contains("col"));
   EXPECT_NE((*log)["file"].get<std::string>().find("broken-fill.js"), std::string::npos);
   for (const json& m : ws.seen) EXPECT_NE(m["type"], "fill");
+
+  // A fill that never ends is stopped by the session's step time budget; the session goes on.
+  write("endless-fill.js", "// endless\nfunction M() {}\nM.prototype.produce = function () { for (;;) {} }\n"
+                           "Engine.addModule(new M())\n");
+  ws.send({{"type", "fill"}, {"root", 1}, {"path", "endless-fill.js"}, {"pattern", "brick.png"}, {"width", 50}, {"height", 40}});
+  log = ws.until("log", 30);
+  ASSERT_TRUE(log);
+  EXPECT_EQ((*log)["level"], "error");
+  EXPECT_NE((*log)["text"].get<std::string>().find("runaway"), std::string::npos) << (*log)["text"];
+  ws.send({{"type", "fill"}, {"root", 0}, {"path", "patterns/brick-fill.js"}, {"pattern", "patterns/brick.png"}, {"width", 50}, {"height", 40}});
+  EXPECT_TRUE(ws.until("fill", 30)) << "the session goes on";
 }
 
 // `deco studio --port 0` prints its URL and serves the library.
