@@ -126,6 +126,7 @@ void Session::frame(Draw draw) {
     throw;
   }
   back_.sceneBBox = m.engine.sceneBBox();
+  back_.images = m.runtime->imageLibrary();  // what Image.render drew names its ids there
   std::swap(front_, back_);
   back_.instances.clear();
   ++frame_;

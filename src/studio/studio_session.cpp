@@ -330,15 +330,21 @@ void StudioSession::sendFrame(bool force) {
   if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
   sentFrame_ = model_->frameNumber();
   const Scene& scene = model_->scene();
-  const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
-  for (auto [key, image] : flattener_.takeNewImages())
-    sendJson({{"type", "image"},
-              {"key", key},
-              {"width", image->width()},
-              {"height", image->height()},
-              {"png", base64(image->encode(ImageFileFormat::kPng))}});
-  std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->options().yDown);
-  if (!update.empty()) outbox_.send(true, std::move(update));
+  try {
+    const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
+    for (auto [key, image] : flattener_.takeNewImages())
+      sendJson({{"type", "image"},
+                {"key", key},
+                {"width", image->width()},
+                {"height", image->height()},
+                {"png", base64(image->encode(ImageFileFormat::kPng))}});
+    std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->options().yDown);
+    if (!update.empty()) outbox_.send(true, std::move(update));
+  } catch (const std::exception& e) {  // a scene the flattener cannot draw: logged, the session goes on
+    log(LogLevel::Error, std::string("scene update: ") + e.what());
+  } catch (const CommandStreamError& e) {
+    log(LogLevel::Error, "scene update: " + e.message);
+  }
 }
 
 void StudioSession::sendState() {

@@ -513,6 +513,34 @@ TEST_F(StudioServerTest, PatternFillIsDecoFillAndAMenuChangeRerunsIt) {
   for (const json& m : ws.seen) EXPECT_NE(m["type"], "fill") << "no fill for a failed request";
 }
 
+// A model that draws an Image: the picture goes out once as an `image` message before the update
+// whose op 8 names it (the session's scene holds the runtime's image library).
+TEST_F(StudioServerTest, AnImageTheModelDrawsIsSentOnce) {
+  fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals/patterns/tile.png", root_ / "tile.png");
+  write("picture.js", "// picture\nvar tile = new Image(\"tile.png\")\nfunction P() {}\n"
+                      "P.prototype.render = function (api) { tile.render(api) }\nEngine.addModule(new P())\n");
+  WsClient ws(port());
+  open(ws, "picture.js");
+  auto image = ws.until("image");
+  ASSERT_TRUE(image);
+  EXPECT_EQ((*image)["width"], 32);
+  EXPECT_EQ((*image)["height"], 32);
+  EXPECT_EQ(base64Decode((*image)["png"].get<std::string>()).substr(1, 3), "PNG");
+  auto update = ws.update();
+  ASSERT_TRUE(update);
+  bool hasImageOp = false;
+  for (size_t at = 44; at + 4 <= update->size(); at += 4) {
+    float f;
+    std::memcpy(&f, update->data() + at, 4);
+    hasImageOp |= f == 8.0f;
+  }
+  EXPECT_TRUE(hasImageOp);
+  ws.send({{"type", "step"}});
+  ws.send({{"type", "export"}, {"format", "svg"}});
+  ASSERT_TRUE(ws.until("file")) << "the session goes on";
+  for (const json& m : ws.seen) EXPECT_NE(m["type"], "image") << "the picture is sent once";
+}
+
 // A Flash-style menu (Engine.makeMenu) in the fill mode: its panel, and a change given back as
 // owner.name is what deco fill --set does with it.
 TEST_F(StudioServerTest, PatternFillWithAMakeMenuPanel) {
