@@ -13,6 +13,7 @@
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
 #include "script/script_error.h"
+#include "studio/studio_fill.h"
 
 namespace deco {
 
@@ -248,6 +249,8 @@ void StudioSession::apply(const ClientMessage& message) {
     }
   } else if (auto* m = std::get_if<Export>(&message)) {
     exportScene(m->format);
+  } else if (auto* m = std::get_if<Fill>(&message)) {
+    fillPattern(*m);
   } else if (std::holds_alternative<Recording>(message)) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
   } else if (auto* m = std::get_if<Menu>(&message)) {
@@ -258,6 +261,20 @@ void StudioSession::apply(const ClientMessage& message) {
     }
     sendMenus();
   }
+}
+
+void StudioSession::fillPattern(const msg::Fill& request) {
+  StudioFillContext context{config_.roots, config_.stepTimeLimitSeconds,
+                            [this](LogLevel level, const std::string& text) { log(level, text); },
+                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); }};
+  StudioFillResult fill = runStudioFill(request, context);
+  sendJson({{"type", "fill"},
+            {"path", request.path},
+            {"root", request.root},
+            {"width", fill.width},
+            {"height", fill.height},
+            {"png", base64(fill.png)},
+            {"panels", menusJson(fill.menus)}});
 }
 
 void StudioSession::sendMenus() {
@@ -313,15 +330,21 @@ void StudioSession::sendFrame(bool force) {
   if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
   sentFrame_ = model_->frameNumber();
   const Scene& scene = model_->scene();
-  const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
-  for (auto [key, image] : flattener_.takeNewImages())
-    sendJson({{"type", "image"},
-              {"key", key},
-              {"width", image->width()},
-              {"height", image->height()},
-              {"png", base64(image->encode(ImageFileFormat::kPng))}});
-  std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->yDown());
-  if (!update.empty()) outbox_.send(true, std::move(update));
+  try {
+    const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
+    for (auto [key, image] : flattener_.takeNewImages())
+      sendJson({{"type", "image"},
+                {"key", key},
+                {"width", image->width()},
+                {"height", image->height()},
+                {"png", base64(image->encode(ImageFileFormat::kPng))}});
+    std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->yDown());
+    if (!update.empty()) outbox_.send(true, std::move(update));
+  } catch (const std::exception& e) {  // a scene the flattener cannot draw: logged, the session goes on
+    log(LogLevel::Error, std::string("scene update: ") + e.what());
+  } catch (const CommandStreamError& e) {
+    log(LogLevel::Error, "scene update: " + e.message);
+  }
 }
 
 void StudioSession::sendState() {
