@@ -1,3 +1,4 @@
+#include "core/base64.h"
 #include "render/svg_target.h"
 
 #include <algorithm>
@@ -278,22 +279,6 @@ struct ImageTable {
   TintedImages tinted;
   std::vector<std::string> definitions;
 };
-
-void appendBase64(std::string& out, std::string_view bytes) {
-  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
-    for (int shift : {18, 12, 6, 0}) out += kDigits[(v >> shift) & 63];
-  }
-  if (i < bytes.size()) {
-    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | (i + 1 < bytes.size() ? uint32_t(uint8_t(bytes[i + 1])) << 8 : 0);
-    out += kDigits[(v >> 18) & 63];
-    out += kDigits[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-}
 
 // How many times each module id has begun a group so far. Ids mostly arrive in increasing order
 // (the frame lists modules in creation order), so those are kept in a sorted vector, appended

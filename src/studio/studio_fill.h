@@ -42,7 +42,4 @@ StudioFillResult runStudioFill(const msg::Fill& request, const StudioFillContext
 // "owner.name" = text presets for recordPatternFill from wire values (engine/menu.h's text form).
 std::vector<std::pair<std::string, std::string>> fillPresets(const std::vector<msg::Menu>& values);
 
-// The bytes of standard base64 text (padding optional); throws std::invalid_argument.
-std::string base64Decode(std::string_view text);
-
 }  // namespace deco

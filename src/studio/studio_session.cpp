@@ -1,3 +1,4 @@
+#include "core/base64.h"
 #include "studio/studio_session.h"
 
 #include <chrono>
@@ -20,25 +21,6 @@ namespace deco {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-std::string base64(std::string_view data) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((data.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 3 <= data.size(); i += 3) {
-    uint32_t v = uint32_t(uint8_t(data[i])) << 16 | uint32_t(uint8_t(data[i + 1])) << 8 | uint8_t(data[i + 2]);
-    for (int s : {18, 12, 6, 0}) out.push_back(table[(v >> s) & 63]);
-  }
-  if (size_t rest = data.size() - i) {
-    uint32_t v = uint32_t(uint8_t(data[i])) << 16 | (rest == 2 ? uint32_t(uint8_t(data[i + 1])) << 8 : 0);
-    out.push_back(table[(v >> 18) & 63]);
-    out.push_back(table[(v >> 12) & 63]);
-    out.push_back(rest == 2 ? table[(v >> 6) & 63] : '=');
-    out.push_back('=');
-  }
-  return out;
-}
 
 json logMessage(LogLevel level, const std::string& text) {
   static const char* names[] = {"message", "warning", "error"};

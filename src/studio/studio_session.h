@@ -104,8 +104,6 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
 // whole text stays in "text".
 nlohmann::json logMessage(LogLevel level, const std::string& text);
 
-std::string base64(std::string_view data);
-
 // The `menus` message's panels (docs/studio-protocol.md).
 nlohmann::json menusJson(const std::vector<MenuPanel>& panels);
 

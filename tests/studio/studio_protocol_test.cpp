@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/base64.h"
 #include "studio/http_server.h"
 #include "studio/client_message.h"
 #include "studio/scene_diff.h"
@@ -372,8 +373,9 @@ TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
   ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
   auto changed = ws.until("menus");
   ASSERT_TRUE(changed);
-  for (auto& item : (*changed)["panels"][0]["items"])
+  for (auto& item : (*changed)["panels"][0]["items"]) {
     if (item["name"] == "iangle") EXPECT_EQ(item["value"], 40);
+  }
   json state;
   while (auto s = ws.until("state", 2)) state = *s;
   EXPECT_EQ(state["canUndo"], true);
