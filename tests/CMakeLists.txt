@@ -35,6 +35,12 @@ foreach(dir rewrite script)
   add_test(NAME node.${dir} COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# deco.d.ts, the scriptal API's TypeScript declarations, type-checked with code that uses them
+# (typescript from npm: package.json).
+add_test(NAME dts.compile
+         COMMAND ${NODE} ${PROJECT_SOURCE_DIR}/node_modules/typescript/bin/tsc --noEmit --strict --lib es2020
+                 ${PROJECT_SOURCE_DIR}/deco.d.ts ${CMAKE_CURRENT_SOURCE_DIR}/dts/api-usage.ts
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Deco Studio's page: its pure modules (apps/studio/web) under node.
 add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/studio/unit/
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

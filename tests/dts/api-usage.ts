@@ -1,0 +1,25 @@
+// Type-checks deco.d.ts against code that uses the scriptal API the way scriptals do (ctest
+// dts.compile): a declaration that is missing or wrong fails the test. Never run.
+
+const info = {} as DecoBrushMouseInfo;
+const at: Vector3 = info.mousepos;
+const pressed: boolean = info.buttondown === 1 && info.pressure > 0.5;
+
+const leaf = new Image("leaf.png");
+const size: Vector2 = leaf.getSize();
+leaf.setParameter(kpsColorBlendMode, kpsBlendMultiply);
+RenderAPI.pushMatrix();
+RenderAPI.translate(size.x / 2, size.y / 2);
+RenderAPI.Color(kFillColor, 0.8, 0.4, 0.2);
+leaf.render(RenderAPI);
+RenderAPI.popMatrix();
+
+Engine.setParameter(kSceneYDown, 1);
+Engine.setParameter(kRunSimulation, 1);
+Engine.makeMenu("Initial", ["Brush", ["fLength", 0.5, "Stem length:", [0.1, 2], 2, "cm"], ["sdiv", "divider", " ", [0, 0]]]);
+Engine.setInitialObject({ produce(engine: DecoEngine) { engine.setParameter(kRunSimulation, 1); } });
+Engine.exposeGeometry("Shape to fill", "fillShape");
+RenderAPI.command(kCommandNewGroup);
+RenderAPI.setParameter(kDecoHandleFlag, 1);
+
+export { at, pressed };
