@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_folder.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -57,9 +59,7 @@ struct CliRun {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() / (std::string("deco-cli-") + info->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(root_);
+    root_ = deco::test::makeTestFolder();
     fs::create_directories(work());
   }
   void TearDown() override { fs::remove_all(root_); }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "../support/test_folder.h"
 
 namespace {
 
@@ -35,9 +36,7 @@ std::string placeAt(const std::string& transform) {
 class Fill : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() / (std::string("deco-fill-") + info->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(root_);
+    root_ = deco::test::makeTestFolder();
     fs::create_directories(root_ / "work");
     // 1x1 and 2x2 opaque white patterns (markers) and a solid blue 8x8 background.
     solid("white.png", 1, 1, {1, 1, 1, 1});

@@ -16,17 +16,14 @@
 #include "host/session.h"
 #include "script/js_handles.h"
 #include "render/svg_target.h"
+#include "../support/test_folder.h"
 
 namespace deco::test {
 
 class SessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("deco-") + info->test_suite_name() + "-" + info->name() + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
+    dir_ = makeTestFolder();
   }
   void TearDown() override {
     session_.reset();

@@ -2,6 +2,7 @@
 // files, 16-bit and grey PNG input (written here by a minimal encoder: stored deflate blocks), and every
 // load/save error path naming the file, with no file left behind by a failed save.
 #include "image/image.h"
+#include "../support/test_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 class ImageFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("deco-image-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                        "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::makeTestFolder();
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path file(const std::string& name) const { return dir_ / name; }

@@ -12,9 +12,12 @@
 #include <vector>
 
 #include "core/prng.h"
+#include "../support/touched_pixels.h"
 
 namespace deco {
 namespace {
+
+using test::touched;
 
 constexpr Rgba kRed{1, 0, 0, 1};
 
@@ -37,15 +40,6 @@ double alphaSum(const Image& image) {
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) sum += image.at(x, y).a;
   return sum;
-}
-
-// The pixels with alpha above 0, as (x, y) pairs.
-std::vector<std::pair<int, int>> touched(const Image& image) {
-  std::vector<std::pair<int, int>> out;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x)
-      if (image.at(x, y).a > 0) out.emplace_back(x, y);
-  return out;
 }
 
 void place(Image& layer, const Image& image, Affine2 m, Tint tint = {}, BlendMode mode = BlendMode::kNormal,

@@ -18,9 +18,12 @@
 #include "render/bounds.h"
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
+#include "../support/touched_pixels.h"
 
 namespace deco {
 namespace {
+
+using test::touched;
 
 struct Fixture {
   Scene scene;
@@ -37,14 +40,6 @@ struct Fixture {
     grey = scene.images->add(g);
   }
 };
-
-std::vector<std::pair<int, int>> touched(const Image& image) {
-  std::vector<std::pair<int, int>> out;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x)
-      if (image.at(x, y).a > 0) out.emplace_back(x, y);
-  return out;
-}
 
 TEST(PatternCanvas, TransformsOfTheRenderApiPlaceTheMarker) {
   Fixture f;

@@ -18,6 +18,7 @@
 #include "studio/studio_fill.h"
 #include "studio/studio_session.h"
 #include "studio_client.h"
+#include "../support/test_folder.h"
 
 namespace deco {
 namespace {
@@ -54,9 +55,7 @@ uint32_t u32At(const std::string& bytes, size_t at) {
 class StudioServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("deco-studio-test-" + std::to_string(getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = test::makeTestFolder();
     fs::create_directories(root_ / "sub");
     write("grow.js", kGrow);
     write("loop.js", kLoop);
