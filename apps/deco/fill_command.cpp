@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <regex>
 #include <stdexcept>
 
+#include "command_line.h"
 #include "image/blend.h"
 #include "image/image.h"
 #include "render/pattern_canvas.h"
@@ -116,11 +116,7 @@ void runFill(const FillOptions& o) {
     if (!std::filesystem::is_regular_file(p, ec)) throw std::invalid_argument("--path " + p + ": no such file");
     run.area.selectedPaths.push_back(p);
   }
-  for (const auto& assignment : o.sets) {
-    auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set " + assignment + ": expected NAME=VALUE");
-    run.sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
+  run.sets = parseSets(o.sets);
   run.pattern = std::make_shared<const Image>(loadInput("--pattern", o.pattern));
   std::optional<Image> mask, into;
   if (!o.mask.empty()) {
@@ -134,12 +130,7 @@ void runFill(const FillOptions& o) {
   run.seed = o.seed;
   run.maxSteps = o.maxSteps;
   run.stepTimeoutSeconds = o.stepTimeout;
-  bool quiet = o.quiet;
-  run.log = [quiet](LogLevel level, const std::string& text) {
-    if (level == LogLevel::Message && quiet) return;
-    const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
-    std::cerr << prefix << text << "\n";
-  };
+  run.log = stderrLog(o.quiet);
 
   Scene scene = std::move(recordPatternFill(run).scene);
   // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the

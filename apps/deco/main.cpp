@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/constants.h"
+#include "command_line.h"
 #include "fill_command.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
@@ -156,11 +157,7 @@ class Progress {
 RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
   RuntimeOptions options;
   options.stepTimeLimitSeconds = stepTimeout;
-  options.log = [quiet](LogLevel level, const std::string& text) {
-    if (level == LogLevel::Message && quiet) return;
-    const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
-    std::cerr << prefix << text << "\n";
-  };
+  options.log = stderrLog(quiet);
   return options;
 }
 
@@ -172,16 +169,6 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
   return !declaredYDown.value_or(false);
 }
 
-// --set NAME=VALUE (or OWNER.NAME=VALUE) as (name, value) pairs, in order.
-std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments) {
-  std::vector<std::pair<std::string, std::string>> sets;
-  for (const auto& assignment : assignments) {
-    auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + assignment + ": expected NAME=VALUE");
-    sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
-  return sets;
-}
 
 // --events: replays an events file through a Session (src/host/session.h) and writes the final
 // scene; --boundary holds the shapes its click events click into.
@@ -193,7 +180,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   options.yDown = o.yDown;
   options.stepTimeLimitSeconds = o.stepTimeout;
   options.maxModules = o.maxModules;
-  options.log = runtimeOptions(o.stepTimeout, o.quiet).log;
+  options.log = stderrLog(o.quiet);
   Session session(options);
   session.load(o.scriptal, parseSets(o.sets));
   if (!o.boundary.empty()) session.loadShapes(o.boundary);

@@ -1,0 +1,21 @@
+// What the `deco` subcommands (main.cpp's run, fill_command.cpp's fill) read and print alike:
+// --set assignments, and the scriptal's log on stderr.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/log_level.h"
+
+namespace deco {
+
+// --set NAME=VALUE (or OWNER.NAME=VALUE) as (name, value) pairs, in order; throws
+// std::invalid_argument naming the assignment without a NAME= part.
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments);
+
+// The scriptal's log on stderr, warnings and errors prefixed; `quiet` drops Engine.message output.
+std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet);
+
+}  // namespace deco
