@@ -315,22 +315,15 @@ void Session::setMenuValue(const std::string& owner, const std::string& name, co
   if (rerun) install(makeModel(m.scriptal, menuPresets(m.runtime->menus())), true);
 }
 
-bool Session::undo() {
-  Model& m = model();
-  InputEvent e;
-  e.type = InputEvent::Type::Undo;
-  record(e);
-  if (!m.journal->undo()) return false;
-  render();
-  return true;
-}
+bool Session::undo() { return moveInHistory(InputEvent::Type::Undo, &UndoJournal::undo); }
+bool Session::redo() { return moveInHistory(InputEvent::Type::Redo, &UndoJournal::redo); }
 
-bool Session::redo() {
+bool Session::moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)()) {
   Model& m = model();
   InputEvent e;
-  e.type = InputEvent::Type::Redo;
+  e.type = type;
   record(e);
-  if (!m.journal->redo()) return false;
+  if (!((*m.journal).*move)()) return false;
   render();
   return true;
 }

@@ -46,6 +46,7 @@
 #include "engine/menu.h"
 #include "host/event_file.h"
 #include "host/shape_picker.h"
+#include "host/undo_journal.h"
 #include "render/scene.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
@@ -158,6 +159,8 @@ class Session {
   void symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event);
   void runStep();
   void render();  // a render pass without a step (after undo, redo, a redraw)
+  // Undo or redo (`move`), recorded as `type`; false when there was nothing to move to.
+  bool moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)());
   template <class Draw>
   void frame(Draw draw);
   double pickRadius() const;
