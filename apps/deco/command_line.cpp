@@ -1,6 +1,7 @@
 #include "command_line.h"
 
 #include <iostream>
+#include <regex>
 #include <stdexcept>
 
 namespace deco {
@@ -13,6 +14,17 @@ std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std
     sets.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
   return sets;
+}
+
+std::pair<int, int> parseSize(const std::string& text) {
+  static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw std::invalid_argument("--size " + text + ": expected WIDTHxHEIGHT, e.g. 800x600");
+  int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  if (w <= 0 || h <= 0)
+    throw std::invalid_argument("--size " + text + ": width and height must be at least 1");
+  return {w, h};
 }
 
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {

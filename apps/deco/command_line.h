@@ -15,6 +15,10 @@ namespace deco {
 // std::invalid_argument naming the assignment without a NAME= part.
 std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments);
 
+// --size WIDTHxHEIGHT, each side 1 or more and at most 9 digits; throws std::invalid_argument
+// naming the option (callers check their own upper limits).
+std::pair<int, int> parseSize(const std::string& text);
+
 // The scriptal's log on stderr, warnings and errors prefixed; `quiet` drops Engine.message output.
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet);
 

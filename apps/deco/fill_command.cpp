@@ -19,13 +19,9 @@ namespace {
 
 // "--size 2048x1536" within Image's limits.
 std::pair<int, int> parseFillSize(const std::string& text) {
-  static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
-    throw std::invalid_argument("--size " + text + ": expected WIDTHxHEIGHT, e.g. 2048x1536");
-  int64_t w = std::stoll(m[1]), h = std::stoll(m[2]);
+  auto [w, h] = parseSize(text);
   Image::checkSize(w, h, "--size: the fill");
-  return {static_cast<int>(w), static_cast<int>(h)};
+  return {w, h};
 }
 
 // "--origin X,Y": the fill area's top-left corner in the document.

@@ -63,14 +63,6 @@ struct RunOptions {
   bool normals = false;
 };
 
-std::pair<int, int> parseSize(const std::string& text) {
-  std::smatch m;
-  static const std::regex form(R"((\d+)x(\d+))");
-  if (!std::regex_match(text, m, form)) throw UsageError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 800x600");
-  int w = std::stoi(m[1]), h = std::stoi(m[2]);
-  if (w <= 0 || h <= 0) throw UsageError("--size " + text + ": width and height must be positive");
-  return {w, h};
-}
 
 std::optional<Color> parseBackground(const std::string& text) {
   if (text.empty() || text == "none" || text == "transparent") return std::nullopt;

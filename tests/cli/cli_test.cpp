@@ -169,6 +169,15 @@ TEST_F(Cli, ZeroSizeIsAUsageError) {
   EXPECT_FALSE(exists("out.svg"));
 }
 
+// A side of more digits than an int holds is refused as a size, not reported as "stoi".
+TEST_F(Cli, OverlongSizeIsAUsageErrorNamingIt) {
+  write("chain.js", kChain);
+  CliRun r = deco("run chain.js --size 99999999999x10 -o out.svg");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "--size 99999999999x10: expected WIDTHxHEIGHT")) << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
 TEST_F(Cli, SettingAnUnknownVariableNamesIt) {
   write("chain.js", kChain);
   CliRun r = deco("run chain.js --set nosuch=1 -o out.svg");
