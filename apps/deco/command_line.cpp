@@ -27,6 +27,14 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {w, h};
 }
 
+std::optional<Color> parseHexColor(const std::string& text) {
+  static const std::regex hex(R"(#?([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, hex)) return std::nullopt;
+  auto channel = [&](int i) { return std::stoi(m[i].str(), nullptr, 16) / 255.0; };
+  return Color{channel(1), channel(2), channel(3), 1};
+}
+
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {
   return [quiet](LogLevel level, const std::string& text) {
     if (level == LogLevel::Message && quiet) return;

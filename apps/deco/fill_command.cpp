@@ -33,11 +33,9 @@ std::pair<double, double> parseOrigin(const std::string& text) {
 }
 
 Color parseForeground(const std::string& text) {
-  static const std::regex hex(R"(#?([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
-  std::smatch m;
-  if (!std::regex_match(text, m, hex)) throw std::invalid_argument("--foreground " + text + ": expected #rrggbb");
-  auto channel = [&](int i) { return std::stoi(m[i].str(), nullptr, 16) / 255.0; };
-  return Color{channel(1), channel(2), channel(3), 1};
+  std::optional<Color> c = parseHexColor(text);
+  if (!c) throw std::invalid_argument("--foreground " + text + ": expected #rrggbb");
+  return *c;
 }
 
 Image loadInput(const std::string& option, const std::string& file) {

@@ -68,12 +68,9 @@ std::optional<Color> parseBackground(const std::string& text) {
   if (text.empty() || text == "none" || text == "transparent") return std::nullopt;
   if (text == "white") return Color{1, 1, 1, 1};
   if (text == "black") return Color{0, 0, 0, 1};
-  static const std::regex hex(R"(#?([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
-  std::smatch m;
-  if (!std::regex_match(text, m, hex))
-    throw UsageError("--background " + text + ": expected none, white, black or #rrggbb");
-  auto channel = [&](int i) { return std::stoi(m[i].str(), nullptr, 16) / 255.0; };
-  return Color{channel(1), channel(2), channel(3), 1};
+  std::optional<Color> c = parseHexColor(text);
+  if (!c) throw UsageError("--background " + text + ": expected none, white, black or #rrggbb");
+  return c;
 }
 
 enum class Format { Svg, Png, Pdf, Obj };
