@@ -221,19 +221,21 @@ Variant parseMenuValue(const MenuItem& item, std::string_view text, std::string_
   reject(item, owner, got);
 }
 
-std::string formatMenuValue(const MenuItem& item) {
-  const Variant& v = item.value;
+std::string menuValueText(const Variant& v) {
   if (auto* d = v.get<double>()) return number(*d);
   if (auto* b = v.get<bool>()) return *b ? "true" : "false";
   if (auto* s = v.get<std::string>()) return *s;
+  std::string s;
   if (auto* vec = v.get<VectorValue>()) {
     const double c[4] = {vec->v.x, vec->v.y, vec->v.z, vec->v.w};
-    std::string s;
     for (int i = 0; i < std::clamp(vec->size, 2, 4); ++i) s += (i ? "," : "") + number(c[i]);
-    return s;
+  } else if (auto* list = v.get<Args>()) {
+    for (const Variant& x : *list) s += (s.empty() ? "" : ",") + menuValueText(x);
   }
-  return "";
+  return s;
 }
+
+std::string formatMenuValue(const MenuItem& item) { return menuValueText(item.value); }
 
 std::vector<std::pair<std::string, std::string>> menuPresets(const std::vector<MenuPanel>& panels) {
   std::vector<std::pair<std::string, std::string>> presets;

@@ -60,6 +60,9 @@ Variant checkMenuValue(const MenuItem& item, const Variant& value, std::string_v
 Variant parseMenuValue(const MenuItem& item, std::string_view text, std::string_view owner);
 // The item's current value as text that parseMenuValue reads back.
 std::string formatMenuValue(const MenuItem& item);
+// A value in that text form: numbers shortest round-trip, booleans true/false, vectors and
+// lists of numbers comma-separated.
+std::string menuValueText(const Variant& value);
 
 // Every value of the scriptal's panels (not the environments') as "owner.name" = text, in panel
 // order: what ScriptRuntime::presetMenuValues takes to run the scriptal again with them.

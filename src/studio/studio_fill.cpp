@@ -1,7 +1,6 @@
 #include "core/base64.h"
 #include "studio/studio_fill.h"
 
-#include <charconv>
 #include <memory>
 #include <stdexcept>
 
@@ -15,24 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::string_view kPngDataUrl = "data:image/png;base64,";
-
-std::string numberText(double v) {
-  char buffer[32];
-  auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;  // shortest round-trip form
-  return std::string(buffer, end);
-}
-
-std::string valueText(const Variant& v) {
-  if (auto* d = std::get_if<double>(&v.value)) return numberText(*d);
-  if (auto* b = std::get_if<bool>(&v.value)) return *b ? "true" : "false";
-  if (auto* s = std::get_if<std::string>(&v.value)) return *s;
-  std::string text;
-  for (const Variant& x : std::get<Args>(v.value)) {
-    if (!text.empty()) text += ',';
-    text += numberText(std::get<double>(x.value));
-  }
-  return text;
-}
 
 std::shared_ptr<const Image> loadPattern(const msg::Fill& request, const StudioFillContext& context) {
   auto refuse = [](const std::string& why) { throw MessageError{"fill: pattern " + why, "pattern", "fill"}; };
@@ -65,7 +46,7 @@ std::shared_ptr<const Image> loadPattern(const msg::Fill& request, const StudioF
 
 std::vector<std::pair<std::string, std::string>> fillPresets(const std::vector<msg::Menu>& values) {
   std::vector<std::pair<std::string, std::string>> presets;
-  for (const msg::Menu& v : values) presets.emplace_back(v.owner + "." + v.name, valueText(v.value));
+  for (const msg::Menu& v : values) presets.emplace_back(v.owner + "." + v.name, menuValueText(v.value));
   return presets;
 }
 
