@@ -1,5 +1,5 @@
 // deco.d.ts — TypeScript declarations of the scriptal API as OpenDeco implements it (paper
-// Appendices A–D, shared/spec/API-NOTES.md), for editors: completion and hover documentation in
+// Appendices A–D, docs/scriptal-api.md), for editors: completion and hover documentation in
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/engine/constants.h; keep it in step with them.
 //
@@ -30,7 +30,7 @@ declare const kFillColor: number;
 declare const kApplyFrame: number;
 /** Engine parameter (102): where modules added during produce go: kInsertAtEnd (default) or kKeepInPlace. */
 declare const kInsertModule: number;
-/** Engine parameter (103): 1 calls the modules' environment methods in random order (no environments yet). */
+/** Engine parameter (103): 1 calls the modules' environment methods in an order drawn from the engine's generator. */
 declare const kRandomEnvironment: number;
 /** Engine parameter (104): 1 calls a module's render once, and again only after setModuleParameter(m, kCall, kRender, 1). */
 declare const kIncrementalRender: number;
@@ -496,8 +496,9 @@ declare const Frame3: Frame3Constructor;
 type DecoAnyFrame = Frame2 | Frame3;
 
 // ---------------------------------------------------------------------------------------------
-// RenderAPI (paper Appendix D, Section 7.2; API-NOTES "RenderAPI additions"). Coordinates are
-// local to the current transform; a primitive without a point or frame sits at its origin.
+// RenderAPI (paper Appendix D, Section 7.2; docs/scriptal-api.md "RenderAPI additions").
+// Coordinates are local to the current transform; a primitive without a point or frame sits
+// at its origin.
 
 /** The renderer a module's render receives (also the global `RenderAPI`). */
 interface DecoRenderAPI {
@@ -728,7 +729,7 @@ interface DecoModule {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Engine (paper Appendix A; API-NOTES "Engine additions"), also called System.
+// Engine (paper Appendix A; docs/scriptal-api.md "Engine additions"), also called System.
 
 /** The procedural engine. */
 interface DecoEngine {
@@ -807,7 +808,7 @@ interface DecoEngine {
    */
   exposeGeometry(label: string, target: Geometry | string | ((geometry: Geometry) => void), extra?: Geometry | string): void;
   /**
-   * The initial object (API-NOTES "Engine additions"): not a module; the host runs its
+   * The initial object (docs/scriptal-api.md "Engine additions"): not a module; the host runs its
    * `produce(engine)` at the start of every interaction — each stroke (pointer down) and each
    * click into a shape — where it typically adds the interaction's first module. null removes it.
    */
@@ -935,7 +936,8 @@ interface Math {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Symmetry (paper Section 5.2, API-NOTES "Symmetry"; src/engine/symmetry.h has the conventions).
+// Symmetry (paper Section 5.2, docs/scriptal-api.md "Symmetry"; src/engine/symmetry.h has the
+// conventions).
 
 /** Symmetry type (600): no symmetry: the identity alone. */
 declare const kSymmetryNone: number;
@@ -1041,7 +1043,8 @@ declare const Symmetry: SymmetryConstructor;
 declare const SymmetryTopology: DecoTopology;
 
 // ---------------------------------------------------------------------------------------------
-// Global functions the engine calls by name, if the scriptal defines them (API-NOTES).
+// Global functions the engine calls by name, if the scriptal defines them
+// (docs/scriptal-api.md "Global functions the engine calls by name").
 
 /** Optional: called before each simulation step. */
 declare var StartEach: (() => void) | undefined;
@@ -1059,7 +1062,8 @@ declare var GetUndoData: (() => any) | undefined;
 declare var SetUndoData: ((data: any) => void) | undefined;
 
 // ---------------------------------------------------------------------------------------------
-// Menus (paper Section 8.1, API-NOTES "Menus"; src/script/js/menu.js, src/engine/menu.h).
+// Menus (paper Section 8.1, docs/scriptal-api.md "Menus"; src/script/js/menu.js,
+// src/engine/menu.h).
 
 /**
  * A Flash-style menu item: `[varName, initial, label, range?, precisionOrUnit?, unit?]`. The

@@ -1,4 +1,4 @@
-# One static library per layer (DESIGN.md): each may use only the layers above it.
+# One static library per layer (docs/architecture.md): each may use only the layers above it.
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -1,6 +1,6 @@
 // Pass timing from inside a scriptal, for bench/growth. The engine calls StartEach before each
-// produce pass and StartEachRender / EndEachRender around each render pass (API-NOTES, "Global
-// functions the engine calls by name"), so
+// produce pass and StartEachRender / EndEachRender around each render pass (docs/scriptal-api.md
+// "Global functions the engine calls by name"), so
 //   produce = StartEachRender - StartEach,  render = EndEachRender - StartEachRender.
 // Each step prints one line to stderr (Engine.message):
 //   bench-pass step=K produce_ms=P render_ms=R

@@ -1,5 +1,5 @@
 // engine-hooks.js — the global functions the engine calls by name, and a run length chosen by
-// the scriptal (API-NOTES, "Global functions the engine calls by name").
+// the scriptal (docs/scriptal-api.md "Global functions the engine calls by name").
 //
 // A sunflower head fills with seeds, one per step, each turned by the golden angle from the
 // one before. What the picture shows, and the calls behind it:

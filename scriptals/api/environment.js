@@ -1,4 +1,5 @@
-// environment.js — environments (paper Section 6; API-NOTES "Environments", "Module callbacks").
+// environment.js — environments (paper Section 6; docs/scriptal-api.md "Environments", "Module
+// callbacks").
 //
 // A tree like Listing 1's that thins itself out where it gets crowded, using the example
 // environmental library Density (examples/environments/density.cpp), which counts the

@@ -1,6 +1,6 @@
-// exposed-geometry.js — a shape handed in by the host (paper Section 8.2; API-NOTES "Engine
-// additions"). Engine.exposeGeometry(label, "callbackName") tells the host which geometry the
-// user may supply; by convention the first one exposed is the obstacle, the shape the user
+// exposed-geometry.js — a shape handed in by the host (paper Section 8.2; docs/scriptal-api.md
+// "Engine additions"). Engine.exposeGeometry(label, "callbackName") tells the host which geometry
+// the user may supply; by convention the first one exposed is the obstacle, the shape the user
 // clicked into, and the host calls the callback with it as a Geometry before the run starts.
 // On the command line that shape comes from `--boundary FILE.svg`; without it this scriptal
 // falls back to ../shapes/blob.svg. Shown here: the callback protocol, Engine.loadGeometry,

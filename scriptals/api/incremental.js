@@ -1,4 +1,4 @@
-// incremental.js — rendering only what changed (paper Section 7.3, Appendix A; API-NOTES
+// incremental.js — rendering only what changed (paper Section 7.3, Appendix A; docs/scriptal-api.md
 // "Names and spellings").
 //
 // A vine climbs, leaving stem segments and leaves that unfurl over a few steps. In the paper's

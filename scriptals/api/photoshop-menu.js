@@ -1,4 +1,5 @@
-// photoshop-menu.js — a model's parameters in a menu, Photoshop CC style (API-NOTES "Menus").
+// photoshop-menu.js — a model's parameters in a menu, Photoshop CC style (docs/scriptal-api.md
+// "Menus").
 //
 // A brick wall in the form of Photoshop CC's scripted patterns: the parameters live in a global
 // `modelParameters`; `run(api, parameters, scale)` draws the model from them (it must use its

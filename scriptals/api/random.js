@@ -1,4 +1,4 @@
-// random.js — random numbers in a scriptal (API-NOTES "Engine additions").
+// random.js — random numbers in a scriptal (docs/scriptal-api.md "Engine additions").
 //
 // A night sky over a tree. The stars are different for every --seed; the tree is the same
 // whatever the seed. What it shows:

@@ -1,5 +1,5 @@
 // renderapi-instances.js — drawing repeated geometry once and reusing it (paper Section 7.2,
-// API-NOTES "Named instances").
+// docs/scriptal-api.md "Named instances").
 //
 // A meadow of flowers. Every stem is different, so stems are drawn directly; the flower heads
 // (three kinds, by number of petals) and the leaves are the same each time, so each is drawn

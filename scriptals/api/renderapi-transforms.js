@@ -1,5 +1,5 @@
-// renderapi-transforms.js — the RenderAPI's current transform (paper Appendix D, API-NOTES
-// "RenderAPI additions"). Three drawings, one module each:
+// renderapi-transforms.js — the RenderAPI's current transform (paper Appendix D,
+// docs/scriptal-api.md "RenderAPI additions"). Three drawings, one module each:
 //   1. Steps (top left): both rows start rotated by 30°; the upper row steps with
 //      translate(1.3, 0), which moves along the axes of the parent (the scene: the row stays
 //      horizontal), the lower row with translateRel(1.3, 0), which moves along the current,

@@ -1,4 +1,5 @@
-// shipped-style.js — the API as the Deco tools shipped with Flash Pro use it (API-NOTES).
+// shipped-style.js — the API as the Deco tools shipped with Flash Pro use it (docs/scriptal-api.md
+// "Names and spellings").
 //
 // Three vines climb the default Flash stage (550 × 400 pixels, y pointing down, so "up" is
 // -y), put out leaves, and end in a flower. Shipped scriptals spell the API their own way, and

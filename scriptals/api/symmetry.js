@@ -1,6 +1,6 @@
-// symmetry.js — the Symmetry system object (paper Section 5.2, API-NOTES "Symmetry"), one panel
-// per kind of symmetry, each repeating a small flag (asymmetric, so every copy shows how it was
-// moved). Read the panels left to right, top to bottom:
+// symmetry.js — the Symmetry system object (paper Section 5.2, docs/scriptal-api.md "Symmetry"),
+// one panel per kind of symmetry, each repeating a small flag (asymmetric, so every copy shows how
+// it was moved). Read the panels left to right, top to bottom:
 //
 //   row 1: kSymmetryLineReflection (mirror = the frame's heading axis), kSymmetryPointReflection
 //          (a half turn about the frame's origin), kSymmetryRotation 5, kSymmetryDihedral 3

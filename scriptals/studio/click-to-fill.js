@@ -1,11 +1,12 @@
 // click-to-fill.js — a click inside a shape fills it (the paper's Figure 7, left; our own
 // design): discs of decreasing size packed into the shape the user clicked, none overlapping.
 //
-// The interaction model (API-NOTES): the first exposed geometry is the obstacle — the host calls
-// its callback, fillShape, with the shape the user clicked into (null when the click hit none);
-// then the initial object's produce (Engine.setInitialObject) starts the fill of that shape.
-// Each click is an undo step: undo takes its discs away (the Collision environment sets their
-// shapes aside, so a redo brings them back as they were).
+// The interaction model (docs/scriptal-api.md "Host semantics the shipped tools rely on"): the
+// first exposed geometry is the obstacle — the host calls its callback, fillShape, with the shape
+// the user clicked into (null when the click hit none); then the initial object's produce
+// (Engine.setInitialObject) starts the fill of that shape. Each click is an undo step: undo takes
+// its discs away (the Collision environment sets their shapes aside, so a redo brings them back as
+// they were).
 //
 // - The shape becomes the Collision environment's boundary region (setBoundary), and its
 //   outline is drawn (Outline).

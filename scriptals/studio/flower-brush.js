@@ -2,7 +2,8 @@
 // the pointer grows a stem that follows it, with leaves placed procedurally along it and
 // flowers at its side shoots and at its end.
 //
-// The interaction model of the shipped tools (API-NOTES): the Brush environment reports the
+// The interaction model of the shipped tools (docs/scriptal-api.md "Host semantics the shipped
+// tools rely on"): the Brush environment reports the
 // pointer (query(kBrushGetMouseInfo): mousepos in scene units, buttondown, mousedir, pressure);
 // Engine.setInitialObject's produce runs at the start of each stroke and adds the stroke's Tip;
 // kRunSimulation makes the host step the simulation on its own. Each stroke is an undo step.

@@ -11,7 +11,8 @@
 // Undo: the Sprouts and Flowers a stroke created are its undo step; the buds' own state (how
 // far each has grown, where its tip is) lives in the Bud modules, which were there before the
 // stroke, so the scriptal hands it to the host with GetUndoData() and takes it back in
-// SetUndoData(data) — the shipped tools' way (API-NOTES "Global functions").
+// SetUndoData(data) — the shipped tools' way (docs/scriptal-api.md "Global functions the engine
+// calls by name").
 //
 // Interactive: deco studio, pick studio/grow-near-brush.js and brush over the field.
 // Headless: deco run scriptals/studio/grow-near-brush.js --events scriptals/studio/events/grow-near-brush.json -o grow.svg

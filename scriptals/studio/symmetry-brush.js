@@ -2,11 +2,11 @@
 // tools' symmetry brush): every stroke is repeated by a dihedral symmetry (kCopies rotations
 // and as many mirror images) whose centre and mirror axis the user drags.
 //
-// Handles (API-NOTES "RenderAPI additions"): geometry drawn under setParameter(kDecoHandleFlag,
-// 1) is a handle; the host picks the handle under a pointer-down and the Brush environment
-// reports it as `handle` in query(kBrushGetMouseInfo) — the kGeometryID it was drawn under —
-// until the pointer goes up. Here kGeometryID 1 is the centre (a disc) and 2 the axis handle
-// (a smaller disc on the mirror axis); the line joining them is drawn under
+// Handles (docs/scriptal-api.md "RenderAPI additions"): geometry drawn under
+// setParameter(kDecoHandleFlag, 1) is a handle; the host picks the handle under a pointer-down and
+// the Brush environment reports it as `handle` in query(kBrushGetMouseInfo) — the kGeometryID it
+// was drawn under — until the pointer goes up. Here kGeometryID 1 is the centre (a disc) and 2 the
+// axis handle (a smaller disc on the mirror axis); the line joining them is drawn under
 // kDecoInactiveHandle: shown as part of the handles, never picked.
 //
 // - The initial object's produce runs at each pointer-down: on a handle it adds a Drag, which

@@ -1,6 +1,6 @@
-// The named constants of the scriptal API (paper Appendices A and D, API-NOTES): one table,
-// from which the script layer installs the JS globals and by which string spellings such as
-// "save render calls" or "apply frame" are resolved (API-NOTES, "Names and spellings").
+// The named constants of the scriptal API (paper Appendices A and D, docs/scriptal-api.md): one
+// table, from which the script layer installs the JS globals and by which string spellings such as
+// "save render calls" or "apply frame" are resolved (docs/scriptal-api.md "Names and spellings").
 #pragma once
 
 #include <optional>
@@ -102,7 +102,7 @@ inline constexpr int BigCircleFindCircle = 752;
 inline constexpr int BigCircleGetCircle = 753;
 inline constexpr int BigCircleSetMinRadius = 754;
 inline constexpr int BigCircleSetBoundary = 755;
-// Symmetry.set / setSymmetry types (paper Section 5.2, API-NOTES "Symmetry"; see
+// Symmetry.set / setSymmetry types (paper Section 5.2, docs/scriptal-api.md "Symmetry"; see
 // engine/symmetry.h) and the `local` placements.
 inline constexpr int SymmetryNone = 600;
 inline constexpr int SymmetryLineReflection = 601;
@@ -140,9 +140,9 @@ inline constexpr int SymmetryWallpaperP6 = 635;
 inline constexpr int SymmetryWallpaperP6M = 636;
 inline constexpr int TransformToLocal = 650;
 inline constexpr int FirstMatrixIsIdentity = 651;
-// Photoshop pattern-fill mode (API-NOTES): RenderAPI.getParameter keys of the fill (1001–1009),
-// the Image / pattern blend parameters and the kpsBlend<Mode> values, which the render layer
-// reads (render/image_blending.h; the static_asserts keep the two in step).
+// Photoshop pattern-fill mode (docs/scriptal-api.md): RenderAPI.getParameter keys of the fill
+// (1001–1009), the Image / pattern blend parameters and the kpsBlend<Mode> values, which the render
+// layer reads (render/image_blending.h; the static_asserts keep the two in step).
 inline constexpr int psSize = 1001;
 inline constexpr int psOrigin = 1002;
 inline constexpr int psPattern = 1003;

@@ -65,9 +65,9 @@ class Symmetry {
   static constexpr size_t kMaxInfiniteCopies = 10000;
 
   Symmetry();  // kSymmetryNone: the identity alone
-  // `numbers` are the numeric parameters in the order of API-NOTES; a last number beyond the
-  // type's least count that equals kTransformToLocal or kFirstMatrixIsIdentity is the placement
-  // (for a script that gives `local` without a frame). Throws SymmetryError.
+  // `numbers` are the numeric parameters in the order of docs/scriptal-api.md "Symmetry"; a last
+  // number beyond the type's least count that equals kTransformToLocal or kFirstMatrixIsIdentity is
+  // the placement (for a script that gives `local` without a frame). Throws SymmetryError.
   Symmetry(int type, std::vector<double> numbers, const Frame& frame = {},
            std::optional<SymmetryPlacement> placement = std::nullopt);
 

@@ -1,4 +1,4 @@
-// BrushEnvironment: the built-in "Brush" environment (API-NOTES "Environments: Brush"), the
+// BrushEnvironment: the built-in "Brush" environment (docs/scriptal-api.md "Brush"), the
 // pointer as every interactive tool sees it. It follows the host's pointer events (delivered
 // by Engine::sendEvent, so a scriptal that adds it with kEnvDontProcessEvents gets none) and
 // answers query(kBrushGetMouseInfo) with

@@ -1,5 +1,5 @@
 // Handle picking: which interactive handle of a rendered frame lies under the pointer. A handle
-// is geometry a module drew under setParameter(kDecoHandleFlag, 1) (API-NOTES "RenderAPI
+// is geometry a module drew under setParameter(kDecoHandleFlag, 1) (docs/scriptal-api.md "RenderAPI
 // additions"); geometry under kDecoInactiveHandle 1 is shown as a handle but cannot be picked.
 // The flags and kGeometryID hold from where they are set to the end of the module's drawing
 // (each module starts with both unset).

@@ -3,7 +3,8 @@
 // JavaScriptCore context), the undo journal (host/undo_journal.h) and the recording of its
 // input (host/event_file.h). One thread at a time uses a Session.
 //
-// The interaction model of the shipped tools (API-NOTES):
+// The interaction model of the shipped tools (docs/scriptal-api.md "Host semantics the shipped
+// tools rely on"):
 // - Input is in scene units. PointerDown starts an interaction: an undo point, the pick of a
 //   handle under the pointer (host/handle_picker.h: the Brush reports it as `handle` until
 //   PointerUp), the event to every environment that takes events (the built-in Brush among

@@ -1,6 +1,6 @@
 // ImageBlending: how RenderAPI::image(id) combines a placed image with the fill colour and with
-// what is below (paper Appendix F, API-NOTES "Photoshop pattern-fill mode"). Two RenderAPI
-// parameters, set with setParameter(key, kpsBlend<Mode>):
+// what is below (paper Appendix F, docs/scriptal-api.md "Photoshop pattern-fill mode"). Two
+// RenderAPI parameters, set with setParameter(key, kpsBlend<Mode>):
 // - kpsColorBlendMode: how the current fill colour T tints the image's pixels. The image pixel is
 //   the backdrop and T the source: C' = (1 - aT) * Ci + aT * B(Ci, T), the pixel's alpha kept
 //   (B of image/blend.h on unpremultiplied colour; aT is the fill colour's alpha, so the default

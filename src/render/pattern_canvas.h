@@ -1,6 +1,6 @@
 // PatternCanvas: the RenderAPI target of a pattern fill (Photoshop's Fill ▸ Scripted Patterns,
-// paper Section 9.3; API-NOTES "Photoshop pattern-fill mode"). It draws into a layer Image of
-// the fill's size: pixels y-down, origin at the top-left, one scene unit per pixel unless
+// paper Section 9.3; docs/scriptal-api.md "Photoshop pattern-fill mode"). It draws into a layer
+// Image of the fill's size: pixels y-down, origin at the top-left, one scene unit per pixel unless
 // `sceneToLayer` says otherwise (e.g. a translation by -kpsOrigin when the scene is in document
 // coordinates).
 // - image(id) places the library's image with LayerCompositor (image/layer_compositor.h):

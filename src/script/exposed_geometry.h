@@ -1,4 +1,4 @@
-// Exposed geometry (paper Section 8.2, API-NOTES "Engine additions"): the host's side of
+// Exposed geometry (paper Section 8.2, docs/scriptal-api.md "Engine additions"): the host's side of
 // Engine.exposeGeometry. The model — the list of exposed entries, each a Geometry or a callback
 // — lives in the prelude (src/script/js/geometry.js); these functions are how a host (deco run
 // --boundary, the studio) reads it and hands the scriptal a shape.
@@ -33,10 +33,11 @@ void handExposedGeometry(ScriptRuntime& runtime, size_t index, const std::filesy
 // The same with a shape already loaded (one shape of a file the user clicks into:
 // host/shape_picker.h); null hands the callback null — the click hit no shape.
 void handExposedShape(ScriptRuntime& runtime, size_t index, const CommandList* shape, const std::string& option);
-// The user replaced symbol `index` (API-NOTES): a callback entry gets callbackName(newGeometry,
-// changeType, newColor) — changeType 1 and the new shape, or 0 and null when `shape` is null
-// (back to the default, recoloured with `color`, a Vector3); a Geometry entry gets the shape as
-// its content (null: the content it had before the first replacement).
+// The user replaced symbol `index` (docs/scriptal-api.md "Global functions the engine calls by
+// name"): a callback entry gets callbackName(newGeometry, changeType, newColor) — changeType 1 and
+// the new shape, or 0 and null when `shape` is null (back to the default, recoloured with `color`,
+// a Vector3); a Geometry entry gets the shape as its content (null: the content it had before the
+// first replacement).
 void replaceExposedSymbol(ScriptRuntime& runtime, size_t index, const CommandList* shape, Color color,
                           const std::string& option);
 // The checkbox beside an optional symbol: its enable callback, enableCallbackName(enabled); an

@@ -1,6 +1,6 @@
-// Pattern fill (paper Section 9.3, API-NOTES "Photoshop pattern-fill mode"): running a scriptal
-// the way Photoshop's Fill ▸ Scripted Patterns does. The scriptal's top-level code draws through
-// the global RenderAPI (modules may draw too); RenderAPI.getParameter answers the fill's
+// Pattern fill (paper Section 9.3, docs/scriptal-api.md "Photoshop pattern-fill mode"): running a
+// scriptal the way Photoshop's Fill ▸ Scripted Patterns does. The scriptal's top-level code draws
+// through the global RenderAPI (modules may draw too); RenderAPI.getParameter answers the fill's
 // parameters (src/script/js/pattern_fill.js documents each); the scene is the fill area in
 // pixels, y DOWN, origin at its top-left corner (0…kpsSize). The result is a recorded Scene that
 // a pattern canvas turns into pixels (deco fill, apps/deco/fill_command.cpp).

@@ -1,7 +1,8 @@
-// ScriptRuntime: the JavaScriptCore context in which scriptals run (DESIGN.md layer 6). It
-// boots Debian's acorn, the operator rewrite and the JS prelude (all embedded in the binary),
-// installs the system objects (Engine/System, RenderAPI, Vector2/3/4, Frame2/Frame2d/Frame3,
-// the k* constants), loads scriptals through the rewrite, and implements the engine's hooks.
+// ScriptRuntime: the JavaScriptCore context in which scriptals run (docs/architecture.md "The
+// layers"). It boots Debian's acorn, the operator rewrite and the JS prelude (all embedded in the
+// binary), installs the system objects (Engine/System, RenderAPI, Vector2/3/4,
+// Frame2/Frame2d/Frame3, the k* constants), loads scriptals through the rewrite, and implements the
+// engine's hooks.
 //
 // Crossing between JS and C++ costs ~0.2–1 µs (each C API entry takes JSC's lock), so the hot
 // paths avoid it: the engine calls a run of modules in one call into JS (ModuleBatcher), with

@@ -1,8 +1,8 @@
 // Tests of deco::Engine's module list and produce pass (src/engine/engine.h; paper Sections 4.1
-// and 9.1.1, Appendix A, API-NOTES "Engine additions"): call order and return codes, modules
-// added and removed during a pass, kInsertModule (Listing 2), moduleProcessed, stopPass, kCall
-// for produce, the EngineHooks, the module limit, exception safety, the engine parameters, the
-// PRNG. The render pass is tested in engine_render_test.cpp.
+// and 9.1.1, Appendix A, docs/scriptal-api.md "Engine additions"): call order and return codes,
+// modules added and removed during a pass, kInsertModule (Listing 2), moduleProcessed, stopPass,
+// kCall for produce, the EngineHooks, the module limit, exception safety, the engine parameters,
+// the PRNG. The render pass is tested in engine_render_test.cpp.
 #include "engine/engine.h"
 
 #include <gtest/gtest.h>

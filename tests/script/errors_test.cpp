@@ -1,5 +1,5 @@
-// "Failure is contained" (DESIGN.md) for the script layer: every way a scriptal can fail —
-// syntax, exceptions in produce / render / top level, bad return values, NaN coordinates,
+// docs/architecture.md "Failure is contained", for the script layer: every way a scriptal can
+// fail — syntax, exceptions in produce / render / top level, bad return values, NaN coordinates,
 // runaway loops and recursion, Engine.error, the module limit, missing files and APIs — is
 // reported as `file:line:col: message` naming the user's own text (also on lines where the
 // operator rewrite inserted calls before the failing spot), with the scriptal's stack, and the

@@ -1,5 +1,5 @@
-// Engine (also System; paper Appendix A, API-NOTES "Engine additions"): the scriptal's view of
-// the procedural engine, and the glue the C++ side calls. Modules are kept in a registry
+// Engine (also System; paper Appendix A, docs/scriptal-api.md "Engine additions"): the scriptal's
+// view of the procedural engine, and the glue the C++ side calls. Modules are kept in a registry
 // indexed by slot, so C++ refers to a JS module by a number; each module carries its engine
 // id under a symbol (invisible to for-in, so copying a module's fields does not copy it).
 (function () {

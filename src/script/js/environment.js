@@ -1,5 +1,5 @@
-// Environment<Name> (paper Section 6, API-NOTES "Environments"): the scriptal's view of an
-// environment, and Engine.addEnvironment. An environment object IS a RenderAPI — the same
+// Environment<Name> (paper Section 6, docs/scriptal-api.md "Environments"): the scriptal's view of
+// an environment, and Engine.addEnvironment. An environment object IS a RenderAPI — the same
 // methods as the global RenderAPI (render_api.js), streaming into the environment instead of
 // the render target — plus query / send / delayedQuery (Section 6.1, 6.2), getMenu /
 // setParamValue (Section 8.1) and the methods the environment registered (e.g. collides).

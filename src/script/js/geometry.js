@@ -1,6 +1,6 @@
-// Geometry (also DecoGeometry; paper Appendix E, API-NOTES "Geometry additions"): a container
-// of primitives that a scriptal fills (add*) or loads (load, Engine.loadGeometry) and then
-// renders into any RenderAPI — the engine's, or an environment's — through that API's own
+// Geometry (also DecoGeometry; paper Appendix E, docs/scriptal-api.md "Geometry additions"): a
+// container of primitives that a scriptal fills (add*) or loads (load, Engine.loadGeometry) and
+// then renders into any RenderAPI — the engine's, or an environment's — through that API's own
 // methods. Also Engine.loadGeometry and Engine.exposeGeometry (Section 8.2) with the model of
 // exposed geometry that hosts use (deco run --boundary, the studio).
 //
@@ -381,7 +381,8 @@
     this.__changed();
   };
 
-  // Engine.loadGeometry and the exposed geometry (Section 8.2, API-NOTES "Engine additions").
+  // Engine.loadGeometry and the exposed geometry (Section 8.2, docs/scriptal-api.md "Engine
+  // additions").
   var exposed = [];
   Engine.loadGeometry = function (filename) { return new Geometry().load(filename); };
   // exposeGeometry(label, geometry | callback | "callbackName"[, defaultGeometry | "enableCallbackName"])

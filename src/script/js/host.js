@@ -1,4 +1,4 @@
-// The scriptal's side of the plug-in layer (paper Sections 4.3 and 8; API-NOTES "Engine
+// The scriptal's side of the plug-in layer (paper Sections 4.3 and 8; docs/scriptal-api.md "Engine
 // additions", "Global functions the engine calls by name"): Engine.setInitialObject, and what a
 // host (src/host/session.h) calls — the initial object's produce at the start of each click or
 // stroke, and the scriptal's global hooks (Deactivate, GetUndoData, SetUndoData) by name.

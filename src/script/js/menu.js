@@ -1,6 +1,6 @@
-// Menus (paper Section 8.1, API-NOTES "Menus"): a scriptal's parameters as menu items bound to
-// its variables, in the two styles shipped scripts use. The plug-in layer reads them through
-// ScriptRuntime::menus and changes them through setMenuValue (src/script/script_menus.h);
+// Menus (paper Section 8.1, docs/scriptal-api.md "Menus"): a scriptal's parameters as menu items
+// bound to its variables, in the two styles shipped scripts use. The plug-in layer reads them
+// through ScriptRuntime::menus and changes them through setMenuValue (src/script/script_menus.h);
 // values are checked there (src/engine/menu.h), and arrive here in canonical form: a number,
 // a boolean, a string, a Vector3/Vector4 (colours) or a drop-down's 1-based number.
 //

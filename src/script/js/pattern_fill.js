@@ -1,6 +1,6 @@
-// Pattern-fill mode (API-NOTES "Photoshop pattern-fill mode", paper Section 9.3): what the global
-// RenderAPI answers when a host fills an area with a pattern (deco fill; src/script/pattern_fill.h
-// calls __decoEnterPatternFill before the scriptal loads).
+// Pattern-fill mode (docs/scriptal-api.md "Photoshop pattern-fill mode", paper Section 9.3): what
+// the global RenderAPI answers when a host fills an area with a pattern (deco fill;
+// src/script/pattern_fill.h calls __decoEnterPatternFill before the scriptal loads).
 // Conventions:
 // - The scene is the fill area in pixels, y DOWN, origin at the area's top-left corner: the area
 //   is 0…kpsSize, and a pixel (x, y) of the result is the scene point (x + ½, y + ½). kpsOrigin

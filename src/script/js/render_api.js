@@ -1,7 +1,7 @@
-// RenderAPI (paper Appendix D, API-NOTES "RenderAPI additions"): the scriptal-facing render
-// calls. Each call is normalised to one form per primitive and appended to the shared command
-// buffer __decoCmd (the encoding of src/render/command_list.h; __decoCmdHead = [length, string
-// count]); C++ decodes it after each module's render, or when the buffer fills. Coordinates
+// RenderAPI (paper Appendix D, docs/scriptal-api.md "RenderAPI additions"): the scriptal-facing
+// render calls. Each call is normalised to one form per primitive and appended to the shared
+// command buffer __decoCmd (the encoding of src/render/command_list.h; __decoCmdHead = [length,
+// string count]); C++ decodes it after each module's render, or when the buffer fills. Coordinates
 // are checked here, so a NaN is reported at the scriptal's own line.
 //
 // Conventions: a primitive without a frame or point sits at the origin of the current

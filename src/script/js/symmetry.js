@@ -1,12 +1,12 @@
-// Symmetry and SymmetryTopology (paper Section 5.2, API-NOTES "Symmetry"): the scriptal's side of
-// src/engine/symmetry.h (the groups and their parameters) and of the engine's symmetry modules
-// (engine.h, "Symmetry"). Needs engine.js and topology.js evaluated first.
+// Symmetry and SymmetryTopology (paper Section 5.2, docs/scriptal-api.md "Symmetry"): the
+// scriptal's side of src/engine/symmetry.h (the groups and their parameters) and of the engine's
+// symmetry modules (engine.h, "Symmetry"). Needs engine.js and topology.js evaluated first.
 //
 // - `new Symmetry` (with or without parentheses) is a module with neither produce nor render;
 //   set(type, …) and setSymmetry(type, …) choose its group, checked at once (errors name the
-//   type). Parameters: the numbers of API-NOTES in order, then optionally a frame and `local`
-//   ("", kTransformToLocal or kFirstMatrixIsIdentity, or their names; without a frame, a name or
-//   the last number). The group reaches the engine once the symmetry is in it.
+//   type). Parameters: the numbers of docs/scriptal-api.md "Symmetry" in order, then optionally a
+//   frame and `local` ("", kTransformToLocal or kFirstMatrixIsIdentity, or their names; without a
+//   frame, a name or the last number). The group reaches the engine once the symmetry is in it.
 // - Membership is the connection member → symmetry under kSymmetryLabel in the global
 //   SymmetryTopology (a Topology), and it is kept bidirectional: connecting either way adds the
 //   other direction, removing either removes both, and the engine learns each change
