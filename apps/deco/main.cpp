@@ -4,6 +4,7 @@
 // only parses, rewrites and loads it; `deco studio` serves the interactive page (src/studio/,
 // docs/studio-protocol.md).
 // Exit codes: 0 ok, 1 scriptal error, 2 usage or I/O error.
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -261,6 +262,23 @@ int check(const std::string& scriptal) {
   return 0;
 }
 
+// SIGINT and SIGTERM wait (blocked) until `deco studio` has its handler in place, so that one
+// sent at start-up stops the server cleanly; every other subcommand gets them back once its
+// command line is read. Blocked from .preinit_array: before the shared libraries' constructors
+// and any thread they start (a thread that does not block them would take the signal and die).
+sigset_t stopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+void blockStopSignals(int, char**, char**) {
+  sigset_t set = stopSignals();
+  sigprocmask(SIG_BLOCK, &set, nullptr);
+}
+__attribute__((section(".preinit_array"), used)) void (*const kBlockStopSignals)(int, char**, char**) = blockStopSignals;
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -309,6 +327,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  if (!*studioCmd) {
+    sigset_t set = stopSignals();
+    sigprocmask(SIG_UNBLOCK, &set, nullptr);
   }
   try {
     o.seedGiven = runCmd->count("--seed") > 0;

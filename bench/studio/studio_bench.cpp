@@ -124,7 +124,7 @@ int run(int primitives, int moves, double goalMs) {
   std::vector<size_t> bytes;
   size_t fullBytes = 0;
   {
-    test::WsClient ws(server.port());
+    test::WsClient ws(server.port(), server.token());
     ws.send({{"type", "open"}, {"root", 0}, {"path", "studio-bench.js"}});
     auto full = ws.update(120);
     if (!full) {

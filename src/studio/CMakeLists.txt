@@ -9,6 +9,7 @@ add_library(deco_studio STATIC
   client_message.cpp
   studio_fill.cpp
   studio_session.cpp
+  studio_access.cpp
   http_server.cpp
   studio_command.cpp)
 target_link_libraries(deco_studio PUBLIC deco_host Threads::Threads nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -1,20 +1,27 @@
 #include "studio/http_server.h"
 
+#include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
-#include <fstream>
-#include <iterator>
 #include <list>
 #include <mutex>
-#include <sstream>
+#include <variant>
 
 #include "studio/library_roots.h"
+#include "studio/studio_access.h"
 #include "studio/studio_session.h"
 #include "studio/web_assets.h"
 
@@ -57,17 +64,28 @@ namespace {
 
 using Request = http::request<http::string_body>;
 using Response = http::response<http::string_body>;
+// A file of a library root, read in pieces as the socket takes them (never whole).
+using FileResponse = http::response<http::file_body>;
+using Answer = std::variant<Response, FileResponse>;
 
 constexpr size_t kMaxRequestBody = 64 * 1024;
 constexpr auto kHttpTimeout = std::chrono::seconds(30);
+// When accept() fails for want of resources (no file descriptor left: EMFILE, ENFILE), the
+// waiting connection stays in the backlog, so an immediate retry fails again: wait this long.
+constexpr auto kAcceptBackOff = std::chrono::milliseconds(100);
 
-Response answer(const Request& req, http::status status, std::string body, const std::string& type) {
-  Response res{status, req.version()};
+template <class Body>
+void decorate(http::response<Body>& res, const Request& req, const std::string& type) {
   res.set(http::field::server, "deco-studio");
   res.set(http::field::content_type, type);
   res.set(http::field::cache_control, "no-store");
   res.set("X-Content-Type-Options", "nosniff");
   res.keep_alive(req.keep_alive());
+}
+
+Response answer(const Request& req, http::status status, std::string body, const std::string& type) {
+  Response res{status, req.version()};
+  decorate(res, req, type);
   res.body() = std::move(body);
   res.prepare_payload();
   if (req.method() == http::verb::head) res.body().clear();  // Content-Length stays the full size
@@ -78,6 +96,42 @@ Response failure(const Request& req, http::status status, const std::string& why
   return answer(req, status, why + "\n", "text/plain; charset=utf-8");
 }
 
+std::string_view view(beast::string_view text) { return {text.data(), text.size()}; }
+
+// The path of a request target, without its query or fragment.
+std::string pathOf(beast::string_view target) { return std::string(target.substr(0, target.find_first_of("?#"))); }
+
+bool needsBackOff(const beast::error_code& ec) {
+  return ec == net::error::no_descriptors || ec == beast::error_code(ENFILE, beast::system_category()) ||
+         ec == net::error::no_buffer_space || ec == net::error::no_memory;
+}
+
+// A file found in a library root, opened without blocking (a FIFO put there after the lookup
+// must not hang the network thread) and served only when it is a regular file. HEAD answers
+// from fstat alone.
+Answer fileAnswer(const Request& req, const fs::path& file, const std::string& target) {
+  int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return failure(req, http::status::not_found, "cannot read " + target + ": " + std::strerror(errno));
+  beast::file_posix posix;
+  posix.native_handle(fd);  // closes it from here on
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    return failure(req, http::status::not_found, "not a regular file: " + target);
+  std::string type = contentType(file.filename().string());
+  if (req.method() == http::verb::head) {
+    Response res = answer(req, http::status::ok, "", type);
+    res.content_length(static_cast<uint64_t>(st.st_size));
+    return res;
+  }
+  FileResponse res{http::status::ok, req.version()};
+  decorate(res, req, type);
+  beast::error_code ec;
+  res.body().reset(std::move(posix), ec);
+  if (ec) return failure(req, http::status::not_found, "cannot read " + target + ": " + ec.message());
+  res.prepare_payload();
+  return res;
+}
+
 }  // namespace
 
 class WebSocketConnection;
@@ -85,7 +139,7 @@ class WebSocketConnection;
 class StudioServer::Impl {
  public:
   explicit Impl(StudioServerOptions options)
-      : options_(std::move(options)), roots_(options_.roots), acceptor_(ioc_), signals_(ioc_) {
+      : options_(std::move(options)), roots_(options_.roots), acceptor_(ioc_), acceptRetry_(ioc_), signals_(ioc_) {
     beast::error_code ec;
     auto address = net::ip::make_address(options_.host, ec);
     if (ec) throw std::runtime_error("--host " + options_.host + ": not an IP address (" + ec.message() + ")");
@@ -98,17 +152,25 @@ class StudioServer::Impl {
       throw std::runtime_error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) + ": " +
                                ec.message());
     port_ = acceptor_.local_endpoint().port();
+    access_.emplace(options_.host, port_, options_.token);
     if (options_.handleSignals) {
       signals_.add(SIGINT);
       signals_.add(SIGTERM);
       signals_.async_wait([this](beast::error_code e, int) {
         if (!e) shutdown();
       });
+      // deco's main() blocks them until now, so that one sent at start-up waits for this handler.
+      sigset_t stopSignals;
+      sigemptyset(&stopSignals);
+      sigaddset(&stopSignals, SIGINT);
+      sigaddset(&stopSignals, SIGTERM);
+      pthread_sigmask(SIG_UNBLOCK, &stopSignals, nullptr);
     }
     accept();
   }
 
   uint16_t port() const { return port_; }
+  const StudioAccess& access() const { return *access_; }
   const StudioServerOptions& options() const { return options_; }
   const LibraryRoots& roots() const { return roots_; }
   net::io_context& ioc() { return ioc_; }
@@ -137,7 +199,9 @@ class StudioServer::Impl {
   void track(const std::shared_ptr<WebSocketConnection>& c);
   bool stopping() const { return stopping_; }
 
-  Response route(const Request& req) const;
+  // The 403 for a request from outside (Host, Origin, token: StudioAccess), else nullopt.
+  std::optional<Response> refusal(const Request& req) const;
+  Answer route(const Request& req) const;
 
  private:
   void accept();
@@ -145,8 +209,10 @@ class StudioServer::Impl {
 
   StudioServerOptions options_;
   LibraryRoots roots_;
+  std::optional<StudioAccess> access_;  // once the port is known
   net::io_context ioc_{1};
   tcp::acceptor acceptor_;
+  net::steady_timer acceptRetry_;
   net::signal_set signals_;
   uint16_t port_ = 0;
   bool stopping_ = false;
@@ -158,14 +224,38 @@ class StudioServer::Impl {
   uint64_t sessionIds_ = 0;
 };
 
-Response StudioServer::Impl::route(const Request& req) const {
+std::optional<Response> StudioServer::Impl::refusal(const Request& req) const {
+  auto host = req.find(http::field::host);
+  if (host == req.end() || !access_->acceptsHost(view(host->value()))) {
+    std::string names;
+    for (const std::string& h : access_->hosts()) names += (names.empty() ? "" : ", ") + h;
+    std::string given = host == req.end() ? "no Host header" : "Host \"" + std::string(host->value()) + "\"";
+    return failure(req, http::status::forbidden,
+                   "refused: " + given + " does not name this server (it answers to " + names + ")");
+  }
+  std::string path = pathOf(req.target());
+  bool upgrade = websocket::is_upgrade(req);
+  if (upgrade) {
+    auto origin = req.find(http::field::origin);
+    if (origin != req.end() && !access_->acceptsOrigin(view(origin->value())))
+      return failure(req, http::status::forbidden,
+                     "WebSocket refused: Origin " + std::string(origin->value()) + " is not this server");
+  }
+  bool guarded = upgrade || path == "/ws" || path == "/api/library" || path.starts_with("/files/");
+  if (guarded && !access_->acceptsToken(view(req.target())))
+    return failure(req, http::status::forbidden,
+                   "refused: " + path + " needs this run's token: open the URL that `deco studio` printed "
+                   "(http://…/?token=…)");
+  return std::nullopt;
+}
+
+Answer StudioServer::Impl::route(const Request& req) const {
   if (req.method() != http::verb::get && req.method() != http::verb::head) {
     Response res = failure(req, http::status::method_not_allowed, "method not allowed: use GET");
     res.set(http::field::allow, "GET, HEAD");
     return res;
   }
-  std::string target(req.target());
-  target = target.substr(0, target.find_first_of("?#"));
+  std::string target = pathOf(req.target());
   auto asset = [&](std::string_view path) -> std::optional<Response> {
     for (const WebAsset& a : webAssets())
       if (a.path == path) return answer(req, http::status::ok, std::string(a.content), contentType(std::string(path)));
@@ -196,10 +286,7 @@ Response StudioServer::Impl::route(const Request& req) const {
     LookupResult found = roots_.resolve(std::stoul(rootText), path);
     if (found.status == Lookup::Refused) return failure(req, http::status::forbidden, "refused: " + target);
     if (found.status == Lookup::NotFound) return failure(req, http::status::not_found, "no such file: " + target);
-    std::ifstream in(found.file, std::ios::binary);
-    std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in && !in.eof()) return failure(req, http::status::not_found, "cannot read " + target);
-    return answer(req, http::status::ok, std::move(body), contentType(found.file.filename().string()));
+    return fileAnswer(req, found.file, target);
   }
   return failure(req, http::status::not_found, "no such path: " + target);
 }
@@ -347,24 +434,22 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
       return;
     }
     Request req = parser_->release();
+    if (auto refused = server_.refusal(req)) return send(std::move(*refused));
     if (websocket::is_upgrade(req)) {
-      std::string target(req.target());
-      if (target.substr(0, target.find('?')) != "/ws") return send(failure(req, http::status::not_found, "no WebSocket here: use /ws"));
-      auto origin = req.find(http::field::origin);
-      if (origin != req.end() && origin->value() != "http://" + std::string(req[http::field::host]))
-        return send(failure(req, http::status::forbidden, "WebSocket refused: Origin " + std::string(origin->value()) +
-                                                             " is not this server"));
+      if (pathOf(req.target()) != "/ws") return send(failure(req, http::status::not_found, "no WebSocket here: use /ws"));
       stream_.expires_never();
       auto ws = std::make_shared<WebSocketConnection>(server_, stream_.release_socket());
       server_.track(ws);
       ws->start(std::move(req));
       return;
     }
-    send(server_.route(req));
+    Answer answer = server_.route(req);
+    std::visit([this](auto& res) { send(std::move(res)); }, answer);
   }
 
-  void send(Response res) {
-    auto shared = std::make_shared<Response>(std::move(res));
+  template <class Body>
+  void send(http::response<Body> res) {
+    auto shared = std::make_shared<http::response<Body>>(std::move(res));
     http::async_write(stream_, *shared, [self = shared_from_this(), shared](beast::error_code ec, size_t) {
       if (ec) return;
       if (shared->need_eof()) return self->close();
@@ -386,6 +471,13 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
 void StudioServer::Impl::accept() {
   acceptor_.async_accept(net::make_strand(ioc_), [this](beast::error_code ec, tcp::socket socket) {
     if (stopping_) return;
+    if (needsBackOff(ec)) {
+      acceptRetry_.expires_after(kAcceptBackOff);
+      acceptRetry_.async_wait([this](beast::error_code e) {
+        if (!e && !stopping_) accept();
+      });
+      return;
+    }
     if (!ec) std::make_shared<HttpConnection>(*this, std::move(socket))->read();
     accept();
   });
@@ -396,6 +488,7 @@ void StudioServer::Impl::shutdown() {
   stopping_ = true;
   beast::error_code ec;
   acceptor_.close(ec);
+  acceptRetry_.cancel();
   signals_.cancel(ec);
   for (auto& w : sockets_)
     if (auto c = w.lock()) c->close();
@@ -406,10 +499,11 @@ void StudioServer::Impl::shutdown() {
 StudioServer::StudioServer(StudioServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 StudioServer::~StudioServer() = default;
 uint16_t StudioServer::port() const { return impl_->port(); }
+const std::string& StudioServer::token() const { return impl_->access().token(); }
 std::string StudioServer::url() const {
   const std::string& host = impl_->options().host;
   bool v6 = host.find(':') != std::string::npos;
-  return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port()) + "/";
+  return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port()) + "/?token=" + token();
 }
 void StudioServer::run() { impl_->run(); }
 void StudioServer::stop() { impl_->stop(); }

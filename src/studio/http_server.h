@@ -1,7 +1,8 @@
 // StudioServer: the HTTP and WebSocket server of `deco studio` (docs/studio-protocol.md) on
 // Boost.Beast/Asio. One thread runs the network (run()); each WebSocket gets a StudioSession
 // with a thread of its own. It serves the embedded page (web_assets.h), /api/library and
-// /files/<root>/<path> of its LibraryRoots, and nothing else.
+// /files/<root>/<path> of its LibraryRoots (streamed, never read whole), and nothing else; only
+// to requests that StudioAccess admits (Host, Origin, the per-run token).
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,10 @@ struct StudioServerOptions {
   // Opened by every new session: (root, path inside it).
   std::optional<std::pair<size_t, std::string>> open;
   double stepTimeLimitSeconds = 2;
-  bool handleSignals = false;  // SIGINT / SIGTERM stop the server
+  std::string token;  // the secret the page must present (StudioAccess); empty: a new random one
+  // SIGINT / SIGTERM stop the server; the constructing thread's mask for them is cleared once
+  // the handler is in place (deco's main() blocks them until then).
+  bool handleSignals = false;
 };
 
 class StudioServer {
@@ -36,7 +40,9 @@ class StudioServer {
   StudioServer& operator=(const StudioServer&) = delete;
 
   uint16_t port() const;
-  std::string url() const;  // http://host:port/
+  // The per-run secret (StudioAccess) that the WebSocket, /files and /api/library need.
+  const std::string& token() const;
+  std::string url() const;  // http://host:port/?token=TOKEN
   // Serves until stop(); returns once every session's thread has ended.
   void run();
   // Thread-safe.

@@ -1,5 +1,6 @@
 #include "studio/studio_command.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +10,21 @@
 namespace deco {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// DECO_STUDIO_TOKEN: a fixed token instead of a random one (a restarted server that open pages
+// reconnect to). An environment variable, not an option, as other users can read a command line.
+std::string checkedToken(std::string token) {
+  bool plain = token.find_first_not_of("0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ-_") ==
+               std::string::npos;
+  if (token.size() < 32 || token.size() > 256 || !plain)
+    throw std::invalid_argument("DECO_STUDIO_TOKEN: expected 32 to 256 letters, digits, - or _ (or leave it unset "
+                                "for a random token)");
+  return token;
+}
+
+}  // namespace
 
 void addStudioOptions(CLI::App& command, StudioCommand& o) {
   command.add_option("--host", o.host, "Address to listen on")->capture_default_str();
@@ -26,6 +42,7 @@ int runStudio(const StudioCommand& o) {
     options.port = o.port;
     options.stepTimeLimitSeconds = o.stepTimeout;
     options.handleSignals = true;
+    if (const char* token = std::getenv("DECO_STUDIO_TOKEN")) options.token = checkedToken(token);
     fs::path library = findScriptalLibrary();
     if (library.empty()) std::cerr << "warning: no scriptal library found next to the binary\n";
     else options.roots.push_back(library);

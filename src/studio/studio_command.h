@@ -1,7 +1,8 @@
 // `deco studio [--host H] [--port P] [--open SCRIPTAL] [FOLDER…]`: the command line of the studio
 // server (docs/studio-protocol.md). Root 0 is the scriptal library found next to the binary, then
 // each FOLDER; --open names a scriptal that every new session opens (its folder becomes a root when
-// it is in none of them). The URL is printed as the first line on stdout.
+// it is in none of them). The URL, with the run's secret token (?token=…), is printed as the
+// first line on stdout. DECO_STUDIO_TOKEN, when set, is the token instead of a random one.
 #pragma once
 
 #include <CLI/CLI.hpp>

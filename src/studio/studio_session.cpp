@@ -267,6 +267,15 @@ void StudioSession::sendMenus() {
 }
 
 fs::path StudioSession::writeWorkFile(const std::string& name, const std::string& text) {
+  // Only a dropped scriptal's name (open {source, name}) comes from the page; the rest are ours.
+  // A plain base name with an extension the studio writes: nothing the session folder could
+  // later offer as something else (a libdeco-env-*.so, a dot file).
+  std::string ext = fs::path(name).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (name.empty() || name.front() == '.' || name.find_first_of(std::string("/\\\0", 3)) != std::string::npos ||
+      (ext != ".js" && ext != ".jsx" && ext != ".svg" && ext != ".png"))
+    throw MessageError{"open: name \"" + name + "\" is refused: a dropped file's name must be a plain file name "
+                       "(no /, \\, NUL or leading .) ending in .js, .jsx, .svg or .png", "name", "open"};
   if (workDir_.empty()) {
     workDir_ = fs::temp_directory_path() /
                ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));

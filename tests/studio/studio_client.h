@@ -1,5 +1,6 @@
-// A small Beast client for the studio protocol tests: HTTP GETs and one WebSocket, every read
-// bounded by a timeout (a test fails rather than hangs).
+// A small Beast client for the studio protocol tests: HTTP requests (with or without the
+// studio's token, any Host and Origin) and one WebSocket, every read bounded by a timeout (a test
+// fails rather than hangs).
 #pragma once
 
 #include <sys/socket.h>
@@ -30,28 +31,54 @@ inline void setReadTimeout(tcp::socket& socket, double seconds) {
 
 struct HttpAnswer {
   int status = 0;
-  std::string body, contentType;
+  std::string body, contentType, contentLength;
 };
 
-inline HttpAnswer httpRequest(uint16_t port, const std::string& target,
-                              beast::http::verb verb = beast::http::verb::get) {
+// The target with the studio's token as a query parameter (?token= or &token=).
+inline std::string withToken(const std::string& target, const std::string& token) {
+  return target + (target.find('?') == std::string::npos ? "?token=" : "&token=") + token;
+}
+
+struct HttpOptions {
+  beast::http::verb verb = beast::http::verb::get;
+  std::string token;                 // sent as ?token= when not empty
+  std::optional<std::string> host;   // the Host header; default 127.0.0.1:PORT; nullopt with noHost: none
+  bool noHost = false;
+  std::string origin;                // an Origin header when not empty
+  bool upgrade = false;              // a WebSocket upgrade request (answered 101 when accepted)
+};
+
+inline HttpAnswer httpRequest(uint16_t port, const std::string& target, const HttpOptions& o = {}) {
   net::io_context ioc;
   tcp::socket socket(ioc);
   socket.connect({net::ip::make_address("127.0.0.1"), port});
   setReadTimeout(socket, 5);
-  beast::http::request<beast::http::string_body> req{verb, target, 11};
-  req.set(beast::http::field::host, "127.0.0.1:" + std::to_string(port));
-  req.keep_alive(false);
+  beast::http::request<beast::http::string_body> req{o.verb, o.token.empty() ? target : withToken(target, o.token), 11};
+  if (!o.noHost) req.set(beast::http::field::host, o.host.value_or("127.0.0.1:" + std::to_string(port)));
+  if (!o.origin.empty()) req.set(beast::http::field::origin, o.origin);
+  if (o.upgrade) {
+    req.set(beast::http::field::upgrade, "websocket");
+    req.set(beast::http::field::connection, "Upgrade");
+    req.set(beast::http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+    req.set(beast::http::field::sec_websocket_version, "13");
+  } else {
+    req.keep_alive(false);
+  }
   beast::http::write(socket, req);
   beast::flat_buffer buffer;
-  beast::http::response<beast::http::string_body> res;
-  beast::http::read(socket, buffer, res);
-  return {static_cast<int>(res.result_int()), res.body(), std::string(res[beast::http::field::content_type])};
+  beast::http::response_parser<beast::http::string_body> parser;
+  parser.body_limit(64u << 20);
+  parser.skip(o.verb == beast::http::verb::head);  // the answer to a HEAD has no body, whatever its length
+  beast::http::read(socket, buffer, parser);
+  const auto& res = parser.get();
+  return {static_cast<int>(res.result_int()), res.body(), std::string(res[beast::http::field::content_type]),
+          std::string(res[beast::http::field::content_length])};
 }
 
 class WsClient {
  public:
-  explicit WsClient(uint16_t port, const std::string& origin = "") : ws_(ioc_) {
+  // token: the server's (StudioServer::token()); origin: an Origin header when not empty.
+  WsClient(uint16_t port, const std::string& token, const std::string& origin = "") : ws_(ioc_) {
     ws_.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
     ws_.next_layer().set_option(tcp::no_delay(true));
     ws_.read_message_max(64u << 20);
@@ -59,7 +86,7 @@ class WsClient {
     ws_.set_option(beast::websocket::stream_base::decorator([origin](beast::websocket::request_type& req) {
       if (!origin.empty()) req.set(beast::http::field::origin, origin);
     }));
-    ws_.handshake(host, "/ws");
+    ws_.handshake(host, withToken("/ws", token));
   }
 
   void sendText(const std::string& text) {

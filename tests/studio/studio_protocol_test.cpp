@@ -81,6 +81,11 @@ class StudioServerTest : public ::testing::Test {
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(root_ / name) << text; }
   uint16_t port() const { return server_->port(); }
+  const std::string& token() const { return server_->token(); }
+  // An HTTP request with this server's token.
+  test::HttpAnswer request(const std::string& target, beast::http::verb verb = beast::http::verb::get) const {
+    return test::httpRequest(port(), target, {.verb = verb, .token = token()});
+  }
   // Opens `path` of root 1 and reads up to its first `state`; returns the `opened` message.
   json open(WsClient& ws, const std::string& path) {
     ws.send({{"type", "open"}, {"root", 1}, {"path", path}});
@@ -96,7 +101,7 @@ class StudioServerTest : public ::testing::Test {
 };
 
 TEST_F(StudioServerTest, ServesTheLibraryAndItsFiles) {
-  auto library = test::httpRequest(port(), "/api/library");
+  auto library = request("/api/library");
   EXPECT_EQ(library.status, 200);
   EXPECT_EQ(library.contentType, "application/json");
   json j = json::parse(library.body);
@@ -111,12 +116,12 @@ TEST_F(StudioServerTest, ServesTheLibraryAndItsFiles) {
   }
   EXPECT_TRUE(tree);
   EXPECT_TRUE(grow);
-  auto file = test::httpRequest(port(), "/files/1/grow.js");
+  auto file = request("/files/1/grow.js");
   EXPECT_EQ(file.status, 200);
   EXPECT_EQ(file.body, kGrow);
   EXPECT_EQ(file.contentType, "text/javascript; charset=utf-8");
-  EXPECT_EQ(test::httpRequest(port(), "/files/1/sub/shape.svg").contentType, "image/svg+xml");
-  EXPECT_EQ(test::httpRequest(port(), "/files/1/in-link.js").status, 200) << "a link inside the root is served";
+  EXPECT_EQ(request("/files/1/sub/shape.svg").contentType, "image/svg+xml");
+  EXPECT_EQ(request("/files/1/in-link.js").status, 200) << "a link inside the root is served";
 }
 
 TEST_F(StudioServerTest, RefusesPathTraversal) {
@@ -125,31 +130,31 @@ TEST_F(StudioServerTest, RefusesPathTraversal) {
                              "/files/1//etc/passwd", "/files/1/%2fetc%2fpasswd", "/files/1/grow.js%00.svg",
                              "/files/1/sub%5c..%5cgrow.js", "/files/1/out-link.txt", "/files/1/./grow.js",
                              "/files/1/%zz"}) {
-    auto a = test::httpRequest(port(), target);
+    auto a = request(target);
     EXPECT_EQ(a.status, 403) << target;
     EXPECT_EQ(a.body.find("secret"), std::string::npos) << target;
   }
 }
 
 TEST_F(StudioServerTest, AnswersUnknownPathsAndMethods) {
-  EXPECT_EQ(test::httpRequest(port(), "/files/1/missing.js").status, 404);
-  EXPECT_EQ(test::httpRequest(port(), "/files/1/sub").status, 404);
-  EXPECT_EQ(test::httpRequest(port(), "/files/7/grow.js").status, 404);
-  EXPECT_EQ(test::httpRequest(port(), "/nothing").status, 404);
-  EXPECT_EQ(test::httpRequest(port(), "/static/nothing.js").status, 404);
-  EXPECT_EQ(test::httpRequest(port(), "/ws").status, 426);
-  EXPECT_EQ(test::httpRequest(port(), "/api/library", beast::http::verb::post).status, 405);
-  EXPECT_EQ(test::httpRequest(port(), "/", beast::http::verb::delete_).status, 405);
+  EXPECT_EQ(request("/files/1/missing.js").status, 404);
+  EXPECT_EQ(request("/files/1/sub").status, 404);
+  EXPECT_EQ(request("/files/7/grow.js").status, 404);
+  EXPECT_EQ(request("/nothing").status, 404);
+  EXPECT_EQ(request("/static/nothing.js").status, 404);
+  EXPECT_EQ(request("/ws").status, 426);
+  EXPECT_EQ(request("/api/library", beast::http::verb::post).status, 405);
+  EXPECT_EQ(request("/", beast::http::verb::delete_).status, 405);
 }
 
 TEST_F(StudioServerTest, RefusesWebSocketsFromOtherOrigins) {
-  EXPECT_THROW(WsClient(port(), "http://evil.example"), boost::system::system_error);
-  WsClient same(port(), "http://127.0.0.1:" + std::to_string(port()));
+  EXPECT_THROW(WsClient(port(), token(), "http://evil.example"), boost::system::system_error);
+  WsClient same(port(), token(), "http://127.0.0.1:" + std::to_string(port()));
   EXPECT_TRUE(same.until("hello"));
 }
 
 TEST_F(StudioServerTest, OpensAScriptalAndSendsAFullScene) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   auto hello = ws.until("hello");
   ASSERT_TRUE(hello);
   EXPECT_EQ((*hello)["version"], 1);
@@ -166,7 +171,7 @@ TEST_F(StudioServerTest, OpensAScriptalAndSendsAFullScene) {
 }
 
 TEST_F(StudioServerTest, AStrokeSendsOnlyTheNewModules) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   ASSERT_TRUE(ws.update());  // the full scene
   ws.send({{"type", "pointer"}, {"phase", "down"}, {"x", 1}, {"y", 0.5}});
@@ -192,7 +197,7 @@ TEST_F(StudioServerTest, AStrokeSendsOnlyTheNewModules) {
 }
 
 TEST_F(StudioServerTest, MalformedMessagesGetErrorsAndTheSessionGoesOn) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   ASSERT_TRUE(ws.until("hello"));
   struct Case {
     std::string text;
@@ -234,7 +239,7 @@ TEST_F(StudioServerTest, MalformedMessagesGetErrorsAndTheSessionGoesOn) {
 }
 
 TEST_F(StudioServerTest, ScriptErrorsAreLoggedWithTheirPositionAndTheSceneStays) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   ASSERT_TRUE(ws.update());
   ws.send({{"type", "open"}, {"name", "broken.js"}, {"source", "var a = 1\nvar b = (\n"}});
@@ -252,7 +257,7 @@ TEST_F(StudioServerTest, ScriptErrorsAreLoggedWithTheirPositionAndTheSceneStays)
 }
 
 TEST_F(StudioServerTest, ARunawayStepIsStopped) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "loop.js");
   ws.send({{"type", "step"}});
   auto log = ws.until("log", 10);
@@ -265,7 +270,7 @@ TEST_F(StudioServerTest, ARunawayStepIsStopped) {
 }
 
 TEST_F(StudioServerTest, ExportSendsTheFile) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   for (const char* format : {"svg", "png", "pdf"}) {
     ws.send({{"type", "export"}, {"format", format}});
@@ -282,7 +287,7 @@ TEST_F(StudioServerTest, ExportSendsTheFile) {
 }
 
 TEST_F(StudioServerTest, TwoSessionsAreIndependent) {
-  WsClient a(port()), b(port());
+  WsClient a(port(), token()), b(port(), token());
   auto ha = a.until("hello"), hb = b.until("hello");
   ASSERT_TRUE(ha && hb);
   EXPECT_NE((*ha)["session"], (*hb)["session"]);
@@ -301,7 +306,7 @@ TEST_F(StudioServerTest, TwoSessionsAreIndependent) {
 }
 
 TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   ASSERT_TRUE(ws.update());
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -322,7 +327,7 @@ TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
 }
 
 TEST_F(StudioServerTest, UndoRedoAndTheRecording) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   ASSERT_TRUE(ws.update());  // the full scene
   ws.send({{"type", "pointer"}, {"phase", "down"}, {"x", 1}, {"y", 0.5}, {"t", 0}});
@@ -352,7 +357,7 @@ TEST_F(StudioServerTest, UndoRedoAndTheRecording) {
 }
 
 TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   ws.send({{"type", "open"}, {"root", 0}, {"path", "api/menus.js"}});
   ASSERT_TRUE(ws.until("opened"));
   auto menus = ws.until("menus");
@@ -388,7 +393,7 @@ TEST_F(StudioServerTest, MenusArriveAndAChangeIsAnUndoPoint) {
 
 TEST_F(StudioServerTest, AReloadKeepsTheMenuValues) {
   fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals" / "api" / "menus.js", root_ / "menus.js");
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "menus.js");
   ASSERT_TRUE(ws.until("menus"));
   ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
@@ -425,7 +430,7 @@ std::string decoFill(const std::string& scriptal, const std::string& pattern, co
 // The studio's pattern-fill mode: the PNG is the one deco fill writes; a menu change (the values)
 // runs it again; the panels come with it; bad requests are error replies naming the field.
 TEST_F(StudioServerTest, PatternFillIsDecoFillAndAMenuChangeRerunsIt) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   const fs::path scriptals = fs::path(DECO_SOURCE_DIR) / "scriptals";
   json request = {{"type", "fill"}, {"root", 0}, {"path", "patterns/brick-fill.js"}, {"pattern", "patterns/brick.png"},
                   {"width", 160}, {"height", 100}, {"seed", 3}};
@@ -520,7 +525,7 @@ TEST_F(StudioServerTest, AnImageTheModelDrawsIsSentOnce) {
   fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals/patterns/tile.png", root_ / "tile.png");
   write("picture.js", "// picture\nvar tile = new Image(\"tile.png\")\nfunction P() {}\n"
                       "P.prototype.render = function (api) { tile.render(api) }\nEngine.addModule(new P())\n");
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "picture.js");
   auto image = ws.until("image");
   ASSERT_TRUE(image);
@@ -545,7 +550,7 @@ TEST_F(StudioServerTest, AnImageTheModelDrawsIsSentOnce) {
 // A Flash-style menu (Engine.makeMenu) in the fill mode: its panel, and a change given back as
 // owner.name is what deco fill --set does with it.
 TEST_F(StudioServerTest, PatternFillWithAMakeMenuPanel) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   const fs::path scriptals = fs::path(DECO_SOURCE_DIR) / "scriptals";
   json request = {{"type", "fill"}, {"root", 0}, {"path", "patterns/spiral.js"}, {"pattern", "patterns/leaf.png"},
                   {"width", 120}, {"height", 120}, {"seed", 3}};
@@ -569,7 +574,7 @@ TEST_F(StudioServerTest, PatternFillWithAMakeMenuPanel) {
 TEST_F(StudioServerTest, PatternFillScriptErrorsAreLogged) {
   write("broken-fill.js", "// broken\nvar p = RenderAPI.getParameter(kpsPattern)\nnoSuchFunction()\n");
   fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals/patterns/brick.png", root_ / "brick.png");
-  WsClient ws(port());
+  WsClient ws(port(), token());
   ws.send({{"type", "fill"}, {"root", 1}, {"path", "broken-fill.js"}, {"pattern", "brick.png"}, {"width", 50}, {"height", 40}});
   auto log = ws.until("log", 30);
   ASSERT_TRUE(log);
@@ -609,7 +614,8 @@ TEST(StudioCommand, PrintsItsUrlAndServes) {
   close(out[0]);
   ASSERT_TRUE(line.starts_with("http://127.0.0.1:")) << line;
   uint16_t p = static_cast<uint16_t>(std::stoi(line.substr(17)));
-  auto library = test::httpRequest(p, "/api/library");
+  ASSERT_NE(line.find("/?token="), std::string::npos) << line;
+  auto library = test::httpRequest(p, "/api/library", {.token = line.substr(line.find("token=") + 6)});
   EXPECT_EQ(library.status, 200);
   EXPECT_NE(library.body.find("paper/tree.js"), std::string::npos);
   kill(pid, SIGTERM);

@@ -18,6 +18,7 @@ import { SourcePeek } from './source-peek.js';
 import { matchShortcut } from './shortcuts.js';
 import { saveFileMessage, saveText } from './save-file.js';
 import { PatternFillMode } from './fill-mode.js';
+import { token, withToken } from './access-token.js';
 
 const $ = (selector) => document.querySelector(selector);
 const mac = /Mac|iPhone|iPad/.test(navigator.platform);
@@ -27,7 +28,7 @@ const view = new SceneView($('#view'), store);
 store.images.onReady = () => view.imagesChanged();
 const shapes = new ShapesOverlay();
 view.addOverlay((ctx, unit, pointer) => shapes.paint(ctx, unit, pointer));
-const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}${withToken('/ws')}`);
 const send = (type, fields) => client.send(type, fields);
 
 // What the session shows: the open scriptal, its run state, and what to re-open after a reconnect.
@@ -39,6 +40,7 @@ const log = new LogPanel($('#log-list'), (location) => peek.show(location, state
 const peek = new SourcePeek($('#peek-dialog'));
 const pageError = (error) => log.add({ level: 'error', text: error.message ?? String(error) });
 store.images.onError = pageError;
+if (!token) pageError(new Error('this address has no ?token=…: open the URL that `deco studio` printed'));
 const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => {
   if (fill.active) fill.change(owner, name, value); else send('menu', { owner, name, value });
 }, pageError);

@@ -2,6 +2,8 @@
 // list grouped by root and folder. Choosing an entry calls onPick({path, root, title}); the entry
 // of the open scriptal is marked (aria-current).
 
+import { withToken } from './access-token.js';
+
 export class LibraryPicker {
   constructor(container, filterInput, onPick) {
     this.container = container;
@@ -14,8 +16,8 @@ export class LibraryPicker {
   }
 
   async load() {
-    const response = await fetch('/api/library');
-    if (!response.ok) throw new Error(`GET /api/library: HTTP ${response.status}`);
+    const response = await fetch(withToken('/api/library'));
+    if (!response.ok) throw new Error(`GET /api/library: HTTP ${response.status}: ${(await response.text()).trim()}`);
     const library = await response.json();
     this.library = library;
     this.roots = library.roots ?? [];

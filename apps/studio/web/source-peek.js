@@ -2,6 +2,8 @@
 // marked and a caret under the column. The source is a dropped file's text (found by its name), or
 // a library file fetched from /files/<root>/<path> (the open scriptal, or a file next to it).
 
+import { withToken } from './access-token.js';
+
 export class SourcePeek {
   constructor(dialog) {
     this.dialog = dialog;
@@ -19,7 +21,7 @@ export class SourcePeek {
     const folder = opened.path.includes('/') ? opened.path.slice(0, opened.path.lastIndexOf('/') + 1) : '';
     const candidates = [file, opened.path.endsWith(file) ? opened.path : null, folder + base].filter(Boolean);
     for (const path of candidates) {
-      const r = await fetch(`/files/${opened.root}/${path.split('/').map(encodeURIComponent).join('/')}`);
+      const r = await fetch(withToken(`/files/${opened.root}/${path.split('/').map(encodeURIComponent).join('/')}`));
       if (r.ok) return r.text();
     }
     throw new Error(`${file}: not found in the library`);

@@ -23,10 +23,12 @@ export function parseArgs() {
   return { deco, artifacts: path.join(artifacts, 'studio') };
 }
 
-// Starts the studio server (on `port`, 0: any free one); resolves with {url, stderr(), stop()}
-// once it printed its URL (its first line).
-export function startStudio(deco, folders = [], port = 0) {
-  const child = spawn(deco, ['studio', '--port', String(port), ...folders], { stdio: ['ignore', 'pipe', 'pipe'] });
+// Starts the studio server (on `port`, 0: any free one; with `token`, else a random one);
+// resolves with {url, stderr(), stop()} once it printed its URL (its first line: with ?token=…).
+export function startStudio(deco, folders = [], port = 0, token = '') {
+  const env = { ...process.env };
+  if (token) env.DECO_STUDIO_TOKEN = token; else delete env.DECO_STUDIO_TOKEN;
+  const child = spawn(deco, ['studio', '--port', String(port), ...folders], { stdio: ['ignore', 'pipe', 'pipe'], env });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
   return new Promise((resolve, reject) => {
@@ -35,7 +37,7 @@ export function startStudio(deco, folders = [], port = 0) {
     readline.createInterface({ input: child.stdout }).once('line', (line) => {
       clearTimeout(timer);
       const url = /https?:\/\/\S+/.exec(line)?.[0];
-      if (!url) { child.kill(); reject(new Error(`deco studio's first line is not a URL: ${line}`)); return; }
+      if (!url || !new URL(url).searchParams.get('token')) { child.kill(); reject(new Error(`deco studio's first line is not a URL with a token: ${line}`)); return; }
       child.removeAllListeners('exit');
       resolve({ url, stderr: () => stderr, stop: () => new Promise((done) => { child.once('exit', done); child.kill('SIGTERM'); }) });
     });

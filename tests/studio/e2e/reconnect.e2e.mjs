@@ -1,6 +1,7 @@
 // End to end: the page outlives its server. When `deco studio` stops, the page says it is
 // offline and retries; when a server is back on the same port, the page reconnects (a new
-// session) and opens the scriptal that was open again.
+// session) and opens the scriptal that was open again. The new server has the old one's token
+// (DECO_STUDIO_TOKEN), as the page's URL carries it.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { requireChromium, parseArgs, startStudio, openPage, openScriptal, settle } from './harness.mjs';
@@ -21,7 +22,8 @@ test('the page reconnects to a restarted server and re-opens its scriptal', asyn
     await session.screenshot('reconnect-0-offline');
 
     const version = await page.evaluate(() => window.decoStudio.store.version);
-    studio = await startStudio(deco, [], Number(new URL(studio.url).port));
+    const { port, searchParams } = new URL(studio.url);
+    studio = await startStudio(deco, [], Number(port), searchParams.get('token'));
     await page.waitForFunction(() => window.decoStudio.state.connected, null, { timeout: 20_000 });
     // The new session opened the tree again and sent its scene.
     await page.waitForFunction((v) => window.decoStudio.state.opened?.path === 'paper/tree.js' && window.decoStudio.store.version > v, version);

@@ -1,0 +1,98 @@
+// Studio servers for tests: TestStudio runs a StudioServer of this process on a free port (its
+// own thread, stopped at the end of the test); StudioProcess runs `deco studio --port 0` as a
+// child process (optionally with few file descriptors) and reads the URL it prints.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "studio/http_server.h"
+
+namespace deco::test {
+
+class TestStudio {
+ public:
+  explicit TestStudio(std::vector<std::filesystem::path> roots) {
+    StudioServerOptions options;
+    options.port = 0;
+    options.roots = std::move(roots);
+    options.stepTimeLimitSeconds = 1;
+    server_ = std::make_unique<StudioServer>(options);
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  ~TestStudio() {
+    server_->stop();
+    thread_.join();
+  }
+  uint16_t port() const { return server_->port(); }
+  const std::string& token() const { return server_->token(); }
+
+ private:
+  std::unique_ptr<StudioServer> server_;
+  std::thread thread_;
+};
+
+class StudioProcess {
+ public:
+  // maxFiles > 0: the child's RLIMIT_NOFILE. The URL line is read unless readUrl is false.
+  explicit StudioProcess(rlim_t maxFiles = 0, bool readUrl = true) {
+    int out[2];
+    if (pipe(out) != 0) throw std::runtime_error("pipe");
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], 1);
+      close(out[0]);
+      close(out[1]);
+      if (maxFiles > 0) {
+        rlimit limit{maxFiles, maxFiles};
+        setrlimit(RLIMIT_NOFILE, &limit);
+      }
+      execl(DECO_BINARY, DECO_BINARY, "studio", "--port", "0", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(out[1]);
+    out_ = out[0];
+    if (!readUrl) return;
+    char c;
+    while (read(out_, &c, 1) == 1 && c != '\n') url_ += c;
+    if (url_.starts_with("http://127.0.0.1:")) port_ = static_cast<uint16_t>(std::stoi(url_.substr(17)));
+    size_t at = url_.find("?token=");
+    if (at != std::string::npos) token_ = url_.substr(at + 7);
+  }
+  ~StudioProcess() {
+    if (pid_ > 0 && !waited_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    close(out_);
+  }
+  pid_t pid() const { return pid_; }
+  const std::string& url() const { return url_; }
+  uint16_t port() const { return port_; }
+  const std::string& token() const { return token_; }
+  // Waits for the exit; the status as waitpid gives it.
+  int wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    waited_ = true;
+    return status;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1;
+  bool waited_ = false;
+  std::string url_, token_;
+  uint16_t port_ = 0;
+};
+
+}  // namespace deco::test
