@@ -159,7 +159,7 @@ class StudioServer::Impl {
       signals_.async_wait([this](beast::error_code e, int) {
         if (!e) shutdown();
       });
-      // deco's main() blocks them until now, so that one sent at start-up waits for this handler.
+      // deco blocks them from start-up (apps/deco/main.cpp): one sent before now waits for this handler.
       sigset_t stopSignals;
       sigemptyset(&stopSignals);
       sigaddset(&stopSignals, SIGINT);

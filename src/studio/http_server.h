@@ -26,7 +26,7 @@ struct StudioServerOptions {
   double stepTimeLimitSeconds = 2;
   std::string token;  // the secret the page must present (StudioAccess); empty: a new random one
   // SIGINT / SIGTERM stop the server; the constructing thread's mask for them is cleared once
-  // the handler is in place (deco's main() blocks them until then).
+  // the handler is in place (deco blocks them from start-up until then).
   bool handleSignals = false;
 };
 

@@ -50,8 +50,7 @@ class StudioProcess {
     pid_ = fork();
     if (pid_ == 0) {
       dup2(out[1], 1);
-      close(out[0]);
-      close(out[1]);
+      close_range(3, ~0u, 0);  // none of the test's own descriptors
       if (maxFiles > 0) {
         rlimit limit{maxFiles, maxFiles};
         setrlimit(RLIMIT_NOFILE, &limit);
