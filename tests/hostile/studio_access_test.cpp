@@ -122,6 +122,19 @@ TEST(StudioToken, IsLongRandomAndInTheUrl) {
   EXPECT_NE(a.token(), b.token()) << "a token per run";
 }
 
+TEST(StudioToken, DecoStudioTokenFixesIt) {
+  std::string fixed = "restart-keeps-this-token-0123456789";
+  test::StudioProcess studio({.token = fixed});
+  EXPECT_TRUE(studio.url().ends_with("/?token=" + fixed)) << studio.url();
+  EXPECT_EQ(httpRequest(studio.port(), "/api/library", {.token = fixed}).status, 200);
+  for (std::string bad : {"short", "has space in it but is long enough to pass", "ünicode-0123456789-0123456789-0123456789"}) {
+    test::StudioProcess refused({.token = bad});
+    EXPECT_EQ(refused.url(), "") << bad;
+    int status = refused.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << bad << ": a usage error";
+  }
+}
+
 TEST(StudioToken, ComparesWholeStrings) {
   EXPECT_TRUE(constantTimeEqual("abc", "abc"));
   EXPECT_FALSE(constantTimeEqual("abc", "abd"));

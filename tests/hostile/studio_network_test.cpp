@@ -121,7 +121,7 @@ double cpuSeconds(pid_t pid) {
 }
 
 TEST(StudioAccept, BacksOffWhenNoFileDescriptorIsLeft) {
-  test::StudioProcess studio(24);  // a few over what `deco studio` opens to start
+  test::StudioProcess studio({.maxFiles = 24});  // a few over what `deco studio` opens to start
   ASSERT_NE(studio.port(), 0) << "no URL: " << studio.url();
   // More connections than the server has descriptors for: the rest wait in the backlog.
   net::io_context ioc;

@@ -36,7 +36,7 @@ bool blocksSigterm(pid_t pid) {
 
 TEST(StudioSignals, SigtermAtStartUpIsACleanStop) {
   for (int i = 0; i < 20; ++i) {
-    test::StudioProcess studio(0, /*readUrl=*/false);
+    test::StudioProcess studio({.readUrl = false});
     ASSERT_TRUE(blocksSigterm(studio.pid())) << "deco does not block SIGTERM at start-up";
     // From at once to well after start-up (the server is listening after ~50 ms).
     std::this_thread::sleep_for(std::chrono::milliseconds(i * 4));

@@ -1,6 +1,7 @@
 // Studio servers for tests: TestStudio runs a StudioServer of this process on a free port (its
 // own thread, stopped at the end of the test); StudioProcess runs `deco studio --port 0` as a
-// child process (optionally with few file descriptors) and reads the URL it prints.
+// child process (optionally with few file descriptors or a fixed token) and reads the URL it
+// prints.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -41,26 +43,39 @@ class TestStudio {
   std::thread thread_;
 };
 
+struct StudioProcessOptions {
+  rlim_t maxFiles = 0;   // > 0: the child's RLIMIT_NOFILE
+  bool readUrl = true;   // wait for the URL line
+  std::string token;     // DECO_STUDIO_TOKEN (unset when empty)
+};
+
 class StudioProcess {
  public:
-  // maxFiles > 0: the child's RLIMIT_NOFILE. The URL line is read unless readUrl is false.
-  explicit StudioProcess(rlim_t maxFiles = 0, bool readUrl = true) {
+  explicit StudioProcess(const StudioProcessOptions& o = {}) {
+    std::vector<std::string> env;
+    for (char** e = environ; *e; ++e)
+      if (!std::string_view(*e).starts_with("DECO_STUDIO_TOKEN=")) env.emplace_back(*e);
+    if (!o.token.empty()) env.push_back("DECO_STUDIO_TOKEN=" + o.token);
+    std::vector<char*> envp;
+    for (std::string& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const char* argv[] = {DECO_BINARY, "studio", "--port", "0", nullptr};
     int out[2];
     if (pipe(out) != 0) throw std::runtime_error("pipe");
     pid_ = fork();
     if (pid_ == 0) {
       dup2(out[1], 1);
       close_range(3, ~0u, 0);  // none of the test's own descriptors
-      if (maxFiles > 0) {
-        rlimit limit{maxFiles, maxFiles};
+      if (o.maxFiles > 0) {
+        rlimit limit{o.maxFiles, o.maxFiles};
         setrlimit(RLIMIT_NOFILE, &limit);
       }
-      execl(DECO_BINARY, DECO_BINARY, "studio", "--port", "0", static_cast<char*>(nullptr));
+      execve(DECO_BINARY, const_cast<char* const*>(argv), envp.data());
       _exit(127);
     }
     close(out[1]);
     out_ = out[0];
-    if (!readUrl) return;
+    if (!o.readUrl) return;
     char c;
     while (read(out_, &c, 1) == 1 && c != '\n') url_ += c;
     if (url_.starts_with("http://127.0.0.1:")) port_ = static_cast<uint16_t>(std::stoi(url_.substr(17)));
