@@ -304,6 +304,8 @@ int main(int argc, char** argv) {
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
   addStudioOptions(*studioCmd, studio);
+  StudioSessionCommand session;
+  CLI::App* sessionCmd = addStudioSessionCommand(app, session);
 
   try {
     app.parse(argc, argv);
@@ -318,6 +320,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*studioCmd) return runStudio(studio);
+    if (*sessionCmd) return runStudioSession(session);
     return check(checked);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";

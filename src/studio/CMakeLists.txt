@@ -1,6 +1,6 @@
 # deco_studio: the `deco studio` server (docs/studio-protocol.md) — HTTP and WebSocket on
-# Boost.Beast (header-only in Debian's libboost-dev), one session per WebSocket, per-module scene
-# diffs. The page (apps/studio/web/) is embedded at build time.
+# Boost.Beast (header-only in Debian's libboost-dev), one session process per WebSocket, per-module
+# scene diffs. The page (apps/studio/web/) is embedded at build time.
 find_package(Threads REQUIRED)
 add_library(deco_studio STATIC
   scene_flattener.cpp
@@ -9,6 +9,8 @@ add_library(deco_studio STATIC
   client_message.cpp
   studio_fill.cpp
   studio_session.cpp
+  session_frames.cpp
+  session_process.cpp
   http_server.cpp
   studio_command.cpp)
 target_link_libraries(deco_studio PUBLIC deco_host Threads::Threads nlohmann_json::nlohmann_json CLI11::CLI11)

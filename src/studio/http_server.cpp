@@ -5,16 +5,14 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include <atomic>
-#include <condition_variable>
 #include <deque>
 #include <fstream>
 #include <iterator>
 #include <list>
-#include <mutex>
 #include <sstream>
 
 #include "studio/library_roots.h"
+#include "studio/session_process.h"
 #include "studio/studio_session.h"
 #include "studio/web_assets.h"
 
@@ -113,27 +111,14 @@ class StudioServer::Impl {
   const LibraryRoots& roots() const { return roots_; }
   net::io_context& ioc() { return ioc_; }
 
-  void run() {
-    ioc_.run();
-    std::unique_lock lock(mutex_);
-    sessionsDone_.wait(lock, [this] { return liveSessions_ == 0; });
-  }
+  void run() { ioc_.run(); }
 
   void stop() {
     net::post(ioc_, [this] { shutdown(); });
   }
 
-  // Sessions: counted so that run() waits for their threads; connections are closed on stop.
-  uint64_t sessionStarted() {
-    std::lock_guard lock(mutex_);
-    ++liveSessions_;
-    return ++sessionIds_;
-  }
-  void sessionFinished() {
-    std::lock_guard lock(mutex_);
-    --liveSessions_;
-    sessionsDone_.notify_all();
-  }
+  // Sessions: numbered; their connections are closed (their processes killed) on stop.
+  uint64_t nextSessionId() { return ++sessionIds_; }
   void track(const std::shared_ptr<WebSocketConnection>& c);
   bool stopping() const { return stopping_; }
 
@@ -151,10 +136,6 @@ class StudioServer::Impl {
   uint16_t port_ = 0;
   bool stopping_ = false;
   std::list<std::weak_ptr<WebSocketConnection>> sockets_;
-
-  std::mutex mutex_;
-  std::condition_variable sessionsDone_;
-  size_t liveSessions_ = 0;
   uint64_t sessionIds_ = 0;
 };
 
@@ -205,8 +186,8 @@ Response StudioServer::Impl::route(const Request& req) const {
 }
 
 // One WebSocket: reads client messages (each at most kMaxClientMessageBytes; larger ones are
-// read through and dropped with an error reply), hands them to its session, and writes the
-// session's messages in order.
+// read through and dropped with an error reply), hands them to its session's process, and writes
+// the session's messages in order.
 class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnection> {
  public:
   WebSocketConnection(StudioServer::Impl& server, tcp::socket socket) : server_(server), ws_(std::move(socket)) {}
@@ -222,7 +203,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
     });
   }
 
-  // On the network thread, at shutdown: the session is told too, as no read will fail now.
+  // On the network thread, at shutdown: the session's process is killed.
   void close() {
     if (session_) session_->stop();
     beast::error_code ec;
@@ -232,23 +213,25 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
 
  private:
   void opened() {
-    StudioSessionConfig config;
-    config.id = server_.sessionStarted();
-    config.roots = &server_.roots();
-    config.initial = server_.options().open;
-    config.stepTimeLimitSeconds = server_.options().stepTimeLimitSeconds;
+    const StudioServerOptions& o = server_.options();
+    SessionProcessOptions options;
+    options.binary = o.sessionBinary;
+    options.id = server_.nextSessionId();
+    options.roots = o.roots;
+    options.initial = o.open;
+    options.stepTimeLimitSeconds = o.stepTimeLimitSeconds;
+    if (o.maxMemoryBytes) options.maxMemoryBytes = o.maxMemoryBytes;
     std::weak_ptr<WebSocketConnection> weak = shared_from_this();
-    auto pending = pending_;
-    Outbox outbox{[weak, pending, &ioc = server_.ioc()](bool binary, std::string data) {
-                    *pending += data.size();
-                    net::post(ioc, [weak, pending, binary, data = std::move(data)]() mutable {
-                      if (auto self = weak.lock()) self->write(binary, std::move(data));
-                      else *pending -= data.size();
-                    });
-                  },
-                  [pending] { return pending->load(); }};
-    session_ = std::make_shared<StudioSession>(config, std::move(outbox));
-    session_->start([&server = server_] { server.sessionFinished(); });
+    session_ = std::make_shared<SessionProcess>(server_.ioc(), std::move(options),
+                                                [weak](bool binary, std::string data, uint64_t generation) {
+                                                  if (auto self = weak.lock()) self->write(binary, std::move(data), generation);
+                                                });
+    try {
+      session_->start();
+    } catch (const std::exception& e) {
+      write(false, logMessage(LogLevel::Error, e.what()).dump(), 0);
+      return;
+    }
     read();
   }
 
@@ -260,7 +243,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
 
   void received(beast::error_code ec, size_t n) {
     if (ec) {
-      session_->stop();
+      session_->stop();  // the tab is closed: its process goes at once
       return;
     }
     buffer_.commit(n);
@@ -277,7 +260,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
         session_->postError({"message of " + std::to_string(total_) + " bytes is over the limit of " +
                                  std::to_string(kMaxClientMessageBytes), "", ""});
       else
-        session_->post(std::move(message_));
+        session_->post(message_);
       message_.clear();
       tooLarge_ = false;
       total_ = 0;
@@ -285,21 +268,25 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
     read();
   }
 
-  void write(bool binary, std::string data) {
-    queue_.emplace_back(binary, std::move(data));
+  struct Outgoing {
+    bool binary;
+    std::string data;
+    uint64_t generation;  // of the session process that sent it
+  };
+  void write(bool binary, std::string data, uint64_t generation) {
+    queue_.push_back({binary, std::move(data), generation});
     if (queue_.size() == 1) writeNext();
   }
   void writeNext() {
-    auto& [binary, data] = queue_.front();
-    ws_.binary(binary);
-    ws_.async_write(net::buffer(data), [self = shared_from_this()](beast::error_code ec, size_t) {
-      *self->pending_ -= self->queue_.front().second.size();
+    ws_.binary(queue_.front().binary);
+    ws_.async_write(net::buffer(queue_.front().data), [self = shared_from_this()](beast::error_code ec, size_t) {
+      Outgoing done = std::move(self->queue_.front());
       self->queue_.pop_front();
       if (ec) {
-        for (auto& q : self->queue_) *self->pending_ -= q.second.size();
         self->queue_.clear();
         return;
       }
+      self->session_->written(done.generation, done.data.size());
       if (!self->queue_.empty()) self->writeNext();
     });
   }
@@ -310,9 +297,8 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
   std::string message_;
   size_t total_ = 0;
   bool tooLarge_ = false;
-  std::shared_ptr<StudioSession> session_;
-  std::deque<std::pair<bool, std::string>> queue_;
-  std::shared_ptr<std::atomic<size_t>> pending_ = std::make_shared<std::atomic<size_t>>(0);
+  std::shared_ptr<SessionProcess> session_;
+  std::deque<Outgoing> queue_;
 };
 
 void StudioServer::Impl::track(const std::shared_ptr<WebSocketConnection>& c) {

@@ -1,6 +1,6 @@
 // StudioServer: the HTTP and WebSocket server of `deco studio` (docs/studio-protocol.md) on
 // Boost.Beast/Asio. One thread runs the network (run()); each WebSocket gets a StudioSession
-// with a thread of its own. It serves the embedded page (web_assets.h), /api/library and
+// in a process of its own (session_process.h). It serves the embedded page (web_assets.h), /api/library and
 // /files/<root>/<path> of its LibraryRoots, and nothing else.
 #pragma once
 
@@ -24,6 +24,9 @@ struct StudioServerOptions {
   std::optional<std::pair<size_t, std::string>> open;
   double stepTimeLimitSeconds = 2;
   bool handleSignals = false;  // SIGINT / SIGTERM stop the server
+  // The deco binary that runs the sessions (`deco studio-session`); empty: this process's own.
+  std::filesystem::path sessionBinary;
+  size_t maxMemoryBytes = 0;  // resident, per session process; 0: defaultMaxMemoryBytes()
 };
 
 class StudioServer {
@@ -37,7 +40,7 @@ class StudioServer {
 
   uint16_t port() const;
   std::string url() const;  // http://host:port/
-  // Serves until stop(); returns once every session's thread has ended.
+  // Serves until stop(); returns once every session's process has been killed.
   void run();
   // Thread-safe.
   void stop();

@@ -5,6 +5,7 @@
 
 #include "studio/http_server.h"
 #include "studio/library_roots.h"
+#include "studio/session_process.h"
 
 namespace deco {
 
@@ -16,6 +17,11 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
   command.add_option("--open", o.open, "A scriptal every new session opens");
   command.add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")
       ->capture_default_str();
+  command.add_option("--max-memory", o.maxMemory,
+                     "Resident memory a session may use before it is stopped and restored, e.g. 2G or 500M "
+                     "(default: 3/4 of the physical memory, at most 8G)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(uint64_t{64} << 20, uint64_t{1} << 50).description("at least 64M"));
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 
@@ -26,6 +32,7 @@ int runStudio(const StudioCommand& o) {
     options.port = o.port;
     options.stepTimeLimitSeconds = o.stepTimeout;
     options.handleSignals = true;
+    if (o.maxMemory) options.maxMemoryBytes = o.maxMemory;
     fs::path library = findScriptalLibrary();
     if (library.empty()) std::cerr << "warning: no scriptal library found next to the binary\n";
     else options.roots.push_back(library);
@@ -55,5 +62,15 @@ int runStudio(const StudioCommand& o) {
     return 2;
   }
 }
+
+CLI::App* addStudioSessionCommand(CLI::App& app, StudioSessionCommand& o) {
+  CLI::App* command = app.add_subcommand("studio-session", "One studio session (spawned by deco studio)");
+  command->group("");  // hidden
+  command->add_option("--fd", o.fd, "The socket to the server")->required();
+  command->add_option("--parent", o.parent, "The server's process id")->required();
+  return command;
+}
+
+int runStudioSession(const StudioSessionCommand& o) { return runSessionProcess(o.fd, o.parent); }
 
 }  // namespace deco

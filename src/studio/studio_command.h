@@ -17,10 +17,20 @@ struct StudioCommand {
   std::string open;
   std::vector<std::string> folders;
   double stepTimeout = 2;
+  uint64_t maxMemory = 0;  // bytes; 0: defaultMaxMemoryBytes()
 };
 
 void addStudioOptions(CLI::App& command, StudioCommand& options);
 // Serves until SIGINT/SIGTERM; returns the exit code (2 for a usage or listening error).
 int runStudio(const StudioCommand& options);
+
+// `deco studio-session --fd N --parent PID`: one studio session, as the server spawns it
+// (studio/session_process.h); not listed by --help.
+struct StudioSessionCommand {
+  int fd = -1;
+  int parent = 0;
+};
+CLI::App* addStudioSessionCommand(CLI::App& app, StudioSessionCommand& options);
+int runStudioSession(const StudioSessionCommand& options);
 
 }  // namespace deco

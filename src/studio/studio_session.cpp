@@ -6,7 +6,6 @@
 #include <regex>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "engine/engine.h"
 #include "engine/menu.h"
@@ -80,11 +79,6 @@ json menusJson(const std::vector<MenuPanel>& panels) {
 StudioSession::StudioSession(StudioSessionConfig config, Outbox outbox)
     : config_(std::move(config)), outbox_(std::move(outbox)) {}
 
-StudioSession::~StudioSession() {
-  std::error_code ec;
-  if (!workDir_.empty()) fs::remove_all(workDir_, ec);
-}
-
 void StudioSession::start(std::function<void()> finished) {
   std::thread([self = shared_from_this(), finished = std::move(finished)]() mutable {
     self->run();
@@ -124,9 +118,14 @@ void StudioSession::run() {
   options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
   options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
   model_ = std::make_unique<Session>(options);
-  sendJson({{"type", "hello"}, {"version", 1}, {"session", config_.id}});
-  if (config_.initial) handle(json{{"type", "open"}, {"root", config_.initial->first}, {"path", config_.initial->second}}.dump());
+  if (config_.restore) {
+    restore(*config_.restore, config_.restoreReason);
+  } else {
+    sendJson({{"type", "hello"}, {"version", 1}, {"session", config_.id}});
+    if (config_.initial) handle(json{{"type", "open"}, {"root", config_.initial->first}, {"path", config_.initial->second}}.dump());
+  }
   sendState();
+  checkpoint();
 
   auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.tickSeconds));
   auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.reloadPollSeconds));
@@ -135,7 +134,7 @@ void StudioSession::run() {
     std::deque<std::variant<std::string, MessageError>> batch;
     {
       std::unique_lock lock(mutex_);
-      bool ticking = model_->running() || model_->strokeInProgress();
+      bool ticking = !held_ && (model_->running() || model_->strokeInProgress());
       // Held back by a slow reader: look again shortly rather than spin.
       Clock::time_point next = flowing() ? nextTick : Clock::now() + std::chrono::milliseconds(5);
       Clock::time_point until = ticking ? std::min(next, nextPoll) : nextPoll;
@@ -144,11 +143,16 @@ void StudioSession::run() {
       batch.swap(inbox_);
     }
     for (auto& item : batch) {
-      if (auto* text = std::get_if<std::string>(&item)) handle(*text);
-      else sendJson(errorReply(std::get<MessageError>(item)));
+      if (auto* text = std::get_if<std::string>(&item)) {
+        held_ = false;
+        handle(*text);
+        checkpoint();
+      } else {
+        sendJson(errorReply(std::get<MessageError>(item)));
+      }
     }
     Clock::time_point now = Clock::now();
-    if ((model_->running() || model_->strokeInProgress()) && now >= nextTick && flowing()) {
+    if (!held_ && (model_->running() || model_->strokeInProgress()) && now >= nextTick && flowing()) {
       nextTick = now + tick;
       try {
         model_->tick();
@@ -163,6 +167,7 @@ void StudioSession::run() {
       nextPoll = now + poll;
       pollReload();
     }
+    checkpoint();
   }
   model_.reset();  // its JavaScriptCore context goes on this thread
 }
@@ -202,7 +207,8 @@ void StudioSession::apply(const ClientMessage& message) {
   } else if (auto* m = std::get_if<OpenSource>(&message)) {
     std::string name = fs::path(m->name).filename().string();
     if (name.empty() || name == "." || name == "..") name = "dropped.js";
-    openFile(writeWorkFile(name, m->source), std::nullopt, name);
+    fs::path file = writeWorkFile(name, m->source);
+    openFile(file, std::nullopt, file.filename().string());
   } else if (auto* m = std::get_if<Pointer>(&message)) {
     model_->pointer(m->event, m->t);
   } else if (auto* m = std::get_if<Key>(&message)) {
@@ -210,11 +216,11 @@ void StudioSession::apply(const ClientMessage& message) {
   } else if (auto* m = std::get_if<Click>(&message)) {
     model_->clickInto({m->x, m->y, 0});
   } else if (auto* m = std::get_if<Shapes>(&message)) {
-    model_->loadShapes(writeWorkFile("shapes.svg", m->svg));
+    // As text, so that the recording holds the shapes themselves (a journal to restore from).
+    model_->loadShapesSvg(m->svg);
   } else if (auto* m = std::get_if<Symbol>(&message)) {
-    std::optional<fs::path> file;
-    if (m->svg) file = writeWorkFile("symbol-" + std::to_string(m->index) + ".svg", *m->svg);
-    model_->replaceSymbol(m->index, file, m->color);
+    if (m->svg) model_->replaceSymbolSvg(m->index, *m->svg, m->color);
+    else model_->replaceSymbol(m->index, std::nullopt, m->color);
   } else if (auto* m = std::get_if<EnableSymbol>(&message)) {
     model_->enableSymbol(m->index, m->enabled);
   } else if (auto* m = std::get_if<Control>(&message)) {
@@ -222,10 +228,13 @@ void StudioSession::apply(const ClientMessage& message) {
       case ControlKind::Play: model_->play(); break;
       case ControlKind::Pause: model_->pause(); break;
       case ControlKind::Step: model_->step(); break;
-      case ControlKind::Reset:
+      case ControlKind::Reset: {
+        Session::Presets presets = menuPresets(model_->menus());
         model_->reset();
+        journalRestarted(journalStart_["open"], presets);
         diff_.forgetAll();
         break;
+      }
       case ControlKind::Undo: model_->undo(); break;
       case ControlKind::Redo: model_->redo(); break;
     }
@@ -267,20 +276,18 @@ void StudioSession::sendMenus() {
 }
 
 fs::path StudioSession::writeWorkFile(const std::string& name, const std::string& text) {
-  if (workDir_.empty()) {
-    workDir_ = fs::temp_directory_path() /
-               ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));
-    fs::create_directories(workDir_);
-  }
-  fs::path file = workDir_ / name;
+  fs::create_directories(config_.workDir);
+  fs::path file = config_.workDir / name;
   std::ofstream out(file, std::ios::binary);
   out << text;
   if (!out.flush()) throw std::runtime_error("cannot write " + file.string());
   return file;
 }
 
-void StudioSession::openFile(const fs::path& file, std::optional<size_t> root, const std::string& shownPath) {
-  model_->load(file);  // throws, keeping the previous model
+void StudioSession::openFile(const fs::path& file, std::optional<size_t> root, const std::string& shownPath,
+                             Session::Presets presets) {
+  model_->load(file, presets);  // throws, keeping the previous model
+  journalRestarted(root ? json{{"root", *root}, {"path", shownPath}} : json{{"source", shownPath}}, presets);
   openRoot_ = root;
   openPath_ = shownPath;
   std::error_code ec;
@@ -354,7 +361,9 @@ void StudioSession::pollReload() {
   watchedTime_ = time;
   watchedSize_ = size;
   try {
+    Session::Presets presets = menuPresets(model_->menus());
     model_->reload();
+    journalRestarted(journalStart_["open"], presets);
     diff_.forgetAll();
     sendOpened();
     sendFrame(true);
@@ -379,6 +388,96 @@ void StudioSession::exportScene(const std::string& format) {
             {"name", model_->scriptal().stem().string() + "." + format},
             {"mime", mime.at(format)},
             {"base64", base64(data)}});
+}
+
+void StudioSession::journalRestarted(json open, const Session::Presets& presets) {
+  journalStart_ = {{"open", std::move(open)}, {"presets", presets}, {"seed", model_->recording().seed}};
+  journalNew_ = true;
+}
+
+void StudioSession::checkpoint() {
+  if (!outbox_.checkpoint) return;
+  json change;
+  if (model_->loaded()) {
+    const std::vector<InputEvent>& events = model_->recording().events;
+    uint64_t lastSteps = events.empty() ? 0 : events.back().steps;
+    if (journalNew_ || events.size() != journalSent_ || lastSteps != journalLastSteps_) {
+      // Only the last event's steps grow: the events from the last one sent on replace those sent.
+      size_t base = journalNew_ || journalSent_ == 0 ? 0 : std::min(journalSent_ - 1, events.size());
+      change = journalNew_ ? journalStart_ : json::object();
+      change["base"] = base;
+      EventLog tail{model_->recording().seed, {events.begin() + static_cast<std::ptrdiff_t>(base), events.end()}};
+      change["events"] = std::move(json::parse(formatEvents(tail))["events"]);
+      journalNew_ = false;
+      journalSent_ = events.size();
+      journalLastSteps_ = lastSteps;
+    }
+  }
+  outbox_.checkpoint(change.is_null() ? nullptr : &change);
+}
+
+namespace {
+
+// Runs `f`; the text of what it threw, nullopt when it did not.
+template <class F>
+std::optional<std::string> failureOf(F&& f) {
+  try {
+    f();
+    return std::nullopt;
+  } catch (const MessageError& e) {
+    return e.message;
+  } catch (const CommandStreamError& e) {
+    return e.message;
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+void StudioSession::openJournal(const json& journal, bool fresh) {
+  const json& open = journal.at("open");
+  Session::Presets presets = fresh ? Session::Presets{} : journal.at("presets").get<Session::Presets>();
+  if (open.contains("source")) {
+    std::string name = open.at("source");
+    openFile(config_.workDir / name, std::nullopt, name, presets);
+  } else {
+    size_t root = open.at("root");
+    std::string path = open.at("path");
+    if (root >= config_.roots->size() || config_.roots->resolve(root, path).status != Lookup::Found)
+      throw std::runtime_error("its scriptal " + path + " is no longer there");
+    openFile(config_.roots->resolve(root, path).file, root, path, presets);
+  }
+  if (fresh) return;
+  json file = {{"deco-events", 1}, {"seed", journal.at("seed")}, {"events", journal.at("events")}};
+  EventLog log = parseEvents(file.dump(), "the session's journal");
+  for (const InputEvent& event : log.events) {
+    model_->apply(event, config_.workDir);
+    if (outbox_.alive) outbox_.alive();  // a long replay is no runaway
+  }
+  model_->refresh();
+}
+
+void StudioSession::restore(const json& journal, const std::string& reason) {
+  if (!journal.contains("open")) {
+    log(LogLevel::Error, reason + "; no scriptal was open");
+  } else if (journal.value("fresh", false)) {
+    if (auto failure = failureOf([&] { openJournal(journal, true); }))
+      log(LogLevel::Error, reason + "; its scriptal could not be opened again: " + *failure);
+    else
+      log(LogLevel::Error, reason + "; " + openPath_ + " was opened afresh");
+  } else if (auto failure = failureOf([&] { openJournal(journal, false); })) {
+    auto again = failureOf([&] { openJournal(journal, true); });
+    log(LogLevel::Error, reason + "; replaying its journal failed (" + *failure + "); " +
+                             (again ? "its scriptal could not be opened again: " + *again : openPath_ + " was opened afresh"));
+  } else {
+    log(LogLevel::Error, reason + "; restored the last good scene");
+  }
+  // What ran away may be what runs next: nothing runs until the user acts.
+  model_->pause();
+  held_ = true;
+  if (model_->loaded()) sendMenus();
+  sendFrame(false);
 }
 
 }  // namespace deco

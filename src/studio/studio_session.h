@@ -1,10 +1,13 @@
 // StudioSession: the server side of one WebSocket (docs/studio-protocol.md) — its own thread,
-// in which its model (JavaScriptCore context included) lives. The connection hands it client
+// in which its model (JavaScriptCore context included) lives, in a session process of its own
+// (session_process.h). The connection hands it client
 // text messages (post); it validates them, applies them in order, ticks the simulation at most
 // ~60 times a second while the model runs or a stroke is active (all input that arrived in
 // between applied first), and sends one scene update per rendered frame, `state`, `log` and the
 // replies through its Outbox. It polls the open scriptal file (~300 ms) and reloads it when it
-// changes.
+// changes. Its journal (what its scene is made of: the scriptal opened, the menu presets it was
+// opened with, the recording since) goes out through the Outbox after every input and step that
+// completed, so that a new session process can restore the scene (StudioSessionConfig::restore).
 #pragma once
 
 #include <atomic>
@@ -31,9 +34,18 @@ namespace deco {
 
 // Where a session's messages go: the connection's write queue. pendingBytes() is what is queued
 // and not yet written; the session stops ticking while it is over kMaxPendingBytes.
+// checkpoint(change) runs on the session's thread after every input and step that completed and
+// at every turn of its loop (at least every reloadPollSeconds): `change` is how the journal
+// changed since the last call (nullptr: it did not), as
+//   {"open": {"root", "path"} or {"source": NAME}, "presets": [[name, text]…], "seed", "base": 0,
+//    "events": [...]}      the recording started anew (a load, reload or reset)
+//   {"base": N, "events": [...]}   the events from index N on replace those held
+// with events as in an events file (README "Events files").
 struct Outbox {
   std::function<void(bool binary, std::string data)> send;
   std::function<size_t()> pendingBytes;
+  std::function<void(const nlohmann::json* change)> checkpoint;
+  std::function<void()> alive;  // between the events of a restore: the thread is working
 };
 
 struct StudioSessionConfig {
@@ -43,6 +55,13 @@ struct StudioSessionConfig {
   double stepTimeLimitSeconds = 2;
   double tickSeconds = 1.0 / 60;
   double reloadPollSeconds = 0.3;
+  // Dropped sources and patterns are written here (created when first needed; its owner, the
+  // server, removes it).
+  std::filesystem::path workDir;
+  // A journal to restore at start instead of the `hello` and `initial` ({"open", "presets",
+  // "seed", "events"}: the checkpoint changes applied in turn), and why, for the log.
+  std::optional<nlohmann::json> restore;
+  std::string restoreReason;
 };
 
 class StudioSession : public std::enable_shared_from_this<StudioSession> {
@@ -50,7 +69,6 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   static constexpr size_t kMaxPendingBytes = 16 << 20;
 
   StudioSession(StudioSessionConfig config, Outbox outbox);
-  ~StudioSession();
   StudioSession(const StudioSession&) = delete;
   StudioSession& operator=(const StudioSession&) = delete;
 
@@ -66,7 +84,14 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void run();
   void handle(const std::string& text);
   void apply(const ClientMessage& message);
-  void openFile(const std::filesystem::path& file, std::optional<size_t> root, const std::string& shownPath);
+  void openFile(const std::filesystem::path& file, std::optional<size_t> root, const std::string& shownPath,
+                Session::Presets presets = {});
+  // The recording started anew, from `open` with the menus' values `presets`.
+  void journalRestarted(nlohmann::json open, const Session::Presets& presets);
+  void checkpoint();
+  // Opens journal["open"]; then replays its events unless `fresh`.
+  void openJournal(const nlohmann::json& journal, bool fresh);
+  void restore(const nlohmann::json& journal, const std::string& reason);
   void sendOpened();
   void sendFrame(bool force);
   void sendState();
@@ -90,7 +115,11 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   nlohmann::json lastState_, lastMenus_;
   std::optional<size_t> openRoot_;
   std::string openPath_;
-  std::filesystem::path workDir_;  // dropped sources, shapes and symbols are written here
+  nlohmann::json journalStart_;  // the "open" form of checkpoint's change, without events
+  bool journalNew_ = false;       // the recording started anew since the last checkpoint
+  size_t journalSent_ = 0;        // events of the recording already in a checkpoint
+  uint64_t journalLastSteps_ = 0; // and the steps of the last of them
+  bool held_ = false;             // restored: no tick until the client sends something
   std::optional<std::filesystem::file_time_type> watchedTime_;
   uintmax_t watchedSize_ = 0;
 

@@ -69,6 +69,7 @@ class StudioServerTest : public ::testing::Test {
     options.port = 0;
     options.roots = {fs::path(DECO_SOURCE_DIR) / "scriptals", root_};
     options.stepTimeLimitSeconds = 0.5;
+    options.sessionBinary = DECO_BINARY;
     server_ = std::make_unique<StudioServer>(options);
     thread_ = std::thread([this] { server_->run(); });
   }

@@ -1,0 +1,371 @@
+// Studio sessions in processes of their own (src/studio/session_process.h, docs/studio-protocol.md
+// "Session processes"): a session is a child process; one that crashes or passes the memory cap
+// is restored from its journal (same scene, same undo history); closing the tab ends it; the
+// server ends its sessions on SIGTERM even when one is in an endless loop, and a session does
+// not outlive its server.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <thread>
+
+#include "studio/http_server.h"
+#include "studio_client.h"
+#include "../support/test_folder.h"
+
+namespace deco {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::WsClient;
+using Clock = std::chrono::steady_clock;
+
+const char* kGrow = R"(// grow.js — one line more every step, up to 300
+function Seg(i) { this.i = i }
+Seg.prototype.produce = function (engine) {
+  if (this.i < 300) engine.addModule(new Seg(this.i + 1))
+  return kDontCallAgain
+}
+Seg.prototype.render = function (api) { api.Line(this.i, 0, this.i, 1) }
+Engine.addModule(new Seg(0))
+Engine.setSceneBBox(0, 300, 0, 1)
+)";
+
+// Its fourth step holds on to 20 × 80 MB (touched, so resident): past a 300 MB cap within a few
+// hundred ms, and bounded should the cap fail.
+const char* kHog = R"(// hog.js — the fourth step allocates without letting go
+var keep = []
+function Seg(i) { this.i = i }
+Seg.prototype.produce = function (engine) {
+  if (this.i == 3) for (var k = 0; k < 20; ++k) keep.push(new Float64Array(1e7).fill(k + 0.5))
+  engine.addModule(new Seg(this.i + 1))
+  return kDontCallAgain
+}
+Seg.prototype.render = function (api) { api.Line(this.i, 0, this.i, 1) }
+Engine.addModule(new Seg(0))
+Engine.setSceneBBox(0, 10, 0, 1)
+)";
+
+const char* kLoop = R"(// loop.js — a produce that never ends
+function M() {}
+M.prototype.produce = function () { for (;;) {} }
+M.prototype.render = function (api) { api.Line() }
+Engine.addModule(new M())
+)";
+
+// The processes whose parent is `parent` and whose command line has `studio-session`.
+std::vector<pid_t> sessionProcesses(pid_t parent = getpid()) {
+  std::vector<pid_t> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    size_t close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid != parent || state == 'Z') continue;
+    std::ifstream cmdline(entry.path() / "cmdline");
+    std::string args((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+    if (args.find("studio-session") != std::string::npos) found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+// Waits up to `seconds` for exactly one session process of `parent`.
+std::optional<pid_t> theSessionProcess(pid_t parent = getpid(), double seconds = 5) {
+  auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  do {
+    auto pids = sessionProcesses(parent);
+    if (pids.size() == 1) return pids[0];
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } while (Clock::now() < deadline);
+  return std::nullopt;
+}
+
+// Ended (a zombie counts: a server killed with -9 is not there to reap it).
+bool gone(pid_t pid, double seconds) {
+  auto alive = [pid] {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line) || line.rfind(')') == std::string::npos) return false;
+    return line.substr(line.rfind(')') + 2, 1) != "Z";
+  };
+  auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (alive()) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+class SessionProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = test::makeTestFolder();
+    std::ofstream(root_ / "grow.js") << kGrow;
+    std::ofstream(root_ / "hog.js") << kHog;
+    StudioServerOptions options;
+    options.port = 0;
+    options.roots = {fs::path(DECO_SOURCE_DIR) / "scriptals", root_};
+    options.stepTimeLimitSeconds = 10;  // the cap, not the step budget, is to stop hog.js
+    options.maxMemoryBytes = size_t{300} << 20;
+    options.sessionBinary = DECO_BINARY;
+    server_ = std::make_unique<StudioServer>(options);
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  void TearDown() override {
+    server_->stop();
+    thread_.join();
+    server_.reset();
+    fs::remove_all(root_);
+  }
+  uint16_t port() const { return server_->port(); }
+  void open(WsClient& ws, const std::string& path) {
+    ws.send({{"type", "open"}, {"root", 1}, {"path", path}});
+    ASSERT_TRUE(ws.until("opened")) << path;
+    ASSERT_TRUE(ws.update()) << "the full scene of " << path;
+  }
+  // The last `state` of those that arrive until none comes for `quiet` seconds.
+  static json lastState(WsClient& ws, double quiet = 0.5) {
+    json state;
+    while (auto s = ws.until("state", quiet)) state = *s;
+    return state;
+  }
+  static std::string exportSvg(WsClient& ws) {
+    ws.send({{"type", "export"}, {"format", "svg"}});
+    auto file = ws.until("file");
+    return file ? (*file)["base64"].get<std::string>() : "";
+  }
+  // The `log` error of a restart and a full scene update among what came with it.
+  static json restartLog(WsClient& ws) {
+    ws.updates.clear();
+    auto log = ws.until("log", 20);
+    if (!log) return nullptr;
+    EXPECT_EQ((*log)["level"], "error");
+    bool full = false;
+    for (const std::string& u : ws.updates) full |= u.size() >= 12 && (static_cast<unsigned char>(u[8]) & 1);
+    if (!full) {
+      auto u = ws.update(5);
+      full = u && (static_cast<unsigned char>((*u)[8]) & 1);
+    }
+    EXPECT_TRUE(full) << "a full scene update";
+    return *log;
+  }
+
+  fs::path root_;
+  std::unique_ptr<StudioServer> server_;
+  std::thread thread_;
+};
+
+TEST_F(SessionProcessTest, EachSessionIsAProcessOfItsOwn) {
+  WsClient a(port());
+  ASSERT_TRUE(a.until("hello"));
+  auto first = theSessionProcess();
+  ASSERT_TRUE(first) << "one session process, a child of the server";
+  EXPECT_NE(*first, getpid());
+  WsClient b(port());
+  ASSERT_TRUE(b.until("hello"));
+  std::vector<pid_t> both;
+  for (int i = 0; i < 100 && both.size() != 2; ++i, std::this_thread::sleep_for(std::chrono::milliseconds(20)))
+    both = sessionProcesses();
+  ASSERT_EQ(both.size(), 2u) << "two tabs, two processes";
+  EXPECT_NE(both[0], both[1]);
+}
+
+TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
+  WsClient ws(port());
+  open(ws, "grow.js");
+  for (int stroke = 0; stroke < 3; ++stroke) {
+    ws.send({{"type", "pointer"}, {"phase", "down"}, {"x", 1 + stroke}, {"y", 0.5}});
+    for (int i = 0; i < 4; ++i) {
+      ws.send({{"type", "pointer"}, {"phase", "move"}, {"x", 1.5 + stroke + i}, {"y", 0.5}});
+      ASSERT_TRUE(ws.update());
+    }
+    ws.send({{"type", "pointer"}, {"phase", "up"}, {"x", 2 + stroke}, {"y", 0.5}});
+  }
+  json before = lastState(ws);
+  ASSERT_EQ(before["canUndo"], true);
+  std::string scene = exportSvg(ws);
+  ASSERT_FALSE(scene.empty());
+
+  auto pid = theSessionProcess();
+  ASSERT_TRUE(pid);
+  ASSERT_EQ(kill(*pid, SIGKILL), 0);
+  json log = restartLog(ws);
+  ASSERT_FALSE(log.is_null()) << "a log error tells the user";
+  std::string text = log["text"];
+  EXPECT_NE(text.find("the session was stopped"), std::string::npos) << text;
+  EXPECT_NE(text.find("signal 9"), std::string::npos) << text;
+  EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
+
+  json after = lastState(ws);
+  EXPECT_EQ(after["modules"], before["modules"]);
+  EXPECT_EQ(after["step"], before["step"]);
+  EXPECT_EQ(after["canUndo"], true);
+  EXPECT_EQ(exportSvg(ws), scene) << "the same scene, byte for byte";
+  auto again = theSessionProcess();
+  ASSERT_TRUE(again);
+  EXPECT_NE(*again, *pid) << "a new process";
+
+  ws.send({{"type", "undo"}});
+  json undone = lastState(ws);
+  EXPECT_EQ(undone["canRedo"], true);
+  EXPECT_LT(undone["modules"].get<size_t>(), before["modules"].get<size_t>()) << "the undo history came back too";
+  ws.send({{"type", "recording"}});
+  auto recording = ws.until("recording");
+  ASSERT_TRUE(recording);
+  EXPECT_EQ((*recording)["events"]["events"].back()["type"], "undo") << "and the recording goes on";
+}
+
+TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSceneComesBack) {
+  WsClient ws(port());
+  open(ws, "hog.js");
+  for (int i = 0; i < 3; ++i) {
+    ws.send({{"type", "step"}});
+    ASSERT_TRUE(ws.update());
+  }
+  json before = lastState(ws, 0.3);
+  std::string scene = exportSvg(ws);
+  auto pid = theSessionProcess();
+  ASSERT_TRUE(pid);
+
+  auto sent = Clock::now();
+  ws.send({{"type", "step"}});  // the one that allocates
+  json log = restartLog(ws);
+  double seconds = std::chrono::duration<double>(Clock::now() - sent).count();
+  ASSERT_FALSE(log.is_null());
+  std::string text = log["text"];
+  EXPECT_NE(text.find("over the limit of 300 MB"), std::string::npos) << text;
+  EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
+  EXPECT_LT(seconds, 5) << "stopped near the cap, not by the 10 s step budget";
+  EXPECT_TRUE(gone(*pid, 1));
+
+  json after = lastState(ws, 0.3);
+  EXPECT_EQ(after["step"], before["step"]) << "without the step that ran away";
+  EXPECT_EQ(after["running"], false);
+  EXPECT_EQ(exportSvg(ws), scene);
+  auto again = theSessionProcess();
+  ASSERT_TRUE(again);
+  auto resident = [](pid_t p) {
+    std::ifstream statm("/proc/" + std::to_string(p) + "/statm");
+    size_t size = 0, pages = 0;
+    statm >> size >> pages;
+    return pages * static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  };
+  EXPECT_LT(resident(*again), size_t{300} << 20);
+}
+
+TEST_F(SessionProcessTest, ClosingTheTabEndsItsProcess) {
+  pid_t pid;
+  {
+    WsClient ws(port());
+    open(ws, "grow.js");
+    auto found = theSessionProcess();
+    ASSERT_TRUE(found);
+    pid = *found;
+  }
+  EXPECT_TRUE(gone(pid, 1)) << "the session process outlived its WebSocket";
+}
+
+// `deco studio` as a process, with a session in an endless loop (a 60 s step budget).
+class StudioProcess {
+ public:
+  explicit StudioProcess(const fs::path& folder) {
+    std::ofstream(folder / "loop.js") << kLoop;
+    int out[2];
+    EXPECT_EQ(pipe(out), 0);
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], 1);
+      close(out[0]);
+      std::string open = (folder / "loop.js").string();
+      execl(DECO_BINARY, DECO_BINARY, "studio", "--port", "0", "--step-timeout", "60", "--open", open.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(out[1]);
+    std::string line;
+    char c;
+    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    close(out[0]);
+    EXPECT_TRUE(line.starts_with("http://127.0.0.1:")) << line;
+    if (line.size() > 17) port_ = static_cast<uint16_t>(std::stoi(line.substr(17)));
+  }
+  ~StudioProcess() {
+    if (pid_ > 0 && !reaped_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  uint16_t port() const { return port_; }
+  // The exit status within `seconds`, or nullopt (then it is killed).
+  std::optional<int> waitFor(double seconds) {
+    auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (Clock::now() > deadline) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    reaped_ = true;
+    return status;
+  }
+  // A session whose step is spinning: its process.
+  pid_t runaway(WsClient& ws) {
+    EXPECT_TRUE(ws.until("opened"));
+    ws.send({{"type", "step"}});
+    auto session = theSessionProcess(pid_);
+    EXPECT_TRUE(session);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the loop
+    return session ? *session : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  uint16_t port_ = 0;
+  bool reaped_ = false;
+};
+
+TEST(StudioSessionProcesses, SigtermEndsTheServerAndARunawaySessionPromptly) {
+  fs::path folder = test::makeTestFolder();
+  StudioProcess studio(folder);
+  WsClient ws(studio.port());
+  pid_t session = studio.runaway(ws);
+  ASSERT_GT(session, 0);
+  auto sent = Clock::now();
+  ASSERT_EQ(kill(studio.pid(), SIGTERM), 0);
+  auto status = studio.waitFor(5);
+  ASSERT_TRUE(status) << "deco studio did not exit on SIGTERM";
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - sent).count(), 2);
+  EXPECT_TRUE(gone(session, 1)) << "the runaway session outlived the server";
+  fs::remove_all(folder);
+}
+
+TEST(StudioSessionProcesses, ASessionDoesNotOutliveItsServer) {
+  fs::path folder = test::makeTestFolder();
+  StudioProcess studio(folder);
+  WsClient ws(studio.port());
+  pid_t session = studio.runaway(ws);
+  ASSERT_GT(session, 0);
+  ASSERT_EQ(kill(studio.pid(), SIGKILL), 0);  // no chance to clean up
+  ASSERT_TRUE(studio.waitFor(5));
+  EXPECT_TRUE(gone(session, 1)) << "the session process outlived a killed server";
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace deco
