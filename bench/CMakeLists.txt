@@ -2,4 +2,7 @@
 add_executable(studio_bench studio/studio_bench.cpp)
 target_link_libraries(studio_bench PRIVATE deco_studio)
 target_include_directories(studio_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/studio)
+# Sessions run as `deco studio-session` processes (src/studio/session_process.h).
+target_compile_definitions(studio_bench PRIVATE DECO_BINARY="$<TARGET_FILE:deco>")
+add_dependencies(studio_bench deco)
 deco_exports_sdk(studio_bench)

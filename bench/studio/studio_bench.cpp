@@ -117,6 +117,7 @@ int run(int primitives, int moves, double goalMs) {
   options.port = 0;
   options.roots = {dir};
   options.stepTimeLimitSeconds = 20;
+  options.sessionBinary = DECO_BINARY;
   StudioServer server(options);
   std::thread thread([&] { server.run(); });
 

@@ -268,6 +268,49 @@ TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSce
   EXPECT_LT(resident(*again), size_t{300} << 20);
 }
 
+// A process that cannot answer (stopped here; a native loop the step budget cannot end is the
+// same to the server) is killed after the step budget and the grace, and restored.
+TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
+  fs::path root = test::makeTestFolder();
+  std::ofstream(root / "grow.js") << kGrow;
+  StudioServerOptions options;
+  options.port = 0;
+  options.roots = {root};
+  options.stepTimeLimitSeconds = 0.5;
+  options.sessionBinary = DECO_BINARY;
+  StudioServer server(options);
+  std::thread thread([&] { server.run(); });
+  {
+    WsClient ws(server.port());
+    ws.send({{"type", "open"}, {"root", 0}, {"path", "grow.js"}});
+    ASSERT_TRUE(ws.until("opened"));
+    ws.send({{"type", "step"}});
+    ws.send({{"type", "step"}});
+    json before;
+    while (auto s = ws.until("state", 0.5)) before = *s;
+    ASSERT_EQ(before["step"], 2);
+    auto pid = theSessionProcess();
+    ASSERT_TRUE(pid);
+    ASSERT_EQ(kill(*pid, SIGSTOP), 0);
+    auto stopped = Clock::now();
+    auto log = ws.until("log", 15);
+    double seconds = std::chrono::duration<double>(Clock::now() - stopped).count();
+    ASSERT_TRUE(log);
+    std::string text = (*log)["text"];
+    EXPECT_NE(text.find("s without answering"), std::string::npos) << text;
+    EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
+    EXPECT_GT(seconds, 5) << "not before the step budget (0.5 s) and the grace (5 s)";
+    EXPECT_LT(seconds, 8);
+    json after;
+    while (auto s = ws.until("state", 0.5)) after = *s;
+    EXPECT_EQ(after["step"], 2);
+    EXPECT_TRUE(gone(*pid, 1));
+  }
+  server.stop();
+  thread.join();
+  fs::remove_all(root);
+}
+
 TEST_F(SessionProcessTest, ClosingTheTabEndsItsProcess) {
   pid_t pid;
   {
