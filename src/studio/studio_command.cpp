@@ -21,7 +21,13 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
                      "Resident memory a session may use before it is stopped and restored, e.g. 2G or 500M "
                      "(default: 3/4 of the physical memory, at most 8G)")
       ->transform(CLI::AsSizeValue(false))
-      ->check(CLI::Range(uint64_t{64} << 20, uint64_t{1} << 50).description("at least 64M"));
+      // Transforms run before the checks, the last one given first: the text as typed.
+      ->transform(CLI::Validator([](std::string& text) { return text.starts_with('-') ? "must not be negative" : ""; }, ""))
+      ->check(CLI::Validator(
+          [](std::string& bytes) {
+            return std::stoull(bytes) < (uint64_t{64} << 20) ? "must be at least 64M, not " + bytes + " bytes" : "";
+          },
+          "at least 64M"));
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 

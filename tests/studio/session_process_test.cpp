@@ -323,20 +323,24 @@ TEST_F(SessionProcessTest, ClosingTheTabEndsItsProcess) {
   EXPECT_TRUE(gone(pid, 1)) << "the session process outlived its WebSocket";
 }
 
-// `deco studio` as a process, with a session in an endless loop (a 60 s step budget).
+// `deco studio --port 0 --open FOLDER/NAME ARGS…` as a process; by default with a session in an
+// endless loop (loop.js with a 60 s step budget).
 class StudioProcess {
  public:
-  explicit StudioProcess(const fs::path& folder) {
-    std::ofstream(folder / "loop.js") << kLoop;
+  explicit StudioProcess(const fs::path& folder, const std::string& name = "loop.js", const char* text = kLoop,
+                         std::vector<std::string> args = {"--step-timeout", "60"}) {
+    std::ofstream(folder / name) << text;
+    args.insert(args.begin(), {DECO_BINARY, "studio", "--port", "0", "--open", (folder / name).string()});
     int out[2];
     EXPECT_EQ(pipe(out), 0);
     pid_ = fork();
     if (pid_ == 0) {
       dup2(out[1], 1);
       close(out[0]);
-      std::string open = (folder / "loop.js").string();
-      execl(DECO_BINARY, DECO_BINARY, "studio", "--port", "0", "--step-timeout", "60", "--open", open.c_str(),
-            static_cast<char*>(nullptr));
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(DECO_BINARY, argv.data());
       _exit(127);
     }
     close(out[1]);
@@ -408,6 +412,41 @@ TEST(StudioSessionProcesses, ASessionDoesNotOutliveItsServer) {
   ASSERT_TRUE(studio.waitFor(5));
   EXPECT_TRUE(gone(session, 1)) << "the session process outlived a killed server";
   fs::remove_all(folder);
+}
+
+// --max-memory of the command line is the cap of every session.
+TEST(StudioSessionProcesses, MaxMemoryCapsTheSessionsOfDecoStudio) {
+  fs::path folder = test::makeTestFolder();
+  StudioProcess studio(folder, "hog.js", kHog, {"--max-memory", "300M", "--step-timeout", "10"});
+  WsClient ws(studio.port());
+  ASSERT_TRUE(ws.until("opened"));
+  for (int i = 0; i < 4; ++i) ws.send({{"type", "step"}});
+  auto log = ws.until("log", 20);
+  ASSERT_TRUE(log);
+  std::string text = (*log)["text"];
+  EXPECT_NE(text.find("over the limit of 300 MB (deco studio --max-memory)"), std::string::npos) << text;
+  kill(studio.pid(), SIGTERM);
+  auto status = studio.waitFor(5);
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
+  fs::remove_all(folder);
+}
+
+// A --max-memory that is not a size, or is too small to run a scriptal, is a usage error.
+TEST(StudioSessionProcesses, MaxMemoryIsChecked) {
+  for (auto [value, why] : {std::pair{"lots", "unit not recognized"}, {"1M", "must be at least 64M, not 1048576 bytes"},
+                            {"-5G", "must not be negative"}}) {
+    std::string err = (test::makeTestFolder() / "stderr").string();
+    std::string command = std::string("'" DECO_BINARY "' studio --port 0 --max-memory ") + value + " >/dev/null 2>'" + err + "' </dev/null";
+    int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << value;
+    std::ifstream in(err);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--max-memory"), std::string::npos) << text;
+    EXPECT_NE(text.find(why), std::string::npos) << text;
+    fs::remove_all(fs::path(err).parent_path());
+  }
 }
 
 }  // namespace
