@@ -18,7 +18,7 @@ std::optional<std::pair<FrameKind, size_t>> parseFrameHeader(const char* header)
   size_t length = 0;
   for (int i = 0; i < 4; ++i) length |= size_t{static_cast<unsigned char>(header[i])} << (8 * i);
   auto kind = static_cast<uint8_t>(header[4]);
-  if (kind < static_cast<uint8_t>(FrameKind::Start) || kind > static_cast<uint8_t>(FrameKind::Restored) ||
+  if (kind < static_cast<uint8_t>(FrameKind::Start) || kind > static_cast<uint8_t>(FrameKind::Busy) ||
       length > kMaxFrameBytes)
     return std::nullopt;
   return std::pair{static_cast<FrameKind>(kind), length};

@@ -24,6 +24,7 @@ enum class FrameKind : uint8_t {
   Journal = 6,  // JSON: the change of the session's journal (StudioSession::checkpoint)
   Alive = 7,    // empty: the session's thread is going round its loop
   Restored = 8, // empty: the restore the Start frame asked for is over (done or given up)
+  Busy = 9,     // "1": a pattern fill or an export (of many steps, each in the budget) begins; "0": over
 };
 
 constexpr size_t kFrameHeaderBytes = 5;

@@ -131,6 +131,7 @@ void SessionProcess::spawn(const std::optional<json>& restore, const std::string
                 {"restoreReason", reason}};
   for (const fs::path& root : options_.roots) start["roots"].push_back(root.string());
   restoring_ = restore.has_value();
+  busy_ = false;
   send(FrameKind::Start, start.dump());
   readHeader();
 }
@@ -191,6 +192,7 @@ void SessionProcess::received(FrameKind kind, std::string data) {
       if (change.is_object()) mergeJournal(change);
       break;
     }
+    case FrameKind::Busy: busy_ = data == "1"; break;
     case FrameKind::Restored:
       restoring_ = false;
       failedRestores_ = 0;
@@ -225,7 +227,7 @@ void SessionProcess::watch() {
       if (resident && *resident > self->options_.maxMemoryBytes)
         self->restart("it used " + megabytes(*resident) + ", over the limit of " + megabytes(self->options_.maxMemoryBytes) +
                       " (deco studio --max-memory)");
-      else if (silent > self->options_.stepTimeLimitSeconds + self->options_.graceSeconds)
+      else if (!self->busy_ && silent > self->options_.stepTimeLimitSeconds + self->options_.graceSeconds)
         self->restart("it ran " + std::to_string(static_cast<int>(std::lround(silent))) + " s without answering");
     }
     if (!self->stopped_) self->watch();
@@ -312,7 +314,8 @@ int runSessionProcess(int fd, pid_t parent) {
                   restoring = false;
                   alive();
                 },
-                alive};
+                alive,
+                [&](bool busy) { frame(FrameKind::Busy, busy ? "1" : "0"); }};
   auto session = std::make_shared<StudioSession>(config, std::move(outbox));
   std::promise<void> finished;
   session->start([&finished] { finished.set_value(); });

@@ -47,7 +47,7 @@ struct SessionProcessOptions {
   double stepTimeLimitSeconds = 2;
   size_t maxMemoryBytes = defaultMaxMemoryBytes();
   // A process that sends nothing for stepTimeLimitSeconds + graceSeconds is stopped (an idle
-  // one sends a sign of life at least every ~300 ms).
+  // one sends a sign of life at least every ~300 ms); not during a pattern fill or an export.
   double graceSeconds = 5;
   double watchSeconds = 0.1;  // how often the memory is looked at
 };
@@ -102,6 +102,7 @@ class SessionProcess : public std::enable_shared_from_this<SessionProcess> {
   std::chrono::steady_clock::time_point lastHeard_;
   nlohmann::json journal_ = nlohmann::json::object();  // no "open": nothing was opened
   bool restoring_ = false;  // the process restores a journal and has not said it is done
+  bool busy_ = false;       // in a fill or an export: only the memory cap applies
   int failedRestores_ = 0;  // processes in a row that ended while restoring
   bool stopped_ = false;
 };

@@ -193,6 +193,26 @@ void StudioSession::logFailure(const std::string& what) {
 
 void StudioSession::log(LogLevel level, const std::string& text) { sendJson(logMessage(level, text)); }
 
+namespace {
+
+// Outbox::busy(true) for its lifetime.
+class Busy {
+ public:
+  explicit Busy(const Outbox& outbox) : outbox_(outbox) {
+    if (outbox_.busy) outbox_.busy(true);
+  }
+  ~Busy() {
+    if (outbox_.busy) outbox_.busy(false);
+  }
+  Busy(const Busy&) = delete;
+  Busy& operator=(const Busy&) = delete;
+
+ private:
+  const Outbox& outbox_;
+};
+
+}  // namespace
+
 void StudioSession::apply(const ClientMessage& message) {
   using namespace msg;
   if (auto* m = std::get_if<OpenLibrary>(&message)) {
@@ -239,8 +259,10 @@ void StudioSession::apply(const ClientMessage& message) {
       case ControlKind::Redo: model_->redo(); break;
     }
   } else if (auto* m = std::get_if<Export>(&message)) {
+    Busy busy(outbox_);
     exportScene(m->format);
   } else if (auto* m = std::get_if<Fill>(&message)) {
+    Busy busy(outbox_);
     fillPattern(*m);
   } else if (std::holds_alternative<Recording>(message)) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
@@ -451,9 +473,15 @@ void StudioSession::openJournal(const json& journal, bool fresh) {
   if (fresh) return;
   json file = {{"deco-events", 1}, {"seed", journal.at("seed")}, {"events", journal.at("events")}};
   EventLog log = parseEvents(file.dump(), "the session's journal");
+  // Session::replay, with a sign of life between steps: a long replay is no runaway.
   for (const InputEvent& event : log.events) {
-    model_->apply(event, config_.workDir);
-    if (outbox_.alive) outbox_.alive();  // a long replay is no runaway
+    InputEvent input = event;
+    input.steps = 0;
+    model_->apply(input, config_.workDir);
+    for (uint64_t i = 0; i < event.steps; ++i) {
+      if (outbox_.alive) outbox_.alive();
+      model_->step();
+    }
   }
   model_->refresh();
 }

@@ -45,7 +45,9 @@ struct Outbox {
   std::function<void(bool binary, std::string data)> send;
   std::function<size_t()> pendingBytes;
   std::function<void(const nlohmann::json* change)> checkpoint;
-  std::function<void()> alive;  // between the events of a restore: the thread is working
+  std::function<void()> alive;  // between the steps of a restore: the thread is working
+  // A pattern fill or an export begins (true) or ends (false): many steps, no turn of the loop.
+  std::function<void(bool)> busy;
 };
 
 struct StudioSessionConfig {

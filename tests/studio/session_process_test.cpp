@@ -230,6 +230,31 @@ TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
   EXPECT_EQ((*recording)["events"]["events"].back()["type"], "undo") << "and the recording goes on";
 }
 
+// After a reset the recording starts anew from the menu values of that moment: a restore opens
+// the scriptal with them.
+TEST_F(SessionProcessTest, AfterAResetARestoreKeepsTheMenuValues) {
+  WsClient ws(port());
+  ws.send({{"type", "open"}, {"root", 0}, {"path", "api/menus.js"}});
+  ASSERT_TRUE(ws.until("opened"));
+  ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
+  ws.send({{"type", "reset"}});
+  for (int i = 0; i < 5; ++i) ws.send({{"type", "step"}});
+  json before = lastState(ws);
+  std::string scene = exportSvg(ws);
+  auto pid = theSessionProcess();
+  ASSERT_TRUE(pid);
+  ASSERT_EQ(kill(*pid, SIGKILL), 0);
+  auto menus = ws.until("menus", 20);
+  ASSERT_TRUE(menus);
+  json angle;
+  for (auto& item : (*menus)["panels"][0]["items"])
+    if (item["name"] == "iangle") angle = item["value"];
+  EXPECT_EQ(angle, 40);
+  ASSERT_FALSE(restartLog(ws).is_null());
+  EXPECT_EQ(lastState(ws)["step"], before["step"]);
+  EXPECT_EQ(exportSvg(ws), scene);
+}
+
 TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSceneComesBack) {
   WsClient ws(port());
   open(ws, "hog.js");
