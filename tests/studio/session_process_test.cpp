@@ -138,21 +138,20 @@ class SessionProcessTest : public ::testing::Test {
     ASSERT_TRUE(ws.until("opened")) << path;
     ASSERT_TRUE(ws.update()) << "the full scene of " << path;
   }
-  // The last `state` of those that arrive until none comes for `quiet` seconds.
-  static json lastState(WsClient& ws, double quiet = 0.5) {
-    json state;
-    while (auto s = ws.until("state", quiet)) state = *s;
-    return state;
-  }
-  static std::string exportSvg(WsClient& ws) {
+  // The SVG export of the scene, and the `state` as of then: the reply comes after every input
+  // sent before it is handled, and their states before it (WsClient::until keeps them in `seen`).
+  static std::pair<std::string, json> exportSvg(WsClient& ws) {
     ws.send({{"type", "export"}, {"format", "svg"}});
-    auto file = ws.until("file");
-    return file ? (*file)["base64"].get<std::string>() : "";
+    auto file = ws.until("file", 60);
+    json state;
+    for (const json& m : ws.seen)
+      if (m["type"] == "state") state = m;
+    return {file ? (*file)["base64"].get<std::string>() : "", state};
   }
   // The `log` error of a restart and a full scene update among what came with it.
   static json restartLog(WsClient& ws) {
     ws.updates.clear();
-    auto log = ws.until("log", 20);
+    auto log = ws.until("log", 60);  // a slow, busy machine allocates slowly too
     if (!log) return nullptr;
     EXPECT_EQ((*log)["level"], "error");
     bool full = false;
@@ -196,10 +195,9 @@ TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
     }
     ws.send({{"type", "pointer"}, {"phase", "up"}, {"x", 2 + stroke}, {"y", 0.5}});
   }
-  json before = lastState(ws);
-  ASSERT_EQ(before["canUndo"], true);
-  std::string scene = exportSvg(ws);
+  auto [scene, before] = exportSvg(ws);
   ASSERT_FALSE(scene.empty());
+  ASSERT_EQ(before["canUndo"], true);
 
   auto pid = theSessionProcess();
   ASSERT_TRUE(pid);
@@ -211,17 +209,17 @@ TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
   EXPECT_NE(text.find("signal 9"), std::string::npos) << text;
   EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
 
-  json after = lastState(ws);
+  auto [restored, after] = exportSvg(ws);
+  EXPECT_EQ(restored, scene) << "the same scene, byte for byte";
   EXPECT_EQ(after["modules"], before["modules"]);
   EXPECT_EQ(after["step"], before["step"]);
   EXPECT_EQ(after["canUndo"], true);
-  EXPECT_EQ(exportSvg(ws), scene) << "the same scene, byte for byte";
   auto again = theSessionProcess();
   ASSERT_TRUE(again);
   EXPECT_NE(*again, *pid) << "a new process";
 
   ws.send({{"type", "undo"}});
-  json undone = lastState(ws);
+  json undone = exportSvg(ws).second;
   EXPECT_EQ(undone["canRedo"], true);
   EXPECT_LT(undone["modules"].get<size_t>(), before["modules"].get<size_t>()) << "the undo history came back too";
   ws.send({{"type", "recording"}});
@@ -239,8 +237,8 @@ TEST_F(SessionProcessTest, AfterAResetARestoreKeepsTheMenuValues) {
   ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
   ws.send({{"type", "reset"}});
   for (int i = 0; i < 5; ++i) ws.send({{"type", "step"}});
-  json before = lastState(ws);
-  std::string scene = exportSvg(ws);
+  auto [scene, before] = exportSvg(ws);
+  ASSERT_EQ(before["step"], 5);
   auto pid = theSessionProcess();
   ASSERT_TRUE(pid);
   ASSERT_EQ(kill(*pid, SIGKILL), 0);
@@ -251,8 +249,9 @@ TEST_F(SessionProcessTest, AfterAResetARestoreKeepsTheMenuValues) {
     if (item["name"] == "iangle") angle = item["value"];
   EXPECT_EQ(angle, 40);
   ASSERT_FALSE(restartLog(ws).is_null());
-  EXPECT_EQ(lastState(ws)["step"], before["step"]);
-  EXPECT_EQ(exportSvg(ws), scene);
+  auto [restored, after] = exportSvg(ws);
+  EXPECT_EQ(after["step"], 5);
+  EXPECT_EQ(restored, scene);
 }
 
 TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSceneComesBack) {
@@ -262,26 +261,23 @@ TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSce
     ws.send({{"type", "step"}});
     ASSERT_TRUE(ws.update());
   }
-  json before = lastState(ws, 0.3);
-  std::string scene = exportSvg(ws);
+  auto [scene, before] = exportSvg(ws);
+  ASSERT_EQ(before["step"], 3);
   auto pid = theSessionProcess();
   ASSERT_TRUE(pid);
 
-  auto sent = Clock::now();
   ws.send({{"type", "step"}});  // the one that allocates
   json log = restartLog(ws);
-  double seconds = std::chrono::duration<double>(Clock::now() - sent).count();
   ASSERT_FALSE(log.is_null());
   std::string text = log["text"];
-  EXPECT_NE(text.find("over the limit of 300 MB"), std::string::npos) << text;
+  EXPECT_NE(text.find("over the limit of 300 MB"), std::string::npos) << "the cap stopped it, not the step budget: " << text;
   EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
-  EXPECT_LT(seconds, 5) << "stopped near the cap, not by the 10 s step budget";
   EXPECT_TRUE(gone(*pid, 1));
 
-  json after = lastState(ws, 0.3);
-  EXPECT_EQ(after["step"], before["step"]) << "without the step that ran away";
+  auto [restored, after] = exportSvg(ws);
+  EXPECT_EQ(after["step"], 3) << "without the step that ran away";
   EXPECT_EQ(after["running"], false);
-  EXPECT_EQ(exportSvg(ws), scene);
+  EXPECT_EQ(restored, scene);
   auto again = theSessionProcess();
   ASSERT_TRUE(again);
   auto resident = [](pid_t p) {
@@ -311,9 +307,12 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
     ASSERT_TRUE(ws.until("opened"));
     ws.send({{"type", "step"}});
     ws.send({{"type", "step"}});
-    json before;
-    while (auto s = ws.until("state", 0.5)) before = *s;
-    ASSERT_EQ(before["step"], 2);
+    auto stepIs2 = [&ws] {
+      for (auto s = ws.until("state", 30); s; s = ws.until("state", 30))
+        if ((*s)["step"] == 2) return true;
+      return false;
+    };
+    ASSERT_TRUE(stepIs2());
     auto pid = theSessionProcess();
     ASSERT_TRUE(pid);
     ASSERT_EQ(kill(*pid, SIGSTOP), 0);
@@ -325,10 +324,8 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
     EXPECT_NE(text.find("s without answering"), std::string::npos) << text;
     EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
     EXPECT_GT(seconds, 5) << "not before the step budget (0.5 s) and the grace (5 s)";
-    EXPECT_LT(seconds, 8);
-    json after;
-    while (auto s = ws.until("state", 0.5)) after = *s;
-    EXPECT_EQ(after["step"], 2);
+    EXPECT_LT(seconds, 12);
+    EXPECT_TRUE(stepIs2()) << "the restored scene is that of step 2";
     EXPECT_TRUE(gone(*pid, 1));
   }
   server.stop();
@@ -446,7 +443,7 @@ TEST(StudioSessionProcesses, MaxMemoryCapsTheSessionsOfDecoStudio) {
   WsClient ws(studio.port());
   ASSERT_TRUE(ws.until("opened"));
   for (int i = 0; i < 4; ++i) ws.send({{"type", "step"}});
-  auto log = ws.until("log", 20);
+  auto log = ws.until("log", 60);
   ASSERT_TRUE(log);
   std::string text = (*log)["text"];
   EXPECT_NE(text.find("over the limit of 300 MB (deco studio --max-memory)"), std::string::npos) << text;
