@@ -1,8 +1,8 @@
 // StudioServer: the HTTP and WebSocket server of `deco studio` (docs/studio-protocol.md) on
 // Boost.Beast/Asio. One thread runs the network (run()); each WebSocket gets a StudioSession
-// with a thread of its own. It serves the embedded page (web_assets.h), /api/library and
-// /files/<root>/<path> of its LibraryRoots (streamed, never read whole), and nothing else; only
-// to requests that StudioAccess admits (Host, Origin, the per-run token).
+// in a process of its own (session_process.h). It serves the embedded page (web_assets.h),
+// /api/library and /files/<root>/<path> of its LibraryRoots (streamed, never read whole), and
+// nothing else; only to requests that StudioAccess admits (Host, Origin, the per-run token).
 #pragma once
 
 #include <cstdint>
@@ -28,6 +28,9 @@ struct StudioServerOptions {
   // SIGINT / SIGTERM stop the server; the constructing thread's mask for them is cleared once
   // the handler is in place (deco blocks them from start-up until then).
   bool handleSignals = false;
+  // The deco binary that runs the sessions (`deco studio-session`); empty: this process's own.
+  std::filesystem::path sessionBinary;
+  size_t maxMemoryBytes = 0;  // resident, per session process; 0: defaultMaxMemoryBytes()
 };
 
 class StudioServer {
@@ -43,7 +46,7 @@ class StudioServer {
   // The per-run secret (StudioAccess) that the WebSocket, /files and /api/library need.
   const std::string& token() const;
   std::string url() const;  // http://host:port/?token=TOKEN
-  // Serves until stop(); returns once every session's thread has ended.
+  // Serves until stop(); returns once every session's process has been killed.
   void run();
   // Thread-safe.
   void stop();
