@@ -13,7 +13,7 @@ target_compile_definitions(deco_tests PRIVATE
   DECO_BINARY="$<TARGET_FILE:deco>"
   DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>")
 # Environmental libraries the loader and binding tests load (tests/fixtures/environments).
-foreach(fixture Echo WrongAbi NoEntry Throws WrongName)
+foreach(fixture Echo WrongAbi NoEntry Throws WrongName Planted)
   add_library(deco-env-${fixture} MODULE fixtures/environments/fixture_environment.cpp)
   target_compile_definitions(deco-env-${fixture} PRIVATE DECO_FIXTURE_${fixture})
   target_include_directories(deco-env-${fixture} PRIVATE ${DECO_SDK_INCLUDE_DIRS})

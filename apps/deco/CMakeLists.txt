@@ -1,4 +1,4 @@
-add_executable(deco main.cpp command_line.cpp fill_command.cpp)
+add_executable(deco main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp)
 target_link_libraries(deco PRIVATE deco_host deco_studio CLI11::CLI11)
 deco_exports_sdk(deco)
 # build/deco, as the README shows it.

@@ -85,6 +85,7 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
   cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str();
   cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
+  o.access.addOptions(*cmd);
   return cmd;
 }
 
@@ -125,6 +126,10 @@ void runFill(const FillOptions& o) {
   run.maxSteps = o.maxSteps;
   run.stepTimeoutSeconds = o.stepTimeout;
   run.log = stderrLog(o.quiet);
+  std::vector<std::string> inputs{o.pattern, o.mask, o.into};
+  inputs.insert(inputs.end(), o.paths.begin(), o.paths.end());
+  run.files = o.access.filePolicy(o.scriptal, inputs);
+  run.environmentFolders = o.access.environmentFolders();
 
   Scene scene = std::move(recordPatternFill(run).scene);
   // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "scriptal_access.h"
+
 namespace deco {
 
 struct FillOptions {
@@ -20,6 +22,7 @@ struct FillOptions {
   uint64_t maxSteps = 10000;
   double stepTimeout = 20;
   bool quiet = false;
+  ScriptalAccess access;
 };
 
 // Declares the subcommand and its options (bound to `options`).

@@ -19,6 +19,7 @@
 #include "engine/constants.h"
 #include "command_line.h"
 #include "fill_command.h"
+#include "scriptal_access.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
@@ -61,6 +62,7 @@ struct RunOptions {
   bool yDown = false, yUp = false;
   bool quiet = false;
   bool normals = false;
+  ScriptalAccess access;
 };
 
 
@@ -143,10 +145,12 @@ class Progress {
   bool shown_ = false;
 };
 
-RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
+RuntimeOptions runtimeOptions(double stepTimeout, bool quiet, const ScriptalAccess& access, FilePolicy files) {
   RuntimeOptions options;
   options.stepTimeLimitSeconds = stepTimeout;
   options.log = stderrLog(quiet);
+  options.files = std::move(files);
+  options.environmentFolders = access.environmentFolders();
   return options;
 }
 
@@ -170,6 +174,8 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   options.stepTimeLimitSeconds = o.stepTimeout;
   options.maxModules = o.maxModules;
   options.log = stderrLog(o.quiet);
+  options.files = o.access.filePolicy(o.scriptal, {o.boundary, o.events});
+  options.environmentFolders = o.access.environmentFolders();
   Session session(options);
   session.load(o.scriptal, parseSets(o.sets));
   if (!o.boundary.empty()) session.loadShapes(o.boundary);
@@ -204,7 +210,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
 
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
-  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
+  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet, o.access, o.access.filePolicy(o.scriptal, {o.boundary})));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
   // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
   // after the top level ran, each followed by variableUpdated(NAME).
@@ -253,9 +259,9 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal) {
+int check(const std::string& scriptal, const ScriptalAccess& access) {
   Engine engine;
-  ScriptRuntime runtime(engine, runtimeOptions(20, false));
+  ScriptRuntime runtime(engine, runtimeOptions(20, false, access, access.filePolicy(scriptal, {})));
   runtime.load(scriptal);
   std::cout << scriptal << ": ok\n";
   return 0;
@@ -293,6 +299,7 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+  o.access.addOptions(*runCmd);
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
@@ -300,6 +307,8 @@ int main(int argc, char** argv) {
   std::string checked;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
+  ScriptalAccess checkAccess;
+  checkAccess.addOptions(*checkCmd);
 
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
@@ -318,7 +327,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*studioCmd) return runStudio(studio);
-    return check(checked);
+    return check(checked, checkAccess);
   } catch (const ScriptError& e) {
     std::cerr << e.what() << "\n";
     return kExitScriptal;

@@ -161,7 +161,9 @@ class EnvironmentHost {
   // The scene window (Engine.setSceneBBox), if the scriptal declared one.
   virtual std::optional<std::pair<Vector3, Vector3>> sceneBounds() const = 0;
   virtual void log(LogLevel level, const std::string& text) = 0;
-  // A file name as the scriptal gave it, resolved against the scriptal's folder.
+  // A file name as the scriptal gave it, resolved against the scriptal's folder, for reading:
+  // throws std::runtime_error naming the path when the run's file policy does not let the
+  // scriptal read it (README, "What a scriptal may read and write").
   virtual std::string resolve(const std::string& name) const = 0;
 };
 

@@ -16,8 +16,9 @@
 //   - commonQuery on EnvironmentCoarse serves the modules, which have no environmentCoarse;
 //   - setParamValue / getMenu, and an environment's own drawing (the coarse cells' outlines).
 //
-// Run: DECO_ENV_PATH=build/environments deco run scriptals/api/environment.js --steps 7 -o environment.svg
-//      (the library is searched in the scriptal's folder, DECO_ENV_PATH and the install folder)
+// Run: deco run scriptals/api/environment.js --env-path build/environments --steps 7 -o environment.svg
+//      (the library is searched in the --env-path folders, DECO_ENV_PATH and the install folder,
+//      never in the scriptal's own folder)
 
 function Branch(frame, depth) {
   this.frame = frame

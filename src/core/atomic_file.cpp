@@ -1,41 +1,67 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <random>
 #include <stdexcept>
 #include <system_error>
 
 namespace deco {
+namespace {
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp-" + std::to_string(::getpid())) {
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error(path_.string() + ": cannot write: " + std::strerror(errno));
+constexpr int kNameAttempts = 100;
+
+std::runtime_error cannotWrite(const std::filesystem::path& path, int error) {
+  return std::runtime_error(path.string() + ": cannot write: " + std::strerror(error));
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  std::random_device random;
+  for (int attempt = 0; attempt < kNameAttempts; ++attempt) {
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, ".tmp-%d-%08x", static_cast<int>(::getpid()), static_cast<unsigned>(random()));
+    tmp_ = path_.string() + suffix;
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd_ >= 0) return;
+    if (errno != EEXIST) break;  // EEXIST: a file or a planted link has that name: try another
+  }
+  int error = errno;
+  tmp_.clear();
+  throw cannotWrite(path_, error);
 }
 
 AtomicFile::~AtomicFile() {
   if (committed_) return;
-  out_.close();
-  std::error_code ignored;
-  std::filesystem::remove(tmp_, ignored);
+  if (fd_ >= 0) ::close(fd_);
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  while (!bytes.empty()) {
+    ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw cannotWrite(path_, errno);
+    bytes.remove_prefix(static_cast<size_t>(n));
+  }
 }
 
 void AtomicFile::commit() {
-  out_.flush();
-  bool ok = static_cast<bool>(out_);
-  out_.close();
-  if (!ok) throw std::runtime_error(path_.string() + ": write failed");
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw std::runtime_error(path_.string() + ": cannot write: " + ec.message());
+  int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) throw cannotWrite(path_, errno);
   committed_ = true;
 }
 
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
   AtomicFile file(path);
-  file.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  file.write(bytes);
   file.commit();
 }
 

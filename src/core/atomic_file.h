@@ -1,29 +1,34 @@
 // AtomicFile: writes an output file under a temporary name in the same folder and renames it
-// into place on commit(), so a failed run never leaves a half-written file behind.
+// into place on commit(), so a failed run never leaves a half-written file behind. The temporary
+// file is created exclusively and never through a symlink (O_CREAT | O_EXCL | O_NOFOLLOW), with a
+// name not taken yet (`<path>.tmp-<pid>-<random>`), mode 0666 less the umask: a link planted at
+// any name it might use is not written through. The rename replaces whatever is at <path> (a
+// symlink there is replaced, not followed).
 #pragma once
 
 #include <filesystem>
-#include <fstream>
 #include <string>
+#include <string_view>
 
 namespace deco {
 
 class AtomicFile {
  public:
-  // Opens `<path>.tmp-<pid>`; throws std::runtime_error naming the path if it cannot.
+  // Creates the temporary file; throws std::runtime_error naming the path if it cannot.
   explicit AtomicFile(std::filesystem::path path);
   ~AtomicFile();  // removes the temporary file unless committed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  std::ofstream& stream() { return out_; }
+  // Appends bytes; throws std::runtime_error naming the path on failure.
+  void write(std::string_view bytes);
   const std::filesystem::path& temporaryPath() const { return tmp_; }
-  // Flushes, closes and renames; throws std::runtime_error naming the path on failure.
+  // Closes and renames; throws std::runtime_error naming the path on failure.
   void commit();
 
  private:
   std::filesystem::path path_, tmp_;
-  std::ofstream out_;
+  int fd_ = -1;
   bool committed_ = false;
 };
 

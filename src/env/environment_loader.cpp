@@ -1,8 +1,12 @@
 #include "env/environment_loader.h"
 
 #include <dlfcn.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <string_view>
 #include <system_error>
 
@@ -33,6 +37,18 @@ std::unique_ptr<Environment> create(const EnvironmentEntry& entry, const std::st
   return environment;
 }
 
+// Why other users could replace the library at `file` (resolved), or empty when they cannot.
+std::string replaceableBy(const std::filesystem::path& file) {
+  for (const std::filesystem::path& p : {file, file.parent_path()}) {
+    struct stat info {};
+    if (::stat(p.c_str(), &info) != 0) return p.string() + ": cannot stat: " + std::strerror(errno);
+    if (info.st_mode & S_IWOTH) return p.string() + " is writable by other users";
+    if (info.st_uid != 0 && info.st_uid != ::geteuid())
+      return p.string() + " belongs to another user (uid " + std::to_string(info.st_uid) + ")";
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string environmentLibraryName(const std::string& name) { return "libdeco-env-" + name + ".so"; }
@@ -45,10 +61,9 @@ std::filesystem::path environmentInstallFolder() {
   return prefix / "lib" / "deco" / "environments";
 }
 
-std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
+std::vector<std::filesystem::path> environmentSearchPath(std::span<const std::filesystem::path> chosenFolders,
                                                          const char* envPath) {
-  std::vector<std::filesystem::path> path;
-  if (!scriptalFolder.empty()) path.push_back(scriptalFolder);
+  std::vector<std::filesystem::path> path(chosenFolders.begin(), chosenFolders.end());
   if (envPath) {
     std::string_view rest(envPath);
     while (!rest.empty()) {
@@ -79,6 +94,11 @@ LoadedEnvironment loadEnvironment(const std::string& name, const std::string& ob
       continue;
     }
     std::string origin = candidate.string();
+    std::filesystem::path real = std::filesystem::canonical(candidate, ec);
+    if (ec) throw EnvironmentError("environment " + name + ": cannot resolve " + origin + ": " + ec.message());
+    if (std::string why = replaceableBy(real); !why.empty())
+      throw EnvironmentError("environment " + name + ": " + origin + " is not loaded: " + why +
+                             " (a library others can replace would run their code)");
     void* handle = dlopen(origin.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) throw EnvironmentError("environment " + name + ": cannot load " + origin + ": " + dlerror());
     std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
@@ -101,7 +121,8 @@ LoadedEnvironment loadEnvironment(const std::string& name, const std::string& ob
     return {std::move(library), std::move(environment), origin};
   }
   throw EnvironmentError("unknown environment " + name + ": it is not built in, and no " + file +
-                         " is in the search path (the scriptal's folder, DECO_ENV_PATH, the install folder):" + tried);
+                         " is in the folders searched (--env-path, DECO_ENV_PATH, the install folder; never the scriptal's "
+                         "folder):" + tried);
 }
 
 }  // namespace deco

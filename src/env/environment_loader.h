@@ -1,11 +1,15 @@
 // Finding and creating environments by name (paper Section 6: Engine.addEnvironment("Name")).
 //
 // A name is first looked up among the built-ins, then as the shared library
-// `libdeco-env-<Name>.so` in each folder of the search path, in order:
-//   1. the scriptal's folder,
+// `libdeco-env-<Name>.so` in each folder of the search path, in order — only places the user
+// chose, never the scriptal's folder or a studio session's (a library's constructors run as soon
+// as it is loaded, before any check, and a scriptal comes from anywhere):
+//   1. each folder given with --env-path, in order,
 //   2. each folder of the colon-separated DECO_ENV_PATH (empty entries are skipped),
 //   3. the install folder, <prefix>/lib/deco/environments, where <prefix> is the folder above
 //      the running executable's (<prefix>/bin/deco), so an installed tree can be moved.
+// A library that other users could replace — the file or its folder writable by others, or
+// owned by a user other than root and the one running deco — is refused, not loaded.
 // A library exports DECO_ENVIRONMENT_ENTRY; its entry must carry kEnvironmentAbiVersion and
 // the name that was asked for. Every failure throws EnvironmentError naming the environment,
 // the library and (when nothing was found) every path tried.
@@ -33,9 +37,9 @@ struct LoadedEnvironment {
 // The library file name for an environment name: libdeco-env-<Name>.so.
 std::string environmentLibraryName(const std::string& name);
 
-// The search path above for a scriptal in `scriptalFolder` (empty: none); `envPath` is the
-// value of DECO_ENV_PATH (null: unset).
-std::vector<std::filesystem::path> environmentSearchPath(const std::filesystem::path& scriptalFolder,
+// The search path above: the --env-path folders, then `envPath`, the value of DECO_ENV_PATH
+// (null: unset), then the install folder.
+std::vector<std::filesystem::path> environmentSearchPath(std::span<const std::filesystem::path> chosenFolders,
                                                          const char* envPath);
 
 // The install folder (<prefix>/lib/deco/environments, from the running executable's path).

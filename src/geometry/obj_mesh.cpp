@@ -4,9 +4,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string_view>
+
+#include "core/regular_file.h"
 
 namespace deco {
 namespace {
@@ -133,13 +134,7 @@ ObjMesh parseObj(const std::string& text, const std::string& source) {
 }
 
 ObjMesh readObj(const std::filesystem::path& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw MeshError(path.string() + ": cannot read the file (it does not exist or is not readable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MeshError(path.string() + ": cannot read the file");
-  return parseObj(text.str(), path.string());
+  return parseObj(readRegularFile<MeshError>(path, kObjFile), path.string());
 }
 
 }  // namespace deco

@@ -11,15 +11,15 @@
 #include <boost/mpl/insert.hpp>
 #include <boost/mpl/set.hpp>
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <numbers>
 #include <sstream>
 #include <svgpp/policy/xml/libxml2.hpp>
 #include <svgpp/svgpp.hpp>
+
+#include "core/regular_file.h"
 
 namespace deco {
 
@@ -404,11 +404,7 @@ SvgDocument importSvgText(std::string_view text, const std::string& name) {
 }
 
 SvgDocument importSvg(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SvgError(file.string() + ": cannot read: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return importSvgText(text.str(), file.string());
+  return importSvgText(readRegularFile<SvgError>(file, kSvgFile), file.string());
 }
 
 }  // namespace deco

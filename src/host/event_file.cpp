@@ -1,9 +1,10 @@
 #include "host/event_file.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "core/regular_file.h"
 
 namespace deco {
 
@@ -310,12 +311,7 @@ std::string formatEvents(const EventLog& log) {
 }
 
 EventLog readEventFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(file, ec)) throw EventFileError(file.string() + ": cannot read the events file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseEvents(text.str(), file.string());
+  return parseEvents(readRegularFile<EventFileError>(file, kEventsFile), file.string());
 }
 
 }  // namespace deco

@@ -63,6 +63,8 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   RuntimeOptions ro;
   ro.log = options_.log;
   ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
+  ro.files = options_.files;
+  ro.environmentFolders = options_.environmentFolders;
   Model* raw = m.get();
   ro.command = [raw](int command) {
     if (command == k::CommandNewGroup && raw->journal) raw->journal->point();

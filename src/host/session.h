@@ -65,6 +65,8 @@ struct SessionOptions {
   // without a window).
   double handlePickRadius = 0;
   std::function<void(LogLevel, const std::string&)> log;
+  FilePolicy files;  // RuntimeOptions::files and environmentFolders
+  std::vector<std::filesystem::path> environmentFolders;
 };
 
 class Session {

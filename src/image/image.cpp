@@ -1,18 +1,15 @@
 #include "image/image.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <zlib.h>
 
 #include "core/atomic_file.h"
+#include "core/regular_file.h"
 
 namespace {
 // PNG's deflate stream by zlib at its fastest level instead of stb's own compressor (several
@@ -43,17 +40,6 @@ unsigned char* deflateFast(unsigned char* data, int length, int* outLength, int 
 
 namespace deco {
 namespace {
-
-std::string readWholeFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path.string() + ": cannot read image: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + std::strerror(errno));
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read image: read error");
-  return std::move(bytes).str();
-}
 
 // Straight-alpha channels scaled to [0, 1] → premultiplied pixels.
 template <typename Channel>
@@ -96,7 +82,7 @@ Image::Image(int width, int height) : width_(width), height_(height) {
 }
 
 Image Image::load(const std::filesystem::path& path) {
-  std::string bytes = readWholeFile(path);
+  std::string bytes = readRegularFile(path, kImageFile);
   if (bytes.empty()) throw std::runtime_error(path.string() + ": cannot load image: the file is empty");
   if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error(path.string() + ": image file too large");
   auto data = reinterpret_cast<const stbi_uc*>(bytes.data());

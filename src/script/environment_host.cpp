@@ -206,6 +206,6 @@ std::optional<std::pair<Vector3, Vector3>> ScriptEnvironmentHost::sceneBounds() 
 
 void ScriptEnvironmentHost::log(LogLevel level, const std::string& text) { rt_.log(level, text); }
 
-std::string ScriptEnvironmentHost::resolve(const std::string& name) const { return rt_.resolve(name).string(); }
+std::string ScriptEnvironmentHost::resolve(const std::string& name) const { return rt_.resolveForReading(name, "").string(); }
 
 }  // namespace deco

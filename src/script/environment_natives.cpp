@@ -63,7 +63,7 @@ DECO_NATIVE(addEnvironment) {
     std::string objectName = argc > 1 ? js::toString(ctx, argv[1]) : "";
     bool processEvents = argc > 2 && JSValueToBoolean(ctx, argv[2]);
     try {
-      auto path = environmentSearchPath(rt.scriptalFolder(), std::getenv("DECO_ENV_PATH"));
+      auto path = environmentSearchPath(rt.options().environmentFolders, std::getenv("DECO_ENV_PATH"));
       LoadedEnvironment loaded = loadEnvironment(name, objectName, rt.environmentHost(), path, builtinEnvironments());
       Environment& env = *loaded.environment;
       size_t index = rt.engine().addEnvironment(std::move(loaded.environment), std::move(loaded.library), processEvents);

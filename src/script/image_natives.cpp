@@ -21,7 +21,7 @@ DECO_NATIVE(imageLoad) {
   return guarded(ctx, self, exception, [&]() -> JSValueRef {
     auto& rt = runtimeOf(self);
     std::string name = nameArgument(ctx, argc, argv, 0, "Image.load");
-    auto image = std::make_shared<const Image>(Image::load(rt.resolve(name)));
+    auto image = std::make_shared<const Image>(Image::load(rt.resolveForReading(name, "Image.load")));
     uint32_t id = rt.images().add(image);
     JSValueRef result[] = {JSValueMakeNumber(ctx, id), JSValueMakeNumber(ctx, image->width()),
                            JSValueMakeNumber(ctx, image->height())};
@@ -35,7 +35,7 @@ DECO_NATIVE(imageSave) {
     double id = argc > 0 ? js::toNumber(ctx, argv[0]) : NAN;
     if (!(id >= 0) || id != std::floor(id)) throw std::invalid_argument("Image.save: no image loaded");
     std::string name = nameArgument(ctx, argc, argv, 1, "Image.save");
-    rt.images().get(static_cast<uint32_t>(id)).save(rt.resolve(name));
+    rt.images().get(static_cast<uint32_t>(id)).save(rt.resolveForWriting(name, "Image.save"));
     return JSValueMakeUndefined(ctx);
   });
 }

@@ -221,7 +221,7 @@ DECO_NATIVE(log) {
 DECO_NATIVE(evalFile) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
-    std::filesystem::path file = rt.resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
+    std::filesystem::path file = rt.resolveForReading(argc > 0 ? js::toString(ctx, argv[0]) : "", "Engine.evalFile");
     rt.evalFile(file);
     return js::makeString(ctx, file.stem().string());
   });
@@ -231,7 +231,8 @@ DECO_NATIVE(evalFile) {
 // the JSON text of script/mesh_loader.h in one crossing.
 DECO_NATIVE(loadMesh) {
   return guarded(ctx, self, exception, [&] {
-    std::filesystem::path file = runtimeOf(self).resolve(argc > 0 ? js::toString(ctx, argv[0]) : "");
+    std::filesystem::path file =
+        runtimeOf(self).resolveForReading(argc > 0 ? js::toString(ctx, argv[0]) : "", "MeshLoader.load");
     js::String json(meshLoaderJson(file, number(ctx, argc, argv, 1)));
     JSValueRef mesh = JSValueMakeFromJSONString(ctx, json);
     if (!mesh) throw std::logic_error("MeshLoader: the mesh description is not valid JSON");

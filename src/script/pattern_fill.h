@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/file_policy.h"
 #include "core/log_level.h"
 #include "engine/menu.h"
 #include "image/image.h"
@@ -48,6 +49,8 @@ struct PatternFillRun {
   size_t maxModules = 10'000'000;
   double stepTimeoutSeconds = 20;
   std::function<void(LogLevel, const std::string&)> log;
+  FilePolicy files;  // RuntimeOptions::files and environmentFolders
+  std::vector<std::filesystem::path> environmentFolders;
 };
 
 struct PatternFillResult {

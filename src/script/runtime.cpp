@@ -1,11 +1,8 @@
 #include "script/runtime.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
+#include "core/regular_file.h"
 #include "engine/constants.h"
 #include "script/natives.h"
 #include "script/script_menus.h"
@@ -22,14 +19,6 @@ extern const std::string_view acorn, rewrite, operators, vector, frame, random, 
 namespace {
 
 constexpr size_t kCommandBufferDoubles = 1 << 16;
-
-std::string readFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, size_t size) {
   return JSObjectMakeTypedArrayWithBytesNoCopy(ctx, type, bytes, size, nullptr, nullptr, nullptr);
@@ -199,7 +188,7 @@ void ScriptRuntime::evaluate(const std::string& source, const std::string& name)
 }
 
 void ScriptRuntime::evalFile(const std::filesystem::path& file) {
-  std::string source = readFile(file);
+  std::string source = readRegularFile<InputError>(file, kScriptalFile);
   loading_.push_back(file);
   Finally popped{[this] { loading_.pop_back(); }};
   evaluate(source, file.string());
@@ -219,10 +208,16 @@ std::filesystem::path ScriptRuntime::resolve(const std::string& name) const {
   return base.parent_path() / p;
 }
 
-std::filesystem::path ScriptRuntime::scriptalFolder() const {
-  const std::filesystem::path& base = loading_.empty() ? mainFile_ : loading_.back();
-  if (base.empty()) return {};
-  return base.has_parent_path() ? base.parent_path() : std::filesystem::path(".");
+std::filesystem::path ScriptRuntime::resolveForReading(const std::string& name, std::string_view what) const {
+  std::filesystem::path file = resolve(name);
+  options_.files.checkRead(file, what);
+  return file;
+}
+
+std::filesystem::path ScriptRuntime::resolveForWriting(const std::string& name, std::string_view what) const {
+  std::filesystem::path file = resolve(name);
+  options_.files.checkWrite(file, what);
+  return file;
 }
 
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {

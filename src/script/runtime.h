@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_policy.h"
 #include "core/log_level.h"
 #include "engine/engine.h"
 #include "engine/menu.h"
@@ -52,6 +53,12 @@ struct RuntimeOptions {
   // RenderAPI.command(which) of the scriptal (kCommandNewGroup, kCommandNextFrame, …): the
   // host's to act on; none ignores them.
   std::function<void(int command)> command;
+  // What the scriptal's file calls may read and write (core/file_policy.h); the default grants
+  // nothing. The file load() is given is the host's choice and is not checked.
+  FilePolicy files;
+  // The folders chosen for environmental libraries (--env-path), searched before DECO_ENV_PATH
+  // and the install folder (env/environment_loader.h).
+  std::vector<std::filesystem::path> environmentFolders;
 };
 
 class ScriptRuntime : public EngineHooks, public ModuleBatcher {
@@ -147,10 +154,13 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   const std::shared_ptr<ImageLibrary>& imageLibrary() const { return images_; }
   // Calls a JS function with `self` as this; a JS exception is thrown as ScriptThrown.
   JSValueRef callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args);
-  std::filesystem::path resolve(const std::string& name) const;
-  // The folder relative names resolve against (resolve): the file being evaluated's, else the
-  // first loaded scriptal's; empty when no file was loaded.
-  std::filesystem::path scriptalFolder() const;
+  // A file name of a scriptal's call resolved against the scriptal (resolve below) and checked
+  // against options().files for reading or for writing; throws FileRefused naming `what` (the
+  // call: "Image.save").
+  std::filesystem::path resolveForReading(const std::string& name, std::string_view what) const;
+  std::filesystem::path resolveForWriting(const std::string& name, std::string_view what) const;
+  // Reads (a regular file of at most kScriptalFile's cap) and runs a file; checks nothing else
+  // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
@@ -161,6 +171,8 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
 
  private:
   void boot();
+  // A name relative to the file being evaluated, else to the first loaded scriptal.
+  std::filesystem::path resolve(const std::string& name) const;
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);

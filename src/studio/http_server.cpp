@@ -237,6 +237,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
     config.roots = &server_.roots();
     config.initial = server_.options().open;
     config.stepTimeLimitSeconds = server_.options().stepTimeLimitSeconds;
+    config.environmentFolders = server_.options().environmentFolders;
     std::weak_ptr<WebSocketConnection> weak = shared_from_this();
     auto pending = pending_;
     Outbox outbox{[weak, pending, &ioc = server_.ioc()](bool binary, std::string data) {

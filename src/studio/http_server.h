@@ -23,6 +23,7 @@ struct StudioServerOptions {
   // Opened by every new session: (root, path inside it).
   std::optional<std::pair<size_t, std::string>> open;
   double stepTimeLimitSeconds = 2;
+  std::vector<std::filesystem::path> environmentFolders;  // --env-path
   bool handleSignals = false;  // SIGINT / SIGTERM stop the server
 };
 

@@ -1,8 +1,10 @@
 #include "studio/library_roots.h"
 
 #include <algorithm>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "core/regular_file.h"
 
 namespace deco {
 
@@ -61,8 +63,21 @@ LookupResult LibraryRoots::resolve(size_t root, std::string_view relative) const
   return {Lookup::Found, file};
 }
 
+FilePolicy studioFilePolicy(const LibraryRoots& roots, const fs::path& sessionFolder) {
+  FilePolicy policy;
+  for (size_t i = 0; i < roots.size(); ++i) policy.allowReadingFolder(roots.root(i));
+  policy.allowReadingFolder(sessionFolder);
+  policy.allowWritingFolder(sessionFolder);
+  policy.setHints("the studio reads only its library folders and the session's folder",
+                  "the studio writes only in the session's folder " + sessionFolder.string());
+  return policy;
+}
+
 std::string scriptalTitle(const fs::path& file) {
-  std::ifstream in(file);
+  // The head of the file is enough: the title is a comment in its first lines.
+  static constexpr FileKind kHead{kScriptalFile.noun, kScriptalFile.article, 64 << 10};
+  std::string problem;
+  std::istringstream in(readRegularFile(file, kHead, problem, true).value_or(""));
   std::string line;
   for (int n = 0; n < 20 && std::getline(in, line); ++n) {
     size_t at = line.find_first_not_of(" \t");

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_policy.h"
+
 namespace deco {
 
 enum class Lookup { Found, Refused, NotFound };
@@ -41,6 +43,10 @@ class LibraryRoots {
  private:
   std::vector<std::filesystem::path> roots_;
 };
+
+// What a studio session's scriptals may reach (core/file_policy.h): read the library roots and
+// the session's own folder (dropped files), write only in that folder.
+FilePolicy studioFilePolicy(const LibraryRoots& roots, const std::filesystem::path& sessionFolder);
 
 // The first `//` comment line of a scriptal, trimmed, else its file name.
 std::string scriptalTitle(const std::filesystem::path& file);

@@ -16,6 +16,9 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
   command.add_option("--open", o.open, "A scriptal every new session opens");
   command.add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")
       ->capture_default_str();
+  command.add_option("--env-path", o.envPath,
+                     "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
+                     "(repeatable); a session's folder is never searched");
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 
@@ -26,6 +29,11 @@ int runStudio(const StudioCommand& o) {
     options.port = o.port;
     options.stepTimeLimitSeconds = o.stepTimeout;
     options.handleSignals = true;
+    for (const auto& folder : o.envPath) {
+      std::error_code ec;
+      if (!fs::is_directory(folder, ec)) throw std::invalid_argument("--env-path " + folder + ": not a folder");
+      options.environmentFolders.emplace_back(folder);
+    }
     fs::path library = findScriptalLibrary();
     if (library.empty()) std::cerr << "warning: no scriptal library found next to the binary\n";
     else options.roots.push_back(library);

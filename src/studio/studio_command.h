@@ -17,6 +17,7 @@ struct StudioCommand {
   std::string open;
   std::vector<std::string> folders;
   double stepTimeout = 2;
+  std::vector<std::string> envPath;
 };
 
 void addStudioOptions(CLI::App& command, StudioCommand& options);

@@ -73,6 +73,8 @@ StudioFillResult runStudioFill(const msg::Fill& request, const StudioFillContext
   run.seed = request.seed;
   run.stepTimeoutSeconds = context.stepTimeoutSeconds;
   run.log = context.log;
+  run.files = context.files;
+  run.environmentFolders = context.environmentFolders;
   PatternFillResult recorded;
   try {
     recorded = recordPatternFill(run);

@@ -32,6 +32,8 @@ struct StudioFillContext {
   std::function<void(LogLevel, const std::string&)> log;
   // Writes bytes as a file of the session's own folder (a dropped pattern); returns its path.
   std::function<std::filesystem::path(const std::string& name, const std::string& bytes)> writeFile;
+  FilePolicy files;  // the session's (studioFilePolicy)
+  std::vector<std::filesystem::path> environmentFolders;
 };
 
 // Throws MessageError naming the field (root, path, pattern, width/height, values) for what the

@@ -77,6 +77,11 @@ json menusJson(const std::vector<MenuPanel>& panels) {
   return out;
 }
 
+// The session's own folder (dropped sources, shapes, symbols), made when first written to.
+static fs::path sessionFolder(uint64_t id) {
+  return fs::temp_directory_path() / ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(id));
+}
+
 StudioSession::StudioSession(StudioSessionConfig config, Outbox outbox)
     : config_(std::move(config)), outbox_(std::move(outbox)) {}
 
@@ -123,6 +128,8 @@ void StudioSession::run() {
   SessionOptions options;
   options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
   options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
+  options.files = studioFilePolicy(*config_.roots, sessionFolder(config_.id));
+  options.environmentFolders = config_.environmentFolders;
   model_ = std::make_unique<Session>(options);
   sendJson({{"type", "hello"}, {"version", 1}, {"session", config_.id}});
   if (config_.initial) handle(json{{"type", "open"}, {"root", config_.initial->first}, {"path", config_.initial->second}}.dump());
@@ -248,7 +255,8 @@ void StudioSession::apply(const ClientMessage& message) {
 void StudioSession::fillPattern(const msg::Fill& request) {
   StudioFillContext context{config_.roots, config_.stepTimeLimitSeconds,
                             [this](LogLevel level, const std::string& text) { log(level, text); },
-                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); }};
+                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); },
+                            model_->options().files, config_.environmentFolders};
   StudioFillResult fill = runStudioFill(request, context);
   sendJson({{"type", "fill"},
             {"path", request.path},
@@ -268,8 +276,7 @@ void StudioSession::sendMenus() {
 
 fs::path StudioSession::writeWorkFile(const std::string& name, const std::string& text) {
   if (workDir_.empty()) {
-    workDir_ = fs::temp_directory_path() /
-               ("deco-studio-" + std::to_string(getpid()) + "-" + std::to_string(config_.id));
+    workDir_ = sessionFolder(config_.id);
     fs::create_directories(workDir_);
   }
   fs::path file = workDir_ / name;

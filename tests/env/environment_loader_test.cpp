@@ -37,15 +37,17 @@ std::string failure(const std::string& name, std::span<const std::filesystem::pa
   return "";
 }
 
-TEST(EnvironmentLoader, SearchPathIsScriptalFolderThenDecoEnvPathThenInstallFolder) {
-  auto path = environmentSearchPath("/s", "/a::/b:");
-  ASSERT_EQ(path.size(), 4u);
-  EXPECT_EQ(path[0], "/s");
-  EXPECT_EQ(path[1], "/a");
-  EXPECT_EQ(path[2], "/b");
-  EXPECT_EQ(path[3], environmentInstallFolder());
+TEST(EnvironmentLoader, SearchPathIsTheChosenFoldersThenDecoEnvPathThenInstallFolder) {
+  const std::filesystem::path chosen[] = {"/c1", "/c2"};
+  auto path = environmentSearchPath(chosen, "/a::/b:");
+  ASSERT_EQ(path.size(), 5u);
+  EXPECT_EQ(path[0], "/c1");
+  EXPECT_EQ(path[1], "/c2");
+  EXPECT_EQ(path[2], "/a");
+  EXPECT_EQ(path[3], "/b");
+  EXPECT_EQ(path[4], environmentInstallFolder());
   EXPECT_TRUE(environmentInstallFolder().string().ends_with("lib/deco/environments"));
-  EXPECT_EQ(environmentSearchPath("", nullptr).size(), 1u);
+  EXPECT_EQ(environmentSearchPath({}, nullptr).size(), 1u) << "no scriptal folder, ever";
   EXPECT_EQ(environmentLibraryName("Collision"), "libdeco-env-Collision.so");
 }
 

@@ -4,9 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "script_test_support.h"
@@ -71,21 +68,6 @@ TEST_F(EnvironmentScript, DrawingInProduceOrRenderIsAttributedToTheModule) {
   EXPECT_EQ(eval("seen.join()"), "true,2,true,2,true,true");
   run("EnvironmentEcho.Line(); seen.push(EnvironmentEcho.lines().module);");
   EXPECT_EQ(eval("seen[6]"), "null") << "top-level drawing belongs to no module";
-}
-
-TEST_F(EnvironmentScript, TheScriptalsFolderIsSearchedFirst) {
-  std::string scriptal = write("folder/t.js", "Engine.addEnvironment('Density'); Engine.message(EnvironmentDensity.query().cells);\n");
-  std::filesystem::path folder = std::filesystem::path(scriptal).parent_path();
-  std::filesystem::copy_file(std::filesystem::path(DECO_EXAMPLE_ENV_DIR) / "libdeco-env-Density.so",
-                             folder / "libdeco-env-Density.so");
-  // Run as `deco run t.js` from that folder, without DECO_ENV_PATH: the folder is ".".
-  std::string out = (folder / "out.txt").string();
-  std::string command = "cd '" + folder.string() + "' && env -u DECO_ENV_PATH '" + DECO_BINARY +
-                        "' run t.js --steps 1 -o out.svg > '" + out + "' 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0);
-  std::ifstream in(out);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("0"), std::string::npos) << text;
 }
 
 TEST_F(EnvironmentScript, ValuesCrossBothWays) {

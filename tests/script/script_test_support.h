@@ -38,11 +38,16 @@ class ScriptTest : public ::testing::Test {
     std::filesystem::remove_all(dir_);
   }
 
-  // (Re)creates the engine and the runtime; the log always lands in logs_.
+  // (Re)creates the engine and the runtime; the log always lands in logs_. Unless a test turned
+  // grantTestFolder_ off, the scriptals may read and write the whole test folder.
   void start(RuntimeOptions options = {}, EngineLimits limits = {}) {
     runtime_.reset();
     engine_ = std::make_unique<Engine>(limits);
     logs_.clear();
+    if (grantTestFolder_) {
+      options.files.allowReadingFolder(dir_);
+      options.files.allowWritingFolder(dir_);
+    }
     options.log = [this](LogLevel level, const std::string& text) { logs_.emplace_back(level, text); };
     runtime_ = std::make_unique<ScriptRuntime>(*engine_, std::move(options));
   }
@@ -126,6 +131,7 @@ class ScriptTest : public ::testing::Test {
 
   std::vector<std::pair<LogLevel, std::string>> logs_;
   Scene scene_;
+  bool grantTestFolder_ = true;
 
  private:
   JSContextRef ctx() { return runtime().context(); }
