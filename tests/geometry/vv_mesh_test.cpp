@@ -166,7 +166,7 @@ TEST(ObjMesh, ErrorsNameTheFileAndLine) {
     readObj(missing);
     FAIL() << "no error";
   } catch (const MeshError& e) {
-    EXPECT_EQ(std::string(e.what()), missing + ": cannot read the file (it does not exist or is not readable)");
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot read the OBJ file: No such file or directory");
   }
 }
 

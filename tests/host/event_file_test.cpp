@@ -144,7 +144,7 @@ TEST(EventFile, AMissingFileIsNamed) {
     readEventFile("/nonexistent/events.json");
     FAIL() << "no error";
   } catch (const EventFileError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/events.json: cannot read the events file");
+    EXPECT_STREQ(e.what(), "/nonexistent/events.json: cannot read the events file: No such file or directory");
   }
 }
 

@@ -232,7 +232,7 @@ TEST_F(ImageFiles, GreyPngsBecomeOpaqueOrTranslucentGrey) {
 }
 
 TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
-  expectError([&] { Image::load(file("absent.png")); }, {file("absent.png").string(), "cannot read image", "No such file"});
+  expectError([&] { Image::load(file("absent.png")); }, {file("absent.png").string(), "cannot read the image", "No such file"});
   write(file("garbage.png"), "this is not an image at all, not even a TGA header.......");
   expectError([&] { Image::load(file("garbage.png")); }, {file("garbage.png").string(), "cannot load image:"});
   write(file("empty.png"), "");
@@ -244,7 +244,7 @@ TEST_F(ImageFiles, MissingCorruptAndTruncatedFilesNameTheFileAndTheReason) {
   badCrc[40] ^= 0x55;  // inside IDAT's compressed data
   write(file("damaged.png"), badCrc);
   expectError([&] { Image::load(file("damaged.png")); }, {file("damaged.png").string(), "cannot load image:"});
-  expectError([&] { Image::load(dir_); }, {dir_.string(), "cannot read image: is a directory"});
+  expectError([&] { Image::load(dir_); }, {dir_.string(), ": is a directory, not an image"});
 }
 
 TEST_F(ImageFiles, EnormousImagesAreRefusedBeforeDecoding) {
