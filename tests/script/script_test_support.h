@@ -39,13 +39,15 @@ class ScriptTest : public ::testing::Test {
   }
 
   // (Re)creates the engine and the runtime; the log always lands in logs_. Unless a test turned
-  // grantTestFolder_ off, the scriptals may read and write the whole test folder.
+  // grantTestFolder_ off, the scriptals may read and write the whole test folder, and read the
+  // source tree (the shipped scriptals, tests/fixtures).
   void start(RuntimeOptions options = {}, EngineLimits limits = {}) {
     runtime_.reset();
     engine_ = std::make_unique<Engine>(limits);
     logs_.clear();
     if (grantTestFolder_) {
       options.files.allowReadingFolder(dir_);
+      options.files.allowReadingFolder(DECO_SOURCE_DIR);
       options.files.allowWritingFolder(dir_);
     }
     options.log = [this](LogLevel level, const std::string& text) { logs_.emplace_back(level, text); };
