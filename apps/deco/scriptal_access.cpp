@@ -21,11 +21,14 @@ fs::path existingFolder(const char* option, const std::string& folder) {
 void ScriptalAccess::addOptions(CLI::App& command) {
   command.add_option("--env-path", envPath,
                      "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
-                     "(repeatable); the scriptal's own folder is never searched");
+                     "(repeatable); the scriptal's own folder is never searched")
+      ->allow_extra_args(false);  // one folder each: `--allow-read D t.js` leaves t.js the scriptal
   command.add_option("--allow-read", allowRead,
-                     "A folder the scriptal may read files from, besides its own and the files named here (repeatable)");
+                     "A folder the scriptal may read files from, besides its own and the files named here (repeatable)")
+      ->allow_extra_args(false);
   command.add_option("--allow-write", allowWrite,
-                     "A folder the scriptal may write files into (Image.save; repeatable; default: none)");
+                     "A folder the scriptal may write files into (Image.save; repeatable; default: none)")
+      ->allow_extra_args(false);
 }
 
 std::vector<fs::path> ScriptalAccess::environmentFolders() const {

@@ -18,7 +18,8 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
       ->capture_default_str();
   command.add_option("--env-path", o.envPath,
                      "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
-                     "(repeatable); a session's folder is never searched");
+                     "(repeatable); a session's folder is never searched")
+      ->allow_extra_args(false);  // one folder each, so the FOLDERs after it stay library folders
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 

@@ -220,7 +220,7 @@ TEST_F(FilePolicyCli, ReadingOutsideNeedsAllowReadOrTheFileNamedOnTheCommandLine
         << r.err;
   }
   EXPECT_EQ(deco("run t.js -o out/t.svg --allow-read ../secret").exitCode, 0);
-  EXPECT_EQ(deco("check t.js --allow-read ../secret").exitCode, 0);
+  EXPECT_EQ(deco("check --allow-read ../secret --allow-read . t.js").exitCode, 0) << "one folder per option";
 
   // --boundary names a file outside the folder: the scriptal is handed it.
   scriptal("Engine.exposeGeometry('shape', function (g) { Engine.message('got ' + g.getValue(kGetBoundingBox)); });\n");
