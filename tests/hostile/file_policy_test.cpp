@@ -16,6 +16,7 @@
 #include "../support/deco_cli.h"
 #include "core/file_policy.h"
 #include "image/image.h"
+#include "studio/library_roots.h"
 
 namespace deco::test {
 namespace {
@@ -174,6 +175,27 @@ TEST(FilePolicy, FoldersFilesAndLinks) {
 }
 
 // ---- the hosts ---------------------------------------------------------------------------------
+
+TEST(FilePolicy, TheStudioReadsItsRootsAndTheSessionFolderAndWritesOnlyThere) {
+  fs::path root = makeTestFolder();
+  plantTree(root);
+  LibraryRoots roots({root / "tool"});
+  fs::path session = root / "session-not-made-yet";
+  FilePolicy policy = studioFilePolicy(roots, session);
+  EXPECT_TRUE(policy.mayRead(root / "tool" / "s.svg"));
+  EXPECT_TRUE(policy.mayRead(session / "dropped.js"));
+  EXPECT_FALSE(policy.mayRead(root / "secret" / "s.svg"));
+  EXPECT_FALSE(policy.mayRead(root / "tool" / "link-s.png"));
+  EXPECT_TRUE(policy.mayWrite(session / "saved.png"));
+  EXPECT_FALSE(policy.mayWrite(root / "tool" / "saved.png")) << "the library is not written";
+  try {
+    policy.checkWrite("/tmp/x.png", "Image.save");
+    ADD_FAILURE() << "no refusal";
+  } catch (const FileRefused& e) {
+    EXPECT_TRUE(contains(e.what(), "the studio writes only in the session's folder " + session.string())) << e.what();
+  }
+  fs::remove_all(root);
+}
 
 class FilePolicyCli : public ::testing::Test {
  protected:
