@@ -309,6 +309,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
     options.binary = o.sessionBinary;
     options.id = server_.nextSessionId();
     options.roots = o.roots;
+    options.environmentFolders = o.environmentFolders;
     options.initial = o.open;
     options.stepTimeLimitSeconds = o.stepTimeLimitSeconds;
     if (o.maxMemoryBytes) options.maxMemoryBytes = o.maxMemoryBytes;

@@ -24,6 +24,7 @@ struct StudioServerOptions {
   // Opened by every new session: (root, path inside it).
   std::optional<std::pair<size_t, std::string>> open;
   double stepTimeLimitSeconds = 2;
+  std::vector<std::filesystem::path> environmentFolders;  // --env-path
   std::string token;  // the secret the page must present (StudioAccess); empty: a new random one
   // SIGINT / SIGTERM stop the server; the constructing thread's mask for them is cleared once
   // the handler is in place (deco blocks them from start-up until then).

@@ -135,6 +135,7 @@ void SessionProcess::spawn(const std::optional<json>& restore, const std::string
                 {"restore", restore ? *restore : json(nullptr)},
                 {"restoreReason", reason}};
   for (const fs::path& root : options_.roots) start["roots"].push_back(root.string());
+  for (const fs::path& folder : options_.environmentFolders) start["environmentFolders"].push_back(folder.string());
   restoring_ = restore.has_value();
   busy_ = false;
   send(FrameKind::Start, start.dump());
@@ -294,6 +295,8 @@ int runSessionProcess(int fd, pid_t parent) {
   if (!start.at("initial").is_null()) config.initial = start["initial"].get<std::pair<size_t, std::string>>();
   config.stepTimeLimitSeconds = start.at("stepTimeLimitSeconds");
   config.workDir = start.at("workDir").get<std::string>();
+  if (start.contains("environmentFolders"))
+    config.environmentFolders = start["environmentFolders"].get<std::vector<fs::path>>();
   if (!start.at("restore").is_null()) config.restore = start["restore"];
   config.restoreReason = start.at("restoreReason");
 

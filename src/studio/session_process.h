@@ -43,6 +43,7 @@ struct SessionProcessOptions {
   std::filesystem::path binary;  // the deco binary; empty: this process's own (/proc/self/exe)
   uint64_t id = 0;
   std::vector<std::filesystem::path> roots;
+  std::vector<std::filesystem::path> environmentFolders;  // deco studio --env-path
   std::optional<std::pair<size_t, std::string>> initial;
   double stepTimeLimitSeconds = 2;
   size_t maxMemoryBytes = defaultMaxMemoryBytes();

@@ -44,6 +44,10 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
             return std::stoull(bytes) < (uint64_t{64} << 20) ? "must be at least 64M, not " + bytes + " bytes" : "";
           },
           "at least 64M"));
+  command.add_option("--env-path", o.envPath,
+                     "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
+                     "(repeatable); a session's folder is never searched")
+      ->allow_extra_args(false);  // one folder each, so the FOLDERs after it stay library folders
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 
@@ -56,6 +60,11 @@ int runStudio(const StudioCommand& o) {
     options.handleSignals = true;
     if (const char* token = std::getenv("DECO_STUDIO_TOKEN")) options.token = checkedToken(token);
     if (o.maxMemory) options.maxMemoryBytes = o.maxMemory;
+    for (const auto& folder : o.envPath) {
+      std::error_code ec;
+      if (!fs::is_directory(folder, ec)) throw std::invalid_argument("--env-path " + folder + ": not a folder");
+      options.environmentFolders.emplace_back(folder);
+    }
     fs::path library = findScriptalLibrary();
     if (library.empty()) std::cerr << "warning: no scriptal library found next to the binary\n";
     else options.roots.push_back(library);

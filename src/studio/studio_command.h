@@ -19,6 +19,7 @@ struct StudioCommand {
   std::vector<std::string> folders;
   double stepTimeout = 2;
   uint64_t maxMemory = 0;  // bytes; 0: defaultMaxMemoryBytes()
+  std::vector<std::string> envPath;
 };
 
 void addStudioOptions(CLI::App& command, StudioCommand& options);

@@ -117,6 +117,8 @@ void StudioSession::run() {
   SessionOptions options;
   options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
   options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
+  options.files = studioFilePolicy(*config_.roots, config_.workDir);
+  options.environmentFolders = config_.environmentFolders;
   model_ = std::make_unique<Session>(options);
   if (config_.restore) {
     restore(*config_.restore, config_.restoreReason);
@@ -279,7 +281,8 @@ void StudioSession::apply(const ClientMessage& message) {
 void StudioSession::fillPattern(const msg::Fill& request) {
   StudioFillContext context{config_.roots, config_.stepTimeLimitSeconds,
                             [this](LogLevel level, const std::string& text) { log(level, text); },
-                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); }};
+                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); },
+                            model_->options().files, config_.environmentFolders};
   StudioFillResult fill = runStudioFill(request, context);
   sendJson({{"type", "fill"},
             {"path", request.path},
