@@ -1,5 +1,6 @@
 # One static library per layer (docs/architecture.md): each may use only the layers above it.
-add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp)
+add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp
+  core/bezier.cpp core/arc.cpp core/segment.cpp core/polygon.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.

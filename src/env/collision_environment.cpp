@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/similarity.h"
 #include "engine/constants.h"
 #include "env/flatten.h"
 #include "env/geometry_file.h"
@@ -21,16 +22,6 @@ bool finite(Vector3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std:
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw EnvironmentError(where + ": " + what);
-}
-
-// The xy block of a frame maps circles to circles when its columns are orthogonal and of equal
-// length.
-bool similarity(const Frame& f, double& scale) {
-  Vector2 r = xy(f.right), h = xy(f.heading);
-  double lr = r.length(), lh = h.length();
-  scale = lr;
-  double tol = 1e-12 * std::max(lr, lh);
-  return std::abs(lr - lh) <= tol && std::abs(r.dot(h)) <= tol * std::max(lr, lh);
 }
 
 // A polyline of world points as segments (a single point: a zero-length segment).
@@ -86,9 +77,8 @@ void CollisionEnvironment::circle(Vector3 center, double radius) {
   if (!finite(center) || !std::isfinite(radius)) fail(where("Circle"), "the centre and radius must be finite");
   radius = std::abs(radius);  // as every target draws it (a negative radius is its magnitude)
   Frame f = currentFrame();
-  double scale;
-  if (similarity(f, scale)) {
-    add(Circle{xy(f.applyToPoint(center)), radius * scale}, "Circle");
+  if (isSimilarity(xy(f.right), xy(f.heading))) {
+    add(Circle{xy(f.applyToPoint(center)), radius * xy(f.right).length()}, "Circle");
     return;
   }
   // An ellipse: the full arc that starts at the circle's leftmost point.

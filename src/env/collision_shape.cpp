@@ -75,26 +75,6 @@ void validate(const Shape& s) {
   if (!ok) throw std::invalid_argument("collision shape: non-finite coordinate");
 }
 
-double pointSegmentDistanceSquared(Vector2 p, const Segment& s) {
-  Vector2 d = s.b - s.a;
-  double len2 = d.lengthSquared();
-  double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (s.a + d * t)).lengthSquared();
-}
-
-bool pointInPolygon(Vector2 p, const Polygon& poly) {
-  bool inside = false;
-  const auto& v = poly.points;
-  for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    Vector2 a = v[j], b = v[i];
-    if ((a.y > p.y) == (b.y > p.y)) continue;
-    // The edge crosses the horizontal line through p; count it when it does so right of p.
-    double o = orientation(a, b, p);
-    if (b.y > a.y ? o > 0 : o < 0) inside = !inside;
-  }
-  return inside;
-}
-
 bool segmentsIntersect(const Segment& s, const Segment& t, double eps) {
   double d1 = orientation(s.a, s.b, t.a), d2 = orientation(s.a, s.b, t.b);
   double d3 = orientation(t.a, t.b, s.a), d4 = orientation(t.a, t.b, s.b);

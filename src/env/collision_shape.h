@@ -19,6 +19,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/polygon.h"
+#include "core/segment.h"
 #include "core/vector.h"
 
 namespace deco {
@@ -59,12 +61,10 @@ Box bounds(const Shape& s);
 // a polygon has at least one point.
 void validate(const Shape& s);
 
-// Twice the signed area of the triangle a b c: > 0 when c is left of a→b (counter-clockwise).
-inline double orientation(Vector2 a, Vector2 b, Vector2 c) { return (b - a).cross(c - a); }
-
-double pointSegmentDistanceSquared(Vector2 p, const Segment& s);
+// The geometry kernel (core/segment.h, core/polygon.h) on collision shapes.
+inline double pointSegmentDistanceSquared(Vector2 p, const Segment& s) { return segmentDistanceSquared(p, s.a, s.b); }
 // Even-odd rule; a point on the ring may answer either way (callers test the edges too).
-bool pointInPolygon(Vector2 p, const Polygon& poly);
+inline bool pointInPolygon(Vector2 p, const Polygon& poly) { return evenOddInside(p, poly.points); }
 
 bool segmentsIntersect(const Segment& s, const Segment& t, double eps);
 // Whether two segments touch only at a joint: an endpoint of each within eps of the other's,

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
+
+#include "core/arc.h"
+#include "core/bezier.h"
 
 namespace deco {
 
@@ -18,14 +20,6 @@ void requireFinite(std::initializer_list<double> values, const char* what) {
 void requireTolerance(double tolerance, const char* what) {
   if (!(tolerance > 0) || !std::isfinite(tolerance))
     throw std::invalid_argument(std::string(what) + ": tolerance must be finite and > 0");
-}
-
-Vector2 lerp(Vector2 a, Vector2 b, double t) { return a + (b - a) * t; }
-
-// de Casteljau evaluation of the cubic.
-Vector2 evaluate(const std::array<Vector2, 4>& p, double t) {
-  Vector2 a = lerp(p[0], p[1], t), b = lerp(p[1], p[2], t), c = lerp(p[2], p[3], t);
-  return lerp(lerp(a, b, t), lerp(b, c, t), t);
 }
 
 int segmentCount(double exact) {
@@ -51,7 +45,7 @@ std::vector<Vector2> flattenBezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p
   int n = segmentCount(std::abs(t - s) * std::sqrt(0.75 * d / tolerance));
   std::vector<Vector2> out;
   out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) out.push_back(evaluate(p, s + (t - s) * i / n));
+  for (int i = 0; i <= n; ++i) out.push_back(bezierPoint(p, s + (t - s) * i / n));
   return out;
 }
 
@@ -62,18 +56,10 @@ std::vector<Vector2> flattenArc(double radius, double degrees, double tolerance,
   double stretch = std::sqrt(toWorld.right.x * toWorld.right.x + toWorld.right.y * toWorld.right.y +
                              toWorld.heading.x * toWorld.heading.x +
                              toWorld.heading.y * toWorld.heading.y);
-  double r = std::abs(radius), sweep = std::clamp(degrees, -360.0, 360.0) * std::numbers::pi / 180;
-  // A chord over the angle θ strays from the arc by its sagitta r (1 - cos(θ/2)).
   double local = stretch > 0 ? tolerance / stretch : tolerance;
-  double step = local >= r ? std::numbers::pi / 2 : 2 * std::acos(1 - local / r);
-  int n = segmentCount(std::abs(sweep) / std::min(step, std::numbers::pi / 2));
-  std::vector<Vector2> out;
-  out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    double a = sweep * i / n;
-    out.push_back(
-        toWorld.applyToPoint({radius * (1 - std::cos(a)), radius * std::sin(a), 0}).xy());
-  }
+  int n = segmentCount(std::abs(arcSweep(degrees)) / arcChordAngle(radius, local));
+  std::vector<Vector2> out = arcPolyline(radius, degrees, n);
+  for (Vector2& p : out) p = toWorld.applyToPoint({p.x, p.y, 0}).xy();
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/similarity.h"
 #include "engine/constants.h"
 #include "env/flatten.h"
 #include "render/state_tracking_api.h"
@@ -42,12 +43,10 @@ class Outliner : public StateTrackingAPI {
     piece.points = flattenArc(r, -360, tolerance_, m);
     piece.points.pop_back();  // the end repeats the start
     Frame w = ctm();
-    Vector2 ux = w.right.xy(), uy = w.heading.xy();
-    double lx = ux.length(), ly = uy.length(), scale = std::max(lx, ly);
-    if (std::abs(lx - ly) <= 1e-12 * scale && std::abs(ux.dot(uy)) <= 1e-12 * scale * scale) {
+    if (isSimilarity(w.right.xy(), w.heading.xy())) {
       piece.isCircle = true;
       piece.center = w.applyToPoint(center).xy();
-      piece.radius = r * lx;
+      piece.radius = r * w.right.xy().length();
     }
     out_.push_back(std::move(piece));
   }

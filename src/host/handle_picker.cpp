@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bezier.h"
+#include "core/polygon.h"
+#include "core/segment.h"
 #include "engine/constants.h"
 #include "render/state_tracking_api.h"
 
@@ -10,21 +13,7 @@ namespace deco {
 
 namespace {
 
-double segmentDistance(Vector2 p, Vector2 a, Vector2 b) {
-  Vector2 ab = b - a;
-  double len2 = ab.lengthSquared();
-  double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0;
-  return (p - (a + ab * t)).length();
-}
-
-bool insideRing(Vector2 p, const std::vector<Vector2>& ring) {
-  bool inside = false;
-  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vector2 &a = ring[i], &b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
-}
+double segmentDistance(Vector2 p, Vector2 a, Vector2 b) { return std::sqrt(segmentDistanceSquared(p, a, b)); }
 
 class Picker : public StateTrackingAPI {
  public:
@@ -61,12 +50,11 @@ class Picker : public StateTrackingAPI {
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double, double) override {
     if (!armed()) return;
     Frame f = currentFrame();
+    std::array<Vector3, 4> p{p0, p1, p2, p3};
     Vector2 previous = to2(f.applyToPoint(p0));
     constexpr int kSegments = 32;  // fine enough to pick by
     for (int i = 1; i <= kSegments; ++i) {
-      double t = double(i) / kSegments, s = 1 - t;
-      Vector3 q = p0 * (s * s * s) + p1 * (3 * s * s * t) + p2 * (3 * s * t * t) + p3 * (t * t * t);
-      Vector2 next = to2(f.applyToPoint(q));
+      Vector2 next = to2(f.applyToPoint(bezierPoint(p, double(i) / kSegments)));
       if (segmentDistance(point_, previous, next) <= radius_) return hitIf(true);
       previous = next;
     }
@@ -76,7 +64,7 @@ class Picker : public StateTrackingAPI {
     Frame f = currentFrame();
     std::vector<Vector2> ring;
     for (Vector3 p : points) ring.push_back(to2(f.applyToPoint(p)));
-    bool hit = insideRing(point_, ring);
+    bool hit = evenOddInside(point_, ring);
     for (size_t i = 0; !hit && i < ring.size(); ++i) hit = segmentDistance(point_, ring[i], ring[(i + 1) % ring.size()]) <= radius_;
     hitIf(hit);
   }

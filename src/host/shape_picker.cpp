@@ -1,24 +1,11 @@
 #include "host/shape_picker.h"
 
+#include "core/polygon.h"
 #include "engine/constants.h"
 #include "env/geometry_file.h"
 #include "env/geometry_outline.h"
 
 namespace deco {
-
-namespace {
-
-bool evenOddInside(Vector2 p, const std::vector<std::vector<Vector2>>& rings) {
-  bool inside = false;
-  for (const auto& ring : rings)
-    for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Vector2 &a = ring[i], &b = ring[j];
-      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-    }
-  return inside;
-}
-
-}  // namespace
 
 ShapeSet ShapeSet::load(const std::filesystem::path& file) { return fromCalls(loadGeometryFile(file)); }
 

@@ -1,37 +1,10 @@
 #include "render/bounds.h"
 
-#include <cmath>
-
+#include "core/bezier.h"
 #include "render/path_canvas.h"
 
 namespace deco {
 namespace {
-
-Vector2 cubicAt(const std::array<Vector2, 4>& p, double t) {
-  double s = 1 - t;
-  return p[0] * (s * s * s) + p[1] * (3 * s * s * t) + p[2] * (3 * s * t * t) + p[3] * (t * t * t);
-}
-
-// Adds the points of the cubic p where one coordinate has an extremum inside (0, 1): the roots
-// of the derivative a t² + b t + c, solved in the cancellation-free form.
-void addCubicExtrema(Bounds2& box, const std::array<Vector2, 4>& p) {
-  for (double Vector2::*axis : {&Vector2::x, &Vector2::y}) {
-    double p0 = p[0].*axis, p1 = p[1].*axis, p2 = p[2].*axis, p3 = p[3].*axis;
-    double a = -p0 + 3 * p1 - 3 * p2 + p3, b = 2 * (p0 - 2 * p1 + p2), c = p1 - p0;
-    auto addAt = [&](double t) {
-      if (t > 0 && t < 1) box.add(cubicAt(p, t));
-    };
-    if (a == 0) {
-      if (b != 0) addAt(-c / b);
-      continue;
-    }
-    double discriminant = b * b - 4 * a * c;
-    if (discriminant < 0) continue;
-    double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
-    addAt(q / a);
-    if (q != 0) addAt(c / q);
-  }
-}
 
 class BoundsCanvas final : public PathCanvas {
  public:
@@ -49,11 +22,13 @@ class BoundsCanvas final : public PathCanvas {
           current = s.points[0];
           bounds_.add(current);
           break;
-        case PathSegment::Type::Cubic:
-          addCubicExtrema(bounds_, {current, s.points[0], s.points[1], s.points[2]});
+        case PathSegment::Type::Cubic: {
+          BezierBox box = bezierBounds({current, s.points[0], s.points[1], s.points[2]});
+          bounds_.add(box.min);
+          bounds_.add(box.max);
           current = s.points[2];
-          bounds_.add(current);
           break;
+        }
         case PathSegment::Type::Close: break;  // back to a point already added
       }
     }

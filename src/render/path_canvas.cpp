@@ -2,25 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "core/arc.h"
+#include "core/bezier.h"
+#include "core/similarity.h"
 
 namespace deco {
-namespace {
-
-Vector3 lerp(Vector3 a, Vector3 b, double t) { return a + (b - a) * t; }
-
-// The polar form (blossom) of a cubic: de Casteljau's algorithm with parameter u, v, w at its
-// three levels. The part [s, t] of the curve has the control points f(s,s,s), f(s,s,t),
-// f(s,t,t), f(t,t,t).
-Vector3 blossom(const std::array<Vector3, 4>& p, double u, double v, double w) {
-  Vector3 a = lerp(p[0], p[1], u), b = lerp(p[1], p[2], u), c = lerp(p[2], p[3], u);
-  return lerp(lerp(a, b, v), lerp(b, c, v), w);
-}
-
-// Control-point offset of a cubic approximating a quarter of the unit circle.
-constexpr double kCircleKappa = 0.5522847498307936;
-
-}  // namespace
 
 bool Path::isFinite() const {
   // x - x is 0 for a finite x and NaN for an infinite or NaN one, and NaN survives the sum:
@@ -98,11 +85,9 @@ void PathCanvas::circle(Vector3 center, double radius) {
   Projection m = projection();
   // The circle's image is a circle when the local x and y axes map to orthogonal output vectors
   // of equal length.
-  Vector2 x = m.right, y = m.heading;
-  double xx = x.lengthSquared(), yy = y.lengthSquared(), tolerance = 1e-9 * (xx + yy);
-  if (std::abs(xx - yy) <= tolerance && std::abs(x.dot(y)) <= tolerance) {
+  if (isSimilarity(m.right, m.heading)) {
     Vector2 c = m(center);
-    double r = radius * std::sqrt(xx);
+    double r = radius * std::sqrt(m.right.lengthSquared());
     if (r > 0 && std::isfinite(r) && std::isfinite(c.x) && std::isfinite(c.y))
       emitCircle(c, r, state_.style());
     return;
@@ -121,33 +106,23 @@ void PathCanvas::circle(Vector3 center, double radius) {
 
 void PathCanvas::arc(double radius, double degrees) {
   if (!std::isfinite(radius) || !std::isfinite(degrees)) return;
-  constexpr double kQuarter = std::numbers::pi / 2;
-  double sweep = std::clamp(degrees, -360.0, 360.0) * std::numbers::pi / 180;
-  int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / kQuarter - 1e-9)));
-  double step = sweep / pieces, k = 4.0 / 3.0 * std::tan(step / 4);
-  // The point at angle t and its derivative: the origin turned by -t about (radius, 0).
-  auto at = [&](double t) { return Vector3{radius * (1 - std::cos(t)), radius * std::sin(t), 0}; };
-  auto tangent = [&](double t) { return Vector3{radius * std::sin(t), radius * std::cos(t), 0}; };
   Projection m = projection();
+  auto local = [&](Vector2 p) { return m(Vector3{p.x, p.y, 0}); };
   Path& path = newPath();
   path.moveTo(m({}));
-  for (int i = 0; i < pieces; ++i) {
-    double t0 = i * step, t1 = (i + 1) * step;
-    path.cubicTo(m(at(t0) + tangent(t0) * k), m(at(t1) - tangent(t1) * k),
-                 m(at(t1)));
-  }
+  for (const ArcCubic& c : arcCubics(radius, degrees))
+    path.cubicTo(local(c.control1), local(c.control2), local(c.end));
   emitIfFinite(path, PathKind::Stroke);
 }
 
 void PathCanvas::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) {
   if (!std::isfinite(mint) || !std::isfinite(maxt)) return;
   double s = std::clamp(mint, 0.0, 1.0), t = std::clamp(maxt, 0.0, 1.0);
-  std::array<Vector3, 4> p{p0, p1, p2, p3};
+  std::array<Vector3, 4> part = bezierPart<Vector3>({p0, p1, p2, p3}, s, t);
   Projection m = projection();
   Path& path = newPath();
-  path.moveTo(m(blossom(p, s, s, s)));
-  path.cubicTo(m(blossom(p, s, s, t)), m(blossom(p, s, t, t)),
-               m(blossom(p, t, t, t)));
+  path.moveTo(m(part[0]));
+  path.cubicTo(m(part[1]), m(part[2]), m(part[3]));
   emitIfFinite(path, PathKind::Stroke);
 }
 
