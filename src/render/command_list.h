@@ -1,7 +1,7 @@
-// CommandList: RenderAPI calls recorded as a flat stream of doubles (an opcode, then its
-// operands), plus a string table for instance ids. It is the one encoding of render calls:
-// the JS prelude writes it into a Float64Array (src/script/js/render_api.js), the Recorder
-// writes it from C++, replay() reads it back into any RenderAPI. Modules' saved render calls
+// CommandList: RenderAPI calls recorded as a flat stream of doubles (an opcode of
+// render/command_ops.h, then its operands), plus a string table for instance ids. It is the one
+// encoding of render calls: the JS prelude writes it into a Float64Array
+// (src/script/js/render_api.js), the Recorder writes it from C++, replay() reads it back into any RenderAPI. Modules' saved render calls
 // (kModuleSaveRenderCalls) and whole recorded frames are CommandLists.
 #pragma once
 
@@ -10,37 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "render/command_ops.h"
 #include "render/render_api.h"
 #include "render/render_state.h"
 
 namespace deco {
-
-// Operand counts are fixed except Polygon (count, then count × xyz). Keep in sync with
-// src/script/js/render_api.js (a test decodes a stream the prelude wrote).
-enum class Op : int {
-  Line = 1,           // ax ay az bx by bz
-  Circle = 2,         // cx cy cz r
-  Point = 3,          // x y z
-  Polygon = 4,        // n, n × (x y z)
-  Arc = 5,            // radius degrees
-  Bezier = 6,         // 4 × (x y z), mint, maxt
-  MultMatrix = 7,     // 12: right, heading, up, position
-  LoadIdentity = 8,   //
-  PushMatrix = 9,     //
-  PopMatrix = 10,     //
-  Color = 11,         // kind r g b a
-  LineWidth = 12,     // w
-  SetParameter = 13,  // key value
-  BeginInstance = 14, // string index
-  EndInstance = 15,   //
-  DrawInstance = 16,  // string index
-  BeginModule = 17,   // module id
-  EndModule = 18,     //
-  Translate = 19,     // x y z, along the parent's axes (RenderAPI::translate)
-  Sink = 20,          // s: the script runtime's routing marker (0: the RenderAPI's own sink,
-                      // k: environment k - 1); split off before replay, never recorded
-  Image = 21,         // id: RenderAPI::image, an ImageLibrary id
-};
 
 struct CommandList {
   std::vector<double> data;

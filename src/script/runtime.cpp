@@ -95,6 +95,10 @@ void ScriptRuntime::boot() {
   installNatives(ctx_, this);
   for (const auto& c : namedConstants())
     js::setProperty(ctx_, g, std::string(c.name).c_str(), JSValueMakeNumber(ctx_, c.value));
+  JSObjectRef ops = JSObjectMake(ctx_, nullptr, nullptr);  // __decoOp: render/command_ops.h
+  for (const OpInfo& op : kCommandOps)
+    js::setProperty(ctx_, ops, std::string(op.name).c_str(), JSValueMakeNumber(ctx_, op.value));
+  js::setProperty(ctx_, g, "__decoOp", ops);
   js::setProperty(ctx_, g, "__decoCmd",
                   typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.data(), commands_.size() * sizeof(double)));
   js::setProperty(ctx_, g, "__decoCmdHead",

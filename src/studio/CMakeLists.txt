@@ -3,6 +3,7 @@
 # diffs. The page (apps/studio/web/) is embedded at build time.
 find_package(Threads REQUIRED)
 add_library(deco_studio STATIC
+  wire_ops.cpp
   scene_flattener.cpp
   scene_diff.cpp
   library_roots.cpp

@@ -23,17 +23,12 @@
 
 #include "render/scene.h"
 #include "render/tinted_images.h"
+#include "studio/wire_ops.h"
 
 namespace deco {
 
 inline constexpr uint32_t kTopLevelId = 0;
 inline constexpr uint32_t kAfterModulesId = 0xffffffffu;
-
-// Opcodes of the op lists (the protocol's table).
-// Image: key, then the map from the image's pixels to scene coordinates (xx yx xy yy x0 y0).
-enum class WireOp : int { Style = 1, Polyline = 2, Polygon = 3, Circle = 4, Bezier = 5, Point = 6, Path = 7, Image = 8 };
-// Path segments inside a Path op.
-enum class WireSegment : int { Move = 0, Line = 1, Cubic = 2, Close = 3 };
 
 // Module flags on the wire.
 inline constexpr uint32_t kWireHandle = 1;          // kDecoHandleFlag

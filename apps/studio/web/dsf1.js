@@ -5,16 +5,17 @@
 // opcode-prefixed float runs in scene coordinates (OP below). A malformed buffer throws an Error
 // naming the byte offset and the field at fault.
 
+// The opcodes (OP) and the segment codes inside a path op (SEG: move x y, line x y, cubic
+// x1 y1 x2 y2 x y, close), generated from the server's one table (src/studio/wire_ops.h).
+import { OP, SEG } from './wire-ops.js';
+
+export { OP, SEG };
 export const MAGIC = 0x31465344;  // "DSF1" read as a little-endian u32
 export const HEADER_BYTES = 44;
 export const FLAG_FULL = 1;
 export const MODULE_HANDLE = 1;
 export const MODULE_INACTIVE_HANDLE = 2;
 
-export const OP = Object.freeze({ style: 1, polyline: 2, polygon: 3, circle: 4, bezier: 5, point: 6, path: 7, image: 8 });
-
-// Segment codes inside a path op (7): move x y, line x y, cubic x1 y1 x2 y2 x y, close.
-export const SEG = Object.freeze({ move: 0, line: 1, cubic: 2, close: 3 });
 const SEG_FLOATS = [3, 3, 7, 1];
 
 // Floats an op occupies including its opcode; polylines and polygons: 2 + 2n (opcode, n, points),

@@ -25,9 +25,12 @@
 (function () {
   "use strict";
 
-  // The CommandList opcodes (src/render/command_list.h).
-  var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
-      OP_MULT = 7, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12, OP_PARAM = 13;
+  // The CommandList opcodes, from their one table (src/render/command_ops.h) at boot.
+  var opcodes = __decoOp;
+  var OP_LINE = opcodes.Line, OP_CIRCLE = opcodes.Circle, OP_POINT = opcodes.Point,
+      OP_POLYGON = opcodes.Polygon, OP_ARC = opcodes.Arc, OP_BEZIER = opcodes.Bezier,
+      OP_MULT = opcodes.MultMatrix, OP_PUSH = opcodes.PushMatrix, OP_POP = opcodes.PopMatrix,
+      OP_COLOR = opcodes.Color, OP_WIDTH = opcodes.LineWidth, OP_PARAM = opcodes.SetParameter;
 
   var isFrame = __decoIsFrame;
   var serial = 0;

@@ -12,10 +12,17 @@
 (function () {
   "use strict";
 
-  var OP_LINE = 1, OP_CIRCLE = 2, OP_POINT = 3, OP_POLYGON = 4, OP_ARC = 5, OP_BEZIER = 6,
-      OP_MULT = 7, OP_IDENTITY = 8, OP_PUSH = 9, OP_POP = 10, OP_COLOR = 11, OP_WIDTH = 12,
-      OP_PARAM = 13, OP_BEGIN_INSTANCE = 14, OP_END_INSTANCE = 15, OP_DRAW_INSTANCE = 16,
-      OP_BEGIN_MODULE = 17, OP_END_MODULE = 18, OP_TRANSLATE = 19, OP_SINK = 20, OP_IMAGE = 21;
+  // The CommandList opcodes, from their one table (src/render/command_ops.h) at boot.
+  var opcodes = __decoOp;
+  var OP_LINE = opcodes.Line, OP_CIRCLE = opcodes.Circle, OP_POINT = opcodes.Point,
+      OP_POLYGON = opcodes.Polygon, OP_ARC = opcodes.Arc, OP_BEZIER = opcodes.Bezier,
+      OP_MULT = opcodes.MultMatrix, OP_IDENTITY = opcodes.LoadIdentity,
+      OP_PUSH = opcodes.PushMatrix, OP_POP = opcodes.PopMatrix, OP_COLOR = opcodes.Color,
+      OP_WIDTH = opcodes.LineWidth, OP_PARAM = opcodes.SetParameter,
+      OP_BEGIN_INSTANCE = opcodes.BeginInstance, OP_END_INSTANCE = opcodes.EndInstance,
+      OP_DRAW_INSTANCE = opcodes.DrawInstance, OP_BEGIN_MODULE = opcodes.BeginModule,
+      OP_END_MODULE = opcodes.EndModule, OP_TRANSLATE = opcodes.Translate, OP_SINK = opcodes.Sink,
+      OP_IMAGE = opcodes.Image;
 
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
