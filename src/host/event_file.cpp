@@ -5,6 +5,9 @@
 #include <set>
 #include <sstream>
 
+#include "core/shortest_number.h"
+#include "host/json_input.h"
+
 namespace deco {
 
 namespace {
@@ -57,27 +60,43 @@ class EventReader {
     if (!has(field)) fail(field, "missing");
     return object_.at(field);
   }
+  // Finite: parseJsonInput refuses a number out of double's range (1e400).
   double number(const char* field, double fallback, bool required = false) const {
     if (!has(field) && !required) return fallback;
     const json& v = get(field);
-    if (!v.is_number()) fail(field, "expected a number, got " + v.dump());
+    if (!v.is_number()) fail(field, "expected a number, got " + excerptJson(v));
+    return v.get<double>();
+  }
+  // A number in [min, max], `fallback` when absent.
+  double numberIn(const char* field, double fallback, double min, double max) const {
+    if (!has(field)) return fallback;
+    const json& v = get(field);
+    if (!v.is_number() || !(v.get<double>() >= min && v.get<double>() <= max)) {
+      std::string range;
+      appendShortest(range, min);
+      range += " to ";
+      appendShortest(range, max);
+      fail(field, "expected a number from " + range + ", got " + excerptJson(v));
+    }
     return v.get<double>();
   }
   bool boolean(const char* field, bool fallback, bool required = false) const {
     if (!has(field) && !required) return fallback;
     const json& v = get(field);
-    if (!v.is_boolean()) fail(field, "expected true or false, got " + v.dump());
+    if (!v.is_boolean()) fail(field, "expected true or false, got " + excerptJson(v));
     return v.get<bool>();
   }
   std::string string(const char* field) const {
     const json& v = get(field);
-    if (!v.is_string()) fail(field, "expected a string, got " + v.dump());
+    if (!v.is_string()) fail(field, "expected a string, got " + excerptJson(v));
     return v.get<std::string>();
   }
-  uint64_t count(const char* field, uint64_t fallback) const {
+  // A whole number in [0, max]; `why` explains the maximum.
+  uint64_t count(const char* field, uint64_t fallback, uint64_t max, const char* why = "") const {
     if (!has(field)) return fallback;
     const json& v = get(field);
-    if (!v.is_number_integer() || v.get<int64_t>() < 0) fail(field, "expected a whole number ≥ 0, got " + v.dump());
+    if (!v.is_number_unsigned() || v.get<uint64_t>() > max)
+      fail(field, "expected a whole number from 0 to " + std::to_string(max) + why + ", got " + excerptJson(v));
     return v.get<uint64_t>();
   }
 
@@ -96,12 +115,12 @@ Variant menuValue(const EventReader& r, const json& v) {
     vector.size = static_cast<int>(v.size());
     double* c[] = {&vector.v.x, &vector.v.y, &vector.v.z, &vector.v.w};
     for (size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_number()) r.fail("value", "expected numbers in the vector, got " + v[i].dump());
+      if (!v[i].is_number()) r.fail("value", "expected numbers in the vector, got " + excerptJson(v[i]));
       *c[i] = v[i].get<double>();
     }
     return vector;
   }
-  r.fail("value", "expected a number, a boolean, a string or a vector [x, y, z], got " + v.dump());
+  r.fail("value", "expected a number, a boolean, a string or a vector [x, y, z], got " + excerptJson(v));
 }
 
 json menuValueJson(const Variant& v) {
@@ -125,9 +144,9 @@ void readSvgSource(const EventReader& r, InputEvent& e, bool required) {
   if (svg) e.svg = r.string("svg");
 }
 
-InputEvent readEvent(const std::string& file, size_t index, const json& object) {
+InputEvent readEvent(const std::string& file, size_t index, const json& object, uint64_t maxSteps) {
   EventReader r(file, index, object);
-  if (!object.is_object()) r.fail("", "expected an object {\"type\": …}, got " + object.dump());
+  if (!object.is_object()) r.fail("", "expected an object {\"type\": …}, got " + excerptJson(object));
   std::string typeName = r.string("type");
   const TypeInfo* info = nullptr;
   for (const auto& t : types())
@@ -139,15 +158,15 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
 
   InputEvent e;
   e.type = info->type;
-  e.t = r.number("t", 0);
-  e.steps = r.count("steps", e.isPointer() ? 1 : 0);
+  e.t = r.numberIn("t", 0, 0, kMaxEventTime);
+  e.steps = r.count("steps", e.isPointer() ? 1 : 0, maxSteps, " (the most steps an event may run: deco run --max-steps)");
   switch (e.type) {
     case Type::PointerDown:
     case Type::PointerMove:
     case Type::PointerUp:
-      e.pressure = r.number("pressure", 1);
-      e.tiltX = r.number("tiltX", 0);
-      e.tiltY = r.number("tiltY", 0);
+      e.pressure = r.numberIn("pressure", 1, 0, 1);
+      e.tiltX = r.numberIn("tiltX", 0, -90, 90);
+      e.tiltY = r.numberIn("tiltY", 0, -90, 90);
       [[fallthrough]];
     case Type::Click:
       e.position = {r.number("x", 0, true), r.number("y", 0, true), 0};
@@ -159,22 +178,23 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object) 
       break;
     case Type::Key:
       e.key = r.string("key");
-      if (!singleCharacter(e.key)) r.fail("key", "expected one character, got " + json(e.key).dump());
+      if (!singleCharacter(e.key)) r.fail("key", "expected one character, got " + excerptJson(json(e.key)));
       break;
     case Type::Symbol: {
-      e.index = r.count("index", 0);
+      e.index = r.count("index", 0, kMaxEventIndex);
       r.get("index");
       readSvgSource(r, e, false);
       if (r.has("color")) {
         const json& c = r.get("color");
-        if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
-          r.fail("color", "expected [r, g, b], got " + c.dump());
+        auto component = [](const json& x) { return x.is_number() && x.get<double>() >= 0 && x.get<double>() <= 1; };
+        if (!c.is_array() || c.size() != 3 || !component(c[0]) || !component(c[1]) || !component(c[2]))
+          r.fail("color", "expected [r, g, b], each from 0 to 1, got " + excerptJson(c));
         e.color = {c[0].get<double>(), c[1].get<double>(), c[2].get<double>(), 1};
       }
       break;
     }
     case Type::Enable:
-      e.index = r.count("index", 0);
+      e.index = r.count("index", 0, kMaxEventIndex);
       r.get("index");
       e.enabled = r.boolean("enabled", true, true);
       break;
@@ -229,12 +249,12 @@ std::string utf8(uint32_t c) {
   return out;
 }
 
-EventLog parseEvents(const std::string& text, const std::string& name) {
+EventLog parseEvents(const std::string& text, const std::string& name, uint64_t maxSteps) {
   json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw EventFileError(name + ": not valid JSON: " + e.what());
+    doc = parseJsonInput(text);
+  } catch (const JsonInputError& e) {
+    throw EventFileError(name + ": " + e.what());
   }
   auto fail = [&](const std::string& message) -> void { throw EventFileError(name + ": " + message); };
   if (!doc.is_object()) fail("expected an object {\"deco-events\": 1, \"events\": […]}");
@@ -249,7 +269,7 @@ EventLog parseEvents(const std::string& text, const std::string& name) {
   }
   if (!doc.contains("events") || !doc["events"].is_array()) fail("field \"events\": expected an array of events");
   const json& events = doc["events"];
-  for (size_t i = 0; i < events.size(); ++i) log.events.push_back(readEvent(name, i, events[i]));
+  for (size_t i = 0; i < events.size(); ++i) log.events.push_back(readEvent(name, i, events[i], maxSteps));
   return log;
 }
 
@@ -309,13 +329,13 @@ std::string formatEvents(const EventLog& log) {
   return out.str();
 }
 
-EventLog readEventFile(const std::filesystem::path& file) {
+EventLog readEventFile(const std::filesystem::path& file, uint64_t maxSteps) {
   std::ifstream in(file, std::ios::binary);
   std::error_code ec;
   if (!in || std::filesystem::is_directory(file, ec)) throw EventFileError(file.string() + ": cannot read the events file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseEvents(text.str(), file.string());
+  return parseEvents(text.str(), file.string(), maxSteps);
 }
 
 }  // namespace deco

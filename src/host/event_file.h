@@ -21,8 +21,9 @@
 // simulation steps that run after the event before the next one: default 1 for pointer events,
 // 0 for the others. "seed" (default 1) seeds the engine's generator.
 // Errors (EventFileError) name the file, the event's index (from 0) and the field: an unknown
-// type or field, a missing field, a value of the wrong kind; the JSON parser's own message
-// (with its line and column) for text that is not JSON.
+// type or field, a missing field, a value of the wrong kind or out of range (below); the JSON
+// parser's own message (with its line and column) for text that is not JSON. Values are quoted
+// in messages cut to 80 bytes.
 #pragma once
 
 #include <cstdint>
@@ -76,10 +77,17 @@ const char* eventTypeName(InputEvent::Type type);
 std::optional<uint32_t> singleCharacter(std::string_view text);
 std::string utf8(uint32_t codePoint);
 
+// Ranges of the fields: "steps" at most `maxSteps` (deco run's --max-steps), "t" from 0 to
+// kMaxEventTime, "index" at most kMaxEventIndex, pressure 0…1, tilts -90…90, colour components
+// 0…1, every number finite; nesting at most kMaxJsonDepth levels (host/json_input.h).
+inline constexpr uint64_t kDefaultMaxEventSteps = 10000;
+inline constexpr double kMaxEventTime = 1e15;
+inline constexpr uint64_t kMaxEventIndex = 1'000'000;
+
 // `name` is the file's name in error messages.
-EventLog parseEvents(const std::string& json, const std::string& name);
+EventLog parseEvents(const std::string& json, const std::string& name, uint64_t maxSteps = kDefaultMaxEventSteps);
 std::string formatEvents(const EventLog& log);
 // Reads a file (EventFileError naming it when it cannot be read).
-EventLog readEventFile(const std::filesystem::path& file);
+EventLog readEventFile(const std::filesystem::path& file, uint64_t maxSteps = kDefaultMaxEventSteps);
 
 }  // namespace deco

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "host/json_input.h"
+
 namespace deco {
 namespace {
 
@@ -97,8 +99,12 @@ ClientMessage parseClientMessage(std::string_view text) {
   if (text.size() > kMaxClientMessageBytes)
     throw MessageError{"message of " + std::to_string(text.size()) + " bytes is over the limit of " +
                            std::to_string(kMaxClientMessageBytes), "", ""};
-  json o = json::parse(text, nullptr, false);
-  if (o.is_discarded()) throw MessageError{"message is not valid JSON", "", ""};
+  json o;
+  try {
+    o = parseJsonInput(text);
+  } catch (const JsonInputError& e) {
+    throw MessageError{std::string("message: ") + e.what(), "", ""};
+  }
   if (!o.is_object()) throw MessageError{"message must be a JSON object", "", ""};
   auto t = o.find("type");
   if (t == o.end() || !t->is_string()) throw MessageError{"message needs a string field \"type\"", "type", ""};

@@ -1,7 +1,7 @@
 // Client messages of the studio's WebSocket (docs/studio-protocol.md, "Client → server"): JSON
 // text parsed and validated into one typed value per message type. Anything malformed — not
-// JSON, over the size limit, an unknown type, a missing or wrongly typed field, a value out of
-// range — throws MessageError naming the field, for the `error` reply.
+// JSON, nested deeper than 64 levels, over the size limit, an unknown type, a missing or wrongly
+// typed field, a value out of range — throws MessageError naming the field, for the `error` reply.
 #pragma once
 
 #include <array>

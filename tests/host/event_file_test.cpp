@@ -100,13 +100,14 @@ TEST(EventFile, ErrorsNameTheEventAndTheField) {
   EXPECT_EQ(errorOf(events(R"({"type": "pointermove", "x": "1", "y": 2})")),
             "e.json: event 0: field \"x\": expected a number, got \"1\"");
   EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": -1})")),
-            "e.json: event 0: field \"steps\": expected a whole number ≥ 0, got -1");
+            "e.json: event 0: field \"steps\": expected a whole number from 0 to 10000 (the most steps an event may "
+            "run: deco run --max-steps), got -1");
   EXPECT_EQ(errorOf(events(R"({"type": "menu", "owner": "o", "name": "n", "value": {}})")),
             "e.json: event 0: field \"value\": expected a number, a boolean, a string or a vector [x, y, z], got {}");
   EXPECT_EQ(errorOf(events(R"({"type": "enable", "index": 0})")), "e.json: event 0: field \"enabled\": missing");
   EXPECT_EQ(errorOf(events(R"({"type": "symbol"})")), "e.json: event 0: field \"index\": missing");
   EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "color": [1, 2]})")),
-            "e.json: event 0: field \"color\": expected [r, g, b], got [1,2]");
+            "e.json: event 0: field \"color\": expected [r, g, b], each from 0 to 1, got [1,2]");
   EXPECT_EQ(errorOf(events(R"({"type": "key", "key": ""})")), "e.json: event 0: field \"key\": expected one character, got \"\"");
   EXPECT_EQ(errorOf(events(R"({"type": "key", "key": "ab"})")), "e.json: event 0: field \"key\": expected one character, got \"ab\"");
   EXPECT_EQ(errorOf(events(R"({"type": "shapes"})")), "e.json: event 0: field \"file\": missing (or \"svg\")");
@@ -127,6 +128,43 @@ TEST(EventFile, ErrorsOfTheDocument) {
   std::string notJson = errorOf("{\"deco-events\": 1,\n \"events\": [,]}");
   EXPECT_EQ(notJson.rfind("e.json: not valid JSON: ", 0), 0u) << notJson;
   EXPECT_NE(notJson.find("line 2"), std::string::npos) << notJson;
+}
+
+// Issue 12, items 8 and 9: every number in its range, nesting limited, values quoted short.
+TEST(EventFile, NumbersOutOfRangeAreErrorsNamingTheField) {
+  auto events = [](const std::string& event) { return R"({"deco-events": 1, "events": [)" + event + "]}"; };
+  // 2^53 + 1 steps ran past any --max-steps: the limit is the caller's (deco run passes --max-steps).
+  EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": 9007199254740993})")),
+            "e.json: event 0: field \"steps\": expected a whole number from 0 to 10000 (the most steps an event may "
+            "run: deco run --max-steps), got 9007199254740993");
+  EXPECT_EQ(parseEvents(events(R"({"type": "step", "steps": 50})"), "e.json", 50).events[0].steps, 50u);
+  EXPECT_THROW(parseEvents(events(R"({"type": "step", "steps": 51})"), "e.json", 50), EventFileError);
+  EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": 2.5})")).substr(0, 49), "e.json: event 0: field \"steps\": expected a whole");
+  EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "pressure": 1.5})")),
+            "e.json: event 0: field \"pressure\": expected a number from 0 to 1, got 1.5");
+  EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "tiltX": -91})")),
+            "e.json: event 0: field \"tiltX\": expected a number from -90 to 90, got -91");
+  EXPECT_EQ(errorOf(events(R"({"type": "pointerup", "x": 0, "y": 0, "tiltY": 90.5})")),
+            "e.json: event 0: field \"tiltY\": expected a number from -90 to 90, got 90.5");
+  EXPECT_EQ(errorOf(events(R"({"type": "undo", "t": -1})")),
+            "e.json: event 0: field \"t\": expected a number from 0 to 1e+15, got -1");
+  EXPECT_EQ(errorOf(events(R"({"type": "enable", "index": 1000001, "enabled": true})")),
+            "e.json: event 0: field \"index\": expected a whole number from 0 to 1000000, got 1000001");
+  EXPECT_EQ(errorOf(events(R"({"type": "symbol", "index": 0, "color": [0, 2, 0]})")),
+            "e.json: event 0: field \"color\": expected [r, g, b], each from 0 to 1, got [0,2,0]");
+  // A number out of double's range escaped as nlohmann's out_of_range, naming no file.
+  std::string overflow = errorOf(events(R"({"type": "click", "x": 1e400, "y": 0})"));
+  EXPECT_EQ(overflow.rfind("e.json: not valid JSON: ", 0), 0u) << overflow;
+  EXPECT_NE(overflow.find("1e400"), std::string::npos) << overflow;
+}
+
+TEST(EventFile, NestingIsLimitedAndValuesAreQuotedShort) {
+  // 100 000 deep: the message used to dump the value recursively (SIGSEGV).
+  std::string deep = R"({"deco-events": 1, "events": [{"type": "undo", "t": )" + std::string(100'000, '[') +
+                     std::string(100'000, ']') + "}]}";
+  EXPECT_EQ(errorOf(deep), "e.json: nested deeper than 64 levels");
+  std::string long_ = errorOf(R"({"deco-events": 1, "events": [{"type": "undo", "t": ")" + std::string(5000, 'x') + "\"}]}");
+  EXPECT_EQ(long_, "e.json: event 0: field \"t\": expected a number from 0 to 1e+15, got \"" + std::string(79, 'x') + "…");
 }
 
 TEST(EventFile, KeysAreOneUtf8Character) {

@@ -233,6 +233,31 @@ TEST_F(StudioServerTest, MalformedMessagesGetErrorsAndTheSessionGoesOn) {
   open(ws, "grow.js");
 }
 
+// Issue 12, item 9: within the 1 MiB cap a message can nest 500 000 levels deep.
+TEST_F(StudioServerTest, DeeplyNestedMessagesGetAnErrorAndTheSessionGoesOn) {
+  WsClient ws(port());
+  ASSERT_TRUE(ws.until("hello"));
+  open(ws, "grow.js");
+  const size_t depth = 100'000;
+  for (std::string text : {std::string(depth, '[') + std::string(depth, ']'),
+                           R"({"type": "menu", "owner": "M", "name": "x", "value": )" + std::string(depth, '[') +
+                               std::string(depth, ']') + "}",
+                           std::string(kMaxClientMessageBytes / 2, '{')}) {
+    ws.sendText(text);
+    auto error = ws.until("error");
+    ASSERT_TRUE(error) << text.substr(0, 60);
+    EXPECT_EQ((*error)["message"], "message: nested deeper than 64 levels");
+    EXPECT_FALSE(error->contains("field"));
+  }
+  // Still the same session: a step runs on the open model.
+  ws.send({{"type", "step"}});
+  std::optional<json> state;
+  while ((state = ws.until("state")) && (*state)["step"] == 0) {
+  }
+  ASSERT_TRUE(state);
+  EXPECT_EQ((*state)["step"], 1);
+}
+
 TEST_F(StudioServerTest, ScriptErrorsAreLoggedWithTheirPositionAndTheSceneStays) {
   WsClient ws(port());
   open(ws, "grow.js");
