@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "command_line.h"
+#include "core/option_range.h"
 #include "image/blend.h"
 #include "image/image.h"
 #include "render/pattern_canvas.h"
@@ -24,11 +25,13 @@ std::pair<int, int> parseFillSize(const std::string& text) {
   return {w, h};
 }
 
-// "--origin X,Y": the fill area's top-left corner in the document.
+// "--origin X,Y": the fill area's top-left corner in the document, each at most 9 digits before
+// and after the point (stod would throw for a value out of double's range, or too small for it).
 std::pair<double, double> parseOrigin(const std::string& text) {
-  static const std::regex form(R"(\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*)");
+  static const std::regex form(R"(\s*(-?\d{1,9}(?:\.\d{1,9})?)\s*,\s*(-?\d{1,9}(?:\.\d{1,9})?)\s*)");
   std::smatch m;
-  if (!std::regex_match(text, m, form)) throw std::invalid_argument("--origin " + text + ": expected X,Y, e.g. 120,80");
+  if (!std::regex_match(text, m, form))
+    throw std::invalid_argument("--origin " + text + ": expected X,Y (each at most 9 digits before and after the point), e.g. 120,80");
   return {std::stod(m[1]), std::stod(m[2])};
 }
 
@@ -76,14 +79,17 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
   cmd->add_option("--mask", o.mask, "A selection of the fill's size: white fills, black does not, grey in part");
   cmd->add_option("--into", o.into, "An image of the fill's size to blend the fill into (default: transparent)");
   cmd->add_option("--mode", o.mode, "Blend mode of the fill onto --into (normal, multiply, … or kpsBlend…)")->capture_default_str();
-  cmd->add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str();
+  cmd->add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str()->check(numberIn(0, 100));
   cmd->add_option("--origin", o.origin, "The area's top-left corner in the document, X,Y (kpsOrigin; default 0,0)");
   cmd->add_option("--foreground", o.foreground, "The foreground colour #rrggbb (kpsForegroundColor; default black)");
   cmd->add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)");
   cmd->add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)");
-  cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str();
-  cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str();
-  cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str()
+      ->check(wholeNumberIn(0, kMaxSeedOption));
+  cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str()
+      ->check(wholeNumberIn(1, kMaxStepsOption));
+  cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
+      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
   return cmd;
 }
@@ -102,7 +108,6 @@ void runFill(const FillOptions& o) {
       throw std::invalid_argument(std::string("--mode: ") + e.what());
     }
   }();
-  if (!(o.opacity >= 0 && o.opacity <= 100)) throw std::invalid_argument("--opacity must be between 0 and 100");
   outputFormatCheck(o.output);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(o.scriptal, ec)) throw std::invalid_argument(o.scriptal + ": no such scriptal");

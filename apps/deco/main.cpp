@@ -18,11 +18,13 @@
 
 #include "engine/constants.h"
 #include "command_line.h"
+#include "core/option_range.h"
 #include "fill_command.h"
 #include "engine/engine.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
 #include "render/scene.h"
+#include "render/view.h"
 #include "render/svg_target.h"
 #include "host/presets.h"
 #include "host/session.h"
@@ -163,7 +165,7 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
 // scene; --boundary holds the shapes its click events click into.
 void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
-  EventLog log = readEventFile(o.events);
+  EventLog log = readEventFile(o.events, o.maxSteps);
   SessionOptions options;
   options.seed = o.seedGiven ? o.seed : log.seed;
   options.yDown = o.yDown;
@@ -272,17 +274,23 @@ int main(int argc, char** argv) {
   CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
   runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
   runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png, .pdf or .obj (default: <scriptal>.svg)");
-  runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)");
-  runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str();
-  runCmd->add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str();
-  runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
-  runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str();
+  runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)")
+      ->check(wholeNumberIn(0, kMaxStepsOption));
+  runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str()
+      ->check(wholeNumberIn(1, kMaxStepsOption));
+  runCmd->add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str()
+      ->check(wholeNumberIn(1, kMaxModulesOption));
+  runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
+      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
+  runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str()
+      ->check(wholeNumberIn(0, kMaxSeedOption));
   runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
   runCmd->add_option("--set", o.sets,
                      "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)");
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
-  runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str();
+  runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
+      ->check(numberIn(0, kMaxOutputSide));
   runCmd->add_option("--boundary", o.boundary,
                      "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill "
                      "(with --events: the shapes its click events click into)");

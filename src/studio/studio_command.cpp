@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/option_range.h"
 #include "studio/http_server.h"
 #include "studio/library_roots.h"
 
@@ -12,10 +13,12 @@ namespace fs = std::filesystem;
 
 void addStudioOptions(CLI::App& command, StudioCommand& o) {
   command.add_option("--host", o.host, "Address to listen on")->capture_default_str();
-  command.add_option("--port", o.port, "Port to listen on (0: any free port)")->capture_default_str();
+  command.add_option("--port", o.port, "Port to listen on (0: any free port)")->capture_default_str()
+      ->check(wholeNumberIn(0, 65535));
   command.add_option("--open", o.open, "A scriptal every new session opens");
   command.add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/deco_command.h"
 #include "../support/test_folder.h"
 
 namespace {
@@ -51,10 +52,7 @@ Cell.prototype.produce = function () { Engine.addModule(new Cell); };
 Engine.addModule(new Cell);
 )";
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
+using CliRun = deco::test::DecoRun;
 
 class Cli : public ::testing::Test {
  protected:
@@ -89,23 +87,7 @@ class Cli : public ::testing::Test {
   }
 
   // Runs `deco <args>` in work().
-  CliRun deco(const std::string& args) {
-    fs::path out = root_ / "stdout", err = root_ / "stderr";
-    std::string command = "cd '" + work().string() + "' && '" DECO_BINARY "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "' </dev/null";
-    int status = std::system(command.c_str());
-    CliRun r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    auto slurp = [](const fs::path& p) {
-      std::ifstream in(p, std::ios::binary);
-      std::stringstream text;
-      text << in.rdbuf();
-      return text.str();
-    };
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  CliRun deco(const std::string& args) { return deco::test::runDeco(work(), args); }
 
   // The modules drawn in an SVG: one <g id="module-N"> per module.
   static size_t groups(const std::string& svg) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "../support/deco_command.h"
 #include "../support/test_folder.h"
 
 namespace {
@@ -67,23 +68,8 @@ class Fill : public ::testing::Test {
     return names;
   }
 
-  struct Run {
-    int exitCode = -1;
-    std::string err;
-  };
-  Run deco(const std::string& args) {
-    fs::path err = root_ / "stderr";
-    std::string command = "cd '" + work().string() + "' && '" DECO_BINARY "' " + args + " >/dev/null 2>'" +
-                          err.string() + "' </dev/null";
-    int status = std::system(command.c_str());
-    Run r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    r.err = text.str();
-    return r;
-  }
+  using Run = deco::test::DecoRun;
+  Run deco(const std::string& args) { return deco::test::runDeco(work(), args); }
   // A failed fill: exit code `code`, stderr naming every one of `parts`, no file but the inputs.
   void expectFailure(const std::string& args, int code, std::initializer_list<std::string> parts) {
     std::vector<std::string> before = files();
