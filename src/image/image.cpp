@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -95,35 +96,34 @@ Image::Image(int width, int height) : width_(width), height_(height) {
   pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
 }
 
-Image Image::load(const std::filesystem::path& path) {
-  std::string bytes = readWholeFile(path);
-  if (bytes.empty()) throw std::runtime_error(path.string() + ": cannot load image: the file is empty");
-  if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error(path.string() + ": image file too large");
+Image Image::load(const std::filesystem::path& path) { return decode(readWholeFile(path), path.string()); }
+
+Image Image::decode(std::string_view bytes, const std::string& name) {
+  if (bytes.empty()) throw std::runtime_error(name + ": cannot load image: the file is empty");
+  if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error(name + ": image file too large");
   auto data = reinterpret_cast<const stbi_uc*>(bytes.data());
   int length = static_cast<int>(bytes.size());
   auto fail = [&](const char* reason) {
-    return std::runtime_error(path.string() + ": cannot load image: " + (reason ? reason : "unknown error"));
+    return std::runtime_error(name + ": cannot load image: " + (reason ? reason : "unknown error"));
   };
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(data, length, &width, &height, &channels)) throw fail(stbi_failure_reason());
   try {
     checkSize(width, height, "image");
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path.string() + ": cannot load image: " + e.what());
+    throw std::runtime_error(name + ": cannot load image: " + e.what());
   }
-  Image image(width, height);
-  if (stbi_is_16_bit_from_memory(data, length)) {
-    stbi_us* pixels = stbi_load_16_from_memory(data, length, &width, &height, &channels, 4);
+  // The image is made once the pixels decoded: a header alone does not allocate its size.
+  auto premultiplied = [&](auto* pixels, float scale) {
     if (!pixels) throw fail(stbi_failure_reason());
-    fillPremultiplied(image, pixels, 1.0f / 65535.0f);
-    stbi_image_free(pixels);
-  } else {
-    stbi_uc* pixels = stbi_load_from_memory(data, length, &width, &height, &channels, 4);
-    if (!pixels) throw fail(stbi_failure_reason());
-    fillPremultiplied(image, pixels, 1.0f / 255.0f);
-    stbi_image_free(pixels);
-  }
-  return image;
+    std::unique_ptr<void, void (*)(void*)> owned(pixels, stbi_image_free);
+    Image image(width, height);
+    fillPremultiplied(image, pixels, scale);
+    return image;
+  };
+  if (stbi_is_16_bit_from_memory(data, length))
+    return premultiplied(stbi_load_16_from_memory(data, length, &width, &height, &channels, 4), 1.0f / 65535.0f);
+  return premultiplied(stbi_load_from_memory(data, length, &width, &height, &channels, 4), 1.0f / 255.0f);
 }
 
 std::string Image::encode(ImageFileFormat format) const {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace deco {
@@ -34,6 +35,8 @@ class Image {
   // Reads a PNG (8 or 16 bits per channel, any colour type) or TGA file; throws
   // std::runtime_error naming the file and the reason (missing, unreadable, corrupt, too large).
   static Image load(const std::filesystem::path& path);
+  // The same for a file's bytes; `name` stands for the file in messages.
+  static Image decode(std::string_view bytes, const std::string& name);
   // Writes 8-bit RGBA, PNG or TGA by the extension (.png / .tga, any case); colour is
   // unpremultiplied and rounded to nearest. Throws std::runtime_error naming the file.
   void save(const std::filesystem::path& path) const;

@@ -253,6 +253,14 @@ TEST_F(ImageFiles, EnormousImagesAreRefusedBeforeDecoding) {
   expectError([&] { Image::load(file("huge.png")); }, {file("huge.png").string(), "9000x9000", "too large"});
 }
 
+TEST_F(ImageFiles, DecodeReadsBytesAsLoadReadsTheFile) {
+  std::string png = encodePng(2, 1, kRgba16, {65535, 0, 0, 65535, 0, 0, 65535, 32768});
+  write(file("two.png"), png);
+  expectSamePixels(Image::decode(png, "bytes"), Image::load(file("two.png")));
+  expectError([&] { Image::decode(png.substr(0, 30), "pattern.png"); }, {"pattern.png: cannot load image:"});
+  expectError([&] { Image::decode("", "pattern.png"); }, {"pattern.png: cannot load image: the file is empty"});
+}
+
 TEST_F(ImageFiles, FailedSavesNameTheFileAndLeaveNothing) {
   Image image = gradient();
   expectError([&] { image.save(file("out.jpg")); }, {file("out.jpg").string(), "unknown format '.jpg'"});
