@@ -119,8 +119,8 @@ DECO_NATIVE(environmentMethod) {
     Call c = begin(ctx, self, argc, argv);
     size_t k = argc > 1 ? static_cast<size_t>(js::toNumber(ctx, argv[1])) : c.env.methods().size();
     if (k >= c.env.methods().size()) throw std::logic_error("internal error: no such environment method");
-    const auto& [name, method] = c.env.methods()[k];
-    return named(c.env, name, [&] { return c.host.answer(method(argumentsFrom(c.host, argc, argv, 2))); });
+    const auto& method = c.env.methods()[k];  // (name, function): clang 14 cannot capture a structured binding
+    return named(c.env, method.first, [&] { return c.host.answer(method.second(argumentsFrom(c.host, argc, argv, 2))); });
   });
 }
 
