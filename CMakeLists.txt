@@ -11,6 +11,7 @@ endif()
 
 option(DECO_BUILD_TESTS "Build the test suite" ON)
 option(DECO_BUILD_BENCH "Build the benchmarks" ON)
+option(DECO_BUILD_FUZZ "Build only the libraries and the libFuzzer targets of fuzz/ (the fuzz preset)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(JSC REQUIRED IMPORTED_TARGET javascriptcoregtk-4.1)
@@ -30,6 +31,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(src)
+if(DECO_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(apps/deco)
 add_subdirectory(examples/environments)
 

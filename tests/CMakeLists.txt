@@ -53,3 +53,12 @@ foreach(name brush error export fill handles image menu page patternfill reconne
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(studio.e2e.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK chromium)
 endforeach()
+
+# The libFuzzer targets (fuzz/), each for 12 s with its seed corpus (scripts/fuzz), from
+# build-fuzz/ (the fuzz preset, which scripts/setup builds); skipped (77) when it is not built.
+include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
+foreach(name IN LISTS DECO_FUZZ_TARGETS)
+  add_test(NAME fuzz.${name} COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz --if-built ${name} 12
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fuzz.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()
