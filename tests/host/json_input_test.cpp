@@ -25,7 +25,10 @@ TEST(JsonInput, NestingUpTo64LevelsIsRead) {
 
 TEST(JsonInput, DeeperIsAnErrorAtAnyDepth) {
   EXPECT_EQ(errorOf(nested(kMaxJsonDepth + 1)), "nested deeper than 64 levels");
-  EXPECT_EQ(errorOf(std::string(100'000, '{')), "nested deeper than 64 levels");  // before the text's end
+  std::string objects;
+  for (int i = 0; i < 100'000; ++i) objects += "{\"a\": ";
+  EXPECT_EQ(errorOf(objects), "nested deeper than 64 levels");  // before the text's end
+  EXPECT_EQ(errorOf(std::string(100'000, '[')), "nested deeper than 64 levels");
   EXPECT_EQ(errorOf("{\"a\": " + nested(1'000'000) + "}"), "nested deeper than 64 levels");
 }
 

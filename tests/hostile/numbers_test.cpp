@@ -108,8 +108,8 @@ TEST_F(HostileNumbers, AnEventsFileNested100000DeepIsRefused) {
   test::DecoRun r = test::runDeco(work(), "run forever.js -o out.svg --events nested.json", 20);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("field \"steps\": expected a whole number from 0 to 10000"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(std::string(60, '[').substr(0, 40) + "…"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find(std::string(60, '[')), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(std::string(60, '[') + std::string(20, ']') + "…"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(std::string(60, '[') + std::string(21, ']')), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -242,7 +242,7 @@ TEST_F(StudioServerTest, DeeplyNestedMessagesGetAnErrorAndTheSessionGoesOn) {
   for (std::string text : {std::string(depth, '[') + std::string(depth, ']'),
                            R"({"type": "menu", "owner": "M", "name": "x", "value": )" + std::string(depth, '[') +
                                std::string(depth, ']') + "}",
-                           std::string(kMaxClientMessageBytes / 2, '{')}) {
+                           std::string(kMaxClientMessageBytes - 1, '[')}) {
     ws.sendText(text);
     auto error = ws.until("error");
     ASSERT_TRUE(error) << text.substr(0, 60);
