@@ -139,7 +139,7 @@ TEST(EventFile, NumbersOutOfRangeAreErrorsNamingTheField) {
             "run: deco run --max-steps), got 9007199254740993");
   EXPECT_EQ(parseEvents(events(R"({"type": "step", "steps": 50})"), "e.json", 50).events[0].steps, 50u);
   EXPECT_THROW(parseEvents(events(R"({"type": "step", "steps": 51})"), "e.json", 50), EventFileError);
-  EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": 2.5})")).substr(0, 49), "e.json: event 0: field \"steps\": expected a whole");
+  EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": 2.5})")).rfind("e.json: event 0: field \"steps\": expected a whole", 0), 0u);
   EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "pressure": 1.5})")),
             "e.json: event 0: field \"pressure\": expected a number from 0 to 1, got 1.5");
   EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "tiltX": -91})")),
