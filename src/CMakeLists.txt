@@ -1,6 +1,9 @@
 # One static library per layer (DESIGN.md): each may use only the layers above it.
-add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp)
+add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp
+  core/resident_memory.cpp core/watchdog.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(deco_core PUBLIC Threads::Threads)
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
 add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp

@@ -1,5 +1,10 @@
 #include "command_line.h"
 
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <regex>
 #include <stdexcept>
@@ -35,11 +40,58 @@ std::optional<Color> parseHexColor(const std::string& text) {
   return Color{channel(1), channel(2), channel(3), 1};
 }
 
+size_t parseMaxMemory(const std::string& text) {
+  if (text.empty()) return defaultMaxResidentBytes();
+  static const std::regex form(R"((\d{1,13}(?:\.\d{1,6})?)([KkMmGgTt]?))");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw std::invalid_argument("--max-memory " + text + ": expected a size such as 512M or 4G");
+  std::string unit = m[2];
+  size_t power = unit.empty() ? 0 : 1 + std::string("KMGT").find(static_cast<char>(std::toupper(unit[0])));
+  double bytes = std::stod(m[1]) * std::pow(1024.0, static_cast<double>(power));
+  constexpr double kMin = 64.0 * (1 << 20), kMax = 1024.0 * (1ull << 30);
+  if (!(bytes >= kMin && bytes <= kMax))
+    throw std::invalid_argument("--max-memory " + text + ": must be between 64M and 1T");
+  return static_cast<size_t>(bytes);
+}
+
+std::unique_ptr<Watchdog> startWatchdog(const std::string& scriptal, size_t maxResidentBytes) {
+  Watchdog::Options options;
+  options.maxResidentBytes = maxResidentBytes;
+  options.onOverrun = [scriptal](const std::string& verdict) {
+    std::string line = terminalText(scriptal + ": " + verdict) + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    std::fflush(stderr);
+    _exit(1);
+  };
+  return std::make_unique<Watchdog>(std::move(options));
+}
+
+std::string terminalText(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  char escape[8];
+  for (size_t i = 0; i < text.size(); ++i) {
+    auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      std::snprintf(escape, sizeof escape, "\\x%02x", c);
+      out += escape;
+    } else if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned char>(text[++i]));
+      out += escape;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {
   return [quiet](LogLevel level, const std::string& text) {
     if (level == LogLevel::Message && quiet) return;
     const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
-    std::cerr << prefix << text << "\n";
+    std::cerr << prefix << terminalText(text) << "\n";
   };
 }
 

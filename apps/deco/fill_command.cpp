@@ -84,6 +84,7 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
   cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str();
   cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str();
   cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str();
+  cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
   return cmd;
 }
@@ -124,6 +125,9 @@ void runFill(const FillOptions& o) {
   run.seed = o.seed;
   run.maxSteps = o.maxSteps;
   run.stepTimeoutSeconds = o.stepTimeout;
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
+  run.maxResidentBytes = watchdog->maxResidentBytes();
+  run.watchdog = watchdog.get();
   run.log = stderrLog(o.quiet);
 
   Scene scene = std::move(recordPatternFill(run).scene);

@@ -19,6 +19,7 @@ struct FillOptions {
   uint32_t seed = 1;
   uint64_t maxSteps = 10000;
   double stepTimeout = 20;
+  std::string maxMemory;  // --max-memory; empty: the default
   bool quiet = false;
 };
 

@@ -61,6 +61,7 @@ struct RunOptions {
   bool yDown = false, yUp = false;
   bool quiet = false;
   bool normals = false;
+  std::string maxMemory;  // --max-memory; empty: the default
 };
 
 
@@ -143,9 +144,11 @@ class Progress {
   bool shown_ = false;
 };
 
-RuntimeOptions runtimeOptions(double stepTimeout, bool quiet) {
+RuntimeOptions runtimeOptions(double stepTimeout, bool quiet, Watchdog& watchdog) {
   RuntimeOptions options;
   options.stepTimeLimitSeconds = stepTimeout;
+  options.maxResidentBytes = watchdog.maxResidentBytes();
+  options.watchdog = &watchdog;
   options.log = stderrLog(quiet);
   return options;
 }
@@ -161,7 +164,8 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
 
 // --events: replays an events file through a Session (src/host/session.h) and writes the final
 // scene; --boundary holds the shapes its click events click into.
-void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output) {
+void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output,
+                  Watchdog& watchdog) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
   EventLog log = readEventFile(o.events);
   SessionOptions options;
@@ -169,6 +173,8 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   options.yDown = o.yDown;
   options.stepTimeLimitSeconds = o.stepTimeout;
   options.maxModules = o.maxModules;
+  options.maxResidentBytes = watchdog.maxResidentBytes();
+  options.watchdog = &watchdog;
   options.log = stderrLog(o.quiet);
   Session session(options);
   session.load(o.scriptal, parseSets(o.sets));
@@ -195,16 +201,17 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
     checkFramePattern(o.frames);
     requireFolder(o.frames);
   }
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
 
   if (!o.events.empty()) {
-    replayEvents(o, out, obj, output);
+    replayEvents(o, out, obj, output, *watchdog);
     std::fflush(nullptr);
     std::_Exit(0);
   }
 
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
-  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet));
+  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet, *watchdog));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
   // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
   // after the top level ran, each followed by variableUpdated(NAME).
@@ -238,7 +245,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
   progress.finish();
   if (untilIdle && engine.active())
-    std::cerr << "warning: " << o.scriptal << ": still growing after " << o.maxSteps
+    std::cerr << "warning: " << terminalText(o.scriptal) << ": still growing after " << o.maxSteps
               << " steps; stopped (raise --max-steps, or give --steps)\n";
   if (done == 0) {  // nothing was produced: still draw the initial state
     recorder.beginFrame();
@@ -253,11 +260,12 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal) {
+int check(const std::string& scriptal, const std::string& maxMemory) {
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, parseMaxMemory(maxMemory));
   Engine engine;
-  ScriptRuntime runtime(engine, runtimeOptions(20, false));
+  ScriptRuntime runtime(engine, runtimeOptions(20, false, *watchdog));
   runtime.load(scriptal);
-  std::cout << scriptal << ": ok\n";
+  std::cout << terminalText(scriptal) << ": ok\n";
   return 0;
 }
 
@@ -293,13 +301,15 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+  runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
-  std::string checked;
+  std::string checked, checkMaxMemory;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
+  checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp);
 
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
@@ -318,18 +328,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*studioCmd) return runStudio(studio);
-    return check(checked);
+    return check(checked, checkMaxMemory);
   } catch (const ScriptError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
   } catch (const EngineError& e) {  // reaches here through the runtime, already file:line:col
-    std::cerr << e.what() << "\n";
+    std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
-    std::cerr << "deco: " << e.what() << "\n";
+    std::cerr << "deco: " << terminalText(e.what()) << "\n";
     return kExitUsage;
   } catch (const CommandStreamError& e) {  // not a std::exception: would otherwise terminate
-    std::cerr << "deco: internal error: " << e.message << "\n";
+    std::cerr << "deco: internal error: " << terminalText(e.message) << "\n";
     return kExitScriptal;
   }
 }

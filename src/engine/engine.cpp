@@ -259,6 +259,9 @@ bool Engine::active() const {
 
 void Engine::step(RenderAPI& target) {
   ++step_;
+  AtScopeExit ended{[this] {
+    if (hooks_) hooks_->endEach();
+  }};
   if (hooks_) hooks_->startEach();
   produceModules();
   environmentPass();

@@ -71,6 +71,7 @@ class EngineHooks {
  public:
   virtual ~EngineHooks() = default;
   virtual void startEach() {}
+  virtual void endEach() {}  // after a step's render pass, also when the step threw
   virtual void startEachRender(RenderAPI&) {}
   virtual void endEachRender(RenderAPI&) {}
   // Around every produce pass (a step's, or producePass()): begin before the first module is

@@ -63,6 +63,8 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   RuntimeOptions ro;
   ro.log = options_.log;
   ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
+  ro.maxResidentBytes = options_.maxResidentBytes;
+  ro.watchdog = options_.watchdog;
   Model* raw = m.get();
   ro.command = [raw](int command) {
     if (command == k::CommandNewGroup && raw->journal) raw->journal->point();

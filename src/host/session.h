@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "core/log_level.h"
+#include "core/watchdog.h"
 #include "deco/environment.h"
 #include "engine/menu.h"
 #include "host/event_file.h"
@@ -61,6 +62,9 @@ struct SessionOptions {
   bool yDown = false;
   double stepTimeLimitSeconds = 2;  // runaway budget per step
   size_t maxModules = 10'000'000;
+  // RuntimeOptions::maxResidentBytes (0: no cap) and ::watchdog (not owned; none: no backstop).
+  size_t maxResidentBytes = 0;
+  Watchdog* watchdog = nullptr;
   // The pick radius of handles, in scene units; 0: 1% of the scene window's larger side (0.05
   // without a window).
   double handlePickRadius = 0;

@@ -16,14 +16,6 @@ std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime) {
   return out;
 }
 
-void handExposedGeometry(ScriptRuntime& runtime, size_t index, const std::filesystem::path& file,
-                         const std::string& option) {
-  runtime.evaluate("__decoHandExposedGeometry(" + std::to_string(index) + ", " +
-                       nlohmann::json(std::filesystem::absolute(file).string()).dump() + ", " +
-                       nlohmann::json(option).dump() + ");",
-                   option);
-}
-
 namespace {
 
 // Calls the prelude's host function `name` (geometry.js) and delivers what it drew.
@@ -44,6 +36,16 @@ JSValueRef shapeValue(JSContextRef ctx, const CommandList* shape) {
 }
 
 }  // namespace
+
+// A call rather than evaluated source, so that errors name the scriptal's place or the file,
+// not a line of made-up source named after the option.
+void handExposedGeometry(ScriptRuntime& runtime, size_t index, const std::filesystem::path& file,
+                         const std::string& option) {
+  JSContextRef ctx = runtime.context();
+  callPrelude(runtime, "__decoHandExposedGeometry",
+              {JSValueMakeNumber(ctx, static_cast<double>(index)),
+               js::makeString(ctx, std::filesystem::absolute(file).string()), js::makeString(ctx, option)});
+}
 
 void handExposedShape(ScriptRuntime& runtime, size_t index, const CommandList* shape, const std::string& option) {
   JSContextRef ctx = runtime.context();

@@ -35,6 +35,23 @@ std::string toString(JSContextRef ctx, JSValueRef v) {
   return String(s).utf8();
 }
 
+std::string toStringCapped(JSContextRef ctx, JSValueRef v, size_t maxBytes) {
+  JSStringRef s = JSValueToStringCopy(ctx, v, nullptr);
+  if (!s) return "<unprintable value>";
+  String whole(s);
+  size_t length = JSStringGetLength(whole);
+  if (length <= maxBytes / 3) return whole.utf8();
+  // Only the head is converted (an 8-bit string is never widened whole); JSC ends it on a whole
+  // character.
+  std::vector<char> buffer(maxBytes + 1);
+  size_t written = JSStringGetUTF8CString(whole, buffer.data(), buffer.size());
+  std::string head(buffer.data(), written > 0 ? written - 1 : 0);
+  size_t kept = 0;  // UTF-16 units in head: one per character, two for a 4-byte one
+  for (unsigned char c : head) kept += (c & 0xc0) == 0x80 ? 0 : (c & 0xf8) == 0xf0 ? 2 : 1;
+  if (kept >= length) return head;
+  return head + "… (" + std::to_string(length - kept) + " more characters)";
+}
+
 double toNumber(JSContextRef ctx, JSValueRef v) { return JSValueToNumber(ctx, v, nullptr); }
 
 JSValueRef makeString(JSContextRef ctx, std::string_view text) {

@@ -43,6 +43,9 @@ class Protected {
 };
 
 std::string toString(JSContextRef ctx, JSValueRef v);
+// The same, cut to at most maxBytes of UTF-8, with "… (N more characters)" in place of the
+// rest (a long string is never copied out whole).
+std::string toStringCapped(JSContextRef ctx, JSValueRef v, size_t maxBytes);
 double toNumber(JSContextRef ctx, JSValueRef v);
 JSValueRef makeString(JSContextRef ctx, std::string_view text);
 JSObjectRef makeError(JSContextRef ctx, std::string_view message);

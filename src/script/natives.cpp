@@ -213,9 +213,15 @@ DECO_NATIVE(constant) {
 DECO_NATIVE(log) {
   return guarded(ctx, self, exception, [&] {
     int level = static_cast<int>(number(ctx, argc, argv, 0));
-    runtimeOf(self).log(static_cast<LogLevel>(std::clamp(level, 0, 2)), argc > 1 ? js::toString(ctx, argv[1]) : "");
+    runtimeOf(self).log(static_cast<LogLevel>(std::clamp(level, 0, 2)),
+                        argc > 1 ? js::toStringCapped(ctx, argv[1], ScriptRuntime::kMaxMessageBytes) : "");
     return JSValueMakeUndefined(ctx);
   });
+}
+
+// Asked by rewritten loops and function entries every million iterations (__decoRunaway).
+DECO_NATIVE(limitReached) {
+  return guarded(ctx, self, exception, [&] { return JSValueMakeBoolean(ctx, runtimeOf(self).limitReached(ctx)); });
 }
 
 DECO_NATIVE(evalFile) {
@@ -315,6 +321,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"setSceneBBox", setSceneBBox},
       {"constant", constant},
       {"log", log},
+      {"limitReached", limitReached},
       {"evalFile", evalFile},
       {"loadMesh", loadMesh},
       {"flush", flush},

@@ -32,6 +32,8 @@ PatternFillResult recordPatternFill(const PatternFillRun& run) {
   RuntimeOptions options;
   options.log = run.log;
   options.stepTimeLimitSeconds = run.stepTimeoutSeconds;
+  options.maxResidentBytes = run.maxResidentBytes;
+  options.watchdog = run.watchdog;
   ScriptRuntime runtime(engine, options);
   enterPatternFill(runtime, run.area, run.pattern);
   // As deco run: a menu takes its values when it is made (before the top level draws), the

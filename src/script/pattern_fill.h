@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/log_level.h"
+#include "core/watchdog.h"
 #include "engine/menu.h"
 #include "image/image.h"
 #include "render/render_api.h"
@@ -47,6 +48,8 @@ struct PatternFillRun {
   uint64_t maxSteps = 10000;     // modules that keep growing are stopped here, with a warning
   size_t maxModules = 10'000'000;
   double stepTimeoutSeconds = 20;
+  size_t maxResidentBytes = 0;  // RuntimeOptions::maxResidentBytes, ::watchdog
+  Watchdog* watchdog = nullptr;
   std::function<void(LogLevel, const std::string&)> log;
 };
 

@@ -3,10 +3,13 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <utility>
 
+#include "core/resident_memory.h"
 #include "engine/constants.h"
+#include "script/jsc_private.h"
 #include "script/natives.h"
 #include "script/script_menus.h"
 #include "script/script_module.h"
@@ -22,6 +25,8 @@ extern const std::string_view acorn, rewrite, operators, vector, frame, random, 
 namespace {
 
 constexpr size_t kCommandBufferDoubles = 1 << 16;
+// How often JavaScriptCore asks shouldTerminate while one call into JS runs (CPU time).
+constexpr double kPollSeconds = 0.05;
 
 std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -44,6 +49,26 @@ struct Finally {
 template <class F>
 Finally(F) -> Finally<F>;
 
+// The scriptal's part of the stack, as "file:line" (the first frame in a scriptal file: eval'd
+// code and prelude frames have none) and "    at f (file:line)" lines for its frames. JSC's
+// backtrace has no columns; lines are the user's own, which the rewrite keeps.
+std::string scriptalPosition(JSContextRef ctx, std::string& frames) {
+  js::String trace(JSContextCreateBacktrace(ctx, 16));
+  static const std::regex frame(R"(#\d+ (.*)\(\) at (.*):(\d+))");
+  std::istringstream lines(trace.utf8());
+  std::string line, where;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (!std::regex_match(line, m, frame)) continue;
+    std::string url = m[2];
+    if (url.empty() || url == "[native code]" || url.rfind("deco:", 0) == 0) continue;
+    std::string at = url + ":" + m[3].str();
+    if (where.empty()) where = at;
+    frames += "\n    at " + (m[1] == "global code" || m[1] == "" ? at : m[1].str() + " (" + at + ")");
+  }
+  return where;
+}
+
 }  // namespace
 
 ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
@@ -55,6 +80,7 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
   // A plain global object: one with a JSClass would send every global lookup in scriptal code
   // through JSC's slow callback path. Natives find the runtime through `__native` instead.
   ctx_ = JSGlobalContextCreate(nullptr);
+  armTimeLimit();
   sink_ = &topLevelRecorder_;
   engine_.setHooks(this);
   engine_.setImages(images_);
@@ -73,7 +99,62 @@ ScriptRuntime::~ScriptRuntime() {
   setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
   produceBatchFn_.reset(), renderBatchFn_.reset(), environmentBatchFn_.reset();
   topologyBeginFn_.reset(), topologyEndFn_.reset(), topologyRemovedFn_.reset(), topologyClearedFn_.reset();
+  JSContextGroupClearExecutionTimeLimit(JSContextGetGroup(ctx_));
   JSGlobalContextRelease(ctx_);
+}
+
+void ScriptRuntime::armTimeLimit() {
+  JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), kPollSeconds, &ScriptRuntime::shouldTerminate, this);
+}
+
+// Called by JavaScriptCore on the JS thread after each kPollSeconds of one call into JS.
+bool ScriptRuntime::shouldTerminate(JSContextRef ctx, void* runtime) {
+  auto* self = static_cast<ScriptRuntime*>(runtime);
+  if (self->limitReached(ctx)) return true;
+  self->armTimeLimit();  // this JavaScriptCore asks once per limit set: ask again
+  return false;
+}
+
+bool ScriptRuntime::limitReached(JSContextRef ctx) {
+  if (stop_) return true;
+  std::string reason;
+  // Outside a step and outside our calls the budget is stale (a call into JS that does not go
+  // through enter(): a conversion's toString, say); memory counts everywhere.
+  if ((entryDepth_ > 0 || inStep_) && std::chrono::steady_clock::now() > deadline_) {
+    reason = runawayText(options_.stepTimeLimitSeconds);
+  } else if (options_.maxResidentBytes > 0) {
+    std::optional<size_t> resident = residentMemoryBytes(0);
+    if (resident && *resident > options_.maxResidentBytes) reason = memoryText(*resident, options_.maxResidentBytes);
+  }
+  if (reason.empty()) return false;
+  std::string frames;
+  std::string where = scriptalPosition(ctx, frames);
+  stop_ = (where.empty() ? (mainFile_.empty() ? "" : mainFile_.string() + ": ") : where + ": ") + reason + frames;
+  return true;
+}
+
+void ScriptRuntime::armBudget() {
+  deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                     std::chrono::duration<double>(options_.stepTimeLimitSeconds));
+}
+
+template <class Body>
+JSValueRef ScriptRuntime::enter(Body&& body) {
+  if (entryDepth_ == 0) {
+    if (!inStep_) armBudget();
+    if (options_.watchdog) options_.watchdog->arm(deadline_, options_.stepTimeLimitSeconds);
+  }
+  ++entryDepth_;
+  Finally left{[this] {
+    if (--entryDepth_ > 0) return;
+    stop_.reset();  // reported by now
+    if (options_.watchdog) options_.watchdog->disarm();
+  }};
+  if (limitReached(ctx_)) fail(nullptr);
+  JSValueRef exception = nullptr;
+  JSValueRef result = body(&exception);
+  if (exception || stop_) fail(exception);
+  return result;
 }
 
 void ScriptRuntime::evaluatePrelude(std::string_view source, const char* name) {
@@ -92,6 +173,9 @@ js::Protected ScriptRuntime::preludeFunction(const char* name) {
 
 void ScriptRuntime::boot() {
   JSObjectRef g = JSContextGetGlobalObject(ctx_);
+  // Scriptals have no use for WebAssembly, and a wasm loop is beyond the time limit's reach.
+  js::String webAssembly("WebAssembly");
+  JSObjectDeleteProperty(ctx_, g, webAssembly, nullptr);
   installNatives(ctx_, this);
   for (const auto& c : namedConstants())
     js::setProperty(ctx_, g, std::string(c.name).c_str(), JSValueMakeNumber(ctx_, c.value));
@@ -132,7 +216,6 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
   evaluatePrelude(embedded::host, "host.js");
 
-  js::setProperty(ctx_, g, "__decoStepLimitMs", JSValueMakeNumber(ctx_, options_.stepTimeLimitSeconds * 1000));
   nameFn_ = preludeFunction("__decoModuleName");
   releaseFn_ = preludeFunction("__decoRelease");
   formatErrorFn_ = preludeFunction("__decoFormatError");
@@ -154,28 +237,31 @@ void ScriptRuntime::boot() {
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
-  JSValueRef exception = nullptr;
-  JSValueRef result = JSObjectCallAsFunction(ctx_, function.object(), nullptr, args.size(), args.begin(), &exception);
-  if (exception) fail(exception);
-  return result;
+  return enter([&](JSValueRef* exception) {
+    return JSObjectCallAsFunction(ctx_, function.object(), nullptr, args.size(), args.begin(), exception);
+  });
 }
 
 JSValueRef ScriptRuntime::callMethod(JSObjectRef function, JSObjectRef self, std::span<const JSValueRef> args) {
-  JSValueRef exception = nullptr;
-  JSValueRef result = JSObjectCallAsFunction(ctx_, function, self, args.size(), args.data(), &exception);
-  if (exception) fail(exception);
-  return result;
+  return enter([&](JSValueRef* exception) {
+    return JSObjectCallAsFunction(ctx_, function, self, args.size(), args.data(), exception);
+  });
 }
 
 void ScriptRuntime::fail(JSValueRef exception) {
-  JSValueRef formatted = nullptr, inner = nullptr;
-  formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &exception, &inner);
-  std::string text = js::toString(ctx_, inner ? exception : formatted);
+  std::string text;
+  if (!stop_) {
+    JSValueRef formatted = nullptr, inner = nullptr;
+    JSValueRef thrown = exception ? exception : JSValueMakeUndefined(ctx_);
+    formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &thrown, &inner);
+    if (!stop_) text = js::toStringCapped(ctx_, inner ? thrown : formatted, kMaxMessageBytes);
+  }
+  if (stop_) text = *stop_;  // a limit: whatever was thrown, and even when nothing was
   pendingException_ = js::Protected(ctx_, exception);  // for a native on the way out (ScriptThrown)
   pendingToken_ = ++lastToken_;
   // An EngineError that crossed the JS frames (natives.cpp marks it) keeps its type, so the
   // host can tell runaway growth (the module limit) from a bug in the scriptal.
-  if (JSValueIsObject(ctx_, exception) &&
+  if (!stop_ && exception && JSValueIsObject(ctx_, exception) &&
       JSValueToBoolean(ctx_, js::property(ctx_, JSValueToObject(ctx_, exception, nullptr), "decoEngineError")))
     throw ScriptThrown<EngineError>(text, pendingToken_);
   throw ScriptThrown<ScriptError>(text, pendingToken_);
@@ -190,12 +276,14 @@ JSValueRef ScriptRuntime::takeException(uint64_t token) {
 }
 
 void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
-  JSValueRef compiled = call(rewriteFn_, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
-  js::String code(js::toString(ctx_, compiled)), url(name);
-  JSValueRef exception = nullptr;
-  JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
-  // A top-level `return` (rewritten to throw the sentinel) ends the file normally.
-  if (exception && !JSValueIsStrictEqual(ctx_, exception, topLevelReturn_.value())) fail(exception);
+  enter([&](JSValueRef* exception) -> JSValueRef {
+    JSValueRef compiled = call(rewriteFn_, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
+    js::String code(js::toString(ctx_, compiled)), url(name);
+    JSEvaluateScript(ctx_, code, nullptr, url, 1, exception);
+    // A top-level `return` (rewritten to throw the sentinel) ends the file normally.
+    if (*exception && JSValueIsStrictEqual(ctx_, *exception, topLevelReturn_.value())) *exception = nullptr;
+    return nullptr;
+  });
 }
 
 void ScriptRuntime::evalFile(const std::filesystem::path& file) {
@@ -248,6 +336,8 @@ std::vector<std::pair<std::string, std::string>> ScriptRuntime::takeUnusedPreset
 void ScriptRuntime::log(LogLevel level, const std::string& text) {
   if (options_.log) options_.log(level, text);
 }
+
+void ScriptRuntime::endEach() { inStep_ = false; }
 
 void ScriptRuntime::flushCommands() {
   size_t n = static_cast<size_t>(commandHeader_[0]);
@@ -426,6 +516,9 @@ void ScriptRuntime::releasePendingSlots() {
 }
 
 void ScriptRuntime::startEach() {
+  // The step's budget, shared by all its calls into JS (enter() arms none of its own).
+  inStep_ = true;
+  armBudget();
   releasePendingSlots();
   call(startEachFn_, {});
 }

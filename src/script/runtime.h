@@ -13,13 +13,16 @@
 
 #include <JavaScriptCore/JavaScript.h>
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/log_level.h"
+#include "core/watchdog.h"
 #include "engine/engine.h"
 #include "engine/menu.h"
 #include "render/image_library.h"
@@ -48,7 +51,14 @@ struct ScriptThrown : Base, ThrownByScript {
 
 struct RuntimeOptions {
   std::function<void(LogLevel, const std::string&)> log;
-  double stepTimeLimitSeconds = 20;  // a step running longer is stopped as a runaway
+  // A step, a load or a host call running longer is stopped as a runaway; resident memory over
+  // maxResidentBytes (0: no cap) stops the scriptal too. Both end any JS, eval'd or built-in,
+  // with an error no try/catch of the scriptal catches (see "Limits" below).
+  double stepTimeLimitSeconds = 20;
+  size_t maxResidentBytes = 0;
+  // The backstop for what the runtime cannot interrupt (a loop inside JavaScriptCore's native
+  // code, a blocking call): armed while JS runs. Not owned; none: no backstop.
+  Watchdog* watchdog = nullptr;
   // RenderAPI.command(which) of the scriptal (kCommandNewGroup, kCommandNextFrame, …): the
   // host's to act on; none ignores them.
   std::function<void(int command)> command;
@@ -93,8 +103,22 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // top-level code land here, and are drawn first in every frame.
   const CommandList& topLevelCalls() const { return topLevel_; }
 
+  // Limits: every call from C++ into JS (load, evaluate, a step's batches and hooks, a host's
+  // call) runs under JavaScriptCore's execution time limit, polled every kPollSeconds of CPU
+  // time. A step's calls share the budget armed at its start (startEach, until endEach); any
+  // other call gets a fresh one. True, and from then on every poll ends the scriptal, once the
+  // budget is spent or resident memory is over the cap; the reason and the scriptal's position
+  // are kept until the outermost call returns, which then throws a ScriptError with them,
+  // whether or not the scriptal caught what was thrown at it. Also asked by rewritten loops
+  // (__decoRunaway) through __native.limitReached.
+  bool limitReached(JSContextRef ctx);
+  // Text from a scriptal for the host (Engine.message, warning, error; an error's message) is
+  // cut to this many bytes.
+  static constexpr size_t kMaxMessageBytes = 64 * 1024;
+
   // EngineHooks.
   void startEach() override;
+  void endEach() override;
   void startEachRender(RenderAPI& api) override;
   void endEachRender(RenderAPI& api) override;
   // The Topology hooks (topology.js) call into JS only once a Topology was used.
@@ -161,6 +185,13 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
 
  private:
   void boot();
+  // Every call from C++ into JS: `body` makes it, setting its exception; a JS exception, or a
+  // limit reached meanwhile, is thrown as fail() does.
+  template <class Body>
+  JSValueRef enter(Body&& body);
+  void armTimeLimit();
+  void armBudget();  // a fresh budget: stepTimeLimitSeconds from now
+  static bool shouldTerminate(JSContextRef ctx, void* runtime);
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
@@ -186,6 +217,12 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   js::Protected pendingException_;              // the JS exception fail() threw last
   uint64_t pendingToken_ = 0, lastToken_ = 0;
   int passDepth_ = 0;
+  // Limits (limitReached): calls from C++ into JS under way, whether a step is, the budget's
+  // end, and why the scriptal is being stopped and where (the formatted error), once it is.
+  int entryDepth_ = 0;
+  bool inStep_ = false;
+  std::chrono::steady_clock::time_point deadline_;
+  std::optional<std::string> stop_;
   bool topologyActive_ = false;
   bool removingFromScript_ = false;
 

@@ -27,6 +27,8 @@ Vec.prototype.__neg = function () { return new Vec(-this.x, -this.y); };
 Vec.prototype.__eq = function (b) { return b instanceof Vec && b.x === this.x && b.y === this.y; };
 Vec.prototype.toString = function () { return "(" + this.x + "," + this.y + ")"; };
 var __decoTopLevelReturn = Object.freeze({});  // as src/script/js/errors.js defines it
+var __decoThrows = [];  // errors.js's __decoAt remembers the position; here every one is kept
+function __decoAt(value, file, line, column) { __decoThrows.push([value, file, line, column]); return value; }
 `;
 
 function makeCtx() {
@@ -254,6 +256,15 @@ test("comments, regex literals and strings untouched", () => {
   assert.match(lines[2], /\/\* \+ \*\//);
   assert.match(lines[2], /\/\/ - $/);
   assert.equal(run(src), "true x+y a+b-c x==y 2");
+});
+
+test("a throw passes its value through __decoAt with the statement's position", () => {
+  const src = "var caught;\ntry {\n  if (1) throw 42, 43\n} catch (e) { caught = e }\n" +
+              "try { (function () { throw { code: 7 } })() } catch (e) { caught += e.code }\nreturn caught";
+  ctx.__decoThrows = [];
+  assert.equal(run(src), 50);  // `throw 42, 43` throws 43: the whole expression, as before
+  assert.deepEqual(ctx.__decoThrows.map((t) => [typeof t[0] === "object" ? "object" : t[0], t[1], t[2], t[3]]),
+                   [[43, "t.js", 3, 10], ["object", "t.js", 5, 22]]);
 });
 
 test("line numbers preserved and mapped back", () => {

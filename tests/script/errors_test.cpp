@@ -91,17 +91,17 @@ TEST_F(ScriptErrors, NaNCoordinateIsReportedAtTheRenderCall) {
 
 TEST_F(ScriptErrors, EndlessLoopInProduceIsStoppedAsARunaway) {
   start(stepLimit(0.2));
-  load("spin.js", moduleSource("Spin", "  var i = 0;\n  @while (true) { i++; }", ""));
+  load("spin.js", moduleSource("Spin", "  var i = 0;\n  while (true) { i++; }", ""));
   std::string message = failure<ScriptError>([&] { step(); });
-  EXPECT_EQ(firstLine(message),
-            where("spin.js") + ": runaway script: a step ran longer than 0.2 s (stopped in the loop or function at line 4)");
+  // JavaScriptCore's stack at the stop has lines, no columns.
+  EXPECT_EQ(firstLine(message), path("spin.js") + ":4: runaway script: a step ran longer than 0.2 s");
   expectUsable();
 }
 
 TEST_F(ScriptErrors, EndlessLoopAtTopLevelIsStoppedAsARunaway) {
   start(stepLimit(0.2));
-  std::string message = failure<ScriptError>([&] { load("spin.js", "var x = 0;\n  @for (;;) { x++; }\n"); });
-  EXPECT_EQ(firstLine(message).rfind(where("spin.js") + ": runaway script:", 0), 0u) << message;
+  std::string message = failure<ScriptError>([&] { load("spin.js", "var x = 0;\n  for (;;) { x++; }\n"); });
+  EXPECT_EQ(firstLine(message).rfind(path("spin.js") + ":2: runaway script:", 0), 0u) << message;
   expectUsable();
 }
 

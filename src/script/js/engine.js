@@ -173,8 +173,16 @@
 
   // Called by the C++ runtime: a batch of produce or render calls (one module is a batch of one).
   var api = RenderAPI, isFrame = __decoIsFrame, setCurrentModule = __decoSetCurrentModule;
+  // A module's frame where the engine applies it (kApplyFrame): a Frame2 or Frame3, or none.
+  function frameOf(m, method) {
+    var f = m.frame;
+    if (f === undefined || f === null || isFrame(f)) return f;
+    throw __decoPlainError((globalThis.__decoMainFile ? __decoMainFile + ": " : "") + nameOf(m) + ".frame is " +
+                           describe(f) + ", not a Frame2 or Frame3 (the engine applies it before " + nameOf(m) +
+                           "." + method + ")");
+  }
   function render(m, applyFrame, byEnvironment) {
-    var f = applyFrame ? m.frame : undefined, framed = isFrame(f);
+    var f = applyFrame ? frameOf(m, "render") : undefined, framed = isFrame(f);
     if (framed) __decoApplyFrame(f);
     var r = byEnvironment ? m.render(api, 1) : m.render(api);
     if (framed) __decoPopFrame();
@@ -221,7 +229,7 @@
         call[CURRENT] = k;
         var m = current = modules[batch[2 * k]], own = m[method], r = 0;
         if (typeof own === "function" || typeof env.commonQuery === "function") {
-          __decoBeginEnvironmentModule(sink, m[ID], batch[2 * k + 1] & 1 ? m.frame : undefined);
+          __decoBeginEnvironmentModule(sink, m[ID], batch[2 * k + 1] & 1 ? frameOf(m, method) : undefined);
           try {
             r = typeof own === "function" ? callAgain(own.call(m, Engine, env), m, method)
                                           : callAgain(env.commonQuery(m, Engine), env, "commonQuery");
@@ -246,7 +254,6 @@
     }
   };
   globalThis.__decoStartEach = function () {
-    __decoArm();
     if (typeof globalThis.StartEach === "function") globalThis.StartEach();
   };
   globalThis.__decoStartEachRender = function () {
@@ -263,8 +270,7 @@
     var value = text.trim() !== "" && isFinite(Number(text)) ? Number(text) :
                 text === "true" ? true : text === "false" ? false : text;
     globalThis[name] = value;
-    __decoArm();  // variableUpdated gets a fresh time budget, whenever the host calls this
-    if (typeof globalThis.variableUpdated === "function") globalThis.variableUpdated(name);
+        if (typeof globalThis.variableUpdated === "function") globalThis.variableUpdated(name);
   };
 
   globalThis.Engine = Engine;

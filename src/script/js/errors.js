@@ -9,8 +9,6 @@ var __decoMaps = Object.create(null);
 // sends every global variable access through a path ~50x slower.)
 var __decoTopLevelReturn = Object.freeze({ toString: function () { return "top-level return"; } });
 var __decoBudget = 1000000;
-var __decoDeadline = Infinity;
-var __decoStepLimitMs = 20000;  // set by the host
 
 // A value as error messages name it: "abc" (cut at 40 characters), a function, an array, an
 // object, or the value itself (1, null, undefined).
@@ -22,26 +20,26 @@ function __decoDescribe(v) {
   return String(v);
 }
 
-// Starts the time budget of a step (or of loading a file).
-function __decoArm() {
-  __decoDeadline = Date.now() + __decoStepLimitMs;
-  __decoBudget = 1000000;
-}
-
-// Called by rewritten code when a loop or function has used up its budget of iterations.
+// Called by rewritten code when a loop or function has used up its budget of iterations: the
+// host's clock decides (ScriptRuntime::limitReached; Date.now is the scriptal's to replace). The
+// host reports the runaway, with its position, whether or not the scriptal catches this.
 function __decoRunaway(line) {
   __decoBudget = 1000000;
-  if (Date.now() <= __decoDeadline) return;
-  __decoDeadline = Infinity;
-  throw __decoPlainError("runaway script: a step ran longer than " + __decoStepLimitMs / 1000 +
-                         " s (stopped in the loop or function at line " + line + ")");
+  if (__native.limitReached()) throw __decoPlainError("stopped in the loop or function at line " + line);
+}
+
+// Rewritten `throw X` is `throw __decoAt(X, file, line, column)`: a thrown value that carries
+// no stack of its own (a number, a string, a plain object) is reported at that throw.
+var __decoThrownAt = null;
+function __decoAt(value, file, line, column) {
+  __decoThrownAt = { value: value, where: file + ":" + line + ":" + column };
+  return value;
 }
 
 function __decoCompile(source, name) {
   if (globalThis.__decoMainFile === undefined) globalThis.__decoMainFile = name;
   var result = decoRewrite(source, name);
   __decoMaps[name] = result.map;
-  __decoArm();
   return result.code;
 }
 
@@ -78,9 +76,30 @@ function __decoUserFrames(stack) {
   return frames;
 }
 
+// What a thrown value that is not an Error says: its message if it has one, else its JSON (a
+// plain object, an array) or its text, cut at 200 characters.
+function __decoThrownText(e) {
+  var text;
+  try {
+    if (e !== null && typeof e === "object" && typeof e.message === "string")
+      text = (typeof e.name === "string" && e.name ? e.name + ": " : "") + e.message;
+    else if (e !== null && typeof e === "object")
+      text = JSON.stringify(e);
+    if (typeof text !== "string") text = String(e);
+  } catch (failed) {
+    text = "a value that cannot be shown";
+  }
+  return "uncaught exception: " + (text.length > 200 ? text.slice(0, 200) + "…" : text);
+}
+
 function __decoFormatError(e) {
-  if (e === null || typeof e !== "object") return "uncaught exception: " + String(e);
+  var at = __decoThrownAt;
+  __decoThrownAt = null;
+  var thrownAt = at !== null && Object.is(at.value, e) ? at.where + ": " : "";
+  if (e === null || (typeof e !== "object" && typeof e !== "function")) return thrownAt + __decoThrownText(e);
   if (e.decoFile !== undefined) return e.message;  // a syntax error, formatted by the rewrite
+  if (!(e instanceof Error) && e.stack === undefined && e.sourceURL === undefined)
+    return thrownAt + __decoThrownText(e);
   var frames = __decoUserFrames(e.stack);
   var where = "";
   if (typeof e.sourceURL === "string" && e.sourceURL.indexOf("deco:") !== 0 && e.line !== undefined)

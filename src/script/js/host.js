@@ -17,7 +17,6 @@
 
   // The start of a click or stroke: the initial object's produce, under a fresh time budget.
   globalThis.__decoHostInteraction = function () {
-    __decoArm();
     if (initial !== null) initial.produce(Engine);
   };
 
@@ -29,7 +28,6 @@
   globalThis.__decoHostHook = function (name) {
     var f = globalThis[name];
     if (typeof f !== "function") return absent;
-    __decoArm();
     return f.apply(globalThis, Array.prototype.slice.call(arguments, 1));
   };
 })();

@@ -429,7 +429,6 @@
         r.target[r.key] = toVariable(r, value);
         var updated = panels[p].kind === "scriptal" ? panels[p].target.variableUpdated : undefined;
         if (typeof updated === "function") {
-          __decoArm();  // a fresh time budget, whenever the host calls this
           updated.call(panels[p].target, name);
         }
         return;

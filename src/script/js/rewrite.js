@@ -37,6 +37,8 @@
 //     gets `if (e === __decoTopLevelReturn) throw e;` at the start of its catch block (a
 //     parameterless `catch {` gets the parameter `(__deco_e)`), so the catch does not swallow
 //     the return; a catch with a destructuring parameter is left alone.
+//     `throw X` -> `throw __decoAt((X), "file", LINE, COL)` (the throw statement's position; the
+//     host's errors.js defines __decoAt, which returns X unchanged).
 //     Every original token stays on its original line; nothing is inserted across lines and no
 //     line terminator is added or removed, so line numbers are unchanged (columns shift).
 //     On a syntax error throws SyntaxError("file:line:col: message") with decoFile, decoLine,
@@ -264,6 +266,8 @@ function decoRewrite(source, fileName) {
       case "TryStatement":
         if (fnDepth === 0 && node.handler) { topLevelTry(node); return; }
         break;
+      case "ThrowStatement":
+        throwAt(node); return;
     }
     emitRange(node, node.start, null, null);
   }
@@ -384,6 +388,18 @@ function decoRewrite(source, fileName) {
       fill(scope);
       scope = outer;
     } else scope.n = save;
+  }
+
+  // ---- throw: the position of the statement, for values without a stack (errors.js) --------
+  // No line break may follow `throw`, so the call stays on the statement's line.
+  function throwAt(node) {
+    var arg = node.argument, at = node.start;
+    copy(node.start, arg.start);
+    ins("__decoAt((", at);
+    walk(arg);
+    ins("), " + JSON.stringify(String(fileName)) + ", " + node.loc.start.line + ", " +
+        (node.loc.start.column + 1) + ")", at);
+    copy(arg.end, node.end);
   }
 
   // ---- top-level return -------------------------------------------------------------------
