@@ -27,6 +27,7 @@ namespace {
 constexpr size_t kCommandBufferDoubles = 1 << 16;
 // How often JavaScriptCore asks shouldTerminate while one call into JS runs (CPU time).
 constexpr double kPollSeconds = 0.05;
+constexpr auto kMemoryReadInterval = std::chrono::milliseconds(10);
 
 std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -118,11 +119,14 @@ bool ScriptRuntime::shouldTerminate(JSContextRef ctx, void* runtime) {
 bool ScriptRuntime::limitReached(JSContextRef ctx) {
   if (stop_) return true;
   std::string reason;
+  auto now = std::chrono::steady_clock::now();
   // Outside a step and outside our calls the budget is stale (a call into JS that does not go
-  // through enter(): a conversion's toString, say); memory counts everywhere.
-  if ((entryDepth_ > 0 || inStep_) && std::chrono::steady_clock::now() > deadline_) {
+  // through enter(): a conversion's toString, say); memory counts everywhere, read at most
+  // every kMemoryReadInterval (a read of /proc costs as much as a call into JS).
+  if ((entryDepth_ > 0 || inStep_) && now > deadline_) {
     reason = runawayText(options_.stepTimeLimitSeconds);
-  } else if (options_.maxResidentBytes > 0) {
+  } else if (options_.maxResidentBytes > 0 && now - memoryReadAt_ >= kMemoryReadInterval) {
+    memoryReadAt_ = now;
     std::optional<size_t> resident = residentMemoryBytes(0);
     if (resident && *resident > options_.maxResidentBytes) reason = memoryText(*resident, options_.maxResidentBytes);
   }

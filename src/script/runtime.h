@@ -221,7 +221,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // end, and why the scriptal is being stopped and where (the formatted error), once it is.
   int entryDepth_ = 0;
   bool inStep_ = false;
-  std::chrono::steady_clock::time_point deadline_;
+  std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
   std::optional<std::string> stop_;
   bool topologyActive_ = false;
   bool removingFromScript_ = false;

@@ -10,6 +10,8 @@
 // point at the offending token. The '@' in each scriptal marks the expected position.
 #include <gtest/gtest.h>
 
+#include "core/resident_memory.h"
+#include "script/exposed_geometry.h"
 #include "script_test_support.h"
 
 namespace deco::test {
@@ -187,6 +189,142 @@ TEST_F(ScriptErrors, ColumnsStayRightAfterCallsTheRewriteInserted) {
     std::string message = failure<ScriptError>([&] { load("cols.js", vectors + c.line + "\n"); });
     EXPECT_EQ(firstLine(message), where("cols.js") + ": " + c.error) << c.line;
   }
+  expectUsable();
+}
+
+// ---- what the operator rewrite never sees (issue 12, item 4) -------------------------------
+
+TEST_F(ScriptErrors, LoopsTheRewriteNeverSeesAreRunawaysNoCatchCanStop) {
+  for (const char* spin : {
+           "eval(\"while (true) {}\");",
+           "new Function(\"for (;;) {}\")();",
+           "try { eval(\"for (;;) {}\"); } catch (e) {} Engine.message(\"escaped\");",
+           "Date.now = function () { return 0; }; for (;;) { try { for (;;) {} } catch (e) {} }",
+           "var o = { get g() { for (;;) {} } }; o.g;",
+           "(function () {}).constructor(\"while (true) {}\")();",
+       }) {
+    start(stepLimit(0.2));
+    load("spin.js", std::string("function Spin() {}\nSpin.prototype.produce = function () {\n  ") + spin +
+                        "\n};\nEngine.addModule(new Spin);\n");
+    std::string message = failure<ScriptError>([&] { step(); });
+    EXPECT_EQ(firstLine(message), path("spin.js") + ":3: runaway script: a step ran longer than 0.2 s") << spin;
+    for (const auto& [level, text] : logs_) EXPECT_NE(text, "escaped") << spin;
+    expectUsable();
+  }
+}
+
+TEST_F(ScriptErrors, ARunawayIsReportedEvenWhenTheScriptalCatchesItAndReturns) {
+  start(stepLimit(0.2));
+  load("catch.js",
+       "function M() {}\n"
+       "M.prototype.produce = function () {\n"
+       "  try { var i = 0; while (true) i++; } catch (e) { return kDontCallAgain; }\n"
+       "};\n"
+       "Engine.addModule(new M);\n");
+  std::string message = failure<ScriptError>([&] { step(); });
+  EXPECT_EQ(firstLine(message), path("catch.js") + ":3: runaway script: a step ran longer than 0.2 s");
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, EachStepAndEachHostCallHasABudgetOfItsOwn) {
+  start(stepLimit(0.3));
+  load("slow.js",
+       "function busy(ms) { var end = Date.now() + ms; while (Date.now() < end) {} }\n"
+       "function M() {}\n"
+       "M.prototype.produce = function () { busy(200); };\n"
+       "Engine.addModule(new M);\n");
+  for (int i = 0; i < 3; ++i) step();  // 0.6 s in all, 0.2 s a step
+  run("busy(200);");
+  run("busy(200);");
+  EXPECT_EQ(number("1"), 1);
+}
+
+TEST_F(ScriptErrors, WebAssemblyIsNotThere) { EXPECT_EQ(eval("typeof WebAssembly"), "undefined"); }
+
+TEST_F(ScriptErrors, ResidentMemoryOverTheCapStopsTheScriptal) {
+  RuntimeOptions options;
+  options.maxResidentBytes = residentMemoryBytes(0).value() + (size_t{64} << 20);
+  start(options);
+  std::string message = failure<ScriptError>([&] {
+    load("grow.js", "var a = [];\nfor (var i = 0; ; i++) a.push([i]);\n");
+  });
+  EXPECT_EQ(firstLine(message).rfind(path("grow.js") + ":2: resident memory ", 0), 0u) << message;
+  EXPECT_NE(firstLine(message).find(" over the limit of " + memorySizeText(options.maxResidentBytes) + " (--max-memory)"),
+            std::string::npos)
+      << message;
+  // Over the cap before any JS runs: no position in the scriptal, only its name.
+  start(options);
+  std::string big(size_t{80} << 20, 'x');
+  message = failure<ScriptError>([&] { load("late.js", "var a = 1;\n"); });
+  EXPECT_EQ(big.back(), 'x');
+  EXPECT_EQ(message.rfind(path("late.js") + ": resident memory ", 0), 0u) << message;
+}
+
+TEST_F(ScriptErrors, MessagesToTheHostAreCut) {
+  run("Engine.message(\"ab\".repeat(100000)); Engine.warning(\"short\");");
+  ASSERT_EQ(logs_.size(), 2u);
+  std::string head;
+  for (size_t i = 0; i < ScriptRuntime::kMaxMessageBytes; ++i) head += i % 2 ? 'b' : 'a';
+  EXPECT_EQ(logs_[0].second, head + "… (" + std::to_string(200000 - ScriptRuntime::kMaxMessageBytes) + " more characters)");
+  EXPECT_EQ(logs_[1].second, "short");
+  std::string message = failure<ScriptError>([&] { run("throw new Error(\"e\".repeat(1 << 20));"); });
+  EXPECT_LT(message.size(), ScriptRuntime::kMaxMessageBytes + 100);
+  EXPECT_NE(message.find(" more characters)"), std::string::npos);
+}
+
+// ---- positions (issue 12, item 14) ------------------------------------------------------------
+
+TEST_F(ScriptErrors, AThrownPrimitiveHasThePositionOfTheThrow) {
+  std::string message = failure<ScriptError>([&] { load("num.js", "var a = 1;\n  @throw 42;\n"); });
+  EXPECT_EQ(message, where("num.js") + ": uncaught exception: 42");
+  load("str.js", "function M() {}\nM.prototype.produce = function () {\n  if (true) @throw \"x\";\n};\nEngine.addModule(new M);\n");
+  message = failure<ScriptError>([&] { step(); });
+  EXPECT_EQ(message, where("str.js") + ": uncaught exception: x");
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, AThrownObjectSaysItsMessageOrItsJson) {
+  struct Case {
+    const char* thrown;
+    const char* said;
+  };
+  for (const Case& c : {Case{"{message: \"m\"}", "uncaught exception: m"},
+                        Case{"{name: \"Oops\", message: \"m\"}", "uncaught exception: Oops: m"},
+                        Case{"{x: 1, y: [2]}", "uncaught exception: {\"x\":1,\"y\":[2]}"},
+                        Case{"null", "uncaught exception: null"},
+                        Case{"undefined", "uncaught exception: undefined"}}) {
+    std::string message = failure<ScriptError>([&] { load("obj.js", std::string("var a = 1;\n@throw ") + c.thrown + ";\n"); });
+    EXPECT_EQ(message, where("obj.js") + ": " + c.said) << c.thrown;
+  }
+  // A caught throw leaves nothing behind for a later one: an error thrown by JSC has its own.
+  std::string message = failure<ScriptError>([&] {
+    load("later.js", "try { throw 7; } catch (e) {}\nnull@.x;\n");
+  });
+  EXPECT_EQ(firstLine(message), where("later.js") + ": TypeError: null is not an object (evaluating 'null.x')");
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, AFrameThatIsNotAFrameIsAnErrorNamingTheModule) {
+  for (const char* frame : {"{x: 1}", "3"}) {
+    start();
+    load("frame.js", std::string("function Leaf() { this.frame = ") + frame +
+                         "; }\nLeaf.prototype.render = function (api) { api.Circle(1); };\nEngine.addModule(new Leaf);\n");
+    std::string message = failure<ScriptError>([&] { step(); });
+    EXPECT_EQ(firstLine(message), path("frame.js") + ": Leaf.frame is " + (frame[0] == '{' ? "an object" : "3") +
+                                      ", not a Frame2 or Frame3 (the engine applies it before Leaf.render)");
+    expectUsable();
+  }
+}
+
+TEST_F(ScriptErrors, BoundaryErrorsNameTheFileOrTheScriptalNotAMadeUpPlace) {
+  write("square.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"4\" height=\"3\"/></svg>");
+  load("plain.js", "var a = 1;\n");
+  std::string message = failure<ScriptError>([&] { handExposedGeometry(runtime(), 0, path("square.svg"), "--boundary"); });
+  EXPECT_EQ(message, "--boundary: the scriptal exposes no geometry (it would call Engine.exposeGeometry(label, callback))");
+  load("callback.js", "Engine.exposeGeometry(\"Shape\", function (g) {\n  g.nosuch@();\n});\n");
+  message = failure<ScriptError>([&] { handExposedGeometry(runtime(), 0, path("square.svg"), "--boundary"); });
+  EXPECT_EQ(firstLine(message).rfind(where("callback.js") + ": TypeError: g.nosuch is not a function", 0), 0u) << message;
+  EXPECT_EQ(message.find("--boundary:"), std::string::npos) << message;
   expectUsable();
 }
 
