@@ -25,13 +25,14 @@ using Clock = std::chrono::steady_clock;
 json logMessage(LogLevel level, const std::string& text) {
   static const char* names[] = {"message", "warning", "error"};
   json m = {{"type", "log"}, {"level", names[static_cast<int>(level)]}, {"text", text}};
-  static const std::regex position(R"(^(.+?):(\d+):(\d+): )");
+  // file:line:col, or file:line (a runaway or memory stop: JavaScriptCore's stack has no columns).
+  static const std::regex position(R"(^(.+?):(\d+)(?::(\d+))?: )");
   std::smatch match;
   std::string first = text.substr(0, text.find('\n'));
   if (std::regex_search(first, match, position)) {
     m["file"] = match[1].str();
     m["line"] = std::stoi(match[2].str());
-    m["col"] = std::stoi(match[3].str());
+    if (match[3].matched) m["col"] = std::stoi(match[3].str());
   }
   return m;
 }
