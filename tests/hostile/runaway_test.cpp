@@ -4,8 +4,8 @@
 // the suite). Code the operator rewrite never sees (eval, new Function, a getter, a builtin's
 // loop), an overridden Date.now and WebAssembly are all stopped with the runaway message, exit
 // code 1 and no output file; resident memory over --max-memory likewise; Engine.message text is
-// capped, and control characters reach the terminal escaped. What even the time limit cannot
-// interrupt (a regular expression's native backtracking) is ended by the watchdog.
+// capped, and control characters reach the terminal escaped. (The watchdog, for what even the
+// time limit cannot interrupt, has tests of its own: tests/core/watchdog_test.cpp.)
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -99,14 +99,6 @@ TEST_F(Hostile, LoopInAGetterCalledFromProduceIsARunaway) {
 
 TEST_F(Hostile, LoopInToStringReachedByABuiltinIsARunaway) {
   expectRunaway("var o = { toString: function () { for (;;) {} } };\n[o, o].join(\",\");\n");
-}
-
-// A regular expression backtracking for ages inside JavaScriptCore's native matcher, where the
-// time limit is never asked: the watchdog ends the process.
-TEST_F(Hostile, CatastrophicRegexIsEndedByTheWatchdog) {
-  expectRunaway("var r = /^(a+)+$/.test(\"a\".repeat(40) + \"b\");\n");
-  EXPECT_TRUE(contains(deco("run hostile.js --step-timeout 1 -o out.svg").err,
-                       "hostile.js: runaway script: a step ran longer than 1 s (ended by the watchdog"));
 }
 
 TEST_F(Hostile, HugeArrayFillIsStopped) {
