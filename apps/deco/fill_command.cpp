@@ -90,6 +90,7 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
       ->check(wholeNumberIn(1, kMaxStepsOption));
   cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
       ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
+  cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
   o.access.addOptions(*cmd);
   return cmd;
@@ -130,6 +131,9 @@ void runFill(const FillOptions& o) {
   run.seed = o.seed;
   run.maxSteps = o.maxSteps;
   run.stepTimeoutSeconds = o.stepTimeout;
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
+  run.maxResidentBytes = watchdog->maxResidentBytes();
+  run.watchdog = watchdog.get();
   run.log = stderrLog(o.quiet);
   std::vector<std::string> inputs{o.pattern, o.mask, o.into};
   inputs.insert(inputs.end(), o.paths.begin(), o.paths.end());

@@ -66,6 +66,7 @@ struct RunOptions {
   bool quiet = false;
   bool normals = false;
   ScriptalAccess access;
+  std::string maxMemory;  // --max-memory; empty: the default
 };
 
 
@@ -148,9 +149,12 @@ class Progress {
   bool shown_ = false;
 };
 
-RuntimeOptions runtimeOptions(double stepTimeout, bool quiet, const ScriptalAccess& access, FilePolicy files) {
+RuntimeOptions runtimeOptions(double stepTimeout, bool quiet, Watchdog& watchdog, const ScriptalAccess& access,
+                              FilePolicy files) {
   RuntimeOptions options;
   options.stepTimeLimitSeconds = stepTimeout;
+  options.maxResidentBytes = watchdog.maxResidentBytes();
+  options.watchdog = &watchdog;
   options.log = stderrLog(quiet);
   options.files = std::move(files);
   options.environmentFolders = access.environmentFolders();
@@ -168,7 +172,8 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
 
 // --events: replays an events file through a Session (src/host/session.h) and writes the final
 // scene; --boundary holds the shapes its click events click into.
-void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output) {
+void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output,
+                  Watchdog& watchdog) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
   EventLog log = readEventFile(o.events, o.maxSteps);
   SessionOptions options;
@@ -176,6 +181,8 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   options.yDown = o.yDown;
   options.stepTimeLimitSeconds = o.stepTimeout;
   options.maxModules = o.maxModules;
+  options.maxResidentBytes = watchdog.maxResidentBytes();
+  options.watchdog = &watchdog;
   options.log = stderrLog(o.quiet);
   options.files = o.access.filePolicy(o.scriptal, {o.boundary, o.events});
   options.environmentFolders = o.access.environmentFolders();
@@ -204,16 +211,18 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
     checkFramePattern(o.frames);
     requireFolder(o.frames);
   }
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
 
   if (!o.events.empty()) {
-    replayEvents(o, out, obj, output);
+    replayEvents(o, out, obj, output, *watchdog);
     std::fflush(nullptr);
     std::_Exit(0);
   }
 
   Engine engine(EngineLimits{o.maxModules});
   engine.prng().reseed(o.seed);
-  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet, o.access, o.access.filePolicy(o.scriptal, {o.boundary})));
+  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet, *watchdog, o.access,
+                                                o.access.filePolicy(o.scriptal, {o.boundary})));
   // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
   // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
   // after the top level ran, each followed by variableUpdated(NAME).
@@ -247,7 +256,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
   progress.finish();
   if (untilIdle && engine.active())
-    std::cerr << "warning: " << o.scriptal << ": still growing after " << o.maxSteps
+    std::cerr << "warning: " << terminalText(o.scriptal) << ": still growing after " << o.maxSteps
               << " steps; stopped (raise --max-steps, or give --steps)\n";
   if (done == 0) {  // nothing was produced: still draw the initial state
     recorder.beginFrame();
@@ -262,11 +271,12 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal, const ScriptalAccess& access) {
+int check(const std::string& scriptal, const ScriptalAccess& access, const std::string& maxMemory) {
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, parseMaxMemory(maxMemory));
   Engine engine;
-  ScriptRuntime runtime(engine, runtimeOptions(20, false, access, access.filePolicy(scriptal, {})));
+  ScriptRuntime runtime(engine, runtimeOptions(20, false, *watchdog, access, access.filePolicy(scriptal, {})));
   runtime.load(scriptal);
-  std::cout << scriptal << ": ok\n";
+  std::cout << terminalText(scriptal) << ": ok\n";
   return 0;
 }
 
@@ -326,15 +336,17 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
   o.access.addOptions(*runCmd);
+  runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
-  std::string checked;
+  std::string checked, checkMaxMemory;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
   ScriptalAccess checkAccess;
   checkAccess.addOptions(*checkCmd);
+  checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp);
 
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
@@ -360,18 +372,18 @@ int main(int argc, char** argv) {
     }
     if (*studioCmd) return runStudio(studio);
     if (*sessionCmd) return runStudioSession(session);
-    return check(checked, checkAccess);
+    return check(checked, checkAccess, checkMaxMemory);
   } catch (const ScriptError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
   } catch (const EngineError& e) {  // reaches here through the runtime, already file:line:col
-    std::cerr << e.what() << "\n";
+    std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
-    std::cerr << "deco: " << e.what() << "\n";
+    std::cerr << "deco: " << terminalText(e.what()) << "\n";
     return kExitUsage;
   } catch (const CommandStreamError& e) {  // not a std::exception: would otherwise terminate
-    std::cerr << "deco: internal error: " << e.message << "\n";
+    std::cerr << "deco: internal error: " << terminalText(e.message) << "\n";
     return kExitScriptal;
   }
 }

@@ -65,6 +65,8 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
   ro.files = options_.files;
   ro.environmentFolders = options_.environmentFolders;
+  ro.maxResidentBytes = options_.maxResidentBytes;
+  ro.watchdog = options_.watchdog;
   Model* raw = m.get();
   ro.command = [raw](int command) {
     if (command == k::CommandNewGroup && raw->journal) raw->journal->point();

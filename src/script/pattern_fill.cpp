@@ -34,6 +34,8 @@ PatternFillResult recordPatternFill(const PatternFillRun& run) {
   options.stepTimeLimitSeconds = run.stepTimeoutSeconds;
   options.files = run.files;
   options.environmentFolders = run.environmentFolders;
+  options.maxResidentBytes = run.maxResidentBytes;
+  options.watchdog = run.watchdog;
   ScriptRuntime runtime(engine, options);
   enterPatternFill(runtime, run.area, run.pattern);
   // As deco run: a menu takes its values when it is made (before the top level draws), the
