@@ -24,7 +24,8 @@ export function parseArgs() {
 }
 
 // Starts the studio server (on `port`, 0: any free one); resolves with {url, stderr(), stop()}
-// once it printed its URL (its first line).
+// once it printed its URL (its first line). stop() ends it with SIGTERM and fails unless it
+// exits 0 (a server that crashed, or whose sanitizer found an error, fails the test).
 export function startStudio(deco, folders = [], port = 0) {
   const child = spawn(deco, ['studio', '--port', String(port), ...folders], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
@@ -37,7 +38,12 @@ export function startStudio(deco, folders = [], port = 0) {
       const url = /https?:\/\/\S+/.exec(line)?.[0];
       if (!url) { child.kill(); reject(new Error(`deco studio's first line is not a URL: ${line}`)); return; }
       child.removeAllListeners('exit');
-      resolve({ url, stderr: () => stderr, stop: () => new Promise((done) => { child.once('exit', done); child.kill('SIGTERM'); }) });
+      const stop = () => new Promise((done, fail) => {
+        const ended = (code, signal) => (code === 0 ? done() : fail(new Error(`deco studio ended with ${signal ?? `exit code ${code}`}; stderr:\n${stderr}`)));
+        if (child.exitCode !== null || child.signalCode !== null) ended(child.exitCode, child.signalCode);
+        else { child.once('close', ended); child.kill('SIGTERM'); }
+      });
+      resolve({ url, stderr: () => stderr, stop });
     });
   });
 }
