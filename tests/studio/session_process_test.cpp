@@ -133,6 +133,7 @@ class SessionProcessTest : public ::testing::Test {
     fs::remove_all(root_);
   }
   uint16_t port() const { return server_->port(); }
+  const std::string& token() const { return server_->token(); }
   void open(WsClient& ws, const std::string& path) {
     ws.send({{"type", "open"}, {"root", 1}, {"path", path}});
     ASSERT_TRUE(ws.until("opened")) << path;
@@ -170,12 +171,12 @@ class SessionProcessTest : public ::testing::Test {
 };
 
 TEST_F(SessionProcessTest, EachSessionIsAProcessOfItsOwn) {
-  WsClient a(port());
+  WsClient a(port(), token());
   ASSERT_TRUE(a.until("hello"));
   auto first = theSessionProcess();
   ASSERT_TRUE(first) << "one session process, a child of the server";
   EXPECT_NE(*first, getpid());
-  WsClient b(port());
+  WsClient b(port(), token());
   ASSERT_TRUE(b.until("hello"));
   std::vector<pid_t> both;
   for (int i = 0; i < 100 && both.size() != 2; ++i, std::this_thread::sleep_for(std::chrono::milliseconds(20)))
@@ -185,7 +186,7 @@ TEST_F(SessionProcessTest, EachSessionIsAProcessOfItsOwn) {
 }
 
 TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "grow.js");
   for (int stroke = 0; stroke < 3; ++stroke) {
     ws.send({{"type", "pointer"}, {"phase", "down"}, {"x", 1 + stroke}, {"y", 0.5}});
@@ -231,7 +232,7 @@ TEST_F(SessionProcessTest, ACrashedSessionComesBackWithItsSceneAndUndoHistory) {
 // After a reset the recording starts anew from the menu values of that moment: a restore opens
 // the scriptal with them.
 TEST_F(SessionProcessTest, AfterAResetARestoreKeepsTheMenuValues) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   ws.send({{"type", "open"}, {"root", 0}, {"path", "api/menus.js"}});
   ASSERT_TRUE(ws.until("opened"));
   ws.send({{"type", "menu"}, {"owner", "Initial"}, {"name", "iangle"}, {"value", 40}});
@@ -255,7 +256,7 @@ TEST_F(SessionProcessTest, AfterAResetARestoreKeepsTheMenuValues) {
 }
 
 TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSceneComesBack) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   open(ws, "hog.js");
   for (int i = 0; i < 3; ++i) {
     ws.send({{"type", "step"}});
@@ -302,7 +303,7 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
   StudioServer server(options);
   std::thread thread([&] { server.run(); });
   {
-    WsClient ws(server.port());
+    WsClient ws(server.port(), server.token());
     ws.send({{"type", "open"}, {"root", 0}, {"path", "grow.js"}});
     ASSERT_TRUE(ws.until("opened"));
     ws.send({{"type", "step"}});
@@ -336,7 +337,7 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
 TEST_F(SessionProcessTest, ClosingTheTabEndsItsProcess) {
   pid_t pid;
   {
-    WsClient ws(port());
+    WsClient ws(port(), token());
     open(ws, "grow.js");
     auto found = theSessionProcess();
     ASSERT_TRUE(found);
@@ -372,6 +373,7 @@ class StudioProcess {
     close(out[0]);
     EXPECT_TRUE(line.starts_with("http://127.0.0.1:")) << line;
     if (line.size() > 17) port_ = static_cast<uint16_t>(std::stoi(line.substr(17)));
+    if (size_t at = line.find("?token="); at != std::string::npos) token_ = line.substr(at + 7);
   }
   ~StudioProcess() {
     if (pid_ > 0 && !reaped_) {
@@ -381,6 +383,7 @@ class StudioProcess {
   }
   pid_t pid() const { return pid_; }
   uint16_t port() const { return port_; }
+  const std::string& token() const { return token_; }
   // The exit status within `seconds`, or nullopt (then it is killed).
   std::optional<int> waitFor(double seconds) {
     auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
@@ -405,13 +408,14 @@ class StudioProcess {
  private:
   pid_t pid_ = -1;
   uint16_t port_ = 0;
+  std::string token_;
   bool reaped_ = false;
 };
 
 TEST(StudioSessionProcesses, SigtermEndsTheServerAndARunawaySessionPromptly) {
   fs::path folder = test::makeTestFolder();
   StudioProcess studio(folder);
-  WsClient ws(studio.port());
+  WsClient ws(studio.port(), studio.token());
   pid_t session = studio.runaway(ws);
   ASSERT_GT(session, 0);
   auto sent = Clock::now();
@@ -427,7 +431,7 @@ TEST(StudioSessionProcesses, SigtermEndsTheServerAndARunawaySessionPromptly) {
 TEST(StudioSessionProcesses, ASessionDoesNotOutliveItsServer) {
   fs::path folder = test::makeTestFolder();
   StudioProcess studio(folder);
-  WsClient ws(studio.port());
+  WsClient ws(studio.port(), studio.token());
   pid_t session = studio.runaway(ws);
   ASSERT_GT(session, 0);
   ASSERT_EQ(kill(studio.pid(), SIGKILL), 0);  // no chance to clean up
@@ -440,7 +444,7 @@ TEST(StudioSessionProcesses, ASessionDoesNotOutliveItsServer) {
 TEST(StudioSessionProcesses, MaxMemoryCapsTheSessionsOfDecoStudio) {
   fs::path folder = test::makeTestFolder();
   StudioProcess studio(folder, "hog.js", kHog, {"--max-memory", "300M", "--step-timeout", "10"});
-  WsClient ws(studio.port());
+  WsClient ws(studio.port(), studio.token());
   ASSERT_TRUE(ws.until("opened"));
   for (int i = 0; i < 4; ++i) ws.send({{"type", "step"}});
   auto log = ws.until("log", 60);

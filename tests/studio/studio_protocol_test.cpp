@@ -241,7 +241,7 @@ TEST_F(StudioServerTest, MalformedMessagesGetErrorsAndTheSessionGoesOn) {
 
 // Issue 12, item 9: within the 1 MiB cap a message can nest 500 000 levels deep.
 TEST_F(StudioServerTest, DeeplyNestedMessagesGetAnErrorAndTheSessionGoesOn) {
-  WsClient ws(port());
+  WsClient ws(port(), token());
   ASSERT_TRUE(ws.until("hello"));
   open(ws, "grow.js");
   const size_t depth = 100'000;

@@ -28,6 +28,7 @@ class TestStudio {
     options.port = 0;
     options.roots = std::move(roots);
     options.stepTimeLimitSeconds = 1;
+    options.sessionBinary = DECO_BINARY;  // the sessions' processes run `deco studio-session`
     server_ = std::make_unique<StudioServer>(options);
     thread_ = std::thread([this] { server_->run(); });
   }
