@@ -19,25 +19,45 @@
 namespace deco {
 namespace {
 
-// True once the process blocks SIGTERM (its SigBlk mask in /proc/PID/status), false when it
-// has not within 10 s or is gone.
-bool blocksSigterm(pid_t pid) {
+// Where the process is with SIGTERM (its /proc/PID/status): Blocked while deco waits for the
+// server's handler (from .preinit_array on), Caught once the handler is in place; Default before
+// deco's own code runs (the dynamic loader), or Gone.
+enum class Sigterm { Default, Blocked, Caught, Gone };
+Sigterm sigtermState(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  bool blocked = false, caught = false, read = false;
+  while (std::getline(status, line)) {
+    auto bit = [&](const char* field) {
+      return line.starts_with(field) && (std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1) & 1);
+    };
+    read = true;
+    blocked = blocked || bit("SigBlk:");
+    caught = caught || bit("SigCgt:");
+  }
+  if (!read) return Sigterm::Gone;
+  return blocked ? Sigterm::Blocked : caught ? Sigterm::Caught : Sigterm::Default;
+}
+
+// Waits (10 s at most) until deco's own code has SIGTERM in hand: blocked or caught.
+Sigterm waitUntilInHand(pid_t pid) {
   auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  Sigterm state = Sigterm::Default;
   while (std::chrono::steady_clock::now() < deadline) {
-    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-    std::string line;
-    while (std::getline(status, line))
-      if (line.starts_with("SigBlk:") && (std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1) & 1)) return true;
-    if (!status.eof()) return false;
+    state = sigtermState(pid);
+    if (state != Sigterm::Default) return state;
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
-  return false;
+  return state;
 }
 
 TEST(StudioSignals, SigtermAtStartUpIsACleanStop) {
+  int blockedSeen = 0;
   for (int i = 0; i < 20; ++i) {
     test::StudioProcess studio({.readUrl = false});
-    ASSERT_TRUE(blocksSigterm(studio.pid())) << "deco does not block SIGTERM at start-up";
+    Sigterm state = waitUntilInHand(studio.pid());
+    ASSERT_TRUE(state == Sigterm::Blocked || state == Sigterm::Caught) << "deco never took SIGTERM in hand";
+    blockedSeen += state == Sigterm::Blocked;
     // From at once to well after start-up (the server is listening after ~50 ms).
     std::this_thread::sleep_for(std::chrono::milliseconds(i * 4));
     kill(studio.pid(), SIGTERM);
@@ -47,6 +67,9 @@ TEST(StudioSignals, SigtermAtStartUpIsACleanStop) {
         << (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                 : "exit " + std::to_string(WEXITSTATUS(status)));
   }
+  // The blocked window lasts a few ms (until the server's handler is in place): a loaded machine
+  // may step over it now and then, never in all twenty starts unless deco does not block.
+  EXPECT_GT(blockedSeen, 0) << "deco does not block SIGTERM at start-up";
 }
 
 TEST(StudioSignals, SigtermStillEndsDecoRun) {
