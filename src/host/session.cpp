@@ -361,6 +361,15 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
     g.shift = event.shift, g.control = event.ctrl, g.alt = event.alt, g.meta = event.meta;
     return g;
   };
+  // A file an event names is read from the events file's folder, never outside it (an events
+  // file is input from anywhere, like a scriptal): `../` and links out of the folder are refused.
+  auto eventFile = [&]() {
+    FilePolicy inFolder;
+    inFolder.allowReadingFolder(folder.empty() ? std::filesystem::path(".") : folder);
+    std::filesystem::path file = folder / *event.file;
+    inFolder.checkRead(file, "the events file's \"file\"");
+    return file;
+  };
   switch (event.type) {
     case T::PointerDown: pointer(gui(GuiEvent::Type::PointerDown), event.t); break;
     case T::PointerMove: pointer(gui(GuiEvent::Type::PointerMove), event.t); break;
@@ -378,11 +387,11 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
     }
     case T::Symbol:
       if (event.svg) replaceSymbolSvg(event.index, *event.svg, event.color, event.t);
-      else replaceSymbol(event.index, event.file ? std::optional(folder / *event.file) : std::nullopt, event.color, event.t);
+      else replaceSymbol(event.index, event.file ? std::optional(eventFile()) : std::nullopt, event.color, event.t);
       break;
     case T::Shapes:
       if (event.svg) loadShapesSvg(*event.svg, event.t);
-      else loadShapes(folder / *event.file, event.t);
+      else loadShapes(eventFile(), event.t);
       break;
     case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
     case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;
