@@ -9,6 +9,8 @@
 #include <regex>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace deco {
 
 std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& assignments) {
@@ -62,6 +64,7 @@ std::unique_ptr<Watchdog> startWatchdog(const std::string& scriptal, size_t maxR
     std::string line = terminalText(scriptal + ": " + verdict) + "\n";
     std::fwrite(line.data(), 1, line.size(), stderr);
     std::fflush(stderr);
+    removeUnfinishedOutputs();  // the output being written, if any: a failed run leaves nothing
     _exit(1);
   };
   return std::make_unique<Watchdog>(std::move(options));

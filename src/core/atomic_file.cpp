@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -14,6 +16,18 @@ namespace deco {
 namespace {
 
 constexpr int kNameAttempts = 100;
+
+// The temporary files being written, for removeUnfinishedOutputs.
+std::mutex unfinishedMutex;
+std::set<std::string>& unfinished() {
+  static std::set<std::string> paths;
+  return paths;
+}
+void track(const std::string& tmp, bool writing) {
+  std::lock_guard lock(unfinishedMutex);
+  if (writing) unfinished().insert(tmp);
+  else unfinished().erase(tmp);
+}
 
 std::runtime_error cannotWrite(const std::filesystem::path& path, int error) {
   return std::runtime_error(path.string() + ": cannot write: " + std::strerror(error));
@@ -28,7 +42,10 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
     std::snprintf(suffix, sizeof suffix, ".tmp-%d-%08x", static_cast<int>(::getpid()), static_cast<unsigned>(random()));
     tmp_ = path_.string() + suffix;
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd_ >= 0) return;
+    if (fd_ >= 0) {
+      track(tmp_, true);
+      return;
+    }
     if (errno != EEXIST) break;  // EEXIST: a file or a planted link has that name: try another
   }
   int error = errno;
@@ -39,7 +56,10 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
 AtomicFile::~AtomicFile() {
   if (committed_) return;
   if (fd_ >= 0) ::close(fd_);
-  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  if (!tmp_.empty()) {
+    ::unlink(tmp_.c_str());
+    track(tmp_, false);
+  }
 }
 
 void AtomicFile::write(std::string_view bytes) {
@@ -57,6 +77,13 @@ void AtomicFile::commit() {
   if (::close(fd) != 0) throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) throw cannotWrite(path_, errno);
   committed_ = true;
+  track(tmp_, false);
+}
+
+void removeUnfinishedOutputs() {
+  std::lock_guard lock(unfinishedMutex);
+  for (const std::string& tmp : unfinished()) ::unlink(tmp.c_str());
+  unfinished().clear();
 }
 
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {

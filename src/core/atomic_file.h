@@ -32,6 +32,11 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Removes the temporary file of every AtomicFile neither committed nor destroyed yet: for a
+// process about to end at once (_exit: the watchdog's stop of a runaway or a memory overrun in
+// the middle of writing an output), so that it leaves no <path>.tmp-* behind. Thread-safe.
+void removeUnfinishedOutputs();
+
 // Writes `bytes` to `path` atomically.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 

@@ -81,5 +81,20 @@ TEST_F(AtomicOutput, TheModeIs0666LessTheUmaskAndAFailureLeavesNothing) {
   EXPECT_THROW(writeFileAtomically(dir_ / "no-folder" / "c.txt", "x"), std::runtime_error);
 }
 
+// The watchdog ends a runaway with _exit, destructors unrun: it removes the temporary file of an
+// output being written first (removeUnfinishedOutputs), so not even a <out>.tmp-* is left.
+TEST_F(AtomicOutput, UnfinishedOutputsAreRemovedBeforeAnAbruptExit) {
+  AtomicFile writing(dir_ / "out.svg");
+  writing.write("<svg");
+  AtomicFile done(dir_ / "done.svg");
+  done.write("<svg/>");
+  done.commit();
+  ASSERT_TRUE(fs::exists(writing.temporaryPath()));
+  removeUnfinishedOutputs();
+  EXPECT_FALSE(fs::exists(writing.temporaryPath()));
+  EXPECT_EQ(slurp(dir_ / "done.svg"), "<svg/>");  // a committed output stays
+  EXPECT_FALSE(fs::exists(dir_ / "out.svg"));
+}
+
 }  // namespace
 }  // namespace deco::test
