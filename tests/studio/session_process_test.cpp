@@ -18,6 +18,7 @@
 
 #include "studio/http_server.h"
 #include "studio_client.h"
+#include "studio_scriptals.h"
 #include "../support/test_folder.h"
 
 namespace deco {
@@ -25,19 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::kGrow;
+using test::kLoop;
 using test::WsClient;
 using Clock = std::chrono::steady_clock;
-
-const char* kGrow = R"(// grow.js — one line more every step, up to 300
-function Seg(i) { this.i = i }
-Seg.prototype.produce = function (engine) {
-  if (this.i < 300) engine.addModule(new Seg(this.i + 1))
-  return kDontCallAgain
-}
-Seg.prototype.render = function (api) { api.Line(this.i, 0, this.i, 1) }
-Engine.addModule(new Seg(0))
-Engine.setSceneBBox(0, 300, 0, 1)
-)";
 
 // Its fourth step holds on to 20 × 80 MB (touched, so resident): past a 300 MB cap within a few
 // hundred ms, and bounded should the cap fail.
@@ -52,13 +44,6 @@ Seg.prototype.produce = function (engine) {
 Seg.prototype.render = function (api) { api.Line(this.i, 0, this.i, 1) }
 Engine.addModule(new Seg(0))
 Engine.setSceneBBox(0, 10, 0, 1)
-)";
-
-const char* kLoop = R"(// loop.js — a produce that never ends
-function M() {}
-M.prototype.produce = function () { for (;;) {} }
-M.prototype.render = function (api) { api.Line() }
-Engine.addModule(new M())
 )";
 
 // The processes whose parent is `parent` and whose command line has `studio-session`.

@@ -18,6 +18,7 @@
 #include "studio/studio_fill.h"
 #include "studio/studio_session.h"
 #include "studio_client.h"
+#include "studio_scriptals.h"
 #include "../support/test_folder.h"
 
 namespace deco {
@@ -25,26 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::kGrow;
+using test::kLoop;
 using test::WsClient;
 namespace beast = boost::beast;
-
-const char* kGrow = R"(// grow.js — one line more every step, up to 300
-function Seg(i) { this.i = i }
-Seg.prototype.produce = function (engine) {
-  if (this.i < 300) engine.addModule(new Seg(this.i + 1))
-  return kDontCallAgain
-}
-Seg.prototype.render = function (api) { api.Line(this.i, 0, this.i, 1) }
-Engine.addModule(new Seg(0))
-Engine.setSceneBBox(0, 300, 0, 1)
-)";
-
-const char* kLoop = R"(// loop.js — a produce that never ends
-function M() {}
-M.prototype.produce = function () { for (;;) {} }
-M.prototype.render = function (api) { api.Line() }
-Engine.addModule(new M())
-)";
 
 uint32_t u32At(const std::string& bytes, size_t at) {
   uint32_t v;
