@@ -31,7 +31,7 @@ struct StudioServerOptions {
   bool handleSignals = false;
   // The deco binary that runs the sessions (`deco studio-session`); empty: this process's own.
   std::filesystem::path sessionBinary;
-  size_t maxMemoryBytes = 0;  // resident, per session process; 0: defaultMaxMemoryBytes()
+  size_t maxMemoryBytes = 0;  // resident, per session process; 0: defaultMaxResidentBytes()
 };
 
 class StudioServer {

@@ -61,13 +61,6 @@ std::string describeEnd(int status) {
 
 }  // namespace
 
-size_t defaultMaxMemoryBytes() {
-  long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
-  size_t cap = size_t{8} << 30;
-  if (pages > 0 && pageSize > 0) cap = std::min(cap, static_cast<size_t>(pages) / 4 * 3 * static_cast<size_t>(pageSize));
-  return cap;
-}
-
 SessionProcess::SessionProcess(net::io_context& ioc, SessionProcessOptions options, Deliver deliver)
     : ioc_(ioc), options_(std::move(options)), deliver_(std::move(deliver)), socket_(ioc), timer_(ioc) {
   // A fresh folder only this user can enter (mkdtemp: 0700, an unpredictable name), so nobody

@@ -31,13 +31,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/watchdog.h"
 #include "studio/client_message.h"
 #include "studio/session_frames.h"
 
 namespace deco {
-
-// The default of `deco studio --max-memory`: ¾ of the physical memory, at most 8 GiB.
-size_t defaultMaxMemoryBytes();
 
 struct SessionProcessOptions {
   std::filesystem::path binary;  // the deco binary; empty: this process's own (/proc/self/exe)
@@ -46,7 +44,7 @@ struct SessionProcessOptions {
   std::vector<std::filesystem::path> environmentFolders;  // deco studio --env-path
   std::optional<std::pair<size_t, std::string>> initial;
   double stepTimeLimitSeconds = 2;
-  size_t maxMemoryBytes = defaultMaxMemoryBytes();
+  size_t maxMemoryBytes = defaultMaxResidentBytes();  // --max-memory, per session
   // A process that sends nothing for stepTimeLimitSeconds + graceSeconds is stopped (an idle
   // one sends a sign of life at least every ~300 ms); not during a pattern fill or an export.
   double graceSeconds = 5;

@@ -18,7 +18,7 @@ struct StudioCommand {
   std::string open;
   std::vector<std::string> folders;
   double stepTimeout = 2;
-  uint64_t maxMemory = 0;  // bytes; 0: defaultMaxMemoryBytes()
+  uint64_t maxMemory = 0;  // bytes; 0: defaultMaxResidentBytes()
   std::vector<std::string> envPath;
 };
 
