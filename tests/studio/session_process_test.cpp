@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -301,8 +302,12 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
     ASSERT_TRUE(stepIs2());
     auto pid = theSessionProcess();
     ASSERT_TRUE(pid);
+    // The journal reaches the server just after the state the page sees: let it arrive, so that
+    // what is stopped is a session whose step 2 is journaled.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(kill(*pid, SIGSTOP), 0);
     auto stopped = Clock::now();
+    size_t passed = ws.seen.size();  // the restored session's state may come before its log
     auto log = ws.until("log", 15);
     double seconds = std::chrono::duration<double>(Clock::now() - stopped).count();
     ASSERT_TRUE(log);
@@ -311,7 +316,9 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
     EXPECT_NE(text.find("restored the last good scene"), std::string::npos) << text;
     EXPECT_GT(seconds, 5) << "not before the step budget (0.5 s) and the grace (5 s)";
     EXPECT_LT(seconds, 12);
-    EXPECT_TRUE(stepIs2()) << "the restored scene is that of step 2";
+    bool restoredAtStep2 = std::any_of(ws.seen.begin() + static_cast<std::ptrdiff_t>(passed), ws.seen.end(),
+                                       [](const json& m) { return m["type"] == "state" && m["step"] == 2; });
+    EXPECT_TRUE(restoredAtStep2 || stepIs2()) << "the restored scene is that of step 2";
     EXPECT_TRUE(gone(*pid, 1));
   }
   server.stop();
