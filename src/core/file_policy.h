@@ -2,8 +2,9 @@
 // so their file calls (Engine.evalFile, Geometry.load, Image.load and save, MeshLoader.load, an
 // environment's setBoundary(file)) reach only what the host granted: folders (with everything
 // under them) and single files to read, folders to write. A path is checked after every symlink
-// in it is resolved (std::filesystem::weakly_canonical), so `../` and links that lead out of a
-// granted folder are refused. A refusal is a FileRefused naming the call, the path, the rule, what
+// in it is resolved as the kernel would (also a link whose target does not exist yet, which
+// std::filesystem::weakly_canonical leaves alone), so `../` and links that lead out of a granted
+// folder are refused. A refusal is a FileRefused naming the call, the path, the rule, what
 // is allowed and how the user allows more (the host's hint, e.g. "use --allow-write DIR").
 // A default FilePolicy grants nothing.
 #pragma once
