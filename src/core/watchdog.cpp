@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/atomic_file.h"
 #include "core/resident_memory.h"
 
 namespace deco {
@@ -43,6 +44,7 @@ Watchdog::Watchdog(Options options) : options_(std::move(options)) {
     options_.onOverrun = [](const std::string& verdict) {
       std::fprintf(stderr, "%s\n", verdict.c_str());
       std::fflush(stderr);
+      removeUnfinishedOutputs();  // as the CLI's handler: no <out>.tmp-* is left behind
       _exit(1);
     };
   thread_ = std::thread([this] { watch(); });

@@ -35,8 +35,8 @@ class Watchdog {
     size_t maxResidentBytes = 0;  // 0: no memory cap
     double graceSeconds = 2;      // how long past a deadline before the watchdog acts
     double memoryGraceSeconds = 0.5;  // how long over the memory cap
-    // Called once, on the watchdog's thread, with the verdict; the default prints it on stderr
-    // and ends the process with exit code 1.
+    // Called once, on the watchdog's thread, with the verdict; the default prints it on stderr,
+    // removes unfinished outputs (removeUnfinishedOutputs) and ends the process with exit code 1.
     std::function<void(const std::string& verdict)> onOverrun;
   };
   explicit Watchdog(Options options);
