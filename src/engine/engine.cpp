@@ -1,69 +1,19 @@
 #include "engine/engine.h"
 
 #include <limits>
-#include <unordered_map>
 #include <utility>
 
+#include "core/at_scope_exit.h"
 #include "engine/constants.h"
-#include "render/bounds.h"
+#include "engine/engine_internal.h"
+#include "engine/symmetry_render.h"
 #include "render/tee.h"
 
 namespace deco {
 
-struct Engine::Entry {
-  std::unique_ptr<Module> module;
-  ModuleId id = 0;
-  bool removed = false;
-  bool callProduce = true;
-  bool callRender = true;     // its last render asked to be called again
-  bool renderEnabled = true;  // setModuleParameter(m, kCall, kRender, 0|1)
-  bool pending = false;  // created during a pass, waiting in insertedAfter / appended_
-  uint64_t producedStep = std::numeric_limits<uint64_t>::max();
-  int applyFrame = -1;  // -1: follow the engine's kApplyFrame
-  bool saveRenderCalls = true;
-  bool dontUndo = false;
-  bool hasSaved = false;
-  CommandList saved;
-  std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
-  std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
-  ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
-  std::unique_ptr<Symmetry> group;     // set when it is a symmetry
-};
-
-// What a render pass knows of its symmetries: their members in list order, and the copies of
-// each, worked out once.
-struct Engine::SymmetryCopies {
-  std::optional<std::vector<Frame>> matrices;
-  std::optional<Bounds2> motif;  // around the members' drawing, in the symmetry's parent's coordinates
-};
-struct Engine::SymmetryPass {
-  std::unordered_map<ModuleId, std::vector<Entry*>> members;
-  std::unordered_map<ModuleId, SymmetryCopies> copies;
-};
-
 namespace {
 
-// Runs `f` when the scope ends, also when a module's method threw.
-template <class F>
-struct AtScopeExit {
-  F f;
-  ~AtScopeExit() { f(); }
-};
-template <class F>
-AtScopeExit(F) -> AtScopeExit<F>;
-
 bool flag(double v) { return v != 0; }
-
-// A call the engine makes into an environment on its own (no scriptal call is running, so the
-// error has no file:line): the environment's error becomes an EngineError naming it and the call.
-template <class F>
-void callEnvironment(const Environment& env, const char* call, F&& f) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    throw EngineError(env.objectName() + " (" + call + "): " + e.what());
-  }
-}
 
 }  // namespace
 
@@ -611,169 +561,6 @@ void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
 ModuleId Engine::moduleSymmetry(ModuleId member) const {
   const Entry* s = symmetryOf(entry(member));
   return s ? s->id : 0;
-}
-
-void Engine::renderSymmetryMembers(SymmetryPass& pass) {
-  CommandList discarded;
-  Recorder nowhere(discarded);  // members draw into their saved calls only
-  for (size_t i = 0; i < order_.size() && !stopPass_;) {
-    Entry* e = order_[i];
-    if (e->removed || !symmetryOf(*e) || !e->module->hasRender() || !wantsRenderCall(*e)) {
-      ++i;
-    } else if (ModuleBatcher* batcher = e->module->batcher()) {
-      i = renderRun(i, *batcher, nowhere, true);
-    } else {
-      renderModule(*e, nowhere);
-      ++i;
-    }
-    if (discarded.data.size() > (1u << 16)) {  // keep the recorder's state, drop the calls
-      nowhere.state();
-      discarded.clear();
-      nowhere.retarget(discarded);
-    }
-  }
-  for (Entry* e : order_)
-    if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
-}
-
-// The copies' matrices, and the box around the members' drawing (needed by tilings only, so
-// it is measured only for them and for the symmetries inside them).
-const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
-  SymmetryCopies& copies = pass.copies[s.id];
-  if (copies.matrices) return *copies.matrices;
-  if (!s.group->isTiling()) return copies.matrices.emplace(s.group->matrices());
-  if (!sceneBBox_)
-    throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
-                      ") clips its copies to the scene's window: call Engine.setSceneBBox first");
-  Bounds2 window;
-  window.add(sceneBBox_->min.xy());
-  window.add(sceneBBox_->max.xy());
-  Bounds2 motif = symmetryMotif(s, pass);
-  try {
-    return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
-  } catch (const SymmetryError& e) {
-    throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
-  }
-}
-
-Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
-  if (const auto& known = pass.copies[s.id].motif) return *known;
-  Bounds2 motif;
-  auto add = [&motif](const Bounds2& b) {
-    if (!b.empty()) motif.add(b.min), motif.add(b.max);
-  };
-  for (Entry* m : pass.members[s.id]) {
-    if (m->hasSaved && !m->group) add(geometryBounds(m->saved, images_.get()));
-    if (!m->group) continue;
-    Bounds2 inner = symmetryMotif(*m, pass);
-    if (inner.empty()) continue;
-    for (const Frame& f : symmetryMatrices(*m, pass))
-      for (Vector2 c : {inner.min, inner.max, Vector2{inner.min.x, inner.max.y}, Vector2{inner.max.x, inner.min.y}})
-        motif.add(f.applyToPoint({c.x, c.y, 0}).xy());
-  }
-  return *(pass.copies[s.id].motif = motif);
-}
-
-void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
-  const std::vector<Entry*>& members = pass.members[s.id];
-  if (members.empty()) return;
-  const std::vector<Frame>& matrices = symmetryMatrices(s, pass);
-  std::string id = "deco-symmetry-" + std::to_string(s.id);
-  for (size_t k = 0; k < matrices.size(); ++k) {
-    api.pushMatrix();
-    api.multMatrix(matrices[k]);
-    if (k > 0) {
-      api.drawInstance(id);
-    } else {
-      api.beginInstance(id);
-      for (Entry* m : members) {
-        if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
-      }
-      api.endInstance();
-    }
-    api.popMatrix();
-  }
-}
-
-// --- undo: detached modules ---
-
-struct DetachedModules::Item {
-  std::unique_ptr<Engine::Entry> entry;
-  ModuleId after = 0;  // the live module that preceded it in the list, 0 for none
-};
-
-DetachedModules::DetachedModules() = default;
-DetachedModules::~DetachedModules() = default;
-DetachedModules::DetachedModules(DetachedModules&&) noexcept = default;
-DetachedModules& DetachedModules::operator=(DetachedModules&&) noexcept = default;
-size_t DetachedModules::size() const { return items_.size(); }
-
-DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
-  if (inPass_) throw EngineError("modules cannot be detached during a pass");
-  rebuildOrder();
-  std::unordered_map<ModuleId, bool> wanted;
-  for (ModuleId id : ids)
-    if (find(id)) wanted[id] = true;
-  DetachedModules out;
-  std::vector<Entry*> kept;
-  kept.reserve(order_.size());
-  ModuleId previous = 0;
-  for (Entry* e : order_) {
-    if (!wanted.count(e->id)) {
-      kept.push_back(e);
-      previous = e->id;
-      continue;
-    }
-    out.items_.push_back({std::move(entries_[e->id]), previous});
-  }
-  order_ = std::move(kept);
-  live_ -= out.items_.size();
-  for (const auto& item : out.items_) {
-    if (hooks_) hooks_->moduleRemoved(item.entry->id);
-    for (auto& slot : environments_)
-      callEnvironment(*slot.environment, "suspendModule", [&] { slot.environment->suspendModule(item.entry->id); });
-  }
-  return out;
-}
-
-void Engine::reattachModules(DetachedModules&& detached) {
-  if (inPass_) throw EngineError("modules cannot be reattached during a pass");
-  rebuildOrder();
-  std::unordered_map<ModuleId, std::vector<Entry*>> following;  // by the module they follow
-  std::vector<Entry*> orphans;                                  // it is gone: to the end
-  std::vector<ModuleId> restored;
-  for (auto& item : detached.items_) {
-    Entry* e = item.entry.get();
-    restored.push_back(e->id);
-    entries_[e->id] = std::move(item.entry);
-    (item.after == 0 || find(item.after) ? following[item.after] : orphans).push_back(e);
-  }
-  detached.items_.clear();
-  std::vector<Entry*> order;
-  order.reserve(order_.size() + restored.size());
-  auto emit = [&](ModuleId after) {
-    auto it = following.find(after);
-    if (it != following.end()) order.insert(order.end(), it->second.begin(), it->second.end());
-  };
-  emit(0);
-  for (Entry* e : order_) {
-    order.push_back(e);
-    emit(e->id);
-  }
-  order.insert(order.end(), orphans.begin(), orphans.end());
-  order_ = std::move(order);
-  live_ += restored.size();
-  for (ModuleId id : restored)
-    for (auto& slot : environments_)
-      callEnvironment(*slot.environment, "resumeModule", [&] { slot.environment->resumeModule(id); });
-}
-
-void Engine::discardModules(DetachedModules&& detached) {
-  for (const auto& item : detached.items_)
-    for (auto& slot : environments_)
-      callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry->id); });
-  detached.items_.clear();
 }
 
 }  // namespace deco

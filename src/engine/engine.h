@@ -53,6 +53,7 @@
 
 #include "core/prng.h"
 #include "deco/environment.h"
+#include "engine/detached_modules.h"
 #include "engine/module.h"
 #include "engine/symmetry.h"
 #include "render/command_list.h"
@@ -81,24 +82,6 @@ class EngineHooks {
   // A module left the engine (removeModule), or all did (clearModules: every id below `end`).
   virtual void moduleRemoved(ModuleId) {}
   virtual void modulesCleared(ModuleId end) { (void)end; }
-};
-
-// Modules taken out of the engine by Engine::detachModules (undo, paper Section 10), with
-// their state and saved render calls, until reattachModules puts them back or
-// discardModules lets them go. Move-only; destroying it without either destroys the modules.
-class DetachedModules {
- public:
-  DetachedModules();
-  ~DetachedModules();
-  DetachedModules(DetachedModules&&) noexcept;
-  DetachedModules& operator=(DetachedModules&&) noexcept;
-  bool empty() const { return size() == 0; }
-  size_t size() const;
-
- private:
-  friend class Engine;
-  struct Item;
-  std::vector<Item> items_;
 };
 
 struct EngineLimits {

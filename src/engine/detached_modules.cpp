@@ -1,0 +1,88 @@
+#include "engine/detached_modules.h"
+
+#include <unordered_map>
+#include <utility>
+
+#include "engine/engine_internal.h"
+
+namespace deco {
+
+struct DetachedModules::Item {
+  std::unique_ptr<Engine::Entry> entry;
+  ModuleId after = 0;  // the live module that preceded it in the list, 0 for none
+};
+
+DetachedModules::DetachedModules() = default;
+DetachedModules::~DetachedModules() = default;
+DetachedModules::DetachedModules(DetachedModules&&) noexcept = default;
+DetachedModules& DetachedModules::operator=(DetachedModules&&) noexcept = default;
+size_t DetachedModules::size() const { return items_.size(); }
+
+DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
+  if (inPass_) throw EngineError("modules cannot be detached during a pass");
+  rebuildOrder();
+  std::unordered_map<ModuleId, bool> wanted;
+  for (ModuleId id : ids)
+    if (find(id)) wanted[id] = true;
+  DetachedModules out;
+  std::vector<Entry*> kept;
+  kept.reserve(order_.size());
+  ModuleId previous = 0;
+  for (Entry* e : order_) {
+    if (!wanted.count(e->id)) {
+      kept.push_back(e);
+      previous = e->id;
+      continue;
+    }
+    out.items_.push_back({std::move(entries_[e->id]), previous});
+  }
+  order_ = std::move(kept);
+  live_ -= out.items_.size();
+  for (const auto& item : out.items_) {
+    if (hooks_) hooks_->moduleRemoved(item.entry->id);
+    for (auto& slot : environments_)
+      callEnvironment(*slot.environment, "suspendModule", [&] { slot.environment->suspendModule(item.entry->id); });
+  }
+  return out;
+}
+
+void Engine::reattachModules(DetachedModules&& detached) {
+  if (inPass_) throw EngineError("modules cannot be reattached during a pass");
+  rebuildOrder();
+  std::unordered_map<ModuleId, std::vector<Entry*>> following;  // by the module they follow
+  std::vector<Entry*> orphans;                                  // it is gone: to the end
+  std::vector<ModuleId> restored;
+  for (auto& item : detached.items_) {
+    Entry* e = item.entry.get();
+    restored.push_back(e->id);
+    entries_[e->id] = std::move(item.entry);
+    (item.after == 0 || find(item.after) ? following[item.after] : orphans).push_back(e);
+  }
+  detached.items_.clear();
+  std::vector<Entry*> order;
+  order.reserve(order_.size() + restored.size());
+  auto emit = [&](ModuleId after) {
+    auto it = following.find(after);
+    if (it != following.end()) order.insert(order.end(), it->second.begin(), it->second.end());
+  };
+  emit(0);
+  for (Entry* e : order_) {
+    order.push_back(e);
+    emit(e->id);
+  }
+  order.insert(order.end(), orphans.begin(), orphans.end());
+  order_ = std::move(order);
+  live_ += restored.size();
+  for (ModuleId id : restored)
+    for (auto& slot : environments_)
+      callEnvironment(*slot.environment, "resumeModule", [&] { slot.environment->resumeModule(id); });
+}
+
+void Engine::discardModules(DetachedModules&& detached) {
+  for (const auto& item : detached.items_)
+    for (auto& slot : environments_)
+      callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry->id); });
+  detached.items_.clear();
+}
+
+}  // namespace deco
