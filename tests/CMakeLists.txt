@@ -4,7 +4,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(deco_tests ${DECO_TEST_SOURCES})
+add_executable(deco_tests ${DECO_TEST_SOURCES}
+  reference/topology.cpp)  # the C++ Topology: the JS one's reference model (topology_diff_test)
+target_include_directories(deco_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 deco_exports_sdk(deco_tests)  # the tests load examples/environments' library (first: see deco_exports_sdk)
 target_link_libraries(deco_tests PRIVATE deco_host deco_script deco_env deco_image deco_studio GTest::gtest GTest::gtest_main)
 add_dependencies(deco_tests deco deco-env-Density)  # the golden and command-line tests run the binary

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/topology.h"
+#include "reference/topology.h"
 
 namespace {
 

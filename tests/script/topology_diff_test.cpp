@@ -1,4 +1,4 @@
-// The JS Topology (src/script/js/topology.js) against its C++ twin (src/engine/topology.h):
+// The JS Topology (src/script/js/topology.js) against its C++ reference model (tests/reference/topology.h):
 // random sequences of every change and query (both label kinds, delayed updates switched on
 // and off mid-step, …Old queries across steps, move, the remove variants, module removals
 // deferred by kDelayedUpdates, calls that must fail) run on both, the JS one inside a module's
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/topology.h"
+#include "reference/topology.h"
 #include "script_test_support.h"
 
 namespace deco::test {

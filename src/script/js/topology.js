@@ -1,7 +1,7 @@
 // Topology (paper Section 5.1): labelled connections between modules, each (module, label) a
 // cyclic ordered array of neighbours. `Topology` is both the global topology of the paper
 // (Topology.add(m1, label, m2)) and a constructor of others (new Topology, new Topology()).
-// The semantics are those of the C++ twin, src/engine/topology.h (tests/script/
+// The semantics are those of the C++ reference model, tests/reference/topology.h (tests/script/
 // topology_diff_test.cpp runs random sequences on both and compares every answer); in short:
 // - A label is an integer or a string; 1 and "1" are different labels.
 // - A neighbour may appear twice in an array; calls naming a neighbour act on its first one.

@@ -1,9 +1,9 @@
-// Tests of deco::Topology (src/engine/topology.h; paper Section 5.1 and Appendix H): the add
+// Tests of the reference deco::Topology (tests/reference/topology.h; paper Section 5.1 and Appendix H): the add
 // variants and their positions, cyclic previous / next, replace, the remove variants,
 // removeModule, integer and string labels, the …Old queries, delayed updates and removals,
 // move, the error messages; and Loop subdivision of an octahedron written as the vv-system of
 // Listing 6 against an independent indexed-mesh Loop subdivision.
-#include "engine/topology.h"
+#include "reference/topology.h"
 
 #include <gtest/gtest.h>
 
