@@ -55,7 +55,7 @@ function(deco_exports_sdk target)
 endfunction()
 
 add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
-  engine/topology.cpp engine/symmetry.cpp engine/menu.cpp)
+  engine/symmetry_render.cpp engine/detached_modules.cpp engine/symmetry.cpp engine/menu.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
 target_link_libraries(deco_engine PUBLIC deco_render deco_env)
 
@@ -66,6 +66,10 @@ add_library(deco_script STATIC
   script/exposed_geometry.cpp
   script/mesh_loader.cpp
   script/runtime.cpp
+  script/prelude_functions.cpp
+  script/command_buffer.cpp
+  script/script_batcher.cpp
+  script/script_hooks.cpp
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp

@@ -6,11 +6,13 @@
 #include <sstream>
 #include <utility>
 
+#include "core/at_scope_exit.h"
 #include "core/regular_file.h"
 #include "core/resident_memory.h"
 #include "engine/constants.h"
 #include "script/jsc_private.h"
 #include "script/natives.h"
+#include "script/prelude_functions.h"
 #include "script/script_menus.h"
 #include "script/script_module.h"
 
@@ -24,7 +26,6 @@ extern const std::string_view acorn, rewrite, operators, vector, frame, random, 
 
 namespace {
 
-constexpr size_t kCommandBufferDoubles = 1 << 16;
 // How often JavaScriptCore asks shouldTerminate while one call into JS runs (CPU time).
 constexpr double kPollSeconds = 0.05;
 constexpr auto kMemoryReadInterval = std::chrono::milliseconds(10);
@@ -32,15 +33,6 @@ constexpr auto kMemoryReadInterval = std::chrono::milliseconds(10);
 JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, size_t size) {
   return JSObjectMakeTypedArrayWithBytesNoCopy(ctx, type, bytes, size, nullptr, nullptr, nullptr);
 }
-
-// Runs `f` at scope exit.
-template <class F>
-struct Finally {
-  F f;
-  ~Finally() { f(); }
-};
-template <class F>
-Finally(F) -> Finally<F>;
 
 // The scriptal's part of the stack, as "file:line" (the first frame in a scriptal file: eval'd
 // code and prelude frames have none) and "    at f (file:line)" lines for its frames. JSC's
@@ -65,17 +57,13 @@ std::string scriptalPosition(JSContextRef ctx, std::string& frames) {
 }  // namespace
 
 ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
-    : engine_(engine),
-      options_(std::move(options)),
-      commands_(kCommandBufferDoubles),
-      batch_(2 * Engine::kMaxBatch),
-      batchResults_(Engine::kMaxBatch) {
+    : engine_(engine), options_(std::move(options)) {
   // A plain global object: one with a JSClass would send every global lookup in scriptal code
   // through JSC's slow callback path. Natives find the runtime through `__native` instead.
   ctx_ = JSGlobalContextCreate(nullptr);
   armTimeLimit();
-  sink_ = &topLevelRecorder_;
-  engine_.setHooks(this);
+  hooks_ = std::make_unique<ScriptHooks>(*this);
+  engine_.setHooks(hooks_.get());
   engine_.setImages(images_);
   boot();
 }
@@ -86,12 +74,8 @@ ScriptRuntime::~ScriptRuntime() {
   engine_.clearModules();  // ScriptModules call back into this runtime as they go
   menus_.reset();
   environmentHost_.reset();
-  releasedSlots_.clear();
-  nameFn_.reset(), releaseFn_.reset(), formatErrorFn_.reset();
-  startEachFn_.reset(), startEachRenderFn_.reset(), endEachRenderFn_.reset(), rewriteFn_.reset();
-  setVariableFn_.reset(), topLevelReturn_.reset(), commandStrings_.reset(), pendingException_.reset();
-  produceBatchFn_.reset(), renderBatchFn_.reset(), environmentBatchFn_.reset();
-  topologyBeginFn_.reset(), topologyEndFn_.reset(), topologyRemovedFn_.reset(), topologyClearedFn_.reset();
+  hooks_.reset();
+  prelude_.reset(), commands_.reset(), batcher_.reset(), pendingException_.reset();
   JSContextGroupClearExecutionTimeLimit(JSContextGetGroup(ctx_));
   JSGlobalContextRelease(ctx_);
 }
@@ -141,7 +125,7 @@ JSValueRef ScriptRuntime::enter(Body&& body) {
     if (options_.watchdog) options_.watchdog->arm(deadline_, options_.stepTimeLimitSeconds);
   }
   ++entryDepth_;
-  Finally left{[this] {
+  AtScopeExit left{[this] {
     if (--entryDepth_ > 0) return;
     stop_.reset();  // reported by now
     if (options_.watchdog) options_.watchdog->disarm();
@@ -161,12 +145,6 @@ void ScriptRuntime::evaluatePrelude(std::string_view source, const char* name) {
     throw ScriptError(std::string("internal error in the prelude (") + name + "): " + js::toString(ctx_, exception));
 }
 
-js::Protected ScriptRuntime::preludeFunction(const char* name) {
-  JSValueRef v = js::property(ctx_, JSContextGetGlobalObject(ctx_), name);
-  if (!JSValueIsObject(ctx_, v)) throw ScriptError(std::string("internal error: the prelude lacks ") + name);
-  return js::Protected(ctx_, v);
-}
-
 void ScriptRuntime::boot() {
   JSObjectRef g = JSContextGetGlobalObject(ctx_);
   // Scriptals have no use for WebAssembly, and a wasm loop is beyond the time limit's reach.
@@ -179,22 +157,10 @@ void ScriptRuntime::boot() {
   for (const OpInfo& op : kCommandOps)
     js::setProperty(ctx_, ops, std::string(op.name).c_str(), JSValueMakeNumber(ctx_, op.value));
   js::setProperty(ctx_, g, "__decoOp", ops);
-  js::setProperty(ctx_, g, "__decoCmd",
-                  typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.data(), commands_.size() * sizeof(double)));
-  js::setProperty(ctx_, g, "__decoCmdHead",
-                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, commandHeader_, sizeof(commandHeader_)));
-  js::setProperty(ctx_, g, "__decoCallFrame",
-                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, callFrame_, sizeof(callFrame_)));
-  js::setProperty(ctx_, g, "__decoBatch",
-                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, batch_.data(), batch_.size() * sizeof(int32_t)));
-  js::setProperty(ctx_, g, "__decoBatchResults",
-                  typedArray(ctx_, kJSTypedArrayTypeInt32Array, batchResults_.data(),
-                             batchResults_.size() * sizeof(int32_t)));
+  batcher_ = std::make_unique<ScriptBatcher>(*this);
+  commands_ = std::make_unique<CommandBuffer>(ctx_, engine_, batcher_->results());
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
-  JSObjectRef strings = JSObjectMakeArray(ctx_, 0, nullptr, nullptr);
-  js::setProperty(ctx_, g, "__decoCmdStrings", strings);
-  commandStrings_ = js::Protected(ctx_, strings);
 
   evaluatePrelude(embedded::acorn, "acorn.js");
   evaluatePrelude(embedded::rewrite, "rewrite.js");
@@ -216,23 +182,8 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
   evaluatePrelude(embedded::host, "host.js");
 
-  nameFn_ = preludeFunction("__decoModuleName");
-  releaseFn_ = preludeFunction("__decoRelease");
-  formatErrorFn_ = preludeFunction("__decoFormatError");
-  startEachFn_ = preludeFunction("__decoStartEach");
-  startEachRenderFn_ = preludeFunction("__decoStartEachRender");
-  endEachRenderFn_ = preludeFunction("__decoEndEachRender");
-  rewriteFn_ = preludeFunction("__decoCompile");
-  setVariableFn_ = preludeFunction("__decoSetVariable");
-  produceBatchFn_ = preludeFunction("__decoProduceBatch");
-  renderBatchFn_ = preludeFunction("__decoRenderBatch");
-  environmentBatchFn_ = preludeFunction("__decoEnvironmentBatch");
+  prelude_ = std::make_unique<PreludeFunctions>(ctx_);
   environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);
-  topLevelReturn_ = preludeFunction("__decoTopLevelReturn");
-  topologyBeginFn_ = preludeFunction("__decoTopologyBeginPass");
-  topologyEndFn_ = preludeFunction("__decoTopologyEndPass");
-  topologyRemovedFn_ = preludeFunction("__decoTopologyRemoved");
-  topologyClearedFn_ = preludeFunction("__decoTopologyCleared");
   menus_ = std::make_unique<ScriptMenus>(*this);
 }
 
@@ -253,7 +204,7 @@ void ScriptRuntime::fail(JSValueRef exception) {
   if (!stop_) {
     JSValueRef formatted = nullptr, inner = nullptr;
     JSValueRef thrown = exception ? exception : JSValueMakeUndefined(ctx_);
-    formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &thrown, &inner);
+    formatted = JSObjectCallAsFunction(ctx_, prelude_->formatError.object(), nullptr, 1, &thrown, &inner);
     if (!stop_) text = js::toStringCapped(ctx_, inner ? thrown : formatted, kMaxMessageBytes);
   }
   if (stop_) text = *stop_;  // a limit: whatever was thrown, and even when nothing was
@@ -277,11 +228,11 @@ JSValueRef ScriptRuntime::takeException(uint64_t token) {
 
 void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
   enter([&](JSValueRef* exception) -> JSValueRef {
-    JSValueRef compiled = call(rewriteFn_, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
+    JSValueRef compiled = call(prelude_->compile, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
     js::String code(js::toString(ctx_, compiled)), url(name);
     JSEvaluateScript(ctx_, code, nullptr, url, 1, exception);
     // A top-level `return` (rewritten to throw the sentinel) ends the file normally.
-    if (*exception && JSValueIsStrictEqual(ctx_, *exception, topLevelReturn_.value())) *exception = nullptr;
+    if (*exception && JSValueIsStrictEqual(ctx_, *exception, prelude_->topLevelReturn.value())) *exception = nullptr;
     return nullptr;
   });
 }
@@ -289,7 +240,7 @@ void ScriptRuntime::evaluate(const std::string& source, const std::string& name)
 void ScriptRuntime::evalFile(const std::filesystem::path& file) {
   std::string source = readRegularFile<InputError>(file, kScriptalFile);
   loading_.push_back(file);
-  Finally popped{[this] { loading_.pop_back(); }};
+  AtScopeExit popped{[this] { loading_.pop_back(); }};
   evaluate(source, file.string());
 }
 
@@ -320,7 +271,7 @@ std::filesystem::path ScriptRuntime::resolveForWriting(const std::string& name, 
 }
 
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
-  call(setVariableFn_, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
+  call(prelude_->setVariable, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
 }
 
 std::vector<MenuPanel> ScriptRuntime::menus() { return menus_->panels(); }
@@ -343,237 +294,8 @@ void ScriptRuntime::log(LogLevel level, const std::string& text) {
   if (options_.log) options_.log(level, text);
 }
 
-void ScriptRuntime::endEach() { inStep_ = false; }
-
-void ScriptRuntime::flushCommands() {
-  size_t n = static_cast<size_t>(commandHeader_[0]);
-  size_t stringCount = static_cast<size_t>(commandHeader_[1]);
-  bool routed = bufferSink_ != 0 || commandHeader_[3] != 0;
-  commandHeader_[0] = commandHeader_[1] = commandHeader_[3] = 0;
-  if (n == 0) return;
-  std::vector<std::string> strings;
-  strings.reserve(stringCount);
-  for (size_t i = 0; i < stringCount; ++i)
-    strings.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, commandStrings_.object(), i, nullptr)));
-  std::span<const double> data(commands_.data(), std::min(n, commands_.size()));
-  try {
-    if (routed)
-      routeBySink(data, strings);
-    else
-      deliver(data, strings);
-  } catch (const CommandStreamError& e) {
-    throw ScriptError("internal error: " + e.message);
-  }
-}
-
-void ScriptRuntime::deliver(std::span<const double> calls, std::span<const std::string> strings) {
-  if (calls.empty()) return;
-  if (renderBatch_)
-    replayRenderBatch(calls, strings);
-  else
-    replay(calls, strings, *sink_);
-}
-
-RenderAPI& ScriptRuntime::sinkAt(int sink) {
-  if (sink == 0) return *sink_;
-  if (sink < 0 || static_cast<size_t>(sink) > engine_.environmentCount())
-    throw ScriptError("internal error: the command stream names sink " + std::to_string(sink));
-  return engine_.environment(static_cast<size_t>(sink - 1));
-}
-
-void ScriptRuntime::routeBySink(std::span<const double> data, std::span<const std::string> strings) {
-  size_t from = 0;
-  auto flushPart = [&](size_t to) {
-    auto part = data.subspan(from, to - from);
-    if (bufferSink_ == 0)
-      deliver(part, strings);
-    else if (!part.empty())
-      replay(part, strings, sinkAt(bufferSink_));
-  };
-  for (size_t i = 0; i < data.size(); i += commandLength(data, i)) {
-    if (static_cast<Op>(static_cast<int>(data[i])) != Op::Sink) continue;
-    flushPart(i);
-    bufferSink_ = static_cast<int>(data[i + 1]);
-    from = i + 2;
-  }
-  flushPart(data.size());
-}
-
-void ScriptRuntime::dropCommands() {
-  commandHeader_[0] = commandHeader_[1] = commandHeader_[2] = commandHeader_[3] = 0;
-  bufferSink_ = 0;
-}
-
 std::string ScriptRuntime::moduleName(int slot) {
-  return js::toString(ctx_, call(nameFn_, {JSValueMakeNumber(ctx_, slot)}));
-}
-
-void ScriptRuntime::releaseSlot(int slot) { releasedSlots_.push_back(slot); }
-
-void ScriptRuntime::describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls) {
-  size_t n = std::min(modules.size(), Engine::kMaxBatch);
-  for (size_t k = 0; k < n; ++k) {
-    batch_[2 * k] = static_cast<ScriptModule*>(modules[k])->slot();  // batcher() is ours only
-    batch_[2 * k + 1] = calls.empty() ? 0 : (calls[k].applyFrame ? 1 : 0) | (calls[k].byEnvironment ? 2 : 0);
-  }
-  callFrame_[kCallCount] = static_cast<int32_t>(n);
-  callFrame_[kCallDone] = callFrame_[kCallBreak] = callFrame_[kCallCurrent] = 0;
-}
-
-void ScriptRuntime::collectBatchResults(std::span<CallResult> results, size_t& called) const {
-  called = static_cast<size_t>(callFrame_[kCallDone]);
-  for (size_t k = 0; k < called; ++k)
-    results[k] = batchResults_[k] != 0 ? CallResult::CallAgain : CallResult::DontCallAgain;
-}
-
-void ScriptRuntime::produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
-                                 size_t& called) {
-  (void)engine;
-  describeBatch(modules, {});
-  ++passDepth_;
-  inProduceBatch_ = true;
-  Finally left{[&] {
-    --passDepth_;
-    inProduceBatch_ = false;
-    collectBatchResults(results, called);
-  }};
-  call(produceBatchFn_, {});
-}
-
-void ScriptRuntime::environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
-                                     std::span<const RenderCall> calls, std::span<CallResult> results,
-                                     size_t& called) {
-  (void)engine;
-  flushCommands();
-  describeBatch(modules, calls);
-  ++passDepth_;
-  Finally left{[&] {
-    --passDepth_;
-    collectBatchResults(results, called);
-  }};
-  call(environmentBatchFn_, {JSValueMakeNumber(ctx_, static_cast<double>(environment))});
-  flushCommands();
-}
-
-void ScriptRuntime::syncBatch() {
-  if (inProduceBatch_) engine_.enterBatchItem(static_cast<size_t>(callFrame_[kCallCurrent]));
-}
-
-void ScriptRuntime::renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls,
-                                RenderBatchSink& sink, std::span<CallResult> results, size_t& called) {
-  flushCommands();
-  describeBatch(modules, calls);
-  ++passDepth_;
-  RenderAPI* previous = sink_;
-  RenderBatchSink* outer = std::exchange(renderBatch_, &sink);
-  size_t outerItem = renderItem_;
-  bool outerInItem = std::exchange(inRenderItem_, false);
-  Finally restore{[&] {
-    dropCommands();  // drop what a failed render left behind
-    renderBatch_ = outer;
-    renderItem_ = outerItem;
-    inRenderItem_ = outerInItem;
-    sink_ = previous;
-    --passDepth_;
-    collectBatchResults(results, called);
-  }};
-  call(renderBatchFn_, {});
-  flushCommands();
-}
-
-// Splits a render batch's stream at its BeginModule(k)/EndModule markers, sending each
-// module's calls where the engine's sink says.
-void ScriptRuntime::replayRenderBatch(std::span<const double> data, std::span<const std::string> strings) {
-  size_t from = 0;
-  for (size_t i = 0; i < data.size(); i += commandLength(data, i)) {
-    auto op = static_cast<Op>(static_cast<int>(data[i]));
-    if (op != Op::BeginModule && op != Op::EndModule) continue;
-    flushBatchSegment(data.subspan(from, i - from), strings);
-    if (op == Op::BeginModule) {
-      renderItem_ = static_cast<size_t>(data[i + 1]);
-      sink_ = &renderBatch_->beginItem(renderItem_);
-      inRenderItem_ = true;
-    } else {
-      inRenderItem_ = false;
-      renderBatch_->endItem(renderItem_, batchResults_[renderItem_] != 0 ? CallResult::CallAgain
-                                                                          : CallResult::DontCallAgain);
-    }
-    from = i + commandLength(data, i);
-  }
-  flushBatchSegment(data.subspan(from), strings);
-}
-
-void ScriptRuntime::flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings) {
-  if (calls.empty()) return;
-  if (inRenderItem_)
-    renderBatch_->itemCalls(renderItem_, calls, strings);
-  else
-    replay(calls, strings, *sink_);
-}
-
-void ScriptRuntime::releasePendingSlots() {
-  if (releasedSlots_.empty()) return;
-  std::vector<JSValueRef> slots;
-  slots.reserve(releasedSlots_.size());
-  for (int s : releasedSlots_) slots.push_back(JSValueMakeNumber(ctx_, s));
-  releasedSlots_.clear();
-  JSObjectRef array = JSObjectMakeArray(ctx_, slots.size(), slots.data(), nullptr);
-  call(releaseFn_, {array});
-}
-
-void ScriptRuntime::startEach() {
-  // The step's budget, shared by all its calls into JS (enter() arms none of its own).
-  inStep_ = true;
-  armBudget();
-  releasePendingSlots();
-  call(startEachFn_, {});
-}
-
-void ScriptRuntime::startEachRender(RenderAPI& api) {
-  flushCommands();
-  if (!topLevel_.empty()) {
-    api.beginModule(0);
-    replay(topLevel_, api);
-    api.endModule();
-  }
-  RenderAPI* previous = sink_;
-  sink_ = &api;
-  ++passDepth_;
-  Finally restore{[&] { sink_ = previous, --passDepth_; }};
-  call(startEachRenderFn_, {});
-  flushCommands();
-}
-
-void ScriptRuntime::beginProducePass() {
-  if (topologyActive_) call(topologyBeginFn_, {});
-}
-
-void ScriptRuntime::endProducePass() {
-  if (topologyActive_) call(topologyEndFn_, {});
-}
-
-void ScriptRuntime::moduleRemoved(ModuleId id) {
-  if (topologyActive_ && !removingFromScript_) call(topologyRemovedFn_, {JSValueMakeNumber(ctx_, static_cast<double>(id))});
-}
-
-void ScriptRuntime::modulesCleared(ModuleId end) {
-  if (topologyActive_) call(topologyClearedFn_, {JSValueMakeNumber(ctx_, static_cast<double>(end))});
-}
-
-void ScriptRuntime::removeModules(std::span<const ModuleId> ids) {
-  bool outer = std::exchange(removingFromScript_, true);
-  Finally restore{[&] { removingFromScript_ = outer; }};
-  for (ModuleId id : ids) engine_.removeModule(id);
-}
-
-void ScriptRuntime::endEachRender(RenderAPI& api) {
-  RenderAPI* previous = sink_;
-  sink_ = &api;
-  ++passDepth_;
-  Finally restore{[&] { sink_ = previous, --passDepth_; }};
-  call(endEachRenderFn_, {});
-  flushCommands();
-  releasePendingSlots();
+  return js::toString(ctx_, call(prelude_->moduleName, {JSValueMakeNumber(ctx_, slot)}));
 }
 
 }  // namespace deco

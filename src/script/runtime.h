@@ -2,7 +2,12 @@
 // layers"). It boots Debian's acorn, the operator rewrite and the JS prelude (all embedded in the
 // binary), installs the system objects (Engine/System, RenderAPI, Vector2/3/4,
 // Frame2/Frame2d/Frame3, the k* constants), loads scriptals through the rewrite, and implements the
-// engine's hooks.
+// engine's hooks. It is the facade of its parts, which it owns: the engine's hooks
+// (script/script_hooks.h), the batcher of its modules (script/script_batcher.h), the RenderAPI's
+// command buffer and sinks (script/command_buffer.h), the prelude functions it calls
+// (script/prelude_functions.h), the menus (script/script_menus.h) and the environments' host
+// (script/environment_host.h). What stays here is the context and every call from C++ into JS,
+// under the limits below.
 //
 // Crossing between JS and C++ costs ~0.2–1 µs (each C API entry takes JSC's lock), so the hot
 // paths avoid it: the engine calls a run of modules in one call into JS (ModuleBatcher), with
@@ -28,13 +33,17 @@
 #include "engine/engine.h"
 #include "engine/menu.h"
 #include "render/image_library.h"
+#include "script/command_buffer.h"
 #include "script/environment_host.h"
 #include "script/js_handles.h"
+#include "script/script_batcher.h"
 #include "script/script_error.h"
+#include "script/script_hooks.h"
 
 namespace deco {
 
 class ScriptMenus;
+struct PreludeFunctions;
 
 // What ScriptRuntime throws for an exception of scriptal code: the host catches the ScriptError
 // or EngineError (the formatted message); a native function that it unwinds through on its way
@@ -72,10 +81,10 @@ struct RuntimeOptions {
   std::vector<std::filesystem::path> environmentFolders;
 };
 
-class ScriptRuntime : public EngineHooks, public ModuleBatcher {
+class ScriptRuntime {
  public:
   ScriptRuntime(Engine& engine, RuntimeOptions options = {});
-  ~ScriptRuntime() override;
+  ~ScriptRuntime();
   ScriptRuntime(const ScriptRuntime&) = delete;
   ScriptRuntime& operator=(const ScriptRuntime&) = delete;
 
@@ -109,7 +118,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
 
   // The sink that the global RenderAPI streams to outside a module's render: calls made by
   // top-level code land here, and are drawn first in every frame.
-  const CommandList& topLevelCalls() const { return topLevel_; }
+  const CommandList& topLevelCalls() const { return commands_->topLevel(); }
 
   // Limits: every call from C++ into JS (load, evaluate, a step's batches and hooks, a host's
   // call) runs under JavaScriptCore's execution time limit, polled every kPollSeconds of CPU
@@ -124,54 +133,33 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   // cut to this many bytes.
   static constexpr size_t kMaxMessageBytes = 64 * 1024;
 
-  // EngineHooks.
-  void startEach() override;
-  void endEach() override;
-  void startEachRender(RenderAPI& api) override;
-  void endEachRender(RenderAPI& api) override;
-  // The Topology hooks (topology.js) call into JS only once a Topology was used.
-  void beginProducePass() override;
-  void endProducePass() override;
-  void moduleRemoved(ModuleId id) override;
-  void modulesCleared(ModuleId end) override;
+  // The engine's hooks and the modules' batcher (the engine calls them).
+  ScriptHooks& hooks() { return *hooks_; }
+  ScriptBatcher& batcher() { return *batcher_; }
 
-  // Called by the natives: a Topology was first used; modules removed from JS (topology.js
-  // removes their connections itself, so moduleRemoved does not report them back).
-  void activateTopology() { topologyActive_ = true; }
-  void removeModules(std::span<const ModuleId> ids);
-
-  // ModuleBatcher: a run of modules in one call into JS (engine.js loops over them). The
-  // command stream of a render batch carries BeginModule(k)/EndModule around item k.
-  void produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
-                    size_t& called) override;
-  void renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls, RenderBatchSink& sink,
-                   std::span<CallResult> results, size_t& called) override;
-  // The environment pass: each module's environment<Name> (or the environment's commonQuery),
-  // with the module's frame applied to the environment's transform when calls[k].applyFrame.
-  void environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
-                        std::span<const RenderCall> calls, std::span<CallResult> results, size_t& called) override;
-  // The batch in progress stops after the current module (the engine's pending work changed).
-  void breakBatch() { callFrame_[kCallBreak] = 1; }
-  // Natives call this before touching the engine: inside a produce batch it tells the engine
-  // which module is running.
-  void syncBatch();
-  // Arguments of natives that pass them in shared memory (see kCallArg0 below).
-  int32_t callArgument(int i) const { return callFrame_[kCallArg0 + i]; }
-  void setCallOutput(int32_t v) { callFrame_[kCallOutput] = v; }
+  // Called by the natives: a Topology was first used; modules removed from JS (ScriptHooks).
+  void activateTopology() { hooks_->activateTopology(); }
+  void removeModules(std::span<const ModuleId> ids) { hooks_->removeModules(ids); }
+  // The batch in progress stops after the current module; natives call syncBatch before
+  // touching the engine, and pass arguments in shared memory (ScriptBatcher).
+  void breakBatch() { batcher_->breakBatch(); }
+  void syncBatch() { batcher_->syncBatch(); }
+  int32_t callArgument(int i) const { return batcher_->callArgument(i); }
+  void setCallOutput(int32_t v) { batcher_->setCallOutput(v); }
 
   // Called by ScriptModule.
   std::string moduleName(int slot);
-  void releaseSlot(int slot);
+  void releaseSlot(int slot) { hooks_->releaseSlot(slot); }
 
   JSGlobalContextRef context() const { return ctx_; }
   Engine& engine() { return engine_; }
   const RuntimeOptions& options() const { return options_; }
 
-  // Used by the native functions (src/script/natives.cpp).
-  void flushCommands();
-  RenderAPI& sink() { return *sink_; }
+  // Used by the native functions (src/script/natives.cpp): the command buffer (CommandBuffer).
+  void flushCommands() { commands_->flush(); }
+  RenderAPI& sink() { return commands_->sink(); }
   // A sink of the command stream: 0 is sink(), k ≥ 1 the engine's environment k - 1.
-  RenderAPI& sinkAt(int sink);
+  RenderAPI& sinkAt(int sink) { return commands_->sinkAt(sink); }
   ScriptEnvironmentHost& environmentHost() { return *environmentHost_; }
   // The images of this run (the Image object, a pattern fill's pattern): a host hands the same
   // library to the Scene it records (Scene::images) so that targets resolve Op::Image ids.
@@ -195,6 +183,8 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   bool inPass() const { return passDepth_ > 0; }
 
  private:
+  friend class ScriptBatcher;
+  friend class ScriptHooks;
   void boot();
   // A name relative to the file being evaluated, else to the first loaded scriptal.
   std::filesystem::path resolve(const std::string& name) const;
@@ -208,19 +198,6 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   void evaluatePrelude(std::string_view source, const char* name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
-  // Fills the shared batch description (at most Engine::kMaxBatch modules; the engine goes on
-  // with the rest when fewer were called).
-  void describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls);
-  void collectBatchResults(std::span<CallResult> results, size_t& called) const;
-  void replayRenderBatch(std::span<const double> data, std::span<const std::string> strings);
-  void flushBatchSegment(std::span<const double> calls, std::span<const std::string> strings);
-  // Sends calls that go to the RenderAPI's own sink (the render batch's, outside environments).
-  void deliver(std::span<const double> calls, std::span<const std::string> strings);
-  // Splits the stream at its Sink markers (Op::Sink), each part to its sink.
-  void routeBySink(std::span<const double> calls, std::span<const std::string> strings);
-  void dropCommands();
-  void releasePendingSlots();
-  js::Protected preludeFunction(const char* name);
 
   Engine& engine_;
   RuntimeOptions options_;
@@ -236,41 +213,12 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   bool inStep_ = false;
   std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
   std::optional<std::string> stop_;
-  bool topologyActive_ = false;
-  bool removingFromScript_ = false;
 
-  // Command buffer shared with render_api.js: doubles, and a header of int32
-  // [length, string count, sink at the end of the buffer, Sink markers in it].
-  std::vector<double> commands_;
-  int32_t commandHeader_[4] = {0, 0, 0, 0};
-  int bufferSink_ = 0;  // the sink the buffer's first calls go to
-  js::Protected commandStrings_;
-  RenderAPI* sink_ = nullptr;
-  CommandList topLevel_;
-  Recorder topLevelRecorder_{topLevel_};
-
-  // Arguments and results of calls between C++ and JS, shared with engine.js as
-  // __decoCallFrame so that each call is one API call (each C API entry takes JSC's lock):
-  // a batch of module calls (count, done, break, current); the arguments and output of
-  // natives that take them here.
-  enum {
-    kCallCount, kCallDone, kCallBreak, kCallCurrent,
-    kCallArg0, kCallArg1, kCallOutput,
-    kCallFrameSize
-  };
-  int32_t callFrame_[kCallFrameSize] = {};
-  // A batch: [slot, flags] per module (__decoBatch) and the results (__decoBatchResults).
-  std::vector<int32_t> batch_, batchResults_;
-  bool inProduceBatch_ = false;
-  RenderBatchSink* renderBatch_ = nullptr;  // the render batch being decoded
-  size_t renderItem_ = 0;                   // its item whose calls are being decoded
-  bool inRenderItem_ = false;               // between that item's BeginModule and EndModule
-
-  std::vector<int> releasedSlots_;
-  js::Protected nameFn_, releaseFn_, formatErrorFn_, startEachFn_,
-      startEachRenderFn_, endEachRenderFn_, rewriteFn_, setVariableFn_, topLevelReturn_,
-      produceBatchFn_, renderBatchFn_, environmentBatchFn_, topologyBeginFn_, topologyEndFn_, topologyRemovedFn_,
-      topologyClearedFn_;
+  // The parts (see the top).
+  std::unique_ptr<ScriptBatcher> batcher_;
+  std::unique_ptr<CommandBuffer> commands_;
+  std::unique_ptr<ScriptHooks> hooks_;
+  std::unique_ptr<PreludeFunctions> prelude_;
   std::unique_ptr<ScriptEnvironmentHost> environmentHost_;
   std::unique_ptr<ScriptMenus> menus_;
   std::shared_ptr<ImageLibrary> images_ = std::make_shared<ImageLibrary>();

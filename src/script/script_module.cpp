@@ -13,7 +13,7 @@ CallResult ScriptModule::produce(Engine& engine) {
   Module* self = this;
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
-  rt_.produceBatch(engine, {&self, 1}, {&result, 1}, called);
+  rt_.batcher().produceBatch(engine, {&self, 1}, {&result, 1}, called);
   return result;
 }
 
@@ -40,7 +40,7 @@ CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) {
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
   DirectSink sink(api);
-  rt_.renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
+  rt_.batcher().renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
   return result;
 }
 
@@ -49,12 +49,12 @@ CallResult ScriptModule::environment(Engine& engine, size_t environment) {
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
   RenderCall call{engine.getParameter(k::ApplyFrame) != 0, true};  // the engine's batches know the module's own
-  rt_.environmentBatch(engine, environment, {&self, 1}, {&call, 1}, {&result, 1}, called);
+  rt_.batcher().environmentBatch(engine, environment, {&self, 1}, {&call, 1}, {&result, 1}, called);
   return result;
 }
 
 std::string ScriptModule::name() const { return rt_.moduleName(slot_); }
 
-ModuleBatcher* ScriptModule::batcher() { return &rt_; }
+ModuleBatcher* ScriptModule::batcher() { return &rt_.batcher(); }
 
 }  // namespace deco
