@@ -27,6 +27,7 @@ add_library(deco_render STATIC
   render/image_blending.cpp
   render/tinted_images.cpp
   render/scene.cpp
+  render/display_list.cpp
   render/view.cpp
   render/bounds.cpp
   render/path_canvas.cpp
@@ -34,6 +35,7 @@ add_library(deco_render STATIC
   render/cairo_paths.cpp
   render/cairo_target.cpp
   render/obj_target.cpp
+  render/export.cpp
   render/pattern_canvas.cpp)
 target_link_libraries(deco_render PUBLIC deco_core deco_image PkgConfig::CAIRO)
 

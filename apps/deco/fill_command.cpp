@@ -12,6 +12,7 @@
 #include "core/option_range.h"
 #include "image/blend.h"
 #include "image/image.h"
+#include "render/export.h"
 #include "render/pattern_canvas.h"
 #include "script/pattern_fill.h"
 
@@ -56,16 +57,16 @@ void requireSize(const Image& image, const std::string& option, const std::strin
                                 std::to_string(height) + ": it must have the fill's size");
 }
 
-std::string outputFormatCheck(const std::string& output) {
-  std::string ext = std::filesystem::path(output).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".png" && ext != ".tga")
-    throw std::invalid_argument("-o " + output + ": unknown output format (use .png or .tga)");
+void outputFormatCheck(const std::string& output) {
+  try {
+    exportFormatOf(output, ExportKind::Image);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("-o ") + e.what());
+  }
   std::filesystem::path folder = std::filesystem::path(output).parent_path();
   std::error_code ec;
   if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
     throw std::invalid_argument("-o " + output + ": cannot write: the folder " + folder.string() + " does not exist");
-  return ext;
 }
 
 }  // namespace

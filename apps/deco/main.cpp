@@ -23,11 +23,9 @@
 #include "fill_command.h"
 #include "scriptal_access.h"
 #include "engine/engine.h"
-#include "render/cairo_target.h"
-#include "render/obj_target.h"
+#include "render/export.h"
 #include "render/scene.h"
 #include "render/view.h"
-#include "render/svg_target.h"
 #include "host/presets.h"
 #include "host/session.h"
 #include "script/exposed_geometry.h"
@@ -65,6 +63,7 @@ struct RunOptions {
   bool yDown = false, yUp = false;
   bool quiet = false;
   bool normals = false;
+  bool handles = false;
   ScriptalAccess access;
   std::string maxMemory;  // --max-memory; empty: the default
 };
@@ -79,29 +78,6 @@ std::optional<Color> parseBackground(const std::string& text) {
   return c;
 }
 
-enum class Format { Svg, Png, Pdf, Obj };
-
-Format formatOf(const std::string& path) {
-  auto ends = [&](const char* ext) {
-    std::string e(ext);
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
-  if (ends(".svg")) return Format::Svg;
-  if (ends(".png")) return Format::Png;
-  if (ends(".pdf")) return Format::Pdf;
-  if (ends(".obj")) return Format::Obj;
-  throw UsageError(path + ": unknown output format (use .svg, .png, .pdf or .obj)");
-}
-
-void writeScene(const Scene& scene, const OutputOptions& out, const ObjOptions& obj, const std::string& path) {
-  switch (formatOf(path)) {
-    case Format::Svg: writeSvg(scene, out, path); break;
-    case Format::Png: writePng(scene, out, path); break;
-    case Format::Pdf: writePdf(scene, out, path); break;
-    case Format::Obj: writeObj(scene, obj, path); break;
-  }
-}
-
 // "frames/f%04d.png" → "frames/f0007.png" for step 7.
 std::string framePath(const std::string& pattern, uint64_t step) {
   std::vector<char> buffer(pattern.size() + 32);
@@ -113,7 +89,7 @@ void checkFramePattern(const std::string& pattern) {
   static const std::regex form(R"([^%]*%0?\d*(llu|d)[^%]*)");
   if (!std::regex_match(pattern, form))
     throw UsageError("--frames " + pattern + ": expected one %d (e.g. frames/f%04d.png)");
-  formatOf(pattern);
+  exportFormatOf(pattern);
 }
 
 // Fails before the run, not after it, when an output file's folder does not exist.
@@ -191,7 +167,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   if (!o.boundary.empty()) session.loadShapes(o.boundary);
   session.replay(log, std::filesystem::path(o.events).parent_path());
   out.yUp = outputYUp(o, session.engine().sceneYDown());
-  writeScene(session.scene(), out, obj, output);
+  writeScene(session.scene(), output, {out, obj.normals});
 }
 
 // Runs the scriptal and writes its output; errors are thrown. On success it ends the process
@@ -201,11 +177,12 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   if (!o.size.empty()) std::tie(out.width, out.height) = parseSize(o.size);
   out.background = parseBackground(o.background);
   out.margin = o.margin;
+  out.handles = o.handles;
   if (o.yDown && o.yUp) throw UsageError("--y-down and --y-up contradict each other");
   ObjOptions obj;
   obj.normals = o.normals;
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
-  formatOf(output);
+  exportFormatOf(output);
   requireFolder(output);
   if (!o.frames.empty()) {
     checkFramePattern(o.frames);
@@ -251,7 +228,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
     if (!o.frames.empty()) {
       scene.sceneBBox = engine.sceneBBox();
       out.yUp = outputYUp(o, engine.sceneYDown());
-      writeScene(scene, out, obj, framePath(o.frames, done + 1));
+      writeScene(scene, framePath(o.frames, done + 1), {out, obj.normals});
     }
   }
   progress.finish();
@@ -264,7 +241,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
   scene.sceneBBox = engine.sceneBBox();
   out.yUp = outputYUp(o, engine.sceneYDown());
-  writeScene(scene, out, obj, output);
+  writeScene(scene, output, {out, obj.normals});
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
   std::fflush(nullptr);
@@ -334,6 +311,7 @@ int main(int argc, char** argv) {
                    "Scene y points down (documents); the default is the scriptal's kSceneYDown, else y up, as in the paper");
   runCmd->add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
+  runCmd->add_flag("--handles", o.handles, "Also draw the scriptal's handles (kDecoHandleFlag) into the output");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
   o.access.addOptions(*runCmd);
   runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);

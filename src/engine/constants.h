@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "render/image_blending.h"
+#include "render/render_parameters.h"
 
 namespace deco {
 
@@ -50,20 +51,10 @@ inline constexpr int Render = 211;
 inline constexpr int DelayedUpdates = 501;
 inline constexpr int SymmetryLabel = 502;
 
-// RenderAPI.setParameter / getParameter.
-inline constexpr int ModuleID = 301;
-inline constexpr int GeometryID = 302;
-inline constexpr int RenderID = 303;
-inline constexpr int RenderOrder = 304;
-inline constexpr int RenderOnTop = 305;
-inline constexpr int RenderOnBottom = 306;
-inline constexpr int RenderBelow = 307;
-inline constexpr int RenderAbove = 308;
+// RenderAPI.setParameter / getParameter (301-308, 312, 313: render/render_parameters.h).
 inline constexpr int UseSingleShape = 309;
 inline constexpr int MergePolygons = 310;
 inline constexpr int PickAllGeometry = 311;
-inline constexpr int DecoHandleFlag = 312;
-inline constexpr int DecoInactiveHandle = 313;
 inline constexpr int RenderAPIname = 314;
 inline constexpr int UpdatedBoundingBox = 315;
 inline constexpr int DeleteGroupShape = 316;

@@ -1,93 +1,87 @@
 #include "host/handle_picker.h"
 
-#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/bezier.h"
 #include "core/polygon.h"
 #include "core/segment.h"
-#include "engine/constants.h"
-#include "render/state_tracking_api.h"
+#include "render/display_list.h"
+#include "render/path_canvas.h"
 
 namespace deco {
 
 namespace {
 
-double segmentDistance(Vector2 p, Vector2 a, Vector2 b) { return std::sqrt(segmentDistanceSquared(p, a, b)); }
-
-class Picker : public StateTrackingAPI {
+// Tests the primitives of pickable runs as every output draws them: flattened by PathCanvas
+// into scene coordinates (the view is the identity), Béziers cut to [mint, maxt], arcs as their
+// cubics, instances drawn in place.
+class Picker : public PathCanvas {
  public:
-  Picker(Vector2 point, double radius) : point_(point), radius_(radius) {}
+  Picker(const Scene& scene, Vector2 point, double radius)
+      : PathCanvas(scene.instances, Frame::identity(), scene.images.get()), point_(point), radius_(radius) {}
   std::optional<PickedHandle> picked;
 
-  void beginModule(ModuleId id) override {
-    module_ = id;
-    active_ = inactive_ = false;
-    geometryId_ = 0;
-    state_.reset();
-  }
-  void endModule() override { beginModule(0); }
-  void setParameter(int key, double value) override {
-    if (key == k::DecoHandleFlag) active_ = value != 0;
-    if (key == k::DecoInactiveHandle) inactive_ = value != 0;
-    if (key == k::GeometryID) geometryId_ = static_cast<int>(value);
-  }
-  void circle(Vector3 center, double radius) override {
-    if (!armed()) return;
-    Frame f = currentFrame();
-    Vector3 c = f.applyToPoint(center);
-    double r = radius * f.planarScale();
-    hitIf((to2(c) - point_).length() <= r + radius_);
-  }
-  void point(Vector3 p) override {
-    if (armed()) hitIf((to2(currentFrame().applyToPoint(p)) - point_).length() <= radius_);
-  }
-  void line(Vector3 a, Vector3 b) override {
-    if (!armed()) return;
-    Frame f = currentFrame();
-    hitIf(segmentDistance(point_, to2(f.applyToPoint(a)), to2(f.applyToPoint(b))) <= radius_);
-  }
-  void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double, double) override {
-    if (!armed()) return;
-    Frame f = currentFrame();
-    std::array<Vector3, 4> p{p0, p1, p2, p3};
-    Vector2 previous = to2(f.applyToPoint(p0));
-    constexpr int kSegments = 32;  // fine enough to pick by
-    for (int i = 1; i <= kSegments; ++i) {
-      Vector2 next = to2(f.applyToPoint(bezierPoint(p, double(i) / kSegments)));
-      if (segmentDistance(point_, previous, next) <= radius_) return hitIf(true);
-      previous = next;
-    }
-  }
-  void polygon(std::span<const Vector3> points) override {
-    if (!armed() || points.empty()) return;
-    Frame f = currentFrame();
-    std::vector<Vector2> ring;
-    for (Vector3 p : points) ring.push_back(to2(f.applyToPoint(p)));
-    bool hit = evenOddInside(point_, ring);
-    for (size_t i = 0; !hit && i < ring.size(); ++i) hit = segmentDistance(point_, ring[i], ring[(i + 1) % ring.size()]) <= radius_;
-    hitIf(hit);
+  void beginRun(const DisplayEntry& e, const DisplayRun& run) {
+    armed_ = run.pickable();
+    handle_ = {e.id == kAfterModulesId ? 0 : e.id, run.geometryId};
   }
 
+ protected:
+  void emitPath(const Path& path, const Style&, PathKind kind) override {
+    if (!armed_) return;
+    std::vector<std::vector<Vector2>> rings;  // the path's subpaths as polylines
+    Vector2 at{};
+    for (const PathSegment& s : path.segments) {
+      switch (s.type) {
+        case PathSegment::Type::Move: rings.push_back({s.points[0]}); break;
+        case PathSegment::Type::Line: rings.back().push_back(s.points[0]); break;
+        case PathSegment::Type::Cubic: {
+          std::array<Vector2, 4> cubic{at, s.points[0], s.points[1], s.points[2]};
+          constexpr int kSegments = 32;  // fine enough to pick by
+          for (int i = 1; i <= kSegments; ++i) rings.back().push_back(bezierPoint(cubic, double(i) / kSegments));
+          break;
+        }
+        case PathSegment::Type::Close: break;
+      }
+      at = rings.back().back();
+    }
+    bool closed = kind == PathKind::FillStroke;  // a closed shape: its inside counts
+    bool near = false;
+    for (std::vector<Vector2>& ring : rings) {
+      if (closed) ring.push_back(ring.front());  // its outline closes
+      near = near || (ring.size() == 1 && (ring[0] - point_).length() <= radius_);
+      for (size_t i = 1; !near && i < ring.size(); ++i)
+        near = segmentDistanceSquared(point_, ring[i - 1], ring[i]) <= radius_ * radius_;
+    }
+    hitIf(near || (closed && evenOddInside(point_, rings)));
+  }
+  void emitLine(Vector2 a, Vector2 b, const Style&) override {
+    if (armed_) hitIf(segmentDistanceSquared(point_, a, b) <= radius_ * radius_);
+  }
+  void emitCircle(Vector2 center, double radius, const Style&) override {
+    if (armed_) hitIf((center - point_).length() <= radius + radius_);
+  }
+  void emitImage(uint32_t, const Image&, const Affine2&, const Style&, const ImageBlending&) override {}
+
  private:
-  static Vector2 to2(Vector3 v) { return {v.x, v.y}; }
-  bool armed() const { return active_ && !inactive_; }
   void hitIf(bool hit) {
-    if (hit) picked = PickedHandle{module_, geometryId_};
+    if (hit) picked = handle_;
   }
 
   Vector2 point_;
   double radius_;
-  ModuleId module_ = 0;
-  bool active_ = false, inactive_ = false;
-  int geometryId_ = 0;
+  bool armed_ = false;
+  PickedHandle handle_;
 };
 
 }  // namespace
 
 std::optional<PickedHandle> pickHandle(const Scene& scene, Vector2 point, double radius) {
-  Picker picker(point, radius);
-  replay(scene.frame, picker);
+  DisplayList shown(scene);
+  if (!shown.hasHandles()) return std::nullopt;
+  Picker picker(scene, point, radius);
+  shown.draw(picker, {.handles = true}, [&](const DisplayEntry& e, const DisplayRun& run) { picker.beginRun(e, run); });
   return picker.picked;
 }
 

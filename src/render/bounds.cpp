@@ -48,9 +48,11 @@ class BoundsCanvas final : public PathCanvas {
 
 }  // namespace
 
-Bounds2 geometryBounds(const Scene& scene) {
-  BoundsCanvas canvas(scene.instances, scene.images.get());
-  replay(scene.frame, canvas);
+Bounds2 geometryBounds(const Scene& scene) { return geometryBounds(DisplayList(scene), {.handles = true}); }
+
+Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options) {
+  BoundsCanvas canvas(shown.scene().instances, shown.scene().images.get());
+  shown.draw(canvas, options);
   return canvas.bounds();
 }
 

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "core/vector.h"
+#include "render/display_list.h"
 #include "render/scene.h"
 
 namespace deco {
@@ -30,6 +31,8 @@ struct Bounds2 {
 
 // Empty when the scene draws nothing. Throws CommandStreamError for a malformed scene.
 Bounds2 geometryBounds(const Scene& scene);
+// Of what `shown` draws with `options` (render/display_list.h).
+Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options);
 // The same for recorded calls on their own: instances they define are measured in place, ones
 // they only draw (defined elsewhere) are not; images are measured from `images`.
 Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images = nullptr);

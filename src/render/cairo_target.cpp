@@ -10,7 +10,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "render/cairo_paths.h"
 #include "render/tinted_images.h"
 
@@ -41,8 +40,8 @@ void check(cairo_status_t status, const char* what) {
     throw std::runtime_error(std::string(what) + " failed: " + cairo_status_to_string(status));
 }
 
-View cairoView(const Scene& scene, const OutputOptions& options) {
-  View view = View::fit(scene, options);
+View cairoView(const DisplayList& shown, const OutputOptions& options) {
+  View view = View::fit(shown, options);
   if (view.width() > kMaxCairoSide || view.height() > kMaxCairoSide ||
       int64_t{view.width()} * view.height() > kMaxCairoPixels)
     throw std::invalid_argument(
@@ -131,7 +130,7 @@ class CairoCanvas final : public PathCanvas {
   std::vector<Surface> surfaces_;  // by TintedImages index
 };
 
-void drawScene(cairo_surface_t* surface, const Scene& scene, const View& view,
+void drawScene(cairo_surface_t* surface, const DisplayList& shown, const View& view,
                const OutputOptions& options) {
   Context cr(cairo_create(surface));
   check(cairo_status(cr.get()), "creating a Cairo context");
@@ -140,43 +139,37 @@ void drawScene(cairo_surface_t* surface, const Scene& scene, const View& view,
     cairo_paint(cr.get());
   }
   setCairoDrawingConventions(cr.get());
-  CairoCanvas canvas(scene, view.toOutput(), cr.get());
-  replay(scene.frame, canvas);
+  CairoCanvas canvas(shown.scene(), view.toOutput(), cr.get());
+  shown.draw(canvas, {.handles = options.handles});
   check(cairo_status(cr.get()), "Cairo drawing");
 }
 
 }  // namespace
 
 std::string renderPng(const Scene& scene, const OutputOptions& options) {
-  View view = cairoView(scene, options);
+  DisplayList shown(scene);
+  View view = cairoView(shown, options);
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, view.width(), view.height()));
   check(cairo_surface_status(surface.get()), "creating a Cairo image");
-  drawScene(surface.get(), scene, view, options);
+  drawScene(surface.get(), shown, view, options);
   std::string png;
   check(cairo_surface_write_to_png_stream(surface.get(), appendToString, &png), "PNG encoding");
   return png;
 }
 
 std::string renderPdf(const Scene& scene, const OutputOptions& options) {
-  View view = cairoView(scene, options);
+  DisplayList shown(scene);
+  View view = cairoView(shown, options);
   std::string pdf;  // declared first: the surface writes into it until it is destroyed
   Surface surface(
       cairo_pdf_surface_create_for_stream(appendToString, &pdf, view.width(), view.height()));
   check(cairo_surface_status(surface.get()), "creating a Cairo PDF");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kPdfCreationDate);
-  drawScene(surface.get(), scene, view, options);
+  drawScene(surface.get(), shown, view, options);
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "PDF encoding");
   surface.reset();
   return pdf;
-}
-
-void writePng(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path) {
-  writeFileAtomically(path, renderPng(scene, options));
-}
-
-void writePdf(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path) {
-  writeFileAtomically(path, renderPdf(scene, options));
 }
 
 }  // namespace deco

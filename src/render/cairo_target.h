@@ -1,7 +1,7 @@
 // Cairo targets: a Scene rendered with Cairo as PNG (raster, ARGB, transparent where nothing is
 // drawn unless a background is given) or PDF (vector, one page of width × height points),
-// fitted by View (view.h) and converted by PathCanvas (path_canvas.h) exactly as the SVG target
-// is: antialiased, round caps, miter joins with SVG's default miter limit of 4, instances drawn
+// fitted by View (view.h), drawn from the DisplayList (render/display_list.h) and converted by
+// PathCanvas (path_canvas.h) exactly as the SVG target is: antialiased, round caps, miter joins with SVG's default miter limit of 4, instances drawn
 // in place. PDF output is byte-identical across runs: its creation date is fixed
 // (kPdfCreationDate) instead of the current time. An image (RenderAPI::image) is a surface
 // pattern of its tinted pixels (render/tinted_images.h) under the current matrix, filtered
@@ -11,7 +11,6 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 
 #include "render/scene.h"
@@ -27,8 +26,5 @@ constexpr const char* kPdfCreationDate = "2000-01-01T00:00:00Z";
 // CommandStreamError for a malformed scene, and std::runtime_error when Cairo fails.
 std::string renderPng(const Scene& scene, const OutputOptions& options);
 std::string renderPdf(const Scene& scene, const OutputOptions& options);
-// Written to `path` atomically; also throw std::runtime_error naming the path.
-void writePng(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
-void writePdf(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
 
 }  // namespace deco

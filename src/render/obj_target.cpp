@@ -6,8 +6,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/shortest_number.h"
+#include "render/display_list.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {
@@ -137,7 +137,7 @@ void appendPoints(std::string& out, const char* tag, const std::vector<Vector3>&
 
 std::string renderObj(const Scene& scene, const ObjOptions& options) {
   ObjCollector collector(scene.instances, options.normals);
-  replay(scene.frame, collector);
+  DisplayList(scene).draw(collector, {.handles = options.handles});
 
   std::string out = "# OpenDeco OBJ export: " + std::to_string(collector.vertices().points().size()) +
                     " vertices, " + std::to_string(collector.faces().size()) + " faces\n";
@@ -156,10 +156,6 @@ std::string renderObj(const Scene& scene, const ObjOptions& options) {
     out += '\n';
   }
   return out;
-}
-
-void writeObj(const Scene& scene, const ObjOptions& options, const std::filesystem::path& path) {
-  writeFileAtomically(path, renderObj(scene, options));
 }
 
 }  // namespace deco

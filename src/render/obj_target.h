@@ -1,7 +1,9 @@
 // OBJ target: writes the polygons of a Scene as one Wavefront OBJ mesh with shared vertices
 // (`deco run … -o out.obj`). It is the 3D counterpart of the SVG target: what modules draw with
 // RenderAPI.Polygon, under the transform current at the call, becomes faces; lines, circles,
-// points, arcs and Béziers have no surface and are left out, and so are styles.
+// points, arcs and Béziers have no surface and are left out, and so are styles. Polygons are taken
+// from the DisplayList (render/display_list.h): in kRenderOrder's order, handles only with
+// ObjOptions::handles.
 //
 // Conventions:
 // - Vertices are the polygons' corners in scene coordinates (current transform × point), in
@@ -18,7 +20,6 @@
 //   reading the file gives the positions bit for bit; the same Scene gives the same bytes.
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "render/scene.h"
@@ -27,12 +28,10 @@ namespace deco {
 
 struct ObjOptions {
   bool normals = false;
+  bool handles = false;  // draw handles (render/display_list.h) too
 };
 
 // Throws CommandStreamError for a malformed scene.
 std::string renderObj(const Scene& scene, const ObjOptions& options = {});
-// renderObj written to `path` atomically (core/atomic_file); throws std::runtime_error naming
-// the path.
-void writeObj(const Scene& scene, const ObjOptions& options, const std::filesystem::path& path);
 
 }  // namespace deco

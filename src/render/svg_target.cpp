@@ -12,7 +12,6 @@
 #include <string_view>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "render/path_canvas.h"
 #include "render/tinted_images.h"
 
@@ -567,7 +566,8 @@ void SvgCanvas::endModule() {
 }  // namespace
 
 std::string renderSvg(const Scene& scene, const OutputOptions& options) {
-  View view = View::fit(scene, options);
+  DisplayList shown(scene);
+  View view = View::fit(shown, options);
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   // Roughly 5 bytes of SVG per command stream double for typical frames (a module group with
   // a transform and a line: 25 doubles, 120 bytes); reserving saves regrowing a large string.
@@ -588,7 +588,7 @@ std::string renderSvg(const Scene& scene, const OutputOptions& options) {
   SymbolTable symbols;
   ImageTable images;
   SvgCanvas document(scene, view.toOutput(), SvgPart::Document, svg, symbols, images);
-  replay(scene.frame, document);
+  shown.draw(document, {.handles = options.handles});
   document.finish();
   svg += "</svg>\n";
 
@@ -606,10 +606,6 @@ std::string renderSvg(const Scene& scene, const OutputOptions& options) {
     svg.insert(bodyStart, defs);
   }
   return svg;
-}
-
-void writeSvg(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path) {
-  writeFileAtomically(path, renderSvg(scene, options));
 }
 
 std::string formatSvgNumber(double v, int decimals) {

@@ -1,5 +1,6 @@
 // SVG target: writes a Scene as one SVG document, fitted by View (view.h), its geometry
-// converted by PathCanvas (path_canvas.h).
+// converted by PathCanvas (path_canvas.h). It draws the scene's DisplayList
+// (render/display_list.h): in kRenderOrder's order, handles only with OutputOptions::handles.
 //
 // Structure: <svg width height viewBox="0 0 width height" stroke-linecap="round"> (the cap is
 // inherited by every element), an optional background <rect>, <defs> with one
@@ -25,7 +26,6 @@
 // multiplied on the way out. The same Scene and options give byte-identical output.
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "render/scene.h"
@@ -36,8 +36,6 @@ namespace deco {
 // Throws std::invalid_argument for bad options (View) and CommandStreamError for a malformed
 // scene.
 std::string renderSvg(const Scene& scene, const OutputOptions& options);
-// renderSvg written to `path` atomically; also throws std::runtime_error naming the path.
-void writeSvg(const Scene& scene, const OutputOptions& options, const std::filesystem::path& path);
 
 // A number as the SVG writer formats it (see Numbers above): fixed-point with at most
 // `decimals` decimals, rounded as std::to_chars does, trailing zeros trimmed, never "-0".

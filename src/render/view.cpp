@@ -64,15 +64,15 @@ View::View(Bounds2 window, const OutputOptions& options) {
   toOutput_.position = {width / 2 - scale_ * center.x, height / 2 - flip * scale_ * center.y, 0};
 }
 
-View View::fit(const Scene& scene, const OutputOptions& options) {
-  const std::optional<SceneBBox>& box = scene.sceneBBox;
+View View::fit(const DisplayList& shown, const OutputOptions& options) {
+  const std::optional<SceneBBox>& box = shown.scene().sceneBBox;
   if (box && isFinite(box->min) && isFinite(box->max)) {
     Bounds2 window;
     window.add(box->min.xy());
     window.add(box->max.xy());
     return View(window, options);
   }
-  return View(geometryBounds(scene), options);
+  return View(geometryBounds(shown, {.handles = options.handles}), options);
 }
 
 }  // namespace deco

@@ -5,7 +5,7 @@
 // - Output pixels have their origin at the top-left corner, x to the right and y down (as SVG
 //   and Cairo do); the image is width × height pixels (PDF: points).
 // - The window is the scene's sceneBBox if the scriptal set one (and it is finite), else the
-//   bounds of its geometry (bounds.h). Only x and y count; z is projected away. A window of
+//   bounds of what the DisplayList draws (bounds.h; handles only with `handles`). Only x and y count; z is projected away. A window of
 //   zero width and height (or none at all: an empty scene) becomes the unit box centred on its
 //   point (the origin for an empty scene); a window of zero width or zero height becomes a
 //   square.
@@ -23,6 +23,7 @@
 
 #include "core/frame.h"
 #include "render/bounds.h"
+#include "render/display_list.h"
 #include "render/render_api.h"
 #include "render/scene.h"
 
@@ -33,6 +34,7 @@ struct OutputOptions {
   double margin = 0;                       // pixels on each side
   std::optional<Color> background{};       // none = transparent
   bool yUp = true;                         // scene y points up (false: down)
+  bool handles = false;                    // draw handles (render/display_list.h) too
 };
 
 constexpr int kMaxOutputSide = 1'000'000;
@@ -43,7 +45,7 @@ class View {
   // drawing area, a side over kMaxOutputSide, or a background component outside [0, 1].
   View(Bounds2 window, const OutputOptions& options);
   // The view of `scene` as described above.
-  static View fit(const Scene& scene, const OutputOptions& options);
+  static View fit(const DisplayList& shown, const OutputOptions& options);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -18,9 +18,11 @@
 #include <deque>
 #include <list>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <variant>
 
+#include "render/export.h"
 #include "studio/library_roots.h"
 #include "studio/session_process.h"
 #include "studio/studio_access.h"
@@ -47,13 +49,12 @@ fs::path findScriptalLibrary() {
 }
 
 std::string contentType(const std::string& name) {
+  if (std::optional<std::string_view> type = exportMimeTypeOf(name)) return std::string(*type);  // svg, png, pdf, obj, tga
   static const std::pair<const char*, const char*> types[] = {
       {".html", "text/html; charset=utf-8"},  {".js", "text/javascript; charset=utf-8"},
       {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
-      {".json", "application/json"},          {".svg", "image/svg+xml"},
-      {".png", "image/png"},                  {".jpg", "image/jpeg"},
-      {".jpeg", "image/jpeg"},                {".pdf", "application/pdf"},
-      {".obj", "text/plain; charset=utf-8"},  {".txt", "text/plain; charset=utf-8"},
+      {".json", "application/json"},          {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},                {".txt", "text/plain; charset=utf-8"},
       {".md", "text/plain; charset=utf-8"},   {".ico", "image/x-icon"}};
   std::string ext = fs::path(name).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

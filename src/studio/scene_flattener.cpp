@@ -1,5 +1,6 @@
 #include "studio/scene_flattener.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 
@@ -73,41 +74,16 @@ class Flattener : public PathCanvas {
     if (!skipping) PathCanvas::bezier(p0, p1, p2, p3, mint, maxt);
   }
 
-  void beginModule(ModuleId id) override {
-    inGroup_ = true;
-    seenGroup_ = true;
-    groupId_ = static_cast<uint32_t>(id);
+  // The display list's entry `e` is drawn next, into the op list of its id. An entry with a
+  // kRenderID or handle flags makes its module even when it draws nothing.
+  void beginEntry(const DisplayEntry& e) {
+    entry_ = &e;
     current_ = kNone;
+    if (!skipping && (e.renderId != 0 || e.flags != 0)) module();
   }
-  void endModule() override {
-    inGroup_ = false;
-    current_ = kNone;
-  }
-  void setParameter(int key, double value) override {
-    if (skipping) return;  // the adopted entry has what these set
-    if (key == k::ModuleID) {
-      if (inGroup_) {
-        groupId_ = static_cast<uint32_t>(value);
-        current_ = kNone;
-      }
-      return;
-    }
-    ModuleOps& m = module();
-    switch (key) {
-      case k::RenderID: m.renderId = static_cast<uint32_t>(value); break;
-      case k::RenderOrder:
-        if (value == k::RenderOnTop) m.placement = 1;
-        else if (value == k::RenderOnBottom) m.placement = -1;
-        break;
-      case k::DecoHandleFlag:
-        if (value != 0) m.flags |= kWireHandle;
-        break;
-      case k::DecoInactiveHandle:
-        if (value != 0) m.flags |= kWireInactiveHandle;
-        break;
-      default: break;
-    }
-  }
+  // The entry's attributes come from the display list; the blend parameters are left to the file
+  // exports (the page composites images Normal).
+  void setParameter(int, double) override {}
 
  protected:
   void emitPath(const Path& path, const Style& style, PathKind kind) override {
@@ -195,7 +171,12 @@ class Flattener : public PathCanvas {
     stateKnown_ = false;
   }
   ModuleOps& module() {
-    if (current_ == kNone) select(inGroup_ ? groupId_ : seenGroup_ ? kAfterModulesId : kTopLevelId);
+    if (current_ == kNone) {
+      select(entry_->id);
+      ModuleOps& m = modules_[current_];
+      if (entry_->renderId != 0) m.renderId = entry_->renderId;
+      m.flags |= entry_->flags;
+    }
     return modules_[current_];
   }
   // The module's op list, with a style op first when the style changed since its last shape.
@@ -221,8 +202,7 @@ class Flattener : public PathCanvas {
   std::unordered_map<uint32_t, size_t> index_;
   static constexpr size_t kNone = ~size_t{0};
   size_t current_ = kNone;  // index into modules_
-  bool inGroup_ = false, seenGroup_ = false;
-  uint32_t groupId_ = 0;  // the id of the group being drawn (kModuleID may change it)
+  const DisplayEntry* entry_ = nullptr;  // the entry being drawn
   uint64_t styleVersion_ = 0;
   bool stateKnown_ = false;
   Style lastStyle_;
@@ -232,38 +212,30 @@ class Flattener : public PathCanvas {
 
 namespace {
 
-// Where the BeginModule group starting at data[begin] ends (just past its EndModule), and whether
-// its drawing can be taken from the previous frame when its calls are the same: no instances, no
-// nested group, no kModuleID, and the matrix stack balanced (never popped below where it started). npos when it never ends.
-struct Group {
-  size_t end = std::string::npos;
-  bool cacheable = true;
-};
-
-Group scanGroup(std::span<const double> data, size_t begin) {
-  Group g;
+// Whether an entry's drawing can be taken from the previous frame when its calls are the same: a
+// whole BeginModule/EndModule group with no instances, no nested group, no kModuleID, and the
+// matrix stack balanced (never popped below where it started).
+bool cacheable(std::span<const double> group) {
+  if (group.size() < 3 || static_cast<Op>(static_cast<int>(group[0])) != Op::BeginModule ||
+      static_cast<Op>(static_cast<int>(group.back())) != Op::EndModule)
+    return false;
   int depth = 0;
-  size_t at = begin + commandLength(data, begin);
-  while (at < data.size()) {
-    auto op = static_cast<Op>(static_cast<int>(data[at]));
-    size_t length = commandLength(data, at);
-    if (at + length > data.size()) break;  // replay reports the truncation
-    switch (op) {
-      case Op::EndModule: g.end = at + length; g.cacheable = g.cacheable && depth == 0; return g;
-      case Op::BeginModule: g.cacheable = false; break;
-      case Op::BeginInstance: case Op::EndInstance: case Op::DrawInstance: g.cacheable = false; break;
+  for (size_t at = commandLength(group, 0), length; at + 1 < group.size(); at += length) {
+    length = commandLength(group, at);
+    if (at + length >= group.size()) return false;  // cut short: replay reports it
+    switch (static_cast<Op>(static_cast<int>(group[at]))) {
+      case Op::BeginModule: case Op::BeginInstance: case Op::EndInstance: case Op::DrawInstance: return false;
       case Op::PushMatrix: ++depth; break;
       case Op::PopMatrix:
-        if (--depth < 0) g.cacheable = false;
+        if (--depth < 0) return false;
         break;
       case Op::SetParameter:
-        if (static_cast<int>(data[at + 1]) == k::ModuleID) g.cacheable = false;
+        if (static_cast<int>(group[at + 1]) == k::ModuleID) return false;
         break;
       default: break;
     }
-    at += length;
   }
-  return g;
+  return depth == 0;
 }
 
 }  // namespace
@@ -277,39 +249,32 @@ const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
   nextCache_.clear();
   reused_ = 0;
   try {
+    DisplayList shown(scene);
     Flattener f(scene, current_, tinted_, newImages_);
     std::span<const double> data = scene.frame.data;
     std::span<const std::string> strings = scene.frame.strings;
-    size_t at = 0;
-    while (at < data.size()) {
-      size_t length = commandLength(data, at);
-      if (static_cast<Op>(static_cast<int>(data[at])) != Op::BeginModule || at + length > data.size()) {
-        replay(data.subspan(at, std::min(length, data.size() - at)), strings, f);
-        at += length;
-        continue;
-      }
-      Group g = scanGroup(data, at);
-      if (g.end == std::string::npos) {
-        replay(data.subspan(at), strings, f);
-        break;
-      }
-      auto id = static_cast<uint32_t>(data[at + 1]);
-      std::span<const double> group = data.subspan(at, g.end - at);
-      bool cacheable = g.cacheable && !f.has(id);
-      uint64_t key = cacheable ? Flattener::hashDoubles(group, f.entryKey()) : 0;
-      auto hit = cacheable ? cache_.find(id) : cache_.end();
+    for (const DisplayEntry& e : shown.entries()) {
+      std::span<const double> group = data.subspan(e.begin, e.end - e.begin);
+      bool reusable = cacheable(group) && !f.has(e.id);
+      uint64_t key = reusable ? Flattener::hashDoubles(group, f.entryKey()) : 0;
+      auto hit = reusable ? cache_.find(e.id) : cache_.end();
       if (hit != cache_.end() && hit->second.key == key) {
         f.skipping = true;
+        f.beginEntry(e);
         replay(group, strings, f);
         f.skipping = false;
-        f.adopt(id, std::move(previous_[hit->second.index]));
+        f.adopt(e.id, std::move(previous_[hit->second.index]));
         ++reused_;
       } else {
+        f.beginEntry(e);
         replay(group, strings, f);
       }
-      if (cacheable && f.has(id)) nextCache_[id] = {key, current_.size() - 1};
-      at = g.end;
+      if (reusable && f.has(e.id)) nextCache_[e.id] = {key, current_.size() - 1};
     }
+    // Each module's rank: that of its first entry in the draw order.
+    std::unordered_map<uint32_t, size_t> rank;
+    for (size_t i : shown.drawOrder()) rank.try_emplace(shown.entries()[i].id, rank.size());
+    for (ModuleOps& m : current_) m.drawRank = rank.at(m.id);
     for (ModuleOps& m : current_)
       if (m.hash == 0) m.hash = hashModule(m);
   } catch (...) {
@@ -328,11 +293,14 @@ std::vector<ModuleOps> flattenScene(const Scene& scene) {
 }
 
 std::vector<uint32_t> drawOrder(const std::vector<ModuleOps>& modules) {
+  std::vector<const ModuleOps*> byRank;
+  byRank.reserve(modules.size());
+  for (const ModuleOps& m : modules) byRank.push_back(&m);
+  std::stable_sort(byRank.begin(), byRank.end(),
+                   [](const ModuleOps* a, const ModuleOps* b) { return a->drawRank < b->drawRank; });
   std::vector<uint32_t> order;
   order.reserve(modules.size());
-  for (int placement : {-1, 0, 1})
-    for (const ModuleOps& m : modules)
-      if (m.placement == placement) order.push_back(m.id);
+  for (const ModuleOps* m : byRank) order.push_back(m->id);
   return order;
 }
 

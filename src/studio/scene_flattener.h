@@ -1,13 +1,13 @@
-// Scene flattening for the studio's wire format (docs/studio-protocol.md, "Ops"): a Scene's frame
-// becomes one op list per module, in scene coordinates — every transform applied, instances and
-// symmetry copies drawn out, arcs and Béziers as cubic Béziers — with the module's kRenderID
-// group, kRenderOrder placement and handle flags. It draws exactly what the SVG export draws
-// (both go through PathCanvas), in the frame's order.
+// Scene flattening for the studio's wire format (docs/studio-protocol.md, "Ops"): the encoder of a
+// Scene's DisplayList (render/display_list.h) for the page. Each entry's drawing goes into the op
+// list of its module id, in scene coordinates — every transform applied, instances and symmetry
+// copies drawn out, arcs and Béziers as cubic Béziers — with the entry's kRenderID group and
+// handle flags, and each module's rank in the display list's draw order. It draws exactly what
+// the SVG export draws with handles (both go through PathCanvas), entries in frame order.
 //
-// Modules are the frame's BeginModule/EndModule groups; the calls outside every group come
-// before the first group (top-level calls: id kTopLevelId) or after one (the environments'
-// drawing: id kAfterModulesId). A group that repeats an id appends to that id's first entry.
-// setParameter(kModuleID, n) inside a group gives the group's drawing the id n.
+// Entries with the same id (a group that repeats an id, the calls between groups and after
+// them: kAfterModulesId) append to that id's first op list; a module's draw rank is that of its
+// first entry in the draw order.
 //
 // SceneFlattener keeps the previous frame's op lists: a module whose recorded calls, transform and
 // style at its start are the same as in the previous frame (and that draws no instances and
@@ -21,24 +21,22 @@
 #include <utility>
 #include <vector>
 
+#include "render/display_list.h"
 #include "render/scene.h"
 #include "render/tinted_images.h"
 #include "studio/wire_ops.h"
 
 namespace deco {
 
-inline constexpr uint32_t kTopLevelId = 0;
-inline constexpr uint32_t kAfterModulesId = 0xffffffffu;
-
-// Module flags on the wire.
-inline constexpr uint32_t kWireHandle = 1;          // kDecoHandleFlag
-inline constexpr uint32_t kWireInactiveHandle = 2;  // kDecoInactiveHandle
+// Module flags on the wire: the display list's entry flags.
+inline constexpr uint32_t kWireHandle = kHandleFlag;                  // kDecoHandleFlag
+inline constexpr uint32_t kWireInactiveHandle = kInactiveHandleFlag;  // kDecoInactiveHandle
 
 struct ModuleOps {
   uint32_t id = 0;
   uint32_t renderId = 0;  // kRenderID, 0 none
   uint32_t flags = 0;
-  int placement = 0;  // kRenderOrder: -1 kRenderOnBottom, +1 kRenderOnTop, 0 in frame order
+  size_t drawRank = 0;  // its place in the display list's draw order (kRenderOrder applied)
   std::vector<float> ops;
   uint64_t hash = 0;  // hashModule (scene_diff.h) once SceneFlattener computed it; 0: not yet
 };
@@ -71,8 +69,7 @@ class SceneFlattener {
 // One scene on its own (no previous frame). Throws CommandStreamError for a malformed scene.
 std::vector<ModuleOps> flattenScene(const Scene& scene);
 
-// The draw order: the ids of `modules` with the placement applied (bottom, then the rest, then
-// top, each part in frame order).
+// The draw order: the ids of `modules` by drawRank.
 std::vector<uint32_t> drawOrder(const std::vector<ModuleOps>& modules);
 
 }  // namespace deco

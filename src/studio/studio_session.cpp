@@ -10,8 +10,7 @@
 #include "engine/engine.h"
 #include "engine/menu.h"
 #include "image/image.h"
-#include "render/cairo_target.h"
-#include "render/svg_target.h"
+#include "render/export.h"
 #include "script/script_error.h"
 #include "studio/studio_fill.h"
 
@@ -411,16 +410,14 @@ void StudioSession::pollReload() {
 
 void StudioSession::exportScene(const std::string& format) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
-  OutputOptions out;
-  out.yUp = !model_->yDown();
-  const Scene& scene = model_->scene();
-  std::string data = format == "svg" ? renderSvg(scene, out) : format == "png" ? renderPng(scene, out) : renderPdf(scene, out);
-  static const std::map<std::string, std::string> mime = {
-      {"svg", "image/svg+xml"}, {"png", "image/png"}, {"pdf", "application/pdf"}};
+  ExportFormat f = exportFormatNamed(format).value();  // the message allows svg, png and pdf
+  ExportOptions options;
+  options.output.yUp = !model_->yDown();
+  std::string data = renderScene(model_->scene(), f, options);
   sendJson({{"type", "file"},
             {"format", format},
             {"name", model_->scriptal().stem().string() + "." + format},
-            {"mime", mime.at(format)},
+            {"mime", mimeTypeOf(f)},
             {"base64", base64(data)}});
 }
 

@@ -132,22 +132,5 @@ TEST(CairoTargets, RefuseOversizedOutput) {
   }
 }
 
-TEST(CairoTargets, WriteFiles) {
-  auto dir = std::filesystem::temp_directory_path();
-  std::string stem = "deco-cairo-test-" + std::to_string(::getpid());
-  auto read = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  writePng(thickLine(), kWhite, dir / (stem + ".png"));
-  EXPECT_EQ(read(dir / (stem + ".png")), renderPng(thickLine(), kWhite));
-  writePdf(thickLine(), kWhite, dir / (stem + ".pdf"));
-  EXPECT_EQ(read(dir / (stem + ".pdf")), renderPdf(thickLine(), kWhite));
-  std::filesystem::remove(dir / (stem + ".png"));
-  std::filesystem::remove(dir / (stem + ".pdf"));
-}
-
 }  // namespace
 }  // namespace deco

@@ -375,18 +375,5 @@ TEST(Svg, LongDocumentsAndLongNumbersJoinUp) {
   EXPECT_NE(expected.find("L0 -1000000000000000000000\""), std::string::npos);  // 100 - 1e21
 }
 
-TEST(Svg, WritesAFile) {
-  Scene scene = sceneWithWindow();
-  SceneRecorder(scene).line({1, 1, 0}, {9, 9, 0});
-  auto path = std::filesystem::temp_directory_path() /
-              ("deco-svg-test-" + std::to_string(::getpid()) + ".svg");
-  writeSvg(scene, kSquare, path);
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), renderSvg(scene, kSquare));
-  std::filesystem::remove(path);
-}
-
 }  // namespace
 }  // namespace deco

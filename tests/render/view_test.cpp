@@ -74,11 +74,11 @@ TEST(View, FitUsesTheSceneBBoxElseTheGeometry) {
   Scene scene;
   SceneRecorder recorder(scene);
   recorder.line({1, 1, 0}, {3, 2, 0});
-  View fromGeometry = View::fit(scene, {.width = 200, .height = 100});
+  View fromGeometry = View::fit(DisplayList(scene), {.width = 200, .height = 100});
   expectPixel(fromGeometry, {1, 2, 0}, 0, 0);
   expectPixel(fromGeometry, {3, 1, 0}, 200, 100);
   scene.sceneBBox = SceneBBox{{-5, 0, 0}, {5, 10, 0}};
-  View fromBBox = View::fit(scene, {.width = 100, .height = 100});
+  View fromBBox = View::fit(DisplayList(scene), {.width = 100, .height = 100});
   expectPixel(fromBBox, {-5, 10, 0}, 0, 0);
 }
 

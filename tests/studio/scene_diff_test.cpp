@@ -296,7 +296,7 @@ bool sameOps(const std::vector<ModuleOps>& a, const std::vector<ModuleOps>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
     if (a[i].id != b[i].id || a[i].ops != b[i].ops || a[i].renderId != b[i].renderId || a[i].flags != b[i].flags ||
-        a[i].placement != b[i].placement)
+        a[i].drawRank != b[i].drawRank)
       return false;
   return true;
 }

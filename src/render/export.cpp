@@ -1,0 +1,87 @@
+#include "render/export.h"
+
+#include <cctype>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+#include "render/cairo_target.h"
+#include "render/svg_target.h"
+
+namespace deco {
+namespace {
+
+struct FormatInfo {
+  ExportFormat format;
+  std::string_view extension, mime;
+  bool scene, image;  // exported from a Scene, from an Image
+};
+
+constexpr FormatInfo kFormats[] = {
+    {ExportFormat::Svg, "svg", "image/svg+xml", true, false},
+    {ExportFormat::Png, "png", "image/png", true, true},
+    {ExportFormat::Pdf, "pdf", "application/pdf", true, false},
+    {ExportFormat::Obj, "obj", "text/plain; charset=utf-8", true, false},
+    {ExportFormat::Tga, "tga", "image/x-tga", false, true},
+};
+
+bool of(const FormatInfo& f, ExportKind kind) { return kind == ExportKind::Scene ? f.scene : f.image; }
+
+const FormatInfo& info(ExportFormat format) {
+  for (const FormatInfo& f : kFormats)
+    if (f.format == format) return f;
+  throw std::logic_error("unknown export format");
+}
+
+// The extension without its point, in lower case.
+std::string extensionOfPath(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+std::optional<ExportFormat> exportFormatNamed(std::string_view name, ExportKind kind) {
+  for (const FormatInfo& f : kFormats)
+    if (f.extension == name && of(f, kind)) return f.format;
+  return std::nullopt;
+}
+
+ExportFormat exportFormatOf(const std::filesystem::path& path, ExportKind kind) {
+  if (std::optional<ExportFormat> f = exportFormatNamed(extensionOfPath(path), kind)) return *f;
+  std::string list;
+  std::vector<std::string_view> names;
+  for (const FormatInfo& f : kFormats)
+    if (of(f, kind)) names.push_back(f.extension);
+  for (size_t i = 0; i < names.size(); ++i)
+    list += (i == 0 ? "." : i + 1 == names.size() ? " or ." : ", .") + std::string(names[i]);
+  throw std::invalid_argument(path.string() + ": unknown output format (use " + list + ")");
+}
+
+std::string_view extensionOf(ExportFormat format) { return info(format).extension; }
+std::string_view mimeTypeOf(ExportFormat format) { return info(format).mime; }
+
+std::optional<std::string_view> exportMimeTypeOf(const std::filesystem::path& path) {
+  std::string ext = extensionOfPath(path);
+  for (const FormatInfo& f : kFormats)
+    if (f.extension == ext) return f.mime;
+  return std::nullopt;
+}
+
+std::string renderScene(const Scene& scene, ExportFormat format, const ExportOptions& options) {
+  switch (format) {
+    case ExportFormat::Svg: return renderSvg(scene, options.output);
+    case ExportFormat::Png: return renderPng(scene, options.output);
+    case ExportFormat::Pdf: return renderPdf(scene, options.output);
+    case ExportFormat::Obj: return renderObj(scene, {.normals = options.normals, .handles = options.output.handles});
+    case ExportFormat::Tga: break;
+  }
+  throw std::invalid_argument("a scene cannot be exported as ." + std::string(extensionOf(format)));
+}
+
+void writeScene(const Scene& scene, const std::filesystem::path& path, const ExportOptions& options) {
+  writeFileAtomically(path, renderScene(scene, exportFormatOf(path), options));
+}
+
+}  // namespace deco
