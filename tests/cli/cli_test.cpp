@@ -529,3 +529,75 @@ TEST_F(Cli, TheScriptalDeclaresItsYDirection) {
   EXPECT_TRUE(contains(both.err, "--y-down and --y-up")) << both.err;
   EXPECT_FALSE(exists("both.svg"));
 }
+
+// A module drawing two handles (an inactive line, an active disc) and then its artwork.
+constexpr const char* kWithHandles = R"(Engine.setSceneBBox(-5, 5, -5, 5);
+function H() {}
+H.prototype.render = function (api) {
+  api.setParameter(kDecoHandleFlag, 1);
+  api.setParameter(kDecoInactiveHandle, 1);
+  api.Line(0, 0, 2, 2);
+  api.setParameter(kDecoInactiveHandle, 0);
+  api.setParameter(kGeometryID, 1);
+  api.Circle(new Vector3(2, 2, 0), 0.5);
+  api.setParameter(kDecoHandleFlag, 0);
+  api.Polygon([new Vector3(-4, -4, 0), new Vector3(-2, -4, 0), new Vector3(-3, -2, 0)], 3);
+};
+Engine.addModule(new H);
+)";
+
+TEST_F(Cli, HandlesAreLeftOutOfTheOutputUnlessAsked) {
+  write("handles.js", kWithHandles);
+  for (const char* ext : {"svg", "png", "pdf", "obj"}) {
+    ASSERT_EQ(deco(std::string("run handles.js -q -o plain.") + ext).exitCode, 0) << ext;
+    ASSERT_EQ(deco(std::string("run handles.js -q --handles -o all.") + ext).exitCode, 0) << ext;
+  }
+  std::string plain = read("plain.svg"), all = read("all.svg");
+  EXPECT_FALSE(contains(plain, "<circle")) << plain;
+  EXPECT_TRUE(contains(all, "<circle")) << all;
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), '\n') + 2, std::count(all.begin(), all.end(), '\n'));
+  EXPECT_NE(read("plain.png"), read("all.png"));
+  EXPECT_NE(read("plain.pdf"), read("all.pdf"));
+  EXPECT_EQ(read("plain.obj"), read("all.obj"));  // the handles are no polygons
+}
+
+// scriptals/studio/symmetry-brush.js with its events: the handles (the axis line, the centre and
+// axis discs) are no longer baked into the artwork.
+TEST_F(Cli, SymmetryBrushExportsItsStrokesWithoutItsHandles) {
+  std::string scriptal = DECO_SOURCE_DIR "/scriptals/studio/symmetry-brush.js";
+  std::string events = DECO_SOURCE_DIR "/scriptals/studio/events/symmetry-brush.json";
+  ASSERT_EQ(deco("run '" + scriptal + "' --events '" + events + "' -q -o art.svg").exitCode, 0);
+  ASSERT_EQ(deco("run '" + scriptal + "' --events '" + events + "' -q --handles -o handles.svg").exitCode, 0);
+  EXPECT_FALSE(contains(read("art.svg"), "<circle"));
+  EXPECT_FALSE(contains(read("art.svg"), "#80808c"));  // the axis line's grey
+  EXPECT_TRUE(contains(read("handles.svg"), "<circle"));
+  EXPECT_TRUE(contains(read("handles.svg"), "#80808c"));
+}
+
+TEST_F(Cli, RenderOrderDecidesTheOrderOfTheOutput) {
+  write("order.js", R"(Engine.setSceneBBox(-5, 5, -5, 5);
+function M(n, order, group) { this.n = n; this.order = order; this.group = group; }
+M.prototype.render = function (api) {
+  if (this.group) api.setParameter(kRenderID, this.group);
+  if (this.order === "top") api.setParameter(kRenderOrder, kRenderOnTop);
+  if (this.order === "below") api.setParameter(kRenderOrder, kRenderBelow, 7);
+  api.Circle(this.n);
+};
+Engine.addModule(new M(1, "top"));
+Engine.addModule(new M(2));
+Engine.addModule(new M(3, "", 7));
+Engine.addModule(new M(4, "below"));
+)");
+  ASSERT_EQ(deco("run order.js -q -o out.svg").exitCode, 0);
+  std::string svg = read("out.svg");
+  std::vector<size_t> at;
+  for (int id : {2, 4, 3, 1}) at.push_back(svg.find("<g id=\"module-" + std::to_string(id) + "\""));
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end())) << svg;
+  EXPECT_EQ(std::count(at.begin(), at.end(), std::string::npos), 0);
+}
+
+TEST_F(Cli, OutputExtensionsAreMatchedWithoutRegardToCase) {
+  write("chain.js", kChain);
+  ASSERT_EQ(deco("run chain.js -q -o OUT.SVG").exitCode, 0);
+  EXPECT_TRUE(contains(read("OUT.SVG"), "<svg"));
+}

@@ -345,12 +345,18 @@
     head[0] = i + 2;
   };
 
-  proto.setParameter = function (type, value) {
+  proto.setParameter = function (type, value, group) {
     if (this.__sink !== head[2]) select(this.__sink);
     var key = __decoConstant(type, "RenderAPI.setParameter");
     var v = typeof value === "number" ? value : typeof value === "boolean" ? +value :
             typeof value === "string" ? __decoConstant(value, "RenderAPI.setParameter") :
             value === undefined ? 1 : Engine.__idOf(value, "RenderAPI.setParameter");
+    // kRenderOrder, kRenderBelow | kRenderAbove, group: recorded as (kRenderBelow | kRenderAbove,
+    // group), the one form with room for the group (src/render/render_parameters.h).
+    if (key === kRenderOrder && (v === kRenderBelow || v === kRenderAbove) && typeof group === "number") {
+      key = v;
+      v = group;
+    }
     var i = reserve(3);
     cmd[i] = OP_PARAM; cmd[i + 1] = key; cmd[i + 2] = v;
     head[0] = i + 3;
