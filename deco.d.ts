@@ -582,6 +582,8 @@ interface DecoRenderAPI {
 
   /** Sets a renderer parameter (kRenderID, kRenderOrder, kGeometryID, …); accepted, most have no effect in the headless host. */
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
+  /** `setParameter(kRenderOrder, kRenderBelow | kRenderAbove, group)`: drawn just below / above the modules of kRenderID `group`. */
+  setParameter(type: DecoConstant, order: DecoConstant, group: number): void;
   /** Reads a renderer parameter: kRenderAPIname ("OpenDeco") always; in a pattern fill (deco fill) also the fill's, see DecoFillParameters. */
   getParameter(type: DecoConstant): any;
   /** A host command (kCommandNewGroup, kCommandNextFrame, …), passed to the host: kCommandNewGroup is an undo point there (a new undo step starts); the others have no effect in OpenDeco's hosts. */
