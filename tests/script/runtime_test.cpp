@@ -117,10 +117,11 @@ TEST_F(ScriptSystemObjects, NewWithoutParenthesesConstructs) {
 }
 
 TEST_F(ScriptSystemObjects, EveryConstantOfConstantsHeaderIsAGlobalWithItsValue) {
-  // Read the header itself, so a constant added there but missing from the table is caught.
-  std::ifstream header(std::string(DECO_SOURCE_DIR) + "/src/engine/constants.h");
+  // Read the headers themselves (constants.h and the render parameters it includes), so a
+  // constant added there but missing from the table is caught.
   std::stringstream text;
-  text << header.rdbuf();
+  for (const char* file : {"/src/engine/constants.h", "/src/render/render_parameters.h"})
+    text << std::ifstream(std::string(DECO_SOURCE_DIR) + file).rdbuf();
   std::string source = text.str();
   static const std::regex constant(R"(inline constexpr int (\w+) = (-?\d+);)");
   size_t seen = 0;
