@@ -1,7 +1,7 @@
 // deco.d.ts — TypeScript declarations of the scriptal API as OpenDeco implements it (paper
 // Appendices A–D, docs/scriptal-api.md), for editors: completion and hover documentation in
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
-// src/engine/constants.h; keep it in step with them.
+// src/core/constants.h; keep it in step with them.
 //
 // Not declared because not implemented yet: the user objects Stroke and RenderToImage, the
 // PointGrid environment, RenderAPI.genCylinder, setLight, setMaterial.
@@ -12,7 +12,7 @@
 // jsconfig.json leaves type checking (checkJs) off.
 
 // ---------------------------------------------------------------------------------------------
-// Constants (src/engine/constants.h). Wherever a constant is expected, its name as a string is
+// Constants (src/core/constants.h). Wherever a constant is expected, its name as a string is
 // accepted too: "kApplyFrame", "ApplyFrame", "apply frame"; case and spaces do not matter, and
 // the prefixes "k" and "kModule" may be left out ("save render calls" = kModuleSaveRenderCalls).
 

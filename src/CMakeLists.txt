@@ -1,7 +1,7 @@
 # One static library per layer (docs/architecture.md): each may use only the layers above it.
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp core/resident_memory.cpp
   core/regular_file.cpp core/file_policy.cpp core/bezier.cpp core/arc.cpp core/segment.cpp core/polygon.cpp
-  core/watchdog.cpp)
+  core/watchdog.cpp core/constants.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(deco_core PUBLIC Threads::Threads)
@@ -54,7 +54,7 @@ function(deco_exports_sdk target)
                         -Wl,--no-whole-archive)
 endfunction()
 
-add_library(deco_engine STATIC engine/constants.cpp engine/module.cpp engine/engine.cpp
+add_library(deco_engine STATIC engine/module.cpp engine/engine.cpp
   engine/topology.cpp engine/symmetry.cpp engine/menu.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
 target_link_libraries(deco_engine PUBLIC deco_render deco_env)

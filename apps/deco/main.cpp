@@ -17,21 +17,21 @@
 #include <string>
 #include <vector>
 
-#include "engine/constants.h"
 #include "command_line.h"
+#include "core/constants.h"
 #include "core/option_range.h"
-#include "fill_command.h"
-#include "scriptal_access.h"
 #include "engine/engine.h"
+#include "fill_command.h"
+#include "host/presets.h"
+#include "host/session.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
 #include "render/scene.h"
-#include "render/view.h"
 #include "render/svg_target.h"
-#include "host/presets.h"
-#include "host/session.h"
+#include "render/view.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
+#include "scriptal_access.h"
 #include "studio/studio_command.h"
 
 namespace {

@@ -15,95 +15,36 @@
 //   environment<Name> call (with the module's frame applied, under kApplyFrame), its produce or
 //   its render; currentModule() says whose geometry is arriving (0: top-level code). beginModule
 //   resets the transform, so one module's transform never leaks into the next's.
-// - Values cross the boundary as Variants; a query's result is a list of Variants in which a
+// - Values cross the boundary as Variants (core/variant.h); a query's result is a list of Variants in which a
 //   string followed by a value names that value (Section 6.1): the scriptal receives an object
 //   {name: value, …}, or the value itself when the list holds a single unnamed value.
 // - Errors: throw EnvironmentError (or any std::exception); the scriptal gets a JS exception
 //   naming the environment and the method.
 #pragma once
 
-#include <concepts>
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
-#include <span>
 #include <stdexcept>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "core/frame.h"
+#include "core/gui_event.h"
 #include "core/log_level.h"
+#include "core/menu_item.h"
+#include "core/variant.h"
 #include "core/vector.h"
 #include "render/render_api.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {
 
-class CommandList;
-
 inline constexpr int kEnvironmentAbiVersion = 2;  // 2: MenuItem gained Choice, choices and precision; Environment gained suspendModule and resumeModule (undo)
 
 class EnvironmentError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// A module of the engine, by id.
-struct ModuleRef {
-  ModuleId id = 0;
-  bool operator==(const ModuleRef&) const = default;
-};
-
-// A scriptal object the environment may call back (delayedQuery's `object`); opaque here. The
-// scriptal object stays alive while any copy of its ObjectRef does (`keep` is the host's token;
-// environments just copy ObjectRefs around).
-struct ObjectRef {
-  uint64_t handle = 0;
-  std::shared_ptr<const void> keep;
-  bool operator==(const ObjectRef& o) const { return handle == o.handle; }
-};
-
-// A Geometry object's primitives, as recorded render calls; render() replays them into any
-// RenderAPI (an environment renders a boundary into itself, say).
-struct GeometryRef {
-  std::shared_ptr<const CommandList> calls;
-  void render(RenderAPI& api) const;
-  bool operator==(const GeometryRef& o) const { return calls == o.calls; }
-};
-
-// A vector of 2, 3 or 4 components (Vector2/3/4 in the scriptal).
-struct VectorValue {
-  Vector4 v;
-  int size = 3;
-  Vector3 xyz() const { return {v.x, v.y, v.z}; }
-  bool operator==(const VectorValue&) const = default;
-};
-
-struct Variant;
-using Args = std::vector<Variant>;
-
-// Listing 7's Variant: undefined/null, a number (integers included), a string, a vector, a
-// frame, a module, a scriptal object, a geometry, or an array of these.
-struct Variant {
-  using Value = std::variant<std::monostate, double, bool, std::string, VectorValue, Frame, ModuleRef, ObjectRef,
-                             GeometryRef, Args>;
-  Value value;
-
-  Variant() = default;
-  template <class T>
-    requires std::constructible_from<Value, T&&>
-  Variant(T&& v) : value(std::forward<T>(v)) {}
-  Variant(int v) : value(static_cast<double>(v)) {}
-  Variant(const char* v) : value(std::string(v)) {}
-
-  bool isNull() const { return std::holds_alternative<std::monostate>(value); }
-  template <class T>
-  bool is() const { return std::holds_alternative<T>(value); }
-  template <class T>
-  const T* get() const { return std::get_if<T>(&value); }
-  bool operator==(const Variant&) const = default;
 };
 
 // Argument helpers for query implementations: each throws EnvironmentError naming `method`
@@ -113,6 +54,10 @@ const std::string& stringArg(const Args& args, size_t i, const char* method);
 Vector3 vectorArg(const Args& args, size_t i, const char* method);
 ModuleId moduleArg(const Args& args, size_t i, const char* method);
 
+// Replays a Geometry's recorded calls into `api` (an environment renders a boundary into itself,
+// say); an empty GeometryRef draws nothing.
+void renderGeometry(const GeometryRef& geometry, RenderAPI& api);
+
 // A pending delayedQuery: call `method` of `object` with `params` — or with the arguments the
 // environment chooses (Listing 3's create(module, goalC, goalRadius)) — once the environment
 // has its answer.
@@ -120,32 +65,6 @@ struct Callback {
   ObjectRef object;
   std::string method;
   Args params;
-};
-
-// One item of a menu (Section 8.1): an environment's menu() and the scriptal's Engine.makeMenu /
-// decoMenu panels share this model (src/engine/menu.h has the panels and the value checks).
-// - value: Integer and Float a number, Boolean a bool, String a string, Vector a VectorValue
-//   (a colour, components in [minimum, maximum], usually [0, 1]), Choice the 1-based number of
-//   the chosen entry of `choices` (a drop-down), Divider nothing (a separator line).
-// - minimum/maximum: numbers bounding Integer, Float and Vector values when minimum < maximum
-//   (a [0, 0] range, or none, leaves the value unbounded).
-// - step: the slider's increment, a number, or null when the host chooses.
-// - precision: the digits shown after the decimal point, -1 when unspecified.
-struct MenuItem {
-  enum class Type { Integer, Float, Vector, Boolean, String, Divider, Choice } type = Type::Float;
-  std::string name, label, unit;
-  Variant value, minimum, maximum, step;
-  std::vector<std::string> choices;
-  int precision = -1;
-};
-
-// An input event from the host application (pointer in scene units).
-struct GuiEvent {
-  enum class Type { PointerDown, PointerMove, PointerUp, KeyDown, KeyUp } type = Type::PointerMove;
-  Vector3 position;
-  double pressure = 1, tiltX = 0, tiltY = 0;
-  int button = 0, key = 0;
-  bool shift = false, control = false, alt = false, meta = false;
 };
 
 // What the engine offers an environment.

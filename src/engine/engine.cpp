@@ -4,7 +4,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "render/bounds.h"
 #include "render/tee.h"
 

@@ -1,6 +1,6 @@
 // Menus (paper Section 8.1): the panels a plug-in layer shows for a model, and the checks a
 // value passes before it reaches the model. The items themselves are MenuItem
-// (include/deco/environment.h): an environment's menu() and the scriptal's menus (Flash-style
+// (core/menu_item.h): an environment's menu() and the scriptal's menus (Flash-style
 // Engine.makeMenu, Photoshop-CC-style decoMenu; src/script/js/menu.js) share that model.
 //
 // Conventions:
@@ -25,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-#include "deco/environment.h"
+#include "core/menu_item.h"
 
 namespace deco {
 

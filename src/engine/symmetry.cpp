@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 
 namespace deco {
 namespace {

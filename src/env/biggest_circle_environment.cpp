@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "env/flatten.h"
 
 namespace deco {

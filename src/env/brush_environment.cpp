@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 
 namespace deco {
 

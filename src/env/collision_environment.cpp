@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/constants.h"
 #include "core/similarity.h"
-#include "engine/constants.h"
 #include "env/flatten.h"
 #include "env/geometry_file.h"
 #include "render/command_list.h"
@@ -286,7 +286,7 @@ std::vector<Shape> CollisionEnvironment::drawn(const GeometryRef& geometry, cons
   pushMatrix();
   loadIdentity();
   try {
-    geometry.render(*this);
+    renderGeometry(geometry, *this);
   } catch (const std::exception& e) {
     popMatrix();
     pending_ = std::move(saved);
@@ -410,7 +410,7 @@ bool CollisionEnvironment::render(RenderAPI& api) {
   bool any = false;
   for (const Obstacle& o : obstacles_)
     if (o.rendered) {
-      o.geometry.render(api);
+      renderGeometry(o.geometry, api);
       any = true;
     }
   return any;

@@ -22,8 +22,8 @@ const Variant& argument(const Args& args, size_t i, const char* method, const ch
 
 }  // namespace
 
-void GeometryRef::render(RenderAPI& api) const {
-  if (calls) replay(*calls, api);
+void renderGeometry(const GeometryRef& geometry, RenderAPI& api) {
+  if (geometry.calls) replay(*geometry.calls, api);
 }
 
 double numberArg(const Args& args, size_t i, const char* method) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "env/flatten.h"
 #include "geometry/obj_mesh.h"
 

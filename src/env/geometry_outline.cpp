@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/constants.h"
 #include "core/similarity.h"
-#include "engine/constants.h"
 #include "env/flatten.h"
 #include "render/state_tracking_api.h"
 

@@ -34,7 +34,9 @@
 #include <string_view>
 #include <vector>
 
-#include "deco/environment.h"
+#include "core/gui_event.h"
+#include "core/variant.h"
+#include "render/render_api.h"
 
 namespace deco {
 

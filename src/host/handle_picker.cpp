@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "core/bezier.h"
+#include "core/constants.h"
 #include "core/polygon.h"
 #include "core/segment.h"
-#include "engine/constants.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {

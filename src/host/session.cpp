@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
 #include "host/handle_picker.h"

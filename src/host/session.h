@@ -42,9 +42,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/gui_event.h"
 #include "core/log_level.h"
+#include "core/variant.h"
 #include "core/watchdog.h"
-#include "deco/environment.h"
 #include "engine/menu.h"
 #include "host/event_file.h"
 #include "host/shape_picker.h"

@@ -1,7 +1,7 @@
 #include "host/shape_picker.h"
 
+#include "core/constants.h"
 #include "core/polygon.h"
-#include "engine/constants.h"
 #include "env/geometry_file.h"
 #include "env/geometry_outline.h"
 

@@ -1,6 +1,6 @@
 #include "host/undo_journal.h"
 
-#include "engine/constants.h"
+#include "core/constants.h"
 
 namespace deco {
 

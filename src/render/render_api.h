@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/frame.h"
+#include "core/module_id.h"
 #include "core/vector.h"
 
 namespace deco {
@@ -20,10 +21,6 @@ struct Color {
 };
 
 enum class ColorKind : int { Stroke = 0, Fill = 1 };
-
-// Identity of a module as the engine assigns it: creation order, starting at 1; stable for a
-// given scriptal, seed and input.
-using ModuleId = uint64_t;
 
 class RenderAPI {
  public:

@@ -7,14 +7,14 @@
 #include <vector>
 #include <vector>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
 #include "script/image_natives.h"
-#include "script/native_function.h"
 #include "script/mesh_loader.h"
-#include "script/script_menus.h"
+#include "script/native_function.h"
 #include "script/runtime.h"
+#include "script/script_menus.h"
 #include "script/script_module.h"
 
 namespace deco {

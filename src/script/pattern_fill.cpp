@@ -1,6 +1,6 @@
 #include "script/pattern_fill.h"
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine.h"
 #include "script/runtime.h"
 

@@ -6,9 +6,9 @@
 #include <sstream>
 #include <utility>
 
+#include "core/constants.h"
 #include "core/regular_file.h"
 #include "core/resident_memory.h"
-#include "engine/constants.h"
 #include "script/jsc_private.h"
 #include "script/natives.h"
 #include "script/script_menus.h"

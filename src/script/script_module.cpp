@@ -1,6 +1,6 @@
 #include "script/script_module.h"
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "render/command_list.h"
 #include "script/runtime.h"
 

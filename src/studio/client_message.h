@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "deco/environment.h"
+#include "core/gui_event.h"
+#include "core/variant.h"
+#include "render/render_api.h"
 
 namespace deco {
 

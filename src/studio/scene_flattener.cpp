@@ -3,7 +3,7 @@
 #include <cstring>
 #include <unordered_map>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "render/path_canvas.h"
 #include "studio/scene_diff.h"
 

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine.h"
 #include "engine_test_support.h"
 

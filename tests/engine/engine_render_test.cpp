@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine.h"
 #include "engine_test_support.h"
 #include "render/scene.h"

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine.h"
 #include "engine_test_support.h"
 #include "render/scene.h"

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine_test_support.h"
 
 namespace deco::test {

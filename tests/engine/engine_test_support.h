@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine.h"
 #include "engine/module.h"
 #include "render/command_list.h"

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/constants.h"
-#include "engine/engine.h"
 #include "../env/null_host.h"
+#include "core/constants.h"
+#include "engine/engine.h"
 #include "render/command_list.h"
 
 namespace deco {

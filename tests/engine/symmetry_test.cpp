@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 
 namespace deco {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 
 namespace deco {
 namespace {

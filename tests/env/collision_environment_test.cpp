@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "render/command_list.h"
 
 namespace deco {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "env/geometry_file.h"
 #include "env/geometry_outline.h"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "render/image_blending.h"
 
 namespace deco {

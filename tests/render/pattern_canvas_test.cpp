@@ -14,11 +14,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/constants.h"
+#include "../support/touched_pixels.h"
+#include "core/constants.h"
 #include "render/bounds.h"
 #include "render/cairo_target.h"
 #include "render/svg_target.h"
-#include "../support/touched_pixels.h"
 
 namespace deco {
 namespace {

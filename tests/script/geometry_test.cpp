@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "script/exposed_geometry.h"
 #include "script_test_support.h"
 

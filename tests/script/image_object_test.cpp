@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "image/image.h"
 #include "script/pattern_fill.h"
 #include "script_test_support.h"

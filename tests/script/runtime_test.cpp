@@ -10,8 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include "core/constants.h"
 #include "core/prng.h"
-#include "engine/constants.h"
 #include "script_test_support.h"
 
 namespace deco::test {
@@ -118,7 +118,7 @@ TEST_F(ScriptSystemObjects, NewWithoutParenthesesConstructs) {
 
 TEST_F(ScriptSystemObjects, EveryConstantOfConstantsHeaderIsAGlobalWithItsValue) {
   // Read the header itself, so a constant added there but missing from the table is caught.
-  std::ifstream header(std::string(DECO_SOURCE_DIR) + "/src/engine/constants.h");
+  std::ifstream header(std::string(DECO_SOURCE_DIR) + "/src/core/constants.h");
   std::stringstream text;
   text << header.rdbuf();
   std::string source = text.str();

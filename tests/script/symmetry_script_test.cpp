@@ -4,7 +4,7 @@
 // parent's symmetry, nesting, and the copies drawn.
 #include <gtest/gtest.h>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "script_test_support.h"
 
 namespace deco::test {

@@ -8,7 +8,7 @@
 
 #include <cstdio>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "script_test_support.h"
 
 namespace deco::test {

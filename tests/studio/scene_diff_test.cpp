@@ -7,7 +7,7 @@
 #include <memory>
 #include <cstring>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "image/image.h"
 #include "render/image_library.h"
 #include "render/scene.h"

@@ -1,4 +1,4 @@
-#include "engine/constants.h"
+#include "core/constants.h"
 
 #include <array>
 #include <cctype>

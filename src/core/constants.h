@@ -7,8 +7,6 @@
 #include <span>
 #include <string_view>
 
-#include "render/image_blending.h"
-
 namespace deco {
 
 namespace k {
@@ -142,7 +140,7 @@ inline constexpr int TransformToLocal = 650;
 inline constexpr int FirstMatrixIsIdentity = 651;
 // Photoshop pattern-fill mode (docs/scriptal-api.md): RenderAPI.getParameter keys of the fill
 // (1001–1009), the Image / pattern blend parameters and the kpsBlend<Mode> values, which the render
-// layer reads (render/image_blending.h; the static_asserts keep the two in step).
+// layer reads (render/image_blending.h, whose static_asserts keep the two in step).
 inline constexpr int psSize = 1001;
 inline constexpr int psOrigin = 1002;
 inline constexpr int psPattern = 1003;
@@ -181,34 +179,6 @@ inline constexpr int psBlendLighterColor = 1073;
 inline constexpr int psBlendDarkerColor = 1074;
 inline constexpr int psBlendSubtraction = 1075;
 inline constexpr int psBlendDivide = 1076;
-static_assert(psColorBlendMode == kColorBlendModeParameter && psPatternBlendMode == kPatternBlendModeParameter);
-static_assert(psBlendNormal == blendModeConstant(BlendMode::kNormal));
-static_assert(psBlendDarken == blendModeConstant(BlendMode::kDarken));
-static_assert(psBlendLighten == blendModeConstant(BlendMode::kLighten));
-static_assert(psBlendHue == blendModeConstant(BlendMode::kHue));
-static_assert(psBlendSaturation == blendModeConstant(BlendMode::kSaturation));
-static_assert(psBlendColor == blendModeConstant(BlendMode::kColor));
-static_assert(psBlendLuminosity == blendModeConstant(BlendMode::kLuminosity));
-static_assert(psBlendMultiply == blendModeConstant(BlendMode::kMultiply));
-static_assert(psBlendScreen == blendModeConstant(BlendMode::kScreen));
-static_assert(psBlendDissolve == blendModeConstant(BlendMode::kDissolve));
-static_assert(psBlendOverlay == blendModeConstant(BlendMode::kOverlay));
-static_assert(psBlendHardLight == blendModeConstant(BlendMode::kHardLight));
-static_assert(psBlendSoftLight == blendModeConstant(BlendMode::kSoftLight));
-static_assert(psBlendDifference == blendModeConstant(BlendMode::kDifference));
-static_assert(psBlendExclusion == blendModeConstant(BlendMode::kExclusion));
-static_assert(psBlendColorDodge == blendModeConstant(BlendMode::kColorDodge));
-static_assert(psBlendColorBurn == blendModeConstant(BlendMode::kColorBurn));
-static_assert(psBlendLinearDodge == blendModeConstant(BlendMode::kLinearDodge));
-static_assert(psBlendLinearBurn == blendModeConstant(BlendMode::kLinearBurn));
-static_assert(psBlendLinearLight == blendModeConstant(BlendMode::kLinearLight));
-static_assert(psBlendVividLight == blendModeConstant(BlendMode::kVividLight));
-static_assert(psBlendPinLight == blendModeConstant(BlendMode::kPinLight));
-static_assert(psBlendHardMix == blendModeConstant(BlendMode::kHardMix));
-static_assert(psBlendLighterColor == blendModeConstant(BlendMode::kLighterColor));
-static_assert(psBlendDarkerColor == blendModeConstant(BlendMode::kDarkerColor));
-static_assert(psBlendSubtraction == blendModeConstant(BlendMode::kSubtraction));
-static_assert(psBlendDivide == blendModeConstant(BlendMode::kDivide));
 // The golden angle 180° (3 - √5), a non-integer constant: not in namedConstants(); the prelude
 // (symmetry.js) defines the JS global with the same value.
 inline constexpr double FibonacciAngleInDegrees = 137.50776405003785;
