@@ -1,4 +1,5 @@
-# One static library per layer (docs/architecture.md): each may use only the layers above it.
+# One static library per layer (docs/architecture.md): each links only the layers below it, so
+# the linker refuses a wrong include (each tests/<layer> executable links only its layer).
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp core/resident_memory.cpp
   core/regular_file.cpp core/file_policy.cpp core/bezier.cpp core/arc.cpp core/segment.cpp core/polygon.cpp
   core/watchdog.cpp core/constants.cpp)
@@ -20,6 +21,9 @@ find_package(tinyobjloader CONFIG REQUIRED)
 add_library(deco_geometry STATIC geometry/svg_import.cpp geometry/obj_mesh.cpp geometry/vv_mesh.cpp)
 target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 tinyobjloader::tinyobjloader_double)
 
+# The render interface: RenderAPI, RenderState, CommandList, Scene, bounds, View, the image
+# library and the 2D path conversion every target shares (PathCanvas) — what the engine draws
+# into and the targets read, with no output library.
 add_library(deco_render STATIC
   render/render_state.cpp
   render/command_list.cpp
@@ -29,20 +33,25 @@ add_library(deco_render STATIC
   render/scene.cpp
   render/view.cpp
   render/bounds.cpp
-  render/path_canvas.cpp
+  render/path_canvas.cpp)
+target_link_libraries(deco_render PUBLIC deco_core deco_image)
+
+# The render targets: SVG, Cairo (PNG, PDF), OBJ and the pattern canvas; only the hosts above
+# the engine (src/studio, apps/deco) link them.
+add_library(deco_targets STATIC
   render/svg_target.cpp
   render/cairo_paths.cpp
   render/cairo_target.cpp
   render/obj_target.cpp
   render/pattern_canvas.cpp)
-target_link_libraries(deco_render PUBLIC deco_core deco_image PkgConfig::CAIRO)
+target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO)
 
-add_library(deco_env STATIC env/environment.cpp env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
-  env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
-  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp env/brush_environment.cpp)
-# include/deco/environment.h is the public SDK header (installed with the headers it includes).
-target_include_directories(deco_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(deco_env PUBLIC deco_engine deco_geometry ${CMAKE_DL_LIBS})
+# The environment SDK: include/deco/environment.h, the public header (installed with the
+# headers it includes), and its out-of-line helpers; below the engine, which owns environments
+# through it, and below the environments that implement it.
+add_library(deco_sdk STATIC env/environment.cpp)
+target_include_directories(deco_sdk PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(deco_sdk PUBLIC deco_render)
 # Where an environmental library built in this tree finds the SDK headers.
 set(DECO_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
 
@@ -50,14 +59,21 @@ set(DECO_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_D
 # the SDK helpers — every object of these libraries, used by the executable or not.
 function(deco_exports_sdk target)
   set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
-  target_link_libraries(${target} PRIVATE -Wl,--whole-archive deco_core deco_render deco_env
+  target_link_libraries(${target} PRIVATE -Wl,--whole-archive deco_core deco_render deco_sdk
                         -Wl,--no-whole-archive)
 endfunction()
 
 add_library(deco_engine STATIC engine/module.cpp engine/engine.cpp
   engine/topology.cpp engine/symmetry.cpp engine/menu.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
-target_link_libraries(deco_engine PUBLIC deco_render deco_env)
+target_link_libraries(deco_engine PUBLIC deco_render deco_sdk)
+
+# The environments: the loader of libdeco-env-<Name>.so, the built-ins table and the built-in
+# environments with their geometry; beside the engine (both use the SDK), below the script layer.
+add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
+  env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
+  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp env/brush_environment.cpp)
+target_link_libraries(deco_env PUBLIC deco_sdk deco_geometry ${CMAKE_DL_LIBS})
 
 add_library(deco_script STATIC
   script/js_handles.cpp

@@ -1,29 +1,69 @@
-# The test suite: one GoogleTest binary for every tests/**/*_test.cpp, plus node's test runner
-# for the pure-JS parts (the operator rewrite and the prelude), and scriptal golden tests.
+# The test suite: one GoogleTest binary per layer, tests/<layer>/*_test.cpp linking only that
+# layer's library and the ones below it (docs/architecture.md), so a test — or a header it
+# includes — that reaches above its layer fails to build; plus node's test runner for the pure-JS
+# parts (the operator rewrite and the prelude), and scriptal golden tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(deco_tests ${DECO_TEST_SOURCES})
-deco_exports_sdk(deco_tests)  # the tests load examples/environments' library (first: see deco_exports_sdk)
-target_link_libraries(deco_tests PRIVATE deco_host deco_script deco_env deco_image deco_studio GTest::gtest GTest::gtest_main)
-add_dependencies(deco_tests deco deco-env-Density)  # the golden and command-line tests run the binary
-target_compile_definitions(deco_tests PRIVATE
-  DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DECO_BINARY="$<TARGET_FILE:deco>"
-  DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>")
 # Environmental libraries the loader and binding tests load (tests/fixtures/environments).
-foreach(fixture Echo WrongAbi NoEntry Throws WrongName Planted)
+set(DECO_FIXTURE_ENVIRONMENTS Echo WrongAbi NoEntry Throws WrongName Planted)
+foreach(fixture IN LISTS DECO_FIXTURE_ENVIRONMENTS)
   add_library(deco-env-${fixture} MODULE fixtures/environments/fixture_environment.cpp)
   target_compile_definitions(deco-env-${fixture} PRIVATE DECO_FIXTURE_${fixture})
   target_include_directories(deco-env-${fixture} PRIVATE ${DECO_SDK_INCLUDE_DIRS})
   set_target_properties(deco-env-${fixture} PROPERTIES PREFIX "lib" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/environments)
-  add_dependencies(deco_tests deco-env-${fixture})
 endforeach()
-target_compile_definitions(deco_tests PRIVATE DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
 
-gtest_discover_tests(deco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# deco_layer_tests(FOLDER [EXPORTS_SDK] LIBRARY…): build/tests/deco_FOLDER_tests from every
+# tests/FOLDER/*_test.cpp (CONFIGURE_DEPENDS: a new file re-runs the glob), linking only LIBRARY…
+# (and what they link); EXPORTS_SDK: it loads environments, so it exports the SDK to them
+# (deco_exports_sdk). Every binary gets the same definitions; the golden and command-line tests
+# run the deco binary, the loader and binding tests load the fixture libraries.
+function(deco_layer_tests folder)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EXPORTS_SDK" "" "")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  set(target deco_${folder}_tests)
+  add_executable(${target} ${sources})
+  if(arg_EXPORTS_SDK)
+    deco_exports_sdk(${target})  # first: see deco_exports_sdk
+  endif()
+  target_link_libraries(${target} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DECO_BINARY="$<TARGET_FILE:deco>"
+    DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>"
+    DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
+  add_dependencies(${target} deco deco-env-Density)
+  foreach(fixture IN LISTS DECO_FIXTURE_ENVIRONMENTS)
+    add_dependencies(${target} deco-env-${fixture})
+  endforeach()
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The layers, bottom up (src/CMakeLists.txt); the render layer is its interface and its targets.
+deco_layer_tests(core deco_core)
+deco_layer_tests(image deco_image)
+deco_layer_tests(geometry deco_geometry)
+deco_layer_tests(render deco_targets PkgConfig::CAIRO)  # the Cairo target tests read its output back
+deco_layer_tests(engine deco_engine)
+deco_layer_tests(env EXPORTS_SDK deco_env)
+deco_layer_tests(script EXPORTS_SDK deco_script deco_targets)
+deco_layer_tests(host EXPORTS_SDK deco_host deco_targets)
+deco_layer_tests(studio EXPORTS_SDK deco_studio)
+# The whole program from outside: the command line, hostile input, the scriptals' goldens.
+set(DECO_WHOLE_PROGRAM_TESTS cli hostile scriptals)
+foreach(folder IN LISTS DECO_WHOLE_PROGRAM_TESTS)
+  deco_layer_tests(${folder} EXPORTS_SDK deco_studio deco_host deco_script deco_env deco_targets)
+endforeach()
+# A test file anywhere else would silently never run.
+file(GLOB_RECURSE DECO_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *_test.cpp)
+foreach(file IN LISTS DECO_TEST_SOURCES)
+  get_filename_component(folder ${file} DIRECTORY)
+  if(NOT TARGET deco_${folder}_tests)
+    message(FATAL_ERROR "tests/${file}: not in a folder that has a test binary (tests/CMakeLists.txt)")
+  endif()
+endforeach()
 
 # The SDK from outside the tree: install, build examples/environments against the installed
 # headers, load it from the install folder (scripts/check-sdk-install; about 8 s).

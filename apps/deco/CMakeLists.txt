@@ -1,5 +1,5 @@
 add_executable(deco main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp)
-target_link_libraries(deco PRIVATE deco_host deco_studio CLI11::CLI11)
+target_link_libraries(deco PRIVATE deco_host deco_studio deco_targets CLI11::CLI11)
 deco_exports_sdk(deco)
 # build/deco, as the README shows it.
 set_target_properties(deco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

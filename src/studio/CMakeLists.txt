@@ -15,7 +15,7 @@ add_library(deco_studio STATIC
   session_process.cpp
   http_server.cpp
   studio_command.cpp)
-target_link_libraries(deco_studio PUBLIC deco_host Threads::Threads nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(deco_studio PUBLIC deco_host deco_targets Threads::Threads nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Every file of apps/studio/web/ (whatever the page has written so far), as a table of
 # {path, content} (studio/web_assets.h). CONFIGURE_DEPENDS: a new file re-runs the glob.

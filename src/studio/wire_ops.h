@@ -3,7 +3,7 @@
 // it, and wireOpsModule() writes it as the page's ES module apps/studio/web/wire-ops.js
 // (exports OP and SEG, each name with its first letter in lower case), which dsf1.js imports.
 // That file is generated, never edited: tests/studio/wire_ops_test.cpp fails when it differs
-// from wireOpsModule(), and `DECO_UPDATE_GENERATED=1 build/tests/deco_tests
+// from wireOpsModule(), and `DECO_UPDATE_GENERATED=1 build/tests/deco_studio_tests
 // --gtest_filter='WireOps.*'` rewrites it. Add or change an opcode here only.
 #pragma once
 

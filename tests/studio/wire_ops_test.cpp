@@ -25,7 +25,7 @@ TEST(WireOps, ThePagesModuleIsGeneratedFromTheTable) {
   ASSERT_NE(file, assets.end()) << "the page lacks wire-ops.js";
   EXPECT_EQ(file->content, expected)
       << "apps/studio/web/wire-ops.js differs from src/studio/wire_ops.h: run DECO_UPDATE_GENERATED=1 "
-         "build/tests/deco_tests --gtest_filter='WireOps.*' and rebuild";
+         "build/tests/deco_studio_tests --gtest_filter='WireOps.*' and rebuild";
 }
 
 TEST(WireOps, TheModuleSpellsEachRowOfTheEnums) {
