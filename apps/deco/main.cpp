@@ -17,19 +17,19 @@
 #include <string>
 #include <vector>
 
-#include "engine/constants.h"
 #include "command_line.h"
+#include "core/constants.h"
 #include "core/option_range.h"
-#include "fill_command.h"
-#include "scriptal_access.h"
 #include "engine/engine.h"
+#include "fill_command.h"
+#include "host/presets.h"
+#include "host/session.h"
 #include "render/export.h"
 #include "render/scene.h"
 #include "render/view.h"
-#include "host/presets.h"
-#include "host/session.h"
 #include "script/exposed_geometry.h"
 #include "script/runtime.h"
+#include "scriptal_access.h"
 #include "studio/studio_command.h"
 
 namespace {

@@ -4,9 +4,10 @@
 #include <utility>
 
 #include "core/at_scope_exit.h"
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "engine/engine_internal.h"
 #include "engine/symmetry_render.h"
+#include "render/bounds.h"
 #include "render/tee.h"
 
 namespace deco {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/bezier.h"
+#include "core/constants.h"
 #include "core/polygon.h"
 #include "core/segment.h"
 #include "render/display_list.h"

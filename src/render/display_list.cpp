@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "render/render_parameters.h"
+#include "core/constants.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {

@@ -8,7 +8,7 @@
 //   group and kAfterModulesId after one (the environments' drawing).
 // - Per entry, from its setParameter calls: its kRenderID group (the last one set), and its
 //   kRenderOrder placement: kRenderOnBottom, kRenderOnTop, or kRenderBelow / kRenderAbove a
-//   group id (render/render_parameters.h says how that id is recorded).
+//   group id (core/constants.h says how that id is recorded).
 // - Runs: each entry cut where kGeometryID, kDecoHandleFlag or kDecoInactiveHandle change, so
 //   that every primitive carries its kGeometryID and handle flags (each entry starts with all
 //   three unset, as the handle picker has always read them).

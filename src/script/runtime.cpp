@@ -7,9 +7,9 @@
 #include <utility>
 
 #include "core/at_scope_exit.h"
+#include "core/constants.h"
 #include "core/regular_file.h"
 #include "core/resident_memory.h"
-#include "engine/constants.h"
 #include "script/jsc_private.h"
 #include "script/natives.h"
 #include "script/prelude_functions.h"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/render_parameters.h"
+#include "core/constants.h"
 
 namespace deco {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
-#include "render/render_parameters.h"
+#include "core/constants.h"
 #include "render/state_tracking_api.h"
 #include "render/svg_target.h"
 

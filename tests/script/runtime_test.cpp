@@ -10,8 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include "core/constants.h"
 #include "core/prng.h"
-#include "engine/constants.h"
 #include "script_test_support.h"
 
 namespace deco::test {
@@ -117,11 +117,10 @@ TEST_F(ScriptSystemObjects, NewWithoutParenthesesConstructs) {
 }
 
 TEST_F(ScriptSystemObjects, EveryConstantOfConstantsHeaderIsAGlobalWithItsValue) {
-  // Read the headers themselves (constants.h and the render parameters it includes), so a
-  // constant added there but missing from the table is caught.
+  // Read the header itself, so a constant added there but missing from the table is caught.
+  std::ifstream header(std::string(DECO_SOURCE_DIR) + "/src/core/constants.h");
   std::stringstream text;
-  for (const char* file : {"/src/engine/constants.h", "/src/render/render_parameters.h"})
-    text << std::ifstream(std::string(DECO_SOURCE_DIR) + file).rdbuf();
+  text << header.rdbuf();
   std::string source = text.str();
   static const std::regex constant(R"(inline constexpr int (\w+) = (-?\d+);)");
   size_t seen = 0;

@@ -352,7 +352,7 @@
             typeof value === "string" ? __decoConstant(value, "RenderAPI.setParameter") :
             value === undefined ? 1 : Engine.__idOf(value, "RenderAPI.setParameter");
     // kRenderOrder, kRenderBelow | kRenderAbove, group: recorded as (kRenderBelow | kRenderAbove,
-    // group), the one form with room for the group (src/render/render_parameters.h).
+    // group), the one form with room for the group (src/core/constants.h).
     if (key === kRenderOrder && (v === kRenderBelow || v === kRenderAbove) && typeof group === "number") {
       key = v;
       v = group;

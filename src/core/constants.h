@@ -7,9 +7,6 @@
 #include <span>
 #include <string_view>
 
-#include "render/image_blending.h"
-#include "render/render_parameters.h"
-
 namespace deco {
 
 namespace k {
@@ -51,10 +48,22 @@ inline constexpr int Render = 211;
 inline constexpr int DelayedUpdates = 501;
 inline constexpr int SymmetryLabel = 502;
 
-// RenderAPI.setParameter / getParameter (301-308, 312, 313: render/render_parameters.h).
+// RenderAPI.setParameter / getParameter.
+inline constexpr int ModuleID = 301;
+inline constexpr int GeometryID = 302;
+inline constexpr int RenderID = 303;
+inline constexpr int RenderOrder = 304;
+inline constexpr int RenderOnTop = 305;
+inline constexpr int RenderOnBottom = 306;
+// As values of kRenderOrder they need a group id: RenderAPI.setParameter(kRenderOrder,
+// kRenderBelow, id) is recorded as setParameter(kRenderBelow, id) (and kRenderAbove alike).
+inline constexpr int RenderBelow = 307;
+inline constexpr int RenderAbove = 308;
 inline constexpr int UseSingleShape = 309;
 inline constexpr int MergePolygons = 310;
 inline constexpr int PickAllGeometry = 311;
+inline constexpr int DecoHandleFlag = 312;
+inline constexpr int DecoInactiveHandle = 313;
 inline constexpr int RenderAPIname = 314;
 inline constexpr int UpdatedBoundingBox = 315;
 inline constexpr int DeleteGroupShape = 316;
@@ -133,7 +142,7 @@ inline constexpr int TransformToLocal = 650;
 inline constexpr int FirstMatrixIsIdentity = 651;
 // Photoshop pattern-fill mode (docs/scriptal-api.md): RenderAPI.getParameter keys of the fill
 // (1001–1009), the Image / pattern blend parameters and the kpsBlend<Mode> values, which the render
-// layer reads (render/image_blending.h; the static_asserts keep the two in step).
+// layer reads (render/image_blending.h, whose static_asserts keep the two in step).
 inline constexpr int psSize = 1001;
 inline constexpr int psOrigin = 1002;
 inline constexpr int psPattern = 1003;
@@ -172,34 +181,6 @@ inline constexpr int psBlendLighterColor = 1073;
 inline constexpr int psBlendDarkerColor = 1074;
 inline constexpr int psBlendSubtraction = 1075;
 inline constexpr int psBlendDivide = 1076;
-static_assert(psColorBlendMode == kColorBlendModeParameter && psPatternBlendMode == kPatternBlendModeParameter);
-static_assert(psBlendNormal == blendModeConstant(BlendMode::kNormal));
-static_assert(psBlendDarken == blendModeConstant(BlendMode::kDarken));
-static_assert(psBlendLighten == blendModeConstant(BlendMode::kLighten));
-static_assert(psBlendHue == blendModeConstant(BlendMode::kHue));
-static_assert(psBlendSaturation == blendModeConstant(BlendMode::kSaturation));
-static_assert(psBlendColor == blendModeConstant(BlendMode::kColor));
-static_assert(psBlendLuminosity == blendModeConstant(BlendMode::kLuminosity));
-static_assert(psBlendMultiply == blendModeConstant(BlendMode::kMultiply));
-static_assert(psBlendScreen == blendModeConstant(BlendMode::kScreen));
-static_assert(psBlendDissolve == blendModeConstant(BlendMode::kDissolve));
-static_assert(psBlendOverlay == blendModeConstant(BlendMode::kOverlay));
-static_assert(psBlendHardLight == blendModeConstant(BlendMode::kHardLight));
-static_assert(psBlendSoftLight == blendModeConstant(BlendMode::kSoftLight));
-static_assert(psBlendDifference == blendModeConstant(BlendMode::kDifference));
-static_assert(psBlendExclusion == blendModeConstant(BlendMode::kExclusion));
-static_assert(psBlendColorDodge == blendModeConstant(BlendMode::kColorDodge));
-static_assert(psBlendColorBurn == blendModeConstant(BlendMode::kColorBurn));
-static_assert(psBlendLinearDodge == blendModeConstant(BlendMode::kLinearDodge));
-static_assert(psBlendLinearBurn == blendModeConstant(BlendMode::kLinearBurn));
-static_assert(psBlendLinearLight == blendModeConstant(BlendMode::kLinearLight));
-static_assert(psBlendVividLight == blendModeConstant(BlendMode::kVividLight));
-static_assert(psBlendPinLight == blendModeConstant(BlendMode::kPinLight));
-static_assert(psBlendHardMix == blendModeConstant(BlendMode::kHardMix));
-static_assert(psBlendLighterColor == blendModeConstant(BlendMode::kLighterColor));
-static_assert(psBlendDarkerColor == blendModeConstant(BlendMode::kDarkerColor));
-static_assert(psBlendSubtraction == blendModeConstant(BlendMode::kSubtraction));
-static_assert(psBlendDivide == blendModeConstant(BlendMode::kDivide));
 // The golden angle 180° (3 - √5), a non-integer constant: not in namedConstants(); the prelude
 // (symmetry.js) defines the JS global with the same value.
 inline constexpr double FibonacciAngleInDegrees = 137.50776405003785;
