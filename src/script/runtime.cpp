@@ -60,7 +60,7 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
     : engine_(engine), options_(std::move(options)) {
   // A plain global object: one with a JSClass would send every global lookup in scriptal code
   // through JSC's slow callback path. Natives find the runtime through `__native` instead.
-  ctx_ = JSGlobalContextCreate(nullptr);
+  ctx_ = JSGlobalContextCreateInGroup(options_.contextGroup, nullptr);
   armTimeLimit();
   hooks_ = std::make_unique<ScriptHooks>(*this);
   engine_.setHooks(hooks_.get());

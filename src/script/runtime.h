@@ -79,6 +79,13 @@ struct RuntimeOptions {
   // The folders chosen for environmental libraries (--env-path), searched before DECO_ENV_PATH
   // and the install folder (env/environment_loader.h).
   std::vector<std::filesystem::path> environmentFolders;
+  // The JavaScriptCore context group (one VM: its heap and its cache of compiled code) that the
+  // runtime's context is made in; not owned. None: a group of the runtime's own. Runtimes may
+  // share a group one after another, not at the same time (the execution time limit is the
+  // group's). Each still has a context of its own — its own global object and prelude, so
+  // nothing one scriptal does reaches another's objects; a later runtime boots faster because
+  // the group has compiled the prelude before.
+  JSContextGroupRef contextGroup = nullptr;
 };
 
 class ScriptRuntime {

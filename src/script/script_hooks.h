@@ -1,8 +1,8 @@
 // ScriptHooks: the engine's hooks (EngineHooks, engine/engine.h) for a scriptal — each step's
 // StartEach and the render pass's StartEachRender / EndEachRender call the prelude's
 // (engine.js), and the Topology hooks of topology.js run once a Topology was used. It also
-// holds the JS slots of destroyed modules until the next step releases them (a module may be
-// destroyed while JS runs).
+// holds the JS slots of destroyed modules until the next StartEach or EndEachRender releases
+// them (a module may be destroyed while JS runs).
 #pragma once
 
 #include <span>
@@ -34,7 +34,7 @@ class ScriptHooks : public EngineHooks {
   // removes their connections itself, so moduleRemoved does not report them back).
   void activateTopology() { topologyActive_ = true; }
   void removeModules(std::span<const ModuleId> ids);
-  // A ScriptModule was destroyed: its JS slot is released at the next step.
+  // A ScriptModule was destroyed: its JS slot is released at the next StartEach or EndEachRender.
   void releaseSlot(int slot) { releasedSlots_.push_back(slot); }
 
  private:
