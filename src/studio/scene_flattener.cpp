@@ -30,6 +30,7 @@ class Flattener : public PathCanvas {
     if (!added) return false;
     modules_.push_back(std::move(ops));
     modules_.back().id = id;
+    pick_.resize(modules_.size(), kPickUnknown);  // where its ops left it is not known here
     return true;
   }
   bool has(uint32_t id) const { return index_.count(id) > 0; }
@@ -81,6 +82,8 @@ class Flattener : public PathCanvas {
     current_ = kNone;
     if (!skipping && (e.renderId != 0 || e.flags != 0)) module();
   }
+  // The display list's run `run` of the entry is drawn next.
+  void beginRun(const DisplayRun& run) { pickable_ = run.pickable(); }
   // The entry's attributes come from the display list; the blend parameters are left to the file
   // exports (the page composites images Normal).
   void setParameter(int, double) override {}
@@ -140,7 +143,7 @@ class Flattener : public PathCanvas {
     if (skipping) return;
     TintedImages::Entry entry = tinted_.get(id, image, tintOf(style, blending));
     if (entry.isNew) newImages_.emplace_back(static_cast<uint32_t>(entry.index), entry.image);
-    std::vector<float>& ops = module().ops;
+    std::vector<float>& ops = pickOps();
     put(ops, WireOp::Image, static_cast<float>(entry.index));
     for (double v : {m.xx, m.yx, m.xy, m.yy, m.x0, m.y0}) ops.push_back(static_cast<float>(v));
   }
@@ -167,6 +170,8 @@ class Flattener : public PathCanvas {
       modules_.back().id = id;
     }
     current_ = it->second;
+    if (pick_.size() < modules_.size()) pick_.resize(modules_.size(), kPickUnknown);
+    if (added) pick_[current_] = 0;
     styleVersion_ = 0;  // each visit of a module restates its style
     stateKnown_ = false;
   }
@@ -179,8 +184,19 @@ class Flattener : public PathCanvas {
     }
     return modules_[current_];
   }
+  // The module's op list for a shape, with a Pick op first when its pickability changes.
+  std::vector<float>& pickOps() {
+    ModuleOps& m = module();
+    char& state = pick_[current_];
+    if (state != static_cast<char>(pickable_)) {
+      put(m.ops, WireOp::Pick, pickable_ ? 1.0f : 0.0f);
+      state = static_cast<char>(pickable_);
+    }
+    return m.ops;
+  }
   // The module's op list, with a style op first when the style changed since its last shape.
   std::vector<float>& shapeOps(const Style& style) {
+    pickOps();
     ModuleOps& m = module();
     if (!stateKnown_ || styleVersion() != styleVersion_) {
       styleVersion_ = styleVersion();
@@ -203,6 +219,9 @@ class Flattener : public PathCanvas {
   static constexpr size_t kNone = ~size_t{0};
   size_t current_ = kNone;  // index into modules_
   const DisplayEntry* entry_ = nullptr;  // the entry being drawn
+  bool pickable_ = false;                 // the run being drawn is a pickable handle's
+  static constexpr char kPickUnknown = 2;
+  std::vector<char> pick_;  // per module: 0 / 1 as its last Pick op left it, kPickUnknown
   uint64_t styleVersion_ = 0;
   bool stateKnown_ = false;
   Style lastStyle_;
@@ -267,7 +286,10 @@ const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
         ++reused_;
       } else {
         f.beginEntry(e);
-        replay(group, strings, f);
+        for (const DisplayRun& run : shown.runsOf(e)) {
+          f.beginRun(run);
+          replay(data.subspan(run.begin, run.end - run.begin), strings, f);
+        }
       }
       if (reusable && f.has(e.id)) nextCache_[e.id] = {key, current_.size() - 1};
     }

@@ -19,7 +19,10 @@
   X(Point, 6, "x y")                                                                           \
   X(Path, 7, "closed, m, then m floats of WireSegments" )                                    \
   /* key, then the map from the image's pixels to scene coordinates (xx yx xy yy x0 y0) */     \
-  X(Image, 8, "key xx yx xy yy x0 y0")
+  X(Image, 8, "key xx yx xy yy x0 y0")                                                       \
+  /* 1: the shapes that follow are a pickable handle's (kDecoHandleFlag without             \
+     kDecoInactiveHandle), 0: not; each op list starts at 0 */                               \
+  X(Pick, 9, "pickable")
 
 // Path segments inside a Path op.
 #define DECO_WIRE_SEGMENTS(X)  \

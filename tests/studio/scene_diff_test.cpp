@@ -281,7 +281,7 @@ TEST(SceneFlattener, IdentityRenderIdHandlesAndPlacement) {
   EXPECT_EQ(ids, (std::vector<uint32_t>{kTopLevelId, 1, 2, 77, kAfterModulesId}));
   EXPECT_EQ(modules[2].renderId, 4u);
   EXPECT_EQ(modules[2].flags, kWireHandle);
-  EXPECT_EQ(modules[2].ops.size(), 10u + 3 + 10 + 3);
+  EXPECT_EQ(modules[2].ops.size(), 2u + 10 + 3 + 2 + 10 + 3);  // pick 1, its point; pick 0 (the repeat is no handle), its point
   EXPECT_EQ(drawOrder(modules), (std::vector<uint32_t>{kTopLevelId, 2, 77, kAfterModulesId, 1}));
   // The full update lists them in draw order.
   SceneDiff diff;
@@ -389,6 +389,34 @@ TEST(SceneFlattener, ImageOpAndItsImageOnce) {
   ASSERT_EQ(again.size(), 1u);
   EXPECT_EQ(again[0].ops, ops);
   EXPECT_TRUE(flattener.takeNewImages().empty());
+}
+
+// The page picks handles by the server's rule, so it must know which shapes are pickable: a Pick op
+// (1 / 0) before the shapes where that changes, in handle modules only.
+TEST(SceneFlattener, PickOpsMarkThePickableShapesOfHandleModules) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  r.setParameter(k::DecoHandleFlag, 1);
+  r.setParameter(k::DecoInactiveHandle, 1);
+  r.line({0, 0, 0}, {1, 0, 0});  // shown, not pickable
+  r.setParameter(k::DecoInactiveHandle, 0);
+  r.circle({0, 0, 0}, 1);
+  r.circle({1, 0, 0}, 1);  // still pickable: no second Pick op
+  r.setParameter(k::DecoHandleFlag, 0);
+  r.point({2, 2, 0});
+  r.endModule();
+  r.beginModule(2);
+  r.point({3, 3, 0});  // a plain module has none
+  r.endModule();
+  auto modules = flattenScene(scene);
+  ASSERT_EQ(modules.size(), 2u);
+  std::vector<float> expected{1, 0, 0, 0, 1, 0, 0, 0, 0, 1,  // style
+                              2, 2, 0, 0, 1, 0,                // polyline
+                              9, 1, 4, 0, 0, 1, 4, 1, 0, 1,    // pick 1, two circles
+                              9, 0, 6, 2, 2};                  // pick 0, a point
+  EXPECT_EQ(modules[0].ops, expected);
+  EXPECT_EQ(std::count(modules[1].ops.begin(), modules[1].ops.end(), 9.0f), 0);
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ export function opLength(ops, at) {
     case OP.bezier: return 9;
     case OP.point: return 3;
     case OP.image: return 8;  // key, xx yx xy yy x0 y0
+    case OP.pick: return 2;
     case OP.path: {
       const m = ops[at + 2];
       if (!(m >= 0) || !Number.isInteger(m)) throw new Error(`op at float ${at}: path length ${m} is not a count`);
@@ -42,14 +43,14 @@ export function opLength(ops, at) {
 }
 
 // Checks that `ops` is a sequence of whole ops (and each path a sequence of whole segments);
-// returns the number of primitives (non-style ops).
+// returns the number of primitives (the shape ops: neither style nor pick).
 export function countPrimitives(ops) {
   let primitives = 0;
   for (let at = 0; at < ops.length;) {
     const length = opLength(ops, at);
     if (at + length > ops.length) throw new Error(`op at float ${at}: needs ${length} floats, ${ops.length - at} left`);
     if (ops[at] === OP.path) checkSegments(ops, at + 3, at + length);
-    if (ops[at] !== OP.style) primitives++;
+    if (ops[at] !== OP.style && ops[at] !== OP.pick) primitives++;
     at += length;
   }
   return primitives;

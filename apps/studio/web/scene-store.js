@@ -90,21 +90,99 @@ export class SceneStore {
     return box;
   }
 
-  // The handle under (x, y): among the primitives of pickable handle modules whose boxes, grown by
-  // `tolerance` scene units, hold the point, the smallest by its longer side (a knob wins over the
-  // line it sits on; on a tie the topmost). {module, part (its index in module.parts), bounds} or null.
-  handleAt(x, y, tolerance) {
-    let hit = null, hitSize = Infinity;
+  // The handle under (x, y) by the server's pick rule (src/host/handle_picker.h, docs/studio-
+  // protocol.md "Handles"): among the shapes drawn under a pick op 1, the last in draw order that
+  // holds the point (closed shapes, even-odd) or lies within `radius` of it (outlines, open
+  // shapes). The radius is the server's: 1 % of the scene box's longer side, else 0.05.
+  // {module, part (its index in module.parts), bounds} or null.
+  handleAt(x, y, radius = this.pickRadius()) {
+    let hit = null;
     for (const m of this.drawOrder()) {
       if (!m.handle) continue;
-      m.parts.forEach((b, part) => {
-        if (!b || x < b.minX - tolerance || x > b.maxX + tolerance || y < b.minY - tolerance || y > b.maxY + tolerance) return;
-        const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
-        if (size <= hitSize) { hit = { module: m, part, bounds: b }; hitSize = size; }
-      });
+      let pickable = false, part = -1;
+      for (let at = 0; at < m.ops.length; at += opLength(m.ops, at)) {
+        const op = m.ops[at];
+        if (op === OP.style) continue;
+        if (op === OP.pick) { pickable = m.ops[at + 1] !== 0; continue; }
+        part++;
+        if (pickable && opHits(m.ops, at, x, y, radius)) hit = { module: m, part, bounds: m.parts[part] };
+      }
     }
     return hit;
   }
+
+  pickRadius() {
+    const b = this.sceneBBox;
+    return b ? 0.01 * Math.max(b.maxX - b.minX, b.maxY - b.minY) : 0.05;
+  }
+}
+
+// Whether the shape op at `at` is hit at (x, y) within `radius`, as the server's Picker tests what
+// PathCanvas emits (the wire's shapes are those): Béziers as 32 chords, closed shapes by their
+// inside too, images never.
+export function opHits(ops, at, x, y, radius) {
+  const r2 = radius * radius;
+  const near = (ax, ay, bx, by) => segmentDistanceSquared(x, y, ax, ay, bx, by) <= r2;
+  const rings = [];
+  const point = (i) => [ops[i], ops[i + 1]];
+  const cubic = (ring, p0, p1, p2, p3) => {
+    for (let i = 1; i <= 32; i++) ring.push(bezierPoint(p0, p1, p2, p3, i / 32));
+  };
+  let closed = false;
+  switch (ops[at]) {
+    case OP.circle: return Math.hypot(ops[at + 1] - x, ops[at + 2] - y) <= Math.abs(ops[at + 3]) + radius;
+    case OP.point: return Math.hypot(ops[at + 1] - x, ops[at + 2] - y) <= radius;
+    case OP.polyline: case OP.polygon: {
+      const ring = [];
+      for (let i = 0, n = ops[at + 1]; i < n; i++) ring.push(point(at + 2 + 2 * i));
+      rings.push(ring);
+      closed = ops[at] === OP.polygon;
+      break;
+    }
+    case OP.bezier: {
+      const ring = [point(at + 1)];
+      cubic(ring, point(at + 1), point(at + 3), point(at + 5), point(at + 7));
+      rings.push(ring);
+      break;
+    }
+    case OP.path:
+      closed = ops[at + 1] !== 0;
+      forEachSegment(ops, at, (code, s) => {
+        if (code === SEG.move) rings.push([point(s + 1)]);
+        else if (code === SEG.line) rings[rings.length - 1].push(point(s + 1));
+        else if (code === SEG.cubic) {
+          const ring = rings[rings.length - 1];
+          cubic(ring, ring[ring.length - 1], point(s + 1), point(s + 3), point(s + 5));
+        }
+      });
+      break;
+    default: return false;
+  }
+  let inside = false;
+  for (const ring of rings) {
+    if (closed) ring.push(ring[0]);
+    if (ring.length === 1 && Math.hypot(ring[0][0] - x, ring[0][1] - y) <= radius) return true;
+    for (let i = 1; i < ring.length; i++) {
+      const [ax, ay] = ring[i - 1], [bx, by] = ring[i];
+      if (near(ax, ay, bx, by)) return true;
+      if (closed && (ay > y) !== (by > y) && x < ax + (y - ay) * (bx - ax) / (by - ay)) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+function segmentDistanceSquared(px, py, ax, ay, bx, by) {
+  const dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+  const t = length2 > 0 ? Math.min(1, Math.max(0, ((px - ax) * dx + (py - ay) * dy) / length2)) : 0;
+  const ex = ax + t * dx - px, ey = ay + t * dy - py;
+  return ex * ex + ey * ey;
+}
+
+// De Casteljau, as src/core/bezier.h evaluates a cubic.
+function bezierPoint(p0, p1, p2, p3, t) {
+  const lerp = (a, b) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
+  const a = lerp(p0, p1), b = lerp(p1, p2), c = lerp(p2, p3);
+  return lerp(lerp(a, b), lerp(b, c));
 }
 
 function sameBox(a, b) {
@@ -161,7 +239,7 @@ export function opBounds(ops, at, sizeOf = () => null) {
 // The boxes of each primitive (non-style op) of an op list, in order.
 export function primitiveBounds(ops, sizeOf) {
   const boxes = [];
-  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style) boxes.push(opBounds(ops, at, sizeOf));
+  for (let at = 0; at < ops.length; at += opLength(ops, at)) if (ops[at] !== OP.style && ops[at] !== OP.pick) boxes.push(opBounds(ops, at, sizeOf));
   return boxes;
 }
 

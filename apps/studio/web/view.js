@@ -192,7 +192,7 @@ export class SceneView {
         }
         return;
       }
-      const hit = this.store.handleAt(s.x, s.y, 6 / this.transform.scale);
+      const hit = this.store.handleAt(s.x, s.y);  // the server's pick rule and radius
       const key = (h) => (h ? `${h.module.id}:${h.part}` : '');
       if (key(hit) !== key(this.hoverHandle)) this.invalidate();
       this.hoverHandle = hit;

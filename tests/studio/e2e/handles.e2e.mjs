@@ -30,6 +30,15 @@ test('a handle is picked and dragged; undo puts it back', () => withStudio('hand
   const hovered = await page.evaluate(() => window.decoStudio.view.hoverHandle.bounds);
   assert.ok(Math.abs((hovered.minX + hovered.maxX) / 2 - centre.x) < 1e-4, 'the page picks the centre disc, not the line under it');
   assert.equal(await page.$eval('#view', (c) => c.style.cursor), 'grab');
+  // The axis line between the discs is an inactive handle: the server never picks it, so hovering
+  // it (halfway to the axis disc) shows no handle either.
+  const axis = before[1];
+  const [[lx, ly]] = await toPage(page, [[(centre.x + axis.x) / 2, (centre.y + axis.y) / 2]]);
+  await page.mouse.move(lx, ly);
+  await page.waitForFunction(() => window.decoStudio.view.hoverHandle === null);
+  assert.equal(await page.$eval('#view', (c) => c.style.cursor), 'crosshair');
+  await page.mouse.move(cx, cy);
+  await page.waitForFunction(() => window.decoStudio.view.hoverHandle !== null);
   const target = [centre.x + 3, centre.y + 2];
   const path = Array.from({ length: 10 }, (_, i) => [centre.x + 0.3 * (i + 1), centre.y + 0.2 * (i + 1)]);
   await drag(page, await toPage(page, [[centre.x, centre.y], ...path]));

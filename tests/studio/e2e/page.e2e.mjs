@@ -95,7 +95,7 @@ test('menus, shortcuts, handles, help and a sharp view', () => withStudio('page'
     const style = [OP.style, 0, 0, 0, 1, 0.2, 0.6, 0.2, 1, 1];
     const frameBytes = encodeFrame({ frame: 5, full: true, sceneBBox: { minX: 0, minY: 0, maxX: 100, maxY: 100 }, yDown: true, changed: [
       { id: 1, ops: new Float32Array([...style, OP.polygon, 4, 10, 10, 90, 10, 90, 90, 10, 90]) },
-      { id: 2, handle: true, ops: new Float32Array([...style, OP.circle, 50, 50, 3]) } ] });
+      { id: 2, handle: true, ops: new Float32Array([OP.pick, 1, ...style, OP.circle, 50, 50, 3]) } ] });
     window.decoStudio.view.fitted = false;
     window.decoStudio.client.receive(frameBytes);
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));

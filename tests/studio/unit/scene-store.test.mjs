@@ -83,23 +83,44 @@ test('bounds of every op kind, and of the whole content', () => {
   assert.deepEqual(store.contentBounds(), { minX: -1, minY: 0, maxX: 2, maxY: 6 });
 });
 
-test('handleAt picks the smallest primitive of a pickable handle module within the tolerance', () => {
+test('handleAt applies the server\'s pick rule: shapes under a pick op, inside or within the radius, the last drawn wins', () => {
   const store = new SceneStore();
   apply(store, { changed: [
-    { id: 1, handle: true, ops: new Float32Array([OP.circle, 0, 0, 1]) },
-    // Both bits: a knob and the (inactive) line it sits on, in one module.
-    { id: 2, handle: true, inactiveHandle: true, ops: new Float32Array([OP.polyline, 2, -5, 0, 5, 0, OP.circle, 3, 0, 0.5]) },
+    { id: 1, handle: true, ops: new Float32Array([OP.pick, 1, OP.circle, 0, 0, 1]) },
+    // Both bits: the (inactive) line under pick 0, then a pickable knob on it, in one module.
+    { id: 2, handle: true, inactiveHandle: true,
+      ops: new Float32Array([OP.polyline, 2, -5, 0, 5, 0, OP.pick, 1, OP.circle, 3, 0, 0.5]) },
     { id: 3, inactiveHandle: true, ops: new Float32Array([OP.circle, 0, 0, 5]) },   // inactive only
     { id: 4, ops: new Float32Array([OP.circle, 0, 0, 9]) },
+    // A cubic from (10, 0) to (20, 0), and a closed square path.
+    { id: 5, handle: true, ops: new Float32Array([OP.pick, 1, OP.bezier, 10, 0, 13, 3, 17, 3, 20, 0,
+      OP.path, 1, 13, 0, 30, 30, 1, 34, 30, 1, 34, 34, 1, 30, 34, 3]) },
   ] });
-  const at = (x, y, t = 0) => { const h = store.handleAt(x, y, t); return h && [h.module.id, h.part]; };
-  assert.deepEqual(at(0, 0), [1, 0]);          // disc 1 (2 wide) is smaller than the line (10 long)
-  assert.deepEqual(at(-4, 0), [2, 0]);         // only the line
-  assert.deepEqual(at(0, 0.5), [1, 0]);        // off the line: the disc
-  assert.deepEqual(at(3, 0.2), [2, 1]);        // the knob, not the line under it
-  assert.deepEqual(at(-1.2, 0.5, 0.25), [1, 0]);
-  assert.equal(at(-1.2, 0.5), null);
+  const at = (x, y, r = 0.1) => { const h = store.handleAt(x, y, r); return h && [h.module.id, h.part]; };
+  assert.deepEqual(at(0, 0), [1, 0]);          // inside disc 1
+  assert.equal(at(-4, 0), null);               // on the inactive line only: never picked
+  assert.deepEqual(at(3, 0.2), [2, 1]);        // the knob (part 1: the line is part 0)
+  assert.deepEqual(at(0.5, 0), [1, 0]);        // inside disc 1 only
+  assert.deepEqual(at(1.05, 0), [1, 0]);       // just outside its outline, within the radius
+  assert.equal(at(1.3, 0), null);
   assert.equal(at(4, 4), null);                // only the inactive-only module and a plain one there
+  assert.deepEqual(at(15, 2.25), [5, 0]);      // on the cubic (its top: 3/4 of the control height)
+  assert.equal(at(15, 1), null);               // under it: an open shape has no inside
+  assert.deepEqual(at(32, 32), [5, 1]);        // inside the closed path
+  assert.equal(at(36, 32), null);
+  // The radius is the server's: 1 % of the scene box's longer side, else 0.05.
+  assert.equal(store.pickRadius(), 0.05);
+  store.sceneBBox = { minX: -10, minY: -10, maxX: 10, maxY: 30 };
+  assert.equal(store.pickRadius(), 0.4);
   assert.deepEqual(store.modules.get(2).parts, [{ minX: -5, minY: 0, maxX: 5, maxY: 0 }, { minX: 2.5, minY: -0.5, maxX: 3.5, maxY: 0.5 }]);
   assert.equal(store.modules.get(4).parts, null);
+});
+
+test('handleAt: overlapping handles, the one drawn last (on top) wins', () => {
+  const store = new SceneStore();
+  apply(store, { changed: [
+    { id: 1, handle: true, ops: new Float32Array([OP.pick, 1, OP.circle, 0, 0, 1]) },
+    { id: 2, handle: true, ops: new Float32Array([OP.pick, 1, OP.circle, 0.5, 0, 3]) },
+  ] });
+  assert.equal(store.handleAt(0, 0, 0.1).module.id, 2);  // the bigger disc drawn after the smaller
 });
