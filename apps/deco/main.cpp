@@ -379,11 +379,11 @@ int main(int argc, char** argv) {
   } catch (const EngineError& e) {  // reaches here through the runtime, already file:line:col
     std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
+  } catch (const CommandStreamError& e) {  // a malformed render stream: ours, reported as the scriptal's run failing
+    std::cerr << "deco: internal error: " << terminalText(e.what()) << "\n";
+    return kExitScriptal;
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
     std::cerr << "deco: " << terminalText(e.what()) << "\n";
     return kExitUsage;
-  } catch (const CommandStreamError& e) {  // not a std::exception: would otherwise terminate
-    std::cerr << "deco: internal error: " << terminalText(e.message) << "\n";
-    return kExitScriptal;
   }
 }

@@ -19,7 +19,7 @@ void CommandList::appendCalls(std::span<const double> calls, std::span<const std
     if (op != Op::BeginInstance && op != Op::DrawInstance) continue;
     double index = data[i + 1];
     if (!(index >= 0 && index < static_cast<double>(table.size())))
-      throw CommandStreamError{"render command stream names a missing string"};
+      throw CommandStreamError("render command stream names a missing string");
     strings.push_back(table[static_cast<size_t>(index)]);
     data[i + 1] = static_cast<double>(strings.size() - 1);
   }
@@ -59,7 +59,7 @@ class Reader {
   explicit Reader(std::span<const double> d) : d_(d) {}
   bool done() const { return i_ >= d_.size(); }
   double next() {
-    if (i_ >= d_.size()) throw CommandStreamError{"render command stream is truncated"};
+    if (i_ >= d_.size()) throw CommandStreamError("render command stream is truncated");
     return d_[i_++];
   }
   Vector3 vec() {
@@ -69,7 +69,7 @@ class Reader {
   size_t count(size_t limit) {
     double n = next();
     if (!(n >= 0) || n > static_cast<double>(limit) || n != std::floor(n))
-      throw CommandStreamError{"render command stream has a bad element count"};
+      throw CommandStreamError("render command stream has a bad element count");
     return static_cast<size_t>(n);
   }
   size_t remaining() const { return d_.size() - i_; }
@@ -86,14 +86,14 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   std::vector<Vector3> points;
   auto string = [&](double index) -> const std::string& {
     if (!(index >= 0) || index >= static_cast<double>(strings.size()))
-      throw CommandStreamError{"render command stream names a missing string"};
+      throw CommandStreamError("render command stream names a missing string");
     return strings[static_cast<size_t>(index)];
   };
   while (!r.done()) {
     double code = r.next();
     // Also rejects NaN; Sink markers are split off before replay.
     if (!(code >= 1 && code <= static_cast<double>(Op::Image)) || code == static_cast<double>(Op::Sink))
-      throw CommandStreamError{"render command stream has unknown opcode " + std::to_string(code)};
+      throw CommandStreamError("render command stream has unknown opcode " + std::to_string(code));
     switch (static_cast<Op>(static_cast<int>(code))) {
       case Op::Line: {
         Vector3 a = r.vec();
@@ -109,7 +109,7 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
       case Op::Image: {
         double id = r.next();
         if (!(id >= 0 && id <= static_cast<double>(UINT32_MAX)) || id != std::floor(id))
-          throw CommandStreamError{"render command stream has a bad image id"};
+          throw CommandStreamError("render command stream has a bad image id");
         api.image(static_cast<uint32_t>(id));
         break;
       }
@@ -165,7 +165,7 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
       case Op::DrawInstance: api.drawInstance(string(r.next())); break;
       case Op::BeginModule: api.beginModule(static_cast<ModuleId>(r.next())); break;
       case Op::EndModule: api.endModule(); break;
-      default: throw CommandStreamError{"render command stream has unknown opcode " + std::to_string(code)};
+      default: throw CommandStreamError("render command stream has unknown opcode " + std::to_string(code));
     }
   }
 }

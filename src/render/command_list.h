@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,8 @@ struct CommandList {
 size_t commandLength(std::span<const double> data, size_t at);
 
 // Error raised when a stream is malformed (an unknown opcode or a truncated operand list).
-struct CommandStreamError {
-  std::string message;
+struct CommandStreamError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // Sends every call in `data` (strings from `strings`) to `api`. Throws CommandStreamError.

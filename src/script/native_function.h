@@ -7,6 +7,7 @@
 
 #include <span>
 #include <stdexcept>
+#include <string>
 
 #include "engine/engine.h"
 #include "render/command_list.h"
@@ -44,10 +45,10 @@ JSValueRef guarded(JSContextRef ctx, JSObjectRef self, JSValueRef* exception, F&
     JSObjectRef error = js::makeError(ctx, e.what());
     js::setProperty(ctx, error, "decoEngineError", JSValueMakeBoolean(ctx, true));  // see ScriptRuntime::fail
     *exception = error;
+  } catch (const CommandStreamError& e) {  // a malformed call stream: ours, not the scriptal's
+    *exception = js::makeError(ctx, std::string("internal error: ") + e.what());
   } catch (const std::exception& e) {
     *exception = js::makeError(ctx, e.what());
-  } catch (const CommandStreamError& e) {  // a malformed call stream: not a std::exception
-    *exception = js::makeError(ctx, "internal error: " + e.message);
   }
   return JSValueMakeUndefined(ctx);
 }

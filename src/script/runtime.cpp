@@ -362,7 +362,7 @@ void ScriptRuntime::flushCommands() {
     else
       deliver(data, strings);
   } catch (const CommandStreamError& e) {
-    throw ScriptError("internal error: " + e.message);
+    throw ScriptError(std::string("internal error: ") + e.what());
   }
 }
 

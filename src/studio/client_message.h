@@ -6,9 +6,11 @@
 
 #include <array>
 #include <cstddef>
+#include <exception>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -21,7 +23,12 @@ namespace deco {
 inline constexpr size_t kMaxClientMessageBytes = 1 << 20;
 inline constexpr int kMaxFillSide = 8192;  // a `fill` area's width and height
 
-struct MessageError {
+// A client message refused: `message` is the reply's text, and what() too (up to a NUL in it,
+// since what() is a C string: a refused name may hold one).
+struct MessageError : std::exception {
+  MessageError(std::string message, std::string field, std::string request)
+      : message(std::move(message)), field(std::move(field)), request(std::move(request)) {}
+  const char* what() const noexcept override { return message.c_str(); }
   std::string message;
   std::string field;    // empty: the text as a whole
   std::string request;  // the message type, when known

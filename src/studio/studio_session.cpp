@@ -161,8 +161,6 @@ void StudioSession::run() {
         model_->tick();
       } catch (const std::exception& e) {
         logFailure(e.what());
-      } catch (const CommandStreamError& e) {
-        logFailure(e.message);
       }
     }
     sendFrame(false);
@@ -182,8 +180,6 @@ void StudioSession::handle(const std::string& text) {
     sendJson(errorReply(e));
   } catch (const std::exception& e) {  // ScriptError, EngineError, InputError, render errors
     logFailure(e.what());
-  } catch (const CommandStreamError& e) {
-    logFailure(e.message);
   }
   sendFrame(false);
   sendState();
@@ -365,8 +361,6 @@ void StudioSession::sendFrame(bool force) {
     if (!update.empty()) outbox_.send(true, std::move(update));
   } catch (const std::exception& e) {  // a scene the flattener cannot draw: logged, the session goes on
     log(LogLevel::Error, std::string("scene update: ") + e.what());
-  } catch (const CommandStreamError& e) {
-    log(LogLevel::Error, "scene update: " + e.message);
   }
 }
 
@@ -403,8 +397,6 @@ void StudioSession::pollReload() {
     sendFrame(true);
   } catch (const std::exception& e) {
     logFailure(e.what());
-  } catch (const CommandStreamError& e) {
-    logFailure(e.message);
   }
   sendState();
 }
@@ -458,10 +450,6 @@ std::optional<std::string> failureOf(F&& f) {
   try {
     f();
     return std::nullopt;
-  } catch (const MessageError& e) {
-    return e.message;
-  } catch (const CommandStreamError& e) {
-    return e.message;
   } catch (const std::exception& e) {
     return e.what();
   }

@@ -221,6 +221,17 @@ TEST(CommandList, ReplayRejectsUnknownOpcodes) {
   expectMalformed({9, 42});  // a valid command, then garbage
 }
 
+TEST(CommandList, AMalformedStreamIsAStdExceptionSayingWhy) {
+  CommandList sink;
+  Recorder api(sink);
+  try {
+    replay(std::vector<double>{99}, {}, api);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::exception& e) {  // what every host catches
+    EXPECT_EQ(std::string(e.what()).rfind("render command stream has unknown opcode 99", 0), 0u) << e.what();
+  }
+}
+
 TEST(CommandList, ReplayRejectsEveryTruncatedCommand) {
   CommandList every = recordEveryCall();
   for (size_t at = 0; at < every.data.size(); at += commandLength(every.data, at)) {

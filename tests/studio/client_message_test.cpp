@@ -1,0 +1,54 @@
+// parseClientMessage's refusals (studio/client_message.h): a MessageError is a std::exception
+// whose what() is the `error` reply's text, and it names the field and the request.
+#include <gtest/gtest.h>
+
+#include "studio/client_message.h"
+
+namespace deco {
+namespace {
+
+// What parsing `text` threw, caught the way a host catches everything.
+std::string refusal(const std::string& text, std::string* field = nullptr, std::string* request = nullptr) {
+  try {
+    parseClientMessage(text);
+  } catch (const std::exception& e) {
+    if (auto* m = dynamic_cast<const MessageError*>(&e)) {
+      if (field) *field = m->field;
+      if (request) *request = m->request;
+    }
+    return e.what();
+  }
+  ADD_FAILURE() << text << ": accepted";
+  return "";
+}
+
+TEST(ClientMessage, ARefusalIsAStdExceptionNamingTheFieldAndTheRequest) {
+  std::string field, request;
+  EXPECT_EQ(refusal(R"({"type": "pointer", "phase": "down", "x": "left", "y": 0})", &field, &request),
+            "pointer: field \"x\" must be a finite number");
+  EXPECT_EQ(field, "x");
+  EXPECT_EQ(request, "pointer");
+  EXPECT_EQ(refusal(R"({"type": "nope"})", &field, &request), "unknown message type \"nope\"");
+  EXPECT_EQ(field, "type");
+}
+
+TEST(ClientMessage, TheErrorReplyCarriesWhatTheRefusalSays) {
+  try {
+    parseClientMessage(R"({"type": "nope"})");
+    FAIL() << "accepted";
+  } catch (const MessageError& e) {
+    EXPECT_EQ(errorReply(e), (nlohmann::json{{"type", "error"}, {"message", "unknown message type \"nope\""},
+                                             {"field", "type"}, {"request", "nope"}}));
+  }
+  // A NUL in what was refused ends what() (a C string), not the reply.
+  try {
+    parseClientMessage(R"({"type": "a\u0000b"})");
+    FAIL() << "accepted";
+  } catch (const MessageError& e) {
+    EXPECT_STREQ(e.what(), "unknown message type \"a");
+    EXPECT_EQ(errorReply(e)["message"], std::string("unknown message type \"a\0b\"", 26));
+  }
+}
+
+}  // namespace
+}  // namespace deco
