@@ -66,6 +66,7 @@ add_library(deco_script STATIC
   script/exposed_geometry.cpp
   script/mesh_loader.cpp
   script/runtime.cpp
+  script/error_description.cpp
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp

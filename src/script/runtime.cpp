@@ -42,24 +42,38 @@ struct Finally {
 template <class F>
 Finally(F) -> Finally<F>;
 
-// The scriptal's part of the stack, as "file:line" (the first frame in a scriptal file: eval'd
-// code and prelude frames have none) and "    at f (file:line)" lines for its frames. JSC's
-// backtrace has no columns; lines are the user's own, which the rewrite keeps.
-std::string scriptalPosition(JSContextRef ctx, std::string& frames) {
+// The scriptal's part of the stack: the first frame in a scriptal file (eval'd code and prelude
+// frames have none) as the position, and its frames. JSC's backtrace has no columns; lines are
+// the user's own, which the rewrite keeps.
+ScriptPosition scriptalPosition(JSContextRef ctx) {
   js::String trace(JSContextCreateBacktrace(ctx, 16));
   static const std::regex frame(R"(#\d+ (.*)\(\) at (.*):(\d+))");
   std::istringstream lines(trace.utf8());
-  std::string line, where;
+  std::string line;
+  ScriptPosition where;
   while (std::getline(lines, line)) {
     std::smatch m;
     if (!std::regex_match(line, m, frame)) continue;
     std::string url = m[2];
     if (url.empty() || url == "[native code]" || url.rfind("deco:", 0) == 0) continue;
-    std::string at = url + ":" + m[3].str();
-    if (where.empty()) where = at;
-    frames += "\n    at " + (m[1] == "global code" || m[1] == "" ? at : m[1].str() + " (" + at + ")");
+    ScriptFrame f{m[1] == "global code" ? "" : m[1].str(), url, std::stoi(m[3].str()), 0};
+    if (where.file.empty()) {
+      where.file = f.file;
+      where.line = f.line;
+    }
+    where.stack.push_back(std::move(f));
   }
   return where;
+}
+
+// A stop's text: "file:line: reason" ("file: reason" without a line, "reason" without a file),
+// then a "    at f (file:line)" line for each frame.
+std::string stopText(const ScriptPosition& where, const std::string& reason) {
+  auto at = [](const std::string& file, int line) { return file + ":" + std::to_string(line); };
+  std::string text = where.file.empty() ? reason : (where.line ? at(where.file, where.line) : where.file) + ": " + reason;
+  for (const ScriptFrame& f : where.stack)
+    text += "\n    at " + (f.function.empty() ? at(f.file, f.line) : f.function + " (" + at(f.file, f.line) + ")");
+  return text;
 }
 
 }  // namespace
@@ -123,9 +137,9 @@ bool ScriptRuntime::limitReached(JSContextRef ctx) {
     if (resident && *resident > options_.maxResidentBytes) reason = memoryText(*resident, options_.maxResidentBytes);
   }
   if (reason.empty()) return false;
-  std::string frames;
-  std::string where = scriptalPosition(ctx, frames);
-  stop_ = (where.empty() ? (mainFile_.empty() ? "" : mainFile_.string() + ": ") : where + ": ") + reason + frames;
+  ScriptPosition where = scriptalPosition(ctx);
+  if (where.file.empty()) where.file = mainFile_.string();
+  stop_ = ScriptFailure{stopText(where, reason), std::move(where)};
   return true;
 }
 
@@ -249,22 +263,24 @@ JSValueRef ScriptRuntime::callMethod(JSObjectRef function, JSObjectRef self, std
 }
 
 void ScriptRuntime::fail(JSValueRef exception) {
-  std::string text;
+  ScriptFailure failure;
   if (!stop_) {
-    JSValueRef formatted = nullptr, inner = nullptr;
+    JSValueRef described = nullptr, inner = nullptr;
     JSValueRef thrown = exception ? exception : JSValueMakeUndefined(ctx_);
-    formatted = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &thrown, &inner);
-    if (!stop_) text = js::toStringCapped(ctx_, inner ? thrown : formatted, kMaxMessageBytes);
+    described = JSObjectCallAsFunction(ctx_, formatErrorFn_.object(), nullptr, 1, &thrown, &inner);
+    if (!stop_)
+      failure = inner ? ScriptFailure{js::toStringCapped(ctx_, thrown, kMaxMessageBytes), {}}
+                      : describedFailure(ctx_, described, kMaxMessageBytes);
   }
-  if (stop_) text = *stop_;  // a limit: whatever was thrown, and even when nothing was
+  if (stop_) failure = *stop_;  // a limit: whatever was thrown, and even when nothing was
   pendingException_ = js::Protected(ctx_, exception);  // for a native on the way out (ScriptThrown)
   pendingToken_ = ++lastToken_;
   // An EngineError that crossed the JS frames (natives.cpp marks it) keeps its type, so the
   // host can tell runaway growth (the module limit) from a bug in the scriptal.
   if (!stop_ && exception && JSValueIsObject(ctx_, exception) &&
       JSValueToBoolean(ctx_, js::property(ctx_, JSValueToObject(ctx_, exception, nullptr), "decoEngineError")))
-    throw ScriptThrown<EngineError>(text, pendingToken_);
-  throw ScriptThrown<ScriptError>(text, pendingToken_);
+    throw ScriptThrown<ScriptEngineError>(failure, pendingToken_);
+  throw ScriptThrown<ScriptError>(failure, pendingToken_);
 }
 
 JSValueRef ScriptRuntime::takeException(uint64_t token) {

@@ -29,6 +29,7 @@
 #include "engine/menu.h"
 #include "render/image_library.h"
 #include "script/environment_host.h"
+#include "script/error_description.h"
 #include "script/js_handles.h"
 #include "script/script_error.h"
 
@@ -46,9 +47,15 @@ struct ThrownByScript {
   virtual ~ThrownByScript() = default;
   uint64_t token;
 };
+// An EngineError that a scriptal's engine call raised (the module limit, a misused call), with
+// the scriptal's position as a ScriptError has it (scriptPositionOf).
+struct ScriptEngineError : EngineError, ScriptPosition {
+  ScriptEngineError(const std::string& message, ScriptPosition where)
+      : EngineError(message), ScriptPosition(std::move(where)) {}
+};
 template <class Base>
 struct ScriptThrown : Base, ThrownByScript {
-  ScriptThrown(const std::string& message, uint64_t t) : Base(message), ThrownByScript(t) {}
+  ScriptThrown(const ScriptFailure& failure, uint64_t t) : Base(failure.text, failure.where), ThrownByScript(t) {}
 };
 
 struct RuntimeOptions {
@@ -235,7 +242,7 @@ class ScriptRuntime : public EngineHooks, public ModuleBatcher {
   int entryDepth_ = 0;
   bool inStep_ = false;
   std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
-  std::optional<std::string> stop_;
+  std::optional<ScriptFailure> stop_;
   bool topologyActive_ = false;
   bool removingFromScript_ = false;
 

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -21,18 +20,20 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-json logMessage(LogLevel level, const std::string& text) {
+json logMessage(LogLevel level, const std::string& text, const ScriptPosition* where) {
   static const char* names[] = {"message", "warning", "error"};
   json m = {{"type", "log"}, {"level", names[static_cast<int>(level)]}, {"text", text}};
-  // file:line:col, or file:line (a runaway or memory stop: JavaScriptCore's stack has no columns).
-  static const std::regex position(R"(^(.+?):(\d+)(?::(\d+))?: )");
-  std::smatch match;
-  std::string first = text.substr(0, text.find('\n'));
-  if (std::regex_search(first, match, position)) {
-    m["file"] = match[1].str();
-    m["line"] = std::stoi(match[2].str());
-    if (match[3].matched) m["col"] = std::stoi(match[3].str());
+  if (!where || where->file.empty() || where->line <= 0) return m;
+  m["file"] = where->file;
+  m["line"] = where->line;
+  if (where->column > 0) m["col"] = where->column;
+  json stack = json::array();
+  for (const ScriptFrame& f : where->stack) {
+    json frame = {{"function", f.function}, {"file", f.file}, {"line", f.line}};
+    if (f.column > 0) frame["col"] = f.column;
+    stack.push_back(std::move(frame));
   }
+  m["stack"] = std::move(stack);
   return m;
 }
 
@@ -160,7 +161,7 @@ void StudioSession::run() {
       try {
         model_->tick();
       } catch (const std::exception& e) {
-        logFailure(e.what());
+        logFailure(e);
       }
     }
     sendFrame(false);
@@ -179,14 +180,14 @@ void StudioSession::handle(const std::string& text) {
   } catch (const MessageError& e) {
     sendJson(errorReply(e));
   } catch (const std::exception& e) {  // ScriptError, EngineError, InputError, render errors
-    logFailure(e.what());
+    logFailure(e);
   }
   sendFrame(false);
   sendState();
 }
 
-void StudioSession::logFailure(const std::string& what) {
-  log(LogLevel::Error, what);
+void StudioSession::logFailure(const std::exception& failure) {
+  sendJson(logMessage(LogLevel::Error, failure.what(), scriptPositionOf(failure)));
   sendState();
 }
 
@@ -396,7 +397,7 @@ void StudioSession::pollReload() {
     sendOpened();
     sendFrame(true);
   } catch (const std::exception& e) {
-    logFailure(e.what());
+    logFailure(e);
   }
   sendState();
 }

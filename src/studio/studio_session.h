@@ -29,6 +29,7 @@
 #include "studio/scene_diff.h"
 #include "engine/menu.h"
 #include "host/session.h"
+#include "script/script_error.h"
 
 namespace deco {
 
@@ -100,7 +101,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void sendState();
   void sendMenus();  // when the panels differ from the last ones sent
   void sendJson(const nlohmann::json& message);
-  void logFailure(const std::string& what);
+  void logFailure(const std::exception& failure);  // a `log` error, with the position it carries
   void log(LogLevel level, const std::string& text);
   void pollReload();
   void exportScene(const std::string& format);
@@ -132,9 +133,9 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   bool stopping_ = false;
 };
 
-// Splits "file:line:col: message" (the first line of a ScriptError) into the log fields; the
-// whole text stays in "text".
-nlohmann::json logMessage(LogLevel level, const std::string& text);
+// A `log` message: `text` as it is, and for a scriptal's failure its position and stack as
+// fields (docs/studio-protocol.md).
+nlohmann::json logMessage(LogLevel level, const std::string& text, const ScriptPosition* where = nullptr);
 
 // The `menus` message's panels (docs/studio-protocol.md).
 nlohmann::json menusJson(const std::vector<MenuPanel>& panels);

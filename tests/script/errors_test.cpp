@@ -19,6 +19,27 @@ namespace {
 
 using ScriptErrors = ScriptTest;
 
+// The position that what `f` throws carries as fields (script_error.h), caught as a host catches
+// it; fails the test when it throws none or one without a position.
+template <class F>
+ScriptPosition positionOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    if (const ScriptPosition* where = scriptPositionOf(e)) return *where;
+    ADD_FAILURE() << "no position: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "expected an exception";
+  return {};
+}
+
+// "file:line:col" ("file:line" without a column) of a position or a frame, as where() gives it.
+template <class P>
+std::string at(const P& p) {
+  return p.file + ":" + std::to_string(p.line) + (p.column ? ":" + std::to_string(p.column) : "");
+}
+
 // A module constructor `Name` whose produce / render bodies are given.
 std::string moduleSource(const std::string& name, const std::string& produce, const std::string& render) {
   std::string s = "function " + name + "() {}\n";
@@ -35,8 +56,10 @@ TEST_F(ScriptErrors, SyntaxErrorNamesTheOffendingToken) {
 
 TEST_F(ScriptErrors, SyntaxErrorWithoutAColumnNamesFileAndLine) {
   // JSC's own SyntaxErrors (for text acorn accepted) carry a line but no column.
-  EXPECT_EQ(eval("__decoFormatError({sourceURL: \"f.js\", line: 3, name: \"SyntaxError\", message: \"m\"})"),
+  EXPECT_EQ(eval("__decoFormatError({sourceURL: \"f.js\", line: 3, name: \"SyntaxError\", message: \"m\"}).text"),
             "f.js:3: SyntaxError: m");
+  EXPECT_EQ(eval("JSON.stringify(__decoFormatError({sourceURL: \"f.js\", line: 3, name: \"SyntaxError\", message: \"m\"}))"),
+            R"({"text":"f.js:3: SyntaxError: m","file":"f.js","line":3,"column":0,"stack":[]})");
 }
 
 TEST_F(ScriptErrors, ExceptionInProduceHasThePositionOfTheThrowAndTheStack) {
@@ -50,6 +73,91 @@ TEST_F(ScriptErrors, ExceptionInProduceHasThePositionOfTheThrowAndTheStack) {
   EXPECT_NE(message.find("\n    at grow (" + where("tree.js") + ")"), std::string::npos) << message;
   EXPECT_NE(message.find("\n    at " + path("tree.js") + ":6:7"), std::string::npos) << message;  // the call in produce
   EXPECT_EQ(message.find("deco:"), std::string::npos) << "prelude frames are hidden: " << message;
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, AnExceptionCarriesItsPositionAndStackAsFields) {
+  load("tree.js",
+       "function grow(depth) {\n"
+       "  throw new Error@(\"boom \" + depth);\n"
+       "}\n" +
+           moduleSource("Tree", "  grow(3);", ""));
+  ScriptPosition p = positionOf([&] { step(); });
+  EXPECT_EQ(at(p), where("tree.js"));
+  ASSERT_EQ(p.stack.size(), 2u);
+  EXPECT_EQ(p.stack[0].function, "grow");
+  EXPECT_EQ(at(p.stack[0]), where("tree.js"));
+  EXPECT_EQ(p.stack[1].function, "") << "an anonymous function, as the text shows it";
+  EXPECT_EQ(at(p.stack[1]), path("tree.js") + ":6:7");
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, EveryKindOfFailureCarriesThePositionItsMessageNames) {
+  struct Case {
+    const char* file;
+    const char* source;  // '@' at the expected position
+  };
+  for (const Case& c : {Case{"syntax.js", "var a = 1;\nvar b = @;\n"},
+                        Case{"num.js", "var a = 1;\n  @throw 42;\n"},
+                        Case{"top.js", "var o = {};\no.missing@();\n"},
+                        Case{"err.js", "var a = 1;\n  Engine.error@(\"x\", 1);\n"},
+                        Case{"cols.js", "var v = new Vector3(1, 2, 3) + new Vector3(1, 1, 1); null@.x;\n"}}) {
+    start();
+    std::string message;
+    ScriptPosition p = positionOf([&] {
+      try {
+        load(c.file, c.source);
+      } catch (const ScriptError& e) {
+        message = e.what();
+        throw;
+      }
+    });
+    EXPECT_EQ(at(p), where(c.file)) << c.source;
+    EXPECT_EQ(firstLine(message).rfind(at(p) + ": ", 0), 0u) << "the text names the same place: " << message;
+  }
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, DeepRecursionListsTheRepeatedFrameOnce) {
+  start(stepLimit(0.2));
+  load("deep.js", "function deep(n) { return deep@(n); }\n" + moduleSource("Deep", "  deep(0);", ""));
+  ScriptPosition p = positionOf([&] { step(); });
+  EXPECT_EQ(at(p), where("deep.js"));
+  ASSERT_FALSE(p.stack.empty());
+  EXPECT_EQ(p.stack[0].function, "deep");
+  EXPECT_LT(p.stack.size(), 5u) << "not a hundred frames of deep";
+  for (size_t i = 1; i < p.stack.size(); ++i) EXPECT_FALSE(p.stack[i] == p.stack[i - 1]) << "frame " << i;
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, ARunawayCarriesItsLineAndNoColumn) {
+  start(stepLimit(0.2));
+  load("spin.js", moduleSource("Spin", "  var i = 0;\n  while (true) { i++; }", ""));
+  ScriptPosition p = positionOf([&] { step(); });
+  EXPECT_EQ(p.file, path("spin.js"));
+  EXPECT_EQ(p.line, 4);
+  EXPECT_EQ(p.column, 0);
+  ASSERT_FALSE(p.stack.empty());
+  EXPECT_EQ(at(p.stack[0]), path("spin.js") + ":4");
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, TheModuleLimitCarriesThePositionOfTheAddModule) {
+  start({}, EngineLimits{1000});
+  load("cells.js", moduleSource("Cell", "  Engine.addModule@(new Cell);", ""));
+  ScriptPosition p = positionOf([&] {
+    for (int i = 0; i < 20; ++i) step();
+  });
+  EXPECT_EQ(at(p), where("cells.js"));
+  expectUsable();
+}
+
+TEST_F(ScriptErrors, AFailureThatNamesNoLineCarriesNoPosition) {
+  load("tree.js", moduleSource("Tree", "  return 42;", ""));
+  ScriptPosition p = positionOf([&] { step(); });
+  EXPECT_EQ(p.file, "");
+  EXPECT_EQ(p.line, 0);
+  EXPECT_TRUE(p.stack.empty());
   expectUsable();
 }
 

@@ -267,6 +267,32 @@ TEST_F(StudioServerTest, ScriptErrorsAreLoggedWithTheirPositionAndTheSceneStays)
   EXPECT_EQ(u32At(*update, 12), 1u);
 }
 
+TEST_F(StudioServerTest, AScriptErrorsStackIsSentAsFieldsAndATextLikeAPositionIsNone) {
+  WsClient ws(port(), token());
+  ws.send({{"type", "open"}, {"name", "boom.js"},
+           {"source", "function boom() {\n  throw new Error(\"boom\");\n}\nEngine.message(\"x.js:3:4: only text\");\nboom();\n"}});
+  auto said = ws.until("log");
+  ASSERT_TRUE(said);
+  EXPECT_EQ((*said)["text"], "x.js:3:4: only text");
+  EXPECT_FALSE(said->contains("file")) << said->dump();
+  EXPECT_FALSE(said->contains("line")) << said->dump();
+  auto log = ws.until("log");
+  ASSERT_TRUE(log);
+  EXPECT_EQ((*log)["level"], "error");
+  std::string file = (*log)["file"];
+  EXPECT_TRUE(file.ends_with("boom.js")) << file;
+  EXPECT_EQ((*log)["line"], 2);
+  ASSERT_TRUE((*log)["col"].is_number_integer()) << log->dump();
+  // The text shows the same place first.
+  std::string place = file + ":2:" + std::to_string((*log)["col"].get<int>()) + ": Error: boom";
+  EXPECT_EQ((*log)["text"].get<std::string>().rfind(place, 0), 0u) << log->dump();
+  ASSERT_EQ((*log)["stack"].size(), 2u) << log->dump();
+  EXPECT_EQ((*log)["stack"][0], (json{{"function", "boom"}, {"file", file}, {"line", 2}, {"col", (*log)["col"]}}));
+  EXPECT_EQ((*log)["stack"][1]["function"], "");
+  EXPECT_EQ((*log)["stack"][1]["file"], file);
+  EXPECT_EQ((*log)["stack"][1]["line"], 5);
+}
+
 TEST_F(StudioServerTest, ARunawayStepIsStopped) {
   WsClient ws(port(), token());
   open(ws, "loop.js");
@@ -276,6 +302,9 @@ TEST_F(StudioServerTest, ARunawayStepIsStopped) {
   EXPECT_EQ((*log)["level"], "error");
   EXPECT_NE((*log)["text"].get<std::string>().find("runaway"), std::string::npos);
   EXPECT_EQ((*log)["line"], 3);
+  EXPECT_FALSE(log->contains("col")) << "a runaway's position has only a line";
+  ASSERT_FALSE((*log)["stack"].empty());
+  EXPECT_EQ((*log)["stack"][0]["line"], 3);
   ws.send({{"type", "export"}, {"format", "svg"}});
   EXPECT_TRUE(ws.until("file")) << "the session goes on";
 }

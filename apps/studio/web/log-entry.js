@@ -1,9 +1,15 @@
-// A log panel entry from a `log` message ({level, text, file, line, col}): its level (the
-// server's "message" is shown as info) and its source location. Pure (no DOM). When the message
-// carries no file fields, a "file:line:col" in the text is the location.
+// A log panel entry from a `log` message ({level, text, file, line, col, stack}): its level (the
+// server's "message" is shown as info), its source location and the scriptal's stack frames,
+// taken from the message's fields (docs/studio-protocol.md); a text that merely looks like a
+// position is not one. Pure (no DOM).
 
 const LEVELS = new Set(['debug', 'info', 'warning', 'error']);
-const LOCATION = /([^\s:()]+\.(?:js|jsx|svg|json)):(\d+)(?::(\d+))?/;
+
+// {file, line, col} of a message or a frame with a file and a line ≥ 1, else null.
+function locationOf(fields) {
+  if (!fields || typeof fields.file !== 'string' || !fields.file || !Number.isInteger(fields.line) || fields.line < 1) return null;
+  return { file: fields.file, line: fields.line, col: Number.isInteger(fields.col) && fields.col > 0 ? fields.col : 0 };
+}
 
 export function logEntry(message) {
   let level = String(message.level ?? 'info').toLowerCase();
@@ -11,16 +17,20 @@ export function logEntry(message) {
   if (level === 'message') level = 'info';
   if (!LEVELS.has(level)) level = 'info';
   const text = String(message.text ?? message.message ?? '');
-  let location = null;
-  if (message.file && Number.isFinite(message.line) && message.line > 0) {
-    location = { file: String(message.file), line: message.line, col: Number.isFinite(message.col) && message.col > 0 ? message.col : 0 };
-  } else {
-    const m = LOCATION.exec(text);
-    if (m) location = { file: m[1], line: Number(m[2]), col: m[3] ? Number(m[3]) : 0 };
+  const location = locationOf(message);
+  const stack = [];
+  for (const frame of Array.isArray(message.stack) && location ? message.stack : []) {
+    const at = locationOf(frame);
+    if (at) stack.push({ ...at, function: typeof frame.function === 'string' ? frame.function : '' });
   }
-  return { level, text, location };
+  return { level, text, location, stack };
 }
 
 export function formatLocation(location) {
   return location.col > 0 ? `${location.file}:${location.line}:${location.col}` : `${location.file}:${location.line}`;
+}
+
+// A stack frame's button label: "f (file:line:col)", or the location alone for top-level code.
+export function formatFrame(frame) {
+  return frame.function ? `${frame.function} (${formatLocation(frame)})` : formatLocation(frame);
 }

@@ -1,6 +1,7 @@
 // Error reporting for the host: compiles scriptals through the operator rewrite (keeping each
-// file's position map) and formats exceptions as `file:line:col: message` followed by the
-// scriptal's own stack frames, mapped back to the user's text; prelude frames are hidden.
+// file's position map) and describes exceptions: their position and the scriptal's own stack
+// frames as fields, mapped back to the user's text (prelude frames are hidden), and as the text
+// `file:line:col: message` followed by those frames.
 
 var __decoMaps = Object.create(null);
 
@@ -32,7 +33,7 @@ function __decoRunaway(line) {
 // no stack of its own (a number, a string, a plain object) is reported at that throw.
 var __decoThrownAt = null;
 function __decoAt(value, file, line, column) {
-  __decoThrownAt = { value: value, where: file + ":" + line + ":" + column };
+  __decoThrownAt = { value: value, where: { file: file, line: line, column: column } };
   return value;
 }
 
@@ -50,28 +51,37 @@ function __decoPlainError(message) {
   return e;
 }
 
-// JSC's positions are 1-based; its column is the "divot" of the failing expression (the `(` of
-// a call, the `.` of a member access, the end of an identifier). A SyntaxError that JSC itself
-// raises (acorn accepted the text) has a line but no column.
+// A position {file, line, column} in the user's text. JSC's positions are 1-based; its column is
+// the "divot" of the failing expression (the `(` of a call, the `.` of a member access, the end
+// of an identifier). A SyntaxError that JSC itself raises (acorn accepted the text) has a line
+// but no column: column 0.
 function __decoWhere(url, line, column) {
-  if (typeof column !== "number") return url + ":" + line;
+  if (typeof column !== "number") return { file: url, line: line, column: 0 };
   var map = __decoMaps[url];
   if (map) {
     var p = decoOriginalPosition(map, line, column);
     line = p.line;
     column = p.column;
   }
-  return url + ":" + line + ":" + column;
+  return { file: url, line: line, column: column };
 }
 
-// The stack frames of `stack` (JSC's "name@url:line:column" lines) in scriptal files.
+// "file:line:col", or "file:line" without a column.
+function __decoWhereText(p) {
+  return p.file + ":" + p.line + (p.column ? ":" + p.column : "");
+}
+
+// The stack frames of `stack` (JSC's "name@url:line:column" lines) in scriptal files, innermost
+// first, as {function, file, line, column}.
 function __decoUserFrames(stack) {
   var frames = [];
   var lines = String(stack || "").split("\n");
   for (var i = 0; i < lines.length; i++) {
     var m = /^(?:(.*)@)?(.+):(\d+):(\d+)$/.exec(lines[i]);
     if (!m || m[2].indexOf("deco:") === 0 || m[2] === "[native code]") continue;
-    frames.push({ name: m[1] || "", where: __decoWhere(m[2], +m[3], +m[4]) });
+    var where = __decoWhere(m[2], +m[3], +m[4]);
+    var name = m[1] || "";
+    frames.push({ function: name === "global code" ? "" : name, file: where.file, line: where.line, column: where.column });
   }
   return frames;
 }
@@ -92,21 +102,35 @@ function __decoThrownText(e) {
   return "uncaught exception: " + (text.length > 200 ? text.slice(0, 200) + "…" : text);
 }
 
+// What the host reports for an exception `e`: {text, file, line, column, stack}. `text` is the
+// message as shown, `file:line:col: message` followed by the stack; file, line, column are the
+// position it names (file "" when none, column 0 when only the line is known), and stack the
+// scriptal's frames ({function, file, line, column}, innermost first, "" for top-level code),
+// a frame that deep recursion repeats listed once.
 function __decoFormatError(e) {
   var at = __decoThrownAt;
   __decoThrownAt = null;
-  var thrownAt = at !== null && Object.is(at.value, e) ? at.where + ": " : "";
-  if (e === null || (typeof e !== "object" && typeof e !== "function")) return thrownAt + __decoThrownText(e);
-  if (e.decoFile !== undefined) return e.message;  // a syntax error, formatted by the rewrite
+  var none = { file: "", line: 0, column: 0 };
+  function described(text, where, frames) {
+    return { text: text, file: where.file, line: where.line, column: where.column, stack: frames };
+  }
+  var thrownAt = at !== null && Object.is(at.value, e) ? at.where : null;
+  function thrownText() {
+    return (thrownAt ? __decoWhereText(thrownAt) + ": " : "") + __decoThrownText(e);
+  }
+  if (e === null || (typeof e !== "object" && typeof e !== "function")) return described(thrownText(), thrownAt || none, []);
+  if (e.decoFile !== undefined)  // a syntax error, formatted by the rewrite
+    return described(e.message, { file: e.decoFile, line: e.decoLine || 0, column: e.decoColumn || 0 }, []);
   if (!(e instanceof Error) && e.stack === undefined && e.sourceURL === undefined)
-    return thrownAt + __decoThrownText(e);
+    return described(thrownText(), thrownAt || none, []);
   var frames = __decoUserFrames(e.stack);
-  var where = "";
+  var where = none;
   if (typeof e.sourceURL === "string" && e.sourceURL.indexOf("deco:") !== 0 && e.line !== undefined)
     where = __decoWhere(e.sourceURL, e.line, e.column);
   else if (frames.length > 0)
-    where = frames[0].where;
-  var text = (where ? where + ": " : "") + (e.decoPlain ? e.message : String(e.name) + ": " + e.message);
+    where = frames[0];
+  var text = (where.file ? __decoWhereText(where) + ": " : "") + (e.decoPlain ? e.message : String(e.name) + ": " + e.message);
+  var shown = [];
   var previous = "", repeats = 0;
   function flushRepeats() {
     if (repeats > 0) text += "\n    ... the frame above " + (repeats === 1 ? "once more" : repeats + " more times");
@@ -114,12 +138,13 @@ function __decoFormatError(e) {
   }
   for (var i = 0; i < frames.length; i++) {
     var f = frames[i];
-    var line = "\n    at " + (f.name && f.name !== "global code" ? f.name + " (" + f.where + ")" : f.where);
+    var line = "\n    at " + (f.function ? f.function + " (" + __decoWhereText(f) + ")" : __decoWhereText(f));
     if (line === previous) { repeats++; continue; }  // deep recursion: one line, not a hundred
     flushRepeats();
     text += line;
+    shown.push(f);
     previous = line;
   }
   flushRepeats();
-  return text;
+  return described(text, { file: where.file, line: where.line, column: where.column }, shown);
 }

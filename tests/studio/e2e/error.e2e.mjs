@@ -1,5 +1,6 @@
 // End to end (issue 5): a dropped scriptal with an error shows file:line:col in the log panel
-// (a button that shows the line), and the last good scene stays on screen. The good scene is the
+// (a button that shows the line), and each frame of its stack likewise (issue 11: the position
+// comes as fields), and the last good scene stays on screen. The good scene is the
 // paper's tree (scriptals/paper/tree.js) after a few steps.
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -43,5 +44,20 @@ test('a syntax error and a runtime error in dropped scriptals: file:line:col in 
   await page.waitForSelector('#peek-dialog[open] .peek-hit');
   assert.match(await page.textContent('#peek-dialog .peek-hit'), /undefinedFunction\(n\)/);
   await screenshot('error-1-peek');
+  await page.keyboard.press('Escape');
+
+  // The server sends the stack as fields: each frame is a button too, and a scriptal's message
+  // that only looks like a position stays text.
+  await dropFile(page, 'broken-stack.js', 'function inner() {\n  return missing.x;\n}\nEngine.message("not-a-place.js:9:9: only text");\ninner();\n');
+  await page.waitForFunction(() => [...document.querySelectorAll('#log-list .log-error .log-frame')].some((b) => /^inner \(.*broken-stack\.js:2:\d+\)$/.test(b.textContent)), null, { timeout: 15_000 });
+  const frames = await page.$$eval('#log-list .log-error:last-child .log-frame', (bs) => bs.map((b) => b.textContent));
+  assert.equal(frames.length, 2, `the frames: ${frames.join(', ')}`);
+  assert.match(frames[1], /broken-stack\.js:5:\d+$/);
+  const said = await page.$$eval('#log-list li', (lis) => lis.filter((li) => li.textContent.includes('not-a-place.js')).map((li) => li.querySelectorAll('button').length));
+  assert.deepEqual(said, [0], 'a message that looks like a position has no location button');
+  await page.click('#log-list .log-error:last-child .log-frame >> nth=1');
+  await page.waitForSelector('#peek-dialog[open] .peek-hit');
+  assert.match(await page.textContent('#peek-dialog .peek-hit'), /inner\(\);/);
+  await screenshot('error-2-stack');
   await page.keyboard.press('Escape');
 }));

@@ -4,7 +4,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { matchShortcut, SHORTCUTS, describeKeys } from '../../../apps/studio/web/shortcuts.js';
 import { pointerMessage } from '../../../apps/studio/web/pointer-input.js';
-import { logEntry, formatLocation } from '../../../apps/studio/web/log-entry.js';
+import { logEntry, formatLocation, formatFrame } from '../../../apps/studio/web/log-entry.js';
 import { ViewTransform } from '../../../apps/studio/web/view-transform.js';
 
 const key = (k, mods = {}) => ({ key: k, ctrlKey: false, metaKey: false, shiftKey: false, altKey: false, ...mods });
@@ -46,14 +46,21 @@ test('pointer messages are in scene units, with mouse pressure 1 and pen pressur
   assert.equal(pointerMessage('up', { pointerType: 'mouse', buttons: 0 }, 0, 0, t, 0).pressure, 0);
 });
 
-test('log entries: location from the fields, else from the text', () => {
+test('log entries: location and stack from the fields, never from the text', () => {
   const a = logEntry({ level: 'error', text: 'ReferenceError: x is not defined', file: 'brush.js', line: 12, col: 5 });
-  assert.deepEqual(a, { level: 'error', text: 'ReferenceError: x is not defined', location: { file: 'brush.js', line: 12, col: 5 } });
+  assert.deepEqual(a, { level: 'error', text: 'ReferenceError: x is not defined', location: { file: 'brush.js', line: 12, col: 5 }, stack: [] });
   assert.equal(formatLocation(a.location), 'brush.js:12:5');
+  // A scriptal's own message that looks like a position is text (the server sends no fields for it).
   const b = logEntry({ level: 'warn', text: 'scriptals/paper/tree.js:3:14: SyntaxError: Unexpected token' });
   assert.equal(b.level, 'warning');
-  assert.deepEqual(b.location, { file: 'scriptals/paper/tree.js', line: 3, col: 14 });
+  assert.equal(b.location, null);
   assert.equal(formatLocation({ file: 'a.js', line: 2, col: 0 }), 'a.js:2');
   const c = logEntry({ level: 'shout', text: 'loaded' });
-  assert.deepEqual([c.level, c.location], ['info', null]);
+  assert.deepEqual([c.level, c.location, c.stack], ['info', null, []]);
+  // A runaway: a line, no column; its frames likewise.
+  const d = logEntry({ level: 'error', text: 'spin.js:4: runaway script: a step ran longer than 2 s\n    at spin (spin.js:4)', file: 'spin.js', line: 4,
+                       stack: [{ function: 'spin', file: 'spin.js', line: 4 }, { function: '', file: 'spin.js', line: 9 }, { file: 'x.js' }] });
+  assert.deepEqual(d.location, { file: 'spin.js', line: 4, col: 0 });
+  assert.deepEqual(d.stack, [{ file: 'spin.js', line: 4, col: 0, function: 'spin' }, { file: 'spin.js', line: 9, col: 0, function: '' }]);
+  assert.deepEqual(d.stack.map(formatFrame), ['spin (spin.js:4)', 'spin.js:9']);
 });
