@@ -27,6 +27,7 @@
 #include "studio/scene_diff.h"
 #include "studio/scene_flattener.h"
 #include "studio_client.h"
+#include "studio_test_server.h"
 
 namespace {
 
@@ -113,18 +114,11 @@ int run(int primitives, int moves, double goalMs) {
   fs::path file = dir / "studio-bench.js";
   std::ofstream(file) << scriptal(primitives);
 
-  StudioServerOptions options;
-  options.port = 0;
-  options.roots = {dir};
-  options.stepTimeLimitSeconds = 20;
-  options.sessionBinary = DECO_BINARY;
-  StudioServer server(options);
-  std::thread thread([&] { server.run(); });
-
   std::vector<double> latency;
   std::vector<size_t> bytes;
   size_t fullBytes = 0;
   {
+    test::TestStudio server({dir}, [](StudioServerOptions& o) { o.stepTimeLimitSeconds = 20; });
     test::WsClient ws(server.port(), server.token());
     ws.send({{"type", "open"}, {"root", 0}, {"path", "studio-bench.js"}});
     auto full = ws.update(120);
@@ -151,8 +145,6 @@ int run(int primitives, int moves, double goalMs) {
     }
     ws.send({{"type", "pointer"}, {"phase", "up"}, {"x", 10.0 + moves}, {"y", 5}});
   }
-  server.stop();
-  thread.join();
 
   ServerWork work = serverWork(file, moves);
   fs::remove_all(dir);

@@ -20,6 +20,7 @@
 #include "studio/http_server.h"
 #include "studio_client.h"
 #include "studio_scriptals.h"
+#include "studio_test_server.h"
 #include "../support/test_folder.h"
 
 namespace deco {
@@ -103,23 +104,17 @@ class SessionProcessTest : public ::testing::Test {
     root_ = test::makeTestFolder();
     std::ofstream(root_ / "grow.js") << kGrow;
     std::ofstream(root_ / "hog.js") << kHog;
-    StudioServerOptions options;
-    options.port = 0;
-    options.roots = {fs::path(DECO_SOURCE_DIR) / "scriptals", root_};
-    options.stepTimeLimitSeconds = 10;  // the cap, not the step budget, is to stop hog.js
-    options.maxMemoryBytes = size_t{300} << 20;
-    options.sessionBinary = DECO_BINARY;
-    server_ = std::make_unique<StudioServer>(options);
-    thread_ = std::thread([this] { server_->run(); });
+    studio_.emplace(std::vector<fs::path>{fs::path(DECO_SOURCE_DIR) / "scriptals", root_}, [](StudioServerOptions& o) {
+      o.stepTimeLimitSeconds = 10;  // the cap, not the step budget, is to stop hog.js
+      o.maxMemoryBytes = size_t{300} << 20;
+    });
   }
   void TearDown() override {
-    server_->stop();
-    thread_.join();
-    server_.reset();
+    studio_.reset();
     fs::remove_all(root_);
   }
-  uint16_t port() const { return server_->port(); }
-  const std::string& token() const { return server_->token(); }
+  uint16_t port() const { return studio_->port(); }
+  const std::string& token() const { return studio_->token(); }
   void open(WsClient& ws, const std::string& path) {
     ws.send({{"type", "open"}, {"root", 1}, {"path", path}});
     ASSERT_TRUE(ws.until("opened")) << path;
@@ -152,8 +147,7 @@ class SessionProcessTest : public ::testing::Test {
   }
 
   fs::path root_;
-  std::unique_ptr<StudioServer> server_;
-  std::thread thread_;
+  std::optional<test::TestStudio> studio_;
 };
 
 TEST_F(SessionProcessTest, EachSessionIsAProcessOfItsOwn) {
@@ -338,104 +332,60 @@ TEST_F(SessionProcessTest, ClosingTheTabEndsItsProcess) {
   EXPECT_TRUE(gone(pid, 1)) << "the session process outlived its WebSocket";
 }
 
-// `deco studio --port 0 --open FOLDER/NAME ARGS…` as a process; by default with a session in an
-// endless loop (loop.js with a 60 s step budget).
-class StudioProcess {
- public:
-  explicit StudioProcess(const fs::path& folder, const std::string& name = "loop.js", const char* text = kLoop,
-                         std::vector<std::string> args = {"--step-timeout", "60"}) {
-    std::ofstream(folder / name) << text;
-    args.insert(args.begin(), {DECO_BINARY, "studio", "--port", "0", "--open", (folder / name).string()});
-    int out[2];
-    EXPECT_EQ(pipe(out), 0);
-    pid_ = fork();
-    if (pid_ == 0) {
-      dup2(out[1], 1);
-      close(out[0]);
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(DECO_BINARY, argv.data());
-      _exit(127);
-    }
-    close(out[1]);
-    std::string line;
-    char c;
-    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-    close(out[0]);
-    EXPECT_TRUE(line.starts_with("http://127.0.0.1:")) << line;
-    if (line.size() > 17) port_ = static_cast<uint16_t>(std::stoi(line.substr(17)));
-    if (size_t at = line.find("?token="); at != std::string::npos) token_ = line.substr(at + 7);
-  }
-  ~StudioProcess() {
-    if (pid_ > 0 && !reaped_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  pid_t pid() const { return pid_; }
-  uint16_t port() const { return port_; }
-  const std::string& token() const { return token_; }
-  // The exit status within `seconds`, or nullopt (then it is killed).
-  std::optional<int> waitFor(double seconds) {
-    auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
-    int status = 0;
-    while (waitpid(pid_, &status, WNOHANG) == 0) {
-      if (Clock::now() > deadline) return std::nullopt;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    reaped_ = true;
-    return status;
-  }
-  // A session whose step is spinning: its process.
-  pid_t runaway(WsClient& ws) {
-    EXPECT_TRUE(ws.until("opened"));
-    ws.send({{"type", "step"}});
-    auto session = theSessionProcess(pid_);
-    EXPECT_TRUE(session);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the loop
-    return session ? *session : -1;
-  }
+// The arguments of `deco studio` that open FOLDER/NAME (written with `text`), and ARGS; by default
+// a session in an endless loop (loop.js with a 60 s step budget).
+std::vector<std::string> opening(const fs::path& folder, const std::string& name = "loop.js", const char* text = kLoop,
+                                 std::vector<std::string> args = {"--step-timeout", "60"}) {
+  std::ofstream(folder / name) << text;
+  args.insert(args.begin(), {"--open", (folder / name).string()});
+  return args;
+}
 
- private:
-  pid_t pid_ = -1;
-  uint16_t port_ = 0;
-  std::string token_;
-  bool reaped_ = false;
+// Steps the session of `studio` that `ws` opened into its endless loop: its process.
+pid_t runaway(const test::StudioProcess& studio, WsClient& ws) {
+  EXPECT_TRUE(ws.until("opened"));
+  ws.send({{"type", "step"}});
+  auto session = theSessionProcess(studio.pid());
+  EXPECT_TRUE(session);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the loop
+  return session ? *session : -1;
+}
+
+// `deco studio` whose session spins in loop.js: the server's process, the page's connection and
+// the session's process.
+struct SpinningStudio {
+  fs::path folder = test::makeTestFolder();
+  test::StudioProcess studio{{.args = opening(folder)}};
+  WsClient ws{studio.port(), studio.token()};
+  pid_t session = runaway(studio, ws);
+  ~SpinningStudio() { fs::remove_all(folder); }
 };
 
 TEST(StudioSessionProcesses, SigtermEndsTheServerAndARunawaySessionPromptly) {
-  fs::path folder = test::makeTestFolder();
-  StudioProcess studio(folder);
-  WsClient ws(studio.port(), studio.token());
-  pid_t session = studio.runaway(ws);
-  ASSERT_GT(session, 0);
+  SpinningStudio s;
+  ASSERT_GT(s.session, 0);
   auto sent = Clock::now();
-  ASSERT_EQ(kill(studio.pid(), SIGTERM), 0);
-  auto status = studio.waitFor(5);
+  ASSERT_EQ(kill(s.studio.pid(), SIGTERM), 0);
+  auto status = s.studio.waitFor(5);
   ASSERT_TRUE(status) << "deco studio did not exit on SIGTERM";
   EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - sent).count(), 2);
-  EXPECT_TRUE(gone(session, 1)) << "the runaway session outlived the server";
-  fs::remove_all(folder);
+  EXPECT_TRUE(gone(s.session, 1)) << "the runaway session outlived the server";
 }
 
 TEST(StudioSessionProcesses, ASessionDoesNotOutliveItsServer) {
-  fs::path folder = test::makeTestFolder();
-  StudioProcess studio(folder);
-  WsClient ws(studio.port(), studio.token());
-  pid_t session = studio.runaway(ws);
-  ASSERT_GT(session, 0);
-  ASSERT_EQ(kill(studio.pid(), SIGKILL), 0);  // no chance to clean up
-  ASSERT_TRUE(studio.waitFor(5));
-  EXPECT_TRUE(gone(session, 1)) << "the session process outlived a killed server";
-  fs::remove_all(folder);
+  SpinningStudio s;
+  ASSERT_GT(s.session, 0);
+  ASSERT_EQ(kill(s.studio.pid(), SIGKILL), 0);  // no chance to clean up
+  ASSERT_TRUE(s.studio.waitFor(5));
+  EXPECT_TRUE(gone(s.session, 1)) << "the session process outlived a killed server";
 }
 
 // --max-memory of the command line is the cap of every session.
 TEST(StudioSessionProcesses, MaxMemoryCapsTheSessionsOfDecoStudio) {
   fs::path folder = test::makeTestFolder();
-  StudioProcess studio(folder, "hog.js", kHog, {"--max-memory", "300M", "--step-timeout", "10"});
+  test::StudioProcess studio({.args = opening(folder, "hog.js", kHog, {"--max-memory", "300M", "--step-timeout", "10"})});
+  ASSERT_NE(studio.port(), 0) << studio.url();
   WsClient ws(studio.port(), studio.token());
   ASSERT_TRUE(ws.until("opened"));
   for (int i = 0; i < 4; ++i) ws.send({{"type", "step"}});

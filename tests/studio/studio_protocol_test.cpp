@@ -19,6 +19,7 @@
 #include "studio/studio_session.h"
 #include "studio_client.h"
 #include "studio_scriptals.h"
+#include "studio_test_server.h"
 #include "../support/test_folder.h"
 
 namespace deco {
@@ -50,24 +51,17 @@ class StudioServerTest : public ::testing::Test {
     fs::create_symlink(outside_, root_ / "out-link.txt");
     fs::create_symlink(root_ / "grow.js", root_ / "in-link.js");
 
-    StudioServerOptions options;
-    options.port = 0;
-    options.roots = {fs::path(DECO_SOURCE_DIR) / "scriptals", root_};
-    options.stepTimeLimitSeconds = 0.5;
-    options.sessionBinary = DECO_BINARY;
-    server_ = std::make_unique<StudioServer>(options);
-    thread_ = std::thread([this] { server_->run(); });
+    studio_.emplace(std::vector<fs::path>{fs::path(DECO_SOURCE_DIR) / "scriptals", root_},
+                    [](StudioServerOptions& o) { o.stepTimeLimitSeconds = 0.5; });
   }
   void TearDown() override {
-    server_->stop();
-    thread_.join();
-    server_.reset();
+    studio_.reset();
     fs::remove_all(root_);
     fs::remove(outside_);
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(root_ / name) << text; }
-  uint16_t port() const { return server_->port(); }
-  const std::string& token() const { return server_->token(); }
+  uint16_t port() const { return studio_->port(); }
+  const std::string& token() const { return studio_->token(); }
   // An HTTP request with this server's token.
   test::HttpAnswer request(const std::string& target, beast::http::verb verb = beast::http::verb::get) const {
     return test::httpRequest(port(), target, {.verb = verb, .token = token()});
@@ -82,8 +76,7 @@ class StudioServerTest : public ::testing::Test {
 
   fs::path root_;
   std::string outside_;
-  std::unique_ptr<StudioServer> server_;
-  std::thread thread_;
+  std::optional<test::TestStudio> studio_;
 };
 
 TEST_F(StudioServerTest, ServesTheLibraryAndItsFiles) {
@@ -638,29 +631,14 @@ TEST_F(StudioServerTest, PatternFillScriptErrorsAreLogged) {
 
 // `deco studio --port 0` prints its URL and serves the library.
 TEST(StudioCommand, PrintsItsUrlAndServes) {
-  int out[2];
-  ASSERT_EQ(pipe(out), 0);
-  pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], 1);
-    close(out[0]);
-    execl(DECO_BINARY, DECO_BINARY, "studio", "--port", "0", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  char c;
-  while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-  close(out[0]);
-  ASSERT_TRUE(line.starts_with("http://127.0.0.1:")) << line;
-  uint16_t p = static_cast<uint16_t>(std::stoi(line.substr(17)));
-  ASSERT_NE(line.find("/?token="), std::string::npos) << line;
-  auto library = test::httpRequest(p, "/api/library", {.token = line.substr(line.find("token=") + 6)});
+  test::StudioProcess studio;
+  ASSERT_TRUE(studio.url().starts_with("http://127.0.0.1:")) << studio.url();
+  ASSERT_NE(studio.url().find("/?token="), std::string::npos) << studio.url();
+  auto library = test::httpRequest(studio.port(), "/api/library", {.token = studio.token()});
   EXPECT_EQ(library.status, 200);
   EXPECT_NE(library.body.find("paper/tree.js"), std::string::npos);
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  kill(studio.pid(), SIGTERM);
+  int status = studio.wait();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a clean exit on SIGTERM";
 }
 
