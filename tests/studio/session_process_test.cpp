@@ -275,15 +275,9 @@ TEST_F(SessionProcessTest, AnAllocationRunawayIsStoppedAtTheCapAndThePreviousSce
 TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
   fs::path root = test::makeTestFolder();
   std::ofstream(root / "grow.js") << kGrow;
-  StudioServerOptions options;
-  options.port = 0;
-  options.roots = {root};
-  options.stepTimeLimitSeconds = 0.5;
-  options.sessionBinary = DECO_BINARY;
-  StudioServer server(options);
-  std::thread thread([&] { server.run(); });
   {
-    WsClient ws(server.port(), server.token());
+    test::TestStudio studio({root}, [](StudioServerOptions& o) { o.stepTimeLimitSeconds = 0.5; });
+    WsClient ws(studio.port(), studio.token());
     ws.send({{"type", "open"}, {"root", 0}, {"path", "grow.js"}});
     ASSERT_TRUE(ws.until("opened"));
     ws.send({{"type", "step"}});
@@ -315,8 +309,6 @@ TEST(StudioSessionWatchdog, ASessionThatDoesNotAnswerIsRestored) {
     EXPECT_TRUE(restoredAtStep2 || stepIs2()) << "the restored scene is that of step 2";
     EXPECT_TRUE(gone(*pid, 1));
   }
-  server.stop();
-  thread.join();
   fs::remove_all(root);
 }
 
