@@ -2,8 +2,9 @@
 // fail — syntax, exceptions in produce / render / top level, bad return values, NaN coordinates,
 // runaway loops and recursion, Engine.error, the module limit, missing files and APIs — is
 // reported as `file:line:col: message` naming the user's own text (also on lines where the
-// operator rewrite inserted calls before the failing spot), with the scriptal's stack, and the
-// runtime stays usable afterwards.
+// operator rewrite inserted calls before the failing spot), with the scriptal's stack, the same
+// position and frames as fields (ScriptPosition, script/script_error.h), and the runtime stays
+// usable afterwards.
 //
 // Columns are JavaScriptCore's: 1-based, at the "divot" of the failing expression — the `(` of
 // a call, the `.` of a member access, the end of an unknown identifier; syntax errors (acorn)
