@@ -48,7 +48,7 @@ void CommandBuffer::flush() {
     else
       deliver(data, strings);
   } catch (const CommandStreamError& e) {
-    throw ScriptError("internal error: " + e.message);
+    throw ScriptError(std::string("internal error: ") + e.what());
   }
 }
 
