@@ -42,24 +42,9 @@ std::optional<Color> parseHexColor(const std::string& text) {
   return Color{channel(1), channel(2), channel(3), 1};
 }
 
-size_t parseMaxMemory(const std::string& text) {
-  if (text.empty()) return defaultMaxResidentBytes();
-  static const std::regex form(R"((\d{1,13}(?:\.\d{1,6})?)([KkMmGgTt]?))");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
-    throw std::invalid_argument("--max-memory " + text + ": expected a size such as 512M or 4G");
-  std::string unit = m[2];
-  size_t power = unit.empty() ? 0 : 1 + std::string("KMGT").find(static_cast<char>(std::toupper(unit[0])));
-  double bytes = std::stod(m[1]) * std::pow(1024.0, static_cast<double>(power));
-  constexpr double kMin = 64.0 * (1 << 20), kMax = 1024.0 * (1ull << 30);
-  if (!(bytes >= kMin && bytes <= kMax))
-    throw std::invalid_argument("--max-memory " + text + ": must be between 64M and 1T");
-  return static_cast<size_t>(bytes);
-}
-
 std::unique_ptr<Watchdog> startWatchdog(const std::string& scriptal, size_t maxResidentBytes) {
   Watchdog::Options options;
-  options.maxResidentBytes = maxResidentBytes;
+  options.maxResidentBytes = maxResidentBytes ? maxResidentBytes : defaultMaxResidentBytes();
   options.onOverrun = [scriptal](const std::string& verdict) {
     std::string line = terminalText(scriptal + ": " + verdict) + "\n";
     std::fwrite(line.data(), 1, line.size(), stderr);
@@ -96,6 +81,19 @@ std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {
     const char* prefix = level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "";
     std::cerr << prefix << terminalText(text) << "\n";
   };
+}
+
+ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, Watchdog& watchdog,
+                          const ScriptalAccess& access, FilePolicy files) {
+  ModelOptions options;
+  options.seed = seed;
+  options.stepTimeLimitSeconds = stepTimeout;
+  options.maxResidentBytes = watchdog.maxResidentBytes();
+  options.watchdog = &watchdog;
+  options.log = stderrLog(quiet);
+  options.files = std::move(files);
+  options.environmentFolders = access.environmentFolders();
+  return options;
 }
 
 }  // namespace deco

@@ -1,5 +1,6 @@
-// What the `deco` subcommands (main.cpp's run, fill_command.cpp's fill) read and print alike:
-// --set assignments, --max-memory and its watchdog, and the scriptal's log on stderr.
+// What the `deco` subcommands (main.cpp's run and check, fill_command.cpp's fill) read and print
+// alike: --set assignments, the watchdog of --max-memory, the scriptal's log on stderr, and the
+// model options (host/model_runner.h) made of them.
 #pragma once
 
 #include <functional>
@@ -11,7 +12,9 @@
 
 #include "core/log_level.h"
 #include "core/watchdog.h"
+#include "host/model_runner.h"
 #include "render/render_api.h"
+#include "scriptal_access.h"
 
 namespace deco {
 
@@ -26,14 +29,13 @@ std::pair<int, int> parseSize(const std::string& text);
 // "#rrggbb" (the # optional) as an opaque colour; nullopt for any other text.
 std::optional<Color> parseHexColor(const std::string& text);
 
-// --max-memory SIZE: bytes, or a number with K, M, G or T (units of 1024; "512M", "1.5G"), from
-// 64M to 1T; empty: defaultMaxResidentBytes(). Throws std::invalid_argument naming the option.
-size_t parseMaxMemory(const std::string& text);
+// --max-memory is read by core/option_range.h's memorySize().
 inline constexpr const char* kMaxMemoryHelp =
     "Stop when resident memory exceeds SIZE, e.g. 512M or 4G (default: 3/4 of RAM, at most 8G)";
 
-// The watchdog of a `deco` run (core/watchdog.h): an overrun is printed as "SCRIPTAL: verdict"
-// and ends the process with exit code 1.
+// The watchdog of a `deco` run (core/watchdog.h) with the cap of --max-memory (0, not given:
+// defaultMaxResidentBytes()): an overrun is printed as "SCRIPTAL: verdict" and ends the process
+// with exit code 1.
 std::unique_ptr<Watchdog> startWatchdog(const std::string& scriptal, size_t maxResidentBytes);
 
 // Text for the terminal: control characters other than newline and tab (ESC, BEL, CR, DEL, and
@@ -44,5 +46,10 @@ std::string terminalText(std::string_view text);
 // The scriptal's log on stderr (terminalText), warnings and errors prefixed; `quiet` drops
 // Engine.message output.
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet);
+
+// The options of the model a subcommand runs: its --seed and --step-timeout, the watchdog and
+// its cap, the log on stderr (stderrLog), `files` and the --env-path folders.
+ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, Watchdog& watchdog,
+                          const ScriptalAccess& access, FilePolicy files);
 
 }  // namespace deco

@@ -13,7 +13,7 @@
 #include "image/blend.h"
 #include "image/image.h"
 #include "render/pattern_canvas.h"
-#include "script/pattern_fill.h"
+#include "host/pattern_fill_run.h"
 
 namespace deco {
 namespace {
@@ -82,15 +82,16 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
   cmd->add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str()->check(numberIn(0, 100));
   cmd->add_option("--origin", o.origin, "The area's top-left corner in the document, X,Y (kpsOrigin; default 0,0)");
   cmd->add_option("--foreground", o.foreground, "The foreground colour #rrggbb (kpsForegroundColor; default black)");
-  cmd->add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)");
-  cmd->add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)");
+  cmd->add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)")->allow_extra_args(false);
   cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str()
       ->check(wholeNumberIn(0, kMaxSeedOption));
   cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str()
       ->check(wholeNumberIn(1, kMaxStepsOption));
   cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
       ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
-  cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
+  cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
   o.access.addOptions(*cmd);
   return cmd;
@@ -128,17 +129,11 @@ void runFill(const FillOptions& o) {
     into = loadInput("--into", o.into);
     requireSize(*into, "--into", o.into, run.area.width, run.area.height);
   }
-  run.seed = o.seed;
   run.maxSteps = o.maxSteps;
-  run.stepTimeoutSeconds = o.stepTimeout;
-  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
-  run.maxResidentBytes = watchdog->maxResidentBytes();
-  run.watchdog = watchdog.get();
-  run.log = stderrLog(o.quiet);
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, o.maxMemory);
   std::vector<std::string> inputs{o.pattern, o.mask, o.into};
   inputs.insert(inputs.end(), o.paths.begin(), o.paths.end());
-  run.files = o.access.filePolicy(o.scriptal, inputs);
-  run.environmentFolders = o.access.environmentFolders();
+  run.model = modelOptions(o.seed, o.stepTimeout, o.quiet, *watchdog, o.access, o.access.filePolicy(o.scriptal, inputs));
 
   Scene scene = std::move(recordPatternFill(run).scene);
   // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the

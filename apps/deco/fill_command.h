@@ -21,7 +21,7 @@ struct FillOptions {
   uint32_t seed = 1;
   uint64_t maxSteps = 10000;
   double stepTimeout = 20;
-  std::string maxMemory;  // --max-memory; empty: the default
+  size_t maxMemory = 0;  // --max-memory, bytes; 0: the default
   bool quiet = false;
   ScriptalAccess access;
 };

@@ -17,21 +17,19 @@
 #include <string>
 #include <vector>
 
-#include "engine/constants.h"
 #include "command_line.h"
 #include "core/option_range.h"
 #include "fill_command.h"
 #include "scriptal_access.h"
-#include "engine/engine.h"
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
 #include "render/scene.h"
 #include "render/view.h"
 #include "render/svg_target.h"
-#include "host/presets.h"
+#include "host/model_runner.h"
 #include "host/session.h"
 #include "script/exposed_geometry.h"
-#include "script/runtime.h"
+#include "script/script_error.h"
 #include "studio/studio_command.h"
 
 namespace {
@@ -66,7 +64,7 @@ struct RunOptions {
   bool quiet = false;
   bool normals = false;
   ScriptalAccess access;
-  std::string maxMemory;  // --max-memory; empty: the default
+  size_t maxMemory = 0;  // --max-memory, bytes; 0: the default
 };
 
 
@@ -124,6 +122,17 @@ void requireFolder(const std::string& path) {
     throw UsageError(path + ": cannot write: the folder " + folder.string() + " does not exist");
 }
 
+// --size and --margin are checked before the run, as the target writing `path` will check them
+// (render/view.h, PNG and PDF: render/cairo_target.h), not after the simulation ran. A side
+// --size leaves 0 is derived from the scene, known only then.
+void checkOutputSize(const OutputOptions& out, const std::string& path) {
+  Format format = formatOf(path);
+  if (format == Format::Obj) return;
+  View view = View::fit(Scene{}, out);
+  if ((format == Format::Png || format == Format::Pdf) && out.width > 0 && out.height > 0)
+    checkCairoSize(view.width(), view.height());
+}
+
 // The progress line on stderr, shown once a run takes longer than a second.
 class Progress {
  public:
@@ -138,8 +147,10 @@ class Progress {
     std::fprintf(stderr, "%sstep %llu, %zu modules, %.1f s%s", tty_ ? "\r" : "",
                  static_cast<unsigned long long>(step), modules, seconds, tty_ ? "   " : "\n");
   }
+  // Ends the progress line (before other output, and at the end); the next update starts a new one.
   void finish() {
     if (shown_ && tty_) std::fputc('\n', stderr);
+    shown_ = false;
   }
 
  private:
@@ -148,18 +159,6 @@ class Progress {
   bool tty_;
   bool shown_ = false;
 };
-
-RuntimeOptions runtimeOptions(double stepTimeout, bool quiet, Watchdog& watchdog, const ScriptalAccess& access,
-                              FilePolicy files) {
-  RuntimeOptions options;
-  options.stepTimeLimitSeconds = stepTimeout;
-  options.maxResidentBytes = watchdog.maxResidentBytes();
-  options.watchdog = &watchdog;
-  options.log = stderrLog(quiet);
-  options.files = std::move(files);
-  options.environmentFolders = access.environmentFolders();
-  return options;
-}
 
 // The output's y direction: --y-down or --y-up when given, else the scriptal's kSceneYDown, else
 // up (the paper's figures).
@@ -176,16 +175,10 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
                   Watchdog& watchdog) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
   EventLog log = readEventFile(o.events, o.maxSteps);
-  SessionOptions options;
-  options.seed = o.seedGiven ? o.seed : log.seed;
-  options.yDown = o.yDown;
-  options.stepTimeLimitSeconds = o.stepTimeout;
+  SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, watchdog, o.access,
+                                       o.access.filePolicy(o.scriptal, {o.boundary, o.events}))};
   options.maxModules = o.maxModules;
-  options.maxResidentBytes = watchdog.maxResidentBytes();
-  options.watchdog = &watchdog;
-  options.log = stderrLog(o.quiet);
-  options.files = o.access.filePolicy(o.scriptal, {o.boundary, o.events});
-  options.environmentFolders = o.access.environmentFolders();
+  options.yDown = o.yDown;
   Session session(options);
   session.load(o.scriptal, parseSets(o.sets));
   if (!o.boundary.empty()) session.loadShapes(o.boundary);
@@ -205,13 +198,14 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   ObjOptions obj;
   obj.normals = o.normals;
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
-  formatOf(output);
+  checkOutputSize(out, output);
   requireFolder(output);
   if (!o.frames.empty()) {
     checkFramePattern(o.frames);
+    checkOutputSize(out, o.frames);
     requireFolder(o.frames);
   }
-  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, parseMaxMemory(o.maxMemory));
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, o.maxMemory);
 
   if (!o.events.empty()) {
     replayEvents(o, out, obj, output, *watchdog);
@@ -219,51 +213,37 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
     std::_Exit(0);
   }
 
-  Engine engine(EngineLimits{o.maxModules});
-  engine.prng().reseed(o.seed);
-  ScriptRuntime runtime(engine, runtimeOptions(o.stepTimeout, o.quiet, *watchdog, o.access,
-                                                o.access.filePolicy(o.scriptal, {o.boundary})));
-  // --set: a value for a menu variable is taken when the menu declares it (engine/menu.h reads
-  // it: a drop-down's label or number, a colour #rrggbb or r,g,b); the rest become globals
-  // after the top level ran, each followed by variableUpdated(NAME).
-  runtime.presetMenuValues(parseSets(o.sets));
-  runtime.load(o.scriptal);
-  applyUnusedPresets(runtime);  // ENVIRONMENT.NAME to that menu, the rest as globals
+  Progress progress(o.quiet);
+  ModelOptions options = modelOptions(o.seed, o.stepTimeout, o.quiet, *watchdog, o.access,
+                                      o.access.filePolicy(o.scriptal, {o.boundary}));
+  options.maxModules = o.maxModules;
+  options.log = [&progress, log = std::move(options.log)](LogLevel level, const std::string& text) {
+    progress.finish();
+    log(level, text);
+  };
+  ModelRunner runner(options);
+  // --set: host/presets.h — a menu item that declares the name takes the value (engine/menu.h
+  // reads it: a drop-down's label or number, a colour #rrggbb or r,g,b); ENVIRONMENT.NAME goes
+  // to that environment's menu; the rest become globals after the top level ran, each followed
+  // by variableUpdated(NAME).
+  runner.load(o.scriptal, parseSets(o.sets));
   // The shape "clicked into": the scriptal's first exposed geometry (Section 8.2).
   if (!o.boundary.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(o.boundary, ec)) throw UsageError("--boundary " + o.boundary + ": no such file");
-    handExposedGeometry(runtime, 0, o.boundary, "--boundary");
+    handExposedGeometry(runner.runtime(), 0, o.boundary, "--boundary");
   }
 
   Scene scene;
-  scene.images = runtime.imageLibrary();  // what Image.render drew
-  SceneRecorder recorder(scene);
-  uint64_t steps = o.steps ? *o.steps : static_cast<uint64_t>(engine.getParameter(k::NumSimulationSteps));
-  bool untilIdle = !o.steps && steps == 0;
-  if (untilIdle) steps = o.maxSteps;
-  Progress progress(o.quiet);
-  uint64_t done = 0;
-  for (; done < steps && (!untilIdle || engine.active()); ++done) {
-    recorder.beginFrame();
-    engine.step(recorder);
-    progress.update(done + 1, engine.moduleCount());
-    if (!o.frames.empty()) {
-      scene.sceneBBox = engine.sceneBBox();
-      out.yUp = outputYUp(o, engine.sceneYDown());
-      writeScene(scene, out, obj, framePath(o.frames, done + 1));
-    }
-  }
+  runner.run(scene, RunLength{o.steps, o.maxSteps, " (raise --max-steps, or give --steps)"},
+             [&](uint64_t step, const Scene& frame) {
+               progress.update(step, runner.engine().moduleCount());
+               if (o.frames.empty()) return;
+               out.yUp = outputYUp(o, runner.engine().sceneYDown());
+               writeScene(frame, out, obj, framePath(o.frames, step));
+             });
   progress.finish();
-  if (untilIdle && engine.active())
-    std::cerr << "warning: " << terminalText(o.scriptal) << ": still growing after " << o.maxSteps
-              << " steps; stopped (raise --max-steps, or give --steps)\n";
-  if (done == 0) {  // nothing was produced: still draw the initial state
-    recorder.beginFrame();
-    engine.renderPass(recorder);
-  }
-  scene.sceneBBox = engine.sceneBBox();
-  out.yUp = outputYUp(o, engine.sceneYDown());
+  out.yUp = outputYUp(o, runner.engine().sceneYDown());
   writeScene(scene, out, obj, output);
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
@@ -271,11 +251,10 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal, const ScriptalAccess& access, const std::string& maxMemory) {
-  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, parseMaxMemory(maxMemory));
-  Engine engine;
-  ScriptRuntime runtime(engine, runtimeOptions(20, false, *watchdog, access, access.filePolicy(scriptal, {})));
-  runtime.load(scriptal);
+int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory) {
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, maxMemory);
+  ModelRunner runner(modelOptions(1, 20, false, *watchdog, access, access.filePolicy(scriptal, {})));
+  runner.load(scriptal);
   std::cout << terminalText(scriptal) << ": ok\n";
   return 0;
 }
@@ -320,7 +299,8 @@ int main(int argc, char** argv) {
       ->check(wholeNumberIn(0, kMaxSeedOption));
   runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
   runCmd->add_option("--set", o.sets,
-                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)");
+                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);  // one assignment each: `--set a=1 t.js` leaves t.js the scriptal
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
@@ -336,17 +316,18 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
   o.access.addOptions(*runCmd);
-  runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp);
+  runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
-  std::string checked, checkMaxMemory;
+  std::string checked;
+  size_t checkMaxMemory = 0;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
   ScriptalAccess checkAccess;
   checkAccess.addOptions(*checkCmd);
-  checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp);
+  checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp)->transform(memorySize());
 
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");

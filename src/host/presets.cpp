@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "script/runtime.h"
+
 namespace deco {
 
 void applyUnusedPresets(ScriptRuntime& runtime) {

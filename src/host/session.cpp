@@ -8,26 +8,30 @@
 #include "env/brush_environment.h"
 #include "env/geometry_file.h"
 #include "host/handle_picker.h"
-#include "host/presets.h"
 #include "host/undo_journal.h"
+#include "script/runtime.h"
 
 namespace deco {
 
-// Destroyed in reverse: the journal (detached modules, undo data) before the runtime, the
-// runtime before the engine.
+// Destroyed in reverse: the journal (detached modules, undo data) before the runner (its
+// runtime, then its engine).
 struct Session::Model {
-  std::filesystem::path scriptal;
-  Engine engine;
-  std::unique_ptr<ScriptRuntime> runtime;
+  ModelRunner runner;
   std::unique_ptr<UndoJournal> journal;
 
-  explicit Model(EngineLimits limits) : engine(limits) {}
-  JSContextRef ctx() const { return runtime->context(); }
+  // RenderAPI.command(kCommandNewGroup) is an undo point (none while the scriptal loads).
+  explicit Model(const ModelOptions& options)
+      : runner(options, [this](int command) {
+          if (command == k::CommandNewGroup && journal) journal->point();
+        }) {}
+  Engine& engine() { return runner.engine(); }
+  ScriptRuntime& runtime() { return runner.runtime(); }
+  JSContextRef ctx() { return runtime().context(); }
   // Calls a prelude function (host.js) and delivers the render calls it made.
   JSValueRef call(const char* function, std::span<const JSValueRef> args = {}) {
     JSObjectRef f = JSValueToObject(ctx(), js::property(ctx(), JSContextGetGlobalObject(ctx()), function), nullptr);
-    JSValueRef result = runtime->callMethod(f, nullptr, args);
-    runtime->flushCommands();
+    JSValueRef result = runtime().callMethod(f, nullptr, args);
+    runtime().flushCommands();
     return result;
   }
   // The scriptal's global function `name`, if it defines one (nullopt otherwise).
@@ -40,8 +44,8 @@ struct Session::Model {
     return result;
   }
   BrushEnvironment* brush() {
-    for (size_t i = 0; i < engine.environmentCount(); ++i)
-      if (auto* b = dynamic_cast<BrushEnvironment*>(&engine.environment(i))) return b;
+    for (size_t i = 0; i < engine().environmentCount(); ++i)
+      if (auto* b = dynamic_cast<BrushEnvironment*>(&engine().environment(i))) return b;
     return nullptr;
   }
 };
@@ -54,27 +58,12 @@ Session::Model& Session::model() const {
   return *model_;
 }
 
-const std::filesystem::path& Session::scriptal() const { return model().scriptal; }
+const std::filesystem::path& Session::scriptal() const { return model().runner.scriptal(); }
 
 std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& scriptal, Presets presets) {
-  auto m = std::make_unique<Model>(EngineLimits{options_.maxModules});
-  m->scriptal = scriptal;
-  m->engine.prng().reseed(options_.seed);
-  RuntimeOptions ro;
-  ro.log = options_.log;
-  ro.stepTimeLimitSeconds = options_.stepTimeLimitSeconds;
-  ro.files = options_.files;
-  ro.environmentFolders = options_.environmentFolders;
-  ro.maxResidentBytes = options_.maxResidentBytes;
-  ro.watchdog = options_.watchdog;
+  auto m = std::make_unique<Model>(options_);
+  m->runner.load(scriptal, presets);
   Model* raw = m.get();
-  ro.command = [raw](int command) {
-    if (command == k::CommandNewGroup && raw->journal) raw->journal->point();
-  };
-  m->runtime = std::make_unique<ScriptRuntime>(m->engine, std::move(ro));
-  m->runtime->presetMenuValues(std::move(presets));
-  m->runtime->load(scriptal);
-  applyUnusedPresets(*m->runtime);
   // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
   UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
     std::optional<JSValueRef> data = raw->hook("GetUndoData");
@@ -84,7 +73,7 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   UndoJournal::Restore restore = [raw](const std::shared_ptr<const void>& data) {
     raw->hook("SetUndoData", {static_cast<const js::Protected*>(data.get())->value()});
   };
-  m->journal = std::make_unique<UndoJournal>(m->engine, std::move(capture), std::move(restore));
+  m->journal = std::make_unique<UndoJournal>(m->engine(), std::move(capture), std::move(restore));
   return m;
 }
 
@@ -96,7 +85,7 @@ void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   if (model_) deactivate();
   model_ = std::move(next);
   stroke_ = false;
-  running_ = model_->engine.getParameter(k::RunSimulation) != 0;
+  running_ = model_->engine().getParameter(k::RunSimulation) != 0;
   front_ = back_ = Scene{};
   if (!keepRecording) {
     recording_ = EventLog{options_.seed, {}};
@@ -105,7 +94,7 @@ void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   render();
 }
 
-void Session::reload() { load(model().scriptal, menuPresets(menus())); }
+void Session::reload() { load(model().runner.scriptal(), menuPresets(menus())); }
 void Session::reset() { reload(); }
 
 void Session::deactivate() {
@@ -114,23 +103,18 @@ void Session::deactivate() {
   if (result && JSValueIsNumber(model_->ctx(), *result) && JSValueToNumber(model_->ctx(), *result, nullptr) == 1) render();
 }
 
-template <class Draw>
-void Session::frame(Draw draw) {
+void Session::frame(bool step) {
   // Drawn into the back scene, which borrows the instance library, and swapped in only when
   // the pass succeeded: a failed step keeps the last good scene (and gets the library back,
   // with any definitions the failed pass added — they are only ever added).
   Model& m = model();
   back_.instances = std::move(front_.instances);
   try {
-    SceneRecorder recorder(back_);
-    recorder.beginFrame();
-    draw(m.engine, recorder);
+    m.runner.frame(back_, step);
   } catch (...) {
     front_.instances = std::move(back_.instances);
     throw;
   }
-  back_.sceneBBox = m.engine.sceneBBox();
-  back_.images = m.runtime->imageLibrary();  // what Image.render drew names its ids there
   std::swap(front_, back_);
   back_.instances.clear();
   ++frame_;
@@ -142,12 +126,12 @@ void Session::refresh() {
 }
 
 void Session::render() {
-  frame([](Engine& engine, SceneRecorder& recorder) { engine.renderPass(recorder); });
+  frame(false);
 }
 
 void Session::runStep() {
   try {
-    frame([](Engine& engine, SceneRecorder& recorder) { engine.step(recorder); });
+    frame(true);
   } catch (...) {
     running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
@@ -157,7 +141,7 @@ void Session::runStep() {
 }
 
 bool Session::tick() {
-  if (!model_ || !(running_ || stroke_) || !model_->engine.active()) return false;
+  if (!model_ || !(running_ || stroke_) || model_->runner.idle()) return false;
   runStep();
   return true;
 }
@@ -173,7 +157,7 @@ void Session::record(InputEvent event) {
 void Session::interaction() {
   Model& m = model();
   m.call("__decoHostInteraction");
-  if (m.engine.getParameter(k::RunSimulation) != 0) running_ = true;
+  if (m.engine().getParameter(k::RunSimulation) != 0) running_ = true;
 }
 
 double Session::pickRadius() const {
@@ -204,10 +188,10 @@ void Session::pointer(const GuiEvent& event, double t) {
       auto picked = pickHandle(front_, {event.position.x, event.position.y}, pickRadius());
       brush->setHandle(picked ? std::optional<double>(picked->id()) : std::nullopt);
     }
-    m.engine.sendEvent(event);
+    m.engine().sendEvent(event);
     interaction();
   } else {
-    m.engine.sendEvent(event);
+    m.engine().sendEvent(event);
     if (event.type == Type::PointerUp) stroke_ = false;
   }
 }
@@ -224,7 +208,7 @@ void Session::key(const GuiEvent& event, double t) {
     e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
     record(e);
   }
-  m.engine.sendEvent(event);
+  m.engine().sendEvent(event);
 }
 
 void Session::setShapes(ShapeSet shapes, InputEvent event) {
@@ -259,7 +243,7 @@ void Session::clickInto(Vector3 p, double t) {
   record(e);
   m.journal->point();
   std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
-  handExposedShape(*m.runtime, 0, shape ? &*shape : nullptr, "click");
+  handExposedShape(m.runtime(), 0, shape ? &*shape : nullptr, "click");
   interaction();
 }
 
@@ -270,7 +254,7 @@ void Session::symbol(size_t index, std::optional<CommandList> shape, Color color
   event.color = color;
   record(std::move(event));
   m.journal->point();
-  replaceExposedSymbol(*m.runtime, index, shape ? &*shape : nullptr, color, "symbol");
+  replaceExposedSymbol(m.runtime(), index, shape ? &*shape : nullptr, color, "symbol");
   render();
 }
 
@@ -297,26 +281,26 @@ void Session::enableSymbol(size_t index, bool enabled, double t) {
   e.enabled = enabled;
   record(e);
   m.journal->point();
-  enableExposedSymbol(*m.runtime, index, enabled, "enable");
+  enableExposedSymbol(m.runtime(), index, enabled, "enable");
   render();
 }
 
-std::vector<MenuPanel> Session::menus() const { return model().runtime->menus(); }
+std::vector<MenuPanel> Session::menus() const { return model().runtime().menus(); }
 
 void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t) {
   Model& m = model();
-  std::vector<MenuPanel> panels = m.runtime->menus();
+  std::vector<MenuPanel> panels = m.runtime().menus();
   bool rerun = false;
   for (const MenuPanel& panel : panels)
     if (panel.owner == owner && panel.kind == MenuPanel::Kind::ModelParameters) rerun = true;
   m.journal->point();
-  m.runtime->setMenuValue(owner, name, value);  // throws MenuError before any change
+  m.runtime().setMenuValue(owner, name, value);  // throws MenuError before any change
   InputEvent e;
   e.type = InputEvent::Type::Menu;
   e.t = t;
   e.owner = owner, e.name = name, e.value = value;
   record(e);
-  if (rerun) install(makeModel(m.scriptal, menuPresets(m.runtime->menus())), true);
+  if (rerun) install(makeModel(m.runner.scriptal(), menuPresets(m.runtime().menus())), true);
 }
 
 bool Session::undo() { return moveInHistory(InputEvent::Type::Undo, &UndoJournal::undo); }
@@ -335,21 +319,21 @@ bool Session::moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)()) 
 bool Session::canUndo() const { return model_ && model_->journal->canUndo(); }
 bool Session::canRedo() const { return model_ && model_->journal->canRedo(); }
 
-uint64_t Session::stepCount() const { return model_ ? model_->engine.stepCount() : 0; }
-size_t Session::moduleCount() const { return model_ ? model_->engine.moduleCount() : 0; }
+uint64_t Session::stepCount() const { return model_ ? model_->engine().stepCount() : 0; }
+size_t Session::moduleCount() const { return model_ ? model_->engine().moduleCount() : 0; }
 std::optional<SceneBBox> Session::sceneBBox() const {
-  return model_ ? model_->engine.sceneBBox() : std::nullopt;
+  return model_ ? model_->engine().sceneBBox() : std::nullopt;
 }
 
 bool Session::yDown() const {
-  std::optional<bool> declared = model_ ? model_->engine.sceneYDown() : std::nullopt;
+  std::optional<bool> declared = model_ ? model_->engine().sceneYDown() : std::nullopt;
   return declared.value_or(options_.yDown);
 }
 
-ScriptRuntime& Session::runtime() const { return *model().runtime; }
-Engine& Session::engine() const { return model().engine; }
+ScriptRuntime& Session::runtime() const { return model().runtime(); }
+Engine& Session::engine() const { return model().engine(); }
 
-std::vector<ExposedGeometryEntry> Session::exposed() const { return exposedGeometry(*model().runtime); }
+std::vector<ExposedGeometryEntry> Session::exposed() const { return exposedGeometry(model().runtime()); }
 
 void Session::apply(const InputEvent& event, const std::filesystem::path& folder) {
   using T = InputEvent::Type;

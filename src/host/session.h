@@ -1,7 +1,7 @@
 // Session: one model being edited — the plug-in layer of paper Sections 4.3 and 8, shared by
-// `deco run --events` and the studio. It owns an Engine, its ScriptRuntime (its own
-// JavaScriptCore context), the undo journal (host/undo_journal.h) and the recording of its
-// input (host/event_file.h). One thread at a time uses a Session.
+// `deco run --events` and the studio. It sits on a ModelRunner (host/model_runner.h: the
+// Engine and its ScriptRuntime) and adds the undo journal (host/undo_journal.h) and the
+// recording of its input (host/event_file.h). One thread at a time uses a Session.
 //
 // The interaction model of the shipped tools (docs/scriptal-api.md "Host semantics the shipped
 // tools rely on"):
@@ -42,36 +42,29 @@
 #include <utility>
 #include <vector>
 
-#include "core/log_level.h"
-#include "core/watchdog.h"
 #include "deco/environment.h"
 #include "engine/menu.h"
 #include "host/event_file.h"
+#include "host/model_runner.h"
 #include "host/shape_picker.h"
 #include "host/undo_journal.h"
 #include "render/scene.h"
 #include "script/exposed_geometry.h"
-#include "script/runtime.h"
 
 namespace deco {
 
-struct SessionOptions {
-  uint32_t seed = 1;
+class ScriptRuntime;
+
+// The model's options (the seed, the step budget, the limits, the log, the file policy) and
+// the session's own.
+struct SessionOptions : ModelOptions {
   // The y direction of the host mode, for output, when the scriptal does not declare one
   // (kSceneYDown): the paper's scriptals are y up (the default); a document-style host (Flash
   // stage, pattern fill) is y down.
   bool yDown = false;
-  double stepTimeLimitSeconds = 2;  // runaway budget per step
-  size_t maxModules = 10'000'000;
-  // RuntimeOptions::maxResidentBytes (0: no cap) and ::watchdog (not owned; none: no backstop).
-  size_t maxResidentBytes = 0;
-  Watchdog* watchdog = nullptr;
   // The pick radius of handles, in scene units; 0: 1% of the scene window's larger side (0.05
   // without a window).
   double handlePickRadius = 0;
-  std::function<void(LogLevel, const std::string&)> log;
-  FilePolicy files;  // RuntimeOptions::files and environmentFolders
-  std::vector<std::filesystem::path> environmentFolders;
 };
 
 class Session {
@@ -83,10 +76,9 @@ class Session {
 
   // Loads a scriptal (throws ScriptError / EngineError / InputError / MenuError and keeps the
   // previous model when it fails). `presets` ("name" or "owner.name" = text, as --set) are
-  // taken by the menus that declare them (ScriptRuntime::presetMenuValues); the rest are
-  // assigned as globals after the top level ran (ScriptRuntime::setVariable). reload()
-  // re-reads the same file with the menus' current values as presets.
-  using Presets = std::vector<std::pair<std::string, std::string>>;
+  // applied by the one preset rule (host/presets.h). reload() re-reads the same file with the
+  // menus' current values as presets.
+  using Presets = deco::Presets;
   void load(const std::filesystem::path& scriptal, Presets presets = {});
   void reload();
   bool loaded() const { return model_ != nullptr; }
@@ -168,8 +160,7 @@ class Session {
   void render();  // a render pass without a step (after undo, redo, a redraw)
   // Undo or redo (`move`), recorded as `type`; false when there was nothing to move to.
   bool moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)());
-  template <class Draw>
-  void frame(Draw draw);
+  void frame(bool step);  // a step (else a render pass) into the back scene, swapped in when it succeeded
   double pickRadius() const;
 
   SessionOptions options_;

@@ -43,12 +43,7 @@ void check(cairo_status_t status, const char* what) {
 
 View cairoView(const Scene& scene, const OutputOptions& options) {
   View view = View::fit(scene, options);
-  if (view.width() > kMaxCairoSide || view.height() > kMaxCairoSide ||
-      int64_t{view.width()} * view.height() > kMaxCairoPixels)
-    throw std::invalid_argument(
-        "PNG and PDF output is limited to " + std::to_string(kMaxCairoSide) + " px per side and " +
-        std::to_string(kMaxCairoPixels) + " px in total, not " + std::to_string(view.width()) +
-        " × " + std::to_string(view.height()));
+  checkCairoSize(view.width(), view.height());
   return view;
 }
 
@@ -146,6 +141,13 @@ void drawScene(cairo_surface_t* surface, const Scene& scene, const View& view,
 }
 
 }  // namespace
+
+void checkCairoSize(int width, int height) {
+  if (width > kMaxCairoSide || height > kMaxCairoSide || int64_t{width} * height > kMaxCairoPixels)
+    throw std::invalid_argument("PNG and PDF output is limited to " + std::to_string(kMaxCairoSide) +
+                                " px per side and " + std::to_string(kMaxCairoPixels) + " px in total, not " +
+                                std::to_string(width) + " × " + std::to_string(height));
+}
 
 std::string renderPng(const Scene& scene, const OutputOptions& options) {
   View view = cairoView(scene, options);

@@ -23,6 +23,10 @@ constexpr int kMaxCairoSide = 16384;                  // pixels per side
 constexpr int64_t kMaxCairoPixels = 256'000'000;      // width × height
 constexpr const char* kPdfCreationDate = "2000-01-01T00:00:00Z";
 
+// Throws std::invalid_argument for a size over the limits above (a host checks a size it was
+// given before it runs the model).
+void checkCairoSize(int width, int height);
+
 // Each throws std::invalid_argument for bad options (View) or a size over the limits above,
 // CommandStreamError for a malformed scene, and std::runtime_error when Cairo fails.
 std::string renderPng(const Scene& scene, const OutputOptions& options);

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "script/runtime.h"
+
 namespace deco {
 
 std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime) {

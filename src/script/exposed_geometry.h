@@ -16,9 +16,11 @@
 #include <vector>
 
 #include "render/command_list.h"
-#include "script/runtime.h"
+#include "render/render_api.h"
 
 namespace deco {
+
+class ScriptRuntime;
 
 struct ExposedGeometryEntry {
   std::string label;

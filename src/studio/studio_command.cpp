@@ -37,16 +37,9 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
       ->capture_default_str()
       ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
   command.add_option("--max-memory", o.maxMemory,
-                     "Resident memory a session may use before it is stopped and restored, e.g. 2G or 500M "
-                     "(default: 3/4 of the physical memory, at most 8G)")
-      ->transform(CLI::AsSizeValue(false))
-      // Transforms run before the checks, the last one given first: the text as typed.
-      ->transform(CLI::Validator([](std::string& text) { return text.starts_with('-') ? "must not be negative" : ""; }, ""))
-      ->check(CLI::Validator(
-          [](std::string& bytes) {
-            return std::stoull(bytes) < (uint64_t{64} << 20) ? "must be at least 64M, not " + bytes + " bytes" : "";
-          },
-          "at least 64M"));
+                     "Resident memory a session may use before it is stopped and restored, e.g. 2G or 500M, "
+                     "from 64M to 1T (default: 3/4 of the physical memory, at most 8G)")
+      ->transform(memorySize());
   command.add_option("--env-path", o.envPath,
                      "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
                      "(repeatable); a session's folder is never searched")

@@ -6,7 +6,7 @@
 
 #include "image/image.h"
 #include "render/pattern_canvas.h"
-#include "script/pattern_fill.h"
+#include "host/pattern_fill_run.h"
 
 namespace deco {
 namespace {
@@ -65,16 +65,13 @@ StudioFillResult runStudioFill(const msg::Fill& request, const StudioFillContext
   }
 
   PatternFillRun run;
+  run.model = context.model;
+  run.model.seed = request.seed;
   run.scriptal = scriptal.file;
   run.area.width = request.width;
   run.area.height = request.height;
   run.pattern = loadPattern(request, context);
   run.sets = fillPresets(request.values);
-  run.seed = request.seed;
-  run.stepTimeoutSeconds = context.stepTimeoutSeconds;
-  run.log = context.log;
-  run.files = context.files;
-  run.environmentFolders = context.environmentFolders;
   PatternFillResult recorded;
   try {
     recorded = recordPatternFill(run);

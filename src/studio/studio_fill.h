@@ -1,7 +1,7 @@
 // StudioFill: the studio's pattern-fill mode (docs/studio-protocol.md, "Pattern fill"; issue 6):
 // one `fill` request — a pattern scriptal of a library root, the pattern image (a file of the same
 // root, or a dropped PNG as a data URL), the area's size and the menu values — run the way
-// `deco fill` runs it (recordPatternFill, then renderPatternFill onto transparency), so the PNG
+// `deco fill` runs it (host/pattern_fill_run.h's recordPatternFill, then renderPatternFill onto transparency), so the PNG
 // is byte for byte the one `deco fill SCRIPTAL --pattern P --size WxH --set owner.name=V… --seed S`
 // writes. Runs on the calling (session) thread with the session's step time budget.
 #pragma once
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/log_level.h"
 #include "engine/menu.h"
+#include "host/model_runner.h"
 #include "studio/client_message.h"
 #include "studio/library_roots.h"
 
@@ -28,12 +28,11 @@ struct StudioFillResult {
 
 struct StudioFillContext {
   const LibraryRoots* roots = nullptr;
-  double stepTimeoutSeconds = 2;
-  std::function<void(LogLevel, const std::string&)> log;
+  // The session's model options (its step budget, log, file policy — studioFilePolicy — and
+  // environment folders); the seed is the request's.
+  ModelOptions model;
   // Writes bytes as a file of the session's own folder (a dropped pattern); returns its path.
   std::function<std::filesystem::path(const std::string& name, const std::string& bytes)> writeFile;
-  FilePolicy files;  // the session's (studioFilePolicy)
-  std::vector<std::filesystem::path> environmentFolders;
 };
 
 // Throws MessageError naming the field (root, path, pattern, width/height, values) for what the

@@ -280,10 +280,8 @@ void StudioSession::apply(const ClientMessage& message) {
 }
 
 void StudioSession::fillPattern(const msg::Fill& request) {
-  StudioFillContext context{config_.roots, config_.stepTimeLimitSeconds,
-                            [this](LogLevel level, const std::string& text) { log(level, text); },
-                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); },
-                            model_->options().files, config_.environmentFolders};
+  StudioFillContext context{config_.roots, model_->options(),
+                            [this](const std::string& name, const std::string& bytes) { return writeWorkFile(name, bytes); }};
   StudioFillResult fill = runStudioFill(request, context);
   sendJson({{"type", "fill"},
             {"path", request.path},

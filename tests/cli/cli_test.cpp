@@ -529,3 +529,75 @@ TEST_F(Cli, TheScriptalDeclaresItsYDirection) {
   EXPECT_TRUE(contains(both.err, "--y-down and --y-up")) << both.err;
   EXPECT_FALSE(exists("both.svg"));
 }
+
+// ---- one value per option, sizes checked before the run, one --max-memory --------------------
+
+// Its first step adds `count` modules (a global --set may change).
+constexpr const char* kCount = R"(var count = 2;
+Engine.message("the scriptal ran");
+function Leaf() {}
+Leaf.prototype.render = function (api) { api.Circle(1); };
+function Starter() {}
+Starter.prototype.produce = function () {
+  for (var i = 0; i < count; i++) Engine.addModule(new Leaf);
+  return kDontCallAgain;
+};
+Engine.addModule(new Starter);
+)";
+
+// Each --set, --allow-read, --allow-write and --env-path takes exactly one value: the word after
+// it is the scriptal, not a second value.
+TEST_F(Cli, EachRepeatableOptionTakesOneValueSoTheScriptalMayFollow) {
+  write("count.js", kCount);
+  fs::create_directories(work() / "folder");
+  CliRun r = deco("run --set count=3 count.js -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(groups(read("out.svg")), 3u);
+  for (const char* option : {"--allow-read folder", "--allow-write folder", "--env-path folder"}) {
+    CliRun run = deco(std::string("run ") + option + " count.js -o " + std::string(option).substr(2, 5) + ".svg");
+    EXPECT_EQ(run.exitCode, 0) << option << ": " << run.err;
+    CliRun check = deco(std::string("check ") + option + " count.js");
+    EXPECT_EQ(check.exitCode, 0) << option << ": " << check.err;
+    EXPECT_TRUE(contains(check.out, "count.js: ok")) << check.out;
+  }
+}
+
+// --size (with --margin) is checked against the limits of the output's target before the
+// scriptal runs, for -o and for --frames, not after a long simulation.
+TEST_F(Cli, OutputSizeIsCheckedBeforeTheScriptalRuns) {
+  write("count.js", kCount);
+  for (auto [args, why] : {std::pair{"--size 20000x20000 -o out.png", "PNG and PDF output is limited to 16384 px"},
+                           {"--size 20000x10 -o out.pdf", "PNG and PDF output is limited to 16384 px"},
+                           {"--size 2000000x10 -o out.svg", "output size is limited to 1000000 px"},
+                           {"--size 100x100 --margin 60 -o out.svg", "leaves no drawing area"},
+                           {"--size 20000x10 --frames f%d.png -o out.svg", "PNG and PDF output is limited"}}) {
+    CliRun r = deco(std::string("run count.js ") + args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, why)) << args << ": " << r.err;
+    EXPECT_FALSE(contains(r.err, "the scriptal ran")) << args << ": " << r.err;
+    EXPECT_EQ(files(), std::vector<std::string>{"count.js"}) << args;
+  }
+  // A size the SVG target takes but a raster would not is not refused for SVG or OBJ.
+  EXPECT_EQ(deco("run count.js --size 20000x20000 -o big.svg").exitCode, 0);
+  EXPECT_EQ(deco("run count.js --size 2000000x10 -o mesh.obj").exitCode, 0);
+}
+
+// --max-memory means the same on every subcommand (core/option_range.h's memorySize): bytes or
+// K, M, G, T (units of 1024, fractions allowed), from 64M to 1T. (`deco studio` stops here at an
+// address it cannot listen on, after its options were read.)
+TEST_F(Cli, MaxMemoryIsReadAlikeByEverySubcommand) {
+  write("count.js", kCount);
+  for (const char* command : {"run count.js -o out.svg", "check count.js", "studio --port 0 --host 256.1.1.1"}) {
+    for (const char* refused : {"2T", "2GB", "10"}) {
+      CliRun r = deco(std::string(command) + " --max-memory " + refused);
+      EXPECT_EQ(r.exitCode, 2) << command << " " << refused << ": " << r.err;
+      EXPECT_TRUE(contains(r.err, "--max-memory: " + std::string(refused))) << command << " " << refused << ": " << r.err;
+      EXPECT_FALSE(exists("out.svg"));
+    }
+    CliRun r = deco(std::string(command) + " --max-memory 1.5G");
+    EXPECT_FALSE(contains(r.err, "--max-memory")) << command << ": " << r.err;
+    if (std::string(command).starts_with("studio")) EXPECT_TRUE(contains(r.err, "--host 256.1.1.1")) << r.err;
+    else EXPECT_EQ(r.exitCode, 0) << command << ": " << r.err;
+    fs::remove(work() / "out.svg");
+  }
+}

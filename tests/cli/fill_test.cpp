@@ -245,4 +245,20 @@ TEST_F(Fill, SameSeedSameBytesOtherSeedOtherBytes) {
   EXPECT_NE(bytes("a.png"), bytes("c.png"));
 }
 
+// Each --set and --path takes exactly one value: the word after it is the scriptal; and
+// --max-memory reads as on `deco run` (core/option_range.h).
+TEST_F(Fill, EachRepeatableOptionTakesOneValueAndMaxMemoryReadsAsOnRun) {
+  write("one.js", "var n = 0;\nfunction variableUpdated(name) { Engine.message(name + ' ' + n); }\n" +
+                      placeAt("RenderAPI.translate(1, 1)"));
+  write("p.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L4 0 L4 4 Z"/></svg>)");
+  Run r = deco("fill --set n=7 one.js --pattern white.png --size 3x3 -o a.png");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("n 7"), std::string::npos) << r.err;
+  r = deco("fill --path p.svg one.js --pattern white.png --size 3x3 -o b.png");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  expectFailure("fill one.js --pattern white.png --size 3x3 --max-memory 2T -o c.png", 2,
+                {"--max-memory: 2T must be between 64M and 1T"});
+  EXPECT_EQ(deco("fill one.js --pattern white.png --size 3x3 --max-memory 1.5G -o d.png").exitCode, 0);
+}
+
 }  // namespace

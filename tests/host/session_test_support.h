@@ -15,6 +15,7 @@
 
 #include "host/session.h"
 #include "script/js_handles.h"
+#include "script/runtime.h"
 #include "render/svg_target.h"
 #include "../support/test_folder.h"
 

@@ -2,8 +2,8 @@
 // the answers of pattern-fill mode (src/script/js/pattern_fill.js, script/pattern_fill.h) as a
 // scriptal meets them: load / save / getSize, the blend parameters and their errors, what
 // render(api) records (the blend parameters, the image centred on the origin, Op::Image with the
-// library id), every RenderAPI.getParameter answer of a fill, and a scriptal written the way the
-// shipped Photoshop patterns are (tests/fixtures/patterns/shipped-style.js) running unchanged.
+// library id) and every RenderAPI.getParameter answer of a fill (a whole fill run:
+// tests/host/model_runner_test.cpp).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -15,8 +15,6 @@
 
 namespace deco::test {
 namespace {
-
-const std::filesystem::path kFixtures = std::filesystem::path(DECO_SOURCE_DIR) / "tests" / "fixtures" / "patterns";
 
 class ImageObject : public ScriptTest {
  protected:
@@ -171,43 +169,6 @@ TEST_F(PatternFillMode, SelectedPathsAreGeometryInTheAreasPixels) {
   EXPECT_NEAR(number("RenderAPI.getParameter(kpsSelectedPaths)[0].getValue(kGetPointAlongGeometry, 10).x"), 20, 1e-9);
   // SVG's own y-down coordinates, the fill scene's.
   EXPECT_NEAR(number("RenderAPI.getParameter(kpsSelectedPaths)[0].getValue(kGetPointAlongGeometry, 10).y"), 20, 1e-9);
-}
-
-// Our scriptal in the shipped scripts' style (sloppy ES3, decoMenu, the "_Deco Menu.jsx" include,
-// run() called by the script, restart and previewParameters tested) runs unchanged; --set reaches
-// modelParameters through the menu; what it reports of the fill is what the host gave.
-TEST(ShippedStylePattern, RunsUnchanged) {
-  PatternFillRun run;
-  run.scriptal = kFixtures / "shipped-style.js";
-  run.area.width = 200;
-  run.area.height = 150;
-  run.area.originX = 13;
-  run.area.originY = 7;
-  run.pattern = std::make_shared<const Image>(Image::load(std::filesystem::path(DECO_SOURCE_DIR) / "scriptals" /
-                                                          "patterns" / "tile.png"));
-  run.sets = {{"spacing", "8"}};
-  std::vector<std::string> messages;
-  run.log = [&](LogLevel, const std::string& text) { messages.push_back(text); };
-  PatternFillResult result = recordPatternFill(run);
-  const Scene& scene = result.scene;
-  ASSERT_EQ(messages.size(), 1u);
-  EXPECT_EQ(messages[0], "shipped-style: OpenDeco 200x150 at 13,7 visible 200x150 at 13,7 gl 0 fg 0,0,0 paths 0 "
-                         "box 200x150 preview false");
-  size_t images = 0;
-  const auto& d = scene.frame.data;
-  for (size_t i = 0; i < d.size(); i += commandLength(d, i)) images += static_cast<int>(d[i]) == static_cast<int>(Op::Image);
-  // Cells of 40 pixels (the 32-pixel tile and spacing 8): (200/40 + 1) × (150/40 + 1) copies.
-  EXPECT_EQ(images, 6u * 5u);
-  ASSERT_TRUE(scene.images);
-  EXPECT_EQ(scene.images->size(), 1u);
-  // The decoMenu panel, with the value --set gave.
-  ASSERT_EQ(result.menus.size(), 1u);
-  EXPECT_EQ(result.menus[0].title, "Shipped Style");
-  ASSERT_EQ(result.menus[0].items.size(), 3u);
-  EXPECT_EQ(result.menus[0].items[0].name, "spacing");
-  const double* spacing = std::get_if<double>(&result.menus[0].items[0].value.value);
-  ASSERT_TRUE(spacing);
-  EXPECT_EQ(*spacing, 8);
 }
 
 TEST_F(PatternFillMode, AMissingSelectedPathIsAnErrorNamingIt) {

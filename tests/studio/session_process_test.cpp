@@ -450,10 +450,12 @@ TEST(StudioSessionProcesses, MaxMemoryCapsTheSessionsOfDecoStudio) {
   fs::remove_all(folder);
 }
 
-// A --max-memory that is not a size, or is too small to run a scriptal, is a usage error.
+// A --max-memory that is not a size, or is out of the range of `deco run`'s (64M to 1T: one
+// parser, core/option_range.h), is a usage error.
 TEST(StudioSessionProcesses, MaxMemoryIsChecked) {
-  for (auto [value, why] : {std::pair{"lots", "unit not recognized"}, {"1M", "must be at least 64M, not 1048576 bytes"},
-                            {"-5G", "must not be negative"}}) {
+  for (auto [value, why] : {std::pair{"lots", "lots: expected a size such as 512M or 4G"},
+                            {"1M", "1M must be between 64M and 1T"}, {"2T", "2T must be between 64M and 1T"},
+                            {"-5G", "-5G: expected a size such as 512M or 4G"}}) {
     std::string err = (test::makeTestFolder() / "stderr").string();
     std::string command = std::string("'" DECO_BINARY "' studio --port 0 --max-memory ") + value + " >/dev/null 2>'" + err + "' </dev/null";
     int status = std::system(command.c_str());

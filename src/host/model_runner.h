@@ -1,0 +1,86 @@
+// ModelRunner: the one way a host runs a model (docs/architecture.md, "The one path a model
+// takes"). It owns an Engine and its ScriptRuntime (its own JavaScriptCore context, kept out of
+// this header), set up from one ModelOptions; loads a scriptal with presets (host/presets.h:
+// the one preset rule); and steps it — into a Scene, either as a run (`deco run`, `deco fill`,
+// the studio's fill: steps until idle, the one stop rule) or one frame at a time (Session, which
+// sits on a ModelRunner and adds input, undo and the recording). `deco check` only loads.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/file_policy.h"
+#include "core/log_level.h"
+#include "core/watchdog.h"
+#include "engine/engine.h"
+#include "host/presets.h"
+#include "render/scene.h"
+
+namespace deco {
+
+class ScriptRuntime;
+
+// What every host chooses for the model it runs (RuntimeOptions and EngineLimits are made from it).
+struct ModelOptions {
+  uint32_t seed = 1;                 // the engine's random generator (Math.random)
+  double stepTimeLimitSeconds = 2;   // runaway budget per step (the command line gives its --step-timeout)
+  size_t maxModules = 10'000'000;    // EngineLimits::maxModules
+  // RuntimeOptions::maxResidentBytes (0: no cap) and ::watchdog (not owned; none: no backstop).
+  size_t maxResidentBytes = 0;
+  Watchdog* watchdog = nullptr;
+  std::function<void(LogLevel, const std::string&)> log;  // the scriptal's log, and the stop warning
+  FilePolicy files;  // what the scriptal may read and write (RuntimeOptions::files)
+  std::vector<std::filesystem::path> environmentFolders;  // --env-path (RuntimeOptions::environmentFolders)
+};
+
+// How long a run() steps: `steps` when given (deco run --steps), else the scriptal's
+// kNumSimulationSteps, else until idle — no module asks to be called again — stopped after
+// maxSteps with a warning (logged, ending with `stopHint`).
+struct RunLength {
+  std::optional<uint64_t> steps;
+  uint64_t maxSteps = 10000;
+  std::string stopHint;
+};
+
+class ModelRunner {
+ public:
+  // `command`: the scriptal's RenderAPI.command(which) (RuntimeOptions::command); none ignores them.
+  explicit ModelRunner(const ModelOptions& options, std::function<void(int command)> command = {});
+  ~ModelRunner();
+  ModelRunner(const ModelRunner&) = delete;
+  ModelRunner& operator=(const ModelRunner&) = delete;
+
+  // Runs the scriptal's top level with `presets` (host/presets.h). Throws ScriptError,
+  // EngineError, InputError (the file cannot be read) and MenuError (a value a menu does not take).
+  void load(const std::filesystem::path& scriptal, const Presets& presets = {});
+  const std::filesystem::path& scriptal() const { return scriptal_; }
+
+  // Steps as `length` says into `scene`, one frame per step (the images the scriptal drew with
+  // and the scene box set after each); a run of no step draws the initial state (a render
+  // pass). Calls afterStep(n, scene) after step n. Returns the number of steps run.
+  uint64_t run(Scene& scene, const RunLength& length,
+               const std::function<void(uint64_t step, const Scene& scene)>& afterStep = {});
+  // One frame into `scene`: a simulation step, or a render pass alone (`step` false); the scene
+  // box and images are set as in run().
+  void frame(Scene& scene, bool step);
+  // No module asks to be called again: stepping would change nothing.
+  bool idle() const { return !engine_.active(); }
+
+  Engine& engine() { return engine_; }
+  const Engine& engine() const { return engine_; }
+  ScriptRuntime& runtime() { return *runtime_; }
+  const ModelOptions& options() const { return options_; }
+
+ private:
+  ModelOptions options_;
+  std::filesystem::path scriptal_;
+  Engine engine_;
+  std::unique_ptr<ScriptRuntime> runtime_;  // destroyed before the engine
+};
+
+}  // namespace deco

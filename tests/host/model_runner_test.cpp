@@ -1,0 +1,185 @@
+// ModelRunner (src/host/model_runner.h), the one way every host runs a model, and the pattern-fill
+// run on it (host/pattern_fill_run.h): the stop rule of run() (--steps, kNumSimulationSteps,
+// until idle, the max-steps stop and its warning, the initial state of a run of no step), the
+// one preset rule for every host (a menu first, ENVIRONMENT.NAME to that environment's menu —
+// also in a fill —, the rest as globals), and a scriptal written the way the shipped Photoshop
+// patterns are (tests/fixtures/patterns/shipped-style.js) running unchanged.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "engine/constants.h"
+#include "host/model_runner.h"
+#include "host/pattern_fill_run.h"
+#include "image/image.h"
+#include "render/command_list.h"
+#include "script/runtime.h"
+#include "../support/test_folder.h"
+
+namespace deco::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kFixtures = fs::path(DECO_SOURCE_DIR) / "tests" / "fixtures" / "patterns";
+
+// Each step adds one module, forever.
+constexpr const char* kGrowForever = R"(function G() {}
+G.prototype.produce = function () { Engine.addModule(new G); return kDontCallAgain; };
+G.prototype.render = function (api) { api.Circle(1); };
+Engine.addModule(new G);
+)";
+
+class Runner : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = makeTestFolder(); }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  ModelOptions options() {
+    ModelOptions o;
+    o.log = [this](LogLevel level, const std::string& text) { logs_.emplace_back(level, text); };
+    return o;
+  }
+  // The circles in a scene's frame.
+  static size_t circles(const Scene& scene) {
+    size_t n = 0;
+    const auto& d = scene.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) n += static_cast<int>(d[i]) == static_cast<int>(Op::Circle);
+    return n;
+  }
+
+  fs::path dir_;
+  std::vector<std::pair<LogLevel, std::string>> logs_;
+};
+
+TEST_F(Runner, UntilIdleStopsAtMaxStepsWithTheWarning) {
+  ModelRunner runner(options());
+  runner.load(write("grow.js", kGrowForever));
+  Scene scene;
+  std::vector<uint64_t> seen;
+  EXPECT_EQ(runner.run(scene, RunLength{std::nullopt, 5, " (hint)"}, [&](uint64_t step, const Scene&) { seen.push_back(step); }),
+            5u);
+  EXPECT_EQ(seen, (std::vector<uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_FALSE(runner.idle());
+  ASSERT_EQ(logs_.size(), 1u);
+  EXPECT_EQ(logs_[0].first, LogLevel::Warning);
+  EXPECT_EQ(logs_[0].second, (dir_ / "grow.js").string() + ": still growing after 5 steps; stopped (hint)");
+  EXPECT_EQ(circles(scene), 6u);  // the last frame: the first module and the five added
+}
+
+TEST_F(Runner, GivenStepsOrTheScriptalsStepCountRunExactlyWithoutWarning) {
+  ModelRunner given(options());
+  given.load(write("grow.js", kGrowForever));
+  Scene scene;
+  EXPECT_EQ(given.run(scene, RunLength{3, 5, ""}), 3u);
+  ModelRunner counted(options());
+  counted.load(write("counted.js", std::string(kGrowForever) + "Engine.setParameter(kNumSimulationSteps, 2);\n"));
+  EXPECT_EQ(counted.run(scene, RunLength{std::nullopt, 5, ""}), 2u);
+  EXPECT_TRUE(logs_.empty());
+}
+
+TEST_F(Runner, ARunOfNoStepDrawsTheInitialState) {
+  ModelRunner runner(options());
+  runner.load(write("still.js", "function M() {}\nM.prototype.produce = function () { return kDontCallAgain; };\n"
+                                "M.prototype.render = function (api) { api.Circle(2); };\nEngine.addModule(new M);\n"
+                                "Engine.setSceneBBox(0, 4, 0, 4);\n"));
+  Scene scene;
+  EXPECT_EQ(runner.run(scene, RunLength{0, 5, ""}), 0u);
+  EXPECT_EQ(circles(scene), 1u);
+  ASSERT_TRUE(scene.sceneBBox);
+  EXPECT_EQ(scene.sceneBBox->max.x, 4);
+}
+
+// The one preset rule: a menu item takes its value when it is made, ENVIRONMENT.NAME goes to
+// that environment's menu, any other name is a global.
+TEST_F(Runner, PresetsGoToMenusThenEnvironmentMenusThenGlobals) {
+  ModelRunner runner(options());
+  runner.load(write("presets.js", R"(Engine.addEnvironment("BiggestCircle")
+function Initial() {}
+Engine.makeMenu("Initial", ["Dots", ["icount", 2, "Count:", [1, 9]]])
+var seen = Initial.icount
+var gap = 1
+)"),
+              {{"icount", "5"}, {"EnvironmentBiggestCircle.tolerance", "0.25"}, {"gap", "3"}});
+  ScriptRuntime& rt = runner.runtime();
+  rt.evaluate("Engine.message(seen + ' ' + gap)", "test");
+  ASSERT_FALSE(logs_.empty());
+  EXPECT_EQ(logs_.back().second, "5 3");
+  bool found = false;
+  for (const MenuPanel& panel : rt.menus())
+    for (const MenuItem& item : panel.items)
+      if (panel.owner == "EnvironmentBiggestCircle" && item.name == "tolerance") {
+        found = true;
+        EXPECT_EQ(std::get<double>(item.value.value), 0.25);
+      }
+  EXPECT_TRUE(found);
+}
+
+// A fill takes presets by the same rule: ENVIRONMENT.NAME reaches the environment's menu (it
+// used to be assigned as a global, and fail).
+TEST_F(Runner, AFillRoutesEnvironmentPresetsToTheEnvironmentsMenu) {
+  PatternFillRun run;
+  run.model = options();
+  run.scriptal = write("fill.js", "Engine.addEnvironment(\"BiggestCircle\")\n"
+                                  "RenderAPI.getParameter(kpsPattern).render(RenderAPI)\n");
+  run.area.width = run.area.height = 8;
+  run.pattern = std::make_shared<const Image>(1, 1);
+  run.sets = {{"EnvironmentBiggestCircle.tolerance", "0.75"}};
+  PatternFillResult result = recordPatternFill(run);
+  bool found = false;
+  for (const MenuPanel& panel : result.menus)
+    for (const MenuItem& item : panel.items)
+      if (panel.owner == "EnvironmentBiggestCircle" && item.name == "tolerance") {
+        found = true;
+        EXPECT_EQ(std::get<double>(item.value.value), 0.75);
+      }
+  EXPECT_TRUE(found);
+}
+
+// Our scriptal in the shipped scripts' style (sloppy ES3, decoMenu, the "_Deco Menu.jsx" include,
+// run() called by the script, restart and previewParameters tested) runs unchanged; --set reaches
+// modelParameters through the menu; what it reports of the fill is what the host gave.
+TEST(ShippedStylePattern, RunsUnchanged) {
+  PatternFillRun run;
+  run.scriptal = kFixtures / "shipped-style.js";
+  run.area.width = 200;
+  run.area.height = 150;
+  run.area.originX = 13;
+  run.area.originY = 7;
+  run.pattern = std::make_shared<const Image>(Image::load(std::filesystem::path(DECO_SOURCE_DIR) / "scriptals" /
+                                                          "patterns" / "tile.png"));
+  run.sets = {{"spacing", "8"}};
+  std::vector<std::string> messages;
+  run.model.log = [&](LogLevel, const std::string& text) { messages.push_back(text); };
+  PatternFillResult result = recordPatternFill(run);
+  const Scene& scene = result.scene;
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_EQ(messages[0], "shipped-style: OpenDeco 200x150 at 13,7 visible 200x150 at 13,7 gl 0 fg 0,0,0 paths 0 "
+                         "box 200x150 preview false");
+  size_t images = 0;
+  const auto& d = scene.frame.data;
+  for (size_t i = 0; i < d.size(); i += commandLength(d, i)) images += static_cast<int>(d[i]) == static_cast<int>(Op::Image);
+  // Cells of 40 pixels (the 32-pixel tile and spacing 8): (200/40 + 1) × (150/40 + 1) copies.
+  EXPECT_EQ(images, 6u * 5u);
+  ASSERT_TRUE(scene.images);
+  EXPECT_EQ(scene.images->size(), 1u);
+  // The decoMenu panel, with the value --set gave.
+  ASSERT_EQ(result.menus.size(), 1u);
+  EXPECT_EQ(result.menus[0].title, "Shipped Style");
+  ASSERT_EQ(result.menus[0].items.size(), 3u);
+  EXPECT_EQ(result.menus[0].items[0].name, "spacing");
+  const double* spacing = std::get_if<double>(&result.menus[0].items[0].value.value);
+  ASSERT_TRUE(spacing);
+  EXPECT_EQ(*spacing, 8);
+}
+
+}  // namespace
+}  // namespace deco::test
