@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <regex>

@@ -51,6 +51,19 @@ Cell.prototype.produce = function () { Engine.addModule(new Cell); };
 Engine.addModule(new Cell);
 )";
 
+// Its first step adds `count` modules (a global --set may change).
+constexpr const char* kCount = R"(var count = 2;
+Engine.message("the scriptal ran");
+function Leaf() {}
+Leaf.prototype.render = function (api) { api.Circle(1); };
+function Starter() {}
+Starter.prototype.produce = function () {
+  for (var i = 0; i < count; i++) Engine.addModule(new Leaf);
+  return kDontCallAgain;
+};
+Engine.addModule(new Starter);
+)";
+
 using deco::test::CliRun;
 
 class Cli : public ::testing::Test {
@@ -168,16 +181,7 @@ TEST_F(Cli, SettingAnUnknownVariableNamesIt) {
 }
 
 TEST_F(Cli, SetChangesAVariableTheScriptalReads) {
-  write("count.js", R"(var count = 2;
-function Leaf() {}
-Leaf.prototype.render = function (api) { api.Circle(1); };
-function Starter() {}
-Starter.prototype.produce = function () {
-  for (var i = 0; i < count; i++) Engine.addModule(new Leaf);
-  return kDontCallAgain;
-};
-Engine.addModule(new Starter);
-)");
+  write("count.js", kCount);
   CliRun r = deco("run count.js --set count=5 -o out.svg");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(groups(read("out.svg")), 5u);
@@ -532,18 +536,6 @@ TEST_F(Cli, TheScriptalDeclaresItsYDirection) {
 
 // ---- one value per option, sizes checked before the run, one --max-memory --------------------
 
-// Its first step adds `count` modules (a global --set may change).
-constexpr const char* kCount = R"(var count = 2;
-Engine.message("the scriptal ran");
-function Leaf() {}
-Leaf.prototype.render = function (api) { api.Circle(1); };
-function Starter() {}
-Starter.prototype.produce = function () {
-  for (var i = 0; i < count; i++) Engine.addModule(new Leaf);
-  return kDontCallAgain;
-};
-Engine.addModule(new Starter);
-)";
 
 // Each --set, --allow-read, --allow-write and --env-path takes exactly one value: the word after
 // it is the scriptal, not a second value.

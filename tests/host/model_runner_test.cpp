@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -54,6 +55,15 @@ class Runner : public ::testing::Test {
     const auto& d = scene.frame.data;
     for (size_t i = 0; i < d.size(); i += commandLength(d, i)) n += static_cast<int>(d[i]) == static_cast<int>(Op::Circle);
     return n;
+  }
+
+  // The number an item of `owner`'s panel holds (nullopt: no such item).
+  static std::optional<double> menuNumber(const std::vector<MenuPanel>& panels, const std::string& owner,
+                                          const std::string& name) {
+    for (const MenuPanel& panel : panels)
+      for (const MenuItem& item : panel.items)
+        if (panel.owner == owner && item.name == name) return std::get<double>(item.value.value);
+    return std::nullopt;
   }
 
   fs::path dir_;
@@ -113,14 +123,7 @@ var gap = 1
   rt.evaluate("Engine.message(seen + ' ' + gap)", "test");
   ASSERT_FALSE(logs_.empty());
   EXPECT_EQ(logs_.back().second, "5 3");
-  bool found = false;
-  for (const MenuPanel& panel : rt.menus())
-    for (const MenuItem& item : panel.items)
-      if (panel.owner == "EnvironmentBiggestCircle" && item.name == "tolerance") {
-        found = true;
-        EXPECT_EQ(std::get<double>(item.value.value), 0.25);
-      }
-  EXPECT_TRUE(found);
+  EXPECT_EQ(menuNumber(rt.menus(), "EnvironmentBiggestCircle", "tolerance"), 0.25);
 }
 
 // A fill takes presets by the same rule: ENVIRONMENT.NAME reaches the environment's menu (it
@@ -134,14 +137,7 @@ TEST_F(Runner, AFillRoutesEnvironmentPresetsToTheEnvironmentsMenu) {
   run.pattern = std::make_shared<const Image>(1, 1);
   run.sets = {{"EnvironmentBiggestCircle.tolerance", "0.75"}};
   PatternFillResult result = recordPatternFill(run);
-  bool found = false;
-  for (const MenuPanel& panel : result.menus)
-    for (const MenuItem& item : panel.items)
-      if (panel.owner == "EnvironmentBiggestCircle" && item.name == "tolerance") {
-        found = true;
-        EXPECT_EQ(std::get<double>(item.value.value), 0.75);
-      }
-  EXPECT_TRUE(found);
+  EXPECT_EQ(menuNumber(result.menus, "EnvironmentBiggestCircle", "tolerance"), 0.75);
 }
 
 // Our scriptal in the shipped scripts' style (sloppy ES3, decoMenu, the "_Deco Menu.jsx" include,
