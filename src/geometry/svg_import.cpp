@@ -20,6 +20,7 @@
 #include <svgpp/svgpp.hpp>
 
 #include "core/regular_file.h"
+#include "core/similarity.h"
 
 namespace deco {
 
@@ -39,10 +40,7 @@ struct Affine {
             b * m.c + d * m.d, a * m.e + c * m.f + e, b * m.e + d * m.f + f};
   }
   // Rotation and uniform scale, perhaps with a reflection: circles stay circles.
-  bool isSimilarity() const {
-    double s = std::abs(a) + std::abs(b) + std::abs(c) + std::abs(d), eps = 1e-12 * s;
-    return (std::abs(a - d) <= eps && std::abs(b + c) <= eps) || (std::abs(a + d) <= eps && std::abs(b - c) <= eps);
-  }
+  bool isSimilarity() const { return deco::isSimilarity({a, b}, {c, d}); }
   double scale() const { return std::sqrt(std::abs(a * d - b * c)); }
 };
 

@@ -1,6 +1,6 @@
 #include "host/model_runner.h"
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "script/runtime.h"
 
 namespace deco {

@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-#include "engine/constants.h"
+#include "core/constants.h"
 #include "host/model_runner.h"
 #include "host/pattern_fill_run.h"
 #include "image/image.h"
