@@ -6,17 +6,17 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "render/cairo_target.h"
 #include "render/obj_target.h"
 #include "render/svg_target.h"
+#include "../support/read_file.h"
 
 namespace deco {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 
 Scene thickLine() {
   Scene scene;
@@ -25,13 +25,6 @@ Scene thickLine() {
   r.line({0, 0, 0}, {1, 1, 0});
   r.polygon(std::vector<Vector3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   return scene;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(Export, FormatFromTheFileNameInAnyCase) {

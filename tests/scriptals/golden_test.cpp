@@ -23,9 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "../support/read_file.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using deco::test::readFile;
 
 const fs::path kSource = DECO_SOURCE_DIR;
 const fs::path kCasesFile = kSource / "tests" / "golden" / "cases.txt";
@@ -57,13 +60,6 @@ std::vector<GoldenCase> loadCases() {
     cases.push_back(c);
   }
   return cases;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::string shellQuote(const std::string& s) {

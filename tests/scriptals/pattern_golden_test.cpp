@@ -16,12 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "../support/read_file.h"
 #include "image/image.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using deco::Image;
+using deco::test::readFile;
 
 const fs::path kSource = DECO_SOURCE_DIR;
 const fs::path kCasesFile = kSource / "tests" / "golden" / "patterns" / "cases.txt";
@@ -96,13 +98,6 @@ class PatternGolden : public ::testing::TestWithParam<PatternCase> {
   std::vector<fs::path> outputs_;
 };
 
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_P(PatternGolden, MatchesWithinFortyDecibels) {
   fs::path golden = kSource / "tests" / "golden" / "patterns" / (GetParam().name + ".png");
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/update-pattern-goldens";
@@ -111,7 +106,7 @@ TEST_P(PatternGolden, MatchesWithinFortyDecibels) {
   ASSERT_EQ(actual.width(), expected.width());
   ASSERT_EQ(actual.height(), expected.height());
   EXPECT_GE(psnr(actual, expected), 40.0) << out;
-  EXPECT_EQ(bytes(out), bytes(fill("b"))) << "the same fill twice gave other bytes";
+  EXPECT_EQ(readFile(out), readFile(fill("b"))) << "the same fill twice gave other bytes";
   // Not blank: a broken placement could otherwise match a nearly empty golden.
   double coverage = 0;
   for (int y = 0; y < actual.height(); ++y)

@@ -20,6 +20,7 @@
 #include "studio_client.h"
 #include "studio_scriptals.h"
 #include "studio_test_server.h"
+#include "../support/read_file.h"
 #include "../support/test_folder.h"
 
 namespace deco {
@@ -28,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test::kGrow;
+using test::readFile;
 using test::kLoop;
 using test::WsClient;
 namespace beast = boost::beast;
@@ -443,11 +445,6 @@ TEST_F(StudioServerTest, AReloadKeepsTheMenuValues) {
       EXPECT_EQ(item["value"], 40);
     }
   EXPECT_TRUE(found);
-}
-
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // What `deco fill` writes for the same scriptal, pattern, size, values and seed.
