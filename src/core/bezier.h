@@ -4,6 +4,8 @@
 //   u, v, w at its three levels. It is symmetric in u, v, w and bezierBlossom(p, t, t, t) is the
 //   point at t.
 // - bezierPoint(p, t): the point at t (de Casteljau, so the end points are exact).
+// - bezierDerivative(p, t), bezierSecondDerivative(p, t): B'(t) = 3 (f(t,t,1) - f(t,t,0)) and
+//   B''(t) = 6 (f(t,1,1) - 2 f(t,0,1) + f(t,0,0)), from the blossom.
 // - bezierPart(p, s, t): the control points of the part [s, t] (s > t runs backwards):
 //   f(s,s,s), f(s,s,t), f(s,t,t), f(t,t,t); the part traces exactly the points of the whole.
 // - bezierBounds(p): the tight axis-aligned box of the 2D curve: the end points and the points
@@ -26,6 +28,16 @@ P bezierBlossom(const std::array<P, 4>& p, double u, double v, double w) {
 template <class P>
 P bezierPoint(const std::array<P, 4>& p, double t) {
   return bezierBlossom(p, t, t, t);
+}
+
+template <class P>
+P bezierDerivative(const std::array<P, 4>& p, double t) {
+  return (bezierBlossom(p, t, t, 1.0) - bezierBlossom(p, t, t, 0.0)) * 3.0;
+}
+
+template <class P>
+P bezierSecondDerivative(const std::array<P, 4>& p, double t) {
+  return (bezierBlossom(p, t, 1.0, 1.0) - bezierBlossom(p, t, 0.0, 1.0) * 2.0 + bezierBlossom(p, t, 0.0, 0.0)) * 6.0;
 }
 
 template <class P>

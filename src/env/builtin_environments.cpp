@@ -5,6 +5,7 @@
 #include "env/brush_environment.h"
 #include "env/collision_environment.h"
 #include "env/biggest_circle_environment.h"
+#include "env/stroke_environment.h"
 
 namespace deco {
 
@@ -14,6 +15,7 @@ std::span<const EnvironmentEntry> builtinEnvironments() {
       {kEnvironmentAbiVersion, "Collision", &makeEnvironment<CollisionEnvironment>},
       {kEnvironmentAbiVersion, "BiggestCircle", &makeEnvironment<BiggestCircleEnvironment>},
       {kEnvironmentAbiVersion, "Brush", &makeEnvironment<BrushEnvironment>},
+      {kEnvironmentAbiVersion, "Stroke", &makeEnvironment<StrokeEnvironment>},
   };
   return entries;
 }

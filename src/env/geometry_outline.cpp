@@ -66,6 +66,7 @@ class Outliner : public StateTrackingAPI {
     OutlinePiece piece;
     piece.kind = kind;
     piece.geometryId = geometryId_;
+    piece.style = state_.style();
     return piece;
   }
   void open(std::vector<Vector2> points) {

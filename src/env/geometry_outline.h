@@ -22,7 +22,8 @@
 // - A piece carries the kGeometryID set (setParameter) before it, 0 if none: the rings of one
 //   SVG element share an id, so that a consumer can treat them as one even-odd region (a
 //   letter with a hole).
-// - Colour, line width and other parameters do not change the outline. Instance calls are not
+// - Colour, line width and other parameters do not change the outline; each piece carries the
+//   style (render/render_state.h) in force when it was drawn. Instance calls are not
 //   expected in a Geometry; the calls between beginInstance and endInstance are outlined like
 //   any others, and drawInstance outlines nothing.
 // Throws CommandStreamError for a malformed stream and std::invalid_argument for a
@@ -35,6 +36,7 @@
 #include "core/frame.h"
 #include "core/vector.h"
 #include "render/command_list.h"
+#include "render/render_state.h"
 
 namespace deco {
 
@@ -43,6 +45,7 @@ struct OutlinePiece {
   Kind kind = Kind::Open;
   std::vector<Vector2> points;
   int geometryId = 0;
+  Style style;
   // A circle under a similarity transform: its exact centre and radius (world units).
   bool isCircle = false;
   Vector2 center;
