@@ -3,8 +3,8 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/core/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: the user objects Stroke and RenderToImage, the
-// PointGrid environment, RenderAPI.genCylinder, setLight, setMaterial.
+// Not declared because not implemented yet: the user object RenderToImage, the PointGrid
+// environment, RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -662,6 +662,35 @@ interface DecoCollisionMethods {
   reset(): void;
   /** What is stored: {shapes, modules, obstacles}. */
   query(): { shapes: number; modules: number; obstacles: number };
+}
+
+/**
+ * The Stroke environment's own methods (Engine.addEnvironment("Stroke");
+ * src/env/stroke_environment.h, docs/scriptal-api.md "Stroke"): art bent along a path, as an
+ * art brush draws it. Errors name the method.
+ */
+interface DecoStrokeMethods {
+  /**
+   * The path: points (z ignored) or a Geometry's outline, smoothed into cubic Béziers that pass
+   * within `tolerance` scene units of every point (default 0: through every point).
+   */
+  setPath(points: (Vector2 | Vector3)[] | Geometry, tolerance?: number): void;
+  /**
+   * The art: its bounding box's left edge goes to the path's start, its right edge to the end
+   * (x ↦ arc length), its middle line onto the path and y along the normal (left of travel),
+   * its height scaled to the width.
+   */
+  setArt(art: Geometry): void;
+  /**
+   * The width profile: x the fraction of the length in [0, 1] (not decreasing), y the width in
+   * scene units (the art's full height), linear in between; or one constant width. Without it
+   * (or with []) the art keeps its proportions.
+   */
+  setWidth(profile: (Vector2 | Vector3)[] | number): void;
+  /** Draws the bent art through api.Polygon / Line / Point (and Color, lineWidth for the art's own style). */
+  render(api: DecoRenderAPI): void;
+  /** The smoothed path: its length and its cubics, four Vector2 each. */
+  query(): { length: number; segments: Vector2[][] };
 }
 
 // ---------------------------------------------------------------------------------------------

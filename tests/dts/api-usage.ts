@@ -23,3 +23,14 @@ RenderAPI.command(kCommandNewGroup);
 RenderAPI.setParameter(kDecoHandleFlag, 1);
 
 export { at, pressed };
+
+const stroke = Engine.addEnvironment("Stroke") as DecoEnvironment & DecoStrokeMethods;
+const art = new Geometry();
+art.addPolygon([new Vector2(0, -1), new Vector2(4, -1), new Vector2(4, 1), new Vector2(0, 1)]);
+stroke.setPath([new Vector2(0, 0), new Vector3(50, 20, 0), new Vector2(100, 0)], 0.5);
+stroke.setArt(art);
+stroke.setWidth([new Vector2(0, 2), new Vector2(0.5, 12), new Vector2(1, 2)]);
+stroke.setWidth(8);
+stroke.render(RenderAPI);
+const strokeLength: number = stroke.query().length;
+const firstCubic: Vector2[] = stroke.query().segments[0];
