@@ -9,10 +9,14 @@
 #include <string>
 
 #include "core/constants.h"
+#include "env_test_support.h"
 #include "render/command_list.h"
 
 namespace deco {
 namespace {
+
+using test::errorOf;
+using test::geometry;
 
 struct FakeHost : EnvironmentHost {
   std::optional<std::pair<Vector3, Vector3>> scene;
@@ -44,27 +48,11 @@ struct CollisionEnv : ::testing::Test {
   }
 };
 
-GeometryRef geometry(const std::function<void(RenderAPI&)>& draw) {
-  auto list = std::make_shared<CommandList>();
-  Recorder recorder(*list);
-  draw(recorder);
-  return {list};
-}
-
 GeometryRef square(double x0, double y0, double x1, double y1) {
   return geometry([&](RenderAPI& api) {
     std::vector<Vector3> p{{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
     api.polygon(p);
   });
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST_F(CollisionEnv, AnswersEqualBruteForceOnRandomSegmentsDrawnThroughFrames) {

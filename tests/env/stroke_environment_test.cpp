@@ -13,18 +13,14 @@
 #include "core/bezier.h"
 #include "core/segment.h"
 #include "env/bezier_fit.h"
+#include "env_test_support.h"
 #include "null_host.h"
-#include "render/command_list.h"
 
 namespace deco {
 namespace {
 
-GeometryRef geometry(const std::function<void(RenderAPI&)>& draw) {
-  auto list = std::make_shared<CommandList>();
-  Recorder recorder(*list);
-  draw(recorder);
-  return {list};
-}
+using test::errorOf;
+using test::geometry;
 
 Variant vec(double x, double y) { return VectorValue{Vector4{x, y, 0, 0}, 3}; }
 
@@ -41,15 +37,6 @@ GeometryRef rectangleArt() {
     api.polygon(r);
     api.line({0, 0, 0}, {10, 0, 0});
   });
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 // The smallest distance from p to a polyline through dense samples of the cubics.
