@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/bezier.h"
+#include "core/shortest_number.h"
 
 namespace deco {
 namespace {
@@ -114,9 +115,13 @@ void StrokeEnvironment::setWidth(const Args& args) {
       Vector2 p = pointArg((*list)[i], "setWidth", i);
       std::string where = "setWidth: point " + std::to_string(i + 1);
       if (p.x < 0 || p.x > 1) throw EnvironmentError(where + ": x (the fraction of the length) must lie in [0, 1]");
-      if (!profile.empty() && p.x < profile.back().x)
-        throw EnvironmentError(where + ": the fractions must not decrease (x " + std::to_string(p.x) + " after " +
-                               std::to_string(profile.back().x) + ")");
+      if (!profile.empty() && p.x < profile.back().x) {
+        std::string message = where + ": the fractions must not decrease (x ";
+        appendShortest(message, p.x);
+        message += " after ";
+        appendShortest(message, profile.back().x);
+        throw EnvironmentError(message + ")");
+      }
       if (p.y < 0) throw EnvironmentError(where + ": y (the width) must be ≥ 0");
       profile.push_back(p);
     }
@@ -177,7 +182,7 @@ std::vector<OutlinePiece> StrokeEnvironment::bentArt(const char* method) const {
     bent.points.clear();
     bent.isCircle = false;
     size_t n = piece.points.size();
-    size_t edges = piece.kind == OutlinePiece::Kind::Closed ? n : n - 1;
+    size_t edges = n == 0 ? 0 : piece.kind == OutlinePiece::Kind::Closed ? n : n - 1;
     if (n > 0) bent.points.push_back(bend(piece.points[0]));
     for (size_t i = 0; i < edges; ++i) {
       Vector2 a = piece.points[i], b = piece.points[(i + 1) % n];

@@ -198,7 +198,7 @@ TEST_F(StrokeEnv, BadArgumentsNameTheCall) {
   EXPECT_EQ(errorOf([&] { env.setArt({geometry([](RenderAPI& api) { api.line({1, 0, 0}, {1, 5, 0}); })}); }),
             "setArt: the art has no extent along x (nothing to lay along the path)");
   EXPECT_EQ(errorOf([&] { env.setWidth({Variant(points({{0.5, 1}, {0.2, 1}}))}); }),
-            "setWidth: point 2: the fractions must not decrease (x 0.200000 after 0.500000)");
+            "setWidth: point 2: the fractions must not decrease (x 0.2 after 0.5)");
   EXPECT_EQ(errorOf([&] { env.setWidth({Variant(points({{1.5, 1}}))}); }),
             "setWidth: point 1: x (the fraction of the length) must lie in [0, 1]");
   EXPECT_EQ(errorOf([&] { env.setWidth({Variant(points({{0.5, -1}}))}); }), "setWidth: point 1: y (the width) must be ≥ 0");
