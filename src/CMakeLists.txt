@@ -74,7 +74,8 @@ target_link_libraries(deco_engine PUBLIC deco_render deco_sdk)
 # environments with their geometry; beside the engine (both use the SDK), below the script layer.
 add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collision_index.cpp
   env/geometry_outline.cpp env/geometry_file.cpp env/collision_environment.cpp env/environment_loader.cpp
-  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp env/brush_environment.cpp)
+  env/builtin_environments.cpp env/biggest_circle.cpp env/biggest_circle_environment.cpp env/brush_environment.cpp
+  env/point_grid_environment.cpp)
 target_link_libraries(deco_env PUBLIC deco_sdk deco_geometry ${CMAKE_DL_LIBS})
 
 add_library(deco_script STATIC

@@ -40,6 +40,7 @@ constexpr std::array kConstants{
     DECO_CONSTANT(BigCircleSetCreateMethod), DECO_CONSTANT(BigCircleFindCircle),
     DECO_CONSTANT(BigCircleGetCircle), DECO_CONSTANT(BigCircleSetMinRadius),
     DECO_CONSTANT(BigCircleSetBoundary), DECO_CONSTANT(BrushGetMouseInfo),
+    DECO_CONSTANT(PointGridAddWhenNoCollision),
     DECO_CONSTANT(SymmetryNone),
     DECO_CONSTANT(SymmetryLineReflection),
     DECO_CONSTANT(SymmetryPointReflection),

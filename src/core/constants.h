@@ -96,6 +96,9 @@ inline constexpr int BoundaryOutside = 704;
 // The Brush environment's query (env/brush_environment.h).
 inline constexpr int BrushGetMouseInfo = 850;
 
+// The PointGrid environment's collides flag (env/point_grid_environment.h).
+inline constexpr int PointGridAddWhenNoCollision = 860;
+
 // The BiggestCircle environment's queries (paper Section 9.1.3, Listing 3).
 inline constexpr int BigCircleSetCreateMethod = 751;
 inline constexpr int BigCircleFindCircle = 752;

@@ -5,6 +5,7 @@
 #include "env/brush_environment.h"
 #include "env/collision_environment.h"
 #include "env/biggest_circle_environment.h"
+#include "env/point_grid_environment.h"
 
 namespace deco {
 
@@ -14,6 +15,7 @@ std::span<const EnvironmentEntry> builtinEnvironments() {
       {kEnvironmentAbiVersion, "Collision", &makeEnvironment<CollisionEnvironment>},
       {kEnvironmentAbiVersion, "BiggestCircle", &makeEnvironment<BiggestCircleEnvironment>},
       {kEnvironmentAbiVersion, "Brush", &makeEnvironment<BrushEnvironment>},
+      {kEnvironmentAbiVersion, "PointGrid", &makeEnvironment<PointGridEnvironment>},
   };
   return entries;
 }
