@@ -4,7 +4,7 @@
 // src/core/constants.h; keep it in step with them.
 //
 // Not declared because not implemented yet: the user objects Stroke and RenderToImage, the
-// PointGrid environment, RenderAPI.genCylinder, setLight, setMaterial.
+// RenderAPI.genCylinder, setLight, setMaterial.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -92,11 +92,11 @@ declare const kDecoHandleFlag: number;
 declare const kDecoInactiveHandle: number;
 /** RenderAPI getParameter (314): the renderer's name ("OpenDeco"). */
 declare const kRenderAPIname: number;
-/** RenderAPI getParameter (315): the updated bounding box, [min, max] (answered in a pattern fill: the fill area; not available from deco run's renderer yet). */
+/** RenderAPI getParameter (315): [min, max] (Vector3s), the scene window stretched to the stage's aspect ratio (docs/scriptal-api.md "Stage measures"); in a pattern fill the fill area. Needs Engine.setSceneBBox. */
 declare const kUpdatedBoundingBox: number;
 /** RenderAPI parameter (316): "DeleteGroupShape". */
 declare const kDeleteGroupShape: number;
-/** RenderAPI getParameter (317): "BBoxScale" (not available from this renderer yet). */
+/** RenderAPI getParameter (317), also "BBoxScale": a Vector3 of scene units per stage pixel, per axis (deco run: its output image). Needs Engine.setSceneBBox. */
 declare const kBBoxScale: number;
 
 /** RenderAPI.command (401): start a new group and undo step. */
@@ -215,6 +215,19 @@ declare const kBoundaryOutside: number;
 
 /** Brush (850): `EnvironmentBrush.query(kBrushGetMouseInfo)` returns a DecoBrushMouseInfo. */
 declare const kBrushGetMouseInfo: number;
+
+/** PointGrid (860): `collides(point, kPointGridAddWhenNoCollision)` stores the point when its cell is free. */
+declare const kPointGridAddWhenNoCollision: number;
+
+/** The PointGrid environment (src/env/point_grid_environment.h), `Engine.addEnvironment("PointGrid")`: a density grid over the scene window. */
+interface DecoPointGrid extends DecoEnvironment {
+  /** Lays width × height cells over the scene window; flag 0 empties the grid, any other keeps the stored points. */
+  initialize(flag: number, width: number, height: number): void;
+  /** True when a stored point lies in the cell of `point` (scene units); else false, and with kPointGridAddWhenNoCollision the point is stored. */
+  collides(point: DecoPoint, flag?: DecoConstant): boolean;
+  /** The stored points and the grid's size (0 × 0 before initialize). */
+  query(): { points: number; width: number; height: number };
+}
 
 /** What the Brush environment reports (src/env/brush_environment.h): the pointer in scene units. */
 interface DecoBrushMouseInfo {
@@ -417,6 +430,12 @@ interface DecoFrame<V> {
   setSize(sx: number, sy: number, sz?: number): this;
   /** Sets the axes' lengths from a vector (z kept when the vector has none). */
   setSize(v: DecoPoint): this;
+  /** Multiplies all three axes by s. */
+  scale(s: number): this;
+  /** Multiplies right by sx, heading by sy and up by sz (default 1): scales in the frame's own coordinates. */
+  scale(sx: number, sy: number, sz?: number): this;
+  /** Multiplies the axes by a vector's x, y and z (default 1). */
+  scale(v: DecoPoint): this;
 
   /** The position, a new vector. */
   position(): V;

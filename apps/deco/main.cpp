@@ -155,6 +155,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, watchdog, o.access,
                                        o.access.filePolicy(o.scriptal, {o.boundary, o.events}))};
   options.maxModules = o.maxModules;
+  options.stage = out;
   options.yDown = o.yDown;
   Session session(options);
   session.load(o.scriptal, parseSets(o.sets));
@@ -195,6 +196,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   ModelOptions options = modelOptions(o.seed, o.stepTimeout, o.quiet, *watchdog, o.access,
                                       o.access.filePolicy(o.scriptal, {o.boundary}));
   options.maxModules = o.maxModules;
+  options.stage = out;
   options.log = [&progress, log = std::move(options.log)](LogLevel level, const std::string& text) {
     progress.finish();
     log(level, text);

@@ -20,6 +20,7 @@
 #include "engine/engine.h"
 #include "host/presets.h"
 #include "render/scene.h"
+#include "render/view.h"
 
 namespace deco {
 
@@ -36,6 +37,8 @@ struct ModelOptions {
   std::function<void(LogLevel, const std::string&)> log;  // the scriptal's log, and the stop warning
   FilePolicy files;  // what the scriptal may read and write (RuntimeOptions::files)
   std::vector<std::filesystem::path> environmentFolders;  // --env-path (RuntimeOptions::environmentFolders)
+  // RuntimeOptions::stage: deco run's output (--size, --margin); the studio keeps the default.
+  OutputOptions stage;
 };
 
 // How long a run() steps: `steps` when given (deco run --steps), else the scriptal's

@@ -298,6 +298,30 @@ DECO_NATIVE(hostCommand) {
   });
 }
 
+// RenderAPI.getParameter("BBoxScale" | kUpdatedBoundingBox): the scene window fitted onto the
+// stage (RuntimeOptions::stage) as the outputs fit it (render/view.h) — [scene units per stage
+// pixel, the stage's corners in scene units: minx, miny, minz, maxx, maxy, maxz] — or
+// undefined without a scene window.
+DECO_NATIVE(stageMeasures) {
+  return guarded(ctx, self, exception, [&] {
+    auto& rt = runtimeOf(self);
+    const std::optional<SceneBBox>& box = rt.engine().sceneBBox();
+    if (!box) return JSValueMakeUndefined(ctx);
+    Bounds2 window;
+    window.add(box->min.xy());
+    window.add(box->max.xy());
+    View view(window, rt.options().stage);
+    double unit = 1 / view.scale();
+    Vector2 center = (box->min.xy() + box->max.xy()) / 2;
+    Vector2 half{view.width() * unit / 2, view.height() * unit / 2};
+    double values[] = {unit, center.x - half.x, center.y - half.y, box->min.z, center.x + half.x, center.y + half.y,
+                       box->max.z};
+    std::vector<JSValueRef> items;
+    for (double v : values) items.push_back(JSValueMakeNumber(ctx, v));
+    return static_cast<JSValueRef>(JSObjectMakeArray(ctx, items.size(), items.data(), nullptr));
+  });
+}
+
 }  // namespace
 
 void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
@@ -330,6 +354,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"producePass", producePass},
       {"renderPass", renderPass},
       {"hostCommand", hostCommand},
+      {"stageMeasures", stageMeasures},
   };
   JSClassDefinition definition = kJSClassDefinitionEmpty;
   definition.className = "DecoNatives";

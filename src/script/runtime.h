@@ -33,6 +33,7 @@
 #include "engine/engine.h"
 #include "engine/menu.h"
 #include "render/image_library.h"
+#include "render/view.h"
 #include "script/command_buffer.h"
 #include "script/environment_host.h"
 #include "script/error_description.h"
@@ -93,6 +94,11 @@ struct RuntimeOptions {
   // nothing one scriptal does reaches another's objects; a later runtime boots faster because
   // the group has compiled the prelude before.
   JSContextGroupRef contextGroup = nullptr;
+  // The stage that RenderAPI.getParameter("BBoxScale") and kUpdatedBoundingBox measure
+  // (docs/scriptal-api.md "Host semantics the shipped tools rely on"): an output image of this
+  // width, height and margin (render/view.h: 0 derives a side, the longer one 800 pixels) onto
+  // which the scene window is fitted.
+  OutputOptions stage;
 };
 
 class ScriptRuntime {

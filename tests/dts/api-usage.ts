@@ -22,4 +22,11 @@ Engine.exposeGeometry("Shape to fill", "fillShape");
 RenderAPI.command(kCommandNewGroup);
 RenderAPI.setParameter(kDecoHandleFlag, 1);
 
-export { at, pressed };
+const grid = Engine.addEnvironment("PointGrid") as DecoPointGrid;
+grid.initialize(1, 512, 512);
+const spot = new Frame2().scale(2, 0.5).translate(1, 1);
+const taken: boolean = grid.collides(spot.position(), kPointGridAddWhenNoCollision) && grid.query().points > 0;
+const stageScale: Vector3 = RenderAPI.getParameter("BBoxScale");
+const stage: Vector3[] = RenderAPI.getParameter(kUpdatedBoundingBox);
+
+export { at, pressed, taken, stageScale, stage };

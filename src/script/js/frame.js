@@ -380,6 +380,28 @@
       }
       return resize(this, sx, sy, sz);
     },
+    // scale(sx, sy[, sz]) multiplies the axes' lengths — the right axis by sx, the heading by sy,
+    // up by sz (default 1) — so what the frame places is scaled in its own coordinates, after
+    // the translations and before the rotations that follow; scale(s) scales all three,
+    // scale(vector) takes its x, y and z (default 1).
+    scale(x, y, z) {
+      let sx, sy, sz;
+      if (isObject(x)) {
+        sx = num(x.x);
+        sy = num(x.y);
+        sz = x.z === undefined ? 1 : +x.z;
+      } else if (y === undefined) {
+        sx = sy = sz = num(x);
+      } else {
+        sx = num(x);
+        sy = +y;
+        sz = z === undefined ? 1 : +z;
+      }
+      this.rx *= sx; this.ry *= sx; this.rz *= sx;
+      this.hx *= sy; this.hy *= sy; this.hz *= sy;
+      this.ux *= sz; this.uy *= sz; this.uz *= sz;
+      return this;
+    },
 
     position() {
       return new this.__Vector(this.px, this.py, this.pz);

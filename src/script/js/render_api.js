@@ -367,6 +367,15 @@
     var key = __decoConstant(type, "RenderAPI.getParameter");
     if (key === kRenderAPIname) return "OpenDeco";
     if (this.__sink === 0 && answers[key] !== undefined) return answers[key]();
+    // The stage (RuntimeOptions::stage, natives.cpp stageMeasures): BBoxScale is scene units
+    // per stage pixel, kUpdatedBoundingBox the stage's corners in scene units.
+    if (key === kBBoxScale || key === kUpdatedBoundingBox) {
+      var m = __native.stageMeasures();
+      if (m === undefined)
+        throw new TypeError("RenderAPI.getParameter: " + String(type) + " needs a scene window (Engine.setSceneBBox)");
+      if (key === kBBoxScale) return new Vector3(m[0], m[0], m[0]);
+      return [new Vector3(m[1], m[2], m[3]), new Vector3(m[4], m[5], m[6])];
+    }
     throw new TypeError("RenderAPI.getParameter: parameter " + String(type) + " is not available from this renderer");
   };
   // Commands mark host-level events (a new undo group, the next animation frame, progress):
