@@ -23,7 +23,7 @@ TEST_F(StageMeasures, Frame2ScaleScalesTheAxesInTheFramesOwnCoordinates) {
   run("var f = new Frame2(); f.translate(1, 2); var same = f.scale(2, 3) === f;\n"
       "var p = f.applyToPoint(new Vector2(1, 1));\n"
       "f.translate(1, 0); var q = f.position();\n"  // translations after the scale are scaled
-      "var g = new Frame3(); g.scale(2); var h = new Frame2(); h.scale(new Vector2(4, 5));\n");
+      "var g = new Frame3(); g.scale(2); var h = new Frame3(); h.scale(new Vector2(4, 5));\n");
   EXPECT_EQ(eval("same"), "true");
   EXPECT_EQ(eval("[p.x, p.y].join()"), "3,5");
   EXPECT_EQ(eval("[q.x, q.y].join()"), "3,2");
