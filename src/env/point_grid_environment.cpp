@@ -78,20 +78,16 @@ void PointGridEnvironment::removeModule(ModuleId id) {
   if (points_.erase(id)) rebin();
 }
 
-void PointGridEnvironment::suspendModule(ModuleId id) {
-  auto it = points_.find(id);
-  if (it == points_.end()) return;
-  suspended_[id] = std::move(it->second);
-  points_.erase(it);
+void PointGridEnvironment::movePoints(PointsByModule& from, PointsByModule& to, ModuleId id) {
+  auto it = from.find(id);
+  if (it == from.end()) return;
+  to[id] = std::move(it->second);
+  from.erase(it);
   rebin();
 }
 
-void PointGridEnvironment::resumeModule(ModuleId id) {
-  auto it = suspended_.find(id);
-  if (it == suspended_.end()) return;
-  points_[id] = std::move(it->second);
-  suspended_.erase(it);
-  rebin();
-}
+void PointGridEnvironment::suspendModule(ModuleId id) { movePoints(points_, suspended_, id); }
+
+void PointGridEnvironment::resumeModule(ModuleId id) { movePoints(suspended_, points_, id); }
 
 }  // namespace deco

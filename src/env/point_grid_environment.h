@@ -46,13 +46,15 @@ class PointGridEnvironment : public Environment {
 
  private:
   using Cell = std::pair<double, double>;  // column and row, floor()ed; doubles never overflow
+  using PointsByModule = std::map<ModuleId, std::vector<Vector2>>;
   Cell cellOf(Vector2 p) const;
   void rebin();
+  void movePoints(PointsByModule& from, PointsByModule& to, ModuleId id);
   std::string where(const char* method) const { return objectName() + "." + method; }
 
   int width_ = 0, height_ = 0;  // 0: not initialized
   Vector2 origin_, cellSize_;
-  std::map<ModuleId, std::vector<Vector2>> points_, suspended_;
+  PointsByModule points_, suspended_;
   std::map<Cell, int> occupied_;  // points per cell
 };
 

@@ -7,14 +7,7 @@
 namespace deco {
 namespace {
 
-class CollisionScript : public test::ScriptTest {
- protected:
-  // The message of the exception `statement` throws, "" if none.
-  std::string errorOf(const std::string& statement) {
-    run("var caught = ''; try { " + statement + " } catch (e) { caught = String(e) }");
-    return eval("caught");
-  }
-};
+class CollisionScript : public test::ScriptTest {};
 
 TEST_F(CollisionScript, WrongArgumentsNameTheMethod) {
   run("Engine.addEnvironment('Collision')");

@@ -11,10 +11,6 @@ namespace {
 
 class PointGridScript : public test::ScriptTest {
  protected:
-  std::string errorOf(const std::string& statement) {
-    run("var caught = ''; try { " + statement + " } catch (e) { caught = String(e) }");
-    return eval("caught");
-  }
   // A "stroke": the grid initialized as the spray's initial object does, then one dot module per
   // position, each asking the grid for its centre as the spray's modules do.
   void stroke(const std::string& positions) {

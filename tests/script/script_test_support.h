@@ -116,6 +116,11 @@ class ScriptTest : public ::testing::Test {
     ADD_FAILURE() << "expected an exception";
     return "";
   }
+  // The message of the exception the statement `statement` throws in JS, "" if none.
+  std::string errorOf(const std::string& statement) {
+    run("var caught = ''; try { " + statement + " } catch (e) { caught = String(e) }");
+    return eval("caught");
+  }
   static std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
   // After an error the host drops the failed modules; the same runtime must then load and run

@@ -56,8 +56,9 @@ TEST_F(StageMeasures, WithoutASizeTheStageIsTheDefaultOutput) {
 }
 
 TEST_F(StageMeasures, WithoutASceneWindowTheyAreTypeErrorsNamingIt) {
-  run("var caught = ''; try { RenderAPI.getParameter('BBoxScale') } catch (e) { caught = String(e) }");
-  EXPECT_NE(eval("caught").find("BBoxScale needs a scene window (Engine.setSceneBBox)"), std::string::npos) << eval("caught");
+  std::string error = errorOf("RenderAPI.getParameter('BBoxScale')");
+  EXPECT_NE(error.find("BBoxScale needs a scene window (Engine.setSceneBBox)"), std::string::npos) << error;
+  EXPECT_NE(errorOf("RenderAPI.getParameter(kUpdatedBoundingBox)").find("kUpdatedBoundingBox needs a scene window"), std::string::npos);
 }
 
 }  // namespace

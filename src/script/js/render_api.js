@@ -372,7 +372,8 @@
     if (key === kBBoxScale || key === kUpdatedBoundingBox) {
       var m = __native.stageMeasures();
       if (m === undefined)
-        throw new TypeError("RenderAPI.getParameter: " + String(type) + " needs a scene window (Engine.setSceneBBox)");
+        throw new TypeError("RenderAPI.getParameter: " + (key === kBBoxScale ? "BBoxScale" : "kUpdatedBoundingBox") +
+                            " needs a scene window (Engine.setSceneBBox)");
       if (key === kBBoxScale) return new Vector3(m[0], m[0], m[0]);
       return [new Vector3(m[1], m[2], m[3]), new Vector3(m[4], m[5], m[6])];
     }
