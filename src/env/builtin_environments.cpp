@@ -5,6 +5,7 @@
 #include "env/brush_environment.h"
 #include "env/collision_environment.h"
 #include "env/biggest_circle_environment.h"
+#include "env/point_grid_environment.h"
 #include "env/stroke_environment.h"
 
 namespace deco {
@@ -16,6 +17,7 @@ std::span<const EnvironmentEntry> builtinEnvironments() {
       {kEnvironmentAbiVersion, "BiggestCircle", &makeEnvironment<BiggestCircleEnvironment>},
       {kEnvironmentAbiVersion, "Brush", &makeEnvironment<BrushEnvironment>},
       {kEnvironmentAbiVersion, "Stroke", &makeEnvironment<StrokeEnvironment>},
+      {kEnvironmentAbiVersion, "PointGrid", &makeEnvironment<PointGridEnvironment>},
   };
   return entries;
 }

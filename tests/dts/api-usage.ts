@@ -22,8 +22,6 @@ Engine.exposeGeometry("Shape to fill", "fillShape");
 RenderAPI.command(kCommandNewGroup);
 RenderAPI.setParameter(kDecoHandleFlag, 1);
 
-export { at, pressed };
-
 const stroke = Engine.addEnvironment("Stroke") as DecoEnvironment & DecoStrokeMethods;
 const art = new Geometry();
 art.addPolygon([new Vector2(0, -1), new Vector2(4, -1), new Vector2(4, 1), new Vector2(0, 1)]);
@@ -34,3 +32,12 @@ stroke.setWidth(8);
 stroke.render(RenderAPI);
 const strokeLength: number = stroke.query().length;
 const firstCubic: Vector2[] = stroke.query().segments[0];
+
+const grid = Engine.addEnvironment("PointGrid") as DecoPointGrid;
+grid.initialize(1, 512, 512);
+const spot = new Frame2().scale(2, 0.5).translate(1, 1);
+const taken: boolean = grid.collides(spot.position(), kPointGridAddWhenNoCollision) && grid.query().points > 0;
+const stageScale: Vector3 = RenderAPI.getParameter("BBoxScale");
+const stage: Vector3[] = RenderAPI.getParameter(kUpdatedBoundingBox);
+
+export { at, pressed, taken, stageScale, stage };
