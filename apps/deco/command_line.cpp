@@ -81,7 +81,7 @@ std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {
   };
 }
 
-ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, Watchdog& watchdog,
+ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, bool strict, Watchdog& watchdog,
                           const ScriptalAccess& access, FilePolicy files) {
   ModelOptions options;
   options.seed = seed;
@@ -91,6 +91,7 @@ ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, Watchdo
   options.log = stderrLog(quiet);
   options.files = std::move(files);
   options.environmentFolders = access.environmentFolders();
+  options.strict = strict;
   return options;
 }
 

@@ -30,6 +30,9 @@ std::pair<int, int> parseSize(const std::string& text);
 std::optional<Color> parseHexColor(const std::string& text);
 
 // --max-memory is read by core/option_range.h's memorySize().
+inline constexpr const char* kStrictHelp =
+    "A NaN, infinite or missing coordinate ends the run with an error (default: the primitive is dropped, "
+    "with one warning)";
 inline constexpr const char* kMaxMemoryHelp =
     "Stop when resident memory exceeds SIZE, e.g. 512M or 4G (default: 3/4 of RAM, at most 8G)";
 
@@ -48,8 +51,8 @@ std::string terminalText(std::string_view text);
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet);
 
 // The options of the model a subcommand runs: its --seed and --step-timeout, the watchdog and
-// its cap, the log on stderr (stderrLog), `files` and the --env-path folders.
-ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, Watchdog& watchdog,
+// its cap, the log on stderr (stderrLog), `files`, the --env-path folders and --strict.
+ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, bool strict, Watchdog& watchdog,
                           const ScriptalAccess& access, FilePolicy files);
 
 }  // namespace deco

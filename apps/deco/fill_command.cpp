@@ -94,6 +94,7 @@ CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
       ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
   cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
   cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
+  cmd->add_flag("--strict", o.strict, kStrictHelp);
   o.access.addOptions(*cmd);
   return cmd;
 }
@@ -134,7 +135,7 @@ void runFill(const FillOptions& o) {
   std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, o.maxMemory);
   std::vector<std::string> inputs{o.pattern, o.mask, o.into};
   inputs.insert(inputs.end(), o.paths.begin(), o.paths.end());
-  run.model = modelOptions(o.seed, o.stepTimeout, o.quiet, *watchdog, o.access, o.access.filePolicy(o.scriptal, inputs));
+  run.model = modelOptions(o.seed, o.stepTimeout, o.quiet, o.strict, *watchdog, o.access, o.access.filePolicy(o.scriptal, inputs));
 
   Scene scene = std::move(recordPatternFill(run).scene);
   // Section 4.3: the placements are drawn into a scratch layer, which is then blended into the

@@ -23,6 +23,7 @@ struct FillOptions {
   double stepTimeout = 20;
   size_t maxMemory = 0;  // --max-memory, bytes; 0: the default
   bool quiet = false;
+  bool strict = false;  // --strict (ModelOptions::strict)
   ScriptalAccess access;
 };
 

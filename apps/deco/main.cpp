@@ -61,6 +61,7 @@ struct RunOptions {
   double margin = 0;
   bool yDown = false, yUp = false;
   bool quiet = false;
+  bool strict = false;
   bool normals = false;
   bool handles = false;
   ScriptalAccess access;
@@ -152,7 +153,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
                   Watchdog& watchdog) {
   if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
   EventLog log = readEventFile(o.events, o.maxSteps);
-  SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, watchdog, o.access,
+  SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, o.strict, watchdog, o.access,
                                        o.access.filePolicy(o.scriptal, {o.boundary, o.events}))};
   options.maxModules = o.maxModules;
   options.yDown = o.yDown;
@@ -192,7 +193,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
 
   Progress progress(o.quiet);
-  ModelOptions options = modelOptions(o.seed, o.stepTimeout, o.quiet, *watchdog, o.access,
+  ModelOptions options = modelOptions(o.seed, o.stepTimeout, o.quiet, o.strict, *watchdog, o.access,
                                       o.access.filePolicy(o.scriptal, {o.boundary}));
   options.maxModules = o.maxModules;
   options.log = [&progress, log = std::move(options.log)](LogLevel level, const std::string& text) {
@@ -229,9 +230,9 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory) {
+int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory, bool strict) {
   std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, maxMemory);
-  ModelRunner runner(modelOptions(1, 20, false, *watchdog, access, access.filePolicy(scriptal, {})));
+  ModelRunner runner(modelOptions(1, 20, false, strict, *watchdog, access, access.filePolicy(scriptal, {})));
   runner.load(scriptal);
   std::cout << terminalText(scriptal) << ": ok\n";
   return 0;
@@ -294,6 +295,7 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
   runCmd->add_flag("--handles", o.handles, "Also draw the scriptal's handles (kDecoHandleFlag) into the output");
   runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+  runCmd->add_flag("--strict", o.strict, kStrictHelp);
   o.access.addOptions(*runCmd);
   runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
 
@@ -302,10 +304,12 @@ int main(int argc, char** argv) {
 
   std::string checked;
   size_t checkMaxMemory = 0;
+  bool checkStrict = false;
   CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
   checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
   ScriptalAccess checkAccess;
   checkAccess.addOptions(*checkCmd);
+  checkCmd->add_flag("--strict", checkStrict, kStrictHelp);
   checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp)->transform(memorySize());
 
   StudioCommand studio;
@@ -332,7 +336,7 @@ int main(int argc, char** argv) {
     }
     if (*studioCmd) return runStudio(studio);
     if (*sessionCmd) return runStudioSession(session);
-    return check(checked, checkAccess, checkMaxMemory);
+    return check(checked, checkAccess, checkMaxMemory, checkStrict);
   } catch (const ScriptError& e) {
     std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;

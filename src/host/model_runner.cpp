@@ -16,6 +16,7 @@ ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int com
   ro.command = std::move(command);
   ro.files = options.files;
   ro.environmentFolders = options.environmentFolders;
+  ro.strict = options.strict;
   runtime_ = std::make_unique<ScriptRuntime>(engine_, std::move(ro));
 }
 

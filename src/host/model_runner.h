@@ -36,6 +36,7 @@ struct ModelOptions {
   std::function<void(LogLevel, const std::string&)> log;  // the scriptal's log, and the stop warning
   FilePolicy files;  // what the scriptal may read and write (RuntimeOptions::files)
   std::vector<std::filesystem::path> environmentFolders;  // --env-path (RuntimeOptions::environmentFolders)
+  bool strict = false;  // --strict: a NaN coordinate ends the run (RuntimeOptions::strict)
 };
 
 // How long a run() steps: `steps` when given (deco run --steps), else the scriptal's

@@ -25,7 +25,7 @@ JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
 DECO_NATIVE(loadGeometry) {
   return guarded(ctx, self, exception, [&] {
     std::string name = argc > 0 ? js::toString(ctx, argv[0]) : "";
-    return float64Array(ctx, loadGeometryFile(runtimeOf(self).resolveForReading(name, "Geometry.load")).data);
+    return float64Array(ctx, loadGeometryFile(runtimeOf(self).resolveAsset(name, "Geometry.load")).data);
   });
 }
 

@@ -21,7 +21,7 @@ DECO_NATIVE(imageLoad) {
   return guarded(ctx, self, exception, [&]() -> JSValueRef {
     auto& rt = runtimeOf(self);
     std::string name = nameArgument(ctx, argc, argv, 0, "Image.load");
-    auto image = std::make_shared<const Image>(Image::load(rt.resolveForReading(name, "Image.load")));
+    auto image = std::make_shared<const Image>(Image::load(rt.resolveAsset(name, "Image.load")));
     uint32_t id = rt.images().add(image);
     JSValueRef result[] = {JSValueMakeNumber(ctx, id), JSValueMakeNumber(ctx, image->width()),
                            JSValueMakeNumber(ctx, image->height())};

@@ -227,7 +227,7 @@ DECO_NATIVE(limitReached) {
 DECO_NATIVE(evalFile) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
-    std::filesystem::path file = rt.resolveForReading(argc > 0 ? js::toString(ctx, argv[0]) : "", "Engine.evalFile");
+    std::filesystem::path file = rt.resolveAsset(argc > 0 ? js::toString(ctx, argv[0]) : "", "Engine.evalFile");
     rt.evalFile(file);
     return js::makeString(ctx, file.stem().string());
   });
@@ -238,7 +238,7 @@ DECO_NATIVE(evalFile) {
 DECO_NATIVE(loadMesh) {
   return guarded(ctx, self, exception, [&] {
     std::filesystem::path file =
-        runtimeOf(self).resolveForReading(argc > 0 ? js::toString(ctx, argv[0]) : "", "MeshLoader.load");
+        runtimeOf(self).resolveAsset(argc > 0 ? js::toString(ctx, argv[0]) : "", "MeshLoader.load");
     js::String json(meshLoaderJson(file, number(ctx, argc, argv, 1)));
     JSValueRef mesh = JSValueMakeFromJSONString(ctx, json);
     if (!mesh) throw std::logic_error("MeshLoader: the mesh description is not valid JSON");

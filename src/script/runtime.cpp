@@ -183,6 +183,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::frame, "frame.js");
   evaluatePrelude(embedded::random, "random.js");
   evaluatePrelude(embedded::errors, "errors.js");
+  js::setProperty(ctx_, g, "__decoStrict", JSValueMakeBoolean(ctx_, options_.strict));
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::engine, "engine.js");
   evaluatePrelude(embedded::topology, "topology.js");
@@ -277,6 +278,15 @@ std::filesystem::path ScriptRuntime::resolve(const std::string& name) const {
 std::filesystem::path ScriptRuntime::resolveForReading(const std::string& name, std::string_view what) const {
   std::filesystem::path file = resolve(name);
   options_.files.checkRead(file, what);
+  return file;
+}
+
+std::filesystem::path ScriptRuntime::resolveAsset(const std::string& name, std::string_view what) const {
+  std::filesystem::path file = resolveForReading(name, what);
+  std::error_code error;
+  if (!std::filesystem::exists(file, error))
+    throw InputError(std::string(what) + "(\"" + name + "\"): " + file.string() + " does not exist" +
+                     (std::filesystem::path(name).is_absolute() ? "" : " (a relative name is resolved against the scriptal's folder)"));
   return file;
 }
 

@@ -86,6 +86,10 @@ struct RuntimeOptions {
   // The folders chosen for environmental libraries (--env-path), searched before DECO_ENV_PATH
   // and the install folder (env/environment_loader.h).
   std::vector<std::filesystem::path> environmentFolders;
+  // A NaN, infinite or missing coordinate in a render or Geometry call (a colour or transform
+  // number too): strict, a TypeError at the scriptal's call; otherwise the call is dropped,
+  // with one warning per run naming the first one's file:line (Flash's behaviour; errors.js).
+  bool strict = false;
   // The JavaScriptCore context group (one VM: its heap and its cache of compiled code) that the
   // runtime's context is made in; not owned. None: a group of the runtime's own. Runtimes may
   // share a group one after another, not at the same time (the execution time limit is the
@@ -185,6 +189,10 @@ class ScriptRuntime {
   // against options().files for reading or for writing; throws FileRefused naming `what` (the
   // call: "Image.save").
   std::filesystem::path resolveForReading(const std::string& name, std::string_view what) const;
+  // resolveForReading of a file the call loads (a tool's art beside it, an OBJ, an image, a
+  // script); one that does not exist is an InputError naming the call, the name and the path
+  // it resolved to.
+  std::filesystem::path resolveAsset(const std::string& name, std::string_view what) const;
   std::filesystem::path resolveForWriting(const std::string& name, std::string_view what) const;
   // Reads (a regular file of at most kScriptalFile's cap) and runs a file; checks nothing else
   // (Engine.evalFile resolves the name for reading first).

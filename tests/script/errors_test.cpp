@@ -193,11 +193,42 @@ TEST_F(ScriptErrors, GarbageReturnValueNamesTheConstructorAndMethod) {
   }
 }
 
-TEST_F(ScriptErrors, NaNCoordinateIsReportedAtTheRenderCall) {
+// Strict (deco --strict): a NaN coordinate ends the run at the scriptal's render call.
+TEST_F(ScriptErrors, StrictNaNCoordinateIsReportedAtTheRenderCall) {
+  RuntimeOptions strict;
+  strict.strict = true;
+  start(strict);
   load("nan.js", moduleSource("Leaf", "", "  api.Line@(NaN, 0, 0, 1);"));
   std::string message = failure<ScriptError>([&] { step(); });
   EXPECT_EQ(firstLine(message), where("nan.js") + ": TypeError: RenderAPI.Line: a coordinate is NaN, infinite or missing");
   expectUsable();
+}
+
+// Not strict (Flash's behaviour): each call with a NaN, infinite or missing number is dropped,
+// a transform's with the primitives drawn under it up to its popMatrix, and the first one of the
+// run is one warning naming its file:line; the finite primitives are drawn.
+TEST_F(ScriptErrors, NaNCoordinateDropsThePrimitiveWithOneWarningPerRun) {
+  load("nan.js", moduleSource("Leaf", "  return kCallAgain;",
+                              "  api.Line@(NaN, 0, 0, 1);\n"
+                              "  api.Line(0, 0, 0, 1);\n"
+                              "  api.Circle(this.x, 0, 0, 1);\n"
+                              "  api.Polygon([new Vector2(0, 0), new Vector2(1, Infinity), new Vector2(1, 1)]);\n"
+                              "  api.Color(kStrokeColor, NaN, 0, 0);\n"
+                              "  api.pushMatrix(); api.rotate(undefined); api.Circle(1); api.Line(0, 0, 1, 1); api.popMatrix();\n"
+                              "  api.Circle(2);"));
+  step();
+  EXPECT_EQ(count(Op::Line), 1u);
+  EXPECT_EQ(count(Op::Circle), 1u);
+  EXPECT_EQ(count(Op::Polygon), 0u);
+  EXPECT_EQ(count(Op::Color), 0u);
+  EXPECT_EQ(count(Op::MultMatrix), 0u);
+  step();  // the same calls again: still one warning in the run
+  EXPECT_EQ(count(Op::Line), 1u);
+  EXPECT_EQ(count(Op::Circle), 1u);
+  ASSERT_EQ(logs_.size(), 1u);
+  EXPECT_EQ(logs_[0].first, LogLevel::Warning);
+  EXPECT_EQ(logs_[0].second, where("nan.js") + ": RenderAPI.Line: a coordinate is NaN, infinite or missing; dropped "
+                             "(warned once per run; --strict makes it an error)");
 }
 
 TEST_F(ScriptErrors, EndlessLoopInProduceIsStoppedAsARunaway) {

@@ -65,6 +65,26 @@ TEST_F(Geometry, EachAddMethodRecordsItsPrimitive) {
   EXPECT_EQ(count(Op::PushMatrix), count(Op::PopMatrix));
 }
 
+// Not strict: an add with a NaN, infinite or missing number is dropped, and so is what a
+// dropped setFrame frames (up to the popFrame); the run goes on with one warning.
+TEST_F(Geometry, NaNCoordinatesAreDroppedWithOneWarning) {
+  run("var g = new Geometry;\n"
+      "g.addArc(NaN, 3); g.addCircle(2); g.addPoint(new Vector2(NaN, 1));\n"
+      "g.setColor(kStrokeColor, NaN, 0, 0);\n"
+      "var bad = new Frame2(); bad.setPosition(NaN, 0);\n"
+      "g.pushFrame(); g.setFrame(bad); g.addCircle(1); g.popFrame(); g.addLineStrip(new Vector2(0, 0), new Vector2(1, 0));\n");
+  show("g.render(api);");
+  step();
+  EXPECT_EQ(count(Op::Arc), 0u);
+  EXPECT_EQ(count(Op::Point), 0u);
+  EXPECT_EQ(count(Op::Color), 0u);
+  EXPECT_EQ(count(Op::Circle), 1u);
+  EXPECT_EQ(count(Op::Line), 1u);
+  ASSERT_EQ(logs_.size(), 1u);
+  EXPECT_NE(logs_[0].second.find(path("inline.js") + ":2:"), std::string::npos) << logs_[0].second;
+  EXPECT_NE(logs_[0].second.find("Geometry.addArc: a coordinate is NaN, infinite or missing; dropped"), std::string::npos);
+}
+
 // An environment is a RenderAPI of its own: the geometry is sent through the API's methods, in
 // their public forms.
 TEST_F(Geometry, RendersIntoAnyObjectWithTheRenderAPIMethods) {
@@ -89,6 +109,9 @@ TEST_F(Geometry, RendersIntoAnyObjectWithTheRenderAPIMethods) {
 }
 
 TEST_F(Geometry, BadArgumentsNameTheMethod) {
+  RuntimeOptions strict;  // a NaN coordinate is an error only when strict
+  strict.strict = true;
+  start(strict);
   run("var g = new Geometry;");
   auto message = [&](const std::string& call) { return failure<ScriptError>([&] { run(call); }); };
   EXPECT_NE(message("g.addLineStrip(1)").find("Geometry.addLineStrip takes"), std::string::npos);
@@ -210,7 +233,8 @@ TEST_F(Geometry, LoadErrorsNameTheFileAndTheScriptalLine) {
   write("notes.txt", "hello");
   std::string missing = failure<ScriptError>([&] { load("a.js", "var g = Engine.loadGeometry@('missing.svg');"); });
   EXPECT_NE(missing.find(where("a.js")), std::string::npos) << missing;
-  EXPECT_NE(missing.find("missing.svg: cannot read"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("Geometry.load(\"missing.svg\"): " + path("missing.svg") + " does not exist"), std::string::npos)
+      << missing;
   std::string bad = failure<ScriptError>([&] { load("b.js", "Engine.loadGeometry('bad.svg');"); });
   EXPECT_NE(bad.find("bad.svg:1: <path>"), std::string::npos) << bad;
   std::string plain = failure<ScriptError>([&] { load("p.js", "Engine.loadGeometry('plain.svg');"); });

@@ -334,7 +334,7 @@ TEST_F(MeshLoaderScript, ErrorsNameTheFileTheLineOrTheVertex) {
     });
   };
   EXPECT_NE(error("MeshLoader.load('missing.obj', 'Vertex', Engine, Topology)")
-                .find(path("missing.obj") + ": cannot read the OBJ file: No such file or directory"),
+                .find("MeshLoader.load(\"missing.obj\"): " + path("missing.obj") + " does not exist"),
             std::string::npos);
   write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1\n");
   EXPECT_NE(error("MeshLoader.load('bad.obj', 'Vertex', Engine, Topology)")

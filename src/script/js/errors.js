@@ -148,3 +148,20 @@ function __decoFormatError(e) {
   flushRepeats();
   return described(text, { file: where.file, line: where.line, column: where.column }, shown);
 }
+
+// A coordinate that is NaN, infinite or missing (a colour or transform number too), found by
+// `what` ("RenderAPI.Line", "Geometry.addArc", …). Strict (RuntimeOptions::strict, deco
+// --strict): a TypeError at the scriptal's call, ending the run. Otherwise, as Flash does, the
+// call is dropped: this returns and the caller draws nothing; the first such call of the run is
+// reported as a warning naming the scriptal's file:line.
+var __decoStrict = false;
+var __decoNonFiniteWarned = false;
+function __decoNonFinite(what) {
+  var message = what + ": a coordinate is NaN, infinite or missing";
+  if (__decoStrict) throw new TypeError(message);
+  if (__decoNonFiniteWarned) return;
+  __decoNonFiniteWarned = true;
+  var frames = __decoUserFrames(new Error().stack);
+  __native.log(1, (frames.length > 0 ? __decoWhereText(frames[0]) + ": " : "") + message +
+               "; dropped (warned once per run; --strict makes it an error)");
+}

@@ -40,9 +40,11 @@
   function px(p) { return isFrame(p) ? p.px : num(p.x); }
   function py(p) { return isFrame(p) ? p.py : num(p.y); }
   function pz(p) { return isFrame(p) ? p.pz : num(p.z); }
+  // The values, or null when one is NaN, infinite or missing: the call is dropped (or ends the
+  // run when strict; __decoNonFinite, errors.js).
   function finite(values, method) {
     for (var i = 0; i < values.length; i++)
-      if (!isFinite(values[i])) throw new TypeError("Geometry." + method + ": a coordinate is NaN, infinite or missing");
+      if (!isFinite(values[i])) { __decoNonFinite("Geometry." + method); return null; }
     return values;
   }
   function framePoint(p, method) {
@@ -79,8 +81,11 @@
   }
   var proto = Geometry.prototype;
 
-  // Appends one primitive's numbers under the current frame.
+  // Appends one primitive's numbers under the current frame: none when they were dropped
+  // (null) or the frame is not finite (a dropped setFrame / multFrame drops what it frames).
   proto.__add = function (numbers) {
+    var f = this.__frame;
+    if (numbers === null || !isFinite(f.rx + f.ry + f.rz + f.hx + f.hy + f.hz + f.ux + f.uy + f.uz + f.px + f.py + f.pz)) return;
     if (this.__dirty || (!this.__open && !isIdentity(this.__frame))) {
       if (this.__open) this.__calls.push(OP_POP);
       this.__open = !isIdentity(this.__frame);
@@ -176,7 +181,9 @@
     else throw new TypeError("Geometry.setColor takes (kind, r, g, b[, a]), (kind, vector) or (vector)");
     if (kind !== kStrokeColor && kind !== kFillColor)
       throw new TypeError("Geometry.setColor: the kind must be kStrokeColor or kFillColor");
-    this.__calls.push.apply(this.__calls, finite([OP_COLOR, kind, +rgb[0], +rgb[1], +rgb[2], alpha], "setColor"));
+    var color = finite([OP_COLOR, kind, +rgb[0], +rgb[1], +rgb[2], alpha], "setColor");
+    if (color === null) return;
+    this.__calls.push.apply(this.__calls, color);
     this.__changed();
   };
 
@@ -201,7 +208,9 @@
   };
   proto.applyFrame = function (frame) {
     var f = requireFrame(frame, "applyFrame");
-    this.__calls = [OP_PUSH, OP_MULT].concat(frameNumbers(f), this.__stream(), [OP_POP]);
+    // A dropped frame drops what it transforms.
+    this.__calls = finite(frameNumbers(f), "applyFrame") === null ? [] :
+      [OP_PUSH, OP_MULT].concat(frameNumbers(f), this.__stream(), [OP_POP]);
     this.__open = false;
     this.__dirty = true;
     this.__changed();

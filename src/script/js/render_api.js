@@ -2,7 +2,10 @@
 // render calls. Each call is normalised to one form per primitive and appended to the shared
 // command buffer __decoCmd (the encoding of src/render/command_list.h; __decoCmdHead = [length,
 // string count]); C++ decodes it after each module's render, or when the buffer fills. Coordinates
-// are checked here, so a NaN is reported at the scriptal's own line.
+// are checked here, so a NaN is reported at the scriptal's own line (__decoNonFinite, errors.js: an
+// error when strict, else the call is dropped with one warning per run). A dropped transform
+// drops the primitives drawn under it too, up to the popMatrix that removes it or a
+// loadIdentity, as a renderer multiplying by NaN draws nothing.
 //
 // Conventions: a primitive without a frame or point sits at the origin of the current
 // transform; a frame given for a Line or Bézier contributes its origin and its (0,1,0) point
@@ -50,6 +53,8 @@
     var i = reserve(2);
     cmd[i] = OP_BEGIN_MODULE; cmd[i + 1] = id;
     head[0] = i + 2;
+    depth[sink] = 0;  // beginModule resets the environment's transform
+    clearDropped(sink);
     begun[sink] = id;
     anyBegun = true;
   }
@@ -77,8 +82,29 @@
   function isFrame(v) { return typeof v === "object" && v !== null && typeof v.rx === "number"; }
   function isVector(v) { return typeof v === "object" && v !== null && typeof v.x === "number"; }
 
-  function bad(method) {
-    throw new TypeError("RenderAPI." + method + ": a coordinate is NaN, infinite or missing");
+  function bad(method) { __decoNonFinite("RenderAPI." + method); }
+
+  // Per sink: the pushMatrix depth, and the depth at which a dropped transform took effect
+  // (undefined: none); `poisoned` counts the sinks that have one.
+  var depth = [], droppedAt = [], poisoned = 0;
+  function badTransform(method) {
+    bad(method);
+    var s = head[2];
+    if (droppedAt[s] === undefined) { droppedAt[s] = depth[s] | 0; poisoned++; }
+  }
+  function underDroppedTransform() { return poisoned !== 0 && droppedAt[head[2]] !== undefined; }
+  function clearDropped(s) {
+    if (droppedAt[s] !== undefined) { droppedAt[s] = undefined; poisoned--; }
+  }
+  function push() {
+    emitSimple(OP_PUSH);
+    depth[head[2]] = (depth[head[2]] | 0) + 1;
+  }
+  function pop() {
+    emitSimple(OP_POP);
+    var s = head[2], d = Math.max((depth[s] | 0) - 1, 0);
+    depth[s] = d;
+    if (d < droppedAt[s]) clearDropped(s);
   }
   function num(v) { return v === undefined ? 0 : +v; }
 
@@ -92,7 +118,8 @@
   // into the scriptal's call site: the hot emitters do reserve()'s test themselves, and
   // `c = cmd` resolves the closure variable once instead of at every store.
   function emitLine(ax, ay, az, bx, by, bz) {
-    if (!isFinite(ax + ay + az + bx + by + bz)) bad("Line");
+    if (!isFinite(ax + ay + az + bx + by + bz)) return bad("Line");
+    if (underDroppedTransform()) return;
     var i = head[0], c = cmd;
     if (i + 7 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_LINE; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = az;
@@ -101,7 +128,7 @@
   }
 
   function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
-    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
+    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) return badTransform(method);
     var i = reserve(13);
     cmd[i] = OP_MULT;
     cmd[i + 1] = rx; cmd[i + 2] = ry; cmd[i + 3] = rz;
@@ -114,7 +141,7 @@
   function emitFrame(f, method) {
     var rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
     var ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
-    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
+    if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) return badTransform(method);
     var i = head[0], c = cmd;
     if (i + 13 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_MULT;
@@ -180,10 +207,10 @@
     throw new TypeError("RenderAPI.Circle takes (), (radius) or (frame|point, radius)");
   };
   function circleInFrame(api, frame, r) {
-    emitSimple(OP_PUSH);
+    push();
     emitFrame(frame, "Circle");
     api.Circle(0, 0, 0, +r);
-    emitSimple(OP_POP);
+    pop();
   }
   function circleAt(p, r) {
     var x, y, z;
@@ -191,7 +218,8 @@
     return emitCircle(x, y, z, +r);
   }
   function emitCircle(x, y, z, r) {
-    if (!isFinite(x + y + z + r)) bad("Circle");
+    if (!isFinite(x + y + z + r)) return bad("Circle");
+    if (underDroppedTransform()) return;
     var i = head[0], c = cmd;
     if (i + 5 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_CIRCLE; c[i + 1] = x; c[i + 2] = y; c[i + 3] = z; c[i + 4] = r;
@@ -204,7 +232,8 @@
     if (isFrame(a)) { x = a.px; y = a.py; z = a.pz; }
     else if (isObject(a)) { x = num(a.x); y = num(a.y); z = num(a.z); }
     else { x = +a; y = +b; z = num(c); }
-    if (!isFinite(x + y + z)) bad("Point");
+    if (!isFinite(x + y + z)) return bad("Point");
+    if (underDroppedTransform()) return;
     var i = reserve(4);
     cmd[i] = OP_POINT; cmd[i + 1] = x; cmd[i + 2] = y; cmd[i + 3] = z;
     head[0] = i + 4;
@@ -217,19 +246,21 @@
     var n = count === undefined ? points.length : Math.min(count >>> 0, points.length);
     if (2 + 3 * n > capacity) throw new RangeError("RenderAPI.Polygon: too many points (" + n + ")");
     var i = reserve(2 + 3 * n);
-    cmd[i] = OP_POLYGON; cmd[i + 1] = n;
     for (var k = 0; k < n; k++) {
       var p = points[k], x = px(p), y = py(p), z = pz(p);
-      if (!isFinite(x + y + z)) bad("Polygon");
+      if (!isFinite(x + y + z)) return bad("Polygon");  // nothing is committed before head[0] is set
       cmd[i + 2 + 3 * k] = x; cmd[i + 3 + 3 * k] = y; cmd[i + 4 + 3 * k] = z;
     }
+    if (underDroppedTransform()) return;
+    cmd[i] = OP_POLYGON; cmd[i + 1] = n;
     head[0] = i + 2 + 3 * n;
   };
 
   proto.Arc = function (radius, angle) {
     if (this.__sink !== head[2]) select(this.__sink);
     var r = +radius, a = +angle;
-    if (!isFinite(r + a)) bad("Arc");
+    if (!isFinite(r + a)) return bad("Arc");
+    if (underDroppedTransform()) return;
     var i = reserve(3);
     cmd[i] = OP_ARC; cmd[i + 1] = r; cmd[i + 2] = a;
     head[0] = i + 3;
@@ -253,7 +284,8 @@
     }
     var sum = mint + maxt;
     for (var k = 0; k < 12; k++) sum += p[k];
-    if (!isFinite(sum)) bad("Bezier");
+    if (!isFinite(sum)) return bad("Bezier");
+    if (underDroppedTransform()) return;
     var i = reserve(15);
     cmd[i] = OP_BEZIER;
     for (k = 0; k < 12; k++) cmd[i + 1 + k] = p[k];
@@ -270,7 +302,7 @@
   proto.translate = function (a, b, c) {
     if (this.__sink !== head[2]) select(this.__sink);
     var v = isObject(a) ? [num(a.x), num(a.y), num(a.z)] : [+a, num(b), num(c)];
-    if (!isFinite(v[0] + v[1] + v[2])) bad("translate");
+    if (!isFinite(v[0] + v[1] + v[2])) return badTransform("translate");
     var i = reserve(4);
     cmd[i] = OP_TRANSLATE; cmd[i + 1] = v[0]; cmd[i + 2] = v[1]; cmd[i + 3] = v[2];
     head[0] = i + 4;
@@ -311,14 +343,15 @@
   proto.loadIdentity = function () {
     if (this.__sink !== head[2]) select(this.__sink);
     emitSimple(OP_IDENTITY);
+    clearDropped(head[2]);
   };
   proto.pushMatrix = function () {
     if (this.__sink !== head[2]) select(this.__sink);
-    emitSimple(OP_PUSH);
+    push();
   };
   proto.popMatrix = function () {
     if (this.__sink !== head[2]) select(this.__sink);
-    emitSimple(OP_POP);
+    pop();
   };
 
   // Style: Color(kind, r, g, b[, a]), Color(kind, vector[, a]), Color(r, g, b), Color(vector).
@@ -330,7 +363,7 @@
     else if (arguments.length === 3) { r = a; g = b; bl = c; }
     else { kind = +a; r = b; g = c; bl = d; if (e !== undefined) al = +e; }
     r = +r; g = +g; bl = +bl;
-    if (!isFinite(r + g + bl + al)) bad("Color");
+    if (!isFinite(r + g + bl + al)) return bad("Color");
     if (kind !== 0 && kind !== 1) throw new TypeError("RenderAPI.Color: the kind must be kStrokeColor or kFillColor");
     var i = reserve(6);
     cmd[i] = OP_COLOR; cmd[i + 1] = kind; cmd[i + 2] = r; cmd[i + 3] = g; cmd[i + 4] = bl; cmd[i + 5] = al;
@@ -389,7 +422,7 @@
     if (this.__sink !== head[2]) select(this.__sink);
     var id = instanceId(arguments);
     if (this.__instances.has(id)) {
-      emitString(OP_DRAW_INSTANCE, id);
+      if (!underDroppedTransform()) emitString(OP_DRAW_INSTANCE, id);
       return 1;
     }
     this.__instances.add(id);
@@ -412,6 +445,7 @@
     if (this.__sink !== head[2]) select(this.__sink);
     if (!this.__instances.has(String(name)))
       throw new TypeError("RenderAPI.drawInstance: no instance named \"" + String(name) + "\"");
+    if (underDroppedTransform()) return;
     emitString(OP_DRAW_INSTANCE, name);
   };
   proto.deleteInstance = function (name) { this.__instances.delete(String(name)); };
@@ -419,6 +453,7 @@
   // Image.render (image.js): draws image `id` of the runtime's ImageLibrary.
   globalThis.__decoEmitImage = function (api, id) {
     if (api.__sink !== head[2]) select(api.__sink);
+    if (underDroppedTransform()) return;
     var i = reserve(2);
     cmd[i] = OP_IMAGE; cmd[i + 1] = id;
     head[0] = i + 2;
@@ -427,12 +462,12 @@
   globalThis.__decoRenderAPIPrototype = proto;
   globalThis.__decoApplyFrame = function (frame) {
     if (head[2] !== 0) select(0);
-    emitSimple(OP_PUSH);
+    push();
     emitFrame(frame, "frame");
   };
   globalThis.__decoPopFrame = function () {
     if (head[2] !== 0) select(0);
-    emitSimple(OP_POP);
+    pop();
   };
   // The markers around module k's calls in a render batch (ScriptRuntime::renderBatch).
   globalThis.__decoBeginBatchItem = function (k) {
