@@ -282,7 +282,7 @@ TEST_F(ExposedGeometry, ErrorsNameTheOptionOrTheCall) {
   std::string bad = failure<ScriptError>([&] { run("Engine.exposeGeometry('Shape', 5);"); });
   EXPECT_NE(bad.find("expected a Geometry, a function or the name of a global function"), std::string::npos) << bad;
   std::string file = failure<ScriptError>([&] { handExposedGeometry(runtime(), 0, path("nofile.svg"), "--boundary"); });
-  EXPECT_NE(file.find("nofile.svg: cannot read"), std::string::npos) << file;
+  EXPECT_NE(file.find(path("nofile.svg") + " does not exist"), std::string::npos) << file;
 }
 
 }  // namespace

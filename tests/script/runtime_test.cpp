@@ -220,7 +220,7 @@ TEST_F(ScriptEvalFile, IncludeDuringARunResolvesAgainstTheScriptal) {
 TEST_F(ScriptEvalFile, MissingIncludeIsAScriptErrorAtTheCall) {
   std::string message = failure<ScriptError>([&] { load("main.js", "var a = 1;\nEngine.evalFile@(\"nope.js\");\n"); });
   EXPECT_EQ(firstLine(message).rfind(where("main.js") + ": ", 0), 0u) << message;
-  EXPECT_NE(message.find(path("nope.js") + ": cannot read"), std::string::npos) << message;
+  EXPECT_NE(message.find("Engine.evalFile(\"nope.js\"): " + path("nope.js") + " does not exist"), std::string::npos) << message;
   expectUsable();
 }
 
