@@ -17,6 +17,7 @@ ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int com
   ro.files = options.files;
   ro.environmentFolders = options.environmentFolders;
   ro.stage = options.stage;
+  ro.strict = options.strict;
   runtime_ = std::make_unique<ScriptRuntime>(engine_, std::move(ro));
 }
 

@@ -39,6 +39,7 @@ struct ModelOptions {
   std::vector<std::filesystem::path> environmentFolders;  // --env-path (RuntimeOptions::environmentFolders)
   // RuntimeOptions::stage: deco run's output (--size, --margin); the studio keeps the default.
   OutputOptions stage;
+  bool strict = false;  // --strict: a NaN coordinate ends the run (RuntimeOptions::strict)
 };
 
 // How long a run() steps: `steps` when given (deco run --steps), else the scriptal's
