@@ -14,7 +14,7 @@
 // - A new step after an undo — one that created modules — drops the redo branch
 //   (Engine::discardModules): canRedo() is false from the first module created. An undo point
 //   alone does not (a scriptal may send kCommandNewGroup in every render).
-// - Topology connections (engine/topology.h) of undone modules are dropped as for removed
+// - Topology connections (src/script/js/topology.js) of undone modules are dropped as for removed
 //   ones and are not restored by redo.
 // - Only module creation is tracked: a module from before the step that changes itself in the
 //   step (it is still growing), or that the scriptal removes, is not restored by undo.
