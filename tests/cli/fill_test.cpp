@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "image/image.h"
-#include "../support/deco_cli.h"
-#include "../support/test_folder.h"
+#include "../support/cli_folder.h"
+#include "../support/read_file.h"
 
 namespace {
 
@@ -34,20 +34,15 @@ std::string placeAt(const std::string& transform) {
   return "var pattern = RenderAPI.getParameter(kpsPattern)\n" + transform + "\npattern.render(RenderAPI)\n";
 }
 
-class Fill : public ::testing::Test {
+class Fill : public deco::test::CliFolder {
  protected:
   void SetUp() override {
-    root_ = deco::test::makeTestFolder();
-    fs::create_directories(root_ / "work");
+    CliFolder::SetUp();
     // 1x1 and 2x2 opaque white patterns (markers) and a solid blue 8x8 background.
     solid("white.png", 1, 1, {1, 1, 1, 1});
     solid("white2.png", 2, 2, {1, 1, 1, 1});
     solid("blue.png", 8, 8, {0, 0, 1, 1});
   }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path work() const { return root_ / "work"; }
-  void write(const std::string& name, const std::string& text) { std::ofstream(work() / name, std::ios::binary) << text; }
   void solid(const std::string& name, int w, int h, Rgba c) {
     Image image(w, h);
     for (int y = 0; y < h; ++y)
@@ -55,12 +50,7 @@ class Fill : public ::testing::Test {
     image.save(work() / name);
   }
   Image read(const std::string& name) const { return Image::load(work() / name); }
-  std::string bytes(const std::string& name) const {
-    std::ifstream in(work() / name, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string bytes(const std::string& name) const { return deco::test::readFile(work() / name); }
   std::vector<std::string> files() const {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(work())) names.push_back(e.path().filename().string());
@@ -69,7 +59,6 @@ class Fill : public ::testing::Test {
   }
 
   using Run = deco::test::CliRun;
-  Run deco(const std::string& args) { return deco::test::runDeco(work(), args, work().parent_path()); }
   // A failed fill: exit code `code`, stderr naming every one of `parts`, no file but the inputs.
   void expectFailure(const std::string& args, int code, std::initializer_list<std::string> parts) {
     std::vector<std::string> before = files();
@@ -78,8 +67,6 @@ class Fill : public ::testing::Test {
     for (const auto& p : parts) EXPECT_NE(r.err.find(p), std::string::npos) << "stderr lacks '" << p << "':\n" << r.err;
     EXPECT_EQ(files(), before) << args;
   }
-
-  fs::path root_;
 };
 
 // The brightest pixel and where it is.

@@ -8,19 +8,17 @@
 #include <string>
 
 #include "image/image.h"
-#include "../support/deco_cli.h"
-#include "../support/test_folder.h"
+#include "../support/cli_folder.h"
 
 namespace deco {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Strict : public ::testing::Test {
+class Strict : public test::CliFolder {
  protected:
   void SetUp() override {
-    root_ = test::makeTestFolder();
-    fs::create_directories(work());
+    CliFolder::SetUp();
     // Drawn by the top level: deco check runs it too.
     write("nan.js", "RenderAPI.Circle(1);\nRenderAPI.Line(0, 0, undefined, 1);\n");
     write("fill.js", "RenderAPI.getParameter(kpsPattern).render(RenderAPI);\nRenderAPI.Line(0, 0, undefined, 1);\n");
@@ -28,11 +26,6 @@ class Strict : public ::testing::Test {
     white.at(0, 0) = {1, 1, 1, 1};
     white.save(work() / "white.png");
   }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path work() const { return root_ / "work"; }
-  void write(const std::string& name, const std::string& text) { std::ofstream(work() / name, std::ios::binary) << text; }
-  test::CliRun deco(const std::string& args) { return test::runDeco(work(), args, root_, 60); }
 
   // Without --strict: success, one warning at file:2; with it: exit 1 naming file:2, no output.
   void expectStrictness(const std::string& args, const std::string& file, const std::string& output) {
@@ -48,8 +41,6 @@ class Strict : public ::testing::Test {
     EXPECT_EQ(r.err.find("warning: "), std::string::npos) << r.err;
     if (!output.empty()) EXPECT_FALSE(fs::exists(work() / output)) << args << " --strict";
   }
-
-  fs::path root_;
 };
 
 TEST_F(Strict, RunCheckAndFillKeepTheErrorForAuthorsWhoWantIt) {

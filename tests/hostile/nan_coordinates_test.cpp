@@ -11,9 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "../support/deco_cli.h"
+#include "../support/cli_folder.h"
 #include "../support/read_file.h"
-#include "../support/test_folder.h"
 
 namespace deco {
 namespace {
@@ -35,18 +34,13 @@ Tool.prototype.render = function (api) {
 Engine.addModule(new Tool);
 )";
 
-class NaNCoordinates : public ::testing::Test {
+class NaNCoordinates : public test::CliFolder {
  protected:
   void SetUp() override {
-    root_ = test::makeTestFolder();
+    CliFolder::SetUp();
     fs::create_directories(work() / "tool");
     write("tool/nan.js", kNaNTool);
   }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path work() const { return root_ / "work"; }
-  void write(const std::string& name, const std::string& text) { std::ofstream(work() / name, std::ios::binary) << text; }
-  test::CliRun deco(const std::string& args) { return test::runDeco(work(), args, root_, 60); }
   static size_t occurrences(const std::string& text, const std::string& part) {
     size_t n = 0;
     for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
@@ -56,8 +50,6 @@ class NaNCoordinates : public ::testing::Test {
     std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
     return text;
   }
-
-  fs::path root_;
 };
 
 TEST_F(NaNCoordinates, RunDropsThePrimitivesWithOneWarningAndWritesNoNaN) {

@@ -11,8 +11,7 @@
 #include <string>
 
 #include "image/image.h"
-#include "../support/deco_cli.h"
-#include "../support/test_folder.h"
+#include "../support/cli_folder.h"
 
 namespace deco {
 namespace {
@@ -26,32 +25,25 @@ M.prototype.render = function (api) { api.Circle(1); };
 Engine.addModule(new M);
 )";
 
-class HostileNumbers : public ::testing::Test {
+class HostileNumbers : public test::CliFolder {
  protected:
   void SetUp() override {
-    root_ = test::makeTestFolder();
-    fs::create_directories(work());
+    CliFolder::SetUp();
     write("forever.js", kForever);
     write("fill.js", "RenderAPI.getParameter(kpsPattern).render(RenderAPI)\n");
     Image white(1, 1);
     white.at(0, 0) = {1, 1, 1, 1};
     white.save(work() / "white.png");
   }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path work() const { return root_ / "work"; }
-  void write(const std::string& name, const std::string& text) { std::ofstream(work() / name, std::ios::binary) << text; }
 
   // `deco ARGS` must fail within 20 s with exit 2, stderr naming each of `parts`, no output file.
   void expectUsageError(const std::string& args, std::initializer_list<std::string> parts) {
-    test::CliRun r = test::runDeco(work(), args, work().parent_path(), 20);
+    test::CliRun r = deco(args, 20);
     EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
     for (const auto& p : parts) EXPECT_NE(r.err.find(p), std::string::npos) << args << ": stderr lacks '" << p << "':\n" << r.err;
     EXPECT_FALSE(fs::exists(work() / "out.svg")) << args;
     EXPECT_FALSE(fs::exists(work() / "out.png")) << args;
   }
-
-  fs::path root_;
 };
 
 TEST_F(HostileNumbers, RunOptionsOutOfRangeAreUsageErrors) {
