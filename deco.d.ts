@@ -448,15 +448,15 @@ interface DecoFrame<V> {
   /** The lengths of right, heading and up. */
   size(): V;
 
-  /** Turns the frame by `angle` degrees about its own z axis, around its own origin (positive: counter-clockwise with y up). */
+  /** Turns the frame by `angle` degrees about its own z axis, around its own origin, with Flash's Deco's sign: the heading (0, 1) turns to (sin a, cos a), from +y towards +x (clockwise with y up); `rotateDeg(Math.atan2(d.x, d.y) * 180 / Math.PI)` heads along d. */
   rotateDeg(angle: number): this;
-  /** Turns the frame by `angle` degrees about the line through `point` (parent coordinates) along `axis` (default (0, 0, 1)). */
+  /** Turns the frame by `angle` degrees about the line through `point` (parent coordinates) along `axis` (default (0, 0, 1)), clockwise seen from the axis's tip (about (0, 0, 1) as rotateDeg(angle)). */
   rotateDeg(angle: number, point: DecoPoint, axis?: DecoPoint): this;
-  /** Turns about the frame's own x axis (1, 0, 0), in degrees. */
+  /** Turns about the frame's own x axis (1, 0, 0), in degrees, by the right-hand rule: positive pitches the heading up towards up. */
   rotatePitch(angle: number): this;
-  /** Turns about the frame's own z axis (0, 0, 1), in degrees. */
+  /** Turns about the frame's own z axis (0, 0, 1), in degrees: rotateDeg(angle), positive to the right. */
   rotateYaw(angle: number): this;
-  /** Turns about the frame's own y axis (0, 1, 0), in degrees. */
+  /** Turns about the frame's own y axis (0, 1, 0), in degrees, by the right-hand rule: positive lowers the right axis. */
   rotateRoll(angle: number): this;
   /** Turns the heading towards `point` (in the plane z = 0), by at most `maxAngle` degrees. */
   rotateTowards(point: DecoPoint, maxAngle: number): this;
@@ -571,9 +571,9 @@ interface DecoRenderAPI {
   scale(sx: number, sy: number, sz?: number): void;
   /** Scales by a vector's components (z default 1). */
   scale(v: DecoPoint): void;
-  /** Turns by `degrees` about the z axis (positive: counter-clockwise with y up). */
+  /** Turns by `degrees` about the z axis with Frame.rotateDeg's sign: (0, 1) turns to (sin a, cos a), clockwise with y up. */
   rotate(degrees: number): void;
-  /** Turns by `degrees` about the axis (ax, ay, az). */
+  /** Turns by `degrees` about the axis (ax, ay, az), clockwise seen from the axis's tip (rotate(a, 0, 0, 1) is rotate(a)). */
   rotate(degrees: number, ax: number, ay: number, az: number): void;
   /** Multiplies the frame onto the current transform (it persists: use pushMatrix/popMatrix). */
   setFrame(frame: DecoAnyFrame): void;
@@ -1005,7 +1005,7 @@ declare const kSymmetryTranslation: number;
 declare const kSymmetryGlideReflection: number;
 /** Symmetry type (607): (n, scale0, ratio, frame, local): copies scaled by scale0·ratio^k about the frame's origin. */
 declare const kSymmetryDilatation: number;
-/** Symmetry type (608): (n, angle0, angleStep, scale0, ratio, frame, local): turned by angle0 + k·angleStep and scaled by scale0·ratio^k. */
+/** Symmetry type (608): (n, angle0, angleStep, scale0, ratio, frame, local): turned by angle0 + k·angleStep (rotateDeg's sign: clockwise with y up) and scaled by scale0·ratio^k. */
 declare const kSymmetryDilativeRotation: number;
 /** Symmetry type (609): ([n,] angle0, angleStep, scale0, ratio, frame, local): as kSymmetryDilativeRotation while the copies can be seen in the window (at most n). */
 declare const kSymmetryInfiniteDilativeRotation: number;

@@ -58,7 +58,7 @@ Stick.prototype.environmentCollision = Ray.prototype.environmentCollision
 for (var i = 0; i < 25; i++) {
   var f = new Frame2()
   f.setPosition(2, 1, 0)
-  f.rotateDeg(-80 + 160 * i / 24)
+  f.rotateDeg(80 - 160 * i / 24)
   Engine.addModule(new Ray(f))
 }
 for (var j = 0; j < 40; j++) {

@@ -47,7 +47,7 @@ function EndEachRender(api) {
 function Seed(n, born) {
   this.born = born
   this.frame = new Frame2()
-  this.frame.rotateDeg(n * 137.508)        // the golden angle
+  this.frame.rotateDeg(-n * 137.508)       // the golden angle, counter-clockwise
   this.frame.advance(0.5 * Math.sqrt(n))   // Vogel's model: equal area per seed
 }
 Seed.prototype.render = function (api) {

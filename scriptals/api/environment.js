@@ -31,7 +31,7 @@ Branch.prototype.produce = function (engine) {
   for (var side = -1; side <= 1; side += 2) {
     var f = new Frame2(this.frame)
     f.advance(1)
-    f.rotateDeg(side * 28)
+    f.rotateDeg(-side * 28)
     engine.addModule(new Branch(f, this.depth + 1))
   }
   return kDontCallAgain

@@ -27,7 +27,7 @@ Hair.prototype.produce = function (engine) {
   if (this.left > 0) {
     var f = new Frame2(this.frame)
     f.advance(14)
-    f.rotateDeg(Math.random() * 40 - 20)
+    f.rotateDeg(20 - Math.random() * 40)
     engine.addModule(new Hair(f, this.left - 1))
   }
   return kDontCallAgain

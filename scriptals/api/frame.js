@@ -24,7 +24,7 @@ target.setPosition(0.5, -0.5)
 
 function Target() {
   this.frame = new Frame3(target)
-  this.frame.rotateDeg(45)
+  this.frame.rotateDeg(-45)
 }
 Target.prototype.render = function (api) {
   api.Color(kStrokeColor, 0.6, 0.1, 0.1)
@@ -32,11 +32,12 @@ Target.prototype.render = function (api) {
   api.Polygon([new Vector2(-0.3, -0.3), new Vector2(0.3, -0.3), new Vector2(0.3, 0.3), new Vector2(-0.3, 0.3)])
 }
 
-// A leaf's frame relative to the walker's: turned 50° to the left, or to the right.
+// A leaf's frame relative to the walker's: turned 50° to the left, or to the right (positive
+// angles turn clockwise, from the heading towards the right axis).
 var leftLeaf = new Frame2d()
-leftLeaf.rotateDeg(50)
+leftLeaf.rotateDeg(-50)
 var rightLeaf = new Frame2d()
-rightLeaf.rotateDeg(-50)
+rightLeaf.rotateDeg(50)
 
 // Trail: one segment, red when the walker had the target ahead.
 function Trail(from, to, locked) { this.from = from; this.to = to; this.locked = locked }
@@ -92,7 +93,7 @@ for (var i = 0; i < 8; i++) {
   var start = new Frame2()
   start.setPosition(target.position() + new Vector2(0, 6))   // 6 above the target ...
   start.setHeading(1, 0)                                     // ... facing right
-  start.rotateDeg(i * 45, target.position())                 // then turned about the target
+  start.rotateDeg(-i * 45, target.position())                // then turned about the target, counter-clockwise
   Engine.addModule(new Walker(start))
 }
 Engine.setSceneBBox(-7, 8, -8, 7)

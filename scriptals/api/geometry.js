@@ -30,11 +30,11 @@ function ink(api, r, g, b) { api.Color(kStrokeColor, r, g, b); api.Color(kFillCo
 // Row 1: the primitives.
 var strips = new Geometry()                                   // addLineStrip, three forms
 strips.addLineStrip([v(-1, -0.8), v(-0.5, 0.2), v(0, -0.8), v(0.5, 0.2), v(1, -0.8)])
-strips.addLineStrip(frameAt(-1, 0.5, -90))                     // a frame: origin to its (0, 1)
+strips.addLineStrip(frameAt(-1, 0.5, 90))                      // a frame: origin to its (0, 1)
 strips.addLineStrip(v(-1, 0.8), v(1, 0.8))                     // two points
 
 var curves = new Geometry()                                   // addBezier, both forms
-curves.addBezier(frameAt(-1, -0.2, -45), frameAt(1, -0.2, -135))
+curves.addBezier(frameAt(-1, -0.2, 45), frameAt(1, -0.2, 135))
 curves.addBezier(v(-1, 0.2), v(-0.5, 1.2), v(0.5, -0.6), v(1, 0.6))
 
 var arcs = new Geometry()                                     // addArc: starts at the origin, centre (r, 0)
@@ -45,7 +45,7 @@ var circles = new Geometry()                                  // addCircle, four
 circles.addCircle()
 circles.addCircle(0.5)
 circles.addCircle(v(0.6, 0.6), 0.25)
-var squashed = frameAt(0, 0, 30)
+var squashed = frameAt(0, 0, -30)
 squashed.setSize(1, 0.3)
 circles.addCircle(squashed, 1)
 
@@ -67,7 +67,7 @@ var petals = new Geometry()                                   // frames for what
 petals.setColor(kFillColor, 0.9, 0.4, 0.6, 0.5)
 for (var i = 0; i < 8; i++) {
   petals.pushFrame()
-  petals.multFrame(frameAt(0, 0, 45 * i))
+  petals.multFrame(frameAt(0, 0, -45 * i))
   petals.multFrame(frameAt(0, 0.55))
   var petal = new Frame2()
   petal.setSize(0.18, 0.4)
@@ -78,7 +78,7 @@ petals.setFrame(new Frame2())
 petals.addCircle(0.2)
 
 var copy = new Geometry(strips)                               // a deep copy, moved and recoloured
-copy.applyFrame(frameAt(0.2, 0.1, 20))
+copy.applyFrame(frameAt(0.2, 0.1, -20))
 copy.setColor(kStrokeColor, 0.8, 0.2, 0.2)                    // applies to what the copy adds next
 copy.addCircle(v(0.2, 0.1), 0.15)
 
@@ -120,7 +120,7 @@ var cells = [
     api.pushMatrix(); api.translate(-0.5, 0); api.scale(0.45)
     leafAgain.instantiate(api)
     api.popMatrix()
-    api.pushMatrix(); api.translate(0.5, 0); api.rotate(30); api.scale(0.45)
+    api.pushMatrix(); api.translate(0.5, 0); api.rotate(-30); api.scale(0.45)
     leafAgain.render(api)
     api.popMatrix()
   },

@@ -66,12 +66,12 @@ Tip.prototype.produce = function (engine) {
   modules++
   if (this.age % 3 == 0) {
     var leaf = new Frame2(this.frame)
-    leaf.rotateDeg(this.age % 6 == 0 ? 55 : -55)
+    leaf.rotateDeg(this.age % 6 == 0 ? -55 : 55)
     engine.addModule(new Leaf(leaf))
     modules++
   }
   this.frame.advance(0.5)
-  this.frame.rotateDeg(12 * Math.cos(this.age * 0.3))   // sway left and right
+  this.frame.rotateDeg(-12 * Math.cos(this.age * 0.3))   // sway left and right
   engine.setModuleParameter(this, kCall, kRender, 1)   // it moved: draw it again
   if (this.age % 10 == 0)
     Engine.message("step ", this.age, ": ", modules, " modules, ", renderCalls, " render calls so far")

@@ -49,7 +49,7 @@ Initial.readPath = function () {
   for (var i = 0; i < Initial.sPath.length; i++) {
     var c = Initial.sPath.charAt(i).toUpperCase()
     if (c != "L" && c != "R" && c != "S") Engine.error("sPath: '" + c + "' is not L, R or S (at position " + (i + 1) + ")")
-    Initial.turns.push(c == "L" ? 1 : c == "R" ? -1 : 0)
+    Initial.turns.push(c == "L" ? -1 : c == "R" ? 1 : 0)
   }
 }
 Initial.readPath()

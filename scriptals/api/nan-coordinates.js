@@ -12,7 +12,7 @@
 // Run: deco run scriptals/api/nan-coordinates.js -o nan-coordinates.svg
 //      deco run scriptals/api/nan-coordinates.js --strict    (the same call is an error)
 
-var angles = [0, 20, undefined, 60, 80]
+var angles = [0, -20, undefined, -60, -80]
 
 function Petals() {}
 Petals.prototype.render = function (api) {

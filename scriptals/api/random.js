@@ -48,7 +48,7 @@ Branch.prototype.produce = function (engine) {
   for (var i = 0; i < forks; i++) {
     var f = new Frame2(this.frame)
     f.advance(1)
-    f.rotateDeg(-40 + 80 * (i + Math.random()) / forks)
+    f.rotateDeg(40 - 80 * (i + Math.random()) / forks)
     f.setSize(0.8 + 0.1 * Math.random())     // scales the child and everything after it
     engine.addModule(new Branch(f, this.depth + 1))
   }

@@ -74,7 +74,7 @@ Flower.prototype.render = function (api) {
   api.Color(kFillColor, c[0], c[1], c[2])
   api.lineWidth(1)
   for (var i = 0; i < this.petals; i++) {
-    api.rotate(360 / this.petals)
+    api.rotate(-360 / this.petals)
     api.Polygon(petal)
   }
   api.Color(kStrokeColor, 0.45, 0.25, 0.05)

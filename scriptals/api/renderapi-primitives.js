@@ -33,7 +33,7 @@ var cells = [
   },
   function (api) {                                                           // Circle(frame, radius)
     ink(api, 0.2, 0.3, 0.7)
-    var f = frameAt(0, 0, 30)
+    var f = frameAt(0, 0, -30)
     f.setSize(1, 0.45)                                                       // a squashed frame: an ellipse
     api.Circle(f, 1.1)
   },
@@ -59,7 +59,7 @@ var cells = [
     api.Color(kStrokeColor, 0.8, 0.3, 0.1)
     api.lineWidth(8)
     for (var i = 0; i < 8; i++) {
-      var f = frameAt(0, 0, i * 45)
+      var f = frameAt(0, 0, -i * 45)
       f.advance(0.3 + 0.1 * i)                                               // the frame's origin is the point
       api.Point(f)
     }
@@ -83,14 +83,14 @@ var cells = [
   function (api) {                                                           // Line(): (0,0) to (0,1)
     ink(api, 0.1, 0.5, 0.3)
     api.translate(0, -0.5)
-    for (var i = -4; i <= 4; i++) { api.pushMatrix(); api.rotate(i * 20); api.Line(); api.popMatrix() }
+    for (var i = -4; i <= 4; i++) { api.pushMatrix(); api.rotate(-i * 20); api.Line(); api.popMatrix() }
   },
   function (api) {                                                           // Line(frame)
     ink(api, 0.1, 0.5, 0.3)
     for (var i = 0; i < 12; i++) {
-      var f = frameAt(0, 0, i * 30)
+      var f = frameAt(0, 0, -i * 30)
       f.advance(0.3)
-      f.rotateDeg(-70)
+      f.rotateDeg(70)
       f.setSize(0.8)                                                         // the line is as long as the heading
       api.Line(f)
     }
@@ -122,17 +122,18 @@ var cells = [
     for (var i = 0; i < fibonacci.length; i++) {
       var r = 0.18 * fibonacci[i]
       api.Arc(r, 90)
-      // Move the turtle to the arc's end: to the centre, turn with the arc, back out by r.
-      // (A left bend is Arc(-r, -angle): centre on the left, turning the other way.)
+      // Move the turtle to the arc's end: to the centre, turn with the arc (Arc(r, a) bends
+      // right, as rotate(a) turns), back out by r. (A left bend is Arc(-r, -angle): centre on
+      // the left, turning the other way.)
       api.translateRel(r, 0)
-      api.rotate(-90)
+      api.rotate(90)
       api.translateRel(-r, 0)
     }
   },
   function (api) {                                                           // Bezier(frame1, frame2)
     ink(api, 0.5, 0.2, 0.6)
     for (var i = 0; i < 7; i++) {
-      var f1 = frameAt(-1, -1, -60 + 20 * i), f2 = frameAt(1, 0.8, -90)
+      var f1 = frameAt(-1, -1, 60 - 20 * i), f2 = frameAt(1, 0.8, 90)
       f1.setSize(1.5)                                                        // the heading's length pulls the curve
       api.Bezier(f1, f2)
     }

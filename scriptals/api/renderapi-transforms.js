@@ -29,7 +29,7 @@ Steps.prototype.render = function (api) {
     var row = rows[k]
     api.pushMatrix()
     api.translate(-7, row.y)
-    api.rotate(30)
+    api.rotate(-30)
     api.Color(kStrokeColor, row.r * 0.6, row.g * 0.6, row.b * 0.6)
     api.Color(kFillColor, row.r, row.g, row.b, 0.6)
     for (var i = 0; i < 5; i++) {
@@ -49,7 +49,7 @@ function branch(api, depth) {
   api.Line()                                // (0,0)–(0,1) in the current transform
   if (depth == 0) return
   api.translateRel(0, 1)
-  var turns = [-28, 22]
+  var turns = [28, -22]
   for (var i = 0; i < turns.length; i++) {
     api.pushMatrix()
     api.rotate(turns[i])
@@ -72,7 +72,7 @@ function Whirl() {}
 Whirl.prototype.render = function (api) {
   var place = new Frame2()
   place.setPosition(6, 0)
-  place.rotateDeg(10)
+  place.rotateDeg(-10)
   var corners = []
   api.pushMatrix()
   api.setFrame(place)
@@ -83,7 +83,7 @@ Whirl.prototype.render = function (api) {
     api.Color(kFillColor, 0.3 + i * 0.015, 0.75 - i * 0.01, 0.6, 0.35)
     square(api, 5)
     corners.push(api.getFrame().applyToPoint(5, 5))   // this square's corner, in the scene
-    api.rotate(turn)
+    api.rotate(-turn)                                  // counter-clockwise
     api.scale(shrink)
   }
   api.loadIdentity()                                   // the scene's own coordinates

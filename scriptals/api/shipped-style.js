@@ -20,7 +20,7 @@ System.setSceneBBox(0, 550, 0, 400)   // the stage, in pixels
 System.setParameter("incremental render", 1)
 
 var leafSide = new Frame2d            // a leaf's frame, relative to the vine: turned, smaller
-leafSide.rotateDeg(60)
+leafSide.rotateDeg(-60)
 leafSide.setSize(0.8)
 var mirror = new Frame2d              // x -> -x: the other side of the stem
 mirror.setSize(-1, 1)
@@ -58,7 +58,7 @@ Flower.prototype.render = function (api) {
   api.lineWidth(1)
   api.Color(0.95, 0.5, 0.6)
   for (var i = 0; i < 7; i++) {
-    api.rotate(360 / 7, 0, 0, 1)
+    api.rotate(-360 / 7, 0, 0, 1)
     api.pushMatrix()
     api.translateRel(0, 11)
     api.scale(6, 11)
@@ -87,7 +87,7 @@ Vine.prototype.produce = function (system) {
     system.addModule(new Leaf(this.frame * side, (this.age % 4) / 3))
   }
   this.frame.advance(length)
-  this.frame.rotateDeg(7 * Math.cos(this.age * 0.3 + this.phase))
+  this.frame.rotateDeg(-7 * Math.cos(this.age * 0.3 + this.phase))
   if (this.age == 28 + Math.round(4 * Math.sin(this.phase))) {   // done: a flower at the tip
     system.addModule(new Flower(new Frame2d(this.frame)))
     system.removeModule(this)

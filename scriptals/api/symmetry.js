@@ -9,7 +9,8 @@
 //          Reflection (n, distance: every other copy mirrored), kSymmetryDilatation (n, scale0,
 //          ratio) with kFirstMatrixIsIdentity (the first copy is the flag itself although
 //          scale0 ≠ 1), kSymmetryDilativeRotation (n, angle0, angleStep, scale0, ratio) turning
-//          by kFibonacciAngleInDegrees;
+//          by kFibonacciAngleInDegrees counter-clockwise (angles have rotateDeg's sign: positive
+//          turns clockwise);
 //   row 3: nesting — a rotation inside a translation, `outer.addModule(inner)`: 2 × 4 copies;
 //          kTransformToLocal — the flag is drawn at the origin and the frame carries every copy
 //          to the panel; kSymmetryInfiniteDilativeRotation — copies until they are too small
@@ -67,7 +68,7 @@ panel([kSymmetryGlideReflection, 4, 1.3], -5, 0, 0, 0.1, blue)
 var dilatation = [kSymmetryDilatation, 4, 1.6, 0.7]
 dilatation.local = kFirstMatrixIsIdentity
 panel(dilatation, 4.2, 1, -2.2, -2, green)
-panel([kSymmetryDilativeRotation, 14, 0, kFibonacciAngleInDegrees, 1, 0.9], 9, 0, 0.5, 0.2, gold)
+panel([kSymmetryDilativeRotation, 14, 0, -kFibonacciAngleInDegrees, 1, 0.9], 9, 0, 0.5, 0.2, gold)
 
 // Row 3: nesting.
 var outerFrame = new Frame2
@@ -83,16 +84,17 @@ Engine.addModule(inner)
 outer.addModule(inner)
 inner.addModule(new Flag(-10.2, -4.8, red))
 
-// kTransformToLocal: the flag at the origin, moved with the frame (turned 30°) to (-2, -5).
+// kTransformToLocal: the flag at the origin, moved with the frame (turned 30° counter-clockwise)
+// to (-2, -5).
 var local = [kSymmetryRotation, 6]
 local.local = kTransformToLocal
 var turned = panel(local, 0, 0, 0.3, 0.3, blue)
 var turnedFrame = new Frame2
 turnedFrame.setPosition(-2, -5)
-turnedFrame.rotateDeg(30)
+turnedFrame.rotateDeg(-30)
 turned.set(kSymmetryRotation, 6, turnedFrame, kTransformToLocal)
 
-panel([kSymmetryInfiniteDilativeRotation, 0, 25, 1.2, 0.88], 6, -5.5, 0.4, 0.4, green)
+panel([kSymmetryInfiniteDilativeRotation, 0, -25, 1.2, 0.88], 6, -5.5, 0.4, 0.4, green)
 
 // Bottom: a frieze clipped to the window.
 panel([kSymmetryFriezeGlideReflectionRotation, 2], 0, -9.5, 0.25, 0.15, gold)

@@ -65,13 +65,14 @@ EnvironmentCollision.removeModule = function (engine, module) {
   engine.removeModule(module)
 }
 
-// The trees lean towards each other: the left one turns -25° and +35°, its mirror +25° and -35°.
+// The trees lean towards each other: the left one turns +25° and -35°, its mirror -25° and +35°
+// (positive angles turn clockwise).
 var left = new Frame2()
 left.setPosition(-1.5, 0, 0)
-left.rotateDeg(-30)
+left.rotateDeg(30)
 var right = new Frame2()
 right.setPosition(1.5, 0, 0)
-right.rotateDeg(30)
-Engine.addModule(new ModuleLine(left, [-25, 35]))
-Engine.addModule(new MirrorLine(right, [25, -35]))
+right.rotateDeg(-30)
+Engine.addModule(new ModuleLine(left, [25, -35]))
+Engine.addModule(new MirrorLine(right, [-25, 35]))
 Engine.setSceneBBox(-7, 7, 0, 10)

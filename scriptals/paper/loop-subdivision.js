@@ -17,7 +17,9 @@
 // - creaseAngle: edges whose faces' normals differ by more than this many degrees are creases
 //   (180: only edges between different smoothing groups). At 60 the open cube keeps its edges.
 // - tilt: for pictures (SVG, PNG), degrees the mesh is turned about the x axis before it is
-//   projected along z; 0 (seen from above) keeps the OBJ export in the mesh's coordinates.
+//   projected along z, counter-clockwise seen from +x (so rotate(-tilt, 1, 0, 0): rotate turns
+//   clockwise seen from the axis's tip); 0 (seen from above) keeps the OBJ export in the mesh's
+//   coordinates.
 //
 // The rules (Loop 1987, with boundaries and creases as in Hoppe et al. 1994). An edge is sharp
 // if it is a boundary or a crease edge. A vertex with
@@ -156,7 +158,7 @@ Vertex.prototype.render = function (api) {
   var faces = Topology.getAll(this, "boundary").length > 0 ? n - 1 : n;
   if (tilt != 0) {
     api.pushMatrix();
-    api.rotate(tilt, 1, 0, 0);
+    api.rotate(-tilt, 1, 0, 0);
   }
   for (var i = 0; i < faces; i++) {
     var q = ring[i], r = ring[(i + 1) % n];

@@ -1,6 +1,7 @@
 // tree.js — the paper's Listing 1 (Mech & Miller 2012, Section 4.4), whole: a branching
 // structure in which every ModuleLine, once produced, adds two new lines at its end — one
-// turned 25° to the right, one 35° to the left — and never produces again (kDontCallAgain).
+// turned 25° to the left (rotateDeg(-25)), one 35° to the right (rotateDeg(35): Deco's positive
+// angles turn clockwise, from +y towards +x) — and never produces again (kDontCallAgain).
 // Each new line is drawn into the Collision environment (environmentCollision, called after
 // each produce pass) and removed when it collides with a line already stored or leaves the
 // scene box, so the tree stops growing where its branches would cross (Figure 4). Lines that

@@ -93,7 +93,8 @@ Element.prototype.render = function (api, boundingShape) {
   }
   api.pushMatrix()
   api.translate(this.center.x, this.center.y)
-  api.rotate(Math.atan2(this.toParent.y, this.toParent.x) * 180 / Math.PI)   // +x points to the parent
+  // +x points to the parent: rotate(-θ) turns +x to (cos θ, sin θ) (positive angles turn clockwise).
+  api.rotate(-Math.atan2(this.toParent.y, this.toParent.x) * 180 / Math.PI)
   api.scale(this.radius)
   if (this.kind === "flower") drawFlower(api, this.hue)
   else if (this.kind === "leaf") drawLeaf(api, this.hue)

@@ -22,7 +22,7 @@ var modelParameters = {
   spacing: 0,             // gap between bricks, in pixels (negative overlaps)
   colorRandomness: 0.05,  // each of r, g, b multiplied by its own factor in [1 - c, 1 + c]
   brightnessRandomness: 0.1,  // all three multiplied by one factor in [1 - b, 1 + b]
-  rotateAngle: 0          // every brick turned by this many degrees about its centre
+  rotateAngle: 0          // every brick turned by this many degrees about its centre, clockwise on screen
 }
 
 var pattern = RenderAPI.getParameter(kpsPattern)
@@ -51,7 +51,7 @@ function run(api, parameters, scale) {
       var jitter = parameters.colorRandomness
       api.pushMatrix()
       api.translate((c + shift + 0.5) * cell.x - origin.x, (r + 0.5) * cell.y - origin.y)
-      api.rotate(parameters.rotateAngle)
+      api.rotate(-parameters.rotateAngle)     // y down: a negative angle turns clockwise on screen
       api.scale(parameters.patternScale * scale)
       api.Color(kFillColor, brightness * (1 + jitter * (2 * Engine.rand() - 1)),
                 brightness * (1 + jitter * (2 * Engine.rand() - 1)),

@@ -38,7 +38,7 @@ for (var j = j0; j * cell < origin.y + area.y; j++) {
     RenderAPI.Color(kFillColor, tint.x, tint.y, tint.z)
     RenderAPI.pushMatrix()
     RenderAPI.translate((i + 0.5) * cell - origin.x, (j + 0.5) * cell - origin.y)
-    if (vertical) RenderAPI.rotate(90)
+    if (vertical) RenderAPI.rotate(-90)
     for (var s = 0; s < weave.iStrands; s++) {
       RenderAPI.pushMatrix()
       RenderAPI.translateRel(0, -cell / 2 + weave.fGap / 2 + (s + 0.5) * (strandWidth + weave.fGap) - weave.fGap / 2)

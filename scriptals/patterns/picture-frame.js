@@ -3,9 +3,9 @@
 // drawn with vector primitives. Flash-style menu (Engine.makeMenu with the object `frame`).
 //
 // What it shows: vector primitives in a pattern fill (Polygon with Color(kStrokeColor …) and
-// lineWidth, drawn into the same layer as the images), rotate(90 · side) to walk the four sides
-// of the y-down area clockwise, the foreground colour (kpsForegroundColor) as the default line
-// colour, and a colour item.
+// lineWidth, drawn into the same layer as the images), rotate(-90 · side) to walk the four sides
+// of the y-down area clockwise (with y down, positive angles turn counter-clockwise on screen),
+// the foreground colour (kpsForegroundColor) as the default line colour, and a colour item.
 //
 // Run: deco fill scriptals/patterns/picture-frame.js --pattern scriptals/patterns/flower.png \
 //        --size 480x360 -o frame.png --set fMargin=30 --foreground "#203060"
@@ -28,8 +28,8 @@ var m = frame.fMargin + Math.max(size.x, size.y) / 2     // the copies' centre l
 var step = Math.max(1, size.x * frame.fSpacing)
 
 // The sides clockwise from the top-left corner: start, direction, length.
-var sides = [[m, m, 0, area.x - 2 * m], [area.x - m, m, 90, area.y - 2 * m],
-             [area.x - m, area.y - m, 180, area.x - 2 * m], [m, area.y - m, 270, area.y - 2 * m]]
+var sides = [[m, m, 0, area.x - 2 * m], [area.x - m, m, -90, area.y - 2 * m],
+             [area.x - m, area.y - m, -180, area.x - 2 * m], [m, area.y - m, -270, area.y - 2 * m]]
 for (var s = 0; s < 4; s++) {
   var side = sides[s]
   var count = Math.max(0, Math.floor(side[3] / step) - 1)
@@ -45,7 +45,7 @@ for (var s = 0; s < 4; s++) {
     RenderAPI.popMatrix()
   }
   if (frame.fCornerScale > 0) {
-    RenderAPI.rotate(45)
+    RenderAPI.rotate(-45)
     RenderAPI.scale(frame.fScale * frame.fCornerScale)
     pattern.render(RenderAPI)
   }

@@ -47,8 +47,9 @@ for (var p = 0; p < paths.length; p++) {
     var offset = normal * (side * place.fOffset * size.y)
     RenderAPI.pushMatrix()
     RenderAPI.translate(point.x + offset.x, point.y + offset.y)
-    // The tangent is the normal turned back by 90°: (n.y, -n.x).
-    RenderAPI.rotate(Math.atan2(-normal.x, normal.y) * 180 / Math.PI + place.fAngle + (side < 0 ? 180 : 0))
+    // The Deco tools' atan2(x, y) turns the heading (0, 1) onto the normal, so that +x runs along
+    // the tangent, the normal turned back by 90°: (n.y, -n.x).
+    RenderAPI.rotate(Math.atan2(normal.x, normal.y) * 180 / Math.PI - place.fAngle - (side < 0 ? 180 : 0))
     RenderAPI.scale(place.fScale * (1 + place.fScaleJitter * (2 * Math.random() - 1)))
     pattern.render(RenderAPI)
     RenderAPI.popMatrix()

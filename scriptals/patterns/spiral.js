@@ -36,8 +36,10 @@ for (var arm = 0; arm < spiral.iArms; arm++) {
                              rim * Math.cos(a) - radius * Math.sin(a) * sense * 2 * Math.PI * spiral.fTurns) * 180 / Math.PI
     RenderAPI.pushMatrix()
     RenderAPI.translate(centre.x + radius * Math.cos(a), centre.y + radius * Math.sin(a))
-    if (spiral.iAlign == 1) RenderAPI.rotate(tangent)
-    else if (spiral.iAlign == 2) RenderAPI.rotate(angle + 90)
+    // rotate(-θ) turns the pattern's +x to (cos θ, sin θ): a positive angle turns from +x
+    // away from +y.
+    if (spiral.iAlign == 1) RenderAPI.rotate(-tangent)
+    else if (spiral.iAlign == 2) RenderAPI.rotate(-angle - 90)
     RenderAPI.scale(spiral.fStartScale + (spiral.fEndScale - spiral.fStartScale) * t)
     pattern.render(RenderAPI)
     RenderAPI.popMatrix()

@@ -50,5 +50,5 @@ if (name.charAt(1) >= "3" && name.charAt(1) <= "6") symmetry.set(type, step, lat
 else symmetry.set(type, step, step * 0.8, lattice)
 var motifFrame = new Frame2
 motifFrame.setPosition(step * 0.3, step * 0.22)
-motifFrame.rotateDeg(settings.fAngle)
+motifFrame.rotateDeg(-settings.fAngle)   // y down: clockwise on screen
 symmetry.addModule(Engine.addModule(new Motif(motifFrame)))

@@ -37,7 +37,7 @@ function Tip(start, palette) {
   this.end = start          // where the stem ends so far
   this.heading = null       // the direction of its last piece
   this.pieces = 0
-  this.side = 1
+  this.side = -1  // the first leaf to the left: negative angles turn left
   this.palette = palette
 }
 

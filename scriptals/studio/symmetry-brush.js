@@ -29,11 +29,14 @@ Engine.addEnvironment("Brush")
 Engine.setParameter(kRunSimulation, 1)
 
 var centre = new Vector3(0, 0, 0)
-var axisAngle = 90  // degrees from +x: the mirror axis starts vertical
+// The mirror axis as a heading angle, the way the Deco tools measure it: degrees from +y towards
+// +x, atan2(x, y), so that rotateDeg(axisAngle) turns the heading (0, 1) onto the axis. It starts
+// vertical.
+var axisAngle = 0
 
 function axisPoint() {
   var a = axisAngle * Math.PI / 180
-  return new Vector3(centre.x + kAxisLength * Math.cos(a), centre.y + kAxisLength * Math.sin(a), 0)
+  return new Vector3(centre.x + kAxisLength * Math.sin(a), centre.y + kAxisLength * Math.cos(a), 0)
 }
 
 // --- the handles: redrawn every frame (they move) ---
@@ -62,7 +65,7 @@ function Drag(handle) { this.handle = handle }
 Drag.prototype.produce = function () {
   var info = EnvironmentBrush.query(kBrushGetMouseInfo)
   if (this.handle === kCentre) centre = info.mousepos
-  else axisAngle = Math.atan2(info.mousepos.y - centre.y, info.mousepos.x - centre.x) * 180 / Math.PI
+  else axisAngle = Math.atan2(info.mousepos.x - centre.x, info.mousepos.y - centre.y) * 180 / Math.PI
   return info.buttondown ? kCallAgain : kDontCallAgain
 }
 
@@ -110,7 +113,7 @@ Engine.setInitialObject({
     }
     var frame = new Frame2()
     frame.setPosition(centre.x, centre.y, 0)
-    frame.rotateDeg(axisAngle - 90)  // the heading (+y) along the axis
+    frame.rotateDeg(axisAngle)  // the heading (+y) along the axis
     var symmetry = new Symmetry()
     symmetry.set(kSymmetryDihedral, kCopies, frame)
     engine.addModule(symmetry)

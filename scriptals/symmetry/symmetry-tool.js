@@ -25,11 +25,11 @@ Vine.prototype.produce = function (engine) {
   if (this.count >= 40) return kDontCallAgain
   var f = new Frame2(this.frame)
   f.advance(1)
-  f.rotateDeg(7 + 4 * Math.sin(this.count * 0.5))
+  f.rotateDeg(-7 - 4 * Math.sin(this.count * 0.5))   // curling counter-clockwise
   engine.addModule(new Vine(f, this.count + 1))
   if (this.count % 3 == 1) {
     var leaf = new Frame2(f)
-    leaf.rotateDeg(this.count % 2 ? -60 : 60)
+    leaf.rotateDeg(this.count % 2 ? 60 : -60)
     engine.addModule(new Leaf(leaf, 0.6 + 0.02 * this.count))
   }
   return kDontCallAgain
@@ -62,7 +62,7 @@ Engine.addModule(symmetry)
 
 var start = new Frame2
 start.setPosition(1.5, 0)
-start.rotateDeg(-30)
+start.rotateDeg(30)
 var first = new Vine(start, 0)
 Engine.addModule(first)
 symmetry.addModule(first)

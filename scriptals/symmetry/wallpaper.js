@@ -37,7 +37,7 @@ function Branch(frame, depth) {
 
 Branch.prototype.produce = function (engine) {
   if (this.depth >= 5) return kDontCallAgain
-  var turns = [-32, 41]
+  var turns = [32, -41]
   for (var i = 0; i < turns.length; i++) {
     var f = new Frame2(this.frame)
     f.advance(1)
@@ -60,7 +60,7 @@ Engine.addModule(symmetry)
 // The seed: low in the lattice cell and turned, so that no mirror or rotation centre fixes it.
 var seedFrame = new Frame2
 seedFrame.setPosition(0.55, 0.3)
-seedFrame.rotateDeg(-20)
+seedFrame.rotateDeg(20)
 seedFrame.setSize(0.45, 0.45)
 symmetry.addModule(Engine.addModule(new Branch(seedFrame, 0)))
 

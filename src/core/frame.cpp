@@ -115,7 +115,7 @@ void Frame::setSize(Vector3 s) {
 }
 
 void Frame::rotateDeg(double degrees, Vector3 point, Vector3 axis) {
-  *this = translation(point) * rotation(degrees, axis) * translation(-point) * *this;
+  *this = translation(point) * turn(degrees, axis) * translation(-point) * *this;
 }
 
 void Frame::rotateTowards(Vector3 point, double maxDegrees) {

@@ -2,9 +2,14 @@
 // Columns are the local axes in parent coordinates: right (x), heading (y), up (z), and the
 // origin (position). The identity frame has heading (0,1,0) and up (0,0,1). Column lengths are
 // the frame's size. Local operations (translate, advance, rotate*) compose on the right,
-// M' = M * op; rotateDeg(angle, point[, axis]) rotates in parent coordinates. Angles are
-// degrees, counter-clockwise looking down the rotation axis. The JS prelude
-// (src/script/js/frame.js) is this class's twin.
+// M' = M * op; rotateDeg(angle, point[, axis]) rotates in parent coordinates. Angles are degrees.
+// Deco's rotation sign (turn, rotateDeg, rotateYaw, RenderAPI.rotate, the symmetry groups'
+// angles), as in Flash's Deco: a positive angle turns clockwise seen from the tip of the axis
+// looking back at the origin, the left-hand rule. About z with y up, the heading (0, 1) turns to
+// (sin a, cos a), from +y towards +x: rotateDeg(atan2(d.x, d.y) in degrees) heads along d.
+// rotatePitch and rotateRoll keep the right-hand rule, so that with yaw they are the aviation
+// turns: yaw to the right, pitch the heading up towards up, roll the right axis down. The JS
+// prelude (src/script/js/frame.js) is this class's twin.
 #pragma once
 
 #include "core/vector.h"
@@ -20,8 +25,12 @@ struct Frame {
   static Frame identity() { return {}; }
   static Frame translation(Vector3 t);
   static Frame scaling(Vector3 s);
-  // Rotation about an axis through the origin (axis need not be unit length).
+  // Rotation about an axis through the origin (axis need not be unit length), by the right-hand
+  // rule (counter-clockwise seen from the axis's tip).
   static Frame rotation(double degrees, Vector3 axis);
+  // Deco's rotation about an axis through the origin: rotation(-degrees, axis), clockwise seen
+  // from the axis's tip; turn(90) takes the heading (0, 1) to (1, 0).
+  static Frame turn(double degrees, Vector3 axis = {0, 0, 1}) { return rotation(-degrees, axis); }
 
   Vector3 applyToPoint(Vector3 p) const { return right * p.x + heading * p.y + up * p.z + position; }
   Vector3 applyToVector(Vector3 v) const { return right * v.x + heading * v.y + up * v.z; }
@@ -45,7 +54,10 @@ struct Frame {
   void setUp(Vector3 u);
   void setRight(Vector3 r);
   void setSize(Vector3 s);
-  void rotateDeg(double degrees) { *this = *this * rotation(degrees, {0, 0, 1}); }
+  // Turns about the local z axis by Deco's sign (turn); with a point, about the line through
+  // that point along axis (default z) in parent coordinates, by the same sign for any axis, so
+  // rotateDeg(a, point) and rotateDeg(a, point, {0, 0, 1}) agree with rotateDeg(a) about z.
+  void rotateDeg(double degrees) { *this = *this * turn(degrees); }
   void rotateDeg(double degrees, Vector3 point, Vector3 axis = {0, 0, 1});
   void rotatePitch(double degrees) { *this = *this * rotation(degrees, {1, 0, 0}); }
   void rotateYaw(double degrees) { rotateDeg(degrees); }

@@ -114,7 +114,7 @@ std::string number(double v) {
 }
 
 Frame mirror() { return affine2(-1, 0, 0, 1, 0, 0); }
-Frame rotation(double degrees) { return Frame::rotation(degrees, {0, 0, 1}); }
+Frame rotation(double degrees) { return Frame::turn(degrees); }  // rotateDeg's sign
 Frame scaling(double s) { return Frame::scaling({s, s, s}); }
 
 std::array<Vector2, 4> corners(const Bounds2& b) {

@@ -134,13 +134,14 @@ TEST_F(Fill, TranslatePlacesAMarkerOnItsPixel) {
   EXPECT_NEAR(total, 1, 2.0 / 255) << "the marker spreads beyond its pixel";
 }
 
-// The scene is y-down: rotate(90) turns +x towards +y on screen; scale multiplies the offset.
+// The scene is y-down: rotate(90) turns +x towards -y (Deco's sign, clockwise with y up), that is
+// up on screen; scale multiplies the offset.
 TEST_F(Fill, RotateAndScaleMoveTheMarkerAsInAYDownScene) {
   write("rot.js", placeAt("RenderAPI.translate(10.5, 10.5); RenderAPI.rotate(90); RenderAPI.translateRel(6, 0)"));
   ASSERT_EQ(deco("fill rot.js --pattern white.png --size 21x21 -o out.png").exitCode, 0);
   Peak p = brightest(read("out.png"));
   EXPECT_EQ(p.x, 10);
-  EXPECT_EQ(p.y, 16);
+  EXPECT_EQ(p.y, 4);
   write("scale.js", placeAt("RenderAPI.translate(2, 3); RenderAPI.scale(2); RenderAPI.translateRel(3, 4)"));
   ASSERT_EQ(deco("fill scale.js --pattern white2.png --size 21x21 -o out.png").exitCode, 0);
   Image out = read("out.png");

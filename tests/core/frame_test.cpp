@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -58,42 +59,88 @@ TEST(Frame, AdvanceAndTranslate) {
   EXPECT_EQ(f.position, (Vector3{1, 4.5, 3}));
 }
 
-TEST(Frame, RotateDegTurnsCounterClockwise) {
+TEST(Frame, RotateDegTurnsFromPlusYTowardsPlusX) {
+  // Deco's sign, as the shipped Flash tools expect: the heading (0, 1) turns to (sin a, cos a).
   Frame f;
   f.rotateDeg(90);
-  EXPECT_VEC3_NEAR(f.heading, -1, 0, 0);
-  EXPECT_VEC3_NEAR(f.right, 0, 1, 0);
+  EXPECT_VEC3_NEAR(f.heading, 1, 0, 0);
+  EXPECT_VEC3_NEAR(f.right, 0, -1, 0);
   EXPECT_VEC3_NEAR(f.up, 0, 0, 1);
   f.advance(3);
-  EXPECT_VEC3_NEAR(f.position, -3, 0, 0);
+  EXPECT_VEC3_NEAR(f.position, 3, 0, 0);
   f.rotateDeg(-30);  // now 60° from +y
-  EXPECT_VEC3_NEAR(f.heading, -kHalfSqrt3, 0.5, 0);
+  EXPECT_VEC3_NEAR(f.heading, kHalfSqrt3, 0.5, 0);
+  for (double a : {-170.0, -45.0, 10.0, 30.0, 135.0, 400.0}) {
+    SCOPED_TRACE(a);
+    Frame g;
+    g.rotateDeg(a);
+    double r = a * std::numbers::pi / 180;
+    EXPECT_VEC3_NEAR(g.heading, std::sin(r), std::cos(r), 0);
+  }
+}
+
+TEST(Frame, RotateDegByAtan2OfXAndYHeadsAlongTheDirection) {
+  // The shipped tools' idiom: rotateDeg(atan2(dir.x, dir.y) in degrees) turns the heading (0, 1)
+  // onto dir, in every quadrant.
+  for (Vector3 dir : {Vector3{3, 4, 0}, Vector3{-3, 4, 0}, Vector3{-3, -4, 0}, Vector3{3, -4, 0}, Vector3{0, -2, 0}}) {
+    SCOPED_TRACE(std::to_string(dir.x) + ", " + std::to_string(dir.y));
+    Frame f;
+    f.rotateDeg(std::atan2(dir.x, dir.y) * 180 / std::numbers::pi);
+    Vector3 d = dir.normalized();
+    EXPECT_VEC3_NEAR(f.heading, d.x, d.y, 0);
+  }
 }
 
 TEST(Frame, RotateDegAboutAPointIsInParentCoordinates) {
   Frame f;
   f.setPosition({3, 1, 0});
-  f.rotateDeg(90);  // local: heading (-1, 0, 0)
-  // A quarter turn about (1, 1): the offset (2, 0) becomes (0, 2).
+  f.rotateDeg(90);  // local: heading (1, 0, 0)
+  // A quarter turn about (1, 1), clockwise: the offset (2, 0) becomes (0, -2).
   f.rotateDeg(90, {1, 1, 0});
-  EXPECT_VEC3_NEAR(f.position, 1, 3, 0);
+  EXPECT_VEC3_NEAR(f.position, 1, -1, 0);
   EXPECT_VEC3_NEAR(f.heading, 0, -1, 0);
   EXPECT_VEC3_NEAR(f.right, -1, 0, 0);
-  // About the x axis through (0, 0, 1): (1, 3, 0) has offset (0, 3, -1), which becomes (0, 1, 3).
+  // About the x axis through (0, 0, 1), clockwise seen from +x: (1, -1, 0) has offset
+  // (0, -1, -1), which becomes (0, -1, 1).
   f.rotateDeg(90, {0, 0, 1}, {2, 0, 0});
-  EXPECT_VEC3_NEAR(f.position, 1, 1, 4);
-  EXPECT_VEC3_NEAR(f.heading, 0, 0, -1);
-  EXPECT_VEC3_NEAR(f.up, 0, -1, 0);
+  EXPECT_VEC3_NEAR(f.position, 1, -1, 2);
+  EXPECT_VEC3_NEAR(f.heading, 0, 0, 1);
+  EXPECT_VEC3_NEAR(f.up, 0, 1, 0);
+}
+
+TEST(Frame, RotateDegAboutAPointAgreesWithTheTwoDimensionalTurn) {
+  // rotateDeg(a, own position) and rotateDeg(a, own position, z) turn a frame whose up is z and
+  // whose right and heading are equally long as rotateDeg(a) does.
+  Frame local;
+  local.setPosition({2, -1, 0});
+  local.setSize({2, 2, 3});
+  Frame aboutPoint = local, aboutAxis = local;
+  local.rotateDeg(40);
+  aboutPoint.rotateDeg(40, {2, -1, 0});
+  aboutAxis.rotateDeg(40, {2, -1, 0}, {0, 0, 1});
+  for (const Frame* g : {&aboutPoint, &aboutAxis}) {
+    EXPECT_VEC3_NEAR(g->heading, local.heading.x, local.heading.y, local.heading.z);
+    EXPECT_VEC3_NEAR(g->right, local.right.x, local.right.y, local.right.z);
+    EXPECT_VEC3_NEAR(g->position, 2, -1, 0);
+  }
+}
+
+TEST(Frame, TurnIsClockwiseSeenFromTheAxisTipAndRotationCounterClockwise) {
+  EXPECT_VEC3_NEAR(Frame::turn(90).applyToVector({0, 1, 0}), 1, 0, 0);
+  EXPECT_VEC3_NEAR(Frame::turn(90, {1, 0, 0}).applyToVector({0, 1, 0}), 0, 0, -1);
+  EXPECT_VEC3_NEAR(Frame::rotation(90, {0, 0, 1}).applyToVector({0, 1, 0}), -1, 0, 0);
+  EXPECT_VEC3_NEAR(Frame::rotation(90, {1, 0, 0}).applyToVector({0, 1, 0}), 0, 0, 1);
 }
 
 TEST(Frame, PitchYawRollAxes) {
+  // The aviation turns: yaw to the right, pitch the heading up, roll the right axis down.
   Frame pitch, yaw, roll;
   pitch.rotatePitch(90);  // about local x: heading y → z, up z → -y
   EXPECT_VEC3_NEAR(pitch.right, 1, 0, 0);
   EXPECT_VEC3_NEAR(pitch.heading, 0, 0, 1);
   EXPECT_VEC3_NEAR(pitch.up, 0, -1, 0);
   yaw.rotateYaw(90);  // about local z, as rotateDeg
-  EXPECT_VEC3_NEAR(yaw.heading, -1, 0, 0);
+  EXPECT_VEC3_NEAR(yaw.heading, 1, 0, 0);
   EXPECT_VEC3_NEAR(yaw.up, 0, 0, 1);
   roll.rotateRoll(90);  // about local y: up z → x, right x → -z
   EXPECT_VEC3_NEAR(roll.heading, 0, 1, 0);
@@ -101,8 +148,8 @@ TEST(Frame, PitchYawRollAxes) {
   EXPECT_VEC3_NEAR(roll.right, 0, 0, -1);
   // Local: after the pitch, yawing turns about the new up (0, -1, 0).
   pitch.rotateYaw(90);
-  EXPECT_VEC3_NEAR(pitch.heading, -1, 0, 0);
-  EXPECT_VEC3_NEAR(pitch.right, 0, 0, 1);
+  EXPECT_VEC3_NEAR(pitch.heading, 1, 0, 0);
+  EXPECT_VEC3_NEAR(pitch.right, 0, 0, -1);
   EXPECT_VEC3_NEAR(pitch.up, 0, -1, 0);
 }
 
@@ -129,7 +176,7 @@ TEST(Frame, SetHeadingUpRightKeepAnOrthonormalRightHandedBasis) {
 
 TEST(Frame, SetHeadingWorkedExamples) {
   Frame f;
-  f.setHeading({1, 0, 0});  // in the plane: a quarter turn clockwise, up stays
+  f.setHeading({1, 0, 0});  // in the plane: a quarter turn clockwise (rotateDeg(90)), up stays
   EXPECT_VEC3_NEAR(f.right, 0, -1, 0);
   EXPECT_VEC3_NEAR(f.up, 0, 0, 1);
   Frame g;
@@ -142,7 +189,7 @@ TEST(Frame, SetHeadingWorkedExamples) {
   EXPECT_VEC3_NEAR(h.heading, 0, 0, -1);
   EXPECT_VEC3_NEAR(h.right, 1, 0, 0);
   Frame r;
-  r.setRight({0, 1, 0});  // in the plane: the same as rotateDeg(90)
+  r.setRight({0, 1, 0});  // in the plane: the same as rotateDeg(-90)
   EXPECT_VEC3_NEAR(r.heading, -1, 0, 0);
   EXPECT_VEC3_NEAR(r.up, 0, 0, 1);
 }
@@ -164,8 +211,8 @@ TEST(Frame, SetSize) {
   Frame f;
   f.rotateDeg(90);
   f.setSize({2, 3, 4});
-  EXPECT_VEC3_NEAR(f.right, 0, 2, 0);
-  EXPECT_VEC3_NEAR(f.heading, -3, 0, 0);
+  EXPECT_VEC3_NEAR(f.right, 0, -2, 0);
+  EXPECT_VEC3_NEAR(f.heading, 3, 0, 0);
   EXPECT_VEC3_NEAR(f.up, 0, 0, 4);
   f.setSize({0, 0, 0});
   EXPECT_EQ(f.determinant(), 0);
@@ -213,10 +260,10 @@ TEST(Frame, Inverse) {
   f.translate({1, 2, 3});
   f.rotateDeg(90);
   Frame i = f.inverse();
-  EXPECT_VEC3_NEAR(i.right, 0, -1, 0);
-  EXPECT_VEC3_NEAR(i.heading, 1, 0, 0);
+  EXPECT_VEC3_NEAR(i.right, 0, 1, 0);
+  EXPECT_VEC3_NEAR(i.heading, -1, 0, 0);
   EXPECT_VEC3_NEAR(i.up, 0, 0, 1);
-  EXPECT_VEC3_NEAR(i.position, -2, 1, -3);
+  EXPECT_VEC3_NEAR(i.position, 2, -1, -3);
   Frame one = f * i;
   EXPECT_VEC3_NEAR(one.right, 1, 0, 0);
   EXPECT_VEC3_NEAR(one.heading, 0, 1, 0);

@@ -178,7 +178,7 @@ TEST_F(Geometry, FramesApplyToWhatIsAddedAfterwards) {
       "g.addPoint();\n"
       "var f = new Frame2(); f.setPosition(10, 0);\n"
       "g.setFrame(f); g.addPoint();\n"
-      "g.pushFrame(); var r = new Frame2(); r.rotateDeg(90); g.multFrame(r); g.addLineStrip(new Vector2(0, 0), new Vector2(1, 0));\n"
+      "g.pushFrame(); var r = new Frame2(); r.rotateDeg(-90); g.multFrame(r); g.addLineStrip(new Vector2(0, 0), new Vector2(1, 0));\n"
       "g.popFrame(); g.addPoint(new Vector2(0, 1));\n"
       "g.setFrame(new Frame2()); g.addPoint(new Vector2(0, 5));\n");
   EXPECT_EQ(eval("String(g.getValue(kGetBoundingBox))"), "(0, 0),(10, 5)");

@@ -277,7 +277,7 @@ test("vector-like arguments may be any dimension", () => {
   near(parts(f.position()), [7, 8, 0], 0, "setPosition(x, y)");
   near(parts(new Frame3().applyToPoint(1, 2, 3)), [1, 2, 3], 0, "applyToPoint(x, y, z)");
   const g = new Frame3().rotateDeg(90, new Vector2(1, 0));
-  near(parts(g.position()), [1, -1, 0], 1e-15, "rotateDeg(angle, Vector2)");
+  near(parts(g.position()), [1, 1, 0], 1e-15, "rotateDeg(angle, Vector2)");
 });
 
 test("frame operators: frame * frame, frame * vector, ==", () => {
@@ -287,8 +287,8 @@ test("frame operators: frame * frame, frame * vector, ==", () => {
   assert.ok(ab instanceof Frame2 && ab !== a && ab !== b);
   assert.ok(ab.__eq(a.multiply(b)));
   near(parts(ab.position()), [1, 0], 1e-15, "a * b");
-  near(parts(b.__mul(a).position()), [0, 1], 1e-15, "b * a");
-  near(parts(ab.__mul(new Vector2(1, 0))), [1, 1], 1e-15, "(a * b) * point");
+  near(parts(b.__mul(a).position()), [0, -1], 1e-15, "b * a");
+  near(parts(ab.__mul(new Vector2(1, 0))), [1, -1], 1e-15, "(a * b) * point");
   assert.deepEqual(parts(a.position()), [1, 0], "operands are not mutated");
   assert.equal(a.__eq(new Frame3().translate(1, 0, 0)), true, "Frame2 and Frame3 compare by value");
   assert.equal(a.__eq(b), false);

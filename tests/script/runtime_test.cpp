@@ -81,9 +81,9 @@ TEST_F(ScriptOperators, FrameTimesFrameIsTheMatrixProduct) {
       "var c = a * b;");
   EXPECT_EQ(eval("c == a.multiply(b)"), "true");
   EXPECT_EQ(eval("c == b * a"), "false");
-  // apply b (rotate (1, 0) to (0, 1)), then a (move by (1, 0))
+  // apply b (rotate (1, 0) to (0, -1)), then a (move by (1, 0))
   EXPECT_NEAR(number("c.applyToPoint(1, 0).x"), 1, 1e-12);
-  EXPECT_NEAR(number("c.applyToPoint(1, 0).y"), 1, 1e-12);
+  EXPECT_NEAR(number("c.applyToPoint(1, 0).y"), -1, 1e-12);
   EXPECT_EQ(eval("String((a * new Vector2(2, 3)))"), "(3, 3)");  // frame * vector applies it
 }
 

@@ -292,7 +292,7 @@
     return l > 0 ? new f.__Vector(x / l, y / l, z / l) : new f.__Vector(x, y, z);
   }
 
-  // rotateDeg(degrees, point[, axis]): f = T(point) * R(degrees, axis) * T(-point) * f.
+  // f = T(point) * R(degrees, axis) * T(-point) * f, R by the right-hand rule.
   function rotateAbout(f, degrees, point, axis) {
     read(point);
     const x = arg[0], y = arg[1], z = arg[2];
@@ -426,16 +426,18 @@
     },
 
     // rotateDeg(angle) turns about the local z axis; rotateDeg(angle, point[, axis]) rotates in
-    // parent coordinates about the line through point along axis (default (0, 0, 1)).
+    // parent coordinates about the line through point along axis (default (0, 0, 1)). Deco's
+    // sign (Frame::turn): clockwise seen from the axis's tip, so the heading (0, 1) turns to
+    // (sin a, cos a); the rotations below are the right-hand rule's, hence the negated angle.
     rotateDeg(degrees, point, axis) {
-      if (point === undefined) return turnZ(this, degrees);
-      return rotateAbout(this, degrees, point, axis);
+      if (point === undefined) return turnZ(this, -degrees);
+      return rotateAbout(this, -degrees, point, axis);
     },
     rotatePitch(degrees) {
       return turnX(this, degrees);
     },
     rotateYaw(degrees) {
-      return turnZ(this, degrees);
+      return turnZ(this, -degrees);
     },
     rotateRoll(degrees) {
       return turnY(this, degrees);

@@ -317,6 +317,9 @@
     var s = arguments.length === 1 && !isObject(a) ? [+a, +a, +a] : vec3(a, b, c, 1);
     emitMatrix(s[0], 0, 0, 0, s[1], 0, 0, 0, s[2], 0, 0, 0, "scale");
   };
+  // rotate(degrees[, ax, ay, az]): Frame.rotateDeg's sign about any axis (default z): clockwise
+  // seen from the axis's tip, the heading (0, 1) turning to (sin a, cos a); the matrix below is
+  // the right-hand rule's, hence the negated angle.
   proto.rotate = function (degrees, ax, ay, az) {
     if (this.__sink !== head[2]) select(this.__sink);
     var x = 0, y = 0, z = 1;
@@ -324,7 +327,7 @@
     var l = Math.sqrt(x * x + y * y + z * z);
     if (!(l > 0)) throw new TypeError("RenderAPI.rotate: the axis is zero or not a number");
     x /= l; y /= l; z /= l;
-    var r = +degrees * degreesToRadians, co = Math.cos(r), si = Math.sin(r), t = 1 - co;
+    var r = -degrees * degreesToRadians, co = Math.cos(r), si = Math.sin(r), t = 1 - co;
     emitMatrix(t * x * x + co, t * x * y + si * z, t * x * z - si * y,
                t * x * y - si * z, t * y * y + co, t * y * z + si * x,
                t * x * z + si * y, t * y * z - si * x, t * z * z + co, 0, 0, 0, "rotate");
