@@ -590,9 +590,9 @@ interface DecoRenderAPI {
   Color(kind: DecoConstant, r: number, g: number, b: number, alpha?: number): void;
   /** Sets the stroke or fill colour from a vector's x, y, z. */
   Color(kind: DecoConstant, rgb: DecoPoint, alpha?: number): void;
-  /** Sets the fill colour (Color without a kind). */
-  Color(r: number, g: number, b: number): void;
-  /** Sets the fill colour from a vector's x, y, z. */
+  /** Sets the stroke and the fill colour (Color without a kind). Four numbers are (kind, r, g, b) when the first is kStrokeColor or kFillColor (0 or 1), else (r, g, b, alpha). */
+  Color(r: number, g: number, b: number, alpha?: number): void;
+  /** Sets the stroke and the fill colour from a vector's x, y, z. */
   Color(rgb: DecoPoint, alpha?: number): void;
   /** The stroke width in output pixels (not scaled by transforms). */
   lineWidth(width: number): void;
@@ -953,7 +953,7 @@ declare class Geometry {
   addPolygon(points: Array<DecoPoint | Frame2 | Frame3>, count?: number): void;
   /** A point at the origin, or at `v`. */
   addPoint(v?: DecoPoint | Frame2 | Frame3): void;
-  /** Records a colour change: (kind, r, g, b[, a]), (kind, vector[, a]) or (vector) for the fill; components 0…1. */
+  /** Colours the whole geometry — the primitives already in it and those added later — with the stroke or fill colour (kind), or both (vector without a kind); the last setColor of a kind wins; components 0…1. */
   setColor(kind: DecoConstant, r: number, g: number, b: number, a?: number): void;
   setColor(kind: DecoConstant, rgb: DecoPoint, a?: number): void;
   setColor(rgb: DecoPoint, a?: number): void;

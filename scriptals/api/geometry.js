@@ -4,7 +4,8 @@
 // each cell is one of the `cells` below, drawn around its own origin. Conventions to notice:
 //   - the add* methods take the same arguments as the RenderAPI primitives (Line → addLineStrip,
 //     Bezier → addBezier, Arc → addArc, Circle → addCircle, Polygon → addPolygon, Point →
-//     addPoint); setColor(kind, r, g, b[, a]) is RenderAPI.Color, recorded in sequence;
+//     addPoint); setColor(kind, r, g, b[, a]) colours the whole geometry, what it holds and what
+//     is added later (a geometry has one stroke and one fill colour; see geometry-color.js);
 //   - setFrame / multFrame / pushFrame / popFrame set the frame of the primitives added *after*
 //     them; applyFrame(frame) moves everything added so far;
 //   - new Geometry(other) is a deep copy: changing the copy leaves the original alone;
@@ -53,11 +54,12 @@ circles.addCircle(squashed, 1)
 var tiles = new Geometry()                                    // addPolygon and setColor
 tiles.setColor(kFillColor, 0.95, 0.6, 0.2)
 tiles.addPolygon([v(-1, -1), v(0, -1), v(-0.5, 0)])
-tiles.setColor(kFillColor, new Vector3(0.3, 0.6, 0.9), 0.7)
-tiles.setColor(kStrokeColor, 0.1, 0.2, 0.5)
+var hexTile = new Geometry()                                  // a second colour: a second geometry
 var hexagon = []
 for (var i = 0; i < 6; i++) hexagon.push(v(0.3 + 0.6 * Math.cos(i * Math.PI / 3), 0.3 + 0.6 * Math.sin(i * Math.PI / 3)))
-tiles.addPolygon(hexagon.concat([v(5, 5)]), 6)                // only the first 6 points
+hexTile.addPolygon(hexagon.concat([v(5, 5)]), 6)              // only the first 6 points
+hexTile.setColor(kFillColor, new Vector3(0.3, 0.6, 0.9), 0.7)   // colours set after the polygon apply too
+hexTile.setColor(kStrokeColor, 0.1, 0.2, 0.5)
 
 var dots = new Geometry()                                     // addPoint(), addPoint(v)
 dots.addPoint()
@@ -79,7 +81,7 @@ petals.addCircle(0.2)
 
 var copy = new Geometry(strips)                               // a deep copy, moved and recoloured
 copy.applyFrame(frameAt(0.2, 0.1, -20))
-copy.setColor(kStrokeColor, 0.8, 0.2, 0.2)                    // applies to what the copy adds next
+copy.setColor(kStrokeColor, 0.8, 0.2, 0.2)                    // all of the copy; the original keeps its ink
 copy.addCircle(v(0.2, 0.1), 0.15)
 
 // Row 3: rendering modes, measures, files.
@@ -104,7 +106,7 @@ var cells = [
   function (api) { ink(api, 0.2, 0.3, 0.7); curves.render(api) },
   function (api) { ink(api, 0.2, 0.3, 0.7); arcs.render(api) },
   function (api) { ink(api, 0.2, 0.3, 0.7); circles.render(api) },
-  function (api) { ink(api, 0.2, 0.3, 0.7); tiles.render(api) },
+  function (api) { ink(api, 0.2, 0.3, 0.7); tiles.render(api); hexTile.render(api) },
   function (api) { api.Color(kStrokeColor, 0.8, 0.3, 0.1); api.lineWidth(6); dots.render(api) },
   function (api) { ink(api, 0.5, 0.1, 0.3); petals.render(api) },
   function (api) { ink(api, 0.2, 0.3, 0.7); strips.render(api); copy.render(api) },

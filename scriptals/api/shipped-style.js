@@ -11,7 +11,8 @@
 //     setParameter(kIncrementalRender, 1) (nothing here changes once drawn);
 //   - frameA * frameB, the matrix product (the leaf's frame relative to the vine's);
 //   - RenderAPI rotate(degrees, 0, 0, 1), scale(sx, sy), translateRel(x, y), and
-//     Color(r, g, b) without a kind, which sets the fill colour.
+//     Color(r, g, b) without a kind, which sets the stroke and the fill colour (the leaves and
+//     petals set it first, then a darker stroke; the flowers' centres keep it for both).
 // Pass --y-down when running it, so that the stage is drawn the way Flash shows it.
 //
 // Run: deco run scriptals/api/shipped-style.js --y-down --steps 34 -o shipped-style.png
@@ -43,9 +44,9 @@ function Leaf(frame, hue) {
   this.hue = hue
 }
 Leaf.prototype.render = function (api) {
-  api.Color(kStrokeColor, 0.15, 0.3, 0.05)
+  api.Color(0.3 + 0.2 * this.hue, 0.6, 0.15)   // Color(r, g, b): the stroke and the fill
+  api.Color(kStrokeColor, 0.15, 0.3, 0.05)       // then a darker outline
   api.lineWidth(1)
-  api.Color(0.3 + 0.2 * this.hue, 0.6, 0.15)   // Color(r, g, b): the fill
   api.translateRel(0, 14)
   api.scale(6, 14)
   api.Circle()
@@ -54,9 +55,9 @@ Leaf.prototype.render = function (api) {
 // Flower: petals turned with rotate(angle, 0, 0, 1).
 function Flower(frame) { this.frame = frame }
 Flower.prototype.render = function (api) {
+  api.Color(0.95, 0.5, 0.6)
   api.Color(kStrokeColor, 0.5, 0.1, 0.2)
   api.lineWidth(1)
-  api.Color(0.95, 0.5, 0.6)
   for (var i = 0; i < 7; i++) {
     api.rotate(-360 / 7, 0, 0, 1)
     api.pushMatrix()
@@ -65,7 +66,7 @@ Flower.prototype.render = function (api) {
     api.Circle()
     api.popMatrix()
   }
-  api.Color(1, 0.85, 0.3)
+  api.Color(1, 0.85, 0.3)                      // the centre: one colour, no darker outline
   api.Circle(6)
 }
 

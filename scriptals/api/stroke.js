@@ -24,14 +24,13 @@
 Engine.setSceneBBox(0, 800, 0, 520)
 Engine.addEnvironment("Stroke")
 
-// The art in its own units: ten diamonds in a band x ∈ [0, 10], y ∈ [-1, 1], and a centre line.
+// The art in its own units: ten diamonds in a band x ∈ [0, 10], y ∈ [-1, 1], and a centre line,
+// in the geometry's one stroke and one fill colour (setColor colours all of it).
 var band = new Geometry()
-for (var i = 0; i < 10; i++) {
-  band.setColor(kStrokeColor, 0.3, 0.1, 0.05)
-  band.setColor(kFillColor, i % 2 ? 0.95 : 0.85, i % 2 ? 0.6 : 0.25, 0.1)
+band.setColor(kStrokeColor, 0.3, 0.1, 0.05)
+band.setColor(kFillColor, 0.9, 0.45, 0.1)
+for (var i = 0; i < 10; i++)
   band.addPolygon([new Vector2(i, 0), new Vector2(i + 0.5, -1), new Vector2(i + 1, 0), new Vector2(i + 0.5, 1)])
-}
-band.setColor(kStrokeColor, 0, 0, 0)
 band.addLineStrip([new Vector2(0, 0), new Vector2(10, 0)])
 
 // A leaf pointing along +x: its outline (a polygon) and its midrib.

@@ -25,6 +25,8 @@ RenderAPI.setParameter(kDecoHandleFlag, 1);
 const stroke = Engine.addEnvironment("Stroke") as DecoEnvironment & DecoStrokeMethods;
 const art = new Geometry();
 art.addPolygon([new Vector2(0, -1), new Vector2(4, -1), new Vector2(4, 1), new Vector2(0, 1)]);
+art.setColor(new Vector3(0.2, 0.5, 0.2));                 // the whole art: stroke and fill
+RenderAPI.Color(0.3, 0.6, 0.2, 0.5);                        // no kind: stroke and fill, with alpha
 stroke.setPath([new Vector2(0, 0), new Vector3(50, 20, 0), new Vector2(100, 0)], 0.5);
 stroke.setArt(art);
 stroke.setWidth([new Vector2(0, 2), new Vector2(0.5, 12), new Vector2(1, 2)]);

@@ -61,7 +61,7 @@ TEST_F(Geometry, EachAddMethodRecordsItsPrimitive) {
   EXPECT_EQ(count(Op::Circle), 4u);
   EXPECT_EQ(count(Op::Polygon), 2u);
   EXPECT_EQ(count(Op::Point), 2u);
-  EXPECT_EQ(count(Op::Color), 3u);
+  EXPECT_EQ(count(Op::Color), 2u);  // one a kind: setColor colours the whole geometry, the last call wins
   EXPECT_EQ(count(Op::PushMatrix), count(Op::PopMatrix));
 }
 

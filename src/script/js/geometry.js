@@ -10,8 +10,11 @@
 //   rendered. setFrame / multFrame / pushFrame / popFrame set the frame of the primitives
 //   added afterwards (setFrame replaces it, multFrame multiplies it on the right); applyFrame
 //   transforms everything added so far.
-// - setColor records a colour change at that point, as RenderAPI.Color does; it stays set in
-//   the API after render, like any Color call.
+// - setColor(kind, …) colours the whole geometry: every primitive in it is drawn with that
+//   stroke or fill colour — those added or loaded before the call (an SVG's own colours
+//   included) and those added after it; the last setColor of a kind wins, and setColor(vector)
+//   sets both. A kind never set keeps the primitives' own colours. The colours stay set in the
+//   API after render, like any Color call.
 // - render(api, flag): with a truthy flag (kRenderGeometryBBox = 1, or the `1` that a module's
 //   render receives from an environment) it renders only the bounding box, as one polygon.
 // - Measures use the flattened outline (env/geometry_outline.h, tolerance 1e-7 of the
@@ -62,6 +65,7 @@
 
   function Geometry(other) {
     this.__calls = [];       // the primitives, CommandList encoding
+    this.__colors = [null, null];  // setColor's [r, g, b, a] by kind (kStrokeColor 0, kFillColor 1), or null
     this.__frame = new Frame3();  // the frame of primitives added next
     this.__frames = [];      // pushFrame's stack
     this.__open = false;     // __calls ends inside a PushMatrix/MultMatrix(__frame) group
@@ -73,6 +77,7 @@
     if (other !== undefined) {
       if (!(other instanceof Geometry)) throw new TypeError("new Geometry(other): other is not a Geometry");
       this.__calls = other.__calls.slice();
+      this.__colors = other.__colors.slice();
       this.__frame = new Frame3(other.__frame);
       this.__frames = other.__frames.map(function (f) { return new Frame3(f); });
       this.__open = other.__open;
@@ -102,9 +107,24 @@
     this.__version++;
     this.__cache = null;
   };
-  // The calls as a closed stream (every group popped).
-  proto.__stream = function () {
+  // The calls as a closed stream (every group popped), as added.
+  proto.__closed = function () {
     return this.__open ? this.__calls.concat([OP_POP]) : this.__calls;
+  };
+  // What is drawn: the closed stream in setColor's colours — each colour set leads, and the
+  // primitives' own Color calls of that kind are left out.
+  proto.__stream = function () {
+    var calls = this.__closed(), colors = this.__colors;
+    if (colors[kStrokeColor] === null && colors[kFillColor] === null) return calls;
+    var out = [];
+    for (var kind = 0; kind < 2; kind++)
+      if (colors[kind] !== null) out.push(OP_COLOR, kind, colors[kind][0], colors[kind][1], colors[kind][2], colors[kind][3]);
+    for (var i = 0, n; i < calls.length; i += n) {
+      n = callLength(calls, i);
+      if (calls[i] === OP_COLOR && colors[calls[i + 1]] !== null) continue;
+      for (var k = 0; k < n; k++) out.push(calls[i + k]);
+    }
+    return out;
   };
 
   proto.addLineStrip = function (a, b) {
@@ -172,18 +192,19 @@
     this.__add(finite([OP_POINT].concat(p), "addPoint"));
   };
 
-  // setColor(kind, r, g, b[, a]), setColor(kind, vector[, a]), setColor(vector) (the fill).
+  // setColor(kind, r, g, b[, a]), setColor(kind, vector[, a]); setColor(vector[, a]) sets the
+  // stroke and the fill.
   proto.setColor = function (a, b, c, d, e) {
-    var kind = kFillColor, rgb, alpha = 1;
+    var kinds = [kStrokeColor, kFillColor], rgb, alpha = 1;
     if (isVector(a)) { rgb = [a.x, a.y, a.z]; if (b !== undefined) alpha = +b; }
-    else if (isVector(b)) { kind = __decoConstant(a, "Geometry.setColor"); rgb = [b.x, b.y, b.z]; if (c !== undefined) alpha = +c; }
-    else if (arguments.length >= 4) { kind = __decoConstant(a, "Geometry.setColor"); rgb = [b, c, d]; if (e !== undefined) alpha = +e; }
-    else throw new TypeError("Geometry.setColor takes (kind, r, g, b[, a]), (kind, vector) or (vector)");
-    if (kind !== kStrokeColor && kind !== kFillColor)
+    else if (isVector(b)) { kinds = [__decoConstant(a, "Geometry.setColor")]; rgb = [b.x, b.y, b.z]; if (c !== undefined) alpha = +c; }
+    else if (arguments.length >= 4) { kinds = [__decoConstant(a, "Geometry.setColor")]; rgb = [b, c, d]; if (e !== undefined) alpha = +e; }
+    else throw new TypeError("Geometry.setColor takes (kind, r, g, b[, a]), (kind, vector[, a]) or (vector[, a])");
+    if (kinds[0] !== kStrokeColor && kinds[0] !== kFillColor)
       throw new TypeError("Geometry.setColor: the kind must be kStrokeColor or kFillColor");
-    var color = finite([OP_COLOR, kind, +rgb[0], +rgb[1], +rgb[2], alpha], "setColor");
+    var color = finite([+rgb[0], +rgb[1], +rgb[2], alpha], "setColor");
     if (color === null) return;
-    this.__calls.push.apply(this.__calls, color);
+    for (var i = 0; i < kinds.length; i++) this.__colors[kinds[i]] = color;
     this.__changed();
   };
 
@@ -210,7 +231,7 @@
     var f = requireFrame(frame, "applyFrame");
     // A dropped frame drops what it transforms.
     this.__calls = finite(frameNumbers(f), "applyFrame") === null ? [] :
-      [OP_PUSH, OP_MULT].concat(frameNumbers(f), this.__stream(), [OP_POP]);
+      [OP_PUSH, OP_MULT].concat(frameNumbers(f), this.__closed(), [OP_POP]);
     this.__open = false;
     this.__dirty = true;
     this.__changed();
@@ -236,32 +257,46 @@
     return f;
   }
   function vectorOf(c, i) { return new Vector3(c[i], c[i + 1], c[i + 2]); }
+  // The length of the call at c[i], in numbers.
+  function callLength(c, i) {
+    switch (c[i]) {
+      case OP_LINE: return 7;
+      case OP_CIRCLE: return 5;
+      case OP_POINT: return 4;
+      case OP_POLYGON: return 2 + 3 * c[i + 1];
+      case OP_ARC: return 3;
+      case OP_BEZIER: return 15;
+      case OP_MULT: return 13;
+      case OP_PUSH: case OP_POP: return 1;
+      case OP_COLOR: return 6;
+      case OP_WIDTH: return 2;
+      case OP_PARAM: return 3;
+      default: throw new TypeError("Geometry: internal error: unexpected call " + c[i] + " in the recorded primitives");
+    }
+  }
   function buildProgram(c) {
     var program = [];
-    for (var i = 0; i < c.length;) {
+    for (var i = 0; i < c.length; i += callLength(c, i)) {
       switch (c[i]) {
-        case OP_LINE: program.push(["Line", c[i + 1], c[i + 2], c[i + 3], c[i + 4], c[i + 5], c[i + 6]]); i += 7; break;
-        case OP_CIRCLE: program.push(["Circle", vectorOf(c, i + 1), c[i + 4]]); i += 5; break;
-        case OP_POINT: program.push(["Point", vectorOf(c, i + 1)]); i += 4; break;
+        case OP_LINE: program.push(["Line", c[i + 1], c[i + 2], c[i + 3], c[i + 4], c[i + 5], c[i + 6]]); break;
+        case OP_CIRCLE: program.push(["Circle", vectorOf(c, i + 1), c[i + 4]]); break;
+        case OP_POINT: program.push(["Point", vectorOf(c, i + 1)]); break;
         case OP_POLYGON: {
           var pts = [];
           for (var k = 0; k < c[i + 1]; k++) pts.push(vectorOf(c, i + 2 + 3 * k));
           program.push(["Polygon", pts]);
-          i += 2 + 3 * c[i + 1];
           break;
         }
-        case OP_ARC: program.push(["Arc", c[i + 1], c[i + 2]]); i += 3; break;
+        case OP_ARC: program.push(["Arc", c[i + 1], c[i + 2]]); break;
         case OP_BEZIER:
           program.push(["Bezier", vectorOf(c, i + 1), vectorOf(c, i + 4), vectorOf(c, i + 7), vectorOf(c, i + 10), c[i + 13], c[i + 14]]);
-          i += 15;
           break;
-        case OP_MULT: program.push(["setFrame", frameOf(c, i + 1)]); i += 13; break;
-        case OP_PUSH: program.push(["pushMatrix"]); i += 1; break;
-        case OP_POP: program.push(["popMatrix"]); i += 1; break;
-        case OP_COLOR: program.push(["Color", c[i + 1], c[i + 2], c[i + 3], c[i + 4], c[i + 5]]); i += 6; break;
-        case OP_WIDTH: program.push(["lineWidth", c[i + 1]]); i += 2; break;
-        case OP_PARAM: program.push(["setParameter", c[i + 1], c[i + 2]]); i += 3; break;
-        default: throw new TypeError("Geometry: internal error: unexpected call " + c[i] + " in the recorded primitives");
+        case OP_MULT: program.push(["setFrame", frameOf(c, i + 1)]); break;
+        case OP_PUSH: program.push(["pushMatrix"]); break;
+        case OP_POP: program.push(["popMatrix"]); break;
+        case OP_COLOR: program.push(["Color", c[i + 1], c[i + 2], c[i + 3], c[i + 4], c[i + 5]]); break;
+        case OP_WIDTH: program.push(["lineWidth", c[i + 1]]); break;
+        case OP_PARAM: program.push(["setParameter", c[i + 1], c[i + 2]]); break;
       }
     }
     return program;
@@ -387,6 +422,7 @@
   // Replaces the content by recorded calls (a host handing over a shape).
   proto.__replaceCalls = function (calls) {
     this.__calls = Array.prototype.slice.call(calls);
+    this.__colors = [null, null];  // the calls carry the colours they are to be drawn in
     this.__frame = new Frame3();
     this.__frames = [];
     this.__open = this.__dirty = false;

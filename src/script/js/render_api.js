@@ -357,21 +357,30 @@
     pop();
   };
 
-  // Style: Color(kind, r, g, b[, a]), Color(kind, vector[, a]), Color(r, g, b), Color(vector).
+  // Style: Color(kind, r, g, b[, a]) and Color(kind, vector[, a]) set that colour; without a
+  // kind, Color(r, g, b[, a]) and Color(vector[, a]) set the stroke and the fill colour (the
+  // shipped vine draws its stems with Color(r, g, b), then Line). Four numbers are (kind, r, g, b)
+  // when the first is kStrokeColor or kFillColor (0 or 1), else (r, g, b, a).
   proto.Color = function (a, b, c, d, e) {
     if (this.__sink !== head[2]) select(this.__sink);
-    var kind = 1, r, g, bl, al = 1;
-    if (isObject(a)) { r = a.x; g = a.y; bl = a.z; if (b !== undefined) al = +b; }
+    var n = arguments.length, both = false, kind, r, g, bl, al = 1;
+    if (isObject(a)) { both = true; r = a.x; g = a.y; bl = a.z; if (b !== undefined) al = +b; }
     else if (isObject(b)) { kind = +a; r = b.x; g = b.y; bl = b.z; if (c !== undefined) al = +c; }
-    else if (arguments.length === 3) { r = a; g = b; bl = c; }
-    else { kind = +a; r = b; g = c; bl = d; if (e !== undefined) al = +e; }
+    else if (n === 3 || (n === 4 && +a !== kStrokeColor && +a !== kFillColor)) {
+      both = true; r = a; g = b; bl = c; if (n === 4) al = +d;
+    } else { kind = +a; r = b; g = c; bl = d; if (e !== undefined) al = +e; }
     r = +r; g = +g; bl = +bl;
     if (!isFinite(r + g + bl + al)) return bad("Color");
-    if (kind !== 0 && kind !== 1) throw new TypeError("RenderAPI.Color: the kind must be kStrokeColor or kFillColor");
-    var i = reserve(6);
-    cmd[i] = OP_COLOR; cmd[i + 1] = kind; cmd[i + 2] = r; cmd[i + 3] = g; cmd[i + 4] = bl; cmd[i + 5] = al;
-    head[0] = i + 6;
+    if (!both && kind !== kStrokeColor && kind !== kFillColor)
+      throw new TypeError("RenderAPI.Color: the kind must be kStrokeColor or kFillColor");
+    if (both || kind === kStrokeColor) emitColor(kStrokeColor, r, g, bl, al);
+    if (both || kind === kFillColor) emitColor(kFillColor, r, g, bl, al);
   };
+  function emitColor(kind, r, g, b, a) {
+    var i = reserve(6);
+    cmd[i] = OP_COLOR; cmd[i + 1] = kind; cmd[i + 2] = r; cmd[i + 3] = g; cmd[i + 4] = b; cmd[i + 5] = a;
+    head[0] = i + 6;
+  }
   proto.lineWidth = function (w) {
     if (this.__sink !== head[2]) select(this.__sink);
     w = +w;
