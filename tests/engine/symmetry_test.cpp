@@ -216,7 +216,7 @@ TEST(Symmetry, FiniteGroups) {
       for (const Frame& b : dihedral) EXPECT_TRUE(contains(dihedral, dihedral[i] * b));
     }
   }
-  EXPECT_TRUE(near(Symmetry(k::SymmetryRotation, {4}).matrices()[1], Frame::rotation(90, {0, 0, 1})));
+  EXPECT_TRUE(near(Symmetry(k::SymmetryRotation, {4}).matrices()[1], Frame::turn(90)));
   auto line = Symmetry(k::SymmetryLineReflection, {}).matrices();
   ASSERT_EQ(line.size(), 2u);
   EXPECT_EQ(line[1].applyToPoint({2, 3, 4}), (Vector3{-2, 3, 4}));
@@ -231,7 +231,7 @@ TEST(Symmetry, FiniteGroups) {
   auto dilatation = Symmetry(k::SymmetryDilatation, {3, 2, 0.5}).matrices();
   EXPECT_EQ(dilatation[2].applyToPoint({1, 0, 0}), (Vector3{0.5, 0, 0}));
   auto spiral = Symmetry(k::SymmetryDilativeRotation, {3, 10, k::FibonacciAngleInDegrees, 1, 0.9}).matrices();
-  EXPECT_TRUE(near(spiral[2], Frame::rotation(10 + 2 * k::FibonacciAngleInDegrees, {0, 0, 1}) *
+  EXPECT_TRUE(near(spiral[2], Frame::turn(10 + 2 * k::FibonacciAngleInDegrees) *
                                   Frame::scaling({0.81, 0.81, 0.81})));
   EXPECT_EQ(Symmetry().matrices().size(), 1u);
   EXPECT_DOUBLE_EQ(k::FibonacciAngleInDegrees, 180 * (3 - std::sqrt(5.0)));
@@ -249,7 +249,7 @@ TEST(Symmetry, FramePlacesTheGroup) {
 
   auto local = Symmetry(k::SymmetryRotation, {6}, f, SymmetryPlacement::TransformToLocal).matrices();
   EXPECT_TRUE(near(local[0], f));
-  EXPECT_TRUE(near(local[1], f * Frame::rotation(60, {0, 0, 1})));
+  EXPECT_TRUE(near(local[1], f * Frame::turn(60)));
   // The placement may also come as the last number.
   auto numbered = Symmetry(k::SymmetryTranslation, {2, 1, double(k::TransformToLocal)}, f).matrices();
   EXPECT_TRUE(near(numbered[0], f));

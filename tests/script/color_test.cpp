@@ -44,9 +44,20 @@ class Colors : public ScriptTest {
     replay(scene_.frame, log);
     return log.styles;
   }
+  // Writes symbol.svg, a 10 × 10 SVG of `shapes`, and returns the JS that loads it as `symbol`.
+  std::string loadSymbol(const std::string& shapes) {
+    write("symbol.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\">" + shapes + "</svg>");
+    return "var symbol = Engine.loadGeometry(\"" + path("symbol.svg") + "\");\n";
+  }
 };
 
 const Color kRed{1, 0, 0, 1}, kGreen{0, 1, 0, 1}, kBlue{0, 0, 1, 1}, kNone{0, 0, 0, 0};
+
+// The style a primitive was drawn with: this stroke and this fill.
+void expectColors(const Style& s, Color stroke, Color fill) {
+  EXPECT_EQ(s.stroke, stroke);
+  EXPECT_EQ(s.fill, fill);
+}
 
 TEST_F(Colors, ColorWithoutAKindSetsTheStrokeAndTheFill) {
   auto styles = drawn("var red = new Vector3(1, 0, 0);",
@@ -55,14 +66,10 @@ TEST_F(Colors, ColorWithoutAKindSetsTheStrokeAndTheFill) {
                       "api.Color(red); api.Circle(2);"                   // (vector)
                       "api.Color(red, 0.25); api.Circle(3);");           // (vector, a)
   ASSERT_EQ(styles.size(), 4u);
-  EXPECT_EQ(styles[0].stroke, kGreen);
-  EXPECT_EQ(styles[0].fill, kGreen);
-  EXPECT_EQ(styles[1].stroke, (Color{0.5, 0, 1, 0.5}));
-  EXPECT_EQ(styles[1].fill, (Color{0.5, 0, 1, 0.5}));
-  EXPECT_EQ(styles[2].stroke, kRed);
-  EXPECT_EQ(styles[2].fill, kRed);
-  EXPECT_EQ(styles[3].stroke, (Color{1, 0, 0, 0.25}));
-  EXPECT_EQ(styles[3].fill, (Color{1, 0, 0, 0.25}));
+  expectColors(styles[0], kGreen, kGreen);
+  expectColors(styles[1], Color{0.5, 0, 1, 0.5}, Color{0.5, 0, 1, 0.5});
+  expectColors(styles[2], kRed, kRed);
+  expectColors(styles[3], Color{1, 0, 0, 0.25}, Color{1, 0, 0, 0.25});
 }
 
 TEST_F(Colors, ColorWithAKindSetsThatColourOnly) {
@@ -72,14 +79,10 @@ TEST_F(Colors, ColorWithAKindSetsThatColourOnly) {
                       "api.Color(kStrokeColor, 0, 1, 0, 1); api.Circle(2);"
                       "api.Color(1, 0, 0, 1); api.Circle(3);");   // four numbers, the first 0 or 1: a kind
   ASSERT_EQ(styles.size(), 4u);
-  EXPECT_EQ(styles[0].stroke, kRed);
-  EXPECT_EQ(styles[0].fill, kBlue);
-  EXPECT_EQ(styles[1].stroke, kRed);
-  EXPECT_EQ(styles[1].fill, (Color{0, 1, 0, 0.5}));
-  EXPECT_EQ(styles[2].stroke, kGreen);
-  EXPECT_EQ(styles[2].fill, (Color{0, 1, 0, 0.5}));
-  EXPECT_EQ(styles[3].stroke, kGreen);
-  EXPECT_EQ(styles[3].fill, (Color{0, 0, 1, 1}));
+  expectColors(styles[0], kRed, kBlue);
+  expectColors(styles[1], kRed, Color{0, 1, 0, 0.5});
+  expectColors(styles[2], kGreen, Color{0, 1, 0, 0.5});
+  expectColors(styles[3], kGreen, Color{0, 0, 1, 1});
 }
 
 TEST_F(Colors, SetColorRecoloursThePrimitivesAlreadyInTheGeometry) {
@@ -91,43 +94,33 @@ TEST_F(Colors, SetColorRecoloursThePrimitivesAlreadyInTheGeometry) {
                       "square.setColor(kFillColor, new Vector3(0, 0, 1));",
                       "square.render(api);");
   ASSERT_EQ(styles.size(), 1u);
-  EXPECT_EQ(styles[0].stroke, kNone);
-  EXPECT_EQ(styles[0].fill, kBlue);
+  expectColors(styles[0], kNone, kBlue);
 }
 
 TEST_F(Colors, SetColorRecoloursALoadedSymbolAndWhatIsAddedLater) {
-  write("symbol.svg",
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\">"
-        "<rect x=\"1\" y=\"1\" width=\"3\" height=\"3\" fill=\"red\" stroke=\"green\"/>"
-        "<circle cx=\"7\" cy=\"7\" r=\"2\" fill=\"green\" stroke=\"red\"/></svg>");
-  auto styles = drawn("var symbol = Engine.loadGeometry(\"" + path("symbol.svg") + "\");\n"
+  auto styles = drawn(loadSymbol("<rect x=\"1\" y=\"1\" width=\"3\" height=\"3\" fill=\"red\" stroke=\"green\"/>"
+                                 "<circle cx=\"7\" cy=\"7\" r=\"2\" fill=\"green\" stroke=\"red\"/>") +
                       "symbol.setColor(new Vector3(0, 0, 1));\n"     // no kind: stroke and fill
                       "symbol.addCircle(new Vector2(5, 5), 1);",       // added after: blue too
                       "symbol.render(api);");
   ASSERT_EQ(styles.size(), 3u);
   for (const Style& s : styles) {
-    EXPECT_EQ(s.stroke, kBlue);
-    EXPECT_EQ(s.fill, kBlue);
+    expectColors(s, kBlue, kBlue);
   }
 }
 
 TEST_F(Colors, SetColorOfOneKindKeepsTheOtherKindsColours) {
   // Only the stroke is recoloured: the loaded fills stay, the last setColor of a kind wins, and
   // a copy keeps the colours of the geometry it copies.
-  write("symbol.svg",
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\">"
-        "<rect x=\"1\" y=\"1\" width=\"3\" height=\"3\" fill=\"red\"/>"
-        "<rect x=\"5\" y=\"5\" width=\"3\" height=\"3\" fill=\"lime\"/></svg>");
-  auto styles = drawn("var symbol = Engine.loadGeometry(\"" + path("symbol.svg") + "\");\n"
+  auto styles = drawn(loadSymbol("<rect x=\"1\" y=\"1\" width=\"3\" height=\"3\" fill=\"red\"/>"
+                                 "<rect x=\"5\" y=\"5\" width=\"3\" height=\"3\" fill=\"lime\"/>") +
                       "symbol.setColor(kStrokeColor, 1, 0, 0);\n"
                       "symbol.setColor(kStrokeColor, new Vector3(0, 0, 1));\n"
                       "var copy = new Geometry(symbol);",
                       "copy.render(api);");
   ASSERT_EQ(styles.size(), 2u);
-  EXPECT_EQ(styles[0].stroke, kBlue);
-  EXPECT_EQ(styles[0].fill, kRed);
-  EXPECT_EQ(styles[1].stroke, kBlue);
-  EXPECT_EQ(styles[1].fill, kGreen);
+  expectColors(styles[0], kBlue, kRed);
+  expectColors(styles[1], kBlue, kGreen);
 }
 
 }  // namespace
