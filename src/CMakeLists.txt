@@ -84,6 +84,13 @@ add_library(deco_env STATIC env/collision_shape.cpp env/flatten.cpp env/collisio
   env/bezier_fit.cpp env/stroke_environment.cpp env/point_grid_environment.cpp)
 target_link_libraries(deco_env PUBLIC deco_sdk deco_geometry ${CMAKE_DL_LIBS})
 
+# The native models (include/deco/model.h, Photoshop CC's ModelAPI): the built-ins table, the
+# loader of libdeco-model-<Name>.so (under the environment loader's folder and trust rules) and
+# the built-in models; below the script layer, which binds them as ModelAPI.
+add_library(deco_models STATIC models/builtin_models.cpp models/model_loader.cpp models/leaf_shapes.cpp
+  models/tree_model.cpp)
+target_link_libraries(deco_models PUBLIC deco_sdk deco_env)
+
 add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
@@ -101,8 +108,9 @@ add_library(deco_script STATIC
   script/environment_natives.cpp
   script/script_menus.cpp
   script/image_natives.cpp
-  script/pattern_fill.cpp)
-target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
+  script/pattern_fill.cpp
+  script/model_natives.cpp)
+target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_models deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
@@ -123,6 +131,7 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/menu.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/image.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/pattern_fill.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/model_api.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/host.js)
 
 # The plug-in layer (paper Sections 4.3, 8, 10): a Session — one model being edited, with its

@@ -13,13 +13,6 @@
 namespace deco {
 namespace {
 
-bool isEnvironmentName(const std::string& name) {
-  if (name.empty()) return false;
-  for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  return true;
-}
-
 std::unique_ptr<Environment> create(const EnvironmentEntry& entry, const std::string& name,
                                     const std::string& objectName, EnvironmentHost& host, const std::string& origin) {
   std::unique_ptr<Environment> environment;
@@ -51,6 +44,35 @@ std::string replaceableBy(const std::filesystem::path& file) {
 
 }  // namespace
 
+bool isLibraryName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+std::optional<TrustedLibrary> openTrustedLibrary(const std::string& what, const std::string& file,
+                                                 std::span<const std::filesystem::path> searchPath, std::string& tried) {
+  for (const auto& folder : searchPath) {
+    std::filesystem::path candidate = folder / file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(candidate, ec)) {
+      tried += "\n  " + candidate.string();
+      continue;
+    }
+    std::string origin = candidate.string();
+    std::filesystem::path real = std::filesystem::canonical(candidate, ec);
+    if (ec) throw EnvironmentError(what + ": cannot resolve " + origin + ": " + ec.message());
+    if (std::string why = replaceableBy(real); !why.empty())
+      throw EnvironmentError(what + ": " + origin + " is not loaded: " + why +
+                             " (a library others can replace would run their code)");
+    void* handle = dlopen(origin.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw EnvironmentError(what + ": cannot load " + origin + ": " + dlerror());
+    return TrustedLibrary{std::shared_ptr<void>(handle, [](void* h) { dlclose(h); }), origin};
+  }
+  return std::nullopt;
+}
+
 std::string environmentLibraryName(const std::string& name) { return "libdeco-env-" + name + ".so"; }
 
 std::filesystem::path environmentInstallFolder() {
@@ -80,30 +102,16 @@ std::vector<std::filesystem::path> environmentSearchPath(std::span<const std::fi
 LoadedEnvironment loadEnvironment(const std::string& name, const std::string& objectName, EnvironmentHost& host,
                                   std::span<const std::filesystem::path> searchPath,
                                   std::span<const EnvironmentEntry> builtins) {
-  if (!isEnvironmentName(name))
+  if (!isLibraryName(name))
     throw EnvironmentError("\"" + name + "\" is not an environment name (letters, digits and _ only)");
   for (const EnvironmentEntry& entry : builtins)
     if (name == entry.name) return {nullptr, create(entry, name, objectName, host, "built-in"), "built-in"};
 
   std::string file = environmentLibraryName(name), tried;
-  for (const auto& folder : searchPath) {
-    std::filesystem::path candidate = folder / file;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(candidate, ec)) {
-      tried += "\n  " + candidate.string();
-      continue;
-    }
-    std::string origin = candidate.string();
-    std::filesystem::path real = std::filesystem::canonical(candidate, ec);
-    if (ec) throw EnvironmentError("environment " + name + ": cannot resolve " + origin + ": " + ec.message());
-    if (std::string why = replaceableBy(real); !why.empty())
-      throw EnvironmentError("environment " + name + ": " + origin + " is not loaded: " + why +
-                             " (a library others can replace would run their code)");
-    void* handle = dlopen(origin.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) throw EnvironmentError("environment " + name + ": cannot load " + origin + ": " + dlerror());
-    std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
+  if (std::optional<TrustedLibrary> found = openTrustedLibrary("environment " + name, file, searchPath, tried)) {
+    const std::string& origin = found->path;
     using EntryFunction = const EnvironmentEntry* (*)();
-    auto function = reinterpret_cast<EntryFunction>(dlsym(handle, kEnvironmentEntrySymbol));
+    auto function = reinterpret_cast<EntryFunction>(dlsym(found->handle.get(), kEnvironmentEntrySymbol));
     if (!function)
       throw EnvironmentError("environment " + name + ": " + origin + " has no " + kEnvironmentEntrySymbol +
                              " function (define it with DECO_ENVIRONMENT_ENTRY)");
@@ -118,7 +126,7 @@ LoadedEnvironment loadEnvironment(const std::string& name, const std::string& ob
                              (entry->name ? entry->name : "(unnamed)") + ", not " + name);
     if (!entry->create) throw EnvironmentError("environment " + name + ": " + origin + " has no factory");
     auto environment = create(*entry, name, objectName, host, origin);
-    return {std::move(library), std::move(environment), origin};
+    return {std::move(found->handle), std::move(environment), origin};
   }
   throw EnvironmentError("unknown environment " + name + ": it is not built in, and no " + file +
                          " is in the folders searched (--env-path, DECO_ENV_PATH, the install folder; never the scriptal's "

@@ -20,6 +20,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +34,21 @@ struct LoadedEnvironment {
   std::unique_ptr<Environment> environment;
   std::string origin;             // "built-in" or the library's path, for messages
 };
+
+// Whether `name` may name a library (letters, digits and _ only: never a path).
+bool isLibraryName(const std::string& name);
+
+// A shared library opened under the rules above (also those of model libraries,
+// models/model_loader.h): the first folder of `searchPath` holding `file` is the one; the
+// library is refused when others could replace it. nullopt when no folder holds it (each
+// candidate tried is appended to `tried`, one a line). Throws EnvironmentError starting with
+// `what` ("environment Name") when the file is found but refused or cannot be loaded.
+struct TrustedLibrary {
+  std::shared_ptr<void> handle;  // the dlopen handle; dlclose when the last copy goes
+  std::string path;              // as found, for messages
+};
+std::optional<TrustedLibrary> openTrustedLibrary(const std::string& what, const std::string& file,
+                                                 std::span<const std::filesystem::path> searchPath, std::string& tried);
 
 // The library file name for an environment name: libdeco-env-<Name>.so.
 std::string environmentLibraryName(const std::string& name);

@@ -12,8 +12,6 @@
 
 namespace deco {
 
-namespace {
-
 JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
   JSValueRef exception = nullptr;
   JSObjectRef array = JSObjectMakeTypedArray(ctx, kJSTypedArrayTypeFloat64Array, values.size(), &exception);
@@ -21,6 +19,8 @@ JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
   if (!values.empty()) std::memcpy(JSObjectGetTypedArrayBytesPtr(ctx, array, nullptr), values.data(), values.size() * sizeof(double));
   return array;
 }
+
+namespace {
 
 DECO_NATIVE(loadGeometry) {
   return guarded(ctx, self, exception, [&] {

@@ -11,6 +11,7 @@
 #include <JavaScriptCore/JavaScript.h>
 
 #include <span>
+#include <vector>
 
 namespace deco {
 
@@ -20,5 +21,8 @@ void installGeometryNatives(JSContextRef ctx, JSObjectRef natives);
 // env/geometry_outline.h): the array's doubles, valid while the array lives (the native's
 // call). Throws std::invalid_argument naming `what` for anything that is not a Float64Array.
 std::span<const double> geometryCallsArgument(JSContextRef ctx, JSValueRef value, const char* what);
+
+// The inverse, for natives that answer recorded calls: a new Float64Array holding `values`.
+JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values);
 
 }  // namespace deco

@@ -11,6 +11,7 @@
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
 #include "script/image_natives.h"
+#include "script/model_natives.h"
 #include "script/mesh_loader.h"
 #include "script/native_function.h"
 #include "script/runtime.h"
@@ -366,6 +367,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   installEnvironmentNatives(ctx, natives);
   installMenuNatives(ctx, natives);
   installImageNatives(ctx, natives);
+  installModelNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

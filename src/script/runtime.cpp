@@ -21,7 +21,7 @@ namespace deco {
 namespace embedded {
 extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
     geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
-    host;
+    model_api, host;
 }
 
 namespace {
@@ -195,6 +195,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::menu, "menu.js");
   evaluatePrelude(embedded::image, "image.js");
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
+  evaluatePrelude(embedded::model_api, "model_api.js");
   evaluatePrelude(embedded::host, "host.js");
 
   prelude_ = std::make_unique<PreludeFunctions>(ctx_);

@@ -1,0 +1,17 @@
+#include "models/builtin_models.h"
+
+#include <vector>
+
+#include "models/tree_model.h"
+
+namespace deco {
+
+std::span<const ModelEntry> builtinModels() {
+  // One row per built-in: {kModelAbiVersion, "Name", &makeModel<Class>}.
+  static const std::vector<ModelEntry> entries = {
+      {kModelAbiVersion, "Tree", &makeModel<TreeModel>},
+  };
+  return entries;
+}
+
+}  // namespace deco
