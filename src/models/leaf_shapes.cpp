@@ -36,7 +36,7 @@ constexpr LeafShape kShapes[kLeafShapeCount] = {
     {"ficus", Outline::Profile, 0.28, 0.55, 0.9, 0, 0, 0, 0},
     {"round", Outline::Profile, 0.46, 0.50, 0.6, 0, 0, 0, 0},
     {"palm leaflet", Outline::Profile, 0.06, 0.30, 1.0, 0, 0, 0, 0},
-    {"cedar needles", Outline::Polar, 0.50, 0, 0.85, 9, 0.80, 0, 150},
+    {"cedar needles", Outline::Polar, 0.50, 0, 0.55, 9, 0.60, 0, 170},
     {"bamboo", Outline::Profile, 0.11, 0.30, 1.4, 0, 0, 0, 0},
     {"cypress scales", Outline::Profile, 0.30, 0.45, 0.6, 4, 0.30, 0, 0},
     {"elm", Outline::Profile, 0.30, 0.40, 1.1, 0, 0, 18, 0},
@@ -91,7 +91,7 @@ std::vector<Vector2> polarOutline(const LeafShape& s, int detail) {
     double a = -spread / 2 + spread * u;
     if (s.lobeDepth == 0) {
       double r = std::pow(0.5 * (1 + std::cos(a)), 0.8);
-      out.push_back({r * std::cos(a), 0.75 * r * std::sin(a)});
+      out.push_back({r * std::cos(a), 0.62 * r * std::sin(a)});
       continue;
     }
     double lobe = 0.5 + 0.5 * std::cos(2 * std::numbers::pi * (u * s.lobes - 0.5));

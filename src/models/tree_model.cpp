@@ -59,7 +59,7 @@ constexpr Species kSpecies[kTreeTypeCount] = {
     {"Maple Tree 1", F::Branching, 0.30, 0.60, 0.055, 3, 5, 4, 45, P::Opposite, 0.62, E::Round, 0.35, 6, 0.5, 1, 1, 0.050, 0.9, 45, 0.0, {0.35, 0.55, 0.18, 1}, {0.36, 0.28, 0.20, 1}},
     {"Maple Tree 2", F::Branching, 0.28, 0.55, 0.055, 3, 5, 4, 60, P::Opposite, 0.66, E::Umbrella, 0.25, 7, 0.5, 1, 1, 0.050, 0.9, 45, 0.0, {0.86, 0.47, 0.12, 1}, {0.34, 0.26, 0.20, 1}},
     {"Maple Tree 3", F::Branching, 0.30, 0.58, 0.055, 3, 6, 4, 50, P::Opposite, 0.64, E::Round, 0.3, 7, 0.5, 1, 1, 0.048, 1.0, 45, 0.0, {0.76, 0.18, 0.12, 1}, {0.32, 0.24, 0.20, 1}},
-    {"Poplar Tree", F::Branching, 0.08, 0.95, 0.040, 2, 16, 3, 22, P::Spiral, 0.36, E::Columnar, 0.8, 4, 0.0, 1, 2, 0.030, 1.4, 35, 0.0, {0.40, 0.58, 0.20, 1}, {0.42, 0.38, 0.30, 1}},
+    {"Poplar Tree", F::Branching, 0.08, 0.95, 0.040, 2, 16, 3, 24, P::Spiral, 0.46, E::Columnar, 0.8, 4, 0.0, 1, 2, 0.030, 1.4, 35, 0.0, {0.40, 0.58, 0.20, 1}, {0.42, 0.38, 0.30, 1}},
     {"Pepper Tree", F::Branching, 0.35, 0.50, 0.065, 3, 5, 4, 60, P::Alternate, 0.72, E::Umbrella, -0.35, 8, 0.6, 1, 3, 0.032, 1.6, 30, 0.6, {0.30, 0.50, 0.22, 1}, {0.38, 0.28, 0.20, 1}},
     {"Ash Tree 1", F::Branching, 0.30, 0.60, 0.055, 3, 5, 4, 50, P::Opposite, 0.62, E::Round, 0.3, 6, 0.5, 1, 4, 0.036, 1.3, 40, 0.2, {0.30, 0.48, 0.16, 1}, {0.40, 0.36, 0.30, 1}},
     {"Ash Tree 2", F::Branching, 0.30, 0.62, 0.050, 3, 5, 4, 38, P::Opposite, 0.64, E::Vase, 0.45, 5, 0.6, 1, 4, 0.036, 1.3, 40, 0.2, {0.45, 0.56, 0.20, 1}, {0.40, 0.36, 0.30, 1}},
@@ -74,13 +74,13 @@ constexpr Species kSpecies[kTreeTypeCount] = {
     {"Shrub 3", F::Branching, 0.05, 0.50, 0.026, 2, 6, 3, 35, P::Alternate, 0.55, E::Vase, 0.5, 8, 0.3, 3, 19, 0.050, 1.5, 35, 0.3, {0.45, 0.60, 0.20, 1}, {0.38, 0.32, 0.22, 1}},
     {"Palm Tree 1", F::Palm, 0, 0.80, 0.045, 0, 12, 0, 0, P::Alternate, 0.38, E::Round, -1.2, 8, 0, 1, 10, 0, 1.0, 55, 0.35, {0.28, 0.52, 0.18, 1}, {0.55, 0.45, 0.32, 1}},
     {"Palm Tree 2", F::Palm, 0, 0.90, 0.035, 0, 10, 0, 0, P::Alternate, 0.33, E::Round, -1.7, 20, 0, 1, 10, 0, 1.0, 50, 0.5, {0.36, 0.56, 0.20, 1}, {0.50, 0.42, 0.32, 1}},
-    {"Cedar Tree", F::Branching, 0.08, 1.00, 0.050, 2, 16, 5, 75, P::Alternate, 0.45, E::Conical, -0.25, 4, 0.0, 1, 11, 0.050, 1.2, 30, 0.2, {0.16, 0.33, 0.18, 1}, {0.32, 0.22, 0.15, 1}},
+    {"Cedar Tree", F::Branching, 0.08, 1.00, 0.050, 2, 16, 5, 75, P::Alternate, 0.45, E::Conical, -0.25, 4, 0.0, 1, 11, 0.075, 1.6, 30, 0.2, {0.16, 0.33, 0.18, 1}, {0.32, 0.22, 0.15, 1}},
     {"Bamboo 1", F::Bamboo, 0, 0.95, 0.020, 0, 11, 0, 50, P::Alternate, 0, E::Round, 0.1, 2, 0, 5, 12, 0.060, 1.0, 35, 0.5, {0.40, 0.58, 0.20, 1}, {0.52, 0.60, 0.25, 1}},
     {"Bamboo 2", F::Bamboo, 0, 0.85, 0.015, 0, 9, 0, 55, P::Alternate, 0, E::Round, 0.1, 3, 0, 8, 12, 0.055, 1.0, 35, 0.5, {0.50, 0.65, 0.25, 1}, {0.62, 0.62, 0.30, 1}},
-    {"Cypress Tree 1", F::Branching, 0.04, 1.00, 0.035, 2, 18, 3, 25, P::Spiral, 0.22, E::Columnar, 0.9, 3, 0.0, 1, 13, 0.035, 2.0, 20, 0.0, {0.15, 0.30, 0.16, 1}, {0.30, 0.22, 0.16, 1}},
-    {"Cypress Tree 2", F::Branching, 0.05, 0.95, 0.040, 2, 16, 3, 35, P::Spiral, 0.30, E::Conical, 0.7, 4, 0.0, 1, 13, 0.035, 1.8, 25, 0.0, {0.22, 0.38, 0.18, 1}, {0.30, 0.22, 0.16, 1}},
+    {"Cypress Tree 1", F::Branching, 0.04, 1.00, 0.035, 2, 18, 3, 25, P::Spiral, 0.30, E::Columnar, 0.9, 3, 0.0, 1, 13, 0.050, 2.0, 20, 0.0, {0.15, 0.30, 0.16, 1}, {0.30, 0.22, 0.16, 1}},
+    {"Cypress Tree 2", F::Branching, 0.05, 0.95, 0.040, 2, 16, 3, 35, P::Spiral, 0.38, E::Conical, 0.7, 4, 0.0, 1, 13, 0.050, 1.8, 25, 0.0, {0.22, 0.38, 0.18, 1}, {0.30, 0.22, 0.16, 1}},
     {"Elm Tree", F::Branching, 0.35, 0.50, 0.060, 3, 4, 4, 35, P::Alternate, 0.80, E::Vase, 0.35, 6, 0.9, 1, 14, 0.040, 1.2, 45, 0.2, {0.30, 0.48, 0.15, 1}, {0.34, 0.27, 0.20, 1}},
-    {"Foliage Plant", F::Foliage, 0, 0, 0.010, 0, 10, 0, 0, P::Alternate, 0.45, E::Round, -0.8, 0, 0, 1, 15, 0.25, 1.0, 0, 0.3, {0.20, 0.45, 0.16, 1}, {0.30, 0.45, 0.18, 1}},
+    {"Foliage Plant", F::Foliage, 0, 0, 0.010, 0, 10, 0, 0, P::Alternate, 0.45, E::Round, -0.8, 0, 0, 1, 15, 0.18, 1.0, 0, 0.3, {0.20, 0.45, 0.16, 1}, {0.30, 0.45, 0.18, 1}},
     {"Zelkova Tree 1", F::Branching, 0.25, 0.50, 0.060, 3, 5, 4, 30, P::Alternate, 0.80, E::Vase, 0.5, 5, 0.9, 1, 16, 0.036, 1.3, 45, 0.1, {0.35, 0.52, 0.18, 1}, {0.40, 0.34, 0.26, 1}},
     {"Zelkova Tree 2", F::Branching, 0.22, 0.48, 0.065, 3, 5, 4, 40, P::Alternate, 0.80, E::Vase, 0.4, 6, 0.9, 1, 16, 0.036, 1.3, 45, 0.1, {0.62, 0.55, 0.20, 1}, {0.40, 0.34, 0.26, 1}},
     {"Stylized Tree 1", F::Lollipop, 0, 0.50, 0.050, 0, 0, 0, 0, P::Alternate, 0, E::Round, 0, 0, 0, 1, 9, 0.040, 1.0, 0, 0, {0.35, 0.62, 0.25, 1}, {0.45, 0.30, 0.20, 1}},
@@ -205,10 +205,35 @@ class Grower {
       case Form::Cloud: growCloud(); break;
       case Form::Fractal: growFractal(); break;
     }
+    fitHeight();
     return std::move(tree_);
   }
 
  private:
+  // Scales the grown tree to its height: the tree height at leavesHeight 100, growing more slowly
+  // than the branches with leavesHeight; lower for shrubs and the foliage plant.
+  void fitHeight() {
+    double top = 0;
+    for (const Stem& s : tree_.stems)
+      for (Vector2 p : s.points) top = std::max(top, -p.y);
+    for (const Leaf& l : tree_.leaves) top = std::max(top, -l.base.y + l.length * 0.8);
+    for (const Blob& b : tree_.blobs) top = std::max(top, -b.centre.y + b.radius);
+    for (const auto& t : tree_.tiers) top = std::max(top, -t[2].y);
+    if (top <= 0) return;
+    double stature = sp_.form == Form::Foliage ? 0.55 : sp_.form == Form::Branching && sp_.stems > 1 ? 0.65 : 1;
+    double f = h_ * stature * std::pow(branchScale_, 0.35) / top;
+    for (Stem& s : tree_.stems) {
+      for (Vector2& p : s.points) p = p * f;
+      for (double& w : s.widths) w *= f;
+    }
+    for (auto& b : tree_.bands)
+      for (Vector2& p : b) p = p * f;
+    for (auto& t : tree_.tiers)
+      for (Vector2& p : t) p = p * f;
+    for (Blob& b : tree_.blobs) b.centre = b.centre * f, b.radius *= f;
+    for (Leaf& l : tree_.leaves) l.base = l.base * f, l.length *= f;
+  }
+
   double stemWidth(double fraction) const { return std::max(h_ * fraction * widthScale_, 0.6); }
   double leafDensity() const { return sp_.leafDensity * set_.amount / 50; }
 
@@ -280,7 +305,11 @@ class Grower {
     bool forks = level < sp_.depth && shape_.uniform() < sp_.fork;
     bool terminal = level == sp_.depth;
     double tipWidth = width * (terminal ? 0.3 : forks ? 0.72 : 0.45);
-    double tropism = level == 0 ? 0.4 : sp_.tropism;
+    // Weeping species (tropism < 0) hang their twigs, not their limbs.
+    double tropism = level == 0                                ? 0.4
+                     : sp_.tropism >= 0 || level == sp_.depth ? sp_.tropism
+                     : level == sp_.depth - 1                 ? 0.4 * sp_.tropism
+                                                              : 0.15;
     size_t index = tree_.stems.size();
     tree_.stems.push_back(axis(start, angle, length, width, tipWidth, tropism, sp_.wiggle));
     if (level >= std::max(sp_.depth - 1, 1)) leavesAlong(tree_.stems[index], terminal ? 0.1 : 0.35);
@@ -503,7 +532,7 @@ class Painter {
     for (const Leaf& l : tree.leaves) lit.push_back({(l.base - centre).dot(lightInTree()) / reach, &l});
     std::stable_sort(lit.begin(), lit.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     size_t back = 0;
-    while (back < lit.size() && lit[back].first < -0.25) ++back;  // the far side: behind the stems
+    while (back < lit.size() && lit[back].first < -0.5) ++back;  // the far side: behind the stems
 
     for (size_t i = 0; i < back; ++i) leaf(*lit[i].second, lit[i].first);
     for (const Stem& s : tree.stems) stem(s);
