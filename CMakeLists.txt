@@ -37,14 +37,16 @@ if(DECO_BUILD_FUZZ)
 endif()
 add_subdirectory(apps/deco)
 add_subdirectory(examples/environments)
+add_subdirectory(examples/models)
 
 # Installed: the deco binary, and the environment SDK — include/deco/environment.h with the
 # headers it includes, under <prefix>/include/deco/ (an environment adds -I<prefix>/include
 # and -I<prefix>/include/deco; examples/environments/CMakeLists.txt shows how).
 install(TARGETS deco RUNTIME DESTINATION bin)
-install(FILES include/deco/environment.h DESTINATION include/deco)
+# The model SDK, include/deco/model.h (ModelAPI), is installed beside it (examples/models).
+install(FILES include/deco/environment.h include/deco/model.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h src/core/module_id.h src/core/variant.h
-        src/core/menu_item.h src/core/gui_event.h DESTINATION include/deco/core)
+        src/core/menu_item.h src/core/gui_event.h src/core/shortest_number.h DESTINATION include/deco/core)
 install(FILES src/render/render_api.h src/render/render_state.h src/render/state_tracking_api.h
         DESTINATION include/deco/render)
 

@@ -33,8 +33,9 @@ function(deco_layer_tests folder)
     DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DECO_BINARY="$<TARGET_FILE:deco>"
     DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>"
+    DECO_EXAMPLE_MODEL_DIR="$<TARGET_FILE_DIR:deco-model-Sun>"
     DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
-  add_dependencies(${target} deco deco-env-Density)
+  add_dependencies(${target} deco deco-env-Density deco-model-Sun)
   foreach(fixture IN LISTS DECO_FIXTURE_ENVIRONMENTS)
     add_dependencies(${target} deco-env-${fixture})
   endforeach()
@@ -54,6 +55,7 @@ deco_layer_tests(geometry deco_geometry)
 deco_layer_tests(render deco_targets PkgConfig::CAIRO)  # the Cairo target tests read its output back
 deco_layer_tests(engine deco_engine)
 deco_layer_tests(env EXPORTS_SDK deco_env)
+deco_layer_tests(models EXPORTS_SDK deco_models)
 deco_layer_tests(reference deco_reference_topology)
 deco_layer_tests(script EXPORTS_SDK deco_script deco_targets deco_reference_topology)
 deco_layer_tests(host EXPORTS_SDK deco_host deco_targets)

@@ -54,6 +54,7 @@ inline std::string describeKind(const Variant& value) {
 }
 // A number as a message shows it: 0.25, 200, 1e+300.
 inline std::string shortest(double value) {
+  if (value == std::floor(value) && std::abs(value) < 1e15) return std::to_string(static_cast<long long>(value));
   std::string text;
   appendShortest(text, value);
   return text;

@@ -68,7 +68,7 @@ double halfWidth(const LeafShape& s, double t) {
 
 std::vector<Vector2> profileOutline(const LeafShape& s, int detail) {
   std::vector<Vector2> upper, out;
-  int n = std::max(detail, 4) * (s.lobes > 0 || s.teeth > 0 ? 3 : 1);
+  int n = std::max(detail, 4) * (s.lobes > 0 || s.teeth > 0 ? 2 : 1);
   for (int i = 0; i <= n; ++i) {
     double t = double(i) / n;
     upper.push_back({t, -halfWidth(s, t)});
@@ -84,7 +84,7 @@ std::vector<Vector2> profileOutline(const LeafShape& s, int detail) {
 // cusp is the stalk end at (0, 0).
 std::vector<Vector2> polarOutline(const LeafShape& s, int detail) {
   std::vector<Vector2> out;
-  int n = std::max(detail, 4) * 2 * std::max(s.lobes, 2);
+  int n = std::max(detail, 4) * std::max(s.lobes, 3);
   double spread = s.spread * std::numbers::pi / 180;
   for (int i = 0; i < n; ++i) {
     double u = (i + 0.5) / n;

@@ -318,8 +318,9 @@ class Grower {
     double from = level == 0 ? sp_.trunk : 0.2;
     double firstSide = shape_.uniform() < 0.5 ? 1 : -1;
     double phase = shape_.between(0, 360);
+    int sides = sp_.phyllotaxis == Phyllotaxis::Opposite ? 2 : 1;
+    if (sides == 2) count = (count + 1) / 2;  // pairs: as many laterals as alternate ones
     for (int k = 0; k < count; ++k) {
-      int sides = sp_.phyllotaxis == Phyllotaxis::Opposite ? 2 : 1;
       double t = from + (1 - from) * std::clamp((k + 0.5 + shape_.around(0.3)) / count, 0.0, 0.97);
       Along a = along(tree_.stems[index], t);
       for (int j = 0; j < sides; ++j) {
