@@ -1,6 +1,7 @@
 // ModelAPI (docs/scriptal-api.md "ModelAPI", include/deco/model.h): Photoshop CC's native models.
 // ModelAPI.chooseModel(name) picks a model (built in: "Tree"; or a model library from a trusted
-// folder, models/model_loader.h) and answers whether there is one of that name;
+// folder, models/model_loader.h) and answers whether there is one of that name (after false, no
+// model is chosen);
 // ModelAPI.run(api, parameters, scale, isPreview) grows it from `parameters` (the panel's values,
 // modelParameters) and draws it into `api`, any RenderAPI (the global one, an environment, …).
 // Conventions:
@@ -40,10 +41,9 @@
     chooseModel: function (name) {
       if (typeof name !== "string") throw new TypeError("ModelAPI.chooseModel: expected a model name (a string), got " + describe(name));
       var handle = __native.chooseModel(name);
-      if (handle === null) return false;
-      chosen = handle;
-      chosenName = name;
-      return true;
+      chosen = handle;  // a failed choice leaves none chosen, so run never runs another model
+      chosenName = handle === null ? "" : name;
+      return handle !== null;
     },
     run: function (api, parameters, scale, isPreview) {
       if (chosen === null) throw new TypeError("ModelAPI.run: no model chosen: call ModelAPI.chooseModel(name) first (and check that it returned true)");
