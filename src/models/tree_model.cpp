@@ -676,8 +676,7 @@ void TreeModel::run(const ModelParameters& parameters, const ModelContext& conte
   Settings set = read(parameters);
   const Species& species = kSpecies[set.type];
   uint32_t runSeed = context.random ? static_cast<uint32_t>(context.random() * 4294967296.0) : 0;
-  double height = 300 * context.scale;
-  if (context.paths.empty()) height = std::min(height, 0.8 * context.size.y);
+  double height = std::min(300 * context.scale, 0.8 * context.size.y);
   Random layout(mix(runSeed, static_cast<uint32_t>(set.seed)));
   std::vector<Placement> trees = placements(context, height * (0.1 + set.arrange / 50), layout);
   Vector2 light = heading(180 + set.light);  // 0: from the left, 90: from above, 180: from the right
