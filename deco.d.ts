@@ -1179,6 +1179,25 @@ declare var skipRun: boolean | undefined;
 declare var livePreview: number | undefined;
 
 // ---------------------------------------------------------------------------------------------
+// ModelAPI (docs/scriptal-api.md "ModelAPI"; src/script/js/model_api.js, include/deco/model.h):
+// Photoshop CC's native models, grown in C++ from a panel's values.
+
+/** A model parameter's value: a number, a boolean, a string, or a colour (components in 0…1 or 0…255). */
+type DecoModelValue = number | boolean | string | Vector3 | Vector4 | number[] | { r: number; g: number; b: number; a?: number };
+interface DecoModelAPI {
+  /** Chooses the model called `name` ("Tree", or a libdeco-model-<Name>.so from a trusted folder): true when there is one; false leaves none chosen. */
+  chooseModel(name: string): boolean;
+  /**
+   * Grows the chosen model from `parameters` (the panel's values) in the pattern fill's area, from the selected
+   * paths or the bottom centre, and draws it into `api`. `scale` (default 1) multiplies its sizes; `isPreview`
+   * draws coarser with the same layout. Throws naming the model and the parameter for a value it refuses, and
+   * when no model is chosen or the run is not a pattern fill.
+   */
+  run(api: DecoRenderAPI, parameters: { [name: string]: DecoModelValue | undefined }, scale?: number, isPreview?: boolean): void;
+}
+declare const ModelAPI: DecoModelAPI;
+
+// ---------------------------------------------------------------------------------------------
 // MeshLoader (paper Section 9.1.2, Appendix H; src/script/js/mesh_loader.js): a user object,
 // made a global by Engine.loadUserObject("MeshLoader").
 

@@ -40,4 +40,9 @@ const taken: boolean = grid.collides(spot.position(), kPointGridAddWhenNoCollisi
 const stageScale: Vector3 = RenderAPI.getParameter("BBoxScale");
 const stage: Vector3[] = RenderAPI.getParameter(kUpdatedBoundingBox);
 
-export { at, pressed, taken, stageScale, stage };
+const treeParameters = { mTreeType: 19, lightDirection: 90, flatLeaves: true, leavesColor: [0.3, 0.5, 0.2], stemColor: new Vector3(0.4, 0.3, 0.2) };
+const chosen: boolean = ModelAPI.chooseModel("Tree");
+if (chosen) ModelAPI.run(RenderAPI, treeParameters, 1, false);
+ModelAPI.run(RenderAPI, { leafColor: { r: 0.9, g: 0.7, b: 0.8 } });
+
+export { at, pressed, taken, stageScale, stage, chosen };
