@@ -286,7 +286,9 @@ class Grower {
     if (density <= 0 || leafLength_ <= 0) return;
     double length = 0;
     for (size_t i = 1; i < s.points.size(); ++i) length += (s.points[i] - s.points[i - 1]).length();
-    double spacing = leafLength_ * 0.55 / density;
+    // Spaced by the species' own leaf length (or the larger one asked for): smaller leaves are
+    // not more leaves.
+    double spacing = std::max(leafLength_, h_ * sp_.leafSize) * 0.55 / density;
     int count = static_cast<int>(length * (1 - from) / spacing);
     for (int k = 0; k <= count; ++k) {
       double t = count == 0 ? 1 : from + (1 - from) * (k + leafRandom_.around(0.3)) / count;
@@ -585,7 +587,7 @@ class Painter {
 
   void leaf(const Leaf& l, double towardsLight) {
     auto& outline = outline_[l.shape];
-    if (outline.empty()) outline = leafOutline(l.shape, preview_ ? 4 : 8);
+    if (outline.empty()) outline = leafOutline(l.shape, preview_ ? 3 : 6);
     double factor = set_.flatLeaves ? 1 : 0.8 + 0.32 * towardsLight;
     Color c = set_.leaf;
     if (set_.noiseLeaves) {
@@ -640,31 +642,42 @@ struct Placement {
   double heightFactor;
 };
 
-// The trees' bases: along each path from its start, `spacing` apart (at most kMaxTreesPerPath a
-// path), or the bottom centre of the area.
+// The trees' bases: along each path from its start, `spacing` apart — wider when the paths
+// would hold more than kMaxTrees trees in all (one a path at least) — or the bottom centre of
+// the area.
 std::vector<Placement> placements(const ModelContext& context, double spacing, Random& random) {
-  std::vector<Placement> out;
+  std::vector<double> lengths;
   for (const auto& path : context.paths) {
-    if (path.empty()) continue;
     double length = 0;
     for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).length();
-    int count = static_cast<int>(length / spacing) + 1;
-    if (count > kMaxTreesPerPath) count = kMaxTreesPerPath, spacing = length / (count - 1);
-    double at = 0, walked = 0;
+    lengths.push_back(length);
+  }
+  auto trees = [&](double apart) {
+    int n = 0;
+    for (double length : lengths) n += static_cast<int>(length / apart) + 1;
+    return n;
+  };
+  while (trees(spacing) > std::max<int>(kMaxTrees, static_cast<int>(lengths.size()))) spacing *= 1.1;
+  std::vector<Placement> out;
+  for (size_t k = 0; k < context.paths.size(); ++k) {
+    const auto& path = context.paths[k];
+    if (path.empty()) continue;
+    int count = static_cast<int>(lengths[k] / spacing) + 1;
+    double walked = 0;
     size_t i = 1;
-    for (int k = 0; k < count; ++k, at += spacing) {
+    for (int t = 0; t < count; ++t) {
+      double at = t * spacing;
       while (i < path.size() && walked + (path[i] - path[i - 1]).length() < at) walked += (path[i] - path[i - 1]).length(), ++i;
-      Vector3 p = path.front();
+      Vector3 p = path.back();
       if (i < path.size()) {
-        double seg = (path[i] - path[i - 1]).length();
-        p = seg > 0 ? path[i - 1] + (path[i] - path[i - 1]) * ((at - walked) / seg) : path[i - 1];
-      } else {
-        p = path.back();
+        double segment = (path[i] - path[i - 1]).length();
+        p = segment > 0 ? path[i - 1] + (path[i] - path[i - 1]) * ((at - walked) / segment) : path[i - 1];
       }
+      if (t == 0) p = path.front();
       out.push_back({{p.x, p.y}, count == 1 ? 1 : random.between(0.88, 1.12)});
     }
   }
-  if (out.empty() && context.paths.empty()) out.push_back({{context.size.x / 2, context.size.y}, 1});
+  if (context.paths.empty()) out.push_back({{context.size.x / 2, context.size.y}, 1});
   return out;
 }
 
@@ -678,7 +691,7 @@ void TreeModel::run(const ModelParameters& parameters, const ModelContext& conte
   uint32_t runSeed = context.random ? static_cast<uint32_t>(context.random() * 4294967296.0) : 0;
   double height = std::min(300 * context.scale, 0.8 * context.size.y);
   Random layout(mix(runSeed, static_cast<uint32_t>(set.seed)));
-  std::vector<Placement> trees = placements(context, height * (0.1 + set.arrange / 50), layout);
+  std::vector<Placement> trees = placements(context, height * (0.25 + set.arrange / 40), layout);
   Vector2 light = heading(180 + set.light);  // 0: from the left, 90: from above, 180: from the right
   api.color(ColorKind::Stroke, {0, 0, 0, 0});
   for (size_t k = 0; k < trees.size(); ++k) {

@@ -20,8 +20,8 @@
 //   noiseLeaves [false]     each leaf's colour varies a little
 //   leavesLock [false]      the leaves' own randomness does not follow randShape
 //   randShape 0…1000000 [0] the seed of the shape (with the engine's seed: context.random())
-//   arrange 1…100 [50]      the spacing of trees along a path: arrange/50 tree heights (plus a
-//                           tenth), at most kMaxTreesPerPath trees a path
+//   arrange 1…100 [50]      the spacing of trees along a path: 0.25 + arrange/40 tree heights,
+//                           wider when the paths would hold more than kMaxTrees in all
 // Placement: one tree at each path's start point and more along it, `arrange` apart; with no
 // path, one tree at the bottom centre of the area. A tree is about 300 × scale units tall at
 // leavesHeight 100, at most 0.8 of the area's height; it grows up (towards -y).
@@ -32,7 +32,7 @@
 namespace deco {
 
 inline constexpr int kTreeTypeCount = 34;
-inline constexpr int kMaxTreesPerPath = 40;
+inline constexpr int kMaxTrees = 24;  // in all paths together (but one a path at least)
 
 // Photoshop's name of species `type` (0…33): "Oak Tree 1", …, "Stylized Tree 4".
 const char* treeTypeName(int type);

@@ -1,5 +1,6 @@
 #include "script/model_natives.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -18,23 +19,88 @@ namespace {
 // The flattening tolerance of the selected paths, in scene units (pixels).
 constexpr double kPathTolerance = 0.1;
 
-// What a model draws with: its calls recorded in the subset of the encoding that a Geometry
-// replays into any scriptal RenderAPI (primitives, transforms, colours, lineWidth, parameters).
+// The most doubles of one chunk of the drawing handed back (render_api.js __appendCalls takes
+// chunks of at most a quarter of its buffer), and so the most points of one polygon.
+constexpr size_t kChunkDoubles = 8192;
+
+// What a model draws with: its calls recorded in the subset of the encoding that a scriptal's
+// RenderAPI takes as its own calls and a Geometry replays into any other (primitives,
+// transforms, colours, lineWidth, parameters), finite, with every pushMatrix popped (finish()).
+// A model that draws otherwise has a bug, reported as a ModelError naming the call.
 class ModelCanvas : public Recorder {
  public:
   using Recorder::Recorder;
-  void translate(Vector3 v) override { RenderAPI::translate(v); }  // as a MultMatrix
+  void line(Vector3 a, Vector3 b) override { Recorder::line(finite(a, "line"), finite(b, "line")); }
+  void circle(Vector3 c, double r) override { Recorder::circle(finite(c, "circle"), finite(r, "circle")); }
+  void point(Vector3 p) override { Recorder::point(finite(p, "point")); }
+  void polygon(std::span<const Vector3> points) override {
+    if (2 + 3 * points.size() > kChunkDoubles) throw ModelError("a polygon of more than 2730 points");
+    for (Vector3 p : points) finite(p, "polygon");
+    Recorder::polygon(points);
+  }
+  void arc(double radius, double degrees) override { Recorder::arc(finite(radius, "arc"), finite(degrees, "arc")); }
+  void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override {
+    Recorder::bezier(finite(p0, "bezier"), finite(p1, "bezier"), finite(p2, "bezier"), finite(p3, "bezier"),
+                     finite(mint, "bezier"), finite(maxt, "bezier"));
+  }
+  void multMatrix(const Frame& f) override {
+    for (Vector3 v : {f.right, f.heading, f.up, f.position}) finite(v, "multMatrix");
+    Recorder::multMatrix(f);
+  }
+  void translate(Vector3 v) override { RenderAPI::translate(finite(v, "translate")); }  // as a MultMatrix
+  void color(ColorKind kind, Color c) override {
+    finite(Vector3{c.r, c.g, c.b}, "color");
+    Recorder::color(kind, {c.r, c.g, c.b, finite(c.a, "color")});
+  }
+  void lineWidth(double width) override { Recorder::lineWidth(finite(width, "lineWidth")); }
+  void pushMatrix() override {
+    ++depth_;
+    Recorder::pushMatrix();
+  }
+  void popMatrix() override {
+    if (depth_ == 0) throw ModelError("popMatrix without a pushMatrix");
+    --depth_;
+    Recorder::popMatrix();
+  }
   void loadIdentity() override { refuse("loadIdentity"); }
   void image(uint32_t) override { refuse("image"); }
   void beginInstance(const std::string&) override { refuse("beginInstance"); }
   void endInstance() override { refuse("endInstance"); }
   void drawInstance(const std::string&) override { refuse("drawInstance"); }
+  // Pops what the model left pushed.
+  void finish() {
+    while (depth_ > 0) popMatrix();
+  }
 
  private:
   [[noreturn]] static void refuse(const char* call) {
     throw ModelError(std::string("a model draws with primitives, transforms, colours and lineWidth, not ") + call);
   }
+  static double finite(double v, const char* call) {
+    if (!std::isfinite(v)) throw ModelError(std::string("drew a non-finite number in ") + call);
+    return v;
+  }
+  static Vector3 finite(Vector3 v, const char* call) {
+    finite(v.x + v.y + v.z, call);
+    return v;
+  }
+  int depth_ = 0;
 };
+
+// The recorded calls as Float64Arrays of whole commands, each at most kChunkDoubles long. Each
+// goes into the JS array as soon as it is made: a value held only by C++ memory is no root of
+// the garbage collector.
+JSValueRef chunks(JSContextRef ctx, const CommandList& drawn) {
+  JSObjectRef out = JSObjectMakeArray(ctx, 0, nullptr, nullptr);
+  const std::vector<double>& d = drawn.data;
+  unsigned count = 0;
+  for (size_t start = 0, i = 0; start < d.size(); start = i) {
+    while (i < d.size() && i + commandLength(d, i) - start <= kChunkDoubles) i += commandLength(d, i);
+    JSObjectSetPropertyAtIndex(ctx, out, count++, float64Array(ctx, std::vector<double>(d.begin() + start, d.begin() + i)),
+                               nullptr);
+  }
+  return out;
+}
 
 JSClassRef modelClass() {
   static JSClassRef cls = [] {
@@ -114,10 +180,11 @@ DECO_NATIVE(runModel) {
     ModelCanvas canvas(drawn);
     try {
       loaded.model->run(parameters, context, canvas);
+      canvas.finish();
     } catch (const std::exception& e) {  // a ModelError names the parameter; anything else is the model's failure
       throw ModelError("ModelAPI.run (" + loaded.name + "): " + e.what());
     }
-    return float64Array(ctx, drawn.data);
+    return chunks(ctx, drawn);
   });
 }
 

@@ -2,9 +2,12 @@
 // models/model_loader.h), installed on `__native` by installNatives:
 // - chooseModel(name) → a handle of the model (an object owning it), or null when no model has
 //   that name; a model library that is found but refused is an error naming it.
-// - runModel(handle, modelName, paths, area, scale, isPreview, names, values) → what the model
-//   drew, a Float64Array in the CommandList encoding (render/command_list.h) that model_api.js
-//   replays into the RenderAPI the scriptal passed. `paths` is an array of Geometry calls
+// - runModel(handle, paths, area, scale, isPreview, names, values) → what the model drew, an
+//   array of Float64Arrays of whole commands in the CommandList encoding (render/command_list.h),
+//   8192 numbers at most each, that model_api.js hands to the RenderAPI the scriptal passed. The
+//   drawing is finite and balanced in pushMatrix/popMatrix (what the model left pushed is
+//   popped); a model that draws anything else (an image, an instance, loadIdentity, NaN) fails
+//   with a ModelError naming the call. `paths` is an array of Geometry calls
 //   (Float64Arrays, __decoGeometryCalls), each piece of which (env/geometry_outline.h) becomes
 //   one polyline of ModelContext::paths; `area` is [originX, originY, width, height]; `names`
 //   and `values` are the parameters, values already normalised by model_api.js (colours as

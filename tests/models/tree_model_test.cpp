@@ -287,13 +287,23 @@ TEST(TreeModel, APreviewHasTheSameLayoutWithLessDetail) {
   EXPECT_NEAR(a.height(), b.height(), 0.1 * a.height());
 }
 
+TEST(TreeModel, SmallLeavesAreNotMoreLeaves) {
+  for (double type : {0.0, 14.0}) {
+    size_t normal = shapes(draw({{"mTreeType", type}, {"leavesAmount", 100.0}}, area())).size();
+    size_t tiny = shapes(draw({{"mTreeType", type}, {"leavesAmount", 100.0}, {"leavesSize", 1.0}}, area())).size();
+    EXPECT_LE(tiny, normal) << treeTypeName(int(type));
+  }
+}
+
 TEST(TreeModel, EveryTypeDrawsWellUnderASecond) {
   double slowest = 0;
   for (int type = 0; type < kTreeTypeCount; ++type) {
     auto start = std::chrono::steady_clock::now();
-    CommandList out = draw({{"mTreeType", double(type)}, {"leavesAmount", 100.0}, {"leavesSize", 200.0}}, area());
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_FALSE(out.empty()) << treeTypeName(type);
+    for (double size : {1.0, 200.0}) {
+      CommandList out = draw({{"mTreeType", double(type)}, {"leavesAmount", 100.0}, {"leavesSize", size}}, area());
+      EXPECT_FALSE(out.empty()) << treeTypeName(type);
+    }
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 2;
     slowest = std::max(slowest, seconds);
   }
   EXPECT_LT(slowest, 0.5) << "the slowest type took " << slowest << " s";

@@ -81,6 +81,36 @@ TEST_F(ModelAPITest, RunDrawsTheModelIntoTheApiAfterWhatTheScriptalDrew) {
   EXPECT_NEAR((b[0] + b[2]) / 2, 400, 80) << "at its centre";
 }
 
+TEST_F(ModelAPITest, AnyObjectWithTheRenderApiMethodsGetsTheDrawingThroughThem) {
+  fill();
+  run("var made = {Polygon: 0, Color: 0, points: 0};\n"
+      "var api = {Line: function () {}, Point: function () {}, Arc: function () {}, Bezier: function () {},\n"
+      "  Circle: function () {}, setFrame: function () {}, pushMatrix: function () {}, popMatrix: function () {},\n"
+      "  lineWidth: function () {}, setParameter: function () {},\n"
+      "  Color: function () { made.Color++ }, Polygon: function (p) { made.Polygon++; made.points += p.length }};\n"
+      "ModelAPI.chooseModel('Tree'); ModelAPI.run(api, {}, 1);");
+  step();
+  EXPECT_EQ(count(Op::Polygon), 0u) << "nothing went to the global RenderAPI";
+  double polygons = number("made.Polygon");
+  EXPECT_GT(number("made.points"), 1000);
+  EXPECT_GT(number("made.Color"), 10);
+  start();  // the same seed: the same tree into the global RenderAPI
+  fill();
+  drawing("ModelAPI.chooseModel('Tree'); ModelAPI.run(RenderAPI, {}, 1)");
+  EXPECT_EQ(polygons, double(count(Op::Polygon))) << "the same polygons";
+}
+
+TEST_F(ModelAPITest, ALargeDrawingArrivesWhole) {
+  // Many trees: the drawing spans many chunks and several flushes of the command buffer.
+  write("long.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="800" height="600"><path d="M0 590 L800 590"/></svg>)");
+  fill({path("long.svg")});
+  drawing("ModelAPI.chooseModel('Tree'); ModelAPI.run(RenderAPI, {arrange: 1, leavesAmount: 100, mTreeType: 15}, 1)");
+  EXPECT_GT(scene_.frame.data.size(), size_t(1) << 17);
+  std::vector<double> b = polygonBounds();
+  EXPECT_LT(b[0], 40);
+  EXPECT_GT(b[2], 760);
+}
+
 TEST_F(ModelAPITest, TheSameSeedDrawsTheSameTree) {
   fill();
   std::string statements = "ModelAPI.chooseModel('Tree'); ModelAPI.run(RenderAPI, {mTreeType: 19, leavesAmount: 70}, 1)";

@@ -13,8 +13,10 @@
 //   model's default). Anything else is a TypeError naming the parameter; the model checks kinds
 //   and ranges ("ModelAPI.run (Tree): leavesSize: expected a number from 0 to 200, got 250").
 // - scale (default 1) must be a positive number; isPreview (default false) any value.
-// - The drawing is replayed through the api's own methods, as Geometry.render does, so it lands
-//   after what the scriptal drew before the call.
+// - The drawing lands after what the scriptal drew before the call: appended to the command
+//   stream of a RenderAPI of the prelude (the global one, an environment; render_api.js
+//   __appendCalls), or made through the methods of any other object that has them, as
+//   Geometry.render does.
 (function () {
   "use strict";
 
@@ -66,9 +68,13 @@
         names.push(key);
         values.push(parameterValue(key, v));
       }
-      var drawn = __native.runModel(chosen, paths, [origin.x, origin.y, size.x, size.y], scale, !!isPreview, names, values);
+      var chunks = __native.runModel(chosen, paths, [origin.x, origin.y, size.x, size.y], scale, !!isPreview, names, values);
+      if (typeof api.__appendCalls === "function") return api.__appendCalls(chunks);
+      // Another kind of RenderAPI: the calls through its methods, as Geometry.render makes them.
+      var calls = [];
+      for (var k = 0; k < chunks.length; k++) Array.prototype.push.apply(calls, Array.prototype.slice.call(chunks[k]));
       var geometry = new Geometry();
-      geometry.__replaceCalls(drawn);
+      geometry.__replaceCalls(calls);
       geometry.render(api);
     }
   };

@@ -468,6 +468,23 @@
     cmd[i] = OP_IMAGE; cmd[i + 1] = id;
     head[0] = i + 2;
   };
+  // For natives that draw whole drawings (ModelAPI.run, model_api.js): appends recorded calls —
+  // chunks (Float64Arrays) of whole commands in the CommandList encoding, each at most a quarter
+  // of the buffer, without strings, as balanced in pushMatrix/popMatrix as method calls would
+  // be — to this API's sink, as its methods would have. Under a dropped transform nothing is
+  // appended, as for any primitive.
+  proto.__appendCalls = function (chunks) {
+    if (this.__sink !== head[2]) select(this.__sink);
+    if (underDroppedTransform()) return;
+    for (var k = 0; k < chunks.length; k++) {
+      var chunk = chunks[k], i = head[0];
+      if (4 * chunk.length > capacity) throw new RangeError("internal error: a chunk of recorded calls is too long");
+      if (i + chunk.length > capacity) { __native.flush(); i = head[0]; }
+      cmd.set(chunk, i);
+      head[0] = i + chunk.length;
+    }
+  };
+
   globalThis.__decoRenderAPIAnswers = answers;
   globalThis.__decoRenderAPIPrototype = proto;
   globalThis.__decoApplyFrame = function (frame) {
