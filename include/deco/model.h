@@ -18,8 +18,11 @@
 // - Geometry goes to `api` in scene coordinates of the pattern-fill area (pixels, origin at
 //   the area's top-left, y pointing down, as the document), through the RenderAPI's primitives,
 //   colours and lineWidth only, so every target (SVG, PNG, the studio) draws it alike.
-// - Randomness comes from `context.random()` only: the same seed, parameters and paths give
-//   the same drawing (deterministic output is a property every host relies on).
+// - Randomness comes from `context.random()` (or generators seeded from its draws and the
+//   parameters): the same seed, parameters and paths give the same drawing (deterministic
+//   output is a property every host relies on).
+// - The drawing must be finite and balance its pushMatrix/popMatrix; images, instances and
+//   loadIdentity are not for models (ModelAPI.run reports them as the model's error).
 #pragma once
 
 #include <algorithm>
@@ -65,9 +68,9 @@ using ModelParameters = std::map<std::string, Variant>;
 
 // Where and how a model runs.
 struct ModelContext {
-  // The user's selected paths (kpsSelectedPaths), each flattened to a polyline in scene
-  // coordinates, in drawing order; empty when none is selected (a model then grows from the
-  // bottom centre of the area, or along its bottom edge).
+  // The user's selected paths (kpsSelectedPaths) flattened to polylines in scene coordinates,
+  // one a subpath (a closed one ends at its first point), in drawing order; empty when none is
+  // selected (a model then grows from the bottom centre of the area, or along its bottom edge).
   std::vector<std::vector<Vector3>> paths;
   // The pattern-fill area (kpsOrigin, kpsSize): scene units, y down.
   Vector3 origin, size;

@@ -539,7 +539,7 @@ class Painter {
 
     for (size_t i = 0; i < back; ++i) leaf(*lit[i].second, lit[i].first);
     for (const Stem& s : tree.stems) stem(s);
-    api_.color(ColorKind::Fill, shade(set_.stem, set_.flatStems ? 0.8 : 0.6));
+    if (!tree.bands.empty()) api_.color(ColorKind::Fill, shade(set_.stem, set_.flatStems ? 0.8 : 0.6));
     for (const auto& b : tree.bands) polygon(b);
     for (const auto& t : tree.tiers) tier(t);
     for (const Blob& b : tree.blobs) blob(b);
@@ -697,7 +697,8 @@ void TreeModel::run(const ModelParameters& parameters, const ModelContext& conte
   for (size_t k = 0; k < trees.size(); ++k) {
     uint32_t tree = static_cast<uint32_t>(k);
     uint32_t shapeSeed = mix(mix(runSeed, static_cast<uint32_t>(set.seed)), tree);
-    uint32_t leafSeed = mix(mix(runSeed ^ 0x1eaf5eedu, set.leavesLock ? 0x10c4ed ^ 0u : static_cast<uint32_t>(set.seed) + 1), tree);
+    // Locked leaves keep their randomness whatever randShape says.
+    uint32_t leafSeed = mix(mix(runSeed ^ 0x1eaf5eedu, set.leavesLock ? 0x10c4edu : static_cast<uint32_t>(set.seed) + 1), tree);
     Grower grower(species, set, height * trees[k].heightFactor, shapeSeed, leafSeed, context.isPreview);
     Random noise(mix(leafSeed, 0x9015e));
     Painter(set, trees[k].base, light, noise, context.isPreview, api).paint(grower.grow());
