@@ -185,9 +185,10 @@ struct Tree {
 
 class Grower {
  public:
-  Grower(const Species& species, const Settings& settings, double height, uint32_t shapeSeed, uint32_t leafSeed,
-         bool preview)
-      : sp_(species), set_(settings), h_(height), shape_(shapeSeed), leafRandom_(leafSeed), preview_(preview) {
+  // `height` is the tree's at leavesHeight 100; `limit` the most it may be (the area's height).
+  Grower(const Species& species, const Settings& settings, double height, double limit, uint32_t shapeSeed,
+         uint32_t leafSeed, bool preview)
+      : sp_(species), set_(settings), h_(height), limit_(limit), shape_(shapeSeed), leafRandom_(leafSeed), preview_(preview) {
     leafShape_ = settings.defaultLeaves ? species.leafShape : settings.leavesType;
     leafLength_ = h_ * species.leafSize * settings.size / 100;
     branchScale_ = settings.height / 100;
@@ -211,7 +212,8 @@ class Grower {
 
  private:
   // Scales the grown tree to its height: the tree height at leavesHeight 100, growing more slowly
-  // than the branches with leavesHeight; lower for shrubs and the foliage plant.
+  // than the branches with leavesHeight (but within the area's height); lower for shrubs and the
+  // foliage plant.
   void fitHeight() {
     double top = 0;
     for (const Stem& s : tree_.stems)
@@ -221,7 +223,7 @@ class Grower {
     for (const auto& t : tree_.tiers) top = std::max(top, -t[2].y);
     if (top <= 0) return;
     double stature = sp_.form == Form::Foliage ? 0.55 : sp_.form == Form::Branching && sp_.stems > 1 ? 0.65 : 1;
-    double f = h_ * stature * std::pow(branchScale_, 0.35) / top;
+    double f = std::min(h_ * stature * std::pow(branchScale_, 0.35), limit_) / top;
     for (Stem& s : tree_.stems) {
       for (Vector2& p : s.points) p = p * f;
       for (double& w : s.widths) w *= f;
@@ -505,7 +507,7 @@ class Grower {
 
   const Species& sp_;
   const Settings& set_;
-  double h_;
+  double h_, limit_;
   Random shape_, leafRandom_;
   bool preview_;
   int leafShape_;
@@ -699,7 +701,8 @@ void TreeModel::run(const ModelParameters& parameters, const ModelContext& conte
     uint32_t shapeSeed = mix(mix(runSeed, static_cast<uint32_t>(set.seed)), tree);
     // Locked leaves keep their randomness whatever randShape says.
     uint32_t leafSeed = mix(mix(runSeed ^ 0x1eaf5eedu, set.leavesLock ? 0x10c4edu : static_cast<uint32_t>(set.seed) + 1), tree);
-    Grower grower(species, set, height * trees[k].heightFactor, shapeSeed, leafSeed, context.isPreview);
+    Grower grower(species, set, height * trees[k].heightFactor, 0.95 * context.size.y, shapeSeed, leafSeed,
+                  context.isPreview);
     Random noise(mix(leafSeed, 0x9015e));
     Painter(set, trees[k].base, light, noise, context.isPreview, api).paint(grower.grow());
   }

@@ -24,7 +24,8 @@
 //                           wider when the paths would hold more than kMaxTrees in all
 // Placement: one tree at each path's start point and more along it, `arrange` apart; with no
 // path, one tree at the bottom centre of the area. A tree is about 300 × scale units tall at
-// leavesHeight 100, at most 0.8 of the area's height; it grows up (towards -y).
+// leavesHeight 100, at most 0.8 of the area's height (taller with leavesHeight, up to 0.95 of
+// it); it grows up (towards -y).
 #pragma once
 
 #include "deco/model.h"
