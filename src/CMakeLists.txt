@@ -88,7 +88,7 @@ target_link_libraries(deco_env PUBLIC deco_sdk deco_geometry ${CMAKE_DL_LIBS})
 # loader of libdeco-model-<Name>.so (under the environment loader's folder and trust rules) and
 # the built-in models; below the script layer, which binds them as ModelAPI.
 add_library(deco_models STATIC models/builtin_models.cpp models/model_loader.cpp models/leaf_shapes.cpp
-  models/tree_model.cpp)
+  models/tree_model.cpp models/flame_model.cpp)
 target_link_libraries(deco_models PUBLIC deco_sdk deco_env)
 
 add_library(deco_script STATIC

@@ -54,6 +54,7 @@ deco_layer_tests(geometry deco_geometry)
 deco_layer_tests(render deco_targets PkgConfig::CAIRO)  # the Cairo target tests read its output back
 deco_layer_tests(engine deco_engine)
 deco_layer_tests(env EXPORTS_SDK deco_env)
+deco_layer_tests(models deco_models)
 deco_layer_tests(reference deco_reference_topology)
 deco_layer_tests(script EXPORTS_SDK deco_script deco_targets deco_reference_topology)
 deco_layer_tests(host EXPORTS_SDK deco_host deco_targets)

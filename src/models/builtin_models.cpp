@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "models/flame_model.h"
 #include "models/tree_model.h"
 
 namespace deco {
@@ -10,6 +11,7 @@ std::span<const ModelEntry> builtinModels() {
   // One row per built-in: {kModelAbiVersion, "Name", &makeModel<Class>}.
   static const std::vector<ModelEntry> entries = {
       {kModelAbiVersion, "Tree", &makeModel<TreeModel>},
+      {kModelAbiVersion, "Flame", &makeModel<FlameModel>},
   };
   return entries;
 }
