@@ -247,7 +247,7 @@ double tipSpread(FlameShape shape) {
 std::vector<Tongue> grow(const FlameBase& flame, const Settings& set, Random& random) {
   int n = set.lines;
   double footLength = flame.foot.length();
-  double tongueWidth = set.type == FlameType::OneAlongPath ? std::max(set.width, 1.5 * footLength / n)
+  double tongueWidth = set.type == FlameType::OneAlongPath ? std::max(set.width, 2.5 * footLength / n)
                                                            : set.width * (0.35 + 1.2 / n);
   double calm = set.style == FlameStyle::Violent ? 1.8 : set.style == FlameStyle::Flat ? 0.5 : 1;
   std::array<double, 3> flamePhase;
@@ -529,11 +529,20 @@ void FlameModel::run(const ModelParameters& parameters, const ModelContext& cont
   if (context.isPreview) set.quality = 1;  // coarser, same layout
   int samples = samplesOf(set.quality);
   uint32_t run = context.random ? static_cast<uint32_t>(context.random() * 4294967296.0) : 0;
-  std::vector<Polyline> paths;
+  // A path's pieces (a flattened SVG path comes as one polyline a segment) are chained where one
+  // starts at the end of the one before, so that a path is one line of fire.
+  std::vector<std::vector<Vector2>> chains;
   for (const auto& points : context.paths) {
-    std::vector<Vector2> flat;
-    for (Vector3 p : points) flat.push_back({p.x, p.y});
-    Polyline path(flat);
+    if (points.empty()) continue;
+    Vector2 first{points.front().x, points.front().y};
+    bool continues = !chains.empty() && (chains.back().back() - first).length() <= 0.5 &&
+                     !Polyline(chains.back()).closed();
+    if (!continues) chains.emplace_back();
+    for (Vector3 p : points) chains.back().push_back({p.x, p.y});
+  }
+  std::vector<Polyline> paths;
+  for (const auto& chain : chains) {
+    Polyline path(chain);
     if (!path.empty()) paths.push_back(path);
   }
   if (context.paths.empty())

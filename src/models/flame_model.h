@@ -42,8 +42,9 @@
 //   randShape 0…1000000 [0]  the seed of the shape (with the engine's seed: context.random())
 //   arrange 0…100 [50]   0 tidy (even spacing, lengths by the shape), 100 jumbled (each tongue
 //                        up to a place off and of a random length)
-// Placement: on each selected path (at most kMaxFlamesPerPath flames a path); with none, along a
-// line a tenth of the area's height above its bottom edge. Flames rise towards -y.
+// Placement: on each selected path (at most kMaxFlamesPerPath flames a path; pieces that start
+// where the one before ends are one path); with none, along a line a tenth of the area's height
+// above its bottom edge. Flames rise towards -y.
 #pragma once
 
 #include "deco/model.h"

@@ -163,8 +163,9 @@ TEST(FlameModel, FlamesStandOnThePathAndRiseAboveIt) {
     for (double shape : {1.0, 2.0, 3.0, 4.0, 5.0}) {
       Bounds2 b = boundsOf({{"mFlameType", type}, {"shape", shape}, {"length", 200.0}, {"width", 60.0}}, pathContext());
       ASSERT_FALSE(b.empty());
-      // Nothing below the path (type 5's flames lean up to 50°: their bases turn with them).
-      EXPECT_LE(b.max.y, 300 + (type == 5 ? 30 : 6)) << "type " << type << " shape " << shape;
+      // Nothing below the path but the faint outer glow of leaning tongues (type 5's flames lean
+      // up to 50°: their bases turn with them).
+      EXPECT_LE(b.max.y, 300 + (type == 5 ? 30 : 10)) << "type " << type << " shape " << shape;
       EXPECT_LT(b.min.y, 300 - 140) << "type " << type << " shape " << shape;  // most of the length above it
       EXPECT_GT(b.min.x, 100 - 140) << "type " << type << " shape " << shape;
       EXPECT_LT(b.max.x, 500 + 140) << "type " << type << " shape " << shape;
@@ -229,6 +230,18 @@ TEST(FlameModel, CandleLightDrawsOneFlame) {
       EXPECT_NEAR(s.points[0].x, 300, 1e-9);  // one halo, round the one flame
     }
   EXPECT_GT(halo, 0);
+}
+
+TEST(FlameModel, PiecesThatMeetAreOnePath) {
+  // A flattened SVG path arrives one polyline a segment: still one path, one candle at its middle.
+  ModelContext context = pathContext();
+  context.paths = {{{100, 300, 0}, {200, 300, 0}}, {{200, 300, 0}, {500, 300, 0}}};
+  Bounds2 b = boundsOf({{"mFlameType", 6.0}, {"width", 40.0}}, context);
+  EXPECT_NEAR((b.max.x + b.min.x) / 2, 300, 10);
+  EXPECT_EQ(shapesOf({{"mFlameType", 1.0}, {"lines", 9.0}}, context).cores().size(), 9u);
+  // Apart, they are two.
+  context.paths[1] = {{260, 300, 0}, {500, 300, 0}};
+  EXPECT_EQ(shapesOf({{"mFlameType", 1.0}, {"lines", 9.0}}, context).cores().size(), 18u);
 }
 
 TEST(FlameModel, LinesSetsTheNumberOfTongues) {
