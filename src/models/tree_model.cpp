@@ -318,8 +318,9 @@ class Grower {
     double from = level == 0 ? sp_.trunk : 0.2;
     double firstSide = shape_.uniform() < 0.5 ? 1 : -1;
     double phase = shape_.between(0, 360);
+    int sides = sp_.phyllotaxis == Phyllotaxis::Opposite ? 2 : 1;
+    if (sides == 2) count = (count + 1) / 2;  // pairs: as many laterals as alternate ones
     for (int k = 0; k < count; ++k) {
-      int sides = sp_.phyllotaxis == Phyllotaxis::Opposite ? 2 : 1;
       double t = from + (1 - from) * std::clamp((k + 0.5 + shape_.around(0.3)) / count, 0.0, 0.97);
       Along a = along(tree_.stems[index], t);
       for (int j = 0; j < sides; ++j) {
@@ -675,8 +676,7 @@ void TreeModel::run(const ModelParameters& parameters, const ModelContext& conte
   Settings set = read(parameters);
   const Species& species = kSpecies[set.type];
   uint32_t runSeed = context.random ? static_cast<uint32_t>(context.random() * 4294967296.0) : 0;
-  double height = 300 * context.scale;
-  if (context.paths.empty()) height = std::min(height, 0.8 * context.size.y);
+  double height = std::min(300 * context.scale, 0.8 * context.size.y);
   Random layout(mix(runSeed, static_cast<uint32_t>(set.seed)));
   std::vector<Placement> trees = placements(context, height * (0.1 + set.arrange / 50), layout);
   Vector2 light = heading(180 + set.light);  // 0: from the left, 90: from above, 180: from the right
