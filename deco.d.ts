@@ -1185,7 +1185,7 @@ declare var livePreview: number | undefined;
 /** A model parameter's value: a number, a boolean, a string, or a colour (components in 0…1 or 0…255). */
 type DecoModelValue = number | boolean | string | Vector3 | Vector4 | number[] | { r: number; g: number; b: number; a?: number };
 interface DecoModelAPI {
-  /** Chooses the model called `name` ("Tree", or a libdeco-model-<Name>.so from a trusted folder): true when there is one; false leaves none chosen. */
+  /** Chooses the model called `name` ("Tree", "Flame", or a libdeco-model-<Name>.so from a trusted folder): true when there is one; false leaves none chosen. */
   chooseModel(name: string): boolean;
   /**
    * Grows the chosen model from `parameters` (the panel's values) in the pattern fill's area, from the selected

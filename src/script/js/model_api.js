@@ -1,6 +1,6 @@
 // ModelAPI (docs/scriptal-api.md "ModelAPI", include/deco/model.h): Photoshop CC's native models.
-// ModelAPI.chooseModel(name) picks a model (built in: "Tree"; or a model library from a trusted
-// folder, models/model_loader.h) and answers whether there is one of that name (after false, no
+// ModelAPI.chooseModel(name) picks a model (built in: "Tree", "Flame"; or a model library from a
+// trusted folder, models/model_loader.h) and answers whether there is one of that name (after false, no
 // model is chosen);
 // ModelAPI.run(api, parameters, scale, isPreview) grows it from `parameters` (the panel's values,
 // modelParameters) and draws it into `api`, any RenderAPI (the global one, an environment, …).
