@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/prng.h"
+#include "models/model_random.h"
 
 namespace deco {
 namespace {
@@ -58,16 +58,7 @@ Settings read(const ModelParameters& p, double scale) {
   return s;
 }
 
-class Random {
- public:
-  explicit Random(uint32_t seed) : prng_(seed) {}
-  double uniform() { return prng_.nextDouble(); }
-  double between(double a, double b) { return a + (b - a) * uniform(); }
-  double around(double amount) { return between(-amount, amount); }
-
- private:
-  Prng prng_;
-};
+using Random = ModelRandom;
 
 // The seed of stream `index` of a run: the run's draw of context.random() and randShape.
 uint32_t streamSeed(uint32_t run, int shapeSeed, uint32_t index) {
@@ -323,6 +314,14 @@ Color whiter(Color c, double t, double alpha) {
   return {c.r + (1 - c.r) * t, c.g + (1 - c.g) * t, c.b + (1 - c.b) * t, alpha};
 }
 
+// A layer's colour: the fire's own, or with customFlameColor the one tinted from flameColor; the
+// opacity applied.
+Color layerColour(const Settings& set, Color fire, Color tinted) {
+  Color out = set.customColor ? tinted : fire;
+  out.a *= set.opacity;
+  return out;
+}
+
 // The colour `t` (0…1) of the way through `stops`, evenly spaced.
 Color ramp(const std::array<Color, 4>& stops, double t) {
   double x = std::clamp(t, 0.0, 1.0) * 3;
@@ -337,11 +336,7 @@ Color ramp(const std::array<Color, 4>& stops, double t) {
 // a smoother ramp).
 std::vector<Layer> flameLayers(const Settings& set) {
   Color c = set.color;
-  auto colour = [&](Color fire, Color tinted) {
-    Color out = set.customColor ? tinted : fire;
-    out.a *= set.opacity;
-    return out;
-  };
+  auto colour = [&](Color fire, Color tinted) { return layerColour(set, fire, tinted); };
   std::vector<Layer> layers;
   if (set.style == FlameStyle::Flat) {
     layers.push_back({1, 0, 1, colour({0.93, 0.3, 0.05, 0.92}, scaled(c, 0.85, 0.92)), false});
@@ -459,11 +454,7 @@ void drawCandles(const std::vector<Polyline>& paths, const Settings& set, int sa
   Random random(streamSeed(run, set.seed, 0));
   double length = set.length, width = std::min(set.width, 0.5 * set.length);
   Color c = set.color;
-  auto colour = [&](Color fire, Color tinted) {
-    Color out = set.customColor ? tinted : fire;
-    out.a *= set.opacity;
-    return out;
-  };
+  auto colour = [&](Color fire, Color tinted) { return layerColour(set, fire, tinted); };
   std::vector<Tongue> candles;
   for (const Polyline& path : paths) {
     Tongue t;

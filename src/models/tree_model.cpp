@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/prng.h"
 #include "models/leaf_shapes.h"
+#include "models/model_random.h"
 
 namespace deco {
 namespace {
@@ -124,16 +124,7 @@ Settings read(const ModelParameters& p) {
   return s;
 }
 
-class Random {
- public:
-  explicit Random(uint32_t seed) : prng_(seed) {}
-  double uniform() { return prng_.nextDouble(); }
-  double between(double a, double b) { return a + (b - a) * uniform(); }
-  double around(double amount) { return between(-amount, amount); }
-
- private:
-  Prng prng_;
-};
+using Random = ModelRandom;
 
 uint32_t mix(uint32_t a, uint32_t b) {
   uint32_t h = a * 0x9e3779b9u ^ (b + 0x7f4a7c15u + (a << 6) + (a >> 2));
