@@ -406,6 +406,7 @@ std::vector<FlameBase> place(const std::vector<Polyline>& paths, const Settings&
     }
     double side = path.normalSide();
     for (double d : stations(path, set.width * set.interval / 100, set.adjustInterval)) {
+      if (static_cast<int>(out.size() + 1) * set.lines > kMaxTongues) return out;
       Vector2 at = path.at(d);
       Vector2 up{0, -1};
       if (set.type == FlameType::OneDirection) up = heading(set.angle);

@@ -244,6 +244,21 @@ TEST(FlameModel, PiecesThatMeetAreOnePath) {
   EXPECT_EQ(shapesOf({{"mFlameType", 1.0}, {"lines", 9.0}}, context).cores().size(), 18u);
 }
 
+TEST(FlameModel, APointIsAPathAndManyPathsAreCapped) {
+  ModelContext context = pathContext();
+  context.paths = {{{300, 300, 0}}};
+  for (double type = 1; type <= 6; ++type) {
+    Bounds2 b = boundsOf({{"mFlameType", type}}, context);
+    ASSERT_FALSE(b.empty()) << type;
+    EXPECT_LT(b.min.y, 300 - 100) << type;
+  }
+  // 400 paths of 200 flames' room each: no more than kMaxTongues tongues in all.
+  context.paths.clear();
+  for (int k = 0; k < 400; ++k) context.paths.push_back({{0, 1.0 * k, 0}, {1000, 1.0 * k, 0}});
+  ModelParameters dense = {{"mFlameType", 2.0}, {"width", 5.0}, {"interval", 10.0}, {"lines", 30.0}, {"quality", 1.0}};
+  EXPECT_EQ(shapesOf(dense, context).cores().size(), static_cast<size_t>(kMaxTongues));
+}
+
 TEST(FlameModel, LinesSetsTheNumberOfTongues) {
   for (double lines : {2.0, 7.0, 30.0}) {
     EXPECT_EQ(shapesOf({{"mFlameType", 1.0}, {"lines", lines}}, pathContext()).cores().size(), lines);
