@@ -395,18 +395,33 @@ Polyline straightFoot(Vector2 at, Vector2 up, double width) {
 }
 
 // The flames of types 1–5 on every path.
+// The distance between the flames of types 2–5: the interval, widened evenly over every path
+// when their flames would have more than kMaxTongues tongues.
+double spacingOf(const std::vector<Polyline>& paths, const Settings& set) {
+  double spacing = set.width * set.interval / 100;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    double tongues = 0;
+    for (const Polyline& path : paths) tongues += static_cast<double>(stations(path, spacing, set.adjustInterval).size()) * set.lines;
+    if (tongues <= kMaxTongues) break;
+    spacing *= 1.05 * tongues / kMaxTongues;
+  }
+  return spacing;
+}
+
 std::vector<FlameBase> place(const std::vector<Polyline>& paths, const Settings& set, Random& layout) {
   std::vector<FlameBase> out;
   auto length = [&] { return set.randHeight ? set.length * layout.between(0.45, 1) : set.length; };
+  double spacing = spacingOf(paths, set);
   for (const Polyline& path : paths) {
+    if (static_cast<int>(out.size() + 1) * set.lines > kMaxTongues) break;  // more paths than tongues
     if (set.type == FlameType::OneAlongPath) {
       Polyline foot = path.length() > 0 ? path : straightFoot(path.at(0), {0, -1}, set.width);
       out.push_back({foot, {0, -1}, length()});
       continue;
     }
     double side = path.normalSide();
-    for (double d : stations(path, set.width * set.interval / 100, set.adjustInterval)) {
-      if (static_cast<int>(out.size() + 1) * set.lines > kMaxTongues) return out;
+    for (double d : stations(path, spacing, set.adjustInterval)) {
+      if (static_cast<int>(out.size() + 1) * set.lines > kMaxTongues) break;
       Vector2 at = path.at(d);
       Vector2 up{0, -1};
       if (set.type == FlameType::OneDirection) up = heading(set.angle);

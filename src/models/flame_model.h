@@ -42,9 +42,10 @@
 //   randShape 0…1000000 [0]  the seed of the shape (with the engine's seed: context.random())
 //   arrange 0…100 [50]   0 tidy (even spacing, lengths by the shape), 100 jumbled (each tongue
 //                        up to a place off and of a random length)
-// Placement: on each selected path (at most kMaxFlamesPerPath flames a path, and no more flames
-// once kMaxTongues tongues are placed; pieces that start where the one before ends are one path);
-// with none, along a line a tenth of the area's height above its bottom edge. Flames rise
+// Placement: on each selected path (pieces that start where the one before ends are one path),
+// at most kMaxFlamesPerPath flames a path; when all the paths' flames would have more than
+// kMaxTongues tongues, the interval widens evenly over every path (a run stays a few seconds).
+// With no path, along a line a tenth of the area's height above its bottom edge. Flames rise
 // towards -y.
 #pragma once
 
@@ -54,7 +55,7 @@ namespace deco {
 
 inline constexpr int kFlameTypeCount = 6;
 inline constexpr int kMaxFlamesPerPath = 200;
-inline constexpr int kMaxTongues = 12000;  // in all the paths' flames
+inline constexpr int kMaxTongues = 3000;  // in all the paths' flames
 
 class FlameModel : public Model {
  public:

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -252,11 +253,22 @@ TEST(FlameModel, APointIsAPathAndManyPathsAreCapped) {
     ASSERT_FALSE(b.empty()) << type;
     EXPECT_LT(b.min.y, 300 - 100) << type;
   }
-  // 400 paths of 200 flames' room each: no more than kMaxTongues tongues in all.
+  // 40 paths with room for 200 flames each: no more than kMaxTongues tongues in all, spread over
+  // every path.
   context.paths.clear();
-  for (int k = 0; k < 400; ++k) context.paths.push_back({{0, 1.0 * k, 0}, {1000, 1.0 * k, 0}});
-  ModelParameters dense = {{"mFlameType", 2.0}, {"width", 5.0}, {"interval", 10.0}, {"lines", 30.0}, {"quality", 1.0}};
-  EXPECT_EQ(shapesOf(dense, context).cores().size(), static_cast<size_t>(kMaxTongues));
+  for (int k = 0; k < 40; ++k) context.paths.push_back({{0, 10.0 * k, 0}, {1000, 10.0 * k, 0}});
+  ModelParameters dense = {{"mFlameType", 2.0}, {"width", 5.0}, {"interval", 10.0}, {"lines", 30.0},
+                           {"quality", 1.0}, {"alignment", 100.0}};
+  std::vector<Shape> cores = shapesOf(dense, context).cores();
+  EXPECT_LE(cores.size(), static_cast<size_t>(kMaxTongues));
+  EXPECT_GT(cores.size(), static_cast<size_t>(kMaxTongues) / 2);
+  std::set<long> bases;
+  for (const Shape& core : cores) {
+    double lowest = -1e9;
+    for (Vector3 p : core.points) lowest = std::max(lowest, p.y);
+    bases.insert(std::lround(lowest / 10));
+  }
+  EXPECT_EQ(bases.size(), 40u) << "every path has its flames";
 }
 
 TEST(FlameModel, LinesSetsTheNumberOfTongues) {
