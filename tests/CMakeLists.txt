@@ -33,8 +33,9 @@ function(deco_layer_tests folder)
     DECO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DECO_BINARY="$<TARGET_FILE:deco>"
     DECO_EXAMPLE_ENV_DIR="$<TARGET_FILE_DIR:deco-env-Density>"
+    DECO_EXAMPLE_MODEL_DIR="$<TARGET_FILE_DIR:deco-model-Sun>"
     DECO_FIXTURE_ENV_DIR="${CMAKE_CURRENT_BINARY_DIR}/environments")
-  add_dependencies(${target} deco deco-env-Density)
+  add_dependencies(${target} deco deco-env-Density deco-model-Sun)
   foreach(fixture IN LISTS DECO_FIXTURE_ENVIRONMENTS)
     add_dependencies(${target} deco-env-${fixture})
   endforeach()
@@ -54,6 +55,7 @@ deco_layer_tests(geometry deco_geometry)
 deco_layer_tests(render deco_targets PkgConfig::CAIRO)  # the Cairo target tests read its output back
 deco_layer_tests(engine deco_engine)
 deco_layer_tests(env EXPORTS_SDK deco_env)
+deco_layer_tests(models EXPORTS_SDK deco_models)
 deco_layer_tests(reference deco_reference_topology)
 deco_layer_tests(script EXPORTS_SDK deco_script deco_targets deco_reference_topology)
 deco_layer_tests(host EXPORTS_SDK deco_host deco_targets)
@@ -94,7 +96,7 @@ add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/stu
 # Deco Studio in a real browser: tests/studio/e2e/*.e2e.mjs drive Debian's chromium (headless,
 # through playwright-core from npm: package.json) against `deco studio --port 0`; screenshots go
 # to build/test-artifacts/studio/. Skipped (exit 77) only when chromium is absent.
-foreach(name brush error export fill handles image menu page patternfill reconnect)
+foreach(name brush error export fill handles image menu page patternfill reconnect tree)
   add_test(NAME studio.e2e.${name}
            COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio/e2e/${name}.e2e.mjs $<TARGET_FILE:deco> ${CMAKE_BINARY_DIR}/test-artifacts
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
