@@ -237,7 +237,7 @@ interface DecoBrushMouseInfo {
   buttondown: number;
   /** The unit direction of the stroke's last move; null before the stroke has moved. */
   mousedir: Vector3 | null;
-  /** Pen pressure in [0, 1]; 1 for a mouse. */
+  /** The shipped tools' scale 0…100: a pen's pressure × 100; 0 for a mouse (test it: `if (info.pressure)`). */
   pressure: number;
   /** Pen bearing in degrees counter-clockwise from +x (0 for an upright pen or a mouse). */
   bearing: number;
@@ -673,14 +673,16 @@ interface DecoCollisionMethods {
    * (the parent), a list of ids tests against those obstacles only ("boundary": the boundary).
    */
   collides(module?: DecoModule | null, ignore?: DecoModule | string[] | null, flag?: DecoConstant): boolean;
-  /** Stores a Geometry's shapes as an obstacle (id "obstacle"); id "boundary" sets the boundary region. */
+  /** Stores a Geometry's outlines as an obstacle (id "obstacle"): walls, not solid regions; id "boundary" sets the boundary region. */
   addObstacle(geometry: Geometry, flagOrId?: DecoConstant, id?: string): void;
   /** The region shapes must stay inside (even-odd over its closed outlines), from a Geometry or a shape file; kBoundaryOutside: must stay outside. */
   setBoundary(geometry: Geometry | string, flag?: DecoConstant): void;
   /** Forgets every stored shape, obstacle, the boundary and pending delayed queries. */
   reset(): void;
+  /** Right after the module drew into the environment: 1 when that drawing collides, else 0 (collides() as a number; the drawing is stored). */
+  query(): number;
   /** What is stored: {shapes, modules, obstacles}. */
-  query(): { shapes: number; modules: number; obstacles: number };
+  query(what: "stored"): { shapes: number; modules: number; obstacles: number };
 }
 
 /**

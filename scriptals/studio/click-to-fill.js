@@ -32,7 +32,12 @@ Engine.addEnvironment("Collision")
 Engine.setParameter(kRunSimulation, 1)
 
 var shape = null
-function fillShape(geometry) { shape = geometry }
+// The shape clicked into (null: none); at the start of a stroke the host hands the path being
+// started instead, a point: nothing to fill.
+function fillShape(geometry) {
+  var box = geometry === null ? null : geometry.getValue(kGetBoundingBox)
+  shape = box !== null && box[1].x > box[0].x && box[1].y > box[0].y ? geometry : null
+}
 Engine.exposeGeometry("Shape to fill", "fillShape")
 
 var fills = 0

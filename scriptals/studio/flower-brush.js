@@ -12,8 +12,8 @@
 //   kStep scene units from the stem's end towards the pointer (at most kCatchUp a step, so a
 //   fast drag gives a smooth stem that catches up). Every kLeafEvery pieces a Leaf on
 //   alternate sides, every kShootEvery pieces a short side Shoot ending in a small Flower. The
-//   pen pressure sets the stem's width. Once the button is released and the stem has caught
-//   up with the pointer, it ends in a Flower.
+//   pen pressure (0…100; a mouse reports 0 and draws the full width) sets the stem's width.
+//   Once the button is released and the stem has caught up with the pointer, it ends in a Flower.
 // - Leaves, shoots and flowers are drawn once (kDontCallAgain: saved render calls).
 // Random choices come from the engine's generator: the same strokes give the same picture.
 //
@@ -43,7 +43,7 @@ function Tip(start, palette) {
 
 Tip.prototype.produce = function (engine) {
   var info = EnvironmentBrush.query(kBrushGetMouseInfo)
-  var width = 0.06 + 0.1 * (info.pressure === undefined ? 1 : info.pressure)
+  var width = 0.06 + 0.1 * (info.pressure ? info.pressure / 100 : 1)  // a mouse (0): full width
   for (var i = 0; i < kCatchUp; i++) {
     var towards = info.mousepos - this.end
     if (towards.length() < kStep) break

@@ -38,7 +38,7 @@ function Bud(x, y) {
 Bud.prototype.produce = function (engine) {
   if (this.grown > kLength) return kCallAgain  // done; it stays in the list, as undo may reopen it
   var info = EnvironmentBrush.query(kBrushGetMouseInfo)
-  var reach = kReach * (0.5 + 0.5 * (info.pressure === undefined ? 1 : info.pressure))
+  var reach = kReach * (0.5 + 0.5 * (info.pressure ? info.pressure / 100 : 1))  // a pen's 0…100; a mouse's 0: full reach
   if (!info.buttondown || (info.mousepos - this.tip.position()).length() > reach) return kCallAgain
   if (this.grown === kLength) {
     engine.addModule(new Flower(this.tip.position(), this.color))

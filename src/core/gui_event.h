@@ -9,8 +9,10 @@ namespace deco {
 
 struct GuiEvent {
   enum class Type { PointerDown, PointerMove, PointerUp, KeyDown, KeyUp } type = Type::PointerMove;
+  // What made a pointer event: a mouse (or a finger) has no pressure, a pen has.
+  enum class Pointer { Mouse, Pen } pointer = Pointer::Mouse;
   Vector3 position;
-  double pressure = 1, tiltX = 0, tiltY = 0;
+  double pressure = 1, tiltX = 0, tiltY = 0;  // pressure: a pen's, 0…1 (a mouse's means nothing)
   int button = 0, key = 0;
   bool shift = false, control = false, alt = false, meta = false;
 };

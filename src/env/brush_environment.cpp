@@ -19,7 +19,7 @@ bool BrushEnvironment::sendEvent(const GuiEvent& event) {
     if (length > 0) direction_ = d / length;
   }
   position_ = event.position;
-  pressure_ = event.pressure;
+  pressure_ = event.pointer == GuiEvent::Pointer::Pen ? kPressureScale * event.pressure : 0;
   bearing_ = event.tiltX == 0 && event.tiltY == 0 ? 0 : std::atan2(event.tiltY, event.tiltX) * 180 / std::numbers::pi;
   if (event.type == Type::PointerUp) {
     down_ = false;

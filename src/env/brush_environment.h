@@ -9,7 +9,9 @@
 // - mousedir: the unit direction of the stroke — of the last move that changed the position
 //   since the PointerDown — or null before the stroke has moved (a hover without the button
 //   also moves it: the direction of the last hover move);
-// - pressure: the pen pressure of the last event in [0, 1] (a mouse reports 1);
+// - pressure: on the shipped tools' scale 0…100 — a pen's pressure (0…1) of the last event
+//   × 100; a mouse reports 0, so that `if (mouseInfo.pressure)` falls back to the tool's own
+//   default (docs/scriptal-api.md "Host semantics the shipped tools rely on");
 // - bearing: the pen's bearing in degrees counter-clockwise from +x, atan2(tiltY, tiltX), 0
 //   for an upright pen or a mouse;
 // - handle: the handle being dragged (see setHandle), or null.
@@ -27,6 +29,8 @@ class BrushEnvironment : public Environment {
  public:
   BrushEnvironment(std::string objectName, EnvironmentHost& host) : Environment(std::move(objectName), host) {}
 
+  static constexpr double kPressureScale = 100;  // a pen's full pressure, as the tools read it
+
   Args query(const Args& input) override;
   bool sendEvent(const GuiEvent& event) override;
 
@@ -39,7 +43,7 @@ class BrushEnvironment : public Environment {
   Vector3 position_;
   std::optional<Vector3> direction_;
   bool down_ = false;
-  double pressure_ = 1, bearing_ = 0;
+  double pressure_ = 0, bearing_ = 0;
   std::optional<double> handle_;
 };
 

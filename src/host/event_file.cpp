@@ -22,7 +22,7 @@ struct TypeInfo {
 };
 
 const std::vector<TypeInfo>& types() {
-  static const std::set<std::string> pointer = {"x", "y", "pressure", "tiltX", "tiltY", "shift", "ctrl", "alt", "meta"};
+  static const std::set<std::string> pointer = {"x", "y", "pointerType", "pressure", "tiltX", "tiltY", "shift", "ctrl", "alt", "meta"};
   static const std::vector<TypeInfo> table = {
       {Type::PointerDown, "pointerdown", pointer},
       {Type::PointerMove, "pointermove", pointer},
@@ -164,6 +164,12 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object, 
     case Type::PointerDown:
     case Type::PointerMove:
     case Type::PointerUp:
+      if (r.has("pointerType")) {
+        std::string type = r.string("pointerType");
+        if (type != "mouse" && type != "pen")
+          r.fail("pointerType", "expected \"mouse\" or \"pen\", got " + excerptJson(json(type)));
+        e.pointer = type == "pen" ? GuiEvent::Pointer::Pen : GuiEvent::Pointer::Mouse;
+      }
       e.pressure = r.numberIn("pressure", 1, 0, 1);
       e.tiltX = r.numberIn("tiltX", 0, -90, 90);
       e.tiltY = r.numberIn("tiltY", 0, -90, 90);
@@ -285,7 +291,8 @@ std::string formatEvents(const EventLog& log) {
       case Type::PointerDown:
       case Type::PointerMove:
       case Type::PointerUp:
-        o["pressure"] = e.pressure;
+        o["pointerType"] = e.pointer == GuiEvent::Pointer::Pen ? "pen" : "mouse";
+        if (e.pointer == GuiEvent::Pointer::Pen) o["pressure"] = e.pressure;
         o["tiltX"] = e.tiltX;
         o["tiltY"] = e.tiltY;
         [[fallthrough]];

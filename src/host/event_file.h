@@ -4,8 +4,9 @@
 //   { "deco-events": 1, "seed": 1, "events": [ {"type": "pointerdown", "x": 1, "y": 2, …}, … ] }
 //
 // Each event has a "type" and the fields of that type (all optional unless marked *):
-//   pointerdown, pointermove, pointerup: x*, y* (scene units), pressure (1), tiltX, tiltY (0,
-//                degrees), shift, ctrl, alt, meta (false)
+//   pointerdown, pointermove, pointerup: x*, y* (scene units), pointerType ("mouse" or "pen";
+//                "mouse"), pressure (a pen's, 0…1; 1), tiltX, tiltY (0, degrees), shift, ctrl,
+//                alt, meta (false); written: pointerType always, pressure for a pen
 //   click:       x*, y* — a click into a shape of the boundary file (deco run --boundary)
 //   menu:        owner*, name*, value* (number, boolean, string, or [x, y, z(, w)])
 //   undo, redo
@@ -52,6 +53,7 @@ struct InputEvent {
   uint64_t steps = 0;
   // Pointer events and clicks: position and pen; pointer events and keys: modifiers.
   Vector3 position;
+  GuiEvent::Pointer pointer = GuiEvent::Pointer::Mouse;
   double pressure = 1, tiltX = 0, tiltY = 0;
   bool shift = false, ctrl = false, alt = false, meta = false;
   std::string key;

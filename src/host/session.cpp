@@ -9,6 +9,7 @@
 #include "env/geometry_file.h"
 #include "host/handle_picker.h"
 #include "host/undo_journal.h"
+#include "render/command_list.h"
 #include "script/runtime.h"
 
 namespace deco {
@@ -129,13 +130,14 @@ void Session::render() {
   frame(false);
 }
 
-void Session::runStep() {
+void Session::runStep(bool recorded) {
   try {
     frame(true);
   } catch (...) {
     running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
   }
+  if (!recorded) return;
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
   ++recording_.events.back().steps;
 }
@@ -152,6 +154,11 @@ void Session::record(InputEvent event) {
   dirty_ = true;
   event.steps = 0;  // counted as they run
   recording_.events.push_back(std::move(event));
+}
+
+void Session::idleSteps() {
+  if (model().engine().stepCount() != 0) return;
+  for (uint64_t i = 0; i < kIdleSteps; ++i) runStep(false);
 }
 
 void Session::interaction() {
@@ -178,8 +185,10 @@ void Session::pointer(const GuiEvent& event, double t) {
                                              : InputEvent::Type::PointerUp;
   e.t = t;
   e.position = event.position;
+  e.pointer = event.pointer;
   e.pressure = event.pressure, e.tiltX = event.tiltX, e.tiltY = event.tiltY;
   e.shift = event.shift, e.ctrl = event.control, e.alt = event.alt, e.meta = event.meta;
+  if (event.type == Type::PointerDown) idleSteps();
   record(e);
   if (event.type == Type::PointerDown) {
     m.journal->point();
@@ -189,6 +198,12 @@ void Session::pointer(const GuiEvent& event, double t) {
       brush->setHandle(picked ? std::optional<double>(picked->id()) : std::nullopt);
     }
     m.engine().sendEvent(event);
+    std::vector<ExposedGeometryEntry> entries = exposedGeometry(m.runtime());
+    if (!entries.empty() && entries[0].isCallback) {
+      CommandList path;  // the path being started: its first point
+      Recorder(path).line(event.position, event.position);
+      handExposedShape(m.runtime(), 0, &path, "pointerdown");
+    }
     interaction();
   } else {
     m.engine().sendEvent(event);
@@ -240,11 +255,28 @@ void Session::clickInto(Vector3 p, double t) {
   e.type = InputEvent::Type::Click;
   e.t = t;
   e.position = p;
+  idleSteps();
   record(e);
   m.journal->point();
-  std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
-  handExposedShape(m.runtime(), 0, shape ? &*shape : nullptr, "click");
-  interaction();
+  // The click presses the button at the point (the callback reads it from the Brush) and lets
+  // it up when the initial object has run, also when the scriptal failed.
+  GuiEvent press;
+  press.type = GuiEvent::Type::PointerDown;
+  press.position = p;
+  m.engine().sendEvent(press);
+  auto release = [&] {
+    press.type = GuiEvent::Type::PointerUp;
+    m.engine().sendEvent(press);
+  };
+  try {
+    std::optional<CommandList> shape = shapes_.shapeAt({p.x, p.y});
+    handExposedShape(m.runtime(), 0, shape ? &*shape : nullptr, "click");
+    interaction();
+  } catch (...) {
+    release();
+    throw;
+  }
+  release();
 }
 
 void Session::symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event) {
@@ -341,6 +373,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
     GuiEvent g;
     g.type = type;
     g.position = event.position;
+    g.pointer = event.pointer;
     g.pressure = event.pressure, g.tiltX = event.tiltX, g.tiltY = event.tiltY;
     g.shift = event.shift, g.control = event.ctrl, g.alt = event.alt, g.meta = event.meta;
     return g;

@@ -5,14 +5,21 @@
 //
 // The interaction model of the shipped tools (docs/scriptal-api.md "Host semantics the shipped
 // tools rely on"):
+// - Before the first interaction (PointerDown or click) of a loaded model, kIdleSteps
+//   simulation steps run with the button up, unless steps have run already: the tools set their
+//   state up in produce while !buttondown. They are the host's, not input: not recorded (a
+//   replay runs them by the same rule).
 // - Input is in scene units. PointerDown starts an interaction: an undo point, the pick of a
 //   handle under the pointer (host/handle_picker.h: the Brush reports it as `handle` until
 //   PointerUp), the event to every environment that takes events (the built-in Brush among
-//   them), then the initial object's produce (Engine.setInitialObject). PointerMove and
-//   PointerUp go to the environments; PointerUp ends the stroke. Keys go to the environments.
+//   them), exposed geometry 0's callback (when it is a callback) with the path being started —
+//   a Geometry of its first point —, then the initial object's produce (Engine.setInitialObject).
+//   PointerMove and PointerUp go to the environments; PointerUp ends the stroke. Keys go to the
+//   environments.
 // - A click into a shape (clickInto, shapes from loadShapes) is an interaction: an undo point,
-//   the shape containing the point (null when none) to exposed geometry 0's callback, then the
-//   initial object's produce.
+//   a PointerDown at the point to the environments (the Brush: mousepos, buttondown, read by the
+//   callback), the shape containing the point (null when none) to exposed geometry 0's
+//   callback, the initial object's produce, then a PointerUp at the point.
 // - kRunSimulation auto-starts: after the load and after each interaction, a scriptal that set
 //   it is running. tick() runs one simulation step while running or while a stroke is in
 //   progress, when some module still wants its produce; step() runs one regardless.
@@ -72,6 +79,9 @@ struct SessionOptions : ModelOptions {
 
 class Session {
  public:
+  // The steps with the button up before the first interaction (see the top).
+  static constexpr uint64_t kIdleSteps = 1;
+
   explicit Session(SessionOptions options = {});
   ~Session();
   Session(const Session&) = delete;
@@ -156,10 +166,11 @@ class Session {
   // The new model in place of the old one (Deactivate()d); the recording starts anew unless kept.
   void install(std::unique_ptr<Model> next, bool keepRecording);
   void record(InputEvent event);
+  void idleSteps();    // kIdleSteps before the first interaction, when no step has run
   void interaction();  // the initial object's produce, then the kRunSimulation auto-start
   void setShapes(ShapeSet shapes, InputEvent event);
   void symbol(size_t index, std::optional<CommandList> shape, Color color, InputEvent event);
-  void runStep();
+  void runStep(bool recorded = true);
   void render();  // a render pass without a step (after undo, redo, a redraw)
   // Undo or redo (`move`), recorded as `type`; false when there was nothing to move to.
   bool moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)());

@@ -122,6 +122,8 @@ ClientMessage parseClientMessage(std::string_view text) {
                    : phase == "up" ? GuiEvent::Type::PointerUp
                                    : GuiEvent::Type::PointerMove;
     p.event.position = {f.number("x"), f.number("y"), 0};
+    p.event.pointer = f.choice("pointerType", {"mouse", "pen"}, "mouse") == std::string("pen") ? GuiEvent::Pointer::Pen
+                                                                                               : GuiEvent::Pointer::Mouse;
     p.event.pressure = f.number("pressure", 1, 0, 1);
     p.event.tiltX = f.number("tiltX", 0, -90, 90);
     p.event.tiltY = f.number("tiltY", 0, -90, 90);

@@ -3,7 +3,7 @@
 
 const info = {} as DecoBrushMouseInfo;
 const at: Vector3 = info.mousepos;
-const pressed: boolean = info.buttondown === 1 && info.pressure > 0.5;
+const pressed: boolean = info.buttondown === 1 && info.pressure > 50;
 
 const leaf = new Image("leaf.png");
 const size: Vector2 = leaf.getSize();
@@ -37,7 +37,9 @@ const grid = Engine.addEnvironment("PointGrid") as DecoPointGrid;
 grid.initialize(1, 512, 512);
 const spot = new Frame2().scale(2, 0.5).translate(1, 1);
 const taken: boolean = grid.collides(spot.position(), kPointGridAddWhenNoCollision) && grid.query().points > 0;
+const collision = Engine.addEnvironment("Collision") as DecoEnvironment & DecoCollisionMethods;
+const collided: boolean = collision.query() === 1 && collision.query("stored").shapes > 0;
 const stageScale: Vector3 = RenderAPI.getParameter("BBoxScale");
 const stage: Vector3[] = RenderAPI.getParameter(kUpdatedBoundingBox);
 
-export { at, pressed, taken, stageScale, stage };
+export { at, pressed, taken, collided, stageScale, stage };

@@ -142,6 +142,8 @@ TEST(EventFile, NumbersOutOfRangeAreErrorsNamingTheField) {
   EXPECT_EQ(errorOf(events(R"({"type": "step", "steps": 2.5})")).rfind("e.json: event 0: field \"steps\": expected a whole", 0), 0u);
   EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "pressure": 1.5})")),
             "e.json: event 0: field \"pressure\": expected a number from 0 to 1, got 1.5");
+  EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "pointerType": "touch"})")),
+            "e.json: event 0: field \"pointerType\": expected \"mouse\" or \"pen\", got \"touch\"");
   EXPECT_EQ(errorOf(events(R"({"type": "pointerdown", "x": 0, "y": 0, "tiltX": -91})")),
             "e.json: event 0: field \"tiltX\": expected a number from -90 to 90, got -91");
   EXPECT_EQ(errorOf(events(R"({"type": "pointerup", "x": 0, "y": 0, "tiltY": 90.5})")),

@@ -52,7 +52,7 @@ TEST_F(SessionCore, TickRunsOnlyWhileRunningOrStroking) {
   EXPECT_TRUE(session().tick());
   session().pause();
   EXPECT_FALSE(session().tick());
-  EXPECT_EQ(session().stepCount(), 2u);
+  EXPECT_EQ(session().stepCount(), 3u);  // the two ticks and the idle step before the stroke
 }
 
 TEST_F(SessionCore, TheBrushReportsPositionButtonDirectionPressureAndBearing) {
@@ -69,6 +69,7 @@ TEST_F(SessionCore, TheBrushReportsPositionButtonDirectionPressureAndBearing) {
   )JS");
   session().step();  // before any event
   GuiEvent down = event(Type::PointerDown, 2, 3, 0.5);
+  down.pointer = GuiEvent::Pointer::Pen;  // its pressure on the tools' scale; a mouse's is 0
   down.tiltX = 0, down.tiltY = 30;
   session().pointer(down);
   session().step();
@@ -77,10 +78,36 @@ TEST_F(SessionCore, TheBrushReportsPositionButtonDirectionPressureAndBearing) {
   session().pointer(event(Type::PointerUp, 5, 7));
   session().step();
   EXPECT_EQ(js("seen"),
-            "[[0,0,0,null,1,0,null,true],"
-            "[2,3,1,null,0.5,90,null,true],"
-            "[5,7,1,[0.6,0.8],1,0,null,true],"
-            "[5,7,0,[0.6,0.8],1,0,null,true]]");
+            "[[0,0,0,null,0,0,null,true],"
+            "[2,3,1,null,50,90,null,true],"
+            "[5,7,1,[0.6,0.8],0,0,null,true],"
+            "[5,7,0,[0.6,0.8],0,0,null,true]]");
+}
+
+// The shipped tools' pressure: 0 (falsy) from a mouse, so that `if (mouseInfo.pressure)` keeps
+// the tool's default; a pen's 0…1 on their scale 0…100. An events file says which with
+// "pointerType" (mouse when absent: an old file's "pressure" on a mouse event is ignored).
+TEST_F(SessionCore, AMouseReportsPressureZeroAndAPenItsPressureOnTheToolsScale) {
+  open(R"JS(
+    Engine.addEnvironment("Brush")
+    var seen = []
+    function Probe() {}
+    Probe.prototype.produce = function () { seen.push(EnvironmentBrush.query(kBrushGetMouseInfo).pressure) }
+    Engine.addModule(new Probe())
+  )JS");
+  session().replay(parseEvents(R"({"deco-events": 1, "events": [
+    {"type": "pointerdown", "x": 1, "y": 1},
+    {"type": "pointermove", "x": 2, "y": 1, "pressure": 0.7},
+    {"type": "pointerup", "x": 2, "y": 1, "pointerType": "mouse"},
+    {"type": "pointerdown", "x": 1, "y": 1, "pointerType": "pen", "pressure": 0.25},
+    {"type": "pointermove", "x": 2, "y": 1, "pointerType": "pen"},
+    {"type": "pointerup", "x": 2, "y": 1, "pointerType": "pen", "pressure": 0}]})", "pressure.json"), dir_);
+  EXPECT_EQ(js("seen.slice(1)"), "[0,0,0,25,100,0]");  // after the idle step
+  std::string text = formatEvents(session().recording());
+  EXPECT_NE(text.find(R"("pointerType":"pen")"), std::string::npos) << text;
+  EventLog again = parseEvents(text, "recording");
+  EXPECT_EQ(again.events[3].pointer, GuiEvent::Pointer::Pen);
+  EXPECT_EQ(again.events[0].pointer, GuiEvent::Pointer::Mouse);
 }
 
 TEST_F(SessionCore, TheBrushRefusesOtherQueriesByName) {

@@ -50,5 +50,20 @@ TEST(ClientMessage, TheErrorReplyCarriesWhatTheRefusalSays) {
   }
 }
 
+// A pointer says whether it is a mouse (the default) or a pen: the Brush reports a pen's pressure
+// on the tools' scale and 0 for a mouse.
+TEST(ClientMessage, APointerIsAMouseUnlessItSaysPen) {
+  auto pointerOf = [](const std::string& text) { return std::get<msg::Pointer>(parseClientMessage(text)).event; };
+  GuiEvent mouse = pointerOf(R"({"type": "pointer", "phase": "down", "x": 1, "y": 2})");
+  EXPECT_EQ(mouse.pointer, GuiEvent::Pointer::Mouse);
+  GuiEvent pen = pointerOf(R"({"type": "pointer", "phase": "move", "x": 1, "y": 2, "pointerType": "pen", "pressure": 0.4})");
+  EXPECT_EQ(pen.pointer, GuiEvent::Pointer::Pen);
+  EXPECT_EQ(pen.pressure, 0.4);
+  std::string field;
+  EXPECT_NE(refusal(R"({"type": "pointer", "phase": "up", "x": 1, "y": 2, "pointerType": "finger"})", &field).find("pointerType"),
+            std::string::npos);
+  EXPECT_EQ(field, "pointerType");
+}
+
 }  // namespace
 }  // namespace deco

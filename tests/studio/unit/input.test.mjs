@@ -35,15 +35,17 @@ test('every action in the shortcut table is reachable by its listed keys', () =>
   }
 });
 
-test('pointer messages are in scene units, with mouse pressure 1 and pen pressure as reported', () => {
+test('pointer messages are in scene units; a pen sends its pressure, a mouse or a finger none', () => {
   const t = new ViewTransform();
   t.scale = 10; t.tx = 100; t.ty = 100;    // y up
   const mouse = pointerMessage('down', { pointerType: 'mouse', pressure: 0.5, buttons: 1, shiftKey: true, timeStamp: 1050 }, 120, 80, t, 1000);
-  assert.deepEqual(mouse, { type: 'pointer', phase: 'down', x: 2, y: 2, pressure: 1, tiltX: 0, tiltY: 0, buttons: 1,
+  assert.deepEqual(mouse, { type: 'pointer', phase: 'down', x: 2, y: 2, pointerType: 'mouse', tiltX: 0, tiltY: 0, buttons: 1,
                             shift: true, ctrl: false, alt: false, meta: false, t: 50 });
   const pen = pointerMessage('move', { pointerType: 'pen', pressure: 0.3, tiltX: 20, tiltY: -10, buttons: 1, timeStamp: 5 }, 100, 100, t, 0);
-  assert.deepEqual([pen.x, pen.y, pen.pressure, pen.tiltX, pen.tiltY], [0, 0, 0.3, 20, -10]);
-  assert.equal(pointerMessage('up', { pointerType: 'mouse', buttons: 0 }, 0, 0, t, 0).pressure, 0);
+  assert.deepEqual([pen.x, pen.y, pen.pointerType, pen.pressure, pen.tiltX, pen.tiltY], [0, 0, 'pen', 0.3, 20, -10]);
+  assert.equal(pointerMessage('up', { pointerType: 'pen', pressure: 0, buttons: 0 }, 0, 0, t, 0).pressure, 0);
+  const finger = pointerMessage('down', { pointerType: 'touch', pressure: 0.5, buttons: 1 }, 0, 0, t, 0);
+  assert.deepEqual([finger.pointerType, 'pressure' in finger], ['mouse', false]);
 });
 
 test('log entries: location and stack from the fields, never from the text', () => {
