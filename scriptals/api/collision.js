@@ -5,16 +5,19 @@
 //   - Rays from one point, each drawn into the environment in its environmentCollision method
 //     and removed when collides() says it hits something already stored: rays that meet only
 //     where they start (a joint) do not collide, so the fan stops only at the rock — an
-//     obstacle (addObstacle) that the environment draws into the scene itself.
+//     obstacle (addObstacle) that the environment draws into the scene itself. An obstacle is
+//     its outline, a wall: a ray collides where it crosses the rock's edge.
 //   - Sticks dropped at random: each one that touches an earlier stick is removed; the earlier
 //     one stays (it was stored first). collides() stores what it tested unless kDontAddGeometry.
 //   - Pebbles: a probe tests a place with kDontAddGeometry and puts a pebble only where one
 //     fits, clear of everything stored (the sticks) — and inside the boundary, the region
 //     every shape must stay in (here the frame of the page).
 //   - Fish: collides(module, ["pond"], kDontAddGeometry) tests against the obstacles with that
-//     id only, so fish go only where they overlap the pond (kDontRenderGeometry: the pond is
-//     drawn by a module, under the fish, not by the environment).
-// EnvironmentCollision.query() tells what is stored: {shapes, modules, obstacles}.
+//     id only: fish put down around the middle of the pond are removed where they touch its
+//     shore, and the fish in open water stay (kDontRenderGeometry: the pond is drawn by a
+//     module, under the fish, not by the environment).
+// EnvironmentCollision.query("stored") tells what is stored: {shapes, modules, obstacles};
+// query() with no argument is collides() answered 0 or 1 (collision-query.js uses it).
 //
 // Run: deco run scriptals/api/collision.js -o collision.svg
 
@@ -106,10 +109,13 @@ Fish.prototype.render = function (api) {
 }
 Fish.prototype.environmentCollision = function (engine, environment) {
   this.render(environment)
-  if (!environment.collides(this, ["pond"], kDontAddGeometry)) engine.removeModule(this)
+  if (environment.collides(this, ["pond"], kDontAddGeometry)) engine.removeModule(this)
   return kDontCallAgain
 }
 
 Engine.addModule(new Pond())
 Engine.addModule(new Probe())
-for (var n = 0; n < 40; n++) Engine.addModule(new Fish(new Vector2(21 + 8 * Math.random(), 1.5 + 7 * Math.random())))
+for (var n = 0; n < 40; n++) {
+  var a = 2 * Math.PI * Math.random(), r = Math.sqrt(Math.random())  // in an ellipse over the pond
+  Engine.addModule(new Fish(new Vector2(25.2 + 3.3 * r * Math.cos(a), 4.9 + 2.4 * r * Math.sin(a))))
+}

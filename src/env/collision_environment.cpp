@@ -24,6 +24,27 @@ bool finite(Vector3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std:
   throw EnvironmentError(where + ": " + what);
 }
 
+// A circle's circumference as a ring (flattened from its leftmost point).
+Polygon ringOf(const Circle& c) {
+  Frame start = Frame::translation({c.center.x - c.radius, c.center.y, 0});
+  std::vector<Vector2> ring = flattenArc(c.radius, 360, CollisionEnvironment::kFlattenTolerance * 2 * c.radius, start);
+  ring.pop_back();  // the closing point repeats the first
+  return {std::move(ring)};
+}
+
+// The walls of an obstacle's shape: a ring's edges (a polygon's, a circle's circumference), a
+// segment as it is.
+std::vector<Segment> wallsOf(const Shape& shape) {
+  if (auto* s = std::get_if<Segment>(&shape)) return {*s};
+  const auto* circle = std::get_if<Circle>(&shape);
+  if (circle && !(circle->radius > 0)) return {Segment{circle->center, circle->center}};
+  Polygon ring = circle ? ringOf(*circle) : std::get<Polygon>(shape);
+  std::vector<Segment> walls;
+  for (size_t i = 0; i < ring.points.size(); ++i)
+    walls.push_back({ring.points[i], ring.points[(i + 1) % ring.points.size()]});
+  return walls;
+}
+
 // A polyline of world points as segments (a single point: a zero-length segment).
 void appendPolyline(const std::vector<Vector2>& points, std::vector<Shape>& out) {
   if (points.size() == 1) out.push_back(Segment{points[0], points[0]});
@@ -207,8 +228,10 @@ void CollisionEnvironment::store(const std::vector<Shape>& shapes, const Request
   for (const Shape& s : shapes) index_.insert(s, r.owner);
 }
 
-bool CollisionEnvironment::collides(const Args& args) {
-  Request r = parseRequest(args, "collides");
+bool CollisionEnvironment::collides(const Args& args) { return collides(args, "collides"); }
+
+bool CollisionEnvironment::collides(const Args& args, const char* method) {
+  Request r = parseRequest(args, method);
   std::vector<Shape> shapes = std::move(pending_);
   pending_.clear();
   bool hit = test(shapes, r, r.owner);
@@ -331,10 +354,7 @@ std::vector<Polygon> CollisionEnvironment::outline(const GeometryRef& geometry, 
     } else {
       const Circle& c = std::get<Circle>(s);
       if (!(c.radius > 0)) fail(method, "a boundary circle has radius 0");
-      Frame start = Frame::translation({c.center.x - c.radius, c.center.y, 0});
-      std::vector<Vector2> ring = flattenArc(c.radius, 360, kFlattenTolerance * 2 * c.radius, start);
-      ring.pop_back();
-      rings.push_back({std::move(ring)});
+      rings.push_back(ringOf(c));
     }
   }
   closeChain();
@@ -360,7 +380,8 @@ void CollisionEnvironment::addObstacle(const Args& args) {
   if (id == CollisionIndex::kBoundaryId) {
     index_.setBoundary(outline(geometry, method), true);
   } else {
-    for (const Shape& s : drawn(geometry, method)) index_.insert(s, 0, id);
+    for (const Shape& s : drawn(geometry, method))
+      for (const Segment& wall : wallsOf(s)) index_.insert(wall, 0, id);
   }
   if (rendered) obstacles_.push_back({geometry, true});
 }
@@ -399,7 +420,10 @@ void CollisionEnvironment::reset() {
 // --- query, render ---
 
 Args CollisionEnvironment::query(const Args& input) {
-  if (!input.empty()) fail("query", "takes no arguments (collision tests go through collides)");
+  if (input.empty()) return {collides({}, "query") ? 1.0 : 0.0};
+  const std::string* what = input[0].get<std::string>();
+  if (input.size() > 1 || !what || *what != "stored")
+    fail("query", "the only argument it takes is \"stored\" (no argument: whether what the module just drew collides)");
   // Obstacles are the shapes of owner 0; the modules are the other owners.
   size_t obstacles = index_.countOf(0);
   size_t modules = index_.ownerCount() - (obstacles > 0 ? 1 : 0);

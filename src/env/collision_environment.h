@@ -18,8 +18,11 @@
 //   drawing) unless kDontAddGeometry is given, whatever the answer. ignoreModule's shapes are
 //   left out too; with a list of ids only the obstacles of those ids count ("boundary": the
 //   boundary region).
-// - addObstacle(geometry[, kDontRenderGeometry][, id]) stores the geometry's shapes as an
-//   obstacle with that id ("obstacle" by default); the id "boundary" makes the geometry's
+// - addObstacle(geometry[, kDontRenderGeometry][, id]) stores the geometry's outlines as an
+//   obstacle with that id ("obstacle" by default): walls — a polygon's ring and a circle's
+//   circumference (flattened as the boundary's) as segments, lines as they are; a closed shape
+//   is no solid region, so what is drawn inside it, clear of its edge, does not collide (a
+//   fill grows in the shape the user clicked into with its edge as the wall). The id "boundary" makes the geometry's
 //   closed outlines the boundary region instead: shapes must stay inside it, even-odd over all
 //   outlines (a hole is a second outline; a self-intersecting outline is allowed). Lines
 //   joined end to end (within kJoinTolerance × the geometry's size) form one outline; lines
@@ -31,7 +34,10 @@
 // - reset() forgets all stored shapes, obstacles, the boundary and pending delayed queries.
 // - setParameter(kGrowGrid, 0 | 1) (a RenderAPI parameter): 1 lets geometry grow beyond the
 //   scene box, 0 (the default) makes the scene box a wall.
-// - query() → {shapes, modules, obstacles}: what is stored.
+// - query(), right after a module rendered itself into the environment, is collides() answered
+//   as a number: 1 when the drawing collides, else 0 (the drawing is stored either way; Vine
+//   Fill removes the module when it is 1). query("stored") → {shapes, modules, obstacles}: what
+//   is stored.
 // - delayedQuery(envParams, object, method, params…): envParams are collides()'s arguments.
 //   At the end of the environment pass all delayed queries of the pass are judged on the same
 //   state — the stored shapes plus the shapes of every other delayed query of the pass — so
@@ -115,6 +121,7 @@ class CollisionEnvironment : public Environment {
   // "EnvironmentCollision.method": RenderAPI calls are not named by the binding, as methods are.
   std::string where(const char* method) const;
   void add(Shape shape, const char* primitive);
+  bool collides(const Args& args, const char* method);
   std::vector<Shape> drawn(const GeometryRef& geometry, const char* method);
   std::vector<Polygon> outline(const GeometryRef& geometry, const char* method);
 

@@ -180,21 +180,68 @@ TEST_F(CollisionEnv, IgnoreModuleAndDontAddGeometry) {
 TEST_F(CollisionEnv, ObstaclesById) {
   env.addObstacle({square(0, 0, 1, 1), k::DontRenderGeometry, "rock"});
   env.addObstacle({square(10, 0, 11, 1)});
-  EXPECT_TRUE(lineCollides(1, {0.5, 0.5, 0}, {0.6, 0.6, 0}));
-  EXPECT_TRUE(lineCollides(2, {10.5, 0.5, 0}, {10.6, 0.6, 0}, {ModuleRef{2}, Args{"obstacle"}, k::DontAddGeometry}));
-  EXPECT_FALSE(lineCollides(3, {10.5, 0.5, 0}, {10.6, 0.6, 0}, {ModuleRef{3}, Args{"rock"}, k::DontAddGeometry}));
+  EXPECT_TRUE(lineCollides(1, {0.5, 0.5, 0}, {1.6, 0.6, 0}));  // across the rock's edge
+  EXPECT_TRUE(lineCollides(2, {10.5, 0.5, 0}, {11.6, 0.6, 0}, {ModuleRef{2}, Args{"obstacle"}, k::DontAddGeometry}));
+  EXPECT_FALSE(lineCollides(3, {10.5, 0.5, 0}, {11.6, 0.6, 0}, {ModuleRef{3}, Args{"rock"}, k::DontAddGeometry}));
   EXPECT_FALSE(lineCollides(4, {20, 0, 0}, {21, 0, 0}, {ModuleRef{4}, Args{"rock", "obstacle"}}));
   // With ids, other modules' shapes do not count.
   EXPECT_FALSE(lineCollides(5, {20.5, -1, 0}, {20.5, 1, 0}, {ModuleRef{5}, Args{"rock", "obstacle"}}));
   EXPECT_TRUE(lineCollides(6, {20.5, -1, 0}, {20.5, 1, 0}));
-  Args q = env.query({});
-  EXPECT_EQ(q, (Args{"shapes", 6.0, "modules", 4.0, "obstacles", 2.0}));
+  Args q = env.query({"stored"});
+  EXPECT_EQ(q, (Args{"shapes", 12.0, "modules", 4.0, "obstacles", 8.0}));  // each square: four walls
   // Only the rendered obstacle is drawn into the scene.
   CommandList out;
   Recorder recorder(out);
   EXPECT_TRUE(env.render(recorder));
   EXPECT_EQ(out.data.at(0), double(Op::Polygon));
   EXPECT_EQ(out.data.at(2), 10.0);
+}
+
+// query() with no argument, right after a module rendered itself into the environment, is
+// collides() answered as a number: 1 when that drawing collides, else 0; it stores the drawing
+// (Vine Fill removes the module when the answer is 1). query("stored") tells what is stored.
+TEST_F(CollisionEnv, QueryAnswersWhetherTheDrawingJustRenderedCollides) {
+  env.beginModule(1);
+  env.line({0, 0, 0}, {0, 2, 0});
+  EXPECT_EQ(env.query({}), Args{0.0});
+  env.endModule();
+  env.beginModule(2);
+  env.line({-1, 1, 0}, {1, 1, 0});  // crosses module 1's line
+  EXPECT_EQ(env.query({}), Args{1.0});
+  env.endModule();
+  env.beginModule(3);
+  env.line({5, 0, 0}, {5, 1, 0});
+  EXPECT_EQ(env.query({}), Args{0.0});
+  env.endModule();
+  EXPECT_EQ(env.query({"stored"}), (Args{"shapes", 3.0, "modules", 3.0, "obstacles", 0.0}));
+  EXPECT_EQ(env.index().countOf(2), 1u) << "the colliding drawing is stored too, as by collides()";
+  EXPECT_NE(errorOf([&] { env.query({}); }).find("query: no module"), std::string::npos);
+  EXPECT_NE(errorOf([&] { env.query({"counts"}); }).find("query: the only argument it takes is \"stored\""),
+            std::string::npos);
+}
+
+// addObstacle adds the geometry's outlines as walls: a closed shape (a polygon, a circle) is not a
+// solid region; what is drawn inside it, clear of its edge, does not collide.
+TEST_F(CollisionEnv, AnObstacleIsItsOutlineNotASolidRegion) {
+  env.addObstacle({square(0, 0, 10, 10), k::DontRenderGeometry});
+  env.addObstacle({geometry([](RenderAPI& api) { api.circle({20, 5, 0}, 4); }), k::DontRenderGeometry, "pond"});
+  EXPECT_FALSE(lineCollides(1, {2, 2, 0}, {8, 3, 0})) << "inside the square";
+  EXPECT_TRUE(lineCollides(2, {8, 5, 0}, {12, 5, 0})) << "across its edge";
+  EXPECT_TRUE(lineCollides(3, {3, 10, 0}, {4, 10, 0})) << "along its edge";
+  env.beginModule(4);
+  env.circle({20, 5, 0}, 1);  // a disc in the pond
+  EXPECT_FALSE(env.collides({}));
+  env.endModule();
+  env.beginModule(5);
+  std::vector<Vector3> big{{-1, -1, 0}, {11, -1, 0}, {11, 11, 0}, {-1, 11, 0}};
+  env.polygon(big);  // a module's polygon stays a region: the square's walls lie in it
+  EXPECT_TRUE(env.collides({ModuleRef{5}, Args{"obstacle"}, k::DontAddGeometry}));
+  env.endModule();
+  EXPECT_TRUE(lineCollides(6, {23.5, 5, 0}, {25, 5, 0}, {ModuleRef{6}, Args{"pond"}})) << "across the pond's shore";
+  EXPECT_FALSE(lineCollides(7, {19, 5, 0}, {21, 6, 0}, {ModuleRef{7}, Args{"pond"}}));
+  // Open lines are walls as they are.
+  env.addObstacle({geometry([](RenderAPI& api) { api.line({30, 0, 0}, {30, 10, 0}); }), "fence"});
+  EXPECT_TRUE(lineCollides(8, {29, 5, 0}, {31, 5, 0}));
 }
 
 TEST_F(CollisionEnv, BoundaryInsideOutsideAndSelfIntersecting) {
@@ -370,7 +417,7 @@ TEST_F(CollisionEnv, ErrorsNameTheMethod) {
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({"no-such-shape.svg"}); }), "setBoundary: "));
   EXPECT_TRUE(has(errorOf([&] { env.setBoundary({1.0}); }), "setBoundary: argument 1 must be a Geometry or"));
   EXPECT_TRUE(has(errorOf([&] { env.circle({0, 0, nan}, 1); }), "EnvironmentCollision.Circle:"));
-  EXPECT_TRUE(has(errorOf([&] { env.query({1.0}); }), "query: takes no arguments"));
+  EXPECT_TRUE(has(errorOf([&] { env.query({1.0}); }), "query: the only argument it takes is \"stored\""));
   EXPECT_TRUE(has(errorOf([&] { env.delayedQuery({"x"}, {}); }), "delayedQuery: argument 1 must be a number"));
   // The environment still works after the errors.
   env.line({0, 0, 0}, {1, 1, 0});

@@ -181,7 +181,7 @@ TEST_F(SessionInteraction, UndoSetsCollisionShapesAsideAndRedoBringsThemBack) {
       return kDontCallAgain
     }
     Engine.setInitialObject({ produce: function () { Engine.addModule(new Disc()) } })
-    function stored() { return EnvironmentCollision.query().shapes }
+    function stored() { return EnvironmentCollision.query("stored").shapes }
   )JS");
   auto tap = [&](double x, double y) {
     session().pointer(event(Type::PointerDown, x, y));

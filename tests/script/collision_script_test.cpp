@@ -17,7 +17,8 @@ TEST_F(CollisionScript, WrongArgumentsNameTheMethod) {
   EXPECT_NE(errorOf("EnvironmentCollision.addObstacle(3)").find("EnvironmentCollision.addObstacle: argument 1 must be a Geometry"), std::string::npos);
   EXPECT_NE(errorOf("EnvironmentCollision.setBoundary(5)").find("EnvironmentCollision.setBoundary: argument 1"), std::string::npos);
   EXPECT_NE(errorOf("EnvironmentCollision.reset(1)").find("EnvironmentCollision.reset: takes no arguments"), std::string::npos);
-  EXPECT_NE(errorOf("EnvironmentCollision.query(1)").find("EnvironmentCollision.query: takes no arguments"), std::string::npos);
+  EXPECT_NE(errorOf("EnvironmentCollision.query(1)").find("EnvironmentCollision.query: the only argument it takes is \"stored\""), std::string::npos);
+  EXPECT_NE(errorOf("EnvironmentCollision.query()").find("EnvironmentCollision.query: no module"), std::string::npos);
 }
 
 TEST_F(CollisionScript, AnswersAndQueryCrossAsJsValues) {
@@ -29,9 +30,10 @@ TEST_F(CollisionScript, AnswersAndQueryCrossAsJsValues) {
       "var hit = EnvironmentCollision.collides(m, ['rock'], kDontAddGeometry)\n"
       "EnvironmentCollision.Line(new Vector2(-2, 5), new Vector2(2, 5))\n"
       "var miss = EnvironmentCollision.collides(m)\n"
-      "var q = EnvironmentCollision.query()");
+      "var q = EnvironmentCollision.query('stored')");
   EXPECT_EQ(eval("typeof hit + ' ' + hit + ' ' + miss"), "boolean true false");
-  EXPECT_EQ(eval("q.shapes + ' ' + q.modules + ' ' + q.obstacles"), "2 1 1");
+  // The rock is stored as its walls: the segments of its flattened circumference.
+  EXPECT_EQ(eval("[q.shapes - q.obstacles, q.modules, q.obstacles > 8].join(' ')"), "1 1 true");
 }
 
 }  // namespace
