@@ -313,6 +313,7 @@ class WebSocketConnection : public std::enable_shared_from_this<WebSocketConnect
     options.environmentFolders = o.environmentFolders;
     options.initial = o.open;
     options.stepTimeLimitSeconds = o.stepTimeLimitSeconds;
+    options.strict = o.strict;
     if (o.maxMemoryBytes) options.maxMemoryBytes = o.maxMemoryBytes;
     std::weak_ptr<WebSocketConnection> weak = shared_from_this();
     try {  // no session folder or no process: the page is told, the server goes on

@@ -32,6 +32,7 @@ struct StudioServerOptions {
   // The deco binary that runs the sessions (`deco studio-session`); empty: this process's own.
   std::filesystem::path sessionBinary;
   size_t maxMemoryBytes = 0;  // resident, per session process; 0: defaultMaxResidentBytes()
+  bool strict = false;        // --strict: a NaN coordinate is a scriptal error (ModelOptions::strict)
 };
 
 class StudioServer {

@@ -124,6 +124,7 @@ void SessionProcess::spawn(const std::optional<json>& restore, const std::string
                 {"roots", json::array()},
                 {"initial", options_.initial ? json::array({options_.initial->first, options_.initial->second}) : json(nullptr)},
                 {"stepTimeLimitSeconds", options_.stepTimeLimitSeconds},
+                {"strict", options_.strict},
                 {"workDir", workDir_.string()},
                 {"restore", restore ? *restore : json(nullptr)},
                 {"restoreReason", reason}};
@@ -287,6 +288,7 @@ int runSessionProcess(int fd, pid_t parent) {
   config.roots = &roots;
   if (!start.at("initial").is_null()) config.initial = start["initial"].get<std::pair<size_t, std::string>>();
   config.stepTimeLimitSeconds = start.at("stepTimeLimitSeconds");
+  config.strict = start.at("strict");
   config.workDir = start.at("workDir").get<std::string>();
   if (start.contains("environmentFolders"))
     config.environmentFolders = start["environmentFolders"].get<std::vector<fs::path>>();

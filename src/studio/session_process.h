@@ -45,6 +45,7 @@ struct SessionProcessOptions {
   std::optional<std::pair<size_t, std::string>> initial;
   double stepTimeLimitSeconds = 2;
   size_t maxMemoryBytes = defaultMaxResidentBytes();  // --max-memory, per session
+  bool strict = false;  // --strict (StudioSessionConfig::strict)
   // A process that sends nothing for stepTimeLimitSeconds + graceSeconds is stopped (an idle
   // one sends a sign of life at least every ~300 ms); not during a pattern fill or an export.
   double graceSeconds = 5;

@@ -44,6 +44,9 @@ void addStudioOptions(CLI::App& command, StudioCommand& o) {
                      "A folder of environmental libraries (libdeco-env-NAME.so), searched before DECO_ENV_PATH "
                      "(repeatable); a session's folder is never searched")
       ->allow_extra_args(false);  // one folder each, so the FOLDERs after it stay library folders
+  command.add_flag("--strict", o.strict,
+                   "In every session, a NaN, infinite or missing coordinate is a scriptal error at its line; "
+                   "without it the call draws nothing, with one warning (as deco run --strict)");
   command.add_option("folders", o.folders, "More folders of scriptals and shapes to serve");
 }
 
@@ -53,6 +56,7 @@ int runStudio(const StudioCommand& o) {
     options.host = o.host;
     options.port = o.port;
     options.stepTimeLimitSeconds = o.stepTimeout;
+    options.strict = o.strict;
     options.handleSignals = true;
     if (const char* token = std::getenv("DECO_STUDIO_TOKEN")) options.token = checkedToken(token);
     if (o.maxMemory) options.maxMemoryBytes = o.maxMemory;

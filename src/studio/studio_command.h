@@ -19,6 +19,7 @@ struct StudioCommand {
   std::vector<std::string> folders;
   double stepTimeout = 2;
   uint64_t maxMemory = 0;  // bytes; 0: defaultMaxResidentBytes()
+  bool strict = false;     // --strict (StudioServerOptions::strict)
   std::vector<std::string> envPath;
 };
 

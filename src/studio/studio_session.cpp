@@ -117,6 +117,7 @@ bool StudioSession::flowing() const { return outbox_.pendingBytes() <= kMaxPendi
 void StudioSession::run() {
   SessionOptions options;
   options.stepTimeLimitSeconds = config_.stepTimeLimitSeconds;
+  options.strict = config_.strict;
   options.log = [this](LogLevel level, const std::string& text) { log(level, text); };
   options.files = studioFilePolicy(*config_.roots, config_.workDir);
   options.environmentFolders = config_.environmentFolders;

@@ -56,6 +56,7 @@ struct StudioSessionConfig {
   const LibraryRoots* roots = nullptr;
   std::optional<std::pair<size_t, std::string>> initial;  // open this (root, path) at start
   double stepTimeLimitSeconds = 2;
+  bool strict = false;  // deco studio --strict: a NaN coordinate is a scriptal error (ModelOptions::strict)
   std::vector<std::filesystem::path> environmentFolders;  // deco studio --env-path
   double tickSeconds = 1.0 / 60;
   double reloadPollSeconds = 0.3;
