@@ -21,15 +21,16 @@ var kDefaultPressure = 30, kSpread = 0.9
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 
-function Dot(at, radius, color) {
+// A sprayed dot: blue from a pen, red from a mouse.
+function Dot(at, radius, pen) {
   this.at = at
   this.radius = radius
-  this.color = color
+  this.pen = pen
 }
 Dot.prototype.render = function (api) {
-  var c = this.color
   api.Color(kStrokeColor, 0, 0, 0, 0)
-  api.Color(kFillColor, c[0], c[1], c[2], 0.85)
+  if (this.pen) api.Color(kFillColor, 0.15, 0.35, 0.75, 0.85)
+  else api.Color(kFillColor, 0.8, 0.3, 0.2, 0.85)
   api.Circle(this.at, this.radius)
 }
 
@@ -41,11 +42,10 @@ Sprayer.prototype.produce = function (engine) {
   var pressure = kDefaultPressure
   if (mouseInfo.pressure) pressure = mouseInfo.pressure
   var numSymbols = Math.floor(1 + pressure / 4)
-  var color = mouseInfo.pressure ? [0.15, 0.35, 0.75] : [0.8, 0.3, 0.2]  // pen blue, mouse red
   for (var i = 0; i < numSymbols; i++) {
     var a = between(0, 2 * Math.PI), r = kSpread * Math.sqrt(Math.random())
     var at = mouseInfo.mousepos + new Vector3(r * Math.cos(a), r * Math.sin(a), 0)
-    engine.addModule(new Dot(at, between(0.05, 0.11), color))
+    engine.addModule(new Dot(at, between(0.05, 0.11), !!mouseInfo.pressure))
   }
   return kCallAgain
 }

@@ -11,13 +11,11 @@ namespace {
 
 using Type = GuiEvent::Type;
 
-class SessionOrder : public SessionTest {
- protected:
-  std::filesystem::path square() {
-    return write("square.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
-      <rect x="1" y="1" width="4" height="4"/></svg>)");
-  }
-};
+class SessionOrder : public SessionTest {};
+
+// The shapes to click into: one square, from (1, 1) to (5, 5).
+constexpr const char* kSquare = R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
+  <rect x="1" y="1" width="4" height="4"/></svg>)";
 
 // Every host call logs what the Brush said at that moment: a module set up at the top level
 // (its produce), the first exposed geometry's callback (with the bounding box it was handed)
@@ -76,7 +74,7 @@ TEST_F(SessionOrder, APointerDownUpdatesTheBrushThenHandsThePathBeingStartedThen
 
 TEST_F(SessionOrder, AClickUpdatesTheBrushThenHandsTheShapeThenRunsTheInitialObject) {
   open(kOrderProbe);
-  session().loadShapes(square());
+  session().loadShapesSvg(kSquare);
   session().clickInto({2, 3, 0});
   EXPECT_EQ(js("log.slice(1)"), "[[\"callback\",2,3,1,[[1,1],[5,5]]],[\"initial\",true,2,3,1]]");
   session().step();
@@ -87,7 +85,7 @@ TEST_F(SessionOrder, AClickUpdatesTheBrushThenHandsTheShapeThenRunsTheInitialObj
 
 TEST_F(SessionOrder, AReplayOfTheRecordingRunsTheSameOrder) {
   open(kOrderProbe);
-  session().loadShapes(square());
+  session().loadShapesSvg(kSquare);
   session().clickInto({2, 3, 0});
   session().step();
   stroke(4, 4, 8, 6, 2, 1);
