@@ -448,15 +448,15 @@ interface DecoFrame<V> {
   /** The lengths of right, heading and up. */
   size(): V;
 
-  /** Turns the frame by `angle` degrees about its own z axis, around its own origin (positive: counter-clockwise with y up). */
+  /** Turns the frame by `angle` degrees about its own z axis, around its own origin, with Flash's Deco's sign: the heading (0, 1) turns to (sin a, cos a), from +y towards +x (clockwise with y up); `rotateDeg(Math.atan2(d.x, d.y) * 180 / Math.PI)` heads along d. */
   rotateDeg(angle: number): this;
-  /** Turns the frame by `angle` degrees about the line through `point` (parent coordinates) along `axis` (default (0, 0, 1)). */
+  /** Turns the frame by `angle` degrees about the line through `point` (parent coordinates) along `axis` (default (0, 0, 1)), clockwise seen from the axis's tip (about (0, 0, 1) as rotateDeg(angle)). */
   rotateDeg(angle: number, point: DecoPoint, axis?: DecoPoint): this;
-  /** Turns about the frame's own x axis (1, 0, 0), in degrees. */
+  /** Turns about the frame's own x axis (1, 0, 0), in degrees, by the right-hand rule: positive pitches the heading up towards up. */
   rotatePitch(angle: number): this;
-  /** Turns about the frame's own z axis (0, 0, 1), in degrees. */
+  /** Turns about the frame's own z axis (0, 0, 1), in degrees: rotateDeg(angle), positive to the right. */
   rotateYaw(angle: number): this;
-  /** Turns about the frame's own y axis (0, 1, 0), in degrees. */
+  /** Turns about the frame's own y axis (0, 1, 0), in degrees, by the right-hand rule: positive lowers the right axis. */
   rotateRoll(angle: number): this;
   /** Turns the heading towards `point` (in the plane z = 0), by at most `maxAngle` degrees. */
   rotateTowards(point: DecoPoint, maxAngle: number): this;
@@ -571,9 +571,9 @@ interface DecoRenderAPI {
   scale(sx: number, sy: number, sz?: number): void;
   /** Scales by a vector's components (z default 1). */
   scale(v: DecoPoint): void;
-  /** Turns by `degrees` about the z axis (positive: counter-clockwise with y up). */
+  /** Turns by `degrees` about the z axis with Frame.rotateDeg's sign: (0, 1) turns to (sin a, cos a), clockwise with y up. */
   rotate(degrees: number): void;
-  /** Turns by `degrees` about the axis (ax, ay, az). */
+  /** Turns by `degrees` about the axis (ax, ay, az), clockwise seen from the axis's tip (rotate(a, 0, 0, 1) is rotate(a)). */
   rotate(degrees: number, ax: number, ay: number, az: number): void;
   /** Multiplies the frame onto the current transform (it persists: use pushMatrix/popMatrix). */
   setFrame(frame: DecoAnyFrame): void;
@@ -590,9 +590,9 @@ interface DecoRenderAPI {
   Color(kind: DecoConstant, r: number, g: number, b: number, alpha?: number): void;
   /** Sets the stroke or fill colour from a vector's x, y, z. */
   Color(kind: DecoConstant, rgb: DecoPoint, alpha?: number): void;
-  /** Sets the fill colour (Color without a kind). */
-  Color(r: number, g: number, b: number): void;
-  /** Sets the fill colour from a vector's x, y, z. */
+  /** Sets the stroke and the fill colour (Color without a kind). Four numbers are (kind, r, g, b) when the first is kStrokeColor or kFillColor (0 or 1), else (r, g, b, alpha). */
+  Color(r: number, g: number, b: number, alpha?: number): void;
+  /** Sets the stroke and the fill colour from a vector's x, y, z. */
   Color(rgb: DecoPoint, alpha?: number): void;
   /** The stroke width in output pixels (not scaled by transforms). */
   lineWidth(width: number): void;
@@ -955,7 +955,7 @@ declare class Geometry {
   addPolygon(points: Array<DecoPoint | Frame2 | Frame3>, count?: number): void;
   /** A point at the origin, or at `v`. */
   addPoint(v?: DecoPoint | Frame2 | Frame3): void;
-  /** Records a colour change: (kind, r, g, b[, a]), (kind, vector[, a]) or (vector) for the fill; components 0…1. */
+  /** Colours the whole geometry — the primitives already in it and those added later — with the stroke or fill colour (kind), or both (vector without a kind); the last setColor of a kind wins; components 0…1. */
   setColor(kind: DecoConstant, r: number, g: number, b: number, a?: number): void;
   setColor(kind: DecoConstant, rgb: DecoPoint, a?: number): void;
   setColor(rgb: DecoPoint, a?: number): void;
@@ -1007,7 +1007,7 @@ declare const kSymmetryTranslation: number;
 declare const kSymmetryGlideReflection: number;
 /** Symmetry type (607): (n, scale0, ratio, frame, local): copies scaled by scale0·ratio^k about the frame's origin. */
 declare const kSymmetryDilatation: number;
-/** Symmetry type (608): (n, angle0, angleStep, scale0, ratio, frame, local): turned by angle0 + k·angleStep and scaled by scale0·ratio^k. */
+/** Symmetry type (608): (n, angle0, angleStep, scale0, ratio, frame, local): turned by angle0 + k·angleStep (rotateDeg's sign: clockwise with y up) and scaled by scale0·ratio^k. */
 declare const kSymmetryDilativeRotation: number;
 /** Symmetry type (609): ([n,] angle0, angleStep, scale0, ratio, frame, local): as kSymmetryDilativeRotation while the copies can be seen in the window (at most n). */
 declare const kSymmetryInfiniteDilativeRotation: number;
