@@ -23,7 +23,7 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
   rebuildOrder();
   std::unordered_map<ModuleId, bool> wanted;
   for (ModuleId id : ids)
-    if (find(id)) wanted[id] = true;
+    if (findDrawing(id)) wanted[id] = true;
   DetachedModules out;
   std::vector<Entry*> kept;
   kept.reserve(order_.size());
@@ -37,8 +37,9 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
     out.items_.push_back({std::move(entries_[e->id]), previous});
   }
   order_ = std::move(kept);
-  live_ -= out.items_.size();
   for (const auto& item : out.items_) {
+    if (item.entry->retained) continue;  // a drawing only: its module left the engine before
+    --live_;
     if (hooks_) hooks_->moduleRemoved(item.entry->id);
     for (auto& slot : environments_)
       callEnvironment(*slot.environment, "suspendModule", [&] { slot.environment->suspendModule(item.entry->id); });
@@ -52,15 +53,16 @@ void Engine::reattachModules(DetachedModules&& detached) {
   std::unordered_map<ModuleId, std::vector<Entry*>> following;  // by the module they follow
   std::vector<Entry*> orphans;                                  // it is gone: to the end
   std::vector<ModuleId> restored;
+  size_t count = detached.items_.size();
   for (auto& item : detached.items_) {
     Entry* e = item.entry.get();
-    restored.push_back(e->id);
+    if (!e->retained) restored.push_back(e->id);
     entries_[e->id] = std::move(item.entry);
-    (item.after == 0 || find(item.after) ? following[item.after] : orphans).push_back(e);
+    (item.after == 0 || findDrawing(item.after) ? following[item.after] : orphans).push_back(e);
   }
   detached.items_.clear();
   std::vector<Entry*> order;
-  order.reserve(order_.size() + restored.size());
+  order.reserve(order_.size() + count);
   auto emit = [&](ModuleId after) {
     auto it = following.find(after);
     if (it != following.end()) order.insert(order.end(), it->second.begin(), it->second.end());
@@ -80,8 +82,9 @@ void Engine::reattachModules(DetachedModules&& detached) {
 
 void Engine::discardModules(DetachedModules&& detached) {
   for (const auto& item : detached.items_)
-    for (auto& slot : environments_)
-      callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry->id); });
+    if (!item.entry->retained)
+      for (auto& slot : environments_)
+        callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry->id); });
   detached.items_.clear();
 }
 

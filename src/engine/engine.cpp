@@ -33,6 +33,17 @@ Engine::Entry& Engine::entry(ModuleId id) const {
 }
 
 bool Engine::contains(ModuleId id) const { return find(id) != nullptr; }
+
+Engine::Entry* Engine::findDrawing(ModuleId id) const {
+  if (id >= entries_.size() || !entries_[id]) return nullptr;
+  Entry* e = entries_[id].get();
+  return !e->removed || e->retained ? e : nullptr;
+}
+
+bool Engine::undoable(ModuleId id) const {
+  const Entry* e = findDrawing(id);
+  return e && !e->dontUndo;
+}
 Module& Engine::module(ModuleId id) { return *entry(id).module; }
 
 ModuleId Engine::addModule(std::unique_ptr<Module> module) {
@@ -61,6 +72,7 @@ void Engine::removeModule(ModuleId id) {
   if (id != 0 && id < entries_.size() && !find(id)) return;  // removed already: harmless
   Entry& e = entry(id);
   e.removed = true;
+  e.keepDrawing = incrementalRender_;  // the document keeps what it drew (engine.h)
   --live_;
   listChanged_ = true;  // the list drops it before the next pass: passes pass over it till then
   if (hooks_) hooks_->moduleRemoved(id);
@@ -69,6 +81,7 @@ void Engine::removeModule(ModuleId id) {
 
 void Engine::clearModules() {
   auto drop = [this](Entry* e) {
+    e->keepDrawing = false;  // a clear takes the drawings too
     if (e->removed) return;
     e->removed = true;
     for (auto& slot : environments_) slot.environment->removeModule(e->id);
@@ -100,7 +113,15 @@ void Engine::rebuildOrder() {
   std::vector<ModuleId> dead;
   auto keep = [&](Entry* e) {
     e->pending = false;
-    (e->removed ? dead.push_back(e->id) : order.push_back(e));
+    if (!e->removed) {
+      order.push_back(e);
+    } else if (e->inDocument()) {  // the module goes, its drawing stays
+      e->retained = true;
+      e->module.reset();
+      order.push_back(e);
+    } else {
+      dead.push_back(e->id);
+    }
   };
   for (Entry* e : order_) {
     keep(e);
@@ -122,7 +143,10 @@ void Engine::setParameter(int parameter, double value) {
       keepInPlace_ = value == k::KeepInPlace;
       break;
     case k::RandomEnvironment: randomEnvironment_ = flag(value); break;
-    case k::IncrementalRender: incrementalRender_ = flag(value); break;
+    case k::IncrementalRender:
+      incrementalRender_ = flag(value);
+      incrementalRenderSet_ = true;
+      break;
     case k::RunSimulation: runSimulation_ = flag(value); break;
     case k::NumSimulationSteps:
       if (!(value >= 0)) throw EngineError("kNumSimulationSteps must be a number of steps ≥ 0");
@@ -198,6 +222,17 @@ bool Engine::getModuleCall(ModuleId id, int method) const {
 bool Engine::moduleProcessed(ModuleId id) const {
   const Entry& e = entry(id);
   return e.producedStep == step_ || (inProduce_ && e.pending);
+}
+
+void Engine::setIncrementalRenderDefault(bool on) {
+  if (!incrementalRenderSet_) incrementalRender_ = on;
+}
+
+void Engine::clearDrawings() {
+  for (Entry* e : order_) {
+    e->shown = false;
+    if (e->retained) listChanged_ = true;  // the list drops it before the next pass
+  }
 }
 
 bool Engine::active() const {
@@ -283,7 +318,7 @@ void Engine::collectRun(Run& run, std::span<Entry* const> sequence, size_t i, Mo
   for (; j < sequence.size() && run.entries.size() < kMaxBatch; ++j) {
     Entry* e = sequence[j];
     if (skip(*e)) continue;
-    if (e->module->batcher() != &batcher || !fits(*e)) break;
+    if (!fits(*e) || e->module->batcher() != &batcher) break;
     run.entries.push_back(e);
     run.modules.push_back(e->module.get());
     run.at.push_back(j);
@@ -324,6 +359,7 @@ class Engine::RenderSession : public RenderBatchSink {
     Entry& e = *entries_[k];
     target_.beginModule(e.id);
     e.hasSaved = false;
+    e.shown = true;
     if (!saves(e)) return target_;
     if (e.saved.data.capacity() == 0) e.saved.data.reserve(32);  // one allocation for most modules
     e.saved.clear();
@@ -370,11 +406,13 @@ void Engine::renderPass(RenderAPI& target) {
     rebuildOrder();
   }};
   if (hooks_) hooks_->startEachRender(target);
+  bool outerDrawing = std::exchange(drawingModules_, true);
+  AtScopeExit drawn{[this, outerDrawing] { drawingModules_ = outerDrawing; }};
   SymmetryPass symmetries;
   if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
-    if (!e->removed && (e->group || symmetryOf(*e))) {
+    if ((!e->removed || e->retained) && (e->group || symmetryOf(*e))) {
       if (e->group && !symmetryOf(*e)) {
         target.beginModule(e->id);
         drawSymmetry(*e, symmetries, target);
@@ -387,7 +425,8 @@ void Engine::renderPass(RenderAPI& target) {
     if (batcher && wantsRenderCall(*e)) {
       i = renderRun(i, *batcher, target);
     } else {
-      if (!e->removed && e->module->hasRender()) renderModule(*e, target);
+      if (e->retained) replaySaved(*e, target);
+      else if (!e->removed && e->module->hasRender()) renderModule(*e, target);
       ++i;
     }
   }
@@ -412,10 +451,11 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
   collectRun(
       run, order_, i, batcher,
       [this, members](const Entry& e) {
-        if (e.removed || (symmetryOf(e) != nullptr) != members) return true;
+        if (e.removed) return !e.retained || members;  // a retained drawing ends a run of non-members
+        if ((symmetryOf(e) != nullptr) != members) return true;
         return !e.module->hasRender() && !(e.group && !members);
       },
-      [this](const Entry& e) { return wantsRenderCall(e) && !e.group; });
+      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !e.group; });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -424,11 +464,15 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
   return run.next();
 }
 
+void Engine::replaySaved(const Entry& e, RenderAPI& target) {
+  target.beginModule(e.id);
+  if (e.hasSaved && e.shown) replay(e.saved, target);
+  target.endModule();
+}
+
 void Engine::renderModule(Entry& e, RenderAPI& target) {
   if (!wantsRenderCall(e)) {
-    target.beginModule(e.id);
-    if (e.hasSaved) replay(e.saved, target);
-    target.endModule();
+    replaySaved(e, target);
     return;
   }
   Entry* one[] = {&e};

@@ -16,6 +16,14 @@
 //   setModuleParameter(m, kCall, kRender, 0) stops the calls until it is set to 1 again; the
 //   saved calls are still drawn. The frame is applied per kApplyFrame, overridden per module
 //   by kModuleApplyFrame.
+// - The document (paper Section 7.3; a Flash document keeps what was added to it): a module
+//   removed while kIncrementalRender is on leaves its drawing (its saved calls, also those of
+//   the render it removed itself in) in the list at its place, drawn in every later render
+//   pass until clearDrawings() or clearModules(); undo detaches such drawings with their
+//   modules' (detachModules takes their ids). With kIncrementalRender off a removed module's
+//   drawing goes with it. A retained member of a symmetry is still drawn in its copies.
+//   kIncrementalRender is off until the scriptal sets it or the host gives a default
+//   (setIncrementalRenderDefault; host/model_runner.h says which).
 // - A module that sets kCall, kProduce to 0 on itself inside its produce stays off, whatever
 //   the produce returns.
 // - environment (paper Section 6, after each produce pass, also Engine.produce()'s): for each
@@ -129,6 +137,14 @@ class Engine {
   bool getModuleCall(ModuleId id, int method) const;
   bool moduleProcessed(ModuleId id) const;
   void stopPass() { stopPass_ = true; }
+  // kIncrementalRender's value while the scriptal has not set it (the host's choice).
+  void setIncrementalRenderDefault(bool on);
+  // Empties the document (a timeline frame that starts empty): the retained drawings go, and
+  // the live modules' saved calls are not drawn until each renders again.
+  void clearDrawings();
+  // Undo may take module `id` (or its retained drawing) away: it is live or retained, and not
+  // kModuleDontUndo.
+  bool undoable(ModuleId id) const;
 
   // Symmetry (see the top): makes module `id` a symmetry with `group`, or changes its group.
   void setSymmetry(ModuleId id, const Symmetry& group);
@@ -159,6 +175,9 @@ class Engine {
   std::optional<bool> sceneYDown() const { return sceneYDown_; }
   // True from the start of a produce pass to its end (its endProducePass hook included).
   bool inProducePass() const { return inProduce_; }
+  // True while a render pass draws (from after StartEachRender to its end): what a host is
+  // told then belongs to this pass's drawing.
+  bool drawingModules() const { return drawingModules_; }
   uint64_t stepCount() const { return step_; }
 
   Prng& prng() { return prng_; }
@@ -209,6 +228,8 @@ class Engine {
   // A run of members (of a symmetry) or of non-members, as `members` says.
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
+  void replaySaved(const Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
+  Entry* findDrawing(ModuleId id) const;  // live or retained
   struct SymmetryPass;
   struct SymmetryCopies;
   Entry* symmetryOf(const Entry& e) const;
@@ -227,6 +248,7 @@ class Engine {
   bool inPass_ = false;     // a pass is iterating order_
   bool listChanged_ = false;  // modules were removed, or wait to join order_
   bool inProduce_ = false;
+  bool drawingModules_ = false;
   bool stopPass_ = false;
   Entry* producing_ = nullptr;  // module whose produce is running
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
@@ -241,6 +263,7 @@ class Engine {
   bool keepInPlace_ = false;
   bool randomEnvironment_ = false;
   bool incrementalRender_ = false;
+  bool incrementalRenderSet_ = false;  // by the scriptal
   bool runSimulation_ = false;
   double numSimulationSteps_ = 0;
   bool cancelled_ = false;

@@ -25,11 +25,20 @@ struct Engine::Entry {
   bool saveRenderCalls = true;
   bool dontUndo = false;
   bool hasSaved = false;
+  bool shown = true;  // its saved calls are in the document (clearDrawings hides them until it renders)
+  // Removed: its drawing stays in the document (kIncrementalRender was on at its removal);
+  // `retained` once the list dropped the module and kept the entry for its saved calls.
+  bool keepDrawing = false;
+  bool retained = false;
   CommandList saved;
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
   std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
   ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
   std::unique_ptr<Symmetry> group;     // set when it is a symmetry
+
+  // Its drawing is in the document: it is live, or removed and retained (or to be, at the
+  // list's next rebuild).
+  bool inDocument() const { return !removed || (keepDrawing && hasSaved && shown); }
 };
 
 // A call the engine makes into an environment on its own (no scriptal call is running, so the

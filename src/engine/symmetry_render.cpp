@@ -26,7 +26,7 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
     }
   }
   for (Entry* e : order_)
-    if (!e->removed && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
+    if (e->inDocument() && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
 }
 
 // The copies' matrices, and the box around the members' drawing (needed by tilings only, so
@@ -56,7 +56,7 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
-    if (m->hasSaved && !m->group) add(geometryBounds(m->saved, images_.get()));
+    if (m->hasSaved && m->shown && !m->group) add(geometryBounds(m->saved, images_.get()));
     if (!m->group) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;
@@ -81,7 +81,7 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
       api.beginInstance(id);
       for (Entry* m : members) {
         if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
+        else if (m->hasSaved && m->shown && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
       }
       api.endInstance();
     }

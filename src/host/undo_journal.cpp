@@ -66,7 +66,7 @@ bool UndoJournal::undo() {
     done_.pop_back();
     std::vector<ModuleId> ids;
     for (ModuleId id = step->begin; id < step->end; ++id)
-      if (engine_.contains(id) && engine_.getModuleParameter(id, k::ModuleDontUndo) == 0) ids.push_back(id);
+      if (engine_.undoable(id)) ids.push_back(id);  // live, or a drawing its removed module left
     if (ids.empty()) continue;
     step->detached = engine_.detachModules(ids);
     restore(step->before);

@@ -6,7 +6,8 @@
 // engine's Prng state).
 //
 // - undo takes the live modules of the last step out of the engine (Engine::detachModules;
-//   kModuleDontUndo ones stay) and restores the snapshot of the step's start; redo puts the
+//   kModuleDontUndo ones stay), and the drawings that its removed modules left in the document
+//   (kIncrementalRender, engine/engine.h) and restores the snapshot of the step's start; redo puts the
 //   same modules back (Engine::reattachModules: same ids, state and saved render calls, same
 //   place in the list) and restores the snapshot of its end. So undo after a step gives the
 //   scene from before it, and redo the scene from before the undo.
