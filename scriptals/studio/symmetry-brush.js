@@ -27,6 +27,9 @@ var kAxisLength = 3
 Engine.setSceneBBox(-10, 10, -10, 10)
 Engine.addEnvironment("Brush")
 Engine.setParameter(kRunSimulation, 1)
+// Redrawn each pass, as the shipped symmetry brush does: the handles move (a scriptal with an
+// initial object otherwise keeps what was drawn, kIncrementalRender on: README "--frames").
+Engine.setParameter(kIncrementalRender, 0)
 
 var centre = new Vector3(0, 0, 0)
 var axisAngle = 90  // degrees from +x: the mirror axis starts vertical

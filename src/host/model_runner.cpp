@@ -1,11 +1,15 @@
 #include "host/model_runner.h"
 
+#include <stdexcept>
+#include <utility>
+
+#include "core/at_scope_exit.h"
 #include "core/constants.h"
 #include "script/runtime.h"
 
 namespace deco {
 
-ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int command)> command)
+ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int command, double option)> command)
     : options_(options), engine_(EngineLimits{options.maxModules}) {
   engine_.prng().reseed(options.seed);
   RuntimeOptions ro;
@@ -13,7 +17,10 @@ ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int com
   ro.stepTimeLimitSeconds = options.stepTimeLimitSeconds;
   ro.maxResidentBytes = options.maxResidentBytes;
   ro.watchdog = options.watchdog;
-  ro.command = std::move(command);
+  ro.command = [this, host = std::move(command)](int which, double option) {
+    if (which == k::CommandNextFrame) nextFrame(option == k::EmptyFrame);
+    if (host) host(which, option);
+  };
   ro.files = options.files;
   ro.environmentFolders = options.environmentFolders;
   ro.stage = options.stage;
@@ -27,6 +34,7 @@ void ModelRunner::load(const std::filesystem::path& scriptal, const Presets& pre
   scriptal_ = scriptal;
   runtime_->presetMenuValues(presets);
   runtime_->load(scriptal);
+  if (runtime_->hasInitialObject()) engine_.setIncrementalRenderDefault(true);  // a Flash tool: the document
   applyUnusedPresets(*runtime_);
 }
 
@@ -38,30 +46,68 @@ uint64_t ModelRunner::run(Scene& scene, const RunLength& length,
   bool untilIdle = !length.steps && steps == 0;
   if (untilIdle) steps = length.maxSteps;
   uint64_t done = 0;
+  CommandList shown;  // the last pass's drawing, while the next one draws
   for (; done < steps && (!untilIdle || !idle()); ++done) {
-    recorder.beginFrame();
-    engine_.step(recorder);
-    scene.sceneBBox = engine_.sceneBBox();
+    std::swap(shown, scene.frame);  // the frame drawn before it is recorded over (its buffer reused)
+    pass(recorder, scene, true, shown);
     if (afterStep) afterStep(done + 1, scene);
   }
   if (untilIdle && !idle() && options_.log)
     options_.log(LogLevel::Warning, scriptal_.string() + ": still growing after " + std::to_string(length.maxSteps) +
                                         " steps; stopped" + length.stopHint);
   if (done == 0) {  // nothing was produced: still draw the initial state (the top level's calls)
-    recorder.beginFrame();
-    engine_.renderPass(recorder);
+    std::swap(shown, scene.frame);
+    pass(recorder, scene, false, shown);
   }
-  scene.sceneBBox = engine_.sceneBBox();
   return done;
 }
 
-void ModelRunner::frame(Scene& scene, bool step) {
+void ModelRunner::frame(Scene& scene, bool step, const CommandList& shown) {
   SceneRecorder recorder(scene);
+  pass(recorder, scene, step, shown);
+  scene.images = runtime_->imageLibrary();
+}
+
+void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown) {
+  shown_ = &shown;
+  AtScopeExit done{[this] {
+    shown_ = nullptr;
+    afterPass_.clear();
+  }};
+  for (bool empty : std::exchange(beforePass_, {})) endFrame(shown, empty);  // sent between frames
   recorder.beginFrame();
   if (step) engine_.step(recorder);
   else engine_.renderPass(recorder);
   scene.sceneBBox = engine_.sceneBBox();
-  scene.images = runtime_->imageLibrary();
+  emptied_ = false;  // the pass drew the document
+  for (bool empty : std::exchange(afterPass_, {})) endFrame(scene.frame, empty);
+}
+
+void ModelRunner::nextFrame(bool empty) {
+  if (engine_.drawingModules()) afterPass_.push_back(empty);
+  else if (shown_) endFrame(*shown_, empty);  // in this step, before its render pass
+  else beforePass_.push_back(empty);
+}
+
+void ModelRunner::endFrame(const CommandList& document, bool empty) {
+  timeline_.push_back(emptied_ ? CommandList{} : document);
+  if (!empty) return;
+  emptied_ = true;
+  engine_.clearDrawings();
+}
+
+void ModelRunner::visitTimelineFrame(Scene& scene, size_t index, const std::function<void(const Scene&)>& visit) {
+  if (index >= timelineSize()) throw std::out_of_range("no timeline frame " + std::to_string(index));
+  if (index + 1 == timelineSize() && !emptied_) return visit(scene);
+  CommandList empty;
+  CommandList& frame = index < timeline_.size() ? timeline_[index] : empty;
+  std::swap(scene.frame, frame);
+  AtScopeExit back{[&] { std::swap(scene.frame, frame); }};
+  visit(scene);
+}
+
+void ModelRunner::truncateTimeline(size_t size) {
+  if (size < timeline_.size()) timeline_.resize(size);
 }
 
 }  // namespace deco

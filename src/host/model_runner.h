@@ -4,6 +4,19 @@
 // the one preset rule); and steps it — into a Scene, either as a run (`deco run`, `deco fill`,
 // the studio's fill: steps until idle, the one stop rule) or one frame at a time (Session, which
 // sits on a ModelRunner and adds input, undo and the recording). `deco check` only loads.
+//
+// The Flash-style host, the same for `deco run`, `--events` and the studio:
+// - The document (engine/engine.h): a scriptal that sets an initial object
+//   (Engine.setInitialObject, the Flash tools' entry point) runs with kIncrementalRender on
+//   unless it sets the parameter itself, so what its modules drew stays after they are removed.
+// - Timeline frames: RenderAPI.command(kCommandNextFrame[, kEmptyFrame]) ends the current
+//   timeline frame; the next one starts as a copy of it, or empty with kEmptyFrame (the
+//   document is emptied: Engine::clearDrawings). Frames end between render passes: a command
+//   sent while a render pass draws (a module's render, EndEachRender) ends the frame after that
+//   pass, one sent anywhere else (the top level, StartEach, a produce, StartEachRender, an
+//   interaction) ends it with the last pass drawn, before the next one. The timeline is the
+//   finished frames, then the current one (the scene); a scriptal that sends no
+//   kCommandNextFrame has none.
 #pragma once
 
 #include <cstdint>
@@ -53,8 +66,9 @@ struct RunLength {
 
 class ModelRunner {
  public:
-  // `command`: the scriptal's RenderAPI.command(which) (RuntimeOptions::command); none ignores them.
-  explicit ModelRunner(const ModelOptions& options, std::function<void(int command)> command = {});
+  // `command`: the scriptal's RenderAPI.command(which, option) (RuntimeOptions::command), after
+  // the runner took kCommandNextFrame for the timeline; none ignores them.
+  explicit ModelRunner(const ModelOptions& options, std::function<void(int command, double option)> command = {});
   ~ModelRunner();
   ModelRunner(const ModelRunner&) = delete;
   ModelRunner& operator=(const ModelRunner&) = delete;
@@ -70,8 +84,17 @@ class ModelRunner {
   uint64_t run(Scene& scene, const RunLength& length,
                const std::function<void(uint64_t step, const Scene& scene)>& afterStep = {});
   // One frame into `scene`: a simulation step, or a render pass alone (`step` false); the scene
-  // box and images are set as in run().
-  void frame(Scene& scene, bool step);
+  // box and images are set as in run(). `shown` is the frame the host shows (the last one
+  // drawn): a timeline frame that ends before this pass is a copy of it.
+  void frame(Scene& scene, bool step, const CommandList& shown);
+  // The timeline (see the top): the number of frames (0: the scriptal made none), and frame
+  // `index` shown to `visit` as `scene` with that frame in place of its own (the last frame is
+  // `scene`'s own, or empty when the last kCommandNextFrame asked for kEmptyFrame and nothing
+  // was drawn since).
+  size_t timelineSize() const { return timeline_.empty() ? 0 : timeline_.size() + 1; }
+  void visitTimelineFrame(Scene& scene, size_t index, const std::function<void(const Scene&)>& visit);
+  // Keeps the first `size` frames (undo of a step that made frames); the current one stays.
+  void truncateTimeline(size_t size);
   // No module asks to be called again: stepping would change nothing.
   bool idle() const { return !engine_.active(); }
 
@@ -81,8 +104,20 @@ class ModelRunner {
   const ModelOptions& options() const { return options_; }
 
  private:
+  // kCommandNextFrame, kEmptyFrame or not.
+  void nextFrame(bool empty);
+  // Ends the current timeline frame with `document` (the last pass drawn).
+  void endFrame(const CommandList& document, bool empty);
+  // One pass into `recorder` (a step, or a render pass alone), with the timeline's cuts.
+  void pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown);
+
   ModelOptions options_;
   std::filesystem::path scriptal_;
+  std::vector<CommandList> timeline_;  // the finished frames
+  const CommandList* shown_ = nullptr;  // during a pass: what the host shows (the last pass)
+  std::vector<bool> afterPass_;         // cuts sent while the pass draws: kEmptyFrame or not
+  std::vector<bool> beforePass_;        // cuts sent outside a pass, for the next one
+  bool emptied_ = false;  // the last cut asked for kEmptyFrame, and no pass has drawn since
   Engine engine_;
   std::unique_ptr<ScriptRuntime> runtime_;  // destroyed before the engine
 };

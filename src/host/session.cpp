@@ -21,7 +21,7 @@ struct Session::Model {
 
   // RenderAPI.command(kCommandNewGroup) is an undo point (none while the scriptal loads).
   explicit Model(const ModelOptions& options)
-      : runner(options, [this](int command) {
+      : runner(options, [this](int command, double) {
           if (command == k::CommandNewGroup && journal) journal->point();
         }) {}
   Engine& engine() { return runner.engine(); }
@@ -64,14 +64,22 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
   auto m = std::make_unique<Model>(options_);
   m->runner.load(scriptal, presets);
   Model* raw = m.get();
-  // Undo data: GetUndoData's value, kept alive (protected) while a step holds it.
+  // Undo data: GetUndoData's value, kept alive (protected) while a step holds it, and the
+  // length of the timeline (undo drops the frames a step made).
+  struct UndoData {
+    std::optional<js::Protected> script;
+    size_t timeline = 0;
+  };
   UndoJournal::Capture capture = [raw]() -> std::shared_ptr<const void> {
-    std::optional<JSValueRef> data = raw->hook("GetUndoData");
-    if (!data) return nullptr;
-    return std::make_shared<js::Protected>(raw->ctx(), *data);
+    auto undo = std::make_shared<UndoData>();
+    undo->timeline = raw->runner.timelineSize();
+    if (std::optional<JSValueRef> data = raw->hook("GetUndoData")) undo->script.emplace(raw->ctx(), *data);
+    return undo;
   };
   UndoJournal::Restore restore = [raw](const std::shared_ptr<const void>& data) {
-    raw->hook("SetUndoData", {static_cast<const js::Protected*>(data.get())->value()});
+    const auto& undo = *static_cast<const UndoData*>(data.get());
+    raw->runner.truncateTimeline(undo.timeline == 0 ? 0 : undo.timeline - 1);
+    if (undo.script) raw->hook("SetUndoData", {undo.script->value()});
   };
   m->journal = std::make_unique<UndoJournal>(m->engine(), std::move(capture), std::move(restore));
   return m;
@@ -110,7 +118,7 @@ void Session::frame(bool step) {
   Model& m = model();
   back_.instances = std::move(front_.instances);
   try {
-    m.runner.frame(back_, step);
+    m.runner.frame(back_, step, front_.frame);
   } catch (...) {
     front_.instances = std::move(back_.instances);
     throw;
@@ -138,6 +146,13 @@ void Session::runStep() {
   }
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
   ++recording_.events.back().steps;
+  if (options_.afterStep) options_.afterStep(stepCount(), front_);
+}
+
+size_t Session::timelineSize() const { return model_ ? model_->runner.timelineSize() : 0; }
+
+void Session::visitTimelineFrame(size_t index, const std::function<void(const Scene&)>& visit) {
+  model().runner.visitTimelineFrame(front_, index, visit);
 }
 
 bool Session::tick() {

@@ -68,6 +68,8 @@ struct SessionOptions : ModelOptions {
   // The pick radius of handles, in scene units; 0: 1% of the scene window's larger side (0.05
   // without a window).
   double handlePickRadius = 0;
+  // Called after each simulation step with its scene (deco run --events --frames).
+  std::function<void(uint64_t step, const Scene& scene)> afterStep;
 };
 
 class Session {
@@ -137,6 +139,11 @@ class Session {
   // Output: the last rendered frame and a counter that increases with each render.
   const Scene& scene() const { return front_; }
   uint64_t frameNumber() const { return frame_; }
+  // The timeline frames (kCommandNextFrame, host/model_runner.h: 0 when the scriptal made none);
+  // frame `index` shown to `visit` as the scene with that frame. Undo drops the frames the undone
+  // step made (redo does not bring them back).
+  size_t timelineSize() const;
+  void visitTimelineFrame(size_t index, const std::function<void(const Scene&)>& visit);
   uint64_t stepCount() const;
   size_t moduleCount() const;
   std::optional<SceneBBox> sceneBBox() const;

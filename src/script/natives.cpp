@@ -285,14 +285,15 @@ DECO_NATIVE(renderPass) {
   });
 }
 
-// RenderAPI.command(which): to the host (RuntimeOptions::command).
+// RenderAPI.command(which, option): to the host (RuntimeOptions::command).
 DECO_NATIVE(hostCommand) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
     int which = static_cast<int>(number(ctx, argc, argv, 0));
+    double option = number(ctx, argc, argv, 1);
     if (rt.options().command) {
       rt.syncBatch();
-      rt.options().command(which);
+      rt.options().command(which, option);
     }
     return JSValueMakeUndefined(ctx);
   });

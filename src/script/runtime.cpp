@@ -296,6 +296,11 @@ std::filesystem::path ScriptRuntime::resolveForWriting(const std::string& name, 
   return file;
 }
 
+bool ScriptRuntime::hasInitialObject() {
+  JSObjectRef f = JSValueToObject(ctx_, js::property(ctx_, JSContextGetGlobalObject(ctx_), "__decoHostHasInitialObject"), nullptr);
+  return JSValueToBoolean(ctx_, callMethod(f, nullptr, {}));
+}
+
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
   call(prelude_->setVariable, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
 }

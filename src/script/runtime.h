@@ -78,9 +78,9 @@ struct RuntimeOptions {
   // The backstop for what the runtime cannot interrupt (a loop inside JavaScriptCore's native
   // code, a blocking call): armed while JS runs. Not owned; none: no backstop.
   Watchdog* watchdog = nullptr;
-  // RenderAPI.command(which) of the scriptal (kCommandNewGroup, kCommandNextFrame, …): the
-  // host's to act on; none ignores them.
-  std::function<void(int command)> command;
+  // RenderAPI.command(which, option) of the scriptal (kCommandNewGroup, kCommandNextFrame
+  // [, kEmptyFrame], …; option 0 when not given): the host's to act on; none ignores them.
+  std::function<void(int command, double option)> command;
   // What the scriptal's file calls may read and write (core/file_policy.h); the default grants
   // nothing. The file load() is given is the host's choice and is not checked.
   FilePolicy files;
@@ -118,6 +118,8 @@ class ScriptRuntime {
   void load(const std::filesystem::path& scriptal);
   // Runs JS source as if it were a file named `name` (tests, --eval). Throws as load() does.
   void evaluate(const std::string& source, const std::string& name);
+  // Whether the scriptal set an initial object (Engine.setInitialObject, src/script/js/host.js).
+  bool hasInitialObject();
   // Assigns a global variable the scriptal declared (--set); throws ScriptError naming the
   // variable if there is none. `value` is parsed as a number when it looks like one.
   void setVariable(const std::string& name, const std::string& value);

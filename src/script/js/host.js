@@ -15,6 +15,9 @@
     initial = obj;
   };
 
+  // Whether the scriptal set one: it is a Flash-style tool (src/host/model_runner.h).
+  globalThis.__decoHostHasInitialObject = function () { return initial !== null; };
+
   // The start of a click or stroke: the initial object's produce, under a fresh time budget.
   globalThis.__decoHostInteraction = function () {
     if (initial !== null) initial.produce(Engine);

@@ -35,6 +35,7 @@
     answers[kpsSelectedPaths] = function () { return selected.slice(); };
     answers[kpsForegroundColor] = function () { return { r: foreground.r, g: foreground.g, b: foreground.b }; };
     answers[kpsUseOpenGL] = function () { return 0; };
+    answers[kRenderAPIname] = function () { return "OpenDeco"; };  // not Flash: no timeline
     answers[kUpdatedBoundingBox] = function () { return [new Vector2(0, 0), new Vector2(width, height)]; };
 
     if (globalThis.restart === undefined) globalThis.restart = false;

@@ -398,7 +398,9 @@
   var answers = {};
   proto.getParameter = function (type) {
     var key = __decoConstant(type, "RenderAPI.getParameter");
-    if (key === kRenderAPIname) return "OpenDeco";
+    // "Flash": the hosts keep timeline frames as Flash does (the shipped tools test for it
+    // before kCommandNextFrame); a host mode answers its own (pattern_fill.js).
+    if (key === kRenderAPIname) return answers[key] !== undefined ? answers[key]() : "Flash";
     if (this.__sink === 0 && answers[key] !== undefined) return answers[key]();
     // The stage (RuntimeOptions::stage, natives.cpp stageMeasures): BBoxScale is scene units
     // per stage pixel, kUpdatedBoundingBox the stage's corners in scene units.
@@ -417,8 +419,10 @@
   // kCommandNewGroup as an undo point), which may ignore it.
   // Appendix D lists setSceneBBox on the RenderAPI too: it is the engine's window.
   proto.setSceneBBox = function () { Engine.setSceneBBox.apply(Engine, arguments); };
-  proto.command = function (which) {
-    __native.hostCommand(__decoConstant(which, "RenderAPI.command"));
+  // The option: kEmptyFrame after kCommandNextFrame, the fraction after kpsStartTask.
+  proto.command = function (which, option) {
+    var v = option === undefined ? 0 : typeof option === "number" ? option : __decoConstant(option, "RenderAPI.command");
+    __native.hostCommand(__decoConstant(which, "RenderAPI.command"), v);
   };
 
   // Instances (paper Section 7.2): instantiate returns 1 when the instance exists (and draws
