@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <regex>
@@ -111,6 +112,32 @@ void checkOutputSize(const OutputOptions& out, const std::string& path) {
     checkCairoSize(view.width(), view.height());
 }
 
+// --frames: an image per simulation step while the scriptal has made no timeline frame
+// (kCommandNextFrame, host/model_runner.h); when it has made some, at the end, an image per
+// timeline frame (numbered from 1) in their place, and the step images past its last frame go.
+class FrameImages {
+ public:
+  using Visit = std::function<void(size_t index, const std::function<void(const Scene&)>& write)>;
+  FrameImages(std::string pattern, bool normals) : pattern_(std::move(pattern)), normals_(normals) {}
+
+  void step(uint64_t step, const Scene& scene, size_t timeline, const OutputOptions& out) {
+    if (pattern_.empty() || timeline > 0) return;
+    writeScene(scene, framePath(pattern_, step), {out, normals_});
+    written_ = step;
+  }
+  void finish(size_t timeline, const Visit& visit, const OutputOptions& out) {
+    if (pattern_.empty() || timeline == 0) return;
+    for (size_t i = 0; i < timeline; ++i)
+      visit(i, [&](const Scene& frame) { writeScene(frame, framePath(pattern_, i + 1), {out, normals_}); });
+    for (uint64_t k = timeline + 1; k <= written_; ++k) std::filesystem::remove(framePath(pattern_, k));
+  }
+
+ private:
+  std::string pattern_;
+  bool normals_;
+  uint64_t written_ = 0;  // the step images 1…written_ exist
+};
+
 // The progress line on stderr, shown once a run takes longer than a second.
 class Progress {
  public:
@@ -151,18 +178,26 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
 // scene; --boundary holds the shapes its click events click into.
 void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output,
                   Watchdog& watchdog) {
-  if (o.steps || !o.frames.empty()) throw UsageError("--events cannot be combined with --steps or --frames");
+  if (o.steps) throw UsageError("--events cannot be combined with --steps");
   EventLog log = readEventFile(o.events, o.maxSteps);
   SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, o.strict, watchdog, o.access,
                                        o.access.filePolicy(o.scriptal, {o.boundary, o.events}))};
   options.maxModules = o.maxModules;
   options.stage = out;
   options.yDown = o.yDown;
+  FrameImages frames(o.frames, obj.normals);
+  Session* running = nullptr;
+  options.afterStep = [&](uint64_t step, const Scene& scene) {
+    out.yUp = outputYUp(o, running->engine().sceneYDown());
+    frames.step(step, scene, running->timelineSize(), out);
+  };
   Session session(options);
+  running = &session;
   session.load(o.scriptal, parseSets(o.sets));
   if (!o.boundary.empty()) session.loadShapes(o.boundary);
   session.replay(log, std::filesystem::path(o.events).parent_path());
   out.yUp = outputYUp(o, session.engine().sceneYDown());
+  frames.finish(session.timelineSize(), [&](size_t i, const auto& write) { session.visitTimelineFrame(i, write); }, out);
   writeScene(session.scene(), output, {out, obj.normals});
 }
 
@@ -216,15 +251,16 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
 
   Scene scene;
+  FrameImages frames(o.frames, obj.normals);
   runner.run(scene, RunLength{o.steps, o.maxSteps, " (raise --max-steps, or give --steps)"},
              [&](uint64_t step, const Scene& frame) {
                progress.update(step, runner.engine().moduleCount());
-               if (o.frames.empty()) return;
                out.yUp = outputYUp(o, runner.engine().sceneYDown());
-               writeScene(frame, framePath(o.frames, step), {out, obj.normals});
+               frames.step(step, frame, runner.timelineSize(), out);
              });
   progress.finish();
   out.yUp = outputYUp(o, runner.engine().sceneYDown());
+  frames.finish(runner.timelineSize(), [&](size_t i, const auto& write) { runner.visitTimelineFrame(scene, i, write); }, out);
   writeScene(scene, output, {out, obj.normals});
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
@@ -282,7 +318,9 @@ int main(int argc, char** argv) {
   runCmd->add_option("--set", o.sets,
                      "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)")
       ->allow_extra_args(false);  // one assignment each: `--set a=1 t.js` leaves t.js the scriptal
-  runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
+  runCmd->add_option("--frames", o.frames,
+                     "Also write an image sequence, e.g. frames/f%04d.png: the timeline frames the scriptal made "
+                     "(kCommandNextFrame), else every step");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
       ->check(numberIn(0, kMaxOutputSide));

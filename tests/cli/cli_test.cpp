@@ -364,6 +364,18 @@ TEST_F(Cli, FramesWritesOneFilePerStep) {
   EXPECT_EQ(read("frames/f003.svg"), read("out.svg"));
 }
 
+// Timeline frames (host/model_runner.h): the step images until the first kCommandNextFrame, then
+// the timeline's frames in their place, numbered from 1; the step images past its last go.
+TEST_F(Cli, FramesWritesTheTimelineFramesWhenTheScriptalMakesThem) {
+  write("cut.js", std::string(kGrowForever) + "var n = 0;\nfunction StartEach() { if (n++ === 3) RenderAPI.command(kCommandNextFrame, kEmptyFrame); }\n");
+  fs::create_directories(work() / "frames");
+  CliRun r = deco("run cut.js --frames frames/f%03d.svg --steps 6 -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"cut.js", "frames/f001.svg", "frames/f002.svg", "out.svg"}));
+  EXPECT_EQ(groups(read("frames/f001.svg")), 4u);  // the document of step 3, where the frame ended
+  EXPECT_EQ(read("frames/f002.svg"), read("out.svg"));  // -o: the last frame
+}
+
 TEST_F(Cli, StepsRunsExactlyThatManySteps) {
   write("grow.js", kGrowForever);
   for (int steps : {1, 2, 5}) {
@@ -486,6 +498,18 @@ Engine.setInitialObject({ produce: function () { var g = hits[hits.length - 1]; 
   EXPECT_EQ(groups(read("out.svg")), 1u);  // the second click hit nothing
 }
 
+TEST_F(Cli, FramesCombineWithEvents) {
+  write("brush.js", kEventsBrush);
+  write("events.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1, "y": 1, "steps": 2},
+                           {"type": "pointerup", "x": 1, "y": 1, "steps": 1}]})");
+  fs::create_directories(work() / "frames");
+  CliRun r = deco("run brush.js --events events.json --frames frames/f%d.svg -o out.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"brush.js", "events.json", "frames/f1.svg", "frames/f2.svg",
+                                               "frames/f3.svg", "out.svg"}));
+  EXPECT_EQ(read("frames/f3.svg"), read("out.svg"));
+}
+
 TEST_F(Cli, EventsErrorsNameTheEventAndTheField) {
   write("brush.js", kEventsBrush);
   write("bad.json", R"({"deco-events": 1, "events": [{"type": "pointerdown", "x": 1}]})");
@@ -496,7 +520,7 @@ TEST_F(Cli, EventsErrorsNameTheEventAndTheField) {
   write("ok.json", R"({"deco-events": 1, "events": []})");
   r = deco("run brush.js --events ok.json --steps 3 -o out.svg");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(contains(r.err, "--events cannot be combined with --steps or --frames")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--events cannot be combined with --steps")) << r.err;
   r = deco("run brush.js --events missing.json -o out.svg");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(contains(r.err, "missing.json: cannot read the events file")) << r.err;

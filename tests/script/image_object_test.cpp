@@ -110,7 +110,7 @@ TEST_F(ImageObject, RenderRecordsTheBlendModesThenTheImageCentredOnTheOrigin) {
 }
 
 TEST_F(ImageObject, OutsideAFillTheRenderAPIHasNoFillParameters) {
-  EXPECT_EQ(eval("RenderAPI.getParameter(kRenderAPIname)"), "OpenDeco");
+  EXPECT_EQ(eval("RenderAPI.getParameter(kRenderAPIname)"), "Flash");  // the Flash-style host (host/model_runner.h)
   std::string e = failure<ScriptError>([&] { run("RenderAPI.getParameter(kpsSize)"); });
   EXPECT_NE(e.find("not available"), std::string::npos) << e;
 }
