@@ -167,6 +167,10 @@ ClientMessage parseClientMessage(std::string_view text) {
     if (type == name) return Control{kind};
   if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf"})};
   if (type == "recording") return Recording{};
+  if (type == "timeline") {
+    if (f.require("index").is_null()) return Timeline{std::nullopt};
+    return Timeline{f.index("index")};
+  }
   if (type == "fill") {
     Fill fill{f.string("path"), f.index("root"), f.string("pattern"), 0, 0, {}, 1};
     for (auto [name, side] : {std::pair{"width", &fill.width}, {"height", &fill.height}}) {

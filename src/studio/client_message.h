@@ -50,6 +50,8 @@ enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
 struct Control { ControlKind kind; };
 struct Export { std::string format; };  // svg, png or pdf
 struct Recording {};
+// The timeline frame the page shows (kCommandNextFrame's frames), nullopt: the live scene.
+struct Timeline { std::optional<size_t> index; };
 // The pattern-fill mode: `pattern` a path in `root`, or a "data:image/png;base64," URL.
 struct Fill {
   std::string path;
@@ -63,7 +65,7 @@ struct Fill {
 
 using ClientMessage = std::variant<msg::OpenLibrary, msg::OpenSource, msg::Pointer, msg::Key, msg::Click, msg::Shapes,
                                    msg::Symbol, msg::EnableSymbol, msg::Menu, msg::Control, msg::Export,
-                                   msg::Recording, msg::Fill>;
+                                   msg::Recording, msg::Fill, msg::Timeline>;
 
 ClientMessage parseClientMessage(std::string_view text);
 

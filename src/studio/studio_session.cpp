@@ -164,6 +164,9 @@ void StudioSession::run() {
       }
     }
     sendFrame(false);
+    if (lastState_.value("timeline", size_t{0}) != model_->timelineSize() ||
+        (!shownTimeline_ && !lastState_.value("timelineFrame", json()).is_null()))
+      sendState();  // a timeline frame made, or the live scene back on the page
     if (now >= nextPoll) {
       nextPoll = now + poll;
       pollReload();
@@ -263,6 +266,12 @@ void StudioSession::apply(const ClientMessage& message) {
   } else if (auto* m = std::get_if<Fill>(&message)) {
     Busy busy(outbox_);
     fillPattern(*m);
+  } else if (auto* m = std::get_if<Timeline>(&message)) {
+    if (m->index && *m->index >= model_->timelineSize())
+      throw MessageError{"timeline: there is no frame " + std::to_string(*m->index) + " (the timeline has " +
+                             std::to_string(model_->timelineSize()) + ")",
+                         "index", "timeline"};
+    shownTimeline_ = m->index;
   } else if (std::holds_alternative<Recording>(message)) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
   } else if (auto* m = std::get_if<Menu>(&message)) {
@@ -344,9 +353,17 @@ void StudioSession::sendOpened() {
 }
 
 void StudioSession::sendFrame(bool force) {
-  if (!model_->loaded() || (!force && model_->frameNumber() == sentFrame_)) return;
+  if (!model_->loaded()) return;
+  bool drawn = model_->frameNumber() != sentFrame_;
+  if (drawn) shownTimeline_.reset();  // the model drew: the page shows it live
+  if (!force && !drawn && shownTimeline_ == sentTimeline_) return;
   sentFrame_ = model_->frameNumber();
-  const Scene& scene = model_->scene();
+  sentTimeline_ = shownTimeline_;
+  if (shownTimeline_) model_->visitTimelineFrame(*shownTimeline_, [this](const Scene& scene) { sendScene(scene); });
+  else sendScene(model_->scene());
+}
+
+void StudioSession::sendScene(const Scene& scene) {
   try {
     const std::vector<ModuleOps>& modules = flattener_.flatten(scene);
     for (auto [key, image] : flattener_.takeNewImages())
@@ -369,7 +386,9 @@ void StudioSession::sendState() {
                 {"modules", model_->moduleCount()},
                 {"canUndo", model_->canUndo()},
                 {"canRedo", model_->canRedo()},
-                {"frame", model_->frameNumber()}};
+                {"frame", model_->frameNumber()},
+                {"timeline", model_->timelineSize()},
+                {"timelineFrame", shownTimeline_ ? json(*shownTimeline_) : json(nullptr)}};
   if (state == lastState_) return;
   lastState_ = state;
   sendJson(state);

@@ -98,6 +98,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void restore(const nlohmann::json& journal, const std::string& reason);
   void sendOpened();
   void sendFrame(bool force);
+  void sendScene(const Scene& scene);  // the update that brings the page to `scene`
   void sendState();
   void sendMenus();  // when the panels differ from the last ones sent
   void sendJson(const nlohmann::json& message);
@@ -116,6 +117,9 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   SceneFlattener flattener_;
   SceneDiff diff_;
   uint64_t sentFrame_ = ~uint64_t{0};
+  // The timeline frame the page asked to see (a `timeline` message), until the model draws
+  // again; and the one last sent (nullopt: the live scene).
+  std::optional<size_t> shownTimeline_, sentTimeline_;
   nlohmann::json lastState_, lastMenus_;
   std::optional<size_t> openRoot_;
   std::string openPath_;

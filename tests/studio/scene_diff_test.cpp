@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "core/constants.h"
 #include "image/image.h"
@@ -13,6 +15,8 @@
 #include "render/scene.h"
 #include "studio/scene_diff.h"
 #include "studio/scene_flattener.h"
+#include "../support/test_folder.h"
+#include "host/session.h"
 
 namespace deco {
 namespace {
@@ -417,6 +421,44 @@ TEST(SceneFlattener, PickOpsMarkThePickableShapesOfHandleModules) {
                               9, 0, 6, 2, 2};                  // pick 0, a point
   EXPECT_EQ(modules[0].ops, expected);
   EXPECT_EQ(std::count(modules[1].ops.begin(), modules[1].ops.end(), 9.0f), 0);
+}
+
+// The document (src/host/model_runner.h): a module that draws and removes itself in the same
+// render is on the page after the stroke, and undo takes it off (its id in `removed`).
+TEST(SceneDiff, ARetainedDrawingIsSentAndUndoRemovesIt) {
+  std::filesystem::path dir = test::makeTestFolder();
+  std::ofstream(dir / "dots.js") << R"(Engine.addEnvironment("Brush")
+function Dot() {}
+Dot.prototype.render = function (api) { api.Circle(new Vector3(1, 1, 0), 0.5); Engine.removeModule(this); return kDontCallAgain }
+Engine.setInitialObject({ produce: function (engine) { engine.addModule(new Dot) } })
+)";
+  Session session;
+  session.load(dir / "dots.js");
+  SceneDiff diff;
+  SceneFlattener flattener;
+  auto update = [&] {  // an update that changes nothing is empty
+    std::string bytes = diff.encode(flattener.flatten(session.scene()), 1, std::nullopt, false);
+    return bytes.empty() ? Update{} : decode(bytes);
+  };
+  update();
+  GuiEvent down;
+  down.type = GuiEvent::Type::PointerDown;
+  session.pointer(down);
+  session.step();
+  GuiEvent up = down;
+  up.type = GuiEvent::Type::PointerUp;
+  session.pointer(up);
+  session.step();
+  ASSERT_EQ(session.moduleCount(), 0u);  // the dot removed itself
+  Update drawn = update();
+  ASSERT_EQ(drawn.changed.size(), 1u);
+  uint32_t dot = drawn.changed[0].id;
+  EXPECT_TRUE(update().changed.empty());  // it stays: later frames change nothing
+  session.step();
+  EXPECT_TRUE(update().removed.empty());
+  ASSERT_TRUE(session.undo());
+  EXPECT_EQ(update().removed, (std::vector<uint32_t>{dot}));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ import { SourcePeek } from './source-peek.js';
 import { matchShortcut } from './shortcuts.js';
 import { saveFileMessage, saveText } from './save-file.js';
 import { PatternFillMode } from './fill-mode.js';
+import { TimelineBar } from './timeline-bar.js';
 import { token, withToken } from './access-token.js';
 
 const $ = (selector) => document.querySelector(selector);
@@ -114,6 +115,7 @@ const actions = {
   close: () => { for (const d of document.querySelectorAll('dialog[open]')) d.close(); },
 };
 const toolbar = new Toolbar($('#toolbar'), actions, mac);
+const timeline = new TimelineBar($('#timeline'), send);
 
 function refreshChrome() {
   toolbar.setState({ ...state, opened: state.opened !== null, filling: fill.active, fillReady: fill.result !== null });
@@ -164,7 +166,9 @@ client.addEventListener('message', ({ detail: m }) => {
     case 'menus': modelPanels = m.panels ?? []; if (!fill.active) menus.show(modelPanels); break;
     case 'fill': fill.take(m); break;
     case 'state':
-      Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame });
+      Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame,
+                             timeline: m.timeline ?? 0, timelineFrame: m.timelineFrame ?? null });
+      timeline.update(state);
       break;
     case 'log': log.add(m); break;
     case 'image': try { store.images.add(m); } catch (error) { pageError(error); } break;
@@ -249,4 +253,4 @@ library.load().then(() => fill.setLibrary(library.library)).catch(pageError);
 client.connect();
 refreshChrome();
 
-window.decoStudio = { store, view, client, state, shapes, actions, fill };
+window.decoStudio = { store, view, client, state, shapes, actions, fill, timeline };
