@@ -1,4 +1,4 @@
-// document.js — drawings stay in the document (README "Host semantics"; src/host/model_runner.h):
+// document.js — drawings stay in the document (README, `--frames`; src/host/model_runner.h):
 // a scriptal that sets an initial object (Engine.setInitialObject, the Flash tools' entry point)
 // runs with kIncrementalRender on unless it sets the parameter itself, and what a module's render
 // drew stays in the picture after the module is removed — as it stays in a Flash document.

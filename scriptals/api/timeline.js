@@ -1,4 +1,4 @@
-// timeline.js — animation frames (README "Host semantics"; src/host/model_runner.h): each
+// timeline.js — animation frames (README, `--frames`; src/host/model_runner.h): each
 // RenderAPI.command(kCommandNextFrame) ends the current timeline frame and starts the next, a
 // copy of it, or an empty one with kEmptyFrame — the way the shipped fire, smoke and particle
 // tools make their Flash timeline animations. `deco run --frames` writes one image per timeline
