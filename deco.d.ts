@@ -90,7 +90,7 @@ declare const kPickAllGeometry: number;
 declare const kDecoHandleFlag: number;
 /** RenderAPI parameter (313): marks the geometry that follows as an inactive handle. */
 declare const kDecoInactiveHandle: number;
-/** RenderAPI getParameter (314): the renderer's name ("OpenDeco"). */
+/** RenderAPI getParameter (314): the renderer's name ("Flash": the hosts keep timeline frames; "OpenDeco" in a pattern fill). */
 declare const kRenderAPIname: number;
 /** RenderAPI getParameter (315): [min, max] (Vector3s), the scene window stretched to the stage's aspect ratio (docs/scriptal-api.md "Stage measures"); in a pattern fill the fill area. Needs Engine.setSceneBBox. */
 declare const kUpdatedBoundingBox: number;
@@ -603,9 +603,9 @@ interface DecoRenderAPI {
   setParameter(type: DecoConstant, value?: number | string | boolean | object): void;
   /** `setParameter(kRenderOrder, kRenderBelow | kRenderAbove, group)`: drawn just below / above the modules of kRenderID `group`. */
   setParameter(type: DecoConstant, order: DecoConstant, group: number): void;
-  /** Reads a renderer parameter: kRenderAPIname ("OpenDeco") always; in a pattern fill (deco fill) also the fill's, see DecoFillParameters. */
+  /** Reads a renderer parameter: kRenderAPIname ("Flash"; "OpenDeco" in a pattern fill) always; in a pattern fill (deco fill) also the fill's, see DecoFillParameters. */
   getParameter(type: DecoConstant): any;
-  /** A host command (kCommandNewGroup, kCommandNextFrame, …), passed to the host: kCommandNewGroup is an undo point there (a new undo step starts); the others have no effect in OpenDeco's hosts. */
+  /** A host command, passed to the host: kCommandNewGroup is an undo point (a new undo step starts); kCommandNextFrame[, kEmptyFrame] ends the current timeline frame (the next starts as a copy of it, or empty); kpsStartTask takes a fraction. */
   command(which: DecoConstant, ...args: any[]): void;
 
   /** Section 7.2: 1 if the instance with this identity exists (and has been drawn here), else 0 and the calls up to endInstantiate define it. */
