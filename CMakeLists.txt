@@ -18,6 +18,7 @@ pkg_check_modules(JSC REQUIRED IMPORTED_TARGET javascriptcoregtk-4.1)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: glTF output
 
 # Debian's acorn is evaluated inside JavaScriptCore for the operator rewrite; it is embedded
 # into the binary at build time, never copied into the repository.

@@ -24,7 +24,8 @@ endif()
 # float and double builds share symbol names, so only one may be linked).
 find_package(LibXml2 REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
-add_library(deco_geometry STATIC geometry/svg_import.cpp geometry/obj_mesh.cpp geometry/vv_mesh.cpp)
+add_library(deco_geometry STATIC geometry/svg_import.cpp geometry/obj_mesh.cpp geometry/vv_mesh.cpp
+  geometry/curve.cpp geometry/generalized_cylinder.cpp)
 target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 tinyobjloader::tinyobjloader_double)
 
 # The render interface: RenderAPI, RenderState, CommandList, Scene, bounds, View, the image
@@ -32,6 +33,7 @@ target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 ti
 # into and the targets read, with no output library.
 add_library(deco_render STATIC
   render/render_state.cpp
+  render/lighting.cpp
   render/command_list.cpp
   render/image_library.cpp
   render/image_blending.cpp
@@ -43,16 +45,17 @@ add_library(deco_render STATIC
   render/path_canvas.cpp)
 target_link_libraries(deco_render PUBLIC deco_core deco_image)
 
-# The render targets: SVG, Cairo (PNG, PDF), OBJ and the pattern canvas; only the hosts above
-# the engine (src/studio, apps/deco) link them.
+# The render targets: SVG, Cairo (PNG, PDF), OBJ, glTF and the pattern canvas; only the hosts
+# above the engine (src/studio, apps/deco) link them.
 add_library(deco_targets STATIC
   render/svg_target.cpp
   render/cairo_paths.cpp
   render/cairo_target.cpp
   render/obj_target.cpp
+  render/gltf_target.cpp
   render/export.cpp
   render/pattern_canvas.cpp)
-target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO)
+target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO TinyGLTF::TinyGLTF)
 
 # The environment SDK: include/deco/environment.h, the public header (installed with the
 # headers it includes), and its out-of-line helpers; below the engine, which owns environments

@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
   RunOptions o;
   CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
   runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
-  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png, .pdf or .obj (default: <scriptal>.svg)");
+  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png, .pdf, .obj, .gltf or .glb (default: <scriptal>.svg)");
   runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)")
       ->check(wholeNumberIn(0, kMaxStepsOption));
   runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str()

@@ -37,6 +37,9 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::Point:
     case Op::Translate: return 4;
     case Op::Polygon: return 2 + 3 * static_cast<size_t>(data[at + 1]);
+    case Op::Mesh: return 3 + 6 * static_cast<size_t>(data[at + 1]) + 3 * static_cast<size_t>(data[at + 2]);
+    case Op::Light: return 18;
+    case Op::Material: return 20;
     case Op::Arc: return 3;
     case Op::Bezier: return 15;
     case Op::MultMatrix: return 13;
@@ -66,6 +69,14 @@ class Reader {
     double x = next(), y = next();
     return {x, y, next()};
   }
+  Color rgb() {
+    double r = next(), g = next();
+    return {r, g, next(), 1};
+  }
+  Color rgba() {
+    double r = next(), g = next(), b = next();
+    return {r, g, b, next()};
+  }
   size_t count(size_t limit) {
     double n = next();
     if (!(n >= 0) || n > static_cast<double>(limit) || n != std::floor(n))
@@ -83,7 +94,8 @@ class Reader {
 
 void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api) {
   Reader r(data);
-  std::vector<Vector3> points;
+  std::vector<Vector3> points, normals;
+  std::vector<uint32_t> triangles;
   auto string = [&](double index) -> const std::string& {
     if (!(index >= 0) || index >= static_cast<double>(strings.size()))
       throw CommandStreamError("render command stream names a missing string");
@@ -92,7 +104,7 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
   while (!r.done()) {
     double code = r.next();
     // Also rejects NaN; Sink markers are split off before replay.
-    if (!(code >= 1 && code <= static_cast<double>(Op::Image)) || code == static_cast<double>(Op::Sink))
+    if (!(code >= 1 && code <= static_cast<double>(kLastOp)) || code == static_cast<double>(Op::Sink))
       throw CommandStreamError("render command stream has unknown opcode " + std::to_string(code));
     switch (static_cast<Op>(static_cast<int>(code))) {
       case Op::Line: {
@@ -118,6 +130,52 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
         points.resize(n);
         for (auto& p : points) p = r.vec();
         api.polygon(points);
+        break;
+      }
+      case Op::Mesh: {
+        size_t nv = r.count(r.remaining() / 6);
+        size_t left = r.remaining();
+        if (left < 1 + 6 * nv) throw CommandStreamError("render command stream is truncated");
+        size_t nt = r.count((left - 1 - 6 * nv) / 3);
+        if (nv >= UINT32_MAX) throw CommandStreamError("render command stream has a mesh too large");
+        points.resize(nv);
+        normals.resize(nv);
+        triangles.resize(3 * nt);
+        for (auto& p : points) p = r.vec();
+        for (auto& n : normals) n = r.vec();
+        for (auto& i : triangles) {
+          double v = r.next();
+          if (!(v >= 0 && v < static_cast<double>(nv)) || v != std::floor(v))
+            throw CommandStreamError("render command stream has a mesh index out of range");
+          i = static_cast<uint32_t>(v);
+        }
+        api.mesh({points, normals, triangles});
+        break;
+      }
+      case Op::Light: {
+        double index = r.next();
+        if (!(index >= 0 && index < kMaxLights) || index != std::floor(index))
+          throw CommandStreamError("render command stream has a bad light index");
+        Light light;
+        Vector3 p = r.vec();
+        light.position = {p.x, p.y, p.z, r.next()};
+        light.ambient = r.rgb();
+        light.diffuse = r.rgb();
+        light.specular = r.rgb();
+        light.attenuation = r.vec();
+        api.light(static_cast<int>(index), light);
+        break;
+      }
+      case Op::Material: {
+        double face = r.next(), set = r.next();
+        if (face != 0 && face != 1 && face != 2) throw CommandStreamError("render command stream has a bad material face");
+        Material m;
+        m.ambient = r.rgba();
+        m.diffuse = r.rgba();
+        m.specular = r.rgba();
+        m.emission = r.rgba();
+        m.shininess = r.next();
+        api.material(static_cast<MaterialFace>(static_cast<int>(face)), set != 0 ? std::optional(m) : std::nullopt);
         break;
       }
       case Op::Arc: {
@@ -205,6 +263,34 @@ void Recorder::polygon(std::span<const Vector3> points) {
   put(Op::Polygon);
   out_->data.push_back(static_cast<double>(points.size()));
   for (auto p : points) put(p);
+}
+
+void Recorder::mesh(const MeshView& mesh) {
+  size_t nv = mesh.positions.size(), nt = mesh.triangleCount();
+  double* d = grow(3 + 6 * nv + 3 * nt);
+  d[0] = static_cast<double>(Op::Mesh);
+  d[1] = static_cast<double>(nv);
+  d[2] = static_cast<double>(nt);
+  d += 3;
+  for (std::span<const Vector3> block : {mesh.positions, mesh.normals})
+    for (Vector3 v : block) d[0] = v.x, d[1] = v.y, d[2] = v.z, d += 3;
+  for (size_t i = 0; i < 3 * nt; ++i) d[i] = static_cast<double>(mesh.triangles[i]);
+}
+
+void Recorder::light(int index, const Light& light) {
+  put(Op::Light);
+  const Vector4& p = light.position;
+  out_->data.insert(out_->data.end(), {static_cast<double>(index), p.x, p.y, p.z, p.w});
+  for (const Color& c : {light.ambient, light.diffuse, light.specular}) out_->data.insert(out_->data.end(), {c.r, c.g, c.b});
+  put(light.attenuation);
+}
+
+void Recorder::material(MaterialFace face, const std::optional<Material>& material) {
+  put(Op::Material);
+  Material m = material.value_or(Material{});
+  out_->data.insert(out_->data.end(), {static_cast<double>(face), material ? 1.0 : 0.0});
+  for (const Color& c : {m.ambient, m.diffuse, m.specular, m.emission}) out_->data.insert(out_->data.end(), {c.r, c.g, c.b, c.a});
+  out_->data.push_back(m.shininess);
 }
 
 void Recorder::arc(double radius, double degrees) {

@@ -67,6 +67,9 @@ class Recorder : public RenderAPI {
   void point(Vector3 p) override;
   void image(uint32_t id) override;
   void polygon(std::span<const Vector3> points) override;
+  void mesh(const MeshView& mesh) override;
+  void light(int index, const Light& light) override;
+  void material(MaterialFace face, const std::optional<Material>& material) override;
   void arc(double radius, double degrees) override;
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override;
   void multMatrix(const Frame& f) override;

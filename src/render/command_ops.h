@@ -4,7 +4,7 @@
 // prelude (src/script/js/render_api.js, geometry.js) reads once into never-reassigned closure
 // variables (JavaScriptCore folds those to constants). Add or change an opcode here only: no
 // other file spells the numbers. Operand counts are fixed except Polygon (count, then
-// count × xyz).
+// count × xyz) and Mesh (render/display_list.h describes it).
 #pragma once
 
 #include <string_view>
@@ -32,7 +32,10 @@
   /* the script runtime's routing marker (0: the RenderAPI's own sink, k: environment k - 1); \
      split off before replay, never recorded */                                              \
   X(Sink, 20, "s")                                                                           \
-  X(Image, 21, "id: RenderAPI::image, an ImageLibrary id")
+  X(Image, 21, "id: RenderAPI::image, an ImageLibrary id")                                  \
+  X(Mesh, 22, "nv nt, nv × (x y z), nv × (nx ny nz), nt × (i j k): RenderAPI::mesh")         \
+  X(Light, 23, "index, x y z w, ambient rgb, diffuse rgb, specular rgb, attenuation c l q")  \
+  X(Material, 24, "face set, 4 × rgba (ambient diffuse specular emission), shininess")
 
 namespace deco {
 
@@ -53,5 +56,12 @@ inline constexpr OpInfo kCommandOps[] = {
     DECO_COMMAND_OPS(DECO_OP_INFO)
 #undef DECO_OP_INFO
 };
+
+// The largest opcode.
+inline constexpr int kLastOp = [] {
+  int last = 0;
+  for (const OpInfo& op : kCommandOps) last = op.value > last ? op.value : last;
+  return last;
+}();
 
 }  // namespace deco

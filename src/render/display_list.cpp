@@ -12,13 +12,15 @@ constexpr size_t kNone = ~size_t{0};
 
 Op opAt(std::span<const double> data, size_t at) { return static_cast<Op>(static_cast<int>(data[at])); }
 
-// The command's length, or what is left of the stream when it is cut short or its polygon count
-// is not a count (replay reports those).
+// The command's length, or what is left of the stream when it is cut short or its polygon or
+// mesh counts are not counts (replay reports those).
 size_t lengthAt(std::span<const double> data, size_t at) {
   size_t left = data.size() - at;
-  if (opAt(data, at) == Op::Polygon) {
-    if (left < 2) return left;
-    double n = data[at + 1];
+  Op op = opAt(data, at);
+  size_t counts = op == Op::Polygon ? 1 : op == Op::Mesh ? 2 : 0;
+  if (left <= counts) return left;
+  for (size_t k = 1; k <= counts; ++k) {
+    double n = data[at + k];
     if (!(n >= 0 && n <= static_cast<double>(left))) return left;
   }
   return std::min(commandLength(data, at), left);
@@ -27,7 +29,7 @@ size_t lengthAt(std::span<const double> data, size_t at) {
 bool drawsSomething(Op op) {
   switch (op) {
     case Op::Line: case Op::Circle: case Op::Point: case Op::Polygon: case Op::Arc: case Op::Bezier:
-    case Op::Image: case Op::DrawInstance:
+    case Op::Image: case Op::Mesh: case Op::DrawInstance:
       return true;
     default: return false;
   }
@@ -104,6 +106,7 @@ DisplayList::DisplayList(const Scene& scene) : scene_(&scene) {
         }
       }
     }
+    hasMaterials_ = hasMaterials_ || op == Op::Material;
     if (drawsSomething(op)) {
       DisplayRun& run = runs_.back();
       run.draws = true;
@@ -183,6 +186,10 @@ void DisplayList::draw(RenderAPI& api, const DisplayOptions& options,
       api.color(ColorKind::Stroke, s.style().stroke);
       api.color(ColorKind::Fill, s.style().fill);
       api.lineWidth(s.style().lineWidth);
+      if (hasMaterials_) {
+        api.material(MaterialFace::Front, s.style().materials.front);
+        api.material(MaterialFace::Back, s.style().materials.back);
+      }
     }
     for (const DisplayRun& run : runsOf(e)) {
       if (onRun) onRun(e, run);

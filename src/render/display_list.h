@@ -20,6 +20,23 @@
 // drawn after another than the one before it in the frame starts from its own transform and
 // style (the transform stack below it is not restored). In frame order draw() replays the frame
 // as it is.
+//
+// 3D (paper Appendices D and G). Meshes, lights and materials are calls like the others, in the
+// coordinates local to the transform current at the call, so that instances (a symmetry's
+// copies) keep one mesh drawn under several transforms:
+// - Op::Mesh (RenderAPI::mesh, render_api.h MeshView): nv nt, then nv positions (x y z), nv
+//   normals (x y z, unit length in local coordinates), nt triangles (three vertex indices each,
+//   counter-clockwise seen from the front, the side the normals point to). A target maps
+//   positions by the current transform M and normals by M's inverse transpose (renormalized).
+//   genCylinder records one Mesh per call: its N triangle strips one after the other, strip j
+//   between rings j and j + 1 of the sweep (render/lighting.h and geometry/generalized_cylinder.h).
+// - Op::Light (RenderAPI::light): the scene's light `index`; the last one of each index in the
+//   frame holds for the whole frame (sceneLights, render/lighting.h). A scene with a light is
+//   shaded.
+// - Op::Material (RenderAPI::material): style, as Color: it holds for what follows, per face, and
+//   is part of the state an entry starts from.
+// The 2D targets draw a mesh's triangles as polygons seen from above (PathCanvas::mesh); the OBJ
+// target writes them as faces with their normals.
 #pragma once
 
 #include <cstddef>
@@ -97,7 +114,7 @@ class DisplayList {
   std::vector<DisplayEntry> entries_;
   std::vector<DisplayRun> runs_;
   std::vector<size_t> order_;
-  bool inFrameOrder_ = true, hasHandles_ = false;
+  bool inFrameOrder_ = true, hasHandles_ = false, hasMaterials_ = false;
   mutable std::vector<RenderState> starts_;  // per entry, worked out when first needed
 };
 

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "render/cairo_target.h"
+#include "render/gltf_target.h"
 #include "render/svg_target.h"
 
 namespace deco {
@@ -21,6 +22,8 @@ constexpr FormatInfo kFormats[] = {
     {ExportFormat::Png, "png", "image/png", true, true},
     {ExportFormat::Pdf, "pdf", "application/pdf", true, false},
     {ExportFormat::Obj, "obj", "text/plain; charset=utf-8", true, false},
+    {ExportFormat::Gltf, "gltf", "model/gltf+json", true, false},
+    {ExportFormat::Glb, "glb", "model/gltf-binary", true, false},
     {ExportFormat::Tga, "tga", "image/x-tga", false, true},
 };
 
@@ -75,13 +78,29 @@ std::string renderScene(const Scene& scene, ExportFormat format, const ExportOpt
     case ExportFormat::Png: return renderPng(scene, options.output);
     case ExportFormat::Pdf: return renderPdf(scene, options.output);
     case ExportFormat::Obj: return renderObj(scene, {.normals = options.normals, .handles = options.output.handles});
+    case ExportFormat::Gltf:
+    case ExportFormat::Glb:
+      return renderGltf(scene, {.binary = format == ExportFormat::Glb, .handles = options.output.handles});
     case ExportFormat::Tga: break;
   }
   throw std::invalid_argument("a scene cannot be exported as ." + std::string(extensionOf(format)));
 }
 
 void writeScene(const Scene& scene, const std::filesystem::path& path, const ExportOptions& options) {
-  writeFileAtomically(path, renderScene(scene, exportFormatOf(path), options));
+  ExportFormat format = exportFormatOf(path);
+  if (format == ExportFormat::Obj) {
+    std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
+    ObjFiles files = renderObjFiles(scene, {.normals = options.normals, .handles = options.output.handles,
+                                            .materialLibrary = mtl.filename().string()});
+    if (files.mtl.empty()) return writeFileAtomically(path, files.obj);
+    AtomicFile mtlFile(mtl), objFile(path);  // both written before either is renamed into place
+    mtlFile.write(files.mtl);
+    objFile.write(files.obj);
+    mtlFile.commit();
+    objFile.commit();
+    return;
+  }
+  writeFileAtomically(path, renderScene(scene, format, options));
 }
 
 }  // namespace deco

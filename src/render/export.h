@@ -1,7 +1,8 @@
 // Export: the output formats, chosen in one place for every host — the format a file name asks
 // for, its MIME type, and a Scene written to a file atomically (core/atomic_file.h: a failed
 // write leaves no file). `deco run -o`, `deco fill -o`, the studio's export and its file server
-// all ask here. Scenes export as SVG, PNG, PDF or OBJ; a pattern fill's image as PNG or TGA
+// all ask here. Scenes export as SVG, PNG, PDF, OBJ (with its MTL) or glTF (.gltf, .glb); a
+// pattern fill's image as PNG or TGA
 // (image/image.h writes those). Extensions are matched without regard to case.
 #pragma once
 
@@ -16,18 +17,18 @@
 
 namespace deco {
 
-enum class ExportFormat { Svg, Png, Pdf, Obj, Tga };
+enum class ExportFormat { Svg, Png, Pdf, Obj, Gltf, Glb, Tga };
 
 // What is exported: a recorded Scene, or an Image (a pattern fill's result).
 enum class ExportKind { Scene, Image };
 
 struct ExportOptions {
-  OutputOptions output;  // SVG, PNG, PDF; its `handles` counts for OBJ too
+  OutputOptions output;  // SVG, PNG, PDF; its `handles` counts for OBJ and glTF too
   bool normals = false;  // OBJ: vertex normals
 };
 
 // The format of `path`'s extension among those of `kind`. Throws std::invalid_argument
-// "PATH: unknown output format (use .svg, .png, .pdf or .obj)" (the formats of `kind`).
+// "PATH: unknown output format (use .svg, .png, .pdf, .obj, .gltf or .glb)" (the formats of `kind`).
 ExportFormat exportFormatOf(const std::filesystem::path& path, ExportKind kind = ExportKind::Scene);
 // The format called `name` ("svg", "png", … as the extension without its point) among those of
 // `kind`; nullopt if there is none.
@@ -41,7 +42,8 @@ std::optional<std::string_view> exportMimeTypeOf(const std::filesystem::path& pa
 // for an Image format), CommandStreamError for a malformed scene.
 std::string renderScene(const Scene& scene, ExportFormat format, const ExportOptions& options);
 // renderScene in the format of `path`, written there atomically; also throws std::runtime_error
-// naming the path when it cannot be written.
+// naming the path when it cannot be written. An OBJ with materials also writes its MTL beside it
+// (the same name with .mtl); neither is left behind unless both were written.
 void writeScene(const Scene& scene, const std::filesystem::path& path, const ExportOptions& options);
 
 }  // namespace deco

@@ -1,5 +1,6 @@
 #include "render/obj_target.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -50,8 +51,9 @@ class PointTable {
 };
 
 struct Face {
-  std::vector<uint32_t> vertices;
-  uint32_t normal = 0;  // 0: none
+  std::vector<uint32_t> vertices{};
+  std::vector<uint32_t> normals{};  // per corner; empty: none
+  uint32_t material = 0;          // index into the collector's materials()
 };
 
 // The RenderAPI that collects the faces (the rest is ignored): it tracks the transform and draws
@@ -62,7 +64,7 @@ class ObjCollector final : public StateTrackingAPI {
       : instances_(instances), normals_(normals) {}
 
   void polygon(std::span<const Vector3> points) override {
-    Face face;
+    Face face{.material = materialIndex()};
     Vector3 newell;
     std::vector<Vector3> corners;
     for (Vector3 p : points) {
@@ -84,9 +86,36 @@ class ObjCollector final : public StateTrackingAPI {
         newell = newell + Vector3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
       }
       double length = newell.length();
-      if (length > 0 && std::isfinite(length)) face.normal = normalTable_.index(newell / length);
+      if (length > 0 && std::isfinite(length)) face.normals.assign(face.vertices.size(), normalTable_.index(newell / length));
     }
     faces_.push_back(std::move(face));
+  }
+
+  // Each triangle a face with its corners' normals; a triangle with a corner that is not finite,
+  // or with two corners merged, is none.
+  void mesh(const MeshView& mesh) override {
+    const Frame& ctm = state_.ctm();
+    Frame inverse = ctm.inverse();
+    uint32_t material = materialIndex();
+    for (size_t t = 0; t < mesh.triangles.size(); t += 3) {
+      Face face{.material = material};
+      for (size_t c = 0; c < 3; ++c) {
+        uint32_t i = mesh.triangles[t + c];
+        Vector3 q = ctm.applyToPoint(mesh.positions[i]);
+        Vector3 n = transformNormal(inverse, mesh.normals[i]);
+        if (!std::isfinite(q.x + q.y + q.z + n.x + n.y + n.z)) return;
+        face.vertices.push_back(vertices_.index(q));
+        face.normals.push_back(normalTable_.index(n));
+      }
+      const auto& v = face.vertices;
+      if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
+      faces_.push_back(std::move(face));
+    }
+  }
+
+  void material(MaterialFace face, const std::optional<Material>& m) override {
+    StateTrackingAPI::material(face, m);
+    materialsSet_ = materialsSet_ || m.has_value();
   }
 
   // As the 2D targets: the definition from the caller's transform; the caller's state is kept;
@@ -113,13 +142,26 @@ class ObjCollector final : public StateTrackingAPI {
   const PointTable& vertices() const { return vertices_; }
   const PointTable& normals() const { return normalTable_; }
   const std::vector<Face>& faces() const { return faces_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  bool materialsSet() const { return materialsSet_; }
 
  private:
+  // The front material of the current style (render/lighting.h faceMaterial), numbered.
+  uint32_t materialIndex() {
+    Material m = faceMaterial(state_.style().materials, MaterialFace::Front, state_.style().fill);
+    auto found = std::find(materials_.begin(), materials_.end(), m);
+    if (found != materials_.end()) return static_cast<uint32_t>(found - materials_.begin());
+    materials_.push_back(m);
+    return static_cast<uint32_t>(materials_.size() - 1);
+  }
+
   const std::map<std::string, CommandList>& instances_;
   bool normals_;
   std::set<std::string> drawing_;
   PointTable vertices_, normalTable_;
   std::vector<Face> faces_;
+  std::vector<Material> materials_;
+  bool materialsSet_ = false;
 };
 
 void appendPoints(std::string& out, const char* tag, const std::vector<Vector3>& points) {
@@ -133,29 +175,67 @@ void appendPoints(std::string& out, const char* tag, const std::vector<Vector3>&
   }
 }
 
+void appendColor(std::string& out, const char* tag, const Color& c) {
+  out += tag;
+  for (double v : {c.r, c.g, c.b}) {
+    out += ' ';
+    appendShortest(out, v);
+  }
+  out += '\n';
+}
+
+std::string materialName(uint32_t i) { return "material" + std::to_string(i); }
+
+std::string mtlText(const std::vector<Material>& materials) {
+  std::string out = "# OpenDeco MTL export: " + std::to_string(materials.size()) + " materials\n";
+  for (uint32_t i = 0; i < materials.size(); ++i) {
+    const Material& m = materials[i];
+    out += "newmtl " + materialName(i) + "\n";
+    appendColor(out, "Ka", m.ambient);
+    appendColor(out, "Kd", m.diffuse);
+    appendColor(out, "Ks", m.specular);
+    appendColor(out, "Ke", m.emission);
+    out += "Ns ";
+    appendShortest(out, m.shininess);
+    out += "\nd ";
+    appendShortest(out, m.diffuse.a);
+    out += "\nillum 2\n";
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string renderObj(const Scene& scene, const ObjOptions& options) {
+ObjFiles renderObjFiles(const Scene& scene, const ObjOptions& options) {
   ObjCollector collector(scene.instances, options.normals);
   DisplayList(scene).draw(collector, {.handles = options.handles});
+  bool materials = collector.materialsSet() && !options.materialLibrary.empty();
 
   std::string out = "# OpenDeco OBJ export: " + std::to_string(collector.vertices().points().size()) +
                     " vertices, " + std::to_string(collector.faces().size()) + " faces\n";
+  if (materials) out += "mtllib " + options.materialLibrary + "\n";
   appendPoints(out, "v", collector.vertices().points());
   appendPoints(out, "vn", collector.normals().points());
+  uint32_t current = UINT32_MAX;
   for (const Face& face : collector.faces()) {
+    if (materials && face.material != current) {
+      current = face.material;
+      out += "usemtl " + materialName(current) + "\n";
+    }
     out += 'f';
-    for (uint32_t v : face.vertices) {
+    for (const uint32_t& v : face.vertices) {
       out += ' ';
       out += std::to_string(v);
-      if (face.normal) {
+        if (!face.normals.empty()) {
         out += "//";
-        out += std::to_string(face.normal);
+        out += std::to_string(face.normals[&v - face.vertices.data()]);
       }
     }
     out += '\n';
   }
-  return out;
+  return {std::move(out), materials ? mtlText(collector.materials()) : std::string()};
 }
+
+std::string renderObj(const Scene& scene, const ObjOptions& options) { return renderObjFiles(scene, options).obj; }
 
 }  // namespace deco

@@ -79,6 +79,18 @@ void PathCanvas::polygon(std::span<const Vector3> points) {
   emitIfFinite(path, PathKind::FillStroke);
 }
 
+void PathCanvas::mesh(const MeshView& mesh) {
+  Projection m = projection();
+  for (size_t t = 0; t < mesh.triangles.size(); t += 3) {
+    Path& path = newPath();
+    path.moveTo(m(mesh.positions[mesh.triangles[t]]));
+    path.lineTo(m(mesh.positions[mesh.triangles[t + 1]]));
+    path.lineTo(m(mesh.positions[mesh.triangles[t + 2]]));
+    path.close();
+    emitIfFinite(path, PathKind::FillStroke);
+  }
+}
+
 void PathCanvas::circle(Vector3 center, double radius) {
   radius = std::abs(radius);
   if (!(radius > 0) || !std::isfinite(radius)) return;

@@ -25,6 +25,8 @@
 //   instance's identity) and the default style (the definition sets its own); the caller's
 //   transform and style are untouched afterwards. An instance drawn from inside itself, or one
 //   not in the library, draws nothing. beginInstance/endInstance draw their content in place.
+// - mesh(m) draws each triangle as a FillStroke polygon, in the mesh's order (the mesh seen from
+//   above, unshaded).
 // - image(id) hands the image, its pixel space → output map (local x, y; its plane is local
 //   z = 0), the style and the blend parameters (setParameter, render/image_blending.h) to
 //   emitImage; a map that is not finite draws nothing. An id the library lacks (or any id when
@@ -97,6 +99,7 @@ class PathCanvas : public RenderAPI {
   void arc(double radius, double degrees) override;
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override;
   void image(uint32_t id) override;
+  void mesh(const MeshView& mesh) override;
 
   void multMatrix(const Frame& f) override { state_.multMatrix(f); }
   void loadIdentity() override { state_.loadIdentity(); }
@@ -110,6 +113,10 @@ class PathCanvas : public RenderAPI {
   }
   void lineWidth(double width) override {
     state_.lineWidth(width);
+    ++styleVersion_;
+  }
+  void material(MaterialFace face, const std::optional<Material>& m) override {
+    state_.material(face, m);
     ++styleVersion_;
   }
   void setParameter(int key, double value) override { blending_.setParameter(key, value); }

@@ -5,22 +5,37 @@
 // prelude, so targets see one form per primitive.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "core/frame.h"
 #include "core/module_id.h"
 #include "core/vector.h"
+#include "render/color.h"
+#include "render/lighting.h"
 
 namespace deco {
 
-struct Color {
-  double r = 0, g = 0, b = 0, a = 1;
-  bool operator==(const Color&) const = default;
+// A triangle mesh (RenderAPI::mesh) in local coordinates: per vertex a position and a unit
+// normal; `triangles` indexes the vertices three at a time, counter-clockwise seen from the
+// front (the side the normals point to). Every index is below positions.size(), and normals has
+// as many entries as positions.
+struct MeshView {
+  std::span<const Vector3> positions, normals;
+  std::span<const uint32_t> triangles;
+  size_t triangleCount() const { return triangles.size() / 3; }
 };
 
-enum class ColorKind : int { Stroke = 0, Fill = 1 };
+// A mesh normal `n` drawn under a transform whose inverse is `inverse`: n by the inverse
+// transpose of the transform's linear part, unit length (zero when that has no length).
+inline Vector3 transformNormal(const Frame& inverse, Vector3 n) {
+  Vector3 m{inverse.right.dot(n), inverse.heading.dot(n), inverse.up.dot(n)};
+  double length = m.length();
+  return length > 0 ? m / length : Vector3{};
+}
 
 class RenderAPI {
  public:
@@ -43,6 +58,9 @@ class RenderAPI {
   // what is below as render/image_blending.h says (kpsColorBlendMode, kpsPatternBlendMode).
   // A target that cannot draw images draws nothing.
   virtual void image(uint32_t id) { (void)id; }
+  // A triangle mesh (generalized cylinders: RenderAPI.genCylinder, paper Appendix G). A target
+  // that cannot draw meshes draws nothing.
+  virtual void mesh(const MeshView& mesh) { (void)mesh; }
 
   // Transform state. setFrame in the paper multiplies, so it is multMatrix here.
   virtual void multMatrix(const Frame& f) = 0;
@@ -60,6 +78,11 @@ class RenderAPI {
   virtual void color(ColorKind kind, Color c) = 0;
   virtual void lineWidth(double width) = 0;
   virtual void setParameter(int key, double value) { (void)key, (void)value; }
+  // Light `index` (0 … kMaxLights - 1) and the material of the faces drawn from now on
+  // (render/lighting.h says how each holds).
+  virtual void light(int index, const Light& light) { (void)index, (void)light; }
+  // nullopt: no material (faceMaterial's fallback) from now on.
+  virtual void material(MaterialFace face, const std::optional<Material>& material) { (void)face, (void)material; }
 
   // Instances (paper Section 7.2): the calls between beginInstance and endInstance define the
   // instance and also draw it once; drawInstance draws a defined one at the current transform.

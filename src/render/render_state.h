@@ -13,6 +13,7 @@ struct Style {
   Color stroke{0, 0, 0, 1};
   Color fill{0, 0, 0, 0};  // no fill until a Color(kFillColor, …) call
   double lineWidth = 1;    // in output pixels
+  FaceMaterials materials;  // setMaterial (render/lighting.h)
   bool operator==(const Style&) const = default;
 };
 
@@ -29,6 +30,7 @@ class RenderState {
   bool popMatrix();
   void color(ColorKind kind, Color c);
   void lineWidth(double w) { style_.lineWidth = w; }
+  void material(MaterialFace face, const std::optional<Material>& m) { style_.materials.set(face, m); }
   void reset() { *this = RenderState(); }
 
  private:

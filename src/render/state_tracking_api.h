@@ -36,6 +36,7 @@ class StateTrackingAPI : public RenderAPI {
   Frame currentFrame() const override { return state_.ctm(); }
   void color(ColorKind kind, Color c) override { state_.color(kind, c); }
   void lineWidth(double width) override { state_.lineWidth(width); }
+  void material(MaterialFace face, const std::optional<Material>& m) override { state_.material(face, m); }
   void beginInstance(const std::string&) override {}
   void endInstance() override {}
   void drawInstance(const std::string&) override {}

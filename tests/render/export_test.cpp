@@ -38,7 +38,7 @@ TEST(Export, FormatFromTheFileNameInAnyCase) {
     exportFormatOf("out.txt");
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "out.txt: unknown output format (use .svg, .png, .pdf or .obj)");
+    EXPECT_STREQ(e.what(), "out.txt: unknown output format (use .svg, .png, .pdf, .obj, .gltf or .glb)");
   }
   try {
     exportFormatOf("out.svg", ExportKind::Image);
