@@ -3,8 +3,7 @@
 // scriptals. scriptals/jsconfig.json includes this file. It describes src/script/js/*.js and
 // src/core/constants.h; keep it in step with them.
 //
-// Not declared because not implemented yet: the user object RenderToImage,
-// RenderAPI.genCylinder, setLight, setMaterial.
+// Not declared because not implemented yet: the user object RenderToImage.
 //
 // Scriptal code is rewritten before it runs so that + - * / unary - == != work on vectors and
 // frames (vector ± vector, vector * scalar, scalar * vector, vector / scalar, -vector,
@@ -25,6 +24,13 @@ declare const kCallAgain: number;
 declare const kStrokeColor: number;
 /** RenderAPI.Color kind: the fill colour (1); fills start transparent. */
 declare const kFillColor: number;
+
+/** RenderAPI.setMaterial face: the front, the side the normals point to (951). */
+declare const kFront: number;
+/** RenderAPI.setMaterial face: the back (952). */
+declare const kBack: number;
+/** RenderAPI.setMaterial face: both (953). */
+declare const kFrontAndBack: number;
 
 /** Engine parameter (101): 1 (default) applies each module's `frame` before its render; 0 leaves it to the render. */
 declare const kApplyFrame: number;
@@ -624,6 +630,100 @@ interface DecoRenderAPI {
   drawInstance(name: string): void;
   /** Forgets the named instance, so that it can be defined again. */
   deleteInstance(name: string): void;
+
+  /**
+   * Appendix G: the generalized cylinder from p1 to p2 — p1's contour (else p2's, else a unit
+   * circle) swept along the Bézier of the two frames (p1's origin through its (0,1,0) and p2's
+   * (0,-1,0) to p2's origin), morphing into p2's contour, scaled by p1's profiles; one mesh of N
+   * triangle strips (N the profiles' segments) with normals. Errors name the rule: a contour of
+   * zero length, profiles of different counts; a NaN frame is dropped with a warning (an error
+   * with --strict).
+   */
+  genCylinder(p1: GenCylPoint, p2: GenCylPoint): void;
+  /** Light `index` (0 … 7; another index is a RangeError): the scene's, the last setLight of an index holds for the frame. A scene with a light is shaded. */
+  setLight(index: number, light: Light): void;
+  /** The material of the faces drawn from now on: kFront (the side the normals point to), kBack or kFrontAndBack; null goes back to the fill colour. */
+  setMaterial(face: DecoConstant, material: Material | null): void;
+}
+
+/** A colour for Light and Material: a vector (x, y, z = r, g, b; w = alpha) or an array [r, g, b, a?]. */
+type DecoColor = Vector3 | Vector4 | ArrayLike<number>;
+
+/**
+ * Appendix G.1: a contour or profile curve in the plane z = 0 — lines, cubic Béziers and arcs
+ * added one after the other, tessellated into segments of even length (each primitive its own
+ * count or a share of the curve's total by length; corners between primitives are kept).
+ */
+declare class Curve {
+  constructor();
+  /** A line from the end of the curve to a point (a frame's origin). */
+  addLine(to: DecoPoint | DecoAnyFrame): this;
+  /** A line from p1 to p2. */
+  addLine(p1: DecoPoint | DecoAnyFrame, p2: DecoPoint | DecoAnyFrame): this;
+  /** The cubic from frame1's origin through its (0, 1) and frame2's (0, -1) to its origin (Listing 5). */
+  addBezier(frame1: DecoAnyFrame, frame2: DecoAnyFrame): this;
+  /** The cubic Bézier with control points p1…p4. */
+  addBezier(p1: DecoPoint, p2: DecoPoint, p3: DecoPoint, p4: DecoPoint): this;
+  /** An arc from the end of the curve along its end tangent, as RenderAPI.Arc (the centre `radius` to the right; a negative radius and angle turn left). */
+  addArc(radius: number, angle: number): this;
+  /** The circle about the origin from (radius, 0) counter-clockwise (default radius 1). */
+  addCircle(radius?: number): this;
+  /** setNumSegments(index, n): primitive `index` (in the order added) gets n segments (Appendix G.3). */
+  setNumSegments(index: number, segments: number): this;
+  /** setNumSegments(n): the curve's total (default 16), shared by length among the primitives without their own count. */
+  setNumSegments(total: number): this;
+  /** How many primitives were added. */
+  primitiveCount(): number;
+}
+
+/** Appendix G: a control point of a generalized cylinder — a frame (copied), a contour and profiles. */
+declare class GenCylPoint {
+  constructor(frame?: DecoAnyFrame);
+  /** The control point's frame (a Frame3 copy of the one given). */
+  frame: Frame3;
+  contour: Curve | null;
+  profiles: { curve: Curve; distance: number }[];
+  setFrame(frame: DecoAnyFrame): this;
+  getFrame(): Frame3;
+  /** The cross-section, in the frame's right (x) and up (y) axes; null: none. */
+  setContour(contour: Curve | null): this;
+  /** A profile from (start radius, 0) to (end radius, y) along the axis to the next point, at a normalized distance along the contour (0 … 1, default 0). */
+  addProfile(profile: Curve, distance?: number): this;
+  clearProfiles(): this;
+}
+
+/** OpenGL-style light for RenderAPI.setLight: directional (the default, shining down -z) or a point light. */
+declare class Light {
+  constructor();
+  /** A directional light shining along (x, y, z). */
+  setDirection(x: number, y: number, z?: number): this;
+  setDirection(direction: DecoPoint): this;
+  /** A point light at (x, y, z) (in the coordinates current at setLight). */
+  setPosition(x: number, y: number, z?: number): this;
+  setPosition(position: DecoPoint): this;
+  /** Default black. */
+  setAmbient(color: DecoColor): this;
+  /** Default white. */
+  setDiffuse(color: DecoColor): this;
+  /** Default white. */
+  setSpecular(color: DecoColor): this;
+  /** A point light fades by 1 / (constant + linear d + quadratic d²); default (1, 0, 0). */
+  setAttenuation(constant: number, linear?: number, quadratic?: number): this;
+}
+
+/** OpenGL-style material for RenderAPI.setMaterial; the defaults are glMaterial's. */
+declare class Material {
+  constructor();
+  /** Default (0.2, 0.2, 0.2). */
+  setAmbient(color: DecoColor): this;
+  /** Default (0.8, 0.8, 0.8); its alpha is the opacity. */
+  setDiffuse(color: DecoColor): this;
+  /** Default black. */
+  setSpecular(color: DecoColor): this;
+  /** Default black. */
+  setEmission(color: DecoColor): this;
+  /** The specular exponent, 0 … 128 (default 0). */
+  setShininess(exponent: number): this;
 }
 /**
  * The engine's renderer; top-level code may draw through it too (replayed at every render pass).

@@ -6,3 +6,7 @@ target_include_directories(studio_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/stud
 target_compile_definitions(studio_bench PRIVATE DECO_BINARY="$<TARGET_FILE:deco>")
 add_dependencies(studio_bench deco)
 deco_exports_sdk(studio_bench)
+
+# bench/gencylinder: RenderAPI.genCylinder against a plain C++ sweep (bench/gencylinder/README.md).
+add_executable(gencylinder_bench gencylinder/gencylinder_bench.cpp)
+target_link_libraries(gencylinder_bench PRIVATE deco_script)

@@ -91,6 +91,7 @@ add_library(deco_script STATIC
   script/js_handles.cpp
   script/natives.cpp
   script/geometry_natives.cpp
+  script/mesh_natives.cpp
   script/exposed_geometry.cpp
   script/mesh_loader.cpp
   script/runtime.cpp
@@ -116,6 +117,7 @@ deco_embed_files(deco_script
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/random.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/errors.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/render_api.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/generalized_cylinder.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/engine.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/topology.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/geometry.js

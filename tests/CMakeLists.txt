@@ -88,6 +88,11 @@ add_test(NAME dts.compile
          COMMAND ${NODE} ${PROJECT_SOURCE_DIR}/node_modules/typescript/bin/tsc --noEmit --strict --lib es2020
                  ${PROJECT_SOURCE_DIR}/deco.d.ts ${CMAKE_CURRENT_SOURCE_DIR}/dts/api-usage.ts
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The glTF target's outputs checked by the Khronos glTF Validator (gltf-validator from npm:
+# package.json): zero errors for every 3D scriptal, as .gltf and .glb.
+add_test(NAME gltf.validate
+         COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/render/gltf-validate.mjs $<TARGET_FILE:deco> ${CMAKE_BINARY_DIR}/test-artifacts
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Deco Studio's page: its pure modules (apps/studio/web) under node.
 add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/studio/unit/
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

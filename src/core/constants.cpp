@@ -35,6 +35,7 @@ constexpr std::array kConstants{
     DECO_CONSTANT(RenderGeometryBBox), DECO_CONSTANT(GetBoundingBox),
     DECO_CONSTANT(GetGeometryLength),  DECO_CONSTANT(GetPointAlongGeometry),
     DECO_CONSTANT(GetNormalAlongGeometry), DECO_CONSTANT(EnvDontProcessEvents),
+    DECO_CONSTANT(Front),              DECO_CONSTANT(Back),           DECO_CONSTANT(FrontAndBack),
     DECO_CONSTANT(DontAddGeometry),    DECO_CONSTANT(DontRenderGeometry),
     DECO_CONSTANT(GrowGrid),           DECO_CONSTANT(BoundaryOutside),
     DECO_CONSTANT(BigCircleSetCreateMethod), DECO_CONSTANT(BigCircleFindCircle),

@@ -84,6 +84,11 @@ inline constexpr int GetGeometryLength = 902;
 inline constexpr int GetPointAlongGeometry = 903;
 inline constexpr int GetNormalAlongGeometry = 904;
 
+// RenderAPI.setMaterial's faces (render/lighting.h MaterialFace).
+inline constexpr int Front = 951;
+inline constexpr int Back = 952;
+inline constexpr int FrontAndBack = 953;
+
 // Engine.addEnvironment's flag: the environment gets no input events.
 inline constexpr int EnvDontProcessEvents = 800;
 

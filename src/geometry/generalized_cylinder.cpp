@@ -33,7 +33,26 @@ class Axis {
         heading1_(unitOr(f1.heading, {0, 1, 0})), heading2_(unitOr(f2.heading, heading1_)),
         up1_(unitOr(f1.up, {0, 0, 1})), up2_(unitOr(f2.up, up1_)),
         right1_(unitOr(f1.right, {1, 0, 0})), right2_(unitOr(f2.right, right1_)),
-        size1_(f1.right.length(), f1.up.length()), size2_(f2.right.length(), f2.up.length()) {}
+        size1_(f1.right.length(), f1.up.length()), size2_(f2.right.length(), f2.up.length()) {
+    lengths_.push_back(0);
+    Vector3 last = bezier_[0];
+    for (int i = 1; i <= kChords; ++i) {
+      Vector3 next = bezierPoint(bezier_, static_cast<double>(i) / kChords);
+      lengths_.push_back(lengths_.back() + (next - last).length());
+      last = next;
+    }
+  }
+
+  // The Bézier parameter at the normalized length s along the axis (s itself when it has none).
+  double parameterAt(double s) const {
+    double total = lengths_.back();
+    if (!(total > 0) || !std::isfinite(total)) return s;
+    double at = std::clamp(s, 0.0, 1.0) * total;
+    size_t i = static_cast<size_t>(std::upper_bound(lengths_.begin(), lengths_.end(), at) - lengths_.begin());
+    i = std::clamp<size_t>(i, 1, kChords) - 1;
+    double span = lengths_[i + 1] - lengths_[i];
+    return (static_cast<double>(i) + (span > 0 ? (at - lengths_[i]) / span : 0)) / kChords;
+  }
 
   struct At {
     Vector3 position, right, up;  // right and up scaled by the frame's sizes
@@ -56,7 +75,9 @@ class Axis {
   }
 
  private:
+  static constexpr int kChords = 64;
   std::array<Vector3, 4> bezier_;
+  std::vector<double> lengths_;  // along the axis at t = i / kChords
   Vector3 heading1_, heading2_, up1_, up2_, right1_, right2_;
   Vector2 size1_, size2_;
 };
@@ -182,7 +203,7 @@ TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
       const ProfileBlend& pb = blends[k];
       double t = lerp(profiles[pb.lo].t[j], profiles[pb.hi].t[j], pb.w);
       double s = lerp(profiles[pb.lo].scale[j], profiles[pb.hi].scale[j], pb.w);
-      if (t != lastT) frame = axis.at(t), lastT = t;
+      if (t != lastT) frame = axis.at(axis.parameterAt(t)), lastT = t;
       Vector2 c = a[k] + (b[k] - a[k]) * t;
       row[k] = frame.position + frame.right * (c.x * s) + frame.up * (c.y * s);
     }

@@ -13,8 +13,10 @@
 //   coincide is closed: its M points wrap around, so the sweep has no seam.
 // - Profiles: P1's profiles (a profile runs from (start radius, 0) to (end radius, y); with none,
 //   the straight profile from (1, 0) to (1, 1) with the default segment count) are tessellated
-//   with their own counts, which must all be the same, N. Point j of a profile gives the ring
-//   j's axis parameter t = y_j / y_N and the contour's scale there (its x). With several
+//   with their own counts, which must all be the same, N. Point j of a profile gives ring j's
+//   place along the axis, the fraction y_j / y_N of the axis' length (the profile stretched to
+//   fit it; measured on 64 chords), and the contour's scale there (its x); the contours are
+//   interpolated by the same fraction. With several
 //   profiles, each at a normalized distance along the contour (0 its start, 1 its end), the
 //   values at a contour point are interpolated between the profiles around its distance (around
 //   the seam too for a closed contour; beyond the first or last one, theirs).

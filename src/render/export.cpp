@@ -77,7 +77,7 @@ std::string renderScene(const Scene& scene, ExportFormat format, const ExportOpt
     case ExportFormat::Svg: return renderSvg(scene, options.output);
     case ExportFormat::Png: return renderPng(scene, options.output);
     case ExportFormat::Pdf: return renderPdf(scene, options.output);
-    case ExportFormat::Obj: return renderObj(scene, {.normals = options.normals, .handles = options.output.handles});
+    case ExportFormat::Obj: return renderObj(scene, {.normals = options.normals, .handles = options.output.handles, .materialLibrary = {}});
     case ExportFormat::Gltf:
     case ExportFormat::Glb:
       return renderGltf(scene, {.binary = format == ExportFormat::Glb, .handles = options.output.handles});

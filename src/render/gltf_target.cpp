@@ -13,6 +13,7 @@
 
 #include "render/display_list.h"
 #include "render/lighting.h"
+#include "render/normals.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {
@@ -78,18 +79,13 @@ class GltfCollector final : public StateTrackingAPI {
     }
     while (corners.size() > 1 && corners.back() == corners.front()) corners.pop_back();
     if (corners.size() < 3) return;
-    Vector3 newell;
-    for (size_t i = 0; i < corners.size(); ++i) {
-      Vector3 a = corners[i], b = corners[(i + 1) % corners.size()];
-      newell = newell + Vector3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-    }
-    double length = newell.length();
-    if (!(length > 0) || !std::isfinite(length)) return;
+    std::optional<Vector3> normal = polygonNormal(corners);
+    if (!normal) return;
     int material = materialIndex();
     if (material != polygonMaterial_) flushPolygons();
     polygonMaterial_ = material;
     uint32_t first = polygons_.vertexCount();
-    for (Vector3 c : corners) polygons_.add(c, newell / length);
+    for (Vector3 c : corners) polygons_.add(c, *normal);
     for (uint32_t i = 1; i + 1 < corners.size(); ++i) polygons_.triangles.insert(polygons_.triangles.end(), {first, first + i, first + i + 1});
   }
 

@@ -9,6 +9,7 @@
 
 #include "core/shortest_number.h"
 #include "render/display_list.h"
+#include "render/normals.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {
@@ -65,7 +66,6 @@ class ObjCollector final : public StateTrackingAPI {
 
   void polygon(std::span<const Vector3> points) override {
     Face face{.material = materialIndex()};
-    Vector3 newell;
     std::vector<Vector3> corners;
     for (Vector3 p : points) {
       Vector3 q = state_.ctm().applyToPoint(p);
@@ -81,12 +81,7 @@ class ObjCollector final : public StateTrackingAPI {
     }
     if (face.vertices.size() < 3) return;
     if (normals_) {
-      for (size_t i = 0; i < corners.size(); ++i) {
-        Vector3 a = corners[i], b = corners[(i + 1) % corners.size()];
-        newell = newell + Vector3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-      }
-      double length = newell.length();
-      if (length > 0 && std::isfinite(length)) face.normals.assign(face.vertices.size(), normalTable_.index(newell / length));
+      if (std::optional<Vector3> n = polygonNormal(corners)) face.normals.assign(face.vertices.size(), normalTable_.index(*n));
     }
     faces_.push_back(std::move(face));
   }

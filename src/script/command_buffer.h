@@ -33,6 +33,9 @@ class CommandBuffer {
   // Sends the calls in the buffer to their sinks and empties it. Throws ScriptError for a
   // malformed stream (an internal error).
   void flush();
+  // flush(), then sends `calls` (no string operands) to the sink the buffer's last calls went
+  // to, as if they had been in the buffer.
+  void send(std::span<const double> calls);
   // Empties the buffer without sending anything (what a failed render left behind).
   void drop();
   RenderAPI& sink() { return *sink_; }

@@ -10,6 +10,7 @@
 #include "core/constants.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
+#include "script/mesh_natives.h"
 #include "script/image_natives.h"
 #include "script/mesh_loader.h"
 #include "script/native_function.h"
@@ -366,6 +367,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   installEnvironmentNatives(ctx, natives);
   installMenuNatives(ctx, natives);
   installImageNatives(ctx, natives);
+  installMeshNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 

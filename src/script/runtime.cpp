@@ -19,7 +19,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, engine, topology,
+extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
     geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
     host;
 }
@@ -185,6 +185,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::errors, "errors.js");
   js::setProperty(ctx_, g, "__decoStrict", JSValueMakeBoolean(ctx_, options_.strict));
   evaluatePrelude(embedded::render_api, "render_api.js");
+  evaluatePrelude(embedded::generalized_cylinder, "generalized_cylinder.js");
   evaluatePrelude(embedded::engine, "engine.js");
   evaluatePrelude(embedded::topology, "topology.js");
   evaluatePrelude(embedded::geometry, "geometry.js");

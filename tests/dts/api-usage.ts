@@ -41,3 +41,21 @@ const stageScale: Vector3 = RenderAPI.getParameter("BBoxScale");
 const stage: Vector3[] = RenderAPI.getParameter(kUpdatedBoundingBox);
 
 export { at, pressed, taken, stageScale, stage };
+
+const contour = new Curve();
+const f1 = new Frame2d(), f2 = new Frame2d();
+f1.setPosition(-0.5, 0);
+f2.setPosition(0.5, 0);
+contour.addBezier(f1, f2).addLine(new Vector2(-0.5, 0)).setNumSegments(0, 8).setNumSegments(1, 1);
+const profile = new Curve().addLine(new Vector2(1, 0), new Vector2(0.5, 1)).addArc(-0.2, -90).addCircle(2);
+profile.setNumSegments(12);
+const base = new GenCylPoint(new Frame3()).setContour(contour).addProfile(profile, 0.5);
+const tip = new GenCylPoint();
+tip.setFrame(new Frame3().translate(0, 2, 0));
+const segments: number = contour.primitiveCount() + base.profiles.length;
+RenderAPI.genCylinder(base, tip);
+const sun = new Light().setDirection(0, -1, 0).setDiffuse([1, 1, 0.9]).setAmbient(new Vector3(0.1, 0.1, 0.1));
+new Light().setPosition(new Vector3(0, 5, 0)).setAttenuation(1, 0.1, 0.01).setSpecular([1, 1, 1]);
+RenderAPI.setLight(0, sun);
+RenderAPI.setMaterial(kFrontAndBack, new Material().setDiffuse([1, 0, 0, 0.5]).setSpecular([1, 1, 1]).setShininess(40).setEmission([0, 0, 0]));
+RenderAPI.setMaterial(kBack, null);

@@ -81,6 +81,16 @@ TEST(GeneralizedCylinder, StraightTubeOfTheDefaults) {
   expectUnitNormalsAlongTheWinding(m);
 }
 
+TEST(GeneralizedCylinder, TheProfileIsStretchedAlongTheAxisLength) {
+  // Unit headings and points 2 apart: the Bézier 3t - 3t² + 2t³ runs faster at its ends, but
+  // rings of an even profile are evenly spaced along the axis.
+  GenCylPoint p1 = at({0, 0, 0}), p2 = at({0, 2, 0});
+  p1.profiles.push_back({line({1, 0}, {1, 1}, 4), 0});
+  TriangleMesh m = generalizedCylinder(p1, p2);
+  size_t ring = kDefaultCurveSegments;
+  for (size_t j = 0; j <= 4; ++j) EXPECT_NEAR(m.positions[j * ring].y, 0.5 * static_cast<double>(j), 1e-3) << j;
+}
+
 TEST(GeneralizedCylinder, ClosedContourIsWatertightApartFromItsEnds) {
   GenCylPoint p1 = at({0, 0, 0}), p2 = at({2, 2, 1}, {1, 0, 0.5});
   p1.contour = circle(0.5);

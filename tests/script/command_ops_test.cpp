@@ -22,7 +22,7 @@ TEST_F(CommandOps, TheRuntimeDefinesTheCppTable) {
 }
 
 TEST_F(CommandOps, ThePreludeSpellsNoOpcodeNumber) {
-  for (const char* name : {"render_api.js", "geometry.js"}) {
+  for (const char* name : {"render_api.js", "geometry.js", "generalized_cylinder.js"}) {
     std::ifstream in(std::string(DECO_SOURCE_DIR) + "/src/script/js/" + name);
     ASSERT_TRUE(in) << name;
     std::stringstream text;

@@ -34,7 +34,7 @@ const fs::path kSource = DECO_SOURCE_DIR;
 const fs::path kCasesFile = kSource / "tests" / "golden" / "cases.txt";
 
 struct GoldenCase {
-  std::string name;                  // tests/golden/NAME.svg
+  std::string name;                  // tests/golden/NAME.svg, or NAME itself when it ends in .obj or .gltf
   std::string scriptal;              // relative to the repository root
   std::vector<std::string> options;  // passed before --quiet -o OUT
 };
@@ -136,13 +136,19 @@ std::string diffExcerpt(const std::string& expected, const std::string& actual, 
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
+// The golden's file name: NAME.svg, or NAME when it names a 3D format (the output's format too).
+std::string goldenFile(const GoldenCase& c) {
+  std::string ext = fs::path(c.name).extension().string();
+  return ext == ".obj" || ext == ".gltf" ? c.name : c.name + ".svg";
+}
+
 TEST_P(Golden, MatchesGoldenSvg) {
   const GoldenCase& c = GetParam();
-  fs::path golden = kSource / "tests" / "golden" / (c.name + ".svg");
+  fs::path golden = kSource / "tests" / "golden" / goldenFile(c);
   ASSERT_TRUE(fs::exists(kSource / c.scriptal)) << c.scriptal << " is listed in " << kCasesFile << " but missing";
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; create it with: scripts/update-goldens build/deco "
                                   << c.name;
-  fs::path dir = makeTempDir(), output = dir / (c.name + ".svg");
+  fs::path dir = makeTempDir(), output = dir / goldenFile(c);
   RunResult r = runDeco(c.scriptal, c.options, output);
   ASSERT_EQ(r.exitCode, 0) << "deco run " << c.scriptal << " failed:\n" << r.stderrText;
   std::string expected = readFile(golden), actual = readFile(output);
@@ -152,7 +158,7 @@ TEST_P(Golden, MatchesGoldenSvg) {
   }
   ADD_FAILURE() << "deco run " << c.scriptal << " no longer gives " << golden.lexically_relative(kSource).string()
                 << "\n"
-                << diffExcerpt(expected, actual, "tests/golden/" + c.name + ".svg", output.string())
+                << diffExcerpt(expected, actual, "tests/golden/" + goldenFile(c), output.string())
                 << "The new output is kept in " << output.string()
                 << ".\nIf the change is intended (the scriptal or the SVG writer changed), regenerate the goldens"
                 << " and review the diff:\n  scripts/update-goldens build/deco " << c.name

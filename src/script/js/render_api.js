@@ -468,6 +468,22 @@
     cmd[i] = OP_IMAGE; cmd[i + 1] = id;
     head[0] = i + 2;
   };
+  // For the 3D calls (generalized_cylinder.js): selects `api`'s sink and tells whether its
+  // drawing is being dropped; selects it; appends op and its operands.
+  globalThis.__decoRenderAPIDropping = function (api) {
+    if (api.__sink !== head[2]) select(api.__sink);
+    return underDroppedTransform();
+  };
+  globalThis.__decoRenderAPISelect = function (api) {
+    if (api.__sink !== head[2]) select(api.__sink);
+  };
+  globalThis.__decoRenderAPIEmit = function (api, op, values) {
+    if (api.__sink !== head[2]) select(api.__sink);
+    var n = values.length, i = reserve(1 + n);
+    cmd[i] = op;
+    for (var k = 0; k < n; k++) cmd[i + 1 + k] = values[k];
+    head[0] = i + 1 + n;
+  };
   globalThis.__decoRenderAPIAnswers = answers;
   globalThis.__decoRenderAPIPrototype = proto;
   globalThis.__decoApplyFrame = function (frame) {

@@ -1,0 +1,130 @@
+// RenderAPI.genCylinder, setLight and setMaterial from a scriptal (src/script/js/
+// generalized_cylinder.js): a module's genCylinder records one Mesh in order with its other calls,
+// the Curve's counts decide the strips, and bad input — a light index beyond the last, an unknown
+// face, profiles of different counts, a contour of zero length, a NaN frame — is a clear error
+// naming the call at the scriptal's line (or, for the NaN, dropped with a warning), the runtime
+// usable afterwards.
+#include "script_test_support.h"
+
+#include <string>
+
+namespace deco::test {
+namespace {
+
+class GenCylinderScript : public ScriptTest {
+ protected:
+  // A module whose render runs `body` (api is the RenderAPI), drawn once.
+  void drawOnce(const std::string& body) {
+    load("cyl.js",
+         "function M() {}\n"
+         "M.prototype.produce = function () { return kDontCallAgain; };\n"
+         "M.prototype.render = function (api) {\n" + body + "\n};\n"
+         "Engine.addModule(new M);\n");
+    step();
+  }
+  // The operands nv, nt of the frame's first Mesh.
+  std::pair<double, double> firstMesh() const {
+    const auto& d = scene_.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i))
+      if (static_cast<Op>(static_cast<int>(d[i])) == Op::Mesh) return {d[i + 1], d[i + 2]};
+    return {-1, -1};
+  }
+  // The opcodes of the frame, in order.
+  std::vector<Op> ops() const {
+    std::vector<Op> out;
+    const auto& d = scene_.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) out.push_back(static_cast<Op>(static_cast<int>(d[i])));
+    return out;
+  }
+};
+
+constexpr const char* kTwoPoints =
+    "var p1 = new GenCylPoint(), f = new Frame3(); f.setPosition(0, 2, 0);\n"
+    "var p2 = new GenCylPoint(f);\n";
+
+TEST_F(GenCylinderScript, OneMeshInOrderWithTheOtherCalls) {
+  drawOnce(std::string(kTwoPoints) + "api.Line(0, 0, 1, 1); api.genCylinder(p1, p2); api.Point(0, 0);");
+  EXPECT_EQ(count(Op::Mesh), 1u);
+  EXPECT_EQ(firstMesh(), (std::pair<double, double>{17.0 * 16, 16.0 * 16 * 2}));  // the defaults: a circle, 16 rings
+  std::vector<Op> order = ops();
+  auto line = std::find(order.begin(), order.end(), Op::Line), mesh = std::find(order.begin(), order.end(), Op::Mesh);
+  ASSERT_NE(mesh, order.end());
+  EXPECT_LT(line, mesh);
+  EXPECT_EQ(*(mesh + 1), Op::Point);
+}
+
+TEST_F(GenCylinderScript, ContourAndProfileCountsMakeTheStrips) {
+  drawOnce(std::string(kTwoPoints) +
+           "var a = new Frame2d(); a.setPosition(-0.5, 0); var b = new Frame2d(); b.setPosition(0.5, 0);\n"
+           "var contour = new Curve(); contour.addBezier(a, b); contour.addLine(new Vector2(-0.5, 0));\n"
+           "contour.setNumSegments(0, 10); contour.setNumSegments(1, 2);\n"
+           "var profile = new Curve(); profile.addLine(new Vector2(1, 0), new Vector2(0.5, 1)); profile.setNumSegments(5);\n"
+           "p1.setContour(contour); p1.addProfile(profile, 0);\n"
+           "api.genCylinder(p1, p2);");
+  // A closed contour of 12 segments (12 points around), 5 strips.
+  EXPECT_EQ(firstMesh(), (std::pair<double, double>{6.0 * 12, 5.0 * 12 * 2}));
+}
+
+TEST_F(GenCylinderScript, LightsAndMaterialsAreRecorded) {
+  drawOnce("var l = new Light(); l.setDirection(0, -1, 0); l.setDiffuse([1, 0.9, 0.8]); api.setLight(7, l);\n"
+           "var m = new Material(); m.setDiffuse(new Vector3(1, 0, 0)); m.setShininess(40);\n"
+           "api.setMaterial(kFrontAndBack, m); api.setMaterial(kBack, null);");
+  EXPECT_EQ(count(Op::Light), 1u);
+  EXPECT_EQ(count(Op::Material), 2u);
+  const auto& d = scene_.frame.data;
+  size_t at = 0;
+  while (static_cast<Op>(static_cast<int>(d[at])) != Op::Light) at += commandLength(d, at);
+  // index 7, shining down: it comes from +y.
+  EXPECT_EQ(std::vector<double>(d.begin() + static_cast<long>(at) + 1, d.begin() + static_cast<long>(at) + 6),
+            (std::vector<double>{7, -0.0, 1, -0.0, 0}));
+}
+
+TEST_F(GenCylinderScript, ALightIndexBeyondTheLastIsAnError) {
+  EXPECT_EQ(errorOf("RenderAPI.setLight(8, new Light())"),
+            "RangeError: RenderAPI.setLight: light index 8 is out of range (0 to 7)");
+  EXPECT_EQ(errorOf("RenderAPI.setLight(-1, new Light())"),
+            "RangeError: RenderAPI.setLight: light index -1 is out of range (0 to 7)");
+  EXPECT_EQ(errorOf("RenderAPI.setLight(0, {})"), "TypeError: RenderAPI.setLight takes (index, light), a Light object");
+  EXPECT_EQ(errorOf("RenderAPI.setMaterial(3, new Material())"),
+            "TypeError: RenderAPI.setMaterial: the face must be kFront, kBack or kFrontAndBack");
+  EXPECT_EQ(errorOf("new Material().setShininess(200)"),
+            "RangeError: Material.setShininess: the exponent must be in [0, 128], not 200");
+  EXPECT_EQ(errorOf("new Curve().setNumSegments(0, 4)"),
+            "RangeError: Curve.setNumSegments: the curve has no primitive 0 (it has 0)");
+  EXPECT_EQ(errorOf("new Curve().addLine(new Vector2(NaN, 0))"),
+            "TypeError: Curve.addLine: a coordinate is NaN, infinite or missing");
+}
+
+TEST_F(GenCylinderScript, ProfilesOfDifferentCountsNameTheRule) {
+  std::string message = failure<ScriptError>([&] {
+    drawOnce(std::string(kTwoPoints) +
+             "var a = new Curve(); a.addLine(new Vector2(1, 0), new Vector2(1, 1)); a.setNumSegments(8);\n"
+             "var b = new Curve(); b.addLine(new Vector2(1, 0), new Vector2(2, 1)); b.setNumSegments(6);\n"
+             "p1.addProfile(a, 0); p1.addProfile(b, 0.5);\n"
+             "api.genCylinder@(p1, p2);");
+  });
+  EXPECT_EQ(firstLine(message), where("cyl.js") +
+                                    ": Error: RenderAPI.genCylinder: the profiles have 8 and 6 segments: all profiles of a "
+                                    "GenCylPoint need the same number (setNumSegments)");
+  expectUsable();
+}
+
+TEST_F(GenCylinderScript, AContourOfZeroLengthIsAnError) {
+  std::string message = failure<ScriptError>([&] {
+    drawOnce(std::string(kTwoPoints) + "p2.setContour(new Curve());\napi.genCylinder@(p1, p2);");
+  });
+  EXPECT_EQ(firstLine(message),
+            where("cyl.js") + ": Error: RenderAPI.genCylinder: the contour of the second control point has zero length");
+  expectUsable();
+}
+
+TEST_F(GenCylinderScript, ANaNFrameIsDroppedWithAWarning) {
+  drawOnce(std::string(kTwoPoints) + "f.setPosition(NaN, 0, 0); api.genCylinder(p1, new GenCylPoint(f)); api.genCylinder(p1, p2);");
+  EXPECT_EQ(count(Op::Mesh), 1u);
+  bool warned = false;
+  for (auto& [level, text] : logs_) warned = warned || text.find("RenderAPI.genCylinder: a coordinate is NaN") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+}  // namespace
+}  // namespace deco::test
