@@ -155,10 +155,12 @@ class GltfCollector final : public StateTrackingAPI {
       if (l) addLight(*l);
     tinygltf::Buffer& buffer = model_.buffers[0];
     if (buffer.data.empty()) model_.buffers.clear();
-    tinygltf::Scene s;
-    s.nodes = roots_;
-    model_.scenes.push_back(s);
-    model_.defaultScene = 0;
+    if (!roots_.empty()) {  // a scene of nothing is no scene
+      tinygltf::Scene s;
+      s.nodes = roots_;
+      model_.scenes.push_back(s);
+      model_.defaultScene = 0;
+    }
     std::ostringstream out;
     tinygltf::TinyGLTF writer;
     writer.WriteGltfSceneToStream(&model_, out, !binary, binary);

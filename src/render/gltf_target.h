@@ -23,7 +23,8 @@
 //   directional (the node's -z is the way it shines) or point (at the node's origin), coloured by
 //   their diffuse colour, intensity 1; ambient and attenuation are kept in `extras`.
 // - .gltf is JSON with its buffer embedded (a data URI); .glb the binary container. The same
-//   Scene gives the same bytes.
+//   Scene gives the same bytes. A Scene that draws no surface and sets no light gives a glTF of
+//   its asset alone (no scene).
 #pragma once
 
 #include <string>

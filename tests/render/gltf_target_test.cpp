@@ -134,6 +134,7 @@ TEST(GltfTarget, BinaryAndEmpty) {
   tinygltf::Model m = parse(renderGltf(empty));
   EXPECT_TRUE(m.meshes.empty());
   EXPECT_TRUE(m.buffers.empty());
+  EXPECT_TRUE(m.scenes.empty());
 }
 
 }  // namespace
