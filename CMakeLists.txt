@@ -18,6 +18,7 @@ pkg_check_modules(JSC REQUIRED IMPORTED_TARGET javascriptcoregtk-4.1)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: glTF output
 
 # Debian's acorn is evaluated inside JavaScriptCore for the operator rewrite; it is embedded
 # into the binary at build time, never copied into the repository.
@@ -47,7 +48,8 @@ install(TARGETS deco RUNTIME DESTINATION bin)
 install(FILES include/deco/environment.h include/deco/model.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h src/core/module_id.h src/core/variant.h
         src/core/menu_item.h src/core/gui_event.h src/core/shortest_number.h DESTINATION include/deco/core)
-install(FILES src/render/render_api.h src/render/render_state.h src/render/state_tracking_api.h
+install(FILES src/render/render_api.h src/render/color.h src/render/lighting.h src/render/render_state.h
+        src/render/state_tracking_api.h
         DESTINATION include/deco/render)
 
 if(DECO_BUILD_TESTS)

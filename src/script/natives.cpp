@@ -10,6 +10,7 @@
 #include "core/constants.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
+#include "script/mesh_natives.h"
 #include "script/image_natives.h"
 #include "script/model_natives.h"
 #include "script/mesh_loader.h"
@@ -369,6 +370,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
   installMenuNatives(ctx, natives);
   installImageNatives(ctx, natives);
   installModelNatives(ctx, natives);
+  installMeshNatives(ctx, natives);
   js::setProperty(ctx, JSContextGetGlobalObject(ctx), "__native", natives);
 }
 
