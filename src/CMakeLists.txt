@@ -40,7 +40,11 @@ add_library(deco_render STATIC
   render/display_list.cpp
   render/view.cpp
   render/bounds.cpp
-  render/path_canvas.cpp)
+  render/path_canvas.cpp
+  render/in_place_instances.cpp
+  render/camera.cpp
+  render/scene3d.cpp
+  render/lighting.cpp)
 target_link_libraries(deco_render PUBLIC deco_core deco_image)
 
 # The render targets: SVG, Cairo (PNG, PDF), OBJ and the pattern canvas; only the hosts above
@@ -51,8 +55,13 @@ add_library(deco_targets STATIC
   render/cairo_target.cpp
   render/obj_target.cpp
   render/export.cpp
-  render/pattern_canvas.cpp)
-target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO)
+  render/pattern_canvas.cpp
+  render/projected_target.cpp
+  render/gl_target.cpp)
+# The shaded PNG of 3D scenes: OpenGL ES 3 through EGL (render/gl_target.h).
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(GLES REQUIRED IMPORTED_TARGET glesv2)
+target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO PkgConfig::EGL PkgConfig::GLES)
 
 # The environment SDK: include/deco/environment.h, the public header (installed with the
 # headers it includes), and its out-of-line helpers; below the engine, which owns environments

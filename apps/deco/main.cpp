@@ -23,6 +23,7 @@
 #include "host/model_runner.h"
 #include "host/session.h"
 #include "render/cairo_target.h"
+#include "render/camera.h"
 #include "render/export.h"
 #include "render/scene.h"
 #include "render/view.h"
@@ -55,6 +56,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string frames;
   std::string background;
+  std::string view;
   std::string boundary;
   std::string events;
   bool seedGiven = false;
@@ -174,6 +176,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   out.background = parseBackground(o.background);
   out.margin = o.margin;
   out.handles = o.handles;
+  if (!o.view.empty()) out.view = parseViewAngles(o.view);
   if (o.yDown && o.yUp) throw UsageError("--y-down and --y-up contradict each other");
   ObjOptions obj;
   obj.normals = o.normals;
@@ -284,6 +287,10 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);  // one assignment each: `--set a=1 t.js` leaves t.js the scriptal
   runCmd->add_option("--frames", o.frames, "Also write every step as an image sequence, e.g. frames/f%04d.png");
   runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
+  runCmd->add_option("--view", o.view,
+                     "A 3D scene's camera: AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, scene units; default " +
+                         std::to_string(int(kDefaultAzimuth)) + "," + std::to_string(int(kDefaultElevation)) +
+                         ", fitted), or plan (drawn as 2D, z projected away)");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
       ->check(numberIn(0, kMaxOutputSide));
   runCmd->add_option("--boundary", o.boundary,

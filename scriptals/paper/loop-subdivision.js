@@ -7,7 +7,8 @@
 //
 //   build/deco run scriptals/paper/loop-subdivision.js --set steps=3 -o cube.obj
 //   build/deco run scriptals/paper/loop-subdivision.js --set mesh=obj/icosahedron.obj -o ico.obj
-//   build/deco run scriptals/paper/loop-subdivision.js --set tilt=-60 --background white -o cube.png
+//   build/deco run scriptals/paper/loop-subdivision.js --background white -o cube.png   (Figure 9, shaded)
+//   build/deco run scriptals/paper/loop-subdivision.js --view 200,40 -o inside.svg     (projected, from behind)
 //
 // The menu variables (also `--set NAME=VALUE`):
 // - steps: how many times to subdivide. The vertices stop asking to be produced after that
@@ -16,8 +17,10 @@
 //   separate smoothing groups, so all its edges are creases; obj/icosahedron.obj: smooth).
 // - creaseAngle: edges whose faces' normals differ by more than this many degrees are creases
 //   (180: only edges between different smoothing groups). At 60 the open cube keeps its edges.
-// - tilt: for pictures (SVG, PNG), degrees the mesh is turned about the x axis before it is
-//   projected along z; 0 (seen from above) keeps the OBJ export in the mesh's coordinates.
+// - tilt: degrees the mesh is turned about the x axis as it is drawn (0 keeps the OBJ export in
+//   the mesh's coordinates). The pictures are 3D views (README "Views and shaded output"): the
+//   default three-quarter view looks into the open top (z = 1, towards the front); `--view plan`
+//   draws the mesh projected along z, as 2D.
 //
 // The rules (Loop 1987, with boundaries and creases as in Hoppe et al. 1994). An edge is sharp
 // if it is a boundary or a crease edge. A vertex with

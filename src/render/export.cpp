@@ -5,6 +5,9 @@
 
 #include "core/atomic_file.h"
 #include "render/cairo_target.h"
+#include "render/gl_target.h"
+#include "render/projected_target.h"
+#include "render/scene3d.h"
 #include "render/svg_target.h"
 
 namespace deco {
@@ -69,7 +72,26 @@ std::optional<std::string_view> exportMimeTypeOf(const std::filesystem::path& pa
   return std::nullopt;
 }
 
+namespace {
+
+// A 3D scene (render/scene3d.h) as an image: shaded PNG, projected SVG and PDF, through the
+// camera; nullopt for a 2D scene (or --view plan), which the 2D targets draw.
+std::optional<std::string> render3D(const Scene& scene, ExportFormat format, const OutputOptions& options) {
+  if (options.view.plan || (format != ExportFormat::Svg && format != ExportFormat::Png && format != ExportFormat::Pdf))
+    return std::nullopt;
+  DisplayList shown(scene);
+  Scene3D solid = collectScene3D(shown, {.handles = options.handles});
+  if (!solid.is3D) return std::nullopt;
+  Camera camera(cameraBox(solid, scene), options.view, options);
+  if (format == ExportFormat::Png) return renderShadedPng(solid, camera, options);
+  checkCairoSize(camera.width(), camera.height());
+  return format == ExportFormat::Svg ? renderProjectedSvg(solid, camera, options) : renderProjectedPdf(solid, camera, options);
+}
+
+}  // namespace
+
 std::string renderScene(const Scene& scene, ExportFormat format, const ExportOptions& options) {
+  if (std::optional<std::string> drawn = render3D(scene, format, options.output)) return std::move(*drawn);
   switch (format) {
     case ExportFormat::Svg: return renderSvg(scene, options.output);
     case ExportFormat::Png: return renderPng(scene, options.output);

@@ -2,12 +2,13 @@
 
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <unordered_map>
 #include <vector>
 
 #include "core/shortest_number.h"
 #include "render/display_list.h"
+#include "render/in_place_instances.h"
+#include "render/scene3d.h"
 #include "render/state_tracking_api.h"
 
 namespace deco {
@@ -63,7 +64,6 @@ class ObjCollector final : public StateTrackingAPI {
 
   void polygon(std::span<const Vector3> points) override {
     Face face;
-    Vector3 newell;
     std::vector<Vector3> corners;
     for (Vector3 p : points) {
       Vector3 q = state_.ctm().applyToPoint(p);
@@ -79,45 +79,22 @@ class ObjCollector final : public StateTrackingAPI {
     }
     if (face.vertices.size() < 3) return;
     if (normals_) {
-      for (size_t i = 0; i < corners.size(); ++i) {
-        Vector3 a = corners[i], b = corners[(i + 1) % corners.size()];
-        newell = newell + Vector3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-      }
+      Vector3 newell = newellNormal(corners);
       double length = newell.length();
       if (length > 0 && std::isfinite(length)) face.normal = normalTable_.index(newell / length);
     }
     faces_.push_back(std::move(face));
   }
 
-  // As the 2D targets: the definition from the caller's transform; the caller's state is kept;
-  // an instance drawn from inside itself, or one not in the library, draws nothing.
-  void drawInstance(const std::string& id) override {
-    auto definition = instances_.find(id);
-    if (definition == instances_.end() || drawing_.count(id)) return;
-    RenderState saved = state_;
-    RenderState inner;
-    inner.multMatrix(state_.ctm());
-    state_ = inner;
-    drawing_.insert(id);
-    try {
-      replay(definition->second, *this);
-    } catch (...) {
-      drawing_.erase(id);
-      state_ = saved;
-      throw;
-    }
-    drawing_.erase(id);
-    state_ = saved;
-  }
+  void drawInstance(const std::string& id) override { instances_.draw(id, state_, *this); }
 
   const PointTable& vertices() const { return vertices_; }
   const PointTable& normals() const { return normalTable_; }
   const std::vector<Face>& faces() const { return faces_; }
 
  private:
-  const std::map<std::string, CommandList>& instances_;
+  InPlaceInstances instances_;
   bool normals_;
-  std::set<std::string> drawing_;
   PointTable vertices_, normalTable_;
   std::vector<Face> faces_;
 };

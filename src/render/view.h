@@ -29,12 +29,22 @@
 
 namespace deco {
 
+// The camera of a 3D scene (render/camera.h says what the angles mean); plan: draw it as a 2D
+// scene is drawn, z projected away.
+constexpr double kDefaultAzimuth = 35, kDefaultElevation = 30;
+struct ViewAngles {
+  double azimuth = kDefaultAzimuth, elevation = kDefaultElevation;  // degrees
+  std::optional<double> distance{};  // scene units from the scene box's centre; none: fitted
+  bool plan = false;
+};
+
 struct OutputOptions {
   int width = 0, height = 0;               // pixels; 0 = derived, see above
   double margin = 0;                       // pixels on each side
   std::optional<Color> background{};       // none = transparent
   bool yUp = true;                         // scene y points up (false: down)
   bool handles = false;                    // draw handles (render/display_list.h) too
+  ViewAngles view{};                       // a 3D scene's camera (render/scene3d.h says which are 3D)
 };
 
 constexpr int kMaxOutputSide = 1'000'000;

@@ -1,0 +1,339 @@
+#include "render/gl_target.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES3/gl3.h>
+
+#include <cstring>
+#include <vector>
+
+#include "image/image.h"
+#include "render/lighting.h"
+
+namespace deco {
+namespace {
+
+constexpr int kMaxLights = 8;
+constexpr int kMaterialsPerRow = 256, kTexelsPerMaterial = 8;
+
+const char* kVertexShader = R"(#version 300 es
+uniform mat4 clip;
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in uint material;
+out vec3 scenePosition;
+out vec3 sceneNormal;
+flat out uint materialIndex;
+void main() {
+  scenePosition = position;
+  sceneNormal = normal;
+  materialIndex = material;
+  gl_Position = clip * vec4(position, 1.0);
+}
+)";
+
+// render/lighting.h's equation, per pixel.
+const char* kFragmentShader = R"(#version 300 es
+precision highp float;
+precision highp int;
+uniform highp sampler2D materials;
+uniform int lightCount;
+uniform vec4 lightPosition[8];  // w = 0: directional
+uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8];
+uniform vec3 eye, sceneAmbient;
+uniform bool unlit;
+in vec3 scenePosition;
+in vec3 sceneNormal;
+flat in uint materialIndex;
+out vec4 color;
+vec4 fetch(int k) {
+  int i = int(materialIndex);
+  return texelFetch(materials, ivec2((i % 256) * 8 + k, i / 256), 0);
+}
+void main() {
+  int face = gl_FrontFacing ? 0 : 4;
+  vec3 ambient = fetch(face).rgb, diffuse = fetch(face + 1).rgb, specular = fetch(face + 2).rgb;
+  float shininess = fetch(face + 3).r;
+  if (unlit) {
+    color = vec4(diffuse, 1.0);
+    return;
+  }
+  vec3 n = normalize(sceneNormal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 toEye = normalize(eye - scenePosition);
+  vec3 c = sceneAmbient * ambient;
+  for (int i = 0; i < lightCount; ++i) {
+    vec3 toLight = normalize(lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - scenePosition);
+    float d = max(dot(n, toLight), 0.0);
+    float s = d > 0.0 ? pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess) : 0.0;
+    c += lightAmbient[i] * ambient + d * lightDiffuse[i] * diffuse + s * lightSpecular[i] * specular;
+  }
+  color = vec4(clamp(c, 0.0, 1.0), 1.0);
+}
+)";
+
+[[noreturn]] void unavailable(const std::string& what) {
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
+  throw GlUnavailable("shaded PNG output needs OpenGL ES 3 through EGL on the surfaceless platform "
+                      "(EGL_PLATFORM_SURFACELESS_MESA; on Debian: libegl1, libegl-mesa0, libgl1-mesa-dri): " +
+                      what + " (EGL error " + code + "); write .svg or .pdf for the projected drawing instead");
+}
+
+// An EGL display and an OpenGL ES 3 context made current without a surface.
+class GlContext {
+ public:
+  GlContext() {
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (!client || !std::strstr(client, "EGL_MESA_platform_surfaceless"))
+      unavailable("libEGL offers no surfaceless platform (EGL_MESA_platform_surfaceless)");
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay) unavailable("libEGL has no eglGetPlatformDisplayEXT");
+    display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display_ == EGL_NO_DISPLAY) unavailable("no EGL display on the surfaceless platform");
+    if (!eglInitialize(display_, nullptr, nullptr)) {
+      display_ = EGL_NO_DISPLAY;
+      unavailable("the surfaceless EGL display does not initialize");
+    }
+    if (!eglBindAPI(EGL_OPENGL_ES_API)) unavailable("EGL offers no OpenGL ES");
+    const EGLint attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};  // no surface
+    EGLConfig config;
+    EGLint count = 0;
+    if (!eglChooseConfig(display_, attributes, &config, 1, &count) || count < 1)
+      unavailable("EGL has no OpenGL ES 3 configuration");
+    const EGLint version[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
+    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, version);
+    if (context_ == EGL_NO_CONTEXT) unavailable("no OpenGL ES 3 context");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      unavailable("the OpenGL ES 3 context cannot be made current without a surface");
+  }
+  ~GlContext() {
+    if (display_ == EGL_NO_DISPLAY) return;
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+ private:
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+
+void checkGl(const char* what) {
+  if (GLenum error = glGetError(); error != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", error);
+    throw std::runtime_error(std::string("OpenGL ES failed ") + what + " (error " + code + ")");
+  }
+}
+
+GLuint compile(GLenum kind, const char* source) {
+  GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("OpenGL ES shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+GLuint program() {
+  GLuint p = glCreateProgram();
+  glAttachShader(p, compile(GL_VERTEX_SHADER, kVertexShader));
+  glAttachShader(p, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+  glLinkProgram(p);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("OpenGL ES shaders do not link");
+  return p;
+}
+
+struct Vertex {
+  float position[3], normal[3];
+  uint32_t material;
+};
+
+void put(std::vector<Vertex>& out, Vector3 p, Vector3 n, uint32_t material) {
+  out.push_back({{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
+                 {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
+                 material});
+}
+
+// The materials as a float texture: kTexelsPerMaterial texels each (front ambient, diffuse,
+// specular, shininess; then the back's), kMaterialsPerRow a row. Segments' colours follow the
+// scene's materials, as unlit diffuse colours.
+GLuint materialTexture(const Scene3D& scene) {
+  size_t count = scene.materials.size() + scene.segments.size();
+  size_t rows = std::max<size_t>(1, (count + kMaterialsPerRow - 1) / kMaterialsPerRow);
+  GLint maxSide = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSide);
+  if (rows > static_cast<size_t>(maxSide))
+    throw std::invalid_argument("a shaded PNG can draw at most " + std::to_string(size_t(maxSide) * kMaterialsPerRow) +
+                                " different materials and segment colours, not " + std::to_string(count));
+  std::vector<float> texels(rows * kMaterialsPerRow * kTexelsPerMaterial * 4, 0.0f);
+  auto set = [&](size_t index, int k, Color c, double w) {
+    float* t = &texels[(index * kTexelsPerMaterial + k) * 4];
+    t[0] = static_cast<float>(c.r), t[1] = static_cast<float>(c.g), t[2] = static_cast<float>(c.b);
+    t[3] = static_cast<float>(w);
+  };
+  auto setMaterial = [&](size_t index, int face, const Material& m) {
+    set(index, face, m.ambient, 1);
+    set(index, face + 1, m.diffuse, 1);
+    set(index, face + 2, m.specular, 1);
+    set(index, face + 3, {m.shininess, 0, 0, 0}, 0);
+  };
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    setMaterial(i, 0, scene.materials[i].front);
+    setMaterial(i, 4, scene.materials[i].back);
+  }
+  for (size_t i = 0; i < scene.segments.size(); ++i) {
+    Material m{scene.segments[i].color, scene.segments[i].color, {0, 0, 0, 1}, 0};
+    setMaterial(scene.materials.size() + i, 0, m);
+    setMaterial(scene.materials.size() + i, 4, m);
+  }
+  GLuint texture;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kMaterialsPerRow * kTexelsPerMaterial, static_cast<GLsizei>(rows), 0,
+               GL_RGBA, GL_FLOAT, texels.data());
+  checkGl("storing the materials");
+  return texture;
+}
+
+void setLights(GLuint p, const Scene3D& scene, const Camera& camera) {
+  std::vector<SceneLight> lights = placeLights(scene.lights, camera);
+  if (lights.size() > kMaxLights) lights.resize(kMaxLights);
+  int n = static_cast<int>(lights.size());
+  std::vector<float> position, ambient, diffuse, specular;
+  for (const SceneLight& l : lights) {
+    for (double v : {l.position.x, l.position.y, l.position.z}) position.push_back(static_cast<float>(v));
+    position.push_back(l.directional ? 0.0f : 1.0f);
+    for (double v : {l.ambient.r, l.ambient.g, l.ambient.b}) ambient.push_back(static_cast<float>(v));
+    for (double v : {l.diffuse.r, l.diffuse.g, l.diffuse.b}) diffuse.push_back(static_cast<float>(v));
+    for (double v : {l.specular.r, l.specular.g, l.specular.b}) specular.push_back(static_cast<float>(v));
+  }
+  glUniform1i(glGetUniformLocation(p, "lightCount"), n);
+  if (n > 0) {
+    glUniform4fv(glGetUniformLocation(p, "lightPosition"), n, position.data());
+    glUniform3fv(glGetUniformLocation(p, "lightAmbient"), n, ambient.data());
+    glUniform3fv(glGetUniformLocation(p, "lightDiffuse"), n, diffuse.data());
+    glUniform3fv(glGetUniformLocation(p, "lightSpecular"), n, specular.data());
+  }
+  Vector3 eye = camera.eye();
+  glUniform3f(glGetUniformLocation(p, "eye"), static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z));
+  glUniform3f(glGetUniformLocation(p, "sceneAmbient"), static_cast<float>(kSceneAmbient.r),
+              static_cast<float>(kSceneAmbient.g), static_cast<float>(kSceneAmbient.b));
+}
+
+GLuint renderbuffer(GLsizei samples, GLenum format, int width, int height) {
+  GLuint rb;
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  return rb;
+}
+
+}  // namespace
+
+std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
+  int width = camera.width(), height = camera.height();
+  Image::checkSize(width, height, "a shaded PNG");
+  GlContext context;
+  GLint maxSide = 0, maxSamples = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSide);
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  if (width > maxSide || height > maxSide)
+    throw std::invalid_argument("a shaded PNG is limited to " + std::to_string(maxSide) + " px per side by the OpenGL driver, not " +
+                                std::to_string(width) + " × " + std::to_string(height));
+  GLsizei samples = std::min(kGlSamples, static_cast<int>(maxSamples));
+
+  // The multisampled framebuffer drawn into, and the one it resolves into.
+  GLuint framebuffers[2];
+  glGenFramebuffers(2, framebuffers);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(samples, GL_RGBA8, width, height));
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            renderbuffer(samples, GL_DEPTH_COMPONENT24, width, height));
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("OpenGL ES has no multisampled framebuffer of " + std::to_string(width) + " × " +
+                             std::to_string(height));
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(0, GL_RGBA8, width, height));
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
+  checkGl("making the framebuffers");
+
+  glViewport(0, 0, width, height);
+  Color bg = options.background.value_or(Color{0, 0, 0, 0});
+  glClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a), static_cast<float>(bg.b * bg.a),
+               static_cast<float>(bg.a));
+  glClearDepthf(1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+
+  std::vector<Vertex> vertices;
+  vertices.reserve(scene.triangles.size() * 3 + scene.segments.size() * 2);
+  for (const Triangle3& t : scene.triangles)
+    for (int k = 0; k < 3; ++k) put(vertices, t.corners[k], t.normals[k], t.materials);
+  for (size_t i = 0; i < scene.segments.size(); ++i) {
+    auto material = static_cast<uint32_t>(scene.materials.size() + i);
+    put(vertices, scene.segments[i].a, {}, material);
+    put(vertices, scene.segments[i].b, {}, material);
+  }
+  GLuint p = program();
+  glUseProgram(p);
+  std::array<float, 16> clip = camera.clipMatrix();
+  glUniformMatrix4fv(glGetUniformLocation(p, "clip"), 1, GL_FALSE, clip.data());
+  setLights(p, scene, camera);
+  glActiveTexture(GL_TEXTURE0);
+  materialTexture(scene);
+  glUniform1i(glGetUniformLocation(p, "materials"), 0);
+
+  GLuint array, buffer;
+  glGenVertexArrays(1, &array);
+  glBindVertexArray(array);
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, material)));
+  checkGl("storing the triangles");
+  GLint unlit = glGetUniformLocation(p, "unlit");
+  glUniform1i(unlit, 0);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size() * 3));
+  glUniform1i(unlit, 1);
+  glDrawArrays(GL_LINES, static_cast<GLsizei>(scene.triangles.size() * 3), static_cast<GLsizei>(scene.segments.size() * 2));
+  checkGl("drawing");
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers[0]);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers[1]);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers[1]);
+  std::vector<unsigned char> bytes(static_cast<size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+  checkGl("reading the picture back");
+
+  Image image(width, height);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* row = &bytes[static_cast<size_t>(height - 1 - y) * width * 4];  // OpenGL's rows go up
+    for (int x = 0; x < width; ++x)
+      image.at(x, y) = {row[4 * x] / 255.0f, row[4 * x + 1] / 255.0f, row[4 * x + 2] / 255.0f, row[4 * x + 3] / 255.0f};
+  }
+  return image.encode(ImageFileFormat::kPng);
+}
+
+}  // namespace deco

@@ -1,0 +1,172 @@
+// 3D scenes through the exports (render/export.h → render/scene3d.h, render/gl_target.h,
+// render/projected_target.h): which scenes are 3D, the shaded PNG (lit, depth-tested,
+// antialiased, through the camera) and the projected SVG (painter's order, flat-shaded).
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <vector>
+
+#include "image/image.h"
+#include "render/export.h"
+#include "render/scene3d.h"
+
+namespace deco::test {
+namespace {
+
+void quad(SceneRecorder& r, Vector3 a, Vector3 b, Vector3 c, Vector3 d) {
+  std::vector<Vector3> corners = {a, b, c, d};
+  r.polygon(corners);
+}
+
+OutputOptions front(int side) {
+  OutputOptions o;
+  o.width = o.height = side;
+  o.view.azimuth = 0;
+  o.view.elevation = 0;
+  return o;
+}
+
+Image png(const Scene& scene, const OutputOptions& options) {
+  return Image::decode(renderScene(scene, ExportFormat::Png, {options}), "shaded.png");
+}
+
+double brightness(const Rgba& p) { return p.r + p.g + p.b; }
+
+TEST(Scene3D, AScenePlanarInZIs2DAndOneOffItIs3D) {
+  Scene flat;
+  SceneRecorder r(flat);
+  quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  EXPECT_FALSE(collectScene3D(DisplayList(flat), {}).is3D);
+  r.line({0, 0, 0}, {0, 0, 0.5});
+  EXPECT_TRUE(collectScene3D(DisplayList(flat), {}).is3D);
+
+  Scene tilted;
+  SceneRecorder t(tilted);
+  t.multMatrix(Frame::rotation(30, {1, 0, 0}));
+  t.circle({0, 0, 0}, 1);
+  EXPECT_TRUE(collectScene3D(DisplayList(tilted), {}).is3D);
+
+  Scene boxed;
+  boxed.sceneBBox = SceneBBox{{0, 0, -1}, {1, 1, 1}};
+  EXPECT_TRUE(collectScene3D(DisplayList(boxed), {}).is3D);
+}
+
+TEST(Scene3D, A2DSceneGoesToThe2DTargetsUnchanged) {
+  Scene flat;
+  SceneRecorder r(flat);
+  quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  OutputOptions plain, viewed = front(0);
+  viewed.view.azimuth = 70;
+  EXPECT_EQ(renderScene(flat, ExportFormat::Svg, {viewed}), renderScene(flat, ExportFormat::Svg, {plain}));
+}
+
+TEST(Scene3D, PolygonsBecomeTrianglesWithTheirNormalAndFillColour) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.color(ColorKind::Fill, {1, 0, 0, 1});
+  quad(r, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1});
+  r.polygon(std::vector<Vector3>{{0, 0, 0}, {NAN, 0, 0}, {1, 1, 0}});  // not finite: left out
+  Scene3D s = collectScene3D(DisplayList(scene), {});
+  ASSERT_EQ(s.triangles.size(), 2u);
+  EXPECT_EQ(s.triangles[0].normals[0], (Vector3{0, 0, 1}));
+  EXPECT_EQ(s.materials[s.triangles[0].materials].front.diffuse, (Color{1, 0, 0, 1}));
+  EXPECT_EQ(s.bounds.min, (Vector3{0, 0, 1}));
+  EXPECT_FALSE(s.lights.empty());
+}
+
+// Two faces seen from the front: the left one turned towards the key light (above left of the
+// eye), the right one turned away from it.
+Scene twoFaces() {
+  Scene scene;
+  SceneRecorder r(scene);
+  quad(r, {-2, -1, 0}, {-0.2, -1, 0.9}, {-0.2, 1, 0.9}, {-2, 1, 0});   // normal towards -x, +z
+  quad(r, {0.2, -1, 0.9}, {2, -1, 0}, {2, 1, 0}, {0.2, 1, 0.9});       // normal towards +x, +z
+  return scene;
+}
+
+TEST(ShadedPng, IsLitFacesTowardsTheLightAreBrighter) {
+  Image image = png(twoFaces(), front(200));
+  const Rgba& left = image.at(50, 100);
+  const Rgba& right = image.at(150, 100);
+  EXPECT_EQ(left.a, 1);
+  EXPECT_EQ(right.a, 1);
+  EXPECT_GT(brightness(left), brightness(right) + 0.3);
+  EXPECT_EQ(image.at(100, 100).a, 0);  // the gap between them: the transparent background
+}
+
+// A red square behind a blue one, the red drawn last.
+Scene nearAndFar() {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.color(ColorKind::Fill, {0, 0, 1, 1});
+  quad(r, {-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1});
+  r.color(ColorKind::Fill, {1, 0, 0, 1});
+  quad(r, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  return scene;
+}
+
+TEST(ShadedPng, IsDepthTestedTheNearFaceHidesTheFarOne) {
+  Image image = png(nearAndFar(), front(200));
+  const Rgba& middle = image.at(100, 100);
+  EXPECT_GT(middle.b, 0.3);
+  EXPECT_LT(middle.r, 0.3);
+  const Rgba& corner = image.at(8, 100);  // only the far square there
+  EXPECT_GT(corner.r, 0.3);
+  EXPECT_LT(corner.b, 0.3);
+}
+
+TEST(ShadedPng, IsAntialiasedEdgePixelsAreInBetween) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.polygon(std::vector<Vector3>{{-1, -1, 0.5}, {1, -0.7, 0}, {0.1, 1, 0}});
+  Image image = png(scene, front(120));
+  int partial = 0, full = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      float a = image.at(x, y).a;
+      if (a == 1) ++full;
+      else if (a > 0) ++partial;
+    }
+  EXPECT_GT(full, 1000);
+  EXPECT_GT(partial, 100);  // along the three slanted edges
+}
+
+TEST(ShadedPng, TheViewChangesThePictureAndTheBackgroundShows) {
+  OutputOptions a = front(100), b = front(100);
+  b.view.azimuth = 60;
+  b.view.elevation = 40;
+  b.background = Color{1, 1, 1, 1};
+  Image one = png(twoFaces(), a), other = png(twoFaces(), b);
+  EXPECT_NE(renderScene(twoFaces(), ExportFormat::Png, {a}), renderScene(twoFaces(), ExportFormat::Png, {b}));
+  EXPECT_EQ(one.at(0, 0).a, 0);
+  EXPECT_EQ(other.at(0, 0), (Rgba{1, 1, 1, 1}));
+}
+
+// The fill colours of an SVG's paths, in the file's order.
+std::vector<std::string> fills(const std::string& svg) {
+  std::vector<std::string> out;
+  std::regex fill("fill=\"(#[0-9a-f]{6})\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+TEST(ProjectedSvg, DrawsFacesBackToFrontFlatShaded) {
+  std::string svg = renderScene(nearAndFar(), ExportFormat::Svg, {front(200)});
+  std::vector<std::string> colours = fills(svg);
+  ASSERT_EQ(colours.size(), 4u) << svg;  // two triangles a square
+  auto reddish = [](const std::string& c) { return std::stoi(c.substr(1, 2), nullptr, 16) > std::stoi(c.substr(5, 2), nullptr, 16); };
+  EXPECT_TRUE(reddish(colours[0]) && reddish(colours[1])) << svg;    // the far square first
+  EXPECT_TRUE(!reddish(colours[2]) && !reddish(colours[3])) << svg;  // the near one over it
+  EXPECT_EQ(colours[0], colours[1]);                                 // flat: one colour a face
+}
+
+TEST(ProjectedSvg, LeavesOutWhatIsBehindTheEye) {
+  OutputOptions inside = front(100);
+  inside.view.distance = 0.5;  // the eye at z = 1.0 (the box's centre is z = 0.5): in the near square's plane
+  std::string svg = renderScene(nearAndFar(), ExportFormat::Svg, {inside});
+  EXPECT_EQ(fills(svg).size(), 2u) << svg;  // only the far square
+}
+
+}  // namespace
+}  // namespace deco::test
