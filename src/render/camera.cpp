@@ -30,7 +30,7 @@ void checkAngles(const ViewAngles& a) {
 
 }  // namespace
 
-Camera::Camera(const Box3& scene, const ViewAngles& angles, const OutputOptions& options) {
+Camera::Camera(const Box3& scene, const ViewAngles& angles, const OutputOptions& options, const PointVisitor& fit) {
   checkAngles(angles);
   Box3 box = usableBox(scene);
   Vector3 center = (box.min + box.max) / 2;
@@ -54,12 +54,15 @@ Camera::Camera(const Box3& scene, const ViewAngles& angles, const OutputOptions&
     window.add({-t, -t});
     window.add({t, t});
   } else {
-    for (int i = 0; i < 8; ++i) {
-      Vector3 corner{i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z};
-      Vector3 c = corner - eye_;
+    auto see = [&](Vector3 p) {
+      Vector3 c = p - eye_;
       double depth = c.dot(forward_);
-      window.add({c.dot(right_) / depth, c.dot(up_) / depth});
-    }
+      if (depth > 0) window.add({c.dot(right_) / depth, c.dot(up_) / depth});
+    };
+    if (fit) fit(see);
+    if (window.empty())
+      for (int i = 0; i < 8; ++i)
+        see({i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z});
   }
   OutputOptions fitted = options;
   fitted.yUp = true;

@@ -13,10 +13,11 @@
 //   -z is at the top of the picture for azimuth 0.
 // - The scene box is the scene's sceneBBox when the scriptal gave it a z range (the six-argument
 //   Engine.setSceneBBox with minz < maxz), else the bounds of the geometry (render/scene3d.h:
-//   cameraBox); an empty or non-finite box is the unit cube around the origin.
+//   cameraOf); an empty or non-finite box is the unit cube around the origin.
 // - Without a distance, the eye is just far enough (kFieldOfView) for the sphere around the box,
-//   and the window is the box's eight corners as seen: the picture fits the box, as the 2D view
-//   fits the scene. With a distance the window is the field of view, kFieldOfView across, so a
+//   and the window is what `fit` visits as seen (the points drawn, when the box is their
+//   bounds), or without it the box's eight corners: the picture fits the scene, as the 2D view
+//   does. With a distance the window is the field of view, kFieldOfView across, so a
 //   larger distance shows the scene smaller (a dolly). A distance inside the box puts the eye
 //   among the geometry: what is behind the eye or nearer than nearPlane() is clipped away.
 // - The window is mapped onto the output by View (render/view.h: the size rules, margin), y up.
@@ -25,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -46,9 +48,12 @@ struct Projected {
   double depth;
 };
 
+// Calls its argument with each point to fit into the picture (all inside the box).
+using PointVisitor = std::function<void(const std::function<void(Vector3)>&)>;
+
 class Camera {
  public:
-  Camera(const Box3& scene, const ViewAngles& angles, const OutputOptions& options);
+  Camera(const Box3& scene, const ViewAngles& angles, const OutputOptions& options, const PointVisitor& fit = {});
 
   int width() const { return view_.width(); }
   int height() const { return view_.height(); }

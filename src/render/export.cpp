@@ -82,7 +82,7 @@ std::optional<std::string> render3D(const Scene& scene, ExportFormat format, con
   DisplayList shown(scene);
   Scene3D solid = collectScene3D(shown, {.handles = options.handles});
   if (!solid.is3D) return std::nullopt;
-  Camera camera(cameraBox(solid, scene), options.view, options);
+  Camera camera = cameraOf(solid, scene, options);
   if (format == ExportFormat::Png) return renderShadedPng(solid, camera, options);
   checkCairoSize(camera.width(), camera.height());
   return format == ExportFormat::Svg ? renderProjectedSvg(solid, camera, options) : renderProjectedPdf(solid, camera, options);

@@ -139,10 +139,17 @@ Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) 
   return out;
 }
 
-Box3 cameraBox(const Scene3D& scene, const Scene& recorded) {
+Camera cameraOf(const Scene3D& scene, const Scene& recorded, const OutputOptions& options) {
   const std::optional<SceneBBox>& box = recorded.sceneBBox;
-  if (box && box->min.z < box->max.z) return {box->min, box->max};
-  return scene.bounds;
+  if (box && box->min.z < box->max.z) return Camera({box->min, box->max}, options.view, options);
+  return Camera(scene.bounds, options.view, options, [&scene](const std::function<void(Vector3)>& see) {
+    for (const Triangle3& t : scene.triangles)
+      for (Vector3 p : t.corners) see(p);
+    for (const Segment3& s : scene.segments) {
+      see(s.a);
+      see(s.b);
+    }
+  });
 }
 
 Vector3 newellNormal(std::span<const Vector3> corners) {

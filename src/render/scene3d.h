@@ -78,15 +78,16 @@ struct Scene3D {
   std::vector<Segment3> segments;
   std::vector<FaceMaterials> materials;
   std::vector<Light> lights;  // never empty: defaultLights() when the scene sets none
-  Box3 bounds{};              // of what it draws; see cameraBox
+  Box3 bounds{};              // of what it draws; see cameraOf
 };
 
 // Throws CommandStreamError for a malformed scene.
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options);
 
-// The box the camera fits (render/camera.h): the scene's sceneBBox when it has a z range, else
-// the drawn geometry's bounds (a flat sceneBBox frames 2D pictures and does not count in 3D).
-Box3 cameraBox(const Scene3D& scene, const Scene& recorded);
+// The camera of `scene` (render/camera.h) with options.view: about the scene's sceneBBox, fitting
+// its corners, when it has a z range; else about the drawn geometry's bounds, fitting every corner
+// drawn (a flat sceneBBox frames 2D pictures and does not count in 3D).
+Camera cameraOf(const Scene3D& scene, const Scene& recorded, const OutputOptions& options);
 
 // Newell's normal of a polygon, not normalised (twice its area long; right hand on the winding).
 Vector3 newellNormal(std::span<const Vector3> corners);
