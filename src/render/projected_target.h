@@ -22,7 +22,7 @@
 
 namespace deco {
 
-constexpr double kSeamWidth = 0.5;  // px
+constexpr double kSeamWidth = 1;  // px
 
 // The 2D scene (pixel coordinates, y down, sceneBBox the whole output) drawn as described.
 Scene projectScene(const Scene3D& scene, const Camera& camera);

@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "cli_folder.h"
+#include "../support/cli_folder.h"
 #include "image/image.h"
-#include "read_file.h"
+#include "../support/read_file.h"
 
 namespace deco::test {
 namespace {

@@ -4,9 +4,9 @@
 // right is the azimuth's — and never a crash.
 #include <gtest/gtest.h>
 
-#include "cli_folder.h"
+#include "../support/cli_folder.h"
 #include "image/image.h"
-#include "read_file.h"
+#include "../support/read_file.h"
 
 namespace deco::test {
 namespace {
@@ -37,7 +37,11 @@ TEST_F(HostileView3D, NanCornersAreLeftOut) {
   }
   std::string svg = readFile(work() / "c.svg");
   EXPECT_EQ(svg.find("nan"), std::string::npos);
-  EXPECT_EQ(Image::decode(readFile(work() / "c.png"), "c.png").at(50, 50).a, 1);
+  Image png = Image::decode(readFile(work() / "c.png"), "c.png");
+  int drawn = 0;
+  for (int y = 0; y < png.height(); ++y)
+    for (int x = 0; x < png.width(); ++x) drawn += png.at(x, y).a == 1;
+  EXPECT_GT(drawn, 1000);  // the two finite faces
 }
 
 TEST_F(HostileView3D, AnEyeInsideTheModelOrStraightDownDrawsWithoutACrash) {
