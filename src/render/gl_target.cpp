@@ -8,12 +8,11 @@
 #include <vector>
 
 #include "image/image.h"
-#include "render/lighting.h"
+#include "render/shading.h"
 
 namespace deco {
 namespace {
 
-constexpr int kMaxLights = 8;
 constexpr int kMaterialsPerRow = 256, kTexelsPerMaterial = 8;
 
 const char* kVertexShader = R"(#version 300 es
@@ -32,14 +31,14 @@ void main() {
 }
 )";
 
-// render/lighting.h's equation, per pixel.
+// render/shading.h's equation, per pixel.
 const char* kFragmentShader = R"(#version 300 es
 precision highp float;
 precision highp int;
 uniform highp sampler2D materials;
 uniform int lightCount;
-uniform vec4 lightPosition[8];  // w = 0: directional
-uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8];
+uniform vec4 lightPosition[8];  // w = 0: the unit direction towards a directional light
+uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8], lightAttenuation[8];
 uniform vec3 eye, sceneAmbient;
 uniform bool unlit;
 in vec3 scenePosition;
@@ -53,7 +52,8 @@ vec4 fetch(int k) {
 void main() {
   int face = gl_FrontFacing ? 0 : 4;
   vec3 ambient = fetch(face).rgb, diffuse = fetch(face + 1).rgb, specular = fetch(face + 2).rgb;
-  float shininess = fetch(face + 3).r;
+  vec4 shininessEmission = fetch(face + 3);
+  float shininess = shininessEmission.r;
   if (unlit) {
     color = vec4(diffuse, 1.0);
     return;
@@ -61,12 +61,20 @@ void main() {
   vec3 n = normalize(sceneNormal);
   if (!gl_FrontFacing) n = -n;
   vec3 toEye = normalize(eye - scenePosition);
-  vec3 c = sceneAmbient * ambient;
+  vec3 c = shininessEmission.gba + sceneAmbient * ambient;
   for (int i = 0; i < lightCount; ++i) {
-    vec3 toLight = normalize(lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - scenePosition);
+    vec3 toLight = lightPosition[i].xyz;
+    float attenuation = 1.0;
+    if (lightPosition[i].w != 0.0) {
+      float distance = length(toLight - scenePosition);
+      toLight = normalize(toLight - scenePosition);
+      vec3 a = lightAttenuation[i];
+      float denominator = a.x + a.y * distance + a.z * distance * distance;
+      if (denominator > 0.0) attenuation = 1.0 / denominator;
+    }
     float d = max(dot(n, toLight), 0.0);
     float s = d > 0.0 ? pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess) : 0.0;
-    c += lightAmbient[i] * ambient + d * lightDiffuse[i] * diffuse + s * lightSpecular[i] * specular;
+    c += attenuation * (lightAmbient[i] * ambient + d * lightDiffuse[i] * diffuse + s * lightSpecular[i] * specular);
   }
   color = vec4(clamp(c, 0.0, 1.0), 1.0);
 }
@@ -167,7 +175,7 @@ void put(std::vector<Vertex>& out, Vector3 p, Vector3 n, uint32_t material) {
 }
 
 // The materials as a float texture: kTexelsPerMaterial texels each (front ambient, diffuse,
-// specular, shininess; then the back's), kMaterialsPerRow a row. Segments' colours follow the
+// specular, shininess and emission; then the back's), kMaterialsPerRow a row. Segments' colours follow the
 // scene's materials, as unlit diffuse colours.
 GLuint materialTexture(const Scene3D& scene) {
   size_t count = scene.materials.size() + scene.segments.size();
@@ -187,14 +195,15 @@ GLuint materialTexture(const Scene3D& scene) {
     set(index, face, m.ambient, 1);
     set(index, face + 1, m.diffuse, 1);
     set(index, face + 2, m.specular, 1);
-    set(index, face + 3, {m.shininess, 0, 0, 0}, 0);
+    set(index, face + 3, {m.shininess, m.emission.r, m.emission.g, 1}, m.emission.b);
   };
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     setMaterial(i, 0, scene.materials[i].front);
     setMaterial(i, 4, scene.materials[i].back);
   }
   for (size_t i = 0; i < scene.segments.size(); ++i) {
-    Material m{scene.segments[i].color, scene.segments[i].color, {0, 0, 0, 1}, 0};
+    Material m;
+    m.diffuse = scene.segments[i].color;
     setMaterial(scene.materials.size() + i, 0, m);
     setMaterial(scene.materials.size() + i, 4, m);
   }
@@ -210,16 +219,21 @@ GLuint materialTexture(const Scene3D& scene) {
 }
 
 void setLights(GLuint p, const Scene3D& scene, const Camera& camera) {
-  std::vector<SceneLight> lights = placeLights(scene.lights, camera);
+  std::vector<SceneLight> lights = lightsSeen(scene, camera);
   if (lights.size() > kMaxLights) lights.resize(kMaxLights);
   int n = static_cast<int>(lights.size());
-  std::vector<float> position, ambient, diffuse, specular;
-  for (const SceneLight& l : lights) {
-    for (double v : {l.position.x, l.position.y, l.position.z}) position.push_back(static_cast<float>(v));
-    position.push_back(l.directional ? 0.0f : 1.0f);
-    for (double v : {l.ambient.r, l.ambient.g, l.ambient.b}) ambient.push_back(static_cast<float>(v));
-    for (double v : {l.diffuse.r, l.diffuse.g, l.diffuse.b}) diffuse.push_back(static_cast<float>(v));
-    for (double v : {l.specular.r, l.specular.g, l.specular.b}) specular.push_back(static_cast<float>(v));
+  std::vector<float> position, ambient, diffuse, specular, attenuation;
+  auto put3 = [](std::vector<float>& out, double x, double y, double z) {
+    for (double v : {x, y, z}) out.push_back(static_cast<float>(v));
+  };
+  for (const SceneLight& sl : lights) {
+    const Light& l = sl.light;
+    put3(position, sl.where.x, sl.where.y, sl.where.z);
+    position.push_back(l.directional() ? 0.0f : 1.0f);
+    put3(ambient, l.ambient.r, l.ambient.g, l.ambient.b);
+    put3(diffuse, l.diffuse.r, l.diffuse.g, l.diffuse.b);
+    put3(specular, l.specular.r, l.specular.g, l.specular.b);
+    put3(attenuation, l.attenuation.x, l.attenuation.y, l.attenuation.z);
   }
   glUniform1i(glGetUniformLocation(p, "lightCount"), n);
   if (n > 0) {
@@ -227,6 +241,7 @@ void setLights(GLuint p, const Scene3D& scene, const Camera& camera) {
     glUniform3fv(glGetUniformLocation(p, "lightAmbient"), n, ambient.data());
     glUniform3fv(glGetUniformLocation(p, "lightDiffuse"), n, diffuse.data());
     glUniform3fv(glGetUniformLocation(p, "lightSpecular"), n, specular.data());
+    glUniform3fv(glGetUniformLocation(p, "lightAttenuation"), n, attenuation.data());
   }
   Vector3 eye = camera.eye();
   glUniform3f(glGetUniformLocation(p, "eye"), static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z));

@@ -2,7 +2,7 @@
 // an EGL display on EGL_PLATFORM_SURFACELESS_MESA (Mesa's llvmpipe without a GPU, the GPU's
 // driver with one), no window — into an offscreen multisampled framebuffer (kGlSamples, or the
 // most the driver has), depth-tested, lit per pixel by the scene's lights with the front or back
-// material of the side seen (render/lighting.h is the equation), through the camera
+// material of the side seen (render/shading.h is the equation), through the camera
 // (render/camera.h). Segments are drawn unlit, 1 px wide. The resolved pixels are read back and
 // written as 8-bit RGBA by the project's PNG writer (image/image.h); where nothing is drawn the
 // background shows (transparent unless one is given).

@@ -1,36 +1,57 @@
 #include "render/lighting.h"
 
-#include <algorithm>
 #include <cmath>
+
+#include "render/display_list.h"
+#include "render/state_tracking_api.h"
 
 namespace deco {
 
-std::vector<SceneLight> placeLights(std::span<const Light> lights, const Camera& camera) {
-  std::vector<SceneLight> placed;
-  for (const Light& l : lights) {
-    Vector3 p = l.position;
-    if (l.fromEye) {
-      Vector3 along = camera.right() * p.x + camera.up() * p.y - camera.forward() * p.z;
-      p = l.directional ? along : camera.eye() + along;
-    }
-    placed.push_back({l.directional, p, l.ambient, l.diffuse, l.specular});
-  }
-  return placed;
+void FaceMaterials::set(MaterialFace face, const std::optional<Material>& m) {
+  if (face != MaterialFace::Back) front = m;
+  if (face != MaterialFace::Front) back = m;
 }
 
-Color shade(const Material& m, Vector3 normal, Vector3 point, Vector3 eye, std::span<const SceneLight> lights) {
-  double r = kSceneAmbient.r * m.ambient.r, g = kSceneAmbient.g * m.ambient.g, b = kSceneAmbient.b * m.ambient.b;
-  Vector3 toEye = (eye - point).normalized();
-  for (const SceneLight& l : lights) {
-    Vector3 toLight = (l.directional ? l.position : l.position - point).normalized();
-    double diffuse = std::max(normal.dot(toLight), 0.0);
-    double specular = 0;
-    if (diffuse > 0) specular = std::pow(std::max(normal.dot((toLight + toEye).normalized()), 0.0), m.shininess);
-    r += l.ambient.r * m.ambient.r + diffuse * l.diffuse.r * m.diffuse.r + specular * l.specular.r * m.specular.r;
-    g += l.ambient.g * m.ambient.g + diffuse * l.diffuse.g * m.diffuse.g + specular * l.specular.g * m.specular.g;
-    b += l.ambient.b * m.ambient.b + diffuse * l.diffuse.b * m.diffuse.b + specular * l.specular.b * m.specular.b;
+Material faceMaterial(const FaceMaterials& materials, MaterialFace face, Color fill) {
+  const std::optional<Material>& own = face == MaterialFace::Back ? materials.back : materials.front;
+  if (own) return *own;
+  Material m;
+  if (fill.a > 0) {
+    m.ambient = m.diffuse = fill;
+    m.specular = {0, 0, 0, 1};
   }
-  return {std::clamp(r, 0.0, 1.0), std::clamp(g, 0.0, 1.0), std::clamp(b, 0.0, 1.0), 1};
+  return m;
+}
+
+std::optional<SceneLight> placeLight(const Light& light, const Frame& ctm) {
+  Vector3 local{light.position.x, light.position.y, light.position.z};
+  if (!light.directional()) {
+    Vector3 p = ctm.applyToPoint(local / light.position.w);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
+    return SceneLight{light, p};
+  }
+  Vector3 d = ctm.applyToVector(local);
+  double length = d.length();
+  if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
+  return SceneLight{light, d / length};
+}
+
+namespace {
+
+class LightCollector final : public StateTrackingAPI {
+ public:
+  void light(int index, const Light& light) override {
+    if (index >= 0 && index < kMaxLights) lights[static_cast<size_t>(index)] = placeLight(light, state_.ctm());
+  }
+  SceneLights lights;
+};
+
+}  // namespace
+
+SceneLights sceneLights(const Scene& scene) {
+  LightCollector collector;
+  DisplayList(scene).draw(collector, {.handles = true});
+  return collector.lights;
 }
 
 }  // namespace deco

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "render/cairo_target.h"
-#include "render/lighting.h"
+#include "render/shading.h"
 #include "render/svg_target.h"
 
 namespace deco {
@@ -43,7 +43,7 @@ Scene projectScene(const Scene3D& scene, const Camera& camera) {
   }
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.depth > b.depth; });
 
-  std::vector<SceneLight> lights = placeLights(scene.lights, camera);
+  std::vector<SceneLight> lights = lightsSeen(scene, camera);
   Scene out;
   out.sceneBBox = SceneBBox{{0, 0, 0}, {static_cast<double>(camera.width()), static_cast<double>(camera.height()), 0}};
   SceneRecorder recorder(out);
@@ -57,7 +57,7 @@ Scene projectScene(const Scene3D& scene, const Camera& camera) {
       Vector3 centroid = (t.corners[0] + t.corners[1] + t.corners[2]) / 3;
       bool front = newellNormal(t.corners).dot(camera.eye() - centroid) >= 0;
       Vector3 normal = (t.normals[0] + t.normals[1] + t.normals[2]).normalized();
-      const FaceMaterials& m = scene.materials[t.materials];
+      const SurfaceMaterials& m = scene.materials[t.materials];
       Color c = shade(front ? m.front : m.back, front ? normal : normal * -1, centroid, camera.eye(), lights);
       recorder.color(ColorKind::Fill, c);
       recorder.color(ColorKind::Stroke, c);

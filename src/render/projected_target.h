@@ -1,5 +1,5 @@
 // Projected targets: a 3D scene (render/scene3d.h) as a 2D drawing for SVG and PDF, seen by the
-// camera (render/camera.h) and flat-shaded by the scene's lights (render/lighting.h, once per
+// camera (render/camera.h) and flat-shaded by the scene's lights (render/shading.h, once per
 // triangle at its centroid with the mean of its corners' normals; the side seen, by its
 // winding, chooses the front or back material). It is drawn by
 // the painter's algorithm: triangles and segments sorted far to near by the depth of their

@@ -38,9 +38,27 @@ class Scene3DCollector final : public StateTrackingAPI {
     double length = normal.length();
     if (!(length > 0) || !std::isfinite(length)) return;
     normal = normal / length;
-    uint32_t materials = materialsOf(state_.style());
+    uint32_t materials = materialsOf();
     for (size_t i = 1; i + 1 < corners_.size(); ++i)
       out_.triangles.push_back({{corners_[0], corners_[i], corners_[i + 1]}, {normal, normal, normal}, materials});
+  }
+
+  void mesh(const MeshView& mesh) override {
+    out_.is3D = true;
+    const Frame& ctm = state_.ctm();
+    Frame inverse = ctm.inverse();
+    uint32_t materials = materialsOf();
+    for (size_t t = 0; t + 2 < mesh.triangles.size(); t += 3) {
+      Triangle3 triangle{.materials = materials};
+      bool finite = true;
+      for (size_t c = 0; c < 3; ++c) {
+        uint32_t i = mesh.triangles[t + c];
+        triangle.corners[c] = ctm.applyToPoint(mesh.positions[i]);
+        triangle.normals[c] = transformNormal(inverse, mesh.normals[i]);
+        finite = finite && isFinite(triangle.corners[c]) && isFinite(triangle.normals[c]);
+      }
+      if (finite) out_.triangles.push_back(triangle);
+    }
   }
 
   void line(Vector3 a, Vector3 b) override {
@@ -75,24 +93,23 @@ class Scene3DCollector final : public StateTrackingAPI {
     if (f.position.z != 0 || f.right.z != 0 || f.heading.z != 0) out_.is3D = true;
   }
 
-  uint32_t materialsOf(const Style& style) {
-    FaceMaterials m{kDefaultMaterial, kDefaultMaterial};
-    if (style.fill.a > 0) {
-      Color c{style.fill.r, style.fill.g, style.fill.b, 1};
-      m.front.ambient = m.front.diffuse = c;
-      m.back = m.front;
-    }
+  // The current style's materials (render/lighting.h faceMaterial), numbered.
+  uint32_t materialsOf() {
+    const Style& style = state_.style();
+    Color fill{style.fill.r, style.fill.g, style.fill.b, style.fill.a > 0 ? 1.0 : 0.0};  // drawn opaque
+    SurfaceMaterials m{faceMaterial(style.materials, MaterialFace::Front, fill),
+                       faceMaterial(style.materials, MaterialFace::Back, fill)};
     if (!out_.materials.empty() && out_.materials.back() == m) return static_cast<uint32_t>(out_.materials.size() - 1);
     auto [it, added] = index_.try_emplace(key(m), static_cast<uint32_t>(out_.materials.size()));
     if (added) out_.materials.push_back(m);
     return it->second;
   }
-  using Key = std::array<double, 26>;
-  static Key key(const FaceMaterials& m) {
+  using Key = std::array<double, 34>;
+  static Key key(const SurfaceMaterials& m) {
     Key k{};
     size_t i = 0;
     for (const Material* face : {&m.front, &m.back}) {
-      for (const Color* c : {&face->ambient, &face->diffuse, &face->specular})
+      for (const Color* c : {&face->ambient, &face->diffuse, &face->specular, &face->emission})
         for (double v : {c->r, c->g, c->b, c->a}) k[i++] = v;
       k[i++] = face->shininess;
     }
@@ -106,20 +123,6 @@ class Scene3DCollector final : public StateTrackingAPI {
 };
 
 }  // namespace
-
-std::vector<Light> defaultLights() {
-  Light key;
-  key.fromEye = true;
-  key.position = Vector3{-0.45, 0.6, 1}.normalized();
-  key.diffuse = {0.85, 0.85, 0.82, 1};
-  key.specular = {0.6, 0.6, 0.6, 1};
-  Light fill;
-  fill.fromEye = true;
-  fill.position = Vector3{0.8, -0.2, 0.5}.normalized();
-  fill.diffuse = {0.25, 0.26, 0.3, 1};
-  fill.specular = {0, 0, 0, 1};
-  return {key, fill};
-}
 
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
   Scene3D out;
@@ -135,7 +138,8 @@ Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) 
     add(out.bounds, s.b, any);
   }
   if (!any) out.bounds = {{1, 1, 1}, {-1, -1, -1}};  // empty
-  out.lights = defaultLights();
+  for (const std::optional<SceneLight>& light : sceneLights(shown.scene()))
+    if (light) out.lights.push_back(*light);
   return out;
 }
 

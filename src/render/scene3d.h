@@ -11,14 +11,15 @@
 // instances in place, render/in_place_instances.h):
 // - each polygon as a fan of triangles from its first corner (right for convex polygons), with
 //   the polygon's normal (Newell's method, right hand on the winding: the front face is the one
-//   whose corners turn counter-clockwise as seen) at every corner; its materials are the fill
-//   colour as ambient and diffuse colour when it has one (alpha above 0; drawn opaque), else
-//   kDefaultMaterial, on both faces. A polygon with a corner that is not finite, or with no area,
-//   is left out.
+//   whose corners turn counter-clockwise as seen) at every corner; each mesh (RenderAPI::mesh)
+//   as its triangles with their normals under the transform. Their materials are the style's
+//   (setMaterial), else the fill colour when it has one (drawn opaque), else OpenGL's default
+//   grey (render/lighting.h faceMaterial). A polygon or triangle with a corner that is not finite,
+//   or a polygon with no area, is left out. A mesh makes the scene 3D.
 // - each line as a segment in its stroke colour (unlit), when the stroke is visible.
 // - Circles, points, arcs, Béziers and images are 2D drawing: they are not part of a 3D view.
-// - Lights: kDefaultLights (a key light above left of the eye and a weaker fill light from the
-//   right, both moving with the eye) when the scene sets none.
+// - Lights: the scene's (setLight); when it sets none, the default lights of render/shading.h
+//   (a key light above left of the eye and a weaker fill light from the right, moving with it).
 #pragma once
 
 #include <array>
@@ -29,38 +30,17 @@
 #include "core/vector.h"
 #include "render/camera.h"
 #include "render/display_list.h"
+#include "render/lighting.h"
 #include "render/render_api.h"
 
 namespace deco {
 
-// OpenGL's material (glMaterial): colours times the lights' colours, Blinn-Phong highlights.
-struct Material {
-  Color ambient{0.8, 0.8, 0.8, 1}, diffuse{0.8, 0.8, 0.8, 1}, specular{0, 0, 0, 1};
-  double shininess = 0;  // 0..128
-  bool operator==(const Material&) const = default;
-};
-
-struct FaceMaterials {
+// The materials of a triangle's two sides (render/lighting.h faceMaterial: the style's own, or
+// the fill colour's fallback).
+struct SurfaceMaterials {
   Material front, back;
-  bool operator==(const FaceMaterials&) const = default;
+  bool operator==(const SurfaceMaterials&) const = default;
 };
-
-inline constexpr Material kDefaultMaterial{{0.75, 0.75, 0.75, 1}, {0.75, 0.75, 0.75, 1}, {0.25, 0.25, 0.25, 1}, 24};
-
-// OpenGL's light (glLight): directional (position is the direction towards the light) or a
-// point light; with `fromEye` the position is in the eye's frame (x right, y up, z towards the
-// viewer), so the light moves with the camera (a head light).
-struct Light {
-  bool directional = true;
-  Vector3 position{0, 0, 1};
-  Color ambient{0, 0, 0, 1}, diffuse{1, 1, 1, 1}, specular{1, 1, 1, 1};
-  bool fromEye = false;
-};
-
-// The ambient light of the whole scene (OpenGL's light model ambient).
-inline constexpr Color kSceneAmbient{0.2, 0.2, 0.2, 1};
-
-std::vector<Light> defaultLights();
 
 struct Triangle3 {
   std::array<Vector3, 3> corners, normals;
@@ -76,8 +56,8 @@ struct Scene3D {
   bool is3D = false;
   std::vector<Triangle3> triangles;
   std::vector<Segment3> segments;
-  std::vector<FaceMaterials> materials;
-  std::vector<Light> lights;  // never empty: defaultLights() when the scene sets none
+  std::vector<SurfaceMaterials> materials;
+  std::vector<SceneLight> lights;  // the scene's (render/lighting.h sceneLights); empty: none set
   Box3 bounds{};              // of what it draws; see cameraOf
 };
 
