@@ -71,7 +71,29 @@ TEST(Scene3D, PolygonsBecomeTrianglesWithTheirNormalAndFillColour) {
   EXPECT_EQ(s.triangles[0].normals[0], (Vector3{0, 0, 1}));
   EXPECT_EQ(s.materials[s.triangles[0].materials].front.diffuse, (Color{1, 0, 0, 1}));
   EXPECT_EQ(s.bounds.min, (Vector3{0, 0, 1}));
-  EXPECT_FALSE(s.lights.empty());
+  EXPECT_TRUE(s.lights.empty());  // none set: the default eye lights (render/shading.h)
+}
+
+TEST(Scene3D, MeshesLightsAndMaterialsComeThrough) {
+  Scene scene;
+  SceneRecorder r(scene);
+  Light sun;
+  sun.position = {1, 0, 0, 0};
+  r.light(0, sun);
+  Material gold;
+  gold.diffuse = {0.9, 0.7, 0.2, 1};
+  r.material(MaterialFace::Front, gold);
+  std::vector<Vector3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, normals(3, Vector3{0, 0, 1});
+  std::vector<uint32_t> triangles = {0, 1, 2};
+  r.mesh({positions, normals, triangles});  // flat in z = 0, yet a mesh: 3D
+  Scene3D s = collectScene3D(DisplayList(scene), {});
+  EXPECT_TRUE(s.is3D);
+  ASSERT_EQ(s.triangles.size(), 1u);
+  EXPECT_EQ(s.triangles[0].normals[2], (Vector3{0, 0, 1}));
+  EXPECT_EQ(s.materials[s.triangles[0].materials].front, gold);
+  EXPECT_EQ(s.materials[s.triangles[0].materials].back, Material{});  // no back material: OpenGL's default
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].where, (Vector3{1, 0, 0}));
 }
 
 // Two faces seen from the front: the left one turned towards the key light (above left of the
@@ -92,6 +114,35 @@ TEST(ShadedPng, IsLitFacesTowardsTheLightAreBrighter) {
   EXPECT_EQ(right.a, 1);
   EXPECT_GT(brightness(left), brightness(right) + 0.3);
   EXPECT_EQ(image.at(100, 100).a, 0);  // the gap between them: the transparent background
+}
+
+TEST(ShadedPng, TheScenesLightReplacesTheDefaultOnes) {
+  Scene scene = twoFaces();
+  SceneRecorder r(scene);
+  Light right;
+  right.position = {1, 0, 0.3, 0};  // from +x: the right face's side
+  r.light(0, right);
+  Image image = png(scene, front(200));
+  EXPECT_GT(brightness(image.at(150, 100)), brightness(image.at(50, 100)) + 0.3);
+}
+
+TEST(ShadedPng, TheSideSeenTakesItsMaterial) {
+  Scene scene;
+  SceneRecorder r(scene);
+  Material red, green;
+  red.ambient = red.diffuse = {1, 0, 0, 1};
+  green.ambient = green.diffuse = {0, 1, 0, 1};
+  r.material(MaterialFace::Front, red);
+  r.material(MaterialFace::Back, green);
+  quad(r, {-1, -1, 0.2}, {-1, 1, 0.2}, {1, 1, 0}, {1, -1, 0});  // clockwise seen from +z: its back
+  Image back = png(scene, front(100));
+  EXPECT_GT(back.at(50, 50).g, 0.3);
+  EXPECT_LT(back.at(50, 50).r, 0.1);
+  OutputOptions behind = front(100);
+  behind.view.azimuth = 180;  // from -z: its front
+  Image frontSide = png(scene, behind);
+  EXPECT_GT(frontSide.at(50, 50).r, 0.3);
+  EXPECT_LT(frontSide.at(50, 50).g, 0.1);
 }
 
 // A red square behind a blue one, the red drawn last.
