@@ -77,9 +77,7 @@ TEST(Scene3D, PolygonsBecomeTrianglesWithTheirNormalAndFillColour) {
 TEST(Scene3D, MeshesLightsAndMaterialsComeThrough) {
   Scene scene;
   SceneRecorder r(scene);
-  Light sun;
-  sun.position = {1, 0, 0, 0};
-  r.light(0, sun);
+  r.light(0, Light{.position = {1, 0, 0, 0}});  // from +x
   Material gold;
   gold.diffuse = {0.9, 0.7, 0.2, 1};
   r.material(MaterialFace::Front, gold);
