@@ -64,35 +64,17 @@ class Scene3DCollector final : public StateTrackingAPI {
   void line(Vector3 a, Vector3 b) override {
     Vector3 p = state_.ctm().applyToPoint(a), q = state_.ctm().applyToPoint(b);
     if (!isFinite(p) || !isFinite(q)) return;
-    note(p);
-    note(q);
     const Style& style = state_.style();
     if (style.stroke.a > 0 && style.lineWidth > 0) out_.segments.push_back({p, q, style.stroke});
-  }
-
-  void point(Vector3 p) override { note(state_.ctm().applyToPoint(p)); }
-  void circle(Vector3 center, double) override {
-    note(state_.ctm().applyToPoint(center));
-    notePlane();
-  }
-  void arc(double, double) override { notePlane(); }
-  void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double, double) override {
-    for (Vector3 p : {p0, p1, p2, p3}) note(state_.ctm().applyToPoint(p));
   }
 
   void drawInstance(const std::string& id) override { instances_.draw(id, state_, *this); }
 
  private:
-  // A point drawn: off the z = 0 plane, the scene is 3D.
+  // A surface's corner: off the z = 0 plane, the scene is 3D.
   void note(Vector3 p) {
     if (p.z != 0 && std::isfinite(p.z)) out_.is3D = true;
   }
-  // The local xy plane, drawn in: tilted or lifted off z = 0, the scene is 3D.
-  void notePlane() {
-    const Frame& f = state_.ctm();
-    if (f.position.z != 0 || f.right.z != 0 || f.heading.z != 0) out_.is3D = true;
-  }
-
   // The current style's materials (render/lighting.h faceMaterial), numbered.
   uint32_t materialsOf() {
     const Style& style = state_.style();

@@ -2,11 +2,13 @@
 // SVG and PDF (render/projected_target.h) draw it: triangles with normals and front and back
 // materials, line segments, the lights, and the box the camera (render/camera.h) fits.
 //
-// Which scenes are 3D: a scene is drawn in 3D when any primitive it shows has a corner off the
-// z = 0 plane in scene coordinates (current transform × point; a circle or arc whose plane is
-// not z = 0), or the scriptal gave Engine.setSceneBBox a z range (six arguments, minz < maxz).
-// Every other scene is 2D and goes to the 2D targets as before.
-//
+// Which scenes are 3D: a scene is drawn in 3D when it has a surface off the z = 0 plane (a
+// polygon with a corner at z ≠ 0 in scene coordinates: current transform × point), or any mesh
+// (RenderAPI::mesh), or when the scriptal gave Engine.setSceneBBox a z range (six arguments,
+// minz < maxz). Lines, circles and the other outlines do not make a scene 3D by themselves (a 2D
+// drawing may lift a line off the plane; its z is projected away): a scene of lines only is drawn
+// in 3D when its setSceneBBox has a z range. Every other scene is 2D and goes to the 2D targets
+// as before.
 // What a 3D scene draws (from the DisplayList, in its order, handles only with `handles`;
 // instances in place, render/in_place_instances.h):
 // - each polygon as a fan of triangles from its first corner (right for convex polygons), with

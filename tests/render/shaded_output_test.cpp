@@ -32,23 +32,26 @@ Image png(const Scene& scene, const OutputOptions& options) {
 
 double brightness(const Rgba& p) { return p.r + p.g + p.b; }
 
-TEST(Scene3D, AScenePlanarInZIs2DAndOneOffItIs3D) {
+TEST(Scene3D, ASurfaceOffThePlaneMakesIt3DALineDoesNot) {
   Scene flat;
   SceneRecorder r(flat);
   quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  r.line({0, 0, 0}, {0, 0, 0.5});  // a 2D drawing may lift a line: projected away
+  r.pushMatrix();
+  r.multMatrix(Frame::rotation(30, {1, 0, 0}));
+  r.circle({0, 0, 0}, 1);
+  r.popMatrix();
   EXPECT_FALSE(collectScene3D(DisplayList(flat), {}).is3D);
-  r.line({0, 0, 0}, {0, 0, 0.5});
+  r.polygon(std::vector<Vector3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.25}});
   EXPECT_TRUE(collectScene3D(DisplayList(flat), {}).is3D);
 
-  Scene tilted;
-  SceneRecorder t(tilted);
-  t.multMatrix(Frame::rotation(30, {1, 0, 0}));
-  t.circle({0, 0, 0}, 1);
-  EXPECT_TRUE(collectScene3D(DisplayList(tilted), {}).is3D);
-
   Scene boxed;
+  SceneRecorder b(boxed);
+  b.line({0, 0, 0}, {0, 0, 1});
   boxed.sceneBBox = SceneBBox{{0, 0, -1}, {1, 1, 1}};
-  EXPECT_TRUE(collectScene3D(DisplayList(boxed), {}).is3D);
+  Scene3D lines = collectScene3D(DisplayList(boxed), {});
+  EXPECT_TRUE(lines.is3D);
+  EXPECT_EQ(lines.segments.size(), 1u);
 }
 
 TEST(Scene3D, A2DSceneGoesToThe2DTargetsUnchanged) {
