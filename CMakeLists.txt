@@ -46,7 +46,7 @@ install(TARGETS deco RUNTIME DESTINATION bin)
 install(FILES include/deco/environment.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h src/core/module_id.h src/core/variant.h
         src/core/menu_item.h src/core/gui_event.h DESTINATION include/deco/core)
-install(FILES src/render/render_api.h src/render/render_state.h src/render/state_tracking_api.h
+install(FILES src/render/render_api.h src/render/render_state.h src/render/state_tracking_api.h src/render/color.h src/render/lighting.h
         DESTINATION include/deco/render)
 
 if(DECO_BUILD_TESTS)
