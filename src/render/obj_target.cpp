@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <unordered_map>
 #include <vector>
 
 #include "core/shortest_number.h"
 #include "render/display_list.h"
+#include "render/in_place_instances.h"
 #include "render/normals.h"
 #include "render/state_tracking_api.h"
 
@@ -86,6 +86,8 @@ class ObjCollector final : public StateTrackingAPI {
     faces_.push_back(std::move(face));
   }
 
+  void drawInstance(const std::string& id) override { instances_.draw(id, state_, *this); }
+
   // Each triangle a face with its corners' normals; a triangle with a corner that is not finite,
   // or with two corners merged, is none.
   void mesh(const MeshView& mesh) override {
@@ -113,27 +115,6 @@ class ObjCollector final : public StateTrackingAPI {
     materialsSet_ = materialsSet_ || m.has_value();
   }
 
-  // As the 2D targets: the definition from the caller's transform; the caller's state is kept;
-  // an instance drawn from inside itself, or one not in the library, draws nothing.
-  void drawInstance(const std::string& id) override {
-    auto definition = instances_.find(id);
-    if (definition == instances_.end() || drawing_.count(id)) return;
-    RenderState saved = state_;
-    RenderState inner;
-    inner.multMatrix(state_.ctm());
-    state_ = inner;
-    drawing_.insert(id);
-    try {
-      replay(definition->second, *this);
-    } catch (...) {
-      drawing_.erase(id);
-      state_ = saved;
-      throw;
-    }
-    drawing_.erase(id);
-    state_ = saved;
-  }
-
   const PointTable& vertices() const { return vertices_; }
   const PointTable& normals() const { return normalTable_; }
   const std::vector<Face>& faces() const { return faces_; }
@@ -150,9 +131,8 @@ class ObjCollector final : public StateTrackingAPI {
     return static_cast<uint32_t>(materials_.size() - 1);
   }
 
-  const std::map<std::string, CommandList>& instances_;
+  InPlaceInstances instances_;
   bool normals_;
-  std::set<std::string> drawing_;
   PointTable vertices_, normalTable_;
   std::vector<Face> faces_;
   std::vector<Material> materials_;

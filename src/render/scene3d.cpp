@@ -1,0 +1,142 @@
+#include "render/scene3d.h"
+
+#include <cmath>
+#include <map>
+
+#include "render/in_place_instances.h"
+#include "render/normals.h"
+#include "render/state_tracking_api.h"
+
+namespace deco {
+namespace {
+
+
+void add(Box3& box, Vector3 p, bool& any) {
+  if (!any) {
+    box = {p, p};
+    any = true;
+    return;
+  }
+  box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+  box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+}
+
+// The RenderAPI that collects a Scene3D from the DisplayList's calls.
+class Scene3DCollector final : public StateTrackingAPI {
+ public:
+  Scene3DCollector(const Scene& scene, Scene3D& out) : instances_(scene.instances), out_(out) {}
+
+  void polygon(std::span<const Vector3> points) override {
+    corners_.clear();
+    for (Vector3 p : points) {
+      Vector3 q = state_.ctm().applyToPoint(p);
+      if (!isFinite(q)) return;
+      note(q);
+      corners_.push_back(q);
+    }
+    if (corners_.size() < 3) return;
+    Vector3 normal = newellNormal(corners_);
+    double length = normal.length();
+    if (!(length > 0) || !std::isfinite(length)) return;
+    normal = normal / length;
+    uint32_t materials = materialsOf();
+    for (size_t i = 1; i + 1 < corners_.size(); ++i)
+      out_.triangles.push_back({{corners_[0], corners_[i], corners_[i + 1]}, {normal, normal, normal}, materials});
+  }
+
+  void mesh(const MeshView& mesh) override {
+    out_.is3D = true;
+    const Frame& ctm = state_.ctm();
+    Frame inverse = ctm.inverse();
+    uint32_t materials = materialsOf();
+    for (size_t t = 0; t + 2 < mesh.triangles.size(); t += 3) {
+      Triangle3 triangle{.materials = materials};
+      bool finite = true;
+      for (size_t c = 0; c < 3; ++c) {
+        uint32_t i = mesh.triangles[t + c];
+        triangle.corners[c] = ctm.applyToPoint(mesh.positions[i]);
+        triangle.normals[c] = transformNormal(inverse, mesh.normals[i]);
+        finite = finite && isFinite(triangle.corners[c]) && isFinite(triangle.normals[c]);
+      }
+      if (finite) out_.triangles.push_back(triangle);
+    }
+  }
+
+  void line(Vector3 a, Vector3 b) override {
+    Vector3 p = state_.ctm().applyToPoint(a), q = state_.ctm().applyToPoint(b);
+    if (!isFinite(p) || !isFinite(q)) return;
+    const Style& style = state_.style();
+    if (style.stroke.a > 0 && style.lineWidth > 0) out_.segments.push_back({p, q, style.stroke});
+  }
+
+  void drawInstance(const std::string& id) override { instances_.draw(id, state_, *this); }
+
+ private:
+  // A surface's corner: off the z = 0 plane, the scene is 3D.
+  void note(Vector3 p) {
+    if (p.z != 0 && std::isfinite(p.z)) out_.is3D = true;
+  }
+  // The current style's materials (render/lighting.h faceMaterial), numbered.
+  uint32_t materialsOf() {
+    const Style& style = state_.style();
+    Color fill{style.fill.r, style.fill.g, style.fill.b, style.fill.a > 0 ? 1.0 : 0.0};  // drawn opaque
+    SurfaceMaterials m{faceMaterial(style.materials, MaterialFace::Front, fill),
+                       faceMaterial(style.materials, MaterialFace::Back, fill)};
+    if (!out_.materials.empty() && out_.materials.back() == m) return static_cast<uint32_t>(out_.materials.size() - 1);
+    auto [it, added] = index_.try_emplace(key(m), static_cast<uint32_t>(out_.materials.size()));
+    if (added) out_.materials.push_back(m);
+    return it->second;
+  }
+  using Key = std::array<double, 34>;
+  static Key key(const SurfaceMaterials& m) {
+    Key k{};
+    size_t i = 0;
+    for (const Material* face : {&m.front, &m.back}) {
+      for (const Color* c : {&face->ambient, &face->diffuse, &face->specular, &face->emission})
+        for (double v : {c->r, c->g, c->b, c->a}) k[i++] = v;
+      k[i++] = face->shininess;
+    }
+    return k;
+  }
+
+  InPlaceInstances instances_;
+  Scene3D& out_;
+  std::vector<Vector3> corners_;
+  std::map<Key, uint32_t> index_;
+};
+
+}  // namespace
+
+Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
+  Scene3D out;
+  Scene3DCollector collector(shown.scene(), out);
+  shown.draw(collector, options);
+  const std::optional<SceneBBox>& box = shown.scene().sceneBBox;
+  if (box && box->min.z < box->max.z) out.is3D = true;
+  bool any = false;
+  for (const Triangle3& t : out.triangles)
+    for (Vector3 p : t.corners) add(out.bounds, p, any);
+  for (const Segment3& s : out.segments) {
+    add(out.bounds, s.a, any);
+    add(out.bounds, s.b, any);
+  }
+  if (!any) out.bounds = {{1, 1, 1}, {-1, -1, -1}};  // empty
+  for (const std::optional<SceneLight>& light : sceneLights(shown.scene()))
+    if (light) out.lights.push_back(*light);
+  return out;
+}
+
+Camera cameraOf(const Scene3D& scene, const Scene& recorded, const OutputOptions& options) {
+  const std::optional<SceneBBox>& box = recorded.sceneBBox;
+  if (box && box->min.z < box->max.z) return Camera({box->min, box->max}, options.view, options);
+  return Camera(scene.bounds, options.view, options, [&scene](const std::function<void(Vector3)>& see) {
+    for (const Triangle3& t : scene.triangles)
+      for (Vector3 p : t.corners) see(p);
+    for (const Segment3& s : scene.segments) {
+      see(s.a);
+      see(s.b);
+    }
+  });
+}
+
+}  // namespace deco

@@ -1,0 +1,74 @@
+// Scene3D: what a Scene shows in 3D, as the shaded PNG (render/gl_target.h) and the projected
+// SVG and PDF (render/projected_target.h) draw it: triangles with normals and front and back
+// materials, line segments, the lights, and the box the camera (render/camera.h) fits.
+//
+// Which scenes are 3D: a scene is drawn in 3D when it has a surface off the z = 0 plane (a
+// polygon with a corner at z ≠ 0 in scene coordinates: current transform × point), or any mesh
+// (RenderAPI::mesh), or when the scriptal gave Engine.setSceneBBox a z range (six arguments,
+// minz < maxz). Lines, circles and the other outlines do not make a scene 3D by themselves (a 2D
+// drawing may lift a line off the plane; its z is projected away): a scene of lines only is drawn
+// in 3D when its setSceneBBox has a z range. Every other scene is 2D and goes to the 2D targets
+// as before.
+// What a 3D scene draws (from the DisplayList, in its order, handles only with `handles`;
+// instances in place, render/in_place_instances.h):
+// - each polygon as a fan of triangles from its first corner (right for convex polygons), with
+//   the polygon's normal (Newell's method, right hand on the winding: the front face is the one
+//   whose corners turn counter-clockwise as seen) at every corner; each mesh (RenderAPI::mesh)
+//   as its triangles with their normals under the transform. Their materials are the style's
+//   (setMaterial), else the fill colour when it has one (drawn opaque), else OpenGL's default
+//   grey (render/lighting.h faceMaterial). A polygon or triangle with a corner that is not finite,
+//   or a polygon with no area, is left out. A mesh makes the scene 3D.
+// - each line as a segment in its stroke colour (unlit), when the stroke is visible.
+// - Circles, points, arcs, Béziers and images are 2D drawing: they are not part of a 3D view.
+// - Lights: the scene's (setLight); when it sets none, the default lights of render/shading.h
+//   (a key light above left of the eye and a weaker fill light from the right, moving with it).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vector.h"
+#include "render/camera.h"
+#include "render/display_list.h"
+#include "render/lighting.h"
+#include "render/render_api.h"
+
+namespace deco {
+
+// The materials of a triangle's two sides (render/lighting.h faceMaterial: the style's own, or
+// the fill colour's fallback).
+struct SurfaceMaterials {
+  Material front, back;
+  bool operator==(const SurfaceMaterials&) const = default;
+};
+
+struct Triangle3 {
+  std::array<Vector3, 3> corners, normals;
+  uint32_t materials = 0;  // index into Scene3D::materials
+};
+
+struct Segment3 {
+  Vector3 a, b;
+  Color color;
+};
+
+struct Scene3D {
+  bool is3D = false;
+  std::vector<Triangle3> triangles;
+  std::vector<Segment3> segments;
+  std::vector<SurfaceMaterials> materials;
+  std::vector<SceneLight> lights;  // the scene's (render/lighting.h sceneLights); empty: none set
+  Box3 bounds{};              // of what it draws; see cameraOf
+};
+
+// Throws CommandStreamError for a malformed scene.
+Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options);
+
+// The camera of `scene` (render/camera.h) with options.view: about the scene's sceneBBox, fitting
+// its corners, when it has a z range; else about the drawn geometry's bounds, fitting every corner
+// drawn (a flat sceneBBox frames 2D pictures and does not count in 3D).
+Camera cameraOf(const Scene3D& scene, const Scene& recorded, const OutputOptions& options);
+
+}  // namespace deco
