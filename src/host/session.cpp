@@ -145,10 +145,10 @@ void Session::runStep(bool recorded) {
     running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
   }
+  if (options_.afterStep) options_.afterStep(stepCount(), front_);  // every step, the idle ones too
   if (!recorded) return;
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
   ++recording_.events.back().steps;
-  if (options_.afterStep) options_.afterStep(stepCount(), front_);
 }
 
 size_t Session::timelineSize() const { return model_ ? model_->runner.timelineSize() : 0; }

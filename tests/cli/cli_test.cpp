@@ -505,9 +505,11 @@ TEST_F(Cli, FramesCombineWithEvents) {
   fs::create_directories(work() / "frames");
   CliRun r = deco("run brush.js --events events.json --frames frames/f%d.svg -o out.svg");
   ASSERT_EQ(r.exitCode, 0) << r.err;
+  // One image a step: the idle step before the first stroke (Session::kIdleSteps), then the
+  // file's three.
   EXPECT_EQ(files(), (std::vector<std::string>{"brush.js", "events.json", "frames/f1.svg", "frames/f2.svg",
-                                               "frames/f3.svg", "out.svg"}));
-  EXPECT_EQ(read("frames/f3.svg"), read("out.svg"));
+                                               "frames/f3.svg", "frames/f4.svg", "out.svg"}));
+  EXPECT_EQ(read("frames/f4.svg"), read("out.svg"));
 }
 
 TEST_F(Cli, EventsErrorsNameTheEventAndTheField) {
