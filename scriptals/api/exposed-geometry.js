@@ -13,7 +13,12 @@
 //   deco run scriptals/api/exposed-geometry.js --y-down -o blob.png
 
 var shape = null
-function setShape(geometry) { shape = geometry }      // called by the host with the clicked shape
+// Called by the host with the clicked shape; at the start of a stroke it hands the path being
+// started instead, a point, which has no outline to grow from: that keeps the shape.
+function setShape(geometry) {
+  var box = geometry === null ? null : geometry.getValue(kGetBoundingBox)
+  if (box !== null && box[1].x > box[0].x && box[1].y > box[0].y) shape = geometry
+}
 Engine.exposeGeometry("Shape to fill", "setShape")
 
 var kHairs = 72, kSegments = 7

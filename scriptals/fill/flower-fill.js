@@ -37,10 +37,14 @@ var boundaryBox = null
 Engine.addEnvironment("Collision")
 Engine.exposeGeometry("Boundary", "setFillBoundary")
 
+// At the start of a stroke the host hands the path being started, a point: no shape to fill, so
+// the boundary stays what it was.
 function setFillBoundary(geometry) {
   if (!geometry) throw new Error("flower-fill.js needs a closed shape: deco run flower-fill.js --boundary shape.svg")
+  var box = geometry.getValue(kGetBoundingBox)
+  if (!(box[1].x > box[0].x && box[1].y > box[0].y)) return
   boundary = geometry
-  boundaryBox = geometry.getValue(kGetBoundingBox)
+  boundaryBox = box
   EnvironmentCollision.addObstacle(geometry, kDontRenderGeometry, "boundary")
   Engine.setSceneBBox(boundaryBox[0].x, boundaryBox[1].x, boundaryBox[0].y, boundaryBox[1].y)
 }
