@@ -33,7 +33,7 @@ class Axis {
         heading1_(unitOr(f1.heading, {0, 1, 0})), heading2_(unitOr(f2.heading, heading1_)),
         up1_(unitOr(f1.up, {0, 0, 1})), up2_(unitOr(f2.up, up1_)),
         right1_(unitOr(f1.right, {1, 0, 0})), right2_(unitOr(f2.right, right1_)),
-        size1_(f1.right.length(), f1.up.length()), size2_(f2.right.length(), f2.up.length()) {
+        size1_{f1.right.length(), f1.up.length()}, size2_{f2.right.length(), f2.up.length()} {
     lengths_.push_back(0);
     Vector3 last = bezier_[0];
     for (int i = 1; i <= kChords; ++i) {
