@@ -79,6 +79,26 @@ TEST_F(GenCylinderScript, LightsAndMaterialsAreRecorded) {
             (std::vector<double>{7, -0.0, 1, -0.0, 0}));
 }
 
+// The colours arrive as given, as [r, g, b] arrays and as vectors (arrays were read as objects
+// with no x, y, z and came out black: every lit picture was black).
+TEST_F(GenCylinderScript, LightAndMaterialColoursArriveAsGiven) {
+  drawOnce("var l = new Light(); l.setDiffuse([1, 0.5, 0.25]); l.setAmbient(new Vector3(0.1, 0.2, 0.3)); api.setLight(0, l);\n"
+           "var m = new Material(); m.setDiffuse([1, 0, 0]); m.setAmbient(new Vector3(0, 0.5, 0)); m.setSpecular([0.25, 0.25, 0.25, 0.5]);\n"
+           "api.setMaterial(kFront, m);");
+  const auto& d = scene_.frame.data;
+  size_t light = 0, material = 0;
+  while (static_cast<Op>(static_cast<int>(d[light])) != Op::Light) light += commandLength(d, light);
+  while (static_cast<Op>(static_cast<int>(d[material])) != Op::Material) material += commandLength(d, material);
+  auto operands = [&](size_t at, size_t from, size_t n) {
+    return std::vector<double>(d.begin() + static_cast<long>(at + 1 + from), d.begin() + static_cast<long>(at + 1 + from + n));
+  };
+  EXPECT_EQ(operands(light, 5, 3), (std::vector<double>{0.1, 0.2, 0.3}));   // ambient
+  EXPECT_EQ(operands(light, 8, 3), (std::vector<double>{1, 0.5, 0.25}));    // diffuse
+  EXPECT_EQ(operands(material, 2, 4), (std::vector<double>{0, 0.5, 0, 1}));  // ambient
+  EXPECT_EQ(operands(material, 6, 4), (std::vector<double>{1, 0, 0, 1}));    // diffuse
+  EXPECT_EQ(operands(material, 10, 4), (std::vector<double>{0.25, 0.25, 0.25, 0.5}));  // specular
+}
+
 TEST_F(GenCylinderScript, ALightIndexBeyondTheLastIsAnError) {
   EXPECT_EQ(errorOf("RenderAPI.setLight(8, new Light())"),
             "RangeError: RenderAPI.setLight: light index 8 is out of range (0 to 7)");

@@ -158,8 +158,9 @@
 
   function rgb(method, v, fallback) {
     if (v === undefined) return fallback;
-    var c = isObject(v) ? [num(v.x), num(v.y), num(v.z), v.w === undefined ? 1 : +v.w]
-                        : Array.isArray(v) ? [num(v[0]), num(v[1]), num(v[2]), v[3] === undefined ? 1 : +v[3]] : null;
+    // An array is an object too: it is tested first.
+    var c = Array.isArray(v) ? [num(v[0]), num(v[1]), num(v[2]), v[3] === undefined ? 1 : +v[3]]
+          : isObject(v) ? [num(v.x), num(v.y), num(v.z), v.w === undefined ? 1 : +v.w] : null;
     if (c === null) throw new TypeError(method + " takes a colour as a vector (x, y, z[, w]) or an array [r, g, b[, a]]");
     return finite(method, c);
   }
