@@ -146,11 +146,9 @@ JSValueRef ScriptEnvironmentHost::toJS(const Variant& value) {
   }
   if (std::holds_alternative<GeometryRef>(v))
     throw EnvironmentError("an environment returned a Geometry, which this build cannot hand to the scriptal yet");
-  const Args& items = std::get<Args>(v);
-  std::vector<JSValueRef> values;
-  values.reserve(items.size());
-  for (const Variant& item : items) values.push_back(toJS(item));
-  return JSObjectMakeArray(ctx, values.size(), values.data(), nullptr);
+  js::ArrayBuilder values(ctx);
+  for (const Variant& item : std::get<Args>(v)) values.push(toJS(item));
+  return values.array();
 }
 
 JSValueRef ScriptEnvironmentHost::answer(const Args& result) {
@@ -182,9 +180,13 @@ Variant ScriptEnvironmentHost::call(const Callback& callback, const Args& args) 
   JSValueRef method = js::property(ctx, object, callback.method.c_str());
   if (!JSValueIsObject(ctx, method) || !JSObjectIsFunction(ctx, JSValueToObject(ctx, method, nullptr)))
     throw EnvironmentError("callback " + callback.method + ": the object has no method " + callback.method);
+  js::ArrayBuilder rooted(ctx);  // keeps the arguments alive while the later ones are made
   std::vector<JSValueRef> values;
   values.reserve(args.size());
-  for (const Variant& a : args) values.push_back(toJS(a));
+  for (const Variant& a : args) {
+    values.push_back(toJS(a));
+    rooted.push(values.back());
+  }
   JSValueRef r = rt_.callMethod(JSValueToObject(ctx, method, nullptr), object, values);
   return fromJS(r);
 }

@@ -67,9 +67,10 @@ DECO_NATIVE(addEnvironment) {
       LoadedEnvironment loaded = loadEnvironment(name, objectName, rt.environmentHost(), path, builtinEnvironments());
       Environment& env = *loaded.environment;
       size_t index = rt.engine().addEnvironment(std::move(loaded.environment), std::move(loaded.library), processEvents);
-      std::vector<JSValueRef> items{JSValueMakeNumber(ctx, static_cast<double>(index))};
-      for (const auto& method : env.methods()) items.push_back(js::makeString(ctx, method.first));
-      return JSObjectMakeArray(ctx, items.size(), items.data(), nullptr);
+      js::ArrayBuilder items(ctx);
+      items.push(JSValueMakeNumber(ctx, static_cast<double>(index)));
+      for (const auto& method : env.methods()) items.push(js::makeString(ctx, method.first));
+      return static_cast<JSValueRef>(items.array());
     } catch (const EnvironmentError& e) {
       throw EnvironmentError(std::string("Engine.addEnvironment: ") + e.what());
     }
@@ -129,7 +130,7 @@ DECO_NATIVE(environmentMenu) {
   return guarded(ctx, self, exception, [&] {
     Call c = begin(ctx, self, argc, argv);
     return named(c.env, "getMenu", [&] {
-      std::vector<JSValueRef> items;
+      js::ArrayBuilder items(ctx);
       for (const MenuItem& item : c.env.menu()) {
         JSObjectRef o = JSObjectMake(ctx, nullptr, nullptr);
         js::setProperty(ctx, o, "type", js::makeString(ctx, menuItemTypeName(item.type)));
@@ -140,13 +141,13 @@ DECO_NATIVE(environmentMenu) {
         js::setProperty(ctx, o, "min", c.host.toJS(item.minimum));
         js::setProperty(ctx, o, "max", c.host.toJS(item.maximum));
         js::setProperty(ctx, o, "step", c.host.toJS(item.step));
-        std::vector<JSValueRef> choices;
-        for (const std::string& choice : item.choices) choices.push_back(js::makeString(ctx, choice));
-        js::setProperty(ctx, o, "choices", JSObjectMakeArray(ctx, choices.size(), choices.data(), nullptr));
+        js::ArrayBuilder choices(ctx);
+        for (const std::string& choice : item.choices) choices.push(js::makeString(ctx, choice));
+        js::setProperty(ctx, o, "choices", choices.array());
         js::setProperty(ctx, o, "precision", JSValueMakeNumber(ctx, item.precision));
-        items.push_back(o);
+        items.push(o);
       }
-      return static_cast<JSValueRef>(JSObjectMakeArray(ctx, items.size(), items.data(), nullptr));
+      return static_cast<JSValueRef>(items.array());
     });
   });
 }

@@ -42,6 +42,23 @@ class Protected {
   JSValueRef v_ = nullptr;
 };
 
+// A JS array filled one value at a time, each value rooted by the array the moment it is added.
+// Build every array of made values (strings, objects) this way, never from a std::vector of
+// them: JavaScriptCore scans the stack for live values, not a vector's heap storage, so a
+// collection triggered while the later values are made frees the earlier ones.
+class ArrayBuilder {
+ public:
+  explicit ArrayBuilder(JSContextRef ctx) : ctx_(ctx), array_(JSObjectMakeArray(ctx, 0, nullptr, nullptr)) {}
+  void push(JSValueRef v) { JSObjectSetPropertyAtIndex(ctx_, array_, size_++, v, nullptr); }
+  unsigned size() const { return size_; }
+  JSObjectRef array() const { return array_; }
+
+ private:
+  JSContextRef ctx_;
+  JSObjectRef array_;
+  unsigned size_ = 0;
+};
+
 std::string toString(JSContextRef ctx, JSValueRef v);
 // The same, cut to at most maxBytes of UTF-8, with "… (N more characters)" in place of the
 // rest (a long string is never copied out whole).

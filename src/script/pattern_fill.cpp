@@ -13,13 +13,13 @@ void enterPatternFill(ScriptRuntime& runtime, const PatternFillArea& area, std::
     for (double v : values) items.push_back(JSValueMakeNumber(ctx, v));
     return JSObjectMakeArray(ctx, items.size(), items.data(), nullptr);
   };
-  std::vector<JSValueRef> paths;
-  for (const auto& p : area.selectedPaths) paths.push_back(js::makeString(ctx, std::filesystem::absolute(p).string()));
+  js::ArrayBuilder paths(ctx);
+  for (const auto& p : area.selectedPaths) paths.push(js::makeString(ctx, std::filesystem::absolute(p).string()));
   JSValueRef args[] = {
       numbers({double(area.width), double(area.height), area.originX, area.originY, area.foreground.r,
                area.foreground.g, area.foreground.b}),
       numbers({double(id), double(width), double(height)}),
-      JSObjectMakeArray(ctx, paths.size(), paths.data(), nullptr)};
+      paths.array()};
   JSValueRef enter = js::property(ctx, JSContextGetGlobalObject(ctx), "__decoEnterPatternFill");
   runtime.callMethod(JSValueToObject(ctx, enter, nullptr), nullptr, args);
 }

@@ -38,6 +38,21 @@ TEST_F(EnvironmentScript, LoadsOneLibraryTwiceUnderTwoObjectNames) {
   EXPECT_EQ(count(Op::Line), 3u) << "drawing into the environment left the render target alone";
 }
 
+// An answer's strings and objects are made one after the other before the array that holds them;
+// each must be rooted as it is made, or a collection in between frees the earlier ones (JSC
+// scans the stack, not a C++ vector's heap storage).
+TEST_F(EnvironmentScript, ALargeAnswerSurvivesTheCollectionsMadeWhileItIsBuilt) {
+  run("Engine.addEnvironment('Echo');\n"
+      "var sent = [];\n"
+      "for (var i = 0; i < 200000; i++) sent.push(i % 2 ? 'text ' + i : [i, 'inner ' + i]);\n"
+      "var got = EnvironmentEcho.echo(sent);\n"
+      "var bad = -1;\n"
+      "for (var i = 0; i < sent.length && bad < 0; i++)\n"
+      "  if (i % 2 ? got[i] !== sent[i] : (got[i][0] !== i || got[i][1] !== sent[i][1])) bad = i;\n");
+  EXPECT_EQ(number("got.length"), 200000);
+  EXPECT_EQ(number("bad"), -1) << eval("bad < 0 ? '' : String(got[bad])");
+}
+
 TEST_F(EnvironmentScript, TheModulesFrameIsAppliedAndTheEnvironmentKnowsTheModule) {
   run("Engine.addEnvironment('Echo');\n"
       "function M() { this.frame = new Frame2(); this.frame.setPosition(new Vector3(3, 4, 0)); }\n"
