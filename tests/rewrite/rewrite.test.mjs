@@ -191,6 +191,21 @@ test("nested compound a[i()] += (b[j()] -= 1)", () => {
     return [a.join("|"), b.join("|"), ic, jc, r].join();`), "10|24,4|6,1,1,24");
 });
 
+test("a compound assignment through temporaries after a line without a semicolon (ASI)", () => {
+  // Listing 4's Comp: `f[0] = new Face(...)` then `this.pos.x += ...` on the next line. The
+  // rewritten statement must not start with "(", or the line before would call its value.
+  const code = `
+    function Face(n) { this.n = n }
+    var o = {pos: {x: 1}}, f = [], k = 1
+    f[0] = new Face(1)
+    o.pos.x += 2
+    f[1] = new Face(2)
+    f[k++] -= 1
+    return [o.pos.x, f[0].n, f[1], k].join()`;
+  assert.equal(run(code), "3,1,NaN,2");
+  assert.doesNotMatch(rewrite(code).code, /\)\s*\n\s*\(/);
+});
+
 test("value of a compound expression", () => {
   same("var x = 2, y = 3; var z = (x += y); return [x, z].join();");
   same("var o = {p: 1}; var z = (o.p *= 7); return [o.p, z].join();");

@@ -88,6 +88,7 @@ function decoRewrite(source, fileName) {
   var STOP = "__decoTopLevelReturn";
   var fnDepth = 0;      // number of enclosing functions of the node being walked
   var topReturns = 0;   // top-level returns rewritten so far
+  var statementExpression = null;   // the expression of the innermost expression statement
   var OTHER_WS = /[\s\uFEFF]/;
 
   // ---- output pieces (in source order) -------------------------------------------------------
@@ -246,6 +247,9 @@ function decoRewrite(source, fileName) {
       case "UnaryExpression":
         if (node.operator === "-" && !isNumLit(node.argument)) { neg(node); return; }
         break;
+      case "ExpressionStatement":
+        statementExpression = node.expression;
+        break;
       case "AssignmentExpression": {
         var cm = CMP[node.operator];
         if (cm !== undefined) { compound(node, cm); return; }
@@ -344,6 +348,9 @@ function decoRewrite(source, fileName) {
       ins(")", at);
       return;
     }
+    // A whole expression statement needs no parentheses around the sequence, and must not
+    // start with one: after a line without a semicolon, "(" would call the line before.
+    var bare = node === statementExpression;
     var iife = scope === null, outer = scope, save = 0;
     if (iife) {
       scope = newScope();
@@ -353,7 +360,7 @@ function decoRewrite(source, fileName) {
     } else save = scope.n;
     var tO = isSuper ? "super" : alloc();
     var tK = comp ? alloc() : "";
-    ins("(", at);
+    if (!bare) ins("(", at);
     if (!isSuper) {
       ins(tO + " = ", at);
       emitTrivia(node.start, left.start);
@@ -382,7 +389,7 @@ function decoRewrite(source, fileName) {
     copy(op + 2, right.start);
     walk(right);
     copy(right.end, node.end);
-    ins("))", at);
+    ins(bare ? ")" : "))", at);
     if (iife) {
       ins("; })()", at);
       fill(scope);
