@@ -464,7 +464,7 @@ interface DecoFrame<V> {
   rotateYaw(angle: number): this;
   /** Turns about the frame's own y axis (0, 1, 0), in degrees, by the right-hand rule: positive lowers the right axis. */
   rotateRoll(angle: number): this;
-  /** Turns the heading towards `point` (in the plane z = 0), by at most `maxAngle` degrees. */
+  /** Turns the heading towards `point` by at most `|maxAngle|` degrees, rotating the frame about its position around heading × (point − position) (a point straight behind: about up); with the heading and the direction both at z = 0, about the z axis as in the paper's 2D rule. */
   rotateTowards(point: DecoPoint, maxAngle: number): this;
   /** Adds (x, y) to the heading vector, keeping its length; right follows, up stays (0, 0, 1). */
   addToHeading(x: number, y: number): this;

@@ -119,14 +119,29 @@ void Frame::rotateDeg(double degrees, Vector3 point, Vector3 axis) {
 }
 
 void Frame::rotateTowards(Vector3 point, double maxDegrees) {
-  Vector2 h = heading.xy(), d = (point - position).xy();
-  if (h.lengthSquared() == 0 || d.lengthSquared() == 0) return;
-  double angle = std::atan2(h.cross(d), h.dot(d)) / kRadiansPerDegree;
+  Vector3 d = point - position;
   double limit = std::abs(maxDegrees);
   // Rotates in parent coordinates about the frame's own position, so the heading turns by
   // exactly this angle whatever the frame's sizes or handedness.
   Vector3 p = position;
-  *this = rotation(std::clamp(angle, -limit, limit), {0, 0, 1}) * *this;
+  if (heading.z == 0 && d.z == 0) {
+    // In the plane (the paper's case): a signed angle about the parent's z axis.
+    Vector2 h = heading.xy(), d2 = d.xy();
+    if (h.lengthSquared() == 0 || d2.lengthSquared() == 0) return;
+    double angle = std::atan2(h.cross(d2), h.dot(d2)) / kRadiansPerDegree;
+    *this = rotation(std::clamp(angle, -limit, limit), {0, 0, 1}) * *this;
+  } else {
+    if (heading.lengthSquared() == 0 || d.lengthSquared() == 0) return;
+    Vector3 axis = heading.cross(d);
+    double angle = std::atan2(axis.length(), heading.dot(d)) / kRadiansPerDegree;  // 0 … 180
+    if (axis.lengthSquared() == 0) {
+      if (angle == 0) return;  // already heading there
+      // Straight behind: turn about the frame's up axis (to its left), or its right axis when
+      // up is degenerate.
+      axis = heading.cross(up).lengthSquared() > 0 ? up : right;
+    }
+    *this = rotation(std::min(angle, limit), axis) * *this;
+  }
   position = p;
 }
 

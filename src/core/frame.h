@@ -62,8 +62,10 @@ struct Frame {
   void rotatePitch(double degrees) { *this = *this * rotation(degrees, {1, 0, 0}); }
   void rotateYaw(double degrees) { rotateDeg(degrees); }
   void rotateRoll(double degrees) { *this = *this * rotation(degrees, {0, 1, 0}); }
-  // Turns the heading towards `point` in the z = 0 plane by at most maxDegrees, rotating the
-  // frame about its position around the parent's z axis.
+  // Turns the heading towards `point` by at most maxDegrees (its magnitude), rotating the frame
+  // in parent coordinates about its position: about the axis heading x (point - position), the
+  // shortest way; a point straight behind turns it about its up axis. When the heading and the
+  // direction to the point both have z = 0 (the paper's plane case), about the parent's z axis.
   void rotateTowards(Vector3 point, double maxDegrees);
   // heading += v in the xy plane, keeping the heading's length; right follows, up stays.
   void addToHeading(Vector2 v);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -306,6 +307,53 @@ TEST(Frame, RotateTowardsStopsAtTheTargetDirectionFromAnyPosition) {
   EXPECT_VEC3_NEAR(f.position, 2, 1, 0);
   f.rotateTowards({2, 1, 0}, 90);  // the frame's own position: nothing to turn to
   EXPECT_VEC3_NEAR(f.heading.normalized(), -kHalfSqrt2, kHalfSqrt2, 0);
+}
+
+TEST(Frame, RotateTowardsTurnsIn3DAboutHeadingCrossTarget) {
+  Frame f;
+  f.setPosition({1, 2, 3});
+  f.rotateTowards({1, 4, 5}, 30);  // 45° up, ahead: pitches up about the right axis
+  EXPECT_VEC3_NEAR(f.heading, 0, kHalfSqrt3, 0.5);
+  EXPECT_VEC3_NEAR(f.right, 1, 0, 0);
+  EXPECT_VEC3_NEAR(f.position, 1, 2, 3);
+  f.rotateTowards({1, 4, 5}, 30);  // 15° left: stops there
+  EXPECT_VEC3_NEAR(f.heading, 0, kHalfSqrt2, kHalfSqrt2);
+  EXPECT_VEC3_NEAR(f.up, 0, -kHalfSqrt2, kHalfSqrt2);
+}
+
+// The plane case keeps the numbers the paper's 2D rule gave, bit for bit: a signed angle about
+// the parent's z axis (the goldens of the 2D scriptals depend on it).
+TEST(Frame, RotateTowardsInThePlaneIsThePlanarTurnExactly) {
+  struct Case {
+    Vector3 position, target;
+    double size, maxDegrees;
+  };
+  for (Case c : {Case{{0, 0, 0}, {1, 0, 0}, 1, 30}, Case{{2, 1, 0}, {-1, 4, 0}, 3, 90},
+                 Case{{0.3, -0.7, 2}, {-5, -1, 2}, 0.5, 170}, Case{{0, 0, 0}, {0, -3, 0}, 1, 180}}) {
+    Frame f;
+    f.setPosition(c.position);
+    f.setSize({c.size, c.size, 1});
+    f.rotateDeg(17);
+    Frame expected = f;
+    Vector2 h = f.heading.xy(), d = (c.target - c.position).xy();
+    double angle = std::atan2(h.cross(d), h.dot(d)) * 180 / std::numbers::pi;
+    expected = Frame::rotation(std::clamp(angle, -c.maxDegrees, c.maxDegrees), {0, 0, 1}) * expected;
+    expected.position = c.position;
+    f.rotateTowards(c.target, c.maxDegrees);
+    EXPECT_EQ(f, expected);
+  }
+}
+
+TEST(Frame, RotateTowardsAPointStraightBehindTurnsAboutUp) {
+  Frame f;
+  f.setHeading({0, 0, 1});  // up becomes (0, -1, 0)
+  f.rotateTowards({0, 0, -1}, 90);
+  EXPECT_VEC3_NEAR(f.heading, -1, 0, 0);
+  EXPECT_VEC3_NEAR(f.up, 0, -1, 0);
+  f.rotateTowards({0, 0, -1}, 90);
+  EXPECT_VEC3_NEAR(f.heading, 0, 0, -1);
+  f.rotateTowards({0, 0, -1}, 90);  // there
+  EXPECT_VEC3_NEAR(f.heading, 0, 0, -1);
 }
 
 TEST(Frame, AddToHeadingKeepsLengths) {

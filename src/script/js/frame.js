@@ -442,18 +442,38 @@
     rotateRoll(degrees) {
       return turnY(this, degrees);
     },
-    // Turns the heading towards point in the z = 0 plane by at most maxDegrees, rotating the frame
-    // about its position around the parent's z axis.
+    // Turns the heading towards point by at most maxDegrees, rotating the frame in parent
+    // coordinates about its position around heading x (point - position), as
+    // Frame::rotateTowards; a heading and direction both with z = 0 turn about the parent's z.
     rotateTowards(point, maxDegrees) {
       read(point);
-      const hx = this.hx, hy = this.hy, dx = arg[0] - this.px, dy = arg[1] - this.py;
-      if (hx * hx + hy * hy === 0 || dx * dx + dy * dy === 0) return this;
-      const angle = Math.atan2(hx * dy - hy * dx, hx * dx + hy * dy) / radiansPerDegree;
+      const hx = this.hx, hy = this.hy, hz = this.hz;
+      const dx = arg[0] - this.px, dy = arg[1] - this.py, dz = arg[2] - this.pz;
       const limit = Math.abs(maxDegrees);
-      // std::clamp, including its behaviour for a NaN limit.
-      const clamped = angle < -limit ? -limit : limit < angle ? limit : angle;
       const px = this.px, py = this.py, pz = this.pz;
-      multiplyInto(this, rotationInto(scratchA, clamped, 0, 0, 1), this);
+      if (hz === 0 && dz === 0) {
+        if (hx * hx + hy * hy === 0 || dx * dx + dy * dy === 0) return this;
+        const angle = Math.atan2(hx * dy - hy * dx, hx * dx + hy * dy) / radiansPerDegree;
+        // std::clamp, including its behaviour for a NaN limit.
+        const clamped = angle < -limit ? -limit : limit < angle ? limit : angle;
+        rotationInto(scratchA, clamped, 0, 0, 1);
+      } else {
+        if (hx * hx + hy * hy + hz * hz === 0 || dx * dx + dy * dy + dz * dz === 0) return this;
+        let ax = hy * dz - hz * dy, ay = hz * dx - hx * dz, az = hx * dy - hy * dx;
+        const angle = Math.atan2(Math.sqrt(ax * ax + ay * ay + az * az), hx * dx + hy * dy + hz * dz) / radiansPerDegree;
+        if (ax * ax + ay * ay + az * az === 0) {
+          if (angle === 0) return this;
+          // Straight behind: about up (to the left), or right when up is along the heading.
+          const cx = hy * this.uz - hz * this.uy, cy = hz * this.ux - hx * this.uz, cz = hx * this.uy - hy * this.ux;
+          const useUp = cx * cx + cy * cy + cz * cz > 0;
+          ax = useUp ? this.ux : this.rx;
+          ay = useUp ? this.uy : this.ry;
+          az = useUp ? this.uz : this.rz;
+        }
+        // std::min(angle, limit).
+        rotationInto(scratchA, limit < angle ? limit : angle, ax, ay, az);
+      }
+      multiplyInto(this, scratchA, this);
       this.px = px; this.py = py; this.pz = pz;
       return this;
     },
