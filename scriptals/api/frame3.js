@@ -14,13 +14,17 @@
 //   8. products: frame * frame composes (apply the right one, then the left one): a base frame
 //      pitched by -30 carries a child offset one unit along its heading and rolled by 90, and
 //      frame * point places a point; toLocalCoords is the way back, checked here (the ball sits
-//      where base * base.toLocalCoords(p) puts it, which is p).
+//      where base * base.toLocalCoords(p) puts it, which is p);
+//   9. rotateTowards in 3D: the ball is above, to the right and in front (z > 0); three frames
+//      from the same point turned towards it by at most 20°, 40° and 90° — the heading swings
+//      in the plane of the old heading and the ball's direction (about heading × direction),
+//      the last one reaching it (the whole turn is 63°).
 // The sizes of right, heading and up scale what a frame places (setSize): arrow 8's base is
 // drawn again at half size, inside itself.
 //
 // Run: deco run scriptals/api/frame3.js -o frame3.obj
 
-Engine.setSceneBBox(-1, 17, -1, 3, -1.5, 1.5)
+Engine.setSceneBBox(-1, 19, -1, 3, -1.5, 1.5)
 
 var fin = new Curve()
 fin.addLine(new Vector2(-0.2, -0.1), new Vector2(0.2, -0.1))
@@ -87,6 +91,12 @@ Frames.prototype.render = function (api) {
   var small = new Frame3(base)
   small.setSize(0.5, 0.5, 0.5)
   arrow(api, small)
+
+  var above = new Vector3(16.9, 0.72, 1.08)
+  marker(api, above)
+  arrow(api, at(16).rotateTowards(above, 20))
+  arrow(api, at(16).rotateTowards(above, 40))
+  arrow(api, at(16).rotateTowards(above, 90))
 }
 
 Engine.addModule(new Frames())
