@@ -55,14 +55,11 @@ Lot.variableUpdated = function () {
 
 // ---- Materials and lights -------------------------------------------------------------------
 
-function material(diffuse, specular, shininess, emission) {
-  var m = new Material()
-  m.setAmbient(diffuse)
-  m.setDiffuse(diffuse)
-  if (specular) m.setSpecular(specular)
-  if (shininess) m.setShininess(shininess)
-  if (emission) m.setEmission(emission)
-  return m
+// A material of one colour (ambient and diffuse), optionally shiny and glowing.
+function material(colour, specular, shininess, emission) {
+  var m = new Material().setAmbient(colour).setDiffuse(colour)
+  if (specular) m.setSpecular(specular).setShininess(shininess)
+  return emission ? m.setEmission(emission) : m
 }
 var kWalls = [[0.86, 0.7, 0.48], [0.66, 0.3, 0.22], [0.78, 0.78, 0.74], [0.9, 0.84, 0.7], [0.55, 0.62, 0.68]]
 var kRoofs = [[0.3, 0.33, 0.4], [0.62, 0.28, 0.18], [0.36, 0.3, 0.27]]
