@@ -336,7 +336,7 @@ TEST(Frame, RotateTowardsInThePlaneIsThePlanarTurnExactly) {
     f.rotateDeg(17);
     Frame expected = f;
     Vector2 h = f.heading.xy(), d = (c.target - c.position).xy();
-    double angle = std::atan2(h.cross(d), h.dot(d)) * 180 / std::numbers::pi;
+    double angle = std::atan2(h.cross(d), h.dot(d)) / (std::numbers::pi / 180);
     expected = Frame::rotation(std::clamp(angle, -c.maxDegrees, c.maxDegrees), {0, 0, 1}) * expected;
     expected.position = c.position;
     f.rotateTowards(c.target, c.maxDegrees);

@@ -15,6 +15,8 @@ const scriptals = [
   "scriptals/api/gencylinder.js",
   "scriptals/api/light-material.js",
   "scriptals/api/frame3.js",
+  "scriptals/paper/cga-box.js",
+  "scriptals/3d/building.js",
   "tests/fixtures/scriptals/gencylinder-symmetry.js",
 ];
 
