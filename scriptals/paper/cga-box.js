@@ -13,8 +13,9 @@
 // becomes a new box module —, then each storey wider than one unit splits off a unit cell with
 // Subdiv(1, 0, 0). After five steps twelve 1 × 1 × 2 cells remain; each draws its four side
 // faces (Comp) as 3D polygons, slightly inset so the cells show, coloured by which side of its
-// box a face is (Comp's order: front, right, back, left). Comp gives side faces only: the cells
-// are open at the top and bottom, as in the paper.
+// box a face is (Comp's order: front z = 0 orange, right blue, back yellow, left green; the
+// default view, from +z and +x, sees the back and right faces). Comp gives side faces only: the
+// cells are open at the top and bottom, as in the paper.
 //
 // Run: deco run scriptals/paper/cga-box.js -o cga-box.png     (shaded; --steps 2 to see it split)
 //      deco run scriptals/paper/cga-box.js -o cga-box.obj
