@@ -22,7 +22,7 @@ struct TypeInfo {
 };
 
 const std::vector<TypeInfo>& types() {
-  static const std::set<std::string> pointer = {"x", "y", "pointerType", "pressure", "tiltX", "tiltY", "shift", "ctrl", "alt", "meta"};
+  static const std::set<std::string> pointer = {"x", "y", "z", "pointerType", "pressure", "tiltX", "tiltY", "shift", "ctrl", "alt", "meta"};
   static const std::vector<TypeInfo> table = {
       {Type::PointerDown, "pointerdown", pointer},
       {Type::PointerMove, "pointermove", pointer},
@@ -173,7 +173,8 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object, 
       e.pressure = r.numberIn("pressure", 1, 0, 1);
       e.tiltX = r.numberIn("tiltX", 0, -90, 90);
       e.tiltY = r.numberIn("tiltY", 0, -90, 90);
-      [[fallthrough]];
+      e.position = {r.number("x", 0, true), r.number("y", 0, true), r.number("z", 0)};
+      break;
     case Type::Click:
       e.position = {r.number("x", 0, true), r.number("y", 0, true), 0};
       break;
@@ -299,6 +300,7 @@ std::string formatEvents(const EventLog& log) {
       case Type::Click:
         o["x"] = e.position.x;
         o["y"] = e.position.y;
+        if (e.position.z != 0) o["z"] = e.position.z;  // 2D recordings keep their bytes
         break;
       case Type::Menu:
         o["owner"] = e.owner;

@@ -4,7 +4,8 @@
 //   { "deco-events": 1, "seed": 1, "events": [ {"type": "pointerdown", "x": 1, "y": 2, …}, … ] }
 //
 // Each event has a "type" and the fields of that type (all optional unless marked *):
-//   pointerdown, pointermove, pointerup: x*, y* (scene units), pointerType ("mouse" or "pen";
+//   pointerdown, pointermove, pointerup: x*, y*, z (scene units; z 0, written only when it is
+//                not 0: the pointer in 3D), pointerType ("mouse" or "pen";
 //                "mouse"), pressure (a pen's, 0…1; 1), tiltX, tiltY (0, degrees), shift, ctrl,
 //                alt, meta (false); written: pointerType always, pressure for a pen
 //   click:       x*, y* — a click into a shape of the boundary file (deco run --boundary)

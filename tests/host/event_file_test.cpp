@@ -90,6 +90,25 @@ TEST(EventFile, FormatThenParseGivesTheSameLogAndTheSameBytes) {
   EXPECT_EQ(again.events[7].svg, log.events[7].svg);
 }
 
+// The pointer in 3D: an optional "z" (default 0), written back only when it is not 0, so that
+// recordings of 2D sessions keep their bytes.
+TEST(EventFile, PointerEventsTakeAnOptionalZWrittenOnlyWhenNotZero) {
+  EventLog log = parseEvents(R"({"deco-events": 1, "events": [
+    {"type": "pointerdown", "x": 1, "y": 2, "z": -1.5}, {"type": "pointermove", "x": 1, "y": 2},
+    {"type": "pointerup", "x": 1, "y": 2, "z": 0}]})", "e.json");
+  EXPECT_EQ(log.events[0].position, (Vector3{1, 2, -1.5}));
+  EXPECT_EQ(log.events[1].position.z, 0);
+  EXPECT_EQ(log.events[2].position.z, 0);
+  std::string text = formatEvents(log);
+  EXPECT_NE(text.find(R"("z":-1.5)"), std::string::npos) << text;
+  EXPECT_EQ(text.find(R"("z")"), text.rfind(R"("z")")) << text;  // only the event off the plane
+  EXPECT_EQ(parseEvents(text, "formatted").events[0].position.z, -1.5);
+  EXPECT_EQ(errorOf(R"({"deco-events": 1, "events": [{"type": "pointermove", "x": 1, "y": 2, "z": "deep"}]})"),
+            "e.json: event 0: field \"z\": expected a number, got \"deep\"");
+  EXPECT_EQ(errorOf(R"({"deco-events": 1, "events": [{"type": "click", "x": 1, "y": 2, "z": 1}]})"),
+            "e.json: event 0: field \"z\": not a field of a click event");
+}
+
 TEST(EventFile, ErrorsNameTheEventAndTheField) {
   auto events = [](const std::string& list) { return R"({"deco-events": 1, "events": [)" + list + "]}"; };
   EXPECT_EQ(errorOf(events(R"({"type": "undo"}, {"type": "wiggle"})")),

@@ -110,6 +110,23 @@ TEST_F(SessionCore, AMouseReportsPressureZeroAndAPenItsPressureOnTheToolsScale) 
   EXPECT_EQ(again.events[0].pointer, GuiEvent::Pointer::Mouse);
 }
 
+// An events file's "z" puts the pointer off the z = 0 plane: the Brush's mousepos has it (the
+// 3D streamers chase it).
+TEST_F(SessionCore, AReplayedPointerZReachesTheBrushsMousepos) {
+  open(R"JS(
+    Engine.addEnvironment("Brush")
+    var seen = []
+    function Probe() {}
+    Probe.prototype.produce = function () { seen.push(EnvironmentBrush.query(kBrushGetMouseInfo).mousepos.z) }
+    Engine.addModule(new Probe())
+  )JS");
+  session().replay(parseEvents(R"({"deco-events": 1, "events": [
+    {"type": "pointerdown", "x": 1, "y": 1, "z": 2.5},
+    {"type": "pointermove", "x": 2, "y": 1, "z": -1},
+    {"type": "pointerup", "x": 2, "y": 1}]})", "z.json"), dir_);
+  EXPECT_EQ(js("seen.slice(1)"), "[2.5,-1,0]");  // after the idle step
+}
+
 TEST_F(SessionCore, TheBrushRefusesOtherQueriesByName) {
   open(R"JS(
     Engine.addEnvironment("Brush")
