@@ -95,6 +95,12 @@ add_test(NAME dts.compile
 add_test(NAME gltf.validate
          COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/render/gltf-validate.mjs $<TARGET_FILE:deco> ${CMAKE_BINARY_DIR}/test-artifacts
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The README's gallery (scripts/gallery): every picture renders (into test-artifacts/gallery; the
+# shaded ones' bytes depend on the Mesa version, so they are not compared).
+add_test(NAME gallery.renders
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/gallery $<TARGET_FILE:deco> ${CMAKE_BINARY_DIR}/test-artifacts/gallery
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(gallery.renders PROPERTIES TIMEOUT 600)
 # Deco Studio's page: its pure modules (apps/studio/web) under node.
 add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/studio/unit/
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
