@@ -15,7 +15,7 @@ Engine.evalFile("lib/streamers.js")
 function Rosette() {}
 Rosette.iOrder = 6  // the menu's variable: --set iOrder=5
 
-Engine.setSceneBBox(-4, 4, -4, 4, -2, 2)
+Engine.setSceneBBox(-3.4, 3.4, -3.4, 3.4, -1.2, 1.2)
 Engine.addEnvironment("Brush")
 Engine.setParameter(kRunSimulation, 1)
 streamersMenu(["Rosette", ["Symmetry", ["iOrder", Rosette.iOrder, "Rotational symmetry (copies):", [1, 16]]]])

@@ -16,13 +16,16 @@ const scriptals = [
   "scriptals/api/light-material.js",
   "scriptals/api/frame3.js",
   "tests/fixtures/scriptals/gencylinder-symmetry.js",
+  "scriptals/3d/rose.js --steps 12",
+  "scriptals/3d/streamers.js --events scriptals/3d/events/streamers.json",
 ];
 
 let failed = 0;
-for (const scriptal of scriptals) {
+for (const entry of scriptals) {
+  const [scriptal, ...options] = entry.split(" ");  // a scriptal and the options it runs with
   for (const ext of ["gltf", "glb"]) {
     const file = join(out, scriptal.replace(/\W+/g, "-") + "." + ext);
-    execFileSync(deco, ["run", scriptal, "--quiet", "-o", file], { stdio: "inherit" });
+    execFileSync(deco, ["run", scriptal, ...options, "--quiet", "-o", file], { stdio: "inherit" });
     const report = await validator.validateBytes(new Uint8Array(readFileSync(file)));
     const { numErrors, numWarnings } = report.issues;
     console.log(`${file}: ${numErrors} errors, ${numWarnings} warnings, ${report.info.totalTriangleCount} triangles`);

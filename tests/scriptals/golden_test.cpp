@@ -190,7 +190,7 @@ TEST(GoldenTable, TableIsReadable) {
 TEST(GoldenTable, EveryScriptalHasACase) {
   std::set<std::string> listed;
   for (const auto& c : loadCases()) listed.insert(c.scriptal);
-  for (const char* folder : {"scriptals/paper", "scriptals/api"}) {
+  for (const char* folder : {"scriptals/paper", "scriptals/api", "scriptals/3d"}) {
     ASSERT_TRUE(fs::is_directory(kSource / folder)) << folder;
     for (const auto& entry : fs::directory_iterator(kSource / folder)) {
       if (!entry.is_regular_file() || entry.path().extension() != ".js") continue;

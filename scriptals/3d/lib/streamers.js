@@ -59,9 +59,10 @@ StreamerLights.prototype.render = function (api) {
   return kDontCallAgain
 }
 
-var streamerRound = new Curve()
-var streamerStraight = new Curve()
-var streamerTip = new Curve()  // a quarter circle from the full radius to a point
+// The tube's contour (iSides segments) and the profiles of a straight piece, of the end's rounded
+// tip (a quarter circle from the full radius to a point) and of the start (the tip reversed);
+// made again when iSides changes.
+var streamerRound, streamerStraight, streamerTip, streamerStart
 function streamerCurves() {
   streamerRound = new Curve()
   streamerRound.addCircle(1)
@@ -72,8 +73,10 @@ function streamerCurves() {
   streamerTip = new Curve()
   streamerTip.addBezier(new Vector2(1, 0), new Vector2(1, 0.55), new Vector2(0.55, 1), new Vector2(0, 1))
   streamerTip.setNumSegments(5)
+  streamerStart = new Curve()
+  streamerStart.addBezier(new Vector2(0, 0), new Vector2(0.55, 0), new Vector2(1, 0.45), new Vector2(1, 1))
+  streamerStart.setNumSegments(5)
 }
-streamerCurves()
 
 function streamersMenu(panel) {
   Engine.makeMenu(
@@ -84,6 +87,7 @@ function streamersMenu(panel) {
       ["fRadius", Streamer.fRadius, "Radius:", [0.01, 0.3], 2, "units"],
       ["iSides", Streamer.iSides, "Sides:", [3, 32]]],
     panel[0], panel[1])
+  streamerCurves()  // with the menu's iSides (--set iSides=6)
   Engine.addModule(new StreamerLights())
 }
 Streamer.variableUpdated = function (name) { if (name == "iSides") streamerCurves() }
@@ -132,8 +136,7 @@ Chaser.prototype.produce = function (engine) {
     next.setHeading(turnTowards(this.frame.heading(), towards, Streamer.iTurn))
   }
   next.advance(Streamer.fSpeed)
-  // The first segment grows from a point (the tip's profile, reversed).
-  this.add(engine, next, this.started ? streamerStraight : streamerStart())
+  this.add(engine, next, this.started ? streamerStraight : streamerStart)
   this.started = true
   return kCallAgain
 }
@@ -145,13 +148,6 @@ Chaser.prototype.add = function (engine, next, profile) {
   engine.addModule(segment)
   this.symmetry.addModule(segment)
   this.frame = next
-}
-
-function streamerStart() {
-  var c = new Curve()
-  c.addBezier(new Vector2(0, 0), new Vector2(0.55, 0), new Vector2(1, 0.45), new Vector2(1, 1))
-  c.setNumSegments(5)
-  return c
 }
 
 function StreamerSegment(p1, p2, material) {
