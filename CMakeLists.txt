@@ -40,17 +40,37 @@ add_subdirectory(apps/deco)
 add_subdirectory(examples/environments)
 add_subdirectory(examples/models)
 
-# Installed: the deco binary, and the environment SDK — include/deco/environment.h with the
-# headers it includes, under <prefix>/include/deco/ (an environment adds -I<prefix>/include
-# and -I<prefix>/include/deco; examples/environments/CMakeLists.txt shows how).
+# Install (`cmake --install build [--prefix P]`, and the .deb below): GNU layout under the
+# prefix, in fixed folders, since the installed deco finds its files relative to itself
+# (src/core/install_prefix.h: <prefix>/bin/deco):
+#   bin/deco
+#   share/opendeco/scriptals/            the scriptal library (the studio's library, deco run's shared shapes)
+#   lib/opendeco/environments/           environment and model libraries (libdeco-env-*.so, libdeco-model-*.so)
+#   include/deco/                        the environment and model SDK
+#   share/inkscape/extensions/opendeco/  the Inkscape extension (apps/inkscape)
+#   share/doc/opendeco/                  README.md, docs/
+# Folders are made rwxr-xr-x whatever the umask: the environment loader refuses libraries in a
+# folder others could write (README, "What a scriptal may read and write").
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
+    OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+set(DECO_INSTALL_ENVIRONMENTS lib/opendeco/environments)  # = kInstalledEnvironments (core/install_prefix.h)
 install(TARGETS deco RUNTIME DESTINATION bin)
-# The model SDK, include/deco/model.h (ModelAPI), is installed beside it (examples/models).
+install(DIRECTORY scriptals/ DESTINATION share/opendeco/scriptals)  # = kInstalledScriptals
+install(FILES deco.d.ts DESTINATION share/opendeco)  # scriptals/jsconfig.json names ../deco.d.ts
+install(TARGETS deco-env-Density deco-model-Sun LIBRARY DESTINATION ${DECO_INSTALL_ENVIRONMENTS})
+# The SDK: include/deco/environment.h and model.h with the headers they include, under
+# <prefix>/include/deco/ (a library adds -I<prefix>/include and -I<prefix>/include/deco;
+# examples/environments/CMakeLists.txt shows how).
 install(FILES include/deco/environment.h include/deco/model.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h src/core/module_id.h src/core/variant.h
         src/core/menu_item.h src/core/gui_event.h src/core/shortest_number.h DESTINATION include/deco/core)
 install(FILES src/render/render_api.h src/render/color.h src/render/lighting.h src/render/render_state.h
         src/render/state_tracking_api.h
         DESTINATION include/deco/render)
+install(FILES README.md DESTINATION share/doc/opendeco)
+install(DIRECTORY docs/ DESTINATION share/doc/opendeco/docs)
+add_subdirectory(apps/inkscape)
+include(cmake/Package.cmake)
 
 if(DECO_BUILD_TESTS)
   enable_testing()

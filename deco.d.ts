@@ -917,7 +917,7 @@ interface DecoEngine {
   render(api?: DecoRenderAPI): void;
   /**
    * Loads the environment `name` (paper Section 6): a built-in, else libdeco-env-<name>.so from
-   * the scriptal's folder, DECO_ENV_PATH or <prefix>/lib/deco/environments. Defines the global
+   * the scriptal's folder, DECO_ENV_PATH or <prefix>/lib/opendeco/environments. Defines the global
    * `objectName` (default "Environment" + name) and returns it. `flag`: kEnvDontProcessEvents,
    * or the paper's sendMouseEvents (a boolean); it may also be the second argument.
    */

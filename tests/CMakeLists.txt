@@ -79,6 +79,23 @@ endforeach()
 add_test(NAME sdk.install COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sdk-install ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The install from outside: `cmake --install` into a temporary prefix, the installed deco run on
+# the installed library, environments and studio (scripts/check-install; about 5 s), and the
+# Debian package's contents (scripts/check-deb: cpack -G DEB, about 30 s).
+add_test(NAME install.prefix COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deb ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.deb PROPERTIES TIMEOUT 120 RESOURCE_LOCK cpack)
+# The Inkscape extension (apps/inkscape) run by Inkscape 1.2's inkex, installed; Debian's python3
+# (/usr/bin), whose lxml inkex needs, whatever python3 comes first on PATH. Skipped (77) without
+# Inkscape.
+add_test(NAME inkscape.extension
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/extension_test.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-artifacts/inkscape
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(inkscape.extension PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
 find_program(NODE node REQUIRED)
 foreach(dir rewrite script)
   add_test(NAME node.${dir} COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/

@@ -9,17 +9,20 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "command_line.h"
 #include "core/option_range.h"
+#include "core/shortest_number.h"
 #include "fill_command.h"
 #include "host/model_runner.h"
 #include "host/session.h"
@@ -29,9 +32,12 @@
 #include "render/scene.h"
 #include "render/view.h"
 #include "script/exposed_geometry.h"
+#include "script/runtime.h"
 #include "script/script_error.h"
 #include "scriptal_access.h"
+#include "studio/library_roots.h"
 #include "studio/studio_command.h"
+#include "studio/studio_session.h"
 
 namespace {
 
@@ -58,6 +64,7 @@ struct RunOptions {
   std::string frames;
   std::string background;
   std::string view;
+  std::string window;
   std::string boundary;
   std::string events;
   bool seedGiven = false;
@@ -79,6 +86,25 @@ std::optional<Color> parseBackground(const std::string& text) {
   std::optional<Color> c = parseHexColor(text);
   if (!c) throw UsageError("--background " + text + ": expected none, white, black or #rrggbb");
   return c;
+}
+
+// --window X0,Y0,X1,Y1: the part of a 2D scene the outputs show, in scene units.
+Bounds2 parseWindow(const std::string& text) {
+  std::vector<double> v;
+  std::istringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    char* end = nullptr;
+    double x = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(x)) break;
+    v.push_back(x);
+  }
+  if (v.size() != 4 || in || v[0] >= v[2] || v[1] >= v[3])
+    throw UsageError("--window " + text + ": expected X0,Y0,X1,Y1 in scene units with X0 < X1 and Y0 < Y1");
+  Bounds2 window;
+  window.add({v[0], v[1]});
+  window.add({v[2], v[3]});
+  return window;
 }
 
 // "frames/f%04d.png" → "frames/f0007.png" for step 7.
@@ -212,6 +238,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   out.margin = o.margin;
   out.handles = o.handles;
   if (!o.view.empty()) out.view = parseViewAngles(o.view);
+  if (!o.window.empty()) out.window = parseWindow(o.window);
   if (o.yDown && o.yUp) throw UsageError("--y-down and --y-up contradict each other");
   ObjOptions obj;
   obj.normals = o.normals;
@@ -279,6 +306,60 @@ int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxM
   return 0;
 }
 
+// deco menu: what a host needs to show the scriptal's dialog (its menus, as the studio's `menus`
+// message gives them), whether it takes a shape (exposed geometry: --boundary) or strokes (an
+// initial object: --events), and its scene window (setSceneBBox: [x0, y0, x1, y1] or null) and y
+// direction after its top level ran. Text for a person, --json for a program (apps/inkscape).
+int menu(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory, bool asJson) {
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, maxMemory);
+  ModelRunner runner(modelOptions(1, 20, true, false, *watchdog, access, access.filePolicy(scriptal, {})));
+  runner.load(scriptal);
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const ExposedGeometryEntry& e : exposedGeometry(runner.runtime()))
+    shapes.push_back({{"label", e.label}, {"callback", e.isCallback}, {"optional", e.optional}});
+  nlohmann::json panels = menusJson(runner.runtime().menus());
+  bool tool = runner.runtime().hasInitialObject();
+  if (asJson) {
+    nlohmann::json out = {{"title", scriptalTitle(scriptal)}, {"panels", panels}, {"exposedGeometry", shapes},
+                          {"initialObject", tool}, {"sceneBBox", nullptr},
+                          {"sceneYDown", runner.engine().sceneYDown().value_or(false)}};
+    if (const std::optional<SceneBBox>& box = runner.engine().sceneBBox())
+      out["sceneBBox"] = {box->min.x, box->min.y, box->max.x, box->max.y};
+    std::cout << out.dump(1) << "\n";
+    return 0;
+  }
+  std::cout << terminalText(scriptalTitle(scriptal)) << "\n";
+  if (panels.empty()) std::cout << "  (no menu)\n";
+  // A value as --set takes it: numbers shortest, a colour r,g,b, a drop-down its 1-based number.
+  auto setValue = [](const nlohmann::json& value) {
+    std::string text;
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_boolean()) return std::string(value.get<bool>() ? "true" : "false");
+    for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value})) {
+      if (!text.empty()) text += ",";
+      appendShortest(text, v.get<double>());
+    }
+    return text;
+  };
+  for (const nlohmann::json& panel : panels) {
+    std::cout << terminalText(panel["title"].get<std::string>()) << " (" << terminalText(panel["owner"].get<std::string>()) << ")\n";
+    for (const nlohmann::json& item : panel["items"]) {
+      if (item["type"] == "divider") continue;
+      std::string range;
+      if (item.contains("choices"))
+        for (const nlohmann::json& choice : item["choices"]) range += (range.empty() ? ": " : ", ") + choice.get<std::string>();
+      else if (item.contains("min") || item.contains("max"))
+        range = " " + (item.contains("min") ? setValue(item["min"]) : "") + "…" + (item.contains("max") ? setValue(item["max"]) : "");
+      std::string name = (panel["kind"] == "environment" ? panel["owner"].get<std::string>() + "." : "") + item["name"].get<std::string>();
+      std::cout << "  --set " << terminalText(name + "=" + setValue(item["value"])) << "   "
+                << terminalText(item["label"].get<std::string>() + " (" + item["type"].get<std::string>() + range + ")") << "\n";
+    }
+  }
+  if (!shapes.empty()) std::cout << "takes a shape to fill: --boundary SHAPE.svg\n";
+  if (tool) std::cout << "an interactive tool: strokes and clicks come from --events FILE.json\n";
+  return 0;
+}
+
 // SIGINT and SIGTERM wait (blocked) until `deco studio` has its handler in place, so that one
 // sent at start-up stops the server cleanly; every other subcommand gets them back once its
 // command line is read. Blocked from .preinit_array: before the shared libraries' constructors
@@ -329,6 +410,9 @@ int main(int argc, char** argv) {
                      "A 3D scene's camera: AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, scene units; default " +
                          std::to_string(int(kDefaultAzimuth)) + "," + std::to_string(int(kDefaultElevation)) +
                          ", fitted), or plan (drawn as 2D, z projected away)");
+  runCmd->add_option("--window", o.window,
+                     "The part of a 2D scene to draw, X0,Y0,X1,Y1 in scene units (default: the scriptal's "
+                     "setSceneBBox, else the bounds of what it drew)");
   runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
       ->check(numberIn(0, kMaxOutputSide));
   runCmd->add_option("--boundary", o.boundary,
@@ -359,6 +443,16 @@ int main(int argc, char** argv) {
   checkCmd->add_flag("--strict", checkStrict, kStrictHelp);
   checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp)->transform(memorySize());
 
+  std::string menuScriptal;
+  size_t menuMaxMemory = 0;
+  bool menuJson = false;
+  CLI::App* menuCmd = app.add_subcommand("menu", "List a scriptal's menu items (the names --set takes) and the input it takes");
+  menuCmd->add_option("scriptal", menuScriptal, "The scriptal (.js)")->required();
+  ScriptalAccess menuAccess;
+  menuAccess.addOptions(*menuCmd);
+  menuCmd->add_flag("--json", menuJson, "As JSON: {title, panels, exposedGeometry, initialObject, sceneBBox, sceneYDown}");
+  menuCmd->add_option("--max-memory", menuMaxMemory, kMaxMemoryHelp)->transform(memorySize());
+
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
   addStudioOptions(*studioCmd, studio);
@@ -383,6 +477,7 @@ int main(int argc, char** argv) {
     }
     if (*studioCmd) return runStudio(studio);
     if (*sessionCmd) return runStudioSession(session);
+    if (*menuCmd) return menu(menuScriptal, menuAccess, menuMaxMemory, menuJson);
     return check(checked, checkAccess, checkMaxMemory, checkStrict);
   } catch (const ScriptError& e) {
     std::cerr << terminalText(e.what()) << "\n";

@@ -4,7 +4,7 @@
 // Parameters: rays 3…64 [12], radius 1…1000 [40] (times ModelAPI.run's scale), color [orange],
 // turn 0…360 [0] (degrees; context.random() adds up to one ray's angle when `jitter` is true).
 // Chosen with ModelAPI.chooseModel("Sun") once libdeco-model-Sun.so is in a trusted folder
-// (--env-path, DECO_ENV_PATH or <prefix>/lib/deco/environments). Build: CMakeLists.txt here.
+// (--env-path, DECO_ENV_PATH or <prefix>/lib/opendeco/environments). Build: CMakeLists.txt here.
 #include <deco/model.h>
 
 #include <cmath>

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "core/install_prefix.h"
+
 namespace deco {
 namespace {
 
@@ -75,13 +77,7 @@ std::optional<TrustedLibrary> openTrustedLibrary(const std::string& what, const 
 
 std::string environmentLibraryName(const std::string& name) { return "libdeco-env-" + name + ".so"; }
 
-std::filesystem::path environmentInstallFolder() {
-  // The running executable is <prefix>/bin/deco: relocatable, whatever --prefix installed it.
-  std::error_code ec;
-  std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
-  std::filesystem::path prefix = ec ? std::filesystem::path("/usr/local") : exe.parent_path().parent_path();
-  return prefix / "lib" / "deco" / "environments";
-}
+std::filesystem::path environmentInstallFolder() { return installPrefix() / kInstalledEnvironments; }
 
 std::vector<std::filesystem::path> environmentSearchPath(std::span<const std::filesystem::path> chosenFolders,
                                                          const char* envPath) {

@@ -6,7 +6,7 @@
 // as it is loaded, before any check, and a scriptal comes from anywhere):
 //   1. each folder given with --env-path, in order,
 //   2. each folder of the colon-separated DECO_ENV_PATH (empty entries are skipped),
-//   3. the install folder, <prefix>/lib/deco/environments, where <prefix> is the folder above
+//   3. the install folder, <prefix>/lib/opendeco/environments, where <prefix> is the folder above
 //      the running executable's (<prefix>/bin/deco), so an installed tree can be moved.
 // A library that other users could replace — the file or its folder writable by others, or
 // owned by a user other than root and the one running deco — is refused, not loaded.
@@ -58,7 +58,7 @@ std::string environmentLibraryName(const std::string& name);
 std::vector<std::filesystem::path> environmentSearchPath(std::span<const std::filesystem::path> chosenFolders,
                                                          const char* envPath);
 
-// The install folder (<prefix>/lib/deco/environments, from the running executable's path).
+// The install folder (<prefix>/lib/opendeco/environments, from the running executable's path; core/install_prefix.h).
 std::filesystem::path environmentInstallFolder();
 
 LoadedEnvironment loadEnvironment(const std::string& name, const std::string& objectName, EnvironmentHost& host,

@@ -65,6 +65,7 @@ View::View(Bounds2 window, const OutputOptions& options) {
 }
 
 View View::fit(const DisplayList& shown, const OutputOptions& options) {
+  if (options.window) return View(*options.window, options);
   const std::optional<SceneBBox>& box = shown.scene().sceneBBox;
   if (box && isFinite(box->min) && isFinite(box->max)) {
     Bounds2 window;

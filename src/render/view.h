@@ -4,7 +4,8 @@
 // Conventions:
 // - Output pixels have their origin at the top-left corner, x to the right and y down (as SVG
 //   and Cairo do); the image is width × height pixels (PDF: points).
-// - The window is the scene's sceneBBox if the scriptal set one (and it is finite), else the
+// - The window is OutputOptions::window when the host gives one (deco run --window), else the
+//   scene's sceneBBox if the scriptal set one (and it is finite), else the
 //   bounds of what the DisplayList draws (bounds.h; handles only with `handles`). Only x and y count; z is projected away. A window of
 //   zero width and height (or none at all: an empty scene) becomes the unit box centred on its
 //   point (the origin for an empty scene); a window of zero width or zero height becomes a
@@ -45,6 +46,7 @@ struct OutputOptions {
   bool yUp = true;                         // scene y points up (false: down)
   bool handles = false;                    // draw handles (render/display_list.h) too
   ViewAngles view{};                       // a 3D scene's camera (render/scene3d.h says which are 3D)
+  std::optional<Bounds2> window{};         // the part of a 2D scene to draw; none: as the scene says
 };
 
 constexpr int kMaxOutputSide = 1'000'000;

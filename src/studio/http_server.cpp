@@ -22,6 +22,7 @@
 #include <sstream>
 #include <variant>
 
+#include "core/install_prefix.h"
 #include "render/export.h"
 #include "studio/library_roots.h"
 #include "studio/session_process.h"
@@ -40,10 +41,8 @@ using tcp = net::ip::tcp;
 
 fs::path findScriptalLibrary() {
   std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  fs::path bin = exe.parent_path();
-  for (fs::path candidate : {bin / "scriptals", bin / ".." / "scriptals", bin / ".." / "share" / "deco" / "scriptals"})
+  fs::path prefix = installPrefix();
+  for (fs::path candidate : {prefix / kInstalledScriptals, prefix / "scriptals"})
     if (fs::is_directory(candidate, ec)) return fs::canonical(candidate, ec);
   return {};
 }

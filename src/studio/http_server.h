@@ -59,8 +59,9 @@ class StudioServer {
   std::unique_ptr<Impl> impl_;
 };
 
-// The scriptal library next to the binary: <bin>/scriptals, <bin>/../scriptals or
-// <bin>/../share/deco/scriptals, the first that exists; empty when none does.
+// The scriptal library of the running deco (core/install_prefix.h): installed,
+// <prefix>/share/opendeco/scriptals, else, in a build tree (<source>/build/deco),
+// <source>/scriptals; empty when neither exists.
 std::filesystem::path findScriptalLibrary();
 
 // The Content-Type for a file name (by extension).

@@ -46,7 +46,7 @@ TEST(EnvironmentLoader, SearchPathIsTheChosenFoldersThenDecoEnvPathThenInstallFo
   EXPECT_EQ(path[2], "/a");
   EXPECT_EQ(path[3], "/b");
   EXPECT_EQ(path[4], environmentInstallFolder());
-  EXPECT_TRUE(environmentInstallFolder().string().ends_with("lib/deco/environments"));
+  EXPECT_TRUE(environmentInstallFolder().string().ends_with("lib/opendeco/environments"));
   EXPECT_EQ(environmentSearchPath({}, nullptr).size(), 1u) << "no scriptal folder, ever";
   EXPECT_EQ(environmentLibraryName("Collision"), "libdeco-env-Collision.so");
 }

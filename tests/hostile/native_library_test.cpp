@@ -48,7 +48,7 @@ TEST_F(NativeLibrary, ALibraryBesideTheScriptalIsNeverLoaded) {
     EXPECT_FALSE(fs::exists(marker())) << command << ": the library beside the scriptal ran its constructor";
     EXPECT_TRUE(contains(r.err, "unknown environment Planted")) << r.err;
     EXPECT_TRUE(contains(r.err, "never the scriptal's folder")) << r.err;
-    EXPECT_TRUE(contains(r.err, "lib/deco/environments/libdeco-env-Planted.so")) << "the folders searched are listed\n" << r.err;
+    EXPECT_TRUE(contains(r.err, "lib/opendeco/environments/libdeco-env-Planted.so")) << "the folders searched are listed\n" << r.err;
     EXPECT_FALSE(contains(r.err, (tool() / "libdeco-env-Planted.so").string())) << r.err;
   }
   EXPECT_FALSE(fs::exists(tool() / "out.svg"));
