@@ -123,7 +123,7 @@ def inx(relative, menu, about):
                 items.append(param)
                 kinds.append(f'{set_name} {item["type"]}')
     if menu["exposedGeometry"]:
-        what = "Select a shape first: the scriptal fills it. With nothing selected it draws its own default."
+        what = "Select a shape first: the scriptal fills it."
     elif menu["initialObject"]:
         what = "A brush: select a path first, and the scriptal draws a stroke along it."
     else:

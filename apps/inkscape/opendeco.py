@@ -80,8 +80,8 @@ class OpenDeco(inkex.EffectExtension):
             value = getattr(self.options, "p%d" % index)
             if value is None:
                 continue
-            if kind == "vector":  # Inkscape's colour: RGBA as an unsigned integer
-                value = "#%06x" % ((int(value) & 0xFFFFFFFF) >> 8)
+            if kind == "vector":  # Inkscape's colour: RGBA as an unsigned integer (or #rrggbbaa)
+                value = value[:7] if value.startswith("#") else "#%06x" % ((int(value) & 0xFFFFFFFF) >> 8)
             out += ["--set", "%s=%s" % (name, value)]
         return out
 
@@ -185,6 +185,10 @@ class OpenDeco(inkex.EffectExtension):
         layer = self.svg.get_current_layer()
         prefix = self.svg.get_unique_id("deco") + "-"
         picture = inkex.load_svg(uniquely_named(output.read_text(), prefix).encode()).getroot()
+        if not any(child.TAG not in ("defs", "metadata", "title") for child in picture):
+            hint = ("select a path to brush along" if menu["initialObject"] else
+                    "select a shape to fill" if menu["exposedGeometry"] else "try more steps")
+            raise inkex.AbortExtension("OpenDeco: %s drew nothing: %s" % (menu["title"].split(" ")[0], hint))
         group = Group()
         group.set("id", prefix + "group")
         group.label = "OpenDeco: " + menu["title"]

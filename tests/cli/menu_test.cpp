@@ -32,7 +32,12 @@ TEST_F(Menu, JsonSaysWhatTheScriptalTakes) {
   nlohmann::json m = nlohmann::json::parse(menus.out);
   ASSERT_FALSE(m["panels"].empty());
   EXPECT_EQ(m["panels"][0]["owner"], "Initial");
-  EXPECT_EQ(m["panels"][0]["items"][3]["choices"], nlohmann::json({"None", "Round", "Star"}));
+  nlohmann::json leaf;
+  for (const nlohmann::json& item : m["panels"][0]["items"])
+    if (item["name"] == "iLeaf") leaf = item;
+  EXPECT_EQ(leaf["type"], "choice");
+  EXPECT_EQ(leaf["value"], 3);
+  EXPECT_EQ(leaf["choices"], nlohmann::json({"None", "Round", "Star"}));
   EXPECT_EQ(m["exposedGeometry"], nlohmann::json::array());
   EXPECT_EQ(m["initialObject"], false);
 
