@@ -78,10 +78,7 @@ class Scene3DCollector final : public StateTrackingAPI {
   }
   // The current style's materials (render/lighting.h faceMaterial), numbered.
   uint32_t materialsOf() {
-    const Style& style = state_.style();
-    Color fill{style.fill.r, style.fill.g, style.fill.b, style.fill.a > 0 ? 1.0 : 0.0};  // drawn opaque
-    SurfaceMaterials m{faceMaterial(style.materials, MaterialFace::Front, fill),
-                       faceMaterial(style.materials, MaterialFace::Back, fill)};
+    SurfaceMaterials m = surfaceMaterials(state_.style());
     if (!out_.materials.empty() && out_.materials.back() == m) return static_cast<uint32_t>(out_.materials.size() - 1);
     auto [it, added] = index_.try_emplace(key(m), static_cast<uint32_t>(out_.materials.size()));
     if (added) out_.materials.push_back(m);
@@ -106,6 +103,11 @@ class Scene3DCollector final : public StateTrackingAPI {
 };
 
 }  // namespace
+
+SurfaceMaterials surfaceMaterials(const Style& style) {
+  Color fill{style.fill.r, style.fill.g, style.fill.b, style.fill.a > 0 ? 1.0 : 0.0};  // drawn opaque
+  return {faceMaterial(style.materials, MaterialFace::Front, fill), faceMaterial(style.materials, MaterialFace::Back, fill)};
+}
 
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
   Scene3D out;

@@ -44,6 +44,9 @@ struct SurfaceMaterials {
   bool operator==(const SurfaceMaterials&) const = default;
 };
 
+// The materials the surfaces drawn in `style` get.
+SurfaceMaterials surfaceMaterials(const Style& style);
+
 struct Triangle3 {
   std::array<Vector3, 3> corners, normals;
   uint32_t materials = 0;  // index into Scene3D::materials

@@ -1,6 +1,7 @@
 #include "studio/client_message.h"
 
 #include <cmath>
+#include <limits>
 
 #include "host/json_input.h"
 
@@ -121,7 +122,7 @@ ClientMessage parseClientMessage(std::string_view text) {
     p.event.type = phase == "down" ? GuiEvent::Type::PointerDown
                    : phase == "up" ? GuiEvent::Type::PointerUp
                                    : GuiEvent::Type::PointerMove;
-    p.event.position = {f.number("x"), f.number("y"), 0};
+    p.event.position = {f.number("x"), f.number("y"), f.number("z", 0, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max())};
     p.event.pointer = f.choice("pointerType", {"mouse", "pen"}, "mouse") == std::string("pen") ? GuiEvent::Pointer::Pen
                                                                                                : GuiEvent::Pointer::Mouse;
     p.event.pressure = f.number("pressure", 1, 0, 1);
@@ -167,7 +168,7 @@ ClientMessage parseClientMessage(std::string_view text) {
       {"reset", ControlKind::Reset}, {"undo", ControlKind::Undo}, {"redo", ControlKind::Redo}};
   for (auto& [name, kind] : controls)
     if (type == name) return Control{kind};
-  if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf"})};
+  if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf", "glb", "obj"})};
   if (type == "recording") return Recording{};
   if (type == "timeline") {
     if (f.require("index").is_null()) return Timeline{std::nullopt};

@@ -60,8 +60,8 @@ void SceneDiff::forgetAll() {
 }
 
 std::string SceneDiff::encode(const std::vector<ModuleOps>& modules, uint32_t frame,
-                              const std::optional<SceneBBox>& box, bool yDown) {
-  bool full = full_;
+                              const std::optional<SceneBBox>& box, bool yDown, bool threeD) {
+  bool full = full_ || threeD != threeD_;
   std::unordered_map<uint32_t, Known> now;
   now.reserve(modules.size());
   std::vector<const ModuleOps*> changed;
@@ -96,21 +96,23 @@ std::string SceneDiff::encode(const std::vector<ModuleOps>& modules, uint32_t fr
   }
 
   bool headerChanged = full || !sameBox(box, box_) || yDown != yDown_;
+  bool zRange = box && box->min.z < box->max.z;
   stats_ = {};
   known_ = std::move(now);
   order_ = order;
   full_ = false;
   box_ = box;
   yDown_ = yDown;
+  threeD_ = threeD;
   if (changed.empty() && removed.empty() && !sendOrder && !headerChanged) return {};
 
   std::string out;
   size_t floats = 0;
   for (const ModuleOps* m : changed) floats += m->ops.size();
-  out.reserve(kSceneUpdateHeaderBytes + 4 * (removed.size() + (sendOrder ? order.size() : 0) + 4 * changed.size() + floats));
+  out.reserve(kSceneUpdateHeaderBytes + 8 + 4 * (removed.size() + (sendOrder ? order.size() : 0) + 4 * changed.size() + floats));
   putU32(out, kSceneUpdateMagic);
   putU32(out, frame);
-  putU32(out, full ? kSceneUpdateFull : 0);
+  putU32(out, (full ? kSceneUpdateFull : 0) | (threeD ? kSceneUpdate3D : 0));
   putU32(out, static_cast<uint32_t>(changed.size()));
   putU32(out, static_cast<uint32_t>(removed.size()));
   putU32(out, sendOrder ? static_cast<uint32_t>(order.size()) : 0);
@@ -120,6 +122,10 @@ std::string SceneDiff::encode(const std::vector<ModuleOps>& modules, uint32_t fr
   putF32(out, box ? static_cast<float>(box->max.x) : nan);
   putF32(out, box ? static_cast<float>(box->max.y) : nan);
   putU32(out, yDown ? 1 : 0);
+  if (threeD) {
+    putF32(out, zRange ? static_cast<float>(box->min.z) : nan);
+    putF32(out, zRange ? static_cast<float>(box->max.z) : nan);
+  }
   for (uint32_t id : removed) putU32(out, id);
   if (sendOrder)
     for (uint32_t id : order) putU32(out, id);

@@ -18,7 +18,8 @@ namespace deco {
 
 inline constexpr uint32_t kSceneUpdateMagic = 0x31465344;  // "DSF1"
 inline constexpr uint32_t kSceneUpdateFull = 1;            // header flags bit0
-inline constexpr size_t kSceneUpdateHeaderBytes = 44;
+inline constexpr uint32_t kSceneUpdate3D = 2;              // bit1: 3D ops, the header's z range follows
+inline constexpr size_t kSceneUpdateHeaderBytes = 44;      // + 8 (minz maxz) with kSceneUpdate3D
 
 struct SceneUpdateStats {
   size_t changed = 0, removed = 0, order = 0, bytes = 0;
@@ -27,9 +28,10 @@ struct SceneUpdateStats {
 class SceneDiff {
  public:
   // The update for this frame against what was sent before; empty when nothing changed. After
-  // forgetAll() (and at first) the update is full: flags bit0, every module.
+  // forgetAll() (and at first) the update is full: flags bit0, every module. `threeD`: the ops
+  // are 3D ops (SceneFlattener::is3D); a change between 2D and 3D sends a full update.
   std::string encode(const std::vector<ModuleOps>& modules, uint32_t frame, const std::optional<SceneBBox>& box,
-                     bool yDown);
+                     bool yDown, bool threeD = false);
   void forgetAll();
   const SceneUpdateStats& lastStats() const { return stats_; }
 
@@ -43,6 +45,7 @@ class SceneDiff {
   bool full_ = true;
   std::optional<SceneBBox> box_;
   bool yDown_ = false;
+  bool threeD_ = false;
   SceneUpdateStats stats_;
 };
 

@@ -5,17 +5,26 @@
 #include <unordered_map>
 
 #include "core/constants.h"
+#include "render/normals.h"
 #include "render/path_canvas.h"
+#include "render/scene3d.h"
 #include "studio/scene_diff.h"
 
 namespace deco {
 namespace {
 
+// Thrown by a Flattener in 2D mode that meets what makes the scene 3D.
+struct SceneIs3D {};
+
+// The largest vertex count of a Mesh op: its indices are exact as f32.
+constexpr size_t kMaxMeshOpVertices = size_t{1} << 24;
+
 class Flattener : public PathCanvas {
  public:
-  Flattener(const Scene& scene, std::vector<ModuleOps>& out, TintedImages& tinted,
+  Flattener(const Scene& scene, bool threeD, std::vector<ModuleOps>& out, TintedImages& tinted,
             std::vector<std::pair<uint32_t, const Image*>>& newImages)
       : PathCanvas(scene.instances, Frame::identity(), scene.images.get()),
+        threeD_(threeD),
         modules_(out),
         tinted_(tinted),
         newImages_(newImages) {
@@ -43,7 +52,12 @@ class Flattener : public PathCanvas {
                        f.up.x,       f.up.y,       f.up.z,       f.position.x, f.position.y, f.position.z,
                        s.stroke.r,   s.stroke.g,   s.stroke.b,   s.stroke.a,   s.fill.r,     s.fill.g,
                        s.fill.b,     s.fill.a,     s.lineWidth};
-    return hashDoubles(values, 0x51ed270b27a1f3c9ull);
+    uint64_t h = hashDoubles(values, 0x51ed270b27a1f3c9ull);
+    if (!threeD_) return h;
+    std::vector<float> materials;
+    putMaterials(materials, surfaceMaterials(s));
+    std::vector<double> wide(materials.begin(), materials.end());
+    return hashDoubles(wide, h);
   }
   static uint64_t hashDoubles(std::span<const double> values, uint64_t h) {
     for (double v : values) {
@@ -57,22 +71,91 @@ class Flattener : public PathCanvas {
   }
 
   void line(Vector3 a, Vector3 b) override {
-    if (!skipping) PathCanvas::line(a, b);
+    if (skipping) return;
+    if (!threeD_) return PathCanvas::line(a, b);
+    Frame ctm = currentFrame();
+    Vector3 p = ctm.applyToPoint(a), q = ctm.applyToPoint(b);
+    const Style& style = currentStyle();
+    if (!isFinite(p) || !isFinite(q) || !(style.stroke.a > 0 && style.lineWidth > 0)) return;
+    std::vector<float>& ops = shapeOps(style);
+    put(ops, WireOp::Segment), put(ops, p), put(ops, q);
   }
+  // Circles, points, arcs and Béziers are 2D drawing: not part of a 3D view (render/scene3d.h).
   void circle(Vector3 c, double r) override {
-    if (!skipping) PathCanvas::circle(c, r);
+    if (!skipping && !threeD_) PathCanvas::circle(c, r);
   }
   void point(Vector3 p) override {
-    if (!skipping) PathCanvas::point(p);
-  }
-  void polygon(std::span<const Vector3> points) override {
-    if (!skipping) PathCanvas::polygon(points);
+    if (!skipping && !threeD_) PathCanvas::point(p);
   }
   void arc(double radius, double degrees) override {
-    if (!skipping) PathCanvas::arc(radius, degrees);
+    if (!skipping && !threeD_) PathCanvas::arc(radius, degrees);
   }
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) override {
-    if (!skipping) PathCanvas::bezier(p0, p1, p2, p3, mint, maxt);
+    if (!skipping && !threeD_) PathCanvas::bezier(p0, p1, p2, p3, mint, maxt);
+  }
+  // A polygon: a Facet (render/scene3d.h's rule: corners in scene coordinates, Newell's normal;
+  // one with a corner that is not finite or with no area is left out).
+  void polygon(std::span<const Vector3> points) override {
+    if (skipping) return;
+    Frame ctm = currentFrame();
+    corners_.clear();
+    for (Vector3 p : points) {
+      Vector3 q = ctm.applyToPoint(p);
+      if (!isFinite(q)) break;
+      if (q.z != 0) {
+        if (!threeD_) throw SceneIs3D{};
+        module().solid = true;
+      }
+      corners_.push_back(q);
+    }
+    if (!threeD_) return PathCanvas::polygon(points);
+    if (corners_.size() < 3 || corners_.size() < points.size()) return;
+    std::optional<Vector3> normal = polygonNormal(corners_);
+    if (!normal) return;
+    std::vector<float>& ops = surfaceOps();
+    put(ops, WireOp::Facet, static_cast<float>(corners_.size()));
+    put(ops, *normal);
+    for (Vector3 q : corners_) put(ops, q);
+  }
+  // A mesh: a Mesh op, positions and normals under the transform; triangles with a corner that is
+  // not finite are left out. Over kMaxMeshOpVertices vertices, Mesh ops of three vertices per
+  // triangle.
+  void mesh(const MeshView& mesh) override {
+    if (skipping) return;
+    if (!threeD_) throw SceneIs3D{};
+    module().solid = true;
+    Frame ctm = currentFrame(), inverse = ctm.inverse();
+    size_t nv = mesh.positions.size();
+    std::vector<float> positions(3 * nv), normals(3 * nv);
+    std::vector<char> finite(nv);
+    for (size_t i = 0; i < nv; ++i) {
+      Vector3 p = ctm.applyToPoint(mesh.positions[i]), n = transformNormal(inverse, mesh.normals[i]);
+      finite[i] = isFinite(p) && isFinite(n);
+      float* at = &positions[3 * i];
+      at[0] = static_cast<float>(p.x), at[1] = static_cast<float>(p.y), at[2] = static_cast<float>(p.z);
+      at = &normals[3 * i];
+      at[0] = static_cast<float>(n.x), at[1] = static_cast<float>(n.y), at[2] = static_cast<float>(n.z);
+    }
+    std::vector<uint32_t> kept;
+    kept.reserve(mesh.triangles.size());
+    for (size_t t = 0; t + 2 < mesh.triangles.size(); t += 3) {
+      const uint32_t* c = &mesh.triangles[t];
+      if (finite[c[0]] && finite[c[1]] && finite[c[2]]) kept.insert(kept.end(), c, c + 3);
+    }
+    std::vector<float>& ops = surfaceOps();
+    if (nv <= kMaxMeshOpVertices) return putMesh(ops, positions, normals, kept);
+    constexpr size_t kChunk = kMaxMeshOpVertices / 3;  // triangles of three vertices of their own
+    for (size_t first = 0; first < kept.size(); first += 3 * kChunk) {
+      size_t end = std::min(kept.size(), first + 3 * kChunk);
+      std::vector<float> p, n;
+      std::vector<uint32_t> corners;
+      for (size_t c = first; c < end; ++c) {
+        p.insert(p.end(), &positions[3 * kept[c]], &positions[3 * kept[c]] + 3);
+        n.insert(n.end(), &normals[3 * kept[c]], &normals[3 * kept[c]] + 3);
+        corners.push_back(static_cast<uint32_t>(c - first));
+      }
+      putMesh(ops, p, n, corners);
+    }
   }
 
   // The display list's entry `e` is drawn next, into the op list of its id. An entry with a
@@ -140,7 +223,7 @@ class Flattener : public PathCanvas {
   }
   void emitImage(uint32_t id, const Image& image, const Affine2& m, const Style& style,
                  const ImageBlending& blending) override {
-    if (skipping) return;
+    if (skipping || threeD_) return;
     TintedImages::Entry entry = tinted_.get(id, image, tintOf(style, blending));
     if (entry.isNew) newImages_.emplace_back(static_cast<uint32_t>(entry.index), entry.image);
     std::vector<float>& ops = pickOps();
@@ -162,6 +245,42 @@ class Flattener : public PathCanvas {
     ops.push_back(static_cast<float>(p.x));
     ops.push_back(static_cast<float>(p.y));
   }
+  static void put(std::vector<float>& ops, Vector3 p) {
+    for (double v : {p.x, p.y, p.z}) ops.push_back(static_cast<float>(v));
+  }
+  static void putMesh(std::vector<float>& ops, std::span<const float> positions, std::span<const float> normals,
+                      std::span<const uint32_t> corners) {
+    put(ops, WireOp::Mesh, static_cast<float>(positions.size() / 3));
+    ops.push_back(static_cast<float>(corners.size() / 3));
+    ops.insert(ops.end(), positions.begin(), positions.end());
+    ops.insert(ops.end(), normals.begin(), normals.end());
+    for (uint32_t c : corners) ops.push_back(static_cast<float>(c));
+  }
+
+ public:
+  // A Material op's operands: front, then back.
+  static void putMaterials(std::vector<float>& ops, const SurfaceMaterials& m) {
+    for (const Material* face : {&m.front, &m.back}) {
+      for (const Color* c : {&face->ambient, &face->diffuse, &face->specular, &face->emission})
+        for (double v : {c->r, c->g, c->b, c->a}) ops.push_back(static_cast<float>(v));
+      ops.push_back(static_cast<float>(face->shininess));
+    }
+  }
+
+ private:
+  // The module's op list for a surface, with a Material op first when the surfaces' materials
+  // changed since its last one.
+  std::vector<float>& surfaceOps() {
+    std::vector<float>& ops = pickOps();
+    SurfaceMaterials m = surfaceMaterials(currentStyle());
+    if (!materialsKnown_ || !(m == lastMaterials_)) {
+      put(ops, WireOp::Material);
+      putMaterials(ops, m);
+      lastMaterials_ = m;
+      materialsKnown_ = true;
+    }
+    return ops;
+  }
 
   void select(uint32_t id) {
     auto [it, added] = index_.try_emplace(id, modules_.size());
@@ -174,6 +293,7 @@ class Flattener : public PathCanvas {
     if (added) pick_[current_] = 0;
     styleVersion_ = 0;  // each visit of a module restates its style
     stateKnown_ = false;
+    materialsKnown_ = false;
   }
   ModuleOps& module() {
     if (current_ == kNone) {
@@ -225,7 +345,28 @@ class Flattener : public PathCanvas {
   uint64_t styleVersion_ = 0;
   bool stateKnown_ = false;
   Style lastStyle_;
+  bool threeD_;
+  bool materialsKnown_ = false;
+  SurfaceMaterials lastMaterials_;
+  std::vector<Vector3> corners_;
 };
+
+// The Light ops of a 3D scene's lights (render/lighting.h sceneLights).
+std::vector<float> lightOps(const Scene& scene) {
+  std::vector<float> ops;
+  SceneLights lights = sceneLights(scene);
+  for (size_t i = 0; i < lights.size(); ++i) {
+    if (!lights[i]) continue;
+    const Light& l = lights[i]->light;
+    Vector3 w = lights[i]->where;
+    ops.push_back(static_cast<float>(static_cast<int>(WireOp::Light)));
+    for (double v : {static_cast<double>(i), w.x, w.y, w.z, l.position.w, l.ambient.r, l.ambient.g, l.ambient.b,
+                     l.diffuse.r, l.diffuse.g, l.diffuse.b, l.specular.r, l.specular.g, l.specular.b,
+                     l.attenuation.x, l.attenuation.y, l.attenuation.z})
+      ops.push_back(static_cast<float>(v));
+  }
+  return ops;
+}
 
 }  // namespace
 
@@ -263,13 +404,35 @@ SceneFlattener::SceneFlattener() = default;
 SceneFlattener::~SceneFlattener() = default;
 
 const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
+  try {
+    bool guess = is3D_ || (scene.sceneBBox && scene.sceneBBox->min.z < scene.sceneBBox->max.z);
+    if (!flattenIn(scene, guess)) {
+      // The other mode: nothing of the previous frame's ops applies.
+      current_.clear();
+      previous_.clear();
+      cache_.clear();
+      nextCache_.clear();
+      flattenIn(scene, !guess);
+    }
+  } catch (...) {
+    current_.clear();
+    previous_.clear();
+    cache_.clear();
+    nextCache_.clear();
+    throw;
+  }
+  return current_;
+}
+
+// Flattens `scene` in 2D or 3D mode; false when the scene turns out to be of the other kind.
+bool SceneFlattener::flattenIn(const Scene& scene, bool threeD) {
   std::swap(current_, previous_);
   std::swap(cache_, nextCache_);  // cache_ now describes previous_
   nextCache_.clear();
   reused_ = 0;
-  try {
+  {
     DisplayList shown(scene);
-    Flattener f(scene, current_, tinted_, newImages_);
+    Flattener f(scene, threeD, current_, tinted_, newImages_);
     std::span<const double> data = scene.frame.data;
     std::span<const std::string> strings = scene.frame.strings;
     for (const DisplayEntry& e : shown.entries()) {
@@ -286,9 +449,13 @@ const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
         ++reused_;
       } else {
         f.beginEntry(e);
-        for (const DisplayRun& run : shown.runsOf(e)) {
-          f.beginRun(run);
-          replay(data.subspan(run.begin, run.end - run.begin), strings, f);
+        try {
+          for (const DisplayRun& run : shown.runsOf(e)) {
+            f.beginRun(run);
+            replay(data.subspan(run.begin, run.end - run.begin), strings, f);
+          }
+        } catch (const SceneIs3D&) {
+          return false;
         }
       }
       if (reusable && f.has(e.id)) nextCache_[e.id] = {key, current_.size() - 1};
@@ -297,16 +464,18 @@ const std::vector<ModuleOps>& SceneFlattener::flatten(const Scene& scene) {
     std::unordered_map<uint32_t, size_t> rank;
     for (size_t i : shown.drawOrder()) rank.try_emplace(shown.entries()[i].id, rank.size());
     for (ModuleOps& m : current_) m.drawRank = rank.at(m.id);
+    if (threeD) {
+      bool boxed = scene.sceneBBox && scene.sceneBBox->min.z < scene.sceneBBox->max.z;
+      if (!boxed && std::none_of(current_.begin(), current_.end(), [](const ModuleOps& m) { return m.solid; }))
+        return false;
+      ModuleOps lights{.id = kLightsId, .drawRank = rank.size(), .ops = lightOps(scene)};
+      if (!lights.ops.empty()) current_.push_back(std::move(lights));
+    }
     for (ModuleOps& m : current_)
       if (m.hash == 0) m.hash = hashModule(m);
-  } catch (...) {
-    current_.clear();
-    previous_.clear();
-    cache_.clear();
-    nextCache_.clear();
-    throw;
   }
-  return current_;
+  is3D_ = threeD;
+  return true;
 }
 
 std::vector<ModuleOps> flattenScene(const Scene& scene) {

@@ -10,6 +10,7 @@
 #include "engine/menu.h"
 #include "image/image.h"
 #include "render/export.h"
+#include "render/obj_target.h"
 #include "script/script_error.h"
 #include "studio/studio_fill.h"
 
@@ -373,7 +374,8 @@ void StudioSession::sendScene(const Scene& scene) {
                 {"width", image->width()},
                 {"height", image->height()},
                 {"png", base64(image->encode(ImageFileFormat::kPng))}});
-    std::string update = diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->yDown());
+    std::string update =
+        diff_.encode(modules, static_cast<uint32_t>(sentFrame_), scene.sceneBBox, model_->yDown(), flattener_.is3D());
     if (!update.empty()) outbox_.send(true, std::move(update));
   } catch (const std::exception& e) {  // a scene the flattener cannot draw: logged, the session goes on
     log(LogLevel::Error, std::string("scene update: ") + e.what());
@@ -421,15 +423,26 @@ void StudioSession::pollReload() {
 
 void StudioSession::exportScene(const std::string& format) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
-  ExportFormat f = exportFormatNamed(format).value();  // the message allows svg, png and pdf
+  ExportFormat f = exportFormatNamed(format).value();  // the message allows svg, png, pdf, glb and obj
+  std::string stem = model_->scriptal().stem().string();
+  auto sendFile = [this, &stem](ExportFormat f, const std::string& data) {
+    std::string extension(extensionOf(f));
+    sendJson({{"type", "file"},
+              {"format", extension},
+              {"name", stem + "." + extension},
+              {"mime", mimeTypeOf(f)},
+              {"base64", base64(data)}});
+  };
+  if (f == ExportFormat::Obj) {  // as `deco run -o NAME.obj --normals`: the .obj, then its .mtl if any
+    ObjFiles files = renderObjFiles(model_->scene(), {.normals = true, .handles = false, .materialLibrary = stem + ".mtl"});
+    sendFile(f, files.obj);
+    if (!files.mtl.empty())
+      sendJson({{"type", "file"}, {"format", "mtl"}, {"name", stem + ".mtl"}, {"mime", "text/plain"}, {"base64", base64(files.mtl)}});
+    return;
+  }
   ExportOptions options;
   options.output.yUp = !model_->yDown();
-  std::string data = renderScene(model_->scene(), f, options);
-  sendJson({{"type", "file"},
-            {"format", format},
-            {"name", model_->scriptal().stem().string() + "." + format},
-            {"mime", mimeTypeOf(f)},
-            {"base64", base64(data)}});
+  sendFile(f, renderScene(model_->scene(), f, options));
 }
 
 void StudioSession::journalRestarted(json open, const Session::Presets& presets) {

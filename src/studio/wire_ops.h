@@ -22,7 +22,19 @@
   X(Image, 8, "key xx yx xy yy x0 y0")                                                       \
   /* 1: the shapes that follow are a pickable handle's (kDecoHandleFlag without             \
      kDecoInactiveHandle), 0: not; each op list starts at 0 */                               \
-  X(Pick, 9, "pickable")
+  X(Pick, 9, "pickable")                                                                       \
+  /* 3D ops (a scene update with flags bit1: docs/studio-protocol.md, "3D scenes") */         \
+  /* the surfaces' materials from here on: front, then back, each ambient, diffuse,           \
+     specular, emission (r g b a) and shininess */                                            \
+  X(Material, 10, "34 floats")                                                                 \
+  /* a polygon: its unit normal, then its corners (a fan from the first) */                   \
+  X(Facet, 11, "n, nx ny nz, n × (x y z)")                                                     \
+  /* an indexed triangle mesh: positions, unit normals, triangles (vertex indices) */         \
+  X(Mesh, 12, "nv nt, nv × (x y z), nv × (nx ny nz), nt × (i j k)")                            \
+  /* a line segment in the stroke colour (unlit) */                                           \
+  X(Segment, 13, "x0 y0 z0 x1 y1 z1")                                                          \
+  /* a light (setLight): w = 0 directional from (x y z), 1 a point light at it */             \
+  X(Light, 14, "index, x y z w, ambient rgb, diffuse rgb, specular rgb, attenuation c l q")
 
 // Path segments inside a Path op.
 #define DECO_WIRE_SEGMENTS(X)  \

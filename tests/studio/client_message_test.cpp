@@ -67,3 +67,32 @@ TEST(ClientMessage, APointerIsAMouseUnlessItSaysPen) {
 
 }  // namespace
 }  // namespace deco
+
+namespace deco {
+namespace {
+
+// The 3D view brushes on a plane in the scene: a pointer may carry z (default 0).
+TEST(ClientMessage, APointerTakesAnOptionalZ) {
+  auto positionOf = [](const std::string& text) { return std::get<msg::Pointer>(parseClientMessage(text)).event.position; };
+  EXPECT_EQ(positionOf(R"({"type": "pointer", "phase": "down", "x": 1, "y": 2})").z, 0);
+  Vector3 p = positionOf(R"({"type": "pointer", "phase": "move", "x": 1, "y": 2, "z": -3.5})");
+  EXPECT_EQ(p.x, 1);
+  EXPECT_EQ(p.y, 2);
+  EXPECT_EQ(p.z, -3.5);
+  std::string field;
+  EXPECT_EQ(refusal(R"({"type": "pointer", "phase": "move", "x": 1, "y": 2, "z": "up"})", &field),
+            "pointer: field \"z\" must be a finite number");
+  EXPECT_EQ(field, "z");
+}
+
+TEST(ClientMessage, ExportTakesTheFormatsOf3DScenes) {
+  for (const char* format : {"glb", "obj"})
+    EXPECT_EQ(std::get<msg::Export>(parseClientMessage(std::string(R"({"type": "export", "format": ")") + format + "\"}")).format,
+              format);
+  std::string field;
+  refusal(R"({"type": "export", "format": "stl"})", &field);
+  EXPECT_EQ(field, "format");
+}
+
+}  // namespace
+}  // namespace deco

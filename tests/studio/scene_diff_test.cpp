@@ -25,6 +25,7 @@ namespace {
 struct Update {
   uint32_t frame = 0, flags = 0, yDown = 0;
   float box[4]{};
+  float zRange[2]{NAN, NAN};  // with kSceneUpdate3D
   std::vector<uint32_t> removed, order;
   struct Module {
     uint32_t id, renderId, flags;
@@ -60,6 +61,7 @@ Update decode(const std::string& bytes) {
   uint32_t changed = u32(), removed = u32(), order = u32();
   for (float& b : u.box) b = f32();
   u.yDown = u32();
+  if (u.flags & kSceneUpdate3D) u.zRange[0] = f32(), u.zRange[1] = f32();
   for (uint32_t i = 0; i < removed; ++i) u.removed.push_back(u32());
   for (uint32_t i = 0; i < order; ++i) u.order.push_back(u32());
   for (uint32_t i = 0; i < changed; ++i) {
@@ -462,4 +464,189 @@ Engine.setInitialObject({ produce: function (engine) { engine.addModule(new Dot)
 }
 
 }  // namespace
+
+// 3D scenes (docs/studio-protocol.md, "3D scenes"): what render/scene3d.h calls 3D arrives as 3D
+// ops, module by module.
+namespace {
+
+std::string encode3D(SceneDiff& diff, SceneFlattener& flattener, const Scene& scene, uint32_t frame = 1) {
+  const std::vector<ModuleOps>& modules = flattener.flatten(scene);
+  return diff.encode(modules, frame, scene.sceneBBox, false, flattener.is3D());
+}
+
+// A unit quad mesh (two triangles) in module 1, raised by `lift`, a line in module 2 and, with
+// `lit`, a red point light at (0, 5, 0) under a translation by 1 in x.
+Scene meshScene(double lift, bool lit = false, std::optional<Material> material = std::nullopt) {
+  Scene scene;
+  SceneRecorder r(scene);
+  const Vector3 positions[] = {{0, 0, lift}, {1, 0, lift}, {1, 1, lift}, {0, 1, lift}};
+  const Vector3 normals[] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  const uint32_t triangles[] = {0, 1, 2, 0, 2, 3};
+  r.beginModule(1);
+  if (material) r.material(MaterialFace::FrontAndBack, material);
+  r.mesh({positions, normals, triangles});
+  r.endModule();
+  r.beginModule(2);
+  r.line({0, 0, 0}, {0, 0, 2});
+  r.endModule();
+  if (lit) {
+    r.pushMatrix();
+    r.multMatrix(Frame::translation({1, 0, 0}));
+    Light light;
+    light.position = {0, 5, 0, 1};
+    light.diffuse = {1, 0, 0, 1};
+    r.light(0, light);
+    r.popMatrix();
+  }
+  return scene;
+}
+
+const Update::Module* moduleOf(const Update& u, uint32_t id) {
+  for (const Update::Module& m : u.changed)
+    if (m.id == id) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(SceneDiff3D, AMeshArrivesAsAMeshOpAfterItsMaterial) {
+  SceneDiff diff;
+  SceneFlattener flattener;
+  Material gold;
+  gold.diffuse = {0.9, 0.7, 0.1, 1};
+  gold.shininess = 40;
+  Update u = decode(encode3D(diff, flattener, meshScene(0, false, gold)));
+  EXPECT_TRUE(flattener.is3D());
+  EXPECT_EQ(u.flags, kSceneUpdateFull | kSceneUpdate3D);
+  EXPECT_TRUE(std::isnan(u.zRange[0])) << "no setSceneBBox with a z range";
+  const Update::Module* m = moduleOf(u, 1);
+  ASSERT_NE(m, nullptr);
+  const std::vector<float>& ops = m->ops;
+  ASSERT_GE(ops.size(), 35u + 3 + 24 + 6);
+  EXPECT_EQ(ops[0], float(int(WireOp::Material)));
+  EXPECT_FLOAT_EQ(ops[1 + 4], 0.9f) << "front diffuse r";
+  EXPECT_FLOAT_EQ(ops[1 + 16], 40.0f) << "front shininess";
+  EXPECT_FLOAT_EQ(ops[1 + 17 + 16], 40.0f) << "back shininess (FrontAndBack)";
+  size_t at = 35;
+  EXPECT_EQ(ops[at], float(int(WireOp::Mesh)));
+  EXPECT_EQ(ops[at + 1], 4.0f);
+  EXPECT_EQ(ops[at + 2], 2.0f);
+  EXPECT_EQ(ops.size(), at + 3 + 4 * 6 + 2 * 3);
+  EXPECT_EQ(std::vector<float>(ops.end() - 6, ops.end()), (std::vector<float>{0, 1, 2, 0, 2, 3}));
+  const Update::Module* line = moduleOf(u, 2);
+  ASSERT_NE(line, nullptr);
+  EXPECT_EQ(line->ops[0], float(int(WireOp::Style)));
+  EXPECT_EQ(std::vector<float>(line->ops.begin() + 10, line->ops.end()),
+            (std::vector<float>{float(int(WireOp::Segment)), 0, 0, 0, 0, 0, 2}));
+}
+
+TEST(SceneDiff3D, MeshPositionsAndNormalsAreInSceneCoordinates) {
+  Scene scene;
+  SceneRecorder r(scene);
+  const Vector3 positions[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Vector3 normals[] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  const uint32_t triangles[] = {0, 1, 2};
+  r.beginModule(1);
+  r.multMatrix(Frame::translation({5, 0, 0}));
+  Frame twice = Frame::identity();
+  twice.right = {2, 0, 0}, twice.heading = {0, 2, 0}, twice.up = {0, 0, 2};
+  r.multMatrix(twice);
+  r.mesh({positions, normals, triangles});
+  r.endModule();
+  SceneFlattener flattener;
+  const std::vector<ModuleOps>& modules = flattener.flatten(scene);
+  ASSERT_EQ(modules.size(), 1u);
+  const std::vector<float>& ops = modules[0].ops;
+  size_t at = 35;  // after the Material op
+  ASSERT_EQ(ops[at], float(int(WireOp::Mesh)));
+  EXPECT_EQ(std::vector<float>(ops.begin() + at + 3, ops.begin() + at + 12), (std::vector<float>{5, 0, 0, 7, 0, 0, 5, 2, 0}));
+  EXPECT_EQ(std::vector<float>(ops.begin() + at + 12, ops.begin() + at + 15), (std::vector<float>{0, 0, 1})) << "unit normal";
+}
+
+TEST(SceneDiff3D, APolygonOffThePlaneMakesTheSceneAFacet) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.beginModule(1);
+  const Vector3 square[] = {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  r.polygon(square);
+  r.endModule();
+  SceneFlattener flattener;
+  const std::vector<ModuleOps>& modules = flattener.flatten(scene);
+  EXPECT_TRUE(flattener.is3D());
+  ASSERT_EQ(modules.size(), 1u);
+  const std::vector<float>& ops = modules[0].ops;
+  ASSERT_EQ(ops.size(), 35u + 5 + 12);
+  EXPECT_EQ(std::vector<float>(ops.begin() + 35, ops.begin() + 40),
+            (std::vector<float>{float(int(WireOp::Facet)), 4, 0, 0, 1}));
+  // The same square on the plane is 2D: a Polygon op, no Material.
+  Scene flat;
+  SceneRecorder f(flat);
+  f.beginModule(1);
+  const Vector3 plane[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  f.polygon(plane);
+  f.endModule();
+  const std::vector<ModuleOps>& flatOps = flattener.flatten(flat);
+  EXPECT_FALSE(flattener.is3D());
+  ASSERT_EQ(flatOps.size(), 1u);
+  EXPECT_EQ(flatOps[0].ops[10], float(int(WireOp::Polygon)));
+}
+
+TEST(SceneDiff3D, LightsArriveInTheirModuleWhereTheyWerePlaced) {
+  SceneDiff diff;
+  SceneFlattener flattener;
+  Update u = decode(encode3D(diff, flattener, meshScene(0, true)));
+  const Update::Module* lights = moduleOf(u, kLightsId);
+  ASSERT_NE(lights, nullptr);
+  ASSERT_EQ(lights->ops.size(), 18u);
+  EXPECT_EQ(lights->ops[0], float(int(WireOp::Light)));
+  EXPECT_EQ(std::vector<float>(lights->ops.begin() + 1, lights->ops.begin() + 6), (std::vector<float>{0, 1, 5, 0, 1}))
+      << "index 0, a point light at (1, 5, 0): its position under the transform at the call";
+  EXPECT_EQ(std::vector<float>(lights->ops.begin() + 9, lights->ops.begin() + 12), (std::vector<float>{1, 0, 0}))
+      << "diffuse red";
+  EXPECT_EQ(u.changedIds().back(), kLightsId) << "drawn last";
+  // The light goes away: its module is removed, the rest is unchanged.
+  Update gone = decode(encode3D(diff, flattener, meshScene(0, false), 2));
+  EXPECT_EQ(gone.removed, (std::vector<uint32_t>{kLightsId}));
+  EXPECT_TRUE(gone.changed.empty());
+}
+
+TEST(SceneDiff3D, OnlyTheChangedModuleIsSentAndAMaterialChangeCounts) {
+  SceneDiff diff;
+  SceneFlattener flattener;
+  encode3D(diff, flattener, meshScene(0));
+  EXPECT_EQ(encode3D(diff, flattener, meshScene(0), 2), "") << "an unchanged 3D frame sends nothing";
+  Update moved = decode(encode3D(diff, flattener, meshScene(3), 3));
+  EXPECT_EQ(moved.flags, kSceneUpdate3D);
+  EXPECT_EQ(moved.changedIds(), (std::vector<uint32_t>{1}));
+  Material red;
+  red.diffuse = {1, 0, 0, 1};
+  Update recoloured = decode(encode3D(diff, flattener, meshScene(3, false, red), 4));
+  EXPECT_EQ(recoloured.changedIds(), (std::vector<uint32_t>{1}));
+}
+
+TEST(SceneDiff3D, TurningFrom2DTo3DAndBackSendsAFullUpdate) {
+  SceneDiff diff;
+  SceneFlattener flattener;
+  Scene flat = lines({1, 2});
+  encode3D(diff, flattener, flat);
+  Update solid = decode(encode3D(diff, flattener, meshScene(0), 2));
+  EXPECT_EQ(solid.flags, kSceneUpdateFull | kSceneUpdate3D);
+  Update back = decode(encode3D(diff, flattener, flat, 3));
+  EXPECT_EQ(back.flags, kSceneUpdateFull);
+  EXPECT_FALSE(flattener.is3D());
+  EXPECT_EQ(back.changed[0].ops[10], float(int(WireOp::Polyline))) << "2D ops again";
+}
+
+TEST(SceneDiff3D, ASceneBoxWithAZRangeMakesLinesA3DSceneAndIsSent) {
+  Scene scene = lines({1});
+  scene.sceneBBox = SceneBBox{{-1, -2, -3}, {1, 2, 3}};
+  SceneDiff diff;
+  SceneFlattener flattener;
+  Update u = decode(encode3D(diff, flattener, scene));
+  EXPECT_TRUE(u.flags & kSceneUpdate3D);
+  EXPECT_EQ(u.zRange[0], -3.0f);
+  EXPECT_EQ(u.zRange[1], 3.0f);
+  EXPECT_EQ(u.changed[0].ops[10], float(int(WireOp::Segment)));
+}
+
 }  // namespace deco

@@ -5,6 +5,7 @@
 import { StudioClient } from './protocol.js';
 import { SceneStore } from './scene-store.js';
 import { SceneView } from './view.js';
+import { Scene3DView } from './view3d.js';
 import { pointerMessage } from './pointer-input.js';
 import { MenuPanel } from './menu-panel.js';
 import { Toolbar } from './toolbar.js';
@@ -26,6 +27,7 @@ const mac = /Mac|iPhone|iPad/.test(navigator.platform);
 
 const store = new SceneStore();
 const view = new SceneView($('#view'), store);
+const view3d = new Scene3DView($('#view3d'), store);
 store.images.onReady = () => view.imagesChanged();
 const shapes = new ShapesOverlay();
 view.addOverlay((ctx, unit, pointer) => shapes.paint(ctx, unit, pointer));
@@ -48,8 +50,8 @@ const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => {
 // The pattern-fill mode shows its own scene and panels; the model's come back when it ends.
 let modelPanels = [];
 const fill = new PatternFillMode($('#fill-form'), send, {
-  enter: () => { view.store = fill.store; view.cacheView = null; view.fitted = false; view.sceneChanged(); refreshChrome(); },
-  leave: () => { view.store = store; view.cacheView = null; view.fitted = false; view.sceneChanged(); menus.show(modelPanels); refreshChrome(); },
+  enter: () => { show3D(false); view.store = fill.store; view.cacheView = null; view.fitted = false; view.sceneChanged(); refreshChrome(); },
+  leave: () => { view.store = store; view.cacheView = null; view.fitted = false; show3D(store.is3D); view.sceneChanged(); menus.show(modelPanels); refreshChrome(); },
   shown: () => {
     const size = `${fill.result.width}x${fill.result.height}`;
     if (size !== fill.shownSize) { fill.shownSize = size; view.fitted = false; }
@@ -108,9 +110,11 @@ const actions = {
   },
   patternFill: () => fill.toggle(),
   exportPdf: onModel(() => send('export', { format: 'pdf' })),
+  exportGlb: onModel(() => send('export', { format: 'glb' })),
+  exportObj: onModel(() => send('export', { format: 'obj' })),
   saveEvents: onModel(() => send('recording')),
   open: () => files.choose(),
-  fit: () => view.fit(),
+  fit: () => (view3d.active ? view3d.fit() : view.fit()),
   help: () => help.toggle(),
   close: () => { for (const d of document.querySelectorAll('dialog[open]')) d.close(); },
 };
@@ -156,7 +160,7 @@ client.addEventListener('message', ({ detail: m }) => {
         state.lastOpen = p;
         state.pendingOpen = null;
       }
-      if (!same) { view.fitted = false; log.add({ level: 'info', text: `opened ${m.name ?? m.path}` }); }
+      if (!same) { view.fitted = false; view3d.fitted = false; log.add({ level: 'info', text: `opened ${m.name ?? m.path}` }); }
       symbols.show(m.exposed);
       library.markCurrent(m.root === null ? null : m.path, m.root);
       document.title = `${m.name ?? m.path} — Deco Studio`;
@@ -187,9 +191,19 @@ client.addEventListener('message', ({ detail: m }) => {
   refreshChrome();
 });
 
+// A 3D scene shows in the 3D view instead of the 2D canvas.
+function show3D(on) {
+  if (on === view3d.active) return;
+  view3d.canvas.hidden = !on;
+  view.canvas.hidden = on;
+  if (on) { view3d.resize(); view3d.rebuild(); } else view.resize();
+}
+
 client.addEventListener('scene', ({ detail }) => {
-  store.apply(detail);
-  view.sceneChanged();
+  const touched = store.apply(detail);
+  if (view.store === store) show3D(store.is3D);
+  if (view3d.active) view3d.sceneChanged(detail.full ? [...store.modules.keys(), ...view3d.objects.keys()] : touched);
+  else view.sceneChanged();
   refreshChrome();
 });
 client.addEventListener('protocol-error', ({ detail }) => pageError(detail));
@@ -209,9 +223,11 @@ view.onPointer = (phase, event, x, y) => {
   }
   if (phase === 'down') stroke = { start: event.timeStamp };
   if (!stroke) return;
-  send('pointer', pointerMessage(phase, event, x, y, view.transform, stroke.start));
+  const message = pointerMessage(phase, event, x, y, view3d.active ? view3d.brushTransform : view.transform, stroke.start);
+  if (message) send('pointer', message);
   if (phase === 'up') stroke = null;
 };
+view3d.onPointer = view.onPointer;
 
 // Keyboard: shortcuts anywhere but in text fields; other keys on the canvas go to the model
 // (down, and then up; modifier keys only as the modifier fields of other keys).
@@ -233,7 +249,7 @@ document.addEventListener('keydown', (e) => {
     actions[action]();
     return;
   }
-  if (e.target === view.canvas && state.opened && !fill.active && !MODIFIERS.has(e.key)) {
+  if ((e.target === view.canvas || e.target === view3d.canvas) && state.opened && !fill.active && !MODIFIERS.has(e.key)) {
     keysToModel.add(e.key);
     send('key', keyMessage(e, 'down'));
   }
@@ -253,4 +269,4 @@ library.load().then(() => fill.setLibrary(library.library)).catch(pageError);
 client.connect();
 refreshChrome();
 
-window.decoStudio = { store, view, client, state, shapes, actions, fill, timeline };
+window.decoStudio = { store, view, view3d, client, state, shapes, actions, fill, timeline };

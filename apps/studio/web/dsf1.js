@@ -1,6 +1,7 @@
 // DSF1: the binary scene update the studio server sends once per rendered frame (see
-// docs/studio-protocol.md). decodeFrame(ArrayBuffer) → {frame, full, sceneBBox, yDown, removed,
-// order, changed: [{id, renderId, handle, inactiveHandle, ops: Float32Array}]}; encodeFrame is its
+// docs/studio-protocol.md). decodeFrame(ArrayBuffer) → {frame, full, is3D, sceneBBox, zRange, yDown,
+// removed, order, changed: [{id, renderId, handle, inactiveHandle, ops: Float32Array}]} (zRange:
+// [minz, maxz] of a 3D update whose setSceneBBox has one, else null); encodeFrame is its
 // inverse (tests and the page benchmark build frames with it). Little-endian throughout; ops are
 // opcode-prefixed float runs in scene coordinates (OP below). A malformed buffer throws an Error
 // naming the byte offset and the field at fault.
@@ -13,6 +14,8 @@ export { OP, SEG };
 export const MAGIC = 0x31465344;  // "DSF1" read as a little-endian u32
 export const HEADER_BYTES = 44;
 export const FLAG_FULL = 1;
+export const FLAG_3D = 2;          // 3D ops; the header goes on with f32 minz, maxz
+export const LIGHTS_ID = 0xfffffffe;  // the module of a 3D scene's Light ops
 export const MODULE_HANDLE = 1;
 export const MODULE_INACTIVE_HANDLE = 2;
 
@@ -33,6 +36,11 @@ export function opLength(ops, at) {
     case OP.point: return 3;
     case OP.image: return 8;  // key, xx yx xy yy x0 y0
     case OP.pick: return 2;
+    case OP.material: return 35;
+    case OP.facet: return 5 + 3 * count(ops, at, 1, 'corner');
+    case OP.mesh: return 3 + 6 * count(ops, at, 1, 'vertex') + 3 * count(ops, at, 2, 'triangle');
+    case OP.segment: return 7;
+    case OP.light: return 18;
     case OP.path: {
       const m = ops[at + 2];
       if (!(m >= 0) || !Number.isInteger(m)) throw new Error(`op at float ${at}: path length ${m} is not a count`);
@@ -40,6 +48,12 @@ export function opLength(ops, at) {
     }
     default: throw new Error(`op at float ${at}: unknown opcode ${ops[at]}`);
   }
+}
+
+function count(ops, at, k, what) {
+  const n = ops[at + k];
+  if (!(n >= 0) || !Number.isInteger(n)) throw new Error(`op at float ${at}: ${what} count ${n} is not a count`);
+  return n;
 }
 
 // Checks that `ops` is a sequence of whole ops (and each path a sequence of whole segments);
@@ -50,10 +64,20 @@ export function countPrimitives(ops) {
     const length = opLength(ops, at);
     if (at + length > ops.length) throw new Error(`op at float ${at}: needs ${length} floats, ${ops.length - at} left`);
     if (ops[at] === OP.path) checkSegments(ops, at + 3, at + length);
-    if (ops[at] !== OP.style && ops[at] !== OP.pick) primitives++;
+    if (ops[at] === OP.mesh) checkMesh(ops, at);
+    if (ops[at] !== OP.style && ops[at] !== OP.pick && ops[at] !== OP.material && ops[at] !== OP.light) primitives++;
     at += length;
   }
   return primitives;
+}
+
+// A mesh op's vertex indices name its vertices.
+function checkMesh(ops, at) {
+  const nv = ops[at + 1], begin = at + 3 + 6 * nv, end = begin + 3 * ops[at + 2];
+  for (let k = begin; k < end; k++) {
+    const i = ops[k];
+    if (!(i >= 0 && i < nv) || !Number.isInteger(i)) throw new Error(`mesh op at float ${at}: vertex index ${i} at float ${k} is not one of its ${nv} vertices`);
+  }
 }
 
 function checkSegments(ops, begin, end) {
@@ -89,6 +113,8 @@ export function decodeFrame(buffer) {
   const orderCount = u32('orderCount');
   const box = [f32('sceneBBox'), f32('sceneBBox'), f32('sceneBBox'), f32('sceneBBox')];
   const yDown = u32('yDown') !== 0;
+  const is3D = (flags & FLAG_3D) !== 0;
+  const z = is3D ? [f32('zRange'), f32('zRange')] : [NaN, NaN];
   const ids = (count, what) => {
     need(4 * count, what);
     const out = new Array(count);
@@ -104,9 +130,9 @@ export function decodeFrame(buffer) {
     const moduleFlags = u32(`module ${id} flags`);
     const floatCount = u32(`module ${id} floatCount`);
     need(4 * floatCount, `module ${id} ops`);
-    // Copy: the ops outlive the message buffer and must be 4-byte aligned.
-    const ops = new Float32Array(floatCount);
-    for (let k = 0; k < floatCount; k++) ops[k] = view.getFloat32(at + 4 * k, true);
+    // A copy (the ops outlive the message buffer); every field is 4 bytes, so `at` is aligned
+    // (Float32Array reads the platform's order: little-endian on every browser's hardware).
+    const ops = new Float32Array(bytes.slice(at, at + 4 * floatCount));
     try {
       countPrimitives(ops);
     } catch (e) {
@@ -118,28 +144,32 @@ export function decodeFrame(buffer) {
   }
   if (at !== view.byteLength) throw new Error(`DSF1: ${view.byteLength - at} bytes after the last module (byte ${at})`);
   const sceneBBox = box.some(Number.isNaN) ? null : { minX: box[0], minY: box[1], maxX: box[2], maxY: box[3] };
-  return { frame, full: (flags & FLAG_FULL) !== 0, sceneBBox, yDown, removed, order, changed };
+  const zRange = z.some(Number.isNaN) ? null : z;
+  return { frame, full: (flags & FLAG_FULL) !== 0, is3D, sceneBBox, zRange, yDown, removed, order, changed };
 }
 
-// The inverse of decodeFrame: {frame, full, sceneBBox|null, yDown, removed, order, changed}.
-export function encodeFrame({ frame = 0, full = false, sceneBBox = null, yDown = false, removed = [], order = [], changed = [] }) {
-  let size = HEADER_BYTES + 4 * (removed.length + order.length);
+// The inverse of decodeFrame: {frame, full, is3D, sceneBBox|null, zRange|null, yDown, removed, order, changed}.
+export function encodeFrame({ frame = 0, full = false, is3D = false, sceneBBox = null, zRange = null, yDown = false,
+                              removed = [], order = [], changed = [] }) {
+  let size = HEADER_BYTES + (is3D ? 8 : 0) + 4 * (removed.length + order.length);
   for (const m of changed) size += 16 + 4 * m.ops.length;
   const view = new DataView(new ArrayBuffer(size));
   let at = 0;
   const u32 = (v) => { view.setUint32(at, v, true); at += 4; };
   const f32 = (v) => { view.setFloat32(at, v, true); at += 4; };
-  u32(MAGIC); u32(frame); u32(full ? FLAG_FULL : 0); u32(changed.length); u32(removed.length); u32(order.length);
+  u32(MAGIC); u32(frame); u32((full ? FLAG_FULL : 0) | (is3D ? FLAG_3D : 0)); u32(changed.length); u32(removed.length); u32(order.length);
   const box = sceneBBox ? [sceneBBox.minX, sceneBBox.minY, sceneBBox.maxX, sceneBBox.maxY] : [NaN, NaN, NaN, NaN];
   box.forEach(f32);
   u32(yDown ? 1 : 0);
+  if (is3D) (zRange ?? [NaN, NaN]).forEach(f32);
   removed.forEach(u32);
   order.forEach(u32);
   for (const m of changed) {
     u32(m.id); u32(m.renderId ?? 0);
     u32((m.handle ? MODULE_HANDLE : 0) | (m.inactiveHandle ? MODULE_INACTIVE_HANDLE : 0));
     u32(m.ops.length);
-    for (const v of m.ops) f32(v);
+    new Float32Array(view.buffer, at, m.ops.length).set(m.ops);
+    at += 4 * m.ops.length;
   }
   return view.buffer;
 }

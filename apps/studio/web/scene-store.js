@@ -18,6 +18,8 @@ export class SceneStore {
     this.order = [];       // module ids in draw order, as last sent (plus ids that arrived since)
     this.sceneBBox = null;
     this.yDown = false;
+    this.is3D = false;     // the ops are 3D ops (the 3D view draws them: view3d.js)
+    this.zRange = null;    // [minz, maxz] of setSceneBBox in a 3D scene, else null
     this.frame = -1;
     this.primitives = 0;   // non-style ops of every module, kept as modules come and go
     this.version = 0;      // increases with every applied update: the view redraws when it moved
@@ -63,6 +65,8 @@ export class SceneStore {
     else if (update.removed.length > 0) this.order = this.order.filter((id) => this.modules.has(id));
     this.sceneBBox = update.sceneBBox;
     this.yDown = update.yDown;
+    this.is3D = !!update.is3D;
+    this.zRange = update.zRange ?? null;
     this.frame = update.frame;
     this.appended = appendOnly ? update.changed.map((m) => m.id) : null;
     this.version++;

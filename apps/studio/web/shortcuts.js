@@ -22,6 +22,8 @@ export const GESTURES = [
   { keys: 'Drag', description: 'Brush: the pointer (pressure and tilt of a pen) goes to the scriptal' },
   { keys: 'Space+Drag / Middle-drag', description: 'Pan the view' },
   { keys: 'Wheel / pinch', description: 'Zoom about the pointer' },
+  { keys: '3D: Right-drag / Alt+Drag', description: 'Orbit the camera about the scene (Drag still brushes, on the plane through the scene\'s centre facing you)' },
+  { keys: '3D: Middle-drag / Shift+Right-drag', description: 'Pan the 3D view; the wheel moves the camera nearer or farther, F goes back to the default view' },
   { keys: 'Drag a handle', description: 'Handles (drawn in blue) move with the pointer' },
   { keys: 'Drop a file', description: '.js opens a scriptal; .svg loads shapes to click into or replaces a symbol' },
 ];

@@ -94,3 +94,31 @@ test('malformed frames are refused with the place at fault', () => {
   const countCount = encodeFrame({ changed: [{ id: 1, ops: new Float32Array([OP.polygon, 1.5, 0, 0]) }] });
   assert.throws(() => decodeFrame(countCount), /point count 1.5 is not a count/);
 });
+
+// 3D updates (docs/studio-protocol.md, "3D scenes"): flags bit1, the z range after the header,
+// 3D ops whose lengths come from their counts.
+test('a 3D frame: its flag, its z range and its mesh, facet, material, segment and light ops', () => {
+  const material = [OP.material, ...new Array(34).fill(0.5)];
+  const mesh = [OP.mesh, 3, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 1, 2];
+  const facet = [OP.facet, 3, 0, 0, 1, 0, 0, 2, 1, 0, 2, 0, 1, 2];
+  const segment = [OP.segment, 0, 0, 0, 1, 1, 1];
+  const light = [OP.light, 0, 1, 2, 3, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 0, 0];
+  const ops = new Float32Array([...material, ...mesh, ...facet, ...segment]);
+  const bytes = encodeFrame({ frame: 3, full: true, is3D: true, sceneBBox: { minX: -1, minY: -2, maxX: 1, maxY: 2 }, zRange: [-3, 3],
+                              changed: [{ id: 1, ops }, { id: 0xfffffffe, ops: new Float32Array(light) }] });
+  assert.equal(bytes.byteLength, HEADER_BYTES + 8 + 32 + 4 * (ops.length + light.length));
+  const d = decodeFrame(bytes);
+  assert.equal(d.is3D, true);
+  assert.deepEqual(d.zRange, [-3, 3]);
+  assert.deepEqual([...d.changed[0].ops], [...ops]);
+  assert.equal(countPrimitives(d.changed[0].ops), 3, 'mesh, facet and segment; the material is no primitive');
+  assert.equal(countPrimitives(d.changed[1].ops), 0, 'a light is no primitive');
+  assert.equal(decodeFrame(encodeFrame({ is3D: true })).zRange, null, 'NaN: no z range');
+  assert.equal(decodeFrame(encodeFrame({})).is3D, false);
+});
+
+test('a mesh op whose index names no vertex is refused', () => {
+  const bad = new Float32Array([OP.mesh, 3, 1, ...new Array(18).fill(0), 0, 1, 3]);
+  assert.throws(() => decodeFrame(encodeFrame({ is3D: true, changed: [{ id: 1, ops: bad }] })),
+                /module 1 .*vertex index 3 at float 23 is not one of its 3 vertices/);
+});

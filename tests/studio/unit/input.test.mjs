@@ -66,3 +66,11 @@ test('log entries: location and stack from the fields, never from the text', () 
   assert.deepEqual(d.stack, [{ file: 'spin.js', line: 4, col: 0, function: 'spin' }, { file: 'spin.js', line: 9, col: 0, function: '' }]);
   assert.deepEqual(d.stack.map(formatFrame), ['spin (spin.js:4)', 'spin.js:9']);
 });
+
+test('a pointer on the 3D view\'s brushing plane sends its z; off the plane, no message', () => {
+  const plane = { screenToScene: (x, y) => (x < 0 ? null : { x: x / 10, y: -y / 10, z: -0 }) };
+  const m = pointerMessage('down', { pointerType: 'mouse', buttons: 1, timeStamp: 0 }, 20, 30, plane, 0);
+  assert.deepEqual([m.x, m.y, m.z, Object.is(m.z, -0)], [2, -3, 0, false]);
+  assert.equal(pointerMessage('move', { pointerType: 'mouse' }, -1, 0, plane, 0), null);
+  assert.equal('z' in pointerMessage('move', { pointerType: 'mouse' }, 10, 0, new ViewTransform(), 0), false, '2D: no z');
+});
