@@ -87,11 +87,10 @@ test('a 3D scriptal shows lit in the WebGL view, orbits, and exports a .glb', ()
   assert.match(obj.bytes.toString('utf8'), /^v -?\d/m, 'the OBJ lists vertices');
 }));
 
-// A mark (a small triangle facing +z) at the Brush's mousepos, in a scene with a z range.
-const BRUSH_3D = `// brush-3d: a mark at the Brush's mousepos
+// A mark (a small triangle facing +z) at the Brush's mousepos each step of a stroke, in a scene with a z range.
+const BRUSH_3D = `// brush-3d: a mark at each mousepos of the Brush
 Engine.addEnvironment("Brush")
 Engine.setSceneBBox(-2, 2, -2, 2, -2, 2)
-Engine.setParameter(kRunSimulation, 1)
 function Mark(at) { this.at = at }
 Mark.prototype.render = function (api) {
   var p = this.at
@@ -125,7 +124,7 @@ test('brushing in 3D sends points on the plane facing the camera, with z, to the
       const r = await page.$eval('#view3d', (c) => { const b = c.getBoundingClientRect(); return { x: b.left, y: b.top, w: b.width, h: b.height }; });
       await page.mouse.move(r.x + r.w * 0.4, r.y + r.h * 0.4);
       await page.mouse.down();
-      for (let i = 1; i <= 8; i++) { await page.mouse.move(r.x + r.w * (0.4 + 0.02 * i), r.y + r.h * 0.4); await page.waitForTimeout(20); }
+      for (let i = 1; i <= 4; i++) { await page.mouse.move(r.x + r.w * (0.4 + 0.04 * i), r.y + r.h * 0.4); await page.waitForTimeout(20); }
       await page.mouse.up();
       await settle(page);
       await screenshot('view3d-brush');
