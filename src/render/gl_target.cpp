@@ -5,6 +5,7 @@
 #include <GLES3/gl3.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "image/image.h"
@@ -31,20 +32,18 @@ void main() {
 }
 )";
 
-// render/shading.h's equation, per pixel.
-const char* kFragmentShader = R"(#version 300 es
+// render/shading.h's equation, per pixel (kLightingGlsl).
+const std::string kFragmentShader = std::string(R"(#version 300 es
 precision highp float;
 precision highp int;
 uniform highp sampler2D materials;
-uniform int lightCount;
-uniform vec4 lightPosition[8];  // w = 0: the unit direction towards a directional light
-uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8], lightAttenuation[8];
-uniform vec3 eye, sceneAmbient;
+uniform vec3 eye;
 uniform bool unlit;
 in vec3 scenePosition;
 in vec3 sceneNormal;
 flat in uint materialIndex;
 out vec4 color;
+)") + kLightingGlsl + R"(
 vec4 fetch(int k) {
   int i = int(materialIndex);
   return texelFetch(materials, ivec2((i % 256) * 8 + k, i / 256), 0);
@@ -61,22 +60,7 @@ void main() {
   vec3 n = normalize(sceneNormal);
   if (!gl_FrontFacing) n = -n;
   vec3 toEye = normalize(eye - scenePosition);
-  vec3 c = shininessEmission.gba + sceneAmbient * ambient;
-  for (int i = 0; i < lightCount; ++i) {
-    vec3 toLight = lightPosition[i].xyz;
-    float attenuation = 1.0;
-    if (lightPosition[i].w != 0.0) {
-      float distance = length(toLight - scenePosition);
-      toLight = normalize(toLight - scenePosition);
-      vec3 a = lightAttenuation[i];
-      float denominator = a.x + a.y * distance + a.z * distance * distance;
-      if (denominator > 0.0) attenuation = 1.0 / denominator;
-    }
-    float d = max(dot(n, toLight), 0.0);
-    float s = d > 0.0 ? pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess) : 0.0;
-    c += attenuation * (lightAmbient[i] * ambient + d * lightDiffuse[i] * diffuse + s * lightSpecular[i] * specular);
-  }
-  color = vec4(clamp(c, 0.0, 1.0), 1.0);
+  color = vec4(lit(scenePosition, n, toEye, ambient, diffuse, specular, shininessEmission.gba, shininess), 1.0);
 }
 )";
 
@@ -155,7 +139,7 @@ GLuint compile(GLenum kind, const char* source) {
 GLuint program() {
   GLuint p = glCreateProgram();
   glAttachShader(p, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(p, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+  glAttachShader(p, compile(GL_FRAGMENT_SHADER, kFragmentShader.c_str()));
   glLinkProgram(p);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);

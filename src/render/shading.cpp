@@ -18,6 +18,31 @@ SceneLight eyeLight(const Camera& camera, Vector3 towards, Color diffuse, Color 
 
 }  // namespace
 
+const char* const kLightingGlsl = R"(uniform int lightCount;
+uniform vec4 lightPosition[8];
+uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8], lightAttenuation[8];
+uniform vec3 sceneAmbient;
+vec3 lit(vec3 p, vec3 n, vec3 toEye, vec3 ambient, vec3 diffuse, vec3 specular, vec3 emission, float shininess) {
+  vec3 c = emission + sceneAmbient * ambient;
+  for (int i = 0; i < lightCount; ++i) {
+    vec3 toLight = lightPosition[i].xyz;
+    float attenuation = 1.0;
+    if (lightPosition[i].w != 0.0) {
+      float distance = length(toLight - p);
+      toLight = normalize(toLight - p);
+      vec3 a = lightAttenuation[i];
+      float denominator = a.x + a.y * distance + a.z * distance * distance;
+      if (denominator > 0.0) attenuation = 1.0 / denominator;
+    }
+    float d = max(dot(n, toLight), 0.0);
+    float s = d > 0.0 ? pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess) : 0.0;
+    c += attenuation * (lightAmbient[i] * ambient + d * lightDiffuse[i] * diffuse + s * lightSpecular[i] * specular);
+  }
+  return clamp(c, 0.0, 1.0);
+}
+)";
+static_assert(kMaxLights == 8, "kLightingGlsl declares 8 lights");
+
 std::vector<SceneLight> lightsSeen(const Scene3D& scene, const Camera& camera) {
   if (!scene.lights.empty()) return scene.lights;
   return {eyeLight(camera, {-0.45, 0.6, 1}, {0.85, 0.85, 0.82, 1}, {0.6, 0.6, 0.6, 1}),

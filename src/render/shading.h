@@ -24,6 +24,14 @@
 
 namespace deco {
 
+// The equation above as GLSL ES 3: the uniforms of the lights (lightCount, then per light
+// lightPosition — w = 0: the unit direction towards a directional light —, lightAmbient,
+// lightDiffuse, lightSpecular, lightAttenuation; kMaxLights of each) and sceneAmbient, and
+// vec3 lit(point, unit normal on the side seen, unit vector towards the eye, ambient, diffuse,
+// specular, emission, shininess). The shaded PNG's fragment shader (render/gl_target.cpp) and the
+// studio's 3D view (apps/studio/web/lighting-glsl.js, generated from it) both call it.
+extern const char* const kLightingGlsl;
+
 // The ambient light of the whole scene (OpenGL's light model ambient).
 inline constexpr Color kSceneAmbient{0.2, 0.2, 0.2, 1};
 

@@ -1,11 +1,12 @@
 // The 3D view's shading: OpenGL's fixed-function lighting equation as the CLI's shaded PNG has it
-// (src/render/shading.h, the fragment shader of src/render/gl_target.cpp), as a three.js
+// (src/render/shading.h; its GLSL, generated into lighting-glsl.js, is the shaded PNG's), as a three.js
 // ShaderMaterial per front/back material pair, and the lights: the scriptal's (setLight, the Light
 // ops) or, when it sets none, the CLI's default key and fill lights placed relative to the eye.
 
 import * as THREE from './vendor/three/three.module.js';
+import { LIGHTING_GLSL } from './lighting-glsl.js';
 
-export const MAX_LIGHTS = 8;
+export const MAX_LIGHTS = 8;  // kMaxLights, the arrays of LIGHTING_GLSL
 const SCENE_AMBIENT = [0.2, 0.2, 0.2];  // kSceneAmbient
 
 const VERTEX = `
@@ -17,37 +18,19 @@ void main() {
   gl_Position = projectionMatrix * viewMatrix * vec4(position, 1.0);
 }`;
 
+// The shaded PNG's equation (LIGHTING_GLSL: its lights' uniforms and lit()), per pixel.
 const FRAGMENT = `
 uniform vec3 ambient[2], diffuse[2], specular[2], emission[2];
 uniform float shininess[2];
-uniform int lightCount;
-uniform vec4 lightPosition[${MAX_LIGHTS}];
-uniform vec3 lightAmbient[${MAX_LIGHTS}], lightDiffuse[${MAX_LIGHTS}], lightSpecular[${MAX_LIGHTS}], lightAttenuation[${MAX_LIGHTS}];
-uniform vec3 sceneAmbient;
 varying vec3 scenePosition;
 varying vec3 sceneNormal;
+${LIGHTING_GLSL}
 void main() {
   int face = gl_FrontFacing ? 0 : 1;
   vec3 n = normalize(sceneNormal);
   if (!gl_FrontFacing) n = -n;
   vec3 toEye = normalize(cameraPosition - scenePosition);
-  vec3 c = emission[face] + sceneAmbient * ambient[face];
-  for (int i = 0; i < ${MAX_LIGHTS}; ++i) {
-    if (i >= lightCount) break;
-    vec3 toLight = lightPosition[i].xyz;
-    float attenuation = 1.0;
-    if (lightPosition[i].w != 0.0) {
-      float distance = length(toLight - scenePosition);
-      toLight = normalize(toLight - scenePosition);
-      vec3 a = lightAttenuation[i];
-      float denominator = a.x + a.y * distance + a.z * distance * distance;
-      if (denominator > 0.0) attenuation = 1.0 / denominator;
-    }
-    float d = max(dot(n, toLight), 0.0);
-    float s = d > 0.0 ? pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess[face]) : 0.0;
-    c += attenuation * (lightAmbient[i] * ambient[face] + d * lightDiffuse[i] * diffuse[face] + s * lightSpecular[i] * specular[face]);
-  }
-  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+  gl_FragColor = vec4(lit(scenePosition, n, toEye, ambient[face], diffuse[face], specular[face], emission[face], shininess[face]), 1.0);
 }`;
 
 // The lights' uniforms, shared by every material of a view.
