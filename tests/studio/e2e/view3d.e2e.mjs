@@ -3,8 +3,8 @@
 // the picture changes; the toolbar exports a .glb that parses (magic "glTF") and is the bytes
 // `deco run -o tree.glb` writes. A brush in 3D maps the pointer onto the plane through the scene's
 // centre facing the camera: the scriptal below draws a mark at the Brush's mousepos, which must
-// be the point (with its z) the page sent. WebGL in headless chromium: SwiftShader
-// (--use-angle=swiftshader --enable-unsafe-swiftshader; harness.mjs passes them).
+// be the point (with its z) the page sent. WebGL in headless chromium: ANGLE over SwiftShader
+// (the CPU), which needs --enable-unsafe-swiftshader: playwright-core passes it.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
