@@ -298,11 +298,26 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
-int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory, bool strict) {
-  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, maxMemory);
-  ModelRunner runner(modelOptions(1, 20, false, strict, *watchdog, access, access.filePolicy(scriptal, {})));
-  runner.load(scriptal);
-  std::cout << terminalText(scriptal) << ": ok\n";
+// `deco check` and `deco menu`: a scriptal loaded (its top level run), not stepped.
+struct LoadOptions {
+  std::string scriptal;
+  size_t maxMemory = 0;  // --max-memory, bytes; 0: the default
+  ScriptalAccess access;
+};
+
+CLI::App* addLoadCommand(CLI::App& app, const char* name, const char* help, LoadOptions& o) {
+  CLI::App* command = app.add_subcommand(name, help);
+  command->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
+  o.access.addOptions(*command);
+  command->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
+  return command;
+}
+
+int check(const LoadOptions& o, bool strict) {
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, o.maxMemory);
+  ModelRunner runner(modelOptions(1, 20, false, strict, *watchdog, o.access, o.access.filePolicy(o.scriptal, {})));
+  runner.load(o.scriptal);
+  std::cout << terminalText(o.scriptal) << ": ok\n";
   return 0;
 }
 
@@ -310,9 +325,10 @@ int check(const std::string& scriptal, const ScriptalAccess& access, size_t maxM
 // message gives them), whether it takes a shape (exposed geometry: --boundary) or strokes (an
 // initial object: --events), and its scene window (setSceneBBox: [x0, y0, x1, y1] or null) and y
 // direction after its top level ran. Text for a person, --json for a program (apps/inkscape).
-int menu(const std::string& scriptal, const ScriptalAccess& access, size_t maxMemory, bool asJson) {
-  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, maxMemory);
-  ModelRunner runner(modelOptions(1, 20, true, false, *watchdog, access, access.filePolicy(scriptal, {})));
+int menu(const LoadOptions& o, bool asJson) {
+  const std::string& scriptal = o.scriptal;
+  std::unique_ptr<Watchdog> watchdog = startWatchdog(scriptal, o.maxMemory);
+  ModelRunner runner(modelOptions(1, 20, true, false, *watchdog, o.access, o.access.filePolicy(scriptal, {})));
   runner.load(scriptal);
   nlohmann::json shapes = nlohmann::json::array();
   for (const ExposedGeometryEntry& e : exposedGeometry(runner.runtime()))
@@ -433,25 +449,16 @@ int main(int argc, char** argv) {
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
-  std::string checked;
-  size_t checkMaxMemory = 0;
+  LoadOptions checked;
   bool checkStrict = false;
-  CLI::App* checkCmd = app.add_subcommand("check", "Parse, rewrite and load a scriptal without running it");
-  checkCmd->add_option("scriptal", checked, "The scriptal (.js)")->required();
-  ScriptalAccess checkAccess;
-  checkAccess.addOptions(*checkCmd);
+  CLI::App* checkCmd = addLoadCommand(app, "check", "Parse, rewrite and load a scriptal without running it", checked);
   checkCmd->add_flag("--strict", checkStrict, kStrictHelp);
-  checkCmd->add_option("--max-memory", checkMaxMemory, kMaxMemoryHelp)->transform(memorySize());
 
-  std::string menuScriptal;
-  size_t menuMaxMemory = 0;
+  LoadOptions menuScriptal;
   bool menuJson = false;
-  CLI::App* menuCmd = app.add_subcommand("menu", "List a scriptal's menu items (the names --set takes) and the input it takes");
-  menuCmd->add_option("scriptal", menuScriptal, "The scriptal (.js)")->required();
-  ScriptalAccess menuAccess;
-  menuAccess.addOptions(*menuCmd);
+  CLI::App* menuCmd = addLoadCommand(
+      app, "menu", "List a scriptal's menu items (the names --set takes) and the input it takes", menuScriptal);
   menuCmd->add_flag("--json", menuJson, "As JSON: {title, panels, exposedGeometry, initialObject, sceneBBox, sceneYDown}");
-  menuCmd->add_option("--max-memory", menuMaxMemory, kMaxMemoryHelp)->transform(memorySize());
 
   StudioCommand studio;
   CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
@@ -477,8 +484,8 @@ int main(int argc, char** argv) {
     }
     if (*studioCmd) return runStudio(studio);
     if (*sessionCmd) return runStudioSession(session);
-    if (*menuCmd) return menu(menuScriptal, menuAccess, menuMaxMemory, menuJson);
-    return check(checked, checkAccess, checkMaxMemory, checkStrict);
+    if (*menuCmd) return menu(menuScriptal, menuJson);
+    return check(checked, checkStrict);
   } catch (const ScriptError& e) {
     std::cerr << terminalText(e.what()) << "\n";
     return kExitScriptal;
