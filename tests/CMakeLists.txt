@@ -81,12 +81,12 @@ add_test(NAME sdk.install COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-sdk-instal
 
 # The install from outside: `cmake --install` into a temporary prefix, the installed deco run on
 # the installed library, environments and studio (scripts/check-install; about 5 s), and the
-# Debian package's contents (scripts/check-deb: cpack -G DEB, about 30 s).
+# Debian package's contents (scripts/check-deb: cpack -G DEB, about 30 s alone, 100 s in a loaded suite).
 add_test(NAME install.prefix COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-deb ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(install.deb PROPERTIES TIMEOUT 120 RESOURCE_LOCK cpack)
+set_tests_properties(install.deb PROPERTIES TIMEOUT 300 RESOURCE_LOCK cpack)
 # The Inkscape extension (apps/inkscape) run by Inkscape 1.2's inkex, installed; Debian's python3
 # (/usr/bin), whose lxml inkex needs, whatever python3 comes first on PATH. Skipped (77) without
 # Inkscape.
