@@ -107,6 +107,8 @@ foreach(name brush error export fill handles image menu page patternfill reconne
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(studio.e2e.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK chromium)
 endforeach()
+# Two sessions drawn by WebGL on the CPU (SwiftShader): slower than the others on a loaded machine.
+set_tests_properties(studio.e2e.view3d PROPERTIES TIMEOUT 420)
 
 # The libFuzzer targets (fuzz/), each for 12 s with its seed corpus (scripts/fuzz), from
 # build-fuzz/ (the fuzz preset, which scripts/setup builds); skipped (77) when it is not built.
