@@ -28,7 +28,7 @@ const std::vector<TypeInfo>& types() {
       {Type::PointerMove, "pointermove", pointer},
       {Type::PointerUp, "pointerup", pointer},
       {Type::Click, "click", {"x", "y"}},
-      {Type::Menu, "menu", {"owner", "name", "value"}},
+      {Type::Menu, "menu", {"owner", "name", "value", "continues"}},
       {Type::Undo, "undo", {}},
       {Type::Redo, "redo", {}},
       {Type::Key, "key", {"key", "shift", "ctrl", "alt", "meta"}},
@@ -181,6 +181,7 @@ InputEvent readEvent(const std::string& file, size_t index, const json& object, 
       e.owner = r.string("owner");
       e.name = r.string("name");
       e.value = menuValue(r, r.get("value"));
+      e.continues = r.boolean("continues", false);
       break;
     case Type::Key:
       e.key = r.string("key");
@@ -304,6 +305,7 @@ std::string formatEvents(const EventLog& log) {
         o["owner"] = e.owner;
         o["name"] = e.name;
         o["value"] = menuValueJson(e.value);
+        if (e.continues) o["continues"] = true;
         break;
       case Type::Key: o["key"] = e.key; break;
       case Type::Symbol:

@@ -57,9 +57,11 @@ struct InputEvent {
   double pressure = 1, tiltX = 0, tiltY = 0;
   bool shift = false, ctrl = false, alt = false, meta = false;
   std::string key;
-  // Menu.
+  // Menu; `continues`: the value continues the change of the same item before it (one slider
+  // drag), no undo point of its own.
   std::string owner, name;
   Variant value;
+  bool continues = false;
   // Symbol, enable and shapes: an SVG as a file name or as text.
   size_t index = 0;
   std::optional<std::string> file, svg;

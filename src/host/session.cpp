@@ -87,7 +87,8 @@ std::unique_ptr<Session::Model> Session::makeModel(const std::filesystem::path& 
 }
 
 void Session::load(const std::filesystem::path& scriptal, Presets presets) {
-  install(makeModel(scriptal, std::move(presets)), false);  // throws: the current model stays
+  install(makeModel(scriptal, presets), false);  // throws: the current model stays
+  loadPresets_ = std::move(presets);
 }
 
 void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
@@ -97,6 +98,8 @@ void Session::install(std::unique_ptr<Model> next, bool keepRecording) {
   running_ = model_->engine().getParameter(k::RunSimulation) != 0;
   front_ = back_ = Scene{};
   if (!keepRecording) {
+    menuChanges_.clear();
+    redoSteps_.clear();
     recording_ = EventLog{options_.seed, {}};
     if (shapesEvent_) recording_.events.push_back(*shapesEvent_);
   }
@@ -145,7 +148,7 @@ void Session::runStep(bool recorded) {
     running_ = stroke_ = false;  // no step runs on its own until the user acts again
     throw;
   }
-  if (options_.afterStep) options_.afterStep(stepCount(), front_);  // every step, the idle ones too
+  if (options_.afterStep && !rebuilding_) options_.afterStep(stepCount(), front_);  // every step, the idle ones too
   if (!recorded) return;
   if (recording_.events.empty()) recording_.events.push_back(InputEvent{});  // a "step" event
   ++recording_.events.back().steps;
@@ -206,7 +209,7 @@ void Session::pointer(const GuiEvent& event, double t) {
   if (event.type == Type::PointerDown) idleSteps();
   record(e);
   if (event.type == Type::PointerDown) {
-    m.journal->point();
+    undoPoint();
     stroke_ = true;
     if (BrushEnvironment* brush = m.brush()) {
       auto picked = pickHandle(front_, {event.position.x, event.position.y}, pickRadius());
@@ -272,7 +275,7 @@ void Session::clickInto(Vector3 p, double t) {
   e.position = p;
   idleSteps();
   record(e);
-  m.journal->point();
+  undoPoint();
   // The click presses the button at the point (the callback reads it from the Brush) and lets
   // it up when the initial object has run, also when the scriptal failed.
   GuiEvent press;
@@ -300,7 +303,7 @@ void Session::symbol(size_t index, std::optional<CommandList> shape, Color color
   event.index = index;
   event.color = color;
   record(std::move(event));
-  m.journal->point();
+  undoPoint();
   replaceExposedSymbol(m.runtime(), index, shape ? &*shape : nullptr, color, "symbol");
   render();
 }
@@ -327,31 +330,99 @@ void Session::enableSymbol(size_t index, bool enabled, double t) {
   e.index = index;
   e.enabled = enabled;
   record(e);
-  m.journal->point();
+  undoPoint();
   enableExposedSymbol(m.runtime(), index, enabled, "enable");
   render();
 }
 
 std::vector<MenuPanel> Session::menus() const { return model().runtime().menus(); }
 
-void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t) {
+void Session::setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t,
+                           bool continues) {
   Model& m = model();
   std::vector<MenuPanel> panels = m.runtime().menus();
   bool rerun = false;
   for (const MenuPanel& panel : panels)
     if (panel.owner == owner && panel.kind == MenuPanel::Kind::ModelParameters) rerun = true;
-  m.journal->point();
+  // Continues only the change of the same item that is the last input (else it is a change).
+  const InputEvent* last = recording_.events.empty() ? nullptr : &recording_.events.back();
+  continues = continues && !menuChanges_.empty() && last && last->type == InputEvent::Type::Menu &&
+              last->owner == owner && last->name == name;
+  if (!continues) undoPoint();
+  MenuChange change{m.journal->steps(), recording_.events.size()};
   m.runtime().setMenuValue(owner, name, value);  // throws MenuError before any change
   InputEvent e;
   e.type = InputEvent::Type::Menu;
   e.t = t;
   e.owner = owner, e.name = name, e.value = value;
+  e.continues = continues;
   record(e);
-  if (rerun) install(makeModel(m.runner.scriptal(), menuPresets(m.runtime().menus())), true);
+  if (rerun) {
+    install(makeModel(m.runner.scriptal(), menuPresets(m.runtime().menus())), true);
+    change.journalSteps = 0;
+  }
+  if (!continues) menuChanges_.push_back(change);
 }
 
-bool Session::undo() { return moveInHistory(InputEvent::Type::Undo, &UndoJournal::undo); }
-bool Session::redo() { return moveInHistory(InputEvent::Type::Redo, &UndoJournal::redo); }
+void Session::undoPoint() {
+  model().journal->point();
+  redoSteps_.clear();
+}
+
+bool Session::undo() {
+  Model& m = model();
+  if (menuChanges_.empty() || m.journal->steps() > menuChanges_.back().journalSteps + 1) {
+    bool moved = moveInHistory(InputEvent::Type::Undo, &UndoJournal::undo);
+    if (moved) redoSteps_.push_back(std::nullopt);
+    return moved;
+  }
+  size_t undoAt = recording_.events.size();
+  std::vector<std::optional<size_t>> redo = redoSteps_;
+  rebuild(menuChanges_.back().event);
+  redo.push_back(undoAt);
+  redoSteps_ = std::move(redo);
+  InputEvent e;
+  e.type = InputEvent::Type::Undo;
+  record(e);
+  return true;
+}
+
+bool Session::redo() {
+  if (redoSteps_.empty() || !redoSteps_.back()) {
+    bool moved = moveInHistory(InputEvent::Type::Redo, &UndoJournal::redo);
+    if (moved && !redoSteps_.empty()) redoSteps_.pop_back();
+    return moved;
+  }
+  size_t undoAt = *redoSteps_.back();
+  redoSteps_.pop_back();
+  std::vector<std::optional<size_t>> redo = redoSteps_;
+  rebuild(undoAt);
+  redoSteps_ = std::move(redo);
+  InputEvent e;
+  e.type = InputEvent::Type::Redo;
+  record(e);
+  return true;
+}
+
+void Session::rebuild(size_t events) {
+  EventLog recording = recording_;
+  std::filesystem::path scriptal = model().runner.scriptal();
+  bool running = running_, outer = rebuilding_;  // a replayed undo rebuilds within a rebuild
+  shapes_ = ShapeSet{};
+  shapesEvent_.reset();  // the recording's own shapes events bring the shapes back
+  rebuilding_ = true;
+  try {
+    install(makeModel(scriptal, loadPresets_), false);
+    for (size_t i = 0; i < events; ++i) apply(recording.events[i], eventsFolder_);
+    refresh();
+  } catch (...) {
+    rebuilding_ = outer;
+    throw;
+  }
+  rebuilding_ = outer;
+  recording_ = std::move(recording);
+  running_ = running;
+}
 
 bool Session::moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)()) {
   Model& m = model();
@@ -363,9 +434,12 @@ bool Session::moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)()) 
   return true;
 }
 
-bool Session::canUndo() const { return model_ && model_->journal->canUndo(); }
-bool Session::canRedo() const { return model_ && model_->journal->canRedo(); }
+bool Session::canUndo() const { return model_ && (model_->journal->canUndo() || !menuChanges_.empty()); }
+bool Session::canRedo() const {
+  return model_ && ((!redoSteps_.empty() && redoSteps_.back()) || model_->journal->canRedo());
+}
 
+bool Session::idle() const { return !model_ || model_->runner.idle(); }
 uint64_t Session::stepCount() const { return model_ ? model_->engine().stepCount() : 0; }
 size_t Session::moduleCount() const { return model_ ? model_->engine().moduleCount() : 0; }
 std::optional<SceneBBox> Session::sceneBBox() const {
@@ -382,8 +456,19 @@ Engine& Session::engine() const { return model().engine(); }
 
 std::vector<ExposedGeometryEntry> Session::exposed() const { return exposedGeometry(model().runtime()); }
 
+Session::InputNeed Session::inputNeed() const {
+  Model& m = model();
+  std::vector<ExposedGeometryEntry> entries = exposedGeometry(m.runtime());
+  bool initial = m.runtime().hasInitialObject();
+  bool callback = !entries.empty() && entries.front().isCallback;
+  if (m.brush()) return InputNeed::Stroke;
+  if (callback) return initial ? InputNeed::Click : InputNeed::Boundary;
+  return initial ? InputNeed::Stroke : InputNeed::None;
+}
+
 void Session::apply(const InputEvent& event, const std::filesystem::path& folder) {
   using T = InputEvent::Type;
+  eventsFolder_ = folder;
   auto gui = [&](GuiEvent::Type type) {
     GuiEvent g;
     g.type = type;
@@ -426,7 +511,7 @@ void Session::apply(const InputEvent& event, const std::filesystem::path& folder
       else loadShapes(eventFile(), event.t);
       break;
     case T::Enable: enableSymbol(event.index, event.enabled, event.t); break;
-    case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t); break;
+    case T::Menu: setMenuValue(event.owner, event.name, event.value, event.t, event.continues); break;
     case T::Step:
       record(event);
       break;

@@ -117,10 +117,15 @@ class Session {
   // checked (MenuError) and the owner's variableUpdated(name) runs (ScriptRuntime::
   // setMenuValue). A decoMenu panel (MenuPanel::Kind::ModelParameters) is read once by the
   // scriptal's run(): its change runs the scriptal again from scratch with every panel's
-  // values preset, keeping the recording (the undo history starts anew). Undo of a change takes
-  // away the modules it created and restores the undo data; the item keeps its new value.
+  // values preset, keeping the recording. Undo of a change gives the model from before it —
+  // the modules its variableUpdated removed, every item's value — by running the scriptal
+  // again and replaying the recording up to the change (a stroke after it is undone first, as
+  // any); redo of that undo replays up to the undo.
   std::vector<MenuPanel> menus() const;
-  void setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t = 0);
+  // `continues`: the value continues the change of the same item just before it (a slider being
+  // dragged): no undo point of its own, the drag is one undo step.
+  void setMenuValue(const std::string& owner, const std::string& name, const Variant& value, double t = 0,
+                    bool continues = false);
   // Calls the scriptal's Deactivate() (the tool is switched off).
   void deactivate();
 
@@ -155,12 +160,20 @@ class Session {
   size_t timelineSize() const;
   void visitTimelineFrame(size_t index, const std::function<void(const Scene&)>& visit);
   uint64_t stepCount() const;
+  bool idle() const;  // no module asks to be called again: a step would change nothing
   size_t moduleCount() const;
   std::optional<SceneBBox> sceneBBox() const;
   // The scene's y direction: the scriptal's kSceneYDown when it declared one, else options().yDown.
   bool yDown() const;
   const SessionOptions& options() const { return options_; }
   std::vector<ExposedGeometryEntry> exposed() const;
+  // What the loaded model waits for before it draws on its own (a host's first-run hint):
+  // nothing (it grows by itself), strokes (a Brush or an initial object: a brush tool), a click
+  // into a shape (the first exposed geometry is a callback and an initial object starts the
+  // fill, as click-to-fill.js), or a boundary (a callback without an initial object: the shape
+  // handed to it is filled, as flower-fill.js).
+  enum class InputNeed { None, Stroke, Click, Boundary };
+  InputNeed inputNeed() const;
   const EventLog& recording() const { return recording_; }
   // The loaded model's runtime and engine (for hosts that evaluate code in it, and tests).
   ScriptRuntime& runtime() const;
@@ -173,6 +186,7 @@ class Session {
   // The new model in place of the old one (Deactivate()d); the recording starts anew unless kept.
   void install(std::unique_ptr<Model> next, bool keepRecording);
   void record(InputEvent event);
+  void undoPoint();  // the journal's, and the redo steps go
   void idleSteps();    // kIdleSteps before the first interaction, when no step has run
   void interaction();  // the initial object's produce, then the kRunSimulation auto-start
   void setShapes(ShapeSet shapes, InputEvent event);
@@ -181,6 +195,10 @@ class Session {
   void render();  // a render pass without a step (after undo, redo, a redraw)
   // Undo or redo (`move`), recorded as `type`; false when there was nothing to move to.
   bool moveInHistory(InputEvent::Type type, bool (UndoJournal::*move)());
+  // The model as it was after the first `events` events of the recording: the scriptal loaded
+  // again with the presets it was loaded with, those events replayed; the recording itself and
+  // the run state stay.
+  void rebuild(size_t events);
   void frame(bool step);  // a step (else a render pass) into the back scene, swapped in when it succeeded
   double pickRadius() const;
 
@@ -193,6 +211,20 @@ class Session {
   ShapeSet shapes_;
   std::optional<InputEvent> shapesEvent_;  // how shapes_ came: a new recording starts with it
   EventLog recording_;
+  Presets loadPresets_;  // what the recording starts from
+  // Menu changes, newest last: the undo steps the journal held just after the change's undo
+  // point, and the change's place in the recording. Undo goes back over the newest one by
+  // rebuild() once the journal is back at it (its modules and removals are not the journal's).
+  struct MenuChange {
+    size_t journalSteps = 0;
+    size_t event = 0;
+  };
+  std::vector<MenuChange> menuChanges_;
+  // What each redo takes back, newest last: a journal step (nullopt) or a rebuilt undo (the
+  // recording's length before that undo). Input that is an undo point clears it.
+  std::vector<std::optional<size_t>> redoSteps_;
+  bool rebuilding_ = false;  // no afterStep while a rebuild replays
+  std::filesystem::path eventsFolder_;  // apply()'s last folder: a rebuild reads its files there
 };
 
 }  // namespace deco

@@ -59,6 +59,8 @@ class UndoJournal {
   bool canUndo() const;
   bool canRedo() const;
   size_t undoDepth() const { return done_.size(); }
+  // The steps undo can take: the kept ones, and the open one when it created modules.
+  size_t steps() const { return done_.size() + (openStepChanged() ? 1 : 0); }
   // Forgets every step (the modules of the redo branch are discarded).
   void clear();
 

@@ -33,7 +33,91 @@ TEST_F(SessionMenus, AChangeCallsVariableUpdatedAndIsAnUndoPoint) {
   EXPECT_EQ(session().moduleCount(), 5u);
   ASSERT_TRUE(session().undo());
   EXPECT_EQ(session().moduleCount(), 2u);
-  EXPECT_EQ(js("Initial.icount"), "3");  // the item keeps its value
+  EXPECT_EQ(js("Initial.icount"), "2");  // the item's value from before the change
+}
+
+// A variableUpdated that clears the modules and plants anew (scriptals/api/menus.js does):
+// undo brings back the scene from before the change, not an empty one, and the item's value;
+// redo the scene after it; a stroke after the change is undone on its own first.
+TEST_F(SessionMenus, UndoOfAChangeThatClearsTheModulesGivesTheSceneFromBeforeIt) {
+  std::string replant = std::string(kMenuModel) + R"JS(
+    Initial.variableUpdated = function (name) { updates.push(name); Engine.clearModules(); plant() }
+  )JS";
+  open(replant);
+  for (int i = 0; i < 3; ++i) session().step();
+  std::string before = svg();
+  session().setMenuValue("Initial", "icount", 5.0);
+  for (int i = 0; i < 3; ++i) session().step();
+  std::string after = svg();
+  ASSERT_NE(after, before);
+  ASSERT_TRUE(session().canUndo());
+  ASSERT_TRUE(session().undo());
+  EXPECT_EQ(svg(), before);
+  EXPECT_EQ(session().moduleCount(), 2u);
+  EXPECT_EQ(js("Initial.icount"), "2");
+  EXPECT_EQ(session().menus()[0].items[0].value.value, Variant(2.0).value);
+  EXPECT_FALSE(session().canUndo());
+  ASSERT_TRUE(session().canRedo());
+  ASSERT_TRUE(session().redo());
+  EXPECT_EQ(svg(), after);
+  EXPECT_EQ(js("Initial.icount"), "5");
+  EXPECT_FALSE(session().canRedo());
+  // The recording of all this replays to the same scene.
+  std::string text = formatEvents(session().recording());
+  open(replant);
+  session().replay(parseEvents(text, "recording"), dir_);
+  EXPECT_EQ(svg(), after);
+}
+
+// A slider drag: values that continue the change before them are one undo step, and the
+// recording (with "continues") replays to the same scene. A continuation of another item is a
+// change of its own.
+TEST_F(SessionMenus, ADragOfContinuingValuesIsOneUndoStep) {
+  open(kMenuModel);
+  session().setMenuValue("Initial", "fradius", 1.0);
+  session().step();
+  std::string before = svg();
+  session().setMenuValue("Initial", "icount", 3.0);
+  session().step();
+  session().setMenuValue("Initial", "icount", 4.0, 0, true);
+  session().step();
+  session().setMenuValue("Initial", "icount", 5.0, 0, true);
+  session().step();
+  std::string after = svg();
+  std::string text = formatEvents(session().recording());
+  EXPECT_NE(text.find("\"continues\":true"), std::string::npos) << text;
+  ASSERT_TRUE(session().undo());
+  EXPECT_EQ(svg(), before);
+  EXPECT_EQ(js("Initial.icount"), "2");
+  EXPECT_EQ(js("Initial.fradius"), "1");
+  ASSERT_TRUE(session().undo());
+  EXPECT_EQ(js("Initial.fradius"), "0.5");
+  EXPECT_FALSE(session().canUndo());
+  open(kMenuModel);
+  session().replay(parseEvents(text, "recording"), dir_);
+  EXPECT_EQ(svg(), after);
+  session().setMenuValue("Initial", "fradius", 1.5, 0, true);  // continues icount's drag? no: another item
+  ASSERT_TRUE(session().undo());
+  EXPECT_EQ(js("Initial.fradius"), "1");
+  EXPECT_EQ(js("Initial.icount"), "5");
+}
+
+// The issue's events file: 30 steps of scriptals/api/menus.js, a menu change with 30 steps,
+// undo with 30 steps: the SVG of the first 30 steps, not one without elements.
+TEST_F(SessionMenus, UndoAfterAMenuChangeOfTheVineKeepsTheVine) {
+  const std::filesystem::path vine = std::filesystem::path(DECO_SOURCE_DIR) / "scriptals/api/menus.js";
+  Session s;
+  s.load(vine);
+  for (int i = 0; i < 30; ++i) s.step();
+  std::string grown = renderSvg(s.scene(), OutputOptions{});
+  ASSERT_NE(grown.find("<path"), std::string::npos) << grown;
+  Session replayed;
+  replayed.load(vine);
+  replayed.replay(parseEvents(R"({"deco-events": 1, "seed": 1, "events": [
+      {"type": "step", "steps": 30},
+      {"type": "menu", "owner": "Initial", "name": "iLeaf", "value": 2, "steps": 30},
+      {"type": "undo", "steps": 30}]})", "menu-undo.json"), dir_);
+  EXPECT_EQ(renderSvg(replayed.scene(), OutputOptions{}), grown);
 }
 
 TEST_F(SessionMenus, ABadValueIsRefusedAndNotRecorded) {
