@@ -9,6 +9,7 @@ add_library(deco_studio STATIC
   library_roots.cpp
   client_message.cpp
   studio_fill.cpp
+  thumbnails.cpp
   studio_session.cpp
   studio_access.cpp
   session_frames.cpp

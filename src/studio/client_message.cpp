@@ -161,13 +161,23 @@ ClientMessage parseClientMessage(std::string_view text) {
     return s;
   }
   if (type == "enableSymbol") return EnableSymbol{f.index("index"), f.boolean("enabled")};
-  if (type == "menu") return Menu{f.string("owner"), f.string("name"), menuValue(f)};
+  if (type == "menu") return Menu{f.string("owner"), f.string("name"), menuValue(f), f.boolean("continues", false)};
   static const std::pair<const char*, ControlKind> controls[] = {
       {"play", ControlKind::Play}, {"pause", ControlKind::Pause}, {"step", ControlKind::Step},
       {"reset", ControlKind::Reset}, {"undo", ControlKind::Undo}, {"redo", ControlKind::Redo}};
   for (auto& [name, kind] : controls)
     if (type == name) return Control{kind};
-  if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf"})};
+  if (type == "export") {
+    Export e{f.choice("format", {"svg", "png", "pdf"}), 0, 0};
+    for (auto [name, side] : {std::pair{"width", &e.width}, {"height", &e.height}}) {
+      const json* v = f.find(name);
+      if (!v) continue;
+      if (!v->is_number_integer() || v->get<int64_t>() < 1 || v->get<int64_t>() > kMaxExportSide)
+        f.fail(name, "must be an integer from 1 to " + std::to_string(kMaxExportSide));
+      *side = v->get<int>();
+    }
+    return e;
+  }
   if (type == "recording") return Recording{};
   if (type == "timeline") {
     if (f.require("index").is_null()) return Timeline{std::nullopt};

@@ -24,6 +24,7 @@ namespace deco {
 
 inline constexpr size_t kMaxClientMessageBytes = 1 << 20;
 inline constexpr int kMaxFillSide = 8192;  // a `fill` area's width and height
+inline constexpr int kMaxExportSide = 8192;  // an `export`'s width and height
 
 // A client message refused: `message` is the reply's text, and what() too (up to a NUL in it,
 // since what() is a C string: a refused name may hold one).
@@ -45,10 +46,12 @@ struct Click { double x, y; };
 struct Shapes { std::string svg; };
 struct Symbol { size_t index; std::optional<std::string> svg; Color color; };
 struct EnableSymbol { size_t index; bool enabled; };
-struct Menu { std::string owner, name; Variant value; };
+// continues: the value continues the change of the same item before it (a slider drag).
+struct Menu { std::string owner, name; Variant value; bool continues = false; };
 enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
 struct Control { ControlKind kind; };
-struct Export { std::string format; };  // svg, png or pdf
+// svg, png or pdf; width and height in pixels (PDF: points), 0 derived as deco run's --size.
+struct Export { std::string format; int width = 0, height = 0; };
 struct Recording {};
 // The timeline frame the page shows (kCommandNextFrame's frames), nullopt: the live scene.
 struct Timeline { std::optional<size_t> index; };

@@ -27,6 +27,7 @@
 #include "studio/session_process.h"
 #include "studio/studio_access.h"
 #include "studio/studio_session.h"
+#include "studio/thumbnails.h"
 #include "studio/web_assets.h"
 
 namespace deco {
@@ -104,6 +105,24 @@ std::string_view view(beast::string_view text) { return {text.data(), text.size(
 // The path of a request target, without its query or fragment.
 std::string pathOf(beast::string_view target) { return std::string(target.substr(0, target.find_first_of("?#"))); }
 
+// The percent-decoded value of query parameter `name` of a request target; nullopt when absent or malformed.
+std::optional<std::string> queryParameter(beast::string_view target, std::string_view name) {
+  size_t q = target.find('?');
+  if (q == beast::string_view::npos) return std::nullopt;
+  std::string_view query = view(target.substr(q + 1, target.find('#') == beast::string_view::npos ? beast::string_view::npos : target.find('#') - q - 1));
+  while (!query.empty()) {
+    std::string_view pair = query.substr(0, query.find('&'));
+    query.remove_prefix(std::min(query.size(), pair.size() + 1));
+    if (pair.substr(0, pair.find('=')) != name || pair.find('=') == std::string_view::npos) continue;
+    std::string raw(pair.substr(pair.find('=') + 1)), value;
+    for (char& c : raw)
+      if (c == '+') c = ' ';
+    if (!percentDecode(raw, value)) return std::nullopt;
+    return value;
+  }
+  return std::nullopt;
+}
+
 bool needsBackOff(const beast::error_code& ec) {
   return ec == net::error::no_descriptors || ec == beast::error_code(ENFILE, beast::system_category()) ||
          ec == net::error::no_buffer_space || ec == net::error::no_memory;
@@ -142,7 +161,9 @@ class WebSocketConnection;
 class StudioServer::Impl {
  public:
   explicit Impl(StudioServerOptions options)
-      : options_(std::move(options)), roots_(options_.roots), acceptor_(ioc_), acceptRetry_(ioc_), signals_(ioc_) {
+      : options_(std::move(options)), roots_(options_.roots), acceptor_(ioc_), acceptRetry_(ioc_), signals_(ioc_),
+        thumbnails_(roots_, options_.sessionBinary,
+                    fs::temp_directory_path() / ("deco-studio-" + std::to_string(getpid()) + "-thumbnails")) {
     beast::error_code ec;
     auto address = net::ip::make_address(options_.host, ec);
     if (ec) throw std::runtime_error("--host " + options_.host + ": not an IP address (" + ec.message() + ")");
@@ -192,6 +213,8 @@ class StudioServer::Impl {
   // The 403 for a request from outside (Host, Origin, token: StudioAccess), else nullopt.
   std::optional<Response> refusal(const Request& req) const;
   Answer route(const Request& req) const;
+  // GET /api/thumbnail?root=R&path=P: `reply` gets the answer, at once or later (on the network thread).
+  void thumbnail(const Request& req, std::function<void(Response)> reply);
 
  private:
   void accept();
@@ -208,7 +231,27 @@ class StudioServer::Impl {
   bool stopping_ = false;
   std::list<std::weak_ptr<WebSocketConnection>> sockets_;
   uint64_t sessionIds_ = 0;
+  Thumbnails thumbnails_;  // after ioc_: its worker is stopped before the io_context goes
 };
+
+void StudioServer::Impl::thumbnail(const Request& req, std::function<void(Response)> reply) {
+  std::optional<std::string> rootText = queryParameter(req.target(), "root"), path = queryParameter(req.target(), "path");
+  if (!rootText || !path || rootText->empty() || rootText->size() > 6 ||
+      rootText->find_first_not_of("0123456789") != std::string::npos)
+    return reply(failure(req, http::status::not_found, "expected /api/thumbnail?root=<root>&path=<scriptal path>"));
+  LookupResult found = roots_.resolve(std::stoul(*rootText), *path);
+  if (found.status == Lookup::Refused) return reply(failure(req, http::status::forbidden, "refused: " + *path));
+  if (found.status == Lookup::NotFound || !path->ends_with(".js"))
+    return reply(failure(req, http::status::not_found, "no such scriptal: " + *path));
+  Request head = req;  // what the answer needs of the request (version, keep-alive, method)
+  head.body().clear();
+  thumbnails_.request(std::stoul(*rootText), *path, found.file, [this, head, reply](const Thumbnails::Result& r) {
+    // No picture is no error of the request: 204, with the reason (a 404 would be a console error on the page).
+    Response res = answer(head, r.png.empty() ? http::status::no_content : http::status::ok, r.png, "image/png");
+    if (r.png.empty()) res.set("X-Deco-Problem", "no thumbnail: " + r.problem);
+    net::post(ioc_, [reply, res = std::move(res)]() mutable { reply(std::move(res)); });
+  });
+}
 
 std::optional<Response> StudioServer::Impl::refusal(const Request& req) const {
   auto host = req.find(http::field::host);
@@ -227,7 +270,7 @@ std::optional<Response> StudioServer::Impl::refusal(const Request& req) const {
       return failure(req, http::status::forbidden,
                      "WebSocket refused: Origin " + std::string(origin->value()) + " is not this server");
   }
-  bool guarded = upgrade || path == "/ws" || path == "/api/library" || path.starts_with("/files/");
+  bool guarded = upgrade || path == "/ws" || path == "/api/library" || path == "/api/thumbnail" || path.starts_with("/files/");
   if (guarded && !access_->acceptsToken(view(req.target())))
     return failure(req, http::status::forbidden,
                    "refused: " + path + " needs this run's token: open the URL that `deco studio` printed "
@@ -436,6 +479,9 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
       ws->start(std::move(req));
       return;
     }
+    bool readable = req.method() == http::verb::get || req.method() == http::verb::head;
+    if (readable && pathOf(req.target()) == "/api/thumbnail")
+      return server_.thumbnail(req, [self = shared_from_this()](Response res) { self->send(std::move(res)); });
     Answer answer = server_.route(req);
     std::visit([this](auto& res) { send(std::move(res)); }, answer);
   }

@@ -73,22 +73,93 @@ FilePolicy studioFilePolicy(const LibraryRoots& roots, const fs::path& sessionFo
   return policy;
 }
 
+namespace {
+
+// The first sentence of `text`: up to the first '.', ':' or ';' that ends a word outside
+// parentheses, without the parenthesised asides, its first letter capitalised.
+std::string firstSentence(const std::string& text) {
+  std::string out;
+  int depth = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    bool ends = i + 1 == text.size() || text[i + 1] == ' ';
+    if (c == '(') ++depth;
+    if (depth == 0 && (c == '.' || c == ':' || c == ';') && ends) break;
+    if (depth == 0) out.push_back(c);
+    if (c == ')' && depth > 0) --depth;
+  }
+  // "word (aside) word", "word (aside), word": the aside's spaces collapse to one, or none.
+  std::string tidy;
+  for (char c : out) {
+    if (c == ',' && !tidy.empty() && tidy.back() == ' ') tidy.pop_back();
+    if (c != ' ' || (!tidy.empty() && tidy.back() != ' ')) tidy.push_back(c);
+  }
+  while (!tidy.empty() && (tidy.back() == ' ' || tidy.back() == ',')) tidy.pop_back();
+  if (!tidy.empty() && tidy[0] >= 'a' && tidy[0] <= 'z') tidy[0] = static_cast<char>(tidy[0] - 'a' + 'A');
+  return tidy;
+}
+
+}  // namespace
+
 std::string scriptalTitle(const fs::path& file) {
-  // The head of the file is enough: the title is a comment in its first lines.
+  // The head of the file is enough: the title is in its leading comment.
   static constexpr FileKind kHead{kScriptalFile.noun, kScriptalFile.article, 64 << 10};
   std::string problem;
   std::istringstream in(readRegularFile(file, kHead, problem, true).value_or(""));
-  std::string line;
-  for (int n = 0; n < 20 && std::getline(in, line); ++n) {
+  std::string line, paragraph;
+  bool paragraphDone = false;
+  for (int n = 0; n < 40 && std::getline(in, line); ++n) {
     size_t at = line.find_first_not_of(" \t");
-    if (at == std::string::npos) continue;
+    if (at == std::string::npos) {
+      if (!paragraph.empty()) paragraphDone = true;
+      continue;
+    }
     if (line.compare(at, 2, "//") != 0) break;
     std::string text = line.substr(at + 2);
     text.erase(0, text.find_first_not_of(" \t"));
     text.erase(text.find_last_not_of(" \t\r") + 1);
-    if (!text.empty()) return text;
+    if (text.rfind("title:", 0) == 0) {
+      std::string title = text.substr(6);
+      title.erase(0, title.find_first_not_of(" \t"));
+      if (!title.empty()) return title;
+    }
+    if (text.empty()) {
+      if (!paragraph.empty()) paragraphDone = true;
+    } else if (!paragraphDone) {
+      paragraph += (paragraph.empty() ? "" : " ") + text;
+    }
   }
-  return file.filename().string();
+  // "tree.js — a tree …": the file name is shown beside the title already.
+  std::string name = file.filename().string();
+  for (std::string_view dash : {" — ", " – ", " - ", ": "}) {
+    size_t at = paragraph.find(dash);
+    if (at != std::string::npos && paragraph.substr(0, at).ends_with(name)) {
+      paragraph.erase(0, at + dash.size());
+      break;
+    }
+  }
+  std::string title = firstSentence(paragraph);
+  return title.empty() ? name : title;
+}
+
+std::string libraryGroup(const LibraryRoots& roots, size_t root, const std::string& path) {
+  if (root != 0) return roots.root(root).filename().string();
+  std::string folder = path.substr(0, path.find('/'));
+  if (folder == "studio" || folder == "symmetry") return "Tools";
+  if (folder == "fill") return "Fills";
+  if (folder == "patterns") return "Patterns";
+  if (folder == "paper" || folder == "3d") return "Paper";
+  return "API";
+}
+
+std::optional<std::pair<size_t, std::string>> defaultShapes(const LibraryRoots& roots, size_t root,
+                                                            const std::string& scriptalPath) {
+  size_t slash = scriptalPath.rfind('/');
+  std::string beside = (slash == std::string::npos ? "" : scriptalPath.substr(0, slash + 1)) + "shapes.svg";
+  if (roots.resolve(root, beside).status == Lookup::Found) return std::pair{root, beside};
+  if (roots.size() > 0 && roots.resolve(0, "shapes/blob.svg").status == Lookup::Found)
+    return std::pair{size_t{0}, std::string("shapes/blob.svg")};
+  return std::nullopt;
 }
 
 nlohmann::json LibraryRoots::library() const {
@@ -116,7 +187,7 @@ nlohmann::json LibraryRoots::library() const {
     }
     std::sort(found.begin(), found.end());
     for (auto& [rel, path] : found)
-      scriptals.push_back({{"path", rel}, {"root", i}, {"title", scriptalTitle(path)}});
+      scriptals.push_back({{"path", rel}, {"root", i}, {"title", scriptalTitle(path)}, {"group", libraryGroup(*this, i, rel)}});
     std::sort(pngs.begin(), pngs.end());
     for (const std::string& rel : pngs) images.push_back({{"path", rel}, {"root", i}});
   }

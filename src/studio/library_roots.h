@@ -11,6 +11,9 @@
 #include <string_view>
 #include <vector>
 
+#include <optional>
+#include <utility>
+
 #include <nlohmann/json.hpp>
 
 #include "core/file_policy.h"
@@ -35,7 +38,7 @@ class LibraryRoots {
   // `relative` is already percent-decoded. A directory is NotFound.
   LookupResult resolve(size_t root, std::string_view relative) const;
 
-  // {"roots": [{index, name}], "scriptals": [{path, root, title}], "images": [{path, root}]}: every
+  // {"roots": [{index, name}], "scriptals": [{path, root, title, group}], "images": [{path, root}]}: every
   // *.js (and every *.png: pattern images) under each root (not those whose name starts with . or
   // _), sorted by root then path.
   nlohmann::json library() const;
@@ -48,8 +51,21 @@ class LibraryRoots {
 // the session's own folder (dropped files), write only in that folder.
 FilePolicy studioFilePolicy(const LibraryRoots& roots, const std::filesystem::path& sessionFolder);
 
-// The first `//` comment line of a scriptal, trimmed, else its file name.
+// A scriptal's title: the text of a `// title: …` line of its leading comment, else the first
+// sentence of that comment's first paragraph (its "name.js — " and parenthesised asides left
+// out), else its file name.
 std::string scriptalTitle(const std::filesystem::path& file);
+
+// The library group of a scriptal: in root 0 by its top folder — studio and symmetry "Tools",
+// fill "Fills", patterns "Patterns", paper and 3d "Paper", the rest "API"; in another root the
+// root folder's name.
+std::string libraryGroup(const LibraryRoots& roots, size_t root, const std::string& path);
+
+// The shapes a fill tool opens with (a click-into-shapes or a boundary tool, the studio's
+// first run): shapes.svg beside the scriptal in its root, else root 0's shapes/blob.svg;
+// nullopt when neither is there.
+std::optional<std::pair<size_t, std::string>> defaultShapes(const LibraryRoots& roots, size_t root,
+                                                            const std::string& scriptalPath);
 
 // Decodes %XX escapes once; false for a malformed escape.
 bool percentDecode(std::string_view in, std::string& out);

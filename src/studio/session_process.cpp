@@ -199,6 +199,16 @@ void SessionProcess::received(FrameKind kind, std::string data) {
       break;
     default: break;  // Alive: heard
   }
+  announceBusy();
+}
+
+void SessionProcess::announceBusy() {
+  double silent = std::chrono::duration<double>(Clock::now() - lastHeard_).count();
+  bool busy = pid_ > 0 && (busy_ || silent > options_.busyAfterSeconds);
+  if (busy == announcedBusy_) return;
+  announcedBusy_ = busy;
+  // Generation 0 is no process's: the process did not send it, so it is not in its flow control.
+  deliver_(false, json{{"type", "busy"}, {"busy", busy}}.dump(), 0);
 }
 
 void SessionProcess::mergeJournal(const json& change) {
@@ -230,7 +240,10 @@ void SessionProcess::watch() {
       else if (!self->busy_ && silent > self->options_.stepTimeLimitSeconds + self->options_.graceSeconds)
         self->restart("it ran " + std::to_string(static_cast<int>(std::lround(silent))) + " s without answering");
     }
-    if (!self->stopped_) self->watch();
+    if (!self->stopped_) {
+      self->announceBusy();
+      self->watch();
+    }
   });
 }
 

@@ -50,6 +50,9 @@ struct SessionProcessOptions {
   // one sends a sign of life at least every ~300 ms); not during a pattern fill or an export.
   double graceSeconds = 5;
   double watchSeconds = 0.1;  // how often the memory is looked at
+  // The page hears `busy` (true) when the process has said nothing for this long (a slow step;
+  // an idle one speaks every ~300 ms) or is in a pattern fill or an export, and false when that ends.
+  double busyAfterSeconds = 0.75;
 };
 
 class SessionProcess : public std::enable_shared_from_this<SessionProcess> {
@@ -83,6 +86,7 @@ class SessionProcess : public std::enable_shared_from_this<SessionProcess> {
   void received(FrameKind kind, std::string data);
   void mergeJournal(const nlohmann::json& change);
   void watch();
+  void announceBusy();  // a `busy` message to the page when its value changed
   // Kills the process (if alive) and waits for it; its wait status.
   int end();
   void restart(const std::string& reason);
@@ -103,6 +107,7 @@ class SessionProcess : public std::enable_shared_from_this<SessionProcess> {
   nlohmann::json journal_ = nlohmann::json::object();  // no "open": nothing was opened
   bool restoring_ = false;  // the process restores a journal and has not said it is done
   bool busy_ = false;       // in a fill or an export: only the memory cap applies
+  bool announcedBusy_ = false;  // what the page was last told
   int failedRestores_ = 0;  // processes in a row that ended while restoring
   bool stopped_ = false;
 };

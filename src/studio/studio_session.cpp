@@ -133,7 +133,10 @@ void StudioSession::run() {
 
   auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.tickSeconds));
   auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.reloadPollSeconds));
-  Clock::time_point nextTick = Clock::now(), nextPoll = Clock::now() + poll;
+  // While the model runs, `state` goes out at most every kStateSeconds (the step count grows).
+  auto stateEvery = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStateSeconds));
+  Clock::time_point nextTick = Clock::now(), nextPoll = Clock::now() + poll, nextState = Clock::now();
+  bool stateStale = false;
   for (;;) {
     std::deque<std::variant<std::string, MessageError>> batch;
     {
@@ -142,6 +145,7 @@ void StudioSession::run() {
       // Held back by a slow reader: look again shortly rather than spin.
       Clock::time_point next = flowing() ? nextTick : Clock::now() + std::chrono::milliseconds(5);
       Clock::time_point until = ticking ? std::min(next, nextPoll) : nextPoll;
+      if (stateStale) until = std::min(until, nextState);
       wake_.wait_until(lock, until, [&] { return stopping_ || !inbox_.empty(); });
       if (stopping_) break;
       batch.swap(inbox_);
@@ -159,10 +163,15 @@ void StudioSession::run() {
     if (!held_ && (model_->running() || model_->strokeInProgress()) && now >= nextTick && flowing()) {
       nextTick = now + tick;
       try {
-        model_->tick();
+        stateStale = model_->tick() || stateStale;
       } catch (const std::exception& e) {
         logFailure(e);
       }
+    }
+    if (stateStale && now >= nextState) {
+      sendState();
+      stateStale = false;
+      nextState = now + stateEvery;
     }
     sendFrame(false);
     if (lastState_.value("timeline", size_t{0}) != model_->timelineSize() ||
@@ -258,12 +267,12 @@ void StudioSession::apply(const ClientMessage& message) {
         diff_.forgetAll();
         break;
       }
-      case ControlKind::Undo: model_->undo(); break;
-      case ControlKind::Redo: model_->redo(); break;
+      case ControlKind::Undo: model_->undo(); sendMenus(); break;  // a menu change undone: its value back
+      case ControlKind::Redo: model_->redo(); sendMenus(); break;
     }
   } else if (auto* m = std::get_if<Export>(&message)) {
     Busy busy(outbox_);
-    exportScene(m->format);
+    exportScene(*m);
   } else if (auto* m = std::get_if<Fill>(&message)) {
     Busy busy(outbox_);
     fillPattern(*m);
@@ -277,7 +286,7 @@ void StudioSession::apply(const ClientMessage& message) {
     sendJson({{"type", "recording"}, {"events", json::parse(formatEvents(model_->recording()))}});
   } else if (auto* m = std::get_if<Menu>(&message)) {
     try {
-      model_->setMenuValue(m->owner, m->name, m->value);
+      model_->setMenuValue(m->owner, m->name, m->value, 0, m->continues);
     } catch (const MenuError& e) {
       throw MessageError{std::string("menu: ") + e.what(), "value", "menu"};
     }
@@ -344,6 +353,13 @@ void StudioSession::sendOpened() {
                  {"sceneBBox", box ? json::array({box->min.x, box->min.y, box->max.x, box->max.y}) : json(nullptr)},
                  {"yDown", model_->yDown()},
                  {"exposed", json::array()}};
+  static const char* needs[] = {"none", "stroke", "click", "boundary"};
+  Session::InputNeed need = model_->inputNeed();
+  opened["input"] = needs[static_cast<int>(need)];
+  opened["defaultShapes"] = nullptr;
+  if (openRoot_ && (need == Session::InputNeed::Click || need == Session::InputNeed::Boundary))
+    if (auto shapes = defaultShapes(*config_.roots, *openRoot_, openPath_))
+      opened["defaultShapes"] = {{"root", shapes->first}, {"path", shapes->second}};
   size_t i = 0;
   for (const auto& e : model_->exposed())
     opened["exposed"].push_back({{"index", i++}, {"name", e.label}, {"kind", e.isCallback ? "callback" : "geometry"},
@@ -383,6 +399,7 @@ void StudioSession::sendScene(const Scene& scene) {
 void StudioSession::sendState() {
   json state = {{"type", "state"},
                 {"running", model_->running()},
+                {"idle", model_->idle()},
                 {"step", model_->stepCount()},
                 {"modules", model_->moduleCount()},
                 {"canUndo", model_->canUndo()},
@@ -408,22 +425,28 @@ void StudioSession::pollReload() {
   watchedSize_ = size;
   try {
     Session::Presets presets = menuPresets(model_->menus());
+    bool running = model_->running();
     model_->reload();
+    if (running) model_->play();  // it goes on growing, from the start
     journalRestarted(journalStart_["open"], presets);
     diff_.forgetAll();
     sendOpened();
     sendFrame(true);
+    log(LogLevel::Message, "reloaded " + model_->scriptal().filename().string() + (running ? " (playing)" : ""));
   } catch (const std::exception& e) {
     logFailure(e);
   }
   sendState();
 }
 
-void StudioSession::exportScene(const std::string& format) {
+void StudioSession::exportScene(const msg::Export& request) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
+  const std::string& format = request.format;
   ExportFormat f = exportFormatNamed(format).value();  // the message allows svg, png and pdf
   ExportOptions options;
   options.output.yUp = !model_->yDown();
+  options.output.width = request.width;
+  options.output.height = request.height;
   std::string data = renderScene(model_->scene(), f, options);
   sendJson({{"type", "file"},
             {"format", format},

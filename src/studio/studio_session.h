@@ -72,6 +72,7 @@ struct StudioSessionConfig {
 class StudioSession : public std::enable_shared_from_this<StudioSession> {
  public:
   static constexpr size_t kMaxPendingBytes = 16 << 20;
+  static constexpr double kStateSeconds = 0.1;  // `state` while the model runs: at most 10 a second
 
   StudioSession(StudioSessionConfig config, Outbox outbox);
   StudioSession(const StudioSession&) = delete;
@@ -106,7 +107,7 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void logFailure(const std::exception& failure);  // a `log` error, with the position it carries
   void log(LogLevel level, const std::string& text);
   void pollReload();
-  void exportScene(const std::string& format);
+  void exportScene(const msg::Export& request);
   void fillPattern(const msg::Fill& request);  // replies with a `fill` message
   bool flowing() const;
   // Writes `text` as `name` into the session's own folder; returns its path.

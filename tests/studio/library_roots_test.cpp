@@ -34,7 +34,9 @@ class LibraryRootsTest : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_ / "a" / "_private");
     fs::create_directories(root_ / ".hidden");
-    std::ofstream(root_ / "a" / "one.js") << "// One: the first\nvar x\n";
+    std::ofstream(root_ / "a" / "one.js") << "// one.js — the first tool (an aside; with a semicolon), of a sentence that\n"
+                                             "// goes on over a line. And a second sentence.\n//\n// More.\nvar x\n";
+    std::ofstream(root_ / "a" / "four.js") << "// four.js — a long sentence\n// title: Four Ways\nvar w\n";
     std::ofstream(root_ / "a" / "_include.js") << "var included\n";
     std::ofstream(root_ / "a" / "_private" / "p.js") << "var p\n";
     std::ofstream(root_ / ".hidden" / "h.js") << "var h\n";
@@ -56,8 +58,34 @@ TEST_F(LibraryRootsTest, ListsScriptalsWithTheirTitles) {
   std::vector<std::pair<std::string, std::string>> listed;
   for (auto& s : library["scriptals"]) listed.emplace_back(s["path"], s["title"]);
   EXPECT_EQ(listed, (std::vector<std::pair<std::string, std::string>>{
-                        {"a/one.js", "One: the first"}, {"three.js", "three.js"}, {"two.js", "Two"}}));
+                        {"a/four.js", "Four Ways"},
+                        {"a/one.js", "The first tool, of a sentence that goes on over a line"},
+                        {"three.js", "three.js"},
+                        {"two.js", "Two"}}));
   EXPECT_EQ(library["images"], nlohmann::json::parse(R"([{"path": "a/tile.png", "root": 0}])"));
+}
+
+TEST_F(LibraryRootsTest, GroupsTheLibraryByFolder) {
+  LibraryRoots roots({root_, root_ / "a"});
+  EXPECT_EQ(libraryGroup(roots, 0, "studio/flower-brush.js"), "Tools");
+  EXPECT_EQ(libraryGroup(roots, 0, "symmetry/wallpaper.js"), "Tools");
+  EXPECT_EQ(libraryGroup(roots, 0, "fill/flower-fill.js"), "Fills");
+  EXPECT_EQ(libraryGroup(roots, 0, "patterns/brick-fill.js"), "Patterns");
+  EXPECT_EQ(libraryGroup(roots, 0, "paper/tree.js"), "Paper");
+  EXPECT_EQ(libraryGroup(roots, 0, "api/menus.js"), "API");
+  EXPECT_EQ(libraryGroup(roots, 0, "api/lib/spiral-helpers.js"), "API");
+  EXPECT_EQ(libraryGroup(roots, 1, "one.js"), "a");
+  EXPECT_EQ(roots.library()["scriptals"][0]["group"], "API");
+}
+
+TEST_F(LibraryRootsTest, AFillToolOpensWithTheShapesBesideItOrTheBlob) {
+  fs::create_directories(root_ / "shapes");
+  LibraryRoots roots({root_});
+  EXPECT_EQ(defaultShapes(roots, 0, "a/one.js"), std::nullopt);
+  std::ofstream(root_ / "shapes" / "blob.svg") << "<svg/>";
+  EXPECT_EQ(defaultShapes(roots, 0, "a/one.js"), (std::pair<size_t, std::string>{0, "shapes/blob.svg"}));
+  std::ofstream(root_ / "a" / "shapes.svg") << "<svg/>";
+  EXPECT_EQ(defaultShapes(roots, 0, "a/one.js"), (std::pair<size_t, std::string>{0, "a/shapes.svg"}));
 }
 
 TEST_F(LibraryRootsTest, ResolvesInsideAndRefusesTheRest) {

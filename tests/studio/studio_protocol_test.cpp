@@ -92,7 +92,8 @@ TEST_F(StudioServerTest, ServesTheLibraryAndItsFiles) {
     tree |= s["root"] == 0 && s["path"] == "paper/tree.js";
     if (s["root"] == 1 && s["path"] == "grow.js") {
       grow = true;
-      EXPECT_EQ(s["title"], "grow.js — one line more every step, up to 300");
+      EXPECT_EQ(s["title"], "One line more every step, up to 300");  // the first sentence, without "grow.js — "
+      EXPECT_EQ(s["group"], j["roots"][1]["name"]);
     }
   }
   EXPECT_TRUE(tree);
@@ -352,6 +353,10 @@ TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
   auto update = ws.update();
   ASSERT_TRUE(update);
   EXPECT_EQ(u32At(*update, 8), kSceneUpdateFull);
+  auto reloaded = ws.until("log", 5);
+  ASSERT_TRUE(reloaded);
+  EXPECT_EQ((*reloaded)["level"], "message");
+  EXPECT_EQ((*reloaded)["text"], "reloaded grow.js");
   // A broken edit: a log with the position, no reload.
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   write("grow.js", "var x = (\n");
@@ -359,6 +364,42 @@ TEST_F(StudioServerTest, EditingTheOpenFileReloadsIt) {
   ASSERT_TRUE(log);
   EXPECT_EQ((*log)["level"], "error");
   EXPECT_TRUE(log->contains("line"));
+}
+
+// A model that was playing goes on playing after a live reload, and says so.
+TEST_F(StudioServerTest, AReloadKeepsAPlayingModelPlaying) {
+  WsClient ws(port(), token());
+  open(ws, "grow.js");
+  ws.send({{"type", "play"}});
+  std::optional<json> state;
+  while ((state = ws.until("state", 5)) && (*state)["step"] < 3) {
+  }
+  ASSERT_TRUE(state);
+  write("grow.js", std::string(kGrow) + "Engine.setSceneBBox(0, 10, 0, 1)\n");
+  auto reloaded = ws.until("log", 5);
+  ASSERT_TRUE(reloaded);
+  EXPECT_EQ((*reloaded)["text"], "reloaded grow.js (playing)");
+  while ((state = ws.until("state", 5)) && (*state)["step"] < 3) {
+    EXPECT_TRUE((*state)["running"]) << state->dump();
+  }
+  ASSERT_TRUE(state) << "the reloaded model grows on";
+  EXPECT_TRUE((*state)["running"]);
+}
+
+// While the model runs, `state` follows its steps (the page's status line), at most 10 a second.
+TEST_F(StudioServerTest, StateIsSentWhileTheModelPlays) {
+  WsClient ws(port(), token());
+  open(ws, "grow.js");
+  ws.send({{"type", "play"}});
+  auto start = std::chrono::steady_clock::now();
+  std::vector<int> steps;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1500))
+    if (auto state = ws.until("state", 2)) steps.push_back((*state)["step"].get<int>());
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_GE(steps.size(), 4u) << "states during 1.5 s of play";
+  EXPECT_LE(steps.size(), static_cast<size_t>(seconds * 10) + 3) << "throttled to about 10 a second";
+  EXPECT_TRUE(std::is_sorted(steps.begin(), steps.end()));
+  EXPECT_GT(steps.back(), steps.front());
 }
 
 TEST_F(StudioServerTest, UndoRedoAndTheRecording) {
