@@ -106,6 +106,27 @@ TEST_F(StudioServerTest, ServesTheLibraryAndItsFiles) {
   EXPECT_EQ(request("/files/1/in-link.js").status, 200) << "a link inside the root is served";
 }
 
+// The start page's pictures: the scriptal run headless into a small PNG, under the access rules
+// of /files; one that cannot be drawn (an endless produce, killed) is a 204 with the reason.
+TEST_F(StudioServerTest, ServesThumbnailsOfTheLibrary) {
+  auto png = request("/api/thumbnail?root=1&path=grow.js");
+  ASSERT_EQ(png.status, 200) << png.body;
+  EXPECT_EQ(png.contentType, "image/png");
+  ASSERT_GT(png.body.size(), 24u);
+  EXPECT_EQ(png.body.substr(1, 3), "PNG");
+  auto be32 = [&](size_t at) { return uint32_t(uint8_t(png.body[at])) << 24 | uint32_t(uint8_t(png.body[at + 1])) << 16 |
+                                      uint32_t(uint8_t(png.body[at + 2])) << 8 | uint8_t(png.body[at + 3]); };
+  EXPECT_EQ(be32(16), 240u);
+  EXPECT_EQ(be32(20), 180u);
+  EXPECT_EQ(request("/api/thumbnail?root=1&path=grow.js").body, png.body) << "from the cache";
+  EXPECT_EQ(test::httpRequest(port(), "/api/thumbnail?root=1&path=grow.js", {}).status, 403) << "needs the token";
+  EXPECT_EQ(request("/api/thumbnail?root=1&path=..%2Fgrow.js").status, 403);
+  EXPECT_EQ(request("/api/thumbnail?root=1&path=missing.js").status, 404);
+  EXPECT_EQ(request("/api/thumbnail?root=1&path=sub%2Fshape.svg").status, 404) << "scriptals only";
+  EXPECT_EQ(request("/api/thumbnail?root=1").status, 404);
+  EXPECT_EQ(request("/api/thumbnail?root=1&path=loop.js").status, 204);
+}
+
 TEST_F(StudioServerTest, RefusesPathTraversal) {
   for (const char* target : {"/files/1/../grow.js", "/files/1/sub/../grow.js", "/files/1/%2e%2e/grow.js",
                              "/files/1/%2E%2E%2Fgrow.js", "/files/1/sub/%2e%2e/%2e%2e/etc/passwd",

@@ -20,6 +20,9 @@ import { saveFileMessage, saveText } from './save-file.js';
 import { PatternFillMode } from './fill-mode.js';
 import { TimelineBar } from './timeline-bar.js';
 import { token, withToken } from './access-token.js';
+import { ExportDialog } from './export-dialog.js';
+import { FirstRun } from './first-run.js';
+import { StartPage } from './start-page.js';
 
 const $ = (selector) => document.querySelector(selector);
 const mac = /Mac|iPhone|iPad/.test(navigator.platform);
@@ -29,12 +32,14 @@ const view = new SceneView($('#view'), store);
 store.images.onReady = () => view.imagesChanged();
 const shapes = new ShapesOverlay();
 view.addOverlay((ctx, unit, pointer) => shapes.paint(ctx, unit, pointer));
+const boundary = new ShapesOverlay({ hover: false });  // the shape a fill tool fills
+view.addOverlay((ctx, unit, pointer) => boundary.paint(ctx, unit, pointer));
 const client = new StudioClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}${withToken('/ws')}`);
 const send = (type, fields) => client.send(type, fields);
 
 // What the session shows: the open scriptal, its run state, and what to re-open after a reconnect.
 // lastOpen becomes the request of the last `open` that succeeded (its `opened` came back).
-const state = { connected: false, opened: null, running: false, canUndo: false, canRedo: false,
+const state = { connected: false, opened: null, running: false, idle: true, busy: false, canUndo: false, canRedo: false,
                 step: 0, modules: 0, frame: 0, pendingOpen: null, lastOpen: null, lastShapes: null, session: null };
 
 const log = new LogPanel($('#log-list'), (location) => peek.show(location, state.opened));
@@ -42,13 +47,13 @@ const peek = new SourcePeek($('#peek-dialog'));
 const pageError = (error) => log.add({ level: 'error', text: error.message ?? String(error) });
 store.images.onError = pageError;
 if (!token) pageError(new Error('this address has no ?token=…: open the URL that `deco studio` printed'));
-const menus = new MenuPanel($('#menu-panels'), (owner, name, value) => {
-  if (fill.active) fill.change(owner, name, value); else send('menu', { owner, name, value });
+const menus = new MenuPanel($('#menu-panels'), (owner, name, value, continues) => {
+  if (fill.active) fill.change(owner, name, value); else send('menu', { owner, name, value, continues });
 }, pageError);
 // The pattern-fill mode shows its own scene and panels; the model's come back when it ends.
 let modelPanels = [];
 const fill = new PatternFillMode($('#fill-form'), send, {
-  enter: () => { view.store = fill.store; view.cacheView = null; view.fitted = false; view.sceneChanged(); refreshChrome(); },
+  enter: () => { startPage.hide(); view.store = fill.store; view.cacheView = null; view.fitted = false; view.sceneChanged(); refreshChrome(); },
   leave: () => { view.store = store; view.cacheView = null; view.fitted = false; view.sceneChanged(); menus.show(modelPanels); refreshChrome(); },
   shown: () => {
     const size = `${fill.result.width}x${fill.result.height}`;
@@ -59,12 +64,15 @@ const fill = new PatternFillMode($('#fill-form'), send, {
   panels: (panels) => menus.show(panels),
   error: pageError,
 });
-const symbols = new SymbolsPanel($('#symbols'), send, readText);
+const symbols = new SymbolsPanel($('#symbols'), send, readText, (index, svg) => firstRun.symbolReplaced(index, svg));
 const help = new HelpOverlay($('#help-dialog'), mac);
-const library = new LibraryPicker($('#library-list'), $('#library-filter'), (entry) => {
+const pick = (entry) => {
   if (fill.active) fill.toggle();
   open({ path: entry.path, root: entry.root });
-});
+};
+const library = new LibraryPicker($('#library-list'), $('#library-filter'), pick);
+const startPage = new StartPage($('#start-page'), pick);
+$('#show-gallery').addEventListener('click', () => startPage.show(library.entries));
 
 function open(request) {
   state.pendingOpen = request;
@@ -76,6 +84,7 @@ function loadShapes(name, svg) {
   try { shapes.set(parseShapes(svg, name)); } catch (error) { pageError(error); return; }
   state.lastShapes = svg;
   send('shapes', { svg });
+  shapes.shown = true;
   $('#tool-mode').hidden = false;
   $('#tool-click').checked = true;
   view.invalidate();
@@ -102,7 +111,7 @@ const actions = {
   redo: onModel(() => send('redo')),
   exportSvg: onModel(() => send('export', { format: 'svg' })),
   exportPng: () => {
-    if (!fill.active) { send('export', { format: 'png' }); return; }
+    if (!fill.active) { exportDialog.open(); return; }
     const file = fill.exportFile();
     if (file) { saveFileMessage(file); log.add({ level: 'info', text: `exported ${file.name}` }); }
   },
@@ -115,6 +124,17 @@ const actions = {
   close: () => { for (const d of document.querySelectorAll('dialog[open]')) d.close(); },
 };
 const toolbar = new Toolbar($('#toolbar'), actions, mac);
+const exportDialog = new ExportDialog($('#export-dialog'), () => store.sceneBBox ?? store.contentBounds(),
+                                      (size) => send('export', { format: 'png', ...size }));
+const firstRun = new FirstRun($('#first-run-hint'), view.canvas,
+                              { boundary, loadShapes, symbols, send, log: (entry) => log.add(entry), error: pageError,
+                                pointerTool: (name) => {
+                                  // The shapes to click into belong to click tools: hidden for the others.
+                                  $(`#tool-${name}`).checked = true;
+                                  shapes.shown = name === 'click';
+                                  $('#tool-mode').hidden = !(shapes.shown && shapes.loaded);
+                                  view.invalidate();
+                                } });
 const timeline = new TimelineBar($('#timeline'), send);
 
 function refreshChrome() {
@@ -123,7 +143,9 @@ function refreshChrome() {
   status.textContent = !state.connected ? 'Disconnected — reconnecting…'
     : fill.active ? (fill.result ? `Pattern fill · ${fill.result.path} · ${fill.result.width} × ${fill.result.height} px` : 'Pattern fill — choose a scriptal and a pattern')
     : !state.opened ? 'Connected — pick a scriptal'
-    : `${state.running ? 'Running' : 'Paused'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
+    : `${state.busy ? 'Working…' : !state.running ? 'Paused' : state.idle ? 'Finished' : 'Growing'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
+  status.classList.toggle('busy', state.connected && state.busy);
+  firstRun.update(state);
   $('#connection').dataset.state = state.connected ? 'open' : 'closed';
   $('#connection').textContent = state.connected ? `session ${state.session ?? '…'}` : 'offline';
 }
@@ -157,16 +179,19 @@ client.addEventListener('message', ({ detail: m }) => {
         state.pendingOpen = null;
       }
       if (!same) { view.fitted = false; log.add({ level: 'info', text: `opened ${m.name ?? m.path}` }); }
+      startPage.hide();
       symbols.show(m.exposed);
       library.markCurrent(m.root === null ? null : m.path, m.root);
       document.title = `${m.name ?? m.path} — Deco Studio`;
       $('#scriptal-name').textContent = m.name ?? m.path;
+      firstRun.opened(m, state, same);
       break;
     }
+    case 'busy': state.busy = !!m.busy; break;
     case 'menus': modelPanels = m.panels ?? []; if (!fill.active) menus.show(modelPanels); break;
     case 'fill': fill.take(m); break;
     case 'state':
-      Object.assign(state, { running: !!m.running, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame,
+      Object.assign(state, { running: !!m.running, idle: m.idle !== false, step: m.step, modules: m.modules, canUndo: !!m.canUndo, canRedo: !!m.canRedo, frame: m.frame,
                              timeline: m.timeline ?? 0, timelineFrame: m.timelineFrame ?? null });
       timeline.update(state);
       break;
@@ -188,6 +213,7 @@ client.addEventListener('message', ({ detail: m }) => {
 });
 
 client.addEventListener('scene', ({ detail }) => {
+  if (startPage.auto) startPage.hide();  // a scene to look at (the Gallery button's page stays)
   store.apply(detail);
   view.sceneChanged();
   refreshChrome();
@@ -249,8 +275,11 @@ window.addEventListener('blur', () => view.setSpaceHeld(false));
 
 for (const radio of document.querySelectorAll('#tool-mode input')) radio.addEventListener('change', () => view.canvas.focus());
 
-library.load().then(() => fill.setLibrary(library.library)).catch(pageError);
+library.load().then(() => {
+  fill.setLibrary(library.library);
+  if (!state.opened && !state.pendingOpen) startPage.show(library.entries, true);
+}).catch(pageError);
 client.connect();
 refreshChrome();
 
-window.decoStudio = { store, view, client, state, shapes, actions, fill, timeline };
+window.decoStudio = { store, view, client, state, shapes, boundary, actions, fill, timeline, startPage };

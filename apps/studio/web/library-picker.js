@@ -1,8 +1,23 @@
-// The scriptal picker: GET /api/library ({roots, scriptals: [{path, root, title}]}) as a filterable
-// list grouped by root and folder. Choosing an entry calls onPick({path, root, title}); the entry
-// of the open scriptal is marked (aria-current).
+// The scriptal picker: GET /api/library ({roots, scriptals: [{path, root, title, group}]}) as a
+// filterable list grouped as the server groups it — Tools, Fills, Patterns, Paper, API, then the
+// folders of the command line — each entry its whole title over its path. Choosing an entry calls
+// onPick({path, root, title}); the entry of the open scriptal is marked (aria-current).
 
 import { withToken } from './access-token.js';
+
+export const GROUPS = ['Tools', 'Fills', 'Patterns', 'Paper', 'API'];
+
+// The entries in group order (the known groups first, then the others as they come), each
+// group's in library order: [[group, entries]].
+export function grouped(entries) {
+  const groups = new Map(GROUPS.map((g) => [g, []]));
+  for (const e of entries) {
+    const g = e.group ?? 'Library';
+    if (!groups.has(g)) groups.set(g, []);
+    groups.get(g).push(e);
+  }
+  return [...groups].filter(([, list]) => list.length > 0);
+}
 
 export class LibraryPicker {
   constructor(container, filterInput, onPick) {
@@ -43,37 +58,33 @@ export class LibraryPicker {
       this.container.append(p);
       return;
     }
-    let heading = null, list = null;
-    for (const e of shown) {
-      const rootName = this.roots.find((r) => r.index === e.root)?.name ?? `root ${e.root}`;
-      const slash = e.path.lastIndexOf('/');
-      const folder = `${rootName}${slash >= 0 ? '/' + e.path.slice(0, slash) : ''}`;
-      if (folder !== heading) {
-        heading = folder;
-        const h = document.createElement('h4');
-        h.textContent = folder;
-        list = document.createElement('ul');
-        this.container.append(h, list);
-      }
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.dataset.key = `${e.root}/${e.path}`;
-      b.dataset.path = e.path;
-      const title = document.createElement('span');
-      title.className = 'title';
-      // Titles often repeat the file name ("tree.js — the paper's …"): shown once, below.
-      const fileName = e.path.slice(slash + 1);
-      title.textContent = (e.title || e.path).replace(new RegExp(`^\\S*${fileName.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\s*[—–:-]\\s*`), '') || fileName;
-      const file = document.createElement('span');
-      file.className = 'file';
-      file.textContent = fileName;
-      b.append(title, file);
-      b.title = `${rootName}/${e.path}`;
-      if (b.dataset.key === this.current) b.setAttribute('aria-current', 'true');
-      b.addEventListener('click', () => this.onPick(e));
-      const li = document.createElement('li');
-      li.append(b);
-      list.append(li);
+    for (const [group, entries] of grouped(shown)) {
+      const h = document.createElement('h4');
+      h.textContent = group;
+      const list = document.createElement('ul');
+      this.container.append(h, list);
+      for (const e of entries) list.append(this.entry(e));
     }
+  }
+
+  entry(e) {
+    const rootName = this.roots.find((r) => r.index === e.root)?.name ?? `root ${e.root}`;
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.dataset.key = `${e.root}/${e.path}`;
+    b.dataset.path = e.path;
+    const title = document.createElement('span');
+    title.className = 'title';
+    title.textContent = e.title || e.path;
+    const file = document.createElement('span');
+    file.className = 'file';
+    file.textContent = e.path;
+    b.append(title, file);
+    b.title = `${rootName}/${e.path}`;
+    if (b.dataset.key === this.current) b.setAttribute('aria-current', 'true');
+    b.addEventListener('click', () => this.onPick(e));
+    const li = document.createElement('li');
+    li.append(b);
+    return li;
   }
 }

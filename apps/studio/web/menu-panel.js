@@ -1,7 +1,9 @@
 // The menu panel: the panels of a `menus` message (Flash-style makeMenu panels and Photoshop-style
 // decoMenu panels alike, each {title, owner, items}) as labelled form controls (menu-model.js
-// decides which). A change calls onChange(owner, name, value) — sliders while dragging, at most
-// once per animation frame, and once more on release. A new `menus` message with the same
+// decides which). A change calls onChange(owner, name, value, continues) — sliders while
+// dragging, at most once per animation frame (a live preview), and once more on release; every
+// value after a gesture's first has `continues` true, so that the whole drag is one undo step on
+// the server (`menu` message, docs/studio-protocol.md). A new `menus` message with the same
 // structure only refreshes the values (a slider being dragged keeps its drag); a different
 // structure rebuilds the panel.
 
@@ -62,8 +64,8 @@ export class MenuPanel {
     const label = document.createElement('label');
     label.htmlFor = id;
     label.textContent = control.label;
-    const commit = (raw) => {
-      try { this.onChange(owner, control.name, valueFromInput(control, raw)); } catch (e) { this.onError(e); }
+    const commit = (raw, continues = false) => {
+      try { this.onChange(owner, control.name, valueFromInput(control, raw), continues); } catch (e) { this.onError(e); }
     };
     let input, update;
     switch (control.kind) {
@@ -81,16 +83,18 @@ export class MenuPanel {
           number.addEventListener('change', () => { input.value = number.value; commit(number.value); });
         }
         // While dragging: one commit per animation frame; the release (change) commits at once
-        // and cancels a commit still waiting for its frame.
-        let frame = 0;
+        // and cancels a commit still waiting for its frame. `dragging`: a value of this gesture
+        // went out already, so the next ones continue it.
+        let frame = 0, dragging = false;
         input.addEventListener('input', () => {
           if (number) number.value = formatNumber(control, input.value);
           if (frame) return;
-          frame = requestAnimationFrame(() => { frame = 0; commit(input.value); });
+          frame = requestAnimationFrame(() => { frame = 0; commit(input.value, dragging); dragging = true; });
         });
         input.addEventListener('change', () => {
           if (frame) { cancelAnimationFrame(frame); frame = 0; }
-          commit(input.value);
+          commit(input.value, dragging);
+          dragging = false;
         });
         update = (v) => {
           if (document.activeElement === input && input.matches(':active')) return;

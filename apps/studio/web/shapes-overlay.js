@@ -1,7 +1,8 @@
 // Shapes to click into (Figure 7, left): the closed shapes of an SVG file, drawn over the scene as
 // dashed outlines, the one under the pointer tinted. Coordinates are the SVG's user units taken as
 // scene units (as the server reads them), with each element's and its ancestors' `transform`.
-// Reads <path>, <polygon>, <rect>, <circle> and <ellipse>.
+// Reads <path>, <polygon>, <rect>, <circle> and <ellipse>. The same overlay, without the hover
+// tint ({hover: false}), draws a fill tool's boundary (the shape it fills; page only, never exported).
 
 const SHAPES = 'path, polygon, rect, circle, ellipse';
 
@@ -50,7 +51,9 @@ export function parseShapes(svgText, name = 'the SVG file') {
 }
 
 export class ShapesOverlay {
-  constructor() {
+  constructor({ hover = true } = {}) {
+    this.hover = hover;
+    this.shown = true;   // false: kept, not drawn (another tool is open)
     this.paths = [];
     this.probe = new OffscreenCanvas(1, 1).getContext('2d');
   }
@@ -66,8 +69,8 @@ export class ShapesOverlay {
 
   // view.js overlay: (ctx in scene units, unit = one CSS px in scene units, pointer in scene units)
   paint(ctx, unit, pointer) {
-    if (!this.paths.length) return;
-    const hover = this.shapeAt(pointer);
+    if (!this.paths.length || !this.shown) return;
+    const hover = this.hover ? this.shapeAt(pointer) : -1;
     ctx.lineWidth = 1.5 * unit;
     ctx.setLineDash([5 * unit, 4 * unit]);
     ctx.strokeStyle = 'rgba(194,24,91,0.9)';

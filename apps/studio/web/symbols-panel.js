@@ -1,13 +1,15 @@
 // The exposed geometry of the open scriptal (Engine.exposeGeometry; `opened.exposed`
 // [{index, name, kind}]): per symbol an enable checkbox (enableSymbol), a colour, "Replace…" (an
-// SVG file of the user's: symbol {index, svg, color}) and "Default" (symbol {index, svg: null}).
+// SVG file of the user's: symbol {index, svg, color}) and "Default" (symbol {index, svg: null});
+// replaced(index, svg or null) hears of each.
 
 import { hexToRgb } from './menu-model.js';
 
 export class SymbolsPanel {
-  constructor(container, send, readSvgFile) {
+  constructor(container, send, readSvgFile, replaced = () => {}) {
     this.container = container;
     this.send = send;
+    this.replaced = replaced;
     this.readSvgFile = readSvgFile;   // (File) → Promise<string>
     this.exposed = [];
   }
@@ -17,7 +19,10 @@ export class SymbolsPanel {
     return input ? hexToRgb(input.value) : [0, 0, 0];
   }
 
-  replace(index, svgText) { this.send('symbol', { index, svg: svgText, color: this.colorOf(index) }); }
+  replace(index, svgText) {
+    this.send('symbol', { index, svg: svgText, color: this.colorOf(index) });
+    this.replaced(index, svgText);
+  }
 
   show(exposed) {
     this.exposed = exposed ?? [];
@@ -57,7 +62,10 @@ export class SymbolsPanel {
       reset.type = 'button';
       reset.textContent = 'Default';
       reset.setAttribute('aria-label', `${label.textContent}: back to the default`);
-      reset.addEventListener('click', () => this.send('symbol', { index: e.index, svg: null, color: hexToRgb(color.value) }));
+      reset.addEventListener('click', () => {
+        this.send('symbol', { index: e.index, svg: null, color: hexToRgb(color.value) });
+        this.replaced(e.index, null);
+      });
       row.append(enable, label, color, replace, reset, file);
       this.container.append(row);
     }

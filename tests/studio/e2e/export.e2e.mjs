@@ -1,5 +1,6 @@
 // End to end (issue 5): after a stroke, Export SVG / PNG / PDF download files of the scene, and
 // the saved events file, replayed by `deco run --events`, gives the exported SVG byte for byte.
+// The PNG's size is chosen in the export dialog (issue 15): 2× is twice `deco run`'s 800 pixels.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -11,8 +12,9 @@ import { withStudio, openScriptal, toPage, drag, settle, strokePath, parseArgs }
 const FLOWER_BRUSH = /flower[-_ ]?brush/i;
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../..');
 
-async function download(page, selector, artifacts, name) {
-  const [file] = await Promise.all([page.waitForEvent('download', { timeout: 20_000 }), page.click(selector)]);
+async function download(page, selector, artifacts, name, confirm = null) {
+  const click = async () => { await page.click(selector); if (confirm) await confirm(); };
+  const [file] = await Promise.all([page.waitForEvent('download', { timeout: 20_000 }), click()]);
   const target = path.join(artifacts, name ?? file.suggestedFilename());
   await file.saveAs(target);
   return { name: file.suggestedFilename(), bytes: fs.readFileSync(target), target };
@@ -37,9 +39,15 @@ test('export SVG, PNG and PDF; the events file replays to the same SVG', () => w
   assert.equal(parsed.root, 'svg');
   assert.ok(parsed.shapes > 10, `the exported SVG draws ${parsed.shapes} shapes`);
 
-  const png = await download(page, 'button[data-action="exportPng"]', artifacts, 'export.png');
+  const png = await download(page, 'button[data-action="exportPng"]', artifacts, 'export.png', async () => {
+    await page.waitForSelector('#export-dialog[open]');
+    assert.match(await page.textContent('#export-dialog [data-scale="2"]'), /2×\s*1600 × \d+ px/);
+    await page.check('#export-dialog input[name=export-size][value="2"]');
+    await page.click('#export-dialog button[value=ok]');
+  });
   assert.deepEqual([...png.bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'PNG signature');
-  assert.ok(png.bytes.readUInt32BE(16) > 0 && png.bytes.readUInt32BE(20) > 0, 'PNG size');
+  const [width, height] = [png.bytes.readUInt32BE(16), png.bytes.readUInt32BE(20)];
+  assert.equal(Math.max(width, height), 1600, `the 2× PNG is ${width} × ${height}`);
   const pdf = await download(page, 'button[data-action="exportPdf"]', artifacts, 'export.pdf');
   assert.equal(pdf.bytes.subarray(0, 5).toString('latin1'), '%PDF-');
   assert.match(pdf.bytes.subarray(-1024).toString('latin1'), /%%EOF\s*$/);

@@ -1,8 +1,8 @@
 // End to end (issue 5): the menu panel of scriptals/api/menus.js (Engine.makeMenu, Flash style,
 // two panels with every item type) is shown with labels and units; moving the branch-angle
 // slider calls variableUpdated and the vine grows again at the new angle; the change is an undo
-// point (undo changes the scene, redo brings the new vine back; the menu value itself is kept
-// across an undo: README, "The interaction model").
+// point (undo changes the scene, redo brings the new vine back; undo brings the value from
+// before the change back too: history.e2e.mjs).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { withStudio, openScriptal, settle, scenePoints } from './harness.mjs';
