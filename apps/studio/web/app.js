@@ -143,7 +143,7 @@ function refreshChrome() {
   status.textContent = !state.connected ? 'Disconnected — reconnecting…'
     : fill.active ? (fill.result ? `Pattern fill · ${fill.result.path} · ${fill.result.width} × ${fill.result.height} px` : 'Pattern fill — choose a scriptal and a pattern')
     : !state.opened ? 'Connected — pick a scriptal'
-    : `${state.busy ? 'Working…' : !state.running ? 'Paused' : state.idle ? 'Finished' : 'Growing'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
+    : `${state.busy ? 'Working…' : !state.running ? 'Paused' : !state.idle ? 'Growing' : state.modules ? 'Finished' : 'Ready'} · step ${state.step} · ${state.modules} modules · ${store.primitiveCount()} primitives`;
   status.classList.toggle('busy', state.connected && state.busy);
   firstRun.update(state);
   $('#connection').dataset.state = state.connected ? 'open' : 'closed';

@@ -36,7 +36,7 @@ export class FirstRun {
   }
 
   async opened(m, state, same) {
-    this.input = m.input ?? 'none';
+    this.input = m.input ?? null;   // (a server that does not say: nothing happens on its own)
     if (!same) {
       this.boundarySvg = null;
       this.page.boundary.set([]);
@@ -44,7 +44,7 @@ export class FirstRun {
       this.hint.textContent = hint ? hint(m.name ?? m.path) : '';
       this.hint.hidden = !hint;
       // Shapes loaded for another tool stay, but the pointer goes back to strokes unless this one clicks.
-      if (this.input !== 'click') this.page.pointerTool('brush');
+      if (this.input && this.input !== 'click') this.page.pointerTool('brush');
       this.autoPlaying = this.input === 'none';
       if (this.autoPlaying) this.page.send('play');
     }

@@ -19,6 +19,17 @@ export function grouped(entries) {
   return [...groups].filter(([, list]) => list.length > 0);
 }
 
+// An entry's label: its whole title over its path (two spans, .title and .file).
+export function entryLabel(e) {
+  const title = document.createElement('span');
+  title.className = 'title';
+  title.textContent = e.title || e.path;
+  const file = document.createElement('span');
+  file.className = 'file';
+  file.textContent = e.path;
+  return [title, file];
+}
+
 export class LibraryPicker {
   constructor(container, filterInput, onPick) {
     this.container = container;
@@ -73,13 +84,7 @@ export class LibraryPicker {
     b.type = 'button';
     b.dataset.key = `${e.root}/${e.path}`;
     b.dataset.path = e.path;
-    const title = document.createElement('span');
-    title.className = 'title';
-    title.textContent = e.title || e.path;
-    const file = document.createElement('span');
-    file.className = 'file';
-    file.textContent = e.path;
-    b.append(title, file);
+    b.append(...entryLabel(e));
     b.title = `${rootName}/${e.path}`;
     if (b.dataset.key === this.current) b.setAttribute('aria-current', 'true');
     b.addEventListener('click', () => this.onPick(e));

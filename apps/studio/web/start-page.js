@@ -4,7 +4,7 @@
 // scriptal run headless, a small PNG) and its whole title. Choosing a card calls onPick(entry).
 
 import { withToken } from './access-token.js';
-import { grouped } from './library-picker.js';
+import { grouped, entryLabel } from './library-picker.js';
 
 export function thumbnailUrl(entry) {
   return withToken(`/api/thumbnail?root=${entry.root}&path=${encodeURIComponent(entry.path)}`);
@@ -52,13 +52,7 @@ export class StartPage {
     img.height = 180;
     img.src = thumbnailUrl(e);
     img.addEventListener('error', () => b.classList.add('no-thumbnail'));
-    const title = document.createElement('span');
-    title.className = 'title';
-    title.textContent = e.title || e.path;
-    const file = document.createElement('span');
-    file.className = 'file';
-    file.textContent = e.path;
-    b.append(img, title, file);
+    b.append(img, ...entryLabel(e));
     b.addEventListener('click', () => this.onPick(e));
     return b;
   }
