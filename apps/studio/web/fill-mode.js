@@ -43,8 +43,7 @@ export class PatternFillMode {
 
   // The library's pattern scriptals and PNGs ({scriptals, images} of /api/library).
   setLibrary(library) {
-    // "brick-fill.js — Brick Fill (Photoshop …": the name after the dash, else the path.
-    const label = (e) => (e.title?.split(' — ')[1] ?? e.path).replace(/\s*\(.*$/, '');
+    const label = (e) => e.title || e.path;  // the library's title is whole already (library_roots.h)
     const option = (e) => new Option(label(e), `${e.root}/${e.path}`);
     this.scriptal.replaceChildren(...(library.scriptals ?? []).filter(isPatternScriptal).map(option));
     this.pattern.replaceChildren(...(library.images ?? []).map(option));
