@@ -14,6 +14,9 @@ class Tee : public RenderAPI {
   void circle(Vector3 c, double r) override { a_.circle(c, r), b_.circle(c, r); }
   void point(Vector3 p) override { a_.point(p), b_.point(p); }
   void polygon(std::span<const Vector3> pts) override { a_.polygon(pts), b_.polygon(pts); }
+  void mesh(const MeshView& m) override { a_.mesh(m), b_.mesh(m); }
+  void light(int index, const Light& l) override { a_.light(index, l), b_.light(index, l); }
+  void material(MaterialFace face, const std::optional<Material>& m) override { a_.material(face, m), b_.material(face, m); }
   void arc(double r, double deg) override { a_.arc(r, deg), b_.arc(r, deg); }
   void bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double t0, double t1) override {
     a_.bezier(p0, p1, p2, p3, t0, t1), b_.bezier(p0, p1, p2, p3, t0, t1);
