@@ -1,5 +1,6 @@
 #include "render/command_list.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -53,6 +54,18 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::Sink: return 2;
     default: return 1;
   }
+}
+
+size_t boundedCommandLength(std::span<const double> data, size_t at) {
+  size_t left = data.size() - at;
+  auto op = static_cast<Op>(static_cast<int>(data[at]));
+  size_t counts = op == Op::Polygon ? 1 : op == Op::Mesh ? 2 : 0;
+  if (left <= counts) return left;
+  for (size_t k = 1; k <= counts; ++k) {
+    double n = data[at + k];
+    if (!(n >= 0 && n <= static_cast<double>(left))) return left;
+  }
+  return std::min(commandLength(data, at), left);
 }
 
 namespace {

@@ -34,6 +34,9 @@ struct CommandList {
 // Number of doubles the command starting at data[at] occupies (opcode included), for a
 // well-formed stream.
 size_t commandLength(std::span<const double> data, size_t at);
+// commandLength for any stream: what is left of it when the command is cut short or its polygon
+// or mesh counts are not counts (replay reports those).
+size_t boundedCommandLength(std::span<const double> data, size_t at);
 
 // Error raised when a stream is malformed (an unknown opcode or a truncated operand list).
 struct CommandStreamError : std::runtime_error {

@@ -12,20 +12,6 @@ constexpr size_t kNone = ~size_t{0};
 
 Op opAt(std::span<const double> data, size_t at) { return static_cast<Op>(static_cast<int>(data[at])); }
 
-// The command's length, or what is left of the stream when it is cut short or its polygon or
-// mesh counts are not counts (replay reports those).
-size_t lengthAt(std::span<const double> data, size_t at) {
-  size_t left = data.size() - at;
-  Op op = opAt(data, at);
-  size_t counts = op == Op::Polygon ? 1 : op == Op::Mesh ? 2 : 0;
-  if (left <= counts) return left;
-  for (size_t k = 1; k <= counts; ++k) {
-    double n = data[at + k];
-    if (!(n >= 0 && n <= static_cast<double>(left))) return left;
-  }
-  return std::min(commandLength(data, at), left);
-}
-
 bool drawsSomething(Op op) {
   switch (op) {
     case Op::Line: case Op::Circle: case Op::Point: case Op::Polygon: case Op::Arc: case Op::Bezier:
@@ -62,7 +48,7 @@ DisplayList::DisplayList(const Scene& scene) : scene_(&scene) {
 
   for (size_t at = 0; at < data.size();) {
     Op op = opAt(data, at);
-    size_t length = lengthAt(data, at);
+    size_t length = boundedCommandLength(data, at);
     if (op == Op::BeginModule && length == 2) {
       attributes = {};
       openEntry(static_cast<uint32_t>(data[at + 1]), at);
@@ -199,7 +185,7 @@ void DisplayList::draw(RenderAPI& api, const DisplayOptions& options,
         continue;
       }
       for (size_t at = 0; at < calls.size();) {  // the run's calls but its drawing
-        size_t length = lengthAt(calls, at);
+        size_t length = boundedCommandLength(calls, at);
         if (!drawsSomething(opAt(calls, at))) replay(calls.subspan(at, length), frame.strings, api);
         at += length;
       }

@@ -82,6 +82,7 @@ namespace {
 std::optional<std::string> render3D(const Scene& scene, ExportFormat format, const OutputOptions& options) {
   if (options.view.plan || (format != ExportFormat::Svg && format != ExportFormat::Png && format != ExportFormat::Pdf))
     return std::nullopt;
+  if (!mayBe3D(scene)) return std::nullopt;
   DisplayList shown(scene);
   Scene3D solid = collectScene3D(shown, {.handles = options.handles});
   if (!solid.is3D) return std::nullopt;

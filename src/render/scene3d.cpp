@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "render/in_place_instances.h"
 #include "render/normals.h"
@@ -76,9 +77,16 @@ class Scene3DCollector final : public StateTrackingAPI {
   void note(Vector3 p) {
     if (p.z != 0 && std::isfinite(p.z)) out_.is3D = true;
   }
-  // The current style's materials (render/lighting.h faceMaterial), numbered.
+  // The current style's materials (render/lighting.h faceMaterial), numbered; the last style's
+  // number again while the fill and materials stay the same.
   uint32_t materialsOf() {
     const Style& style = state_.style();
+    if (last_ && last_->fill == style.fill && last_->materials == style.materials) return lastMaterials_;
+    last_ = style;
+    lastMaterials_ = numberedMaterials(style);
+    return lastMaterials_;
+  }
+  uint32_t numberedMaterials(const Style& style) {
     Color fill{style.fill.r, style.fill.g, style.fill.b, style.fill.a > 0 ? 1.0 : 0.0};  // drawn opaque
     SurfaceMaterials m{faceMaterial(style.materials, MaterialFace::Front, fill),
                        faceMaterial(style.materials, MaterialFace::Back, fill)};
@@ -103,12 +111,67 @@ class Scene3DCollector final : public StateTrackingAPI {
   Scene3D& out_;
   std::vector<Vector3> corners_;
   std::map<Key, uint32_t> index_;
+  std::optional<Style> last_;  // the style materialsOf numbered last
+  uint32_t lastMaterials_ = 0;
 };
+
+// Whether `calls` hold a mesh or a polygon corner, transform or translation off z = 0 (or are cut
+// short). A transform whose right, heading and position lie in the plane keeps the plane z = 0 in
+// itself, and so does their product: every corner drawn there has z = 0 exactly (or NaN).
+bool leavesThePlane(std::span<const double> calls) {
+  for (size_t at = 0; at < calls.size();) {
+    const double* c = &calls[at];
+    if (!(c[0] >= 1 && c[0] <= kLastOp)) return true;
+    auto op = static_cast<Op>(static_cast<int>(c[0]));
+    if (op == Op::Mesh) return true;
+    size_t length = boundedCommandLength(calls, at);
+    bool whole = op == Op::Polygon ? length >= 2 && static_cast<double>(length) == 2 + 3 * c[1]
+                                   : length == commandLength(calls, at);
+    if (!whole) return true;
+    switch (op) {
+      case Op::Polygon:
+        for (size_t z = 4; z < length; z += 3)
+          if (c[z] != 0) return true;
+        break;
+      case Op::MultMatrix:
+        if (c[3] != 0 || c[6] != 0 || c[12] != 0) return true;  // right.z, heading.z, position.z
+        break;
+      case Op::Translate:
+        if (c[3] != 0) return true;
+        break;
+      default: break;
+    }
+    at += length;
+  }
+  return false;
+}
+
+// The triangles of the polygons and meshes in `calls` (instances drawn from them not counted).
+size_t triangleCount(std::span<const double> calls) {
+  size_t count = 0;
+  for (size_t at = 0; at < calls.size(); at += boundedCommandLength(calls, at)) {
+    auto op = static_cast<Op>(static_cast<int>(calls[at]));
+    if (at + 2 >= calls.size() || (op != Op::Polygon && op != Op::Mesh)) continue;
+    double n = op == Op::Polygon ? calls[at + 1] - 2 : calls[at + 2];
+    if (n > 0 && n < static_cast<double>(calls.size())) count += static_cast<size_t>(n);
+  }
+  return count;
+}
 
 }  // namespace
 
+bool mayBe3D(const Scene& scene) {
+  const std::optional<SceneBBox>& box = scene.sceneBBox;
+  if (box && box->min.z < box->max.z) return true;
+  if (leavesThePlane(scene.frame.data)) return true;
+  for (const auto& [id, definition] : scene.instances)
+    if (leavesThePlane(definition.data)) return true;
+  return false;
+}
+
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
   Scene3D out;
+  out.triangles.reserve(triangleCount(shown.scene().frame.data));
   Scene3DCollector collector(shown.scene(), out);
   shown.draw(collector, options);
   const std::optional<SceneBBox>& box = shown.scene().sceneBBox;

@@ -63,6 +63,13 @@ struct Scene3D {
   Box3 bounds{};              // of what it draws; see cameraOf
 };
 
+// The cheap check made before collectScene3D, one scan of the recorded numbers without drawing:
+// false when `scene` is certainly 2D — no mesh, no setSceneBBox z range, and every polygon corner
+// and every transform (multMatrix's right, heading and position; translate) in the plane z = 0, in
+// the frame and in every instance definition, so that no polygon can leave it; true when it may be
+// 3D (collectScene3D decides) or the scene is malformed (collectScene3D reports it).
+bool mayBe3D(const Scene& scene);
+
 // Throws CommandStreamError for a malformed scene.
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options);
 

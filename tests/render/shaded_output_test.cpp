@@ -3,7 +3,10 @@
 // antialiased, through the camera) and the projected SVG (painter's order, flat-shaded).
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <regex>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "image/image.h"
@@ -52,6 +55,65 @@ TEST(Scene3D, ASurfaceOffThePlaneMakesIt3DALineDoesNot) {
   Scene3D lines = collectScene3D(DisplayList(boxed), {});
   EXPECT_TRUE(lines.is3D);
   EXPECT_EQ(lines.segments.size(), 1u);
+}
+
+// The cheap check before collecting a Scene3D: a 2D drawing (lines, polygons and instances under
+// turns, scales and moves in the plane) is known 2D without a drawing pass; whatever may leave the
+// plane goes on to collectScene3D, which never finds a 3D scene the check let through.
+TEST(Scene3D, TheCheapCheckPassesOnlyScenesThatStayInThePlane) {
+  auto flat = [](SceneRecorder& r) {
+    r.pushMatrix();
+    r.multMatrix(Frame::rotation(30, {0, 0, 1}));
+    r.translate({2, 3, 0});
+    r.multMatrix(Frame::scaling({2, 3, 4}));
+    quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+    r.line({0, 0, 0}, {0, 0, 0.5});
+    r.popMatrix();
+    r.beginInstance("leaf");
+    r.polygon(std::vector<Vector3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    r.endInstance();
+  };
+  std::vector<std::pair<std::string, std::function<void(Scene&, SceneRecorder&)>>> cases = {
+      {"flat", [&](Scene&, SceneRecorder& r) { flat(r); }},
+      {"a corner off the plane", [&](Scene&, SceneRecorder& r) {
+         flat(r);
+         r.polygon(std::vector<Vector3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.25}});
+       }},
+      {"a turn out of the plane", [&](Scene&, SceneRecorder& r) {
+         flat(r);
+         r.multMatrix(Frame::rotation(30, {1, 0, 0}));
+         quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+       }},
+      {"a move off the plane", [&](Scene&, SceneRecorder& r) {
+         flat(r);
+         r.translate({0, 0, 1});
+         quad(r, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+       }},
+      {"a mesh in an instance", [&](Scene&, SceneRecorder& r) {
+         flat(r);
+         std::vector<Vector3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, normals(3, Vector3{0, 0, 1});
+         std::vector<uint32_t> triangles = {0, 1, 2};
+         r.beginInstance("mesh");
+         r.mesh({positions, normals, triangles});
+         r.endInstance();
+       }},
+      {"a z range", [&](Scene& s, SceneRecorder& r) {
+         flat(r);
+         s.sceneBBox = SceneBBox{{0, 0, -1}, {1, 1, 1}};
+       }},
+  };
+  for (const auto& [name, draw] : cases) {
+    Scene scene;
+    SceneRecorder r(scene);
+    draw(scene, r);
+    EXPECT_EQ(mayBe3D(scene), name != "flat") << name;
+    EXPECT_EQ(collectScene3D(DisplayList(scene), {}).is3D, name != "flat") << name;
+  }
+
+  Scene cut;  // a polygon cut short: on to collectScene3D, which reports it
+  cut.frame.data = {static_cast<double>(Op::Polygon), 3, 0, 0, 0, 1, 0};
+  EXPECT_TRUE(mayBe3D(cut));
+  EXPECT_THROW(collectScene3D(DisplayList(cut), {}), CommandStreamError);
 }
 
 TEST(Scene3D, A2DSceneGoesToThe2DTargetsUnchanged) {
