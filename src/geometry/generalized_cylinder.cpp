@@ -139,6 +139,12 @@ const char* pointName(int i) { return i == 1 ? "the first control point" : "the 
 }  // namespace
 
 TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
+  TriangleMesh mesh;
+  generalizedCylinder(p1, p2, mesh);
+  return mesh;
+}
+
+void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleMesh& mesh) {
   for (int i : {1, 2})
     if (!isFinite((i == 1 ? p1 : p2).frame))
       throw std::invalid_argument(std::string("the frame of ") + pointName(i) + " is not finite");
@@ -190,7 +196,6 @@ TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
   for (size_t k = 0; k < ring; ++k) blends[k] = blendAt(at, distance[k], closed);
 
   // The grid of positions.
-  TriangleMesh mesh;
   mesh.strips = n;
   mesh.stripTriangles = 2 * static_cast<size_t>(m);
   mesh.positions.resize((n + 1) * ring);
@@ -238,6 +243,7 @@ TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
     }
 
   // N strips of 2 M triangles.
+  mesh.triangles.clear();
   mesh.triangles.reserve(n * static_cast<size_t>(m) * 6);
   for (size_t j = 0; j < n; ++j)
     for (size_t k = 0; k < static_cast<size_t>(m); ++k) {
@@ -245,7 +251,6 @@ TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
       auto u0 = static_cast<uint32_t>(v0 + ring), u1 = static_cast<uint32_t>(v1 + ring);
       mesh.triangles.insert(mesh.triangles.end(), {v0, u0, v1, v1, u0, u1});
     }
-  return mesh;
 }
 
 }  // namespace deco

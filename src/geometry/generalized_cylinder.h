@@ -60,5 +60,7 @@ struct TriangleMesh {
 
 // The generalized cylinder from p1 to p2. Throws std::invalid_argument as above.
 TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2);
+// The same into `mesh`, reusing its storage (a caller that makes many allocates once).
+void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleMesh& mesh);
 
 }  // namespace deco

@@ -52,16 +52,9 @@ void CommandBuffer::flush() {
   }
 }
 
-void CommandBuffer::send(std::span<const double> calls) {
-  flush();
-  try {  // after a flush, bufferSink_ is the sink at the end of the buffer
-    if (bufferSink_ == 0)
-      deliver(calls, {});
-    else
-      replay(calls, {}, sinkAt(bufferSink_));
-  } catch (const CommandStreamError& e) {
-    throw ScriptError(std::string("internal error: ") + e.what());
-  }
+RenderAPI& CommandBuffer::drawingSink() {
+  flush();  // after a flush, bufferSink_ is the sink at the end of the buffer
+  return bufferSink_ == 0 ? *sink_ : sinkAt(bufferSink_);
 }
 
 void CommandBuffer::deliver(std::span<const double> calls, std::span<const std::string> strings) {

@@ -33,9 +33,10 @@ class CommandBuffer {
   // Sends the calls in the buffer to their sinks and empties it. Throws ScriptError for a
   // malformed stream (an internal error).
   void flush();
-  // flush(), then sends `calls` (no string operands) to the sink the buffer's last calls went
-  // to, as if they had been in the buffer.
-  void send(std::span<const double> calls);
+  // flush(), then the RenderAPI the buffer's last calls went to (the module's own in a render
+  // batch, an environment's after a Sink marker): what a native draws into directly, as if its
+  // calls had been in the buffer.
+  RenderAPI& drawingSink();
   // Empties the buffer without sending anything (what a failed render left behind).
   void drop();
   RenderAPI& sink() { return *sink_; }

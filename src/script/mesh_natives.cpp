@@ -90,15 +90,14 @@ DECO_NATIVE(genCylinder) {
       double distance = d.next();
       p1.profiles.push_back({d.curve(), distance});
     }
-    TriangleMesh mesh;
+    // Reused from call to call: once the largest mesh has been made, a call allocates nothing.
+    thread_local TriangleMesh mesh;
     try {
-      mesh = generalizedCylinder(p1, p2);
+      generalizedCylinder(p1, p2, mesh);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("RenderAPI.genCylinder: ") + e.what());
     }
-    CommandList calls;
-    Recorder(calls).mesh({mesh.positions, mesh.normals, mesh.triangles});
-    rt.sendCalls(calls.data);
+    rt.drawingSink().mesh({mesh.positions, mesh.normals, mesh.triangles});
     return JSValueMakeUndefined(ctx);
   });
 }

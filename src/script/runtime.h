@@ -183,8 +183,8 @@ class ScriptRuntime {
 
   // Used by the native functions (src/script/natives.cpp): the command buffer (CommandBuffer).
   void flushCommands() { commands_->flush(); }
-  // Calls made by a native (no string operands), recorded after those in the buffer.
-  void sendCalls(std::span<const double> calls) { commands_->send(calls); }
+  // Where a native draws, after the calls in the buffer (CommandBuffer::drawingSink).
+  RenderAPI& drawingSink() { return commands_->drawingSink(); }
   RenderAPI& sink() { return commands_->sink(); }
   // A sink of the command stream: 0 is sink(), k ≥ 1 the engine's environment k - 1.
   RenderAPI& sinkAt(int sink) { return commands_->sinkAt(sink); }

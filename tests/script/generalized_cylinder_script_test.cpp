@@ -6,7 +6,10 @@
 // usable afterwards.
 #include "script_test_support.h"
 
+#include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace deco::test {
 namespace {
@@ -51,6 +54,37 @@ TEST_F(GenCylinderScript, OneMeshInOrderWithTheOtherCalls) {
   ASSERT_NE(mesh, order.end());
   EXPECT_LT(line, mesh);
   EXPECT_EQ(*(mesh + 1), Op::Point);
+}
+
+// genCylinder draws straight into the module's drawing (its own mesh storage reused from call to
+// call): a big cylinder then a small one are two meshes of their own sizes, every index within its
+// own vertices, and the module's saved calls hold them as drawn, so a frame drawn from them (the
+// render not called again) is the same.
+TEST_F(GenCylinderScript, EachCallIsItsOwnMeshAndTheModuleKeepsIt) {
+  load("cyl.js",
+       "function M() {}\n"
+       "M.prototype.produce = function () { return kDontCallAgain; };\n"
+       "M.prototype.render = function (api) {\n" + std::string(kTwoPoints) +
+           "var big = new Curve(); big.addCircle(1); big.setNumSegments(40);\n"
+           "var long = new Curve(); long.addLine(new Vector2(1, 0), new Vector2(1, 1)); long.setNumSegments(30);\n"
+           "p1.setContour(big); p1.addProfile(long);\n"
+           "api.genCylinder(p1, p2);\n"
+           "api.genCylinder(new GenCylPoint(), p2);\n"
+           "return kDontCallAgain;\n};\n"
+           "Engine.addModule(new M);\n");
+  step();
+  std::vector<double> first = scene_.frame.data;
+  std::vector<std::pair<double, double>> meshes;
+  for (size_t i = 0; i < first.size(); i += commandLength(first, i)) {
+    if (static_cast<Op>(static_cast<int>(first[i])) != Op::Mesh) continue;
+    double nv = first[i + 1], nt = first[i + 2];
+    meshes.push_back({nv, nt});
+    const double* indices = &first[i + 3 + static_cast<size_t>(6 * nv)];
+    EXPECT_LT(*std::max_element(indices, indices + static_cast<size_t>(3 * nt)), nv);
+  }
+  EXPECT_EQ(meshes, (std::vector<std::pair<double, double>>{{31.0 * 40, 30.0 * 40 * 2}, {17.0 * 16, 16.0 * 16 * 2}}));
+  step();
+  EXPECT_EQ(scene_.frame.data, first);
 }
 
 TEST_F(GenCylinderScript, ContourAndProfileCountsMakeTheStrips) {
