@@ -8,9 +8,12 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "core/base64.h"
 #include "render/display_list.h"
 #include "render/lighting.h"
 #include "render/normals.h"
@@ -62,6 +65,57 @@ struct MeshData {
   uint32_t vertexCount() const { return static_cast<uint32_t>(positions.size() / 3); }
 };
 
+// `text` before and after the only occurrence of `marker` (what tinygltf writes for buffer 0
+// without bytes).
+std::pair<std::string_view, std::string_view> around(std::string_view text, std::string_view marker) {
+  size_t at = text.find(marker);
+  if (at == std::string_view::npos || text.find(marker, at + 1) != std::string_view::npos)
+    throw std::logic_error("internal error: tinygltf wrote the glTF buffer in an unknown way");
+  return {text.substr(0, at), text.substr(at + marker.size())};
+}
+
+// The .gltf tinygltf wrote for an empty buffer, with `bytes` embedded as the buffer's data URI.
+std::string withEmbeddedBuffer(std::string_view gltf, std::string_view bytes) {
+  const std::string uri = ",\n      \"uri\": \"data:application/octet-stream;base64,";
+  auto [head, tail] = around(gltf, "\"byteLength\": 0" + uri + "\"");
+  std::string out;
+  out.reserve(gltf.size() + 32 + (bytes.size() + 2) / 3 * 4);
+  out.append(head).append("\"byteLength\": ").append(std::to_string(bytes.size())).append(uri);
+  appendBase64(out, bytes);
+  out.append("\"").append(tail);
+  return out;
+}
+
+void putUint32(std::string& out, uint32_t v) {
+  for (int shift = 0; shift < 32; shift += 8) out += static_cast<char>((v >> shift) & 0xff);
+}
+
+// The .glb tinygltf wrote for an empty buffer (a JSON chunk alone), with `bytes` as its BIN chunk,
+// laid out as tinygltf lays it out: chunks padded to 4 bytes, the JSON with spaces, BIN with zeros.
+std::string withBinaryChunk(std::string_view glb, std::string_view bytes) {
+  constexpr size_t kHeader = 12, kChunkHeader = 8;
+  if (glb.size() < kHeader + kChunkHeader) throw std::logic_error("internal error: tinygltf wrote a .glb without JSON");
+  std::string_view written = glb.substr(kHeader + kChunkHeader);
+  while (!written.empty() && written.back() == ' ') written.remove_suffix(1);  // its padding
+  auto [head, tail] = around(written, "\"buffers\":[{\"byteLength\":0}]");
+  std::string json;
+  json.append(head).append("\"buffers\":[{\"byteLength\":").append(std::to_string(bytes.size())).append("}]").append(tail);
+  size_t jsonPadding = (4 - json.size() % 4) % 4, binPadding = (4 - bytes.size() % 4) % 4;
+  size_t length = kHeader + kChunkHeader + json.size() + jsonPadding + kChunkHeader + bytes.size() + binPadding;
+  if (length > UINT32_MAX) throw std::invalid_argument("a .glb holds at most 4 GiB; write .gltf");
+  std::string out = "glTF";
+  out.reserve(length);
+  putUint32(out, 2);
+  putUint32(out, static_cast<uint32_t>(length));
+  putUint32(out, static_cast<uint32_t>(json.size() + jsonPadding));
+  putUint32(out, 0x4E4F534A);  // JSON
+  out.append(json).append(jsonPadding, ' ');
+  putUint32(out, static_cast<uint32_t>(bytes.size() + binPadding));
+  putUint32(out, 0x004E4942);  // BIN
+  out.append(bytes).append(binPadding, '\0');
+  return out;
+}
+
 class GltfCollector final : public StateTrackingAPI {
  public:
   explicit GltfCollector(const Scene& scene) : instances_(scene.instances) {
@@ -71,7 +125,8 @@ class GltfCollector final : public StateTrackingAPI {
   }
 
   void polygon(std::span<const Vector3> points) override {
-    std::vector<Vector3> corners;
+    std::vector<Vector3>& corners = corners_;
+    corners.clear();
     for (Vector3 p : points) {
       Vector3 q = state_.ctm().applyToPoint(p);
       if (!std::isfinite(q.x + q.y + q.z)) return;
@@ -153,18 +208,25 @@ class GltfCollector final : public StateTrackingAPI {
     SceneLights lights = sceneLights(scene);
     for (const std::optional<SceneLight>& l : lights)
       if (l) addLight(*l);
-    tinygltf::Buffer& buffer = model_.buffers[0];
-    if (buffer.data.empty()) model_.buffers.clear();
+    std::vector<unsigned char> bytes = std::move(model_.buffers[0].data);
+    model_.buffers[0].data.clear();
+    if (bytes.empty()) model_.buffers.clear();
     if (!roots_.empty()) {  // a scene of nothing is no scene
       tinygltf::Scene s;
       s.nodes = roots_;
       model_.scenes.push_back(s);
       model_.defaultScene = 0;
     }
+    // tinygltf writes the JSON with the buffer left empty, and the buffer's bytes go in here:
+    // its own writing of them (base64 a character at a time, the bytes copied five times) took
+    // seconds for a million triangles.
     std::ostringstream out;
     tinygltf::TinyGLTF writer;
     writer.WriteGltfSceneToStream(&model_, out, !binary, binary);
-    return out.str();
+    std::string written = std::move(out).str();
+    if (bytes.empty()) return written;
+    std::string_view data(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    return binary ? withBinaryChunk(written, data) : withEmbeddedBuffer(written, data);
   }
 
  private:
@@ -327,6 +389,7 @@ class GltfCollector final : public StateTrackingAPI {
   std::vector<std::pair<Material, bool>> materials_;
   MeshData polygons_;
   int polygonMaterial_ = -1;
+  std::vector<Vector3> corners_;  // of the polygon being added
 };
 
 }  // namespace
