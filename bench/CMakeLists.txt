@@ -10,3 +10,7 @@ deco_exports_sdk(studio_bench)
 # bench/gencylinder: RenderAPI.genCylinder against a plain C++ sweep (bench/gencylinder/README.md).
 add_executable(gencylinder_bench gencylinder/gencylinder_bench.cpp)
 target_link_libraries(gencylinder_bench PRIVATE deco_script)
+
+# bench/gltf: the glTF export of 1M triangles against the OBJ export (bench/gltf/README.md).
+add_executable(gltf_bench gltf/gltf_bench.cpp)
+target_link_libraries(gltf_bench PRIVATE deco_targets)

@@ -5,7 +5,6 @@
 // the same process; the median of REPS runs each and their ratio.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/timing.h"
 #include "core/bezier.h"
 #include "engine/engine.h"
 #include "render/scene.h"
@@ -59,11 +59,6 @@ void sweep(Plain& out, deco::Vector3 a, deco::Vector3 b) {
     }
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,7 +68,7 @@ int main(int argc, char** argv) {
   }
   std::string scriptal = argv[1];
   int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  std::vector<double> scripted, plain;
+  std::vector<deco::bench::Timing> scripted, plain;
   size_t triangles = 0, plainTriangles = 0;
   for (int r = 0; r < reps; ++r) {
     {
@@ -85,35 +80,36 @@ int main(int argc, char** argv) {
       deco::Scene scene;
       deco::SceneRecorder recorder(scene);
       recorder.beginFrame();
-      auto start = std::chrono::steady_clock::now();
-      engine.step(recorder);
-      scripted.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      scripted.push_back(deco::bench::timeOnce([&] { engine.step(recorder); }));
       triangles = 0;
       const auto& d = scene.frame.data;
       for (size_t i = 0; i < d.size(); i += deco::commandLength(d, i))
         if (static_cast<deco::Op>(static_cast<int>(d[i])) == deco::Op::Mesh) triangles += static_cast<size_t>(d[i + 2]);
     }
     Plain out;
-    auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < kCylinders; ++i) {
-      deco::Vector3 a{static_cast<double>(i % 12), static_cast<double>(i / 12), 0};
-      sweep(out, a, a + deco::Vector3{0.5, 1, 0.5});
-    }
-    plain.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    plain.push_back(deco::bench::timeOnce([&] {
+      for (int i = 0; i < kCylinders; ++i) {
+        deco::Vector3 a{static_cast<double>(i % 12), static_cast<double>(i / 12), 0};
+        sweep(out, a, a + deco::Vector3{0.5, 1, 0.5});
+      }
+    }));
     plainTriangles = out.triangles.size() / 3;
   }
   if (triangles != plainTriangles) {
     std::fprintf(stderr, "genCylinder made %zu triangles, the plain sweep %zu\n", triangles, plainTriangles);
     return 2;
   }
-  double s = triangles / median(scripted) / 1e6, p = plainTriangles / median(plain) / 1e6;
+  deco::bench::Timing g = deco::bench::median(scripted), q = deco::bench::median(plain);
+  double s = triangles / g.cpu / 1e6, p = plainTriangles / q.cpu / 1e6;  // per CPU second
   std::printf("%d cylinders × %d strips × %d contour segments × 2 = %zu triangles; median of %d runs\n", kCylinders,
               kStrips, kRing, triangles, reps);
-  std::printf("genCylinder (scriptal, one engine step into a Scene): %.1f M triangles/s (%.0f ms)\n", s,
-              median(scripted) * 1e3);
-  std::printf("plain C++ sweep:                                     %.1f M triangles/s (%.0f ms)\n", p,
-              median(plain) * 1e3);
-  std::printf("ratio %.2fx %s; %s\n", s / p, s / p >= 0.5 ? "(goal >= 0.5x: ok)" : "(goal >= 0.5x: MISS)",
-              s >= 20 ? "goal >= 20 M triangles/s: ok" : "goal >= 20 M triangles/s: MISS");
+  std::printf("genCylinder (scriptal, one engine step into a Scene): %5.1f M triangles/s (%4.0f ms CPU, %4.0f ms wall)\n", s,
+              g.cpu * 1e3, g.wall * 1e3);
+  std::printf("plain C++ sweep:                                     %5.1f M triangles/s (%4.0f ms CPU, %4.0f ms wall)\n", p,
+              q.cpu * 1e3, q.wall * 1e3);
+  std::printf("ratio %.2fx %s; %s (per CPU second; in wall time %.1f M triangles/s, %.2fx)\n", s / p,
+              s / p >= 0.5 ? "(goal >= 0.5x: ok)" : "(goal >= 0.5x: MISS)",
+              s >= 20 ? "goal >= 20 M triangles/s: ok" : "goal >= 20 M triangles/s: MISS", triangles / g.wall / 1e6,
+              (triangles / g.wall) / (plainTriangles / q.wall));
   return 0;
 }
