@@ -1,7 +1,8 @@
 // Tests of the render-call encoding (src/render/command_list.h) and of SceneRecorder
 // (src/render/scene.h): the Recorder's layout of every opcode, replay round trips, commandLength,
 // CommandList::append re-indexing string operands, malformed streams raising CommandStreamError,
-// and SceneRecorder moving instance definitions (paper Section 7.2) into the scene's library.
+// and SceneRecorder moving instance definitions (paper Section 7.2) into the scene's library; Tee
+// (src/render/tee.h) forwarding every call to both sides.
 #include "render/command_list.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "render/scene.h"
+#include "render/tee.h"
 
 namespace deco {
 namespace {
@@ -456,6 +458,30 @@ TEST_F(SceneRecorderTest, KeepsImageCallsInTheFrameAndInDefinitions) {
   const std::vector<double>& tile = scene.instances["tile"].data;
   ASSERT_GE(tile.size(), 2u);
   EXPECT_EQ(std::vector<double>(tile.end() - 2, tile.end()), (std::vector<double>{21, 4}));
+}
+
+// The engine draws a module through a Tee into the frame and into its saved calls: a call the Tee
+// dropped (meshes, lights and materials once were) vanished from both.
+TEST(Tee, EveryCallReachesBothSides) {
+  auto draw = [](RenderAPI& api) {
+    drawEveryCall(api);
+    std::vector<Vector3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, normals(3, Vector3{0, 0, 1});
+    std::vector<uint32_t> triangles = {0, 1, 2};
+    api.mesh({positions, normals, triangles});
+    api.light(1, Light{.position = {1, 0, 0, 0}});
+    Material gold;
+    gold.diffuse = {0.9, 0.7, 0.2, 1};
+    api.material(MaterialFace::Front, gold);
+    api.material(MaterialFace::Back, std::nullopt);
+  };
+  CommandList direct, first, second;
+  Recorder r(direct), a(first), b(second);
+  draw(r);
+  Tee tee(a, b);
+  draw(tee);
+  EXPECT_EQ(first.data, direct.data);
+  EXPECT_EQ(second.data, direct.data);
+  EXPECT_EQ(second.strings, direct.strings);
 }
 
 }  // namespace
