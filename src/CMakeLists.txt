@@ -151,7 +151,8 @@ deco_embed_files(deco_script
 # The plug-in layer (paper Sections 4.3, 8, 10): a Session — one model being edited, with its
 # input, undo journal and events file — shared by `deco run --events` and the studio.
 add_library(deco_host STATIC host/session.cpp host/undo_journal.cpp host/handle_picker.cpp host/shape_picker.cpp
-  host/event_file.cpp host/json_input.cpp host/presets.cpp host/model_runner.cpp host/pattern_fill_run.cpp)
+  host/event_file.cpp host/json_input.cpp host/presets.cpp host/model_runner.cpp host/pattern_fill_run.cpp
+  host/animation.cpp)
 target_link_libraries(deco_host PUBLIC deco_script nlohmann_json::nlohmann_json)
 
 # The studio server (deco studio), above the host layer.

@@ -21,14 +21,18 @@
 #include "command_line.h"
 #include "core/option_range.h"
 #include "fill_command.h"
+#include "host/animation.h"
 #include "host/model_runner.h"
 #include "host/session.h"
+#include "render/bounds.h"
 #include "render/cairo_target.h"
 #include "render/camera.h"
 #include "render/export.h"
 #include "render/scene.h"
+#include "render/scene3d.h"
 #include "render/view.h"
 #include "script/exposed_geometry.h"
+#include "script/runtime.h"
 #include "script/script_error.h"
 #include "scriptal_access.h"
 #include "studio/studio_command.h"
@@ -60,7 +64,8 @@ struct RunOptions {
   std::string view;
   std::string boundary;
   std::string events;
-  bool seedGiven = false;
+  double fps = kDefaultFps;
+  bool seedGiven = false, fpsGiven = false;
   double margin = 0;
   bool yDown = false, yUp = false;
   bool quiet = false;
@@ -107,38 +112,90 @@ void requireFolder(const std::string& path) {
 // (render/view.h, PNG and PDF: render/cairo_target.h), not after the simulation ran. A side
 // --size leaves 0 is derived from the scene, known only then.
 void checkOutputSize(const OutputOptions& out, const std::string& path) {
-  ExportFormat format = exportFormatOf(path);
+  ExportFormat format = isAnimationPath(path) ? ExportFormat::Png : exportFormatOf(path);  // frames are drawn as PNGs
   if (format == ExportFormat::Obj) return;
   View view = View::fit(DisplayList(Scene{}), out);
   if ((format == ExportFormat::Png || format == ExportFormat::Pdf) && out.width > 0 && out.height > 0)
     checkCairoSize(view.width(), view.height());
 }
 
-// --frames: an image per simulation step while the scriptal has made no timeline frame
-// (kCommandNextFrame, host/model_runner.h); when it has made some, at the end, an image per
-// timeline frame (numbered from 1) in their place, and the step images past its last frame go.
-class FrameImages {
+// The run's frames, for --frames (an image each) and an animation output (-o .webm, .mp4, .gif:
+// host/animation.h): a frame per simulation step while the scriptal has made no timeline frame
+// (kCommandNextFrame, host/model_runner.h); when it has made some, at the end, the timeline
+// frames (images numbered from 1) in their place, and the step images past its last frame go.
+class RunFrames {
  public:
   using Visit = std::function<void(size_t index, const std::function<void(const Scene&)>& write)>;
-  FrameImages(std::string pattern, bool normals) : pattern_(std::move(pattern)), normals_(normals) {}
+  RunFrames(std::string pattern, bool normals, bool animated)
+      : pattern_(std::move(pattern)), normals_(normals), animated_(animated) {}
 
   void step(uint64_t step, const Scene& scene, size_t timeline, const OutputOptions& out) {
-    if (pattern_.empty() || timeline > 0) return;
+    if (timeline > 0) return;
+    if (animated_) animation_.add(scene);
+    if (pattern_.empty()) return;
     writeScene(scene, framePath(pattern_, step), {out, normals_});
     written_ = step;
   }
   void finish(size_t timeline, const Visit& visit, const OutputOptions& out) {
-    if (pattern_.empty() || timeline == 0) return;
+    if (timeline == 0) return;
+    if (animated_) animation_ = Animation();
     for (size_t i = 0; i < timeline; ++i)
-      visit(i, [&](const Scene& frame) { writeScene(frame, framePath(pattern_, i + 1), {out, normals_}); });
+      visit(i, [&](const Scene& frame) {
+        if (animated_) animation_.add(frame);
+        if (!pattern_.empty()) writeScene(frame, framePath(pattern_, i + 1), {out, normals_});
+      });
+    if (pattern_.empty()) return;
     for (uint64_t k = timeline + 1; k <= written_; ++k) std::filesystem::remove(framePath(pattern_, k));
   }
+  const Animation& animation() const { return animation_; }
 
  private:
   std::string pattern_;
-  bool normals_;
+  bool normals_, animated_;
   uint64_t written_ = 0;  // the step images 1…written_ exist
+  Animation animation_;
 };
+
+// An output that would hold nothing is refused (no file, exit 2) when the user can fix why: a
+// scriptal that waits for input (an initial object: a Flash tool) run without --events, or a
+// mesh format (.obj, .gltf, .glb: surfaces) for a scene without polygons or meshes. `shown` is
+// what the output holds: the last scene, or an animation's frames. Only then is it looked
+// through (a pass over each scene).
+void checkSomethingDrawn(const std::vector<const Scene*>& shown, const std::string& output, const OutputOptions& out,
+                         bool waitsForInput) {
+  ExportFormat format = isAnimationPath(output) ? ExportFormat::Png : exportFormatOf(output);
+  bool mesh = format == ExportFormat::Obj || format == ExportFormat::Gltf || format == ExportFormat::Glb;
+  if (!waitsForInput && !mesh) return;
+  bool surfaces = false, drawn = false;
+  for (const Scene* scene : shown) {
+    DisplayList list(*scene);
+    surfaces = surfaces || !collectScene3D(list, {.handles = out.handles}).triangles.empty();
+    drawn = surfaces || drawn || !geometryBounds(list, {.handles = out.handles}).empty();
+  }
+  if (waitsForInput && !drawn)
+    throw UsageError(output + ": nothing was drawn, so no file was written: the scriptal waits for input (it sets an "
+                     "initial object, as a Flash Deco tool does); give --events FILE.json with recorded strokes or "
+                     "clicks (see \"Events files\" in the README; the studio records them)");
+  if (mesh && !surfaces)
+    throw UsageError(output + ": nothing to write, so no file was written: ." + std::string(extensionOf(format)) +
+                     " holds polygons and meshes, and the scriptal drew none (only lines and outlines, or nothing: "
+                     "write .svg, .png or .pdf)");
+}
+
+// -o FILE: the last frame in a scene format, or every frame as an animation; refused when it
+// would hold nothing, as above.
+void writeOutput(const Scene& last, const RunFrames& frames, const std::string& output, const OutputOptions& out,
+                 const ObjOptions& obj, double fps, bool waitsForInput) {
+  bool animated = isAnimationPath(output);
+  std::vector<const Scene*> shown;
+  if (animated)
+    for (const Scene& frame : frames.animation().frames()) shown.push_back(&frame);
+  else
+    shown.push_back(&last);
+  checkSomethingDrawn(shown, output, out, waitsForInput);
+  if (animated) return frames.animation().write(output, {out, fps});
+  writeScene(last, output, {out, obj.normals});
+}
 
 // The progress line on stderr, shown once a run takes longer than a second.
 class Progress {
@@ -187,7 +244,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   options.maxModules = o.maxModules;
   options.stage = out;
   options.yDown = o.yDown;
-  FrameImages frames(o.frames, obj.normals);
+  RunFrames frames(o.frames, obj.normals, isAnimationPath(output));
   Session* running = nullptr;
   options.afterStep = [&](uint64_t step, const Scene& scene) {
     out.yUp = outputYUp(o, running->engine().sceneYDown());
@@ -200,7 +257,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   session.replay(log, std::filesystem::path(o.events).parent_path());
   out.yUp = outputYUp(o, session.engine().sceneYDown());
   frames.finish(session.timelineSize(), [&](size_t i, const auto& write) { session.visitTimelineFrame(i, write); }, out);
-  writeScene(session.scene(), output, {out, obj.normals});
+  writeOutput(session.scene(), frames, output, out, obj, o.fps, false);
 }
 
 // Runs the scriptal and writes its output; errors are thrown. On success it ends the process
@@ -218,6 +275,10 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::string output = o.output.empty() ? std::filesystem::path(o.scriptal).stem().string() + ".svg" : o.output;
   checkOutputSize(out, output);
   requireFolder(output);
+  if (isAnimationPath(output))
+    requireEncoder();
+  else if (o.fpsGiven)
+    throw UsageError("--fps is for an animation output (-o FILE.webm, .mp4 or .gif), not " + output);
   if (!o.frames.empty()) {
     checkFramePattern(o.frames);
     checkOutputSize(out, o.frames);
@@ -254,7 +315,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   }
 
   Scene scene;
-  FrameImages frames(o.frames, obj.normals);
+  RunFrames frames(o.frames, obj.normals, isAnimationPath(output));
   runner.run(scene, RunLength{o.steps, o.maxSteps, " (raise --max-steps, or give --steps)"},
              [&](uint64_t step, const Scene& frame) {
                progress.update(step, runner.engine().moduleCount());
@@ -264,7 +325,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   progress.finish();
   out.yUp = outputYUp(o, runner.engine().sceneYDown());
   frames.finish(runner.timelineSize(), [&](size_t i, const auto& write) { runner.visitTimelineFrame(scene, i, write); }, out);
-  writeScene(scene, output, {out, obj.normals});
+  writeOutput(scene, frames, output, out, obj, o.fps, runner.runtime().hasInitialObject());
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
   std::fflush(nullptr);
@@ -306,7 +367,11 @@ int main(int argc, char** argv) {
   RunOptions o;
   CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
   runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
-  runCmd->add_option("-o,--output", o.output, "Output file: .svg, .png, .pdf, .obj, .gltf or .glb (default: <scriptal>.svg)");
+  runCmd->add_option("-o,--output", o.output,
+                     "Output file: .svg, .png, .pdf, .obj, .gltf or .glb (default: <scriptal>.svg); .webm, .mp4 or .gif: "
+                     "an animation of the frames (those --frames writes), encoded by ffmpeg");
+  runCmd->add_option("--fps", o.fps, "Frames per second of an animation output")->capture_default_str()
+      ->check(numberIn(kMinFps, kMaxFps));
   runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)")
       ->check(wholeNumberIn(0, kMaxStepsOption));
   runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str()
@@ -376,6 +441,7 @@ int main(int argc, char** argv) {
   }
   try {
     o.seedGiven = runCmd->count("--seed") > 0;
+    o.fpsGiven = runCmd->count("--fps") > 0;
     if (*runCmd) run(o);
     if (*fillCmd) {
       runFill(fillOptions);

@@ -22,9 +22,12 @@
 //      (api.translateRel(0, 1) after api.Line(0, 0, 0, 1)); printed, every F starts at the
 //      same point and the "tree" is a fan of unit lines around the origin.
 //   2. The axiom is F A(0), not A(0): Listing 1 starts with a trunk line.
-// Also added: Listing 1's Engine.setSceneBBox(-5, 5, 0, 10), so that both show the same window.
+// Also added, after the listing: a window (Engine.setSceneBBox) that holds the whole tree of
+// kNumSimulationSteps = 8 steps (it spreads to x = -7.3…6.9 and curls down to y = -2.7), the
+// same as tree-unpruned.js's so that both map the scene alike; and those 8 steps, so that a run
+// without --steps stops there rather than doubling the tree until the module limit.
 //
-// Run: deco run scriptals/paper/lsystem.js --steps 8 -o lsystem.svg
+// Run: deco run scriptals/paper/lsystem.js -o lsystem.svg
 
 // Modules
 function ModuleMinus (a) { this.angle = a }
@@ -68,4 +71,7 @@ Engine.addModule (new ModuleF ())
 Engine.addModule (new ModuleA (0))
 
 Engine.setParameter (kInsertModule, kKeepInPlace)
-Engine.setSceneBBox (-5, 5, 0, 10)
+
+// Added (see the top): the whole tree of 8 steps.
+Engine.setSceneBBox (-8, 8, -3, 9)
+Engine.setParameter (kNumSimulationSteps, 8)

@@ -148,12 +148,39 @@ void checkCairoSize(int width, int height) {
                                 std::to_string(width) + " × " + std::to_string(height));
 }
 
-std::string renderPng(const Scene& scene, const OutputOptions& options) {
+namespace {
+
+// The scene drawn into a Cairo ARGB32 image of its view's size.
+Surface rasterSurface(const Scene& scene, const OutputOptions& options) {
   DisplayList shown(scene);
   View view = cairoView(shown, options);
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, view.width(), view.height()));
   check(cairo_surface_status(surface.get()), "creating a Cairo image");
   drawScene(surface.get(), shown, view, options);
+  cairo_surface_flush(surface.get());
+  return surface;
+}
+
+}  // namespace
+
+Image renderImage(const Scene& scene, const OutputOptions& options) {
+  Surface surface = rasterSurface(scene, options);
+  const unsigned char* bytes = cairo_image_surface_get_data(surface.get());
+  int stride = cairo_image_surface_get_stride(surface.get());
+  Image image(cairo_image_surface_get_width(surface.get()), cairo_image_surface_get_height(surface.get()));
+  constexpr float k = 1.0f / 255;
+  for (int y = 0; y < image.height(); ++y) {
+    const auto* row = reinterpret_cast<const uint32_t*>(bytes + static_cast<ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width(); ++x) {
+      uint32_t p = row[x];
+      image.at(x, y) = {((p >> 16) & 255) * k, ((p >> 8) & 255) * k, (p & 255) * k, (p >> 24) * k};
+    }
+  }
+  return image;
+}
+
+std::string renderPng(const Scene& scene, const OutputOptions& options) {
+  Surface surface = rasterSurface(scene, options);
   std::string png;
   check(cairo_surface_write_to_png_stream(surface.get(), appendToString, &png), "PNG encoding");
   return png;

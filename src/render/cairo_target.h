@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 
+#include "image/image.h"
 #include "render/scene.h"
 #include "render/view.h"
 
@@ -29,6 +30,9 @@ void checkCairoSize(int width, int height);
 // Each throws std::invalid_argument for bad options (View) or a size over the limits above,
 // CommandStreamError for a malformed scene, and std::runtime_error when Cairo fails.
 std::string renderPng(const Scene& scene, const OutputOptions& options);
+// The pixels of renderPng's picture (premultiplied, as image/image.h keeps them), for a host that
+// encodes them itself (host/animation.h).
+Image renderImage(const Scene& scene, const OutputOptions& options);
 std::string renderPdf(const Scene& scene, const OutputOptions& options);
 
 }  // namespace deco

@@ -17,20 +17,24 @@ namespace {
 struct FormatInfo {
   ExportFormat format;
   std::string_view extension, mime;
-  bool scene, image;  // exported from a Scene, from an Image
+  ExportKind kind;  // exported from a Scene, from an Image, from a Scene per frame
+  bool alsoImage = false;  // a Scene format that an Image exports as too
 };
 
 constexpr FormatInfo kFormats[] = {
-    {ExportFormat::Svg, "svg", "image/svg+xml", true, false},
-    {ExportFormat::Png, "png", "image/png", true, true},
-    {ExportFormat::Pdf, "pdf", "application/pdf", true, false},
-    {ExportFormat::Obj, "obj", "text/plain; charset=utf-8", true, false},
-    {ExportFormat::Gltf, "gltf", "model/gltf+json", true, false},
-    {ExportFormat::Glb, "glb", "model/gltf-binary", true, false},
-    {ExportFormat::Tga, "tga", "image/x-tga", false, true},
+    {ExportFormat::Svg, "svg", "image/svg+xml", ExportKind::Scene},
+    {ExportFormat::Png, "png", "image/png", ExportKind::Scene, true},
+    {ExportFormat::Pdf, "pdf", "application/pdf", ExportKind::Scene},
+    {ExportFormat::Obj, "obj", "text/plain; charset=utf-8", ExportKind::Scene},
+    {ExportFormat::Gltf, "gltf", "model/gltf+json", ExportKind::Scene},
+    {ExportFormat::Glb, "glb", "model/gltf-binary", ExportKind::Scene},
+    {ExportFormat::Tga, "tga", "image/x-tga", ExportKind::Image},
+    {ExportFormat::Webm, "webm", "video/webm", ExportKind::Animation},
+    {ExportFormat::Mp4, "mp4", "video/mp4", ExportKind::Animation},
+    {ExportFormat::Gif, "gif", "image/gif", ExportKind::Animation},
 };
 
-bool of(const FormatInfo& f, ExportKind kind) { return kind == ExportKind::Scene ? f.scene : f.image; }
+bool of(const FormatInfo& f, ExportKind kind) { return f.kind == kind || (kind == ExportKind::Image && f.alsoImage); }
 
 const FormatInfo& info(ExportFormat format) {
   for (const FormatInfo& f : kFormats)
@@ -65,6 +69,10 @@ ExportFormat exportFormatOf(const std::filesystem::path& path, ExportKind kind) 
   throw std::invalid_argument(path.string() + ": unknown output format (use " + list + ")");
 }
 
+bool isAnimationPath(const std::filesystem::path& path) {
+  return exportFormatNamed(extensionOfPath(path), ExportKind::Animation).has_value();
+}
+
 std::string_view extensionOf(ExportFormat format) { return info(format).extension; }
 std::string_view mimeTypeOf(ExportFormat format) { return info(format).mime; }
 
@@ -77,15 +85,27 @@ std::optional<std::string_view> exportMimeTypeOf(const std::filesystem::path& pa
 
 namespace {
 
-// A 3D scene (render/scene3d.h) as an image: shaded PNG, projected SVG and PDF, through the
-// camera; nullopt for a 2D scene (or --view plan), which the 2D targets draw.
-std::optional<std::string> render3D(const Scene& scene, ExportFormat format, const OutputOptions& options) {
-  if (options.view.plan || (format != ExportFormat::Svg && format != ExportFormat::Png && format != ExportFormat::Pdf))
-    return std::nullopt;
-  DisplayList shown(scene);
-  Scene3D solid = collectScene3D(shown, {.handles = options.handles});
+// What a 3D scene (render/scene3d.h) shows, and the camera seeing it; nullopt for a 2D scene
+// (or --view plan), which the 2D targets draw.
+struct Solid {
+  Scene3D scene;
+  Camera camera;
+};
+std::optional<Solid> solidOf(const Scene& scene, const OutputOptions& options) {
+  if (options.view.plan) return std::nullopt;
+  Scene3D solid = collectScene3D(DisplayList(scene), {.handles = options.handles});
   if (!solid.is3D) return std::nullopt;
   Camera camera = cameraOf(solid, scene, options);
+  return Solid{std::move(solid), camera};
+}
+
+// A 3D scene as an image: shaded PNG, projected SVG and PDF, through the camera; nullopt for a
+// 2D scene, which the 2D targets draw.
+std::optional<std::string> render3D(const Scene& scene, ExportFormat format, const OutputOptions& options) {
+  if (format != ExportFormat::Svg && format != ExportFormat::Png && format != ExportFormat::Pdf) return std::nullopt;
+  std::optional<Solid> shown = solidOf(scene, options);
+  if (!shown) return std::nullopt;
+  const auto& [solid, camera] = *shown;
   if (format == ExportFormat::Png) return renderShadedPng(solid, camera, options);
   checkCairoSize(camera.width(), camera.height());
   return format == ExportFormat::Svg ? renderProjectedSvg(solid, camera, options) : renderProjectedPdf(solid, camera, options);
@@ -104,8 +124,17 @@ std::string renderScene(const Scene& scene, ExportFormat format, const ExportOpt
     case ExportFormat::Glb:
       return renderGltf(scene, {.binary = format == ExportFormat::Glb, .handles = options.output.handles});
     case ExportFormat::Tga: break;
+    case ExportFormat::Webm:
+    case ExportFormat::Mp4:
+    case ExportFormat::Gif:
+      throw std::invalid_argument("." + std::string(extensionOf(format)) + " is an animation of many scenes (host/animation.h)");
   }
   throw std::invalid_argument("a scene cannot be exported as ." + std::string(extensionOf(format)));
+}
+
+Image renderSceneImage(const Scene& scene, const OutputOptions& options) {
+  if (std::optional<Solid> shown = solidOf(scene, options)) return renderShadedImage(shown->scene, shown->camera, options);
+  return renderImage(scene, options);
 }
 
 void writeScene(const Scene& scene, const std::filesystem::path& path, const ExportOptions& options) {

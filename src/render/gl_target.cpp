@@ -259,7 +259,7 @@ GLuint renderbuffer(GLsizei samples, GLenum format, int width, int height) {
 
 }  // namespace
 
-std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
+Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
   int width = camera.width(), height = camera.height();
   Image::checkSize(width, height, "a shaded PNG");
   GlContext context;
@@ -348,7 +348,11 @@ std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const Ou
     for (int x = 0; x < width; ++x)
       image.at(x, y) = {row[4 * x] / 255.0f, row[4 * x + 1] / 255.0f, row[4 * x + 2] / 255.0f, row[4 * x + 3] / 255.0f};
   }
-  return image.encode(ImageFileFormat::kPng);
+  return image;
+}
+
+std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
+  return renderShadedImage(scene, camera, options).encode(ImageFileFormat::kPng);
 }
 
 }  // namespace deco

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/image.h"
 #include "render/camera.h"
 #include "render/scene3d.h"
 
@@ -29,5 +30,8 @@ struct GlUnavailable : std::runtime_error {
 // Throws GlUnavailable as above, std::invalid_argument for an output larger than the driver's
 // framebuffer or image/image.h's limits, std::runtime_error when drawing fails.
 std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options);
+// Its pixels (premultiplied, as image/image.h keeps them), for a host that encodes them itself
+// (host/animation.h).
+Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options);
 
 }  // namespace deco

@@ -198,6 +198,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
   evaluatePrelude(embedded::model_api, "model_api.js");
   evaluatePrelude(embedded::host, "host.js");
+  evaluatePrelude("__decoNotePreludeGlobals()", "globals");
 
   prelude_ = std::make_unique<PreludeFunctions>(ctx_);
   environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);
@@ -305,6 +306,15 @@ bool ScriptRuntime::hasInitialObject() {
 
 void ScriptRuntime::setVariable(const std::string& name, const std::string& value) {
   call(prelude_->setVariable, {js::makeString(ctx_, name), js::makeString(ctx_, value)});
+}
+
+std::vector<std::string> ScriptRuntime::settableVariables() {
+  JSObjectRef f = JSValueToObject(ctx_, js::property(ctx_, JSContextGetGlobalObject(ctx_), "__decoSettableVariables"), nullptr);
+  JSObjectRef names = JSValueToObject(ctx_, callMethod(f, nullptr, {}), nullptr);
+  auto count = static_cast<unsigned>(js::toNumber(ctx_, js::property(ctx_, names, "length")));
+  std::vector<std::string> out;
+  for (unsigned i = 0; i < count; ++i) out.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, names, i, nullptr)));
+  return out;
 }
 
 std::vector<MenuPanel> ScriptRuntime::menus() { return menus_->panels(); }

@@ -123,6 +123,9 @@ class ScriptRuntime {
   // Assigns a global variable the scriptal declared (--set); throws ScriptError naming the
   // variable if there is none. `value` is parsed as a number when it looks like one.
   void setVariable(const std::string& name, const std::string& value);
+  // The globals setVariable can set: the scriptal's own variables (not the prelude's, not
+  // functions or constants), sorted.
+  std::vector<std::string> settableVariables();
 
   // Menus (Section 8.1; engine/menu.h, script/script_menus.h): the scriptal's panels
   // (Engine.makeMenu's, then decoMenu's), then one per environment with a menu(), with the

@@ -180,6 +180,23 @@ TEST_F(Cli, SettingAnUnknownVariableNamesIt) {
   EXPECT_FALSE(exists("out.svg"));
 }
 
+// A name that is neither a menu item nor a variable: a usage error (deco:, exit 2) that lists
+// the names there are, menu items and variables.
+TEST_F(Cli, SettingAnUnknownNameListsTheNamesThereAre) {
+  write("menu.js", R"(function Initial() {}
+Engine.makeMenu("Initial", ["Dots", ["icount", 2, "Count:", [1, 9]]])
+var gap = 1, title = "dots", shown = true, table = {};
+function helper() {}
+)");
+  CliRun r = deco("run menu.js --set nosuch=1 -o out.svg");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("deco: --set nosuch: the scriptal has no menu item or variable of that name (menu items: "
+                       "icount; variables: gap, shown, table, title)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(exists("out.svg"));
+}
+
 TEST_F(Cli, SetChangesAVariableTheScriptalReads) {
   write("count.js", kCount);
   CliRun r = deco("run count.js --set count=5 -o out.svg");
@@ -239,8 +256,9 @@ TEST_F(Cli, SetOfAMenuVariableIsCheckedAgainstTheItem) {
   EXPECT_EQ(colour.exitCode, 1);
   EXPECT_TRUE(contains(colour.err, "takes a colour as #rrggbb or r,g,b")) << colour.err;
   CliRun owner = deco("run dots.js --set Other.icount=3 -o out.svg");
-  EXPECT_EQ(owner.exitCode, 1);
-  EXPECT_TRUE(contains(owner.err, "--set Other.icount: the scriptal declares no variable of that name")) << owner.err;
+  EXPECT_EQ(owner.exitCode, 2);
+  EXPECT_TRUE(contains(owner.err, "deco: --set Other.icount: the scriptal has no menu item or variable of that name"))
+      << owner.err;
   EXPECT_FALSE(exists("out.svg"));
 }
 

@@ -275,7 +275,7 @@ std::string svgHeader(const std::string& svg) {
 
 class LsystemEqualsTree : public ::testing::TestWithParam<int> {};
 
-// Both scriptals set the same scene window (setSceneBBox(-5, 5, 0, 10)) and run at the same
+// Both scriptals set the same scene window (setSceneBBox(-8, 8, -3, 9)) and run at the same
 // size, so output pixels are the same affine image of world coordinates in both: comparing
 // pixels compares world coordinates. The tolerance covers the writer's rounding (3 decimals).
 TEST_P(LsystemEqualsTree, SameLineSegments) {

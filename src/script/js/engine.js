@@ -263,9 +263,19 @@
     if (typeof globalThis.EndEachRender === "function") globalThis.EndEachRender(RenderAPI);
   };
   // --set NAME=VALUE: a global the scriptal declared, then variableUpdated(NAME) if defined.
+  // The prelude's own globals, noted once it is loaded (runtime.cpp): none is the scriptal's.
+  var preludeGlobals = new Set();
+  globalThis.__decoNotePreludeGlobals = function () { preludeGlobals = new Set(Object.getOwnPropertyNames(globalThis)); };
+  function declaredVariable(name) {
+    return name in globalThis && !preludeGlobals.has(name) && name.indexOf("__deco") !== 0 &&
+        typeof globalThis[name] !== "function" && __native.constant(name) === undefined;
+  }
+  // The globals --set can give a value (the scriptal's variables), sorted.
+  globalThis.__decoSettableVariables = function () {
+    return Object.getOwnPropertyNames(globalThis).filter(declaredVariable).sort();
+  };
   globalThis.__decoSetVariable = function (name, text) {
-    if (!(name in globalThis) || name.indexOf("__deco") === 0 || typeof globalThis[name] === "function" ||
-        __native.constant(name) !== undefined)
+    if (!declaredVariable(name))
       throw __decoPlainError("--set " + name + ": the scriptal declares no variable of that name");
     var value = text.trim() !== "" && isFinite(Number(text)) ? Number(text) :
                 text === "true" ? true : text === "false" ? false : text;
