@@ -167,7 +167,7 @@ ClientMessage parseClientMessage(std::string_view text) {
       {"reset", ControlKind::Reset}, {"undo", ControlKind::Undo}, {"redo", ControlKind::Redo}};
   for (auto& [name, kind] : controls)
     if (type == name) return Control{kind};
-  if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf"})};
+  if (type == "export") return Export{f.choice("format", {"svg", "png", "pdf", "webm", "mp4", "gif"})};
   if (type == "recording") return Recording{};
   if (type == "timeline") {
     if (f.require("index").is_null()) return Timeline{std::nullopt};

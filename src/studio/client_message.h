@@ -48,7 +48,7 @@ struct EnableSymbol { size_t index; bool enabled; };
 struct Menu { std::string owner, name; Variant value; };
 enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
 struct Control { ControlKind kind; };
-struct Export { std::string format; };  // svg, png or pdf
+struct Export { std::string format; };  // svg, png, pdf; webm, mp4, gif (an animation)
 struct Recording {};
 // The timeline frame the page shows (kCommandNextFrame's frames), nullopt: the live scene.
 struct Timeline { std::optional<size_t> index; };

@@ -421,15 +421,36 @@ void StudioSession::pollReload() {
 
 void StudioSession::exportScene(const std::string& format) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
-  ExportFormat f = exportFormatNamed(format).value();  // the message allows svg, png and pdf
+  std::optional<ExportFormat> animated = exportFormatNamed(format, ExportKind::Animation);
+  ExportFormat f = animated ? *animated : exportFormatNamed(format).value();  // the message allows only these
   ExportOptions options;
   options.output.yUp = !model_->yDown();
-  std::string data = renderScene(model_->scene(), f, options);
+  std::string data = animated ? animation().encode(f, {options.output}) : renderScene(model_->scene(), f, options);
   sendJson({{"type", "file"},
             {"format", format},
             {"name", model_->scriptal().stem().string() + "." + format},
             {"mime", mimeTypeOf(f)},
             {"base64", base64(data)}});
+}
+
+Animation StudioSession::animation() {
+  Animation frames;
+  if (size_t timeline = model_->timelineSize()) {
+    for (size_t i = 0; i < timeline; ++i) model_->visitTimelineFrame(i, [&](const Scene& frame) { frames.add(frame); });
+    return frames;
+  }
+  SessionOptions options = model_->options();
+  options.seed = model_->recording().seed;
+  options.log = [](LogLevel, const std::string&) {};  // the page saw its messages the first time
+  Session* replaying = nullptr;
+  options.afterStep = [&](uint64_t, const Scene& scene) {
+    if (replaying->timelineSize() == 0) frames.add(scene);
+  };
+  Session replay(options);
+  replaying = &replay;
+  replay.load(model_->scriptal(), journalStart_.at("presets").get<Session::Presets>());
+  replay.replay(model_->recording(), config_.workDir);
+  return frames;
 }
 
 void StudioSession::journalRestarted(json open, const Session::Presets& presets) {

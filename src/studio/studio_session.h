@@ -28,6 +28,7 @@
 #include "studio/library_roots.h"
 #include "studio/scene_diff.h"
 #include "engine/menu.h"
+#include "host/animation.h"
 #include "host/session.h"
 #include "script/script_error.h"
 
@@ -107,6 +108,9 @@ class StudioSession : public std::enable_shared_from_this<StudioSession> {
   void log(LogLevel level, const std::string& text);
   void pollReload();
   void exportScene(const std::string& format);
+  // The frames of an animation export (host/animation.h): the timeline frames, else a frame per
+  // step of the recording replayed from the start in a fresh Session, as `deco run --events` does.
+  Animation animation();
   void fillPattern(const msg::Fill& request);  // replies with a `fill` message
   bool flowing() const;
   // Writes `text` as `name` into the session's own folder; returns its path.

@@ -20,6 +20,7 @@
 #include "studio_client.h"
 #include "studio_scriptals.h"
 #include "studio_test_server.h"
+#include "../support/ffprobe.h"
 #include "../support/read_file.h"
 #include "../support/test_folder.h"
 
@@ -198,7 +199,7 @@ TEST_F(StudioServerTest, MalformedMessagesGetErrorsAndTheSessionGoesOn) {
       {R"({"type": "open", "root": 1, "path": "../grow.js"})", "path"},
       {R"({"type": "open", "root": 1, "path": "missing.js"})", "path"},
       {R"({"type": "open", "root": 9, "path": "grow.js"})", "root"},
-      {R"({"type": "export", "format": "gif"})", "format"},
+      {R"({"type": "export", "format": "bmp"})", "format"},
       {R"({"type": "menu", "owner": "M", "name": "x", "value": {}})", "value"},
   };
   for (const auto& c : cases) {
@@ -319,6 +320,34 @@ TEST_F(StudioServerTest, ExportSendsTheFile) {
     std::string head = format == std::string("svg") ? "PD94bW" : format == std::string("png") ? "iVBORw" : "JVBERi";
     EXPECT_EQ(b64.substr(0, 6), head) << format;
   }
+}
+
+// Export ▸ WebM / GIF (host/animation.h): a frame per step the session ran, its recording
+// replayed from the start, as ffprobe reads the file.
+TEST_F(StudioServerTest, ExportSendsAnAnimationOfTheSessionsSteps) {
+  WsClient ws(port(), token());
+  open(ws, "grow.js");
+  for (int i = 0; i < 4; ++i) ws.send({{"type", "step"}});
+  std::optional<json> state;
+  while ((state = ws.until("state")) && (*state)["step"] < 4) {
+  }
+  ASSERT_TRUE(state);
+  int steps = (*state)["step"];
+  fs::path folder = test::makeTestFolder();
+  for (auto [format, codec] : {std::pair{"webm", "vp9"}, {"gif", "gif"}}) {
+    ws.send({{"type", "export"}, {"format", format}});
+    auto file = ws.until("file", 60);
+    ASSERT_TRUE(file) << format;
+    EXPECT_EQ((*file)["name"], std::string("grow.") + format);
+    EXPECT_EQ((*file)["mime"], format == std::string("gif") ? "image/gif" : "video/webm");
+    fs::path saved = folder / (std::string("grow.") + format);
+    std::ofstream(saved, std::ios::binary) << base64Decode((*file)["base64"].get<std::string>());
+    test::VideoProbe probe = test::probeVideo(saved);
+    EXPECT_EQ(probe.codec, codec) << format;
+    EXPECT_EQ(probe.frames, steps) << format;
+    EXPECT_GT(probe.width, 0) << format;
+  }
+  fs::remove_all(folder);
 }
 
 TEST_F(StudioServerTest, TwoSessionsAreIndependent) {

@@ -108,6 +108,8 @@ const actions = {
   },
   patternFill: () => fill.toggle(),
   exportPdf: onModel(() => send('export', { format: 'pdf' })),
+  exportWebm: onModel(() => send('export', { format: 'webm' })),
+  exportGif: onModel(() => send('export', { format: 'gif' })),
   saveEvents: onModel(() => send('recording')),
   open: () => files.choose(),
   fit: () => view.fit(),

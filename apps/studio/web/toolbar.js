@@ -1,5 +1,5 @@
 // The toolbar: run control (play/pause, step, reset), history (undo, redo), export (SVG, PNG,
-// PDF), the events file (save the recording), the pattern-fill mode (a toggle: fill-mode.js),
+// PDF; an animation as WebM or GIF), the events file (save the recording), the pattern-fill mode (a toggle: fill-mode.js),
 // opening a file, fitting the view and help. Buttons
 // carry aria-labels and their shortcut in the tooltip; setState disables what cannot be done.
 // Each button calls actions[action]() (the same names as shortcuts.js).
@@ -31,7 +31,9 @@ const BUTTONS = [
   { group: 'Export', items: [
     { action: 'exportSvg', label: 'Export SVG', text: 'SVG' },
     { action: 'exportPng', label: 'Export PNG', text: 'PNG' },
-    { action: 'exportPdf', label: 'Export PDF', text: 'PDF' } ] },
+    { action: 'exportPdf', label: 'Export PDF', text: 'PDF' },
+    { action: 'exportWebm', label: 'Export animation (WebM): the timeline frames, else every step', text: 'WebM' },
+    { action: 'exportGif', label: 'Export animation (GIF): the timeline frames, else every step', text: 'GIF' } ] },
   { group: 'Events', items: [
     { action: 'saveEvents', label: 'Save the recorded events file', text: 'Events', icon: 'record' } ] },
   { group: 'Mode', items: [
@@ -92,7 +94,7 @@ export class Toolbar {
     play.setAttribute('aria-label', running ? 'Pause' : 'Play');
     play.setAttribute('aria-pressed', String(!!running));
     const live = connected && opened;
-    for (const a of ['playPause', 'step', 'reset', 'exportSvg', 'exportPng', 'exportPdf', 'saveEvents']) this.buttons.get(a).disabled = !live;
+    for (const a of ['playPause', 'step', 'reset', 'exportSvg', 'exportPng', 'exportPdf', 'exportWebm', 'exportGif', 'saveEvents']) this.buttons.get(a).disabled = !live;
     this.buttons.get('undo').disabled = !live || !canUndo;
     this.buttons.get('redo').disabled = !live || !canRedo;
     this.buttons.get('open').disabled = !connected;
@@ -100,7 +102,7 @@ export class Toolbar {
     fill.setAttribute('aria-pressed', String(filling));
     fill.disabled = !connected;
     if (filling) {
-      for (const a of ['playPause', 'step', 'reset', 'undo', 'redo', 'exportSvg', 'exportPdf', 'saveEvents']) this.buttons.get(a).disabled = true;
+      for (const a of ['playPause', 'step', 'reset', 'undo', 'redo', 'exportSvg', 'exportPdf', 'exportWebm', 'exportGif', 'saveEvents']) this.buttons.get(a).disabled = true;
       this.buttons.get('exportPng').disabled = !fillReady;
     }
   }
