@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "core/at_scope_exit.h"
+#include "core/child_signals.h"
 #include "core/atomic_file.h"
 #include "render/bounds.h"
 #include "render/display_list.h"
@@ -168,13 +169,7 @@ class EncoderProcess {
     posix_spawn_file_actions_adddup2(&actions, errors[1], 2);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
-    sigset_t none, defaults;
-    sigemptyset(&none);
-    sigemptyset(&defaults);
-    for (int sig : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD, SIGHUP}) sigaddset(&defaults, sig);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    posix_spawnattr_setflags(&attr, defaultChildSignals(attr));
     std::vector<char*> argv;
     for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

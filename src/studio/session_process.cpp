@@ -18,6 +18,7 @@
 #include <future>
 #include <mutex>
 
+#include "core/child_signals.h"
 #include "core/resident_memory.h"
 #include "studio/library_roots.h"
 #include "studio/studio_session.h"
@@ -94,13 +95,7 @@ void SessionProcess::spawn(const std::optional<json>& restore, const std::string
   posix_spawnattr_init(&attr);
   // Its own process group: a terminal's Ctrl-C reaches the server, which ends its sessions.
   posix_spawnattr_setpgroup(&attr, 0);
-  sigset_t none, defaults;
-  sigemptyset(&none);
-  sigemptyset(&defaults);
-  for (int sig : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD, SIGHUP}) sigaddset(&defaults, sig);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr, static_cast<short>(POSIX_SPAWN_SETPGROUP | defaultChildSignals(attr)));
   std::string binary = options_.binary.empty() ? "/proc/self/exe" : options_.binary.string();
   std::string fd = std::to_string(kChildFd), parent = std::to_string(getpid());
   std::vector<char*> argv = {binary.data(), const_cast<char*>("studio-session"), const_cast<char*>("--fd"), fd.data(),

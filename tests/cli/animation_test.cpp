@@ -36,19 +36,15 @@ var n = 0;
 function StartEach() { if (n++ % 2 === 1) RenderAPI.command(kCommandNextFrame, kEmptyFrame); }
 )";
 
-// A tetrahedron that turns a little each step: a 3D scene, drawn shaded.
-constexpr const char* kTurning = R"(function T() { this.t = 0; }
-T.prototype.produce = function () { this.t += 0.3; return kCallAgain; };
-T.prototype.render = function (api) {
-  var c = Math.cos(this.t), s = Math.sin(this.t);
-  function p(x, y, z) { return new Vector3(c * x + s * z, y, -s * x + c * z); }
-  var a = p(1, 1, 1), b = p(-1, -1, 1), d = p(-1, 1, -1), e = p(1, -1, -1);
-  api.Color(kFillColor, 0.9, 0.3, 0.2); api.Polygon([a, b, d]);
-  api.Color(kFillColor, 0.2, 0.8, 0.3); api.Polygon([a, e, b]);
-  api.Color(kFillColor, 0.2, 0.4, 0.9); api.Polygon([a, d, e]);
-  api.Color(kFillColor, 0.9, 0.9, 0.2); api.Polygon([b, e, d]);
+// A square card that turns about the y axis a little each step: a 3D scene, drawn shaded.
+constexpr const char* kTurning = R"(function Card() { this.angle = 0; }
+Card.prototype.produce = function () { this.angle += 0.3; return kCallAgain; };
+Card.prototype.render = function (api) {
+  var x = Math.cos(this.angle), z = Math.sin(this.angle);
+  api.Color(kFillColor, 0.2, 0.5, 0.9);
+  api.Polygon([new Vector3(-x, -1, -z), new Vector3(x, -1, z), new Vector3(x, 1, z), new Vector3(-x, 1, -z)]);
 };
-Engine.addModule(new T());
+Engine.addModule(new Card());
 )";
 
 class Animation : public CliFolder {

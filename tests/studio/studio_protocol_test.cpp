@@ -333,11 +333,15 @@ TEST_F(StudioServerTest, ExportSendsAnAnimationOfTheSessionsSteps) {
   }
   ASSERT_TRUE(state);
   int steps = (*state)["step"];
-  fs::path folder = test::makeTestFolder();
+  fs::path folder = root_ / "exported";
+  fs::create_directories(folder);
   for (auto [format, codec] : {std::pair{"webm", "vp9"}, {"gif", "gif"}}) {
     ws.send({{"type", "export"}, {"format", format}});
     auto file = ws.until("file", 60);
-    ASSERT_TRUE(file) << format;
+    std::string said;
+    for (const json& m : ws.seen)
+      if (m["type"] == "log" || m["type"] == "error") said += m.dump() + "\n";
+    ASSERT_TRUE(file) << format << "\n" << said;
     EXPECT_EQ((*file)["name"], std::string("grow.") + format);
     EXPECT_EQ((*file)["mime"], format == std::string("gif") ? "image/gif" : "video/webm");
     fs::path saved = folder / (std::string("grow.") + format);
@@ -347,7 +351,6 @@ TEST_F(StudioServerTest, ExportSendsAnAnimationOfTheSessionsSteps) {
     EXPECT_EQ(probe.frames, steps) << format;
     EXPECT_GT(probe.width, 0) << format;
   }
-  fs::remove_all(folder);
 }
 
 TEST_F(StudioServerTest, TwoSessionsAreIndependent) {
