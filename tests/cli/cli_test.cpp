@@ -687,7 +687,10 @@ TEST_F(Cli, OutputSizeIsCheckedBeforeTheScriptalRuns) {
   }
   // A size the SVG target takes but a raster would not is not refused for SVG or OBJ.
   EXPECT_EQ(deco("run count.js --size 20000x20000 -o big.svg").exitCode, 0);
-  EXPECT_EQ(deco("run count.js --size 2000000x10 -o mesh.obj").exitCode, 0);
+  write("triangle.js", "function T() {}\nT.prototype.render = function (api) {\n"
+                       "  api.Polygon([new Vector3(0, 0, 0), new Vector3(1, 0, 0), new Vector3(0, 1, 0)]);\n};\n"
+                       "Engine.addModule(new T);\n");  // an OBJ needs a surface (circles are none)
+  EXPECT_EQ(deco("run triangle.js --size 2000000x10 -o mesh.obj").exitCode, 0);
 }
 
 // --max-memory means the same on every subcommand (core/option_range.h's memorySize): bytes or
