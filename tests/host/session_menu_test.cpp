@@ -73,7 +73,7 @@ TEST_F(SessionMenus, LoadTakesPresetsAndTheRestAsGlobals) {
   Session s;
   s.load(path, {{"icount", "5"}, {"other", "7"}});
   EXPECT_EQ(s.moduleCount(), 5u);
-  EXPECT_THROW(s.load(path, {{"nosuch", "1"}}), ScriptError);
+  EXPECT_THROW(s.load(path, {{"nosuch", "1"}}), UnknownPreset);
   EXPECT_EQ(s.moduleCount(), 5u);  // the previous model stays
 }
 

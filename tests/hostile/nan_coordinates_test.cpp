@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A module drawing a circle, a line from NaN, a circle at an undefined x, a point under a rotation by
-// undefined and a second circle, every step for three steps.
+// undefined, a second circle and a triangle (the OBJ's surface), every step for three steps.
 constexpr const char* kNaNTool = R"(var n = 0;
 function Tool() {}
 Tool.prototype.produce = function () { return ++n < 3 ? kCallAgain : kDontCallAgain; };
@@ -30,6 +30,7 @@ Tool.prototype.render = function (api) {
   api.Circle(this.x, 0, 0, 1);
   api.pushMatrix(); api.rotate(undefined); api.Circle(5); api.popMatrix();
   api.Circle(new Vector2(3, 0), 1);
+  api.Polygon([new Vector3(0, 0, 0), new Vector3(1, 0, 0), new Vector3(0, 1, 0)]);
 };
 Engine.addModule(new Tool);
 )";
