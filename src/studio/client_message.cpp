@@ -169,7 +169,7 @@ ClientMessage parseClientMessage(std::string_view text) {
   for (auto& [name, kind] : controls)
     if (type == name) return Control{kind};
   if (type == "export") {
-    Export e{f.choice("format", {"svg", "png", "pdf", "glb", "obj"}), 0, 0};
+    Export e{f.choice("format", {"svg", "png", "pdf", "glb", "obj", "webm", "mp4", "gif"}), 0, 0};
     for (auto [name, side] : {std::pair{"width", &e.width}, {"height", &e.height}}) {
       const json* v = f.find(name);
       if (!v) continue;

@@ -50,8 +50,8 @@ struct EnableSymbol { size_t index; bool enabled; };
 struct Menu { std::string owner, name; Variant value; bool continues = false; };
 enum class ControlKind { Play, Pause, Step, Reset, Undo, Redo };
 struct Control { ControlKind kind; };
-// svg, png, pdf, glb or obj; width and height in pixels (PDF: points), 0 derived as deco run's
-// --size (svg, png and pdf).
+// svg, png, pdf, glb or obj; webm, mp4 or gif (an animation); width and height in pixels (PDF:
+// points), 0 derived as deco run's --size (the pictures and animations).
 struct Export { std::string format; int width = 0, height = 0; };
 struct Recording {};
 // The timeline frame the page shows (kCommandNextFrame's frames), nullopt: the live scene.

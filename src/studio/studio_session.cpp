@@ -443,28 +443,51 @@ void StudioSession::pollReload() {
 
 void StudioSession::exportScene(const msg::Export& request) {
   if (!model_->loaded()) throw MessageError{"export: no scriptal is open", "type", "export"};
-  ExportFormat f = exportFormatNamed(request.format).value();  // the message allows svg, png, pdf, glb and obj
   std::string stem = model_->scriptal().stem().string();
-  auto sendFile = [this, &stem](ExportFormat f, const std::string& data) {
-    std::string extension(extensionOf(f));
+  auto sendFile = [this, &stem](std::string_view extension, ExportFormat f, const std::string& data) {
     sendJson({{"type", "file"},
               {"format", extension},
-              {"name", stem + "." + extension},
+              {"name", stem + "." + std::string(extension)},
               {"mime", mimeTypeOf(f)},
               {"base64", base64(data)}});
   };
-  if (f == ExportFormat::Obj) {  // as `deco run -o NAME.obj --normals`: the .obj, then its .mtl if any
-    ObjFiles files = renderObjFiles(model_->scene(), {.normals = true, .handles = false, .materialLibrary = stem + ".mtl"});
-    sendFile(f, files.obj);
-    if (!files.mtl.empty())
-      sendJson({{"type", "file"}, {"format", "mtl"}, {"name", stem + ".mtl"}, {"mime", "text/plain"}, {"base64", base64(files.mtl)}});
-    return;
-  }
   ExportOptions options;
   options.output.yUp = !model_->yDown();
   options.output.width = request.width;
   options.output.height = request.height;
-  sendFile(f, renderScene(model_->scene(), f, options));
+  if (std::optional<ExportFormat> animated = exportFormatNamed(request.format, ExportKind::Animation)) {
+    sendFile(request.format, *animated, animation().encode(*animated, {options.output}));
+    return;
+  }
+  ExportFormat f = exportFormatNamed(request.format).value();  // the message allows svg, png, pdf, glb and obj
+  if (f == ExportFormat::Obj) {  // as `deco run -o NAME.obj --normals`: the .obj, then its .mtl if any
+    ObjFiles files = renderObjFiles(model_->scene(), {.normals = true, .handles = false, .materialLibrary = stem + ".mtl"});
+    sendFile(extensionOf(f), f, files.obj);
+    if (!files.mtl.empty())
+      sendJson({{"type", "file"}, {"format", "mtl"}, {"name", stem + ".mtl"}, {"mime", "text/plain"}, {"base64", base64(files.mtl)}});
+    return;
+  }
+  sendFile(extensionOf(f), f, renderScene(model_->scene(), f, options));
+}
+
+Animation StudioSession::animation() {
+  Animation frames;
+  if (size_t timeline = model_->timelineSize()) {
+    for (size_t i = 0; i < timeline; ++i) model_->visitTimelineFrame(i, [&](const Scene& frame) { frames.add(frame); });
+    return frames;
+  }
+  SessionOptions options = model_->options();
+  options.seed = model_->recording().seed;
+  options.log = [](LogLevel, const std::string&) {};  // the page saw its messages the first time
+  Session* replaying = nullptr;
+  options.afterStep = [&](uint64_t, const Scene& scene) {
+    if (replaying->timelineSize() == 0) frames.add(scene);
+  };
+  Session replay(options);
+  replaying = &replay;
+  replay.load(model_->scriptal(), journalStart_.at("presets").get<Session::Presets>());
+  replay.replay(model_->recording(), config_.workDir);
+  return frames;
 }
 
 void StudioSession::journalRestarted(json open, const Session::Presets& presets) {
