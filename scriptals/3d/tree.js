@@ -88,9 +88,13 @@ function branch(api, base, length, radius, depth) {
   }
 }
 
-function Tree() {}
+// The tree draws itself anew at each render pass (a host may render any number of times: the
+// studio after every step), so it restarts the generator from its own seed, drawn once from the
+// run's (--seed): every pass draws the same tree.
+function Tree() { this.seed = Math.floor(Math.random() * 4294967296) }
 Tree.prototype.produce = function () { return kDontCallAgain }
 Tree.prototype.render = function (api) {
+  Math.random(this.seed)
   api.setLight(0, sun)
   var base = new Frame3()  // heading +y: up the screen, and up for a y-up 3D view
   branch(api, base, 1.6, 0.12, DEPTH)

@@ -67,7 +67,10 @@ test('a 3D scriptal shows lit in the WebGL view, orbits, and exports a .glb', ()
   await screenshot('view3d-1-orbited');
   assert.ok(differing(first, turned) > 20, 'the orbit did not change the picture');
   assert.ok(turned.lit > 0.03 * turned.total);
-  assert.equal(await page.evaluate(() => window.decoStudio.state.step), 0, 'orbiting sends no stroke');
+  // The tree grows by itself when opened (no input needed), so its step moves on; a stroke would
+  // show as an undo point.
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => window.decoStudio.state.canUndo), false, 'orbiting sends no stroke');
 
   const glb = await download(page, 'button[data-action="exportGlb"]', artifacts, 'view3d.glb');
   assert.equal(glb.name, 'tree.glb');
