@@ -178,6 +178,8 @@ nlohmann::json LibraryRoots::library() const {
         continue;
       }
       std::string ext = it->path().extension().string();
+      bool included = ext == ".js" && it->path().parent_path().filename() == "lib";
+      hidden = hidden || included;
       if (hidden || (ext != ".js" && ext != ".png") || !it->is_regular_file(ec)) continue;
       // Only what resolve() would serve: no links out of the root.
       std::string rel = it->path().lexically_relative(roots_[i]).generic_string();

@@ -40,7 +40,8 @@ class LibraryRoots {
 
   // {"roots": [{index, name}], "scriptals": [{path, root, title, group}], "images": [{path, root}]}: every
   // *.js (and every *.png: pattern images) under each root (not those whose name starts with . or
-  // _), sorted by root then path.
+  // _, nor the scriptals of a folder named lib: the files other scriptals include with
+  // Engine.evalFile, which run only inside them), sorted by root then path.
   nlohmann::json library() const;
 
  private:

@@ -38,6 +38,8 @@ class LibraryRootsTest : public ::testing::Test {
                                              "// goes on over a line. And a second sentence.\n//\n// More.\nvar x\n";
     std::ofstream(root_ / "a" / "four.js") << "// four.js — a long sentence\n// title: Four Ways\nvar w\n";
     std::ofstream(root_ / "a" / "_include.js") << "var included\n";
+    fs::create_directories(root_ / "a" / "lib");
+    std::ofstream(root_ / "a" / "lib" / "shared.js") << "// shared.js — included by one.js\nvar shared\n";
     std::ofstream(root_ / "a" / "_private" / "p.js") << "var p\n";
     std::ofstream(root_ / ".hidden" / "h.js") << "var h\n";
     std::ofstream(root_ / "two.js") << "\n  //   Two  \nvar y\n";
@@ -93,6 +95,7 @@ TEST_F(LibraryRootsTest, ResolvesInsideAndRefusesTheRest) {
   EXPECT_EQ(roots.resolve(0, "a/one.js").status, Lookup::Found);
   EXPECT_EQ(roots.resolve(0, "a/one.js").file, fs::canonical(root_ / "a" / "one.js"));
   EXPECT_EQ(roots.resolve(0, "a/_include.js").status, Lookup::Found) << "left out of the list, still served";
+  EXPECT_EQ(roots.resolve(0, "a/lib/shared.js").status, Lookup::Found) << "left out of the list, still served";
   EXPECT_EQ(roots.resolve(0, "a").status, Lookup::NotFound);
   EXPECT_EQ(roots.resolve(0, "a/none.js").status, Lookup::NotFound);
   EXPECT_EQ(roots.resolve(1, "a/one.js").status, Lookup::NotFound);
