@@ -71,6 +71,10 @@ test('a 3D scriptal shows lit in the WebGL view, orbits, and exports a .glb', ()
   // show as an undo point.
   await page.waitForTimeout(500);
   assert.equal(await page.evaluate(() => window.decoStudio.state.canUndo), false, 'orbiting sends no stroke');
+  // The session's own record: the server answers in order, so a pointer sent by the orbit is in it.
+  const events = await download(page, 'button[data-action="saveEvents"]', artifacts, 'view3d.events.json');
+  const recorded = JSON.parse(events.bytes.toString('utf8')).events.filter((e) => /^pointer/.test(e.type));
+  assert.deepEqual(recorded, [], 'orbiting records no pointer event');
 
   const glb = await download(page, 'button[data-action="exportGlb"]', artifacts, 'view3d.glb');
   assert.equal(glb.name, 'tree.glb');
