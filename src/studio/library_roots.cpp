@@ -145,7 +145,7 @@ std::string scriptalTitle(const fs::path& file) {
 std::string libraryGroup(const LibraryRoots& roots, size_t root, const std::string& path) {
   if (root != 0) return roots.root(root).filename().string();
   std::string folder = path.substr(0, path.find('/'));
-  if (folder == "studio" || folder == "symmetry") return "Tools";
+  if (folder == "tools" || folder == "studio" || folder == "symmetry") return "Tools";
   if (folder == "fill") return "Fills";
   if (folder == "patterns") return "Patterns";
   if (folder == "paper" || folder == "3d") return "Paper";

@@ -57,7 +57,7 @@ FilePolicy studioFilePolicy(const LibraryRoots& roots, const std::filesystem::pa
 // out), else its file name.
 std::string scriptalTitle(const std::filesystem::path& file);
 
-// The library group of a scriptal: in root 0 by its top folder — studio and symmetry "Tools",
+// The library group of a scriptal: in root 0 by its top folder — tools, studio and symmetry "Tools",
 // fill "Fills", patterns "Patterns", paper and 3d "Paper", the rest "API"; in another root the
 // root folder's name.
 std::string libraryGroup(const LibraryRoots& roots, size_t root, const std::string& path);

@@ -69,6 +69,7 @@ TEST_F(LibraryRootsTest, ListsScriptalsWithTheirTitles) {
 
 TEST_F(LibraryRootsTest, GroupsTheLibraryByFolder) {
   LibraryRoots roots({root_, root_ / "a"});
+  EXPECT_EQ(libraryGroup(roots, 0, "tools/vine-fill.js"), "Tools");
   EXPECT_EQ(libraryGroup(roots, 0, "studio/flower-brush.js"), "Tools");
   EXPECT_EQ(libraryGroup(roots, 0, "symmetry/wallpaper.js"), "Tools");
   EXPECT_EQ(libraryGroup(roots, 0, "fill/flower-fill.js"), "Fills");
