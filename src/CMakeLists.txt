@@ -35,6 +35,7 @@ add_library(deco_render STATIC
   render/render_state.cpp
   render/lighting.cpp
   render/command_list.cpp
+  render/stored_mesh.cpp
   render/image_library.cpp
   render/image_blending.cpp
   render/tinted_images.cpp

@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
       triangles = 0;
       const auto& d = scene.frame.data;
       for (size_t i = 0; i < d.size(); i += deco::commandLength(d, i))
-        if (static_cast<deco::Op>(static_cast<int>(d[i])) == deco::Op::Mesh) triangles += static_cast<size_t>(d[i + 2]);
+        if (static_cast<deco::Op>(static_cast<int>(d[i])) == deco::Op::Mesh)
+          triangles += deco::meshAt(scene.frame.meshes, d[i + 1])->triangles.size() / 3;
     }
     Plain out;
     plain.push_back(deco::bench::timeOnce([&] {

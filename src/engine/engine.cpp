@@ -368,8 +368,8 @@ class Engine::RenderSession : public RenderBatchSink {
   }
   void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) override {
     Entry& e = *entries_[k];
-    if (!target_.appendCalls(calls, table)) replay(calls, table, target_);
-    if (saves(e)) e.saved.appendCalls(calls, table);
+    if (!target_.appendCalls(calls, table, {})) replay(calls, table, target_);
+    if (saves(e)) e.saved.appendCalls(calls, table, {});
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];

@@ -81,7 +81,7 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
       api.beginInstance(id);
       for (Entry* m : members) {
         if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved && m->shown && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
+        else if (m->hasSaved && m->shown && !api.appendCalls(m->saved.data, m->saved.strings, m->saved.meshes)) replay(m->saved, api);
       }
       api.endInstance();
     }

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "core/frame.h"
+#include "core/triangle_mesh.h"
 #include "geometry/curve.h"
 
 namespace deco {
@@ -51,16 +52,10 @@ struct GenCylPoint {
   std::vector<CylinderProfile> profiles;
 };
 
-struct TriangleMesh {
-  std::vector<Vector3> positions, normals;
-  std::vector<uint32_t> triangles;  // three vertex indices each
-  size_t strips = 0;                // N
-  size_t stripTriangles = 0;        // 2 M, the triangles of each strip
-};
-
 // The generalized cylinder from p1 to p2. Throws std::invalid_argument as above.
 TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2);
-// The same into `mesh`, reusing its storage (a caller that makes many allocates once).
+// The same into `mesh` (its strips: N, stripTriangles: 2 M), reusing its storage (a caller that
+// makes many allocates once).
 void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleMesh& mesh);
 
 }  // namespace deco

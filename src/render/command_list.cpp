@@ -8,26 +8,45 @@
 
 namespace deco {
 
-void CommandList::append(const CommandList& other) { appendCalls(other.data, other.strings); }
+namespace {
 
-void CommandList::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
+bool inTable(double index, size_t size) { return index >= 0 && index < static_cast<double>(size); }
+
+}  // namespace
+
+void CommandList::append(const CommandList& other) { appendCalls(other.data, other.strings, other.meshes); }
+
+void CommandList::appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                              std::span<const MeshRef> from) {
   size_t start = data.size();
   data.insert(data.end(), calls.begin(), calls.end());
-  if (table.empty()) return;
-  // Re-index string operands into this list's table, taking only the strings they name.
+  if (table.empty() && from.empty()) return;
+  // Re-index string and mesh operands into this list's tables, taking only what they name.
   for (size_t i = start; i < data.size(); i += commandLength(data, i)) {
     auto op = static_cast<Op>(static_cast<int>(data[i]));
-    if (op != Op::BeginInstance && op != Op::DrawInstance) continue;
+    if (op != Op::BeginInstance && op != Op::DrawInstance && op != Op::Mesh) continue;
+    if (i + 1 >= data.size()) throw CommandStreamError("render command stream is truncated");
     double index = data[i + 1];
-    if (!(index >= 0 && index < static_cast<double>(table.size())))
-      throw CommandStreamError("render command stream names a missing string");
+    if (op == Op::Mesh) {
+      meshes.push_back(meshAt(from, index));
+      data[i + 1] = static_cast<double>(meshes.size() - 1);
+      continue;
+    }
+    if (!inTable(index, table.size())) throw CommandStreamError("render command stream names a missing string");
     strings.push_back(table[static_cast<size_t>(index)]);
     data[i + 1] = static_cast<double>(strings.size() - 1);
   }
 }
 
-bool Recorder::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
-  out_->appendCalls(calls, table);
+const MeshRef& meshAt(std::span<const MeshRef> meshes, double index) {
+  if (!inTable(index, meshes.size()) || index != std::floor(index))
+    throw CommandStreamError("render command stream names a missing mesh");
+  return meshes[static_cast<size_t>(index)];
+}
+
+bool Recorder::appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                           std::span<const MeshRef> meshes) {
+  out_->appendCalls(calls, table, meshes);
   return true;
 }
 
@@ -38,7 +57,6 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::Point:
     case Op::Translate: return 4;
     case Op::Polygon: return 2 + 3 * static_cast<size_t>(data[at + 1]);
-    case Op::Mesh: return 3 + 6 * static_cast<size_t>(data[at + 1]) + 3 * static_cast<size_t>(data[at + 2]);
     case Op::Light: return 18;
     case Op::Material: return 20;
     case Op::Arc: return 3;
@@ -50,6 +68,7 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::BeginInstance:
     case Op::DrawInstance:
     case Op::BeginModule:
+    case Op::Mesh:
     case Op::Image:
     case Op::Sink: return 2;
     default: return 1;
@@ -58,11 +77,9 @@ size_t commandLength(std::span<const double> data, size_t at) {
 
 size_t boundedCommandLength(std::span<const double> data, size_t at) {
   size_t left = data.size() - at;
-  auto op = static_cast<Op>(static_cast<int>(data[at]));
-  size_t counts = op == Op::Polygon ? 1 : op == Op::Mesh ? 2 : 0;
-  if (left <= counts) return left;
-  for (size_t k = 1; k <= counts; ++k) {
-    double n = data[at + k];
+  if (static_cast<Op>(static_cast<int>(data[at])) == Op::Polygon) {
+    if (left <= 1) return left;
+    double n = data[at + 1];
     if (!(n >= 0 && n <= static_cast<double>(left))) return left;
   }
   return std::min(commandLength(data, at), left);
@@ -105,10 +122,10 @@ class Reader {
 
 }  // namespace
 
-void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api) {
+void replay(std::span<const double> data, std::span<const std::string> strings, std::span<const MeshRef> meshes,
+            RenderAPI& api) {
   Reader r(data);
-  std::vector<Vector3> points, normals;
-  std::vector<uint32_t> triangles;
+  std::vector<Vector3> points;
   auto string = [&](double index) -> const std::string& {
     if (!(index >= 0) || index >= static_cast<double>(strings.size()))
       throw CommandStreamError("render command stream names a missing string");
@@ -145,26 +162,7 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
         api.polygon(points);
         break;
       }
-      case Op::Mesh: {
-        size_t nv = r.count(r.remaining() / 6);
-        size_t left = r.remaining();
-        if (left < 1 + 6 * nv) throw CommandStreamError("render command stream is truncated");
-        size_t nt = r.count((left - 1 - 6 * nv) / 3);
-        if (nv >= UINT32_MAX) throw CommandStreamError("render command stream has a mesh too large");
-        points.resize(nv);
-        normals.resize(nv);
-        triangles.resize(3 * nt);
-        for (auto& p : points) p = r.vec();
-        for (auto& n : normals) n = r.vec();
-        for (auto& i : triangles) {
-          double v = r.next();
-          if (!(v >= 0 && v < static_cast<double>(nv)) || v != std::floor(v))
-            throw CommandStreamError("render command stream has a mesh index out of range");
-          i = static_cast<uint32_t>(v);
-        }
-        api.mesh({points, normals, triangles});
-        break;
-      }
+      case Op::Mesh: api.mesh(viewOf(meshAt(meshes, r.next()))); break;
       case Op::Light: {
         double index = r.next();
         if (!(index >= 0 && index < kMaxLights) || index != std::floor(index))
@@ -245,7 +243,7 @@ void Recorder::catchUp() const {
   const auto& d = out_->data;
   if (synced_ < d.size()) {
     StateTrackingAPI tracker(state_);  // the transform and style calls of the stream
-    replay(std::span<const double>(d).subspan(synced_), out_->strings, tracker);
+    replay(std::span<const double>(d).subspan(synced_), out_->strings, out_->meshes, tracker);
   }
   synced_ = d.size();  // also when the list was cleared behind the recorder's back
 }
@@ -278,16 +276,20 @@ void Recorder::polygon(std::span<const Vector3> points) {
   for (auto p : points) put(p);
 }
 
+MeshRef storedMesh(const MeshView& mesh) {
+  if (mesh.stored) return mesh.stored;
+  std::shared_ptr<StoredMesh> copy = newStoredMesh();
+  copy->positions.assign(mesh.positions.begin(), mesh.positions.end());
+  copy->normals.assign(mesh.normals.begin(), mesh.normals.end());
+  copy->triangles.assign(mesh.triangles.begin(), mesh.triangles.begin() + static_cast<std::ptrdiff_t>(3 * mesh.triangleCount()));
+  return copy;
+}
+
 void Recorder::mesh(const MeshView& mesh) {
-  size_t nv = mesh.positions.size(), nt = mesh.triangleCount();
-  double* d = grow(3 + 6 * nv + 3 * nt);
+  out_->meshes.push_back(storedMesh(mesh));
+  double* d = grow(2);
   d[0] = static_cast<double>(Op::Mesh);
-  d[1] = static_cast<double>(nv);
-  d[2] = static_cast<double>(nt);
-  d += 3;
-  for (std::span<const Vector3> block : {mesh.positions, mesh.normals})
-    for (Vector3 v : block) d[0] = v.x, d[1] = v.y, d[2] = v.z, d += 3;
-  for (size_t i = 0; i < 3 * nt; ++i) d[i] = static_cast<double>(mesh.triangles[i]);
+  d[1] = static_cast<double>(out_->meshes.size() - 1);
 }
 
 void Recorder::light(int index, const Light& light) {

@@ -1,5 +1,6 @@
 // CommandList: RenderAPI calls recorded as a flat stream of doubles (an opcode of
-// render/command_ops.h, then its operands), plus a string table for instance ids. It is the one
+// render/command_ops.h, then its operands), plus a string table for instance ids and a mesh
+// table (render/stored_mesh.h: each mesh kept once, shared, named by its index). It is the one
 // encoding of render calls: the JS prelude writes it into a Float64Array
 // (src/script/js/render_api.js), the Recorder writes it from C++, replay() reads it back into any RenderAPI. Modules' saved render calls
 // (kModuleSaveRenderCalls) and whole recorded frames are CommandLists.
@@ -20,22 +21,25 @@ namespace deco {
 struct CommandList {
   std::vector<double> data;
   std::vector<std::string> strings;
+  std::vector<MeshRef> meshes;
 
   bool empty() const { return data.empty(); }
   void clear() {
     data.clear();
     strings.clear();
+    meshes.clear();
   }
   void append(const CommandList& other);
-  // Appends recorded calls whose string operands index `table`.
-  void appendCalls(std::span<const double> calls, std::span<const std::string> table);
+  // Appends recorded calls whose string operands index `table` and mesh operands `meshes` (the
+  // meshes referenced, not copied). Throws CommandStreamError for an operand not in its table.
+  void appendCalls(std::span<const double> calls, std::span<const std::string> table, std::span<const MeshRef> meshes);
 };
 
 // Number of doubles the command starting at data[at] occupies (opcode included), for a
 // well-formed stream.
 size_t commandLength(std::span<const double> data, size_t at);
 // commandLength for any stream: what is left of it when the command is cut short or its polygon
-// or mesh counts are not counts (replay reports those).
+// count is not a count (replay reports those).
 size_t boundedCommandLength(std::span<const double> data, size_t at);
 
 // Error raised when a stream is malformed (an unknown opcode or a truncated operand list).
@@ -43,9 +47,21 @@ struct CommandStreamError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Sends every call in `data` (strings from `strings`) to `api`. Throws CommandStreamError.
-void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api);
-inline void replay(const CommandList& list, RenderAPI& api) { replay(list.data, list.strings, api); }
+// `mesh` in the mesh store: mesh.stored, or else a stored copy of it.
+MeshRef storedMesh(const MeshView& mesh);
+
+// The mesh that an Op::Mesh's operand `index` names in `meshes`. Throws CommandStreamError.
+const MeshRef& meshAt(std::span<const MeshRef> meshes, double index);
+
+// Sends every call in `data` (strings from `strings`, meshes from `meshes`) to `api`. Throws
+// CommandStreamError.
+void replay(std::span<const double> data, std::span<const std::string> strings, std::span<const MeshRef> meshes,
+            RenderAPI& api);
+// The same for calls that name no mesh (a scriptal's stream: only C++ draws meshes).
+inline void replay(std::span<const double> data, std::span<const std::string> strings, RenderAPI& api) {
+  replay(data, strings, {}, api);
+}
+inline void replay(const CommandList& list, RenderAPI& api) { replay(list.data, list.strings, list.meshes, api); }
 
 // A RenderAPI that appends every call to a CommandList. Its transform and style (state(),
 // currentFrame()) are worked out from the recorded calls only when asked for, so recording
@@ -93,7 +109,8 @@ class Recorder : public RenderAPI {
   void beginModule(ModuleId id) override;
   void endModule() override;
 
-  bool appendCalls(std::span<const double> calls, std::span<const std::string> table) override;
+  bool appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                   std::span<const MeshRef> meshes) override;
 
  private:
   double* grow(size_t n) {

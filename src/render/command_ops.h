@@ -4,7 +4,7 @@
 // prelude (src/script/js/render_api.js, geometry.js) reads once into never-reassigned closure
 // variables (JavaScriptCore folds those to constants). Add or change an opcode here only: no
 // other file spells the numbers. Operand counts are fixed except Polygon (count, then
-// count × xyz) and Mesh (render/display_list.h describes it).
+// count × xyz).
 #pragma once
 
 #include <string_view>
@@ -33,7 +33,7 @@
      split off before replay, never recorded */                                              \
   X(Sink, 20, "s")                                                                           \
   X(Image, 21, "id: RenderAPI::image, an ImageLibrary id")                                  \
-  X(Mesh, 22, "nv nt, nv × (x y z), nv × (nx ny nz), nt × (i j k): RenderAPI::mesh")         \
+  X(Mesh, 22, "index: RenderAPI::mesh, a mesh of CommandList::meshes")                      \
   X(Light, 23, "index, x y z w, ambient rgb, diffuse rgb, specular rgb, attenuation c l q")  \
   X(Material, 24, "face set, 4 × rgba (ambient diffuse specular emission), shininess")
 

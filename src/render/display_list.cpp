@@ -148,7 +148,7 @@ const std::vector<RenderState>& DisplayList::startStates() const {
   std::span<const double> data = scene_->frame.data;
   for (const DisplayEntry& e : entries_) {
     starts_.push_back(state);
-    replay(data.subspan(e.begin, e.end - e.begin), scene_->frame.strings, tracker);
+    replay(data.subspan(e.begin, e.end - e.begin), scene_->frame.strings, scene_->frame.meshes, tracker);
   }
   return starts_;
 }
@@ -181,12 +181,12 @@ void DisplayList::draw(RenderAPI& api, const DisplayOptions& options,
       if (onRun) onRun(e, run);
       std::span<const double> calls = data.subspan(run.begin, run.end - run.begin);
       if (!run.isHandle() || !run.draws || options.handles) {
-        replay(calls, frame.strings, api);
+        replay(calls, frame.strings, frame.meshes, api);
         continue;
       }
       for (size_t at = 0; at < calls.size();) {  // the run's calls but its drawing
         size_t length = boundedCommandLength(calls, at);
-        if (!drawsSomething(opAt(calls, at))) replay(calls.subspan(at, length), frame.strings, api);
+        if (!drawsSomething(opAt(calls, at))) replay(calls.subspan(at, length), frame.strings, frame.meshes, api);
         at += length;
       }
     }

@@ -24,8 +24,9 @@
 // 3D (paper Appendices D and G). Meshes, lights and materials are calls like the others, in the
 // coordinates local to the transform current at the call, so that instances (a symmetry's
 // copies) keep one mesh drawn under several transforms:
-// - Op::Mesh (RenderAPI::mesh, render_api.h MeshView): nv nt, then nv positions (x y z), nv
-//   normals (x y z, unit length in local coordinates), nt triangles (three vertex indices each,
+// - Op::Mesh (RenderAPI::mesh, render_api.h MeshView): the index of a mesh in the list's mesh
+//   table (render/stored_mesh.h: kept once, shared by the frame and the saved calls): positions,
+//   normals (unit length in local coordinates) and triangles (three vertex indices each,
 //   counter-clockwise seen from the front, the side the normals point to). A target maps
 //   positions by the current transform M and normals by M's inverse transpose (renormalized).
 //   genCylinder records one Mesh per call: its N triangle strips one after the other, strip j

@@ -16,18 +16,24 @@
 #include "core/vector.h"
 #include "render/color.h"
 #include "render/lighting.h"
+#include "render/stored_mesh.h"
 
 namespace deco {
 
 // A triangle mesh (RenderAPI::mesh) in local coordinates: per vertex a position and a unit
 // normal; `triangles` indexes the vertices three at a time, counter-clockwise seen from the
 // front (the side the normals point to). Every index is below positions.size(), and normals has
-// as many entries as positions.
+// as many entries as positions. `stored`, if set, is the mesh of the mesh store these spans show
+// (render/stored_mesh.h): a target that keeps calls keeps a reference to it instead of a copy.
 struct MeshView {
   std::span<const Vector3> positions, normals;
   std::span<const uint32_t> triangles;
+  MeshRef stored = nullptr;
   size_t triangleCount() const { return triangles.size() / 3; }
 };
+
+// The view of a stored mesh.
+inline MeshView viewOf(const MeshRef& mesh) { return {mesh->positions, mesh->normals, mesh->triangles, mesh}; }
 
 // A mesh normal `n` drawn under a transform whose inverse is `inverse`: n by the inverse
 // transpose of the transform's linear part, unit length (zero when that has no length).
@@ -91,9 +97,11 @@ class RenderAPI {
   virtual void drawInstance(const std::string& id) = 0;
 
   // A target that stores calls may take recorded ones (CommandList encoding; string operands
-  // index `table`) as they are; false means it did not, and the caller replays them instead.
-  virtual bool appendCalls(std::span<const double> calls, std::span<const std::string> table) {
-    (void)calls, (void)table;
+  // index `table`, mesh operands `meshes`) as they are; false means it did not, and the caller
+  // replays them instead.
+  virtual bool appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                           std::span<const MeshRef> meshes) {
+    (void)calls, (void)table, (void)meshes;
     return false;
   }
 

@@ -9,12 +9,13 @@ void SceneRecorder::beginFrame() {
   retarget(scene_->frame);
 }
 
-bool SceneRecorder::appendCalls(std::span<const double> calls, std::span<const std::string> table) {
+bool SceneRecorder::appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                                std::span<const MeshRef> meshes) {
   for (size_t i = 0; i < calls.size(); i += commandLength(calls, i)) {
     auto op = static_cast<Op>(static_cast<int>(calls[i]));
     if (op == Op::BeginInstance || (op == Op::EndInstance && !defining_.empty())) return false;
   }
-  return Recorder::appendCalls(calls, table);  // into the frame, or the definition being made
+  return Recorder::appendCalls(calls, table, meshes);  // into the frame, or the definition being made
 }
 
 void SceneRecorder::beginInstance(const std::string& id) {

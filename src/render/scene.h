@@ -42,7 +42,8 @@ class SceneRecorder : public Recorder {
   // Takes recorded calls as they are (also into a definition being made), unless they define
   // an instance or end the one being defined (then they are replayed, so that the definition
   // moves into the library).
-  bool appendCalls(std::span<const double> calls, std::span<const std::string> table) override;
+  bool appendCalls(std::span<const double> calls, std::span<const std::string> table,
+                   std::span<const MeshRef> meshes) override;
 
  private:
   Scene* scene_;

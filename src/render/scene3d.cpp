@@ -144,14 +144,17 @@ bool leavesThePlane(std::span<const double> calls) {
   return false;
 }
 
-// The triangles of the polygons and meshes in `calls` (instances drawn from them not counted).
-size_t triangleCount(std::span<const double> calls) {
+// The triangles of the polygons and meshes in `list` (instances drawn from it not counted).
+size_t triangleCount(const CommandList& list) {
+  std::span<const double> calls = list.data;
   size_t count = 0;
   for (size_t at = 0; at < calls.size(); at += boundedCommandLength(calls, at)) {
     auto op = static_cast<Op>(static_cast<int>(calls[at]));
-    if (at + 2 >= calls.size() || (op != Op::Polygon && op != Op::Mesh)) continue;
-    double n = op == Op::Polygon ? calls[at + 1] - 2 : calls[at + 2];
-    if (n > 0 && n < static_cast<double>(calls.size())) count += static_cast<size_t>(n);
+    if (at + 1 >= calls.size()) break;
+    double n = calls[at + 1];
+    if (op == Op::Polygon && n > 2 && n < static_cast<double>(calls.size())) count += static_cast<size_t>(n - 2);
+    if (op == Op::Mesh && n >= 0 && n < static_cast<double>(list.meshes.size()))
+      count += list.meshes[static_cast<size_t>(n)]->triangles.size() / 3;
   }
   return count;
 }
@@ -174,7 +177,7 @@ bool mayBe3D(const Scene& scene) {
 
 Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
   Scene3D out;
-  out.triangles.reserve(triangleCount(shown.scene().frame.data));
+  out.triangles.reserve(triangleCount(shown.scene().frame));
   Scene3DCollector collector(shown.scene(), out);
   shown.draw(collector, options);
   const std::optional<SceneBBox>& box = shown.scene().sceneBBox;

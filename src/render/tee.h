@@ -2,6 +2,7 @@
 // module into the frame while saving its calls (kModuleSaveRenderCalls).
 #pragma once
 
+#include "render/command_list.h"
 #include "render/render_api.h"
 
 namespace deco {
@@ -14,7 +15,11 @@ class Tee : public RenderAPI {
   void circle(Vector3 c, double r) override { a_.circle(c, r), b_.circle(c, r); }
   void point(Vector3 p) override { a_.point(p), b_.point(p); }
   void polygon(std::span<const Vector3> pts) override { a_.polygon(pts), b_.polygon(pts); }
-  void mesh(const MeshView& m) override { a_.mesh(m), b_.mesh(m); }
+  // One mesh for both: a view of no stored mesh is stored first (render/stored_mesh.h).
+  void mesh(const MeshView& m) override {
+    MeshView shared = m.stored ? m : viewOf(storedMesh(m));
+    a_.mesh(shared), b_.mesh(shared);
+  }
   void light(int index, const Light& l) override { a_.light(index, l), b_.light(index, l); }
   void material(MaterialFace face, const std::optional<Material>& m) override { a_.material(face, m), b_.material(face, m); }
   void arc(double r, double deg) override { a_.arc(r, deg), b_.arc(r, deg); }

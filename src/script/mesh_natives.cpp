@@ -1,9 +1,11 @@
 #include "script/mesh_natives.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "geometry/generalized_cylinder.h"
+#include "render/stored_mesh.h"
 #include "script/geometry_natives.h"
 #include "script/native_function.h"
 
@@ -90,14 +92,15 @@ DECO_NATIVE(genCylinder) {
       double distance = d.next();
       p1.profiles.push_back({d.curve(), distance});
     }
-    // Reused from call to call: once the largest mesh has been made, a call allocates nothing.
-    thread_local TriangleMesh mesh;
+    // Tessellated straight into the mesh store (in a released mesh's storage, when there is one):
+    // the frame and the module's saved calls share this one mesh.
+    std::shared_ptr<StoredMesh> mesh = newStoredMesh();
     try {
-      generalizedCylinder(p1, p2, mesh);
+      generalizedCylinder(p1, p2, *mesh);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("RenderAPI.genCylinder: ") + e.what());
     }
-    rt.drawingSink().mesh({mesh.positions, mesh.normals, mesh.triangles});
+    rt.drawingSink().mesh(viewOf(mesh));
     return JSValueMakeUndefined(ctx);
   });
 }

@@ -64,6 +64,7 @@ class ModelCanvas : public Recorder {
   }
   void loadIdentity() override { refuse("loadIdentity"); }
   void image(uint32_t) override { refuse("image"); }
+  void mesh(const MeshView&) override { refuse("mesh"); }
   void beginInstance(const std::string&) override { refuse("beginInstance"); }
   void endInstance() override { refuse("endInstance"); }
   void drawInstance(const std::string&) override { refuse("drawInstance"); }

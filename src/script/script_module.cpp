@@ -25,7 +25,7 @@ class DirectSink : public RenderBatchSink {
   explicit DirectSink(RenderAPI& api) : api_(api) {}
   RenderAPI& beginItem(size_t) override { return api_; }
   void itemCalls(size_t, std::span<const double> calls, std::span<const std::string> table) override {
-    if (!api_.appendCalls(calls, table)) replay(calls, table, api_);
+    if (!api_.appendCalls(calls, table, {})) replay(calls, table, api_);
   }
   void endItem(size_t, CallResult) override {}
 

@@ -398,6 +398,18 @@ bool cacheable(std::span<const double> group) {
   return depth == 0;
 }
 
+// The cache key of a cacheable group drawn from `start` (Flattener::entryKey): its calls and the
+// meshes they name (each by its serial: an Op::Mesh names a mesh by its index in the frame's
+// table, which another frame's mesh may have too).
+uint64_t groupKey(std::span<const double> group, std::span<const MeshRef> meshes, uint64_t start) {
+  uint64_t h = Flattener::hashDoubles(group, start);
+  std::vector<double> serials;
+  for (size_t at = 0; at < group.size(); at += commandLength(group, at))
+    if (static_cast<Op>(static_cast<int>(group[at])) == Op::Mesh)
+      serials.push_back(static_cast<double>(meshAt(meshes, group[at + 1])->serial));
+  return Flattener::hashDoubles(serials, h);
+}
+
 }  // namespace
 
 SceneFlattener::SceneFlattener() = default;
@@ -435,15 +447,16 @@ bool SceneFlattener::flattenIn(const Scene& scene, bool threeD) {
     Flattener f(scene, threeD, current_, tinted_, newImages_);
     std::span<const double> data = scene.frame.data;
     std::span<const std::string> strings = scene.frame.strings;
+    std::span<const MeshRef> meshes = scene.frame.meshes;
     for (const DisplayEntry& e : shown.entries()) {
       std::span<const double> group = data.subspan(e.begin, e.end - e.begin);
       bool reusable = cacheable(group) && !f.has(e.id);
-      uint64_t key = reusable ? Flattener::hashDoubles(group, f.entryKey()) : 0;
+      uint64_t key = reusable ? groupKey(group, meshes, f.entryKey()) : 0;
       auto hit = reusable ? cache_.find(e.id) : cache_.end();
       if (hit != cache_.end() && hit->second.key == key) {
         f.skipping = true;
         f.beginEntry(e);
-        replay(group, strings, f);
+        replay(group, strings, meshes, f);
         f.skipping = false;
         f.adopt(e.id, std::move(previous_[hit->second.index]));
         ++reused_;
@@ -452,7 +465,7 @@ bool SceneFlattener::flattenIn(const Scene& scene, bool threeD) {
         try {
           for (const DisplayRun& run : shown.runsOf(e)) {
             f.beginRun(run);
-            replay(data.subspan(run.begin, run.end - run.begin), strings, f);
+            replay(data.subspan(run.begin, run.end - run.begin), strings, meshes, f);
           }
         } catch (const SceneIs3D&) {
           return false;

@@ -197,7 +197,7 @@ TEST(CommandList, AppendCallsTakesOnlyTheStringsItsCallsName) {
   size_t from = source.data.size();
   r.point({1, 2, 3});
   r.drawInstance("used");
-  target.appendCalls(std::span<const double>(source.data).subspan(from), source.strings);
+  target.appendCalls(std::span<const double>(source.data).subspan(from), source.strings, source.meshes);
   EXPECT_EQ(target.strings, (std::vector<std::string>{"used"}));
   EXPECT_EQ(instanceNames(target), (std::vector<std::string>{"draw used"}));
 }
@@ -206,14 +206,14 @@ TEST(CommandList, AppendCallsRejectsAMissingString) {
   CommandList target;
   const double drawSixth[] = {static_cast<double>(Op::DrawInstance), 5};
   const std::string table[] = {"only"};
-  EXPECT_THROW(target.appendCalls(drawSixth, table), CommandStreamError);
+  EXPECT_THROW(target.appendCalls(drawSixth, table, {}), CommandStreamError);
 }
 
 TEST(CommandList, RecorderWorksOutItsTransformFromAppendedCalls) {
   CommandList source, target;
   Recorder(source).multMatrix(Frame::translation({3, 4, 0}));
   Recorder recorder(target);
-  EXPECT_TRUE(recorder.appendCalls(source.data, source.strings));
+  EXPECT_TRUE(recorder.appendCalls(source.data, source.strings, source.meshes));
   EXPECT_EQ(recorder.currentFrame().position, (Vector3{3, 4, 0}));
   EXPECT_EQ(target.data, source.data);
 }
@@ -412,7 +412,7 @@ TEST_F(SceneRecorderTest, ReplayingARecordedDefinitionRebuildsTheSameScene) {
 TEST_F(SceneRecorderTest, TakesRecordedCallsAsTheyAre) {
   CommandList calls;
   Recorder(calls).line({0, 0, 0}, {0, 1, 0});
-  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings, calls.meshes));
   EXPECT_EQ(scene.frame.data, calls.data);
 }
 
@@ -421,8 +421,8 @@ TEST_F(SceneRecorderTest, TakesRecordedCallsIntoTheDefinitionBeingMade) {
   Recorder(calls).line({0, 0, 0}, {0, 1, 0});
   Recorder(ending).endInstance();
   recorder.beginInstance("leaf");
-  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
-  EXPECT_FALSE(recorder.appendCalls(ending.data, ending.strings));  // it closes the definition: replayed
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings, calls.meshes));
+  EXPECT_FALSE(recorder.appendCalls(ending.data, ending.strings, ending.meshes));  // it closes the definition: replayed
   recorder.endInstance();
   EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
   CommandList expected;
@@ -440,7 +440,7 @@ TEST_F(SceneRecorderTest, ReplaysRecordedCallsThatDefineAnInstance) {
   r.beginInstance("leaf");
   r.line({0, 0, 0}, {0, 1, 0});
   r.endInstance();
-  EXPECT_FALSE(recorder.appendCalls(calls.data, calls.strings));  // the caller replays them
+  EXPECT_FALSE(recorder.appendCalls(calls.data, calls.strings, calls.meshes));  // the caller replays them
   replay(calls, recorder);
   EXPECT_EQ(scene.instances.count("leaf"), 1u);
   EXPECT_EQ(opcodes(scene.frame), (std::vector<int>{kDrawInstance}));
@@ -453,7 +453,7 @@ TEST_F(SceneRecorderTest, KeepsImageCallsInTheFrameAndInDefinitions) {
   recorder.endInstance();
   CommandList calls;
   Recorder(calls).image(5);
-  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings));
+  EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings, calls.meshes));
   EXPECT_EQ(scene.frame.data, (std::vector<double>{21, 3, 16, 0, 21, 5}));
   const std::vector<double>& tile = scene.instances["tile"].data;
   ASSERT_GE(tile.size(), 2u);

@@ -4,6 +4,7 @@
 // the OBJ/MTL target receive them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -45,13 +46,18 @@ TEST(MeshOps, RecordAndReplayRoundTrip) {
   r.light(3, light);
   r.material(MaterialFace::Back, red());
   r.material(MaterialFace::Front, std::nullopt);
-  EXPECT_EQ(list.data.size(), size_t{3 + 6 * 4 + 3 * 2 + 18 + 20 + 20});
-  EXPECT_EQ(commandLength(list.data, 0), size_t{3 + 24 + 6});
+  EXPECT_EQ(list.data.size(), size_t{2 + 18 + 20 + 20});  // the mesh is in the list's table
+  EXPECT_EQ(commandLength(list.data, 0), size_t{2});
+  ASSERT_EQ(list.meshes.size(), 1u);
+  EXPECT_EQ(list.meshes[0]->positions, square.positions);
+  EXPECT_EQ(list.meshes[0]->normals, square.normals);
+  EXPECT_EQ(list.meshes[0]->triangles, square.triangles);
 
   CommandList copy;
   Recorder again(copy);
   replay(list, again);
   EXPECT_EQ(copy.data, list.data);
+  EXPECT_EQ(copy.meshes, list.meshes);  // the same mesh, not a copy of it
   EXPECT_EQ(again.state().style().materials.back, red());
   EXPECT_FALSE(again.state().style().materials.front.has_value());
 }
@@ -65,11 +71,9 @@ TEST(MeshOps, MalformedCallsAreRefused) {
     replay(list, r);
   };
   double mesh = static_cast<double>(Op::Mesh);
-  // One vertex, one triangle naming vertex 1.
-  EXPECT_THROW(replayed({mesh, 1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 1}), CommandStreamError);
-  EXPECT_THROW(replayed({mesh, 1, 1, 0, 0, 0, 0, 0, 1, 0, 0}), CommandStreamError);  // cut short
-  EXPECT_THROW(replayed({mesh, 1, 1, 0, 0, 0, 0, 0, 1, 0, 0.5, 0}), CommandStreamError);
-  EXPECT_THROW(replayed({mesh, 1e18, 0}), CommandStreamError);
+  // The list has no mesh: no index names one.
+  for (double index : {0.0, -1.0, 0.5, 1e18, std::nan("")}) EXPECT_THROW(replayed({mesh, index}), CommandStreamError);
+  EXPECT_THROW(replayed({mesh}), CommandStreamError);  // cut short
   std::vector<double> light(18, 0.0);
   light[0] = static_cast<double>(Op::Light);
   light[1] = kMaxLights;

@@ -25,12 +25,19 @@ class GenCylinderScript : public ScriptTest {
          "Engine.addModule(new M);\n");
     step();
   }
-  // The operands nv, nt of the frame's first Mesh.
-  std::pair<double, double> firstMesh() const {
+  // The meshes of the frame's Mesh calls, in order.
+  std::vector<MeshRef> meshes() const {
+    std::vector<MeshRef> out;
     const auto& d = scene_.frame.data;
     for (size_t i = 0; i < d.size(); i += commandLength(d, i))
-      if (static_cast<Op>(static_cast<int>(d[i])) == Op::Mesh) return {d[i + 1], d[i + 2]};
-    return {-1, -1};
+      if (static_cast<Op>(static_cast<int>(d[i])) == Op::Mesh) out.push_back(meshAt(scene_.frame.meshes, d[i + 1]));
+    return out;
+  }
+  // The vertex and triangle counts of the frame's first Mesh.
+  std::pair<double, double> firstMesh() const {
+    std::vector<MeshRef> m = meshes();
+    if (m.empty()) return {-1, -1};
+    return {static_cast<double>(m[0]->positions.size()), static_cast<double>(m[0]->triangles.size() / 3)};
   }
   // The opcodes of the frame, in order.
   std::vector<Op> ops() const {
@@ -56,10 +63,10 @@ TEST_F(GenCylinderScript, OneMeshInOrderWithTheOtherCalls) {
   EXPECT_EQ(*(mesh + 1), Op::Point);
 }
 
-// genCylinder draws straight into the module's drawing (its own mesh storage reused from call to
-// call): a big cylinder then a small one are two meshes of their own sizes, every index within its
-// own vertices, and the module's saved calls hold them as drawn, so a frame drawn from them (the
-// render not called again) is the same.
+// genCylinder tessellates straight into the mesh store: a big cylinder then a small one are two
+// meshes of their own sizes, every index within its own vertices, and the module's saved calls
+// hold the very meshes the frame holds, so a frame drawn from them (the render not called again)
+// is the same and shares them.
 TEST_F(GenCylinderScript, EachCallIsItsOwnMeshAndTheModuleKeepsIt) {
   load("cyl.js",
        "function M() {}\n"
@@ -74,17 +81,16 @@ TEST_F(GenCylinderScript, EachCallIsItsOwnMeshAndTheModuleKeepsIt) {
            "Engine.addModule(new M);\n");
   step();
   std::vector<double> first = scene_.frame.data;
-  std::vector<std::pair<double, double>> meshes;
-  for (size_t i = 0; i < first.size(); i += commandLength(first, i)) {
-    if (static_cast<Op>(static_cast<int>(first[i])) != Op::Mesh) continue;
-    double nv = first[i + 1], nt = first[i + 2];
-    meshes.push_back({nv, nt});
-    const double* indices = &first[i + 3 + static_cast<size_t>(6 * nv)];
-    EXPECT_LT(*std::max_element(indices, indices + static_cast<size_t>(3 * nt)), nv);
+  std::vector<MeshRef> drawn = meshes();
+  std::vector<std::pair<size_t, size_t>> counts;
+  for (const MeshRef& m : drawn) {
+    counts.push_back({m->positions.size(), m->triangles.size() / 3});
+    EXPECT_LT(*std::max_element(m->triangles.begin(), m->triangles.end()), m->positions.size());
   }
-  EXPECT_EQ(meshes, (std::vector<std::pair<double, double>>{{31.0 * 40, 30.0 * 40 * 2}, {17.0 * 16, 16.0 * 16 * 2}}));
+  EXPECT_EQ(counts, (std::vector<std::pair<size_t, size_t>>{{31 * 40, 30 * 40 * 2}, {17 * 16, 16 * 16 * 2}}));
   step();
   EXPECT_EQ(scene_.frame.data, first);
+  EXPECT_EQ(meshes(), drawn) << "the saved calls hold the frame's meshes themselves";
 }
 
 TEST_F(GenCylinderScript, ContourAndProfileCountsMakeTheStrips) {
