@@ -2,7 +2,9 @@
 // RenderAPI.genCylinder — the scriptal's description, the native tessellator and the recording
 // of each mesh into the Scene, one engine step — against a plain C++ sweep of the same circles
 // along the same axes (no profiles, no contour interpolation, analytic normals) into vectors, in
-// the same process; the median of REPS runs each and their ratio.
+// the same process; the median of REPS runs each and their ratio. Both keep their memory from run
+// to run (the mesh store recycles released meshes, the sweep clears its vectors): the first run
+// of each, which touches fresh memory, is printed apart.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
   int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   std::vector<deco::bench::Timing> scripted, plain;
   size_t triangles = 0, plainTriangles = 0;
+  Plain out;
   for (int r = 0; r < reps; ++r) {
     {
       deco::Engine engine;
@@ -87,7 +90,7 @@ int main(int argc, char** argv) {
         if (static_cast<deco::Op>(static_cast<int>(d[i])) == deco::Op::Mesh)
           triangles += deco::meshAt(scene.frame.meshes, d[i + 1])->triangles.size() / 3;
     }
-    Plain out;
+    out.positions.clear(), out.normals.clear(), out.triangles.clear();
     plain.push_back(deco::bench::timeOnce([&] {
       for (int i = 0; i < kCylinders; ++i) {
         deco::Vector3 a{static_cast<double>(i % 12), static_cast<double>(i / 12), 0};
@@ -100,6 +103,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "genCylinder made %zu triangles, the plain sweep %zu\n", triangles, plainTriangles);
     return 2;
   }
+  std::printf("first run (fresh memory): genCylinder %.1f M triangles/s (%.0f ms CPU), plain sweep %.1f M/s (%.0f ms CPU)\n",
+              triangles / scripted[0].cpu / 1e6, scripted[0].cpu * 1e3, plainTriangles / plain[0].cpu / 1e6,
+              plain[0].cpu * 1e3);
   deco::bench::Timing g = deco::bench::median(scripted), q = deco::bench::median(plain);
   double s = triangles / g.cpu / 1e6, p = plainTriangles / q.cpu / 1e6;  // per CPU second
   std::printf("%d cylinders × %d strips × %d contour segments × 2 = %zu triangles; median of %d runs\n", kCylinders,

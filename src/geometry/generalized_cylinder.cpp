@@ -198,35 +198,37 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
   // The grid of positions.
   mesh.strips = n;
   mesh.stripTriangles = 2 * static_cast<size_t>(m);
-  mesh.positions.resize((n + 1) * ring);
+  // Written in order (push_back into reserved storage: no zero-fill first).
+  mesh.positions.clear();
+  mesh.positions.reserve((n + 1) * ring);
   Axis axis(p1.frame, p2.frame);
   for (size_t j = 0; j <= n; ++j) {
     double lastT = std::nan("");
     Axis::At frame{};
-    Vector3* row = &mesh.positions[j * ring];
     for (size_t k = 0; k < ring; ++k) {
       const ProfileBlend& pb = blends[k];
       double t = lerp(profiles[pb.lo].t[j], profiles[pb.hi].t[j], pb.w);
       double s = lerp(profiles[pb.lo].scale[j], profiles[pb.hi].scale[j], pb.w);
       if (t != lastT) frame = axis.at(axis.parameterAt(t)), lastT = t;
       Vector2 c = a[k] + (b[k] - a[k]) * t;
-      row[k] = frame.position + frame.right * (c.x * s) + frame.up * (c.y * s);
+      mesh.positions.push_back(frame.position + frame.right * (c.x * s) + frame.up * (c.y * s));
     }
   }
 
   // Normals: central differences, then the collapsed ones from the nearest ring that has one.
-  mesh.normals.resize(mesh.positions.size());
+  mesh.normals.clear();
+  mesh.normals.reserve(mesh.positions.size());
   const std::vector<Vector3>& p = mesh.positions;
   for (size_t j = 0; j <= n; ++j) {
     size_t jp = std::min(j + 1, n), jm = j == 0 ? 0 : j - 1;
     for (size_t k = 0; k < ring; ++k) {
-      size_t kp = closed ? (k + 1) % ring : std::min(k + 1, ring - 1);
-      size_t km = closed ? (k + ring - 1) % ring : (k == 0 ? 0 : k - 1);
+      size_t kp = k + 1 < ring ? k + 1 : closed ? 0 : ring - 1;  // no division per vertex
+      size_t km = k > 0 ? k - 1 : closed ? ring - 1 : 0;
       Vector3 along = p[jp * ring + k] - p[jm * ring + k];
       Vector3 around = p[j * ring + kp] - p[j * ring + km];
       Vector3 normal = along.cross(around);
       double l = normal.length();
-      mesh.normals[j * ring + k] = l > 0 && std::isfinite(l) ? normal / l : Vector3{};
+      mesh.normals.push_back(l > 0 && std::isfinite(l) ? normal / l : Vector3{});
     }
   }
   for (size_t k = 0; k < ring; ++k)
@@ -243,13 +245,13 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
     }
 
   // N strips of 2 M triangles.
-  mesh.triangles.clear();
-  mesh.triangles.reserve(n * static_cast<size_t>(m) * 6);
+  mesh.triangles.resize(n * static_cast<size_t>(m) * 6);
+  uint32_t* t = mesh.triangles.data();
   for (size_t j = 0; j < n; ++j)
-    for (size_t k = 0; k < static_cast<size_t>(m); ++k) {
-      auto v0 = static_cast<uint32_t>(j * ring + k), v1 = static_cast<uint32_t>(j * ring + (k + 1) % ring);
+    for (size_t k = 0; k < static_cast<size_t>(m); ++k, t += 6) {
+      auto v0 = static_cast<uint32_t>(j * ring + k), v1 = static_cast<uint32_t>(j * ring + (k + 1 < ring ? k + 1 : 0));
       auto u0 = static_cast<uint32_t>(v0 + ring), u1 = static_cast<uint32_t>(v1 + ring);
-      mesh.triangles.insert(mesh.triangles.end(), {v0, u0, v1, v1, u0, u1});
+      t[0] = v0, t[1] = u0, t[2] = v1, t[3] = v1, t[4] = u0, t[5] = u1;
     }
 }
 
