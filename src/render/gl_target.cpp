@@ -5,6 +5,7 @@
 #include <GLES3/gl3.h>
 
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -152,10 +153,10 @@ struct Vertex {
   uint32_t material;
 };
 
-void put(std::vector<Vertex>& out, Vector3 p, Vector3 n, uint32_t material) {
-  out.push_back({{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
-                 {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
-                 material});
+Vertex vertex(Vector3 p, Vector3 n, uint32_t material) {
+  return {{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
+          {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
+          material};
 }
 
 // The materials as a float texture: kTexelsPerMaterial texels each (front ambient, diffuse,
@@ -279,15 +280,6 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
 
-  std::vector<Vertex> vertices;
-  vertices.reserve(scene.triangles.size() * 3 + scene.segments.size() * 2);
-  for (const Triangle3& t : scene.triangles)
-    for (int k = 0; k < 3; ++k) put(vertices, t.corners[k], t.normals[k], t.materials);
-  for (size_t i = 0; i < scene.segments.size(); ++i) {
-    auto material = static_cast<uint32_t>(scene.materials.size() + i);
-    put(vertices, scene.segments[i].a, {}, material);
-    put(vertices, scene.segments[i].b, {}, material);
-  }
   GLuint p = program();
   glUseProgram(p);
   std::array<float, 16> clip = camera.clipMatrix();
@@ -302,7 +294,25 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   glBindVertexArray(array);
   glGenBuffers(1, &buffer);
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  // The vertices written straight into the buffer OpenGL draws from (no copy of our own).
+  size_t count = scene.triangles.size() * 3 + scene.segments.size() * 2;
+  auto bytes = static_cast<GLsizeiptr>(count * sizeof(Vertex));
+  glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
+  if (count > 0) {
+    auto* out = static_cast<Vertex*>(glMapBufferRange(GL_ARRAY_BUFFER, 0, bytes, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+    if (!out) {
+      checkGl("mapping the vertex buffer");
+      throw std::runtime_error("OpenGL ES cannot map the vertex buffer");
+    }
+    for (const Triangle3& t : scene.triangles)
+      for (int k = 0; k < 3; ++k) *out++ = vertex(t.corners[k], t.normals[k], t.materials);
+    for (size_t i = 0; i < scene.segments.size(); ++i) {
+      auto material = static_cast<uint32_t>(scene.materials.size() + i);
+      *out++ = vertex(scene.segments[i].a, {}, material);
+      *out++ = vertex(scene.segments[i].b, {}, material);
+    }
+    if (!glUnmapBuffer(GL_ARRAY_BUFFER)) throw std::runtime_error("OpenGL ES lost the vertex buffer while it was written");
+  }
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
   glEnableVertexAttribArray(1);
