@@ -296,10 +296,10 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   // The vertices written straight into the buffer OpenGL draws from (no copy of our own).
   size_t count = scene.triangles.size() * 3 + scene.segments.size() * 2;
-  auto bytes = static_cast<GLsizeiptr>(count * sizeof(Vertex));
-  glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
+  auto size = static_cast<GLsizeiptr>(count * sizeof(Vertex));
+  glBufferData(GL_ARRAY_BUFFER, size, nullptr, GL_STATIC_DRAW);
   if (count > 0) {
-    auto* out = static_cast<Vertex*>(glMapBufferRange(GL_ARRAY_BUFFER, 0, bytes, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+    auto* out = static_cast<Vertex*>(glMapBufferRange(GL_ARRAY_BUFFER, 0, size, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
     if (!out) {
       checkGl("mapping the vertex buffer");
       throw std::runtime_error("OpenGL ES cannot map the vertex buffer");
