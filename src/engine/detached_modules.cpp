@@ -2,6 +2,7 @@
 
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "engine/engine_internal.h"
 
@@ -10,6 +11,7 @@ namespace deco {
 struct DetachedModules::Item {
   std::unique_ptr<Engine::Entry> entry;
   ModuleId after = 0;  // the live module that preceded it in the list, 0 for none
+  std::vector<double> saved;  // its saved calls, out of the engine's SavedCalls while detached
 };
 
 DetachedModules::DetachedModules() = default;
@@ -34,7 +36,9 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
       previous = e->id;
       continue;
     }
-    out.items_.push_back({std::move(entries_[e->id]), previous});
+    auto calls = savedCalls_.calls(e->saved);
+    out.items_.push_back({std::move(entries_[e->id]), previous, {calls.begin(), calls.end()}});
+    savedCalls_.release(e->saved);
   }
   order_ = std::move(kept);
   for (const auto& item : out.items_) {
@@ -57,6 +61,7 @@ void Engine::reattachModules(DetachedModules&& detached) {
   for (auto& item : detached.items_) {
     Entry* e = item.entry.get();
     if (!e->retained) restored.push_back(e->id);
+    savedCalls_.put(e->saved, e->id, item.saved);
     entries_[e->id] = std::move(item.entry);
     (item.after == 0 || findDrawing(item.after) ? following[item.after] : orphans).push_back(e);
   }

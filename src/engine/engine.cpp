@@ -131,7 +131,34 @@ void Engine::rebuildOrder() {
   for (Entry* e : appended_) keep(e);
   appended_.clear();
   order_ = std::move(order);
-  for (ModuleId id : dead) entries_[id].reset();
+  for (ModuleId id : dead) {
+    savedCalls_.release(entries_[id]->saved);
+    entries_[id].reset();
+  }
+}
+
+std::span<const double> Engine::savedCallsOf(const Entry& e) const { return savedCalls_.calls(e.saved); }
+
+std::span<const std::string> Engine::savedStringsOf(const Entry& e) const {
+  return e.savedStrings ? std::span<const std::string>(*e.savedStrings) : std::span<const std::string>();
+}
+
+void Engine::keepSaved(Entry& e, const CommandList& calls) {
+  savedCalls_.put(e.saved, e.id, calls.data);
+  if (calls.strings.empty()) e.savedStrings.reset();
+  else e.savedStrings = std::make_unique<std::vector<std::string>>(calls.strings);
+}
+
+void Engine::dropSaved(Entry& e) {
+  savedCalls_.release(e.saved);
+  e.savedStrings.reset();
+  e.hasSaved = false;
+}
+
+void Engine::compactSaved() {
+  savedCalls_.compact([this](ModuleId id) -> SavedSpan* {
+    return id < entries_.size() && entries_[id] ? &entries_[id]->saved : nullptr;
+  });
 }
 
 void Engine::setParameter(int parameter, double value) {
@@ -181,10 +208,7 @@ void Engine::setModuleParameter(ModuleId id, int parameter, double value) {
     case k::ModuleApplyFrame: e.applyFrame = flag(value); break;
     case k::ModuleSaveRenderCalls:
       e.saveRenderCalls = flag(value);
-      if (!e.saveRenderCalls) {
-        e.saved.clear();
-        e.hasSaved = false;
-      }
+      if (!e.saveRenderCalls) dropSaved(e);
       break;
     case k::ModuleDontUndo: e.dontUndo = flag(value); break;
     default: throw EngineError("unknown module parameter " + std::to_string(parameter));
@@ -349,31 +373,31 @@ size_t Engine::produceRun(size_t i, ModuleBatcher& batcher) {
 }
 
 // Opens and closes a module's drawing in the render pass: beginModule/endModule around it,
-// its calls saved through a tee when they are kept, and the call-again flag from its result.
+// its calls collected through a tee when they are kept (into one list that every item of the
+// session reuses), then saved in the engine's SavedCalls, and the call-again flag from its
+// result.
 class Engine::RenderSession : public RenderBatchSink {
  public:
   RenderSession(Engine& engine, std::span<Entry* const> entries, RenderAPI& target)
-      : engine_(engine), entries_(entries), target_(target) {}
+      : engine_(engine), entries_(entries), target_(target), tee_(target, recorder_) {}
 
   RenderAPI& beginItem(size_t k) override {
     Entry& e = *entries_[k];
     target_.beginModule(e.id);
     e.hasSaved = false;
     e.shown = true;
-    if (!saves(e)) return target_;
-    if (e.saved.data.capacity() == 0) e.saved.data.reserve(32);  // one allocation for most modules
-    e.saved.clear();
-    recorder_.emplace(e.saved);
-    return tee_.emplace(target_, *recorder_);
+    calls_.clear();
+    saving_ = saves(e);
+    return saving_ ? tee_ : target_;
   }
-  void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) override {
-    Entry& e = *entries_[k];
+  void itemCalls(size_t, std::span<const double> calls, std::span<const std::string> table) override {
     if (!target_.appendCalls(calls, table)) replay(calls, table, target_);
-    if (saves(e)) e.saved.appendCalls(calls, table);
+    if (saving_) calls_.appendCalls(calls, table);
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];
     e.hasSaved = saves(e);
+    if (e.hasSaved) engine_.keepSaved(e, calls_);  // what it drew while its calls were kept
     e.callRender = !engine_.incrementalRender_ && r == CallResult::CallAgain;
     target_.endModule();
   }
@@ -389,14 +413,17 @@ class Engine::RenderSession : public RenderBatchSink {
   Engine& engine_;
   std::span<Entry* const> entries_;
   RenderAPI& target_;
-  std::optional<Recorder> recorder_;  // into the saved calls of the module being drawn
-  std::optional<Tee> tee_;
+  CommandList calls_;              // the calls of the item being drawn, when it saves them
+  Recorder recorder_{calls_};
+  Tee tee_;                        // target_ and recorder_
+  bool saving_ = false;            // the item being drawn saves its calls
 };
 
 void Engine::renderPass(RenderAPI& target) {
   // Engine.render(api) may run inside another pass: the list then changes after that one.
   bool outermost = !inPass_, outerStop = stopPass_;
   if (outermost) rebuildOrder();
+  if (outermost && savedCalls_.wasteful()) compactSaved();
   inPass_ = true;
   stopPass_ = false;
   AtScopeExit done{[this, outermost, outerStop] {
@@ -466,7 +493,7 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
 
 void Engine::replaySaved(const Entry& e, RenderAPI& target) {
   target.beginModule(e.id);
-  if (e.hasSaved && e.shown) replay(e.saved, target);
+  if (e.hasSaved && e.shown) replay(savedCallsOf(e), savedStringsOf(e), target);
   target.endModule();
 }
 

@@ -63,6 +63,7 @@
 #include "deco/environment.h"
 #include "engine/detached_modules.h"
 #include "engine/module.h"
+#include "engine/saved_calls.h"
 #include "engine/symmetry.h"
 #include "render/command_list.h"
 #include "render/scene.h"
@@ -229,6 +230,12 @@ class Engine {
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
   void replaySaved(const Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
+  // A module's saved calls (kept in savedCalls_), and their string operands.
+  std::span<const double> savedCallsOf(const Entry& e) const;
+  std::span<const std::string> savedStringsOf(const Entry& e) const;
+  void keepSaved(Entry& e, const CommandList& calls);
+  void dropSaved(Entry& e);
+  void compactSaved();  // when the dead records of savedCalls_ outweigh the live ones
   Entry* findDrawing(ModuleId id) const;  // live or retained
   struct SymmetryPass;
   struct SymmetryCopies;
@@ -243,6 +250,7 @@ class Engine {
   Prng prng_;
   std::vector<std::unique_ptr<Entry>> entries_;  // indexed by ModuleId; null once removed
   std::vector<Entry*> order_;                    // list order, may hold removed entries
+  SavedCalls savedCalls_;                        // every module's saved render calls
   size_t live_ = 0;
   uint64_t step_ = 0;
   bool inPass_ = false;     // a pass is iterating order_

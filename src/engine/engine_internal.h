@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/engine.h"
@@ -30,7 +31,8 @@ struct Engine::Entry {
   // `retained` once the list dropped the module and kept the entry for its saved calls.
   bool keepDrawing = false;
   bool retained = false;
-  CommandList saved;
+  SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
+  std::unique_ptr<std::vector<std::string>> savedStrings;  // their string operands, if any
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
   std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
   ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)

@@ -56,7 +56,7 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
-    if (m->hasSaved && m->shown && !m->group) add(geometryBounds(m->saved, images_.get()));
+    if (m->hasSaved && m->shown && !m->group) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), images_.get()));
     if (!m->group) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;
@@ -81,7 +81,8 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
       api.beginInstance(id);
       for (Entry* m : members) {
         if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved && m->shown && !api.appendCalls(m->saved.data, m->saved.strings)) replay(m->saved, api);
+        else if (m->hasSaved && m->shown && !api.appendCalls(savedCallsOf(*m), savedStringsOf(*m)))
+          replay(savedCallsOf(*m), savedStringsOf(*m), api);
       }
       api.endInstance();
     }

@@ -57,9 +57,13 @@ Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options) 
 }
 
 Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images) {
+  return geometryBounds(calls.data, calls.strings, images);
+}
+
+Bounds2 geometryBounds(std::span<const double> calls, std::span<const std::string> strings, const ImageLibrary* images) {
   static const std::map<std::string, CommandList> none;
   BoundsCanvas canvas(none, images);
-  replay(calls, canvas);
+  replay(calls, strings, canvas);
   return canvas.bounds();
 }
 

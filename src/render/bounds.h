@@ -36,5 +36,7 @@ Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options);
 // The same for recorded calls on their own: instances they define are measured in place, ones
 // they only draw (defined elsewhere) are not; images are measured from `images`.
 Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images = nullptr);
+Bounds2 geometryBounds(std::span<const double> calls, std::span<const std::string> strings,
+                       const ImageLibrary* images = nullptr);
 
 }  // namespace deco

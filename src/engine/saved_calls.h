@@ -1,0 +1,57 @@
+// SavedCalls: the engine's store of its modules' saved render calls (kModuleSaveRenderCalls,
+// engine.h) — one arena of doubles for every module instead of a list of its own per module.
+// A module's calls are a span of the arena (SavedSpan, kept in the module's record). Each
+// record in the arena starts with a header [owner id, room], so that the arena can be compacted
+// in one sweep that asks the engine which records are still someone's.
+//
+// A module that draws no more doubles than the record it has is written over in place: a render
+// pass that redraws the same model allocates nothing and moves nothing. Other calls go to the
+// end of the arena; the record they leave is dead until compact() reclaims it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "core/module_id.h"
+
+namespace deco {
+
+// Where a module's saved calls are: `length` doubles from arena offset `at` (0: none).
+struct SavedSpan {
+  uint64_t at = 0;
+  uint32_t length = 0;
+  bool empty() const { return at == 0; }
+};
+
+class SavedCalls {
+ public:
+  static constexpr size_t kHeader = 2;  // owner id, room
+
+  // Saves `calls` as `owner`'s, in the record of `span` when they fit, else in a new record
+  // (the old one is dead from now on). Empty calls release the span.
+  void put(SavedSpan& span, ModuleId owner, std::span<const double> calls);
+  // The record of `span` is dead; the span is empty.
+  void release(SavedSpan& span);
+  std::span<const double> calls(const SavedSpan& span) const {
+    return span.empty() ? std::span<const double>() : std::span<const double>(arena_.data() + span.at, span.length);
+  }
+
+  // Moves the live records together, in arena order. `spanOf(owner)` is the owner's span now,
+  // null for an id that no longer has one; a record is live when that span points at it. Every
+  // span handed out (calls()) is invalid afterwards.
+  void compact(const std::function<SavedSpan*(ModuleId)>& spanOf);
+  // Whether dead records take more room than live ones (compact() pays off).
+  bool wasteful() const { return dead_ > 0 && dead_ >= arena_.size() - dead_; }
+
+  // Doubles in the arena (headers and dead records included), and in its dead records.
+  size_t size() const { return arena_.size(); }
+  size_t deadSize() const { return dead_; }
+
+ private:
+  std::vector<double> arena_ = std::vector<double>(1);  // offset 0 is no record's: "none"
+  size_t dead_ = 0;
+};
+
+}  // namespace deco

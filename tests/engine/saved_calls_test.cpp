@@ -1,0 +1,154 @@
+// SavedCalls (src/engine/saved_calls.h), the one arena of every module's saved render calls:
+// calls written over in place when they fit, a new record otherwise, and compaction that keeps
+// exactly the records their owners still point at. Then the engine on top of it: saved calls
+// that are replayed across compactions, undo (detached modules take theirs out of the arena)
+// and retained drawings.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "engine/saved_calls.h"
+#include "engine_test_support.h"
+
+namespace deco::test {
+namespace {
+
+std::vector<double> values(std::span<const double> s) { return {s.begin(), s.end()}; }
+
+TEST(SavedCalls, CallsThatFitAreWrittenOverInPlace) {
+  SavedCalls store;
+  SavedSpan a, b;
+  store.put(a, 1, std::vector<double>{1, 2, 3});
+  store.put(b, 2, std::vector<double>{4, 5});
+  size_t size = store.size();
+  uint64_t at = a.at;
+  for (int pass = 0; pass < 10; ++pass) {  // a model redrawn as it was: nothing grows, nothing moves
+    store.put(a, 1, std::vector<double>{7, 8, 9});
+    store.put(b, 2, std::vector<double>{6});
+  }
+  EXPECT_EQ(store.size(), size);
+  EXPECT_EQ(store.deadSize(), 0u);
+  EXPECT_EQ(a.at, at);
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{7, 8, 9}));
+  EXPECT_EQ(values(store.calls(b)), (std::vector<double>{6}));
+}
+
+TEST(SavedCalls, LongerCallsTakeANewRecordAndCompactionKeepsOnlyLiveOnes) {
+  SavedCalls store;
+  std::map<ModuleId, SavedSpan> spans;
+  store.put(spans[1], 1, std::vector<double>{1, 1});
+  store.put(spans[2], 2, std::vector<double>{2, 2, 2});
+  store.put(spans[3], 3, std::vector<double>{3});
+  store.put(spans[1], 1, std::vector<double>{1, 1, 1, 1, 1});  // does not fit: to the end
+  EXPECT_EQ(store.deadSize(), SavedCalls::kHeader + 2);
+  EXPECT_FALSE(store.wasteful());
+  store.release(spans[3]);
+  EXPECT_TRUE(spans[3].empty());
+  EXPECT_TRUE(store.calls(spans[3]).empty());
+  store.put(spans[2], 2, std::vector<double>{});  // nothing drawn: released
+  EXPECT_TRUE(store.wasteful());
+
+  SavedSpan stale = spans[1];
+  spans.erase(1);  // its owner is gone: the record is dead though nobody released it
+  SavedSpan other;
+  store.put(other, 4, std::vector<double>{4, 4});
+  store.compact([&](ModuleId id) -> SavedSpan* {
+    if (id == 4) return &other;
+    auto it = spans.find(id);
+    return it == spans.end() ? nullptr : &it->second;
+  });
+  EXPECT_EQ(store.deadSize(), 0u);
+  EXPECT_EQ(store.size(), 1 + SavedCalls::kHeader + 2);  // offset 0, then module 4's record
+  EXPECT_EQ(values(store.calls(other)), (std::vector<double>{4, 4}));
+  EXPECT_NE(other.at, stale.at);
+  EXPECT_FALSE(store.wasteful());
+}
+
+TEST(SavedCalls, CompactionShrinksARecordToItsCalls) {
+  SavedCalls store;
+  SavedSpan a, b;
+  store.put(a, 1, std::vector<double>{1, 2, 3, 4});
+  store.put(a, 1, std::vector<double>{5});  // fits: the record keeps its room for 4
+  store.put(b, 2, std::vector<double>{6, 6});
+  store.compact([&](ModuleId id) { return id == 1 ? &a : &b; });
+  EXPECT_EQ(store.size(), 1 + 2 * SavedCalls::kHeader + 1 + 2);
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{5}));
+  EXPECT_EQ(values(store.calls(b)), (std::vector<double>{6, 6}));
+  store.put(a, 1, std::vector<double>{7, 7});  // no longer fits: a new record
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{7, 7}));
+  EXPECT_EQ(values(store.calls(b)), (std::vector<double>{6, 6}));
+}
+
+// A module that draws `lines` lines at its render while its render is on.
+Behaviour drawsLines(const int& lines) {
+  Behaviour b;
+  b.draw = [&lines](RenderAPI& api) {
+    for (int i = 0; i < lines; ++i) api.line({0, double(i), 0}, {1, double(i), 0});
+    return kAgain;
+  };
+  return b;
+}
+
+class EngineSavedCalls : public EngineFixture {
+ protected:
+  // The lines of the last step's frame, as text.
+  std::vector<std::string> lines() {
+    std::vector<std::string> out;
+    for (const std::string& s : decode(frame))
+      if (s.rfind("line", 0) == 0 || s.rfind("begin", 0) == 0) out.push_back(s);
+    return out;
+  }
+};
+
+TEST_F(EngineSavedCalls, SavedCallsAreReplayedAcrossCompactionsAndUndo) {
+  int growing = 1, fixed = 2;
+  ModuleId a = add("a", drawsLines(growing)), b = add("b", drawsLines(fixed)), c = add("c", drawsLines(fixed));
+  step();
+  engine.setModuleCall(b, k::Render, false);  // b is drawn from its saved calls from now on
+  engine.setModuleCall(c, k::Render, false);
+  fixed = 0;  // what they would draw if called
+  for (growing = 2; growing < 12; ++growing) step();  // a outgrows its record every step: compactions
+  std::vector<std::string> expected = {"begin 1"};
+  for (int i = 0; i < 11; ++i) expected.push_back("line (0," + std::to_string(i) + ")-(1," + std::to_string(i) + ")");
+  for (const char* m : {"begin 2", "line (0,0)-(1,0)", "line (0,1)-(1,1)", "begin 3", "line (0,0)-(1,0)",
+                        "line (0,1)-(1,1)"})
+    expected.push_back(m);
+  EXPECT_EQ(lines(), expected);
+
+  DetachedModules detached = engine.detachModules(std::vector<ModuleId>{b});
+  for (; growing < 20; ++growing) step();  // compactions while b's calls are out of the engine
+  engine.reattachModules(std::move(detached));
+  growing = 1;
+  step();
+  EXPECT_EQ(lines(), (std::vector<std::string>{"begin 1", "line (0,0)-(1,0)", "begin 2", "line (0,0)-(1,0)",
+                                               "line (0,1)-(1,1)", "begin 3", "line (0,0)-(1,0)",
+                                               "line (0,1)-(1,1)"}));
+}
+
+TEST_F(EngineSavedCalls, ARetainedDrawingKeepsItsCallsWhenOthersMove) {
+  engine.setParameter(k::IncrementalRender, 1);  // a removed module's drawing stays
+  int one = 1, many = 1;
+  ModuleId a = add("a", drawsLines(one)), b = add("b", drawsLines(many));
+  step();
+  engine.removeModule(a);
+  for (many = 2; many < 10; ++many) {
+    engine.setModuleCall(b, k::Render, true);  // incremental: b renders again only when asked
+    step();
+  }
+  EXPECT_EQ(lines().front(), "begin 1");
+  EXPECT_EQ(lines()[1], "line (0,0)-(1,0)");
+  EXPECT_EQ(lines().size(), 2u + 1u + 9u);
+}
+
+TEST_F(EngineSavedCalls, NoSavedCallsWhenSavingIsOff) {
+  int n = 3;
+  ModuleId a = add("a", drawsLines(n));
+  step();
+  engine.setModuleParameter(a, k::ModuleSaveRenderCalls, 0);
+  engine.setModuleCall(a, k::Render, false);
+  step();
+  EXPECT_EQ(lines(), (std::vector<std::string>{"begin 1"}));  // nothing saved to replay
+}
+
+}  // namespace
+}  // namespace deco::test
