@@ -140,18 +140,22 @@ void Engine::rebuildOrder() {
 std::span<const double> Engine::savedCallsOf(const Entry& e) const { return savedCalls_.calls(e.saved); }
 
 std::span<const std::string> Engine::savedStringsOf(const Entry& e) const {
-  return e.savedStrings ? std::span<const std::string>(*e.savedStrings) : std::span<const std::string>();
+  return e.savedTables ? std::span<const std::string>(e.savedTables->strings) : std::span<const std::string>();
+}
+
+std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
+  return e.savedTables ? std::span<const MeshRef>(e.savedTables->meshes) : std::span<const MeshRef>();
 }
 
 void Engine::keepSaved(Entry& e, const CommandList& calls) {
   savedCalls_.put(e.saved, e.id, calls.data);
-  if (calls.strings.empty()) e.savedStrings.reset();
-  else e.savedStrings = std::make_unique<std::vector<std::string>>(calls.strings);
+  if (calls.strings.empty() && calls.meshes.empty()) e.savedTables.reset();
+  else e.savedTables = std::make_unique<Entry::SavedTables>(Entry::SavedTables{calls.strings, calls.meshes});
 }
 
 void Engine::dropSaved(Entry& e) {
   savedCalls_.release(e.saved);
-  e.savedStrings.reset();
+  e.savedTables.reset();
   e.hasSaved = false;
 }
 
@@ -391,8 +395,8 @@ class Engine::RenderSession : public RenderBatchSink {
     return saving_ ? tee_ : target_;
   }
   void itemCalls(size_t, std::span<const double> calls, std::span<const std::string> table) override {
-    if (!target_.appendCalls(calls, table)) replay(calls, table, target_);
-    if (saving_) calls_.appendCalls(calls, table);
+    if (!target_.appendCalls(calls, table, {})) replay(calls, table, target_);
+    if (saving_) calls_.appendCalls(calls, table, {});
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];
@@ -493,7 +497,7 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
 
 void Engine::replaySaved(const Entry& e, RenderAPI& target) {
   target.beginModule(e.id);
-  if (e.hasSaved && e.shown) replay(savedCallsOf(e), savedStringsOf(e), target);
+  if (e.hasSaved && e.shown) replay(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e), target);
   target.endModule();
 }
 

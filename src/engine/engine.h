@@ -230,9 +230,10 @@ class Engine {
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
   void replaySaved(const Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
-  // A module's saved calls (kept in savedCalls_), and their string operands.
+  // A module's saved calls (kept in savedCalls_), and their string and mesh operands.
   std::span<const double> savedCallsOf(const Entry& e) const;
   std::span<const std::string> savedStringsOf(const Entry& e) const;
+  std::span<const MeshRef> savedMeshesOf(const Entry& e) const;
   void keepSaved(Entry& e, const CommandList& calls);
   void dropSaved(Entry& e);
   void compactSaved();  // when the dead records of savedCalls_ outweigh the live ones

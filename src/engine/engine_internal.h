@@ -32,7 +32,11 @@ struct Engine::Entry {
   bool keepDrawing = false;
   bool retained = false;
   SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
-  std::unique_ptr<std::vector<std::string>> savedStrings;  // their string operands, if any
+  struct SavedTables {  // the string and mesh operands of its saved calls (CommandList's tables)
+    std::vector<std::string> strings;
+    std::vector<MeshRef> meshes;
+  };
+  std::unique_ptr<SavedTables> savedTables;  // null when they have none
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
   std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
   ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)

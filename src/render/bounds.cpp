@@ -57,13 +57,14 @@ Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options) 
 }
 
 Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images) {
-  return geometryBounds(calls.data, calls.strings, images);
+  return geometryBounds(calls.data, calls.strings, calls.meshes, images);
 }
 
-Bounds2 geometryBounds(std::span<const double> calls, std::span<const std::string> strings, const ImageLibrary* images) {
+Bounds2 geometryBounds(std::span<const double> calls, std::span<const std::string> strings,
+                       std::span<const MeshRef> meshes, const ImageLibrary* images) {
   static const std::map<std::string, CommandList> none;
   BoundsCanvas canvas(none, images);
-  replay(calls, strings, canvas);
+  replay(calls, strings, meshes, canvas);
   return canvas.bounds();
 }
 

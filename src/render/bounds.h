@@ -37,6 +37,6 @@ Bounds2 geometryBounds(const DisplayList& shown, const DisplayOptions& options);
 // they only draw (defined elsewhere) are not; images are measured from `images`.
 Bounds2 geometryBounds(const CommandList& calls, const ImageLibrary* images = nullptr);
 Bounds2 geometryBounds(std::span<const double> calls, std::span<const std::string> strings,
-                       const ImageLibrary* images = nullptr);
+                       std::span<const MeshRef> meshes, const ImageLibrary* images = nullptr);
 
 }  // namespace deco
