@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/engine.h"
@@ -30,7 +31,12 @@ struct Engine::Entry {
   // `retained` once the list dropped the module and kept the entry for its saved calls.
   bool keepDrawing = false;
   bool retained = false;
-  CommandList saved;
+  SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
+  struct SavedTables {  // the string and mesh operands of its saved calls (CommandList's tables)
+    std::vector<std::string> strings;
+    std::vector<MeshRef> meshes;
+  };
+  std::unique_ptr<SavedTables> savedTables;  // null when they have none
   std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
   std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
   ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
