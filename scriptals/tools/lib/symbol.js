@@ -56,8 +56,10 @@ ToolSymbol.prototype.setColour = function (colour) {
 }
 
 // The callbacks of Engine.exposeGeometry. At the start of a stroke the host hands the first
-// exposed geometry the path being started (no change type): that changes no symbol.
-ToolSymbol.prototype.expose = function (onChange) {
+// exposed geometry the path being started (no change type): that changes no symbol. With
+// `enableName`, the symbol is optional: the global function of that name (which the tool
+// defines) hears the checkbox beside it, and the default art is not handed to the host.
+ToolSymbol.prototype.expose = function (onChange, enableName) {
   var symbol = this
   Engine.exposeGeometry(this.label, function (geometry, changeType, colour) {
     if (changeType === undefined) return
@@ -65,7 +67,7 @@ ToolSymbol.prototype.expose = function (onChange) {
     if (symbol.replacement === null && colour) symbol.colour = new Vector3(colour.x, colour.y, colour.z)
     symbol.refresh()
     if (onChange) onChange(symbol)
-  }, Engine.loadGeometry(this.file))
+  }, enableName || Engine.loadGeometry(this.file))
 }
 
 // Draws the art `size` long (its longer side) in the current frame.
