@@ -1,18 +1,35 @@
 // symmetry-tool.js — after Flash's Deco Symmetry tool (paper Figure 8): one motif grows under a
-// rotational symmetry whose order a variable sets. A vine starts near the centre and winds
-// outwards, sprouting leaves; a Symmetry of kSymmetryRotation repeats it `order` times about
-// the origin. Change the order with --set order=N (1 … 24); the symmetry is set again in
-// variableUpdated, and all copies follow at the next render.
+// rotational symmetry whose order the menu sets. A vine starts near the centre and winds
+// outwards, sprouting leaves; a Symmetry of kSymmetryRotation (or, type Reflection,
+// kSymmetryDihedral: the rotations and the mirrors between them) repeats it `order` times
+// about the origin. The symmetry is set again in variableUpdated, and all copies follow at the
+// next render.
 //
 // What it shows: the paper's own example of adding a symmetry to an existing model — create
 // the Symmetry, set it, Engine.addModule(symmetry), then Engine.addModule(first) and
 // symmetry.addModule(first): every module the vine produces afterwards joins the symmetry by
-// itself. `order` is a plain global rather than a menu item (scriptals/api/menus.js shows
-// Engine.makeMenu): --set assigns it after the scriptal loaded, followed by variableUpdated("order").
+// itself.
+//
+// Menu (Engine.makeMenu "SymmetryTool"): the order (iOrder, 1 … 24) and the type (iType:
+// Rotation or Reflection). `order` is also a plain global that --set assigns after the scriptal
+// loaded, followed by variableUpdated("order") (the golden uses it).
 //
 // Run: deco run scriptals/symmetry/symmetry-tool.js --set order=7 -o tool.svg
+//      deco run scriptals/symmetry/symmetry-tool.js --set iOrder=6 --set iType=Reflection -o tool.svg
 
 var order = 5
+var kTypes = ["Rotation", "Reflection"]
+
+function SymmetryTool() {}
+SymmetryTool.iOrder = order
+SymmetryTool.iType = 1
+Engine.makeMenu("SymmetryTool", ["Symmetry",
+  ["iOrder", SymmetryTool.iOrder, "Order:", [1, 24]],
+  ["iType", SymmetryTool.iType, "Type:", kTypes]])
+SymmetryTool.variableUpdated = function (name) {
+  order = SymmetryTool.iOrder
+  setSymmetry()
+}
 
 // A vine segment: draws itself, then the next segment turns a little; every third one grows a
 // leaf to the side. The vine stops after 40 segments.
@@ -57,7 +74,8 @@ Leaf.prototype.render = function (api) {
 
 Engine.setSceneBBox(-22, 22, -22, 22)
 var symmetry = new Symmetry
-symmetry.set(kSymmetryRotation, order)
+order = SymmetryTool.iOrder
+setSymmetry()
 Engine.addModule(symmetry)
 
 var start = new Frame2
@@ -67,8 +85,13 @@ var first = new Vine(start, 0)
 Engine.addModule(first)
 symmetry.addModule(first)
 
+function setSymmetry() {
+  if (!(order >= 1 && order <= 24 && order == Math.floor(order))) Engine.error("order must be a whole number from 1 to 24; got " + order)
+  symmetry.set(kTypes[SymmetryTool.iType - 1] == "Reflection" ? kSymmetryDihedral : kSymmetryRotation, order)
+}
+
 function variableUpdated(name) {
   if (name != "order") return
-  if (!(order >= 1 && order <= 24 && order == Math.floor(order))) Engine.error("order must be a whole number from 1 to 24; got " + order)
-  symmetry.set(kSymmetryRotation, order)
+  setSymmetry()
+  SymmetryTool.iOrder = order
 }
