@@ -43,29 +43,19 @@ var kEdges = ["Whole tiles inside", "Tiles over the edge"]
 var kTileSize = 48   // a tile's longer side at pattern scale 100 %
 
 function GridFill() {}
-GridFill.iLayout = 2
-GridFill.vColor1 = new Vector3(0.71, 0.33, 0.24)
-GridFill.vColor2 = new Vector3(0.62, 0.27, 0.2)
-GridFill.vColor3 = new Vector3(0.78, 0.45, 0.3)
-GridFill.vColor4 = new Vector3(0.55, 0.3, 0.26)
-GridFill.fHorizontalSpacing = 4
-GridFill.fVerticalSpacing = 4
-GridFill.fPatternScale = 100
-GridFill.fRotation = 0
-GridFill.iEdges = 1
 
 Engine.makeMenu("GridFill", ["Grid Fill",
-  ["iLayout", GridFill.iLayout, "Grid layout:", kLayouts],
-  ["vColor1", GridFill.vColor1, "Tile 1 colour:", [0, 1]],
-  ["vColor2", GridFill.vColor2, "Tile 2 colour:", [0, 1]],
-  ["vColor3", GridFill.vColor3, "Tile 3 colour:", [0, 1]],
-  ["vColor4", GridFill.vColor4, "Tile 4 colour:", [0, 1]],
+  ["iLayout", 2, "Grid layout:", kLayouts],
+  ["vColor1", new Vector3(0.71, 0.33, 0.24), "Tile 1 colour:", [0, 1]],
+  ["vColor2", new Vector3(0.62, 0.27, 0.2), "Tile 2 colour:", [0, 1]],
+  ["vColor3", new Vector3(0.78, 0.45, 0.3), "Tile 3 colour:", [0, 1]],
+  ["vColor4", new Vector3(0.55, 0.3, 0.26), "Tile 4 colour:", [0, 1]],
   ["sdiv", "divider", " ", [0, 0]],
-  ["fHorizontalSpacing", GridFill.fHorizontalSpacing, "Horizontal spacing:", [-20, 100], 1, "px"],
-  ["fVerticalSpacing", GridFill.fVerticalSpacing, "Vertical spacing:", [-20, 100], 1, "px"],
-  ["fPatternScale", GridFill.fPatternScale, "Pattern scale:", [20, 500], 0, "%"],
-  ["fRotation", GridFill.fRotation, "Tile rotation:", [-180, 180], 0, "°"],
-  ["iEdges", GridFill.iEdges, "Edges:", kEdges]])
+  ["fHorizontalSpacing", 4, "Horizontal spacing:", [-20, 100], 1, "px"],
+  ["fVerticalSpacing", 4, "Vertical spacing:", [-20, 100], 1, "px"],
+  ["fPatternScale", 100, "Pattern scale:", [20, 500], 0, "%"],
+  ["fRotation", 0, "Tile rotation:", [-180, 180], 0, "°"],
+  ["iEdges", 1, "Edges:", kEdges]])
 
 // The first exposed geometry: the shape clicked into (null: the stage); then the tiles.
 var shape = null

@@ -35,29 +35,19 @@ Engine.setParameter(kRunSimulation, 1)
 var kStage = [550, 400], kSymbolSize = 10, kPerStep = 6
 
 function SprayBrush() {}
-SprayBrush.vColor = new Vector3(0.23, 0.48, 0.84)
-SprayBrush.fScaleWidth = 100
-SprayBrush.fScaleHeight = 100
-SprayBrush.iRandomScaling = 1
-SprayBrush.iRotateSymbol = 0
-SprayBrush.iRandomRotation = 1
-SprayBrush.fBrushWidth = 60
-SprayBrush.fBrushHeight = 60
-SprayBrush.fBrushAngle = 0
-SprayBrush.iDensity = 100
 
 Engine.makeMenu("SprayBrush", ["Spray Brush",
-  ["vColor", SprayBrush.vColor, "Colour:", [0, 1]],
-  ["fScaleWidth", SprayBrush.fScaleWidth, "Scale width:", [10, 400], 0, "%"],
-  ["fScaleHeight", SprayBrush.fScaleHeight, "Scale height:", [10, 400], 0, "%"],
-  ["iRandomScaling", SprayBrush.iRandomScaling, "Random scaling", [0, 1]],
-  ["iRotateSymbol", SprayBrush.iRotateSymbol, "Rotate symbol", [0, 1]],
-  ["iRandomRotation", SprayBrush.iRandomRotation, "Random rotation", [0, 1]],
+  ["vColor", new Vector3(0.23, 0.48, 0.84), "Colour:", [0, 1]],
+  ["fScaleWidth", 100, "Scale width:", [10, 400], 0, "%"],
+  ["fScaleHeight", 100, "Scale height:", [10, 400], 0, "%"],
+  ["iRandomScaling", 1, "Random scaling", [0, 1]],
+  ["iRotateSymbol", 0, "Rotate symbol", [0, 1]],
+  ["iRandomRotation", 1, "Random rotation", [0, 1]],
   ["sdiv", "divider", " ", [0, 0]],
-  ["fBrushWidth", SprayBrush.fBrushWidth, "Brush width:", [4, 400], 0, "px"],
-  ["fBrushHeight", SprayBrush.fBrushHeight, "Brush height:", [4, 400], 0, "px"],
-  ["fBrushAngle", SprayBrush.fBrushAngle, "Brush angle:", [-180, 180], 0, "°"],
-  ["iDensity", SprayBrush.iDensity, "Density:", [10, 400], "%"]])
+  ["fBrushWidth", 60, "Brush width:", [4, 400], 0, "px"],
+  ["fBrushHeight", 60, "Brush height:", [4, 400], 0, "px"],
+  ["fBrushAngle", 0, "Brush angle:", [-180, 180], 0, "°"],
+  ["iDensity", 100, "Density:", [10, 400], "%"]])
 
 var particle = new ToolSymbol("Symbol", "svg/spray-brush-dot.svg", SprayBrush.vColor, "centre")
 particle.expose(function (s) { SprayBrush.vColor = s.colour })

@@ -44,28 +44,19 @@ Engine.setParameter(kSceneYDown, 1)
 Engine.setParameter(kRunSimulation, 1)
 
 function VineFill() {}
-VineFill.vLeafColor = new Vector3(0.33, 0.6, 0.22)
-VineFill.vFlowerColor = new Vector3(0.9, 0.36, 0.5)
-VineFill.vBranchColor = new Vector3(0.25, 0.38, 0.14)
-VineFill.fBranchAngle = 45
-VineFill.fPatternScale = 100
-VineFill.fSegmentLength = 16
-VineFill.iFlowers = 35
-VineFill.iAnimate = 0
-VineFill.iFrameStep = 4
 
 Engine.makeMenu("VineFill", ["Vine Fill",
-  ["vLeafColor", VineFill.vLeafColor, "Leaf colour:", [0, 1]],
-  ["vFlowerColor", VineFill.vFlowerColor, "Flower colour:", [0, 1]],
+  ["vLeafColor", new Vector3(0.33, 0.6, 0.22), "Leaf colour:", [0, 1]],
+  ["vFlowerColor", new Vector3(0.9, 0.36, 0.5), "Flower colour:", [0, 1]],
   ["sdiv", "divider", " ", [0, 0]],
-  ["vBranchColor", VineFill.vBranchColor, "Branch colour:", [0, 1]],
-  ["fBranchAngle", VineFill.fBranchAngle, "Branch angle:", [25, 90], 0, "°"],
-  ["fPatternScale", VineFill.fPatternScale, "Pattern scale:", [25, 400], 0, "%"],
-  ["fSegmentLength", VineFill.fSegmentLength, "Segment length:", [6, 60], 1, "px"],
-  ["iFlowers", VineFill.iFlowers, "Flowers:", [0, 100], "% of the stem ends"],
+  ["vBranchColor", new Vector3(0.25, 0.38, 0.14), "Branch colour:", [0, 1]],
+  ["fBranchAngle", 45, "Branch angle:", [25, 90], 0, "°"],
+  ["fPatternScale", 100, "Pattern scale:", [25, 400], 0, "%"],
+  ["fSegmentLength", 16, "Segment length:", [6, 60], 1, "px"],
+  ["iFlowers", 35, "Flowers:", [0, 100], "% of the stem ends"],
   ["sdiv", "divider", " ", [0, 0]],
-  ["iAnimate", VineFill.iAnimate, "Animate pattern", [0, 1]],
-  ["iFrameStep", VineFill.iFrameStep, "Frame step:", [1, 20], "steps"]])
+  ["iAnimate", 0, "Animate pattern", [0, 1]],
+  ["iFrameStep", 4, "Frame step:", [1, 20], "steps"]])
 
 var kBand = 3.4            // a stem's band each side, at pattern scale 100 %
 var kLeafLength = 26, kLeafAngle = 55, kFlowerSize = 26
@@ -108,10 +99,11 @@ function clearance(band, apart) {
   return band * (1 + Math.cos(a)) / Math.sin(a) + 0.5 * band
 }
 
-// A piece stays when its bounding shape fits, and goes when query() says it collides.
-function fits(piece, environment) {
+// Whether a piece's bounding shape fits: query() answers 1 when it collides, and stores it
+// either way; with kDontAddGeometry a probe, stored not.
+function fits(piece, environment, probe) {
   piece.render(environment, 1)
-  return !environment.query()
+  return probe ? !environment.collides(piece, null, probe) : !environment.query()
 }
 
 // The growth parameters of one fill, read from the menu at the click.
@@ -295,20 +287,15 @@ Flower.prototype.render = function (api, byEnvironment) {
   api.popMatrix()
 }
 
+// Straight on, turned to either side, then smaller (four sizes): the first disc that fits stays.
 Flower.prototype.environmentCollision = function (engine, environment) {
-  var turns = [0, 0.6, -0.6]
-  for (var r = this.radius; this.radius >= 0.45 * r; this.radius *= 0.8) {
-    for (var i = 0; i < turns.length; i++) {
-      this.turn = turns[i]
-      this.render(environment, 1)
-      if (!environment.collides(this, null, kDontAddGeometry)) {
-        this.render(environment, 1)
-        environment.collides()
-        return kDontCallAgain
-      }
-    }
+  var radius = this.radius, turns = [0, 0.6, -0.6], tries = 4 * turns.length
+  for (var k = 0; k < tries; k++) {
+    this.radius = radius * Math.pow(0.8, Math.floor(k / turns.length))
+    this.turn = turns[k % turns.length]
+    if (fits(this, environment, kDontAddGeometry)) break
   }
-  engine.removeModule(this)
+  if (k == tries || !fits(this, environment)) engine.removeModule(this)
   return kDontCallAgain
 }
 
