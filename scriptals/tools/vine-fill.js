@@ -17,15 +17,18 @@
 //   band kBand × the pattern scale wide each side that keeps other stems away; the band starts
 //   where it clears the other pieces of its joint, so a vine never collides with itself where
 //   it branches. A leaf's is its symbol's box, starting clear of the stem.
-// - A stem whose segment collides ends: in a Flower (the menu's share of ends), else in a
-//   curled Tendril, when one fits. Segments stay dormant for a while and then sprout a branch
-//   into the room that is left, so the vine fills the shape and does not stay a sparse tree.
+// - A stem whose segment collides ends at its parent's tip, which adds the ending a step later
+//   (so that it is tested before it is drawn): a Flower (the menu's share of the ends; a third
+//   of that share of the joints carry a flower instead of a leaf), else a curled Tendril, on a
+//   short shoot a Leaf, when one fits. Flowers turn aside and shrink until they fit. Segments
+//   stay dormant for a while and then sprout a branch where a probe (kDontAddGeometry) finds
+//   room, so the vine fills the shape and does not stay a sparse tree.
 // - The leaf and the flower are replaceable symbols (Engine.exposeGeometry; svg/vine-fill-
 //   leaf.svg and svg/vine-fill-flower.svg by default, recoloured by the menu's colours).
 // Random choices come from the engine's generator: the same clicks give the same picture.
 //
 // Menu (Engine.makeMenu "VineFill"): leaf, flower and branch colours, branch angle, pattern
-// scale, segment length, the share of stem ends that flower, animate pattern (each frame step
+// scale, segment length, flowers (the share of stem ends that flower), animate pattern (each frame step
 // a timeline frame, as Flash did) and the frame step. The scene is the shapes' page
 // (scriptals/shapes/: 1920 × 1080 user units, y down).
 //
@@ -53,7 +56,7 @@ Engine.makeMenu("VineFill", ["Vine Fill",
   ["fBranchAngle", 45, "Branch angle:", [25, 90], 0, "°"],
   ["fPatternScale", 100, "Pattern scale:", [25, 400], 0, "%"],
   ["fSegmentLength", 16, "Segment length:", [6, 60], 1, "px"],
-  ["iFlowers", 35, "Flowers:", [0, 100], "% of the stem ends"],
+  ["iFlowers", 35, "Flowers:", [0, 100], "%"],
   ["sdiv", "divider", " ", [0, 0]],
   ["iAnimate", 0, "Animate pattern", [0, 1]],
   ["iFrameStep", 4, "Frame step:", [1, 20], "steps"]])
