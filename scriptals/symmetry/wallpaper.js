@@ -40,6 +40,7 @@ Engine.makeMenu("Wallpaper", ["Wallpaper",
   ["iGroup", Wallpaper.iGroup, "Group:", Object.keys(groups)],
   ["fCell", Wallpaper.fCell, "Cell size:", [1, 6], 2, "units"],
   ["iDepth", Wallpaper.iDepth, "Forks in the motif:", [1, 7]]])
+group = Object.keys(groups)[Wallpaper.iGroup - 1]  // the menu's, a --set iGroup= among them
 Wallpaper.variableUpdated = function (name) {
   if (name == "iGroup") group = Object.keys(groups)[Wallpaper.iGroup - 1]
   if (name == "iDepth") {

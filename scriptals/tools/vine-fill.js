@@ -230,8 +230,11 @@ function Leaf(growth, at, angle, size, last) {
 Leaf.prototype.render = function (api, byEnvironment) {
   var g = this.growth
   if (byEnvironment) {
+    // The box from where it clears the stem, and the line that joins it to the stem (so that
+    // no leaf jumps over a wall).
     var lift = new Vector2(0, this.stalk)  // the symbol starts at the stalk's end
-    var start = this.last !== null ? g.band : clearance(g.band, radians(kLeafAngle - 8))
+    var start = Math.max(this.last !== null ? g.band : clearance(g.band, radians(kLeafAngle - 8)), this.stalk)
+    api.Line(new Vector2(0, 0), new Vector2(0, start))
     api.Polygon(leafSymbol.box(this.size, start - this.stalk).map(function (p) { return p + lift }))
     return
   }
@@ -271,6 +274,7 @@ Flower.prototype.centre = function () {
 Flower.prototype.render = function (api, byEnvironment) {
   var centre = this.centre()
   if (byEnvironment) {
+    api.Line(this.at, centre)  // the stalk: no flower beyond a wall
     api.Circle(centre, this.radius)
     return
   }

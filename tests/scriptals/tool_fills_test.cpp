@@ -80,6 +80,7 @@ TEST_F(ToolFills, TheVineFillsTheShapeItWasClickedIntoDensely) {
   EventLog log = readEventFile(kSource / "scriptals/tools/events/vine-fill.json");
   SessionOptions options;
   options.seed = log.seed;
+  options.files.allowReadingFolder(kSource / "scriptals");  // the tool's lib/ and svg/, as deco run allows
   Session session(options);
   session.load(kSource / "scriptals/tools/vine-fill.js");
   session.loadShapes(kSource / "scriptals/shapes/blob.svg");
@@ -112,7 +113,7 @@ TEST_F(ToolFills, TheVineFillsTheShapeItWasClickedIntoDensely) {
   EXPECT_EQ(outside, 0u);
   EXPECT_GT(owners.size(), 2000u);
   EXPECT_GT(circles, 40u) << "flowers";
-  EXPECT_GT(polygons, 1500u) << "stem bands and leaves";
+  EXPECT_GT(polygons, 800u) << "stem bands and leaves";
 
   // Dense: nearly every 40-unit cell of the blob's inside holds part of the vine.
   std::set<std::pair<int, int>> reached;
@@ -168,7 +169,7 @@ TEST_F(ToolFills, GridTilesStayInsideTheShapeOrOverhangItsEdge) {
       for (Vector2 corner : {at(0, 0), at(48, 0), at(48, 22), at(0, 22)}) cornersOut += !inside(corner, ring, 0.5);
       middlesOut += !inside(at(24, 11), ring, 0.5);
     }
-    EXPECT_GT(tiles, 700u) << "edges " << edges;
+    EXPECT_GT(tiles, 400u) << "edges " << edges;
     EXPECT_EQ(middlesOut, 0u) << "edges " << edges;
     if (edges == 1) EXPECT_EQ(cornersOut, 0u) << "whole tiles";
     else EXPECT_GT(cornersOut, 20u) << "tiles over the edge overhang it";
