@@ -31,12 +31,7 @@
 //     --events scriptals/tools/events/grid-fill.json -o wall.svg
 
 Engine.evalFile("lib/symbol.js")
-
-Engine.addEnvironment("Brush")
-Engine.addEnvironment("Collision")
-Engine.setSceneBBox(0, 1920, 0, 1080)
-Engine.setParameter(kSceneYDown, 1)
-Engine.setParameter(kRunSimulation, 1)
+Engine.evalFile("lib/fill-stage.js")  // the shapes' page, y down; `shape`: the shape clicked into
 
 var kLayouts = ["Basic grid", "Brick pattern", "Tile pattern", "Floor pattern"]
 var kEdges = ["Whole tiles inside", "Tiles over the edge"]
@@ -57,14 +52,8 @@ Engine.makeMenu("GridFill", ["Grid Fill",
   ["fRotation", 0, "Tile rotation:", [-180, 180], 0, "°"],
   ["iEdges", 1, "Edges:", kEdges]])
 
-// The first exposed geometry: the shape clicked into (null: the stage); then the tiles.
-var shape = null
-function fillShape(geometry) {
-  var box = geometry === null ? null : geometry.getValue(kGetBoundingBox)
-  shape = box !== null && box[1].x > box[0].x && box[1].y > box[0].y ? geometry : null
-}
-Engine.exposeGeometry("Shape to fill", "fillShape")
 
+// The tiles, exposed after the shape to fill (lib/fill-stage.js).
 var tiles = [], tileOn = [true, true, true, true]
 for (var t = 0; t < 4; t++) tiles.push(new ToolSymbol("Tile " + (t + 1), "svg/grid-fill-brick.svg", GridFill["vColor" + (t + 1)], "centre"))
 tiles[0].expose(function (s) { GridFill.vColor1 = s.colour })

@@ -39,12 +39,7 @@
 //   (add -o vine.gif --set iAnimate=1 for the growth as an animation)
 
 Engine.evalFile("lib/symbol.js")
-
-Engine.addEnvironment("Brush")
-Engine.addEnvironment("Collision")
-Engine.setSceneBBox(0, 1920, 0, 1080)
-Engine.setParameter(kSceneYDown, 1)
-Engine.setParameter(kRunSimulation, 1)
+Engine.evalFile("lib/fill-stage.js")  // the shapes' page, y down; `shape`: the shape clicked into
 
 function VineFill() {}
 
@@ -67,13 +62,7 @@ var kMaxBend = 14          // degrees a segment at most, while the stem meanders
 var kSprouts = 3           // a segment's late branches (tries)
 var kProbe = 2.5           // segments of room a new branch needs
 
-// The symbols: the first exposed geometry is the shape clicked into (below), then these two.
-var shape = null
-function fillShape(geometry) {
-  var box = geometry === null ? null : geometry.getValue(kGetBoundingBox)
-  shape = box !== null && box[1].x > box[0].x && box[1].y > box[0].y ? geometry : null
-}
-Engine.exposeGeometry("Shape to fill", "fillShape")
+// The symbols, exposed after the shape to fill (lib/fill-stage.js).
 var leafSymbol = new ToolSymbol("Leaf", "svg/vine-fill-leaf.svg", VineFill.vLeafColor, "base")
 var flowerSymbol = new ToolSymbol("Flower", "svg/vine-fill-flower.svg", VineFill.vFlowerColor, "centre")
 leafSymbol.expose(function (s) { VineFill.vLeafColor = s.colour })
