@@ -609,11 +609,11 @@ TEST_F(Cli, HandlesAreLeftOutOfTheOutputUnlessAsked) {
   EXPECT_EQ(read("plain.obj"), read("all.obj"));  // the handles are no polygons
 }
 
-// scriptals/studio/symmetry-brush.js with its events: the handles (the axis line, the centre and
+// scriptals/tools/symmetry-brush.js with its events: the handles (the axis line, the centre and
 // axis discs) are no longer baked into the artwork.
 TEST_F(Cli, SymmetryBrushExportsItsStrokesWithoutItsHandles) {
-  std::string scriptal = DECO_SOURCE_DIR "/scriptals/studio/symmetry-brush.js";
-  std::string events = DECO_SOURCE_DIR "/scriptals/studio/events/symmetry-brush.json";
+  std::string scriptal = DECO_SOURCE_DIR "/scriptals/tools/symmetry-brush.js";
+  std::string events = DECO_SOURCE_DIR "/scriptals/tools/events/symmetry-brush.json";
   ASSERT_EQ(deco("run '" + scriptal + "' --events '" + events + "' -q -o art.svg").exitCode, 0);
   ASSERT_EQ(deco("run '" + scriptal + "' --events '" + events + "' -q --handles -o handles.svg").exitCode, 0);
   EXPECT_FALSE(contains(read("art.svg"), "<circle"));

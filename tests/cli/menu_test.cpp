@@ -45,7 +45,7 @@ TEST_F(Menu, JsonSaysWhatTheScriptalTakes) {
   ASSERT_EQ(fill["exposedGeometry"].size(), 1u);
   EXPECT_EQ(fill["exposedGeometry"][0]["callback"], true);
 
-  nlohmann::json brush = nlohmann::json::parse(deco("menu '" + kSource + "/scriptals/studio/flower-brush.js' --json").out);
+  nlohmann::json brush = nlohmann::json::parse(deco("menu '" + kSource + "/scriptals/tools/flower-brush.js' --json").out);
   EXPECT_EQ(brush["initialObject"], true);
   EXPECT_EQ(brush["sceneBBox"], nlohmann::json({0.0, 0.0, 20.0, 15.0}));
   EXPECT_EQ(brush["sceneYDown"], false);

@@ -20,14 +20,14 @@ class NothingDrawn : public CliFolder {
 };
 
 TEST_F(NothingDrawn, AToolThatWaitsForInputAsksForEvents) {
-  CliRun r = deco("run " + scriptal("scriptals/studio/flower-brush.js") + " -o brush.svg");
+  CliRun r = deco("run " + scriptal("scriptals/tools/flower-brush.js") + " -o brush.svg");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("deco: brush.svg: nothing was drawn"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("give --events"), std::string::npos) << r.err;
   EXPECT_TRUE(empty());
   // With its events it draws.
-  r = deco("run " + scriptal("scriptals/studio/flower-brush.js") + " --events " +
-           scriptal("scriptals/studio/events/flower-brush.json") + " -o brush.svg");
+  r = deco("run " + scriptal("scriptals/tools/flower-brush.js") + " --events " +
+           scriptal("scriptals/tools/events/flower-brush.json") + " -o brush.svg");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(exists("brush.svg"));
 }

@@ -73,11 +73,11 @@ TEST_P(StudioScriptals, UndoAndRedoOfEachInteractionAreByteIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scriptals, StudioScriptals,
-    ::testing::Values(Case{"scriptals/studio/flower-brush.js", "scriptals/studio/events/flower-brush.json", nullptr, false},
+    ::testing::Values(Case{"scriptals/tools/flower-brush.js", "scriptals/tools/events/flower-brush.json", nullptr, false},
                       Case{"scriptals/studio/click-to-fill.js", "scriptals/studio/events/click-to-fill.json",
                            "scriptals/studio/shapes.svg", true},
                       Case{"scriptals/studio/grow-near-brush.js", "scriptals/studio/events/grow-near-brush.json", nullptr, false},
-                      Case{"scriptals/studio/symmetry-brush.js", "scriptals/studio/events/symmetry-brush.json", nullptr, false}),
+                      Case{"scriptals/tools/symmetry-brush.js", "scriptals/tools/events/symmetry-brush.json", nullptr, false}),
     [](const auto& info) {
       std::string name = fs::path(info.param.scriptal).stem().string();
       std::erase(name, '-');

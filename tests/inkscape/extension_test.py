@@ -164,7 +164,7 @@ class Extension(unittest.TestCase):
         return next(p.text for p in ET.parse(path).iter(INX + "param") if p.get("name") == "items").split(",")
 
     def test_a_brush_draws_along_the_selected_path(self):
-        document, group = self.generated(self.run_extension("opendeco-studio-flower-brush.inx", ["stroke"], name="brush"))
+        document, group = self.generated(self.run_extension("opendeco-tools-flower-brush.inx", ["stroke"], name="brush"))
         stroke = document.getElementById("stroke").bounding_box(document.getElementById("layer1").composed_transform())
         box = group.bounding_box(group.getparent().composed_transform())
         self.assertLess(abs(box.center.x - stroke.center.x), 0.25 * stroke.width, "along the path")

@@ -70,7 +70,7 @@ TEST_F(LibraryRootsTest, ListsScriptalsWithTheirTitles) {
 TEST_F(LibraryRootsTest, GroupsTheLibraryByFolder) {
   LibraryRoots roots({root_, root_ / "a"});
   EXPECT_EQ(libraryGroup(roots, 0, "tools/vine-fill.js"), "Tools");
-  EXPECT_EQ(libraryGroup(roots, 0, "studio/flower-brush.js"), "Tools");
+  EXPECT_EQ(libraryGroup(roots, 0, "tools/flower-brush.js"), "Tools");
   EXPECT_EQ(libraryGroup(roots, 0, "symmetry/wallpaper.js"), "Tools");
   EXPECT_EQ(libraryGroup(roots, 0, "fill/flower-fill.js"), "Fills");
   EXPECT_EQ(libraryGroup(roots, 0, "patterns/brick-fill.js"), "Patterns");

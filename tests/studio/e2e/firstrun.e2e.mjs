@@ -21,7 +21,7 @@ test('first run: models grow, tools say what to do, fills open with a shape', ()
   await settle(page);
   await screenshot('firstrun-1-tree');
 
-  await openScriptal(page, /^studio\/flower-brush\.js$/);
+  await openScriptal(page, /^tools\/flower-brush\.js$/);
   assert.match(await page.textContent('#first-run-hint'), /Drag on the canvas to paint with flower-brush\.js/);
   assert.equal(await page.isVisible('#first-run-hint'), true);
   await screenshot('firstrun-2-brush-hint');

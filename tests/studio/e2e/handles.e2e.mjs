@@ -1,4 +1,4 @@
-// End to end (issue 5): scriptals/studio/symmetry-brush.js draws its centre and axis as handles
+// End to end (issue 5): scriptals/tools/symmetry-brush.js draws its centre and axis as handles
 // (kDecoHandleFlag); the page draws them apart and picks them under the pointer; dragging the
 // centre handle moves it (the scriptal sees the handle through the Brush environment); undo
 // puts it back.
@@ -17,7 +17,7 @@ const handles = (page) => page.evaluate(() => {
 });
 
 test('a handle is picked and dragged; undo puts it back', () => withStudio('handles', async ({ page, screenshot }) => {
-  await openScriptal(page, /^studio\/symmetry-brush\.js$/);
+  await openScriptal(page, /^tools\/symmetry-brush\.js$/);
   await settle(page);
   const before = await handles(page);
   assert.ok(before.length >= 2, `the symmetry brush shows ${before.length} handle discs`);
