@@ -121,7 +121,7 @@ Tip.prototype.produce = function (engine) {
     if (FlowerBrush.iBranch) engine.addModule(new Stem(this.end, next, width))
     this.pieces++
     if (chance(FlowerBrush.iLeafDensity)) {
-      engine.addModule(new Leaf(next, headingDeg(heading) + this.side * between(40, 70), FlowerBrush.fLeafSize * between(0.7, 1.1)))
+      engine.addModule(new PlacedSymbol(leafSymbol, next, headingDeg(heading) + this.side * between(40, 70), FlowerBrush.fLeafSize * between(0.7, 1.1), true))
       this.side = -this.side
     }
     if (this.pieces - this.lastShoot >= kShootGap && chance(FlowerBrush.iBranchDensity)) {
@@ -133,11 +133,17 @@ Tip.prototype.produce = function (engine) {
   }
   // After the release the branch still catches up with where the pointer left it.
   if (info.buttondown || (info.mousepos - this.end).length() >= kStep) return kCallAgain
-  if (this.heading !== null) engine.addModule(new Flower(this.end, FlowerBrush.fFlowerSize * 1.15))
+  if (this.heading !== null) engine.addModule(flower(this.end, FlowerBrush.fFlowerSize * 1.15))
   return kDontCallAgain
 }
 
-// --- branch pieces, side shoots, leaves, flowers, fruit ---
+// --- branch pieces and side shoots; leaves, flowers and fruit are PlacedSymbols ---
+
+// A flower, turned at random (lib/brush-symbols.js: drawn once).
+function flower(p, size) {
+  var turn = between(0, 360)
+  return new PlacedSymbol(flowerSymbol, p, turn, size, false)
+}
 
 function Stem(a, b, width) {
   this.a = a
@@ -165,42 +171,12 @@ Shoot.prototype.produce = function (engine) {
     var next = p + d * kStep
     if (FlowerBrush.iBranch) engine.addModule(new Stem(p, next, this.width))
     if (i === 1 && chance(FlowerBrush.iLeafDensity))
-      engine.addModule(new Leaf(next, headingDeg(d) - this.curl * between(40, 60), FlowerBrush.fLeafSize * between(0.55, 0.8)))
+      engine.addModule(new PlacedSymbol(leafSymbol, next, headingDeg(d) - this.curl * between(40, 60), FlowerBrush.fLeafSize * between(0.55, 0.8), true))
     p = next
     d = turned(d, this.curl * between(5, 15))
   }
-  if (chance(FlowerBrush.iFruitPercent)) engine.addModule(new Fruit(p, headingDeg(d), FlowerBrush.fFruitSize * between(0.8, 1.1)))
-  else engine.addModule(new Flower(p, FlowerBrush.fFlowerSize * between(0.7, 1)))
-  return kDontCallAgain
-}
-
-function Leaf(p, degrees, size) {
-  this.p = p
-  this.degrees = degrees
-  this.size = size
-}
-Leaf.prototype.render = function (api) {
-  leafSymbol.draw(api, this.p, this.degrees, this.size, true)
-  return kDontCallAgain
-}
-
-function Flower(p, size) {
-  this.p = p
-  this.size = size
-  this.turn = between(0, 360)
-}
-Flower.prototype.render = function (api) {
-  flowerSymbol.draw(api, this.p, this.turn, this.size)
-  return kDontCallAgain
-}
-
-function Fruit(p, degrees, size) {
-  this.p = p
-  this.degrees = degrees
-  this.size = size
-}
-Fruit.prototype.render = function (api) {
-  fruitSymbol.draw(api, this.p, this.degrees, this.size, true)
+  if (chance(FlowerBrush.iFruitPercent)) engine.addModule(new PlacedSymbol(fruitSymbol, p, headingDeg(d), FlowerBrush.fFruitSize * between(0.8, 1.1), true))
+  else engine.addModule(flower(p, FlowerBrush.fFlowerSize * between(0.7, 1)))
   return kDontCallAgain
 }
 

@@ -184,19 +184,9 @@ Painter.prototype.produce = function (engine) {
   return info.buttondown ? kCallAgain : kDontCallAgain
 }
 Painter.prototype.stamp = function (engine, p, heading) {
-  var stamp = new Stamp(p, SymmetryBrush.iFollow ? heading : 0, SymmetryBrush.fSize)
+  var stamp = new PlacedSymbol(symbol, p, SymmetryBrush.iFollow ? heading : 0, SymmetryBrush.fSize, false)
   engine.addModule(stamp)
   this.symmetry.addModule(stamp)
-}
-
-function Stamp(p, degrees, size) {
-  this.p = p
-  this.degrees = degrees
-  this.size = size
-}
-Stamp.prototype.render = function (api) {
-  symbol.draw(api, this.p, this.degrees, this.size)
-  return kDontCallAgain
 }
 
 Engine.setInitialObject({

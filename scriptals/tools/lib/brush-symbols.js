@@ -106,3 +106,18 @@ BrushSymbol.prototype.draw = function (api, position, degrees, size, atBase) {
   this.parts.forEach(function (g) { g.render(api) })
   api.popMatrix()
 }
+
+// A module that draws `symbol` once where it was placed (symbol.draw's arguments): a stamp, a
+// leaf, a flower. Kept as saved render calls, so a later replacement of the symbol changes only
+// what is drawn after it.
+function PlacedSymbol(symbol, position, degrees, size, atBase) {
+  this.symbol = symbol
+  this.p = position
+  this.degrees = degrees
+  this.size = size
+  this.atBase = atBase
+}
+PlacedSymbol.prototype.render = function (api) {
+  this.symbol.draw(api, this.p, this.degrees, this.size, this.atBase)
+  return kDontCallAgain
+}
