@@ -122,7 +122,9 @@ def inx(relative, menu, about):
             if param:
                 items.append(param)
                 kinds.append(f'{set_name} {item["type"]}')
-    if menu["exposedGeometry"]:
+    if menu["exposedGeometry"] and menu["initialObject"]:
+        what = "Select a path first, and the scriptal draws a stroke along it; or a closed shape, and it fills it."
+    elif menu["exposedGeometry"]:
         what = "Select a shape first: the scriptal fills it."
     elif menu["initialObject"]:
         what = "A brush: select a path first, and the scriptal draws a stroke along it."

@@ -97,7 +97,11 @@ class OpenDeco(inkex.EffectExtension):
             args += self.sets()
             selected = [e for e in self.svg.selection.values() if isinstance(e, inkex.ShapeElement)]
             path = next((e for e in selected if not isinstance(e, Group)), None)
-            if menu["exposedGeometry"] and path is not None:
+            # A brush's exposed geometries may be its symbols (scriptals/tools): a scriptal with
+            # both is a brush along an open path and a fill of a closed shape.
+            filling = bool(menu["exposedGeometry"]) and path is not None and \
+                not (menu["initialObject"] and self.is_open_path(path))
+            if filling:
                 placement = self.fill(path, work, args)
             elif menu["initialObject"] and path is not None:
                 placement = self.brush(path, menu, work, args)
@@ -106,7 +110,13 @@ class OpenDeco(inkex.EffectExtension):
             if self.options.steps > 0 and "--events" not in args:
                 args += ["--steps", str(self.options.steps)]
             deco(args)
-            self.insert(work / "out.svg", placement, menu, path if menu["exposedGeometry"] else None)
+            self.insert(work / "out.svg", placement, menu, path if filling else None)
+
+    @staticmethod
+    def is_open_path(element):
+        """A path element none of whose subpaths is closed (a stroke to brush along)."""
+        return isinstance(element, inkex.PathElement) and \
+            not any(segment.letter in "Zz" for segment in element.path)
 
     def document_path(self, element):
         """The element's outline in document (root) coordinates."""
