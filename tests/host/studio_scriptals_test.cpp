@@ -36,11 +36,14 @@ std::vector<EventLog> interactions(const EventLog& log) {
 TEST_P(StudioScriptals, UndoAndRedoOfEachInteractionAreByteIdentical) {
   const Case& c = GetParam();
   EventLog log = readEventFile(kSource / c.events);
+  // The strokes and clicks only: the tools' menu changes between strokes (scriptals/tools) are
+  // undo points of their own, which this grouping by pointer-down does not count.
   std::erase_if(log.events, [](const InputEvent& e) {
-    return e.type == InputEvent::Type::Undo || e.type == InputEvent::Type::Redo;
+    return e.type == InputEvent::Type::Undo || e.type == InputEvent::Type::Redo || e.type == InputEvent::Type::Menu;
   });
   SessionOptions options;
   options.seed = log.seed;
+  options.files.allowReadingFolder(kSource / "scriptals");  // as the studio allows its library (the tools' svg/ and lib/)
   Session session(options);
   session.load(kSource / c.scriptal);
   if (c.shapes) session.loadShapes(kSource / c.shapes);
