@@ -36,11 +36,14 @@ std::vector<EventLog> interactions(const EventLog& log) {
 TEST_P(StudioScriptals, UndoAndRedoOfEachInteractionAreByteIdentical) {
   const Case& c = GetParam();
   EventLog log = readEventFile(kSource / c.events);
+  // The strokes and clicks only: the tools' menu changes between strokes (scriptals/tools) are
+  // undo points of their own, which this grouping by pointer-down does not count.
   std::erase_if(log.events, [](const InputEvent& e) {
-    return e.type == InputEvent::Type::Undo || e.type == InputEvent::Type::Redo;
+    return e.type == InputEvent::Type::Undo || e.type == InputEvent::Type::Redo || e.type == InputEvent::Type::Menu;
   });
   SessionOptions options;
   options.seed = log.seed;
+  options.files.allowReadingFolder(kSource / "scriptals");  // as the studio allows its library (the tools' svg/ and lib/)
   Session session(options);
   session.load(kSource / c.scriptal);
   if (c.shapes) session.loadShapes(kSource / c.shapes);
@@ -73,11 +76,11 @@ TEST_P(StudioScriptals, UndoAndRedoOfEachInteractionAreByteIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scriptals, StudioScriptals,
-    ::testing::Values(Case{"scriptals/studio/flower-brush.js", "scriptals/studio/events/flower-brush.json", nullptr, false},
+    ::testing::Values(Case{"scriptals/tools/flower-brush.js", "scriptals/tools/events/flower-brush.json", nullptr, false},
                       Case{"scriptals/studio/click-to-fill.js", "scriptals/studio/events/click-to-fill.json",
                            "scriptals/studio/shapes.svg", true},
                       Case{"scriptals/studio/grow-near-brush.js", "scriptals/studio/events/grow-near-brush.json", nullptr, false},
-                      Case{"scriptals/studio/symmetry-brush.js", "scriptals/studio/events/symmetry-brush.json", nullptr, false}),
+                      Case{"scriptals/tools/symmetry-brush.js", "scriptals/tools/events/symmetry-brush.json", nullptr, false}),
     [](const auto& info) {
       std::string name = fs::path(info.param.scriptal).stem().string();
       std::erase(name, '-');
