@@ -262,11 +262,11 @@ Trunk.prototype.render = function (api) {
   if (name === "Palm" || name === "Birch") {  // palm rings, birch marks: at fixed places along the trunk
     api.Color(kFillColor, name === "Palm" ? c[0] * 0.6 : 0.15, name === "Palm" ? c[1] * 0.6 : 0.14, name === "Palm" ? c[2] * 0.6 : 0.13)
     for (var k = 1; k < this.points.length - 1; k++) {
-      if (name === "Birch" && hash(k) > 0.45) continue
+      if (name === "Birch" && hash(k) > 0.7) continue
       var a = this.points[k - 1], b = this.points[k + 1], w = widths[k]
       var d = unit([b[0] - a[0], b[1] - a[1]]), n = [-d[1], d[0]], p = this.points[k]
-      var from = name === "Palm" ? -w : -w + 2 * w * hash(k + 0.5) * 0.6, to = name === "Palm" ? w : from + w * (0.4 + 0.5 * hash(k + 0.25))
-      var thick = (name === "Palm" ? 0.7 : 1.1) * scale
+      var from = name === "Palm" ? -w : -w + 1.2 * w * hash(k + 0.5), to = name === "Palm" ? w : Math.min(w, from + w * (0.5 + 0.9 * hash(k + 0.25)))
+      var thick = (name === "Palm" ? 0.7 : 0.8 + 1.4 * hash(k + 0.75)) * scale
       api.Polygon([new Vector2(p[0] + n[0] * from, p[1] + n[1] * from), new Vector2(p[0] + n[0] * to, p[1] + n[1] * to),
                    new Vector2(p[0] + n[0] * to + d[0] * thick, p[1] + n[1] * to + d[1] * thick),
                    new Vector2(p[0] + n[0] * from + d[0] * thick, p[1] + n[1] * from + d[1] * thick)])
