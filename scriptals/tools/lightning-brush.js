@@ -42,10 +42,6 @@ Engine.makeMenu("LightningBrush", ["Lightning Brush",
   ["iGlow", 60, "Glow:", [0, 100], "%"]])
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
-function turn(d, deg) {  // the direction d turned by deg, with rotateDeg's sign
-  var a = deg * Math.PI / 180, c = Math.cos(a), s = Math.sin(a)
-  return [d[0] * c + d[1] * s, -d[0] * s + d[1] * c]
-}
 
 // A strike's settings, fixed when its stroke starts.
 function Strike() {

@@ -154,10 +154,6 @@ function drawSymbol(api, symbol, p, deg, size, tint) {
 // --- small helpers ---
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
-function turn(d, deg) {  // the direction d turned by deg, with rotateDeg's sign
-  var a = deg * Math.PI / 180, c = Math.cos(a), s = Math.sin(a)
-  return [d[0] * c + d[1] * s, -d[0] * s + d[1] * c]
-}
 function unit(d) { var l = Math.sqrt(d[0] * d[0] + d[1] * d[1]) || 1; return [d[0] / l, d[1] / l] }
 function headingDeg(d) { return Math.atan2(d[0], d[1]) * 180 / Math.PI }
 function jitter(c, amount) {

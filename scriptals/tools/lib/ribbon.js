@@ -5,7 +5,8 @@
 // width at any zoom and could not taper. ribbon(api, points, halfWidths) draws instead one
 // polygon round the centre line `points` ([x, y] pairs): at each point the band reaches
 // halfWidths[i] to either side, across the direction of the line there. Colours are the
-// caller's (api.Color before the call).
+// caller's (api.Color before the call). turn(d, degrees) turns a direction [x, y] the way
+// Frame2.rotateDeg does (from +y towards +x), for the tools that grow such polylines.
 
 function ribbonOutline(points, halfWidths) {
   var n = points.length, left = [], right = []
@@ -22,4 +23,9 @@ function ribbonOutline(points, halfWidths) {
 function ribbon(api, points, halfWidths) {
   if (points.length < 2) return
   api.Polygon(ribbonOutline(points, halfWidths))
+}
+
+function turn(d, degrees) {
+  var a = degrees * Math.PI / 180, c = Math.cos(a), s = Math.sin(a)
+  return [d[0] * c + d[1] * s, -d[0] * s + d[1] * c]
 }
