@@ -86,6 +86,7 @@ AnimationSymbol.prototype.draw = function (api, position, degrees, size, color, 
   api.rotate(degrees)
   api.scale(s, -s)  // SVG's y down onto the scene's y up
   api.translateRel(-this.centre.x, -this.centre.y, 0)
-  g.render(api)
+  if (color === undefined) g.instantiate(api)  // one definition, many copies (SVG <symbol>, <use>)
+  else g.render(api)
   api.popMatrix()
 }
