@@ -4,7 +4,7 @@
 // Each click (or pointer-down) places a fire at the pointer: the first exposed symbol's callback
 // reads the click from the Brush (EnvironmentBrush.query(kBrushGetMouseInfo)), as the shipped
 // fire does, and the initial object's produce lights a Fire there. A Fire draws one timeline
-// frame a step (lib/animation.js: Frames; the frame before ends with kCommandNextFrame,
+// frame a step (lib/frames.js; the frame before ends with kCommandNextFrame,
 // kEmptyFrame) for "Fire duration" frames, then goes out:
 // - tongues of flame side by side, tallest in the middle, each a teardrop bent along a curve
 //   whose tip sways and whose height flickers (sums of sines of its own random phases, so the
@@ -28,7 +28,8 @@
 //           (--frames frames/fire%03d.png for every frame, -o fire.gif for the animation;
 //           --set iDuration=48 --set bEndAnimation=1 … change it)
 
-Engine.evalFile("lib/animation.js")
+Engine.evalFile("lib/frames.js")
+Engine.evalFile("lib/tool-symbol.js")
 
 function FireTool() {}
 Engine.makeMenu("FireTool", ["Fire Animation",
@@ -45,7 +46,7 @@ Engine.addEnvironment("Brush")
 Engine.setParameter(kRunSimulation, 1)
 
 var clickedAt = null  // where the last click went down (read by the Spark's callback)
-var spark = new AnimationSymbol("Spark", "fire-spark.svg", { onClick: function (p) { clickedAt = p } })
+var spark = new ToolSymbol("Spark", "fire-spark.svg", { onClick: function (p) { clickedAt = p } })
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 function mix(a, b, t) { return a + (b - a) * t }

@@ -3,7 +3,7 @@
 //
 // Each click (or pointer-down) places an emitter at the pointer: the first particle symbol's
 // callback reads the click from the Brush, and the initial object's produce starts an Emitter
-// there. Every step is one timeline frame (lib/animation.js: Frames). For its first "Particle
+// there. Every step is one timeline frame (lib/frames.js). For its first "Particle
 // generation" frames the Emitter sends out "Rate per frame" particles, each a Particle module of
 // one of the enabled symbols, by turns: it leaves at "Initial speed" (± 15 %) in a random direction
 // between "Min initial direction" and "Max initial direction" (degrees, 0 up, clockwise), falls
@@ -21,7 +21,8 @@
 //           (--frames frames/p%03d.png for every frame, -o particles.gif for the animation;
 //           --set fGravity=0.02 --set iMinDirection=-30 --set iMaxDirection=30 … a fountain)
 
-Engine.evalFile("lib/animation.js")
+Engine.evalFile("lib/frames.js")
+Engine.evalFile("lib/tool-symbol.js")
 
 function ParticleSystem() {}
 Engine.makeMenu("ParticleSystem", ["Particle System",
@@ -43,8 +44,8 @@ Engine.setParameter(kRunSimulation, 1)
 var kParticleSize = 0.36  // scene units at 100 %
 
 var clickedAt = null  // where the last click went down (read by Particle 1's callback)
-var symbols = [new AnimationSymbol("Particle 1", "particles-star.svg", { optional: true, onClick: function (p) { clickedAt = p } }),
-               new AnimationSymbol("Particle 2", "particles-bubble.svg", { optional: true })]
+var symbols = [new ToolSymbol("Particle 1", "particles-star.svg", { optional: true, onClick: function (p) { clickedAt = p } }),
+               new ToolSymbol("Particle 2", "particles-bubble.svg", { optional: true })]
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 

@@ -3,7 +3,7 @@
 //
 // Each click (or pointer-down) places a smoke source at the pointer: the Puff symbol's
 // callback reads the click from the Brush, as the shipped smoke does, and the initial object's
-// produce starts a Smoke there. A Smoke draws one timeline frame a step (lib/animation.js:
+// produce starts a Smoke there. A Smoke draws one timeline frame a step (lib/frames.js:
 // Frames) for "Smoke duration" frames: every step it lets out a puff, and every puff rises,
 // drifts sideways with a slow sway of its own, grows, turns and fades — its colour goes from
 // the smoke colour to the background colour (the colour behind the smoke, Flash's way of
@@ -21,7 +21,8 @@
 //           (--frames frames/smoke%03d.png for every frame, -o smoke.gif for the animation;
 //           --set iDuration=60 --set fSize=3 … change it)
 
-Engine.evalFile("lib/animation.js")
+Engine.evalFile("lib/frames.js")
+Engine.evalFile("lib/tool-symbol.js")
 
 function SmokeTool() {}
 Engine.makeMenu("SmokeTool", ["Smoke Animation",
@@ -39,7 +40,7 @@ Engine.setParameter(kRunSimulation, 1)
 var kLife = 26  // frames a puff lives at 100 % speed
 
 var clickedAt = null  // where the last click went down (read by the Puff's callback)
-var puff = new AnimationSymbol("Puff", "smoke-puff.svg", { onClick: function (p) { clickedAt = p } })
+var puff = new ToolSymbol("Puff", "smoke-puff.svg", { onClick: function (p) { clickedAt = p } })
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 

@@ -1,17 +1,8 @@
-// animation.js — what the animation tools share (fire.js, smoke.js, particles.js; included with
-// Engine.evalFile("lib/animation.js")): the Flash timeline their frames go to, and their
-// replaceable symbols.
+// tool-symbol.js — a replaceable symbol of the animation tools and the 3D brush (included with
+// Engine.evalFile("lib/tool-symbol.js")).
 //
-// Frames: every animation module calls Frames.draws() in the produce of each step whose render
-// pass draws one of its frames. The first such call of a step ends the frame before it
-// (RenderAPI.command(kCommandNextFrame, kEmptyFrame): the next timeline frame starts empty), so
-// a timeline frame holds one step of every animation running, a step that draws nothing makes
-// no frame, and the last frame is never an empty one. Only a renderer named "Flash" keeps
-// frames (the guard of the shipped tools; deco run and the studio are Flash-style hosts). The
-// tool's StartEach calls Frames.startEach().
-//
-// AnimationSymbol(label, file, options): an element the tool draws many copies of (a spark, a
-// puff, a particle), exposed with Engine.exposeGeometry so that the studio's Symbols → Replace…
+// ToolSymbol(label, file, options): an element the tool draws many copies of (a spark, a
+// puff, a particle, a tree), exposed with Engine.exposeGeometry so that the studio's Symbols → Replace…
 // swaps it. By default the drawing svg/FILE beside the tool (SVG units, y down); a replacement
 // is the user's drawing. options:
 //   - onClick(mousepos): the symbol is the tool's first exposed geometry, whose callback the host
@@ -23,21 +14,10 @@
 // symbol centred on `position`, its larger side `size` scene units, turned by `degrees` (the
 // Deco sign), upright in a y-up scene; with `color` (a Vector3) every copy is filled with it
 // at `alpha` whatever the drawing's own colours (fire and smoke colour their symbols from the
-// menu, frame by frame).
+// menu, frame by frame). stand(api, base, degrees, size, squash) stands it on `base` instead (the
+// middle of its bottom edge there), `size` tall, its width times `squash` (negative: mirrored).
 
-var Frames = {
-  timeline: RenderAPI.getParameter(kRenderAPIname) == "Flash",
-  step: 0,      // simulation steps begun
-  drawing: -1,  // the step whose frame is the current one (-1: none drawn yet)
-  startEach: function () { this.step++ },
-  draws: function () {
-    if (this.drawing === this.step) return
-    if (this.drawing >= 0 && this.timeline) RenderAPI.command(kCommandNextFrame, kEmptyFrame)
-    this.drawing = this.step
-  }
-}
-
-function AnimationSymbol(label, file, options) {
+function ToolSymbol(label, file, options) {
   this.label = label
   this.standard = Engine.loadGeometry("svg/" + file)
   this.enabled = true
@@ -64,15 +44,17 @@ function AnimationSymbol(label, file, options) {
 }
 
 // The drawing to draw from now on, measured: its box's centre and its larger side.
-AnimationSymbol.prototype.use = function (geometry) {
+ToolSymbol.prototype.use = function (geometry) {
   this.geometry = geometry
   var box = geometry.getValue(kGetBoundingBox)
   this.centre = (box[0] + box[1]) * 0.5
   this.extent = Math.max(box[1].x - box[0].x, box[1].y - box[0].y, 1e-9)
+  this.height = Math.max(box[1].y - box[0].y, 1e-9)
+  this.bottom = box[1].y  // SVG's y down: the largest y is the bottom edge
   this.painted = null  // the copy coloured for draw(…, color, alpha) last
 }
 
-AnimationSymbol.prototype.draw = function (api, position, degrees, size, color, alpha) {
+ToolSymbol.prototype.draw = function (api, position, degrees, size, color, alpha) {
   var g = this.geometry
   if (color !== undefined) {
     if (!this.painted) this.painted = new Geometry(this.geometry)
@@ -81,12 +63,23 @@ AnimationSymbol.prototype.draw = function (api, position, degrees, size, color, 
     g.setColor(kFillColor, color, alpha)
   }
   var s = size / this.extent
+  this.place(api, g, position, degrees, s, s, this.centre.y)
+}
+
+// The symbol standing on `base` (the middle of its bottom edge there), its height `size`
+// scene units, its width squashed by `squash` (negative: mirrored) — the 3D brush's objects.
+ToolSymbol.prototype.stand = function (api, base, degrees, size, squash) {
+  var s = size / this.height
+  this.place(api, this.geometry, base, degrees, s * squash, s, this.bottom)
+}
+
+ToolSymbol.prototype.place = function (api, g, position, degrees, sx, sy, anchorY) {
   api.pushMatrix()
   api.translate(position.x, position.y, 0)
   api.rotate(degrees)
-  api.scale(s, -s)  // SVG's y down onto the scene's y up
-  api.translateRel(-this.centre.x, -this.centre.y, 0)
-  if (color === undefined) g.instantiate(api)  // one definition, many copies (SVG <symbol>, <use>)
+  api.scale(sx, -sy)  // SVG's y down onto the scene's y up
+  api.translateRel(-this.centre.x, -anchorY, 0)
+  if (g === this.geometry) g.instantiate(api)  // one definition, many copies (SVG <symbol>, <use>)
   else g.render(api)
   api.popMatrix()
 }
