@@ -1,11 +1,14 @@
 #include "studio/thumbnails.h"
 
+#include "core/regular_file.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -39,6 +42,36 @@ std::string stampOf(const fs::path& file) {
   std::error_code ec;
   auto time = fs::last_write_time(file, ec).time_since_epoch().count();
   return std::to_string(time) + "/" + std::to_string(fs::file_size(file, ec));
+}
+
+// A pattern scriptal: one in a folder named patterns (the studio's Patterns, run by `deco fill`).
+bool isPatternScriptal(const std::string& path) {
+  fs::path folder = fs::path(path).parent_path();
+  return std::find(folder.begin(), folder.end(), fs::path("patterns")) != folder.end();
+}
+
+// The pattern a pattern scriptal's thumbnail fills with: the PNG that the `deco fill` line of its
+// leading comment names with --pattern, when that file is beside it, else the first PNG beside
+// it (by name); nullopt when there is none.
+std::optional<fs::path> patternBeside(const fs::path& scriptal) {
+  static constexpr FileKind kHead{kScriptalFile.noun, kScriptalFile.article, 64 << 10};
+  std::string problem;
+  std::istringstream in(readRegularFile(scriptal, kHead, problem, true).value_or(""));
+  std::error_code ec;
+  for (std::string line; std::getline(in, line) && line.rfind("//", 0) == 0;) {
+    size_t at = line.find("--pattern ");
+    if (at == std::string::npos) continue;
+    std::istringstream words(line.substr(at + 10));
+    std::string named;
+    words >> named;
+    fs::path beside = scriptal.parent_path() / fs::path(named).filename();
+    if (!named.empty() && fs::is_regular_file(beside, ec)) return beside;
+  }
+  std::vector<fs::path> pngs;
+  for (const auto& e : fs::directory_iterator(scriptal.parent_path(), ec))
+    if (e.path().extension() == ".png" && e.is_regular_file(ec)) pngs.push_back(e.path());
+  if (pngs.empty()) return std::nullopt;
+  return *std::min_element(pngs.begin(), pngs.end());
 }
 
 std::string readAll(const fs::path& file) {
@@ -95,7 +128,14 @@ Thumbnails::Result Thumbnails::render(const Job& job) {
   std::error_code ec;
   fs::create_directories(workDir_, ec);
   std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
-  std::vector<std::string> args = {job.file.string(), "--size", size, "--margin", "6", "--max-steps", "400",
+  // A pattern scriptal is filled as `deco fill` fills it: the thumbnail is the fill of its size.
+  if (isPatternScriptal(job.path)) {
+    std::optional<fs::path> pattern = patternBeside(job.file);
+    if (!pattern) return {"", job.path + ": no pattern image (.png) beside it to fill with"};
+    return run(job, {"fill", job.file.string(), "--pattern", pattern->string(), "--size", size, "--max-steps", "400",
+                     "--step-timeout", "2", "--max-memory", "1G", "-q"});
+  }
+  std::vector<std::string> args = {"run", job.file.string(), "--size", size, "--margin", "6", "--max-steps", "400",
                                    "--max-modules", "200000", "--step-timeout", "2", "--max-memory", "1G", "-q"};
   // A tool runs its own events file, clicking into the shapes beside it.
   fs::path events = job.file.parent_path() / "events" / (job.file.stem().string() + ".json");
@@ -117,7 +157,7 @@ Thumbnails::Result Thumbnails::run(const Job& job, std::vector<std::string> args
   std::error_code ec;
   fs::path out = workDir_ / "thumbnail.png";
   fs::remove(out, ec);
-  args.insert(args.begin(), {binary_.empty() ? "/proc/self/exe" : binary_.string(), "run"});
+  args.insert(args.begin(), binary_.empty() ? "/proc/self/exe" : binary_.string());
   args.insert(args.end(), {"-o", out.string()});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -152,7 +192,7 @@ Thumbnails::Result Thumbnails::run(const Job& job, std::vector<std::string> args
   }
   if (late) return {"", job.path + " ran longer than " + std::to_string(static_cast<int>(kTimeLimitSeconds)) + " s"};
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::is_regular_file(out, ec))
-    return {"", "deco run " + job.path + " failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"};
+    return {"", "deco " + args[1] + " " + job.path + " failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"};
   Result result{readAll(out), ""};
   fs::remove(out, ec);
   return result;

@@ -4,7 +4,10 @@
 // own with a step, module and memory budget, killed after kTimeLimitSeconds, so that a scriptal
 // that runs away costs a thumbnail and never the server. A tool runs its events file
 // (events/NAME.json beside it, clicking into the shapes.svg beside it), and a fill that fails
-// without a boundary gets its default shapes (defaultShapes). One
+// without a boundary gets its default shapes (defaultShapes). A pattern scriptal (a patterns/
+// folder) is filled as `deco fill` fills it, the thumbnail's size the fill's, with the pattern
+// image its leading comment's `deco fill … --pattern FILE` names, when that file is beside it,
+// else the first PNG beside it. One
 // render at a time, on a worker thread; kept in memory by file, modification time and size
 // (a failure too: it is not tried again until the file changes).
 #pragma once
@@ -57,7 +60,7 @@ class Thumbnails {
   };
   void work();
   Result render(const Job& job);
-  // `deco run` with `args` (the scriptal and options) into a PNG of workDir.
+  // `deco` with `args` (the command, the scriptal and options) into a PNG of workDir.
   Result run(const Job& job, std::vector<std::string> args);
 
   const LibraryRoots& roots_;

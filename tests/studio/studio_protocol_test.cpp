@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -126,6 +127,29 @@ TEST_F(StudioServerTest, ServesThumbnailsOfTheLibrary) {
   EXPECT_EQ(request("/api/thumbnail?root=1&path=sub%2Fshape.svg").status, 404) << "scriptals only";
   EXPECT_EQ(request("/api/thumbnail?root=1").status, 404);
   EXPECT_EQ(request("/api/thumbnail?root=1&path=loop.js").status, 204);
+}
+
+// A pattern scriptal (a patterns/ folder, run by `deco fill`) has a thumbnail too: the fill of a
+// thumbnail-sized area with the pattern its leading comment's `deco fill` line names — the
+// same bytes as that `deco fill` — or the first PNG beside it.
+TEST_F(StudioServerTest, ServesThumbnailsOfPatternScriptals) {
+  auto bricks = request("/api/thumbnail?root=0&path=patterns%2Fbrick-fill.js");
+  ASSERT_EQ(bricks.status, 200) << bricks.body;
+  EXPECT_EQ(bricks.contentType, "image/png");
+  fs::path expected = root_ / "bricks.png";
+  std::string fill = std::string("'") + DECO_BINARY + "' fill '" + DECO_SOURCE_DIR + "/scriptals/patterns/brick-fill.js' --pattern '" +
+                     DECO_SOURCE_DIR + "/scriptals/patterns/brick.png' --size 240x180 -q -o '" + expected.string() + "'";
+  ASSERT_EQ(std::system(fill.c_str()), 0);
+  EXPECT_EQ(bricks.body, readFile(expected)) << "as deco fill draws it";
+  fs::create_directories(root_ / "patterns");
+  fs::copy_file(fs::path(DECO_SOURCE_DIR) / "scriptals/patterns/tile.png", root_ / "patterns/tile.png");
+  write("patterns/one.js", "// one.js — one copy of the pattern in the middle.\n"
+                           "var size = RenderAPI.getParameter(kpsSize)\n"
+                           "RenderAPI.translate(size.x / 2, size.y / 2)\n"
+                           "RenderAPI.getParameter(kpsPattern).render(RenderAPI)\n");
+  auto one = request("/api/thumbnail?root=1&path=patterns%2Fone.js");
+  ASSERT_EQ(one.status, 200) << one.body;
+  EXPECT_EQ(one.body.substr(1, 3), "PNG");
 }
 
 TEST_F(StudioServerTest, RefusesPathTraversal) {
