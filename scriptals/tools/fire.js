@@ -45,8 +45,7 @@ Engine.setSceneBBox(0, 20, 0, 15)
 Engine.addEnvironment("Brush")
 Engine.setParameter(kRunSimulation, 1)
 
-var clickedAt = null  // where the last click went down (read by the Spark's callback)
-var spark = new ToolSymbol("Spark", "fire-spark.svg", { onClick: function (p) { clickedAt = p } })
+var spark = new ToolSymbol("Spark", "fire-spark.svg", { clicks: true })
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 function mix(a, b, t) { return a + (b - a) * t }
@@ -200,8 +199,4 @@ Fire.prototype.render = function (api) {
 function StartEach() { Frames.startEach() }
 
 // Each click: a fire where it went down.
-Engine.setInitialObject({
-  produce: function (engine) {
-    engine.addModule(new Fire(clickedAt !== null ? clickedAt : EnvironmentBrush.query(kBrushGetMouseInfo).mousepos))
-  }
-})
+Engine.setInitialObject({ produce: function (engine) { engine.addModule(new Fire(spark.clickedAt)) } })

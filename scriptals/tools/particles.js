@@ -43,8 +43,7 @@ Engine.setParameter(kRunSimulation, 1)
 
 var kParticleSize = 0.36  // scene units at 100 %
 
-var clickedAt = null  // where the last click went down (read by Particle 1's callback)
-var symbols = [new ToolSymbol("Particle 1", "particles-star.svg", { optional: true, onClick: function (p) { clickedAt = p } }),
+var symbols = [new ToolSymbol("Particle 1", "particles-star.svg", { optional: true, clicks: true }),
                new ToolSymbol("Particle 2", "particles-bubble.svg", { optional: true })]
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
@@ -106,8 +105,4 @@ Particle.prototype.render = function (api) {
 function StartEach() { Frames.startEach() }
 
 // Each click: an emitter where it went down.
-Engine.setInitialObject({
-  produce: function (engine) {
-    engine.addModule(new Emitter(clickedAt !== null ? clickedAt : EnvironmentBrush.query(kBrushGetMouseInfo).mousepos))
-  }
-})
+Engine.setInitialObject({ produce: function (engine) { engine.addModule(new Emitter(symbols[0].clickedAt)) } })

@@ -39,8 +39,7 @@ Engine.setParameter(kRunSimulation, 1)
 
 var kLife = 26  // frames a puff lives at 100 % speed
 
-var clickedAt = null  // where the last click went down (read by the Puff's callback)
-var puff = new ToolSymbol("Puff", "smoke-puff.svg", { onClick: function (p) { clickedAt = p } })
+var puff = new ToolSymbol("Puff", "smoke-puff.svg", { clicks: true })
 
 function between(lo, hi) { return lo + (hi - lo) * Math.random() }
 
@@ -91,8 +90,4 @@ Smoke.prototype.render = function (api) {
 function StartEach() { Frames.startEach() }
 
 // Each click: smoke rising from where it went down.
-Engine.setInitialObject({
-  produce: function (engine) {
-    engine.addModule(new Smoke(clickedAt !== null ? clickedAt : EnvironmentBrush.query(kBrushGetMouseInfo).mousepos))
-  }
-})
+Engine.setInitialObject({ produce: function (engine) { engine.addModule(new Smoke(puff.clickedAt)) } })

@@ -5,9 +5,10 @@
 // puff, a particle, a tree), exposed with Engine.exposeGeometry so that the studio's Symbols → Replace…
 // swaps it. By default the drawing svg/FILE beside the tool (SVG units, y down); a replacement
 // is the user's drawing. options:
-//   - onClick(mousepos): the symbol is the tool's first exposed geometry, whose callback the host
-//     calls at each click or pointer-down with the shape clicked into (or the path started):
-//     the callback reads the click from the Brush then, as the shipped fire and smoke tools do;
+//   - clicks: the symbol is the tool's first exposed geometry, whose callback the host calls at
+//     each click or pointer-down (with the shape clicked into, or the path started) before the
+//     initial object's produce: the callback reads the click from the Brush then, as the shipped
+//     fire and smoke tools do, into symbol.clickedAt;
 //   - optional: an enable checkbox beside the symbol (symbol.enabled; all start enabled).
 // The host's newColor: a replacement keeps its own colours, "back to the default" recolours
 // the default drawing with it. draw(api, position, degrees, size[, color, alpha]) draws the
@@ -21,11 +22,12 @@ function ToolSymbol(label, file, options) {
   this.label = label
   this.standard = Engine.loadGeometry("svg/" + file)
   this.enabled = true
+  this.clickedAt = null
   this.use(this.standard)
   var symbol = this
   var changed = function (geometry, changeType, newColor) {
     if (changeType === undefined) {  // a click or a stroke's start, not a symbol change
-      if (options && options.onClick) options.onClick(EnvironmentBrush.query(kBrushGetMouseInfo).mousepos)
+      if (options && options.clicks) symbol.clickedAt = EnvironmentBrush.query(kBrushGetMouseInfo).mousepos
       return
     }
     if (changeType === 1 && geometry) return symbol.use(geometry)
