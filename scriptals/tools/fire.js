@@ -26,7 +26,7 @@
 // the frames.
 // Headless: deco run scriptals/tools/fire.js --events scriptals/tools/events/fire.json -o fire.svg
 //           (--frames frames/fire%03d.png for every frame, -o fire.gif for the animation;
-//           --set iDuration=48 --set bEndAnimation=1 … change it)
+//           --set iDuration=48 --set iEndAnimation=1 … change it)
 
 Engine.evalFile("lib/frames.js")
 Engine.evalFile("lib/tool-symbol.js")
