@@ -1,11 +1,14 @@
 // Insert-and-query benchmark of CollisionIndex (see README.md): random short segments, each
-// queried against the stored ones and then stored, as a growing tree does; the same inputs
-// against a brute-force scan at a smaller count give the speed-up ratio.
+// queried against the stored ones and then stored, as a growing tree does, against a plain
+// uniform grid on the same segments (the baseline: scene and cell size known in advance, a
+// vector of segment numbers per cell); the same inputs against a brute-force scan at a smaller
+// count give the speed-up ratio.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -36,18 +39,25 @@ std::vector<Segment> randomWalks(int count, double size, double length, uint32_t
   return out;
 }
 
-double seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+// Wall-clock and process CPU seconds since a start.
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+};
 
 struct Run {
-  double time;
+  double time, cpu;
   int collisions;
 };
 
+Run finished(const Clock& start, int collisions) {
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start.wall).count(),
+          double(std::clock() - start.cpu) / CLOCKS_PER_SEC, collisions};
+}
+
 // owners: how many consecutive segments share an owner (and so are not tested together).
 Run runGrid(const std::vector<Segment>& segments, size_t count, size_t owners = 1) {
-  auto start = std::chrono::steady_clock::now();
+  Clock start;
   CollisionIndex index;
   int collisions = 0;
   for (size_t i = 0; i < count; ++i) {
@@ -55,11 +65,49 @@ Run runGrid(const std::vector<Segment>& segments, size_t count, size_t owners = 
     collisions += index.query(segments[i], owner);
     index.insert(segments[i], owner);
   }
-  return {seconds(start), collisions};
+  return finished(start, collisions);
+}
+
+// The baseline: a fixed grid of `cell`-sized cells over [0, size]², each cell a vector of the
+// stored segments' numbers, a pair tested once through a per-segment stamp of the last query
+// that saw it; the same predicate and epsilon as the index.
+Run runPlainGrid(const std::vector<Segment>& segments, size_t count, double size, double cell) {
+  Clock start;
+  int n = static_cast<int>(std::ceil(size / cell));
+  std::vector<std::vector<uint32_t>> cells(size_t(n) * n);
+  std::vector<uint32_t> stamp(count, UINT32_MAX);
+  Box scene;
+  auto cellOf = [&](double v) { return std::clamp(static_cast<int>(std::floor(v / cell)), 0, n - 1); };
+  int collisions = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    const Segment& s = segments[i];
+    Box box = bounds(s);
+    double eps = CollisionIndex::kRelativeEpsilon * std::max(scene.magnitude(), box.magnitude());
+    Box range = box.expanded(2 * eps);
+    int x0 = cellOf(range.min.x), x1 = cellOf(range.max.x);
+    int y0 = cellOf(range.min.y), y1 = cellOf(range.max.y);
+    bool hit = false;
+    for (int y = y0; y <= y1 && !hit; ++y)
+      for (int x = x0; x <= x1 && !hit; ++x)
+        for (uint32_t j : cells[size_t(y) * n + x]) {
+          if (stamp[j] == i) continue;
+          stamp[j] = i;
+          if (bounds(segments[j]).overlaps(range) && segmentsIntersect(s, segments[j], eps)) {
+            hit = true;
+            break;
+          }
+        }
+    collisions += hit;
+    x0 = cellOf(box.min.x), x1 = cellOf(box.max.x), y0 = cellOf(box.min.y), y1 = cellOf(box.max.y);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cells[size_t(y) * n + x].push_back(i);
+    scene.add(box);
+  }
+  return finished(start, collisions);
 }
 
 Run runBruteForce(const std::vector<Segment>& segments, size_t count) {
-  auto start = std::chrono::steady_clock::now();
+  Clock start;
   std::vector<Shape> stored;
   Box scene;
   int collisions = 0;
@@ -74,7 +122,7 @@ Run runBruteForce(const std::vector<Segment>& segments, size_t count) {
     stored.push_back(s);
     scene.add(box);
   }
-  return {seconds(start), collisions};
+  return finished(start, collisions);
 }
 
 template <class F>
@@ -83,6 +131,7 @@ Run best(int repeats, F&& f) {
   for (int i = 1; i < repeats; ++i) {
     Run next = f();
     r.time = std::min(r.time, next.time);
+    r.cpu = std::min(r.cpu, next.cpu);
   }
   return r;
 }
@@ -95,20 +144,34 @@ int main(int argc, char** argv) {
   double size = 1000, length = 4;  // a 1000 × 1000 scene, lengths uniform in [0, 4]
   auto segments = randomSegments(count, size, length, 2012);
 
+  // Rates in M insert-and-query/s, by wall-clock and by CPU time (the steadier one on a
+  // shared machine).
+  auto rates = [&](const Run& r) {
+    static char text[96];
+    std::snprintf(text, sizeof text, "%.3f s wall, %.3f s CPU: %.2f M/s wall, %.2f M/s CPU", r.time,
+                  r.cpu, count / r.time / 1e6, count / r.cpu / 1e6);
+    return text;
+  };
   Run grid = best(5, [&] { return runGrid(segments, segments.size()); });
-  std::printf("grid, %d segments: %.3f s, %.2f M insert-and-query/s, %.1f %% collide\n", count,
-              grid.time, count / grid.time / 1e6, 100.0 * grid.collisions / count);
+  std::printf("index, %d segments: %s, %.1f %% collide\n", count, rates(grid),
+              100.0 * grid.collisions / count);
+  Run plain = best(5, [&] { return runPlainGrid(segments, segments.size(), size, length); });
+  std::printf("plain grid (baseline), same segments: %s%s\n", rates(plain),
+              plain.collisions == grid.collisions ? "" : "  ANSWERS DIFFER");
+  double ratio = plain.cpu / grid.cpu;
+  std::printf("index / plain grid (CPU): %.2f×; goal ≥ 3 M/s and ≥ 0.75×: %s\n", ratio,
+              count / grid.cpu >= 3e6 && ratio >= 0.75 ? "met" : "not met");
 
   auto walks = randomWalks(count, size, length, 2012);
   Run walk = best(5, [&] { return runGrid(walks, walks.size(), 100); });
-  std::printf("grid, %d segments in walks of 100: %.3f s, %.2f M insert-and-query/s, %.1f %% collide\n",
-              count, walk.time, count / walk.time / 1e6, 100.0 * walk.collisions / count);
+  std::printf("index, %d segments in walks of 100: %s, %.1f %% collide\n", count, rates(walk),
+              100.0 * walk.collisions / count);
 
   size_t n = std::min<size_t>(small, segments.size());
   Run gridSmall = best(5, [&] { return runGrid(segments, n); });
   Run brute = best(3, [&] { return runBruteForce(segments, n); });
-  std::printf("at %zu segments: grid %.4f s, brute force %.4f s, ratio %.0f×%s\n", n,
-              gridSmall.time, brute.time, brute.time / gridSmall.time,
+  std::printf("at %zu segments: index %.4f s CPU, brute force %.4f s CPU, ratio %.0f×%s\n", n,
+              gridSmall.cpu, brute.cpu, brute.cpu / gridSmall.cpu,
               gridSmall.collisions == brute.collisions ? "" : "  ANSWERS DIFFER");
-  return gridSmall.collisions == brute.collisions ? 0 : 1;
+  return gridSmall.collisions == brute.collisions && plain.collisions == grid.collisions ? 0 : 1;
 }
