@@ -44,20 +44,36 @@ void CollisionIndex::insert(const Shape& shape, uint64_t owner, std::string_view
   }
   auto [it, fresh] = owners_.try_emplace(owner, kNone);
   uint32_t previous = it->second;
-  it->second = static_cast<uint32_t>(entries_.size());
-  add({shape, bounds(shape), owner, previous, idIndex, true});
+  it->second = static_cast<uint32_t>(items_.size());
+  add(shape, owner, previous, idIndex);
 }
 
-void CollisionIndex::add(Entry entry) {
-  magnitude_ = std::max(magnitude_, entry.box.magnitude());
-  extentSum_ += extent(entry.box);
+void CollisionIndex::add(const Shape& shape, uint64_t owner, uint32_t previousOfOwner, int id) {
+  Box box = bounds(shape);
+  Item item{box.min, box.max, owner, id, previousOfOwner, kNone, true};
+  if (auto* s = std::get_if<Segment>(&shape)) {
+    item.a = s->a;
+    item.b = s->b;
+  } else {
+    item.shape = static_cast<uint32_t>(shapes_.size());
+    shapes_.push_back(shape);
+  }
+  magnitude_ = std::max(magnitude_, box.magnitude());
+  extentSum_ += extent(box);
   ++live_;
-  bool outside = grid_.empty() || !contains(grid_, entry.box);
-  entries_.push_back(std::move(entry));
+  bool outside = grid_.empty() || !contains(grid_, box);
+  items_.push_back(item);
   if (outside || live_ > 2 * rebuiltAt_)
     rebuild();
   else
-    place(static_cast<uint32_t>(entries_.size() - 1));
+    place(static_cast<uint32_t>(items_.size() - 1));
+}
+
+void CollisionIndex::kill(Item& item) {
+  item.alive = false;
+  extentSum_ -= extent(item.box());
+  --live_;
+  ++dead_;
 }
 
 void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
@@ -67,21 +83,14 @@ void CollisionIndex::setBoundary(const Polygon& boundary, bool inside) {
 void CollisionIndex::setBoundary(const std::vector<Polygon>& rings, bool inside) {
   if (rings.empty()) throw std::invalid_argument("a boundary needs at least one ring");
   for (const Polygon& ring : rings) validate(ring);
-  for (Entry& e : entries_) {
-    if (e.alive && e.id == kBoundaryEntry) {
-      e.alive = false;
-      extentSum_ -= extent(e.box);
-      --live_;
-      ++dead_;
-    }
-  }
+  for (Item& item : items_)
+    if (item.alive && item.id == kBoundaryEntry) kill(item);
   boundary_ = Boundary{rings, inside};
   boundaryEdges_ = 0;
   for (const Polygon& ring : rings) {
     const auto& p = ring.points;
     for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-      Shape edge = Segment{p[j], p[i]};
-      add({edge, bounds(edge), 0, kNone, kBoundaryEntry, true});
+      add(Segment{p[j], p[i]}, 0, kNone, kBoundaryEntry);
     }
     boundaryEdges_ += p.size();
   }
@@ -90,13 +99,7 @@ void CollisionIndex::setBoundary(const std::vector<Polygon>& rings, bool inside)
 void CollisionIndex::removeOwner(uint64_t owner) {
   auto it = owners_.find(owner);
   if (it == owners_.end()) return;
-  for (uint32_t i = it->second; i != kNone; i = entries_[i].previousOfOwner) {
-    Entry& e = entries_[i];
-    e.alive = false;
-    extentSum_ -= extent(e.box);
-    --live_;
-    ++dead_;
-  }
+  for (uint32_t i = it->second; i != kNone; i = items_[i].previousOfOwner) kill(items_[i]);
   owners_.erase(it);
   if (dead_ > std::max<size_t>(live_, 64)) rebuild();
 }
@@ -105,28 +108,36 @@ size_t CollisionIndex::countOf(uint64_t owner) const {
   auto it = owners_.find(owner);
   size_t n = 0;
   if (it != owners_.end())
-    for (uint32_t i = it->second; i != kNone; i = entries_[i].previousOfOwner) n += entries_[i].alive;
+    for (uint32_t i = it->second; i != kNone; i = items_[i].previousOfOwner) n += items_[i].alive;
   return n;
 }
 
 void CollisionIndex::clear() { *this = CollisionIndex(); }
 
 void CollisionIndex::rebuild() {
-  // Compacting away removed entries renumbers them, so the owner chains are rebuilt then.
+  // Compacting away removed items renumbers them (and the shapes they keep), so the owner
+  // chains are rebuilt then.
   if (dead_ > 0) {
-    std::erase_if(entries_, [](const Entry& e) { return !e.alive; });
+    std::vector<Shape> shapes;
+    std::erase_if(items_, [](const Item& item) { return !item.alive; });
+    for (Item& item : items_)
+      if (item.shape != kNone) {
+        shapes.push_back(std::move(shapes_[item.shape]));
+        item.shape = static_cast<uint32_t>(shapes.size() - 1);
+      }
+    shapes_ = std::move(shapes);
     dead_ = 0;
     owners_.clear();
-    for (uint32_t i = 0; i < entries_.size(); ++i) {
-      Entry& e = entries_[i];
-      if (e.id == kBoundaryEntry) continue;
-      auto [it, fresh] = owners_.try_emplace(e.owner, kNone);
-      e.previousOfOwner = it->second;
+    for (uint32_t i = 0; i < items_.size(); ++i) {
+      Item& item = items_[i];
+      if (item.id == kBoundaryEntry) continue;
+      auto [it, fresh] = owners_.try_emplace(item.owner, kNone);
+      item.previousOfOwner = it->second;
       it->second = i;
     }
   }
   Box scene;
-  for (const Entry& e : entries_) scene.add(e.box);
+  for (const Item& item : items_) scene.add(item.box());
   cells_.clear();
   nodes_.clear();
   large_.clear();
@@ -136,46 +147,39 @@ void CollisionIndex::rebuild() {
     nx_ = ny_ = 0;
     return;
   }
-  // Grow by half the extent on each side so that a growing scene rebuilds O(log) times.
+  // Grow by a quarter of the extent on each side so that a growing scene rebuilds O(log) times
+  // (half of it made the cells, most of them empty, the largest array of the index).
   double size = extent(scene);
-  double pad = size > 0 ? size / 2 : std::max(1.0, scene.magnitude());
+  double pad = size > 0 ? size / 4 : std::max(1.0, scene.magnitude());
   grid_ = scene.expanded(pad);
-  // At most about 4 cells per shape over the scene (16 over the padded grid).
-  double maxCells = 4.0 * static_cast<double>(entries_.size()) + 64;
+  // At most about 4 cells per shape over the scene (9 over the padded grid).
+  double maxCells = 4.0 * static_cast<double>(items_.size()) + 64;
   double typical = extentSum_ / static_cast<double>(std::max<size_t>(live_, 1));
   cell_ = std::max(typical, (size > 0 ? size : extent(grid_)) / std::sqrt(maxCells));
   inverseCell_ = 1 / cell_;
   nx_ = std::max(1, static_cast<int>(std::ceil((grid_.max.x - grid_.min.x) / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((grid_.max.y - grid_.min.y) / cell_)));
   cells_.assign(size_t(nx_) * size_t(ny_), kNone);
-  nodes_.reserve(2 * entries_.size());
-  for (uint32_t i = 0; i < entries_.size(); ++i) place(i);
+  nodes_.reserve(2 * items_.size());
+  for (uint32_t i = 0; i < items_.size(); ++i) place(i);
 }
 
-Box CollisionIndex::Node::box() const {
-  if (!segment) return {a, b};
+Box CollisionIndex::Item::box() const {
+  if (shape != kNone) return {a, b};
   return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
 }
 
 void CollisionIndex::place(uint32_t index) {
-  const Entry& e = entries_[index];
-  CellRange r = cellRange(e.box);
+  CellRange r = cellRange(items_[index].box());
   if (r.count() > kLargeShapeCells) {
     large_.push_back(index);
     return;
   }
-  Node node{e.box.min, e.box.max, e.owner, e.id, index, kNone, r.x0, r.y0, false};
-  if (auto* s = std::get_if<Segment>(&e.shape)) {
-    node.a = s->a;
-    node.b = s->b;
-    node.segment = true;
-  }
   for (int y = r.y0; y <= r.y1; ++y)
     for (int x = r.x0; x <= r.x1; ++x) {
       uint32_t& head = cells_[size_t(y) * nx_ + x];
-      node.next = head;
-      head = static_cast<uint32_t>(nodes_.size());
-      nodes_.push_back(node);
+      nodes_.push_back({index, head});
+      head = static_cast<uint32_t>(nodes_.size() - 1);
     }
 }
 
@@ -189,11 +193,11 @@ bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) cons
   // The box filter is widened beyond eps so that it never rejects what the predicate accepts.
   Box box = bounds(shape).expanded(2 * eps);
   for (uint32_t i : large_) {
-    const Entry& e = entries_[i];
-    if (e.alive && match(e.owner, e.id) && e.box.overlaps(box) && intersects(shape, e.shape, eps)) {
-      const Segment* s = std::get_if<Segment>(&e.shape);
-      if (!s || !atJoint(*s, e.id)) return true;
-    }
+    const Item& item = items_[i];
+    if (item.alive && match(item.owner, item.id) && item.box().overlaps(box) &&
+        intersects(shape, shapeOf(item), eps) &&
+        (item.shape != kNone || !atJoint({item.a, item.b}, item.id)))
+      return true;
   }
   if (grid_.empty() || !grid_.overlaps(box)) return false;
   auto hitsSegment = [&](const Segment& s) {
@@ -205,16 +209,16 @@ bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) cons
   for (int y = r.y0; y <= r.y1; ++y)
     for (int x = r.x0; x <= r.x1; ++x)
       for (uint32_t n = cells_[size_t(y) * nx_ + x]; n != kNone; n = nodes_[n].next) {
-        const Node& node = nodes_[n];
-        Box nodeBox = node.box();
-        if (!nodeBox.overlaps(box) || !match(node.owner, node.id)) continue;
+        const Item& item = items_[nodes_[n].item];
+        Box itemBox = item.box();
+        if (!item.alive || !itemBox.overlaps(box) || !match(item.owner, item.id)) continue;
         // A shape listed in several cells of the range is tested in the first one only.
-        if (x != std::max(cellX(nodeBox.min.x), r.x0) || y != std::max(cellY(nodeBox.min.y), r.y0))
+        if (x != std::max(cellX(itemBox.min.x), r.x0) || y != std::max(cellY(itemBox.min.y), r.y0))
           continue;
-        const Entry& e = entries_[node.entry];
-        bool hit = node.segment ? hitsSegment({node.a, node.b}) && !atJoint({node.a, node.b}, node.id)
-                                : intersects(shape, e.shape, eps);
-        if (hit && e.alive) return true;
+        bool hit = item.shape == kNone
+                       ? hitsSegment({item.a, item.b}) && !atJoint({item.a, item.b}, item.id)
+                       : intersects(shape, shapes_[item.shape], eps);
+        if (hit) return true;
       }
   return false;
 }

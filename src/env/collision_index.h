@@ -22,19 +22,19 @@
 //
 // Index: a uniform grid over the stored shapes' bounding box with a cell size equal to the
 // mean bounding-box extent of the stored shapes (the typical segment length), capped so the
-// grid has at most about 4 cells per shape over the scene. Each shape is listed in every cell
-// its box overlaps (a linked list per cell through one node array, each node carrying the
-// segment, owner and id, so a miss never touches the entry) and is tested only in the first
-// cell of the query's range that it shares, so no per-query scratch state is needed. Shapes
-// covering more than kLargeShapeCells cells are kept in a list that every query scans. The
-// grid is rebuilt (and removed shapes compacted away) when a shape falls outside it — padding
-// the scene by half its extent on each side, so growth is amortised — when the number of
-// shapes has doubled since the last rebuild, or when removed shapes outnumber live ones (and
-// 64). Why a grid and not an R-tree: collision scenes are many short segments of similar
-// length, where a grid query reads a handful of cells with no tree descent and inserting is a
-// push per cell; the measurement on this machine (a grid ≥ 3 M insert-and-query/s,
-// Boost's R-tree about 1 M/s) chose it, and it needs no new dependency. bench/collision
-// measures it against brute force.
+// grid has at most about 4 cells per shape over the scene. Each stored shape is one item (a
+// segment's ends or another shape's box, with the owner and id, so a miss reads nothing
+// else); each cell is a linked list of 8-byte nodes naming items, and a shape listed in every
+// cell its box overlaps is tested only in the first cell of the query's range that it shares,
+// so no per-query scratch state is needed. Shapes covering more than kLargeShapeCells cells
+// are kept in a list that every query scans. The grid is rebuilt (and removed shapes
+// compacted away) when a shape falls outside it — padding the scene by a quarter of its
+// extent on each side, so growth is amortised — when the number of shapes has doubled since
+// the last rebuild, or when removed shapes outnumber live ones (and 64). Why a grid and not an
+// R-tree: collision scenes are many short segments of similar length, where a grid query reads
+// a handful of cells with no tree descent and inserting is a push per cell. bench/collision
+// measures it against a plain fixed grid and brute force; on this project's machines memory
+// first touched (page faults) costs more than the predicates, hence the small nodes.
 //
 // Shapes with a non-finite coordinate, a negative radius or no points are rejected with
 // std::invalid_argument by insert, query and setBoundary.
@@ -88,32 +88,28 @@ class CollisionIndex {
   // order; id is empty for none.
   template <class F>
   void forEach(F&& f) const {
-    for (const Entry& e : entries_)
-      if (e.alive && e.id != kBoundaryEntry) f(e.shape, e.owner, e.id >= 0 ? std::string_view(ids_[e.id]) : std::string_view());
+    for (const Item& item : items_)
+      if (item.alive && item.id != kBoundaryEntry)
+        f(shapeOf(item), item.owner, item.id >= 0 ? std::string_view(ids_[item.id]) : std::string_view());
   }
 
  private:
-  static constexpr int kBoundaryEntry = -2;  // Entry::id of the boundary's edges
+  static constexpr int kBoundaryEntry = -2;  // Item::id of the boundary's edges
   static constexpr uint32_t kNone = UINT32_MAX;
-  struct Entry {
-    Shape shape;
-    Box box;
-    uint64_t owner;
-    uint32_t previousOfOwner;  // the owner's previous entry, kNone for its first
-    int id;  // index into ids_, -1 for none, kBoundaryEntry for the boundary's edges
-    bool alive;
-  };
-  // A cell's entries form a linked list through nodes_. Each node copies what the search
-  // needs so that it touches the entry only on a hit: the owner and id, and the segment
-  // itself (segment = true) or, for other shapes, the box (a = min, b = max).
-  struct Node {
+  // A stored shape, with what the search needs to reject it without touching more memory: a
+  // segment's ends, or the box of another shape (a = min, b = max) and the shape in shapes_.
+  struct Item {
     Vector2 a, b;
     uint64_t owner;
-    int id;
-    uint32_t entry, next;
-    int x0, y0;  // the first cell of the shape's range
-    bool segment;
+    int id;  // index into ids_, -1 for none, kBoundaryEntry for the boundary's edges
+    uint32_t previousOfOwner;  // the owner's previous item, kNone for its first
+    uint32_t shape;  // index into shapes_, kNone for a segment
+    bool alive;
     Box box() const;
+  };
+  // A cell's items form a linked list through nodes_.
+  struct Node {
+    uint32_t item, next;
   };
   struct Boundary {
     std::vector<Polygon> rings;
@@ -124,7 +120,11 @@ class CollisionIndex {
     size_t count() const { return size_t(x1 - x0 + 1) * size_t(y1 - y0 + 1); }
   };
 
-  void add(Entry entry);
+  Shape shapeOf(const Item& item) const {
+    return item.shape == kNone ? Shape(Segment{item.a, item.b}) : shapes_[item.shape];
+  }
+  void add(const Shape& shape, uint64_t owner, uint32_t previousOfOwner, int id);
+  void kill(Item& item);
   void rebuild();
   void place(uint32_t index);
   // Truncation is floor once clamped at 0 (a value in (-1, 0) lands in cell 0 either way).
@@ -143,13 +143,14 @@ class CollisionIndex {
   bool search(const Shape& shape, bool joints, Match&& match) const;
   bool outsideBoundary(const Shape& shape) const;
 
-  std::vector<Entry> entries_;
-  std::unordered_map<uint64_t, uint32_t> owners_;  // owner → its last entry
+  std::vector<Item> items_;
+  std::vector<Shape> shapes_;  // the circles and polygons among the items
+  std::unordered_map<uint64_t, uint32_t> owners_;  // owner → its last item
   std::vector<std::string> ids_;
   std::optional<Boundary> boundary_;
-  size_t live_ = 0, dead_ = 0, rebuiltAt_ = 0;  // entries, the boundary's edges included
+  size_t live_ = 0, dead_ = 0, rebuiltAt_ = 0;  // items, the boundary's edges included
   size_t boundaryEdges_ = 0;
-  double extentSum_ = 0;  // of the live entries' boxes, max(width, height) each
+  double extentSum_ = 0;  // of the live items' boxes, max(width, height) each
   double magnitude_ = 0;
 
   Box grid_;  // empty until the first shape

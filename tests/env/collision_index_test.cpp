@@ -136,6 +136,77 @@ TEST(CollisionIndex, MatchesBruteForceOnNearParallelAndTouchingSets) {
   EXPECT_FALSE(index.query(seg(130.001, 10, 140, 10), uint64_t(0)));
 }
 
+// The module query (three owners left out, joints allowed) against brute force while mixed
+// shapes of many owners come and go: removals compact the stored shapes (circles and polygons
+// are renumbered) and forEach still lists exactly the live ones, in insertion order.
+TEST(CollisionIndex, MatchesBruteForceWithExclusionsJointsAndRemovals) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> pos(0, 60), small(0, 2), unit(0, 1);
+  std::uniform_int_distribution<int> kind(0, 9), ownerOf(1, 150);
+  CollisionIndex index;
+  Reference ref;
+  std::vector<Segment> grown;  // segments a new one may start from, as branches do
+  auto collides = [&](const Shape& q, const CollisionIndex::Exclusion& x) {
+    double eps = index.epsilon(q);
+    const Segment* qs = std::get_if<Segment>(&q);
+    for (const Reference::Stored& s : ref.stored) {
+      if (s.owner == x.owners[0] || s.owner == x.owners[1] || s.owner == x.owners[2]) continue;
+      if (!intersects(q, s.shape, eps)) continue;
+      const Segment* ss = std::get_if<Segment>(&s.shape);
+      if (x.joints && qs && ss && s.id.empty() && segmentsMeetAtJoint(*qs, *ss, eps)) continue;
+      return true;
+    }
+    return false;
+  };
+  int collisions = 0, joints = 0;
+  for (int i = 0; i < 4000; ++i) {
+    Shape s;
+    Vector2 c{pos(rng), pos(rng)};
+    int k = kind(rng);
+    if (k == 0) s = Circle{c, small(rng)};
+    else if (k == 1) s = Polygon{{c, c + Vector2{small(rng), 0}, c + Vector2{small(rng), small(rng)}}};
+    else if (k < 6 && !grown.empty()) {
+      Vector2 from = grown[size_t(unit(rng) * grown.size())].b;
+      s = Segment{from, from + Vector2{small(rng) - 1, small(rng) - 1}};
+    } else {
+      s = randomSegment(rng, 60, 3);
+    }
+    uint64_t owner = ownerOf(rng);
+    CollisionIndex::Exclusion x{{owner, uint64_t(ownerOf(rng)), owner}, i % 2 == 0};
+    bool expected = collides(s, x);
+    ASSERT_EQ(index.query(s, x), expected) << i;
+    collisions += expected;
+    joints += x.joints && expected != collides(s, {x.owners, false});
+    std::string id = k == 0 && i % 4 == 0 ? "rock" : k > 1 && i % 7 == 0 ? "wall" : "";
+    index.insert(s, owner, id);
+    ref.stored.push_back({s, owner, id});
+    if (auto* seg = std::get_if<Segment>(&s)) grown.push_back(*seg);
+    if (i % 500 == 499) {
+      for (int r = 0; r < 40; ++r) {
+        uint64_t gone = ownerOf(rng);
+        index.removeOwner(gone);
+        std::erase_if(ref.stored, [&](const Reference::Stored& t) { return t.owner == gone; });
+      }
+      ASSERT_EQ(index.size(), ref.stored.size()) << i;
+      size_t n = 0;
+      index.forEach([&](const Shape& shape, uint64_t owner, std::string_view id) {
+        ASSERT_LT(n, ref.stored.size());
+        const Reference::Stored& t = ref.stored[n++];
+        EXPECT_EQ(owner, t.owner);
+        EXPECT_EQ(id, t.id);
+        EXPECT_EQ(bounds(shape).min, bounds(t.shape).min);
+        EXPECT_EQ(bounds(shape).max, bounds(t.shape).max);
+        EXPECT_EQ(shape.index(), t.shape.index());
+      });
+      EXPECT_EQ(n, ref.stored.size());
+    }
+  }
+  // Both answers occur, and joints decided some of them.
+  EXPECT_GT(collisions, 300);
+  EXPECT_LT(collisions, 3800);
+  EXPECT_GT(joints, 10);
+}
+
 TEST(CollisionIndex, IgnoresItsOwnerAndRemovesOwners) {
   CollisionIndex index;
   index.insert(seg(0, 0, 10, 0), 1);
