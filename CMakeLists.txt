@@ -15,6 +15,7 @@ option(DECO_BUILD_FUZZ "Build only the libraries and the libFuzzer targets of fu
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(JSC REQUIRED IMPORTED_TARGET javascriptcoregtk-4.1)
+pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)  # a dependency of JavaScriptCore's
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -2,10 +2,10 @@
 # the linker refuses a wrong include (each tests/<layer> executable links only its layer).
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp core/resident_memory.cpp
   core/regular_file.cpp core/file_policy.cpp core/bezier.cpp core/arc.cpp core/segment.cpp core/polygon.cpp
-  core/watchdog.cpp core/constants.cpp core/install_prefix.cpp)
+  core/watchdog.cpp core/constants.cpp core/install_prefix.cpp core/sha256.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(deco_core PUBLIC Threads::Threads)
+target_link_libraries(deco_core PUBLIC Threads::Threads PRIVATE PkgConfig::GLIB)  # GLib: core/sha256.cpp
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
 add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
@@ -122,7 +122,8 @@ add_library(deco_script STATIC
   script/script_menus.cpp
   script/image_natives.cpp
   script/pattern_fill.cpp
-  script/model_natives.cpp)
+  script/model_natives.cpp
+  script/rewrite_cache.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_models deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
 # The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
 deco_embed_files(deco_script

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <regex>
 #include <stdexcept>
@@ -81,6 +82,14 @@ std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet) {
   };
 }
 
+const RewriteCache* userRewriteCache() {
+  static const std::unique_ptr<RewriteCache> cache = [] {
+    std::optional<std::filesystem::path> folder = RewriteCache::userFolder();
+    return folder ? std::make_unique<RewriteCache>(*folder) : nullptr;
+  }();
+  return cache.get();
+}
+
 ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, bool strict, Watchdog& watchdog,
                           const ScriptalAccess& access, FilePolicy files) {
   ModelOptions options;
@@ -92,6 +101,7 @@ ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, bool st
   options.files = std::move(files);
   options.environmentFolders = access.environmentFolders();
   options.strict = strict;
+  options.rewriteCache = userRewriteCache();
   return options;
 }
 

@@ -14,6 +14,7 @@
 #include "core/watchdog.h"
 #include "host/model_runner.h"
 #include "render/render_api.h"
+#include "script/rewrite_cache.h"
 #include "scriptal_access.h"
 
 namespace deco {
@@ -50,8 +51,13 @@ std::string terminalText(std::string_view text);
 // Engine.message output.
 std::function<void(LogLevel, const std::string&)> stderrLog(bool quiet);
 
+// This user's rewrite cache (script/rewrite_cache.h: RewriteCache::userFolder), opened on first
+// use; null when there is none.
+const RewriteCache* userRewriteCache();
+
 // The options of the model a subcommand runs: its --seed and --step-timeout, the watchdog and
-// its cap, the log on stderr (stderrLog), `files`, the --env-path folders and --strict.
+// its cap, the log on stderr (stderrLog), `files`, the --env-path folders, --strict and the
+// user's rewrite cache.
 ModelOptions modelOptions(uint32_t seed, double stepTimeout, bool quiet, bool strict, Watchdog& watchdog,
                           const ScriptalAccess& access, FilePolicy files);
 

@@ -1,9 +1,9 @@
 // AtomicFile: writes an output file under a temporary name in the same folder and renames it
 // into place on commit(), so a failed run never leaves a half-written file behind. The temporary
 // file is created exclusively and never through a symlink (O_CREAT | O_EXCL | O_NOFOLLOW), with a
-// name not taken yet (`<path>.tmp-<pid>-<random>`), mode 0666 less the umask: a link planted at
-// any name it might use is not written through. The rename replaces whatever is at <path> (a
-// symlink there is replaced, not followed).
+// name not taken yet (`<path>.tmp-<pid>-<random>`), mode 0666 (or the one given) less the umask:
+// a link planted at any name it might use is not written through. The rename replaces whatever
+// is at <path> (a symlink there is replaced, not followed).
 #pragma once
 
 #include <filesystem>
@@ -15,7 +15,7 @@ namespace deco {
 class AtomicFile {
  public:
   // Creates the temporary file; throws std::runtime_error naming the path if it cannot.
-  explicit AtomicFile(std::filesystem::path path);
+  explicit AtomicFile(std::filesystem::path path, unsigned mode = 0666);
   ~AtomicFile();  // removes the temporary file unless committed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

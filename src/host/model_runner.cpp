@@ -25,6 +25,7 @@ ModelRunner::ModelRunner(const ModelOptions& options, std::function<void(int com
   ro.environmentFolders = options.environmentFolders;
   ro.stage = options.stage;
   ro.strict = options.strict;
+  ro.rewriteCache = options.rewriteCache;
   runtime_ = std::make_unique<ScriptRuntime>(engine_, std::move(ro));
 }
 

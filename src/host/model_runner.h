@@ -37,6 +37,7 @@
 
 namespace deco {
 
+class RewriteCache;
 class ScriptRuntime;
 
 // What every host chooses for the model it runs (RuntimeOptions and EngineLimits are made from it).
@@ -53,6 +54,7 @@ struct ModelOptions {
   // RuntimeOptions::stage: deco run's output (--size, --margin); the studio keeps the default.
   OutputOptions stage;
   bool strict = false;  // --strict: a NaN coordinate ends the run (RuntimeOptions::strict)
+  const RewriteCache* rewriteCache = nullptr;  // RuntimeOptions::rewriteCache (not owned)
 };
 
 // How long a run() steps: `steps` when given (deco run --steps), else the scriptal's

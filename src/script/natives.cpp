@@ -226,6 +226,14 @@ DECO_NATIVE(limitReached) {
   return guarded(ctx, self, exception, [&] { return JSValueMakeBoolean(ctx, runtimeOf(self).limitReached(ctx)); });
 }
 
+// The first read of the global `acorn` (errors.js).
+DECO_NATIVE(loadAcorn) {
+  return guarded(ctx, self, exception, [&] {
+    runtimeOf(self).loadAcorn();
+    return JSValueMakeUndefined(ctx);
+  });
+}
+
 DECO_NATIVE(evalFile) {
   return guarded(ctx, self, exception, [&] {
     auto& rt = runtimeOf(self);
@@ -351,6 +359,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"log", log},
       {"limitReached", limitReached},
       {"evalFile", evalFile},
+      {"loadAcorn", loadAcorn},
       {"loadMesh", loadMesh},
       {"flush", flush},
       {"currentFrame", currentFrame},

@@ -24,6 +24,7 @@ PreludeFunctions::PreludeFunctions(JSContextRef ctx)
       startEachRender(preludeFunction(ctx, "__decoStartEachRender")),
       endEachRender(preludeFunction(ctx, "__decoEndEachRender")),
       compile(preludeFunction(ctx, "__decoCompile")),
+      useRewrite(preludeFunction(ctx, "__decoUseRewrite")),
       setVariable(preludeFunction(ctx, "__decoSetVariable")),
       produceBatch(preludeFunction(ctx, "__decoProduceBatch")),
       renderBatch(preludeFunction(ctx, "__decoRenderBatch")),

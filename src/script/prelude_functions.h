@@ -13,7 +13,8 @@ struct PreludeFunctions {
   // Throws ScriptError naming a function the prelude lacks.
   explicit PreludeFunctions(JSContextRef ctx);
 
-  js::Protected moduleName, release, formatError, startEach, startEachRender, endEachRender, compile, setVariable,
+  js::Protected moduleName, release, formatError, startEach, startEachRender, endEachRender, compile, useRewrite,
+      setVariable,
       produceBatch, renderBatch, environmentBatch, topLevelReturn, topologyBeginPass, topologyEndPass,
       topologyRemoved, topologyCleared;
 };

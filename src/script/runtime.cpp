@@ -13,6 +13,7 @@
 #include "script/jsc_private.h"
 #include "script/natives.h"
 #include "script/prelude_functions.h"
+#include "script/rewrite_cache.h"
 #include "script/script_menus.h"
 #include "script/script_module.h"
 
@@ -176,7 +177,6 @@ void ScriptRuntime::boot() {
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
 
-  evaluatePrelude(embedded::acorn, "acorn.js");
   evaluatePrelude(embedded::rewrite, "rewrite.js");
   evaluatePrelude(embedded::operators, "operators.js");
   evaluatePrelude(embedded::vector, "vector.js");
@@ -203,6 +203,11 @@ void ScriptRuntime::boot() {
   prelude_ = std::make_unique<PreludeFunctions>(ctx_);
   environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);
   menus_ = std::make_unique<ScriptMenus>(*this);
+}
+
+void ScriptRuntime::loadAcorn() {
+  if (std::exchange(acornLoaded_, true)) return;
+  evaluatePrelude(embedded::acorn, "acorn.js");
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {
@@ -248,13 +253,26 @@ JSValueRef ScriptRuntime::takeException(uint64_t token) {
 
 void ScriptRuntime::evaluate(const std::string& source, const std::string& name) {
   enter([&](JSValueRef* exception) -> JSValueRef {
-    JSValueRef compiled = call(prelude_->compile, {js::makeString(ctx_, source), js::makeString(ctx_, name)});
-    js::String code(js::toString(ctx_, compiled)), url(name);
+    js::String code(rewritten(source, name)), url(name);
     JSEvaluateScript(ctx_, code, nullptr, url, 1, exception);
     // A top-level `return` (rewritten to throw the sentinel) ends the file normally.
     if (*exception && JSValueIsStrictEqual(ctx_, *exception, prelude_->topLevelReturn.value())) *exception = nullptr;
     return nullptr;
   });
+}
+
+std::string ScriptRuntime::rewritten(const std::string& source, const std::string& name) {
+  const RewriteCache* cache = options_.rewriteCache;
+  std::optional<RewrittenFile> file = cache ? cache->find(name, source) : std::nullopt;
+  JSValueRef jsName = js::makeString(ctx_, name);
+  if (!file) {
+    JSObjectRef pair = JSValueToObject(ctx_, call(prelude_->compile, {js::makeString(ctx_, source), jsName}), nullptr);
+    file = RewrittenFile{js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, pair, 0, nullptr)),
+                         js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, pair, 1, nullptr))};
+    if (cache) cache->store(name, source, *file);
+  }
+  call(prelude_->useRewrite, {jsName, js::makeString(ctx_, file->map)});
+  return std::move(file->code);
 }
 
 void ScriptRuntime::evalFile(const std::filesystem::path& file) {

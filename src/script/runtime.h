@@ -44,6 +44,7 @@
 
 namespace deco {
 
+class RewriteCache;
 class ScriptMenus;
 struct PreludeFunctions;
 
@@ -98,6 +99,9 @@ struct RuntimeOptions {
   // nothing one scriptal does reaches another's objects; a later runtime boots faster because
   // the group has compiled the prelude before.
   JSContextGroupRef contextGroup = nullptr;
+  // Where the operator rewrite of each loaded file is looked up before acorn parses it, and kept
+  // after (script/rewrite_cache.h); not owned. None: every file is rewritten.
+  const RewriteCache* rewriteCache = nullptr;
   // The stage that RenderAPI.getParameter("BBoxScale") and kUpdatedBoundingBox measure
   // (docs/scriptal-api.md "Host semantics the shipped tools rely on"): an output image of this
   // width, height and margin (render/view.h: 0 derives a side, the longer one 800 pixels) onto
@@ -210,6 +214,10 @@ class ScriptRuntime {
   // Reads (a regular file of at most kScriptalFile's cap) and runs a file; checks nothing else
   // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
+  // Evaluates Debian's acorn, once: the prelude defines the global `acorn` as a getter that
+  // calls this (errors.js), so that a run whose files all come from the rewrite cache, and read
+  // no `acorn`, never spends the time.
+  void loadAcorn();
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
   JSValueRef takeException(uint64_t token);
@@ -231,6 +239,9 @@ class ScriptRuntime {
   void armBudget();  // a fresh budget: stepTimeLimitSeconds from now
   static bool shouldTerminate(JSContextRef ctx, void* runtime);
   void evaluatePrelude(std::string_view source, const char* name);
+  // The operator rewrite of a file, from options_.rewriteCache or by rewrite.js (then kept there);
+  // its position map is installed for the error reports.
+  std::string rewritten(const std::string& source, const std::string& name);
   JSValueRef call(const js::Protected& function, std::initializer_list<JSValueRef> args);
   [[noreturn]] void fail(JSValueRef exception);
 
@@ -242,6 +253,7 @@ class ScriptRuntime {
   js::Protected pendingException_;              // the JS exception fail() threw last
   uint64_t pendingToken_ = 0, lastToken_ = 0;
   int passDepth_ = 0;
+  bool acornLoaded_ = false;
   // Limits (limitReached): calls from C++ into JS under way, whether a step is, the budget's
   // end, and why the scriptal is being stopped and where (the formatted error), once it is.
   int entryDepth_ = 0;

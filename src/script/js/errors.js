@@ -37,12 +37,34 @@ function __decoAt(value, file, line, column) {
   return value;
 }
 
+// The operator rewrite of a file (rewrite.js) as ScriptRuntime keeps it in its rewrite cache
+// (script/rewrite_cache.h): [code, position map as JSON]. __decoUseRewrite(name, map) follows,
+// also when the rewrite came from the cache.
 function __decoCompile(source, name) {
   if (globalThis.__decoMainFile === undefined) globalThis.__decoMainFile = name;
   var result = decoRewrite(source, name);
-  __decoMaps[name] = result.map;
-  return result.code;
+  return [result.code, JSON.stringify(result.map)];
 }
+function __decoUseRewrite(name, map) {
+  if (globalThis.__decoMainFile === undefined) globalThis.__decoMainFile = name;
+  __decoMaps[name] = JSON.parse(map);
+}
+
+// Debian's acorn (the parser behind decoRewrite) is evaluated the first time the global is read:
+// a run whose files all come from the rewrite cache never spends the time. Its own code assigns
+// the global (`global.acorn = {}`), which puts a plain property in the getter's place.
+Object.defineProperty(globalThis, "acorn", {
+  configurable: true,
+  enumerable: true,
+  get: function () {
+    __native.loadAcorn();
+    var own = Object.getOwnPropertyDescriptor(globalThis, "acorn");
+    return own && "value" in own ? own.value : undefined;
+  },
+  set: function (value) {
+    Object.defineProperty(globalThis, "acorn", { value: value, writable: true, enumerable: true, configurable: true });
+  }
+});
 
 // An Error whose message is shown without "Error:" in front.
 function __decoPlainError(message) {
