@@ -24,6 +24,7 @@
 #include "core/option_range.h"
 #include "core/shortest_number.h"
 #include "fill_command.h"
+#include "run_manifest.h"
 #include "host/animation.h"
 #include "host/model_runner.h"
 #include "host/session.h"
@@ -70,6 +71,7 @@ struct RunOptions {
   std::string window;
   std::string boundary;
   std::string events;
+  std::string manifest;
   double fps = kDefaultFps;
   bool seedGiven = false, fpsGiven = false;
   double margin = 0;
@@ -161,7 +163,14 @@ class RunFrames {
     writeScene(scene, framePath(pattern_, step), {out, normals_});
     written_ = step;
   }
+  // The images written, in order (for --manifest).
+  std::vector<std::string> files() const {
+    std::vector<std::string> paths;
+    for (uint64_t k = 1; !pattern_.empty() && k <= (timeline_ > 0 ? timeline_ : written_); ++k) paths.push_back(framePath(pattern_, k));
+    return paths;
+  }
   void finish(size_t timeline, const Visit& visit, const OutputOptions& out) {
+    timeline_ = timeline;
     if (timeline == 0) return;
     if (animated_) animation_ = Animation();
     for (size_t i = 0; i < timeline; ++i)
@@ -178,6 +187,7 @@ class RunFrames {
   std::string pattern_;
   bool normals_, animated_;
   uint64_t written_ = 0;  // the step images 1…written_ exist
+  size_t timeline_ = 0;   // …unless the timeline frames 1…timeline_ replaced them
   Animation animation_;
 };
 
@@ -261,7 +271,7 @@ bool outputYUp(const RunOptions& o, std::optional<bool> declaredYDown) {
 // --events: replays an events file through a Session (src/host/session.h) and writes the final
 // scene; --boundary holds the shapes its click events click into.
 void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj, const std::string& output,
-                  Watchdog& watchdog) {
+                  Watchdog& watchdog, RunManifest* manifest) {
   if (o.steps) throw UsageError("--events cannot be combined with --steps");
   EventLog log = readEventFile(o.events, o.maxSteps);
   SessionOptions options{modelOptions(o.seedGiven ? o.seed : log.seed, o.stepTimeout, o.quiet, o.strict, watchdog, o.access,
@@ -283,11 +293,15 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   out.yUp = outputYUp(o, session.engine().sceneYDown());
   frames.finish(session.timelineSize(), [&](size_t i, const auto& write) { session.visitTimelineFrame(i, write); }, out);
   writeOutput(session.scene(), frames, output, out, obj, o.fps, false);
+  if (!manifest) return;
+  for (const std::string& file : frames.files()) manifest->addOutput(file);
+  manifest->addOutput(output);
 }
 
-// Runs the scriptal and writes its output; errors are thrown. On success it ends the process
-// with exit code 0.
-[[noreturn]] void run(const RunOptions& o) {
+// Runs the scriptal and writes its output (and --manifest: started here, finished on success,
+// or by main with the exit status of a failure); errors are thrown. On success it ends the
+// process with exit code 0.
+[[noreturn]] void run(const RunOptions& o, std::optional<RunManifest>& manifest) {
   OutputOptions out;
   if (!o.size.empty()) std::tie(out.width, out.height) = parseSize(o.size);
   out.background = parseBackground(o.background);
@@ -310,10 +324,17 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
     checkOutputSize(out, o.frames);
     requireFolder(o.frames);
   }
+  if (!o.manifest.empty()) {
+    requireFolder(o.manifest);
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.manifest, ec)) throw UsageError("--manifest " + o.manifest + ": is a folder, not a file");
+    manifest.emplace(o.manifest, RunRecord{o.scriptal, o.seed, o.sets, o.events});
+  }
   std::unique_ptr<Watchdog> watchdog = startWatchdog(o.scriptal, o.maxMemory);
 
   if (!o.events.empty()) {
-    replayEvents(o, out, obj, output, *watchdog);
+    replayEvents(o, out, obj, output, *watchdog, manifest ? &*manifest : nullptr);
+    if (manifest) manifest->finish(0);
     std::fflush(nullptr);
     std::_Exit(0);
   }
@@ -342,7 +363,7 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
 
   Scene scene;
   RunFrames frames(o.frames, obj.normals, isAnimationPath(output));
-  runner.run(scene, RunLength{o.steps, o.maxSteps, " (raise --max-steps, or give --steps)"},
+  uint64_t steps = runner.run(scene, RunLength{o.steps, o.maxSteps, " (raise --max-steps, or give --steps)"},
              [&](uint64_t step, const Scene& frame) {
                progress.update(step, runner.engine().moduleCount());
                out.yUp = outputYUp(o, runner.engine().sceneYDown());
@@ -352,6 +373,12 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   out.yUp = outputYUp(o, runner.engine().sceneYDown());
   frames.finish(runner.timelineSize(), [&](size_t i, const auto& write) { runner.visitTimelineFrame(scene, i, write); }, out);
   writeOutput(scene, frames, output, out, obj, o.fps, runner.runtime().hasInitialObject());
+  if (manifest) {
+    manifest->setSteps(steps);
+    for (const std::string& file : frames.files()) manifest->addOutput(file);
+    manifest->addOutput(output);
+    manifest->finish(0);
+  }
   // The output is committed: the process ends here rather than take apart every module, the
   // JS heap and the scene one by one (a tenth of a 100k-module run).
   std::fflush(nullptr);
@@ -457,7 +484,7 @@ __attribute__((section(".preinit_array"), used)) void (*const kBlockStopSignals)
 
 int main(int argc, char** argv) {
   CLI::App app{"OpenDeco: interactive procedural modeling with scriptals (the Deco framework)", "deco"};
-  app.set_version_flag("--version", "deco 0.1.0");
+  app.set_version_flag("--version", "deco " DECO_VERSION);
   app.require_subcommand(1);
 
   RunOptions o;
@@ -509,6 +536,9 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--strict", o.strict, kStrictHelp);
   o.access.addOptions(*runCmd);
   runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
+  runCmd->add_option("--manifest", o.manifest,
+                     "Write FILE.json at the end: the deco version, scriptal and its SHA-256, seed, --set values, "
+                     "steps, each file written (path, bytes, SHA-256) and the exit status");
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
@@ -539,10 +569,21 @@ int main(int argc, char** argv) {
     sigset_t set = stopSignals();
     sigprocmask(SIG_UNBLOCK, &set, nullptr);
   }
+  std::optional<RunManifest> manifest;
+  // A failure after the run started is recorded in the manifest too (its exit status); a
+  // manifest that cannot be written then changes nothing more.
+  auto failed = [&manifest](int code) {
+    try {
+      if (manifest) manifest->finish(code);
+    } catch (const std::exception& e) {
+      std::cerr << "deco: " << terminalText(e.what()) << "\n";
+    }
+    return code;
+  };
   try {
     o.seedGiven = runCmd->count("--seed") > 0;
     o.fpsGiven = runCmd->count("--fps") > 0;
-    if (*runCmd) run(o);
+    if (*runCmd) run(o, manifest);
     if (*fillCmd) {
       runFill(fillOptions);
       return 0;
@@ -553,15 +594,15 @@ int main(int argc, char** argv) {
     return check(checked, checkStrict);
   } catch (const ScriptError& e) {
     std::cerr << terminalText(e.what()) << "\n";
-    return kExitScriptal;
+    return failed(kExitScriptal);
   } catch (const EngineError& e) {  // reaches here through the runtime, already file:line:col
     std::cerr << terminalText(e.what()) << "\n";
-    return kExitScriptal;
+    return failed(kExitScriptal);
   } catch (const CommandStreamError& e) {  // a malformed render stream: ours, reported as the scriptal's run failing
     std::cerr << "deco: internal error: " << terminalText(e.what()) << "\n";
-    return kExitScriptal;
+    return failed(kExitScriptal);
   } catch (const std::exception& e) {  // InputError, UsageError, output I/O
     std::cerr << "deco: " << terminalText(e.what()) << "\n";
-    return kExitUsage;
+    return failed(kExitUsage);
   }
 }
