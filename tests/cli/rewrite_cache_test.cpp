@@ -52,12 +52,12 @@ class RewriteCacheRuns : public CliFolder {
 TEST_F(RewriteCacheRuns, ColdWarmAndNoCacheWriteTheSameBytes) {
   write("tree.js", kTree);
   write("branch.js", kBranch);
-  ASSERT_EQ(decoWith("DECO_NO_CACHE=1", "run tree.js --steps 6 -o none.svg").exitCode, 0);
+  ASSERT_EQ(decoWith("DECO_NO_CACHE=1", "run tree.js --steps 6 -q -o none.svg").exitCode, 0);
   EXPECT_EQ(entries(), 0u);
-  CliRun cold = decoWith(cacheHome(), "run tree.js --steps 6 -o cold.svg");
+  CliRun cold = decoWith(cacheHome(), "run tree.js --steps 6 -q -o cold.svg");
   ASSERT_EQ(cold.exitCode, 0) << cold.err;
   EXPECT_EQ(entries(), 2u) << "tree.js and branch.js";
-  CliRun warm = decoWith(cacheHome(), "run tree.js --steps 6 -o warm.svg");
+  CliRun warm = decoWith(cacheHome(), "run tree.js --steps 6 -q -o warm.svg");
   ASSERT_EQ(warm.exitCode, 0) << warm.err;
   EXPECT_FALSE(readFile(work() / "none.svg").empty());
   EXPECT_EQ(readFile(work() / "cold.svg"), readFile(work() / "none.svg"));
@@ -84,10 +84,10 @@ TEST_F(RewriteCacheRuns, AnUnusableCacheFolderChangesNothing) {
   fs::create_directories(root_ / "cache");
   write("not-a-folder", "");
   fs::rename(work() / "not-a-folder", root_ / "cache" / "opendeco");  // a file where the folder goes
-  CliRun run = decoWith(cacheHome(), "run tree.js --steps 6 -o out.svg");
+  CliRun run = decoWith(cacheHome(), "run tree.js --steps 6 -q -o out.svg");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_EQ(run.err, "");
-  ASSERT_EQ(decoWith("DECO_NO_CACHE=1", "run tree.js --steps 6 -o none.svg").exitCode, 0);
+  ASSERT_EQ(decoWith("DECO_NO_CACHE=1", "run tree.js --steps 6 -q -o none.svg").exitCode, 0);
   EXPECT_EQ(readFile(work() / "out.svg"), readFile(work() / "none.svg"));
 }
 
