@@ -134,7 +134,7 @@ TEST_F(HostileRewriteCache, AMalformedEntryIsAMissAndIsReplacedByTheNextStore) {
            withSizes("99999999999999999999 " + map),           // an absurd length
            withSizes("-1 " + map),                             // not a number
            withSizes(code + map),                              // one number
-           withSizes(std::to_string(kForged.code.size() + 1) + " " + std::to_string(kForged.map.size() - 1)),
+           withSizes(code + " " + std::to_string(kForged.map.size() + 1)),  // more than there is
        }) {
     { std::ofstream(e, std::ios::binary | std::ios::trunc) << bad; }
     fs::permissions(e, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
