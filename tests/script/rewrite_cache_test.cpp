@@ -65,11 +65,11 @@ TEST_F(RewriteCaching, ASecondRunTakesEveryFileFromTheCacheAndNeverEvaluatesAcor
   restart();
   runtime().load(path("main.js"));
   EXPECT_FALSE(acornEvaluated()) << "every file came from the cache";
+  EXPECT_EQ(entries(), 2u) << "nothing new to keep";
   EXPECT_EQ(number("v.x"), 7);
   EXPECT_EQ(number("v.y"), 10);
   EXPECT_EQ(number("sum"), 6);
   EXPECT_EQ(number("fromHelper"), 70);
-  EXPECT_EQ(entries(), 2u);
 }
 
 TEST_F(RewriteCaching, AcornIsStillThereForAScriptalThatReadsIt) {
