@@ -64,9 +64,10 @@ install(TARGETS deco-env-Density deco-model-Sun LIBRARY DESTINATION ${DECO_INSTA
 # examples/environments/CMakeLists.txt shows how).
 install(FILES include/deco/environment.h include/deco/model.h DESTINATION include/deco)
 install(FILES src/core/frame.h src/core/vector.h src/core/log_level.h src/core/module_id.h src/core/variant.h
-        src/core/menu_item.h src/core/gui_event.h src/core/shortest_number.h DESTINATION include/deco/core)
+        src/core/menu_item.h src/core/gui_event.h src/core/shortest_number.h src/core/triangle_mesh.h
+        DESTINATION include/deco/core)
 install(FILES src/render/render_api.h src/render/color.h src/render/lighting.h src/render/render_state.h
-        src/render/state_tracking_api.h
+        src/render/state_tracking_api.h src/render/stored_mesh.h
         DESTINATION include/deco/render)
 install(FILES README.md DESTINATION share/doc/opendeco)
 install(DIRECTORY docs/ DESTINATION share/doc/opendeco/docs)

@@ -102,7 +102,8 @@ class EngineSavedCalls : public EngineFixture {
 
 TEST_F(EngineSavedCalls, SavedCallsAreReplayedAcrossCompactionsAndUndo) {
   int growing = 1, fixed = 2;
-  ModuleId a = add("a", drawsLines(growing)), b = add("b", drawsLines(fixed)), c = add("c", drawsLines(fixed));
+  add("a", drawsLines(growing));
+  ModuleId b = add("b", drawsLines(fixed)), c = add("c", drawsLines(fixed));
   step();
   engine.setModuleCall(b, k::Render, false);  // b is drawn from its saved calls from now on
   engine.setModuleCall(c, k::Render, false);

@@ -185,12 +185,12 @@ TEST(GoldenTable, TableIsReadable) {
   }
 }
 
-// Every scriptal of the library (scriptals/paper/*.js, scriptals/api/*.js; not the helper files
+// Every scriptal of the library (scriptals/paper, api, 3d and tools *.js; not the helper files
 // in lib/) has a golden case.
 TEST(GoldenTable, EveryScriptalHasACase) {
   std::set<std::string> listed;
   for (const auto& c : loadCases()) listed.insert(c.scriptal);
-  for (const char* folder : {"scriptals/paper", "scriptals/api", "scriptals/3d"}) {
+  for (const char* folder : {"scriptals/paper", "scriptals/api", "scriptals/3d", "scriptals/tools"}) {
     ASSERT_TRUE(fs::is_directory(kSource / folder)) << folder;
     for (const auto& entry : fs::directory_iterator(kSource / folder)) {
       if (!entry.is_regular_file() || entry.path().extension() != ".js") continue;

@@ -38,8 +38,11 @@ function pixels(page) {
 
 const differing = (a, b) => a.sample.filter((v, i) => Math.abs(v - b.sample[i]) > 8).length;
 
+// The download whose file name ends like `name`: an OBJ export also downloads its .mtl, and the
+// two may arrive in either order.
 async function download(page, selector, artifacts, name) {
-  const [file] = await Promise.all([page.waitForEvent('download', { timeout: 30_000 }), page.click(selector)]);
+  const predicate = (d) => path.extname(d.suggestedFilename()) === path.extname(name);
+  const [file] = await Promise.all([page.waitForEvent('download', { predicate, timeout: 30_000 }), page.click(selector)]);
   const target = path.join(artifacts, name);
   await file.saveAs(target);
   return { name: file.suggestedFilename(), bytes: fs.readFileSync(target), target };
