@@ -13,18 +13,13 @@
 #include <vector>
 
 #include "../support/deco_cli.h"
+#include "../support/occurrences.h"
 #include "../support/test_folder.h"
 
 namespace deco::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-size_t count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
-}
 
 // A stroke through `points` (scene units), as events.
 std::string stroke(const std::vector<std::pair<double, double>>& points) {
@@ -66,14 +61,14 @@ class BrushTools : public ::testing::Test {
 // instance, drawn once per element of the symmetry the menu chose (a grid's rows are nested in
 // the instance, its columns are the uses). The paths drawn: uses × the instance's paths.
 const std::string kSymmetryStroke = stroke({{0.5, -1}, {1.5, -1.5}, {2.5, -2}, {3.5, -2.5}});
-size_t drawnPaths(const std::string& svg) { return count(svg, "<use ") * count(svg, "<path "); }
+size_t drawnPaths(const std::string& svg) { return occurrences(svg, "<use ") * occurrences(svg, "<path "); }
 
 TEST_F(BrushTools, TheSymmetryMenuSetsTheCopies) {
   std::string three = run("symmetry-brush.js", kSymmetryStroke, "--set iCopies=3");
-  EXPECT_EQ(count(three, "<use "), 3u);
-  EXPECT_EQ(count(run("symmetry-brush.js", kSymmetryStroke, "--set iCopies=7"), "<use "), 7u);
-  EXPECT_EQ(count(run("symmetry-brush.js", kSymmetryStroke, "--set iType=Reflect\\ across\\ line"), "<use "), 2u);
-  EXPECT_EQ(count(run("symmetry-brush.js", kSymmetryStroke, "--set iType=Reflect\\ across\\ point"), "<use "), 2u);
+  EXPECT_EQ(occurrences(three, "<use "), 3u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", kSymmetryStroke, "--set iCopies=7"), "<use "), 7u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", kSymmetryStroke, "--set iType=Reflect\\ across\\ line"), "<use "), 2u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", kSymmetryStroke, "--set iType=Reflect\\ across\\ point"), "<use "), 2u);
   std::string grid = run("symmetry-brush.js", kSymmetryStroke, "--set iType=Grid\\ translation --set iCopies=3");
   ASSERT_GT(drawnPaths(three), 0u);
   EXPECT_EQ(drawnPaths(grid), 3 * drawnPaths(three));  // 3 × 3 copies
@@ -83,13 +78,13 @@ TEST_F(BrushTools, TheSymmetryMenuSetsTheCopies) {
 // (heading -60°, 2.1 from the centre): turned to -45° it makes 8 copies; undone, 6 again.
 TEST_F(BrushTools, DraggingTheCopiesHandleSetsTheCopies) {
   const std::string drag = stroke({{-1.8187, 1.05}, {-1.7, 1.2}, {-1.6, 1.35}, {-1.4849, 1.4849}});
-  EXPECT_EQ(count(run("symmetry-brush.js", drag + ", " + kSymmetryStroke), "<use "), 8u);
-  EXPECT_EQ(count(run("symmetry-brush.js", drag + R"(, {"type": "undo"}, )" + kSymmetryStroke), "<use "), 6u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", drag + ", " + kSymmetryStroke), "<use "), 8u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", drag + R"(, {"type": "undo"}, )" + kSymmetryStroke), "<use "), 6u);
 }
 
 TEST_F(BrushTools, AReplacedSymmetrySymbolIsStamped) {
-  EXPECT_EQ(count(run("symmetry-brush.js", kSymmetryStroke), "#00ff00"), 0u);
-  EXPECT_GT(count(run("symmetry-brush.js", greenSquare(0) + ", " + kSymmetryStroke), "#00ff00"), 0u);
+  EXPECT_EQ(occurrences(run("symmetry-brush.js", kSymmetryStroke), "#00ff00"), 0u);
+  EXPECT_GT(occurrences(run("symmetry-brush.js", greenSquare(0) + ", " + kSymmetryStroke), "#00ff00"), 0u);
 }
 
 // ---- flower brush ----
@@ -98,21 +93,21 @@ const std::string kBranch = stroke({{2, 7}, {4, 7.5}, {6, 7}, {8, 7.5}, {10, 7},
 
 TEST_F(BrushTools, LeafDensityAndTheBranchCheckboxChangeTheFlowerBrush) {
   const std::string colours = "--set vLeafColor=0,1,0 --set vBranchColor=1,0,1 ";
-  EXPECT_EQ(count(run("flower-brush.js", kBranch, colours + "--set iLeafDensity=0"), "#00ff00"), 0u);
-  size_t leaves = count(run("flower-brush.js", kBranch, colours + "--set iLeafDensity=100"), "#00ff00");
+  EXPECT_EQ(occurrences(run("flower-brush.js", kBranch, colours + "--set iLeafDensity=0"), "#00ff00"), 0u);
+  size_t leaves = occurrences(run("flower-brush.js", kBranch, colours + "--set iLeafDensity=100"), "#00ff00");
   EXPECT_GE(leaves, 30u);  // a leaf at each of the ~33 pieces, more on the shoots
-  EXPECT_GT(count(run("flower-brush.js", kBranch, colours), "#ff00ff"), 0u);
-  EXPECT_EQ(count(run("flower-brush.js", kBranch, colours + "--set iBranch=0"), "#ff00ff"), 0u);
+  EXPECT_GT(occurrences(run("flower-brush.js", kBranch, colours), "#ff00ff"), 0u);
+  EXPECT_EQ(occurrences(run("flower-brush.js", kBranch, colours + "--set iBranch=0"), "#ff00ff"), 0u);
 }
 
 // Symbol 1 is the leaf: replaced, the user's square is drawn where the tinted leaves were.
 TEST_F(BrushTools, AReplacedLeafIsDrawnInsteadOfTheDefault) {
   std::string plain = run("flower-brush.js", kBranch, "--set vLeafColor=0,0,1 --set iLeafDensity=100");
   std::string replaced = run("flower-brush.js", greenSquare(1) + ", " + kBranch, "--set vLeafColor=0,0,1 --set iLeafDensity=100");
-  EXPECT_GT(count(plain, "#0000ff"), 0u);
-  EXPECT_EQ(count(plain, "#00ff00"), 0u);
-  EXPECT_EQ(count(replaced, "#0000ff"), 0u);
-  EXPECT_GT(count(replaced, "#00ff00"), 0u);
+  EXPECT_GT(occurrences(plain, "#0000ff"), 0u);
+  EXPECT_EQ(occurrences(plain, "#00ff00"), 0u);
+  EXPECT_EQ(occurrences(replaced, "#0000ff"), 0u);
+  EXPECT_GT(occurrences(replaced, "#00ff00"), 0u);
 }
 
 TEST_F(BrushTools, EachFlowerTypeHasItsOwnDrawings) {
@@ -130,8 +125,8 @@ const std::string kStraight = stroke({{2, 7}, {4.5, 7}, {7, 7}, {9.5, 7}, {12, 7
 
 // One module (an SVG group) per repeat: the pattern size is the length of one.
 TEST_F(BrushTools, PatternSizeIsTheLengthOfARepeat) {
-  EXPECT_EQ(count(run("decorated-brush.js", kStraight, "--set fSize=1"), "<g id=\"module-"), 10u);
-  EXPECT_EQ(count(run("decorated-brush.js", kStraight, "--set fSize=2"), "<g id=\"module-"), 5u);
+  EXPECT_EQ(occurrences(run("decorated-brush.js", kStraight, "--set fSize=1"), "<g id=\"module-"), 10u);
+  EXPECT_EQ(occurrences(run("decorated-brush.js", kStraight, "--set fSize=2"), "<g id=\"module-"), 5u);
 }
 
 // Every decoration is bent along the stroke within its width: the scene (0…20 × 0…15) is drawn at
@@ -168,20 +163,20 @@ std::string drag(double height) { return stroke({{20, 2}, {20, 2 + height / 2}, 
 // A module per floor, then the roof: 16 floors fit in 10 units, 33 in 20.
 TEST_F(BrushTools, TheDragHeightIsTheBuildingsHeight) {
   const std::string office = "--set iType=Office\\ block --set fSize=4";
-  EXPECT_EQ(count(run("building-brush.js", drag(10), office), "<g id=\"module-"), 16u + 1);
-  EXPECT_EQ(count(run("building-brush.js", drag(20), office), "<g id=\"module-"), 33u + 1);
+  EXPECT_EQ(occurrences(run("building-brush.js", drag(10), office), "<g id=\"module-"), 16u + 1);
+  EXPECT_EQ(occurrences(run("building-brush.js", drag(20), office), "<g id=\"module-"), 33u + 1);
 }
 
 // Every window lit (#ffdb73): a row of `iColumns` on each floor, less the entrance.
 TEST_F(BrushTools, WindowsAcrossSetsTheWindowGrid) {
   const std::string office = "--set iType=Office\\ block --set fSize=4 --set iLights=100 ";
-  EXPECT_EQ(count(run("building-brush.js", drag(10), office + "--set iColumns=3"), "fill=\"#ffdb73\""), 3u * 16 - 1);
-  EXPECT_EQ(count(run("building-brush.js", drag(10), office + "--set iColumns=6"), "fill=\"#ffdb73\""), 6u * 16 - 1);
+  EXPECT_EQ(occurrences(run("building-brush.js", drag(10), office + "--set iColumns=3"), "fill=\"#ffdb73\""), 3u * 16 - 1);
+  EXPECT_EQ(occurrences(run("building-brush.js", drag(10), office + "--set iColumns=6"), "fill=\"#ffdb73\""), 6u * 16 - 1);
 }
 
 TEST_F(BrushTools, AReplacedWindowIsInEveryFrame) {
   std::string svg = run("building-brush.js", greenSquare(0) + ", " + drag(10), "--set iType=Office\\ block --set fSize=4 --set iColumns=3");
-  EXPECT_EQ(count(svg, "fill=\"#00ff00\""), 3u * 16 - 1);
+  EXPECT_EQ(occurrences(svg, "fill=\"#00ff00\""), 3u * 16 - 1);
 }
 
 }  // namespace

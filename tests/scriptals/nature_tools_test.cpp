@@ -19,18 +19,13 @@
 
 #include "../support/deco_cli.h"
 #include "../support/read_file.h"
+#include "../support/occurrences.h"
 #include "../support/test_folder.h"
 
 namespace deco::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-size_t count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
-}
 
 // The height (in SVG units) of everything the paths of an SVG reach.
 double pathHeight(const std::string& svg) {
@@ -83,8 +78,8 @@ class NatureTools : public ::testing::Test {
 // after a while: more steps draw nothing more.
 TEST_F(NatureTools, TheTreeGrowsOnAfterTheStrokeUntilItIsFinished) {
   std::string trunk = tree("", 1), grown = tree("", 150), later = tree("", 250);
-  EXPECT_GT(count(trunk, "<path"), 0u);
-  EXPECT_GT(count(grown, "<path"), 10 * count(trunk, "<path"));
+  EXPECT_GT(occurrences(trunk, "<path"), 0u);
+  EXPECT_GT(occurrences(grown, "<path"), 10 * occurrences(trunk, "<path"));
   EXPECT_EQ(grown, later);
 }
 
@@ -93,7 +88,7 @@ TEST_F(NatureTools, EachTreeTypeGrowsATreeOfItsOwn) {
   std::set<std::string> trees;
   for (const char* type : {"Maple", "Oak", "Pine", "Palm", "Willow", "Birch", "Poplar", "Cherry"}) {
     std::string svg = tree(std::string("--set iTreeType=") + type);
-    EXPECT_GT(count(svg, "<g id=\"module-"), 100u) << type;
+    EXPECT_GT(occurrences(svg, "<g id=\"module-"), 100u) << type;
     trees.insert(svg);
   }
   EXPECT_EQ(trees.size(), 8u);
@@ -104,9 +99,9 @@ TEST_F(NatureTools, EachTreeTypeGrowsATreeOfItsOwn) {
 TEST_F(NatureTools, TheMenusColoursReplaceTheTypesWhenAsked) {
   std::string colours = "--set iTreeType=Cherry --set vBranchColor=1,0,0 --set vFlowerColor=0,0,1";
   std::string own = tree(colours), menu = tree(colours + " --set iTypeColours=0");
-  EXPECT_EQ(count(own, "#ff0000"), 0u);
-  EXPECT_GT(count(menu, "fill=\"#ff0000\""), 10u);
-  EXPECT_GT(count(menu, "#0000"), 10u);  // blue blossoms, shaded: #0000xx
+  EXPECT_EQ(occurrences(own, "#ff0000"), 0u);
+  EXPECT_GT(occurrences(menu, "fill=\"#ff0000\""), 10u);
+  EXPECT_GT(occurrences(menu, "#0000"), 10u);  // blue blossoms, shaded: #0000xx
 }
 
 // A replaced leaf (the studio's Symbols → Replace…) is drawn in its own colours on every leaf;
@@ -115,8 +110,8 @@ TEST_F(NatureTools, AReplacedLeafIsDrawnAndTheDefaultComesBack) {
   std::string leaf = R"({"type": "symbol", "index": 0, "svg": "<svg xmlns='http://www.w3.org/2000/svg'><rect width='10' height='20' fill='#123456'/></svg>"}, )";
   std::string replaced = tree("", 150, leaf);
   std::string back = tree("", 150, leaf + R"({"type": "symbol", "index": 0}, )");
-  EXPECT_GT(count(replaced, "#123456"), 50u);
-  EXPECT_EQ(count(back, "#123456"), 0u);
+  EXPECT_GT(occurrences(replaced, "#123456"), 50u);
+  EXPECT_EQ(occurrences(back, "#123456"), 0u);
   EXPECT_EQ(back, tree(""));
 }
 
@@ -133,9 +128,9 @@ TEST_F(NatureTools, TheFlameSizeSetsTheFlamesHeight) {
 // The flame and core colours are the menu's, in transparent layers.
 TEST_F(NatureTools, TheFlameIsTransparentLayersOfItsTwoColours) {
   std::string svg = stroke("flame-brush.js", "--set vFlameColor=0,0,1 --set vCoreColor=0,1,0", 100, 100, 400, 120, 3);
-  EXPECT_GT(count(svg, "fill=\"#0000ff\""), 10u);
-  EXPECT_GT(count(svg, "fill=\"#00ff00\""), 10u);
-  EXPECT_EQ(count(svg, "<path"), count(svg, "fill-opacity="));
+  EXPECT_GT(occurrences(svg, "fill=\"#0000ff\""), 10u);
+  EXPECT_GT(occurrences(svg, "fill=\"#00ff00\""), 10u);
+  EXPECT_EQ(occurrences(svg, "<path"), occurrences(svg, "fill-opacity="));
 }
 
 // The glow is kGlowLayers (6) bands under each bolt's beam and core: the same strike (the glow
@@ -143,14 +138,14 @@ TEST_F(NatureTools, TheFlameIsTransparentLayersOfItsTwoColours) {
 TEST_F(NatureTools, TheLightningsGlowIsLayersUnderTheBeam) {
   std::string bare = stroke("lightning-brush.js", "--set iGlow=0", 200, 390, 260, 60, 40);
   std::string glowing = stroke("lightning-brush.js", "--set iGlow=60", 200, 390, 260, 60, 40);
-  ASSERT_GT(count(bare, "<path"), 0u);
-  EXPECT_EQ(count(glowing, "<path"), 4 * count(bare, "<path"));
+  ASSERT_GT(occurrences(bare, "<path"), 0u);
+  EXPECT_EQ(occurrences(glowing, "<path"), 4 * occurrences(bare, "<path"));
 }
 
 // More complexity, more forks (each fork is a module of its own).
 TEST_F(NatureTools, ComplexityAddsForks) {
-  size_t simple = count(stroke("lightning-brush.js", "--set iComplexity=0", 200, 390, 260, 60, 40), "<g id=\"module-");
-  size_t complex = count(stroke("lightning-brush.js", "--set iComplexity=100", 200, 390, 260, 60, 40), "<g id=\"module-");
+  size_t simple = occurrences(stroke("lightning-brush.js", "--set iComplexity=0", 200, 390, 260, 60, 40), "<g id=\"module-");
+  size_t complex = occurrences(stroke("lightning-brush.js", "--set iComplexity=100", 200, 390, 260, 60, 40), "<g id=\"module-");
   EXPECT_GT(complex, 3 * simple);
 }
 
@@ -174,8 +169,8 @@ TEST_F(NatureTools, TheLightningAnimationMakesATimelineFrameForEachStepThatGrows
   ASSERT_GT(animated.size(), 8u);
   EXPECT_LT(animated.size(), perStep.size());
   for (size_t i = 1; i < animated.size(); ++i) {
-    EXPECT_GT(count(animated[i - 1], "<path"), 0u) << "frame " << i;
-    EXPECT_GE(count(animated[i], "<path"), count(animated[i - 1], "<path")) << "frame " << i + 1;
+    EXPECT_GT(occurrences(animated[i - 1], "<path"), 0u) << "frame " << i;
+    EXPECT_GE(occurrences(animated[i], "<path"), occurrences(animated[i - 1], "<path")) << "frame " << i + 1;
   }
 }
 

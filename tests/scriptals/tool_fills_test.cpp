@@ -20,6 +20,7 @@
 #include "host/event_file.h"
 #include "host/session.h"
 #include "../support/deco_cli.h"
+#include "../support/occurrences.h"
 #include "../support/read_file.h"
 #include "../support/test_folder.h"
 
@@ -64,12 +65,6 @@ class ToolFills : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
-  static size_t count(const std::string& svg, const std::string& what) {
-    size_t n = 0;
-    for (size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
-    return n;
-  }
-
   fs::path dir_;
 };
 
@@ -143,11 +138,11 @@ TEST_F(ToolFills, AReplacedLeafIsDrawnAndTheDefaultComesBackRecoloured) {
   std::string back = run("scriptals/tools/vine-fill.js",
                          args + file("back.json", R"({"deco-events": 1, "events": [{"type": "symbol", "index": 1, "svg": ")" + square +
                                                       R"("}, {"type": "symbol", "index": 1, "color": [0, 0, 1]}, )" + click + "]}"));
-  EXPECT_EQ(count(plain, "#123456"), 0u);
-  EXPECT_GT(count(replaced, "#123456"), 0u) << "the replacement is not drawn";
-  EXPECT_EQ(count(back, "#123456"), 0u);
-  EXPECT_GT(count(back, "fill=\"#0000ff\""), 0u) << "the default leaf is not recoloured";
-  EXPECT_GT(count(plain, "<use"), 100u);
+  EXPECT_EQ(occurrences(plain, "#123456"), 0u);
+  EXPECT_GT(occurrences(replaced, "#123456"), 0u) << "the replacement is not drawn";
+  EXPECT_EQ(occurrences(back, "#123456"), 0u);
+  EXPECT_GT(occurrences(back, "fill=\"#0000ff\""), 0u) << "the default leaf is not recoloured";
+  EXPECT_GT(occurrences(plain, "<use"), 100u);
 }
 
 // The grid fill's tiles, one <use> of a 48 × 22 brick each, drawn 1:1 (the page as the window):
@@ -186,9 +181,9 @@ TEST_F(ToolFills, SprayingOverAStrokeAgainFillsGapsWithoutPilingUp) {
   };
   std::string once = file("once.json", R"({"deco-events": 1, "events": [)" + stroke(0) + "]}");
   std::string twice = file("twice.json", R"({"deco-events": 1, "events": [)" + stroke(0) + ", " + stroke(1000) + "]}");
-  size_t one = count(run("scriptals/tools/spray-brush.js", "--events " + once), "<use");
-  size_t two = count(run("scriptals/tools/spray-brush.js", "--events " + twice), "<use");
-  size_t dense = count(run("scriptals/tools/spray-brush.js", "--events " + once + " --set iDensity=200"), "<use");
+  size_t one = occurrences(run("scriptals/tools/spray-brush.js", "--events " + once), "<use");
+  size_t two = occurrences(run("scriptals/tools/spray-brush.js", "--events " + twice), "<use");
+  size_t dense = occurrences(run("scriptals/tools/spray-brush.js", "--events " + once + " --set iDensity=200"), "<use");
   ASSERT_GT(one, 60u);
   EXPECT_GT(two, one);
   EXPECT_LT(two, one * 3 / 2) << "the grid lets symbols pile up";
@@ -209,8 +204,8 @@ TEST_F(ToolFills, TheSymmetryToolsHaveMenus) {
   ASSERT_EQ(tool.exitCode, 0) << tool.err;
   EXPECT_NE(tool.out.find("\"name\": \"iOrder\""), std::string::npos) << tool.out;
   EXPECT_NE(tool.out.find("\"Reflection\""), std::string::npos);
-  size_t rotation = count(run("scriptals/symmetry/symmetry-tool.js", "--set iOrder=6"), "<use");
-  size_t reflection = count(run("scriptals/symmetry/symmetry-tool.js", "--set iOrder=6 --set iType=Reflection"), "<use");
+  size_t rotation = occurrences(run("scriptals/symmetry/symmetry-tool.js", "--set iOrder=6"), "<use");
+  size_t reflection = occurrences(run("scriptals/symmetry/symmetry-tool.js", "--set iOrder=6 --set iType=Reflection"), "<use");
   ASSERT_GT(rotation, 0u);
   EXPECT_EQ(reflection, 2 * rotation);
 }
