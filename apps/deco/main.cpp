@@ -458,8 +458,17 @@ int menu(const LoadOptions& o, bool asJson) {
                 << terminalText(item["label"].get<std::string>() + " (" + item["type"].get<std::string>() + range + ")") << "\n";
     }
   }
-  if (!shapes.empty()) std::cout << "takes a shape to fill: --boundary SHAPE.svg\n";
-  if (tool) std::cout << "an interactive tool: strokes and clicks come from --events FILE.json\n";
+  // A tool (an initial object) exposes its symbols: the first also gets the shape a click lands
+  // in. Without an initial object, the first exposed geometry is the shape to fill.
+  if (!shapes.empty() && !tool) std::cout << "takes a shape to fill: --boundary SHAPE.svg\n";
+  if (tool) {
+    std::cout << "an interactive tool: strokes and clicks come from --events FILE.json\n";
+    std::string labels;
+    for (const nlohmann::json& e : shapes) labels += (labels.empty() ? "" : ", ") + e["label"].get<std::string>();
+    if (!labels.empty())
+      std::cout << terminalText("exposed geometry: " + labels) << " (a \"symbol\" event replaces one; clicks into the shapes of "
+                << "--boundary SHAPE.svg reach the first)\n";
+  }
   return 0;
 }
 

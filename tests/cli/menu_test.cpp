@@ -51,6 +51,19 @@ TEST_F(Menu, JsonSaysWhatTheScriptalTakes) {
   EXPECT_EQ(brush["sceneYDown"], false);
 }
 
+// A brush exposes its symbols (and sets an initial object): it is not a fill, so the text does
+// not ask for a shape to fill.
+TEST_F(Menu, SaysWhetherTheExposedGeometryIsAShapeToFillOrAToolsSymbols) {
+  CliRun fill = deco("menu '" + kSource + "/scriptals/fill/flower-fill.js'");
+  ASSERT_EQ(fill.exitCode, 0) << fill.err;
+  EXPECT_NE(fill.out.find("takes a shape to fill: --boundary SHAPE.svg"), std::string::npos) << fill.out;
+  CliRun tree = deco("menu '" + kSource + "/scriptals/tools/tree-brush.js'");
+  ASSERT_EQ(tree.exitCode, 0) << tree.err;
+  EXPECT_EQ(tree.out.find("takes a shape to fill"), std::string::npos) << tree.out;
+  EXPECT_NE(tree.out.find("an interactive tool: strokes and clicks come from --events FILE.json"), std::string::npos) << tree.out;
+  EXPECT_NE(tree.out.find("exposed geometry: Leaf, Flower / fruit ("), std::string::npos) << tree.out;
+}
+
 TEST_F(Menu, AScriptalThatFailsToLoadIsItsError) {
   write("broken.js", "Engine.makeMenu(this, ['T', ['fx', 1, 'X', [0, 2]]])\nundefinedThing()\n");
   CliRun r = deco("menu broken.js --json");
