@@ -461,7 +461,10 @@ Session::InputNeed Session::inputNeed() const {
   std::vector<ExposedGeometryEntry> entries = exposedGeometry(m.runtime());
   bool initial = m.runtime().hasInitialObject();
   bool callback = !entries.empty() && entries.front().isCallback;
-  if (m.brush()) return InputNeed::Stroke;
+  // A tool with a Brush takes strokes, unless its first exposed geometry is a shape to click
+  // into (a callback with neither default art nor a checkbox: Vine Fill, Grid Fill).
+  bool shapeFirst = callback && !entries.front().symbol && !entries.front().optional;
+  if (m.brush() && !(initial && shapeFirst)) return InputNeed::Stroke;
   if (callback) return initial ? InputNeed::Click : InputNeed::Boundary;
   return initial ? InputNeed::Stroke : InputNeed::None;
 }

@@ -170,7 +170,8 @@ class Session {
   // What the loaded model waits for before it draws on its own (a host's first-run hint):
   // nothing (it grows by itself), strokes (a Brush or an initial object: a brush tool), a click
   // into a shape (the first exposed geometry is a callback and an initial object starts the
-  // fill, as click-to-fill.js), or a boundary (a callback without an initial object: the shape
+  // fill, as click-to-fill.js; with a Brush only when that callback has neither default art nor
+  // a checkbox, as tools/vine-fill.js: a brush's symbols are not shapes to click), or a boundary (a callback without an initial object: the shape
   // handed to it is filled, as flower-fill.js).
   enum class InputNeed { None, Stroke, Click, Boundary };
   InputNeed inputNeed() const;

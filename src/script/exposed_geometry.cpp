@@ -14,7 +14,8 @@ std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime) {
   if (exception) throw ScriptError("internal error: exposed geometry: " + js::toString(ctx, exception));
   std::vector<ExposedGeometryEntry> out;
   for (const auto& e : nlohmann::json::parse(js::toString(ctx, json)))
-    out.push_back({e.at("label").get<std::string>(), e.at("kind") == "callback", e.at("optional").get<bool>()});
+    out.push_back({e.at("label").get<std::string>(), e.at("kind") == "callback", e.at("optional").get<bool>(),
+                   e.at("symbol").get<bool>()});
   return out;
 }
 

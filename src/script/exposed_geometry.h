@@ -26,6 +26,7 @@ struct ExposedGeometryEntry {
   std::string label;
   bool isCallback = false;  // else a Geometry the host may replace
   bool optional = false;    // it has an enable callback (a checkbox beside it)
+  bool symbol = false;      // a callback with a default Geometry: a tool's replaceable art
 };
 
 std::vector<ExposedGeometryEntry> exposedGeometry(ScriptRuntime& runtime);

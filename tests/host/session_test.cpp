@@ -325,3 +325,37 @@ TEST_F(SessionCore, AFailedLoadKeepsThePreviousModel) {
 
 }  // namespace
 }  // namespace deco::test
+
+namespace deco::test {
+namespace {
+
+// What a host's first run offers (Session::inputNeed): the library's fills, brushes and models.
+// A fill of the tool library has a Brush (it reads the click) and is still a click into a
+// shape; a brush exposing its symbols is a stroke tool.
+class SessionInputNeed : public SessionTest {
+ protected:
+  Session::InputNeed needOf(const std::string& scriptal) {
+    SessionOptions options;
+    options.log = [](LogLevel, const std::string&) {};
+    std::filesystem::path library = std::filesystem::path(DECO_SOURCE_DIR) / "scriptals";
+    options.files.allowReadingFolder(library);  // as the studio allows its library (the tools' svg/ and lib/)
+    Session s(std::move(options));
+    s.load(library / scriptal);
+    return s.inputNeed();
+  }
+};
+
+TEST_F(SessionInputNeed, FillsAreClicksIntoAShapeAndBrushesStrokes) {
+  using N = Session::InputNeed;
+  EXPECT_EQ(needOf("tools/vine-fill.js"), N::Click);
+  EXPECT_EQ(needOf("tools/grid-fill.js"), N::Click);
+  EXPECT_EQ(needOf("studio/click-to-fill.js"), N::Click);
+  EXPECT_EQ(needOf("fill/flower-fill.js"), N::Boundary);
+  EXPECT_EQ(needOf("tools/tree-brush.js"), N::Stroke);   // exposes Leaf, with default art
+  EXPECT_EQ(needOf("tools/flower-brush.js"), N::Stroke);
+  EXPECT_EQ(needOf("tools/particles.js"), N::Stroke);    // optional symbols (checkboxes)
+  EXPECT_EQ(needOf("paper/tree.js"), N::None);
+}
+
+}  // namespace
+}  // namespace deco::test

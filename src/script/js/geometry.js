@@ -454,10 +454,11 @@
     return f;
   }
   // For hosts: the exposed entries, as the JSON of [{label, kind: "geometry" | "callback",
-  // optional}].
+  // optional, symbol}] (symbol: a callback with a default Geometry, a tool's replaceable art).
   globalThis.__decoExposedGeometry = function () {
     return JSON.stringify(exposed.map(function (e) {
-      return { label: e.label, kind: e.geometry ? "geometry" : "callback", optional: e.enable !== null };
+      return { label: e.label, kind: e.geometry ? "geometry" : "callback", optional: e.enable !== null,
+               symbol: e.defaultGeometry !== null };
     }));
   };
   function entryAt(index, what) {
