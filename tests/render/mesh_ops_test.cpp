@@ -16,16 +16,10 @@
 #include "render/scene.h"
 #include "render/svg_target.h"
 
+#include "square_mesh.h"
+
 namespace deco::test {
 namespace {
-
-// A unit square in the z = 0 plane facing +z: two triangles.
-struct Square {
-  std::vector<Vector3> positions{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  std::vector<Vector3> normals{4, Vector3{0, 0, 1}};
-  std::vector<uint32_t> triangles{0, 1, 2, 0, 2, 3};
-  MeshView view() const { return {positions, normals, triangles}; }
-};
 
 Material red() {
   Material m;
@@ -38,7 +32,7 @@ Material red() {
 TEST(MeshOps, RecordAndReplayRoundTrip) {
   CommandList list;
   Recorder r(list);
-  Square square;
+  SquareMesh square;
   Light light;
   light.position = {1, 2, 3, 1};
   light.attenuation = {1, 0.5, 0.25};
@@ -131,7 +125,7 @@ class MaterialProbe : public Recorder {
 TEST(MeshOps, AnEntryDrawnOutOfOrderStartsFromItsOwnMaterial) {
   Scene scene;
   SceneRecorder r(scene);
-  Square square;
+  SquareMesh square;
   r.beginModule(1);
   r.setParameter(k::RenderOrder, k::RenderOnTop);
   r.material(MaterialFace::Front, red());
@@ -154,7 +148,7 @@ TEST(MeshOps, AnEntryDrawnOutOfOrderStartsFromItsOwnMaterial) {
 TEST(MeshOps, TheSvgTargetDrawsTheTrianglesSeenFromAbove) {
   Scene scene;
   SceneRecorder r(scene);
-  Square square;
+  SquareMesh square;
   r.color(ColorKind::Fill, {0, 0, 1, 1});
   r.mesh(square.view());
   std::string svg = renderSvg(scene, {});
@@ -166,7 +160,7 @@ TEST(MeshOps, TheSvgTargetDrawsTheTrianglesSeenFromAbove) {
 TEST(MeshOps, ObjWritesMeshNormalsUnderTheInverseTranspose) {
   Scene scene;
   SceneRecorder r(scene);
-  Square square;
+  SquareMesh square;
   square.normals.assign(4, Vector3{1, 1, 0} / std::sqrt(2.0));  // not the face's: taken as given
   r.multMatrix(Frame::scaling({2, 1, 1}));
   r.mesh(square.view());
@@ -185,7 +179,7 @@ TEST(MeshOps, ObjWritesMeshNormalsUnderTheInverseTranspose) {
 TEST(MeshOps, ObjNamesItsMaterialsInAnMtl) {
   Scene scene;
   SceneRecorder r(scene);
-  Square square;
+  SquareMesh square;
   r.color(ColorKind::Fill, {0, 1, 0, 1});
   r.polygon(square.positions);  // no material: its fill colour
   r.material(MaterialFace::FrontAndBack, red());

@@ -8,18 +8,13 @@
 #include "render/command_list.h"
 #include "render/tee.h"
 
+#include "square_mesh.h"
+
 namespace deco::test {
 namespace {
 
-struct Quad {
-  std::vector<Vector3> positions{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  std::vector<Vector3> normals{4, Vector3{0, 0, 1}};
-  std::vector<uint32_t> triangles{0, 1, 2, 0, 2, 3};
-  MeshView view() const { return {positions, normals, triangles}; }
-};
-
 TEST(StoredMesh, AppendedListsReferenceTheMeshNotItsVertices) {
-  Quad quad;
+  SquareMesh quad;
   CommandList drawn, frame;
   Recorder(drawn).mesh(quad.view());
   Recorder(frame).mesh(quad.view());  // the frame has a mesh of its own already
@@ -44,7 +39,7 @@ TEST(StoredMesh, AppendedListsReferenceTheMeshNotItsVertices) {
 }
 
 TEST(StoredMesh, AnIndexNotInTheTableIsRefused) {
-  Quad quad;
+  SquareMesh quad;
   CommandList drawn, target;
   Recorder(drawn).mesh(quad.view());
   std::vector<std::string> strings{"x"};
@@ -55,7 +50,7 @@ TEST(StoredMesh, AnIndexNotInTheTableIsRefused) {
 
 // The engine draws a module through a Tee into the frame and its saved calls: one mesh for both.
 TEST(StoredMesh, BothSidesOfATeeShareOneMesh) {
-  Quad quad;
+  SquareMesh quad;
   CommandList first, second;
   Recorder a(first), b(second);
   Tee tee(a, b);
