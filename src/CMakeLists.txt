@@ -9,7 +9,7 @@ target_link_libraries(deco_core PUBLIC Threads::Threads PRIVATE PkgConfig::GLIB)
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
 add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
-  image/affine2.cpp image/layer_compositor.cpp)
+  image/affine2.cpp image/layer_compositor.cpp image/png_encoder.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(deco_image PUBLIC deco_core PRIVATE ZLIB::ZLIB)
 # Debian's stb_image.h (compiled into image.cpp) calls memcpy(NULL, p, 0) on some truncated PNGs,

@@ -153,5 +153,8 @@ int main(int argc, char** argv) {
               bilinear.cpu, ours.wall / bilinear.wall, ours.cpu / bilinear.cpu);
   std::printf("Cairo direct, GOOD:     %.3f / %.3f   ratio OpenDeco / Cairo: %.2f wall, %.2f CPU\n", good.wall, good.cpu,
               ours.wall / good.wall, ours.cpu / good.cpu);
+  // The goal against the same filter (bilinear), in CPU time: what a shared machine measures steadily.
+  double ratio = ours.cpu / bilinear.cpu;
+  std::printf("goal: OpenDeco at most 1.0x Cairo BILINEAR (CPU): %.2f %s\n", ratio, ratio <= 1.0 ? "ok" : "MISS");
   return 0;
 }

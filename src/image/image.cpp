@@ -8,25 +8,13 @@
 #include <stdexcept>
 #include <string>
 
-#include <zlib.h>
+#include <sys/mman.h>
 
 #include "core/atomic_file.h"
 #include "core/regular_file.h"
+#include "image/pixel4.h"
+#include "image/png_encoder.h"
 
-namespace {
-// PNG's deflate stream by zlib at its fastest level instead of stb's own compressor (several
-// times slower on a fill-sized layer: 4096 × 4096 took seconds); malloc'ed, as stb frees it.
-unsigned char* deflateFast(unsigned char* data, int length, int* outLength, int /*quality*/) {
-  uLongf size = compressBound(static_cast<uLong>(length));
-  auto* out = static_cast<unsigned char*>(std::malloc(size));
-  if (out && compress2(out, &size, data, static_cast<uLong>(length), Z_BEST_SPEED) == Z_OK) {
-    *outLength = static_cast<int>(size);
-    return out;
-  }
-  std::free(out);
-  return nullptr;
-}
-}  // namespace
 
 // The one translation unit that holds stb's implementations (Debian libstb-dev).
 #define STB_IMAGE_IMPLEMENTATION
@@ -37,7 +25,6 @@ unsigned char* deflateFast(unsigned char* data, int length, int* outLength, int 
 #include <stb/stb_image.h>
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO
-#define STBIW_ZLIB_COMPRESS deflateFast
 #include <stb/stb_image_write.h>
 
 namespace deco {
@@ -54,9 +41,20 @@ void fillPremultiplied(Image& image, const Channel* straight, float scale) {
     }
 }
 
-// Rounded to nearest, halves up (std::lround's result for these non-negative values, without
-// its libm call per channel).
-uint8_t toByte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+// `count` premultiplied pixels as straight-alpha bytes: colour divided by alpha (0 where alpha
+// is 0), each channel clamped to [0, 1] and rounded to nearest, halves up (std::lround's result
+// for these non-negative values), four channels at a time.
+void straightBytes(const Rgba* pixels, size_t count, uint8_t* out) {
+  using Lanes = int __attribute__((vector_size(16)));
+  for (size_t i = 0; i < count; ++i) {
+    Pixel4 p = loadPixel(pixels[i]);
+    float inverse = p[3] > 0 ? 1.0f / p[3] : 0.0f;
+    Pixel4 v = p * Pixel4{inverse, inverse, inverse, 1.0f};
+    v = v < 0.0f ? Pixel4{} : (1.0f < v ? Pixel4{} + 1.0f : v);  // std::clamp(v, 0, 1)
+    Lanes bytes = __builtin_convertvector(v * 255.0f + 0.5f, Lanes);
+    for (int c = 0; c < 4; ++c) out[4 * i + static_cast<size_t>(c)] = static_cast<uint8_t>(bytes[c]);
+  }
+}
 
 void appendBytes(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
@@ -78,9 +76,48 @@ void Image::checkSize(int64_t width, int64_t height, const char* what) {
                                 std::to_string(kMaxPixels) + " pixels)");
 }
 
+namespace {
+// Beyond this the pixels are mapped pages (2 MiB: one transparent huge page).
+constexpr size_t kMappedBytes = size_t{2} << 20;
+size_t mappedLength(size_t count) { return (count * sizeof(Rgba) + kMappedBytes - 1) / kMappedBytes * kMappedBytes; }
+}  // namespace
+
+std::unique_ptr<Rgba[], Image::Release> Image::allocatePixels(size_t count) {
+  void* memory;
+  if (count * sizeof(Rgba) < kMappedBytes) {
+    memory = std::calloc(count, sizeof(Rgba));
+    if (!memory) throw std::bad_alloc();
+  } else {
+    // Anonymous pages read as zero until written: no fill pass. Huge pages cut the page faults
+    // of a 4096 × 4096 layer from 65536 to 128 where the kernel grants them (a hint only).
+    memory = mmap(nullptr, mappedLength(count), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (memory == MAP_FAILED) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(memory, mappedLength(count), MADV_HUGEPAGE);
+#endif
+  }
+  return {static_cast<Rgba*>(memory), Release{count}};
+}
+
+void Image::Release::operator()(Rgba* pixels) const {
+  if (count * sizeof(Rgba) < kMappedBytes)
+    std::free(pixels);
+  else
+    munmap(pixels, mappedLength(count));
+}
+
 Image::Image(int width, int height) : width_(width), height_(height) {
   checkSize(width, height, "image");
-  pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+  pixels_ = allocatePixels(pixelCount());
+}
+
+Image::Image(const Image& other) : width_(other.width_), height_(other.height_), pixels_(allocatePixels(other.pixelCount())) {
+  std::memcpy(static_cast<void*>(pixels_.get()), other.pixels_.get(), pixelCount() * sizeof(Rgba));
+}
+
+Image& Image::operator=(const Image& other) {
+  if (this != &other) *this = Image(other);
+  return *this;
 }
 
 Image Image::load(const std::filesystem::path& path) { return decode(readRegularFile(path, kImageFile), path.string()); }
@@ -114,23 +151,12 @@ Image Image::decode(std::string_view bytes, const std::string& name) {
 }
 
 std::string Image::encode(ImageFileFormat format) const {
-  std::vector<uint8_t> straight(pixels_.size() * 4);
-  for (size_t i = 0; i < pixels_.size(); ++i) {
-    const Rgba& p = pixels_[i];
-    float inverse = p.a > 0 ? 1.0f / p.a : 0.0f;
-    straight[4 * i + 0] = toByte(p.r * inverse);
-    straight[4 * i + 1] = toByte(p.g * inverse);
-    straight[4 * i + 2] = toByte(p.b * inverse);
-    straight[4 * i + 3] = toByte(p.a);
-  }
+  auto row = [&](int y, uint8_t* bytes) { straightBytes(&at(0, y), static_cast<size_t>(width_), bytes); };
+  if (format == ImageFileFormat::kPng) return encodeRgbaPng(width_, height_, row);
+  std::vector<uint8_t> straight(pixelCount() * 4);
+  for (int y = 0; y < height_; ++y) row(y, straight.data() + static_cast<size_t>(y) * static_cast<size_t>(width_) * 4);
   std::string encoded;
-  // One row filter for every row (Up: on filled layers about as small as stb's per-row choice
-  // among all five, at a fraction of the time).
-  stbi_write_force_png_filter = 2;
-  int ok = format == ImageFileFormat::kPng
-               ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
-               : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());
-  if (!ok) throw std::runtime_error("image encoding failed");
+  if (!stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data())) throw std::runtime_error("image encoding failed");
   return encoded;
 }
 

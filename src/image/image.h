@@ -4,10 +4,14 @@
 // is the four floats r, g, b, a at data()[4 * (y * width + x)]. Files are stored unpremultiplied
 // (straight alpha), as PNG and TGA are; load converts 8- and 16-bit PNG and 8-bit TGA to this
 // layout, save writes 8-bit PNG or TGA through AtomicFile so a failed save leaves no file.
+// Storage: a new image's pixels are zero pages the kernel hands out on first touch (mmap, with
+// transparent huge pages asked for beyond 2 MiB): no zero-fill pass, and what is never drawn
+// (a fill's untouched area) costs neither time nor memory until it is read.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +35,10 @@ class Image {
 
   // A transparent image; throws std::invalid_argument naming the size if it is out of limits.
   Image(int width, int height);
+  Image(const Image& other);
+  Image& operator=(const Image& other);
+  Image(Image&&) noexcept = default;
+  Image& operator=(Image&&) noexcept = default;
 
   // Reads a PNG (8 or 16 bits per channel, any colour type) or TGA file; throws
   // std::runtime_error naming the file and the reason (missing, unreadable, corrupt, too large).
@@ -50,8 +58,8 @@ class Image {
   // Unchecked access; 0 <= x < width, 0 <= y < height.
   Rgba& at(int x, int y) { return pixels_[index(x, y)]; }
   const Rgba& at(int x, int y) const { return pixels_[index(x, y)]; }
-  float* data() { return &pixels_.data()->r; }
-  const float* data() const { return &pixels_.data()->r; }
+  float* data() { return &pixels_.get()->r; }
+  const float* data() const { return &pixels_.get()->r; }
 
   // Throws std::invalid_argument naming `what` and the size if width x height is out of limits.
   static void checkSize(int64_t width, int64_t height, const char* what);
@@ -59,8 +67,18 @@ class Image {
  private:
   size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x); }
 
+  size_t pixelCount() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_); }
+
+  // Unmaps (or frees) what allocatePixels returned for `count` pixels.
+  struct Release {
+    size_t count;
+    void operator()(Rgba* pixels) const;
+  };
+  // `count` transparent pixels; throws std::bad_alloc.
+  static std::unique_ptr<Rgba[], Release> allocatePixels(size_t count);
+
   int width_, height_;
-  std::vector<Rgba> pixels_;
+  std::unique_ptr<Rgba[], Release> pixels_;
 };
 
 static_assert(sizeof(Rgba) == 4 * sizeof(float), "Rgba must alias four floats of Image::data()");

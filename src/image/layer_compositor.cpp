@@ -3,22 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <utility>
 #include <stdexcept>
 #include <string>
+
+#include "image/pixel4.h"
 
 namespace deco {
 
 namespace {
-
-// Four floats in one SIMD register (GCC/Clang vector extension): a pixel's r, g, b, a.
-using Pixel4 = float __attribute__((vector_size(16)));
-
-inline Pixel4 load(const Rgba& p) {
-  Pixel4 v;
-  std::memcpy(&v, &p, sizeof v);
-  return v;
-}
-inline void store(Rgba& p, Pixel4 v) { std::memcpy(static_cast<void*>(&p), &v, sizeof v); }
 
 // floor for -16 < x < 2^24, without a libm call.
 inline int floorAbove16(float x) { return static_cast<int>(x + 16.0f) - 16; }
@@ -37,10 +31,10 @@ inline Pixel4 bilinear(const Image& image, float u, float v) {
   Pixel4 p00, p10, p01, p11;
   if (static_cast<unsigned>(ix) < static_cast<unsigned>(w - 1) && static_cast<unsigned>(iy) < static_cast<unsigned>(h - 1)) {
     const Rgba* row = pixels + static_cast<ptrdiff_t>(iy) * w + ix;
-    p00 = load(row[0]), p10 = load(row[1]), p01 = load(row[w]), p11 = load(row[w + 1]);
+    p00 = loadPixel(row[0]), p10 = loadPixel(row[1]), p01 = loadPixel(row[w]), p11 = loadPixel(row[w + 1]);
   } else {
     auto tap = [&](int x, int y) {
-      return x >= 0 && y >= 0 && x < w && y < h ? load(pixels[static_cast<ptrdiff_t>(y) * w + x]) : Pixel4{};
+      return x >= 0 && y >= 0 && x < w && y < h ? loadPixel(pixels[static_cast<ptrdiff_t>(y) * w + x]) : Pixel4{};
     };
     p00 = tap(ix, iy), p10 = tap(ix + 1, iy), p01 = tap(ix, iy + 1), p11 = tap(ix + 1, iy + 1);
   }
@@ -59,6 +53,39 @@ void clipInterval(double a, double b, double lo, double hi, double& first, doubl
   last = std::min(last, std::max(t1, t2));
 }
 
+// A rectangle of image coordinates, open: lowU < u < highU, lowV < v < highV.
+struct Reach {
+  double lowU, highU, lowV, highV;
+};
+// Layer pixels x0 … x1 - 1 × y0 … y1 - 1.
+struct PixelBox {
+  int x0, y0, x1, y1;
+};
+
+// The bounding box in the layer of `reach` mapped by `m`, clipped to the layer.
+PixelBox layerBox(const Affine2& m, const Reach& reach, int width, int height) {
+  double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+  for (double cu : {reach.lowU, reach.highU})
+    for (double cv : {reach.lowV, reach.highV}) {
+      double x = m.xx * cu + m.xy * cv + m.x0, y = m.yx * cu + m.yy * cv + m.y0;
+      minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
+    }
+  return {static_cast<int>(std::max(0.0, std::floor(minX))), static_cast<int>(std::max(0.0, std::floor(minY))),
+          static_cast<int>(std::min<double>(width, std::ceil(maxX))), static_cast<int>(std::min<double>(height, std::ceil(maxY)))};
+}
+
+// The pixels first … last of a row within `box` whose centres map into `reach` (the row's first
+// centre maps to (u0, v0), each next one a step of (inv.xx, inv.yx) further); nullopt if none.
+std::optional<std::pair<int, int>> rowSpan(double u0, double v0, const Affine2& inv, const Reach& reach, const PixelBox& box) {
+  double first = box.x0, last = box.x1 - 1;
+  clipInterval(u0, inv.xx, reach.lowU, reach.highU, first, last);
+  clipInterval(v0, inv.yx, reach.lowV, reach.highV, first, last);
+  if (!(first <= last)) return std::nullopt;
+  int from = std::max(box.x0, static_cast<int>(std::floor(first))), to = std::min(box.x1 - 1, static_cast<int>(std::ceil(last)));
+  if (from > to) return std::nullopt;
+  return std::pair{from, to};
+}
+
 }  // namespace
 
 LayerCompositor::LayerCompositor(Image& layer, const std::vector<float>* coverage, uint32_t seed)
@@ -75,10 +102,10 @@ void LayerCompositor::compositeSpan(int x, int y, std::span<const Rgba> source, 
   size_t n = source.size();
   if (mode == BlendMode::kNormal) {  // source-over: d = s + (1 - as) d
     for (size_t i = 0; i < n; ++i) {
-      Pixel4 s = load(source[i]);
+      Pixel4 s = loadPixel(source[i]);
       if (c) s *= c[i];
       if (!(s[3] > 0)) continue;
-      store(d[i], s + load(d[i]) * (1 - s[3]));
+      storePixel(d[i], s + loadPixel(d[i]) * (1 - s[3]));
     }
     return;
   }
@@ -125,38 +152,46 @@ void LayerCompositor::placeImage(MipPyramid& image, const Placement& placement) 
   }
   const Image& fine = image.level(k0);
   const Image& coarse = image.level(k1);
-  // The image's reach in image pixels: the coarser level's extent, plus the half texel its
-  // bilinear filter spreads beyond it.
-  double lowU = offset - 0.5 * size1, highU = offset + (coarse.width() + 0.5) * size1;
-  double lowV = offset - 0.5 * size1, highV = offset + (coarse.height() + 0.5) * size1;
-  // Bounding box of the reach in the layer, clipped.
-  double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
-  for (double cu : {lowU, highU})
-    for (double cv : {lowV, highV}) {
-      double x = m.xx * cu + m.xy * cv + m.x0, y = m.yx * cu + m.yy * cv + m.y0;
-      minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
-    }
-  int x0 = static_cast<int>(std::max(0.0, std::floor(minX)));
-  int y0 = static_cast<int>(std::max(0.0, std::floor(minY)));
-  int x1 = static_cast<int>(std::min<double>(layer_->width(), std::ceil(maxX)));
-  int y1 = static_cast<int>(std::min<double>(layer_->height(), std::ceil(maxY)));
-  if (x0 >= x1 || y0 >= y1) return;
+  // The image's extent in image pixels: the coarser level's, plus the half texel its bilinear
+  // filter spreads beyond it. Each row's samples are counted from where the row enters it.
+  Reach extent{offset - 0.5 * size1, offset + (coarse.width() + 0.5) * size1, offset - 0.5 * size1,
+               offset + (coarse.height() + 0.5) * size1};
+  // What of it can be seen: each sampled level's visible texels grown by one texel within the
+  // level, plus the half texel. A pixel outside samples only transparent texels (exactly 0,
+  // whatever the rounding of its coordinates; such a pixel would change nothing), so only the
+  // pixels inside are sampled and composited.
+  Reach visible{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  auto see = [&](int k, const Image& level, double size) {
+    const TexelBox& box = image.visibleTexels(k);
+    if (box.empty()) return;
+    visible.lowU = std::min(visible.lowU, offset + (std::max(box.x0 - 1, 0) - 0.5) * size);
+    visible.highU = std::max(visible.highU, offset + (std::min(box.x1 + 1, level.width() - 1) + 1.5) * size);
+    visible.lowV = std::min(visible.lowV, offset + (std::max(box.y0 - 1, 0) - 0.5) * size);
+    visible.highV = std::max(visible.highV, offset + (std::min(box.y1 + 1, level.height() - 1) + 1.5) * size);
+  };
+  see(k0, fine, size0);
+  if (mix > 0) see(k1, coarse, size1);
+  if (!(visible.lowU < visible.highU)) return;  // a transparent image
+  PixelBox whole = layerBox(m, extent, layer_->width(), layer_->height());
+  PixelBox seen = layerBox(m, visible, layer_->width(), layer_->height());
+  if (seen.x0 >= seen.x1 || seen.y0 >= seen.y1) return;
 
   double fineInv = 1 / size0, coarseInv = 1 / size1;
   const Tint& tint = placement.tint;
   bool tinted = !tint.isIdentity(), dissolveTint = tint.mode == BlendMode::kDissolve;
-  scratch_.resize(static_cast<size_t>(x1 - x0));
-  for (int y = y0; y < y1; ++y) {
+  scratch_.resize(static_cast<size_t>(seen.x1 - seen.x0));
+  for (int y = seen.y0; y < seen.y1; ++y) {
     // Image coordinates of the pixel centre (x + 0.5, y + 0.5): (u, v) = start + x * step.
     double cy = y + 0.5;
     double u0 = inv->xx * 0.5 + inv->xy * cy + inv->x0, v0 = inv->yx * 0.5 + inv->yy * cy + inv->y0;
-    double first = x0, lastX = x1 - 1;
-    clipInterval(u0, inv->xx, lowU, highU, first, lastX);
-    clipInterval(v0, inv->yx, lowV, highV, first, lastX);
-    if (!(first <= lastX)) continue;
-    int from = std::max(x0, static_cast<int>(std::floor(first))), to = std::min(x1 - 1, static_cast<int>(std::ceil(lastX)));
-    if (from > to) continue;
-    size_t n = static_cast<size_t>(to - from + 1);
+    auto span = rowSpan(u0, v0, *inv, extent, whole);
+    if (!span) continue;
+    auto [from, to] = *span;  // where the row's samples are counted from
+    auto seenSpan = rowSpan(u0, v0, *inv, visible, seen);
+    if (!seenSpan) continue;
+    int begin = std::max(from, seenSpan->first), end = std::min(to, seenSpan->second);
+    if (begin > end) continue;
+    size_t skip = static_cast<size_t>(begin - from), n = static_cast<size_t>(end - begin + 1);
     // The span's start in each sampled level's texels, and the step per layer pixel.
     double us = u0 + inv->xx * from - offset, vs = v0 + inv->yx * from - offset;
     float fu = static_cast<float>(us * fineInv), fv = static_cast<float>(vs * fineInv);
@@ -164,13 +199,13 @@ void LayerCompositor::placeImage(MipPyramid& image, const Placement& placement) 
     float cu = static_cast<float>(us * coarseInv), cv = static_cast<float>(vs * coarseInv);
     float cdu = static_cast<float>(inv->xx * coarseInv), cdv = static_cast<float>(inv->yx * coarseInv);
     for (size_t i = 0; i < n; ++i) {
-      float t = static_cast<float>(i);
+      float t = static_cast<float>(i + skip);
       Pixel4 s = bilinear(fine, fu + fdu * t, fv + fdv * t);
       if (mix > 0) s += (bilinear(coarse, cu + cdu * t, cv + cdv * t) - s) * mix;
-      store(scratch_[i], s * gain);
+      storePixel(scratch_[i], s * gain);
       if (tinted && s[3] > 0) scratch_[i] = tintPixel(tint, scratch_[i], dissolveTint ? prng_.nextDouble() : 0.0);
     }
-    compositeSpan(from, y, std::span<const Rgba>(scratch_.data(), n), placement.mode);
+    compositeSpan(begin, y, std::span<const Rgba>(scratch_.data(), n), placement.mode);
   }
 }
 

@@ -20,7 +20,9 @@
 //   composited onto the layer with the placement's blend mode (image/blend.h blendPixel), its
 //   alpha first multiplied by the selection's coverage at that pixel.
 // Only pixels in the transformed image's bounding box (clipped to the layer) are read or
-// written; within it, each row only over the span the image reaches. A map that is singular or
+// written; within it, each row only over the span the image reaches, and of that only where its
+// visible texels (alpha not zero, MipPyramid::visibleTexels) reach: a pixel that would sample
+// only transparent texels would change nothing, so it is not sampled at all. A map that is singular or
 // not finite draws nothing. Output is deterministic: Dissolve (as a blend mode or a tint) draws
 // from the compositor's Prng, one draw per composited (or tinted) pixel in drawing order.
 #pragma once

@@ -36,4 +36,19 @@ const Image& MipPyramid::level(int k) {
   return k == 0 ? *base_ : *reduced_[static_cast<size_t>(k - 1)];
 }
 
+const TexelBox& MipPyramid::visibleTexels(int k) {
+  if (visible_.size() <= static_cast<size_t>(k)) visible_.resize(static_cast<size_t>(k) + 1);
+  std::optional<TexelBox>& box = visible_[static_cast<size_t>(k)];
+  if (!box) {
+    const Image& image = level(k);
+    box = TexelBox{image.width(), image.height(), -1, -1};
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        if (!(image.at(x, y).a == 0))
+          box->x0 = std::min(box->x0, x), box->x1 = std::max(box->x1, x), box->y0 = std::min(box->y0, y),
+          box->y1 = std::max(box->y1, y);
+  }
+  return *box;
+}
+
 }  // namespace deco

@@ -2,10 +2,13 @@
 // files, 16-bit and grey PNG input (written here by a minimal encoder: stored deflate blocks), and every
 // load/save error path naming the file, with no file left behind by a failed save.
 #include "image/image.h"
+#include "core/resident_memory.h"
+#include "core/sha256.h"
 #include "../support/test_folder.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -132,6 +135,66 @@ TEST(Image, ZeroAndEnormousSizesAreRefused) {
   expectError([] { Image(10000, 10000); }, {"image size 10000x10000", "too large"});
   Image::checkSize(8192, 8192, "fill");
   expectError([] { Image::checkSize(8193, 8192, "--size"); }, {"--size size 8193x8192 is too large"});
+}
+
+// A 4096 × 4096 layer (256 MiB of floats) is zero pages until drawn: making one, drawing a
+// corner and reading a row back costs a few MiB of resident memory, not the whole layer (the
+// vector it was before filled every pixel with zeros: 256 MiB resident at once).
+TEST(ImageStorage, ALargeImageTakesMemoryOnlyWhereItIsWritten) {
+  size_t before = residentMemoryBytes(0).value();
+  Image layer(4096, 4096);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) layer.at(x, y) = {0.5f, 0.25f, 0, 0.5f};
+  float sum = 0;
+  for (int x = 0; x < 4096; ++x) sum += layer.at(x, 4000).a;  // untouched: transparent
+  size_t after = residentMemoryBytes(0).value();
+  EXPECT_EQ(sum, 0);
+  EXPECT_EQ(layer.at(63, 63), (Rgba{0.5f, 0.25f, 0, 0.5f}));
+  EXPECT_LT(after - std::min(after, before), size_t{32} << 20) << "resident memory grew by " << (after - before) << " bytes";
+}
+
+TEST(ImageStorage, CopiesAreDeepAndMovesLeaveTheSource) {
+  for (int side : {3, 1024}) {  // allocated, and mapped (beyond 2 MiB)
+    Image image(side, side);
+    image.at(side - 1, side - 1) = {.1f, .2f, .3f, .4f};
+    Image copy = image;
+    copy.at(0, 0) = {1, 1, 1, 1};
+    EXPECT_EQ(image.at(0, 0), (Rgba{}));
+    EXPECT_EQ(copy.at(side - 1, side - 1), (Rgba{.1f, .2f, .3f, .4f}));
+    Image assigned(1, 1);
+    assigned = copy;
+    EXPECT_EQ(assigned.width(), side);
+    EXPECT_EQ(assigned.at(0, 0), (Rgba{1, 1, 1, 1}));
+    Image moved = std::move(copy);
+    EXPECT_EQ(moved.at(side - 1, side - 1), (Rgba{.1f, .2f, .3f, .4f}));
+  }
+}
+
+// The encoder's bytes are pinned: SHA-256 of what the stb_image_write encoder (Up filter, zlib
+// level 1) wrote for these images before PNG encoding was streamed, so every earlier PNG (the
+// fill goldens, images embedded in SVG goldens) keeps its bytes.
+Image encodingSample(int width, int height) {
+  Image image(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      float a = static_cast<float>((x * 7 + y * 13) % 256) / 255.0f;
+      float r = static_cast<float>(x) / static_cast<float>(width - 1), g = static_cast<float>(y) / static_cast<float>(height - 1);
+      float b = static_cast<float>((x ^ y) & 15) / 15.0f;
+      image.at(x, y) = {r * a, g * a, b * a, a};
+    }
+  image.at(0, 0) = {2.0f, -1.0f, 0.5f, 1.5f};  // out of range: clamped
+  image.at(1, 0) = {0.3f, 0.2f, 0.1f, 0.0f};   // colour without alpha
+  return image;
+}
+
+TEST(ImageEncoding, BytesAreThoseEarlierOutputsWereWrittenWith) {
+  Image sample = encodingSample(61, 37);
+  EXPECT_EQ(sha256Hex(sample.encode(ImageFileFormat::kPng)), "47c5113916b9cd3af9f0677f5b530eb3aa4e9537dce8747f726f1a8543be39f5");
+  EXPECT_EQ(sha256Hex(sample.encode(ImageFileFormat::kTga)), "69ab39b8b2cd8ff5e81a2104c0adae82a9b48814b4047d0c0286a682453df696");
+  Image sparse(1024, 700);  // mapped storage, mostly transparent
+  for (int y = 300; y < 340; ++y)
+    for (int x = 500; x < 620; ++x) sparse.at(x, y) = {0.25f, 0.5f * static_cast<float>(x - 500) / 120.0f, 0.1f, 0.5f};
+  EXPECT_EQ(sha256Hex(sparse.encode(ImageFileFormat::kPng)), "857fd6a722312257871c775930b53d47a645e388dcda156cdc6c6e6d032b1a02");
 }
 
 // Straight 8-bit values, premultiplied the way load does it, so save → load is exact.
