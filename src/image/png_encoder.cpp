@@ -24,8 +24,11 @@ void appendCrc(std::string& out, size_t start) {
 // handed to it).
 class Deflater {
  public:
-  explicit Deflater(std::string& out) : out_(out) {
+  // `out` is reserved for the most `size` bytes can deflate to, plus `tail` (no copy as it grows;
+  // reserved pages that are never written are never touched).
+  Deflater(std::string& out, size_t size, size_t tail) : out_(out) {
     if (deflateInit(&stream_, Z_BEST_SPEED) != Z_OK) throw std::runtime_error("PNG encoding: zlib failed to start");
+    out.reserve(out.size() + deflateBound(&stream_, static_cast<uLong>(size)) + tail);
   }
   ~Deflater() { deflateEnd(&stream_); }
   Deflater(const Deflater&) = delete;
@@ -70,7 +73,7 @@ std::string encodeRgbaPng(int width, int height, const std::function<void(int y,
     size_t rowBytes = static_cast<size_t>(width) * 4;
     std::vector<uint8_t> previous(rowBytes, 0), current(rowBytes), line(rowBytes + 1);
     line[0] = 2;  // Up: each byte minus the one above (the first row's "above" is zero)
-    Deflater deflater(out);
+    Deflater deflater(out, (rowBytes + 1) * static_cast<size_t>(height), 4 + 12);  // IDAT's CRC, IEND
     for (int y = 0; y < height; ++y) {
       row(y, current.data());
       for (size_t i = 0; i < rowBytes; ++i) line[i + 1] = static_cast<uint8_t>(current[i] - previous[i]);
