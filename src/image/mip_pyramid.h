@@ -1,5 +1,5 @@
 // MipPyramid: an image and its box-filtered reductions, for drawing it scaled down (the pattern
-// renderer, image_placement.h). Level 0 is the image itself; level k + 1 has ceil(w / 2) ×
+// renderer, layer_compositor.h). Level 0 is the image itself; level k + 1 has ceil(w / 2) ×
 // ceil(h / 2) pixels, each the mean of the 2 × 2 block of level k it covers, pixels beyond level
 // k's edge counting as transparent (so a level's pixel k covers image pixels [2^k i, 2^k (i + 1))
 // and the image's edge stays where it was). The last level is 1 × 1. Levels are built on first

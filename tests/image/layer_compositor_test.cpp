@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/prng.h"
@@ -53,6 +54,55 @@ void expectPixel(Rgba p, float r, float g, float b, float a, float eps = 1e-6f) 
   EXPECT_NEAR(p.g, g, eps);
   EXPECT_NEAR(p.b, b, eps);
   EXPECT_NEAR(p.a, a, eps);
+}
+
+// What placeImage cuts each row's span to: per level, the box of texels whose alpha is not 0.
+TEST(MipPyramid, VisibleTexelsBoundWhatIsNotTransparent) {
+  Image image(8, 6);
+  image.at(2, 1) = {0.1f, 0, 0, 0.1f};
+  image.at(5, 4) = {0, 0.2f, 0, 0.2f};
+  image.at(7, 5) = {0.5f, 0.5f, 0.5f, 0};  // colour without alpha: not visible
+  MipPyramid pyramid(image);
+  auto expectBox = [](const TexelBox& box, int x0, int y0, int x1, int y1) {
+    EXPECT_EQ(box.x0, x0);
+    EXPECT_EQ(box.y0, y0);
+    EXPECT_EQ(box.x1, x1);
+    EXPECT_EQ(box.y1, y1);
+  };
+  expectBox(pyramid.visibleTexels(0), 2, 1, 5, 4);
+  expectBox(pyramid.visibleTexels(1), 1, 0, 2, 2);  // level 1 is 4 × 3
+  expectBox(pyramid.visibleTexels(pyramid.levelCount() - 1), 0, 0, 0, 0);
+  Image clear(4, 4);
+  MipPyramid transparent(clear);
+  EXPECT_TRUE(transparent.visibleTexels(0).empty());
+  Image odd(3, 3);
+  odd.at(1, 2).a = NAN;  // not zero: counted, so a renderer never leaves it out
+  EXPECT_FALSE(MipPyramid(odd).visibleTexels(0).empty());
+}
+
+// A transparent image draws nothing, and the margin of a mostly transparent one changes no
+// pixel: the marker's footprint under a turn and a scale is all that is drawn.
+std::vector<std::pair<int, int>> changed(const Image& before, const Image& after) {
+  std::vector<std::pair<int, int>> out;
+  for (int y = 0; y < after.height(); ++y)
+    for (int x = 0; x < after.width(); ++x)
+      if (!(before.at(x, y) == after.at(x, y))) out.emplace_back(x, y);
+  return out;
+}
+
+TEST(LayerCompositor, TransparentTexelsChangeNoPixel) {
+  Image layer = opaque(40, 40, {0.1f, 0.2f, 0.3f, 0.5f});
+  Image before = layer;
+  place(layer, Image(16, 16), {2, 1, -1, 2, 20, 5});
+  EXPECT_TRUE(changed(before, layer).empty());
+  place(layer, marker(16, 16, 8, 8), {2, 1, -1, 2, 20, 5});
+  for (auto [x, y] : changed(before, layer)) {
+    // Each changed pixel's centre maps to within the bilinear reach of texel (8, 8) (centre 8.5).
+    double u = 0.4 * (x + 0.5 - 20) + 0.2 * (y + 0.5 - 5), v = -0.2 * (x + 0.5 - 20) + 0.4 * (y + 0.5 - 5);
+    EXPECT_LE(std::abs(u - 8.5), 1.0 + 1e-6) << x << "," << y;  // at 1, a weight of 0 give or take rounding
+    EXPECT_LE(std::abs(v - 8.5), 1.0 + 1e-6) << x << "," << y;
+  }
+  EXPECT_GT(changed(before, layer).size(), 4u);
 }
 
 TEST(LayerCompositor, TranslationPutsTheMarkerOnItsPixel) {
