@@ -81,8 +81,11 @@ double processCpuMs() {
 
 DecoRun runDeco(const std::string& deco, const std::string& timed, const std::string& mesh, int steps,
                 const std::string& output) {
-  std::string command = "'" + deco + "' run '" + timed + "' --set mesh='" + mesh + "' --set steps=" +
-                        std::to_string(steps) + " -o '" + output + "' 2>&1";
+  // timed.js reads bench/scriptals/timing.js and the mesh, both outside its own folder.
+  std::filesystem::path timers = std::filesystem::path(timed).parent_path().parent_path() / "scriptals";
+  std::string command = "'" + deco + "' run '" + timed + "' --allow-read '" + timers.string() + "' --allow-read '" +
+                        std::filesystem::path(mesh).parent_path().string() + "' --set mesh='" + mesh +
+                        "' --set steps=" + std::to_string(steps) + " -o '" + output + "' 2>&1";
   DecoRun run;
   double cpuBefore = childrenCpuMs();
   auto start = std::chrono::steady_clock::now();
