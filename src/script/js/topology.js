@@ -57,14 +57,19 @@
   var topologies = [];              // every Topology's state, for the pass hooks
   var updates = [];                 // kUpdateTopology registrations
   var inPass = false;               // a produce pass is running
-  var deferred = [], deferredSet = new Set();  // Engine.removeModule calls kDelayedUpdates holds back
+  var deferred = [];                // Engine.removeModule calls held back till the pass ends
+  var held = new Uint8Array(1024);  // held[id] = 1: its id is in deferred
+
+  // `flags`, or a copy large enough to hold flags[id].
+  function reaching(flags, id) {
+    if (id < flags.length) return flags;
+    var bigger = new Uint8Array(Math.max(2 * flags.length, id + 1));
+    bigger.set(flags);
+    return bigger;
+  }
 
   function markGone(id) {
-    if (id >= gone.length) {
-      var bigger = new Uint8Array(Math.max(2 * gone.length, id + 1));
-      bigger.set(gone);
-      gone = bigger;
-    }
+    gone = reaching(gone, id);
     gone[id] = 1;
   }
 
@@ -95,16 +100,18 @@
       throw new TypeError("Topology." + method + ": expected " + signature + ", got " + n + " argument" + (n === 1 ? "" : "s"));
   }
 
-  // The engine id of a module argument; `what` names the argument in the message.
+  // The engine id of a module argument; `what` names the argument in the message (a number:
+  // setAll's neighbour of that index, named only when the call throws).
   function moduleId(m, method, what) {
     var id = (typeof m === "object" || typeof m === "function") && m !== null ? m[ID] : undefined;
     if (id === undefined)
-      throw new TypeError("Topology." + method + ": " + what + " is not a module added with Engine.addModule (got " + describe(m) + ")");
+      throw new TypeError("Topology." + method + ": " + argumentName(what) + " is not a module added with Engine.addModule (got " + describe(m) + ")");
     if (!active) activate();
     if (id < clearedBelow || (id < gone.length && gone[id] !== 0))
-      throw new TypeError("Topology." + method + ": " + what + " (" + describeModule(m) + ") is no longer in the engine");
+      throw new TypeError("Topology." + method + ": " + argumentName(what) + " (" + describeModule(m) + ") is no longer in the engine");
     return id;
   }
+  function argumentName(what) { return typeof what === "number" ? "neighbour " + what : what; }
 
   function checkLabel(label, method) {
     if (typeof label === "number" ? Number.isInteger(label) : typeof label === "string") return;
@@ -172,10 +179,17 @@
     return c;
   };
 
-  // The index in record c of label's neighbours, made empty if missing.
-  function labelIndex(c, label) {
+  // The index in record c of label's neighbours, or -1.
+  function slotOf(c, label) {
     for (var i = 1; i < c.length; i += 2)
       if (c[i] === label) return i + 1;
+    return -1;
+  }
+
+  // The index in record c of label's neighbours, made empty if missing.
+  function labelIndex(c, label) {
+    var k = slotOf(c, label);
+    if (k > 0) return k;
     c.push(label, []);
     return c.length - 1;
   }
@@ -314,9 +328,14 @@
   }
 
   function opAssign(s, m1, label, neighbours) {
-    var id1 = m1[ID], c = s.edit(m1, id1), k = labelIndex(c, label), old = c[k], i;
-    for (i = 0; i < old.length; i++) s.unlink(m1, id1, label, old[i]);
-    c[k] = neighbours;
+    var id1 = m1[ID], c = s.edit(m1, id1), k = slotOf(c, label), i;
+    if (k < 0) {
+      c.push(label, neighbours);
+    } else {
+      var old = c[k];
+      for (i = 0; i < old.length; i++) s.unlink(m1, id1, label, old[i]);
+      c[k] = neighbours;
+    }
     for (i = 0; i < neighbours.length; i++) s.link(m1, id1, label, neighbours[i]);
     if (neighbours.length === 0) s.dropEmpty(id1);
   }
@@ -353,12 +372,14 @@
     s.link(m1, id1, label, newModule);
   }
 
-  // The ids of the modules whose arrays hold module `id`, each once.
+  // The ids of the modules whose arrays hold module `id`, each once: read before the next call
+  // (a few are given in one scratch array, which opMove and opRemoveModule use up at once).
+  var once = [];
   function sourcesOf(s, id) {
     var sources = s.inc[id];
-    if (sources === undefined) return NONE;
+    if (sources === undefined || sources.length === 0) return NONE;
     if (!Array.isArray(sources)) return Array.from(sources.keys());
-    var once = [];
+    once.length = 0;
     for (var i = 0; i < sources.length; i++)
       if (once.indexOf(sources[i]) < 0) once.push(sources[i]);
     return once;
@@ -444,12 +465,14 @@
       var s = state(this, "setAll"), n = arguments.length;
       arity(n, 2, Infinity, "setAll", "(m1, label, m2, m3, …) or (m1, label, [m2, m3, …])");
       moduleId(m1, "setAll", "m1"), checkLabel(label, "setAll");
-      var given = n === 3 && Array.isArray(arguments[2]), neighbours = [], i;
+      var given = n === 3 && Array.isArray(arguments[2]), neighbours, i;
       if (given) {
         var array = arguments[2];
-        for (i = 0; i < array.length; i++) moduleId(array[i], "setAll", "neighbour " + i), neighbours.push(array[i]);
+        neighbours = new Array(array.length);
+        for (i = 0; i < array.length; i++) moduleId(array[i], "setAll", i), neighbours[i] = array[i];
       } else {
-        for (i = 2; i < n; i++) moduleId(arguments[i], "setAll", "neighbour " + (i - 2)), neighbours.push(arguments[i]);
+        neighbours = new Array(n - 2);
+        for (i = 2; i < n; i++) moduleId(arguments[i], "setAll", i - 2), neighbours[i - 2] = arguments[i];
       }
       if (s.delayed) s.record(opAssign, m1, label, neighbours);
       else opAssign(s, m1, label, neighbours), s.changed();
@@ -615,8 +638,9 @@
       var hold = self;
       for (var i = 0; i < topologies.length && !hold; i++) hold = topologies[i].delayed;
       if (!hold) return false;
-      if (!deferredSet.has(id)) {
-        deferredSet.add(id);
+      held = reaching(held, id);
+      if (held[id] === 0) {
+        held[id] = 1;
         deferred.push(id);
       }
       return true;
@@ -647,15 +671,15 @@
     if (deferred.length === 0) return;
     var ids = deferred;
     deferred = [];
-    deferredSet.clear();
-    for (var k = 0; k < ids.length; k++) removed(ids[k], true);
+    for (var k = 0; k < ids.length; k++) held[ids[k]] = 0;
+    for (k = 0; k < ids.length; k++) removed(ids[k], true);
     __native.removeModules(new Int32Array(ids));
   };
   globalThis.__decoTopologyRemoved = function (id) { removed(id, false); };
   globalThis.__decoTopologyCleared = function (end) {
     clearedBelow = end;
+    for (var k = 0; k < deferred.length; k++) held[deferred[k]] = 0;
     deferred = [];
-    deferredSet.clear();
     for (var i = 0; i < topologies.length; i++) topologies[i].clear();
   };
 
