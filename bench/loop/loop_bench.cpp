@@ -81,11 +81,13 @@ double processCpuMs() {
 
 DecoRun runDeco(const std::string& deco, const std::string& timed, const std::string& mesh, int steps,
                 const std::string& output) {
-  // timed.js reads bench/scriptals/timing.js and the mesh, both outside its own folder.
-  std::filesystem::path timers = std::filesystem::path(timed).parent_path().parent_path() / "scriptals";
-  std::string command = "'" + deco + "' run '" + timed + "' --allow-read '" + timers.string() + "' --allow-read '" +
-                        std::filesystem::path(mesh).parent_path().string() + "' --set mesh='" + mesh +
-                        "' --set steps=" + std::to_string(steps) + " -o '" + output + "' 2>&1";
+  // timed.js reads bench/scriptals/timing.js, scriptals/paper/loop-subdivision.js (which a deco
+  // outside the repository's build folder does not allow by itself) and the mesh.
+  std::filesystem::path bench = std::filesystem::path(timed).parent_path().parent_path();
+  std::string command = "'" + deco + "' run '" + timed + "'";
+  for (const auto& folder : {bench / "scriptals", bench.parent_path() / "scriptals", std::filesystem::path(mesh).parent_path()})
+    command += " --allow-read '" + folder.string() + "'";
+  command += " --set mesh='" + mesh + "' --set steps=" + std::to_string(steps) + " -o '" + output + "' 2>&1";
   DecoRun run;
   double cpuBefore = childrenCpuMs();
   auto start = std::chrono::steady_clock::now();
