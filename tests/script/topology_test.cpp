@@ -75,6 +75,23 @@ TEST_F(ScriptTopology, AModuleNotInTheEngineIsATypeErrorNamingTheMethod) {
   EXPECT_EQ(eval("Topology.getAll(a, 'x').length"), "0");
 }
 
+// setAll names the bad neighbour by its index among the neighbours, in both forms, and changes
+// nothing.
+TEST_F(ScriptTopology, SetAllNamesTheBadNeighbourByItsIndex) {
+  run(kModules);
+  run("Topology.setAll(a, 'x', b);");
+  std::string message = failure<ScriptError>([&] { run("Topology.setAll(a, 'x', b, c, 7);"); });
+  EXPECT_NE(message.find("TypeError: Topology.setAll: neighbour 2 is not a module added with Engine.addModule (got 7)"),
+            std::string::npos)
+      << message;
+  run("Engine.removeModule(c);");
+  message = failure<ScriptError>([&] { run("Topology.setAll(a, 'x', [b, c]);"); });
+  EXPECT_NE(message.find("TypeError: Topology.setAll: neighbour 1 (a Node (id 3)) is no longer in the engine"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(eval("names(Topology.getAll(a, 'x'))"), "b");
+}
+
 TEST_F(ScriptTopology, ModulesRemovedBeforeTheFirstTopologyCallAreKnownToBeGone) {
   run(kModules);
   run("Engine.removeModule(c);");
