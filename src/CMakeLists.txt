@@ -27,6 +27,9 @@ find_package(tinyobjloader CONFIG REQUIRED)
 add_library(deco_geometry STATIC geometry/svg_import.cpp geometry/obj_mesh.cpp geometry/vv_mesh.cpp
   geometry/curve.cpp geometry/generalized_cylinder.cpp)
 target_link_libraries(deco_geometry PUBLIC deco_core PRIVATE LibXml2::LibXml2 tinyobjloader::tinyobjloader_double)
+# The tessellator's loops along a ring vectorize only when std::sqrt need not set errno (the
+# results are the same: errno is never read there).
+set_source_files_properties(geometry/generalized_cylinder.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # The render interface: RenderAPI, RenderState, CommandList, Scene, bounds, View, the image
 # library and the 2D path conversion every target shares (PathCanvas) — what the engine draws

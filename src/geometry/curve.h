@@ -52,6 +52,9 @@ class Curve {
   // n + 1 points, n ≥ 1 (none for an empty curve).
   std::vector<Vector2> tessellateEvenly(int segments) const;
 
+  // The same primitives with the same counts: the same tessellations.
+  bool operator==(const Curve&) const = default;
+
  private:
   enum class Kind { Line, Bezier, Arc };
   struct Primitive {
@@ -64,6 +67,7 @@ class Curve {
     Vector2 at(double u) const;
     Vector2 tangent(double u) const;
     Vector2 atLength(double s) const;  // 0 ≤ s ≤ length()
+    bool operator==(const Primitive&) const = default;
   };
   void add(Primitive p);
   std::vector<int> counts() const;

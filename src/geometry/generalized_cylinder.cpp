@@ -8,6 +8,14 @@
 
 #include "core/bezier.h"
 
+// The loops along a ring are compiled twice on x86-64, for AVX2 and for the baseline, and the
+// loader picks one for the processor (the binary stays portable; no FMA, so the same results).
+#if defined(__x86_64__) && defined(__ELF__) && (defined(__GNUC__) || defined(__clang__))
+#define DECO_RING_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define DECO_RING_LOOP
+#endif
+
 namespace deco {
 namespace {
 
@@ -136,6 +144,63 @@ ProfileBlend blendAt(const std::vector<double>& d, double at, bool closed) {
 
 const char* pointName(int i) { return i == 1 ? "the first control point" : "the second control point"; }
 
+// A ring of the grid as a structure of arrays, so that the loops along it vectorize: point k at
+// index k + 1; index 0 and ring + 1 hold its neighbours around the contour before the first and
+// after the last point (the other end of a closed contour, the point itself of an open one).
+struct Ring {
+  std::vector<double> x, y, z;
+
+  explicit Ring(size_t points) : x(points + 2), y(points + 2), z(points + 2) {}
+  Vector3 operator[](size_t i) const { return {x[i], y[i], z[i]}; }
+  void set(size_t i, Vector3 p) { x[i] = p.x, y[i] = p.y, z[i] = p.z; }
+  void pad(size_t points, bool closed) {
+    set(0, (*this)[closed ? points : 1]);
+    set(points + 1, (*this)[closed ? 1 : points]);
+  }
+};
+
+// The two contours point by point, as a structure of arrays.
+struct Contours {
+  std::vector<double> ax, ay, bx, by;
+  Contours(const std::vector<Vector2>& a, const std::vector<Vector2>& b) {
+    for (size_t k = 0; k < a.size(); ++k) ax.push_back(a[k].x), ay.push_back(a[k].y), bx.push_back(b[k].x), by.push_back(b[k].y);
+  }
+};
+
+// Points [k0, k1) of a ring, all in one frame at one t: contour point k of the contours
+// interpolated at t, scaled by scale[k], into x, y, z [k].
+DECO_RING_LOOP void sweepRun(Axis::At frame, const Contours& c, double t, const double* scale, size_t k0, size_t k1,
+              double* __restrict x, double* __restrict y, double* __restrict z) {
+  const double *ax = c.ax.data(), *ay = c.ay.data(), *bx = c.bx.data(), *by = c.by.data();
+  for (size_t k = k0; k < k1; ++k) {
+    Vector2 a{ax[k], ay[k]}, b{bx[k], by[k]};
+    Vector2 p = a + (b - a) * t;
+    Vector3 q = frame.position + frame.right * (p.x * scale[k]) + frame.up * (p.y * scale[k]);
+    x[k] = q.x, y[k] = q.y, z[k] = q.z;
+  }
+}
+
+// The normals of a ring's points from the rings before and after it along the axis and its
+// neighbours around the contour: the cross product of the central differences divided by its
+// length, and the length (zero, infinite or NaN where the surface collapses: the normal is not
+// one there). No branch, so that the loop vectorizes.
+struct RingView {
+  const double *x, *y, *z;
+  explicit RingView(const Ring& r) : x(r.x.data()), y(r.y.data()), z(r.z.data()) {}
+  Vector3 operator[](size_t i) const { return {x[i], y[i], z[i]}; }
+};
+DECO_RING_LOOP void ringNormals(RingView before, RingView at, RingView after, size_t points, double* __restrict x,
+                 double* __restrict y, double* __restrict z, double* __restrict length) {
+  for (size_t k = 1; k <= points; ++k) {
+    Vector3 along = after[k] - before[k];
+    Vector3 around = at[k + 1] - at[k - 1];
+    Vector3 normal = along.cross(around);
+    double l = normal.length();
+    Vector3 unit = normal / l;
+    x[k] = unit.x, y[k] = unit.y, z[k] = unit.z, length[k] = l;
+  }
+}
+
 }  // namespace
 
 TriangleMesh generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2) {
@@ -153,14 +218,14 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
     if (contour && !(contour->length() > 0))
       throw std::invalid_argument(std::string("the contour of ") + pointName(i) + " has zero length");
   }
-  const Curve circle = unitCircle();
+  const Curve circle = p1.contour || p2.contour ? Curve() : unitCircle();
   const Curve& c1 = p1.contour ? *p1.contour : p2.contour ? *p2.contour : circle;
   const Curve& c2 = p2.contour ? *p2.contour : c1;
 
-  // Contours.
+  // Contours: the second tessellated only when it differs from the first.
   std::vector<Vector2> a = c1.tessellate();
   int m = static_cast<int>(a.size()) - 1;
-  std::vector<Vector2> b = c2.segmentCount() == m ? c2.tessellate() : c2.tessellateEvenly(m);
+  std::vector<Vector2> b = c2 == c1 ? a : c2.segmentCount() == m ? c2.tessellate() : c2.tessellateEvenly(m);
   auto closes = [](const std::vector<Vector2>& p, double length) {
     return (p.front() - p.back()).length() <= 1e-9 * std::max(1.0, length);
   };
@@ -177,8 +242,7 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
   std::stable_sort(sorted.begin(), sorted.end(), [](auto* x, auto* y) { return x->distance < y->distance; });
   std::vector<ProfileRings> profiles;
   std::vector<double> at;
-  const Curve straight = straightProfile();
-  if (sorted.empty()) profiles.push_back(ringsOf(straight, "the default profile"));
+  if (sorted.empty()) profiles.push_back(ringsOf(straightProfile(), "the default profile"));
   for (size_t i = 0; i < sorted.size(); ++i) {
     std::string name = "profile " + std::to_string(&*sorted[i] - p1.profiles.data());
     double d = sorted[i]->distance;
@@ -194,65 +258,90 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
   size_t n = profiles[0].t.size() - 1;
   std::vector<ProfileBlend> blends(ring);
   for (size_t k = 0; k < ring; ++k) blends[k] = blendAt(at, distance[k], closed);
+  // One profile (or all points between the same two at the same weight): one t and scale a ring.
+  bool uniform = std::all_of(blends.begin(), blends.end(), [&](const ProfileBlend& pb) {
+    return pb.lo == blends[0].lo && pb.hi == blends[0].hi && pb.w == blends[0].w;
+  });
 
-  // The grid of positions.
   mesh.strips = n;
   mesh.stripTriangles = 2 * static_cast<size_t>(m);
-  // Written in order (push_back into reserved storage: no zero-fill first).
-  mesh.positions.clear();
-  mesh.positions.reserve((n + 1) * ring);
+  // Ring by ring: the positions of ring j + 1, then the normals of ring j, then ring j appended
+  // (into reserved storage: no zero-fill first).
+  mesh.positions.clear(), mesh.normals.clear();
+  mesh.positions.reserve((n + 1) * ring), mesh.normals.reserve((n + 1) * ring);
   Axis axis(p1.frame, p2.frame);
-  for (size_t j = 0; j <= n; ++j) {
-    double lastT = std::nan("");
-    Axis::At frame{};
-    for (size_t k = 0; k < ring; ++k) {
+  Contours contours(a, b);
+  std::vector<double> t(ring), scale(ring);
+  auto sweepRing = [&](size_t j, Ring& out) {
+    size_t points = uniform ? 1 : ring;
+    for (size_t k = 0; k < points; ++k) {
       const ProfileBlend& pb = blends[k];
-      double t = lerp(profiles[pb.lo].t[j], profiles[pb.hi].t[j], pb.w);
-      double s = lerp(profiles[pb.lo].scale[j], profiles[pb.hi].scale[j], pb.w);
-      if (t != lastT) frame = axis.at(axis.parameterAt(t)), lastT = t;
-      Vector2 c = a[k] + (b[k] - a[k]) * t;
-      mesh.positions.push_back(frame.position + frame.right * (c.x * s) + frame.up * (c.y * s));
+      t[k] = lerp(profiles[pb.lo].t[j], profiles[pb.hi].t[j], pb.w);
+      scale[k] = lerp(profiles[pb.lo].scale[j], profiles[pb.hi].scale[j], pb.w);
     }
-  }
-
-  // Normals: central differences, then the collapsed ones from the nearest ring that has one.
-  mesh.normals.clear();
-  mesh.normals.reserve(mesh.positions.size());
-  const std::vector<Vector3>& p = mesh.positions;
+    if (uniform) std::fill(t.begin(), t.end(), t[0]), std::fill(scale.begin(), scale.end(), scale[0]);
+    for (size_t k0 = 0, k1; k0 < ring; k0 = k1) {  // runs of one t share the frame
+      for (k1 = k0 + 1; k1 < ring && t[k1] == t[k0]; ++k1) {
+      }
+      sweepRun(axis.at(axis.parameterAt(t[k0])), contours, t[k0], scale.data(), k0, k1, out.x.data() + 1, out.y.data() + 1,
+               out.z.data() + 1);
+    }
+    out.pad(ring, closed);
+  };
+  std::array<Ring, 3> rings{Ring(ring), Ring(ring), Ring(ring)};  // ring j - 1, j, j + 1
+  Ring normals(ring);
+  std::vector<double> lengths(ring + 1);
+  std::vector<Vector3> positionsOut(ring), normalsOut(ring);  // ring j as the mesh keeps it
+  Ring *before = &rings[0], *current = &rings[1], *after = &rings[2];
+  sweepRing(0, *current);
+  bool everyNormal = true;
   for (size_t j = 0; j <= n; ++j) {
-    size_t jp = std::min(j + 1, n), jm = j == 0 ? 0 : j - 1;
+    if (j < n) sweepRing(j + 1, *after);
+    ringNormals(RingView(j > 0 ? *before : *current), RingView(*current), RingView(j < n ? *after : *current), ring,
+                normals.x.data(), normals.y.data(), normals.z.data(), lengths.data());
     for (size_t k = 0; k < ring; ++k) {
-      size_t kp = k + 1 < ring ? k + 1 : closed ? 0 : ring - 1;  // no division per vertex
-      size_t km = k > 0 ? k - 1 : closed ? ring - 1 : 0;
-      Vector3 along = p[jp * ring + k] - p[jm * ring + k];
-      Vector3 around = p[j * ring + kp] - p[j * ring + km];
-      Vector3 normal = along.cross(around);
-      double l = normal.length();
-      mesh.normals.push_back(l > 0 && std::isfinite(l) ? normal / l : Vector3{});
+      positionsOut[k] = (*current)[k + 1];
+      bool has = lengths[k + 1] > 0 && std::isfinite(lengths[k + 1]);
+      normalsOut[k] = has ? normals[k + 1] : Vector3{};
+      everyNormal &= has;
     }
+    mesh.positions.insert(mesh.positions.end(), positionsOut.begin(), positionsOut.end());
+    mesh.normals.insert(mesh.normals.end(), normalsOut.begin(), normalsOut.end());
+    std::swap(before, current), std::swap(current, after);  // ring j + 1 is the current one now
   }
-  for (size_t k = 0; k < ring; ++k)
-    for (size_t j = 0; j <= n; ++j) {
-      Vector3& normal = mesh.normals[j * ring + k];
-      if (normal.lengthSquared() > 0) continue;
-      for (size_t step = 1; step <= n && normal.lengthSquared() == 0; ++step)
-        for (size_t other : {j + step, j - step})  // j - step wraps past 0 to a huge index
-          if (other <= n && mesh.normals[other * ring + k].lengthSquared() > 0) {
-            normal = mesh.normals[other * ring + k];
-            break;
-          }
-      if (normal.lengthSquared() == 0) normal = unitOr(axis.at(0).right.cross(axis.at(0).up), {0, 0, 1});
-    }
 
-  // N strips of 2 M triangles.
-  mesh.triangles.resize(n * static_cast<size_t>(m) * 6);
-  uint32_t* t = mesh.triangles.data();
-  for (size_t j = 0; j < n; ++j)
-    for (size_t k = 0; k < static_cast<size_t>(m); ++k, t += 6) {
-      auto v0 = static_cast<uint32_t>(j * ring + k), v1 = static_cast<uint32_t>(j * ring + (k + 1 < ring ? k + 1 : 0));
-      auto u0 = static_cast<uint32_t>(v0 + ring), u1 = static_cast<uint32_t>(v1 + ring);
-      t[0] = v0, t[1] = u0, t[2] = v1, t[3] = v1, t[4] = u0, t[5] = u1;
-    }
+  // The collapsed normals from the nearest ring that has one.
+  if (!everyNormal)
+    for (size_t k = 0; k < ring; ++k)
+      for (size_t j = 0; j <= n; ++j) {
+        Vector3& normal = mesh.normals[j * ring + k];
+        if (normal.lengthSquared() > 0) continue;
+        for (size_t step = 1; step <= n && normal.lengthSquared() == 0; ++step)
+          for (size_t other : {j + step, j - step})  // j - step wraps past 0 to a huge index
+            if (other <= n && mesh.normals[other * ring + k].lengthSquared() > 0) {
+              normal = mesh.normals[other * ring + k];
+              break;
+            }
+        if (normal.lengthSquared() == 0) normal = unitOr(axis.at(0).right.cross(axis.at(0).up), {0, 0, 1});
+      }
+
+  // N strips of 2 M triangles: strip j is strip 0 with j rings added to its indices.
+  std::vector<uint32_t> strip0(static_cast<size_t>(m) * 6);
+  for (size_t k = 0; k < static_cast<size_t>(m); ++k) {
+    auto v0 = static_cast<uint32_t>(k), v1 = static_cast<uint32_t>(k + 1 < ring ? k + 1 : 0);
+    auto u0 = static_cast<uint32_t>(v0 + ring), u1 = static_cast<uint32_t>(v1 + ring);
+    uint32_t* tri = &strip0[k * 6];
+    tri[0] = v0, tri[1] = u0, tri[2] = v1, tri[3] = v1, tri[4] = u0, tri[5] = u1;
+  }
+  mesh.triangles.clear();
+  mesh.triangles.reserve(n * strip0.size());
+  for (size_t j = 0; j < n; ++j) {
+    size_t at = mesh.triangles.size();
+    mesh.triangles.insert(mesh.triangles.end(), strip0.begin(), strip0.end());
+    auto offset = static_cast<uint32_t>(j * ring);
+    for (uint32_t* tri = mesh.triangles.data() + at; tri != mesh.triangles.data() + mesh.triangles.size(); ++tri)
+      *tri += offset;
+  }
 }
 
 }  // namespace deco
