@@ -86,6 +86,24 @@ TEST(Curve, TessellateEvenlyIgnoresOwnCounts) {
   EXPECT_EQ(p.back(), (Vector2{1, 3}));
 }
 
+TEST(Curve, EqualCurvesHaveTheSamePrimitivesAndCounts) {
+  Curve a;
+  a.addLine({0, 0}, {1, 0});
+  a.addArc(0.5, 90);
+  Curve b = a;
+  EXPECT_TRUE(a == b);
+  b.setNumSegments(1, 3);  // the same shape, other points
+  EXPECT_FALSE(a == b);
+  b = a;
+  b.setNumSegments(7);
+  EXPECT_FALSE(a == b);
+  Curve c;
+  c.addLine({0, 0}, {1, 0});
+  c.addArc(0.5, 91);
+  EXPECT_FALSE(a == c);
+  EXPECT_FALSE(a == Curve());
+}
+
 TEST(Curve, EmptyAndDegenerate) {
   Curve empty;
   EXPECT_TRUE(empty.tessellate().empty());

@@ -145,6 +145,43 @@ TEST(GeneralizedCylinder, ProfilesAreInterpolatedAlongTheContour) {
   for (size_t k = 0; k < 5; ++k) EXPECT_NEAR(m.positions[k].z, 1 + 0.5 * static_cast<double>(k), 1e-12) << k;
 }
 
+TEST(GeneralizedCylinder, ProfilesOfOtherRingSpacingsPlaceEachPointOnItsOwn) {
+  // Two profiles whose middle rings lie at y = 0.5 and y = 0.2: between them each contour point's
+  // middle ring lies at its own place along the (straight) axis, in a frame of its own.
+  GenCylPoint p1 = at({0, 0, 0}), p2 = at({0, 1, 0});
+  p1.contour = line({0, 1}, {4, 1}, 4);
+  p1.profiles.push_back({line({1, 0}, {1, 1}, 2), 0});
+  Curve bent;
+  bent.addLine({1, 0}, {1, 0.2});
+  bent.addLineTo({1, 1});
+  bent.setNumSegments(0, 1), bent.setNumSegments(1, 1);
+  p1.profiles.push_back({bent, 1});
+  TriangleMesh m = generalizedCylinder(p1, p2);
+  ASSERT_EQ(m.positions.size(), 3u * 5);
+  for (size_t k = 0; k < 5; ++k) {
+    double w = static_cast<double>(k) / 4;
+    EXPECT_NEAR(m.positions[5 + k].y, 0.5 + (0.2 - 0.5) * w, 1e-3) << k;
+    EXPECT_NEAR(m.positions[5 + k].x, static_cast<double>(k), 1e-12) << k;
+  }
+  expectUnitNormalsAlongTheWinding(m);
+}
+
+TEST(GeneralizedCylinder, AnEqualSecondContourSweepsAsTheFirstAlone) {
+  GenCylPoint p1 = at({0, 0, 0}), p2 = at({1, 2, 0}, {1, 1, 0});
+  p1.contour = circle(0.5);
+  p1.contour->setNumSegments(10);
+  TriangleMesh alone = generalizedCylinder(p1, p2);
+  p2.contour = p1.contour;
+  TriangleMesh both = generalizedCylinder(p1, p2);
+  EXPECT_EQ(both.positions, alone.positions);
+  EXPECT_EQ(both.normals, alone.normals);
+  p2.contour->setNumSegments(5);  // the same circle, other points: re-tessellated evenly into 10
+  TriangleMesh other = generalizedCylinder(p1, p2);
+  ASSERT_EQ(other.positions.size(), alone.positions.size());
+  for (size_t i = 0; i < other.positions.size(); ++i)
+    EXPECT_NEAR((other.positions[i] - alone.positions[i]).length(), 0, 1e-12) << i;
+}
+
 TEST(GeneralizedCylinder, ConeTipKeepsUnitNormals) {
   GenCylPoint p1 = at({0, 0, 0}), p2 = at({0, 2, 0});
   p1.contour = circle(1);
