@@ -110,9 +110,9 @@ int main(int argc, char** argv) {
   double s = triangles / g.cpu / 1e6, p = plainTriangles / q.cpu / 1e6;  // per CPU second
   std::printf("%d cylinders × %d strips × %d contour segments × 2 = %zu triangles; median of %d runs\n", kCylinders,
               kStrips, kRing, triangles, reps);
-  std::printf("genCylinder (scriptal, one engine step into a Scene): %5.1f M triangles/s (%4.0f ms CPU, %4.0f ms wall)\n", s,
+  std::printf("genCylinder (scriptal, one engine step into a Scene): %5.1f M triangles/s (%5.1f ms CPU, %4.0f ms wall)\n", s,
               g.cpu * 1e3, g.wall * 1e3);
-  std::printf("plain C++ sweep:                                     %5.1f M triangles/s (%4.0f ms CPU, %4.0f ms wall)\n", p,
+  std::printf("plain C++ sweep:                                     %5.1f M triangles/s (%5.1f ms CPU, %4.0f ms wall)\n", p,
               q.cpu * 1e3, q.wall * 1e3);
   std::printf("ratio %.2fx %s; %s (per CPU second; in wall time %.1f M triangles/s, %.2fx)\n", s / p,
               s / p >= 0.5 ? "(goal >= 0.5x: ok)" : "(goal >= 0.5x: MISS)",
