@@ -163,14 +163,15 @@ struct Ring {
 struct Contours {
   std::vector<double> ax, ay, bx, by;
   Contours(const std::vector<Vector2>& a, const std::vector<Vector2>& b) {
-    for (size_t k = 0; k < a.size(); ++k) ax.push_back(a[k].x), ay.push_back(a[k].y), bx.push_back(b[k].x), by.push_back(b[k].y);
+    for (size_t k = 0; k < a.size(); ++k)
+      ax.push_back(a[k].x), ay.push_back(a[k].y), bx.push_back(b[k].x), by.push_back(b[k].y);
   }
 };
 
 // Points [k0, k1) of a ring, all in one frame at one t: contour point k of the contours
 // interpolated at t, scaled by scale[k], into x, y, z [k].
 DECO_RING_LOOP void sweepRun(Axis::At frame, const Contours& c, double t, const double* scale, size_t k0, size_t k1,
-              double* __restrict x, double* __restrict y, double* __restrict z) {
+                             double* __restrict x, double* __restrict y, double* __restrict z) {
   const double *ax = c.ax.data(), *ay = c.ay.data(), *bx = c.bx.data(), *by = c.by.data();
   for (size_t k = k0; k < k1; ++k) {
     Vector2 a{ax[k], ay[k]}, b{bx[k], by[k]};
@@ -180,17 +181,19 @@ DECO_RING_LOOP void sweepRun(Axis::At frame, const Contours& c, double t, const 
   }
 }
 
-// The normals of a ring's points from the rings before and after it along the axis and its
-// neighbours around the contour: the cross product of the central differences divided by its
-// length, and the length (zero, infinite or NaN where the surface collapses: the normal is not
-// one there). No branch, so that the loop vectorizes.
+// A ring read through plain pointers (what the vectorizer wants).
 struct RingView {
   const double *x, *y, *z;
   explicit RingView(const Ring& r) : x(r.x.data()), y(r.y.data()), z(r.z.data()) {}
   Vector3 operator[](size_t i) const { return {x[i], y[i], z[i]}; }
 };
+
+// The normals of a ring's points from the rings before and after it along the axis and its
+// neighbours around the contour: the cross product of the central differences divided by its
+// length, and the length (zero, infinite or NaN where the surface collapses: the normal is not
+// one there). No branch, so that the loop vectorizes.
 DECO_RING_LOOP void ringNormals(RingView before, RingView at, RingView after, size_t points, double* __restrict x,
-                 double* __restrict y, double* __restrict z, double* __restrict length) {
+                                double* __restrict y, double* __restrict z, double* __restrict length) {
   for (size_t k = 1; k <= points; ++k) {
     Vector3 along = after[k] - before[k];
     Vector3 around = at[k + 1] - at[k - 1];
@@ -283,8 +286,8 @@ void generalizedCylinder(const GenCylPoint& p1, const GenCylPoint& p2, TriangleM
     for (size_t k0 = 0, k1; k0 < ring; k0 = k1) {  // runs of one t share the frame
       for (k1 = k0 + 1; k1 < ring && t[k1] == t[k0]; ++k1) {
       }
-      sweepRun(axis.at(axis.parameterAt(t[k0])), contours, t[k0], scale.data(), k0, k1, out.x.data() + 1, out.y.data() + 1,
-               out.z.data() + 1);
+      sweepRun(axis.at(axis.parameterAt(t[k0])), contours, t[k0], scale.data(), k0, k1, out.x.data() + 1,
+               out.y.data() + 1, out.z.data() + 1);
     }
     out.pad(ring, closed);
   };
