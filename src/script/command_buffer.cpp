@@ -19,11 +19,11 @@ JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, siz
 }  // namespace
 
 CommandBuffer::CommandBuffer(JSContextRef ctx, Engine& engine, std::span<const int32_t> batchResults)
-    : ctx_(ctx), engine_(engine), batchResults_(batchResults), commands_(kCommandBufferDoubles) {
+    : ctx_(ctx), engine_(engine), batchResults_(batchResults), commands_(new double[kCommandBufferDoubles]) {
   sink_ = &topLevelRecorder_;
   JSObjectRef g = JSContextGetGlobalObject(ctx_);
   js::setProperty(ctx_, g, "__decoCmd",
-                  typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.data(), commands_.size() * sizeof(double)));
+                  typedArray(ctx_, kJSTypedArrayTypeFloat64Array, commands_.get(), kCommandBufferDoubles * sizeof(double)));
   js::setProperty(ctx_, g, "__decoCmdHead",
                   typedArray(ctx_, kJSTypedArrayTypeInt32Array, commandHeader_, sizeof(commandHeader_)));
   JSObjectRef strings = JSObjectMakeArray(ctx_, 0, nullptr, nullptr);
@@ -41,7 +41,7 @@ void CommandBuffer::flush() {
   strings.reserve(stringCount);
   for (size_t i = 0; i < stringCount; ++i)
     strings.push_back(js::toString(ctx_, JSObjectGetPropertyAtIndex(ctx_, commandStrings_.object(), i, nullptr)));
-  std::span<const double> data(commands_.data(), std::min(n, commands_.size()));
+  std::span<const double> data(commands_.get(), std::min(n, kCommandBufferDoubles));
   try {
     if (routed)
       routeBySink(data, strings);

@@ -11,6 +11,7 @@
 #include <JavaScriptCore/JavaScript.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -69,7 +70,8 @@ class CommandBuffer {
   JSContextRef ctx_;
   Engine& engine_;
   std::span<const int32_t> batchResults_;
-  std::vector<double> commands_;
+  // Not zeroed: JS writes each double before C++ reads it, so only the pages a run uses are touched.
+  std::unique_ptr<double[]> commands_;
   int32_t commandHeader_[4] = {0, 0, 0, 0};
   int bufferSink_ = 0;  // the sink the buffer's first calls go to
   js::Protected commandStrings_;

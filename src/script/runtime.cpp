@@ -20,7 +20,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
+extern const std::u16string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
     geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
     model_api, host;
 }
@@ -152,8 +152,10 @@ JSValueRef ScriptRuntime::enter(Body&& body) {
   return result;
 }
 
-void ScriptRuntime::evaluatePrelude(std::string_view source, const char* name) {
-  js::String code(source), url(std::string("deco:") + name);
+void ScriptRuntime::evaluatePrelude(std::u16string_view source, const char* name) {
+  // The embedded text is static: JavaScriptCore keeps it for the functions it compiles later.
+  js::String code(JSStringCreateWithCharactersNoCopy(reinterpret_cast<const JSChar*>(source.data()), source.size()));
+  js::String url(std::string("deco:") + name);
   JSValueRef exception = nullptr;
   JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
   if (exception)
@@ -198,7 +200,7 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
   evaluatePrelude(embedded::model_api, "model_api.js");
   evaluatePrelude(embedded::host, "host.js");
-  evaluatePrelude("__decoNotePreludeGlobals()", "globals");
+  evaluatePrelude(u"__decoNotePreludeGlobals()", "globals");
 
   prelude_ = std::make_unique<PreludeFunctions>(ctx_);
   environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);

@@ -25,6 +25,7 @@
 #include <optional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/file_policy.h"
@@ -238,7 +239,7 @@ class ScriptRuntime {
   void armTimeLimit();
   void armBudget();  // a fresh budget: stepTimeLimitSeconds from now
   static bool shouldTerminate(JSContextRef ctx, void* runtime);
-  void evaluatePrelude(std::string_view source, const char* name);
+  void evaluatePrelude(std::u16string_view source, const char* name);  // embedded text (cmake/EmbedFiles.cmake)
   // The operator rewrite of a file, from options_.rewriteCache or by rewrite.js (then kept there);
   // its position map is installed for the error reports.
   std::string rewritten(const std::string& source, const std::string& name);
