@@ -23,7 +23,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri, python3")
+# libegl1 and libgles2: deco opens them for a shaded PNG (src/render/gl_functions.h), so
+# dpkg-shlibdeps does not see them.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libgles2, libegl-mesa0, libgl1-mesa-dri, python3")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")  # animation output (.webm, .mp4, .gif): src/host/animation.h
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "inkscape (>= 1.2), python3-lxml, python3-cssselect, python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

@@ -61,11 +61,14 @@ add_library(deco_targets STATIC
   render/export.cpp
   render/pattern_canvas.cpp
   render/projected_target.cpp
-  render/gl_target.cpp)
-# The shaded PNG of 3D scenes: OpenGL ES 3 through EGL (render/gl_target.h).
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-pkg_check_modules(GLES REQUIRED IMPORTED_TARGET glesv2)
-target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO TinyGLTF::TinyGLTF PkgConfig::EGL PkgConfig::GLES)
+  render/gl_target.cpp
+  render/gl_functions.cpp)
+# The shaded PNG of 3D scenes: OpenGL ES 3 through EGL (render/gl_target.h), whose libraries are
+# opened when first needed, not linked (render/gl_functions.h): their headers only.
+pkg_check_modules(EGL REQUIRED egl)
+pkg_check_modules(GLES REQUIRED glesv2)
+target_include_directories(deco_targets PRIVATE ${EGL_INCLUDE_DIRS} ${GLES_INCLUDE_DIRS})
+target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 
 # The environment SDK: include/deco/environment.h, the public header (installed with the
 # headers it includes), and its out-of-line helpers; below the engine, which owns environments

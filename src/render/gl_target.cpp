@@ -1,15 +1,12 @@
 #include "render/gl_target.h"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GLES3/gl3.h>
-
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "image/image.h"
+#include "render/gl_functions.h"
 #include "render/shading.h"
 
 namespace deco {
@@ -66,17 +63,18 @@ void main() {
 )";
 
 [[noreturn]] void unavailable(const std::string& what) {
-  char code[16];
-  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
+  char code[32] = "";
+  if (eglGetError) std::snprintf(code, sizeof code, " (EGL error 0x%04x)", static_cast<unsigned>(eglGetError()));
   throw GlUnavailable("shaded PNG output needs OpenGL ES 3 through EGL on the surfaceless platform "
-                      "(EGL_PLATFORM_SURFACELESS_MESA; on Debian: libegl1, libegl-mesa0, libgl1-mesa-dri): " +
-                      what + " (EGL error " + code + "); write .svg or .pdf for the projected drawing instead");
+                      "(EGL_PLATFORM_SURFACELESS_MESA; on Debian: libegl1, libgles2, libegl-mesa0, libgl1-mesa-dri): " +
+                      what + code + "; write .svg or .pdf for the projected drawing instead");
 }
 
 // An EGL display and an OpenGL ES 3 context made current without a surface.
 class GlContext {
  public:
   GlContext() {
+    if (std::string why; !loadGlFunctions(why)) unavailable(why);
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!client || !std::strstr(client, "EGL_MESA_platform_surfaceless"))
       unavailable("libEGL offers no surfaceless platform (EGL_MESA_platform_surfaceless)");
