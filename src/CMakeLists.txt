@@ -129,10 +129,12 @@ add_library(deco_script STATIC
   script/model_natives.cpp
   script/rewrite_cache.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_models deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
-# The prelude, in boot order (see ScriptRuntime::boot), and Debian's acorn.
+# The prelude in boot order (see ScriptRuntime::boot; acorn.js and rewrite.js are evaluated on
+# first use, ScriptRuntime::loadPiece), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/rewrite.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/script/js/lazy.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/operators.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/vector.js
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/frame.js

@@ -226,10 +226,10 @@ DECO_NATIVE(limitReached) {
   return guarded(ctx, self, exception, [&] { return JSValueMakeBoolean(ctx, runtimeOf(self).limitReached(ctx)); });
 }
 
-// The first read of the global `acorn` (errors.js).
-DECO_NATIVE(loadAcorn) {
+// The first read or assignment of a global of a piece evaluated on first use (lazy.js).
+DECO_NATIVE(loadPiece) {
   return guarded(ctx, self, exception, [&] {
-    runtimeOf(self).loadAcorn();
+    runtimeOf(self).loadPiece(argc > 0 ? js::toString(ctx, argv[0]) : "");
     return JSValueMakeUndefined(ctx);
   });
 }
@@ -359,7 +359,7 @@ void installNatives(JSContextRef ctx, ScriptRuntime* runtime) {
       {"log", log},
       {"limitReached", limitReached},
       {"evalFile", evalFile},
-      {"loadAcorn", loadAcorn},
+      {"loadPiece", loadPiece},
       {"loadMesh", loadMesh},
       {"flush", flush},
       {"currentFrame", currentFrame},

@@ -20,7 +20,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::u16string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
+extern const std::u16string_view acorn, rewrite, lazy, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
     geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
     model_api, host;
 }
@@ -179,7 +179,7 @@ void ScriptRuntime::boot() {
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
 
-  evaluatePrelude(embedded::rewrite, "rewrite.js");
+  evaluatePrelude(embedded::lazy, "lazy.js");  // decoRewrite and decoOriginalPosition: rewrite.js on first use
   evaluatePrelude(embedded::operators, "operators.js");
   evaluatePrelude(embedded::vector, "vector.js");
   evaluatePrelude(embedded::frame, "frame.js");
@@ -207,9 +207,16 @@ void ScriptRuntime::boot() {
   menus_ = std::make_unique<ScriptMenus>(*this);
 }
 
-void ScriptRuntime::loadAcorn() {
-  if (std::exchange(acornLoaded_, true)) return;
-  evaluatePrelude(embedded::acorn, "acorn.js");
+void ScriptRuntime::loadPiece(const std::string& name) {
+  static const std::pair<const char*, const std::u16string_view*> pieces[] = {{"acorn.js", &embedded::acorn},
+                                                                               {"rewrite.js", &embedded::rewrite}};
+  for (const auto& [piece, source] : pieces) {
+    if (name != piece) continue;
+    if (!loadedPieces_.insert(name).second) return;
+    evaluatePrelude(*source, piece);
+    return;
+  }
+  throw ScriptError("internal error: no lazy piece of the prelude is called " + name);
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -215,10 +216,11 @@ class ScriptRuntime {
   // Reads (a regular file of at most kScriptalFile's cap) and runs a file; checks nothing else
   // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
-  // Evaluates Debian's acorn, once: the prelude defines the global `acorn` as a getter that
-  // calls this (errors.js), so that a run whose files all come from the rewrite cache, and read
-  // no `acorn`, never spends the time.
-  void loadAcorn();
+  // Evaluates a piece of the prelude that boot leaves for its first use, once: Debian's acorn
+  // ("acorn.js") and the operator rewrite ("rewrite.js"). The prelude defines their globals as
+  // getters that call this (lazy.js), so that a run whose files all come from the rewrite cache,
+  // and that formats no error, never spends the time.
+  void loadPiece(const std::string& name);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
   JSValueRef takeException(uint64_t token);
@@ -254,7 +256,7 @@ class ScriptRuntime {
   js::Protected pendingException_;              // the JS exception fail() threw last
   uint64_t pendingToken_ = 0, lastToken_ = 0;
   int passDepth_ = 0;
-  bool acornLoaded_ = false;
+  std::set<std::string> loadedPieces_;  // by loadPiece
   // Limits (limitReached): calls from C++ into JS under way, whether a step is, the budget's
   // end, and why the scriptal is being stopped and where (the formatted error), once it is.
   int entryDepth_ = 0;

@@ -1,6 +1,9 @@
-// Issue 16, start-up: a run loads only the libraries its output needs. EGL and OpenGL ES are
-// opened for a shaded PNG only (render/gl_functions.h), so a 2D run never maps them; the dynamic
-// loader's own log (LD_DEBUG=files) says which libraries a process opened.
+// Issue 16, start-up: a run loads only the libraries its output needs, and evaluates only the
+// prelude it needs. EGL and OpenGL ES are opened for a shaded PNG only (render/gl_functions.h),
+// so a 2D run never maps them; the dynamic loader's own log (LD_DEBUG=files) says which
+// libraries a process opened. Acorn and the operator rewrite are evaluated on first use
+// (src/script/js/lazy.js): a run whose file comes from the rewrite cache never evaluates them,
+// and sees the same globals.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -19,6 +22,21 @@ T.prototype.render = function (api) {
   api.Polygon([a, b, c]); api.Polygon([a, d, b]); api.Polygon([a, c, d]); api.Polygon([b, d, c]);
 };
 Engine.addModule(new T());
+)";
+
+// Says whether each lazy global is still waiting (a getter), then what a scriptal sees of them.
+constexpr const char* kLazyGlobals = R"(function state(name) {
+  var d = Object.getOwnPropertyDescriptor(globalThis, name);
+  return name + (d.get ? " waits" : " loaded");
+}
+var names = Object.getOwnPropertyNames(globalThis);
+Engine.message([state("acorn"), state("decoRewrite"), state("decoOriginalPosition")].join(", "));
+Engine.message(typeof acorn.parse + " " + typeof decoRewrite + " " + typeof decoOriginalPosition + " " +
+               decoOriginalPosition({}, 3, 4).line);
+var d = Object.getOwnPropertyDescriptor(globalThis, "decoRewrite");
+Engine.message([state("acorn"), state("decoRewrite"), d.writable, d.enumerable, d.configurable].join(", ") +
+               (Object.getOwnPropertyNames(globalThis).length === names.length ? ", same names" : ", other names"));
+Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
 )";
 
 class StartUp : public CliFolder {
@@ -49,6 +67,22 @@ TEST_F(StartUp, AShadedPngOpensThemWhenItDraws) {
   EXPECT_TRUE(opened(r, "libEGL.so.1"));
   EXPECT_TRUE(opened(r, "libGLESv2.so.2"));
   EXPECT_TRUE(std::filesystem::exists(work() / "t.png"));
+}
+
+TEST_F(StartUp, AWarmRunEvaluatesNeitherAcornNorTheRewriteAndSeesTheSameGlobals) {
+  write("g.js", kLazyGlobals);
+  const std::string cache = "XDG_CACHE_HOME='" + (root_ / "cache").string() + "'";
+  CliRun cold = runDeco(work(), "run g.js -o g.svg", root_, 120, cache);
+  ASSERT_EQ(cold.exitCode, 0) << cold.err;
+  EXPECT_NE(cold.err.find("acorn loaded, decoRewrite loaded, decoOriginalPosition loaded"), std::string::npos) << cold.err;
+  CliRun warm = runDeco(work(), "run g.js -o g.svg", root_, 120, cache);
+  ASSERT_EQ(warm.exitCode, 0) << warm.err;
+  EXPECT_NE(warm.err.find("acorn waits, decoRewrite waits, decoOriginalPosition waits"), std::string::npos) << warm.err;
+  for (const CliRun& r : {cold, warm}) {
+    EXPECT_NE(r.err.find("function function function 3"), std::string::npos) << r.err;
+    // As a prelude evaluated at boot declares it: a plain function, not deletable.
+    EXPECT_NE(r.err.find("acorn loaded, decoRewrite loaded, true, true, false, same names"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace

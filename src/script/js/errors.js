@@ -50,21 +50,10 @@ function __decoUseRewrite(name, map) {
   __decoMaps[name] = JSON.parse(map);
 }
 
-// Debian's acorn (the parser behind decoRewrite) is evaluated the first time the global is read:
-// a run whose files all come from the rewrite cache never spends the time. Its own code assigns
-// the global (`global.acorn = {}`), which puts a plain property in the getter's place.
-Object.defineProperty(globalThis, "acorn", {
-  configurable: true,
-  enumerable: true,
-  get: function () {
-    __native.loadAcorn();
-    var own = Object.getOwnPropertyDescriptor(globalThis, "acorn");
-    return own && "value" in own ? own.value : undefined;
-  },
-  set: function (value) {
-    Object.defineProperty(globalThis, "acorn", { value: value, writable: true, enumerable: true, configurable: true });
-  }
-});
+// Debian's acorn (the parser behind decoRewrite) is evaluated the first time the global is read
+// (lazy.js): a run whose files all come from the rewrite cache never spends the time. Its own
+// code assigns the global (`global.acorn = {}`).
+__native.lazyGlobal("acorn", "acorn.js");
 
 // An Error whose message is shown without "Error:" in front.
 function __decoPlainError(message) {
