@@ -20,7 +20,7 @@
 namespace deco {
 
 namespace embedded {
-extern const std::string_view acorn, rewrite, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
+extern const std::u16string_view acorn, rewrite, lazy, operators, vector, frame, random, errors, render_api, generalized_cylinder, engine, topology,
     geometry, environment, user_objects, mesh_loader, symmetry, menu, image, pattern_fill,
     model_api, host;
 }
@@ -152,8 +152,10 @@ JSValueRef ScriptRuntime::enter(Body&& body) {
   return result;
 }
 
-void ScriptRuntime::evaluatePrelude(std::string_view source, const char* name) {
-  js::String code(source), url(std::string("deco:") + name);
+void ScriptRuntime::evaluatePrelude(std::u16string_view source, const char* name) {
+  // The embedded text is static: JavaScriptCore keeps it for the functions it compiles later.
+  js::String code(JSStringCreateWithCharactersNoCopy(reinterpret_cast<const JSChar*>(source.data()), source.size()));
+  js::String url(std::string("deco:") + name);
   JSValueRef exception = nullptr;
   JSEvaluateScript(ctx_, code, nullptr, url, 1, &exception);
   if (exception)
@@ -177,7 +179,7 @@ void ScriptRuntime::boot() {
   auto& rng = engine_.prng().state();
   js::setProperty(ctx_, g, "__decoRng", typedArray(ctx_, kJSTypedArrayTypeUint32Array, rng.data(), sizeof(rng)));
 
-  evaluatePrelude(embedded::rewrite, "rewrite.js");
+  evaluatePrelude(embedded::lazy, "lazy.js");  // decoRewrite and decoOriginalPosition: rewrite.js on first use
   evaluatePrelude(embedded::operators, "operators.js");
   evaluatePrelude(embedded::vector, "vector.js");
   evaluatePrelude(embedded::frame, "frame.js");
@@ -198,16 +200,23 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
   evaluatePrelude(embedded::model_api, "model_api.js");
   evaluatePrelude(embedded::host, "host.js");
-  evaluatePrelude("__decoNotePreludeGlobals()", "globals");
+  evaluatePrelude(u"__decoNotePreludeGlobals()", "globals");
 
   prelude_ = std::make_unique<PreludeFunctions>(ctx_);
   environmentHost_ = std::make_unique<ScriptEnvironmentHost>(*this);
   menus_ = std::make_unique<ScriptMenus>(*this);
 }
 
-void ScriptRuntime::loadAcorn() {
-  if (std::exchange(acornLoaded_, true)) return;
-  evaluatePrelude(embedded::acorn, "acorn.js");
+void ScriptRuntime::loadPiece(const std::string& name) {
+  static const std::pair<const char*, const std::u16string_view*> pieces[] = {{"acorn.js", &embedded::acorn},
+                                                                               {"rewrite.js", &embedded::rewrite}};
+  for (const auto& [piece, source] : pieces) {
+    if (name != piece) continue;
+    if (!loadedPieces_.insert(name).second) return;
+    evaluatePrelude(*source, piece);
+    return;
+  }
+  throw ScriptError("internal error: no lazy piece of the prelude is called " + name);
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {

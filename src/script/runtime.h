@@ -23,8 +23,10 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/file_policy.h"
@@ -214,10 +216,11 @@ class ScriptRuntime {
   // Reads (a regular file of at most kScriptalFile's cap) and runs a file; checks nothing else
   // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
-  // Evaluates Debian's acorn, once: the prelude defines the global `acorn` as a getter that
-  // calls this (errors.js), so that a run whose files all come from the rewrite cache, and read
-  // no `acorn`, never spends the time.
-  void loadAcorn();
+  // Evaluates a piece of the prelude that boot leaves for its first use, once: Debian's acorn
+  // ("acorn.js") and the operator rewrite ("rewrite.js"). The prelude defines their globals as
+  // getters that call this (lazy.js), so that a run whose files all come from the rewrite cache,
+  // and that formats no error, never spends the time.
+  void loadPiece(const std::string& name);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
   JSValueRef takeException(uint64_t token);
@@ -238,7 +241,7 @@ class ScriptRuntime {
   void armTimeLimit();
   void armBudget();  // a fresh budget: stepTimeLimitSeconds from now
   static bool shouldTerminate(JSContextRef ctx, void* runtime);
-  void evaluatePrelude(std::string_view source, const char* name);
+  void evaluatePrelude(std::u16string_view source, const char* name);  // embedded text (cmake/EmbedFiles.cmake)
   // The operator rewrite of a file, from options_.rewriteCache or by rewrite.js (then kept there);
   // its position map is installed for the error reports.
   std::string rewritten(const std::string& source, const std::string& name);
@@ -253,7 +256,7 @@ class ScriptRuntime {
   js::Protected pendingException_;              // the JS exception fail() threw last
   uint64_t pendingToken_ = 0, lastToken_ = 0;
   int passDepth_ = 0;
-  bool acornLoaded_ = false;
+  std::set<std::string> loadedPieces_;  // by loadPiece
   // Limits (limitReached): calls from C++ into JS under way, whether a step is, the budget's
   // end, and why the scriptal is being stopped and where (the formatted error), once it is.
   int entryDepth_ = 0;

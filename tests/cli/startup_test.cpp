@@ -1,0 +1,89 @@
+// Issue 16, start-up: a run loads only the libraries its output needs, and evaluates only the
+// prelude it needs. EGL and OpenGL ES are opened for a shaded PNG only (render/gl_functions.h),
+// so a 2D run never maps them; the dynamic loader's own log (LD_DEBUG=files) says which
+// libraries a process opened. Acorn and the operator rewrite are evaluated on first use
+// (src/script/js/lazy.js): a run whose file comes from the rewrite cache never evaluates them,
+// and sees the same globals.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "../support/cli_folder.h"
+
+namespace deco::test {
+namespace {
+
+constexpr const char* kLine = "function L() {}\nL.prototype.render = function (api) { api.Line(0, 0, 0, 1); };\n"
+                              "Engine.addModule(new L());\n";
+// A tetrahedron: 3D, so its .png is shaded through EGL.
+constexpr const char* kTetrahedron = R"(function T() {}
+T.prototype.render = function (api) {
+  var a = new Vector3(1, 1, 1), b = new Vector3(-1, -1, 1), c = new Vector3(-1, 1, -1), d = new Vector3(1, -1, -1);
+  api.Polygon([a, b, c]); api.Polygon([a, d, b]); api.Polygon([a, c, d]); api.Polygon([b, d, c]);
+};
+Engine.addModule(new T());
+)";
+
+// Says whether each lazy global is still waiting (a getter), then what a scriptal sees of them.
+constexpr const char* kLazyGlobals = R"(function state(name) {
+  var d = Object.getOwnPropertyDescriptor(globalThis, name);
+  return name + (d.get ? " waits" : " loaded");
+}
+var names = Object.getOwnPropertyNames(globalThis);
+Engine.message([state("acorn"), state("decoRewrite"), state("decoOriginalPosition")].join(", "));
+Engine.message(typeof acorn.parse + " " + typeof decoRewrite + " " + typeof decoOriginalPosition + " " +
+               decoOriginalPosition({}, 3, 4).line);
+var d = Object.getOwnPropertyDescriptor(globalThis, "decoRewrite");
+Engine.message([state("acorn"), state("decoRewrite"), d.writable, d.enumerable, d.configurable].join(", ") +
+               (Object.getOwnPropertyNames(globalThis).length === names.length ? ", same names" : ", other names"));
+Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
+)";
+
+class StartUp : public CliFolder {
+ protected:
+  // The libraries the run's dynamic loader opened (its LD_DEBUG=files log).
+  CliRun tracedRun(const std::string& args) { return runDeco(work(), args, root_, 120, "LD_DEBUG=files"); }
+  static bool opened(const CliRun& r, const std::string& library) {
+    return r.err.find("file=" + library) != std::string::npos;
+  }
+};
+
+TEST_F(StartUp, A2DRunOpensNeitherEglNorOpenGlEs) {
+  write("line.js", kLine);
+  CliRun svg = tracedRun("run line.js -q -o line.svg");
+  ASSERT_EQ(svg.exitCode, 0) << svg.err;
+  ASSERT_TRUE(opened(svg, "libjavascriptcoregtk-4.1.so.0")) << "LD_DEBUG=files logs every library: " << svg.err;
+  EXPECT_FALSE(opened(svg, "libEGL.so.1"));
+  EXPECT_FALSE(opened(svg, "libGLESv2.so.2"));
+  CliRun png = tracedRun("run line.js -q -o line.png");
+  ASSERT_EQ(png.exitCode, 0) << png.err;
+  EXPECT_FALSE(opened(png, "libEGL.so.1")) << "a 2D PNG is drawn by Cairo";
+}
+
+TEST_F(StartUp, AShadedPngOpensThemWhenItDraws) {
+  write("t.js", kTetrahedron);
+  CliRun r = tracedRun("run t.js -q --size 64x64 -o t.png");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(opened(r, "libEGL.so.1"));
+  EXPECT_TRUE(opened(r, "libGLESv2.so.2"));
+  EXPECT_TRUE(std::filesystem::exists(work() / "t.png"));
+}
+
+TEST_F(StartUp, AWarmRunEvaluatesNeitherAcornNorTheRewriteAndSeesTheSameGlobals) {
+  write("g.js", kLazyGlobals);
+  const std::string cache = "XDG_CACHE_HOME='" + (root_ / "cache").string() + "'";
+  CliRun cold = runDeco(work(), "run g.js -o g.svg", root_, 120, cache);
+  ASSERT_EQ(cold.exitCode, 0) << cold.err;
+  EXPECT_NE(cold.err.find("acorn loaded, decoRewrite loaded, decoOriginalPosition loaded"), std::string::npos) << cold.err;
+  CliRun warm = runDeco(work(), "run g.js -o g.svg", root_, 120, cache);
+  ASSERT_EQ(warm.exitCode, 0) << warm.err;
+  EXPECT_NE(warm.err.find("acorn waits, decoRewrite waits, decoOriginalPosition waits"), std::string::npos) << warm.err;
+  for (const CliRun& r : {cold, warm}) {
+    EXPECT_NE(r.err.find("function function function 3"), std::string::npos) << r.err;
+    // As a prelude evaluated at boot declares it: a plain function, not deletable.
+    EXPECT_NE(r.err.find("acorn loaded, decoRewrite loaded, true, true, false, same names"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace deco::test
