@@ -18,7 +18,10 @@ bool flag(double v) { return v != 0; }
 
 }  // namespace
 
-Engine::Engine(EngineLimits limits) : limits_(limits) { entries_.emplace_back(); }
+Engine::Engine(EngineLimits limits) : limits_(limits) {
+  static_assert(sizeof(Entry) <= 72, "a module's record stays compact (engine_internal.h)");
+  entries_.emplace_back();
+}
 Engine::~Engine() = default;
 
 Engine::Entry* Engine::find(ModuleId id) const {
@@ -62,7 +65,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   if (!inPass_) {
     order_.push_back(raw);
   } else {
-    (inProduce_ && keepInPlace_ && producing_ ? producing_->insertedAfter : appended_).push_back(raw);
+    (inProduce_ && keepInPlace_ && producing_ ? producing_->rareFields().insertedAfter : appended_).push_back(raw);
     listChanged_ = true;
   }
   return raw->id;
@@ -88,7 +91,8 @@ void Engine::clearModules() {
   };
   for (Entry* e : order_) {
     drop(e);
-    for (Entry* child : e->insertedAfter) drop(child);
+    if (e->hasInsertedAfter())
+      for (Entry* child : e->rare->insertedAfter) drop(child);
   }
   for (Entry* e : appended_) drop(e);
   live_ = 0;
@@ -125,8 +129,9 @@ void Engine::rebuildOrder() {
   };
   for (Entry* e : order_) {
     keep(e);
-    for (Entry* child : e->insertedAfter) keep(child);
-    e->insertedAfter.clear();
+    if (!e->hasInsertedAfter()) continue;
+    for (Entry* child : e->rare->insertedAfter) keep(child);
+    e->rare->insertedAfter.clear();
   }
   for (Entry* e : appended_) keep(e);
   appended_.clear();
@@ -140,22 +145,26 @@ void Engine::rebuildOrder() {
 std::span<const double> Engine::savedCallsOf(const Entry& e) const { return savedCalls_.calls(e.saved); }
 
 std::span<const std::string> Engine::savedStringsOf(const Entry& e) const {
-  return e.savedTables ? std::span<const std::string>(e.savedTables->strings) : std::span<const std::string>();
+  return e.rare ? std::span<const std::string>(e.rare->savedStrings) : std::span<const std::string>();
 }
 
 std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
-  return e.savedTables ? std::span<const MeshRef>(e.savedTables->meshes) : std::span<const MeshRef>();
+  return e.rare ? std::span<const MeshRef>(e.rare->savedMeshes) : std::span<const MeshRef>();
 }
 
 void Engine::keepSaved(Entry& e, const CommandList& calls) {
   savedCalls_.put(e.saved, e.id, calls.data);
-  if (calls.strings.empty() && calls.meshes.empty()) e.savedTables.reset();
-  else e.savedTables = std::make_unique<Entry::SavedTables>(Entry::SavedTables{calls.strings, calls.meshes});
+  if (calls.strings.empty() && calls.meshes.empty() && !e.rare) return;
+  e.rareFields().savedStrings = calls.strings;
+  e.rareFields().savedMeshes = calls.meshes;
 }
 
 void Engine::dropSaved(Entry& e) {
   savedCalls_.release(e.saved);
-  e.savedTables.reset();
+  if (e.rare) {
+    e.rare->savedStrings.clear();
+    e.rare->savedMeshes.clear();
+  }
   e.hasSaved = false;
 }
 
@@ -209,7 +218,7 @@ void Engine::setModuleParameter(ModuleId id, int parameter, double value) {
     case k::ModuleProcessed:
       if (flag(value)) e.producedStep = step_;
       break;
-    case k::ModuleApplyFrame: e.applyFrame = flag(value); break;
+    case k::ModuleApplyFrame: e.applyFrame = static_cast<int8_t>(flag(value)); break;
     case k::ModuleSaveRenderCalls:
       e.saveRenderCalls = flag(value);
       if (!e.saveRenderCalls) dropSaved(e);
@@ -443,8 +452,8 @@ void Engine::renderPass(RenderAPI& target) {
   if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
-    if ((!e->removed || e->retained) && (e->group || symmetryOf(*e))) {
-      if (e->group && !symmetryOf(*e)) {
+    if ((!e->removed || e->retained) && (e->group() || symmetryOf(*e))) {
+      if (e->group() && !symmetryOf(*e)) {
         target.beginModule(e->id);
         drawSymmetry(*e, symmetries, target);
         target.endModule();
@@ -484,9 +493,9 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
       [this, members](const Entry& e) {
         if (e.removed) return !e.retained || members;  // a retained drawing ends a run of non-members
         if ((symmetryOf(e) != nullptr) != members) return true;
-        return !e.module->hasRender() && !(e.group && !members);
+        return !e.module->hasRender() && !(e.group() && !members);
       },
-      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !e.group; });
+      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !e.group(); });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -497,8 +506,15 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
 
 void Engine::replaySaved(const Entry& e, RenderAPI& target) {
   target.beginModule(e.id);
-  if (e.hasSaved && e.shown) replay(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e), target);
+  drawSaved(e, target);
   target.endModule();
+}
+
+void Engine::drawSaved(const Entry& e, RenderAPI& target) const {
+  if (!e.hasSaved || !e.shown) return;
+  // A target that stores calls takes them as they are, without decoding; others are drawn them.
+  if (!target.appendCalls(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e)))
+    replay(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e), target);
 }
 
 void Engine::renderModule(Entry& e, RenderAPI& target) {
@@ -558,13 +574,12 @@ void Engine::environmentPass() {
 }
 
 bool Engine::wantsEnvironment(const Entry& e, size_t index) const {
-  return !e.removed && (index >= e.environmentOff.size() || !e.environmentOff[index]);
+  return !e.removed && !e.environmentStopped(index);
 }
 
 void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
   if (e.removed || r == CallResult::CallAgain) return;
-  if (e.environmentOff.size() <= index) e.environmentOff.resize(environments_.size());
-  e.environmentOff[index] = 1;
+  e.stopEnvironment(index);
 }
 
 void Engine::environmentPassOf(size_t index) {
@@ -609,14 +624,14 @@ size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, Module
 
 void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
   Entry& e = entry(id);
-  e.group = std::make_unique<Symmetry>(group);
+  e.rareFields().group = std::make_unique<Symmetry>(group);
   hasSymmetries_ = true;
 }
 
 Engine::Entry* Engine::symmetryOf(const Entry& e) const {
   if (e.symmetry == 0) return nullptr;
   Entry* s = find(e.symmetry);
-  return s && s->group ? s : nullptr;
+  return s && s->group() ? s : nullptr;
 }
 
 void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
@@ -626,7 +641,7 @@ void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
     return;
   }
   Entry& s = entry(symmetry);
-  if (!s.group) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
+  if (!s.group()) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
   for (const Entry* up = &s; up; up = symmetryOf(*up))
     if (up == &m)
       throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +

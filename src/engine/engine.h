@@ -230,6 +230,7 @@ class Engine {
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
   void replaySaved(const Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
+  void drawSaved(const Entry& e, RenderAPI& target) const;  // its saved calls if it has them and they are shown
   // A module's saved calls (kept in savedCalls_), and their string and mesh operands.
   std::span<const double> savedCallsOf(const Entry& e) const;
   std::span<const std::string> savedStringsOf(const Entry& e) const;

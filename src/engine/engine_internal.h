@@ -13,34 +13,57 @@
 
 namespace deco {
 
+// Kept compact (72 bytes): a model holds millions. What few modules need (a symmetry, saved
+// string or mesh operands, kKeepInPlace children, environments past the 32nd) is in `rare`.
 struct Engine::Entry {
   std::unique_ptr<Module> module;
   ModuleId id = 0;
-  bool removed = false;
-  bool callProduce = true;
-  bool callRender = true;     // its last render asked to be called again
-  bool renderEnabled = true;  // setModuleParameter(m, kCall, kRender, 0|1)
-  bool pending = false;  // created during a pass, waiting in insertedAfter / appended_
   uint64_t producedStep = std::numeric_limits<uint64_t>::max();
-  int applyFrame = -1;  // -1: follow the engine's kApplyFrame
-  bool saveRenderCalls = true;
-  bool dontUndo = false;
-  bool hasSaved = false;
-  bool shown = true;  // its saved calls are in the document (clearDrawings hides them until it renders)
+  SavedSpan saved;     // its saved calls in the engine's SavedCalls (valid while hasSaved)
+  ModuleId symmetry = 0;  // the symmetry it is a member of (valid while live)
+  struct Rare {
+    std::vector<std::string> savedStrings;  // the string and mesh operands of its saved calls
+    std::vector<MeshRef> savedMeshes;       // (CommandList's tables)
+    std::vector<Entry*> insertedAfter;      // kKeepInPlace children during a produce pass
+    std::vector<uint8_t> environmentOff;    // [i - 32]: environment i's calls stopped
+    std::unique_ptr<Symmetry> group;        // set when it is a symmetry
+  };
+  std::unique_ptr<Rare> rare;  // null while it needs none of it
+  uint32_t environmentOff = 0;  // bit i: environment i's calls stopped (DontCallAgain), i < 32
+  int8_t applyFrame = -1;  // -1: follow the engine's kApplyFrame
+  bool removed : 1 = false;
+  bool callProduce : 1 = true;
+  bool callRender : 1 = true;     // its last render asked to be called again
+  bool renderEnabled : 1 = true;  // setModuleParameter(m, kCall, kRender, 0|1)
+  bool pending : 1 = false;  // created during a pass, waiting in insertedAfter / appended_
+  bool saveRenderCalls : 1 = true;
+  bool dontUndo : 1 = false;
+  bool hasSaved : 1 = false;
+  bool shown : 1 = true;  // its saved calls are in the document (clearDrawings hides them until it renders)
   // Removed: its drawing stays in the document (kIncrementalRender was on at its removal);
   // `retained` once the list dropped the module and kept the entry for its saved calls.
-  bool keepDrawing = false;
-  bool retained = false;
-  SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
-  struct SavedTables {  // the string and mesh operands of its saved calls (CommandList's tables)
-    std::vector<std::string> strings;
-    std::vector<MeshRef> meshes;
-  };
-  std::unique_ptr<SavedTables> savedTables;  // null when they have none
-  std::vector<Entry*> insertedAfter;  // kKeepInPlace children during a produce pass
-  std::vector<uint8_t> environmentOff;  // [i]: environment i's calls stopped (DontCallAgain)
-  ModuleId symmetry = 0;               // the symmetry it is a member of (valid while live)
-  std::unique_ptr<Symmetry> group;     // set when it is a symmetry
+  bool keepDrawing : 1 = false;
+  bool retained : 1 = false;
+
+  Rare& rareFields() {
+    if (!rare) rare = std::make_unique<Rare>();
+    return *rare;
+  }
+  const Symmetry* group() const { return rare ? rare->group.get() : nullptr; }
+  bool hasInsertedAfter() const { return rare && !rare->insertedAfter.empty(); }
+  bool environmentStopped(size_t index) const {
+    if (index < 32) return (environmentOff >> index) & 1;
+    return rare && index - 32 < rare->environmentOff.size() && rare->environmentOff[index - 32];
+  }
+  void stopEnvironment(size_t index) {
+    if (index < 32) {
+      environmentOff |= uint32_t{1} << index;
+      return;
+    }
+    std::vector<uint8_t>& off = rareFields().environmentOff;
+    if (off.size() <= index - 32) off.resize(index - 31);
+    off[index - 32] = 1;
+  }
 
   // Its drawing is in the document: it is live, or removed and retained (or to be, at the
   // list's next rebuild).

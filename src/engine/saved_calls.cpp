@@ -4,47 +4,65 @@
 
 namespace deco {
 
+SavedCalls::Chunk SavedCalls::newChunk(size_t capacity) {
+  return Chunk{std::unique_ptr<double[]>(new double[capacity]), capacity, 0};
+}
+
+uint64_t SavedCalls::append(ModuleId owner, size_t room) {
+  size_t need = kHeader + room;
+  if (chunks_.empty() || chunks_.back().capacity - chunks_.back().used < need) {
+    // The tail of the last chunk stays unused (less than one record); a chunk is as large as
+    // the arena so far, within [kMinChunk, kMaxChunk], or as the record.
+    chunks_.push_back(newChunk(std::max(std::clamp(size_, kMinChunk, kMaxChunk), need)));
+  }
+  Chunk& c = chunks_.back();
+  double* record = c.data.get() + c.used;
+  record[0] = static_cast<double>(owner);
+  record[1] = static_cast<double>(room);
+  uint64_t offset = (static_cast<uint64_t>(chunks_.size()) << kChunkShift) | (c.used + kHeader);
+  c.used += need;
+  size_ += need;
+  return offset;
+}
+
 void SavedCalls::put(SavedSpan& span, ModuleId owner, std::span<const double> calls) {
   if (calls.empty()) return release(span);
-  if (!span.empty() && calls.size() <= static_cast<size_t>(arena_[span.at - 1])) {
-    std::copy(calls.begin(), calls.end(), arena_.begin() + static_cast<std::ptrdiff_t>(span.at));
+  if (!span.empty() && calls.size() <= static_cast<size_t>(at(span.at)[-1])) {
+    std::copy(calls.begin(), calls.end(), at(span.at));
     span.length = static_cast<uint32_t>(calls.size());
     return;
   }
   release(span);
-  arena_.push_back(static_cast<double>(owner));
-  arena_.push_back(static_cast<double>(calls.size()));
-  span.at = arena_.size();
+  span.at = append(owner, calls.size());
   span.length = static_cast<uint32_t>(calls.size());
-  arena_.insert(arena_.end(), calls.begin(), calls.end());
+  std::copy(calls.begin(), calls.end(), at(span.at));
 }
 
 void SavedCalls::release(SavedSpan& span) {
   if (span.empty()) return;
-  dead_ += kHeader + static_cast<size_t>(arena_[span.at - 1]);
+  dead_ += kHeader + static_cast<size_t>(at(span.at)[-1]);
   span = {};
 }
 
 void SavedCalls::compact(const std::function<SavedSpan*(ModuleId)>& spanOf) {
-  size_t out = 1;
-  for (size_t i = 1; i < arena_.size();) {
-    auto owner = static_cast<ModuleId>(arena_[i]);
-    auto room = static_cast<size_t>(arena_[i + 1]);
-    SavedSpan* span = spanOf(owner);
-    if (span && span->at == i + kHeader) {  // live: moves down, its room shrunk to its calls
-      arena_[out] = arena_[i];
-      arena_[out + 1] = static_cast<double>(span->length);
-      std::copy(arena_.begin() + static_cast<std::ptrdiff_t>(i + kHeader),
-                arena_.begin() + static_cast<std::ptrdiff_t>(i + kHeader + span->length),
-                arena_.begin() + static_cast<std::ptrdiff_t>(out + kHeader));
-      span->at = out + kHeader;
-      out += kHeader + span->length;
+  std::vector<Chunk> old = std::move(chunks_);
+  chunks_.clear();
+  size_ = dead_ = 0;
+  for (size_t k = 0; k < old.size(); ++k) {
+    const double* data = old[k].data.get();
+    for (size_t i = 0; i < old[k].used;) {
+      auto owner = static_cast<ModuleId>(data[i]);
+      auto room = static_cast<size_t>(data[i + 1]);
+      SavedSpan* span = spanOf(owner);
+      uint64_t was = (static_cast<uint64_t>(k + 1) << kChunkShift) | (i + kHeader);
+      if (span && span->at == was) {  // live: moves down, its room shrunk to its calls
+        span->at = append(owner, span->length);
+        std::copy(data + i + kHeader, data + i + kHeader + span->length, at(span->at));
+      }
+      i += kHeader + room;
     }
-    i += kHeader + room;
+    old[k] = {};  // what this chunk held has moved: its memory goes now
   }
-  arena_.resize(out);
-  if (arena_.capacity() > 2 * arena_.size()) arena_.shrink_to_fit();
-  dead_ = 0;
 }
 
 }  // namespace deco

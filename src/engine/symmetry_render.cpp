@@ -34,16 +34,16 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
 const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
   SymmetryCopies& copies = pass.copies[s.id];
   if (copies.matrices) return *copies.matrices;
-  if (!s.group->isTiling()) return copies.matrices.emplace(s.group->matrices());
+  if (!s.group()->isTiling()) return copies.matrices.emplace(s.group()->matrices());
   if (!sceneBBox_)
-    throw EngineError(s.group->typeName() + " (module " + std::to_string(s.id) +
+    throw EngineError(s.group()->typeName() + " (module " + std::to_string(s.id) +
                       ") clips its copies to the scene's window: call Engine.setSceneBBox first");
   Bounds2 window;
   window.add(sceneBBox_->min.xy());
   window.add(sceneBBox_->max.xy());
   Bounds2 motif = symmetryMotif(s, pass);
   try {
-    return pass.copies[s.id].matrices.emplace(s.group->matrices(motif, window));
+    return pass.copies[s.id].matrices.emplace(s.group()->matrices(motif, window));
   } catch (const SymmetryError& e) {
     throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
   }
@@ -56,8 +56,8 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
-    if (m->hasSaved && m->shown && !m->group) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
-    if (!m->group) continue;
+    if (m->hasSaved && m->shown && !m->group()) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
+    if (!m->group()) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;
     for (const Frame& f : symmetryMatrices(*m, pass))
@@ -80,9 +80,8 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
     } else {
       api.beginInstance(id);
       for (Entry* m : members) {
-        if (m->group) drawSymmetry(*m, pass, api);
-        else if (m->hasSaved && m->shown && !api.appendCalls(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m)))
-          replay(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), api);
+        if (m->group()) drawSymmetry(*m, pass, api);
+        else drawSaved(*m, api);
       }
       api.endInstance();
     }

@@ -58,7 +58,7 @@ TEST(SavedCalls, LongerCallsTakeANewRecordAndCompactionKeepsOnlyLiveOnes) {
     return it == spans.end() ? nullptr : &it->second;
   });
   EXPECT_EQ(store.deadSize(), 0u);
-  EXPECT_EQ(store.size(), 1 + SavedCalls::kHeader + 2);  // offset 0, then module 4's record
+  EXPECT_EQ(store.size(), SavedCalls::kHeader + 2);  // module 4's record alone
   EXPECT_EQ(values(store.calls(other)), (std::vector<double>{4, 4}));
   EXPECT_NE(other.at, stale.at);
   EXPECT_FALSE(store.wasteful());
@@ -71,12 +71,44 @@ TEST(SavedCalls, CompactionShrinksARecordToItsCalls) {
   store.put(a, 1, std::vector<double>{5});  // fits: the record keeps its room for 4
   store.put(b, 2, std::vector<double>{6, 6});
   store.compact([&](ModuleId id) { return id == 1 ? &a : &b; });
-  EXPECT_EQ(store.size(), 1 + 2 * SavedCalls::kHeader + 1 + 2);
+  EXPECT_EQ(store.size(), 2 * SavedCalls::kHeader + 1 + 2);
   EXPECT_EQ(values(store.calls(a)), (std::vector<double>{5}));
   EXPECT_EQ(values(store.calls(b)), (std::vector<double>{6, 6}));
   store.put(a, 1, std::vector<double>{7, 7});  // no longer fits: a new record
   EXPECT_EQ(values(store.calls(a)), (std::vector<double>{7, 7}));
   EXPECT_EQ(values(store.calls(b)), (std::vector<double>{6, 6}));
+}
+
+TEST(SavedCalls, RecordsStayWhereTheyAreWhileTheArenaGrows) {
+  SavedCalls store;
+  SavedSpan first;
+  store.put(first, 1, std::vector<double>{1, 2, 3});
+  const double* where = store.calls(first).data();
+  std::vector<SavedSpan> others(4 * SavedCalls::kMaxChunk / 100);
+  for (size_t i = 0; i < others.size(); ++i)  // several chunks' worth: the arena grows, nothing moves
+    store.put(others[i], i + 2, std::vector<double>(98, double(i)));
+  SavedSpan large;  // larger than any chunk: a chunk of its own
+  std::vector<double> big(SavedCalls::kMaxChunk + 5, 7.0);
+  store.put(large, 9, big);
+  EXPECT_EQ(store.calls(first).data(), where);
+  EXPECT_EQ(values(store.calls(first)), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(values(store.calls(others.back())), std::vector<double>(98, double(others.size() - 1)));
+  EXPECT_EQ(values(store.calls(large)), big);
+  EXPECT_EQ(store.size(), (SavedCalls::kHeader + 3) + others.size() * (SavedCalls::kHeader + 98) +
+                              (SavedCalls::kHeader + big.size()));
+
+  for (size_t i = 0; i < others.size(); i += 2) store.release(others[i]);  // half of them dead
+  store.release(large);
+  ASSERT_TRUE(store.wasteful());
+  store.compact([&](ModuleId id) -> SavedSpan* {
+    if (id == 1) return &first;
+    return id - 2 < others.size() ? &others[id - 2] : nullptr;
+  });
+  EXPECT_EQ(store.deadSize(), 0u);
+  EXPECT_EQ(store.size(), SavedCalls::kHeader + 3 + (others.size() / 2) * (SavedCalls::kHeader + 98));
+  EXPECT_EQ(values(store.calls(first)), (std::vector<double>{1, 2, 3}));
+  for (size_t i = 1; i < others.size(); i += 2)
+    ASSERT_EQ(values(store.calls(others[i])), std::vector<double>(98, double(i))) << i;
 }
 
 // A module that draws `lines` lines at its render while its render is on.
@@ -139,6 +171,29 @@ TEST_F(EngineSavedCalls, ARetainedDrawingKeepsItsCallsWhenOthersMove) {
   EXPECT_EQ(lines().front(), "begin 1");
   EXPECT_EQ(lines()[1], "line (0,0)-(1,0)");
   EXPECT_EQ(lines().size(), 2u + 1u + 9u);
+}
+
+// A Recorder that counts the lines it is drawn one by one (not those it takes as recorded calls).
+class CountingRecorder : public Recorder {
+ public:
+  using Recorder::Recorder;
+  void line(Vector3 a, Vector3 b) override {
+    ++drawn;
+    Recorder::line(a, b);
+  }
+  int drawn = 0;
+};
+
+TEST_F(EngineSavedCalls, AModuleDrawnFromItsSavedCallsIsCopiedIntoARecordingUndecoded) {
+  int n = 3;
+  ModuleId a = add("a", drawsLines(n));
+  step();
+  engine.setModuleCall(a, k::Render, false);  // drawn from its saved calls from now on
+  CommandList again;
+  CountingRecorder recorder(again);
+  engine.step(recorder);
+  EXPECT_EQ(recorder.drawn, 0);
+  EXPECT_EQ(again.data, frame.data);  // the same frame as the render drew
 }
 
 TEST_F(EngineSavedCalls, NoSavedCallsWhenSavingIsOff) {
