@@ -19,8 +19,9 @@
 // Prints one line per step, the same fields as bench/scriptals/timing.js:
 //   bench-pass step=K produce_ms=P render_ms=R
 // (fractional milliseconds, from performance.now()), and a final line
-//   bench-check modules=M doubles=D
-// with the module count and the doubles written into the command stream in the last step.
+//   bench-check modules=M doubles=D rss_kb=R
+// with the module count, the doubles written into the command stream in the last step, and the
+// resident memory after it.
 
 "use strict";
 
@@ -219,6 +220,6 @@ for (let k = 1; k <= generations; ++k) {
   const t2 = performance.now();
   lines.push(`bench-pass step=${k} produce_ms=${(t1 - t0).toFixed(3)} render_ms=${(t2 - t1).toFixed(3)}`);
 }
-lines.push(`bench-check modules=${live} doubles=${flushedDoubles}`);
+lines.push(`bench-check modules=${live} doubles=${flushedDoubles} rss_kb=${Math.round(process.memoryUsage().rss / 1024)}`);
 process.stdout.write(lines.join("\n") + "\n");
 void kCallAgain;
