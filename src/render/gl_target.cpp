@@ -5,6 +5,7 @@
 #include <GLES3/gl3.h>
 
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,8 +34,9 @@ void main() {
 }
 )";
 
-// render/shading.h's equation, per pixel (kLightingGlsl).
-const std::string kFragmentShader = std::string(R"(#version 300 es
+// render/shading.h's equation, per pixel (kLightingGlsl): the head, the lights' constants
+// (fragmentShader), the equation, then kFragmentShaderMain.
+const char* kFragmentShaderHead = R"(#version 300 es
 precision highp float;
 precision highp int;
 uniform highp sampler2D materials;
@@ -44,7 +46,8 @@ in vec3 scenePosition;
 in vec3 sceneNormal;
 flat in uint materialIndex;
 out vec4 color;
-)") + kLightingGlsl + R"(
+)";
+const char* kFragmentShaderMain = R"(
 vec4 fetch(int k) {
   int i = int(materialIndex);
   return texelFetch(materials, ivec2((i % 256) * 8 + k, i / 256), 0);
@@ -64,6 +67,16 @@ void main() {
   color = vec4(lit(scenePosition, n, toEye, ambient, diffuse, specular, shininessEmission.gba, shininess), 1.0);
 }
 )";
+
+// The fragment shader for `lights`: their number and which are point lights as constants
+// (render/shading.h: LIGHT_COUNT, LIGHT_IS_POINT), so that the compiler unrolls the loop over them.
+std::string fragmentShader(std::span<const SceneLight> lights) {
+  std::string points = "false";
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (!lights[i].light.directional()) points += " || (i) == " + std::to_string(i);
+  return std::string(kFragmentShaderHead) + "#define LIGHT_COUNT " + std::to_string(lights.size()) +
+         "\n#define LIGHT_IS_POINT(i) (" + points + ")\n" + kLightingGlsl + kFragmentShaderMain;
+}
 
 [[noreturn]] void unavailable(const std::string& what) {
   char code[16];
@@ -137,10 +150,10 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
-GLuint program() {
+GLuint program(std::span<const SceneLight> lights) {
   GLuint p = glCreateProgram();
   glAttachShader(p, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(p, compile(GL_FRAGMENT_SHADER, kFragmentShader.c_str()));
+  glAttachShader(p, compile(GL_FRAGMENT_SHADER, fragmentShader(lights).c_str()));
   glLinkProgram(p);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
@@ -203,9 +216,7 @@ GLuint materialTexture(const Scene3D& scene) {
   return texture;
 }
 
-void setLights(GLuint p, const Scene3D& scene, const Camera& camera) {
-  std::vector<SceneLight> lights = lightsSeen(scene, camera);
-  if (lights.size() > kMaxLights) lights.resize(kMaxLights);
+void setLights(GLuint p, std::span<const SceneLight> lights, const Camera& camera) {
   int n = static_cast<int>(lights.size());
   std::vector<float> position, ambient, diffuse, specular, attenuation;
   auto put3 = [](std::vector<float>& out, double x, double y, double z) {
@@ -280,11 +291,13 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
 
-  GLuint p = program();
+  std::vector<SceneLight> lights = lightsSeen(scene, camera);
+  if (lights.size() > kMaxLights) lights.resize(kMaxLights);
+  GLuint p = program(lights);
   glUseProgram(p);
   std::array<float, 16> clip = camera.clipMatrix();
   glUniformMatrix4fv(glGetUniformLocation(p, "clip"), 1, GL_FALSE, clip.data());
-  setLights(p, scene, camera);
+  setLights(p, lights, camera);
   glActiveTexture(GL_TEXTURE0);
   materialTexture(scene);
   glUniform1i(glGetUniformLocation(p, "materials"), 0);

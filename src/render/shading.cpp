@@ -20,14 +20,18 @@ SceneLight eyeLight(const Camera& camera, Vector3 towards, Color diffuse, Color 
 
 const char* const kLightingGlsl = R"(uniform int lightCount;
 uniform vec4 lightPosition[8];
+#ifndef LIGHT_COUNT
+#define LIGHT_COUNT lightCount
+#define LIGHT_IS_POINT(i) (lightPosition[i].w != 0.0)
+#endif
 uniform vec3 lightAmbient[8], lightDiffuse[8], lightSpecular[8], lightAttenuation[8];
 uniform vec3 sceneAmbient;
 vec3 lit(vec3 p, vec3 n, vec3 toEye, vec3 ambient, vec3 diffuse, vec3 specular, vec3 emission, float shininess) {
   vec3 c = emission + sceneAmbient * ambient;
-  for (int i = 0; i < lightCount; ++i) {
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
     vec3 toLight = lightPosition[i].xyz;
     float attenuation = 1.0;
-    if (lightPosition[i].w != 0.0) {
+    if (LIGHT_IS_POINT(i)) {
       float distance = length(toLight - p);
       toLight = normalize(toLight - p);
       vec3 a = lightAttenuation[i];

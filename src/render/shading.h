@@ -30,6 +30,11 @@ namespace deco {
 // vec3 lit(point, unit normal on the side seen, unit vector towards the eye, ambient, diffuse,
 // specular, emission, shininess). The shaded PNG's fragment shader (render/gl_target.cpp) and the
 // studio's 3D view (apps/studio/web/lighting-glsl.js, generated from it) both call it.
+// A shader that knows its lights when it is compiled may #define, before this text, LIGHT_COUNT
+// (their number, a constant) and LIGHT_IS_POINT(i) (a constant expression: whether light i is a
+// point light); else they are the uniforms' lightCount and lightPosition[i].w != 0. The equation
+// is the same; with constants the compiler unrolls the loop and drops the untaken branches
+// (llvmpipe runs a loop bounded by a uniform several times slower).
 extern const char* const kLightingGlsl;
 
 // The ambient light of the whole scene (OpenGL's light model ambient).

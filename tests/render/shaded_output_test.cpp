@@ -12,6 +12,7 @@
 #include "image/image.h"
 #include "render/export.h"
 #include "render/scene3d.h"
+#include "render/shading.h"
 
 namespace deco::test {
 namespace {
@@ -187,6 +188,40 @@ TEST(ShadedPng, TheScenesLightReplacesTheDefaultOnes) {
   r.light(0, right);
   Image image = png(scene, front(200));
   EXPECT_GT(brightness(image.at(150, 100)), brightness(image.at(50, 100)) + 0.3);
+}
+
+// The fragment shader is compiled for the scene's lights (their number and which are point
+// lights as constants): each light is lit as its kind, whatever its index, as render/shading.h's
+// equation (shade) says.
+TEST(ShadedPng, EachLightIsLitAsItsKindAtItsIndex) {
+  Scene scene;
+  SceneRecorder r(scene);
+  Material white;
+  white.specular = {1, 1, 1, 1};
+  white.shininess = 20;
+  r.material(MaterialFace::FrontAndBack, white);
+  quad(r, {-1, -1, 0.5}, {1, -1, 0.5}, {1, 1, 0.5}, {-1, 1, 0.5});  // off z = 0: a 3D scene
+  Light red, green, blue;
+  red.position = {0.3, 0.2, 1, 0};  // directional
+  red.diffuse = red.specular = {0.6, 0, 0, 1};
+  green.position = {-0.6, 0.4, 1, 1};  // a point light near the face, fading
+  green.diffuse = green.specular = {0, 0.9, 0, 1};
+  green.attenuation = {1, 0.8, 0};
+  blue.position = {-1, 0, 0.4, 0};  // directional, low from the left
+  blue.diffuse = blue.specular = {0, 0, 0.7, 1};
+  r.light(0, red);
+  r.light(1, green);
+  r.light(2, blue);
+  OutputOptions options = front(101);
+  Image image = png(scene, options);
+  Scene3D solid = collectScene3D(DisplayList(scene), {});
+  Camera camera = cameraOf(solid, scene, options);
+  Color expected = shade(white, {0, 0, 1}, {0, 0, 0.5}, camera.eye(), solid.lights);
+  const Rgba& centre = image.at(50, 50);  // the face's centre
+  EXPECT_NEAR(centre.r, expected.r, 2.0 / 255);
+  EXPECT_NEAR(centre.g, expected.g, 2.0 / 255);
+  EXPECT_NEAR(centre.b, expected.b, 2.0 / 255);
+  EXPECT_GT(centre.g, 0.2);  // the point light counts
 }
 
 TEST(ShadedPng, TheSideSeenTakesItsMaterial) {
