@@ -62,6 +62,28 @@ void appendBytes(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
 }
 
+// A premultiplied pixel → straight 8-bit RGBA, rounded to nearest.
+void toStraight(const Rgba& p, uint8_t* out) {
+  float inverse = p.a > 0 ? 1.0f / p.a : 0.0f;
+  out[0] = toByte(p.r * inverse);
+  out[1] = toByte(p.g * inverse);
+  out[2] = toByte(p.b * inverse);
+  out[3] = toByte(p.a);
+}
+
+// Straight 8-bit RGBA rows, top row first, as PNG or TGA.
+std::string encodeStraight(const uint8_t* straight, int width, int height, ImageFileFormat format) {
+  std::string encoded;
+  // One row filter for every row (Up: on filled layers about as small as stb's per-row choice
+  // among all five, at a fraction of the time).
+  stbi_write_force_png_filter = 2;
+  int ok = format == ImageFileFormat::kPng
+               ? stbi_write_png_to_func(appendBytes, &encoded, width, height, 4, straight, width * 4)
+               : stbi_write_tga_to_func(appendBytes, &encoded, width, height, 4, straight);
+  if (!ok) throw std::runtime_error("image encoding failed");
+  return encoded;
+}
+
 std::string lowercaseExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -115,23 +137,21 @@ Image Image::decode(std::string_view bytes, const std::string& name) {
 
 std::string Image::encode(ImageFileFormat format) const {
   std::vector<uint8_t> straight(pixels_.size() * 4);
-  for (size_t i = 0; i < pixels_.size(); ++i) {
-    const Rgba& p = pixels_[i];
-    float inverse = p.a > 0 ? 1.0f / p.a : 0.0f;
-    straight[4 * i + 0] = toByte(p.r * inverse);
-    straight[4 * i + 1] = toByte(p.g * inverse);
-    straight[4 * i + 2] = toByte(p.b * inverse);
-    straight[4 * i + 3] = toByte(p.a);
+  for (size_t i = 0; i < pixels_.size(); ++i) toStraight(pixels_[i], &straight[4 * i]);
+  return encodeStraight(straight.data(), width_, height_, format);
+}
+
+std::string encodeBottomUpPremultipliedPng(const uint8_t* pixels, int width, int height) {
+  Image::checkSize(width, height, "image");
+  auto rowBytes = static_cast<size_t>(width) * 4;
+  std::vector<uint8_t> straight(rowBytes * static_cast<size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* row = pixels + static_cast<size_t>(height - 1 - y) * rowBytes;
+    uint8_t* out = &straight[static_cast<size_t>(y) * rowBytes];
+    for (int x = 0; x < 4 * width; x += 4)
+      toStraight({row[x] / 255.0f, row[x + 1] / 255.0f, row[x + 2] / 255.0f, row[x + 3] / 255.0f}, out + x);
   }
-  std::string encoded;
-  // One row filter for every row (Up: on filled layers about as small as stb's per-row choice
-  // among all five, at a fraction of the time).
-  stbi_write_force_png_filter = 2;
-  int ok = format == ImageFileFormat::kPng
-               ? stbi_write_png_to_func(appendBytes, &encoded, width_, height_, 4, straight.data(), width_ * 4)
-               : stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data());
-  if (!ok) throw std::runtime_error("image encoding failed");
-  return encoded;
+  return encodeStraight(straight.data(), width, height, ImageFileFormat::kPng);
 }
 
 void Image::save(const std::filesystem::path& path) const {

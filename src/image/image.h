@@ -65,4 +65,9 @@ class Image {
 
 static_assert(sizeof(Rgba) == 4 * sizeof(float), "Rgba must alias four floats of Image::data()");
 
+// 8-bit premultiplied RGBA pixels, width × 4 bytes a row, rows from the bottom up (as OpenGL's
+// glReadPixels gives them), as PNG: the bytes Image::encode writes for the image of these pixels
+// (each channel / 255, the top row first), without making that image. Throws as encode does.
+std::string encodeBottomUpPremultipliedPng(const uint8_t* pixels, int width, int height);
+
 }  // namespace deco

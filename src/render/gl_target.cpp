@@ -253,9 +253,9 @@ GLuint renderbuffer(GLsizei samples, GLenum format, int width, int height) {
   return rb;
 }
 
-}  // namespace
-
-Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
+// The picture drawn: camera.width() × camera.height() premultiplied 8-bit RGBA pixels, the rows
+// from the bottom up (OpenGL's).
+std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
   int width = camera.width(), height = camera.height();
   Image::checkSize(width, height, "a shaded PNG");
   GlContext context;
@@ -348,7 +348,14 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
   checkGl("reading the picture back");
+  return bytes;
+}
 
+}  // namespace
+
+Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
+  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options);
+  int width = camera.width(), height = camera.height();
   Image image(width, height);
   for (int y = 0; y < height; ++y) {
     const unsigned char* row = &bytes[static_cast<size_t>(height - 1 - y) * width * 4];  // OpenGL's rows go up
@@ -358,8 +365,10 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
   return image;
 }
 
+// Encoded straight from the pixels read back, without the float Image in between (the same bytes).
 std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
-  return renderShadedImage(scene, camera, options).encode(ImageFileFormat::kPng);
+  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options);
+  return encodeBottomUpPremultipliedPng(bytes.data(), camera.width(), camera.height());
 }
 
 }  // namespace deco

@@ -125,6 +125,24 @@ TEST(Image, StartsTransparentWithTheDocumentedLayout) {
   EXPECT_EQ(p[3], .4f);
 }
 
+// The shaded PNG's shortcut (render/gl_target.cpp): OpenGL's bottom-up premultiplied bytes
+// encoded straight are the bytes of the Image they make, for every colour and alpha byte.
+TEST(Image, BottomUpPremultipliedBytesEncodeAsTheirImage) {
+  const int width = 256, height = 257;  // x: a colour byte, y: an alpha byte (and one more row)
+  std::vector<uint8_t> bottomUp(static_cast<size_t>(width) * height * 4);
+  Image image(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      uint8_t alpha = static_cast<uint8_t>(y), colour[3] = {static_cast<uint8_t>(x), static_cast<uint8_t>(255 - x),
+                                                            static_cast<uint8_t>(x / 2)};
+      uint8_t* p = &bottomUp[(static_cast<size_t>(height - 1 - y) * width + x) * 4];
+      p[0] = colour[0], p[1] = colour[1], p[2] = colour[2], p[3] = alpha;
+      image.at(x, y) = {colour[0] / 255.0f, colour[1] / 255.0f, colour[2] / 255.0f, alpha / 255.0f};
+    }
+  EXPECT_EQ(encodeBottomUpPremultipliedPng(bottomUp.data(), width, height), image.encode(ImageFileFormat::kPng));
+  EXPECT_THROW(encodeBottomUpPremultipliedPng(bottomUp.data(), 0, height), std::invalid_argument);
+}
+
 TEST(Image, ZeroAndEnormousSizesAreRefused) {
   expectError([] { Image(0, 5); }, {"image size 0x5", "empty"});
   expectError([] { Image(5, -1); }, {"image size 5x-1", "empty"});
