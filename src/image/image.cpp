@@ -160,6 +160,19 @@ std::string Image::encode(ImageFileFormat format) const {
   return encoded;
 }
 
+std::string encodeBottomUpPremultipliedPng(const uint8_t* pixels, int width, int height) {
+  Image::checkSize(width, height, "image");
+  auto rowBytes = static_cast<size_t>(width) * 4;
+  std::vector<Rgba> premultiplied(static_cast<size_t>(width));
+  auto row = [&](int y, uint8_t* bytes) {
+    const uint8_t* source = pixels + static_cast<size_t>(height - 1 - y) * rowBytes;
+    for (size_t x = 0; x < premultiplied.size(); ++x)
+      premultiplied[x] = {source[4 * x] / 255.0f, source[4 * x + 1] / 255.0f, source[4 * x + 2] / 255.0f, source[4 * x + 3] / 255.0f};
+    straightBytes(premultiplied.data(), premultiplied.size(), bytes);
+  };
+  return encodeRgbaPng(width, height, row);
+}
+
 void Image::save(const std::filesystem::path& path) const {
   std::string ext = lowercaseExtension(path);
   if (ext != ".png" && ext != ".tga")
