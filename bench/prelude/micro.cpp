@@ -22,6 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.h"
+#include "render/command_ops.h"
+
 namespace {
 
 std::string readFile(const std::string& path) {
@@ -106,6 +109,12 @@ JSGlobalContextRef makeContext(const std::vector<std::pair<std::string, std::str
        "var __decoBudget = 1000000;\n"
        "function __decoRunaway(line) { __decoBudget = 1000000; }\n",
        "host");
+  std::string ops = "var __decoOp = {";  // as ScriptRuntime::boot defines it
+  for (const deco::OpInfo& op : deco::kCommandOps) ops += std::string(op.name) + ": " + std::to_string(op.value) + ", ";
+  eval(ctx, ops + "};\n", "host");
+  std::string constants;  // the named constants, as ScriptRuntime::boot defines them
+  for (const deco::NamedConstant& c : deco::namedConstants()) constants += "var " + std::string(c.name) + " = " + std::to_string(c.value) + ";\n";
+  eval(ctx, constants, "host");
   for (const auto& [name, code] : files) eval(ctx, code, name);
   return ctx;
 }
