@@ -223,7 +223,7 @@ DECO_NATIVE(log) {
 
 // Asked by rewritten loops and function entries every million iterations (__decoRunaway).
 DECO_NATIVE(limitReached) {
-  return guarded(ctx, self, exception, [&] { return JSValueMakeBoolean(ctx, runtimeOf(self).limitReached(ctx)); });
+  return guarded(ctx, self, exception, [&] { return JSValueMakeBoolean(ctx, runtimeOf(self).limitReached(ctx, ScriptRuntime::LimitCheck::Rewrite)); });
 }
 
 // The first read or assignment of a global of a piece evaluated on first use (lazy.js).

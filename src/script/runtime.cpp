@@ -27,8 +27,9 @@ extern const std::u16string_view acorn, rewrite, lazy, operators, vector, frame,
 
 namespace {
 
-// How often JavaScriptCore asks shouldTerminate while one call into JS runs (CPU time).
-constexpr double kPollSeconds = 0.05;
+// How long past the budget's end a poll leaves the stop to rewritten code that checks its own
+// budget (limitReached).
+constexpr auto kRewriteGrace = std::chrono::milliseconds(100);
 constexpr auto kMemoryReadInterval = std::chrono::milliseconds(10);
 
 JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, size_t size) {
@@ -96,25 +97,31 @@ ScriptRuntime::~ScriptRuntime() {
 }
 
 void ScriptRuntime::armTimeLimit() {
-  JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), kPollSeconds, &ScriptRuntime::shouldTerminate, this);
+  JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), options_.pollSeconds, &ScriptRuntime::shouldTerminate, this);
 }
 
-// Called by JavaScriptCore on the JS thread after each kPollSeconds of one call into JS.
+// Called by JavaScriptCore on the JS thread after each pollSeconds of one call into JS.
 bool ScriptRuntime::shouldTerminate(JSContextRef ctx, void* runtime) {
   auto* self = static_cast<ScriptRuntime*>(runtime);
-  if (self->limitReached(ctx)) return true;
+  if (self->limitReached(ctx, LimitCheck::Poll)) return true;
   self->armTimeLimit();  // this JavaScriptCore asks once per limit set: ask again
   return false;
 }
 
-bool ScriptRuntime::limitReached(JSContextRef ctx) {
+bool ScriptRuntime::limitReached(JSContextRef ctx, LimitCheck check) {
   if (stop_) return true;
+  if (check == LimitCheck::Rewrite) rewriteChecked_ = true;
   std::string reason;
   auto now = std::chrono::steady_clock::now();
   // Outside a step and outside our calls the budget is stale (a call into JS that does not go
   // through enter(): a conversion's toString, say); memory counts everywhere, read at most
   // every kMemoryReadInterval (a read of /proc costs as much as a call into JS).
   if ((entryDepth_ > 0 || inStep_) && now > deadline_) {
+    // A rewritten check is called from the line of its loop or function, so the backtrace names
+    // that line; a poll interrupts optimised code, whose backtrace may name an older one (the
+    // function's first line). While rewritten code checks its budget, the poll leaves the stop
+    // to it for a grace period; code the rewrite never sees (eval) is stopped after it.
+    if (check == LimitCheck::Poll && rewriteChecked_ && now < deadline_ + kRewriteGrace) return false;
     reason = runawayText(options_.stepTimeLimitSeconds);
   } else if (options_.maxResidentBytes > 0 && now - memoryReadAt_ >= kMemoryReadInterval) {
     memoryReadAt_ = now;
@@ -129,6 +136,7 @@ bool ScriptRuntime::limitReached(JSContextRef ctx) {
 }
 
 void ScriptRuntime::armBudget() {
+  rewriteChecked_ = false;
   deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                      std::chrono::duration<double>(options_.stepTimeLimitSeconds));
 }

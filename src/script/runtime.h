@@ -78,6 +78,9 @@ struct RuntimeOptions {
   // with an error no try/catch of the scriptal catches (see "Limits" below).
   double stepTimeLimitSeconds = 20;
   size_t maxResidentBytes = 0;
+  // How often JavaScriptCore asks for those limits while one call into JS runs (CPU seconds):
+  // the longest a runaway that the operator rewrite never sees may overrun its budget.
+  double pollSeconds = 0.05;
   // The backstop for what the runtime cannot interrupt (a loop inside JavaScriptCore's native
   // code, a blocking call): armed while JS runs. Not owned; none: no backstop.
   Watchdog* watchdog = nullptr;
@@ -156,14 +159,15 @@ class ScriptRuntime {
   const CommandList& topLevelCalls() const { return commands_->topLevel(); }
 
   // Limits: every call from C++ into JS (load, evaluate, a step's batches and hooks, a host's
-  // call) runs under JavaScriptCore's execution time limit, polled every kPollSeconds of CPU
+  // call) runs under JavaScriptCore's execution time limit, polled every pollSeconds of CPU
   // time. A step's calls share the budget armed at its start (startEach, until endEach); any
   // other call gets a fresh one. True, and from then on every poll ends the scriptal, once the
   // budget is spent or resident memory is over the cap; the reason and the scriptal's position
   // are kept until the outermost call returns, which then throws a ScriptError with them,
   // whether or not the scriptal caught what was thrown at it. Also asked by rewritten loops
-  // (__decoRunaway) through __native.limitReached.
-  bool limitReached(JSContextRef ctx);
+  // and functions (__decoRunaway) through __native.limitReached: `check` says who asks.
+  enum class LimitCheck { Entry, Poll, Rewrite };
+  bool limitReached(JSContextRef ctx, LimitCheck check = LimitCheck::Entry);
   // Text from a scriptal for the host (Engine.message, warning, error; an error's message) is
   // cut to this many bytes.
   static constexpr size_t kMaxMessageBytes = 64 * 1024;
@@ -261,6 +265,7 @@ class ScriptRuntime {
   // end, and why the scriptal is being stopped and where (the formatted error), once it is.
   int entryDepth_ = 0;
   bool inStep_ = false;
+  bool rewriteChecked_ = false;  // a rewritten loop or function asked since the budget was armed
   std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
   std::optional<ScriptFailure> stop_;
 

@@ -366,6 +366,26 @@ TEST_F(ScriptErrors, ARunawayIsReportedEvenWhenTheScriptalCatchesItAndReturns) {
   expectUsable();
 }
 
+// The poll of JavaScriptCore's time limit can interrupt the optimised loop before its own
+// budget check sees the clock; its backtrace then named the function's line (catch.js:2, about
+// one run in five with a 1 ms poll). Frequent polls make that the common case.
+TEST_F(ScriptErrors, ARunawayInRewrittenCodeIsReportedAtItsLoopWhenThePollSeesTheClockFirst) {
+  for (int run = 0; run < 8; ++run) {
+    RuntimeOptions options = stepLimit(0.2);
+    options.pollSeconds = 0.001;
+    start(std::move(options));
+    load("catch.js",
+         "function M() {}\n"
+         "M.prototype.produce = function () {\n"
+         "  try { var i = 0; while (true) i++; } catch (e) { return kDontCallAgain; }\n"
+         "};\n"
+         "Engine.addModule(new M);\n");
+    std::string message = failure<ScriptError>([&] { step(); });
+    EXPECT_EQ(firstLine(message), path("catch.js") + ":3: runaway script: a step ran longer than 0.2 s") << "run " << run;
+    expectUsable();
+  }
+}
+
 TEST_F(ScriptErrors, EachStepAndEachHostCallHasABudgetOfItsOwn) {
   start(stepLimit(0.3));
   load("slow.js",
