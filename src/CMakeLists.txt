@@ -65,13 +65,16 @@ add_library(deco_targets STATIC
   render/pattern_canvas.cpp
   render/projected_target.cpp
   render/gl_target.cpp
-  render/gl_functions.cpp)
+  render/gl_functions.cpp
+  render/cairo_functions.cpp
+  render/shared_library.cpp)
 # The shaded PNG of 3D scenes: OpenGL ES 3 through EGL (render/gl_target.h), whose libraries are
-# opened when first needed, not linked (render/gl_functions.h): their headers only.
+# opened when first needed, not linked (render/gl_functions.h), and Cairo likewise
+# (render/cairo_functions.h): their headers only.
 pkg_check_modules(EGL REQUIRED egl)
 pkg_check_modules(GLES REQUIRED glesv2)
-target_include_directories(deco_targets PRIVATE ${EGL_INCLUDE_DIRS} ${GLES_INCLUDE_DIRS})
-target_link_libraries(deco_targets PUBLIC deco_render PRIVATE PkgConfig::CAIRO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+target_include_directories(deco_targets PRIVATE ${EGL_INCLUDE_DIRS} ${GLES_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
+target_link_libraries(deco_targets PUBLIC deco_render PRIVATE TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 
 # The environment SDK: include/deco/environment.h, the public header (installed with the
 # headers it includes), and its out-of-line helpers; below the engine, which owns environments

@@ -4,7 +4,7 @@
 // joins with SVG's default miter limit of 4.
 #pragma once
 
-#include <cairo.h>
+#include "render/cairo_functions.h"
 
 #include "render/path_canvas.h"
 

@@ -1,8 +1,5 @@
 #include "render/cairo_target.h"
 
-#include <cairo-pdf.h>
-#include <cairo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -10,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "render/cairo_functions.h"
 #include "render/cairo_paths.h"
 #include "render/tinted_images.h"
 

@@ -1,7 +1,8 @@
 // Issue 16, start-up: a run loads only the libraries its output needs, and evaluates only the
 // prelude it needs. EGL and OpenGL ES are opened for a shaded PNG only (render/gl_functions.h),
-// so a 2D run never maps them; the dynamic loader's own log (LD_DEBUG=files) says which
-// libraries a process opened. Acorn and the operator rewrite are evaluated on first use
+// so a 2D run never maps them, and Cairo for a PNG, PDF or pattern fill only
+// (render/cairo_functions.h), so an SVG run never maps it nor what it pulls in; the dynamic
+// loader's own log (LD_DEBUG=files) says which libraries a process opened. Acorn and the operator rewrite are evaluated on first use
 // (src/script/js/lazy.js): a run whose file comes from the rewrite cache never evaluates them,
 // and sees the same globals.
 #include <gtest/gtest.h>
@@ -58,6 +59,25 @@ TEST_F(StartUp, A2DRunOpensNeitherEglNorOpenGlEs) {
   CliRun png = tracedRun("run line.js -q -o line.png");
   ASSERT_EQ(png.exitCode, 0) << png.err;
   EXPECT_FALSE(opened(png, "libEGL.so.1")) << "a 2D PNG is drawn by Cairo";
+}
+
+TEST_F(StartUp, AnSvgRunOpensNeitherCairoNorItsFontAndXLibraries) {
+  write("line.js", kLine);
+  CliRun svg = tracedRun("run line.js -q -o line.svg");
+  ASSERT_EQ(svg.exitCode, 0) << svg.err;
+  ASSERT_TRUE(opened(svg, "libjavascriptcoregtk-4.1.so.0")) << "LD_DEBUG=files logs every library: " << svg.err;
+  for (const char* library : {"libcairo.so.2", "libfontconfig.so.1", "libpixman-1.so.0", "libX11.so.6"})
+    EXPECT_FALSE(opened(svg, library)) << library;
+}
+
+TEST_F(StartUp, APngAndAPdfOpenCairoWhenTheyDraw) {
+  write("line.js", kLine);
+  for (const char* output : {"line.png", "line.pdf"}) {
+    CliRun r = tracedRun(std::string("run line.js -q -o ") + output);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(opened(r, "libcairo.so.2")) << output;
+    EXPECT_GT(std::filesystem::file_size(work() / output), 0u) << output;
+  }
 }
 
 TEST_F(StartUp, AShadedPngOpensThemWhenItDraws) {
