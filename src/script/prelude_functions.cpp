@@ -29,10 +29,13 @@ PreludeFunctions::PreludeFunctions(JSContextRef ctx)
       produceBatch(preludeFunction(ctx, "__decoProduceBatch")),
       renderBatch(preludeFunction(ctx, "__decoRenderBatch")),
       environmentBatch(preludeFunction(ctx, "__decoEnvironmentBatch")),
-      topLevelReturn(preludeFunction(ctx, "__decoTopLevelReturn")),
-      topologyBeginPass(preludeFunction(ctx, "__decoTopologyBeginPass")),
-      topologyEndPass(preludeFunction(ctx, "__decoTopologyEndPass")),
-      topologyRemoved(preludeFunction(ctx, "__decoTopologyRemoved")),
-      topologyCleared(preludeFunction(ctx, "__decoTopologyCleared")) {}
+      topLevelReturn(preludeFunction(ctx, "__decoTopLevelReturn")) {}
+
+void PreludeFunctions::findTopologyHooks(JSContextRef ctx) {
+  topologyBeginPass = preludeFunction(ctx, "__decoTopologyBeginPass");
+  topologyEndPass = preludeFunction(ctx, "__decoTopologyEndPass");
+  topologyRemoved = preludeFunction(ctx, "__decoTopologyRemoved");
+  topologyCleared = preludeFunction(ctx, "__decoTopologyCleared");
+}
 
 }  // namespace deco

@@ -12,6 +12,9 @@ namespace deco {
 struct PreludeFunctions {
   // Throws ScriptError naming a function the prelude lacks.
   explicit PreludeFunctions(JSContextRef ctx);
+  // topology.js's pass and removal hooks, looked up when a Topology is first used: the piece is
+  // evaluated on first use (lazy.js), not at boot.
+  void findTopologyHooks(JSContextRef ctx);
 
   js::Protected moduleName, release, formatError, startEach, startEachRender, endEachRender, compile, useRewrite,
       setVariable,

@@ -189,12 +189,13 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::render_api, "render_api.js");
   evaluatePrelude(embedded::generalized_cylinder, "generalized_cylinder.js");
   evaluatePrelude(embedded::engine, "engine.js");
-  evaluatePrelude(embedded::topology, "topology.js");
+  lazyGlobals("topology.js", {"__decoUpdateTopology", "__decoTopologyBeginPass", "__decoTopologyEndPass",
+                              "__decoTopologyRemoved", "__decoTopologyCleared", "Topology"});
   evaluatePrelude(embedded::geometry, "geometry.js");
   evaluatePrelude(embedded::environment, "environment.js");
   evaluatePrelude(embedded::user_objects, "user_objects.js");
   evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
-  evaluatePrelude(embedded::symmetry, "symmetry.js");
+  lazyGlobals("topology.js", {"kFibonacciAngleInDegrees", "Symmetry", "SymmetryTopology"});  // symmetry.js
   evaluatePrelude(embedded::menu, "menu.js");
   evaluatePrelude(embedded::image, "image.js");
   evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
@@ -208,15 +209,38 @@ void ScriptRuntime::boot() {
 }
 
 void ScriptRuntime::loadPiece(const std::string& name) {
-  static const std::pair<const char*, const std::u16string_view*> pieces[] = {{"acorn.js", &embedded::acorn},
-                                                                               {"rewrite.js", &embedded::rewrite}};
-  for (const auto& [piece, source] : pieces) {
-    if (name != piece) continue;
-    if (!loadedPieces_.insert(name).second) return;
-    evaluatePrelude(*source, piece);
-    return;
+  struct File {
+    const char *piece, *file;
+    const std::u16string_view* source;
+  };
+  static const File files[] = {{"acorn.js", "acorn.js", &embedded::acorn},
+                               {"rewrite.js", "rewrite.js", &embedded::rewrite},
+                               {"topology.js", "topology.js", &embedded::topology},
+                               {"topology.js", "symmetry.js", &embedded::symmetry}};
+  bool known = false;
+  for (const File& f : files) {
+    if (name != f.piece) continue;
+    if (!known && !loadedPieces_.insert(name).second) return;
+    known = true;
+    evaluatePrelude(*f.source, f.file);
   }
-  throw ScriptError("internal error: no lazy piece of the prelude is called " + name);
+  if (!known) throw ScriptError("internal error: no lazy piece of the prelude is called " + name);
+}
+
+void ScriptRuntime::lazyGlobals(const char* piece, std::initializer_list<const char*> names) {
+  JSObjectRef native = JSValueToObject(ctx_, js::property(ctx_, JSContextGetGlobalObject(ctx_), "__native"), nullptr);
+  JSObjectRef lazyGlobal = JSValueToObject(ctx_, js::property(ctx_, native, "lazyGlobal"), nullptr);
+  for (const char* name : names) {
+    JSValueRef args[] = {js::makeString(ctx_, name), js::makeString(ctx_, piece)};
+    JSValueRef exception = nullptr;
+    JSObjectCallAsFunction(ctx_, lazyGlobal, nullptr, 2, args, &exception);
+    if (exception) throw ScriptError(std::string("internal error in the prelude (lazy ") + name + "): " + js::toString(ctx_, exception));
+  }
+}
+
+void ScriptRuntime::activateTopology() {
+  prelude_->findTopologyHooks(ctx_);
+  hooks_->activateTopology();
 }
 
 JSValueRef ScriptRuntime::call(const js::Protected& function, std::initializer_list<JSValueRef> args) {

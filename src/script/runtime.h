@@ -173,7 +173,7 @@ class ScriptRuntime {
   ScriptBatcher& batcher() { return *batcher_; }
 
   // Called by the natives: a Topology was first used; modules removed from JS (ScriptHooks).
-  void activateTopology() { hooks_->activateTopology(); }
+  void activateTopology();
   void removeModules(std::span<const ModuleId> ids) { hooks_->removeModules(ids); }
   // The batch in progress stops after the current module; natives call syncBatch before
   // touching the engine, and pass arguments in shared memory (ScriptBatcher).
@@ -217,10 +217,13 @@ class ScriptRuntime {
   // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
   // Evaluates a piece of the prelude that boot leaves for its first use, once: Debian's acorn
-  // ("acorn.js") and the operator rewrite ("rewrite.js"). The prelude defines their globals as
+  // ("acorn.js"), the operator rewrite ("rewrite.js") and Topology with Symmetry ("topology.js":
+  // topology.js, then symmetry.js, which makes a Topology). The prelude defines their globals as
   // getters that call this (lazy.js), so that a run whose files all come from the rewrite cache,
-  // and that formats no error, never spends the time.
+  // that formats no error and uses no Topology or Symmetry, never spends the time.
   void loadPiece(const std::string& name);
+  // The globals of a piece: getters in their place among the prelude's globals until it loads.
+  void lazyGlobals(const char* piece, std::initializer_list<const char*> names);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
   JSValueRef takeException(uint64_t token);

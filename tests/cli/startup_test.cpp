@@ -40,6 +40,33 @@ Engine.message([state("acorn"), state("decoRewrite"), d.writable, d.enumerable, 
 Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
 )";
 
+// The same for Topology and Symmetry (topology.js and symmetry.js, one piece): waiting until the
+// first read, then what a prelude evaluated at boot gives.
+constexpr const char* kLazyTopology = R"(function state(name) {
+  var d = Object.getOwnPropertyDescriptor(globalThis, name);
+  return name + (d.get ? " waits" : " loaded");
+}
+var lazy = ["Topology", "Symmetry", "SymmetryTopology", "kFibonacciAngleInDegrees"];
+var names = Object.getOwnPropertyNames(globalThis);
+Engine.message(lazy.map(state).join(", "));
+var a = { render: function (api) { api.Line(0, 0, 0, 1); } }, b = { render: function () {} };
+Engine.addModule(a), Engine.addModule(b);
+Topology.add(a, 1, b);
+Engine.message(lazy.map(state).join(", ") + " " + Topology.getAll(a, 1).length + " " + typeof new Symmetry().addModule + " " +
+               typeof SymmetryTopology.add + " " + kFibonacciAngleInDegrees.toFixed(3));
+var d = Object.getOwnPropertyDescriptor(globalThis, "Symmetry");
+Engine.message([d.writable, d.enumerable, d.configurable].join(", ") +
+               (Object.getOwnPropertyNames(globalThis).length === names.length ? ", same names" : ", other names"));
+)";
+
+// A scriptal's own global of a lazy piece's name stays its own when the piece loads later.
+constexpr const char* kOwnSymmetry = R"(function Symmetry() { return "mine"; }
+var m = { render: function (api) { api.Line(0, 0, 0, 1); } };
+Engine.addModule(m);
+Topology.add(m, 1, m);
+Engine.message(Symmetry() + " " + typeof SymmetryTopology.add + " " + Object.getOwnPropertyDescriptor(globalThis, "Symmetry").configurable);
+)";
+
 class StartUp : public CliFolder {
  protected:
   // The libraries the run's dynamic loader opened (its LD_DEBUG=files log).
@@ -103,6 +130,25 @@ TEST_F(StartUp, AWarmRunEvaluatesNeitherAcornNorTheRewriteAndSeesTheSameGlobals)
     // As a prelude evaluated at boot declares it: a plain function, not deletable.
     EXPECT_NE(r.err.find("acorn loaded, decoRewrite loaded, true, true, false, same names"), std::string::npos) << r.err;
   }
+}
+
+TEST_F(StartUp, TopologyAndSymmetryWaitForTheirFirstUseAndThenAreThoseOfTheBoot) {
+  write("t.js", kLazyTopology);
+  CliRun r = deco("run t.js -o t.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Topology waits, Symmetry waits, SymmetryTopology waits, kFibonacciAngleInDegrees waits"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Topology loaded, Symmetry loaded, SymmetryTopology loaded, kFibonacciAngleInDegrees loaded 1 "
+                       "function function 137.508"), std::string::npos) << r.err;
+  // As symmetry.js's assignment globalThis.Symmetry = … makes it.
+  EXPECT_NE(r.err.find("true, true, true, same names"), std::string::npos) << r.err;
+}
+
+TEST_F(StartUp, AScriptalsOwnGlobalOfALazyPieceStaysItsOwn) {
+  write("s.js", kOwnSymmetry);
+  CliRun r = deco("run s.js -o s.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("mine function false"), std::string::npos) << r.err;
 }
 
 }  // namespace
