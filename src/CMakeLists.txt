@@ -135,8 +135,8 @@ add_library(deco_script STATIC
   script/model_natives.cpp
   script/rewrite_cache.cpp)
 target_link_libraries(deco_script PUBLIC deco_engine deco_env deco_models deco_geometry PkgConfig::JSC nlohmann_json::nlohmann_json)
-# The prelude in boot order (see ScriptRuntime::boot; acorn.js and rewrite.js are evaluated on
-# first use, ScriptRuntime::loadPiece), and Debian's acorn.
+# The prelude in boot order (see ScriptRuntime::boot; acorn.js, rewrite.js, topology.js and
+# symmetry.js are evaluated on first use, ScriptRuntime::loadPiece), and Debian's acorn.
 deco_embed_files(deco_script
   ${DECO_ACORN_JS}
   ${CMAKE_CURRENT_SOURCE_DIR}/script/js/rewrite.js
