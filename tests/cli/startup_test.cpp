@@ -1,7 +1,8 @@
 // Issue 16, start-up: a run loads only the libraries its output needs, and evaluates only the
 // prelude it needs. EGL and OpenGL ES are opened for a shaded PNG only (render/gl_functions.h),
-// so a 2D run never maps them; the dynamic loader's own log (LD_DEBUG=files) says which
-// libraries a process opened. Acorn and the operator rewrite are evaluated on first use
+// so a 2D run never maps them, and Cairo for a PNG, PDF or pattern fill only
+// (render/cairo_functions.h), so an SVG run never maps it nor what it pulls in; the dynamic
+// loader's own log (LD_DEBUG=files) says which libraries a process opened. Acorn and the operator rewrite are evaluated on first use
 // (src/script/js/lazy.js): a run whose file comes from the rewrite cache never evaluates them,
 // and sees the same globals.
 #include <gtest/gtest.h>
@@ -39,6 +40,33 @@ Engine.message([state("acorn"), state("decoRewrite"), d.writable, d.enumerable, 
 Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
 )";
 
+// The same for Topology and Symmetry (topology.js and symmetry.js, one piece): waiting until the
+// first read, then what a prelude evaluated at boot gives.
+constexpr const char* kLazyTopology = R"(function state(name) {
+  var d = Object.getOwnPropertyDescriptor(globalThis, name);
+  return name + (d.get ? " waits" : " loaded");
+}
+var lazy = ["Topology", "Symmetry", "SymmetryTopology", "kFibonacciAngleInDegrees"];
+var names = Object.getOwnPropertyNames(globalThis);
+Engine.message(lazy.map(state).join(", "));
+var a = { render: function (api) { api.Line(0, 0, 0, 1); } }, b = { render: function () {} };
+Engine.addModule(a), Engine.addModule(b);
+Topology.add(a, 1, b);
+Engine.message(lazy.map(state).join(", ") + " " + Topology.getAll(a, 1).length + " " + typeof new Symmetry().addModule + " " +
+               typeof SymmetryTopology.add + " " + kFibonacciAngleInDegrees.toFixed(3));
+var d = Object.getOwnPropertyDescriptor(globalThis, "Symmetry");
+Engine.message([d.writable, d.enumerable, d.configurable].join(", ") +
+               (Object.getOwnPropertyNames(globalThis).length === names.length ? ", same names" : ", other names"));
+)";
+
+// A scriptal's own global of a lazy piece's name stays its own when the piece loads later.
+constexpr const char* kOwnSymmetry = R"(function Symmetry() { return "mine"; }
+var m = { render: function (api) { api.Line(0, 0, 0, 1); } };
+Engine.addModule(m);
+Topology.add(m, 1, m);
+Engine.message(Symmetry() + " " + typeof SymmetryTopology.add + " " + Object.getOwnPropertyDescriptor(globalThis, "Symmetry").configurable);
+)";
+
 class StartUp : public CliFolder {
  protected:
   // The libraries the run's dynamic loader opened (its LD_DEBUG=files log).
@@ -58,6 +86,25 @@ TEST_F(StartUp, A2DRunOpensNeitherEglNorOpenGlEs) {
   CliRun png = tracedRun("run line.js -q -o line.png");
   ASSERT_EQ(png.exitCode, 0) << png.err;
   EXPECT_FALSE(opened(png, "libEGL.so.1")) << "a 2D PNG is drawn by Cairo";
+}
+
+TEST_F(StartUp, AnSvgRunOpensNeitherCairoNorItsFontAndXLibraries) {
+  write("line.js", kLine);
+  CliRun svg = tracedRun("run line.js -q -o line.svg");
+  ASSERT_EQ(svg.exitCode, 0) << svg.err;
+  ASSERT_TRUE(opened(svg, "libjavascriptcoregtk-4.1.so.0")) << "LD_DEBUG=files logs every library: " << svg.err;
+  for (const char* library : {"libcairo.so.2", "libfontconfig.so.1", "libpixman-1.so.0", "libX11.so.6"})
+    EXPECT_FALSE(opened(svg, library)) << library;
+}
+
+TEST_F(StartUp, APngAndAPdfOpenCairoWhenTheyDraw) {
+  write("line.js", kLine);
+  for (const char* output : {"line.png", "line.pdf"}) {
+    CliRun r = tracedRun(std::string("run line.js -q -o ") + output);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(opened(r, "libcairo.so.2")) << output;
+    EXPECT_GT(std::filesystem::file_size(work() / output), 0u) << output;
+  }
 }
 
 TEST_F(StartUp, AShadedPngOpensThemWhenItDraws) {
@@ -83,6 +130,25 @@ TEST_F(StartUp, AWarmRunEvaluatesNeitherAcornNorTheRewriteAndSeesTheSameGlobals)
     // As a prelude evaluated at boot declares it: a plain function, not deletable.
     EXPECT_NE(r.err.find("acorn loaded, decoRewrite loaded, true, true, false, same names"), std::string::npos) << r.err;
   }
+}
+
+TEST_F(StartUp, TopologyAndSymmetryWaitForTheirFirstUseAndThenAreThoseOfTheBoot) {
+  write("t.js", kLazyTopology);
+  CliRun r = deco("run t.js -o t.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Topology waits, Symmetry waits, SymmetryTopology waits, kFibonacciAngleInDegrees waits"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Topology loaded, Symmetry loaded, SymmetryTopology loaded, kFibonacciAngleInDegrees loaded 1 "
+                       "function function 137.508"), std::string::npos) << r.err;
+  // As symmetry.js's assignment globalThis.Symmetry = … makes it.
+  EXPECT_NE(r.err.find("true, true, true, same names"), std::string::npos) << r.err;
+}
+
+TEST_F(StartUp, AScriptalsOwnGlobalOfALazyPieceStaysItsOwn) {
+  write("s.js", kOwnSymmetry);
+  CliRun r = deco("run s.js -o s.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("mine function false"), std::string::npos) << r.err;
 }
 
 }  // namespace
