@@ -9,7 +9,7 @@
 namespace deco {
 
 struct DetachedModules::Item {
-  std::unique_ptr<Engine::Entry> entry;
+  Engine::Entry entry;  // moved out of the engine's pool, and back into it on reattach
   ModuleId after = 0;  // the live module that preceded it in the list, 0 for none
   std::vector<double> saved;  // its saved calls, out of the engine's SavedCalls while detached
 };
@@ -37,16 +37,17 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
       continue;
     }
     auto calls = savedCalls_.calls(e->saved);
-    out.items_.push_back({std::move(entries_[e->id]), previous, {calls.begin(), calls.end()}});
-    savedCalls_.release(e->saved);
+    out.items_.push_back({std::move(*e), previous, {calls.begin(), calls.end()}});
+    savedCalls_.release(out.items_.back().entry.saved);
+    entryPool_.destroy(std::exchange(entries_[e->id], nullptr));
   }
   order_ = std::move(kept);
   for (const auto& item : out.items_) {
-    if (item.entry->retained) continue;  // a drawing only: its module left the engine before
+    if (item.entry.retained) continue;  // a drawing only: its module left the engine before
     --live_;
-    if (hooks_) hooks_->moduleRemoved(item.entry->id);
+    if (hooks_) hooks_->moduleRemoved(item.entry.id);
     for (auto& slot : environments_)
-      callEnvironment(*slot.environment, "suspendModule", [&] { slot.environment->suspendModule(item.entry->id); });
+      callEnvironment(*slot.environment, "suspendModule", [&] { slot.environment->suspendModule(item.entry.id); });
   }
   return out;
 }
@@ -59,10 +60,9 @@ void Engine::reattachModules(DetachedModules&& detached) {
   std::vector<ModuleId> restored;
   size_t count = detached.items_.size();
   for (auto& item : detached.items_) {
-    Entry* e = item.entry.get();
+    Entry* e = entries_[item.entry.id] = entryPool_.make(std::move(item.entry));
     if (!e->retained) restored.push_back(e->id);
     savedCalls_.put(e->saved, e->id, item.saved);
-    entries_[e->id] = std::move(item.entry);
     (item.after == 0 || findDrawing(item.after) ? following[item.after] : orphans).push_back(e);
   }
   detached.items_.clear();
@@ -87,9 +87,9 @@ void Engine::reattachModules(DetachedModules&& detached) {
 
 void Engine::discardModules(DetachedModules&& detached) {
   for (const auto& item : detached.items_)
-    if (!item.entry->retained)
+    if (!item.entry.retained)
       for (auto& slot : environments_)
-        callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry->id); });
+        callEnvironment(*slot.environment, "removeModule", [&] { slot.environment->removeModule(item.entry.id); });
   detached.items_.clear();
 }
 

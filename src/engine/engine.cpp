@@ -1,5 +1,6 @@
 #include "engine/engine.h"
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -22,11 +23,15 @@ Engine::Engine(EngineLimits limits) : limits_(limits) {
   static_assert(sizeof(Entry) <= 72, "a module's record stays compact (engine_internal.h)");
   entries_.emplace_back();
 }
-Engine::~Engine() = default;
+
+Engine::~Engine() {
+  for (Entry* e : entries_)
+    if (e) entryPool_.destroy(e);
+}
 
 Engine::Entry* Engine::find(ModuleId id) const {
   if (id >= entries_.size() || !entries_[id] || entries_[id]->removed) return nullptr;
-  return entries_[id].get();
+  return entries_[id];
 }
 
 Engine::Entry& Engine::entry(ModuleId id) const {
@@ -39,7 +44,7 @@ bool Engine::contains(ModuleId id) const { return find(id) != nullptr; }
 
 Engine::Entry* Engine::findDrawing(ModuleId id) const {
   if (id >= entries_.size() || !entries_[id]) return nullptr;
-  Entry* e = entries_[id].get();
+  Entry* e = entries_[id];
   return !e->removed || e->retained ? e : nullptr;
 }
 
@@ -53,19 +58,19 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   if (live_ >= limits_.maxModules)
     throw EngineError("module limit of " + std::to_string(limits_.maxModules) +
                       " reached: the scriptal keeps adding modules (raise it with --max-modules)");
-  auto e = std::make_unique<Entry>();
-  e->id = entries_.size();
-  e->callProduce = module->hasProduce();
-  e->pending = inPass_;
-  e->module = std::move(module);
-  Entry* raw = e.get();
+  entries_.push_back(nullptr);  // the id's place, before the record that takes it
+  Entry* raw = entries_.back() = entryPool_.make();
+  raw->id = entries_.size() - 1;
+  raw->callProduce = module->hasProduce();
+  raw->pending = inPass_;
+  raw->module = std::move(module);
   if (inProduce_ && producing_ && symmetryOf(*producing_)) raw->symmetry = producing_->symmetry;
-  entries_.push_back(std::move(e));
   ++live_;
   if (!inPass_) {
     order_.push_back(raw);
   } else {
-    (inProduce_ && keepInPlace_ && producing_ ? producing_->rareFields().insertedAfter : appended_).push_back(raw);
+    if (inProduce_ && keepInPlace_ && producing_) insertedAfter_.push_back({producingAt_, raw});
+    else appended_.push_back(raw);
     listChanged_ = true;
   }
   return raw->id;
@@ -89,11 +94,8 @@ void Engine::clearModules() {
     e->removed = true;
     for (auto& slot : environments_) slot.environment->removeModule(e->id);
   };
-  for (Entry* e : order_) {
-    drop(e);
-    if (e->hasInsertedAfter())
-      for (Entry* child : e->rare->insertedAfter) drop(child);
-  }
+  for (Entry* e : order_) drop(e);
+  for (const InsertedChild& c : insertedAfter_) drop(c.child);
   for (Entry* e : appended_) drop(e);
   live_ = 0;
   listChanged_ = true;
@@ -112,33 +114,45 @@ std::vector<ModuleId> Engine::moduleIds() const {
 void Engine::rebuildOrder() {
   if (!listChanged_) return;
   listChanged_ = false;
-  std::vector<Entry*> order;
-  order.reserve(live_);
   std::vector<ModuleId> dead;
-  auto keep = [&](Entry* e) {
+  auto keep = [&](Entry* e) {  // whether it stays in the list
     e->pending = false;
-    if (!e->removed) {
-      order.push_back(e);
-    } else if (e->inDocument()) {  // the module goes, its drawing stays
+    if (!e->removed) return true;
+    if (e->inDocument()) {  // the module goes, its drawing stays
       e->retained = true;
       e->module.reset();
-      order.push_back(e);
-    } else {
-      dead.push_back(e->id);
+      return true;
     }
+    dead.push_back(e->id);
+    return false;
   };
-  for (Entry* e : order_) {
-    keep(e);
-    if (!e->hasInsertedAfter()) continue;
-    for (Entry* child : e->rare->insertedAfter) keep(child);
-    e->rare->insertedAfter.clear();
+  if (insertedAfter_.empty()) {  // in place: the list only loses modules and gains some at its end
+    size_t kept = 0;
+    for (Entry* e : order_)
+      if (keep(e)) order_[kept++] = e;
+    order_.resize(kept);
+  } else {
+    // The produce pass went down the list, so the creators are in list order already.
+    auto byCreator = [](const InsertedChild& a, const InsertedChild& b) { return a.at < b.at; };
+    if (!std::is_sorted(insertedAfter_.begin(), insertedAfter_.end(), byCreator))
+      std::stable_sort(insertedAfter_.begin(), insertedAfter_.end(), byCreator);
+    std::vector<Entry*> order;
+    order.reserve(live_);
+    auto child = insertedAfter_.begin();
+    for (size_t at = 0; at < order_.size(); ++at) {
+      if (keep(order_[at])) order.push_back(order_[at]);
+      for (; child != insertedAfter_.end() && child->at == at; ++child)
+        if (keep(child->child)) order.push_back(child->child);
+    }
+    insertedAfter_.clear();
+    order_ = std::move(order);
   }
-  for (Entry* e : appended_) keep(e);
+  for (Entry* e : appended_)
+    if (keep(e)) order_.push_back(e);
   appended_.clear();
-  order_ = std::move(order);
   for (ModuleId id : dead) {
     savedCalls_.release(entries_[id]->saved);
-    entries_[id].reset();
+    entryPool_.destroy(std::exchange(entries_[id], nullptr));
   }
 }
 
@@ -317,7 +331,7 @@ void Engine::produceModules() {
     rebuildOrder();
   }};
   if (hooks_) hooks_->beginProducePass();
-  // order_ does not change during the pass: new modules wait in insertedAfter / appended_.
+  // order_ does not change during the pass: new modules wait in insertedAfter_ / appended_.
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
     if (!wantsProduce(*e)) {
@@ -326,6 +340,7 @@ void Engine::produceModules() {
       i = produceRun(i, *batcher);
     } else {
       producing_ = e;
+      producingAt_ = i;
       e->producedStep = step_;
       finishProduce(*e, e->module->produce(*this));
       ++i;
@@ -369,6 +384,7 @@ void Engine::enterBatchItem(size_t k) {
   if (!run || k >= run->entries.size()) return;
   for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = step_;
   producing_ = run->entries[k];
+  producingAt_ = run->at[k];
 }
 
 size_t Engine::produceRun(size_t i, ModuleBatcher& batcher) {

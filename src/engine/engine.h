@@ -59,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "core/chunked_pool.h"
 #include "core/prng.h"
 #include "deco/environment.h"
 #include "engine/detached_modules.h"
@@ -250,7 +251,8 @@ class Engine {
   EngineLimits limits_;
   EngineHooks* hooks_ = nullptr;
   Prng prng_;
-  std::vector<std::unique_ptr<Entry>> entries_;  // indexed by ModuleId; null once removed
+  ChunkedPool<Entry> entryPool_;  // every module record, made and destroyed by the engine
+  std::vector<Entry*> entries_;    // indexed by ModuleId; null once removed
   std::vector<Entry*> order_;                    // list order, may hold removed entries
   SavedCalls savedCalls_;                        // every module's saved render calls
   size_t live_ = 0;
@@ -261,6 +263,14 @@ class Engine {
   bool drawingModules_ = false;
   bool stopPass_ = false;
   Entry* producing_ = nullptr;  // module whose produce is running
+  size_t producingAt_ = 0;      // its place in order_
+  // Modules made in the produce pass under kKeepInPlace, in the order made: each joins the list
+  // right after its creator, the module at `at` in order_.
+  struct InsertedChild {
+    size_t at;
+    Entry* child;
+  };
+  std::vector<InsertedChild> insertedAfter_;
   std::vector<Entry*> appended_;  // created during the pass, for the end of the list
   Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;

@@ -13,8 +13,9 @@
 
 namespace deco {
 
-// Kept compact (72 bytes): a model holds millions. What few modules need (a symmetry, saved
-// string or mesh operands, kKeepInPlace children, environments past the 32nd) is in `rare`.
+// Kept compact (72 bytes): a model holds millions, in the engine's ChunkedPool. What few
+// modules need (a symmetry, saved string or mesh operands, environments past the 32nd) is in
+// `rare`.
 struct Engine::Entry {
   std::unique_ptr<Module> module;
   ModuleId id = 0;
@@ -24,7 +25,6 @@ struct Engine::Entry {
   struct Rare {
     std::vector<std::string> savedStrings;  // the string and mesh operands of its saved calls
     std::vector<MeshRef> savedMeshes;       // (CommandList's tables)
-    std::vector<Entry*> insertedAfter;      // kKeepInPlace children during a produce pass
     std::vector<uint8_t> environmentOff;    // [i - 32]: environment i's calls stopped
     std::unique_ptr<Symmetry> group;        // set when it is a symmetry
   };
@@ -35,7 +35,7 @@ struct Engine::Entry {
   bool callProduce : 1 = true;
   bool callRender : 1 = true;     // its last render asked to be called again
   bool renderEnabled : 1 = true;  // setModuleParameter(m, kCall, kRender, 0|1)
-  bool pending : 1 = false;  // created during a pass, waiting in insertedAfter / appended_
+  bool pending : 1 = false;  // created during a pass, waiting in insertedAfter_ / appended_
   bool saveRenderCalls : 1 = true;
   bool dontUndo : 1 = false;
   bool hasSaved : 1 = false;
@@ -50,7 +50,6 @@ struct Engine::Entry {
     return *rare;
   }
   const Symmetry* group() const { return rare ? rare->group.get() : nullptr; }
-  bool hasInsertedAfter() const { return rare && !rare->insertedAfter.empty(); }
   bool environmentStopped(size_t index) const {
     if (index < 32) return (environmentOff >> index) & 1;
     return rare && index - 32 < rare->environmentOff.size() && rare->environmentOff[index - 32];
