@@ -40,7 +40,7 @@ DECO_NATIVE(addModule) {
   return guarded(ctx, self, exception, [&]() -> JSValueRef {
     auto& rt = runtimeOf(self);
     rt.syncBatch();
-    ModuleId id = rt.engine().addModule(std::make_unique<ScriptModule>(rt, rt.callArgument(0), rt.callArgument(1)));
+    ModuleId id = rt.engine().addModule(ScriptModule::make(rt, rt.callArgument(0), rt.callArgument(1)));
     rt.setCallOutput(static_cast<int32_t>(id));
     return nullptr;  // undefined
   });

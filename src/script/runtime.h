@@ -43,6 +43,7 @@
 #include "script/script_batcher.h"
 #include "script/script_error.h"
 #include "script/script_hooks.h"
+#include "script/script_module.h"
 
 namespace deco {
 
@@ -185,6 +186,7 @@ class ScriptRuntime {
   // Called by ScriptModule.
   std::string moduleName(int slot);
   void releaseSlot(int slot) { hooks_->releaseSlot(slot); }
+  ChunkedPool<ScriptModule>& modulePool() { return modulePool_; }
 
   JSGlobalContextRef context() const { return ctx_; }
   Engine& engine() { return engine_; }
@@ -249,6 +251,7 @@ class ScriptRuntime {
   [[noreturn]] void fail(JSValueRef exception);
 
   Engine& engine_;
+  ChunkedPool<ScriptModule> modulePool_;  // the engine's ScriptModules (gone before it goes)
   RuntimeOptions options_;
   JSGlobalContextRef ctx_ = nullptr;
   std::vector<std::filesystem::path> loading_;  // files being evaluated, innermost last

@@ -6,7 +6,15 @@
 
 namespace deco {
 
+std::unique_ptr<ScriptModule> ScriptModule::make(ScriptRuntime& runtime, int slot, int flags) {
+  return std::unique_ptr<ScriptModule>(runtime.modulePool().make(runtime, slot, flags));
+}
+
 ScriptModule::~ScriptModule() { rt_.releaseSlot(slot_); }
+
+void ScriptModule::operator delete(ScriptModule* module, std::destroying_delete_t) {
+  module->rt_.modulePool().destroy(module);
+}
 
 // A module called on its own is a batch of one.
 CallResult ScriptModule::produce(Engine& engine) {

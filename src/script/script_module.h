@@ -1,7 +1,13 @@
 // ScriptModule: a Module whose methods are a scriptal object's produce/render. The object
-// lives in the prelude's module registry at `slot`; calls go through the runtime.
+// lives in the prelude's module registry at `slot`; calls go through the runtime. A model holds
+// millions, so they are made in the runtime's pool (make) and go back to it when the engine
+// deletes them (the destroying operator delete), without a heap allocation each.
 #pragma once
 
+#include <memory>
+#include <new>
+
+#include "core/chunked_pool.h"
 #include "engine/module.h"
 
 namespace deco {
@@ -11,8 +17,9 @@ class ScriptRuntime;
 class ScriptModule : public Module {
  public:
   // flags: bit 0 = has produce, bit 1 = has render (as the prelude found them at addModule).
-  ScriptModule(ScriptRuntime& runtime, int slot, int flags) : rt_(runtime), slot_(slot), flags_(flags) {}
+  static std::unique_ptr<ScriptModule> make(ScriptRuntime& runtime, int slot, int flags);
   ~ScriptModule() override;
+  static void operator delete(ScriptModule* module, std::destroying_delete_t);
 
   bool hasProduce() const override { return flags_ & 1; }
   bool hasRender() const override { return flags_ & 2; }
@@ -24,6 +31,9 @@ class ScriptModule : public Module {
   int slot() const { return slot_; }
 
  private:
+  friend class ChunkedPool<ScriptModule>;
+  ScriptModule(ScriptRuntime& runtime, int slot, int flags) : rt_(runtime), slot_(slot), flags_(flags) {}
+
   ScriptRuntime& rt_;
   int slot_;
   int flags_;
