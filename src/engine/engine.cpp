@@ -152,19 +152,37 @@ std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
   return e.rare ? std::span<const MeshRef>(e.rare->savedMeshes) : std::span<const MeshRef>();
 }
 
-void Engine::keepSaved(Entry& e, const CommandList& calls) {
-  savedCalls_.put(e.saved, e.id, calls.data);
-  if (calls.strings.empty() && calls.meshes.empty() && !e.rare) return;
-  e.rareFields().savedStrings = calls.strings;
-  e.rareFields().savedMeshes = calls.meshes;
+void Engine::openSaved(Entry& e) {
+  savedCalls_.open(e.saved);
+  if (e.rare) {
+    e.rare->savedStrings.clear();
+    e.rare->savedMeshes.clear();
+  }
 }
 
-void Engine::dropSaved(Entry& e) {
+void Engine::addSaved(Entry& e, std::span<const double> calls, std::span<const std::string> table,
+                      std::span<const MeshRef> meshes) {
+  std::span<double> written = savedCalls_.add(e.saved, e.id, calls);
+  if (table.empty() && meshes.empty()) return;
+  if (e.rare) return reindexOperands(written, table, meshes, e.rare->savedStrings, e.rare->savedMeshes);
+  std::vector<std::string> strings;  // the record grows its rare fields only for operands it names
+  std::vector<MeshRef> named;
+  reindexOperands(written, table, meshes, strings, named);
+  if (strings.empty() && named.empty()) return;
+  e.rareFields().savedStrings = std::move(strings);
+  e.rareFields().savedMeshes = std::move(named);
+}
+
+void Engine::clearSaved(Entry& e) {
   savedCalls_.release(e.saved);
   if (e.rare) {
     e.rare->savedStrings.clear();
     e.rare->savedMeshes.clear();
   }
+}
+
+void Engine::dropSaved(Entry& e) {
+  clearSaved(e);
   e.hasSaved = false;
 }
 
@@ -385,10 +403,11 @@ size_t Engine::produceRun(size_t i, ModuleBatcher& batcher) {
   return run.next();
 }
 
-// Opens and closes a module's drawing in the render pass: beginModule/endModule around it,
-// its calls collected through a tee when they are kept (into one list that every item of the
-// session reuses), then saved in the engine's SavedCalls, and the call-again flag from its
-// result.
+// Opens and closes a module's drawing in the render pass: beginModule/endModule around it, and
+// when its calls are kept, each piece of them written straight into its saved calls in the
+// engine's SavedCalls as it arrives (what it draws through the RenderAPI itself, a C++ render
+// or a native, is recorded through a tee into one list that every item of the session reuses,
+// and written there before the next piece); then the call-again flag from its result.
 class Engine::RenderSession : public RenderBatchSink {
  public:
   RenderSession(Engine& engine, std::span<Entry* const> entries, RenderAPI& target)
@@ -399,18 +418,23 @@ class Engine::RenderSession : public RenderBatchSink {
     target_.beginModule(e.id);
     e.hasSaved = false;
     e.shown = true;
-    calls_.clear();
     saving_ = saves(e);
+    if (saving_) engine_.openSaved(e);
     return saving_ ? tee_ : target_;
   }
-  void itemCalls(size_t, std::span<const double> calls, std::span<const std::string> table) override {
+  void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) override {
     if (!target_.appendCalls(calls, table, {})) replay(calls, table, target_);
-    if (saving_) calls_.appendCalls(calls, table, {});
+    if (!saving_) return;
+    Entry& e = *entries_[k];
+    saveTeed(e);
+    engine_.addSaved(e, calls, table, {});
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];
+    if (saving_) saveTeed(e);
     e.hasSaved = saves(e);
-    if (e.hasSaved) engine_.keepSaved(e, calls_);  // what it drew while its calls were kept
+    // It keeps what it drew while its calls were kept; nothing when it stopped keeping them.
+    if (!saving_ || !e.hasSaved || e.saved.length == 0) engine_.clearSaved(e);
     e.callRender = !engine_.incrementalRender_ && r == CallResult::CallAgain;
     target_.endModule();
   }
@@ -422,12 +446,18 @@ class Engine::RenderSession : public RenderBatchSink {
   bool saves(const Entry& e) const {
     return e.saveRenderCalls || engine_.incrementalRender_ || engine_.symmetryOf(e);
   }
+  // What the tee recorded since the last piece goes into `e`'s saved calls first.
+  void saveTeed(Entry& e) {
+    if (teed_.empty()) return;
+    engine_.addSaved(e, teed_.data, teed_.strings, teed_.meshes);
+    teed_.clear();
+  }
 
   Engine& engine_;
   std::span<Entry* const> entries_;
   RenderAPI& target_;
-  CommandList calls_;              // the calls of the item being drawn, when it saves them
-  Recorder recorder_{calls_};
+  CommandList teed_;               // what the item being drawn drew through the tee, not yet saved
+  Recorder recorder_{teed_};
   Tee tee_;                        // target_ and recorder_
   bool saving_ = false;            // the item being drawn saves its calls
 };

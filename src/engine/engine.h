@@ -235,7 +235,13 @@ class Engine {
   std::span<const double> savedCallsOf(const Entry& e) const;
   std::span<const std::string> savedStringsOf(const Entry& e) const;
   std::span<const MeshRef> savedMeshesOf(const Entry& e) const;
-  void keepSaved(Entry& e, const CommandList& calls);
+  // A module's render writes its saved calls as they arrive: openSaved empties them, addSaved
+  // appends calls whose string and mesh operands index `table` and `meshes`, clearSaved
+  // releases them (hasSaved is the caller's).
+  void openSaved(Entry& e);
+  void addSaved(Entry& e, std::span<const double> calls, std::span<const std::string> table,
+                std::span<const MeshRef> meshes);
+  void clearSaved(Entry& e);
   void dropSaved(Entry& e);
   void compactSaved();  // when the dead records of savedCalls_ outweigh the live ones
   Entry* findDrawing(ModuleId id) const;  // live or retained

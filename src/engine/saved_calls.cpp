@@ -27,15 +27,24 @@ uint64_t SavedCalls::append(ModuleId owner, size_t room) {
 
 void SavedCalls::put(SavedSpan& span, ModuleId owner, std::span<const double> calls) {
   if (calls.empty()) return release(span);
-  if (!span.empty() && calls.size() <= static_cast<size_t>(at(span.at)[-1])) {
-    std::copy(calls.begin(), calls.end(), at(span.at));
-    span.length = static_cast<uint32_t>(calls.size());
-    return;
+  open(span);
+  add(span, owner, calls);
+}
+
+std::span<double> SavedCalls::add(SavedSpan& span, ModuleId owner, std::span<const double> calls) {
+  size_t length = span.length + calls.size();
+  if (span.empty() || length > static_cast<size_t>(at(span.at)[-1])) {
+    uint64_t moved = append(owner, length);
+    if (!span.empty()) {
+      std::copy(at(span.at), at(span.at) + span.length, at(moved));
+      dead_ += kHeader + static_cast<size_t>(at(span.at)[-1]);
+    }
+    span.at = moved;
   }
-  release(span);
-  span.at = append(owner, calls.size());
-  span.length = static_cast<uint32_t>(calls.size());
-  std::copy(calls.begin(), calls.end(), at(span.at));
+  double* to = at(span.at) + span.length;
+  std::copy(calls.begin(), calls.end(), to);
+  span.length = static_cast<uint32_t>(length);
+  return {to, calls.size()};
 }
 
 void SavedCalls::release(SavedSpan& span) {

@@ -6,7 +6,8 @@
 //
 // A module that draws no more doubles than the record it has is written over in place: a render
 // pass that redraws the same model allocates nothing and moves nothing. Other calls go to the
-// end of the arena; the record they leave is dead until compact() reclaims it.
+// end of the arena; the record they leave is dead until compact() reclaims it. A render's calls
+// are written here as they arrive (open/add), without a list of their own in between.
 //
 // The arena is a list of chunks that never move once allocated (each as large as the arena
 // before it, from 8 KB up to 8 MB, or as one record that is larger): growing it copies nothing,
@@ -41,6 +42,12 @@ class SavedCalls {
   // Saves `calls` as `owner`'s, in the record of `span` when they fit, else in a new record
   // (the old one is dead from now on). Empty calls release the span.
   void put(SavedSpan& span, ModuleId owner, std::span<const double> calls);
+  // The same in pieces, as a module's render arrives (one piece per flush of the command
+  // buffer): open() empties `span` and keeps its record's room, add() appends `calls` to it,
+  // moving what it holds to a new record at the end of the arena when they do not fit (the old
+  // one is dead from then on). Returns where `calls` now are, for re-indexing their operands.
+  void open(SavedSpan& span) { span.length = 0; }
+  std::span<double> add(SavedSpan& span, ModuleId owner, std::span<const double> calls);
   // The record of `span` is dead; the span is empty.
   void release(SavedSpan& span);
   std::span<const double> calls(const SavedSpan& span) const {

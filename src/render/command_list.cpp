@@ -21,20 +21,24 @@ void CommandList::appendCalls(std::span<const double> calls, std::span<const std
   size_t start = data.size();
   data.insert(data.end(), calls.begin(), calls.end());
   if (table.empty() && from.empty()) return;
-  // Re-index string and mesh operands into this list's tables, taking only what they name.
-  for (size_t i = start; i < data.size(); i += commandLength(data, i)) {
-    auto op = static_cast<Op>(static_cast<int>(data[i]));
+  reindexOperands(std::span<double>(data).subspan(start), table, from, strings, meshes);
+}
+
+void reindexOperands(std::span<double> calls, std::span<const std::string> table, std::span<const MeshRef> from,
+                     std::vector<std::string>& strings, std::vector<MeshRef>& meshes) {
+  for (size_t i = 0; i < calls.size(); i += commandLength(calls, i)) {
+    auto op = static_cast<Op>(static_cast<int>(calls[i]));
     if (op != Op::BeginInstance && op != Op::DrawInstance && op != Op::Mesh) continue;
-    if (i + 1 >= data.size()) throw CommandStreamError("render command stream is truncated");
-    double index = data[i + 1];
+    if (i + 1 >= calls.size()) throw CommandStreamError("render command stream is truncated");
+    double index = calls[i + 1];
     if (op == Op::Mesh) {
       meshes.push_back(meshAt(from, index));
-      data[i + 1] = static_cast<double>(meshes.size() - 1);
+      calls[i + 1] = static_cast<double>(meshes.size() - 1);
       continue;
     }
     if (!inTable(index, table.size())) throw CommandStreamError("render command stream names a missing string");
     strings.push_back(table[static_cast<size_t>(index)]);
-    data[i + 1] = static_cast<double>(strings.size() - 1);
+    calls[i + 1] = static_cast<double>(strings.size() - 1);
   }
 }
 

@@ -35,6 +35,12 @@ struct CommandList {
   void appendCalls(std::span<const double> calls, std::span<const std::string> table, std::span<const MeshRef> meshes);
 };
 
+// Makes the string and mesh operands of `calls`, which index `table` and `from`, index
+// `strings` and `meshes` instead, appending what they name there (the meshes referenced, not
+// copied). Throws CommandStreamError for an operand not in its table.
+void reindexOperands(std::span<double> calls, std::span<const std::string> table, std::span<const MeshRef> from,
+                     std::vector<std::string>& strings, std::vector<MeshRef>& meshes);
+
 // Number of doubles the command starting at data[at] occupies (opcode included), for a
 // well-formed stream.
 size_t commandLength(std::span<const double> data, size_t at);

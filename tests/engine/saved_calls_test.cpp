@@ -111,6 +111,34 @@ TEST(SavedCalls, RecordsStayWhereTheyAreWhileTheArenaGrows) {
     ASSERT_EQ(values(store.calls(others[i])), std::vector<double>(98, double(i))) << i;
 }
 
+TEST(SavedCalls, ARecordWrittenInPiecesStaysWhileItFitsAndMovesWholeWhenItOutgrowsItsRoom) {
+  SavedCalls store;
+  SavedSpan a, b;
+  store.put(a, 1, std::vector<double>{1, 2, 3, 4});
+  store.put(b, 2, std::vector<double>{9});
+  uint64_t at = a.at;
+  store.open(a);  // a render of two pieces that fit the room of 4
+  std::span<double> second = store.add(a, 1, std::vector<double>{5, 6});
+  EXPECT_EQ(second.data(), store.calls(a).data());
+  second = store.add(a, 1, std::vector<double>{7});
+  EXPECT_EQ(second.data(), store.calls(a).data() + 2);
+  EXPECT_EQ(a.at, at);
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{5, 6, 7}));
+  EXPECT_EQ(store.deadSize(), 0u);
+
+  store.open(a);
+  store.add(a, 1, std::vector<double>{1, 1, 1});
+  second = store.add(a, 1, std::vector<double>{2, 2});  // 5 > 4: the record moves with its first piece
+  EXPECT_NE(a.at, at);
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{1, 1, 1, 2, 2}));
+  EXPECT_EQ(values(second), (std::vector<double>{2, 2}));
+  EXPECT_EQ(store.deadSize(), SavedCalls::kHeader + 4);
+  EXPECT_EQ(values(store.calls(b)), (std::vector<double>{9}));
+  store.compact([&](ModuleId id) { return id == 1 ? &a : &b; });  // the moved record is the live one
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{1, 1, 1, 2, 2}));
+  EXPECT_EQ(store.size(), 2 * SavedCalls::kHeader + 5 + 1);
+}
+
 // A module that draws `lines` lines at its render while its render is on.
 Behaviour drawsLines(const int& lines) {
   Behaviour b;
@@ -194,6 +222,55 @@ TEST_F(EngineSavedCalls, AModuleDrawnFromItsSavedCallsIsCopiedIntoARecordingUnde
   engine.step(recorder);
   EXPECT_EQ(recorder.drawn, 0);
   EXPECT_EQ(again.data, frame.data);  // the same frame as the render drew
+}
+
+// Renders each module of a run as the script runtime's command buffer does when a render spans
+// flushes: a recorded piece (a line and a drawInstance naming its string table), a line drawn
+// through the RenderAPI the engine gives the item (as a native does), a second recorded piece.
+class PiecewiseBatcher : public ModuleBatcher {
+ public:
+  void produceBatch(Engine&, std::span<Module* const>, std::span<CallResult>, size_t&) override {}
+  void renderBatch(std::span<Module* const> modules, std::span<const RenderCall>, RenderBatchSink& sink,
+                   std::span<CallResult> results, size_t& called) override {
+    for (size_t k = 0; k < modules.size(); ++k) {
+      RenderAPI& api = sink.beginItem(k);
+      std::vector<std::string> table = {"unused", "motif-" + std::to_string(k)};
+      std::vector<double> first = {double(Op::Line), 0, 0, 0, 1, 0, 0, double(Op::DrawInstance), 1};
+      sink.itemCalls(k, first, table);
+      api.line({0, 1, 0}, {1, 1, 0});
+      std::vector<double> second = {double(Op::Line), 0, 2, 0, 1, 2, 0};
+      sink.itemCalls(k, second, {});
+      results[k] = CallResult::DontCallAgain;
+      sink.endItem(k, results[k]);
+      called = k + 1;
+    }
+  }
+};
+
+class PiecewiseModule : public NativeModule {
+ public:
+  explicit PiecewiseModule(PiecewiseBatcher& batcher) : batcher_(&batcher) {}
+  bool hasProduce() const override { return false; }
+  std::string name() const override { return "piecewise"; }
+  ModuleBatcher* batcher() override { return batcher_; }
+
+ protected:
+  CallResult draw(RenderAPI&, const RenderCall&) override { return CallResult::DontCallAgain; }
+
+ private:
+  PiecewiseBatcher* batcher_;
+};
+
+TEST_F(EngineSavedCalls, ARenderThatArrivesInPiecesIsSavedWholeInItsOrder) {
+  PiecewiseBatcher batcher;
+  for (int i = 0; i < 2; ++i) engine.addModule(std::make_unique<PiecewiseModule>(batcher));
+  step();
+  Log drawn = decode(frame);
+  EXPECT_EQ(drawn, (Log{"begin 1", "line (0,0)-(1,0)", "drawInstance motif-0", "line (0,1)-(1,1)",
+                        "line (0,2)-(1,2)", "end", "begin 2", "line (0,0)-(1,0)", "drawInstance motif-1",
+                        "line (0,1)-(1,1)", "line (0,2)-(1,2)", "end"}));
+  step();  // drawn from their saved calls (kDontCallAgain)
+  EXPECT_EQ(decode(frame), drawn);
 }
 
 TEST_F(EngineSavedCalls, NoSavedCallsWhenSavingIsOff) {
