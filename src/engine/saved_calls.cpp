@@ -33,6 +33,19 @@ void SavedCalls::put(SavedSpan& span, ModuleId owner, std::span<const double> ca
 
 std::span<double> SavedCalls::add(SavedSpan& span, ModuleId owner, std::span<const double> calls) {
   size_t length = span.length + calls.size();
+  if (!span.empty() && length > static_cast<size_t>(at(span.at)[-1])) {
+    // The arena's last record (a render arriving in pieces) grows where it is while its chunk has room.
+    Chunk& last = chunks_.back();
+    uint64_t place = span.at & ((uint64_t{1} << kChunkShift) - 1);
+    double& room = at(span.at)[-1];
+    if ((span.at >> kChunkShift) == chunks_.size() && place + static_cast<size_t>(room) == last.used &&
+        place + length <= last.capacity) {
+      size_t more = length - static_cast<size_t>(room);
+      last.used += more;
+      size_ += more;
+      room = static_cast<double>(length);
+    }
+  }
   if (span.empty() || length > static_cast<size_t>(at(span.at)[-1])) {
     uint64_t moved = append(owner, length);
     if (!span.empty()) {

@@ -139,6 +139,25 @@ TEST(SavedCalls, ARecordWrittenInPiecesStaysWhileItFitsAndMovesWholeWhenItOutgro
   EXPECT_EQ(store.size(), 2 * SavedCalls::kHeader + 5 + 1);
 }
 
+TEST(SavedCalls, TheLastRecordGrowsWhereItIsAsItsPiecesArrive) {
+  SavedCalls store;
+  SavedSpan a, c;
+  store.put(a, 1, std::vector<double>{1});
+  store.open(c);  // a new module's first render, in three pieces: its record is the last one
+  store.add(c, 3, std::vector<double>{3});
+  uint64_t at = c.at;
+  store.add(c, 3, std::vector<double>{3, 3});
+  store.add(c, 3, std::vector<double>(5, 4.0));
+  EXPECT_EQ(c.at, at);
+  EXPECT_EQ(store.deadSize(), 0u);
+  EXPECT_EQ(store.size(), 2 * SavedCalls::kHeader + 1 + 8);
+  EXPECT_EQ(values(store.calls(c)), (std::vector<double>{3, 3, 3, 4, 4, 4, 4, 4}));
+  store.put(a, 1, std::vector<double>{1, 2});  // not the last one: it moves
+  EXPECT_EQ(store.deadSize(), SavedCalls::kHeader + 1);
+  EXPECT_EQ(values(store.calls(c)), (std::vector<double>{3, 3, 3, 4, 4, 4, 4, 4}));
+  EXPECT_EQ(values(store.calls(a)), (std::vector<double>{1, 2}));
+}
+
 // A module that draws `lines` lines at its render while its render is on.
 Behaviour drawsLines(const int& lines) {
   Behaviour b;
