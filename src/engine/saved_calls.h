@@ -43,9 +43,10 @@ class SavedCalls {
   // (the old one is dead from now on). Empty calls release the span.
   void put(SavedSpan& span, ModuleId owner, std::span<const double> calls);
   // The same in pieces, as a module's render arrives (one piece per flush of the command
-  // buffer): open() empties `span` and keeps its record's room, add() appends `calls` to it,
-  // moving what it holds to a new record at the end of the arena when they do not fit (the old
-  // one is dead from then on). Returns where `calls` now are, for re-indexing their operands.
+  // buffer): open() empties `span` and keeps its record's room, add() appends `calls` to it.
+  // When they do not fit, the arena's last record grows where it is (as a new module's first
+  // render arrives); any other moves what it holds to a new record at the end of the arena (the
+  // old one is dead from then on). Returns where `calls` now are, for re-indexing their operands.
   void open(SavedSpan& span) { span.length = 0; }
   std::span<double> add(SavedSpan& span, ModuleId owner, std::span<const double> calls);
   // The record of `span` is dead; the span is empty.
