@@ -2,7 +2,7 @@
 # the linker refuses a wrong include (each tests/<layer> executable links only its layer).
 add_library(deco_core STATIC core/frame.cpp core/prng.cpp core/atomic_file.cpp core/base64.cpp core/resident_memory.cpp
   core/regular_file.cpp core/file_policy.cpp core/bezier.cpp core/arc.cpp core/segment.cpp core/polygon.cpp
-  core/watchdog.cpp core/constants.cpp core/install_prefix.cpp core/sha256.cpp)
+  core/watchdog.cpp core/constants.cpp core/install_prefix.cpp core/sha256.cpp core/huge_pages.cpp)
 target_include_directories(deco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(deco_core PUBLIC Threads::Threads PRIVATE PkgConfig::GLIB)  # GLib: core/sha256.cpp

@@ -1,6 +1,7 @@
 #include "render/export.h"
 
 #include <cctype>
+#include <memory>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
@@ -86,27 +87,31 @@ std::optional<std::string_view> exportMimeTypeOf(const std::filesystem::path& pa
 namespace {
 
 // What a 3D scene (render/scene3d.h) shows, and the camera seeing it; nullopt for a 2D scene
-// (or --view plan), which the 2D targets draw.
+// (or --view plan), which the 2D targets draw. A shaded picture's OpenGL start (GlStart) begins
+// on its thread before the scene is collected, once the scene may be 3D.
 struct Solid {
   Scene3D scene;
   Camera camera;
+  std::unique_ptr<GlStart> gl;  // for Scene3DUse::Shaded
 };
-std::optional<Solid> solidOf(const Scene& scene, const OutputOptions& options) {
+std::optional<Solid> solidOf(const Scene& scene, const OutputOptions& options, Scene3DUse use) {
   if (options.view.plan || !mayBe3D(scene)) return std::nullopt;
-  Scene3D solid = collectScene3D(DisplayList(scene), {.handles = options.handles});
+  std::unique_ptr<GlStart> gl = use == Scene3DUse::Shaded ? std::make_unique<GlStart>(options) : nullptr;
+  Scene3D solid = collectScene3D(DisplayList(scene), {.handles = options.handles}, use);
   if (!solid.is3D) return std::nullopt;
   Camera camera = cameraOf(solid, scene, options);
-  return Solid{std::move(solid), camera};
+  return Solid{std::move(solid), camera, std::move(gl)};
 }
 
 // A 3D scene as an image: shaded PNG, projected SVG and PDF, through the camera; nullopt for a
 // 2D scene, which the 2D targets draw.
 std::optional<std::string> render3D(const Scene& scene, ExportFormat format, const OutputOptions& options) {
   if (format != ExportFormat::Svg && format != ExportFormat::Png && format != ExportFormat::Pdf) return std::nullopt;
-  std::optional<Solid> shown = solidOf(scene, options);
+  bool shaded = format == ExportFormat::Png;
+  std::optional<Solid> shown = solidOf(scene, options, shaded ? Scene3DUse::Shaded : Scene3DUse::Projected);
   if (!shown) return std::nullopt;
-  const auto& [solid, camera] = *shown;
-  if (format == ExportFormat::Png) return renderShadedPng(solid, camera, options);
+  const auto& [solid, camera, gl] = *shown;
+  if (shaded) return renderShadedPng(solid, camera, options, *gl);
   checkCairoSize(camera.width(), camera.height());
   return format == ExportFormat::Svg ? renderProjectedSvg(solid, camera, options) : renderProjectedPdf(solid, camera, options);
 }
@@ -133,7 +138,8 @@ std::string renderScene(const Scene& scene, ExportFormat format, const ExportOpt
 }
 
 Image renderSceneImage(const Scene& scene, const OutputOptions& options) {
-  if (std::optional<Solid> shown = solidOf(scene, options)) return renderShadedImage(shown->scene, shown->camera, options);
+  if (std::optional<Solid> shown = solidOf(scene, options, Scene3DUse::Shaded))
+    return renderShadedImage(shown->scene, shown->camera, options, *shown->gl);
   return renderImage(scene, options);
 }
 

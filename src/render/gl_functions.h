@@ -32,9 +32,7 @@ namespace deco::gl {
   X(glBindFramebuffer) \
   X(glBindRenderbuffer) \
   X(glBindTexture) \
-  X(glBindVertexArray) \
   X(glBlitFramebuffer) \
-  X(glBufferData) \
   X(glCheckFramebufferStatus) \
   X(glClear) \
   X(glClearColor) \
@@ -46,12 +44,11 @@ namespace deco::gl {
   X(glDrawArrays) \
   X(glEnable) \
   X(glEnableVertexAttribArray) \
+  X(glFinish) \
   X(glFramebufferRenderbuffer) \
-  X(glGenBuffers) \
   X(glGenFramebuffers) \
   X(glGenRenderbuffers) \
   X(glGenTextures) \
-  X(glGenVertexArrays) \
   X(glGetError) \
   X(glGetIntegerv) \
   X(glGetProgramiv) \
@@ -59,7 +56,6 @@ namespace deco::gl {
   X(glGetShaderiv) \
   X(glGetUniformLocation) \
   X(glLinkProgram) \
-  X(glMapBufferRange) \
   X(glPixelStorei) \
   X(glReadPixels) \
   X(glRenderbufferStorageMultisample) \
@@ -71,7 +67,6 @@ namespace deco::gl {
   X(glUniform3fv) \
   X(glUniform4fv) \
   X(glUniformMatrix4fv) \
-  X(glUnmapBuffer) \
   X(glUseProgram) \
   X(glVertexAttribIPointer) \
   X(glVertexAttribPointer) \
@@ -110,9 +105,7 @@ bool loadGlFunctions(std::string& error);
 #define glBindFramebuffer ::deco::gl::functions.glBindFramebuffer
 #define glBindRenderbuffer ::deco::gl::functions.glBindRenderbuffer
 #define glBindTexture ::deco::gl::functions.glBindTexture
-#define glBindVertexArray ::deco::gl::functions.glBindVertexArray
 #define glBlitFramebuffer ::deco::gl::functions.glBlitFramebuffer
-#define glBufferData ::deco::gl::functions.glBufferData
 #define glCheckFramebufferStatus ::deco::gl::functions.glCheckFramebufferStatus
 #define glClear ::deco::gl::functions.glClear
 #define glClearColor ::deco::gl::functions.glClearColor
@@ -124,12 +117,11 @@ bool loadGlFunctions(std::string& error);
 #define glDrawArrays ::deco::gl::functions.glDrawArrays
 #define glEnable ::deco::gl::functions.glEnable
 #define glEnableVertexAttribArray ::deco::gl::functions.glEnableVertexAttribArray
+#define glFinish ::deco::gl::functions.glFinish
 #define glFramebufferRenderbuffer ::deco::gl::functions.glFramebufferRenderbuffer
-#define glGenBuffers ::deco::gl::functions.glGenBuffers
 #define glGenFramebuffers ::deco::gl::functions.glGenFramebuffers
 #define glGenRenderbuffers ::deco::gl::functions.glGenRenderbuffers
 #define glGenTextures ::deco::gl::functions.glGenTextures
-#define glGenVertexArrays ::deco::gl::functions.glGenVertexArrays
 #define glGetError ::deco::gl::functions.glGetError
 #define glGetIntegerv ::deco::gl::functions.glGetIntegerv
 #define glGetProgramiv ::deco::gl::functions.glGetProgramiv
@@ -137,7 +129,6 @@ bool loadGlFunctions(std::string& error);
 #define glGetShaderiv ::deco::gl::functions.glGetShaderiv
 #define glGetUniformLocation ::deco::gl::functions.glGetUniformLocation
 #define glLinkProgram ::deco::gl::functions.glLinkProgram
-#define glMapBufferRange ::deco::gl::functions.glMapBufferRange
 #define glPixelStorei ::deco::gl::functions.glPixelStorei
 #define glReadPixels ::deco::gl::functions.glReadPixels
 #define glRenderbufferStorageMultisample ::deco::gl::functions.glRenderbufferStorageMultisample
@@ -149,7 +140,6 @@ bool loadGlFunctions(std::string& error);
 #define glUniform3fv ::deco::gl::functions.glUniform3fv
 #define glUniform4fv ::deco::gl::functions.glUniform4fv
 #define glUniformMatrix4fv ::deco::gl::functions.glUniformMatrix4fv
-#define glUnmapBuffer ::deco::gl::functions.glUnmapBuffer
 #define glUseProgram ::deco::gl::functions.glUseProgram
 #define glVertexAttribIPointer ::deco::gl::functions.glVertexAttribIPointer
 #define glVertexAttribPointer ::deco::gl::functions.glVertexAttribPointer

@@ -1,9 +1,12 @@
 #include "render/gl_target.h"
 
 #include <cstring>
+#include <exception>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "image/image.h"
@@ -112,6 +115,12 @@ class GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       unavailable("the OpenGL ES 3 context cannot be made current without a surface");
   }
+  // Made current on this thread (after release() on the thread that made it).
+  void makeCurrent() {
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      unavailable("the OpenGL ES 3 context cannot be made current on the drawing thread");
+  }
+  void release() { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
   ~GlContext() {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -159,15 +168,16 @@ GLuint program(std::span<const SceneLight> lights) {
   return p;
 }
 
-struct Vertex {
-  float position[3], normal[3];
-  uint32_t material;
-};
+ShadedVertex segmentEnd(Vector3 p, uint32_t material) {
+  return {{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)}, {0, 0, 0}, material};
+}
 
-Vertex vertex(Vector3 p, Vector3 n, uint32_t material) {
-  return {{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
-          {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
-          material};
+// The vertex attributes read from `vertices` (a client-side array of the default vertex array object).
+void pointAt(const ShadedVertex* vertices) {
+  const char* base = reinterpret_cast<const char*>(vertices);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ShadedVertex), base + offsetof(ShadedVertex, position));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ShadedVertex), base + offsetof(ShadedVertex, normal));
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(ShadedVertex), base + offsetof(ShadedVertex, material));
 }
 
 // The materials as a float texture: kTexelsPerMaterial texels each (front ambient, diffuse,
@@ -251,12 +261,14 @@ GLuint renderbuffer(GLsizei samples, GLenum format, int width, int height) {
   return rb;
 }
 
-// The picture drawn: camera.width() × camera.height() premultiplied 8-bit RGBA pixels, the rows
-// from the bottom up (OpenGL's).
-std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
-  int width = camera.width(), height = camera.height();
-  Image::checkSize(width, height, "a shaded PNG");
-  GlContext context;
+// The multisampled framebuffer drawn into and the one it resolves into, width × height.
+struct Framebuffers {
+  int width = 0, height = 0;
+  GLuint drawn = 0, resolved = 0;
+};
+
+// The driver's limits checked (std::invalid_argument), the framebuffers made.
+Framebuffers framebuffers(int width, int height) {
   GLint maxSide = 0, maxSamples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSide);
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -264,21 +276,86 @@ std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camer
     throw std::invalid_argument("a shaded PNG is limited to " + std::to_string(maxSide) + " px per side by the OpenGL driver, not " +
                                 std::to_string(width) + " × " + std::to_string(height));
   GLsizei samples = std::min(kGlSamples, static_cast<int>(maxSamples));
-
-  // The multisampled framebuffer drawn into, and the one it resolves into.
-  GLuint framebuffers[2];
-  glGenFramebuffers(2, framebuffers);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
+  Framebuffers f{width, height};
+  GLuint names[2];
+  glGenFramebuffers(2, names);
+  f.drawn = names[0], f.resolved = names[1];
+  glBindFramebuffer(GL_FRAMEBUFFER, f.drawn);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(samples, GL_RGBA8, width, height));
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             renderbuffer(samples, GL_DEPTH_COMPONENT24, width, height));
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("OpenGL ES has no multisampled framebuffer of " + std::to_string(width) + " × " +
                              std::to_string(height));
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[1]);
+  glBindFramebuffer(GL_FRAMEBUFFER, f.resolved);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer(0, GL_RGBA8, width, height));
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
+  glBindFramebuffer(GL_FRAMEBUFFER, f.drawn);
   checkGl("making the framebuffers");
+  return f;
+}
+
+}  // namespace
+
+struct GlStart::Started {
+  std::thread thread;
+  std::exception_ptr error;  // what the thread failed with
+  std::unique_ptr<GlContext> context;
+  std::optional<Framebuffers> framebuffers;  // made when the size was given, and fits
+};
+
+GlStart::GlStart(const OutputOptions& options) : started_(std::make_unique<Started>()) {
+  int width = options.width, height = options.height;
+  bool sized = width > 0 && height > 0;
+  started_->thread = std::thread([s = started_.get(), width, height, sized] {
+    try {
+      auto context = std::make_unique<GlContext>();
+      if (sized) {
+        try {
+          Image::checkSize(width, height, "a shaded PNG");
+          s->framebuffers = framebuffers(width, height);
+          glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // their memory touched here, not when drawing
+          glFinish();
+        } catch (const std::exception&) {  // too big: the drawing says so
+          s->framebuffers.reset();
+          while (glGetError() != GL_NO_ERROR) {
+          }
+        }
+      }
+      context->release();
+      s->context = std::move(context);
+    } catch (...) {
+      s->error = std::current_exception();
+    }
+  });
+}
+
+GlStart::~GlStart() {
+  if (started_->thread.joinable()) started_->thread.join();
+}
+
+GlStart::Started& GlStart::take() {
+  if (started_->thread.joinable()) started_->thread.join();
+  if (started_->error) std::rethrow_exception(started_->error);
+  if (!started_->context) throw std::logic_error("GlStart taken twice");
+  started_->context->makeCurrent();
+  return *started_;
+}
+
+namespace {
+
+// The picture drawn: camera.width() × camera.height() premultiplied 8-bit RGBA pixels, the rows
+// from the bottom up (OpenGL's).
+std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camera, const OutputOptions& options,
+                                       GlStart& start) {
+  if (!scene.triangles.empty()) throw std::logic_error("a shaded PNG draws a Scene3D collected for Scene3DUse::Shaded");
+  int width = camera.width(), height = camera.height();
+  Image::checkSize(width, height, "a shaded PNG");
+  GlStart::Started& started = start.take();
+  std::unique_ptr<GlContext> context = std::move(started.context);  // released at the end
+  if (!started.framebuffers || started.framebuffers->width != width || started.framebuffers->height != height)
+    started.framebuffers = framebuffers(width, height);
+  const Framebuffers& drawn = *started.framebuffers;
+  glBindFramebuffer(GL_FRAMEBUFFER, drawn.drawn);
 
   glViewport(0, 0, width, height);
   Color bg = options.background.value_or(Color{0, 0, 0, 0});
@@ -300,48 +377,29 @@ std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camer
   materialTexture(scene);
   glUniform1i(glGetUniformLocation(p, "materials"), 0);
 
-  GLuint array, buffer;
-  glGenVertexArrays(1, &array);
-  glBindVertexArray(array);
-  glGenBuffers(1, &buffer);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer);
-  // The vertices written straight into the buffer OpenGL draws from (no copy of our own).
-  size_t count = scene.triangles.size() * 3 + scene.segments.size() * 2;
-  auto size = static_cast<GLsizeiptr>(count * sizeof(Vertex));
-  glBufferData(GL_ARRAY_BUFFER, size, nullptr, GL_STATIC_DRAW);
-  if (count > 0) {
-    auto* out = static_cast<Vertex*>(glMapBufferRange(GL_ARRAY_BUFFER, 0, size, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
-    if (!out) {
-      checkGl("mapping the vertex buffer");
-      throw std::runtime_error("OpenGL ES cannot map the vertex buffer");
-    }
-    for (const Triangle3& t : scene.triangles)
-      for (int k = 0; k < 3; ++k) *out++ = vertex(t.corners[k], t.normals[k], t.materials);
-    for (size_t i = 0; i < scene.segments.size(); ++i) {
-      auto material = static_cast<uint32_t>(scene.materials.size() + i);
-      *out++ = vertex(scene.segments[i].a, {}, material);
-      *out++ = vertex(scene.segments[i].b, {}, material);
-    }
-    if (!glUnmapBuffer(GL_ARRAY_BUFFER)) throw std::runtime_error("OpenGL ES lost the vertex buffer while it was written");
+  // The triangles drawn from the scene's vertices, then the segments, unlit.
+  std::vector<ShadedVertex> segments;
+  segments.reserve(scene.segments.size() * 2);
+  for (size_t i = 0; i < scene.segments.size(); ++i) {
+    auto material = static_cast<uint32_t>(scene.materials.size() + i);
+    segments.push_back(segmentEnd(scene.segments[i].a, material));
+    segments.push_back(segmentEnd(scene.segments[i].b, material));
   }
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, material)));
-  checkGl("storing the triangles");
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  for (GLuint attribute : {0, 1, 2}) glEnableVertexAttribArray(attribute);
   GLint unlit = glGetUniformLocation(p, "unlit");
   glUniform1i(unlit, 0);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size() * 3));
+  pointAt(scene.vertices.data());
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.vertices.size()));
   glUniform1i(unlit, 1);
-  glDrawArrays(GL_LINES, static_cast<GLsizei>(scene.triangles.size() * 3), static_cast<GLsizei>(scene.segments.size() * 2));
+  pointAt(segments.data());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(segments.size()));
   checkGl("drawing");
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers[0]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers[1]);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, drawn.drawn);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawn.resolved);
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers[1]);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, drawn.resolved);
   std::vector<unsigned char> bytes(static_cast<size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
@@ -351,8 +409,8 @@ std::vector<unsigned char> drawnPixels(const Scene3D& scene, const Camera& camer
 
 }  // namespace
 
-Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
-  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options);
+Image renderShadedImage(const Scene3D& scene, const Camera& camera, const OutputOptions& options, GlStart& start) {
+  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options, start);
   int width = camera.width(), height = camera.height();
   Image image(width, height);
   for (int y = 0; y < height; ++y) {
@@ -364,8 +422,8 @@ Image renderShadedImage(const Scene3D& scene, const Camera& camera, const Output
 }
 
 // Encoded straight from the pixels read back, without the float Image in between (the same bytes).
-std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options) {
-  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options);
+std::string renderShadedPng(const Scene3D& scene, const Camera& camera, const OutputOptions& options, GlStart& start) {
+  std::vector<unsigned char> bytes = drawnPixels(scene, camera, options, start);
   return encodeBottomUpPremultipliedPng(bytes.data(), camera.width(), camera.height());
 }
 

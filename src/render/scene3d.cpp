@@ -25,7 +25,7 @@ void add(Box3& box, Vector3 p, bool& any) {
 // The RenderAPI that collects a Scene3D from the DisplayList's calls.
 class Scene3DCollector final : public StateTrackingAPI {
  public:
-  Scene3DCollector(const Scene& scene, Scene3D& out) : instances_(scene.instances), out_(out) {}
+  Scene3DCollector(const Scene& scene, Scene3D& out, Scene3DUse use) : instances_(scene.instances), out_(out), use_(use) {}
 
   void polygon(std::span<const Vector3> points) override {
     corners_.clear();
@@ -42,7 +42,7 @@ class Scene3DCollector final : public StateTrackingAPI {
     normal = normal / length;
     uint32_t materials = materialsOf();
     for (size_t i = 1; i + 1 < corners_.size(); ++i)
-      out_.triangles.push_back({{corners_[0], corners_[i], corners_[i + 1]}, {normal, normal, normal}, materials});
+      addTriangle({{corners_[0], corners_[i], corners_[i + 1]}, {normal, normal, normal}, materials});
   }
 
   void mesh(const MeshView& mesh) override {
@@ -59,7 +59,7 @@ class Scene3DCollector final : public StateTrackingAPI {
         triangle.normals[c] = transformNormal(inverse, mesh.normals[i]);
         finite = finite && isFinite(triangle.corners[c]) && isFinite(triangle.normals[c]);
       }
-      if (finite) out_.triangles.push_back(triangle);
+      if (finite) addTriangle(triangle);
     }
   }
 
@@ -73,6 +73,19 @@ class Scene3DCollector final : public StateTrackingAPI {
   void drawInstance(const std::string& id) override { instances_.draw(id, state_, *this); }
 
  private:
+  void addTriangle(const Triangle3& t) {
+    if (use_ == Scene3DUse::Projected) {
+      out_.triangles.push_back(t);
+      return;
+    }
+    for (size_t k = 0; k < 3; ++k) {
+      Vector3 p = t.corners[k], n = t.normals[k];
+      out_.vertices.push_back({{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
+                               {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
+                               t.materials});
+      out_.corners.push_back(p);
+    }
+  }
   // A surface's corner: off the z = 0 plane, the scene is 3D.
   void note(Vector3 p) {
     if (p.z != 0 && std::isfinite(p.z)) out_.is3D = true;
@@ -107,6 +120,7 @@ class Scene3DCollector final : public StateTrackingAPI {
 
   InPlaceInstances instances_;
   Scene3D& out_;
+  Scene3DUse use_;
   std::vector<Vector3> corners_;
   std::map<Key, uint32_t> index_;
   std::optional<Style> last_;  // the style materialsOf numbered last
@@ -159,6 +173,18 @@ size_t triangleCount(const CommandList& list) {
   return count;
 }
 
+// Calls `see` with each corner of the triangles and each end of the segments, in their order.
+template <class See>
+void forEachPoint(const Scene3D& scene, const See& see) {
+  for (const Triangle3& t : scene.triangles)
+    for (Vector3 p : t.corners) see(p);
+  for (Vector3 p : scene.corners) see(p);
+  for (const Segment3& s : scene.segments) {
+    see(s.a);
+    see(s.b);
+  }
+}
+
 }  // namespace
 
 SurfaceMaterials surfaceMaterials(const Style& style) {
@@ -175,20 +201,21 @@ bool mayBe3D(const Scene& scene) {
   return false;
 }
 
-Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) {
+Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options, Scene3DUse use) {
   Scene3D out;
-  out.triangles.reserve(triangleCount(shown.scene().frame));
-  Scene3DCollector collector(shown.scene(), out);
+  size_t triangles = triangleCount(shown.scene().frame);
+  if (use == Scene3DUse::Projected) {
+    out.triangles.reserve(triangles);
+  } else {
+    out.vertices.reserve(3 * triangles);
+    out.corners.reserve(3 * triangles);
+  }
+  Scene3DCollector collector(shown.scene(), out, use);
   shown.draw(collector, options);
   const std::optional<SceneBBox>& box = shown.scene().sceneBBox;
   if (box && box->min.z < box->max.z) out.is3D = true;
   bool any = false;
-  for (const Triangle3& t : out.triangles)
-    for (Vector3 p : t.corners) add(out.bounds, p, any);
-  for (const Segment3& s : out.segments) {
-    add(out.bounds, s.a, any);
-    add(out.bounds, s.b, any);
-  }
+  forEachPoint(out, [&](Vector3 p) { add(out.bounds, p, any); });
   if (!any) out.bounds = {{1, 1, 1}, {-1, -1, -1}};  // empty
   for (const std::optional<SceneLight>& light : sceneLights(shown.scene()))
     if (light) out.lights.push_back(*light);
@@ -198,14 +225,8 @@ Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options) 
 Camera cameraOf(const Scene3D& scene, const Scene& recorded, const OutputOptions& options) {
   const std::optional<SceneBBox>& box = recorded.sceneBBox;
   if (box && box->min.z < box->max.z) return Camera({box->min, box->max}, options.view, options);
-  return Camera(scene.bounds, options.view, options, [&scene](const std::function<void(Vector3)>& see) {
-    for (const Triangle3& t : scene.triangles)
-      for (Vector3 p : t.corners) see(p);
-    for (const Segment3& s : scene.segments) {
-      see(s.a);
-      see(s.b);
-    }
-  });
+  return Camera(scene.bounds, options.view, options,
+                [&scene](const std::function<void(Vector3)>& see) { forEachPoint(scene, see); });
 }
 
 }  // namespace deco

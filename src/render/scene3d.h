@@ -29,6 +29,7 @@
 #include <span>
 #include <vector>
 
+#include "core/huge_pages.h"
 #include "core/vector.h"
 #include "render/camera.h"
 #include "render/display_list.h"
@@ -52,6 +53,22 @@ struct Triangle3 {
   uint32_t materials = 0;  // index into Scene3D::materials
 };
 
+// A triangle's corner as the shaded PNG draws it: OpenGL's vertex attributes (render/gl_target.h).
+struct ShadedVertex {
+  float position[3], normal[3];
+  uint32_t material;  // index into Scene3D::materials
+};
+
+// The arrays a big scene fills, in huge pages (core/huge_pages.h).
+template <class T>
+using SceneArray = std::vector<T, HugePageAllocator<T>>;
+
+// What a Scene3D's surfaces are collected for: the projected SVG and PDF, whose digits are the
+// doubles of Triangle3, or the shaded PNG, which draws floats: its triangles go straight into
+// the vertices OpenGL reads (three a triangle), with their corners in doubles for the camera's
+// fit (cameraOf), and no Triangle3.
+enum class Scene3DUse { Projected, Shaded };
+
 struct Segment3 {
   Vector3 a, b;
   Color color;
@@ -59,11 +76,15 @@ struct Segment3 {
 
 struct Scene3D {
   bool is3D = false;
-  std::vector<Triangle3> triangles;
+  SceneArray<Triangle3> triangles;   // Scene3DUse::Projected
+  SceneArray<ShadedVertex> vertices;  // Scene3DUse::Shaded: three a triangle
+  SceneArray<Vector3> corners;        // Scene3DUse::Shaded: the vertices' positions as collected
   std::vector<Segment3> segments;
   std::vector<SurfaceMaterials> materials;
   std::vector<SceneLight> lights;  // the scene's (render/lighting.h sceneLights); empty: none set
   Box3 bounds{};              // of what it draws; see cameraOf
+
+  size_t triangleCount() const { return triangles.size() + vertices.size() / 3; }
 };
 
 // The cheap check made before collectScene3D, one scan of the recorded numbers without drawing:
@@ -74,7 +95,7 @@ struct Scene3D {
 bool mayBe3D(const Scene& scene);
 
 // Throws CommandStreamError for a malformed scene.
-Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options);
+Scene3D collectScene3D(const DisplayList& shown, const DisplayOptions& options, Scene3DUse use = Scene3DUse::Projected);
 
 // The camera of `scene` (render/camera.h) with options.view: about the scene's sceneBBox, fitting
 // its corners, when it has a z range; else about the drawn geometry's bounds, fitting every corner
