@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_pages.h"
 #include "render/command_ops.h"
 #include "render/render_api.h"
 #include "render/render_state.h"
@@ -19,7 +20,7 @@
 namespace deco {
 
 struct CommandList {
-  std::vector<double> data;
+  std::vector<double, HugePageAllocator<double>> data;  // core/huge_pages.h: a frame holds millions
   std::vector<std::string> strings;
   std::vector<MeshRef> meshes;
 
