@@ -71,5 +71,23 @@ TEST_F(View3D, WithoutEglThePngFailsClearlyAndSvgStillWorks) {
   EXPECT_EQ(runDeco(work(), "run t.js -q --view plan -o plan.png", root_, 60, noEgl).exitCode, 0);
 }
 
+// With --size the framebuffers are made on GlStart's thread while the scene is collected: its
+// failure is the drawing's, as without it (exit 2, the message, no file).
+TEST_F(View3D, WithoutEglASizedPngFailsAsClearlyFromTheEarlyStart) {
+  write("t.js", kTetrahedron);
+  const std::string noEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl-vendor.json";
+  CliRun r = runDeco(work(), "run t.js -q --size 320x200 -o sized.png", root_, 60, noEgl);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("shaded PNG output needs OpenGL ES 3 through EGL"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(work() / "sized.png"));
+  CliRun big = runDeco(work(), "run t.js -q --size 40000x40000 -o big.png", root_, 60);
+  EXPECT_EQ(big.exitCode, 2) << big.err;  // too big, said as before, not made on the thread
+  EXPECT_FALSE(std::filesystem::exists(work() / "big.png"));
+  ASSERT_EQ(runDeco(work(), "run t.js -q --size 320x200 -o ok.png", root_, 60).exitCode, 0);
+  Image ok = Image::decode(readFile(work() / "ok.png"), "ok.png");
+  EXPECT_EQ(ok.width(), 320);
+  EXPECT_EQ(ok.height(), 200);
+}
+
 }  // namespace
 }  // namespace deco::test

@@ -11,6 +11,7 @@
 
 #include "image/image.h"
 #include "render/export.h"
+#include "render/gl_target.h"
 #include "render/scene3d.h"
 #include "render/shading.h"
 
@@ -314,6 +315,72 @@ TEST(ProjectedSvg, LeavesOutWhatIsBehindTheEye) {
   inside.view.distance = 0.5;  // the eye at z = 1.0 (the box's centre is z = 0.5): in the near square's plane
   std::string svg = renderScene(nearAndFar(), ExportFormat::Svg, {inside});
   EXPECT_EQ(fills(svg).size(), 2u) << svg;  // only the far square
+}
+
+// The shaded PNG's collection (Scene3DUse::Shaded) holds what the projected one does, as the
+// floats OpenGL draws: three vertices a triangle, their corners in doubles for the camera.
+TEST(Scene3D, TheShadedCollectionHoldsTheProjectedTrianglesAsFloatVertices) {
+  Scene scene;
+  SceneRecorder r(scene);
+  r.fill({0.9, 0.2, 0.1, 1});
+  quad(r, {-1, -1, 0.1}, {1, -1, 0.3}, {1, 1, 0.7}, {-1, 1, 0.2});
+  Frame turned;
+  turned.rotateDeg(30);
+  turned.position = {0.5, 0.25, 1.0 / 3};
+  r.multMatrix(turned);
+  r.fill({0.1, 0.2, 0.9, 1});
+  quad(r, {0, 0, 0}, {1, 0, 0.5}, {1, 1, 0}, {0, 1, 0.5});
+  r.stroke({0, 0, 0, 1});
+  r.line({0, 0, 0}, {2, 0, 1});
+  DisplayList shown(scene);
+  Scene3D projected = collectScene3D(shown, {}), shaded = collectScene3D(shown, {}, Scene3DUse::Shaded);
+  ASSERT_EQ(projected.triangles.size(), 4u);
+  EXPECT_TRUE(shaded.triangles.empty());
+  ASSERT_EQ(shaded.vertices.size(), 12u);
+  ASSERT_EQ(shaded.corners.size(), 12u);
+  EXPECT_EQ(shaded.triangleCount(), projected.triangleCount());
+  for (size_t t = 0; t < 4; ++t)
+    for (size_t k = 0; k < 3; ++k) {
+      const Triangle3& expected = projected.triangles[t];
+      const ShadedVertex& v = shaded.vertices[3 * t + k];
+      Vector3 p = expected.corners[k], n = expected.normals[k];
+      EXPECT_EQ(shaded.corners[3 * t + k], p);
+      EXPECT_EQ(v.position[0], static_cast<float>(p.x));
+      EXPECT_EQ(v.position[1], static_cast<float>(p.y));
+      EXPECT_EQ(v.position[2], static_cast<float>(p.z));
+      EXPECT_EQ(v.normal[0], static_cast<float>(n.x));
+      EXPECT_EQ(v.normal[1], static_cast<float>(n.y));
+      EXPECT_EQ(v.normal[2], static_cast<float>(n.z));
+      EXPECT_EQ(v.material, expected.materials);
+    }
+  EXPECT_EQ(shaded.materials, projected.materials);
+  ASSERT_EQ(shaded.segments.size(), 1u);
+  EXPECT_EQ(shaded.bounds.min, projected.bounds.min);
+  EXPECT_EQ(shaded.bounds.max, projected.bounds.max);
+  OutputOptions options = front(64);
+  options.view.azimuth = 35;
+  options.view.elevation = 30;
+  EXPECT_EQ(cameraOf(shaded, scene, options).clipMatrix(), cameraOf(projected, scene, options).clipMatrix());
+}
+
+// GlStart makes the framebuffers of the size it is given on its thread; a drawing of another
+// size (the camera's) makes its own, and a start that was never taken is given up cleanly.
+TEST(ShadedPng, AGlStartForAnotherSizeStillDrawsTheCamerasPicture) {
+  Scene scene;
+  SceneRecorder r(scene);
+  quad(r, {-1, -1, 0.2}, {1, -1, 0.2}, {1, 1, 0}, {-1, 1, 0});
+  OutputOptions options = front(60);
+  options.width = 80;
+  Scene3D solid = collectScene3D(DisplayList(scene), {}, Scene3DUse::Shaded);
+  Camera camera = cameraOf(solid, scene, options);
+  OutputOptions other = options;
+  other.width = other.height = 32;
+  GlStart early(other), unused(options);
+  Image drawn = Image::decode(renderShadedPng(solid, camera, options, early), "early.png");
+  EXPECT_EQ(drawn.width(), 80);
+  EXPECT_EQ(drawn.height(), 60);
+  EXPECT_EQ(renderShadedPng(solid, camera, options, unused), renderScene(scene, ExportFormat::Png, {options}));
+  GlStart given(options);  // destroyed untaken
 }
 
 }  // namespace
