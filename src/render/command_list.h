@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "core/huge_pages.h"
 #include "render/command_ops.h"
 #include "render/render_api.h"
 #include "render/render_state.h"
@@ -20,7 +19,7 @@
 namespace deco {
 
 struct CommandList {
-  std::vector<double, HugePageAllocator<double>> data;  // core/huge_pages.h: a frame holds millions
+  std::vector<double> data;
   std::vector<std::string> strings;
   std::vector<MeshRef> meshes;
 

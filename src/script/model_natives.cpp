@@ -93,7 +93,7 @@ class ModelCanvas : public Recorder {
 // the garbage collector.
 JSValueRef chunks(JSContextRef ctx, const CommandList& drawn) {
   JSObjectRef out = JSObjectMakeArray(ctx, 0, nullptr, nullptr);
-  const auto& d = drawn.data;
+  const std::vector<double>& d = drawn.data;
   unsigned count = 0;
   for (size_t start = 0, i = 0; start < d.size(); start = i) {
     while (i < d.size() && i + commandLength(d, i) - start <= kChunkDoubles) i += commandLength(d, i);
