@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <exception>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -86,6 +87,11 @@ std::string fragmentShader(std::span<const SceneLight> lights) {
                       what + code + "; write .svg or .pdf for the projected drawing instead");
 }
 
+// The surfaceless EGL display is one for the process (eglGetPlatformDisplay gives the same one
+// each time) and eglTerminate ends every context on it: the last GlContext to go terminates it.
+std::mutex displayUsers;
+int displayUserCount = 0;
+
 // An EGL display and an OpenGL ES 3 context made current without a surface.
 class GlContext {
  public:
@@ -99,9 +105,13 @@ class GlContext {
     if (!getPlatformDisplay) unavailable("libEGL has no eglGetPlatformDisplayEXT");
     display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) unavailable("no EGL display on the surfaceless platform");
-    if (!eglInitialize(display_, nullptr, nullptr)) {
-      display_ = EGL_NO_DISPLAY;
-      unavailable("the surfaceless EGL display does not initialize");
+    {
+      std::lock_guard<std::mutex> lock(displayUsers);
+      if (!eglInitialize(display_, nullptr, nullptr)) {
+        display_ = EGL_NO_DISPLAY;
+        unavailable("the surfaceless EGL display does not initialize");
+      }
+      ++displayUserCount;
     }
     if (!eglBindAPI(EGL_OPENGL_ES_API)) unavailable("EGL offers no OpenGL ES");
     const EGLint attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};  // no surface
@@ -125,7 +135,8 @@ class GlContext {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    std::lock_guard<std::mutex> lock(displayUsers);
+    if (--displayUserCount == 0) eglTerminate(display_);
   }
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

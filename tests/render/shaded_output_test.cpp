@@ -322,15 +322,13 @@ TEST(ProjectedSvg, LeavesOutWhatIsBehindTheEye) {
 TEST(Scene3D, TheShadedCollectionHoldsTheProjectedTrianglesAsFloatVertices) {
   Scene scene;
   SceneRecorder r(scene);
-  r.fill({0.9, 0.2, 0.1, 1});
+  r.color(ColorKind::Fill, {0.9, 0.2, 0.1, 1});
   quad(r, {-1, -1, 0.1}, {1, -1, 0.3}, {1, 1, 0.7}, {-1, 1, 0.2});
-  Frame turned;
-  turned.rotateDeg(30);
-  turned.position = {0.5, 0.25, 1.0 / 3};
-  r.multMatrix(turned);
-  r.fill({0.1, 0.2, 0.9, 1});
+  r.multMatrix(Frame::rotation(30, {0, 1, 0}));
+  r.translate({0.5, 0.25, 1.0 / 3});
+  r.color(ColorKind::Fill, {0.1, 0.2, 0.9, 1});
   quad(r, {0, 0, 0}, {1, 0, 0.5}, {1, 1, 0}, {0, 1, 0.5});
-  r.stroke({0, 0, 0, 1});
+  r.color(ColorKind::Stroke, {0, 0, 0, 1});
   r.line({0, 0, 0}, {2, 0, 1});
   DisplayList shown(scene);
   Scene3D projected = collectScene3D(shown, {}), shaded = collectScene3D(shown, {}, Scene3DUse::Shaded);
