@@ -59,27 +59,25 @@ TEST_F(View3D, PlanDrawsThe2DPicture) {
   EXPECT_EQ(shaded.find("#e64d33"), std::string::npos) << shaded;  // shaded by the light
 }
 
+// With both sides of --size the framebuffers are made on GlStart's thread while the scene is
+// collected: its failure is the drawing's, as without it (exit 2, the message, no file).
 TEST_F(View3D, WithoutEglThePngFailsClearlyAndSvgStillWorks) {
   write("t.js", kTetrahedron);
   const std::string noEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl-vendor.json";
-  CliRun r = runDeco(work(), "run t.js -q -o a.png", root_, 60, noEgl);
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("shaded PNG output needs OpenGL ES 3 through EGL"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(".svg or .pdf"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(work() / "a.png"));
+  for (std::string size : {"", "--size 320x200 "}) {
+    CliRun r = runDeco(work(), "run t.js -q " + size + "-o a.png", root_, 60, noEgl);
+    EXPECT_EQ(r.exitCode, 2) << size;
+    EXPECT_NE(r.err.find("shaded PNG output needs OpenGL ES 3 through EGL"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".svg or .pdf"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(work() / "a.png"));
+  }
   EXPECT_EQ(runDeco(work(), "run t.js -q -o a.svg", root_, 60, noEgl).exitCode, 0);
   EXPECT_EQ(runDeco(work(), "run t.js -q --view plan -o plan.png", root_, 60, noEgl).exitCode, 0);
 }
 
-// With --size the framebuffers are made on GlStart's thread while the scene is collected: its
-// failure is the drawing's, as without it (exit 2, the message, no file).
-TEST_F(View3D, WithoutEglASizedPngFailsAsClearlyFromTheEarlyStart) {
+// A size the early start cannot make is refused by the drawing, as before; one it can is drawn.
+TEST_F(View3D, ASizedPngIsDrawnAtItsSizeOrRefusedWhenTooBig) {
   write("t.js", kTetrahedron);
-  const std::string noEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl-vendor.json";
-  CliRun r = runDeco(work(), "run t.js -q --size 320x200 -o sized.png", root_, 60, noEgl);
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("shaded PNG output needs OpenGL ES 3 through EGL"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(work() / "sized.png"));
   CliRun big = runDeco(work(), "run t.js -q --size 40000x40000 -o big.png", root_, 60);
   EXPECT_EQ(big.exitCode, 2) << big.err;  // too big, said as before, not made on the thread
   EXPECT_FALSE(std::filesystem::exists(work() / "big.png"));
