@@ -9,7 +9,7 @@ target_link_libraries(deco_core PUBLIC Threads::Threads PRIVATE PkgConfig::GLIB)
 
 # Premultiplied RGBA images (PNG/TGA over Debian's stb, libstb-dev) and the blend modes.
 add_library(deco_image STATIC image/image.cpp image/blend.cpp image/tint.cpp image/mip_pyramid.cpp
-  image/affine2.cpp image/layer_compositor.cpp image/png_encoder.cpp)
+  image/affine2.cpp image/layer_compositor.cpp image/png_encoder.cpp image/band_pipeline.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(deco_image PUBLIC deco_core PRIVATE ZLIB::ZLIB)
 # Debian's stb_image.h (compiled into image.cpp) calls memcpy(NULL, p, 0) on some truncated PNGs,
@@ -63,6 +63,7 @@ add_library(deco_targets STATIC
   render/gltf_target.cpp
   render/export.cpp
   render/pattern_canvas.cpp
+  render/pattern_bands.cpp
   render/projected_target.cpp
   render/gl_target.cpp
   render/gl_functions.cpp)

@@ -9,10 +9,12 @@
 #include <stdexcept>
 
 #include "command_line.h"
+#include "core/atomic_file.h"
 #include "core/option_range.h"
 #include "image/blend.h"
 #include "image/image.h"
 #include "render/export.h"
+#include "render/pattern_bands.h"
 #include "render/pattern_canvas.h"
 #include "host/pattern_fill_run.h"
 
@@ -143,10 +145,16 @@ void runFill(const FillOptions& o) {
   // the selection.
   std::optional<std::vector<float>> coverage;
   if (mask) coverage = selectionCoverage(*mask);
+  // Onto transparency every mode but Dissolve (which dithers partial alpha) leaves the fill as is:
+  // a PNG is encoded as the fill is drawn (render/pattern_bands.h).
+  bool asDrawn = !into && o.opacity == 100 && mode != BlendMode::kDissolve;
+  if (asDrawn && exportFormatOf(o.output, ExportKind::Image) == ExportFormat::Png) {
+    writeFileAtomically(o.output, encodePatternFillPng(scene, run.area.width, run.area.height, coverage ? &*coverage : nullptr, o.seed));
+    return;
+  }
   Image fill(run.area.width, run.area.height);
   renderPatternFill(scene, fill, coverage ? &*coverage : nullptr, o.seed);
-  // Onto transparency every mode but Dissolve (which dithers partial alpha) leaves the fill as is.
-  if (!into && o.opacity == 100 && mode != BlendMode::kDissolve) {
+  if (asDrawn) {
     fill.save(o.output);
     return;
   }

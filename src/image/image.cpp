@@ -151,26 +151,30 @@ Image Image::decode(std::string_view bytes, const std::string& name) {
 }
 
 std::string Image::encode(ImageFileFormat format) const {
-  auto row = [&](int y, uint8_t* bytes) { straightBytes(&at(0, y), static_cast<size_t>(width_), bytes); };
-  if (format == ImageFileFormat::kPng) return encodeRgbaPng(width_, height_, row);
+  if (format == ImageFileFormat::kPng) return encodePremultipliedPng(width_, height_, [&](int y) { return &at(0, y); });
   std::vector<uint8_t> straight(pixelCount() * 4);
-  for (int y = 0; y < height_; ++y) row(y, straight.data() + static_cast<size_t>(y) * static_cast<size_t>(width_) * 4);
+  for (int y = 0; y < height_; ++y)
+    straightBytes(&at(0, y), static_cast<size_t>(width_), straight.data() + static_cast<size_t>(y) * static_cast<size_t>(width_) * 4);
   std::string encoded;
   if (!stbi_write_tga_to_func(appendBytes, &encoded, width_, height_, 4, straight.data())) throw std::runtime_error("image encoding failed");
   return encoded;
+}
+
+std::string encodePremultipliedPng(int width, int height, const std::function<const Rgba*(int y)>& row) {
+  return encodeRgbaPng(width, height, [&](int y, uint8_t* bytes) { straightBytes(row(y), static_cast<size_t>(width), bytes); });
 }
 
 std::string encodeBottomUpPremultipliedPng(const uint8_t* pixels, int width, int height) {
   Image::checkSize(width, height, "image");
   auto rowBytes = static_cast<size_t>(width) * 4;
   std::vector<Rgba> premultiplied(static_cast<size_t>(width));
-  auto row = [&](int y, uint8_t* bytes) {
+  auto row = [&](int y) {
     const uint8_t* source = pixels + static_cast<size_t>(height - 1 - y) * rowBytes;
     for (size_t x = 0; x < premultiplied.size(); ++x)
       premultiplied[x] = {source[4 * x] / 255.0f, source[4 * x + 1] / 255.0f, source[4 * x + 2] / 255.0f, source[4 * x + 3] / 255.0f};
-    straightBytes(premultiplied.data(), premultiplied.size(), bytes);
+    return premultiplied.data();
   };
-  return encodeRgbaPng(width, height, row);
+  return encodePremultipliedPng(width, height, row);
 }
 
 void Image::save(const std::filesystem::path& path) const {

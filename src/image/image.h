@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -82,6 +83,11 @@ class Image {
 };
 
 static_assert(sizeof(Rgba) == 4 * sizeof(float), "Rgba must alias four floats of Image::data()");
+
+// The bytes Image::encode(kPng) writes for the width × height image whose row y (top first,
+// width pixels) `row(y)` points to. Rows are asked for in order, each once, so they may be made
+// as they are asked for (render/pattern_bands.h). Throws as encode does, and what `row` throws.
+std::string encodePremultipliedPng(int width, int height, const std::function<const Rgba*(int y)>& row);
 
 // 8-bit premultiplied RGBA pixels, width × 4 bytes a row, rows from the bottom up (as OpenGL's
 // glReadPixels gives them), as PNG: the bytes Image::encode writes for the image of these pixels

@@ -86,19 +86,100 @@ std::optional<std::pair<int, int>> rowSpan(double u0, double v0, const Affine2& 
   return std::pair{from, to};
 }
 
+// How a placement samples its image: the pyramid levels and their mix, and which layer pixels it
+// reaches (the header says how each is chosen).
+struct Sampling {
+  Affine2 inv;           // layer pixel space → image pixel space
+  const Image* fine = nullptr;    // level k0
+  const Image* coarse = nullptr;  // level k1
+  float mix = 0;         // weight of level k1
+  float gain = 1;        // below 1 beyond the pyramid
+  double size0 = 1, size1 = 1, offset = 0;  // a level's texel coordinate is (u - offset) / size
+  Reach extent, visible;
+  PixelBox whole, seen;
+};
+
+std::optional<Sampling> samplingOf(MipPyramid& image, const Placement& placement, int width, int height) {
+  const Affine2& m = placement.imageToLayer;
+  auto inv = m.inverse();
+  if (!inv) return std::nullopt;
+  Sampling s;
+  s.inv = *inv;
+  // Image pixels per layer pixel, and the pyramid levels to sample.
+  double rho = std::max(std::hypot(inv->xx, inv->yx), std::hypot(inv->xy, inv->yy));
+  int last = image.levelCount() - 1;
+  int k0 = 0, k1 = 0;
+  if (rho > 2) {
+    double level = std::log2(rho / 2);
+    if (level <= last) {
+      k0 = static_cast<int>(std::floor(level));
+      k1 = std::min(k0 + 1, last);
+      s.mix = k1 > k0 ? static_cast<float>(level - k0) : 0.0f;
+      if (s.mix == 0) k1 = k0;
+      s.size0 = std::ldexp(1.0, k0), s.size1 = std::ldexp(1.0, k1);
+    } else {
+      // Smaller than the last (1 × 1) level serves: that texel, grown about its centre to one
+      // layer pixel (where bilinear weights sum to 1 whatever the phase), its alpha scaled by
+      // the area it grew by — a soft dot of the image's mean colour carrying exactly the
+      // image's coverage, not an aliased hit or miss.
+      k0 = k1 = last;
+      double texel = std::ldexp(1.0, last), growth = rho / texel;
+      s.size0 = s.size1 = texel * growth;
+      s.offset = 0.5 * texel - 0.5 * s.size0;
+      s.gain = static_cast<float>(1 / (growth * growth));
+    }
+  }
+  s.fine = &image.level(k0);
+  s.coarse = &image.level(k1);
+  // The image's extent in image pixels: the coarser level's, plus the half texel its bilinear
+  // filter spreads beyond it. Each row's samples are counted from where the row enters it.
+  double offset = s.offset;
+  s.extent = {offset - 0.5 * s.size1, offset + (s.coarse->width() + 0.5) * s.size1, offset - 0.5 * s.size1,
+              offset + (s.coarse->height() + 0.5) * s.size1};
+  // What of it can be seen: each sampled level's visible texels grown by one texel within the
+  // level, plus the half texel. A pixel outside samples only transparent texels (exactly 0,
+  // whatever the rounding of its coordinates; such a pixel would change nothing), so only the
+  // pixels inside are sampled and composited.
+  Reach& visible = s.visible;
+  visible = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+  auto see = [&](int k, const Image& level, double size) {
+    const TexelBox& box = image.visibleTexels(k);
+    if (box.empty()) return;
+    visible.lowU = std::min(visible.lowU, offset + (std::max(box.x0 - 1, 0) - 0.5) * size);
+    visible.highU = std::max(visible.highU, offset + (std::min(box.x1 + 1, level.width() - 1) + 1.5) * size);
+    visible.lowV = std::min(visible.lowV, offset + (std::max(box.y0 - 1, 0) - 0.5) * size);
+    visible.highV = std::max(visible.highV, offset + (std::min(box.y1 + 1, level.height() - 1) + 1.5) * size);
+  };
+  see(k0, *s.fine, s.size0);
+  if (s.mix > 0) see(k1, *s.coarse, s.size1);
+  if (!(visible.lowU < visible.highU)) return std::nullopt;  // a transparent image
+  s.whole = layerBox(m, s.extent, width, height);
+  s.seen = layerBox(m, visible, width, height);
+  if (s.seen.x0 >= s.seen.x1 || s.seen.y0 >= s.seen.y1) return std::nullopt;
+  return s;
+}
+
 }  // namespace
 
+RowRange rowsPlaced(MipPyramid& image, const Placement& placement, int width, int height) {
+  std::optional<Sampling> s = samplingOf(image, placement, width, height);
+  return s ? RowRange{s->seen.y0, s->seen.y1} : RowRange{};
+}
+
 LayerCompositor::LayerCompositor(Image& layer, const std::vector<float>* coverage, uint32_t seed)
-    : layer_(&layer), coverage_(coverage), prng_(seed) {
-  if (coverage && coverage->size() != static_cast<size_t>(layer.width()) * static_cast<size_t>(layer.height()))
+    : LayerCompositor(LayerRows{&layer.at(0, 0), layer.width(), layer.height(), 0, layer.height()}, coverage, seed) {}
+
+LayerCompositor::LayerCompositor(LayerRows rows, const std::vector<float>* coverage, uint32_t seed)
+    : rows_(rows), coverage_(coverage), prng_(seed) {
+  if (coverage && coverage->size() != static_cast<size_t>(rows.width) * static_cast<size_t>(rows.height))
     throw std::invalid_argument("the selection mask has " + std::to_string(coverage->size()) +
-                                " values, not one per pixel of the " + std::to_string(layer.width()) + " × " +
-                                std::to_string(layer.height()) + " layer");
+                                " values, not one per pixel of the " + std::to_string(rows.width) + " × " +
+                                std::to_string(rows.height) + " layer");
 }
 
 void LayerCompositor::compositeSpan(int x, int y, std::span<const Rgba> source, BlendMode mode) {
-  Rgba* d = &layer_->at(x, y);
-  const float* c = coverage_ ? coverage_->data() + static_cast<size_t>(y) * static_cast<size_t>(layer_->width()) + x : nullptr;
+  Rgba* d = rows_.pixels + static_cast<ptrdiff_t>(y - rows_.top) * rows_.width + x;
+  const float* c = coverage_ ? coverage_->data() + static_cast<size_t>(y) * static_cast<size_t>(rows_.width) + x : nullptr;
   size_t n = source.size();
   if (mode == BlendMode::kNormal) {  // source-over: d = s + (1 - as) d
     for (size_t i = 0; i < n; ++i) {
@@ -119,75 +200,25 @@ void LayerCompositor::compositeSpan(int x, int y, std::span<const Rgba> source, 
 }
 
 void LayerCompositor::placeImage(MipPyramid& image, const Placement& placement) {
-  const Affine2& m = placement.imageToLayer;
-  auto inv = m.inverse();
-  if (!inv) return;
-  // Image pixels per layer pixel, and the pyramid levels to sample: a level's texel coordinate
-  // is (u - offset) / size for image coordinate u.
-  double rho = std::max(std::hypot(inv->xx, inv->yx), std::hypot(inv->xy, inv->yy));
-  int last = image.levelCount() - 1;
-  int k0 = 0, k1 = 0;
-  float mix = 0;   // weight of level k1
-  float gain = 1;  // below 1 beyond the pyramid
-  double size0 = 1, size1 = 1, offset = 0;
-  if (rho > 2) {
-    double level = std::log2(rho / 2);
-    if (level <= last) {
-      k0 = static_cast<int>(std::floor(level));
-      k1 = std::min(k0 + 1, last);
-      mix = k1 > k0 ? static_cast<float>(level - k0) : 0.0f;
-      if (mix == 0) k1 = k0;
-      size0 = std::ldexp(1.0, k0), size1 = std::ldexp(1.0, k1);
-    } else {
-      // Smaller than the last (1 × 1) level serves: that texel, grown about its centre to one
-      // layer pixel (where bilinear weights sum to 1 whatever the phase), its alpha scaled by
-      // the area it grew by — a soft dot of the image's mean colour carrying exactly the
-      // image's coverage, not an aliased hit or miss.
-      k0 = k1 = last;
-      double texel = std::ldexp(1.0, last), growth = rho / texel;
-      size0 = size1 = texel * growth;
-      offset = 0.5 * texel - 0.5 * size0;
-      gain = static_cast<float>(1 / (growth * growth));
-    }
-  }
-  const Image& fine = image.level(k0);
-  const Image& coarse = image.level(k1);
-  // The image's extent in image pixels: the coarser level's, plus the half texel its bilinear
-  // filter spreads beyond it. Each row's samples are counted from where the row enters it.
-  Reach extent{offset - 0.5 * size1, offset + (coarse.width() + 0.5) * size1, offset - 0.5 * size1,
-               offset + (coarse.height() + 0.5) * size1};
-  // What of it can be seen: each sampled level's visible texels grown by one texel within the
-  // level, plus the half texel. A pixel outside samples only transparent texels (exactly 0,
-  // whatever the rounding of its coordinates; such a pixel would change nothing), so only the
-  // pixels inside are sampled and composited.
-  Reach visible{INFINITY, -INFINITY, INFINITY, -INFINITY};
-  auto see = [&](int k, const Image& level, double size) {
-    const TexelBox& box = image.visibleTexels(k);
-    if (box.empty()) return;
-    visible.lowU = std::min(visible.lowU, offset + (std::max(box.x0 - 1, 0) - 0.5) * size);
-    visible.highU = std::max(visible.highU, offset + (std::min(box.x1 + 1, level.width() - 1) + 1.5) * size);
-    visible.lowV = std::min(visible.lowV, offset + (std::max(box.y0 - 1, 0) - 0.5) * size);
-    visible.highV = std::max(visible.highV, offset + (std::min(box.y1 + 1, level.height() - 1) + 1.5) * size);
-  };
-  see(k0, fine, size0);
-  if (mix > 0) see(k1, coarse, size1);
-  if (!(visible.lowU < visible.highU)) return;  // a transparent image
-  PixelBox whole = layerBox(m, extent, layer_->width(), layer_->height());
-  PixelBox seen = layerBox(m, visible, layer_->width(), layer_->height());
-  if (seen.x0 >= seen.x1 || seen.y0 >= seen.y1) return;
-
-  double fineInv = 1 / size0, coarseInv = 1 / size1;
+  std::optional<Sampling> sampling = samplingOf(image, placement, rows_.width, rows_.height);
+  if (!sampling) return;
+  const Sampling& s = *sampling;
+  const Affine2* inv = &s.inv;
+  const Image& fine = *s.fine;
+  const Image& coarse = *s.coarse;
+  float mix = s.mix, gain = s.gain;
+  double fineInv = 1 / s.size0, coarseInv = 1 / s.size1, offset = s.offset;
   const Tint& tint = placement.tint;
   bool tinted = !tint.isIdentity(), dissolveTint = tint.mode == BlendMode::kDissolve;
-  scratch_.resize(static_cast<size_t>(seen.x1 - seen.x0));
-  for (int y = seen.y0; y < seen.y1; ++y) {
+  scratch_.resize(static_cast<size_t>(s.seen.x1 - s.seen.x0));
+  for (int y = std::max(s.seen.y0, rows_.top), y1 = std::min(s.seen.y1, rows_.top + rows_.count); y < y1; ++y) {
     // Image coordinates of the pixel centre (x + 0.5, y + 0.5): (u, v) = start + x * step.
     double cy = y + 0.5;
     double u0 = inv->xx * 0.5 + inv->xy * cy + inv->x0, v0 = inv->yx * 0.5 + inv->yy * cy + inv->y0;
-    auto span = rowSpan(u0, v0, *inv, extent, whole);
+    auto span = rowSpan(u0, v0, *inv, s.extent, s.whole);
     if (!span) continue;
     auto [from, to] = *span;  // where the row's samples are counted from
-    auto seenSpan = rowSpan(u0, v0, *inv, visible, seen);
+    auto seenSpan = rowSpan(u0, v0, *inv, s.visible, s.seen);
     if (!seenSpan) continue;
     int begin = std::max(from, seenSpan->first), end = std::min(to, seenSpan->second);
     if (begin > end) continue;
@@ -200,10 +231,10 @@ void LayerCompositor::placeImage(MipPyramid& image, const Placement& placement) 
     float cdu = static_cast<float>(inv->xx * coarseInv), cdv = static_cast<float>(inv->yx * coarseInv);
     for (size_t i = 0; i < n; ++i) {
       float t = static_cast<float>(i + skip);
-      Pixel4 s = bilinear(fine, fu + fdu * t, fv + fdv * t);
-      if (mix > 0) s += (bilinear(coarse, cu + cdu * t, cv + cdv * t) - s) * mix;
-      storePixel(scratch_[i], s * gain);
-      if (tinted && s[3] > 0) scratch_[i] = tintPixel(tint, scratch_[i], dissolveTint ? prng_.nextDouble() : 0.0);
+      Pixel4 sample = bilinear(fine, fu + fdu * t, fv + fdv * t);
+      if (mix > 0) sample += (bilinear(coarse, cu + cdu * t, cv + cdv * t) - sample) * mix;
+      storePixel(scratch_[i], sample * gain);
+      if (tinted && sample[3] > 0) scratch_[i] = tintPixel(tint, scratch_[i], dissolveTint ? prng_.nextDouble() : 0.0);
     }
     compositeSpan(begin, y, std::span<const Rgba>(scratch_.data(), n), placement.mode);
   }

@@ -20,10 +20,10 @@ PatternCanvas::PatternCanvas(Image& layer, const ImageLibrary& images,
 
 template <class Draw>
 void PatternCanvas::drawThroughScratch(double x0, double y0, double x1, double y1, Draw draw) {
-  Image& layer = compositor_.layer();
+  int width = compositor_.width(), height = compositor_.height();
   int left = static_cast<int>(std::max(0.0, std::floor(x0))), top = static_cast<int>(std::max(0.0, std::floor(y0)));
-  int right = static_cast<int>(std::min<double>(layer.width(), std::ceil(x1)));
-  int bottom = static_cast<int>(std::min<double>(layer.height(), std::ceil(y1)));
+  int right = static_cast<int>(std::min<double>(width, std::ceil(x1)));
+  int bottom = static_cast<int>(std::min<double>(height, std::ceil(y1)));
   if (!(left < right && top < bottom)) return;  // also when a bound is NaN
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, right - left, bottom - top), cairo_surface_destroy);
