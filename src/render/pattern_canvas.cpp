@@ -9,6 +9,7 @@
 
 #include "render/bounds.h"
 #include "render/cairo_paths.h"
+#include "render/pattern_bands.h"
 #include "render/tinted_images.h"
 
 namespace deco {
@@ -73,6 +74,12 @@ void PatternCanvas::emitImage(uint32_t id, const Image& image, const Affine2& im
 }
 
 void renderPatternFill(const Scene& scene, Image& layer, const std::vector<float>* coverage, uint32_t seed) {
+  // Band by band where the fill allows it: the same pixels, drawn a cache-sized band of the
+  // layer at a time rather than each placement over the whole layer's memory.
+  if (std::unique_ptr<PatternBands> bands = PatternBands::record(scene, layer.width(), layer.height(), coverage)) {
+    for (int band = 0; band < bands->bandCount(); ++band) bands->drawBand(band, &layer.at(0, band * PatternBands::kBandRows));
+    return;
+  }
   static const ImageLibrary none;
   PatternCanvas canvas(layer, scene.images ? *scene.images : none, scene.instances, coverage, seed);
   replay(scene.frame, canvas);

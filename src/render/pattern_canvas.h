@@ -55,7 +55,9 @@ class PatternCanvas final : public PathCanvas {
 };
 
 // The scene's frame drawn into `layer` (see PatternCanvas); the scene must have an image
-// library if it draws images. Throws CommandStreamError for a malformed scene.
+// library if it draws images. Throws CommandStreamError for a malformed scene. A fill that
+// render/pattern_bands.h can draw band by band is drawn so (the same pixels, a band of the
+// layer's memory at a time); any other by a PatternCanvas in one pass.
 void renderPatternFill(const Scene& scene, Image& layer, const std::vector<float>* coverage = nullptr,
                        uint32_t seed = 1);
 

@@ -3,7 +3,7 @@
 // modes, through a selection, into a layer whose last band is short, draw bit for bit what one
 // pass into the whole layer draws, band by band into buffers of a band's size; Dissolve and
 // vector primitives are left to the one pass; encodePatternFillPng writes the one pass's bytes
-// for every kind of fill.
+// for every kind of fill, and renderPatternFill draws a fill by bands with the one pass's pixels.
 #include "render/pattern_bands.h"
 
 #include <gtest/gtest.h>
@@ -59,6 +59,13 @@ void placeMany(Fixture& f, int count, int dissolveEvery = 0) {
   }
 }
 
+// The one pass: every placement drawn over the whole layer in order by a PatternCanvas (what
+// renderPatternFill does for a fill that cannot be drawn by bands).
+void onePass(const Scene& scene, Image& layer, const std::vector<float>* coverage = nullptr, uint32_t seed = 1) {
+  PatternCanvas canvas(layer, *scene.images, scene.instances, coverage, seed);
+  replay(scene.frame, canvas);
+}
+
 std::vector<float> gradientSelection() {
   std::vector<float> coverage(static_cast<size_t>(kWidth * kHeight));
   for (int y = 0; y < kHeight; ++y)
@@ -72,7 +79,7 @@ TEST(PatternBands, PlacementsAcrossBandBoundariesDrawAsInOnePass) {
   std::vector<float> selection = gradientSelection();
   for (const std::vector<float>* coverage : std::vector<const std::vector<float>*>{nullptr, &selection}) {
     Image whole(kWidth, kHeight);
-    renderPatternFill(f.scene, whole, coverage);
+    onePass(f.scene, whole, coverage);
     std::unique_ptr<PatternBands> bands = PatternBands::record(f.scene, kWidth, kHeight, coverage);
     ASSERT_TRUE(bands);
     ASSERT_EQ(bands->bandCount(), 4);
@@ -101,7 +108,7 @@ TEST(PatternBands, ABandIsDrawnOntoTheRowsAsTheyAre) {
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) whole.at(x, y) = {0, 0.25f, 0.5f, 0.5f};
   Image banded = whole;
-  renderPatternFill(f.scene, whole);
+  onePass(f.scene, whole);
   std::unique_ptr<PatternBands> bands = PatternBands::record(f.scene, kWidth, kHeight);
   ASSERT_TRUE(bands);
   for (int band = 0; band < bands->bandCount(); ++band) bands->drawBand(band, &banded.at(0, band * PatternBands::kBandRows));
@@ -152,7 +159,7 @@ TEST(PatternBands, TheEncodedFillIsTheOnePassLayersPng) {
   for (const Scene* scene : {&banded.scene, &dissolve.scene, &vector.scene})
     for (const std::vector<float>* selection : std::vector<const std::vector<float>*>{nullptr, &coverage}) {
       Image whole(kWidth, kHeight);
-      renderPatternFill(*scene, whole, selection, 3);
+      onePass(*scene, whole, selection, 3);
       EXPECT_TRUE(encodePatternFillPng(*scene, kWidth, kHeight, selection, 3) == whole.encode(ImageFileFormat::kPng));
     }
   // A fill taller than a few bands, as the pipeline's buffers rotate.
@@ -169,8 +176,20 @@ TEST(PatternBands, TheEncodedFillIsTheOnePassLayersPng) {
     }
   }
   Image whole(120, 400);
-  renderPatternFill(tall, whole);
+  onePass(tall, whole);
   EXPECT_TRUE(encodePatternFillPng(tall, 120, 400) == whole.encode(ImageFileFormat::kPng));
+}
+
+TEST(PatternBands, RenderPatternFillDrawsByBandsTheOnePassPixels) {
+  Fixture f;
+  placeMany(f, 150);
+  std::vector<float> selection = gradientSelection();
+  Image whole(kWidth, kHeight), rendered(kWidth, kHeight);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) whole.at(x, y) = rendered.at(x, y) = {0.1f, 0.2f, 0.3f, 0.4f};
+  onePass(f.scene, whole, &selection);
+  renderPatternFill(f.scene, rendered, &selection);
+  EXPECT_EQ(std::memcmp(rendered.data(), whole.data(), sizeof(Rgba) * kWidth * kHeight), 0);
 }
 
 }  // namespace
