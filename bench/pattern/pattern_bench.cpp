@@ -2,7 +2,8 @@
 // fill layer: OpenDeco's pattern renderer (PatternCanvas: the recorded RenderAPI calls replayed,
 // LayerCompositor placing each image) against the same placements drawn by Cairo directly
 // (an ARGB32 surface, a surface pattern per placement under its matrix, CAIRO_FILTER_BILINEAR,
-// then the same with CAIRO_FILTER_GOOD, Cairo's filter that also box-filters when scaling down).
+// then the same with CAIRO_FILTER_GOOD, Cairo's filter that also box-filters when scaling down);
+// and OpenDeco's drawing and PNG encoding as `deco fill` runs them (encodePatternFillPng).
 // See README.md. Usage: pattern_bench [PLACEMENTS [SIDE]] | pattern_bench --write-pattern FILE.png
 #include <cairo.h>
 
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "core/prng.h"
+#include "render/pattern_bands.h"
 #include "render/pattern_canvas.h"
 #include "render/scene.h"
 
@@ -142,6 +144,12 @@ int main(int argc, char** argv) {
   double encodeCpu = cpuSeconds();
   std::string png = layer.encode(ImageFileFormat::kPng);
   Timing encoded{seconds(encodeStart), cpuSeconds() - encodeCpu};
+  // What deco fill does: the fill drawn band by band on a second thread while this one encodes
+  // the PNG, with no whole layer (render/pattern_bands.h).
+  auto streamStart = Clock::now();
+  double streamCpu = cpuSeconds();
+  std::string streamed = encodePatternFillPng(scene, side, side);
+  Timing stream{seconds(streamStart), cpuSeconds() - streamCpu};
 
   Timing bilinear = cairoRun(list, side, *pattern, CAIRO_FILTER_BILINEAR);
   Timing good = cairoRun(list, side, *pattern, CAIRO_FILTER_GOOD);
@@ -149,6 +157,8 @@ int main(int argc, char** argv) {
   std::printf("OpenDeco PatternCanvas: %.3f / %.3f (wall: record %.3f, layer %.3f, draw %.3f)\n", ours.wall, ours.cpu,
               recorded, allocated - recorded, ours.wall - allocated);
   std::printf("  then 8-bit PNG encoding of the layer: %.3f / %.3f (%zu bytes)\n", encoded.wall, encoded.cpu, png.size());
+  std::printf("OpenDeco as deco fill does it, drawing by bands and encoding on two threads: %.3f / %.3f (%s)\n", stream.wall,
+              stream.cpu, streamed == png ? "the same PNG bytes" : "OTHER PNG BYTES");
   std::printf("Cairo direct, BILINEAR: %.3f / %.3f   ratio OpenDeco / Cairo: %.2f wall, %.2f CPU\n", bilinear.wall,
               bilinear.cpu, ours.wall / bilinear.wall, ours.cpu / bilinear.cpu);
   std::printf("Cairo direct, GOOD:     %.3f / %.3f   ratio OpenDeco / Cairo: %.2f wall, %.2f CPU\n", good.wall, good.cpu,
