@@ -79,6 +79,8 @@ std::string encodePatternFillPng(const Scene& scene, int width, int height, cons
     renderPatternFill(scene, layer, coverage, seed);
     return layer.encode(ImageFileFormat::kPng);
   }
+  // The bands (their placements and pyramids, whose levels record built) are used by the drawing
+  // thread alone from here on; this thread only reads the rows the pipeline hands over.
   BandPipeline pipeline(width, height, PatternBands::kBandRows,
                         [&](int top, int, Rgba* pixels) { bands->drawBand(top / PatternBands::kBandRows, pixels); });
   return encodePremultipliedPng(width, height, [&](int y) { return pipeline.row(y); });
