@@ -9,6 +9,7 @@
 
 #include "render/bounds.h"
 #include "render/cairo_paths.h"
+#include "render/pattern_bands.h"
 #include "render/tinted_images.h"
 
 namespace deco {
@@ -20,10 +21,10 @@ PatternCanvas::PatternCanvas(Image& layer, const ImageLibrary& images,
 
 template <class Draw>
 void PatternCanvas::drawThroughScratch(double x0, double y0, double x1, double y1, Draw draw) {
-  Image& layer = compositor_.layer();
+  int width = compositor_.width(), height = compositor_.height();
   int left = static_cast<int>(std::max(0.0, std::floor(x0))), top = static_cast<int>(std::max(0.0, std::floor(y0)));
-  int right = static_cast<int>(std::min<double>(layer.width(), std::ceil(x1)));
-  int bottom = static_cast<int>(std::min<double>(layer.height(), std::ceil(y1)));
+  int right = static_cast<int>(std::min<double>(width, std::ceil(x1)));
+  int bottom = static_cast<int>(std::min<double>(height, std::ceil(y1)));
   if (!(left < right && top < bottom)) return;  // also when a bound is NaN
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, right - left, bottom - top), cairo_surface_destroy);
@@ -73,6 +74,12 @@ void PatternCanvas::emitImage(uint32_t id, const Image& image, const Affine2& im
 }
 
 void renderPatternFill(const Scene& scene, Image& layer, const std::vector<float>* coverage, uint32_t seed) {
+  // Band by band where the fill allows it: the same pixels, drawn a cache-sized band of the
+  // layer at a time rather than each placement over the whole layer's memory.
+  if (std::unique_ptr<PatternBands> bands = PatternBands::record(scene, layer.width(), layer.height(), coverage)) {
+    for (int band = 0; band < bands->bandCount(); ++band) bands->drawBand(band, &layer.at(0, band * PatternBands::kBandRows));
+    return;
+  }
   static const ImageLibrary none;
   PatternCanvas canvas(layer, scene.images ? *scene.images : none, scene.instances, coverage, seed);
   replay(scene.frame, canvas);
