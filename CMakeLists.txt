@@ -55,7 +55,7 @@ add_subdirectory(examples/models)
 set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
     OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 set(DECO_INSTALL_ENVIRONMENTS lib/opendeco/environments)  # = kInstalledEnvironments (core/install_prefix.h)
-install(TARGETS deco RUNTIME DESTINATION bin)
+install(TARGETS deco deco_program RUNTIME DESTINATION bin)  # deco starts deco-core beside it
 install(DIRECTORY scriptals/ DESTINATION share/opendeco/scriptals)  # = kInstalledScriptals
 install(FILES deco.d.ts DESTINATION share/opendeco)  # scriptals/jsconfig.json names ../deco.d.ts
 install(TARGETS deco-env-Density deco-model-Sun LIBRARY DESTINATION ${DECO_INSTALL_ENVIRONMENTS})

@@ -1,6 +1,11 @@
-add_executable(deco main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp run_manifest.cpp)
-target_compile_definitions(deco PRIVATE DECO_VERSION="${PROJECT_VERSION}")
-target_link_libraries(deco PRIVATE deco_host deco_studio deco_targets CLI11::CLI11)
-deco_exports_sdk(deco)
-# build/deco, as the README shows it.
+# deco-core is the program; build/deco (launcher.cpp) starts it with glibc's malloc on 2 MiB
+# pages, as the README shows it. Both lie in the build folder, and are installed side by side.
+add_executable(deco_program main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp run_manifest.cpp)
+target_compile_definitions(deco_program PRIVATE DECO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(deco_program PRIVATE deco_host deco_studio deco_targets CLI11::CLI11)
+deco_exports_sdk(deco_program)
+set_target_properties(deco_program PROPERTIES OUTPUT_NAME deco-core RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(deco launcher.cpp)
+add_dependencies(deco deco_program)
 set_target_properties(deco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

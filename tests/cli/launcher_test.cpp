@@ -1,0 +1,74 @@
+// `deco` (apps/deco/launcher.cpp) starts deco-core beside it with glibc's malloc on 2 MiB pages
+// (GLIBC_TUNABLES glibc.malloc.hugetlb=1), keeping the tunables a user set. What the running
+// program became is read from /proc: its executable, its environment (as far as glibc leaves
+// it: its loader cuts GLIBC_TUNABLES after the first tunable it parses), and whether malloc's
+// heap asked for huge pages (the "hg" flag of the [heap] mapping in smaps).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "../support/cli_folder.h"
+
+namespace deco::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Launcher : public CliFolder {
+ protected:
+  struct Started {
+    std::string exe, environment;  // /proc/PID/exe resolved; /proc/PID/environ, NUL-separated
+    bool hugeHeap = false;          // the [heap] mapping is madvise(MADV_HUGEPAGE)d
+  };
+
+  // Starts `<environment> deco run spin.js` (a top-level loop that runs till its 30 s budget),
+  // reads what the program it became was started with, and ends it.
+  Started startSpinning(const std::string& environment) {
+    write("spin.js", "for (;;) {}\n");
+    fs::path pidFile = root_ / "pid";
+    std::string command = "cd '" + work().string() + "' && " + environment + " '" DECO_BINARY
+                          "' run spin.js --step-timeout 30 -q -o spin.svg >/dev/null 2>&1 </dev/null & echo $! >'" +
+                          pidFile.string() + "'";
+    EXPECT_EQ(std::system(command.c_str()), 0);
+    pid_t pid = std::stoi(readFile(pidFile));
+    Started started;
+    fs::path proc = "/proc/" + std::to_string(pid);
+    for (int i = 0; i < 200 && started.exe.find("deco-core") == std::string::npos; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      std::error_code ec;
+      started.exe = fs::read_symlink(proc / "exe", ec).string();
+    }
+    started.environment = readFile(proc / "environ");
+    std::string maps = readFile(proc / "smaps");
+    size_t heap = maps.find("[heap]");
+    size_t flags = heap == std::string::npos ? heap : maps.find("VmFlags:", heap);
+    if (flags != std::string::npos) started.hugeHeap = maps.substr(flags, maps.find('\n', flags) - flags).find(" hg") != std::string::npos;
+    kill(pid, SIGKILL);
+    return started;
+  }
+};
+
+TEST_F(Launcher, StartsTheProgramBesideItWithMallocOnHugePages) {
+  Started s = startSpinning("env -u GLIBC_TUNABLES");
+  EXPECT_EQ(fs::path(s.exe).filename(), "deco-core");
+  EXPECT_EQ(fs::path(s.exe).parent_path(), fs::canonical(DECO_BINARY).parent_path());
+  EXPECT_NE(s.environment.find(std::string("GLIBC_TUNABLES=glibc.malloc.hugetlb=1") + '\0'), std::string::npos);
+  EXPECT_TRUE(s.hugeHeap);
+}
+
+TEST_F(Launcher, KeepsTheTunablesTheUserSet) {
+  Started s = startSpinning("GLIBC_TUNABLES=glibc.malloc.tcache_count=0");
+  EXPECT_NE(s.environment.find("GLIBC_TUNABLES=glibc.malloc.tcache_count=0"), std::string::npos);
+  EXPECT_TRUE(s.hugeHeap);
+  s = startSpinning("GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  EXPECT_EQ(fs::path(s.exe).filename(), "deco-core");
+  EXPECT_FALSE(s.hugeHeap) << "their own choice for huge pages stands";
+}
+
+}  // namespace
+}  // namespace deco::test
