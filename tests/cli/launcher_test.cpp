@@ -26,23 +26,24 @@ class Launcher : public CliFolder {
     bool hugeHeap = false;          // the [heap] mapping is madvise(MADV_HUGEPAGE)d
   };
 
-  // Starts `<environment> deco run spin.js` (a top-level loop that runs till its 30 s budget),
-  // reads what the program it became was started with, and ends it.
+  // Starts `<environment> deco run spin.js` (a top-level loop that runs till its 30 s budget, once
+  // it has said so), reads what the program it became was started with, and ends it.
   Started startSpinning(const std::string& environment) {
-    write("spin.js", "for (;;) {}\n");
-    fs::path pidFile = root_ / "pid";
+    write("spin.js", "Engine.message(\"spinning\");\nfor (;;) {}\n");
+    fs::path pidFile = root_ / "pid", said = root_ / "said";
+    fs::remove(said);
     std::string command = "cd '" + work().string() + "' && " + environment + " '" DECO_BINARY
-                          "' run spin.js --step-timeout 30 -q -o spin.svg >/dev/null 2>&1 </dev/null & echo $! >'" +
-                          pidFile.string() + "'";
+                          "' run spin.js --step-timeout 30 -o spin.svg >/dev/null 2>'" + said.string() +
+                          "' </dev/null & echo $! >'" + pidFile.string() + "'";
     EXPECT_EQ(std::system(command.c_str()), 0);
     pid_t pid = std::stoi(readFile(pidFile));
+    for (int i = 0; i < 1200 && readFile(said).find("spinning") == std::string::npos; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    EXPECT_NE(readFile(said).find("spinning"), std::string::npos) << "the scriptal did not start within 30 s";
     Started started;
     fs::path proc = "/proc/" + std::to_string(pid);
-    for (int i = 0; i < 200 && started.exe.find("deco-core") == std::string::npos; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-      std::error_code ec;
-      started.exe = fs::read_symlink(proc / "exe", ec).string();
-    }
+    std::error_code ec;
+    started.exe = fs::read_symlink(proc / "exe", ec).string();
     started.environment = readFile(proc / "environ");
     std::string maps = readFile(proc / "smaps");
     size_t heap = maps.find("[heap]");
