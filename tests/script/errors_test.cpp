@@ -353,26 +353,11 @@ TEST_F(ScriptErrors, LoopsTheRewriteNeverSeesAreRunawaysNoCatchCanStop) {
   }
 }
 
-TEST_F(ScriptErrors, ARunawayIsReportedEvenWhenTheScriptalCatchesItAndReturns) {
-  start(stepLimit(0.2));
-  load("catch.js",
-       "function M() {}\n"
-       "M.prototype.produce = function () {\n"
-       "  try { var i = 0; while (true) i++; } catch (e) { return kDontCallAgain; }\n"
-       "};\n"
-       "Engine.addModule(new M);\n");
-  std::string message = failure<ScriptError>([&] { step(); });
-  EXPECT_EQ(firstLine(message), path("catch.js") + ":3: runaway script: a step ran longer than 0.2 s");
-  expectUsable();
-}
-
-// The poll of JavaScriptCore's time limit can interrupt the optimised loop before its own
-// budget check sees the clock; its backtrace then named the function's line (catch.js:2, about
-// one run in five with a 1 ms poll). Frequent polls make that the common case.
-TEST_F(ScriptErrors, ARunawayInRewrittenCodeIsReportedAtItsLoopWhenThePollSeesTheClockFirst) {
-  for (int run = 0; run < 8; ++run) {
-    RuntimeOptions options = stepLimit(0.2);
-    options.pollSeconds = 0.001;
+// A loop on line 3 runs past the 0.2 s budget, and the scriptal catches what stops it and
+// returns: the host reports the runaway at that line all the same.
+class CaughtRunaway : public ScriptTest {
+ protected:
+  void expectReportedAtItsLoop(RuntimeOptions options) {
     start(std::move(options));
     load("catch.js",
          "function M() {}\n"
@@ -381,8 +366,22 @@ TEST_F(ScriptErrors, ARunawayInRewrittenCodeIsReportedAtItsLoopWhenThePollSeesTh
          "};\n"
          "Engine.addModule(new M);\n");
     std::string message = failure<ScriptError>([&] { step(); });
-    EXPECT_EQ(firstLine(message), path("catch.js") + ":3: runaway script: a step ran longer than 0.2 s") << "run " << run;
+    EXPECT_EQ(firstLine(message), path("catch.js") + ":3: runaway script: a step ran longer than 0.2 s");
     expectUsable();
+  }
+};
+
+TEST_F(CaughtRunaway, IsReportedAtItsLoop) { expectReportedAtItsLoop(stepLimit(0.2)); }
+
+// The poll of JavaScriptCore's time limit can interrupt the optimised loop before its own
+// budget check sees the clock; its backtrace then named the function's line (catch.js:2, about
+// one run in five with a 1 ms poll). Frequent polls make that the common case.
+TEST_F(CaughtRunaway, IsReportedAtItsLoopWhenThePollSeesTheClockFirst) {
+  for (int run = 0; run < 8; ++run) {
+    RuntimeOptions options = stepLimit(0.2);
+    options.pollSeconds = 0.001;
+    SCOPED_TRACE("run " + std::to_string(run));
+    expectReportedAtItsLoop(std::move(options));
   }
 }
 
