@@ -5,12 +5,16 @@
 // heap asked for huge pages (the "hg" flag of the [heap] mapping in smaps).
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "../support/cli_folder.h"
 
@@ -26,17 +30,30 @@ class Launcher : public CliFolder {
     bool hugeHeap = false;          // the [heap] mapping is madvise(MADV_HUGEPAGE)d
   };
 
-  // Starts `<environment> deco run spin.js` (a top-level loop that runs till its 30 s budget, once
-  // it has said so), reads what the program it became was started with, and ends it.
-  Started startSpinning(const std::string& environment) {
+  // Starts `env <environment...> deco run spin.js` (a top-level loop that runs till its 30 s
+  // budget, once it has said so) as a child of this test, reads what the program it became was
+  // started with, and ends and reaps it.
+  Started startSpinning(const std::vector<std::string>& environment) {
     write("spin.js", "Engine.message(\"spinning\");\nfor (;;) {}\n");
-    fs::path pidFile = root_ / "pid", said = root_ / "said";
+    fs::path said = root_ / "said";
     fs::remove(said);
-    std::string command = "cd '" + work().string() + "' && " + environment + " '" DECO_BINARY
-                          "' run spin.js --step-timeout 30 -o spin.svg >/dev/null 2>'" + said.string() +
-                          "' </dev/null & echo $! >'" + pidFile.string() + "'";
-    EXPECT_EQ(std::system(command.c_str()), 0);
-    pid_t pid = std::stoi(readFile(pidFile));
+    std::vector<std::string> args = {"env"};
+    args.insert(args.end(), environment.begin(), environment.end());
+    args.insert(args.end(), {DECO_BINARY, "run", "spin.js", "--step-timeout", "30", "-o", "spin.svg"});
+    pid_t pid = fork();
+    if (pid == 0) {
+      int in = open("/dev/null", O_RDWR), err = open(said.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (in < 0 || err < 0 || chdir(work().c_str()) != 0) _exit(127);
+      dup2(in, 0);
+      dup2(in, 1);
+      dup2(err, 2);
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execvp("env", argv.data());
+      _exit(127);
+    }
+    EXPECT_GT(pid, 0);
     for (int i = 0; i < 1200 && readFile(said).find("spinning") == std::string::npos; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     EXPECT_NE(readFile(said).find("spinning"), std::string::npos) << "the scriptal did not start within 30 s";
@@ -50,12 +67,13 @@ class Launcher : public CliFolder {
     size_t flags = heap == std::string::npos ? heap : maps.find("VmFlags:", heap);
     if (flags != std::string::npos) started.hugeHeap = maps.substr(flags, maps.find('\n', flags) - flags).find(" hg") != std::string::npos;
     kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
     return started;
   }
 };
 
 TEST_F(Launcher, StartsTheProgramBesideItWithMallocOnHugePages) {
-  Started s = startSpinning("env -u GLIBC_TUNABLES");
+  Started s = startSpinning({"-u", "GLIBC_TUNABLES"});
   EXPECT_EQ(fs::path(s.exe).filename(), "deco-core");
   EXPECT_EQ(fs::path(s.exe).parent_path(), fs::canonical(DECO_BINARY).parent_path());
   EXPECT_NE(s.environment.find(std::string("GLIBC_TUNABLES=glibc.malloc.hugetlb=1") + '\0'), std::string::npos);
@@ -63,10 +81,10 @@ TEST_F(Launcher, StartsTheProgramBesideItWithMallocOnHugePages) {
 }
 
 TEST_F(Launcher, KeepsTheTunablesTheUserSet) {
-  Started s = startSpinning("GLIBC_TUNABLES=glibc.malloc.tcache_count=0");
+  Started s = startSpinning({"GLIBC_TUNABLES=glibc.malloc.tcache_count=0"});
   EXPECT_NE(s.environment.find("GLIBC_TUNABLES=glibc.malloc.tcache_count=0"), std::string::npos);
   EXPECT_TRUE(s.hugeHeap);
-  s = startSpinning("GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  s = startSpinning({"GLIBC_TUNABLES=glibc.malloc.hugetlb=0"});
   EXPECT_EQ(fs::path(s.exe).filename(), "deco-core");
   EXPECT_FALSE(s.hugeHeap) << "their own choice for huge pages stands";
 }
