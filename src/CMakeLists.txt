@@ -122,6 +122,7 @@ add_library(deco_script STATIC
   script/exposed_geometry.cpp
   script/mesh_loader.cpp
   script/runtime.cpp
+  script/javascript_core_options.cpp
   script/prelude_functions.cpp
   script/command_buffer.cpp
   script/script_batcher.cpp

@@ -10,6 +10,7 @@
 #include "core/constants.h"
 #include "core/regular_file.h"
 #include "core/resident_memory.h"
+#include "script/javascript_core_options.h"
 #include "script/jsc_private.h"
 #include "script/natives.h"
 #include "script/prelude_functions.h"
@@ -76,6 +77,7 @@ ScriptRuntime::ScriptRuntime(Engine& engine, RuntimeOptions options)
     : engine_(engine), options_(std::move(options)) {
   // A plain global object: one with a JSClass would send every global lookup in scriptal code
   // through JSC's slow callback path. Natives find the runtime through `__native` instead.
+  chooseJavaScriptCoreOptions();
   ctx_ = JSGlobalContextCreateInGroup(options_.contextGroup, nullptr);
   armTimeLimit();
   hooks_ = std::make_unique<ScriptHooks>(*this);

@@ -1,0 +1,13 @@
+#include "script/javascript_core_options.h"
+
+#include <cstdlib>
+#include <mutex>
+
+namespace deco {
+
+void chooseJavaScriptCoreOptions() {
+  static std::once_flag chosen;
+  std::call_once(chosen, [] { setenv("JSC_usePollingTraps", "true", /*overwrite=*/0); });
+}
+
+}  // namespace deco

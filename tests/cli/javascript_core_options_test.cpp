@@ -1,0 +1,48 @@
+// The JavaScriptCore options deco runs with (src/script/javascript_core_options.h), seen from
+// what JavaScriptCore reports of its compiles (JSC_reportCompileTimes=1 writes a line per
+// compile to standard error): a hot function keeps its optimised code while the step budget's
+// poll fires every 50 ms, unless the user chose the signal traps that throw it away.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "../support/cli_folder.h"
+
+namespace deco::test {
+namespace {
+
+class JavaScriptCoreOptions : public CliFolder {
+ protected:
+  // Runs a scriptal whose top level calls `hot` for 600 ms (a dozen polls), and counts the
+  // DFG compiles of `hot` that JavaScriptCore reports.
+  int dfgCompilesOfAHotFunction(const std::string& environment) {
+    write("hot.js",
+          "function hot(n) { var s = 0; for (var i = 0; i < n; i++) s += i % 7; return s }\n"
+          "var t = Date.now(), total = 0\n"
+          "while (Date.now() - t < 600) total += hot(100000)\n"
+          "Engine.message(\"spun \" + (total > 0))\n");
+    CliRun r = runDeco(work(), "run hot.js -o hot.svg", root_, 120, "JSC_reportCompileTimes=1 " + environment);
+    EXPECT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
+    EXPECT_NE(r.err.find("spun true"), std::string::npos);
+    std::istringstream lines(r.err);
+    int compiles = 0;
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("Optimized hot#", 0) == 0 && line.find("using DFG") != std::string::npos) ++compiles;
+    return compiles;
+  }
+};
+
+TEST_F(JavaScriptCoreOptions, AHotFunctionKeepsItsOptimisedCodeWhileTheStepBudgetIsPolled) {
+  int compiles = dfgCompilesOfAHotFunction("env -u JSC_usePollingTraps");
+  EXPECT_GE(compiles, 1) << "JavaScriptCore reported no DFG compile of hot()";
+  EXPECT_LE(compiles, 2) << "hot() was compiled again after polls threw its code away";
+}
+
+TEST_F(JavaScriptCoreOptions, AUsersOwnChoiceOfTrapsStays) {
+  // The signal traps: every poll throws hot()'s optimised code away (16 compiles seen here).
+  EXPECT_GE(dfgCompilesOfAHotFunction("JSC_usePollingTraps=false"), 4);
+}
+
+}  // namespace
+}  // namespace deco::test
