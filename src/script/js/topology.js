@@ -234,6 +234,14 @@
     if (this.events !== null) this.events.push(from, label, to, true);
   };
 
+  // Module id is in no array any more (opMove replaced it everywhere): its sources are emptied,
+  // kept for reuse as unlink keeps them.
+  State.prototype.forgetSources = function (id) {
+    var sources = this.inc[id];
+    if (Array.isArray(sources)) sources.length = 0;
+    else sources.clear();
+  };
+
   State.prototype.unlink = function (from, fromId, label, to) {
     var sources = this.inc[to[ID]];
     if (Array.isArray(sources)) {
@@ -385,10 +393,13 @@
     return once;
   }
 
+  // moduleTo takes moduleFrom's place in every array, each occurrence linking its source to
+  // moduleTo; moduleFrom's sources, every one of them replaced so, are then emptied at once
+  // instead of unlinked one by one (each unlink searches them).
   function opMove(s, moduleTo, moduleFrom) {
     if (moduleTo === moduleFrom) return;
-    var fromId = moduleFrom[ID], toId = moduleTo[ID], sources = sourcesOf(s, fromId), i, j;
-    for (i = 0; i < sources.length; i++) {  // moduleTo takes moduleFrom's place in every array
+    var fromId = moduleFrom[ID], toId = moduleTo[ID], sources = sourcesOf(s, fromId), events = s.events, i, j;
+    for (i = 0; i < sources.length; i++) {
       var sid = sources[i], c = s.edit(s.cur[sid][0], sid), source = c[0];
       for (var k = 1; k < c.length; k += 2) {
         var list = c[k + 1];
@@ -397,11 +408,12 @@
         for (list = s.own(sid, c, k + 1); j < list.length; j++) {
           if (list[j] !== moduleFrom) continue;
           list[j] = moduleTo;
-          s.unlink(source, sid, c[k], moduleFrom);
+          if (events !== null) events.push(source, c[k], moduleFrom, false);
           s.link(source, sid, c[k], moduleTo);
         }
       }
     }
+    if (sources.length > 0) s.forgetSources(fromId);
     if (s.cur[fromId] === undefined) return;
     var taken = s.take(fromId);
     for (i = 1; i < taken.length; i += 2) {
