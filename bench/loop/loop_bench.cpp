@@ -124,15 +124,19 @@ size_t facesIn(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  loopref::Mesh input = torus(80, 64, 2.0, 0.7);
+  if (argc == 3 && std::string(argv[1]) == "--torus") {  // the input only, for bench/loop/profile
+    writeObj(input, argv[2]);
+    return 0;
+  }
   if (argc < 4) {
-    std::fprintf(stderr, "usage: loop_bench DECO TIMED_JS WORK_DIR [REPS]\n");
+    std::fprintf(stderr, "usage: loop_bench DECO TIMED_JS WORK_DIR [REPS], or loop_bench --torus OBJ\n");
     return 2;
   }
   std::string deco = argv[1], timed = argv[2], work = argv[3];
   int reps = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
   const int steps = 2;
 
-  loopref::Mesh input = torus(80, 64, 2.0, 0.7);
   std::string meshFile = work + "/torus.obj";
   writeObj(input, meshFile);
   std::printf("input: torus, %zu vertices, %zu triangles; %d steps to %zu triangles; median of %d runs\n",
