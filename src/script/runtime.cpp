@@ -1,5 +1,7 @@
 #include "script/runtime.h"
 
+#include <time.h>
+
 #include <cerrno>
 #include <cstring>
 #include <regex>
@@ -29,9 +31,17 @@ extern const std::u16string_view acorn, rewrite, lazy, operators, vector, frame,
 namespace {
 
 // How long past the budget's end a poll leaves the stop to rewritten code that checks its own
-// budget (limitReached).
+// budget (limitReached), in CPU time of the JS thread: on a busy machine the thread may wait
+// longer than that for a core without running a line.
 constexpr auto kRewriteGrace = std::chrono::milliseconds(100);
 constexpr auto kMemoryReadInterval = std::chrono::milliseconds(10);
+
+// The CPU time the calling thread has run.
+std::chrono::nanoseconds threadCpuTime() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
+}
 
 JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, size_t size) {
   return JSObjectMakeTypedArrayWithBytesNoCopy(ctx, type, bytes, size, nullptr, nullptr, nullptr);
@@ -123,7 +133,11 @@ bool ScriptRuntime::limitReached(JSContextRef ctx, LimitCheck check) {
     // that line; a poll interrupts optimised code, whose backtrace may name an older one (the
     // function's first line). While rewritten code checks its budget, the poll leaves the stop
     // to it for a grace period; code the rewrite never sees (eval) is stopped after it.
-    if (check == LimitCheck::Poll && rewriteChecked_ && now < deadline_ + kRewriteGrace) return false;
+    if (check == LimitCheck::Poll && rewriteChecked_) {
+      auto ran = threadCpuTime();
+      if (!graceFrom_) graceFrom_ = ran;
+      if (ran - *graceFrom_ < kRewriteGrace) return false;
+    }
     reason = runawayText(options_.stepTimeLimitSeconds);
   } else if (options_.maxResidentBytes > 0 && now - memoryReadAt_ >= kMemoryReadInterval) {
     memoryReadAt_ = now;
@@ -139,6 +153,7 @@ bool ScriptRuntime::limitReached(JSContextRef ctx, LimitCheck check) {
 
 void ScriptRuntime::armBudget() {
   rewriteChecked_ = false;
+  graceFrom_.reset();
   deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                      std::chrono::duration<double>(options_.stepTimeLimitSeconds));
 }

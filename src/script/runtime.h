@@ -272,6 +272,7 @@ class ScriptRuntime {
   int entryDepth_ = 0;
   bool inStep_ = false;
   bool rewriteChecked_ = false;  // a rewritten loop or function asked since the budget was armed
+  std::optional<std::chrono::nanoseconds> graceFrom_;  // the thread's CPU time at the first poll past the budget
   std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
   std::optional<ScriptFailure> stop_;
 

@@ -11,6 +11,9 @@
 // point at the offending token. The '@' in each scriptal marks the expected position.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "core/resident_memory.h"
 #include "script/exposed_geometry.h"
 #include "script_test_support.h"
@@ -357,12 +360,12 @@ TEST_F(ScriptErrors, LoopsTheRewriteNeverSeesAreRunawaysNoCatchCanStop) {
 // returns: the host reports the runaway at that line all the same.
 class CaughtRunaway : public ScriptTest {
  protected:
-  void expectReportedAtItsLoop(RuntimeOptions options) {
+  void expectReportedAtItsLoop(RuntimeOptions options, const std::string& loopBody = "i++;") {
     start(std::move(options));
     load("catch.js",
          "function M() {}\n"
          "M.prototype.produce = function () {\n"
-         "  try { var i = 0; while (true) i++; } catch (e) { return kDontCallAgain; }\n"
+         "  try { var i = 0; while (true) { " + loopBody + " } } catch (e) { return kDontCallAgain; }\n"
          "};\n"
          "Engine.addModule(new M);\n");
     std::string message = failure<ScriptError>([&] { step(); });
@@ -382,6 +385,19 @@ TEST_F(CaughtRunaway, IsReportedAtItsLoopWhenThePollSeesTheClockFirst) {
     options.pollSeconds = 0.001;
     SCOPED_TRACE("run " + std::to_string(run));
     expectReportedAtItsLoop(std::move(options));
+  }
+}
+
+// On a busy machine the JS thread can wait for a core past the budget's end and past the grace
+// the poll gives rewritten code; the grace counts the thread's own CPU time, so the loop's check
+// still gets its turn. The wait: the host's answer to a command takes 0.4 s once the loop ran.
+TEST_F(CaughtRunaway, IsReportedAtItsLoopWhenTheThreadWaitedPastTheBudget) {
+  for (int run = 0; run < 8; ++run) {
+    RuntimeOptions options = stepLimit(0.2);
+    options.pollSeconds = 0.001;
+    options.command = [](int, double) { std::this_thread::sleep_for(std::chrono::milliseconds(400)); };
+    SCOPED_TRACE("run " + std::to_string(run));
+    expectReportedAtItsLoop(std::move(options), "if (++i == 2000000) RenderAPI.command(4242, 0);");
   }
 }
 
