@@ -24,7 +24,29 @@ bool drawsSomething(Op op) {
 }  // namespace
 
 DisplayList::DisplayList(const Scene& scene) : scene_(&scene) {
+  // A first look at the ops tells whether the frame needs cutting to be drawn: only kRenderOrder,
+  // kRenderBelow / kRenderAbove and the handle flags make the draw order or the drawing differ
+  // from the frame's.
   std::span<const double> data = scene.frame.data;
+  bool reordersOrHandles = false;
+  for (size_t at = 0; at < data.size();) {
+    Op op = opAt(data, at);
+    size_t length = boundedCommandLength(data, at);
+    if (op == Op::SetParameter && length == 3) {
+      int key = static_cast<int>(data[at + 1]);
+      reordersOrHandles = reordersOrHandles || key == k::RenderOrder || key == k::RenderBelow ||
+                          key == k::RenderAbove || key == k::DecoHandleFlag || key == k::DecoInactiveHandle;
+    }
+    hasMaterials_ = hasMaterials_ || op == Op::Material;
+    drawsFromLibraries_ = drawsFromLibraries_ || op == Op::DrawInstance || op == Op::Image;
+    at += length;
+  }
+  if (reordersOrHandles) cut();
+}
+
+void DisplayList::cut() const {
+  cut_ = true;
+  std::span<const double> data = scene_->frame.data;
   bool inGroup = false, seenGroup = false;
   size_t open = kNone;  // the entry being cut, if any
   DisplayRun attributes;  // geometryId and flags of what comes next
@@ -92,7 +114,6 @@ DisplayList::DisplayList(const Scene& scene) : scene_(&scene) {
         }
       }
     }
-    hasMaterials_ = hasMaterials_ || op == Op::Material;
     if (drawsSomething(op)) {
       DisplayRun& run = runs_.back();
       run.draws = true;
@@ -122,7 +143,7 @@ DisplayList::DisplayList(const Scene& scene) : scene_(&scene) {
   for (size_t i = 0; i < order_.size() && inFrameOrder_; ++i) inFrameOrder_ = order_[i] == i;
 }
 
-void DisplayList::placeRelativeEntries() {
+void DisplayList::placeRelativeEntries() const {
   for (size_t r = 0; r < entries_.size(); ++r) {
     const DisplayEntry& moving = entries_[r];
     if (moving.placement != DrawPlacement::Below && moving.placement != DrawPlacement::Above) continue;
@@ -162,7 +183,7 @@ void DisplayList::draw(RenderAPI& api, const DisplayOptions& options,
   }
   std::span<const double> data = frame.data;
   size_t previous = kNone;
-  for (size_t i : order_) {
+  for (size_t i : drawOrder()) {
     const DisplayEntry& e = entries_[i];
     bool follows = previous == kNone ? i == 0 : previous + 1 == i;
     if (!follows) {  // the transform and style this entry starts with in the frame

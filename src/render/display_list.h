@@ -1,6 +1,9 @@
 // DisplayList: what a recorded frame (a Scene) shows, in the order it is shown, as every output
 // reads it — the SVG, PNG, PDF and OBJ exports, the handle picker and the studio's wire encoder
-// (studio/scene_flattener.h). It is built from the frame's calls without copying them:
+// (studio/scene_flattener.h). It is built from the frame's calls without copying them, and
+// cut into entries and runs only when they are needed: when asked for, or when the frame's
+// kRenderOrder, kRenderBelow / kRenderAbove or handle flags make drawing it differ from
+// replaying it (a frame without them is drawn by one replay, with nothing allocated):
 //
 // - Entries: the frame cut into the drawing of each module. A BeginModule/EndModule group is
 //   one entry (id: its module id; setParameter(kModuleID, n) inside it starts a new entry with
@@ -90,15 +93,26 @@ class DisplayList {
   explicit DisplayList(const Scene& scene);
 
   const Scene& scene() const { return *scene_; }
-  const std::vector<DisplayEntry>& entries() const { return entries_; }  // in frame order
-  const std::vector<DisplayRun>& runs() const { return runs_; }
+  const std::vector<DisplayEntry>& entries() const {  // in frame order
+    if (!cut_) cut();
+    return entries_;
+  }
+  const std::vector<DisplayRun>& runs() const {
+    if (!cut_) cut();
+    return runs_;
+  }
   std::span<const DisplayRun> runsOf(const DisplayEntry& e) const {
-    return std::span<const DisplayRun>(runs_).subspan(e.firstRun, e.endRun - e.firstRun);
+    return std::span<const DisplayRun>(runs()).subspan(e.firstRun, e.endRun - e.firstRun);
   }
   // Indices into entries(), in draw order.
-  const std::vector<size_t>& drawOrder() const { return order_; }
+  const std::vector<size_t>& drawOrder() const {
+    if (!cut_) cut();
+    return order_;
+  }
   bool inFrameOrder() const { return inFrameOrder_; }
   bool hasHandles() const { return hasHandles_; }
+  // Whether the frame draws an instance or an image (from the scene's libraries).
+  bool drawsFromLibraries() const { return drawsFromLibraries_; }
 
   // Replays the entries in draw order into `api`, leaving out the primitives and instances of
   // handle runs unless options.handles (their other calls are kept: the transform and style go
@@ -108,15 +122,21 @@ class DisplayList {
             const std::function<void(const DisplayEntry&, const DisplayRun&)>& onRun = {}) const;
 
  private:
-  void placeRelativeEntries();
+  // Cuts the frame into entries and runs and works out the draw order, inFrameOrder_ and
+  // hasHandles_ (which keep their initial values for a frame the constructor did not cut).
+  void cut() const;
+  void placeRelativeEntries() const;
   const std::vector<RenderState>& startStates() const;
 
   const Scene* scene_;
-  std::vector<DisplayEntry> entries_;
-  std::vector<DisplayRun> runs_;
-  std::vector<size_t> order_;
-  bool inFrameOrder_ = true, hasHandles_ = false, hasMaterials_ = false;
-  mutable std::vector<RenderState> starts_;  // per entry, worked out when first needed
+  bool hasMaterials_ = false, drawsFromLibraries_ = false;
+  // Worked out when first needed:
+  mutable bool cut_ = false;
+  mutable std::vector<DisplayEntry> entries_;
+  mutable std::vector<DisplayRun> runs_;
+  mutable std::vector<size_t> order_;
+  mutable bool inFrameOrder_ = true, hasHandles_ = false;
+  mutable std::vector<RenderState> starts_;  // per entry
 };
 
 }  // namespace deco

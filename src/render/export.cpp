@@ -157,6 +157,18 @@ void writeScene(const Scene& scene, const std::filesystem::path& path, const Exp
     objFile.commit();
     return;
   }
+  if (format == ExportFormat::Svg) {
+    if (std::optional<std::string> drawn = render3D(scene, format, options.output)) return writeFileAtomically(path, *drawn);
+    // A 2D scene's SVG goes to the file piece by piece as it is made (render/svg_target.h); the
+    // file is opened with the first piece, so that a bad option is reported as before.
+    std::optional<AtomicFile> file;
+    writeSvg(scene, options.output, [&](std::string_view text) {
+      if (!file) file.emplace(path);
+      file->write(text);
+    });
+    file->commit();
+    return;
+  }
   writeFileAtomically(path, renderScene(scene, format, options));
 }
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -184,23 +185,24 @@ void appendColor(std::string& out, const Color& c) {
 
 // --- Output --------------------------------------------------------------------------------
 
-// Appends to a string through a raw pointer into a staging buffer, to keep the cost per
+// Writes text to an SvgSink through a raw pointer into a staging buffer, to keep the cost per
 // character low:
 //   char* p = writer.reserve(n);   // n <= kMaxReserve chars writable at p
 //   ... write at p, advancing it, at most n chars ...
 //   writer.commit(p);
-// A number written with number<D>() counts kMaxFixedLength. The buffer goes to the string when
-// full and at finish(); until finish() nothing else may write to the string.
+// A number written with number<D>() counts kMaxFixedLength. The buffer goes to the sink when
+// full and at finish(), in pieces of at most kBufferSize chars: a file sink writes each piece
+// as it comes, so a large document never lies in memory whole.
 class TailWriter {
  public:
   static constexpr size_t kMaxReserve = 1024;
 
-  explicit TailWriter(std::string& s) : s_(s) {}
+  explicit TailWriter(const SvgSink& sink) : sink_(sink), buffer_(new char[kBufferSize]), at_(buffer_.get()) {}
   TailWriter(const TailWriter&) = delete;
   TailWriter& operator=(const TailWriter&) = delete;
 
   char* reserve(size_t n) {
-    if (static_cast<size_t>(std::end(buffer_) - at_) < n) flush();
+    if (static_cast<size_t>(end() - at_) < n) flush();
     return at_;
   }
   void commit(char* p) { at_ = p; }
@@ -226,7 +228,7 @@ class TailWriter {
   void putText(std::string_view text) {
     if (text.size() > kMaxReserve) {
       flush();
-      s_ += text;
+      sink_(text);
       return;
     }
     char* p = reserve(text.size());
@@ -237,14 +239,15 @@ class TailWriter {
   void finish() { flush(); }
 
  private:
-  // The buffer stays below the size from which glibc copies with the string instruction, which
-  // callgrind counts byte by byte (the vector loop is as fast).
-  static constexpr size_t kBufferSize = 4000;
+  // A piece for the sink: large enough that a file gets few write calls, small enough to stay
+  // in the processor's cache between them.
+  static constexpr size_t kBufferSize = 64 * 1024;
   static_assert(kBufferSize >= 400 + kMaxReserve);  // a long number and a reservation after it
 
+  char* end() const { return buffer_.get() + kBufferSize; }
   [[gnu::noinline]] void flush() {
-    s_.append(buffer_, static_cast<size_t>(at_ - buffer_));
-    at_ = buffer_;
+    if (at_ != buffer_.get()) sink_(std::string_view(buffer_.get(), static_cast<size_t>(at_ - buffer_.get())));
+    at_ = buffer_.get();
   }
   [[gnu::noinline]] char* putLong(char* p, double v, int decimals) {
     std::string text;
@@ -255,9 +258,9 @@ class TailWriter {
     return at_ + text.size();
   }
 
-  std::string& s_;
-  char buffer_[kBufferSize];
-  char* at_ = buffer_;
+  const SvgSink& sink_;
+  std::unique_ptr<char[]> buffer_;
+  char* at_;
 };
 
 // The instances the frame draws with <use>, numbered from 1 in order of first use.
@@ -305,7 +308,7 @@ enum class SvgPart { Document, Symbol };
 
 class SvgCanvas final : public PathCanvas {
  public:
-  SvgCanvas(const Scene& scene, const Frame& toOutput, SvgPart part, std::string& out,
+  SvgCanvas(const Scene& scene, const Frame& toOutput, SvgPart part, TailWriter& out,
             SymbolTable& symbols, ImageTable& images)
       : PathCanvas(scene.instances, toOutput, scene.images.get()), part_(part), out_(out), symbols_(symbols),
         images_(images) {}
@@ -313,11 +316,9 @@ class SvgCanvas final : public PathCanvas {
   void drawInstance(const std::string& id) override;
   void beginModule(ModuleId id) override;
   void endModule() override;
-  // Closes the groups a frame left open and completes the text in `out`; call it before
-  // anything else writes there.
+  // Closes the groups a frame left open.
   void finish() {
     while (openGroups_ > 0) endModule();
-    out_.finish();
   }
 
  protected:
@@ -352,7 +353,7 @@ class SvgCanvas final : public PathCanvas {
   };
 
   SvgPart part_;
-  TailWriter out_;
+  TailWriter& out_;
   SymbolTable& symbols_;
   ImageTable& images_;
   ModuleRepeats moduleRepeats_;
@@ -563,48 +564,71 @@ void SvgCanvas::endModule() {
   --openGroups_;
 }
 
+// Roughly 5 bytes of SVG per command stream double for typical frames (a module group with a
+// transform and a line: 25 doubles, 120 bytes); reserving saves regrowing a large string.
+size_t svgSizeGuess(const Scene& scene) { return scene.frame.data.size() * 5 + 4096; }
+
 }  // namespace
 
-std::string renderSvg(const Scene& scene, const OutputOptions& options) {
+void writeSvg(const Scene& scene, const OutputOptions& options, const SvgSink& sink) {
   DisplayList shown(scene);
   View view = View::fit(shown, options);
-  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  // Roughly 5 bytes of SVG per command stream double for typical frames (a module group with
-  // a transform and a line: 25 doubles, 120 bytes); reserving saves regrowing a large string.
-  svg.reserve(scene.frame.data.size() * 5 + 4096);
+  std::string head = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   std::string width = std::to_string(view.width()), height = std::to_string(view.height());
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + width + "\" height=\"" + height +
-         "\" viewBox=\"0 0 " + width + " " + height + "\" stroke-linecap=\"round\">\n";
+  head += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + width + "\" height=\"" + height +
+          "\" viewBox=\"0 0 " + width + " " + height + "\" stroke-linecap=\"round\">\n";
   if (options.background) {
-    svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"";
-    appendColor(svg, *options.background);
-    svg += '"';
+    head += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"";
+    appendColor(head, *options.background);
+    head += '"';
     if (options.background->a < 1)
-      appendAttribute(svg, "fill-opacity", options.background->a, kPixelDecimals);
-    svg += "/>\n";
+      appendAttribute(head, "fill-opacity", options.background->a, kPixelDecimals);
+    head += "/>\n";
   }
-  // The frame is written in place; the symbols it uses, known only afterwards, go before it.
-  size_t bodyStart = svg.size();
   SymbolTable symbols;
   ImageTable images;
-  SvgCanvas document(scene, view.toOutput(), SvgPart::Document, svg, symbols, images);
-  shown.draw(document, {.handles = options.handles});
-  document.finish();
-  svg += "</svg>\n";
-
+  auto drawFrame = [&](TailWriter& out) {
+    SvgCanvas document(scene, view.toOutput(), SvgPart::Document, out, symbols, images);
+    shown.draw(document, {.handles = options.handles});
+    document.finish();
+    out.putText("</svg>\n");
+    out.finish();
+  };
+  // A frame without instances and images has no <defs>: it goes to the sink as it is drawn.
+  if (!shown.drawsFromLibraries()) {
+    sink(head);
+    TailWriter out(sink);
+    drawFrame(out);
+    return;
+  }
+  // The symbols and images the frame uses, known only once it is drawn, go before it.
+  std::string frame;
+  frame.reserve(svgSizeGuess(scene));
+  SvgSink toFrame = [&frame](std::string_view text) { frame += text; };
+  TailWriter frameOut(toFrame);
+  drawFrame(frameOut);
+  sink(head);
   if (!symbols.ids.empty() || !images.definitions.empty()) {
-    std::string defs = "<defs>\n";
+    TailWriter defs(sink);
+    defs.putText("<defs>\n");
     for (size_t i = 0; i < symbols.ids.size(); ++i) {
-      defs += "<symbol id=\"instance-" + std::to_string(i + 1) + "\" overflow=\"visible\">\n";
+      defs.putText("<symbol id=\"instance-" + std::to_string(i + 1) + "\" overflow=\"visible\">\n");
       SvgCanvas symbol(scene, Frame::identity(), SvgPart::Symbol, defs, symbols, images);
       symbol.drawInstanceInPlace(symbols.ids[i]);
       symbol.finish();
-      defs += "</symbol>\n";
+      defs.putText("</symbol>\n");
     }
-    for (const std::string& definition : images.definitions) defs += definition;
-    defs += "</defs>\n";
-    svg.insert(bodyStart, defs);
+    for (const std::string& definition : images.definitions) defs.putText(definition);
+    defs.putText("</defs>\n");
+    defs.finish();
   }
+  sink(frame);
+}
+
+std::string renderSvg(const Scene& scene, const OutputOptions& options) {
+  std::string svg;
+  svg.reserve(svgSizeGuess(scene));
+  writeSvg(scene, options, [&svg](std::string_view text) { svg += text; });
   return svg;
 }
 

@@ -26,15 +26,25 @@
 // multiplied on the way out. The same Scene and options give byte-identical output.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "render/scene.h"
 #include "render/view.h"
 
 namespace deco {
 
-// Throws std::invalid_argument for bad options (View) and CommandStreamError for a malformed
-// scene.
+// Where writeSvg puts the document: its text in order, in pieces of up to 64 KiB (or one larger
+// piece: the frame, when the frame draws instances or images, whose <defs> come before it).
+using SvgSink = std::function<void(std::string_view)>;
+
+// Writes the document to `sink` as it is made, without holding it whole when the frame draws no
+// instance and no image. Throws std::invalid_argument for bad options (View) and
+// CommandStreamError for a malformed scene, possibly after some text went to the sink.
+void writeSvg(const Scene& scene, const OutputOptions& options, const SvgSink& sink);
+
+// The document as one string; throws as writeSvg.
 std::string renderSvg(const Scene& scene, const OutputOptions& options);
 
 // A number as the SVG writer formats it (see Numbers above): fixed-point with at most
