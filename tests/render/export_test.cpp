@@ -93,5 +93,31 @@ TEST(Export, AFailedExportLeavesNoFile) {
   fs::remove_all(dir);
 }
 
+// An SVG goes to its file as it is drawn (render/svg_target.h writeSvg): a frame that turns out
+// malformed near its end, after most of the document was written, still leaves no file (neither
+// the output nor its temporary file).
+TEST(Export, AnSvgFailingHalfWrittenLeavesNoFile) {
+  fs::path dir = fs::temp_directory_path() / ("deco-export-half-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Scene scene;
+  SceneRecorder r(scene);
+  for (int i = 0; i < 20000; ++i) r.circle({i * 1e-3, 0, 0}, 1);
+  size_t material = scene.frame.data.size();
+  r.material(MaterialFace::Back, std::nullopt);
+  scene.frame.data[material + 1] = -1;  // a face that is none: only the replay sees it
+  EXPECT_THROW(writeScene(scene, dir / "half.svg", {}), CommandStreamError);
+  EXPECT_TRUE(fs::is_empty(dir));
+  // A file that cannot be made is reported with its path when the first piece is ready.
+  fs::path missing = dir / "no-such-folder" / "a.svg";
+  try {
+    writeScene(thickLine(), missing, {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot write: No such file or directory");
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace deco

@@ -375,5 +375,37 @@ TEST(Svg, LongDocumentsAndLongNumbersJoinUp) {
   EXPECT_NE(expected.find("L0 -1000000000000000000000\""), std::string::npos);  // 100 - 1e21
 }
 
+// Many lines, then, when `bad`, a call that only the replay finds malformed (a material of a
+// face that is none): thrown late in the drawing.
+Scene manyLines(bool bad) {
+  Scene scene = sceneWithWindow();
+  SceneRecorder r(scene);
+  for (int i = 0; i < 20000; ++i) r.line({0, 0, 0}, {10, i * 5e-4, 0});
+  if (!bad) return scene;
+  size_t at = scene.frame.data.size();
+  r.material(MaterialFace::Front, std::nullopt);
+  scene.frame.data[at + 1] = 7;
+  return scene;
+}
+
+TEST(Svg, AFrameWithoutInstancesGoesToTheSinkInPiecesAsItIsDrawn) {
+  std::vector<std::string> pieces;
+  writeSvg(manyLines(false), kSquare, [&](std::string_view text) { pieces.emplace_back(text); });
+  std::string joined;
+  for (const std::string& piece : pieces) {
+    EXPECT_LE(piece.size(), 64u * 1024);
+    joined += piece;
+  }
+  EXPECT_GT(pieces.size(), 10u);  // 20,000 lines: about 1.2 MB
+  EXPECT_EQ(joined, renderSvg(manyLines(false), kSquare));
+
+  // The pieces drawn before a failure were handed over already: the sink (a file) is the one to
+  // throw away what it got.
+  size_t handed = 0;
+  EXPECT_THROW(writeSvg(manyLines(true), kSquare, [&](std::string_view text) { handed += text.size(); }),
+               CommandStreamError);
+  EXPECT_GT(handed, joined.size() / 2);
+}
+
 }  // namespace
 }  // namespace deco
