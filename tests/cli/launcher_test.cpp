@@ -2,13 +2,16 @@
 // (GLIBC_TUNABLES glibc.malloc.hugetlb=1), keeping the tunables a user set. What the running
 // program became is read from /proc: its executable, its environment (as far as glibc leaves
 // it: its loader cuts GLIBC_TUNABLES after the first tunable it parses), and whether malloc's
-// heap asked for huge pages (the "hg" flag of the [heap] mapping in smaps).
+// heap asked for huge pages (the "hg" flag of the [heap] mapping in smaps). The launcher is
+// linked statically, so a run pays for one dynamic loader, deco-core's (start-up, issue 16).
 #include <gtest/gtest.h>
 
 #include <signal.h>
 
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <string>
 #include <thread>
 
@@ -69,6 +72,19 @@ TEST_F(Launcher, KeepsTheTunablesTheUserSet) {
   s = startSpinning("GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
   EXPECT_EQ(fs::path(s.exe).filename(), "deco-core");
   EXPECT_FALSE(s.hugeHeap) << "their own choice for huge pages stands";
+}
+
+// A dynamic loader says once how long it took to start (LD_DEBUG=statistics), each line under
+// its process id: the launcher and deco-core share one (an exec), `timeout` around them has its
+// own.
+TEST_F(Launcher, NeedsNoDynamicLoaderOfItsOwn) {
+  CliRun r = runDeco(work(), "--version", root_, 60, "LD_DEBUG=statistics");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  static const std::regex started(R"((\d+):\s+total startup time in dynamic loader)");
+  std::map<std::string, int> loaders;  // process id → the loaders that started in it
+  for (std::sregex_iterator m(r.err.begin(), r.err.end(), started), end; m != end; ++m) ++loaders[(*m)[1]];
+  ASSERT_FALSE(loaders.empty()) << "deco-core is linked dynamically: " << r.err;
+  for (const auto& [pid, count] : loaders) EXPECT_EQ(count, 1) << "process " << pid << ": " << r.err;
 }
 
 }  // namespace
