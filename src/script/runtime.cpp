@@ -195,19 +195,21 @@ void ScriptRuntime::boot() {
   evaluatePrelude(embedded::errors, "errors.js");
   js::setProperty(ctx_, g, "__decoStrict", JSValueMakeBoolean(ctx_, options_.strict));
   evaluatePrelude(embedded::render_api, "render_api.js");
-  evaluatePrelude(embedded::generalized_cylinder, "generalized_cylinder.js");
+  JSObjectRef renderApi = JSValueToObject(ctx_, js::property(ctx_, g, "__decoRenderAPIPrototype"), nullptr);
+  lazyProperties(renderApi, "generalized_cylinder.js", {"genCylinder", "setLight", "setMaterial"});
+  lazyProperties(g, "generalized_cylinder.js", {"Curve", "GenCylPoint", "Light", "Material"});
   evaluatePrelude(embedded::engine, "engine.js");
-  lazyGlobals("topology.js", {"__decoUpdateTopology", "__decoTopologyBeginPass", "__decoTopologyEndPass",
-                              "__decoTopologyRemoved", "__decoTopologyCleared", "Topology"});
+  lazyProperties(g, "topology.js", {"__decoUpdateTopology", "__decoTopologyBeginPass", "__decoTopologyEndPass",
+                                    "__decoTopologyRemoved", "__decoTopologyCleared", "Topology"});
   evaluatePrelude(embedded::geometry, "geometry.js");
   evaluatePrelude(embedded::environment, "environment.js");
   evaluatePrelude(embedded::user_objects, "user_objects.js");
-  evaluatePrelude(embedded::mesh_loader, "mesh_loader.js");
-  lazyGlobals("topology.js", {"kFibonacciAngleInDegrees", "Symmetry", "SymmetryTopology"});  // symmetry.js
+  lazyProperties(JSValueToObject(ctx_, js::property(ctx_, g, "__decoUserObjects"), nullptr), "mesh_loader.js", {"MeshLoader"});
+  lazyProperties(g, "topology.js", {"kFibonacciAngleInDegrees", "Symmetry", "SymmetryTopology"});  // symmetry.js
   evaluatePrelude(embedded::menu, "menu.js");
-  evaluatePrelude(embedded::image, "image.js");
-  evaluatePrelude(embedded::pattern_fill, "pattern_fill.js");
-  evaluatePrelude(embedded::model_api, "model_api.js");
+  lazyProperties(g, "image.js", {"__decoLibraryImage", "Image"});
+  lazyProperties(g, "pattern_fill.js", {"__decoEnterPatternFill"});
+  lazyProperties(g, "model_api.js", {"ModelAPI"});
   evaluatePrelude(embedded::host, "host.js");
   evaluatePrelude(u"__decoNotePreludeGlobals()", "globals");
 
@@ -224,7 +226,12 @@ void ScriptRuntime::loadPiece(const std::string& name) {
   static const File files[] = {{"acorn.js", "acorn.js", &embedded::acorn},
                                {"rewrite.js", "rewrite.js", &embedded::rewrite},
                                {"topology.js", "topology.js", &embedded::topology},
-                               {"topology.js", "symmetry.js", &embedded::symmetry}};
+                               {"topology.js", "symmetry.js", &embedded::symmetry},
+                               {"generalized_cylinder.js", "generalized_cylinder.js", &embedded::generalized_cylinder},
+                               {"mesh_loader.js", "mesh_loader.js", &embedded::mesh_loader},
+                               {"image.js", "image.js", &embedded::image},
+                               {"pattern_fill.js", "pattern_fill.js", &embedded::pattern_fill},
+                               {"model_api.js", "model_api.js", &embedded::model_api}};
   bool known = false;
   for (const File& f : files) {
     if (name != f.piece) continue;
@@ -235,13 +242,13 @@ void ScriptRuntime::loadPiece(const std::string& name) {
   if (!known) throw ScriptError("internal error: no lazy piece of the prelude is called " + name);
 }
 
-void ScriptRuntime::lazyGlobals(const char* piece, std::initializer_list<const char*> names) {
+void ScriptRuntime::lazyProperties(JSObjectRef holder, const char* piece, std::initializer_list<const char*> names) {
   JSObjectRef native = JSValueToObject(ctx_, js::property(ctx_, JSContextGetGlobalObject(ctx_), "__native"), nullptr);
-  JSObjectRef lazyGlobal = JSValueToObject(ctx_, js::property(ctx_, native, "lazyGlobal"), nullptr);
+  JSObjectRef lazyProperty = JSValueToObject(ctx_, js::property(ctx_, native, "lazyProperty"), nullptr);
   for (const char* name : names) {
-    JSValueRef args[] = {js::makeString(ctx_, name), js::makeString(ctx_, piece)};
+    JSValueRef args[] = {holder, js::makeString(ctx_, name), js::makeString(ctx_, piece)};
     JSValueRef exception = nullptr;
-    JSObjectCallAsFunction(ctx_, lazyGlobal, nullptr, 2, args, &exception);
+    JSObjectCallAsFunction(ctx_, lazyProperty, nullptr, 3, args, &exception);
     if (exception) throw ScriptError(std::string("internal error in the prelude (lazy ") + name + "): " + js::toString(ctx_, exception));
   }
 }

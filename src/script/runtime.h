@@ -223,13 +223,16 @@ class ScriptRuntime {
   // (Engine.evalFile resolves the name for reading first).
   void evalFile(const std::filesystem::path& file);
   // Evaluates a piece of the prelude that boot leaves for its first use, once: Debian's acorn
-  // ("acorn.js"), the operator rewrite ("rewrite.js") and Topology with Symmetry ("topology.js":
-  // topology.js, then symmetry.js, which makes a Topology). The prelude defines their globals as
-  // getters that call this (lazy.js), so that a run whose files all come from the rewrite cache,
-  // that formats no error and uses no Topology or Symmetry, never spends the time.
+  // ("acorn.js"), the operator rewrite ("rewrite.js"), Topology with Symmetry ("topology.js":
+  // topology.js, then symmetry.js, which makes a Topology), and the optional objects
+  // ("generalized_cylinder.js", "mesh_loader.js", "image.js", "pattern_fill.js", "model_api.js").
+  // The prelude defines their properties as getters that call this (lazy.js), so that a run
+  // whose files all come from the rewrite cache, that formats no error and uses none of those
+  // objects, never spends the time.
   void loadPiece(const std::string& name);
-  // The globals of a piece: getters in their place among the prelude's globals until it loads.
-  void lazyGlobals(const char* piece, std::initializer_list<const char*> names);
+  // The properties of `holder` (the global object, the RenderAPI prototype, …) that a piece
+  // defines: getters in their place among the holder's properties until it loads.
+  void lazyProperties(JSObjectRef holder, const char* piece, std::initializer_list<const char*> names);
   void log(LogLevel level, const std::string& text);
   // The JS exception behind the ScriptThrown with this token, once; null when it is gone.
   JSValueRef takeException(uint64_t token);

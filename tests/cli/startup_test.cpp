@@ -4,7 +4,9 @@
 // (render/cairo_functions.h), so an SVG run never maps it nor what it pulls in; the dynamic
 // loader's own log (LD_DEBUG=files) says which libraries a process opened. Acorn and the operator rewrite are evaluated on first use
 // (src/script/js/lazy.js): a run whose file comes from the rewrite cache never evaluates them,
-// and sees the same globals.
+// and sees the same globals. So are Topology and Symmetry, and the optional objects (Curve and
+// the RenderAPI's genCylinder, Image, ModelAPI, MeshLoader, the pattern fill's entry), on the
+// first use of one of their properties.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -65,6 +67,51 @@ var m = { render: function (api) { api.Line(0, 0, 0, 1); } };
 Engine.addModule(m);
 Topology.add(m, 1, m);
 Engine.message(Symmetry() + " " + typeof SymmetryTopology.add + " " + Object.getOwnPropertyDescriptor(globalThis, "Symmetry").configurable);
+)";
+
+// The optional objects' pieces (generalized_cylinder.js, image.js, pattern_fill.js, model_api.js,
+// mesh_loader.js): each property waits until one of its piece is used; then every property is
+// what a prelude evaluated at boot gives, on the global object, the RenderAPI prototype and the
+// user objects alike.
+constexpr const char* kLazyObjects = R"(var proto = Object.getPrototypeOf(RenderAPI);
+var lazy = [[globalThis, "Curve"], [globalThis, "GenCylPoint"], [globalThis, "Light"], [globalThis, "Material"],
+            [proto, "genCylinder"], [proto, "setLight"], [proto, "setMaterial"], [globalThis, "Image"],
+            [globalThis, "__decoLibraryImage"], [globalThis, "__decoEnterPatternFill"], [globalThis, "ModelAPI"],
+            [__decoUserObjects, "MeshLoader"]];
+function states() {
+  return lazy.map(function (p) {
+    var d = Object.getOwnPropertyDescriptor(p[0], p[1]);
+    return p[1] + (d.get ? " waits" : " loaded " + (d.writable ? "w" : "") + (d.enumerable ? "e" : "") + (d.configurable ? "c" : ""));
+  }).join(", ");
+}
+function counts() {
+  return [globalThis, proto, __decoUserObjects].map(function (o) { return Object.getOwnPropertyNames(o).length; }).join(" ");
+}
+var before = counts();
+Engine.message("before: " + states());
+var c = new Curve();
+c.addLine(new Vector2(0, 0), new Vector2(1, 0));
+Engine.message("curve: " + states());
+Engine.message("used: " + [c.primitiveCount(), typeof RenderAPI.setLight, typeof new Light().setDirection, typeof new Image().getSize,
+                           typeof ModelAPI.chooseModel, typeof Engine.loadUserObject("MeshLoader", "loader").load,
+                           typeof __decoEnterPatternFill].join(" "));
+delete globalThis.loader;  // Engine.loadUserObject's global
+Engine.message("after: " + states() + (counts() === before ? ", same names" : ", other names"));
+Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
+)";
+
+// A scriptal's own definitions before those pieces load stay its own, where a prelude evaluated
+// at boot would have left them: its function Curve, a RenderAPI method assigned to the global
+// RenderAPI (that object's own property, the prototype's method untouched), a method it defined
+// on the prototype.
+constexpr const char* kOwnObjects = R"(function Curve() { return "my curve"; }
+var proto = Object.getPrototypeOf(RenderAPI);
+RenderAPI.setLight = function () { return "my light"; };
+Object.defineProperty(proto, "setMaterial", { value: function () { return "my material"; }, writable: false });
+Engine.message([Curve(), RenderAPI.setLight(), RenderAPI.hasOwnProperty("setLight"), typeof proto.setLight,
+                proto.setLight === RenderAPI.setLight, RenderAPI.setMaterial(), typeof new GenCylPoint().setFrame,
+                Object.getOwnPropertyDescriptor(proto, "setMaterial").writable].join(" "));
+Engine.addModule({ render: function (api) { api.Line(0, 0, 0, 1); } });
 )";
 
 class StartUp : public CliFolder {
@@ -149,6 +196,33 @@ TEST_F(StartUp, AScriptalsOwnGlobalOfALazyPieceStaysItsOwn) {
   CliRun r = deco("run s.js -o s.svg");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("mine function false"), std::string::npos) << r.err;
+}
+
+TEST_F(StartUp, TheOptionalObjectsWaitForTheirFirstUseAndThenAreThoseOfTheBoot) {
+  write("o.js", kLazyObjects);
+  CliRun r = deco("run o.js -o o.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("before: Curve waits, GenCylPoint waits, Light waits, Material waits, genCylinder waits, setLight waits, "
+                       "setMaterial waits, Image waits, __decoLibraryImage waits, __decoEnterPatternFill waits, "
+                       "ModelAPI waits, MeshLoader waits"), std::string::npos) << r.err;
+  // Curve's piece is GenCylPoint's, Light's and the RenderAPI methods' too; no other loaded.
+  EXPECT_NE(r.err.find("curve: Curve loaded wec, GenCylPoint loaded wec, Light loaded wec, Material loaded wec, "
+                       "genCylinder loaded wec, setLight loaded wec, setMaterial loaded wec, Image waits, "
+                       "__decoLibraryImage waits, __decoEnterPatternFill waits, ModelAPI waits, MeshLoader waits"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("used: 1 function function function function function function"), std::string::npos) << r.err;
+  // As their assignments (globalThis.Image = …, proto.setLight = …, kinds.MeshLoader = …) make them.
+  EXPECT_NE(r.err.find("after: Curve loaded wec, GenCylPoint loaded wec, Light loaded wec, Material loaded wec, "
+                       "genCylinder loaded wec, setLight loaded wec, setMaterial loaded wec, Image loaded wec, "
+                       "__decoLibraryImage loaded wec, __decoEnterPatternFill loaded wec, ModelAPI loaded wec, "
+                       "MeshLoader loaded wec, same names"), std::string::npos) << r.err;
+}
+
+TEST_F(StartUp, AScriptalsOwnDefinitionsBeforeAnOptionalPieceLoadsStayWhereTheBootLeftThem) {
+  write("o.js", kOwnObjects);
+  CliRun r = deco("run o.js -o o.svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("my curve my light true function false my material function false"), std::string::npos) << r.err;
 }
 
 }  // namespace

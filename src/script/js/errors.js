@@ -53,7 +53,7 @@ function __decoUseRewrite(name, map) {
 // Debian's acorn (the parser behind decoRewrite) is evaluated the first time the global is read
 // (lazy.js): a run whose files all come from the rewrite cache never spends the time. Its own
 // code assigns the global (`global.acorn = {}`).
-__native.lazyGlobal("acorn", "acorn.js");
+__native.lazyProperty(globalThis, "acorn", "acorn.js");
 
 // An Error whose message is shown without "Error:" in front.
 function __decoPlainError(message) {
