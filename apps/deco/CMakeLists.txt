@@ -8,9 +8,9 @@ set_target_properties(deco_program PROPERTIES OUTPUT_NAME deco-core RUNTIME_OUTP
 
 add_executable(deco launcher.cpp)
 add_dependencies(deco deco_program)
-# Linked statically (and not as a PIE, which would relocate itself): every run execs twice, and
-# on this kind of machine each page fault of a dynamic loader costs ~20 µs; a dynamic launcher's
-# loader and libc cost ~0.5 ms more than this one (bench/README.md "Start-up, fourth round").
+# Linked statically (and not as a PIE, which would relocate itself): every run execs twice, and a
+# dynamic launcher's own loader and libc (28 more page faults) cost ~0.5-1 ms more than this one
+# (bench/README.md "Start-up, fourth round").
 set_target_properties(deco PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 target_link_options(deco PRIVATE -static -no-pie)
 set_target_properties(deco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
