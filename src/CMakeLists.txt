@@ -37,6 +37,7 @@ set_source_files_properties(geometry/generalized_cylinder.cpp PROPERTIES COMPILE
 add_library(deco_render STATIC
   render/render_state.cpp
   render/lighting.cpp
+  render/command_data.cpp
   render/command_list.cpp
   render/stored_mesh.cpp
   render/image_library.cpp

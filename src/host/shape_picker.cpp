@@ -12,7 +12,7 @@ ShapeSet ShapeSet::load(const std::filesystem::path& file) { return fromCalls(lo
 ShapeSet ShapeSet::fromCalls(const CommandList& all) {
   // Split the stream at each setParameter(kGeometryID, n): one shape per element.
   ShapeSet set;
-  const std::vector<double>& d = all.data;
+  std::span<const double> d = all.data;
   for (size_t at = 0; at < d.size();) {
     size_t n = commandLength(d, at);
     bool starts = static_cast<Op>(static_cast<int>(d[at])) == Op::SetParameter && d[at + 1] == k::GeometryID;

@@ -19,7 +19,7 @@ void CommandList::append(const CommandList& other) { appendCalls(other.data, oth
 void CommandList::appendCalls(std::span<const double> calls, std::span<const std::string> table,
                               std::span<const MeshRef> from) {
   size_t start = data.size();
-  data.insert(data.end(), calls.begin(), calls.end());
+  data.append(calls);
   if (table.empty() && from.empty()) return;
   reindexOperands(std::span<double>(data).subspan(start), table, from, strings, meshes);
 }
@@ -299,22 +299,22 @@ void Recorder::mesh(const MeshView& mesh) {
 void Recorder::light(int index, const Light& light) {
   put(Op::Light);
   const Vector4& p = light.position;
-  out_->data.insert(out_->data.end(), {static_cast<double>(index), p.x, p.y, p.z, p.w});
-  for (const Color& c : {light.ambient, light.diffuse, light.specular}) out_->data.insert(out_->data.end(), {c.r, c.g, c.b});
+  out_->data.append({static_cast<double>(index), p.x, p.y, p.z, p.w});
+  for (const Color& c : {light.ambient, light.diffuse, light.specular}) out_->data.append({c.r, c.g, c.b});
   put(light.attenuation);
 }
 
 void Recorder::material(MaterialFace face, const std::optional<Material>& material) {
   put(Op::Material);
   Material m = material.value_or(Material{});
-  out_->data.insert(out_->data.end(), {static_cast<double>(face), material ? 1.0 : 0.0});
-  for (const Color& c : {m.ambient, m.diffuse, m.specular, m.emission}) out_->data.insert(out_->data.end(), {c.r, c.g, c.b, c.a});
+  out_->data.append({static_cast<double>(face), material ? 1.0 : 0.0});
+  for (const Color& c : {m.ambient, m.diffuse, m.specular, m.emission}) out_->data.append({c.r, c.g, c.b, c.a});
   out_->data.push_back(m.shininess);
 }
 
 void Recorder::arc(double radius, double degrees) {
   put(Op::Arc);
-  out_->data.insert(out_->data.end(), {radius, degrees});
+  out_->data.append({radius, degrees});
 }
 
 void Recorder::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double mint, double maxt) {
@@ -323,7 +323,7 @@ void Recorder::bezier(Vector3 p0, Vector3 p1, Vector3 p2, Vector3 p3, double min
   put(p1);
   put(p2);
   put(p3);
-  out_->data.insert(out_->data.end(), {mint, maxt});
+  out_->data.append({mint, maxt});
 }
 
 void Recorder::multMatrix(const Frame& f) {
@@ -352,7 +352,7 @@ void Recorder::popMatrix() {
 
 void Recorder::color(ColorKind kind, Color c) {
   put(Op::Color);
-  out_->data.insert(out_->data.end(), {static_cast<double>(kind), c.r, c.g, c.b, c.a});
+  out_->data.append({static_cast<double>(kind), c.r, c.g, c.b, c.a});
 }
 
 void Recorder::lineWidth(double width) {
@@ -362,7 +362,7 @@ void Recorder::lineWidth(double width) {
 
 void Recorder::setParameter(int key, double value) {
   put(Op::SetParameter);
-  out_->data.insert(out_->data.end(), {static_cast<double>(key), value});
+  out_->data.append({static_cast<double>(key), value});
 }
 
 void Recorder::putString(const std::string& s) {

@@ -3,7 +3,8 @@
 // table (render/stored_mesh.h: each mesh kept once, shared, named by its index). It is the one
 // encoding of render calls: the JS prelude writes it into a Float64Array
 // (src/script/js/render_api.js), the Recorder writes it from C++, replay() reads it back into any RenderAPI. Modules' saved render calls
-// (kModuleSaveRenderCalls) and whole recorded frames are CommandLists.
+// (kModuleSaveRenderCalls) and whole recorded frames are CommandLists; a frame's doubles grow
+// without being copied (render/command_data.h).
 #pragma once
 
 #include <cstddef>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "render/command_data.h"
 #include "render/command_ops.h"
 #include "render/render_api.h"
 #include "render/render_state.h"
@@ -19,7 +21,7 @@
 namespace deco {
 
 struct CommandList {
-  std::vector<double> data;
+  CommandData data;
   std::vector<std::string> strings;
   std::vector<MeshRef> meshes;
 
@@ -119,13 +121,9 @@ class Recorder : public RenderAPI {
                    std::span<const MeshRef> meshes) override;
 
  private:
-  double* grow(size_t n) {
-    auto& d = out_->data;
-    d.resize(d.size() + n);
-    return d.data() + d.size() - n;
-  }
+  double* grow(size_t n) { return out_->data.extend(n); }
   void put(Op op) { out_->data.push_back(static_cast<double>(op)); }
-  void put(Vector3 v) { out_->data.insert(out_->data.end(), {v.x, v.y, v.z}); }
+  void put(Vector3 v) { out_->data.append({v.x, v.y, v.z}); }
   void putString(const std::string& s);
 
   void catchUp() const;  // applies the calls recorded since synced_ to state_

@@ -12,7 +12,7 @@
 
 namespace deco {
 
-JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values) {
+JSValueRef float64Array(JSContextRef ctx, std::span<const double> values) {
   JSValueRef exception = nullptr;
   JSObjectRef array = JSObjectMakeTypedArray(ctx, kJSTypedArrayTypeFloat64Array, values.size(), &exception);
   if (exception || !array) throw std::runtime_error("Geometry: cannot allocate an array of " + std::to_string(values.size()));

@@ -23,6 +23,6 @@ void installGeometryNatives(JSContextRef ctx, JSObjectRef natives);
 std::span<const double> geometryCallsArgument(JSContextRef ctx, JSValueRef value, const char* what);
 
 // The inverse, for natives that answer recorded calls: a new Float64Array holding `values`.
-JSValueRef float64Array(JSContextRef ctx, const std::vector<double>& values);
+JSValueRef float64Array(JSContextRef ctx, std::span<const double> values);
 
 }  // namespace deco

@@ -93,11 +93,11 @@ class ModelCanvas : public Recorder {
 // the garbage collector.
 JSValueRef chunks(JSContextRef ctx, const CommandList& drawn) {
   JSObjectRef out = JSObjectMakeArray(ctx, 0, nullptr, nullptr);
-  const std::vector<double>& d = drawn.data;
+  std::span<const double> d = drawn.data;
   unsigned count = 0;
   for (size_t start = 0, i = 0; start < d.size(); start = i) {
     while (i < d.size() && i + commandLength(d, i) - start <= kChunkDoubles) i += commandLength(d, i);
-    JSObjectSetPropertyAtIndex(ctx, out, count++, float64Array(ctx, std::vector<double>(d.begin() + start, d.begin() + i)),
+    JSObjectSetPropertyAtIndex(ctx, out, count++, float64Array(ctx, d.subspan(start, i - start)),
                                nullptr);
   }
   return out;

@@ -2,14 +2,19 @@
 // (src/render/scene.h): the Recorder's layout of every opcode, replay round trips, commandLength,
 // CommandList::append re-indexing string operands, malformed streams raising CommandStreamError,
 // and SceneRecorder moving instance definitions (paper Section 7.2) into the scene's library; Tee
-// (src/render/tee.h) forwarding every call to both sides.
+// (src/render/tee.h) forwarding every call to both sides; a large recording growing without a
+// second copy of it resident.
 #include "render/command_list.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/resident_memory.h"
 
 #include "render/scene.h"
 #include "render/tee.h"
@@ -176,7 +181,7 @@ TEST(CommandList, AppendWithoutStringsCopiesTheCalls) {
   CommandList a, b;
   Recorder(a).drawInstance("x");
   Recorder(b).line({1, 2, 3}, {4, 5, 6});
-  std::vector<double> expected = a.data;
+  std::vector<double> expected(a.data.begin(), a.data.end());
   expected.insert(expected.end(), b.data.begin(), b.data.end());
   a.append(b);
   EXPECT_EQ(a.data, expected);
@@ -216,6 +221,34 @@ TEST(CommandList, RecorderWorksOutItsTransformFromAppendedCalls) {
   EXPECT_TRUE(recorder.appendCalls(source.data, source.strings, source.meshes));
   EXPECT_EQ(recorder.currentFrame().position, (Vector3{3, 4, 0}));
   EXPECT_EQ(target.data, source.data);
+}
+
+// This process's peak resident memory in bytes (VmHWM), nullopt when /proc does not say.
+std::optional<size_t> peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+  return std::nullopt;
+}
+
+TEST(CommandList, ALargeRecordingGrowsWithoutASecondCopyResident) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sanitizer's realloc copies";
+#endif
+  // Resets the peak to what is resident now (proc(5), clear_refs).
+  if (!(std::ofstream("/proc/self/clear_refs") << "5")) GTEST_SKIP() << "no /proc/self/clear_refs";
+  std::optional<size_t> before = residentMemoryBytes(0);
+  ASSERT_TRUE(before);
+  CommandList frame;
+  Recorder recorder(frame);
+  while (frame.data.size() < (size_t{8} << 20)) recorder.line({1, 2, 3}, {4, 5, 6});  // 64 MB
+  for (size_t capacity = frame.data.capacity(); frame.data.capacity() == capacity;) recorder.line({1, 2, 3}, {4, 5, 6});
+  // It has just grown past 64 MB of touched pages: a copy into a new block would have made the
+  // peak twice what is resident now.
+  std::optional<size_t> peak = peakResidentBytes(), now = residentMemoryBytes(0);
+  ASSERT_TRUE(peak && now);
+  EXPECT_LT(*peak - *before, (*now - *before) * 5 / 4);
+  EXPECT_EQ(frame.data[frame.data.size() - 1], 6);
 }
 
 TEST(CommandList, ReplayRejectsUnknownOpcodes) {
@@ -455,7 +488,7 @@ TEST_F(SceneRecorderTest, KeepsImageCallsInTheFrameAndInDefinitions) {
   Recorder(calls).image(5);
   EXPECT_TRUE(recorder.appendCalls(calls.data, calls.strings, calls.meshes));
   EXPECT_EQ(scene.frame.data, (std::vector<double>{21, 3, 16, 0, 21, 5}));
-  const std::vector<double>& tile = scene.instances["tile"].data;
+  std::span<const double> tile = scene.instances["tile"].data;
   ASSERT_GE(tile.size(), 2u);
   EXPECT_EQ(std::vector<double>(tile.end() - 2, tile.end()), (std::vector<double>{21, 4}));
 }

@@ -59,7 +59,7 @@ TEST(MeshOps, RecordAndReplayRoundTrip) {
 TEST(MeshOps, MalformedCallsAreRefused) {
   auto replayed = [](std::vector<double> data) {
     CommandList list;
-    list.data = std::move(data);
+    list.data = CommandData(data);
     CommandList sink;
     Recorder r(sink);
     replay(list, r);
