@@ -492,6 +492,7 @@ void Engine::renderPass(RenderAPI& target) {
     rebuildOrder();
   }};
   if (hooks_) hooks_->startEachRender(target);
+  if (outermost && drawingStarts_) drawingStarts_(target);
   bool outerDrawing = std::exchange(drawingModules_, true);
   AtScopeExit drawn{[this, outerDrawing] { drawingModules_ = outerDrawing; }};
   SymmetryPass symmetries;

@@ -52,6 +52,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -106,6 +107,12 @@ class Engine {
   ~Engine();
 
   void setHooks(EngineHooks* hooks) { hooks_ = hooks; }
+  // Called in every render pass not inside another, once StartEachRender is done and before
+  // the first module draws into `target`: the host learns that the pass no longer needs the
+  // frame drawn before it (ModelRunner::run lets the new frame take that frame's memory).
+  void setDrawingStarts(std::function<void(RenderAPI& target)> drawingStarts) {
+    drawingStarts_ = std::move(drawingStarts);
+  }
   void setLimits(EngineLimits limits) { limits_ = limits; }
 
   // The module list.
@@ -256,6 +263,7 @@ class Engine {
 
   EngineLimits limits_;
   EngineHooks* hooks_ = nullptr;
+  std::function<void(RenderAPI&)> drawingStarts_;
   Prng prng_;
   ChunkedPool<Entry> entryPool_;  // every module record, made and destroyed by the engine
   std::vector<Entry*> entries_;    // indexed by ModuleId; null once removed

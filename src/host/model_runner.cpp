@@ -47,10 +47,10 @@ uint64_t ModelRunner::run(Scene& scene, const RunLength& length,
   bool untilIdle = !length.steps && steps == 0;
   if (untilIdle) steps = length.maxSteps;
   uint64_t done = 0;
-  CommandList shown;  // the last pass's drawing, while the next one draws
+  CommandList shown;  // the last pass's drawing, until the next one no longer needs it
   for (; done < steps && (!untilIdle || !idle()); ++done) {
-    std::swap(shown, scene.frame);  // the frame drawn before it is recorded over (its buffer reused)
-    pass(recorder, scene, true, shown);
+    std::swap(shown, scene.frame);
+    pass(recorder, scene, true, shown, &shown);
     if (afterStep) afterStep(done + 1, scene);
   }
   if (untilIdle && !idle() && options_.log)
@@ -58,7 +58,7 @@ uint64_t ModelRunner::run(Scene& scene, const RunLength& length,
                                         " steps; stopped" + length.stopHint);
   if (done == 0) {  // nothing was produced: still draw the initial state (the top level's calls)
     std::swap(shown, scene.frame);
-    pass(recorder, scene, false, shown);
+    pass(recorder, scene, false, shown, &shown);
   }
   return done;
 }
@@ -69,19 +69,33 @@ void ModelRunner::frame(Scene& scene, bool step, const CommandList& shown) {
   scene.images = runtime_->imageLibrary();
 }
 
-void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown) {
+void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown,
+                       CommandList* spare) {
   shown_ = &shown;
   AtScopeExit done{[this] {
     shown_ = nullptr;
     afterPass_.clear();
+    engine_.setDrawingStarts({});
   }};
   for (bool empty : std::exchange(beforePass_, {})) endFrame(shown, empty);  // sent between frames
   recorder.beginFrame();
+  if (spare)
+    engine_.setDrawingStarts([this, &recorder, &scene, spare](RenderAPI& target) {
+      if (&target == &recorder) continueFrameIn(scene.frame, *spare);
+    });
   if (step) engine_.step(recorder);
   else engine_.renderPass(recorder);
   scene.sceneBBox = engine_.sceneBBox();
   emptied_ = false;  // the pass drew the document
   for (bool empty : std::exchange(afterPass_, {})) endFrame(scene.frame, empty);
+}
+
+void ModelRunner::continueFrameIn(CommandList& frame, CommandList& spare) {
+  spare.data.clear();
+  spare.data.append(frame.data);  // what the top level and StartEachRender drew
+  std::swap(frame.data, spare.data);
+  spare = CommandList{};
+  shown_ = nullptr;
 }
 
 void ModelRunner::nextFrame(bool empty) {

@@ -111,7 +111,14 @@ class ModelRunner {
   // Ends the current timeline frame with `document` (the last pass drawn).
   void endFrame(const CommandList& document, bool empty);
   // One pass into `recorder` (a step, or a render pass alone), with the timeline's cuts.
-  void pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown);
+  // `spare`, when given, is `shown` and the runner's own: once the pass draws its modules
+  // nothing needs it any more (a cut then ends the frame after the pass), and the frame goes
+  // on in its memory (continueFrameIn).
+  void pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown, CommandList* spare = nullptr);
+  // Moves what `frame` holds so far into `spare`'s buffer, makes that the frame's and frees the
+  // rest of `spare`: one frame stays resident instead of two, and it is drawn into pages the
+  // passes before touched already (the buffer the last frame grew to).
+  void continueFrameIn(CommandList& frame, CommandList& spare);
 
   ModelOptions options_;
   std::filesystem::path scriptal_;

@@ -2,7 +2,8 @@
 // a scriptal with an initial object runs with kIncrementalRender on (unless it sets it), so a
 // module that renders and then removes itself stays drawn, and undo of its stroke takes the
 // drawing away; kIncrementalRender 0 redraws each pass; kCommandNextFrame[, kEmptyFrame] makes
-// timeline frames (copies, or empty), cut between render passes; kRenderAPIname is "Flash";
+// timeline frames (copies, or empty), cut between render passes (also from StartEachRender,
+// which still sees the last pass's frame); kRenderAPIname is "Flash";
 // undo drops the timeline frames of the step it undoes.
 #include <gtest/gtest.h>
 
@@ -114,6 +115,22 @@ TEST_F(FlashHost, NextFrameFromARenderEndsTheFrameAfterThatPass) {
   runner.run(scene, RunLength{3, 10, ""});
   // Each pass's dot, then the empty frame the last command started.
   EXPECT_EQ(timelineCircles(scene), (std::vector<size_t>{1, 1, 1, 0}));
+}
+
+TEST_F(FlashHost, NextFrameFromStartEachRenderEndsTheFrameWithTheLastPass) {
+  // Each step one module more, each drawing a circle, and StartEachRender one of its own before
+  // it ends the frame (from the second pass on): the cut still holds the pass before, whose
+  // memory the new frame takes over only once its modules draw.
+  ModelRunner& runner = load(R"(function G() {}
+G.prototype.produce = function () { Engine.addModule(new G); return kDontCallAgain }
+G.prototype.render = function (api) { api.Circle(1) }
+Engine.addModule(new G)
+var passes = 0
+function StartEachRender(api) { if (passes++) RenderAPI.command(kCommandNextFrame); api.Circle(2) }
+)");
+  Scene scene;
+  runner.run(scene, RunLength{3, 10, ""});
+  EXPECT_EQ(timelineCircles(scene), (std::vector<size_t>{3, 4, 5}));
 }
 
 TEST_F(FlashHost, AScriptalThatMakesNoFrameHasNoTimelineAndTheRendererIsFlash) {

@@ -1,6 +1,7 @@
 // ModelRunner (src/host/model_runner.h), the one way every host runs a model, and the pattern-fill
 // run on it (host/pattern_fill_run.h): the stop rule of run() (--steps, kNumSimulationSteps,
-// until idle, the max-steps stop and its warning, the initial state of a run of no step), the
+// until idle, the max-steps stop and its warning, the initial state of a run of no step, every
+// step drawn into the memory of the frame before it), the
 // one preset rule for every host (a menu first, ENVIRONMENT.NAME to that environment's menu —
 // also in a fill —, the rest as globals), and a scriptal written the way the shipped Photoshop
 // patterns are (tests/fixtures/patterns/shipped-style.js) running unchanged.
@@ -110,6 +111,20 @@ TEST_F(Runner, ARunOfNoStepDrawsTheInitialState) {
 
 // The one preset rule: a menu item takes its value when it is made, ENVIRONMENT.NAME goes to
 // that environment's menu, any other name is a global.
+TEST_F(Runner, EveryStepDrawsIntoTheMemoryOfTheFrameBeforeIt) {
+  // 200 modules that draw the same every step: the frame of each step takes over the last one's
+  // buffer (touched already) once its modules draw, instead of a second buffer taking turns.
+  ModelRunner runner(options());
+  runner.load(write("same.js", "function C() {}\nC.prototype.render = function (api) { api.Circle(1) }\n"
+                               "for (var i = 0; i < 200; i++) Engine.addModule(new C)\n"));
+  Scene scene;
+  std::vector<const double*> buffers;
+  runner.run(scene, RunLength{4, 10, ""}, [&](uint64_t, const Scene& s) { buffers.push_back(s.frame.data.data()); });
+  ASSERT_EQ(buffers.size(), 4u);
+  EXPECT_EQ(buffers, std::vector<const double*>(4, buffers[0]));
+  EXPECT_EQ(circles(scene), 200u);
+}
+
 TEST_F(Runner, PresetsGoToMenusThenEnvironmentMenusThenGlobals) {
   ModelRunner runner(options());
   runner.load(write("presets.js", R"(Engine.addEnvironment("BiggestCircle")
