@@ -80,7 +80,7 @@ TEST_F(GenCylinderScript, EachCallIsItsOwnMeshAndTheModuleKeepsIt) {
            "return kDontCallAgain;\n};\n"
            "Engine.addModule(new M);\n");
   step();
-  std::vector<double> first = scene_.frame.data;
+  CommandData first = scene_.frame.data;
   std::vector<MeshRef> drawn = meshes();
   std::vector<std::pair<size_t, size_t>> counts;
   for (const MeshRef& m : drawn) {

@@ -29,7 +29,7 @@ class ModelAPITest : public ScriptTest {
   std::vector<double> drawing(const std::string& statements) {
     run(statements);
     step();
-    return scene_.frame.data;
+    return {scene_.frame.data.begin(), scene_.frame.data.end()};
   }
   // The bounding box [minX, minY, maxX, maxY] of the polygons of the last frame.
   std::vector<double> polygonBounds() const {
