@@ -1,5 +1,7 @@
 #include "render/command_data.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +11,29 @@
 #include <string>
 
 namespace deco {
+
+namespace {
+
+// An array of kMappedBytes and more lives in a mapping of its own at a 2 MB boundary, a whole
+// number of 2 MB pages long, marked for huge pages: moved by mremap to another boundary when it
+// cannot grow where it is, it keeps them (glibc's realloc moves a block to wherever the kernel
+// likes, and the pages of a block at an odd address are 4 KB ones: a fault each).
+constexpr size_t kHugePage = size_t{2} << 20;
+constexpr size_t kMappedBytes = 4 * kHugePage;
+
+bool isMapped(size_t capacity) { return capacity * sizeof(double) >= kMappedBytes; }
+
+// A free range of `bytes` (a multiple of kHugePage) at a 2 MB boundary, reserved; null if none.
+void* reserveAligned(size_t bytes) {
+  void* p = mmap(nullptr, bytes + kHugePage, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (p == MAP_FAILED) return nullptr;
+  auto start = reinterpret_cast<uintptr_t>(p), aligned = (start + kHugePage - 1) & ~(kHugePage - 1);
+  if (aligned > start) munmap(p, aligned - start);
+  if (start + kHugePage > aligned) munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);
+  return reinterpret_cast<void*>(aligned);
+}
+
+}  // namespace
 
 CommandData& CommandData::operator=(const CommandData& other) {
   if (this != &other) {
@@ -24,7 +49,10 @@ CommandData& CommandData::operator=(std::initializer_list<double> values) {
   return *this;
 }
 
-CommandData::~CommandData() { std::free(data_); }
+CommandData::~CommandData() {
+  if (isMapped(capacity_)) munmap(data_, capacity_ * sizeof(double));
+  else std::free(data_);
+}
 
 const double& CommandData::at(size_t i) const {
   if (i >= size_) throw std::out_of_range("CommandData::at: index " + std::to_string(i) + " past the end");
@@ -66,11 +94,42 @@ void CommandData::grow(size_t n) {
 }
 
 void CommandData::reallocate(size_t capacity) {
-  if (capacity > SIZE_MAX / sizeof(double)) throw std::bad_alloc();
-  auto* grown = static_cast<double*>(std::realloc(data_, capacity * sizeof(double)));
-  if (!grown) throw std::bad_alloc();
-  data_ = grown;
-  capacity_ = capacity;
+  if (capacity > SIZE_MAX / sizeof(double) / 2) throw std::bad_alloc();
+  if (!isMapped(capacity)) {
+    auto* grown = static_cast<double*>(std::realloc(data_, capacity * sizeof(double)));
+    if (!grown) throw std::bad_alloc();
+    data_ = grown;
+    capacity_ = capacity;
+    return;
+  }
+  size_t bytes = (capacity * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
+  void* grown = MAP_FAILED;
+  if (isMapped(capacity_)) {
+    size_t old = capacity_ * sizeof(double);
+    grown = mremap(data_, old, bytes, 0);  // where it is, when the range after it is free
+    if (grown == MAP_FAILED) {
+      void* target = reserveAligned(bytes);
+      if (!target) throw std::bad_alloc();
+      grown = mremap(data_, old, bytes, MREMAP_MAYMOVE | MREMAP_FIXED, target);
+      if (grown == MAP_FAILED) {
+        munmap(target, bytes);
+        throw std::bad_alloc();
+      }
+    }
+  } else {
+    void* target = reserveAligned(bytes);
+    if (!target) throw std::bad_alloc();
+    grown = mmap(target, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0);
+    if (grown == MAP_FAILED) {
+      munmap(target, bytes);
+      throw std::bad_alloc();
+    }
+    madvise(grown, bytes, MADV_HUGEPAGE);
+    if (size_ > 0) std::memcpy(grown, data_, size_ * sizeof(double));
+    std::free(data_);
+  }
+  data_ = static_cast<double*>(grown);
+  capacity_ = bytes / sizeof(double);
 }
 
 bool operator==(const CommandData& a, std::span<const double> b) {

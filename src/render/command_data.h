@@ -1,9 +1,10 @@
 // CommandData: the doubles of a CommandList (render/command_list.h), one contiguous array with
-// the std::vector API its readers and writers use, that grows without copying what it holds. It
-// grows by realloc: glibc keeps a large block in a mapping of its own and moves that block with
-// mremap, so a recorded frame of hundreds of megabytes grows by moving its page tables — no
-// memmove into fresh pages, no page touched twice, never two copies resident at once (a
-// std::vector copies it into a new block at every doubling). Small arrays grow as a vector's do.
+// the std::vector API its readers and writers use, that grows without copying what it holds. A
+// large one (8 MB and more) is a mapping of its own, at a 2 MB boundary and marked for huge
+// pages, that grows by mremap — in place, or moved to another 2 MB boundary — so a recorded
+// frame of hundreds of megabytes grows by moving its page tables: no memmove into fresh pages,
+// never two copies resident at once (a std::vector copies it into a new block at every
+// doubling), and its huge pages stay huge. Small arrays grow by realloc, as a vector's do.
 #pragma once
 
 #include <cstddef>
