@@ -1,10 +1,12 @@
 // Tests of CommandData (src/render/command_data.h), the doubles of a CommandList: the vector API
 // its readers and writers use (append, insert anywhere, also of its own elements, resize with
-// zeros, at, copies and moves, equality with a vector), and clear keeping the capacity.
+// zeros, at, copies and moves, equality with a vector), clear keeping the capacity, and a large
+// array staying at a 2 MB boundary (its huge pages) as it grows.
 #include "render/command_data.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -78,6 +80,18 @@ TEST(CommandData, ClearKeepsTheCapacityForTheNextRecording) {
   for (int i = 0; i < 1000; ++i) d.push_back(i);
   EXPECT_EQ(d.data(), buffer);
   EXPECT_EQ(d.capacity(), capacity);
+}
+
+TEST(CommandData, ALargeArrayStaysAtA2MBBoundaryAsItGrows) {
+  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
+  CommandData d;
+  for (int growth = 0; growth < 3; ++growth) {
+    while (d.size() < (size_t{1} << 20) || d.size() < d.capacity()) d.push_back(1);  // full, 8 MB and more
+    d.push_back(2);  // grows it
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(d.data()) % kHugePage, 0u) << "at " << d.size() << " doubles";
+  }
+  EXPECT_EQ(d[0], 1);
+  EXPECT_EQ(d.back(), 2);
 }
 
 }  // namespace
