@@ -5,8 +5,10 @@
 // usePollingTraps: the step budget's poll (ScriptRuntime's execution time limit) stops running
 // code through VM traps. By default JavaScriptCore delivers a trap with a signal, and throws the
 // optimised code of every function on the stack away to reach it; with polling traps the
-// optimised code checks the trap itself at its loop heads and function entries and is kept, so
-// a long pass is compiled once rather than again after every poll.
+// optimised code checks for the trap itself and is kept: a hot function running within one call
+// into JS is compiled once instead of after every poll. Functions of a pass that enters JS many
+// times (the render pass's batches) are still recompiled after some polls, for a reason not
+// found yet.
 #pragma once
 
 namespace deco {
