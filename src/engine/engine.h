@@ -122,6 +122,8 @@ class Engine {
   bool contains(ModuleId id) const;
   Module& module(ModuleId id);
   size_t moduleCount() const { return live_; }
+  // How many more modules addModule takes before the module limit.
+  size_t moduleRoom() const { return live_ < limits_.maxModules ? limits_.maxModules - live_ : 0; }
   // Undo (paper Section 10; the journal is src/host/undo_journal.h). detachModules takes the
   // live modules among `ids` out of the list as removeModule would (the hooks' moduleRemoved,
   // each environment's suspendModule), but keeps them; reattachModules puts them back with

@@ -34,7 +34,8 @@ ModuleId moduleId(JSContextRef ctx, size_t argc, Args argv, size_t i = 0) {
   return static_cast<ModuleId>(id);
 }
 
-// The hottest native: its arguments (slot, flags) and result (the id) travel in shared memory,
+// A module added straight (outside a produce batch, or when the batch's queue is full; see
+// ScriptBatcher): its arguments (slot, flags) and result (the id) travel in shared memory,
 // since every JSC API call inside a native takes the VM lock again.
 DECO_NATIVE(addModule) {
   return guarded(ctx, self, exception, [&]() -> JSValueRef {
@@ -42,6 +43,7 @@ DECO_NATIVE(addModule) {
     rt.syncBatch();
     ModuleId id = rt.engine().addModule(ScriptModule::make(rt, rt.callArgument(0), rt.callArgument(1)));
     rt.setCallOutput(static_cast<int32_t>(id));
+    rt.batcher().publishQueueState();
     return nullptr;  // undefined
   });
 }

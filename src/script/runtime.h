@@ -11,7 +11,8 @@
 //
 // Crossing between JS and C++ costs ~0.2–1 µs (each C API entry takes JSC's lock), so the hot
 // paths avoid it: the engine calls a run of modules in one call into JS (ModuleBatcher), with
-// the batch described in shared typed arrays; Vector and Frame live in JS; RenderAPI calls fill
+// the batch described in shared typed arrays, and the modules a produce batch adds are queued
+// there and added together (ScriptBatcher); Vector and Frame live in JS; RenderAPI calls fill
 // a Float64Array over C++ memory whose calls go to the target and the saved lists by copy
 // (src/render/command_list.h is the encoding); Math.random steps the engine's Prng through a
 // Uint32Array over its state.
@@ -179,7 +180,10 @@ class ScriptRuntime {
 
   // Called by the natives: a Topology was first used; modules removed from JS (ScriptHooks).
   void activateTopology();
-  void removeModules(std::span<const ModuleId> ids) { hooks_->removeModules(ids); }
+  void removeModules(std::span<const ModuleId> ids) {
+    batcher_->flushAdds();
+    hooks_->removeModules(ids);
+  }
   // The batch in progress stops after the current module; natives call syncBatch before
   // touching the engine, and pass arguments in shared memory (ScriptBatcher).
   void breakBatch() { batcher_->breakBatch(); }
@@ -193,7 +197,11 @@ class ScriptRuntime {
   ChunkedPool<ScriptModule>& modulePool() { return modulePool_; }
 
   JSGlobalContextRef context() const { return ctx_; }
-  Engine& engine() { return engine_; }
+  // The engine, with the modules engine.js has queued added (ScriptBatcher::flushAdds).
+  Engine& engine() {
+    batcher_->flushAdds();
+    return engine_;
+  }
   const RuntimeOptions& options() const { return options_; }
 
   // Used by the native functions (src/script/natives.cpp): the command buffer (CommandBuffer).

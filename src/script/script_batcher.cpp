@@ -1,6 +1,8 @@
 #include "script/script_batcher.h"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 #include "core/at_scope_exit.h"
 #include "script/command_buffer.h"
@@ -19,7 +21,7 @@ JSObjectRef typedArray(JSContextRef ctx, JSTypedArrayType type, void* bytes, siz
 }  // namespace
 
 ScriptBatcher::ScriptBatcher(ScriptRuntime& runtime)
-    : rt_(runtime), batch_(2 * Engine::kMaxBatch), batchResults_(Engine::kMaxBatch) {
+    : rt_(runtime), batch_(2 * Engine::kMaxBatch), batchResults_(Engine::kMaxBatch), addQueue_(3 * kMaxQueued) {
   JSContextRef ctx = rt_.context();
   JSObjectRef g = JSContextGetGlobalObject(ctx);
   js::setProperty(ctx, g, "__decoCallFrame",
@@ -29,6 +31,8 @@ ScriptBatcher::ScriptBatcher(ScriptRuntime& runtime)
   js::setProperty(ctx, g, "__decoBatchResults",
                   typedArray(ctx, kJSTypedArrayTypeInt32Array, batchResults_.data(),
                              batchResults_.size() * sizeof(int32_t)));
+  js::setProperty(ctx, g, "__decoAddQueue",
+                  typedArray(ctx, kJSTypedArrayTypeInt32Array, addQueue_.data(), addQueue_.size() * sizeof(int32_t)));
 }
 
 void ScriptBatcher::describeBatch(std::span<Module* const> modules, std::span<const RenderCall> calls) {
@@ -53,12 +57,22 @@ void ScriptBatcher::produceBatch(Engine& engine, std::span<Module* const> module
   describeBatch(modules, {});
   ++rt_.passDepth_;
   inProduceBatch_ = true;
+  publishQueueState();
+  callFrame_[kCallQueueOpen] = 1;
   AtScopeExit left{[&] {
+    callFrame_[kCallQueueOpen] = 0;
     --rt_.passDepth_;
     inProduceBatch_ = false;
     collectBatchResults(results, called);
   }};
-  rt_.call(rt_.prelude_->produceBatch, {});
+  // What the batch added before a produce threw is in the engine, as if added straight.
+  try {
+    rt_.call(rt_.prelude_->produceBatch, {});
+  } catch (...) {
+    flushAdds();
+    throw;
+  }
+  flushAdds();
 }
 
 void ScriptBatcher::environmentBatch(Engine& engine, size_t environment, std::span<Module* const> modules,
@@ -77,7 +91,30 @@ void ScriptBatcher::environmentBatch(Engine& engine, size_t environment, std::sp
 }
 
 void ScriptBatcher::syncBatch() {
+  flushAdds();
   if (inProduceBatch_) rt_.engine_.enterBatchItem(static_cast<size_t>(callFrame_[kCallCurrent]));
+}
+
+void ScriptBatcher::addQueued() {
+  size_t n = static_cast<size_t>(callFrame_[kCallQueued]);
+  callFrame_[kCallQueued] = 0;
+  Engine& engine = rt_.engine_;
+  ModuleId expected = static_cast<ModuleId>(callFrame_[kCallNextId]);
+  for (size_t i = 0; i < n; ++i, ++expected) {
+    const int32_t* q = &addQueue_[3 * i];
+    engine.enterBatchItem(static_cast<size_t>(q[2]));  // each joins the list as its creator's
+    if (engine.addModule(ScriptModule::make(rt_, q[0], q[1])) != expected)
+      throw std::logic_error("internal error: a queued module did not get the id engine.js gave it");
+  }
+  publishQueueState();
+}
+
+void ScriptBatcher::publishQueueState() {
+  constexpr size_t kMax = std::numeric_limits<int32_t>::max();
+  const Engine& engine = rt_.engine_;
+  bool idsFit = engine.idEnd() + kMaxQueued <= kMax;  // engine.js keeps ids as int32
+  callFrame_[kCallNextId] = idsFit ? static_cast<int32_t>(engine.idEnd()) : 0;
+  callFrame_[kCallRoom] = idsFit ? static_cast<int32_t>(std::min(engine.moduleRoom(), kMaxQueued)) : 0;
 }
 
 void ScriptBatcher::renderBatch(std::span<Module* const> modules, std::span<const RenderCall> calls,

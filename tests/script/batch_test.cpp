@@ -2,7 +2,10 @@
 // modules (ScriptRuntime as ModuleBatcher, engine.js's batch loops). These tests pin that a
 // batch behaves as calling the modules one by one would, where a module changes the work of
 // the ones after it: removing them, stopping the pass, switching their calls off, asking
-// whether they were processed, and when the run is longer than one batch.
+// whether they were processed, and when the run is longer than one batch. The modules a produce
+// batch adds wait in engine.js's queue until C++ looks at the engine (ScriptBatcher): they get
+// the ids and places adding them one by one would give, also past the queue's length and at
+// the module limit.
 #include <gtest/gtest.h>
 
 #include "engine/engine.h"
@@ -75,6 +78,81 @@ TEST_F(ScriptBatch, RunsLongerThanOneBatchAreAllCalledInOrder) {
   EXPECT_EQ(number("order.every(function (v, i) { return v === i; }) ? 1 : 0"), 1);
   EXPECT_EQ(count(Op::Point), n);
   EXPECT_EQ(count(Op::BeginModule), n);
+}
+
+// Every module's id as engine.js gave it, in the engine's list order, and the engine's own ids.
+std::string idsInListOrder(Engine& engine) {
+  std::string ids;
+  for (ModuleId id : engine.moduleIds()) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+  return ids;
+}
+
+TEST_F(ScriptBatch, ModulesAddedInAProduceBatchGetTheIdsAndPlacesOfTheirCreators) {
+  load("main.js",
+       "Engine.setParameter(kInsertModule, kKeepInPlace);\n"
+       "var made = [], seen = [];\n"
+       "function C(name) { this.name = name; }\n"
+       "function P(name) { this.name = name; Engine.addModule(this); }\n"
+       "P.prototype.produce = function () {\n"
+       "  var a = Engine.addModule(new C(this.name + '1')), b = Engine.addModule(new C(this.name + '2'));\n"
+       "  made.push(a, b);\n"
+       "  if (this.name === 'q') { seen.push(Engine.moduleProcessed(a)); Engine.removeModule(b); }\n"
+       "  return kDontCallAgain;\n"
+       "};\n"
+       "['p', 'q', 'r'].forEach(function (n) { new P(n); });\n"
+       "function listed() { return made.filter(function (m) { return m.name !== 'q2'; }); }\n");
+  step();
+  EXPECT_EQ(eval("seen.join()"), "true");
+  // In list order each creator's children follow it: p p1 p2 q q1 r r1 r2, ids 1 4 5 2 6 3 8 9.
+  EXPECT_EQ(idsInListOrder(engine()), "1,4,5,2,6,3,8,9");
+  EXPECT_EQ(eval("listed().map(function (m) { return Engine.__idOf(m); }).join()"), "4,5,6,8,9");
+  EXPECT_EQ(eval("listed().map(function (m) { return Engine.moduleProcessed(m); }).join()"),
+            "false,false,false,false,false");
+}
+
+TEST_F(ScriptBatch, AProduceAddingMoreModulesThanTheQueueHoldsGetsThemAllInOrder) {
+  load("main.js",
+       "var made = [];\n"
+       "function C() {}\n"
+       "function P() { Engine.addModule(this); }\n"
+       "P.prototype.produce = function () {\n"
+       "  for (var i = 0; i < 10000; i++) made.push(Engine.addModule(new C()));\n"
+       "  return kDontCallAgain;\n"
+       "};\n"
+       "new P();\n");
+  step();
+  EXPECT_EQ(engine().moduleCount(), 10001u);
+  EXPECT_EQ(number("made.every(function (m, i) { return Engine.__idOf(m) === i + 2; }) ? 1 : 0"), 1);
+  std::vector<ModuleId> ids = engine().moduleIds();
+  for (size_t i = 0; i < ids.size(); ++i) ASSERT_EQ(ids[i], i + 1);
+}
+
+TEST_F(ScriptBatch, TheModuleLimitStopsTheAddThatPassesItInsideAProduceBatch) {
+  start({}, EngineLimits{.maxModules = 10});
+  load("main.js",
+       "var added = 0, error = '';\n"
+       "function C() {}\n"
+       "function P() { Engine.addModule(this); }\n"
+       "P.prototype.produce = function () {\n"
+       "  try { for (;;) { Engine.addModule(new C()); added++; } } catch (e) { error = e.message; }\n"
+       "  return kDontCallAgain;\n"
+       "};\n"
+       "new P(); new P();\n");
+  step();
+  EXPECT_EQ(number("added"), 8);
+  EXPECT_EQ(eval("error").rfind("module limit of 10 reached", 0), 0u) << eval("error");
+  EXPECT_EQ(engine().moduleCount(), 10u);
+}
+
+TEST_F(ScriptBatch, ModulesAddedBeforeAProduceThrowsAreInTheEngine) {
+  load("main.js",
+       "function C() {}\n"
+       "function P() { Engine.addModule(this); }\n"
+       "P.prototype.produce = function () { Engine.addModule(new C()); Engine.addModule(new C()); throw new Error('no'); };\n"
+       "new P();\n");
+  EXPECT_THROW(step(), ScriptError);
+  EXPECT_EQ(engine().moduleCount(), 3u);
+  EXPECT_EQ(idsInListOrder(engine()), "1,2,3");
 }
 
 TEST_F(ScriptBatch, AModuleCalledOnItsOwnIsABatchOfOne) {

@@ -8,11 +8,15 @@
   var modules = [], free = [];
   var ID = Symbol("decoModuleId");
 
-  // Shared with ScriptRuntime (runtime.h, kCall…): [count, done, break, current, arg0, arg1,
-  // output] — a batch of module calls, and the arguments of natives that take them here. __decoBatch holds [slot, flags] per
-  // module of a batch, __decoBatchResults the call-again flags.
-  var call = __decoCallFrame, batch = __decoBatch, results = __decoBatchResults;
+  // Shared with ScriptBatcher (script_batcher.h, kCall…): [count, done, break, current, arg0,
+  // arg1, output, queue open, queued, next id, room] — a batch of module calls, the arguments
+  // of natives that take them here, and the modules a produce batch adds: __decoAddQueue holds
+  // [slot, flags, batch item] of each, which the engine adds before C++ looks at it again, with
+  // the ids next id, next id + 1, … (room: how many it takes now). __decoBatch holds [slot,
+  // flags] per module of a batch, __decoBatchResults the call-again flags.
+  var call = __decoCallFrame, batch = __decoBatch, results = __decoBatchResults, addQueue = __decoAddQueue;
   var COUNT = 0, DONE = 1, BREAK = 2, CURRENT = 3, ARG0 = 4, ARG1 = 5, OUTPUT = 6;
+  var QUEUE_OPEN = 7, QUEUED = 8, NEXT_ID = 9, ROOM = 10;
   var current = null;  // the module whose method a batch is calling
   var producing = null;  // the module whose produce a batch is calling
   // Set by topology.js once a Topology is used (see there): told of added and removed modules,
@@ -76,6 +80,16 @@
       var slot = free.length > 0 ? free.pop() : modules.length;
       modules[slot] = m;
       var flags = (typeof m.produce === "function" ? 1 : 0) | (typeof m.render === "function" ? 2 : 0);
+      var queued = call[QUEUED];
+      if (call[QUEUE_OPEN] !== 0 && queued < call[ROOM]) {
+        addQueue[3 * queued] = slot;
+        addQueue[3 * queued + 1] = flags;
+        addQueue[3 * queued + 2] = call[CURRENT];
+        call[QUEUED] = queued + 1;
+        m[ID] = call[NEXT_ID] + queued;
+        if (topology !== null) topology.added(m, producing);
+        return m;
+      }
       call[ARG0] = slot;
       call[ARG1] = flags;
       try {
