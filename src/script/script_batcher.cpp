@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/at_scope_exit.h"
 #include "script/command_buffer.h"
@@ -54,13 +55,14 @@ void ScriptBatcher::collectBatchResults(std::span<CallResult> results, size_t& c
 void ScriptBatcher::produceBatch(Engine& engine, std::span<Module* const> modules, std::span<CallResult> results,
                                  size_t& called) {
   (void)engine;
+  flushAdds();  // an outer batch's (a module produced from inside another's produce)
   describeBatch(modules, {});
   ++rt_.passDepth_;
   inProduceBatch_ = true;
   publishQueueState();
-  callFrame_[kCallQueueOpen] = 1;
+  int32_t outerOpen = std::exchange(callFrame_[kCallQueueOpen], 1);
   AtScopeExit left{[&] {
-    callFrame_[kCallQueueOpen] = 0;
+    callFrame_[kCallQueueOpen] = outerOpen;
     --rt_.passDepth_;
     inProduceBatch_ = false;
     collectBatchResults(results, called);

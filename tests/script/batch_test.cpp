@@ -110,6 +110,37 @@ TEST_F(ScriptBatch, ModulesAddedInAProduceBatchGetTheIdsAndPlacesOfTheirCreators
             "false,false,false,false,false");
 }
 
+// What the runtime's pool of ScriptModules holds, read by a function of the test's own that
+// does not go through the engine (the natives do, and so add the queued modules first).
+ScriptRuntime* observed = nullptr;
+JSValueRef scriptModulesMade(JSContextRef ctx, JSObjectRef, JSObjectRef, size_t, const JSValueRef*, JSValueRef*) {
+  return JSValueMakeNumber(ctx, static_cast<double>(observed->modulePool().size()));
+}
+
+TEST_F(ScriptBatch, ModulesAddedInAProduceBatchWaitInEngineJsUntilCppLooksAtTheEngine) {
+  observed = &runtime();
+  JSContextRef ctx = runtime().context();
+  js::setProperty(ctx, JSContextGetGlobalObject(ctx), "scriptModulesMade",
+                  JSObjectMakeFunctionWithCallback(ctx, js::String("scriptModulesMade"), scriptModulesMade));
+  load("main.js",
+       "var counts = [];\n"
+       "function C() {}\n"
+       "function P() { Engine.addModule(this); }\n"
+       "P.prototype.produce = function () {\n"
+       "  var c = Engine.addModule(new C()); Engine.addModule(new C()); Engine.addModule(new C());\n"
+       "  counts.push(scriptModulesMade());\n"
+       "  Engine.moduleProcessed(c);\n"
+       "  counts.push(scriptModulesMade());\n"
+       "  return kDontCallAgain;\n"
+       "};\n"
+       "new P();\n"
+       "counts.push(scriptModulesMade());\n");
+  step();
+  // No crossing into C++ per Engine.addModule: the three wait until moduleProcessed.
+  EXPECT_EQ(eval("counts.join()"), "1,1,4");
+  EXPECT_EQ(engine().moduleCount(), 4u);
+}
+
 TEST_F(ScriptBatch, AProduceAddingMoreModulesThanTheQueueHoldsGetsThemAllInOrder) {
   load("main.js",
        "var made = [];\n"
