@@ -6,9 +6,10 @@
 // code through VM traps. By default JavaScriptCore delivers a trap with a signal, and throws the
 // optimised code of every function on the stack away to reach it; with polling traps the
 // optimised code checks for the trap itself and is kept: a hot function running within one call
-// into JS is compiled once instead of after every poll. Functions of a pass that enters JS many
-// times (the render pass's batches) are still recompiled after some polls, for a reason not
-// found yet.
+// into JS is compiled once instead of after every poll. A poll still throws away the optimised
+// code of the functions on the stack when it comes (JSC_dumpDisassembly=1 logs "Jettisoning …
+// due to JettisonDueToVMTraps"), so ScriptRuntime polls only when a budget is due to run out
+// (RuntimeOptions::pollSeconds).
 #pragma once
 
 namespace deco {

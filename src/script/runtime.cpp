@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <regex>
@@ -109,12 +110,15 @@ ScriptRuntime::~ScriptRuntime() {
 }
 
 void ScriptRuntime::armTimeLimit() {
-  JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), options_.pollSeconds, &ScriptRuntime::shouldTerminate, this);
+  double left = std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
+  double seconds = std::clamp(left, options_.pollSeconds, std::max(options_.pollSeconds, options_.maxPollSeconds));
+  JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), seconds, &ScriptRuntime::shouldTerminate, this);
 }
 
-// Called by JavaScriptCore on the JS thread after each pollSeconds of one call into JS.
+// Called by JavaScriptCore on the JS thread once one call into JS has run as long as armed.
 bool ScriptRuntime::shouldTerminate(JSContextRef ctx, void* runtime) {
   auto* self = static_cast<ScriptRuntime*>(runtime);
+  ++self->polls_;
   if (self->limitReached(ctx, LimitCheck::Poll)) return true;
   self->armTimeLimit();  // this JavaScriptCore asks once per limit set: ask again
   return false;
@@ -162,6 +166,7 @@ template <class Body>
 JSValueRef ScriptRuntime::enter(Body&& body) {
   if (entryDepth_ == 0) {
     if (!inStep_) armBudget();
+    armTimeLimit();
     if (options_.watchdog) options_.watchdog->arm(deadline_, options_.stepTimeLimitSeconds);
   }
   ++entryDepth_;

@@ -79,9 +79,15 @@ struct RuntimeOptions {
   // with an error no try/catch of the scriptal catches (see "Limits" below).
   double stepTimeLimitSeconds = 20;
   size_t maxResidentBytes = 0;
-  // How often JavaScriptCore asks for those limits while one call into JS runs (CPU seconds):
-  // the longest a runaway that the operator rewrite never sees may overrun its budget.
+  // When JavaScriptCore asks for those limits while one call into JS runs (CPU seconds of that
+  // call). Each time it asks (a poll), it throws the optimised code of every function on the
+  // stack away, and those run unoptimised until compiled again, each time later: so the poll
+  // comes when the budget is due to run out, at most maxPollSeconds apart (a loaded machine's
+  // CPU time lags the clock; resident memory is read at each poll too), and every pollSeconds
+  // once the budget is spent — the longest a runaway that the operator rewrite never sees may
+  // overrun it.
   double pollSeconds = 0.05;
+  double maxPollSeconds = 1;
   // The backstop for what the runtime cannot interrupt (a loop inside JavaScriptCore's native
   // code, a blocking call): armed while JS runs. Not owned; none: no backstop.
   Watchdog* watchdog = nullptr;
@@ -160,8 +166,8 @@ class ScriptRuntime {
   const CommandList& topLevelCalls() const { return commands_->topLevel(); }
 
   // Limits: every call from C++ into JS (load, evaluate, a step's batches and hooks, a host's
-  // call) runs under JavaScriptCore's execution time limit, polled every pollSeconds of CPU
-  // time. A step's calls share the budget armed at its start (startEach, until endEach); any
+  // call) runs under JavaScriptCore's execution time limit, polled when its budget is due to
+  // run out (RuntimeOptions::pollSeconds, maxPollSeconds). A step's calls share the budget armed at its start (startEach, until endEach); any
   // other call gets a fresh one. True, and from then on every poll ends the scriptal, once the
   // budget is spent or resident memory is over the cap; the reason and the scriptal's position
   // are kept until the outermost call returns, which then throws a ScriptError with them,
@@ -169,6 +175,8 @@ class ScriptRuntime {
   // and functions (__decoRunaway) through __native.limitReached: `check` says who asks.
   enum class LimitCheck { Entry, Poll, Rewrite };
   bool limitReached(JSContextRef ctx, LimitCheck check = LimitCheck::Entry);
+  // How many times JavaScriptCore has polled (asked for the limits) so far.
+  size_t polls() const { return polls_; }
   // Text from a scriptal for the host (Engine.message, warning, error; an error's message) is
   // cut to this many bytes.
   static constexpr size_t kMaxMessageBytes = 64 * 1024;
@@ -250,7 +258,7 @@ class ScriptRuntime {
   // limit reached meanwhile, is thrown as fail() does.
   template <class Body>
   JSValueRef enter(Body&& body);
-  void armTimeLimit();
+  void armTimeLimit();  // the next poll: see RuntimeOptions::pollSeconds
   void armBudget();  // a fresh budget: stepTimeLimitSeconds from now
   static bool shouldTerminate(JSContextRef ctx, void* runtime);
   void evaluatePrelude(std::u16string_view source, const char* name);  // embedded text (cmake/EmbedFiles.cmake)
@@ -277,6 +285,7 @@ class ScriptRuntime {
   bool rewriteChecked_ = false;  // a rewritten loop or function asked since the budget was armed
   std::optional<std::chrono::nanoseconds> graceFrom_;  // the thread's CPU time at the first poll past the budget
   std::chrono::steady_clock::time_point deadline_, memoryReadAt_;
+  size_t polls_ = 0;
   std::optional<ScriptFailure> stop_;
 
   // The parts (see the top).

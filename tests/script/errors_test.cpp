@@ -414,6 +414,20 @@ TEST_F(ScriptErrors, EachStepAndEachHostCallHasABudgetOfItsOwn) {
   EXPECT_EQ(number("1"), 1);
 }
 
+// Each poll of the time limit throws the optimised code on the stack away (RuntimeOptions::
+// pollSeconds): a call into JS far from its budget's end runs unpolled. With a poll every 50 ms
+// of CPU time, this one was polled about six times.
+TEST_F(ScriptErrors, ACallFarFromItsBudgetsEndIsNotPolled) {
+  start();  // a 20 s budget
+  run("var end = Date.now() + 300, n = 0; while (Date.now() < end) n++;");
+  EXPECT_GT(number("n"), 0);
+  EXPECT_EQ(runtime().polls(), 0u);
+  // Past its end, the budget is polled for.
+  start(stepLimit(0.2));
+  failure<ScriptError>([&] { run("eval('for (;;) {}');"); });
+  EXPECT_GT(runtime().polls(), 0u);
+}
+
 TEST_F(ScriptErrors, WebAssemblyIsNotThere) { EXPECT_EQ(eval("typeof WebAssembly"), "undefined"); }
 
 TEST_F(ScriptErrors, ResidentMemoryOverTheCapStopsTheScriptal) {
