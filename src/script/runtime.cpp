@@ -110,8 +110,10 @@ ScriptRuntime::~ScriptRuntime() {
 }
 
 void ScriptRuntime::armTimeLimit() {
+  // Half the budget left: on a loaded machine the call's CPU time lags the clock, and the poll
+  // must still come before the watchdog's grace past the budget's end runs out.
   double left = std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
-  double seconds = std::clamp(left, options_.pollSeconds, std::max(options_.pollSeconds, options_.maxPollSeconds));
+  double seconds = std::clamp(left / 2, options_.pollSeconds, std::max(options_.pollSeconds, options_.maxPollSeconds));
   JSContextGroupSetExecutionTimeLimit(JSContextGetGroup(ctx_), seconds, &ScriptRuntime::shouldTerminate, this);
 }
 

@@ -82,10 +82,9 @@ struct RuntimeOptions {
   // When JavaScriptCore asks for those limits while one call into JS runs (CPU seconds of that
   // call). Each time it asks (a poll), it throws the optimised code of every function on the
   // stack away, and those run unoptimised until compiled again, each time later: so the poll
-  // comes when the budget is due to run out, at most maxPollSeconds apart (a loaded machine's
-  // CPU time lags the clock; resident memory is read at each poll too), and every pollSeconds
-  // once the budget is spent — the longest a runaway that the operator rewrite never sees may
-  // overrun it.
+  // comes after half the budget left, at most maxPollSeconds apart (resident memory is read at
+  // each poll too), and every pollSeconds once the budget is spent — the longest a runaway that
+  // the operator rewrite never sees may overrun it.
   double pollSeconds = 0.05;
   double maxPollSeconds = 1;
   // The backstop for what the runtime cannot interrupt (a loop inside JavaScriptCore's native
@@ -167,11 +166,12 @@ class ScriptRuntime {
 
   // Limits: every call from C++ into JS (load, evaluate, a step's batches and hooks, a host's
   // call) runs under JavaScriptCore's execution time limit, polled when its budget is due to
-  // run out (RuntimeOptions::pollSeconds, maxPollSeconds). A step's calls share the budget armed at its start (startEach, until endEach); any
-  // other call gets a fresh one. True, and from then on every poll ends the scriptal, once the
-  // budget is spent or resident memory is over the cap; the reason and the scriptal's position
-  // are kept until the outermost call returns, which then throws a ScriptError with them,
-  // whether or not the scriptal caught what was thrown at it. Also asked by rewritten loops
+  // run out (RuntimeOptions::pollSeconds, maxPollSeconds). A step's calls share the budget
+  // armed at its start (startEach, until endEach); any other call gets a fresh one. True, and
+  // from then on every poll ends the scriptal, once the budget is spent or resident memory is
+  // over the cap; the reason and the scriptal's position are kept until the outermost call
+  // returns, which then throws a ScriptError with them, whether or not the scriptal caught what
+  // was thrown at it. Also asked by rewritten loops
   // and functions (__decoRunaway) through __native.limitReached: `check` says who asks.
   enum class LimitCheck { Entry, Poll, Rewrite };
   bool limitReached(JSContextRef ctx, LimitCheck check = LimitCheck::Entry);
