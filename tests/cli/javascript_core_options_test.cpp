@@ -14,14 +14,14 @@ namespace {
 
 class JavaScriptCoreOptions : public CliFolder {
  protected:
-  // Runs a scriptal whose top level calls `hot` for 2 s (polled a second apart: the budget is
+  // Runs a scriptal whose top level calls `hot` for 3 s (polled a second apart: the budget is
   // 20 s, ScriptRuntime's RuntimeOptions::maxPollSeconds), and counts the DFG compiles of `hot`
   // that JavaScriptCore reports.
   int dfgCompilesOfAHotFunction(const std::string& environment) {
     write("hot.js",
           "function hot(n) { var s = 0; for (var i = 0; i < n; i++) s += i % 7; return s }\n"
           "var t = Date.now(), total = 0\n"
-          "while (Date.now() - t < 2000) total += hot(100000)\n"
+          "while (Date.now() - t < 3000) total += hot(100000)\n"
           "Engine.message(\"spun \" + (total > 0))\n");
     CliRun r = runDeco(work(), "run hot.js -o hot.svg", root_, 120, "JSC_reportCompileTimes=1 " + environment);
     EXPECT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
@@ -42,7 +42,8 @@ TEST_F(JavaScriptCoreOptions, AHotFunctionKeepsItsOptimisedCodeWhileTheStepBudge
 
 TEST_F(JavaScriptCoreOptions, AUsersOwnChoiceOfTrapsStays) {
   // The signal traps: every poll throws hot()'s optimised code away (6-9 compiles seen here in
-  // 1.5-2.2 s; 16 in 600 ms when the poll came every 50 ms).
+  // 1.5-2.2 s, 3 in 2 s under the full test run's load; 16 in 600 ms when the poll came every
+  // 50 ms).
   EXPECT_GE(dfgCompilesOfAHotFunction("JSC_usePollingTraps=false"), 4);
 }
 
