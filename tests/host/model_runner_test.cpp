@@ -109,6 +109,37 @@ TEST_F(Runner, ARunOfNoStepDrawsTheInitialState) {
   EXPECT_EQ(scene.sceneBBox->max.x, 4);
 }
 
+// Module Late renders in every step until step 3, where the render of Early, before it in the
+// list, stops Late's render calls: Late then draws what it drew in step 2, though the fillers
+// that Early adds before it in every step have drawn the frame of step 3 (in the memory of step
+// 2's) past where Late's calls of step 2 were. A module's saved calls must outlive the frame
+// they were first drawn into, whoever stops its render and when.
+TEST_F(Runner, RenderStoppedByAnEarlierModuleMidPassReplaysTheLastCallsPastTheReusedFrame) {
+  ModelRunner runner(options());
+  runner.load(write("stopped.js", R"(Engine.setParameter(kInsertModule, kKeepInPlace)
+var step = 0, late = null
+function StartEach() { step = step + 1 }
+function Filler() {}
+Filler.prototype.render = function (api) { for (var i = 0; i < 64; i++) api.Point(i, 0) }
+function Early() {}
+Early.prototype.produce = function (engine) { engine.addModule(new Filler); return kCallAgain }
+Early.prototype.render = function (api) { if (step == 3) Engine.setModuleParameter(late, kCall, kRender, 0) }
+function Late() { this.n = 0 }
+Late.prototype.render = function (api) { this.n = this.n + 1; api.Circle(this.n) }
+Engine.addModule(new Early)
+late = new Late
+Engine.addModule(late)
+)"));
+  Scene scene;
+  std::vector<double> radii;  // Late's circle in each step's frame
+  runner.run(scene, RunLength{4, 10, ""}, [&](uint64_t, const Scene& s) {
+    const auto& d = s.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i))
+      if (static_cast<int>(d[i]) == static_cast<int>(Op::Circle)) radii.push_back(d[i + 4]);
+  });
+  EXPECT_EQ(radii, (std::vector<double>{1, 2, 2, 2}));
+}
+
 // The one preset rule: a menu item takes its value when it is made, ENVIRONMENT.NAME goes to
 // that environment's menu, any other name is a global.
 TEST_F(Runner, EveryStepDrawsIntoTheMemoryOfTheFrameBeforeIt) {
