@@ -95,7 +95,7 @@ function(deco_exports_sdk target)
                         -Wl,--no-whole-archive)
 endfunction()
 
-add_library(deco_engine STATIC engine/module.cpp engine/engine.cpp engine/saved_calls.cpp
+add_library(deco_engine STATIC engine/module.cpp engine/engine.cpp engine/saved_calls.cpp engine/frame_calls.cpp
   engine/symmetry_render.cpp engine/detached_modules.cpp engine/symmetry.cpp engine/menu.cpp)
 # The engine owns the environments through the SDK interface (include/deco/environment.h).
 target_link_libraries(deco_engine PUBLIC deco_render deco_sdk)

@@ -36,12 +36,14 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
       previous = e->id;
       continue;
     }
+    keepSaved(*e);
     auto calls = savedCalls_.calls(e->saved);
     out.items_.push_back({std::move(*e), previous, {calls.begin(), calls.end()}});
     savedCalls_.release(out.items_.back().entry.saved);
     entryPool_.destroy(std::exchange(entries_[e->id], nullptr));
   }
   order_ = std::move(kept);
+  frameListChanged();
   for (const auto& item : out.items_) {
     if (item.entry.retained) continue;  // a drawing only: its module left the engine before
     --live_;
@@ -79,6 +81,7 @@ void Engine::reattachModules(DetachedModules&& detached) {
   }
   order.insert(order.end(), orphans.begin(), orphans.end());
   order_ = std::move(order);
+  frameListChanged();
   live_ += restored.size();
   for (ModuleId id : restored)
     for (auto& slot : environments_)

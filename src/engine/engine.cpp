@@ -25,6 +25,7 @@ Engine::Engine(EngineLimits limits) : limits_(limits) {
 }
 
 Engine::~Engine() {
+  frameWatch_.reset();  // the frame may outlive the engine: it stops telling it of its writes
   for (Entry* e : entries_)
     if (e) entryPool_.destroy(e);
 }
@@ -150,8 +151,9 @@ void Engine::rebuildOrder() {
   for (Entry* e : appended_)
     if (keep(e)) order_.push_back(e);
   appended_.clear();
+  frameListChanged();
   for (ModuleId id : dead) {
-    savedCalls_.release(entries_[id]->saved);
+    clearSaved(*entries_[id]);
     entryPool_.destroy(std::exchange(entries_[id], nullptr));
   }
 }
@@ -167,6 +169,7 @@ std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
 }
 
 void Engine::openSaved(Entry& e) {
+  if (e.inFrame) e.saved = {}, e.inFrame = false;
   savedCalls_.open(e.saved);
   if (e.rare) {
     e.rare->savedStrings.clear();
@@ -188,7 +191,8 @@ void Engine::addSaved(Entry& e, std::span<const double> calls, std::span<const s
 }
 
 void Engine::clearSaved(Entry& e) {
-  savedCalls_.release(e.saved);
+  if (e.inFrame) e.saved = {}, e.inFrame = false;
+  else savedCalls_.release(e.saved);
   if (e.rare) {
     e.rare->savedStrings.clear();
     e.rare->savedMeshes.clear();
@@ -202,7 +206,7 @@ void Engine::dropSaved(Entry& e) {
 
 void Engine::compactSaved() {
   savedCalls_.compact([this](ModuleId id) -> SavedSpan* {
-    return id < entries_.size() && entries_[id] ? &entries_[id]->saved : nullptr;
+    return id < entries_.size() && entries_[id] && !entries_[id]->inFrame ? &entries_[id]->saved : nullptr;
   });
 }
 
@@ -435,23 +439,46 @@ class Engine::RenderSession : public RenderBatchSink {
     e.hasSaved = false;
     e.shown = true;
     saving_ = saves(e);
-    if (saving_) engine_.openSaved(e);
+    // Its calls may stay in the frame as long as each piece goes there as it is (engine/frame_calls.cpp).
+    framed_ = saving_ && engine_.framesCalls(e, target_);
+    if (framed_) {
+      engine_.clearSaved(e);
+      itemStart_ = framedEnd_ = engine_.recordedData().size();
+    } else if (saving_) {
+      engine_.openSaved(e);
+    }
     return saving_ ? tee_ : target_;
   }
   void itemCalls(size_t k, std::span<const double> calls, std::span<const std::string> table) override {
-    if (!target_.appendCalls(calls, table, {})) replay(calls, table, target_);
-    if (!saving_) return;
     Entry& e = *entries_[k];
+    if (framed_ && (!table.empty() || !teed_.empty() || engine_.recordedData().size() != framedEnd_)) saveFramed(e);
+    bool appended = target_.appendCalls(calls, table, {});
+    if (!appended) replay(calls, table, target_);
+    if (!saving_) return;
+    if (framed_ && appended && engine_.recordedData().size() == framedEnd_ + calls.size()) {
+      framedEnd_ += calls.size();
+      return;
+    }
+    if (framed_) saveFramed(e);
     saveTeed(e);
     engine_.addSaved(e, calls, table, {});
   }
   void endItem(size_t k, CallResult r) override {
     Entry& e = *entries_[k];
+    if (framed_ && (!teed_.empty() || engine_.recordedData().size() != framedEnd_)) saveFramed(e);
     if (saving_) saveTeed(e);
     e.hasSaved = saves(e);
-    // It keeps what it drew while its calls were kept; nothing when it stopped keeping them.
-    if (!saving_ || !e.hasSaved || e.saved.length == 0) engine_.clearSaved(e);
     e.callRender = !engine_.incrementalRender_ && r == CallResult::CallAgain;
+    if (framed_ && e.hasSaved && framedEnd_ > itemStart_) {
+      engine_.clearSaved(e);  // what a render pass inside its render saved for it
+      e.saved = {itemStart_, static_cast<uint32_t>(framedEnd_ - itemStart_)};
+      e.inFrame = true;
+      // Kept in the frame only while it is to be called again (its render may have changed that).
+      if (!e.callRender || !engine_.framesCalls(e, target_)) engine_.keepSaved(e);
+    } else if (!saving_ || !e.hasSaved || e.saved.length == 0) {
+      // It keeps what it drew while its calls were kept; nothing when it stopped keeping them.
+      engine_.clearSaved(e);
+    }
     target_.endModule();
   }
 
@@ -461,6 +488,14 @@ class Engine::RenderSession : public RenderBatchSink {
   // A symmetry's members are drawn from their saved calls.
   bool saves(const Entry& e) const {
     return e.saveRenderCalls || engine_.incrementalRender_ || engine_.symmetryOf(e);
+  }
+  // What the item drew so far, all in the frame, goes into its saved calls, which take the rest
+  // as it arrives.
+  void saveFramed(Entry& e) {
+    framed_ = false;
+    engine_.openSaved(e);
+    const CommandData& frame = engine_.recordedData();
+    if (framedEnd_ > itemStart_) engine_.addSaved(e, {frame.data() + itemStart_, framedEnd_ - itemStart_}, {}, {});
   }
   // What the tee recorded since the last piece goes into `e`'s saved calls first.
   void saveTeed(Entry& e) {
@@ -476,6 +511,8 @@ class Engine::RenderSession : public RenderBatchSink {
   Recorder recorder_{teed_};
   Tee tee_;                        // target_ and recorder_
   bool saving_ = false;            // the item being drawn saves its calls
+  bool framed_ = false;            // ... and they are in the frame, from itemStart_ to framedEnd_
+  size_t itemStart_ = 0, framedEnd_ = 0;
 };
 
 void Engine::renderPass(RenderAPI& target) {
@@ -494,7 +531,11 @@ void Engine::renderPass(RenderAPI& target) {
   if (hooks_) hooks_->startEachRender(target);
   if (outermost && drawingStarts_) drawingStarts_(target);
   bool outerDrawing = std::exchange(drawingModules_, true);
-  AtScopeExit drawn{[this, outerDrawing] { drawingModules_ = outerDrawing; }};
+  bool outerFraming = std::exchange(framing_, outermost && &target == recordingTarget_ && recordingFrame_);
+  AtScopeExit drawn{[this, outerDrawing, outerFraming] {
+    drawingModules_ = outerDrawing;
+    framing_ = outerFraming;
+  }};
   SymmetryPass symmetries;
   if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
@@ -551,14 +592,15 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
   return run.next();
 }
 
-void Engine::replaySaved(const Entry& e, RenderAPI& target) {
+void Engine::replaySaved(Entry& e, RenderAPI& target) {
   target.beginModule(e.id);
   drawSaved(e, target);
   target.endModule();
 }
 
-void Engine::drawSaved(const Entry& e, RenderAPI& target) const {
+void Engine::drawSaved(Entry& e, RenderAPI& target) {
   if (!e.hasSaved || !e.shown) return;
+  keepSaved(e);
   // A target that stores calls takes them as they are, without decoding; others are drawn them.
   if (!target.appendCalls(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e)))
     replay(savedCallsOf(e), savedStringsOf(e), savedMeshesOf(e), target);

@@ -114,6 +114,15 @@ class Engine {
     drawingStarts_ = std::move(drawingStarts);
   }
   void setLimits(EngineLimits limits) { limits_ = limits; }
+  // In the render passes not inside another that draw into `target` (null: none), the calls go
+  // into `frame` as the engine hands them to the target. A module whose render asks to be called
+  // again then keeps its calls there, not in a copy of its own: the engine watches the frame's
+  // array (CommandWatch) and copies them out before they are written over or go, or when they
+  // are needed (engine/frame_calls.cpp). Set by the host around each pass (ModelRunner::run).
+  void setRecording(RenderAPI* target, CommandList* frame) {
+    recordingTarget_ = target;
+    recordingFrame_ = frame;
+  }
 
   // The module list.
   ModuleId addModule(std::unique_ptr<Module> module);
@@ -136,6 +145,9 @@ class Engine {
   std::vector<ModuleId> moduleIds() const;
   // Every id given out so far is below this one (ids are never reused).
   ModuleId idEnd() const { return entries_.size(); }
+  // Doubles the modules' saved calls take in the engine's own store (engine/saved_calls.h),
+  // headers and dead records included; calls kept in the frame are not there.
+  size_t savedCallsSize() const { return savedCalls_.size(); }
 
   // Appendix A.
   void setParameter(int parameter, double value);
@@ -237,8 +249,8 @@ class Engine {
   // A run of members (of a symmetry) or of non-members, as `members` says.
   size_t renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bool members = false);
   void renderModule(Entry& e, RenderAPI& target);
-  void replaySaved(const Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
-  void drawSaved(const Entry& e, RenderAPI& target) const;  // its saved calls if it has them and they are shown
+  void replaySaved(Entry& e, RenderAPI& target);  // its saved calls, between beginModule and endModule
+  void drawSaved(Entry& e, RenderAPI& target);  // its saved calls if it has them and they are shown
   // A module's saved calls (kept in savedCalls_), and their string and mesh operands.
   std::span<const double> savedCallsOf(const Entry& e) const;
   std::span<const std::string> savedStringsOf(const Entry& e) const;
@@ -252,6 +264,17 @@ class Engine {
   void clearSaved(Entry& e);
   void dropSaved(Entry& e);
   void compactSaved();  // when the dead records of savedCalls_ outweigh the live ones
+  // Calls kept in the frame (engine/frame_calls.cpp). framesCalls(e, target) says whether a
+  // render of `e` into `target` may leave its calls there, watching the frame's array from then
+  // on; keepSaved copies `e`'s calls out of the frame into savedCalls_ (when they are there).
+  class FrameWatch;
+  bool framesCalls(const Entry& e, const RenderAPI& target);
+  void keepSaved(Entry& e);
+  void frameListChanged();   // order_ changed other than at its end
+  struct FrameWatchRelease {
+    void operator()(FrameWatch* watch) const;
+  };
+  const CommandData& recordedData() const { return recordingFrame_->data; }
   Entry* findDrawing(ModuleId id) const;  // live or retained
   struct SymmetryPass;
   struct SymmetryCopies;
@@ -264,6 +287,10 @@ class Engine {
   EngineLimits limits_;
   EngineHooks* hooks_ = nullptr;
   std::function<void(RenderAPI&)> drawingStarts_;
+  RenderAPI* recordingTarget_ = nullptr;
+  CommandList* recordingFrame_ = nullptr;
+  std::unique_ptr<FrameWatch, FrameWatchRelease> frameWatch_;  // watches the array that holds modules' calls
+  bool framing_ = false;  // the render pass (not one inside another) draws into recordingTarget_
   Prng prng_;
   ChunkedPool<Entry> entryPool_;  // every module record, made and destroyed by the engine
   std::vector<Entry*> entries_;    // indexed by ModuleId; null once removed

@@ -44,6 +44,9 @@ struct Engine::Entry {
   // `retained` once the list dropped the module and kept the entry for its saved calls.
   bool keepDrawing : 1 = false;
   bool retained : 1 = false;
+  // `saved` is where its calls are in the array the engine's FrameWatch watches (a frame), not
+  // in the engine's SavedCalls (engine/frame_calls.cpp).
+  bool inFrame : 1 = false;
 
   Rare& rareFields() {
     if (!rare) rare = std::make_unique<Rare>();

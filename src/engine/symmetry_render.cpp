@@ -56,6 +56,7 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
     if (!b.empty()) motif.add(b.min), motif.add(b.max);
   };
   for (Entry* m : pass.members[s.id]) {
+    keepSaved(*m);
     if (m->hasSaved && m->shown && !m->group()) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
     if (!m->group()) continue;
     Bounds2 inner = symmetryMotif(*m, pass);

@@ -76,13 +76,16 @@ void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const C
     shown_ = nullptr;
     afterPass_.clear();
     engine_.setDrawingStarts({});
+    engine_.setRecording(nullptr, nullptr);
   }};
   for (bool empty : std::exchange(beforePass_, {})) endFrame(shown, empty);  // sent between frames
   recorder.beginFrame();
-  if (spare)
+  if (spare) {
     engine_.setDrawingStarts([this, &recorder, &scene, spare](RenderAPI& target) {
       if (&target == &recorder) continueFrameIn(scene.frame, *spare);
     });
+    engine_.setRecording(&recorder, &scene.frame);  // the modules' calls may stay in the frame
+  }
   if (step) engine_.step(recorder);
   else engine_.renderPass(recorder);
   scene.sceneBBox = engine_.sceneBBox();

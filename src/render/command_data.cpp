@@ -50,6 +50,10 @@ CommandData& CommandData::operator=(std::initializer_list<double> values) {
 }
 
 CommandData::~CommandData() {
+  if (watch_) {
+    watch_->overwriting(*this, 0, SIZE_MAX);
+    watch_->movedTo(nullptr);
+  }
   if (isMapped(capacity_)) munmap(data_, capacity_ * sizeof(double));
   else std::free(data_);
 }
@@ -62,6 +66,7 @@ const double& CommandData::at(size_t i) const {
 void CommandData::resize(size_t size) {
   if (size <= size_) {
     size_ = size;
+    if (watch_) limit_ = std::min(limit_, size_);
     return;
   }
   size_t added = size - size_;
@@ -79,12 +84,20 @@ double* CommandData::insert(const double* at, std::span<const double> values) {
     return insert(data_ + where, copy);
   }
   size_t from = inside ? static_cast<size_t>(values.data() - data_) : 0;  // found again after a reallocation
-  if (capacity_ - size_ < n) grow(n);
+  if (limit_ - size_ < n || (watch_ && where < size_)) makeRoom(where, n);
   const double* source = inside ? data_ + from : values.data();
   std::memmove(data_ + where + n, data_ + where, (size_ - where) * sizeof(double));
   std::memcpy(data_ + where, source, n * sizeof(double));
   size_ += n;
   return data_ + where;
+}
+
+void CommandData::makeRoom(size_t from, size_t n) {
+  size_t needed = size_ + n;
+  if (needed < size_) throw std::bad_alloc();
+  size_t watched = watch_ ? watch_->overwriting(*this, from, needed) : SIZE_MAX;
+  if (needed > capacity_) grow(n);
+  limit_ = std::min(capacity_, watched);
 }
 
 void CommandData::grow(size_t n) {
@@ -94,12 +107,14 @@ void CommandData::grow(size_t n) {
 }
 
 void CommandData::reallocate(size_t capacity) {
+  if (watch_) watch_->overwriting(*this, size_, SIZE_MAX);  // a reallocation keeps the doubles up to the size only
   if (capacity > SIZE_MAX / sizeof(double) / 2) throw std::bad_alloc();
   if (!isMapped(capacity)) {
     auto* grown = static_cast<double*>(std::realloc(data_, capacity * sizeof(double)));
     if (!grown) throw std::bad_alloc();
     data_ = grown;
     capacity_ = capacity;
+    if (!watch_) limit_ = capacity_;
     return;
   }
   size_t bytes = (capacity * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
@@ -130,6 +145,7 @@ void CommandData::reallocate(size_t capacity) {
   }
   data_ = static_cast<double*>(grown);
   capacity_ = bytes / sizeof(double);
+  if (!watch_) limit_ = capacity_;
 }
 
 bool operator==(const CommandData& a, std::span<const double> b) {

@@ -5,8 +5,11 @@
 // frame of hundreds of megabytes grows by moving its page tables: no memmove into fresh pages,
 // never two copies resident at once (a std::vector copies it into a new block at every
 // doubling), and its huge pages stay huge. Small arrays grow by realloc, as a vector's do.
+// An array can be watched (CommandWatch): the watch hears of every write over what it holds or
+// past its end, and of its going, before they happen, and of its moving to another CommandData.
 #pragma once
 
+#include <cstdint>
 #include <cstddef>
 #include <initializer_list>
 #include <iterator>
@@ -14,6 +17,23 @@
 #include <utility>
 
 namespace deco {
+
+class CommandData;
+
+// Someone else reads what a CommandData holds (the engine, modules' calls that are still only in
+// the frame: engine/frame_calls.cpp). The array calls overwriting() before it writes doubles at
+// or past the limit the watch last gave, and before it lets doubles go (reallocation, its end);
+// writes through data(), begin() or operator[] are not watched.
+class CommandWatch {
+ public:
+  virtual ~CommandWatch() = default;
+  // The doubles [from, to) of `data` are about to be written over or to go (to = SIZE_MAX: all
+  // from `from` on). Returns the position below which the array may write without asking.
+  virtual size_t overwriting(const CommandData& data, size_t from, size_t to) = 0;
+  // The watched doubles are in `data` now (the array they were in was moved or swapped); null:
+  // the array is gone.
+  virtual void movedTo(CommandData* data) = 0;
+};
 
 class CommandData {
  public:
@@ -34,7 +54,11 @@ class CommandData {
   CommandData(CommandData&& other) noexcept
       : data_(std::exchange(other.data_, nullptr)),
         size_(std::exchange(other.size_, 0)),
-        capacity_(std::exchange(other.capacity_, 0)) {}
+        capacity_(std::exchange(other.capacity_, 0)),
+        limit_(std::exchange(other.limit_, 0)),
+        watch_(std::exchange(other.watch_, nullptr)) {
+    if (watch_) watch_->movedTo(this);
+  }
   CommandData& operator=(const CommandData& other);
   CommandData& operator=(CommandData&& other) noexcept {
     CommandData taken(std::move(other));
@@ -60,7 +84,10 @@ class CommandData {
   double& back() { return data_[size_ - 1]; }
   const double& back() const { return data_[size_ - 1]; }
 
-  void clear() { size_ = 0; }  // the capacity (and its touched pages) stays, for the next frame
+  void clear() {  // the capacity (and its touched pages) stays, for the next frame
+    size_ = 0;
+    if (watch_) limit_ = 0;  // the next write is over what the watch may read
+  }
   void reserve(size_t capacity) {
     if (capacity > capacity_) reallocate(capacity);
   }
@@ -68,7 +95,7 @@ class CommandData {
   void resize(size_t size);
   // `n` more elements, not initialised: the writer fills them. Returns the first.
   double* extend(size_t n) {
-    if (capacity_ - size_ < n) grow(n);
+    if (limit_ - size_ < n) makeRoom(size_, n);
     size_ += n;
     return data_ + size_ - n;
   }
@@ -94,18 +121,32 @@ class CommandData {
     std::swap(data_, other.data_);
     std::swap(size_, other.size_);
     std::swap(capacity_, other.capacity_);
+    std::swap(limit_, other.limit_);
+    std::swap(watch_, other.watch_);
+    if (watch_) watch_->movedTo(this);
+    if (other.watch_) other.watch_->movedTo(&other);
   }
+  // Tells `watch` of the writes from now on (null: no one); the next write asks it.
+  void watch(CommandWatch* watch) {
+    watch_ = watch;
+    limit_ = watch ? size_ : capacity_;
+  }
+  const CommandWatch* watcher() const { return watch_; }
 
   friend bool operator==(const CommandData& a, std::span<const double> b);
 
  private:
-  // Room for `n` more elements: the capacity doubles, or becomes what is needed.
+  // Before `n` more elements, written from `from` on: the watch is told, and the capacity
+  // doubles or becomes what is needed when it is short.
+  void makeRoom(size_t from, size_t n);
   void grow(size_t n);
   void reallocate(size_t capacity);
 
   double* data_ = nullptr;
   size_t size_ = 0;
   size_t capacity_ = 0;
+  size_t limit_ = 0;  // writes below it need no call: the capacity, or less for a watch (never below the size)
+  CommandWatch* watch_ = nullptr;
 };
 
 }  // namespace deco

@@ -109,6 +109,43 @@ TEST_F(Runner, ARunOfNoStepDrawsTheInitialState) {
   EXPECT_EQ(scene.sceneBBox->max.x, 4);
 }
 
+// A tree whose modules are drawn anew in every step keeps their calls in the frame only: the
+// engine's store of saved calls stays empty. A module whose render stops asking to be called
+// (Still, from step 2 on) has its calls copied there, and is drawn from them in the later steps,
+// whose frames go on in the memory of the one its calls were first drawn into.
+TEST_F(Runner, ModulesDrawnAnewEveryStepKeepNoCopyOfTheirCalls) {
+  ModelRunner runner(options());
+  runner.load(write("tree.js", R"(function T() {}
+T.prototype.produce = function (engine) { engine.addModule(new T); engine.addModule(new T); return kDontCallAgain }
+T.prototype.render = function (api) { api.Point(1, 2) }
+Engine.addModule(new T)
+)"));
+  Scene scene;
+  runner.run(scene, RunLength{6, 10, ""});
+  EXPECT_EQ(runner.engine().moduleCount(), 127u);
+  EXPECT_EQ(runner.engine().savedCallsSize(), 0u);
+
+  ModelRunner still(options());
+  still.load(write("still.js", R"(Engine.setParameter(kInsertModule, kKeepInPlace)
+function Grow() {}
+Grow.prototype.produce = function (engine) { engine.addModule(new T); return kCallAgain }
+function T() {}
+T.prototype.render = function (api) { api.Point(1, 2) }
+function Still() { this.n = 0 }
+Still.prototype.render = function (api) { this.n = this.n + 1; api.Circle(this.n); return this.n < 2 ? kCallAgain : kDontCallAgain }
+Engine.addModule(new Grow)
+Engine.addModule(new Still)
+)"));
+  std::vector<double> radii;
+  still.run(scene, RunLength{5, 10, ""}, [&](uint64_t, const Scene& s) {
+    const auto& d = s.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i))
+      if (static_cast<int>(d[i]) == static_cast<int>(Op::Circle)) radii.push_back(d[i + 4]);
+  });
+  EXPECT_EQ(radii, (std::vector<double>{1, 2, 2, 2, 2}));
+  EXPECT_GT(still.engine().savedCallsSize(), 0u);
+}
+
 // Module Late renders in every step until step 3, where the render of Early, before it in the
 // list, stops Late's render calls: Late then draws what it drew in step 2, though the fillers
 // that Early adds before it in every step have drawn the frame of step 3 (in the memory of step
