@@ -1,7 +1,8 @@
 // Tests of CommandData (src/render/command_data.h), the doubles of a CommandList: the vector API
 // its readers and writers use (append, insert anywhere, also of its own elements, resize with
-// zeros, at, copies and moves, equality with a vector), clear keeping the capacity, and a large
-// array staying at a 2 MB boundary (its huge pages) as it grows.
+// zeros, at, copies and moves, equality with a vector), clear keeping the capacity, a large
+// array staying at a 2 MB boundary (its huge pages) as it grows, and a CommandWatch hearing of
+// every write over what it reads, of reallocations, moves and the array's end.
 #include "render/command_data.h"
 
 #include <gtest/gtest.h>
@@ -92,6 +93,75 @@ TEST(CommandData, ALargeArrayStaysAtA2MBBoundaryAsItGrows) {
   }
   EXPECT_EQ(d[0], 1);
   EXPECT_EQ(d.back(), 2);
+}
+
+// A watch that reads the doubles from `guard` on: once a write reaches them it has them, as the
+// engine's copy of a module's calls out of the frame does, and needs no more warnings.
+struct LoggingWatch : CommandWatch {
+  size_t guard = SIZE_MAX;
+  std::vector<std::pair<size_t, size_t>> asked;
+  std::vector<const CommandData*> moves;
+  size_t overwriting(const CommandData&, size_t from, size_t to) override {
+    asked.emplace_back(from, to);
+    if (to <= guard) return guard;
+    guard = SIZE_MAX;
+    return SIZE_MAX;
+  }
+  void movedTo(CommandData* data) override { moves.push_back(data); }
+};
+
+// The watch outlives the array in these tests: the array's end tells it so.
+TEST(CommandWatch, IsAskedOnlyBeforeAWriteReachesTheLimitItGave) {
+  LoggingWatch w;
+  w.guard = 5;
+  CommandData d;
+  d.reserve(64);
+  d.append({1, 2, 3});
+  d.watch(&w);
+  d.push_back(4);  // past the size it watched from: asked, answers 5
+  d.push_back(5);  // below 5: not asked
+  d.push_back(6);  // reaches 5: asked
+  d.push_back(7);
+  EXPECT_EQ(w.asked, (std::vector<std::pair<size_t, size_t>>{{3, 4}, {5, 6}}));
+  EXPECT_EQ(asVector(d), (std::vector<double>{1, 2, 3, 4, 5, 6, 7}));
+}
+
+TEST(CommandWatch, IsAskedBeforeAnInsertOrAWriteAfterClearGoesOverWhatTheArrayHeld) {
+  LoggingWatch w;
+  CommandData d;
+  d.reserve(64);
+  d.append({1, 2, 3, 4});
+  d.watch(&w);
+  d.insert(d.begin() + 1, {9});  // moves 2, 3, 4 up: from 1 to the new size
+  d.clear();
+  d.push_back(7);  // over what the array held
+  d.resize(0);
+  d.resize(2);  // zeros are writes too
+  EXPECT_EQ(w.asked, (std::vector<std::pair<size_t, size_t>>{{1, 5}, {0, 1}, {0, 2}}));
+}
+
+TEST(CommandWatch, HearsOfAReallocationOfAMoveOfASwapAndOfTheEnd) {
+  LoggingWatch w;
+  {
+    CommandData d{1, 2};
+    d.watch(&w);
+    std::vector<double> many(100, 3.0);
+    d.append(many);  // past the capacity: asked for the new doubles, then before the reallocation
+    ASSERT_GE(w.asked.size(), 2u);
+    EXPECT_EQ(w.asked[0], (std::pair<size_t, size_t>{2, 102}));
+    EXPECT_EQ(w.asked[1], (std::pair<size_t, size_t>{2, SIZE_MAX}));
+    CommandData moved(std::move(d));
+    CommandData other;
+    other.swap(moved);
+    EXPECT_EQ(w.moves, (std::vector<const CommandData*>{&moved, &other}));
+    EXPECT_EQ(other.watcher(), &w);
+    EXPECT_EQ(moved.watcher(), nullptr);
+    w.asked.clear();
+  }
+  // `other` went: the watch was asked for everything and told the array is gone.
+  EXPECT_EQ(w.asked, (std::vector<std::pair<size_t, size_t>>{{0, SIZE_MAX}}));
+  ASSERT_EQ(w.moves.size(), 3u);
+  EXPECT_EQ(w.moves[2], nullptr);
 }
 
 }  // namespace
