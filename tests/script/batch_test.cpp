@@ -80,7 +80,7 @@ TEST_F(ScriptBatch, RunsLongerThanOneBatchAreAllCalledInOrder) {
   EXPECT_EQ(count(Op::BeginModule), n);
 }
 
-// Every module's id as engine.js gave it, in the engine's list order, and the engine's own ids.
+// The engine's module ids, in its list order.
 std::string idsInListOrder(Engine& engine) {
   std::string ids;
   for (ModuleId id : engine.moduleIds()) ids += (ids.empty() ? "" : ",") + std::to_string(id);

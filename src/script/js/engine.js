@@ -87,20 +87,19 @@
         addQueue[3 * queued + 2] = call[CURRENT];
         call[QUEUED] = queued + 1;
         m[ID] = call[NEXT_ID] + queued;
-        if (topology !== null) topology.added(m, producing);
-        return m;
-      }
-      call[ARG0] = slot;
-      call[ARG1] = flags;
-      try {
-        __native.addModule();
-        m[ID] = call[OUTPUT];
-      } catch (e) {
-        // The native made a ScriptModule for the slot before the engine refused it (the module
-        // limit); destroying it already hands the slot back through __decoRelease, so it must
-        // not go on the free list here too (two modules would then share it).
-        modules[slot] = undefined;
-        throw e;
+      } else {
+        call[ARG0] = slot;
+        call[ARG1] = flags;
+        try {
+          __native.addModule();
+          m[ID] = call[OUTPUT];
+        } catch (e) {
+          // The native made a ScriptModule for the slot before the engine refused it (the module
+          // limit); destroying it already hands the slot back through __decoRelease, so it must
+          // not go on the free list here too (two modules would then share it).
+          modules[slot] = undefined;
+          throw e;
+        }
       }
       if (topology !== null) topology.added(m, producing);
       return m;
