@@ -57,6 +57,7 @@ bool Recorder::appendCalls(std::span<const double> calls, std::span<const std::s
 size_t commandLength(std::span<const double> data, size_t at) {
   switch (static_cast<Op>(static_cast<int>(data[at]))) {
     case Op::Line: return 7;
+    case Op::Line2D: return 5;
     case Op::Circle: return 5;
     case Op::Point:
     case Op::Translate: return 4;
@@ -66,6 +67,7 @@ size_t commandLength(std::span<const double> data, size_t at) {
     case Op::Arc: return 3;
     case Op::Bezier: return 15;
     case Op::MultMatrix: return 13;
+    case Op::MultMatrix2D: return 7;
     case Op::Color: return 6;
     case Op::LineWidth: return 2;
     case Op::SetParameter: return 3;
@@ -146,6 +148,11 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
         api.line(a, r.vec());
         break;
       }
+      case Op::Line2D: {
+        double ax = r.next(), ay = r.next(), bx = r.next();
+        api.line({ax, ay, 0.0}, {bx, r.next(), 0.0});
+        break;
+      }
       case Op::Circle: {
         Vector3 c = r.vec();
         api.circle(c, r.next());
@@ -210,6 +217,16 @@ void replay(std::span<const double> data, std::span<const std::string> strings, 
         f.heading = r.vec();
         f.up = r.vec();
         f.position = r.vec();
+        api.multMatrix(f);
+        break;
+      }
+      case Op::MultMatrix2D: {
+        double rx = r.next(), ry = r.next(), hx = r.next(), hy = r.next(), px = r.next();
+        Frame f;
+        f.right = {rx, ry, 0.0};
+        f.heading = {hx, hy, 0.0};
+        f.up = {0.0, 0.0, 1.0};
+        f.position = {px, r.next(), 0.0};
         api.multMatrix(f);
         break;
       }

@@ -4,7 +4,9 @@
 // prelude (src/script/js/render_api.js, geometry.js) reads once into never-reassigned closure
 // variables (JavaScriptCore folds those to constants). Add or change an opcode here only: no
 // other file spells the numbers. Operand counts are fixed except Polygon (count, then
-// count × xyz).
+// count × xyz). Line2D and MultMatrix2D are shorter spellings of a Line and a MultMatrix in
+// the plane (8 of the 25 doubles a module of Listing 1's tree records): replay() gives their
+// consumers the same calls, with the same doubles, as the long forms.
 #pragma once
 
 #include <string_view>
@@ -35,7 +37,12 @@
   X(Image, 21, "id: RenderAPI::image, an ImageLibrary id")                                  \
   X(Mesh, 22, "index: RenderAPI::mesh, a mesh of CommandList::meshes")                      \
   X(Light, 23, "index, x y z w, ambient rgb, diffuse rgb, specular rgb, attenuation c l q")  \
-  X(Material, 24, "face set, 4 × rgba (ambient diffuse specular emission), shininess")
+  X(Material, 24, "face set, 4 × rgba (ambient diffuse specular emission), shininess")      \
+  /* the planar forms, which the script runtime writes for what lies in the plane z = 0: a Line \
+     with az = bz = +0, a MultMatrix whose z parts are those of the identity (right.z =        \
+     heading.z = position.z = +0, up (+0 +0 1)); replayed as that Line / MultMatrix */          \
+  X(Line2D, 25, "ax ay bx by")                                                               \
+  X(MultMatrix2D, 26, "6: right xy, heading xy, position xy")
 
 namespace deco {
 
@@ -56,6 +63,11 @@ inline constexpr OpInfo kCommandOps[] = {
     DECO_COMMAND_OPS(DECO_OP_INFO)
 #undef DECO_OP_INFO
 };
+
+// The op that a planar form (Line2D, MultMatrix2D) spells shorter; any other op itself.
+constexpr Op longForm(Op op) {
+  return op == Op::Line2D ? Op::Line : op == Op::MultMatrix2D ? Op::MultMatrix : op;
+}
 
 // The largest opcode.
 inline constexpr int kLastOp = [] {

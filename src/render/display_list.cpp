@@ -13,7 +13,7 @@ constexpr size_t kNone = ~size_t{0};
 Op opAt(std::span<const double> data, size_t at) { return static_cast<Op>(static_cast<int>(data[at])); }
 
 bool drawsSomething(Op op) {
-  switch (op) {
+  switch (longForm(op)) {
     case Op::Line: case Op::Circle: case Op::Point: case Op::Polygon: case Op::Arc: case Op::Bezier:
     case Op::Image: case Op::Mesh: case Op::DrawInstance:
       return true;

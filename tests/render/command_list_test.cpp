@@ -153,6 +153,29 @@ TEST(CommandList, CommandLengthStepsThroughEveryOpcode) {
   EXPECT_EQ(commands, kEveryCallCommands);
 }
 
+// The planar forms replay as the long forms, with the same doubles down to the sign of zero: a
+// Recorder fed by the replay of Line2D and MultMatrix2D records what Line and MultMatrix with
+// +0 z parts (up (0, 0, 1)) are.
+TEST(CommandList, ThePlanarFormsReplayAsTheLongFormsWithTheSameDoubles) {
+  const std::vector<double> planar = {25, 1, -2, -0.0, 4,              // Line2D
+                                      26, 0.5, -0.0, 2, 3, -4, 5};     // MultMatrix2D
+  const std::vector<double> expected = {1, 1, -2, 0, -0.0, 4, 0,                 // Line
+                                        7, 0.5, -0.0, 0, 2, 3, 0, 0, 0, 1, -4, 5, 0};  // MultMatrix
+  EXPECT_EQ(commandLength(planar, 0), 5u);
+  EXPECT_EQ(commandLength(planar, 5), 7u);
+  CommandList copy;
+  Recorder recorder(copy);
+  replay(planar, {}, recorder);
+  ASSERT_EQ(copy.data.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(std::signbit(copy.data[i]), std::signbit(expected[i])) << "double " << i;
+  EXPECT_EQ(copy.data, expected);
+  EXPECT_EQ(longForm(Op::Line2D), Op::Line);
+  EXPECT_EQ(longForm(Op::MultMatrix2D), Op::MultMatrix);
+  expectMalformed({25, 1, -2, 0});           // Line2D cut short
+  expectMalformed({26, 0.5, 0, 2, 3, -4});   // MultMatrix2D cut short
+}
+
 TEST(CommandList, AppendReindexesTheStringsOfTheAppendedList) {
   CommandList a, b;
   Recorder ra(a), rb(b);

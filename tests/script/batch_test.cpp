@@ -209,7 +209,10 @@ TEST_F(ScriptBatch, AModuleCalledOnItsOwnIsABatchOfOne) {
   want.multMatrix(at);
   want.point({0, 1, 0});
   want.popMatrix();
-  EXPECT_EQ(calls.data, expected.data);
+  CommandList replayed;  // the frame came in its planar form: replayed, the same calls
+  Recorder again(replayed);
+  replay(calls, again);
+  EXPECT_EQ(replayed.data, expected.data);
 }
 
 }  // namespace

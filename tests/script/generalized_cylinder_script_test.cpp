@@ -39,11 +39,11 @@ class GenCylinderScript : public ScriptTest {
     if (m.empty()) return {-1, -1};
     return {static_cast<double>(m[0]->positions.size()), static_cast<double>(m[0]->triangles.size() / 3)};
   }
-  // The opcodes of the frame, in order.
+  // The opcodes of the frame, in order (planar forms as their long forms).
   std::vector<Op> ops() const {
     std::vector<Op> out;
     const auto& d = scene_.frame.data;
-    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) out.push_back(static_cast<Op>(static_cast<int>(d[i])));
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) out.push_back(longForm(static_cast<Op>(static_cast<int>(d[i]))));
     return out;
   }
 };

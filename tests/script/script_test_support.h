@@ -97,11 +97,12 @@ class ScriptTest : public ::testing::Test {
     recorder_.beginFrame();
     engine().step(recorder_);
   }
-  // How many commands `op` the last frame holds (Op::BeginModule: the modules drawn).
+  // How many commands `op` the last frame holds (Op::BeginModule: the modules drawn), in either
+  // spelling (Op::Line: Line and Line2D).
   size_t count(Op op) const {
     size_t n = 0;
     const auto& d = scene_.frame.data;
-    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) n += static_cast<Op>(static_cast<int>(d[i])) == op;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) n += longForm(static_cast<Op>(static_cast<int>(d[i]))) == op;
     return n;
   }
 

@@ -25,7 +25,7 @@
       OP_BEGIN_INSTANCE = opcodes.BeginInstance, OP_END_INSTANCE = opcodes.EndInstance,
       OP_DRAW_INSTANCE = opcodes.DrawInstance, OP_BEGIN_MODULE = opcodes.BeginModule,
       OP_END_MODULE = opcodes.EndModule, OP_TRANSLATE = opcodes.Translate, OP_SINK = opcodes.Sink,
-      OP_IMAGE = opcodes.Image;
+      OP_IMAGE = opcodes.Image, OP_LINE_2D = opcodes.Line2D, OP_MULT_2D = opcodes.MultMatrix2D;
 
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
@@ -121,6 +121,12 @@
     if (!isFinite(ax + ay + az + bx + by + bz)) return bad("Line");
     if (underDroppedTransform()) return;
     var i = head[0], c = cmd;
+    if (az === 0 && bz === 0 && 1 / az + 1 / bz === Infinity) {  // both +0: in the plane
+      if (i + 5 > capacity) { __native.flush(); i = head[0]; }
+      c[i] = OP_LINE_2D; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = bx; c[i + 4] = by;
+      head[0] = i + 5;
+      return;
+    }
     if (i + 7 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_LINE; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = az;
     c[i + 4] = bx; c[i + 5] = by; c[i + 6] = bz;
@@ -137,12 +143,21 @@
     cmd[i + 10] = tx; cmd[i + 11] = ty; cmd[i + 12] = tz;
     head[0] = i + 13;
   }
-  // emitMatrix of the frame's 12 numbers, written out (no 13-argument call).
+  // emitMatrix of the frame's 12 numbers, written out (no 13-argument call); a frame whose z
+  // parts are the identity's (+0, up (0, 0, 1)) as the six of MultMatrix2D.
   function emitFrame(f, method) {
     var rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
     var ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
     if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) return badTransform(method);
     var i = head[0], c = cmd;
+    if (rz === 0 && hz === 0 && ux === 0 && uy === 0 && uz === 1 && tz === 0 &&
+        1 / rz + 1 / hz + 1 / ux + 1 / uy + 1 / tz === Infinity) {
+      if (i + 7 > capacity) { __native.flush(); i = head[0]; }
+      c[i] = OP_MULT_2D;
+      c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = hx; c[i + 4] = hy; c[i + 5] = tx; c[i + 6] = ty;
+      head[0] = i + 7;
+      return;
+    }
     if (i + 13 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_MULT;
     c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = rz;
