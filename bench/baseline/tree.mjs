@@ -54,7 +54,7 @@ function isFrame(v) {
 }
 
 // ---- RenderAPI command buffer (src/script/js/render_api.js) ----
-const OP_LINE = 1, OP_MULT = 7, OP_PUSH = 9, OP_POP = 10;
+const OP_LINE = 1, OP_MULT = 7, OP_PUSH = 9, OP_POP = 10, OP_LINE_2D = 25, OP_MULT_2D = 26;
 const cmd = new Float64Array(1 << 16);
 const capacity = cmd.length;
 let head = 0;
@@ -73,6 +73,12 @@ function bad(method) {
 }
 function emitLine(ax, ay, az, bx, by, bz) {
   if (!isFinite(ax + ay + az + bx + by + bz)) bad("Line");
+  if (az === 0 && bz === 0 && 1 / az + 1 / bz === Infinity) {  // both +0: the planar form
+    const i = reserve(5);
+    cmd[i] = OP_LINE_2D; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = bx; cmd[i + 4] = by;
+    head = i + 5;
+    return;
+  }
   const i = reserve(7);
   cmd[i] = OP_LINE; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = az;
   cmd[i + 4] = bx; cmd[i + 5] = by; cmd[i + 6] = bz;
@@ -88,8 +94,21 @@ function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
   cmd[i + 10] = tx; cmd[i + 11] = ty; cmd[i + 12] = tz;
   head = i + 13;
 }
+// The frame's 12 numbers, as render_api.js writes them: a frame whose z parts are the identity's
+// (+0, up (0, 0, 1)) in the planar form.
 function emitFrame(f, method) {
-  emitMatrix(f.rx, f.ry, f.rz, f.hx, f.hy, f.hz, f.ux, f.uy, f.uz, f.px, f.py, f.pz, method);
+  const rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
+  const ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
+  if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
+  if (rz === 0 && hz === 0 && ux === 0 && uy === 0 && uz === 1 && tz === 0 &&
+      1 / rz + 1 / hz + 1 / ux + 1 / uy + 1 / tz === Infinity) {
+    const i = reserve(7);
+    cmd[i] = OP_MULT_2D;
+    cmd[i + 1] = rx; cmd[i + 2] = ry; cmd[i + 3] = hx; cmd[i + 4] = hy; cmd[i + 5] = tx; cmd[i + 6] = ty;
+    head = i + 7;
+    return;
+  }
+  emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method);
 }
 function emitSimple(op) {
   const i = reserve(1);
