@@ -27,6 +27,7 @@
       OP_END_MODULE = opcodes.EndModule, OP_TRANSLATE = opcodes.Translate, OP_SINK = opcodes.Sink,
       OP_IMAGE = opcodes.Image, OP_LINE_2D = opcodes.Line2D, OP_MULT_2D = opcodes.MultMatrix2D;
 
+  var is = Object.is;
   var cmd = __decoCmd, head = __decoCmdHead, strings = __decoCmdStrings, capacity = cmd.length;
   var degreesToRadians = Math.PI / 180;
 
@@ -117,20 +118,24 @@
   // shallow (JSC inlines only four calls deep, counting the scriptal's own) so that they inline
   // into the scriptal's call site: the hot emitters do reserve()'s test themselves, and
   // `c = cmd` resolves the closure variable once instead of at every store.
+  // A line with both z +0 goes in the planar form (Math.min of +0 and -0 is -0).
   function emitLine(ax, ay, az, bx, by, bz) {
+    if (is(az, 0) && is(bz, 0)) return emitLine2D(ax, ay, bx, by);
     if (!isFinite(ax + ay + az + bx + by + bz)) return bad("Line");
     if (underDroppedTransform()) return;
     var i = head[0], c = cmd;
-    if (az === 0 && bz === 0 && 1 / az + 1 / bz === Infinity) {  // both +0: in the plane
-      if (i + 5 > capacity) { __native.flush(); i = head[0]; }
-      c[i] = OP_LINE_2D; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = bx; c[i + 4] = by;
-      head[0] = i + 5;
-      return;
-    }
     if (i + 7 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_LINE; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = az;
     c[i + 4] = bx; c[i + 5] = by; c[i + 6] = bz;
     head[0] = i + 7;
+  }
+  function emitLine2D(ax, ay, bx, by) {
+    if (!isFinite(ax + ay + bx + by)) return bad("Line");
+    if (underDroppedTransform()) return;
+    var i = head[0], c = cmd;
+    if (i + 5 > capacity) { __native.flush(); i = head[0]; }
+    c[i] = OP_LINE_2D; c[i + 1] = ax; c[i + 2] = ay; c[i + 3] = bx; c[i + 4] = by;
+    head[0] = i + 5;
   }
 
   function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
@@ -146,18 +151,12 @@
   // emitMatrix of the frame's 12 numbers, written out (no 13-argument call); a frame whose z
   // parts are the identity's (+0, up (0, 0, 1)) as the six of MultMatrix2D.
   function emitFrame(f, method) {
+    if (f.uz === 1 && is(f.rz, 0) && is(f.hz, 0) && is(f.ux, 0) && is(f.uy, 0) && is(f.pz, 0))
+      return emitFrame2D(f.rx, f.ry, f.hx, f.hy, f.px, f.py, method);
     var rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
     var ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
     if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) return badTransform(method);
     var i = head[0], c = cmd;
-    if (rz === 0 && hz === 0 && ux === 0 && uy === 0 && uz === 1 && tz === 0 &&
-        1 / rz + 1 / hz + 1 / ux + 1 / uy + 1 / tz === Infinity) {
-      if (i + 7 > capacity) { __native.flush(); i = head[0]; }
-      c[i] = OP_MULT_2D;
-      c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = hx; c[i + 4] = hy; c[i + 5] = tx; c[i + 6] = ty;
-      head[0] = i + 7;
-      return;
-    }
     if (i + 13 > capacity) { __native.flush(); i = head[0]; }
     c[i] = OP_MULT;
     c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = rz;
@@ -165,6 +164,14 @@
     c[i + 7] = ux; c[i + 8] = uy; c[i + 9] = uz;
     c[i + 10] = tx; c[i + 11] = ty; c[i + 12] = tz;
     head[0] = i + 13;
+  }
+  function emitFrame2D(rx, ry, hx, hy, tx, ty, method) {
+    if (!isFinite(rx + ry + hx + hy + tx + ty)) return badTransform(method);
+    var i = head[0], c = cmd;
+    if (i + 7 > capacity) { __native.flush(); i = head[0]; }
+    c[i] = OP_MULT_2D;
+    c[i + 1] = rx; c[i + 2] = ry; c[i + 3] = hx; c[i + 4] = hy; c[i + 5] = tx; c[i + 6] = ty;
+    head[0] = i + 7;
   }
   function emitSimple(op) {
     var i = head[0];
@@ -189,10 +196,10 @@
   proto.Line = function (a, b, c, d, e, f) {
     if (this.__sink !== head[2]) select(this.__sink);
     var n = arguments.length;
-    if (n === 0) return emitLine(0, 0, 0, 0, 1, 0);
+    if (n === 0) return emitLine2D(0, 0, 0, 1);
     if (n === 1) return lineFromFrame(a);
     if (n === 2) return lineBetween(a, b);
-    if (n === 4) return emitLine(+a, +b, 0, +c, +d, 0);
+    if (n === 4) return emitLine2D(+a, +b, +c, +d);
     if (n === 6) return emitLine(+a, +b, +c, +d, +e, +f);
     throw new TypeError("RenderAPI.Line takes (), (frame), (frame1, frame2), (point1, point2), (x1, y1, x2, y2) or (x1, y1, z1, x2, y2, z2)");
   };
