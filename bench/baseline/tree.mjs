@@ -72,17 +72,18 @@ function bad(method) {
   throw new TypeError("RenderAPI." + method + ": a coordinate is NaN, infinite or missing");
 }
 function emitLine(ax, ay, az, bx, by, bz) {
+  if (Object.is(az, 0) && Object.is(bz, 0)) return emitLine2D(ax, ay, bx, by);  // both +0: the planar form
   if (!isFinite(ax + ay + az + bx + by + bz)) bad("Line");
-  if (az === 0 && bz === 0 && 1 / az + 1 / bz === Infinity) {  // both +0: the planar form
-    const i = reserve(5);
-    cmd[i] = OP_LINE_2D; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = bx; cmd[i + 4] = by;
-    head = i + 5;
-    return;
-  }
   const i = reserve(7);
   cmd[i] = OP_LINE; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = az;
   cmd[i + 4] = bx; cmd[i + 5] = by; cmd[i + 6] = bz;
   head = i + 7;
+}
+function emitLine2D(ax, ay, bx, by) {
+  if (!isFinite(ax + ay + bx + by)) bad("Line");
+  const i = reserve(5);
+  cmd[i] = OP_LINE_2D; cmd[i + 1] = ax; cmd[i + 2] = ay; cmd[i + 3] = bx; cmd[i + 4] = by;
+  head = i + 5;
 }
 function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
   if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
@@ -94,21 +95,18 @@ function emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method) {
   cmd[i + 10] = tx; cmd[i + 11] = ty; cmd[i + 12] = tz;
   head = i + 13;
 }
-// The frame's 12 numbers, as render_api.js writes them: a frame whose z parts are the identity's
-// (+0, up (0, 0, 1)) in the planar form.
+// As render_api.js: a frame whose z parts are the identity's (+0, up (0, 0, 1)) in the planar form.
 function emitFrame(f, method) {
-  const rx = f.rx, ry = f.ry, rz = f.rz, hx = f.hx, hy = f.hy, hz = f.hz;
-  const ux = f.ux, uy = f.uy, uz = f.uz, tx = f.px, ty = f.py, tz = f.pz;
-  if (!isFinite(rx + ry + rz + hx + hy + hz + ux + uy + uz + tx + ty + tz)) bad(method);
-  if (rz === 0 && hz === 0 && ux === 0 && uy === 0 && uz === 1 && tz === 0 &&
-      1 / rz + 1 / hz + 1 / ux + 1 / uy + 1 / tz === Infinity) {
-    const i = reserve(7);
-    cmd[i] = OP_MULT_2D;
-    cmd[i + 1] = rx; cmd[i + 2] = ry; cmd[i + 3] = hx; cmd[i + 4] = hy; cmd[i + 5] = tx; cmd[i + 6] = ty;
-    head = i + 7;
-    return;
-  }
-  emitMatrix(rx, ry, rz, hx, hy, hz, ux, uy, uz, tx, ty, tz, method);
+  if (f.uz === 1 && Object.is(f.rz, 0) && Object.is(f.hz, 0) && Object.is(f.ux, 0) && Object.is(f.uy, 0) && Object.is(f.pz, 0))
+    return emitFrame2D(f.rx, f.ry, f.hx, f.hy, f.px, f.py, method);
+  emitMatrix(f.rx, f.ry, f.rz, f.hx, f.hy, f.hz, f.ux, f.uy, f.uz, f.px, f.py, f.pz, method);
+}
+function emitFrame2D(rx, ry, hx, hy, tx, ty, method) {
+  if (!isFinite(rx + ry + hx + hy + tx + ty)) bad(method);
+  const i = reserve(7);
+  cmd[i] = OP_MULT_2D;
+  cmd[i + 1] = rx; cmd[i + 2] = ry; cmd[i + 3] = hx; cmd[i + 4] = hy; cmd[i + 5] = tx; cmd[i + 6] = ty;
+  head = i + 7;
 }
 function emitSimple(op) {
   const i = reserve(1);
@@ -119,7 +117,7 @@ function emitSimple(op) {
 function RenderAPIObject() {}
 RenderAPIObject.prototype.Line = function (a, b, c, d, e, f) {
   const n = arguments.length;
-  if (n === 0) return emitLine(0, 0, 0, 0, 1, 0);
+  if (n === 0) return emitLine2D(0, 0, 0, 1);
   if (n === 1) {
     if (!isFrame(a)) throw new TypeError("RenderAPI.Line(frame): the argument is not a frame");
     return emitLine(a.px, a.py, a.pz, a.px + a.hx, a.py + a.hy, a.pz + a.hz);
