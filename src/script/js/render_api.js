@@ -118,7 +118,7 @@
   // shallow (JSC inlines only four calls deep, counting the scriptal's own) so that they inline
   // into the scriptal's call site: the hot emitters do reserve()'s test themselves, and
   // `c = cmd` resolves the closure variable once instead of at every store.
-  // A line with both z +0 goes in the planar form (Math.min of +0 and -0 is -0).
+  // A line with both z +0 goes in the planar form (Object.is tells +0 from -0).
   function emitLine(ax, ay, az, bx, by, bz) {
     if (is(az, 0) && is(bz, 0)) return emitLine2D(ax, ay, bx, by);
     if (!isFinite(ax + ay + az + bx + by + bz)) return bad("Line");
