@@ -123,7 +123,7 @@
     this.cur = [];       // by id: the module's record, or undefined
     this.saved = [];     // by id: its record at the start of the pass, if changed since (NONE: none)
     this.savedIds = [];  // the ids in saved
-    this.inc = [];       // by id: the ids of the modules whose arrays hold it (see link)
+    this.sources = new Sources();  // the modules whose arrays hold each module
     this.delayed = false;
     this.pending = [];   // delayed changes: [op, a, b, c, d, e] each
     this.applying = false;
@@ -145,8 +145,10 @@
   };
 
   // Module m's record, to be changed: the first change in a pass saves the Old one, a copy of
-  // the record that shares its neighbour arrays (see own).
-  State.prototype.edit = function (m, id) {
+  // the record that shares its neighbour arrays (see own). A module without one gets
+  // [m, label, list] (list: its neighbours under label, a new empty array if not given), made
+  // whole at once rather than grown.
+  State.prototype.edit = function (m, id, label, list) {
     var cur = this.cur, saved = this.saved;
     if (id >= saved.length) { grow(cur, id); grow(saved, id); }
     var c = cur[id];
@@ -154,17 +156,23 @@
       saved[id] = c === undefined ? NONE : c.slice();
       this.savedIds.push(id);
     }
-    if (c === undefined) c = cur[id] = [m];
+    if (c === undefined) c = cur[id] = [m, label, list === undefined ? [] : list];
     return c;
   };
 
   // The neighbour array c[k] of the edited record c of module `id`, to be changed in place:
   // copied first if the Old record still shares it.
   State.prototype.own = function (id, c, k) {
-    var list = c[k], old = this.saved[id];
+    var list = c[k];
+    return this.shared(id, list) ? (c[k] = list.slice()) : list;
+  };
+
+  // Whether the Old record of module `id`, changed in this pass, holds `list`.
+  State.prototype.shared = function (id, list) {
+    var old = this.saved[id];
     for (var i = 2; i < old.length; i += 2)
-      if (old[i] === list) return (c[k] = list.slice());
-    return list;
+      if (old[i] === list) return true;
+    return false;
   };
 
   // Module id's record, which leaves it (it is not changed after): saved as it is if it is the
@@ -208,50 +216,132 @@
     if (k === 1) this.cur[id] = undefined;
   };
 
-  // The sources of a module, once per occurrence: an array of ids while few (a mesh vertex has
-  // about six), a Map(id → occurrences) beyond kFewSources (a Symmetry's thousands of members),
-  // so that unlinking stays cheap either way. Emptied ones are kept for reuse.
-  var kFewSources = 32;
+  // The sources of every module (the modules whose arrays hold it), once per occurrence, in the
+  // order linked: while few (a mesh vertex has about six) module id's are the ids
+  // pool[at[id] .. at[id] + len[id]) of one Int32Array for all, with room for cap[id]; beyond
+  // kFewSources a Map(id → occurrences) in many[id] (a Symmetry's thousands of members), so that
+  // unlinking stays cheap either way. Few JS objects live across steps: no array per module.
+  var kFewSources = 32, kFirstRoom = 8;
+
+  // All start small and double as needed (so that the tests' small topologies compact the pool).
+  function Sources() {
+    this.at = new Int32Array(64);
+    this.len = new Int32Array(64);
+    this.cap = new Int32Array(64);
+    this.pool = new Int32Array(64);
+    this.end = 0;     // pool[end ..] is free
+    this.held = 0;    // the sum of cap: what compacting keeps
+    this.many = [];   // by id: a Map once past kFewSources (kept, emptied, for reuse)
+  }
+
+  Sources.prototype.add = function (id, fromId) {
+    if (id >= this.cap.length) this.reach(id);
+    var many = this.many[id];
+    if (many !== undefined) { many.set(fromId, (many.get(fromId) || 0) + 1); return; }
+    var n = this.len[id];
+    if (n === kFewSources) {
+      many = new Map();
+      for (var i = this.at[id], e = i + n; i < e; i++) many.set(this.pool[i], (many.get(this.pool[i]) || 0) + 1);
+      many.set(fromId, (many.get(fromId) || 0) + 1);
+      if (id >= this.many.length) grow(this.many, id);
+      this.many[id] = many;
+      this.release(id);
+      return;
+    }
+    if (n === this.cap[id]) this.room(id, n === 0 ? kFirstRoom : 2 * n);
+    this.pool[this.at[id] + n] = fromId;
+    this.len[id] = n + 1;
+  };
+
+  // One occurrence of fromId, which is among id's sources, removed: the last one takes its place.
+  Sources.prototype.remove = function (id, fromId) {
+    var many = this.many[id];
+    if (many !== undefined) {
+      var k = many.get(fromId);
+      if (k === 1) many.delete(fromId);
+      else many.set(fromId, k - 1);
+      return;
+    }
+    var pool = this.pool, a = this.at[id], n = this.len[id] - 1, i = a;
+    while (pool[i] !== fromId) i++;
+    pool[i] = pool[a + n];
+    this.len[id] = n;
+  };
+
+  // The ids of module id's sources, each once, into `into` (emptied first).
+  Sources.prototype.distinct = function (id, into) {
+    into.length = 0;
+    var many = this.many[id];
+    if (many !== undefined) {
+      many.forEach(function (k, sid) { into.push(sid); });
+      return into;
+    }
+    if (id >= this.len.length) return into;
+    var pool = this.pool;
+    for (var i = this.at[id], e = i + this.len[id]; i < e; i++)
+      if (into.indexOf(pool[i]) < 0) into.push(pool[i]);
+    return into;
+  };
+
+  // Module id has no sources any more; `keep`: it may have some again (its Map is kept).
+  Sources.prototype.empty = function (id, keep) {
+    var many = this.many[id];
+    if (many !== undefined) {
+      if (keep) many.clear();
+      else this.many[id] = undefined;
+    } else if (id < this.len.length) {
+      this.len[id] = 0;
+      if (!keep) this.release(id);
+    }
+  };
+
+  Sources.prototype.release = function (id) {
+    this.held -= this.cap[id];
+    this.len[id] = this.cap[id] = 0;
+  };
+
+  Sources.prototype.reach = function (id) {
+    var size = Math.max(2 * this.cap.length, id + 1);
+    this.at = widened(this.at, size), this.len = widened(this.len, size), this.cap = widened(this.cap, size);
+  };
+  function widened(a, size) {
+    var b = new Int32Array(size);
+    b.set(a);
+    return b;
+  }
+
+  // Moves id's ids to a free part of the pool with room for `room`; the pool is compacted, into
+  // one twice what it then holds, when its end is reached.
+  Sources.prototype.room = function (id, room) {
+    if (this.end + room > this.pool.length) this.compact(room);
+    var pool = this.pool, a = this.at[id], n = this.len[id];
+    pool.copyWithin(this.end, a, a + n);
+    this.held += room - this.cap[id];
+    this.at[id] = this.end;
+    this.cap[id] = room;
+    this.end += room;
+  };
+
+  Sources.prototype.compact = function (room) {
+    var old = this.pool, at = this.at, len = this.len, cap = this.cap;
+    var pool = new Int32Array(Math.max(old.length, 2 * (this.held + room))), end = 0;
+    for (var id = 0; id < cap.length; id++) {
+      if (cap[id] === 0) continue;
+      for (var i = 0, a = at[id], n = len[id]; i < n; i++) pool[end + i] = old[a + i];
+      at[id] = end;
+      end += cap[id];
+    }
+    this.pool = pool;
+    this.end = end;
+  };
 
   State.prototype.link = function (from, fromId, label, to) {
-    var toId = to[ID], inc = this.inc;
-    if (toId >= inc.length) grow(inc, toId);
-    var sources = inc[toId];
-    if (sources === undefined) {
-      inc[toId] = [fromId];
-    } else if (Array.isArray(sources)) {
-      if (sources.length < kFewSources) {
-        sources.push(fromId);
-      } else {
-        var many = new Map();
-        for (var i = 0; i < sources.length; i++) many.set(sources[i], (many.get(sources[i]) || 0) + 1);
-        many.set(fromId, (many.get(fromId) || 0) + 1);
-        inc[toId] = many;
-      }
-    } else {
-      sources.set(fromId, (sources.get(fromId) || 0) + 1);
-    }
+    this.sources.add(to[ID], fromId);
     if (this.events !== null) this.events.push(from, label, to, true);
   };
 
-  // Module id is in no array any more (opMove replaced it everywhere): its sources are emptied,
-  // kept for reuse as unlink keeps them.
-  State.prototype.forgetSources = function (id) {
-    var sources = this.inc[id];
-    if (Array.isArray(sources)) sources.length = 0;
-    else sources.clear();
-  };
-
   State.prototype.unlink = function (from, fromId, label, to) {
-    var sources = this.inc[to[ID]];
-    if (Array.isArray(sources)) {
-      var i = sources.indexOf(fromId), last = sources.pop();
-      if (i < sources.length) sources[i] = last;
-    } else {
-      var n = sources.get(fromId);
-      if (n === 1) sources.delete(fromId);
-      else sources.set(fromId, n - 1);
-    }
+    this.sources.remove(to[ID], fromId);
     if (this.events !== null) this.events.push(from, label, to, false);
   };
 
@@ -316,14 +406,14 @@
     this.cur = [];
     this.saved = [];
     this.savedIds = [];
-    this.inc = [];
+    this.sources = new Sources();
     this.pending = [];
     if (this.events !== null) this.events.length = 0;
   };
 
   // ---- The changes: op(state, …) -----------------------------------------------------------
   function opInsert(s, m1, label, position, m2) {
-    var id1 = m1[ID], c = s.edit(m1, id1), list = s.own(id1, c, labelIndex(c, label));
+    var id1 = m1[ID], c = s.edit(m1, id1, label), list = s.own(id1, c, labelIndex(c, label));
     if (position === END || position >= list.length) list.push(m2);
     else list.splice(position, 0, m2);
     s.link(m1, id1, label, m2);
@@ -336,10 +426,10 @@
   }
 
   function opAssign(s, m1, label, neighbours) {
-    var id1 = m1[ID], c = s.edit(m1, id1), k = slotOf(c, label), i;
+    var id1 = m1[ID], c = s.edit(m1, id1, label, neighbours), k = slotOf(c, label), i;
     if (k < 0) {
       c.push(label, neighbours);
-    } else {
+    } else if (c[k] !== neighbours) {
       var old = c[k];
       for (i = 0; i < old.length; i++) s.unlink(m1, id1, label, old[i]);
       c[k] = neighbours;
@@ -381,17 +471,9 @@
   }
 
   // The ids of the modules whose arrays hold module `id`, each once: read before the next call
-  // (a few are given in one scratch array, which opMove and opRemoveModule use up at once).
+  // (one scratch array, which opMove and opRemoveModule use up at once).
   var once = [];
-  function sourcesOf(s, id) {
-    var sources = s.inc[id];
-    if (sources === undefined || sources.length === 0) return NONE;
-    if (!Array.isArray(sources)) return Array.from(sources.keys());
-    once.length = 0;
-    for (var i = 0; i < sources.length; i++)
-      if (once.indexOf(sources[i]) < 0) once.push(sources[i]);
-    return once;
-  }
+  function sourcesOf(s, id) { return s.sources.distinct(id, once); }
 
   // moduleTo takes moduleFrom's place in every array, each occurrence linking its source to
   // moduleTo; moduleFrom's sources, every one of them replaced so, are then emptied at once
@@ -413,15 +495,17 @@
         }
       }
     }
-    if (sources.length > 0) s.forgetSources(fromId);
+    if (sources.length > 0) s.sources.empty(fromId, true);
     if (s.cur[fromId] === undefined) return;
+    // moduleFrom's arrays are appended to moduleTo's; one that the Old record does not share
+    // is handed over whole when moduleTo has none under its label.
     var taken = s.take(fromId);
     for (i = 1; i < taken.length; i += 2) {
-      var label = taken[i], neighbours = taken[i + 1], target = s.edit(moduleTo, toId);
-      target = s.own(toId, target, labelIndex(target, label));
+      var label = taken[i], neighbours = taken[i + 1], target = s.edit(moduleTo, toId, label), k = labelIndex(target, label);
+      var list = target[k].length === 0 && !s.shared(fromId, neighbours) ? (target[k] = neighbours) : s.own(toId, target, k);
       for (j = 0; j < neighbours.length; j++) {
         s.unlink(moduleFrom, fromId, label, neighbours[j]);
-        target.push(neighbours[j]);
+        if (list !== neighbours) list.push(neighbours[j]);
         s.link(moduleTo, toId, label, neighbours[j]);
       }
     }
@@ -452,7 +536,7 @@
       }
       s.dropEmpty(sid);
     }
-    if (id < s.inc.length) s.inc[id] = undefined;
+    s.sources.empty(id, false);
   }
 
   // ---- The methods -------------------------------------------------------------------------
