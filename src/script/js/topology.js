@@ -16,7 +16,8 @@
 // - The …Old queries see the topology as it was at the start of the produce pass (each step,
 //   and Engine.produce()); copy on write per module: a module's first change in a pass saves a
 //   shallow copy of its record (sharing its neighbour arrays), and an array is copied only
-//   when it is first edited in place (own); one replaced whole (setAll) is not copied at all.
+//   when it is first edited in place (own); one replaced whole (setAll) is not copied at all,
+//   nor one that move hands over whole.
 // - setParameter(kDelayedUpdates, 1): changes are recorded and applied, in order, at the end of
 //   the produce pass (or when it is set back to 0); while any Topology has it on,
 //   Engine.removeModule calls made during a produce pass take effect after those changes.
@@ -28,7 +29,8 @@
 //
 // Modules are stored by their engine id (Engine.__idSymbol); a module's record is a flat array
 // [module, label0, neighbours0, label1, neighbours1, …] whose neighbour arrays hold the
-// modules themselves, so queries return them without a lookup.
+// modules themselves, so queries return them without a lookup. Which modules' arrays hold a
+// module (its sources, for move and removals) are ids in one shared Int32Array (Sources).
 //
 // For other prelude code (SymmetryTopology):
 // - topology.__observe(label, function (m1, m2, added) {…}) is called for every connection
