@@ -124,7 +124,7 @@ add_test(NAME node.studio COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/stu
 # Deco Studio in a real browser: tests/studio/e2e/*.e2e.mjs drive Debian's chromium (headless,
 # through playwright-core from npm: package.json) against `deco studio --port 0`; screenshots go
 # to build/test-artifacts/studio/. Skipped (exit 77) only when chromium is absent.
-foreach(name brush error export fill firstrun handles history image menu page patternfill reconnect timeline tree view3d)
+foreach(name brush error export fill firstrun handles history image menu page pan patternfill reconnect timeline tree view3d)
   add_test(NAME studio.e2e.${name}
            COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio/e2e/${name}.e2e.mjs $<TARGET_FILE:deco> ${CMAKE_BINARY_DIR}/test-artifacts
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

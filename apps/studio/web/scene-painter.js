@@ -177,17 +177,23 @@ function setLineStyle(ctx) {
   ctx.lineCap = 'round';
 }
 
-// Paints every module but the handles, in draw order.
-export function paintScene(ctx, store, unit) {
-  paintModules(ctx, store.drawOrder(), unit, store.images);
-}
-
 // Paints the given modules (an iterable, in order), leaving out handles; `images`: the
 // ImageStore image ops draw from.
 export function paintModules(ctx, modules, unit, images = null) {
-  setLineStyle(ctx);
-  const pen = new Pen(ctx, unit, images);
-  for (const m of modules) if (!isHandleModule(m)) paintRuns(pen, runsOf(m));
+  const painter = new ModulePainter(ctx, unit, images);
+  for (const m of modules) painter.paint(m);
+}
+
+// One pass of paintModules taken a module at a time (cache-repaint.js paints in slices): the
+// line style set once, one Pen for the whole pass, so the context gets the same calls as from
+// paintModules.
+export class ModulePainter {
+  constructor(ctx, unit, images = null) {
+    setLineStyle(ctx);
+    this.pen = new Pen(ctx, unit, images);
+  }
+
+  paint(module) { if (!isHandleModule(module)) paintRuns(this.pen, runsOf(module)); }
 }
 
 const isHandleModule = (m) => m.handle || m.inactiveHandle;

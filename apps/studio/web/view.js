@@ -5,14 +5,18 @@
 // with canvas-relative CSS coordinates; the hovered handle is highlighted and gets a grab cursor.
 // Overlays (e.g. shapes to click into) register with addOverlay(paint(ctx, unit, hoverScene)).
 // The scene (all but handles and overlays) is painted into a cache bitmap; while the view only
-// pans or zooms the cache is drawn moved and scaled, and repainted sharp 150 ms after the last
-// move. A scene update repaints it at once, or, when it only appended modules, paints just those
-// onto the cache.
+// pans or zooms the cache is drawn moved and scaled, and 150 ms after the last move it is
+// repainted sharp in slices between frames into a spare bitmap (cache-repaint.js), which replaces
+// the cache when complete; the next move gives that repaint up. A scene update repaints the cache
+// at once, or, when it only appended modules, paints just those onto the cache (and the spare).
 
 import { ViewTransform } from './view-transform.js';
-import { paintScene, paintModules, paintHandles } from './scene-painter.js';
+import { paintModules, paintHandles } from './scene-painter.js';
+import { CacheRepaint, BACKGROUND } from './cache-repaint.js';
 
 const SETTLE_MS = 150;
+
+const sameView = (a, b) => a.scale === b.scale && a.tx === b.tx && a.ty === b.ty;
 
 export class SceneView {
   constructor(canvas, store) {
@@ -30,9 +34,12 @@ export class SceneView {
     this.brushing = null;       // pointerId during a stroke
     this.fitted = false;
     this.dirty = false;
-    this.cache = document.createElement('canvas');
-    this.cacheCtx = this.cache.getContext('2d');
+    // The cache bitmaps are read a pixel at a time (cache-repaint.js): rasterised on the CPU.
+    const bitmap = () => { const b = document.createElement('canvas'); b.getContext('2d', { willReadFrequently: true }); return b; };
+    this.cache = bitmap();
     this.cacheView = null;       // {scale, tx, ty} the cache was painted at; null: repaint it
+    this.spare = bitmap();       // what the sharp repaint paints into, then the cache
+    this.sharpening = null;      // the CacheRepaint of the spare in progress, or null
     this.settleTimer = null;
     this.cssWidth = 0;
     this.cssHeight = 0;
@@ -61,6 +68,12 @@ export class SceneView {
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w; this.canvas.height = h;
       this.cache.width = w; this.cache.height = h;
+      this.spare.width = w; this.spare.height = h;
+      // The spare's memory taken now, with the cache's repaint, not in the first slice of the
+      // first sharp repaint (~100 ms at 2560 × 1600).
+      const spare = this.spare.getContext('2d');
+      spare.fillRect(0, 0, w, h);
+      spare.getImageData(0, 0, 1, 1);
       this.cacheView = null;
     }
     if (!this.fitted) this.fit(); else this.invalidate();
@@ -94,52 +107,67 @@ export class SceneView {
     if (!this.fitted) this.fit(); else this.invalidate();
   }
 
-  // Paints newly appended modules onto the cache at the transform it was painted with.
+  // Paints newly appended modules onto the cache at the transform it was painted with, and
+  // has the sharp repaint in progress paint them too.
   appendToCache(ids) {
     const c = this.cacheView;
-    const ctx = this.cacheCtx;
+    const modules = ids.map((id) => this.store.modules.get(id));
+    const ctx = this.cache.getContext('2d');
     ctx.setTransform(this.dpr * c.scale, 0, 0, this.dpr * this.transform.ySign * c.scale, this.dpr * c.tx, this.dpr * c.ty);
-    paintModules(ctx, ids.map((id) => this.store.modules.get(id)), 1 / c.scale, this.store.images);
+    paintModules(ctx, modules, 1 / c.scale, this.store.images);
+    this.sharpening?.append(modules);
   }
 
-  // Paints the scene (background, scene window, every module but handles) into the cache.
+  // Paints the scene into the cache at the current transform, at once.
   repaintCache() {
-    const ctx = this.cacheCtx;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.fillStyle = '#e9ecef';
-    ctx.fillRect(0, 0, this.cache.width, this.cache.height);
-    ctx.setTransform(...this.transform.canvasMatrix(this.dpr));
-    const box = this.store.sceneBBox;
-    if (box) {
-      ctx.shadowColor = 'rgba(0,0,0,0.18)';
-      ctx.shadowBlur = 8 * this.dpr;
-      ctx.fillStyle = '#ffffff';
-      ctx.fillRect(box.minX, box.minY, box.maxX - box.minX, box.maxY - box.minY);
-      ctx.shadowColor = 'transparent';
-      ctx.shadowBlur = 0;
-    }
-    paintScene(ctx, this.store, 1 / this.transform.scale);
-    const { scale, tx, ty } = this.transform;
-    this.cacheView = { scale, tx, ty };
+    this.stopSharpening();
+    this.cacheView = new CacheRepaint(this.cache, this.store, this.transform, this.dpr).finish().view;
+  }
+
+  // The view settled after a move: the spare is painted at the current transform in slices and
+  // then becomes the cache, unless the cache was replaced or dropped meanwhile (a scene update).
+  sharpen() {
+    const base = this.cacheView;
+    if (!base || sameView(base, this.transform) || this.sharpening) return;
+    const job = this.sharpening = new CacheRepaint(this.spare, this.store, this.transform, this.dpr);
+    job.inSlices(() => {
+      this.sharpening = null;
+      if (this.cacheView !== base) return;
+      [this.cache, this.spare] = [this.spare, this.cache];
+      this.cacheView = job.view;
+      this.invalidate();
+    });
+  }
+
+  stopSharpening() {
+    this.sharpening?.cancel();
+    this.sharpening = null;
   }
 
   draw() {
     this.dirty = false;
-    const t = this.transform, c = this.cacheView;
-    const moved = c && (c.scale !== t.scale || c.tx !== t.tx || c.ty !== t.ty);
+    const t = this.transform;
+    if (this.sharpening && !sameView(this.sharpening.view, t)) this.stopSharpening();
+    const c = this.cacheView;
+    const moved = c && !sameView(c, t);
     if (!c) this.repaintCache();
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (moved) {
-      // The cache, moved and scaled to the current view, until the view settles.
-      ctx.fillStyle = '#e9ecef';
+      // The cache, moved and scaled to the current view, until the view settles; by nearest
+      // pixels (resampling 2560 × 1600 pixels costs a CPU canvas ~35 ms a frame, this ~2 ms).
+      ctx.fillStyle = BACKGROUND;
       ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
       const k = t.scale / c.scale;
       ctx.setTransform(k, 0, 0, k, this.dpr * (t.tx - k * c.tx), this.dpr * (t.ty - k * c.ty));
-      clearTimeout(this.settleTimer);
-      this.settleTimer = setTimeout(() => { this.cacheView = null; this.invalidate(); }, SETTLE_MS);
+      ctx.imageSmoothingEnabled = false;
+      if (!this.sharpening) {
+        clearTimeout(this.settleTimer);
+        this.settleTimer = setTimeout(() => this.sharpen(), SETTLE_MS);
+      }
     }
     ctx.drawImage(this.cache, 0, 0);
+    ctx.imageSmoothingEnabled = true;
     ctx.setTransform(...t.canvasMatrix(this.dpr));
     const unit = 1 / t.scale;
     paintHandles(ctx, this.store, unit, this.hoverHandle);

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { decodeFrame, encodeFrame, countPrimitives, opLength, OP } from '../../../apps/studio/web/dsf1.js';
 import { SceneStore, opsBounds } from '../../../apps/studio/web/scene-store.js';
 import { ImageStore } from '../../../apps/studio/web/image-store.js';
-import { paintScene } from '../../../apps/studio/web/scene-painter.js';
+import { paintModules } from '../../../apps/studio/web/scene-painter.js';
 
 const style = [OP.style, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 // A 4×2 picture turned a quarter (u → +y, v → −x), placed at (10, 20).
@@ -69,7 +69,7 @@ test('the painter draws the bitmap when it arrives, through the op map composed 
   store.apply(decodeFrame(encodeFrame({ frame: 1, full: true, changed: [{ id: 1, ops: new Float32Array([...style, ...imageOp(7)]) }] })));
 
   const before = recordingContext();
-  paintScene(before, store, 1);
+  paintModules(before, store.drawOrder(), 1, store.images);
   assert.deepEqual(before.calls, []);  // not decoded yet: nothing, and no error
 
   await Promise.resolve();
@@ -79,7 +79,7 @@ test('the painter draws the bitmap when it arrives, through the op map composed 
 
   const ctx = recordingContext();
   ctx.setTransform(2, 0, 0, -2, 100, 300);  // the view: 2 px per unit, y up
-  paintScene(ctx, store, 0.5);
+  paintModules(ctx, store.drawOrder(), 0.5, store.images);
   assert.equal(ctx.calls.length, 1);
   assert.equal(ctx.calls[0].bitmap, bitmap);
   // view ∘ op: pixel (u, v) → view(−v + 10, u + 20)
