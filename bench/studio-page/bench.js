@@ -6,6 +6,11 @@
 // 10 modules (100 primitives) onto the scene, decoded, applied and drawn.
 // window.runBench(modules, frames) → {appendMs[], primitives, bytes, decodeMs, firstPaintMs,
 // pageMs[], panMs[], baselineMs[], canvas, dpr}.
+// Then the runner drives a pan session with real wheel input (run: bursts of moves with pauses
+// longer than the view's 150 ms settle time between them); window.startSession() records, per
+// frame the view draws, its time and, per wheel input, the delay from the event's timestamp to
+// the end of the frame that shows it, as well as the page's long tasks and sharp repaints;
+// window.endSession() → {frames: [{ms, inputs}], delays[], longTasks[], sharpMs[]}.
 import { decodeFrame, opLength, OP } from '/static/dsf1.js';
 import { SceneStore } from '/static/scene-store.js';
 import { SceneView } from '/static/view.js';
@@ -86,7 +91,34 @@ window.runBench = async (modules, frames) => {
     flush(ctx);
     appendMs.push(performance.now() - t);
   }
+  window.benchView = view;
   return { appendMs, primitives: store.primitiveCount(), bytes: buffer.byteLength, decodeMs, firstPaintMs, pageMs, panMs, baselineMs,
            canvas: [canvas.width, canvas.height], dpr: devicePixelRatio };
 };
+window.startSession = () => {
+  const view = window.benchView, ctx = canvas.getContext('2d');
+  const session = { frames: [], delays: [], longTasks: [], sharpMs: [] };
+  let inputs = [], sharpStart = null;
+  canvas.addEventListener('wheel', (e) => inputs.push(e.timeStamp));
+  const sharpen = view.sharpen.bind(view);
+  view.sharpen = () => { sharpen(); if (view.sharpening && sharpStart === null) sharpStart = performance.now(); };
+  const draw = view.draw.bind(view);
+  view.draw = () => {
+    const t = performance.now();
+    draw();
+    flush(ctx);
+    const end = performance.now();
+    session.frames.push({ ms: end - t, inputs: inputs.length });
+    for (const at of inputs) session.delays.push(end - at);
+    inputs = [];
+    if (!view.sharpening) {
+      if (sharpStart !== null && sameView(view.cacheView, view.transform)) session.sharpMs.push(end - sharpStart);
+      sharpStart = null;
+    }
+  };
+  const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) session.longTasks.push(e.duration); });
+  observer.observe({ type: 'longtask' });
+  window.endSession = () => { observer.disconnect(); view.draw = draw; view.sharpen = sharpen; return session; };
+};
+const sameView = (a, b) => a && a.scale === b.scale && a.tx === b.tx && a.ty === b.ty;
 window.benchReady = true;
