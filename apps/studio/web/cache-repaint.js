@@ -11,7 +11,7 @@
 
 import { ModulePainter } from './scene-painter.js';
 
-export const SLICE_MS = 6;
+const SLICE_MS = 6;
 const BATCH_PRIMITIVES = 256;
 
 export const BACKGROUND = '#e9ecef';  // around the scene window (the view fills with it too)
