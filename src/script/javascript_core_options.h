@@ -10,6 +10,16 @@
 // code of the functions on the stack when it comes (JSC_dumpDisassembly=1 logs "Jettisoning …
 // due to JettisonDueToVMTraps"), so ScriptRuntime polls only when a budget is due to run out
 // (RuntimeOptions::pollSeconds).
+//
+// smallHeapSize: how much a virtual machine allocates before its first garbage collection, and
+// the least it lets its heap grow to after one. JavaScriptCore's 1 MiB counts the 512 kB RenderAPI
+// command buffer (script/command_buffer.h) that every runtime hands it at boot and JavaScriptCore
+// can never free, so the prelude and a scriptal's top level reached it before their first step:
+// loop-subdivision.js, cga-box.js, lsystem-context.js and the scriptals of scriptals/3d collected
+// once while they loaded (2-3 ms of a 50 ms start-up, `JSC_logGC=1`: "Requesting GC because bytes
+// allocated this cycle: 1060366 exceed bytes allowed: 1048576 ... oversized bytes: 524384").
+// With 4 MiB none does; a run's resident memory is the same (its heap outgrows that in a few
+// steps, from when on the heap's own size sets the next collection).
 #pragma once
 
 namespace deco {

@@ -1,7 +1,8 @@
 // The JavaScriptCore options deco runs with (src/script/javascript_core_options.h), seen from
 // what JavaScriptCore reports of its compiles (JSC_reportCompileTimes=1 writes a line per
 // compile to standard error): a hot function keeps its optimised code while the step budget is
-// polled, unless the user chose the signal traps that throw it away.
+// polled, unless the user chose the signal traps that throw it away; and from what it reports of
+// its collections (JSC_logGC=1: a "GC END!" line each), a start-up that collects no garbage.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -45,6 +46,15 @@ TEST_F(JavaScriptCoreOptions, AUsersOwnChoiceOfTrapsStays) {
   // 1.5-2.2 s, 3 in 2 s under the full test run's load; 16 in 600 ms when the poll came every
   // 50 ms).
   EXPECT_GE(dfgCompilesOfAHotFunction("JSC_usePollingTraps=false"), 4);
+}
+
+TEST_F(JavaScriptCoreOptions, AStartUpCollectsNoGarbage) {
+  // The prelude, Topology, the MeshLoader and a mesh of 8 vertices loaded: with JavaScriptCore's
+  // own first collection at 1 MiB allocated, of which the command buffer takes half, one came.
+  std::string scriptal = "'" DECO_SOURCE_DIR "/scriptals/paper/loop-subdivision.js'";
+  CliRun r = runDeco(work(), "run " + scriptal + " --steps 0 -o cube.svg", root_, 120, "JSC_logGC=1");
+  ASSERT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
+  EXPECT_EQ(r.err.find("GC END"), std::string::npos) << r.err.substr(0, 2000);
 }
 
 }  // namespace
