@@ -11,6 +11,7 @@
 #include "command_line.h"
 #include "core/atomic_file.h"
 #include "core/option_range.h"
+#include "core/subcommand_on_use.h"
 #include "image/blend.h"
 #include "image/image.h"
 #include "render/export.h"
@@ -74,31 +75,32 @@ void outputFormatCheck(const std::string& output) {
 }  // namespace
 
 CLI::App* addFillCommand(CLI::App& app, FillOptions& o) {
-  CLI::App* cmd = app.add_subcommand("fill", "Fill an area with a pattern image placed by a scriptal (Photoshop's scripted patterns)");
-  cmd->add_option("scriptal", o.scriptal, "The pattern scriptal (.js)")->required();
-  cmd->add_option("--pattern", o.pattern, "The pattern image: PNG (8 or 16 bits) or TGA")->required();
-  cmd->add_option("--size", o.size, "The fill area WIDTHxHEIGHT in pixels")->required();
-  cmd->add_option("-o,--output", o.output, "Output image: .png or .tga")->required();
-  cmd->add_option("--mask", o.mask, "A selection of the fill's size: white fills, black does not, grey in part");
-  cmd->add_option("--into", o.into, "An image of the fill's size to blend the fill into (default: transparent)");
-  cmd->add_option("--mode", o.mode, "Blend mode of the fill onto --into (normal, multiply, … or kpsBlend…)")->capture_default_str();
-  cmd->add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str()->check(numberIn(0, 100));
-  cmd->add_option("--origin", o.origin, "The area's top-left corner in the document, X,Y (kpsOrigin; default 0,0)");
-  cmd->add_option("--foreground", o.foreground, "The foreground colour #rrggbb (kpsForegroundColor; default black)");
-  cmd->add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)")
-      ->allow_extra_args(false);
-  cmd->add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)")->allow_extra_args(false);
-  cmd->add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str()
-      ->check(wholeNumberIn(0, kMaxSeedOption));
-  cmd->add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str()
-      ->check(wholeNumberIn(1, kMaxStepsOption));
-  cmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
-      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
-  cmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
-  cmd->add_flag("-q,--quiet", o.quiet, "No Engine.message output");
-  cmd->add_flag("--strict", o.strict, kStrictHelp);
-  o.access.addOptions(*cmd);
-  return cmd;
+  const char* help = "Fill an area with a pattern image placed by a scriptal (Photoshop's scripted patterns)";
+  return addSubcommandOnUse(app, "fill", help, [&o](CLI::App& cmd) {
+    cmd.add_option("scriptal", o.scriptal, "The pattern scriptal (.js)")->required();
+    cmd.add_option("--pattern", o.pattern, "The pattern image: PNG (8 or 16 bits) or TGA")->required();
+    cmd.add_option("--size", o.size, "The fill area WIDTHxHEIGHT in pixels")->required();
+    cmd.add_option("-o,--output", o.output, "Output image: .png or .tga")->required();
+    cmd.add_option("--mask", o.mask, "A selection of the fill's size: white fills, black does not, grey in part");
+    cmd.add_option("--into", o.into, "An image of the fill's size to blend the fill into (default: transparent)");
+    cmd.add_option("--mode", o.mode, "Blend mode of the fill onto --into (normal, multiply, … or kpsBlend…)")->capture_default_str();
+    cmd.add_option("--opacity", o.opacity, "Opacity of the fill in percent")->capture_default_str()->check(numberIn(0, 100));
+    cmd.add_option("--origin", o.origin, "The area's top-left corner in the document, X,Y (kpsOrigin; default 0,0)");
+    cmd.add_option("--foreground", o.foreground, "The foreground colour #rrggbb (kpsForegroundColor; default black)");
+    cmd.add_option("--path", o.paths, "An SVG (or OBJ) path in the area's pixels, a selected path (kpsSelectedPaths; repeatable)")
+        ->allow_extra_args(false);
+    cmd.add_option("--set", o.sets, "Set a scriptal parameter: NAME=VALUE (repeatable)")->allow_extra_args(false);
+    cmd.add_option("--seed", o.seed, "Seed of the engine's random generator")->capture_default_str()
+        ->check(wholeNumberIn(0, kMaxSeedOption));
+    cmd.add_option("--max-steps", o.maxSteps, "Steps after which modules still growing are stopped")->capture_default_str()
+        ->check(wholeNumberIn(1, kMaxStepsOption));
+    cmd.add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
+        ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
+    cmd.add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
+    cmd.add_flag("-q,--quiet", o.quiet, "No Engine.message output");
+    cmd.add_flag("--strict", o.strict, kStrictHelp);
+    o.access.addOptions(cmd);
+  });
 }
 
 void runFill(const FillOptions& o) {

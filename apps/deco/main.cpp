@@ -23,6 +23,7 @@
 #include "command_line.h"
 #include "core/option_range.h"
 #include "core/shortest_number.h"
+#include "core/subcommand_on_use.h"
 #include "fill_command.h"
 #include "run_manifest.h"
 #include "host/animation.h"
@@ -385,6 +386,60 @@ void replayEvents(const RunOptions& o, OutputOptions out, const ObjOptions& obj,
   std::_Exit(0);
 }
 
+// `deco run`'s options.
+void declareRunOptions(CLI::App& command, RunOptions& o) {
+  command.add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
+  command.add_option("-o,--output", o.output,
+                     "Output file: .svg, .png, .pdf, .obj, .gltf or .glb (default: <scriptal>.svg); .webm, .mp4 or .gif: "
+                     "an animation of the frames (those --frames writes), encoded by ffmpeg");
+  command.add_option("--fps", o.fps, "Frames per second of an animation output")->capture_default_str()
+      ->check(numberIn(kMinFps, kMaxFps));
+  command.add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)")
+      ->check(wholeNumberIn(0, kMaxStepsOption));
+  command.add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str()
+      ->check(wholeNumberIn(1, kMaxStepsOption));
+  command.add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str()
+      ->check(wholeNumberIn(1, kMaxModulesOption));
+  command.add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
+      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
+  command.add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str()
+      ->check(wholeNumberIn(0, kMaxSeedOption));
+  command.add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
+  command.add_option("--set", o.sets,
+                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);  // one assignment each: `--set a=1 t.js` leaves t.js the scriptal
+  command.add_option("--frames", o.frames,
+                     "Also write an image sequence, e.g. frames/f%04d.png: the timeline frames the scriptal made "
+                     "(kCommandNextFrame), else every step");
+  command.add_option("--background", o.background, "none (default), white, black or #rrggbb");
+  command.add_option("--view", o.view,
+                     "A 3D scene's camera: AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, scene units; default " +
+                         std::to_string(int(kDefaultAzimuth)) + "," + std::to_string(int(kDefaultElevation)) +
+                         ", fitted), or plan (drawn as 2D, z projected away)");
+  command.add_option("--window", o.window,
+                     "The part of a 2D scene to draw, X0,Y0,X1,Y1 in scene units (default: the scriptal's "
+                     "setSceneBBox, else the bounds of what it drew)");
+  command.add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
+      ->check(numberIn(0, kMaxOutputSide));
+  command.add_option("--boundary", o.boundary,
+                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill "
+                     "(with --events: the shapes its click events click into)");
+  command.add_option("--events", o.events,
+                     "Replay an events file (recorded input: strokes, clicks, undo…; see the README) and write the final scene");
+  command.add_flag("--y-down", o.yDown,
+                   "Scene y points down (documents); the default is the scriptal's kSceneYDown, else y up, as in the paper");
+  command.add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
+  command.add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
+  command.add_flag("--handles", o.handles, "Also draw the scriptal's handles (kDecoHandleFlag) into the output");
+  command.add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
+  command.add_flag("--strict", o.strict, kStrictHelp);
+  o.access.addOptions(command);
+  command.add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
+  command.add_option("--manifest", o.manifest,
+                     "Write FILE.json at the end: the deco version, scriptal and its SHA-256, seed, --set values, "
+                     "steps, each file written (path, bytes, SHA-256) and the exit status");
+}
+
 // `deco check` and `deco menu`: a scriptal loaded (its top level run), not stepped.
 struct LoadOptions {
   std::string scriptal;
@@ -392,12 +447,15 @@ struct LoadOptions {
   ScriptalAccess access;
 };
 
-CLI::App* addLoadCommand(CLI::App& app, const char* name, const char* help, LoadOptions& o) {
-  CLI::App* command = app.add_subcommand(name, help);
-  command->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
-  o.access.addOptions(*command);
-  command->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
-  return command;
+// `more`: the subcommand's own options, declared after these.
+CLI::App* addLoadCommand(CLI::App& app, const char* name, const char* help, LoadOptions& o,
+                         std::function<void(CLI::App&)> more) {
+  return addSubcommandOnUse(app, name, help, [&o, more = std::move(more)](CLI::App& command) {
+    command.add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
+    o.access.addOptions(command);
+    command.add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
+    more(command);
+  });
 }
 
 int check(const LoadOptions& o, bool strict) {
@@ -497,75 +555,29 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions o;
-  CLI::App* runCmd = app.add_subcommand("run", "Run a scriptal headless and write the result");
-  runCmd->add_option("scriptal", o.scriptal, "The scriptal (.js)")->required();
-  runCmd->add_option("-o,--output", o.output,
-                     "Output file: .svg, .png, .pdf, .obj, .gltf or .glb (default: <scriptal>.svg); .webm, .mp4 or .gif: "
-                     "an animation of the frames (those --frames writes), encoded by ffmpeg");
-  runCmd->add_option("--fps", o.fps, "Frames per second of an animation output")->capture_default_str()
-      ->check(numberIn(kMinFps, kMaxFps));
-  runCmd->add_option("--steps", o.steps, "Number of simulation steps (default: until no module asks to be called again)")
-      ->check(wholeNumberIn(0, kMaxStepsOption));
-  runCmd->add_option("--max-steps", o.maxSteps, "Upper bound on steps when --steps is not given")->capture_default_str()
-      ->check(wholeNumberIn(1, kMaxStepsOption));
-  runCmd->add_option("--max-modules", o.maxModules, "Stop with an error when the scriptal exceeds this many modules")->capture_default_str()
-      ->check(wholeNumberIn(1, kMaxModulesOption));
-  runCmd->add_option("--step-timeout", o.stepTimeout, "Seconds a step may run before it is stopped as a runaway")->capture_default_str()
-      ->check(numberIn(kMinStepTimeout, kMaxStepTimeout));
-  runCmd->add_option("--seed", o.seed, "Seed of the engine's random generator (Math.random)")->capture_default_str()
-      ->check(wholeNumberIn(0, kMaxSeedOption));
-  runCmd->add_option("--size", o.size, "Output size WIDTHxHEIGHT in pixels (default 800 on the longer side)");
-  runCmd->add_option("--set", o.sets,
-                     "Set a menu item or scriptal variable: NAME=VALUE or OWNER.NAME=VALUE (repeatable)")
-      ->allow_extra_args(false);  // one assignment each: `--set a=1 t.js` leaves t.js the scriptal
-  runCmd->add_option("--frames", o.frames,
-                     "Also write an image sequence, e.g. frames/f%04d.png: the timeline frames the scriptal made "
-                     "(kCommandNextFrame), else every step");
-  runCmd->add_option("--background", o.background, "none (default), white, black or #rrggbb");
-  runCmd->add_option("--view", o.view,
-                     "A 3D scene's camera: AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, scene units; default " +
-                         std::to_string(int(kDefaultAzimuth)) + "," + std::to_string(int(kDefaultElevation)) +
-                         ", fitted), or plan (drawn as 2D, z projected away)");
-  runCmd->add_option("--window", o.window,
-                     "The part of a 2D scene to draw, X0,Y0,X1,Y1 in scene units (default: the scriptal's "
-                     "setSceneBBox, else the bounds of what it drew)");
-  runCmd->add_option("--margin", o.margin, "Margin around the drawing, in pixels")->capture_default_str()
-      ->check(numberIn(0, kMaxOutputSide));
-  runCmd->add_option("--boundary", o.boundary,
-                     "An SVG (or OBJ) shape handed to the scriptal's first exposed geometry: the shape to fill "
-                     "(with --events: the shapes its click events click into)");
-  runCmd->add_option("--events", o.events,
-                     "Replay an events file (recorded input: strokes, clicks, undo…; see the README) and write the final scene");
-  runCmd->add_flag("--y-down", o.yDown,
-                   "Scene y points down (documents); the default is the scriptal's kSceneYDown, else y up, as in the paper");
-  runCmd->add_flag("--y-up", o.yUp, "Scene y points up, whatever the scriptal's kSceneYDown says");
-  runCmd->add_flag("--normals", o.normals, "OBJ output: also write a normal per face");
-  runCmd->add_flag("--handles", o.handles, "Also draw the scriptal's handles (kDecoHandleFlag) into the output");
-  runCmd->add_flag("-q,--quiet", o.quiet, "No progress line and no Engine.message output");
-  runCmd->add_flag("--strict", o.strict, kStrictHelp);
-  o.access.addOptions(*runCmd);
-  runCmd->add_option("--max-memory", o.maxMemory, kMaxMemoryHelp)->transform(memorySize());
-  runCmd->add_option("--manifest", o.manifest,
-                     "Write FILE.json at the end: the deco version, scriptal and its SHA-256, seed, --set values, "
-                     "steps, each file written (path, bytes, SHA-256) and the exit status");
+  CLI::App* runCmd = addSubcommandOnUse(app, "run", "Run a scriptal headless and write the result",
+                                        [&o](CLI::App& command) { declareRunOptions(command, o); });
 
   FillOptions fillOptions;
   CLI::App* fillCmd = addFillCommand(app, fillOptions);
 
   LoadOptions checked;
   bool checkStrict = false;
-  CLI::App* checkCmd = addLoadCommand(app, "check", "Parse, rewrite and load a scriptal without running it", checked);
-  checkCmd->add_flag("--strict", checkStrict, kStrictHelp);
+  addLoadCommand(app, "check", "Parse, rewrite and load a scriptal without running it", checked,
+                 [&checkStrict](CLI::App& command) { command.add_flag("--strict", checkStrict, kStrictHelp); });
 
   LoadOptions menuScriptal;
   bool menuJson = false;
   CLI::App* menuCmd = addLoadCommand(
-      app, "menu", "List a scriptal's menu items (the names --set takes) and the input it takes", menuScriptal);
-  menuCmd->add_flag("--json", menuJson, "As JSON: {title, panels, exposedGeometry, initialObject, sceneBBox, sceneYDown}");
+      app, "menu", "List a scriptal's menu items (the names --set takes) and the input it takes", menuScriptal,
+      [&menuJson](CLI::App& command) {
+        command.add_flag("--json", menuJson,
+                         "As JSON: {title, panels, exposedGeometry, initialObject, sceneBBox, sceneYDown}");
+      });
 
   StudioCommand studio;
-  CLI::App* studioCmd = app.add_subcommand("studio", "Serve the interactive studio page (prints its URL)");
-  addStudioOptions(*studioCmd, studio);
+  CLI::App* studioCmd = addSubcommandOnUse(app, "studio", "Serve the interactive studio page (prints its URL)",
+                                           [&studio](CLI::App& command) { addStudioOptions(command, studio); });
   StudioSessionCommand session;
   CLI::App* sessionCmd = addStudioSessionCommand(app, session);
 
@@ -590,9 +602,11 @@ int main(int argc, char** argv) {
     return code;
   };
   try {
-    o.seedGiven = runCmd->count("--seed") > 0;
-    o.fpsGiven = runCmd->count("--fps") > 0;
-    if (*runCmd) run(o, manifest);
+    if (*runCmd) {
+      o.seedGiven = runCmd->count("--seed") > 0;
+      o.fpsGiven = runCmd->count("--fps") > 0;
+      run(o, manifest);
+    }
     if (*fillCmd) {
       runFill(fillOptions);
       return 0;

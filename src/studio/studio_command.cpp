@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/option_range.h"
+#include "core/subcommand_on_use.h"
 #include "studio/http_server.h"
 #include "studio/library_roots.h"
 #include "studio/session_process.h"
@@ -96,10 +97,12 @@ int runStudio(const StudioCommand& o) {
 }
 
 CLI::App* addStudioSessionCommand(CLI::App& app, StudioSessionCommand& o) {
-  CLI::App* command = app.add_subcommand("studio-session", "One studio session (spawned by deco studio)");
+  CLI::App* command = addSubcommandOnUse(app, "studio-session", "One studio session (spawned by deco studio)",
+                                         [&o](CLI::App& session) {
+                                           session.add_option("--fd", o.fd, "The socket to the server")->required();
+                                           session.add_option("--parent", o.parent, "The server's process id")->required();
+                                         });
   command->group("");  // hidden
-  command->add_option("--fd", o.fd, "The socket to the server")->required();
-  command->add_option("--parent", o.parent, "The server's process id")->required();
   return command;
 }
 
