@@ -16,8 +16,8 @@
 
 #include <cstdint>
 #include <span>
-#include <vector>
 
+#include "core/zero_pages.h"
 #include "engine/engine.h"
 
 namespace deco {
@@ -55,7 +55,7 @@ class ScriptBatcher : public ModuleBatcher {
   int32_t callArgument(int i) const { return callFrame_[kCallArg0 + i]; }
   void setCallOutput(int32_t v) { callFrame_[kCallOutput] = v; }
   // The call-again flag of each module of the batch in progress (nonzero: CallAgain).
-  std::span<const int32_t> results() const { return batchResults_; }
+  std::span<const int32_t> results() const { return batchResults_.span(); }
 
  private:
   // Fills the shared batch description (at most Engine::kMaxBatch modules; the engine goes on
@@ -73,7 +73,8 @@ class ScriptBatcher : public ModuleBatcher {
   };
   static constexpr size_t kMaxQueued = 4096;  // more wait for room (engine.js adds straight)
   int32_t callFrame_[kCallFrameSize] = {};
-  std::vector<int32_t> batch_, batchResults_, addQueue_;
+  // Zeros until a batch writes them: a start-up touches none of their pages.
+  ZeroPages<int32_t> batch_, batchResults_, addQueue_;
   bool inProduceBatch_ = false;
 };
 

@@ -10,6 +10,7 @@
 
 #include "engine/engine.h"
 #include "render/command_list.h"
+#include "../support/resident_pages.h"
 #include "script_test_support.h"
 
 namespace deco::test {
@@ -210,6 +211,15 @@ TEST_F(ScriptBatch, AModuleCalledOnItsOwnIsABatchOfOne) {
   want.point({0, 1, 0});
   want.popMatrix();
   EXPECT_EQ(calls.data, expected.data);
+}
+
+TEST_F(ScriptBatch, AStartUpTakesNoPageOfTheBatchArraysAndABatchTakesTheOnesItWrites) {
+  std::span<const int32_t> results = runtime().batcher().results();
+  EXPECT_EQ(residentPages(results.data(), results.size_bytes()), 0u);  // the boot and its prelude
+  load("main.js", kLetters);
+  step();
+  EXPECT_EQ(eval("log.join(' ')"), "pa pb pc pd ra rb rc rd");
+  EXPECT_EQ(residentPages(results.data(), results.size_bytes()), 1u);  // four modules' results
 }
 
 }  // namespace
