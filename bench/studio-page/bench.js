@@ -13,7 +13,7 @@
 // window.endSession() → {frames: [{ms, inputs}], delays[], longTasks[], sharpMs[]}.
 import { decodeFrame, opLength, OP } from '/static/dsf1.js';
 import { SceneStore } from '/static/scene-store.js';
-import { SceneView } from '/static/view.js';
+import { SceneView, sameView } from '/static/view.js';
 import { benchScene } from '/bench/scene.js';
 
 const canvas = document.getElementById('view');
@@ -112,7 +112,7 @@ window.startSession = () => {
     for (const at of inputs) session.delays.push(end - at);
     inputs = [];
     if (!view.sharpening) {
-      if (sharpStart !== null && sameView(view.cacheView, view.transform)) session.sharpMs.push(end - sharpStart);
+      if (sharpStart !== null && view.cacheView && sameView(view.cacheView, view.transform)) session.sharpMs.push(end - sharpStart);
       sharpStart = null;
     }
   };
@@ -120,5 +120,4 @@ window.startSession = () => {
   observer.observe({ type: 'longtask' });
   window.endSession = () => { observer.disconnect(); view.draw = draw; view.sharpen = sharpen; return session; };
 };
-const sameView = (a, b) => a && a.scale === b.scale && a.tx === b.tx && a.ty === b.ty;
 window.benchReady = true;

@@ -41,9 +41,8 @@ class GenCylinderScript : public ScriptTest {
   }
   // The opcodes of the frame, in order (planar forms as their long forms).
   std::vector<Op> ops() const {
-    std::vector<Op> out;
-    const auto& d = scene_.frame.data;
-    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) out.push_back(longForm(static_cast<Op>(static_cast<int>(d[i]))));
+    std::vector<Op> out = frameOps();
+    for (Op& op : out) op = longForm(op);
     return out;
   }
 };

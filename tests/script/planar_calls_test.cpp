@@ -19,18 +19,11 @@ constexpr const char* kModule =
     "function M(frame) { this.frame = frame; }\n"
     "M.prototype.render = function (api) { api.Line(); };\n";
 
-std::vector<Op> opsOf(const CommandList& list) {
-  std::vector<Op> ops;
-  for (size_t i = 0; i < list.data.size(); i += commandLength(list.data, i))
-    ops.push_back(static_cast<Op>(static_cast<int>(list.data[i])));
-  return ops;
-}
-
 TEST_F(PlanarCalls, AModuleOfListing1sTreeRecordsSeventeenDoubles) {
   load("main.js", std::string(kModule) +
                       "var f = new Frame2(); f.advance(1); f.rotateDeg(-25); Engine.addModule(new M(f));\n");
   step();
-  EXPECT_EQ(opsOf(scene_.frame), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix2D, Op::Line2D,
+  EXPECT_EQ(frameOps(), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix2D, Op::Line2D,
                                                   Op::PopMatrix, Op::EndModule}));
   EXPECT_EQ(scene_.frame.data.size(), 17u);
 }
@@ -38,7 +31,7 @@ TEST_F(PlanarCalls, AModuleOfListing1sTreeRecordsSeventeenDoubles) {
 TEST_F(PlanarCalls, AFrameOffThePlaneKeepsTheLongForm) {
   load("main.js", std::string(kModule) + "var f = new Frame2(); f.rotatePitch(30); Engine.addModule(new M(f));\n");
   step();
-  EXPECT_EQ(opsOf(scene_.frame), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix, Op::Line2D,
+  EXPECT_EQ(frameOps(), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix, Op::Line2D,
                                                   Op::PopMatrix, Op::EndModule}));
 }
 
@@ -49,7 +42,7 @@ TEST_F(PlanarCalls, AZPartOfMinusZeroKeepsTheLongFormAndItsSign) {
        "var f = new Frame2(); f.pz = -0; Engine.addModule(new M(f));\n");
   step();
   const CommandData& d = scene_.frame.data;
-  ASSERT_EQ(opsOf(scene_.frame), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix, Op::Line,
+  ASSERT_EQ(frameOps(), (std::vector<Op>{Op::BeginModule, Op::PushMatrix, Op::MultMatrix, Op::Line,
                                                   Op::PopMatrix, Op::EndModule}));
   size_t mult = 3, line = mult + 13;
   EXPECT_EQ(d[mult + 12], 0.0);
@@ -64,7 +57,7 @@ TEST_F(PlanarCalls, ALineOffThePlaneKeepsTheLongForm) {
        "M.prototype.render = function (api) { api.Line(0, 0, 1, 0, 1, 0); api.Line(0, 0, 1, 1); };\n"
        "Engine.addModule(new M());\n");
   step();
-  EXPECT_EQ(opsOf(scene_.frame), (std::vector<Op>{Op::BeginModule, Op::Line, Op::Line2D, Op::EndModule}));
+  EXPECT_EQ(frameOps(), (std::vector<Op>{Op::BeginModule, Op::Line, Op::Line2D, Op::EndModule}));
 }
 
 }  // namespace

@@ -97,12 +97,18 @@ class ScriptTest : public ::testing::Test {
     recorder_.beginFrame();
     engine().step(recorder_);
   }
+  // The opcodes of the last frame, in order, as recorded (a planar form as itself).
+  std::vector<Op> frameOps() const {
+    std::vector<Op> ops;
+    const auto& d = scene_.frame.data;
+    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) ops.push_back(static_cast<Op>(static_cast<int>(d[i])));
+    return ops;
+  }
   // How many commands `op` the last frame holds (Op::BeginModule: the modules drawn), in either
   // spelling (Op::Line: Line and Line2D).
   size_t count(Op op) const {
     size_t n = 0;
-    const auto& d = scene_.frame.data;
-    for (size_t i = 0; i < d.size(); i += commandLength(d, i)) n += longForm(static_cast<Op>(static_cast<int>(d[i]))) == op;
+    for (Op o : frameOps()) n += longForm(o) == op;
     return n;
   }
 

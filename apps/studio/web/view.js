@@ -16,7 +16,8 @@ import { CacheRepaint, BACKGROUND } from './cache-repaint.js';
 
 const SETTLE_MS = 150;
 
-const sameView = (a, b) => a.scale === b.scale && a.tx === b.tx && a.ty === b.ty;
+// Whether two view transforms ({scale, tx, ty}) show the scene alike.
+export const sameView = (a, b) => a.scale === b.scale && a.tx === b.tx && a.ty === b.ty;
 
 export class SceneView {
   constructor(canvas, store) {
