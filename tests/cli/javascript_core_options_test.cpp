@@ -55,6 +55,12 @@ TEST_F(JavaScriptCoreOptions, AStartUpCollectsNoGarbage) {
   CliRun r = runDeco(work(), "run " + scriptal + " --steps 0 -o cube.svg", root_, 120, "JSC_logGC=1");
   ASSERT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
   EXPECT_EQ(r.err.find("GC END"), std::string::npos) << r.err.substr(0, 2000);
+  // The user's own choice stays, and with JavaScriptCore's 1 MiB the log shows the collection,
+  // so the absence above is not a log that says nothing.
+  CliRun own = runDeco(work(), "run " + scriptal + " --steps 0 -o cube.svg", root_, 120,
+                       "JSC_logGC=1 JSC_smallHeapSize=1048576");
+  ASSERT_EQ(own.exitCode, 0) << own.err.substr(0, 2000);
+  EXPECT_NE(own.err.find("GC END"), std::string::npos) << own.err.substr(0, 2000);
 }
 
 }  // namespace
