@@ -91,16 +91,19 @@ CommandList recordEveryCall() {
   return list;
 }
 
+// What InstanceNames records into, a base of its own so that it is constructed before the
+// Recorder that reads it (a member would be constructed after).
+struct InstanceSink {
+  CommandList sink;
+};
+
 // The instance ids a stream names, in order (BeginInstance and DrawInstance alike).
-class InstanceNames : public Recorder {
+class InstanceNames : private InstanceSink, public Recorder {
  public:
-  InstanceNames() : Recorder(sink_) {}
+  InstanceNames() : Recorder(sink) {}
   std::vector<std::string> names;
   void beginInstance(const std::string& id) override { names.push_back("begin " + id); }
   void drawInstance(const std::string& id) override { names.push_back("draw " + id); }
-
- private:
-  CommandList sink_;
 };
 
 std::vector<std::string> instanceNames(const CommandList& list) {
