@@ -1,6 +1,8 @@
 # deco-core is the program; build/deco (launcher.cpp) starts it with glibc's malloc on 2 MiB
-# pages, as the README shows it. Both lie in the build folder, and are installed side by side.
-add_executable(deco_program main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp run_manifest.cpp)
+# pages, as the README shows it, and JavaScriptCore's heap is on them too (javascript_heap_pages.cpp:
+# the program's mmap). Both lie in the build folder, and are installed side by side.
+add_executable(deco_program main.cpp command_line.cpp fill_command.cpp scriptal_access.cpp run_manifest.cpp
+  javascript_heap_pages.cpp)
 target_compile_definitions(deco_program PRIVATE DECO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(deco_program PRIVATE deco_host deco_studio deco_targets CLI11::CLI11)
 deco_exports_sdk(deco_program)

@@ -6,20 +6,15 @@
 // linked statically, so a run pays for one dynamic loader, deco-core's (start-up, issue 16).
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <regex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "../support/cli_folder.h"
+#include "../support/running_deco.h"
 
 namespace deco::test {
 namespace {
@@ -33,44 +28,18 @@ class Launcher : public CliFolder {
     bool hugeHeap = false;          // the [heap] mapping is madvise(MADV_HUGEPAGE)d
   };
 
-  // Starts `env <environment...> deco run spin.js` (a top-level loop that runs till its 30 s
-  // budget, once it has said so) as a child of this test, reads what the program it became was
-  // started with, and ends and reaps it.
+  // What `env <environment...> deco run spin.js` (a top-level loop that runs till its 30 s
+  // budget, once it has said so) became.
   Started startSpinning(const std::vector<std::string>& environment) {
     write("spin.js", "Engine.message(\"spinning\");\nfor (;;) {}\n");
-    fs::path said = root_ / "said";
-    fs::remove(said);
-    std::vector<std::string> args = {"env"};
-    args.insert(args.end(), environment.begin(), environment.end());
-    args.insert(args.end(), {DECO_BINARY, "run", "spin.js", "--step-timeout", "30", "-o", "spin.svg"});
-    pid_t pid = fork();
-    if (pid == 0) {
-      int in = open("/dev/null", O_RDWR), err = open(said.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (in < 0 || err < 0 || chdir(work().c_str()) != 0) _exit(127);
-      dup2(in, 0);
-      dup2(in, 1);
-      dup2(err, 2);
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execvp("env", argv.data());
-      _exit(127);
-    }
-    EXPECT_GT(pid, 0);
-    for (int i = 0; i < 1200 && readFile(said).find("spinning") == std::string::npos; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    EXPECT_NE(readFile(said).find("spinning"), std::string::npos) << "the scriptal did not start within 30 s";
+    RunningDeco running(work(), "spin.js", environment, "spinning");
     Started started;
-    fs::path proc = "/proc/" + std::to_string(pid);
     std::error_code ec;
-    started.exe = fs::read_symlink(proc / "exe", ec).string();
-    started.environment = readFile(proc / "environ");
-    std::string maps = readFile(proc / "smaps");
-    size_t heap = maps.find("[heap]");
-    size_t flags = heap == std::string::npos ? heap : maps.find("VmFlags:", heap);
-    if (flags != std::string::npos) started.hugeHeap = maps.substr(flags, maps.find('\n', flags) - flags).find(" hg") != std::string::npos;
-    kill(pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
+    started.exe = fs::read_symlink(running.proc() / "exe", ec).string();
+    started.environment = readFile(running.proc() / "environ");
+    std::vector<Mapping> mappings = running.mappings();
+    auto heap = std::find_if(mappings.begin(), mappings.end(), [](const Mapping& m) { return m.name == "[heap]"; });
+    started.hugeHeap = heap != mappings.end() && heap->hugePagesAdvised;
     return started;
   }
 };
