@@ -10,8 +10,9 @@
 // code region (executable), its address-space reservations above 64 MiB (128 MiB, 8 GiB and
 // 128 GiB, of which a start-up touches a few pages each: huge pages there cost 9 MB more resident
 // memory at start-up), thread stacks (glibc maps them itself), and every mapping of another
-// library or of deco's own code (which advises its own). DECO_JS_HUGE_PAGES=0 turns it off.
-// Figures: bench/README.md "JavaScriptCore's heap on 2 MiB pages".
+// library or of deco's own code (which advises its own). The cost is the parts of 2 MiB pages
+// the heap has not filled yet: 4 MB at start-up, ~3 B a module at 2M modules. DECO_JS_HUGE_PAGES=0
+// turns it off. Figures: bench/README.md "JavaScriptCore's heap on 2 MiB pages".
 #include <dlfcn.h>
 #include <sys/mman.h>
 
