@@ -129,6 +129,7 @@ add_library(deco_script STATIC
   script/script_batcher.cpp
   script/script_hooks.cpp
   script/error_description.cpp
+  script/runtime_index.cpp
   script/script_module.cpp
   script/environment_host.cpp
   script/environment_natives.cpp

@@ -27,7 +27,7 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
   for (ModuleId id : ids)
     if (findDrawing(id)) wanted[id] = true;
   DetachedModules out;
-  std::vector<Entry*> kept;
+  EntryList kept;
   kept.reserve(order_.size());
   ModuleId previous = 0;
   for (Entry* e : order_) {
@@ -68,7 +68,7 @@ void Engine::reattachModules(DetachedModules&& detached) {
     (item.after == 0 || findDrawing(item.after) ? following[item.after] : orphans).push_back(e);
   }
   detached.items_.clear();
-  std::vector<Entry*> order;
+  EntryList order;
   order.reserve(order_.size() + count);
   auto emit = [&](ModuleId after) {
     auto it = following.find(after);

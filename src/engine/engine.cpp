@@ -56,6 +56,7 @@ bool Engine::undoable(ModuleId id) const {
 Module& Engine::module(ModuleId id) { return *entry(id).module; }
 
 ModuleId Engine::addModule(std::unique_ptr<Module> module) {
+  static_assert(sizeof(Entry) == 48, "a model holds millions of entries (engine_internal.h)");
   if (live_ >= limits_.maxModules)
     throw EngineError("module limit of " + std::to_string(limits_.maxModules) +
                       " reached: the scriptal keeps adding modules (raise it with --max-modules)");
@@ -65,7 +66,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   raw->callProduce = module->hasProduce();
   raw->pending = inPass_;
   raw->module = std::move(module);
-  if (inProduce_ && producing_ && symmetryOf(*producing_)) raw->symmetry = producing_->symmetry;
+  if (inProduce_ && producing_ && symmetryOf(*producing_)) setMemberOf(*raw, memberOf(*producing_));
   ++live_;
   if (!inPass_) {
     order_.push_back(raw);
@@ -137,7 +138,7 @@ void Engine::rebuildOrder() {
     auto byCreator = [](const InsertedChild& a, const InsertedChild& b) { return a.at < b.at; };
     if (!std::is_sorted(insertedAfter_.begin(), insertedAfter_.end(), byCreator))
       std::stable_sort(insertedAfter_.begin(), insertedAfter_.end(), byCreator);
-    std::vector<Entry*> order;
+    EntryList order;
     order.reserve(live_);
     auto child = insertedAfter_.begin();
     for (size_t at = 0; at < order_.size(); ++at) {
@@ -145,12 +146,12 @@ void Engine::rebuildOrder() {
       for (; child != insertedAfter_.end() && child->at == at; ++child)
         if (keep(child->child)) order.push_back(child->child);
     }
-    insertedAfter_.clear();
+    insertedAfter_ = {};
     order_ = std::move(order);
   }
   for (Entry* e : appended_)
     if (keep(e)) order_.push_back(e);
-  appended_.clear();
+  appended_ = {};
   frameListChanged();
   for (ModuleId id : dead) {
     clearSaved(*entries_[id]);
@@ -252,7 +253,7 @@ void Engine::setModuleParameter(ModuleId id, int parameter, double value) {
   Entry& e = entry(id);
   switch (parameter) {
     case k::ModuleProcessed:
-      if (flag(value)) e.producedStep = step_;
+      if (flag(value)) e.producedStep = stepTag_;
       break;
     case k::ModuleApplyFrame: e.applyFrame = static_cast<int8_t>(flag(value)); break;
     case k::ModuleSaveRenderCalls:
@@ -294,7 +295,7 @@ bool Engine::getModuleCall(ModuleId id, int method) const {
 
 bool Engine::moduleProcessed(ModuleId id) const {
   const Entry& e = entry(id);
-  return e.producedStep == step_ || (inProduce_ && e.pending);
+  return e.producedStep == stepTag_ || (inProduce_ && e.pending);
 }
 
 void Engine::setIncrementalRenderDefault(bool on) {
@@ -316,8 +317,16 @@ bool Engine::active() const {
   return false;
 }
 
-void Engine::step(RenderAPI& target) {
+void Engine::nextStep() {
   ++step_;
+  if (++stepTag_ != 0) return;
+  stepTag_ = 1;
+  for (Entry* e : entries_)
+    if (e) e->producedStep = 0;
+}
+
+void Engine::step(RenderAPI& target) {
+  nextStep();
   AtScopeExit ended{[this] {
     if (hooks_) hooks_->endEach();
   }};
@@ -329,13 +338,13 @@ void Engine::step(RenderAPI& target) {
 
 void Engine::producePass() {
   if (inPass_) throw EngineError("Engine.produce() cannot run inside a produce or render pass");
-  ++step_;  // a step of its own, without StartEach and render (a scriptal stepping itself)
+  nextStep();  // a step of its own, without StartEach and render (a scriptal stepping itself)
   produceModules();
   environmentPass();
 }
 
 bool Engine::wantsProduce(const Entry& e) const {
-  return !e.removed && e.callProduce && e.producedStep != step_;
+  return !e.removed && e.callProduce && e.producedStep != stepTag_;
 }
 
 void Engine::finishProduce(Entry& e, CallResult r) {
@@ -363,7 +372,7 @@ void Engine::produceModules() {
     } else {
       producing_ = e;
       producingAt_ = i;
-      e->producedStep = step_;
+      e->producedStep = stepTag_;
       finishProduce(*e, e->module->produce(*this));
       ++i;
     }
@@ -404,7 +413,7 @@ void Engine::collectRun(Run& run, std::span<Entry* const> sequence, size_t i, Mo
 void Engine::enterBatchItem(size_t k) {
   Run* run = producingRun_;
   if (!run || k >= run->entries.size()) return;
-  for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = step_;
+  for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = stepTag_;
   producing_ = run->entries[k];
   producingAt_ = run->at[k];
 }
@@ -565,7 +574,7 @@ void Engine::renderPass(RenderAPI& target) {
 
 bool Engine::wantsRenderCall(const Entry& e) const {
   return e.renderEnabled && (incrementalRender_ ? e.callRender
-                                                : e.callRender || e.producedStep == step_ || !e.hasSaved);
+                                                : e.callRender || e.producedStep == stepTag_ || !e.hasSaved);
 }
 
 RenderCall Engine::renderCallOf(const Entry& e) const {
@@ -674,12 +683,17 @@ void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
 void Engine::environmentPassOf(size_t index) {
   Environment& env = *environments_[index].environment;
   callEnvironment(env, "start of the environment pass", [&] { env.beginEnvironmentPass(); });
-  std::vector<Entry*> sequence;
-  sequence.reserve(order_.size());
-  for (Entry* e : order_)
-    if (wantsEnvironment(*e, index)) sequence.push_back(e);
-  if (randomEnvironment_)  // Fisher–Yates with the engine's generator: the same seed, the same order
-    for (size_t k = sequence.size(); k > 1; --k) std::swap(sequence[k - 1], sequence[prng_.below(static_cast<uint32_t>(k))]);
+  // In list order the pass goes down order_ itself, not a copy as long as the model: the list
+  // does not change during a pass, and a module that did not want the pass at its start does
+  // not come to want it.
+  std::span<Entry* const> sequence = order_;
+  EntryList shuffled;
+  if (randomEnvironment_) {  // Fisher–Yates with the engine's generator: the same seed, the same order
+    for (Entry* e : order_)
+      if (wantsEnvironment(*e, index)) shuffled.push_back(e);
+    for (size_t k = shuffled.size(); k > 1; --k) std::swap(shuffled[k - 1], shuffled[prng_.below(static_cast<uint32_t>(k))]);
+    sequence = shuffled;
+  }
   for (size_t i = 0; i < sequence.size() && !stopPass_;) {
     Entry* e = sequence[i];
     if (!wantsEnvironment(*e, index)) {
@@ -717,16 +731,27 @@ void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
   hasSymmetries_ = true;
 }
 
+ModuleId Engine::memberOf(const Entry& e) const { return e.id < memberOf_.size() ? memberOf_[e.id] : 0; }
+
+void Engine::setMemberOf(const Entry& e, ModuleId symmetry) {
+  if (memberOf_.size() <= e.id) {
+    if (symmetry == 0) return;
+    memberOf_.resize(e.id + 1);
+  }
+  memberOf_[e.id] = symmetry;
+}
+
 Engine::Entry* Engine::symmetryOf(const Entry& e) const {
-  if (e.symmetry == 0) return nullptr;
-  Entry* s = find(e.symmetry);
+  ModuleId symmetry = memberOf(e);
+  if (symmetry == 0) return nullptr;
+  Entry* s = find(symmetry);
   return s && s->group() ? s : nullptr;
 }
 
 void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
   Entry& m = entry(member);
   if (symmetry == 0) {
-    m.symmetry = 0;
+    setMemberOf(m, 0);
     return;
   }
   Entry& s = entry(symmetry);
@@ -735,7 +760,7 @@ void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
     if (up == &m)
       throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +
                         ": the symmetry would contain itself");
-  m.symmetry = symmetry;
+  setMemberOf(m, symmetry);
 }
 
 ModuleId Engine::moduleSymmetry(ModuleId member) const {

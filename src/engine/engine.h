@@ -61,6 +61,7 @@
 #include <vector>
 
 #include "core/chunked_pool.h"
+#include "core/huge_pages.h"
 #include "core/prng.h"
 #include "deco/environment.h"
 #include "engine/detached_modules.h"
@@ -281,6 +282,8 @@ class Engine {
   struct SymmetryPass;
   struct SymmetryCopies;
   Entry* symmetryOf(const Entry& e) const;
+  ModuleId memberOf(const Entry& e) const;  // the symmetry it was made a member of, or 0
+  void setMemberOf(const Entry& e, ModuleId symmetry);
   void renderSymmetryMembers(SymmetryPass& pass);
   const std::vector<Frame>& symmetryMatrices(const Entry& s, SymmetryPass& pass);
   Bounds2 symmetryMotif(const Entry& s, SymmetryPass& pass);
@@ -295,11 +298,22 @@ class Engine {
   bool framing_ = false;  // the render pass (not one inside another) draws into recordingTarget_
   Prng prng_;
   ChunkedPool<Entry> entryPool_;  // every module record, made and destroyed by the engine
-  std::vector<Entry*> entries_;    // indexed by ModuleId; null once removed
-  std::vector<Entry*> order_;                    // list order, may hold removed entries
+  // The engine's lists of modules, as long as the model: on huge pages of their own once they
+  // are 2 MiB, so that the array a list leaves as it grows goes back to the kernel instead of
+  // staying resident in the heap, a hole as large as the list, until something reuses it.
+  using EntryList = std::vector<Entry*, HugePageAllocator<Entry*>>;
+  EntryList entries_;  // indexed by ModuleId; null once removed
+  EntryList order_;    // list order, may hold removed entries
+  // Indexed by ModuleId: the symmetry the module is a member of (0: none, also past its end),
+  // empty until a module joins one; valid while the module is live.
+  std::vector<ModuleId, HugePageAllocator<ModuleId>> memberOf_;
   SavedCalls savedCalls_;                        // every module's saved render calls
   size_t live_ = 0;
   uint64_t step_ = 0;
+  // step_ as the records keep it (Entry::producedStep): 1 at step 0, counting up; when it would
+  // wrap, every record forgets its step and it starts at 1 again (nextStep).
+  uint32_t stepTag_ = 1;
+  void nextStep();
   bool inPass_ = false;     // a pass is iterating order_
   bool listChanged_ = false;  // modules were removed, or wait to join order_
   bool inProduce_ = false;
@@ -313,8 +327,8 @@ class Engine {
     size_t at;
     Entry* child;
   };
-  std::vector<InsertedChild> insertedAfter_;
-  std::vector<Entry*> appended_;  // created during the pass, for the end of the list
+  std::vector<InsertedChild, HugePageAllocator<InsertedChild>> insertedAfter_;
+  EntryList appended_;  // created during the pass, for the end of the list (emptied after it)
   Run* producingRun_ = nullptr;  // the produce run in progress, for enterBatchItem
   std::optional<SceneBBox> sceneBBox_;
   std::shared_ptr<const ImageLibrary> images_;

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,15 +12,12 @@
 
 namespace deco {
 
-// Kept compact (72 bytes): a model holds millions, in the engine's ChunkedPool. What few
-// modules need (a symmetry, saved string or mesh operands, environments past the 32nd) is in
-// `rare`.
+// Kept compact (48 bytes, asserted where Engine::addModule makes one): a model holds millions, in the engine's ChunkedPool.
+// What few modules need (saved string or mesh operands, environments past the 32nd, being a
+// symmetry) is in `rare`; the symmetry a module is a member of is in the engine's memberOf_.
 struct Engine::Entry {
   std::unique_ptr<Module> module;
   ModuleId id = 0;
-  uint64_t producedStep = std::numeric_limits<uint64_t>::max();
-  SavedSpan saved;     // its saved calls in the engine's SavedCalls (valid while hasSaved)
-  ModuleId symmetry = 0;  // the symmetry it is a member of (valid while live)
   struct Rare {
     std::vector<std::string> savedStrings;  // the string and mesh operands of its saved calls
     std::vector<MeshRef> savedMeshes;       // (CommandList's tables)
@@ -29,6 +25,8 @@ struct Engine::Entry {
     std::unique_ptr<Symmetry> group;        // set when it is a symmetry
   };
   std::unique_ptr<Rare> rare;  // null while it needs none of it
+  SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
+  uint32_t producedStep = 0;  // the engine's stepTag_ of the step that produced it; 0: none
   uint32_t environmentOff = 0;  // bit i: environment i's calls stopped (DontCallAgain), i < 32
   int8_t applyFrame = -1;  // -1: follow the engine's kApplyFrame
   bool removed : 1 = false;

@@ -40,7 +40,7 @@ class Engine::FrameWatch : public CommandWatch {
   size_t overwriting(const CommandData&, size_t from, size_t to) override {
     if (from < lastFrom_) cursor_ = 0;
     lastFrom_ = from;
-    const std::vector<Entry*>& order = engine_.order_;
+    const EntryList& order = engine_.order_;
     for (; cursor_ < order.size(); ++cursor_) {
       Entry& e = *order[cursor_];
       if (!e.inFrame || e.saved.at + e.saved.length <= from) continue;

@@ -25,12 +25,17 @@
 namespace deco {
 
 // Where a module's saved calls are: `length` doubles from arena offset `at` (0: none). The
-// offset names the chunk (above kChunkShift, counted from 1) and the place in it.
+// offset names the chunk (above kChunkShift, counted from 1) and the place in it. 12 bytes on
+// 4-byte alignment, so that the engine's record of a module (Entry) packs its 32-bit fields
+// beside it rather than after 4 bytes of padding.
+#pragma pack(push, 4)
 struct SavedSpan {
   uint64_t at = 0;
   uint32_t length = 0;
   bool empty() const { return at == 0; }
 };
+#pragma pack(pop)
+static_assert(sizeof(SavedSpan) == 12 && alignof(SavedSpan) == 4);
 
 class SavedCalls {
  public:

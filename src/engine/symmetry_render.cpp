@@ -26,7 +26,7 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
     }
   }
   for (Entry* e : order_)
-    if (e->inDocument() && symmetryOf(*e)) pass.members[e->symmetry].push_back(e);
+    if (e->inDocument() && symmetryOf(*e)) pass.members[memberOf(*e)].push_back(e);
 }
 
 // The copies' matrices, and the box around the members' drawing (needed by tilings only, so

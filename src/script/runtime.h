@@ -41,6 +41,7 @@
 #include "script/environment_host.h"
 #include "script/error_description.h"
 #include "script/js_handles.h"
+#include "script/runtime_index.h"
 #include "script/script_batcher.h"
 #include "script/script_error.h"
 #include "script/script_hooks.h"
@@ -203,6 +204,7 @@ class ScriptRuntime {
   std::string moduleName(int slot);
   void releaseSlot(int slot) { hooks_->releaseSlot(slot); }
   ChunkedPool<ScriptModule>& modulePool() { return modulePool_; }
+  uint16_t index() const { return index_.value(); }  // its RuntimeIndex, which its modules keep
 
   JSGlobalContextRef context() const { return ctx_; }
   // The engine, with the modules engine.js has queued added (ScriptBatcher::flushAdds).
@@ -277,6 +279,7 @@ class ScriptRuntime {
   [[noreturn]] void fail(JSValueRef exception);
 
   Engine& engine_;
+  RuntimeIndex index_{*this};
   ChunkedPool<ScriptModule> modulePool_;  // the engine's ScriptModules (gone before it goes)
   RuntimeOptions options_;
   JSGlobalContextRef ctx_ = nullptr;

@@ -10,10 +10,13 @@ std::unique_ptr<ScriptModule> ScriptModule::make(ScriptRuntime& runtime, int slo
   return std::unique_ptr<ScriptModule>(runtime.modulePool().make(runtime, slot, flags));
 }
 
-ScriptModule::~ScriptModule() { rt_.releaseSlot(slot_); }
+ScriptModule::ScriptModule(ScriptRuntime& runtime, int slot, int flags)
+    : slot_(slot), runtime_(runtime.index()), flags_(static_cast<uint8_t>(flags)) {}
+
+ScriptModule::~ScriptModule() { rt().releaseSlot(slot_); }
 
 void ScriptModule::operator delete(ScriptModule* module, std::destroying_delete_t) {
-  module->rt_.modulePool().destroy(module);
+  module->rt().modulePool().destroy(module);
 }
 
 // A module called on its own is a batch of one.
@@ -21,7 +24,7 @@ CallResult ScriptModule::produce(Engine& engine) {
   Module* self = this;
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
-  rt_.batcher().produceBatch(engine, {&self, 1}, {&result, 1}, called);
+  rt().batcher().produceBatch(engine, {&self, 1}, {&result, 1}, called);
   return result;
 }
 
@@ -48,7 +51,7 @@ CallResult ScriptModule::render(RenderAPI& api, const RenderCall& call) {
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
   DirectSink sink(api);
-  rt_.batcher().renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
+  rt().batcher().renderBatch({&self, 1}, {&call, 1}, sink, {&result, 1}, called);
   return result;
 }
 
@@ -57,12 +60,12 @@ CallResult ScriptModule::environment(Engine& engine, size_t environment) {
   CallResult result = CallResult::CallAgain;
   size_t called = 0;
   RenderCall call{engine.getParameter(k::ApplyFrame) != 0, true};  // the engine's batches know the module's own
-  rt_.batcher().environmentBatch(engine, environment, {&self, 1}, {&call, 1}, {&result, 1}, called);
+  rt().batcher().environmentBatch(engine, environment, {&self, 1}, {&call, 1}, {&result, 1}, called);
   return result;
 }
 
-std::string ScriptModule::name() const { return rt_.moduleName(slot_); }
+std::string ScriptModule::name() const { return rt().moduleName(slot_); }
 
-ModuleBatcher* ScriptModule::batcher() { return &rt_.batcher(); }
+ModuleBatcher* ScriptModule::batcher() { return &rt().batcher(); }
 
 }  // namespace deco

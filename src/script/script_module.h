@@ -1,14 +1,17 @@
 // ScriptModule: a Module whose methods are a scriptal object's produce/render. The object
 // lives in the prelude's module registry at `slot`; calls go through the runtime. A model holds
 // millions, so they are made in the runtime's pool (make) and go back to it when the engine
-// deletes them (the destroying operator delete), without a heap allocation each.
+// deletes them (the destroying operator delete), without a heap allocation each, and each is
+// 16 bytes: it names its runtime by its RuntimeIndex.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <new>
 
 #include "core/chunked_pool.h"
 #include "engine/module.h"
+#include "script/runtime_index.h"
 
 namespace deco {
 
@@ -32,11 +35,13 @@ class ScriptModule : public Module {
 
  private:
   friend class ChunkedPool<ScriptModule>;
-  ScriptModule(ScriptRuntime& runtime, int slot, int flags) : rt_(runtime), slot_(slot), flags_(flags) {}
+  ScriptModule(ScriptRuntime& runtime, int slot, int flags);
+  ScriptRuntime& rt() const { return RuntimeIndex::runtime(runtime_); }
 
-  ScriptRuntime& rt_;
-  int slot_;
-  int flags_;
+  int32_t slot_;
+  uint16_t runtime_;  // its runtime's RuntimeIndex
+  uint8_t flags_;
 };
+static_assert(sizeof(ScriptModule) == 16);
 
 }  // namespace deco

@@ -1,7 +1,7 @@
 // Tests of the engine's module records (src/engine/engine_internal.h, kept in a ChunkedPool):
 // adding and removing modules allocates no record per module, the place of a removed module's
 // record serves a later one while ids stay unique, and a module made during a produce pass
-// goes into a reused place as well.
+// goes into a reused place as well; an environment pass goes down the list without a copy of it.
 #define DECO_DEFINE_ALLOCATION_COUNTER
 #include "../support/allocation_counter.h"
 
@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "../env/null_host.h"
 #include "engine/engine.h"
 #include "engine_test_support.h"
 
@@ -49,6 +50,25 @@ TEST_F(EngineRecords, AddingAndRemovingModulesAllocatesNoRecordPerModule) {
   auto more = quietModules(kMany);
   std::vector<ModuleId> moreIds;
   EXPECT_LT(addAll(more, moreIds), 60u);  // no chunk now: the removed records' places serve
+}
+
+// An environment that does nothing on its own.
+class QuietEnvironment : public Environment {
+ public:
+  explicit QuietEnvironment(NullHost& host) : Environment("quiet", host) {}
+  Args query(const Args&) override { return {}; }
+};
+
+TEST_F(EngineRecords, AnEnvironmentPassInListOrderCopiesNoList) {
+  NullHost host;
+  engine.addEnvironment(std::make_unique<QuietEnvironment>(host));
+  auto modules = quietModules(kMany);
+  std::vector<ModuleId> ids;
+  addAll(modules, ids);
+  engine.producePass();  // each module's environment call: DontCallAgain (the default)
+  size_t before = allocationCount();
+  engine.producePass();  // the pass goes down the list and calls nobody
+  EXPECT_EQ(allocationCount() - before, 0u);
 }
 
 TEST_F(EngineRecords, AReusedRecordGetsANewIdAndTheOldIdStaysGone) {

@@ -1,8 +1,12 @@
 // Tests of a scriptal's modules on the C++ side (src/script/script_module.h, made in the
 // runtime's pool; the engine's records in theirs): adding and removing them from JavaScript
-// allocates nothing per module in C++, and a removed module's JS object becomes collectable.
+// allocates nothing per module in C++, a removed module's JS object becomes collectable, and
+// each ScriptModule finds its own runtime (by its RuntimeIndex) with other runtimes alive.
 #define DECO_DEFINE_ALLOCATION_COUNTER
 #include "../support/allocation_counter.h"
+
+#include <memory>
+#include <string>
 
 #include "script_test_support.h"
 
@@ -72,6 +76,29 @@ kept = gone = undefined;
   JSSynchronousGarbageCollectForDebugging(runtime().context());
   EXPECT_EQ(eval("goneRef.deref() === undefined"), "true");
   EXPECT_EQ(eval("keptRef.deref() instanceof Leaf"), "true");  // the engine still holds it
+}
+
+TEST_F(ModuleRecords, ModulesOfRuntimesAliveAtOnceCallTheirOwnRuntime) {
+  auto source = [](const std::string& name) {
+    return "function " + name + "() {}\n" + name + ".prototype.produce = function () { return kDontCallAgain }\n" +
+           "Engine.addModule(new " + name + "());\n";
+  };
+  Engine otherEngine;
+  RuntimeOptions options;
+  options.files.allowReadingFolder(path(""));
+  auto other = std::make_unique<ScriptRuntime>(otherEngine, std::move(options));
+  EXPECT_NE(other->index(), runtime().index());
+  load("here.js", source("Here"));
+  other->load(write("there.js", source("There")));
+  ModuleId here = engine().moduleIds().at(0), there = otherEngine.moduleIds().at(0);
+  EXPECT_EQ(engine().module(here).name(), "Here");
+  EXPECT_EQ(otherEngine.module(there).name(), "There");
+  uint16_t freed = other->index();
+  other.reset();  // its modules go with it, and its number is free again
+  Engine third;
+  ScriptRuntime next(third, {});
+  EXPECT_EQ(next.index(), freed);
+  EXPECT_EQ(engine().module(here).name(), "Here");
 }
 
 }  // namespace
