@@ -10,6 +10,7 @@ namespace deco {
 
 struct DetachedModules::Item {
   Engine::Entry entry;  // moved out of the engine's pool, and back into it on reattach
+  std::unique_ptr<Engine::Rare> rare;  // out of the engine's rare_ (entry.hasRare), and back
   ModuleId after = 0;  // the live module that preceded it in the list, 0 for none
   std::vector<double> saved;  // its saved calls, out of the engine's SavedCalls while detached
 };
@@ -38,7 +39,9 @@ DetachedModules Engine::detachModules(std::span<const ModuleId> ids) {
     }
     keepSaved(*e);
     auto calls = savedCalls_.calls(e->saved);
-    out.items_.push_back({std::move(*e), previous, {calls.begin(), calls.end()}});
+    std::unique_ptr<Rare> rare;
+    if (e->hasRare) rare = std::move(rare_.extract(e->id).mapped());
+    out.items_.push_back({std::move(*e), std::move(rare), previous, {calls.begin(), calls.end()}});
     savedCalls_.release(out.items_.back().entry.saved);
     entryPool_.destroy(std::exchange(entries_[e->id], nullptr));
   }
@@ -63,6 +66,7 @@ void Engine::reattachModules(DetachedModules&& detached) {
   size_t count = detached.items_.size();
   for (auto& item : detached.items_) {
     Entry* e = entries_[item.entry.id] = entryPool_.make(std::move(item.entry));
+    if (item.rare) rare_.emplace(e->id, std::move(item.rare));
     if (!e->retained) restored.push_back(e->id);
     savedCalls_.put(e->saved, e->id, item.saved);
     (item.after == 0 || findDrawing(item.after) ? following[item.after] : orphans).push_back(e);

@@ -20,7 +20,7 @@ bool flag(double v) { return v != 0; }
 }  // namespace
 
 Engine::Engine(EngineLimits limits) : limits_(limits) {
-  static_assert(sizeof(Entry) <= 72, "a module's record stays compact (engine_internal.h)");
+  static_assert(sizeof(Entry) == 40, "a module's record stays compact (engine_internal.h)");
   entries_.emplace_back();
 }
 
@@ -56,7 +56,6 @@ bool Engine::undoable(ModuleId id) const {
 Module& Engine::module(ModuleId id) { return *entry(id).module; }
 
 ModuleId Engine::addModule(std::unique_ptr<Module> module) {
-  static_assert(sizeof(Entry) == 48, "a model holds millions of entries (engine_internal.h)");
   if (live_ >= limits_.maxModules)
     throw EngineError("module limit of " + std::to_string(limits_.maxModules) +
                       " reached: the scriptal keeps adding modules (raise it with --max-modules)");
@@ -155,6 +154,7 @@ void Engine::rebuildOrder() {
   frameListChanged();
   for (ModuleId id : dead) {
     clearSaved(*entries_[id]);
+    if (entries_[id]->hasRare) rare_.erase(id);
     entryPool_.destroy(std::exchange(entries_[id], nullptr));
   }
 }
@@ -162,19 +162,21 @@ void Engine::rebuildOrder() {
 std::span<const double> Engine::savedCallsOf(const Entry& e) const { return savedCalls_.calls(e.saved); }
 
 std::span<const std::string> Engine::savedStringsOf(const Entry& e) const {
-  return e.rare ? std::span<const std::string>(e.rare->savedStrings) : std::span<const std::string>();
+  const Rare* rare = findRare(e);
+  return rare ? std::span<const std::string>(rare->savedStrings) : std::span<const std::string>();
 }
 
 std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
-  return e.rare ? std::span<const MeshRef>(e.rare->savedMeshes) : std::span<const MeshRef>();
+  const Rare* rare = findRare(e);
+  return rare ? std::span<const MeshRef>(rare->savedMeshes) : std::span<const MeshRef>();
 }
 
 void Engine::openSaved(Entry& e) {
   if (e.inFrame) e.saved = {}, e.inFrame = false;
   savedCalls_.open(e.saved);
-  if (e.rare) {
-    e.rare->savedStrings.clear();
-    e.rare->savedMeshes.clear();
+  if (Rare* rare = findRare(e)) {
+    rare->savedStrings.clear();
+    rare->savedMeshes.clear();
   }
 }
 
@@ -182,21 +184,22 @@ void Engine::addSaved(Entry& e, std::span<const double> calls, std::span<const s
                       std::span<const MeshRef> meshes) {
   std::span<double> written = savedCalls_.add(e.saved, e.id, calls);
   if (table.empty() && meshes.empty()) return;
-  if (e.rare) return reindexOperands(written, table, meshes, e.rare->savedStrings, e.rare->savedMeshes);
+  if (Rare* rare = findRare(e)) return reindexOperands(written, table, meshes, rare->savedStrings, rare->savedMeshes);
   std::vector<std::string> strings;  // the record grows its rare fields only for operands it names
   std::vector<MeshRef> named;
   reindexOperands(written, table, meshes, strings, named);
   if (strings.empty() && named.empty()) return;
-  e.rareFields().savedStrings = std::move(strings);
-  e.rareFields().savedMeshes = std::move(named);
+  Rare& rare = rareOf(e);
+  rare.savedStrings = std::move(strings);
+  rare.savedMeshes = std::move(named);
 }
 
 void Engine::clearSaved(Entry& e) {
   if (e.inFrame) e.saved = {}, e.inFrame = false;
   else savedCalls_.release(e.saved);
-  if (e.rare) {
-    e.rare->savedStrings.clear();
-    e.rare->savedMeshes.clear();
+  if (Rare* rare = findRare(e)) {
+    rare->savedStrings.clear();
+    rare->savedMeshes.clear();
   }
 }
 
@@ -549,8 +552,8 @@ void Engine::renderPass(RenderAPI& target) {
   if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
-    if ((!e->removed || e->retained) && (e->group() || symmetryOf(*e))) {
-      if (e->group() && !symmetryOf(*e)) {
+    if ((!e->removed || e->retained) && (groupOf(*e) || symmetryOf(*e))) {
+      if (groupOf(*e) && !symmetryOf(*e)) {
         target.beginModule(e->id);
         drawSymmetry(*e, symmetries, target);
         target.endModule();
@@ -590,9 +593,9 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
       [this, members](const Entry& e) {
         if (e.removed) return !e.retained || members;  // a retained drawing ends a run of non-members
         if ((symmetryOf(e) != nullptr) != members) return true;
-        return !e.module->hasRender() && !(e.group() && !members);
+        return !e.module->hasRender() && !(groupOf(e) && !members);
       },
-      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !e.group(); });
+      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !groupOf(e); });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -672,12 +675,12 @@ void Engine::environmentPass() {
 }
 
 bool Engine::wantsEnvironment(const Entry& e, size_t index) const {
-  return !e.removed && !e.environmentStopped(index);
+  return !e.removed && !environmentStopped(e, index);
 }
 
 void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
   if (e.removed || r == CallResult::CallAgain) return;
-  e.stopEnvironment(index);
+  stopEnvironment(e, index);
 }
 
 void Engine::environmentPassOf(size_t index) {
@@ -727,8 +730,39 @@ size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, Module
 
 void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
   Entry& e = entry(id);
-  e.rareFields().group = std::make_unique<Symmetry>(group);
+  rareOf(e).group = std::make_unique<Symmetry>(group);
   hasSymmetries_ = true;
+}
+
+Engine::Rare* Engine::findRare(const Entry& e) const { return e.hasRare ? rare_.at(e.id).get() : nullptr; }
+
+Engine::Rare& Engine::rareOf(Entry& e) {
+  if (!e.hasRare) {
+    rare_.emplace(e.id, std::make_unique<Rare>());
+    e.hasRare = true;
+  }
+  return *rare_.at(e.id);
+}
+
+const Symmetry* Engine::groupOf(const Entry& e) const {
+  const Rare* rare = findRare(e);
+  return rare ? rare->group.get() : nullptr;
+}
+
+bool Engine::environmentStopped(const Entry& e, size_t index) const {
+  if (index < 32) return (e.environmentOff >> index) & 1;
+  const Rare* rare = findRare(e);
+  return rare && index - 32 < rare->environmentOff.size() && rare->environmentOff[index - 32];
+}
+
+void Engine::stopEnvironment(Entry& e, size_t index) {
+  if (index < 32) {
+    e.environmentOff |= uint32_t{1} << index;
+    return;
+  }
+  std::vector<uint8_t>& off = rareOf(e).environmentOff;
+  if (off.size() <= index - 32) off.resize(index - 31);
+  off[index - 32] = 1;
 }
 
 ModuleId Engine::memberOf(const Entry& e) const { return e.id < memberOf_.size() ? memberOf_[e.id] : 0; }
@@ -745,7 +779,7 @@ Engine::Entry* Engine::symmetryOf(const Entry& e) const {
   ModuleId symmetry = memberOf(e);
   if (symmetry == 0) return nullptr;
   Entry* s = find(symmetry);
-  return s && s->group() ? s : nullptr;
+  return s && groupOf(*s) ? s : nullptr;
 }
 
 void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
@@ -755,7 +789,7 @@ void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
     return;
   }
   Entry& s = entry(symmetry);
-  if (!s.group()) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
+  if (!groupOf(s)) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
   for (const Entry* up = &s; up; up = symmetryOf(*up))
     if (up == &m)
       throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +

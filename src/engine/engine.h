@@ -58,6 +58,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/chunked_pool.h"
@@ -228,6 +229,7 @@ class Engine {
   };
   friend class DetachedModules;
   struct Entry;
+  struct Rare;
   struct Run;  // a run of modules handed to a ModuleBatcher
   Entry* find(ModuleId id) const;
   Entry& entry(ModuleId id) const;
@@ -283,6 +285,11 @@ class Engine {
   struct SymmetryCopies;
   Entry* symmetryOf(const Entry& e) const;
   ModuleId memberOf(const Entry& e) const;  // the symmetry it was made a member of, or 0
+  Rare* findRare(const Entry& e) const;  // null while it needs none of it
+  Rare& rareOf(Entry& e);                // made when it first needs it
+  const Symmetry* groupOf(const Entry& e) const;  // set when it is a symmetry
+  bool environmentStopped(const Entry& e, size_t index) const;
+  void stopEnvironment(Entry& e, size_t index);
   void setMemberOf(const Entry& e, ModuleId symmetry);
   void renderSymmetryMembers(SymmetryPass& pass);
   const std::vector<Frame>& symmetryMatrices(const Entry& s, SymmetryPass& pass);
@@ -307,6 +314,7 @@ class Engine {
   // Indexed by ModuleId: the symmetry the module is a member of (0: none, also past its end),
   // empty until a module joins one; valid while the module is live.
   std::vector<ModuleId, HugePageAllocator<ModuleId>> memberOf_;
+  std::unordered_map<ModuleId, std::unique_ptr<Rare>> rare_;  // by the entries with hasRare
   SavedCalls savedCalls_;                        // every module's saved render calls
   size_t live_ = 0;
   uint64_t step_ = 0;

@@ -12,19 +12,13 @@
 
 namespace deco {
 
-// Kept compact (48 bytes, asserted where Engine::addModule makes one): a model holds millions, in the engine's ChunkedPool.
-// What few modules need (saved string or mesh operands, environments past the 32nd, being a
-// symmetry) is in `rare`; the symmetry a module is a member of is in the engine's memberOf_.
+// Kept compact (40 bytes, asserted in Engine's constructor): a model holds millions, in the
+// engine's ChunkedPool. What few modules need (saved string or mesh operands, environments past
+// the 32nd, being a symmetry) is in the engine's rare_ (Engine::Rare); the symmetry a module is a
+// member of is in its memberOf_.
 struct Engine::Entry {
   std::unique_ptr<Module> module;
   ModuleId id = 0;
-  struct Rare {
-    std::vector<std::string> savedStrings;  // the string and mesh operands of its saved calls
-    std::vector<MeshRef> savedMeshes;       // (CommandList's tables)
-    std::vector<uint8_t> environmentOff;    // [i - 32]: environment i's calls stopped
-    std::unique_ptr<Symmetry> group;        // set when it is a symmetry
-  };
-  std::unique_ptr<Rare> rare;  // null while it needs none of it
   SavedSpan saved;  // its saved calls in the engine's SavedCalls (valid while hasSaved)
   uint32_t producedStep = 0;  // the engine's stepTag_ of the step that produced it; 0: none
   uint32_t environmentOff = 0;  // bit i: environment i's calls stopped (DontCallAgain), i < 32
@@ -45,29 +39,20 @@ struct Engine::Entry {
   // `saved` is where its calls are in the array the engine's FrameWatch watches (a frame), not
   // in the engine's SavedCalls (engine/frame_calls.cpp).
   bool inFrame : 1 = false;
-
-  Rare& rareFields() {
-    if (!rare) rare = std::make_unique<Rare>();
-    return *rare;
-  }
-  const Symmetry* group() const { return rare ? rare->group.get() : nullptr; }
-  bool environmentStopped(size_t index) const {
-    if (index < 32) return (environmentOff >> index) & 1;
-    return rare && index - 32 < rare->environmentOff.size() && rare->environmentOff[index - 32];
-  }
-  void stopEnvironment(size_t index) {
-    if (index < 32) {
-      environmentOff |= uint32_t{1} << index;
-      return;
-    }
-    std::vector<uint8_t>& off = rareFields().environmentOff;
-    if (off.size() <= index - 32) off.resize(index - 31);
-    off[index - 32] = 1;
-  }
+  bool hasRare : 1 = false;  // it has a record in the engine's rare_
 
   // Its drawing is in the document: it is live, or removed and retained (or to be, at the
   // list's next rebuild).
   bool inDocument() const { return !removed || (keepDrawing && hasSaved && shown); }
+};
+
+// What few modules need, by their id in the engine's rare_ while the module has an entry (and
+// with it while it is detached).
+struct Engine::Rare {
+  std::vector<std::string> savedStrings;  // the string and mesh operands of its saved calls
+  std::vector<MeshRef> savedMeshes;       // (CommandList's tables)
+  std::vector<uint8_t> environmentOff;    // [i - 32]: environment i's calls stopped
+  std::unique_ptr<Symmetry> group;        // set when it is a symmetry
 };
 
 // A call the engine makes into an environment on its own (no scriptal call is running, so the

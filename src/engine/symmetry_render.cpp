@@ -34,16 +34,16 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
 const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
   SymmetryCopies& copies = pass.copies[s.id];
   if (copies.matrices) return *copies.matrices;
-  if (!s.group()->isTiling()) return copies.matrices.emplace(s.group()->matrices());
+  if (!groupOf(s)->isTiling()) return copies.matrices.emplace(groupOf(s)->matrices());
   if (!sceneBBox_)
-    throw EngineError(s.group()->typeName() + " (module " + std::to_string(s.id) +
+    throw EngineError(groupOf(s)->typeName() + " (module " + std::to_string(s.id) +
                       ") clips its copies to the scene's window: call Engine.setSceneBBox first");
   Bounds2 window;
   window.add(sceneBBox_->min.xy());
   window.add(sceneBBox_->max.xy());
   Bounds2 motif = symmetryMotif(s, pass);
   try {
-    return pass.copies[s.id].matrices.emplace(s.group()->matrices(motif, window));
+    return pass.copies[s.id].matrices.emplace(groupOf(s)->matrices(motif, window));
   } catch (const SymmetryError& e) {
     throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
   }
@@ -57,8 +57,8 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
   };
   for (Entry* m : pass.members[s.id]) {
     keepSaved(*m);
-    if (m->hasSaved && m->shown && !m->group()) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
-    if (!m->group()) continue;
+    if (m->hasSaved && m->shown && !groupOf(*m)) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
+    if (!groupOf(*m)) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;
     for (const Frame& f : symmetryMatrices(*m, pass))
@@ -81,7 +81,7 @@ void Engine::drawSymmetry(const Entry& s, SymmetryPass& pass, RenderAPI& api) {
     } else {
       api.beginInstance(id);
       for (Entry* m : members) {
-        if (m->group()) drawSymmetry(*m, pass, api);
+        if (groupOf(*m)) drawSymmetry(*m, pass, api);
         else drawSaved(*m, api);
       }
       api.endInstance();

@@ -35,6 +35,21 @@ class EngineUndo : public EngineFixture {
   Log events;
 };
 
+// A symmetry's group is kept beside the engine's record of it (Engine::Rare): it goes and
+// comes back with the detached module.
+TEST_F(EngineUndo, ADetachedSymmetryComesBackAsOne) {
+  ModuleId s = add("s"), m = add("m");
+  engine.setSymmetry(s, Symmetry(k::SymmetryRotation, {4}, Frame{}));
+  engine.setModuleSymmetry(m, s);
+  DetachedModules detached = engine.detachModules(std::vector<ModuleId>{s});
+  EXPECT_EQ(engine.moduleSymmetry(m), 0u);
+  engine.reattachModules(std::move(detached));
+  EXPECT_EQ(engine.moduleSymmetry(m), s);
+  ModuleId other = add("other");
+  engine.setModuleSymmetry(other, s);  // it is a symmetry still: it takes a member
+  EXPECT_EQ(engine.moduleSymmetry(other), s);
+}
+
 TEST_F(EngineUndo, DetachedModulesLeaveAndComeBackAtTheirPlaceWithTheirState) {
   ModuleId a = add("a"), b = add("b"), c = add("c"), d = add("d");
   step();
