@@ -20,7 +20,7 @@ bool flag(double v) { return v != 0; }
 }  // namespace
 
 Engine::Engine(EngineLimits limits) : limits_(limits) {
-  static_assert(sizeof(Entry) <= 72, "a module's record stays compact (engine_internal.h)");
+  static_assert(sizeof(Entry) == 40, "a module's record stays compact (engine_internal.h)");
   entries_.emplace_back();
 }
 
@@ -65,7 +65,7 @@ ModuleId Engine::addModule(std::unique_ptr<Module> module) {
   raw->callProduce = module->hasProduce();
   raw->pending = inPass_;
   raw->module = std::move(module);
-  if (inProduce_ && producing_ && symmetryOf(*producing_)) raw->symmetry = producing_->symmetry;
+  if (inProduce_ && producing_ && symmetryOf(*producing_)) setMemberOf(*raw, memberOf(*producing_));
   ++live_;
   if (!inPass_) {
     order_.push_back(raw);
@@ -137,7 +137,7 @@ void Engine::rebuildOrder() {
     auto byCreator = [](const InsertedChild& a, const InsertedChild& b) { return a.at < b.at; };
     if (!std::is_sorted(insertedAfter_.begin(), insertedAfter_.end(), byCreator))
       std::stable_sort(insertedAfter_.begin(), insertedAfter_.end(), byCreator);
-    std::vector<Entry*> order;
+    EntryList order;
     order.reserve(live_);
     auto child = insertedAfter_.begin();
     for (size_t at = 0; at < order_.size(); ++at) {
@@ -145,15 +145,16 @@ void Engine::rebuildOrder() {
       for (; child != insertedAfter_.end() && child->at == at; ++child)
         if (keep(child->child)) order.push_back(child->child);
     }
-    insertedAfter_.clear();
+    insertedAfter_ = {};
     order_ = std::move(order);
   }
   for (Entry* e : appended_)
     if (keep(e)) order_.push_back(e);
-  appended_.clear();
+  appended_ = {};
   frameListChanged();
   for (ModuleId id : dead) {
     clearSaved(*entries_[id]);
+    if (entries_[id]->hasRare) rare_.erase(id);
     entryPool_.destroy(std::exchange(entries_[id], nullptr));
   }
 }
@@ -161,19 +162,21 @@ void Engine::rebuildOrder() {
 std::span<const double> Engine::savedCallsOf(const Entry& e) const { return savedCalls_.calls(e.saved); }
 
 std::span<const std::string> Engine::savedStringsOf(const Entry& e) const {
-  return e.rare ? std::span<const std::string>(e.rare->savedStrings) : std::span<const std::string>();
+  const Rare* rare = findRare(e);
+  return rare ? std::span<const std::string>(rare->savedStrings) : std::span<const std::string>();
 }
 
 std::span<const MeshRef> Engine::savedMeshesOf(const Entry& e) const {
-  return e.rare ? std::span<const MeshRef>(e.rare->savedMeshes) : std::span<const MeshRef>();
+  const Rare* rare = findRare(e);
+  return rare ? std::span<const MeshRef>(rare->savedMeshes) : std::span<const MeshRef>();
 }
 
 void Engine::openSaved(Entry& e) {
   if (e.inFrame) e.saved = {}, e.inFrame = false;
   savedCalls_.open(e.saved);
-  if (e.rare) {
-    e.rare->savedStrings.clear();
-    e.rare->savedMeshes.clear();
+  if (Rare* rare = findRare(e)) {
+    rare->savedStrings.clear();
+    rare->savedMeshes.clear();
   }
 }
 
@@ -181,21 +184,22 @@ void Engine::addSaved(Entry& e, std::span<const double> calls, std::span<const s
                       std::span<const MeshRef> meshes) {
   std::span<double> written = savedCalls_.add(e.saved, e.id, calls);
   if (table.empty() && meshes.empty()) return;
-  if (e.rare) return reindexOperands(written, table, meshes, e.rare->savedStrings, e.rare->savedMeshes);
+  if (Rare* rare = findRare(e)) return reindexOperands(written, table, meshes, rare->savedStrings, rare->savedMeshes);
   std::vector<std::string> strings;  // the record grows its rare fields only for operands it names
   std::vector<MeshRef> named;
   reindexOperands(written, table, meshes, strings, named);
   if (strings.empty() && named.empty()) return;
-  e.rareFields().savedStrings = std::move(strings);
-  e.rareFields().savedMeshes = std::move(named);
+  Rare& rare = rareOf(e);
+  rare.savedStrings = std::move(strings);
+  rare.savedMeshes = std::move(named);
 }
 
 void Engine::clearSaved(Entry& e) {
   if (e.inFrame) e.saved = {}, e.inFrame = false;
   else savedCalls_.release(e.saved);
-  if (e.rare) {
-    e.rare->savedStrings.clear();
-    e.rare->savedMeshes.clear();
+  if (Rare* rare = findRare(e)) {
+    rare->savedStrings.clear();
+    rare->savedMeshes.clear();
   }
 }
 
@@ -252,7 +256,7 @@ void Engine::setModuleParameter(ModuleId id, int parameter, double value) {
   Entry& e = entry(id);
   switch (parameter) {
     case k::ModuleProcessed:
-      if (flag(value)) e.producedStep = step_;
+      if (flag(value)) e.producedStep = stepTag_;
       break;
     case k::ModuleApplyFrame: e.applyFrame = static_cast<int8_t>(flag(value)); break;
     case k::ModuleSaveRenderCalls:
@@ -294,7 +298,7 @@ bool Engine::getModuleCall(ModuleId id, int method) const {
 
 bool Engine::moduleProcessed(ModuleId id) const {
   const Entry& e = entry(id);
-  return e.producedStep == step_ || (inProduce_ && e.pending);
+  return e.producedStep == stepTag_ || (inProduce_ && e.pending);
 }
 
 void Engine::setIncrementalRenderDefault(bool on) {
@@ -316,8 +320,16 @@ bool Engine::active() const {
   return false;
 }
 
-void Engine::step(RenderAPI& target) {
+void Engine::nextStep() {
   ++step_;
+  if (++stepTag_ != 0) return;
+  stepTag_ = 1;
+  for (Entry* e : entries_)
+    if (e) e->producedStep = 0;
+}
+
+void Engine::step(RenderAPI& target) {
+  nextStep();
   AtScopeExit ended{[this] {
     if (hooks_) hooks_->endEach();
   }};
@@ -329,13 +341,13 @@ void Engine::step(RenderAPI& target) {
 
 void Engine::producePass() {
   if (inPass_) throw EngineError("Engine.produce() cannot run inside a produce or render pass");
-  ++step_;  // a step of its own, without StartEach and render (a scriptal stepping itself)
+  nextStep();  // a step of its own, without StartEach and render (a scriptal stepping itself)
   produceModules();
   environmentPass();
 }
 
 bool Engine::wantsProduce(const Entry& e) const {
-  return !e.removed && e.callProduce && e.producedStep != step_;
+  return !e.removed && e.callProduce && e.producedStep != stepTag_;
 }
 
 void Engine::finishProduce(Entry& e, CallResult r) {
@@ -363,7 +375,7 @@ void Engine::produceModules() {
     } else {
       producing_ = e;
       producingAt_ = i;
-      e->producedStep = step_;
+      e->producedStep = stepTag_;
       finishProduce(*e, e->module->produce(*this));
       ++i;
     }
@@ -404,7 +416,7 @@ void Engine::collectRun(Run& run, std::span<Entry* const> sequence, size_t i, Mo
 void Engine::enterBatchItem(size_t k) {
   Run* run = producingRun_;
   if (!run || k >= run->entries.size()) return;
-  for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = step_;
+  for (; run->entered <= k; ++run->entered) run->entries[run->entered]->producedStep = stepTag_;
   producing_ = run->entries[k];
   producingAt_ = run->at[k];
 }
@@ -540,8 +552,8 @@ void Engine::renderPass(RenderAPI& target) {
   if (hasSymmetries_) renderSymmetryMembers(symmetries);
   for (size_t i = 0; i < order_.size() && !stopPass_;) {
     Entry* e = order_[i];
-    if ((!e->removed || e->retained) && (e->group() || symmetryOf(*e))) {
-      if (e->group() && !symmetryOf(*e)) {
+    if ((!e->removed || e->retained) && (groupOf(*e) || symmetryOf(*e))) {
+      if (groupOf(*e) && !symmetryOf(*e)) {
         target.beginModule(e->id);
         drawSymmetry(*e, symmetries, target);
         target.endModule();
@@ -565,7 +577,7 @@ void Engine::renderPass(RenderAPI& target) {
 
 bool Engine::wantsRenderCall(const Entry& e) const {
   return e.renderEnabled && (incrementalRender_ ? e.callRender
-                                                : e.callRender || e.producedStep == step_ || !e.hasSaved);
+                                                : e.callRender || e.producedStep == stepTag_ || !e.hasSaved);
 }
 
 RenderCall Engine::renderCallOf(const Entry& e) const {
@@ -581,9 +593,9 @@ size_t Engine::renderRun(size_t i, ModuleBatcher& batcher, RenderAPI& target, bo
       [this, members](const Entry& e) {
         if (e.removed) return !e.retained || members;  // a retained drawing ends a run of non-members
         if ((symmetryOf(e) != nullptr) != members) return true;
-        return !e.module->hasRender() && !(e.group() && !members);
+        return !e.module->hasRender() && !(groupOf(e) && !members);
       },
-      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !e.group(); });
+      [this](const Entry& e) { return !e.removed && wantsRenderCall(e) && !groupOf(e); });
   std::vector<RenderCall> calls;
   calls.reserve(run.entries.size());
   for (Entry* e : run.entries) calls.push_back(renderCallOf(*e));
@@ -663,23 +675,28 @@ void Engine::environmentPass() {
 }
 
 bool Engine::wantsEnvironment(const Entry& e, size_t index) const {
-  return !e.removed && !e.environmentStopped(index);
+  return !e.removed && !environmentStopped(e, index);
 }
 
 void Engine::finishEnvironment(Entry& e, size_t index, CallResult r) {
   if (e.removed || r == CallResult::CallAgain) return;
-  e.stopEnvironment(index);
+  stopEnvironment(e, index);
 }
 
 void Engine::environmentPassOf(size_t index) {
   Environment& env = *environments_[index].environment;
   callEnvironment(env, "start of the environment pass", [&] { env.beginEnvironmentPass(); });
-  std::vector<Entry*> sequence;
-  sequence.reserve(order_.size());
-  for (Entry* e : order_)
-    if (wantsEnvironment(*e, index)) sequence.push_back(e);
-  if (randomEnvironment_)  // Fisher–Yates with the engine's generator: the same seed, the same order
-    for (size_t k = sequence.size(); k > 1; --k) std::swap(sequence[k - 1], sequence[prng_.below(static_cast<uint32_t>(k))]);
+  // In list order the pass goes down order_ itself, not a copy as long as the model: the list
+  // does not change during a pass, and a module that did not want the pass at its start does
+  // not come to want it.
+  std::span<Entry* const> sequence = order_;
+  EntryList shuffled;
+  if (randomEnvironment_) {  // Fisher–Yates with the engine's generator: the same seed, the same order
+    for (Entry* e : order_)
+      if (wantsEnvironment(*e, index)) shuffled.push_back(e);
+    for (size_t k = shuffled.size(); k > 1; --k) std::swap(shuffled[k - 1], shuffled[prng_.below(static_cast<uint32_t>(k))]);
+    sequence = shuffled;
+  }
   for (size_t i = 0; i < sequence.size() && !stopPass_;) {
     Entry* e = sequence[i];
     if (!wantsEnvironment(*e, index)) {
@@ -713,29 +730,71 @@ size_t Engine::environmentRun(std::span<Entry* const> sequence, size_t i, Module
 
 void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
   Entry& e = entry(id);
-  e.rareFields().group = std::make_unique<Symmetry>(group);
+  rareOf(e).group = std::make_unique<Symmetry>(group);
   hasSymmetries_ = true;
 }
 
+Engine::Rare* Engine::findRare(const Entry& e) const { return e.hasRare ? rare_.at(e.id).get() : nullptr; }
+
+Engine::Rare& Engine::rareOf(Entry& e) {
+  if (!e.hasRare) {
+    rare_.emplace(e.id, std::make_unique<Rare>());
+    e.hasRare = true;
+  }
+  return *rare_.at(e.id);
+}
+
+const Symmetry* Engine::groupOf(const Entry& e) const {
+  const Rare* rare = findRare(e);
+  return rare ? rare->group.get() : nullptr;
+}
+
+bool Engine::environmentStopped(const Entry& e, size_t index) const {
+  if (index < 32) return (e.environmentOff >> index) & 1;
+  const Rare* rare = findRare(e);
+  return rare && index - 32 < rare->environmentOff.size() && rare->environmentOff[index - 32];
+}
+
+void Engine::stopEnvironment(Entry& e, size_t index) {
+  if (index < 32) {
+    e.environmentOff |= uint32_t{1} << index;
+    return;
+  }
+  std::vector<uint8_t>& off = rareOf(e).environmentOff;
+  if (off.size() <= index - 32) off.resize(index - 31);
+  off[index - 32] = 1;
+}
+
+ModuleId Engine::memberOf(const Entry& e) const { return e.id < memberOf_.size() ? memberOf_[e.id] : 0; }
+
+void Engine::setMemberOf(const Entry& e, ModuleId symmetry) {
+  if (memberOf_.size() <= e.id) {
+    if (symmetry == 0) return;
+    memberOf_.resize(e.id + 1);
+  }
+  memberOf_[e.id] = symmetry;
+}
+
 Engine::Entry* Engine::symmetryOf(const Entry& e) const {
-  if (e.symmetry == 0) return nullptr;
-  Entry* s = find(e.symmetry);
-  return s && s->group() ? s : nullptr;
+  ModuleId symmetry = memberOf(e);
+  if (symmetry == 0) return nullptr;
+  Entry* s = find(symmetry);
+  return s && groupOf(*s) ? s : nullptr;
 }
 
 void Engine::setModuleSymmetry(ModuleId member, ModuleId symmetry) {
   Entry& m = entry(member);
   if (symmetry == 0) {
-    m.symmetry = 0;
+    setMemberOf(m, 0);
     return;
   }
   Entry& s = entry(symmetry);
-  if (!s.group()) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
+  if (!groupOf(s)) throw EngineError("module " + std::to_string(symmetry) + " (" + s.module->name() + ") is not a symmetry");
   for (const Entry* up = &s; up; up = symmetryOf(*up))
     if (up == &m)
       throw EngineError("symmetry " + std::to_string(symmetry) + " cannot take module " + std::to_string(member) +
                         ": the symmetry would contain itself");
-  m.symmetry = symmetry;
+  setMemberOf(m, symmetry);
 }
 
 ModuleId Engine::moduleSymmetry(ModuleId member) const {
