@@ -54,33 +54,6 @@ bool Recorder::appendCalls(std::span<const double> calls, std::span<const std::s
   return true;
 }
 
-size_t commandLength(std::span<const double> data, size_t at) {
-  switch (static_cast<Op>(static_cast<int>(data[at]))) {
-    case Op::Line: return 7;
-    case Op::Line2D: return 5;
-    case Op::Circle: return 5;
-    case Op::Point:
-    case Op::Translate: return 4;
-    case Op::Polygon: return 2 + 3 * static_cast<size_t>(data[at + 1]);
-    case Op::Light: return 18;
-    case Op::Material: return 20;
-    case Op::Arc: return 3;
-    case Op::Bezier: return 15;
-    case Op::MultMatrix: return 13;
-    case Op::MultMatrix2D: return 7;
-    case Op::Color: return 6;
-    case Op::LineWidth: return 2;
-    case Op::SetParameter: return 3;
-    case Op::BeginInstance:
-    case Op::DrawInstance:
-    case Op::BeginModule:
-    case Op::Mesh:
-    case Op::Image:
-    case Op::Sink: return 2;
-    default: return 1;
-  }
-}
-
 size_t boundedCommandLength(std::span<const double> data, size_t at) {
   size_t left = data.size() - at;
   if (static_cast<Op>(static_cast<int>(data[at])) == Op::Polygon) {

@@ -44,8 +44,34 @@ void reindexOperands(std::span<double> calls, std::span<const std::string> table
                      std::vector<std::string>& strings, std::vector<MeshRef>& meshes);
 
 // Number of doubles the command starting at data[at] occupies (opcode included), for a
-// well-formed stream.
-size_t commandLength(std::span<const double> data, size_t at);
+// well-formed stream. Inline: the render pass's scans of each batch's stream (the sink and
+// module markers, the instance markers) call it for every command.
+inline size_t commandLength(std::span<const double> data, size_t at) {
+  switch (static_cast<Op>(static_cast<int>(data[at]))) {
+    case Op::Line: return 7;
+    case Op::Line2D: return 5;
+    case Op::Circle: return 5;
+    case Op::Point:
+    case Op::Translate: return 4;
+    case Op::Polygon: return 2 + 3 * static_cast<size_t>(data[at + 1]);
+    case Op::Light: return 18;
+    case Op::Material: return 20;
+    case Op::Arc: return 3;
+    case Op::Bezier: return 15;
+    case Op::MultMatrix: return 13;
+    case Op::MultMatrix2D: return 7;
+    case Op::Color: return 6;
+    case Op::LineWidth: return 2;
+    case Op::SetParameter: return 3;
+    case Op::BeginInstance:
+    case Op::DrawInstance:
+    case Op::BeginModule:
+    case Op::Mesh:
+    case Op::Image:
+    case Op::Sink: return 2;
+    default: return 1;
+  }
+}
 // commandLength for any stream: what is left of it when the command is cut short or its polygon
 // count is not a count (replay reports those).
 size_t boundedCommandLength(std::span<const double> data, size_t at);
