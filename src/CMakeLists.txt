@@ -38,6 +38,7 @@ add_library(deco_render STATIC
   render/render_state.cpp
   render/lighting.cpp
   render/command_data.cpp
+  render/page_populator.cpp
   render/command_list.cpp
   render/stored_mesh.cpp
   render/image_library.cpp

@@ -72,7 +72,11 @@ void ModelRunner::frame(Scene& scene, bool step, const CommandList& shown) {
 void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const CommandList& shown,
                        CommandList* spare) {
   shown_ = &shown;
-  AtScopeExit done{[this] {
+  AtScopeExit done{[this, &scene, spare] {
+    if (spare) {  // the frame's memory populated ahead and not reached (in one of them)
+      scene.frame.data.releaseUnreached();
+      spare->data.releaseUnreached();
+    }
     shown_ = nullptr;
     afterPass_.clear();
     engine_.setDrawingStarts({});
@@ -81,14 +85,20 @@ void ModelRunner::pass(SceneRecorder& recorder, Scene& scene, bool step, const C
   for (bool empty : std::exchange(beforePass_, {})) endFrame(shown, empty);  // sent between frames
   recorder.beginFrame();
   if (spare) {
+    if (step) spare->data.populateAhead(growth_.whileProducing());  // the frame goes on in its memory
     engine_.setDrawingStarts([this, &recorder, &scene, spare](RenderAPI& target) {
-      if (&target == &recorder) continueFrameIn(scene.frame, *spare);
+      if (&target != &recorder) return;
+      // Grown, when it must, while it still holds the last frame: the engine's watch has no
+      // module's calls past its end to copy out, as it would once the new frame began in it.
+      spare->data.populateAhead(growth_.forModules(engine_.moduleCount()));
+      continueFrameIn(scene.frame, *spare);
     });
     engine_.setRecording(&recorder, &scene.frame);  // the modules' calls may stay in the frame
   }
   if (step) engine_.step(recorder);
   else engine_.renderPass(recorder);
   scene.sceneBBox = engine_.sceneBBox();
+  if (spare) growth_ = {growth_.last, scene.frame.data.size(), engine_.moduleCount()};
   emptied_ = false;  // the pass drew the document
   for (bool empty : std::exchange(afterPass_, {})) endFrame(scene.frame, empty);
 }

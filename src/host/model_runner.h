@@ -120,6 +120,26 @@ class ModelRunner {
   // passes before touched already (the buffer the last frame grew to).
   void continueFrameIn(CommandList& frame, CommandList& spare);
 
+  // The sizes of the last two frames run() drew and the modules after the last: what the next
+  // frame's size is guessed from, so that its memory is made resident ahead of the recording
+  // (CommandData::populateAhead) — during the produce pass, when a core is free, by the ratio
+  // the frames grew the step before, then, once the modules to draw are known, as much as the
+  // last frame recorded a module each. A model that stops growing asks for nothing more; what a
+  // guess populated too much is given back after the pass (CommandData::releaseUnreached).
+  struct FrameGrowth {
+    size_t before = 0, last = 0, modules = 0;
+    size_t whileProducing() const {
+      return before && last > before ? static_cast<size_t>(static_cast<double>(last) / static_cast<double>(before) *
+                                                           static_cast<double>(last))
+                                     : last;
+    }
+    size_t forModules(size_t drawn) const {
+      return modules ? static_cast<size_t>(static_cast<double>(last) / static_cast<double>(modules) *
+                                           static_cast<double>(drawn))
+                     : 0;
+    }
+  };
+
   ModelOptions options_;
   std::filesystem::path scriptal_;
   std::vector<CommandList> timeline_;  // the finished frames
@@ -127,6 +147,7 @@ class ModelRunner {
   std::vector<bool> afterPass_;         // cuts sent while the pass draws: kEmptyFrame or not
   std::vector<bool> beforePass_;        // cuts sent outside a pass, for the next one
   bool emptied_ = false;  // the last cut asked for kEmptyFrame, and no pass has drawn since
+  FrameGrowth growth_;
   Engine engine_;
   std::unique_ptr<ScriptRuntime> runtime_;  // destroyed before the engine
 };

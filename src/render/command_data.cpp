@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/page_populator.h"
+
 namespace deco {
 
 namespace {
@@ -54,6 +56,7 @@ CommandData::~CommandData() {
     watch_->overwriting(*this, 0, SIZE_MAX);
     watch_->movedTo(nullptr);
   }
+  populator_.reset();
   if (isMapped(capacity_)) munmap(data_, capacity_ * sizeof(double));
   else std::free(data_);
 }
@@ -61,6 +64,32 @@ CommandData::~CommandData() {
 const double& CommandData::at(size_t i) const {
   if (i >= size_) throw std::out_of_range("CommandData::at: index " + std::to_string(i) + " past the end");
   return data_[i];
+}
+
+void CommandData::populateAhead(size_t size) {
+  if (size <= size_ || !isMapped(size)) return;
+  if (size > capacity_) reallocate(std::max(size, 2 * capacity_));
+  if (!populator_) populator_.reset(PagePopulator::start().release());
+  if (!populator_) return;
+  constexpr uintptr_t kPage = 4096;  // madvise takes whole pages: from the one the writer is in
+  auto from = reinterpret_cast<uintptr_t>(data_ + size_) & ~(kPage - 1);
+  auto to = (reinterpret_cast<uintptr_t>(data_ + size) + kPage - 1) & ~(kPage - 1);
+  populator_->populate(reinterpret_cast<void*>(from), reinterpret_cast<void*>(to));
+  populatedFrom_ = populatedTo_ ? std::min(populatedFrom_, size_) : size_;
+  populatedTo_ = std::max(populatedTo_, size);
+}
+
+void CommandData::releaseUnreached() {
+  if (!populator_) return;
+  populator_->stop();
+  constexpr size_t kPageDoubles = kHugePage / sizeof(double);
+  auto pageEnd = [](size_t i) { return (i + kPageDoubles - 1) / kPageDoubles * kPageDoubles; };
+  size_t from = pageEnd(std::max(size_, populatedFrom_)), to = std::min(pageEnd(populatedTo_), capacity_);
+  if (to > from) {
+    if (watch_) watch_->overwriting(*this, from, to);  // the doubles there go
+    madvise(data_ + from, (to - from) * sizeof(double), MADV_DONTNEED);
+  }
+  populatedFrom_ = populatedTo_ = 0;
 }
 
 void CommandData::resize(size_t size) {
@@ -118,6 +147,7 @@ void CommandData::reallocate(size_t capacity) {
     return;
   }
   size_t bytes = (capacity * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
+  if (populator_) populator_->stop();  // nothing populates the mapping while it moves
   void* grown = MAP_FAILED;
   if (isMapped(capacity_)) {
     size_t old = capacity_ * sizeof(double);
@@ -147,6 +177,8 @@ void CommandData::reallocate(size_t capacity) {
   capacity_ = bytes / sizeof(double);
   if (!watch_) limit_ = capacity_;
 }
+
+void CommandData::PopulatorRelease::operator()(PagePopulator* populator) const { delete populator; }
 
 bool operator==(const CommandData& a, std::span<const double> b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end());

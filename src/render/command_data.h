@@ -5,6 +5,9 @@
 // frame of hundreds of megabytes grows by moving its page tables: no memmove into fresh pages,
 // never two copies resident at once (a std::vector copies it into a new block at every
 // doubling), and its huge pages stay huge. Small arrays grow by realloc, as a vector's do.
+// A large one can be told the size it is about to reach (populateAhead): a thread then makes
+// the pages up to there resident (render/page_populator.h) while the caller still does other
+// work, so its writer seldom waits for the kernel to zero a fresh page.
 // An array can be watched (CommandWatch): the watch hears of every write over what it holds or
 // past its end, and of its going, before they happen, and of its moving to another CommandData.
 #pragma once
@@ -13,12 +16,14 @@
 #include <cstddef>
 #include <initializer_list>
 #include <iterator>
+#include <memory>
 #include <span>
 #include <utility>
 
 namespace deco {
 
 class CommandData;
+class PagePopulator;
 
 // Someone else reads what a CommandData holds (the engine, modules' calls that are still only in
 // the frame: engine/frame_calls.cpp). The array calls overwriting() before it writes doubles at
@@ -56,7 +61,10 @@ class CommandData {
         size_(std::exchange(other.size_, 0)),
         capacity_(std::exchange(other.capacity_, 0)),
         limit_(std::exchange(other.limit_, 0)),
-        watch_(std::exchange(other.watch_, nullptr)) {
+        watch_(std::exchange(other.watch_, nullptr)),
+        populator_(std::move(other.populator_)),
+        populatedFrom_(std::exchange(other.populatedFrom_, 0)),
+        populatedTo_(std::exchange(other.populatedTo_, 0)) {
     if (watch_) watch_->movedTo(this);
   }
   CommandData& operator=(const CommandData& other);
@@ -91,6 +99,14 @@ class CommandData {
   void reserve(size_t capacity) {
     if (capacity > capacity_) reallocate(capacity);
   }
+  // The array is about to hold `size` doubles, written a little at a time: its capacity becomes
+  // at least that (as its growth would make it), and from 8 MB on another thread makes its
+  // pages from the size up to `size` resident, as writing them would, while the caller goes on
+  // (what it populated before and did not reach is not asked again). Nothing past `size`.
+  void populateAhead(size_t size);
+  // Gives back what populateAhead made resident past the size (whole huge pages the writer did
+  // not reach): a guess of its growth that came out too large keeps no memory.
+  void releaseUnreached();
   // New elements are 0, as a vector's.
   void resize(size_t size);
   // `n` more elements, not initialised: the writer fills them. Returns the first.
@@ -123,6 +139,9 @@ class CommandData {
     std::swap(capacity_, other.capacity_);
     std::swap(limit_, other.limit_);
     std::swap(watch_, other.watch_);
+    std::swap(populator_, other.populator_);
+    std::swap(populatedFrom_, other.populatedFrom_);
+    std::swap(populatedTo_, other.populatedTo_);
     if (watch_) watch_->movedTo(this);
     if (other.watch_) other.watch_->movedTo(&other);
   }
@@ -147,6 +166,12 @@ class CommandData {
   size_t capacity_ = 0;
   size_t limit_ = 0;  // writes below it need no call: the capacity, or less for a watch (never below the size)
   CommandWatch* watch_ = nullptr;
+  struct PopulatorRelease {
+    void operator()(PagePopulator* populator) const;
+  };
+  // The mapping's, once populateAhead asked for pages (stopped before the mapping moves or goes).
+  std::unique_ptr<PagePopulator, PopulatorRelease> populator_;
+  size_t populatedFrom_ = 0, populatedTo_ = 0;  // what populateAhead asked for since the last release, in doubles
 };
 
 }  // namespace deco

@@ -2,18 +2,32 @@
 // its readers and writers use (append, insert anywhere, also of its own elements, resize with
 // zeros, at, copies and moves, equality with a vector), clear keeping the capacity, a large
 // array staying at a 2 MB boundary (its huge pages) as it grows, and a CommandWatch hearing of
-// every write over what it reads, of reallocations, moves and the array's end.
+// every write over what it reads, of reallocations, moves and the array's end, and a large
+// array told the size it is about to reach (populateAhead) having its pages up to there made
+// resident by another thread, none further, and growing intact meanwhile.
 #include "render/command_data.h"
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include "../support/resident_pages.h"
+
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23
+#endif
+
 namespace deco {
 namespace {
+
+constexpr size_t kHugePage = size_t{2} << 20, kDoublesPerPage = kHugePage / sizeof(double);
 
 std::vector<double> asVector(const CommandData& d) { return {d.begin(), d.end()}; }
 
@@ -84,7 +98,6 @@ TEST(CommandData, ClearKeepsTheCapacityForTheNextRecording) {
 }
 
 TEST(CommandData, ALargeArrayStaysAtA2MBBoundaryAsItGrows) {
-  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
   CommandData d;
   for (int growth = 0; growth < 3; ++growth) {
     while (d.size() < (size_t{1} << 20) || d.size() < d.capacity()) d.push_back(1);  // full, 8 MB and more
@@ -93,6 +106,84 @@ TEST(CommandData, ALargeArrayStaysAtA2MBBoundaryAsItGrows) {
   }
   EXPECT_EQ(d[0], 1);
   EXPECT_EQ(d.back(), 2);
+}
+
+// Whether this kernel populates pages on advice (Linux 5.14 and later).
+bool populatesOnAdvice(void* mapped) { return madvise(mapped, 0, MADV_POPULATE_WRITE) == 0 || errno != EINVAL; }
+
+// Whether the huge page `page` of `d` becomes resident (the other thread populates it), waiting
+// for at most ten seconds.
+bool becomesResident(const CommandData& d, size_t page) {
+  for (int tries = 0; tries < 10000; ++tries) {
+    if (test::residentPages(d.data() + page * kDoublesPerPage, kHugePage) > 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+// The resident 4 KB pages of `d` from its huge page `page` to the end of its capacity.
+size_t residentFrom(const CommandData& d, size_t page) {
+  return test::residentPages(d.data() + page * kDoublesPerPage, (d.capacity() - page * kDoublesPerPage) * sizeof(double));
+}
+
+TEST(CommandData, PopulateAheadMakesThePagesUpToTheSizeAskedResidentAndNoneFurther) {
+  CommandData d;
+  d.reserve(64 * kDoublesPerPage);
+  d.resize(4 * kDoublesPerPage + kDoublesPerPage / 2);  // 9 MB: into its page 4
+  if (!populatesOnAdvice(d.data())) GTEST_SKIP() << "the kernel does not populate pages on advice";
+  ASSERT_EQ(residentFrom(d, 5), 0u);
+  d.populateAhead(20 * kDoublesPerPage);  // 40 MB: up to the end of page 19
+  ASSERT_EQ(d.capacity(), 64 * kDoublesPerPage);
+  EXPECT_TRUE(becomesResident(d, 19)) << "the last page asked for";
+  EXPECT_EQ(test::residentPages(d.data() + 5 * kDoublesPerPage, 15 * kHugePage), 15 * kHugePage / 4096)
+      << "the pages between the size and the size asked for";
+  EXPECT_EQ(residentFrom(d, 20), 0u) << "pages further on";
+  EXPECT_EQ(d.size(), 4 * kDoublesPerPage + kDoublesPerPage / 2);
+}
+
+TEST(CommandData, ALargeArrayGrowsIntactWhileItsPagesArePopulatedAhead) {
+  CommandData d;
+  size_t n = 34 * kDoublesPerPage + kDoublesPerPage / 2;  // into page 34: past the 64 MB asked for, so it grows while they are populated
+  for (size_t i = 0; i < 5 * kDoublesPerPage; ++i) d.push_back(static_cast<double>(i));
+  d.populateAhead(32 * kDoublesPerPage);
+  for (size_t i = d.size(); i < n; ++i) d.push_back(static_cast<double>(i));
+  ASSERT_EQ(d.size(), n);
+  size_t wrong = 0;
+  for (size_t i = 0; i < n; ++i) wrong += d[i] != static_cast<double>(i);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(residentFrom(d, 35), 0u) << "pages past the writer's and the size asked for";
+}
+
+TEST(CommandData, ALargeArrayGivesBackThePagesPopulatedAheadThatItsWriterDidNotReach) {
+  CommandData d;
+  d.reserve(64 * kDoublesPerPage);
+  d.resize(4 * kDoublesPerPage + kDoublesPerPage / 2);
+  if (!populatesOnAdvice(d.data())) GTEST_SKIP() << "the kernel does not populate pages on advice";
+  d.populateAhead(30 * kDoublesPerPage);
+  d.populateAhead(20 * kDoublesPerPage);  // a second guess, smaller: the first one's pages go too
+  ASSERT_TRUE(becomesResident(d, 19));
+  for (size_t i = d.size(); i < 10 * kDoublesPerPage + kDoublesPerPage / 2; ++i) d.push_back(static_cast<double>(i));
+  d.releaseUnreached();
+  EXPECT_EQ(residentFrom(d, 11), 0u) << "pages past the writer's";
+  EXPECT_EQ(test::residentPages(d.data() + 5 * kDoublesPerPage, 6 * kHugePage), 6 * kHugePage / 4096)
+      << "the pages written";
+  EXPECT_EQ(d.back(), static_cast<double>(10 * kDoublesPerPage + kDoublesPerPage / 2 - 1));
+}
+
+TEST(CommandData, PopulateAheadGrowsALargeArrayAsWritingWouldAndLeavesASmallOneAlone) {
+  CommandData d;
+  d.resize(5 * kDoublesPerPage);  // 10 MB
+  size_t capacity = d.capacity();
+  d.populateAhead(2 * kDoublesPerPage);  // less than it holds
+  EXPECT_EQ(d.capacity(), capacity);
+  d.populateAhead(capacity + 1);  // one more: it doubles, as a write would make it
+  EXPECT_EQ(d.capacity(), 2 * capacity);
+  EXPECT_EQ(d.size(), 5 * kDoublesPerPage);
+  CommandData small{1, 2, 3};
+  size_t smallCapacity = small.capacity();
+  small.populateAhead(1000);  // 8 KB: nothing
+  EXPECT_EQ(small.capacity(), smallCapacity);
+  EXPECT_EQ(small.size(), 3u);
 }
 
 // A watch that reads the doubles from `guard` on: once a write reaches them it has them, as the
