@@ -20,6 +20,7 @@
 #include "image/image.h"
 #include "render/command_list.h"
 #include "script/runtime.h"
+#include "../support/resident_pages.h"
 #include "../support/test_folder.h"
 
 namespace deco::test {
@@ -175,6 +176,37 @@ Engine.addModule(late)
       if (static_cast<int>(d[i]) == static_cast<int>(Op::Circle)) radii.push_back(d[i + 4]);
   });
   EXPECT_EQ(radii, (std::vector<double>{1, 2, 2, 2}));
+}
+
+// A tree of modules that draw 64 points each, doubling every step: when step 14's modules start
+// drawing (Probe, first in the list, tells the host), the memory its frame is about to grow
+// into past the last frame's 17 MB is resident already — populated by another thread during the
+// produce pass (CommandData::populateAhead) — not left for the writer to fault in.
+TEST_F(Runner, AGrowingFramesNextPagesAreResidentBeforeItsModulesDraw) {
+  constexpr size_t kHugePage = size_t{2} << 20, kProbe = 1000;
+  Scene scene;
+  size_t lastSize = 0, passes = 0;
+  bool asked = false, resident = false;
+  ModelRunner runner(options(), [&](int which, double) {
+    if (which != static_cast<int>(kProbe) || ++passes != 14) return;
+    const CommandData& d = scene.frame.data;
+    size_t from = (lastSize * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;  // past the last frame's pages
+    asked = d.capacity() * sizeof(double) >= from + 4 * kHugePage;
+    resident = asked && test::becomeResident(reinterpret_cast<const char*>(d.data()) + from, 4 * kHugePage);
+  });
+  runner.load(write("points.js", R"(function Probe() {}
+Probe.prototype.render = function (api) { api.command(1000, 0) }
+function T() {}
+T.prototype.produce = function (engine) { engine.addModule(new T); engine.addModule(new T); return kDontCallAgain }
+T.prototype.render = function (api) { for (var i = 0; i < 64; i++) api.Point(i, 0, 0) }
+Engine.addModule(new Probe)
+Engine.addModule(new T)
+)"));
+  runner.run(scene, RunLength{14, 20, ""}, [&](uint64_t, const Scene& s) { lastSize = s.frame.data.size(); });
+  EXPECT_EQ(passes, 14u);
+  EXPECT_GT(lastSize * sizeof(double), 32 * (size_t{1} << 20));  // 16,383 modules of 259 doubles
+  EXPECT_TRUE(asked) << "the frame's capacity did not reach past the last frame";
+  EXPECT_TRUE(resident) << "the pages past the last frame are not resident when its modules start drawing";
 }
 
 // The one preset rule: a menu item takes its value when it is made, ENVIRONMENT.NAME goes to

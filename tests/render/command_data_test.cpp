@@ -11,10 +11,8 @@
 #include <sys/mman.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdint>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -111,14 +109,9 @@ TEST(CommandData, ALargeArrayStaysAtA2MBBoundaryAsItGrows) {
 // Whether this kernel populates pages on advice (Linux 5.14 and later).
 bool populatesOnAdvice(void* mapped) { return madvise(mapped, 0, MADV_POPULATE_WRITE) == 0 || errno != EINVAL; }
 
-// Whether the huge page `page` of `d` becomes resident (the other thread populates it), waiting
-// for at most ten seconds.
+// Whether the huge page `page` of `d` becomes resident (the other thread populates it).
 bool becomesResident(const CommandData& d, size_t page) {
-  for (int tries = 0; tries < 10000; ++tries) {
-    if (test::residentPages(d.data() + page * kDoublesPerPage, kHugePage) > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return false;
+  return test::becomeResident(d.data() + page * kDoublesPerPage, kHugePage);
 }
 
 // The resident 4 KB pages of `d` from its huge page `page` to the end of its capacity.
