@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <system_error>
 
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23
@@ -21,7 +22,11 @@ std::atomic<bool> unsupported{false};      // the kernel refused the advice once
 
 std::unique_ptr<PagePopulator> PagePopulator::start() {
   if (unsupported.load(std::memory_order_relaxed)) return nullptr;
-  return std::unique_ptr<PagePopulator>(new PagePopulator());
+  try {
+    return std::unique_ptr<PagePopulator>(new PagePopulator());
+  } catch (const std::system_error&) {  // no thread to be had (a limit on threads): the writer faults them in
+    return nullptr;
+  }
 }
 
 PagePopulator::PagePopulator() : thread_([this] { run(); }) {}

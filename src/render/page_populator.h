@@ -15,7 +15,8 @@ namespace deco {
 
 class PagePopulator {
  public:
-  // Null where the kernel has been found not to populate pages on advice.
+  // Null where the kernel has been found not to populate pages on advice, or no thread can be
+  // started.
   static std::unique_ptr<PagePopulator> start();
   ~PagePopulator();  // waits for the populating under way, then the thread ends
   PagePopulator(const PagePopulator&) = delete;

@@ -4,15 +4,20 @@
 // array staying at a 2 MB boundary (its huge pages) as it grows, and a CommandWatch hearing of
 // every write over what it reads, of reallocations, moves and the array's end, and a large
 // array told the size it is about to reach (populateAhead) having its pages up to there made
-// resident by another thread, none further, and growing intact meanwhile.
+// resident by another thread, none further, and growing intact meanwhile (or, with no thread to
+// be had, left to its writer).
 #include "render/command_data.h"
 
 #include <gtest/gtest.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,6 +33,14 @@ namespace {
 constexpr size_t kHugePage = size_t{2} << 20, kDoublesPerPage = kHugePage / sizeof(double);
 
 std::vector<double> asVector(const CommandData& d) { return {d.begin(), d.end()}; }
+
+// The process's mapped address space (VmSize), in bytes.
+size_t mappedBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmSize:", 0) == 0) return std::stoul(line.substr(7)) * 1024;
+  throw std::runtime_error("no VmSize in /proc/self/status");
+}
 
 TEST(CommandData, AppendsAndInsertsLikeAVector) {
   CommandData d{1, 2, 3};
@@ -177,6 +190,31 @@ TEST(CommandData, PopulateAheadGrowsALargeArrayAsWritingWouldAndLeavesASmallOneA
   small.populateAhead(1000);  // 8 KB: nothing
   EXPECT_EQ(small.capacity(), smallCapacity);
   EXPECT_EQ(small.size(), 3u);
+}
+
+// No thread to be had (here: an address-space limit leaves no room for a thread's stack): the
+// array is not populated ahead, and its writer goes on, faulting the pages in itself. Exits 0
+// when it did, 1 when populateAhead threw.
+[[noreturn]] void populateAheadWithoutRoomForAThread() {
+  CommandData d;
+  d.reserve(64 * kDoublesPerPage);
+  d.resize(4 * kDoublesPerPage);
+  rlimit limit{};
+  limit.rlim_cur = mappedBytes() + (size_t{1} << 20);
+  limit.rlim_max = RLIM_INFINITY;
+  if (setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(3);
+  try {
+    d.populateAhead(20 * kDoublesPerPage);
+    for (size_t i = 0; i < kDoublesPerPage; ++i) d.push_back(1);
+  } catch (...) {
+    std::_Exit(1);
+  }
+  std::_Exit(d.size() == 5 * kDoublesPerPage ? 0 : 2);
+}
+
+TEST(CommandData, PopulateAheadWithoutAThreadToBeHadLeavesTheWritingToItsWriter) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // a fresh process: no thread stacks cached
+  EXPECT_EXIT(populateAheadWithoutRoomForAThread(), ::testing::ExitedWithCode(0), "");
 }
 
 // A watch that reads the doubles from `guard` on: once a write reaches them it has them, as the
