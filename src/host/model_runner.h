@@ -19,6 +19,7 @@
 //   kCommandNextFrame has none.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -124,18 +125,23 @@ class ModelRunner {
   // frame's size is guessed from, so that its memory is made resident ahead of the recording
   // (CommandData::populateAhead) — during the produce pass, when a core is free, by the ratio
   // the frames grew the step before, then, once the modules to draw are known, as much as the
-  // last frame recorded a module each. A model that stops growing asks for nothing more; what a
-  // guess populated too much is given back after the pass (CommandData::releaseUnreached).
+  // last frame recorded a module each. Either guess is at most twice the last frame (as the
+  // array's own growth would double it): a frame that grew 100,000-fold once is not expected to
+  // do it again. A model that stops growing asks for nothing more; what a guess populated too
+  // much is given back after the pass (CommandData::releaseUnreached).
   struct FrameGrowth {
     size_t before = 0, last = 0, modules = 0;
+    size_t atMostTwiceTheLast(double guess) const {
+      return static_cast<size_t>(std::min(guess, 2 * static_cast<double>(last)));
+    }
     size_t whileProducing() const {
-      return before && last > before ? static_cast<size_t>(static_cast<double>(last) / static_cast<double>(before) *
-                                                           static_cast<double>(last))
-                                     : last;
+      return before && last > before
+                 ? atMostTwiceTheLast(static_cast<double>(last) / static_cast<double>(before) * static_cast<double>(last))
+                 : last;
     }
     size_t forModules(size_t drawn) const {
-      return modules ? static_cast<size_t>(static_cast<double>(last) / static_cast<double>(modules) *
-                                           static_cast<double>(drawn))
+      return modules ? atMostTwiceTheLast(static_cast<double>(last) / static_cast<double>(modules) *
+                                          static_cast<double>(drawn))
                      : 0;
     }
   };

@@ -68,7 +68,13 @@ const double& CommandData::at(size_t i) const {
 
 void CommandData::populateAhead(size_t size) {
   if (size <= size_ || !isMapped(size)) return;
-  if (size > capacity_) reallocate(std::max(size, 2 * capacity_));
+  if (size > capacity_) {
+    try {
+      reallocate(std::max(size, 2 * capacity_));
+    } catch (const std::bad_alloc&) {  // advice only: the writer's own growth will say if memory is short
+      return;
+    }
+  }
   if (!populator_) populator_.reset(PagePopulator::start().release());
   if (!populator_) return;
   constexpr uintptr_t kPage = 4096;  // madvise takes whole pages: from the one the writer is in

@@ -209,6 +209,33 @@ Engine.addModule(new T)
   EXPECT_TRUE(resident) << "the pages past the last frame are not resident when its modules start drawing";
 }
 
+// A frame that grows 100,000-fold in one step (one module, then 100,000 that draw every step):
+// the next frame's size is not guessed by that ratio again (its square would be terabytes, and
+// the run stopped on std::bad_alloc), and what was populated ahead past the frame is given back.
+TEST_F(Runner, ASuddenGrowthIsNotGuessedToGoOnAtItsRate) {
+  Scene scene;
+  ModelRunner runner(options(), [](int, double) {});
+  runner.load(write("sudden.js", R"(function Seed() { this.n = 0 }
+Seed.prototype.produce = function (engine) {
+  if (this.n++ === 1) for (var i = 0; i < 100000; i++) engine.addModule(new Dot(i))
+  return kCallAgain
+}
+Seed.prototype.render = function (api) { api.Point(0, 0, 0); return kCallAgain }
+function Dot(i) { this.i = i }
+Dot.prototype.render = function (api) { api.Point(this.i, 0, 0); api.Point(this.i, 1, 0); return kCallAgain }
+Engine.addModule(new Seed)
+)"));
+  size_t size = 0;
+  ASSERT_NO_THROW(runner.run(scene, RunLength{4, 20, ""}, [&](uint64_t, const Scene& s) { size = s.frame.data.size(); }));
+  EXPECT_GT(size, 100000u * 8);
+  const CommandData& d = scene.frame.data;
+  constexpr size_t kPageDoubles = (size_t{2} << 20) / sizeof(double);
+  size_t pageEnd = (size + kPageDoubles - 1) / kPageDoubles * kPageDoubles;
+  ASSERT_GE(d.capacity(), pageEnd);
+  EXPECT_EQ(test::residentPages(d.data() + pageEnd, (d.capacity() - pageEnd) * sizeof(double)), 0u)
+      << "pages past the frame's last stay resident";
+}
+
 // The one preset rule: a menu item takes its value when it is made, ENVIRONMENT.NAME goes to
 // that environment's menu, any other name is a global.
 TEST_F(Runner, EveryStepDrawsIntoTheMemoryOfTheFrameBeforeIt) {
