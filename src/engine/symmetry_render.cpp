@@ -34,16 +34,17 @@ void Engine::renderSymmetryMembers(SymmetryPass& pass) {
 const std::vector<Frame>& Engine::symmetryMatrices(const Entry& s, SymmetryPass& pass) {
   SymmetryCopies& copies = pass.copies[s.id];
   if (copies.matrices) return *copies.matrices;
-  if (!groupOf(s)->isTiling()) return copies.matrices.emplace(groupOf(s)->matrices());
+  const Symmetry& group = *groupOf(s);
+  if (!group.isTiling()) return copies.matrices.emplace(group.matrices());
   if (!sceneBBox_)
-    throw EngineError(groupOf(s)->typeName() + " (module " + std::to_string(s.id) +
+    throw EngineError(group.typeName() + " (module " + std::to_string(s.id) +
                       ") clips its copies to the scene's window: call Engine.setSceneBBox first");
   Bounds2 window;
   window.add(sceneBBox_->min.xy());
   window.add(sceneBBox_->max.xy());
   Bounds2 motif = symmetryMotif(s, pass);
   try {
-    return pass.copies[s.id].matrices.emplace(groupOf(s)->matrices(motif, window));
+    return pass.copies[s.id].matrices.emplace(group.matrices(motif, window));
   } catch (const SymmetryError& e) {
     throw EngineError(std::string(e.what()) + " (module " + std::to_string(s.id) + ")");
   }
@@ -57,8 +58,9 @@ Bounds2 Engine::symmetryMotif(const Entry& s, SymmetryPass& pass) {
   };
   for (Entry* m : pass.members[s.id]) {
     keepSaved(*m);
-    if (m->hasSaved && m->shown && !groupOf(*m)) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
-    if (!groupOf(*m)) continue;
+    bool symmetry = groupOf(*m) != nullptr;
+    if (m->hasSaved && m->shown && !symmetry) add(geometryBounds(savedCallsOf(*m), savedStringsOf(*m), savedMeshesOf(*m), images_.get()));
+    if (!symmetry) continue;
     Bounds2 inner = symmetryMotif(*m, pass);
     if (inner.empty()) continue;
     for (const Frame& f : symmetryMatrices(*m, pass))
