@@ -17,8 +17,9 @@ class JavaScriptCoreOptions : public CliFolder {
  protected:
   // Runs a scriptal whose top level calls `hot` for 3 s (polled a second apart: the budget is
   // 20 s, ScriptRuntime's RuntimeOptions::maxPollSeconds), and counts the DFG compiles of `hot`
-  // that JavaScriptCore reports.
-  int dfgCompilesOfAHotFunction(const std::string& environment) {
+  // that JavaScriptCore reports (and its FTL compiles with `ftlToo`: code thrown away is
+  // compiled again in either tier).
+  int dfgCompilesOfAHotFunction(const std::string& environment, bool ftlToo = false) {
     write("hot.js",
           "function hot(n) { var s = 0; for (var i = 0; i < n; i++) s += i % 7; return s }\n"
           "var t = Date.now(), total = 0\n"
@@ -30,7 +31,9 @@ class JavaScriptCoreOptions : public CliFolder {
     std::istringstream lines(r.err);
     int compiles = 0;
     for (std::string line; std::getline(lines, line);)
-      if (line.rfind("Optimized hot#", 0) == 0 && line.find("using DFG") != std::string::npos) ++compiles;
+      if (line.rfind("Optimized hot#", 0) == 0 &&
+          (line.find("using DFG") != std::string::npos || (ftlToo && line.find("using FTL") != std::string::npos)))
+        ++compiles;
     return compiles;
   }
 };
@@ -44,8 +47,9 @@ TEST_F(JavaScriptCoreOptions, AHotFunctionKeepsItsOptimisedCodeWhileTheStepBudge
 TEST_F(JavaScriptCoreOptions, AUsersOwnChoiceOfTrapsStays) {
   // The signal traps: every poll throws hot()'s optimised code away (6-9 compiles seen here in
   // 1.5-2.2 s, 3 in 2 s under the full test run's load; 16 in 600 ms when the poll came every
-  // 50 ms).
-  EXPECT_GE(dfgCompilesOfAHotFunction("JSC_usePollingTraps=false"), 4);
+  // 50 ms). On a quiet machine half of the compiles after the first are FTL ones (4-9 DFG and
+  // FTL compiles together in 3 s, of which 2-4 DFG), so both tiers count.
+  EXPECT_GE(dfgCompilesOfAHotFunction("JSC_usePollingTraps=false", true), 4);
 }
 
 TEST_F(JavaScriptCoreOptions, AStartUpCollectsNoGarbage) {
