@@ -10,6 +10,7 @@ void chooseJavaScriptCoreOptions() {
   std::call_once(chosen, [] {
     setenv("JSC_usePollingTraps", "true", /*overwrite=*/0);
     setenv("JSC_smallHeapSize", "4194304", /*overwrite=*/0);
+    setenv("JSC_thresholdForJITAfterWarmUp", "2000", /*overwrite=*/0);
   });
 }
 

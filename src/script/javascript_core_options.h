@@ -20,6 +20,15 @@
 // allocated this cycle: 1060366 exceed bytes allowed: 1048576 ... oversized bytes: 524384").
 // With 4 MiB none does; a run's resident memory is the same (its heap outgrows that in a few
 // steps, from when on the heap's own size sets the next collection).
+//
+// thresholdForJITAfterWarmUp: how much a function runs in the interpreter (a call counts 15, a
+// loop iteration 1) before the baseline JIT compiles it. JavaScriptCore's 500 is reached at boot
+// by every function called some 35 times: loop-subdivision.js's mesh of 8 vertices compiled five
+// (Topology's moduleId first), and that first compile costs a start-up ~4 ms of CPU, most of it
+// the compiler threads' start and their locks, not the compile (~0.6 ms on the JS thread with
+// JSC_useConcurrentJIT=0). With 2000 (1800 was the least that compiled nothing there) the
+// start-ups of scriptals/paper and of 3d/building.js and 3d/streamers.js compile nothing; a
+// function called in every step is compiled in the first steps instead.
 #pragma once
 
 namespace deco {

@@ -2,7 +2,9 @@
 // what JavaScriptCore reports of its compiles (JSC_reportCompileTimes=1 writes a line per
 // compile to standard error): a hot function keeps its optimised code while the step budget is
 // polled, unless the user chose the signal traps that throw it away; and from what it reports of
-// its collections (JSC_logGC=1: a "GC END!" line each), a start-up that collects no garbage.
+// its collections (JSC_logGC=1: a "GC END!" line each), a start-up that collects no garbage; and
+// from the compiles it makes (JSC_verboseCompilation=1: "… compiling f#… with Baseline" each), a
+// start-up that compiles none.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -65,6 +67,23 @@ TEST_F(JavaScriptCoreOptions, AStartUpCollectsNoGarbage) {
                        "JSC_logGC=1 JSC_smallHeapSize=1048576");
   ASSERT_EQ(own.exitCode, 0) << own.err.substr(0, 2000);
   EXPECT_NE(own.err.find("GC END"), std::string::npos) << own.err.substr(0, 2000);
+}
+
+TEST_F(JavaScriptCoreOptions, AStartUpCompilesNothingInTheBaselineJIT) {
+  // Topology, the MeshLoader and a mesh of 8 vertices: with JavaScriptCore's own threshold (500),
+  // five functions were compiled while the scriptal loaded. The compiles are made on the JS
+  // thread here (JSC_useConcurrentJIT=0), so that each is logged before the run ends: a compiler
+  // thread may not take one up before then (0-5 of the five logged on a loaded machine).
+  std::string scriptal = "'" DECO_SOURCE_DIR "/scriptals/paper/loop-subdivision.js'";
+  const std::string log = "JSC_verboseCompilation=1 JSC_useConcurrentJIT=0";
+  CliRun r = runDeco(work(), "run " + scriptal + " --steps 0 -o cube.svg", root_, 120, log);
+  ASSERT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
+  EXPECT_EQ(r.err.find("with Baseline"), std::string::npos) << r.err.substr(0, 2000);
+  // The user's own choice stays (JavaScriptCore's 500), and the log then shows the compiles.
+  CliRun own = runDeco(work(), "run " + scriptal + " --steps 0 -o cube.svg", root_, 120,
+                       log + " JSC_thresholdForJITAfterWarmUp=500");
+  ASSERT_EQ(own.exitCode, 0) << own.err.substr(0, 2000);
+  EXPECT_NE(own.err.find("with Baseline"), std::string::npos) << own.err.substr(0, 2000);
 }
 
 }  // namespace
