@@ -5,18 +5,7 @@
 (function () {
   "use strict";
 
-  // The registry: module at slot s in modules[s >> SHIFT][s & MASK], in arrays of 4096 slots
-  // made once and never moved, so that it grows without copying (one array of 400,000 slots
-  // was copied into fresh memory at each growth). end: the slots used so far.
-  var SHIFT = 12, MASK = (1 << SHIFT) - 1;
-  var modules = [], end = 0, free = [];
-  function moduleAt(slot) { return modules[slot >> SHIFT][slot & MASK]; }
-  function setModuleAt(slot, m) { modules[slot >> SHIFT][slot & MASK] = m; }
-  function newSlot() {
-    if (free.length > 0) return free.pop();
-    if ((end & MASK) === 0) modules.push(new Array(MASK + 1));
-    return end++;
-  }
+  var modules = [], free = [];
   var ID = Symbol("decoModuleId");
 
   // Shared with ScriptBatcher (script_batcher.h, kCall…): [count, done, break, current, arg0,
@@ -88,8 +77,8 @@
       if (!isObjectLike(m)) throw new TypeError("Engine.addModule: expected a module object, got " + describe(m));
       if (m[ID] !== undefined && __native.containsModule(m[ID]))
         throw new TypeError("Engine.addModule: this " + nameOf(m) + " is in the engine already");
-      var slot = newSlot();
-      setModuleAt(slot, m);
+      var slot = free.length > 0 ? free.pop() : modules.length;
+      modules[slot] = m;
       var flags = (typeof m.produce === "function" ? 1 : 0) | (typeof m.render === "function" ? 2 : 0);
       var queued = call[QUEUED];
       if (call[QUEUE_OPEN] !== 0 && queued < call[ROOM]) {
@@ -108,7 +97,7 @@
           // The native made a ScriptModule for the slot before the engine refused it (the module
           // limit); destroying it already hands the slot back through __decoRelease, so it must
           // not go on the free list here too (two modules would then share it).
-          setModuleAt(slot, undefined);
+          modules[slot] = undefined;
           throw e;
         }
       }
@@ -216,7 +205,7 @@
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
         call[CURRENT] = k;
-        var m = current = producing = moduleAt(batch[2 * k]);
+        var m = current = producing = modules[batch[2 * k]];
         setCurrentModule(m[ID]);
         results[k] = callAgain(m.produce(Engine), m, "produce");
         call[DONE] = k + 1;
@@ -230,7 +219,7 @@
   globalThis.__decoRenderBatch = function () {
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
-        var m = current = moduleAt(batch[2 * k]), flags = batch[2 * k + 1];
+        var m = current = modules[batch[2 * k]], flags = batch[2 * k + 1];
         setCurrentModule(m[ID]);
         __decoBeginBatchItem(k);
         results[k] = render(m, flags & 1, flags & 2);
@@ -251,7 +240,7 @@
     try {
       for (var k = 0, n = call[COUNT]; k < n; k++) {
         call[CURRENT] = k;
-        var m = current = moduleAt(batch[2 * k]), own = m[method], r = 0;
+        var m = current = modules[batch[2 * k]], own = m[method], r = 0;
         if (typeof own === "function" || typeof env.commonQuery === "function") {
           __decoBeginEnvironmentModule(sink, m[ID], batch[2 * k + 1] & 1 ? frameOf(m, method) : undefined);
           try {
@@ -269,11 +258,11 @@
       current = null;
     }
   };
-  globalThis.__decoModuleAt = moduleAt;
-  globalThis.__decoModuleName = function (slot) { return nameOf(moduleAt(slot)); };
+  globalThis.__decoModuleAt = function (slot) { return modules[slot]; };
+  globalThis.__decoModuleName = function (slot) { return nameOf(modules[slot]); };
   globalThis.__decoRelease = function (slots) {
     for (var i = 0; i < slots.length; i++) {
-      setModuleAt(slots[i], undefined);
+      modules[slots[i]] = undefined;
       free.push(slots[i]);
     }
   };
