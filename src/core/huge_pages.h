@@ -4,12 +4,9 @@
 // virtual machine): 84 MB of vertices are 20 000 faults in small pages, 42 in huge ones. The
 // system's transparent huge pages are usually "madvise" only, so the allocator asks for them
 // (madvise MADV_HUGEPAGE) on its own mappings; where the kernel has none it gets small pages, as
-// malloc does. Blocks from kHugeBlockMin (128 KiB) up are such mappings, rounded up to whole huge
-// pages: glibc's malloc maps a block that large on its own too (its mmap threshold), but in small
-// pages, so a list of 16k-256k pointers (the engine's lists of a model that size, growing by
-// doubling) faulted in up to 512 pages of 4 KiB per block instead of one of 2 MiB. Smaller blocks
-// come from operator new. The memory is not zeroed by the allocator (the kernel's fresh pages
-// are); std::vector<T, HugePageAllocator<T>> with reserve() and push_back writes every byte once.
+// malloc does. Blocks under kHugePageSize come from operator new. The memory is not zeroed by the
+// allocator (the kernel's fresh pages are); std::vector<T, HugePageAllocator<T>> with reserve()
+// and push_back writes every byte once.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +15,6 @@
 namespace deco {
 
 constexpr size_t kHugePageSize = size_t(2) << 20;
-constexpr size_t kHugeBlockMin = size_t(128) << 10;
 
 // `bytes` (rounded up to kHugePageSize) of anonymous memory aligned on a huge page and advised
 // for huge pages; throws std::bad_alloc when there is none.
@@ -34,12 +30,12 @@ struct HugePageAllocator {
 
   T* allocate(size_t n) {
     size_t bytes = n * sizeof(T);
-    if (bytes < kHugeBlockMin) return static_cast<T*>(::operator new(bytes));
+    if (bytes < kHugePageSize) return static_cast<T*>(::operator new(bytes));
     return static_cast<T*>(allocateHugePages(bytes));
   }
   void deallocate(T* block, size_t n) {
     size_t bytes = n * sizeof(T);
-    if (bytes < kHugeBlockMin) return ::operator delete(block);
+    if (bytes < kHugePageSize) return ::operator delete(block);
     releaseHugePages(block, bytes);
   }
   template <class U>

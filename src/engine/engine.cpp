@@ -115,7 +115,7 @@ std::vector<ModuleId> Engine::moduleIds() const {
 void Engine::rebuildOrder() {
   if (!listChanged_) return;
   listChanged_ = false;
-  std::vector<ModuleId, HugePageAllocator<ModuleId>> dead;  // a pass's removals: core/huge_pages.h
+  std::vector<ModuleId> dead;
   auto keep = [&](Entry* e) {  // whether it stays in the list
     e->pending = false;
     if (!e->removed) return true;

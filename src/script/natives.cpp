@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "core/constants.h"
-#include "core/huge_pages.h"
 #include "script/environment_natives.h"
 #include "script/geometry_natives.h"
 #include "script/mesh_natives.h"
@@ -68,7 +67,7 @@ DECO_NATIVE(removeModules) {
       throw std::logic_error("internal error: removeModules takes an Int32Array");
     auto* data = static_cast<const int32_t*>(JSObjectGetTypedArrayBytesPtr(ctx, array, nullptr));
     size_t n = JSObjectGetTypedArrayLength(ctx, array, nullptr);
-    std::vector<ModuleId, HugePageAllocator<ModuleId>> ids(data, data + n);  // a pass's: core/huge_pages.h
+    std::vector<ModuleId> ids(data, data + n);
     rt.removeModules(ids);
     return JSValueMakeUndefined(ctx);
   });

@@ -23,15 +23,6 @@ TEST(HugePages, ABigBlockIsAlignedOnAHugePageAndHoldsWhatIsWritten) {
   EXPECT_EQ(reinterpret_cast<uintptr_t>(values.data()) % kHugePageSize, 0u);
 }
 
-// A list of 16k-256k pointers is not left to malloc, which maps a block that large in 4 KiB pages.
-TEST(HugePages, ABlockOfAHundredAndTwentyEightKibibytesIsAHugePageOfItsOwn) {
-  std::vector<void*, HugePageAllocator<void*>> list;
-  list.reserve(kHugeBlockMin / sizeof(void*));
-  EXPECT_EQ(reinterpret_cast<uintptr_t>(list.data()) % kHugePageSize, 0u);
-  for (size_t i = 0; i < list.capacity(); ++i) list.push_back(&list);
-  EXPECT_EQ(list.back(), &list);
-}
-
 TEST(HugePages, FreshPagesReadAsZeroAndSmallBlocksAreOrdinary) {
   HugePageAllocator<uint64_t> allocator;
   size_t count = kHugePageSize / sizeof(uint64_t) + 1;
