@@ -737,11 +737,10 @@ void Engine::setSymmetry(ModuleId id, const Symmetry& group) {
 Engine::Rare* Engine::findRare(const Entry& e) const { return e.hasRare ? rare_.at(e.id).get() : nullptr; }
 
 Engine::Rare& Engine::rareOf(Entry& e) {
-  if (!e.hasRare) {
-    rare_.emplace(e.id, std::make_unique<Rare>());
-    e.hasRare = true;
-  }
-  return *rare_.at(e.id);
+  std::unique_ptr<Rare>& rare = rare_[e.id];
+  if (!rare) rare = std::make_unique<Rare>();
+  e.hasRare = true;
+  return *rare;
 }
 
 const Symmetry* Engine::groupOf(const Entry& e) const {
