@@ -60,6 +60,7 @@ void CollisionIndex::add(const Shape& shape, uint64_t owner, uint32_t previousOf
   }
   magnitude_ = std::max(magnitude_, box.magnitude());
   extentSum_ += extent(box);
+  stored_.add(box);
   ++live_;
   bool outside = grid_.empty() || !contains(grid_, box);
   items_.push_back(item);
@@ -127,6 +128,8 @@ void CollisionIndex::rebuild() {
       }
     shapes_ = std::move(shapes);
     dead_ = 0;
+    stored_ = {};
+    for (const Item& item : items_) stored_.add(item.box());
     owners_.clear();
     for (uint32_t i = 0; i < items_.size(); ++i) {
       Item& item = items_[i];
@@ -136,8 +139,7 @@ void CollisionIndex::rebuild() {
       it->second = i;
     }
   }
-  Box scene;
-  for (const Item& item : items_) scene.add(item.box());
+  const Box& scene = stored_;
   cells_.clear();
   nodes_.clear();
   large_.clear();

@@ -153,6 +153,7 @@ class CollisionIndex {
   double extentSum_ = 0;  // of the live items' boxes, max(width, height) each
   double magnitude_ = 0;
 
+  Box stored_;  // of the items, the removed ones included until compacted away
   Box grid_;  // empty until the first shape
   double cell_ = 1, inverseCell_ = 1;
   int nx_ = 0, ny_ = 0;
