@@ -15,6 +15,12 @@ bool contains(const Box& outer, const Box& inner) {
          inner.max.x <= outer.max.x && inner.max.y <= outer.max.y;
 }
 
+// Box::overlaps without its short-circuit: most of the search's candidates fail it, at random,
+// and one branch for the four comparisons is mispredicted less often than four.
+bool overlapsWithoutBranches(const Box& a, const Box& b) {
+  return (a.min.x <= b.max.x) & (b.min.x <= a.max.x) & (a.min.y <= b.max.y) & (b.min.y <= a.max.y);
+}
+
 Vector2 firstPoint(const Shape& s) {
   if (auto* seg = std::get_if<Segment>(&s)) return seg->a;
   if (auto* c = std::get_if<Circle>(&s)) return c->center;
@@ -167,7 +173,7 @@ void CollisionIndex::rebuild() {
 }
 
 Box CollisionIndex::Item::box() const {
-  if (shape != kNone) return {a, b};
+  // For a shape other than a segment, a ≤ b already: no branch.
   return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
 }
 
@@ -213,7 +219,7 @@ bool CollisionIndex::search(const Shape& shape, bool joints, Match&& match) cons
       for (uint32_t n = cells_[size_t(y) * nx_ + x]; n != kNone; n = nodes_[n].next) {
         const Item& item = items_[nodes_[n].item];
         Box itemBox = item.box();
-        if (!item.alive || !itemBox.overlaps(box) || !match(item.owner, item.id)) continue;
+        if (!overlapsWithoutBranches(itemBox, box) || !item.alive || !match(item.owner, item.id)) continue;
         // A shape listed in several cells of the range is tested in the first one only.
         if (x != std::max(cellX(itemBox.min.x), r.x0) || y != std::max(cellY(itemBox.min.y), r.y0))
           continue;
