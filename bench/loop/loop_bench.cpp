@@ -1,7 +1,9 @@
 // Loop subdivision benchmark (see README.md): a torus of 10,240 triangles subdivided twice, to
 // 163,840, by scriptals/paper/loop-subdivision.js under deco (the vv-system of Listing 6, its
-// rules in the scriptal, Topology in the JS prelude) and by the native half-edge reference of
-// tests/reference/half_edge_loop.h, in the same run; time per step and their ratio.
+// rules in the scriptal, Topology in the JS prelude), by the native half-edge reference of
+// tests/reference/half_edge_loop.h and by the native vv-system of vv_loop.h (the scriptal's
+// algorithm in C++), in the same run; time per step and their ratios. The native vv-system's
+// meshes are checked against the half-edge reference's and the scriptal's OBJ (exit 2 if not).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -16,10 +18,14 @@
 #include <map>
 #include <numbers>
 #include <regex>
+#include <set>
+#include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "reference/half_edge_loop.h"
+#include "vv_loop.h"
 
 namespace {
 
@@ -42,6 +48,18 @@ loopref::Mesh torus(int around, int tube, double major, double minor) {
       m.faces.push_back({a, c, d});
     }
   }
+  return m;
+}
+
+// The torus without its last ring of quads around the tube (two boundary loops), with the
+// edges of the tube's first circle from boundary to boundary as creases (so its ends are
+// corners): for the native vv-system's boundary and crease rules.
+loopref::Mesh openCreasedBand(int around, int tube) {
+  loopref::Mesh closed = torus(around, tube, 2.0, 0.7), m;
+  m.points = closed.points;
+  for (size_t f = 0; f < closed.faces.size(); ++f)
+    if (static_cast<int>(f / 2) % tube != tube - 1) m.faces.push_back(closed.faces[f]);
+  for (int j = 0; j + 1 < tube; ++j) m.creases.push_back({j, j + 1});
   return m;
 }
 
@@ -71,6 +89,12 @@ double childrenCpuMs() {
   rusage u;
   getrusage(RUSAGE_CHILDREN, &u);
   return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
+long minorFaults() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
 }
 
 double processCpuMs() {
@@ -113,12 +137,88 @@ DecoRun runDeco(const std::string& deco, const std::string& timed, const std::st
   return run;
 }
 
-// The face count of an OBJ file.
-size_t facesIn(const std::string& path) {
+// The vertices and triangles of an OBJ file (a vertex index before any '/'; polygons as fans).
+loopref::Mesh readObj(const std::string& path) {
+  loopref::Mesh m;
   std::ifstream in(path);
-  size_t n = 0;
-  for (std::string line; std::getline(in, line);) n += line.rfind("f ", 0) == 0;
-  return n;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "v") {
+      loopref::Vec p;
+      words >> p[0] >> p[1] >> p[2];
+      m.points.push_back(p);
+    } else if (tag == "f") {
+      std::vector<int> corners;
+      for (std::string corner; words >> corner;) corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
+      for (size_t i = 1; i + 1 < corners.size(); ++i) m.faces.push_back({corners[0], corners[i], corners[i + 1]});
+    }
+  }
+  return m;
+}
+
+// Why `got` is not `expected` (empty if it is): each vertex within `tolerance` of exactly one
+// of expected's, one to one, and the same triangles with the same winding.
+std::string difference(const loopref::Mesh& got, const loopref::Mesh& expected, double tolerance) {
+  if (got.points.size() != expected.points.size() || got.faces.size() != expected.faces.size())
+    return std::to_string(got.points.size()) + " vertices and " + std::to_string(got.faces.size()) + " triangles, expected " +
+           std::to_string(expected.points.size()) + " and " + std::to_string(expected.faces.size());
+  const double cell = 1e-6;
+  auto cellOf = [&](double x) { return static_cast<int64_t>(std::floor(x / cell)); };
+  auto key = [](int64_t x, int64_t y, int64_t z) { return (x * 73856093) ^ (y * 19349663) ^ (z * 83492791); };
+  std::unordered_multimap<int64_t, int> grid;
+  for (size_t i = 0; i < expected.points.size(); ++i) {
+    const auto& p = expected.points[i];
+    grid.emplace(key(cellOf(p[0]), cellOf(p[1]), cellOf(p[2])), static_cast<int>(i));
+  }
+  std::vector<int> to(got.points.size());
+  std::vector<char> used(expected.points.size(), 0);
+  for (size_t i = 0; i < got.points.size(); ++i) {
+    const auto& p = got.points[i];
+    std::set<int> near;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto [b, e] = grid.equal_range(key(cellOf(p[0]) + dx, cellOf(p[1]) + dy, cellOf(p[2]) + dz));
+          for (auto it = b; it != e; ++it) {
+            const auto& q = expected.points[it->second];
+            if (std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])}) <= tolerance)
+              near.insert(it->second);
+          }
+        }
+    if (near.size() != 1 || used[*near.begin()]++)
+      return "vertex " + std::to_string(i + 1) + " has " + std::to_string(near.size()) + " expected vertices within " +
+             std::to_string(tolerance) + (near.size() == 1 ? ", taken already" : "");
+    to[i] = *near.begin();
+  }
+  auto canonical = [](loopref::Tri f) {
+    while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
+    return f;
+  };
+  std::vector<loopref::Tri> a, b;
+  for (const auto& f : got.faces) a.push_back(canonical({to[f[0]], to[f[1]], to[f[2]]}));
+  for (const auto& f : expected.faces) b.push_back(canonical(f));
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b ? "" : "the triangles differ";
+}
+
+// The native vv-system against the half-edge reference, `steps` steps of `input`.
+bool vvMatchesHalfEdges(const loopref::Mesh& input, int steps, const char* what) {
+  loopref::Mesh reference = input;
+  vvloop::LoopSystem vv(input);
+  for (int s = 1; s <= steps; ++s) {
+    reference = loopref::subdivide(reference);
+    vv.step();
+    std::string why = difference(vv.mesh(), reference, 1e-12);
+    if (!why.empty()) {
+      std::fprintf(stderr, "%s, step %d: the native vv-system's mesh is not the half-edge reference's: %s\n", what, s,
+                   why.c_str());
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -144,6 +244,9 @@ int main(int argc, char** argv) {
 
   // Native and scriptal runs take turns, so that a change of the machine's load affects both.
   std::vector<std::vector<double>> native(steps), nativeCpu(steps), produce(steps), render(steps);
+  std::vector<std::vector<double>> vv(steps), vvCpu(steps);  // the native vv-system
+  std::vector<std::vector<double>> nativeFaults(steps), vvFaults(steps);  // minor page faults
+  loopref::Mesh vvResult;
   std::vector<std::vector<double>> cpuUpTo(steps + 1);  // deco process CPU, run with `steps` = k
   std::vector<double> wall;
   std::string output = work + "/torus-subdivided.obj";
@@ -152,10 +255,23 @@ int main(int argc, char** argv) {
     for (int s = 0; s < steps; ++s) {
       auto start = std::chrono::steady_clock::now();
       double cpu = processCpuMs();
+      long faults = minorFaults();
       m = loopref::subdivide(m);
       nativeCpu[s].push_back(processCpuMs() - cpu);
+      nativeFaults[s].push_back(minorFaults() - faults);
       native[s].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
+    vvloop::LoopSystem system(input);  // MeshLoader's part: not timed, as in the scriptal's passes
+    for (int s = 0; s < steps; ++s) {
+      auto start = std::chrono::steady_clock::now();
+      double cpu = processCpuMs();
+      long faults = minorFaults();
+      system.step();
+      vvCpu[s].push_back(processCpuMs() - cpu);
+      vvFaults[s].push_back(minorFaults() - faults);
+      vv[s].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    vvResult = system.mesh();
     for (int k = 0; k < steps; ++k) {
       DecoRun partial = runDeco(deco, timed, meshFile, k, work + "/partial.obj");
       if (!partial.ok) return 2;
@@ -170,11 +286,20 @@ int main(int argc, char** argv) {
     cpuUpTo[steps].push_back(run.cpu);
     wall.push_back(run.wall);
   }
-  size_t faces = facesIn(output);
+  loopref::Mesh scriptal = readObj(output);
+  size_t faces = scriptal.faces.size();
   if (faces != input.faces.size() << (2 * steps)) {
     std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
     return 2;
   }
+  if (std::string why = difference(vvResult, scriptal, 1e-12); !why.empty()) {
+    std::fprintf(stderr, "the native vv-system's mesh is not the scriptal's: %s\n", why.c_str());
+    return 2;
+  }
+  // After the timed runs, so that the first of them starts from the same memory as before.
+  if (!vvMatchesHalfEdges(openCreasedBand(12, 8), 3, "an open band with a crease") ||
+      !vvMatchesHalfEdges(input, steps, "the torus"))
+    return 2;
 
   size_t trianglesBefore = input.faces.size();
   for (int s = 0; s < steps; ++s) {
@@ -185,6 +310,14 @@ int main(int argc, char** argv) {
                 median(render[s]), n, p / n, p / n <= 5 ? "(goal <= 5x: ok)" : "(goal <= 5x: MISS)");
     std::printf("  cpu:  scriptal step (produce + render + the larger export, all threads) %.0f ms, native %.1f ms: "
                 "ratio %.1fx\n", pc, nc, pc / nc);
+    double v = median(vv[s]), vc = median(vvCpu[s]);
+    std::printf("  native vv-system (vv_loop.h): wall %.1f ms, cpu %.1f ms; vv / half-edge %.2fx wall, %.2fx cpu; "
+                "scriptal / vv %.1fx wall (produce pass), %.1fx cpu\n", v, vc, v / n, vc / nc, p / v, pc / vc);
+    std::printf("  native runs one by one, cpu ms (minor page faults): half-edge");
+    for (int r = 0; r < reps; ++r) std::printf(" %.1f (%.0f)", nativeCpu[s][r], nativeFaults[s][r]);
+    std::printf(", vv");
+    for (int r = 0; r < reps; ++r) std::printf(" %.1f (%.0f)", vvCpu[s][r], vvFaults[s][r]);
+    std::printf("\n");
     trianglesBefore *= 4;
   }
   std::printf("deco run, whole process (load, %d steps, OBJ export of %zu faces): %.2f s\n", steps, faces,
