@@ -16,9 +16,11 @@
 // next pass's modules are those the pass added, in order, as in the engine.
 //
 // One simplification against topology.js: `move(to, from)` finds the rings that hold `from`
-// among `from`'s own neighbours, which is right because a mesh's rings are symmetric (q is in
-// p's ring under a label exactly when p is in q's, and every call below keeps it so); the
-// scriptal's Topology, a directed graph, keeps lists of sources for that instead.
+// among `from`'s own neighbours. That is right here because a mesh's rings are symmetric (q is
+// in p's ring under a label exactly when p is in q's) wherever an old vertex, the only `from`,
+// is involved: the one ring a pass leaves unanswered for a while, a mid-edge vertex's completed
+// before its neighbours', names new vertices only. The scriptal's Topology, a directed graph,
+// keeps lists of sources for that instead.
 #pragma once
 
 #include <algorithm>
@@ -115,21 +117,15 @@ class Rings {
     pool_[slots_[id].off + i] = r;
   }
 
-  // move's second half: `to` gets `from`'s ring (handed over when it has none, appended
-  // otherwise), and `from` has none left.
+  // move's second half: `to`, which has no ring under this label (a new vertex here), is
+  // handed `from`'s, and `from` has none left.
   void takeRing(int to, int from) {
     if (size(from) == 0) return;
+    if (size(to) != 0) throw std::logic_error("vv_loop: move into module " + std::to_string(to) + ", which has a ring");
     save(from);
-    Slot& t = save(to);  // no reference to from's slot: saving `to` may grow the slots
+    Slot& t = save(to);  // no reference to from's slot before: saving `to` may grow the slots
     Slot& f = slots_[from];
-    if (t.size == 0) {
-      t.off = f.off, t.size = f.size;
-    } else {
-      uint32_t n = t.size;
-      relocate(t, n + f.size);
-      std::copy(pool_.begin() + f.off, pool_.begin() + f.off + f.size, pool_.begin() + t.off + n);
-      t.size = n + f.size;
-    }
+    t.off = f.off, t.size = f.size;
     f.off = f.size = 0;
   }
 
@@ -184,7 +180,8 @@ class Topology {
   void beginPass() {
     for (Rings& r : rings_) r.beginPass();
   }
-  // `to` takes `from`'s place in every ring, and `from`'s rings.
+  // `to` takes `from`'s place in every ring, and `from`'s rings (topology.js appends them to
+  // any `to` has; here `to` has none).
   void move(int to, int from) {
     for (Rings& r : rings_) {
       for (uint32_t i = 0; i < r.size(from); ++i) r.replace(r.at(from, i), from, to);
