@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -101,6 +102,48 @@ double processCpuMs() {
   timespec t;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+constexpr int kSteps = 2;  // subdivisions of the torus
+
+// One native side's steps, timed per step by wall clock, process CPU clock and minor page faults.
+struct StepTimes {
+  double wall[kSteps], cpu[kSteps], faults[kSteps];
+};
+
+// Runs `setUp()` and then `step(s)` for each step in a child process of its own (fork), timing
+// the steps, and returns the times (false if the child failed). Each repetition of a native side
+// so starts from fresh memory, as the scriptal does in the deco process of each of its runs: run
+// in this process, the second and later repetitions reused the pages the first had freed (no
+// page faults at all from the third on) and took half the time or less of the first.
+template <class SetUp, class Step>
+bool timeInChild(SetUp&& setUp, Step&& step, StepTimes& out) {
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  pid_t child = fork();
+  if (child < 0) return false;
+  if (child == 0) {
+    close(fds[0]);
+    StepTimes t{};
+    auto state = setUp();
+    for (int s = 0; s < kSteps; ++s) {
+      auto start = std::chrono::steady_clock::now();
+      double cpu = processCpuMs();
+      long faults = minorFaults();
+      step(state);
+      t.cpu[s] = processCpuMs() - cpu;
+      t.faults[s] = static_cast<double>(minorFaults() - faults);
+      t.wall[s] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    bool written = write(fds[1], &t, sizeof t) == static_cast<ssize_t>(sizeof t);
+    _exit(written ? 0 : 1);
+  }
+  close(fds[1]);
+  bool read_ = read(fds[0], &out, sizeof out) == static_cast<ssize_t>(sizeof out);
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return read_ && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 DecoRun runDeco(const std::string& deco, const std::string& timed, const std::string& mesh, int steps,
@@ -235,7 +278,7 @@ int main(int argc, char** argv) {
   }
   std::string deco = argv[1], timed = argv[2], work = argv[3];
   int reps = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
-  const int steps = 2;
+  const int steps = kSteps;
 
   std::string meshFile = work + "/torus.obj";
   writeObj(input, meshFile);
@@ -246,32 +289,22 @@ int main(int argc, char** argv) {
   std::vector<std::vector<double>> native(steps), nativeCpu(steps), produce(steps), render(steps);
   std::vector<std::vector<double>> vv(steps), vvCpu(steps);  // the native vv-system
   std::vector<std::vector<double>> nativeFaults(steps), vvFaults(steps);  // minor page faults
-  loopref::Mesh vvResult;
   std::vector<std::vector<double>> cpuUpTo(steps + 1);  // deco process CPU, run with `steps` = k
   std::vector<double> wall;
   std::string output = work + "/torus-subdivided.obj";
   for (int r = 0; r < reps; ++r) {
-    loopref::Mesh m = input;
-    for (int s = 0; s < steps; ++s) {
-      auto start = std::chrono::steady_clock::now();
-      double cpu = processCpuMs();
-      long faults = minorFaults();
-      m = loopref::subdivide(m);
-      nativeCpu[s].push_back(processCpuMs() - cpu);
-      nativeFaults[s].push_back(minorFaults() - faults);
-      native[s].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    StepTimes half, vvTimes;
+    bool ran = timeInChild([&] { return input; }, [](loopref::Mesh& m) { m = loopref::subdivide(m); }, half) &&
+               // MeshLoader's part, the system's set-up, is not timed, as in the scriptal's passes.
+               timeInChild([&] { return vvloop::LoopSystem(input); }, [](vvloop::LoopSystem& v) { v.step(); }, vvTimes);
+    if (!ran) {
+      std::fprintf(stderr, "a native run's child process failed\n");
+      return 2;
     }
-    vvloop::LoopSystem system(input);  // MeshLoader's part: not timed, as in the scriptal's passes
     for (int s = 0; s < steps; ++s) {
-      auto start = std::chrono::steady_clock::now();
-      double cpu = processCpuMs();
-      long faults = minorFaults();
-      system.step();
-      vvCpu[s].push_back(processCpuMs() - cpu);
-      vvFaults[s].push_back(minorFaults() - faults);
-      vv[s].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      native[s].push_back(half.wall[s]), nativeCpu[s].push_back(half.cpu[s]), nativeFaults[s].push_back(half.faults[s]);
+      vv[s].push_back(vvTimes.wall[s]), vvCpu[s].push_back(vvTimes.cpu[s]), vvFaults[s].push_back(vvTimes.faults[s]);
     }
-    vvResult = system.mesh();
     for (int k = 0; k < steps; ++k) {
       DecoRun partial = runDeco(deco, timed, meshFile, k, work + "/partial.obj");
       if (!partial.ok) return 2;
@@ -292,11 +325,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
     return 2;
   }
-  if (std::string why = difference(vvResult, scriptal, 1e-12); !why.empty()) {
+  vvloop::LoopSystem system(input);
+  for (int s = 0; s < steps; ++s) system.step();
+  if (std::string why = difference(system.mesh(), scriptal, 1e-12); !why.empty()) {
     std::fprintf(stderr, "the native vv-system's mesh is not the scriptal's: %s\n", why.c_str());
     return 2;
   }
-  // After the timed runs, so that the first of them starts from the same memory as before.
   if (!vvMatchesHalfEdges(openCreasedBand(12, 8), 3, "an open band with a crease") ||
       !vvMatchesHalfEdges(input, steps, "the torus"))
     return 2;
