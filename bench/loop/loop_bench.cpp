@@ -111,7 +111,7 @@ struct StepTimes {
   double wall[kSteps], cpu[kSteps], faults[kSteps];
 };
 
-// Runs `setUp()` and then `step(s)` for each step in a child process of its own (fork), timing
+// Runs `setUp()` and then `step(state)` once a step in a child process of its own (fork), timing
 // the steps, and returns the times (false if the child failed). Each repetition of a native side
 // so starts from fresh memory, as the scriptal does in the deco process of each of its runs: run
 // in this process, the second and later repetitions reused the pages the first had freed (no
