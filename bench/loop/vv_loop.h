@@ -33,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/vv_mesh.h"         // MeshLoader's rings
 #include "reference/half_edge_loop.h"  // only its Mesh and vector helpers (add, scale)
 
 namespace vvloop {
@@ -196,49 +197,32 @@ class Topology {
 // The vv-system: the modules (vertices) and the Topology.
 class LoopSystem {
  public:
-  // One module per point of `mesh` (all on faces), connected as MeshLoader connects them
-  // (src/geometry/vv_mesh.h): counter-clockwise rings, a closed one from its neighbour of
-  // smallest index, an open one (a boundary vertex) from the boundary neighbour that begins
-  // its fan; "boundary" its first and last, "crease" the neighbours across mesh.creases.
+  // One module per vertex of `mesh` on a face, connected as MeshLoader connects them: the rings
+  // under "vertex" and "boundary" are buildVvMesh's (src/geometry/vv_mesh.h), those under
+  // "crease" the neighbours across mesh.creases, in ring order.
   explicit LoopSystem(const Mesh& mesh) {
-    size_t n = mesh.points.size();
-    std::vector<std::vector<std::pair<int, int>>> links(n);  // (a, b): b follows a around v
-    for (const loopref::Tri& f : mesh.faces)
-      for (int k = 0; k < 3; ++k) links[f[k]].push_back({f[(k + 1) % 3], f[(k + 2) % 3]});
-    std::vector<std::vector<int>> creases(n);
+    deco::ObjMesh obj;
+    for (const Vec& p : mesh.points) obj.positions.push_back({p[0], p[1], p[2]});
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+      const loopref::Tri& t = mesh.faces[f];
+      obj.faces.push_back({{uint32_t(t[0]), uint32_t(t[1]), uint32_t(t[2])}, 0, static_cast<int>(f + 1)});
+    }
+    deco::VvMesh vv = deco::buildVvMesh(obj, {.creaseAngleDegrees = 180});  // no creases by angle
+    std::vector<std::vector<int>> creases(mesh.points.size());
     for (auto [a, b] : mesh.creases) creases[a].push_back(b), creases[b].push_back(a);
-    for (size_t v = 0; v < n; ++v) addModule(mesh.points[v], 0);
-    for (size_t v = 0; v < n; ++v) {
-      const auto& l = links[v];
-      auto follows = [&](int a) {
-        for (auto [x, y] : l)
-          if (x == a) return y;
-        return -1;
-      };
-      auto preceded = [&](int b) {
-        for (auto [x, y] : l)
-          if (y == b) return true;
-        return false;
-      };
-      int start = -1;
-      bool open = false;
-      for (auto [a, b] : l) {
-        if (!preceded(a)) {
-          if (!open || a < start) start = a;
-          open = true;
-        } else if (!open && (start < 0 || a < start)) {
-          start = a;
-        }
-      }
-      std::vector<int> ring{start}, crease;
-      for (int q = follows(start); q >= 0 && q != start; q = follows(q)) ring.push_back(q);
+    for (size_t v = 0; v < vv.positions.size(); ++v) addModule({vv.positions[v].x, vv.positions[v].y, vv.positions[v].z}, 0);
+    auto connect = [&](Label label, int id, const std::vector<int>& list) {
+      if (!list.empty()) topology_[label].setAll(id, list.data(), static_cast<uint32_t>(list.size()));
+    };
+    for (size_t v = 0; v < vv.positions.size(); ++v) {
+      std::vector<int> ring(vv.vertex[v].begin(), vv.vertex[v].end()), crease;
+      const std::vector<int>& across = creases[vv.objIndex[v]];
       for (int q : ring)
-        if (std::find(creases[v].begin(), creases[v].end(), q) != creases[v].end()) crease.push_back(q);
+        if (std::find(across.begin(), across.end(), static_cast<int>(vv.objIndex[q])) != across.end()) crease.push_back(q);
       int id = static_cast<int>(v);
-      std::vector<int> ends{ring.front(), ring.back()};
-      for (auto [label, list] : {std::pair{kVertex, &ring}, std::pair{kBoundary, open ? &ends : nullptr},
-                                 std::pair{kCrease, &crease}})
-        if (list && !list->empty()) topology_[label].setAll(id, list->data(), static_cast<uint32_t>(list->size()));
+      connect(kVertex, id, ring);
+      connect(kBoundary, id, std::vector<int>(vv.boundary[v].begin(), vv.boundary[v].end()));
+      connect(kCrease, id, crease);
     }
   }
 
