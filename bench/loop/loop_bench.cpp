@@ -19,13 +19,13 @@
 #include <map>
 #include <numbers>
 #include <regex>
-#include <set>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "reference/half_edge_loop.h"
+#include "reference/mesh_difference.h"
+#include "reference/obj_triangles.h"
 #include "vv_loop.h"
 
 namespace {
@@ -180,71 +180,12 @@ DecoRun runDeco(const std::string& deco, const std::string& timed, const std::st
   return run;
 }
 
-// The vertices and triangles of an OBJ file (a vertex index before any '/'; polygons as fans).
-loopref::Mesh readObj(const std::string& path) {
-  loopref::Mesh m;
+// The text of a file.
+std::string readText(const std::string& path) {
   std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "v") {
-      loopref::Vec p;
-      words >> p[0] >> p[1] >> p[2];
-      m.points.push_back(p);
-    } else if (tag == "f") {
-      std::vector<int> corners;
-      for (std::string corner; words >> corner;) corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
-      for (size_t i = 1; i + 1 < corners.size(); ++i) m.faces.push_back({corners[0], corners[i], corners[i + 1]});
-    }
-  }
-  return m;
-}
-
-// Why `got` is not `expected` (empty if it is): each vertex within `tolerance` of exactly one
-// of expected's, one to one, and the same triangles with the same winding.
-std::string difference(const loopref::Mesh& got, const loopref::Mesh& expected, double tolerance) {
-  if (got.points.size() != expected.points.size() || got.faces.size() != expected.faces.size())
-    return std::to_string(got.points.size()) + " vertices and " + std::to_string(got.faces.size()) + " triangles, expected " +
-           std::to_string(expected.points.size()) + " and " + std::to_string(expected.faces.size());
-  const double cell = 1e-6;
-  auto cellOf = [&](double x) { return static_cast<int64_t>(std::floor(x / cell)); };
-  auto key = [](int64_t x, int64_t y, int64_t z) { return (x * 73856093) ^ (y * 19349663) ^ (z * 83492791); };
-  std::unordered_multimap<int64_t, int> grid;
-  for (size_t i = 0; i < expected.points.size(); ++i) {
-    const auto& p = expected.points[i];
-    grid.emplace(key(cellOf(p[0]), cellOf(p[1]), cellOf(p[2])), static_cast<int>(i));
-  }
-  std::vector<int> to(got.points.size());
-  std::vector<char> used(expected.points.size(), 0);
-  for (size_t i = 0; i < got.points.size(); ++i) {
-    const auto& p = got.points[i];
-    std::set<int> near;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto [b, e] = grid.equal_range(key(cellOf(p[0]) + dx, cellOf(p[1]) + dy, cellOf(p[2]) + dz));
-          for (auto it = b; it != e; ++it) {
-            const auto& q = expected.points[it->second];
-            if (std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])}) <= tolerance)
-              near.insert(it->second);
-          }
-        }
-    if (near.size() != 1 || used[*near.begin()]++)
-      return "vertex " + std::to_string(i + 1) + " has " + std::to_string(near.size()) + " expected vertices within " +
-             std::to_string(tolerance) + (near.size() == 1 ? ", taken already" : "");
-    to[i] = *near.begin();
-  }
-  auto canonical = [](loopref::Tri f) {
-    while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
-    return f;
-  };
-  std::vector<loopref::Tri> a, b;
-  for (const auto& f : got.faces) a.push_back(canonical({to[f[0]], to[f[1]], to[f[2]]}));
-  for (const auto& f : expected.faces) b.push_back(canonical(f));
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  return a == b ? "" : "the triangles differ";
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // The native vv-system against the half-edge reference, `steps` steps of `input`.
@@ -254,7 +195,7 @@ bool vvMatchesHalfEdges(const loopref::Mesh& input, int steps, const char* what)
   for (int s = 1; s <= steps; ++s) {
     reference = loopref::subdivide(reference);
     vv.step();
-    std::string why = difference(vv.mesh(), reference, 1e-12);
+    std::string why = loopref::meshDifference(vv.mesh(), reference, 1e-12);
     if (!why.empty()) {
       std::fprintf(stderr, "%s, step %d: the native vv-system's mesh is not the half-edge reference's: %s\n", what, s,
                    why.c_str());
@@ -319,7 +260,7 @@ int main(int argc, char** argv) {
     cpuUpTo[steps].push_back(run.cpu);
     wall.push_back(run.wall);
   }
-  loopref::Mesh scriptal = readObj(output);
+  loopref::Mesh scriptal = loopref::parseObjTriangles(readText(output)).mesh;
   size_t faces = scriptal.faces.size();
   if (faces != input.faces.size() << (2 * steps)) {
     std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
@@ -327,7 +268,7 @@ int main(int argc, char** argv) {
   }
   vvloop::LoopSystem system(input);
   for (int s = 0; s < steps; ++s) system.step();
-  if (std::string why = difference(system.mesh(), scriptal, 1e-12); !why.empty()) {
+  if (std::string why = loopref::meshDifference(system.mesh(), scriptal, 1e-12); !why.empty()) {
     std::fprintf(stderr, "the native vv-system's mesh is not the scriptal's: %s\n", why.c_str());
     return 2;
   }

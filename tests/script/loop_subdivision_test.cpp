@@ -16,6 +16,8 @@
 #include <sstream>
 
 #include "../reference/half_edge_loop.h"
+#include "../reference/mesh_difference.h"
+#include "../reference/obj_triangles.h"
 #include "render/obj_target.h"
 #include "script_test_support.h"
 
@@ -44,42 +46,7 @@ using loopref::HalfEdges;
 using loopref::subdivide;
 using TriMesh = loopref::Mesh;
 
-// The OBJ subset our test meshes and the OBJ target use: v, f (vertex index before any '/'),
-// s; polygons as fans from their first corner.
-struct ObjFile {
-  TriMesh mesh;
-  std::vector<unsigned> group;  // per triangle
-};
-
-ObjFile parseObjText(const std::string& text) {
-  ObjFile obj;
-  std::istringstream in(text);
-  std::string line;
-  unsigned group = 0;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "v") {
-      Vec p;
-      words >> p[0] >> p[1] >> p[2];
-      obj.mesh.points.push_back(p);
-    } else if (tag == "s") {
-      std::string g;
-      words >> g;
-      group = g == "off" ? 0 : static_cast<unsigned>(std::stoul(g));
-    } else if (tag == "f") {
-      std::vector<int> corners;
-      std::string corner;
-      while (words >> corner) corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
-      for (size_t i = 1; i + 1 < corners.size(); ++i) {
-        obj.mesh.faces.push_back({corners[0], corners[i], corners[i + 1]});
-        obj.group.push_back(group);
-      }
-    }
-  }
-  return obj;
-}
+using loopref::parseObjTriangles;
 
 std::string readText(const std::string& file) {
   std::ifstream in(file);
@@ -91,7 +58,7 @@ std::string readText(const std::string& file) {
 // The input mesh with its creases: interior edges between different smoothing groups or whose
 // face normals differ by more than `creaseAngle` degrees.
 TriMesh referenceInput(const std::string& objFile, double creaseAngle) {
-  ObjFile obj = parseObjText(readText(objFile));
+  loopref::ObjTriangles obj = parseObjTriangles(readText(objFile));
   TriMesh m = obj.mesh;
   HalfEdges he(m);
   auto normal = [&](int face) {
@@ -118,11 +85,6 @@ long eulerCharacteristic(const TriMesh& m) {
   return static_cast<long>(m.points.size()) - static_cast<long>(edges.size()) + static_cast<long>(m.faces.size());
 }
 
-Tri canonical(Tri f) {
-  while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
-  return f;
-}
-
 // The vertex of `m` within 1e-12 of p (-1: none); fails when two are that close.
 int vertexAt(const TriMesh& m, Vec p) {
   int found = -1;
@@ -133,24 +95,6 @@ int vertexAt(const TriMesh& m, Vec p) {
     }
   }
   return found;
-}
-
-// The scriptal's mesh equals the reference: every vertex at a reference position (to 1e-12,
-// one to one), and the same faces with the same winding.
-void expectSameMesh(const TriMesh& got, const TriMesh& reference) {
-  ASSERT_EQ(got.points.size(), reference.points.size());
-  ASSERT_EQ(got.faces.size(), reference.faces.size());
-  std::vector<int> toReference(got.points.size());
-  std::set<int> used;
-  for (size_t i = 0; i < got.points.size(); ++i) {
-    toReference[i] = vertexAt(reference, got.points[i]);
-    ASSERT_GE(toReference[i], 0) << "vertex " << i + 1 << " of the export is at no reference position";
-    EXPECT_TRUE(used.insert(toReference[i]).second);
-  }
-  std::multiset<Tri> gotFaces, referenceFaces;
-  for (const Tri& f : got.faces) gotFaces.insert(canonical({toReference[f[0]], toReference[f[1]], toReference[f[2]]}));
-  for (const Tri& f : reference.faces) referenceFaces.insert(canonical(f));
-  EXPECT_TRUE(gotFaces == referenceFaces) << "the faces differ";
 }
 
 // Boundary edges of a mesh, as (a, b) with the face on the left.
@@ -175,7 +119,7 @@ class LoopSubdivision : public ScriptTest {
     for (int k = 1; k <= steps; ++k) {
       step();
       lastObj_ = renderObj(scene_);
-      meshes.push_back(parseObjText(lastObj_).mesh);
+      meshes.push_back(parseObjTriangles(lastObj_).mesh);
     }
     return meshes;
   }
@@ -192,7 +136,8 @@ class LoopSubdivision : public ScriptTest {
       const TriMesh& m = got[k - 1];
       EXPECT_EQ(m.faces.size(), faces);
       EXPECT_EQ(eulerCharacteristic(m), euler);
-      expectSameMesh(m, reference);
+      // Every vertex at a reference position (to 1e-12, one to one), the same faces and winding.
+      EXPECT_EQ(loopref::meshDifference(m, reference, 1e-12), "");
     }
   }
 
@@ -210,7 +155,7 @@ TEST_F(LoopSubdivision, CreasedCubeMatchesTheHalfEdgeReference) { expectMatchesR
 // a–b of step k-1 has its new vertex at (a + b) / 2 on the boundary of step k, and each
 // boundary vertex v (between boundary neighbours a, b) moves to 3/4 v + 1/8 (a + b).
 TEST_F(LoopSubdivision, BoundaryVerticesFollowTheBoundaryRules) {
-  TriMesh previous = parseObjText(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  TriMesh previous = parseObjTriangles(readText(kObjFolder + "cubeNoTop.obj")).mesh;
   std::vector<TriMesh> got = runScriptal("cubeNoTop.obj", 180, 3);
   for (const TriMesh& m : got) {
     std::set<int> boundaryNow;
@@ -268,7 +213,7 @@ TEST_F(LoopSubdivision, TheCommandLineWritesTheSubdividedMesh) {
   std::string written = readText(path("cube1.obj"));
   EXPECT_EQ(written, readText(path("cube2.obj")));
   EXPECT_EQ(written, lastObj_);
-  EXPECT_EQ(parseObjText(written).mesh.faces.size(), 640u);
+  EXPECT_EQ(parseObjTriangles(written).mesh.faces.size(), 640u);
 }
 
 // ---- MeshLoader from a scriptal ----------------------------------------------------------------
@@ -291,7 +236,7 @@ class MeshLoaderScript : public ScriptTest {
 TEST_F(MeshLoaderScript, RingsRunCounterClockwiseSeenFromOutside) {
   loadMesh("cubeNoTop.obj");
   ASSERT_EQ(number("vs.length"), 8);
-  TriMesh cube = parseObjText(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  TriMesh cube = parseObjTriangles(readText(kObjFolder + "cubeNoTop.obj")).mesh;
   for (int v = 0; v < 8; ++v) {
     SCOPED_TRACE("vertex " + std::to_string(v + 1));
     std::istringstream ring(eval("ids(Topology.getAll(vs[" + std::to_string(v) + "], 'vertex'))"));
