@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -188,8 +189,9 @@ std::string readText(const std::string& path) {
   return text.str();
 }
 
-// The native vv-system against the half-edge reference, `steps` steps of `input`.
-bool vvMatchesHalfEdges(const loopref::Mesh& input, int steps, const char* what) {
+// The native vv-system against the half-edge reference, `steps` steps of `input`: its last mesh,
+// or nothing (with a message) if a step's differs.
+std::optional<loopref::Mesh> vvMatchingHalfEdges(const loopref::Mesh& input, int steps, const char* what) {
   loopref::Mesh reference = input;
   vvloop::LoopSystem vv(input);
   for (int s = 1; s <= steps; ++s) {
@@ -199,10 +201,10 @@ bool vvMatchesHalfEdges(const loopref::Mesh& input, int steps, const char* what)
     if (!why.empty()) {
       std::fprintf(stderr, "%s, step %d: the native vv-system's mesh is not the half-edge reference's: %s\n", what, s,
                    why.c_str());
-      return false;
+      return std::nullopt;
     }
   }
-  return true;
+  return vv.mesh();
 }
 
 }  // namespace
@@ -266,15 +268,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
     return 2;
   }
-  vvloop::LoopSystem system(input);
-  for (int s = 0; s < steps; ++s) system.step();
-  if (std::string why = loopref::meshDifference(system.mesh(), scriptal, 1e-12); !why.empty()) {
+  std::optional<loopref::Mesh> vvTorus = vvMatchingHalfEdges(input, steps, "the torus");
+  if (!vvTorus || !vvMatchingHalfEdges(openCreasedBand(12, 8), 3, "an open band with a crease")) return 2;
+  if (std::string why = loopref::meshDifference(*vvTorus, scriptal, 1e-12); !why.empty()) {
     std::fprintf(stderr, "the native vv-system's mesh is not the scriptal's: %s\n", why.c_str());
     return 2;
   }
-  if (!vvMatchesHalfEdges(openCreasedBand(12, 8), 3, "an open band with a crease") ||
-      !vvMatchesHalfEdges(input, steps, "the torus"))
-    return 2;
 
   size_t trianglesBefore = input.faces.size();
   for (int s = 0; s < steps; ++s) {
