@@ -20,7 +20,6 @@
 #include <numbers>
 #include <optional>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -112,6 +111,13 @@ struct StepTimes {
   double wall[kSteps], cpu[kSteps], faults[kSteps];
 };
 
+// The median over `runs` of one of their figures at step s.
+double medianOf(const std::vector<StepTimes>& runs, double (StepTimes::*figure)[kSteps], int s) {
+  std::vector<double> v;
+  for (const StepTimes& r : runs) v.push_back((r.*figure)[s]);
+  return median(v);
+}
+
 // Runs `setUp()` and then `step(state)` once a step in a child process of its own (fork), timing
 // the steps, and returns the times (false if the child failed). Each repetition of a native side
 // so starts from fresh memory, as the scriptal does in the deco process of each of its runs: run
@@ -181,14 +187,6 @@ DecoRun runDeco(const std::string& deco, const std::string& timed, const std::st
   return run;
 }
 
-// The text of a file.
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // The native vv-system against the half-edge reference, `steps` steps of `input`: its last mesh,
 // or nothing (with a message) if a step's differs.
 std::optional<loopref::Mesh> vvMatchingHalfEdges(const loopref::Mesh& input, int steps, const char* what) {
@@ -229,9 +227,8 @@ int main(int argc, char** argv) {
               input.points.size(), input.faces.size(), steps, input.faces.size() << (2 * steps), reps);
 
   // Native and scriptal runs take turns, so that a change of the machine's load affects both.
-  std::vector<std::vector<double>> native(steps), nativeCpu(steps), produce(steps), render(steps);
-  std::vector<std::vector<double>> vv(steps), vvCpu(steps);  // the native vv-system
-  std::vector<std::vector<double>> nativeFaults(steps), vvFaults(steps);  // minor page faults
+  std::vector<StepTimes> halfEdge, vv;  // the native sides' runs: the half-edge reference, the vv-system
+  std::vector<std::vector<double>> produce(steps), render(steps);
   std::vector<std::vector<double>> cpuUpTo(steps + 1);  // deco process CPU, run with `steps` = k
   std::vector<double> wall;
   std::string output = work + "/torus-subdivided.obj";
@@ -244,10 +241,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "a native run's child process failed\n");
       return 2;
     }
-    for (int s = 0; s < steps; ++s) {
-      native[s].push_back(half.wall[s]), nativeCpu[s].push_back(half.cpu[s]), nativeFaults[s].push_back(half.faults[s]);
-      vv[s].push_back(vvTimes.wall[s]), vvCpu[s].push_back(vvTimes.cpu[s]), vvFaults[s].push_back(vvTimes.faults[s]);
-    }
+    halfEdge.push_back(half);
+    vv.push_back(vvTimes);
     for (int k = 0; k < steps; ++k) {
       DecoRun partial = runDeco(deco, timed, meshFile, k, work + "/partial.obj");
       if (!partial.ok) return 2;
@@ -262,7 +257,7 @@ int main(int argc, char** argv) {
     cpuUpTo[steps].push_back(run.cpu);
     wall.push_back(run.wall);
   }
-  loopref::Mesh scriptal = loopref::parseObjTriangles(readText(output)).mesh;
+  loopref::Mesh scriptal = loopref::readObjTriangles(output).mesh;
   size_t faces = scriptal.faces.size();
   if (faces != input.faces.size() << (2 * steps)) {
     std::fprintf(stderr, "the scriptal's OBJ has %zu faces, expected %zu\n", faces, input.faces.size() << (2 * steps));
@@ -277,20 +272,20 @@ int main(int argc, char** argv) {
 
   size_t trianglesBefore = input.faces.size();
   for (int s = 0; s < steps; ++s) {
-    double n = median(native[s]), p = median(produce[s]);
-    double nc = median(nativeCpu[s]), pc = median(cpuUpTo[s + 1]) - median(cpuUpTo[s]);
+    double n = medianOf(halfEdge, &StepTimes::wall, s), p = median(produce[s]);
+    double nc = medianOf(halfEdge, &StepTimes::cpu, s), pc = median(cpuUpTo[s + 1]) - median(cpuUpTo[s]);
     std::printf("step %d (%zu -> %zu triangles):\n", s + 1, trianglesBefore, trianglesBefore * 4);
     std::printf("  wall: scriptal produce pass %.0f ms (its render pass %.0f ms), native %.1f ms: ratio %.1fx %s\n", p,
                 median(render[s]), n, p / n, p / n <= 5 ? "(goal <= 5x: ok)" : "(goal <= 5x: MISS)");
     std::printf("  cpu:  scriptal step (produce + render + the larger export, all threads) %.0f ms, native %.1f ms: "
                 "ratio %.1fx\n", pc, nc, pc / nc);
-    double v = median(vv[s]), vc = median(vvCpu[s]);
+    double v = medianOf(vv, &StepTimes::wall, s), vc = medianOf(vv, &StepTimes::cpu, s);
     std::printf("  native vv-system (vv_loop.h): wall %.1f ms, cpu %.1f ms; vv / half-edge %.2fx wall, %.2fx cpu; "
                 "scriptal / vv %.1fx wall (produce pass), %.1fx cpu\n", v, vc, v / n, vc / nc, p / v, pc / vc);
     std::printf("  native runs one by one, cpu ms (minor page faults): half-edge");
-    for (int r = 0; r < reps; ++r) std::printf(" %.1f (%.0f)", nativeCpu[s][r], nativeFaults[s][r]);
+    for (const StepTimes& r : halfEdge) std::printf(" %.1f (%.0f)", r.cpu[s], r.faults[s]);
     std::printf(", vv");
-    for (int r = 0; r < reps; ++r) std::printf(" %.1f (%.0f)", vvCpu[s][r], vvFaults[s][r]);
+    for (const StepTimes& r : vv) std::printf(" %.1f (%.0f)", r.cpu[s], r.faults[s]);
     std::printf("\n");
     trianglesBefore *= 4;
   }

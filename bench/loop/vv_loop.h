@@ -114,8 +114,7 @@ class Rings {
   // The first q in id's ring becomes r.
   void replace(int id, int q, int r) {
     uint32_t i = found(id, q);
-    own(id, slots_[id].size);
-    pool_[slots_[id].off + i] = r;
+    pool_[own(id).off + i] = r;
   }
 
   // move's second half: `to`, which has no ring under this label (a new vertex here), is
@@ -154,17 +153,16 @@ class Rings {
     }
     return s;
   }
-  // Before an edit in place: a ring still in the Old storage is copied to a place of its own.
-  void own(int id, uint32_t room) {
+  // Before an edit in place: a ring still in the Old storage is copied to the pool's end.
+  Slot& own(int id) {
     Slot& s = save(id);
-    if (s.off < mark_) relocate(s, room);
-  }
-  // The ring moves to a new place of `room` entries at the pool's end.
-  void relocate(Slot& s, uint32_t room) {
-    auto off = static_cast<uint32_t>(pool_.size());
-    pool_.resize(pool_.size() + room);
-    std::copy(pool_.begin() + s.off, pool_.begin() + s.off + s.size, pool_.begin() + off);
-    s.off = off;
+    if (s.off < mark_) {
+      auto off = static_cast<uint32_t>(pool_.size());
+      pool_.resize(pool_.size() + s.size);
+      std::copy(pool_.begin() + s.off, pool_.begin() + s.off + s.size, pool_.begin() + off);
+      s.off = off;
+    }
+    return s;
   }
 
   std::vector<int> pool_;

@@ -4,6 +4,7 @@
 // it shares nothing with src/.
 #pragma once
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -45,6 +46,14 @@ inline ObjTriangles parseObjTriangles(const std::string& text) {
     }
   }
   return obj;
+}
+
+// The same, of the file at `path`.
+inline ObjTriangles readObjTriangles(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseObjTriangles(text.str());
 }
 
 }  // namespace loopref

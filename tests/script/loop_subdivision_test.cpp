@@ -47,6 +47,7 @@ using loopref::subdivide;
 using TriMesh = loopref::Mesh;
 
 using loopref::parseObjTriangles;
+using loopref::readObjTriangles;
 
 std::string readText(const std::string& file) {
   std::ifstream in(file);
@@ -58,7 +59,7 @@ std::string readText(const std::string& file) {
 // The input mesh with its creases: interior edges between different smoothing groups or whose
 // face normals differ by more than `creaseAngle` degrees.
 TriMesh referenceInput(const std::string& objFile, double creaseAngle) {
-  loopref::ObjTriangles obj = parseObjTriangles(readText(objFile));
+  loopref::ObjTriangles obj = readObjTriangles(objFile);
   TriMesh m = obj.mesh;
   HalfEdges he(m);
   auto normal = [&](int face) {
@@ -155,7 +156,7 @@ TEST_F(LoopSubdivision, CreasedCubeMatchesTheHalfEdgeReference) { expectMatchesR
 // a–b of step k-1 has its new vertex at (a + b) / 2 on the boundary of step k, and each
 // boundary vertex v (between boundary neighbours a, b) moves to 3/4 v + 1/8 (a + b).
 TEST_F(LoopSubdivision, BoundaryVerticesFollowTheBoundaryRules) {
-  TriMesh previous = parseObjTriangles(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  TriMesh previous = readObjTriangles(kObjFolder + "cubeNoTop.obj").mesh;
   std::vector<TriMesh> got = runScriptal("cubeNoTop.obj", 180, 3);
   for (const TriMesh& m : got) {
     std::set<int> boundaryNow;
@@ -236,7 +237,7 @@ class MeshLoaderScript : public ScriptTest {
 TEST_F(MeshLoaderScript, RingsRunCounterClockwiseSeenFromOutside) {
   loadMesh("cubeNoTop.obj");
   ASSERT_EQ(number("vs.length"), 8);
-  TriMesh cube = parseObjTriangles(readText(kObjFolder + "cubeNoTop.obj")).mesh;
+  TriMesh cube = readObjTriangles(kObjFolder + "cubeNoTop.obj").mesh;
   for (int v = 0; v < 8; ++v) {
     SCOPED_TRACE("vertex " + std::to_string(v + 1));
     std::istringstream ring(eval("ids(Topology.getAll(vs[" + std::to_string(v) + "], 'vertex'))"));
